@@ -1,0 +1,1 @@
+"""The `msf` command line: the only place that prints and exits."""

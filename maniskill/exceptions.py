@@ -1,0 +1,20 @@
+"""The root of every error msf raises on purpose, and one subclass per stage.
+
+Each subclass builds its own message from the evidence it keeps, so a caller
+can both print it and inspect it. Only the CLI turns these into exit codes.
+"""
+
+
+class ManiskillError(Exception):
+    """Anything msf reports as bad input or a failed step (never a bug)."""
+
+    #: The process exit code the CLI uses: 1 bad input, 2 the robot task failed.
+    exit_code: int = 1
+
+
+class DslError(ManiskillError):
+    """A skill, contract or class-table source that cannot be used."""
+
+
+class RobotModelError(ManiskillError):
+    """A robot description that cannot be loaded or does not agree with itself."""

@@ -1,0 +1,305 @@
+"""The skill library (the paper's SkillGraph G): checked schemas and decomposition rules.
+
+These are the records every later stage reads: the planner (verbs, rules), the
+agents (the `?` slots), perception (contracts) and the compiler (stages and
+class tables). They are built only by `maniskill.dsl.checker`, so every name in
+them is known to resolve. Lengths are in metres and angles in degrees.
+"""
+
+import difflib
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+
+from maniskill.dsl.source_pos import NOWHERE, SourcePos
+from maniskill.exceptions import DslError
+
+
+@dataclass(frozen=True)
+class Blank:
+    """A `?` slot that an agent fills per skill–object pair."""
+
+    def __str__(self) -> str:
+        return "?"
+
+
+BLANK = Blank()
+
+
+@dataclass(frozen=True)
+class SymbolArg:
+    """A symbolic primitive argument, e.g. `grasp_frame(grasp_left, grasp_right)`."""
+
+    name: str
+    keypoints: tuple[str, ...] = ()
+
+    def __str__(self) -> str:
+        return f"{self.name}({', '.join(self.keypoints)})" if self.keypoints else self.name
+
+
+@dataclass(frozen=True)
+class QuantityArg:
+    """A quantity argument in SI-like units: `m` for lengths, `deg` for angles."""
+
+    value: float
+    unit: str
+
+    def __str__(self) -> str:
+        return f"{self.value:g} {self.unit}"
+
+
+PrimitiveArgValue = SymbolArg | QuantityArg | Blank
+
+
+@dataclass(frozen=True)
+class Predicate:
+    """A condition name with its parameters and meaning; implemented by the executor."""
+
+    name: str
+    params: tuple[str, ...]
+    meaning: str
+
+
+@dataclass(frozen=True)
+class OffsetClass:
+    """An offset-distance class: `fraction` x the scale reference, within [floor, ceiling] [m]."""
+
+    name: str
+    fraction: tuple[float, float]
+    floor_m: float
+    ceiling_m: float
+
+
+@dataclass(frozen=True)
+class ToleranceClass:
+    """A reaching-tolerance class: position [m] and orientation [deg] ranges."""
+
+    name: str
+    position_m: tuple[float, float]
+    orientation_deg: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class RoleDef:
+    """An argument role (`held`, `target`), possibly optional."""
+
+    name: str
+    optional: bool = False
+
+
+@dataclass(frozen=True)
+class ConditionDef:
+    """A pre- or post-condition: a predicate over the skill's roles."""
+
+    predicate: str
+    args: tuple[str, ...]
+    negated: bool = False
+
+    def __str__(self) -> str:
+        text = f"{self.predicate}({', '.join(self.args)})"
+        return f"not {text}" if self.negated else text
+
+
+@dataclass(frozen=True)
+class ScaleRef:
+    """The object dimension an offset is normalised by, e.g. `held.height`."""
+
+    role: str
+    dimension: str
+
+    def __str__(self) -> str:
+        return f"{self.role}.{self.dimension}"
+
+
+@dataclass(frozen=True)
+class StageDef:
+    """One motion stage of an atomic skill's template.
+
+    `offset_class` is None when the stage moves by no offset (`offset: none`).
+    """
+
+    name: str
+    mode: str | None
+    primitive: str
+    args: tuple[tuple[str, PrimitiveArgValue], ...]
+    offset_class: str | Blank | None
+    scale: ScaleRef | None
+    tolerance: str | Blank
+    gripper: str
+    pos: SourcePos = field(default=NOWHERE, compare=False, repr=False)
+
+    def arg(self, name: str) -> PrimitiveArgValue | None:
+        """The value of primitive parameter `name`, or None."""
+        return dict(self.args).get(name)
+
+
+@dataclass(frozen=True)
+class KeypointDef:
+    """A keypoint the contract requests: its label, the object it lies on, and
+    where (a human-fixed description or a blank for the contract agent)."""
+
+    label: str
+    role: str
+    description: str | Blank
+
+
+@dataclass(frozen=True)
+class NormalDef:
+    """The surface-normal constraint: `upright`, `horizontal`, `none`, `range`
+    (then `range_deg` from `reference`), or a blank for the contract agent."""
+
+    constraint: str | Blank
+    tolerance_deg: float | None = None
+    range_deg: tuple[float, float] | None = None
+    reference: str | None = None
+
+
+@dataclass(frozen=True)
+class ContractDef:
+    """The contract schema of one atomic skill."""
+
+    skill: str
+    keypoints: tuple[KeypointDef, ...]
+    normal: NormalDef
+
+    def keypoint(self, label: str) -> KeypointDef | None:
+        """The keypoint labelled `label`, or None."""
+        return next((k for k in self.keypoints if k.label == label), None)
+
+
+@dataclass(frozen=True)
+class AtomicSkillDef:
+    """An atomic skill: its schema (stages, conditions) and its contract schema."""
+
+    name: str
+    roles: tuple[RoleDef, ...]
+    contact: str
+    arms: str
+    modes: tuple[str, ...]
+    verbs: tuple[str, ...]
+    pre: tuple[ConditionDef, ...]
+    post: tuple[ConditionDef, ...]
+    stages: tuple[StageDef, ...]
+    contract: ContractDef
+
+    def stages_for(self, mode: str | None) -> tuple[StageDef, ...]:
+        """The stages that run in `mode` (stages without `when` run in every mode)."""
+        return tuple(s for s in self.stages if s.mode is None or s.mode == mode)
+
+    def slots(self) -> tuple[str, ...]:
+        """Dotted paths of every `?` slot an agent fills, in a stable order."""
+        paths: list[str] = []
+        for k in self.contract.keypoints:
+            if isinstance(k.description, Blank):
+                paths.append(f"contract.keypoints.{k.label}.description")
+        if isinstance(self.contract.normal.constraint, Blank):
+            paths.append("contract.normal")
+        for s in self.stages:
+            if isinstance(s.offset_class, Blank):
+                paths.append(f"template.stages.{s.name}.offset")
+            if isinstance(s.tolerance, Blank):
+                paths.append(f"template.stages.{s.name}.tolerance")
+            for name, value in s.args:
+                if isinstance(value, Blank):
+                    paths.append(f"template.stages.{s.name}.params.{name}")
+        return tuple(paths)
+
+
+@dataclass(frozen=True)
+class CallDef:
+    """A call in a rule: the callee, which caller role feeds each callee role, its mode."""
+
+    skill: str
+    bindings: tuple[tuple[str, str], ...]
+    mode: str | None = None
+
+    def __str__(self) -> str:
+        """In rule syntax: `MoveTo(held, above target)`, `MoveTo(held, lift)`."""
+        args = [caller for _, caller in self.bindings]
+        if self.mode is not None:
+            if dict(self.bindings).get("target") is not None and args:
+                args[-1] = f"{self.mode} {args[-1]}"
+            else:
+                args.append(self.mode)
+        return f"{self.skill}({', '.join(args)})"
+
+
+@dataclass(frozen=True)
+class MetaSkillDef:
+    """A meta skill: a decomposition rule, its verbs, and its expansion into atomic calls."""
+
+    name: str
+    roles: tuple[RoleDef, ...]
+    verbs: tuple[str, ...]
+    body: tuple[CallDef, ...]
+    atomic: tuple[CallDef, ...]
+
+
+def unknown_name(kind: str, name: str, known: list[str] | tuple[str, ...]) -> str:
+    """`unknown skill 'Grap' (did you mean 'Grasp'?); known: Grasp, MoveTo`."""
+    close = difflib.get_close_matches(name, list(known), n=1)
+    hint = f" (did you mean {close[0]!r}?)" if close else ""
+    listed = ", ".join(known) if known else "none declared"
+    return f"unknown {kind} {name!r}{hint}; known: {listed}"
+
+
+class UnknownSkill(DslError):
+    """A skill name the library does not define."""
+
+    def __init__(self, name: str, known: list[str]) -> None:
+        self.name = name
+        self.known = known
+        super().__init__(unknown_name("skill", name, known))
+
+
+@dataclass(frozen=True)
+class SkillLibrary:
+    """The checked library: all names resolved, every atomic skill with its contract."""
+
+    predicates: Mapping[str, Predicate]
+    offset_classes: Mapping[str, OffsetClass]
+    tolerance_classes: Mapping[str, ToleranceClass]
+    atomic: Mapping[str, AtomicSkillDef]
+    meta: Mapping[str, MetaSkillDef]
+    sources: tuple[str, ...] = ()
+
+    def skill_names(self) -> list[str]:
+        """Every skill name, atomic then meta, each sorted."""
+        return sorted(self.atomic) + sorted(self.meta)
+
+    def atomic_skill(self, name: str) -> AtomicSkillDef:
+        """The atomic skill `name`.
+
+        Raises:
+            UnknownSkill: no atomic skill of that name (the message lists them).
+        """
+        if name not in self.atomic:
+            raise UnknownSkill(name, sorted(self.atomic))
+        return self.atomic[name]
+
+    def expand(self, name: str) -> tuple[CallDef, ...]:
+        """The atomic calls a skill runs, in the skill's own role names.
+
+        Raises:
+            UnknownSkill: no skill of that name.
+        """
+        if name in self.meta:
+            return self.meta[name].atomic
+        if name not in self.atomic:
+            raise UnknownSkill(name, self.skill_names())
+        skill = self.atomic[name]
+        return (
+            CallDef(
+                skill.name,
+                tuple((r.name, r.name) for r in skill.roles),
+                skill.modes[0] if skill.modes else None,
+            ),
+        )
+
+    def verbs(self) -> Iterator[tuple[str, str]]:
+        """(verb phrase, skill name) for every verb of every skill."""
+        for skill in self.atomic.values():
+            for verb in skill.verbs:
+                yield verb, skill.name
+        for meta in self.meta.values():
+            for verb in meta.verbs:
+                yield verb, meta.name

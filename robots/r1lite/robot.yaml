@@ -1,0 +1,163 @@
+# The ManiSkillFormer model of the Galaxea R1-Lite: everything about the robot that is not a
+# vendor fact (those are in facts.yaml). Read by maniskill/robot/robot_spec.py; together with
+# facts.yaml it generates r1lite.urdf and r1lite.xml (`python -m maniskill.robot.description_builder`).
+# Units: metres, radians, seconds, kilograms; poses are parent-frame xyz + URDF rpy.
+# docs/robot.md explains every section.
+robot: r1lite
+facts: facts.yaml
+urdf: r1lite.urdf
+mjcf: r1lite.xml
+
+# Joint groups, in command order (the order of the robot's JointState topics).
+groups:
+  torso: [torso_joint1, torso_joint2, torso_joint3]
+  left_arm: [left_arm_joint1, left_arm_joint2, left_arm_joint3,
+             left_arm_joint4, left_arm_joint5, left_arm_joint6]
+  right_arm: [right_arm_joint1, right_arm_joint2, right_arm_joint3,
+              right_arm_joint4, right_arm_joint5, right_arm_joint6]
+  left_gripper: [left_gripper_finger_joint1, left_gripper_finger_joint2]
+  right_gripper: [right_gripper_finger_joint1, right_gripper_finger_joint2]
+
+# The table the tabletop skills work on: its top is this high above base_link (z up; base_link
+# is on the floor, the wheels touching z = 0). The home pose holds both tool-centre points
+# `above_table` over it, `in_front` of base_link's origin.
+workspace:
+  table_height: 0.75
+  above_table: 0.15
+  in_front: 0.50
+
+# Home: torso in a slight crouch-free upright pose, both grippers pointing down over the table,
+# fingers open (opening 0.08 m). Verified by tests/robot/test_home_pose.py (Pinocchio FK).
+home:
+  torso_joint1: 0.0
+  torso_joint2: 0.0
+  torso_joint3: 0.0
+  left_arm_joint1: 0.0
+  left_arm_joint2: 1.5
+  left_arm_joint3: -1.5
+  left_arm_joint4: 0.0
+  left_arm_joint5: 0.0
+  left_arm_joint6: 0.0
+  right_arm_joint1: 0.0
+  right_arm_joint2: 1.5
+  right_arm_joint3: -1.5
+  right_arm_joint4: 0.0
+  right_arm_joint5: 0.0
+  right_arm_joint6: 0.0
+  left_gripper_finger_joint1: 0.04
+  left_gripper_finger_joint2: -0.04
+  right_gripper_finger_joint1: 0.04
+  right_gripper_finger_joint2: -0.04
+
+# Parallel-jaw grippers. The finger pads' inner faces touch when both finger joints are 0, so
+#   opening [m] = finger_joint1 − finger_joint2,  finger_joint1 = +opening/2, finger_joint2 = −opening/2,
+#   stroke [0..100, 100 = open] = 100 · opening / max opening   (the robot's gripper command).
+# The tool-centre point (tcp) is midway between the two pads' centres, as an offset from the
+# gripper link (same axes: x the approach direction, y from finger 2 towards finger 1).
+grippers:
+  left:
+    group: left_gripper
+    link: left_gripper_link
+    tcp: {name: left_tcp, xyz: [0.06689, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+  right:
+    group: right_gripper
+    link: right_gripper_link
+    tcp: {name: right_tcp, xyz: [0.06689, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+gripper_mapping:
+  opening: [0.0, 0.10]   # [m], closed .. fully open (finger joints 0 .. ±0.05 m)
+  stroke: [0.0, 100.0]   # robot command at those openings
+
+# Limits at two levels. Hard limits are the URDF's motor limits (from facts.yaml; position,
+# velocity, effort). Operating limits are what trajectory timing uses on a tabletop: the motor
+# speeds (10-33 rad/s) are far from safe. The speed scale multiplies both velocity and
+# acceleration; the position margin is kept from each hard position limit.
+operating_limits:
+  speed_scale: 1.0
+  position_margin: 0.02          # [rad] (revolute) ; prismatic fingers use the full stroke
+  groups:                        # velocity [rad/s or m/s], acceleration [rad/s² or m/s²]
+    torso: {velocity: 0.5, acceleration: 1.0}
+    left_arm: {velocity: 1.5, acceleration: 4.0}
+    right_arm: {velocity: 1.5, acceleration: 4.0}
+    left_gripper: {velocity: 0.1, acceleration: 1.0}
+    right_gripper: {velocity: 0.1, acceleration: 1.0}
+
+# Self-collision pairs to check (links of one list against links of the other). Neighbouring
+# links and links that cannot meet are left out.
+collision_pairs:
+  - a: [left_arm_link2, left_arm_link3, left_arm_link4, left_arm_link5, left_arm_link6,
+        left_gripper_link, left_gripper_finger_link1, left_gripper_finger_link2]
+    b: [right_arm_link2, right_arm_link3, right_arm_link4, right_arm_link5, right_arm_link6,
+        right_gripper_link, right_gripper_finger_link1, right_gripper_finger_link2]
+  - a: [left_arm_link3, left_arm_link4, left_arm_link5, left_arm_link6, left_gripper_link,
+        left_gripper_finger_link1, left_gripper_finger_link2,
+        right_arm_link3, right_arm_link4, right_arm_link5, right_arm_link6, right_gripper_link,
+        right_gripper_finger_link1, right_gripper_finger_link2]
+    b: [base_link, torso_link1, torso_link2, torso_link3]
+
+# Cameras. `mount` is the link the vendor URDF attaches (its frame already has the optical
+# axes: z forward, x right, y down); `optical` is the optical frame's pose in the mount, the
+# frame every intrinsic and camera pose in the project refers to. Pixels are square, the
+# principal point is the image centre, pixel (0, 0) is the centre of the top-left pixel:
+#   fy = fx = (height / 2) / tan(fovy / 2),  cx = (width − 1) / 2,  cy = (height − 1) / 2.
+cameras:
+  - name: head_left
+    kind: rgb
+    mount: camera_head_left_link
+    optical: {name: camera_head_left_optical_frame, xyz: [0.0, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+    width: 1280
+    height: 720
+    fovy_deg: 60.0               # horizontal 91.7 deg at 16:9
+    housing: [0.01, 0.01, 0.01]  # [m] half sizes of a box just behind the optical centre
+  - name: head_right
+    kind: rgb
+    mount: camera_head_right_link
+    optical: {name: camera_head_right_optical_frame, xyz: [0.0, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+    width: 1280
+    height: 720
+    fovy_deg: 60.0
+    housing: [0.01, 0.01, 0.01]
+  - name: wrist_left             # Intel RealSense D405, colour with aligned depth
+    kind: rgbd
+    mount: left_D405_link
+    optical: {name: left_D405_optical_frame, xyz: [0.0, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+    width: 640
+    height: 360
+    fovy_deg: 58.0               # the D405's 58 deg vertical; horizontal 89.2 deg (D405: 87)
+    depth_range: [0.07, 0.5]     # [m] the D405's ideal range
+    housing: [0.021, 0.021, 0.0115]
+  - name: wrist_right
+    kind: rgbd
+    mount: right_D405_link
+    optical: {name: right_D405_optical_frame, xyz: [0.0, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+    width: 640
+    height: 360
+    fovy_deg: 58.0
+    depth_range: [0.07, 0.5]
+    housing: [0.021, 0.021, 0.0115]
+
+# Primitive geometry [m]. A link listed under `bones` is a capsule from its origin to its child
+# joint's origin, of that radius (arm entries apply to both sides: `arm_link2` means
+# left_arm_link2 and right_arm_link2). `boxes` are centre + half sizes in the link frame.
+# Masses come from facts.yaml; inertias are those of the primitive with that mass.
+geometry:
+  bones:
+    torso_link1: 0.07
+    torso_link2: 0.065
+    arm_base_link: 0.045
+    arm_link1: 0.04
+    arm_link2: 0.035
+    arm_link3: 0.032
+    arm_link4: 0.03
+    arm_link5: 0.028
+    arm_link6: 0.028
+  boxes:
+    base_link:
+      - {center: [0.06, 0.0, 0.19], half: [0.30, 0.27, 0.07]}
+    torso_link3:
+      - {center: [0.0, 0.0, 0.10], half: [0.08, 0.27, 0.10]}
+      - {center: [0.0, 0.0, 0.40], half: [0.04, 0.04, 0.20]}
+      - {center: [0.0, 0.0, 0.63], half: [0.045, 0.09, 0.05]}
+    gripper_link:
+      - {center: [0.0, 0.0, 0.0], half: [0.035, 0.07, 0.03]}
+  wheel: {width: 0.05}           # radius: the axle height, so the wheels touch z = 0
+  finger_pad: {start: 0.01, end: 0.05, thickness: 0.008, height: 0.02, friction: 1.2}
