@@ -116,6 +116,7 @@ class RobotDescription:
     cameras: tuple[Camera, ...]
     pad_friction: float
     max_image: tuple[int, int]
+    home: dict[str, float]
 
     def link(self, name: str) -> Link:
         """The link `name`.
@@ -267,4 +268,5 @@ def describe(spec: RobotSpec) -> RobotDescription:
         cameras=cameras,
         pad_friction=spec.geometry.finger_pad.friction,
         max_image=widest,
+        home=dict(spec.home),
     )

@@ -7,6 +7,8 @@ name as in the URDF; each camera is a `<camera>` named as in robot.yaml, oriente
 conaffinity 1: they touch the world's ordinary geoms (contype 1) but not each other,
 self-collision being checked kinematically from robot.yaml's pairs. Finger pads use
 condim 4 (torsional friction) with elliptic cones and impratio 10 (set in `<option>`).
+The keyframe "home" holds robot.yaml's home configuration (qpos in tree order, which is
+the order of the joints in the file).
 """
 
 from xml.sax.saxutils import quoteattr
@@ -88,6 +90,7 @@ def write_mjcf(description: RobotDescription, header: str) -> str:
     width, height = description.max_image
     base = description.link(description.base_link)
     friction = number(description.pad_friction)
+    home = [description.home[joint.name] for joint in description.joints if joint.moves]
     lines = [
         f"<!-- {header} -->",
         f"<mujoco model={quoteattr(description.robot)}>",
@@ -107,6 +110,9 @@ def write_mjcf(description: RobotDescription, header: str) -> str:
         *_bodies(base.name, description, 3),
         "    </body>",
         "  </worldbody>",
+        "  <keyframe>",
+        f'    <key name="home" qpos="{numbers(home)}"/>',
+        "  </keyframe>",
         "</mujoco>",
     ]
     return "\n".join(lines) + "\n"

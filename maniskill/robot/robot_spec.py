@@ -27,12 +27,14 @@ def default_robot_dir(robot: str = "r1lite") -> Path:
 
 @dataclass(frozen=True)
 class Workspace:
-    """The tabletop the home pose is made for: table top height above base_link [m],
-    the tool-centre points' height above it [m] and distance in front of base_link [m]."""
+    """The tabletop the home pose is made for: table top height above base_link [m], and
+    where home holds the tool-centre points: height above the table [m], distance in front
+    of base_link [m], distance to the side (+y left, −y right) [m]."""
 
     table_height: float
     above_table: float
     in_front: float
+    lateral: float
 
 
 @dataclass(frozen=True)
@@ -315,7 +317,8 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
         home=_home(root, facts),
         workspace=Workspace(workspace["table_height"].positive(),
                             workspace["above_table"].positive(),
-                            workspace["in_front"].positive()),
+                            workspace["in_front"].positive(),
+                            workspace["lateral"].positive()),
         grippers=grippers,
         operating_limits=_operating_limits(root, facts, groups),
         collision_pairs=_collision_pairs(root, facts),

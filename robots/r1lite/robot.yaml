@@ -18,36 +18,43 @@ groups:
   left_gripper: [left_gripper_finger_joint1, left_gripper_finger_joint2]
   right_gripper: [right_gripper_finger_joint1, right_gripper_finger_joint2]
 
-# The table the tabletop skills work on: its top is this high above base_link (z up; base_link
-# is on the floor, the wheels touching z = 0). The home pose holds both tool-centre points
-# `above_table` over it, `in_front` of base_link's origin.
+# The table the tabletop skills work on: its top is `table_height` above base_link (z up;
+# base_link is on the floor, the wheels touching z = 0); 0.75 m is a common table height that the
+# arms reach over comfortably with the torso at home. The home pose holds the tool-centre points
+# `above_table` over it, `in_front` of base_link's origin, `lateral` to either side.
 workspace:
   table_height: 0.75
   above_table: 0.15
   in_front: 0.50
+  lateral: 0.20
 
-# Home: torso in a slight crouch-free upright pose, both grippers pointing down over the table,
-# fingers open (opening 0.08 m). Verified by tests/robot/test_home_pose.py (Pinocchio FK).
+# Home [rad, m]: the torso leans its chest 0.6 rad forward (knee −0.4, hip +0.4, waist −0.6), so
+# the head cameras look down onto the table; each tool-centre point is `above_table` over the
+# table, `in_front` of base_link and `lateral` to its side, the gripper's approach axis pointing
+# straight down (its +z forward, so the wrist D405 looks back down at the fingers), fingers open
+# 0.08 m. Found by least squares on the Pinocchio FK and rounded to 1 mrad; the arms are not
+# mirror images of each other (identical chains), hence the small left/right differences.
+# tests/robot/test_home_pose.py checks all of this with FK.
 home:
-  torso_joint1: 0.0
-  torso_joint2: 0.0
-  torso_joint3: 0.0
-  left_arm_joint1: 0.0
-  left_arm_joint2: 1.5
-  left_arm_joint3: -1.5
-  left_arm_joint4: 0.0
-  left_arm_joint5: 0.0
-  left_arm_joint6: 0.0
-  right_arm_joint1: 0.0
-  right_arm_joint2: 1.5
-  right_arm_joint3: -1.5
-  right_arm_joint4: 0.0
-  right_arm_joint5: 0.0
-  right_arm_joint6: 0.0
-  left_gripper_finger_joint1: 0.04
-  left_gripper_finger_joint2: -0.04
-  right_gripper_finger_joint1: 0.04
-  right_gripper_finger_joint2: -0.04
+  torso_joint1: -0.400
+  torso_joint2: 0.400
+  torso_joint3: -0.600
+  left_arm_joint1: -0.409
+  left_arm_joint2: 1.939
+  left_arm_joint3: -1.760
+  left_arm_joint4: 0.831
+  left_arm_joint5: 0.226
+  left_arm_joint6: -0.343
+  left_gripper_finger_joint1: 0.040
+  left_gripper_finger_joint2: -0.040
+  right_arm_joint1: 0.417
+  right_arm_joint2: 1.944
+  right_arm_joint3: -1.768
+  right_arm_joint4: 0.836
+  right_arm_joint5: -0.231
+  right_arm_joint6: 0.350
+  right_gripper_finger_joint1: 0.040
+  right_gripper_finger_joint2: -0.040
 
 # Parallel-jaw grippers. The finger pads' inner faces touch when both finger joints are 0, so
 #   opening [m] = finger_joint1 − finger_joint2,  finger_joint1 = +opening/2, finger_joint2 = −opening/2,

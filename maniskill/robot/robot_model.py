@@ -1,0 +1,271 @@
+"""The robot model and its forward kinematics: the project's only Pinocchio import.
+
+`load_robot_model()` reads robot.yaml (with its facts) and the generated URDF, checks
+that the two agree, and returns a `RobotModel`: joint names in configuration order,
+groups, hard and operating limits, the home configuration, and the pose in base_link of
+any frame (links, tool-centre points, camera optical frames).
+"""
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio  # type: ignore[import-untyped]
+from numpy.typing import NDArray
+
+from maniskill.robot.camera_spec import CameraSpec
+from maniskill.robot.errors import (
+    ConfigurationError,
+    RobotFileError,
+    UnknownFrameError,
+    UnknownGroupError,
+    UnknownJointError,
+)
+from maniskill.robot.operating_limits import HardLimits
+from maniskill.robot.pose import Pose
+from maniskill.robot.robot_spec import RobotSpec, load_robot_spec
+
+Vector = NDArray[np.float64]
+Configuration = Vector | Mapping[str, float]
+
+
+def _read_only(values: Iterable[float]) -> Vector:
+    array = np.array(list(values), dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True)
+class RobotModel:
+    """A loaded robot. Configurations are arrays in `joint_names` order [rad or m], or
+    mappings joint name → value (the joints left out take their home value)."""
+
+    spec: RobotSpec
+    urdf_path: Path
+    joint_names: tuple[str, ...]
+    hard_limits: dict[str, HardLimits]
+    frame_names: tuple[str, ...]
+    home: Vector = field(repr=False)
+    _pin_model: Any = field(repr=False, compare=False)
+    _pin_data: Any = field(repr=False, compare=False)
+    _frame_ids: dict[str, int] = field(repr=False, compare=False)
+
+    @property
+    def base_link(self) -> str:
+        """The frame every pose is expressed in."""
+        return self.spec.base_link
+
+    @property
+    def lower(self) -> Vector:
+        """Hard lower position limits [rad or m], in `joint_names` order."""
+        return _read_only(self.hard_limits[name].lower for name in self.joint_names)
+
+    @property
+    def upper(self) -> Vector:
+        """Hard upper position limits [rad or m], in `joint_names` order."""
+        return _read_only(self.hard_limits[name].upper for name in self.joint_names)
+
+    def index(self, joint: str) -> int:
+        """The position of `joint` in a configuration array.
+
+        Raises:
+            UnknownJointError: no such joint.
+        """
+        try:
+            return self.joint_names.index(joint)
+        except ValueError:
+            raise UnknownJointError(joint, self.joint_names) from None
+
+    def group(self, name: str) -> tuple[str, ...]:
+        """The joints of group `name` (torso, left_arm, …), in command order.
+
+        Raises:
+            UnknownGroupError: no such group.
+        """
+        return self.spec.group(name)
+
+    def group_indices(self, name: str) -> tuple[int, ...]:
+        """The configuration indices of group `name`'s joints, in command order.
+
+        Raises:
+            UnknownGroupError: no such group.
+        """
+        return tuple(self.index(joint) for joint in self.group(name))
+
+    def operating_velocity(self, joint: str) -> float:
+        """The joint's operating velocity limit [rad/s or m/s] (speed scale applied).
+
+        Raises:
+            UnknownJointError: no such joint.
+        """
+        return self.spec.operating_limits.velocity(self._group_of(joint))
+
+    def operating_acceleration(self, joint: str) -> float:
+        """The joint's operating acceleration limit [rad/s² or m/s²] (speed scale applied).
+
+        Raises:
+            UnknownJointError: no such joint.
+        """
+        return self.spec.operating_limits.acceleration(self._group_of(joint))
+
+    def operating_position_limits(self, joint: str) -> tuple[float, float]:
+        """The joint's position range [rad or m] less the operating margin (revolute only).
+
+        Raises:
+            UnknownJointError: no such joint.
+        """
+        hard = self.hard_limits[self.joint_names[self.index(joint)]]
+        margin = 0.0 if self._is_prismatic(joint) else self.spec.operating_limits.position_margin
+        return hard.lower + margin, hard.upper - margin
+
+    def configuration(self, values: Configuration | None = None) -> Vector:
+        """A full configuration array: `values` (array or mapping) over the home pose.
+
+        Raises:
+            ConfigurationError: an array of the wrong length, or a value that is not finite.
+            UnknownJointError: a mapping names a joint the model does not have.
+        """
+        if values is None:
+            return self.home.copy()
+        if isinstance(values, Mapping):
+            q = self.home.copy()
+            for joint, value in values.items():
+                q[self.index(joint)] = float(value)
+        else:
+            q = np.array(values, dtype=float).reshape(-1)
+            if q.shape != (len(self.joint_names),):
+                raise ConfigurationError(
+                    f"a configuration has {len(self.joint_names)} values, got {q.size}",
+                    self.joint_names)
+        if not np.all(np.isfinite(q)):
+            bad = [self.joint_names[i] for i in np.flatnonzero(~np.isfinite(q))]
+            raise ConfigurationError(f"not finite: {', '.join(bad)}", self.joint_names)
+        return q
+
+    def within_limits(self, q: Configuration, tolerance: float = 0.0) -> bool:
+        """Whether every joint is inside its hard limits (± `tolerance` [rad or m]).
+
+        Raises:
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        values = self.configuration(q)
+        return bool(np.all(values >= self.lower - tolerance)
+                    and np.all(values <= self.upper + tolerance))
+
+    def frame_pose(self, q: Configuration, frame: str) -> Pose:
+        """The pose of `frame` in base_link at configuration `q`.
+
+        Raises:
+            UnknownFrameError: no such frame (the known frames listed).
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        return self.frame_poses(q, (frame,))[frame]
+
+    def frame_poses(self, q: Configuration, frames: Iterable[str] | None = None
+                    ) -> dict[str, Pose]:
+        """The poses in base_link of `frames` (default: every frame) at configuration `q`.
+
+        Raises:
+            UnknownFrameError: a frame the model does not have.
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        names = self.frame_names if frames is None else tuple(frames)
+        for name in names:
+            if name not in self._frame_ids:
+                raise UnknownFrameError(name, self.frame_names)
+        pinocchio.framesForwardKinematics(self._pin_model, self._pin_data, self.configuration(q))
+        poses = {}
+        for name in names:
+            placement = self._pin_data.oMf[self._frame_ids[name]]
+            poses[name] = Pose(name, self.base_link, placement.translation.copy(),
+                               placement.rotation.copy())
+        return poses
+
+    def tcp_pose(self, q: Configuration, side: str) -> Pose:
+        """The pose of the `side` ("left"/"right") gripper's tool-centre point in base_link.
+
+        Raises:
+            UnknownGroupError: no such side.
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        return self.frame_pose(q, self.spec.gripper(side).tcp.name)
+
+    def camera(self, name: str) -> CameraSpec:
+        """The camera `name` (its mount, optical frame and intrinsics).
+
+        Raises:
+            UnknownGroupError: no such camera.
+        """
+        return self.spec.camera(name)
+
+    def camera_pose(self, q: Configuration, camera: str) -> Pose:
+        """The pose of camera `camera`'s optical frame (z forward, x right, y down) in base_link.
+
+        Raises:
+            UnknownGroupError: no such camera.
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        return self.frame_pose(q, self.camera(camera).optical_frame)
+
+    def _group_of(self, joint: str) -> str:
+        self.index(joint)
+        for group, joints in self.spec.groups.items():
+            if joint in joints:
+                return group
+        raise UnknownGroupError(joint, self.spec.groups, kind="group of joint")
+
+    def _is_prismatic(self, joint: str) -> bool:
+        return self.spec.facts.joint(joint).type == "prismatic"
+
+
+def _check_against_spec(spec: RobotSpec, joint_names: tuple[str, ...],
+                        frames: set[str], urdf: Path) -> None:
+    expected = tuple(joint.name for joint in spec.facts.moving_joints)
+    wanted = {*spec.facts.links, *(frame.name for frame in
+                                   (*spec.tcp_frames, *(c.optical for c in spec.cameras)))}
+    if set(joint_names) != set(expected) or not wanted <= frames:
+        missing = sorted((set(expected) - set(joint_names)) | (wanted - frames))
+        raise RobotFileError(urdf, "", "does not match facts.yaml and robot.yaml (missing: "
+                             f"{', '.join(missing) or 'none'}); regenerate it with "
+                             "`python -m maniskill.robot.description_builder`")
+
+
+def load_robot_model(robot_dir: Path | None = None) -> RobotModel:
+    """Loads the robot in `robot_dir` (default: the shipped R1-Lite, robots/r1lite/).
+
+    Raises:
+        RobotFileError: robot.yaml, facts.yaml or the URDF is missing, malformed, or the
+            URDF does not match the YAML files (regenerate it).
+    """
+    spec = load_robot_spec(robot_dir)
+    urdf = spec.urdf_path
+    if not urdf.is_file():
+        raise RobotFileError(urdf, "", "missing; generate it with "
+                             "`python -m maniskill.robot.description_builder`")
+    try:
+        model = pinocchio.buildModelFromUrdf(str(urdf))
+    except (RuntimeError, ValueError) as error:
+        raise RobotFileError(urdf, "", f"Pinocchio cannot read it: {error}") from None
+    joint_names = tuple(str(name) for name in list(model.names)[1:])
+    frame_ids = {str(frame.name): index for index, frame in enumerate(model.frames)
+                 if frame.type == pinocchio.FrameType.BODY}
+    _check_against_spec(spec, joint_names, set(frame_ids), urdf)
+    hard = {}
+    for name in joint_names:
+        joint = spec.facts.joint(name)
+        hard[name] = HardLimits(joint.lower, joint.upper, joint.velocity, joint.effort)
+    order = [*spec.facts.links, *(f.name for f in spec.tcp_frames),
+             *(c.optical_frame for c in spec.cameras)]
+    return RobotModel(
+        spec=spec,
+        urdf_path=urdf,
+        joint_names=joint_names,
+        hard_limits=hard,
+        frame_names=tuple(order),
+        home=_read_only(spec.home[name] for name in joint_names),
+        _pin_model=model,
+        _pin_data=model.createData(),
+        _frame_ids={name: frame_ids[name] for name in order},
+    )
