@@ -16,7 +16,7 @@ from maniskill.exceptions import DslError
 
 @dataclass(frozen=True)
 class Blank:
-    """A `?` slot that an agent fills per skill–object pair."""
+    """A `?` slot that an agent fills per skill-object pair."""
 
     def __str__(self) -> str:
         return "?"

@@ -1,6 +1,12 @@
-"""The typer application `msf`; each command group lives in its own module."""
+"""The typer application `msf`; each command group lives in its own module.
+
+Command modules import their heavy dependencies inside the command, so that
+`msf --help` and `msf compile` start fast.
+"""
 
 import typer
+
+from maniskill.cli import dsl_commands
 
 app = typer.Typer(
     name="msf",
@@ -8,7 +14,13 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,
 )
+
+app.command("compile")(dsl_commands.compile_command)
+app.command("check")(dsl_commands.check_command)
+app.command("fmt")(dsl_commands.fmt_command)
+app.command("skills")(dsl_commands.skills_command)
 
 
 def main() -> None:

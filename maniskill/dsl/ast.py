@@ -13,7 +13,7 @@ from maniskill.dsl.source_pos import NOWHERE, SourcePos
 
 
 def _pos() -> SourcePos:
-    return field(default=NOWHERE, compare=False, repr=False, kw_only=True)  # type: ignore[no-any-return]
+    return field(default=NOWHERE, compare=False, repr=False, kw_only=True)
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ their contract lacks; rule arity and roles; cycles between rules; contracts of
 skills that do not exist; atomic skills without a contract.
 """
 
+import difflib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TypeVar
@@ -46,7 +47,6 @@ from maniskill.library import (
     ToleranceClass,
     unknown_name,
 )
-
 
 _D = TypeVar("_D", bound=ast.Declaration)
 
@@ -91,7 +91,9 @@ class _Checker:
         if suffix == ".skill" and is_contract:
             self.error(decl.pos, "a contract belongs in a .contract file, not a .skill file")
         elif suffix == ".contract" and not is_contract:
-            self.error(decl.pos, "a .contract file holds only contracts; move this to a .skill file")
+            self.error(
+                decl.pos, "a .contract file holds only contracts; move this to a .skill file"
+            )
 
     def _register(self, table: dict[str, _D], name: ast.Ident, decl: _D, kind: str) -> None:
         first = table.get(name.name)
@@ -166,7 +168,9 @@ class _Checker:
             seen: set[str] = set()
             for param in decl.params:
                 if param.name in seen:
-                    self.error(param.pos, f"duplicate parameter {param.name!r} of predicate {name!r}")
+                    self.error(
+                        param.pos, f"duplicate parameter {param.name!r} of predicate {name!r}"
+                    )
                 seen.add(param.name)
             out[name] = Predicate(name, tuple(p.name for p in decl.params), decl.meaning)
         return out
@@ -240,9 +244,7 @@ class _Checker:
             name, roles, contact, arms, modes, verbs, pre, post, tuple(stages), contract
         )
 
-    def _choice(
-        self, f: ast.SkillField | None, choices: tuple[str, ...], what: str
-    ) -> str | None:
+    def _choice(self, f: ast.SkillField | None, choices: tuple[str, ...], what: str) -> str | None:
         if f is None:
             return None
         value = f.values[0]
@@ -369,8 +371,9 @@ class _Checker:
             value = gripper_field.value
             assert isinstance(value, ast.Ident)
             if value.name not in vocab.GRIPPER_ACTIONS:
-                self.error(value.pos, unknown_name("gripper action", value.name,
-                                                   vocab.GRIPPER_ACTIONS))
+                self.error(
+                    value.pos, unknown_name("gripper action", value.name, vocab.GRIPPER_ACTIONS)
+                )
                 ok = False
             gripper = value.name
         if not ok or primitive_name is None or tolerance is None:
@@ -396,8 +399,9 @@ class _Checker:
     ) -> tuple[str, tuple[tuple[str, PrimitiveArgValue], ...]] | None:
         primitive = PRIMITIVES.get(call.name.name)
         if primitive is None:
-            self.error(call.name.pos, unknown_name("stage primitive", call.name.name,
-                                                   sorted(PRIMITIVES)))
+            self.error(
+                call.name.pos, unknown_name("stage primitive", call.name.name, sorted(PRIMITIVES))
+            )
             return None
         ok = True
         given: dict[str, ast.PrimitiveArg] = {}
@@ -454,8 +458,10 @@ class _Checker:
                     f"(e.g. {high / 2:g} {unit}) or ?",
                 )
                 return None
-            ok = self._length(value, arg.name.name) if kind is ParamKind.LENGTH else self._angle(
-                value, arg.name.name
+            ok = (
+                self._length(value, arg.name.name)
+                if kind is ParamKind.LENGTH
+                else self._angle(value, arg.name.name)
             )
             if not ok:
                 return None
@@ -617,8 +623,11 @@ class _Checker:
                 continue
             description = BLANK if isinstance(kp.description, ast.Hole) else kp.description
             if isinstance(description, str) and not description.strip():
-                self.error(kp.pos, f"keypoint {kp.label.name!r} has an empty description; "
-                           "write one or leave ? for the contract agent")
+                self.error(
+                    kp.pos,
+                    f"keypoint {kp.label.name!r} has an empty description; "
+                    "write one or leave ? for the contract agent",
+                )
                 ok = False
             keypoints.append(KeypointDef(kp.label.name, kp.role.name, description))
         if not contract.normals:
@@ -631,7 +640,8 @@ class _Checker:
         for extra in contract.normals[1:]:
             self.error(
                 extra.pos,
-                f"duplicate 'normal' in contract {name!r} (first at {_where(contract.normals[0].pos)})",
+                f"duplicate 'normal' in contract {name!r} "
+                f"(first at {_where(contract.normals[0].pos)})",
             )
             ok = False
         normal = self._normal(contract.normals[0])
@@ -647,8 +657,10 @@ class _Checker:
                 return None
             tolerance = n.tolerance.si
             if not 0 <= tolerance <= 90:
-                self.error(n.tolerance.pos, f"a normal's tolerance must be 0 .. 90 deg; got "
-                           f"{tolerance:g} deg")
+                self.error(
+                    n.tolerance.pos,
+                    f"a normal's tolerance must be 0 .. 90 deg; got {tolerance:g} deg",
+                )
                 return None
         if isinstance(spec, ast.NamedNormal) and spec.name.name == "none":
             if n.tolerance is not None:
@@ -664,8 +676,11 @@ class _Checker:
             if spec.name.name not in vocab.NORMAL_NAMES:
                 self.error(
                     spec.name.pos,
-                    unknown_name("normal constraint", spec.name.name,
-                                 [*vocab.NORMAL_NAMES, "<a> .. <b> deg from <reference>", "?"]),
+                    unknown_name(
+                        "normal constraint",
+                        spec.name.name,
+                        [*vocab.NORMAL_NAMES, "<a> .. <b> deg from <reference>", "?"],
+                    ),
                 )
                 return None
             return NormalDef(spec.name.name, tolerance)
@@ -674,8 +689,11 @@ class _Checker:
             return None
         low, high = spec.angles.si
         if not 0 <= low <= high <= 180:
-            self.error(spec.angles.pos, f"a normal's range must satisfy 0 <= low <= high <= 180 "
-                       f"deg; got {low:g} .. {high:g}")
+            self.error(
+                spec.angles.pos,
+                f"a normal's range must satisfy 0 <= low <= high <= 180 "
+                f"deg; got {low:g} .. {high:g}",
+            )
             return None
         if spec.reference.name not in vocab.NORMAL_REFERENCES:
             self.error(
@@ -699,8 +717,9 @@ class _Checker:
         for call in meta.body:
             callee = self.skills.get(call.skill.name)
             if callee is None:
-                self.error(call.skill.pos, unknown_name("skill", call.skill.name,
-                                                        sorted(self.skills)))
+                self.error(
+                    call.skill.pos, unknown_name("skill", call.skill.name, sorted(self.skills))
+                )
                 ok = False
                 continue
             checked = self._call(call, callee, by_name, meta.name.name)
@@ -739,9 +758,13 @@ class _Checker:
                 if mode_word.name not in modes:
                     known = list(modes)
                     if role_word is None:
+                        close = difflib.get_close_matches(
+                            mode_word.name, [*known, *caller_roles], n=1
+                        )
+                        hint = f" (did you mean {close[0]!r}?)" if close else ""
                         self.error(
                             mode_word.pos,
-                            f"{mode_word.name!r} is neither a role of {caller!r} "
+                            f"{mode_word.name!r}{hint} is neither a role of {caller!r} "
                             f"({', '.join(caller_roles) or 'none'}) nor a mode of "
                             f"{call.skill.name!r} ({', '.join(known) or 'none'})",
                         )
@@ -769,7 +792,8 @@ class _Checker:
         if not required <= len(role_args) <= len(callee_roles):
             spelled = ", ".join(r.name + ("?" if r.optional else "") for r in callee_roles)
             count = (
-                str(required) if required == len(callee_roles)
+                str(required)
+                if required == len(callee_roles)
                 else f"{required} to {len(callee_roles)}"
             )
             self.error(
@@ -781,16 +805,16 @@ class _Checker:
         if not ok:
             return None
         bindings: list[tuple[str, str]] = []
-        for param, arg in zip(callee_roles, role_args, strict=False):
-            source = caller_roles[arg.name]
+        for param, word in zip(callee_roles, role_args, strict=False):
+            source = caller_roles[word.name]
             if source.optional and not param.optional:
                 self.error(
-                    arg.pos,
-                    f"optional role '{arg.name}?' of {caller!r} is passed to required role "
+                    word.pos,
+                    f"optional role '{word.name}?' of {caller!r} is passed to required role "
                     f"{param.name!r} of {call.skill.name!r}",
                 )
                 ok = False
-            bindings.append((param.name, arg.name))
+            bindings.append((param.name, word.name))
         if mode is None and modes:
             mode = modes[0]
         return CallDef(call.skill.name, tuple(bindings), mode) if ok else None
@@ -807,7 +831,7 @@ class _Checker:
                 if call.skill not in metas:
                     continue
                 if state.get(call.skill) == 1:
-                    cycle = [*path[path.index(call.skill):], call.skill]
+                    cycle = [*path[path.index(call.skill) :], call.skill]
                     on_cycle.update(cycle)
                     self.error(
                         metas[name].body[index].skill.pos,

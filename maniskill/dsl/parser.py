@@ -155,8 +155,9 @@ def parse_text(source: SourceText) -> ast.SourceFile:
     comments = tuple(
         ast.Comment(
             str(t),
-            pos=SourcePos(source.path, t.line or 1, t.column or 1, t.end_line or 1,
-                          t.end_column or 1),
+            pos=SourcePos(
+                source.path, t.line or 1, t.column or 1, t.end_line or 1, t.end_column or 1
+            ),
         )
         for t in comment_tokens
     )

@@ -51,7 +51,11 @@ def decode_source(path: str, data: bytes) -> SourceText:
     nul = data.find(b"\x00")
     if nul >= 0:
         raise DslInputError(
-            [Diagnostic(_position_of_byte(path, data, nul), "binary file (NUL byte); expected text")]
+            [
+                Diagnostic(
+                    _position_of_byte(path, data, nul), "binary file (NUL byte); expected text"
+                )
+            ]
         )
     try:
         text = data.decode("utf-8")

@@ -4,6 +4,7 @@ Purely structural: it neither resolves names nor rejects anything the grammar
 accepted; the checker does that, with positions, on the result.
 """
 
+import re
 from typing import Any
 
 from lark import Token, Transformer, v_args
@@ -12,11 +13,12 @@ from lark.tree import Meta
 from maniskill.dsl import ast
 from maniskill.dsl.source_pos import SourcePos
 
+_ESCAPE = re.compile(r'\\(["\\])')
+
 
 def unquote(literal: str) -> str:
     """The text of a STRING token: quotes removed, `\\"` and `\\\\` unescaped."""
-    body = literal[1:-1]
-    return body.replace('\\"', '"').replace("\\\\", "\\")
+    return _ESCAPE.sub(r"\1", literal[1:-1])
 
 
 @v_args(meta=True)

@@ -1,0 +1,1 @@
+"""Versioned artifacts: deterministic YAML, JSON Schemas, hashing, atomic writes."""

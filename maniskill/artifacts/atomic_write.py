@@ -1,0 +1,42 @@
+"""Writes that never leave a half file: write beside the target, then rename."""
+
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Writes `text` to `path` (UTF-8) so that readers see the old or the new file.
+
+    Raises:
+        OSError: the folder cannot be created or written.
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_files_atomic(root: Path, files: Mapping[str, str]) -> list[Path]:
+    """Writes several files under `root`, each atomically; returns their paths.
+
+    All contents are in memory before the first write, so a bad input never
+    leaves some of them written.
+
+    Raises:
+        OSError: a folder cannot be created or written.
+    """
+    written: list[Path] = []
+    for relative, text in files.items():
+        target = root / relative
+        write_atomic(target, text)
+        written.append(target)
+    return written
