@@ -234,12 +234,18 @@ class MetaSkillDef:
     atomic: tuple[CallDef, ...]
 
 
-def unknown_name(kind: str, name: str, known: list[str] | tuple[str, ...]) -> str:
-    """`unknown skill 'Grap' (did you mean 'Grasp'?); known: Grasp, MoveTo`."""
+def unknown_name(
+    kind: str, name: str, known: list[str] | tuple[str, ...], owner: str = ""
+) -> str:
+    """`unknown skill 'Grap' (did you mean 'Grasp'?); known: Grasp, MoveTo`.
+
+    `owner` follows the name: `unknown mode 'up' of 'MoveTo'; known: lift, above`.
+    """
     close = difflib.get_close_matches(name, list(known), n=1)
     hint = f" (did you mean {close[0]!r}?)" if close else ""
     listed = ", ".join(known) if known else "none declared"
-    return f"unknown {kind} {name!r}{hint}; known: {listed}"
+    of = f" {owner}" if owner else ""
+    return f"unknown {kind} {name!r}{of}{hint}; known: {listed}"
 
 
 class UnknownSkill(DslError):

@@ -332,7 +332,7 @@ class _Checker:
         if stage.mode is not None and stage.mode.name not in modes:
             self.error(
                 stage.mode.pos,
-                unknown_name(f"mode of {skill!r}", stage.mode.name, modes),
+                unknown_name("mode", stage.mode.name, modes, f"of {skill!r}"),
             )
             ok = False
         fields: dict[str, ast.StageField] = {}
@@ -411,9 +411,10 @@ class _Checker:
                 self.error(
                     arg.name.pos,
                     unknown_name(
-                        f"parameter of {primitive.name!r}",
+                        "parameter",
                         arg.name.name,
                         [p for p, _ in primitive.params],
+                        f"of {primitive.name!r}",
                     ),
                 )
                 ok = False
@@ -771,7 +772,7 @@ class _Checker:
                     else:
                         self.error(
                             mode_word.pos,
-                            unknown_name(f"mode of {call.skill.name!r}", mode_word.name, known),
+                            unknown_name("mode", mode_word.name, known, f"of {call.skill.name!r}"),
                         )
                     ok = False
                 elif mode is not None:

@@ -85,9 +85,21 @@ def _expected(names: set[str] | frozenset[str]) -> str:
     return "; expected one of " + ", ".join(described)
 
 
-def _diagnostic(path: str, error: UnexpectedInput) -> Diagnostic:
-    line = max(error.line, 1) if isinstance(error.line, int) else 1
-    col = max(error.column, 1) if isinstance(error.column, int) else 1
+def _end_of(text: str) -> tuple[int, int]:
+    """(line, column) just after the last character of `text`."""
+    lines = text.split("\n")
+    return len(lines), len(lines[-1]) + 1
+
+
+def _diagnostic(path: str, text: str, error: UnexpectedInput) -> Diagnostic:
+    at_end = isinstance(error, UnexpectedEOF) or (
+        isinstance(error, UnexpectedToken) and error.token.type == "$END"
+    )
+    if at_end:
+        line, col = _end_of(text)
+    else:
+        line = max(error.line, 1) if isinstance(error.line, int) else 1
+        col = max(error.column, 1) if isinstance(error.column, int) else 1
     pos = SourcePos(path, line, col, line, col + 1)
     if isinstance(error, UnexpectedCharacters):
         message = f"unexpected character {error.char!r}{_expected(error.allowed or set())}"
@@ -139,7 +151,7 @@ def parse_text(source: SourceText) -> ast.SourceFile:
             try:
                 tree = parser.parse(text)
             except UnexpectedInput as error:
-                diagnostic = _diagnostic(source.path, error)
+                diagnostic = _diagnostic(source.path, text, error)
                 diagnostics.append(diagnostic)
                 offset = _offset_of(text, diagnostic.pos.line, diagnostic.pos.col)
                 resume = _resume_point(text, offset)

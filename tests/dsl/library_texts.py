@@ -1,0 +1,57 @@
+"""Small library sources for DSL tests, and helpers to load them."""
+
+from pathlib import Path
+
+import pytest
+
+from maniskill.dsl.diagnostics import DslDiagnostics
+from maniskill.dsl.loader import load_library
+from maniskill.library import SkillLibrary
+
+#: Class tables and predicates every small test library starts from (lines 1-5).
+PRELUDE = """\
+predicate holding(object) "the arm holds it"
+predicate free() "the gripper is empty"
+offset class close = 0.15 .. 0.35 x, floor 1 cm, ceiling 5 cm
+tolerance class precise = position 2 .. 5 mm, orientation 2 .. 5 deg
+tolerance class loose = position 15 .. 40 mm, orientation 10 .. 20 deg
+"""
+
+#: A valid atomic skill (lines 6-18 after PRELUDE) and its contract.
+GRAB = """\
+atomic skill Grab(held) {
+  contact: establish
+  arms: single
+  verbs: "grab"
+  pre: free
+  post: holding(held)
+  stage near {
+    primitive: approach_along(anchor: grasp_frame(a, b), direction: approach)
+    offset: ? of held.height
+    tolerance: ?
+    gripper: open
+  }
+}
+"""
+
+GRAB_CONTRACT = """\
+contract Grab {
+  keypoint a on held: ?
+  keypoint b on held: "the other side"
+  normal: ? tolerance 20 deg
+}
+"""
+
+def load(paths: list[Path]) -> SkillLibrary:
+    return load_library(paths).library
+
+
+def diagnostics_of(paths: list[Path], root: Path) -> list[str]:
+    """Every diagnostic as `file:line:col: message` (file relative to `root`)."""
+    with pytest.raises(DslDiagnostics) as caught:
+        load_library(paths)
+    out = []
+    for d in caught.value.diagnostics:
+        rel = Path(d.pos.path).relative_to(root) if Path(d.pos.path).is_absolute() else d.pos.path
+        out.append(f"{rel}:{d.pos.line}:{d.pos.col}: {d.message}")
+    return out
