@@ -55,7 +55,8 @@ _comments = _CommentSink()
 
 
 @cache
-def _parser() -> Lark:
+def load_parser() -> Lark:
+    """The LALR parser of `grammar/skill_library.lark`, built once per process."""
     grammar = (data_dir("grammar") / "skill_library.lark").read_text(encoding="utf-8")
     return Lark(
         grammar,
@@ -70,7 +71,7 @@ def _describe_terminal(name: str) -> str:
     if name in _TERMINAL_NAMES:
         return _TERMINAL_NAMES[name]
     try:
-        pattern = _parser().get_terminal(name).pattern
+        pattern = load_parser().get_terminal(name).pattern
     except KeyError:
         return name
     return f"'{pattern.value}'"
@@ -142,7 +143,7 @@ def parse_text(source: SourceText) -> ast.SourceFile:
     Raises:
         DslSyntaxError: every syntax error of the file (up to `MAX_SYNTAX_ERRORS`).
     """
-    parser = _parser()
+    parser = load_parser()
     text = source.text
     diagnostics: list[Diagnostic] = []
     with _comments.lock:

@@ -42,6 +42,7 @@ contract Grab {
 }
 """
 
+
 def load(paths: list[Path]) -> SkillLibrary:
     return load_library(paths).library
 

@@ -9,7 +9,9 @@ from tests.dsl.conftest import LibraryWriter
 from tests.dsl.library_texts import GRAB, GRAB_CONTRACT, PRELUDE, diagnostics_of, load
 
 
-def errors(write: LibraryWriter, tmp_path: Path, skill: str, contract: str = GRAB_CONTRACT) -> list[str]:
+def errors(
+    write: LibraryWriter, tmp_path: Path, skill: str, contract: str = GRAB_CONTRACT
+) -> list[str]:
     return diagnostics_of(write(lib_skill=skill, lib_contract=contract), tmp_path)
 
 
@@ -39,7 +41,9 @@ def test_valid_small_library_builds_typed_records(write_library: LibraryWriter) 
     assert library.tolerance_classes["precise"].position_m == pytest.approx((0.002, 0.005))
 
 
-def test_unknown_skill_in_rule_suggests_the_closest(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_unknown_skill_in_rule_suggests_the_closest(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     text = PRELUDE + GRAB + "meta skill Take(held) = Grap(held)\n"
     assert errors(write_library, tmp_path, text) == [
         "lib.skill:19:25: unknown skill 'Grap' (did you mean 'Grab'?); known: Grab, Take"
@@ -73,19 +77,23 @@ def test_duplicate_names(write_library: LibraryWriter, tmp_path: Path) -> None:
         + "meta skill Grab(held) = Grab(held)\n"
     )
     assert errors(write_library, tmp_path, text) == [
-        "lib.skill:19:11: duplicate predicate 'free' (first declared at "
-        f"{tmp_path}/lib.skill:2:1)",
+        f"lib.skill:19:11: duplicate predicate 'free' (first declared at {tmp_path}/lib.skill:2:1)",
         "lib.skill:20:17: duplicate tolerance class 'loose' (first declared at "
         f"{tmp_path}/lib.skill:5:1)",
         f"lib.skill:21:12: duplicate skill 'Grab' (first declared at {tmp_path}/lib.skill:6:1)",
     ]
 
 
-def test_duplicate_stage_field_keypoint_and_contract(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_duplicate_stage_field_keypoint_and_contract(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     skill = PRELUDE + GRAB.replace("    gripper: open\n", "    gripper: open\n    gripper: close\n")
-    contract = GRAB_CONTRACT.replace(
-        "  keypoint a on held: ?\n", "  keypoint a on held: ?\n  keypoint a on held: ?\n"
-    ) + "contract Grab { normal: none }\n"
+    contract = (
+        GRAB_CONTRACT.replace(
+            "  keypoint a on held: ?\n", "  keypoint a on held: ?\n  keypoint a on held: ?\n"
+        )
+        + "contract Grab { normal: none }\n"
+    )
     assert errors(write_library, tmp_path, skill, contract) == [
         f"lib.contract:3:12: duplicate keypoint 'a' in contract 'Grab' (first at {tmp_path}"
         "/lib.contract:2:3)",
@@ -137,7 +145,9 @@ def test_primitive_parameters(write_library: LibraryWriter, tmp_path: Path) -> N
     ]
 
 
-def test_parameter_values_from_closed_lists_and_units(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_parameter_values_from_closed_lists_and_units(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     skill = PRELUDE + GRAB.replace(
         "  }\n}\n",
         "  }\n  stage t {\n"
@@ -156,7 +166,9 @@ def test_parameter_values_from_closed_lists_and_units(write_library: LibraryWrit
     ]
 
 
-def test_anchor_naming_a_keypoint_the_contract_lacks(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_anchor_naming_a_keypoint_the_contract_lacks(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     skill = PRELUDE + GRAB.replace("grasp_frame(a, b)", "grasp_frame(a, c)")
     assert errors(write_library, tmp_path, skill) == [
         "lib.skill:13:54: keypoint 'c' is not in the contract of 'Grab' "
@@ -233,7 +245,9 @@ def test_call_arity_roles_and_modes(write_library: LibraryWriter, tmp_path: Path
     ]
 
 
-def test_contract_for_a_skill_that_does_not_exist(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_contract_for_a_skill_that_does_not_exist(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     contract = GRAB_CONTRACT + "contract Grap { normal: none }\n"
     assert errors(write_library, tmp_path, PRELUDE + GRAB, contract) == [
         "lib.contract:6:10: contract for a skill that does not exist: unknown skill 'Grap' "
@@ -278,15 +292,25 @@ def test_contract_problems(write_library: LibraryWriter, tmp_path: Path) -> None
 @pytest.mark.parametrize(
     ("normal", "message"),
     [
-        ("upright", "lib.contract:4:3: this normal constraint needs a tolerance, e.g. "
-         "'tolerance 15 deg'"),
+        (
+            "upright",
+            "lib.contract:4:3: this normal constraint needs a tolerance, e.g. 'tolerance 15 deg'",
+        ),
         ("none tolerance 5 deg", "lib.contract:4:26: normal 'none' takes no tolerance"),
-        ("upright tolerance 5 mm", "lib.contract:4:29: a normal's tolerance must be an angle; "
-         "unit 'mm' is not one of deg, rad"),
-        ("60 .. 30 deg from world_z tolerance 5 deg", "lib.contract:4:11: a normal's range "
-         "must satisfy 0 <= low <= high <= 180 deg; got 60 .. 30"),
-        ("30 .. 60 deg from up tolerance 5 deg", "lib.contract:4:29: unknown normal reference "
-         "'up'; known: world_z, world_xy"),
+        (
+            "upright tolerance 5 mm",
+            "lib.contract:4:29: a normal's tolerance must be an angle; "
+            "unit 'mm' is not one of deg, rad",
+        ),
+        (
+            "60 .. 30 deg from world_z tolerance 5 deg",
+            "lib.contract:4:11: a normal's range "
+            "must satisfy 0 <= low <= high <= 180 deg; got 60 .. 30",
+        ),
+        (
+            "30 .. 60 deg from up tolerance 5 deg",
+            "lib.contract:4:29: unknown normal reference 'up'; known: world_z, world_xy",
+        ),
     ],
 )
 def test_normal_constraint_forms(
@@ -321,7 +345,9 @@ def test_class_table_ranges_and_units(write_library: LibraryWriter, tmp_path: Pa
     ]
 
 
-def test_declarations_in_the_wrong_kind_of_file(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_declarations_in_the_wrong_kind_of_file(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     skill = PRELUDE + GRAB + GRAB_CONTRACT
     contract = 'predicate other() "x"\n'
     assert errors(write_library, tmp_path, skill, contract) == [
@@ -338,7 +364,9 @@ def test_a_verb_names_one_skill(write_library: LibraryWriter, tmp_path: Path) ->
     ]
 
 
-def test_all_diagnostics_of_all_files_are_reported(write_library: LibraryWriter, tmp_path: Path) -> None:
+def test_all_diagnostics_of_all_files_are_reported(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
     skill = PRELUDE + GRAB.replace("pre: free", "pre: fre").replace("tolerance: ?", "tolerance: x")
     contract = GRAB_CONTRACT + "contract Nope { normal: none }\n"
     found = errors(write_library, tmp_path, skill, contract)

@@ -109,7 +109,7 @@ def test_atomic_skill_with_every_field_and_stage_form() -> None:
 
 def test_meta_skill_rule_with_modes_and_verbs() -> None:
     (meta,) = parse(
-        'meta skill Pour(held, target) = Grasp(held) -> MoveTo(held, above target) '
+        "meta skill Pour(held, target) = Grasp(held) -> MoveTo(held, above target) "
         '-> Rotate(held, tilt)\n  verbs: "pour", "empty"\n'
     ).declarations
     assert meta == ast.MetaSkill(
@@ -167,8 +167,9 @@ contract Release { normal: none }
     assert isinstance(press, ast.Contract)
     assert press.normals[0].tolerance is not None
     assert press.normals[0].tolerance.si == pytest.approx(11.459, abs=1e-3)
-    assert release == ast.Contract(I("Release"), (), (ast.NormalConstraint(
-        ast.NamedNormal(I("none")), None),))
+    assert release == ast.Contract(
+        I("Release"), (), (ast.NormalConstraint(ast.NamedNormal(I("none")), None),)
+    )
 
 
 def test_nodes_carry_their_source_positions() -> None:
@@ -232,7 +233,7 @@ def test_every_syntax_error_of_a_file_is_reported() -> None:
 
 def test_unterminated_string() -> None:
     assert syntax_errors('predicate free() "empty\n') == [
-        "1:18: unexpected character '\"'; expected a \"quoted string\""
+        '1:18: unexpected character \'"\'; expected a "quoted string"'
     ]
 
 
@@ -248,7 +249,7 @@ def test_deep_nesting_is_a_syntax_error_not_a_crash() -> None:
 
 def test_binary_file_is_refused_at_the_nul_byte() -> None:
     with pytest.raises(DslInputError) as caught:
-        decode_source("b.skill", b"predicate a() \"x\"\nab\x00cd")
+        decode_source("b.skill", b'predicate a() "x"\nab\x00cd')
     (d,) = caught.value.diagnostics
     assert (d.pos.line, d.pos.col, d.message) == (2, 3, "binary file (NUL byte); expected text")
 
