@@ -1,0 +1,197 @@
+"""`msf compile`, `check`, `fmt`, `skills` and `bench dsl` through typer's CliRunner."""
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from maniskill.cli.app import app
+from maniskill.resources import data_dir
+
+runner = CliRunner()
+
+
+@pytest.fixture
+def project(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A folder holding a copy of the shipped skills/ and contracts/, as the cwd."""
+    shutil.copytree(data_dir("skills"), tmp_path / "skills")
+    shutil.copytree(data_dir("contracts"), tmp_path / "contracts")
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+def test_compile_writes_the_library_and_schemas(project: Path) -> None:
+    result = runner.invoke(app, ["compile"])
+    assert result.exit_code == 0, result.output
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("compiled 5 atomic and 6 meta skills from 13 files (sha256:")
+    assert lines[1:] == [
+        "  wrote build/skill_library.yaml",
+        "  wrote build/schemas/SkillLibrary.schema.json",
+        "  wrote build/schemas/FilledSkill.schema.json",
+    ]
+    assert (project / "build/skill_library.yaml").read_text().startswith(
+        "apiVersion: maniskill/v1\nkind: SkillLibrary\n"
+    )
+    json.loads((project / "build/schemas/FilledSkill.schema.json").read_text())
+
+
+def test_compile_to_another_folder(project: Path) -> None:
+    result = runner.invoke(app, ["compile", "skills", "contracts", "--out", "out/lib"])
+    assert result.exit_code == 0, result.output
+    assert (project / "out/lib/skill_library.yaml").is_file()
+
+
+def test_compile_error_prints_positions_and_carets_and_writes_nothing(project: Path) -> None:
+    meta = project / "skills/meta.skill"
+    meta.write_text(meta.read_text().replace("Grasp(held) -> MoveTo(held, lift)", "Grap(held)"))
+    grasp = project / "skills/grasp.skill"
+    grasp.write_text(grasp.read_text().replace("tolerance: precise", "tolerance: precis"))
+    result = runner.invoke(app, ["compile"])
+    assert result.exit_code == 1
+    assert result.stdout == ""
+    assert result.stderr == (
+        "skills/grasp.skill:33:16: error: unknown tolerance class 'precis' (did you mean "
+        "'precise'?); known: loose, moderate, precise\n"
+        "        tolerance: precis\n"
+        "                   ^\n"
+        "skills/meta.skill:7:25: error: unknown skill 'Grap' (did you mean 'Grasp'?); known: "
+        "Fold, Grasp, MoveTo, Pick, Place, Pour, Press, Release, Rotate, Stack, Unscrew\n"
+        "    meta skill Pick(held) = Grap(held)\n"
+        "                            ^\n"
+        "2 errors\n"
+    )
+    assert not (project / "build").exists()
+
+
+def test_compile_error_keeps_an_earlier_build(project: Path) -> None:
+    assert runner.invoke(app, ["compile"]).exit_code == 0
+    before = (project / "build/skill_library.yaml").read_bytes()
+    (project / "skills/broken.skill").write_text("atomic skill X( {\n")
+    result = runner.invoke(app, ["compile"])
+    assert result.exit_code == 1
+    assert result.stderr.startswith(
+        "skills/broken.skill:1:17: error: unexpected '{'; expected one of ')', a name\n"
+    )
+    assert (project / "build/skill_library.yaml").read_bytes() == before
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        (b"ab\x00", "skills/bad.skill:1:3: error: binary file (NUL byte); expected text"),
+        (
+            b"# caf\xe9\n",
+            "skills/bad.skill:1:6: error: invalid UTF-8 byte 0xe9; sources must be UTF-8",
+        ),
+    ],
+)
+def test_binary_and_non_utf8_files_are_refused(project: Path, content: bytes, message: str) -> None:
+    (project / "skills/bad.skill").write_bytes(content)
+    result = runner.invoke(app, ["compile"])
+    assert result.exit_code == 1
+    assert result.stderr.splitlines()[0] == message
+    assert "Traceback" not in result.output
+
+
+def test_missing_path_and_wrong_suffix(project: Path) -> None:
+    (project / "notes.txt").write_text("hello")
+    result = runner.invoke(app, ["check", "nowhere", "notes.txt"])
+    assert result.exit_code == 1
+    assert result.stderr == (
+        "notes.txt:1:1: error: not a DSL source: expected a .skill or .contract file\n"
+        "nowhere:1:1: error: no such file or folder\n"
+        "2 errors\n"
+    )
+
+
+def test_check_reports_and_writes_nothing(project: Path) -> None:
+    result = runner.invoke(app, ["check"])
+    assert result.exit_code == 0
+    assert result.stdout.startswith(
+        "ok: 5 atomic skills, 6 meta skills, 8 predicates in 13 files (sha256:"
+    )
+    assert not (project / "build").exists()
+
+
+def test_empty_file_is_accepted(project: Path) -> None:
+    (project / "skills/empty.skill").write_text("")
+    assert runner.invoke(app, ["check"]).exit_code == 0
+
+
+def test_fmt_check_diff_and_rewrite(project: Path) -> None:
+    release = project / "skills/release.skill"
+    canonical = release.read_text()
+    release.write_text(canonical.replace("  contact: terminate", "  contact :   terminate"))
+    check = runner.invoke(app, ["fmt", "--check"])
+    assert check.exit_code == 1
+    assert check.stderr == "would reformat skills/release.skill\n1 would change, 12 already formatted\n"
+    diff = runner.invoke(app, ["fmt", "--diff", "skills/release.skill"])
+    assert diff.exit_code == 0
+    assert "-  contact :   terminate\n+  contact: terminate\n" in diff.stdout
+    assert release.read_text() != canonical
+    rewrite = runner.invoke(app, ["fmt"])
+    assert rewrite.exit_code == 0
+    assert rewrite.stdout == "reformatted skills/release.skill\n1 reformatted, 12 unchanged\n"
+    assert release.read_text() == canonical
+    assert runner.invoke(app, ["fmt", "--check"]).exit_code == 0
+
+
+def test_fmt_refuses_files_with_syntax_errors(project: Path) -> None:
+    release = project / "skills/release.skill"
+    release.write_text(release.read_text() + "stage {\n")
+    before = release.read_text()
+    result = runner.invoke(app, ["fmt"])
+    assert result.exit_code == 1
+    assert result.stderr.startswith("skills/release.skill:26:1: error: unexpected 'stage'")
+    assert release.read_text() == before
+
+
+def test_skills_text_and_json(project: Path) -> None:
+    text = runner.invoke(app, ["skills"])
+    assert text.exit_code == 0
+    assert "  Pour(held, target) = Grasp(held) -> MoveTo(held, above target) -> Rotate(held, " \
+        "tilt target)\n" in text.stdout
+    assert "      expands to: Grasp(held) -> MoveTo(held, lift) -> MoveTo(held, above target) " \
+        "-> Release(held)\n" in text.stdout
+    data = json.loads(runner.invoke(app, ["skills", "--json"]).stdout)
+    assert [s["name"] for s in data["atomic"]] == ["Grasp", "MoveTo", "Press", "Release", "Rotate"]
+    pick = next(m for m in data["meta"] if m["name"] == "Pick")
+    assert pick == {
+        "name": "Pick",
+        "roles": ["held"],
+        "rule": ["Grasp(held)", "MoveTo(held, lift)"],
+        "atomic": ["Grasp(held)", "MoveTo(held, lift)"],
+        "verbs": ["pick", "pick up", "grab", "take", "lift"],
+    }
+
+
+def test_default_sources_fall_back_to_the_shipped_library(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["check"])
+    assert result.exit_code == 0
+    assert "13 files" in result.stdout
+
+
+def test_bench_dsl_json(project: Path) -> None:
+    result = runner.invoke(app, ["bench", "dsl", "--runs", "2", "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["runs"] == 2
+    assert data["command"] == "msf compile skills contracts --out DIR"
+    assert data["min_s"] <= data["p50_s"] <= data["max_s"]
+    assert set(data["breakdown_ms"]) == {
+        "python_startup", "imports", "load_grammar", "read_and_parse", "check", "build_outputs"
+    }
+
+
+@pytest.mark.parametrize("command", [[], ["compile"], ["check"], ["fmt"], ["skills"], ["bench"],
+                                     ["bench", "dsl"]])
+def test_every_command_has_help(command: list[str]) -> None:
+    result = runner.invoke(app, [*command, "--help"])
+    assert result.exit_code == 0
+    assert "Usage: msf" in result.stdout
