@@ -234,9 +234,7 @@ class MetaSkillDef:
     atomic: tuple[CallDef, ...]
 
 
-def unknown_name(
-    kind: str, name: str, known: list[str] | tuple[str, ...], owner: str = ""
-) -> str:
+def unknown_name(kind: str, name: str, known: list[str] | tuple[str, ...], owner: str = "") -> str:
     """`unknown skill 'Grap' (did you mean 'Grasp'?); known: Grasp, MoveTo`.
 
     `owner` follows the name: `unknown mode 'up' of 'MoveTo'; known: lift, above`.
