@@ -64,11 +64,11 @@ class CameraSpec:
 
     @property
     def intrinsic_matrix(self) -> NDArray[np.float64]:
-        """K (3×3), mapping optical-frame points to homogeneous pixels."""
+        """K (3x3), mapping optical-frame points to homogeneous pixels."""
         return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
 
     def project(self, points_optical: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Pixels (u, v) [px] of points (N×3 or 3,) given in the optical frame [m].
+        """Pixels (u, v) [px] of points (Nx3 or 3,) given in the optical frame [m].
 
         Points at or behind the camera (z <= 0) give NaN.
         """

@@ -55,7 +55,8 @@ class Shape:
     @property
     def centre(self) -> Vector:
         """The shape's centre [m] in the link frame."""
-        return (np.asarray(self.start) + np.asarray(self.end)) / 2.0
+        centre: Vector = (np.array(self.start) + np.array(self.end)) / 2.0
+        return centre
 
     @property
     def length(self) -> float:
@@ -64,9 +65,9 @@ class Shape:
 
     @property
     def axes(self) -> Vector:
-        """The shape's axes in the link frame (3×3); a segment's axis is its z."""
+        """The shape's axes in the link frame (3x3); a segment's axis is its z."""
         if self.kind == "box":
-            return np.asarray(self.rotation, dtype=float)
+            return np.array(self.rotation, dtype=float)
         return z_to_direction(tuple(np.subtract(self.end, self.start)))
 
     @property
@@ -192,7 +193,7 @@ def _colour(link: str) -> tuple[float, float, float, float]:
 
 def _finger_pad(joint: JointFact, spec: RobotSpec) -> Shape:
     """A finger's pad, placed so the two pads' inner faces meet at the gripper's y = 0 when
-    both finger joints are 0 (so the opening is the finger1 − finger2 joint difference)."""
+    both finger joints are 0 (so the opening is the finger1 - finger2 joint difference)."""
     pad = spec.geometry.finger_pad
     towards_centre = -math.copysign(1.0, joint.xyz[1])
     y = -joint.xyz[1] - towards_centre * pad.thickness / 2.0

@@ -19,5 +19,5 @@ class FrameOffset:
 
     @property
     def rotation(self) -> NDArray[np.float64]:
-        """The frame's axes in the parent frame (3×3)."""
+        """The frame's axes in the parent frame (3x3)."""
         return rpy_to_matrix(self.rpy)

@@ -1,8 +1,8 @@
 """A parallel-jaw gripper and its three equivalent commands: opening, finger joints, stroke.
 
-opening [m] = finger_joint1 − finger_joint2 (the gap between the pads' inner faces, which
+opening [m] = finger_joint1 - finger_joint2 (the gap between the pads' inner faces, which
 touch at 0); each finger moves half of it (finger 1 to +opening/2, finger 2 to
-−opening/2); the robot's stroke command is linear in the opening, 0 closed, 100 open.
+-opening/2); the robot's stroke command is linear in the opening, 0 closed, 100 open.
 """
 
 from dataclasses import dataclass

@@ -3,7 +3,7 @@
 Every URDF link is a body of the same name (base_link welded to the world, so MuJoCo's
 world frame is base_link); tool-centre points and optical frames are sites of the same
 name as in the URDF; each camera is a `<camera>` named as in robot.yaml, oriented by
-`flip_optical_mujoco` (MuJoCo cameras look along −z). Robot geoms have contype 2 and
+`flip_optical_mujoco` (MuJoCo cameras look along -z). Robot geoms have contype 2 and
 conaffinity 1: they touch the world's ordinary geoms (contype 1) but not each other,
 self-collision being checked kinematically from robot.yaml's pairs. Finger pads use
 condim 4 (torsional friction) with elliptic cones and impratio 10 (set in `<option>`).
@@ -94,7 +94,7 @@ def write_mjcf(description: RobotDescription, header: str) -> str:
     lines = [
         f"<!-- {header} -->",
         f"<mujoco model={quoteattr(description.robot)}>",
-        '  <compiler angle="radian" autolimits="true"/>',
+        '  <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>',
         '  <option timestep="0.002" integrator="implicitfast" cone="elliptic" impratio="10"/>',
         f'  <visual><global offwidth="{width}" offheight="{height}"/></visual>',
         "  <default>",

@@ -18,7 +18,7 @@ def _frozen(array: Vector | list[float] | tuple[float, ...], shape: tuple[int, .
 
 @dataclass(frozen=True, eq=False)
 class Pose:
-    """The pose of `frame` in `reference`: `position` [m] (3,) and `rotation` (3×3), whose
+    """The pose of `frame` in `reference`: `position` [m] (3,) and `rotation` (3x3), whose
     columns are `frame`'s axes in `reference`. The arrays are read-only."""
 
     frame: str
@@ -38,7 +38,7 @@ class Pose:
 
     @classmethod
     def from_matrix(cls, frame: str, reference: str, matrix: Vector) -> "Pose":
-        """The pose of a 4×4 homogeneous transform."""
+        """The pose of a 4x4 homogeneous transform."""
         m = np.asarray(matrix, dtype=float)
         return cls(frame, reference, m[:3, 3], m[:3, :3])
 
@@ -49,14 +49,14 @@ class Pose:
 
     @property
     def matrix(self) -> Vector:
-        """The 4×4 homogeneous transform (maps `frame` coordinates to `reference`)."""
+        """The 4x4 homogeneous transform (maps `frame` coordinates to `reference`)."""
         m = np.eye(4)
         m[:3, :3] = self.rotation
         m[:3, 3] = self.position
         return m
 
     def apply(self, points: Vector) -> Vector:
-        """Points (N×3 or 3,) [m] given in `frame`, expressed in `reference`."""
+        """Points (Nx3 or 3,) [m] given in `frame`, expressed in `reference`."""
         p = np.asarray(points, dtype=float)
         result: Vector = p @ self.rotation.T + self.position
         return result

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pinocchio  # type: ignore[import-untyped]
+import pinocchio  # type: ignore[import-not-found, import-untyped, unused-ignore]
 from numpy.typing import NDArray
 
 from maniskill.robot.camera_spec import CameraSpec

@@ -29,7 +29,7 @@ def default_robot_dir(robot: str = "r1lite") -> Path:
 class Workspace:
     """The tabletop the home pose is made for: table top height above base_link [m], and
     where home holds the tool-centre points: height above the table [m], distance in front
-    of base_link [m], distance to the side (+y left, −y right) [m]."""
+    of base_link [m], distance to the side (+y left, -y right) [m]."""
 
     table_height: float
     above_table: float

@@ -8,7 +8,7 @@ optical frame (z forward, x right, y down) through `flip_optical_mujoco`.
 from collections.abc import Mapping
 from pathlib import Path
 
-import mujoco
+import mujoco  # type: ignore[import-not-found, import-untyped, unused-ignore]
 import numpy as np
 
 from maniskill.robot.camera_convention import flip_optical_mujoco
@@ -17,7 +17,7 @@ from maniskill.robot.pose import Pose
 from maniskill.robot.robot_spec import load_robot_spec
 
 WORLD = "world"
-_MOVING = (mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE)
+_MOVING = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
 
 
 class MujocoRobot:
@@ -27,7 +27,7 @@ class MujocoRobot:
         self.model = model
         self.data = mujoco.MjData(model) if data is None else data
         self.joint_names = tuple(
-            model.joint(i).name for i in range(model.njnt) if model.jnt_type[i] in _MOVING)
+            model.joint(i).name for i in range(model.njnt) if int(model.jnt_type[i]) in _MOVING)
         self._bodies = {model.body(i).name: i for i in range(model.nbody)}
         self._sites = {model.site(i).name: i for i in range(model.nsite)}
         self._cameras = {model.camera(i).name: i for i in range(model.ncam)}

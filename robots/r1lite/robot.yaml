@@ -19,40 +19,44 @@ groups:
   right_gripper: [right_gripper_finger_joint1, right_gripper_finger_joint2]
 
 # The table the tabletop skills work on: its top is `table_height` above base_link (z up;
-# base_link is on the floor, the wheels touching z = 0); 0.75 m is a common table height that the
-# arms reach over comfortably with the torso at home. The home pose holds the tool-centre points
-# `above_table` over it, `in_front` of base_link's origin, `lateral` to either side.
+# base_link is on the floor, the wheels touching z = 0); 0.75 m is a common table height. Its
+# near edge may be 0.30 m in front of base_link (the base, 0.26 m high, fits under it). With the
+# torso at home, each arm reaches the table (2 cm over it, gripper pointing down) from x = 0.30
+# to 0.55 m on its own side (0.1 .. 0.4 m out from the middle) and to x = 0.45 m on the middle
+# line; the head cameras see the table from x = 0.33 m on. tests/robot/test_home_pose.py checks.
+# The home pose holds the tool-centre points `above_table` over the table, `in_front` of
+# base_link's origin, `lateral` to either side.
 workspace:
   table_height: 0.75
   above_table: 0.15
-  in_front: 0.50
+  in_front: 0.45
   lateral: 0.20
 
-# Home [rad, m]: the torso leans its chest 0.6 rad forward (knee −0.4, hip +0.4, waist −0.6), so
-# the head cameras look down onto the table; each tool-centre point is `above_table` over the
-# table, `in_front` of base_link and `lateral` to its side, the gripper's approach axis pointing
-# straight down (its +z forward, so the wrist D405 looks back down at the fingers), fingers open
-# 0.08 m. Found by least squares on the Pinocchio FK and rounded to 1 mrad; the arms are not
-# mirror images of each other (identical chains), hence the small left/right differences.
-# tests/robot/test_home_pose.py checks all of this with FK.
+# Home [rad, m]: the torso crouches a little and leans its chest 0.8 rad forward (knee −0.4, hip
+# +0.4, waist −0.8), bringing the shoulders over the table's edge and the head cameras to look
+# down onto it; each tool-centre point is where `workspace` says, the gripper's approach axis
+# pointing straight down (its +z forward, so the wrist D405 sits in front of the wrist and looks
+# back down at the fingers), fingers open 0.08 m. Found by least squares on the Pinocchio FK and
+# rounded to 1 mrad; the arms are identical chains, not mirror images, hence the small left/right
+# differences.
 home:
   torso_joint1: -0.400
   torso_joint2: 0.400
-  torso_joint3: -0.600
-  left_arm_joint1: -0.409
-  left_arm_joint2: 1.939
-  left_arm_joint3: -1.760
-  left_arm_joint4: 0.831
-  left_arm_joint5: 0.226
-  left_arm_joint6: -0.343
+  torso_joint3: -0.800
+  left_arm_joint1: -0.680
+  left_arm_joint2: 1.488
+  left_arm_joint3: -1.259
+  left_arm_joint4: 0.667
+  left_arm_joint5: 0.468
+  left_arm_joint6: -0.513
   left_gripper_finger_joint1: 0.040
   left_gripper_finger_joint2: -0.040
-  right_arm_joint1: 0.417
-  right_arm_joint2: 1.944
-  right_arm_joint3: -1.768
-  right_arm_joint4: 0.836
-  right_arm_joint5: -0.231
-  right_arm_joint6: 0.350
+  right_arm_joint1: 0.691
+  right_arm_joint2: 1.495
+  right_arm_joint3: -1.267
+  right_arm_joint4: 0.672
+  right_arm_joint5: -0.475
+  right_arm_joint6: 0.523
   right_gripper_finger_joint1: 0.040
   right_gripper_finger_joint2: -0.040
 
