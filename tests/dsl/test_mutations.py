@@ -12,8 +12,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from maniskill.dsl.checker import check_sources
+from maniskill.dsl.formatter import format_file
 from maniskill.dsl.parser import parse_text
-from maniskill.dsl.source_reader import decode_source
+from maniskill.dsl.source_reader import SourceText, decode_source
 from maniskill.exceptions import DslError
 from maniskill.resources import data_dir
 
@@ -126,3 +127,27 @@ def test_mutations_raise_only_dsl_errors(sources: dict[str, bytes]) -> None:
         check_library(sources)
     except DslError as error:
         assert str(error)
+
+
+@settings(
+    max_examples=1000,
+    deadline=timedelta(milliseconds=1000),
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+    derandomize=True,
+)
+@given(mutated_library())
+def test_formatting_any_parseable_mutation_keeps_its_meaning(sources: dict[str, bytes]) -> None:
+    for path, data in sources.items():
+        if data == SOURCES[path]:
+            continue
+        try:
+            parsed = parse_text(decode_source(path, data))
+        except DslError:
+            continue
+        formatted = format_file(parsed)
+        reparsed = parse_text(SourceText(path, formatted))
+        assert reparsed == parsed
+        assert [c.text.rstrip() for c in reparsed.comments] == [
+            c.text.rstrip() for c in parsed.comments
+        ]
+        assert format_file(reparsed) == formatted
