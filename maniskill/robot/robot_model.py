@@ -51,6 +51,9 @@ class RobotModel:
     _pin_model: Any = field(repr=False, compare=False)
     _pin_data: Any = field(repr=False, compare=False)
     _frame_ids: dict[str, int] = field(repr=False, compare=False)
+    _geometry: Any = field(repr=False, compare=False)
+    _geometry_data: Any = field(repr=False, compare=False)
+    _pair_links: tuple[tuple[str, str], ...] = field(repr=False, compare=False)
 
     @property
     def base_link(self) -> str:
@@ -209,6 +212,20 @@ class RobotModel:
         """
         return self.frame_pose(q, self.camera(camera).optical_frame)
 
+    def self_collisions(self, q: Configuration) -> tuple[tuple[str, str], ...]:
+        """The pairs of robot.yaml's `collision_pairs` whose shapes touch at `q`, sorted.
+
+        Uses the URDF's collision shapes (the same primitives as the MJCF's geoms).
+
+        Raises:
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry,
+                                    self._geometry_data, self.configuration(q), False)
+        touching = {self._pair_links[k] for k, result
+                    in enumerate(self._geometry_data.collisionResults) if result.isCollision()}
+        return tuple(sorted(touching))
+
     def _group_of(self, joint: str) -> str:
         self.index(joint)
         for group, joints in self.spec.groups.items():
@@ -230,6 +247,27 @@ def _check_against_spec(spec: RobotSpec, joint_names: tuple[str, ...],
         raise RobotFileError(urdf, "", "does not match facts.yaml and robot.yaml (missing: "
                              f"{', '.join(missing) or 'none'}); regenerate it with "
                              "`python -m maniskill.robot.description_builder`")
+
+
+def _collision_geometry(spec: RobotSpec, model: Any, urdf: Path
+                        ) -> tuple[Any, tuple[tuple[str, str], ...]]:
+    """The URDF's collision shapes with one pinocchio CollisionPair per pair of shapes of
+    each link pair in robot.yaml, and the link pair of each of those collision pairs."""
+    try:
+        geometry = pinocchio.buildGeomFromUrdf(model, str(urdf), pinocchio.GeometryType.COLLISION)
+    except (RuntimeError, ValueError) as error:
+        raise RobotFileError(urdf, "", f"Pinocchio cannot read its collision shapes: {error}"
+                             ) from None
+    shapes: dict[str, list[int]] = {}
+    for index, shape in enumerate(geometry.geometryObjects):
+        shapes.setdefault(str(model.frames[shape.parentFrame].name), []).append(index)
+    pair_links = []
+    for a, b in spec.collision_pairs:
+        for i in shapes.get(a, []):
+            for j in shapes.get(b, []):
+                geometry.addCollisionPair(pinocchio.CollisionPair(i, j))
+                pair_links.append((a, b))
+    return geometry, tuple(pair_links)
 
 
 def load_robot_model(robot_dir: Path | None = None) -> RobotModel:
@@ -256,6 +294,7 @@ def load_robot_model(robot_dir: Path | None = None) -> RobotModel:
     for name in joint_names:
         joint = spec.facts.joint(name)
         hard[name] = HardLimits(joint.lower, joint.upper, joint.velocity, joint.effort)
+    geometry, pair_links = _collision_geometry(spec, model, urdf)
     order = [*spec.facts.links, *(f.name for f in spec.tcp_frames),
              *(c.optical_frame for c in spec.cameras)]
     return RobotModel(
@@ -268,4 +307,7 @@ def load_robot_model(robot_dir: Path | None = None) -> RobotModel:
         _pin_model=model,
         _pin_data=model.createData(),
         _frame_ids={name: frame_ids[name] for name in order},
+        _geometry=geometry,
+        _geometry_data=geometry.createData(),
+        _pair_links=pair_links,
     )

@@ -284,9 +284,12 @@ def _geometry(root: YamlNode, facts: RobotFacts) -> GeometrySpec:
 def _check_frame_names(root: YamlNode, facts: RobotFacts, grippers: dict[str, GripperSpec],
                        cameras: tuple[CameraSpec, ...]) -> None:
     taken = set(facts.links) | {joint.name for joint in facts.joints}
-    for frame in (*(g.tcp for g in grippers.values()), *(c.optical for c in cameras)):
+    named = [(f"grippers.{side}.tcp.name", g.tcp) for side, g in grippers.items()]
+    named += [(f"cameras[{i}].optical.name", c.optical) for i, c in enumerate(cameras)]
+    for field, frame in named:
         if frame.name in taken:
-            raise root.fail(f"frame '{frame.name}' is already a link, joint or frame name")
+            raise RobotFileError(root.path, field,
+                                 f"'{frame.name}' is already a link, joint or frame name")
         taken.add(frame.name)
 
 

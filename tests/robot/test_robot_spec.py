@@ -141,3 +141,11 @@ def test_bad_fact_names_its_field(robot_copy: Path) -> None:
         load_robot_spec(robot_copy)
     assert str(error.value) == (f"{robot_copy / 'facts.yaml'}: field 'torso[0].velocity': "
                                 "expected a positive number, got -2.5")
+
+
+def test_frame_names_must_be_new(robot_copy: Path) -> None:
+    _edit(robot_copy / "robot.yaml", "{name: right_tcp,", "{name: left_tcp,")
+    with pytest.raises(RobotFileError) as error:
+        load_robot_spec(robot_copy)
+    assert error.value.field == "grippers.right.tcp.name"
+    assert error.value.problem == "'left_tcp' is already a link, joint or frame name"
