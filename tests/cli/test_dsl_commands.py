@@ -32,8 +32,10 @@ def test_compile_writes_the_library_and_schemas(project: Path) -> None:
         "  wrote build/schemas/SkillLibrary.schema.json",
         "  wrote build/schemas/FilledSkill.schema.json",
     ]
-    assert (project / "build/skill_library.yaml").read_text().startswith(
-        "apiVersion: maniskill/v1\nkind: SkillLibrary\n"
+    assert (
+        (project / "build/skill_library.yaml")
+        .read_text()
+        .startswith("apiVersion: maniskill/v1\nkind: SkillLibrary\n")
     )
     json.loads((project / "build/schemas/FilledSkill.schema.json").read_text())
 
@@ -127,7 +129,10 @@ def test_fmt_check_diff_and_rewrite(project: Path) -> None:
     release.write_text(canonical.replace("  contact: terminate", "  contact :   terminate"))
     check = runner.invoke(app, ["fmt", "--check"])
     assert check.exit_code == 1
-    assert check.stderr == "would reformat skills/release.skill\n1 would change, 12 already formatted\n"
+    assert (
+        check.stderr
+        == "would reformat skills/release.skill\n1 would change, 12 already formatted\n"
+    )
     diff = runner.invoke(app, ["fmt", "--diff", "skills/release.skill"])
     assert diff.exit_code == 0
     assert "-  contact :   terminate\n+  contact: terminate\n" in diff.stdout
@@ -152,10 +157,14 @@ def test_fmt_refuses_files_with_syntax_errors(project: Path) -> None:
 def test_skills_text_and_json(project: Path) -> None:
     text = runner.invoke(app, ["skills"])
     assert text.exit_code == 0
-    assert "  Pour(held, target) = Grasp(held) -> MoveTo(held, above target) -> Rotate(held, " \
+    assert (
+        "  Pour(held, target) = Grasp(held) -> MoveTo(held, above target) -> Rotate(held, "
         "tilt target)\n" in text.stdout
-    assert "      expands to: Grasp(held) -> MoveTo(held, lift) -> MoveTo(held, above target) " \
+    )
+    assert (
+        "      expands to: Grasp(held) -> MoveTo(held, lift) -> MoveTo(held, above target) "
         "-> Release(held)\n" in text.stdout
+    )
     data = json.loads(runner.invoke(app, ["skills", "--json"]).stdout)
     assert [s["name"] for s in data["atomic"]] == ["Grasp", "MoveTo", "Press", "Release", "Rotate"]
     pick = next(m for m in data["meta"] if m["name"] == "Pick")
@@ -185,12 +194,18 @@ def test_bench_dsl_json(project: Path) -> None:
     assert data["command"] == "msf compile skills contracts --out DIR"
     assert data["min_s"] <= data["p50_s"] <= data["max_s"]
     assert set(data["breakdown_ms"]) == {
-        "python_startup", "imports", "load_grammar", "read_and_parse", "check", "build_outputs"
+        "python_startup",
+        "imports",
+        "load_grammar",
+        "read_and_parse",
+        "check",
+        "build_outputs",
     }
 
 
-@pytest.mark.parametrize("command", [[], ["compile"], ["check"], ["fmt"], ["skills"], ["bench"],
-                                     ["bench", "dsl"]])
+@pytest.mark.parametrize(
+    "command", [[], ["compile"], ["check"], ["fmt"], ["skills"], ["bench"], ["bench", "dsl"]]
+)
 def test_every_command_has_help(command: list[str]) -> None:
     result = runner.invoke(app, [*command, "--help"])
     assert result.exit_code == 0
