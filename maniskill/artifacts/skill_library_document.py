@@ -138,19 +138,15 @@ def schema_hash(library: SkillLibrary) -> str:
     return content_hash(library_spec(library))
 
 
-def library_document(library: SkillLibrary, sources: list[str]) -> dict[str, Any]:
-    """The whole SkillLibrary artifact (apiVersion, kind, metadata, spec).
-
-    Args:
-        sources: the source paths to record, as the user should see them.
-    """
+def library_document(library: SkillLibrary) -> dict[str, Any]:
+    """The whole SkillLibrary artifact (apiVersion, kind, metadata, spec)."""
     spec = library_spec(library)
     return {
         "apiVersion": API_VERSION,
         "kind": "SkillLibrary",
         "metadata": {
             "schema_hash": content_hash(spec),
-            "sources": sorted(sources),
+            "sources": sorted(library.sources),
             "counts": {
                 "atomic_skills": len(library.atomic),
                 "meta_skills": len(library.meta),

@@ -70,7 +70,7 @@ def _breakdown(sources: list[Path]) -> dict[str, float]:
     t2 = clock()
     library = check_sources(files, lines)
     t3 = clock()
-    build_outputs(library, [f.path for f in files])
+    build_outputs(library)
     t4 = clock()
     grammar_ms, parse_ms, check_ms, build_ms = (
         (b - a) * 1000.0 for a, b in ((t0, t1), (t1, t2), (t2, t3), (t3, t4))

@@ -706,7 +706,7 @@ class _Checker:
 
     # ---- meta skills --------------------------------------------------------------------------
     def check_meta(
-        self, meta: ast.MetaSkill, atomic: Mapping[str, AtomicSkillDef]
+        self, meta: ast.MetaSkill
     ) -> tuple[tuple[RoleDef, ...], tuple[CallDef, ...]] | None:
         roles = self.check_roles(meta.roles, meta.name.name)
         by_name = {r.name: r for r in roles}
@@ -908,7 +908,7 @@ class _Checker:
         verbs: dict[str, tuple[str, ...]] = {}
         for name, decl in self.skills.items():
             if isinstance(decl, ast.MetaSkill):
-                checked_meta = self.check_meta(decl, atomic)
+                checked_meta = self.check_meta(decl)
                 if checked_meta is not None:
                     roles[name], bodies[name] = checked_meta
                     verbs[name] = self._verbs(

@@ -45,9 +45,9 @@ def _json(data: Any) -> str:
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
-def build_outputs(library: SkillLibrary, sources: list[str]) -> dict[str, str]:
+def build_outputs(library: SkillLibrary) -> dict[str, str]:
     """The text of every output file, by path relative to the output folder."""
-    document = library_document(library, sources)
+    document = library_document(library)
     return {
         LIBRARY_FILE: dump_yaml(document),
         "schemas/SkillLibrary.schema.json": (_SCHEMA_DIR / "SkillLibrary.schema.json").read_text(
@@ -65,7 +65,6 @@ def compile_library(paths: list[Path], out_dir: Path) -> CompiledLibrary:
         OSError: `out_dir` cannot be written.
     """
     loaded = load_library(paths)
-    sources = [f.path for f in loaded.files]
-    outputs = build_outputs(loaded.library, sources)
+    outputs = build_outputs(loaded.library)
     written = write_files_atomic(out_dir, outputs)
     return CompiledLibrary(loaded.library, schema_hash(loaded.library), tuple(written))

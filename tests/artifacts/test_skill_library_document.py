@@ -49,7 +49,7 @@ def test_compiled_document_is_valid_against_its_schema(tmp_path: Path) -> None:
 
 def test_schema_rejects_a_broken_document(tmp_path: Path) -> None:
     library = load_library([data_dir("skills"), data_dir("contracts")]).library
-    document = library_document(library, [])
+    document = library_document(library)
     document["spec"]["atomic_skills"]["Grasp"]["contact"] = "grab"
     with pytest.raises(jsonschema.ValidationError) as caught:
         jsonschema.validate(document, SCHEMA, cls=jsonschema.Draft202012Validator)
@@ -73,7 +73,7 @@ def test_outputs_do_not_depend_on_source_order() -> None:
     files = [data_dir("skills"), data_dir("contracts")]
     library = load_library(files).library
     reordered = load_library(files[::-1]).library
-    assert build_outputs(library, ["a"]) == build_outputs(reordered, ["a"])
+    assert build_outputs(library) == build_outputs(reordered)
 
 
 def test_editing_a_comment_keeps_the_hash(library_copy: Path) -> None:
