@@ -7,7 +7,8 @@ name as in the URDF; each camera is a `<camera>` named as in robot.yaml, oriente
 conaffinity 1: they touch the world's ordinary geoms (contype 1) but not each other,
 self-collision being checked kinematically from robot.yaml's pairs. Finger pads use
 condim 4 (torsional friction) with elliptic cones and impratio 10 (set in `<option>`).
-The keyframe "home" holds robot.yaml's home configuration (qpos in tree order, which is
+Sites are in group 4, which MuJoCo does not draw by default (camera images show no
+markers). The keyframe "home" holds robot.yaml's home configuration (qpos in tree order, which is
 the order of the joints in the file).
 """
 
@@ -54,7 +55,7 @@ def _body_contents(link: Link, description: RobotDescription, indent: str) -> li
     for frame in description.frames:
         if frame.parent == link.name:
             lines.append(f'{indent}<site name={quoteattr(frame.name)} pos="{numbers(frame.xyz)}"'
-                         f'{_quat(frame.rotation)} size="0.005"/>')
+                         f'{_quat(frame.rotation)} size="0.005" group="4"/>')
     for camera in description.cameras:
         if camera.optical.parent == link.name:
             lines.append(

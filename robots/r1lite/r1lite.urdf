@@ -371,50 +371,50 @@
     <inertial>
       <origin xyz="0.040825 0 0" rpy="0 0 0"/>
       <mass value="0.031"/>
-      <inertia ixx="1.2152e-05" ixy="0" ixz="0" iyy="2.3298366e-05" iyz="0" izz="2.3298366e-05"/>
+      <inertia ixx="7.502e-06" ixy="0" ixz="0" iyy="2.0973366e-05" iyz="0" izz="2.0973366e-05"/>
     </inertial>
     <visual name="left_arm_link6_bone">
       <origin xyz="0.040825 0 0" rpy="0 1.5707963268 0"/>
-      <geometry><cylinder radius="0.028" length="0.08165"/></geometry>
+      <geometry><cylinder radius="0.022" length="0.08165"/></geometry>
       <material name="left_arm_link6_bone"><color rgba="0.55 0.56 0.58 1"/></material>
     </visual>
     <collision name="left_arm_link6_bone">
       <origin xyz="0.040825 0 0" rpy="0 1.5707963268 0"/>
-      <geometry><cylinder radius="0.028" length="0.08165"/></geometry>
+      <geometry><cylinder radius="0.022" length="0.08165"/></geometry>
     </collision>
     <visual name="left_arm_link6_bone">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
       <material name="left_arm_link6_bone"><color rgba="0.55 0.56 0.58 1"/></material>
     </visual>
     <collision name="left_arm_link6_bone">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
     </collision>
     <visual name="left_arm_link6_bone">
       <origin xyz="0.08165 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
       <material name="left_arm_link6_bone"><color rgba="0.55 0.56 0.58 1"/></material>
     </visual>
     <collision name="left_arm_link6_bone">
       <origin xyz="0.08165 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
     </collision>
   </link>
   <link name="left_gripper_link">
     <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <origin xyz="-0.005 0 0" rpy="0 0 0"/>
       <mass value="0.604"/>
-      <inertia ixx="0.001167733333" ixy="0" ixz="0" iyy="0.000427833333" iyz="0" izz="0.001233166667"/>
+      <inertia ixx="0.001083978667" ixy="0" ixz="0" iyy="0.000344078667" iyz="0" izz="0.001233166667"/>
     </inertial>
     <visual name="left_gripper_link_box1">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.07 0.14 0.06"/></geometry>
+      <origin xyz="-0.005 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.14 0.044"/></geometry>
       <material name="left_gripper_link_box1"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="left_gripper_link_box1">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.07 0.14 0.06"/></geometry>
+      <origin xyz="-0.005 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.14 0.044"/></geometry>
     </collision>
   </link>
   <link name="left_gripper_finger_link1">
@@ -663,50 +663,50 @@
     <inertial>
       <origin xyz="0.040825 0 0" rpy="0 0 0"/>
       <mass value="0.031"/>
-      <inertia ixx="1.2152e-05" ixy="0" ixz="0" iyy="2.3298366e-05" iyz="0" izz="2.3298366e-05"/>
+      <inertia ixx="7.502e-06" ixy="0" ixz="0" iyy="2.0973366e-05" iyz="0" izz="2.0973366e-05"/>
     </inertial>
     <visual name="right_arm_link6_bone">
       <origin xyz="0.040825 0 0" rpy="0 1.5707963268 0"/>
-      <geometry><cylinder radius="0.028" length="0.08165"/></geometry>
+      <geometry><cylinder radius="0.022" length="0.08165"/></geometry>
       <material name="right_arm_link6_bone"><color rgba="0.55 0.56 0.58 1"/></material>
     </visual>
     <collision name="right_arm_link6_bone">
       <origin xyz="0.040825 0 0" rpy="0 1.5707963268 0"/>
-      <geometry><cylinder radius="0.028" length="0.08165"/></geometry>
+      <geometry><cylinder radius="0.022" length="0.08165"/></geometry>
     </collision>
     <visual name="right_arm_link6_bone">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
       <material name="right_arm_link6_bone"><color rgba="0.55 0.56 0.58 1"/></material>
     </visual>
     <collision name="right_arm_link6_bone">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
     </collision>
     <visual name="right_arm_link6_bone">
       <origin xyz="0.08165 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
       <material name="right_arm_link6_bone"><color rgba="0.55 0.56 0.58 1"/></material>
     </visual>
     <collision name="right_arm_link6_bone">
       <origin xyz="0.08165 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.028"/></geometry>
+      <geometry><sphere radius="0.022"/></geometry>
     </collision>
   </link>
   <link name="right_gripper_link">
     <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <origin xyz="-0.005 0 0" rpy="0 0 0"/>
       <mass value="0.604"/>
-      <inertia ixx="0.001167733333" ixy="0" ixz="0" iyy="0.000427833333" iyz="0" izz="0.001233166667"/>
+      <inertia ixx="0.001083978667" ixy="0" ixz="0" iyy="0.000344078667" iyz="0" izz="0.001233166667"/>
     </inertial>
     <visual name="right_gripper_link_box1">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.07 0.14 0.06"/></geometry>
+      <origin xyz="-0.005 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.14 0.044"/></geometry>
       <material name="right_gripper_link_box1"><color rgba="0.18 0.18 0.2 1"/></material>
     </visual>
     <collision name="right_gripper_link_box1">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.07 0.14 0.06"/></geometry>
+      <origin xyz="-0.005 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.14 0.044"/></geometry>
     </collision>
   </link>
   <link name="right_gripper_finger_link1">

@@ -32,12 +32,12 @@
             <geom name="torso_link3_box3" type="box" pos="0 0 0.63" size="0.045 0.09 0.05" rgba="0.85 0.85 0.82 1"/>
             <body name="camera_head_left_link" pos="0.054947 0.03149 0.63214" quat="0.353301453531 -0.612475506719 0.612553837076 -0.353312373525">
               <geom name="head_left_housing" type="box" pos="0 0 -0.01" size="0.01 0.01 0.01" rgba="0.1 0.1 0.12 1"/>
-              <site name="camera_head_left_optical_frame" pos="0 0 0" size="0.005"/>
+              <site name="camera_head_left_optical_frame" pos="0 0 0" size="0.005" group="4"/>
               <camera name="head_left" pos="0 0 0" quat="0 1 0 0" fovy="60"/>
             </body>
             <body name="camera_head_right_link" pos="0.054943 -0.03351 0.63214" quat="0.353301453531 -0.612475506719 0.612553837076 -0.353312373525">
               <geom name="head_right_housing" type="box" pos="0 0 -0.01" size="0.01 0.01 0.01" rgba="0.1 0.1 0.12 1"/>
-              <site name="camera_head_right_optical_frame" pos="0 0 0" size="0.005"/>
+              <site name="camera_head_right_optical_frame" pos="0 0 0" size="0.005" group="4"/>
               <camera name="head_right" pos="0 0 0" quat="0 1 0 0" fovy="60"/>
             </body>
             <body name="left_arm_base_link" pos="0 0.335 0.12306">
@@ -64,12 +64,12 @@
                         <geom name="left_arm_link5_bone" type="capsule" fromto="0 0 0 0.022503 0 -0.0405" size="0.028" rgba="0.55 0.56 0.58 1"/>
                         <body name="left_arm_link6" pos="0.022503 0 -0.0405">
                           <joint name="left_arm_joint6" type="hinge" axis="1 0 0" range="-2.8623467075 2.8623467075" actuatorfrcrange="-14 14"/>
-                          <inertial pos="0.040825 0 0" mass="0.031" fullinertia="1.2152e-05 2.3298366e-05 2.3298366e-05 0 0 0"/>
-                          <geom name="left_arm_link6_bone" type="capsule" fromto="0 0 0 0.08165 0 0" size="0.028" rgba="0.55 0.56 0.58 1"/>
+                          <inertial pos="0.040825 0 0" mass="0.031" fullinertia="7.502e-06 2.0973366e-05 2.0973366e-05 0 0 0"/>
+                          <geom name="left_arm_link6_bone" type="capsule" fromto="0 0 0 0.08165 0 0" size="0.022" rgba="0.55 0.56 0.58 1"/>
                           <body name="left_gripper_link" pos="0.08165 0 0">
-                            <inertial pos="0 0 0" mass="0.604" fullinertia="0.001167733333 0.000427833333 0.001233166667 0 0 0"/>
-                            <geom name="left_gripper_link_box1" type="box" pos="0 0 0" size="0.035 0.07 0.03" rgba="0.18 0.18 0.2 1"/>
-                            <site name="left_tcp" pos="0.06689 0 0" size="0.005"/>
+                            <inertial pos="-0.005 0 0" mass="0.604" fullinertia="0.001083978667 0.000344078667 0.001233166667 0 0 0"/>
+                            <geom name="left_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
+                            <site name="left_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
                             <body name="left_gripper_finger_link1" pos="0.03689 0.013453 0.00012059">
                               <joint name="left_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
@@ -82,7 +82,7 @@
                             </body>
                             <body name="left_D405_link" pos="-0.019206 0.009 0.074757" quat="0.299133023361 -0.640716472187 0.640718825675 -0.29913412214">
                               <geom name="wrist_left_housing" type="box" pos="0 0 -0.0115" size="0.021 0.021 0.0115" rgba="0.1 0.1 0.12 1"/>
-                              <site name="left_D405_optical_frame" pos="0 0 0" size="0.005"/>
+                              <site name="left_D405_optical_frame" pos="0 0 0" size="0.005" group="4"/>
                               <camera name="wrist_left" pos="0 0 0" quat="0 1 0 0" fovy="58"/>
                             </body>
                           </body>
@@ -117,12 +117,12 @@
                         <geom name="right_arm_link5_bone" type="capsule" fromto="0 0 0 0.022503 0 -0.0405" size="0.028" rgba="0.55 0.56 0.58 1"/>
                         <body name="right_arm_link6" pos="0.022503 0 -0.0405">
                           <joint name="right_arm_joint6" type="hinge" axis="1 0 0" range="-2.8623467075 2.8623467075" actuatorfrcrange="-14 14"/>
-                          <inertial pos="0.040825 0 0" mass="0.031" fullinertia="1.2152e-05 2.3298366e-05 2.3298366e-05 0 0 0"/>
-                          <geom name="right_arm_link6_bone" type="capsule" fromto="0 0 0 0.08165 0 0" size="0.028" rgba="0.55 0.56 0.58 1"/>
+                          <inertial pos="0.040825 0 0" mass="0.031" fullinertia="7.502e-06 2.0973366e-05 2.0973366e-05 0 0 0"/>
+                          <geom name="right_arm_link6_bone" type="capsule" fromto="0 0 0 0.08165 0 0" size="0.022" rgba="0.55 0.56 0.58 1"/>
                           <body name="right_gripper_link" pos="0.08165 0 0">
-                            <inertial pos="0 0 0" mass="0.604" fullinertia="0.001167733333 0.000427833333 0.001233166667 0 0 0"/>
-                            <geom name="right_gripper_link_box1" type="box" pos="0 0 0" size="0.035 0.07 0.03" rgba="0.18 0.18 0.2 1"/>
-                            <site name="right_tcp" pos="0.06689 0 0" size="0.005"/>
+                            <inertial pos="-0.005 0 0" mass="0.604" fullinertia="0.001083978667 0.000344078667 0.001233166667 0 0 0"/>
+                            <geom name="right_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
+                            <site name="right_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
                             <body name="right_gripper_finger_link1" pos="0.03689 0.013453 0.00012059">
                               <joint name="right_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
@@ -135,7 +135,7 @@
                             </body>
                             <body name="right_D405_link" pos="-0.019206 0.009 0.074757" quat="0.299133023361 -0.640716472187 0.640718825675 -0.29913412214">
                               <geom name="wrist_right_housing" type="box" pos="0 0 -0.0115" size="0.021 0.021 0.0115" rgba="0.1 0.1 0.12 1"/>
-                              <site name="right_D405_optical_frame" pos="0 0 0" size="0.005"/>
+                              <site name="right_D405_optical_frame" pos="0 0 0" size="0.005" group="4"/>
                               <camera name="wrist_right" pos="0 0 0" quat="0 1 0 0" fovy="58"/>
                             </body>
                           </body>

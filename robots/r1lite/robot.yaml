@@ -160,7 +160,7 @@ geometry:
     arm_link3: 0.032
     arm_link4: 0.03
     arm_link5: 0.028
-    arm_link6: 0.028
+    arm_link6: 0.022
   boxes:
     base_link:
       - {center: [0.06, 0.0, 0.19], half: [0.30, 0.27, 0.07]}
@@ -169,6 +169,6 @@ geometry:
       - {center: [0.0, 0.0, 0.40], half: [0.04, 0.04, 0.20]}
       - {center: [0.0, 0.0, 0.63], half: [0.045, 0.09, 0.05]}
     gripper_link:
-      - {center: [0.0, 0.0, 0.0], half: [0.035, 0.07, 0.03]}
+      - {center: [-0.005, 0.0, 0.0], half: [0.035, 0.07, 0.022]}
   wheel: {width: 0.05}           # radius: the axle height, so the wheels touch z = 0
   finger_pad: {start: 0.01, end: 0.05, thickness: 0.008, height: 0.02, friction: 1.2}
