@@ -51,6 +51,10 @@ from maniskill.library import (
 _D = TypeVar("_D", bound=ast.Declaration)
 
 
+def _article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"
+
+
 def _where(pos: SourcePos) -> str:
     return f"{pos.path}:{pos.line}:{pos.col}"
 
@@ -477,7 +481,7 @@ class _Checker:
         if not isinstance(value, ast.Symbol):
             self.error(
                 value.pos,
-                f"parameter {arg.name.name!r} takes a {kind.value}: one of "
+                f"parameter {arg.name.name!r} takes {_article(kind.value)} {kind.value}: one of "
                 f"{', '.join(f.spelled(('…',) * f.keypoints) for f in SYMBOLS[kind])}",
             )
             return None

@@ -409,3 +409,44 @@ def test_quantity_parameters_are_in_si_units(write_library: LibraryWriter) -> No
     depth = stage.arg("depth")
     assert isinstance(depth, QuantityArg)
     assert (depth.value, depth.unit) == (pytest.approx(0.008), "m")
+
+
+def test_remaining_duplicates_and_kind_mismatches(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
+    skill = (
+        PRELUDE.replace('predicate free() "the gripper is empty"', 'predicate two(a, a) "pair"')
+        + GRAB.replace("Grab(held)", "Grab(held, held)")
+        .replace("  arms: single\n", "  arms: single\n  arms: dual\n")
+        .replace("  pre: free\n", "  pre: two(held, held)\n")
+        .replace(
+            "approach_along(anchor: grasp_frame(a, b), direction: approach)",
+            "approach_along(anchor: 3 cm, direction: approach, direction: world_up)",
+        )
+        + "atomic skill Empty() {\n  contact: none\n  arms: single\n}\n"
+        + "atomic skill Lower(held) {\n  contact: none\n  arms: single\n"
+        + "  stage down {\n    primitive: press_along(direction: world_down, depth: deep)\n"
+        + "    tolerance: precise\n  }\n}\n"
+        + "meta skill Twice(held) = Grab(held, lift lift)\n"
+    )
+    contract = (
+        GRAB_CONTRACT.replace("  normal: ? tolerance 20 deg\n", "  normal: none\n  normal: none\n")
+        + "contract Empty { normal: upright tolerance 95 deg }\n"
+        + "contract Lower { normal: none }\n"
+    )
+    assert errors(write_library, tmp_path, skill, contract) == [
+        "lib.contract:5:3: duplicate 'normal' in contract 'Grab' "
+        f"(first at {tmp_path}/lib.contract:4:3)",
+        "lib.contract:7:44: a normal's tolerance must be 0 .. 90 deg; got 95 deg",
+        "lib.skill:2:18: duplicate parameter 'a' of predicate 'two'",
+        "lib.skill:6:25: duplicate role 'held' of 'Grab'",
+        "lib.skill:9:3: duplicate field 'arms' in skill 'Grab' "
+        f"(first at {tmp_path}/lib.skill:8:3)",
+        "lib.skill:14:39: parameter 'anchor' takes an anchor: one of current, "
+        "grasp_frame(…, …), keypoint(…), target_top",
+        "lib.skill:14:66: parameter 'direction' given twice",
+        "lib.skill:20:14: atomic skill 'Empty' has no stages",
+        "lib.skill:28:58: parameter 'depth' takes a length in m (e.g. 0.05 m) or ?",
+        "lib.skill:32:37: unknown mode 'lift' of 'Grab'; known: none declared",
+        "lib.skill:32:42: 'lift' is not a role of 'Twice'; its roles: held",
+    ]
