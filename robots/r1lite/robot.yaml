@@ -117,7 +117,7 @@ cameras:
     optical: {name: camera_head_left_optical_frame, xyz: [0.0, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
     width: 1280
     height: 720
-    fovy_deg: 60.0               # horizontal 91.7 deg at 16:9
+    fovy_deg: 60.0               # horizontal 91.5 deg at 16:9
     housing: [0.01, 0.01, 0.01]  # [m] half sizes of a box just behind the optical centre
   - name: head_right
     kind: rgb
