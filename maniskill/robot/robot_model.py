@@ -186,6 +186,22 @@ class RobotModel:
                                placement.rotation.copy())
         return poses
 
+    def frame_jacobian(self, q: Configuration, frame: str) -> Vector:
+        """The 6 x n Jacobian of `frame` at `q`: rows (linear [m/rad or 1], angular [1 or
+        rad/m]) of the frame origin's velocity in base_link axes, columns in `joint_names`
+        order.
+
+        Raises:
+            UnknownFrameError: no such frame.
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        if frame not in self._frame_ids:
+            raise UnknownFrameError(frame, self.frame_names)
+        jacobian: Vector = pinocchio.computeFrameJacobian(
+            self._pin_model, self._pin_data, self.configuration(q), self._frame_ids[frame],
+            pinocchio.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        return jacobian
+
     def tcp_pose(self, q: Configuration, side: str) -> Pose:
         """The pose of the `side` ("left"/"right") gripper's tool-centre point in base_link.
 

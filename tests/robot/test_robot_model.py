@@ -131,3 +131,24 @@ def test_a_missing_urdf_is_reported(robot_copy: Path) -> None:
     (robot_copy / "r1lite.urdf").unlink()
     with pytest.raises(RobotFileError, match=r"r1lite\.urdf: missing; generate it"):
         load_robot_model(robot_copy)
+
+
+def test_frame_jacobian_matches_finite_differences(robot_model: RobotModel) -> None:
+    rng = np.random.default_rng(5)
+    q = robot_model.lower + (robot_model.upper - robot_model.lower) * rng.uniform(0.1, 0.9, 19)
+    jacobian = robot_model.frame_jacobian(q, "left_tcp")
+    assert jacobian.shape == (6, len(robot_model.joint_names))
+    step = 1e-6
+    base = robot_model.frame_pose(q, "left_tcp")
+    for i in range(len(robot_model.joint_names)):
+        moved = q.copy()
+        moved[i] += step
+        pose = robot_model.frame_pose(moved, "left_tcp")
+        np.testing.assert_allclose((pose.position - base.position) / step, jacobian[:3, i],
+                                   atol=1e-5)
+        skew = (pose.rotation @ base.rotation.T - np.eye(3)) / step
+        np.testing.assert_allclose([skew[2, 1], skew[0, 2], skew[1, 0]], jacobian[3:, i],
+                                   atol=1e-5)
+    assert not jacobian[:, robot_model.group_indices("right_arm")].any()
+    with pytest.raises(UnknownFrameError):
+        robot_model.frame_jacobian(q, "nose")
