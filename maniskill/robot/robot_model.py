@@ -119,7 +119,8 @@ class RobotModel:
         Raises:
             UnknownJointError: no such joint.
         """
-        hard = self.hard_limits[self.joint_names[self.index(joint)]]
+        self.index(joint)
+        hard = self.hard_limits[joint]
         margin = 0.0 if self._is_prismatic(joint) else self.spec.operating_limits.position_margin
         return hard.lower + margin, hard.upper - margin
 

@@ -96,13 +96,14 @@ operating_limits:
 # links and links that cannot meet are left out.
 collision_pairs:
   - a: [left_arm_link2, left_arm_link3, left_arm_link4, left_arm_link5, left_arm_link6,
-        left_gripper_link, left_gripper_finger_link1, left_gripper_finger_link2]
+        left_gripper_link, left_gripper_finger_link1, left_gripper_finger_link2, left_D405_link]
     b: [right_arm_link2, right_arm_link3, right_arm_link4, right_arm_link5, right_arm_link6,
-        right_gripper_link, right_gripper_finger_link1, right_gripper_finger_link2]
+        right_gripper_link, right_gripper_finger_link1, right_gripper_finger_link2,
+        right_D405_link]
   - a: [left_arm_link3, left_arm_link4, left_arm_link5, left_arm_link6, left_gripper_link,
-        left_gripper_finger_link1, left_gripper_finger_link2,
+        left_gripper_finger_link1, left_gripper_finger_link2, left_D405_link,
         right_arm_link3, right_arm_link4, right_arm_link5, right_arm_link6, right_gripper_link,
-        right_gripper_finger_link1, right_gripper_finger_link2]
+        right_gripper_finger_link1, right_gripper_finger_link2, right_D405_link]
     b: [base_link, torso_link1, torso_link2, torso_link3]
 
 # Cameras. `mount` is the link the vendor URDF attaches (its frame already has the optical
