@@ -18,3 +18,7 @@ class DslError(ManiskillError):
 
 class RobotModelError(ManiskillError):
     """A robot description that cannot be loaded or does not agree with itself."""
+
+
+class PlanError(ManiskillError):
+    """An instruction the planner cannot turn into skill calls."""

@@ -210,3 +210,22 @@ def test_every_command_has_help(command: list[str]) -> None:
     result = runner.invoke(app, [*command, "--help"])
     assert result.exit_code == 0
     assert "Usage: msf" in result.stdout
+
+
+def test_plan_text_json_and_error() -> None:
+    text = runner.invoke(app, ["plan", "pick the cup and place it into the box"])
+    assert text.exit_code == 0
+    assert text.stdout.splitlines()[:3] == [
+        "calls (2):",
+        "   0  Pick(held=cup)",
+        "   1  Place(held=cup, target=box)",
+    ]
+    data = json.loads(runner.invoke(app, ["plan", "press the button", "--json"]).stdout)
+    assert data["calls"] == [{"skill": "Press", "held": None, "target": "button", "hints": []}]
+    bad = runner.invoke(app, ["plan", "pick the cup, then grap it"])
+    assert bad.exit_code == 1
+    assert bad.stderr.splitlines()[1:] == [
+        "    pick the cup, then grap it",
+        "                       ^^^^",
+    ]
+    assert bad.stderr.startswith("error: column 20: unknown verb 'grap' (did you mean 'grasp'?)")

@@ -1,0 +1,17 @@
+# The closed word lists of instructions. Verbs are not here: each skill
+# declares its own in the library, so a new skill needs no planner change.
+determiners: [the, a, an, this, that, these, those, some]
+pronouns: [it, them]
+possessive_pronouns: [its, their]
+# Words that end a clause, besides punctuation (, . ;) and "and" before a verb.
+clause_separators: ["then", "after that", "and then", "next", "finally"]
+# Prepositions that introduce where the held object goes.
+destination_prepositions: ["on top of", "into", "inside", "onto", "in", "on", "to", "over", "above"]
+# Destinations that are places on the object itself, not other objects: they
+# become hints of the call ("fold the towel's edge to the center").
+locations: [center, centre, middle, left, right, front, back, top, side]
+# Words dropped wherever they appear.
+fillers: [please, carefully, gently, now, up, again]
+# A skill without a target role that is given a destination ("pick X into Y")
+# continues with the skill that declares this verb, called with (held, target).
+destination_verb: place

@@ -1,0 +1,47 @@
+"""The closed word lists of instructions (grammar/instruction_words.yaml)."""
+
+from dataclasses import dataclass
+from functools import cache
+
+import yaml
+
+from maniskill.resources import data_dir
+
+
+@dataclass(frozen=True)
+class InstructionWords:
+    """Word lists by role; phrases are tuples of words."""
+
+    determiners: frozenset[str]
+    pronouns: frozenset[str]
+    possessive_pronouns: frozenset[str]
+    clause_separators: tuple[tuple[str, ...], ...]
+    destination_prepositions: tuple[tuple[str, ...], ...]
+    locations: frozenset[str]
+    fillers: frozenset[str]
+    destination_verb: str
+
+
+def _phrases(values: list[str]) -> tuple[tuple[str, ...], ...]:
+    # Longest first, so that "on top of" wins over "on".
+    return tuple(sorted((tuple(v.split()) for v in values), key=len, reverse=True))
+
+
+@cache
+def load_instruction_words() -> InstructionWords:
+    """The shipped word lists.
+
+    Raises:
+        KeyError: the file lacks a list (a broken installation).
+    """
+    raw = yaml.safe_load((data_dir("grammar") / "instruction_words.yaml").read_text())
+    return InstructionWords(
+        determiners=frozenset(raw["determiners"]),
+        pronouns=frozenset(raw["pronouns"]),
+        possessive_pronouns=frozenset(raw["possessive_pronouns"]),
+        clause_separators=_phrases(raw["clause_separators"]),
+        destination_prepositions=_phrases(raw["destination_prepositions"]),
+        locations=frozenset(raw["locations"]),
+        fillers=frozenset(raw["fillers"]),
+        destination_verb=raw["destination_verb"],
+    )

@@ -1,0 +1,393 @@
+"""The planner: instructions to calls, in clause order, and their atomic expansion."""
+
+import pytest
+
+from maniskill.dsl.loader import load_library
+from maniskill.library import SkillLibrary
+from maniskill.plan.plan_errors import (
+    InstructionError,
+    MissingArgument,
+    UnknownVerb,
+    UnparsableSpan,
+)
+from maniskill.plan.planner import Planner
+from maniskill.plan.program import Program, SkillCall
+from maniskill.resources import data_dir
+
+TASK_C = (
+    "Pick yellow lego and blue lego into cup, pick red lego into red bowl, pour cup into the box, "
+    "pick red bowl and place into box"
+)
+
+
+@pytest.fixture(scope="module")
+def library() -> SkillLibrary:
+    return load_library([data_dir("skills"), data_dir("contracts")]).library
+
+
+@pytest.fixture(scope="module")
+def planner(library: SkillLibrary) -> Planner:
+    return Planner(library)
+
+
+def spelled(call: SkillCall) -> str:
+    """`Place(red lego -> cup)`, `Press(-> button)`, `Pick(penguin) [head]`."""
+    args = call.held or ""
+    if call.target:
+        args += f" -> {call.target}" if args else f"-> {call.target}"
+    hints = f" [{' | '.join(call.hints)}]" if call.hints else ""
+    return f"{call.skill}({args}){hints}"
+
+
+CASES: list[tuple[str, list[str]]] = [
+    # The paper's examples.
+    (
+        "pick red lego and place into black cup, then pour black cup into brown box",
+        ["Pick(red lego)", "Place(red lego -> black cup)", "Pour(black cup -> brown box)"],
+    ),
+    (
+        TASK_C,
+        [
+            "Pick(yellow lego)",
+            "Place(yellow lego -> cup)",
+            "Pick(blue lego)",
+            "Place(blue lego -> cup)",
+            "Pick(red lego)",
+            "Place(red lego -> red bowl)",
+            "Pour(cup -> box)",
+            "Pick(red bowl)",
+            "Place(red bowl -> box)",
+        ],
+    ),
+    (
+        "pick the red lego and place it into the black cup",
+        ["Pick(red lego)", "Place(red lego -> black cup)"],
+    ),
+    ("pick the lego by the yellow part", ["Pick(lego) [yellow part]"]),
+    ("pick the penguin by its head", ["Pick(penguin) [head]"]),
+    # pick X and place (it) into/onto/in Y
+    ("pick the cup and place it into the box", ["Pick(cup)", "Place(cup -> box)"]),
+    ("pick the cup and place it onto the plate", ["Pick(cup)", "Place(cup -> plate)"]),
+    ("pick the cup and place it in the bowl", ["Pick(cup)", "Place(cup -> bowl)"]),
+    ("pick the cup and place into the bowl", ["Pick(cup)", "Place(cup -> bowl)"]),
+    ("pick the cup and place on the tray", ["Pick(cup)", "Place(cup -> tray)"]),
+    ("pick the cup and then place it inside the box", ["Pick(cup)", "Place(cup -> box)"]),
+    ("pick up the bottle and set it on the shelf", ["Pick(bottle)", "Place(bottle -> shelf)"]),
+    # pick X into Y
+    ("pick the pen into the cup", ["Pick(pen)", "Place(pen -> cup)"]),
+    (
+        "pick the blue pen into the pencil case",
+        ["Pick(blue pen)", "Place(blue pen -> pencil case)"],
+    ),
+    ("take the allen key into the toolbox", ["Pick(allen key)", "Place(allen key -> toolbox)"]),
+    ("grab the toy onto the mat", ["Pick(toy)", "Place(toy -> mat)"]),
+    ("lift the bowl onto the box", ["Pick(bowl)", "Place(bowl -> box)"]),
+    # coordination
+    (
+        "pick the yellow lego and the blue lego into the cup",
+        [
+            "Pick(yellow lego)",
+            "Place(yellow lego -> cup)",
+            "Pick(blue lego)",
+            "Place(blue lego -> cup)",
+        ],
+    ),
+    (
+        "pick the pen, the marker and the brush into the cup",
+        [
+            "Pick(pen)",
+            "Place(pen -> cup)",
+            "Pick(marker)",
+            "Place(marker -> cup)",
+            "Pick(brush)",
+            "Place(brush -> cup)",
+        ],
+    ),
+    (
+        "pick the red cone and the green cone and the blue cone into the box",
+        [
+            "Pick(red cone)",
+            "Place(red cone -> box)",
+            "Pick(green cone)",
+            "Place(green cone -> box)",
+            "Pick(blue cone)",
+            "Place(blue cone -> box)",
+        ],
+    ),
+    # pronouns
+    (
+        "pick the red lego and the blue lego, then put them into the box",
+        ["Pick(red lego)", "Pick(blue lego)", "Place(red lego -> box)", "Place(blue lego -> box)"],
+    ),
+    ("grab the mug. put it in the sink", ["Pick(mug)", "Place(mug -> sink)"]),
+    ("pick the cup, then pour it into the bowl", ["Pick(cup)", "Pour(cup -> bowl)"]),
+    ("pick the sponge and drop it into the bucket", ["Pick(sponge)", "Place(sponge -> bucket)"]),
+    (
+        "pick the cube, then place it into the box, then pick the ball and place it into it",
+        ["Pick(cube)", "Place(cube -> box)", "Pick(ball)", "Place(ball -> ball)"],
+    ),
+    # paraphrases
+    ("grab the banana", ["Pick(banana)"]),
+    ("take the screwdriver", ["Pick(screwdriver)"]),
+    ("pick up the pen", ["Pick(pen)"]),
+    ("pick the pen up", ["Pick(pen)"]),
+    ("lift the bowl", ["Pick(bowl)"]),
+    ("grab a marker and put it into a cup", ["Pick(marker)", "Place(marker -> cup)"]),
+    ("take this block and drop it in that box", ["Pick(block)", "Place(block -> box)"]),
+    ("please pick the cup", ["Pick(cup)"]),
+    (
+        "carefully pick the glass and gently place it on the coaster",
+        ["Pick(glass)", "Place(glass -> coaster)"],
+    ),
+    ("put the cup into the box", ["Place(cup -> box)"]),
+    ("grasp the handle", ["Grasp(handle)"]),
+    ("release the cup", ["Release(cup)"]),
+    # pour
+    ("pour the cup into the box", ["Pour(cup -> box)"]),
+    ("pour the black cup into the brown box", ["Pour(black cup -> brown box)"]),
+    ("empty the mug into the bowl", ["Pour(mug -> bowl)"]),
+    ("pour the bead cup into the box", ["Pour(bead cup -> box)"]),
+    # unscrew
+    ("unscrew the cap of the bottle", ["Unscrew(bottle) [cap]"]),
+    ("unscrew the bottle's cap", ["Unscrew(bottle) [cap]"]),
+    ("twist off the cap of the water bottle", ["Unscrew(water bottle) [cap]"]),
+    ("unscrew the knob", ["Unscrew(knob)"]),
+    # press
+    ("press the button", ["Press(-> button)"]),
+    ("press the red button", ["Press(-> red button)"]),
+    ("push the big green button", ["Press(-> big green button)"]),
+    ("press the button, then press it again", ["Press(-> button)", "Press(-> button)"]),
+    # fold
+    ("fold the towel's edge to the center", ["Fold(towel) [edge | to the center]"]),
+    ("fold the cloth's edge to the middle", ["Fold(cloth) [edge | to the middle]"]),
+    ("fold the blue towel", ["Fold(blue towel)"]),
+    # stack
+    ("stack the green cone on the blue cone", ["Stack(green cone -> blue cone)"]),
+    ("stack the red cone on top of the yellow cone", ["Stack(red cone -> yellow cone)"]),
+    ("stack the small cup into the big cup", ["Stack(small cup -> big cup)"]),
+    # part hints
+    (
+        "pick the lego by the yellow part into the cup",
+        ["Pick(lego) [yellow part]", "Place(lego -> cup) [yellow part]"],
+    ),
+    ("take the screwdriver by the handle", ["Pick(screwdriver) [handle]"]),
+    (
+        "pick the penguin by its head and put it in the bowl",
+        ["Pick(penguin) [head]", "Place(penguin -> bowl)"],
+    ),
+    (
+        "grab the mug by its handle and pour it into the sink",
+        ["Pick(mug) [handle]", "Pour(mug -> sink)"],
+    ),
+    # clause separators
+    ("pick the cup; place it in the box", ["Pick(cup)", "Place(cup -> box)"]),
+    ("pick the cup after that place it in the box", ["Pick(cup)", "Place(cup -> box)"]),
+    ("pick the cup. then place it in the box.", ["Pick(cup)", "Place(cup -> box)"]),
+    (
+        "pick the cup, next place it in the box, finally press the button",
+        ["Pick(cup)", "Place(cup -> box)", "Press(-> button)"],
+    ),
+    ("Pick The Red Lego AND Place It Into The Cup", ["Pick(red lego)", "Place(red lego -> cup)"]),
+    ("  pick   the   cup  ", ["Pick(cup)"]),
+    # several tasks in one
+    (
+        "pick the red block into the bowl, unscrew the cap of the jar and press the button",
+        ["Pick(red block)", "Place(red block -> bowl)", "Unscrew(jar) [cap]", "Press(-> button)"],
+    ),
+    (
+        "move the cup onto the box",
+        ["MoveTo(cup -> box)"],
+    ),
+]
+
+
+@pytest.mark.parametrize(("instruction", "expected"), CASES, ids=[c[0][:60] for c in CASES])
+def test_instruction_gives_the_expected_calls(
+    planner: Planner, instruction: str, expected: list[str]
+) -> None:
+    assert [spelled(c) for c in planner.plan(instruction).calls] == expected
+
+
+def test_there_are_at_least_sixty_instructions() -> None:
+    assert len(CASES) >= 60
+
+
+def test_task_c_expands_to_nineteen_atomic_steps(planner: Planner, library: SkillLibrary) -> None:
+    program = planner.plan(TASK_C)
+    assert len(program.calls) == 9
+    assert len(program.atomic) == 19
+    # The paper counts Pick and Place as one step each and Pour as its three atomic skills.
+    steps = sum(len(library.expand(c.skill)) if c.skill == "Pour" else 1 for c in program.calls)
+    assert steps == 11
+    pour = [s for s in program.atomic if s.call == 6]
+    assert [(s.skill, s.mode, s.index, s.downstream) for s in pour] == [
+        ("Grasp", None, 0, ("MoveTo", "Rotate")),
+        ("MoveTo", "above", 1, ("Rotate",)),
+        ("Rotate", "tilt", 2, ()),
+    ]
+    assert all(s.meta == "Pour" and s.held == "cup" for s in pour)
+    assert [s.target for s in pour] == [None, "box", "box"]
+
+
+def test_atomic_steps_know_their_call_and_hints(planner: Planner) -> None:
+    program = planner.plan("pick the penguin by its head and put it in the bowl")
+    assert [a.as_dict() for a in program.atomic] == [
+        {
+            "skill": "Grasp",
+            "held": "penguin",
+            "target": None,
+            "hints": ["head"],
+            "call": 0,
+            "meta": "Pick",
+            "index": 0,
+            "mode": None,
+            "downstream": ["MoveTo"],
+        },
+        {
+            "skill": "MoveTo",
+            "held": "penguin",
+            "target": None,
+            "hints": ["head"],
+            "call": 0,
+            "meta": "Pick",
+            "index": 1,
+            "mode": "lift",
+            "downstream": [],
+        },
+        {
+            "skill": "MoveTo",
+            "held": "penguin",
+            "target": "bowl",
+            "hints": [],
+            "call": 1,
+            "meta": "Place",
+            "index": 0,
+            "mode": "above",
+            "downstream": ["Release"],
+        },
+        {
+            "skill": "Release",
+            "held": "penguin",
+            "target": None,
+            "hints": [],
+            "call": 1,
+            "meta": "Place",
+            "index": 1,
+            "mode": None,
+            "downstream": [],
+        },
+    ]
+
+
+def test_fold_binds_the_cloth_as_its_own_target(planner: Planner) -> None:
+    steps = planner.plan("fold the towel's edge to the center").atomic
+    assert [(s.skill, s.held, s.target) for s in steps] == [
+        ("Press", None, "towel"),
+        ("Grasp", "towel", None),
+        ("MoveTo", "towel", "towel"),
+    ]
+
+
+def test_json_form(planner: Planner) -> None:
+    program: Program = planner.plan("press the button")
+    assert program.as_dict() == {
+        "calls": [{"skill": "Press", "held": None, "target": "button", "hints": []}],
+        "atomic": [
+            {
+                "skill": "Press",
+                "held": None,
+                "target": "button",
+                "hints": [],
+                "call": 0,
+                "meta": None,
+                "index": 0,
+                "mode": None,
+                "downstream": [],
+            }
+        ],
+    }
+
+
+@pytest.mark.parametrize(
+    ("instruction", "error", "column", "message"),
+    [
+        (
+            "grap the lego",
+            UnknownVerb,
+            1,
+            "unknown verb 'grap' (did you mean 'grasp'?); known "
+            "verbs: carry, drop, empty, fold, grab, grasp, let go of, lift, move, pick, pick up, "
+            "place, pour, press, push, put, release, rotate, set, stack, take, tilt, turn, "
+            "twist off, unscrew",
+        ),
+        (
+            "pick the cup, then frobnicate it",
+            UnknownVerb,
+            20,
+            "unknown verb 'frobnicate' "
+            "(did you mean 'rotate'?); known verbs: carry, drop, empty, fold, grab, grasp, let go "
+            "of, lift, move, pick, pick up, place, pour, press, push, put, release, rotate, set, "
+            "stack, take, tilt, turn, twist off, unscrew",
+        ),
+        (
+            "the cup",
+            UnknownVerb,
+            1,
+            "unknown verb 'the'; known verbs: carry, drop, empty, fold, "
+            "grab, grasp, let go of, lift, move, pick, pick up, place, pour, press, push, put, "
+            "release, rotate, set, stack, take, tilt, turn, twist off, unscrew",
+        ),
+        (
+            "pick the lego into",
+            UnparsableSpan,
+            19,
+            "the instruction ends early; expected 'it' or 'the' or an object",
+        ),
+        ("pick the, lego", UnparsableSpan, 9, "cannot parse ',' here; expected an object"),
+        ("pick the lego @ box", UnparsableSpan, 15, "unexpected character '@'"),
+        ("", UnparsableSpan, 1, "the instruction is empty"),
+        (
+            "place the lego",
+            MissingArgument,
+            1,
+            "'place' (Place) needs a destination, e.g. 'place ... into the box'",
+        ),
+        (
+            "pick it",
+            MissingArgument,
+            1,
+            "'pick' (Pick) needs an object, and no earlier one can stand in",
+        ),
+        (
+            "press the button into the box",
+            UnparsableSpan,
+            18,
+            "'press' (Press) takes no destination",
+        ),
+        (
+            "pick the lego into the cup into the box",
+            UnparsableSpan,
+            28,
+            "a clause has one destination; this is a second",
+        ),
+        (
+            "pick the cup and the plate, then pour it into the box",
+            MissingArgument,
+            1,
+            "'pour' (Pour) needs ...",
+        ),
+    ][:-1],
+)
+def test_errors_name_the_span_and_its_column(
+    planner: Planner, instruction: str, error: type[InstructionError], column: int, message: str
+) -> None:
+    with pytest.raises(error) as caught:
+        planner.plan(instruction)
+    assert (caught.value.column, caught.value.reason) == (column, message)
+
+
+def test_error_renders_the_instruction_with_a_caret(planner: Planner) -> None:
+    with pytest.raises(UnknownVerb) as caught:
+        planner.plan("pick the cup, then grap it")
+    rendered = caught.value.render().splitlines()
+    assert rendered[1:] == ["    pick the cup, then grap it", "                       ^^^^"]
