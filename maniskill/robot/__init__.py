@@ -5,9 +5,11 @@
 
 from maniskill.robot.camera_convention import flip_optical_mujoco
 from maniskill.robot.camera_spec import CameraSpec
+from maniskill.robot.control_spec import ControlSpec, FingerDrive, JointGains
 from maniskill.robot.errors import (
     ConfigurationError,
     RobotFileError,
+    TrajectoryError,
     UnknownFrameError,
     UnknownGroupError,
     UnknownJointError,
@@ -15,6 +17,7 @@ from maniskill.robot.errors import (
 from maniskill.robot.facts import JointFact, RobotFacts, load_facts
 from maniskill.robot.frame_offset import FrameOffset
 from maniskill.robot.gripper_spec import GripperSpec
+from maniskill.robot.joint_trajectory import JointTrajectory
 from maniskill.robot.operating_limits import GroupRate, HardLimits, OperatingLimits
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel, load_robot_model
@@ -23,17 +26,22 @@ from maniskill.robot.robot_spec import RobotSpec, Workspace, default_robot_dir, 
 __all__ = [
     "CameraSpec",
     "ConfigurationError",
+    "ControlSpec",
+    "FingerDrive",
     "FrameOffset",
     "GripperSpec",
     "GroupRate",
     "HardLimits",
     "JointFact",
+    "JointGains",
+    "JointTrajectory",
     "OperatingLimits",
     "Pose",
     "RobotFacts",
     "RobotFileError",
     "RobotModel",
     "RobotSpec",
+    "TrajectoryError",
     "UnknownFrameError",
     "UnknownGroupError",
     "UnknownJointError",

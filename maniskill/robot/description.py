@@ -13,6 +13,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.robot.control_spec import ControlSpec
 from maniskill.robot.errors import RobotFileError
 from maniskill.robot.facts import JointFact
 from maniskill.robot.frame_offset import FrameOffset
@@ -107,7 +108,8 @@ class Camera:
 
 @dataclass(frozen=True)
 class RobotDescription:
-    """Everything both description files contain, parent before child."""
+    """Everything both description files contain, parent before child; `control` and
+    `grippers` (each gripper group's two finger joints) are used by the MJCF only."""
 
     robot: str
     base_link: str
@@ -118,6 +120,8 @@ class RobotDescription:
     pad_friction: float
     max_image: tuple[int, int]
     home: dict[str, float]
+    control: ControlSpec
+    grippers: dict[str, tuple[str, str]]
 
     def link(self, name: str) -> Link:
         """The link `name`.
@@ -270,4 +274,6 @@ def describe(spec: RobotSpec) -> RobotDescription:
         pad_friction=spec.geometry.finger_pad.friction,
         max_image=widest,
         home=dict(spec.home),
+        control=spec.control,
+        grippers={gripper.group: gripper.fingers for gripper in spec.grippers.values()},
     )

@@ -65,3 +65,14 @@ class ConfigurationError(RobotModelError):
         self.joint_names = tuple(joint_names)
         super().__init__(f"{problem}; the model's {len(self.joint_names)} joints, in order: "
                          + ", ".join(self.joint_names))
+
+
+class TrajectoryError(RobotModelError):
+    """A joint trajectory that cannot be followed (bad shapes, times, values or joints);
+    keeps the problem and the trajectory's joint names."""
+
+    def __init__(self, problem: str, joint_names: Iterable[str]) -> None:
+        self.problem = problem
+        self.joint_names = tuple(joint_names)
+        super().__init__(f"joint trajectory over {', '.join(self.joint_names) or 'no joints'}: "
+                         f"{problem}")

@@ -8,8 +8,18 @@ conaffinity 1: they touch the world's ordinary geoms (contype 1) but not each ot
 self-collision being checked kinematically from robot.yaml's pairs. Finger pads use
 condim 4 (torsional friction) with elliptic cones and impratio 10 (set in `<option>`).
 Sites are in group 4, which MuJoCo does not draw by default (camera images show no
-markers). The keyframe "home" holds robot.yaml's home configuration (qpos in tree order, which is
-the order of the joints in the file).
+markers).
+
+Control (robot.yaml `control`): every arm and torso joint has a `<position>` actuator
+`<joint>_pos` (stiffness kp, ctrl = target position) and a `<velocity>` actuator `<joint>_vel`
+(gain kv, ctrl = target velocity, the feed-forward); their sum, with gravity compensation
+(`gravcomp="1"` on every body with mass, routed through the actuators by
+`actuatorgravcomp`), is clamped to the joint's `actuatorfrcrange`, the facts' effort. Each
+finger has one `<position>` actuator `<finger>_pos` (kp, kv) whose force is capped at the
+drive's force; an equality keeps each gripper's fingers symmetric (finger 2 = -finger 1, the
+gripper's mechanism). Joints carry robot.yaml's armature and damping. The physics timestep
+is robot.yaml's. The keyframe "home" holds robot.yaml's home configuration (qpos in tree
+order, the order of the joints in the file) with the actuators' setpoints at it.
 """
 
 from xml.sax.saxutils import quoteattr
@@ -17,7 +27,9 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from maniskill.robot.camera_convention import flip_optical_mujoco
+from maniskill.robot.control_spec import JointGains
 from maniskill.robot.description import Link, RobotDescription, Shape
+from maniskill.robot.facts import JointFact
 from maniskill.robot.rotations import matrix_to_quaternion, rpy_to_matrix
 from maniskill.robot.urdf_writer import number, numbers
 
@@ -65,6 +77,48 @@ def _body_contents(link: Link, description: RobotDescription, indent: str) -> li
     return lines
 
 
+def _gains(joint: JointFact, description: RobotDescription) -> JointGains:
+    control = description.control
+    return control.joints.get(joint.name, control.fingers.gains)
+
+
+def _joint(joint: JointFact, description: RobotDescription) -> str:
+    gains, effort = _gains(joint, description), number(joint.effort)
+    return (f'<joint name={quoteattr(joint.name)} type="{_JOINT_TYPES[joint.type]}"'
+            f' axis="{numbers(joint.axis)}" range="{number(joint.lower)} {number(joint.upper)}"'
+            f' actuatorfrcrange="-{effort} {effort}" actuatorgravcomp="true"'
+            f' armature="{number(gains.armature)}" damping="{number(gains.damping)}"/>')
+
+
+def _actuators(description: RobotDescription, indent: str) -> tuple[list[str], list[float]]:
+    """The actuator lines and their setpoints at home (ctrl, in actuator order)."""
+    lines, home = [], []
+    control = description.control
+    for joint in (j for j in description.joints if j.moves):
+        name, gains = joint.name, _gains(joint, description)
+        span = f'ctrlrange="{number(joint.lower)} {number(joint.upper)}"'
+        if name in control.joints:
+            lines.append(f'{indent}<position name={quoteattr(name + "_pos")} joint='
+                         f'{quoteattr(name)} kp="{number(gains.kp)}" {span}/>')
+            lines.append(f'{indent}<velocity name={quoteattr(name + "_vel")} joint='
+                         f'{quoteattr(name)} kv="{number(gains.kv)}" ctrlrange='
+                         f'"-{number(joint.velocity)} {number(joint.velocity)}"/>')
+            home += [description.home[name], 0.0]
+        else:
+            force = number(control.fingers.force)
+            lines.append(f'{indent}<position name={quoteattr(name + "_pos")} joint='
+                         f'{quoteattr(name)} kp="{number(gains.kp)}" kv="{number(gains.kv)}"'
+                         f' {span} forcerange="-{force} {force}"/>')
+            home.append(description.home[name])
+    return lines, home
+
+
+def _couplings(description: RobotDescription, indent: str) -> list[str]:
+    return [f'{indent}<joint name={quoteattr(group + "_coupling")} joint1={quoteattr(first)}'
+            f' joint2={quoteattr(second)} polycoef="0 -1 0 0 0"/>'
+            for group, (first, second) in description.grippers.items()]
+
+
 def _bodies(parent: str, description: RobotDescription, depth: int) -> list[str]:
     lines = []
     indent = "  " * depth
@@ -72,14 +126,11 @@ def _bodies(parent: str, description: RobotDescription, depth: int) -> list[str]
         if joint.parent != parent:
             continue
         link = description.link(joint.child)
+        gravcomp = ' gravcomp="1"' if link.inertial is not None else ""
         lines.append(f"{indent}<body name={quoteattr(link.name)} pos=\"{numbers(joint.xyz)}\""
-                     f"{_quat(rpy_to_matrix(joint.rpy))}>")
+                     f"{_quat(rpy_to_matrix(joint.rpy))}{gravcomp}>")
         if joint.moves:
-            effort = number(joint.effort)
-            lines.append(
-                f'{indent}  <joint name={quoteattr(joint.name)} type="{_JOINT_TYPES[joint.type]}"'
-                f' axis="{numbers(joint.axis)}" range="{number(joint.lower)} {number(joint.upper)}"'
-                f' actuatorfrcrange="-{effort} {effort}"/>')
+            lines.append(f"{indent}  {_joint(joint, description)}")
         lines += _body_contents(link, description, indent + "  ")
         lines += _bodies(link.name, description, depth + 1)
         lines.append(f"{indent}</body>")
@@ -92,11 +143,13 @@ def write_mjcf(description: RobotDescription, header: str) -> str:
     base = description.link(description.base_link)
     friction = number(description.pad_friction)
     home = [description.home[joint.name] for joint in description.joints if joint.moves]
+    actuators, setpoints = _actuators(description, "    ")
     lines = [
         f"<!-- {header} -->",
         f"<mujoco model={quoteattr(description.robot)}>",
         '  <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>',
-        '  <option timestep="0.002" integrator="implicitfast" cone="elliptic" impratio="10"/>',
+        f'  <option timestep="{number(description.control.timestep)}" integrator="implicitfast"'
+        ' cone="elliptic" impratio="10"/>',
         f'  <visual><global offwidth="{width}" offheight="{height}"/></visual>',
         "  <default>",
         '    <geom contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>',
@@ -111,8 +164,14 @@ def write_mjcf(description: RobotDescription, header: str) -> str:
         *_bodies(base.name, description, 3),
         "    </body>",
         "  </worldbody>",
+        "  <actuator>",
+        *actuators,
+        "  </actuator>",
+        "  <equality>",
+        *_couplings(description, "    "),
+        "  </equality>",
         "  <keyframe>",
-        f'    <key name="home" qpos="{numbers(home)}"/>',
+        f'    <key name="home" qpos="{numbers(home)}" ctrl="{numbers(setpoints)}"/>',
         "  </keyframe>",
         "</mujoco>",
     ]

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from maniskill.resources import data_dir
 from maniskill.robot.camera_spec import CameraSpec
+from maniskill.robot.control_spec import ControlSpec, FingerDrive, JointGains
 from maniskill.robot.errors import RobotFileError, UnknownGroupError
 from maniskill.robot.facts import SIDES, RobotFacts, load_facts
 from maniskill.robot.frame_offset import FrameOffset
@@ -54,6 +55,7 @@ class RobotSpec:
     collision_pairs: tuple[tuple[str, str], ...]
     cameras: tuple[CameraSpec, ...]
     geometry: GeometrySpec
+    control: ControlSpec
 
     @property
     def base_link(self) -> str:
@@ -281,6 +283,50 @@ def _geometry(root: YamlNode, facts: RobotFacts) -> GeometrySpec:
                                       pad["height"].positive(), friction))
 
 
+def _gains(node: YamlNode) -> JointGains:
+    values = {}
+    for key in ("armature", "damping"):
+        value = node[key].number()
+        if value < 0.0:
+            raise node[key].fail(f"expected a number >= 0, got {value:g}")
+        values[key] = value
+    return JointGains(node["kp"].positive(), node["kv"].positive(), values["armature"],
+                      values["damping"])
+
+
+def _control(root: YamlNode, facts: RobotFacts,
+             grippers: dict[str, GripperSpec]) -> ControlSpec:
+    node = root["control"]
+    timestep, rate = node["timestep"].positive(), node["rate"].positive()
+    steps = 1.0 / (rate * timestep)
+    if steps < 1.0 - 1e-9 or abs(steps - round(steps)) > 1e-6:
+        raise node["rate"].fail(f"a control period of 1/{rate:g} s is not a whole number of "
+                                f"{timestep:g} s physics steps")
+    fingers = {finger for gripper in grippers.values() for finger in gripper.fingers}
+    servoed = [joint for joint in facts.moving_joints if joint.name not in fingers]
+    known = {joint.name for joint in servoed}
+    joints: dict[str, JointGains] = {}
+    for key, child in node["joints"].items():
+        names = (key,) if key in known else tuple(f"{side}_{key}" for side in SIDES)
+        if not all(name in known for name in names):
+            raise child.fail(f"'{key}' names no arm or torso joint (with or without a side "
+                             f"prefix); known: {', '.join(sorted(known))}")
+        for name in names:
+            joints[name] = _gains(child)
+    missing = [joint.name for joint in servoed if joint.name not in joints]
+    if missing:
+        raise node["joints"].fail(f"no gains for: {', '.join(missing)}")
+    drive = node["fingers"]
+    force = drive["force"].positive()
+    for finger in sorted(fingers):
+        effort = facts.joint(finger).effort
+        if force > effort:
+            raise drive["force"].fail(f"{force:g} N exceeds the motor limit {effort:g} N of "
+                                      f"'{finger}'")
+    return ControlSpec(timestep, rate, {j.name: joints[j.name] for j in servoed},
+                       FingerDrive(_gains(drive), force))
+
+
 def _check_frame_names(root: YamlNode, facts: RobotFacts, grippers: dict[str, GripperSpec],
                        cameras: tuple[CameraSpec, ...]) -> None:
     taken = set(facts.links) | {joint.name for joint in facts.joints}
@@ -327,4 +373,5 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
         collision_pairs=_collision_pairs(root, facts),
         cameras=cameras,
         geometry=_geometry(root, facts),
+        control=_control(root, facts, grippers),
     )

@@ -16,16 +16,16 @@
       <geom name="wheel1" type="cylinder" fromto="0.29183 -0.0264897 0.07 0.29183 0.0235103 0.07" size="0.07" rgba="0.08 0.08 0.08 1"/>
       <geom name="wheel2" type="cylinder" fromto="-0.16817 0.21351 0.07 -0.16817 0.26351 0.07" size="0.07" rgba="0.08 0.08 0.08 1"/>
       <geom name="wheel3" type="cylinder" fromto="-0.16817 -0.26649 0.07 -0.16817 -0.21649 0.07" size="0.07" rgba="0.08 0.08 0.08 1"/>
-      <body name="torso_link1" pos="0.091831 0.00036033 0.14865">
-        <joint name="torso_joint1" type="hinge" axis="0 1 0" range="-1.5533467075 0.4188797075" actuatorfrcrange="-100 100"/>
+      <body name="torso_link1" pos="0.091831 0.00036033 0.14865" gravcomp="1">
+        <joint name="torso_joint1" type="hinge" axis="0 1 0" range="-1.5533467075 0.4188797075" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="1" damping="5"/>
         <inertial pos="0 -0.000925 0.175" mass="4.807" fullinertia="0.05496140433 0.054960197848 0.011778356481 0 0 0.000228253253"/>
         <geom name="torso_link1_bone" type="capsule" fromto="0 0 0 0 -0.00185 0.35" size="0.07" rgba="0.85 0.85 0.82 1"/>
-        <body name="torso_link2" pos="0 -0.00185 0.35">
-          <joint name="torso_joint2" type="hinge" axis="0 1 0" range="-2.6878087075 2.6878087075" actuatorfrcrange="-100 100"/>
+        <body name="torso_link2" pos="0 -0.00185 0.35" gravcomp="1">
+          <joint name="torso_joint2" type="hinge" axis="0 1 0" range="-2.6878087075 2.6878087075" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="1" damping="5"/>
           <inertial pos="4.82425e-05 0 0.175" mass="2.779" fullinertia="0.031304277306 0.031304279239 0.005870639433 0 -7.011328e-06 0"/>
           <geom name="torso_link2_bone" type="capsule" fromto="0 0 0 9.6485e-05 0 0.35" size="0.065" rgba="0.85 0.85 0.82 1"/>
-          <body name="torso_link3" pos="9.6485e-05 0 0.35">
-            <joint name="torso_joint3" type="hinge" axis="0 -1 0" range="-1.5533467075 1.5533467075" actuatorfrcrange="-100 100"/>
+          <body name="torso_link3" pos="9.6485e-05 0 0.35" gravcomp="1">
+            <joint name="torso_joint3" type="hinge" axis="0 -1 0" range="-1.5533467075 1.5533467075" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="1" damping="5"/>
             <inertial pos="0 0 0.175796831314" mass="5.433" fullinertia="0.273648397365 0.175844144033 0.117714873416 0 0 0"/>
             <geom name="torso_link3_box1" type="box" pos="0 0 0.1" size="0.08 0.27 0.1" rgba="0.85 0.85 0.82 1"/>
             <geom name="torso_link3_box2" type="box" pos="0 0 0.4" size="0.04 0.04 0.2" rgba="0.85 0.85 0.82 1"/>
@@ -42,41 +42,41 @@
             </body>
             <body name="left_arm_base_link" pos="0 0.335 0.12306">
               <geom name="left_arm_base_link_bone" type="capsule" fromto="0 0 0 0 0 0.08605" size="0.045" rgba="0.55 0.56 0.58 1"/>
-              <body name="left_arm_link1" pos="0 0 0.08605">
-                <joint name="left_arm_joint1" type="hinge" axis="0 0 1" range="-2.8623467075 2.8623467075" actuatorfrcrange="-27 27"/>
+              <body name="left_arm_link1" pos="0 0 0.08605" gravcomp="1">
+                <joint name="left_arm_joint1" type="hinge" axis="0 0 1" range="-2.8623467075 2.8623467075" actuatorfrcrange="-27 27" actuatorgravcomp="true" armature="0.1" damping="1"/>
                 <inertial pos="0 0.015375 0.024625" mass="0.839" fullinertia="0.000571297823 0.000599319256 0.000643178567 0 0 4.4879856e-05"/>
                 <geom name="left_arm_link1_bone" type="capsule" fromto="0 0 0 0 0.03075 0.04925" size="0.04" rgba="0.55 0.56 0.58 1"/>
-                <body name="left_arm_link2" pos="0 0.03075 0.04925">
-                  <joint name="left_arm_joint2" type="hinge" axis="0 1 0" range="0.0174532925 3.1241467075" actuatorfrcrange="-50 50"/>
+                <body name="left_arm_link2" pos="0 0.03075 0.04925" gravcomp="1">
+                  <joint name="left_arm_joint2" type="hinge" axis="0 1 0" range="0.0174532925 3.1241467075" actuatorfrcrange="-50 50" actuatorgravcomp="true" armature="0.1" damping="1"/>
                   <inertial pos="-0.15 0.00012502 0" mass="1.09" fullinertia="0.000667630447 0.008508812732 0.008508818179 6.535369e-06 0 0"/>
                   <geom name="left_arm_link2_bone" type="capsule" fromto="0 0 0 -0.3 0.00025004 0" size="0.035" rgba="0.55 0.56 0.58 1"/>
-                  <body name="left_arm_link3" pos="-0.3 0.00025004 0">
-                    <joint name="left_arm_joint3" type="hinge" axis="0 1 0" range="-3.2986467075 -0.0174532925" actuatorfrcrange="-27 27"/>
+                  <body name="left_arm_link3" pos="-0.3 0.00025004 0" gravcomp="1">
+                    <joint name="left_arm_joint3" type="hinge" axis="0 1 0" range="-3.2986467075 -0.0174532925" actuatorfrcrange="-27 27" actuatorgravcomp="true" armature="0.1" damping="1"/>
                     <inertial pos="0.08735 0.000248695 0.0377425" mass="0.739" fullinertia="0.00069951982 0.002419615092 0.002098491158 -4.897339e-06 -0.000743230934 -2.11606e-06"/>
                     <geom name="left_arm_link3_bone" type="capsule" fromto="0 0 0 0.1747 0.00049739 0.075485" size="0.032" rgba="0.55 0.56 0.58 1"/>
-                    <body name="left_arm_link4" pos="0.1747 0.00049739 0.075485">
-                      <joint name="left_arm_joint4" type="hinge" axis="0 1 0" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14"/>
+                    <body name="left_arm_link4" pos="0.1747 0.00049739 0.075485" gravcomp="1">
+                      <joint name="left_arm_joint4" type="hinge" axis="0 1 0" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14" actuatorgravcomp="true" armature="0.03" damping="0.3"/>
                       <inertial pos="0.04 -0.015749 0.02025" mass="0.419" fullinertia="0.00025298844 0.000385368979 0.000369503366 6.1683696e-05 -7.9312645e-05 3.1227371e-05"/>
                       <geom name="left_arm_link4_bone" type="capsule" fromto="0 0 0 0.08 -0.031498 0.0405" size="0.03" rgba="0.55 0.56 0.58 1"/>
-                      <body name="left_arm_link5" pos="0.08 -0.031498 0.0405">
-                        <joint name="left_arm_joint5" type="hinge" axis="0 0 1" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14"/>
+                      <body name="left_arm_link5" pos="0.08 -0.031498 0.0405" gravcomp="1">
+                        <joint name="left_arm_joint5" type="hinge" axis="0 0 1" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14" actuatorgravcomp="true" armature="0.03" damping="0.3"/>
                         <inertial pos="0.0112515 0 -0.02025" mass="0.054" fullinertia="2.046186e-05 2.0243858e-05 2.0949997e-05 0 -3.92352e-07 0"/>
                         <geom name="left_arm_link5_bone" type="capsule" fromto="0 0 0 0.022503 0 -0.0405" size="0.028" rgba="0.55 0.56 0.58 1"/>
-                        <body name="left_arm_link6" pos="0.022503 0 -0.0405">
-                          <joint name="left_arm_joint6" type="hinge" axis="1 0 0" range="-2.8623467075 2.8623467075" actuatorfrcrange="-14 14"/>
+                        <body name="left_arm_link6" pos="0.022503 0 -0.0405" gravcomp="1">
+                          <joint name="left_arm_joint6" type="hinge" axis="1 0 0" range="-2.8623467075 2.8623467075" actuatorfrcrange="-14 14" actuatorgravcomp="true" armature="0.03" damping="0.3"/>
                           <inertial pos="0.040825 0 0" mass="0.031" fullinertia="7.502e-06 2.0973366e-05 2.0973366e-05 0 0 0"/>
                           <geom name="left_arm_link6_bone" type="capsule" fromto="0 0 0 0.08165 0 0" size="0.022" rgba="0.55 0.56 0.58 1"/>
-                          <body name="left_gripper_link" pos="0.08165 0 0">
+                          <body name="left_gripper_link" pos="0.08165 0 0" gravcomp="1">
                             <inertial pos="-0.005 0 0" mass="0.604" fullinertia="0.001083978667 0.000344078667 0.001233166667 0 0 0"/>
                             <geom name="left_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
                             <site name="left_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
-                            <body name="left_gripper_finger_link1" pos="0.03689 0.013453 0.00012059">
-                              <joint name="left_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100"/>
+                            <body name="left_gripper_finger_link1" pos="0.03689 0.013453 0.00012059" gravcomp="1">
+                              <joint name="left_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="left_gripper_finger_link1_pad" class="pad" type="box" pos="0.03 -0.009453 -0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
-                            <body name="left_gripper_finger_link2" pos="0.03689 -0.013453 -0.00012059">
-                              <joint name="left_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100"/>
+                            <body name="left_gripper_finger_link2" pos="0.03689 -0.013453 -0.00012059" gravcomp="1">
+                              <joint name="left_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
                               <inertial pos="0.03 0.009453 0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="left_gripper_finger_link2_pad" class="pad" type="box" pos="0.03 0.009453 0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
@@ -95,41 +95,41 @@
             </body>
             <body name="right_arm_base_link" pos="0 -0.335 0.12306">
               <geom name="right_arm_base_link_bone" type="capsule" fromto="0 0 0 0 0 0.08605" size="0.045" rgba="0.55 0.56 0.58 1"/>
-              <body name="right_arm_link1" pos="0 0 0.08605">
-                <joint name="right_arm_joint1" type="hinge" axis="0 0 1" range="-2.8623467075 2.8623467075" actuatorfrcrange="-27 27"/>
+              <body name="right_arm_link1" pos="0 0 0.08605" gravcomp="1">
+                <joint name="right_arm_joint1" type="hinge" axis="0 0 1" range="-2.8623467075 2.8623467075" actuatorfrcrange="-27 27" actuatorgravcomp="true" armature="0.1" damping="1"/>
                 <inertial pos="0 0.015375 0.024625" mass="0.839" fullinertia="0.000571297823 0.000599319256 0.000643178567 0 0 4.4879856e-05"/>
                 <geom name="right_arm_link1_bone" type="capsule" fromto="0 0 0 0 0.03075 0.04925" size="0.04" rgba="0.55 0.56 0.58 1"/>
-                <body name="right_arm_link2" pos="0 0.03075 0.04925">
-                  <joint name="right_arm_joint2" type="hinge" axis="0 1 0" range="0.0174532925 3.1241467075" actuatorfrcrange="-50 50"/>
+                <body name="right_arm_link2" pos="0 0.03075 0.04925" gravcomp="1">
+                  <joint name="right_arm_joint2" type="hinge" axis="0 1 0" range="0.0174532925 3.1241467075" actuatorfrcrange="-50 50" actuatorgravcomp="true" armature="0.1" damping="1"/>
                   <inertial pos="-0.15 0.00012502 0" mass="1.09" fullinertia="0.000667630447 0.008508812732 0.008508818179 6.535369e-06 0 0"/>
                   <geom name="right_arm_link2_bone" type="capsule" fromto="0 0 0 -0.3 0.00025004 0" size="0.035" rgba="0.55 0.56 0.58 1"/>
-                  <body name="right_arm_link3" pos="-0.3 0.00025004 0">
-                    <joint name="right_arm_joint3" type="hinge" axis="0 1 0" range="-3.2986467075 -0.0174532925" actuatorfrcrange="-27 27"/>
+                  <body name="right_arm_link3" pos="-0.3 0.00025004 0" gravcomp="1">
+                    <joint name="right_arm_joint3" type="hinge" axis="0 1 0" range="-3.2986467075 -0.0174532925" actuatorfrcrange="-27 27" actuatorgravcomp="true" armature="0.1" damping="1"/>
                     <inertial pos="0.08735 0.000248695 0.0377425" mass="0.739" fullinertia="0.00069951982 0.002419615092 0.002098491158 -4.897339e-06 -0.000743230934 -2.11606e-06"/>
                     <geom name="right_arm_link3_bone" type="capsule" fromto="0 0 0 0.1747 0.00049739 0.075485" size="0.032" rgba="0.55 0.56 0.58 1"/>
-                    <body name="right_arm_link4" pos="0.1747 0.00049739 0.075485">
-                      <joint name="right_arm_joint4" type="hinge" axis="0 1 0" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14"/>
+                    <body name="right_arm_link4" pos="0.1747 0.00049739 0.075485" gravcomp="1">
+                      <joint name="right_arm_joint4" type="hinge" axis="0 1 0" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14" actuatorgravcomp="true" armature="0.03" damping="0.3"/>
                       <inertial pos="0.04 -0.015749 0.02025" mass="0.419" fullinertia="0.00025298844 0.000385368979 0.000369503366 6.1683696e-05 -7.9312645e-05 3.1227371e-05"/>
                       <geom name="right_arm_link4_bone" type="capsule" fromto="0 0 0 0.08 -0.031498 0.0405" size="0.03" rgba="0.55 0.56 0.58 1"/>
-                      <body name="right_arm_link5" pos="0.08 -0.031498 0.0405">
-                        <joint name="right_arm_joint5" type="hinge" axis="0 0 1" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14"/>
+                      <body name="right_arm_link5" pos="0.08 -0.031498 0.0405" gravcomp="1">
+                        <joint name="right_arm_joint5" type="hinge" axis="0 0 1" range="-1.5533467075 1.5533467075" actuatorfrcrange="-14 14" actuatorgravcomp="true" armature="0.03" damping="0.3"/>
                         <inertial pos="0.0112515 0 -0.02025" mass="0.054" fullinertia="2.046186e-05 2.0243858e-05 2.0949997e-05 0 -3.92352e-07 0"/>
                         <geom name="right_arm_link5_bone" type="capsule" fromto="0 0 0 0.022503 0 -0.0405" size="0.028" rgba="0.55 0.56 0.58 1"/>
-                        <body name="right_arm_link6" pos="0.022503 0 -0.0405">
-                          <joint name="right_arm_joint6" type="hinge" axis="1 0 0" range="-2.8623467075 2.8623467075" actuatorfrcrange="-14 14"/>
+                        <body name="right_arm_link6" pos="0.022503 0 -0.0405" gravcomp="1">
+                          <joint name="right_arm_joint6" type="hinge" axis="1 0 0" range="-2.8623467075 2.8623467075" actuatorfrcrange="-14 14" actuatorgravcomp="true" armature="0.03" damping="0.3"/>
                           <inertial pos="0.040825 0 0" mass="0.031" fullinertia="7.502e-06 2.0973366e-05 2.0973366e-05 0 0 0"/>
                           <geom name="right_arm_link6_bone" type="capsule" fromto="0 0 0 0.08165 0 0" size="0.022" rgba="0.55 0.56 0.58 1"/>
-                          <body name="right_gripper_link" pos="0.08165 0 0">
+                          <body name="right_gripper_link" pos="0.08165 0 0" gravcomp="1">
                             <inertial pos="-0.005 0 0" mass="0.604" fullinertia="0.001083978667 0.000344078667 0.001233166667 0 0 0"/>
                             <geom name="right_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
                             <site name="right_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
-                            <body name="right_gripper_finger_link1" pos="0.03689 0.013453 0.00012059">
-                              <joint name="right_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100"/>
+                            <body name="right_gripper_finger_link1" pos="0.03689 0.013453 0.00012059" gravcomp="1">
+                              <joint name="right_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="right_gripper_finger_link1_pad" class="pad" type="box" pos="0.03 -0.009453 -0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
-                            <body name="right_gripper_finger_link2" pos="0.03689 -0.013453 -0.00012059">
-                              <joint name="right_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100"/>
+                            <body name="right_gripper_finger_link2" pos="0.03689 -0.013453 -0.00012059" gravcomp="1">
+                              <joint name="right_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
                               <inertial pos="0.03 0.009453 0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="right_gripper_finger_link2_pad" class="pad" type="box" pos="0.03 0.009453 0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
@@ -151,7 +151,47 @@
       </body>
     </body>
   </worldbody>
+  <actuator>
+    <position name="torso_joint1_pos" joint="torso_joint1" kp="3000" ctrlrange="-1.5533467075 0.4188797075"/>
+    <velocity name="torso_joint1_vel" joint="torso_joint1" kv="450" ctrlrange="-2.5 2.5"/>
+    <position name="torso_joint2_pos" joint="torso_joint2" kp="2200" ctrlrange="-2.6878087075 2.6878087075"/>
+    <velocity name="torso_joint2_vel" joint="torso_joint2" kv="250" ctrlrange="-2.5 2.5"/>
+    <position name="torso_joint3_pos" joint="torso_joint3" kp="1000" ctrlrange="-1.5533467075 1.5533467075"/>
+    <velocity name="torso_joint3_vel" joint="torso_joint3" kv="110" ctrlrange="-2.5 2.5"/>
+    <position name="left_arm_joint1_pos" joint="left_arm_joint1" kp="200" ctrlrange="-2.8623467075 2.8623467075"/>
+    <velocity name="left_arm_joint1_vel" joint="left_arm_joint1" kv="15" ctrlrange="-10.472 10.472"/>
+    <position name="left_arm_joint2_pos" joint="left_arm_joint2" kp="350" ctrlrange="0.0174532925 3.1241467075"/>
+    <velocity name="left_arm_joint2_vel" joint="left_arm_joint2" kv="28" ctrlrange="-12.5664 12.5664"/>
+    <position name="left_arm_joint3_pos" joint="left_arm_joint3" kp="200" ctrlrange="-3.2986467075 -0.0174532925"/>
+    <velocity name="left_arm_joint3_vel" joint="left_arm_joint3" kv="15" ctrlrange="-10.472 10.472"/>
+    <position name="left_arm_joint4_pos" joint="left_arm_joint4" kp="60" ctrlrange="-1.5533467075 1.5533467075"/>
+    <velocity name="left_arm_joint4_vel" joint="left_arm_joint4" kv="4.5" ctrlrange="-32.9867 32.9867"/>
+    <position name="left_arm_joint5_pos" joint="left_arm_joint5" kp="40" ctrlrange="-1.5533467075 1.5533467075"/>
+    <velocity name="left_arm_joint5_vel" joint="left_arm_joint5" kv="3" ctrlrange="-32.9867 32.9867"/>
+    <position name="left_arm_joint6_pos" joint="left_arm_joint6" kp="30" ctrlrange="-2.8623467075 2.8623467075"/>
+    <velocity name="left_arm_joint6_vel" joint="left_arm_joint6" kv="2.5" ctrlrange="-32.9867 32.9867"/>
+    <position name="left_gripper_finger_joint1_pos" joint="left_gripper_finger_joint1" kp="2000" kv="200" ctrlrange="0 0.05" forcerange="-20 20"/>
+    <position name="left_gripper_finger_joint2_pos" joint="left_gripper_finger_joint2" kp="2000" kv="200" ctrlrange="-0.05 0" forcerange="-20 20"/>
+    <position name="right_arm_joint1_pos" joint="right_arm_joint1" kp="200" ctrlrange="-2.8623467075 2.8623467075"/>
+    <velocity name="right_arm_joint1_vel" joint="right_arm_joint1" kv="15" ctrlrange="-10.472 10.472"/>
+    <position name="right_arm_joint2_pos" joint="right_arm_joint2" kp="350" ctrlrange="0.0174532925 3.1241467075"/>
+    <velocity name="right_arm_joint2_vel" joint="right_arm_joint2" kv="28" ctrlrange="-12.5664 12.5664"/>
+    <position name="right_arm_joint3_pos" joint="right_arm_joint3" kp="200" ctrlrange="-3.2986467075 -0.0174532925"/>
+    <velocity name="right_arm_joint3_vel" joint="right_arm_joint3" kv="15" ctrlrange="-10.472 10.472"/>
+    <position name="right_arm_joint4_pos" joint="right_arm_joint4" kp="60" ctrlrange="-1.5533467075 1.5533467075"/>
+    <velocity name="right_arm_joint4_vel" joint="right_arm_joint4" kv="4.5" ctrlrange="-32.9867 32.9867"/>
+    <position name="right_arm_joint5_pos" joint="right_arm_joint5" kp="40" ctrlrange="-1.5533467075 1.5533467075"/>
+    <velocity name="right_arm_joint5_vel" joint="right_arm_joint5" kv="3" ctrlrange="-32.9867 32.9867"/>
+    <position name="right_arm_joint6_pos" joint="right_arm_joint6" kp="30" ctrlrange="-2.8623467075 2.8623467075"/>
+    <velocity name="right_arm_joint6_vel" joint="right_arm_joint6" kv="2.5" ctrlrange="-32.9867 32.9867"/>
+    <position name="right_gripper_finger_joint1_pos" joint="right_gripper_finger_joint1" kp="2000" kv="200" ctrlrange="0 0.05" forcerange="-20 20"/>
+    <position name="right_gripper_finger_joint2_pos" joint="right_gripper_finger_joint2" kp="2000" kv="200" ctrlrange="-0.05 0" forcerange="-20 20"/>
+  </actuator>
+  <equality>
+    <joint name="left_gripper_coupling" joint1="left_gripper_finger_joint1" joint2="left_gripper_finger_joint2" polycoef="0 -1 0 0 0"/>
+    <joint name="right_gripper_coupling" joint1="right_gripper_finger_joint1" joint2="right_gripper_finger_joint2" polycoef="0 -1 0 0 0"/>
+  </equality>
   <keyframe>
-    <key name="home" qpos="-0.4 0.4 -0.8 -0.68 1.488 -1.259 0.667 0.468 -0.513 0.04 -0.04 0.691 1.495 -1.267 0.672 -0.475 0.523 0.04 -0.04"/>
+    <key name="home" qpos="-0.4 0.4 -0.8 -0.68 1.488 -1.259 0.667 0.468 -0.513 0.04 -0.04 0.691 1.495 -1.267 0.672 -0.475 0.523 0.04 -0.04" ctrl="-0.4 0 0.4 0 -0.8 0 -0.68 0 1.488 0 -1.259 0 0.667 0 0.468 0 -0.513 0 0.04 -0.04 0.691 0 1.495 0 -1.267 0 0.672 0 -0.475 0 0.523 0 0.04 -0.04"/>
   </keyframe>
 </mujoco>

@@ -173,3 +173,30 @@ geometry:
       - {center: [-0.005, 0.0, 0.0], half: [0.035, 0.07, 0.022]}
   wheel: {width: 0.05}           # radius: the axle height, so the wheels touch z = 0
   finger_pad: {start: 0.01, end: 0.05, thickness: 0.008, height: 0.02, friction: 1.2}
+
+# Joint control as on the robot (docs/robot.md, "Joint control"). Each arm and torso joint has a
+# position servo (`kp`) and a velocity servo (`kv`) fed the trajectory's velocity, so its torque is
+#   kp·(q_ref − q) + kv·(q̇_ref − q̇) + gravity compensation,  clamped to the facts' effort;
+# `armature` is the motor's reflected rotor inertia, `damping` the joint's viscous friction.
+# Arm entries apply to both sides. Gains were chosen for a natural frequency of about 30 rad/s
+# (torso 15 rad/s) and a damping ratio of about 1.2 at the home pose's joint inertias plus
+# armature. Each finger has a position servo whose force is capped at `fingers.force`: the
+# gripper squeezes with at most that force (the motor's limit is 100 N); `fingers.kv` caps the
+# closing speed near the motor's 0.25 m/s. Physics steps at `timestep`; setpoints go out `rate`
+# times a second (a whole number of steps).
+# Units: kp [N·m/rad, N/m], kv [N·m·s/rad, N·s/m], armature [kg·m², kg], damping as kv,
+# force [N], timestep [s], rate [Hz].
+control:
+  timestep: 0.002
+  rate: 250.0
+  joints:
+    torso_joint1: {kp: 3000.0, kv: 450.0, armature: 1.0, damping: 5.0}
+    torso_joint2: {kp: 2200.0, kv: 250.0, armature: 1.0, damping: 5.0}
+    torso_joint3: {kp: 1000.0, kv: 110.0, armature: 1.0, damping: 5.0}
+    arm_joint1: {kp: 200.0, kv: 15.0, armature: 0.1, damping: 1.0}
+    arm_joint2: {kp: 350.0, kv: 28.0, armature: 0.1, damping: 1.0}
+    arm_joint3: {kp: 200.0, kv: 15.0, armature: 0.1, damping: 1.0}
+    arm_joint4: {kp: 60.0, kv: 4.5, armature: 0.03, damping: 0.3}
+    arm_joint5: {kp: 40.0, kv: 3.0, armature: 0.03, damping: 0.3}
+    arm_joint6: {kp: 30.0, kv: 2.5, armature: 0.03, damping: 0.3}
+  fingers: {kp: 2000.0, kv: 200.0, armature: 0.02, damping: 1.0, force: 20.0}
