@@ -22,3 +22,15 @@ class RobotModelError(ManiskillError):
 
 class PlanError(ManiskillError):
     """An instruction the planner cannot turn into skill calls."""
+
+
+class FillError(ManiskillError):
+    """A skill-object pair that could not be filled into a valid artifact."""
+
+
+class ArtifactError(ManiskillError):
+    """An artifact file that is missing, unreadable or does not match its schema."""
+
+
+class SceneError(ManiskillError):
+    """A scene file, object library entry or layout that cannot be built into a world."""

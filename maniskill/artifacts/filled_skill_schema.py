@@ -70,7 +70,7 @@ def contract_schema(skill: AtomicSkillDef) -> dict[str, Any]:
             if isinstance(k.description, Blank)
             else {"const": k.description}
         )
-        keypoints[k.label] = _obj({"on": {"const": k.role}, "description": description})
+        keypoints[k.label] = _obj({"role": {"const": k.role}, "description": description})
     normal = skill.contract.normal
     normal_schema = (
         _normal_choice(normal.tolerance_deg or 0.0)
@@ -138,6 +138,7 @@ def _metadata(library: SkillLibrary) -> dict[str, Any]:
             "skill": {"enum": sorted(library.atomic)},
             "object": text,
             "target": {"type": ["string", "null"], "minLength": 1, "maxLength": 200},
+            "mode": {"type": ["string", "null"]},
             "kappa": {
                 "type": ["object", "null"],
                 "additionalProperties": False,
@@ -169,7 +170,10 @@ def _provenance() -> dict[str, Any]:
                     "skill": {"type": "integer", "minimum": 0},
                 }
             ),
+            "cache_key": {"type": "string", "pattern": "^sha256:[0-9a-f]{64}$"},
             "seed": {"type": ["integer", "null"]},
+            "kappa_source": {"enum": ["given", "name", "default", "model"]},
+            "notes": {"type": "array", "items": {"type": "string"}},
             "warnings": {"type": "array", "items": {"type": "string"}},
         },
         required=["agent", "model", "schema_hash", "prompt_hash", "tokens"],

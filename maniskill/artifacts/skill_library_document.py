@@ -71,7 +71,7 @@ def normal_data(normal: NormalDef) -> dict[str, Any]:
 def _contract(contract: ContractDef) -> dict[str, Any]:
     return {
         "keypoints": [
-            {"label": k.label, "on": k.role, "description": _slot(k.description)}
+            {"label": k.label, "role": k.role, "description": _slot(k.description)}
             for k in contract.keypoints
         ],
         "normal": normal_data(contract.normal),

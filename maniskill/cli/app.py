@@ -6,7 +6,7 @@ Command modules import their heavy dependencies inside the command, so that
 
 import typer
 
-from maniskill.cli import bench_commands, dsl_commands, plan_commands
+from maniskill.cli import bench_commands, dsl_commands, fill_commands, plan_commands
 
 app = typer.Typer(
     name="msf",
@@ -22,6 +22,8 @@ app.command("check")(dsl_commands.check_command)
 app.command("fmt")(dsl_commands.fmt_command)
 app.command("skills")(dsl_commands.skills_command)
 app.command("plan")(plan_commands.plan_command)
+app.command("fill")(fill_commands.fill_command)
+app.command("diff")(fill_commands.diff_command)
 app.add_typer(bench_commands.bench_app, name="bench")
 
 

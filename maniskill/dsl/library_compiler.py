@@ -14,6 +14,7 @@ from maniskill.artifacts.filled_skill_schema import filled_skill_schema
 from maniskill.artifacts.skill_library_document import library_document, schema_hash
 from maniskill.artifacts.yaml_io import dump_yaml
 from maniskill.dsl.loader import load_library
+from maniskill.dsl.source_reader import SOURCE_SUFFIXES
 from maniskill.library import SkillLibrary
 from maniskill.resources import data_dir
 
@@ -33,11 +34,17 @@ class CompiledLibrary:
 
 
 def default_sources(cwd: Path | None = None) -> list[Path]:
-    """`skills/` and `contracts/` of the current folder, or else the shipped library."""
+    """`skills/` and `contracts/` of the current folder (those holding sources), or
+    else the library shipped with msf."""
     here = cwd or Path.cwd()
-    local = [here / "skills", here / "contracts"]
-    if any(p.is_dir() for p in local):
-        return [Path("skills"), Path("contracts")] if cwd is None else local
+    local = [
+        name
+        for name in ("skills", "contracts")
+        if (here / name).is_dir()
+        and any(p.suffix in SOURCE_SUFFIXES for p in (here / name).rglob("*"))
+    ]
+    if local:
+        return [Path(n) if cwd is None else here / n for n in local]
     return [data_dir("skills"), data_dir("contracts")]
 
 

@@ -27,6 +27,7 @@ def filled_grasp() -> dict[str, Any]:
             "skill": "Grasp",
             "object": "black cup",
             "target": None,
+            "mode": None,
             "kappa": {"rigidity": "rigid", "size": "medium", "shape": "cylinder"},
             "context": {
                 "meta": "Pour",
@@ -39,8 +40,8 @@ def filled_grasp() -> dict[str, Any]:
         "spec": {
             "contract": {
                 "keypoints": {
-                    "grasp_left": {"on": "held", "description": "left side of the cup body"},
-                    "grasp_right": {"on": "held", "description": "right side of the cup body"},
+                    "grasp_left": {"role": "held", "description": "left side of the cup body"},
+                    "grasp_right": {"role": "held", "description": "right side of the cup body"},
                 },
                 "normal": {"constraint": "horizontal", "tolerance_deg": 20.0},
             },

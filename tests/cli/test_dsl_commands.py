@@ -229,3 +229,50 @@ def test_plan_text_json_and_error() -> None:
         "                       ^^^^",
     ]
     assert bad.stderr.startswith("error: column 20: unknown verb 'grap' (did you mean 'grasp'?)")
+
+
+def test_fill_then_diff_joint_and_independent_generation(project: Path) -> None:
+    joint = runner.invoke(app, ["fill", "Grasp", "black cup", "--in", "Pour", "--json"])
+    assert joint.exit_code == 0, joint.output
+    joint_path = json.loads(joint.stdout)["path"]
+    assert json.loads(joint.stdout) == {
+        "path": joint_path,
+        "cache": "miss",
+        "tokens": {"contract": 0, "skill": 0},
+    }
+    assert joint_path.startswith("skills/filled/Grasp/black-cup--")
+    again = runner.invoke(app, ["fill", "Grasp", "black cup", "--in", "Pour"])
+    assert again.stdout == f"{joint_path} (cache hit, 0 tokens)\n"
+    alone = runner.invoke(
+        app, ["fill", "Grasp", "black cup", "--in", "Pour", "--ablation", "a2", "--json"]
+    )
+    alone_path = json.loads(alone.stdout)["path"]
+    diff = runner.invoke(app, ["diff", alone_path, joint_path])
+    assert diff.exit_code == 0
+    lines = diff.stdout.splitlines()
+    assert lines[0] == "metadata.ablation: a2 → none"
+    assert "spec.contract.normal.constraint: upright → horizontal" in lines
+    same = runner.invoke(app, ["diff", joint_path, joint_path])
+    assert same.stdout == "no differences\n"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["fill", "Grap", "cup"],
+            "error: unknown skill 'Grap' (did you mean 'Grasp'?); known: "
+            "Grasp, MoveTo, Press, Release, Rotate\n",
+        ),
+        (
+            ["fill", "Grasp", "cup", "--kappa", "colour=red"],
+            "error: bad kappa part 'colour=red': write key=value with keys rigidity, size, shape\n",
+        ),
+        (["diff", "a.yaml", "b.yaml"], "error: a.yaml: cannot read: No such file or directory\n"),
+    ],
+)
+def test_fill_and_diff_errors(project: Path, args: list[str], message: str) -> None:
+    result = runner.invoke(app, args)
+    assert result.exit_code == 1
+    assert result.stderr == message
+    assert not (project / "skills/filled").exists()

@@ -1,0 +1,125 @@
+"""`msf fill` and `msf diff`: fill one skill-object pair; compare two artifacts."""
+
+import json
+from enum import StrEnum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from maniskill.cli.reporting import reported_errors
+
+
+class AgentChoice(StrEnum):
+    """The agents `msf fill` can use."""
+
+    offline = "offline"
+
+
+class FillAblation(StrEnum):
+    """The ablations that change a fill (a1 only changes perception)."""
+
+    none = "none"
+    a2 = "a2"
+
+
+def fill_command(
+    skill: Annotated[str, typer.Argument(help="An atomic skill, e.g. Grasp.")],
+    obj: Annotated[str, typer.Argument(metavar="OBJECT", help='The object, e.g. "black cup".')],
+    meta: Annotated[
+        str | None, typer.Option("--in", help="The meta skill the step belongs to, e.g. Pour.")
+    ] = None,
+    index: Annotated[
+        int | None,
+        typer.Option(
+            "--index",
+            min=0,
+            help="The step's place in the meta skill (default: the first step that is SKILL).",
+        ),
+    ] = None,
+    target: Annotated[str | None, typer.Option("--target", help="The target object.")] = None,
+    mode: Annotated[
+        str | None, typer.Option("--mode", help="The skill's mode (default: the rule's).")
+    ] = None,
+    hint: Annotated[
+        list[str] | None, typer.Option("--hint", help='A part hint, e.g. "handle" (repeatable).')
+    ] = None,
+    kappa: Annotated[
+        str | None,
+        typer.Option("--kappa", help="The object's category: rigidity=..,size=..,shape=.."),
+    ] = None,
+    agent: Annotated[AgentChoice, typer.Option("--agent", help="Who fills.")] = AgentChoice.offline,
+    ablation: Annotated[
+        FillAblation,
+        typer.Option("--ablation", help="a2: fill without the meta-skill context."),
+    ] = FillAblation.none,
+    out: Annotated[Path, typer.Option("--out", help="Artifact root.")] = Path("skills/filled"),
+    library: Annotated[
+        list[Path] | None,
+        typer.Option("--library", help="Skill and contract sources (default: as msf compile)."),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
+) -> None:
+    """Fill one skill-object pair into a versioned FilledSkill artifact.
+
+    The contract agent fills the contract's blanks, then the skill agent the
+    template's; the result is validated and written to
+    OUT/SKILL/OBJECT--DIGEST.yaml. Filling again with the same inputs is a cache
+    hit: no agent call, the file unchanged.
+    """
+    from maniskill.dsl.library_compiler import default_sources
+    from maniskill.dsl.loader import load_library
+    from maniskill.fill.fill_request import Kappa
+    from maniskill.fill.filler import fill, request_for_step
+    from maniskill.fill.offline_agent import OfflineAgent
+
+    with reported_errors():
+        skills = load_library(list(library) if library else default_sources()).library
+        request = request_for_step(
+            skills,
+            skill,
+            obj,
+            meta=meta,
+            index=index,
+            target=target,
+            mode=mode,
+            hints=tuple(hint or ()),
+            kappa=Kappa.parse(kappa) if kappa else None,
+            ablation=ablation.value,
+        )
+        result = fill(request, skills, OfflineAgent(), out)
+    if as_json:
+        typer.echo(json.dumps(result.as_dict(), indent=2))
+        return
+    tokens = result.tokens["contract"] + result.tokens["skill"]
+    typer.echo(f"{result.path} (cache {result.cache}, {tokens} tokens)")
+
+
+def diff_command(
+    before: Annotated[Path, typer.Argument(metavar="A.yaml", help="The first artifact.")],
+    after: Annotated[Path, typer.Argument(metavar="B.yaml", help="The second artifact.")],
+) -> None:
+    """Show what differs between two artifacts, field path by field path.
+
+    For example `spec.contract.normal.constraint: upright → horizontal`.
+    """
+    import yaml
+
+    from maniskill.artifacts.artifact_diff import diff_documents
+    from maniskill.artifacts.yaml_io import load_yaml
+    from maniskill.exceptions import ArtifactError
+
+    documents = []
+    with reported_errors():
+        for path in (before, after):
+            try:
+                documents.append(load_yaml(path.read_text(encoding="utf-8")))
+            except OSError as error:
+                raise ArtifactError(f"{path}: cannot read: {error.strerror or error}") from None
+            except yaml.YAMLError as error:
+                raise ArtifactError(f"{path}: not YAML: {error}") from None
+    changes = diff_documents(*documents)
+    if not changes:
+        typer.echo("no differences")
+    for change in changes:
+        typer.echo(str(change))

@@ -1,0 +1,31 @@
+# How the offline skill agent chooses offset and tolerance classes for the
+# stages an expert left open. Stages are told apart by their primitive and by
+# their place among the stages with the same primitive (first, ..., last), so
+# these rules hold for any skill.
+offsets:
+  # Several stand-offs: far first, then closer; a single one is medium.
+  approach_along: {first: far, last: close, only: medium}
+  move_above_target: {first: far, last: close, only: medium}
+  lift: {only: medium}
+  retract: {only: medium}
+# The object's size shifts classes: small objects need less room, large more.
+size_shift:
+  small: {medium: close, far: medium}
+  large: {close: medium, medium: far}
+# Seeing the contract: a side grasp (horizontal normals) comes in low beside
+# the object, where a long stand-off would sweep through its neighbours.
+contract_shift:
+  horizontal: {approach_along: {far: medium}}
+# Tolerance follows how far from contact the stage ends.
+tolerance_by_offset: {far: loose, medium: moderate, close: moderate}
+# Stages with no offset (rotations, holds) that were left open.
+tolerance_without_offset: moderate
+# Blank primitive parameters, by kind and object size.
+params:
+  length: {small: 0.004, medium: 0.008, large: 0.012}   # press depth [m]
+  angle: {small: 90, medium: 110, large: 120}           # [deg]
+  # Symbolic parameters an expert left open take these.
+  anchor: current
+  direction: approach
+  axis: tool_approach
+  pivot: tool_center

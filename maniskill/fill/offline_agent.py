@@ -1,0 +1,187 @@
+"""The offline agent (the default): deterministic, no network, knowledge in data files.
+
+It plays both of the paper's agents. The contract agent describes each blank
+keypoint from the object's family (or the part the call names) and picks the
+normal class, unless a context rule says what later steps of the meta skill
+need. The skill agent picks each blank stage's offset and tolerance class from
+the stage's primitive and place, the object's size and the filled contract.
+See `maniskill/fill/knowledge/` for every rule it follows.
+"""
+
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any
+
+from maniskill.artifacts.hashing import content_hash
+from maniskill.artifacts.skill_library_document import normal_data
+from maniskill.dsl.primitive_catalog import PRIMITIVES, QUANTITY_BOUNDS
+from maniskill.fill.agent import AgentAnswer
+from maniskill.fill.fill_request import FillRequest
+from maniskill.fill.offline_knowledge import Knowledge, ObjectFacts, load_knowledge
+from maniskill.library import AtomicSkillDef, Blank, SkillLibrary, StageDef
+
+
+@dataclass
+class OfflineAgent:
+    """Deterministic contract and skill agents over `maniskill/fill/knowledge/`."""
+
+    knowledge: Knowledge = field(default_factory=load_knowledge)
+    name: str = "offline"
+    model: str | None = None
+
+    def prompt_digest(self, skill: AtomicSkillDef, request: FillRequest) -> str:
+        """A hash of the knowledge and of everything about the request it reads."""
+        return content_hash(
+            {
+                "knowledge": self.knowledge.digest,
+                "skill": skill.name,
+                "slots": list(skill.slots()),
+                "request": {
+                    **request.identity(),
+                    "downstream": list(request.downstream),
+                    "kappa": request.kappa.as_dict() if request.kappa else None,
+                },
+            }
+        )
+
+    def _facts(self, request: FillRequest) -> ObjectFacts:
+        return self.knowledge.object_facts(request.object, request.kappa)
+
+    def fill_contract(self, skill: AtomicSkillDef, request: FillRequest) -> AgentAnswer:
+        """Keypoint descriptions and the normal class for the blanks of `skill`'s contract."""
+        facts = self._facts(request)
+        target = self.knowledge.object_facts(request.target, None) if request.target else None
+        rule = self.knowledge.matching_rule(skill.name, request)
+        parts = self.knowledge.part_hints(request.hints)
+        defaults = rule.defaults if rule else {}
+        words = {
+            "object": request.object,
+            "target": request.target or "target",
+            "part": f"{request.object}'s {parts[0]}" if parts else request.object,
+            "part_name": parts[0] if parts else defaults.get("part_name", "part"),
+        }
+        notes = [f"object {request.object!r}: family {facts.family.name} ({facts.source})"]
+        if rule is not None:
+            notes.append(f"rule {rule.id}: {rule.why}")
+        keypoints: dict[str, Any] = {}
+        for kp in skill.contract.keypoints:
+            if not isinstance(kp.description, Blank):
+                description = kp.description
+            else:
+                family = (
+                    facts.family
+                    if kp.role == "held"
+                    else (target.family if target else self.knowledge.default)
+                )
+                template = (
+                    (rule.contract.get(kp.label) if rule else None)
+                    or (
+                        self.knowledge.part_grasp.get(kp.label)
+                        if parts and kp.role == "held"
+                        else None
+                    )
+                    or family.descriptions.get(kp.label)
+                    or self.knowledge.generic_keypoint
+                )
+                description = template.format(label=kp.label.replace("_", " "), **words)
+            keypoints[kp.label] = {"role": kp.role, "description": description}
+        normal = skill.contract.normal
+        if isinstance(normal.constraint, Blank):
+            constraint = (rule.contract.get("normal") if rule else None) or next(
+                (
+                    facts.family.normals[self.knowledge.normal_of_keypoint[k.label]]
+                    for k in skill.contract.keypoints
+                    if k.label in self.knowledge.normal_of_keypoint
+                ),
+                "none",
+            )
+            filled_normal: dict[str, Any] = {"constraint": constraint}
+            if constraint != "none":
+                filled_normal["tolerance_deg"] = normal.tolerance_deg
+        else:
+            filled_normal = normal_data(normal)
+        return AgentAnswer(
+            {"keypoints": keypoints, "normal": filled_normal},
+            tokens=0,
+            notes=tuple(notes),
+            facts={"kappa_source": facts.source, "family": facts.family.name},
+        )
+
+    def fill_skill(
+        self,
+        skill: AtomicSkillDef,
+        contract: dict[str, Any],
+        request: FillRequest,
+        library: SkillLibrary,
+    ) -> AgentAnswer:
+        """Offset and tolerance classes (and blank parameters) for `skill`'s stages."""
+        choice = self.knowledge.classes
+        size = self._facts(request).size
+        normal = str(contract.get("normal", {}).get("constraint", "none"))
+        groups = Counter((s.primitive, s.mode) for s in skill.stages)
+        seen: Counter[tuple[str, str | None]] = Counter()
+        stages: dict[str, Any] = {}
+        for stage in skill.stages:
+            key = (stage.primitive, stage.mode)
+            seen[key] += 1
+            place = (
+                "only"
+                if groups[key] == 1
+                else "first"
+                if seen[key] == 1
+                else "last"
+                if seen[key] == groups[key]
+                else "first"
+            )
+            offset = self._offset(stage, place, size, normal, choice)
+            tolerance: str
+            if isinstance(stage.tolerance, Blank):
+                tolerance = (
+                    choice["tolerance_by_offset"][offset]
+                    if offset is not None
+                    else choice["tolerance_without_offset"]
+                )
+            else:
+                tolerance = stage.tolerance
+            filled: dict[str, Any] = {"offset": offset, "tolerance": tolerance}
+            params = self._params(stage, size, choice)
+            if params:
+                filled["params"] = params
+            stages[stage.name] = filled
+        notes = (f"size {size}; contract normal {normal}",)
+        return AgentAnswer({"stages": stages}, tokens=0, notes=notes)
+
+    @staticmethod
+    def _offset(
+        stage: StageDef, place: str, size: str, normal: str, choice: dict[str, Any]
+    ) -> str | None:
+        if stage.offset_class is None:
+            return None
+        if not isinstance(stage.offset_class, Blank):
+            return stage.offset_class
+        by_place = choice["offsets"].get(stage.primitive, {})
+        offset = str(by_place.get(place) or by_place.get("only") or "medium")
+        offset = (
+            choice.get("contract_shift", {})
+            .get(normal, {})
+            .get(stage.primitive, {})
+            .get(offset, offset)
+        )
+        return str(choice.get("size_shift", {}).get(size, {}).get(offset, offset))
+
+    @staticmethod
+    def _params(stage: StageDef, size: str, choice: dict[str, Any]) -> dict[str, Any]:
+        params: dict[str, Any] = {}
+        for name, value in stage.args:
+            if not isinstance(value, Blank):
+                continue
+            kind = PRIMITIVES[stage.primitive].param(name)
+            assert kind is not None, (stage.name, name)
+            chosen = choice["params"][kind.value]
+            if kind in QUANTITY_BOUNDS:
+                _, _, unit = QUANTITY_BOUNDS[kind]
+                amount = chosen[size] if isinstance(chosen, dict) else chosen
+                params[name] = {"value": float(amount), "unit": unit}
+            else:
+                params[name] = str(chosen)
+        return params

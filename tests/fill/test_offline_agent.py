@@ -1,0 +1,186 @@
+"""The offline agent: knowledge from data files, joint vs independent generation."""
+
+from pathlib import Path
+
+import pytest
+
+from maniskill.dsl.loader import load_library
+from maniskill.exceptions import FillError
+from maniskill.fill.fill_request import FillRequest, Kappa
+from maniskill.fill.filler import request_for_step
+from maniskill.fill.offline_agent import OfflineAgent
+from maniskill.fill.offline_knowledge import load_knowledge
+from maniskill.library import SkillLibrary
+from maniskill.resources import data_dir
+
+
+@pytest.fixture(scope="module")
+def library() -> SkillLibrary:
+    return load_library([data_dir("skills"), data_dir("contracts")]).library
+
+
+@pytest.fixture(scope="module")
+def agent() -> OfflineAgent:
+    return OfflineAgent()
+
+
+def contract_for(library: SkillLibrary, agent: OfflineAgent, request: FillRequest) -> dict:
+    return agent.fill_contract(library.atomic[request.skill], request.seen_by_agents()).data
+
+
+def test_grasp_inside_pour_is_a_side_grasp_on_the_body(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    joint = contract_for(
+        library, agent, request_for_step(library, "Grasp", "black cup", meta="Pour")
+    )
+    alone = contract_for(
+        library, agent, request_for_step(library, "Grasp", "black cup", meta="Pour", ablation="a2")
+    )
+    assert joint["normal"] == {"constraint": "horizontal", "tolerance_deg": 20.0}
+    assert joint["keypoints"]["grasp_left"]["description"] == (
+        "the centre of the black cup's body wall on the left, at mid-height, below the rim"
+    )
+    assert alone["normal"] == {"constraint": "upright", "tolerance_deg": 20.0}
+    assert alone["keypoints"]["grasp_left"]["description"] == (
+        "the point of the black cup's rim farthest to the left, seen from the robot"
+    )
+
+
+def test_grasp_inside_unscrew_is_top_down_on_the_cap(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    request = request_for_step(library, "Grasp", "bottle", meta="Unscrew", hints=("cap",))
+    joint = contract_for(library, agent, request)
+    alone = contract_for(
+        library,
+        agent,
+        request_for_step(library, "Grasp", "bottle", meta="Unscrew", hints=("cap",), ablation="a2"),
+    )
+    assert joint["normal"]["constraint"] == "upright"
+    assert joint["keypoints"]["grasp_right"]["description"] == (
+        "the point on the right edge of the bottle's cap's top, opposite grasp_left"
+    )
+    assert alone["normal"]["constraint"] == "horizontal"
+    assert alone["keypoints"]["grasp_left"]["description"] == (
+        "a point on the left side of the bottle's cap, seen from the robot"
+    )
+
+
+def test_a2_hides_only_the_meta_skill_context() -> None:
+    request = FillRequest(
+        "Grasp",
+        "cup",
+        meta="Pour",
+        index=0,
+        downstream=("MoveTo(held, above target)",),
+        hints=("handle",),
+        ablation="a2",
+    )
+    seen = request.seen_by_agents()
+    assert (seen.meta, seen.index, seen.downstream, seen.hints) == (None, None, (), ("handle",))
+    assert request.seen_by_agents().identity() != FillRequest("Grasp", "cup").identity()
+
+
+def test_rotate_pivot_and_axis_depend_on_the_mode(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    tilt = contract_for(
+        library, agent, request_for_step(library, "Rotate", "cup", meta="Pour", target="box")
+    )
+    assert tilt == {
+        "keypoints": {
+            "pivot": {"role": "held", "description": "the point of the cup's rim nearest the box"}
+        },
+        "normal": {"constraint": "none"},
+    }
+    turn = contract_for(
+        library, agent, request_for_step(library, "Rotate", "jar", meta="Unscrew", hints=("lid",))
+    )
+    assert turn["keypoints"]["pivot"]["description"] == "the centre of the jar's lid's top"
+    assert turn["normal"] == {"constraint": "upright", "tolerance_deg": 20.0}
+
+
+def test_fold_pins_the_cloth_and_grasps_its_edge(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    press = contract_for(library, agent, request_for_step(library, "Press", "towel", meta="Fold"))
+    grasp = contract_for(library, agent, request_for_step(library, "Grasp", "towel", meta="Fold"))
+    moveto = contract_for(
+        library, agent, request_for_step(library, "MoveTo", "towel", meta="Fold", target="towel")
+    )
+    assert press["keypoints"]["press_point"]["description"] == (
+        "the centre of the towel, on the half that stays flat"
+    )
+    assert grasp["keypoints"]["grasp_right"]["description"] == (
+        "the point under grasp_left, pinching the edge from below"
+    )
+    assert moveto["keypoints"]["target_point"]["description"] == (
+        "the centre line of the towel, where its edge folds to"
+    )
+
+
+def test_part_hints_move_the_grasp_to_the_part(library: SkillLibrary, agent: OfflineAgent) -> None:
+    contract = contract_for(
+        library, agent, request_for_step(library, "Grasp", "penguin", meta="Pick", hints=("head",))
+    )
+    assert contract["keypoints"]["grasp_left"]["description"] == (
+        "a point on the left side of the penguin's head, seen from the robot"
+    )
+
+
+@pytest.mark.parametrize(
+    ("name", "kappa", "family", "source"),
+    [
+        ("black cup", None, "cup", "name"),
+        ("water bottle", None, "bottle", "name"),
+        ("allen key", None, "elongated", "name"),
+        ("thingamajig", None, "default", "default"),
+        ("thingamajig", Kappa(shape="cone"), "cone", "given"),
+        ("black cup", Kappa(size="large"), "cup", "given"),
+    ],
+)
+def test_object_facts_come_from_kappa_then_name_then_default(
+    name: str, kappa: Kappa | None, family: str, source: str
+) -> None:
+    facts = load_knowledge().object_facts(name, kappa)
+    assert (facts.family.name, facts.source) == (family, source)
+
+
+def test_skill_agent_scales_classes_with_size_and_contract(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    grasp = library.atomic["Grasp"]
+
+    def stages(obj: str, normal: str, kappa: Kappa | None = None) -> dict:
+        contract = {"keypoints": {}, "normal": {"constraint": normal, "tolerance_deg": 20.0}}
+        request = FillRequest("Grasp", obj, kappa=kappa)
+        return agent.fill_skill(grasp, contract, request, library).data["stages"]
+
+    medium = stages("black cup", "upright")
+    assert {k: (v["offset"], v["tolerance"]) for k, v in medium.items()} == {
+        "pre_grasp2": ("far", "loose"),
+        "pre_grasp1": ("close", "moderate"),
+        "grasp": (None, "precise"),
+        "post_grasp": ("medium", "moderate"),
+        "retract": ("medium", "moderate"),
+    }
+    assert stages("black cup", "horizontal")["pre_grasp2"]["offset"] == "medium"
+    small = stages("pen", "upright")
+    assert (small["pre_grasp2"]["offset"], small["post_grasp"]["offset"]) == ("medium", "close")
+    large = stages("black cup", "upright", Kappa(size="large"))
+    assert large["pre_grasp1"]["offset"] == "medium"
+
+
+def test_blank_press_depth_is_chosen_by_size(library: SkillLibrary, agent: OfflineAgent) -> None:
+    press = library.atomic["Press"]
+    contract = {"keypoints": {}, "normal": {"constraint": "upright", "tolerance_deg": 15.0}}
+    filled = agent.fill_skill(press, contract, FillRequest("Press", "button"), library).data
+    assert filled["stages"]["press"]["params"] == {"depth": {"value": 0.004, "unit": "m"}}
+
+
+def test_broken_knowledge_is_a_clear_error(tmp_path: Path) -> None:
+    (tmp_path / "shape_families.yaml").write_text("families: {}\n")
+    with pytest.raises(FillError) as caught:
+        load_knowledge(tmp_path)
+    assert str(caught.value).startswith(f"offline agent knowledge in {tmp_path} is broken:")
