@@ -71,12 +71,12 @@
                             <geom name="left_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
                             <site name="left_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
                             <body name="left_gripper_finger_link1" pos="0.03689 0.013453 0.00012059" gravcomp="1">
-                              <joint name="left_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
+                              <joint name="left_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.1" damping="80"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="left_gripper_finger_link1_pad" class="pad" type="box" pos="0.03 -0.009453 -0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
                             <body name="left_gripper_finger_link2" pos="0.03689 -0.013453 -0.00012059" gravcomp="1">
-                              <joint name="left_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
+                              <joint name="left_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.1" damping="80"/>
                               <inertial pos="0.03 0.009453 0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="left_gripper_finger_link2_pad" class="pad" type="box" pos="0.03 0.009453 0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
@@ -124,12 +124,12 @@
                             <geom name="right_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
                             <site name="right_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
                             <body name="right_gripper_finger_link1" pos="0.03689 0.013453 0.00012059" gravcomp="1">
-                              <joint name="right_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
+                              <joint name="right_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.1" damping="80"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="right_gripper_finger_link1_pad" class="pad" type="box" pos="0.03 -0.009453 -0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
                             <body name="right_gripper_finger_link2" pos="0.03689 -0.013453 -0.00012059" gravcomp="1">
-                              <joint name="right_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.02" damping="1"/>
+                              <joint name="right_gripper_finger_joint2" type="slide" axis="0 1 0" range="-0.05 0" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.1" damping="80"/>
                               <inertial pos="0.03 0.009453 0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
                               <geom name="right_gripper_finger_link2_pad" class="pad" type="box" pos="0.03 0.009453 0.00012059" size="0.02 0.004 0.01" rgba="0.05 0.05 0.05 1"/>
                             </body>
@@ -170,8 +170,8 @@
     <velocity name="left_arm_joint5_vel" joint="left_arm_joint5" kv="3" ctrlrange="-32.9867 32.9867"/>
     <position name="left_arm_joint6_pos" joint="left_arm_joint6" kp="30" ctrlrange="-2.8623467075 2.8623467075"/>
     <velocity name="left_arm_joint6_vel" joint="left_arm_joint6" kv="2.5" ctrlrange="-32.9867 32.9867"/>
-    <position name="left_gripper_finger_joint1_pos" joint="left_gripper_finger_joint1" kp="2000" kv="200" ctrlrange="0 0.05" forcerange="-20 20"/>
-    <position name="left_gripper_finger_joint2_pos" joint="left_gripper_finger_joint2" kp="2000" kv="200" ctrlrange="-0.05 0" forcerange="-20 20"/>
+    <position name="left_gripper_finger_joint1_pos" joint="left_gripper_finger_joint1" kp="3000" kv="20" ctrlrange="0 0.05" forcerange="-20 20"/>
+    <position name="left_gripper_finger_joint2_pos" joint="left_gripper_finger_joint2" kp="3000" kv="20" ctrlrange="-0.05 0" forcerange="-20 20"/>
     <position name="right_arm_joint1_pos" joint="right_arm_joint1" kp="200" ctrlrange="-2.8623467075 2.8623467075"/>
     <velocity name="right_arm_joint1_vel" joint="right_arm_joint1" kv="15" ctrlrange="-10.472 10.472"/>
     <position name="right_arm_joint2_pos" joint="right_arm_joint2" kp="350" ctrlrange="0.0174532925 3.1241467075"/>
@@ -184,8 +184,8 @@
     <velocity name="right_arm_joint5_vel" joint="right_arm_joint5" kv="3" ctrlrange="-32.9867 32.9867"/>
     <position name="right_arm_joint6_pos" joint="right_arm_joint6" kp="30" ctrlrange="-2.8623467075 2.8623467075"/>
     <velocity name="right_arm_joint6_vel" joint="right_arm_joint6" kv="2.5" ctrlrange="-32.9867 32.9867"/>
-    <position name="right_gripper_finger_joint1_pos" joint="right_gripper_finger_joint1" kp="2000" kv="200" ctrlrange="0 0.05" forcerange="-20 20"/>
-    <position name="right_gripper_finger_joint2_pos" joint="right_gripper_finger_joint2" kp="2000" kv="200" ctrlrange="-0.05 0" forcerange="-20 20"/>
+    <position name="right_gripper_finger_joint1_pos" joint="right_gripper_finger_joint1" kp="3000" kv="20" ctrlrange="0 0.05" forcerange="-20 20"/>
+    <position name="right_gripper_finger_joint2_pos" joint="right_gripper_finger_joint2" kp="3000" kv="20" ctrlrange="-0.05 0" forcerange="-20 20"/>
   </actuator>
   <equality>
     <joint name="left_gripper_coupling" joint1="left_gripper_finger_joint1" joint2="left_gripper_finger_joint2" polycoef="0 -1 0 0 0"/>

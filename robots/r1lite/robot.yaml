@@ -178,12 +178,13 @@ geometry:
 # position servo (`kp`) and a velocity servo (`kv`) fed the trajectory's velocity, so its torque is
 #   kp·(q_ref − q) + kv·(q̇_ref − q̇) + gravity compensation,  clamped to the facts' effort;
 # `armature` is the motor's reflected rotor inertia, `damping` the joint's viscous friction.
-# Arm entries apply to both sides. Gains were chosen for a natural frequency of about 30 rad/s
-# (torso 15 rad/s) and a damping ratio of about 1.2 at the home pose's joint inertias plus
-# armature. Each finger has a position servo whose force is capped at `fingers.force`: the
-# gripper squeezes with at most that force (the motor's limit is 100 N); `fingers.kv` caps the
-# closing speed near the motor's 0.25 m/s. Physics steps at `timestep`; setpoints go out `rate`
-# times a second (a whole number of steps).
+# Arm entries apply to both sides. Arm gains give a natural frequency of about 30 rad/s and a
+# damping ratio of about 1.2 at the home pose's joint inertias plus armature; the torso's about
+# 15-20 rad/s (torso_joint1 is torque-bound: 100 N·m on about 12.6 kg·m²). Each finger has a
+# position servo whose force is capped at `fingers.force`: the gripper squeezes with at most that
+# force (the motor's limit is 100 N); the fingers' damping caps the closing speed at
+# force / damping = 0.25 m/s, the motor's speed. Physics steps at `timestep`; setpoints go out
+# `rate` times a second (a whole number of steps); the servos act at every physics step.
 # Units: kp [N·m/rad, N/m], kv [N·m·s/rad, N·s/m], armature [kg·m², kg], damping as kv,
 # force [N], timestep [s], rate [Hz].
 control:
@@ -199,4 +200,4 @@ control:
     arm_joint4: {kp: 60.0, kv: 4.5, armature: 0.03, damping: 0.3}
     arm_joint5: {kp: 40.0, kv: 3.0, armature: 0.03, damping: 0.3}
     arm_joint6: {kp: 30.0, kv: 2.5, armature: 0.03, damping: 0.3}
-  fingers: {kp: 2000.0, kv: 200.0, armature: 0.02, damping: 1.0, force: 20.0}
+  fingers: {kp: 3000.0, kv: 20.0, armature: 0.1, damping: 80.0, force: 20.0}
