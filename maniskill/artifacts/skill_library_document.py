@@ -82,7 +82,8 @@ def _call(call: CallDef) -> dict[str, Any]:
     return {"skill": call.skill, "roles": dict(call.bindings), "mode": call.mode}
 
 
-def _atomic(skill: AtomicSkillDef) -> dict[str, Any]:
+def atomic_skill_data(skill: AtomicSkillDef) -> dict[str, Any]:
+    """One atomic skill's schema and contract schema as plain data."""
     return {
         "roles": _roles(skill.roles),
         "contact": skill.contact,
@@ -128,7 +129,7 @@ def library_spec(library: SkillLibrary) -> dict[str, Any]:
             }
             for name, c in sorted(library.tolerance_classes.items())
         },
-        "atomic_skills": {name: _atomic(s) for name, s in sorted(library.atomic.items())},
+        "atomic_skills": {name: atomic_skill_data(s) for name, s in sorted(library.atomic.items())},
         "meta_skills": {name: _meta(m) for name, m in sorted(library.meta.items())},
     }
 

@@ -3,17 +3,21 @@
 import json
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from maniskill.cli.reporting import reported_errors
+
+if TYPE_CHECKING:
+    from maniskill.fill.agent import Agent
 
 
 class AgentChoice(StrEnum):
     """The agents `msf fill` can use."""
 
     offline = "offline"
+    anthropic = "anthropic"
 
 
 class FillAblation(StrEnum):
@@ -21,6 +25,17 @@ class FillAblation(StrEnum):
 
     none = "none"
     a2 = "a2"
+
+
+def make_agent(name: str, model: str | None) -> "Agent":
+    """The agent called `name` (imports the Anthropic SDK only when asked for)."""
+    if name == "anthropic":
+        from maniskill.fill.anthropic_agent import AnthropicAgent
+
+        return AnthropicAgent(model=model) if model else AnthropicAgent()
+    from maniskill.fill.offline_agent import OfflineAgent
+
+    return OfflineAgent()
 
 
 def fill_command(
@@ -48,7 +63,18 @@ def fill_command(
         str | None,
         typer.Option("--kappa", help="The object's category: rigidity=..,size=..,shape=.."),
     ] = None,
-    agent: Annotated[AgentChoice, typer.Option("--agent", help="Who fills.")] = AgentChoice.offline,
+    agent: Annotated[
+        AgentChoice,
+        typer.Option(
+            "--agent", help="Who fills: the offline agent, or Claude (needs ANTHROPIC_API_KEY)."
+        ),
+    ] = AgentChoice.offline,
+    model: Annotated[
+        str | None,
+        typer.Option(
+            "--model", help="The Claude model (default: MSF_ANTHROPIC_MODEL or claude-sonnet-5)."
+        ),
+    ] = None,
     ablation: Annotated[
         FillAblation,
         typer.Option("--ablation", help="a2: fill without the meta-skill context."),
@@ -71,7 +97,6 @@ def fill_command(
     from maniskill.dsl.loader import load_library
     from maniskill.fill.fill_request import Kappa
     from maniskill.fill.filler import fill, request_for_step
-    from maniskill.fill.offline_agent import OfflineAgent
 
     with reported_errors():
         skills = load_library(list(library) if library else default_sources()).library
@@ -87,7 +112,7 @@ def fill_command(
             kappa=Kappa.parse(kappa) if kappa else None,
             ablation=ablation.value,
         )
-        result = fill(request, skills, OfflineAgent(), out)
+        result = fill(request, skills, make_agent(agent.value, model), out)
     if as_json:
         typer.echo(json.dumps(result.as_dict(), indent=2))
         return

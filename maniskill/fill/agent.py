@@ -28,8 +28,15 @@ class AgentAnswer:
 class Agent(Protocol):
     """A pair of agents (contract, skill) behind one name and model."""
 
-    name: str
-    model: str | None
+    @property
+    def name(self) -> str:
+        """The agent's name in provenance (`offline`, `anthropic`)."""
+        ...
+
+    @property
+    def model(self) -> str | None:
+        """The model behind it, if any."""
+        ...
 
     def fill_contract(self, skill: AtomicSkillDef, request: FillRequest) -> AgentAnswer:
         """The filled contract of `skill` for the request's object and context."""
