@@ -152,8 +152,8 @@
     </body>
   </worldbody>
   <actuator>
-    <position name="torso_joint1_pos" joint="torso_joint1" kp="3000" ctrlrange="-1.5533467075 0.4188797075"/>
-    <velocity name="torso_joint1_vel" joint="torso_joint1" kv="450" ctrlrange="-2.5 2.5"/>
+    <position name="torso_joint1_pos" joint="torso_joint1" kp="2600" ctrlrange="-1.5533467075 0.4188797075"/>
+    <velocity name="torso_joint1_vel" joint="torso_joint1" kv="360" ctrlrange="-2.5 2.5"/>
     <position name="torso_joint2_pos" joint="torso_joint2" kp="2200" ctrlrange="-2.6878087075 2.6878087075"/>
     <velocity name="torso_joint2_vel" joint="torso_joint2" kv="250" ctrlrange="-2.5 2.5"/>
     <position name="torso_joint3_pos" joint="torso_joint3" kp="1000" ctrlrange="-1.5533467075 1.5533467075"/>

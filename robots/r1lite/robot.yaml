@@ -179,19 +179,19 @@ geometry:
 #   kp·(q_ref − q) + kv·(q̇_ref − q̇) + gravity compensation,  clamped to the facts' effort;
 # `armature` is the motor's reflected rotor inertia, `damping` the joint's viscous friction.
 # Arm entries apply to both sides. Arm gains give a natural frequency of about 30 rad/s and a
-# damping ratio of about 1.2 at the home pose's joint inertias plus armature; the torso's about
-# 15-20 rad/s (torso_joint1 is torque-bound: 100 N·m on about 12.6 kg·m²). Each finger has a
-# position servo whose force is capped at `fingers.force`: the gripper squeezes with at most that
-# force (the motor's limit is 100 N); the fingers' damping caps the closing speed at
-# force / damping = 0.25 m/s, the motor's speed. Physics steps at `timestep`; setpoints go out
-# `rate` times a second (a whole number of steps); the servos act at every physics step.
+# damping ratio of about 1.2 at the home pose's joint inertias plus armature; the torso's are
+# about 15-20 rad/s (torso_joint1, 100 N·m on about 12.6 kg·m², is tuned to its torque limit).
+# Each finger has a position servo whose force is capped at `fingers.force`: the gripper squeezes
+# with at most that force (the motor's limit is 100 N); the fingers' damping caps the closing
+# speed at force / damping = 0.25 m/s, the motor's speed. Physics steps at `timestep`; setpoints
+# go out `rate` times a second (a whole number of steps); the servos act at every physics step.
 # Units: kp [N·m/rad, N/m], kv [N·m·s/rad, N·s/m], armature [kg·m², kg], damping as kv,
 # force [N], timestep [s], rate [Hz].
 control:
   timestep: 0.002
   rate: 250.0
   joints:
-    torso_joint1: {kp: 3000.0, kv: 450.0, armature: 1.0, damping: 5.0}
+    torso_joint1: {kp: 2600.0, kv: 360.0, armature: 1.0, damping: 5.0}
     torso_joint2: {kp: 2200.0, kv: 250.0, armature: 1.0, damping: 5.0}
     torso_joint3: {kp: 1000.0, kv: 110.0, armature: 1.0, damping: 5.0}
     arm_joint1: {kp: 200.0, kv: 15.0, armature: 0.1, damping: 1.0}

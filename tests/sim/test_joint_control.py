@@ -54,7 +54,8 @@ def _step_response(spec: RobotSpec, model: RobotModel, joint: str) -> StepRespon
     return StepResponse(settling, max(0.0, float(error.max())), float(error[-1]))
 
 
-@pytest.mark.parametrize("joint", ["left_arm_joint1", "left_arm_joint2", "left_arm_joint3",
+@pytest.mark.parametrize("joint", ["torso_joint1", "torso_joint2", "torso_joint3",
+                                   "left_arm_joint1", "left_arm_joint2", "left_arm_joint3",
                                    "left_arm_joint4", "left_arm_joint6", "right_arm_joint2",
                                    "right_arm_joint5"])
 def test_a_step_settles_fast_without_overshoot(spec: RobotSpec, robot_model: RobotModel,
