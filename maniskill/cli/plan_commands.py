@@ -2,11 +2,16 @@
 
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from maniskill.cli.reporting import reported_errors
+
+if TYPE_CHECKING:
+    from maniskill.fill.filler import FillResult
+    from maniskill.library import SkillLibrary
+    from maniskill.plan.program import Program
 
 
 def _args(held: str | None, target: str | None) -> str:
@@ -28,6 +33,19 @@ def plan_command(
         list[Path] | None,
         typer.Option("--library", help="Skill and contract sources (default: as msf compile)."),
     ] = None,
+    fill_steps: Annotated[
+        bool,
+        typer.Option(
+            "--fill", help="Also fill every atomic step into skills/filled/ (see msf fill)."
+        ),
+    ] = False,
+    agent: Annotated[
+        str, typer.Option("--agent", help="With --fill: offline or anthropic.")
+    ] = "offline",
+    ablation: Annotated[str, typer.Option("--ablation", help="With --fill: none or a2.")] = "none",
+    out: Annotated[Path, typer.Option("--out", help="With --fill: artifact root.")] = Path(
+        "skills/filled"
+    ),
 ) -> None:
     """Plan an instruction: its skill-object calls and their atomic steps.
 
@@ -42,8 +60,12 @@ def plan_command(
     with reported_errors():
         skills = load_library(list(library) if library else default_sources()).library
         program = plan_instruction(instruction, skills)
+        filled = _fill(program, skills, agent, ablation, out) if fill_steps else []
     if as_json:
-        typer.echo(json.dumps(program.as_dict(), indent=2))
+        data = program.as_dict()
+        if fill_steps:
+            data["filled"] = [r.as_dict() for r in filled]
+        typer.echo(json.dumps(data, indent=2))
         return
     typer.echo(f"calls ({len(program.calls)}):")
     for i, call in enumerate(program.calls):
@@ -55,3 +77,29 @@ def plan_command(
         mode = f" [{step.mode}]" if step.mode else ""
         head = f"{step.skill}{mode}({_args(step.held, step.target)})"
         typer.echo(f"  {i:>2}  {head:<48} call {step.call}, {origin}")
+    if fill_steps:
+        typer.echo(f"filled ({len(filled)}):")
+        for i, result in enumerate(filled):
+            typer.echo(f"  {i:>2}  {result.path} (cache {result.cache})")
+
+
+def _fill(
+    program: "Program", skills: "SkillLibrary", agent: str, ablation: str, out: Path
+) -> list["FillResult"]:
+    from maniskill.cli.fill_commands import make_agent
+    from maniskill.exceptions import FillError
+    from maniskill.fill.program_filler import fill_program
+
+    if agent not in ("offline", "anthropic"):
+        raise FillError(f"unknown agent {agent!r}; known: offline, anthropic")
+    if ablation not in ("none", "a2"):
+        raise FillError(f"unknown ablation {ablation!r} for filling; known: none, a2")
+    with typer.progressbar(length=len(program.atomic), label="filling", file=None) as bar:
+        return fill_program(
+            program,
+            skills,
+            make_agent(agent, None),
+            out,
+            ablation,
+            progress=lambda *_: bar.update(1),
+        )

@@ -63,21 +63,24 @@ class OfflineAgent:
         notes = [f"object {request.object!r}: family {facts.family.name} ({facts.source})"]
         if rule is not None:
             notes.append(f"rule {rule.id}: {rule.why}")
+        # The request's object fills the skill's first role (held, or target for Press).
+        acts_on = skill.roles[0].name if skill.roles else "held"
         keypoints: dict[str, Any] = {}
         for kp in skill.contract.keypoints:
             if not isinstance(kp.description, Blank):
                 description = kp.description
             else:
+                on_object = kp.role == acts_on
                 family = (
                     facts.family
-                    if kp.role == "held"
+                    if on_object
                     else (target.family if target else self.knowledge.default)
                 )
                 template = (
                     (rule.contract.get(kp.label) if rule else None)
                     or (
                         self.knowledge.part_grasp.get(kp.label)
-                        if parts and kp.role == "held"
+                        if parts and on_object
                         else None
                     )
                     or family.descriptions.get(kp.label)
