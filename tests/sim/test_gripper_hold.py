@@ -53,14 +53,20 @@ def _world(spec: RobotSpec, grasp_tcp: np.ndarray) -> mujoco.MjModel:
     return world.compile()
 
 
-def _grasp_and_lift(spec: RobotSpec, model: RobotModel) -> HoldResult:
+def _grasp_and_lift(spec: RobotSpec, model: RobotModel, force_cap: float | None = None
+                    ) -> HoldResult:
+    """Grasps, lifts and holds the cylinder; `force_cap` [N] overrides the fingers' cap."""
     home = model.configuration()
     tcp = model.tcp_pose(home, SIDE)
     target = tcp.position.copy()
     target[2] = spec.workspace.table_height + TCP_ABOVE_TABLE
     grasp = solve_tcp(model, home, SIDE, target, tcp.rotation)
     lifted = solve_tcp(model, grasp, SIDE, target + np.array([0.0, 0.0, LIFT]), tcp.rotation)
-    robot = MujocoRobot(_world(spec, target))
+    world = _world(spec, target)
+    if force_cap is not None:
+        for finger in spec.gripper(SIDE).fingers:
+            world.actuator_forcerange[world.actuator(f"{finger}_pos").id] = (-force_cap, force_cap)
+    robot = MujocoRobot(world)
     robot.reset("home")
     robot.set_joint_positions(dict(zip(model.joint_names, grasp, strict=True)))
     controller = JointController(robot, spec)
@@ -132,3 +138,10 @@ def test_a_cylinder_is_held_lifted_without_slipping(robot_model: RobotModel) -> 
     assert result.forces == pytest.approx((-cap, cap), rel=0.01)  # squeezing at the cap
     assert result.lift == pytest.approx(LIFT, abs=0.005)
     assert result.slip_total < 0.005
+
+
+def test_a_grip_below_the_friction_limit_lets_it_slip(robot_model: RobotModel) -> None:
+    """The hold is friction: squeezing with less than m·g / (2·μ) = 1.2 N per finger
+    (pad friction 1.2) the cylinder slides out of the fingers."""
+    result = _grasp_and_lift(robot_model.spec, robot_model, force_cap=0.8)
+    assert result.slip_total > 0.05
