@@ -9,7 +9,7 @@ turned into finger positions by robot.yaml's gripper mapping.
 
 from collections.abc import Mapping
 
-from maniskill.robot.errors import RobotFileError, UnknownJointError
+from maniskill.robot.errors import RobotFileError, TrajectoryError, UnknownJointError
 from maniskill.robot.joint_trajectory import JointTrajectory
 from maniskill.robot.robot_spec import RobotSpec
 from maniskill.sim.mujoco_model import MujocoRobot
@@ -46,13 +46,17 @@ class JointController:
         joint `velocities` leaves out) of arm and torso joints; other joints keep theirs.
 
         Raises:
-            UnknownJointError: a name that is not a servoed (arm or torso) joint, or a
-                velocity for a joint without a position.
+            UnknownJointError: a name that is not a servoed (arm or torso) joint.
+            TrajectoryError: a velocity for a joint without a target position.
         """
         feed = {} if velocities is None else dict(velocities)
         for name in (*positions, *feed):
-            if name not in self._position or name not in positions:
+            if name not in self._position:
                 raise UnknownJointError(name, self.servo_joints)
+        for name in feed:
+            if name not in positions:
+                raise TrajectoryError(f"a velocity for '{name}' without a target position",
+                                      tuple(positions))
         ctrl = self.robot.data.ctrl
         for name, value in positions.items():
             ctrl[self._position[name]] = float(value)

@@ -8,7 +8,13 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from maniskill.robot import RobotModel, RobotSpec, UnknownJointError, load_robot_spec
+from maniskill.robot import (
+    RobotModel,
+    RobotSpec,
+    TrajectoryError,
+    UnknownJointError,
+    load_robot_spec,
+)
 from maniskill.sim import ControlLoop, JointController, MujocoRobot
 from tests.sim.motion_helpers import quintic, quintic_duration
 
@@ -134,5 +140,7 @@ def test_only_servoed_joints_take_setpoints(spec: RobotSpec) -> None:
     with pytest.raises(UnknownJointError, match="unknown joint 'left_gripper_finger_joint1'; "
                                                 "known: left_arm_joint1"):
         controller.set_targets({"left_gripper_finger_joint1": 0.01})
-    with pytest.raises(UnknownJointError, match="unknown joint 'torso_joint1'"):
+    with pytest.raises(TrajectoryError) as error:
         controller.set_targets({"left_arm_joint1": 0.0}, {"torso_joint1": 0.1})
+    assert str(error.value) == ("joint trajectory over left_arm_joint1: a velocity for "
+                                "'torso_joint1' without a target position")
