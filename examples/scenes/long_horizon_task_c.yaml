@@ -1,0 +1,13 @@
+# long-horizon suite, Task C (11 steps)
+apiVersion: maniskill/v1
+kind: Scene
+description: "long-horizon suite, Task C (11 steps)"
+tasks:
+  - pick the yellow lego and the blue lego into the black cup, pick the red lego into the red bowl, pour the black cup into the brown box, pick the red bowl and place it into the brown box
+objects:
+  - object: yellow_lego
+  - object: blue_lego
+  - object: red_lego
+  - object: black_cup
+  - object: red_bowl
+  - object: brown_box

@@ -1,0 +1,11 @@
+# instance-transfer suite, group cables/towels: a cable, a rope, a towel and a target box (cloth — slower)
+apiVersion: maniskill/v1
+kind: Scene
+description: "instance-transfer suite, group cables/towels: a cable, a rope, a towel and a target box (cloth: slower)"
+tasks:
+  - pick the black usb cable and place it into the brown box
+objects:
+  - object: black_usb_cable
+  - object: red_rope
+  - object: blue_towel
+  - object: brown_box

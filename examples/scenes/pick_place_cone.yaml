@@ -1,0 +1,11 @@
+# instance-transfer suite, group cone — its 3 instances and a target box
+apiVersion: maniskill/v1
+kind: Scene
+description: "instance-transfer suite, group cone: its 3 instances and a target box"
+tasks:
+  - pick the orange cone and place it into the brown box
+objects:
+  - object: orange_cone
+  - object: blue_cone
+  - object: yellow_cone
+  - object: brown_box

@@ -1,0 +1,11 @@
+# instance-transfer suite, group pen — its 3 instances and a target box
+apiVersion: maniskill/v1
+kind: Scene
+description: "instance-transfer suite, group pen: its 3 instances and a target box"
+tasks:
+  - pick the black pen and place it into the brown box
+objects:
+  - object: black_pen
+  - object: blue_marker
+  - object: yellow_pencil
+  - object: brown_box

@@ -1,0 +1,16 @@
+# The default scene — the paper's planner example ("pick red lego and place into black cup,
+# then pour black cup into brown box") and a few distractors.
+apiVersion: maniskill/v1
+kind: Scene
+description: "the paper's planner example (red lego, black cup, brown box) with distractors"
+tasks:
+  - pick the red lego and place it into the black cup, then pour the black cup into the brown box
+objects:
+  - object: red_lego
+  - object: black_cup
+  - object: brown_box
+    position: [0.45, -0.22]
+    yaw: 0
+  - object: blue_bowl
+  - object: penguin
+  - object: yellow_pencil

@@ -1,0 +1,52 @@
+"""Built worlds: instances map to bodies and geoms, the scene settles, pictures render."""
+
+import struct
+import zlib
+
+import numpy as np
+
+from maniskill.sim.png_image import png_bytes
+from maniskill.sim.scene_builder import build_scene
+from maniskill.sim.scene_render import render_overview
+from maniskill.sim.scene_spec import find_scene, load_scene_spec
+from tests.sim.scene_helpers import body_speeds
+
+TABLE = 0.75
+
+
+def test_the_default_scene_settles_on_the_table() -> None:
+    scene = build_scene(load_scene_spec(find_scene("tabletop")), seed=1)
+    scene.settle(1.0)
+    for instance in scene.instances:
+        assert body_speeds(scene, instance.bodies).max() < 0.02, instance.id
+        z = scene.data.xpos[scene.model.body(instance.id).id][2]
+        assert TABLE - 0.002 < z < TABLE + 0.01, instance.id
+
+
+def test_geoms_map_to_instance_ids() -> None:
+    scene = build_scene(load_scene_spec(find_scene("pick_place_toy")))
+    table = scene.geom_instances()
+    for instance in scene.instances:
+        for name in instance.geoms:
+            assert table[scene.model.geom(name).id] == instance.index
+    assert table[scene.model.geom("table/top").id] == 0
+    penguin = scene.instance("penguin")
+    assert "penguin/head" in penguin.geoms
+
+
+def test_the_overview_picture_shows_the_objects() -> None:
+    scene = build_scene(load_scene_spec(find_scene("tabletop")))
+    image = render_overview(scene, 160, 120)
+    assert image.shape == (120, 160, 3) and image.dtype == np.uint8
+    assert image.std() > 20
+
+
+def test_png_encoding_round_trips() -> None:
+    rgb = (np.arange(4 * 5 * 3) % 256).astype(np.uint8).reshape(4, 5, 3)
+    data = png_bytes(rgb)
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = struct.unpack(">II", data[16:24])
+    assert (width, height) == (5, 4)
+    length = struct.unpack(">I", data[33:37])[0]
+    rows = np.frombuffer(zlib.decompress(data[41:41 + length]), np.uint8).reshape(4, 16)
+    assert np.array_equal(rows[:, 1:].reshape(4, 5, 3), rgb)
