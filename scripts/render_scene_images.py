@@ -1,7 +1,8 @@
 """Renders docs/images/scene_*.png: one picture per object group and of the default scene.
 
-For each group's scene it picks, among seeds 0..99, the layout whose objects lie farthest
-(the target box aside) from the two home grippers (so none is hidden under a wrist), then renders it 480x360.
+For each group's scene it picks, among seeds 0..99, the layout whose objects (the target
+box aside) lie farthest from the two home grippers, so little hides under a wrist, then
+renders it 480x360.
 Run: MUJOCO_GL=egl python scripts/render_scene_images.py
 """
 
