@@ -204,7 +204,22 @@ def test_bench_dsl_json(project: Path) -> None:
 
 
 @pytest.mark.parametrize(
-    "command", [[], ["compile"], ["check"], ["fmt"], ["skills"], ["bench"], ["bench", "dsl"]]
+    "command",
+    [
+        [],
+        ["compile"],
+        ["check"],
+        ["fmt"],
+        ["skills"],
+        ["plan"],
+        ["fill"],
+        ["diff"],
+        ["scene"],
+        ["scene", "list"],
+        ["scene", "show"],
+        ["bench"],
+        ["bench", "dsl"],
+    ],
 )
 def test_every_command_has_help(command: list[str]) -> None:
     result = runner.invoke(app, [*command, "--help"])
