@@ -73,15 +73,18 @@ class Knowledge:
     digest: str
 
     def object_facts(self, name: str, kappa: Kappa | None) -> ObjectFacts:
-        """The family, size and rigidity of `name`: from kappa if given, else
-        from a keyword of the name, else the conservative default."""
+        """The family, size and rigidity of `name`: kappa's size and rigidity when
+        given; the family from a keyword of the name, else kappa's shape, else the
+        conservative default."""
         words = set(name.lower().replace("-", " ").split())
         by_name = next((f for f in self.families if words & set(f.keywords)), None)
         by_shape = None
         if kappa is not None and kappa.shape is not None:
             by_shape = next((f for f in self.families if kappa.shape in f.shapes), None)
         if kappa is not None and (by_shape is not None or kappa.size or kappa.rigidity):
-            family = by_shape or by_name or self.default
+            # A name keyword is more specific than a shape word ("cylindrical" fits
+            # bottles and cups alike), so the name picks the family when it can.
+            family = by_name or by_shape or self.default
             return ObjectFacts(
                 family,
                 kappa.size or family.size,

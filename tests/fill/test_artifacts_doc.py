@@ -25,6 +25,7 @@ def test_the_example_is_exactly_what_msf_fill_writes(tmp_path: Path) -> None:
         OfflineAgent(),
         tmp_path,
     )
+    # After a change to the library or the knowledge files: scripts/update_artifacts_doc.py
     assert result.path.read_text() == example.group(1)
     assert schema_errors(yaml.safe_load(example.group(1)), filled_skill_schema(library)) == []
     assert f"{result.path.name} (cache miss, 0 tokens)" in DOC

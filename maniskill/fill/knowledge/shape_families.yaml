@@ -101,7 +101,7 @@ families:
       pivot: "the centre of the {object}'s top face"
       press_point: "the centre of the {object}'s top face"
   toy:
-    keywords: [toy, penguin, duck, bear, dinosaur, figure, doll, animal, car, ball]
+    keywords: [toy, penguin, duck, bear, elephant, dinosaur, figure, doll, animal, car, ball]
     shapes: [figure, irregular, toy]
     size: medium
     rigidity: rigid
