@@ -34,3 +34,7 @@ class ArtifactError(ManiskillError):
 
 class SceneError(ManiskillError):
     """A scene file, object library entry or layout that cannot be built into a world."""
+
+
+class SuiteError(ManiskillError):
+    """A suite file that cannot be read or names what does not exist."""

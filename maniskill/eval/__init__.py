@@ -1,0 +1,1 @@
+"""The paper's evaluation suites: their tasks, and (later) runs, results and tables."""

@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: blue cone
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, lift)
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: a point on the left of the blue cone's wall a third of the way down from its tip
+      grasp_right:
+        role: held
+        description: the point of the wall opposite grasp_left, at the same height
+    normal:
+      constraint: horizontal
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: medium
+        tolerance: moderate
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: medium
+        tolerance: moderate
+      retract:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:a5bc26dd2d5810e3b358d5e2bcb76d1cf76bf3e92e2bde328ce9e1477523c28f
+  cache_key: sha256:e6b62eb6de9f46628dbcd129efb3b4aafdbe8f9ace1c905574888d34d331914f
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''blue cone'': family cone (name)'
+  - size medium; contract normal horizontal
+  warnings: []

@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: red paper cup
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, lift)
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: the point of the red paper cup's rim farthest to the left, seen from the robot
+      grasp_right:
+        role: held
+        description: the point of the red paper cup's rim opposite grasp_left
+    normal:
+      constraint: upright
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: far
+        tolerance: loose
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: medium
+        tolerance: moderate
+      retract:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:354a588797ec9d9bbab91045843722837bdd13c08d30c30146890514e75c21fe
+  cache_key: sha256:d9e700c21fecb6c6a9271a77d3ea9403a0ca3518bd230375eb86892a690b3c18
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''red paper cup'': family cup (name)'
+  - size medium; contract normal upright
+  warnings: []

@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: white bowl
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, lift)
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: a point on the white bowl's rim on the side nearest the robot, inner face
+      grasp_right:
+        role: held
+        description: the point of the same rim section on the outer face, opposite grasp_left
+    normal:
+      constraint: upright
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: far
+        tolerance: loose
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: medium
+        tolerance: moderate
+      retract:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:89e5a424b515618f03f73e33f9e432b91af9a1cb6ed7e4357721e1962479055e
+  cache_key: sha256:0c0dabb28754cdd1f6495c759cdc299b655fb8e78d01960ae23b261f6ffb78d3
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''white bowl'': family bowl (name)'
+  - size medium; contract normal upright
+  warnings: []

@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: yellow cone
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, lift)
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: a point on the left of the yellow cone's wall a third of the way down from its tip
+      grasp_right:
+        role: held
+        description: the point of the wall opposite grasp_left, at the same height
+    normal:
+      constraint: horizontal
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: medium
+        tolerance: moderate
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: medium
+        tolerance: moderate
+      retract:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:f4be863283fb25b4d1904d81eba0037d08d189083baf58617a023bc43771d3ab
+  cache_key: sha256:ba478ed2ed42af1f532a8d66ce420861d2eb3e546bec0c31df3ab2887eca9fa0
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''yellow cone'': family cone (name)'
+  - size medium; contract normal horizontal
+  warnings: []

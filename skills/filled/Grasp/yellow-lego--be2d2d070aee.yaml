@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: yellow lego
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, lift)
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: the centre of the yellow lego's left side face, seen from the robot
+      grasp_right:
+        role: held
+        description: the centre of the yellow lego's right side face, opposite grasp_left
+    normal:
+      constraint: upright
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: medium
+        tolerance: moderate
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: close
+        tolerance: moderate
+      retract:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:6e08be58003a3403eaee038b3f71c656ba73d2b452178d702f770d974b6c0fe6
+  cache_key: sha256:dfc111eb6a15b24022f4746cb8c21a06a596afdf3fbb935af01674e80eee376d
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''yellow lego'': family block (name)'
+  - size small; contract normal upright
+  warnings: []

@@ -1,0 +1,48 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: MoveTo
+  object: allen key
+  target: null
+  mode: lift
+  kappa: null
+  context:
+    meta: Pick
+    index: 1
+    downstream: []
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints:
+      target_point:
+        role: target
+        description: the centre of the allen key's top
+    normal:
+      constraint: none
+  template:
+    stages:
+      lift_clear:
+        offset: close
+        tolerance: moderate
+      transit:
+        offset: medium
+        tolerance: moderate
+      settle:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:59d70d6cefee6aa1ffb162f0c8c3bff77ce86da8d1b160d6f79fb65f7f3bda7e
+  cache_key: sha256:2a35ce2d2a8be8981bbf53005f33d5fbd85b8e56eb3d1d0c598f10987f7dc346
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''allen key'': family elongated (name)'
+  - size small; contract normal none
+  warnings: []

@@ -1,0 +1,48 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: MoveTo
+  object: black cup
+  target: null
+  mode: lift
+  kappa: null
+  context:
+    meta: Pick
+    index: 1
+    downstream: []
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints:
+      target_point:
+        role: target
+        description: the centre of the black cup's top
+    normal:
+      constraint: none
+  template:
+    stages:
+      lift_clear:
+        offset: medium
+        tolerance: moderate
+      transit:
+        offset: far
+        tolerance: loose
+      settle:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:86f590e9f499390fe543c701ac348a359345a7a82a15a791cfb77296ef59d7d6
+  cache_key: sha256:3947809398d45016db35eff55730c670f858bf490ff9e2519408ea1de796df65
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''black cup'': family cup (name)'
+  - size medium; contract normal none
+  warnings: []

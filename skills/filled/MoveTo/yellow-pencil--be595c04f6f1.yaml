@@ -1,0 +1,49 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: MoveTo
+  object: yellow pencil
+  target: brown box
+  mode: above
+  kappa: null
+  context:
+    meta: Place
+    index: 0
+    downstream:
+    - Release(held)
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints:
+      target_point:
+        role: target
+        description: the centre of the yellow pencil's opening
+    normal:
+      constraint: none
+  template:
+    stages:
+      lift_clear:
+        offset: close
+        tolerance: moderate
+      transit:
+        offset: medium
+        tolerance: moderate
+      settle:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:66d5e1e1597a84dc5dd76a0af47a4a05f26689131ae9d5ca28ead470c21806ea
+  cache_key: sha256:654f84f5fbb94b212ac374b21a0fdeb4c24c9b00b2f582df0de5a407274991de
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''yellow pencil'': family elongated (name)'
+  - size small; contract normal none
+  warnings: []

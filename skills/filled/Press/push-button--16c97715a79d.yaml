@@ -1,0 +1,53 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Press
+  object: push button
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: null
+    index: null
+    downstream: []
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints:
+      press_point:
+        role: target
+        description: the centre of the push button's top face
+    normal:
+      constraint: upright
+      tolerance_deg: 15.0
+  template:
+    stages:
+      pre_press:
+        offset: close
+        tolerance: moderate
+      press:
+        offset: null
+        tolerance: precise
+        params:
+          depth:
+            value: 0.004
+            unit: m
+      release_press:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:ed1e0876280593c7e759efcf1741e16d2445baeec56dc6e8ab1e9cbca37467ba
+  cache_key: sha256:b5affaaf713616a2c7ea2919657d46f41b07834657ccddf9d2566a9c4c5a85e7
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''push button'': family button (name)'
+  - size small; contract normal upright
+  warnings: []

@@ -1,0 +1,42 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Release
+  object: blue cone
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Place
+    index: 1
+    downstream: []
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints: {}
+    normal:
+      constraint: none
+  template:
+    stages:
+      open:
+        offset: null
+        tolerance: moderate
+      withdraw:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:e408dbd5aa17a4a9317931ddea7714e3970484c7f9a9dd4db244115005d261f0
+  cache_key: sha256:22ba0de9489b3e7bd54ce9251ed2119dcf4a35cfa34f1992de182116161ed240
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''blue cone'': family cone (name)'
+  - size medium; contract normal none
+  warnings: []

@@ -1,0 +1,42 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Release
+  object: blue marker
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Place
+    index: 1
+    downstream: []
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints: {}
+    normal:
+      constraint: none
+  template:
+    stages:
+      open:
+        offset: null
+        tolerance: moderate
+      withdraw:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:27c34e628e400466fcda002c5b263f1ccbf90c227b2bfad838af22bc3bb0ba66
+  cache_key: sha256:6df74161f7ec9ac1521005cc95f8d0a24837d4c40f3dafedf434c541521ac096
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''blue marker'': family elongated (name)'
+  - size small; contract normal none
+  warnings: []

@@ -1,0 +1,42 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Release
+  object: blue water bottle
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Place
+    index: 1
+    downstream: []
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints: {}
+    normal:
+      constraint: none
+  template:
+    stages:
+      open:
+        offset: null
+        tolerance: moderate
+      withdraw:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:b7e2dd21bea3f3cc75927e3359610cf75c06f6774ad3789dc5845b25fdbffd50
+  cache_key: sha256:4825ea7214984f5f26229bbf3b0443c1d104761e643e9eafaae04c911d437fa7
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''blue water bottle'': family bottle (name)'
+  - size medium; contract normal none
+  warnings: []

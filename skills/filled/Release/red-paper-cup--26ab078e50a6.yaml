@@ -1,0 +1,42 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Release
+  object: red paper cup
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Place
+    index: 1
+    downstream: []
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints: {}
+    normal:
+      constraint: none
+  template:
+    stages:
+      open:
+        offset: null
+        tolerance: moderate
+      withdraw:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:1d8937ef6f9059d2841564836c5ffc336bca901a2cc8bff7bff55fa5f76d6048
+  cache_key: sha256:ca04e538a29f2decefbf55683a69414cefcea920e2c8e263dc8bed8464245c9f
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''red paper cup'': family cup (name)'
+  - size medium; contract normal none
+  warnings: []

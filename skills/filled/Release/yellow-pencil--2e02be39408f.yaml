@@ -1,0 +1,42 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Release
+  object: yellow pencil
+  target: null
+  mode: null
+  kappa: null
+  context:
+    meta: Place
+    index: 1
+    downstream: []
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints: {}
+    normal:
+      constraint: none
+  template:
+    stages:
+      open:
+        offset: null
+        tolerance: moderate
+      withdraw:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
+  prompt_hash: sha256:b4f552591571941dcfc0301811c309ec9ee4a170325a8cc856c3983e47386400
+  cache_key: sha256:b88830477329aa50568407ac6d1de655436fb5b7ec62f187bbbbae8b6df49329
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''yellow pencil'': family elongated (name)'
+  - size small; contract normal none
+  warnings: []
