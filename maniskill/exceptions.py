@@ -38,3 +38,7 @@ class SceneError(ManiskillError):
 
 class SuiteError(ManiskillError):
     """A suite file that cannot be read or names what does not exist."""
+
+
+class CompileError(ManiskillError):
+    """A grounded step that cannot become a safe, timed trajectory."""

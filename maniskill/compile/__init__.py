@@ -1,0 +1,1 @@
+"""The compiler: grounded templates → Cartesian waypoints → IK → timed joint trajectories."""

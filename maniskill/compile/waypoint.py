@@ -1,0 +1,34 @@
+"""The instantiated template: Cartesian waypoints of the tool-centre point.
+
+A stage becomes one waypoint (its goal pose and tolerances); `linear` says the
+tool moves there on a straight Cartesian line, `free` lets the joint-space
+path choose. A gripper action happens on arrival, with the arm at rest.
+"""
+
+from dataclasses import dataclass
+
+from maniskill.robot.pose import Pose
+
+
+@dataclass(frozen=True, eq=False)
+class Waypoint:
+    """The goal of one stage for one arm's tool-centre point, in base_link."""
+
+    stage: str
+    pose: Pose
+    position_tolerance_m: float
+    orientation_tolerance_deg: float
+    motion: str  # "linear" or "free"
+    gripper: str = "keep"  # "open", "close" or "keep", on arrival
+    gripper_opening_m: float | None = None  # the opening to command with open/close
+    dwell_s: float = 0.0  # stay still this long on arrival
+
+
+@dataclass(frozen=True, eq=False)
+class CartesianPlan:
+    """The waypoints of one grounded step for one arm, in order."""
+
+    step: int
+    skill: str
+    arm: str  # "left" or "right"
+    waypoints: tuple[Waypoint, ...]
