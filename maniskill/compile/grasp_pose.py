@@ -1,0 +1,90 @@
+"""A parallel-jaw grasp's 6-DoF tool pose from two contact points and a normal class.
+
+The tool frame (the robot's tool-centre point): x is the approach direction, y
+the closing axis (from one finger to the other), z = cross(x, y). The tool centre is
+the contacts' midpoint and the closing axis their line; the approach is
+perpendicular to it, chosen by the contract's normal class: `upright` from
+above, `horizontal` from the side (toward the object, from the robot), an angle
+`range` tilted between the two, `none` from above. Each grasp has a 180-degree
+twin about the approach axis; both are returned.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.exceptions import CompileError
+from maniskill.robot.pose import Pose
+
+Vector = NDArray[np.float64]
+
+_DOWN = np.array([0.0, 0.0, -1.0])
+
+
+@dataclass(frozen=True, eq=False)
+class GraspPose:
+    """The two tool poses of one grasp (flips of each other) and the contacts' distance [m]."""
+
+    poses: tuple[Pose, Pose]
+    contact_distance_m: float
+
+
+def _unit(v: Vector, what: str) -> Vector:
+    norm = float(np.linalg.norm(v))
+    if not np.isfinite(norm) or norm < 1e-9:
+        raise CompileError(f"{what} has no direction (length {norm:g})")
+    return v / norm
+
+
+def approach_direction(
+    closing: Vector, centre: Vector, constraint: str, range_deg: tuple[float, float] | None,
+    reference: str | None,
+) -> Vector:
+    """The approach direction, perpendicular to `closing`, for a normal class.
+
+    Raises:
+        CompileError: no approach of that class is perpendicular to the closing axis
+            (e.g. a top-down grasp whose contacts lie one above the other).
+    """
+    horizontal = _unit(np.array([centre[0], centre[1], 0.0]), "the direction to the object")
+    if constraint == "horizontal":
+        wanted = horizontal
+    elif constraint == "range" and range_deg is not None:
+        # The approach makes the middle of the range with world_z (or with the xy plane).
+        angle = np.radians(sum(range_deg) / 2.0)
+        if reference == "world_xy":
+            angle = np.pi / 2.0 - angle
+        wanted = np.cos(angle) * _DOWN + np.sin(angle) * horizontal
+    else:  # upright, none
+        wanted = _DOWN
+    approach = wanted - float(np.dot(wanted, closing)) * closing
+    norm = float(np.linalg.norm(approach))
+    if norm < 0.2:
+        raise CompileError(
+            f"a {constraint} approach is not perpendicular to the contacts' line "
+            f"(only {norm:.2f} of it is left after removing the closing axis)"
+        )
+    return approach / norm
+
+
+def grasp_pose(
+    left: Vector, right: Vector, constraint: str, range_deg: tuple[float, float] | None = None,
+    reference: str | None = None,
+) -> GraspPose:
+    """The tool poses grasping between contacts `left` and `right` [m], in base_link.
+
+    Raises:
+        CompileError: the contacts coincide, or no approach of the class fits.
+    """
+    left, right = np.asarray(left, dtype=float), np.asarray(right, dtype=float)
+    closing = _unit(right - left, "the line between the two contacts")
+    centre = (left + right) / 2.0
+    x = approach_direction(closing, centre, constraint, range_deg, reference)
+    y = closing
+    rotation = np.column_stack([x, y, np.cross(x, y)])
+    flipped = np.column_stack([x, -y, np.cross(x, -y)])
+    return GraspPose(
+        (Pose("tcp", "base_link", centre, rotation), Pose("tcp", "base_link", centre, flipped)),
+        float(np.linalg.norm(right - left)),
+    )

@@ -1,0 +1,334 @@
+"""Template instantiation: a grounded step's filled template → Cartesian waypoints.
+
+Each stage's primitive is implemented once here and driven only by the DSL
+(its anchor, direction, axis, pivot, angle, depth) and the FilledSkill (its
+offset and tolerance classes): nothing branches on a skill's name. Offsets and
+tolerances are sampled from their class ranges with the run's seed.
+
+Direction `approach` is the tool's approach axis (its x) at the skill's most
+recent anchor, or at the current pose when the skill has none (Release).
+"""
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial.transform import Rotation
+
+from maniskill.compile.grasp_pose import grasp_pose
+from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
+from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.exceptions import CompileError
+from maniskill.library import QuantityArg, SkillLibrary, StageDef, SymbolArg
+from maniskill.robot.pose import Pose
+
+Vector = NDArray[np.float64]
+
+#: Extra opening [m] beyond the contacts' distance, so the fingers pass the object.
+GRASP_OPENING_MARGIN_M = 0.02
+#: How long the arm stays still at a gripper event [s].
+GRIPPER_DWELL_S = 0.4
+#: A rotation is followed through waypoints at most this far apart [deg].
+ROTATION_STEP_DEG = 15.0
+#: Grounded points farther than this from base_link are not on the table [m].
+MAX_REACH_M = 2.0
+
+
+class GroundingInvalid(CompileError):
+    """A grounded step whose values cannot be used (NaN, out of frame, zero length)."""
+
+    def __init__(self, step: int, skill: str, what: str, value: object) -> None:
+        self.step, self.skill, self.what, self.value = step, skill, what, value
+        super().__init__(f"step {step} ({skill}): {what} is {value!r}")
+
+
+def _check(step: GroundedStep) -> None:
+    def points(name: str, values: Vector) -> None:
+        if values.size and not np.isfinite(values).all():
+            raise GroundingInvalid(
+                step.index, step.skill, f"{name} has NaN or infinite values", "non-finite"
+            )
+        if values.size and float(np.abs(values).max()) > MAX_REACH_M:
+            far = float(np.abs(values).max())
+            raise GroundingInvalid(
+                step.index,
+                step.skill,
+                f"{name} lies outside the robot's frame (beyond {MAX_REACH_M} m)",
+                round(far, 3),
+            )
+
+    for k in step.keypoints:
+        points(f"keypoint {k.label}", k.position)
+        if k.normal is not None and not 0.5 < float(np.linalg.norm(k.normal)) < 1.5:
+            raise GroundingInvalid(
+                step.index,
+                step.skill,
+                f"the normal at {k.label} has length",
+                round(float(np.linalg.norm(k.normal)), 6),
+            )
+    for geometry in (step.held, step.target, *step.obstacles):
+        if geometry is not None:
+            points(f"{geometry.name}'s points", geometry.points)
+
+
+@dataclass
+class _State:
+    pose: Pose
+    held_below: float = 0.0  # how far the held object reaches below the tool [m]
+    anchor: Pose | None = None
+    last_primitive: str | None = None
+    grasp_opening: float | None = None
+
+
+def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
+    """A rotation whose x is `x_axis`, keeping the current y as closely as possible."""
+    x = x_axis / np.linalg.norm(x_axis)
+    y = current[:, 1] - float(np.dot(current[:, 1], x)) * x
+    if np.linalg.norm(y) < 1e-6:
+        y = np.cross(x, [0.0, 0.0, 1.0]) if abs(x[2]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    y = y / np.linalg.norm(y)
+    return np.column_stack([x, y, np.cross(x, y)])
+
+
+class TemplateInstantiator:
+    """Turns grounded steps of one library into Cartesian plans."""
+
+    def __init__(self, library: SkillLibrary, max_opening_m: float = 0.1) -> None:
+        self.library = library
+        self.max_opening_m = max_opening_m
+
+    def instantiate(
+        self, step: GroundedStep, arm: str, current_tcp: Pose, rng: np.random.Generator
+    ) -> CartesianPlan:
+        """The waypoints of `step` for `arm`, starting from the tool pose `current_tcp`.
+
+        Raises:
+            GroundingInvalid: NaN or out-of-frame points, a normal of bad length.
+            CompileError: a zero scale reference, a keypoint the step lacks, a grasp
+                that no approach fits.
+        """
+        _check(step)
+        skill = self.library.atomic_skill(step.skill)
+        spec = step.artifact["spec"]
+        state = _State(current_tcp)
+        if step.held is not None:
+            # Measured once, at the start: the held object moves with the tool.
+            lowest = float(step.held.points[:, 2].min())
+            state.held_below = max(0.0, float(current_tcp.position[2]) - lowest)
+        waypoints: list[Waypoint] = []
+        for stage in skill.stages_for(step.mode):
+            filled = spec["template"]["stages"][stage.name]
+            waypoints.extend(self._stage(step, stage, filled, spec, state, rng))
+        return CartesianPlan(step.index, step.skill, arm, tuple(waypoints))
+
+    # ---- the pieces every primitive uses ---------------------------------------------
+    def _offset(
+        self, step: GroundedStep, stage: StageDef, filled: dict[str, Any], rng: np.random.Generator
+    ) -> float:
+        cls = filled["offset"]
+        if cls is None or stage.scale is None:
+            return 0.0
+        geometry = step.held if stage.scale.role == "held" else step.target
+        if geometry is None:
+            raise CompileError(
+                f"step {step.index} ({step.skill}): stage {stage.name} scales by "
+                f"{stage.scale}, but the step has no {stage.scale.role} object"
+            )
+        scale = geometry.dimensions.get(stage.scale.dimension, 0.0)
+        span = offset_range(
+            self.library.offset_classes[cls], scale, f"{stage.scale} of {geometry.name}"
+        )
+        return sample_offset(span, rng)
+
+    def _keypoint(self, step: GroundedStep, label: str) -> Any:
+        keypoint = step.keypoint(label)
+        if keypoint is None:
+            known = ", ".join(k.label for k in step.keypoints) or "none"
+            raise CompileError(
+                f"step {step.index} ({step.skill}) has no grounded keypoint {label!r}; "
+                f"grounded: {known}"
+            )
+        return keypoint
+
+    def _anchor(
+        self, step: GroundedStep, value: SymbolArg, spec: dict[str, Any], state: _State
+    ) -> Pose:
+        if value.name == "current":
+            return state.pose
+        if value.name == "grasp_frame":
+            left, right = (self._keypoint(step, k).position for k in value.keypoints)
+            normal = spec["contract"]["normal"]
+            grasp = grasp_pose(
+                left, right, normal["constraint"], normal.get("range_deg"), normal.get("reference")
+            )
+            state.grasp_opening = min(
+                grasp.contact_distance_m + GRASP_OPENING_MARGIN_M, self.max_opening_m
+            )
+            # Of the two flips, the one that turns the wrist least from where it is.
+            return min(grasp.poses, key=lambda p: p.distance_to(state.pose)[1])
+        if value.name == "keypoint":
+            keypoint = self._keypoint(step, value.keypoints[0])
+            inward = -keypoint.normal if keypoint.normal is not None else np.array([0, 0, -1.0])
+            return Pose(
+                "tcp", "base_link", keypoint.position, _rotation_toward(state.pose.rotation, inward)
+            )
+        assert value.name == "target_top", value
+        target = self._geometry(step, "target")
+        top = np.array([*target.centroid[:2], target.top])
+        return Pose("tcp", "base_link", top, state.pose.rotation)
+
+    def _geometry(self, step: GroundedStep, role: str) -> ObjectGeometry:
+        geometry = step.held if role == "held" else step.target
+        if geometry is None:
+            raise CompileError(f"step {step.index} ({step.skill}) has no {role} object")
+        return geometry
+
+    def _direction(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
+        if value.name == "world_up":
+            return np.array([0.0, 0.0, 1.0])
+        if value.name == "world_down":
+            return np.array([0.0, 0.0, -1.0])
+        if value.name == "toward_target":
+            delta = self._geometry(step, "target").centroid - state.pose.position
+            delta[2] = 0.0
+            return delta / max(float(np.linalg.norm(delta)), 1e-9)
+        assert value.name == "approach", value
+        frame = state.anchor or state.pose
+        return np.asarray(frame.rotation[:, 0], dtype=float)
+
+    def _axis(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
+        if value.name == "tool_approach":
+            return np.asarray(state.pose.rotation[:, 0], dtype=float)
+        if value.name == "tool_closing":
+            return np.asarray(state.pose.rotation[:, 1], dtype=float)
+        if value.name == "world_z":
+            return np.array([0.0, 0.0, 1.0])
+        if value.name == "across_target":
+            held = step.held.centroid if step.held is not None else state.pose.position
+            toward = self._geometry(step, "target").centroid - held
+            toward[2] = 0.0
+            toward /= max(float(np.linalg.norm(toward)), 1e-9)
+            # A positive angle about cross(z, toward) tips the top toward the target.
+            return np.cross([0.0, 0.0, 1.0], toward)
+        assert value.name == "surface_normal", value
+        normal = self._keypoint(step, value.keypoints[0]).normal
+        if normal is None:
+            raise CompileError(
+                f"step {step.index} ({step.skill}): keypoint {value.keypoints[0]} has no "
+                "grounded normal to turn about"
+            )
+        return np.asarray(normal, dtype=float)
+
+    def _pivot(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
+        if value.name == "tool_center":
+            return np.asarray(state.pose.position, dtype=float)
+        return np.asarray(self._keypoint(step, value.keypoints[0]).position, dtype=float)
+
+    # ---- one stage ------------------------------------------------------------------
+    def _stage(
+        self,
+        step: GroundedStep,
+        stage: StageDef,
+        filled: dict[str, Any],
+        spec: dict[str, Any],
+        state: _State,
+        rng: np.random.Generator,
+    ) -> list[Waypoint]:
+        offset = self._offset(step, stage, filled, rng)
+        position_tol, orientation_tol = sample_tolerance(
+            self.library.tolerance_classes[filled["tolerance"]], rng
+        )
+        args: dict[str, Any] = dict(stage.args)
+        for name, value in filled.get("params", {}).items():
+            args[name] = (
+                QuantityArg(float(value["value"]), value["unit"])
+                if isinstance(value, dict)
+                else SymbolArg(*_parse_symbol(str(value)))
+            )
+        first = state.last_primitive is None
+        poses: list[Pose]
+        motion = "linear"
+        primitive = stage.primitive
+        if primitive in ("approach_along", "move_to_anchor"):
+            anchor = self._anchor(step, args["anchor"], spec, state)
+            state.anchor = anchor
+            if primitive == "approach_along":
+                back = self._direction(step, args["direction"], state)
+                poses = [Pose("tcp", "base_link", anchor.position - offset * back, anchor.rotation)]
+                motion = "free" if first else "linear"
+            else:
+                poses = [anchor]
+        elif primitive in ("lift", "retract"):
+            direction = self._direction(step, args["direction"], state)
+            sign = 1.0 if primitive == "lift" else -1.0
+            poses = [
+                Pose(
+                    "tcp",
+                    "base_link",
+                    state.pose.position + sign * offset * direction,
+                    state.pose.rotation,
+                )
+            ]
+        elif primitive == "move_above_target":
+            anchor = self._anchor(step, args["anchor"], spec, state)
+            target = self._geometry(step, "target")
+            height = max(float(anchor.position[2]), target.top) + state.held_below + offset
+            above = np.array([anchor.position[0], anchor.position[1], height])
+            poses = [Pose("tcp", "base_link", above, state.pose.rotation)]
+            motion = "linear" if state.last_primitive == "move_above_target" else "free"
+        elif primitive == "rotate_about":
+            axis = self._axis(step, args["axis"], state)
+            pivot = self._pivot(step, args["pivot"], state)
+            angle = float(args["angle"].value)
+            poses = _arc(state.pose, axis, pivot, angle)
+        elif primitive == "press_along":
+            direction = self._direction(step, args["direction"], state)
+            base = state.anchor.position if state.anchor is not None else state.pose.position
+            depth = float(args["depth"].value)
+            poses = [Pose("tcp", "base_link", base + depth * direction, state.pose.rotation)]
+        else:
+            assert primitive == "hold", primitive
+            poses = [state.pose]
+        opening: float | None = None
+        if stage.gripper == "open":
+            opening = state.grasp_opening or self.max_opening_m
+        elif stage.gripper == "close":
+            opening = 0.0
+        waypoints = [
+            Waypoint(stage.name, pose, position_tol, orientation_tol, motion) for pose in poses[:-1]
+        ]
+        waypoints.append(
+            Waypoint(
+                stage.name,
+                poses[-1],
+                position_tol,
+                orientation_tol,
+                motion,
+                gripper=stage.gripper,
+                gripper_opening_m=opening,
+                dwell_s=GRIPPER_DWELL_S if stage.gripper != "keep" else 0.0,
+            )
+        )
+        state.pose = poses[-1]
+        state.last_primitive = primitive
+        return waypoints
+
+
+def _parse_symbol(text: str) -> tuple[str, tuple[str, ...]]:
+    name, _, rest = text.partition("(")
+    labels = tuple(a.strip() for a in rest.rstrip(")").split(",") if a.strip())
+    return name.strip(), labels
+
+
+def _arc(start: Pose, axis: Vector, pivot: Vector, angle_deg: float) -> list[Pose]:
+    """Poses every at most ROTATION_STEP_DEG along a rotation about `axis` through `pivot`."""
+    axis = axis / np.linalg.norm(axis)
+    steps = max(1, int(np.ceil(abs(angle_deg) / ROTATION_STEP_DEG)))
+    poses = []
+    for i in range(1, steps + 1):
+        turn = Rotation.from_rotvec(axis * np.radians(angle_deg * i / steps)).as_matrix()
+        position = pivot + turn @ (start.position - pivot)
+        poses.append(Pose("tcp", "base_link", position, turn @ start.rotation))
+    return poses

@@ -1,0 +1,70 @@
+"""Grounded steps built from known object geometry: a test fixture, not a perception module."""
+
+from typing import Any
+
+import numpy as np
+
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.fill.fill_request import FillRequest
+from maniskill.fill.offline_agent import OfflineAgent
+from maniskill.library import SkillLibrary
+
+
+def cylinder(
+    name: str, x: float, y: float, radius: float, height: float, table: float = 0.75
+) -> ObjectGeometry:
+    """Points on a vertical cylinder standing on the table, and its dimensions."""
+    angles = np.linspace(0.0, 2.0 * np.pi, 36, endpoint=False)
+    heights = np.linspace(0.0, height, 8)
+    ring = np.stack([x + radius * np.cos(angles), y + radius * np.sin(angles)], axis=1)
+    points = np.array([[px, py, table + h] for h in heights for px, py in ring])
+    dims = {
+        "height": height,
+        "length": 2 * radius,
+        "width": 2 * radius,
+        "depth": 2 * radius,
+        "diameter": 2 * radius,
+    }
+    return ObjectGeometry(name, points, dims)
+
+
+def spec_for(library: SkillLibrary, request: FillRequest) -> dict[str, Any]:
+    """The FilledSkill spec the offline agent gives for `request`."""
+    agent = OfflineAgent()
+    skill = library.atomic[request.skill]
+    seen = request.seen_by_agents()
+    contract = agent.fill_contract(skill, seen).data
+    template = agent.fill_skill(skill, contract, seen, library).data
+    return {"contract": contract, "template": template}
+
+
+def grounded(
+    library: SkillLibrary,
+    request: FillRequest,
+    keypoints: list[GroundedKeypoint],
+    held: ObjectGeometry | None,
+    target: ObjectGeometry | None = None,
+    index: int = 0,
+) -> GroundedStep:
+    """A GroundedStep for `request` with the given geometry."""
+    return GroundedStep(
+        index=index,
+        skill=request.skill,
+        mode=request.mode,
+        artifact={"spec": spec_for(library, request)},
+        artifact_hash="sha256:" + "0" * 64,
+        keypoints=tuple(keypoints),
+        held=held,
+        target=target,
+    )
+
+
+def side_contacts(geometry: ObjectGeometry, height: float) -> list[GroundedKeypoint]:
+    """Two opposite points on a cylinder's wall, left and right as the robot sees it."""
+    centre = geometry.centroid
+    radius = geometry.dimensions["diameter"] / 2.0
+    z = geometry.points[:, 2].min() + height
+    return [
+        GroundedKeypoint("grasp_left", [centre[0], centre[1] + radius, z], [0.0, 1.0, 0.0]),
+        GroundedKeypoint("grasp_right", [centre[0], centre[1] - radius, z], [0.0, -1.0, 0.0]),
+    ]

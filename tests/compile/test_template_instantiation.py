@@ -1,0 +1,233 @@
+"""Template instantiation: stages of the filled templates become Cartesian waypoints."""
+
+import numpy as np
+import pytest
+
+from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
+from maniskill.compile.offsets import offset_range
+from maniskill.compile.template_instantiation import (
+    GRIPPER_DWELL_S,
+    GroundingInvalid,
+    TemplateInstantiator,
+)
+from maniskill.dsl.loader import load_library
+from maniskill.exceptions import CompileError
+from maniskill.fill.filler import request_for_step
+from maniskill.library import SkillLibrary
+from maniskill.resources import data_dir
+from maniskill.robot.pose import Pose
+from tests.compile.grounding_helpers import cylinder, grounded, side_contacts
+
+DOWN = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # tool x pointing down
+START = Pose("tcp", "base_link", [0.35, 0.2, 0.95], DOWN)
+
+
+@pytest.fixture(scope="module")
+def library() -> SkillLibrary:
+    return load_library([data_dir("skills"), data_dir("contracts")]).library
+
+
+@pytest.fixture(scope="module")
+def instantiator(library: SkillLibrary) -> TemplateInstantiator:
+    return TemplateInstantiator(library)
+
+
+def cup() -> ObjectGeometry:
+    return cylinder("black cup", 0.45, 0.15, 0.045, 0.09)
+
+
+def test_side_grasp_inside_pour(library: SkillLibrary, instantiator: TemplateInstantiator) -> None:
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, side_contacts(cup(), 0.045), cup())
+    plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0))
+    assert [w.stage for w in plan.waypoints] == [
+        "pre_grasp2",
+        "pre_grasp1",
+        "grasp",
+        "post_grasp",
+        "retract",
+    ]
+    assert [w.motion for w in plan.waypoints] == ["free", "linear", "linear", "linear", "linear"]
+    grasp = plan.waypoints[2]
+    np.testing.assert_allclose(grasp.pose.position, [0.45, 0.15, 0.795], atol=1e-9)
+    approach = grasp.pose.rotation[:, 0]
+    # Horizontal, away from the robot, perpendicular to the contacts' line (along y here).
+    np.testing.assert_allclose(approach, [1.0, 0.0, 0.0], atol=1e-9)
+    np.testing.assert_allclose(abs(grasp.pose.rotation[:, 1]), [0.0, 1.0, 0.0], atol=1e-9)
+    assert (grasp.gripper, grasp.gripper_opening_m, grasp.dwell_s) == (
+        "close",
+        0.0,
+        GRIPPER_DWELL_S,
+    )
+    first = plan.waypoints[0]
+    assert (first.gripper, first.gripper_opening_m) == ("open", 0.1)  # 9 cm + margin, capped
+    # pre_grasp2 stands off along the approach by the sampled offset of its class.
+    standoff = float(np.dot(grasp.pose.position - first.pose.position, approach))
+    filled = step.artifact["spec"]["template"]["stages"]["pre_grasp2"]
+    span = offset_range(library.offset_classes[filled["offset"]], 0.09, "held.height")
+    assert span.low_m <= standoff <= span.high_m
+    np.testing.assert_allclose(
+        np.cross(grasp.pose.position - first.pose.position, approach), 0.0, atol=1e-9
+    )
+    tolerance = library.tolerance_classes["precise"]
+    assert tolerance.position_m[0] <= grasp.position_tolerance_m <= tolerance.position_m[1]
+    lift = plan.waypoints[3].pose.position - grasp.pose.position
+    assert lift[0] == pytest.approx(0.0) and lift[1] == pytest.approx(0.0) and lift[2] > 0.0
+
+
+def test_top_down_grasp_without_context(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour", ablation="a2")
+    geometry = cup()
+    rim = [
+        GroundedKeypoint("grasp_left", [0.45, 0.195, 0.84]),
+        GroundedKeypoint("grasp_right", [0.45, 0.105, 0.84]),
+    ]
+    plan = instantiator.instantiate(
+        grounded(library, request, rim, geometry), "left", START, np.random.default_rng(0)
+    )
+    grasp = plan.waypoints[2].pose
+    np.testing.assert_allclose(grasp.rotation[:, 0], [0.0, 0.0, -1.0], atol=1e-9)
+    # pre-grasp stand-offs are straight above the grasp.
+    np.testing.assert_allclose(plan.waypoints[1].pose.position[:2], grasp.position[:2], atol=1e-9)
+
+
+def test_the_same_seed_gives_the_same_waypoints(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, side_contacts(cup(), 0.045), cup())
+    a, b, c = (
+        instantiator.instantiate(step, "left", START, np.random.default_rng(s)) for s in (7, 7, 8)
+    )
+    positions = [[w.pose.position for w in p.waypoints] for p in (a, b, c)]
+    np.testing.assert_array_equal(positions[0], positions[1])
+    assert not np.allclose(positions[0][0], positions[2][0])
+
+
+def test_place_carries_the_object_over_the_target_and_lets_go(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    box = cylinder("brown box", 0.40, -0.20, 0.08, 0.10)
+    lego = cylinder("red lego", 0.45, 0.10, 0.02, 0.04, table=0.80)  # held, lifted
+    holding = Pose("tcp", "base_link", [0.45, 0.10, 0.83], DOWN)
+    move = request_for_step(library, "MoveTo", "red lego", meta="Place", target="brown box")
+    kp = GroundedKeypoint("target_point", [0.40, -0.20, 0.80])
+    plan = instantiator.instantiate(
+        grounded(library, move, [kp], lego, box), "left", holding, np.random.default_rng(1)
+    )
+    assert [w.stage for w in plan.waypoints] == ["transit", "settle"]
+    assert [w.motion for w in plan.waypoints] == ["free", "linear"]
+    transit, settle = (w.pose.position for w in plan.waypoints)
+    np.testing.assert_allclose(transit[:2], [0.40, -0.20])
+    # The lego reaches 3 cm below the tool; its lowest point clears the box top (0.85).
+    assert settle[2] - 0.03 > 0.85 and transit[2] > settle[2]
+    release = request_for_step(library, "Release", "red lego", meta="Place")
+    over = plan.waypoints[-1].pose
+    let_go = instantiator.instantiate(
+        grounded(library, release, [], lego), "left", over, np.random.default_rng(1)
+    )
+    opened, withdrawn = let_go.waypoints
+    assert (opened.gripper, opened.gripper_opening_m) == ("open", 0.1)
+    np.testing.assert_allclose(opened.pose.position, over.position)
+    assert withdrawn.pose.position[2] > over.position[2]  # back out along the approach: up
+
+
+def test_pouring_tilt_is_an_arc_about_the_lip(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    geometry = cylinder("cup", 0.45, 0.10, 0.04, 0.09, table=0.95)
+    box = cylinder("box", 0.45, -0.15, 0.08, 0.10)
+    held_at = Pose("tcp", "base_link", [0.45, 0.10, 0.99], DOWN)
+    request = request_for_step(library, "Rotate", "cup", meta="Pour", target="box")
+    lip = GroundedKeypoint("pivot", [0.45, 0.06, 1.04])
+    plan = instantiator.instantiate(
+        grounded(library, request, [lip], geometry, box), "left", held_at, np.random.default_rng(0)
+    )
+    stages = [w.stage for w in plan.waypoints]
+    assert stages == ["tilt"] * 8 + ["pour_hold"] + ["untilt"] * 8
+    radius = np.linalg.norm(held_at.position - lip.position)
+    for w in plan.waypoints[:8]:
+        assert np.linalg.norm(w.pose.position - lip.position) == pytest.approx(radius)
+    tilted = plan.waypoints[7].pose
+    assert tilted.distance_to(held_at)[1] == pytest.approx(np.radians(110.0))
+    np.testing.assert_allclose(plan.waypoints[-1].pose.position, held_at.position, atol=1e-9)
+
+
+def test_press_goes_past_the_surface_by_the_depth(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    button = cylinder("push button", 0.45, 0.0, 0.02, 0.03)
+    request = request_for_step(library, "Press", "push button")
+    top = GroundedKeypoint("press_point", [0.45, 0.0, 0.78], [0.0, 0.0, 1.0])
+    step = grounded(library, request, [top], None, button)
+    plan = instantiator.instantiate(step, "right", START, np.random.default_rng(0))
+    pre, press, back = plan.waypoints
+    assert pre.gripper == "close" and pre.pose.position[2] > 0.78
+    depth = step.artifact["spec"]["template"]["stages"]["press"]["params"]["depth"]["value"]
+    np.testing.assert_allclose(press.pose.position, [0.45, 0.0, 0.78 - depth], atol=1e-9)
+    assert back.pose.position[2] > press.pose.position[2]
+
+
+@pytest.mark.parametrize(
+    ("keypoint", "message"),
+    [
+        (
+            GroundedKeypoint("grasp_left", [np.nan, 0.0, 0.8]),
+            "step 0 (Grasp): keypoint grasp_left has NaN or infinite values is 'non-finite'",
+        ),
+        (
+            GroundedKeypoint("grasp_left", [5.0, 0.0, 0.8]),
+            "step 0 (Grasp): keypoint grasp_left lies outside the robot's frame (beyond 2.0 m) "
+            "is 5.0",
+        ),
+        (
+            GroundedKeypoint("grasp_left", [0.45, 0.2, 0.8], [0.0, 0.0, 0.0]),
+            "step 0 (Grasp): the normal at grasp_left has length is 0.0",
+        ),
+    ],
+)
+def test_bad_grounding_is_refused_with_the_step_and_value(
+    library: SkillLibrary,
+    instantiator: TemplateInstantiator,
+    keypoint: GroundedKeypoint,
+    message: str,
+) -> None:
+    request = request_for_step(library, "Grasp", "black cup")
+    right = GroundedKeypoint("grasp_right", [0.45, 0.1, 0.8])
+    with pytest.raises(GroundingInvalid) as caught:
+        instantiator.instantiate(
+            grounded(library, request, [keypoint, right], cup()),
+            "left",
+            START,
+            np.random.default_rng(0),
+        )
+    assert str(caught.value) == message
+
+
+def test_zero_scale_and_missing_keypoint(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    request = request_for_step(library, "Grasp", "black cup")
+    flat = ObjectGeometry("black cup", cup().points, {**cup().dimensions, "height": 0.0})
+    with pytest.raises(CompileError) as caught:
+        instantiator.instantiate(
+            grounded(library, request, side_contacts(cup(), 0.04), flat),
+            "left",
+            START,
+            np.random.default_rng(0),
+        )
+    assert str(caught.value) == (
+        "scale reference held.height of black cup is 0.0 m; it must be a positive length"
+    )
+    with pytest.raises(CompileError) as caught:
+        instantiator.instantiate(
+            grounded(library, request, side_contacts(cup(), 0.04)[:1], cup()),
+            "left",
+            START,
+            np.random.default_rng(0),
+        )
+    assert str(caught.value) == (
+        "step 0 (Grasp) has no grounded keypoint 'grasp_right'; grounded: grasp_left"
+    )
