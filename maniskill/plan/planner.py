@@ -17,7 +17,7 @@ from lark.lexer import Lexer
 from maniskill.library import RoleDef, SkillLibrary
 from maniskill.plan.instruction_lexer import InstructionLexer
 from maniskill.plan.instruction_words import InstructionWords, load_instruction_words
-from maniskill.plan.plan_errors import InstructionError, MissingArgument, UnparsableSpan
+from maniskill.plan.plan_errors import MissingArgument, UnparsableSpan
 from maniskill.plan.program import AtomicStep, Program, SkillCall
 from maniskill.resources import data_dir
 
@@ -85,7 +85,7 @@ def _object(tree: Tree[Token]) -> _Object:
     return _Object(_words(noun), (_words(part),) if isinstance(part, Tree) else ())
 
 
-def _clause(tree: Tree[Token]) -> _Clause:
+def _clause(text: str, tree: Tree[Token]) -> _Clause:
     verb, held, *modifiers = tree.children
     assert isinstance(verb, Token)
     clause = _Clause(verb)
@@ -107,7 +107,7 @@ def _clause(tree: Tree[Token]) -> _Clause:
         assert isinstance(prep, Token) and isinstance(what, Tree)
         if clause.destination_token is not None:
             raise UnparsableSpan(
-                "", prep.column or 1, str(prep), "a clause has one destination; this is a second"
+                text, prep.column or 1, str(prep), "a clause has one destination; this is a second"
             )
         clause.destination_token = prep
         if what.data == "pronoun":
@@ -151,12 +151,7 @@ class Planner:
             raise self._unexpected(text, error) from None
         except UnexpectedInput as error:
             raise UnparsableSpan(text, len(text) + 1, "", str(error)) from None
-        try:
-            calls = self._calls(text, [c for c in tree.children if isinstance(c, Tree)])
-        except InstructionError as error:
-            if error.instruction:
-                raise
-            raise type(error)(text, error.column, error.span, error.reason) from None
+        calls = self._calls(text, [c for c in tree.children if isinstance(c, Tree)])
         return Program(text, tuple(calls), tuple(self._expand(calls)))
 
     def _unexpected(self, text: str, error: UnexpectedToken) -> UnparsableSpan:
@@ -180,7 +175,7 @@ class Planner:
         calls: list[SkillCall] = []
         last: list[_Object] = []
         for tree in clauses:
-            clause = _clause(tree)
+            clause = _clause(text, tree)
             verb = str(clause.verb)
             skill = self.verbs[verb]
             roles = self._roles(skill)
