@@ -151,6 +151,11 @@ class CameraRig:
             renderer.close()
         self._renderers.clear()
 
+    @property
+    def camera_names(self) -> tuple[str, ...]:
+        """The rig's cameras, in capture order."""
+        return tuple(camera.name for camera in self.cameras)
+
     def joint_state(self) -> JointState:
         """The robot's joint positions now, in `RobotModel.joint_names` order [rad or m]."""
         return JointState(self.robot.joint_names, self.scene.data.qpos[self._joint_addresses])
@@ -162,10 +167,12 @@ class CameraRig:
         return CameraCalibration(camera.name, camera.width, camera.height,
                                  camera.intrinsic_matrix, pose)
 
-    def capture(self) -> Observation:
-        """Renders every camera at the scene's current state.
+    def capture(self, cameras: Iterable[str] | None = None) -> Observation:
+        """Renders the rig's cameras (or those of them named in `cameras`, in the rig's
+        order) at the scene's current state.
 
         Raises:
+            UnknownCameraError: a name that is not one of the rig's cameras.
             SceneRenderError: the rig was closed.
             ObservationError: the images do not fit together (a bug, not bad input).
         """
@@ -173,7 +180,12 @@ class CameraRig:
             raise SceneRenderError("the camera rig is closed")
         self._sim.forward()
         joints = self.joint_state()
-        views = tuple(self._view(camera, joints) for camera in self.cameras)
+        wanted = self.camera_names if cameras is None else tuple(cameras)
+        for name in wanted:
+            if name not in self.camera_names:
+                raise UnknownCameraError(name, self.camera_names)
+        views = tuple(self._view(camera, joints) for camera in self.cameras
+                      if camera.name in wanted)
         return Observation(views, float(self.scene.data.time), self.instances)
 
     def _view(self, camera: CameraSpec, joints: JointState) -> View:
