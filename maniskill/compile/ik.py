@@ -1,0 +1,156 @@
+"""Inverse kinematics of one arm's tool-centre point: damped least squares on Pinocchio's
+frame Jacobian (through `RobotModel`), over the arm's 6 joints with everything else (torso,
+other arm, fingers) held where the seed configuration has it.
+
+A solve aims at the target's centre and accepts a configuration within the waypoint's
+position and orientation tolerance. Joints stay inside the operating position limits (the
+hard limits less robot.yaml's `operating_limits.position_margin`). The first start is the
+seed configuration (the previous waypoint's solution, for continuity); when it fails, up to
+`restarts` random starts inside the limits follow, drawn from a generator seeded with
+`seed`. A solution must be free of self-collision (`RobotModel.self_collisions`).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial.transform import Rotation
+
+from maniskill.compile.trajectory_errors import IKFailed, IKStatus
+from maniskill.robot.pose import Pose
+from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
+
+SIDES = ("left", "right")
+
+
+@dataclass(frozen=True)
+class IKOptions:
+    """Solver settings: iterations per start, damping λ [1] of (J Jᵀ + λ² I), the largest
+    joint step per iteration [rad], how many random restarts after the seed start, their
+    RNG seed, and when to stop refining (position [m], orientation [rad] residuals)."""
+
+    max_iterations: int = 60
+    damping: float = 0.02
+    max_step: float = 0.3
+    restarts: int = 8
+    seed: int = 0
+    converged_position: float = 1e-4
+    converged_orientation: float = 1e-3
+    check_self_collision: bool = True
+
+
+@dataclass(frozen=True, eq=False)
+class IKSolution:
+    """A configuration reaching the target: the full configuration `q` [rad or m] (the
+    model's joint order), the residual position [m] and orientation [rad] errors, the
+    iterations spent and which start found it (0 = the seed)."""
+
+    q: Vector
+    position_error: float
+    orientation_error: float
+    iterations: int
+    start: int
+
+    def __post_init__(self) -> None:
+        q = np.array(self.q, dtype=float)
+        q.setflags(write=False)
+        object.__setattr__(self, "q", q)
+
+
+def pose_error(current: Pose, target: Pose) -> Vector:
+    """The 6-vector (position [m], rotation vector [rad]) from `current` to `target`, in
+    base_link axes (the Jacobian's rows)."""
+    error = np.empty(6)
+    error[:3] = target.position - current.position
+    error[3:] = Rotation.from_matrix(target.rotation @ current.rotation.T).as_rotvec()
+    return error
+
+
+class ArmIK:
+    """The IK of one arm ("left" or "right") of `model`.
+
+    Raises:
+        ValueError: `arm` is not "left" or "right".
+    """
+
+    def __init__(self, model: RobotModel, arm: str, options: IKOptions | None = None) -> None:
+        if arm not in SIDES:
+            raise ValueError(f"unknown arm {arm!r}; known: {', '.join(SIDES)}")
+        self.model = model
+        self.arm = arm
+        self.options = options or IKOptions()
+        self.joint_names = model.group(f"{arm}_arm")
+        self.indices = np.array(model.group_indices(f"{arm}_arm"))
+        self.frame = model.spec.gripper(arm).tcp.name
+        limits = [model.operating_position_limits(j) for j in self.joint_names]
+        self.lower = np.array([low for low, _ in limits])
+        self.upper = np.array([high for _, high in limits])
+
+    def solve(self, target: Pose, position_tolerance: float, orientation_tolerance: float,
+              seed_q: Vector, *, restarts: int | None = None) -> IKSolution:
+        """A configuration whose tool-centre point is within `position_tolerance` [m] and
+        `orientation_tolerance` [rad] of `target` (a pose in base_link), starting from the
+        full configuration `seed_q` and then from up to `restarts` (default: the options')
+        random starts.
+
+        Raises:
+            IKFailed: no start converged within tolerance to a collision-free configuration;
+                it carries the target, the best residual, the seed and the status.
+        """
+        options = self.options
+        count = options.restarts if restarts is None else restarts
+        rng = np.random.default_rng(options.seed)
+        best: tuple[float, float] = (np.inf, np.inf)
+        best_collisions: tuple[tuple[str, str], ...] = ()
+        status = IKStatus.NOT_CONVERGED
+        base = np.array(seed_q, dtype=float)
+        for start in range(count + 1):
+            q0 = base.copy()
+            if start == 0:
+                q0[self.indices] = np.clip(base[self.indices], self.lower, self.upper)
+            else:
+                q0[self.indices] = rng.uniform(self.lower, self.upper)
+            q, iterations, error = self._descend(target, q0, position_tolerance,
+                                                 orientation_tolerance)
+            residual = (float(np.linalg.norm(error[:3])), float(np.linalg.norm(error[3:])))
+            within = residual[0] <= position_tolerance and residual[1] <= orientation_tolerance
+            if not within:
+                if status is IKStatus.NOT_CONVERGED and _better(residual, best):
+                    best = residual
+                continue
+            collisions = self.model.self_collisions(q) if options.check_self_collision else ()
+            if collisions:
+                status, best, best_collisions = IKStatus.SELF_COLLISION, residual, collisions
+                continue
+            return IKSolution(q, residual[0], residual[1], iterations, start)
+        raise IKFailed(target, best, options.seed, status=status, arm=self.arm,
+                       attempts=count + 1, collisions=best_collisions)
+
+    def _descend(self, target: Pose, q: Vector, position_tolerance: float,
+                 orientation_tolerance: float) -> tuple[Vector, int, Vector]:
+        options = self.options
+        damping2 = options.damping ** 2
+        stop_position = min(options.converged_position, position_tolerance)
+        stop_orientation = min(options.converged_orientation, orientation_tolerance)
+        error = pose_error(self.model.frame_pose(q, self.frame), target)
+        iterations = 0
+        for iterations in range(1, options.max_iterations + 1):
+            if (np.linalg.norm(error[:3]) <= stop_position
+                    and np.linalg.norm(error[3:]) <= stop_orientation):
+                iterations -= 1
+                break
+            jacobian = self.model.frame_jacobian(q, self.frame)[:, self.indices]
+            step = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping2 * np.eye(6),
+                                                error)
+            largest = float(np.max(np.abs(step)))
+            if largest > options.max_step:
+                step *= options.max_step / largest
+            q[self.indices] = np.clip(q[self.indices] + step, self.lower, self.upper)
+            error = pose_error(self.model.frame_pose(q, self.frame), target)
+        return q, iterations, error
+
+
+def _better(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    return a[0] + 0.1 * a[1] < b[0] + 0.1 * b[1]

@@ -1,0 +1,210 @@
+"""Cartesian plan → joint path: the arm's joint waypoints, split into segments at gripper
+events (the path half of the toppra split; `timing` is the algorithm).
+
+A `linear` waypoint is reached along a straight tool line: the tool-centre point's position
+is interpolated linearly and its rotation by slerp, at most `max_cartesian_step` [m] of tool
+travel (and `max_rotation_step` [rad] of tool rotation) apart, each pose solved by IK from
+the previous solution, without restarts, and refused if a joint jumps more than
+`max_joint_jump` [rad] between neighbours (a branch change would leave the line). A `free`
+waypoint is solved once (restarts allowed) and the joints move there along a straight line
+in joint space, densified to at most `max_joint_step` [rad] per joint so that the timing
+spline stays close to it. A waypoint whose gripper action is `open` or `close`, or that asks
+for a dwell, ends the segment: the arm comes to rest there, and the next segment starts
+from rest at the same configuration.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial.transform import Rotation, Slerp
+
+from maniskill.compile.ik import SIDES, ArmIK, IKOptions
+from maniskill.compile.trajectory_errors import IKFailed, IKStatus, JointPathError
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.robot.pose import Pose
+from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
+
+MOTIONS = ("linear", "free")
+GRIPPER_ACTIONS = ("open", "close", "keep")
+
+
+def _frozen(values: object) -> Vector:
+    array = np.array(values, dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True)
+class JointPathOptions:
+    """Path settings: Cartesian spacing of linear stages [m] and [rad], joint spacing of free
+    stages [rad], the largest joint jump allowed between linear samples [rad], the shortest
+    dwell at a gripper open or close [s], and the IK options."""
+
+    max_cartesian_step: float = 0.01
+    max_rotation_step: float = 0.05
+    max_joint_step: float = 0.1
+    max_joint_jump: float = 0.25
+    min_gripper_dwell: float = 0.2
+    ik: IKOptions = field(default_factory=IKOptions)
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentEnd:
+    """What happens when a segment arrives: the gripper `action` ("open", "close" or
+    "keep"), the opening to command [m] (None for "keep"), the dwell [s] and the stage."""
+
+    action: str
+    opening_m: float | None
+    dwell_s: float
+    stage: str
+
+
+@dataclass(frozen=True, eq=False)
+class JointSegment:
+    """The joint waypoints (K x 6) [rad] of one rest-to-rest motion of the arm, the stage
+    each waypoint belongs to, the tool-centre point's positions (K x 3) [m] there, and what
+    happens on arrival (None: the plan's last segment, nothing but arrival)."""
+
+    waypoints: Vector
+    stages: tuple[str, ...]
+    tool_positions: Vector
+    end: SegmentEnd | None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "waypoints", _frozen(self.waypoints))
+        object.__setattr__(self, "tool_positions", _frozen(self.tool_positions))
+
+    @property
+    def moves(self) -> bool:
+        """Whether the segment moves at all (more than one distinct waypoint)."""
+        return bool(len(self.waypoints) > 1
+                    and np.max(np.abs(np.diff(self.waypoints, axis=0))) > 0.0)
+
+
+@dataclass(frozen=True, eq=False)
+class JointPath:
+    """The joint path of one Cartesian plan: step and skill, the arm and its joints, the
+    full start configuration [rad or m] (the other joints stay there) and the segments."""
+
+    step: int
+    skill: str
+    arm: str
+    joint_names: tuple[str, ...]
+    start: Vector
+    segments: tuple[JointSegment, ...]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "start", _frozen(self.start))
+
+    @property
+    def end(self) -> Vector:
+        """The arm's last joint waypoint [rad]."""
+        last: Vector = self.segments[-1].waypoints[-1]
+        return last
+
+
+def plan_joint_path(model: RobotModel, plan: CartesianPlan, start: Vector,
+                    options: JointPathOptions | None = None) -> JointPath:
+    """The joint path of `plan` for its arm, starting at the full configuration `start`.
+
+    Raises:
+        JointPathError: the plan has no waypoints, an unknown arm, motion or gripper action,
+            a tolerance that is not positive, or a pose not in base_link.
+        IKFailed: a waypoint (or a pose on a linear stage) cannot be reached.
+    """
+    opts = options or JointPathOptions()
+    _check_plan(model, plan)
+    solver = ArmIK(model, plan.arm, opts.ik)
+    first = model.configuration(start)
+    q = first.copy()
+    frame = solver.frame
+    points: list[Vector] = [q[solver.indices].copy()]
+    stages: list[str] = ["start"]
+    tools: list[Vector] = [model.frame_pose(q, frame).position.copy()]
+    segments: list[JointSegment] = []
+    for waypoint in plan.waypoints:
+        tolerance = (waypoint.position_tolerance_m,
+                     float(np.radians(waypoint.orientation_tolerance_deg)))
+        if waypoint.motion == "linear":
+            current = model.frame_pose(q, frame)
+            for pose in _line(current, waypoint.pose, opts)[1:]:
+                solution = solver.solve(pose, *tolerance, q, restarts=0)
+                jump = float(np.max(np.abs(solution.q[solver.indices] - q[solver.indices])))
+                if jump > opts.max_joint_jump:
+                    raise IKFailed(pose, (solution.position_error, solution.orientation_error),
+                                   opts.ik.seed, status=IKStatus.DISCONTINUOUS, arm=plan.arm)
+                q = solution.q.copy()
+                points.append(q[solver.indices].copy())
+                stages.append(waypoint.stage)
+                tools.append(model.frame_pose(q, frame).position.copy())
+        else:
+            solution = solver.solve(waypoint.pose, *tolerance, q)
+            before = q[solver.indices].copy()
+            after = solution.q[solver.indices]
+            count = max(1, int(np.ceil(np.max(np.abs(after - before)) / opts.max_joint_step)))
+            for k in range(1, count + 1):
+                q = q.copy()
+                q[solver.indices] = before + (after - before) * (k / count)
+                points.append(q[solver.indices].copy())
+                stages.append(waypoint.stage)
+                tools.append(model.frame_pose(q, frame).position.copy())
+        end = _segment_end(waypoint, opts)
+        if end is not None:
+            segments.append(JointSegment(np.array(points), tuple(stages), np.array(tools), end))
+            points, stages, tools = [points[-1]], [waypoint.stage], [tools[-1]]
+    if len(points) > 1 or not segments:
+        segments.append(JointSegment(np.array(points), tuple(stages), np.array(tools), None))
+    return JointPath(plan.step, plan.skill, plan.arm, solver.joint_names, start=first,
+                     segments=tuple(segments))
+
+
+def _check_plan(model: RobotModel, plan: CartesianPlan) -> None:
+    if plan.arm not in SIDES:
+        raise JointPathError(plan.step, f"unknown arm {plan.arm!r}; known: {', '.join(SIDES)}")
+    if not plan.waypoints:
+        raise JointPathError(plan.step, f"{plan.skill} has no waypoints (an empty path)")
+    for waypoint in plan.waypoints:
+        where = f"stage {waypoint.stage!r}"
+        if waypoint.motion not in MOTIONS:
+            raise JointPathError(plan.step, f"{where}: unknown motion {waypoint.motion!r}; "
+                                 f"known: {', '.join(MOTIONS)}")
+        if waypoint.gripper not in GRIPPER_ACTIONS:
+            raise JointPathError(plan.step, f"{where}: unknown gripper action "
+                                 f"{waypoint.gripper!r}; known: {', '.join(GRIPPER_ACTIONS)}")
+        if not (waypoint.position_tolerance_m > 0 and waypoint.orientation_tolerance_deg > 0):
+            raise JointPathError(plan.step, f"{where}: tolerances must be positive, got "
+                                 f"{waypoint.position_tolerance_m} m and "
+                                 f"{waypoint.orientation_tolerance_deg} deg")
+        if waypoint.pose.reference != model.base_link:
+            raise JointPathError(plan.step, f"{where}: the pose is given in "
+                                 f"{waypoint.pose.reference!r}, not in {model.base_link!r}")
+        if not (np.all(np.isfinite(waypoint.pose.position))
+                and np.all(np.isfinite(waypoint.pose.rotation))):
+            raise JointPathError(plan.step, f"{where}: the pose is not finite")
+        if waypoint.gripper != "keep" and waypoint.gripper_opening_m is None:
+            raise JointPathError(plan.step, f"{where}: gripper {waypoint.gripper} without an "
+                                 "opening")
+
+
+def _line(start: Pose, goal: Pose, opts: JointPathOptions) -> list[Pose]:
+    """Poses from `start` to `goal` (both included): position linear, rotation slerp."""
+    distance, angle = start.distance_to(goal)
+    count = max(1, int(np.ceil(max(distance / opts.max_cartesian_step,
+                                   angle / opts.max_rotation_step))))
+    fractions = np.linspace(0.0, 1.0, count + 1)
+    slerp = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([start.rotation, goal.rotation])))
+    rotations = slerp(fractions).as_matrix()
+    return [Pose(goal.frame, goal.reference, start.position + f * (goal.position - start.position),
+                 rotations[k]) for k, f in enumerate(fractions)]
+
+
+def _segment_end(waypoint: Waypoint, opts: JointPathOptions) -> SegmentEnd | None:
+    if waypoint.gripper == "keep":
+        if waypoint.dwell_s > 0.0:
+            return SegmentEnd("keep", None, waypoint.dwell_s, waypoint.stage)
+        return None
+    return SegmentEnd(waypoint.gripper, waypoint.gripper_opening_m,
+                      max(waypoint.dwell_s, opts.min_gripper_dwell), waypoint.stage)
