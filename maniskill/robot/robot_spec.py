@@ -30,12 +30,17 @@ def default_robot_dir(robot: str = "r1lite") -> Path:
 class Workspace:
     """The tabletop the home pose is made for: table top height above base_link [m], and
     where home holds the tool-centre points: height above the table [m], distance in front
-    of base_link [m], distance to the side (+y left, -y right) [m]."""
+    of base_link [m], distance to the side (+y left, -y right) [m]; and the box the
+    tool-centre points must stay in."""
 
     table_height: float
     above_table: float
     in_front: float
     lateral: float
+    #: The box [m] (lower xyz, upper xyz in base_link) the tool-centre points must stay in
+    #: (`workspace.tcp_box`; unbounded when robot.yaml has none).
+    tcp_box: tuple[tuple[float, float, float], tuple[float, float, float]] = (
+        (-float("inf"),) * 3, (float("inf"),) * 3)
 
 
 @dataclass(frozen=True)
@@ -339,6 +344,17 @@ def _check_frame_names(root: YamlNode, facts: RobotFacts, grippers: dict[str, Gr
         taken.add(frame.name)
 
 
+def _tcp_box(workspace: YamlNode
+             ) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    if not workspace.has("tcp_box"):
+        return Workspace.tcp_box
+    box = workspace["tcp_box"]
+    lower, upper = box["lower"].vector(3), box["upper"].vector(3)
+    if not all(low < high for low, high in zip(lower, upper, strict=True)):
+        raise box.fail(f"lower {list(lower)} must be below upper {list(upper)} on every axis")
+    return (lower[0], lower[1], lower[2]), (upper[0], upper[1], upper[2])
+
+
 def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
     """Reads `robot_dir/robot.yaml` (default: the shipped R1-Lite) and the facts it names.
 
@@ -367,7 +383,8 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
         workspace=Workspace(workspace["table_height"].positive(),
                             workspace["above_table"].positive(),
                             workspace["in_front"].positive(),
-                            workspace["lateral"].positive()),
+                            workspace["lateral"].positive(),
+                            _tcp_box(workspace)),
         grippers=grippers,
         operating_limits=_operating_limits(root, facts, groups),
         collision_pairs=_collision_pairs(root, facts),

@@ -31,6 +31,12 @@ workspace:
   above_table: 0.15
   in_front: 0.45
   lateral: 0.20
+  # The box [m, base_link] every trajectory's tool-centre points must stay in (the compiler's
+  # safety validator checks it at every sample): from the table top (z = table_height) up to
+  # 0.6 m above it, x from 0.10 to 0.90 m in front of base_link, 0.80 m to either side.
+  tcp_box:
+    lower: [0.10, -0.80, 0.75]
+    upper: [0.90, 0.80, 1.35]
 
 # Home [rad, m]: the torso crouches a little and leans its chest 0.8 rad forward (knee −0.4, hip
 # +0.4, waist −0.8), bringing the shoulders over the table's edge and the head cameras to look

@@ -1,0 +1,255 @@
+"""Time parametrisation of a joint path: TOPPRA under the operating limits, sampled at the
+control rate (the algorithm half of the toppra split; the project's only toppra import).
+
+Each segment is timed on its own, from rest to rest: a clamped cubic spline through its
+joint waypoints (path parameter: cumulative joint distance [rad]) under per-joint velocity
+and acceleration constraints — robot.yaml's operating limits times the speed scale.
+TOPPRA enforces them at its grid points only, so the samples between them can exceed the
+limits by a few per cent: the limits handed to toppra are `toppra_fraction` of the real
+ones, the samples are checked against the real ones, and a segment that still exceeds
+them is retimed with a tighter fraction (each retry at most `retry_factor` times the last,
+less by the measured excess). The
+duration is rounded up to a whole number of control periods by slowing the motion
+uniformly (which lowers velocities and accelerations). After each segment that ends in a
+gripper event or a dwell the arm holds still for the dwell, and the gripper event is at
+the segment's arrival time.
+
+`constant_velocity_timing` times the same path at one constant path speed, the fastest
+that respects the same limits everywhere on it (ramps ignored): the reference that shows
+what time-optimal timing buys.
+"""
+
+import logging
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import toppra  # type: ignore[import-untyped]
+from numpy.typing import NDArray
+
+from maniskill.compile.joint_path import JointPath, JointSegment
+from maniskill.compile.trajectory import GripperEvent, JointLimitsUsed, Trajectory
+from maniskill.compile.trajectory_errors import TimingFailed, TimingStatus
+from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
+
+logging.getLogger("toppra").setLevel(logging.WARNING)
+
+
+@dataclass(frozen=True)
+class TimingOptions:
+    """`speed_scale` (0, 1] multiplies robot.yaml's operating velocity and acceleration
+    limits (with robot.yaml's own speed scale); `toppra_fraction` of those limits goes to
+    toppra; a segment whose samples still exceed them is retimed up to `retries` times,
+    each with the fraction times `retry_factor` or less (by the excess measured). `rate`
+    [Hz] overrides the control rate."""
+
+    speed_scale: float = 1.0
+    toppra_fraction: float = 0.97
+    retries: int = 4
+    retry_factor: float = 0.93
+    rate: float | None = None
+
+
+@dataclass(frozen=True)
+class TimedSegment:
+    """One segment's samples from its own t = 0, at the control rate: times [s] (M,),
+    positions, velocities, accelerations (M, J), and the toppra fraction that worked."""
+
+    times: Vector
+    positions: Vector
+    velocities: Vector
+    accelerations: Vector
+    toppra_fraction: float
+
+
+@dataclass(frozen=True)
+class ConstantVelocityTiming:
+    """Durations [s] of a path moved at constant path speed per segment (no ramps), the
+    dwells included, and each segment's speed along the joint path [rad/s]."""
+
+    segment_durations: tuple[float, ...]
+    path_speeds: tuple[float, ...]
+    dwell: float
+
+    @property
+    def duration(self) -> float:
+        """The whole path's duration [s]."""
+        return float(sum(self.segment_durations) + self.dwell)
+
+
+def joint_limits(model: RobotModel, joint_names: tuple[str, ...], speed_scale: float
+                 ) -> tuple[Vector, Vector]:
+    """Velocity [rad/s] and acceleration [rad/s²] limits of `joint_names`: the operating
+    limits times `speed_scale`.
+
+    Raises:
+        ValueError: `speed_scale` is not in (0, 1].
+        UnknownJointError: a joint the model does not have.
+    """
+    if not 0.0 < speed_scale <= 1.0:
+        raise ValueError(f"speed scale must be in (0, 1], got {speed_scale}")
+    velocity = np.array([model.operating_velocity(j) for j in joint_names]) * speed_scale
+    acceleration = np.array([model.operating_acceleration(j) for j in joint_names]) * speed_scale
+    return velocity, acceleration
+
+
+def _distinct(waypoints: Vector) -> Vector:
+    keep = [0]
+    for k in range(1, len(waypoints)):
+        if np.max(np.abs(waypoints[k] - waypoints[keep[-1]])) > 1e-9:
+            keep.append(k)
+    if keep[-1] != len(waypoints) - 1 and len(keep) > 1:
+        keep[-1] = len(waypoints) - 1
+    return np.asarray(waypoints[keep], dtype=float)
+
+
+def _spline(waypoints: Vector) -> tuple[Any, Vector]:
+    distances = np.linalg.norm(np.diff(waypoints, axis=0), axis=1)
+    ss = np.concatenate([[0.0], np.cumsum(distances)])
+    return toppra.SplineInterpolator(ss, waypoints, bc_type="clamped"), ss
+
+
+def time_segment(waypoints: Vector, velocity: Vector, acceleration: Vector, rate: float,
+                 options: TimingOptions, segment: int = 0) -> TimedSegment:
+    """Times one rest-to-rest segment through `waypoints` (K x J) [rad] under `velocity`
+    [rad/s] and `acceleration` [rad/s²] (J each), sampled at `rate` [Hz].
+
+    Raises:
+        TimingFailed: toppra finds no parametrisation (INFEASIBLE), or the samples exceed the
+            limits after every retry (LIMITS_EXCEEDED), with the joint and the excess.
+    """
+    points = _distinct(np.asarray(waypoints, dtype=float))
+    if len(points) < 2:
+        zero = np.zeros((1, points.shape[1]))
+        return TimedSegment(np.zeros(1), points[:1].copy(), zero, zero.copy(), 1.0)
+    path, _ = _spline(points)
+    fraction = options.toppra_fraction
+    detail = ""
+    for _attempt in range(options.retries + 1):
+        constraints = [
+            toppra.constraint.JointVelocityConstraint(
+                np.stack([-velocity * fraction, velocity * fraction], axis=1)),
+            toppra.constraint.JointAccelerationConstraint(
+                np.stack([-acceleration * fraction, acceleration * fraction], axis=1)),
+        ]
+        algorithm = toppra.algorithm.TOPPRA(constraints, path,
+                                            parametrizer="ParametrizeConstAccel")
+        timed = algorithm.compute_trajectory(0.0, 0.0)
+        if timed is None:
+            raise TimingFailed(segment, TimingStatus.INFEASIBLE,
+                               f"toppra found no parametrisation of {len(points)} waypoints")
+        duration = float(timed.duration)
+        count = max(1, int(np.ceil(duration * rate - 1e-9)))
+        stretch = count / rate / duration
+        times = np.arange(count + 1) / rate
+        tau = np.minimum(times / stretch, duration)
+        positions = np.asarray(timed(tau), dtype=float)
+        velocities = np.asarray(timed(tau, 1), dtype=float) / stretch
+        accelerations = np.asarray(timed(tau, 2), dtype=float) / stretch ** 2
+        positions[0], positions[-1] = points[0], points[-1]
+        velocities[0], velocities[-1] = 0.0, 0.0
+        over_v = np.abs(velocities) / velocity
+        over_a = np.abs(accelerations) / acceleration
+        worst = max(float(over_v.max()), float(over_a.max()))
+        if worst <= 1.0 + 1e-9:
+            return TimedSegment(times, positions, velocities, accelerations, fraction)
+        kind, ratios = ("velocity", over_v) if over_v.max() >= over_a.max() else (
+            "acceleration", over_a)
+        joint = int(np.unravel_index(np.argmax(ratios), ratios.shape)[1])
+        detail = (f"{kind} of joint {joint} reaches {worst:.4f} x its limit "
+                  f"with toppra given {fraction:.3f} of it")
+        fraction *= min(options.retry_factor, 0.995 / worst)
+    raise TimingFailed(segment, TimingStatus.LIMITS_EXCEEDED, detail)
+
+
+def time_joint_path(model: RobotModel, path: JointPath, options: TimingOptions | None = None,
+                    artifact_hashes: Mapping[str, str] | None = None) -> Trajectory:
+    """The timed trajectory of `path`: every segment rest to rest, dwells and gripper
+    events between them, samples at the control rate from t = 0.
+
+    Raises:
+        ValueError: a speed scale outside (0, 1].
+        TimingFailed: a segment cannot be timed within the limits.
+    """
+    opts = options or TimingOptions()
+    rate = float(opts.rate or model.spec.control.rate)
+    velocity, acceleration = joint_limits(model, path.joint_names, opts.speed_scale)
+    times: list[Vector] = []
+    positions: list[Vector] = []
+    velocities: list[Vector] = []
+    accelerations: list[Vector] = []
+    events: list[GripperEvent] = []
+    fraction = opts.toppra_fraction
+    clock = 0.0
+    for index, segment in enumerate(path.segments):
+        timed = time_segment(segment.waypoints, velocity, acceleration, rate, opts, index)
+        fraction = min(fraction, timed.toppra_fraction)
+        skip = 0 if index == 0 else 1
+        times.append(clock + timed.times[skip:])
+        positions.append(timed.positions[skip:])
+        velocities.append(timed.velocities[skip:])
+        accelerations.append(timed.accelerations[skip:])
+        clock += float(timed.times[-1])
+        if segment.end is None:
+            continue
+        if segment.end.action != "keep" and segment.end.opening_m is not None:
+            events.append(GripperEvent(round(clock, 9), path.arm, segment.end.action,
+                                       float(segment.end.opening_m)))
+        hold = round(segment.end.dwell_s * rate)
+        if hold > 0:
+            still = np.repeat(timed.positions[-1:], hold, axis=0)
+            times.append(clock + np.arange(1, hold + 1) / rate)
+            positions.append(still)
+            velocities.append(np.zeros_like(still))
+            accelerations.append(np.zeros_like(still))
+            clock += hold / rate
+    all_times = np.concatenate(times)
+    # Whole control periods from 0: recompute from the sample index so that no rounding drifts.
+    all_times = np.round(all_times * rate) / rate
+    limits = JointLimitsUsed(tuple(float(v) for v in velocity),
+                             tuple(float(a) for a in acceleration),
+                             float(opts.speed_scale), float(fraction))
+    return Trajectory(path.joint_names, all_times, np.concatenate(positions),
+                      np.concatenate(velocities), np.concatenate(accelerations),
+                      tuple(events), limits, path.step, path.skill, path.arm, rate,
+                      dict(artifact_hashes or {}))
+
+
+def _constant_speed(segment: JointSegment, velocity: Vector, acceleration: Vector
+                    ) -> tuple[float, float]:
+    points = _distinct(np.asarray(segment.waypoints, dtype=float))
+    if len(points) < 2:
+        return 0.0, 0.0
+    path, ss = _spline(points)
+    grid = np.linspace(ss[0], ss[-1], max(200, 20 * len(points)))
+    first = np.abs(np.asarray(path(grid, 1)))
+    second = np.abs(np.asarray(path(grid, 2)))
+    with np.errstate(divide="ignore"):
+        speed = min(float(np.min(velocity / first)), float(np.min(np.sqrt(acceleration / second))))
+    return float(ss[-1]) / speed, speed
+
+
+def constant_velocity_timing(model: RobotModel, path: JointPath,
+                             options: TimingOptions | None = None) -> ConstantVelocityTiming:
+    """The durations of `path` moved at one constant path speed per segment: the fastest
+    speed for which every joint's velocity (q' ṡ) and acceleration (q'' ṡ²) stay within the
+    same limits as `time_joint_path` (ramps at the ends ignored), plus the same dwells.
+
+    Raises:
+        ValueError: a speed scale outside (0, 1].
+    """
+    opts = options or TimingOptions()
+    rate = float(opts.rate or model.spec.control.rate)
+    velocity, acceleration = joint_limits(model, path.joint_names, opts.speed_scale)
+    durations, speeds = [], []
+    dwell = 0.0
+    for segment in path.segments:
+        duration, speed = _constant_speed(segment, velocity, acceleration)
+        durations.append(duration)
+        speeds.append(speed)
+        if segment.end is not None:
+            dwell += round(segment.end.dwell_s * rate) / rate
+    return ConstantVelocityTiming(tuple(durations), tuple(speeds), dwell)

@@ -1,0 +1,60 @@
+"""Cartesian plan → validated, timed joint trajectory: joint path, timing, safety, in turn."""
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.compile.joint_path import JointPath, JointPathOptions, plan_joint_path
+from maniskill.compile.safety import SafetyOptions, SafetyReport, validate_trajectory
+from maniskill.compile.timing import (
+    ConstantVelocityTiming,
+    TimingOptions,
+    constant_velocity_timing,
+    time_joint_path,
+)
+from maniskill.compile.trajectory import Trajectory
+from maniskill.compile.waypoint import CartesianPlan
+from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class CompileOptions:
+    """The options of each stage."""
+
+    path: JointPathOptions = field(default_factory=JointPathOptions)
+    timing: TimingOptions = field(default_factory=TimingOptions)
+    safety: SafetyOptions = field(default_factory=SafetyOptions)
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledTrajectory:
+    """A validated trajectory with the joint path it times, the validator's report and the
+    constant-velocity reference timing of the same path."""
+
+    trajectory: Trajectory
+    path: JointPath
+    report: SafetyReport
+    constant_velocity: ConstantVelocityTiming
+
+
+def compile_plan(model: RobotModel, plan: CartesianPlan, current: Vector,
+                 options: CompileOptions | None = None,
+                 artifact_hashes: Mapping[str, str] | None = None) -> CompiledTrajectory:
+    """Compiles `plan` from the robot's full configuration `current` [rad or m].
+
+    Raises:
+        JointPathError: a malformed plan.
+        IKFailed: a waypoint cannot be reached.
+        TimingFailed: a segment cannot be timed within the limits.
+        UnsafeTrajectory: the timed trajectory fails a safety check.
+    """
+    opts = options or CompileOptions()
+    path = plan_joint_path(model, plan, current, opts.path)
+    trajectory = time_joint_path(model, path, opts.timing, artifact_hashes)
+    report = validate_trajectory(model, trajectory, current, opts.safety)
+    return CompiledTrajectory(trajectory, path, report,
+                              constant_velocity_timing(model, path, opts.timing))
