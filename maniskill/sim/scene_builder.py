@@ -15,6 +15,13 @@ import mujoco  # type: ignore[import-not-found, import-untyped, unused-ignore]
 import numpy as np
 
 from maniskill.robot import load_robot_spec
+from maniskill.sim.objects.fixture_mjcf import (
+    bead_elements,
+    bead_geom,
+    mounted_element,
+    mounted_exclude,
+)
+from maniskill.sim.objects.fixture_spec import BeadsSpec
 from maniskill.sim.objects.object_library import ObjectLibrary, load_object_library
 from maniskill.sim.objects.object_mjcf import geom_names, object_element
 from maniskill.sim.reach_map import ReachMap
@@ -22,7 +29,8 @@ from maniskill.sim.scene_errors import SceneFileError
 from maniskill.sim.scene_layout import Layout, TableSpec, lay_out
 from maniskill.sim.scene_spec import SceneSpec
 
-#: Objects start this far [m] above the table, then drop onto it.
+#: Objects start this far [m] above the table, then drop onto it (fixtures mounted on the
+#: table start on it).
 DROP = 0.002
 _TABLE_THICKNESS = 0.03
 _LEG = 0.025
@@ -117,11 +125,21 @@ def scene_xml(spec: SceneSpec, layout: Layout, library: ObjectLibrary,
     ET.SubElement(world, "light", name="key", pos="1.6 0.6 2.6", dir="-0.55 -0.2 -0.8",
                   directional="true", diffuse="0.5 0.5 0.5", castshadow="true")
     _table(world, layout.table)
+    excludes = []
     for pose in layout.poses:
         obj = library.get(pose.object)
         low, _ = obj.bounds()
-        z = layout.table.height + DROP - float(low[2])
-        world.append(object_element(obj, pose.id, (pose.x, pose.y, z), pose.yaw))
+        z = layout.table.height - float(low[2]) + (0.0 if obj.body == "mounted" else DROP)
+        at = (pose.x, pose.y, z)
+        if obj.body == "mounted":
+            world.append(mounted_element(obj, pose.id, at, pose.yaw))
+            excludes.append(mounted_exclude(obj, pose.id))
+        else:
+            world.append(object_element(obj, pose.id, at, pose.yaw))
+        if isinstance(obj.fixture, BeadsSpec):
+            world.extend(bead_elements(obj, pose.id, at, pose.yaw))
+    if excludes:
+        ET.SubElement(root, "contact").extend(excludes)
     ET.indent(root)
     return ET.tostring(root, encoding="unicode")
 
@@ -139,6 +157,8 @@ def _instances(spec: SceneSpec, library: ObjectLibrary,
         else:
             bodies = tuple(n for n in names if n == ident or n.startswith(f"{ident}/"))
             geoms = tuple(geom_names(ident, obj.primitives))
+            if isinstance(obj.fixture, BeadsSpec):
+                geoms += tuple(bead_geom(ident, k) for k in range(obj.fixture.count))
         result.append(SceneInstance(index, ident, obj.name, obj.group, bodies, geoms))
     return tuple(result)
 

@@ -10,6 +10,9 @@ objects:
     id: lego                    # optional; default: the object's name; unique
     position: [0.42, 0.12]      # optional, fixed (x, y) [m] in base_link
     yaw: 90                     # optional, fixed [deg]; default: random
+success:                        # optional: each task's goal test (maniskill.sim.success)
+  - {task: "pick the red lego and place it into the black cup", predicate: in_target,
+     object: red_lego, target: black_cup}
 ```
 
 A scene's name is its file's stem. Placement (seeded layout, reach, overlaps) is checked
@@ -24,9 +27,10 @@ from maniskill.resources import data_dir
 from maniskill.sim.objects.object_library import ObjectLibrary, load_object_library
 from maniskill.sim.scene_errors import SceneFileError, UnknownSceneError, choices
 from maniskill.sim.scene_yaml import SceneYaml
+from maniskill.sim.success.task_success import TaskSuccess, read_task_success
 
 API_VERSION = "maniskill/v1"
-_TOP = ("apiVersion", "kind", "description", "tasks", "objects")
+_TOP = ("apiVersion", "kind", "description", "tasks", "objects", "success")
 _ENTRY = ("object", "id", "position", "yaw")
 
 
@@ -51,6 +55,7 @@ class SceneSpec:
     description: str
     tasks: tuple[str, ...]
     objects: tuple[ObjectPlacement, ...]
+    success: tuple[TaskSuccess, ...] = ()
 
     @property
     def ids(self) -> tuple[str, ...]:
@@ -79,7 +84,8 @@ def load_scene_spec(path: Path, library: ObjectLibrary | None = None) -> SceneSp
 
     Raises:
         SceneFileError: the file is missing or malformed, a field is missing or unknown, an
-            object is not in the library (the known ones listed) or an id repeats.
+            object is not in the library (the known ones listed), an id repeats, or a
+            success entry names an unknown task, predicate or object.
     """
     library = load_object_library() if library is None else library
     root = SceneYaml.load(path)
@@ -99,7 +105,9 @@ def load_scene_spec(path: Path, library: ObjectLibrary | None = None) -> SceneSp
                 raise SceneFileError(path, f"{entry.field}.id", f"'{placement.id}' is already "
                                      f"the id of {other.field}; give each copy its own id")
         placements.append(placement)
-    return SceneSpec(path.stem, path, description, tasks, tuple(placements))
+    objects = {p.id: library.get(p.object) for p in placements}
+    success = read_task_success(root.get("success", []), tasks, objects)
+    return SceneSpec(path.stem, path, description, tasks, tuple(placements), success)
 
 
 def scene_dir() -> Path:

@@ -14,7 +14,7 @@ def test_list_json() -> None:
     result = runner.invoke(scene_app, ["list", "--json"])
     assert result.exit_code == 0, result.output
     scenes = {s["name"]: s for s in json.loads(result.stdout)["scenes"]}
-    assert len(scenes) == 12
+    assert len(scenes) == 16
     objects = {o["id"]: o for o in scenes["tabletop"]["objects"]}
     assert objects["red_lego"]["group"] == "lego"
     assert objects["brown_box"]["fixed"] is True

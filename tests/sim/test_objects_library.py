@@ -63,7 +63,7 @@ def test_concave_objects_are_built_from_many_convex_pieces() -> None:
 
 def test_unknown_object_lists_the_known_ones() -> None:
     with pytest.raises(UnknownObjectError, match=r"unknown object 'red_leggo'; known: "
-                                                 r"allen_key, black_cup, .*"):
+                                                 r"allen_key, bead_cup, black_cup, .*"):
         load_object_library().get("red_leggo")
 
 
@@ -99,7 +99,7 @@ def test_a_good_file_reads(tmp_path: Path) -> None:
      "friction, shape)"),
     ("group: lego", "group: robots",
      "field 'objects.thing.group': 'robots' is not one of: bottle_cup, bowl, cable_towel, "
-     "cone, container, lego, pen, tool, toy"),
+     "cone, container, fixture, lego, pen, tool, toy"),
     ("kind: box", "kind: torus",
      "field 'objects.thing.shape.kind': 'torus' is not one of: bottle, bowl, box, compound, "
      "cone, cup, lego, pen"),

@@ -43,12 +43,13 @@ def test_a_good_file_builds(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(("old", "new", "message"), [
     ("object: red_lego", "object: red_leggo",
-     "field 'objects[0].object': unknown object 'red_leggo'; known: allen_key, black_cup, "
-     "black_pen, black_usb_cable, blue_bowl, blue_cone, blue_lego, blue_marker, blue_towel, "
-     "blue_water_bottle, brown_box, green_bottle, green_bowl, grey_elephant, lego_tower, "
-     "orange_cone, penguin, red_bowl, red_lego, red_paper_cup, red_rope, red_screwdriver, "
-     "rubber_duck, teddy_bear, white_bowl, white_mug, wrench, yellow_cone, yellow_lego, "
-     "yellow_pencil, yellow_screwdriver"),
+     "field 'objects[0].object': unknown object 'red_leggo'; known: allen_key, bead_cup, "
+     "black_cup, black_pen, black_usb_cable, blue_bowl, blue_cone, blue_lego, blue_marker, "
+     "blue_towel, blue_water_bottle, brown_box, fold_towel, green_bottle, green_bowl, "
+     "grey_elephant, lego_tower, orange_cone, penguin, push_button, red_bowl, red_lego, "
+     "red_paper_cup, red_rope, red_screwdriver, rubber_duck, screw_bottle, teddy_bear, "
+     "white_bowl, white_mug, wrench, yellow_cone, yellow_lego, yellow_pencil, "
+     "yellow_screwdriver"),
     ("description: a test scene\n", "",
      "field 'description': missing (present here: apiVersion, kind, objects)"),
     ("  - object: black_cup\n", "  - id: cup\n",
@@ -85,5 +86,5 @@ def test_bad_placements(tmp_path: Path, old: str, new: str, message: str) -> Non
 
 def test_unknown_scene_lists_the_known_ones() -> None:
     with pytest.raises(UnknownSceneError, match=r"^unknown scene 'tabeltop'; known: "
-                                                r"long_horizon_six_objects, .*tabletop$"):
+                                                r"functional_fold, .*tabletop$"):
         find_scene("tabeltop")

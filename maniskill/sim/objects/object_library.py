@@ -9,7 +9,10 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
+from maniskill.sim.objects.fixture_spec import BeadsSpec, FixtureSpec
+from maniskill.sim.objects.fixture_yaml import read_fixture
 from maniskill.sim.objects.object_spec import (
+    FIXTURE_GROUPS,
     GROUPS,
     RIGIDITIES,
     SHAPES,
@@ -27,7 +30,8 @@ from maniskill.sim.scene_yaml import SceneYaml
 
 LIBRARY_DIR = Path(__file__).resolve().parent / "library"
 _FIELDS = ("group", "kappa", "colour", "description", "mass", "friction", "shape", "cable",
-           "cloth")
+           "cloth", "fixture")
+_ALL_GROUPS = GROUPS + TARGET_GROUPS + FIXTURE_GROUPS
 _BODIES = ("shape", "cable", "cloth")
 
 
@@ -65,8 +69,8 @@ class ObjectLibrary:
         Raises:
             UnknownObjectError: not a group of the library.
         """
-        if group not in GROUPS + TARGET_GROUPS:
-            raise UnknownObjectError(group, GROUPS + TARGET_GROUPS, kind="object group")
+        if group not in _ALL_GROUPS:
+            raise UnknownObjectError(group, _ALL_GROUPS, kind="object group")
         return tuple(spec for spec in self if spec.group == group)
 
 
@@ -149,10 +153,17 @@ def _object(name: str, node: SceneYaml, palette: Palette) -> ObjectSpec:
     friction = node["friction"].positive()
     if friction > 1.5:
         raise node["friction"].fail(f"sliding friction above 1.5 is unphysical, got {friction}")
-    return ObjectSpec(name=name, group=node["group"].choice(GROUPS + TARGET_GROUPS),
+    fixture: FixtureSpec | None = None
+    if node.has("fixture"):
+        if body != "rigid":
+            raise node["fixture"].fail(f"only rigid shapes take a fixture, not a {body}")
+        fixture = read_fixture(node["fixture"], primitives, palette)
+        if not isinstance(fixture, BeadsSpec):
+            body = "mounted"
+    return ObjectSpec(name=name, group=node["group"].choice(_ALL_GROUPS),
                       kappa=kappa, colour=colour, description=node["description"].text(),
                       mass=node["mass"].positive(), friction=friction, body=body,
-                      primitives=tuple(primitives), cable=cable, cloth=cloth)
+                      primitives=tuple(primitives), cable=cable, cloth=cloth, fixture=fixture)
 
 
 def read_object_library(directory: Path = LIBRARY_DIR) -> ObjectLibrary:

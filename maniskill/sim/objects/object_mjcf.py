@@ -24,7 +24,8 @@ TORSION = 0.005
 ROLLING = 0.0001
 
 
-def _fmt(values: tuple[float, ...] | list[float] | np.ndarray) -> str:
+def fmt(values: tuple[float, ...] | list[float] | np.ndarray) -> str:
+    """Numbers as MJCF text (6 significant digits, space-separated)."""
     return " ".join(f"{float(v):.6g}" for v in values)
 
 
@@ -42,12 +43,14 @@ def geom_names(ident: str, primitives: tuple[Primitive, ...]) -> list[str]:
     return names
 
 
-def _geom(parent: ET.Element, name: str, p: Primitive, friction: float,
+def geom_element(parent: ET.Element, name: str, p: Primitive, friction: float,
           offset: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+    """Appends `p` to `parent` as geom `name` (colliding with everything, condim 4, sliding
+    `friction`), shifted by -`offset` [m]."""
     pos = np.array(p.pos) - np.array(offset)
-    ET.SubElement(parent, "geom", name=name, type=p.type, size=_fmt(p.size), pos=_fmt(pos),
-                  quat=_fmt(p.quat), rgba=_fmt(p.rgba), contype="1", conaffinity="1",
-                  condim="4", friction=_fmt((friction, TORSION, ROLLING)))
+    ET.SubElement(parent, "geom", name=name, type=p.type, size=fmt(p.size), pos=fmt(pos),
+                  quat=fmt(p.quat), rgba=fmt(p.rgba), contype="1", conaffinity="1",
+                  condim="4", friction=fmt((friction, TORSION, ROLLING)))
 
 
 @functools.lru_cache(maxsize=256)
@@ -60,8 +63,8 @@ def inertial_of(primitives: tuple[Primitive, ...], mass: float
     body = ET.SubElement(ET.SubElement(root, "worldbody"), "body", name="probe")
     ET.SubElement(body, "freejoint")
     for k, p in enumerate(primitives):
-        ET.SubElement(body, "geom", name=f"g{k}", type=p.type, size=_fmt(p.size),
-                      pos=_fmt(p.pos), quat=_fmt(p.quat), density="1")
+        ET.SubElement(body, "geom", name=f"g{k}", type=p.type, size=fmt(p.size),
+                      pos=fmt(p.pos), quat=fmt(p.quat), density="1")
     model = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
     scale = mass / float(model.body_mass[1])
     return (tuple(float(v) for v in model.body_ipos[1]),
@@ -69,17 +72,19 @@ def inertial_of(primitives: tuple[Primitive, ...], mass: float
             tuple(float(v) * scale for v in model.body_inertia[1]))
 
 
-def _inertial(parent: ET.Element, primitives: tuple[Primitive, ...], mass: float,
+def inertial_element(parent: ET.Element, primitives: tuple[Primitive, ...], mass: float,
               offset: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> None:
+    """Appends the `<inertial>` of `primitives` (shifted by -`offset` [m]) with `mass` [kg]."""
     shifted = tuple(Primitive(p.part, p.type, p.size,
                               (p.pos[0] - offset[0], p.pos[1] - offset[1],
                                p.pos[2] - offset[2]), p.quat, p.rgba) for p in primitives)
     pos, quat, inertia = inertial_of(shifted, mass)
-    ET.SubElement(parent, "inertial", pos=_fmt(pos), quat=_fmt(quat), mass=f"{mass:.6g}",
-                  diaginertia=_fmt(inertia))
+    ET.SubElement(parent, "inertial", pos=fmt(pos), quat=fmt(quat), mass=f"{mass:.6g}",
+                  diaginertia=fmt(inertia))
 
 
-def _yaw_quat(yaw: float) -> tuple[float, float, float, float]:
+def yaw_quat(yaw: float) -> tuple[float, float, float, float]:
+    """The quaternion (w, x, y, z) of a turn by `yaw` [rad] about z."""
     return (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
 
 
@@ -91,11 +96,11 @@ def object_element(spec: ObjectSpec, ident: str, position: tuple[float, float, f
         return _cloth(spec, ident, position, yaw)
     if spec.body == "cable":
         return _cable(spec, ident, position, yaw)
-    body = ET.Element("body", name=ident, pos=_fmt(position), quat=_fmt(_yaw_quat(yaw)))
+    body = ET.Element("body", name=ident, pos=fmt(position), quat=fmt(yaw_quat(yaw)))
     ET.SubElement(body, "freejoint", name=f"{ident}/free")
-    _inertial(body, spec.primitives, spec.mass)
+    inertial_element(body, spec.primitives, spec.mass)
     for name, p in zip(geom_names(ident, spec.primitives), spec.primitives, strict=True):
-        _geom(body, name, p, spec.friction)
+        geom_element(body, name, p, spec.friction)
     return body
 
 
@@ -111,22 +116,22 @@ def _cable(spec: ObjectSpec, ident: str, position: tuple[float, float, float],
     c, s = math.cos(yaw), math.sin(yaw)
     start = -cable.length / 2
     origin = (position[0] + c * start, position[1] + s * start, position[2])
-    root = ET.Element("body", name=ident, pos=_fmt(origin), quat=_fmt(_yaw_quat(yaw)))
+    root = ET.Element("body", name=ident, pos=fmt(origin), quat=fmt(yaw_quat(yaw)))
     ET.SubElement(root, "freejoint", name=f"{ident}/free")
     parent = root
     for k, segment in enumerate(segments):
         x0 = start + k * step
         body = root if k == 0 else ET.SubElement(parent, "body", name=f"{ident}/seg{k}",
-                                                 pos=_fmt((step, 0.0, 0.0)))
+                                                 pos=fmt((step, 0.0, 0.0)))
         if k > 0:
             ET.SubElement(body, "joint", name=f"{ident}/bend{k}", type="ball",
                           stiffness=f"{cable.stiffness:.6g}", damping=f"{cable.damping:.6g}")
         mine = [segment] + [p for p in plugs if (k == 0 and p.pos[0] < 0)
                             or (k == len(segments) - 1 and p.pos[0] > 0)]
         offset = (x0, 0.0, 0.0)
-        _inertial(body, (segment,), per_segment, offset)
+        inertial_element(body, (segment,), per_segment, offset)
         for p in mine:
-            _geom(body, names[p], p, spec.friction, offset)
+            geom_element(body, names[p], p, spec.friction, offset)
         parent = body
     return root
 
@@ -138,12 +143,12 @@ def _cloth(spec: ObjectSpec, ident: str, position: tuple[float, float, float],
     rgba = spec.primitives[0].rgba
     flex = ET.Element("flexcomp", name=ident, type="grid", dim="2",
                       count=f"{cloth.count} {cloth.count} 1",
-                      spacing=_fmt((cloth.spacing, cloth.spacing, cloth.spacing)),
-                      pos=_fmt((position[0], position[1], position[2] + cloth.radius)),
-                      euler=_fmt((0.0, 0.0, yaw)), radius=f"{cloth.radius:.6g}",
-                      mass=f"{spec.mass:.6g}", rgba=_fmt(rgba))
+                      spacing=fmt((cloth.spacing, cloth.spacing, cloth.spacing)),
+                      pos=fmt((position[0], position[1], position[2] + cloth.radius)),
+                      euler=fmt((0.0, 0.0, yaw)), radius=f"{cloth.radius:.6g}",
+                      mass=f"{spec.mass:.6g}", rgba=fmt(rgba))
     ET.SubElement(flex, "edge", equality="true", damping="0.001")
     ET.SubElement(flex, "contact", condim="3", selfcollide="none", contype="1",
-                  conaffinity="1", friction=_fmt((spec.friction, TORSION, ROLLING)),
+                  conaffinity="1", friction=fmt((spec.friction, TORSION, ROLLING)),
                   solref="0.01 1")
     return flex

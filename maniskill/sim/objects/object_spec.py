@@ -12,16 +12,21 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from maniskill.sim.objects.fixture_spec import FixtureSpec
+
 #: The paper's 8 pick-and-place groups (section V), in its table's order.
 GROUPS = ("bottle_cup", "pen", "cable_towel", "bowl", "toy", "tool", "cone", "lego")
 #: Groups of the library that are targets only (not in the paper's 30 instances).
 TARGET_GROUPS = ("container",)
+#: Groups of the functional tasks' fixtures (screw cap, push button, beads, folding towel).
+FIXTURE_GROUPS = ("fixture",)
 RIGIDITIES = ("rigid", "deformable")
 SIZES = ("small", "medium", "large")
 SHAPES = ("cylindrical", "elongated", "concave", "box", "conical", "irregular", "linear",
           "flat")
-#: How an instance is simulated: one rigid body, a chain of capsules, or a flex cloth.
-BODY_KINDS = ("rigid", "cable", "cloth")
+#: How an instance is simulated: one free rigid body, a chain of capsules, a flex cloth, or a
+#: body mounted on the table (no free joint) whose fixture part moves on its own joint.
+BODY_KINDS = ("rigid", "cable", "cloth", "mounted")
 PRIMITIVE_TYPES = ("box", "sphere", "cylinder", "capsule", "ellipsoid")
 
 
@@ -107,11 +112,15 @@ class ObjectSpec:
     primitives: tuple[Primitive, ...]
     cable: CableSpec | None = None
     cloth: ClothSpec | None = None
+    fixture: FixtureSpec | None = None
 
     @property
     def parts(self) -> tuple[str, ...]:
-        """Its semantic part names, in the order they first appear."""
-        return tuple(dict.fromkeys(p.part for p in self.primitives))
+        """Its semantic part names, in the order they first appear (a bead cup's beads last,
+        as part `bead`)."""
+        names = tuple(dict.fromkeys(p.part for p in self.primitives))
+        return names + (("bead",) if self.fixture is not None and self.fixture.kind == "beads"
+                        else ())
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """(lowest, highest) corner [m] of its bounding box in the object frame."""
