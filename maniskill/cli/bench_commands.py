@@ -53,3 +53,54 @@ def bench_dsl(
     )
     parts = ", ".join(f"{k} {v:.1f} ms" for k, v in result.breakdown_ms.items())
     typer.echo(f"  where the time goes: {parts}")
+
+
+@bench_app.command("sim")
+def bench_sim(
+    scene: Annotated[str, typer.Option("--scene", help="The rigid-object scene.")] = "tabletop",
+    cloth: Annotated[
+        list[str] | None,
+        typer.Option("--cloth", help="A cloth scene (repeatable; default: every shipped one)."),
+    ] = None,
+    seconds: Annotated[
+        float, typer.Option("--seconds", min=0.01, help="Seconds simulated per scene.")
+    ] = 2.0,
+    captures: Annotated[
+        int, typer.Option("--captures", min=1, max=100, help="Timed captures of the 4 views.")
+    ] = 5,
+    scale: Annotated[
+        float, typer.Option("--scale", min=0.05, max=1.0, help="Image size factor.")
+    ] = 1.0,
+    seed: Annotated[int, typer.Option("--seed", help="The layouts' random seed.")] = 0,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
+) -> None:
+    """Simulated seconds per wall second with the control loop running (rigid scene: target
+    10x real time; cloth scenes reported), and the time to capture all 4 camera views
+    (target under 0.5 s). Renders offscreen: set MUJOCO_GL=egl or osmesa without a display."""
+    from maniskill.bench.sim_bench import run_sim_bench
+
+    def report(step: str) -> None:
+        if not as_json:
+            typer.echo(f"  {step} …", err=True)
+
+    with reported_errors():
+        result = run_sim_bench(scene, cloth, seconds, captures, scale, seed, progress=report)
+    if as_json:
+        typer.echo(json.dumps(result.as_dict(), indent=2))
+        return
+    for speed in result.physics:
+        if speed.target is None:
+            verdict = "no target (cloth)"
+        else:
+            verdict = f"target >= {speed.target:g}x: {'met' if speed.met else 'MISSED'}"
+        typer.echo(
+            f"physics {speed.scene} ({speed.kind}): {speed.realtime_factor:.1f}x real time "
+            f"({speed.simulated_s:g} s simulated in {speed.wall_s:.3f} s; {verdict})"
+        )
+    render = result.render
+    typer.echo(
+        f"cameras {render.scene}: {', '.join(render.cameras)} ({', '.join(render.sizes)}): "
+        f"p50 {render.p50_s:.3f} s  min {render.min_s:.3f} s  max {render.max_s:.3f} s over "
+        f"{render.captures} captures (target < {render.target_s:g} s: "
+        f"{'met' if render.met else 'MISSED'})"
+    )

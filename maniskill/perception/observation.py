@@ -30,6 +30,19 @@ def _read_only(array: NDArray[np.generic]) -> NDArray[np.generic]:
     return copy
 
 
+def _unnamed(labels: NDArray[np.int32], names: Mapping[int, str]) -> list[int]:
+    """The ids in `labels` that `names` lacks, sorted."""
+    low, high = int(labels.min()), int(labels.max())
+    known = np.zeros(high - low + 1, dtype=bool)
+    for ident in names:
+        if low <= ident <= high:
+            known[ident - low] = True
+    if known.all():
+        return []
+    present = np.bincount((labels - low).ravel(), minlength=known.size) > 0
+    return [int(i) + low for i in np.flatnonzero(present & ~known)]
+
+
 @dataclass(frozen=True, eq=False)
 class JointState:
     """The robot's joint positions [rad or m] by name at one instant (`positions[i]` for
@@ -217,7 +230,7 @@ class Observation:
         for view in views:
             if view.segmentation is None:
                 continue
-            unknown = sorted(set(np.unique(view.segmentation).tolist()) - set(instances))
+            unknown = _unnamed(view.segmentation, instances)
             if unknown:
                 raise ObservationError("observation", "instances",
                                        f"view '{view.name}' has ids without a name: {unknown}")

@@ -196,14 +196,15 @@ class CameraRig:
         depth = frame.depth
         if depth is not None and self.noise is not None:
             depth = self.noise.apply(depth, self._rng)
-        if frame.object_ids is None or frame.object_types is None:
+        if frame.segments is None or frame.segment_objects is None:
             raise SceneRenderError(f"camera '{camera.name}' gave no segmentation")
-        labels = self._labels(frame.object_ids, frame.object_types)
+        labels = self._labels(frame.segment_objects)[frame.segments]
         return View(camera.name, frame.rgb, depth, labels, self.calibration(camera, joints),
                     joints)
 
-    def _labels(self, ids: NDArray[np.int32], kinds: NDArray[np.int32]) -> NDArray[np.int32]:
-        """Instance ids from MuJoCo's (object id, object type) per pixel."""
+    def _labels(self, segment_objects: NDArray[np.int32]) -> NDArray[np.int32]:
+        """The instance id of each segment, from its MuJoCo (object id, object type)."""
+        ids, kinds = segment_objects[:, 0], segment_objects[:, 1]
         labels = np.full(ids.shape, BACKGROUND_ID, dtype=np.int32)
         geom = (kinds == int(mujoco.mjtObj.mjOBJ_GEOM)) & (ids >= 0)
         labels[geom] = self._geom_ids[ids[geom]]

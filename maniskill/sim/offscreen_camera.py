@@ -21,13 +21,21 @@ from maniskill.sim.scene_errors import SceneRenderError
 @dataclass(frozen=True, eq=False)
 class Frame:
     """One rendered camera image: `rgb` H x W x 3 uint8, `depth` H x W float32 [m] (0: no
-    surface) or None, `object_ids` and `object_types` H x W int32 (MuJoCo object id and
-    `mjtObj` type of what each pixel shows, -1 for nothing) or None."""
+    surface) or None, and the segmentation or None: `segments` H x W int32, the segment
+    each pixel shows (0: nothing), and `segment_objects` (segments x 2), each segment's
+    MuJoCo object id and `mjtObj` type (row 0, nothing: -1, -1)."""
 
     rgb: NDArray[np.uint8]
     depth: NDArray[np.float32] | None
-    object_ids: NDArray[np.int32] | None
-    object_types: NDArray[np.int32] | None
+    segments: NDArray[np.int32] | None
+    segment_objects: NDArray[np.int32] | None
+
+    def object_ids(self) -> tuple[NDArray[np.int32], NDArray[np.int32]] | None:
+        """(object id, object type) per pixel (H x W each, -1 for nothing), or None."""
+        if self.segments is None or self.segment_objects is None:
+            return None
+        mapped = self.segment_objects[self.segments]
+        return mapped[:, :, 0], mapped[:, :, 1]
 
 
 def metric_depth(window: NDArray[np.float32], near: float, far: float
@@ -125,22 +133,23 @@ class OffscreenCamera:
             flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
         metres = None if window is None else metric_depth(np.flipud(window), self.near,
                                                           self.far)
-        ids, types = self._objects(np.flipud(colours)) if segmentation else (None, None)
-        return Frame(frame.rgb, metres, ids, types)
+        if not segmentation:
+            return Frame(frame.rgb, metres, None, None)
+        segments, objects = self._segments(np.flipud(colours))
+        return Frame(frame.rgb, metres, segments, objects)
 
-    def _objects(self, colours: NDArray[np.uint8]
-                 ) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
-        """(object id, object type) per pixel from the segmentation colours (segid + 1,
-        24-bit little-endian; 0 is nothing)."""
-        segment = (colours[:, :, 0].astype(np.int64) | colours[:, :, 1].astype(np.int64) << 8
-                   | colours[:, :, 2].astype(np.int64) << 16)
+    def _segments(self, colours: NDArray[np.uint8]
+                  ) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
+        """The segment per pixel from the segmentation colours (segid + 1 as a 24-bit
+        little-endian number; 0 is nothing) and each segment's (object id, type)."""
+        segment = colours[:, :, 0].astype(np.int32)
+        segment |= colours[:, :, 1].astype(np.int32) << 8
+        segment |= colours[:, :, 2].astype(np.int32) << 16
         count = int(self._scene.ngeom)
         table = np.full((count + 2, 2), -1, dtype=np.int32)
         for k in range(count):
             geom = self._scene.geoms[k]
             if geom.segid >= 0:
                 table[geom.segid + 1] = (geom.objid, geom.objtype)
-        mapped = table[np.clip(segment, 0, count + 1)]
-        ids: NDArray[np.int32] = mapped[:, :, 0]
-        types: NDArray[np.int32] = mapped[:, :, 1]
-        return ids, types
+        np.minimum(segment, count + 1, out=segment)
+        return segment, table
