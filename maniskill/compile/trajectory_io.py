@@ -75,7 +75,7 @@ def summary(trajectory: Trajectory, samples_file: str, samples_sha: str) -> dict
         "control_rate_hz": trajectory.control_rate,
         "limits": {
             "speed_scale": limits.speed_scale,
-            "toppra_fraction": round(limits.toppra_fraction, 9),
+            "toppra_fraction": limits.toppra_fraction,
             "joints": {name: {"velocity": v, "acceleration": a} for name, v, a in
                        zip(trajectory.joint_names, limits.velocity, limits.acceleration,
                            strict=True)},
