@@ -12,3 +12,13 @@ objects:
   - object: green_bowl
   - object: allen_key
   - object: brown_box
+success:
+  - task: pick the red lego, the black cup, the penguin, the black pen, the green bowl and the allen key and place each into the brown box
+    predicate: sequence
+    steps:
+      - {predicate: in_target, object: red_lego, target: brown_box}
+      - {predicate: in_target, object: black_cup, target: brown_box}
+      - {predicate: in_target, object: penguin, target: brown_box}
+      - {predicate: in_target, object: black_pen, target: brown_box}
+      - {predicate: in_target, object: green_bowl, target: brown_box}
+      - {predicate: in_target, object: allen_key, target: brown_box}

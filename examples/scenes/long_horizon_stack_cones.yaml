@@ -8,3 +8,9 @@ objects:
   - object: orange_cone
   - object: blue_cone
   - object: yellow_cone
+success:
+  - task: stack the blue cone on the orange cone, then the yellow cone on the blue cone
+    predicate: sequence
+    steps:
+      - {predicate: cone_stacked, object: blue_cone, target: orange_cone}
+      - {predicate: cone_stacked, object: yellow_cone, target: blue_cone}

@@ -11,3 +11,8 @@ objects:
   - object: blue_water_bottle
   - object: green_bottle
   - object: brown_box
+success:
+  - task: pick the blue water bottle and place it into the brown box
+    predicate: in_target
+    object: blue_water_bottle
+    target: brown_box

@@ -10,3 +10,8 @@ objects:
   - object: green_bowl
   - object: blue_bowl
   - object: brown_box
+success:
+  - task: pick the red bowl and place it into the brown box
+    predicate: in_target
+    object: red_bowl
+    target: brown_box

@@ -9,3 +9,8 @@ objects:
   - object: red_rope
   - object: blue_towel
   - object: brown_box
+success:
+  - task: pick the black usb cable and place it into the brown box
+    predicate: in_target
+    object: black_usb_cable
+    target: brown_box

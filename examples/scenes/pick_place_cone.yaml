@@ -9,3 +9,8 @@ objects:
   - object: blue_cone
   - object: yellow_cone
   - object: brown_box
+success:
+  - task: pick the orange cone and place it into the brown box
+    predicate: in_target
+    object: orange_cone
+    target: brown_box

@@ -10,3 +10,8 @@ objects:
   - object: blue_lego
   - object: lego_tower
   - object: brown_box
+success:
+  - task: pick the lego tower by the yellow part and place it into the brown box
+    predicate: in_target
+    object: lego_tower
+    target: brown_box

@@ -9,3 +9,8 @@ objects:
   - object: blue_marker
   - object: yellow_pencil
   - object: brown_box
+success:
+  - task: pick the black pen and place it into the brown box
+    predicate: in_target
+    object: black_pen
+    target: brown_box

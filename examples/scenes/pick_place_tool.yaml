@@ -10,3 +10,8 @@ objects:
   - object: yellow_screwdriver
   - object: wrench
   - object: brown_box
+success:
+  - task: pick the allen key and place it into the brown box
+    predicate: in_target
+    object: allen_key
+    target: brown_box

@@ -10,3 +10,8 @@ objects:
   - object: teddy_bear
   - object: grey_elephant
   - object: brown_box
+success:
+  - task: pick the penguin by its head and place it into the brown box
+    predicate: in_target
+    object: penguin
+    target: brown_box

@@ -14,3 +14,9 @@ objects:
   - object: blue_bowl
   - object: penguin
   - object: yellow_pencil
+success:
+  - task: pick the red lego and place it into the black cup, then pour the black cup into the brown box
+    predicate: sequence
+    steps:
+      - {predicate: in_target, object: red_lego, target: black_cup}
+      - {predicate: in_target, object: red_lego, target: brown_box}

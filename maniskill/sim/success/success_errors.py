@@ -24,4 +24,4 @@ class PredicateWorldError(SceneError):
         self.missing = missing
         self.known = tuple(sorted(known))
         super().__init__(f"success predicate '{predicate}': the world has no '{missing}'; "
-                         f"it has: {choices(self.known)}")
+                         f"it has: {choices(self.known) or 'none'}")

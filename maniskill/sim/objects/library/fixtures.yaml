@@ -13,9 +13,11 @@ objects:
     shape: {kind: bottle, radius: 0.035, height: 0.07, neck_radius: 0.016, neck_height: 0.012,
             cap_height: 0.02, cap: white}
     # Dry thread friction 0.03 N m: the cap stays put under its own weight and the table's
-    # bumps; two pads squeezing 20 N at 18 mm radius can turn it (~0.8 N m).
+    # bumps; two pads squeezing 20 N at 18 mm radius can turn it (~0.8 N m). The armature
+    # (thread inertia) keeps MuJoCo's soft dry friction from creeping (0.2 deg in 0.3 s at
+    # two thirds of the friction torque).
     fixture: {kind: screw_cap, part: cap, part_mass: 0.01, unscrew_angle: 90,
-              frictionloss: 0.03, damping: 0.002, armature: 0.0001}
+              frictionloss: 0.03, damping: 0.002, armature: 0.002}
   push_button:
     group: fixture
     kappa: {rigidity: rigid, size: small, shape: cylindrical}
