@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import toppra  # type: ignore[import-untyped]
+import toppra
 from numpy.typing import NDArray
 
 from maniskill.compile.joint_path import JointPath, JointSegment

@@ -287,7 +287,8 @@ def test_fill_then_diff_joint_and_independent_generation(project: Path) -> None:
     ],
 )
 def test_fill_and_diff_errors(project: Path, args: list[str], message: str) -> None:
+    before = sorted(project.rglob("*"))
     result = runner.invoke(app, args)
     assert result.exit_code == 1
     assert result.stderr == message
-    assert not (project / "skills/filled").exists()
+    assert sorted(project.rglob("*")) == before
