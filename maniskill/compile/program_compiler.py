@@ -1,0 +1,253 @@
+"""A grounded program → one validated, timed trajectory per atomic step, with arm assignment.
+
+Arms are assigned by reachability once per held object, from the skills'
+contact modes (never their names): a step that `establish`es contact picks the
+free arm that can reach it and every following step with the same object,
+until the step that `terminate`s contact, at the lower cost; steps in between
+use the arm that holds the object; a step without a held object (`interaction`,
+Press) picks a free arm for itself. An arm that holds something is not free.
+
+Cost of an arm for a run of steps: the joint travel of its joint paths [rad],
+plus, at every joint waypoint, how far each joint has come into the last
+`LIMIT_BAND` rad before its limits, divided by the band (so a path that grazes
+its limits costs up to one extra radian per joint waypoint).
+
+The execution state the paper calls Φ is kept here: what each arm holds, and
+the held object's points in the tool frame at the moment the gripper closed,
+so that later steps see the object where the tool has carried it.
+"""
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
+from maniskill.compile.joint_path import JointPath, plan_joint_path
+from maniskill.compile.template_instantiation import TemplateInstantiator
+from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_plan
+from maniskill.compile.waypoint import CartesianPlan
+from maniskill.exceptions import CompileError
+from maniskill.library import SkillLibrary
+from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
+
+ARMS = ("left", "right")
+LIMIT_BAND = 0.3  # [rad]
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledStep:
+    """One atomic step: the arm that runs it, its Cartesian plan and its trajectory."""
+
+    step: GroundedStep
+    arm: str
+    plan: CartesianPlan
+    compiled: CompiledTrajectory
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledProgram:
+    """Every step's trajectory, in order, and the configuration the program ends in."""
+
+    steps: tuple[CompiledStep, ...]
+    final: Vector
+
+
+@dataclass(frozen=True, eq=False)
+class ArmChoice:
+    """The arm chosen for a run of steps, with each candidate's cost (None: unreachable)
+    and why the others could not do it."""
+
+    arm: str
+    costs: dict[str, float | None]
+    reasons: dict[str, str]
+
+
+@dataclass
+class _Held:
+    arm: str
+    points_in_tool: Vector  # N x 3 [m]
+    geometry: ObjectGeometry
+
+
+@dataclass
+class _State:
+    q: Vector
+    held: dict[str, _Held] = field(default_factory=dict)  # object name -> holding
+
+    def arm_of(self, name: str | None) -> str | None:
+        held = self.held.get(name) if name else None
+        return held.arm if held else None
+
+    def free_arms(self) -> list[str]:
+        busy = {h.arm for h in self.held.values()}
+        return [a for a in ARMS if a not in busy]
+
+
+class ProgramCompiler:
+    """Compiles grounded programs for one library and robot model."""
+
+    def __init__(
+        self,
+        library: SkillLibrary,
+        model: RobotModel,
+        options: CompileOptions | None = None,
+        seed: int = 0,
+        max_opening_m: float = 0.1,
+    ) -> None:
+        self.library = library
+        self.model = model
+        self.options = options or CompileOptions()
+        self.seed = seed
+        self.instantiator = TemplateInstantiator(library, max_opening_m)
+
+    def _contact(self, step: GroundedStep) -> str:
+        return self.library.atomic_skill(step.skill).contact
+
+    def _object(self, step: GroundedStep) -> str | None:
+        geometry = step.held or step.target
+        return geometry.name if geometry else None
+
+    def _run(self, steps: Sequence[GroundedStep], i: int) -> list[GroundedStep]:
+        """Step i and the steps after it that keep its object, up to the one ending contact."""
+        name = self._object(steps[i])
+        run = [steps[i]]
+        if self._contact(steps[i]) != "establish":
+            return run
+        for later in steps[i + 1 :]:
+            if self._object(later) != name:
+                break
+            run.append(later)
+            if self._contact(later) == "terminate":
+                break
+        return run
+
+    def _rng(self, step: GroundedStep) -> np.random.Generator:
+        return np.random.default_rng([self.seed, step.index])
+
+    def _with_held(self, step: GroundedStep, state: _State) -> GroundedStep:
+        """The step with its held object's points moved to where the tool carried them."""
+        if step.held is None or step.held.name not in state.held:
+            return step
+        held = state.held[step.held.name]
+        tool = self.model.tcp_pose(state.q, held.arm)
+        moved = ObjectGeometry(
+            held.geometry.name, tool.apply(held.points_in_tool), held.geometry.dimensions
+        )
+        return replace(step, held=moved)
+
+    def _plan(self, step: GroundedStep, arm: str, state: _State) -> tuple[CartesianPlan, JointPath]:
+        step = self._with_held(step, state)
+        tcp = self.model.tcp_pose(state.q, arm)
+        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step))
+        path = plan_joint_path(self.model, plan, state.q, self.options.path)
+        return plan, path
+
+    def _advance(
+        self, step: GroundedStep, arm: str, plan: CartesianPlan, path: JointPath, state: _State
+    ) -> None:
+        """The state after the step: the arm's joints at the path's end, and what it holds."""
+        q = state.q.copy()
+        indices = [self.model.index(j) for j in path.joint_names]
+        q[indices] = path.end
+        contact = self._contact(step)
+        name = self._object(step)
+        if contact == "establish" and step.held is not None:
+            close = next((w for w in plan.waypoints if w.gripper == "close"), None)
+            if close is not None:
+                state.held[step.held.name] = _Held(
+                    arm, close.pose.inverse().apply(step.held.points), step.held
+                )
+        elif contact == "terminate" and name in state.held:
+            del state.held[name]
+        state.q = q
+
+    def _cost(self, paths: list[JointPath]) -> float:
+        lower, upper = self.model.lower, self.model.upper
+        cost = 0.0
+        for path in paths:
+            indices = [self.model.index(j) for j in path.joint_names]
+            for segment in path.segments:
+                points = segment.waypoints
+                cost += float(np.abs(np.diff(points, axis=0)).sum())
+                room = np.minimum(points - lower[indices], upper[indices] - points)
+                cost += float(np.clip(LIMIT_BAND - room, 0.0, None).sum() / LIMIT_BAND)
+        return cost
+
+    def choose_arm(
+        self, run: list[GroundedStep], state: _State, candidates: list[str]
+    ) -> ArmChoice:
+        """The candidate arm that reaches every step of `run` at the lowest cost.
+
+        Raises:
+            CompileError: no candidate reaches them all (each arm's reason is given).
+        """
+        costs: dict[str, float | None] = {}
+        reasons: dict[str, str] = {}
+        for arm in candidates:
+            trial = _State(state.q.copy(), dict(state.held))
+            paths: list[JointPath] = []
+            try:
+                for step in run:
+                    plan, path = self._plan(step, arm, trial)
+                    self._advance(step, arm, plan, path, trial)
+                    paths.append(path)
+            except CompileError as error:
+                costs[arm] = None
+                reasons[arm] = f"step {step.index} ({step.skill}): {error}"
+                continue
+            costs[arm] = self._cost(paths)
+        reachable = {a: c for a, c in costs.items() if c is not None}
+        if not reachable:
+            tried = "; ".join(f"{a}: {r}" for a, r in reasons.items()) or "no arm is free"
+            first = run[0]
+            raise CompileError(
+                f"no free arm can do step {first.index} ({first.skill} of "
+                f"{self._object(first)}) and the steps that keep its object; {tried}"
+            )
+        return ArmChoice(min(reachable, key=lambda a: reachable[a]), costs, reasons)
+
+    def compile(
+        self,
+        steps: Sequence[GroundedStep],
+        start: Vector | None = None,
+        holding: dict[str, str] | None = None,
+    ) -> CompiledProgram:
+        """Compiles `steps` in order from the configuration `start` (default: home), with
+        `holding` naming the arm of each object already in a gripper at the start (its
+        grounded points are then taken as carried by that arm's tool).
+
+        Raises:
+            CompileError: a step no arm can do, or one whose trajectory fails (IKFailed,
+                TimingFailed, UnsafeTrajectory carry their evidence).
+        """
+        state = _State(self.model.configuration(start))
+        for name, side in (holding or {}).items():
+            first = next(s for s in steps if s.held is not None and s.held.name == name)
+            assert first.held is not None
+            tool = self.model.tcp_pose(state.q, side)
+            state.held[name] = _Held(side, tool.inverse().apply(first.held.points), first.held)
+        compiled: list[CompiledStep] = []
+        assigned: dict[int, str] = {}
+        for i, step in enumerate(steps):
+            known = state.arm_of(self._object(step)) or assigned.get(i)
+            if known is None:
+                run = self._run(steps, i)
+                choice = self.choose_arm(run, state, state.free_arms())
+                for later in range(i, i + len(run)):
+                    assigned[later] = choice.arm
+                known = choice.arm
+            arm = known
+            grounded = self._with_held(step, state)
+            plan = self.instantiator.instantiate(
+                grounded, arm, self.model.tcp_pose(state.q, arm), self._rng(step)
+            )
+            result = compile_plan(
+                self.model, plan, state.q, self.options, {step.skill: step.artifact_hash}
+            )
+            compiled.append(CompiledStep(grounded, arm, plan, result))
+            self._advance(grounded, arm, plan, result.path, state)
+        return CompiledProgram(tuple(compiled), state.q.copy())

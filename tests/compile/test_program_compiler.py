@@ -1,0 +1,153 @@
+"""Compiling grounded programs: arm assignment by reachability, the held object carried along."""
+
+import numpy as np
+import pytest
+
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.compile.program_compiler import ProgramCompiler
+from maniskill.dsl.loader import load_library
+from maniskill.exceptions import CompileError
+from maniskill.fill.filler import request_for_step
+from maniskill.library import SkillLibrary
+from maniskill.resources import data_dir
+from maniskill.robot.robot_model import RobotModel, load_robot_model
+from tests.compile.grounding_helpers import cylinder, grounded
+
+
+@pytest.fixture(scope="module")
+def library() -> SkillLibrary:
+    return load_library([data_dir("skills"), data_dir("contracts")]).library
+
+
+@pytest.fixture(scope="module")
+def model() -> RobotModel:
+    return load_robot_model()
+
+
+def top_grasp(geometry: ObjectGeometry) -> list[GroundedKeypoint]:
+    x, y, _ = geometry.centroid
+    r = geometry.dimensions["diameter"] / 2.0
+    z = geometry.top - 0.01
+    return [
+        GroundedKeypoint("grasp_left", [x, y + r, z]),
+        GroundedKeypoint("grasp_right", [x, y - r, z]),
+    ]
+
+
+def pick_and_place(
+    library: SkillLibrary, obj: ObjectGeometry, target: ObjectGeometry, first: int = 0
+) -> list[GroundedStep]:
+    spot = GroundedKeypoint("target_point", [*target.centroid[:2], target.top])
+    return [
+        grounded(
+            library,
+            request_for_step(library, "Grasp", obj.name, meta="Pick"),
+            top_grasp(obj),
+            obj,
+            index=first,
+        ),
+        grounded(
+            library,
+            request_for_step(library, "MoveTo", obj.name, meta="Pick"),
+            [],
+            obj,
+            index=first + 1,
+        ),
+        grounded(
+            library,
+            request_for_step(library, "MoveTo", obj.name, meta="Place", target=target.name),
+            [spot],
+            obj,
+            target,
+            index=first + 2,
+        ),
+        grounded(
+            library,
+            request_for_step(library, "Release", obj.name, meta="Place"),
+            [],
+            obj,
+            index=first + 3,
+        ),
+    ]
+
+
+def test_pick_and_place_runs_on_one_arm_and_carries_the_object(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
+    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
+    program = ProgramCompiler(library, model).compile(pick_and_place(library, lego, bowl))
+    assert [(s.step.skill, s.arm) for s in program.steps] == [
+        ("Grasp", "left"),
+        ("MoveTo", "left"),
+        ("MoveTo", "left"),
+        ("Release", "left"),
+    ]
+    # Later steps see the lego where the tool carried it, not where it was grounded.
+    lifted = program.steps[2].step.held
+    assert lifted is not None and lifted.points[:, 2].min() > lego.points[:, 2].min() + 0.03
+    for before, after in zip(program.steps, program.steps[1:], strict=False):
+        end = before.compiled.trajectory.positions[-1]
+        start = after.compiled.trajectory.positions[0]
+        np.testing.assert_allclose(start, end, atol=1e-9)
+    events = [e.action for s in program.steps for e in s.compiled.trajectory.gripper_events]
+    assert events == ["open", "close", "open"]
+
+
+def test_an_arm_that_holds_something_is_not_free(library: SkillLibrary, model: RobotModel) -> None:
+    cup = cylinder("cup", 0.42, -0.15, 0.03, 0.06)
+    lego = cylinder("lego", 0.40, 0.0, 0.02, 0.04)
+    steps = [
+        grounded(
+            library,
+            request_for_step(library, "Grasp", "cup", meta="Pick"),
+            top_grasp(cup),
+            cup,
+            index=0,
+        ),
+        grounded(
+            library, request_for_step(library, "MoveTo", "cup", meta="Pick"), [], cup, index=1
+        ),
+        grounded(
+            library,
+            request_for_step(library, "Grasp", "lego", meta="Pick"),
+            top_grasp(lego),
+            lego,
+            index=2,
+        ),
+    ]
+    program = ProgramCompiler(library, model).compile(steps)
+    assert [s.arm for s in program.steps] == ["right", "right", "left"]
+
+
+def test_no_free_arm_is_a_clear_error(library: SkillLibrary, model: RobotModel) -> None:
+    far = cylinder("far cup", 0.95, 0.0, 0.03, 0.06)
+    step = grounded(
+        library, request_for_step(library, "Grasp", "far cup", meta="Pick"), top_grasp(far), far
+    )
+    with pytest.raises(CompileError) as caught:
+        ProgramCompiler(library, model).compile([step])
+    message = str(caught.value)
+    assert message.startswith(
+        "no free arm can do step 0 (Grasp of far cup) and the steps that keep its object; left: "
+        "step 0 (Grasp): IK failed"
+    )
+    assert "; right: step 0 (Grasp): IK failed" in message
+
+
+def test_the_same_seed_compiles_the_same_trajectories(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
+    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
+    steps = pick_and_place(library, lego, bowl)
+    a = ProgramCompiler(library, model, seed=3).compile(steps)
+    b = ProgramCompiler(library, model, seed=3).compile(steps)
+    c = ProgramCompiler(library, model, seed=4).compile(steps)
+    for x, y in zip(a.steps, b.steps, strict=True):
+        np.testing.assert_array_equal(
+            x.compiled.trajectory.positions, y.compiled.trajectory.positions
+        )
+    assert not np.array_equal(
+        a.steps[0].compiled.trajectory.positions, c.steps[0].compiled.trajectory.positions
+    )
