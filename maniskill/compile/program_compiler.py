@@ -27,6 +27,7 @@ from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, plan_joint_path
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_plan
+from maniskill.compile.trajectory_errors import IKFailed, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
@@ -36,6 +37,19 @@ Vector = NDArray[np.float64]
 
 ARMS = ("left", "right")
 LIMIT_BAND = 0.3  # [rad]
+
+
+class StepFailed(CompileError):
+    """A step the robot cannot do: no arm reaches it, or its trajectory fails a check.
+
+    Exit code 2: the input was valid, the task failed (at `step`, with its `cause`).
+    """
+
+    exit_code = 2
+
+    def __init__(self, step: int, skill: str, cause: str) -> None:
+        self.step, self.skill, self.cause = step, skill, cause
+        super().__init__(f"step {step} ({skill}) failed: {cause}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -204,9 +218,11 @@ class ProgramCompiler:
         if not reachable:
             tried = "; ".join(f"{a}: {r}" for a, r in reasons.items()) or "no arm is free"
             first = run[0]
-            raise CompileError(
-                f"no free arm can do step {first.index} ({first.skill} of "
-                f"{self._object(first)}) and the steps that keep its object; {tried}"
+            raise StepFailed(
+                first.index,
+                first.skill,
+                f"no free arm can do it on {self._object(first)} and the steps that keep "
+                f"that object; {tried}",
             )
         return ArmChoice(min(reachable, key=lambda a: reachable[a]), costs, reasons)
 
@@ -245,9 +261,12 @@ class ProgramCompiler:
             plan = self.instantiator.instantiate(
                 grounded, arm, self.model.tcp_pose(state.q, arm), self._rng(step)
             )
-            result = compile_plan(
-                self.model, plan, state.q, self.options, {step.skill: step.artifact_hash}
-            )
+            try:
+                result = compile_plan(
+                    self.model, plan, state.q, self.options, {step.skill: step.artifact_hash}
+                )
+            except (IKFailed, TimingFailed, UnsafeTrajectory) as error:
+                raise StepFailed(step.index, step.skill, str(error)) from error
             compiled.append(CompiledStep(grounded, arm, plan, result))
             self._advance(grounded, arm, plan, result.path, state)
         return CompiledProgram(tuple(compiled), state.q.copy())

@@ -4,9 +4,8 @@ import numpy as np
 import pytest
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.compile.program_compiler import ProgramCompiler
+from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
 from maniskill.dsl.loader import load_library
-from maniskill.exceptions import CompileError
 from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
 from maniskill.resources import data_dir
@@ -125,12 +124,13 @@ def test_no_free_arm_is_a_clear_error(library: SkillLibrary, model: RobotModel) 
     step = grounded(
         library, request_for_step(library, "Grasp", "far cup", meta="Pick"), top_grasp(far), far
     )
-    with pytest.raises(CompileError) as caught:
+    with pytest.raises(StepFailed) as caught:
         ProgramCompiler(library, model).compile([step])
+    assert caught.value.exit_code == 2
     message = str(caught.value)
     assert message.startswith(
-        "no free arm can do step 0 (Grasp of far cup) and the steps that keep its object; left: "
-        "step 0 (Grasp): IK failed"
+        "step 0 (Grasp) failed: no free arm can do it on far cup and the steps that keep that "
+        "object; left: step 0 (Grasp): IK failed"
     )
     assert "; right: step 0 (Grasp): IK failed" in message
 
