@@ -244,8 +244,8 @@ def _cameras(root: YamlNode, facts: RobotFacts) -> tuple[CameraSpec, ...]:
             raise node["fovy_deg"].fail(f"expected a field of view under 180 deg, got {fovy:g}")
         cameras.append(CameraSpec(
             name=name, kind="rgbd" if kind == "rgbd" else "rgb", mount=mount,
-            optical=_offset(node["optical"], mount), width=node["width"].integer(),
-            height=node["height"].integer(), fovy_deg=fovy, housing=_vec3(node["housing"]),
+            optical=_offset(node["optical"], mount), width=node["width"].positive_integer(),
+            height=node["height"].positive_integer(), fovy_deg=fovy, housing=_vec3(node["housing"]),
             depth_range=depth))
     return tuple(cameras)
 

@@ -8,13 +8,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from maniskill.exceptions import SceneError
-
-
-def choices(known: Iterable[str], limit: int = 40) -> str:
-    """`known` sorted and joined with commas, at most `limit` shown."""
-    names = sorted(known)
-    shown = ", ".join(names[:limit])
-    return shown + (f", … ({len(names) - limit} more)" if len(names) > limit else "")
+from maniskill.yaml_fields import choices
 
 
 class SceneFileError(SceneError):

@@ -25,9 +25,10 @@ from pathlib import Path
 
 from maniskill.resources import data_dir
 from maniskill.sim.objects.object_library import ObjectLibrary, load_object_library
-from maniskill.sim.scene_errors import SceneFileError, UnknownSceneError, choices
+from maniskill.sim.scene_errors import SceneFileError, UnknownSceneError
 from maniskill.sim.scene_yaml import SceneYaml
 from maniskill.sim.success.task_success import TaskSuccess, read_task_success
+from maniskill.yaml_fields import choices
 
 API_VERSION = "maniskill/v1"
 _TOP = ("apiVersion", "kind", "description", "tasks", "objects", "success")

@@ -3,7 +3,7 @@
 from collections.abc import Iterable
 
 from maniskill.exceptions import SceneError
-from maniskill.sim.scene_errors import choices
+from maniskill.yaml_fields import choices
 
 
 class UnknownPredicateError(SceneError):

@@ -21,7 +21,6 @@ from dataclasses import dataclass
 
 from maniskill.sim.objects.fixture_spec import BeadsSpec, PushButtonSpec, ScrewCapSpec
 from maniskill.sim.objects.object_spec import ObjectSpec
-from maniskill.sim.scene_errors import choices
 from maniskill.sim.scene_yaml import SceneYaml
 from maniskill.sim.success.beads_in_target_predicate import BeadsInTarget
 from maniskill.sim.success.button_pressed_predicate import ButtonPressed
@@ -33,6 +32,7 @@ from maniskill.sim.success.in_target_predicate import InTarget
 from maniskill.sim.success.sequence_predicate import Sequence
 from maniskill.sim.success.success_errors import UnknownPredicateError
 from maniskill.sim.success.success_predicate import SuccessPredicate
+from maniskill.yaml_fields import choices
 
 #: Scene objects by id → their library records.
 SceneObjects = Mapping[str, ObjectSpec]
