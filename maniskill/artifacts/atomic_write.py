@@ -6,27 +6,18 @@ from collections.abc import Mapping
 from pathlib import Path
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Writes `text` to `path` (UTF-8) so that readers see the old or the new file.
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
-    Raises:
-        OSError: the folder cannot be created or written.
-    """
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+
+#: New files get the usual permissions (0666 less the umask), not mkstemp's 0600.
+_FILE_MODE = 0o666 & ~_umask()
 
 
 def write_atomic_bytes(path: Path, data: bytes) -> None:
-    """Writes `data` to `path` so that readers see the old or the new file.
+    """Writes `data` to `path` so that readers see the old or the new file, never a part.
 
     Raises:
         OSError: the folder cannot be created or written.
@@ -38,10 +29,20 @@ def write_atomic_bytes(path: Path, data: bytes) -> None:
             handle.write(data)
             handle.flush()
             os.fsync(handle.fileno())
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Writes `text` to `path` (UTF-8, `\\n` line ends) atomically (see `write_atomic_bytes`).
+
+    Raises:
+        OSError: the folder cannot be created or written.
+    """
+    write_atomic_bytes(path, text.encode("utf-8"))
 
 
 def write_files_atomic(root: Path, files: Mapping[str, str]) -> list[Path]:

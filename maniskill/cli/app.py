@@ -6,7 +6,13 @@ Command modules import their heavy dependencies inside the command, so that
 
 import typer
 
-from maniskill.cli import bench_commands, dsl_commands, fill_commands, plan_commands
+from maniskill.cli import (
+    bench_commands,
+    dsl_commands,
+    fill_commands,
+    plan_commands,
+    trajectory_commands,
+)
 from maniskill.cli.scene_commands import scene_app
 
 app = typer.Typer(
@@ -25,6 +31,7 @@ app.command("skills")(dsl_commands.skills_command)
 app.command("plan")(plan_commands.plan_command)
 app.command("fill")(fill_commands.fill_command)
 app.command("diff")(fill_commands.diff_command)
+app.command("trajectory")(trajectory_commands.trajectory_command)
 app.add_typer(scene_app, name="scene")
 app.add_typer(bench_commands.bench_app, name="bench")
 

@@ -1,0 +1,134 @@
+"""Synthetic grounding for benchmarks and examples: cylinders on a table, and the keypoints
+a perfect perception would return for each contract label.
+
+This is not perception (which reads only images): it knows the objects because it
+made them. It serves `msf bench compile` and the example grounded programs.
+"""
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.artifacts.hashing import content_hash
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.fill.agent import Agent
+from maniskill.fill.program_filler import fill_program
+from maniskill.library import SkillLibrary
+from maniskill.plan.program import Program
+
+Vector = NDArray[np.float64]
+
+TABLE_Z = 0.75
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """A vertical cylinder on the table: centre (x, y) [m], radius and height [m]."""
+
+    name: str
+    x: float
+    y: float
+    radius: float
+    height: float
+
+    def geometry(self) -> ObjectGeometry:
+        """Points on its wall and top, and its dimensions."""
+        angles = np.linspace(0.0, 2.0 * np.pi, 24, endpoint=False)
+        ring = np.stack([np.cos(angles), np.sin(angles)], axis=1) * self.radius
+        wall = [
+            [self.x + dx, self.y + dy, TABLE_Z + h]
+            for h in np.linspace(0.0, self.height, 6)
+            for dx, dy in ring
+        ]
+        top = [
+            [self.x + dx * f, self.y + dy * f, TABLE_Z + self.height]
+            for f in (0.33, 0.66)
+            for dx, dy in ring
+        ]
+        d = 2 * self.radius
+        dims = {"height": self.height, "length": d, "width": d, "depth": d, "diameter": d}
+        return ObjectGeometry(self.name, np.array(wall + top), dims)
+
+    @property
+    def top(self) -> float:
+        """Its top's height [m]."""
+        return TABLE_Z + self.height
+
+
+def _unit(v: Vector) -> Vector:
+    return v / max(float(np.linalg.norm(v)), 1e-9)
+
+
+def keypoints_for(
+    contract: dict[str, Any], held: Cylinder | None, target: Cylinder | None
+) -> list[GroundedKeypoint]:
+    """The keypoints of a filled contract, placed on the cylinders as perception would."""
+    constraint = contract["normal"]["constraint"]
+    out: list[GroundedKeypoint] = []
+    for label, entry in contract["keypoints"].items():
+        body = held if entry["role"] == "held" else target
+        if body is None:
+            continue
+        centre = np.array([body.x, body.y])
+        radial = _unit(centre)
+        across = np.array([-radial[1], radial[0]])  # contacts across the line from the robot
+        up = np.array([0.0, 0.0, 1.0])
+        if label in ("grasp_left", "grasp_right"):
+            sign = 1.0 if label == "grasp_left" else -1.0
+            if constraint == "horizontal":
+                z = TABLE_Z + body.height * 0.5
+                side = np.array([*(centre + sign * body.radius * across), z])
+                out.append(GroundedKeypoint(label, side, np.array([*(sign * across), 0.0])))
+            else:
+                z = body.top - min(0.01, body.height / 3)
+                out.append(
+                    GroundedKeypoint(label, np.array([*(centre + sign * body.radius * across), z]))
+                )
+        elif label == "pivot" and target is not None and held is not None:
+            toward = _unit(np.array([target.x, target.y]) - centre)
+            out.append(
+                GroundedKeypoint(label, np.array([*(centre + body.radius * toward), body.top]), up)
+            )
+        else:  # target_point, press_point, pivot without a target: the top's centre
+            out.append(GroundedKeypoint(label, np.array([body.x, body.y, body.top]), up))
+    return out
+
+
+def ground_program(
+    program: Program,
+    library: SkillLibrary,
+    objects: dict[str, Cylinder],
+    agent: Agent,
+    artifacts: Path,
+) -> tuple[list[GroundedStep], list[Path]]:
+    """Grounded steps (and their artifact files) for every atomic step of `program`.
+
+    Raises:
+        FillError: a step cannot be filled.
+    """
+    results = fill_program(program, library, agent, artifacts)
+    steps: list[GroundedStep] = []
+    for index, (atomic, result) in enumerate(zip(program.atomic, results, strict=True)):
+        held = objects.get(atomic.held) if atomic.held else None
+        target = objects.get(atomic.target) if atomic.target else None
+        document = result.document
+        keypoints = keypoints_for(document["spec"]["contract"], held, target)
+        others = tuple(c.geometry() for c in objects.values() if c is not held and c is not target)
+        steps.append(
+            GroundedStep(
+                index=index,
+                skill=atomic.skill,
+                mode=atomic.mode,
+                artifact=document,
+                artifact_hash=content_hash(document),
+                keypoints=tuple(keypoints),
+                held=held.geometry() if held else None,
+                target=target.geometry() if target else None,
+                obstacles=others,
+                table_height=TABLE_Z,
+            )
+        )
+    return steps, [r.path for r in results]
