@@ -104,3 +104,50 @@ def bench_sim(
         f"{render.captures} captures (target < {render.target_s:g} s: "
         f"{'met' if render.met else 'MISSED'})"
     )
+
+
+@bench_app.command("compile")
+def bench_compile(
+    trials: Annotated[
+        int, typer.Option("--trials", min=1, max=500, help="Random layouts per task.")
+    ] = 20,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the layouts.")] = 0,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
+) -> None:
+    """Grounded step to validated trajectory: p50/p99 per atomic skill (targets 30 ms /
+    150 ms), the paper's Task C (target 1.5 s), and TOPPRA against constant velocity."""
+    from maniskill.bench.compile_bench import run_compile_bench
+    from maniskill.dsl.library_compiler import default_sources
+    from maniskill.dsl.loader import load_library
+    from maniskill.robot.robot_model import load_robot_model
+
+    with reported_errors():
+        library = load_library(default_sources()).library
+        model = load_robot_model()
+    if as_json:
+        result = run_compile_bench(library, model, trials, seed)
+        typer.echo(json.dumps(result.as_dict(), indent=2))
+        return
+    with typer.progressbar(length=trials, label="compiling", file=None) as bar:
+        result = run_compile_bench(library, model, trials, seed, progress=lambda _: bar.update(1))
+    typer.echo(f"{trials} random layouts of 4 tasks (pick into a box, pour, unscrew, press)")
+    for s in result.skills:
+        times = (
+            f"p50 {s.p50_ms:.1f} ms  p99 {s.p99_ms:.1f} ms"
+            if s.p50_ms is not None
+            else "no step compiled"
+        )
+        failed = f"  {s.failed} failed, e.g. {s.first_failure[:160]}" if s.first_failure else ""
+        typer.echo(f"  {s.skill:<8} {s.compiled:>4} steps  {times}{failed}")
+    for name, target in result.targets.items():
+        verdict = "met" if target["met"] else "MISSED"
+        typer.echo(f"  {name}: {target['measured']} (target {target['target']}): {verdict}")
+    if result.task_c_failure:
+        typer.echo(f"  Task C failed: {result.task_c_failure[:200]}")
+    parts = ", ".join(f"{k} {v:.1f} ms" for k, v in result.breakdown_ms.items())
+    typer.echo(f"  where the time goes (per step): {parts}")
+    ratio = result.constant_velocity_duration_s / max(result.toppra_duration_s, 1e-9)
+    typer.echo(
+        f"  trajectory time: TOPPRA {result.toppra_duration_s:.1f} s, constant velocity "
+        f"{result.constant_velocity_duration_s:.1f} s ({ratio:.2f}x longer)"
+    )

@@ -38,7 +38,10 @@ def _unit(v: Vector, what: str) -> Vector:
 
 
 def approach_direction(
-    closing: Vector, centre: Vector, constraint: str, range_deg: tuple[float, float] | None,
+    closing: Vector,
+    centre: Vector,
+    constraint: str,
+    range_deg: tuple[float, float] | None,
     reference: str | None,
 ) -> Vector:
     """The approach direction, perpendicular to `closing`, for a normal class.
@@ -69,7 +72,10 @@ def approach_direction(
 
 
 def grasp_pose(
-    left: Vector, right: Vector, constraint: str, range_deg: tuple[float, float] | None = None,
+    left: Vector,
+    right: Vector,
+    constraint: str,
+    range_deg: tuple[float, float] | None = None,
     reference: str | None = None,
 ) -> GraspPose:
     """The tool poses grasping between contacts `left` and `right` [m], in base_link.

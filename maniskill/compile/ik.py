@@ -88,8 +88,15 @@ class ArmIK:
         self.lower = np.array([low for low, _ in limits])
         self.upper = np.array([high for _, high in limits])
 
-    def solve(self, target: Pose, position_tolerance: float, orientation_tolerance: float,
-              seed_q: Vector, *, restarts: int | None = None) -> IKSolution:
+    def solve(
+        self,
+        target: Pose,
+        position_tolerance: float,
+        orientation_tolerance: float,
+        seed_q: Vector,
+        *,
+        restarts: int | None = None,
+    ) -> IKSolution:
         """A configuration whose tool-centre point is within `position_tolerance` [m] and
         `orientation_tolerance` [rad] of `target` (a pose in base_link), starting from the
         full configuration `seed_q` and then from up to `restarts` (default: the options')
@@ -112,8 +119,9 @@ class ArmIK:
                 q0[self.indices] = np.clip(base[self.indices], self.lower, self.upper)
             else:
                 q0[self.indices] = rng.uniform(self.lower, self.upper)
-            q, iterations, error = self._descend(target, q0, position_tolerance,
-                                                 orientation_tolerance)
+            q, iterations, error = self._descend(
+                target, q0, position_tolerance, orientation_tolerance
+            )
             residual = (float(np.linalg.norm(error[:3])), float(np.linalg.norm(error[3:])))
             within = residual[0] <= position_tolerance and residual[1] <= orientation_tolerance
             if not within:
@@ -125,25 +133,34 @@ class ArmIK:
                 status, best, best_collisions = IKStatus.SELF_COLLISION, residual, collisions
                 continue
             return IKSolution(q, residual[0], residual[1], iterations, start)
-        raise IKFailed(target, best, options.seed, status=status, arm=self.arm,
-                       attempts=count + 1, collisions=best_collisions)
+        raise IKFailed(
+            target,
+            best,
+            options.seed,
+            status=status,
+            arm=self.arm,
+            attempts=count + 1,
+            collisions=best_collisions,
+        )
 
-    def _descend(self, target: Pose, q: Vector, position_tolerance: float,
-                 orientation_tolerance: float) -> tuple[Vector, int, Vector]:
+    def _descend(
+        self, target: Pose, q: Vector, position_tolerance: float, orientation_tolerance: float
+    ) -> tuple[Vector, int, Vector]:
         options = self.options
-        damping2 = options.damping ** 2
+        damping2 = options.damping**2
         stop_position = min(options.converged_position, position_tolerance)
         stop_orientation = min(options.converged_orientation, orientation_tolerance)
         error = pose_error(self.model.frame_pose(q, self.frame), target)
         iterations = 0
         for iterations in range(1, options.max_iterations + 1):
-            if (np.linalg.norm(error[:3]) <= stop_position
-                    and np.linalg.norm(error[3:]) <= stop_orientation):
+            if (
+                np.linalg.norm(error[:3]) <= stop_position
+                and np.linalg.norm(error[3:]) <= stop_orientation
+            ):
                 iterations -= 1
                 break
             jacobian = self.model.frame_jacobian(q, self.frame)[:, self.indices]
-            step = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping2 * np.eye(6),
-                                                error)
+            step = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping2 * np.eye(6), error)
             largest = float(np.max(np.abs(step)))
             if largest > options.max_step:
                 step *= options.max_step / largest

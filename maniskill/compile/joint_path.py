@@ -80,8 +80,9 @@ class JointSegment:
     @property
     def moves(self) -> bool:
         """Whether the segment moves at all (more than one distinct waypoint)."""
-        return bool(len(self.waypoints) > 1
-                    and np.max(np.abs(np.diff(self.waypoints, axis=0))) > 0.0)
+        return bool(
+            len(self.waypoints) > 1 and np.max(np.abs(np.diff(self.waypoints, axis=0))) > 0.0
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -106,8 +107,9 @@ class JointPath:
         return last
 
 
-def plan_joint_path(model: RobotModel, plan: CartesianPlan, start: Vector,
-                    options: JointPathOptions | None = None) -> JointPath:
+def plan_joint_path(
+    model: RobotModel, plan: CartesianPlan, start: Vector, options: JointPathOptions | None = None
+) -> JointPath:
     """The joint path of `plan` for its arm, starting at the full configuration `start`.
 
     Raises:
@@ -126,16 +128,23 @@ def plan_joint_path(model: RobotModel, plan: CartesianPlan, start: Vector,
     tools: list[Vector] = [model.frame_pose(q, frame).position.copy()]
     segments: list[JointSegment] = []
     for waypoint in plan.waypoints:
-        tolerance = (waypoint.position_tolerance_m,
-                     float(np.radians(waypoint.orientation_tolerance_deg)))
+        tolerance = (
+            waypoint.position_tolerance_m,
+            float(np.radians(waypoint.orientation_tolerance_deg)),
+        )
         if waypoint.motion == "linear":
             current = model.frame_pose(q, frame)
             for pose in _line(current, waypoint.pose, opts)[1:]:
                 solution = solver.solve(pose, *tolerance, q, restarts=0)
                 jump = float(np.max(np.abs(solution.q[solver.indices] - q[solver.indices])))
                 if jump > opts.max_joint_jump:
-                    raise IKFailed(pose, (solution.position_error, solution.orientation_error),
-                                   opts.ik.seed, status=IKStatus.DISCONTINUOUS, arm=plan.arm)
+                    raise IKFailed(
+                        pose,
+                        (solution.position_error, solution.orientation_error),
+                        opts.ik.seed,
+                        status=IKStatus.DISCONTINUOUS,
+                        arm=plan.arm,
+                    )
                 q = solution.q.copy()
                 points.append(q[solver.indices].copy())
                 stages.append(waypoint.stage)
@@ -157,8 +166,9 @@ def plan_joint_path(model: RobotModel, plan: CartesianPlan, start: Vector,
             points, stages, tools = [points[-1]], [waypoint.stage], [tools[-1]]
     if len(points) > 1 or not segments:
         segments.append(JointSegment(np.array(points), tuple(stages), np.array(tools), None))
-    return JointPath(plan.step, plan.skill, plan.arm, solver.joint_names, start=first,
-                     segments=tuple(segments))
+    return JointPath(
+        plan.step, plan.skill, plan.arm, solver.joint_names, start=first, segments=tuple(segments)
+    )
 
 
 def _check_plan(model: RobotModel, plan: CartesianPlan) -> None:
@@ -169,36 +179,58 @@ def _check_plan(model: RobotModel, plan: CartesianPlan) -> None:
     for waypoint in plan.waypoints:
         where = f"stage {waypoint.stage!r}"
         if waypoint.motion not in MOTIONS:
-            raise JointPathError(plan.step, f"{where}: unknown motion {waypoint.motion!r}; "
-                                 f"known: {', '.join(MOTIONS)}")
+            raise JointPathError(
+                plan.step,
+                f"{where}: unknown motion {waypoint.motion!r}; known: {', '.join(MOTIONS)}",
+            )
         if waypoint.gripper not in GRIPPER_ACTIONS:
-            raise JointPathError(plan.step, f"{where}: unknown gripper action "
-                                 f"{waypoint.gripper!r}; known: {', '.join(GRIPPER_ACTIONS)}")
+            raise JointPathError(
+                plan.step,
+                f"{where}: unknown gripper action "
+                f"{waypoint.gripper!r}; known: {', '.join(GRIPPER_ACTIONS)}",
+            )
         if not (waypoint.position_tolerance_m > 0 and waypoint.orientation_tolerance_deg > 0):
-            raise JointPathError(plan.step, f"{where}: tolerances must be positive, got "
-                                 f"{waypoint.position_tolerance_m} m and "
-                                 f"{waypoint.orientation_tolerance_deg} deg")
+            raise JointPathError(
+                plan.step,
+                f"{where}: tolerances must be positive, got "
+                f"{waypoint.position_tolerance_m} m and "
+                f"{waypoint.orientation_tolerance_deg} deg",
+            )
         if waypoint.pose.reference != model.base_link:
-            raise JointPathError(plan.step, f"{where}: the pose is given in "
-                                 f"{waypoint.pose.reference!r}, not in {model.base_link!r}")
-        if not (np.all(np.isfinite(waypoint.pose.position))
-                and np.all(np.isfinite(waypoint.pose.rotation))):
+            raise JointPathError(
+                plan.step,
+                f"{where}: the pose is given in "
+                f"{waypoint.pose.reference!r}, not in {model.base_link!r}",
+            )
+        if not (
+            np.all(np.isfinite(waypoint.pose.position))
+            and np.all(np.isfinite(waypoint.pose.rotation))
+        ):
             raise JointPathError(plan.step, f"{where}: the pose is not finite")
         if waypoint.gripper != "keep" and waypoint.gripper_opening_m is None:
-            raise JointPathError(plan.step, f"{where}: gripper {waypoint.gripper} without an "
-                                 "opening")
+            raise JointPathError(
+                plan.step, f"{where}: gripper {waypoint.gripper} without an opening"
+            )
 
 
 def _line(start: Pose, goal: Pose, opts: JointPathOptions) -> list[Pose]:
     """Poses from `start` to `goal` (both included): position linear, rotation slerp."""
     distance, angle = start.distance_to(goal)
-    count = max(1, int(np.ceil(max(distance / opts.max_cartesian_step,
-                                   angle / opts.max_rotation_step))))
+    count = max(
+        1, int(np.ceil(max(distance / opts.max_cartesian_step, angle / opts.max_rotation_step)))
+    )
     fractions = np.linspace(0.0, 1.0, count + 1)
     slerp = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([start.rotation, goal.rotation])))
     rotations = slerp(fractions).as_matrix()
-    return [Pose(goal.frame, goal.reference, start.position + f * (goal.position - start.position),
-                 rotations[k]) for k, f in enumerate(fractions)]
+    return [
+        Pose(
+            goal.frame,
+            goal.reference,
+            start.position + f * (goal.position - start.position),
+            rotations[k],
+        )
+        for k, f in enumerate(fractions)
+    ]
 
 
 def _segment_end(waypoint: Waypoint, opts: JointPathOptions) -> SegmentEnd | None:
@@ -206,5 +238,9 @@ def _segment_end(waypoint: Waypoint, opts: JointPathOptions) -> SegmentEnd | Non
         if waypoint.dwell_s > 0.0:
             return SegmentEnd("keep", None, waypoint.dwell_s, waypoint.stage)
         return None
-    return SegmentEnd(waypoint.gripper, waypoint.gripper_opening_m,
-                      max(waypoint.dwell_s, opts.min_gripper_dwell), waypoint.stage)
+    return SegmentEnd(
+        waypoint.gripper,
+        waypoint.gripper_opening_m,
+        max(waypoint.dwell_s, opts.min_gripper_dwell),
+        waypoint.stage,
+    )

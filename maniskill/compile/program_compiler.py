@@ -17,6 +17,7 @@ the held object's points in the tool frame at the moment the gripper closed,
 so that later steps see the object where the tool has carried it.
 """
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
@@ -60,6 +61,7 @@ class CompiledStep:
     arm: str
     plan: CartesianPlan
     compiled: CompiledTrajectory
+    seconds: float = 0.0  # wall time to compile it, arm choice included [s]
 
 
 @dataclass(frozen=True, eq=False)
@@ -72,10 +74,11 @@ class CompiledProgram:
 
 @dataclass(frozen=True, eq=False)
 class ArmChoice:
-    """The arm chosen for a run of steps, with each candidate's cost (None: unreachable)
-    and why the others could not do it."""
+    """The arm (and grasp twin, None for the least wrist turn) chosen for a run of steps,
+    with each candidate's cost (None: unreachable) and why the others could not do it."""
 
     arm: str
+    flip: int | None
     costs: dict[str, float | None]
     reasons: dict[str, str]
 
@@ -153,10 +156,12 @@ class ProgramCompiler:
         )
         return replace(step, held=moved)
 
-    def _plan(self, step: GroundedStep, arm: str, state: _State) -> tuple[CartesianPlan, JointPath]:
+    def _plan(
+        self, step: GroundedStep, arm: str, state: _State, flip: int | None = None
+    ) -> tuple[CartesianPlan, JointPath]:
         step = self._with_held(step, state)
         tcp = self.model.tcp_pose(state.q, arm)
-        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step))
+        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip)
         path = plan_joint_path(self.model, plan, state.q, self.options.path)
         return plan, path
 
@@ -201,19 +206,32 @@ class ProgramCompiler:
         """
         costs: dict[str, float | None] = {}
         reasons: dict[str, str] = {}
+        flips: dict[str, int | None] = {}
         for arm in candidates:
-            trial = _State(state.q.copy(), dict(state.held))
-            paths: list[JointPath] = []
-            try:
-                for step in run:
-                    plan, path = self._plan(step, arm, trial)
-                    self._advance(step, arm, plan, path, trial)
-                    paths.append(path)
-            except CompileError as error:
-                costs[arm] = None
-                reasons[arm] = f"step {step.index} ({step.skill}): {error}"
-                continue
-            costs[arm] = self._cost(paths)
+            # The least-turn grasp first; its twins only when a later step (a wrist turn)
+            # fails, since the first step itself does not depend on which twin it takes.
+            for flip in (None, 0, 1):
+                trial = _State(state.q.copy(), dict(state.held))
+                paths: list[JointPath] = []
+                failed_at = -1
+                try:
+                    for number, step in enumerate(run):
+                        failed_at = number
+                        plan, path = self._plan(step, arm, trial, flip if number == 0 else None)
+                        self._advance(step, arm, plan, path, trial)
+                        paths.append(path)
+                except CompileError as error:
+                    reasons.setdefault(arm, f"step {step.index} ({step.skill}): {error}")
+                    if failed_at == 0 and flip is None:
+                        break
+                    continue
+                cost = self._cost(paths)
+                previous = costs.get(arm)
+                if previous is None or cost < previous:
+                    costs[arm], flips[arm] = cost, flip
+                reasons.pop(arm, None)
+                break
+            costs.setdefault(arm, None)
         reachable = {a: c for a, c in costs.items() if c is not None}
         if not reachable:
             tried = "; ".join(f"{a}: {r}" for a, r in reasons.items()) or "no arm is free"
@@ -224,7 +242,8 @@ class ProgramCompiler:
                 f"no free arm can do it on {self._object(first)} and the steps that keep "
                 f"that object; {tried}",
             )
-        return ArmChoice(min(reachable, key=lambda a: reachable[a]), costs, reasons)
+        arm = min(reachable, key=lambda a: reachable[a])
+        return ArmChoice(arm, flips[arm], costs, reasons)
 
     def compile(
         self,
@@ -248,18 +267,21 @@ class ProgramCompiler:
             state.held[name] = _Held(side, tool.inverse().apply(first.held.points), first.held)
         compiled: list[CompiledStep] = []
         assigned: dict[int, str] = {}
+        flips: dict[int, int | None] = {}
         for i, step in enumerate(steps):
+            started = time.perf_counter()
             known = state.arm_of(self._object(step)) or assigned.get(i)
             if known is None:
                 run = self._run(steps, i)
                 choice = self.choose_arm(run, state, state.free_arms())
                 for later in range(i, i + len(run)):
                     assigned[later] = choice.arm
+                flips[i] = choice.flip
                 known = choice.arm
             arm = known
             grounded = self._with_held(step, state)
             plan = self.instantiator.instantiate(
-                grounded, arm, self.model.tcp_pose(state.q, arm), self._rng(step)
+                grounded, arm, self.model.tcp_pose(state.q, arm), self._rng(step), flips.get(i)
             )
             try:
                 result = compile_plan(
@@ -267,6 +289,8 @@ class ProgramCompiler:
                 )
             except (IKFailed, TimingFailed, UnsafeTrajectory) as error:
                 raise StepFailed(step.index, step.skill, str(error)) from error
-            compiled.append(CompiledStep(grounded, arm, plan, result))
+            compiled.append(
+                CompiledStep(grounded, arm, plan, result, time.perf_counter() - started)
+            )
             self._advance(grounded, arm, plan, result.path, state)
         return CompiledProgram(tuple(compiled), state.q.copy())

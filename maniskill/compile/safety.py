@@ -60,15 +60,15 @@ def sparse_samples(positions: Vector, step: float) -> NDArray[np.intp]:
     first and last included."""
     if len(positions) <= 2:
         return np.arange(len(positions))
-    travel = np.concatenate([[0.0], np.cumsum(np.max(np.abs(np.diff(positions, axis=0)),
-                                                     axis=1))])
+    travel = np.concatenate([[0.0], np.cumsum(np.max(np.abs(np.diff(positions, axis=0)), axis=1))])
     bins = np.floor(travel / step)
     picked = np.flatnonzero(np.diff(bins) > 0) + 1
     return np.unique(np.concatenate([[0], picked, picked - 1, [len(positions) - 1]]))
 
 
-def validate_trajectory(model: RobotModel, trajectory: Trajectory, current: Vector,
-                        options: SafetyOptions | None = None) -> SafetyReport:
+def validate_trajectory(
+    model: RobotModel, trajectory: Trajectory, current: Vector, options: SafetyOptions | None = None
+) -> SafetyReport:
     """Checks `trajectory` against the robot's limits, workspace and itself, starting
     from the full configuration `current` [rad or m].
 
@@ -86,41 +86,70 @@ def validate_trajectory(model: RobotModel, trajectory: Trajectory, current: Vect
     gap = np.abs(positions[0] - start[indices])
     if gap.max() > opts.continuity_tolerance:
         j = int(np.argmax(gap))
-        raise UnsafeTrajectory(SafetyCheck.CONTINUITY, names[j], float(times[0]),
-                               float(positions[0, j]), float(start[indices[j]]),
-                               f"the current position is {start[indices[j]]:.4g}, "
-                               f"tolerance {opts.continuity_tolerance:g}")
+        raise UnsafeTrajectory(
+            SafetyCheck.CONTINUITY,
+            names[j],
+            float(times[0]),
+            float(positions[0, j]),
+            float(start[indices[j]]),
+            f"the current position is {start[indices[j]]:.4g}, "
+            f"tolerance {opts.continuity_tolerance:g}",
+        )
     moving = np.abs(trajectory.velocities[0])
     if moving.max() > opts.rest_tolerance:
         j = int(np.argmax(moving))
-        raise UnsafeTrajectory(SafetyCheck.CONTINUITY, names[j], float(times[0]),
-                               float(trajectory.velocities[0, j]), opts.rest_tolerance,
-                               "the first sample is not at rest")
+        raise UnsafeTrajectory(
+            SafetyCheck.CONTINUITY,
+            names[j],
+            float(times[0]),
+            float(trajectory.velocities[0, j]),
+            opts.rest_tolerance,
+            "the first sample is not at rest",
+        )
 
     lower, upper = model.lower[indices], model.upper[indices]
     for array in (positions, trajectory.velocities, trajectory.accelerations):
         bad = ~np.isfinite(array)
         if bad.any():
             k, j = (int(v) for v in np.argwhere(bad)[0])
-            raise UnsafeTrajectory(SafetyCheck.JOINT_LIMITS, names[j], float(times[k]),
-                                   float(array[k, j]), float(upper[j]), "not finite")
+            raise UnsafeTrajectory(
+                SafetyCheck.JOINT_LIMITS,
+                names[j],
+                float(times[k]),
+                float(array[k, j]),
+                float(upper[j]),
+                "not finite",
+            )
     excess = np.maximum(lower - positions, positions - upper)
     if excess.max() > 0.0:
         k, j = (int(v) for v in np.unravel_index(np.argmax(excess), excess.shape))
         bound = lower[j] if positions[k, j] < lower[j] else upper[j]
-        raise UnsafeTrajectory(SafetyCheck.JOINT_LIMITS, names[j], float(times[k]),
-                               float(positions[k, j]), float(bound))
+        raise UnsafeTrajectory(
+            SafetyCheck.JOINT_LIMITS,
+            names[j],
+            float(times[k]),
+            float(positions[k, j]),
+            float(bound),
+        )
 
     for check, values, limit in (
-            (SafetyCheck.VELOCITY, trajectory.velocities,
-             np.array([model.operating_velocity(j) for j in names])),
-            (SafetyCheck.ACCELERATION, trajectory.accelerations,
-             np.array([model.operating_acceleration(j) for j in names]))):
+        (
+            SafetyCheck.VELOCITY,
+            trajectory.velocities,
+            np.array([model.operating_velocity(j) for j in names]),
+        ),
+        (
+            SafetyCheck.ACCELERATION,
+            trajectory.accelerations,
+            np.array([model.operating_acceleration(j) for j in names]),
+        ),
+    ):
         ratio = np.abs(values) / limit
         if ratio.max() > 1.0 + opts.rate_tolerance:
             k, j = (int(v) for v in np.unravel_index(np.argmax(ratio), ratio.shape))
-            raise UnsafeTrajectory(check, names[j], float(times[k]), float(values[k, j]),
-                                   float(limit[j]))
+            raise UnsafeTrajectory(
+                check, names[j], float(times[k]), float(values[k, j]), float(limit[j])
+            )
 
     lower_box, upper_box = (np.array(v) for v in model.spec.workspace.tcp_box)
     sides = tuple(model.spec.grippers)
@@ -133,11 +162,15 @@ def validate_trajectory(model: RobotModel, trajectory: Trajectory, current: Vect
             point = tcp.position
             for axis in range(3):
                 if point[axis] < lower_box[axis] or point[axis] > upper_box[axis]:
-                    bound = (lower_box[axis] if point[axis] < lower_box[axis]
-                             else upper_box[axis])
-                    raise UnsafeTrajectory(SafetyCheck.WORKSPACE, tcp.frame, float(times[k]),
-                                           float(point[axis]), float(bound),
-                                           f"{AXES[axis]} leaves the tcp box")
+                    bound = lower_box[axis] if point[axis] < lower_box[axis] else upper_box[axis]
+                    raise UnsafeTrajectory(
+                        SafetyCheck.WORKSPACE,
+                        tcp.frame,
+                        float(times[k]),
+                        float(point[axis]),
+                        float(bound),
+                        f"{AXES[axis]} leaves the tcp box",
+                    )
 
     collision_samples = sparse_samples(positions, opts.collision_step)
     for k in collision_samples:
@@ -145,7 +178,14 @@ def validate_trajectory(model: RobotModel, trajectory: Trajectory, current: Vect
         touching = model.self_collisions(q)
         if touching:
             a, b = touching[0]
-            raise UnsafeTrajectory(SafetyCheck.SELF_COLLISION, f"{a}/{b}", float(times[k]),
-                                   0.0, 0.0, f"{len(touching)} link pair(s) touch")
-    return SafetyReport(tuple(SafetyCheck), int(times.size), int(box_samples.size),
-                        int(collision_samples.size))
+            raise UnsafeTrajectory(
+                SafetyCheck.SELF_COLLISION,
+                f"{a}/{b}",
+                float(times[k]),
+                0.0,
+                0.0,
+                f"{len(touching)} link pair(s) touch",
+            )
+    return SafetyReport(
+        tuple(SafetyCheck), int(times.size), int(box_samples.size), int(collision_samples.size)
+    )

@@ -80,6 +80,7 @@ class _State:
     anchor: Pose | None = None
     last_primitive: str | None = None
     grasp_opening: float | None = None
+    grasp_flip: int | None = None
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -100,9 +101,17 @@ class TemplateInstantiator:
         self.max_opening_m = max_opening_m
 
     def instantiate(
-        self, step: GroundedStep, arm: str, current_tcp: Pose, rng: np.random.Generator
+        self,
+        step: GroundedStep,
+        arm: str,
+        current_tcp: Pose,
+        rng: np.random.Generator,
+        grasp_flip: int | None = None,
     ) -> CartesianPlan:
         """The waypoints of `step` for `arm`, starting from the tool pose `current_tcp`.
+
+        `grasp_flip` picks one of a grasp's two 180-degree twins (0 or 1); None takes the
+        one that turns the wrist least from where it is.
 
         Raises:
             GroundingInvalid: NaN or out-of-frame points, a normal of bad length.
@@ -112,7 +121,7 @@ class TemplateInstantiator:
         _check(step)
         skill = self.library.atomic_skill(step.skill)
         spec = step.artifact["spec"]
-        state = _State(current_tcp)
+        state = _State(current_tcp, grasp_flip=grasp_flip)
         if step.held is not None:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
@@ -166,6 +175,8 @@ class TemplateInstantiator:
             state.grasp_opening = min(
                 grasp.contact_distance_m + GRASP_OPENING_MARGIN_M, self.max_opening_m
             )
+            if state.grasp_flip is not None:
+                return grasp.poses[state.grasp_flip]
             # Of the two flips, the one that turns the wrist least from where it is.
             return min(grasp.poses, key=lambda p: p.distance_to(state.pose)[1])
         if value.name == "keypoint":

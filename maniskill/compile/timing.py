@@ -80,8 +80,9 @@ class ConstantVelocityTiming:
         return float(sum(self.segment_durations) + self.dwell)
 
 
-def joint_limits(model: RobotModel, joint_names: tuple[str, ...], speed_scale: float
-                 ) -> tuple[Vector, Vector]:
+def joint_limits(
+    model: RobotModel, joint_names: tuple[str, ...], speed_scale: float
+) -> tuple[Vector, Vector]:
     """Velocity [rad/s] and acceleration [rad/s²] limits of `joint_names`: the operating
     limits times `speed_scale`.
 
@@ -112,8 +113,14 @@ def _spline(waypoints: Vector) -> tuple[Any, Vector]:
     return toppra.SplineInterpolator(ss, waypoints, bc_type="clamped"), ss
 
 
-def time_segment(waypoints: Vector, velocity: Vector, acceleration: Vector, rate: float,
-                 options: TimingOptions, segment: int = 0) -> TimedSegment:
+def time_segment(
+    waypoints: Vector,
+    velocity: Vector,
+    acceleration: Vector,
+    rate: float,
+    options: TimingOptions,
+    segment: int = 0,
+) -> TimedSegment:
     """Times one rest-to-rest segment through `waypoints` (K x J) [rad] under `velocity`
     [rad/s] and `acceleration` [rad/s²] (J each), sampled at `rate` [Hz].
 
@@ -131,16 +138,20 @@ def time_segment(waypoints: Vector, velocity: Vector, acceleration: Vector, rate
     for _attempt in range(options.retries + 1):
         constraints = [
             toppra.constraint.JointVelocityConstraint(
-                np.stack([-velocity * fraction, velocity * fraction], axis=1)),
+                np.stack([-velocity * fraction, velocity * fraction], axis=1)
+            ),
             toppra.constraint.JointAccelerationConstraint(
-                np.stack([-acceleration * fraction, acceleration * fraction], axis=1)),
+                np.stack([-acceleration * fraction, acceleration * fraction], axis=1)
+            ),
         ]
-        algorithm = toppra.algorithm.TOPPRA(constraints, path,
-                                            parametrizer="ParametrizeConstAccel")
+        algorithm = toppra.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel")
         timed = algorithm.compute_trajectory(0.0, 0.0)
         if timed is None:
-            raise TimingFailed(segment, TimingStatus.INFEASIBLE,
-                               f"toppra found no parametrisation of {len(points)} waypoints")
+            raise TimingFailed(
+                segment,
+                TimingStatus.INFEASIBLE,
+                f"toppra found no parametrisation of {len(points)} waypoints",
+            )
         duration = float(timed.duration)
         count = max(1, int(np.ceil(duration * rate - 1e-9)))
         stretch = count / rate / duration
@@ -148,7 +159,7 @@ def time_segment(waypoints: Vector, velocity: Vector, acceleration: Vector, rate
         tau = np.minimum(times / stretch, duration)
         positions = np.asarray(timed(tau), dtype=float)
         velocities = np.asarray(timed(tau, 1), dtype=float) / stretch
-        accelerations = np.asarray(timed(tau, 2), dtype=float) / stretch ** 2
+        accelerations = np.asarray(timed(tau, 2), dtype=float) / stretch**2
         positions[0], positions[-1] = points[0], points[-1]
         velocities[0], velocities[-1] = 0.0, 0.0
         over_v = np.abs(velocities) / velocity
@@ -156,17 +167,24 @@ def time_segment(waypoints: Vector, velocity: Vector, acceleration: Vector, rate
         worst = max(float(over_v.max()), float(over_a.max()))
         if worst <= 1.0 + 1e-9:
             return TimedSegment(times, positions, velocities, accelerations, fraction)
-        kind, ratios = ("velocity", over_v) if over_v.max() >= over_a.max() else (
-            "acceleration", over_a)
+        kind, ratios = (
+            ("velocity", over_v) if over_v.max() >= over_a.max() else ("acceleration", over_a)
+        )
         joint = int(np.unravel_index(np.argmax(ratios), ratios.shape)[1])
-        detail = (f"{kind} of joint {joint} reaches {worst:.4f} x its limit "
-                  f"with toppra given {fraction:.3f} of it")
+        detail = (
+            f"{kind} of joint {joint} reaches {worst:.4f} x its limit "
+            f"with toppra given {fraction:.3f} of it"
+        )
         fraction *= min(options.retry_factor, 0.995 / worst)
     raise TimingFailed(segment, TimingStatus.LIMITS_EXCEEDED, detail)
 
 
-def time_joint_path(model: RobotModel, path: JointPath, options: TimingOptions | None = None,
-                    artifact_hashes: Mapping[str, str] | None = None) -> Trajectory:
+def time_joint_path(
+    model: RobotModel,
+    path: JointPath,
+    options: TimingOptions | None = None,
+    artifact_hashes: Mapping[str, str] | None = None,
+) -> Trajectory:
     """The timed trajectory of `path`: every segment rest to rest, dwells and gripper
     events between them, samples at the control rate from t = 0.
 
@@ -196,8 +214,11 @@ def time_joint_path(model: RobotModel, path: JointPath, options: TimingOptions |
         if segment.end is None:
             continue
         if segment.end.action != "keep" and segment.end.opening_m is not None:
-            events.append(GripperEvent(round(clock, 9), path.arm, segment.end.action,
-                                       float(segment.end.opening_m)))
+            events.append(
+                GripperEvent(
+                    round(clock, 9), path.arm, segment.end.action, float(segment.end.opening_m)
+                )
+            )
         hold = round(segment.end.dwell_s * rate)
         if hold > 0:
             still = np.repeat(timed.positions[-1:], hold, axis=0)
@@ -209,17 +230,31 @@ def time_joint_path(model: RobotModel, path: JointPath, options: TimingOptions |
     all_times = np.concatenate(times)
     # Whole control periods from 0: recompute from the sample index so that no rounding drifts.
     all_times = np.round(all_times * rate) / rate
-    limits = JointLimitsUsed(tuple(float(v) for v in velocity),
-                             tuple(float(a) for a in acceleration),
-                             float(opts.speed_scale), float(fraction))
-    return Trajectory(path.joint_names, all_times, np.concatenate(positions),
-                      np.concatenate(velocities), np.concatenate(accelerations),
-                      tuple(events), limits, path.step, path.skill, path.arm, rate,
-                      dict(artifact_hashes or {}))
+    limits = JointLimitsUsed(
+        tuple(float(v) for v in velocity),
+        tuple(float(a) for a in acceleration),
+        float(opts.speed_scale),
+        float(fraction),
+    )
+    return Trajectory(
+        path.joint_names,
+        all_times,
+        np.concatenate(positions),
+        np.concatenate(velocities),
+        np.concatenate(accelerations),
+        tuple(events),
+        limits,
+        path.step,
+        path.skill,
+        path.arm,
+        rate,
+        dict(artifact_hashes or {}),
+    )
 
 
-def _constant_speed(segment: JointSegment, velocity: Vector, acceleration: Vector
-                    ) -> tuple[float, float]:
+def _constant_speed(
+    segment: JointSegment, velocity: Vector, acceleration: Vector
+) -> tuple[float, float]:
     points = _distinct(np.asarray(segment.waypoints, dtype=float))
     if len(points) < 2:
         return 0.0, 0.0
@@ -232,8 +267,9 @@ def _constant_speed(segment: JointSegment, velocity: Vector, acceleration: Vecto
     return float(ss[-1]) / speed, speed
 
 
-def constant_velocity_timing(model: RobotModel, path: JointPath,
-                             options: TimingOptions | None = None) -> ConstantVelocityTiming:
+def constant_velocity_timing(
+    model: RobotModel, path: JointPath, options: TimingOptions | None = None
+) -> ConstantVelocityTiming:
     """The durations of `path` moved at one constant path speed per segment: the fastest
     speed for which every joint's velocity (q' ṡ) and acceleration (q'' ṡ²) stay within the
     same limits as `time_joint_path` (ramps at the ends ignored), plus the same dwells.

@@ -20,8 +20,7 @@ Vector = NDArray[np.float64]
 def _frozen(values: object, shape: tuple[int, ...], what: str, step: int) -> Vector:
     array = np.array(values, dtype=float)
     if array.shape != shape:
-        raise JointPathError(step, f"trajectory {what} has shape {array.shape}, "
-                             f"expected {shape}")
+        raise JointPathError(step, f"trajectory {what} has shape {array.shape}, expected {shape}")
     array.setflags(write=False)
     return array
 

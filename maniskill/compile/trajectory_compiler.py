@@ -41,9 +41,13 @@ class CompiledTrajectory:
     constant_velocity: ConstantVelocityTiming
 
 
-def compile_plan(model: RobotModel, plan: CartesianPlan, current: Vector,
-                 options: CompileOptions | None = None,
-                 artifact_hashes: Mapping[str, str] | None = None) -> CompiledTrajectory:
+def compile_plan(
+    model: RobotModel,
+    plan: CartesianPlan,
+    current: Vector,
+    options: CompileOptions | None = None,
+    artifact_hashes: Mapping[str, str] | None = None,
+) -> CompiledTrajectory:
     """Compiles `plan` from the robot's full configuration `current` [rad or m].
 
     Raises:
@@ -56,5 +60,6 @@ def compile_plan(model: RobotModel, plan: CartesianPlan, current: Vector,
     path = plan_joint_path(model, plan, current, opts.path)
     trajectory = time_joint_path(model, path, opts.timing, artifact_hashes)
     report = validate_trajectory(model, trajectory, current, opts.safety)
-    return CompiledTrajectory(trajectory, path, report,
-                              constant_velocity_timing(model, path, opts.timing))
+    return CompiledTrajectory(
+        trajectory, path, report, constant_velocity_timing(model, path, opts.timing)
+    )

@@ -28,10 +28,17 @@ class IKFailed(CompileError):
     were tried, and `collisions` the touching link pairs of the best solution (if any).
     """
 
-    def __init__(self, target: Pose, residual: tuple[float, float], seed: int, *,
-                 status: IKStatus = IKStatus.NOT_CONVERGED, arm: str = "",
-                 attempts: int = 1,
-                 collisions: tuple[tuple[str, str], ...] = ()) -> None:
+    def __init__(
+        self,
+        target: Pose,
+        residual: tuple[float, float],
+        seed: int,
+        *,
+        status: IKStatus = IKStatus.NOT_CONVERGED,
+        arm: str = "",
+        attempts: int = 1,
+        collisions: tuple[tuple[str, str], ...] = (),
+    ) -> None:
         self.target = target
         self.residual = residual
         self.seed = seed
@@ -47,7 +54,8 @@ class IKFailed(CompileError):
             f"IK failed ({status.value}) for the {arm or '?'} arm at {target.frame} "
             f"({x:.4f}, {y:.4f}, {z:.4f}) m in {target.reference}: best residual "
             f"{residual[0] * 1000:.2f} mm, {np.degrees(residual[1]):.2f} deg after "
-            f"{attempts} start(s) (seed {seed}){detail}")
+            f"{attempts} start(s) (seed {seed}){detail}"
+        )
 
 
 class JointPathError(CompileError):
@@ -87,9 +95,14 @@ class SafetyCheck(Enum):
     SELF_COLLISION = "self_collision"
 
 
-_UNITS = {SafetyCheck.CONTINUITY: "rad", SafetyCheck.JOINT_LIMITS: "rad",
-          SafetyCheck.VELOCITY: "rad/s", SafetyCheck.ACCELERATION: "rad/s^2",
-          SafetyCheck.WORKSPACE: "m", SafetyCheck.SELF_COLLISION: "m"}
+_UNITS = {
+    SafetyCheck.CONTINUITY: "rad",
+    SafetyCheck.JOINT_LIMITS: "rad",
+    SafetyCheck.VELOCITY: "rad/s",
+    SafetyCheck.ACCELERATION: "rad/s^2",
+    SafetyCheck.WORKSPACE: "m",
+    SafetyCheck.SELF_COLLISION: "m",
+}
 
 
 class UnsafeTrajectory(CompileError):
@@ -99,8 +112,15 @@ class UnsafeTrajectory(CompileError):
 
     exit_code = 2
 
-    def __init__(self, check: SafetyCheck, joint: str, time: float, value: float,
-                 limit: float, detail: str = "") -> None:
+    def __init__(
+        self,
+        check: SafetyCheck,
+        joint: str,
+        time: float,
+        value: float,
+        limit: float,
+        detail: str = "",
+    ) -> None:
         self.check = check
         self.joint = joint
         self.time = time
@@ -109,6 +129,8 @@ class UnsafeTrajectory(CompileError):
         self.detail = detail
         unit = _UNITS[check]
         extra = f" ({detail})" if detail else ""
-        super().__init__(f"unsafe trajectory: {check.value} check failed for {joint} at "
-                         f"t = {time:.3f} s: {value:.4g} {unit}, limit {limit:.4g} {unit}"
-                         f"{extra}")
+        super().__init__(
+            f"unsafe trajectory: {check.value} check failed for {joint} at "
+            f"t = {time:.3f} s: {value:.4g} {unit}, limit {limit:.4g} {unit}"
+            f"{extra}"
+        )

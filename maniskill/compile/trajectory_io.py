@@ -52,8 +52,9 @@ def npz_bytes(trajectory: Trajectory) -> bytes:
     with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
         for name in ARRAYS:
             member = io.BytesIO()
-            np.lib.format.write_array(member, np.ascontiguousarray(getattr(trajectory, name)),
-                                      allow_pickle=False)
+            np.lib.format.write_array(
+                member, np.ascontiguousarray(getattr(trajectory, name)), allow_pickle=False
+            )
             info = zipfile.ZipInfo(f"{name}.npy", date_time=_ZIP_TIME)
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
@@ -67,8 +68,12 @@ def summary(trajectory: Trajectory, samples_file: str, samples_sha: str) -> dict
     return {
         "apiVersion": API_VERSION,
         "kind": KIND,
-        "source": {"step": trajectory.step, "skill": trajectory.skill, "arm": trajectory.arm,
-                   "artifact_hashes": dict(trajectory.artifact_hashes)},
+        "source": {
+            "step": trajectory.step,
+            "skill": trajectory.skill,
+            "arm": trajectory.arm,
+            "artifact_hashes": dict(trajectory.artifact_hashes),
+        },
         "joint_names": list(trajectory.joint_names),
         "duration_s": round(trajectory.duration, 9),
         "sample_count": trajectory.sample_count,
@@ -76,14 +81,18 @@ def summary(trajectory: Trajectory, samples_file: str, samples_sha: str) -> dict
         "limits": {
             "speed_scale": limits.speed_scale,
             "toppra_fraction": limits.toppra_fraction,
-            "joints": {name: {"velocity": v, "acceleration": a} for name, v, a in
-                       zip(trajectory.joint_names, limits.velocity, limits.acceleration,
-                           strict=True)},
+            "joints": {
+                name: {"velocity": v, "acceleration": a}
+                for name, v, a in zip(
+                    trajectory.joint_names, limits.velocity, limits.acceleration, strict=True
+                )
+            },
         },
-        "gripper_events": [{"time_s": e.time, "arm": e.arm, "action": e.action,
-                            "opening_m": e.opening_m} for e in trajectory.gripper_events],
-        "samples": {"file": samples_file, "sha256": samples_sha,
-                    "arrays": list(ARRAYS)},
+        "gripper_events": [
+            {"time_s": e.time, "arm": e.arm, "action": e.action, "opening_m": e.opening_m}
+            for e in trajectory.gripper_events
+        ],
+        "samples": {"file": samples_file, "sha256": samples_sha, "arrays": list(ARRAYS)},
     }
 
 
@@ -114,32 +123,50 @@ def read_trajectory(path: Path) -> Trajectory:
         document = load_yaml(path.read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as error:
         raise TrajectoryFileError(path, f"cannot be read: {error}") from None
-    if not isinstance(document, dict) or document.get("kind") != KIND \
-            or document.get("apiVersion") != API_VERSION:
+    if (
+        not isinstance(document, dict)
+        or document.get("kind") != KIND
+        or document.get("apiVersion") != API_VERSION
+    ):
         raise TrajectoryFileError(path, f"not a {API_VERSION} {KIND} document")
     try:
         samples_path = path.parent / document["samples"]["file"]
         data = samples_path.read_bytes()
         digest = "sha256:" + hashlib.sha256(data).hexdigest()
         if digest != document["samples"]["sha256"]:
-            raise TrajectoryFileError(samples_path, f"digest {digest} differs from the "
-                                      f"summary's {document['samples']['sha256']}")
+            raise TrajectoryFileError(
+                samples_path,
+                f"digest {digest} differs from the summary's {document['samples']['sha256']}",
+            )
         with np.load(io.BytesIO(data), allow_pickle=False) as archive:
             arrays = {name: np.array(archive[name]) for name in ARRAYS}
         joints = document["limits"]["joints"]
         names = tuple(document["joint_names"])
-        limits = JointLimitsUsed(tuple(float(joints[j]["velocity"]) for j in names),
-                                 tuple(float(joints[j]["acceleration"]) for j in names),
-                                 float(document["limits"]["speed_scale"]),
-                                 float(document["limits"]["toppra_fraction"]))
-        events = tuple(GripperEvent(float(e["time_s"]), str(e["arm"]), str(e["action"]),
-                                    float(e["opening_m"])) for e in document["gripper_events"])
+        limits = JointLimitsUsed(
+            tuple(float(joints[j]["velocity"]) for j in names),
+            tuple(float(joints[j]["acceleration"]) for j in names),
+            float(document["limits"]["speed_scale"]),
+            float(document["limits"]["toppra_fraction"]),
+        )
+        events = tuple(
+            GripperEvent(float(e["time_s"]), str(e["arm"]), str(e["action"]), float(e["opening_m"]))
+            for e in document["gripper_events"]
+        )
         source = document["source"]
-        return Trajectory(names, arrays["times"], arrays["positions"], arrays["velocities"],
-                          arrays["accelerations"], events, limits, int(source["step"]),
-                          str(source["skill"]), str(source["arm"]),
-                          float(document["control_rate_hz"]),
-                          {str(k): str(v) for k, v in source["artifact_hashes"].items()})
+        return Trajectory(
+            names,
+            arrays["times"],
+            arrays["positions"],
+            arrays["velocities"],
+            arrays["accelerations"],
+            events,
+            limits,
+            int(source["step"]),
+            str(source["skill"]),
+            str(source["arm"]),
+            float(document["control_rate_hz"]),
+            {str(k): str(v) for k, v in source["artifact_hashes"].items()},
+        )
     except TrajectoryFileError:
         raise
     except (OSError, KeyError, TypeError, ValueError, zipfile.BadZipFile) as error:

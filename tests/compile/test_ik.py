@@ -43,7 +43,8 @@ def test_round_trips_at_random_reachable_targets(robot_model: RobotModel, arm: s
         position, angle = reached.distance_to(target)
         assert position <= tolerance[0] and angle <= tolerance[1]
         assert (position, angle) == pytest.approx(
-            (solution.position_error, solution.orientation_error), abs=1e-9)
+            (solution.position_error, solution.orientation_error), abs=1e-9
+        )
         errors.append(position)
         assert not robot_model.self_collisions(solution.q)
         others = np.setdiff1d(np.arange(len(robot_model.joint_names)), solver.indices)
@@ -90,8 +91,10 @@ def test_unreachable_target_raises_with_evidence(robot_model: RobotModel) -> Non
     assert error.target is target and error.seed == 5 and error.arm == "left"
     assert error.status is IKStatus.NOT_CONVERGED and error.attempts == 4
     assert error.residual[0] > 0.5
-    assert str(error).startswith("IK failed (not_converged) for the left arm at left_tcp "
-                                 "(1.6000, 0.2000, 0.9000) m in base_link: best residual ")
+    assert str(error).startswith(
+        "IK failed (not_converged) for the left arm at left_tcp "
+        "(1.6000, 0.2000, 0.9000) m in base_link: best residual "
+    )
     assert str(error).endswith("after 4 start(s) (seed 5)")
 
 

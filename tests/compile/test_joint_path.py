@@ -33,7 +33,8 @@ def test_segments_split_at_gripper_events(path: JointPath) -> None:
 
 
 def test_linear_stages_are_sampled_every_centimetre_and_straight(
-        robot_model: RobotModel, path: JointPath) -> None:
+    robot_model: RobotModel, path: JointPath
+) -> None:
     plan = pick_place_plan(robot_model)
     for segment in path.segments:
         for stage in ("approach", "lift"):
@@ -58,13 +59,14 @@ def test_free_stages_move_in_small_joint_steps(path: JointPath) -> None:
         assert np.abs(np.diff(segment.waypoints, axis=0)).max() <= 0.25
 
 
-def test_waypoints_are_reached_within_tolerance(robot_model: RobotModel, path: JointPath
-                                                ) -> None:
+def test_waypoints_are_reached_within_tolerance(robot_model: RobotModel, path: JointPath) -> None:
     plan = pick_place_plan(robot_model)
     q = robot_model.home.copy()
     indices = list(robot_model.group_indices("left_arm"))
-    for waypoint, segment, k in ((plan.waypoints[1], path.segments[0], -1),
-                                 (plan.waypoints[3], path.segments[1], -1)):
+    for waypoint, segment, k in (
+        (plan.waypoints[1], path.segments[0], -1),
+        (plan.waypoints[3], path.segments[1], -1),
+    ):
         q[indices] = segment.waypoints[k]
         distance, angle = robot_model.tcp_pose(q, "left").distance_to(waypoint.pose)
         assert distance <= waypoint.position_tolerance_m
@@ -85,14 +87,22 @@ def test_empty_plan_is_refused(robot_model: RobotModel) -> None:
 def test_bad_waypoints_are_refused(robot_model: RobotModel) -> None:
     pose = offset_pose(robot_model, "left", 0, 0, 0)
     cases = [
-        (CartesianPlan(1, "Pick", "middle", (Waypoint("a", pose, 0.01, 5, "free"),)),
-         "step 1: unknown arm 'middle'; known: left, right"),
-        (CartesianPlan(1, "Pick", "left", (Waypoint("a", pose, 0.01, 5, "jump"),)),
-         "step 1: stage 'a': unknown motion 'jump'; known: linear, free"),
-        (CartesianPlan(1, "Pick", "left", (Waypoint("a", pose, 0.0, 5, "free"),)),
-         "step 1: stage 'a': tolerances must be positive, got 0.0 m and 5 deg"),
-        (CartesianPlan(1, "Pick", "left", (Waypoint("a", pose, 0.01, 5, "free", "close"),)),
-         "step 1: stage 'a': gripper close without an opening"),
+        (
+            CartesianPlan(1, "Pick", "middle", (Waypoint("a", pose, 0.01, 5, "free"),)),
+            "step 1: unknown arm 'middle'; known: left, right",
+        ),
+        (
+            CartesianPlan(1, "Pick", "left", (Waypoint("a", pose, 0.01, 5, "jump"),)),
+            "step 1: stage 'a': unknown motion 'jump'; known: linear, free",
+        ),
+        (
+            CartesianPlan(1, "Pick", "left", (Waypoint("a", pose, 0.0, 5, "free"),)),
+            "step 1: stage 'a': tolerances must be positive, got 0.0 m and 5 deg",
+        ),
+        (
+            CartesianPlan(1, "Pick", "left", (Waypoint("a", pose, 0.01, 5, "free", "close"),)),
+            "step 1: stage 'a': gripper close without an opening",
+        ),
     ]
     for plan, message in cases:
         with pytest.raises(JointPathError) as caught:

@@ -1,13 +1,18 @@
 """Compiling grounded programs: arm assignment by reachability, the held object carried along."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from maniskill.bench.synthetic_grounding import Cylinder, ground_program
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
 from maniskill.dsl.loader import load_library
 from maniskill.fill.filler import request_for_step
+from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
+from maniskill.plan.planner import plan_instruction
 from maniskill.resources import data_dir
 from maniskill.robot.robot_model import RobotModel, load_robot_model
 from tests.compile.grounding_helpers import cylinder, grounded
@@ -151,3 +156,21 @@ def test_the_same_seed_compiles_the_same_trajectories(
     assert not np.array_equal(
         a.steps[0].compiled.trajectory.positions, c.steps[0].compiled.trajectory.positions
     )
+
+
+def test_unscrew_takes_the_grasp_twin_that_leaves_room_for_the_turn(
+    library: SkillLibrary, model: RobotModel, tmp_path: Path
+) -> None:
+    program = plan_instruction("unscrew the cap of the screw bottle", library)
+    bottle = Cylinder("screw bottle", 0.454, 0.080, 0.03, 0.108)
+    import tempfile
+    from pathlib import Path
+
+    steps, _ = ground_program(
+        program, library, {"screw bottle": bottle}, OfflineAgent(), Path(tempfile.mkdtemp())
+    )
+    compiled = ProgramCompiler(library, model).compile(steps)
+    assert [(s.step.skill, s.arm) for s in compiled.steps] == [
+        ("Grasp", "left"),
+        ("Rotate", "left"),
+    ]

@@ -20,15 +20,27 @@ def robot_model() -> RobotModel:
     return robot()
 
 
-def _hand_made(model: RobotModel, positions: np.ndarray, velocities: np.ndarray | None = None,
-               accelerations: np.ndarray | None = None) -> Trajectory:
+def _hand_made(
+    model: RobotModel,
+    positions: np.ndarray,
+    velocities: np.ndarray | None = None,
+    accelerations: np.ndarray | None = None,
+) -> Trajectory:
     count = len(positions)
     zeros = np.zeros((count, 6))
-    return Trajectory(ARM, np.arange(count) * 0.004, positions,
-                      zeros if velocities is None else velocities,
-                      zeros if accelerations is None else accelerations, (),
-                      JointLimitsUsed((1.5,) * 6, (4.0,) * 6, 1.0, 0.97), 0, "Pick", "left",
-                      250.0)
+    return Trajectory(
+        ARM,
+        np.arange(count) * 0.004,
+        positions,
+        zeros if velocities is None else velocities,
+        zeros if accelerations is None else accelerations,
+        (),
+        JointLimitsUsed((1.5,) * 6, (4.0,) * 6, 1.0, 0.97),
+        0,
+        "Pick",
+        "left",
+        250.0,
+    )
 
 
 def _still(model: RobotModel, count: int = 5) -> np.ndarray:
@@ -36,8 +48,9 @@ def _still(model: RobotModel, count: int = 5) -> np.ndarray:
     return np.repeat(model.home[indices][None, :], count, axis=0)
 
 
-def _reject(model: RobotModel, trajectory: Trajectory, current: np.ndarray | None = None
-            ) -> UnsafeTrajectory:
+def _reject(
+    model: RobotModel, trajectory: Trajectory, current: np.ndarray | None = None
+) -> UnsafeTrajectory:
     with pytest.raises(UnsafeTrajectory) as caught:
         validate_trajectory(model, trajectory, model.home if current is None else current)
     return caught.value
@@ -53,8 +66,9 @@ def test_a_compiled_trajectory_passes(robot_model: RobotModel) -> None:
 
 
 def test_a_still_trajectory_passes(robot_model: RobotModel) -> None:
-    report = validate_trajectory(robot_model, _hand_made(robot_model, _still(robot_model)),
-                                 robot_model.home)
+    report = validate_trajectory(
+        robot_model, _hand_made(robot_model, _still(robot_model)), robot_model.home
+    )
     assert report.samples == 5
 
 
@@ -63,18 +77,22 @@ def test_continuity_with_the_current_state(robot_model: RobotModel) -> None:
     current[robot_model.index("left_arm_joint3")] += 0.01
     error = _reject(robot_model, _hand_made(robot_model, _still(robot_model)), current)
     assert error.check is SafetyCheck.CONTINUITY and error.joint == "left_arm_joint3"
-    assert str(error) == ("unsafe trajectory: continuity check failed for left_arm_joint3 at "
-                          "t = 0.000 s: -1.259 rad, limit -1.249 rad (the current position is "
-                          "-1.249, tolerance 0.001)")
+    assert str(error) == (
+        "unsafe trajectory: continuity check failed for left_arm_joint3 at "
+        "t = 0.000 s: -1.259 rad, limit -1.249 rad (the current position is "
+        "-1.249, tolerance 0.001)"
+    )
 
 
 def test_the_first_sample_must_be_at_rest(robot_model: RobotModel) -> None:
     velocities = np.zeros((5, 6))
     velocities[0, 1] = 0.2
     error = _reject(robot_model, _hand_made(robot_model, _still(robot_model), velocities))
-    assert str(error) == ("unsafe trajectory: continuity check failed for left_arm_joint2 at "
-                          "t = 0.000 s: 0.2 rad, limit 1e-06 rad (the first sample is not at "
-                          "rest)")
+    assert str(error) == (
+        "unsafe trajectory: continuity check failed for left_arm_joint2 at "
+        "t = 0.000 s: 0.2 rad, limit 1e-06 rad (the first sample is not at "
+        "rest)"
+    )
 
 
 def test_joint_limits(robot_model: RobotModel) -> None:
@@ -82,11 +100,15 @@ def test_joint_limits(robot_model: RobotModel) -> None:
     upper = robot_model.upper[robot_model.index("left_arm_joint4")]
     positions[3, 3] = upper + 0.05
     error = _reject(robot_model, _hand_made(robot_model, positions))
-    assert (error.check, error.joint, error.time) == (SafetyCheck.JOINT_LIMITS,
-                                                      "left_arm_joint4", 0.012)
+    assert (error.check, error.joint, error.time) == (
+        SafetyCheck.JOINT_LIMITS,
+        "left_arm_joint4",
+        0.012,
+    )
     assert error.value == pytest.approx(upper + 0.05) and error.limit == upper
-    assert str(error).startswith("unsafe trajectory: joint_limits check failed for "
-                                 "left_arm_joint4 at t = 0.012 s: ")
+    assert str(error).startswith(
+        "unsafe trajectory: joint_limits check failed for left_arm_joint4 at t = 0.012 s: "
+    )
 
 
 def test_not_finite_is_a_joint_limit_failure(robot_model: RobotModel) -> None:
@@ -100,17 +122,20 @@ def test_velocity_limit(robot_model: RobotModel) -> None:
     velocities = np.zeros((5, 6))
     velocities[2, 4] = -1.6
     error = _reject(robot_model, _hand_made(robot_model, _still(robot_model), velocities))
-    assert str(error) == ("unsafe trajectory: velocity check failed for left_arm_joint5 at "
-                          "t = 0.008 s: -1.6 rad/s, limit 1.5 rad/s")
+    assert str(error) == (
+        "unsafe trajectory: velocity check failed for left_arm_joint5 at "
+        "t = 0.008 s: -1.6 rad/s, limit 1.5 rad/s"
+    )
 
 
 def test_acceleration_limit(robot_model: RobotModel) -> None:
     accelerations = np.zeros((5, 6))
     accelerations[4, 5] = 4.2
-    error = _reject(robot_model, _hand_made(robot_model, _still(robot_model), None,
-                                            accelerations))
-    assert str(error) == ("unsafe trajectory: acceleration check failed for left_arm_joint6 at "
-                          "t = 0.016 s: 4.2 rad/s^2, limit 4 rad/s^2")
+    error = _reject(robot_model, _hand_made(robot_model, _still(robot_model), None, accelerations))
+    assert str(error) == (
+        "unsafe trajectory: acceleration check failed for left_arm_joint6 at "
+        "t = 0.016 s: 4.2 rad/s^2, limit 4 rad/s^2"
+    )
 
 
 def test_toppra_overshoot_would_be_caught(robot_model: RobotModel) -> None:
@@ -129,8 +154,9 @@ def test_workspace_box(robot_model: RobotModel) -> None:
     positions[:, 1] += np.linspace(0.0, 0.6, 40)
     error = _reject(robot_model, _hand_made(robot_model, positions))
     assert error.check is SafetyCheck.WORKSPACE and error.joint == "left_tcp"
-    assert error.limit in robot_model.spec.workspace.tcp_box[0] + \
-        robot_model.spec.workspace.tcp_box[1]
+    assert (
+        error.limit in robot_model.spec.workspace.tcp_box[0] + robot_model.spec.workspace.tcp_box[1]
+    )
     assert str(error).startswith("unsafe trajectory: workspace check failed for left_tcp at t = ")
     assert str(error).endswith(f" m, limit {error.limit:.4g} m (z leaves the tcp box)")
 
@@ -156,9 +182,11 @@ def test_self_collision_at_a_known_pose(robot_model: RobotModel) -> None:
     assert error.check is SafetyCheck.SELF_COLLISION
     a, b = error.joint.split("/")
     assert (a, b) in robot_model.self_collisions(q)
-    assert str(error) == (f"unsafe trajectory: self_collision check failed for {a}/{b} at "
-                          f"t = 0.000 s: 0 m, limit 0 m "
-                          f"({len(robot_model.self_collisions(q))} link pair(s) touch)")
+    assert str(error) == (
+        f"unsafe trajectory: self_collision check failed for {a}/{b} at "
+        f"t = 0.000 s: 0 m, limit 0 m "
+        f"({len(robot_model.self_collisions(q))} link pair(s) touch)"
+    )
 
 
 def test_sparse_samples_keep_the_ends_and_the_step() -> None:

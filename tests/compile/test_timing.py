@@ -53,7 +53,8 @@ def test_sampled_at_the_control_rate_from_zero(trajectory: Trajectory) -> None:
 
 
 def test_segments_start_and_end_at_rest_with_gripper_events_and_dwell(
-        path: JointPath, trajectory: Trajectory) -> None:
+    path: JointPath, trajectory: Trajectory
+) -> None:
     assert np.array_equal(trajectory.positions[0], path.segments[0].waypoints[0])
     assert np.all(trajectory.velocities[0] == 0.0)
     assert np.all(trajectory.velocities[-1] == 0.0)
@@ -64,12 +65,14 @@ def test_segments_start_and_end_at_rest_with_gripper_events_and_dwell(
     for event, dwell in ((close, 0.3), (release, 0.2)):
         k = int(np.argmin(np.abs(trajectory.times - event.time)))
         assert trajectory.times[k] == pytest.approx(event.time, abs=1e-9)
-        held = (trajectory.times >= event.time - 1e-9) & (trajectory.times <= event.time
-                                                           + dwell + 1e-9)
+        held = (trajectory.times >= event.time - 1e-9) & (
+            trajectory.times <= event.time + dwell + 1e-9
+        )
         assert np.all(trajectory.velocities[held] == 0.0)
         assert np.ptp(trajectory.positions[held], axis=0).max() == 0.0
-        assert np.array_equal(trajectory.positions[k], path.segments[0 if event is close
-                                                                     else 1].waypoints[-1])
+        assert np.array_equal(
+            trajectory.positions[k], path.segments[0 if event is close else 1].waypoints[-1]
+        )
     assert trajectory.duration == pytest.approx(release.time + 0.2, abs=1e-9)
 
 
@@ -109,8 +112,8 @@ def test_a_single_waypoint_is_a_single_sample() -> None:
 def test_limits_that_cannot_be_met_raise_timing_failed() -> None:
     waypoints = np.array([[0.0] * 6, [0.3] + [0.0] * 5, [0.3, 0.3] + [0.0] * 4])
     with pytest.raises(TimingFailed) as caught:
-        time_segment(waypoints, np.ones(6), np.ones(6), 250.0,
-                     TimingOptions(toppra_fraction=1.5, retries=0))
+        time_segment(
+            waypoints, np.ones(6), np.ones(6), 250.0, TimingOptions(toppra_fraction=1.5, retries=0)
+        )
     assert caught.value.status is TimingStatus.LIMITS_EXCEEDED
     assert str(caught.value).startswith("timing failed (limits_exceeded) on segment 0: ")
-

@@ -15,9 +15,12 @@ from tests.compile.trajectory_fixtures import pick_place_plan, robot
 @pytest.fixture(scope="module")
 def trajectory() -> Trajectory:
     model = robot()
-    return compile_plan(model, pick_place_plan(model), model.home,
-                        artifact_hashes={"filled_skill": "sha256:12", "grounded": "sha256:34"}
-                        ).trajectory
+    return compile_plan(
+        model,
+        pick_place_plan(model),
+        model.home,
+        artifact_hashes={"filled_skill": "sha256:12", "grounded": "sha256:34"},
+    ).trajectory
 
 
 def test_round_trip(tmp_path: Path, trajectory: Trajectory) -> None:
@@ -36,17 +39,27 @@ def test_round_trip(tmp_path: Path, trajectory: Trajectory) -> None:
 def test_summary_fields(tmp_path: Path, trajectory: Trajectory) -> None:
     files = write_trajectory(trajectory, tmp_path, "t")
     document = load_yaml(files.summary.read_text())
-    assert list(document) == ["apiVersion", "kind", "source", "joint_names", "duration_s",
-                              "sample_count", "control_rate_hz", "limits", "gripper_events",
-                              "samples"]
+    assert list(document) == [
+        "apiVersion",
+        "kind",
+        "source",
+        "joint_names",
+        "duration_s",
+        "sample_count",
+        "control_rate_hz",
+        "limits",
+        "gripper_events",
+        "samples",
+    ]
     assert (document["apiVersion"], document["kind"]) == ("maniskill/v1", "Trajectory")
     assert document["sample_count"] == trajectory.sample_count
     assert document["duration_s"] == pytest.approx(trajectory.duration)
-    assert document["limits"]["joints"]["left_arm_joint1"] == {"velocity": 1.5,
-                                                               "acceleration": 4.0}
+    assert document["limits"]["joints"]["left_arm_joint1"] == {"velocity": 1.5, "acceleration": 4.0}
     assert [e["action"] for e in document["gripper_events"]] == ["close", "open"]
-    assert document["source"]["artifact_hashes"] == {"filled_skill": "sha256:12",
-                                                     "grounded": "sha256:34"}
+    assert document["source"]["artifact_hashes"] == {
+        "filled_skill": "sha256:12",
+        "grounded": "sha256:34",
+    }
     assert document["samples"]["file"] == "t.npz"
     assert document["samples"]["sha256"].startswith("sha256:")
 
@@ -54,8 +67,12 @@ def test_summary_fields(tmp_path: Path, trajectory: Trajectory) -> None:
 def test_writing_is_deterministic(tmp_path: Path, trajectory: Trajectory) -> None:
     first = write_trajectory(trajectory, tmp_path / "a", "t")
     model = robot()
-    again = compile_plan(model, pick_place_plan(model), model.home,
-                         artifact_hashes={"grounded": "sha256:34", "filled_skill": "sha256:12"})
+    again = compile_plan(
+        model,
+        pick_place_plan(model),
+        model.home,
+        artifact_hashes={"grounded": "sha256:34", "filled_skill": "sha256:12"},
+    )
     second = write_trajectory(again.trajectory, tmp_path / "b", "t")
     assert first.summary.read_bytes() == second.summary.read_bytes()
     assert first.samples.read_bytes() == second.samples.read_bytes()
@@ -67,8 +84,11 @@ def test_a_changed_npz_is_refused(tmp_path: Path, trajectory: Trajectory) -> Non
     data = bytearray(files.samples.read_bytes())
     data[-1] ^= 0xFF
     files.samples.write_bytes(bytes(data))
-    with pytest.raises(TrajectoryFileError, match=r"t\.npz: digest sha256:[0-9a-f]+ differs from "
-                                                  r"the summary's sha256:[0-9a-f]+$"):
+    with pytest.raises(
+        TrajectoryFileError,
+        match=r"t\.npz: digest sha256:[0-9a-f]+ differs from "
+        r"the summary's sha256:[0-9a-f]+$",
+    ):
         read_trajectory(files.summary)
 
 
