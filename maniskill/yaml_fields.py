@@ -11,17 +11,11 @@ import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar, Protocol, Self
+from typing import ClassVar, Self
 
 import yaml
 
-from maniskill.exceptions import ManiskillError
-
-
-class FieldErrorType(Protocol):
-    """An error class made from the file, the dotted field and the problem."""
-
-    def __call__(self, path: Path, field: str, problem: str) -> ManiskillError: ...
+from maniskill.exceptions import FileFieldError
 
 
 def choices(known: Iterable[str], limit: int = 40) -> str:
@@ -48,7 +42,7 @@ class YamlField:
     """One value of a YAML file, with where it came from (`path`, dotted `field`)."""
 
     #: The error raised for bad input: `error_type(path, field, problem)`.
-    error_type: ClassVar[FieldErrorType]
+    error_type: ClassVar[type[FileFieldError]]
 
     path: Path
     field: str
@@ -75,7 +69,7 @@ class YamlField:
         node.mapping()
         return node
 
-    def fail(self, problem: str) -> ManiskillError:
+    def fail(self, problem: str) -> FileFieldError:
         """The error for this field (to raise)."""
         return type(self).error_type(self.path, self.field, problem)
 

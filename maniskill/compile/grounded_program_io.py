@@ -33,20 +33,15 @@ from maniskill.artifacts.hashing import content_hash
 from maniskill.artifacts.skill_library_document import API_VERSION
 from maniskill.artifacts.yaml_io import dump_yaml
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.exceptions import ArtifactError, CompileError
+from maniskill.exceptions import ArtifactError, CompileError, FileFieldError
 from maniskill.library import SkillLibrary
 from maniskill.yaml_fields import YamlField
 
 KIND = "GroundedProgram"
 
 
-class GroundedFileError(CompileError):
+class GroundedFileError(FileFieldError, CompileError):
     """A grounded program file that is missing, malformed or names what does not exist."""
-
-    def __init__(self, path: Path, field: str, problem: str) -> None:
-        self.path, self.field, self.problem = path, field, problem
-        where = f"{path}: field '{field}'" if field else str(path)
-        super().__init__(f"{where}: {problem}")
 
 
 class _Field(YamlField):

@@ -5,9 +5,8 @@ bad input (exit code 1).
 """
 
 from collections.abc import Iterable
-from pathlib import Path
 
-from maniskill.exceptions import RobotModelError
+from maniskill.exceptions import FileFieldError, RobotModelError
 
 
 def _choices(known: Iterable[str], limit: int = 12) -> str:
@@ -16,18 +15,11 @@ def _choices(known: Iterable[str], limit: int = 12) -> str:
     return shown + (f", … ({len(names) - limit} more)" if len(names) > limit else "")
 
 
-class RobotFileError(RobotModelError):
+class RobotFileError(FileFieldError, RobotModelError):
     """A robot data file (facts.yaml, robot.yaml) that is missing, malformed or inconsistent.
 
     Keeps the file, the dotted field path ("" for the whole file) and the problem.
     """
-
-    def __init__(self, path: Path, field: str, problem: str) -> None:
-        self.path = path
-        self.field = field
-        self.problem = problem
-        where = f"{path}: field '{field}'" if field else str(path)
-        super().__init__(f"{where}: {problem}")
 
 
 class UnknownFrameError(RobotModelError):

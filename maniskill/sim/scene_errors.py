@@ -5,24 +5,16 @@ All derive from `maniskill.exceptions.SceneError`, so the CLI reports them as ba
 """
 
 from collections.abc import Iterable
-from pathlib import Path
 
-from maniskill.exceptions import SceneError
+from maniskill.exceptions import FileFieldError, SceneError
 from maniskill.yaml_fields import choices
 
 
-class SceneFileError(SceneError):
+class SceneFileError(FileFieldError, SceneError):
     """A scene or object-library file that is missing, malformed or names what does not exist.
 
     Keeps the file, the dotted field path ("" for the whole file) and the problem.
     """
-
-    def __init__(self, path: Path, field: str, problem: str) -> None:
-        self.path = path
-        self.field = field
-        self.problem = problem
-        where = f"{path}: field '{field}'" if field else str(path)
-        super().__init__(f"{where}: {problem}")
 
 
 class UnknownSceneError(SceneError):
