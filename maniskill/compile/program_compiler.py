@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, plan_joint_path
 from maniskill.compile.template_instantiation import TemplateInstantiator
-from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_plan
+from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.exceptions import CompileError
@@ -81,6 +81,7 @@ class ArmChoice:
     flip: int | None
     costs: dict[str, float | None]
     reasons: dict[str, str]
+    plans: dict[int, tuple[CartesianPlan, JointPath]] = field(default_factory=dict)
 
 
 @dataclass
@@ -207,12 +208,14 @@ class ProgramCompiler:
         costs: dict[str, float | None] = {}
         reasons: dict[str, str] = {}
         flips: dict[str, int | None] = {}
+        planned: dict[str, dict[int, tuple[CartesianPlan, JointPath]]] = {}
         for arm in candidates:
             # The least-turn grasp first; its twins only when a later step (a wrist turn)
             # fails, since the first step itself does not depend on which twin it takes.
             for flip in (None, 0, 1):
                 trial = _State(state.q.copy(), dict(state.held))
                 paths: list[JointPath] = []
+                plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
                 failed_at = -1
                 try:
                     for number, step in enumerate(run):
@@ -220,6 +223,7 @@ class ProgramCompiler:
                         plan, path = self._plan(step, arm, trial, flip if number == 0 else None)
                         self._advance(step, arm, plan, path, trial)
                         paths.append(path)
+                        plans[step.index] = (plan, path)
                 except CompileError as error:
                     reasons.setdefault(arm, f"step {step.index} ({step.skill}): {error}")
                     if failed_at == 0 and flip is None:
@@ -228,7 +232,7 @@ class ProgramCompiler:
                 cost = self._cost(paths)
                 previous = costs.get(arm)
                 if previous is None or cost < previous:
-                    costs[arm], flips[arm] = cost, flip
+                    costs[arm], flips[arm], planned[arm] = cost, flip, plans
                 reasons.pop(arm, None)
                 break
             costs.setdefault(arm, None)
@@ -243,7 +247,7 @@ class ProgramCompiler:
                 f"that object; {tried}",
             )
         arm = min(reachable, key=lambda a: reachable[a])
-        return ArmChoice(arm, flips[arm], costs, reasons)
+        return ArmChoice(arm, flips[arm], costs, reasons, planned[arm])
 
     def compile(
         self,
@@ -267,7 +271,7 @@ class ProgramCompiler:
             state.held[name] = _Held(side, tool.inverse().apply(first.held.points), first.held)
         compiled: list[CompiledStep] = []
         assigned: dict[int, str] = {}
-        flips: dict[int, int | None] = {}
+        prepared: dict[int, tuple[CartesianPlan, JointPath]] = {}
         for i, step in enumerate(steps):
             started = time.perf_counter()
             known = state.arm_of(self._object(step)) or assigned.get(i)
@@ -276,16 +280,19 @@ class ProgramCompiler:
                 choice = self.choose_arm(run, state, state.free_arms())
                 for later in range(i, i + len(run)):
                     assigned[later] = choice.arm
-                flips[i] = choice.flip
+                # The winning arm's plans were made from the very states the program will
+                # be in (same steps, same seeds): reuse them instead of planning again.
+                prepared.update(choice.plans)
                 known = choice.arm
             arm = known
             grounded = self._with_held(step, state)
-            plan = self.instantiator.instantiate(
-                grounded, arm, self.model.tcp_pose(state.q, arm), self._rng(step), flips.get(i)
-            )
             try:
-                result = compile_plan(
-                    self.model, plan, state.q, self.options, {step.skill: step.artifact_hash}
+                if step.index in prepared:
+                    plan, path = prepared.pop(step.index)
+                else:
+                    plan, path = self._plan(step, arm, state)
+                result = compile_path(
+                    self.model, path, state.q, self.options, {step.skill: step.artifact_hash}
                 )
             except (IKFailed, TimingFailed, UnsafeTrajectory) as error:
                 raise StepFailed(step.index, step.skill, str(error)) from error

@@ -41,13 +41,9 @@ class CompiledTrajectory:
     constant_velocity: ConstantVelocityTiming
 
 
-def compile_plan(
-    model: RobotModel,
-    plan: CartesianPlan,
-    current: Vector,
-    options: CompileOptions | None = None,
-    artifact_hashes: Mapping[str, str] | None = None,
-) -> CompiledTrajectory:
+def compile_plan(model: RobotModel, plan: CartesianPlan, current: Vector,
+                 options: CompileOptions | None = None,
+                 artifact_hashes: Mapping[str, str] | None = None) -> CompiledTrajectory:
     """Compiles `plan` from the robot's full configuration `current` [rad or m].
 
     Raises:
@@ -58,8 +54,20 @@ def compile_plan(
     """
     opts = options or CompileOptions()
     path = plan_joint_path(model, plan, current, opts.path)
+    return compile_path(model, path, current, opts, artifact_hashes)
+
+
+def compile_path(model: RobotModel, path: JointPath, current: Vector,
+                 options: CompileOptions | None = None,
+                 artifact_hashes: Mapping[str, str] | None = None) -> CompiledTrajectory:
+    """Times and validates a joint path already planned from `current`.
+
+    Raises:
+        TimingFailed: a segment cannot be timed within the limits.
+        UnsafeTrajectory: the timed trajectory fails a safety check.
+    """
+    opts = options or CompileOptions()
     trajectory = time_joint_path(model, path, opts.timing, artifact_hashes)
     report = validate_trajectory(model, trajectory, current, opts.safety)
-    return CompiledTrajectory(
-        trajectory, path, report, constant_velocity_timing(model, path, opts.timing)
-    )
+    return CompiledTrajectory(trajectory, path, report,
+                              constant_velocity_timing(model, path, opts.timing))
