@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import coal  # type: ignore[import-not-found, import-untyped, unused-ignore]
 import numpy as np
 import pinocchio  # type: ignore[import-not-found, import-untyped, unused-ignore]
 from numpy.typing import NDArray
@@ -26,6 +27,13 @@ from maniskill.robot.errors import (
 from maniskill.robot.operating_limits import HardLimits
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_spec import RobotSpec, load_robot_spec
+from maniskill.robot.scene_collision import (
+    CarriedBox,
+    ObstacleBox,
+    SceneContact,
+    SceneGeometry,
+    nearest_per_pair,
+)
 
 Vector = NDArray[np.float64]
 Configuration = Vector | Mapping[str, float]
@@ -242,6 +250,73 @@ class RobotModel:
         touching = {self._pair_links[k] for k, result
                     in enumerate(self._geometry_data.collisionResults) if result.isCollision()}
         return tuple(sorted(touching))
+
+    def scene_geometry(self, links: Iterable[str], obstacles: Iterable[ObstacleBox],
+                       carried: Iterable[CarriedBox] = ()) -> SceneGeometry:
+        """The collision shapes of `links` (the URDF's) and of the `carried` boxes, each
+        paired with every obstacle box: build once, then call `scene_contacts` per sample.
+
+        Raises:
+            UnknownFrameError: a link or a carried box's frame the model does not have.
+        """
+        names = tuple(links)
+        for name in (*names, *(box.frame for box in carried)):
+            if name not in self._frame_ids:
+                raise UnknownFrameError(name, self.frame_names)
+        boxes, held = tuple(obstacles), tuple(carried)
+        geometry = pinocchio.GeometryModel()
+        owners: list[str] = []
+        for shape in self._geometry.geometryObjects:
+            link = str(self._pin_model.frames[shape.parentFrame].name)
+            if link in names:
+                geometry.addGeometryObject(shape.copy())
+                owners.append(link)
+        for box in held:
+            frame_id = self._frame_ids[box.frame]
+            frame = self._pin_model.frames[frame_id]
+            local = pinocchio.SE3(np.array(box.rotation), np.array(box.centre))
+            geometry.addGeometryObject(pinocchio.GeometryObject(
+                box.name, frame.parentJoint, frame_id, frame.placement * local,
+                coal.Box(*(2.0 * box.half_extents))))
+            owners.append(box.name)
+        first_obstacle = len(owners)
+        for box in boxes:
+            geometry.addGeometryObject(pinocchio.GeometryObject(
+                box.name, 0, 0, pinocchio.SE3(np.eye(3), np.array(box.centre)),
+                coal.Box(*(2.0 * box.half_extents))))
+        pair_names = []
+        for i, owner in enumerate(owners):
+            for j, box in enumerate(boxes):
+                geometry.addCollisionPair(pinocchio.CollisionPair(i, first_obstacle + j))
+                pair_names.append((owner, box.name))
+        return SceneGeometry(names, boxes, held, tuple(pair_names), geometry,
+                             geometry.createData())
+
+    def scene_contacts(self, q: Configuration, scene: SceneGeometry, margin: float = 0.0
+                       ) -> tuple[SceneContact, ...]:
+        """Every (link or carried box, obstacle) of `scene` closer than `margin` [m] at `q`,
+        with the signed distance [m] (negative: overlapping), closest first.
+
+        Raises:
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        if not scene.pair_names:
+            return ()
+        data = scene._data
+        if scene._margin[0] != margin:
+            for request in data.collisionRequests:
+                request.security_margin = margin
+            scene._margin[0] = margin
+        if not pinocchio.computeCollisions(self._pin_model, self._pin_data, scene._geometry,
+                                           data, self.configuration(q), False):
+            return ()
+        contacts = []
+        for k, result in enumerate(data.collisionResults):
+            if result.isCollision():
+                distance = pinocchio.computeDistance(scene._geometry, data, k).min_distance
+                link, obstacle = scene.pair_names[k]
+                contacts.append(SceneContact(link, obstacle, float(distance)))
+        return nearest_per_pair(contacts)
 
     def _group_of(self, joint: str) -> str:
         self.index(joint)

@@ -1,0 +1,129 @@
+"""The robot against the scene: obstacle boxes, boxes carried by a robot frame, and contacts.
+
+Obstacles are axis-aligned boxes in base_link (an object's points, inflated a little, or
+the table below its top). A carried box (a held object) is fixed in a robot frame, such as a
+tool-centre point, and moves with it. `RobotModel.scene_geometry` turns them, with the robot
+links to check, into a `SceneGeometry` (coal shapes and collision pairs, built once);
+`RobotModel.scene_contacts(q, scene, margin)` then lists every link (or carried box) closer
+than the margin to an obstacle at `q`, with the distance.
+"""
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.robot.errors import ConfigurationError
+
+Vector = NDArray[np.float64]
+
+
+def _frozen(values: Any, shape: tuple[int, ...]) -> Vector:
+    array = np.array(values, dtype=float).reshape(shape)
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True, eq=False)
+class ObstacleBox:
+    """An axis-aligned box in base_link: `centre` [m] and `half_extents` [m], all > 0.
+
+    Raises:
+        ConfigurationError: a value that is not finite or a half extent that is not positive.
+    """
+
+    name: str
+    centre: Vector
+    half_extents: Vector
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "centre", _frozen(self.centre, (3,)))
+        object.__setattr__(self, "half_extents", _frozen(self.half_extents, (3,)))
+        if not (np.all(np.isfinite(self.centre)) and np.all(np.isfinite(self.half_extents))
+                and np.all(self.half_extents > 0.0)):
+            raise ConfigurationError(
+                f"obstacle {self.name!r}: centre {self.centre.tolist()} and half extents "
+                f"{self.half_extents.tolist()} must be finite and the extents positive", ())
+
+    @property
+    def top(self) -> float:
+        """The box's top [m] (z in base_link)."""
+        return float(self.centre[2] + self.half_extents[2])
+
+    @classmethod
+    def around(cls, name: str, points: Vector, inflation: float = 0.005) -> "ObstacleBox":
+        """The box of `points` (N x 3) [m], grown by `inflation` [m] on every side.
+
+        Raises:
+            ConfigurationError: no points, or points that are not finite.
+        """
+        array = np.asarray(points, dtype=float).reshape(-1, 3)
+        if len(array) == 0 or not np.all(np.isfinite(array)):
+            raise ConfigurationError(f"obstacle {name!r}: no finite points", ())
+        low, high = array.min(axis=0) - inflation, array.max(axis=0) + inflation
+        return cls(name, (low + high) / 2.0, np.maximum((high - low) / 2.0, 1e-4))
+
+
+@dataclass(frozen=True, eq=False)
+class CarriedBox:
+    """A box fixed in robot frame `frame` (e.g. `left_tcp`): its centre [m] and rotation in
+    that frame, and its half extents [m]."""
+
+    name: str
+    frame: str
+    centre: Vector
+    half_extents: Vector
+    rotation: Vector = field(default_factory=lambda: np.eye(3))
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "centre", _frozen(self.centre, (3,)))
+        object.__setattr__(self, "half_extents", _frozen(self.half_extents, (3,)))
+        object.__setattr__(self, "rotation", _frozen(self.rotation, (3, 3)))
+
+    @classmethod
+    def around(cls, name: str, frame: str, points_in_frame: Vector,
+               inflation: float = 0.005) -> "CarriedBox":
+        """The box (axes of `frame`) of `points_in_frame` (N x 3) [m], grown by `inflation`.
+
+        Raises:
+            ConfigurationError: no points, or points that are not finite.
+        """
+        box = ObstacleBox.around(name, points_in_frame, inflation)
+        return cls(name, frame, box.centre, box.half_extents)
+
+
+@dataclass(frozen=True, eq=False)
+class SceneContact:
+    """A robot link (or carried box) within the margin of an obstacle: the signed distance
+    [m] between them (negative: they overlap)."""
+
+    link: str
+    obstacle: str
+    distance: float
+
+
+@dataclass(frozen=True, eq=False)
+class SceneGeometry:
+    """The coal shapes of the checked links, carried boxes and obstacles, with one collision
+    pair per (shape, obstacle) and the (link or carried box, obstacle) names of each pair.
+    Built by `RobotModel.scene_geometry`; used by `RobotModel.scene_contacts`."""
+
+    links: tuple[str, ...]
+    obstacles: tuple[ObstacleBox, ...]
+    carried: tuple[CarriedBox, ...]
+    pair_names: tuple[tuple[str, str], ...]
+    _geometry: Any = field(repr=False)
+    _data: Any = field(repr=False)
+    _margin: list[float] = field(default_factory=lambda: [-1.0], repr=False)
+
+
+def nearest_per_pair(contacts: Iterable[SceneContact]) -> tuple[SceneContact, ...]:
+    """The closest contact of each (link, obstacle), sorted by distance then names."""
+    best: dict[tuple[str, str], SceneContact] = {}
+    for contact in contacts:
+        key = (contact.link, contact.obstacle)
+        if key not in best or contact.distance < best[key].distance:
+            best[key] = contact
+    return tuple(sorted(best.values(), key=lambda c: (c.distance, c.link, c.obstacle)))
