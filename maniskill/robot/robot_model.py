@@ -280,15 +280,15 @@ class RobotModel:
                 coal.Box(*(2.0 * box.half_extents))))
             owners.append(box.name)
         first_obstacle = len(owners)
-        for box in boxes:
+        for obstacle in boxes:
             geometry.addGeometryObject(pinocchio.GeometryObject(
-                box.name, 0, 0, pinocchio.SE3(np.eye(3), np.array(box.centre)),
-                coal.Box(*(2.0 * box.half_extents))))
+                obstacle.name, 0, 0, pinocchio.SE3(np.eye(3), np.array(obstacle.centre)),
+                coal.Box(*(2.0 * obstacle.half_extents))))
         pair_names = []
         for i, owner in enumerate(owners):
-            for j, box in enumerate(boxes):
+            for j, obstacle in enumerate(boxes):
                 geometry.addCollisionPair(pinocchio.CollisionPair(i, first_obstacle + j))
-                pair_names.append((owner, box.name))
+                pair_names.append((owner, obstacle.name))
         return SceneGeometry(names, boxes, held, tuple(pair_names), geometry,
                              geometry.createData())
 
