@@ -1,22 +1,22 @@
-"""The skill-library DSL: reading, parsing, checking and formatting skill and contract sources."""
+"""The skill-library DSL: reading, parsing, checking and formatting skill and contract sources.
+
+Loading a whole library (`maniskill.dsl.loader.load_library`) and compiling it
+(`maniskill.dsl.library_compiler`) live in their modules: they build
+`maniskill.library`, which itself uses this package's positions.
+"""
 
 from maniskill.dsl.diagnostics import Diagnostic, DslDiagnostics, DslInputError, DslSyntaxError
 from maniskill.dsl.formatter import format_file
-from maniskill.dsl.library_compiler import compile_library, default_sources
-from maniskill.dsl.loader import LoadedLibrary, load_library, parse_paths
 from maniskill.dsl.parser import parse_file, parse_text
+from maniskill.dsl.source_pos import SourcePos
 
 __all__ = [
     "Diagnostic",
     "DslDiagnostics",
     "DslInputError",
     "DslSyntaxError",
-    "LoadedLibrary",
-    "compile_library",
-    "default_sources",
+    "SourcePos",
     "format_file",
-    "load_library",
     "parse_file",
-    "parse_paths",
     "parse_text",
 ]
