@@ -1,0 +1,461 @@
+"""Collision with the scene: the arm, its gripper and the held object along a joint path,
+against the table and the other objects, with clearance waypoints where a free move sweeps
+through an obstacle.
+
+Obstacles are axis-aligned boxes in base_link: one per object of the step (its points' box,
+grown by `inflation`), the table a slab whose top is the step's `table_height`. The moving
+arm's links (`{arm}_*`: arm links, gripper, fingers, wrist camera) are checked, and the
+held object as a box fixed in the tool frame while the gripper has it. Samples lie at most
+`max_tool_step` [m] of tool travel and `max_joint_step` [rad] of joint travel apart along
+each straight joint-space piece of the path.
+
+Intended contacts are allowed and named in the report:
+
+- `grasp`: the gripper and fingers with the step's held object, in a plan that opens or
+  closes the gripper, while the object stands free (before the close, after an open);
+- `place`: the held object with its target from the place stages on (`IntendedContacts`;
+  from the DSL: the last `move_above_target` stage and after);
+- `press`: the gripper and fingers with the target in the press stages (`press_along` and
+  the stage after it);
+- `resting`: what the held object touches when the gripper takes it (or when the step
+  starts with it in hand), until the two have separated by the margin.
+
+The table is allowed to touch nothing.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.compile.collision_risk import CollisionRisk
+from maniskill.compile.grounded_step import GroundedStep
+from maniskill.compile.joint_path import JointPath
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.library import SkillLibrary
+from maniskill.robot.pose import Pose
+from maniskill.robot.robot_model import RobotModel
+from maniskill.robot.scene_collision import CarriedBox, ObstacleBox, SceneGeometry
+
+Vector = NDArray[np.float64]
+
+TABLE = "table"
+GRIPPER_LINKS = ("gripper_link", "gripper_finger_link1", "gripper_finger_link2")
+
+
+@dataclass(frozen=True)
+class SceneCheckOptions:
+    """The safety `margin` [m], the objects' box `inflation` [m], the table slab's
+    `table_thickness` [m] and its x range and y half width [m] in base_link, the sample
+    spacing (`max_tool_step` [m], `max_joint_step` [rad]), the `clearance` [m] above the
+    obstacles of an inserted waypoint, and at most `max_replans` clearance insertions."""
+
+    margin: float = 0.01
+    inflation: float = 0.005
+    table_thickness: float = 0.05
+    table_x: tuple[float, float] = (0.20, 0.85)
+    table_half_width: float = 0.60
+    max_tool_step: float = 0.01
+    max_joint_step: float = 0.05
+    clearance: float = 0.05
+    max_replans: int = 2
+
+
+@dataclass(frozen=True)
+class IntendedContacts:
+    """The stages in which the held object may touch the target (`place_stages`) and the
+    gripper may touch the target (`press_stages`)."""
+
+    place_stages: frozenset[str] = frozenset()
+    press_stages: frozenset[str] = frozenset()
+
+
+@dataclass(frozen=True)
+class AllowedContact:
+    """An intended contact found along the path: who touched what, why it is allowed
+    (`grasp`, `place`, `press`, `resting`), at which sample first and how close [m]."""
+
+    link: str
+    obstacle: str
+    reason: str
+    sample: int
+    distance: float
+
+
+@dataclass(frozen=True)
+class SceneCollision:
+    """The first real collision along a path: link, obstacle, sample, stage, distance [m],
+    and the index of the plan waypoint being moved to (None: not known)."""
+
+    link: str
+    obstacle: str
+    sample: int
+    stage: str
+    distance: float
+    waypoint: int | None
+
+
+@dataclass(frozen=True)
+class SceneReport:
+    """What the check did: the samples checked, the intended contacts met, the obstacles
+    (boxes, table included) and the first real collision (None: the path is clear)."""
+
+    samples: int
+    allowed: tuple[AllowedContact, ...]
+    obstacles: tuple[ObstacleBox, ...]
+    collision: SceneCollision | None
+
+
+def intended_contacts(library: SkillLibrary, step: GroundedStep) -> IntendedContacts:
+    """The intended-contact stages of `step`'s skill, from its DSL primitives: place from the
+    last `move_above_target` stage on, press in each `press_along` stage and the one after.
+
+    Raises:
+        UnknownSkill: the library has no such atomic skill.
+    """
+    stages = library.atomic_skill(step.skill).stages_for(step.mode)
+    names = [s.name for s in stages]
+    above = [i for i, s in enumerate(stages) if s.primitive == "move_above_target"]
+    place = frozenset(names[above[-1] :]) if above else frozenset()
+    press: set[str] = set()
+    for i, stage in enumerate(stages):
+        if stage.primitive == "press_along":
+            press.update(names[i : i + 2])
+    return IntendedContacts(place, frozenset(press))
+
+
+def scene_obstacles(
+    step: GroundedStep, options: SceneCheckOptions | None = None
+) -> tuple[ObstacleBox, ...]:
+    """The table slab and one box per object of `step` other than its held object (the
+    obstacles, then the target), in base_link."""
+    opts = options or SceneCheckOptions()
+    low, high = opts.table_x
+    table = ObstacleBox(
+        TABLE,
+        np.array([(low + high) / 2.0, 0.0, step.table_height - opts.table_thickness / 2.0]),
+        np.array([(high - low) / 2.0, opts.table_half_width, opts.table_thickness / 2.0]),
+    )
+    objects = [*step.obstacles]
+    if step.target is not None and (step.held is None or step.target.name != step.held.name):
+        objects.append(step.target)
+    boxes = [ObstacleBox.around(o.name, o.points, opts.inflation) for o in objects]
+    return (table, *boxes)
+
+
+def _held_at_start(step: GroundedStep, plan_arm: str, actions: list[str]) -> bool:
+    if step.held is None:
+        return False
+    if any(h.arm == plan_arm and h.object == step.held.name for h in step.holding):
+        return True
+    return "close" not in actions
+
+
+class _Checker:
+    """One path's check: the two scene geometries (held object free or carried) and the
+    per-sample classification of contacts."""
+
+    def __init__(
+        self,
+        model: RobotModel,
+        path: JointPath,
+        step: GroundedStep,
+        options: SceneCheckOptions,
+        intended: IntendedContacts,
+        actions: list[str],
+    ) -> None:
+        self.model, self.path, self.step = model, path, step
+        self.opts, self.intended = options, intended
+        self.arm = path.arm
+        self.tcp = model.spec.gripper(path.arm).tcp.name
+        self.links = tuple(n for n in model.spec.facts.links if n.startswith(f"{path.arm}_"))
+        self.gripper = {f"{path.arm}_{name}" for name in GRIPPER_LINKS}
+        self.obstacles = scene_obstacles(step, options)
+        self.grasping = step.held is not None and ("close" in actions or "open" in actions)
+        self._free: SceneGeometry | None = None
+        self._carried: SceneGeometry | None = None
+        self.resting: set[str] = set()
+        self.allowed: dict[tuple[str, str], AllowedContact] = {}
+
+    def free_scene(self) -> SceneGeometry:
+        if self._free is None:
+            boxes = list(self.obstacles)
+            if self.step.held is not None:
+                held = self.step.held
+                boxes.append(ObstacleBox.around(held.name, held.points, self.opts.inflation))
+            self._free = self.model.scene_geometry(self.links, boxes)
+        return self._free
+
+    def carry(self, q: Vector) -> None:
+        """The held object is taken at `q`: its points in the tool frame from then on."""
+        held = self.step.held
+        if held is None:
+            return
+        tool = self.model.frame_pose(q, self.tcp)
+        box = CarriedBox.around(
+            held.name, self.tcp, tool.inverse().apply(held.points), self.opts.inflation
+        )
+        self._carried = self.model.scene_geometry(self.links, self.obstacles, (box,))
+        self.resting = {
+            c.obstacle
+            for c in self.model.scene_contacts(q, self._carried, self.opts.margin)
+            if c.link == held.name
+        }
+
+    def drop(self) -> None:
+        self._carried = None
+        self.resting = set()
+
+    def check(self, q: Vector, sample: int, stage: str) -> tuple[str, str, float] | None:
+        """The first contact at `q` that is not intended, else None (intended ones noted)."""
+        scene = self._carried or self.free_scene()
+        held = self.step.held.name if self.step.held is not None else None
+        target = self.step.target.name if self.step.target is not None else None
+        carried = self._carried is not None
+        touching = set()
+        for contact in self.model.scene_contacts(q, scene, self.opts.margin):
+            link, obstacle = contact.link, contact.obstacle
+            reason = None
+            if carried and link == held:
+                touching.add(obstacle)
+                if obstacle in self.resting:
+                    reason = "resting"
+                elif obstacle == target and stage in self.intended.place_stages:
+                    reason = "place"
+            elif link in self.gripper and obstacle != TABLE:
+                if not carried and obstacle == held and self.grasping:
+                    reason = "grasp"
+                elif obstacle == target and stage in self.intended.press_stages:
+                    reason = "press"
+            if reason is None:
+                return link, obstacle, contact.distance
+            self.allowed.setdefault(
+                (link, obstacle), AllowedContact(link, obstacle, reason, sample, contact.distance)
+            )
+        if carried:
+            self.resting &= touching  # a resting contact ends once the two separate
+        return None
+
+
+def find_scene_collision(
+    model: RobotModel,
+    path: JointPath,
+    step: GroundedStep,
+    plan: CartesianPlan | None = None,
+    options: SceneCheckOptions | None = None,
+    intended: IntendedContacts | None = None,
+) -> SceneReport:
+    """Checks `path` (the joint path of `plan`, if given: its gripper actions say when the
+    held object is taken) against the scene of `step`; returns the report, whose
+    `collision` is the first real collision or None.
+
+    Raises:
+        UnknownFrameError: the model lacks a link of the arm (a broken robot file).
+    """
+    opts = options or SceneCheckOptions()
+    actions = [s.end.action for s in path.segments if s.end is not None]
+    if plan is not None:
+        actions = [w.gripper for w in plan.waypoints]
+    checker = _Checker(model, path, step, opts, intended or IntendedContacts(), actions)
+    indices = [model.index(j) for j in path.joint_names]
+    q = model.configuration(path.start).copy()
+    if _held_at_start(step, path.arm, actions):
+        checker.carry(q)
+    waypoint_of = _waypoint_index(plan)
+    sample = 0
+    hit = checker.check(q, sample, "start")
+    if hit is not None:
+        return _report(checker, sample + 1, SceneCollision(*hit[:2], 0, "start", hit[2], None))
+    for segment in path.segments:
+        points, tools = segment.waypoints, segment.tool_positions
+        for k in range(1, len(points)):
+            travel = float(np.linalg.norm(tools[k] - tools[k - 1]))
+            turn = float(np.max(np.abs(points[k] - points[k - 1])))
+            count = max(
+                1, int(np.ceil(max(travel / opts.max_tool_step, turn / opts.max_joint_step)))
+            )
+            stage = segment.stages[k]
+            for j in range(1, count + 1):
+                sample += 1
+                q[indices] = points[k - 1] + (points[k] - points[k - 1]) * (j / count)
+                hit = checker.check(q, sample, stage)
+                if hit is not None:
+                    found = SceneCollision(
+                        hit[0], hit[1], sample, stage, hit[2], waypoint_of.get(stage)
+                    )
+                    return _report(checker, sample + 1, found)
+        if segment.end is not None and step.held is not None:
+            if segment.end.action == "close":
+                checker.carry(q)
+            elif segment.end.action == "open":
+                checker.drop()
+    return _report(checker, sample + 1, None)
+
+
+def _report(checker: _Checker, samples: int, collision: SceneCollision | None) -> SceneReport:
+    allowed = tuple(sorted(checker.allowed.values(), key=lambda a: (a.sample, a.link)))
+    return SceneReport(samples, allowed, checker.obstacles, collision)
+
+
+def _waypoint_index(plan: CartesianPlan | None) -> dict[str, int]:
+    """Each stage name's first plan waypoint index (free waypoints preferred)."""
+    if plan is None:
+        return {}
+    index: dict[str, int] = {}
+    for i, waypoint in enumerate(plan.waypoints):
+        if waypoint.stage not in index or (
+            waypoint.motion == "free" and plan.waypoints[index[waypoint.stage]].motion != "free"
+        ):
+            index[waypoint.stage] = i
+    return index
+
+
+def check_scene_collisions(
+    model: RobotModel,
+    path: JointPath,
+    step: GroundedStep,
+    plan: CartesianPlan | None = None,
+    options: SceneCheckOptions | None = None,
+    intended: IntendedContacts | None = None,
+) -> SceneReport:
+    """As `find_scene_collision`, but a real collision raises.
+
+    Raises:
+        CollisionRisk: the first link (or the held object) closer than the margin to an
+            obstacle it may not touch, with the sample, stage and distance.
+    """
+    opts = options or SceneCheckOptions()
+    report = find_scene_collision(model, path, step, plan, opts, intended)
+    if report.collision is not None:
+        raise _risk(step, report.collision, opts, 0)
+    return report
+
+
+def _risk(
+    step: GroundedStep, found: SceneCollision, opts: SceneCheckOptions, replans: int
+) -> CollisionRisk:
+    return CollisionRisk(
+        step.index,
+        found.link,
+        found.obstacle,
+        found.sample,
+        found.stage,
+        found.distance,
+        opts.margin,
+        replans,
+    )
+
+
+def with_clearance(
+    plan: CartesianPlan,
+    step: GroundedStep,
+    waypoint: int,
+    start_tool: Pose,
+    options: SceneCheckOptions | None = None,
+) -> CartesianPlan:
+    """`plan` with clearance waypoints before its free waypoint `waypoint`: a straight lift
+    from the previous pose (`start_tool`, the tool-centre pose where the plan starts, for the
+    first) to the obstacles' top plus the clearance plus how far the held object hangs below
+    the tool, a free move over the goal at that height, and a straight descent to the goal.
+
+    Raises:
+        ValueError: `waypoint` is not the index of a free waypoint of `plan`.
+    """
+    opts = options or SceneCheckOptions()
+    if not (0 <= waypoint < len(plan.waypoints)) or plan.waypoints[waypoint].motion != "free":
+        raise ValueError(f"waypoint {waypoint} of step {plan.step} is not a free waypoint")
+    goal = plan.waypoints[waypoint]
+    before = plan.waypoints[waypoint - 1].pose if waypoint > 0 else start_tool
+    tops = [box.top for box in scene_obstacles(step, opts) if box.name != TABLE]
+    height = (
+        max([step.table_height, *tops]) + opts.clearance + _hang(plan, step, waypoint, start_tool)
+    )
+    inserted: list[Waypoint] = []
+    if before.position[2] < height:
+        lifted = Pose(
+            before.frame,
+            before.reference,
+            np.array([before.position[0], before.position[1], height]),
+            before.rotation,
+        )
+        inserted.append(
+            replace(
+                goal,
+                stage=f"{goal.stage}_clearance_lift",
+                pose=lifted,
+                motion="linear",
+                gripper="keep",
+                gripper_opening_m=None,
+                dwell_s=0.0,
+            )
+        )
+    over = Pose(
+        goal.pose.frame,
+        goal.pose.reference,
+        np.array([*goal.pose.position[:2], max(height, goal.pose.position[2])]),
+        goal.pose.rotation,
+    )
+    inserted.append(
+        replace(
+            goal,
+            stage=f"{goal.stage}_clearance_over",
+            pose=over,
+            motion="free",
+            gripper="keep",
+            gripper_opening_m=None,
+            dwell_s=0.0,
+        )
+    )
+    descent = replace(goal, motion="linear")
+    waypoints = (*plan.waypoints[:waypoint], *inserted, descent, *plan.waypoints[waypoint + 1 :])
+    return replace(plan, waypoints=waypoints)
+
+
+def _hang(plan: CartesianPlan, step: GroundedStep, waypoint: int, start_tool: Pose) -> float:
+    """How far [m] the held object reaches below the tool-centre point on the way to
+    `waypoint` (0 when the gripper does not have it then)."""
+    if step.held is None:
+        return 0.0
+    earlier = [w for w in plan.waypoints[:waypoint] if w.gripper != "keep"]
+    actions = [w.gripper for w in plan.waypoints]
+    if earlier and earlier[-1].gripper == "close":
+        reference = earlier[-1].pose
+    elif not earlier and _held_at_start(step, plan.arm, actions):
+        reference = start_tool
+    else:
+        return 0.0
+    return max(0.0, float(reference.position[2] - step.held.points[:, 2].min()))
+
+
+def ensure_clear(
+    model: RobotModel,
+    plan: CartesianPlan,
+    path: JointPath,
+    step: GroundedStep,
+    replan: Callable[[CartesianPlan], JointPath],
+    options: SceneCheckOptions | None = None,
+    intended: IntendedContacts | None = None,
+) -> tuple[CartesianPlan, JointPath]:
+    """The plan and joint path, made clear of the scene: where a free waypoint's joint-space
+    move sweeps through an obstacle, clearance waypoints are inserted (`with_clearance`)
+    and `replan` gives the new joint path, at most `max_replans` times.
+
+    Raises:
+        CollisionRisk: a collision on a linear stage, at the start, or still after the
+            replans (with the number of replans tried).
+        IKFailed, JointPathError: from `replan` (a clearance pose the arm cannot reach).
+    """
+    opts = options or SceneCheckOptions()
+    start_tool = model.tcp_pose(path.start, plan.arm)
+    replans = 0
+    while True:
+        found = find_scene_collision(model, path, step, plan, opts, intended).collision
+        if found is None:
+            return plan, path
+        index = found.waypoint
+        if replans == opts.max_replans or index is None or plan.waypoints[index].motion != "free":
+            raise _risk(step, found, opts, replans)
+        plan = with_clearance(plan, step, index, start_tool, opts)
+        path = replan(plan)
+        replans += 1
