@@ -42,5 +42,5 @@ suites:
     - {task: fold, scene: functional_fold, instruction: "fold the towel's edge to the center"}
   long_horizon:
     - {task: six_objects, scene: long_horizon_six_objects, instruction: "pick the red lego, the black cup, the penguin, the black pen, the green bowl and the allen key into the brown box"}
-    - {task: stack_cones, scene: long_horizon_stack_cones, instruction: "stack the orange cone on the blue cone, then stack the yellow cone on the orange cone"}
+    - {task: stack_cones, scene: long_horizon_stack_cones, instruction: "stack the blue cone on the orange cone, then stack the yellow cone on the blue cone"}
     - {task: task_c, scene: long_horizon_task_c, instruction: "Pick yellow lego and blue lego into cup, pick red lego into red bowl, pour cup into the box, pick red bowl and place into box"}

@@ -4,13 +4,10 @@ apiVersion: maniskill/v1
 kind: Scene
 description: "functional suite: fold an edge of the towel to its centre line"
 tasks:
-  - fold the fold towel
+  - "fold the towel's edge to the center"
 objects:
   - object: fold_towel
     position: [0.42, 0.0]
     yaw: 0
 success:
-  - task: fold the fold towel
-    predicate: edge_folded
-    object: fold_towel
-    edge: any
+- {task: fold the towel's edge to the center, predicate: edge_folded, object: fold_towel, edge: any}

@@ -10,7 +10,4 @@ objects:
     position: [0.45, -0.22]
     yaw: 0
 success:
-  - task: pour the bead cup into the brown box
-    predicate: beads_in_target
-    object: bead_cup
-    target: brown_box
+- {task: pour the bead cup into the brown box, predicate: beads_in_target, object: bead_cup, target: brown_box}

@@ -8,6 +8,4 @@ objects:
   - object: push_button
   - object: yellow_lego
 success:
-  - task: press the push button
-    predicate: button_pressed
-    object: push_button
+- {task: press the push button, predicate: button_pressed, object: push_button}

@@ -9,6 +9,4 @@ objects:
   - object: screw_bottle
   - object: red_paper_cup
 success:
-  - task: unscrew the cap of the screw bottle
-    predicate: cap_turned
-    object: screw_bottle
+- {task: unscrew the cap of the screw bottle, predicate: cap_turned, object: screw_bottle}

@@ -3,7 +3,10 @@ apiVersion: maniskill/v1
 kind: Scene
 description: "instance-transfer suite, group tools: its 4 instances and a target box"
 tasks:
-  - pick the allen key and place it into the brown box
+  - pick the allen key into the brown box
+  - pick the red screwdriver by the handle into the brown box
+  - pick the yellow screwdriver by the handle into the brown box
+  - pick the wrench by the handle into the brown box
 objects:
   - object: allen_key
   - object: red_screwdriver
@@ -11,7 +14,7 @@ objects:
   - object: wrench
   - object: brown_box
 success:
-  - task: pick the allen key and place it into the brown box
-    predicate: in_target
-    object: allen_key
-    target: brown_box
+- {task: pick the allen key into the brown box, predicate: in_target, object: allen_key, target: brown_box}
+- {task: pick the red screwdriver by the handle into the brown box, predicate: in_target, object: red_screwdriver, target: brown_box}
+- {task: pick the yellow screwdriver by the handle into the brown box, predicate: in_target, object: yellow_screwdriver, target: brown_box}
+- {task: pick the wrench by the handle into the brown box, predicate: in_target, object: wrench, target: brown_box}

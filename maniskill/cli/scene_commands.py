@@ -1,8 +1,9 @@
 """`msf scene`: the shipped scenes, and a picture of one."""
 
+import dataclasses
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -40,6 +41,7 @@ def list_command(
                         }
                         for p in spec.objects
                     ],
+                    "success": [_success_data(t) for t in spec.success],
                 }
                 for spec in specs
             ]
@@ -49,6 +51,17 @@ def list_command(
     for spec in specs:
         typer.echo(f"{spec.name}: {spec.description}")
         typer.echo(f"  objects: {', '.join(spec.ids)}")
+
+
+def _success_data(entry: Any) -> dict[str, Any]:
+    """A task's success predicate as plain data: its name and its parameters."""
+    predicate = entry.predicate
+    fields = (
+        {k: v for k, v in dataclasses.asdict(predicate).items()}
+        if dataclasses.is_dataclass(predicate) and not isinstance(predicate, type)
+        else {}
+    )
+    return {"task": entry.task, "predicate": predicate.name, "parameters": fields}
 
 
 @scene_app.command("show")

@@ -60,3 +60,14 @@ def test_bad_suite_files(tmp_path: Path, text: str, message: str) -> None:
     with pytest.raises(SuiteError) as caught:
         load_suite_tasks(path)
     assert str(caught.value) == f"{path}: {message}"
+
+
+def test_every_suite_instruction_is_a_task_of_its_scene_with_a_success_test() -> None:
+    from maniskill.sim.objects.object_library import load_object_library
+    from maniskill.sim.scene_spec import find_scene, load_scene_spec
+
+    library = load_object_library()
+    for task in load_suite_tasks():
+        spec = load_scene_spec(find_scene(task.scene), library)
+        assert task.instruction in spec.tasks, (task.scene, task.instruction)
+        assert task.instruction in {s.task for s in spec.success}, (task.scene, task.instruction)

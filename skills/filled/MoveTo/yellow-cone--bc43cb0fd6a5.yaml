@@ -2,15 +2,14 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: MoveTo
-  object: orange cone
-  target: null
-  mode: lift
+  object: yellow cone
+  target: blue cone
+  mode: above
   kappa: null
   context:
     meta: Stack
-    index: 1
+    index: 2
     downstream:
-    - MoveTo(held, above target)
     - Release(held)
     hints: []
   ablation: none
@@ -19,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre of the orange cone's top
+        description: the tip of the yellow cone
     normal:
       constraint: none
   template:
@@ -37,14 +36,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b6ec6f0c0c7cb51257c362b446c1c8fac0be1a856d69e9e98d987fcfa90820f7
-  cache_key: sha256:83cc4b41f0e79b7bfeffcbab1e6e8bd833cfca376dafe50d56e09240f5e02e17
+  prompt_hash: sha256:ba225e419173ba481ac746cf9be176c051470bba0b534ac4605e3de9ccdd1656
+  cache_key: sha256:7aa13f872cb83a781e2e7729ed6761676ffefbcc2b68bf027be1f6ab0a585fae
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''yellow cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: Grasp
-  object: orange cone
+  object: blue cone
   target: null
   mode: null
   kappa: null
@@ -20,7 +20,7 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the orange cone's wall a third of the way down from its tip
+        description: a point on the left of the blue cone's wall a third of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall opposite grasp_left, at the same height
@@ -48,14 +48,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:31301e96b9e228d72ed81ebebb376ead799487752d81fe043a0e3af32a8f5e0a
-  cache_key: sha256:6da7772cb500a2680a333d2665b46f6b3e319af8b964f0b5ee3b42081ff75590
+  prompt_hash: sha256:8d83ee3b43774f3eced60538b18e4df74d94ce4a07f2b444195c87a3e9afc8ae
+  cache_key: sha256:a965b0bfb6392f3e05c37add27fa2c1303210a4adf595e2a5aa92747606ae8d5
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal horizontal
   warnings: []

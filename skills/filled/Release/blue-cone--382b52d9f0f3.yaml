@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: Release
-  object: orange cone
+  object: blue cone
   target: null
   mode: null
   kappa: null
@@ -11,7 +11,7 @@ metadata:
     index: 3
     downstream: []
     hints: []
-  ablation: none
+  ablation: a2
 spec:
   contract:
     keypoints: {}
@@ -29,14 +29,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:06fbef82504e043fd0712655ea391e0864c8e238884320bccf66b6c85e573242
-  cache_key: sha256:e4c1fc6e831953ea4fd7399225bbc8b113979994e59be0c3f300e13c1d00a9f1
+  prompt_hash: sha256:e408dbd5aa17a4a9317931ddea7714e3970484c7f9a9dd4db244115005d261f0
+  cache_key: sha256:0e6ee94ee979845761adb282005f709ac5cc7294c21a5327e48b440452446e65
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

@@ -2,8 +2,8 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: MoveTo
-  object: orange cone
-  target: blue cone
+  object: blue cone
+  target: orange cone
   mode: above
   kappa: null
   context:
@@ -18,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the tip of the orange cone
+        description: the tip of the blue cone
     normal:
       constraint: none
   template:
@@ -36,14 +36,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:79ad85df0453d476c9b582e9c663420566c11c1eb95aad4a6c218d0da2e4fbc3
-  cache_key: sha256:fe7038e1b538808a626fc64080d3a1c0b73d1804b0692d3b5aec6e84ce0dcb6b
+  prompt_hash: sha256:4716956c3248b747290ee59005eeacb131ef1511bdd44a84ba029c218217ca02
+  cache_key: sha256:67bd29e0c833b4f021f3d7edac4e895fe286e125a88046b5227bafc0803b5a16
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

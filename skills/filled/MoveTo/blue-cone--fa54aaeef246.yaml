@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: MoveTo
-  object: yellow cone
+  object: blue cone
   target: orange cone
   mode: above
   kappa: null
@@ -12,13 +12,13 @@ metadata:
     downstream:
     - Release(held)
     hints: []
-  ablation: a2
+  ablation: none
 spec:
   contract:
     keypoints:
       target_point:
         role: target
-        description: the tip of the yellow cone
+        description: the tip of the blue cone
     normal:
       constraint: none
   template:
@@ -36,14 +36,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:73c988d6eccd3f00bd7cf0ac01044b6a6112377ed202fb702090d3fdd47e54aa
-  cache_key: sha256:6fca4c192b59c8927ac6273cfd72853997cc1f9d53da90b4e7f22c803ba8f634
+  prompt_hash: sha256:1be209b21e93847105c94f4c3be87f3c7b47ffbf89c7351638f2cb63b803a80b
+  cache_key: sha256:1dc53246f0965d00928f2b9cc29fb3a4a493dafae5d0d4569619277f73687474
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''yellow cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

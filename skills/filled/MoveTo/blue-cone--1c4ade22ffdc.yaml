@@ -2,23 +2,24 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: MoveTo
-  object: yellow cone
-  target: orange cone
-  mode: above
+  object: blue cone
+  target: null
+  mode: lift
   kappa: null
   context:
     meta: Stack
-    index: 2
+    index: 1
     downstream:
+    - MoveTo(held, above target)
     - Release(held)
     hints: []
-  ablation: none
+  ablation: a2
 spec:
   contract:
     keypoints:
       target_point:
         role: target
-        description: the tip of the yellow cone
+        description: the centre of the blue cone's top
     normal:
       constraint: none
   template:
@@ -36,14 +37,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7cddcc98a91c6ebabd417f6f78893d8ee3449665710888cc122035be10613a10
-  cache_key: sha256:134a37f7460cd0a40d7598a80d5b8e9c06172444be261601d22ced54ac81ad05
+  prompt_hash: sha256:ed51e09333259ec64fb6b5d2a5f1035fb72c8e323f04a7a421e26e42221cbd94
+  cache_key: sha256:ee80a578cd36fcedc66531377e7196af6df14007ac4b39d71c11c0fd9437d533
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''yellow cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: Release
-  object: orange cone
+  object: blue cone
   target: null
   mode: null
   kappa: null
@@ -11,7 +11,7 @@ metadata:
     index: 3
     downstream: []
     hints: []
-  ablation: a2
+  ablation: none
 spec:
   contract:
     keypoints: {}
@@ -29,14 +29,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5ace4ced8abff5200dd1230c394b5a0115e8262f196294a422694365144327ad
-  cache_key: sha256:4b1ee9e482af86bd4495918eb4ccd9c29f4b816067cc32a61e9920f4095f590c
+  prompt_hash: sha256:3aea3987907c8ee28850b969c85ab077d11d40d6c8a5e54936e51a41464165c9
+  cache_key: sha256:02ceb9e612f5602412cbdea67268649d46b13df4fe637a5260934fef1f8b9b48
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

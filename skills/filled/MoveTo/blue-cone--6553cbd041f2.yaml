@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: MoveTo
-  object: orange cone
+  object: blue cone
   target: null
   mode: lift
   kappa: null
@@ -13,13 +13,13 @@ metadata:
     - MoveTo(held, above target)
     - Release(held)
     hints: []
-  ablation: a2
+  ablation: none
 spec:
   contract:
     keypoints:
       target_point:
         role: target
-        description: the centre of the orange cone's top
+        description: the centre of the blue cone's top
     normal:
       constraint: none
   template:
@@ -37,14 +37,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e64656ade35ea4cfdf12e2c0cb0d58b31430b9204c5314778135700881048f49
-  cache_key: sha256:b83b3fbddbf6b878af737cab792decb513c26d85ae92f75bafddce1c534541e6
+  prompt_hash: sha256:353a7fc040970276714cc81466f71a2b6e8e6b99a3820f295c04a3882b800d5b
+  cache_key: sha256:8cc0cbb690bb223c8f15ffa37fea68ad1085779f8bb7ba73e0b4a43a9a0ee498
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: MoveTo
-  object: orange cone
+  object: yellow cone
   target: blue cone
   mode: above
   kappa: null
@@ -12,13 +12,13 @@ metadata:
     downstream:
     - Release(held)
     hints: []
-  ablation: none
+  ablation: a2
 spec:
   contract:
     keypoints:
       target_point:
         role: target
-        description: the tip of the orange cone
+        description: the tip of the yellow cone
     normal:
       constraint: none
   template:
@@ -36,14 +36,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:85cc9c5cedf5f88f3e5b916c95cfc77bced13e596611c34e88718f933073c59d
-  cache_key: sha256:78f60ff2ba7627555d8befc2fb69db11e064446aa18a4bd26e76c842c802e94b
+  prompt_hash: sha256:8b98d2569b9c05364b08fb28f7c18e1442d738429d832042ec1c15cc45520bd7
+  cache_key: sha256:5c39c25e20ed78da880ad2621161879b663dbef0ac0824a403cd21b76e7f9ce7
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''yellow cone'': family cone (name)'
   - size medium; contract normal none
   warnings: []

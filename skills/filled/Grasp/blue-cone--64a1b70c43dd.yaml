@@ -2,7 +2,7 @@ apiVersion: maniskill/v1
 kind: FilledSkill
 metadata:
   skill: Grasp
-  object: orange cone
+  object: blue cone
   target: null
   mode: null
   kappa: null
@@ -20,7 +20,7 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the orange cone's wall a third of the way down from its tip
+        description: a point on the left of the blue cone's wall a third of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall opposite grasp_left, at the same height
@@ -48,14 +48,14 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e776ef4a02e40f4e87ebd19777b2f01e2e6c299ff94b5c92e167dcc1466e7fd5
-  cache_key: sha256:6d649de9e23cb3155e2ab972e8fffefd7e63fc6beaa056374013ab6efcb7cd84
+  prompt_hash: sha256:d8de8151ebf516bbb9a812a9c463994044e1d912955f7a0780d8cb0849a2ec7a
+  cache_key: sha256:a86137623a2770ee72ba7c67308fcec8576df83842603045ca7c96b92e090fcb
   tokens:
     contract: 0
     skill: 0
   seed: null
   kappa_source: name
   notes:
-  - 'object ''orange cone'': family cone (name)'
+  - 'object ''blue cone'': family cone (name)'
   - size medium; contract normal horizontal
   warnings: []
