@@ -1,0 +1,242 @@
+"""Collision with the scene: obstacles, the table, the held object, intended contacts and
+clearance waypoints, on the real R1-Lite model."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from maniskill.compile.collision_risk import CollisionRisk
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.compile.joint_path import JointPath, plan_joint_path
+from maniskill.compile.scene_collision import (
+    IntendedContacts,
+    SceneCheckOptions,
+    check_scene_collisions,
+    ensure_clear,
+    find_scene_collision,
+    intended_contacts,
+    scene_obstacles,
+)
+from maniskill.compile.template_instantiation import TemplateInstantiator
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.dsl.loader import load_library
+from maniskill.fill.filler import request_for_step
+from maniskill.library import SkillLibrary
+from maniskill.resources import data_dir
+from maniskill.robot.pose import Pose
+from maniskill.robot.robot_model import RobotModel, load_robot_model
+from maniskill.robot.scene_collision import ObstacleBox
+from tests.compile.grounding_helpers import cylinder, grounded
+
+
+@pytest.fixture(scope="module")
+def model() -> RobotModel:
+    return load_robot_model()
+
+
+@pytest.fixture(scope="module")
+def library() -> SkillLibrary:
+    return load_library([data_dir("skills"), data_dir("contracts")]).library
+
+
+def waypoint(model: RobotModel, stage: str, xyz: list[float], motion: str) -> Waypoint:
+    rotation = model.tcp_pose(model.home, "left").rotation  # tool x pointing down
+    return Waypoint(
+        stage, Pose("left_tcp", "base_link", np.array(xyz), rotation), 0.005, 5.0, motion
+    )
+
+
+def post() -> ObjectGeometry:
+    return cylinder("post", 0.36, 0.16, 0.03, 0.10)  # top at 0.85 m
+
+
+def low_moves(model: RobotModel) -> CartesianPlan:
+    """Two free moves 7 cm above the table, the post between their goals."""
+    return CartesianPlan(
+        0,
+        "MoveTo",
+        "left",
+        (
+            waypoint(model, "a", [0.36, 0.30, 0.82], "free"),
+            waypoint(model, "b", [0.36, 0.02, 0.82], "free"),
+        ),
+    )
+
+
+def bare_step(obstacles: tuple[ObjectGeometry, ...]) -> GroundedStep:
+    return GroundedStep(
+        0, "MoveTo", None, {}, "sha256:" + "0" * 64, (), None, None, obstacles=obstacles
+    )
+
+
+def test_the_obstacle_between_start_and_goal_is_found(model: RobotModel) -> None:
+    plan = low_moves(model)
+    path = plan_joint_path(model, plan, model.home)
+    step = bare_step((post(),))
+    report = find_scene_collision(model, path, step, plan)
+    assert report.collision is not None
+    assert report.collision.obstacle == "post"
+    assert report.collision.link.startswith("left_")
+    assert report.collision.stage in ("a", "b")
+    assert report.collision.distance < SceneCheckOptions().margin
+    with pytest.raises(CollisionRisk) as caught:
+        check_scene_collisions(model, path, step, plan)
+    error = caught.value
+    assert (error.obstacle, error.link, error.exit_code) == ("post", report.collision.link, 2)
+    assert error.sample == report.collision.sample
+    assert str(error).startswith(f"collision risk in step 0: {error.link} is ")
+    assert "from post (margin 10.0 mm) at path sample" in str(error)
+    # Without the post the same path is clear.
+    assert find_scene_collision(model, path, bare_step(()), plan).collision is None
+
+
+def test_ensure_clear_inserts_a_clearance_waypoint_and_the_new_path_is_clear(
+    model: RobotModel,
+) -> None:
+    plan = low_moves(model)
+    path = plan_joint_path(model, plan, model.home)
+    step = bare_step((post(),))
+    replanned: list[CartesianPlan] = []
+
+    def replan(new: CartesianPlan) -> JointPath:
+        replanned.append(new)
+        return plan_joint_path(model, new, model.home)
+
+    clear_plan, clear_path = ensure_clear(model, plan, path, step, replan)
+    assert 1 <= len(replanned) <= SceneCheckOptions().max_replans
+    stages = [w.stage for w in clear_plan.waypoints]
+    assert any(s.endswith("_clearance_over") for s in stages)
+    assert stages[-1] == "b" and "a" in stages
+    top = post().top + SceneCheckOptions().inflation
+    over = [w for w in clear_plan.waypoints if w.stage.endswith("_clearance_over")]
+    assert all(w.pose.position[2] >= top + SceneCheckOptions().clearance - 1e-9 for w in over)
+    assert check_scene_collisions(model, clear_path, step, clear_plan).collision is None
+    # The goals are kept.
+    np.testing.assert_allclose(clear_plan.waypoints[-1].pose.position, [0.36, 0.02, 0.82])
+
+
+def test_ensure_clear_gives_up_with_a_collision_risk(model: RobotModel) -> None:
+    plan = low_moves(model)
+    path = plan_joint_path(model, plan, model.home)
+    with pytest.raises(CollisionRisk) as caught:
+        ensure_clear(
+            model,
+            plan,
+            path,
+            bare_step((post(),)),
+            lambda p: plan_joint_path(model, p, model.home),
+            SceneCheckOptions(max_replans=0),
+        )
+    assert caught.value.obstacle == "post" and caught.value.replans == 0
+
+
+def test_a_pose_below_the_table_top_is_a_collision_risk(model: RobotModel) -> None:
+    plan = CartesianPlan(
+        0, "MoveTo", "left", (waypoint(model, "down", [0.45, 0.20, 0.74], "linear"),)
+    )
+    path = plan_joint_path(model, plan, model.home)
+    with pytest.raises(CollisionRisk) as caught:
+        check_scene_collisions(model, path, bare_step(()), plan)
+    assert caught.value.obstacle == "table"
+    assert caught.value.stage == "down"
+    table = scene_obstacles(bare_step(()))[0]
+    assert table.name == "table" and table.top == pytest.approx(0.75)
+
+
+def test_margins_are_respected(model: RobotModel) -> None:
+    links = [n for n in model.spec.facts.links if n.startswith("left_")]
+    tcp = model.tcp_pose(model.home, "left").position
+    slab = ObstacleBox("slab", tcp - [0.0, 0.0, 0.5], [0.1, 0.1, 0.1])  # top 0.4 m below
+    scene = model.scene_geometry(links, [slab])
+    distance = model.scene_contacts(model.home, scene, 1.0)[0].distance
+    assert 0.2 < distance < 0.4
+    assert model.scene_contacts(model.home, scene, distance - 0.002) == ()
+    near = model.scene_contacts(model.home, scene, distance + 0.002)
+    assert near and {c.obstacle for c in near} == {"slab"}
+    assert near[0].distance == pytest.approx(distance)
+    # The compile-level margin: a block 2 cm under the gripper is fine at 1 cm, not at 3 cm.
+    top = slab.top + distance - 0.02
+    x, y = float(tcp[0]), float(tcp[1])
+    corners = np.array([[x - 0.1, y - 0.1, top - 0.02], [x + 0.1, y + 0.1, top]])
+    block = ObjectGeometry("block", corners, {"height": 0.02})
+    step = bare_step((block,))
+    plan = CartesianPlan(0, "MoveTo", "left", (waypoint(model, "up", [*tcp[:2], 0.905], "linear"),))
+    path = plan_joint_path(model, plan, model.home)
+    tight = SceneCheckOptions(margin=0.01, inflation=0.0)
+    wide = SceneCheckOptions(margin=0.03, inflation=0.0)
+    assert find_scene_collision(model, path, step, plan, tight).collision is None
+    found = find_scene_collision(model, path, step, plan, wide).collision
+    assert found is not None and found.obstacle == "block" and found.sample == 0
+    assert found.distance == pytest.approx(0.02, abs=1e-6)
+
+
+def test_fingers_on_the_grasped_object_are_allowed_and_named(
+    model: RobotModel, library: SkillLibrary
+) -> None:
+    cup = cylinder("black cup", 0.45, 0.15, 0.045, 0.09)
+    rim = [
+        GroundedKeypoint("grasp_left", [0.45, 0.195, 0.84]),
+        GroundedKeypoint("grasp_right", [0.45, 0.105, 0.84]),
+    ]
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour", ablation="a2")
+    step = grounded(library, request, rim, cup)
+    plan = TemplateInstantiator(library).instantiate(
+        step, "left", model.tcp_pose(model.home, "left"), np.random.default_rng(0)
+    )
+    path = plan_joint_path(model, plan, model.home)
+    report = check_scene_collisions(
+        model, path, step, plan, intended=intended_contacts(library, step)
+    )
+    grasp = [a for a in report.allowed if a.reason == "grasp"]
+    assert grasp and all(a.obstacle == "black cup" for a in grasp)
+    assert {a.link for a in grasp} <= {
+        "left_gripper_link",
+        "left_gripper_finger_link1",
+        "left_gripper_finger_link2",
+    }
+    # With the cup as a plain obstacle (another step's), the same fingers collide.
+    other = replace(step, held=None, obstacles=(cup,))
+    with pytest.raises(CollisionRisk) as caught:
+        check_scene_collisions(model, path, other, plan)
+    assert caught.value.obstacle == "black cup"
+
+
+def test_the_held_object_may_settle_on_its_target_at_place(
+    model: RobotModel, library: SkillLibrary
+) -> None:
+    lego = cylinder("red lego", 0.45, 0.20, 0.02, 0.06, table=0.85)  # in hand, 5 cm below
+    box = cylinder("brown box", 0.42, 0.05, 0.06, 0.08)  # top at 0.83 m
+    request = request_for_step(library, "MoveTo", "red lego", meta="Place", target="brown box")
+    step = grounded(
+        library, request, [GroundedKeypoint("target_point", [0.42, 0.05, 0.83])], lego, box
+    )
+    intended = intended_contacts(library, step)
+    assert intended.place_stages == frozenset({"settle"})
+    plan = CartesianPlan(
+        0,
+        "MoveTo",
+        "left",
+        (
+            waypoint(model, "transit", [0.42, 0.05, 0.94], "free"),
+            waypoint(model, "settle", [0.42, 0.05, 0.882], "linear"),  # the lego's foot on the box
+        ),
+    )
+    path = plan_joint_path(model, plan, model.home)
+    report = check_scene_collisions(model, path, step, plan, intended=intended)
+    assert [(a.link, a.obstacle, a.reason) for a in report.allowed] == [
+        ("red lego", "brown box", "place")
+    ]
+    # Not intended at transit: the same descent there is a collision of the held object.
+    early = CartesianPlan(
+        0, "MoveTo", "left", (waypoint(model, "transit", [0.42, 0.05, 0.882], "free"),)
+    )
+    with pytest.raises(CollisionRisk) as caught:
+        check_scene_collisions(
+            model,
+            plan_joint_path(model, early, model.home),
+            step,
+            early,
+            intended=IntendedContacts(frozenset({"settle"})),
+        )
+    assert (caught.value.link, caught.value.obstacle) == ("red lego", "brown box")
