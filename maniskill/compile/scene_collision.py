@@ -15,12 +15,16 @@ Intended contacts are allowed and named in the report:
   closes the gripper, while the object stands free (before the close, after an open);
 - `place`: the held object with its target from the place stages on (`IntendedContacts`;
   from the DSL: the last `move_above_target` stage and after);
-- `press`: the gripper and fingers with the target in the press stages (`press_along` and
-  the stage after it);
+- `press`: the gripper and fingers with the target in the press stages (every stage of a
+  skill that has a `press_along` stage);
 - `resting`: what the held object touches when the gripper takes it (or when the step
   starts with it in hand), until the two have separated by the margin.
 
 The table is allowed to touch nothing.
+
+The fingers follow the gripper: an `open` sets them to its opening; a `close` closes them
+to its opening when the step holds nothing (Press) and otherwise leaves them where they are
+(they stop on the object, which they may touch).
 """
 
 from collections.abc import Callable
@@ -31,7 +35,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedStep
-from maniskill.compile.joint_path import JointPath
+from maniskill.compile.joint_path import JointPath, SegmentEnd
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.library import SkillLibrary
 from maniskill.robot.pose import Pose
@@ -51,7 +55,7 @@ class SceneCheckOptions:
     spacing (`max_tool_step` [m], `max_joint_step` [rad]), the `clearance` [m] above the
     obstacles of an inserted waypoint, and at most `max_replans` clearance insertions."""
 
-    margin: float = 0.01
+    margin: float = 0.005
     inflation: float = 0.005
     table_thickness: float = 0.05
     table_x: tuple[float, float] = (0.20, 0.85)
@@ -109,7 +113,8 @@ class SceneReport:
 
 def intended_contacts(library: SkillLibrary, step: GroundedStep) -> IntendedContacts:
     """The intended-contact stages of `step`'s skill, from its DSL primitives: place from the
-    last `move_above_target` stage on, press in each `press_along` stage and the one after.
+    last `move_above_target` stage on, press in every stage of a skill with a `press_along`
+    stage (its approach stops close above the target).
 
     Raises:
         UnknownSkill: the library has no such atomic skill.
@@ -118,10 +123,8 @@ def intended_contacts(library: SkillLibrary, step: GroundedStep) -> IntendedCont
     names = [s.name for s in stages]
     above = [i for i, s in enumerate(stages) if s.primitive == "move_above_target"]
     place = frozenset(names[above[-1] :]) if above else frozenset()
-    press: set[str] = set()
-    for i, stage in enumerate(stages):
-        if stage.primitive == "press_along":
-            press.update(names[i : i + 2])
+    pressing = any(s.primitive == "press_along" for s in stages)
+    press = set(names) if pressing else set()
     return IntendedContacts(place, frozenset(press))
 
 
@@ -285,12 +288,24 @@ def find_scene_collision(
                         hit[0], hit[1], sample, stage, hit[2], waypoint_of.get(stage)
                     )
                     return _report(checker, sample + 1, found)
-        if segment.end is not None and step.held is not None:
-            if segment.end.action == "close":
+        if segment.end is not None:
+            _move_fingers(model, q, path.arm, segment.end, step.held is not None)
+            if step.held is not None and segment.end.action == "close":
                 checker.carry(q)
-            elif segment.end.action == "open":
+            elif step.held is not None and segment.end.action == "open":
                 checker.drop()
     return _report(checker, sample + 1, None)
+
+
+def _move_fingers(
+    model: RobotModel, q: Vector, arm: str, end: SegmentEnd, holds_something: bool
+) -> None:
+    """Sets the arm's finger joints in `q` for the gripper action at `end` (in place)."""
+    if end.opening_m is None or (end.action == "close" and holds_something):
+        return
+    gripper = model.spec.gripper(arm)
+    for joint, value in zip(gripper.fingers, gripper.finger_positions(end.opening_m), strict=True):
+        q[model.index(joint)] = value
 
 
 def _report(checker: _Checker, samples: int, collision: SceneCollision | None) -> SceneReport:

@@ -48,7 +48,7 @@ def waypoint(model: RobotModel, stage: str, xyz: list[float], motion: str) -> Wa
 
 
 def post() -> ObjectGeometry:
-    return cylinder("post", 0.36, 0.16, 0.03, 0.10)  # top at 0.85 m
+    return cylinder("post", 0.36, 0.16, 0.03, 0.14)  # top at 0.89 m
 
 
 def low_moves(model: RobotModel) -> CartesianPlan:
@@ -86,7 +86,7 @@ def test_the_obstacle_between_start_and_goal_is_found(model: RobotModel) -> None
     assert (error.obstacle, error.link, error.exit_code) == ("post", report.collision.link, 2)
     assert error.sample == report.collision.sample
     assert str(error).startswith(f"collision risk in step 0: {error.link} is ")
-    assert "from post (margin 10.0 mm) at path sample" in str(error)
+    assert "from post (margin 5.0 mm) at path sample" in str(error)
     # Without the post the same path is clear.
     assert find_scene_collision(model, path, bare_step(()), plan).collision is None
 
