@@ -17,6 +17,7 @@ from maniskill.compile.scene_collision import (
     find_scene_collision,
     intended_contacts,
     scene_obstacles,
+    with_clearance,
 )
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
@@ -240,3 +241,22 @@ def test_the_held_object_may_settle_on_its_target_at_place(
             intended=IntendedContacts(frozenset({"settle"})),
         )
     assert (caught.value.link, caught.value.obstacle) == ("red lego", "brown box")
+
+
+def test_intended_stages_come_from_the_dsl(library: SkillLibrary) -> None:
+    button = cylinder("push button", 0.45, 0.0, 0.03, 0.04)
+    press = request_for_step(library, "Press", "push button")
+    step = grounded(library, press, [], None, button)
+    assert intended_contacts(library, step) == IntendedContacts(
+        frozenset(), frozenset({"pre_press", "press", "release_press"})
+    )
+    grasp = request_for_step(library, "Grasp", "push button")
+    assert intended_contacts(library, grounded(library, grasp, [], button)) == IntendedContacts()
+
+
+def test_clearance_is_only_inserted_before_a_free_waypoint(model: RobotModel) -> None:
+    plan = CartesianPlan(
+        0, "MoveTo", "left", (waypoint(model, "down", [0.45, 0.2, 0.8], "linear"),)
+    )
+    with pytest.raises(ValueError, match="waypoint 0 of step 0 is not a free waypoint"):
+        with_clearance(plan, bare_step((post(),)), 0, model.tcp_pose(model.home, "left"))
