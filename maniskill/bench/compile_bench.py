@@ -85,7 +85,8 @@ def _tasks(rng: np.random.Generator) -> list[tuple[str, list[Cylinder]]]:
             height,
         )
 
-    lego = spot(float(rng.uniform(0.015, 0.025)), float(rng.uniform(0.03, 0.05)), "red lego")
+    lego = spot(float(rng.uniform(0.015, 0.025)), float(rng.uniform(0.03, 0.05)), "red lego",
+                y_min=0.14)  # clear of the box by at least 5 cm
     box = Cylinder("brown box", float(rng.uniform(0.36, 0.46)), side * 0.0, 0.07, 0.07)
     cup = spot(0.035, float(rng.uniform(0.07, 0.10)), "bead cup")
     bottle = spot(0.03, float(rng.uniform(0.08, 0.11)), "screw bottle")
@@ -99,13 +100,14 @@ def _tasks(rng: np.random.Generator) -> list[tuple[str, list[Cylinder]]]:
 
 
 def _task_c_objects() -> list[Cylinder]:
+    # Spread so that every carry clears the other objects by the collision margin.
     return [
-        Cylinder("yellow lego", 0.45, 0.22, 0.02, 0.04),
-        Cylinder("blue lego", 0.35, 0.20, 0.02, 0.04),
-        Cylinder("red lego", 0.40, -0.22, 0.02, 0.04),
-        Cylinder("cup", 0.40, 0.08, 0.035, 0.09),
-        Cylinder("red bowl", 0.42, -0.10, 0.06, 0.05),
-        Cylinder("box", 0.50, 0.0, 0.08, 0.08),
+        Cylinder("yellow lego", 0.46, 0.25, 0.02, 0.04),
+        Cylinder("blue lego", 0.36, 0.24, 0.02, 0.04),
+        Cylinder("red lego", 0.45, -0.25, 0.02, 0.04),
+        Cylinder("cup", 0.40, 0.10, 0.035, 0.09),
+        Cylinder("red bowl", 0.36, -0.14, 0.06, 0.05),
+        Cylinder("box", 0.55, -0.02, 0.07, 0.08),
     ]
 
 

@@ -83,7 +83,7 @@ def keypoints_for(
                 side = np.array([*(centre + sign * body.radius * across), z])
                 out.append(GroundedKeypoint(label, side, np.array([*(sign * across), 0.0])))
             else:
-                z = body.top - min(0.01, body.height / 3)
+                z = body.top - min(0.005, body.height / 4)  # near the top: fingers clear the table
                 out.append(
                     GroundedKeypoint(label, np.array([*(centre + sign * body.radius * across), z]))
                 )

@@ -24,8 +24,10 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, plan_joint_path
+from maniskill.compile.scene_collision import SceneCheckOptions, ensure_clear, intended_contacts
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, TimingFailed, UnsafeTrajectory
@@ -115,11 +117,13 @@ class ProgramCompiler:
         options: CompileOptions | None = None,
         seed: int = 0,
         max_opening_m: float = 0.1,
+        scene_options: SceneCheckOptions | None = None,
     ) -> None:
         self.library = library
         self.model = model
         self.options = options or CompileOptions()
         self.seed = seed
+        self.scene_options = scene_options or SceneCheckOptions()
         self.instantiator = TemplateInstantiator(library, max_opening_m)
 
     def _contact(self, step: GroundedStep) -> str:
@@ -164,7 +168,18 @@ class ProgramCompiler:
         tcp = self.model.tcp_pose(state.q, arm)
         plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip)
         path = plan_joint_path(self.model, plan, state.q, self.options.path)
-        return plan, path
+        # Clear of the table and the other objects: clearance waypoints where a free move
+        # sweeps through something, else CollisionRisk (so arm choice skips that arm).
+        q = state.q
+        return ensure_clear(
+            self.model,
+            plan,
+            path,
+            step,
+            lambda p: plan_joint_path(self.model, p, q, self.options.path),
+            self.scene_options,
+            intended_contacts(self.library, step),
+        )
 
     def _advance(
         self, step: GroundedStep, arm: str, plan: CartesianPlan, path: JointPath, state: _State
@@ -294,7 +309,7 @@ class ProgramCompiler:
                 result = compile_path(
                     self.model, path, state.q, self.options, {step.skill: step.artifact_hash}
                 )
-            except (IKFailed, TimingFailed, UnsafeTrajectory) as error:
+            except (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk) as error:
                 raise StepFailed(step.index, step.skill, str(error)) from error
             compiled.append(
                 CompiledStep(grounded, arm, plan, result, time.perf_counter() - started)
