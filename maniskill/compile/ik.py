@@ -14,7 +14,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial.transform import Rotation
 
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus
 from maniskill.robot.pose import Pose
@@ -64,7 +63,7 @@ def pose_error(current: Pose, target: Pose) -> Vector:
     base_link axes (the Jacobian's rows)."""
     error = np.empty(6)
     error[:3] = target.position - current.position
-    error[3:] = Rotation.from_matrix(target.rotation @ current.rotation.T).as_rotvec()
+    error[3:] = RobotModel.rotation_log(target.rotation @ current.rotation.T)
     return error
 
 
@@ -150,22 +149,22 @@ class ArmIK:
         damping2 = options.damping**2
         stop_position = min(options.converged_position, position_tolerance)
         stop_orientation = min(options.converged_orientation, orientation_tolerance)
-        error = pose_error(self.model.frame_pose(q, self.frame), target)
         iterations = 0
-        for iterations in range(1, options.max_iterations + 1):
+        while True:
+            pose, jacobian = self.model.frame_pose_and_jacobian(q, self.frame)
+            error = pose_error(pose, target)
             if (
                 np.linalg.norm(error[:3]) <= stop_position
                 and np.linalg.norm(error[3:]) <= stop_orientation
-            ):
-                iterations -= 1
+            ) or iterations == options.max_iterations:
                 break
-            jacobian = self.model.frame_jacobian(q, self.frame)[:, self.indices]
-            step = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping2 * np.eye(6), error)
+            iterations += 1
+            arm = jacobian[:, self.indices]
+            step = arm.T @ np.linalg.solve(arm @ arm.T + damping2 * np.eye(6), error)
             largest = float(np.max(np.abs(step)))
             if largest > options.max_step:
                 step *= options.max_step / largest
             q[self.indices] = np.clip(q[self.indices] + step, self.lower, self.upper)
-            error = pose_error(self.model.frame_pose(q, self.frame), target)
         return q, iterations, error
 
 

@@ -173,7 +173,27 @@ class RobotModel:
             UnknownFrameError: no such frame (the known frames listed).
             ConfigurationError, UnknownJointError: as `configuration`.
         """
-        return self.frame_poses(q, (frame,))[frame]
+        if frame not in self._frame_ids:
+            raise UnknownFrameError(frame, self.frame_names)
+        pinocchio.forwardKinematics(self._pin_model, self._pin_data, self.configuration(q))
+        placement = pinocchio.updateFramePlacement(
+            self._pin_model, self._pin_data, self._frame_ids[frame])
+        return Pose(frame, self.base_link, placement.translation.copy(),
+                    placement.rotation.copy())
+
+    def frame_pose_and_jacobian(self, q: Configuration, frame: str) -> tuple[Pose, Vector]:
+        """`frame_pose` and `frame_jacobian` at `q`, from one kinematics pass (for IK).
+
+        Raises:
+            UnknownFrameError: no such frame.
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        jacobian = self.frame_jacobian(q, frame)  # runs the forward kinematics
+        placement = pinocchio.updateFramePlacement(
+            self._pin_model, self._pin_data, self._frame_ids[frame])
+        pose = Pose(frame, self.base_link, placement.translation.copy(),
+                    placement.rotation.copy())
+        return pose, jacobian
 
     def frame_poses(self, q: Configuration, frames: Iterable[str] | None = None
                     ) -> dict[str, Pose]:
@@ -237,6 +257,12 @@ class RobotModel:
         """
         return self.frame_pose(q, self.camera(camera).optical_frame)
 
+    @staticmethod
+    def rotation_log(rotation: Vector) -> Vector:
+        """The rotation vector [rad] (axis times angle) of a 3x3 rotation matrix (SO(3) log)."""
+        result: Vector = pinocchio.log3(np.asarray(rotation, dtype=float))
+        return result
+
     def self_collisions(self, q: Configuration) -> tuple[tuple[str, str], ...]:
         """The pairs of robot.yaml's `collision_pairs` whose shapes touch at `q`, sorted.
 
@@ -245,8 +271,14 @@ class RobotModel:
         Raises:
             ConfigurationError, UnknownJointError: as `configuration`.
         """
+        q = self.configuration(q)
+        # Stop at the first collision for the common, collision-free answer; list them all
+        # only when there is one.
+        if not pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry,
+                                           self._geometry_data, q, True):
+            return ()
         pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry,
-                                    self._geometry_data, self.configuration(q), False)
+                                    self._geometry_data, q, False)
         touching = {self._pair_links[k] for k, result
                     in enumerate(self._geometry_data.collisionResults) if result.isCollision()}
         return tuple(sorted(touching))
