@@ -79,9 +79,11 @@ def keypoints_for(
         if label in ("grasp_left", "grasp_right"):
             sign = 1.0 if label == "grasp_left" else -1.0
             if constraint == "horizontal":
+                # The body's points nearest (left) and farthest (right) from the robot, at
+                # mid-height, as the side-grasp contracts ask.
                 z = TABLE_Z + body.height * 0.5
-                side = np.array([*(centre + sign * body.radius * across), z])
-                out.append(GroundedKeypoint(label, side, np.array([*(sign * across), 0.0])))
+                side = np.array([*(centre - sign * body.radius * radial), z])
+                out.append(GroundedKeypoint(label, side, np.array([*(-sign * radial), 0.0])))
             else:
                 z = body.top - min(0.005, body.height / 4)  # near the top: fingers clear the table
                 out.append(

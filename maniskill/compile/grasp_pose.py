@@ -4,9 +4,16 @@ The tool frame (the robot's tool-centre point): x is the approach direction, y
 the closing axis (from one finger to the other), z = cross(x, y). The tool centre is
 the contacts' midpoint and the closing axis their line; the approach is
 perpendicular to it, chosen by the contract's normal class: `upright` from
-above, `horizontal` from the side (toward the object, from the robot), an angle
-`range` tilted between the two, `none` from above. Each grasp has a 180-degree
-twin about the approach axis; both are returned.
+above, `horizontal` from the side (level, toward the object from `origin`, the
+shoulder of the arm that grasps), an angle `range` tilted between the two,
+`none` from above. Each grasp has a 180-degree twin about the approach axis;
+both are returned.
+
+Why from the shoulder and not from the robot's middle: the R1-Lite's folded
+arms reach a level tool near the table only when it points across the body,
+away from the shoulder (docs/compiler.md, "Side grasps"); a side grasp whose
+contacts lie on the line from the robot (nearest and farthest points) is then
+approached from the arm's own side.
 """
 
 from dataclasses import dataclass
@@ -43,14 +50,19 @@ def approach_direction(
     constraint: str,
     range_deg: tuple[float, float] | None,
     reference: str | None,
+    origin: Vector | None = None,
 ) -> Vector:
-    """The approach direction, perpendicular to `closing`, for a normal class.
+    """The approach direction, perpendicular to `closing`, for a normal class; level
+    approaches point from `origin` [m] (default: base_link's origin) toward `centre`.
 
     Raises:
         CompileError: no approach of that class is perpendicular to the closing axis
             (e.g. a top-down grasp whose contacts lie one above the other).
     """
-    horizontal = _unit(np.array([centre[0], centre[1], 0.0]), "the direction to the object")
+    start = np.zeros(3) if origin is None else np.asarray(origin, dtype=float)
+    horizontal = _unit(
+        np.array([centre[0] - start[0], centre[1] - start[1], 0.0]), "the direction to the object"
+    )
     if constraint == "horizontal":
         wanted = horizontal
     elif constraint == "range" and range_deg is not None:
@@ -77,8 +89,10 @@ def grasp_pose(
     constraint: str,
     range_deg: tuple[float, float] | None = None,
     reference: str | None = None,
+    origin: Vector | None = None,
 ) -> GraspPose:
-    """The tool poses grasping between contacts `left` and `right` [m], in base_link.
+    """The tool poses grasping between contacts `left` and `right` [m], in base_link,
+    approached from `origin` (see `approach_direction`).
 
     Raises:
         CompileError: the contacts coincide, or no approach of the class fits.
@@ -86,7 +100,7 @@ def grasp_pose(
     left, right = np.asarray(left, dtype=float), np.asarray(right, dtype=float)
     closing = _unit(right - left, "the line between the two contacts")
     centre = (left + right) / 2.0
-    x = approach_direction(closing, centre, constraint, range_deg, reference)
+    x = approach_direction(closing, centre, constraint, range_deg, reference, origin)
     y = closing
     rotation = np.column_stack([x, y, np.cross(x, y)])
     flipped = np.column_stack([x, -y, np.cross(x, -y)])

@@ -32,6 +32,8 @@ GRASP_OPENING_MARGIN_M = 0.02
 GRIPPER_DWELL_S = 0.4
 #: A rotation is followed through waypoints at most this far apart [deg].
 ROTATION_STEP_DEG = 15.0
+#: A held object whose centre is this close to the target's (horizontally) is over it [m].
+OVER_TARGET_M = 0.02
 #: Grounded points farther than this from base_link are not on the table [m].
 MAX_REACH_M = 2.0
 
@@ -81,6 +83,7 @@ class _State:
     last_primitive: str | None = None
     grasp_opening: float | None = None
     grasp_flip: int | None = None
+    approach_origin: Vector | None = None  # where level approaches come from [m]
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -107,11 +110,13 @@ class TemplateInstantiator:
         current_tcp: Pose,
         rng: np.random.Generator,
         grasp_flip: int | None = None,
+        approach_origin: Vector | None = None,
     ) -> CartesianPlan:
         """The waypoints of `step` for `arm`, starting from the tool pose `current_tcp`.
 
         `grasp_flip` picks one of a grasp's two 180-degree twins (0 or 1); None takes the
-        one that turns the wrist least from where it is.
+        one that turns the wrist least from where it is. `approach_origin` is the arm's
+        shoulder [m], where side grasps are approached from (default: base_link's origin).
 
         Raises:
             GroundingInvalid: NaN or out-of-frame points, a normal of bad length.
@@ -121,7 +126,7 @@ class TemplateInstantiator:
         _check(step)
         skill = self.library.atomic_skill(step.skill)
         spec = step.artifact["spec"]
-        state = _State(current_tcp, grasp_flip=grasp_flip)
+        state = _State(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin)
         if step.held is not None:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
@@ -170,7 +175,12 @@ class TemplateInstantiator:
             left, right = (self._keypoint(step, k).position for k in value.keypoints)
             normal = spec["contract"]["normal"]
             grasp = grasp_pose(
-                left, right, normal["constraint"], normal.get("range_deg"), normal.get("reference")
+                left,
+                right,
+                normal["constraint"],
+                normal.get("range_deg"),
+                normal.get("reference"),
+                state.approach_origin,
             )
             state.grasp_opening = min(
                 grasp.contact_distance_m + GRASP_OPENING_MARGIN_M, self.max_opening_m
@@ -209,7 +219,9 @@ class TemplateInstantiator:
         frame = state.anchor or state.pose
         return np.asarray(frame.rotation[:, 0], dtype=float)
 
-    def _axis(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
+    def _axis(
+        self, step: GroundedStep, value: SymbolArg, state: _State, pivot: Vector | None = None
+    ) -> Vector:
         if value.name == "tool_approach":
             return np.asarray(state.pose.rotation[:, 0], dtype=float)
         if value.name == "tool_closing":
@@ -220,9 +232,19 @@ class TemplateInstantiator:
             held = step.held.centroid if step.held is not None else state.pose.position
             toward = self._geometry(step, "target").centroid - held
             toward[2] = 0.0
-            toward /= max(float(np.linalg.norm(toward)), 1e-9)
+            if float(np.linalg.norm(toward)) < OVER_TARGET_M and pivot is not None:
+                # Already over the target (as when pouring): tip toward the pivot, the lip
+                # the contract chose as the one nearest the target.
+                toward = pivot - held
+                toward[2] = 0.0
+            length = float(np.linalg.norm(toward))
+            if length < 1e-6:
+                raise CompileError(
+                    f"step {step.index} ({step.skill}): no direction to tilt toward: the held "
+                    "object is over the target and its pivot over its centre"
+                )
             # A positive angle about cross(z, toward) tips the top toward the target.
-            return np.cross([0.0, 0.0, 1.0], toward)
+            return np.cross([0.0, 0.0, 1.0], toward / length)
         assert value.name == "surface_normal", value
         normal = self._keypoint(step, value.keypoints[0]).normal
         if normal is None:
@@ -290,8 +312,8 @@ class TemplateInstantiator:
             poses = [Pose("tcp", "base_link", above, state.pose.rotation)]
             motion = "linear" if state.last_primitive == "move_above_target" else "free"
         elif primitive == "rotate_about":
-            axis = self._axis(step, args["axis"], state)
             pivot = self._pivot(step, args["pivot"], state)
+            axis = self._axis(step, args["axis"], state, pivot)
             angle = float(args["angle"].value)
             poses = _arc(state.pose, axis, pivot, angle)
         elif primitive == "press_along":

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
 from maniskill.compile.offsets import offset_range
@@ -230,4 +231,74 @@ def test_zero_scale_and_missing_keypoint(
         )
     assert str(caught.value) == (
         "step 0 (Grasp) has no grounded keypoint 'grasp_right'; grounded: grasp_left"
+    )
+
+
+def near_far_contacts(geometry: ObjectGeometry, height: float) -> list[GroundedKeypoint]:
+    """The wall points nearest and farthest from the robot (along x here, the object on y = 0)."""
+    centre = geometry.centroid
+    radius = geometry.dimensions["diameter"] / 2.0
+    z = geometry.points[:, 2].min() + height
+    return [
+        GroundedKeypoint("grasp_left", [centre[0] - radius, centre[1], z], [-1.0, 0.0, 0.0]),
+        GroundedKeypoint("grasp_right", [centre[0] + radius, centre[1], z], [1.0, 0.0, 0.0]),
+    ]
+
+
+@pytest.mark.parametrize(
+    ("arm", "shoulder_y", "approach_y"), [("left", 0.33, -1.0), ("right", -0.33, 1.0)]
+)
+def test_side_grasp_comes_in_from_the_arms_shoulder(
+    library: SkillLibrary,
+    instantiator: TemplateInstantiator,
+    arm: str,
+    shoulder_y: float,
+    approach_y: float,
+) -> None:
+    middle = cylinder("black cup", 0.45, 0.0, 0.045, 0.09)
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, near_far_contacts(middle, 0.045), middle)
+    shoulder = np.array([0.11, shoulder_y, 1.0])
+    plan = instantiator.instantiate(step, arm, START, np.random.default_rng(0), None, shoulder)
+    grasp = plan.waypoints[2].pose
+    # Level, across the body from the arm's own side, perpendicular to the contacts' line.
+    np.testing.assert_allclose(grasp.rotation[:, 0], [0.0, approach_y, 0.0], atol=1e-9)
+    np.testing.assert_allclose(abs(grasp.rotation[:, 1]), [1.0, 0.0, 0.0], atol=1e-9)
+    assert plan.waypoints[0].pose.position[1] * approach_y < 0.0  # the stand-off is on its side
+
+
+def test_a_tilt_over_the_target_tips_toward_the_lip(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    box = cylinder("box", 0.45, -0.10, 0.08, 0.10)
+    over = cylinder("cup", 0.45, -0.10, 0.04, 0.09, table=0.95)  # carried over the box
+    held_at = Pose("tcp", "base_link", [0.45, -0.10, 0.99], DOWN)
+    request = request_for_step(library, "Rotate", "cup", meta="Pour", target="box")
+    lip = GroundedKeypoint("pivot", [0.49, -0.10, 1.04])  # the lip in +x
+    plan = instantiator.instantiate(
+        grounded(library, request, [lip], over, box), "left", held_at, np.random.default_rng(0)
+    )
+    tilted = plan.waypoints[7].pose
+    # About cross(z, +x) = +y by 110 degrees: the top turns toward the lip's side.
+    expected = Rotation.from_rotvec([0.0, np.radians(110.0), 0.0]).as_matrix() @ DOWN
+    np.testing.assert_allclose(tilted.rotation, expected, atol=1e-9)
+    assert np.linalg.norm(tilted.position - lip.position) == pytest.approx(
+        np.linalg.norm(held_at.position - lip.position)
+    )
+
+
+def test_a_tilt_with_nowhere_to_tip_is_refused(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    box = cylinder("box", 0.45, -0.10, 0.08, 0.10)
+    over = cylinder("cup", 0.45, -0.10, 0.04, 0.09, table=0.95)
+    held_at = Pose("tcp", "base_link", [0.45, -0.10, 0.99], DOWN)
+    request = request_for_step(library, "Rotate", "cup", meta="Pour", target="box")
+    centre = GroundedKeypoint("pivot", [0.45, -0.10, 1.04])
+    step = grounded(library, request, [centre], over, box)
+    with pytest.raises(CompileError) as caught:
+        instantiator.instantiate(step, "left", held_at, np.random.default_rng(0))
+    assert str(caught.value) == (
+        "step 0 (Rotate): no direction to tilt toward: the held object is over the target "
+        "and its pivot over its centre"
     )

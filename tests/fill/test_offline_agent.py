@@ -39,7 +39,7 @@ def test_grasp_inside_pour_is_a_side_grasp_on_the_body(
     )
     assert joint["normal"] == {"constraint": "horizontal", "tolerance_deg": 20.0}
     assert joint["keypoints"]["grasp_left"]["description"] == (
-        "the centre of the black cup's body wall on the left, at mid-height, below the rim"
+        "the point of the black cup's body wall nearest the robot, at mid-height, below the rim"
     )
     assert alone["normal"] == {"constraint": "upright", "tolerance_deg": 20.0}
     assert alone["keypoints"]["grasp_left"]["description"] == (

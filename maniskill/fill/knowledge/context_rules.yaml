@@ -13,8 +13,8 @@ rules:
     when: {skill: Grasp, downstream: ["Rotate:tilt"]}
     contract:
       normal: horizontal
-      grasp_left: "the centre of the {object}'s body wall on the left, at mid-height, below the rim"
-      grasp_right: "the point of the {object}'s body wall opposite grasp_left, at the same height"
+      grasp_left: "the point of the {object}'s body wall nearest the robot, at mid-height, below the rim"
+      grasp_right: "the point of the {object}'s body wall farthest from the robot, opposite grasp_left, at the same height"
     why: >-
       Rotate tilts the object next: a top-down rim grasp would put the gripper
       in the way of the tilt and collide, so grasp the body from the side.

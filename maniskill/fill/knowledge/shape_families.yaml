@@ -10,6 +10,11 @@
 # (target_point), what a rotation turns about (pivot), where it is pressed
 # (press_point). A contract label missing here gets `generic_keypoint`.
 #
+# Side grasps (horizontal normals) take the points nearest and farthest from the
+# robot: the R1-Lite's arms reach a level tool near the table only pointing
+# across the body, so the gripper comes in from the side and closes along the
+# line from the robot (docs/compiler.md, "Side grasps").
+#
 # Which kind of contact a keypoint label is, for its normal class:
 normal_of_keypoint: {grasp_left: grasp, grasp_right: grasp, press_point: press}
 generic_keypoint: "the {label} of the {object}, as the skill needs it"
@@ -22,8 +27,8 @@ families:
     rigidity: rigid
     normals: {grasp: horizontal, press: upright}
     keypoints:
-      grasp_left: "the centre of the {object}'s body on the left, at a third of its height"
-      grasp_right: "the point of the {object}'s body opposite grasp_left, at the same height"
+      grasp_left: "the point of the {object}'s body nearest the robot, at a third of its height"
+      grasp_right: "the point of the {object}'s body farthest from the robot, opposite grasp_left, at the same height"
       target_point: "the centre of the {object}'s mouth"
       pivot: "the point of the {object}'s lip nearest the {target}"
       press_point: "the centre of the {object}'s top"
@@ -59,8 +64,8 @@ families:
     rigidity: rigid
     normals: {grasp: horizontal, press: upright}
     keypoints:
-      grasp_left: "the centre of the {object}'s left side wall, outer face"
-      grasp_right: "the centre of the {object}'s right side wall, outer face, opposite grasp_left"
+      grasp_left: "the centre of the {object}'s side wall nearest the robot, outer face"
+      grasp_right: "the centre of the {object}'s side wall farthest from the robot, outer face, opposite grasp_left"
       target_point: "the centre of the {object}'s opening"
       pivot: "the middle of the {object}'s rim edge nearest the {target}"
       press_point: "the centre of the {object}'s top face"
@@ -83,8 +88,8 @@ families:
     rigidity: rigid
     normals: {grasp: horizontal, press: upright}
     keypoints:
-      grasp_left: "a point on the left of the {object}'s wall a third of the way down from its tip"
-      grasp_right: "the point of the wall opposite grasp_left, at the same height"
+      grasp_left: "the point of the {object}'s wall nearest the robot, a third of the way down from its tip"
+      grasp_right: "the point of the wall farthest from the robot, opposite grasp_left, at the same height"
       target_point: "the tip of the {object}"
       pivot: "the tip of the {object}"
       press_point: "the tip of the {object}"

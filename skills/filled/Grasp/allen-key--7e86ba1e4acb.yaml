@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:dd8c894cf2bb433bdd546437f3eb56a0b9e9209c5a28f9e24dab834547a02ba5
+  prompt_hash: sha256:d6ec56b917d9f8b90513155815720d6c355420f35a3c5fd2d16d7e14ad959cdc
   cache_key: sha256:7d42ff5ce991b06af8bb386981601d551606acf675af9a22963f6c87dd7d7c66
   tokens:
     contract: 0

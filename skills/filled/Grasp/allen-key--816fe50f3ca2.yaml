@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:88680d756ebf08b3d09b169325dfa8cfac5cc679c7b5cd67b67fc39d875d2a08
+  prompt_hash: sha256:a49151b18d3d6da4f38fb90739638b667fd16d274280696255977132789d78c6
   cache_key: sha256:8683aa7578fe2c76f765253342eb5f108045d189132b04a05e86aa24b121a6c8
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:dbac4d399a02f1fd367f60299e804625f8a2508e9e86d238404fda8ab1e9179c
+  prompt_hash: sha256:673c00734e4e60bc2acfc8d4b6d8425568b5bbafc0d0c2a5ae8391947addca28
   cache_key: sha256:91a0bd276a512e22f9a51e5df7afadfb1c43a5648ad139d380de39c31beef728
   tokens:
     contract: 0

@@ -19,10 +19,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the bead cup's body wall on the left, at mid-height, below the rim
+        description: the point of the bead cup's body wall nearest the robot, at mid-height, below the rim
       grasp_right:
         role: held
-        description: the point of the bead cup's body wall opposite grasp_left, at the same height
+        description: the point of the bead cup's body wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:026165c8c2fd19b93c6b491160ba3e8c7120f9a81f7377fec8e83e673c8b2982
+  prompt_hash: sha256:25e83dd5b9b9bdcf40f0b145813613e1445e24d4e84f49230d55347fc1d9a730
   cache_key: sha256:9297b1379940ee425626b99a424192cf22c4c75b7a10fadf79c386f7ba5a7e79
   tokens:
     contract: 0

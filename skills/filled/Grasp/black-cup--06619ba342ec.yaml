@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:30c29a74ff76baa1a0510943b160a93506b224019755011dce5c241a148b7784
+  prompt_hash: sha256:a59bf8cca6cd92291df11b0b7b27072e5ddebd8299459de9b75a6eccf9b49ec0
   cache_key: sha256:c275d3ff35a174489c89034c35dbbb03c1c6da8aa45e2c09e4086d4da4ae0704
   tokens:
     contract: 0

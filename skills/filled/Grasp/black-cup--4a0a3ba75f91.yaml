@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:30d425f255c9b58c4dd582bdec71ea36de4ef77b2ed725d7c09ddea72836e584
+  prompt_hash: sha256:6140108c06c52234827e3d19f9786221caf4652b9063b2510546aa0beda21db7
   cache_key: sha256:c8d16bef2fc15b695b6637ba5954186f15ad376176bb425738c41ce45c251e1a
   tokens:
     contract: 0

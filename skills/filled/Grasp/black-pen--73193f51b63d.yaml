@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:578e3e917c06edd1addbe835da1a2502879548201c7095bc9f386de4259524d1
+  prompt_hash: sha256:33fd759527b2201f20776bd0a381fd744b1a8272f2284809639d7ae44b5693ee
   cache_key: sha256:e63235e5b1a8e43bb878c350b2177680792c5a3182f78b697a5d35a00976318c
   tokens:
     contract: 0

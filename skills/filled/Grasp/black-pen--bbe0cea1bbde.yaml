@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:783817e614b1440692436270d83a948a03557efaefd97451b7b639c6fa568bae
+  prompt_hash: sha256:fa4c93527dfdd18b8339b27d590465c3a95dfb878ef06dde4af8447739aed5e8
   cache_key: sha256:eefd1ab33f7be65531e31de2c2002a1e907e2b53c2c1f47c52aa701f17a59b1e
   tokens:
     contract: 0

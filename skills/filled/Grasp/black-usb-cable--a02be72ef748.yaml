@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:19326a102de19dc5776500269993df97c42fa7509a5c2850c1892420c6609e2c
+  prompt_hash: sha256:654e0f118e53c3ee0fff2edd56f83d3efc9613401cda413e36f88fa47eb228b3
   cache_key: sha256:da638ae889348fb33f9be701dd043b15c55e5b327409d5fd02003d59e28f2fb4
   tokens:
     contract: 0

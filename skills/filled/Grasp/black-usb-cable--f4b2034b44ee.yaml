@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:48044b4eeca614e1d973fb4a61a54ac42fd0c013c111290c45c7b13debf2c271
+  prompt_hash: sha256:598ee22a4a45463b9d2f8466af57ee1b63194b1a0f3bf9e4d16b03da068e6bcd
   cache_key: sha256:d8adacf81f7937f18e888568bfd883c03368a189776b8eea9402d177d60a314e
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c38691c446ac667e5c2eb1a0b2f91c58db0c67857dee5ba078294f40ce216015
+  prompt_hash: sha256:a4e984cc1bf49927d5b06c80472984dbaa3dea54d7c711fcd02dd392e28e1806
   cache_key: sha256:1298951aabd4b43efaa6cd596a6ea047fa8804c5dfe0ac40cf516bf20a582cd5
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:27b25b954d4fb9b22625a13b0af0d714f18a011fff258c42bbabdbd93fe3904e
+  prompt_hash: sha256:9dc8cad89d98719410c0ab436ac343db35e4b9bbc7b289b719f73d236e958624
   cache_key: sha256:fd9375ee09a1b44136e293097351e00754653a055b6135e465f4b581d259a2ad
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the blue cone's wall a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8d83ee3b43774f3eced60538b18e4df74d94ce4a07f2b444195c87a3e9afc8ae
+  prompt_hash: sha256:f74c0026f5e7e56a88941b658af4a742247df9b8d73f5606f58074089160cd9d
   cache_key: sha256:3467fcad46ccef108d92903edcf08e63061fcbfdf0da8678b9010d2bb5a57bee
   tokens:
     contract: 0

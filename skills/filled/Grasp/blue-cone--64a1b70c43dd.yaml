@@ -20,10 +20,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the blue cone's wall a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d8de8151ebf516bbb9a812a9c463994044e1d912955f7a0780d8cb0849a2ec7a
+  prompt_hash: sha256:e552672063f96978b62f29210f0d66d9c1b346fc240288fa56ed9c4e57148848
   cache_key: sha256:a86137623a2770ee72ba7c67308fcec8576df83842603045ca7c96b92e090fcb
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the blue cone's wall a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a5bc26dd2d5810e3b358d5e2bcb76d1cf76bf3e92e2bde328ce9e1477523c28f
+  prompt_hash: sha256:c6f8e6c34c30245e27b43f73a0b17fe4b6d719bd89ca82eb405f448fc0074408
   cache_key: sha256:e6b62eb6de9f46628dbcd129efb3b4aafdbe8f9ace1c905574888d34d331914f
   tokens:
     contract: 0

@@ -20,10 +20,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the blue cone's wall a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8d83ee3b43774f3eced60538b18e4df74d94ce4a07f2b444195c87a3e9afc8ae
+  prompt_hash: sha256:f74c0026f5e7e56a88941b658af4a742247df9b8d73f5606f58074089160cd9d
   cache_key: sha256:a965b0bfb6392f3e05c37add27fa2c1303210a4adf595e2a5aa92747606ae8d5
   tokens:
     contract: 0

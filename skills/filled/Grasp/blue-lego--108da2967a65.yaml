@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:de25b5d62602c3fff5277d60951e34767b0879006e917526d983a19a6aadacab
+  prompt_hash: sha256:89ba1dd06077a61d925121787cf1a0dde7687625c0df629ba790b7788f09bc86
   cache_key: sha256:159d414b2d038964e34132cb530053d4c874ff0be9f8866b5942b1b997bdfb2a
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:914dc7f480ca1eb95fa86c256a1e805e412ec43bd1e9348265a302106c0d9b9b
+  prompt_hash: sha256:e745bbe7cfc061f6cf898607a7d77acd4c7a6bbb90f15fb5616e869895d3f824
   cache_key: sha256:79f61874cfe9723072c20dffb27b88b174570f757199d64f1db2d55d96f3d504
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b8a8f57f12f09059413b1298e41f666f8ae00c5393bbeb2d85d8d3c5b57d4aca
+  prompt_hash: sha256:1f516f3a9ba0d15f502c544a15859ad279cc8757b0badc608aaef3e2dc443065
   cache_key: sha256:84b23271a2c0f584cdf0a0e5554363bd39534900f574cabb4ee0c3cb7b1766b2
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9333b84995627938404506ad9b655fa7ee2116cea8d6ef5c95cb7272a9dba0b5
+  prompt_hash: sha256:18f8802635fd1f60e5146188cdb571c7c90deb44e86bc70a3cece41d11b4a431
   cache_key: sha256:cb55b5e9306ca98362881cab037ebe4c29eed621771ef34a342bada2f9bfb918
   tokens:
     contract: 0

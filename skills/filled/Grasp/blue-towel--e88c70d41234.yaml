@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8c0b18ac84d0660074c708354af6e85c2be473069b0b2d11e4b77dc9fa96fd9b
+  prompt_hash: sha256:77028001110d8f47308b2f57a9efb5b3652db356790d9695a2da4f258d59d2fc
   cache_key: sha256:c3f69a0b6e8223fde6c40909743dadaa1d88149e84cea6eae39d314ac8a090fb
   tokens:
     contract: 0

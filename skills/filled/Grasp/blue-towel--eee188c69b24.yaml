@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a9175eb1f252e523ab7af279d52aa6698fbe7911a54fb92362c8492b2e6f18cd
+  prompt_hash: sha256:aceef86e48f39991894888b1b2add326297d44a77163734bbe1c656686c62c0d
   cache_key: sha256:a7d72e0b420dc31c5b0f54da435e3a5d425935ebcf2bcc6bff4bbcc0e6fc7d4b
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the blue water bottle's body on the left, at a third of its height
+        description: the point of the blue water bottle's body nearest the robot, at a third of its height
       grasp_right:
         role: held
-        description: the point of the blue water bottle's body opposite grasp_left, at the same height
+        description: the point of the blue water bottle's body farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8a6a5c6d09d2275396f0679934e7b860c2117033dd9f64dec33928abf0499910
+  prompt_hash: sha256:64c4d77e8a920f449de1e64fb4cc83fdb81c9a53a3d7bcaa25009e01f1df43cf
   cache_key: sha256:0897e9e74e1012922a326f961bafb3d2734f7aca6341571f9504a0b8821285a3
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the blue water bottle's body on the left, at a third of its height
+        description: the point of the blue water bottle's body nearest the robot, at a third of its height
       grasp_right:
         role: held
-        description: the point of the blue water bottle's body opposite grasp_left, at the same height
+        description: the point of the blue water bottle's body farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:59bd6fd0b83f73d245468bcc3775ccf51d9b180c2a10dac12ac1b2365ec0493f
+  prompt_hash: sha256:5d3d0fb42cee39e05a49f185c32938f3ea7d5d38745b87e7dba876925bd8419d
   cache_key: sha256:508d629cd6a5756473234e69559582baf611988602345294f15b3ca070dc7505
   tokens:
     contract: 0

@@ -19,10 +19,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the cup's body wall on the left, at mid-height, below the rim
+        description: the point of the cup's body wall nearest the robot, at mid-height, below the rim
       grasp_right:
         role: held
-        description: the point of the cup's body wall opposite grasp_left, at the same height
+        description: the point of the cup's body wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a8fc0cd42e263605c6c91356830a143d0879abd6700939ef889c8bf010168753
+  prompt_hash: sha256:722d132abadad11b22188da50f065d066a8993fbf1f9a9724d4ea17d688e3798
   cache_key: sha256:a8567d687f33e665a4a6ae070f72a642ba48c46efd3b6edb7e784c9dc7c7c468
   tokens:
     contract: 0

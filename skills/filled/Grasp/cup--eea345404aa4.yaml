@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ac3fa6bbe1a3d68f1c41744a88d8e3d877d4df70fdc376fc985c6e4d78c9319e
+  prompt_hash: sha256:9dac855f0baead0adcd18fb97e2885935915fbc8925e2c48e6d372dbc1276b40
   cache_key: sha256:04477879a8b59f59eb99620e5896ee97813b4c9fa9e8016b4e1c0ff4fe4880c0
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the green bottle's body on the left, at a third of its height
+        description: the point of the green bottle's body nearest the robot, at a third of its height
       grasp_right:
         role: held
-        description: the point of the green bottle's body opposite grasp_left, at the same height
+        description: the point of the green bottle's body farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d4797d1153bae21e687f623e35e35a08ef40b9151dda67eb249f1503fd2e9a13
+  prompt_hash: sha256:abae7b5e6f14fc7fa37d46273b3ef32bde55274ad4936b8b955ba6328c85051e
   cache_key: sha256:224fe4e02ce2715d746b72a5452014e99f2c3c46169d2d872c7a6737a3842052
   tokens:
     contract: 0

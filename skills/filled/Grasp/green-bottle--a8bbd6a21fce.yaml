@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the green bottle's body on the left, at a third of its height
+        description: the point of the green bottle's body nearest the robot, at a third of its height
       grasp_right:
         role: held
-        description: the point of the green bottle's body opposite grasp_left, at the same height
+        description: the point of the green bottle's body farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:182650b5f02f5dfcee2f56f11023abed9b2c275097b22b5aa6abad8c4d416ae3
+  prompt_hash: sha256:8bf7d3daabe3391253fb7b3e7f88898992943448f5eca3bbcb17e76ea6c79e53
   cache_key: sha256:707b85dc3c2470059aa884a7c65e7e2a1282713d7301398dec08f098d2bceeb3
   tokens:
     contract: 0

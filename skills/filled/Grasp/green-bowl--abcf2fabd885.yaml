@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:398cd463fe2f7a0b671d95a35a77df1578a8281ba39adf41118eefb8e26805b2
+  prompt_hash: sha256:cae928eb95ad0413d6c410e67a6506a64ec65a59c2a9bf99befef6c745cc5687
   cache_key: sha256:4965929ac455688e4da7ef4c498f7a756209dc4bc577c01a558aff57ec67b650
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:56083a0a110e8cc9212ca8385005afdbf216a88c97b8aca187d2976658981f20
+  prompt_hash: sha256:058b2f06163097593e9bf581faef3c42419646fd46b40d39f31f381b9d60488a
   cache_key: sha256:9c384b42aec8b66b3c8c5de908c1bb9b5f086de1bcfa96580144027b1b66287b
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:851b71ee73cf3f3e962805a3e68844aa3d2baae839ae0de0b5b10334a93c3c74
+  prompt_hash: sha256:5267dec98f26b785d45b7454c89a44395269a301d823cd97b5b9bbd0ad0cfe01
   cache_key: sha256:665cc528ac77221f3fd02b1c720b71f5abeb8d10445649c10b852ac34ae00a27
   tokens:
     contract: 0

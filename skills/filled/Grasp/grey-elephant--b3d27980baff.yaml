@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c4154bf24843b81309511cfcb4f94cd17180b11b89d46869b882e76f00a5415e
+  prompt_hash: sha256:4aa617af301eeb516d1739e34bf5e9824d0ce3857dcd2a1766b78b96409e0b82
   cache_key: sha256:c80bfc6a7ea7056b69ac7992fef8cb358efada4f4501f20091ed61fc7f367c65
   tokens:
     contract: 0

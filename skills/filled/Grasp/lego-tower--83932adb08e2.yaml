@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fe772733fbd64f8e116d5d2272ad77527b67ce0ff83b80613018ec62aed6a7e8
+  prompt_hash: sha256:1ea691bbebba402833d0d62e0d80fa1af4aead0022a50ca88214ae165d8b5a36
   cache_key: sha256:c939aadc3599103e70c6e1d1d79abe3e5fd1e9f036094beceeeee64a8541467c
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bc5b1014c9544247a1042acbc9be88e92d1727dc50e168bfbe6207cb7d943333
+  prompt_hash: sha256:21187cc01ee2672d27a35b5306c056a56e00f6e6efa3ba1f964a3f2a0437e00d
   cache_key: sha256:67e47de60a367f56238d85b170d304a1db25db6b0f33b62604582ccdc6400a91
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the orange cone's wall a third of the way down from its tip
+        description: the point of the orange cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:447cd98ba278e2fc8b569813ebbb81ab0520944f73feeaa6040f1035f2bed0c0
+  prompt_hash: sha256:d0d25eae04a95b1e91185fec6ed62acfc316b7cc32754a9d42c8a6b875f74448
   cache_key: sha256:f3007e128cb69df5202991f964726fe2165016273376488db34f1d2db7d0695e
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the orange cone's wall a third of the way down from its tip
+        description: the point of the orange cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:31301e96b9e228d72ed81ebebb376ead799487752d81fe043a0e3af32a8f5e0a
+  prompt_hash: sha256:bdc7936e942a48937244b79982c1479328cf05475f64752a062a1582dbc1b63d
   cache_key: sha256:3f884b09070282a398bd774900d38c68840b495f6b2e4b1c3be7bd9cf51fea93
   tokens:
     contract: 0

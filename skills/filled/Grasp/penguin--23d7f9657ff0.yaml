@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:748ab7004c1f76033a59569b736b7591d6e84490121ced205fc986ca7441822f
+  prompt_hash: sha256:cb51d34d5d6e3bd707bc82849c6eee83e2deef789ab57f7a7e2cdbef7ab3a880
   cache_key: sha256:a76d3ada58380d55eb10d8917ca7cff9b48c0beae767cbdfbb94d5e8ee02bac8
   tokens:
     contract: 0

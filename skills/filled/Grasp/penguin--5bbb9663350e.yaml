@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6915cb20c461e0d76dac1378420ce2f345c9e73c89e300aa7aea6e51df38b72f
+  prompt_hash: sha256:aa780072c41ec23ef363b303d2f0b2e903dfb2f002e70646fc3ee7dde9ac964c
   cache_key: sha256:32f3ee4cf30448285133400b36ecd40c71122ae7f9574e591e4133e9b262772a
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fb44e0cfb2219d9e173c40db29bcf704f2fcb3708f5a3f07d6de4532ad432b2d
+  prompt_hash: sha256:fe5d37470d57a299c1a272d2178a27d5cc0973fdcf4508dc5db73bc6c03be4dd
   cache_key: sha256:bf1fd46b14a84f97d5efc67f1e2ff47b60aa6f50086c47f372026d6c744a0117
   tokens:
     contract: 0

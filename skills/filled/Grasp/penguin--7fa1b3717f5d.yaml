@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:73c0efb2bac2a21806ecbf784c4ed82b035838a0d13aac5e67837ed538152eab
+  prompt_hash: sha256:4fd4153e6e29c234289e758f42ae615bc58d78ac97f14f71b5f13610b0cfbc82
   cache_key: sha256:47c2b9962df9fb33be650df02cc7b3c7cb8c5af0dae30ec6a71c8485b635b8af
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:dbfc981aaeceeb8282393a7625133774f4fbc3f559f8bb489c4e991a5a444b2c
+  prompt_hash: sha256:5008d52d48f598a2e5958b62f21c3f3d8fea2f5f652669da7aab5af72d31d1da
   cache_key: sha256:c584769e750ed0bcd2215b70ab1e88ed932e85daccb8ec1340cd930a6aa8bcae
   tokens:
     contract: 0

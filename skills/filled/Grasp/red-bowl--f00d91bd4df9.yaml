@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:08f5f2f59ca50f8743b463a39519a54f27356db995b92a8f96bcb3c4b2ae7d05
+  prompt_hash: sha256:247c5437bccc3f20e3e42e27f2caa89d57a34fcacdbacf34628813980ff42171
   cache_key: sha256:a3d6a47531a3bf6cf20b7fa3bb139393a10bc1ca8d065abb551bffb36fbc071a
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1b133ef89da200b69b6aeb0b88722ad86b19ccdcbe03d4c0b892b889c8cb654f
+  prompt_hash: sha256:a8dcee0b00839f726fc1c1d495f84ed55688c9684f149c89c06a3f0f1bd47474
   cache_key: sha256:8a8d354450e24077c923b62d2bc4d5609637793dd66b510ddc504ccb391948ac
   tokens:
     contract: 0

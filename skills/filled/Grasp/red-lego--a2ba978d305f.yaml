@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e35677ebdcf59436d9cf60e065e45d20443205df4fc391a5004d4ecd34575bac
+  prompt_hash: sha256:4c8be776ddb328de568165720422ce9971e253b1cb6c2043143137395b291ffc
   cache_key: sha256:4782fa20962430ab9cac2d2cbd4d173d1e97937bf22afe1d21d1ed5ccc53f131
   tokens:
     contract: 0

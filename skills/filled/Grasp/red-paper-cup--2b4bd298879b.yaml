@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a3f8ad067050dd056ea59fe128a6dea96164a8438d4f5fabe62131ff1b09859e
+  prompt_hash: sha256:09086414c3ad046ed2041deebc0a56af5793624f319f877a3790a144ac28fb6e
   cache_key: sha256:9a15bcf69cd8f836c2c6981c3bed10ca345257f2d65dbf7676b9c11ed99719e0
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:354a588797ec9d9bbab91045843722837bdd13c08d30c30146890514e75c21fe
+  prompt_hash: sha256:6df16fb8a5c4dec388cbd39562b4225cf59420bb292af86e171e2f19cfc36348
   cache_key: sha256:d9e700c21fecb6c6a9271a77d3ea9403a0ca3518bd230375eb86892a690b3c18
   tokens:
     contract: 0

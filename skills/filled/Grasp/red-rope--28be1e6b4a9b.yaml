@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81e6d8481c8c80ed23712550817d67389281e4ee5765235d6ba99898a84a6b03
+  prompt_hash: sha256:786e34cac82078cce338c3820055538009c299de0d763ee2f4b6e3c0eaaabdff
   cache_key: sha256:ba185075c7076f3ccd65bb868c7bad99d09c1cf2619491c1a7ed9403181f0461
   tokens:
     contract: 0

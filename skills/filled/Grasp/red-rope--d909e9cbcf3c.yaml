@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d2a61692b9b4486199ebd31aff8415082c3cad34bd6f7bcb7685dbc9700681a8
+  prompt_hash: sha256:b68bdb29649f504c5acdc0d469b0643e80240ba4fd51b01dab29a5ec72560180
   cache_key: sha256:ebd519560ff243aac985849772e184d33561a9c1906ba56f893bea3d5e56b0d7
   tokens:
     contract: 0

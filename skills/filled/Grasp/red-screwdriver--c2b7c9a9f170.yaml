@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0a051a1350eadc3698eb6ebfe28c124b0b3c65dd688a393c67794e3b25afb3f2
+  prompt_hash: sha256:f05f39f063903eca77cd7f5112a9967078fc7a3b9547db9762427c06d3aecb4e
   cache_key: sha256:5cc07a36131ff90c051a0a4da7934bbbde16f102f16aec702f3a7445af8d195a
   tokens:
     contract: 0

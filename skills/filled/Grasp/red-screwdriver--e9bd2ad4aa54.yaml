@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7a139dc7b21ab574fc2fcb67f885e18d1897a61269082c226d83c1475143100b
+  prompt_hash: sha256:04847d824553c319b5ecf11a1a6e77a89d95101ee3386d9f30cda2d504a36b00
   cache_key: sha256:971a9731ba7ad0dfc51477440c2e77e8a5ee6559d9ef24bbbd231cde66946ea8
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c39f3a2f5c9f6511ead7b05d24d96ab36b84594b31af2c65e5d35dfc32db29a7
+  prompt_hash: sha256:aa528310149a45bc1809de369ce73ab7c404f04149997f9510dc8ff4e22e7a70
   cache_key: sha256:36deb6b706e679611adf750e397ba799a69fe5cd2016c6ddd7721e4424208d62
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:94f6ef66ae1acaa47c4f6a4cb2c00c0adc8a8a6f6d0375dec979d0caf8a0239b
+  prompt_hash: sha256:43dd8d56e127af7b06ef721f1a0fc698d60ad23a4b7df3ae408b38d0ee0f7508
   cache_key: sha256:4cbe7df8419c2327ff1117431ad4255fc617fd786f0cc40c52b123481e61a61d
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:404f7950203ae5f4b31f27f5e57d4d665e43ecc6be9a59dc90770b42f7d37320
+  prompt_hash: sha256:1e4f446d4e36df77199ed2d4abfe81b7f9ec5d1a97a666b07261eada69ba5e9b
   cache_key: sha256:0fe1abcfc118a1e568f9aafe2d9dbcc818bf99445d99a49c3298cf8cdbc95271
   tokens:
     contract: 0

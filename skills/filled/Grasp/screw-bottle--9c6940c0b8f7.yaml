@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:844fa16829419bc0929dbb5d2923eb5cf397be4ac6c4d3037135a601d553cc19
+  prompt_hash: sha256:2f50979af30eb0d1849a4159ade8110763e72bd413eec52eaef02e0f159e6371
   cache_key: sha256:396204e496b2d77c10f29480571094e530244ef818ec16ba641c6aca73e8f7ac
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3749830808fdac10f578b1b9887ba08bb1c387216aaa4c560fab2660d6c2aab8
+  prompt_hash: sha256:006c463d6d62d023421a4c1d43146150ad98e9e9b2823237ef94364ff2cf3010
   cache_key: sha256:92bf495c9bdfd2cc30a17a35f2c73d02a311e19fb553a9902a2f4df88e2631f5
   tokens:
     contract: 0

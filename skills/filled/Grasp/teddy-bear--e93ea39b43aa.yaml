@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:533e61efa4ed751c23cc928838aed1aa8ebb81e1251ee92aea7928062eec5f04
+  prompt_hash: sha256:3682f3ed7fca6c548cd901c3b04682e883b92a1a96b818b60f8cefadec67a51f
   cache_key: sha256:cb5cba38a848a989f19f60402e24b8bdba6aa58c3dcbbff0d727617980e0f513
   tokens:
     contract: 0

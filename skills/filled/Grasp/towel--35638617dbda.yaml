@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:91d53ee01e9ab40f071a1f6e5fec4b3e13a99ad7197f06a03a6a95be8ff495d1
+  prompt_hash: sha256:69494d966f532f4959d08d1158e3f9ddc710c2f3956b25e32c4fffb929a0438b
   cache_key: sha256:38a5caeae874f7abe033a7c3428fdfd377cf84858ea5afb83f2b5d32524e7ab3
   tokens:
     contract: 0

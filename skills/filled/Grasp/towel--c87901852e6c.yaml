@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4bb5530498f8153c4fd1f161a914a98e80dce609ec8de88a1bac73de589945fd
+  prompt_hash: sha256:1e9be1f024492d5da1e2c3a476ef1dc289c07f44ed9f5e38386be9e5616840cd
   cache_key: sha256:dc1c0e322c9437f95bf9775783f66a287a8ad860b5e447ba875260384ff61e2f
   tokens:
     contract: 0

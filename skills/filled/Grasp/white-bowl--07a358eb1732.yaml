@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:38b9ef618d0f9de29f196eb14ce97d2907b243e4be18cde88ee31f8fc5b4fa09
+  prompt_hash: sha256:9c77138c01c325063525ac6d303a123dd54d2723bf5153f6ce57afa883396a0c
   cache_key: sha256:37056c5a304a3f01bb01177f8aeba995d33e6ecbe5df84a526e29731c36e6ae0
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:89e5a424b515618f03f73e33f9e432b91af9a1cb6ed7e4357721e1962479055e
+  prompt_hash: sha256:ece6d8cb1e1e3ebd3fda1035b23fdef297c0da947f6a9a21431d5ccebf42534a
   cache_key: sha256:0c0dabb28754cdd1f6495c759cdc299b655fb8e78d01960ae23b261f6ffb78d3
   tokens:
     contract: 0

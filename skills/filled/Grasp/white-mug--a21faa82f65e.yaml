@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d677989e66c69d8a5b71ecb77f3a259f2ab905046a0d430528938c1d307ffb8a
+  prompt_hash: sha256:402c863f7f276aee0fe9891c022ef46e966a0008048847fb1fa686fd621af34c
   cache_key: sha256:3da421e3b5adfa7f901ef500db2062298953e7d0598058536b8c8471ca4fb61c
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6aad6552e2de4859dae7b6ca755ee5a54453979979de51442fca320d96cae5f4
+  prompt_hash: sha256:274b991d7cef5e1b026e9c474d938b88e8520ad142b9222d01d11cec329257e2
   cache_key: sha256:3d3f0c78f7faca17fde6457fec855d69abbc336d1ae1f424355eb5389ba461fc
   tokens:
     contract: 0

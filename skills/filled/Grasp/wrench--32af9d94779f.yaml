@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bb72f2db0200b57be16011f1d61776320ebf0d13d9e6f754db6f04a86dd6b97f
+  prompt_hash: sha256:d215f201660d0b600baeb9dca3d050b7ffc590181821ed73c001d14e9e09d564
   cache_key: sha256:3c8be4297acc69d02254c19d5aeb637adf71759e1481fa5516a1c95f5f9ec0c3
   tokens:
     contract: 0

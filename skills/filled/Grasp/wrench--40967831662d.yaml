@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1c538a3f0ce1d4d4e9de07734927d2e3b7e643e913713396d8e654296b5d1a15
+  prompt_hash: sha256:7bd3d353f032c89b4a9e1d6a0a1a2b912976938a6473479f5b6c96eb67303020
   cache_key: sha256:6569dfe772448255f89a939ce8935aee4141c9f9dc617ca56d90bb267ab56dd8
   tokens:
     contract: 0

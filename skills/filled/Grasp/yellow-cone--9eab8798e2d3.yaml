@@ -20,10 +20,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the yellow cone's wall a third of the way down from its tip
+        description: the point of the yellow cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:22d7e71f8f97c082d7f80993ae902405b3dfedfa602ebdd20db84afe3dc4f96d
+  prompt_hash: sha256:1dd6f3f633cbe43369f6d4a80b2b2d89a29fde89ce82384d1d8ffd1ac38414c6
   cache_key: sha256:e3bba9fad58179651e37c4ab4e7c27d589edb1c64aa5567a3572b7c805d3646b
   tokens:
     contract: 0

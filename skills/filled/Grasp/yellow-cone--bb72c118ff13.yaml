@@ -20,10 +20,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the yellow cone's wall a third of the way down from its tip
+        description: the point of the yellow cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f4be863283fb25b4d1904d81eba0037d08d189083baf58617a023bc43771d3ab
+  prompt_hash: sha256:92d42520544c8d16bfa96cac7c353518500e3aff583aac318d4e5fe620dd0b77
   cache_key: sha256:f6ff550d8809efddbe4bf58fd947a9edfcd2da15729d28671a79c87bac2f51d2
   tokens:
     contract: 0

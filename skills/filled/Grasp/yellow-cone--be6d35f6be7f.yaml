@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the left of the yellow cone's wall a third of the way down from its tip
+        description: the point of the yellow cone's wall nearest the robot, a third of the way down from its tip
       grasp_right:
         role: held
-        description: the point of the wall opposite grasp_left, at the same height
+        description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
       constraint: horizontal
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2669d685ad70bb0b1638454228805d3285bdfd0e002c47d7a91b1293d0244dcc
+  prompt_hash: sha256:179c380e161873728101da1853fca6a9681d83c1fdf5cfd5a90dc0b59a32c577
   cache_key: sha256:988773960018076d66d5b8345e1dce97d1be19b6b3af557094beaf94d8dd904d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9c7d568055da127f44026b12fc92c9fcf56a4f6cc6ddfcf1f260dee78912c604
+  prompt_hash: sha256:7307d27324e4abc99041fbc5d5e2da2814bcb4fbdbac6d0bd7c8b0d88e54a966
   cache_key: sha256:6887d37cb41f35812666f20e501f2c3b12ce03c66c9ef708ad0a1635bed6d8a6
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6e08be58003a3403eaee038b3f71c656ba73d2b452178d702f770d974b6c0fe6
+  prompt_hash: sha256:c4dcf90cb5fe38e603d04e8d0611442b84f2c3525ad54f693a2269e626247991
   cache_key: sha256:dfc111eb6a15b24022f4746cb8c21a06a596afdf3fbb935af01674e80eee376d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:df38e37f80c544ad57ef37a9c2cdd50894a436d84d6f981fc6a12c4b3dcaefdb
+  prompt_hash: sha256:c298ba4697521845587c2520e749a9676a914ea4455b12278c30419b5d4536ff
   cache_key: sha256:b6a4d7cb9cb96bee8aefe931e82175c42a0a9e39b3c4544d1765798d25a0c34d
   tokens:
     contract: 0

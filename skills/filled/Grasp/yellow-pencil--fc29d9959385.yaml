@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:28a2eef490d6b923ff014be970f1f95eaf6b7a794087c8201fa876f874326aa0
+  prompt_hash: sha256:e197c20cf2734aa2d4445b8c924e6c498e61a8f780472b4788b2aab86d8464e4
   cache_key: sha256:627dcd1f1b4f4add3dd2a7b1b94c7b020e9aaf9dd0158fe3e314cabd421c4407
   tokens:
     contract: 0

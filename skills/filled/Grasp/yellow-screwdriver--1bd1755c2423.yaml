@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3ecc60ba67665030cccb6d0142f44afd8a7368e7dc7447eb61b90df652abe78f
+  prompt_hash: sha256:f58fd11583a662ceafb2d212cf649b353114a0a862e2fb3b2da8526958e6b6b3
   cache_key: sha256:3e52354844b6ad3e928f92c11e81bd73412c010f30b86fc3be1a8d2d9964f61c
   tokens:
     contract: 0

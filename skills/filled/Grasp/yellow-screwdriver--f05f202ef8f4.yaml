@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ece6d2c4749d2be1c42c698883596a630ba3952f0c0f06a0637e7c59b5c2ee0c
+  prompt_hash: sha256:fa23152a3e97517f25236da75d4462ee4e19317a56a66cf99897552d320c1d05
   cache_key: sha256:5d683e5c55c3199cf2bfe46175c08bcb72ed31c8bc89109d0cda6b0b2e1459b5
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:59d70d6cefee6aa1ffb162f0c8c3bff77ce86da8d1b160d6f79fb65f7f3bda7e
+  prompt_hash: sha256:ebee148b46295cf519ec543752dc6d4dc9f0583a8dc516a4c2c3b3c290f497d2
   cache_key: sha256:2a35ce2d2a8be8981bbf53005f33d5fbd85b8e56eb3d1d0c598f10987f7dc346
   tokens:
     contract: 0

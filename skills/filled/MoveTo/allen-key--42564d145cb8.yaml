@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fe02b99fbb61f00a2deecf558db0b6c8afba8fd852342ef98660c04635a831b7
+  prompt_hash: sha256:f33e57974142fadeb9f39695b03ea1f854fbcea91d65441528fd91e54dc6c0f0
   cache_key: sha256:4c28b68296683de52d273afdc62cdee2edd5ba268952689008568610468c56bf
   tokens:
     contract: 0

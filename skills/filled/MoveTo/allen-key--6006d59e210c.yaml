@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:33e8cfccb562c4a40405628c97ca069f3cc7d23b34abcb6a83081701ff52da56
+  prompt_hash: sha256:4b2c05519d0e6d520fc13bd814aeeb071c17eac6368d631c4c50492e94805033
   cache_key: sha256:26bfc0b5f2bf5ccf87096ed11b3fead11a7061547619fb79f3590e2f7c06cfa3
   tokens:
     contract: 0

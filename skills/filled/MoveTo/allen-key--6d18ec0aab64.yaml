@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9ea55ee147d9dc600797054a62f7bb1a433edb2fcd97907739c06b52f0e13715
+  prompt_hash: sha256:7e3a785b703bd87443edf5f07e366a781d051b0dfa78daceb9f5e4470cf20de5
   cache_key: sha256:16cd050510553197684a794a5ec6dd43dde69f0c22f51881ae0fcb3d8c21879a
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6da68b4be765eb7f5d64a0ed36d29f681297408c9706ecd422749cc77d4566dd
+  prompt_hash: sha256:2641637b1a751a5d4f85819cf75fd450e163e98370bc1d35e98afe6838f5b57f
   cache_key: sha256:3c76bb62152090879ac187b3f1af6cdc10f46946a16b97f1ff2a7b5ce0537106
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:92b2e3037867e544ec1300a2198e0c475eef312d54ee330afa2ce6cd467a6b7f
+  prompt_hash: sha256:45f027a139936484f49e95e7af85398420facc6b4001cc9064a7f23d0ff4aae3
   cache_key: sha256:a454269b8a5f75ab305adcf133e82e3e84b6c76681214fc13741251cc3221b52
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7fbd6807b22f29d5b54a07f84965b395456f11334194b3e498845601bc95566e
+  prompt_hash: sha256:69e344aa8636fba07554a1aae40e1018faa0098fe0c5519b658903195a390971
   cache_key: sha256:97f4a44af9995efc7246918e96e8a5ebb6212b3d62fa85ad2541fdaf1afa7175
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c100574de9959245e1629c44a694582ffbb19c6a69810ba9a8e80a4ec7bc321c
+  prompt_hash: sha256:5ece812e7fd7c2c4925ae48d7fde713782c70f837cdb3d6525e277345c1a2958
   cache_key: sha256:91d4a51302c43045e81c33b5037a951b3eda097965d1afc9497ad7f5c0a5f435
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:86f590e9f499390fe543c701ac348a359345a7a82a15a791cfb77296ef59d7d6
+  prompt_hash: sha256:07e83b2e3a1697ea5600c6d304914a531b9806bbd5d9d98b1af3f25743b9c6ae
   cache_key: sha256:3947809398d45016db35eff55730c670f858bf490ff9e2519408ea1de796df65
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:17d7fd7713cde922e0246f231edff5a9d570f6a5fa3d789dd7c689c23563a762
+  prompt_hash: sha256:b15dbc32d003836620dbd354c30e217d7861e3cb89c6102ea6d611f0f64b6d5b
   cache_key: sha256:7e57e2018125c40e7e242f971864f8bc81710dc1d10ea6628b6ef132b5339808
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4c350d390f9edc310a6fd05e31e2be9f6c07d7fb52f651f5e7cd65e47768997c
+  prompt_hash: sha256:ba887c4b16d78ecec931f0bd56cebb91202b6fbf224cdd8712c4b5a01c1b2dc7
   cache_key: sha256:bf5d2837ae403a2f48c5335b1fee07afacbde26ca1cfe3cd3b9c22422496bff1
   tokens:
     contract: 0

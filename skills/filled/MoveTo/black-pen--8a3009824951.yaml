@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:12aa92835789bcb5ee1f6e817f1d4bc9ebe2e2c7c1cd1147b2ba240373d91a73
+  prompt_hash: sha256:d38a0fcff24de9da2a5dbd9f8eed06c6d48899a9875cc7c9eeab35133e572669
   cache_key: sha256:19508c9cfb1975a7e0622a4fc121f768096b7248233af1c34cf35a7ea4141e30
   tokens:
     contract: 0

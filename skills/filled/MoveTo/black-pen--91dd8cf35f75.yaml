@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e3f8787efec4dcdcc3953127473d54aaf2f0d05651360baf992d0159dc213b3d
+  prompt_hash: sha256:b08c5d6ec153c8ebeae129dc23bd191f71ec30718811acaa9b5bf7ccc79d06da
   cache_key: sha256:5a7b872cd08094e054823eb209b0799a38147c80d4688996bbd526142301f778
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b1451bb93efc03efe171987812d4cac5f47cc7f02b9cd730c8da4ef0965abefb
+  prompt_hash: sha256:f350772cef7cfbe7dc69505a8968cb9ee3eacf28972d07aa39355ecf4ece90cf
   cache_key: sha256:5ef78126aca0cdcc9dc385b105087b88f3b2d531b753cbbfc84155632e075821
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81eff0e9c89eed8a382f608f2e5832343f567aead23db5f7878af729f5838ae4
+  prompt_hash: sha256:e892bc70010f8fe52130d8b4a05da7562ec525705218e7a45cbfbd96258137ba
   cache_key: sha256:9891dfaed788b8d47ae89ff894d10ab4e7fbe104276f4169130e8cae9991cd13
   tokens:
     contract: 0

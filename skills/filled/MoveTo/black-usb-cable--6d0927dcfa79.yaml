@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:879f87df3f36e229d6ecee70627e4403c61e1410b0bfc359add777eff03e2b50
+  prompt_hash: sha256:75d0e99ca8695114da399a685417a89802dfce4f4254b97f2376a97f534e4b2d
   cache_key: sha256:d0d4937792d248516dc775fbcfac0615d7f2d411eaaa9ff3cd5f0c96eb3a4f42
   tokens:
     contract: 0

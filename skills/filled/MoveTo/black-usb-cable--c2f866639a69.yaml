@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:cb190972d56ebba3aa633bf4f3ae920474c240ee29b5a2a9ec0cdcd9fe52e795
+  prompt_hash: sha256:c6ac9713d51a751e98fc6ef016b4729a729fa53e945cb8506b527057dbe8c183
   cache_key: sha256:6647d4d9c2b73ae19c125a628d54b5c2cd78de939367e77a143f33b99b6d2c62
   tokens:
     contract: 0

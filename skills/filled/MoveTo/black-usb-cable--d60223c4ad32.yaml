@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d4430a708d84de817f3acc80128c79be07f15cf351dd44ae0c4ae8c99d3aa96d
+  prompt_hash: sha256:8ee7acb444937c27cd37c8c6518bd3dfcdeded67c01c6d0331048cd92912e16b
   cache_key: sha256:81049116ff266d1c47a3c19d41ea2d6b08a7cf5fad4fdaca2e6d0666c66fc3ee
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:faf4008c69e520eb835fa3848da935004f020d2e76b0832475f4757dbaf7df0d
+  prompt_hash: sha256:d7dfb8e26f218a8f1e01531e30bdc7e38821ff7f40d113c181f857bd0b2fb03e
   cache_key: sha256:24fb67cc70dfb4e767370e2884ae4004055575c02643a85e3d068c04cd3214a1
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4858f35f7fd94176e02a135935c965560d2f0215a82ced272f3ffe5065c12edf
+  prompt_hash: sha256:6b9ebc299034cdf20d765af6c40671e050e6ffa0726b5ef805dcbf120e103780
   cache_key: sha256:8fcc1fe0c699252c9430f3d0fc7a3ccfefd7a6122b09c49fc80a884c21ef62b9
   tokens:
     contract: 0

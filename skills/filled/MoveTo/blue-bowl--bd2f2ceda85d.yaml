@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2b59140ff000841adfbd0ee5cea069175ac571e8d7d28cb904af072a368ec0bc
+  prompt_hash: sha256:15d0a38a0a8478ddea68c8b9804150f3a41757c38d296d1ba498bd2856451eca
   cache_key: sha256:55dc5be7612f7e63e6d73fa8f4b7cfb632fa26d42aa51f1633391989d7333a4d
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a0dbb4d59624ef0276601ec768b2e149749f44603628c64de6a9cbcdc3ee80d8
+  prompt_hash: sha256:35b9529cda2d064bee0addce90a53032aaad1116a2771f1997f71b19a8dcc03a
   cache_key: sha256:c53f29ab5becf9f8b67b0363e9e09167e366f50622a239215a5d1e2f3c0cdce1
   tokens:
     contract: 0

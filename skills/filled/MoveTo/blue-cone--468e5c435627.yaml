@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e59b72bec94d8a11c5de774b131a99da2e7dfccc86ba616904873b3588dc01e7
+  prompt_hash: sha256:bc7c3cc2b044d49cb21fe3cf34c5ea1da4eb95a9474e6db16d9f69ee4a6a476a
   cache_key: sha256:2f05ff524da3853366b506341e7f812d77c9d63f3d74929cc72a9bfd56f46778
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:353a7fc040970276714cc81466f71a2b6e8e6b99a3820f295c04a3882b800d5b
+  prompt_hash: sha256:bcc6660688512772aa53b429521fedcc5ffcb01db1ba2d736803315b0c6cbc3b
   cache_key: sha256:8cc0cbb690bb223c8f15ffa37fea68ad1085779f8bb7ba73e0b4a43a9a0ee498
   tokens:
     contract: 0

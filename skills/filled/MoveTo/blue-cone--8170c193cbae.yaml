@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:57adf4bbc146aa55f2382301c59632562493be91422ba16f15e03525545c9397
+  prompt_hash: sha256:f856efb3361a3ae2c6345097c3398885bcac9b2dcc05d55a37d53439a373ebe9
   cache_key: sha256:cbce31d23c3f011ee6e15072a0427494ef397a31156145b88edd56c162e00a02
   tokens:
     contract: 0

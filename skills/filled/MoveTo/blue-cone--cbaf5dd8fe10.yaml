@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4716956c3248b747290ee59005eeacb131ef1511bdd44a84ba029c218217ca02
+  prompt_hash: sha256:f70dcaf1a598803cf8a71b96c6f64463a97faec296dc05886630f15321110729
   cache_key: sha256:67bd29e0c833b4f021f3d7edac4e895fe286e125a88046b5227bafc0803b5a16
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ed51e09333259ec64fb6b5d2a5f1035fb72c8e323f04a7a421e26e42221cbd94
+  prompt_hash: sha256:b68eba061f487c5e1939b3ed0f72dddc854ae65bd540cfd19da5b88fb70ab462
   cache_key: sha256:ec38e12fe04c683ec3163caec50fbf4d4ebda3c57031747ff9320fd8a5445fbd
   tokens:
     contract: 0

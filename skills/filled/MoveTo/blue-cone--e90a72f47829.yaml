@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0357044e17a4c8e2709b878141cc9e6fc723042cc2ee6d7354390ffd5f584d9a
+  prompt_hash: sha256:46653b8ab16aa7cdeb30361bb141babe6d39456319db17ab18b01d6b11ff01f2
   cache_key: sha256:1467f1601031183ebd6e2bb7de211b816a2030fdbe7814bc061d40cac99ebc61
   tokens:
     contract: 0

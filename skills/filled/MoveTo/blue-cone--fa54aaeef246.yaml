@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1be209b21e93847105c94f4c3be87f3c7b47ffbf89c7351638f2cb63b803a80b
+  prompt_hash: sha256:4a84b7923550dccd92107ceed1183d256a12ce53cfa89d8d389762c537458e17
   cache_key: sha256:1dc53246f0965d00928f2b9cc29fb3a4a493dafae5d0d4569619277f73687474
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b4a83247902394b9482d1b1a61101d6de154a9b77518cd07c0317dede726dcce
+  prompt_hash: sha256:45d8500d9c1f70a654bc2cbdb607645e39f7250abd26d29ec68c46c189a82de0
   cache_key: sha256:11764380f9d07ed1df81b8cab9fb3b4f94553c053452ac596e412ed752b4d144
   tokens:
     contract: 0

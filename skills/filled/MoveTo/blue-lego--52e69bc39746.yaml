@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b853c06aa371607d637e02666ffad90a62fe16e458e1aeb8d366aab0e3588047
+  prompt_hash: sha256:90a8e31a6eeddc0b515ebf8dc1cdcd68cb2c3cf6738e74845b8d6f751e763451
   cache_key: sha256:ba0c5b604509dbcdbcf98b1e92f3549e2100ed25a003cf23c40d48c6eb2518f1
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8977e08bc30eeb3fdb82b820187376aec82d105bd54ccfd54726ab705bb331c4
+  prompt_hash: sha256:8a1751fb93eb233adea4aaad3e5ca5fce63ea4455d07c579059bcdc8713a439a
   cache_key: sha256:d49ac8fee2e664c5a71e77306c64365ff9980b4ce62a6f40cdd7db29567f4b6d
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9e0e445988c6f2bd1c60e994e397c93480ced1fd1effaf85ef56c28fc0275f0a
+  prompt_hash: sha256:87e9781b2f59fae7bd4ade52442ad224b8ff46ff077bc21f7bb10a3ad4a18e83
   cache_key: sha256:7dfa80ba9e931762871dd7acac157e7c5cc307e8391ed8f6ca001314321d7c73
   tokens:
     contract: 0

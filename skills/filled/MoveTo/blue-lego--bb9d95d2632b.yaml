@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:230b2a32bd40350998f530e6db6cad5b21657140e0f67561dc8750a46f188e0e
+  prompt_hash: sha256:bd6f00353607af7cd68458383925b1c818ac68033562f5da135be0c0ae700c3f
   cache_key: sha256:c4c63f2ee80f666eb18fbc3fba16dd69c2c131d064e0599534cc33a3c5712c23
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d83c71603533f5d4497630a36044bfed89480abff48d26e15f55efcf6de9bd17
+  prompt_hash: sha256:e89c14f113f5e38e2dcce40e7fe0ad9455f8f3e927315bc1804319c028ea3893
   cache_key: sha256:824c158601d28f08c9f7f9362840b6cda54a925dcd70747481db43ffe5e7a680
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:061ca5a00dc7ef5da463f1942a4442bd9ed855501a27c394e562711d26c97cf2
+  prompt_hash: sha256:46d735a537701a074d332267340710d8027905eb00e80e010983cf16cea44af5
   cache_key: sha256:ebcd4e16e1a67a342d863acb9de8c8f67c22f4bae87216743ed3191fa03b5334
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:567cb05d3f2c176c1babbe2b10b9ac816fab2a72b26dbc44910075e5f600d060
+  prompt_hash: sha256:b921f641ca82725060c7e86168247ae05c1aebc80b3fbb445a913055dfa1c14f
   cache_key: sha256:c28fbfe822f1498106c98d7e5e68a4e6a5676420e78dd3202ee29b77eeb06703
   tokens:
     contract: 0

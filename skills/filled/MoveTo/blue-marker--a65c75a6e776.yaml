@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1c35ddfdac009914dc0e38fd73277aed88bc619169f36d8264259b865af26837
+  prompt_hash: sha256:34260f598ce2c3a1b28f4a1eeabbc3fa981c7c61a00a6005452b362461273f9b
   cache_key: sha256:990750ec89773c0cd8e8b237f9904a1adf016e3ca5d5ace25fa7941157bde1c1
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d821b83ebc659ead1c9fa3b44879f30644cdb0af82961e80c200e6164d913990
+  prompt_hash: sha256:e49025f5e8fc3b821404d0681bf3d7b170c60dfcbb7610493b0cf809af79315b
   cache_key: sha256:44749a4b3d44de57150881e6cdaaae2d00001cad6ca6319b03408eeb16b98e00
   tokens:
     contract: 0

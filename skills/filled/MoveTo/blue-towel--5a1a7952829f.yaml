@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c86b3021cc9a64869c5757a0d55ffb697e6d23d0f202537d19f5be520214c633
+  prompt_hash: sha256:bb74750ed0d9caf08e2af79251912e2b2b2e13f938c736454331a958a1924ece
   cache_key: sha256:5619a3dc1aee2aee9dc275c254a6612a6b8fb9f027347160dd30ea3469f5f8bd
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:60d12b002ce5f1546b90a0d0eaf36b3564d93755a986833e96df2d7ea76bfaa0
+  prompt_hash: sha256:116dcb2a7b6c49b8a1fa9e38f0668dd9ec42c035c6c0617bd622c2b16f535cdd
   cache_key: sha256:a3b2885fb91537d9dda699866bfafc8389276ab0cae27074c6a97c31c8a22cb6
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:262da7b29f464939d298a8984a6282eebb056fc6785bf154619891f60fef1aea
+  prompt_hash: sha256:08bff39d1ea64c981233911339e0244cd769d3dd47ff2c3316361f1e9001f90a
   cache_key: sha256:5a5f9a74ffaa0012a80ad17351f261fb5dea371f701b6f96614cab76dd26997a
   tokens:
     contract: 0

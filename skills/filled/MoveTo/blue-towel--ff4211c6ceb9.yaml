@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2fcaf8cf74d243ed0ff0f229c3a07ca516cb29547c13e187194d63e8b37fc8d3
+  prompt_hash: sha256:7ad9dfd06dad966175d2481eb9896f355334c1275e4d0b6a9588d23dffe1d16c
   cache_key: sha256:fd1ae7804fb20a6141f54132010309c7560069a6222296a2e851c9ab7979393b
   tokens:
     contract: 0

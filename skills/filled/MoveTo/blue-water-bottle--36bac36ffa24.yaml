@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5220beca1c3a7e15ee4d9b8f8e32f1dca0f8d96a7b23a084c21b1dd153c2347a
+  prompt_hash: sha256:3bb8000781ee9dbd2054b69ec914e6c726f3a35062fda981abdc2e97b38efc17
   cache_key: sha256:4edf67385262d032dd9f386d3154be3c3fcec83a4ff6cb690dd13083261fd65d
   tokens:
     contract: 0

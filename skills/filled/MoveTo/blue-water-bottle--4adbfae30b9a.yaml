@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ead94ec1b4cd3ac8f3e7a6e91fa878656770f93bd39614a29f8919a1d5194f67
+  prompt_hash: sha256:2d7424bdde6d6c75b1c6272dbfb828002659c276ff3bcc33c7ec7c513063630b
   cache_key: sha256:3ff9104d72d14bd7a9b69b7521582ff838bea5e3b2635fe68f6e76205be63760
   tokens:
     contract: 0

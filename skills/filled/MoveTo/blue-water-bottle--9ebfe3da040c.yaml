@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5e688b0d6a9d03e0e5fd01648ffdde5be88c04cf9a3a13b65365f3b795d10b60
+  prompt_hash: sha256:52417f47809bc40b5b44c63a5d992651b4b99c84b08addbc2ea0c271e8d14581
   cache_key: sha256:1301b98d8f891291f9dd3d87d51a83149faa2cc0de370cf929666e820120337b
   tokens:
     contract: 0

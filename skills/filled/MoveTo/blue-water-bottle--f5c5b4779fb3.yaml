@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bccc8884604c4a70980fa5efd8be534e19f359652f5ef60506ba5ba3f6b04e58
+  prompt_hash: sha256:f2b93a364442bdba58a8b0b77c939abb201c9c313a457b6279a2d884d75f9377
   cache_key: sha256:048e490b9c22fa1b12ac1b7482219e4f3e0b111020e42b87dbc9c1466a37d6d3
   tokens:
     contract: 0

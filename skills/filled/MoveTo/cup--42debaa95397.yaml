@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6e77b35cd7e0287bcbce97c0e2f315c8121c781feb2378fcefa1df3ee2279071
+  prompt_hash: sha256:3af7bdd73e9b28a0de0955c42566030dbd98f4183c1f333b9574aa75e62b9120
   cache_key: sha256:503669716c46f61bbb257a76b76e3ed9f566cc7d0abf1fc8c39137d94c4c3e90
   tokens:
     contract: 0

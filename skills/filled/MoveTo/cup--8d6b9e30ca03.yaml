@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e73f35eb8441cb2ab7b07d7169f81d9b548533d439765a83121a8f66d8bcf3b4
+  prompt_hash: sha256:632d5ccc889229e45b241a44f86e8f86a28e65bf93a56ce3b884c7e89d251ebf
   cache_key: sha256:ce48bd15c48d699457980bea0b2e6cbfb8c52e745cbfb2bed993c43e2735f28c
   tokens:
     contract: 0

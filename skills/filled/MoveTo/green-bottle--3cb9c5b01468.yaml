@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e155b761a2a8a4ca14c6810dc5b91a7d8ad54e6cf6e90d2c613eebac521308f7
+  prompt_hash: sha256:d57ad3b94f9eb1556485dbe0500663e85b75d3d6da82d4cf0a6547b20caee20b
   cache_key: sha256:d1c244cb607db848a52e8d234bece52b82a9e1116b77416c391277d4a2c598fb
   tokens:
     contract: 0

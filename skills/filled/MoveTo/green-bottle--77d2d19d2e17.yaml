@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ca014c3133ce45db802d0acce0c36bc1f830910fe11c9847bebdd160441e6f0b
+  prompt_hash: sha256:bb9bb471cb16424b5e776d8c61de7be22aa1f4bb2dbfad0b1b8edb5cb1edd0d9
   cache_key: sha256:dea6ee348b2467c97f6678952df8ad69d732e464670cf80ca93f0b297756ee3d
   tokens:
     contract: 0

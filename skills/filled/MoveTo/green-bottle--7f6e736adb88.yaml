@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4818f634a8ae176e366aa41790511d368595bc88e78b036a18c0cfb8435e85a2
+  prompt_hash: sha256:d12ba6935f5f92ef0fdf6a632a9df852b25b9c5f352e7456de4c41da62101b2c
   cache_key: sha256:5e2a9e063c1839249a6c827fc89abbab7a2cadd1a06e339ccdd239b1b5c796f6
   tokens:
     contract: 0

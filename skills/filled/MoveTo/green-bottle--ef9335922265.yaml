@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:22594300bb3c0e5930f94e29e9ea2f4a654786a3207ff6572d570f55afae6d15
+  prompt_hash: sha256:75298e7cd1c0da94b99f10f547afa6d68e408ca60191216e0a6991e25ef9d864
   cache_key: sha256:2df9ab15c13519b41d9c92249b40ab2c1412b518172984882e87885013c423fa
   tokens:
     contract: 0

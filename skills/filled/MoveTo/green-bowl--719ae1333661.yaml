@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c5a98fb563c63280cdb3d87c2e23bc2644fc403d10ac27d5844d5277d649f9d8
+  prompt_hash: sha256:52991673aa90317dbee85bbaf78350d666d4b3aa34fc8053004c1b334793b787
   cache_key: sha256:d05432d97fbe531128f2032bc61da8b58f7568f75a0ea4e04ae3dadc3462ae3f
   tokens:
     contract: 0

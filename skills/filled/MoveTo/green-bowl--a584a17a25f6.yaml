@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81903e5e20c36e961ff93f75a9527e24c9cbea55042eab74b3d1ceab856f1e0c
+  prompt_hash: sha256:6e175c3080fa9cd1a7823fe3038d12703dd4cfe8a55fc26f3292b92702ff493b
   cache_key: sha256:171bd230c7f784be819566faadcb707fc0275d2e1bcd4b7a578bca23edc3a857
   tokens:
     contract: 0

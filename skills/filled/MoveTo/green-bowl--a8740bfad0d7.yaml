@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b2112377ad333cf5a0f03a8f27860213a4ff5d2b546cef290877ebcb93f75f6f
+  prompt_hash: sha256:3060fa09f31487a0a4d9ec5f42204a11e62ab0f1961ab3ce50bef188e4383e2e
   cache_key: sha256:0e0f860cedf25bda23d30b0ec0dd37601ad0be3e2e5bc4077c3446f6056d427d
   tokens:
     contract: 0

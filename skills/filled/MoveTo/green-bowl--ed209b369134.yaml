@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:62c26bb3f8ca53349f4cd8a7961be9444fb536c1839bd1e758e21317813a2166
+  prompt_hash: sha256:6021c2fad78194cef9d9bb155b1a526fb1ace6771438937cb8f7c448e67fcd5d
   cache_key: sha256:6ff204995e3d9d963b714974837fe752ce735f24844f14aa61644a7f416e8a6e
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2d99d749c761535101d1ab81dc506a2b05ad853b9a29221fcf2898ca302428ef
+  prompt_hash: sha256:1edc2b4311e7a53765106732077f8e8bdf41b6eb10082ad8d91bd29e2c528e9a
   cache_key: sha256:de0de4c3787cd5231335cfd78222a5693ef817aa7a09dc9be96e9263d99bcaac
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1125758f50de86d3baa6b8384657ed1a44eabeae1f4f29e7e448beab960be163
+  prompt_hash: sha256:575305f263bedecc3736372994cdb9ef0278993ffb459a6569c918f0ed9de347
   cache_key: sha256:b17bbcbc5b731c4aa08503a3cbf60bbec746b60b1158c315814d42aef0ac94a0
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:beb96932aee10fe1866d1a98293f8c642e31ffd7a7ad03cc1343d3df225b7b4d
+  prompt_hash: sha256:acf9c67773cd26c8bfc410fbd11127188393922196ebc1c00fb29e72880bf70f
   cache_key: sha256:f25ba4337cedf022aba922438401e9f816e6ce4ac7523e9ec5ae96c992a83073
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:73b530f138565b2d819656d1e5b62bbed9cb9829d47880e00d85e1aa3a634d77
+  prompt_hash: sha256:6e9328e9a139833e8b0ff9efd78a0326013df5dd5c5c432e20f1b96658cde886
   cache_key: sha256:bc791c114f96bf6a6f12b79c71370b27f3603fb9001bae7b31e0ca8d43c89c6c
   tokens:
     contract: 0

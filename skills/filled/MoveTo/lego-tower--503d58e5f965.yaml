@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:85f77b3add36fdef92020cc48f86e63643ff42837cbe0567b9fc966d2af5bcfe
+  prompt_hash: sha256:277cb17ce67379d2585dae5e9c383222a2c6b522dba4347e37e17fcef3f0f5bc
   cache_key: sha256:4ba82aed65ba37a5afa61455a889c95c13eae16fc7707f7dd5f2fae0d5ac1837
   tokens:
     contract: 0

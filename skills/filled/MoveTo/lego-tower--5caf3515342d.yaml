@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9ef51566f6a0db9e60d9bcc4b049cae6edb0835939cfe97eb6e7e33276f7a8e5
+  prompt_hash: sha256:535601a952ab742916904b68b11cbcc5b49a63a423e0ca60637e12fb3adb462d
   cache_key: sha256:9819181793324119a31abc926954b661544458d4797165b38164ec7f59ea3a61
   tokens:
     contract: 0

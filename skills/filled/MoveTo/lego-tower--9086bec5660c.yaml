@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:181d583cff5be3e4fbe2c281a9af87bfad9dd3db1f27dd92739f870da5a7db7b
+  prompt_hash: sha256:81688d40cd227a9a6d76bed952ef260578803c39e52f8b1006b7cf39d635f3c5
   cache_key: sha256:2affbe7e2d7655921eeb7f9d544fc8ed68d800edb0d1588902dfdbc306c83527
   tokens:
     contract: 0

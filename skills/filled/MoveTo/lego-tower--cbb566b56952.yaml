@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:44bf61e78d37844ba692a985cabc08d1f13098cf0442c6d26cb80f3f8226fd67
+  prompt_hash: sha256:d50cad848a67b00b452071ace3e3ae356e5b4058065764b85bf8c0ef666ffc39
   cache_key: sha256:1088ed00b4f29bf4adcf5cca0262147837febcaa69c539ed1021a9afe5052fc7
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e64656ade35ea4cfdf12e2c0cb0d58b31430b9204c5314778135700881048f49
+  prompt_hash: sha256:6989c6b7762f175bfccdd35f29549cd9e8e6ab40d0c59f5e10c210cdfe61b5f0
   cache_key: sha256:f19eee26beb00ec62343a3d92aaf0364e666c960c91b7a4ee8bcfd3750889c30
   tokens:
     contract: 0

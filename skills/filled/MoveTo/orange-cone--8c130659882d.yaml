@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2c5fd3749739bf048eb50906a7cf85197eacb59c9f55e5b86130210e28f1a49c
+  prompt_hash: sha256:c77f6ae8a755efc9ef937c2d2dc0735b1f04a24555531ede3331aeb87097b0bc
   cache_key: sha256:79fccccdae186a974db00cda49fd20b07a79190a4405469f11cfb4605b5a90bf
   tokens:
     contract: 0

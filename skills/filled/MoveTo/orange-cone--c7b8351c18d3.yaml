@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:662f084063492cc7768aa54de4d74c735d0a762e3928f29d13dc83b130eb8262
+  prompt_hash: sha256:3b6f00e295efe7abe23a1e9c8dae353fd9ae10029b96bdae71a41a171dba391a
   cache_key: sha256:458dccbf579154f37abaa1174083e592c9873f1d58ec229b8929246fba352887
   tokens:
     contract: 0

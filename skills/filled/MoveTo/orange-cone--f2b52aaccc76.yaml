@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9a5816cf8ef2340b8ceca8a9c8e1e7ecea446321a739b691eee373b369551383
+  prompt_hash: sha256:323ab21cc8bd04c88fde193ed01b93b797a200e4cea2acaec38153243eae4cf0
   cache_key: sha256:c4805bce1e02ec6a44ff9b44a264fadcaf16dcea6d39a8e2f9a73a8e6bc4dba9
   tokens:
     contract: 0

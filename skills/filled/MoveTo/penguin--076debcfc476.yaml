@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:88cdd3fdfa5bcfc7e35c8d83e9b257aa524e0844a0c180c4b9166c4278201a6f
+  prompt_hash: sha256:f0ed737b9bf77264d50080d2171d41001b23d3c9fae4a79d446ae4b62cdf6c86
   cache_key: sha256:0b9983479822333844b5377f80106f5cff9b7a96ab18ee1e53125d6fe0f1b473
   tokens:
     contract: 0

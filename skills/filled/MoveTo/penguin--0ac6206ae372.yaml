@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e5932f42e2fd8cfc63a189ccbf81f9bba1909d9e6d914a45e8523c8b90652447
+  prompt_hash: sha256:f8c28587824603289c6d24058bcd61869cee23f5bfeec70fd77038b83e479841
   cache_key: sha256:91e712cc7cb0c389c8c7f5ca5aeeb1d4837f2c2e68e3785b7824ff5ae030494f
   tokens:
     contract: 0

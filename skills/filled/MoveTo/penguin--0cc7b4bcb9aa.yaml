@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6b2533763c0f79206f9b659f5574a97b0e414ffe7c1918716b0d9cdb368b2af1
+  prompt_hash: sha256:319abe88708fc23f21d53bb8a01c00990632efe0a6b95fbc3a3b55a2f01134c1
   cache_key: sha256:1fa54f4375b2f03a23df95bcb25c98767cdd8231f77c9019b7c99d75a83752dc
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b81c9a6845b52e937820eead117bc2eee66fcc2703d4de4bb95f8d3536917d11
+  prompt_hash: sha256:2392a1dacfce5783dfecb271318ca3f2dc364efe0a15098748e2194b81137ded
   cache_key: sha256:5d9ca3e27f5c2a56cb16822d1077de33d3dfa5d4a7d2e146364cd2871be6aec9
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f3941e0eda71de886063240cbbb830dec53d96f6467dcbc4bef10a9510f2ffeb
+  prompt_hash: sha256:1ce02ccfce4792db343a2f78e7788bb4a7319cef791bbeb9e64b8d5d1d621b52
   cache_key: sha256:5d1236415056c03feafccf6e45ce0bbc956f45c5fb62e4519322db04213ce709
   tokens:
     contract: 0

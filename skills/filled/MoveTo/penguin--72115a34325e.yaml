@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7659bff3e6d104c69169d2f675a6de7e0b5d4567781d57a47728d115a0691bdb
+  prompt_hash: sha256:4d2ce4fd8d08422a5f63d8fb049607766c5ce07f4fd442f6bb81a5efcd987dc8
   cache_key: sha256:c7cbebad7da2527477a88da4bbfbf58c708fb59018ef2c1f970bb4b71c0bbcab
   tokens:
     contract: 0

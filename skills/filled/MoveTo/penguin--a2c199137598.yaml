@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bc281457852e9e5682ab6f0bc06067e82d5764559e29cccc2c9d3a9e8ec8ba29
+  prompt_hash: sha256:2f0d06ca8f9b72098ca78c6155bdd65e3c1a046740c37e72c94590674767dad1
   cache_key: sha256:175ccb4a1e4f98215f45ec0bbdc803995cc98295c24ee59b197fcc4c0bb76b72
   tokens:
     contract: 0

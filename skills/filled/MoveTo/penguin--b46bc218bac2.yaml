@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:15d2608e7bfc01a2787570ac5eb7091829dec2a3cc40e289f8b14c54cbd86ff8
+  prompt_hash: sha256:a5b38b98eca133bc1d9aa3b21843dd84fd456a8f52dc313111326af1b4dd4075
   cache_key: sha256:0b43d9145ddbbccdac51bfa67a87a3021d41e36c2cdd34457db0f77fb9153830
   tokens:
     contract: 0

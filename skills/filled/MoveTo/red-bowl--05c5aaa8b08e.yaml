@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:882494f8bc5c0404c37451dd66fb26db80ab7a92056479ba70f7beaa62ec1dd7
+  prompt_hash: sha256:236a223639b5a6fd908497aad96748c0dffa7f35c6135ca30ac32cc63a27dad8
   cache_key: sha256:e24d9b3bae18cd5f0216f882c89730645f7e60468679f747481e70bf52cb4bca
   tokens:
     contract: 0

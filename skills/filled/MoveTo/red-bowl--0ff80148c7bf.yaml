@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b5e30f8791503ccde70056c66081e3fcf81e8b59fe2139e46df22b87e8c017b4
+  prompt_hash: sha256:63b2a6e592d5a4d90416b3c3732651302d8459e6400e5b2e0e4c6a5fccc3df36
   cache_key: sha256:ff2e5d42562180abe0a9dd29f7ecc2bf195921ad1467127d13e5805f1ca4687c
   tokens:
     contract: 0

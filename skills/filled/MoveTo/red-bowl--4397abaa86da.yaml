@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7f3fc969f6d7e1561a25cfc3cb002a5a9deba1c04e9c2fba0cac6ed1445e61cd
+  prompt_hash: sha256:e7dcdc809975257941d07ae9a802f28f66d25b7349f605555da214f8fe83f0db
   cache_key: sha256:276fa970924c1384dbc60c39f09a8bc165b4117fa20a2f795636dbc7734fd111
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fdb809572578cbca4f8cfdd58f6e1e2d474b5b51051d1d5802129ded3f8411f9
+  prompt_hash: sha256:de033821ca1177a79c8dab76882610e532a5266fb82d1dde038fb2b6d50c3401
   cache_key: sha256:ec2d97659f35124c9ae788f2cbe2a163f3b287216c189176194c39665539ccc9
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d5642255b67dc3506ff82a9e716a967db06bd0c84147a5d0fa900e524035c016
+  prompt_hash: sha256:1a2b9749cd40a2c7876862d645478f04c5c8019c5e85f4e3e5c2ec8fd3c655c8
   cache_key: sha256:d3e93f5a605a27ba1f7a5a49cd2bfe93ddecdce79d47c2a5c7f965166e97e41d
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0372564800aa68117f2c2514152e88b51d60c15925f0f41d910a6b232425aaf9
+  prompt_hash: sha256:575710a8e93ea5f86329775e40f6d34e8eeccf06e6abd7bf6084520cfdc02698
   cache_key: sha256:c04eeb88833eaafb93808f0fff546b37aa4cafe5287605c8ee5d8b7fd0a75d5a
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:147ea99d33d73abe64cbb99f6b894f26b0a9c326d4e87faaaced048fb0990374
+  prompt_hash: sha256:605d25965ae25a56cc7e24a61ea84083069d77818ee6b09da7570bf756dd25ed
   cache_key: sha256:baec3614b0e4273b04b33f0bb9058b96c15a05f37e3f4fd73de8138f950e13d5
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4aa874e9e8c359b49f3d375ed50ad953ce1e9f86ee57fa039d358f0c65e62613
+  prompt_hash: sha256:16fc44f9dc6349681101ce2ced28ee7c99433569df31a59caff593729c735d75
   cache_key: sha256:8f6a808a8517177dbe8c25c50c07f912d1f55c203f9f54fcd0448ceb69757a35
   tokens:
     contract: 0

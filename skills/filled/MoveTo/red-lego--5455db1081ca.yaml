@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:49745e663639bb316f11898cbf3710efda8c144e28079d7e9ce6555cb2a89be3
+  prompt_hash: sha256:c57d0d9c4405da5e0f21bbeb52ee1e084c2312b930a3225db182b039b5df044e
   cache_key: sha256:3d25a9249911ffce4f5917b47c4d9bac589cef6690a65b9c8727f8ff23b3b412
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d48c0d26289078529d949ddb6f4c61c7218789f197cb5609f7c95f4c1aa1115c
+  prompt_hash: sha256:81b769c4a0dbcbdee25cbd9d9f16d03bee1f0e92bc68f3d1d2d4c95b8d6d72d6
   cache_key: sha256:0ca851e39e65157d336346405d10e68649a1ebf48e72c86996e7e2c245843fe2
   tokens:
     contract: 0

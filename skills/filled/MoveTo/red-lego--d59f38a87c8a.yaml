@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:018d9a71696da7b1effb06f29c006538d7421c5f3a47c3d9b9609e5c484fbc74
+  prompt_hash: sha256:3401814f66deacb4a09dd3984906de44388b455b0277ac60bb9afb3effadab45
   cache_key: sha256:ba1b57efbefe042804284b7a0b98f635d37f5b3333c7c7d67da4335d7587007b
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:46a16f52e96dab16d0b59e250ff6dedd9afcaff2c6d2858a3ff2ac1ae7511f76
+  prompt_hash: sha256:4afd91edcc51000d0f180d4e569e0f76bbb7807feb3bdc1015050d2b7f5208c0
   cache_key: sha256:2413ee2d250b2ffd365f17e6e99b3e73400b55ff50d21fb40e5e445e3f5eabfa
   tokens:
     contract: 0

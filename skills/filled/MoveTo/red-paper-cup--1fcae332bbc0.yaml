@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0d1a4cf205c04753f1806aee60c7df37ef5bd1a04a19de8770f2302186543d66
+  prompt_hash: sha256:b1c14e1f2ace7702ac62076c43021e4ae07f9e8a1f5fc80d7c65207d8d7dfd39
   cache_key: sha256:345b34dbbf4f4937d898c72387cd81a794f9c9da1c5c6df5cff7c8fbd7766f57
   tokens:
     contract: 0

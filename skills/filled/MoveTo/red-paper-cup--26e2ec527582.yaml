@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f2eea7ca50cd11a8830065ea72afc77b67b204d530ac4ae1dd5e8ef643f35f33
+  prompt_hash: sha256:d3e58cf3c6a79598d9961cb1450b1262d25aa260136467d465a5636534b55a60
   cache_key: sha256:49ef3ed434e617967cdd86f79737c646570475b25bdb4d0941f4b9b4a332d0d9
   tokens:
     contract: 0

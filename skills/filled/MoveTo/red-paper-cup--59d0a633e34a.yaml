@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:03e7ab29af891630b4f3358d8b34d439c6fe19160029e05e9db0b709f62bfd18
+  prompt_hash: sha256:1c1c41061b37a1ca0be852b206a20f78b3b80d1864198d07966291fd4fd415fc
   cache_key: sha256:55e31b418065310216449d5c391397c9a7f93a61c788cd2f5706bdbf98231c9a
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1a4b33c4a029e3f8be3d43c11dc6f14e16efe516278ee64322d730a5450246d0
+  prompt_hash: sha256:21161378894dae08d80cb01f81783721a2614d7bbf61b9af0a502208dc06f4e2
   cache_key: sha256:81b061669fb4988c3a5e2127da60771104c695910ccb59a573a6beb12c96d6a4
   tokens:
     contract: 0

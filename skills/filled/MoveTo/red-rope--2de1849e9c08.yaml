@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:cbabfb6e9bcfdd8c7367b39af136c2c037fc38a0e3326c9b3a26fd2a2fee3e8c
+  prompt_hash: sha256:acc41d1443daf5f5a0ecf799edc690c0809c2787d5cd8ac65b8bc2a32fc1618f
   cache_key: sha256:3a1a9f0bb81fdc1801352c89743074dee1542721593eca0a8bafa3a1395b3671
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3223bdbdce4f7db4fbf8bd1bde4e7540bdb74db371380110a7438fff686a630f
+  prompt_hash: sha256:e6a20f1fbc3b062f63d2517c7a7bd6440e8508932850f81dde44841d0e4f8b98
   cache_key: sha256:10673a13ef4198894214311323be84f4663a80c02e35b1a33b9fca683e420188
   tokens:
     contract: 0

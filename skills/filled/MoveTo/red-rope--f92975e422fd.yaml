@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4da85fa13629fa39754b5e5833b088c51000a307167e61e68e38fce7dd0a760f
+  prompt_hash: sha256:b400001ebbcec73cdae1bbef27d3248a7c14e6387a3a68631f16968dd5ecfa0e
   cache_key: sha256:b64587ade1e4a1d1c154c9e54f889ce35ca46e085809e43247d3c434a6348099
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:632e6f14c6116f65a086911a183d8c137f88c299369d09bcb03629403e0cff8b
+  prompt_hash: sha256:f453d2b2163c5450c81a02ccf7921c4e9b8c201af1fec9162f25b41c8ce0160e
   cache_key: sha256:04467af1b76c0a9c95eaf8acf94f4262dc30b145dbc6921b7364f9c9e358598d
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3b97f10b3bcbd09f3bc7997d89cc7e9ea2692e285f2b3dd02074ab5d0d703256
+  prompt_hash: sha256:5d28695a75b44110546c181b9e66da89b01b9875b70b521687d9965a943e506f
   cache_key: sha256:320c12dc9661830bccdd363f4d65c63f12f6a175fdd2178d70bb0752d5d4a3f6
   tokens:
     contract: 0

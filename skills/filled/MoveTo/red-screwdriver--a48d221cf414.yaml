@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:80cf33c26022bd1081f832ac4adc179f0585b074f0b862399f2d5d26e8591657
+  prompt_hash: sha256:1e6f0871b6da9bb03be14ff8fd75bffb9e633895fa8b624c0ab18d286006443f
   cache_key: sha256:958130341300e3d3182b8cebc2e1b8298508b1e123972db5782629c36a5bd487
   tokens:
     contract: 0

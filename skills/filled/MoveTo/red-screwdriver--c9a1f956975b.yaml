@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:227913d70e315b6316096a95ffe4e10a2f230eb3d9d6234259456d91c1df0bbc
+  prompt_hash: sha256:5a97da17d3712e9d6bd1677633b83bf85721551c6e1ba9a1162f9ad4c61ef5d8
   cache_key: sha256:05ff8b1eb77ce23d0bc34237669e6650c66dd30ca2f87a03779ba6460b0a2bc3
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1137b546c03f768aa7dd50c0573d48f961573c033f58e17aa4aef4b166468dec
+  prompt_hash: sha256:bac1a2439f34e4f0632207437fbe86e95f083c7ef20a024e7aaf63321d6e4cd5
   cache_key: sha256:92cb98780d73581f6cb443d0d86e77bf7fb0a386906d116741a543c61885ba81
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1e7ada04efc9d5ed61d1aa6c4f8a9d801d3143df3ec068cbe7dc77dbddb153c1
+  prompt_hash: sha256:e762e6560149daee66cb348409d86caacc1180858ebd36a1f6e06223ce868f24
   cache_key: sha256:0a7fdf0106eb9f19b9808f4c66945b361737b539d1ac4ae10294755f777ef81d
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:eafc6ba21212686fdb7ccf0056fcd5ef5fdf0de08dc10d71e17ab5e29ca9986b
+  prompt_hash: sha256:721b138733dfa040bbdbec8bdd7c762b2981f26c99bbcb81638d50398ab2fdd2
   cache_key: sha256:b451d50a0d4662b01859e03973a22451495c43a0f069b1f0c9743b3b2312e11f
   tokens:
     contract: 0

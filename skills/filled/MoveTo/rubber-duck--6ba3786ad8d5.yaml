@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bd76fdadb5435cf3109aef1d389d2c680ef6d007fb1406eb7594dd89eed60db0
+  prompt_hash: sha256:eee0fcae623612aa60cbe31071de83e2b9db8c5514d90e9f931379ce4592f730
   cache_key: sha256:c800c9098ce68f8b4ba8a6143cd6ce0d3428413650408c88acad8cb4e6d52315
   tokens:
     contract: 0

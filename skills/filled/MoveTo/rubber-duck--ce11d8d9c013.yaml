@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:08c3ed6287ae77a570ee6a3958e073282b5701b864bae3e10c3b52f4a3c0c481
+  prompt_hash: sha256:6546a7c031d8dc0bb6ae6bc49cb26d50835a02af93260733bb57a45e692a3e93
   cache_key: sha256:33a5812ecdcad0ba5c78ca36ce69d22d864626504c1d79fee502eaabefb0a400
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a5dbb5e312b5ff361152f0b1068364b0168689b62b310cec8f4288450b065a6e
+  prompt_hash: sha256:a6ae8a602a69559d44919936714a45ab6f8de37be2593f7e45087e19a0c53490
   cache_key: sha256:d16ca2bc89534a21511957b5e9f8f0bfce0c90f6e9b30911d160a445536dbc96
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8936395bb09fec1e0676a978f2b810d17dc297f17911916c4ee11b2e7dfe8214
+  prompt_hash: sha256:fc7e0dda3482ca84826e81e7ed48a2be5dc4b938942fff27a1e8f04902c8fc48
   cache_key: sha256:92fe66629d1dee9d2e9c75efd76b174538f51d0d96f9c95a759e3ff935d800c5
   tokens:
     contract: 0

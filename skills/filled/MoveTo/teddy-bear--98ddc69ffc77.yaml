@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:91fd37a4fd36cbe14c87210508334d3686d5c4fc170f1d402764ab32c4c99fbd
+  prompt_hash: sha256:5d50d09e86eb17d5fa4d979bc95500a190fe6f454f192b13d54664d84a354b15
   cache_key: sha256:bc99c74c918ae38c5f94838424aec7cf1c5179b3d916d99376e9df90abcc5bfa
   tokens:
     contract: 0

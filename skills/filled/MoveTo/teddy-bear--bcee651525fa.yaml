@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d5e2662d74407477e999814bb97c4681ba70d8310fe5ac2d4df19dcb9e2af98d
+  prompt_hash: sha256:daa1510c3387bdabbc799174b947e5292ee03c24fde265db3fe07e0905ce779b
   cache_key: sha256:1f45467acc19c1d853e31de4568f0b594fb953d4891752e9731e7e67ea01b328
   tokens:
     contract: 0

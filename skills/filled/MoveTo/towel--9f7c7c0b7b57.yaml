@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:00e2f95878333ae474c7e9419e658a1bd9623c355892eca2888a5ac5faf321d4
+  prompt_hash: sha256:f86ceb271fead402bcb5b1793ffc539cf2d889cb7c8cbdc1e3555da22f7927fa
   cache_key: sha256:ee137769170b91a4dce5861d14fbf9980e77461e41ca0da81542a90465a4a66b
   tokens:
     contract: 0

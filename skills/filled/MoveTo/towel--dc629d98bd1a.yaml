@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9336d54f1597b968b20aec23ac5257f201b4726da26521a876a1b4c19f9da737
+  prompt_hash: sha256:a955181155bdffd0b46a3a71ad2ec3f8547294b909eed20d8ffe0599b227cd59
   cache_key: sha256:66e09992a98becb043e5a0c1a0b0ee3182d2a90250a7c97d5835637dc1128832
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:13191b1068c6b60709ff8cb31a5dd8cd7a977527d37f7d708bba88fb85d156df
+  prompt_hash: sha256:341c1896b0ef70a21f799f310bbadaeb8097f0db5f53a162921f10f4cfe364de
   cache_key: sha256:95c49c4851121bdd0d1e706a1ce7bf387e801e98e06045392a233e672c15afa4
   tokens:
     contract: 0

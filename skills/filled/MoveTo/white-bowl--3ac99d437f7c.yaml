@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0ad76acc4d994830e34f9ee6788584fc72db6e877ab6c36d9efcc90dfa3664d0
+  prompt_hash: sha256:5f163e72c6981c7427369af225e268986afaa49a5faefa0cda32a29cb3bae6da
   cache_key: sha256:160eede1d086a8c02576c75d8ef97c1c9b6e0612a1bf74e6f6889979b528a444
   tokens:
     contract: 0

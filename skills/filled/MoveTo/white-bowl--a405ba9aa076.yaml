@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8ccb813695aa6fae996433ed4f3bf3f9e4e156c0c899a334e14721468977cc02
+  prompt_hash: sha256:bf16fc68e33d0503f07fb97e5df63d96c0beebf597dd3255705a1015420a7111
   cache_key: sha256:3c03981f873a35474058f957a3a116678656505a9526abc0e23135856c5816d8
   tokens:
     contract: 0

@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b5f02db7e4aae58e7e0621f81ea743d1c7c86550429c77453c2e355c3e7ae53b
+  prompt_hash: sha256:97c742573be792d9d3b3f4ea51e326634340c07863e57f926e1d1cde7ed9a087
   cache_key: sha256:12121212233e469a1ed56d5fec64138d84eacd535071f0a33b72b9c25ad3e4b0
   tokens:
     contract: 0

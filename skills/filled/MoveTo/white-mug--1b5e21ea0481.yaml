@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:778644ccf3104b2c77795a9382cac29ec3b6b8fe67ac52293042661d2dc2047d
+  prompt_hash: sha256:42fbc74512d954dd8bf51be90f5bdeb8ba6da9ebd51a47af85a31a6525da5cf3
   cache_key: sha256:4fc4e0cf56d813a895aa12e5f0cab6b20f226ab83504e0c0379d3a2749bff4ea
   tokens:
     contract: 0

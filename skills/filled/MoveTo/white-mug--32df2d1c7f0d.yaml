@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81118ff98a7f53dfe11a8872d51ff2a77548631b0aaebb56879922302fc2948e
+  prompt_hash: sha256:6c7c786a33613ecb1bcca9bbb3be0b474454d2e042c44fbd184e85f71a9bb4d7
   cache_key: sha256:9fd4740679b75485d67426c94ad200564f1349b6ff83e573cfe14192e8e418b8
   tokens:
     contract: 0

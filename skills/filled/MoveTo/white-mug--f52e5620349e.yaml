@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6482418129494d294d27f8939d10a603a64f97c9589de5895d1202588c0a6a27
+  prompt_hash: sha256:214168b724ead8ff8e40e19dfa03b48396ca85fe042e04f89d097d55550beaac
   cache_key: sha256:83423a5ef271935412b694b58728f284232b4616bd0bc16911aea6d8cde21a32
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c4ad754e042e8da77969d8a0beb0ca666030375d9b0eff3fb4407e1081e83fef
+  prompt_hash: sha256:10f525f38c0cc87d1d3c187cde2ea2b8ac132064d67051f4e7774ee61abdb536
   cache_key: sha256:988a667cbfc5fb30858eb0b03113f8f468b25a182dbed2f508ac082347f1e4a8
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3af3eebf534ec318e07ff2978f4a6bfa33485c14137173068f7b977429dc76b8
+  prompt_hash: sha256:744362c4b87d9b01a36be93d13f64b2207fc1d2043a76b683fae11437b1c712b
   cache_key: sha256:54a13e881c741514f0896d929daf0754fc101dc1b643a1b40c4797849d341396
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:88c48f57ce5ff97b078687efcf6053de37c3c453738b07825009c6eaf854ba49
+  prompt_hash: sha256:05154f339db930cef7ae3b2d6be35f2c9edecda7b4602480d546e53745960a61
   cache_key: sha256:0ef335fd1328f8f88a4d054352165822362b0b7d813d9896d532c419193317aa
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8d1d3751375347d39953f30046acff2495fa14a81a92612842c64c68a16dd1e7
+  prompt_hash: sha256:2114e9ba556615f9c0057ce2c3a7b5c113360d1a7deffd8b0f864ea995e7baf2
   cache_key: sha256:c0d9ac76e5914c6c092cf2e88773557a732137ad56af737a16c9816db3af2127
   tokens:
     contract: 0

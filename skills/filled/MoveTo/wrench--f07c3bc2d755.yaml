@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:092c64c8ac225801ba6335907a227dae0185f4bff2b8e566175f7cca13ea97ee
+  prompt_hash: sha256:eece80366a3f7685875d2c55a8a573e435e6f916182f6578ff21ee1b89179f17
   cache_key: sha256:44c1f7021272e207bb73ea673997c2dfefa7a737d5fc9cdd2a658af3f1fcd945
   tokens:
     contract: 0

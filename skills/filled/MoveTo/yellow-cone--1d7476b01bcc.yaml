@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2365bb021482b24ba0a984474e2e17e81e3d22693a94120a90d1581062300aed
+  prompt_hash: sha256:4fe0cdc5b583b1e92b1fe6173efbb5a1e6fedc4905b80560b3482027e71cc8d8
   cache_key: sha256:675d4ff939d8308b515469b75b22decbd7b031304b634feaa4bff8dba3fba3fd
   tokens:
     contract: 0

@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:49aecbc8673a74e405e9b8802f357a6c5a1758186ef55daf830e4bc521acbc20
+  prompt_hash: sha256:df9fa12409a99f5c2eee2ad4ad3444342d68cd4853f63a1fec1d753d896ca7df
   cache_key: sha256:53b94ca971650565133962bdb7d62fac80fd6ee25cbf505732db4afab9f60743
   tokens:
     contract: 0

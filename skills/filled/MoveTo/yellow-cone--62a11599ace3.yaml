@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1f698b9ffced296e578d570ac31c78f7276f05cfdff86b228bc6dfae7d392ea9
+  prompt_hash: sha256:92996a064cac2b0048a6b9310c01275853ef499f48e2c8c6eb0c7f5f817e3392
   cache_key: sha256:4525f9df634e4e3303de5644ad9086ba6639fee18b24296d6e38d4e92c22be48
   tokens:
     contract: 0

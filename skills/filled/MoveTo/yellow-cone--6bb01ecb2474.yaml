@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fc31e6b28598c6fd951d2784e1f4862ace5ed62858496ee7ecc5d708f8329329
+  prompt_hash: sha256:14564c13ed9c923632c3d9afc18dc32c6b9dfcde6a88c219067931ea2f9bd531
   cache_key: sha256:0556a02b1514a6463c2f36d2158f3dd1ead1ab457ec99fcccdcfad504dc70791
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d0ac6a17c1224e882e098127b9c1a9f1b4a5b75645eb3c49024c70ec24b771da
+  prompt_hash: sha256:216c4a02c6b9cb8715b2d4ff750479ec08f2762166de85d04a746f09d40481c0
   cache_key: sha256:f71e4a055fd89ace874ce3098193e571968972ea3010bcf32d51fa226c517957
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ba225e419173ba481ac746cf9be176c051470bba0b534ac4605e3de9ccdd1656
+  prompt_hash: sha256:2c5f737ed8994c5579f874c04eb6f355fb565eff01e618b3750959426767abd1
   cache_key: sha256:7aa13f872cb83a781e2e7729ed6761676ffefbcc2b68bf027be1f6ab0a585fae
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8b98d2569b9c05364b08fb28f7c18e1442d738429d832042ec1c15cc45520bd7
+  prompt_hash: sha256:c1d56c933e5c1940ae6ea6418f9da625bb45703862c12429f8ce343ad3ccef1c
   cache_key: sha256:5c39c25e20ed78da880ad2621161879b663dbef0ac0824a403cd21b76e7f9ce7
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b7779c7fb9c5f49d9ea508aa89f4596858dc6afaa7ce2ef487ba0104b90b4515
+  prompt_hash: sha256:1c34250029f48893ee72cc1875a104016df8a643eb6b393bab085df793ce9822
   cache_key: sha256:416ed576e924ef63f8ef0842c56f6b5eedb363b47b06164d81c2dcb6827e5dcd
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b2b0d3815047a1ba854657743d8785407ec26a6d39b8a30f0fa988f75359ce55
+  prompt_hash: sha256:8ef984191339d4d3d5547bad7281bbe4c423d9974810e4214bdee6520205c8ec
   cache_key: sha256:a7b51275a74f5ac6bfc1033d93a2b8662c2d9e0c520df14f8bcb8f08d55d815c
   tokens:
     contract: 0

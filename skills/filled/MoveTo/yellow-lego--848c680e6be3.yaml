@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a360d6d8f79e8d41842dad305d1ec2caa4769df4990ca83291e05baabaf1697a
+  prompt_hash: sha256:8f673d1ca4b4a517d206e2d67e8298bcd0cf39b5104772b9df6b320949c49ab5
   cache_key: sha256:f5ca0bf94161a58b73bbd96a2e699760ea9d25627b6c15ab971dc832eb630756
   tokens:
     contract: 0

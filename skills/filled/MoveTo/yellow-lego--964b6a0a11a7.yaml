@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b5e0343302b0de6f49dec3726c520cb770728788a911eaeba33d366f3300e618
+  prompt_hash: sha256:9572854a68ca908f602bd8cc0e0975fdcd5e735a3e13860dd3de633b1138b317
   cache_key: sha256:d0f801df104822f9ba4728baf82843ce6ba275c6cfa8b2e13a41357373cb8429
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c152639d061997d155d002635fd9dfa5fa17b80c8c5b8ab4faeb51e3af38ddf2
+  prompt_hash: sha256:30ca68dd28d606fc78f7203c85fe31524bbdb6589cd67299f9a4124becd0718e
   cache_key: sha256:336e2b70f2ddc408b2c8bdc00886835e3041cea972c8fefe4396c2682bab1d62
   tokens:
     contract: 0

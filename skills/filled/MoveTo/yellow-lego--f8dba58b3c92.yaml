@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bfcec1baa7c558909ff9234eceac9c74dd1a314fcdedcf4814e08c4ea90c9722
+  prompt_hash: sha256:d65ec442f556168731a6dc3bf3ce615064486cba26b464f617174db08c87fdca
   cache_key: sha256:6f37c76c2d7b06bdb508e694b31fae110d69cd329101097d7e440b0d804dd675
   tokens:
     contract: 0

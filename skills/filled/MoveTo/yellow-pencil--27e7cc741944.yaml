@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b755bee85956bdc38c2ff4847c496a2e4a0e1fc117387123e9024fa9480a8f17
+  prompt_hash: sha256:45941b004c7dbef00bcaf7f185b821496131216f5c64946c97ac8b73524e156f
   cache_key: sha256:e7d68257a00845eeaacc0c6caf626c3ca7974e779e4085fa8cf399ebc580428b
   tokens:
     contract: 0

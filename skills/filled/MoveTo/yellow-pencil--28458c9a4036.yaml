@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:abed52938f690ca040679aa4d38a15a44bc01bc80e0760c77e8e6bc2f2694d11
+  prompt_hash: sha256:4cae54243645d52076e4f36081a4889320241db20ddf00dd7d8f746c86a96610
   cache_key: sha256:348936700157c2e54138568484664de47f0dfb1db84c6553208ae21cbbd9f803
   tokens:
     contract: 0

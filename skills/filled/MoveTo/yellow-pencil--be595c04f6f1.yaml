@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:66d5e1e1597a84dc5dd76a0af47a4a05f26689131ae9d5ca28ead470c21806ea
+  prompt_hash: sha256:8b6543002d24cbaa193e9f8c5830b2f3fcb5dd2b8b011fd6ced178ed007822fd
   cache_key: sha256:654f84f5fbb94b212ac374b21a0fdeb4c24c9b00b2f582df0de5a407274991de
   tokens:
     contract: 0

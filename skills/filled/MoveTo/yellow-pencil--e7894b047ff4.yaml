@@ -35,7 +35,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:29bcc4df3cbe98cfdc9e602427e2a14efa8c7755ce64788e59c97a7d23ec32c9
+  prompt_hash: sha256:bf56f52f256187595b1f9cb71c921566fa44e0836cadb10924d9592d77cee3c3
   cache_key: sha256:4746fed8b97c178a79b110759cd0952c14a9330642dfffa5f53ac72e65fb2b85
   tokens:
     contract: 0

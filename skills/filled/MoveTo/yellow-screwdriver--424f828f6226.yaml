@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c7444872511aa6d59ea832db10be72f9ae5afe484757b2c62087353b0e337d11
+  prompt_hash: sha256:eb32af9b5b535dd94b635483e2774b0d5ab821a2db8d78e5ddf3d92e02db55bd
   cache_key: sha256:b62bb9cab6be9a01e1a62a43e0024653c9af1f75996e68e79c9cbd6b69d151c9
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f02e6c11e0400c4058eb66f25cf7ccb6c94fe70bd526422d6074e84424cd5dbf
+  prompt_hash: sha256:f7212ce9fdb771dfa0689e7a56df86c9d6fd107656a38adf87b2927ddc18b8bc
   cache_key: sha256:1c98f429eb0cba6b34d83f4ad14b9846f22394e00b68ee3db6c86087a00fadd6
   tokens:
     contract: 0

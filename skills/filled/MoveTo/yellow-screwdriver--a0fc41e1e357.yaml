@@ -37,7 +37,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8bfe35314883cdc956eadf7cbbfaab73950a59956a857c67f5da767eaf2ecece
+  prompt_hash: sha256:8a3100da669f792f9a3d42e6d279fef43cdff81589888d7f2e1c006d07353b78
   cache_key: sha256:a8480b927a3c20e0039bf8804b1f5d05fd4e0114674abaf3856b3f083a46f2bb
   tokens:
     contract: 0

@@ -36,7 +36,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:39e883dcc962186f3f7898c5a12a873a40f4fbfe59f791581f3aa3f3bbae7222
+  prompt_hash: sha256:8d317182a7b1b1b20f1ffbdef5e4aa2084a5914f7ece4de90586355b9625a702
   cache_key: sha256:d52e121b68b4e02681225a746d209c80c3da9956b9a888b6f64625a1c0f1d4d3
   tokens:
     contract: 0

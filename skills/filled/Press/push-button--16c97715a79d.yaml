@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ed1e0876280593c7e759efcf1741e16d2445baeec56dc6e8ab1e9cbca37467ba
+  prompt_hash: sha256:22bc987760a39edcaa4a2c610950e48d6d1f99cab43c871d0c3195854d999f0f
   cache_key: sha256:b5affaaf713616a2c7ea2919657d46f41b07834657ccddf9d2566a9c4c5a85e7
   tokens:
     contract: 0

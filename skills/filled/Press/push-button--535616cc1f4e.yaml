@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:31f0df1833c19ef78ccd76c58f9fc5654fcefc38cb88a19403486d5ed5bf7c5a
+  prompt_hash: sha256:aa0cce7fd1a15189f435933edd3b044e20e53f2b5ac1d3471634ffb161d9cedc
   cache_key: sha256:4cb336be4cf22c5a763585d2f1cfe9b7ca662f6d3c4d912eb373cb3be3072896
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:84a457c3122240beb8c07902ce58f3c2e1922be5436330ecbffe518cab916dc5
+  prompt_hash: sha256:dcdb85dbec26b6096a193112362c3b556917df47e1d9ba5acf2c405d2ffe3fe5
   cache_key: sha256:50513513b2f0df6a4914569737d39b8e5e6b9c63cb3dfc1ff2e2501bfdcbdd0b
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d21246922db12eac5a627245a3769a62b572494daedf9690126c859f1491efab
+  prompt_hash: sha256:924f24e2d0f9d081aace61ce4575bb95ed21451cee93765193d2822f5d00165a
   cache_key: sha256:6c897be978d5e9df8f16cdc08aa8981c4507f7f394d7ffb7dfea16b2adb97528
   tokens:
     contract: 0

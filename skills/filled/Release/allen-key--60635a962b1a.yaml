@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3acf37dc994052463d28b16592845d21a58b8e7cf6dbd97e0721c023ef15c5ac
+  prompt_hash: sha256:c444435debbeb90db626f2130df9dea643ba2fab7d61bb3b535ceea7ebcfcff5
   cache_key: sha256:cbcb39a0b9f328ffeb4d2e516b4c8841391ca8767feac69bdb7ac3d629892af9
   tokens:
     contract: 0

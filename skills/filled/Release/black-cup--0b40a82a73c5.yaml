@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:09327eed334fcd9ea0a7afe33006e8078e8b63527f5878307b7feb1c2d0046f5
+  prompt_hash: sha256:765bda0b22fc428a59a8e6a7ceefa1673794b0443e1132644985f2c0301751d6
   cache_key: sha256:f440590ab7a5303af280ec27b3e9c786daf276062d6b06bb5663e281410aace0
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:16012393accf68d8ce036a652eda54f3c3a8634b43a5c7cdefc29f6e4db5bae8
+  prompt_hash: sha256:923d3833883a2d0c9de2b897d4bb2f81db4cc080678a334b9063bae7f181058f
   cache_key: sha256:c64c459e756c0c4321da6bbf4555a42f59fb75273c1204adbcc465d2ee3ad732
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:faddd67f5631ae9a6f2d2e0b8c68089a473ee12cc8e69df8d40cb56a12ec7418
+  prompt_hash: sha256:0405be5eea8a9e5060ca97aeaa9ab89dd8985175e4eb583ab1310d0a58321e78
   cache_key: sha256:7e5a734bcf85ef259a66c4c427b65025cb1382c5afbf0a698b78a0383bb44c4d
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d015753337598e79d3ba910f4b0c78489e27e832370c4874b86359bff8cac097
+  prompt_hash: sha256:29bd58b6aa4192817776cb07327f303edf3571b38858179981ad1f57a551855a
   cache_key: sha256:7a8bfb01d580e637aa6da1dcd4e992c3c557c6e4c725f6de34c1f3ee6caca017
   tokens:
     contract: 0

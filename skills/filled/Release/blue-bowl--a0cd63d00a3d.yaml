@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1f90f4c9f34b0be2d7250ca0f4affef228333dbf842dfb564feeae0225ad95fd
+  prompt_hash: sha256:78faa34fe442792630b8b6a1a4346237685809ebd40c765eeadcd22b29e0ae82
   cache_key: sha256:4deda727e57c086033ee67e4a1f6092e252eb84d237af82a6f0ea59c2b22752d
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e408dbd5aa17a4a9317931ddea7714e3970484c7f9a9dd4db244115005d261f0
+  prompt_hash: sha256:183a57667909f5e16ef6971e264888482febe8337c91418cdddad385d41dd349
   cache_key: sha256:22ba0de9489b3e7bd54ce9251ed2119dcf4a35cfa34f1992de182116161ed240
   tokens:
     contract: 0

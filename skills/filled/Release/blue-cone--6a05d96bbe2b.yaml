@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3aea3987907c8ee28850b969c85ab077d11d40d6c8a5e54936e51a41464165c9
+  prompt_hash: sha256:10bd13a570e7a54f5c4cdd4e3a34f703617f5249ef41c56277e200c4186e7415
   cache_key: sha256:02ceb9e612f5602412cbdea67268649d46b13df4fe637a5260934fef1f8b9b48
   tokens:
     contract: 0

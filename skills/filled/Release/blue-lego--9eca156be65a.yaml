@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6d4ed1e080846aede4f0a80166f99cec1b10aca56a25b1c2e246b95524ec27c0
+  prompt_hash: sha256:ac8ed230b8e871186460fcfa7cec9d2386924b6ea3c34e51e25ffbabc5b16fe1
   cache_key: sha256:03f56cdc66df7e0287829025a10bb80ed1f0f0c4e3d190d569c251d2d40ef4fb
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2ca3a6fac8bd29f102a94c8f2c497f7640b81e196b457ecd9c22562c0af971b3
+  prompt_hash: sha256:4202a7d9e497c5e939e38eda357f4598ec3b5eba0178853130c0ac37d9361e9b
   cache_key: sha256:2477f446578c723d46adb13a97f55b1c206d2c182a67676c8edab5832c612eb7
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:27c34e628e400466fcda002c5b263f1ccbf90c227b2bfad838af22bc3bb0ba66
+  prompt_hash: sha256:a31e867ad281eae94ef174d96cd0ab8893321625c1ca6e84210e2018477ceaa3
   cache_key: sha256:6df74161f7ec9ac1521005cc95f8d0a24837d4c40f3dafedf434c541521ac096
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9a60a2aa455c3007e8692304942c9b56a1a9c9057dacc342f861e7d00e11f7ce
+  prompt_hash: sha256:9f3e67237228fa20c4e138eb27a64872ea8d937e297439a90239f8a217548670
   cache_key: sha256:72b03529acec83b11c0abf8e35fb8fb8a1b10c2faa69346de5092095c6e3e684
   tokens:
     contract: 0

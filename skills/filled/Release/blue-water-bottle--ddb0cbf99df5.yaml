@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:78cc11d3888ccb3f47e7f0339482741a0f7e915b71df6372f22fc29578dce292
+  prompt_hash: sha256:d5b48314c696c18ce70720e0adc9e78faaaf31edadc8245c90272bea549e196a
   cache_key: sha256:196fa516b0bf930f4c588c49be4d62543e92a0da830ede27b77546841aa2f795
   tokens:
     contract: 0

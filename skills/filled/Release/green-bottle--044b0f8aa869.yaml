@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:79d55272adad30a73b996e4720eabe92998155f6d4109abf988cee625592f778
+  prompt_hash: sha256:f4dd74b8e4632b0e2878751bab8ed184419032583bbdef68d865ebf92c579b6f
   cache_key: sha256:c57027d1c9f6e92d5f5a62f6c8595d637f3b62f342c57b286f6390e2562415f8
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f537726134dc54875f766c1dc99f69969cfeb9bb7aa92d631a785aa1f75aa942
+  prompt_hash: sha256:c7953e1e5c6bb812a9150c861240236fce38b2159c279912dc67f37bb9c518c0
   cache_key: sha256:c5a571217a3a9d4bb17ce3eff84d1270f5133c2927610cc671792413850af84a
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:706f0565a9284a8ba946a4c3eb93fc07073a2b771bb805472377551bcadffa8a
+  prompt_hash: sha256:37fbac93a80cb49260f2903fc710e2e324862950ede3975e6a30b95b00388a14
   cache_key: sha256:3c46fc8475c03ac286ff727e05c8aac50352680b3577ab77d5b305667046491a
   tokens:
     contract: 0

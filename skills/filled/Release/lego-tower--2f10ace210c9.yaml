@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5cd7437b77b471197365029f93135ffa8f3ed65c5f821570c6969487a6fa5cff
+  prompt_hash: sha256:5dd596cb7e75fcba725a18eadccf1d14925a3869e0ee5e072e9d79778c2cbcc2
   cache_key: sha256:da6a9a37a03657c4dea87d6279949abdd5d2b2e4d698c32c5305489f49ddca71
   tokens:
     contract: 0

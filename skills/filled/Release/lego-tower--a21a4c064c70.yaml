@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fff296c8e8a9607eed125c7d1856b687d607fdfc967fcc07f138ff820a10d600
+  prompt_hash: sha256:e551c2469010c9aebe418d4d6234bdae9745fa84c507c48f32623ad612d2a96a
   cache_key: sha256:6c0169e78232761f73988d25cc7f80a1f621e884b891c4fabbe446604e856130
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6c8e878ef7bf8a26afe24da69736d1ac85501c79a8a8cfc84ec04cfb1b1d7ccf
+  prompt_hash: sha256:1ce29bc7ca8e5dab744bb96e1790b64cd01d4ac032f8e422a82394112ae3f67d
   cache_key: sha256:38ffe49cd76596707ae9d26b1c578d87318b514c4b9764bc511488dfc36ab3c3
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a3b0ee22900bfebbce7a4e72563b877a6bcc888990e68cc45dd8618b5b8090d0
+  prompt_hash: sha256:ae878227c105a3297a2cc25a0ee7f5c80de7d158258f2f14d2c9e44bd87cc04f
   cache_key: sha256:22defee4986bd1a1c4f2cfcdf1a2ae61f77f1bfefc2492a71ca9aac3f3b7cd0e
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f4a3774901b1674c6d21155ab9054c93b48d78844135b0899148641bd3457279
+  prompt_hash: sha256:8d899c8ae6b870e45a8e54ac9848d0296dff8d07bf17d126d23cb5cccd3d8ae3
   cache_key: sha256:e922f3066725231c565936eeef7577aff31770a0a57cead2c9b872c14ed9d557
   tokens:
     contract: 0

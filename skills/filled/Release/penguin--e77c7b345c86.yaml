@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a7175c875b80494573cc55342839d5bfb05a467802949aaab9c4302050198bf1
+  prompt_hash: sha256:1476473d0ad213c47ccf3a21556e626068232be1714f2e7322906fd7d662bbcf
   cache_key: sha256:f7dff351a951bf600bb962fa726ab337967a48ee00a4de426319899e7b923f21
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ae105ddadafe2356a30bface43511410a26772b19e910a450884c17a1798643c
+  prompt_hash: sha256:85a876235b3c71ae60c52b42d8827fc03fb85e0d7a8b9da4f3440c133caa0a35
   cache_key: sha256:d840ac31c7bd047fc6394c3a29a80307ce493d59a44fe8ae9febc1740b19b499
   tokens:
     contract: 0

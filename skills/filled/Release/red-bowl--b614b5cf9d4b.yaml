@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:858b3c4198a9d4cc5c2dceb712bfbce12afe5360a94a933869b102e2be65a2ef
+  prompt_hash: sha256:399a90aeabaf37114cbc60d7ae45a8b9daeeebbccebe36ed60b457f572089f1e
   cache_key: sha256:3c637a87ec161948f7bef9910e2e4e5fdd4cd4dcf63b8c9fcb9231be10c74277
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0d691650ad0b80ecbc3b6577f754fa4fb57249157168e7ef94d593b47f02b495
+  prompt_hash: sha256:e585f276df05ec1cb8458ce0af71b8c7088cddfa5888d9dcbcb9d2f4d53a9d59
   cache_key: sha256:15ab44b7769012b13927857ace235d9850f6d4fc62cc53f2403988dff07eb35e
   tokens:
     contract: 0

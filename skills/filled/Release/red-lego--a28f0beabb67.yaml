@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7b70b7165b742020c0f3afb274e5a696aba083c3056b9b55d1c155559b889b24
+  prompt_hash: sha256:34a840f123089dcb1ad73ffb57f7109523762e02755c2a274537ac36b6df1f3c
   cache_key: sha256:feb1f04bebd573709b0935692603197ba1315c07b2421c68d4cbc59eb72dd6d4
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ca7ef73b78d36328c689ce73f4fab6b1b4bca7e6a4b7cad2581f9f00f14ecbde
+  prompt_hash: sha256:6c62005f1450618fed0d4af0b78b2b776af88a961b5230925dfb35f7cfa3524d
   cache_key: sha256:2d652a18a2b6cb8d1ab404cb00c3d7dd2c02b031acbeac61335776477be8b8b1
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:dc5ec6d5dd97c6451cbd25b7bab6c4069234559bdb284b11f8ad7db064e1ee0a
+  prompt_hash: sha256:8fcfb6b637bda28736b0ba6ed6753ec45c8f6d0d5d3cdd157ff85ab5018a43cb
   cache_key: sha256:96543420fa6dcfb0e107a77b6939aba8e1247f15924cfaab01fecd5ae6ac499b
   tokens:
     contract: 0

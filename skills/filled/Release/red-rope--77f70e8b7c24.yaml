@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6c3e8cfa6418f659384d9e26b0b2ad1e59b39e85df1adcad325b953d90c2e1ee
+  prompt_hash: sha256:65f420d897cc08a744502e02c28352b87af474091696377d76e09580959a2358
   cache_key: sha256:904191c9a284a340f8aa3bf48b1edb4ae9b5fe05f7decd25fefffbf75c802295
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3139ff34280b155a050c6a31d19775d9d26b373773bc7abf158521275f2176b6
+  prompt_hash: sha256:868909106a4afb350a0da8de9561e106c4d70960aae27af362df0a4ee6f6530f
   cache_key: sha256:d659cdb6435655c9b6607a2b7c79bc3c52fe3ae884b5f14a67780ea73dfe35ee
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6afca54c2db3c11dbbec952bb6095c7cb632801f38fd8817701de9799ed9258b
+  prompt_hash: sha256:93c9292c38152ded31ca4bbdd177c140fbdd5d566ad0e371da2c14cb3c58a12b
   cache_key: sha256:f0945be4b1de2558a1fd65c537a414c015be6e393418cc8d9454df9809f0ab54
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0256a5a2d333c39046096119568c7a97d062414b9282f4a6e17cb44a5ed43f3d
+  prompt_hash: sha256:290f482ce9db36c27b2e9de5fd613b6cc4489860213f51ab70f6b4dddfe56cbf
   cache_key: sha256:1ba2d956dc5eed4d99293ff6014c1aaa8d40fafba4eb6c90fca61cfda7307dd2
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fdc1426e54f3e2f8cae81d781b708eac8f862fe565df3a9327cca9c111a27c4b
+  prompt_hash: sha256:bff9edc1fd06940267b74a1c4e01f0fbd8fbc61b51cfeb0ef80ef75d6802d7d5
   cache_key: sha256:03b1dccdddf4c838312af0f2b8ba815b8ee82470c02fbed4d4aa2bd5a88383f1
   tokens:
     contract: 0

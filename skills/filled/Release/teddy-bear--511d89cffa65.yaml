@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:834611b85ae2d3bbd725cfcc40ade4d0f9f8a11197d8c3aaac5fa9a2890001af
+  prompt_hash: sha256:365c63748cf521337c3f187799e8c5430ecfd50f120e4acb15999bc2e69b6ec4
   cache_key: sha256:4c23829ffd169012d061bd991592b349f0fd587b1f0660969c64c34663b77543
   tokens:
     contract: 0

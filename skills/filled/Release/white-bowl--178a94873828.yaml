@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:cdf2552261cbae07745880b9125a378fcd31df40ceb66185669710ba71b6e6d2
+  prompt_hash: sha256:1834f2dd057306d8ff73542228fd9fac477b61ab68a87811745e14670c4b8408
   cache_key: sha256:4927a360ddb357c13d5225c02bdd1cbcba5947f05d7e85d611b41b1ef58150ee
   tokens:
     contract: 0

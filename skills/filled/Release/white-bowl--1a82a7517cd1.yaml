@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fc206b16f4f69dd05d323a0e5dbd3879525b93afe595d91f09c35203069f821a
+  prompt_hash: sha256:dfeb5d3d0d4a343dc4ecbf0fedfe62390c3c6f43af4c5a204f3479db59fa2f5e
   cache_key: sha256:774ddf488a4c918db9ac64722e586dc1838af1da37059c5cb1038feaef54addb
   tokens:
     contract: 0

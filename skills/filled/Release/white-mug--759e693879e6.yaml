@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ec530171ef7664bcca60f087bdf39a95c5103a8eb0f92c70cdaaccfc7e80247b
+  prompt_hash: sha256:4ae660b00859180951ce7401b75ef160b9576c5708b0cf8800e673770a56ced1
   cache_key: sha256:90c3b386a66623b44551926c0c7a5534fe05e2712605192af5e8b331490c7eed
   tokens:
     contract: 0

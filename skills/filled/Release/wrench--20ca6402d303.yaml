@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d04028fe2f328fadb58e3e2facb0844b8f7a837d0e65b489a783f726e3813712
+  prompt_hash: sha256:4bb835b2f23df9245a7cd618c7ba6236a3bed8b0e53e0c9aa45043fc653133d4
   cache_key: sha256:5930dbb1630e127afdcc1bc2cb848af62433e3a2d0a859375920e0bab1a48fc6
   tokens:
     contract: 0

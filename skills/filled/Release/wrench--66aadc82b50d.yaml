@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1e7143c6974fac0b80e498d5be3e740ec9248781d7a34d89ae97707b2ecd4dd1
+  prompt_hash: sha256:8c93f85a55af55a65bf83654fbb0ff87561a5ed0cc2c1073c865880fb33773fc
   cache_key: sha256:b8226afc9ed10a05a8d8814e9286a192580cab16e0653f38889b80e386313c0a
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:44a443b08d1b0cf4e33e663b883d42797d0ee77e77ccf0ab4d55fc7ab6179779
+  prompt_hash: sha256:a74eec3536efb7dac57919d7d966af8d427e74ac846b17fb6a1d2c6d706418b2
   cache_key: sha256:0df01bc8e3bc671281e3494c95ca45444725954d90679f241cfd64a8e10600a9
   tokens:
     contract: 0

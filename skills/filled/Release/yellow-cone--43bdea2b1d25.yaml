@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:204502bde8841e0741d66a69b872e42454c32ff44bee9edc72b3e22ff3deb2c9
+  prompt_hash: sha256:6e818ba9a633354ca161f5a8d9e1c6899f15d512999a3053774791029926331c
   cache_key: sha256:3e0f448d9ffa0ca8dfe8d4e5564976b9fc2dfbe1e53df69211ed043a5db50903
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e6c83b40530acf647e50577d6055e0a508121b2514df8ed231258dd2f4267852
+  prompt_hash: sha256:403eb18b8c440aef0d9319f50c3d607b5916125d8c2edebf56719d2e6bc48749
   cache_key: sha256:46ea9b9c14e6934ddcded9cccc90da250cd1b9202aa3ba526027c998307ccda8
   tokens:
     contract: 0

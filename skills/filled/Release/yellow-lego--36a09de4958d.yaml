@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1c95e653c3c22cefd19ba1e7d8188912a9b8f659b5fefe21c0026f4ff524e9c6
+  prompt_hash: sha256:7799389e72cce3ca43994fcbe97ee233d7b2e70da5cb000e0a62ad0b5de311f7
   cache_key: sha256:e7046d911d6a0023c61446ca636f43190072c53c6a176d2dc17252451bdc361b
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b4f552591571941dcfc0301811c309ec9ee4a170325a8cc856c3983e47386400
+  prompt_hash: sha256:f4b0c467b76f677639e3a2ba6361967a8ebba7dd10f4132aa65b5171fc928ee7
   cache_key: sha256:b88830477329aa50568407ac6d1de655436fb5b7ec62f187bbbbae8b6df49329
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c637c94b7fd8832ab76e60efeb594d5d8de77d701f27977c12169a1f57c5df84
+  prompt_hash: sha256:eab70a000001992228a33a7751570839c49549886cc212b5452c7ad397ff41a3
   cache_key: sha256:c69984ec06952de05e174e0d009a3b88000ed687211e5099b7bf84acba189fc5
   tokens:
     contract: 0

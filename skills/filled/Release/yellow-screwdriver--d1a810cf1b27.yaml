@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3ea99dadff38e05ed494f5bdf4b6d1dd692b15daf8e32979b13ff5466c618238
+  prompt_hash: sha256:a6d64a15f2eaafe6cd1fdc1462703731af41cf49c205db5951e1b3f0806b543a
   cache_key: sha256:ed37dba802c0df63481c6c21d3cf68e8fe488125796514f34abd49c7cfa447f0
   tokens:
     contract: 0

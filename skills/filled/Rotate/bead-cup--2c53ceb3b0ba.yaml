@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:01a25c31582b53e671471c5b3b197ad572f22bc47050379f0123b467bfd4763a
+  prompt_hash: sha256:326410495e807ee92454b5d0e5c17a6eca72e5efd2d8416dd2d2a4e8b362468c
   cache_key: sha256:8bfc93a71488cce248225c137f7f14853e86a7221903a7e717e319546c05c739
   tokens:
     contract: 0

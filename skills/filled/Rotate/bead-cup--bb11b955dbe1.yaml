@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b60a9259e38d04623f953f102fbfdfed5ab3e9ed9f89b1e7c6d5f3f5d23f01e9
+  prompt_hash: sha256:8da1eb9433098ad26e869966cfb5bd8ecef61b412492d5b39bc3e7687936763f
   cache_key: sha256:ec98e1aafe07cbc28cfed6ffcaf2d9374c4fca091568bb59e231a3ed66e2f56e
   tokens:
     contract: 0

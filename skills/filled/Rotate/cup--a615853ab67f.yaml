@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5705b0bc1e678184c31dfa99a4ccfc3b4c5db9b5f5a968d35b0eaba14f6daf02
+  prompt_hash: sha256:3415367c057c842502168eb80f022cd3be2c756b8b7bd5e6d351e3334f5fd207
   cache_key: sha256:4923f58f714a95a9276ecb218749cee10bda379c6bee41baada579a417958cc0
   tokens:
     contract: 0

@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8fd7556b430c16361277439a05b1edcd71445f80a5cbe8464f566d5d2e4f5cc7
+  prompt_hash: sha256:d36598628b3b06a66188cbdfe5c0b5e1c629375ac80a77761976f7135f127eec
   cache_key: sha256:6e5398bd316d41e6962551602fe7325472ba9e80b8b5bb092a248327fc947177
   tokens:
     contract: 0

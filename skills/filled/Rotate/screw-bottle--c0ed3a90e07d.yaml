@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:191d87b4a6cfd65aa0ebeb009c54fe62a11d192321d4ea46e419ddb320e91112
+  prompt_hash: sha256:5fec95be5a5f22851e7bc1dcc93ee3f9bb0bccbd30c30fdca2daea8b917d646f
   cache_key: sha256:b68df76961b27a14fedbb3b2c7d2cbc8016f91249d9ed4035fce2acc591bd6c4
   tokens:
     contract: 0

@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:631f2eb05f70f0a4f1fc230f9b98807ab301c570a4bbad22cfaacb9a93ea3f06
+  prompt_hash: sha256:8edf16809a3795ae7a07014fd8643d0f585d19feb332116dd9e9737647eadd65
   cache_key: sha256:a2efff85a11c914e79cd4d8c21b38d7e7c79e26e00d9c678cda5c56e73246606
   tokens:
     contract: 0
