@@ -12,6 +12,12 @@ plus, at every joint waypoint, how far each joint has come into the last
 `LIMIT_BAND` rad before its limits, divided by the band (so a path that grazes
 its limits costs up to one extra radian per joint waypoint).
 
+The other arm is parked: when an arm starts a new run, the other arm (free or
+holding) first returns to its home configuration, in a straight joint-space
+line, as a step of its own (`CompiledStep.parking`); arm choice already plans
+each candidate with the other arm at home. This keeps an idle arm, left over
+the place where it let go, out of the working arm's way.
+
 The execution state the paper calls Φ is kept here: what each arm holds, and
 the held object's points in the tool frame at the moment the gripper closed,
 so that later steps see the object where the tool has carried it.
@@ -25,20 +31,22 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.collision_risk import CollisionRisk
-from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
-from maniskill.compile.joint_path import JointPath, plan_joint_path
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
 from maniskill.compile.scene_collision import SceneCheckOptions, ensure_clear, intended_contacts
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, TimingFailed, UnsafeTrajectory
-from maniskill.compile.waypoint import CartesianPlan
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
+from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
 
 ARMS = ("left", "right")
+PARK_SKILL = "Park"  # the skill name a parking move's plan and path carry
 LIMIT_BAND = 0.3  # [rad]
 
 
@@ -64,6 +72,7 @@ class CompiledStep:
     plan: CartesianPlan
     compiled: CompiledTrajectory
     seconds: float = 0.0  # wall time to compile it, arm choice included [s]
+    parking: bool = False  # the other arm's return home before `step`, not the step itself
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,8 +98,13 @@ class ArmChoice:
 @dataclass
 class _Held:
     arm: str
-    points_in_tool: Vector  # N x 3 [m]
-    geometry: ObjectGeometry
+    grasped_at: Pose  # the tool's pose when it closed on the object, in base_link
+    geometry: ObjectGeometry  # as grounded before the grasp
+
+    def carried(self, tool: Pose) -> Pose:
+        """The rigid motion from where the object was grounded to where `tool` has it."""
+        motion = tool.matrix @ np.linalg.inv(self.grasped_at.matrix)
+        return Pose.from_matrix("base_link", "base_link", motion)
 
 
 @dataclass
@@ -101,6 +115,13 @@ class _State:
     def arm_of(self, name: str | None) -> str | None:
         held = self.held.get(name) if name else None
         return held.arm if held else None
+
+    def parked(self, model: RobotModel, arm: str) -> "_State":
+        """A copy in which `arm` is at its home configuration (what it holds moves along)."""
+        q = self.q.copy()
+        indices = list(model.group_indices(f"{arm}_arm"))
+        q[indices] = model.home[indices]
+        return _State(q, dict(self.held))
 
     def free_arms(self) -> list[str]:
         busy = {h.arm for h in self.held.values()}
@@ -151,22 +172,35 @@ class ProgramCompiler:
         return np.random.default_rng([self.seed, step.index])
 
     def _with_held(self, step: GroundedStep, state: _State) -> GroundedStep:
-        """The step with its held object's points moved to where the tool carried them."""
+        """The step with its held object's points, and the keypoints its contract puts on
+        the held object, moved to where the tool has carried them."""
         if step.held is None or step.held.name not in state.held:
             return step
         held = state.held[step.held.name]
-        tool = self.model.tcp_pose(state.q, held.arm)
+        motion = held.carried(self.model.tcp_pose(state.q, held.arm))
         moved = ObjectGeometry(
-            held.geometry.name, tool.apply(held.points_in_tool), held.geometry.dimensions
+            held.geometry.name, motion.apply(held.geometry.points), held.geometry.dimensions
         )
-        return replace(step, held=moved)
+        roles = step.artifact["spec"]["contract"]["keypoints"]
+        keypoints = tuple(
+            GroundedKeypoint(
+                k.label,
+                motion.apply(k.position),
+                None if k.normal is None else motion.rotation @ k.normal,
+            )
+            if roles.get(k.label, {}).get("role") == "held"
+            else k
+            for k in step.keypoints
+        )
+        return replace(step, held=moved, keypoints=keypoints)
 
     def _plan(
         self, step: GroundedStep, arm: str, state: _State, flip: int | None = None
     ) -> tuple[CartesianPlan, JointPath]:
         step = self._with_held(step, state)
         tcp = self.model.tcp_pose(state.q, arm)
-        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip)
+        shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
+        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder)
         path = plan_joint_path(self.model, plan, state.q, self.options.path)
         # Clear of the table and the other objects: clearance waypoints where a free move
         # sweeps through something, else CollisionRisk (so arm choice skips that arm).
@@ -193,9 +227,7 @@ class ProgramCompiler:
         if contact == "establish" and step.held is not None:
             close = next((w for w in plan.waypoints if w.gripper == "close"), None)
             if close is not None:
-                state.held[step.held.name] = _Held(
-                    arm, close.pose.inverse().apply(step.held.points), step.held
-                )
+                state.held[step.held.name] = _Held(arm, close.pose, step.held)
         elif contact == "terminate" and name in state.held:
             del state.held[name]
         state.q = q
@@ -225,10 +257,11 @@ class ProgramCompiler:
         flips: dict[str, int | None] = {}
         planned: dict[str, dict[int, tuple[CartesianPlan, JointPath]]] = {}
         for arm in candidates:
-            # The least-turn grasp first; its twins only when a later step (a wrist turn)
-            # fails, since the first step itself does not depend on which twin it takes.
+            # The least-turn grasp first; its twins only when it fails (a later wrist turn
+            # out of range, or the wrist camera of a side grasp touching the table).
+            other = next(a for a in ARMS if a != arm)
             for flip in (None, 0, 1):
-                trial = _State(state.q.copy(), dict(state.held))
+                trial = state.parked(self.model, other)
                 paths: list[JointPath] = []
                 plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
                 failed_at = -1
@@ -240,9 +273,10 @@ class ProgramCompiler:
                         paths.append(path)
                         plans[step.index] = (plan, path)
                 except CompileError as error:
-                    reasons.setdefault(arm, f"step {step.index} ({step.skill}): {error}")
-                    if failed_at == 0 and flip is None:
-                        break
+                    why = f"step {step.index} ({step.skill}): {error}"
+                    reasons[arm] = why if arm not in reasons else f"{reasons[arm]}; its twin: {why}"
+                    if failed_at == 0 and flip is None and self._contact(run[0]) != "establish":
+                        break  # no grasp, no twin to try
                     continue
                 cost = self._cost(paths)
                 previous = costs.get(arm)
@@ -264,6 +298,45 @@ class ProgramCompiler:
         arm = min(reachable, key=lambda a: reachable[a])
         return ArmChoice(arm, flips[arm], costs, reasons, planned[arm])
 
+    def _park(self, step: GroundedStep, arm: str, state: _State) -> CompiledStep | None:
+        """The return of `arm` to home before `step` (None: it is home already); `state`
+        moves along.
+
+        Raises:
+            StepFailed: the return fails a safety check (with `step`'s index).
+        """
+        started = time.perf_counter()
+        indices = list(self.model.group_indices(f"{arm}_arm"))
+        here, home = state.q[indices], self.model.home[indices]
+        if float(np.max(np.abs(home - here))) < 1e-6:
+            return None
+        count = max(1, int(np.ceil(np.max(np.abs(home - here)) / self.options.path.max_joint_step)))
+        points = here + (home - here) * (np.arange(count + 1)[:, None] / count)
+        frame = self.model.spec.gripper(arm).tcp.name
+        tools = []
+        for point in points:
+            q = state.q.copy()
+            q[indices] = point
+            tools.append(self.model.frame_pose(q, frame).position)
+        path = JointPath(
+            step.index,
+            PARK_SKILL,
+            arm,
+            self.model.group(f"{arm}_arm"),
+            state.q,
+            (JointSegment(points, ("park",) * len(points), np.array(tools), None),),
+        )
+        home_tool = self.model.tcp_pose(state.parked(self.model, arm).q, arm)
+        plan = CartesianPlan(
+            step.index, PARK_SKILL, arm, (Waypoint("park", home_tool, 1e-3, 0.1, "free"),)
+        )
+        try:
+            result = compile_path(self.model, path, state.q, self.options)
+        except (TimingFailed, UnsafeTrajectory) as error:
+            raise StepFailed(step.index, step.skill, f"parking the {arm} arm: {error}") from error
+        state.q = state.parked(self.model, arm).q
+        return CompiledStep(step, arm, plan, result, time.perf_counter() - started, parking=True)
+
     def compile(
         self,
         steps: Sequence[GroundedStep],
@@ -282,8 +355,7 @@ class ProgramCompiler:
         for name, side in (holding or {}).items():
             first = next(s for s in steps if s.held is not None and s.held.name == name)
             assert first.held is not None
-            tool = self.model.tcp_pose(state.q, side)
-            state.held[name] = _Held(side, tool.inverse().apply(first.held.points), first.held)
+            state.held[name] = _Held(side, self.model.tcp_pose(state.q, side), first.held)
         compiled: list[CompiledStep] = []
         assigned: dict[int, str] = {}
         prepared: dict[int, tuple[CartesianPlan, JointPath]] = {}
@@ -299,6 +371,10 @@ class ProgramCompiler:
                 # be in (same steps, same seeds): reuse them instead of planning again.
                 prepared.update(choice.plans)
                 known = choice.arm
+                other = next(a for a in ARMS if a != known)
+                parking = self._park(step, other, state)
+                if parking is not None:
+                    compiled.append(parking)
             arm = known
             grounded = self._with_held(step, state)
             try:

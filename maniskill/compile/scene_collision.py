@@ -46,6 +46,13 @@ Vector = NDArray[np.float64]
 
 TABLE = "table"
 GRIPPER_LINKS = ("gripper_link", "gripper_finger_link1", "gripper_finger_link2")
+#: The arm link the gripper is mounted on.
+WRIST_LINK = "arm_link6"
+#: The links of the hand whose reach below the tool-centre point the clearance height adds
+#: (the wrist camera sticks out 7.5 cm along the tool's z: below it when the tool is level).
+HAND_LINKS = (*GRIPPER_LINKS, "D405_link")
+#: How far a hand link's shapes reach around its frame's origin [m] (a bound, not a fit).
+HAND_LINK_RADIUS = 0.03
 
 
 @dataclass(frozen=True)
@@ -174,6 +181,7 @@ class _Checker:
         self.tcp = model.spec.gripper(path.arm).tcp.name
         self.links = tuple(n for n in model.spec.facts.links if n.startswith(f"{path.arm}_"))
         self.gripper = {f"{path.arm}_{name}" for name in GRIPPER_LINKS}
+        self.wrist = f"{path.arm}_{WRIST_LINK}"
         self.obstacles = scene_obstacles(step, options)
         self.grasping = step.held is not None and ("close" in actions or "open" in actions)
         self._free: SceneGeometry | None = None
@@ -226,6 +234,11 @@ class _Checker:
                     reason = "resting"
                 elif obstacle == target and stage in self.intended.place_stages:
                     reason = "place"
+            elif link == self.wrist and obstacle == held and self.grasping and not carried:
+                # The wrist behind the palm comes within the margin of the object it grasps
+                # from the side; within the margin is intended, overlapping it is not.
+                if contact.distance >= 0.0:
+                    reason = "grasp"
             elif link in self.gripper and obstacle != TABLE:
                 if not carried and obstacle == held and self.grasping:
                     reason = "grasp"
@@ -368,11 +381,14 @@ def with_clearance(
     waypoint: int,
     start_tool: Pose,
     options: SceneCheckOptions | None = None,
+    hand_points: Vector | None = None,
 ) -> CartesianPlan:
     """`plan` with clearance waypoints before its free waypoint `waypoint`: a straight lift
     from the previous pose (`start_tool`, the tool-centre pose where the plan starts, for the
-    first) to the obstacles' top plus the clearance plus how far the held object hangs below
-    the tool, a free move over the goal at that height, and a straight descent to the goal.
+    first) to the obstacles' top plus the clearance plus how far the held object, or the
+    hand (`hand_points`, its links' origins in the tool frame [m], see `hand_points`),
+    hangs below the tool, a free move over the goal at that height, and a straight
+    descent to the goal.
 
     Raises:
         ValueError: `waypoint` is not the index of a free waypoint of `plan`.
@@ -383,8 +399,16 @@ def with_clearance(
     goal = plan.waypoints[waypoint]
     before = plan.waypoints[waypoint - 1].pose if waypoint > 0 else start_tool
     tops = [box.top for box in scene_obstacles(step, opts) if box.name != TABLE]
+    hand = 0.0
+    if hand_points is not None and len(hand_points):
+        hand = max(
+            float(np.max(-(np.asarray(hand_points) @ rotation.T)[:, 2])) + HAND_LINK_RADIUS
+            for rotation in (before.rotation, goal.pose.rotation)
+        )
     height = (
-        max([step.table_height, *tops]) + opts.clearance + _hang(plan, step, waypoint, start_tool)
+        max([step.table_height, *tops])
+        + opts.clearance
+        + max(_hang(plan, step, waypoint, start_tool), hand, 0.0)
     )
     inserted: list[Waypoint] = []
     if before.position[2] < height:
@@ -443,6 +467,15 @@ def _hang(plan: CartesianPlan, step: GroundedStep, waypoint: int, start_tool: Po
     return max(0.0, float(reference.position[2] - step.held.points[:, 2].min()))
 
 
+def hand_points(model: RobotModel, arm: str) -> Vector:
+    """The origins of the hand's links (`HAND_LINKS`) in the arm's tool frame [m] (K x 3)."""
+    q = model.configuration()
+    tool = model.tcp_pose(q, arm).inverse()
+    return np.array(
+        [tool.apply(model.frame_pose(q, f"{arm}_{link}").position) for link in HAND_LINKS]
+    )
+
+
 def ensure_clear(
     model: RobotModel,
     plan: CartesianPlan,
@@ -471,6 +504,6 @@ def ensure_clear(
         index = found.waypoint
         if replans == opts.max_replans or index is None or plan.waypoints[index].motion != "free":
             raise _risk(step, found, opts, replans)
-        plan = with_clearance(plan, step, index, start_tool, opts)
+        plan = with_clearance(plan, step, index, start_tool, opts, hand_points(model, plan.arm))
         path = replan(plan)
         replans += 1

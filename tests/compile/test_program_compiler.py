@@ -121,7 +121,17 @@ def test_an_arm_that_holds_something_is_not_free(library: SkillLibrary, model: R
         ),
     ]
     program = ProgramCompiler(library, model).compile(steps)
-    assert [s.arm for s in program.steps] == ["right", "right", "left"]
+    assert [(s.step.index, s.arm, s.parking) for s in program.steps] == [
+        (0, "right", False),
+        (1, "right", False),
+        (2, "right", True),  # the right arm takes the cup home before the left arm starts
+        (2, "left", False),
+    ]
+    park = program.steps[2]
+    assert park.plan.skill == "Park"
+    right = list(model.group_indices("right_arm"))
+    np.testing.assert_allclose(park.compiled.trajectory.positions[-1], model.home[right])
+    np.testing.assert_allclose(program.final[right], model.home[right])
 
 
 def test_no_free_arm_is_a_clear_error(library: SkillLibrary, model: RobotModel) -> None:
