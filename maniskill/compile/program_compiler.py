@@ -12,11 +12,13 @@ plus, at every joint waypoint, how far each joint has come into the last
 `LIMIT_BAND` rad before its limits, divided by the band (so a path that grazes
 its limits costs up to one extra radian per joint waypoint).
 
-The other arm is parked: when an arm starts a new run, the other arm (free or
-holding) first returns to its home configuration, in a straight joint-space
-line, as a step of its own (`CompiledStep.parking`); arm choice already plans
-each candidate with the other arm at home. This keeps an idle arm, left over
-the place where it let go, out of the working arm's way.
+The other arm is parked when it is in the way: if a candidate arm's run fails
+on a self-collision with the other arm (free or holding), it is planned again
+with the other arm at robot.yaml's `park` configuration (pulled back to its
+own side), the move there added to its cost. If it wins, the other arm moves
+there first, in a straight joint-space line, as a step of its own
+(`CompiledStep.parking`). An idle arm left over the place where it let go, or
+at home, is in the way of an arm that reaches across the body for a side grasp.
 
 The execution state the paper calls Φ is kept here: what each arm holds, and
 the held object's points in the tool frame at the moment the gripper closed,
@@ -50,6 +52,13 @@ PARK_SKILL = "Park"  # the skill name a parking move's plan and path carry
 LIMIT_BAND = 0.3  # [rad]
 
 
+def _touches(error: CompileError, arm: str) -> bool:
+    """Whether `error` is a self-collision with a link of `arm` (the other arm in the way)."""
+    return isinstance(error, IKFailed) and any(
+        link.startswith(f"{arm}_") for pair in error.collisions for link in pair
+    )
+
+
 class StepFailed(CompileError):
     """A step the robot cannot do: no arm reaches it, or its trajectory fails a check.
 
@@ -72,7 +81,7 @@ class CompiledStep:
     plan: CartesianPlan
     compiled: CompiledTrajectory
     seconds: float = 0.0  # wall time to compile it, arm choice included [s]
-    parking: bool = False  # the other arm's return home before `step`, not the step itself
+    parking: bool = False  # the other arm's move to park before `step`, not the step itself
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,6 +102,7 @@ class ArmChoice:
     costs: dict[str, float | None]
     reasons: dict[str, str]
     plans: dict[int, tuple[CartesianPlan, JointPath]] = field(default_factory=dict)
+    park_other: bool = False  # the plans need the other arm parked first
 
 
 @dataclass
@@ -117,10 +127,9 @@ class _State:
         return held.arm if held else None
 
     def parked(self, model: RobotModel, arm: str) -> "_State":
-        """A copy in which `arm` is at its home configuration (what it holds moves along)."""
+        """A copy in which `arm` is parked (what it holds moves along)."""
         q = self.q.copy()
-        indices = list(model.group_indices(f"{arm}_arm"))
-        q[indices] = model.home[indices]
+        q[list(model.group_indices(f"{arm}_arm"))] = model.park_position(arm)
         return _State(q, dict(self.held))
 
     def free_arms(self) -> list[str]:
@@ -254,36 +263,47 @@ class ProgramCompiler:
         """
         costs: dict[str, float | None] = {}
         reasons: dict[str, str] = {}
-        flips: dict[str, int | None] = {}
-        planned: dict[str, dict[int, tuple[CartesianPlan, JointPath]]] = {}
+        choices: dict[str, tuple[int | None, bool, dict[int, tuple[CartesianPlan, JointPath]]]] = {}
         for arm in candidates:
-            # The least-turn grasp first; its twins only when it fails (a later wrist turn
-            # out of range, or the wrist camera of a side grasp touching the table).
             other = next(a for a in ARMS if a != arm)
-            for flip in (None, 0, 1):
-                trial = state.parked(self.model, other)
-                paths: list[JointPath] = []
-                plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
-                failed_at = -1
-                try:
-                    for number, step in enumerate(run):
-                        failed_at = number
-                        plan, path = self._plan(step, arm, trial, flip if number == 0 else None)
-                        self._advance(step, arm, plan, path, trial)
-                        paths.append(path)
-                        plans[step.index] = (plan, path)
-                except CompileError as error:
-                    why = f"step {step.index} ({step.skill}): {error}"
-                    reasons[arm] = why if arm not in reasons else f"{reasons[arm]}; its twin: {why}"
-                    if failed_at == 0 and flip is None and self._contact(run[0]) != "establish":
-                        break  # no grasp, no twin to try
-                    continue
-                cost = self._cost(paths)
-                previous = costs.get(arm)
-                if previous is None or cost < previous:
-                    costs[arm], flips[arm], planned[arm] = cost, flip, plans
-                reasons.pop(arm, None)
-                break
+            parked = state.parked(self.model, other)
+            # The other arm stays where it is unless it is in the way; then it parks, if it
+            # is not parked already.
+            worlds = [(False, state)]
+            may_park = not np.allclose(parked.q, state.q)
+            blocked = False
+            while worlds:
+                park, world = worlds.pop(0)
+                # The least-turn grasp first; its twins only when it fails (a later wrist turn
+                # out of range, or the wrist camera of a side grasp touching the table).
+                for flip in (None, 0, 1):
+                    trial = _State(world.q.copy(), dict(world.held))
+                    paths: list[JointPath] = []
+                    plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
+                    failed_at = -1
+                    try:
+                        for number, step in enumerate(run):
+                            failed_at = number
+                            plan, path = self._plan(step, arm, trial, flip if number == 0 else None)
+                            self._advance(step, arm, plan, path, trial)
+                            paths.append(path)
+                            plans[step.index] = (plan, path)
+                    except CompileError as error:
+                        why = f"step {step.index} ({step.skill}): {error}"
+                        if park:
+                            why = f"with the {other} arm parked, {why}"
+                        reasons[arm] = why if arm not in reasons else f"{reasons[arm]}; then {why}"
+                        blocked = blocked or _touches(error, other)
+                        if failed_at == 0 and flip is None and self._contact(run[0]) != "establish":
+                            break  # no grasp, no twin to try
+                        continue
+                    cost = self._cost(paths) + (self._travel(state, parked, other) if park else 0.0)
+                    costs[arm], choices[arm] = cost, (flip, park, plans)
+                    reasons.pop(arm, None)
+                    worlds.clear()
+                    break
+                if arm not in costs and blocked and may_park and not park:
+                    worlds.append((True, parked))
             costs.setdefault(arm, None)
         reachable = {a: c for a, c in costs.items() if c is not None}
         if not reachable:
@@ -296,22 +316,27 @@ class ProgramCompiler:
                 f"that object; {tried}",
             )
         arm = min(reachable, key=lambda a: reachable[a])
-        return ArmChoice(arm, flips[arm], costs, reasons, planned[arm])
+        flip, park, plans = choices[arm]
+        return ArmChoice(arm, flip, costs, reasons, plans, park)
+
+    def _travel(self, before: _State, after: _State, arm: str) -> float:
+        indices = list(self.model.group_indices(f"{arm}_arm"))
+        return float(np.abs(after.q[indices] - before.q[indices]).sum())
 
     def _park(self, step: GroundedStep, arm: str, state: _State) -> CompiledStep | None:
-        """The return of `arm` to home before `step` (None: it is home already); `state`
-        moves along.
+        """The move of `arm` to its park configuration before `step` (None: it is there
+        already); `state` moves along.
 
         Raises:
             StepFailed: the return fails a safety check (with `step`'s index).
         """
         started = time.perf_counter()
         indices = list(self.model.group_indices(f"{arm}_arm"))
-        here, home = state.q[indices], self.model.home[indices]
-        if float(np.max(np.abs(home - here))) < 1e-6:
+        here, park = state.q[indices], self.model.park_position(arm)
+        if float(np.max(np.abs(park - here))) < 1e-6:
             return None
-        count = max(1, int(np.ceil(np.max(np.abs(home - here)) / self.options.path.max_joint_step)))
-        points = here + (home - here) * (np.arange(count + 1)[:, None] / count)
+        count = max(1, int(np.ceil(np.max(np.abs(park - here)) / self.options.path.max_joint_step)))
+        points = here + (park - here) * (np.arange(count + 1)[:, None] / count)
         frame = self.model.spec.gripper(arm).tcp.name
         tools = []
         for point in points:
@@ -326,9 +351,9 @@ class ProgramCompiler:
             state.q,
             (JointSegment(points, ("park",) * len(points), np.array(tools), None),),
         )
-        home_tool = self.model.tcp_pose(state.parked(self.model, arm).q, arm)
+        parked_tool = self.model.tcp_pose(state.parked(self.model, arm).q, arm)
         plan = CartesianPlan(
-            step.index, PARK_SKILL, arm, (Waypoint("park", home_tool, 1e-3, 0.1, "free"),)
+            step.index, PARK_SKILL, arm, (Waypoint("park", parked_tool, 1e-3, 0.1, "free"),)
         )
         try:
             result = compile_path(self.model, path, state.q, self.options)
@@ -371,10 +396,11 @@ class ProgramCompiler:
                 # be in (same steps, same seeds): reuse them instead of planning again.
                 prepared.update(choice.plans)
                 known = choice.arm
-                other = next(a for a in ARMS if a != known)
-                parking = self._park(step, other, state)
-                if parking is not None:
-                    compiled.append(parking)
+                if choice.park_other:
+                    other = next(a for a in ARMS if a != known)
+                    parking = self._park(step, other, state)
+                    if parking is not None:
+                        compiled.append(parking)
             arm = known
             grounded = self._with_held(step, state)
             try:

@@ -257,6 +257,14 @@ class RobotModel:
         """
         return self.frame_pose(q, self.camera(camera).optical_frame)
 
+    def park_position(self, arm: str) -> Vector:
+        """Where the idle `arm` ("left"/"right") waits: its 6 joints [rad] (robot.yaml `park`).
+
+        Raises:
+            UnknownGroupError: no such arm.
+        """
+        return _read_only(self.spec.park[joint] for joint in self.group(f"{arm}_arm"))
+
     @staticmethod
     def rotation_log(rotation: Vector) -> Vector:
         """The rotation vector [rad] (axis times angle) of a 3x3 rotation matrix (SO(3) log)."""

@@ -54,6 +54,7 @@ class RobotSpec:
     mjcf_path: Path
     groups: dict[str, tuple[str, ...]]
     home: dict[str, float]
+    park: dict[str, float]  # arm joint -> where an idle arm waits [rad] (robot.yaml `park`)
     workspace: Workspace
     grippers: dict[str, GripperSpec]
     operating_limits: OperatingLimits
@@ -150,6 +151,23 @@ def _home(root: YamlNode, facts: RobotFacts) -> dict[str, float]:
     if extra:
         raise node.fail(f"not moving joints of the facts: {', '.join(extra)}")
     return home
+
+
+def _park(root: YamlNode, facts: RobotFacts, groups: dict[str, tuple[str, ...]]
+          ) -> dict[str, float]:
+    node = root["park"]
+    arms = [joint for name, joints in groups.items() if name.endswith("_arm") for joint in joints]
+    node.only(arms)
+    limits = {joint.name: joint for joint in facts.moving_joints}
+    park: dict[str, float] = {}
+    for name in arms:
+        value = node[name].number()
+        joint = limits[name]
+        if not joint.lower <= value <= joint.upper:
+            raise node[name].fail(
+                f"{value:g} is outside the joint's limits [{joint.lower:g}, {joint.upper:g}]")
+        park[name] = value
+    return park
 
 
 def _grippers(root: YamlNode, facts: RobotFacts,
@@ -380,6 +398,7 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
         mjcf_path=folder / root["mjcf"].text(),
         groups=groups,
         home=_home(root, facts),
+        park=_park(root, facts, groups),
         workspace=Workspace(workspace["table_height"].positive(),
                             workspace["above_table"].positive(),
                             workspace["in_front"].positive(),

@@ -66,6 +66,24 @@ home:
   right_gripper_finger_joint1: 0.040
   right_gripper_finger_joint2: -0.040
 
+# Park [rad]: where an idle arm waits while the other one works, pulled back and out to its
+# own side (tool-centre point at x = 0.30, y = ±0.36 m, 0.25 m over the table, pointing down),
+# clear of the other arm's reach across the body (a side grasp is approached across it). The
+# compiler parks the other arm before an arm starts on a new object. Found by IK from home.
+park:
+  left_arm_joint1: -1.169
+  left_arm_joint2: 0.751
+  left_arm_joint3: -0.909
+  left_arm_joint4: 1.346
+  left_arm_joint5: 0.721
+  left_arm_joint6: -1.023
+  right_arm_joint1: 1.123
+  right_arm_joint2: 0.749
+  right_arm_joint3: -0.903
+  right_arm_joint4: 1.305
+  right_arm_joint5: -0.703
+  right_arm_joint6: 0.968
+
 # Parallel-jaw grippers. The finger pads' inner faces touch when both finger joints are 0, so
 #   opening [m] = finger_joint1 − finger_joint2,  finger_joint1 = +opening/2, finger_joint2 = −opening/2,
 #   stroke [0..100, 100 = open] = 100 · opening / max opening   (the robot's gripper command).

@@ -121,17 +121,12 @@ def test_an_arm_that_holds_something_is_not_free(library: SkillLibrary, model: R
         ),
     ]
     program = ProgramCompiler(library, model).compile(steps)
-    assert [(s.step.index, s.arm, s.parking) for s in program.steps] == [
-        (0, "right", False),
-        (1, "right", False),
-        (2, "right", True),  # the right arm takes the cup home before the left arm starts
-        (2, "left", False),
+    # The right arm keeps the cup; the lego goes to the left arm, the right arm not in its way.
+    assert [(s.arm, s.parking) for s in program.steps] == [
+        ("right", False),
+        ("right", False),
+        ("left", False),
     ]
-    park = program.steps[2]
-    assert park.plan.skill == "Park"
-    right = list(model.group_indices("right_arm"))
-    np.testing.assert_allclose(park.compiled.trajectory.positions[-1], model.home[right])
-    np.testing.assert_allclose(program.final[right], model.home[right])
 
 
 def test_no_free_arm_is_a_clear_error(library: SkillLibrary, model: RobotModel) -> None:
@@ -184,3 +179,54 @@ def test_unscrew_takes_the_grasp_twin_that_leaves_room_for_the_turn(
         ("Grasp", "left"),
         ("Rotate", "left"),
     ]
+
+
+def near_far_contacts(geometry: ObjectGeometry) -> list[GroundedKeypoint]:
+    """A side grasp's contacts: the wall points nearest and farthest from the robot."""
+    x, y, _ = geometry.centroid
+    r = geometry.dimensions["diameter"] / 2.0
+    z = geometry.points[:, 2].min() + geometry.dimensions["height"] / 2.0
+    u = np.array([x, y]) / np.hypot(x, y)
+    return [
+        GroundedKeypoint("grasp_left", [x - r * u[0], y - r * u[1], z], [-u[0], -u[1], 0.0]),
+        GroundedKeypoint("grasp_right", [x + r * u[0], y + r * u[1], z], [u[0], u[1], 0.0]),
+    ]
+
+
+def test_the_other_arm_parks_when_it_is_in_the_way(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    lego = cylinder("lego", 0.45, 0.08, 0.02, 0.04)
+    cup = cylinder("cup", 0.40, 0.02, 0.035, 0.09)
+    steps = [
+        grounded(
+            library, request_for_step(library, "Grasp", "lego", meta="Pick"), top_grasp(lego), lego
+        ),
+        grounded(
+            library, request_for_step(library, "MoveTo", "lego", meta="Pick"), [], lego, index=1
+        ),
+        grounded(
+            library,
+            request_for_step(library, "Grasp", "cup", meta="Pour"),
+            near_far_contacts(cup),
+            cup,
+            index=2,
+        ),
+    ]
+    program = ProgramCompiler(library, model).compile(steps)
+    # The left arm lifts the lego over the cup; the right arm, reaching across the body for
+    # the side grasp, would touch it there, so the left arm parks first, lego and all.
+    assert [(s.step.index, s.arm, s.parking) for s in program.steps] == [
+        (0, "left", False),
+        (1, "left", False),
+        (2, "left", True),
+        (2, "right", False),
+    ]
+    park = program.steps[2]
+    assert park.plan.skill == "Park"
+    np.testing.assert_allclose(park.compiled.trajectory.positions[-1], model.park_position("left"))
+    left = list(model.group_indices("left_arm"))
+    np.testing.assert_allclose(program.final[left], model.park_position("left"))
+    grasp = next(w for w in program.steps[3].plan.waypoints if w.stage == "grasp").pose
+    approach = grasp.rotation[:, 0]
+    assert abs(approach[2]) < 1e-9 and approach[1] > 0.9  # level, from the right arm's side

@@ -2,10 +2,12 @@
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from maniskill.exceptions import RobotModelError
 from maniskill.robot import RobotFileError, RobotSpec, UnknownGroupError, load_robot_spec
+from maniskill.robot.robot_model import load_robot_model
 
 
 def _edit(path: Path, old: str, new: str) -> None:
@@ -78,6 +80,28 @@ def test_home_outside_limits(robot_copy: Path) -> None:
         load_robot_spec(robot_copy)
     assert str(error.value).endswith(
         "field 'home.torso_joint1': 0.9 is outside the joint's limits [-1.55335, 0.41888]")
+
+
+def test_park_outside_limits_and_unknown_joints(robot_copy: Path) -> None:
+    _edit(robot_copy / "robot.yaml", "  left_arm_joint2: 0.751", "  left_arm_joint2: -0.5")
+    with pytest.raises(RobotFileError) as error:
+        load_robot_spec(robot_copy)
+    assert str(error.value).endswith(
+        "field 'park.left_arm_joint2': -0.5 is outside the joint's limits [0.0174533, 3.12415]")
+    _edit(robot_copy / "robot.yaml", "  left_arm_joint2: -0.5", "  torso_joint1: -0.5")
+    with pytest.raises(RobotFileError) as error:
+        load_robot_spec(robot_copy)
+    assert error.value.field == "park.torso_joint1"
+    assert error.value.problem.startswith("unknown field; allowed here: left_arm_joint1,")
+
+
+def test_park_reaches_its_documented_tool_points() -> None:
+    model = load_robot_model()
+    for side, y in (("left", 0.36), ("right", -0.36)):
+        q = model.configuration()
+        q[list(model.group_indices(f"{side}_arm"))] = model.park_position(side)
+        np.testing.assert_allclose(model.tcp_pose(q, side).position, [0.30, y, 1.0], atol=2e-3)
+        assert model.self_collisions(q) == ()
 
 
 def test_wrong_type(robot_copy: Path) -> None:
