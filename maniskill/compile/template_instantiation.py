@@ -34,6 +34,8 @@ GRIPPER_DWELL_S = 0.4
 ROTATION_STEP_DEG = 15.0
 #: A held object whose centre is this close to the target's (horizontally) is over it [m].
 OVER_TARGET_M = 0.02
+#: A tool approach with at least this much of it level can tilt by turning the wrist [1].
+LEVEL_APPROACH = 0.5
 #: Grounded points farther than this from base_link are not on the table [m].
 MAX_REACH_M = 2.0
 
@@ -232,19 +234,10 @@ class TemplateInstantiator:
             held = step.held.centroid if step.held is not None else state.pose.position
             toward = self._geometry(step, "target").centroid - held
             toward[2] = 0.0
-            if float(np.linalg.norm(toward)) < OVER_TARGET_M and pivot is not None:
-                # Already over the target (as when pouring): tip toward the pivot, the lip
-                # the contract chose as the one nearest the target.
-                toward = pivot - held
-                toward[2] = 0.0
-            length = float(np.linalg.norm(toward))
-            if length < 1e-6:
-                raise CompileError(
-                    f"step {step.index} ({step.skill}): no direction to tilt toward: the held "
-                    "object is over the target and its pivot over its centre"
-                )
-            # A positive angle about cross(z, toward) tips the top toward the target.
-            return np.cross([0.0, 0.0, 1.0], toward / length)
+            if float(np.linalg.norm(toward)) >= OVER_TARGET_M:
+                # A positive angle about cross(z, toward) tips the top toward the target.
+                return np.cross([0.0, 0.0, 1.0], toward / float(np.linalg.norm(toward)))
+            return self._tilt_over_target(step, state, held, pivot)
         assert value.name == "surface_normal", value
         normal = self._keypoint(step, value.keypoints[0]).normal
         if normal is None:
@@ -253,6 +246,36 @@ class TemplateInstantiator:
                 "grounded normal to turn about"
             )
         return np.asarray(normal, dtype=float)
+
+    def _tilt_over_target(
+        self, step: GroundedStep, state: _State, held: Vector, pivot: Vector | None
+    ) -> Vector:
+        """The tilt axis once the held object is over the target, where any direction pours
+        into it: a turn of the wrist, about the level axis nearest the tool's approach,
+        signed to tip the top toward the pivot's side (away from the robot if the pivot is
+        on the axis); about the level axis across the line to the pivot when the approach
+        is vertical (a top-down grasp).
+
+        Raises:
+            CompileError: the approach is vertical and the pivot is over the centre.
+        """
+        up = np.array([0.0, 0.0, 1.0])
+        lip = np.zeros(3) if pivot is None else pivot - held
+        lip[2] = 0.0
+        approach = np.array([*state.pose.rotation[:2, 0], 0.0])
+        if float(np.linalg.norm(approach)) > LEVEL_APPROACH:
+            axis = approach / float(np.linalg.norm(approach))
+            tips = np.cross(axis, up)  # where a positive angle tips the top
+            side = float(np.dot(tips, lip))
+            if side < 0.0 or (abs(side) < 1e-9 and float(np.dot(tips, held)) < 0.0):
+                axis = -axis
+            return axis
+        if float(np.linalg.norm(lip)) < 1e-6:
+            raise CompileError(
+                f"step {step.index} ({step.skill}): no direction to tilt toward: the held "
+                "object is over the target and its pivot over its centre"
+            )
+        return np.cross(up, lip / float(np.linalg.norm(lip)))
 
     def _pivot(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
         if value.name == "tool_center":

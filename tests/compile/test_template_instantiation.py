@@ -302,3 +302,23 @@ def test_a_tilt_with_nowhere_to_tip_is_refused(
         "step 0 (Rotate): no direction to tilt toward: the held object is over the target "
         "and its pivot over its centre"
     )
+
+
+def test_a_side_held_object_over_the_target_tilts_by_turning_the_wrist(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    box = cylinder("box", 0.55, 0.10, 0.08, 0.10)
+    over = cylinder("cup", 0.55, 0.10, 0.04, 0.09, table=0.90)
+    # Held from the side: approach +y (level), closing along x (the tool z points down).
+    level = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]).T
+    held_at = Pose("tcp", "base_link", [0.55, 0.10, 0.945], level)
+    request = request_for_step(library, "Rotate", "cup", meta="Pour", target="box")
+    lip = GroundedKeypoint("pivot", [0.57, 0.14, 0.99])  # toward +x and +y
+    plan = instantiator.instantiate(
+        grounded(library, request, [lip], over, box), "right", held_at, np.random.default_rng(0)
+    )
+    tilted = plan.waypoints[7].pose
+    # About the approach (+y): the approach stays put, the top tips toward +x (the lip's side).
+    expected = Rotation.from_rotvec([0.0, np.radians(110.0), 0.0]).as_matrix() @ level
+    np.testing.assert_allclose(tilted.rotation, expected, atol=1e-9)
+    np.testing.assert_allclose(tilted.rotation[:, 0], [0.0, 1.0, 0.0], atol=1e-9)
