@@ -100,14 +100,19 @@ def _tasks(rng: np.random.Generator) -> list[tuple[str, list[Cylinder]]]:
 
 
 def _task_c_objects() -> list[Cylinder]:
-    # Spread so that every carry clears the other objects by the collision margin.
+    # A layout the R1-Lite can do (docs/compiler.md, "Task C"): the legos on the left, where
+    # the left arm takes them top-down into the cup; the cup on the middle line, where the
+    # left arm also reaches it from the side across the body; the box 14 cm from it, inside
+    # that arm's reach with a level tool (to pour) and the right arm's reach top-down (for
+    # the bowl); the red lego and its bowl on the right. Every gap leaves the 14 cm-wide
+    # hand room beside each object.
     return [
         Cylinder("yellow lego", 0.46, 0.25, 0.02, 0.04),
         Cylinder("blue lego", 0.36, 0.24, 0.02, 0.04),
-        Cylinder("red lego", 0.45, -0.25, 0.02, 0.04),
-        Cylinder("cup", 0.40, 0.10, 0.035, 0.09),
-        Cylinder("red bowl", 0.36, -0.14, 0.06, 0.05),
-        Cylinder("box", 0.55, -0.02, 0.07, 0.08),
+        Cylinder("red lego", 0.48, -0.32, 0.02, 0.04),
+        Cylinder("cup", 0.42, 0.0, 0.035, 0.09),
+        Cylinder("red bowl", 0.34, -0.26, 0.06, 0.05),
+        Cylinder("box", 0.52, -0.10, 0.07, 0.08),
     ]
 
 

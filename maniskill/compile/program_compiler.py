@@ -32,10 +32,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
-from maniskill.compile.scene_collision import SceneCheckOptions, ensure_clear, intended_contacts
+from maniskill.compile.scene_collision import SceneCheckOptions, intended_contacts
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, TimingFailed, UnsafeTrajectory
@@ -50,6 +51,15 @@ Vector = NDArray[np.float64]
 ARMS = ("left", "right")
 PARK_SKILL = "Park"  # the skill name a parking move's plan and path carry
 LIMIT_BAND = 0.3  # [rad]
+
+
+def _moved(geometry: ObjectGeometry, motion: Pose) -> ObjectGeometry:
+    return ObjectGeometry(geometry.name, motion.apply(geometry.points), geometry.dimensions)
+
+
+def _moved_keypoint(keypoint: GroundedKeypoint, motion: Pose) -> GroundedKeypoint:
+    normal = None if keypoint.normal is None else motion.rotation @ keypoint.normal
+    return GroundedKeypoint(keypoint.label, motion.apply(keypoint.position), normal)
 
 
 def _touches(error: CompileError, arm: str) -> bool:
@@ -105,11 +115,12 @@ class ArmChoice:
     park_other: bool = False  # the plans need the other arm parked first
 
 
-@dataclass
+@dataclass(frozen=True, eq=False)
 class _Held:
     arm: str
     grasped_at: Pose  # the tool's pose when it closed on the object, in base_link
     geometry: ObjectGeometry  # as grounded before the grasp
+    over_target: bool = False  # carried to a target (let go there, it is in or on it)
 
     def carried(self, tool: Pose) -> Pose:
         """The rigid motion from where the object was grounded to where `tool` has it."""
@@ -121,6 +132,13 @@ class _Held:
 class _State:
     q: Vector
     held: dict[str, _Held] = field(default_factory=dict)  # object name -> holding
+    # Objects let go of: name -> their rigid motion since grounding, None when let go in or
+    # on a target (they are part of it from then on, no obstacle of their own).
+    placed: dict[str, Pose | None] = field(default_factory=dict)
+
+    def copy(self, q: Vector | None = None) -> "_State":
+        """A copy (at `q`, default: the same configuration) that later steps may change."""
+        return _State(self.q.copy() if q is None else q, dict(self.held), dict(self.placed))
 
     def arm_of(self, name: str | None) -> str | None:
         held = self.held.get(name) if name else None
@@ -130,7 +148,7 @@ class _State:
         """A copy in which `arm` is parked (what it holds moves along)."""
         q = self.q.copy()
         q[list(model.group_indices(f"{arm}_arm"))] = model.park_position(arm)
-        return _State(q, dict(self.held))
+        return self.copy(q)
 
     def free_arms(self) -> list[str]:
         busy = {h.arm for h in self.held.values()}
@@ -180,28 +198,42 @@ class ProgramCompiler:
     def _rng(self, step: GroundedStep) -> np.random.Generator:
         return np.random.default_rng([self.seed, step.index])
 
+    def _motion(self, name: str, state: _State) -> Pose | None:
+        """How object `name` has moved since it was grounded (None: not at all)."""
+        if name in state.held:
+            held = state.held[name]
+            return held.carried(self.model.tcp_pose(state.q, held.arm))
+        return state.placed.get(name)
+
     def _with_held(self, step: GroundedStep, state: _State) -> GroundedStep:
-        """The step with its held object's points, and the keypoints its contract puts on
-        the held object, moved to where the tool has carried them."""
-        if step.held is None or step.held.name not in state.held:
-            return step
-        held = state.held[step.held.name]
-        motion = held.carried(self.model.tcp_pose(state.q, held.arm))
-        moved = ObjectGeometry(
-            held.geometry.name, motion.apply(held.geometry.points), held.geometry.dimensions
-        )
+        """The step as the program has left the scene: the objects an arm holds where its
+        tool has them (the step's held object, its keypoints, and another arm's object among
+        the obstacles), objects let go where they were let go, and objects let go in or on
+        a target no obstacles of their own."""
         roles = step.artifact["spec"]["contract"]["keypoints"]
-        keypoints = tuple(
-            GroundedKeypoint(
-                k.label,
-                motion.apply(k.position),
-                None if k.normal is None else motion.rotation @ k.normal,
+        changes: dict[str, object] = {}
+        for role in ("held", "target"):
+            geometry = step.held if role == "held" else step.target
+            motion = self._motion(geometry.name, state) if geometry is not None else None
+            if geometry is None or motion is None:
+                continue
+            changes[role] = _moved(geometry, motion)
+            keypoints = changes.get("keypoints", step.keypoints)
+            assert isinstance(keypoints, tuple)
+            changes["keypoints"] = tuple(
+                _moved_keypoint(k, motion)
+                if roles.get(k.label, {}).get("role") == role
+                else k
+                for k in keypoints
             )
-            if roles.get(k.label, {}).get("role") == "held"
-            else k
-            for k in step.keypoints
-        )
-        return replace(step, held=moved, keypoints=keypoints)
+        obstacles = []
+        for obstacle in step.obstacles:
+            if state.placed.get(obstacle.name, obstacle) is None:
+                continue  # in or on its target
+            motion = self._motion(obstacle.name, state)
+            obstacles.append(obstacle if motion is None else _moved(obstacle, motion))
+        changes["obstacles"] = tuple(obstacles)
+        return replace(step, **changes)  # type: ignore[arg-type]
 
     def _plan(
         self, step: GroundedStep, arm: str, state: _State, flip: int | None = None
@@ -237,8 +269,13 @@ class ProgramCompiler:
             close = next((w for w in plan.waypoints if w.gripper == "close"), None)
             if close is not None:
                 state.held[step.held.name] = _Held(arm, close.pose, step.held)
-        elif contact == "terminate" and name in state.held:
-            del state.held[name]
+        elif contact == "terminate" and name is not None and name in state.held:
+            held = state.held.pop(name)
+            opened = next((w for w in plan.waypoints if w.gripper == "open"), None)
+            tool = opened.pose if opened is not None else self.model.tcp_pose(q, arm)
+            state.placed[name] = None if held.over_target else held.carried(tool)
+        elif step.target is not None and name is not None and name in state.held:
+            state.held[name] = replace(state.held[name], over_target=True)
         state.q = q
 
     def _cost(self, paths: list[JointPath]) -> float:
@@ -277,7 +314,7 @@ class ProgramCompiler:
                 # The least-turn grasp first; its twins only when it fails (a later wrist turn
                 # out of range, or the wrist camera of a side grasp touching the table).
                 for flip in (None, 0, 1):
-                    trial = _State(world.q.copy(), dict(world.held))
+                    trial = world.copy()
                     paths: list[JointPath] = []
                     plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
                     failed_at = -1

@@ -60,7 +60,9 @@ class SceneCheckOptions:
     """The safety `margin` [m], the objects' box `inflation` [m], the table slab's
     `table_thickness` [m] and its x range and y half width [m] in base_link, the sample
     spacing (`max_tool_step` [m], `max_joint_step` [rad]), the `clearance` [m] above the
-    obstacles of an inserted waypoint, and at most `max_replans` clearance insertions."""
+    obstacles of an inserted waypoint, at most `max_replans` clearance insertions, and at
+    most `reroutes` free moves planned around obstacles (`clear_path`), each within
+    `reroute_seconds` [s]."""
 
     margin: float = 0.005
     inflation: float = 0.005
@@ -71,6 +73,8 @@ class SceneCheckOptions:
     max_joint_step: float = 0.05
     clearance: float = 0.05
     max_replans: int = 2
+    reroutes: int = 2
+    reroute_seconds: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -356,13 +360,14 @@ def check_scene_collisions(
     opts = options or SceneCheckOptions()
     report = find_scene_collision(model, path, step, plan, opts, intended)
     if report.collision is not None:
-        raise _risk(step, report.collision, opts, 0)
+        raise risk_of(step, report.collision, opts, 0)
     return report
 
 
-def _risk(
+def risk_of(
     step: GroundedStep, found: SceneCollision, opts: SceneCheckOptions, replans: int
 ) -> CollisionRisk:
+    """The `CollisionRisk` of a collision found in `step`, after `replans` replans."""
     return CollisionRisk(
         step.index,
         found.link,
@@ -476,34 +481,41 @@ def hand_points(model: RobotModel, arm: str) -> Vector:
     )
 
 
-def ensure_clear(
+def configuration_check(
     model: RobotModel,
-    plan: CartesianPlan,
     path: JointPath,
     step: GroundedStep,
-    replan: Callable[[CartesianPlan], JointPath],
+    plan: CartesianPlan | None,
+    segment: int,
+    stage: str,
     options: SceneCheckOptions | None = None,
     intended: IntendedContacts | None = None,
-) -> tuple[CartesianPlan, JointPath]:
-    """The plan and joint path, made clear of the scene: where a free waypoint's joint-space
-    move sweeps through an obstacle, clearance waypoints are inserted (`with_clearance`)
-    and `replan` gives the new joint path, at most `max_replans` times.
-
-    Raises:
-        CollisionRisk: a collision on a linear stage, at the start, or still after the
-            replans (with the number of replans tried).
-        IKFailed, JointPathError: from `replan` (a clearance pose the arm cannot reach).
-    """
+) -> Callable[[Vector], bool]:
+    """A check of single configurations of `path`'s arm in stage `stage` of segment
+    `segment`: given
+    the arm's joints [rad], whether they touch nothing they may not (the scene as the
+    segment sees it: the held object carried or free, the fingers as the gripper left them)
+    and the robot does not collide with itself."""
     opts = options or SceneCheckOptions()
-    start_tool = model.tcp_pose(path.start, plan.arm)
-    replans = 0
-    while True:
-        found = find_scene_collision(model, path, step, plan, opts, intended).collision
-        if found is None:
-            return plan, path
-        index = found.waypoint
-        if replans == opts.max_replans or index is None or plan.waypoints[index].motion != "free":
-            raise _risk(step, found, opts, replans)
-        plan = with_clearance(plan, step, index, start_tool, opts, hand_points(model, plan.arm))
-        path = replan(plan)
-        replans += 1
+    actions = [s.end.action for s in path.segments if s.end is not None]
+    if plan is not None:
+        actions = [w.gripper for w in plan.waypoints]
+    checker = _Checker(model, path, step, opts, intended or IntendedContacts(), actions)
+    indices = [model.index(j) for j in path.joint_names]
+    q = model.configuration(path.start).copy()
+    if _held_at_start(step, path.arm, actions):
+        checker.carry(q)
+    for before in path.segments[:segment]:
+        q[indices] = before.waypoints[-1]
+        if before.end is not None:
+            _move_fingers(model, q, path.arm, before.end, step.held is not None)
+            if step.held is not None and before.end.action == "close":
+                checker.carry(q)
+            elif step.held is not None and before.end.action == "open":
+                checker.drop()
+
+    def valid(arm: Vector) -> bool:
+        q[indices] = arm
+        return checker.check(q, 0, stage) is None and not model.self_collisions(q)
+
+    return valid

@@ -1,5 +1,6 @@
 """Compiling grounded programs: arm assignment by reachability, the held object carried along."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -230,3 +231,53 @@ def test_the_other_arm_parks_when_it_is_in_the_way(
     grasp = next(w for w in program.steps[3].plan.waypoints if w.stage == "grasp").pose
     approach = grasp.rotation[:, 0]
     assert abs(approach[2]) < 1e-9 and approach[1] > 0.9  # level, from the right arm's side
+
+
+def test_later_steps_see_the_scene_as_the_program_left_it(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    lego = cylinder("lego", 0.42, 0.22, 0.02, 0.04)
+    box = cylinder("box", 0.40, 0.02, 0.06, 0.06)
+    cup = cylinder("cup", 0.42, -0.22, 0.03, 0.06)
+    mug = cylinder("mug", 0.50, 0.30, 0.03, 0.06)
+    steps = pick_and_place(library, lego, box)  # the lego goes into the box
+    steps += [
+        grounded(
+            library,
+            request_for_step(library, "Grasp", "cup", meta="Pick"),
+            top_grasp(cup),
+            cup,
+            index=4,
+        ),
+        grounded(
+            library, request_for_step(library, "MoveTo", "cup", meta="Pick"), [], cup, index=5
+        ),
+        grounded(
+            library,
+            request_for_step(library, "Grasp", "mug", meta="Pick"),
+            top_grasp(mug),
+            mug,
+            index=6,
+        ),
+    ]
+    # Grounded once, before anything moved: every step sees every other object where it was.
+    steps = [
+        replace(
+            s,
+            obstacles=tuple(
+                o
+                for o in (lego, box, cup, mug)
+                if o.name not in {g.name for g in (s.held, s.target) if g}
+            ),
+        )
+        for s in steps
+    ]
+    program = ProgramCompiler(library, model).compile(steps)
+    seen = {s.step.index: s.step for s in program.steps if not s.parking}
+    # The lego was let go in the box: no obstacle of its own from then on.
+    assert "lego" not in {o.name for o in seen[4].obstacles}
+    # The cup is in the right hand when the left arm grasps the mug: it is an obstacle
+    # where the right tool has it, lifted off the table, not where it stood.
+    carried = next(o for o in seen[6].obstacles if o.name == "cup")
+    assert carried.points[:, 2].min() > cup.points[:, 2].min() + 0.03
+    assert [s.arm for s in program.steps if not s.parking][4:] == ["right", "right", "left"]

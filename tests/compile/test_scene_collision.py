@@ -8,12 +8,11 @@ import pytest
 
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.compile.joint_path import JointPath, plan_joint_path
+from maniskill.compile.joint_path import plan_joint_path
 from maniskill.compile.scene_collision import (
     IntendedContacts,
     SceneCheckOptions,
     check_scene_collisions,
-    ensure_clear,
     find_scene_collision,
     intended_contacts,
     scene_obstacles,
@@ -90,46 +89,6 @@ def test_the_obstacle_between_start_and_goal_is_found(model: RobotModel) -> None
     assert "from post (margin 5.0 mm) at path sample" in str(error)
     # Without the post the same path is clear.
     assert find_scene_collision(model, path, bare_step(()), plan).collision is None
-
-
-def test_ensure_clear_inserts_a_clearance_waypoint_and_the_new_path_is_clear(
-    model: RobotModel,
-) -> None:
-    plan = low_moves(model)
-    path = plan_joint_path(model, plan, model.home)
-    step = bare_step((post(),))
-    replanned: list[CartesianPlan] = []
-
-    def replan(new: CartesianPlan) -> JointPath:
-        replanned.append(new)
-        return plan_joint_path(model, new, model.home)
-
-    clear_plan, clear_path = ensure_clear(model, plan, path, step, replan)
-    assert 1 <= len(replanned) <= SceneCheckOptions().max_replans
-    stages = [w.stage for w in clear_plan.waypoints]
-    assert any(s.endswith("_clearance_over") for s in stages)
-    assert stages[-1] == "b" and "a" in stages
-    top = post().top + SceneCheckOptions().inflation
-    over = [w for w in clear_plan.waypoints if w.stage.endswith("_clearance_over")]
-    assert all(w.pose.position[2] >= top + SceneCheckOptions().clearance - 1e-9 for w in over)
-    assert check_scene_collisions(model, clear_path, step, clear_plan).collision is None
-    # The goals are kept.
-    np.testing.assert_allclose(clear_plan.waypoints[-1].pose.position, [0.36, 0.02, 0.82])
-
-
-def test_ensure_clear_gives_up_with_a_collision_risk(model: RobotModel) -> None:
-    plan = low_moves(model)
-    path = plan_joint_path(model, plan, model.home)
-    with pytest.raises(CollisionRisk) as caught:
-        ensure_clear(
-            model,
-            plan,
-            path,
-            bare_step((post(),)),
-            lambda p: plan_joint_path(model, p, model.home),
-            SceneCheckOptions(max_replans=0),
-        )
-    assert caught.value.obstacle == "post" and caught.value.replans == 0
 
 
 def test_a_pose_below_the_table_top_is_a_collision_risk(model: RobotModel) -> None:

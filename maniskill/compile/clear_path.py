@@ -1,0 +1,174 @@
+"""A plan and its joint path made clear of the scene: clearance waypoints first, then free
+moves planned around what is in the way.
+
+`ensure_clear` checks the path (`scene_collision.find_scene_collision`). Where a free
+waypoint's straight joint-space move sweeps through an obstacle it inserts clearance
+waypoints (a lift, a move over the goal, a descent: `with_clearance`) and replans, at most
+`max_replans` times. Where that is not enough (the move still collides, or a clearance pose
+is out of reach), the colliding free move is planned again between the same two
+configurations with RRT-Connect (`free_motion.connect`), checked against the same scene and
+the robot itself, at most `reroutes` times. A collision on a straight-line (linear) stage,
+or at the start, cannot be moved around: it is a `CollisionRisk`.
+"""
+
+import itertools
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.compile.free_motion import FreeMotionOptions, connect
+from maniskill.compile.grounded_step import GroundedStep
+from maniskill.compile.joint_path import JointPath, JointSegment
+from maniskill.compile.scene_collision import (
+    IntendedContacts,
+    SceneCheckOptions,
+    SceneCollision,
+    configuration_check,
+    find_scene_collision,
+    hand_points,
+    risk_of,
+    with_clearance,
+)
+from maniskill.compile.trajectory_errors import IKFailed
+from maniskill.compile.waypoint import CartesianPlan
+from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
+
+#: Rerouted paths are densified to this joint spacing [rad] (as free moves are).
+REROUTE_JOINT_STEP = 0.1
+
+
+def ensure_clear(
+    model: RobotModel,
+    plan: CartesianPlan,
+    path: JointPath,
+    step: GroundedStep,
+    replan: Callable[[CartesianPlan], JointPath],
+    options: SceneCheckOptions | None = None,
+    intended: IntendedContacts | None = None,
+) -> tuple[CartesianPlan, JointPath]:
+    """The plan and joint path, made clear of the scene (see the module docstring);
+    `replan` gives the joint path of a plan with clearance waypoints.
+
+    Raises:
+        CollisionRisk: a collision on a linear stage, at the start, or still after the
+            clearance replans and reroutes (with the number of replans tried).
+        IKFailed, JointPathError: from `replan`, when no reroute is allowed.
+    """
+    opts = options or SceneCheckOptions()
+    start_tool = model.tcp_pose(path.start, plan.arm)
+    replans = reroutes = 0
+    clearance_reachable = True
+    while True:
+        found = find_scene_collision(model, path, step, plan, opts, intended).collision
+        if found is None:
+            return plan, path
+        index = found.waypoint
+        if index is None or plan.waypoints[index].motion != "free":
+            raise risk_of(step, found, opts, replans)
+        if replans < opts.max_replans and clearance_reachable:
+            clearance = with_clearance(
+                plan, step, index, start_tool, opts, hand_points(model, plan.arm)
+            )
+            try:
+                path, plan = replan(clearance), clearance
+                replans += 1
+                continue
+            except IKFailed:
+                if opts.reroutes == 0:
+                    raise
+                clearance_reachable = False  # go around instead
+        if reroutes == opts.reroutes:
+            raise risk_of(step, found, opts, replans)
+        rerouted = reroute(model, path, step, plan, found, opts, intended)
+        if rerouted is None:
+            raise risk_of(step, found, opts, replans)
+        path = rerouted
+        reroutes += 1
+
+
+def reroute(
+    model: RobotModel,
+    path: JointPath,
+    step: GroundedStep,
+    plan: CartesianPlan,
+    found: SceneCollision,
+    options: SceneCheckOptions | None = None,
+    intended: IntendedContacts | None = None,
+) -> JointPath | None:
+    """`path` with the free move of stage `found.stage` planned around the scene between
+    the same two configurations; None when the planner finds no way within its time."""
+    opts = options or SceneCheckOptions()
+    located = _free_move(path, found.stage)
+    if located is None:
+        return None
+    segment, first, last = located
+    points = path.segments[segment].waypoints
+    limits = [model.operating_position_limits(j) for j in path.joint_names]
+    lower = np.array([low for low, _ in limits])
+    upper = np.array([high for _, high in limits])
+    valid = configuration_check(model, path, step, plan, segment, found.stage, opts, intended)
+    vertices = connect(
+        points[first - 1],
+        points[last],
+        lower,
+        upper,
+        valid,
+        FreeMotionOptions(max_seconds=opts.reroute_seconds, seed=step.index + 1),
+    )
+    if vertices is None:
+        return None
+    dense = _densify(vertices)
+    return _spliced(model, path, segment, first, last, dense, found.stage)
+
+
+def _free_move(path: JointPath, stage: str) -> tuple[int, int, int] | None:
+    """The segment and the point range [first, last] (first >= 1) of `stage`'s move."""
+    for number, segment in enumerate(path.segments):
+        hits = [k for k in range(1, len(segment.stages)) if segment.stages[k] == stage]
+        if hits:
+            first = hits[0]
+            last = first
+            while last + 1 < len(segment.stages) and segment.stages[last + 1] == stage:
+                last += 1
+            return number, first, last
+    return None
+
+
+def _densify(vertices: list[Vector]) -> list[Vector]:
+    """The polyline through `vertices` with points at most REROUTE_JOINT_STEP apart (the
+    first vertex left out: it is the point before the move)."""
+    points: list[Vector] = []
+    for a, b in itertools.pairwise(vertices):
+        count = max(1, int(np.ceil(float(np.max(np.abs(b - a))) / REROUTE_JOINT_STEP)))
+        points.extend(a + (b - a) * (k / count) for k in range(1, count + 1))
+    return points
+
+
+def _spliced(
+    model: RobotModel,
+    path: JointPath,
+    segment: int,
+    first: int,
+    last: int,
+    points: list[Vector],
+    stage: str,
+) -> JointPath:
+    old = path.segments[segment]
+    frame = model.spec.gripper(path.arm).tcp.name
+    q = model.configuration(path.start).copy()
+    indices = [model.index(j) for j in path.joint_names]
+    tools = []
+    for point in points:
+        q[indices] = point
+        tools.append(model.frame_pose(q, frame).position)
+    waypoints = np.concatenate([old.waypoints[:first], np.array(points), old.waypoints[last + 1 :]])
+    positions = np.concatenate(
+        [old.tool_positions[:first], np.array(tools), old.tool_positions[last + 1 :]]
+    )
+    stages = (*old.stages[:first], *(stage,) * len(points), *old.stages[last + 1 :])
+    new = JointSegment(waypoints, stages, positions, old.end)
+    segments = (*path.segments[:segment], new, *path.segments[segment + 1 :])
+    return JointPath(path.step, path.skill, path.arm, path.joint_names, path.start, segments)
