@@ -62,6 +62,14 @@ def _moved_keypoint(keypoint: GroundedKeypoint, motion: Pose) -> GroundedKeypoin
     return GroundedKeypoint(keypoint.label, motion.apply(keypoint.position), normal)
 
 
+class _Costlier(Exception):
+    """A candidate arm's run stopped early: its cost so far already exceeds the best."""
+
+    def __init__(self, cost: float) -> None:
+        self.cost = cost
+        super().__init__(f"costs at least {cost:.2f}")
+
+
 def _touches(error: CompileError, arm: str) -> bool:
     """Whether `error` is a self-collision with a link of `arm` (the other arm in the way)."""
     return isinstance(error, IKFailed) and any(
@@ -221,9 +229,7 @@ class ProgramCompiler:
             keypoints = changes.get("keypoints", step.keypoints)
             assert isinstance(keypoints, tuple)
             changes["keypoints"] = tuple(
-                _moved_keypoint(k, motion)
-                if roles.get(k.label, {}).get("role") == role
-                else k
+                _moved_keypoint(k, motion) if roles.get(k.label, {}).get("role") == role else k
                 for k in keypoints
             )
         obstacles = []
@@ -301,7 +307,8 @@ class ProgramCompiler:
         costs: dict[str, float | None] = {}
         reasons: dict[str, str] = {}
         choices: dict[str, tuple[int | None, bool, dict[int, tuple[CartesianPlan, JointPath]]]] = {}
-        for arm in candidates:
+        best: float | None = None
+        for arm in self._nearest_first(run[0], state, candidates):
             other = next(a for a in ARMS if a != arm)
             parked = state.parked(self.model, other)
             # The other arm stays where it is unless it is in the way; then it parks, if it
@@ -318,6 +325,7 @@ class ProgramCompiler:
                     paths: list[JointPath] = []
                     plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
                     failed_at = -1
+                    extra = self._travel(state, parked, other) if park else 0.0
                     try:
                         for number, step in enumerate(run):
                             failed_at = number
@@ -325,6 +333,18 @@ class ProgramCompiler:
                             self._advance(step, arm, plan, path, trial)
                             paths.append(path)
                             plans[step.index] = (plan, path)
+                            # Costs only add up: once past the best arm's, this one cannot win.
+                            partial = self._cost(paths) + extra
+                            if best is not None and partial >= best and number < len(run) - 1:
+                                raise _Costlier(partial)
+                    except _Costlier as stopped:
+                        costs[arm] = stopped.cost
+                        reasons[arm] = (
+                            f"costs at least {stopped.cost:.2f} after step {step.index}, "
+                            f"more than {best:.2f}"
+                        )
+                        worlds.clear()
+                        break
                     except CompileError as error:
                         why = f"step {step.index} ({step.skill}): {error}"
                         if park:
@@ -334,17 +354,20 @@ class ProgramCompiler:
                         if failed_at == 0 and flip is None and self._contact(run[0]) != "establish":
                             break  # no grasp, no twin to try
                         continue
-                    cost = self._cost(paths) + (self._travel(state, parked, other) if park else 0.0)
+                    cost = self._cost(paths) + extra
                     costs[arm], choices[arm] = cost, (flip, park, plans)
+                    best = cost if best is None else min(best, cost)
                     reasons.pop(arm, None)
                     worlds.clear()
                     break
                 if arm not in costs and blocked and may_park and not park:
                     worlds.append((True, parked))
             costs.setdefault(arm, None)
-        reachable = {a: c for a, c in costs.items() if c is not None}
+        reachable = {a: c for a, c in costs.items() if c is not None and a in choices}
         if not reachable:
-            tried = "; ".join(f"{a}: {r}" for a, r in reasons.items()) or "no arm is free"
+            tried = (
+                "; ".join(f"{a}: {reasons[a]}" for a in ARMS if a in reasons) or "no arm is free"
+            )
             first = run[0]
             raise StepFailed(
                 first.index,
@@ -355,6 +378,18 @@ class ProgramCompiler:
         arm = min(reachable, key=lambda a: reachable[a])
         flip, park, plans = choices[arm]
         return ArmChoice(arm, flip, costs, reasons, plans, park)
+
+    def _nearest_first(self, step: GroundedStep, state: _State, arms: list[str]) -> list[str]:
+        """`arms`, the one whose tool is nearest the step's object first (so that the other
+        is more often stopped early as costlier; the choice does not depend on the order)."""
+        geometry = step.held or step.target
+        if geometry is None:
+            return list(arms)
+        centre = geometry.centroid
+        return sorted(
+            arms,
+            key=lambda a: float(np.linalg.norm(self.model.tcp_pose(state.q, a).position - centre)),
+        )
 
     def _travel(self, before: _State, after: _State, arm: str) -> float:
         indices = list(self.model.group_indices(f"{arm}_arm"))
