@@ -33,7 +33,7 @@ class FreeMotionOptions:
 
     max_seconds: float = 0.5
     seed: int = 1  # OMPL refuses 0
-    check_resolution: float = 0.002
+    check_resolution: float = 0.005
 
 
 def connect(
