@@ -13,6 +13,7 @@ or at the start, cannot be moved around: it is a `CollisionRisk`.
 
 import itertools
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -38,6 +39,8 @@ Vector = NDArray[np.float64]
 
 #: Rerouted paths are densified to this joint spacing [rad] (as free moves are).
 REROUTE_JOINT_STEP = 0.1
+#: The extra margin [m] the planner keeps from the scene, beyond the check's own.
+REROUTE_EXTRA_MARGIN = 0.01
 
 
 def ensure_clear(
@@ -109,7 +112,10 @@ def reroute(
     limits = [model.operating_position_limits(j) for j in path.joint_names]
     lower = np.array([low for low, _ in limits])
     upper = np.array([high for _, high in limits])
-    valid = configuration_check(model, path, step, plan, segment, found.stage, opts, intended)
+    # The planner checks its motions at a finite resolution: it keeps a wider margin, so
+    # that the path, checked densely again afterwards, clears the real one in between.
+    wider = replace(opts, margin=opts.margin + REROUTE_EXTRA_MARGIN)
+    valid = configuration_check(model, path, step, plan, segment, found.stage, wider, intended)
     vertices = connect(
         points[first - 1],
         points[last],

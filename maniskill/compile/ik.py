@@ -95,11 +95,13 @@ class ArmIK:
         seed_q: Vector,
         *,
         restarts: int | None = None,
+        refine: bool = True,
     ) -> IKSolution:
         """A configuration whose tool-centre point is within `position_tolerance` [m] and
         `orientation_tolerance` [rad] of `target` (a pose in base_link), starting from the
         full configuration `seed_q` and then from up to `restarts` (default: the options')
-        random starts.
+        random starts. With `refine` the solve goes on, once within tolerance, down to
+        the options' convergence residuals; without, it stops there (points along a line).
 
         Raises:
             IKFailed: no start converged within tolerance to a collision-free configuration;
@@ -119,7 +121,7 @@ class ArmIK:
             else:
                 q0[self.indices] = rng.uniform(self.lower, self.upper)
             q, iterations, error = self._descend(
-                target, q0, position_tolerance, orientation_tolerance
+                target, q0, position_tolerance, orientation_tolerance, refine
             )
             residual = (float(np.linalg.norm(error[:3])), float(np.linalg.norm(error[3:])))
             within = residual[0] <= position_tolerance and residual[1] <= orientation_tolerance
@@ -143,12 +145,19 @@ class ArmIK:
         )
 
     def _descend(
-        self, target: Pose, q: Vector, position_tolerance: float, orientation_tolerance: float
+        self,
+        target: Pose,
+        q: Vector,
+        position_tolerance: float,
+        orientation_tolerance: float,
+        refine: bool = True,
     ) -> tuple[Vector, int, Vector]:
         options = self.options
         damping2 = options.damping**2
-        stop_position = min(options.converged_position, position_tolerance)
-        stop_orientation = min(options.converged_orientation, orientation_tolerance)
+        stop_position, stop_orientation = position_tolerance, orientation_tolerance
+        if refine:
+            stop_position = min(options.converged_position, position_tolerance)
+            stop_orientation = min(options.converged_orientation, orientation_tolerance)
         iterations = 0
         while True:
             pose, jacobian = self.model.frame_pose_and_jacobian(q, self.frame)

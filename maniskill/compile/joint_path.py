@@ -134,8 +134,10 @@ def plan_joint_path(
         )
         if waypoint.motion == "linear":
             current = model.frame_pose(q, frame)
-            for pose in _line(current, waypoint.pose, opts)[1:]:
-                solution = solver.solve(pose, *tolerance, q, restarts=0)
+            line = _line(current, waypoint.pose, opts)[1:]
+            for number, pose in enumerate(line, start=1):
+                # Points along the line stop at the tolerance; the waypoint itself is refined.
+                solution = solver.solve(pose, *tolerance, q, restarts=0, refine=number == len(line))
                 jump = float(np.max(np.abs(solution.q[solver.indices] - q[solver.indices])))
                 if jump > opts.max_joint_jump:
                     raise IKFailed(

@@ -36,10 +36,16 @@ from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
-from maniskill.compile.scene_collision import SceneCheckOptions, intended_contacts
+from maniskill.compile.scene_collision import (
+    CAMERA_LINK,
+    HAND_LINKS,
+    SceneCheckOptions,
+    hand_points,
+    intended_contacts,
+)
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
-from maniskill.compile.trajectory_errors import IKFailed, TimingFailed, UnsafeTrajectory
+from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
@@ -180,7 +186,9 @@ class ProgramCompiler:
         self.options = options or CompileOptions()
         self.seed = seed
         self.scene_options = scene_options or SceneCheckOptions()
-        self.instantiator = TemplateInstantiator(library, max_opening_m)
+        # The wrist camera's side of the tool (the same for both arms: identical chains).
+        camera = hand_points(model, ARMS[0])[HAND_LINKS.index(CAMERA_LINK)]
+        self.instantiator = TemplateInstantiator(library, max_opening_m, camera)
 
     def _contact(self, step: GroundedStep) -> str:
         return self.library.atomic_skill(step.skill).contact
@@ -318,18 +326,20 @@ class ProgramCompiler:
             blocked = False
             while worlds:
                 park, world = worlds.pop(0)
-                # The least-turn grasp first; its twins only when it fails (a later wrist turn
+                # The least-turn grasp first; its twin only when it fails (a later wrist turn
                 # out of range, or the wrist camera of a side grasp touching the table).
-                for flip in (None, 0, 1):
+                flips: list[int | None] = [None]
+                while flips:
+                    flip = flips.pop(0)
                     trial = world.copy()
                     paths: list[JointPath] = []
                     plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
-                    failed_at = -1
                     extra = self._travel(state, parked, other) if park else 0.0
                     try:
                         for number, step in enumerate(run):
-                            failed_at = number
                             plan, path = self._plan(step, arm, trial, flip if number == 0 else None)
+                            if number == 0 and flip is None and plan.grasp_flip is not None:
+                                flips = [1 - plan.grasp_flip]  # the twin, should this fail
                             self._advance(step, arm, plan, path, trial)
                             paths.append(path)
                             plans[step.index] = (plan, path)
@@ -350,9 +360,24 @@ class ProgramCompiler:
                         if park:
                             why = f"with the {other} arm parked, {why}"
                         reasons[arm] = why if arm not in reasons else f"{reasons[arm]}; then {why}"
-                        blocked = blocked or _touches(error, other)
-                        if failed_at == 0 and flip is None and self._contact(run[0]) != "establish":
-                            break  # no grasp, no twin to try
+                        if _touches(error, other):
+                            blocked = True
+                            if may_park and not park:
+                                break  # the other arm is in the way: park it, not a twin
+                        unreachable = (
+                            isinstance(error, IKFailed) and error.status is IKStatus.NOT_CONVERGED
+                        )
+                        # The grasp itself failed before it chose a twin: try both, unless the
+                        # arm cannot reach it at all (twins differ by the last joint's half turn,
+                        # which changes collisions, not reach).
+                        if (
+                            flip is None
+                            and not flips
+                            and self._contact(run[0]) == "establish"
+                            and not unreachable
+                        ):
+                            first_try = self._first_twin(run[0], arm, world)
+                            flips = [0, 1] if first_try is None else [1 - first_try]
                         continue
                     cost = self._cost(paths) + extra
                     costs[arm], choices[arm] = cost, (flip, park, plans)
@@ -378,6 +403,17 @@ class ProgramCompiler:
         arm = min(reachable, key=lambda a: reachable[a])
         flip, park, plans = choices[arm]
         return ArmChoice(arm, flip, costs, reasons, plans, park)
+
+    def _first_twin(self, step: GroundedStep, arm: str, state: _State) -> int | None:
+        """The grasp twin `step` takes when none is asked for (None: it cannot say)."""
+        try:
+            step = self._with_held(step, state)
+            tcp = self.model.tcp_pose(state.q, arm)
+            shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
+            plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder)
+        except CompileError:
+            return None
+        return plan.grasp_flip
 
     def _nearest_first(self, step: GroundedStep, state: _State, arms: list[str]) -> list[str]:
         """`arms`, the one whose tool is nearest the step's object first (so that the other

@@ -50,7 +50,8 @@ GRIPPER_LINKS = ("gripper_link", "gripper_finger_link1", "gripper_finger_link2")
 WRIST_LINK = "arm_link6"
 #: The links of the hand whose reach below the tool-centre point the clearance height adds
 #: (the wrist camera sticks out 7.5 cm along the tool's z: below it when the tool is level).
-HAND_LINKS = (*GRIPPER_LINKS, "D405_link")
+CAMERA_LINK = "D405_link"
+HAND_LINKS = (*GRIPPER_LINKS, CAMERA_LINK)
 #: How far a hand link's shapes reach around its frame's origin [m] (a bound, not a fit).
 HAND_LINK_RADIUS = 0.03
 

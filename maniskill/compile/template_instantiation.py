@@ -101,9 +101,17 @@ def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
 class TemplateInstantiator:
     """Turns grounded steps of one library into Cartesian plans."""
 
-    def __init__(self, library: SkillLibrary, max_opening_m: float = 0.1) -> None:
+    def __init__(
+        self,
+        library: SkillLibrary,
+        max_opening_m: float = 0.1,
+        camera_side: Vector | None = None,
+    ) -> None:
+        """`camera_side` is the direction, in the tool frame, in which the wrist camera
+        sticks out (None: no camera to keep clear)."""
         self.library = library
         self.max_opening_m = max_opening_m
+        self.camera_side = None if camera_side is None else np.asarray(camera_side, dtype=float)
 
     def instantiate(
         self,
@@ -137,7 +145,7 @@ class TemplateInstantiator:
         for stage in skill.stages_for(step.mode):
             filled = spec["template"]["stages"][stage.name]
             waypoints.extend(self._stage(step, stage, filled, spec, state, rng))
-        return CartesianPlan(step.index, step.skill, arm, tuple(waypoints))
+        return CartesianPlan(step.index, step.skill, arm, tuple(waypoints), state.grasp_flip)
 
     # ---- the pieces every primitive uses ---------------------------------------------
     def _offset(
@@ -187,10 +195,9 @@ class TemplateInstantiator:
             state.grasp_opening = min(
                 grasp.contact_distance_m + GRASP_OPENING_MARGIN_M, self.max_opening_m
             )
-            if state.grasp_flip is not None:
-                return grasp.poses[state.grasp_flip]
-            # Of the two flips, the one that turns the wrist least from where it is.
-            return min(grasp.poses, key=lambda p: p.distance_to(state.pose)[1])
+            if state.grasp_flip is None:
+                state.grasp_flip = self._preferred_twin(grasp.poses, state.pose)
+            return grasp.poses[state.grasp_flip]
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])
             inward = -keypoint.normal if keypoint.normal is not None else np.array([0, 0, -1.0])
@@ -201,6 +208,17 @@ class TemplateInstantiator:
         target = self._geometry(step, "target")
         top = np.array([*target.centroid[:2], target.top])
         return Pose("tcp", "base_link", top, state.pose.rotation)
+
+    def _preferred_twin(self, poses: tuple[Pose, Pose], current: Pose) -> int:
+        """Which twin a grasp takes first: a level grasp the one with the wrist camera
+        above the tool (below, it would meet the table); any other the one that turns the
+        wrist least from where it is."""
+        level = abs(float(poses[0].rotation[2, 0])) < LEVEL_APPROACH
+        if level and self.camera_side is not None:
+            heights = [float((p.rotation @ self.camera_side)[2]) for p in poses]
+            if abs(heights[0] - heights[1]) > 1e-6:
+                return int(np.argmax(heights))
+        return int(np.argmin([p.distance_to(current)[1] for p in poses]))
 
     def _geometry(self, step: GroundedStep, role: str) -> ObjectGeometry:
         geometry = step.held if role == "held" else step.target

@@ -32,3 +32,4 @@ class CartesianPlan:
     skill: str
     arm: str  # "left" or "right"
     waypoints: tuple[Waypoint, ...]
+    grasp_flip: int | None = None  # which of a grasp's two twins it takes (None: no grasp)
