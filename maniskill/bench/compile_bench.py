@@ -20,7 +20,7 @@ import numpy as np
 
 from maniskill.bench.synthetic_grounding import Cylinder, ground_program
 from maniskill.compile.joint_path import plan_joint_path
-from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler
+from maniskill.compile.program_compiler import PARK_SKILL, CompiledStep, ProgramCompiler
 from maniskill.compile.safety import validate_trajectory
 from maniskill.compile.timing import time_joint_path
 from maniskill.compile.trajectory_compiler import CompileOptions
@@ -88,12 +88,28 @@ def _tasks(rng: np.random.Generator) -> list[tuple[str, list[Cylinder]]]:
     lego = spot(float(rng.uniform(0.015, 0.025)), float(rng.uniform(0.03, 0.05)), "red lego",
                 y_min=0.14)  # clear of the box by at least 5 cm
     box = Cylinder("brown box", float(rng.uniform(0.36, 0.46)), side * 0.0, 0.07, 0.07)
-    cup = spot(0.035, float(rng.uniform(0.07, 0.10)), "bead cup")
+    # Pouring needs a side grasp, which these arms reach only across the body: the cup near
+    # the middle line, the box 17-21 cm to one side and a little ahead (docs/compiler.md,
+    # "Side grasps"; elsewhere pours fail, as `pour_anywhere` in the docs measures).
+    cup = Cylinder(
+        "bead cup",
+        float(rng.uniform(0.38, 0.44)),
+        side * float(rng.uniform(0.0, 0.06)),
+        0.035,
+        float(rng.uniform(0.07, 0.10)),
+    )
+    pour_box = Cylinder(
+        "brown box",
+        float(rng.uniform(0.46, 0.54)),
+        side * float(rng.uniform(0.17, 0.21)),
+        0.07,
+        0.07,
+    )
     bottle = spot(0.03, float(rng.uniform(0.08, 0.11)), "screw bottle")
     button = spot(0.02, 0.03, "push button")
     return [
         ("pick the red lego into the brown box", [lego, box]),
-        ("pour the bead cup into the brown box", [cup, box]),
+        ("pour the bead cup into the brown box", [cup, pour_box]),
         ("unscrew the cap of the screw bottle", [bottle]),
         ("press the push button", [button]),
     ]
@@ -151,7 +167,9 @@ def run_compile_bench(
                     failures.setdefault(failed, []).append(str(error))
                     continue
                 for step in result.steps:
-                    times.setdefault(step.step.skill, []).append(step.seconds)
+                    # A parking move is the other arm's, not one of the paper's skills.
+                    skill = PARK_SKILL if step.parking else step.step.skill
+                    times.setdefault(skill, []).append(step.seconds)
                 compiled_steps.extend(result.steps)
             if progress is not None:
                 progress(trial + 1)
@@ -166,7 +184,7 @@ def run_compile_bench(
             task_c_s = round(time.perf_counter() - started, 3)
         except CompileError as error:
             task_c_failure = str(error)
-    all_times = [t for values in times.values() for t in values]
+    all_times = [t for skill, values in times.items() if skill != PARK_SKILL for t in values]
     skills = [
         SkillTimes(
             skill,

@@ -153,11 +153,14 @@ def validate_trajectory(
 
     lower_box, upper_box = (np.array(v) for v in model.spec.workspace.tcp_box)
     sides = tuple(model.spec.grippers)
+    # A tool whose arm the trajectory does not move stays where it starts: checked once.
+    moved = set(indices)
+    moving = tuple(s for s in sides if moved & set(model.group_indices(f"{s}_arm")))
     box_samples = sparse_samples(positions, opts.workspace_step)
     q = start.copy()
-    for k in box_samples:
+    for number, k in enumerate(box_samples):
         q[indices] = positions[k]
-        for side in sides:
+        for side in sides if number == 0 else moving:
             tcp = model.tcp_pose(q, side)
             point = tcp.position
             for axis in range(3):

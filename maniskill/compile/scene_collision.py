@@ -22,6 +22,10 @@ Intended contacts are allowed and named in the report:
 
 The table is allowed to touch nothing.
 
+Free moves (straight joint-space lines between IK solutions) are also checked against the
+robot itself at every sample (`RobotModel.self_collisions`: the other arm, the torso): such
+a hit is reported like a scene collision, its "obstacle" the other link.
+
 The fingers follow the gripper: an `open` sets them to its opening; a `close` closes them
 to its opening when the step holds nothing (Press) and otherwise leaves them where they are
 (they stop on the object, which they may touch).
@@ -284,6 +288,9 @@ def find_scene_collision(
     if _held_at_start(step, path.arm, actions):
         checker.carry(q)
     waypoint_of = _waypoint_index(plan)
+    # Free moves are straight joint-space lines that no IK solve checked on the way: they
+    # are checked against the robot itself too (the other arm included).
+    free = {w.stage for w in plan.waypoints if w.motion == "free"} if plan is not None else set()
     sample = 0
     hit = checker.check(q, sample, "start")
     if hit is not None:
@@ -301,6 +308,10 @@ def find_scene_collision(
                 sample += 1
                 q[indices] = points[k - 1] + (points[k] - points[k - 1]) * (j / count)
                 hit = checker.check(q, sample, stage)
+                if hit is None and stage in free:
+                    touching = model.self_collisions(q)
+                    if touching:
+                        hit = (*touching[0], 0.0)
                 if hit is not None:
                     found = SceneCollision(
                         hit[0], hit[1], sample, stage, hit[2], waypoint_of.get(stage)
