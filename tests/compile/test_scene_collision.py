@@ -8,7 +8,7 @@ import pytest
 
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.compile.joint_path import plan_joint_path
+from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
 from maniskill.compile.scene_collision import (
     IntendedContacts,
     SceneCheckOptions,
@@ -219,3 +219,37 @@ def test_clearance_is_only_inserted_before_a_free_waypoint(model: RobotModel) ->
     )
     with pytest.raises(ValueError, match="waypoint 0 of step 0 is not a free waypoint"):
         with_clearance(plan, bare_step((post(),)), 0, model.tcp_pose(model.home, "left"))
+
+
+def test_a_free_move_through_the_other_arm_is_a_collision(model: RobotModel) -> None:
+    # The right tool over the middle of the table; the left arm swings 0.4 rad about its
+    # first joint toward it, in a straight joint line whose ends are both collision-free.
+    start = model.configuration()
+    start[list(model.group_indices("right_arm"))] = [1.131, 2.121, -1.993, 1.029, -0.706, 0.977]
+    left = list(model.group_indices("left_arm"))
+    a = start[left].copy()
+    b = a + np.array([-0.4, 0.0, 0.0, 0.0, 0.0, 0.0])
+    points = np.array([a + (b - a) * t for t in np.linspace(0.0, 1.0, 11)])
+    tools = []
+    for point in points:
+        q = start.copy()
+        q[left] = point
+        tools.append(model.tcp_pose(q, "left").position)
+    segment = JointSegment(points, ("start", *("across",) * 10), np.array(tools), None)
+    path = JointPath(0, "MoveTo", "left", model.group("left_arm"), start, (segment,))
+    plan = CartesianPlan(0, "MoveTo", "left", (waypoint(model, "across", list(tools[-1]), "free"),))
+    end = start.copy()
+    end[left] = b
+    assert model.self_collisions(start) == () and model.self_collisions(end) == ()
+    found = find_scene_collision(model, path, bare_step(()), plan).collision
+    assert found is not None
+    assert (found.link, found.obstacle, found.stage, found.waypoint, found.distance) == (
+        "left_gripper_link",
+        "right_gripper_link",
+        "across",
+        0,
+        0.0,
+    )
+    # The same move with the right arm at home is clear.
+    home = replace(path, start=model.configuration())
+    assert find_scene_collision(model, home, bare_step(()), plan).collision is None
