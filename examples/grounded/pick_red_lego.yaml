@@ -13,13 +13,13 @@ steps:
     position:
     - 0.441877
     - 0.218276
-    - 0.78
+    - 0.785
     normal: null
   - label: grasp_right
     position:
     - 0.458123
     - 0.181724
-    - 0.78
+    - 0.785
     normal: null
   held:
     name: red lego

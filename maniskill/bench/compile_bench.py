@@ -90,7 +90,7 @@ def _tasks(rng: np.random.Generator) -> list[tuple[str, list[Cylinder]]]:
     box = Cylinder("brown box", float(rng.uniform(0.36, 0.46)), side * 0.0, 0.07, 0.07)
     # Pouring needs a side grasp, which these arms reach only across the body: the cup near
     # the middle line, the box 17-21 cm to one side and a little ahead (docs/compiler.md,
-    # "Side grasps"; elsewhere pours fail, as `pour_anywhere` in the docs measures).
+    # "Side grasps", with how often pours compile elsewhere).
     cup = Cylinder(
         "bead cup",
         float(rng.uniform(0.38, 0.44)),
