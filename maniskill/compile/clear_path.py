@@ -85,6 +85,11 @@ def ensure_clear(
                 clearance_reachable = False  # go around instead
         if reroutes == opts.reroutes:
             raise risk_of(step, found, opts, replans)
+        # Going around helps only if nothing else collides: the straight stages first.
+        free = frozenset(w.stage for w in plan.waypoints if w.motion == "free")
+        fixed = find_scene_collision(model, path, step, plan, opts, intended, free).collision
+        if fixed is not None:
+            raise risk_of(step, fixed, opts, replans)
         rerouted = reroute(model, path, step, plan, found, opts, intended)
         if rerouted is None:
             raise risk_of(step, found, opts, replans)

@@ -270,10 +270,11 @@ def find_scene_collision(
     plan: CartesianPlan | None = None,
     options: SceneCheckOptions | None = None,
     intended: IntendedContacts | None = None,
+    skip: frozenset[str] = frozenset(),
 ) -> SceneReport:
     """Checks `path` (the joint path of `plan`, if given: its gripper actions say when the
-    held object is taken) against the scene of `step`; returns the report, whose
-    `collision` is the first real collision or None.
+    held object is taken) against the scene of `step`, except the moves of the stages in
+    `skip`; returns the report, whose `collision` is the first real collision or None.
 
     Raises:
         UnknownFrameError: the model lacks a link of the arm (a broken robot file).
@@ -307,6 +308,8 @@ def find_scene_collision(
             for j in range(1, count + 1):
                 sample += 1
                 q[indices] = points[k - 1] + (points[k] - points[k - 1]) * (j / count)
+                if stage in skip:
+                    continue
                 hit = checker.check(q, sample, stage)
                 if hit is None and stage in free:
                     touching = model.self_collisions(q)
