@@ -19,6 +19,7 @@ that respects the same limits everywhere on it (ramps ignored): the reference th
 what time-optimal timing buys.
 """
 
+import functools
 import logging
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -27,6 +28,7 @@ from typing import Any
 import numpy as np
 import toppra
 from numpy.typing import NDArray
+from toppra.interpolator import propose_gridpoints
 
 from maniskill.compile.joint_path import JointPath, JointSegment
 from maniskill.compile.trajectory import GripperEvent, JointLimitsUsed, Trajectory
@@ -36,6 +38,11 @@ from maniskill.robot.robot_model import RobotModel
 Vector = NDArray[np.float64]
 
 logging.getLogger("toppra").setLevel(logging.WARNING)
+
+#: Toppra's defaults for choosing its grid: the largest interpolation error between grid
+#: points, and the fewest points.
+GRID_ERROR = 1e-3
+GRID_POINTS = 100
 
 
 @dataclass(frozen=True)
@@ -113,6 +120,19 @@ def _spline(waypoints: Vector) -> tuple[Any, Vector]:
     return toppra.SplineInterpolator(ss, waypoints, bc_type="clamped"), ss
 
 
+@functools.lru_cache(maxsize=64)
+def _constraints(
+    fraction: float, velocity: tuple[float, ...], acceleration: tuple[float, ...]
+) -> list[Any]:
+    """Toppra's joint velocity and acceleration constraints at `fraction` of the limits
+    (read-only once made, so the same limits share them)."""
+    v, a = np.array(velocity) * fraction, np.array(acceleration) * fraction
+    return [
+        toppra.constraint.JointVelocityConstraint(np.stack([-v, v], axis=1)),
+        toppra.constraint.JointAccelerationConstraint(np.stack([-a, a], axis=1)),
+    ]
+
+
 def time_segment(
     waypoints: Vector,
     velocity: Vector,
@@ -133,18 +153,17 @@ def time_segment(
         zero = np.zeros((1, points.shape[1]))
         return TimedSegment(np.zeros(1), points[:1].copy(), zero, zero.copy(), 1.0)
     path, _ = _spline(points)
+    # Toppra's own grid choice (its defaults), made once for every retry of the segment.
+    grid = propose_gridpoints(path, max_err_threshold=GRID_ERROR, min_nb_points=GRID_POINTS)
     fraction = options.toppra_fraction
     detail = ""
     for _attempt in range(options.retries + 1):
-        constraints = [
-            toppra.constraint.JointVelocityConstraint(
-                np.stack([-velocity * fraction, velocity * fraction], axis=1)
-            ),
-            toppra.constraint.JointAccelerationConstraint(
-                np.stack([-acceleration * fraction, acceleration * fraction], axis=1)
-            ),
-        ]
-        algorithm = toppra.algorithm.TOPPRA(constraints, path, parametrizer="ParametrizeConstAccel")
+        constraints = _constraints(
+            fraction, tuple(float(v) for v in velocity), tuple(float(a) for a in acceleration)
+        )
+        algorithm = toppra.algorithm.TOPPRA(
+            constraints, path, gridpoints=grid, parametrizer="ParametrizeConstAccel"
+        )
         timed = algorithm.compute_trajectory(0.0, 0.0)
         if timed is None:
             raise TimingFailed(
