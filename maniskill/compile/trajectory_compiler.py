@@ -1,5 +1,6 @@
 """Cartesian plan → validated, timed joint trajectory: joint path, timing, safety, in turn."""
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -32,13 +33,20 @@ class CompileOptions:
 
 @dataclass(frozen=True, eq=False)
 class CompiledTrajectory:
-    """A validated trajectory with the joint path it times, the validator's report and the
-    constant-velocity reference timing of the same path."""
+    """A validated trajectory with the joint path it times, the validator's report and,
+    when asked for, the constant-velocity reference timing of the same path."""
 
     trajectory: Trajectory
     path: JointPath
     report: SafetyReport
-    constant_velocity: ConstantVelocityTiming
+    model: RobotModel = field(repr=False)
+    timing: TimingOptions = field(repr=False)
+
+    @functools.cached_property
+    def constant_velocity(self) -> ConstantVelocityTiming:
+        """The same path at one constant path speed under the same limits (made on first
+        use: only benchmarks and reports need it)."""
+        return constant_velocity_timing(self.model, self.path, self.timing)
 
 
 def compile_plan(model: RobotModel, plan: CartesianPlan, current: Vector,
@@ -69,5 +77,4 @@ def compile_path(model: RobotModel, path: JointPath, current: Vector,
     opts = options or CompileOptions()
     trajectory = time_joint_path(model, path, opts.timing, artifact_hashes)
     report = validate_trajectory(model, trajectory, current, opts.safety)
-    return CompiledTrajectory(trajectory, path, report,
-                              constant_velocity_timing(model, path, opts.timing))
+    return CompiledTrajectory(trajectory, path, report, model, opts.timing)
