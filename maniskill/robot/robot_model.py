@@ -156,6 +156,19 @@ class RobotModel:
             raise ConfigurationError(f"not finite: {', '.join(bad)}", self.joint_names)
         return q
 
+    def _read(self, values: Configuration) -> Vector:
+        """`configuration(values)` for the kinematics calls: an array that already is one
+        (float, the right length, finite) is used as it is, not copied (nothing here writes
+        to it)."""
+        if (
+            type(values) is np.ndarray
+            and values.dtype == np.float64
+            and values.shape == self.home.shape
+            and np.isfinite(values).all()
+        ):
+            return values
+        return self.configuration(values)
+
     def within_limits(self, q: Configuration, tolerance: float = 0.0) -> bool:
         """Whether every joint is inside its hard limits (± `tolerance` [rad or m]).
 
@@ -175,7 +188,7 @@ class RobotModel:
         """
         if frame not in self._frame_ids:
             raise UnknownFrameError(frame, self.frame_names)
-        pinocchio.forwardKinematics(self._pin_model, self._pin_data, self.configuration(q))
+        pinocchio.forwardKinematics(self._pin_model, self._pin_data, self._read(q))
         placement = pinocchio.updateFramePlacement(
             self._pin_model, self._pin_data, self._frame_ids[frame])
         return Pose(frame, self.base_link, placement.translation.copy(),
@@ -207,7 +220,7 @@ class RobotModel:
         for name in names:
             if name not in self._frame_ids:
                 raise UnknownFrameError(name, self.frame_names)
-        pinocchio.framesForwardKinematics(self._pin_model, self._pin_data, self.configuration(q))
+        pinocchio.framesForwardKinematics(self._pin_model, self._pin_data, self._read(q))
         poses = {}
         for name in names:
             placement = self._pin_data.oMf[self._frame_ids[name]]
@@ -227,7 +240,7 @@ class RobotModel:
         if frame not in self._frame_ids:
             raise UnknownFrameError(frame, self.frame_names)
         jacobian: Vector = pinocchio.computeFrameJacobian(
-            self._pin_model, self._pin_data, self.configuration(q), self._frame_ids[frame],
+            self._pin_model, self._pin_data, self._read(q), self._frame_ids[frame],
             pinocchio.ReferenceFrame.LOCAL_WORLD_ALIGNED)
         return jacobian
 
@@ -279,7 +292,7 @@ class RobotModel:
         Raises:
             ConfigurationError, UnknownJointError: as `configuration`.
         """
-        q = self.configuration(q)
+        q = self._read(q)
         # Stop at the first collision for the common, collision-free answer; list them all
         # only when there is one.
         if not pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry,
@@ -348,7 +361,7 @@ class RobotModel:
                 request.security_margin = margin
             scene._margin[0] = margin
         if not pinocchio.computeCollisions(self._pin_model, self._pin_data, scene._geometry,
-                                           data, self.configuration(q), False):
+                                           data, self._read(q), False):
             return ()
         contacts = []
         for k, result in enumerate(data.collisionResults):
