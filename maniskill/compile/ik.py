@@ -28,7 +28,9 @@ SIDES = ("left", "right")
 class IKOptions:
     """Solver settings: iterations per start, damping λ [1] of (J Jᵀ + λ² I), the largest
     joint step per iteration [rad], how many random restarts after the seed start, their
-    RNG seed, and when to stop refining (position [m], orientation [rad] residuals)."""
+    RNG seed, when to stop refining (position [m], orientation [rad] residuals), and when to
+    give a start up: its residual (position + 0.1 * orientation) fell by less than
+    `stall_gain` over the last `stall_window` iterations."""
 
     max_iterations: int = 60
     damping: float = 0.02
@@ -38,6 +40,8 @@ class IKOptions:
     converged_position: float = 1e-4
     converged_orientation: float = 1e-3
     check_self_collision: bool = True
+    stall_window: int = 10
+    stall_gain: float = 0.02
 
 
 @dataclass(frozen=True, eq=False)
@@ -159,6 +163,7 @@ class ArmIK:
             stop_position = min(options.converged_position, position_tolerance)
             stop_orientation = min(options.converged_orientation, orientation_tolerance)
         iterations = 0
+        history: list[float] = []
         while True:
             pose, jacobian = self.model.frame_pose_and_jacobian(q, self.frame)
             error = pose_error(pose, target)
@@ -166,6 +171,14 @@ class ArmIK:
                 np.linalg.norm(error[:3]) <= stop_position
                 and np.linalg.norm(error[3:]) <= stop_orientation
             ) or iterations == options.max_iterations:
+                break
+            # A start that has stopped getting closer (a limit or out of reach) is given up.
+            history.append(float(np.linalg.norm(error[:3]) + 0.1 * np.linalg.norm(error[3:])))
+            window = options.stall_window
+            if (
+                len(history) > window
+                and history[-1] > (1.0 - options.stall_gain) * history[-1 - window]
+            ):
                 break
             iterations += 1
             arm = jacobian[:, self.indices]
