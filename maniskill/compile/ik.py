@@ -133,7 +133,9 @@ class ArmIK:
                 if status is IKStatus.NOT_CONVERGED and _better(residual, best):
                     best = residual
                 continue
-            collisions = self.model.self_collisions(q) if options.check_self_collision else ()
+            collisions = (
+                self.model.self_collisions(q, self.arm) if options.check_self_collision else ()
+            )
             if collisions:
                 status, best, best_collisions = IKStatus.SELF_COLLISION, residual, collisions
                 continue

@@ -312,7 +312,7 @@ def find_scene_collision(
                     continue
                 hit = checker.check(q, sample, stage)
                 if hit is None and stage in free:
-                    touching = model.self_collisions(q)
+                    touching = model.self_collisions(q, path.arm)
                     if touching:
                         hit = (*touching[0], 0.0)
                 if hit is not None:
@@ -531,6 +531,6 @@ def configuration_check(
 
     def valid(arm: Vector) -> bool:
         q[indices] = arm
-        return checker.check(q, 0, stage) is None and not model.self_collisions(q)
+        return checker.check(q, 0, stage) is None and not model.self_collisions(q, path.arm)
 
     return valid

@@ -62,6 +62,8 @@ class RobotModel:
     _geometry: Any = field(repr=False, compare=False)
     _geometry_data: Any = field(repr=False, compare=False)
     _pair_links: tuple[tuple[str, str], ...] = field(repr=False, compare=False)
+    # Per arm, a copy of the collision data with only the pairs that have a link of it.
+    _arm_data: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
 
     @property
     def base_link(self) -> str:
@@ -284,8 +286,11 @@ class RobotModel:
         result: Vector = pinocchio.log3(np.asarray(rotation, dtype=float))
         return result
 
-    def self_collisions(self, q: Configuration) -> tuple[tuple[str, str], ...]:
-        """The pairs of robot.yaml's `collision_pairs` whose shapes touch at `q`, sorted.
+    def self_collisions(self, q: Configuration, moving: str | None = None
+                        ) -> tuple[tuple[str, str], ...]:
+        """The pairs of robot.yaml's `collision_pairs` whose shapes touch at `q`, sorted;
+        with `moving` ("left"/"right"), only the pairs with a link of that arm (when only it
+        moves, the others stay as they were).
 
         Uses the URDF's collision shapes (the same primitives as the MJCF's geoms).
 
@@ -293,16 +298,30 @@ class RobotModel:
             ConfigurationError, UnknownJointError: as `configuration`.
         """
         q = self._read(q)
+        data = self._geometry_data if moving is None else self._arm_collision_data(moving)
         # Stop at the first collision for the common, collision-free answer; list them all
         # only when there is one.
         if not pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry,
-                                           self._geometry_data, q, True):
+                                           data, q, True):
             return ()
-        pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry,
-                                    self._geometry_data, q, False)
-        touching = {self._pair_links[k] for k, result
-                    in enumerate(self._geometry_data.collisionResults) if result.isCollision()}
+        pinocchio.computeCollisions(self._pin_model, self._pin_data, self._geometry, data, q,
+                                    False)
+        active = data.activeCollisionPairs
+        touching = {self._pair_links[k] for k, result in enumerate(data.collisionResults)
+                    if active[k] and result.isCollision()}
         return tuple(sorted(touching))
+
+    def _arm_collision_data(self, arm: str) -> Any:
+        if arm not in self._arm_data:
+            if arm not in self.spec.grippers:
+                raise ValueError(f"unknown arm {arm!r}; known: {', '.join(self.spec.grippers)}")
+            data = self._geometry.createData()
+            prefix = f"{arm}_"
+            for k, (a, b) in enumerate(self._pair_links):
+                if not (a.startswith(prefix) or b.startswith(prefix)):
+                    data.deactivateCollisionPair(k)
+            self._arm_data[arm] = data
+        return self._arm_data[arm]
 
     def scene_geometry(self, links: Iterable[str], obstacles: Iterable[ObstacleBox],
                        carried: Iterable[CarriedBox] = ()) -> SceneGeometry:

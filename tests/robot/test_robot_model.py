@@ -20,14 +20,19 @@ def test_joints_and_groups(robot_model: RobotModel) -> None:
     assert len(robot_model.joint_names) == 19
     assert robot_model.joint_names[:3] == robot_model.group("torso")
     assert [robot_model.joint_names[i] for i in robot_model.group_indices("right_arm")] == [
-        f"right_arm_joint{i}" for i in range(1, 7)]
+        f"right_arm_joint{i}" for i in range(1, 7)
+    ]
 
 
 def test_frames_cover_links_tcps_and_cameras(robot_model: RobotModel) -> None:
     frames = set(robot_model.frame_names)
     assert set(robot_model.spec.facts.links) <= frames
-    assert {"left_tcp", "right_tcp", "camera_head_left_optical_frame",
-            "left_D405_optical_frame"} <= frames
+    assert {
+        "left_tcp",
+        "right_tcp",
+        "camera_head_left_optical_frame",
+        "left_D405_optical_frame",
+    } <= frames
     assert len(frames) == len(robot_model.spec.facts.links) + 2 + 4
 
 
@@ -51,7 +56,8 @@ def test_operating_limits(robot_model: RobotModel) -> None:
     assert robot_model.operating_velocity("left_arm_joint4") == 1.5
     assert robot_model.operating_acceleration("torso_joint2") == 1.0
     assert robot_model.operating_position_limits("left_arm_joint2") == pytest.approx(
-        (0.0174532925 + 0.02, 3.1241467075 - 0.02))
+        (0.0174532925 + 0.02, 3.1241467075 - 0.02)
+    )
     assert robot_model.operating_position_limits("left_gripper_finger_joint1") == (0.0, 0.05)
 
 
@@ -66,8 +72,10 @@ def test_configuration_from_mapping_keeps_home_elsewhere(robot_model: RobotModel
 def test_configuration_errors(robot_model: RobotModel) -> None:
     with pytest.raises(ConfigurationError) as error:
         robot_model.configuration(np.zeros(7))
-    assert str(error.value).startswith("a configuration has 19 values, got 7; the model's 19 "
-                                       "joints, in order: torso_joint1, torso_joint2,")
+    assert str(error.value).startswith(
+        "a configuration has 19 values, got 7; the model's 19 "
+        "joints, in order: torso_joint1, torso_joint2,"
+    )
     with pytest.raises(ConfigurationError, match=r"^not finite: left_arm_joint3;"):
         robot_model.configuration({"left_arm_joint3": float("nan")})
     with pytest.raises(UnknownJointError) as unknown:
@@ -86,24 +94,25 @@ def test_fk_of_a_fixed_chain_by_hand(robot_model: RobotModel) -> None:
     q = np.zeros(len(robot_model.joint_names))
     # All joints at 0: the torso stands straight, so torso_link3 is the sum of the offsets.
     pose = robot_model.frame_pose(q, "torso_link3")
-    np.testing.assert_allclose(pose.position,
-                               [0.091831 + 9.6485e-05, 0.00036033 - 0.00185, 0.14865 + 0.7],
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        pose.position, [0.091831 + 9.6485e-05, 0.00036033 - 0.00185, 0.14865 + 0.7], atol=1e-12
+    )
     np.testing.assert_allclose(pose.rotation, np.eye(3), atol=1e-12)
     assert pose.frame == "torso_link3" and pose.reference == "base_link"
     # Pitching torso_joint1 (axis +y) by a quarter turn lays the column forward along +x.
     q[robot_model.index("torso_joint1")] = np.pi / 2
     tilted = robot_model.frame_pose(q, "torso_link2").position
-    np.testing.assert_allclose(tilted, [0.091831 + 0.35, 0.00036033 - 0.00185, 0.14865],
-                               atol=1e-12)
+    np.testing.assert_allclose(tilted, [0.091831 + 0.35, 0.00036033 - 0.00185, 0.14865], atol=1e-12)
 
 
 def test_tcp_is_between_the_fingertips(robot_model: RobotModel) -> None:
     poses = robot_model.frame_poses(None)
     for side in ("left", "right"):
         tcp = robot_model.tcp_pose(None, side)
-        middle = (poses[f"{side}_gripper_finger_link1"].position
-                  + poses[f"{side}_gripper_finger_link2"].position) / 2.0
+        middle = (
+            poses[f"{side}_gripper_finger_link1"].position
+            + poses[f"{side}_gripper_finger_link2"].position
+        ) / 2.0
         pad = robot_model.spec.geometry.finger_pad
         approach = tcp.rotation[:, 0]
         np.testing.assert_allclose(tcp.position, middle + pad.middle * approach, atol=1e-6)
@@ -122,9 +131,11 @@ def test_a_stale_urdf_is_reported(robot_copy: Path) -> None:
     with pytest.raises(RobotFileError) as error:
         load_robot_model(robot_copy)
     assert error.value.path == urdf
-    assert error.value.problem == ("does not match facts.yaml and robot.yaml (missing: left_tcp);"
-                                   " regenerate it with "
-                                   "`python -m maniskill.robot.description_builder`")
+    assert error.value.problem == (
+        "does not match facts.yaml and robot.yaml (missing: left_tcp);"
+        " regenerate it with "
+        "`python -m maniskill.robot.description_builder`"
+    )
 
 
 def test_a_missing_urdf_is_reported(robot_copy: Path) -> None:
@@ -144,11 +155,30 @@ def test_frame_jacobian_matches_finite_differences(robot_model: RobotModel) -> N
         moved = q.copy()
         moved[i] += step
         pose = robot_model.frame_pose(moved, "left_tcp")
-        np.testing.assert_allclose((pose.position - base.position) / step, jacobian[:3, i],
-                                   atol=1e-5)
+        np.testing.assert_allclose(
+            (pose.position - base.position) / step, jacobian[:3, i], atol=1e-5
+        )
         skew = (pose.rotation @ base.rotation.T - np.eye(3)) / step
-        np.testing.assert_allclose([skew[2, 1], skew[0, 2], skew[1, 0]], jacobian[3:, i],
-                                   atol=1e-5)
+        np.testing.assert_allclose([skew[2, 1], skew[0, 2], skew[1, 0]], jacobian[3:, i], atol=1e-5)
     assert not jacobian[:, robot_model.group_indices("right_arm")].any()
     with pytest.raises(UnknownFrameError):
         robot_model.frame_jacobian(q, "nose")
+
+
+def test_self_collisions_of_one_moving_arm_are_the_pairs_with_its_links(
+    robot_model: RobotModel,
+) -> None:
+    # Both arms folded into the torso (found by sampling; every pair listed was seen).
+    q = robot_model.configuration()
+    q[list(robot_model.group_indices("left_arm"))] = [-0.488, 3.061, -0.126, -0.561, -1.191, 1.922]
+    q[list(robot_model.group_indices("right_arm"))] = [2.523, 2.034, -0.134, -0.07, 0.074, -2.438]
+    everything = robot_model.self_collisions(q)
+    assert ("right_gripper_link", "torso_link3") in everything
+    assert ("left_gripper_link", "torso_link3") in everything
+    for arm in ("left", "right"):
+        mine = tuple(
+            p for p in everything if p[0].startswith(f"{arm}_") or p[1].startswith(f"{arm}_")
+        )
+        assert robot_model.self_collisions(q, arm) == mine
+    with pytest.raises(ValueError, match="unknown arm 'middle'; known: left, right"):
+        robot_model.self_collisions(q, "middle")
