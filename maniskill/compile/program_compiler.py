@@ -40,6 +40,7 @@ from maniskill.compile.scene_collision import (
     CAMERA_LINK,
     HAND_LINKS,
     SceneCheckOptions,
+    find_scene_collision,
     hand_points,
     intended_contacts,
 )
@@ -324,6 +325,9 @@ class ProgramCompiler:
             worlds = [(False, state)]
             may_park = not np.allclose(parked.q, state.q)
             blocked = False
+            # Plans made with the other arm where it was, by (twin, place in the run): the
+            # parked world reuses those still clear with the other arm out of the way.
+            made: dict[tuple[int | None, int], tuple[CartesianPlan, JointPath]] = {}
             while worlds:
                 park, world = worlds.pop(0)
                 # The least-turn grasp first; its twin only when it fails (a later wrist turn
@@ -337,7 +341,15 @@ class ProgramCompiler:
                     extra = self._travel(state, parked, other) if park else 0.0
                     try:
                         for number, step in enumerate(run):
-                            plan, path = self._plan(step, arm, trial, flip if number == 0 else None)
+                            reused = self._reusable(made.get((flip, number)), step, arm, trial)
+                            if reused is not None and park:
+                                plan, path = reused
+                            else:
+                                plan, path = self._plan(
+                                    step, arm, trial, flip if number == 0 else None
+                                )
+                            if not park:
+                                made[(flip, number)] = (plan, path)
                             if number == 0 and flip is None and plan.grasp_flip is not None:
                                 flips = [1 - plan.grasp_flip]  # the twin, should this fail
                             self._advance(step, arm, plan, path, trial)
@@ -403,6 +415,34 @@ class ProgramCompiler:
         arm = min(reachable, key=lambda a: reachable[a])
         flip, park, plans = choices[arm]
         return ArmChoice(arm, flip, costs, reasons, plans, park)
+
+    def _reusable(
+        self,
+        made: tuple[CartesianPlan, JointPath] | None,
+        step: GroundedStep,
+        arm: str,
+        state: _State,
+    ) -> tuple[CartesianPlan, JointPath] | None:
+        """A plan made for `arm` from the same joints, with the other arm elsewhere, if it is
+        still clear of the scene and of the robot where `state` has the other arm."""
+        if made is None:
+            return None
+        plan, path = made
+        indices = list(self.model.group_indices(f"{arm}_arm"))
+        if not np.allclose(path.start[indices], state.q[indices]):
+            return None
+        moved = replace(path, start=state.q.copy())
+        q = state.q.copy()
+        for segment in moved.segments:
+            for point in segment.waypoints:
+                q[indices] = point
+                if self.model.self_collisions(q, arm):
+                    return None
+        now = self._with_held(step, state)
+        found = find_scene_collision(
+            self.model, moved, now, plan, self.scene_options, intended_contacts(self.library, now)
+        ).collision
+        return None if found is not None else (plan, moved)
 
     def _first_twin(self, step: GroundedStep, arm: str, state: _State) -> int | None:
         """The grasp twin `step` takes when none is asked for (None: it cannot say)."""
