@@ -280,14 +280,8 @@ def find_scene_collision(
         UnknownFrameError: the model lacks a link of the arm (a broken robot file).
     """
     opts = options or SceneCheckOptions()
-    actions = [s.end.action for s in path.segments if s.end is not None]
-    if plan is not None:
-        actions = [w.gripper for w in plan.waypoints]
-    checker = _Checker(model, path, step, opts, intended or IntendedContacts(), actions)
+    checker, q = _start(model, path, step, plan, opts, intended)
     indices = [model.index(j) for j in path.joint_names]
-    q = model.configuration(path.start).copy()
-    if _held_at_start(step, path.arm, actions):
-        checker.carry(q)
     waypoint_of = _waypoint_index(plan)
     # Free moves are straight joint-space lines that no IK solve checked on the way: they
     # are checked against the robot itself too (the other arm included).
@@ -320,13 +314,46 @@ def find_scene_collision(
                         hit[0], hit[1], sample, stage, hit[2], waypoint_of.get(stage)
                     )
                     return _report(checker, sample + 1, found)
-        if segment.end is not None:
-            _move_fingers(model, q, path.arm, segment.end, step.held is not None)
-            if step.held is not None and segment.end.action == "close":
-                checker.carry(q)
-            elif step.held is not None and segment.end.action == "open":
-                checker.drop()
+        _arrive(model, q, path, step, checker, segment.end)
     return _report(checker, sample + 1, None)
+
+
+def _start(
+    model: RobotModel,
+    path: JointPath,
+    step: GroundedStep,
+    plan: CartesianPlan | None,
+    opts: SceneCheckOptions,
+    intended: IntendedContacts | None,
+) -> tuple["_Checker", Vector]:
+    """The checker of `path` and the configuration it starts in (the held object taken if
+    the step starts with it in hand)."""
+    actions = [s.end.action for s in path.segments if s.end is not None]
+    if plan is not None:
+        actions = [w.gripper for w in plan.waypoints]
+    checker = _Checker(model, path, step, opts, intended or IntendedContacts(), actions)
+    q = model.configuration(path.start).copy()
+    if _held_at_start(step, path.arm, actions):
+        checker.carry(q)
+    return checker, q
+
+
+def _arrive(
+    model: RobotModel,
+    q: Vector,
+    path: JointPath,
+    step: GroundedStep,
+    checker: "_Checker",
+    end: SegmentEnd | None,
+) -> None:
+    """What a segment's end does: the fingers move, the held object is taken or let go."""
+    if end is None:
+        return
+    _move_fingers(model, q, path.arm, end, step.held is not None)
+    if step.held is not None and end.action == "close":
+        checker.carry(q)
+    elif step.held is not None and end.action == "open":
+        checker.drop()
 
 
 def _move_fingers(
@@ -507,27 +534,15 @@ def configuration_check(
     intended: IntendedContacts | None = None,
 ) -> Callable[[Vector], bool]:
     """A check of single configurations of `path`'s arm in stage `stage` of segment
-    `segment`: given
-    the arm's joints [rad], whether they touch nothing they may not (the scene as the
-    segment sees it: the held object carried or free, the fingers as the gripper left them)
-    and the robot does not collide with itself."""
+    `segment`: given the arm's joints [rad], whether they touch nothing they may not (the
+    scene as the segment sees it: the held object carried or free, the fingers as the
+    gripper left them) and the robot does not collide with itself."""
     opts = options or SceneCheckOptions()
-    actions = [s.end.action for s in path.segments if s.end is not None]
-    if plan is not None:
-        actions = [w.gripper for w in plan.waypoints]
-    checker = _Checker(model, path, step, opts, intended or IntendedContacts(), actions)
+    checker, q = _start(model, path, step, plan, opts, intended)
     indices = [model.index(j) for j in path.joint_names]
-    q = model.configuration(path.start).copy()
-    if _held_at_start(step, path.arm, actions):
-        checker.carry(q)
     for before in path.segments[:segment]:
         q[indices] = before.waypoints[-1]
-        if before.end is not None:
-            _move_fingers(model, q, path.arm, before.end, step.held is not None)
-            if step.held is not None and before.end.action == "close":
-                checker.carry(q)
-            elif step.held is not None and before.end.action == "open":
-                checker.drop()
+        _arrive(model, q, path, step, checker, before.end)
 
     def valid(arm: Vector) -> bool:
         q[indices] = arm
