@@ -70,7 +70,7 @@ def ensure_clear(
             return plan, path
         index = found.waypoint
         if index is None or plan.waypoints[index].motion != "free":
-            raise risk_of(step, found, opts, replans)
+            raise risk_of(step, found, opts, replans, model, path)
         if replans < opts.max_replans and clearance_reachable:
             clearance = with_clearance(
                 plan, step, index, start_tool, opts, hand_points(model, plan.arm)
@@ -84,15 +84,15 @@ def ensure_clear(
                     raise
                 clearance_reachable = False  # go around instead
         if reroutes == opts.reroutes:
-            raise risk_of(step, found, opts, replans)
+            raise risk_of(step, found, opts, replans, model, path)
         # Going around helps only if nothing else collides: the straight stages first.
         free = frozenset(w.stage for w in plan.waypoints if w.motion == "free")
         fixed = find_scene_collision(model, path, step, plan, opts, intended, free).collision
         if fixed is not None:
-            raise risk_of(step, fixed, opts, replans)
+            raise risk_of(step, fixed, opts, replans, model, path)
         rerouted = reroute(model, path, step, plan, found, opts, intended)
         if rerouted is None:
-            raise risk_of(step, found, opts, replans)
+            raise risk_of(step, found, opts, replans, model, path)
         path = rerouted
         reroutes += 1
 

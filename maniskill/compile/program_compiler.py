@@ -77,6 +77,19 @@ class _Costlier(Exception):
         super().__init__(f"costs at least {cost:.2f}")
 
 
+@dataclass(frozen=True)
+class _Try:
+    """One failed try of an arm: where (`where`) and why (an error, put into words only when
+    shown: a collision's time is worked out then)."""
+
+    where: str
+    why: CompileError | str
+
+
+def _said(tries: "list[_Try]") -> str:
+    return "; then ".join(f"{t.where}{t.why}" for t in tries)
+
+
 def _touches(error: CompileError, arm: str) -> bool:
     """Whether `error` is a self-collision with a link of `arm` (the other arm in the way)."""
     return isinstance(error, IKFailed) and any(
@@ -125,9 +138,14 @@ class ArmChoice:
     arm: str
     flip: int | None
     costs: dict[str, float | None]
-    reasons: dict[str, str]
+    tries: dict[str, "list[_Try]"]
     plans: dict[int, tuple[CartesianPlan, JointPath]] = field(default_factory=dict)
     park_other: bool = False  # the plans need the other arm parked first
+
+    @property
+    def reasons(self) -> dict[str, str]:
+        """Why each arm that was not chosen could not do it, one line per arm."""
+        return {arm: _said(tries) for arm, tries in self.tries.items() if tries}
 
 
 @dataclass(frozen=True, eq=False)
@@ -314,7 +332,7 @@ class ProgramCompiler:
             CompileError: no candidate reaches them all (each arm's reason is given).
         """
         costs: dict[str, float | None] = {}
-        reasons: dict[str, str] = {}
+        reasons: dict[str, list[_Try]] = {}
         choices: dict[str, tuple[int | None, bool, dict[int, tuple[CartesianPlan, JointPath]]]] = {}
         best: float | None = None
         for arm in self._nearest_first(run[0], state, candidates):
@@ -361,17 +379,20 @@ class ProgramCompiler:
                                 raise _Costlier(partial)
                     except _Costlier as stopped:
                         costs[arm] = stopped.cost
-                        reasons[arm] = (
-                            f"costs at least {stopped.cost:.2f} after step {step.index}, "
-                            f"more than {best:.2f}"
-                        )
+                        reasons[arm] = [
+                            _Try(
+                                "",
+                                f"costs at least {stopped.cost:.2f} after step {step.index}, "
+                                f"more than {best:.2f}",
+                            )
+                        ]
                         worlds.clear()
                         break
                     except CompileError as error:
-                        why = f"step {step.index} ({step.skill}): {error}"
+                        where = f"step {step.index} ({step.skill}): "
                         if park:
-                            why = f"with the {other} arm parked, {why}"
-                        reasons[arm] = why if arm not in reasons else f"{reasons[arm]}; then {why}"
+                            where = f"with the {other} arm parked, {where}"
+                        reasons.setdefault(arm, []).append(_Try(where, error))
                         if _touches(error, other):
                             blocked = True
                             if may_park and not park:
@@ -403,7 +424,8 @@ class ProgramCompiler:
         reachable = {a: c for a, c in costs.items() if c is not None and a in choices}
         if not reachable:
             tried = (
-                "; ".join(f"{a}: {reasons[a]}" for a in ARMS if a in reasons) or "no arm is free"
+                "; ".join(f"{a}: {_said(reasons[a])}" for a in ARMS if reasons.get(a))
+                or "no arm is free"
             )
             first = run[0]
             raise StepFailed(

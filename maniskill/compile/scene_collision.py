@@ -40,6 +40,8 @@ from numpy.typing import NDArray
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath, SegmentEnd
+from maniskill.compile.timing import time_joint_path
+from maniskill.compile.trajectory_errors import TimingFailed
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.library import SkillLibrary
 from maniskill.robot.pose import Pose
@@ -114,6 +116,7 @@ class SceneCollision:
     stage: str
     distance: float
     waypoint: int | None
+    configuration: Vector | None = None  # the arm's joints there [rad]
 
 
 @dataclass(frozen=True)
@@ -289,7 +292,10 @@ def find_scene_collision(
     sample = 0
     hit = checker.check(q, sample, "start")
     if hit is not None:
-        return _report(checker, sample + 1, SceneCollision(*hit[:2], 0, "start", hit[2], None))
+        first = q[indices].copy()
+        return _report(
+            checker, sample + 1, SceneCollision(*hit[:2], 0, "start", hit[2], None, first)
+        )
     for segment in path.segments:
         points, tools = segment.waypoints, segment.tool_positions
         for k in range(1, len(points)):
@@ -311,7 +317,13 @@ def find_scene_collision(
                         hit = (*touching[0], 0.0)
                 if hit is not None:
                     found = SceneCollision(
-                        hit[0], hit[1], sample, stage, hit[2], waypoint_of.get(stage)
+                        hit[0],
+                        hit[1],
+                        sample,
+                        stage,
+                        hit[2],
+                        waypoint_of.get(stage),
+                        q[indices].copy(),
                     )
                     return _report(checker, sample + 1, found)
         _arrive(model, q, path, step, checker, segment.end)
@@ -402,14 +414,27 @@ def check_scene_collisions(
     opts = options or SceneCheckOptions()
     report = find_scene_collision(model, path, step, plan, opts, intended)
     if report.collision is not None:
-        raise risk_of(step, report.collision, opts, 0)
+        raise risk_of(step, report.collision, opts, 0, model, path)
     return report
 
 
 def risk_of(
-    step: GroundedStep, found: SceneCollision, opts: SceneCheckOptions, replans: int
+    step: GroundedStep,
+    found: SceneCollision,
+    opts: SceneCheckOptions,
+    replans: int,
+    model: RobotModel | None = None,
+    path: JointPath | None = None,
 ) -> CollisionRisk:
-    """The `CollisionRisk` of a collision found in `step`, after `replans` replans."""
+    """The `CollisionRisk` of a collision found in `step` on `path`, after `replans`
+    replans; given the model and the path, its time is worked out when asked for."""
+    when = None
+    if model is not None and path is not None and found.configuration is not None:
+        configuration = found.configuration
+
+        def when() -> float | None:
+            return time_of(model, path, configuration)
+
     return CollisionRisk(
         step.index,
         found.link,
@@ -419,7 +444,19 @@ def risk_of(
         found.distance,
         opts.margin,
         replans,
+        when,
     )
+
+
+def time_of(model: RobotModel, path: JointPath, configuration: Vector) -> float | None:
+    """When the timed trajectory of `path` (default timing) comes nearest to the arm joints
+    `configuration` [s]; None if the path cannot be timed."""
+    try:
+        trajectory = time_joint_path(model, path)
+    except TimingFailed:
+        return None
+    gaps = np.max(np.abs(trajectory.positions - configuration), axis=1)
+    return float(trajectory.times[int(np.argmin(gaps))])
 
 
 def with_clearance(

@@ -19,6 +19,7 @@ from maniskill.compile.scene_collision import (
     with_clearance,
 )
 from maniskill.compile.template_instantiation import TemplateInstantiator
+from maniskill.compile.timing import time_joint_path
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.dsl.loader import load_library
 from maniskill.fill.filler import request_for_step
@@ -87,6 +88,10 @@ def test_the_obstacle_between_start_and_goal_is_found(model: RobotModel) -> None
     assert error.sample == report.collision.sample
     assert str(error).startswith(f"collision risk in step 0: {error.link} is ")
     assert "from post (margin 5.0 mm) at path sample" in str(error)
+    # When the timed trajectory would get there: inside it, and said in the message.
+    duration = time_joint_path(model, path).duration
+    assert error.time_s is not None and 0.0 < error.time_s < duration
+    assert f"at path sample {error.sample} (t = {error.time_s:.3f} s), stage " in str(error)
     # Without the post the same path is clear.
     assert find_scene_collision(model, path, bare_step(()), plan).collision is None
 
