@@ -205,6 +205,8 @@ class ProgramCompiler:
         self.options = options or CompileOptions()
         self.seed = seed
         self.scene_options = scene_options or SceneCheckOptions()
+        # The arm links before the last joint, per arm (a grasp's twin moves none of them).
+        self._upper = {arm: frozenset(f"{arm}_arm_link{k}" for k in range(1, 6)) for arm in ARMS}
         # The wrist camera's side of the tool (the same for both arms: identical chains).
         camera = hand_points(model, ARMS[0])[HAND_LINKS.index(CAMERA_LINK)]
         self.instantiator = TemplateInstantiator(library, max_opening_m, camera)
@@ -400,6 +402,11 @@ class ProgramCompiler:
                         unreachable = (
                             isinstance(error, IKFailed) and error.status is IKStatus.NOT_CONVERGED
                         )
+                        if isinstance(error, CollisionRisk) and error.link in self._upper[arm]:
+                            # The twin turns only the last joint: the links before it collide
+                            # the same way.
+                            flips = []
+                            continue
                         # The grasp itself failed before it chose a twin: try both, unless the
                         # arm cannot reach it at all (twins differ by the last joint's half turn,
                         # which changes collisions, not reach).
