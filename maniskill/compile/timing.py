@@ -120,6 +120,41 @@ def _spline(waypoints: Vector) -> tuple[Any, Vector]:
     return toppra.SplineInterpolator(ss, waypoints, bc_type="clamped"), ss
 
 
+class _ConstantAccelerationProfile:
+    """Toppra's path speeds at its grid points, as a motion along the path with constant
+    acceleration between grid points (what toppra's `ParametrizeConstAccel` makes of them),
+    sampled at many times at once: toppra's own evaluator loops over the samples in Python,
+    once per derivative."""
+
+    def __init__(self, grid: Vector, speeds: Vector) -> None:
+        self.grid, self.speeds = np.asarray(grid, dtype=float), np.asarray(speeds, dtype=float)
+        steps = np.diff(self.grid)
+        self.accelerations = (self.speeds[1:] ** 2 - self.speeds[:-1] ** 2) / (2.0 * steps)
+        self.starts = np.concatenate(
+            [[0.0], np.cumsum(2.0 * steps / (self.speeds[:-1] + self.speeds[1:]))]
+        )
+
+    @property
+    def duration(self) -> float:
+        """The motion's duration [s]."""
+        return float(self.starts[-1])
+
+    def sample(self, path: Any, tau: Vector) -> tuple[Vector, Vector, Vector]:
+        """Joint positions, velocities and accelerations of `path` at times `tau` [s]."""
+        index = np.clip(
+            np.searchsorted(self.starts, tau, side="right") - 1, 0, len(self.accelerations) - 1
+        )
+        dt = tau - self.starts[index]
+        u = self.accelerations[index]
+        v = self.speeds[index] + u * dt
+        s = self.grid[index] + self.speeds[index] * dt + 0.5 * u * dt**2
+        first = np.asarray(path(s, 1), dtype=float)
+        positions = np.asarray(path(s), dtype=float)
+        velocities = first * v[:, None]
+        accelerations = np.asarray(path(s, 2), dtype=float) * (v**2)[:, None] + first * u[:, None]
+        return positions, velocities, accelerations
+
+
 @functools.lru_cache(maxsize=64)
 def _constraints(
     fraction: float, velocity: tuple[float, ...], acceleration: tuple[float, ...]
@@ -164,21 +199,22 @@ def time_segment(
         algorithm = toppra.algorithm.TOPPRA(
             constraints, path, gridpoints=grid, parametrizer="ParametrizeConstAccel"
         )
-        timed = algorithm.compute_trajectory(0.0, 0.0)
-        if timed is None:
+        _, speeds, _ = algorithm.compute_parameterization(0.0, 0.0)
+        if speeds is None or not np.all(np.isfinite(speeds)):
             raise TimingFailed(
                 segment,
                 TimingStatus.INFEASIBLE,
                 f"toppra found no parametrisation of {len(points)} waypoints",
             )
-        duration = float(timed.duration)
+        profile = _ConstantAccelerationProfile(grid, np.maximum(speeds, 0.0))
+        duration = profile.duration
         count = max(1, int(np.ceil(duration * rate - 1e-9)))
         stretch = count / rate / duration
         times = np.arange(count + 1) / rate
         tau = np.minimum(times / stretch, duration)
-        positions = np.asarray(timed(tau), dtype=float)
-        velocities = np.asarray(timed(tau, 1), dtype=float) / stretch
-        accelerations = np.asarray(timed(tau, 2), dtype=float) / stretch**2
+        positions, velocities, accelerations = profile.sample(path, tau)
+        velocities /= stretch
+        accelerations /= stretch**2
         positions[0], positions[-1] = points[0], points[-1]
         velocities[0], velocities[-1] = 0.0, 0.0
         over_v = np.abs(velocities) / velocity

@@ -117,3 +117,30 @@ def test_limits_that_cannot_be_met_raise_timing_failed() -> None:
         )
     assert caught.value.status is TimingStatus.LIMITS_EXCEEDED
     assert str(caught.value).startswith("timing failed (limits_exceeded) on segment 0: ")
+
+
+def test_the_sampled_profile_is_toppras_constant_acceleration_parametrisation() -> None:
+    # The timing samples toppra's path speeds itself (vectorised); it must agree exactly
+    # with toppra's own ParametrizeConstAccel.
+    import toppra
+    from toppra.interpolator import propose_gridpoints
+
+    from maniskill.compile.timing import _ConstantAccelerationProfile, _constraints, _spline
+
+    rng = np.random.default_rng(0)
+    points = np.cumsum(rng.uniform(-0.05, 0.05, size=(40, 6)), axis=0)
+    path, _ = _spline(points)
+    grid = propose_gridpoints(path, max_err_threshold=1e-3, min_nb_points=100)
+    algorithm = toppra.algorithm.TOPPRA(
+        _constraints(0.97, (1.5,) * 6, (4.0,) * 6),
+        path,
+        gridpoints=grid,
+        parametrizer="ParametrizeConstAccel",
+    )
+    reference = algorithm.compute_trajectory(0.0, 0.0)
+    _, speeds, _ = algorithm.compute_parameterization(0.0, 0.0)
+    profile = _ConstantAccelerationProfile(grid, np.maximum(speeds, 0.0))
+    assert profile.duration == pytest.approx(reference.duration, abs=1e-12)
+    tau = np.linspace(0.0, reference.duration, 501)
+    for order, samples in enumerate(profile.sample(path, tau)):
+        np.testing.assert_allclose(samples, reference(tau, order), atol=1e-12)
