@@ -192,6 +192,8 @@ class _Checker:
         self.arm = path.arm
         self.tcp = model.spec.gripper(path.arm).tcp.name
         self.links = tuple(n for n in model.spec.facts.links if n.startswith(f"{path.arm}_"))
+        other = next(side for side in model.spec.grippers if side != path.arm)
+        self.others = tuple(n for n in model.spec.facts.links if n.startswith(f"{other}_"))
         self.gripper = {f"{path.arm}_{name}" for name in GRIPPER_LINKS}
         self.wrist = f"{path.arm}_{WRIST_LINK}"
         self.obstacles = scene_obstacles(step, options)
@@ -219,7 +221,9 @@ class _Checker:
         box = CarriedBox.around(
             held.name, self.tcp, tool.inverse().apply(held.points), self.opts.inflation
         )
-        self._carried = self.model.scene_geometry(self.links, self.obstacles, (box,))
+        # What this arm carries may not touch the other arm either (the robot's own pairs
+        # cover the arms, not the held object).
+        self._carried = self.model.scene_geometry(self.links, self.obstacles, (box,), self.others)
         self.resting = {
             c.obstacle
             for c in self.model.scene_contacts(q, self._carried, self.opts.margin)

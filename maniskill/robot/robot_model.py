@@ -324,15 +324,18 @@ class RobotModel:
         return self._arm_data[arm]
 
     def scene_geometry(self, links: Iterable[str], obstacles: Iterable[ObstacleBox],
-                       carried: Iterable[CarriedBox] = ()) -> SceneGeometry:
+                       carried: Iterable[CarriedBox] = (), bystanders: Iterable[str] = ()
+                       ) -> SceneGeometry:
         """The collision shapes of `links` (the URDF's) and of the `carried` boxes, each
-        paired with every obstacle box: build once, then call `scene_contacts` per sample.
+        paired with every obstacle box, and the carried boxes also with the shapes of the
+        `bystanders` links (the other arm, which the robot's own pairs do not cover for what
+        this arm carries): build once, then call `scene_contacts` per sample.
 
         Raises:
             UnknownFrameError: a link or a carried box's frame the model does not have.
         """
-        names = tuple(links)
-        for name in (*names, *(box.frame for box in carried)):
+        names, others = tuple(links), tuple(bystanders)
+        for name in (*names, *others, *(box.frame for box in carried)):
             if name not in self._frame_ids:
                 raise UnknownFrameError(name, self.frame_names)
         boxes, held = tuple(obstacles), tuple(carried)
@@ -356,11 +359,22 @@ class RobotModel:
             geometry.addGeometryObject(pinocchio.GeometryObject(
                 obstacle.name, 0, 0, pinocchio.SE3(np.eye(3), np.array(obstacle.centre)),
                 coal.Box(*(2.0 * obstacle.half_extents))))
+        first_bystander = first_obstacle + len(boxes)
+        bystander_links = []
+        for shape in self._geometry.geometryObjects:
+            link = str(self._pin_model.frames[shape.parentFrame].name)
+            if link in others:
+                geometry.addGeometryObject(shape.copy())
+                bystander_links.append(link)
         pair_names = []
         for i, owner in enumerate(owners):
             for j, obstacle in enumerate(boxes):
                 geometry.addCollisionPair(pinocchio.CollisionPair(i, first_obstacle + j))
                 pair_names.append((owner, obstacle.name))
+        for i in range(len(owners) - len(held), len(owners)):  # the carried boxes
+            for j, link in enumerate(bystander_links):
+                geometry.addCollisionPair(pinocchio.CollisionPair(i, first_bystander + j))
+                pair_names.append((owners[i], link))
         return SceneGeometry(names, boxes, held, tuple(pair_names), geometry,
                              geometry.createData())
 

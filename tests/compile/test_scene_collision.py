@@ -258,3 +258,34 @@ def test_a_free_move_through_the_other_arm_is_a_collision(model: RobotModel) -> 
     # The same move with the right arm at home is clear.
     home = replace(path, start=model.configuration())
     assert find_scene_collision(model, home, bare_step(()), plan).collision is None
+
+
+def test_what_one_arm_carries_may_not_touch_the_other_arm(model: RobotModel) -> None:
+    # The left arm holds a 16 cm rod pointing toward the middle, where the right tool is,
+    # and turns 0.15 rad toward it: the rod meets the right fingers; the bare arm does not.
+    start = model.configuration()
+    start[list(model.group_indices("right_arm"))] = [1.131, 2.121, -1.993, 1.029, -0.706, 0.977]
+    left = list(model.group_indices("left_arm"))
+    a = start[left].copy()
+    b = a + np.array([-0.15, 0.0, 0.0, 0.0, 0.0, 0.0])
+    points = np.array([a + (b - a) * t for t in np.linspace(0.0, 1.0, 11)])
+    tools = []
+    for point in points:
+        q = start.copy()
+        q[left] = point
+        tools.append(model.tcp_pose(q, "left").position)
+    segment = JointSegment(points, ("start", *("carry",) * 10), np.array(tools), None)
+    path = JointPath(0, "MoveTo", "left", model.group("left_arm"), start, (segment,))
+    tool = model.tcp_pose(start, "left").position
+    rod = ObjectGeometry(
+        "rod",
+        np.array([tool + np.array([0.0, -k, -0.02]) for k in np.linspace(0.0, 0.16, 9)]),
+        {"height": 0.04, "length": 0.16, "width": 0.02, "depth": 0.02, "diameter": 0.02},
+    )
+    carrying = GroundedStep(0, "MoveTo", None, {}, "sha256:" + "0" * 64, (), rod, None)
+    found = find_scene_collision(model, path, carrying).collision
+    assert found is not None and (found.link, found.obstacle) == (
+        "rod",
+        "right_gripper_finger_link1",
+    )
+    assert find_scene_collision(model, path, bare_step(())).collision is None
