@@ -226,26 +226,36 @@ def test_clearance_is_only_inserted_before_a_free_waypoint(model: RobotModel) ->
         with_clearance(plan, bare_step((post(),)), 0, model.tcp_pose(model.home, "left"))
 
 
-def test_a_free_move_through_the_other_arm_is_a_collision(model: RobotModel) -> None:
-    # The right tool over the middle of the table; the left arm swings 0.4 rad about its
-    # first joint toward it, in a straight joint line whose ends are both collision-free.
+#: The right arm's joints with its tool over the middle of the table (0.42, 0.0, 0.88 m).
+RIGHT_OVER_THE_MIDDLE = [1.131, 2.121, -1.993, 1.029, -0.706, 0.977]
+
+
+def left_swing(model: RobotModel, turn: float, stage: str) -> tuple[JointPath, np.ndarray]:
+    """The left arm turning `turn` rad about its first joint toward the middle, in a straight
+    joint line of 10 pieces (stage `stage`), the right arm over the middle; and its end."""
     start = model.configuration()
-    start[list(model.group_indices("right_arm"))] = [1.131, 2.121, -1.993, 1.029, -0.706, 0.977]
+    start[list(model.group_indices("right_arm"))] = RIGHT_OVER_THE_MIDDLE
     left = list(model.group_indices("left_arm"))
     a = start[left].copy()
-    b = a + np.array([-0.4, 0.0, 0.0, 0.0, 0.0, 0.0])
+    b = a + np.array([turn, 0.0, 0.0, 0.0, 0.0, 0.0])
     points = np.array([a + (b - a) * t for t in np.linspace(0.0, 1.0, 11)])
     tools = []
     for point in points:
         q = start.copy()
         q[left] = point
         tools.append(model.tcp_pose(q, "left").position)
-    segment = JointSegment(points, ("start", *("across",) * 10), np.array(tools), None)
-    path = JointPath(0, "MoveTo", "left", model.group("left_arm"), start, (segment,))
-    plan = CartesianPlan(0, "MoveTo", "left", (waypoint(model, "across", list(tools[-1]), "free"),))
+    segment = JointSegment(points, ("start", *(stage,) * 10), np.array(tools), None)
     end = start.copy()
     end[left] = b
-    assert model.self_collisions(start) == () and model.self_collisions(end) == ()
+    return JointPath(0, "MoveTo", "left", model.group("left_arm"), start, (segment,)), end
+
+
+def test_a_free_move_through_the_other_arm_is_a_collision(model: RobotModel) -> None:
+    # Both ends of the swing are collision-free; on the way the hands meet.
+    path, end = left_swing(model, -0.4, "across")
+    tool = model.tcp_pose(end, "left").position
+    plan = CartesianPlan(0, "MoveTo", "left", (waypoint(model, "across", list(tool), "free"),))
+    assert model.self_collisions(path.start) == () and model.self_collisions(end) == ()
     found = find_scene_collision(model, path, bare_step(()), plan).collision
     assert found is not None
     assert (found.link, found.obstacle, found.stage, found.waypoint, found.distance) == (
@@ -263,20 +273,8 @@ def test_a_free_move_through_the_other_arm_is_a_collision(model: RobotModel) -> 
 def test_what_one_arm_carries_may_not_touch_the_other_arm(model: RobotModel) -> None:
     # The left arm holds a 16 cm rod pointing toward the middle, where the right tool is,
     # and turns 0.15 rad toward it: the rod meets the right fingers; the bare arm does not.
-    start = model.configuration()
-    start[list(model.group_indices("right_arm"))] = [1.131, 2.121, -1.993, 1.029, -0.706, 0.977]
-    left = list(model.group_indices("left_arm"))
-    a = start[left].copy()
-    b = a + np.array([-0.15, 0.0, 0.0, 0.0, 0.0, 0.0])
-    points = np.array([a + (b - a) * t for t in np.linspace(0.0, 1.0, 11)])
-    tools = []
-    for point in points:
-        q = start.copy()
-        q[left] = point
-        tools.append(model.tcp_pose(q, "left").position)
-    segment = JointSegment(points, ("start", *("carry",) * 10), np.array(tools), None)
-    path = JointPath(0, "MoveTo", "left", model.group("left_arm"), start, (segment,))
-    tool = model.tcp_pose(start, "left").position
+    path, _ = left_swing(model, -0.15, "carry")
+    tool = model.tcp_pose(path.start, "left").position
     rod = ObjectGeometry(
         "rod",
         np.array([tool + np.array([0.0, -k, -0.02]) for k in np.linspace(0.0, 0.16, 9)]),
