@@ -39,6 +39,30 @@ def top_grasp(geometry: ObjectGeometry) -> list[GroundedKeypoint]:
     ]
 
 
+def grasp_step(
+    library: SkillLibrary,
+    obj: ObjectGeometry,
+    index: int,
+    contacts: list[GroundedKeypoint] | None = None,
+    meta: str = "Pick",
+) -> GroundedStep:
+    """Grasp `obj` (top-down unless `contacts` are given) as step `index` of `meta`."""
+    return grounded(
+        library,
+        request_for_step(library, "Grasp", obj.name, meta=meta),
+        top_grasp(obj) if contacts is None else contacts,
+        obj,
+        index=index,
+    )
+
+
+def lift_step(library: SkillLibrary, obj: ObjectGeometry, index: int) -> GroundedStep:
+    """Pick's lift of `obj` as step `index`."""
+    return grounded(
+        library, request_for_step(library, "MoveTo", obj.name, meta="Pick"), [], obj, index=index
+    )
+
+
 def pick_and_place(
     library: SkillLibrary, obj: ObjectGeometry, target: ObjectGeometry, first: int = 0
 ) -> list[GroundedStep]:
@@ -102,25 +126,7 @@ def test_pick_and_place_runs_on_one_arm_and_carries_the_object(
 def test_an_arm_that_holds_something_is_not_free(library: SkillLibrary, model: RobotModel) -> None:
     cup = cylinder("cup", 0.42, -0.15, 0.03, 0.06)
     lego = cylinder("lego", 0.40, 0.0, 0.02, 0.04)
-    steps = [
-        grounded(
-            library,
-            request_for_step(library, "Grasp", "cup", meta="Pick"),
-            top_grasp(cup),
-            cup,
-            index=0,
-        ),
-        grounded(
-            library, request_for_step(library, "MoveTo", "cup", meta="Pick"), [], cup, index=1
-        ),
-        grounded(
-            library,
-            request_for_step(library, "Grasp", "lego", meta="Pick"),
-            top_grasp(lego),
-            lego,
-            index=2,
-        ),
-    ]
+    steps = [grasp_step(library, cup, 0), lift_step(library, cup, 1), grasp_step(library, lego, 2)]
     program = ProgramCompiler(library, model).compile(steps)
     # The right arm keeps the cup; the lego goes to the left arm, the right arm not in its way.
     assert [(s.arm, s.parking) for s in program.steps] == [
@@ -200,19 +206,9 @@ def test_the_other_arm_parks_when_it_is_in_the_way(
     lego = cylinder("lego", 0.45, 0.08, 0.02, 0.04)
     cup = cylinder("cup", 0.40, 0.02, 0.035, 0.09)
     steps = [
-        grounded(
-            library, request_for_step(library, "Grasp", "lego", meta="Pick"), top_grasp(lego), lego
-        ),
-        grounded(
-            library, request_for_step(library, "MoveTo", "lego", meta="Pick"), [], lego, index=1
-        ),
-        grounded(
-            library,
-            request_for_step(library, "Grasp", "cup", meta="Pour"),
-            near_far_contacts(cup),
-            cup,
-            index=2,
-        ),
+        grasp_step(library, lego, 0),
+        lift_step(library, lego, 1),
+        grasp_step(library, cup, 2, near_far_contacts(cup), meta="Pour"),
     ]
     program = ProgramCompiler(library, model).compile(steps)
     # The left arm lifts the lego over the cup; the right arm, reaching across the body for
@@ -241,25 +237,7 @@ def test_later_steps_see_the_scene_as_the_program_left_it(
     cup = cylinder("cup", 0.42, -0.22, 0.03, 0.06)
     mug = cylinder("mug", 0.50, 0.30, 0.03, 0.06)
     steps = pick_and_place(library, lego, box)  # the lego goes into the box
-    steps += [
-        grounded(
-            library,
-            request_for_step(library, "Grasp", "cup", meta="Pick"),
-            top_grasp(cup),
-            cup,
-            index=4,
-        ),
-        grounded(
-            library, request_for_step(library, "MoveTo", "cup", meta="Pick"), [], cup, index=5
-        ),
-        grounded(
-            library,
-            request_for_step(library, "Grasp", "mug", meta="Pick"),
-            top_grasp(mug),
-            mug,
-            index=6,
-        ),
-    ]
+    steps += [grasp_step(library, cup, 4), lift_step(library, cup, 5), grasp_step(library, mug, 6)]
     # Grounded once, before anything moved: every step sees every other object where it was.
     steps = [
         replace(
