@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.free_motion import FreeMotionOptions, connect
 from maniskill.compile.grounded_step import GroundedStep
-from maniskill.compile.joint_path import JointPath, JointSegment
+from maniskill.compile.joint_path import JointPath, JointSegment, joint_line, tool_positions
 from maniskill.compile.scene_collision import (
     IntendedContacts,
     SceneCheckOptions,
@@ -148,14 +148,12 @@ def _free_move(path: JointPath, stage: str) -> tuple[int, int, int] | None:
     return None
 
 
-def _densify(vertices: list[Vector]) -> list[Vector]:
+def _densify(vertices: list[Vector]) -> Vector:
     """The polyline through `vertices` with points at most REROUTE_JOINT_STEP apart (the
     first vertex left out: it is the point before the move)."""
-    points: list[Vector] = []
-    for a, b in itertools.pairwise(vertices):
-        count = max(1, int(np.ceil(float(np.max(np.abs(b - a))) / REROUTE_JOINT_STEP)))
-        points.extend(a + (b - a) * (k / count) for k in range(1, count + 1))
-    return points
+    return np.concatenate(
+        [joint_line(a, b, REROUTE_JOINT_STEP) for a, b in itertools.pairwise(vertices)]
+    )
 
 
 def _spliced(
@@ -164,22 +162,13 @@ def _spliced(
     segment: int,
     first: int,
     last: int,
-    points: list[Vector],
+    points: Vector,
     stage: str,
 ) -> JointPath:
     old = path.segments[segment]
-    frame = model.spec.gripper(path.arm).tcp.name
-    q = model.configuration(path.start).copy()
-    indices = [model.index(j) for j in path.joint_names]
-    tools = []
-    for point in points:
-        q[indices] = point
-        tools.append(model.frame_pose(q, frame).position)
-    waypoints = np.concatenate([old.waypoints[:first], np.array(points), old.waypoints[last + 1 :]])
-    positions = np.concatenate(
-        [old.tool_positions[:first], np.array(tools), old.tool_positions[last + 1 :]]
-    )
+    tools = tool_positions(model, path.start, path.joint_names, points, path.arm)
+    waypoints = np.concatenate([old.waypoints[:first], points, old.waypoints[last + 1 :]])
+    positions = np.concatenate([old.tool_positions[:first], tools, old.tool_positions[last + 1 :]])
     stages = (*old.stages[:first], *(stage,) * len(points), *old.stages[last + 1 :])
     new = JointSegment(waypoints, stages, positions, old.end)
-    segments = (*path.segments[:segment], new, *path.segments[segment + 1 :])
-    return JointPath(path.step, path.skill, path.arm, path.joint_names, path.start, segments)
+    return replace(path, segments=(*path.segments[:segment], new, *path.segments[segment + 1 :]))

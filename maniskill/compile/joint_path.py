@@ -153,13 +153,12 @@ def plan_joint_path(
                 tools.append(model.frame_pose(q, frame).position.copy())
         else:
             solution = solver.solve(waypoint.pose, *tolerance, q)
-            before = q[solver.indices].copy()
-            after = solution.q[solver.indices]
-            count = max(1, int(np.ceil(np.max(np.abs(after - before)) / opts.max_joint_step)))
-            for k in range(1, count + 1):
+            for point in joint_line(
+                q[solver.indices], solution.q[solver.indices], opts.max_joint_step
+            ):
                 q = q.copy()
-                q[solver.indices] = before + (after - before) * (k / count)
-                points.append(q[solver.indices].copy())
+                q[solver.indices] = point
+                points.append(point)
                 stages.append(waypoint.stage)
                 tools.append(model.frame_pose(q, frame).position.copy())
         end = _segment_end(waypoint, opts)
@@ -171,6 +170,31 @@ def plan_joint_path(
     return JointPath(
         plan.step, plan.skill, plan.arm, solver.joint_names, start=first, segments=tuple(segments)
     )
+
+
+def joint_line(start: Vector, end: Vector, max_step: float) -> Vector:
+    """The points of the straight joint-space line from `start` to `end` [rad], `start`
+    left out and `end` included, at most `max_step` [rad] apart in every joint (K x n)."""
+    start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+    count = max(1, int(np.ceil(float(np.max(np.abs(end - start))) / max_step)))
+    fractions = np.arange(1, count + 1)[:, None] / count
+    line: Vector = start + (end - start) * fractions
+    return line
+
+
+def tool_positions(
+    model: RobotModel, start: Vector, path_joints: tuple[str, ...], points: Vector, arm: str
+) -> Vector:
+    """The `arm` tool-centre point's positions [m] (K x 3) at joint points (K x n) of the
+    joints `path_joints`, every other joint where the full configuration `start` has it."""
+    frame = model.spec.gripper(arm).tcp.name
+    q = model.configuration(start).copy()
+    indices = [model.index(j) for j in path_joints]
+    positions = []
+    for point in points:
+        q[indices] = point
+        positions.append(model.frame_pose(q, frame).position)
+    return np.array(positions)
 
 
 def _check_plan(model: RobotModel, plan: CartesianPlan) -> None:

@@ -35,7 +35,13 @@ from numpy.typing import NDArray
 from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
+from maniskill.compile.joint_path import (
+    JointPath,
+    JointSegment,
+    joint_line,
+    plan_joint_path,
+    tool_positions,
+)
 from maniskill.compile.scene_collision import (
     CAMERA_LINK,
     HAND_LINKS,
@@ -512,22 +518,11 @@ class ProgramCompiler:
         here, park = state.q[indices], self.model.park_position(arm)
         if float(np.max(np.abs(park - here))) < 1e-6:
             return None
-        count = max(1, int(np.ceil(np.max(np.abs(park - here)) / self.options.path.max_joint_step)))
-        points = here + (park - here) * (np.arange(count + 1)[:, None] / count)
-        frame = self.model.spec.gripper(arm).tcp.name
-        tools = []
-        for point in points:
-            q = state.q.copy()
-            q[indices] = point
-            tools.append(self.model.frame_pose(q, frame).position)
-        path = JointPath(
-            step.index,
-            PARK_SKILL,
-            arm,
-            self.model.group(f"{arm}_arm"),
-            state.q,
-            (JointSegment(points, ("park",) * len(points), np.array(tools), None),),
-        )
+        joints = self.model.group(f"{arm}_arm")
+        points = np.vstack([here, joint_line(here, park, self.options.path.max_joint_step)])
+        tools = tool_positions(self.model, state.q, joints, points, arm)
+        segment = JointSegment(points, ("park",) * len(points), tools, None)
+        path = JointPath(step.index, PARK_SKILL, arm, joints, state.q, (segment,))
         parked_tool = self.model.tcp_pose(state.parked(self.model, arm).q, arm)
         plan = CartesianPlan(
             step.index, PARK_SKILL, arm, (Waypoint("park", parked_tool, 1e-3, 0.1, "free"),)
