@@ -248,8 +248,8 @@ class ProgramCompiler:
             return held.carried(self.model.tcp_pose(state.q, held.arm))
         return state.placed.get(name)
 
-    def _with_held(self, step: GroundedStep, state: _State) -> GroundedStep:
-        """The step as the program has left the scene: the objects an arm holds where its
+    def _as_left(self, step: GroundedStep, state: _State) -> GroundedStep:
+        """`step` as the program has left the scene: the objects an arm holds where its
         tool has them (the step's held object, its keypoints, and another arm's object among
         the obstacles), objects let go where they were let go, and objects let go in or on
         a target no obstacles of their own."""
@@ -279,7 +279,7 @@ class ProgramCompiler:
     def _plan(
         self, step: GroundedStep, arm: str, state: _State, flip: int | None = None
     ) -> tuple[CartesianPlan, JointPath]:
-        step = self._with_held(step, state)
+        step = self._as_left(step, state)
         tcp = self.model.tcp_pose(state.q, arm)
         shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
         plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder)
@@ -405,25 +405,7 @@ class ProgramCompiler:
                             blocked = True
                             if may_park and not park:
                                 break  # the other arm is in the way: park it, not a twin
-                        unreachable = (
-                            isinstance(error, IKFailed) and error.status is IKStatus.NOT_CONVERGED
-                        )
-                        if isinstance(error, CollisionRisk) and error.link in self._upper[arm]:
-                            # The twin turns only the last joint: the links before it collide
-                            # the same way.
-                            flips = []
-                            continue
-                        # The grasp itself failed before it chose a twin: try both, unless the
-                        # arm cannot reach it at all (twins differ by the last joint's half turn,
-                        # which changes collisions, not reach).
-                        if (
-                            flip is None
-                            and not flips
-                            and self._contact(run[0]) == "establish"
-                            and not unreachable
-                        ):
-                            first_try = self._first_twin(run[0], arm, world)
-                            flips = [0, 1] if first_try is None else [1 - first_try]
+                        flips = self._twins_after(error, run, arm, world, flip, flips)
                         continue
                     cost = self._cost(paths) + extra
                     costs[arm], choices[arm] = cost, (flip, park, plans)
@@ -473,16 +455,42 @@ class ProgramCompiler:
                 q[indices] = point
                 if self.model.self_collisions(q, arm):
                     return None
-        now = self._with_held(step, state)
+        now = self._as_left(step, state)
         found = find_scene_collision(
             self.model, moved, now, plan, self.scene_options, intended_contacts(self.library, now)
         ).collision
         return None if found is not None else (plan, moved)
 
+    def _twins_after(
+        self,
+        error: CompileError,
+        run: list[GroundedStep],
+        arm: str,
+        world: _State,
+        flip: int | None,
+        pending: list[int | None],
+    ) -> list[int | None]:
+        """The grasp twins still worth trying after a try with twin `flip` failed on
+        `error` (`pending`: those already queued). A twin turns only the last joint half a
+        turn: it cannot help when the links before that joint collide or the grasp is out
+        of reach; when the grasp itself failed before it chose a twin, the other one."""
+        if isinstance(error, CollisionRisk) and error.link in self._upper[arm]:
+            return []
+        unreachable = isinstance(error, IKFailed) and error.status is IKStatus.NOT_CONVERGED
+        if (
+            flip is None
+            and not pending
+            and self._contact(run[0]) == "establish"
+            and not unreachable
+        ):
+            first_try = self._first_twin(run[0], arm, world)
+            return [0, 1] if first_try is None else [1 - first_try]
+        return pending
+
     def _first_twin(self, step: GroundedStep, arm: str, state: _State) -> int | None:
         """The grasp twin `step` takes when none is asked for (None: it cannot say)."""
         try:
-            step = self._with_held(step, state)
+            step = self._as_left(step, state)
             tcp = self.model.tcp_pose(state.q, arm)
             shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
             plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder)
@@ -574,7 +582,7 @@ class ProgramCompiler:
                     if parking is not None:
                         compiled.append(parking)
             arm = known
-            grounded = self._with_held(step, state)
+            grounded = self._as_left(step, state)
             try:
                 if step.index in prepared:
                     plan, path = prepared.pop(step.index)
