@@ -6,10 +6,10 @@ shipped suite instructions, referencing the shipped artifacts in skills/filled/)
 
 from pathlib import Path
 
-from maniskill.bench.synthetic_grounding import Cylinder, ground_program
 from maniskill.compile.grounded_program_io import write_grounded_program
 from maniskill.dsl.loader import load_library
 from maniskill.fill.offline_agent import OfflineAgent
+from maniskill.perception.synthetic_grounding import Cylinder, ground_program
 from maniskill.plan.planner import plan_instruction
 from maniskill.resources import data_dir
 

@@ -13,13 +13,13 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-from maniskill.compile.ik import ArmIK  # noqa: E402
-from maniskill.compile.trajectory_compiler import compile_plan  # noqa: E402
-from maniskill.compile.trajectory_errors import IKFailed  # noqa: E402
-from maniskill.robot.robot_model import RobotModel, load_robot_model  # noqa: E402
+from maniskill.compile.ik import ArmIK
+from maniskill.compile.trajectory_compiler import compile_plan
+from maniskill.compile.trajectory_errors import IKFailed
+from maniskill.robot.robot_model import RobotModel, load_robot_model
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))

@@ -12,12 +12,12 @@ from pathlib import Path
 
 import numpy as np
 
-from maniskill.bench.synthetic_grounding import Cylinder, ground_program
 from maniskill.compile.program_compiler import ProgramCompiler
 from maniskill.dsl.library_compiler import default_sources
 from maniskill.dsl.loader import load_library
 from maniskill.exceptions import CompileError
 from maniskill.fill.offline_agent import OfflineAgent
+from maniskill.perception.synthetic_grounding import Cylinder, ground_program
 from maniskill.plan.planner import Planner
 from maniskill.robot.robot_model import load_robot_model
 

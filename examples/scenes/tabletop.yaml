@@ -7,7 +7,10 @@ tasks:
   - pick the red lego and place it into the black cup, then pour the black cup into the brown box
 objects:
   - object: red_lego
+    position: [0.38, 0.02]
+    yaw: 0
   - object: black_cup
+    position: [0.46, 0.20]
   - object: brown_box
     position: [0.45, -0.22]
     yaw: 0

@@ -18,7 +18,6 @@ from pathlib import Path
 
 import numpy as np
 
-from maniskill.bench.synthetic_grounding import Cylinder, ground_program
 from maniskill.compile.joint_path import plan_joint_path
 from maniskill.compile.program_compiler import PARK_SKILL, CompiledStep, ProgramCompiler
 from maniskill.compile.safety import validate_trajectory
@@ -27,6 +26,7 @@ from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.exceptions import CompileError
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
+from maniskill.perception.synthetic_grounding import Cylinder, ground_program
 from maniskill.plan.planner import Planner
 from maniskill.robot.robot_model import RobotModel
 

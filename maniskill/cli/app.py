@@ -4,6 +4,8 @@ Command modules import their heavy dependencies inside the command, so that
 `msf --help` and `msf compile` start fast.
 """
 
+import os
+
 import typer
 
 from maniskill.cli import (
@@ -11,6 +13,7 @@ from maniskill.cli import (
     dsl_commands,
     fill_commands,
     plan_commands,
+    run_commands,
     trajectory_commands,
 )
 from maniskill.cli.scene_commands import scene_app
@@ -32,10 +35,18 @@ app.command("plan")(plan_commands.plan_command)
 app.command("fill")(fill_commands.fill_command)
 app.command("diff")(fill_commands.diff_command)
 app.command("trajectory")(trajectory_commands.trajectory_command)
+app.command("run")(run_commands.run_command)
 app.add_typer(scene_app, name="scene")
 app.add_typer(bench_commands.bench_app, name="bench")
 
 
+def headless_rendering() -> None:
+    """Without a display, MuJoCo renders offscreen through EGL (before mujoco is imported)."""
+    if not os.environ.get("DISPLAY"):
+        os.environ.setdefault("MUJOCO_GL", "egl")
+
+
 def main() -> None:
     """Entry point of the `msf` console script."""
+    headless_rendering()
     app()

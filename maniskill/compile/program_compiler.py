@@ -550,7 +550,8 @@ class ProgramCompiler:
     ) -> CompiledProgram:
         """Compiles `steps` in order from the configuration `start` (default: home), with
         `holding` naming the arm of each object already in a gripper at the start (its
-        grounded points are then taken as carried by that arm's tool).
+        grounded points are then taken as carried by that arm's tool, and that arm is not
+        free for another object).
 
         Raises:
             CompileError: a step no arm can do, or one whose trajectory fails (IKFailed,
@@ -558,9 +559,14 @@ class ProgramCompiler:
         """
         state = _State(self.model.configuration(start))
         for name, side in (holding or {}).items():
-            first = next(s for s in steps if s.held is not None and s.held.name == name)
-            assert first.held is not None
-            state.held[name] = _Held(side, self.model.tcp_pose(state.q, side), first.held)
+            # Its geometry as the steps ground it: held by one of them, or an obstacle to
+            # them (the other arm's object); either way the arm holding it is not free.
+            seen = (g for s in steps for g in (s.held, s.target, *s.obstacles) if g is not None)
+            tool = self.model.tcp_pose(state.q, side)
+            geometry = next((g for g in seen if g.name == name), None) or ObjectGeometry(
+                name, tool.position[None, :], {}
+            )
+            state.held[name] = _Held(side, tool, geometry)
         compiled: list[CompiledStep] = []
         assigned: dict[int, str] = {}
         prepared: dict[int, tuple[CartesianPlan, JointPath]] = {}

@@ -6,13 +6,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from maniskill.bench.synthetic_grounding import Cylinder, ground_program
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
 from maniskill.dsl.loader import load_library
 from maniskill.fill.filler import request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
+from maniskill.perception.synthetic_grounding import Cylinder, ground_program
 from maniskill.plan.planner import plan_instruction
 from maniskill.resources import data_dir
 from maniskill.robot.robot_model import RobotModel, load_robot_model

@@ -1,8 +1,9 @@
-"""Synthetic grounding for benchmarks and examples: cylinders on a table, and the keypoints
-a perfect perception would return for each contract label.
+"""Synthetic grounding: cylinders on a table for benchmarks and examples, and the stand-in
+keypoint placement (by label name and normal class) that the oracle grounder also uses
+until the keypoint resolver reads the contracts.
 
-This is not perception (which reads only images): it knows the objects because it
-made them. It serves `msf bench compile` and the example grounded programs.
+The cylinders are not perception (which reads only images): they are known because they
+were made. They serve `msf bench compile` and the example grounded programs.
 """
 
 from dataclasses import dataclass
@@ -17,6 +18,7 @@ from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, Obje
 from maniskill.fill.agent import Agent
 from maniskill.fill.program_filler import fill_program
 from maniskill.library import SkillLibrary
+from maniskill.perception.object_dimensions import footprint
 from maniskill.plan.program import Program
 
 Vector = NDArray[np.float64]
@@ -62,40 +64,63 @@ def _unit(v: Vector) -> Vector:
     return v / max(float(np.linalg.norm(v)), 1e-9)
 
 
+#: A footprint whose width is at least this fraction of its length is taken as round.
+ROUND = 0.9
+
+
+def _closing_axis(body: ObjectGeometry) -> Vector:
+    """The horizontal direction a top-down grasp closes along: across the object's narrow
+    side, or, for a round footprint, across the line from the robot."""
+    rectangle = footprint(body.points)
+    if rectangle.width < ROUND * rectangle.length:
+        return np.array(rectangle.short_axis)
+    radial = _unit(body.centroid[:2])
+    return np.array([-radial[1], radial[0]])
+
+
+def _half_extent(body: ObjectGeometry, direction: Vector) -> float:
+    """Half the extent [m] of the object's points along the xy `direction`."""
+    return float(np.ptp(body.points[:, :2] @ direction)) / 2.0
+
+
 def keypoints_for(
-    contract: dict[str, Any], held: Cylinder | None, target: Cylinder | None
+    contract: dict[str, Any], held: ObjectGeometry | None, target: ObjectGeometry | None
 ) -> list[GroundedKeypoint]:
-    """The keypoints of a filled contract, placed on the cylinders as perception would."""
+    """The keypoints of a filled contract placed by label name and normal class alone (the
+    stand-in until the keypoint resolver reads the contract's descriptions): grasp pairs
+    across the object (level at mid-height for a horizontal normal, else near the top),
+    a pivot on the held object's rim toward the target, every other label on the top's
+    centre of its role's object."""
     constraint = contract["normal"]["constraint"]
     out: list[GroundedKeypoint] = []
     for label, entry in contract["keypoints"].items():
         body = held if entry["role"] == "held" else target
         if body is None:
             continue
-        centre = np.array([body.x, body.y])
-        radial = _unit(centre)
-        across = np.array([-radial[1], radial[0]])  # contacts across the line from the robot
+        centre = body.centroid[:2]
+        bottom = float(body.points[:, 2].min())
+        height = body.dimensions["height"]
         up = np.array([0.0, 0.0, 1.0])
         if label in ("grasp_left", "grasp_right"):
             sign = 1.0 if label == "grasp_left" else -1.0
             if constraint == "horizontal":
                 # The body's points nearest (left) and farthest (right) from the robot, at
                 # mid-height, as the side-grasp contracts ask.
-                z = TABLE_Z + body.height * 0.5
-                side = np.array([*(centre - sign * body.radius * radial), z])
+                radial = _unit(centre)
+                z = bottom + height * 0.5
+                side = np.array([*(centre - sign * _half_extent(body, radial) * radial), z])
                 out.append(GroundedKeypoint(label, side, np.array([*(-sign * radial), 0.0])))
             else:
-                z = body.top - min(0.005, body.height / 4)  # near the top: fingers clear the table
-                out.append(
-                    GroundedKeypoint(label, np.array([*(centre + sign * body.radius * across), z]))
-                )
+                axis = _closing_axis(body)
+                z = body.top - min(0.005, height / 4)  # near the top: fingers clear the table
+                contact = centre + sign * _half_extent(body, axis) * axis
+                out.append(GroundedKeypoint(label, np.array([*contact, z])))
         elif label == "pivot" and target is not None and held is not None:
-            toward = _unit(np.array([target.x, target.y]) - centre)
-            out.append(
-                GroundedKeypoint(label, np.array([*(centre + body.radius * toward), body.top]), up)
-            )
+            toward = _unit(target.centroid[:2] - centre)
+            rim = centre + _half_extent(body, toward) * toward
+            out.append(GroundedKeypoint(label, np.array([*rim, body.top]), up))
         else:  # target_point, press_point, pivot without a target: the top's centre
-            out.append(GroundedKeypoint(label, np.array([body.x, body.y, body.top]), up))
+            out.append(GroundedKeypoint(label, np.array([*centre, body.top]), up))
     return out
 
 
@@ -117,7 +142,11 @@ def ground_program(
         held = objects.get(atomic.held) if atomic.held else None
         target = objects.get(atomic.target) if atomic.target else None
         document = result.document
-        keypoints = keypoints_for(document["spec"]["contract"], held, target)
+        keypoints = keypoints_for(
+            document["spec"]["contract"],
+            held.geometry() if held else None,
+            target.geometry() if target else None,
+        )
         others = tuple(c.geometry() for c in objects.values() if c is not held and c is not target)
         steps.append(
             GroundedStep(

@@ -1,0 +1,279 @@
+"""Algorithm 1 of the paper: plan → fill → for each atomic step: ground it from a fresh
+observation → check its pre-conditions → compile → validate → execute → check its
+post-conditions → update Φ.
+
+Look-ahead stays: at each step the rest of its contact run (Grasp … Release) is grounded
+from the same observation and compiled from the measured configuration and Φ, so the arm
+is chosen for the whole run; only the step itself (after any parking move of the other
+arm) is executed, and the next step starts again from what was measured. Any failure ends
+the run with a `RunFailure` naming the step, the stage and its evidence.
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from maniskill.backends.backend import Backend, ExecutionFailed, StepExecution
+from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler
+from maniskill.compile.trajectory_compiler import CompileOptions
+from maniskill.compile.trajectory_errors import UnsafeTrajectory
+from maniskill.exceptions import CompileError
+from maniskill.execute.execution_state import ExecutionState
+from maniskill.execute.object_names import SceneObjects
+from maniskill.execute.predicates import (
+    ConditionValue,
+    PredicateContext,
+    check_implemented,
+    evaluate,
+)
+from maniskill.execute.run_failure import RunFailure, Stage
+from maniskill.execute.run_judge import TaskJudge, judge_for, resolve_calls
+from maniskill.execute.step_trace import StepTrace, grounding_summary, trajectory_summary
+from maniskill.fill.agent import Agent
+from maniskill.fill.filler import DEFAULT_ROOT, FillResult
+from maniskill.fill.program_filler import fill_program
+from maniskill.library import ConditionDef, SkillLibrary
+from maniskill.perception.grounder import (
+    Grounder,
+    Grounding,
+    GroundingFailed,
+    GroundingRequest,
+)
+from maniskill.plan.planner import Planner
+from maniskill.plan.program import AtomicStep, Program
+from maniskill.robot.robot_model import RobotModel
+from maniskill.sim.scene_spec import SceneSpec
+
+#: Called as each step enters a stage: (step index, skill, stage).
+StageListener = Callable[[int, str, Stage], None]
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """The seed of the compiler's sampled offsets, the ablation the agents fill under,
+    where artifacts are cached, and the compiler's options."""
+
+    seed: int = 0
+    ablation: str = "none"
+    artifacts: Path = DEFAULT_ROOT
+    compile: CompileOptions = field(default_factory=CompileOptions)
+
+
+@dataclass(frozen=True, eq=False)
+class RunOutcome:
+    """What a run did: its program, the judge, every step's trace, the failure (None: every
+    step's conditions held) and the final Φ."""
+
+    program: Program
+    names: dict[str, str]
+    judge: TaskJudge
+    steps: tuple[StepTrace, ...]
+    failure: RunFailure | None
+    state: ExecutionState
+
+
+def _contact_width(grounding: Grounding) -> float | None:
+    left, right = grounding.step.keypoint("grasp_left"), grounding.step.keypoint("grasp_right")
+    if left is None or right is None:
+        return None
+    return float(np.linalg.norm(left.position - right.position))
+
+
+class Runtime:
+    """Runs instructions in one scene, on one backend, with one grounder and agent.
+
+    Raises (constructor):
+        UnimplementedPredicate: the library declares a predicate the runtime lacks.
+    """
+
+    def __init__(self, library: SkillLibrary, model: RobotModel, backend: Backend,
+                 grounder: Grounder, agent: Agent, scene: SceneSpec, objects: SceneObjects,
+                 options: RunOptions | None = None,
+                 on_stage: StageListener | None = None) -> None:
+        check_implemented(library)
+        self.library, self.model, self.backend = library, model, backend
+        self.grounder, self.agent, self.scene, self.objects = grounder, agent, scene, objects
+        self.options = options or RunOptions()
+        self.on_stage = on_stage or (lambda index, skill, stage: None)
+        self.planner = Planner(library)
+        self.compiler = ProgramCompiler(library, model, self.options.compile,
+                                        seed=self.options.seed)
+        self.finger_force = model.spec.control.fingers.force
+        self.table_height = model.spec.workspace.table_height
+
+    def prepare(self, instruction: str) -> tuple[Program, dict[str, str], TaskJudge]:
+        """Plans `instruction`, resolves its objects and finds its judge.
+
+        Raises:
+            PlanError: the planner refuses it.
+            ObjectNameError: it names an object the scene lacks or cannot tell apart.
+        """
+        program = self.planner.plan(instruction)
+        names = resolve_calls(program.calls, self.objects)
+        judge = judge_for(program, names, self.scene, self.objects, self.planner.plan)
+        return program, names, judge
+
+    def fill(self, program: Program) -> list[FillResult]:
+        """Every step's artifact (cached). Raises: FillError."""
+        return fill_program(program, self.library, self.agent, self.options.artifacts,
+                            self.options.ablation)
+
+    def measured(self, state: ExecutionState) -> ExecutionState:
+        """Φ with the joints, openings and efforts the backend measures now."""
+        backend = self.backend
+        return state.with_measured(backend.joint_positions(), backend.gripper_openings(),
+                                   backend.finger_efforts())
+
+    def run(self, program: Program, names: dict[str, str], judge: TaskJudge,
+            fills: list[FillResult]) -> RunOutcome:
+        """Executes `program` step by step (see the module docstring); a failure ends it."""
+        backend = self.backend
+        state = ExecutionState.initial(backend.joint_positions(), backend.gripper_openings())
+        state = self.measured(state)
+        traces: list[StepTrace] = []
+        for index, atomic in enumerate(program.atomic):
+            trace = StepTrace.start(index, atomic, fills[index])
+            traces.append(trace)
+            try:
+                state = self._step(program, index, names, fills, state, trace)
+            except RunFailure as failure:
+                trace.failure = failure.as_dict()
+                return RunOutcome(program, names, judge, tuple(traces), failure, state)
+        return RunOutcome(program, names, judge, tuple(traces), None, state)
+
+    def _request(self, program: Program, index: int, names: dict[str, str],
+                 fills: list[FillResult]) -> GroundingRequest:
+        atomic = program.atomic[index]
+        held = names.get(atomic.held) if atomic.held else None
+        target = names.get(atomic.target) if atomic.target else None
+        if atomic.held is None:  # Press(target) acts on its target, filled as its object
+            held, target = None, target
+        return GroundingRequest(index, atomic, fills[index].document, held, target)
+
+    def _contact_run(self, program: Program, index: int) -> range:
+        """Step `index` and the steps after it that keep its object, up to the one that
+        ends contact (a step that does not establish contact is a run of its own)."""
+        steps = program.atomic
+
+        def obj(step: AtomicStep) -> str | None:
+            return step.held or step.target
+
+        end = index + 1
+        # Establishing contact begins a run; moving or keeping contact goes on with it.
+        if self.library.atomic_skill(steps[index].skill).contact in ("establish", "none",
+                                                                      "maintain"):
+            while end < len(steps) and obj(steps[end]) == obj(steps[index]):
+                end += 1
+                if self.library.atomic_skill(steps[end - 1].skill).contact == "terminate":
+                    break
+        return range(index, end)
+
+    def _conditions(self, conditions: tuple[ConditionDef, ...], request: GroundingRequest,
+                    ctx: PredicateContext) -> list[ConditionValue]:
+        roles = {"held": request.held, "target": request.target}
+        if request.atomic.held is None:  # a skill of `target` alone
+            roles = {"target": request.target}
+        return [evaluate(c, roles, ctx) for c in conditions]
+
+    def _ground(self, program: Program, run: range, names: dict[str, str],
+                fills: list[FillResult], state: ExecutionState) -> list[Grounding]:
+        observation = self.backend.observe()
+        try:
+            return [self.grounder.ground(self._request(program, j, names, fills), observation,
+                                         state) for j in run]
+        except GroundingFailed as error:
+            step = program.atomic[error.step]
+            raise RunFailure(error.step, step.skill, Stage.GROUND, str(error)) from error
+
+    def _compile(self, index: int, skill: str, groundings: list[Grounding],
+                 state: ExecutionState) -> list[CompiledStep]:
+        try:
+            compiled = self.compiler.compile([g.step for g in groundings], start=state.q,
+                                             holding=state.holding())
+        except CompileError as error:
+            cause = error.__cause__
+            stage = Stage.VALIDATE if isinstance(cause, UnsafeTrajectory) else Stage.COMPILE
+            raise RunFailure(index, skill, stage, str(error)) from error
+        ahead: list[CompiledStep] = []
+        for step in compiled.steps:
+            ahead.append(step)
+            if not step.parking:
+                break
+        return ahead
+
+    def _step(self, program: Program, index: int, names: dict[str, str],
+              fills: list[FillResult], state: ExecutionState, trace: StepTrace) -> ExecutionState:
+        atomic = program.atomic[index]
+        skill = self.library.atomic_skill(atomic.skill)
+        request = self._request(program, index, names, fills)
+
+        self.on_stage(index, atomic.skill, Stage.GROUND)
+        with trace.timed(Stage.GROUND):
+            run = self._contact_run(program, index)
+            groundings = self._ground(program, run, names, fills, state)
+            grounding = groundings[0]
+            seen = [g for g in (grounding.step.held, grounding.step.target,
+                                *grounding.step.obstacles) if g is not None]
+            state = state.with_grounded({g.name: g for g in seen})
+        trace.grounding = grounding_summary(grounding)
+
+        self.on_stage(index, atomic.skill, Stage.PRE)
+        with trace.timed(Stage.PRE):
+            arm = state.run_arm.get(index) or state.holder(request.held)
+            ctx = PredicateContext(state, arm, self.model, self.finger_force, self.table_height)
+            pre = self._conditions(skill.pre, request, ctx)
+        trace.pre = [v.as_dict() for v in pre]
+        failed = [v for v in pre if not v.value]
+        if failed:
+            raise RunFailure(index, atomic.skill, Stage.PRE, "; ".join(
+                f"{v.condition} is false: {v.evidence}" for v in failed))
+
+        self.on_stage(index, atomic.skill, Stage.COMPILE)
+        with trace.timed(Stage.COMPILE):
+            ahead = self._compile(index, atomic.skill, groundings, state)
+        own = ahead[-1]
+        state = state.with_run_arm(run, own.arm)
+        trace.trajectory = trajectory_summary(ahead)
+
+        self.on_stage(index, atomic.skill, Stage.EXECUTE)
+        width = _contact_width(grounding)
+        executions: list[StepExecution] = []
+        with trace.timed(Stage.EXECUTE):
+            for step in ahead:
+                try:
+                    executions.append(self.backend.execute(step, width))
+                except ExecutionFailed as error:
+                    trace.execution = {"failed": str(error)}
+                    raise RunFailure(index, atomic.skill, Stage.EXECUTE, str(error)) from error
+        trace.execution = executions[-1].as_dict()
+        trace.execution["parking_s"] = round(sum(e.duration for e in executions[:-1]), 4)
+        state = self._update(state, own, request, width)
+
+        self.on_stage(index, atomic.skill, Stage.POST)
+        with trace.timed(Stage.POST):
+            planned = state.q.copy()
+            planned[[self.model.index(j) for j in own.compiled.path.joint_names]] = \
+                own.compiled.path.end
+            ctx = PredicateContext(state, own.arm, self.model, self.finger_force,
+                                   self.table_height, planned, executions[-1].tool_path)
+            post = self._conditions(skill.post, request, ctx)
+        trace.post = [v.as_dict() for v in post]
+        trace.state = state.as_dict()
+        failed = [v for v in post if not v.value]
+        if failed:
+            raise RunFailure(index, atomic.skill, Stage.POST, "; ".join(
+                f"{v.condition} is false: {v.evidence}" for v in failed))
+        return state
+
+    def _update(self, state: ExecutionState, step: CompiledStep, request: GroundingRequest,
+                width: float | None) -> ExecutionState:
+        """Φ after `step` ran: what its gripper events did, then what is measured now."""
+        for event in step.compiled.trajectory.gripper_events:
+            if event.action == "close" and request.held is not None:
+                state = state.with_grasp(event.arm, request.held, width or 0.0)
+            elif event.action == "open" and state.arms[event.arm].holds is not None:
+                tool = self.model.tcp_pose(self.backend.joint_positions(), event.arm)
+                state = state.with_release(event.arm, tool.position)
+        return self.measured(state)

@@ -1,0 +1,124 @@
+"""The oracle's sensing: a dense, exact coloured point cloud of one scene object, sampled on
+the surfaces of its geoms where the simulator has them now (a cloth: its vertices).
+
+This reads the simulator's true geometry; only the oracle grounder and the success
+predicates may. The cloud carries no part names: the keypoint resolver sees points, normals
+and colours, as it would from cameras.
+"""
+
+import mujoco  # type: ignore[import-not-found, import-untyped, unused-ignore]
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.perception.coloured_cloud import ColouredCloud
+from maniskill.sim.scene_builder import BuiltScene, SceneInstance
+
+Vector = NDArray[np.float64]
+
+#: The spacing [m] of the sampled points on every surface.
+SPACING = 0.004
+_GEOM = mujoco.mjtGeom
+
+
+def _grid(low: Vector, high: Vector, spacing: float) -> tuple[Vector, Vector]:
+    """A regular grid over the rectangle [low, high] (2 values each): its u and v columns."""
+    u = np.linspace(low[0], high[0], max(2, int(np.ceil((high[0] - low[0]) / spacing)) + 1))
+    v = np.linspace(low[1], high[1], max(2, int(np.ceil((high[1] - low[1]) / spacing)) + 1))
+    uu, vv = np.meshgrid(u, v)
+    return uu.ravel(), vv.ravel()
+
+
+def _box(size: Vector, spacing: float) -> tuple[Vector, Vector]:
+    points, normals = [], []
+    for axis in range(3):
+        others = [a for a in range(3) if a != axis]
+        u, v = _grid(-size[others], size[others], spacing)
+        for sign in (-1.0, 1.0):
+            p = np.zeros((u.size, 3))
+            p[:, others[0]], p[:, others[1]], p[:, axis] = u, v, sign * size[axis]
+            n = np.zeros_like(p)
+            n[:, axis] = sign
+            points.append(p)
+            normals.append(n)
+    return np.vstack(points), np.vstack(normals)
+
+
+def _tube(radius: float, half: float, spacing: float) -> tuple[Vector, Vector]:
+    """The side of a z-aligned cylinder of `radius` from -half to +half."""
+    angle, z = _grid(np.array([0.0, -half]), np.array([2 * np.pi, half]), spacing / radius)
+    ring = np.column_stack([np.cos(angle), np.sin(angle), np.zeros_like(angle)])
+    points = ring * radius
+    points[:, 2] = z
+    return points, ring
+
+
+def _disc(radius: float, z: float, sign: float, spacing: float) -> tuple[Vector, Vector]:
+    u, v = _grid(np.array([-radius, -radius]), np.array([radius, radius]), spacing)
+    inside = u**2 + v**2 <= radius**2
+    points = np.column_stack([u[inside], v[inside], np.full(int(inside.sum()), z)])
+    normals = np.zeros_like(points)
+    normals[:, 2] = sign
+    return points, normals
+
+
+def _ellipsoid(axes: Vector, spacing: float) -> tuple[Vector, Vector]:
+    """A Fibonacci lattice on the unit sphere, stretched to `axes` (normals: the gradient)."""
+    count = max(64, int(4 * np.pi * float(np.mean(axes)) ** 2 / spacing**2))
+    k = np.arange(count) + 0.5
+    polar, turn = np.arccos(1 - 2 * k / count), np.pi * (1 + 5**0.5) * k
+    unit = np.column_stack([np.cos(turn) * np.sin(polar), np.sin(turn) * np.sin(polar),
+                            np.cos(polar)])
+    points = unit * axes
+    normals = points / axes**2
+    return points, normals / np.linalg.norm(normals, axis=1, keepdims=True)
+
+
+def _local_surface(kind: int, size: Vector, spacing: float) -> tuple[Vector, Vector]:
+    """Points and outward normals on a primitive in its own frame."""
+    if kind == int(_GEOM.mjGEOM_BOX):
+        return _box(size, spacing)
+    if kind == int(_GEOM.mjGEOM_CYLINDER):
+        parts = [_tube(size[0], size[1], spacing), _disc(size[0], size[1], 1.0, spacing),
+                 _disc(size[0], -size[1], -1.0, spacing)]
+        return np.vstack([p for p, _ in parts]), np.vstack([n for _, n in parts])
+    if kind == int(_GEOM.mjGEOM_SPHERE):
+        return _ellipsoid(np.full(3, size[0]), spacing)
+    if kind == int(_GEOM.mjGEOM_ELLIPSOID):
+        return _ellipsoid(size[:3], spacing)
+    if kind == int(_GEOM.mjGEOM_CAPSULE):
+        cap, cap_normals = _ellipsoid(np.full(3, size[0]), spacing)
+        cap[:, 2] += np.where(cap[:, 2] >= 0.0, size[1], -size[1])
+        side, side_normals = _tube(size[0], size[1], spacing)
+        return np.vstack([cap, side]), np.vstack([cap_normals, side_normals])
+    return np.zeros((0, 3)), np.zeros((0, 3))  # planes, meshes: no object is made of them
+
+
+def _geom_cloud(scene: BuiltScene, geom: int, spacing: float) -> tuple[Vector, Vector, Vector]:
+    model, data = scene.model, scene.data
+    local, normals = _local_surface(int(model.geom_type[geom]), model.geom_size[geom], spacing)
+    rotation = data.geom_xmat[geom].reshape(3, 3)
+    colour = np.tile(model.geom_rgba[geom][:3], (len(local), 1))
+    return local @ rotation.T + data.geom_xpos[geom], normals @ rotation.T, colour
+
+
+def _cloth_cloud(scene: BuiltScene, instance: SceneInstance) -> ColouredCloud:
+    model = scene.model
+    flex = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, instance.id)
+    start, count = model.flex_vertadr[flex], model.flex_vertnum[flex]
+    points = scene.data.flexvert_xpos[start:start + count].copy()
+    normals = np.tile([0.0, 0.0, 1.0], (count, 1))  # a cloth lying on the table faces up
+    colours = np.tile(model.flex_rgba[flex][:3], (count, 1))
+    return ColouredCloud(instance.id, points, normals, colours)
+
+
+def sample_cloud(scene: BuiltScene, instance: SceneInstance,
+                 spacing: float = SPACING) -> ColouredCloud:
+    """The exact coloured cloud of `instance` now: every geom of its bodies sampled every
+    `spacing` [m] (a cloth: its vertices), in base_link (the world frame)."""
+    bodies = {scene.model.body(name).id for name in instance.bodies}
+    geoms = [g for g in range(scene.model.ngeom) if int(scene.model.geom_bodyid[g]) in bodies]
+    if not geoms and instance.bodies:
+        return _cloth_cloud(scene, instance)
+    parts = [_geom_cloud(scene, g, spacing) for g in geoms]
+    return ColouredCloud(instance.id, np.vstack([p for p, _, _ in parts]),
+                         np.vstack([n for _, n, _ in parts]), np.vstack([c for _, _, c in parts]))
