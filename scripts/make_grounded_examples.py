@@ -18,7 +18,10 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = {
     "pick_red_lego.yaml": (
         "pick the red lego into the brown box",
-        [Cylinder("red lego", 0.45, 0.20, 0.02, 0.04), Cylinder("brown box", 0.40, 0.0, 0.07, 0.08)],
+        [
+            Cylinder("red lego", 0.45, 0.20, 0.02, 0.04),
+            Cylinder("brown box", 0.40, 0.0, 0.07, 0.08),
+        ],
     ),
     "press_push_button.yaml": (
         "press the push button",

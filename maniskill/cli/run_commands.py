@@ -104,8 +104,8 @@ def run_command(
                                                "and place it into the black cup\".")],
     scene: Annotated[str, typer.Option("--scene", help="A shipped scene (msf scene list) or "
                                        "a scene file.")] = "tabletop",
-    seed: Annotated[int, typer.Option("--seed", min=0, help="Seed of the layout and the "
-                                      "compiler's sampled offsets.")] = 0,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the layout and the "
+                                      "compiler's sampled offsets (0 or more).")] = 0,
     grounder: Annotated[GrounderChoice, typer.Option(
         "--grounder", help="oracle: exact clouds of the simulated objects.")] =
         GrounderChoice.oracle,
@@ -131,6 +131,9 @@ def run_command(
     Exit code 0 when the task succeeded, 2 when it failed (the step and stage are shown),
     1 for bad input (an unknown scene or object, an instruction the planner refuses).
     """
+    if seed < 0:
+        typer.echo(f"error: --seed {seed}: a seed is 0 or more", err=True)
+        raise typer.Exit(1)
     _writable(record, "--record")
     _writable(trace, "--trace")
     from maniskill.artifacts.atomic_write import write_atomic

@@ -8,16 +8,19 @@ says no are reported as such.
 """
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from maniskill.backends.mujoco.mujoco_backend import MujocoBackend
+from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.execute.object_names import SceneObjects
 from maniskill.execute.run_failure import RunFailure, Stage
 from maniskill.execute.runtime import RunOptions, RunOutcome, Runtime, StageListener
 from maniskill.fill.agent import Agent
 from maniskill.library import SkillLibrary
+from maniskill.perception.grounder import Grounder
 from maniskill.perception.oracle_grounder import OracleGrounder
 from maniskill.robot.robot_model import RobotModel
 from maniskill.sim.objects.object_library import load_object_library
@@ -93,8 +96,11 @@ class RunReport:
 
 
 def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotModel,
-                    agent: Agent, on_stage: StageListener | None = None) -> RunReport:
-    """Builds the scene and runs `request.instruction` in it.
+                    agent: Agent, on_stage: StageListener | None = None,
+                    options: CompileOptions | None = None,
+                    sensing: Callable[[Grounder], Grounder] | None = None) -> RunReport:
+    """Builds the scene and runs `request.instruction` in it; `options` are the compiler's,
+    `sensing` may wrap the grounder (a test's faulty sensor).
 
     Raises:
         UnknownSceneError, SceneFileError: the scene cannot be found or built.
@@ -110,9 +116,13 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
     objects = SceneObjects(spec.name, {p.id: objects_library.get(p.object)
                                        for p in spec.objects})
     backend = MujocoBackend(scene, model)
-    grounder = OracleGrounder(scene, model.spec.workspace.table_height)
-    runtime = Runtime(library, model, backend, grounder, agent, spec, objects,
-                      RunOptions(seed=request.seed, ablation=request.ablation), on_stage)
+    grounder: Grounder = OracleGrounder(scene, model.spec.workspace.table_height)
+    if sensing is not None:
+        grounder = sensing(grounder)
+    run_options = RunOptions(seed=request.seed, ablation=request.ablation,
+                             compile=options or CompileOptions())
+    runtime = Runtime(library, model, backend, grounder, agent, spec, objects, run_options,
+                      on_stage)
     if on_stage is not None:
         on_stage(-1, "", Stage.PLAN)
     program, names, judge = runtime.prepare(request.instruction)

@@ -37,6 +37,7 @@ class VideoRecorder:
         handle, temporary = tempfile.mkstemp(suffix=".mp4", prefix=f".{path.name}.",
                                              dir=path.parent)
         os.close(handle)
+        os.chmod(temporary, 0o644)  # mkstemp makes it private; a video is for people
         self._temporary = Path(temporary)
         self._writer: Any = imageio.get_writer(str(self._temporary), fps=FPS,
                                                codec="libx264", macro_block_size=16,

@@ -1,0 +1,143 @@
+"""`msf run` end to end: MuJoCo physics, the oracle grounder, scene files with fixed object
+positions (the tabletop's task objects and tests/execute/scenes/), judged by the world."""
+
+import json
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from maniskill.cli.app import app
+from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
+from maniskill.compile.safety import SafetyOptions
+from maniskill.compile.trajectory_compiler import CompileOptions
+from maniskill.execute.run_failure import Stage
+from maniskill.execute.run_session import RunRequest, run_instruction
+from maniskill.fill.offline_agent import OfflineAgent
+from maniskill.library import SkillLibrary
+from maniskill.perception.grounder import Grounder, Grounding, GroundingRequest
+from maniskill.perception.observation import Observation
+from maniskill.robot.robot_model import RobotModel
+
+SCENES = Path(__file__).parent / "scenes"
+DEFAULT = "pick the red lego and place it into the black cup"
+runner = CliRunner()
+
+
+def _run(tmp_path: Path, *args: str) -> tuple[int, dict[str, Any]]:
+    trace = tmp_path / "trace.json"
+    result = runner.invoke(app, ["run", *args, "--trace", str(trace)])
+    assert trace.is_file(), result.output
+    return result.exit_code, json.loads(trace.read_text())
+
+
+def test_the_readme_pick_and_place_succeeds_judged_by_its_task(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, DEFAULT)
+    assert code == 0
+    assert trace["judge"] == {"predicate": "in_target", "source": "task", "task": DEFAULT}
+    assert trace["world"]["passed"] and trace["believed_success"]
+    assert [s["skill"] for s in trace["steps"]] == ["Grasp", "MoveTo", "MoveTo", "Release"]
+    assert all(v["value"] for s in trace["steps"] for v in s["pre"] + s["post"])
+    grasp = trace["steps"][0]
+    assert grasp["grounding"]["grounder"] == "oracle"
+    assert "keypoint resolver" in grasp["grounding"]["notes"][0]
+    assert grasp["trajectory"]["gripper_events"][-1]["action"] == "close"
+    assert grasp["execution"]["tracking_error_rad"] < 0.05
+    assert grasp["state"]["arms"][grasp["trajectory"]["arm"]]["holds"] == "red_lego"
+    assert set(grasp["seconds"]) == {"ground", "pre", "compile", "execute", "post"}
+
+
+def test_a_paraphrase_is_judged_by_the_same_task(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "grab the red lego and put it in the black cup")
+    assert code == 0
+    assert trace["judge"]["source"] == "task" and trace["judge"]["task"] == DEFAULT
+
+
+def test_a_pick_and_place_into_the_box_in_a_fixed_scene(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "pick the red lego and place it into the brown box",
+                       "--scene", str(SCENES / "run_toy_cone.yaml"))
+    assert code == 0
+    assert trace["judge"]["source"] == "derived" and trace["world"]["passed"]
+
+
+def test_a_false_precondition_stops_before_anything_moves(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "put the red lego into the brown box",
+                       "--scene", str(SCENES / "run_toy_cone.yaml"))
+    assert code == 2
+    assert trace["failure"] == {"step": 0, "skill": "MoveTo", "stage": "pre",
+                                "evidence": "holding(red_lego) is false: no arm holds "
+                                            "'red_lego'"}
+    assert trace["steps"][0]["trajectory"] is None  # nothing was compiled, nothing moved
+
+
+def test_a_step_no_arm_can_compile_fails_at_compile(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "pick the blue cone and place it into the brown box",
+                       "--scene", str(SCENES / "run_toy_cone.yaml"))
+    assert code == 2
+    assert trace["failure"]["stage"] == "compile" and trace["failure"]["step"] == 0
+    assert "no free arm can do it on blue_cone" in trace["failure"]["evidence"]
+
+
+class _GroundedTooHigh:
+    """A faulty sensor: it sees the object of every Grasp 4 cm above where it is."""
+
+    name = "oracle"
+
+    def __init__(self, inner: Grounder) -> None:
+        self.inner = inner
+
+    def ground(self, request: GroundingRequest, observation: Observation | None,
+               state: object) -> Grounding:
+        grounding = self.inner.ground(request, observation, state)  # type: ignore[arg-type]
+        step = grounding.step
+        if request.atomic.skill != "Grasp" or step.held is None:
+            return grounding
+        up = np.array([0.0, 0.0, 0.04])
+        keypoints = tuple(GroundedKeypoint(k.label, k.position + up, k.normal)
+                          for k in step.keypoints)
+        held = ObjectGeometry(step.held.name, step.held.points + up, step.held.dimensions)
+        return replace(grounding, step=replace(step, keypoints=keypoints, held=held))
+
+
+def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
+                                                      robot_model: RobotModel) -> None:
+    report = run_instruction(RunRequest(DEFAULT), library, robot_model, OfflineAgent(),
+                             sensing=_GroundedTooHigh)
+    assert report.failure is not None
+    assert (report.failure.step, report.failure.stage) == (0, Stage.EXECUTE)
+    assert "fingers closed to" in report.failure.evidence
+    assert "nothing between them (contact width 31.6 mm)" in report.failure.evidence
+    assert not report.succeeded
+
+
+def test_a_trajectory_the_validator_refuses_fails_at_validate(library: SkillLibrary,
+                                                              robot_model: RobotModel) -> None:
+    strict = CompileOptions(safety=SafetyOptions(rate_tolerance=-0.5))  # half the limits
+    report = run_instruction(RunRequest(DEFAULT), library, robot_model, OfflineAgent(),
+                             options=strict)
+    assert report.failure is not None
+    assert (report.failure.step, report.failure.stage) == (0, Stage.VALIDATE)
+    assert "unsafe trajectory: velocity check failed" in report.failure.evidence
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["pick the green dragon"], "error: no object 'green dragon' in scene 'tabletop'; its "
+     "objects: black_cup, blue_bowl, brown_box, penguin, red_lego, yellow_pencil"),
+    ([DEFAULT, "--scene", "moon"], "error: unknown scene 'moon'"),
+    ([DEFAULT, "--seed", "-1"], "error: --seed -1: a seed is 0 or more"),
+])
+def test_bad_input_is_exit_1_with_a_clear_message(args: list[str], message: str) -> None:
+    result = runner.invoke(app, ["run", *args])
+    assert result.exit_code == 1
+    assert message in result.output
+
+
+def test_a_trace_in_a_missing_folder_is_refused_before_running(tmp_path: Path) -> None:
+    trace = tmp_path / "nowhere" / "trace.json"
+    result = runner.invoke(app, ["run", DEFAULT, "--trace", str(trace)])
+    assert result.exit_code == 1
+    assert f"error: --trace {trace}: folder '{trace.parent}' does not exist" in result.output
+    assert not trace.parent.exists()

@@ -1,0 +1,64 @@
+"""Every declared predicate has one implementation, evaluated over Φ and measurements."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from maniskill.compile.grounded_step import ObjectGeometry
+from maniskill.execute.execution_state import ExecutionState
+from maniskill.execute.predicates import (
+    PredicateContext,
+    UnimplementedPredicate,
+    check_implemented,
+    evaluate,
+)
+from maniskill.library import ConditionDef, Predicate, SkillLibrary
+from maniskill.robot import RobotModel
+
+
+def _context(model: RobotModel, state: ExecutionState, arm: str | None = None
+             ) -> PredicateContext:
+    return PredicateContext(state, arm, model, model.spec.control.fingers.force, 0.75)
+
+
+def test_the_shipped_library_is_implemented(library: SkillLibrary) -> None:
+    check_implemented(library)
+
+
+def test_a_declared_predicate_without_implementation_is_named(library: SkillLibrary) -> None:
+    extra = {**library.predicates, "wet": Predicate("wet", ("object",), "it is wet")}
+    with pytest.raises(UnimplementedPredicate) as caught:
+        check_implemented(replace(library, predicates=extra))
+    assert str(caught.value).startswith(
+        "the library declares predicate(s) with no implementation: wet; implemented: above, ")
+
+
+def test_holding_reads_the_fingers_against_the_contact_width(robot_model: RobotModel) -> None:
+    start = ExecutionState.initial(robot_model.configuration(), {"left": 0.08, "right": 0.08})
+    held = start.with_grasp("left", "red_lego", 0.032)
+    condition = ConditionDef("holding", ("held",))
+    squeezing = held.with_measured(held.q, {"left": 0.029, "right": 0.08},
+                                   {"left": 10.0, "right": 0.0})
+    value = evaluate(condition, {"held": "red_lego"}, _context(robot_model, squeezing))
+    assert value.value and value.condition == "holding(red_lego)"
+    empty = held.with_measured(held.q, {"left": 0.0002, "right": 0.08},
+                               {"left": 10.0, "right": 0.0})
+    value = evaluate(condition, {"held": "red_lego"}, _context(robot_model, empty))
+    assert not value.value
+    assert value.evidence == ("the left fingers at 0.2 mm (contact width 32.0 mm), effort "
+                              "10.0 N: closed on nothing")
+    released = evaluate(ConditionDef("holding", ("held",), negated=True), {"held": "red_lego"},
+                        _context(robot_model, squeezing.with_release("left", np.zeros(3))))
+    assert released.value and released.condition == "not holding(red_lego)"
+
+
+def test_reachable_and_lifted_read_the_last_grounding(robot_model: RobotModel) -> None:
+    box = np.array([[x, y, z] for x in (0.38, 0.41) for y in (0.0, 0.03) for z in (0.75, 0.77)])
+    state = ExecutionState.initial(robot_model.configuration(), {"left": 0.08, "right": 0.08})
+    state = state.with_grounded({"lego": ObjectGeometry("lego", box, {})})
+    ctx = _context(robot_model, state)
+    assert evaluate(ConditionDef("reachable", ("held",)), {"held": "lego"}, ctx).value
+    lifted = evaluate(ConditionDef("lifted", ("held",)), {"held": "lego"}, ctx)
+    assert not lifted.value
+    assert lifted.evidence == "its lowest point is 0.0 mm above the table"

@@ -1,0 +1,23 @@
+"""The oracle's exact clouds: on the surfaces of an object's geoms, with outward normals."""
+
+import numpy as np
+
+from maniskill.sim.geom_cloud import sample_cloud
+from maniskill.sim.scene_builder import build_scene
+from maniskill.sim.scene_spec import find_scene, load_scene_spec
+
+
+def test_the_lego_cloud_lies_on_its_box_and_faces_out() -> None:
+    scene = build_scene(load_scene_spec(find_scene("tabletop")), 0)
+    cloud = sample_cloud(scene, scene.instance("red_lego"))
+    assert len(cloud) > 500
+    z = cloud.points[:, 2]
+    top, bottom = cloud.normals[z > z.max() - 1e-6], cloud.normals[z < z.min() + 1e-6]
+    # The studs' tops face up (their side walls' top rows face sideways), the underside down.
+    assert np.all((top[:, 2] > 0.99) | (np.abs(top[:, 2]) < 1e-6))
+    assert np.mean(top[:, 2] > 0.99) > 0.5
+    assert np.all((bottom[:, 2] < -0.99) | (np.abs(bottom[:, 2]) < 1e-6))
+    assert np.allclose(np.linalg.norm(cloud.normals, axis=1), 1.0)
+    assert np.allclose(cloud.colours[0], scene.model.geom_rgba[
+        scene.model.geom(scene.instance("red_lego").geoms[0]).id][:3])
+    assert cloud.points[:, 2].min() > 0.74  # on the table, not under it
