@@ -24,7 +24,10 @@ def console_blocks() -> list[tuple[str, str]]:
 
 
 def test_readme_has_exactly_two_commands_for_a_fresh_machine() -> None:
-    assert marked_block("main") == ["bash scripts/install.sh && .venv/bin/msf compile"]
+    assert marked_block("main") == [
+        'bash scripts/install.sh && .venv/bin/msf run "pick the red lego and place it into the '
+        'black cup"'
+    ]
     assert marked_block("test") == ["bash scripts/install.sh && .venv/bin/python -m pytest -q"]
     assert README.count("```bash") == 2
 

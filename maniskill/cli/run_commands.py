@@ -117,6 +117,9 @@ def run_command(
     ablation: Annotated[FillAblation, typer.Option(
         "--ablation", help="a2: fill each step without its meta-skill context.")] =
         FillAblation.none,
+    artifacts: Annotated[Path, typer.Option("--artifacts", help="Where filled artifacts are "
+                                            "cached (read, and written on a miss).")] =
+        Path("skills/filled"),
     record: Annotated[Path | None, typer.Option("--record", help="Record the run to this "
                                                 "MP4.")] = None,
     trace: Annotated[Path | None, typer.Option("--trace", help="Write the run's trace (JSON) "
@@ -143,7 +146,7 @@ def run_command(
     from maniskill.robot.robot_model import load_robot_model
 
     request = RunRequest(instruction, scene, seed, grounder.value, backend.value, agent.value,
-                         ablation.value, record)
+                         ablation.value, record, artifacts)
     rows = _LiveRows(enabled=not as_json)
     with reported_errors():
         library = load_library(default_sources()).library

@@ -19,6 +19,7 @@ from maniskill.execute.object_names import SceneObjects
 from maniskill.execute.run_failure import RunFailure, Stage
 from maniskill.execute.runtime import RunOptions, RunOutcome, Runtime, StageListener
 from maniskill.fill.agent import Agent
+from maniskill.fill.filler import DEFAULT_ROOT
 from maniskill.library import SkillLibrary
 from maniskill.perception.grounder import Grounder
 from maniskill.perception.oracle_grounder import OracleGrounder
@@ -36,7 +37,8 @@ SETTLE = 0.5
 @dataclass(frozen=True)
 class RunRequest:
     """What `msf run` was asked: the instruction, scene (name or file), layout seed,
-    grounder, backend, agent (and its name), ablation, where to record a video."""
+    grounder, backend, agent (and its name), ablation, where to record a video, where the
+    filled artifacts are cached."""
 
     instruction: str
     scene: str = "tabletop"
@@ -46,6 +48,7 @@ class RunRequest:
     agent_name: str = "offline"
     ablation: str = "none"
     record: Path | None = None
+    artifacts: Path = DEFAULT_ROOT
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,7 +123,7 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
     if sensing is not None:
         grounder = sensing(grounder)
     run_options = RunOptions(seed=request.seed, ablation=request.ablation,
-                             compile=options or CompileOptions())
+                             artifacts=request.artifacts, compile=options or CompileOptions())
     runtime = Runtime(library, model, backend, grounder, agent, spec, objects, run_options,
                       on_stage)
     if on_stage is not None:

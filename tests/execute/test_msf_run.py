@@ -2,6 +2,7 @@
 positions (the tabletop's task objects and tests/execute/scenes/), judged by the world."""
 
 import json
+import os
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -27,9 +28,15 @@ DEFAULT = "pick the red lego and place it into the black cup"
 runner = CliRunner()
 
 
+@pytest.fixture(autouse=True)
+def _cached_in(artifacts: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("MSF_TEST_ARTIFACTS", str(artifacts))
+
+
 def _run(tmp_path: Path, *args: str) -> tuple[int, dict[str, Any]]:
     trace = tmp_path / "trace.json"
-    result = runner.invoke(app, ["run", *args, "--trace", str(trace)])
+    cache = ["--artifacts", os.environ["MSF_TEST_ARTIFACTS"]]
+    result = runner.invoke(app, ["run", *args, *cache, "--trace", str(trace)])
     assert trace.is_file(), result.output
     return result.exit_code, json.loads(trace.read_text())
 
@@ -104,7 +111,8 @@ class _GroundedTooHigh:
 
 def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
                                                       robot_model: RobotModel) -> None:
-    report = run_instruction(RunRequest(DEFAULT), library, robot_model, OfflineAgent(),
+    request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
+    report = run_instruction(request, library, robot_model, OfflineAgent(),
                              sensing=_GroundedTooHigh)
     assert report.failure is not None
     assert (report.failure.step, report.failure.stage) == (0, Stage.EXECUTE)
@@ -116,8 +124,8 @@ def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
 def test_a_trajectory_the_validator_refuses_fails_at_validate(library: SkillLibrary,
                                                               robot_model: RobotModel) -> None:
     strict = CompileOptions(safety=SafetyOptions(rate_tolerance=-0.5))  # half the limits
-    report = run_instruction(RunRequest(DEFAULT), library, robot_model, OfflineAgent(),
-                             options=strict)
+    request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
+    report = run_instruction(request, library, robot_model, OfflineAgent(), options=strict)
     assert report.failure is not None
     assert (report.failure.step, report.failure.stage) == (0, Stage.VALIDATE)
     assert "unsafe trajectory: velocity check failed" in report.failure.evidence
