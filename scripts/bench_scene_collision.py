@@ -14,6 +14,7 @@ from pathlib import Path
 from maniskill.compile.grounded_program_io import load_grounded_program
 from maniskill.compile.program_compiler import ProgramCompiler
 from maniskill.compile.scene_collision import find_scene_collision, intended_contacts
+from maniskill.compile.world_state import WorldState
 from maniskill.dsl.library_compiler import default_sources
 from maniskill.dsl.loader import load_library
 from maniskill.robot.robot_model import load_robot_model
@@ -27,7 +28,9 @@ def main(files: list[Path]) -> None:
     costs: list[float] = []
     for file in files:
         steps, holding, _ = load_grounded_program(file, library)
-        program = ProgramCompiler(library, model).compile(steps, holding=holding)
+        program = ProgramCompiler(library, model).compile(
+            steps, WorldState.at_start(model, None, holding, steps)
+        )
         print(file)
         for compiled in program.steps:
             step, plan, path = compiled.step, compiled.plan, compiled.compiled.path

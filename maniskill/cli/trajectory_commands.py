@@ -45,6 +45,7 @@ def trajectory_command(
     from maniskill.compile.timing import TimingOptions
     from maniskill.compile.trajectory_compiler import CompileOptions
     from maniskill.compile.trajectory_io import write_trajectory
+    from maniskill.compile.world_state import WorldState
     from maniskill.dsl.library_compiler import default_sources
     from maniskill.dsl.loader import load_library
     from maniskill.robot.robot_model import load_robot_model
@@ -54,7 +55,8 @@ def trajectory_command(
         steps, holding, _ = load_grounded_program(grounded, skills)
         options = CompileOptions(timing=TimingOptions(speed_scale=speed_scale))
         compiler = ProgramCompiler(skills, load_robot_model(), options, seed=seed)
-        program = compiler.compile(steps, holding=holding)
+        program = compiler.compile(steps, WorldState.at_start(compiler.model, None, holding,
+                                                              steps))
         rows = []
         for compiled in program.steps:
             name = f"step-{compiled.step.index:02d}-{compiled.step.skill}"

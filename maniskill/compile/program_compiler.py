@@ -20,9 +20,10 @@ there first, in a straight joint-space line, as a step of its own
 (`CompiledStep.parking`). An idle arm left over the place where it let go, or
 at home, is in the way of an arm that reaches across the body for a side grasp.
 
-The execution state the paper calls Φ is kept here: what each arm holds, and
-the held object's points in the tool frame at the moment the gripper closed,
-so that later steps see the object where the tool has carried it.
+The compiler keeps no world of its own: it compiles from a `WorldState`, the
+runtime's read-only copy of the execution state Φ (the measured joints, what
+each arm holds), and looks ahead by making new states from it, so that later
+steps see a held object where the tool has carried it.
 """
 
 import time
@@ -34,7 +35,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
-from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import (
     JointPath,
     JointSegment,
@@ -54,25 +55,15 @@ from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.compile.world_state import ARMS, HeldObject, WorldState
 from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
-from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
 
-ARMS = ("left", "right")
 PARK_SKILL = "Park"  # the skill name a parking move's plan and path carry
 LIMIT_BAND = 0.3  # [rad]
-
-
-def _moved(geometry: ObjectGeometry, motion: Pose) -> ObjectGeometry:
-    return ObjectGeometry(geometry.name, motion.apply(geometry.points), geometry.dimensions)
-
-
-def _moved_keypoint(keypoint: GroundedKeypoint, motion: Pose) -> GroundedKeypoint:
-    normal = None if keypoint.normal is None else motion.rotation @ keypoint.normal
-    return GroundedKeypoint(keypoint.label, motion.apply(keypoint.position), normal)
 
 
 class _Costlier(Exception):
@@ -154,46 +145,6 @@ class ArmChoice:
         return {arm: _said(tries) for arm, tries in self.tries.items() if tries}
 
 
-@dataclass(frozen=True, eq=False)
-class _Held:
-    arm: str
-    grasped_at: Pose  # the tool's pose when it closed on the object, in base_link
-    geometry: ObjectGeometry  # as grounded before the grasp
-    over_target: bool = False  # carried to a target (let go there, it is in or on it)
-
-    def carried(self, tool: Pose) -> Pose:
-        """The rigid motion from where the object was grounded to where `tool` has it."""
-        motion = tool.matrix @ np.linalg.inv(self.grasped_at.matrix)
-        return Pose.from_matrix("base_link", "base_link", motion)
-
-
-@dataclass
-class _State:
-    q: Vector
-    held: dict[str, _Held] = field(default_factory=dict)  # object name -> holding
-    # Objects let go of: name -> their rigid motion since grounding, None when let go in or
-    # on a target (they are part of it from then on, no obstacle of their own).
-    placed: dict[str, Pose | None] = field(default_factory=dict)
-
-    def copy(self, q: Vector | None = None) -> "_State":
-        """A copy (at `q`, default: the same configuration) that later steps may change."""
-        return _State(self.q.copy() if q is None else q, dict(self.held), dict(self.placed))
-
-    def arm_of(self, name: str | None) -> str | None:
-        held = self.held.get(name) if name else None
-        return held.arm if held else None
-
-    def parked(self, model: RobotModel, arm: str) -> "_State":
-        """A copy in which `arm` is parked (what it holds moves along)."""
-        q = self.q.copy()
-        q[list(model.group_indices(f"{arm}_arm"))] = model.park_position(arm)
-        return self.copy(q)
-
-    def free_arms(self) -> list[str]:
-        busy = {h.arm for h in self.held.values()}
-        return [a for a in ARMS if a not in busy]
-
-
 class ProgramCompiler:
     """Compiles grounded programs for one library and robot model."""
 
@@ -241,45 +192,10 @@ class ProgramCompiler:
     def _rng(self, step: GroundedStep) -> np.random.Generator:
         return np.random.default_rng([self.seed, step.index])
 
-    def _motion(self, name: str, state: _State) -> Pose | None:
-        """How object `name` has moved since it was grounded (None: not at all)."""
-        if name in state.held:
-            held = state.held[name]
-            return held.carried(self.model.tcp_pose(state.q, held.arm))
-        return state.placed.get(name)
-
-    def _as_left(self, step: GroundedStep, state: _State) -> GroundedStep:
-        """`step` as the program has left the scene: the objects an arm holds where its
-        tool has them (the step's held object, its keypoints, and another arm's object among
-        the obstacles), objects let go where they were let go, and objects let go in or on
-        a target no obstacles of their own."""
-        roles = step.artifact["spec"]["contract"]["keypoints"]
-        changes: dict[str, object] = {}
-        for role in ("held", "target"):
-            geometry = step.held if role == "held" else step.target
-            motion = self._motion(geometry.name, state) if geometry is not None else None
-            if geometry is None or motion is None:
-                continue
-            changes[role] = _moved(geometry, motion)
-            keypoints = changes.get("keypoints", step.keypoints)
-            assert isinstance(keypoints, tuple)
-            changes["keypoints"] = tuple(
-                _moved_keypoint(k, motion) if roles.get(k.label, {}).get("role") == role else k
-                for k in keypoints
-            )
-        obstacles = []
-        for obstacle in step.obstacles:
-            if state.placed.get(obstacle.name, obstacle) is None:
-                continue  # in or on its target
-            motion = self._motion(obstacle.name, state)
-            obstacles.append(obstacle if motion is None else _moved(obstacle, motion))
-        changes["obstacles"] = tuple(obstacles)
-        return replace(step, **changes)  # type: ignore[arg-type]
-
     def _plan(
-        self, step: GroundedStep, arm: str, state: _State, flip: int | None = None
+        self, step: GroundedStep, arm: str, state: WorldState, flip: int | None = None
     ) -> tuple[CartesianPlan, JointPath]:
-        step = self._as_left(step, state)
+        step = state.applied_to(self.model, step)
         tcp = self.model.tcp_pose(state.q, arm)
         shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
         plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder)
@@ -298,26 +214,25 @@ class ProgramCompiler:
         )
 
     def _advance(
-        self, step: GroundedStep, arm: str, plan: CartesianPlan, path: JointPath, state: _State
-    ) -> None:
-        """The state after the step: the arm's joints at the path's end, and what it holds."""
+        self, step: GroundedStep, arm: str, plan: CartesianPlan, path: JointPath, state: WorldState
+    ) -> WorldState:
+        """The world after the step: the arm's joints at the path's end, and what it holds."""
         q = state.q.copy()
-        indices = [self.model.index(j) for j in path.joint_names]
-        q[indices] = path.end
+        q[[self.model.index(j) for j in path.joint_names]] = path.end
+        after = state.with_q(q)
         contact = self._contact(step)
         name = self._object(step)
         if contact == "establish" and step.held is not None:
             close = next((w for w in plan.waypoints if w.gripper == "close"), None)
             if close is not None:
-                state.held[step.held.name] = _Held(arm, close.pose, step.held)
+                after = after.after_grasp(step.held.name, HeldObject(arm, close.pose, step.held))
         elif contact == "terminate" and name is not None and name in state.held:
-            held = state.held.pop(name)
             opened = next((w for w in plan.waypoints if w.gripper == "open"), None)
             tool = opened.pose if opened is not None else self.model.tcp_pose(q, arm)
-            state.placed[name] = None if held.over_target else held.carried(tool)
+            after = after.after_release(name, tool)
         elif step.target is not None and name is not None and name in state.held:
-            state.held[name] = replace(state.held[name], over_target=True)
-        state.q = q
+            after = after.over_target(name)
+        return after
 
     def _cost(self, paths: list[JointPath]) -> float:
         lower, upper = self.model.lower, self.model.upper
@@ -332,7 +247,7 @@ class ProgramCompiler:
         return cost
 
     def choose_arm(
-        self, run: list[GroundedStep], state: _State, candidates: list[str]
+        self, run: list[GroundedStep], state: WorldState, candidates: list[str]
     ) -> ArmChoice:
         """The candidate arm that reaches every step of `run` at the lowest cost.
 
@@ -361,7 +276,7 @@ class ProgramCompiler:
                 flips: list[int | None] = [None]
                 while flips:
                     flip = flips.pop(0)
-                    trial = world.copy()
+                    trial = world
                     paths: list[JointPath] = []
                     plans: dict[int, tuple[CartesianPlan, JointPath]] = {}
                     extra = self._travel(state, parked, other) if park else 0.0
@@ -378,7 +293,7 @@ class ProgramCompiler:
                                 made[(flip, number)] = (plan, path)
                             if number == 0 and flip is None and plan.grasp_flip is not None:
                                 flips = [1 - plan.grasp_flip]  # the twin, should this fail
-                            self._advance(step, arm, plan, path, trial)
+                            trial = self._advance(step, arm, plan, path, trial)
                             paths.append(path)
                             plans[step.index] = (plan, path)
                             # Costs only add up: once past the best arm's, this one cannot win.
@@ -438,7 +353,7 @@ class ProgramCompiler:
         made: tuple[CartesianPlan, JointPath] | None,
         step: GroundedStep,
         arm: str,
-        state: _State,
+        state: WorldState,
     ) -> tuple[CartesianPlan, JointPath] | None:
         """A plan made for `arm` from the same joints, with the other arm elsewhere, if it is
         still clear of the scene and of the robot where `state` has the other arm."""
@@ -455,7 +370,7 @@ class ProgramCompiler:
                 q[indices] = point
                 if self.model.self_collisions(q, arm):
                     return None
-        now = self._as_left(step, state)
+        now = state.applied_to(self.model, step)
         found = find_scene_collision(
             self.model, moved, now, plan, self.scene_options, intended_contacts(self.library, now)
         ).collision
@@ -466,7 +381,7 @@ class ProgramCompiler:
         error: CompileError,
         run: list[GroundedStep],
         arm: str,
-        world: _State,
+        world: WorldState,
         flip: int | None,
         pending: list[int | None],
     ) -> list[int | None]:
@@ -487,10 +402,10 @@ class ProgramCompiler:
             return [0, 1] if first_try is None else [1 - first_try]
         return pending
 
-    def _first_twin(self, step: GroundedStep, arm: str, state: _State) -> int | None:
+    def _first_twin(self, step: GroundedStep, arm: str, state: WorldState) -> int | None:
         """The grasp twin `step` takes when none is asked for (None: it cannot say)."""
         try:
-            step = self._as_left(step, state)
+            step = state.applied_to(self.model, step)
             tcp = self.model.tcp_pose(state.q, arm)
             shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
             plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder)
@@ -498,7 +413,7 @@ class ProgramCompiler:
             return None
         return plan.grasp_flip
 
-    def _nearest_first(self, step: GroundedStep, state: _State, arms: list[str]) -> list[str]:
+    def _nearest_first(self, step: GroundedStep, state: WorldState, arms: list[str]) -> list[str]:
         """`arms`, the one whose tool is nearest the step's object first (so that the other
         is more often stopped early as costlier; the choice does not depend on the order)."""
         geometry = step.held or step.target
@@ -510,13 +425,13 @@ class ProgramCompiler:
             key=lambda a: float(np.linalg.norm(self.model.tcp_pose(state.q, a).position - centre)),
         )
 
-    def _travel(self, before: _State, after: _State, arm: str) -> float:
+    def _travel(self, before: WorldState, after: WorldState, arm: str) -> float:
         indices = list(self.model.group_indices(f"{arm}_arm"))
         return float(np.abs(after.q[indices] - before.q[indices]).sum())
 
-    def _park(self, step: GroundedStep, arm: str, state: _State) -> CompiledStep | None:
+    def _park(self, step: GroundedStep, arm: str, state: WorldState) -> CompiledStep | None:
         """The move of `arm` to its park configuration before `step` (None: it is there
-        already); `state` moves along.
+        already), from `state`.
 
         Raises:
             StepFailed: the return fails a safety check (with `step`'s index).
@@ -539,34 +454,20 @@ class ProgramCompiler:
             result = compile_path(self.model, path, state.q, self.options)
         except (TimingFailed, UnsafeTrajectory) as error:
             raise StepFailed(step.index, step.skill, f"parking the {arm} arm: {error}") from error
-        state.q = state.parked(self.model, arm).q
         return CompiledStep(step, arm, plan, result, time.perf_counter() - started, parking=True)
 
     def compile(
-        self,
-        steps: Sequence[GroundedStep],
-        start: Vector | None = None,
-        holding: dict[str, str] | None = None,
+        self, steps: Sequence[GroundedStep], world: WorldState | None = None
     ) -> CompiledProgram:
-        """Compiles `steps` in order from the configuration `start` (default: home), with
-        `holding` naming the arm of each object already in a gripper at the start (its
-        grounded points are then taken as carried by that arm's tool, and that arm is not
-        free for another object).
+        """Compiles `steps` in order from `world` (default: home, nothing held; the runtime
+        passes its copy of Φ). An arm holding an object is not free for another one; the
+        held object's grounded points are taken as carried by its tool.
 
         Raises:
             CompileError: a step no arm can do, or one whose trajectory fails (IKFailed,
                 TimingFailed, UnsafeTrajectory carry their evidence).
         """
-        state = _State(self.model.configuration(start))
-        for name, side in (holding or {}).items():
-            # Its geometry as the steps ground it: held by one of them, or an obstacle to
-            # them (the other arm's object); either way the arm holding it is not free.
-            seen = (g for s in steps for g in (s.held, s.target, *s.obstacles) if g is not None)
-            tool = self.model.tcp_pose(state.q, side)
-            geometry = next((g for g in seen if g.name == name), None) or ObjectGeometry(
-                name, tool.position[None, :], {}
-            )
-            state.held[name] = _Held(side, tool, geometry)
+        state = world or WorldState.at_start(self.model)
         compiled: list[CompiledStep] = []
         assigned: dict[int, str] = {}
         prepared: dict[int, tuple[CartesianPlan, JointPath]] = {}
@@ -587,8 +488,9 @@ class ProgramCompiler:
                     parking = self._park(step, other, state)
                     if parking is not None:
                         compiled.append(parking)
+                        state = state.parked(self.model, other)
             arm = known
-            grounded = self._as_left(step, state)
+            grounded = state.applied_to(self.model, step)
             try:
                 if step.index in prepared:
                     plan, path = prepared.pop(step.index)
@@ -602,5 +504,5 @@ class ProgramCompiler:
             compiled.append(
                 CompiledStep(grounded, arm, plan, result, time.perf_counter() - started)
             )
-            self._advance(grounded, arm, plan, result.path, state)
+            state = self._advance(grounded, arm, plan, result.path, state)
         return CompiledProgram(tuple(compiled), state.q.copy())

@@ -3,8 +3,9 @@
 Per arm: what it holds (a scene id), the contact width its grasp was grounded at, the
 measured gripper opening and finger effort; per object: its last grounded geometry and,
 once let go, where the tool let it go. The runtime is the only writer: each `with_*`
-returns a new state. The compiler gets the measured configuration and what each arm holds
-from it, and simulates forward on its own copy to look ahead.
+returns a new state. The compiler gets a read-only copy (`world`): the measured
+configuration, what each arm holds and where its tool was when that object was last
+grounded; it looks ahead by making new states from that copy.
 """
 
 from collections.abc import Mapping
@@ -15,6 +16,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import ObjectGeometry
+from maniskill.compile.world_state import HeldObject, WorldState
+from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
 
@@ -46,6 +49,7 @@ class ExecutionState:
     q: Vector
     arms: Mapping[str, ArmState]
     objects: Mapping[str, ObjectGeometry] = field(default_factory=dict)
+    grounded_at: Mapping[str, Vector] = field(default_factory=dict)  # q when last grounded
     released: Mapping[str, Vector] = field(default_factory=dict)
     run_arm: Mapping[int, str] = field(default_factory=dict)
 
@@ -53,7 +57,7 @@ class ExecutionState:
         q = np.array(self.q, dtype=float)
         q.setflags(write=False)
         object.__setattr__(self, "q", q)
-        for name in ("arms", "objects", "released", "run_arm"):
+        for name in ("arms", "objects", "grounded_at", "released", "run_arm"):
             object.__setattr__(self, name, _frozen_map(getattr(self, name)))
 
     @classmethod
@@ -69,10 +73,6 @@ class ExecutionState:
         """The arms that hold nothing."""
         return tuple(a for a in ARMS if self.arms[a].holds is None)
 
-    def holding(self) -> dict[str, str]:
-        """Object scene id → the arm holding it."""
-        return {s.holds: a for a, s in self.arms.items() if s.holds is not None}
-
     def with_measured(self, q: Vector, openings: Mapping[str, float],
                       efforts: Mapping[str, float]) -> "ExecutionState":
         """The state with the joints, openings and efforts measured now."""
@@ -81,8 +81,10 @@ class ExecutionState:
         return replace(self, q=q, arms=arms)
 
     def with_grounded(self, geometry: Mapping[str, ObjectGeometry]) -> "ExecutionState":
-        """The state with these objects' latest grounded geometry."""
-        return replace(self, objects={**self.objects, **geometry})
+        """The state with these objects' latest geometry, grounded at the joints `q`."""
+        seen = {name: self.q for name in geometry}
+        return replace(self, objects={**self.objects, **geometry},
+                       grounded_at={**self.grounded_at, **seen})
 
     def with_grasp(self, arm: str, ident: str, contact_width: float) -> "ExecutionState":
         """The state after `arm` closed on `ident`, grounded `contact_width` [m] across."""
@@ -104,6 +106,20 @@ class ExecutionState:
     def with_run_arm(self, steps: range, arm: str) -> "ExecutionState":
         """The state with `arm` chosen for every step index in `steps`."""
         return replace(self, run_arm={**self.run_arm, **{i: arm for i in steps}})
+
+    def world(self, model: RobotModel) -> WorldState:
+        """The compiler's read-only copy: the measured joints and each held object with
+        its last grounded geometry, carried by the tool from where it was then."""
+        held = {}
+        for arm, ident in ((a, s.holds) for a, s in self.arms.items() if s.holds):
+            geometry = self.objects.get(ident)
+            if geometry is None:  # never grounded: a point at the tool
+                tool = model.tcp_pose(self.q, arm)
+                held[ident] = HeldObject(arm, tool, ObjectGeometry(ident, tool.position[None, :],
+                                                                  {}))
+                continue
+            held[ident] = HeldObject(arm, model.tcp_pose(self.grounded_at[ident], arm), geometry)
+        return WorldState(self.q, held)
 
     def as_dict(self) -> dict[str, object]:
         """The state as plain data for the trace (geometry as dimensions only)."""

@@ -190,8 +190,8 @@ class Runtime:
     def _compile(self, index: int, skill: str, groundings: list[Grounding],
                  state: ExecutionState) -> list[CompiledStep]:
         try:
-            compiled = self.compiler.compile([g.step for g in groundings], start=state.q,
-                                             holding=state.holding())
+            compiled = self.compiler.compile([g.step for g in groundings],
+                                             state.world(self.model))
         except CompileError as error:
             cause = error.__cause__
             stage = Stage.VALIDATE if isinstance(cause, UnsafeTrajectory) else Stage.COMPILE
