@@ -70,6 +70,16 @@ def test_a_pick_and_place_into_the_box_in_a_fixed_scene(tmp_path: Path) -> None:
     assert trace["judge"]["source"] == "derived" and trace["world"]["passed"]
 
 
+def test_a_pick_and_place_from_another_group_the_bottle_into_the_box(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "pick the green bottle and place it into the brown box",
+                       "--scene", str(SCENES / "run_bottle_box.yaml"))
+    assert code == 0
+    assert trace["judge"]["source"] == "derived" and trace["world"]["passed"]
+    grasp = trace["steps"][0]
+    assert grasp["state"]["arms"][grasp["trajectory"]["arm"]]["holds"] == "green_bottle"
+    assert all(s["execution"]["tracking_error_rad"] < 0.05 for s in trace["steps"])
+
+
 def test_a_false_precondition_stops_before_anything_moves(tmp_path: Path) -> None:
     code, trace = _run(tmp_path, "put the red lego into the brown box",
                        "--scene", str(SCENES / "run_toy_cone.yaml"))
