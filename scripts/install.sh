@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs everything msf needs on a fresh Debian 12 machine with Python 3.11:
-# the system libraries (MuJoCo's offscreen GL, open3d's libusb, OpenMP) and a
-# virtual environment in .venv with the package and its test tools.
+# the system libraries (MuJoCo's offscreen GL, open3d's libusb, OpenMP, Xvfb for
+# the viewer's test) and a virtual environment in .venv with the package and its
+# test tools.
 # Safe to run again: it skips what is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-system_packages=(libusb-1.0-0 libosmesa6 libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libgomp1)
+system_packages=(libusb-1.0-0 libosmesa6 libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri libgomp1 xvfb)
 missing=()
 for p in "${system_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -44,10 +44,10 @@ class _LiveRows:
         self.console = Console(stderr=True)
         self.rows: dict[int, tuple[str, str]] = {}
         self.prelude = "planning"
-        self.live = Live(self._table(), console=self.console, transient=True,
+        self.live = Live(self.table(), console=self.console, transient=True,
                          refresh_per_second=8) if enabled else None
 
-    def _table(self) -> Any:
+    def table(self) -> Any:
         from rich.table import Table
 
         table = Table(title=f"msf run: {self.prelude}", expand=False)
@@ -68,7 +68,7 @@ class _LiveRows:
                     self.rows[earlier] = (name, "done")
             self.rows[index] = (skill, str(stage))
         if self.live is not None:
-            self.live.update(self._table())
+            self.live.update(self.table())
 
     def finish(self, report: "RunReport") -> None:
         failure = report.failure
@@ -78,7 +78,7 @@ class _LiveRows:
                                 else "done")
         self.prelude = "done"
         if self.live is not None:
-            self.live.update(self._table())
+            self.live.update(self.table())
 
 
 def _summary(report: "RunReport") -> str:
@@ -122,6 +122,8 @@ def run_command(
         Path("skills/filled"),
     record: Annotated[Path | None, typer.Option("--record", help="Record the run to this "
                                                 "MP4.")] = None,
+    viewer: Annotated[bool, typer.Option("--viewer", help="Watch the run in MuJoCo's viewer, "
+                                         "at real time (needs a display).")] = False,
     trace: Annotated[Path | None, typer.Option("--trace", help="Write the run's trace (JSON) "
                                                "here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the trace as one JSON "
@@ -139,6 +141,13 @@ def run_command(
         raise typer.Exit(1)
     _writable(record, "--record")
     _writable(trace, "--trace")
+    if viewer:
+        from maniskill.backends.mujoco.live_viewer import display_error
+
+        reason = display_error()
+        if reason is not None:
+            typer.echo(f"error: {reason}", err=True)
+            raise typer.Exit(1)
     from maniskill.artifacts.atomic_write import write_atomic
     from maniskill.dsl.library_compiler import default_sources
     from maniskill.dsl.loader import load_library
@@ -146,7 +155,7 @@ def run_command(
     from maniskill.robot.robot_model import load_robot_model
 
     request = RunRequest(instruction, scene, seed, grounder.value, backend.value, agent.value,
-                         ablation.value, record, artifacts)
+                         ablation.value, record, artifacts, viewer)
     rows = _LiveRows(enabled=not as_json)
     with reported_errors():
         library = load_library(default_sources()).library
@@ -166,6 +175,6 @@ def run_command(
         typer.echo(json.dumps(document, indent=2))
     else:
         if rows.live is not None:
-            rows.console.print(rows._table())
+            rows.console.print(rows.table())
         typer.echo(_summary(report))
     raise typer.Exit(0 if report.succeeded else 2)

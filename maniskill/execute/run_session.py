@@ -38,7 +38,7 @@ SETTLE = 0.5
 class RunRequest:
     """What `msf run` was asked: the instruction, scene (name or file), layout seed,
     grounder, backend, agent (and its name), ablation, where to record a video, where the
-    filled artifacts are cached."""
+    filled artifacts are cached, and whether to show MuJoCo's viewer."""
 
     instruction: str
     scene: str = "tabletop"
@@ -49,6 +49,7 @@ class RunRequest:
     ablation: str = "none"
     record: Path | None = None
     artifacts: Path = DEFAULT_ROOT
+    viewer: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -95,6 +96,7 @@ class RunReport:
             "simulated_s": round(self.simulated_s, 3), "wall_s": round(self.wall_s, 3),
             "real_time_factor": round(self.simulated_s / max(self.wall_s, 1e-9), 3),
             "record": None if request.record is None else str(request.record),
+            "viewer": request.viewer,
         }
 
 
@@ -110,6 +112,7 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
         PlanError, ObjectNameError, FillError: bad input (nothing moved).
         UnimplementedPredicate: the library declares a predicate the runtime lacks.
     """
+    from maniskill.backends.mujoco.live_viewer import LiveViewer
     from maniskill.backends.mujoco.video_recorder import VideoRecorder
 
     started = time.perf_counter()
@@ -140,9 +143,12 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
             progress = progress.advance(scene)
 
     recorder = None if request.record is None else VideoRecorder(scene, request.record)
+    viewer = LiveViewer(scene) if request.viewer else None
     backend.observers.append(watch)
     if recorder is not None:
         backend.observers.append(recorder)
+    if viewer is not None:
+        backend.observers.append(viewer)
     kept = False
     try:
         backend.settle(SETTLE)
@@ -152,6 +158,8 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
     finally:
         if recorder is not None:
             recorder.close(keep=kept)
+        if viewer is not None:
+            viewer.close()
     world = None if progress is None else _verdict(progress, scene)
     return RunReport(request, outcome, world, backend.time, time.perf_counter() - started)
 
