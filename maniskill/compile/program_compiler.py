@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
+from maniskill.compile.contact_run import contact_run
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import (
     JointPath,
@@ -176,18 +177,9 @@ class ProgramCompiler:
         return geometry.name if geometry else None
 
     def _run(self, steps: Sequence[GroundedStep], i: int) -> list[GroundedStep]:
-        """Step i and the steps after it that keep its object, up to the one ending contact."""
-        name = self._object(steps[i])
-        run = [steps[i]]
-        if self._contact(steps[i]) != "establish":
-            return run
-        for later in steps[i + 1 :]:
-            if self._object(later) != name:
-                break
-            run.append(later)
-            if self._contact(later) == "terminate":
-                break
-        return run
+        """Step i's run of contact (`contact_run`)."""
+        run = contact_run([(self._contact(s), self._object(s)) for s in steps], i)
+        return [steps[j] for j in run]
 
     def _rng(self, step: GroundedStep) -> np.random.Generator:
         return np.random.default_rng([self.seed, step.index])

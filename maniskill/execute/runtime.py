@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from maniskill.backends.backend import Backend, ExecutionFailed, StepExecution
+from maniskill.compile.contact_run import contact_run
 from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import UnsafeTrajectory
@@ -42,7 +43,7 @@ from maniskill.perception.grounder import (
     GroundingRequest,
 )
 from maniskill.plan.planner import Planner
-from maniskill.plan.program import AtomicStep, Program
+from maniskill.plan.program import Program
 from maniskill.robot.robot_model import RobotModel
 from maniskill.sim.scene_spec import SceneSpec
 
@@ -153,22 +154,9 @@ class Runtime:
         return GroundingRequest(index, atomic, fills[index].document, held, target)
 
     def _contact_run(self, program: Program, index: int) -> range:
-        """Step `index` and the steps after it that keep its object, up to the one that
-        ends contact (a step that does not establish contact is a run of its own)."""
-        steps = program.atomic
-
-        def obj(step: AtomicStep) -> str | None:
-            return step.held or step.target
-
-        end = index + 1
-        # Establishing contact begins a run; moving or keeping contact goes on with it.
-        if self.library.atomic_skill(steps[index].skill).contact in ("establish", "none",
-                                                                      "maintain"):
-            while end < len(steps) and obj(steps[end]) == obj(steps[index]):
-                end += 1
-                if self.library.atomic_skill(steps[end - 1].skill).contact == "terminate":
-                    break
-        return range(index, end)
+        """Step `index`'s run of contact (`contact_run`: up to the step ending contact)."""
+        return contact_run([(self.library.atomic_skill(s.skill).contact, s.held or s.target)
+                            for s in program.atomic], index)
 
     def _conditions(self, conditions: tuple[ConditionDef, ...], request: GroundingRequest,
                     ctx: PredicateContext) -> list[ConditionValue]:
