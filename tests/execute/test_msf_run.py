@@ -119,6 +119,42 @@ class _GroundedTooHigh:
         return replace(grounding, step=replace(step, keypoints=keypoints, held=held))
 
 
+class _SeenNarrower:
+    """A faulty sensor: it sees the two grasp contacts of every Grasp 18 mm closer together
+    than they are (their midpoint where it is)."""
+
+    name = "oracle"
+
+    def __init__(self, inner: Grounder) -> None:
+        self.inner = inner
+
+    def ground(self, request: GroundingRequest, observation: Observation | None,
+               state: object) -> Grounding:
+        grounding = self.inner.ground(request, observation, state)  # type: ignore[arg-type]
+        step = grounding.step
+        left, right = step.keypoint("grasp_left"), step.keypoint("grasp_right")
+        if request.atomic.skill != "Grasp" or left is None or right is None:
+            return grounding
+        inward = (right.position - left.position) / np.linalg.norm(right.position - left.position)
+        moved = {"grasp_left": left.position + 0.009 * inward,
+                 "grasp_right": right.position - 0.009 * inward}
+        keypoints = tuple(GroundedKeypoint(k.label, moved.get(k.label, k.position), k.normal)
+                          for k in step.keypoints)
+        return replace(grounding, step=replace(step, keypoints=keypoints))
+
+
+def test_fingers_that_stall_wide_of_the_contact_width_abort_the_step(
+        library: SkillLibrary, robot_model: RobotModel) -> None:
+    request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
+    report = run_instruction(request, library, robot_model, OfflineAgent(),
+                             sensing=_SeenNarrower)
+    assert report.failure is not None
+    assert (report.failure.step, report.failure.stage) == (0, Stage.EXECUTE)
+    assert "fingers stalled at" in report.failure.evidence
+    assert "wider than the contact width 13.6 mm" in report.failure.evidence
+    assert not report.succeeded
+
+
 def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
                                                       robot_model: RobotModel) -> None:
     request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
