@@ -12,10 +12,10 @@ import pytest
 from typer.testing import CliRunner
 
 from maniskill.cli.app import app
-from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.safety import SafetyOptions
 from maniskill.compile.trajectory_compiler import CompileOptions
-from maniskill.execute.run_failure import Stage
+from maniskill.execute.run_failure import RunFailure, Stage
 from maniskill.execute.run_session import RunRequest, run_instruction
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
@@ -98,8 +98,8 @@ def test_a_step_no_arm_can_compile_fails_at_compile(tmp_path: Path) -> None:
     assert "no free arm can do it on blue_cone" in trace["failure"]["evidence"]
 
 
-class _GroundedTooHigh:
-    """A faulty sensor: it sees the object of every Grasp 4 cm above where it is."""
+class _FaultySensor:
+    """The oracle with a fault in what it reports of every Grasp (`fault`)."""
 
     name = "oracle"
 
@@ -112,59 +112,61 @@ class _GroundedTooHigh:
         step = grounding.step
         if request.atomic.skill != "Grasp" or step.held is None:
             return grounding
+        return replace(grounding, step=self.fault(step))
+
+    def fault(self, step: GroundedStep) -> GroundedStep:
+        raise NotImplementedError
+
+
+class _GroundedTooHigh(_FaultySensor):
+    """It sees the object 4 cm above where it is."""
+
+    def fault(self, step: GroundedStep) -> GroundedStep:
+        assert step.held is not None
         up = np.array([0.0, 0.0, 0.04])
         keypoints = tuple(GroundedKeypoint(k.label, k.position + up, k.normal)
                           for k in step.keypoints)
         held = ObjectGeometry(step.held.name, step.held.points + up, step.held.dimensions)
-        return replace(grounding, step=replace(step, keypoints=keypoints, held=held))
+        return replace(step, keypoints=keypoints, held=held)
 
 
-class _SeenNarrower:
-    """A faulty sensor: it sees the two grasp contacts of every Grasp 18 mm closer together
-    than they are (their midpoint where it is)."""
+class _SeenNarrower(_FaultySensor):
+    """It sees the two grasp contacts 18 mm closer together than they are (their midpoint
+    where it is)."""
 
-    name = "oracle"
-
-    def __init__(self, inner: Grounder) -> None:
-        self.inner = inner
-
-    def ground(self, request: GroundingRequest, observation: Observation | None,
-               state: object) -> Grounding:
-        grounding = self.inner.ground(request, observation, state)  # type: ignore[arg-type]
-        step = grounding.step
+    def fault(self, step: GroundedStep) -> GroundedStep:
         left, right = step.keypoint("grasp_left"), step.keypoint("grasp_right")
-        if request.atomic.skill != "Grasp" or left is None or right is None:
-            return grounding
+        assert left is not None and right is not None
         inward = (right.position - left.position) / np.linalg.norm(right.position - left.position)
         moved = {"grasp_left": left.position + 0.009 * inward,
                  "grasp_right": right.position - 0.009 * inward}
         keypoints = tuple(GroundedKeypoint(k.label, moved.get(k.label, k.position), k.normal)
                           for k in step.keypoints)
-        return replace(grounding, step=replace(step, keypoints=keypoints))
+        return replace(step, keypoints=keypoints)
+
+
+def _run_with(sensor: type[_FaultySensor], library: SkillLibrary,
+              robot_model: RobotModel) -> RunFailure:
+    request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
+    report = run_instruction(request, library, robot_model, OfflineAgent(), sensing=sensor)
+    assert report.failure is not None and not report.succeeded
+    return report.failure
 
 
 def test_fingers_that_stall_wide_of_the_contact_width_abort_the_step(
         library: SkillLibrary, robot_model: RobotModel) -> None:
-    request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
-    report = run_instruction(request, library, robot_model, OfflineAgent(),
-                             sensing=_SeenNarrower)
-    assert report.failure is not None
-    assert (report.failure.step, report.failure.stage) == (0, Stage.EXECUTE)
-    assert "fingers stalled at" in report.failure.evidence
-    assert "wider than the contact width 13.6 mm" in report.failure.evidence
-    assert not report.succeeded
+    failure = _run_with(_SeenNarrower, library, robot_model)
+    assert (failure.step, failure.stage) == (0, Stage.EXECUTE)
+    assert "fingers stalled at" in failure.evidence
+    assert "wider than the contact width 13.6 mm" in failure.evidence
 
 
 def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
                                                       robot_model: RobotModel) -> None:
-    request = RunRequest(DEFAULT, artifacts=Path(os.environ["MSF_TEST_ARTIFACTS"]))
-    report = run_instruction(request, library, robot_model, OfflineAgent(),
-                             sensing=_GroundedTooHigh)
-    assert report.failure is not None
-    assert (report.failure.step, report.failure.stage) == (0, Stage.EXECUTE)
-    assert "fingers closed to" in report.failure.evidence
-    assert "nothing between them (contact width 31.6 mm)" in report.failure.evidence
-    assert not report.succeeded
+    failure = _run_with(_GroundedTooHigh, library, robot_model)
+    assert (failure.step, failure.stage) == (0, Stage.EXECUTE)
+    assert "fingers closed to" in failure.evidence
+    assert "nothing between them (contact width 31.6 mm)" in failure.evidence
 
 
 def test_a_trajectory_the_validator_refuses_fails_at_validate(library: SkillLibrary,
