@@ -13,14 +13,9 @@ from maniskill.compile.scene_collision import (
     find_scene_collision,
 )
 from maniskill.compile.waypoint import CartesianPlan
-from maniskill.robot.robot_model import RobotModel, load_robot_model
+from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder
 from tests.compile.test_scene_collision import bare_step, low_moves, post
-
-
-@pytest.fixture(scope="module")
-def model() -> RobotModel:
-    return load_robot_model()
 
 
 def test_ensure_clear_inserts_a_clearance_waypoint_and_the_new_path_is_clear(

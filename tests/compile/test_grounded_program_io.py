@@ -11,17 +11,10 @@ from maniskill.compile.grounded_program_io import (
     load_grounded_program,
     write_grounded_program,
 )
-from maniskill.dsl.loader import load_library
 from maniskill.library import SkillLibrary
-from maniskill.resources import data_dir
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "examples" / "grounded" / "pick_red_lego.yaml"
-
-
-@pytest.fixture(scope="module")
-def library() -> SkillLibrary:
-    return load_library([data_dir("skills"), data_dir("contracts")]).library
 
 
 def test_the_example_loads_with_its_artifacts(library: SkillLibrary) -> None:

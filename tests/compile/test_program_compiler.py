@@ -8,25 +8,13 @@ import pytest
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
-from maniskill.dsl.loader import load_library
 from maniskill.fill.filler import request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
 from maniskill.perception.synthetic_grounding import Cylinder, ground_program
 from maniskill.plan.planner import plan_instruction
-from maniskill.resources import data_dir
-from maniskill.robot.robot_model import RobotModel, load_robot_model
+from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder, grounded
-
-
-@pytest.fixture(scope="module")
-def library() -> SkillLibrary:
-    return load_library([data_dir("skills"), data_dir("contracts")]).library
-
-
-@pytest.fixture(scope="module")
-def model() -> RobotModel:
-    return load_robot_model()
 
 
 def top_grasp(geometry: ObjectGeometry) -> list[GroundedKeypoint]:

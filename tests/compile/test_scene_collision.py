@@ -21,24 +21,12 @@ from maniskill.compile.scene_collision import (
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.timing import time_joint_path
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
-from maniskill.dsl.loader import load_library
 from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
-from maniskill.resources import data_dir
 from maniskill.robot.pose import Pose
-from maniskill.robot.robot_model import RobotModel, load_robot_model
+from maniskill.robot.robot_model import RobotModel
 from maniskill.robot.scene_collision import ObstacleBox
 from tests.compile.grounding_helpers import cylinder, grounded
-
-
-@pytest.fixture(scope="module")
-def model() -> RobotModel:
-    return load_robot_model()
-
-
-@pytest.fixture(scope="module")
-def library() -> SkillLibrary:
-    return load_library([data_dir("skills"), data_dir("contracts")]).library
 
 
 def waypoint(model: RobotModel, stage: str, xyz: list[float], motion: str) -> Waypoint:

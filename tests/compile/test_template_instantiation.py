@@ -11,21 +11,14 @@ from maniskill.compile.template_instantiation import (
     GroundingInvalid,
     TemplateInstantiator,
 )
-from maniskill.dsl.loader import load_library
 from maniskill.exceptions import CompileError
 from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
-from maniskill.resources import data_dir
 from maniskill.robot.pose import Pose
 from tests.compile.grounding_helpers import cylinder, grounded, side_contacts
 
 DOWN = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # tool x pointing down
 START = Pose("tcp", "base_link", [0.35, 0.2, 0.95], DOWN)
-
-
-@pytest.fixture(scope="module")
-def library() -> SkillLibrary:
-    return load_library([data_dir("skills"), data_dir("contracts")]).library
 
 
 @pytest.fixture(scope="module")

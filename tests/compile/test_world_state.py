@@ -5,23 +5,11 @@ import pytest
 
 from maniskill.compile.program_compiler import ProgramCompiler
 from maniskill.compile.world_state import HeldObject, WorldState
-from maniskill.dsl.loader import load_library
 from maniskill.library import SkillLibrary
-from maniskill.resources import data_dir
 from maniskill.robot.pose import Pose
-from maniskill.robot.robot_model import RobotModel, load_robot_model
+from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder
 from tests.compile.test_program_compiler import pick_and_place
-
-
-@pytest.fixture(scope="module")
-def library() -> SkillLibrary:
-    return load_library([data_dir("skills"), data_dir("contracts")]).library
-
-
-@pytest.fixture(scope="module")
-def model() -> RobotModel:
-    return load_robot_model()
 
 
 def test_a_world_cannot_be_changed_in_place(model: RobotModel) -> None:
