@@ -12,6 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from maniskill.artifacts.ablations import FILLED_ABLATIONS
 from maniskill.dsl.loader import load_library
 from maniskill.eval.suite_tasks import load_suite_tasks
 from maniskill.fill.offline_agent import OfflineAgent
@@ -21,7 +22,6 @@ from maniskill.resources import data_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 FILLED = ROOT / "skills" / "filled"
-ABLATIONS = ("none", "a2")
 
 
 def fill_all(root: Path) -> set[Path]:
@@ -32,7 +32,7 @@ def fill_all(root: Path) -> set[Path]:
     files: set[Path] = set()
     for task in load_suite_tasks():
         program = planner.plan(task.instruction)
-        for ablation in ABLATIONS:
+        for ablation in FILLED_ABLATIONS:
             for result in fill_program(program, library, agent, root, ablation):
                 files.add(result.path.relative_to(root))
     return files

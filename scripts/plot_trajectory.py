@@ -19,6 +19,7 @@ import numpy as np
 from maniskill.compile.ik import ArmIK
 from maniskill.compile.trajectory_compiler import compile_plan
 from maniskill.compile.trajectory_errors import IKFailed
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel, load_robot_model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,7 +30,7 @@ from tests.compile.trajectory_fixtures import pick_place_plan  # noqa: E402
 def ik_figures(model: RobotModel, spread: float, count: int = 200) -> str:
     rng = np.random.default_rng(1)
     lines = []
-    for arm in ("left", "right"):
+    for arm in ARM_SIDES:
         solver = ArmIK(model, arm)
         home = model.home[solver.indices]
         low = np.maximum(solver.lower, home - spread)

@@ -12,14 +12,13 @@ Anthropic agent uses as its tools' input schemas.
 from itertools import permutations
 from typing import Any
 
+from maniskill.artifacts.ablations import ABLATIONS
 from maniskill.artifacts.skill_library_document import API_VERSION, normal_data
 from maniskill.dsl.primitive_catalog import PRIMITIVES, QUANTITY_BOUNDS, SYMBOLS
 from maniskill.dsl.vocabulary import NORMAL_REFERENCES
 from maniskill.library import AtomicSkillDef, Blank, SkillLibrary, StageDef
 
 JSON_SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
-
-ABLATIONS = ("none", "a1", "a2")
 
 
 def _obj(properties: dict[str, Any], required: list[str] | None = None) -> dict[str, Any]:

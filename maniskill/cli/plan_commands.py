@@ -86,14 +86,16 @@ def plan_command(
 def _fill(
     program: "Program", skills: "SkillLibrary", agent: str, ablation: str, out: Path
 ) -> list["FillResult"]:
+    from maniskill.artifacts.ablations import FILLED_ABLATIONS
     from maniskill.cli.fill_commands import make_agent
     from maniskill.exceptions import FillError
     from maniskill.fill.program_filler import fill_program
 
     if agent not in ("offline", "anthropic"):
         raise FillError(f"unknown agent {agent!r}; known: offline, anthropic")
-    if ablation not in ("none", "a2"):
-        raise FillError(f"unknown ablation {ablation!r} for filling; known: none, a2")
+    if ablation not in FILLED_ABLATIONS:
+        raise FillError(f"unknown ablation {ablation!r} for filling; "
+                        f"known: {', '.join(FILLED_ABLATIONS)}")
     with typer.progressbar(length=len(program.atomic), label="filling", file=None) as bar:
         return fill_program(
             program,

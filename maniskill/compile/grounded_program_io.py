@@ -35,6 +35,7 @@ from maniskill.artifacts.yaml_io import dump_yaml
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.exceptions import ArtifactError, CompileError, FileFieldError
 from maniskill.library import SkillLibrary
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.yaml_fields import YamlField
 
 KIND = "GroundedProgram"
@@ -111,7 +112,7 @@ def load_grounded_program(
             )
         )
     holding = {
-        name: child.choice(("left", "right")) for name, child in root.get("holding", {}).items()
+        name: child.choice(ARM_SIDES) for name, child in root.get("holding", {}).items()
     }
     metadata = root.get("metadata", {}).mapping()
     return tuple(steps), holding, metadata

@@ -12,17 +12,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.pose import Pose
 
 Vector = NDArray[np.float64]
-
-
-def _read_only(values: Any, shape: tuple[int, ...] | None = None) -> Vector:
-    array = np.array(values, dtype=float)
-    if shape is not None:
-        array = array.reshape(shape)
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -35,9 +28,9 @@ class GroundedKeypoint:
     normal: Vector | None = None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "position", _read_only(self.position, (3,)))
+        object.__setattr__(self, "position", read_only_array(self.position, (3,)))
         if self.normal is not None:
-            object.__setattr__(self, "normal", _read_only(self.normal, (3,)))
+            object.__setattr__(self, "normal", read_only_array(self.normal, (3,)))
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,7 +43,7 @@ class ObjectGeometry:
     dimensions: Mapping[str, float]
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "points", _read_only(self.points).reshape(-1, 3))
+        object.__setattr__(self, "points", read_only_array(self.points, (-1, 3)))
         object.__setattr__(self, "dimensions", dict(self.dimensions))
 
     @property
@@ -61,7 +54,7 @@ class ObjectGeometry:
     @property
     def centroid(self) -> Vector:
         """The mean of the points [m]."""
-        return _read_only(self.points.mean(axis=0))
+        return read_only_array(self.points.mean(axis=0))
 
 
 @dataclass(frozen=True, eq=False)

@@ -16,12 +16,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus
+from maniskill.read_only_array import read_only_array
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
-
-SIDES = ("left", "right")
 
 
 @dataclass(frozen=True)
@@ -57,9 +57,7 @@ class IKSolution:
     start: int
 
     def __post_init__(self) -> None:
-        q = np.array(self.q, dtype=float)
-        q.setflags(write=False)
-        object.__setattr__(self, "q", q)
+        object.__setattr__(self, "q", read_only_array(self.q))
 
 
 def pose_error(current: Pose, target: Pose) -> Vector:
@@ -79,8 +77,8 @@ class ArmIK:
     """
 
     def __init__(self, model: RobotModel, arm: str, options: IKOptions | None = None) -> None:
-        if arm not in SIDES:
-            raise ValueError(f"unknown arm {arm!r}; known: {', '.join(SIDES)}")
+        if arm not in ARM_SIDES:
+            raise ValueError(f"unknown arm {arm!r}; known: {', '.join(ARM_SIDES)}")
         self.model = model
         self.arm = arm
         self.options = options or IKOptions()

@@ -19,9 +19,11 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation, Slerp
 
-from maniskill.compile.ik import SIDES, ArmIK, IKOptions
+from maniskill.compile.ik import ArmIK, IKOptions
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, JointPathError
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.read_only_array import read_only_array
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
@@ -29,12 +31,6 @@ Vector = NDArray[np.float64]
 
 MOTIONS = ("linear", "free")
 GRIPPER_ACTIONS = ("open", "close", "keep")
-
-
-def _frozen(values: object) -> Vector:
-    array = np.array(values, dtype=float)
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True)
@@ -74,8 +70,8 @@ class JointSegment:
     end: SegmentEnd | None
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "waypoints", _frozen(self.waypoints))
-        object.__setattr__(self, "tool_positions", _frozen(self.tool_positions))
+        object.__setattr__(self, "waypoints", read_only_array(self.waypoints))
+        object.__setattr__(self, "tool_positions", read_only_array(self.tool_positions))
 
     @property
     def moves(self) -> bool:
@@ -98,7 +94,7 @@ class JointPath:
     segments: tuple[JointSegment, ...]
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "start", _frozen(self.start))
+        object.__setattr__(self, "start", read_only_array(self.start))
 
     @property
     def end(self) -> Vector:
@@ -198,8 +194,8 @@ def tool_positions(
 
 
 def _check_plan(model: RobotModel, plan: CartesianPlan) -> None:
-    if plan.arm not in SIDES:
-        raise JointPathError(plan.step, f"unknown arm {plan.arm!r}; known: {', '.join(SIDES)}")
+    if plan.arm not in ARM_SIDES:
+        raise JointPathError(plan.step, f"unknown arm {plan.arm!r}; known: {', '.join(ARM_SIDES)}")
     if not plan.waypoints:
         raise JointPathError(plan.step, f"{plan.skill} has no waypoints (an empty path)")
     for waypoint in plan.waypoints:

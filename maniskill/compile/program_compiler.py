@@ -56,9 +56,10 @@ from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
-from maniskill.compile.world_state import ARMS, HeldObject, WorldState
+from maniskill.compile.world_state import HeldObject, WorldState
 from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
@@ -164,9 +165,10 @@ class ProgramCompiler:
         self.seed = seed
         self.scene_options = scene_options or SceneCheckOptions()
         # The arm links before the last joint, per arm (a grasp's twin moves none of them).
-        self._upper = {arm: frozenset(f"{arm}_arm_link{k}" for k in range(1, 6)) for arm in ARMS}
+        self._upper = {arm: frozenset(f"{arm}_arm_link{k}" for k in range(1, 6))
+                       for arm in ARM_SIDES}
         # The wrist camera's side of the tool (the same for both arms: identical chains).
-        camera = hand_points(model, ARMS[0])[HAND_LINKS.index(CAMERA_LINK)]
+        camera = hand_points(model, ARM_SIDES[0])[HAND_LINKS.index(CAMERA_LINK)]
         self.instantiator = TemplateInstantiator(library, max_opening_m, camera)
 
     def _contact(self, step: GroundedStep) -> str:
@@ -251,7 +253,7 @@ class ProgramCompiler:
         choices: dict[str, tuple[int | None, bool, dict[int, tuple[CartesianPlan, JointPath]]]] = {}
         best: float | None = None
         for arm in self._nearest_first(run[0], state, candidates):
-            other = next(a for a in ARMS if a != arm)
+            other = next(a for a in ARM_SIDES if a != arm)
             parked = state.parked(self.model, other)
             # The other arm stays where it is unless it is in the way; then it parks, if it
             # is not parked already.
@@ -326,7 +328,7 @@ class ProgramCompiler:
         reachable = {a: c for a, c in costs.items() if c is not None and a in choices}
         if not reachable:
             tried = (
-                "; ".join(f"{a}: {_said(reasons[a])}" for a in ARMS if reasons.get(a))
+                "; ".join(f"{a}: {_said(reasons[a])}" for a in ARM_SIDES if reasons.get(a))
                 or "no arm is free"
             )
             first = run[0]
@@ -476,7 +478,7 @@ class ProgramCompiler:
                 prepared.update(choice.plans)
                 known = choice.arm
                 if choice.park_other:
-                    other = next(a for a in ARMS if a != known)
+                    other = next(a for a in ARM_SIDES if a != known)
                     parking = self._park(step, other, state)
                     if parking is not None:
                         compiled.append(parking)

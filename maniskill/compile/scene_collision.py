@@ -46,7 +46,7 @@ from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.library import SkillLibrary
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
-from maniskill.robot.scene_collision import CarriedBox, ObstacleBox, SceneGeometry
+from maniskill.robot.scene_geometry import CarriedBox, ObstacleBox, SceneGeometry
 
 Vector = NDArray[np.float64]
 

@@ -12,16 +12,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.trajectory_errors import JointPathError
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.joint_trajectory import JointTrajectory
 
 Vector = NDArray[np.float64]
 
 
-def _frozen(values: object, shape: tuple[int, ...], what: str, step: int) -> Vector:
-    array = np.array(values, dtype=float)
+def _checked(values: object, shape: tuple[int, ...], what: str, step: int) -> Vector:
+    array = read_only_array(values)
     if array.shape != shape:
         raise JointPathError(step, f"trajectory {what} has shape {array.shape}, expected {shape}")
-    array.setflags(write=False)
     return array
 
 
@@ -75,9 +75,9 @@ class Trajectory:
         count = int(np.size(self.times))
         shape = (count, len(self.joint_names))
         object.__setattr__(self, "joint_names", tuple(self.joint_names))
-        object.__setattr__(self, "times", _frozen(self.times, (count,), "times", self.step))
+        object.__setattr__(self, "times", _checked(self.times, (count,), "times", self.step))
         for name in ("positions", "velocities", "accelerations"):
-            object.__setattr__(self, name, _frozen(getattr(self, name), shape, name, self.step))
+            object.__setattr__(self, name, _checked(getattr(self, name), shape, name, self.step))
         object.__setattr__(self, "gripper_events", tuple(self.gripper_events))
         object.__setattr__(self, "artifact_hashes", dict(sorted(self.artifact_hashes.items())))
 

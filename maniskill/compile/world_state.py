@@ -15,12 +15,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
+from maniskill.read_only_array import read_only_array
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
-
-ARMS = ("left", "right")
 
 
 def _moved(geometry: ObjectGeometry, motion: Pose) -> ObjectGeometry:
@@ -61,9 +61,7 @@ class WorldState:
     placed: Mapping[str, Pose | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        q = np.array(self.q, dtype=float)
-        q.setflags(write=False)
-        object.__setattr__(self, "q", q)
+        object.__setattr__(self, "q", read_only_array(self.q))
         object.__setattr__(self, "held", MappingProxyType(dict(self.held)))
         object.__setattr__(self, "placed", MappingProxyType(dict(self.placed)))
 
@@ -97,7 +95,7 @@ class WorldState:
     def free_arms(self) -> list[str]:
         """The arms that hold nothing."""
         busy = {h.arm for h in self.held.values()}
-        return [a for a in ARMS if a not in busy]
+        return [a for a in ARM_SIDES if a not in busy]
 
     def with_q(self, q: Vector) -> "WorldState":
         """The same world at configuration `q` (what the arms hold moves along)."""

@@ -17,11 +17,11 @@ from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import ObjectGeometry
 from maniskill.compile.world_state import HeldObject, WorldState
+from maniskill.read_only_array import read_only_array
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
-
-ARMS = ("left", "right")
 
 
 @dataclass(frozen=True)
@@ -54,16 +54,14 @@ class ExecutionState:
     run_arm: Mapping[int, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        q = np.array(self.q, dtype=float)
-        q.setflags(write=False)
-        object.__setattr__(self, "q", q)
+        object.__setattr__(self, "q", read_only_array(self.q))
         for name in ("arms", "objects", "grounded_at", "released", "run_arm"):
             object.__setattr__(self, name, _frozen_map(getattr(self, name)))
 
     @classmethod
     def initial(cls, q: Vector, openings: Mapping[str, float]) -> "ExecutionState":
         """Φ at the start: nothing held, the measured joints and gripper openings."""
-        return cls(q, {arm: ArmState(opening=openings[arm]) for arm in ARMS})
+        return cls(q, {arm: ArmState(opening=openings[arm]) for arm in ARM_SIDES})
 
     def holder(self, ident: str | None) -> str | None:
         """The arm holding object `ident`, or None."""
@@ -71,7 +69,7 @@ class ExecutionState:
 
     def free_arms(self) -> tuple[str, ...]:
         """The arms that hold nothing."""
-        return tuple(a for a in ARMS if self.arms[a].holds is None)
+        return tuple(a for a in ARM_SIDES if self.arms[a].holds is None)
 
     def with_measured(self, q: Vector, openings: Mapping[str, float],
                       efforts: Mapping[str, float]) -> "ExecutionState":

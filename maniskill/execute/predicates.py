@@ -17,8 +17,9 @@ from scipy.spatial import Delaunay, QhullError, cKDTree
 from maniskill.compile.ik import ArmIK, IKOptions
 from maniskill.compile.trajectory_errors import IKFailed
 from maniskill.exceptions import DslError
-from maniskill.execute.execution_state import ARMS, ExecutionState
+from maniskill.execute.execution_state import ExecutionState
 from maniskill.library import ConditionDef, SkillLibrary
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
@@ -77,7 +78,7 @@ Implementation = Callable[..., Verdict]
 
 
 def _arms(ctx: PredicateContext) -> tuple[str, ...]:
-    return (ctx.arm,) if ctx.arm is not None else ARMS
+    return (ctx.arm,) if ctx.arm is not None else ARM_SIDES
 
 
 def gripper_free(ctx: PredicateContext) -> Verdict:

@@ -10,10 +10,9 @@ import re
 from dataclasses import dataclass, replace
 from typing import Any
 
+from maniskill.artifacts.ablations import ABLATIONS
 from maniskill.artifacts.hashing import content_hash
 from maniskill.exceptions import FillError
-
-ABLATIONS = ("none", "a1", "a2")
 
 #: The values kappa's size and rigidity may take (its shape is free text).
 SIZES = ("small", "medium", "large")

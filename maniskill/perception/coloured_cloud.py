@@ -6,13 +6,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.read_only_array import read_only_array
+
 Vector = NDArray[np.float64]
-
-
-def _read_only(values: object, columns: int) -> Vector:
-    array = np.array(values, dtype=float).reshape(-1, columns)
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,7 +27,7 @@ class ColouredCloud:
 
     def __post_init__(self) -> None:
         for field in ("points", "normals", "colours"):
-            object.__setattr__(self, field, _read_only(getattr(self, field), 3))
+            object.__setattr__(self, field, read_only_array(getattr(self, field), (-1, 3)))
         rows = {len(self.points), len(self.normals), len(self.colours)}
         if len(rows) != 1:
             raise ValueError(f"cloud of '{self.name}': points, normals and colours have "

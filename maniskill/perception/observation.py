@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.perception.errors import ObservationError, UnknownViewError
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.pose import Pose
 
 Vector = NDArray[np.float64]
@@ -22,12 +23,6 @@ Vector = NDArray[np.float64]
 BASE_FRAME = "base_link"
 #: Instance id of pixels that show no object, table or robot (the floor, the far plane).
 BACKGROUND_ID = 0
-
-
-def _read_only(array: NDArray[np.generic]) -> NDArray[np.generic]:
-    copy = np.array(array, copy=True)
-    copy.setflags(write=False)
-    return copy
 
 
 def _unnamed(labels: NDArray[np.int32], names: Mapping[int, str]) -> list[int]:
@@ -65,7 +60,7 @@ class JointState:
                                    f"expected {len(names)} finite values, got shape "
                                    f"{positions.shape}")
         object.__setattr__(self, "names", names)
-        object.__setattr__(self, "positions", _read_only(positions))
+        object.__setattr__(self, "positions", read_only_array(positions))
 
     def as_dict(self) -> dict[str, float]:
         """Joint name → position [rad or m]."""
@@ -104,7 +99,7 @@ class CameraCalibration:
         if self.pose.reference != BASE_FRAME:
             raise ObservationError(what, "pose", f"given in '{self.pose.reference}', expected "
                                    f"'{BASE_FRAME}'")
-        object.__setattr__(self, "intrinsics", _read_only(k))
+        object.__setattr__(self, "intrinsics", read_only_array(k))
 
     @property
     def fx(self) -> float:
@@ -181,21 +176,21 @@ class View:
         if rgb.shape != (*size, 3) or rgb.dtype != np.uint8:
             raise ObservationError(what, "rgb", f"expected {size[0]}x{size[1]}x3 uint8, got "
                                    f"{'x'.join(map(str, rgb.shape))} {rgb.dtype}")
-        object.__setattr__(self, "rgb", _read_only(rgb))
+        object.__setattr__(self, "rgb", read_only_array(rgb, dtype=np.uint8))
         if self.depth is not None:
             depth = np.asarray(self.depth)
             if depth.shape != size or depth.dtype != np.float32:
                 raise ObservationError(what, "depth", f"expected {size[0]}x{size[1]} float32 "
                                        f"[m], got {'x'.join(map(str, depth.shape))} "
                                        f"{depth.dtype}")
-            object.__setattr__(self, "depth", _read_only(depth))
+            object.__setattr__(self, "depth", read_only_array(depth, dtype=np.float32))
         if self.segmentation is not None:
             labels = np.asarray(self.segmentation)
             if labels.shape != size or labels.dtype != np.int32:
                 raise ObservationError(what, "segmentation", f"expected {size[0]}x{size[1]} "
                                        f"int32, got {'x'.join(map(str, labels.shape))} "
                                        f"{labels.dtype}")
-            object.__setattr__(self, "segmentation", _read_only(labels))
+            object.__setattr__(self, "segmentation", read_only_array(labels, dtype=np.int32))
 
     @property
     def has_depth(self) -> bool:

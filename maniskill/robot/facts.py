@@ -15,7 +15,8 @@ from maniskill.robot.yaml_node import YamlNode
 
 JointType = Literal["revolute", "prismatic", "fixed"]
 Vector3 = tuple[float, float, float]
-SIDES = ("left", "right")
+#: The robot's two arms, by side: every per-arm name (`left_tcp`, `right_arm`) starts with one.
+ARM_SIDES = ("left", "right")
 
 
 @dataclass(frozen=True)
@@ -148,7 +149,7 @@ def load_facts(path: Path) -> RobotFacts:
     gripper = root["gripper"]
     mount = gripper["mount"]
     wrist = root["wrist_camera"]
-    for side in SIDES:
+    for side in ARM_SIDES:
         arm_base = root["arm_bases"][side]
         base_link = f"{side}_arm_base_link"
         joints.append(

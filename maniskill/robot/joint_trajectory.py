@@ -11,19 +11,19 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.errors import TrajectoryError
 
 Vector = NDArray[np.float64]
 
 
-def _frozen(values: object, shape: tuple[int, ...], what: str,
-            joint_names: tuple[str, ...]) -> Vector:
-    array = np.array(values, dtype=float)
+def _checked(values: object, shape: tuple[int, ...], what: str,
+             joint_names: tuple[str, ...]) -> Vector:
+    array = read_only_array(values)
     if array.shape != shape:
         raise TrajectoryError(f"{what} has shape {array.shape}, expected {shape}", joint_names)
     if not np.all(np.isfinite(array)):
         raise TrajectoryError(f"{what} holds values that are not finite", joint_names)
-    array.setflags(write=False)
     return array
 
 
@@ -49,7 +49,7 @@ class JointTrajectory:
         count = np.size(self.times)
         if count < 1:
             raise TrajectoryError("a trajectory needs at least one sample", names)
-        times = _frozen(self.times, (count,), "times", names)
+        times = _checked(self.times, (count,), "times", names)
         if np.any(np.diff(times) <= 0.0):
             index = int(np.flatnonzero(np.diff(times) <= 0.0)[0]) + 1
             raise TrajectoryError(f"times do not increase at sample {index} "
@@ -57,8 +57,8 @@ class JointTrajectory:
         object.__setattr__(self, "joint_names", names)
         object.__setattr__(self, "times", times)
         for field in ("positions", "velocities"):
-            object.__setattr__(self, field, _frozen(getattr(self, field), (count, len(names)),
-                                                    field, names))
+            object.__setattr__(self, field, _checked(getattr(self, field), (count, len(names)),
+                                                     field, names))
 
     @property
     def start(self) -> float:

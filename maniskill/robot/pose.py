@@ -5,15 +5,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.rotations import matrix_to_quaternion, rotation_angle
 
 Vector = NDArray[np.float64]
-
-
-def _frozen(array: Vector | list[float] | tuple[float, ...], shape: tuple[int, ...]) -> Vector:
-    value = np.array(array, dtype=float).reshape(shape)
-    value.setflags(write=False)
-    return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -27,8 +22,8 @@ class Pose:
     rotation: Vector = field(repr=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "position", _frozen(self.position, (3,)))
-        object.__setattr__(self, "rotation", _frozen(self.rotation, (3, 3)))
+        object.__setattr__(self, "position", read_only_array(self.position, (3,)))
+        object.__setattr__(self, "rotation", read_only_array(self.rotation, (3, 3)))
 
     def __repr__(self) -> str:
         x, y, z = self.position

@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio  # type: ignore[import-not-found, import-untyped, unused-ignore]
 from numpy.typing import NDArray
 
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.camera_spec import CameraSpec
 from maniskill.robot.errors import (
     ConfigurationError,
@@ -27,7 +28,7 @@ from maniskill.robot.errors import (
 from maniskill.robot.operating_limits import HardLimits
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_spec import RobotSpec, load_robot_spec
-from maniskill.robot.scene_collision import (
+from maniskill.robot.scene_geometry import (
     CarriedBox,
     ObstacleBox,
     SceneContact,
@@ -37,12 +38,6 @@ from maniskill.robot.scene_collision import (
 
 Vector = NDArray[np.float64]
 Configuration = Vector | Mapping[str, float]
-
-
-def _read_only(values: Iterable[float]) -> Vector:
-    array = np.array(list(values), dtype=float)
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True)
@@ -73,12 +68,12 @@ class RobotModel:
     @property
     def lower(self) -> Vector:
         """Hard lower position limits [rad or m], in `joint_names` order."""
-        return _read_only(self.hard_limits[name].lower for name in self.joint_names)
+        return read_only_array([self.hard_limits[name].lower for name in self.joint_names])
 
     @property
     def upper(self) -> Vector:
         """Hard upper position limits [rad or m], in `joint_names` order."""
-        return _read_only(self.hard_limits[name].upper for name in self.joint_names)
+        return read_only_array([self.hard_limits[name].upper for name in self.joint_names])
 
     def index(self, joint: str) -> int:
         """The position of `joint` in a configuration array.
@@ -278,7 +273,7 @@ class RobotModel:
         Raises:
             UnknownGroupError: no such arm.
         """
-        return _read_only(self.spec.park[joint] for joint in self.group(f"{arm}_arm"))
+        return read_only_array([self.spec.park[joint] for joint in self.group(f"{arm}_arm")])
 
     @staticmethod
     def rotation_log(rotation: Vector) -> Vector:
@@ -481,7 +476,7 @@ def load_robot_model(robot_dir: Path | None = None) -> RobotModel:
         joint_names=joint_names,
         hard_limits=hard,
         frame_names=tuple(order),
-        home=_read_only(spec.home[name] for name in joint_names),
+        home=read_only_array([spec.home[name] for name in joint_names]),
         _pin_model=model,
         _pin_data=model.createData(),
         _frame_ids={name: frame_ids[name] for name in order},

@@ -11,7 +11,7 @@ from maniskill.resources import data_dir
 from maniskill.robot.camera_spec import CameraSpec
 from maniskill.robot.control_spec import ControlSpec, FingerDrive, JointGains
 from maniskill.robot.errors import RobotFileError, UnknownGroupError
-from maniskill.robot.facts import SIDES, RobotFacts, load_facts
+from maniskill.robot.facts import ARM_SIDES, RobotFacts, load_facts
 from maniskill.robot.frame_offset import FrameOffset
 from maniskill.robot.geometry_spec import BoxSpec, FingerPadSpec, GeometrySpec
 from maniskill.robot.gripper_spec import GripperSpec
@@ -181,7 +181,7 @@ def _grippers(root: YamlNode, facts: RobotFacts,
         raise mapping["stroke"].fail("the closed and open strokes are equal")
     node = root["grippers"]
     grippers: dict[str, GripperSpec] = {}
-    for side in SIDES:
+    for side in ARM_SIDES:
         child = node[side]
         group = child["group"].text(tuple(groups))
         link = child["link"].text(facts.links)
@@ -273,7 +273,7 @@ def _link_names(node: YamlNode, facts: RobotFacts) -> tuple[str, ...]:
     key = node.field.rsplit(".", 1)[-1]
     if key in facts.links:
         return (key,)
-    sided = tuple(f"{side}_{key}" for side in SIDES)
+    sided = tuple(f"{side}_{key}" for side in ARM_SIDES)
     if all(name in facts.links for name in sided):
         return sided
     raise node.fail(f"'{key}' names no link (with or without a side prefix)")
@@ -330,7 +330,7 @@ def _control(root: YamlNode, facts: RobotFacts,
     known = {joint.name for joint in servoed}
     joints: dict[str, JointGains] = {}
     for key, child in node["joints"].items():
-        names = (key,) if key in known else tuple(f"{side}_{key}" for side in SIDES)
+        names = (key,) if key in known else tuple(f"{side}_{key}" for side in ARM_SIDES)
         if not all(name in known for name in names):
             raise child.fail(f"'{key}' names no arm or torso joint (with or without a side "
                              f"prefix); known: {', '.join(sorted(known))}")

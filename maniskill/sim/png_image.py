@@ -1,12 +1,12 @@
 """Writing an RGB image as a PNG file with the standard library (zlib), atomically."""
 
-import os
 import struct
-import tempfile
 import zlib
 from pathlib import Path
 
 import numpy as np
+
+from maniskill.artifacts.atomic_write import write_atomic_bytes
 
 
 def _chunk(kind: bytes, payload: bytes) -> bytes:
@@ -30,20 +30,10 @@ def png_bytes(rgb: np.ndarray) -> bytes:
 
 
 def write_png(path: Path, rgb: np.ndarray) -> None:
-    """Writes `rgb` (H x W x 3 uint8) to `path` atomically (a temporary file renamed).
+    """Writes `rgb` (H x W x 3 uint8) to `path` atomically (see `write_atomic_bytes`).
 
     Raises:
         ValueError: as `png_bytes`.
         OSError: the folder cannot be written.
     """
-    data = png_bytes(rgb)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.chmod(temporary, 0o644)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    write_atomic_bytes(path, png_bytes(rgb))

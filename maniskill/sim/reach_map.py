@@ -14,8 +14,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from maniskill.robot import RobotModel, load_robot_model
+from maniskill.robot.facts import ARM_SIDES
 
-SIDES = ("left", "right")
 _CELL = 0.005
 _EXTENT = (0.0, 1.0, -0.8, 0.8)  # x_min, x_max, y_min, y_max [m] of the lookup grid
 
@@ -84,7 +84,7 @@ def sample_reach_map(model: RobotModel, seed: int = 0, starts: int = 2500, walk:
     down = np.array([0.0, 0.0, -1.0])
     points: dict[str, np.ndarray] = {}
     total = 0
-    for side in SIDES:
+    for side in ARM_SIDES:
         indices = list(model.group_indices(f"{side}_arm"))
         limits = np.array([model.operating_position_limits(model.joint_names[i])
                            for i in indices])

@@ -25,7 +25,7 @@ from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
-from maniskill.robot.scene_collision import ObstacleBox
+from maniskill.robot.scene_geometry import ObstacleBox
 from tests.compile.grounding_helpers import cylinder, grounded
 
 

@@ -18,6 +18,7 @@ from maniskill.backends.backend import (
 )
 from maniskill.compile.program_compiler import CompiledStep
 from maniskill.perception.observation import Observation
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 from maniskill.sim.control_loop import ControlLoop
 from maniskill.sim.joint_controller import JointController
@@ -28,7 +29,6 @@ from maniskill.sim.scene_builder import BuiltScene
 #: checked [s] (they close at 0.25 m/s; the compiler dwells at least 0.2 s).
 SETTLE = 0.1
 FINGER_CHECK = 0.2
-ARMS = ("left", "right")
 
 Observer = Callable[[], None]
 
@@ -47,7 +47,7 @@ class MujocoBackend:
         self.loop = ControlLoop(self.controller)
         self.observers: list[Observer] = []
         self._start = self.loop.time
-        self._tcp = {arm: model.spec.gripper(arm).tcp.name for arm in ARMS}
+        self._tcp = {arm: model.spec.gripper(arm).tcp.name for arm in ARM_SIDES}
 
     @property
     def time(self) -> float:
@@ -60,11 +60,12 @@ class MujocoBackend:
 
     def gripper_openings(self) -> dict[str, float]:
         """Each gripper's measured opening [m]."""
-        return {arm: self.controller.gripper_opening(arm) for arm in ARMS}
+        return {arm: self.controller.gripper_opening(arm) for arm in ARM_SIDES}
 
     def finger_efforts(self) -> dict[str, float]:
         """Each gripper's mean finger force magnitude [N]."""
-        return {arm: float(np.mean(np.abs(self.controller.finger_forces(arm)))) for arm in ARMS}
+        return {arm: float(np.mean(np.abs(self.controller.finger_forces(arm))))
+                for arm in ARM_SIDES}
 
     def observe(self) -> Observation | None:
         """None: the oracle grounder samples the world itself (camera views come with the

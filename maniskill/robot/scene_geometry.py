@@ -1,4 +1,5 @@
-"""The robot against the scene: obstacle boxes, boxes carried by a robot frame, and contacts.
+"""The scene as the robot model checks it: obstacle boxes, boxes carried by a robot frame,
+and contacts (the robot side of `compile/scene_collision.py`).
 
 Obstacles are axis-aligned boxes in base_link (an object's points, inflated a little, or
 the table below its top). A carried box (a held object) is fixed in a robot frame, such as a
@@ -15,15 +16,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.read_only_array import read_only_array
 from maniskill.robot.errors import ConfigurationError
 
 Vector = NDArray[np.float64]
-
-
-def _frozen(values: Any, shape: tuple[int, ...]) -> Vector:
-    array = np.array(values, dtype=float).reshape(shape)
-    array.setflags(write=False)
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -39,8 +35,8 @@ class ObstacleBox:
     half_extents: Vector
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "centre", _frozen(self.centre, (3,)))
-        object.__setattr__(self, "half_extents", _frozen(self.half_extents, (3,)))
+        object.__setattr__(self, "centre", read_only_array(self.centre, (3,)))
+        object.__setattr__(self, "half_extents", read_only_array(self.half_extents, (3,)))
         if not (np.all(np.isfinite(self.centre)) and np.all(np.isfinite(self.half_extents))
                 and np.all(self.half_extents > 0.0)):
             raise ConfigurationError(
@@ -78,9 +74,9 @@ class CarriedBox:
     rotation: Vector = field(default_factory=lambda: np.eye(3))
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "centre", _frozen(self.centre, (3,)))
-        object.__setattr__(self, "half_extents", _frozen(self.half_extents, (3,)))
-        object.__setattr__(self, "rotation", _frozen(self.rotation, (3, 3)))
+        object.__setattr__(self, "centre", read_only_array(self.centre, (3,)))
+        object.__setattr__(self, "half_extents", read_only_array(self.half_extents, (3,)))
+        object.__setattr__(self, "rotation", read_only_array(self.rotation, (3, 3)))
 
     @classmethod
     def around(cls, name: str, frame: str, points_in_frame: Vector,
