@@ -52,11 +52,24 @@ PrimitiveArgValue = SymbolArg | QuantityArg | Blank
 
 @dataclass(frozen=True)
 class Predicate:
-    """A condition name with its parameters and meaning; implemented by the executor."""
+    """A condition name with its parameters, its meaning in words, and its symbolic meaning
+    over the execution state: `symbolic` is `holds`, `pins` or `sensed`, `subject` the
+    parameter it is about (or `nothing` for `holds(nothing)`; None for `sensed`)."""
 
     name: str
     params: tuple[str, ...]
     meaning: str
+    symbolic: str = "sensed"
+    subject: str | None = None
+
+    @property
+    def is_symbolic(self) -> bool:
+        """Whether the execution state decides it (not only sensors)."""
+        return self.symbolic != "sensed"
+
+    def definition(self) -> str:
+        """`holds(object)`, `holds(nothing)`, `sensed`: as written after `=`."""
+        return self.symbolic if self.subject is None else f"{self.symbolic}({self.subject})"
 
 
 @dataclass(frozen=True)
@@ -88,15 +101,22 @@ class RoleDef:
 
 @dataclass(frozen=True)
 class ConditionDef:
-    """A pre- or post-condition: a predicate over the skill's roles."""
+    """A pre- or post-condition: a predicate over the skill's roles; `mode`: of that mode
+    of the skill only (None: of every mode)."""
 
     predicate: str
     args: tuple[str, ...]
     negated: bool = False
+    mode: str | None = None
 
     def __str__(self) -> str:
         text = f"{self.predicate}({', '.join(self.args)})"
-        return f"not {text}" if self.negated else text
+        text = f"not {text}" if self.negated else text
+        return text if self.mode is None else f"{text} when {self.mode}"
+
+    def applies(self, mode: str | None) -> bool:
+        """Whether it is a condition of a call in `mode`."""
+        return self.mode is None or self.mode == mode
 
 
 @dataclass(frozen=True)
@@ -114,7 +134,9 @@ class ScaleRef:
 class StageDef:
     """One motion stage of an atomic skill's template.
 
-    `offset_class` is None when the stage moves by no offset (`offset: none`).
+    `offset_class` is None when the stage moves by no offset (`offset: none`). `touches`
+    is what the arm is in contact with from this stage on (a role, `nothing`), None when
+    the stage does not change it; with `gripper` it is the stage's effect on the state.
     """
 
     name: str
@@ -126,6 +148,7 @@ class StageDef:
     tolerance: str | Blank
     gripper: str
     pos: SourcePos = field(default=NOWHERE, compare=False, repr=False)
+    touches: str | None = None
 
     def arg(self, name: str) -> PrimitiveArgValue | None:
         """The value of primitive parameter `name`, or None."""
@@ -216,7 +239,8 @@ class CallDef:
         """In rule syntax: `MoveTo(held, above target)`, `MoveTo(held, lift)`."""
         args = [caller for _, caller in self.bindings]
         if self.mode is not None:
-            if dict(self.bindings).get("target") is not None and args:
+            # A mode with a role (`above target`) when the target follows another role.
+            if dict(self.bindings).get("target") is not None and len(args) > 1:
                 args[-1] = f"{self.mode} {args[-1]}"
             else:
                 args.append(self.mode)
@@ -225,13 +249,15 @@ class CallDef:
 
 @dataclass(frozen=True)
 class MetaSkillDef:
-    """A meta skill: a decomposition rule, its verbs, and its expansion into atomic calls."""
+    """A meta skill: a decomposition rule, its verbs, its expansion into atomic calls, and
+    how many arms it may use (`single`: one arm does every call; `dual`: both)."""
 
     name: str
     roles: tuple[RoleDef, ...]
     verbs: tuple[str, ...]
     body: tuple[CallDef, ...]
     atomic: tuple[CallDef, ...]
+    arms: str = "single"
 
 
 def unknown_name(kind: str, name: str, known: list[str] | tuple[str, ...], owner: str = "") -> str:

@@ -54,6 +54,7 @@ def _stage(stage: StageDef) -> dict[str, Any]:
         "offset": offset,
         "tolerance": _slot(stage.tolerance),
         "gripper": stage.gripper,
+        "touches": stage.touches,
     }
 
 
@@ -104,6 +105,7 @@ def _meta(meta: MetaSkillDef) -> dict[str, Any]:
         "verbs": list(meta.verbs),
         "rule": [str(c) for c in meta.body],
         "atomic": [_call(c) for c in meta.atomic],
+        "arms": meta.arms,
     }
 
 
@@ -111,7 +113,7 @@ def library_spec(library: SkillLibrary) -> dict[str, Any]:
     """The canonical body of the library (what the schema hash covers)."""
     return {
         "predicates": {
-            name: {"params": list(p.params), "meaning": p.meaning}
+            name: {"params": list(p.params), "meaning": p.meaning, "means": p.definition()}
             for name, p in sorted(library.predicates.items())
         },
         "offset_classes": {

@@ -146,8 +146,14 @@ def _skills_data(paths: list[Path] | None) -> dict[str, Any]:
                 "rule": [str(c) for c in m.body],
                 "atomic": [str(c) for c in m.atomic],
                 "verbs": list(m.verbs),
+                "arms": m.arms,
             }
             for m in library.meta.values()
+        ],
+        "predicates": [
+            {"name": p.name, "params": list(p.params), "means": p.definition(),
+             "text": p.meaning}
+            for p in library.predicates.values()
         ],
     }
 
@@ -177,3 +183,8 @@ def skills_command(
         if m["atomic"] != m["rule"]:
             typer.echo(f"      expands to: {' -> '.join(m['atomic'])}")
         typer.echo(f"      verbs: {', '.join(m['verbs']) or '-'}")
+        if m["arms"] != "single":
+            typer.echo(f"      arms: {m['arms']}")
+    typer.echo("Predicates")
+    for p in data["predicates"]:
+        typer.echo(f"  {p['name']}({', '.join(p['params'])}) = {p['means']}")

@@ -52,18 +52,21 @@ class HeldObject:
 @dataclass(frozen=True, eq=False)
 class WorldState:
     """The configuration `q` [rad or m, the model's joint order], the objects `held`
-    (name → holding) and the objects let go of (`placed`: name → their rigid motion since
+    (name → holding), the objects let go of (`placed`: name → their rigid motion since
     grounding, None when let go in or on a target: part of it from then on, no obstacle of
-    their own)."""
+    their own) and the arms `pinning` an object they do not hold (arm → object: busy, and
+    standing still where they are)."""
 
     q: Vector
     held: Mapping[str, HeldObject] = field(default_factory=dict)
     placed: Mapping[str, Pose | None] = field(default_factory=dict)
+    pinning: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only_array(self.q))
         object.__setattr__(self, "held", MappingProxyType(dict(self.held)))
         object.__setattr__(self, "placed", MappingProxyType(dict(self.placed)))
+        object.__setattr__(self, "pinning", MappingProxyType(dict(self.pinning)))
 
     @classmethod
     def at_start(
@@ -93,8 +96,8 @@ class WorldState:
         return held.arm if held else None
 
     def free_arms(self) -> list[str]:
-        """The arms that hold nothing."""
-        busy = {h.arm for h in self.held.values()}
+        """The arms that hold nothing and pin nothing."""
+        busy = {h.arm for h in self.held.values()} | set(self.pinning)
         return [a for a in ARM_SIDES if a not in busy]
 
     def with_q(self, q: Vector) -> "WorldState":

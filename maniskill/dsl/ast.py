@@ -82,12 +82,23 @@ class Comment:
 
 
 @dataclass(frozen=True)
+class PredicateMeaning:
+    """The symbolic meaning after `=`: `holds(object)`, `holds(nothing)`, `sensed`."""
+
+    name: Ident
+    arg: Ident | None
+    pos: SourcePos = _pos()
+
+
+@dataclass(frozen=True)
 class PredicateDecl:
-    """`predicate name(params) "meaning"`: a condition the executor implements."""
+    """`predicate name(params) "text" = meaning`: a condition, said in words and defined
+    over the execution state (or `sensed`: only sensors can tell)."""
 
     name: Ident
     params: tuple[Ident, ...]
     meaning: str
+    symbolic: PredicateMeaning | None = None
     pos: SourcePos = _pos()
 
 
@@ -131,11 +142,13 @@ class Role:
 
 @dataclass(frozen=True)
 class Condition:
-    """A pre- or post-condition: `holding(held)`, `not holding(held)`."""
+    """A pre- or post-condition: `holding(held)`, `not holding(held)`, `pinned(held) when
+    fold` (of one mode only)."""
 
     predicate: Ident
     args: tuple[Ident, ...]
     negated: bool
+    mode: Ident | None = None
     pos: SourcePos = _pos()
 
 
@@ -261,7 +274,7 @@ class Call:
 
 @dataclass(frozen=True)
 class MetaSkill:
-    """`meta skill Name(roles) = A(...) -> B(...) [verbs: ...]`."""
+    """`meta skill Name(roles) = A(...) -> B(...) [verbs: ...] [arms: ...]`."""
 
     name: Ident
     roles: tuple[Role, ...]
@@ -269,6 +282,7 @@ class MetaSkill:
     verbs: tuple[str, ...]
     pos: SourcePos = _pos()
     verbs_pos: SourcePos = _pos()
+    arms: Ident | None = None
 
 
 # ---- contracts ---------------------------------------------------------------------

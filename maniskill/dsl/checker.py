@@ -16,6 +16,7 @@ from typing import TypeVar
 
 from maniskill.dsl import ast
 from maniskill.dsl import vocabulary as vocab
+from maniskill.dsl.decomposition_check import check_decomposition
 from maniskill.dsl.diagnostics import Diagnostic, DslDiagnostics
 from maniskill.dsl.primitive_catalog import (
     PRIMITIVES,
@@ -24,6 +25,7 @@ from maniskill.dsl.primitive_catalog import (
     OffsetUse,
     ParamKind,
 )
+from maniskill.dsl.skill_effects_check import check_skill_effects
 from maniskill.dsl.source_pos import SourcePos
 from maniskill.library import (
     BLANK,
@@ -176,8 +178,38 @@ class _Checker:
                         param.pos, f"duplicate parameter {param.name!r} of predicate {name!r}"
                     )
                 seen.add(param.name)
-            out[name] = Predicate(name, tuple(p.name for p in decl.params), decl.meaning)
+            params = tuple(p.name for p in decl.params)
+            symbolic = self._meaning(decl, params)
+            if symbolic is not None:
+                out[name] = Predicate(name, params, decl.meaning, *symbolic)
         return out
+
+    def _meaning(self, decl: ast.PredicateDecl, params: tuple[str, ...]
+                 ) -> tuple[str, str | None] | None:
+        """(meaning, subject) of `= holds(x)`, `= pins(x)`, `= sensed`; None if wrong."""
+        name = decl.name.name
+        if decl.symbolic is None:
+            self.error(decl.name.pos, f"predicate {name!r} has no meaning over the execution "
+                       "state; end it with '= holds(PARAM)', '= holds(nothing)', "
+                       "'= pins(PARAM)' or '= sensed'")
+            return None
+        word, arg = decl.symbolic.name, decl.symbolic.arg
+        if word.name not in vocab.PREDICATE_MEANINGS:
+            self.error(word.pos, unknown_name("predicate meaning", word.name,
+                                              vocab.PREDICATE_MEANINGS))
+            return None
+        if word.name == "sensed":
+            if arg is not None:
+                self.error(arg.pos, "'sensed' takes no argument")
+                return None
+            return "sensed", None
+        allowed = [*params, vocab.NOTHING] if word.name == "holds" else list(params)
+        if arg is None or arg.name not in allowed:
+            given = "nothing" if arg is None else repr(arg.name)
+            self.error((arg or word).pos, f"{word.name}(...) of predicate {name!r} names "
+                       f"{given}; it takes one of: {', '.join(allowed) or 'no parameter'}")
+            return None
+        return word.name, arg.name
 
     # ---- roles -----------------------------------------------------------------------------
     def check_roles(self, roles: tuple[ast.Role, ...], owner: str) -> tuple[RoleDef, ...]:
@@ -213,11 +245,11 @@ class _Checker:
             if key not in fields:
                 self.error(skill.name.pos, f"atomic skill {name!r} has no {key!r} field")
         contact = self._choice(fields.get("contact"), vocab.CONTACT_MODES, "contact mode")
-        arms = self._choice(fields.get("arms"), vocab.ARMS, "arms value")
+        arms = self._choice(fields.get("arms"), vocab.ARM_USES, "arms value")
         modes = self._modes(fields.get("modes"), name)
         verbs = self._verbs(fields.get("verbs"))
-        pre = self._conditions(fields.get("pre"), role_names, name)
-        post = self._conditions(fields.get("post"), role_names, name)
+        pre = self._conditions(fields.get("pre"), role_names, name, modes)
+        post = self._conditions(fields.get("post"), role_names, name, modes)
         contract_decl = self.contracts.get(name)
         contract = self.check_contract(contract_decl, role_names) if contract_decl else None
         if contract_decl is None:
@@ -244,9 +276,20 @@ class _Checker:
                 stages.append(checked)
         if contact is None or arms is None or contract is None:
             return None
-        return AtomicSkillDef(
+        checked_skill = AtomicSkillDef(
             name, roles, contact, arms, modes, verbs, pre, post, tuple(stages), contract
         )
+        known = self.checked_predicates
+        if len(stages) == len(skill.stages) and all(
+            c.predicate in known for c in (*pre, *post)
+        ):
+            contact_field, post_field = fields["contact"], fields.get("post")
+            for pos, message in check_skill_effects(
+                checked_skill, known, contact_field.pos,
+                (post_field or contact_field).pos,
+            ):
+                self.error(pos, message)
+        return checked_skill
 
     def _choice(self, f: ast.SkillField | None, choices: tuple[str, ...], what: str) -> str | None:
         if f is None:
@@ -285,7 +328,8 @@ class _Checker:
         return tuple(out)
 
     def _conditions(
-        self, f: ast.SkillField | None, roles: tuple[str, ...], skill: str
+        self, f: ast.SkillField | None, roles: tuple[str, ...], skill: str,
+        modes: tuple[str, ...] = (),
     ) -> tuple[ConditionDef, ...]:
         if f is None:
             return ()
@@ -314,10 +358,15 @@ class _Checker:
                     f"{arg.name!r} is not a role of {skill!r}; its roles: "
                     f"{', '.join(roles) if roles else 'none'}",
                 )
+            if cond.mode is not None and cond.mode.name not in modes:
+                self.error(cond.mode.pos, unknown_name("mode", cond.mode.name, modes,
+                                                       f"of {skill!r}"))
+                continue
             if not bad:
                 out.append(
                     ConditionDef(
-                        cond.predicate.name, tuple(a.name for a in cond.args), cond.negated
+                        cond.predicate.name, tuple(a.name for a in cond.args), cond.negated,
+                        cond.mode.name if cond.mode else None,
                     )
                 )
         return tuple(out)
@@ -380,6 +429,16 @@ class _Checker:
                 )
                 ok = False
             gripper = value.name
+        touches: str | None = None
+        touches_field = fields.get("touches")
+        if touches_field is not None:
+            value = touches_field.value
+            assert isinstance(value, ast.Ident)
+            if value.name not in (*roles, vocab.NOTHING):
+                self.error(value.pos, f"{label} touches {value.name!r}, which is not a role "
+                           f"of {skill!r} ({', '.join(roles) or 'none'}) nor 'nothing'")
+                ok = False
+            touches = value.name
         if not ok or primitive_name is None or tolerance is None:
             return None
         return StageDef(
@@ -392,6 +451,7 @@ class _Checker:
             tolerance,
             gripper,
             pos=stage.pos,
+            touches=touches,
         )
 
     def _primitive(
@@ -896,10 +956,40 @@ class _Checker:
                         owners.setdefault(key, decl.name.name)
 
     # ---- all together ---------------------------------------------------------------------------
+    def _arms(self, meta: ast.MetaSkill) -> str:
+        if meta.arms is None:
+            return "single"
+        if meta.arms.name not in vocab.ARM_USES:
+            self.error(meta.arms.pos, unknown_name("arms value", meta.arms.name, vocab.ARM_USES))
+            return "single"
+        return meta.arms.name
+
+    def positioned(
+        self,
+        name: str,
+        bodies: Mapping[str, tuple[CallDef, ...]],
+        atomic: Mapping[str, AtomicSkillDef],
+    ) -> list[tuple[CallDef, SourcePos]]:
+        """Rule `name`'s atomic calls, each at the position of its call in that rule (a
+        call of another rule stands for all its steps)."""
+        decl = self.skills[name]
+        assert isinstance(decl, ast.MetaSkill)
+        out: list[tuple[CallDef, SourcePos]] = []
+        for call, written in zip(bodies[name], decl.body, strict=True):
+            if call.skill in atomic:
+                out.append((call, written.pos))
+                continue
+            outer = dict(call.bindings)
+            for inner in self.expand(call.skill, bodies, atomic):
+                rebound = tuple((p, outer[a]) for p, a in inner.bindings if a in outer)
+                out.append((CallDef(inner.skill, rebound, inner.mode), written.pos))
+        return out
+
     def run(self) -> SkillLibrary:
         self.collect()
         offsets, tolerances = self.check_classes()
         predicates = self.check_predicates()
+        self.checked_predicates = predicates
         atomic: dict[str, AtomicSkillDef] = {}
         for name, decl in self.skills.items():
             if isinstance(decl, ast.AtomicSkill):
@@ -920,11 +1010,24 @@ class _Checker:
                     )
         on_cycle = self.check_cycles(bodies)
         self.check_verbs()
+        arms = {name: self._arms(decl) for name, decl in self.skills.items()
+                if isinstance(decl, ast.MetaSkill)}
+        complete = all(s in atomic or s in bodies for b in bodies.values()
+                       for s in (c.skill for c in b))
+        if not self.diagnostics and complete:
+            for name in sorted(bodies):
+                if name in on_cycle:
+                    continue
+                for pos, message in check_decomposition(
+                    name, arms[name], self.positioned(name, bodies, atomic), atomic, predicates
+                ):
+                    self.error(pos, message)
         if self.diagnostics:
             raise DslDiagnostics(self.diagnostics)
         meta = {
             name: MetaSkillDef(
-                name, roles[name], verbs[name], bodies[name], self.expand(name, bodies, atomic)
+                name, roles[name], verbs[name], bodies[name], self.expand(name, bodies, atomic),
+                arms[name],
             )
             for name in sorted(bodies)
             if name not in on_cycle

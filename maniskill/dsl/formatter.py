@@ -41,7 +41,14 @@ def _condition(c: ast.Condition) -> str:
     text = c.predicate.name
     if c.args:
         text += f"({', '.join(a.name for a in c.args)})"
-    return f"not {text}" if c.negated else text
+    text = f"not {text}" if c.negated else text
+    return f"{text} when {c.mode.name}" if c.mode else text
+
+
+def _meaning(m: ast.PredicateMeaning | None) -> str:
+    if m is None:
+        return ""
+    return f" = {m.name.name}" + (f"({m.arg.name})" if m.arg else "")
 
 
 def _arg_value(v: ast.ArgValue) -> str:
@@ -164,7 +171,13 @@ def format_file(source: ast.SourceFile) -> str:
         match decl:
             case ast.PredicateDecl():
                 params = ", ".join(p.name for p in decl.params)
-                w.line(f"predicate {decl.name.name}({params}) {quote(decl.meaning)}", 0, start, end)
+                w.line(
+                    f"predicate {decl.name.name}({params}) {quote(decl.meaning)}"
+                    f"{_meaning(decl.symbolic)}",
+                    0,
+                    start,
+                    end,
+                )
             case ast.OffsetClass():
                 w.line(
                     f"offset class {decl.name.name} = {number(decl.fraction_low)} .. "
@@ -198,11 +211,19 @@ def format_file(source: ast.SourceFile) -> str:
             case ast.MetaSkill():
                 body = " -> ".join(_call(c) for c in decl.body)
                 header = f"meta skill {decl.name.name}({_roles(decl.roles)}) = {body}"
+                fields: list[tuple[int, str]] = []
                 if decl.verbs:
-                    header_end = max(start, decl.verbs_pos.line - 1)
-                    w.line(header, 0, start, header_end, spaced=True)
                     verbs = ", ".join(quote(v) for v in decl.verbs)
-                    w.line(f"verbs: {verbs}", 1, decl.verbs_pos.line, end)
+                    fields.append((decl.verbs_pos.line, f"verbs: {verbs}"))
+                if decl.arms is not None:
+                    fields.append((decl.arms.pos.line, f"arms: {decl.arms.name}"))
+                if fields:
+                    fields.sort()
+                    header_end = max(start, fields[0][0] - 1)
+                    w.line(header, 0, start, header_end, spaced=True)
+                    for index, (line, text) in enumerate(fields):
+                        last = end if index == len(fields) - 1 else line
+                        w.line(text, 1, line, last)
                 else:
                     w.line(header, 0, start, end, spaced=True)
             case ast.Contract():

@@ -167,7 +167,7 @@ def parse_text(source: SourceText) -> ast.SourceFile:
     declarations = TreeBuilder(source.path).transform(tree)
     comments = tuple(
         ast.Comment(
-            str(t),
+            str(t).rstrip(),  # trailing blanks are layout, not part of what it says
             pos=SourcePos(
                 source.path, t.line or 1, t.column or 1, t.end_line or 1, t.end_column or 1
             ),

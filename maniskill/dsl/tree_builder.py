@@ -59,9 +59,17 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
         return tuple(self._ident(t) for t in children)
 
     def predicate_decl(self, meta: Meta, children: list[Any]) -> ast.PredicateDecl:
-        name, params, meaning = children
+        name, params, meaning, symbolic = children
         return ast.PredicateDecl(
-            self._ident(name), params or (), unquote(str(meaning)), pos=self._span(meta)
+            self._ident(name), params or (), unquote(str(meaning)), symbolic,
+            pos=self._span(meta),
+        )
+
+    def predicate_meaning(self, meta: Meta, children: list[Any]) -> ast.PredicateMeaning:
+        name, arg = children
+        return ast.PredicateMeaning(
+            self._ident(name), self._ident(arg) if arg is not None else None,
+            pos=self._span(meta),
         )
 
     def offset_class(self, meta: Meta, children: list[Any]) -> ast.OffsetClass:
@@ -120,9 +128,9 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
         return self._skill_field("post", meta, children)
 
     def condition(self, meta: Meta, children: list[Any]) -> ast.Condition:
-        negation, name, args = children
+        negation, name, args, mode = children
         return ast.Condition(
-            self._ident(name), args or (), negation is not None, pos=self._span(meta)
+            self._ident(name), args or (), negation is not None, mode, pos=self._span(meta)
         )
 
     def stage(self, meta: Meta, children: list[Any]) -> ast.Stage:
@@ -173,16 +181,25 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
     def gripper_field(self, meta: Meta, children: list[Token]) -> ast.StageField:
         return ast.StageField("gripper", self._ident(children[0]), pos=self._span(meta))
 
+    def touches_field(self, meta: Meta, children: list[Token]) -> ast.StageField:
+        return ast.StageField("touches", self._ident(children[0]), pos=self._span(meta))
+
     # -- meta skills -------------------------------------------------------------------
     def meta_skill(self, meta: Meta, children: list[Any]) -> ast.MetaSkill:
-        name, roles, *calls = children
+        name, roles, *rest = children
+        calls = [c for c in rest if isinstance(c, ast.Call)]
+        fields = [c for c in rest if isinstance(c, ast.SkillField)]
         verbs: tuple[str, ...] = ()
         verbs_pos = self._span(meta)
-        if calls and (calls[-1] is None or isinstance(calls[-1], ast.SkillField)):
-            field = calls.pop()
-            if field is not None:
-                verbs = tuple(str(v) for v in field.values)
-                verbs_pos = field.pos
+        arms: ast.Ident | None = None
+        # A repeated field: the first counts (the checker reports the others).
+        for field in reversed(fields):
+            if field.key == "verbs":
+                verbs, verbs_pos = tuple(str(v) for v in field.values), field.pos
+            elif field.key == "arms":
+                value = field.values[0]
+                assert isinstance(value, ast.Ident)
+                arms = value
         return ast.MetaSkill(
             self._ident(name),
             roles or (),
@@ -190,6 +207,7 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
             verbs,
             pos=self._span(meta),
             verbs_pos=verbs_pos,
+            arms=arms,
         )
 
     def call(self, meta: Meta, children: list[Any]) -> ast.Call:

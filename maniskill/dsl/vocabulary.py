@@ -10,8 +10,15 @@ ROLES = ("held", "target")
 #: Contact modes of atomic skills (the paper's Table I).
 CONTACT_MODES = ("none", "establish", "maintain", "terminate", "interaction")
 
-#: How many arms an atomic skill uses.
-ARMS = ("single", "dual")
+#: How many arms a skill uses (an atomic skill), or may use (a rule).
+ARM_USES = ("single", "dual")
+
+#: Symbolic meanings of predicates over the execution state (`holds(x)`, `pins(x)`), and
+#: `sensed` for those only sensors can tell.
+PREDICATE_MEANINGS = ("holds", "pins", "sensed")
+
+#: The subject of `holds(nothing)` and of `touches: nothing`.
+NOTHING = "nothing"
 
 #: Gripper actions, performed when a stage's motion ends.
 GRIPPER_ACTIONS = ("open", "close", "keep")
@@ -34,5 +41,5 @@ SKILL_FIELDS = ("contact", "arms", "modes", "verbs", "pre", "post")
 REQUIRED_SKILL_FIELDS = ("contact", "arms")
 
 #: The fields of a stage, and which of them must be given.
-STAGE_FIELDS = ("primitive", "offset", "tolerance", "gripper")
+STAGE_FIELDS = ("primitive", "offset", "tolerance", "gripper", "touches")
 REQUIRED_STAGE_FIELDS = ("primitive", "tolerance")

@@ -26,14 +26,16 @@ Vector = NDArray[np.float64]
 
 @dataclass(frozen=True)
 class ArmState:
-    """One arm: the object it `holds` (scene id, None: nothing), the `contact_width` [m]
-    its grasp was grounded at, the measured gripper `opening` [m] and finger `effort` [N]
-    (the mean magnitude of the two fingers' forces)."""
+    """One arm: the object it `holds` (scene id, None: nothing), the object it `touches`
+    (held or pressed, by the stages' declared effects; None: nothing), the `contact_width`
+    [m] its grasp was grounded at, the measured gripper `opening` [m] and finger `effort`
+    [N] (the mean magnitude of the two fingers' forces)."""
 
     holds: str | None = None
     contact_width: float | None = None
     opening: float = 0.0
     effort: float = 0.0
+    touches: str | None = None
 
 
 def _frozen_map(values: Mapping[str, object]) -> Mapping[str, object]:
@@ -68,8 +70,9 @@ class ExecutionState:
         return next((a for a, s in self.arms.items() if ident and s.holds == ident), None)
 
     def free_arms(self) -> tuple[str, ...]:
-        """The arms that hold nothing."""
-        return tuple(a for a in ARM_SIDES if self.arms[a].holds is None)
+        """The arms that hold and touch nothing (an arm pinning an object is busy)."""
+        return tuple(a for a in ARM_SIDES
+                     if self.arms[a].holds is None and self.arms[a].touches is None)
 
     def with_measured(self, q: Vector, openings: Mapping[str, float],
                       efforts: Mapping[str, float]) -> "ExecutionState":
@@ -87,7 +90,7 @@ class ExecutionState:
     def with_grasp(self, arm: str, ident: str, contact_width: float) -> "ExecutionState":
         """The state after `arm` closed on `ident`, grounded `contact_width` [m] across."""
         arms = dict(self.arms)
-        arms[arm] = replace(arms[arm], holds=ident, contact_width=contact_width)
+        arms[arm] = replace(arms[arm], holds=ident, touches=ident, contact_width=contact_width)
         released = {k: v for k, v in self.released.items() if k != ident}
         return replace(self, arms=arms, released=released)
 
@@ -95,11 +98,17 @@ class ExecutionState:
         """The state after `arm` opened, its tool at `tool_position` [m]."""
         arms = dict(self.arms)
         ident = arms[arm].holds
-        arms[arm] = replace(arms[arm], holds=None, contact_width=None)
+        arms[arm] = replace(arms[arm], holds=None, touches=None, contact_width=None)
         released = dict(self.released)
         if ident is not None:
             released[ident] = np.array(tool_position, dtype=float)
         return replace(self, arms=arms, released=released)
+
+    def with_touch(self, arm: str, ident: str | None) -> "ExecutionState":
+        """The state with `arm` in contact with `ident` (None: with nothing)."""
+        arms = dict(self.arms)
+        arms[arm] = replace(arms[arm], touches=ident)
+        return replace(self, arms=arms)
 
     def with_run_arm(self, steps: range, arm: str) -> "ExecutionState":
         """The state with `arm` chosen for every step index in `steps`."""
@@ -117,12 +126,15 @@ class ExecutionState:
                                                                   {}))
                 continue
             held[ident] = HeldObject(arm, model.tcp_pose(self.grounded_at[ident], arm), geometry)
-        return WorldState(self.q, held)
+        pinning = {a: s.touches for a, s in self.arms.items()
+                   if s.touches is not None and s.holds is None}
+        return WorldState(self.q, held, pinning=pinning)
 
     def as_dict(self) -> dict[str, object]:
         """The state as plain data for the trace (geometry as dimensions only)."""
         return {
-            "arms": {a: {"holds": s.holds, "contact_width_m": s.contact_width,
+            "arms": {a: {"holds": s.holds, "touches": s.touches,
+                         "contact_width_m": s.contact_width,
                          "opening_m": round(s.opening, 5), "effort_n": round(s.effort, 3)}
                      for a, s in self.arms.items()},
             "released": {k: [round(float(v), 4) for v in p] for k, p in self.released.items()},

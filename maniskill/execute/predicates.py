@@ -1,9 +1,12 @@
-"""The predicates pre- and post-conditions name, each implemented once from what a robot
-can know: Φ (what each arm holds, its measured opening and finger effort, the objects' last
+"""The predicates pre- and post-conditions name, evaluated from what a robot can know: Φ
+(what each arm holds and touches, its measured opening and finger effort, the objects' last
 grounding), the measured joints, and reachability by IK. None reads the simulator.
 
-`check_implemented(library)` refuses, at start-up, a library that declares a predicate with
-no implementation here; `evaluate(condition, ...)` gives a condition's value with its
+A predicate whose DSL meaning is symbolic is evaluated by that meaning (`holds(x)`,
+`holds(nothing)`, `pins(x)`: skills/predicates.skill), the same one `msf check` runs rules
+through, with the sensors' evidence for `holds`; a `sensed` one by its implementation here,
+by name. `check_implemented(library)` refuses, at start-up, a library with a predicate
+neither covers; `evaluate(condition, predicate, ...)` gives a condition's value with its
 evidence.
 """
 
@@ -18,7 +21,7 @@ from maniskill.compile.ik import ArmIK, IKOptions
 from maniskill.compile.trajectory_errors import IKFailed
 from maniskill.exceptions import DslError
 from maniskill.execute.execution_state import ExecutionState
-from maniskill.library import ConditionDef, SkillLibrary
+from maniskill.library import ConditionDef, Predicate, SkillLibrary
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
@@ -88,6 +91,23 @@ def gripper_free(ctx: PredicateContext) -> Verdict:
         return True, f"the {' and '.join(free)} gripper holds nothing"
     held = {a: ctx.state.arms[a].holds for a in _arms(ctx)}
     return False, "; ".join(f"the {a} gripper holds '{h}'" for a, h in held.items())
+
+
+def holds(ctx: PredicateContext, ident: str | None) -> Verdict:
+    """`holds(x)`: the fingers are closed on x (`holding`); `holds(nothing)`: the arm holds
+    nothing (`gripper_free`)."""
+    return gripper_free(ctx) if ident is None else holding(ctx, ident)
+
+
+def pins(ctx: PredicateContext, ident: str) -> Verdict:
+    """`pins(x)`: an arm that does not hold x is in contact with it (Φ's `touches`)."""
+    pinning = [a for a, s in ctx.state.arms.items() if s.touches == ident and s.holds != ident]
+    if pinning:
+        return True, f"the {' and '.join(pinning)} arm presses '{ident}' in place"
+    touching = {a: s.touches for a, s in ctx.state.arms.items() if s.touches}
+    said = "; ".join(f"the {a} arm touches '{t}'" for a, t in touching.items())
+    return False, f"no arm that does not hold '{ident}' touches it" + (f" ({said})"
+                                                                        if said else "")
 
 
 def visible(ctx: PredicateContext, ident: str) -> Verdict:
@@ -191,12 +211,13 @@ def pressed(ctx: PredicateContext, ident: str) -> Verdict:
     return depth >= PRESS_DEPTH, f"the tool went {depth * 1000:.1f} mm below its top"
 
 
-#: Every predicate the runtime implements, by the name the DSL declares.
+#: The symbolic meanings, by the word the DSL writes after `=`.
+MEANINGS: Mapping[str, Implementation] = {"holds": holds, "pins": pins}
+
+#: The `sensed` predicates the runtime implements, by the name the DSL declares.
 IMPLEMENTATIONS: Mapping[str, Implementation] = {
-    "gripper_free": gripper_free,
     "visible": visible,
     "reachable": reachable,
-    "holding": holding,
     "lifted": lifted,
     "above": above,
     "rotated": rotated,
@@ -210,21 +231,34 @@ class UnimplementedPredicate(DslError):
     def __init__(self, names: list[str]) -> None:
         self.names = names
         super().__init__(f"the library declares predicate(s) with no implementation: "
-                         f"{', '.join(names)}; implemented: {', '.join(sorted(IMPLEMENTATIONS))}")
+                         f"{', '.join(names)}; implemented: sensed "
+                         f"{', '.join(sorted(IMPLEMENTATIONS))}; symbolic meanings "
+                         f"{', '.join(sorted(MEANINGS))}")
 
 
 def check_implemented(library: SkillLibrary) -> None:
     """Raises: UnimplementedPredicate: a declared predicate has no implementation."""
-    missing = sorted(set(library.predicates) - set(IMPLEMENTATIONS))
+    def covered(name: str, predicate: Predicate) -> bool:
+        if predicate.is_symbolic:
+            return predicate.symbolic in MEANINGS
+        return name in IMPLEMENTATIONS
+
+    missing = sorted(n for n, p in library.predicates.items() if not covered(n, p))
     if missing:
         raise UnimplementedPredicate(missing)
 
 
-def evaluate(condition: ConditionDef, roles: Mapping[str, str | None],
+def evaluate(condition: ConditionDef, predicate: Predicate, roles: Mapping[str, str | None],
              ctx: PredicateContext) -> ConditionValue:
-    """`condition` with its roles bound to scene ids by `roles`."""
+    """`condition` (of `predicate`) with its roles bound to scene ids by `roles`."""
     objects = [roles.get(arg) or arg for arg in condition.args]
-    value, evidence = IMPLEMENTATIONS[condition.predicate](ctx, *objects)
+    if predicate.is_symbolic:
+        subject = None
+        if predicate.subject is not None and predicate.subject != "nothing":
+            subject = objects[predicate.params.index(predicate.subject)]
+        value, evidence = MEANINGS[predicate.symbolic](ctx, subject)
+    else:
+        value, evidence = IMPLEMENTATIONS[condition.predicate](ctx, *objects)
     if condition.negated:
         value = not value
     text = f"{condition.predicate}({', '.join(objects)})"

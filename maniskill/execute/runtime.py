@@ -20,6 +20,7 @@ from maniskill.compile.contact_run import contact_run
 from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import UnsafeTrajectory
+from maniskill.dsl.symbolic_state import ArmFacts, apply_skill
 from maniskill.exceptions import CompileError
 from maniskill.execute.execution_state import ExecutionState
 from maniskill.execute.object_names import SceneObjects
@@ -160,10 +161,15 @@ class Runtime:
 
     def _conditions(self, conditions: tuple[ConditionDef, ...], request: GroundingRequest,
                     ctx: PredicateContext) -> list[ConditionValue]:
-        roles = {"held": request.held, "target": request.target}
+        roles = self._roles(request)
+        return [evaluate(c, self.library.predicates[c.predicate], roles, ctx)
+                for c in conditions if c.applies(request.atomic.mode)]
+
+    @staticmethod
+    def _roles(request: GroundingRequest) -> dict[str, str | None]:
         if request.atomic.held is None:  # a skill of `target` alone
-            roles = {"target": request.target}
-        return [evaluate(c, roles, ctx) for c in conditions]
+            return {"target": request.target}
+        return {"held": request.held, "target": request.target}
 
     def _ground(self, program: Program, run: range, names: dict[str, str],
                 fills: list[FillResult], state: ExecutionState) -> list[Grounding]:
@@ -257,11 +263,19 @@ class Runtime:
 
     def _update(self, state: ExecutionState, step: CompiledStep, request: GroundingRequest,
                 width: float | None) -> ExecutionState:
-        """Φ after `step` ran: what its gripper events did, then what is measured now."""
+        """Φ after `step` ran: what its gripper events did, what its stages declare it
+        touches from then on (a Press that pins stays in contact), then what is measured."""
+        before = state.arms[step.arm]
         for event in step.compiled.trajectory.gripper_events:
             if event.action == "close" and request.held is not None:
                 state = state.with_grasp(event.arm, request.held, width or 0.0)
             elif event.action == "open" and state.arms[event.arm].holds is not None:
                 tool = self.model.tcp_pose(self.backend.joint_positions(), event.arm)
                 state = state.with_release(event.arm, tool.position)
+        objects = {k: v for k, v in self._roles(request).items() if v is not None}
+        facts = ArmFacts(holds=before.holds or "", touches=before.touches or "",
+                         closed=before.holds is not None)
+        after, _ = apply_skill(facts, self.library.atomic_skill(request.atomic.skill),
+                               request.atomic.mode, objects)
+        state = state.with_touch(step.arm, after.touches or None)
         return self.measured(state)

@@ -113,7 +113,7 @@ def test_check_reports_and_writes_nothing(project: Path) -> None:
     result = runner.invoke(app, ["check"])
     assert result.exit_code == 0
     assert result.stdout.startswith(
-        "ok: 5 atomic skills, 6 meta skills, 8 predicates in 13 files (sha256:"
+        "ok: 5 atomic skills, 6 meta skills, 9 predicates in 13 files (sha256:"
     )
     assert not (project / "build").exists()
 
@@ -174,6 +174,7 @@ def test_skills_text_and_json(project: Path) -> None:
         "rule": ["Grasp(held)", "MoveTo(held, lift)"],
         "atomic": ["Grasp(held)", "MoveTo(held, lift)"],
         "verbs": ["pick", "pick up", "grab", "take", "lift"],
+        "arms": "single",
     }
 
 

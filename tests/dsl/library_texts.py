@@ -10,8 +10,8 @@ from maniskill.library import SkillLibrary
 
 #: Class tables and predicates every small test library starts from (lines 1-5).
 PRELUDE = """\
-predicate holding(object) "the arm holds it"
-predicate free() "the gripper is empty"
+predicate holding(object) "the arm holds it" = holds(object)
+predicate free() "the gripper is empty" = holds(nothing)
 offset class close = 0.15 .. 0.35 x, floor 1 cm, ceiling 5 cm
 tolerance class precise = position 2 .. 5 mm, orientation 2 .. 5 deg
 tolerance class loose = position 15 .. 40 mm, orientation 10 .. 20 deg
@@ -29,7 +29,7 @@ atomic skill Grab(held) {
     primitive: approach_along(anchor: grasp_frame(a, b), direction: approach)
     offset: ? of held.height
     tolerance: ?
-    gripper: open
+    gripper: close  touches: held
   }
 }
 """

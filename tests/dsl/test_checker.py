@@ -23,11 +23,12 @@ def test_valid_small_library_builds_typed_records(write_library: LibraryWriter) 
         ("anchor", SymbolArg("grasp_frame", ("a", "b"))),
         ("direction", SymbolArg("approach")),
     )
-    assert (stage.offset_class, stage.scale, stage.tolerance, stage.gripper) == (
+    assert (stage.offset_class, stage.scale, stage.tolerance, stage.gripper, stage.touches) == (
         BLANK,
         ScaleRef("held", "height"),
         BLANK,
-        "open",
+        "close",
+        "held",
     )
     assert grab.contract.normal == NormalDef(BLANK, 20.0)
     assert grab.slots() == (
@@ -72,7 +73,7 @@ def test_duplicate_names(write_library: LibraryWriter, tmp_path: Path) -> None:
     text = (
         PRELUDE
         + GRAB
-        + 'predicate free() "again"\n'
+        + 'predicate free() "again" = sensed\n'
         + "tolerance class loose = position 1 .. 2 mm, orientation 1 .. 2 deg\n"
         + "meta skill Grab(held) = Grab(held)\n"
     )
@@ -87,7 +88,8 @@ def test_duplicate_names(write_library: LibraryWriter, tmp_path: Path) -> None:
 def test_duplicate_stage_field_keypoint_and_contract(
     write_library: LibraryWriter, tmp_path: Path
 ) -> None:
-    skill = PRELUDE + GRAB.replace("    gripper: open\n", "    gripper: open\n    gripper: close\n")
+    skill = PRELUDE + GRAB.replace("    gripper: close  touches: held\n",
+                                 "    gripper: close  touches: held\n    gripper: close\n")
     contract = (
         GRAB_CONTRACT.replace(
             "  keypoint a on held: ?\n", "  keypoint a on held: ?\n  keypoint a on held: ?\n"
@@ -195,7 +197,7 @@ def test_offset_must_match_the_primitive(write_library: LibraryWriter, tmp_path:
 def test_field_values_from_closed_lists(write_library: LibraryWriter, tmp_path: Path) -> None:
     skill = PRELUDE + GRAB.replace("contact: establish", "contact: grab").replace(
         "arms: single", "arms: both"
-    ).replace("gripper: open", "gripper: shut")
+    ).replace("gripper: close", "gripper: shut")
     assert errors(write_library, tmp_path, skill) == [
         "lib.skill:7:12: unknown contact mode 'grab'; known: none, establish, maintain, "
         "terminate, interaction",
@@ -349,7 +351,7 @@ def test_declarations_in_the_wrong_kind_of_file(
     write_library: LibraryWriter, tmp_path: Path
 ) -> None:
     skill = PRELUDE + GRAB + GRAB_CONTRACT
-    contract = 'predicate other() "x"\n'
+    contract = 'predicate other() "x" = sensed\n'
     assert errors(write_library, tmp_path, skill, contract) == [
         "lib.contract:1:1: a .contract file holds only contracts; move this to a .skill file",
         "lib.skill:19:1: a contract belongs in a .contract file, not a .skill file",
@@ -380,9 +382,10 @@ def test_all_diagnostics_of_all_files_are_reported(
 def test_meta_rules_expand_through_other_meta_skills(write_library: LibraryWriter) -> None:
     text = (
         PRELUDE
+        # No pre-condition: grabbing what the arm holds is a test of expansion only.
         + GRAB.replace("Grab(held)", "Grab(held, target?)").replace(
             "  verbs:", "  modes: up | over\n  verbs:"
-        )
+        ).replace("  pre: free\n", "")
         + "meta skill Take(held) = Grab(held) -> Grab(held, up)\n"
         + "meta skill Move(held, target) = Take(held) -> Grab(held, over target)\n"
     )
@@ -415,7 +418,8 @@ def test_remaining_duplicates_and_kind_mismatches(
     write_library: LibraryWriter, tmp_path: Path
 ) -> None:
     skill = (
-        PRELUDE.replace('predicate free() "the gripper is empty"', 'predicate two(a, a) "pair"')
+        PRELUDE.replace('predicate free() "the gripper is empty" = holds(nothing)',
+                        'predicate two(a, a) "pair" = sensed')
         + GRAB.replace("Grab(held)", "Grab(held, held)")
         .replace("  arms: single\n", "  arms: single\n  arms: dual\n")
         .replace("  pre: free\n", "  pre: two(held, held)\n")

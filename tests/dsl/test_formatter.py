@@ -16,8 +16,8 @@ MESSY = """\
 # header
 
 
-predicate   a(x,y)   "say \\"hi\\""   # trailing
-predicate b() "m"
+predicate   a(x,y)   "say \\"hi\\""  =  sensed   # trailing
+predicate b() "m" = sensed
 atomic skill   X(held, target ?) { contact : none   # why
   arms: single
   pre: a(held, target),
@@ -39,8 +39,8 @@ contract X { keypoint k on held: ?   normal: 30..60 deg from world_z tolerance 2
 MESSY_FORMATTED = """\
 # header
 
-predicate a(x, y) "say \\"hi\\""  # trailing
-predicate b() "m"
+predicate a(x, y) "say \\"hi\\"" = sensed  # trailing
+predicate b() "m" = sensed
 
 atomic skill X(held, target?) {  # why
   contact: none
@@ -113,6 +113,6 @@ def test_numbers_are_written_shortest(value: float, text: str) -> None:
 def test_strings_escape_quotes_and_backslashes() -> None:
     text = 'a "b" \\ c'
     assert quote(text) == '"a \\"b\\" \\\\ c"'
-    source = "predicate p() " + quote(text) + "\n"
+    source = "predicate p() " + quote(text) + " = sensed\n"
     (decl,) = parse_text(SourceText("t.skill", source)).declarations
     assert isinstance(decl, PredicateDecl) and decl.meaning == text

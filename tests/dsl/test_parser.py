@@ -25,10 +25,12 @@ def I(name: str) -> ast.Ident:  # noqa: E743 - short for the many expected names
 
 
 def test_predicate_with_and_without_params() -> None:
-    file = parse('predicate above(object, target) "over it"\npredicate free() "empty"\n')
+    file = parse('predicate above(object, target) "over it" = sensed\n'
+                 'predicate free() "empty" = holds(nothing)\n')
     assert file.declarations == (
-        ast.PredicateDecl(I("above"), (I("object"), I("target")), "over it"),
-        ast.PredicateDecl(I("free"), (), "empty"),
+        ast.PredicateDecl(I("above"), (I("object"), I("target")), "over it",
+                          ast.PredicateMeaning(I("sensed"), None)),
+        ast.PredicateDecl(I("free"), (), "empty", ast.PredicateMeaning(I("holds"), I("nothing"))),
     )
 
 
@@ -185,8 +187,8 @@ def test_nodes_carry_their_source_positions() -> None:
 
 
 def test_comments_are_collected_with_positions_and_ignored_by_equality() -> None:
-    plain = parse('predicate free() "empty"\n')
-    commented = parse('# why\npredicate free() "empty"  # trailing\n')
+    plain = parse('predicate free() "empty" = sensed\n')
+    commented = parse('# why\npredicate free() "empty" = sensed  # trailing\n')
     assert [(c.text, c.pos.line) for c in commented.comments] == [
         ("# why", 1),
         ("# trailing", 2),
@@ -206,7 +208,7 @@ def test_syntax_error_message_and_position() -> None:
 
 
 def test_unexpected_character() -> None:
-    assert syntax_errors('predicate free() "x"\npredicate @\n') == [
+    assert syntax_errors('predicate free() "x" = sensed\npredicate @\n') == [
         "2:11: unexpected character '@'; expected a name"
     ]
 
@@ -220,7 +222,7 @@ def test_unexpected_end_of_file() -> None:
 def test_every_syntax_error_of_a_file_is_reported() -> None:
     text = (
         "atomic skill A( {\n}\n"
-        'predicate ok() "fine"\n'
+        'predicate ok() "fine" = sensed\n'
         "contract B { normal upright }\n"
         "meta skill C(held) = D(held) ->\n"
     )
@@ -249,14 +251,14 @@ def test_deep_nesting_is_a_syntax_error_not_a_crash() -> None:
 
 def test_binary_file_is_refused_at_the_nul_byte() -> None:
     with pytest.raises(DslInputError) as caught:
-        decode_source("b.skill", b'predicate a() "x"\nab\x00cd')
+        decode_source("b.skill", b'predicate a() "x" = sensed\nab\x00cd')
     (d,) = caught.value.diagnostics
     assert (d.pos.line, d.pos.col, d.message) == (2, 3, "binary file (NUL byte); expected text")
 
 
 def test_non_utf8_is_refused_at_the_bad_byte() -> None:
     with pytest.raises(DslInputError) as caught:
-        decode_source("b.skill", b'predicate a() "caf\xe9"\n')
+        decode_source("b.skill", b'predicate a() "caf\xe9" = sensed\n')
     (d,) = caught.value.diagnostics
     assert (d.pos.line, d.pos.col) == (1, 19)
     assert d.message == "invalid UTF-8 byte 0xe9; sources must be UTF-8"
@@ -276,7 +278,7 @@ def test_oversized_file_is_refused_before_reading(tmp_path: Path) -> None:
 
 def test_utf8_byte_order_mark_is_accepted(tmp_path: Path) -> None:
     path = tmp_path / "bom.skill"
-    path.write_bytes(b'\xef\xbb\xbfpredicate free() "empty"\n')
+    path.write_bytes(b'\xef\xbb\xbfpredicate free() "empty" = sensed\n')
     assert len(parse_file(path).declarations) == 1
 
 

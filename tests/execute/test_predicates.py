@@ -30,35 +30,62 @@ def test_a_declared_predicate_without_implementation_is_named(library: SkillLibr
     extra = {**library.predicates, "wet": Predicate("wet", ("object",), "it is wet")}
     with pytest.raises(UnimplementedPredicate) as caught:
         check_implemented(replace(library, predicates=extra))
-    assert str(caught.value).startswith(
-        "the library declares predicate(s) with no implementation: wet; implemented: above, ")
+    assert str(caught.value) == (
+        "the library declares predicate(s) with no implementation: wet; implemented: sensed "
+        "above, lifted, pressed, reachable, rotated, visible; symbolic meanings holds, pins")
 
 
-def test_holding_reads_the_fingers_against_the_contact_width(robot_model: RobotModel) -> None:
+def test_holding_reads_the_fingers_against_the_contact_width(robot_model: RobotModel,
+                                                             library: SkillLibrary) -> None:
+    holding = library.predicates["holding"]
     start = ExecutionState.initial(robot_model.configuration(), {"left": 0.08, "right": 0.08})
     held = start.with_grasp("left", "red_lego", 0.032)
     condition = ConditionDef("holding", ("held",))
     squeezing = held.with_measured(held.q, {"left": 0.029, "right": 0.08},
                                    {"left": 10.0, "right": 0.0})
-    value = evaluate(condition, {"held": "red_lego"}, _context(robot_model, squeezing))
+    value = evaluate(condition, holding, {"held": "red_lego"}, _context(robot_model, squeezing))
     assert value.value and value.condition == "holding(red_lego)"
     empty = held.with_measured(held.q, {"left": 0.0002, "right": 0.08},
                                {"left": 10.0, "right": 0.0})
-    value = evaluate(condition, {"held": "red_lego"}, _context(robot_model, empty))
+    value = evaluate(condition, holding, {"held": "red_lego"}, _context(robot_model, empty))
     assert not value.value
     assert value.evidence == ("the left fingers at 0.2 mm (contact width 32.0 mm), effort "
                               "10.0 N: closed on nothing")
-    released = evaluate(ConditionDef("holding", ("held",), negated=True), {"held": "red_lego"},
+    released = evaluate(ConditionDef("holding", ("held",), negated=True), holding,
+                        {"held": "red_lego"},
                         _context(robot_model, squeezing.with_release("left", np.zeros(3))))
     assert released.value and released.condition == "not holding(red_lego)"
 
 
-def test_reachable_and_lifted_read_the_last_grounding(robot_model: RobotModel) -> None:
+def test_reachable_and_lifted_read_the_last_grounding(robot_model: RobotModel,
+                                                      library: SkillLibrary) -> None:
+    predicates = library.predicates
     box = np.array([[x, y, z] for x in (0.38, 0.41) for y in (0.0, 0.03) for z in (0.75, 0.77)])
     state = ExecutionState.initial(robot_model.configuration(), {"left": 0.08, "right": 0.08})
     state = state.with_grounded({"lego": ObjectGeometry("lego", box, {})})
     ctx = _context(robot_model, state)
-    assert evaluate(ConditionDef("reachable", ("held",)), {"held": "lego"}, ctx).value
-    lifted = evaluate(ConditionDef("lifted", ("held",)), {"held": "lego"}, ctx)
+    assert evaluate(ConditionDef("reachable", ("held",)), predicates["reachable"],
+                    {"held": "lego"}, ctx).value
+    lifted = evaluate(ConditionDef("lifted", ("held",)), predicates["lifted"], {"held": "lego"},
+                      ctx)
     assert not lifted.value
     assert lifted.evidence == "its lowest point is 0.0 mm above the table"
+
+
+def test_a_closed_empty_gripper_is_free_and_a_pinning_arm_is_busy(
+        robot_model: RobotModel, library: SkillLibrary) -> None:
+    predicates = library.predicates
+    state = ExecutionState.initial(robot_model.configuration(), {"left": 0.0, "right": 0.08})
+    free = evaluate(ConditionDef("gripper_free", ()), predicates["gripper_free"], {},
+                    _context(robot_model, state, "left"))
+    assert free.value and free.evidence == "the left gripper holds nothing"
+    pinning = state.with_touch("left", "fold_towel")
+    assert pinning.free_arms() == ("right",)
+    assert pinning.world(robot_model).free_arms() == ["right"]
+    pinned = evaluate(ConditionDef("pinned", ("held",)), predicates["pinned"],
+                      {"held": "fold_towel"}, _context(robot_model, pinning, "right"))
+    assert pinned.value and pinned.evidence == "the left arm presses 'fold_towel' in place"
+    nothing = evaluate(ConditionDef("pinned", ("held",)), predicates["pinned"],
+                       {"held": "fold_towel"}, _context(robot_model, state, "right"))
+    assert not nothing.value
+    assert nothing.evidence == "no arm that does not hold 'fold_towel' touches it"

@@ -301,7 +301,7 @@ def test_json_form(planner: Planner) -> None:
                 "call": 0,
                 "meta": None,
                 "index": 0,
-                "mode": None,
+                "mode": "tap",
                 "downstream": [],
             }
         ],

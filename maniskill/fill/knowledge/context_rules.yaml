@@ -28,7 +28,7 @@ rules:
       Rotate turns the wrist next: only a top-down grasp of the part to turn
       lets the wrist turn about the part's own axis without moving the arm.
   - id: grasp-to-fold
-    when: {skill: Grasp, downstream: ["MoveTo(held, above held)"]}
+    when: {skill: Grasp, downstream: ["MoveTo:fold"]}
     defaults: {part_name: edge}
     contract:
       normal: upright
@@ -38,7 +38,7 @@ rules:
       MoveTo carries the grasped part over the object itself: the grasp must
       pinch the edge to be folded, not lift the whole object.
   - id: press-to-pin
-    when: {skill: Press, downstream: ["Grasp", "MoveTo(held, above held)"]}
+    when: {skill: Press, mode: pin}
     contract:
       normal: upright
       press_point: "the centre of the {object}, on the half that stays flat"
@@ -58,7 +58,7 @@ rules:
       pivot: "the centre of the {part}'s top"
     why: "Unscrewing turns about the part's own vertical axis, through the centre of its top."
   - id: fold-to-centre
-    when: {skill: MoveTo, mode: above, target_is_held: true}
+    when: {skill: MoveTo, mode: fold}
     contract:
       target_point: "the centre line of the {object}, where its edge folds to"
     why: "Folding brings the edge over the middle of the object it belongs to."

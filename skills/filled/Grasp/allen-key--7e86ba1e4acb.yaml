@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d6ec56b917d9f8b90513155815720d6c355420f35a3c5fd2d16d7e14ad959cdc
-  cache_key: sha256:7d42ff5ce991b06af8bb386981601d551606acf675af9a22963f6c87dd7d7c66
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0c405c69085d773e5579392bb48ca5e7465f84f0806fc8b8226401b039e13ca8
+  cache_key: sha256:4be11161b1e59c519a44e123fc46469e5828c62f310979ff5cd1a95c0d016f57
   tokens:
     contract: 0
     skill: 0

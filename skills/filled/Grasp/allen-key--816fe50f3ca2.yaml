@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a49151b18d3d6da4f38fb90739638b667fd16d274280696255977132789d78c6
-  cache_key: sha256:8683aa7578fe2c76f765253342eb5f108045d189132b04a05e86aa24b121a6c8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ca80bade35bed4c3ea45cd478e652662cbff3ca48ad4f10a667d3f804d8e696c
+  cache_key: sha256:9f9c6088a4d7d91e5b893b2ef93ce15e7222341a1939f6d68d94dabf46e5a262
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:673c00734e4e60bc2acfc8d4b6d8425568b5bbafc0d0c2a5ae8391947addca28
-  cache_key: sha256:91a0bd276a512e22f9a51e5df7afadfb1c43a5648ad139d380de39c31beef728
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7708841d4dbb59d287f946dcf3d31e4b8a3b30ddd588f70de14b15b16d5c150c
+  cache_key: sha256:3601f30f0882542765021ecf3fe4f8bc855be309b5eefc7fd323da5a6a28d4e6
   tokens:
     contract: 0
     skill: 0

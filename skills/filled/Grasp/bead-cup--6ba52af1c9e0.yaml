@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:25e83dd5b9b9bdcf40f0b145813613e1445e24d4e84f49230d55347fc1d9a730
-  cache_key: sha256:9297b1379940ee425626b99a424192cf22c4c75b7a10fadf79c386f7ba5a7e79
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:edf4a06bd1b9910ffe1722fdd1f7091d4867a94261c9fff348425be0ce0fdd21
+  cache_key: sha256:a5859fdca3fb61556afaa91d6ad0553574ef223d279e18a9a3ed5b73a95fb75a
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a59bf8cca6cd92291df11b0b7b27072e5ddebd8299459de9b75a6eccf9b49ec0
-  cache_key: sha256:c275d3ff35a174489c89034c35dbbb03c1c6da8aa45e2c09e4086d4da4ae0704
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0a299de0cb6aaefd27f67196ab29fe3859f24c4a777fa1e8451b8272995b5627
+  cache_key: sha256:afc55da059e03d19d46a95d30560dc53bf0610c9ac3d254d61f4de4769499ae4
   tokens:
     contract: 0
     skill: 0

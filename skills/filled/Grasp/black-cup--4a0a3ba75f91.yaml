@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6140108c06c52234827e3d19f9786221caf4652b9063b2510546aa0beda21db7
-  cache_key: sha256:c8d16bef2fc15b695b6637ba5954186f15ad376176bb425738c41ce45c251e1a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ffa6eff3cc2fc72520c445f58bb35967a66e7c98bace5c5a8a2dc991dabde4d2
+  cache_key: sha256:73c4f9d8bb3df90bb054f6345e620007dc940d2a205ed9ae17355c7282810a51
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:33fd759527b2201f20776bd0a381fd744b1a8272f2284809639d7ae44b5693ee
-  cache_key: sha256:e63235e5b1a8e43bb878c350b2177680792c5a3182f78b697a5d35a00976318c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:74e9e05fc36ed620bb77b62d76192e9736f9631cffb655c7b6d53a0296a9ab62
+  cache_key: sha256:68ef139a6fbc3890d038ab7a2fb6e195fbd6133d3dbc28e50f272d3c60e114af
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fa4c93527dfdd18b8339b27d590465c3a95dfb878ef06dde4af8447739aed5e8
-  cache_key: sha256:eefd1ab33f7be65531e31de2c2002a1e907e2b53c2c1f47c52aa701f17a59b1e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0900fd1f27af695aa81d44f21e105a57fddf23bff749f4383139b2ffd8838d07
+  cache_key: sha256:0e79d0ca6bc129c328bab3d53e62403edc617e51b57132fd826d5611a08611cb
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:654e0f118e53c3ee0fff2edd56f83d3efc9613401cda413e36f88fa47eb228b3
-  cache_key: sha256:da638ae889348fb33f9be701dd043b15c55e5b327409d5fd02003d59e28f2fb4
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:75e135f6073e28636b4ac7be5aae649253536f358c648a141f3aa29a53c79520
+  cache_key: sha256:e7bbdf04e74d999f1080c9955bc20668446daaf7ee3b54830643f3afbcd3edd1
   tokens:
     contract: 0
     skill: 0

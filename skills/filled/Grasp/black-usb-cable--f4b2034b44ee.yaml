@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:598ee22a4a45463b9d2f8466af57ee1b63194b1a0f3bf9e4d16b03da068e6bcd
-  cache_key: sha256:d8adacf81f7937f18e888568bfd883c03368a189776b8eea9402d177d60a314e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:28cf2fb8f56e1d6ce6f2f20ccadea080d864e3da62a6cf1f77bbc04a9d74e85a
+  cache_key: sha256:33f339f11d55a08e6598d942757a8bdbca7ae28faf63f929c7869ed63558ea09
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a4e984cc1bf49927d5b06c80472984dbaa3dea54d7c711fcd02dd392e28e1806
-  cache_key: sha256:1298951aabd4b43efaa6cd596a6ea047fa8804c5dfe0ac40cf516bf20a582cd5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3e02ab5e2be6fc0f82fe4ac5b554527f026337525ff34d8941d2d3185f24498c
+  cache_key: sha256:dcd61eb5952ceb77202f262b1e07074b56ba28f803f953fe6d101107dbcfc5a5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9dc8cad89d98719410c0ab436ac343db35e4b9bbc7b289b719f73d236e958624
-  cache_key: sha256:fd9375ee09a1b44136e293097351e00754653a055b6135e465f4b581d259a2ad
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5b2ed42ed2c249880cd85e427ce865c965ab0ad86334844be8e00bc577897557
+  cache_key: sha256:d18265c61012eb3a6ed24b51c15e39c8b6807e1a78d30a074838c9ccd4be2af6
   tokens:
     contract: 0
     skill: 0

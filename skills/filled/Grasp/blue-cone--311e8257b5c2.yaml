@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f74c0026f5e7e56a88941b658af4a742247df9b8d73f5606f58074089160cd9d
-  cache_key: sha256:3467fcad46ccef108d92903edcf08e63061fcbfdf0da8678b9010d2bb5a57bee
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:88b030b9d41cd75c730d06edfc20188d67f855a77a3331cefd78833211469d30
+  cache_key: sha256:acccded054d62a20bce46aafbfe0404ce70dac54966cd45c11aa43ba2d6f0adc
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e552672063f96978b62f29210f0d66d9c1b346fc240288fa56ed9c4e57148848
-  cache_key: sha256:a86137623a2770ee72ba7c67308fcec8576df83842603045ca7c96b92e090fcb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d27885be8ef526f618f178c48c5fdcd8ae740c8ddc88cb3f47742b6b11822973
+  cache_key: sha256:1dcba9b49ceff18ca6a01c93ccc9d40098f0b4cdd0e4f4a12a90f2b9f043117b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c6f8e6c34c30245e27b43f73a0b17fe4b6d719bd89ca82eb405f448fc0074408
-  cache_key: sha256:e6b62eb6de9f46628dbcd129efb3b4aafdbe8f9ace1c905574888d34d331914f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:88e5f769ef0c13bf0502cc21777e18e429ea6cf6a859861c5565e862c2fa6b75
+  cache_key: sha256:5276698ed2165cde4319cd666b84421e17f24154a4adc893636ec98517208db1
   tokens:
     contract: 0
     skill: 0

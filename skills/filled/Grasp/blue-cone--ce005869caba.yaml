@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f74c0026f5e7e56a88941b658af4a742247df9b8d73f5606f58074089160cd9d
-  cache_key: sha256:a965b0bfb6392f3e05c37add27fa2c1303210a4adf595e2a5aa92747606ae8d5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:88b030b9d41cd75c730d06edfc20188d67f855a77a3331cefd78833211469d30
+  cache_key: sha256:c76356f3f03a7ceecbd32a4ad4345340f600f0f73578dc28be83eee7e60d42f7
   tokens:
     contract: 0
     skill: 0

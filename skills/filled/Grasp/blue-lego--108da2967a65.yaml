@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:89ba1dd06077a61d925121787cf1a0dde7687625c0df629ba790b7788f09bc86
-  cache_key: sha256:159d414b2d038964e34132cb530053d4c874ff0be9f8866b5942b1b997bdfb2a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5937094b2370e8acf912e1844f9a095a671934c5d7a3a09ba46f1b0856c6e3e8
+  cache_key: sha256:8ddd8ba70178d705b4dd3419c50d231ecf6028ca96025f92a86e5665f687670c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e745bbe7cfc061f6cf898607a7d77acd4c7a6bbb90f15fb5616e869895d3f824
-  cache_key: sha256:79f61874cfe9723072c20dffb27b88b174570f757199d64f1db2d55d96f3d504
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:bd4229e7c210f332668c3442196f3dd0aa88ba54391522898c73e2e218752bff
+  cache_key: sha256:b9f5f4966d37c9614294cfd83c361dae2a6b550352bc985e7fd002899a607fba
   tokens:
     contract: 0
     skill: 0

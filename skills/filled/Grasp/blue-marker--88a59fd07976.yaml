@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1f516f3a9ba0d15f502c544a15859ad279cc8757b0badc608aaef3e2dc443065
-  cache_key: sha256:84b23271a2c0f584cdf0a0e5554363bd39534900f574cabb4ee0c3cb7b1766b2
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7f0a9d93897328d8f48001eec2cb3ddf72e7e5211dbccec7452dc547039d5320
+  cache_key: sha256:04d1cb4f79ab32114423d067afe243ada5990196c43b964fe5283814efda7f89
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:18f8802635fd1f60e5146188cdb571c7c90deb44e86bc70a3cece41d11b4a431
-  cache_key: sha256:cb55b5e9306ca98362881cab037ebe4c29eed621771ef34a342bada2f9bfb918
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ae6d81002b579d7fb6cddf1031b820d119e860175fa8a7704b02176e4b5569db
+  cache_key: sha256:71f244d1716ff0e33e2866333e7032801cc37ebe0519a70efb88ba3969893fd9
   tokens:
     contract: 0
     skill: 0

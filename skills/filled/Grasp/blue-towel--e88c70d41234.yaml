@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:77028001110d8f47308b2f57a9efb5b3652db356790d9695a2da4f258d59d2fc
-  cache_key: sha256:c3f69a0b6e8223fde6c40909743dadaa1d88149e84cea6eae39d314ac8a090fb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7d73cfed5a2028289b94682f1f1c0be95db8987baab7fa7600102772350043f3
+  cache_key: sha256:57c4fac91bccf24bdd265b311685ef570f9615b52145517da2d0d098e19a6e8c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:aceef86e48f39991894888b1b2add326297d44a77163734bbe1c656686c62c0d
-  cache_key: sha256:a7d72e0b420dc31c5b0f54da435e3a5d425935ebcf2bcc6bff4bbcc0e6fc7d4b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c02853934afbcb3b29496b4ff6b4a272f7dc78577035bc34eb4bb18920d4a301
+  cache_key: sha256:d2a33dd3e546ca84fd171887d0c2c958cf85092793bbc42aeece89bb4940171d
   tokens:
     contract: 0
     skill: 0

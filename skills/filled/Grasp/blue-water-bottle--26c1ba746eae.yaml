@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:64c4d77e8a920f449de1e64fb4cc83fdb81c9a53a3d7bcaa25009e01f1df43cf
-  cache_key: sha256:0897e9e74e1012922a326f961bafb3d2734f7aca6341571f9504a0b8821285a3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2051b86093749c3541f63ca3e6c4dd6a37533690f77db64470838e4f249ec49f
+  cache_key: sha256:94607baa9a5d2ebd23b59a3d3a0570d15669c3bee7b045816ddaff2c283c4312
   tokens:
     contract: 0
     skill: 0

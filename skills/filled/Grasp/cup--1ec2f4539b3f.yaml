@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:722d132abadad11b22188da50f065d066a8993fbf1f9a9724d4ea17d688e3798
-  cache_key: sha256:a8567d687f33e665a4a6ae070f72a642ba48c46efd3b6edb7e784c9dc7c7c468
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:296974eb848a92227e123c3f00c0d034f26fd0b2b4e528017133a16ecb9e4a55
+  cache_key: sha256:d6319684a1e3583e7f946c77c27d88a4fe1bd8dbb93a95e4e92f6a27b2b5c346
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9dac855f0baead0adcd18fb97e2885935915fbc8925e2c48e6d372dbc1276b40
-  cache_key: sha256:04477879a8b59f59eb99620e5896ee97813b4c9fa9e8016b4e1c0ff4fe4880c0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d935a704876802122993545cc224da79652e2bbdb96987e0c2d270112c3b45fe
+  cache_key: sha256:1b8b57182859a80b015ed8c78fe43580fd499d22ae8b98e52ed96631576e3cb5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:abae7b5e6f14fc7fa37d46273b3ef32bde55274ad4936b8b955ba6328c85051e
-  cache_key: sha256:224fe4e02ce2715d746b72a5452014e99f2c3c46169d2d872c7a6737a3842052
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:522e1f992a591e3bad35075c951789282da620a3de9518fa429575980ff3f07c
+  cache_key: sha256:8d731ef0d6b6b79f444808f3ed7757ce65a818edbc148245fb820db9128416a4
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8bf7d3daabe3391253fb7b3e7f88898992943448f5eca3bbcb17e76ea6c79e53
-  cache_key: sha256:707b85dc3c2470059aa884a7c65e7e2a1282713d7301398dec08f098d2bceeb3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b7876fb4475d365e53e0554034ca75960f9c25ac5a4ee903f98142e859135068
+  cache_key: sha256:4b3ec29e672b81d04e5d782d4a00d228356e0edb088d35e6297f8b13f750157e
   tokens:
     contract: 0
     skill: 0

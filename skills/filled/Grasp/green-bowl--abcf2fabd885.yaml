@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:cae928eb95ad0413d6c410e67a6506a64ec65a59c2a9bf99befef6c745cc5687
-  cache_key: sha256:4965929ac455688e4da7ef4c498f7a756209dc4bc577c01a558aff57ec67b650
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3177cd0d653d8a8db08dec83981104dc16317e85ab22d201af7ae858e78e604f
+  cache_key: sha256:b949998bb3eb3775068b798a47c51a658c80f53930a5979623cdc5bfd67be998
   tokens:
     contract: 0
     skill: 0

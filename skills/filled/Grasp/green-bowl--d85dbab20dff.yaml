@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:058b2f06163097593e9bf581faef3c42419646fd46b40d39f31f381b9d60488a
-  cache_key: sha256:9c384b42aec8b66b3c8c5de908c1bb9b5f086de1bcfa96580144027b1b66287b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3d2739142049a928f0a35f07724c9fba067b401845541d4c02a7b429f06fec04
+  cache_key: sha256:33ac2f40027272ae5db12e9dd522edee66ea5279693efbcea508a2e7a4b4edb1
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5267dec98f26b785d45b7454c89a44395269a301d823cd97b5b9bbd0ad0cfe01
-  cache_key: sha256:665cc528ac77221f3fd02b1c720b71f5abeb8d10445649c10b852ac34ae00a27
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:627f1436037fe50b7415c4956eac3c4c830e7838baf7b7161a85c519ff778100
+  cache_key: sha256:0daa2f7955d5d6e8568dd016bc1d28f5d2cb0faf036512f92deef98a208c085b
   tokens:
     contract: 0
     skill: 0

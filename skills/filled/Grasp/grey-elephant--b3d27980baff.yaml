@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4aa617af301eeb516d1739e34bf5e9824d0ce3857dcd2a1766b78b96409e0b82
-  cache_key: sha256:c80bfc6a7ea7056b69ac7992fef8cb358efada4f4501f20091ed61fc7f367c65
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0f81cec5a35b34451b14c0070ffe37c37e6a24b6b4c48f4de46010ab10ca9a9f
+  cache_key: sha256:e907dafe5c33448ad7a9ef8fd1a56c1fe981f9feca0ec796036fee7824bf1577
   tokens:
     contract: 0
     skill: 0

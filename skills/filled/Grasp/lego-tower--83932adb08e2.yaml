@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1ea691bbebba402833d0d62e0d80fa1af4aead0022a50ca88214ae165d8b5a36
-  cache_key: sha256:c939aadc3599103e70c6e1d1d79abe3e5fd1e9f036094beceeeee64a8541467c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:05aecf2399a6b6931fe6edf6239b086e037d03f0fdee85e228f403c0499a19af
+  cache_key: sha256:7cf64837f4dcfdbba0a41206270a253aef827a5271c747f5923286cef88cb1cf
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:21187cc01ee2672d27a35b5306c056a56e00f6e6efa3ba1f964a3f2a0437e00d
-  cache_key: sha256:67e47de60a367f56238d85b170d304a1db25db6b0f33b62604582ccdc6400a91
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6ca59ae702c2ac8f4820d0d2850b0f122a9ae0b072aaf88a1514eabd7fc58456
+  cache_key: sha256:3ea7fbd5014731a783e4b5d3f3b7778825e0f4ddbea1eca4fcb5c0d0afde5ec2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d0d25eae04a95b1e91185fec6ed62acfc316b7cc32754a9d42c8a6b875f74448
-  cache_key: sha256:f3007e128cb69df5202991f964726fe2165016273376488db34f1d2db7d0695e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:bb9fff351a2b2a028846a89ecb11ebe66a71adb65f237a4a501a957ac72aceb2
+  cache_key: sha256:aaeed621ededd90dd3f8104f3f71538d96f3cadf93660f2e71c71bbac104ccfc
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bdc7936e942a48937244b79982c1479328cf05475f64752a062a1582dbc1b63d
-  cache_key: sha256:3f884b09070282a398bd774900d38c68840b495f6b2e4b1c3be7bd9cf51fea93
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c6622daab5ce1d205bce2c3b0a6ac7118adeb91d3cc64e369c0fc67be17ad6c4
+  cache_key: sha256:90ed37d323abaf3cde50ce674dcd279aadfb5b60074db93ea5e6964bf74c04c1
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:cb51d34d5d6e3bd707bc82849c6eee83e2deef789ab57f7a7e2cdbef7ab3a880
-  cache_key: sha256:a76d3ada58380d55eb10d8917ca7cff9b48c0beae767cbdfbb94d5e8ee02bac8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f374980147f43b78905c89cb19a9194cede7d9faee746d16331b0e840d46dc69
+  cache_key: sha256:22782484533b54eed4e3dbd3bb26b415241a8da1c88ac3dd72699d5a573ccaee
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:aa780072c41ec23ef363b303d2f0b2e903dfb2f002e70646fc3ee7dde9ac964c
-  cache_key: sha256:32f3ee4cf30448285133400b36ecd40c71122ae7f9574e591e4133e9b262772a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7d0e126009dd1afba9855032454e20444eb4129cf3971695ed329aaf6c3da230
+  cache_key: sha256:53d6451f30cce26b5b55a6337710d49d2461d3ec925736872432457a871b79ed
   tokens:
     contract: 0
     skill: 0

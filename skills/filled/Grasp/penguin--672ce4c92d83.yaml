@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fe5d37470d57a299c1a272d2178a27d5cc0973fdcf4508dc5db73bc6c03be4dd
-  cache_key: sha256:bf1fd46b14a84f97d5efc67f1e2ff47b60aa6f50086c47f372026d6c744a0117
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:340ba7ad9e51e2e411b74c7d70e1bd500dd37bfa2006d1651526d439d1ac5ee0
+  cache_key: sha256:b029352bf8bcf979f5e6635e6481f4fa1123fa279a579d94c5a2f90998989a49
   tokens:
     contract: 0
     skill: 0

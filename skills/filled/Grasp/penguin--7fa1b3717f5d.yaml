@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4fd4153e6e29c234289e758f42ae615bc58d78ac97f14f71b5f13610b0cfbc82
-  cache_key: sha256:47c2b9962df9fb33be650df02cc7b3c7cb8c5af0dae30ec6a71c8485b635b8af
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b6660f371ff577eca4e27c06b273c664d41b1582022ad3df4078afa364a628ff
+  cache_key: sha256:e1c981887fbdeb12a89d8d481a84a84739c851e8efed8f8376115e4fcea32f52
   tokens:
     contract: 0
     skill: 0

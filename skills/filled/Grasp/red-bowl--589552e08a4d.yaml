@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5008d52d48f598a2e5958b62f21c3f3d8fea2f5f652669da7aab5af72d31d1da
-  cache_key: sha256:c584769e750ed0bcd2215b70ab1e88ed932e85daccb8ec1340cd930a6aa8bcae
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:801adb61920fab8d4276a640f68dee095b8e543c87c7bbd5c3e5266216152eb9
+  cache_key: sha256:300b4d3b04ea2d441ed571bfa2edbd6609f3a292a6f910f57bd832883ed0aeb5
   tokens:
     contract: 0
     skill: 0

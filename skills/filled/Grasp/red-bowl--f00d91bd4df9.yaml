@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:247c5437bccc3f20e3e42e27f2caa89d57a34fcacdbacf34628813980ff42171
-  cache_key: sha256:a3d6a47531a3bf6cf20b7fa3bb139393a10bc1ca8d065abb551bffb36fbc071a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4bcd672f32a2a4727ffcd7329f892b2a16e80b2856c985fa0fd3291a96e7b615
+  cache_key: sha256:3006283d18f91cd0708390692147f2cb8cfe786398d18e912e541a8663cb3c63
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a8dcee0b00839f726fc1c1d495f84ed55688c9684f149c89c06a3f0f1bd47474
-  cache_key: sha256:8a8d354450e24077c923b62d2bc4d5609637793dd66b510ddc504ccb391948ac
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:07f95a7ea9d30f1eef40b7bc51655fdf4f02624d7e637524443bc18ba728f027
+  cache_key: sha256:e93b6890eb6b573d7ac4c5200ca051c6343612acbdba2be7ad8ee051c122f24b
   tokens:
     contract: 0
     skill: 0

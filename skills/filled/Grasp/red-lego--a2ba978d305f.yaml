@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4c8be776ddb328de568165720422ce9971e253b1cb6c2043143137395b291ffc
-  cache_key: sha256:4782fa20962430ab9cac2d2cbd4d173d1e97937bf22afe1d21d1ed5ccc53f131
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2c4d6e78d874a7e9c8f831aaac52116708513dd1953183bf15b2f0f3337f060f
+  cache_key: sha256:834550f50ddec5ed07c97115629f432268f46d927083dc126798024a6b1a0264
   tokens:
     contract: 0
     skill: 0

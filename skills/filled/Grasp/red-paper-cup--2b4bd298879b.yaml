@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:09086414c3ad046ed2041deebc0a56af5793624f319f877a3790a144ac28fb6e
-  cache_key: sha256:9a15bcf69cd8f836c2c6981c3bed10ca345257f2d65dbf7676b9c11ed99719e0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a2a36f70c8c4af7759aa39a75a1b662109ac94e566e7395505741f4ec5060271
+  cache_key: sha256:66ae8e633e72d39af18d92412ea19184574262961316530a8f44dade6283f6e2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6df16fb8a5c4dec388cbd39562b4225cf59420bb292af86e171e2f19cfc36348
-  cache_key: sha256:d9e700c21fecb6c6a9271a77d3ea9403a0ca3518bd230375eb86892a690b3c18
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e884370d5d61fa01b93c8e411f697ef86818171d7cb99b9e082e3f517d95c27c
+  cache_key: sha256:f226fac68747e18565536f5fe2edfd5217887c20b16cdc9be55b43bc4e7bc3a0
   tokens:
     contract: 0
     skill: 0

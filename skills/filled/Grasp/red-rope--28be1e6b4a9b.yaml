@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:786e34cac82078cce338c3820055538009c299de0d763ee2f4b6e3c0eaaabdff
-  cache_key: sha256:ba185075c7076f3ccd65bb868c7bad99d09c1cf2619491c1a7ed9403181f0461
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6e7c97c1dd6ea46c6b7f1fd37677ae39d74498b71d4ac7a286c631f5933cc4d3
+  cache_key: sha256:434ba192021191949f26a074223682a07e9d90b1d8a9e362bfb88b43bac3b70f
   tokens:
     contract: 0
     skill: 0

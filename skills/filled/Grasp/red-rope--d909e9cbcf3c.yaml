@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b68bdb29649f504c5acdc0d469b0643e80240ba4fd51b01dab29a5ec72560180
-  cache_key: sha256:ebd519560ff243aac985849772e184d33561a9c1906ba56f893bea3d5e56b0d7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2ddab9d3eebd1b9d66992729438147ce904dff8357698ab87b139307e976ced0
+  cache_key: sha256:c053faeaf7d629f014d039290c82d9672ed022b684d5776c6e16a5a40b0d6c4d
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f05f39f063903eca77cd7f5112a9967078fc7a3b9547db9762427c06d3aecb4e
-  cache_key: sha256:5cc07a36131ff90c051a0a4da7934bbbde16f102f16aec702f3a7445af8d195a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:31fcd9db5d3384bed8a0b4c44ba8521c46d8cf6ed066bbcb99724330d9f9cdec
+  cache_key: sha256:5e1bb2f75c9b7656de16b1581a6903c28874a3bb6b6809c2a0159ac8883e89e9
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:04847d824553c319b5ecf11a1a6e77a89d95101ee3386d9f30cda2d504a36b00
-  cache_key: sha256:971a9731ba7ad0dfc51477440c2e77e8a5ee6559d9ef24bbbd231cde66946ea8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:df65796cf7dabe110a4a044387212de2758209e7067673ed4608ed09c846f6c1
+  cache_key: sha256:2b8cef6025dfb77bb57bb9a475f62bf87de6b3a30cd27aa47e4050750bd14328
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:aa528310149a45bc1809de369ce73ab7c404f04149997f9510dc8ff4e22e7a70
-  cache_key: sha256:36deb6b706e679611adf750e397ba799a69fe5cd2016c6ddd7721e4424208d62
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:63e0467dd1cb0de414cc98372e4723397b5865a8330ed3a4c32b0a6b37e6a368
+  cache_key: sha256:b71840aaa6e3054c7af17dfdb9b3a8a3a8b691923a4fb38cb72cee623e817b98
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:43dd8d56e127af7b06ef721f1a0fc698d60ad23a4b7df3ae408b38d0ee0f7508
-  cache_key: sha256:4cbe7df8419c2327ff1117431ad4255fc617fd786f0cc40c52b123481e61a61d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c455841db62e44ba849683999d983e06d2b0e573545164344065d17018ee9f11
+  cache_key: sha256:2e2f03c49cc60a9e7b93a1bd3f60e2177c4adec7220d9ab24709ecdc3962e515
   tokens:
     contract: 0
     skill: 0

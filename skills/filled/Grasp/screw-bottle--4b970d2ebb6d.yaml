@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1e4f446d4e36df77199ed2d4abfe81b7f9ec5d1a97a666b07261eada69ba5e9b
-  cache_key: sha256:0fe1abcfc118a1e568f9aafe2d9dbcc818bf99445d99a49c3298cf8cdbc95271
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4ef50f87f6d172bc0688124f32d338c93b93c257fffd83116fbb4a6bde3f7d5a
+  cache_key: sha256:9ad34d71c2013c47eb84cea89ea3582d3617debdf6b2414716159bfd9cdb3efa
   tokens:
     contract: 0
     skill: 0

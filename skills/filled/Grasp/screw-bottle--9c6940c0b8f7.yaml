@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2f50979af30eb0d1849a4159ade8110763e72bd413eec52eaef02e0f159e6371
-  cache_key: sha256:396204e496b2d77c10f29480571094e530244ef818ec16ba641c6aca73e8f7ac
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9ac64f08b57887b8b549f206cc6c9ba3a31fdbce5fc49c9ca8ade40f61ca0323
+  cache_key: sha256:ac29c9ff2376135d3fcbb40605bea73c32ea58ee473494119c3e65e752b49f2f
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:006c463d6d62d023421a4c1d43146150ad98e9e9b2823237ef94364ff2cf3010
-  cache_key: sha256:92bf495c9bdfd2cc30a17a35f2c73d02a311e19fb553a9902a2f4df88e2631f5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9da33c1278f00e86d4342c637699201d262ffc3f7b9879045259e325fde2700c
+  cache_key: sha256:b552a9d60c58e4d63444ddf0a039379ff1d863d218df00fca372aed784e70eaa
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3682f3ed7fca6c548cd901c3b04682e883b92a1a96b818b60f8cefadec67a51f
-  cache_key: sha256:cb5cba38a848a989f19f60402e24b8bdba6aa58c3dcbbff0d727617980e0f513
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:43d6ce8ac5d74bb22d52d5d053c4a12f625a9ee4481bc42265b6d6da01dd4b8b
+  cache_key: sha256:0cb32c5002a0f03892d5182191faee633076b855d529d09603d3d34d384278d8
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Fold
     index: 1
     downstream:
-    - MoveTo(held, above held)
+    - MoveTo(held, fold held)
     hints:
     - edge
     - to the center
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:69494d966f532f4959d08d1158e3f9ddc710c2f3956b25e32c4fffb929a0438b
-  cache_key: sha256:38a5caeae874f7abe033a7c3428fdfd377cf84858ea5afb83f2b5d32524e7ab3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:39dd854df11b5fc9cbc41ac3e56d4c3497318685728c825ba5c9071ff765c614
+  cache_key: sha256:9228bf55d6991c0e868a6e21c0ae48264d0fdf22acf6d6b8d50f14b0fe78f9b7
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Fold
     index: 1
     downstream:
-    - MoveTo(held, above held)
+    - MoveTo(held, fold held)
     hints:
     - edge
     - to the center
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1e9be1f024492d5da1e2c3a476ef1dc289c07f44ed9f5e38386be9e5616840cd
-  cache_key: sha256:dc1c0e322c9437f95bf9775783f66a287a8ad860b5e447ba875260384ff61e2f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3d007ff09f618db04dc013ef026141ae7bb84bc368254519e6fbb009e6290e85
+  cache_key: sha256:d8376f9332c8d2c9d16995d200d07f9b5eeb6cb155cdbe2762abd97a4a222156
   tokens:
     contract: 0
     skill: 0

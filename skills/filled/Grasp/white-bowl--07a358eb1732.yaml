@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9c77138c01c325063525ac6d303a123dd54d2723bf5153f6ce57afa883396a0c
-  cache_key: sha256:37056c5a304a3f01bb01177f8aeba995d33e6ecbe5df84a526e29731c36e6ae0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0c76509e07601d1b972d3009e95b2490cb5cb6645802cab9b806acdac95e2ba9
+  cache_key: sha256:27d33219e94ad768b33af646ef04ece83f59c30f63d4dabfc7c235fdacf0a57f
   tokens:
     contract: 0
     skill: 0

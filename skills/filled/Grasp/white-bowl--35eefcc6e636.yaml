@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ece6d8cb1e1e3ebd3fda1035b23fdef297c0da947f6a9a21431d5ccebf42534a
-  cache_key: sha256:0c0dabb28754cdd1f6495c759cdc299b655fb8e78d01960ae23b261f6ffb78d3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:65c961dcea242e4d9e87218652f60e8213b4cafc58d43f2b72d1a5cdd0e079cd
+  cache_key: sha256:2882440071367e22a8d349f7e94893abdb290e6f517d7974add174865dd4bf20
   tokens:
     contract: 0
     skill: 0

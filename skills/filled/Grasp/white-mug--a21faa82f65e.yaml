@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:402c863f7f276aee0fe9891c022ef46e966a0008048847fb1fa686fd621af34c
-  cache_key: sha256:3da421e3b5adfa7f901ef500db2062298953e7d0598058536b8c8471ca4fb61c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:90fc552f92c7484aa5df9807f4a4238ae8085481eeea2821db84d964d83ca3c0
+  cache_key: sha256:30298af0049b473859b28525c306bf9b1b20b3d1912028abdf27f0dfc0934853
   tokens:
     contract: 0
     skill: 0

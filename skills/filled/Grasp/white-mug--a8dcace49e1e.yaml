@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:274b991d7cef5e1b026e9c474d938b88e8520ad142b9222d01d11cec329257e2
-  cache_key: sha256:3d3f0c78f7faca17fde6457fec855d69abbc336d1ae1f424355eb5389ba461fc
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5d4100684e5afefe699602e0fad8635f5d2c44a9dc6e2c3cb16ac8fdfb24dbdb
+  cache_key: sha256:a733bae25f6b47527e51ee21ae4aaacda9f7d59aed021e5de48ae675d31dc330
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d215f201660d0b600baeb9dca3d050b7ffc590181821ed73c001d14e9e09d564
-  cache_key: sha256:3c8be4297acc69d02254c19d5aeb637adf71759e1481fa5516a1c95f5f9ec0c3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d97f4564f8d524889941dc1faf4e22e7742cb2788727f29112d20a828e44c207
+  cache_key: sha256:a8c0d13a7d1ccf3a58adb09eeedc5ddd22b88ce87aeffbc50d8c6ee40325d5e7
   tokens:
     contract: 0
     skill: 0

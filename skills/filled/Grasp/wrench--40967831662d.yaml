@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7bd3d353f032c89b4a9e1d6a0a1a2b912976938a6473479f5b6c96eb67303020
-  cache_key: sha256:6569dfe772448255f89a939ce8935aee4141c9f9dc617ca56d90bb267ab56dd8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:21008848683ada62b37ab20871fe33b856d016cdf536d3af512c60a809982852
+  cache_key: sha256:b047ac63bb61a18faf09c33172a664b8d7a15d11fe168b72b3f115f2be1f6d85
   tokens:
     contract: 0
     skill: 0

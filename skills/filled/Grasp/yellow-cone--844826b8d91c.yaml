@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:92d42520544c8d16bfa96cac7c353518500e3aff583aac318d4e5fe620dd0b77
-  cache_key: sha256:ba478ed2ed42af1f532a8d66ce420861d2eb3e546bec0c31df3ab2887eca9fa0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ccb69626dd169fb435853e9f7aa9eecdb825095e7a6e59c2442fed75a8fe5639
+  cache_key: sha256:8ae9e392e3cd506ca697ec3512e4973e3da87090c4d702ca89fd2f1da362be38
   tokens:
     contract: 0
     skill: 0

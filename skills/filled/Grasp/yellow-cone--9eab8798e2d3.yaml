@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1dd6f3f633cbe43369f6d4a80b2b2d89a29fde89ce82384d1d8ffd1ac38414c6
-  cache_key: sha256:e3bba9fad58179651e37c4ab4e7c27d589edb1c64aa5567a3572b7c805d3646b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e52b73694687a2757eec0bee7cb9ef3a9c8724d1336bd433b45d62e66fd3311b
+  cache_key: sha256:b4a537a504d1298b42ce364f8aacd5a8e5a756095f035b8bdfabfae674e00bc7
   tokens:
     contract: 0
     skill: 0

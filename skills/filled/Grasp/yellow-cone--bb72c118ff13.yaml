@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:92d42520544c8d16bfa96cac7c353518500e3aff583aac318d4e5fe620dd0b77
-  cache_key: sha256:f6ff550d8809efddbe4bf58fd947a9edfcd2da15729d28671a79c87bac2f51d2
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ccb69626dd169fb435853e9f7aa9eecdb825095e7a6e59c2442fed75a8fe5639
+  cache_key: sha256:a085f48848faf59ac6d3c7986da61bfce32b43783748d1267b566c8a94985b3c
   tokens:
     contract: 0
     skill: 0

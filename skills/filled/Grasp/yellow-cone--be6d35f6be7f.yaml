@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:179c380e161873728101da1853fca6a9681d83c1fdf5cfd5a90dc0b59a32c577
-  cache_key: sha256:988773960018076d66d5b8345e1dce97d1be19b6b3af557094beaf94d8dd904d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:82b4624ba8f9d7ad226f0d750d5ec305ed39fddb27dc1730e9c574ff0149ec96
+  cache_key: sha256:f0c88c04d10599f2fa59362a87c20baec8dda29200eebf616a907ac0f01cebcb
   tokens:
     contract: 0
     skill: 0

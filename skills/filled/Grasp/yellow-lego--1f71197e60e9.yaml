@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7307d27324e4abc99041fbc5d5e2da2814bcb4fbdbac6d0bd7c8b0d88e54a966
-  cache_key: sha256:6887d37cb41f35812666f20e501f2c3b12ce03c66c9ef708ad0a1635bed6d8a6
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b1751e80a582fb30678edd72e7d88ee298308a93ddc37f602cf56afa91c87fd0
+  cache_key: sha256:7545e31b71122a498b9791db5c69b1602398f04ce36bebca5807cf7a9b5b7a4e
   tokens:
     contract: 0
     skill: 0

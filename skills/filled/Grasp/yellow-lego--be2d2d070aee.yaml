@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c4dcf90cb5fe38e603d04e8d0611442b84f2c3525ad54f693a2269e626247991
-  cache_key: sha256:dfc111eb6a15b24022f4746cb8c21a06a596afdf3fbb935af01674e80eee376d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8c241724ffa6d288ab3311929dc88ea033f1cf78e9cca6597e12f19fde4e8c7c
+  cache_key: sha256:b6f19ea41089e29fab3b84223842216ab3f672f89362ad699590d68fe8ced3df
   tokens:
     contract: 0
     skill: 0

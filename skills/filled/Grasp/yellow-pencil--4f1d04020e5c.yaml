@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c298ba4697521845587c2520e749a9676a914ea4455b12278c30419b5d4536ff
-  cache_key: sha256:b6a4d7cb9cb96bee8aefe931e82175c42a0a9e39b3c4544d1765798d25a0c34d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ae19d531be219cebb5033c59f3c8207daf52fc31bdc6d02f199249aeee3b07f0
+  cache_key: sha256:04ebccc87176e6fc596d14af82007dd388ea193937757ad9fab117b66a8a5056
   tokens:
     contract: 0
     skill: 0

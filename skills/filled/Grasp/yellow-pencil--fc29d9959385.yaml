@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e197c20cf2734aa2d4445b8c924e6c498e61a8f780472b4788b2aab86d8464e4
-  cache_key: sha256:627dcd1f1b4f4add3dd2a7b1b94c7b020e9aaf9dd0158fe3e314cabd421c4407
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1160a092b3884f13e73fa90a2855d3a9aa1b91d10e6f397b7069d3562f337fe3
+  cache_key: sha256:516d491d9cd77fb03db7ca546504e2a658f58a7b161f3eec90030a33c43ff310
   tokens:
     contract: 0
     skill: 0

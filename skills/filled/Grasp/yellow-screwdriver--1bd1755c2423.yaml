@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f58fd11583a662ceafb2d212cf649b353114a0a862e2fb3b2da8526958e6b6b3
-  cache_key: sha256:3e52354844b6ad3e928f92c11e81bd73412c010f30b86fc3be1a8d2d9964f61c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2f3fce5811b6ec8323be33e9968d9a44167d5c34cc329f907f08be98ce963c36
+  cache_key: sha256:eed255a7b46f428d857b4090c1976c6fb5da94e24c323287c69ecb942595e591
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fa23152a3e97517f25236da75d4462ee4e19317a56a66cf99897552d320c1d05
-  cache_key: sha256:5d683e5c55c3199cf2bfe46175c08bcb72ed31c8bc89109d0cda6b0b2e1459b5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e65cb586e7f574d1b85f29ba9985b4a2c043d6655f7c6c0d92bbeffa7f7bbde2
+  cache_key: sha256:9d0a1a431f5be7a4354f22e4989e93412fa179ef51f2db9a09d30e87e1f8b6d7
   tokens:
     contract: 0
     skill: 0

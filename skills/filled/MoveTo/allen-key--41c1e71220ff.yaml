@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ebee148b46295cf519ec543752dc6d4dc9f0583a8dc516a4c2c3b3c290f497d2
-  cache_key: sha256:2a35ce2d2a8be8981bbf53005f33d5fbd85b8e56eb3d1d0c598f10987f7dc346
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7cce659566bb258db521b3eddc56e0e2959d4b869589edd9c76a7084d5016bc5
+  cache_key: sha256:5aa21f7bd7314eb99dcd99f3d0cac5438791713e802bd055097de3c37c47f7cb
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f33e57974142fadeb9f39695b03ea1f854fbcea91d65441528fd91e54dc6c0f0
-  cache_key: sha256:4c28b68296683de52d273afdc62cdee2edd5ba268952689008568610468c56bf
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6fc849649b03515729a5a5db2fd94f3648b04fa57ff6819db6bc9e957ac424d7
+  cache_key: sha256:d2f2d2893db56b70638fb7959f7e01dda74573f4b8be29989317d1da75718ef8
   tokens:
     contract: 0
     skill: 0

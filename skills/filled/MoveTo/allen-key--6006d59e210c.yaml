@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4b2c05519d0e6d520fc13bd814aeeb071c17eac6368d631c4c50492e94805033
-  cache_key: sha256:26bfc0b5f2bf5ccf87096ed11b3fead11a7061547619fb79f3590e2f7c06cfa3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:cb1b896473e711f18f14f48d185d913948145bff18f90949fd85088e85f4b147
+  cache_key: sha256:e16f02f4b69e4fb57c34bb48dbd793169c3ffa4a5c6e0d523d5c0f3b25720247
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7e3a785b703bd87443edf5f07e366a781d051b0dfa78daceb9f5e4470cf20de5
-  cache_key: sha256:16cd050510553197684a794a5ec6dd43dde69f0c22f51881ae0fcb3d8c21879a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:74309cbbddc20c82c32b1829dde5dab3a7b6f4e1ecc9221f6608235e8b3e4c4e
+  cache_key: sha256:c8d7f24395f54cd62b34c905f958c601cbe74bdba4e795b84cf292c16a56523d
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2641637b1a751a5d4f85819cf75fd450e163e98370bc1d35e98afe6838f5b57f
-  cache_key: sha256:3c76bb62152090879ac187b3f1af6cdc10f46946a16b97f1ff2a7b5ce0537106
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b09c92cdee974219e57ed526464d25c7b46242aba76f0ee93021c970f212954c
+  cache_key: sha256:357fc367782636eed602890c05c1ac96203a28dfaf7e2709071e6b724a22b1ff
   tokens:
     contract: 0
     skill: 0

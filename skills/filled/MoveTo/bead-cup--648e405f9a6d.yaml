@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:45f027a139936484f49e95e7af85398420facc6b4001cc9064a7f23d0ff4aae3
-  cache_key: sha256:a454269b8a5f75ab305adcf133e82e3e84b6c76681214fc13741251cc3221b52
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b929ad49b8d91568c16466bb23baf85a380ee724bf2c9f9e490fc531d3e08d68
+  cache_key: sha256:11d72e7c5a518b72b258b1f2715d1e7f2e456f00af87605ecead1585c4769a11
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:69e344aa8636fba07554a1aae40e1018faa0098fe0c5519b658903195a390971
-  cache_key: sha256:97f4a44af9995efc7246918e96e8a5ebb6212b3d62fa85ad2541fdaf1afa7175
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:94c27f2b8d3b386a8f14c3bfa159e4714005c568ea8cc7cb0399f3d1e6c0f004
+  cache_key: sha256:adde15034c99cb93f722851ef916955d70cd1e7d08f2e43e763b6c915ec3219f
   tokens:
     contract: 0
     skill: 0

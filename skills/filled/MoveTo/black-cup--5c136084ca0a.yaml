@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5ece812e7fd7c2c4925ae48d7fde713782c70f837cdb3d6525e277345c1a2958
-  cache_key: sha256:91d4a51302c43045e81c33b5037a951b3eda097965d1afc9497ad7f5c0a5f435
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0aa72a5e1f0f37c270d2dd5108a29474656c69df2650acc4e8d5782f4c31b3f1
+  cache_key: sha256:a166931f060f2e587633432cf113130995a78ed3924e0695f11b416fcfd582f9
   tokens:
     contract: 0
     skill: 0

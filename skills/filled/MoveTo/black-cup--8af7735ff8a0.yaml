@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:07e83b2e3a1697ea5600c6d304914a531b9806bbd5d9d98b1af3f25743b9c6ae
-  cache_key: sha256:3947809398d45016db35eff55730c670f858bf490ff9e2519408ea1de796df65
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0e11b26c5ae2693cfca832ffb2175161b7a98b0d706e40f68c6bb0f52a590e37
+  cache_key: sha256:807610d782611461130255551086331599a5e398012f71625e932647f9af9d56
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b15dbc32d003836620dbd354c30e217d7861e3cb89c6102ea6d611f0f64b6d5b
-  cache_key: sha256:7e57e2018125c40e7e242f971864f8bc81710dc1d10ea6628b6ef132b5339808
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f7d785abb3fb932c08f9686b2a1772fd6340a9021e1306450f8fe0244b501e86
+  cache_key: sha256:7f7835c1a2a3c9718e4fa330e9fc52536684ded5376f1ea840b2e5fe04383989
   tokens:
     contract: 0
     skill: 0

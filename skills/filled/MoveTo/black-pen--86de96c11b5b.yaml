@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ba887c4b16d78ecec931f0bd56cebb91202b6fbf224cdd8712c4b5a01c1b2dc7
-  cache_key: sha256:bf5d2837ae403a2f48c5335b1fee07afacbde26ca1cfe3cd3b9c22422496bff1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f3bc67acc3af08ae0196230ae642f371ac642ca616c390726771352e79a842bb
+  cache_key: sha256:d6c203bcf5c68a83331836fce2dd42ba08993772361f1ca6c1b115ccc03a28e7
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d38a0fcff24de9da2a5dbd9f8eed06c6d48899a9875cc7c9eeab35133e572669
-  cache_key: sha256:19508c9cfb1975a7e0622a4fc121f768096b7248233af1c34cf35a7ea4141e30
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4caef33931bbc7b13d4b9b2750dc3b5bf823264b89583a75011610694b78b456
+  cache_key: sha256:b41f244b64460f7b3466493c9ed48c2774a020253154f08a22b22d4bfe85ad6e
   tokens:
     contract: 0
     skill: 0

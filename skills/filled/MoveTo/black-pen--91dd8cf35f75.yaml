@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b08c5d6ec153c8ebeae129dc23bd191f71ec30718811acaa9b5bf7ccc79d06da
-  cache_key: sha256:5a7b872cd08094e054823eb209b0799a38147c80d4688996bbd526142301f778
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:afb07f2a2542faaf67c6ed5debf7f2cfbae9f7a47678dc95c8ef91e6296496ae
+  cache_key: sha256:cb1335fadd45f7321ce0462a3d1f6f7105dccfba664d3bbbd60256c3daa113b3
   tokens:
     contract: 0
     skill: 0

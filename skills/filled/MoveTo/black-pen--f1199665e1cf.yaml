@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f350772cef7cfbe7dc69505a8968cb9ee3eacf28972d07aa39355ecf4ece90cf
-  cache_key: sha256:5ef78126aca0cdcc9dc385b105087b88f3b2d531b753cbbfc84155632e075821
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ddd755c1db64c6eee806af51865b0917d3b9291e2384a6c2c44e3bdb652ed55b
+  cache_key: sha256:88d85ec28b72efecb254e774586814a55f3b48b02824fae9b82387b84b429eaa
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e892bc70010f8fe52130d8b4a05da7562ec525705218e7a45cbfbd96258137ba
-  cache_key: sha256:9891dfaed788b8d47ae89ff894d10ab4e7fbe104276f4169130e8cae9991cd13
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5b77d46e8f6fe9f07a80d01a51461a1d59f579efac064bb1b91cc28b415eed2d
+  cache_key: sha256:f177683c17a44f6a61bcd9f11406e3a6606d0ea5bffc05f8a15fb81b7b0dddb0
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:75d0e99ca8695114da399a685417a89802dfce4f4254b97f2376a97f534e4b2d
-  cache_key: sha256:d0d4937792d248516dc775fbcfac0615d7f2d411eaaa9ff3cd5f0c96eb3a4f42
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:453f0137a1ebd6b6aecbe7af90c24197911fbcf850260d136bfe1f311d096516
+  cache_key: sha256:b50f75e16709ff4f511af0e7a74d8078382a2dbf9e15a399b4ae90d7585067bb
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c6ac9713d51a751e98fc6ef016b4729a729fa53e945cb8506b527057dbe8c183
-  cache_key: sha256:6647d4d9c2b73ae19c125a628d54b5c2cd78de939367e77a143f33b99b6d2c62
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0017f2ecc2122f24d424ee810066c091f9bfa758172191fef07263e0d727def8
+  cache_key: sha256:2bd722b3c8f99b302942bf4b8f21527c99d4d6ae74e87b97a2261288e3d3932e
   tokens:
     contract: 0
     skill: 0

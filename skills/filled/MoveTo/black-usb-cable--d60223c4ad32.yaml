@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8ee7acb444937c27cd37c8c6518bd3dfcdeded67c01c6d0331048cd92912e16b
-  cache_key: sha256:81049116ff266d1c47a3c19d41ea2d6b08a7cf5fad4fdaca2e6d0666c66fc3ee
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8610a05c4cdbd65c73c58bff3c1494f21c54195bf3adf2b1114b6c4501339f0e
+  cache_key: sha256:b908eae4b0cfaeae4aa8cb232d570ff909d8f0f89e46188fa0b095b6217a20f6
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d7dfb8e26f218a8f1e01531e30bdc7e38821ff7f40d113c181f857bd0b2fb03e
-  cache_key: sha256:24fb67cc70dfb4e767370e2884ae4004055575c02643a85e3d068c04cd3214a1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ac05f397a5ccc71cf768e649e5ff262b5dd271bc3ee49a0ca302a0d879d2b319
+  cache_key: sha256:d9f928a8f8c175eb9b8d3a97f94d524063755021d5c07144e8f82cbc81ab18a8
   tokens:
     contract: 0
     skill: 0

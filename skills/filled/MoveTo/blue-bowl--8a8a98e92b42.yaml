@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6b9ebc299034cdf20d765af6c40671e050e6ffa0726b5ef805dcbf120e103780
-  cache_key: sha256:8fcc1fe0c699252c9430f3d0fc7a3ccfefd7a6122b09c49fc80a884c21ef62b9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:65d2999d860bab5de32b43bcba919ca04343c526647bbb10ef10c95afec4189c
+  cache_key: sha256:7e36151e499c4213262cbe6d7d529a99cff77c539b26bcf955661ee7392f1b4b
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:15d0a38a0a8478ddea68c8b9804150f3a41757c38d296d1ba498bd2856451eca
-  cache_key: sha256:55dc5be7612f7e63e6d73fa8f4b7cfb632fa26d42aa51f1633391989d7333a4d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:03132f1b52b0292736641852e67707a93787710a03ed8f1328f32d14398b00bc
+  cache_key: sha256:f8c7db0653aba651097c1f815a38526fb6f1eab4d933541ae72985bcb1785d27
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:35b9529cda2d064bee0addce90a53032aaad1116a2771f1997f71b19a8dcc03a
-  cache_key: sha256:c53f29ab5becf9f8b67b0363e9e09167e366f50622a239215a5d1e2f3c0cdce1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ca7e1bf4f3ced050798b931a3b3e17c29045e758e60c55878a708f4c4f96103c
+  cache_key: sha256:7e3b687038495054d00ae7bbdc076b9f28ffeb89b2fbe062ee8a7d5518e2179e
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b68eba061f487c5e1939b3ed0f72dddc854ae65bd540cfd19da5b88fb70ab462
-  cache_key: sha256:ee80a578cd36fcedc66531377e7196af6df14007ac4b39d71c11c0fd9437d533
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ffb837b19dbac5d03ec4a1a2aff1365781bfda85f784f123ddb810a24aa41a52
+  cache_key: sha256:8ed3fefdf34686f5f892d892661d3ae9616f3e8e0d2cdf8865e3b4f6c4163d7a
   tokens:
     contract: 0
     skill: 0

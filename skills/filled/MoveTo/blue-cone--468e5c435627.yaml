@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bc7c3cc2b044d49cb21fe3cf34c5ea1da4eb95a9474e6db16d9f69ee4a6a476a
-  cache_key: sha256:2f05ff524da3853366b506341e7f812d77c9d63f3d74929cc72a9bfd56f46778
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:74632282fe9a600ad5ee22460694fcd81adf237bdfb9e31ea941ade83558f5fd
+  cache_key: sha256:e2555f8188bfc06e6024dd9ff2cc2edf3068f33c4a2d922a85986ccdd657aa83
   tokens:
     contract: 0
     skill: 0

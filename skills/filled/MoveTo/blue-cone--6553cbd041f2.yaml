@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bcc6660688512772aa53b429521fedcc5ffcb01db1ba2d736803315b0c6cbc3b
-  cache_key: sha256:8cc0cbb690bb223c8f15ffa37fea68ad1085779f8bb7ba73e0b4a43a9a0ee498
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f7b28c12e17636fec5a426bf8a098b95ff16356491c5da8942838c9f76e9e238
+  cache_key: sha256:00934d262d03e1e504367a6e345896e18e1846f8a22005bb05f0631218529c17
   tokens:
     contract: 0
     skill: 0

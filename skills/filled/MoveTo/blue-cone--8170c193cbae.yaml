@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f856efb3361a3ae2c6345097c3398885bcac9b2dcc05d55a37d53439a373ebe9
-  cache_key: sha256:cbce31d23c3f011ee6e15072a0427494ef397a31156145b88edd56c162e00a02
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6ce400dbdb1a3ed960e9339fa3c8c0aad03dec9f1f4f35a9720d91f06b963d13
+  cache_key: sha256:e0bc762a5ee5b06c54836d665e1ae467ade465a8ece427bddbb20c35d1ceae44
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f70dcaf1a598803cf8a71b96c6f64463a97faec296dc05886630f15321110729
-  cache_key: sha256:67bd29e0c833b4f021f3d7edac4e895fe286e125a88046b5227bafc0803b5a16
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8f114a84a85a6191fbc20b1ac15d4b18941a0182c30ce8e4075f79f762cab4eb
+  cache_key: sha256:5752fbef7474cc9c3a7ba66cebd4d8fe35e5145ee76587222c7401ebbe14b96c
   tokens:
     contract: 0
     skill: 0

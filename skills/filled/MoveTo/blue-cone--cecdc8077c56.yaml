@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b68eba061f487c5e1939b3ed0f72dddc854ae65bd540cfd19da5b88fb70ab462
-  cache_key: sha256:ec38e12fe04c683ec3163caec50fbf4d4ebda3c57031747ff9320fd8a5445fbd
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ffb837b19dbac5d03ec4a1a2aff1365781bfda85f784f123ddb810a24aa41a52
+  cache_key: sha256:e73e8e43420d1056239f9993c13ef7eade2bd0d27ed92e5972a1a3d20a0aa02f
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:46653b8ab16aa7cdeb30361bb141babe6d39456319db17ab18b01d6b11ff01f2
-  cache_key: sha256:1467f1601031183ebd6e2bb7de211b816a2030fdbe7814bc061d40cac99ebc61
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2bc0fc59a0af45a02a98a965689036b52f7342457c1d85a765a22f3625d55db3
+  cache_key: sha256:71e2a9d443369ed864e53872caf9d5ee28ca3ffcaf163c5166b121f786631a51
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4a84b7923550dccd92107ceed1183d256a12ce53cfa89d8d389762c537458e17
-  cache_key: sha256:1dc53246f0965d00928f2b9cc29fb3a4a493dafae5d0d4569619277f73687474
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7609d80b40b6e84fbc12e487c3abeeaba745a5aa30b5fd5a8f2a67fa6a4e0b55
+  cache_key: sha256:993aa44c9082ef1ea82e21adda4d7748ddd9705c12d5ae913e675b940607e669
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:45d8500d9c1f70a654bc2cbdb607645e39f7250abd26d29ec68c46c189a82de0
-  cache_key: sha256:11764380f9d07ed1df81b8cab9fb3b4f94553c053452ac596e412ed752b4d144
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7715d74bda5a753d38aefa3b2dc16edc14d4a2f7ee77af3881f09cdbc0c8f149
+  cache_key: sha256:cc5302a876d542e8c242f41021f9f8bc465975fad70d748e3646712f8fae540e
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:90a8e31a6eeddc0b515ebf8dc1cdcd68cb2c3cf6738e74845b8d6f751e763451
-  cache_key: sha256:ba0c5b604509dbcdbcf98b1e92f3549e2100ed25a003cf23c40d48c6eb2518f1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9986cadb153464435ee8dfcaec117745f94427aaed0b8957fac41bd1d694d179
+  cache_key: sha256:2fb87bc0373bcba6e1f5f84dd19ac5d410de1ea63001d897b4f92eebcc0beade
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8a1751fb93eb233adea4aaad3e5ca5fce63ea4455d07c579059bcdc8713a439a
-  cache_key: sha256:d49ac8fee2e664c5a71e77306c64365ff9980b4ce62a6f40cdd7db29567f4b6d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:fc68f9afa0cded39485c9d027639d045a9e92d3c4a7a85198c7787b14c71f7a9
+  cache_key: sha256:0adee709bf967c6c8ba4eafc1b9fda9af8a55e5f0ba95c0b6282976e32095561
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:87e9781b2f59fae7bd4ade52442ad224b8ff46ff077bc21f7bb10a3ad4a18e83
-  cache_key: sha256:7dfa80ba9e931762871dd7acac157e7c5cc307e8391ed8f6ca001314321d7c73
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:009f0605e2db0a24909eea174a5440a67fa563168892e1fdb7e6026a808430df
+  cache_key: sha256:1ec3b319061c579aa372aad15fdb57c03be02e49bf45306496aa8d699c225c8d
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bd6f00353607af7cd68458383925b1c818ac68033562f5da135be0c0ae700c3f
-  cache_key: sha256:c4c63f2ee80f666eb18fbc3fba16dd69c2c131d064e0599534cc33a3c5712c23
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c2c304e6151b86a47c655c5b91e9225c994ff584e6406fb970333c428c4d694c
+  cache_key: sha256:7fc2e2b23df37420135d8787e307c297d1e144f03a1d4a322bda398738ec04db
   tokens:
     contract: 0
     skill: 0

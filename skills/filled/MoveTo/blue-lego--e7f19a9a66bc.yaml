@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e89c14f113f5e38e2dcce40e7fe0ad9455f8f3e927315bc1804319c028ea3893
-  cache_key: sha256:824c158601d28f08c9f7f9362840b6cda54a925dcd70747481db43ffe5e7a680
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:561ad84e14d3bef08b4c3955a9e144d3fff29a934406aea93147cdf8eb6ecea6
+  cache_key: sha256:9b79ea3566a372cc096886360bdef998cfb7a8ebb304870774b6c91cd9c440b9
   tokens:
     contract: 0
     skill: 0

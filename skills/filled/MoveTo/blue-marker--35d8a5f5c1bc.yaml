@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:46d735a537701a074d332267340710d8027905eb00e80e010983cf16cea44af5
-  cache_key: sha256:ebcd4e16e1a67a342d863acb9de8c8f67c22f4bae87216743ed3191fa03b5334
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4f593a5051f1ece7b1dacf0411ba961ac65e07be62092537271d59c5f7852e4d
+  cache_key: sha256:68d53ce5bf0e82d0e7448dc786c96f21707d5a3171c93b52bc62a50d95ed8ad1
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b921f641ca82725060c7e86168247ae05c1aebc80b3fbb445a913055dfa1c14f
-  cache_key: sha256:c28fbfe822f1498106c98d7e5e68a4e6a5676420e78dd3202ee29b77eeb06703
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:11e388ffafd288106bf34cd8d2762b7e4c4a3f40f57d8cab58f3e511a7f75a60
+  cache_key: sha256:1b2ee8b557eb8233eb97487a840c787734274882766be723ca9d6879abef5c85
   tokens:
     contract: 0
     skill: 0

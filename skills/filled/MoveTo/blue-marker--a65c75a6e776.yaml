@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:34260f598ce2c3a1b28f4a1eeabbc3fa981c7c61a00a6005452b362461273f9b
-  cache_key: sha256:990750ec89773c0cd8e8b237f9904a1adf016e3ca5d5ace25fa7941157bde1c1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6dc4c5929d3f5910073d066fd252f34d258423c27364355fe5f06550bb32be29
+  cache_key: sha256:3a73ab790b78a4ea587d200a582a5049aced594652de1dc8e30f060a06d7c36e
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e49025f5e8fc3b821404d0681bf3d7b170c60dfcbb7610493b0cf809af79315b
-  cache_key: sha256:44749a4b3d44de57150881e6cdaaae2d00001cad6ca6319b03408eeb16b98e00
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:91a80cfc383073c7ef3bd7a1372920c501d43296cc342358a298a0002c84d078
+  cache_key: sha256:fbd90781b6985879921d61fe25c6546596f9c1dc996a45bf3452e039f95ac49f
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: medium
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bb74750ed0d9caf08e2af79251912e2b2b2e13f938c736454331a958a1924ece
-  cache_key: sha256:5619a3dc1aee2aee9dc275c254a6612a6b8fb9f027347160dd30ea3469f5f8bd
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c7a1ab9ea08e26b56669afe8565c11cee3a3c50d81c34fb206cfa6b43977d89e
+  cache_key: sha256:9b6796ddc1096dd51d31cdaa5a75b2f9472a0ab0d3a2fd1061e2a004b0730f76
   tokens:
     contract: 0
     skill: 0

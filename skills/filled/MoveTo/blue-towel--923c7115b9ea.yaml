@@ -31,12 +31,18 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: medium
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:116dcb2a7b6c49b8a1fa9e38f0668dd9ec42c035c6c0617bd622c2b16f535cdd
-  cache_key: sha256:a3b2885fb91537d9dda699866bfafc8389276ab0cae27074c6a97c31c8a22cb6
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ca749f0733de9017c8284adaf3392f884e6d42b9991427d7032fc360cef86f15
+  cache_key: sha256:5980f66fef75de2c76f29ada36923a3e0c9f8fe138fba706bccd2e3b46ad872d
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: medium
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:08bff39d1ea64c981233911339e0244cd769d3dd47ff2c3316361f1e9001f90a
-  cache_key: sha256:5a5f9a74ffaa0012a80ad17351f261fb5dea371f701b6f96614cab76dd26997a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a4b1d678d9b96128276d688153cfc4d5aa774e76f4a0f661a6bc60c26a8617eb
+  cache_key: sha256:d10728a09b2191f3221eff616539894c2a45be4878a1de1b82b9f929f4dc08cd
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: medium
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7ad9dfd06dad966175d2481eb9896f355334c1275e4d0b6a9588d23dffe1d16c
-  cache_key: sha256:fd1ae7804fb20a6141f54132010309c7560069a6222296a2e851c9ab7979393b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:26d902ce55e9e887c053a0d9c91b3f767b3410c724050b6fb39b034bb337a64d
+  cache_key: sha256:6d531f393350f26d8872246a417f19c962fcabf70e6f16714e6620c8cfbe44a5
   tokens:
     contract: 0
     skill: 0

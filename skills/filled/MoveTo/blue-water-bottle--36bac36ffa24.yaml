@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3bb8000781ee9dbd2054b69ec914e6c726f3a35062fda981abdc2e97b38efc17
-  cache_key: sha256:4edf67385262d032dd9f386d3154be3c3fcec83a4ff6cb690dd13083261fd65d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:02f01608dafaf53d0e1ae254a3edeafd3080a40d7fc8c5a68e47cef7c86bcd25
+  cache_key: sha256:437946674b3da06ceadc523972bfe4daa265e1d66d92769c54d93a31cdfea307
   tokens:
     contract: 0
     skill: 0

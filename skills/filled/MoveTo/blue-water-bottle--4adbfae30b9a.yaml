@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2d7424bdde6d6c75b1c6272dbfb828002659c276ff3bcc33c7ec7c513063630b
-  cache_key: sha256:3ff9104d72d14bd7a9b69b7521582ff838bea5e3b2635fe68f6e76205be63760
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f75131774bc2f4520198e02f85c143c8d08a25494be1a1580af1c850d6b6a021
+  cache_key: sha256:9b20f02fc569ac382f241f3b6c82b99f5b7d537d769249da4b1f0215f16c28c1
   tokens:
     contract: 0
     skill: 0

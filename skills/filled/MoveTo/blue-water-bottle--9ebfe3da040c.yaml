@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:52417f47809bc40b5b44c63a5d992651b4b99c84b08addbc2ea0c271e8d14581
-  cache_key: sha256:1301b98d8f891291f9dd3d87d51a83149faa2cc0de370cf929666e820120337b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:361d6a9c0dabaefc65bc9de9f0c682433d73005d296e062ccec554a1b3f641cb
+  cache_key: sha256:e03bff9e83a087f64f3ca008798e426162fe7866b309d6343513464f57fba588
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f2b93a364442bdba58a8b0b77c939abb201c9c313a457b6279a2d884d75f9377
-  cache_key: sha256:048e490b9c22fa1b12ac1b7482219e4f3e0b111020e42b87dbc9c1466a37d6d3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c16726e9ba294daf33f68343e3b276a32327f6d5f036b57f86d1c200381e4973
+  cache_key: sha256:45ce2f823836624a30be6cdbb6de4ec03503e81d02ab9fff56bb85930c319709
   tokens:
     contract: 0
     skill: 0

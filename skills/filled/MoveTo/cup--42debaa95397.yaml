@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3af7bdd73e9b28a0de0955c42566030dbd98f4183c1f333b9574aa75e62b9120
-  cache_key: sha256:503669716c46f61bbb257a76b76e3ed9f566cc7d0abf1fc8c39137d94c4c3e90
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2967086b222fc1c5b5aad200fb3be069332a1da231078b6201a5b868c5ada0c2
+  cache_key: sha256:80819a3b4352f5422559b56df8b022febf97055c9c733c9afa20ff8bc9e17b32
   tokens:
     contract: 0
     skill: 0

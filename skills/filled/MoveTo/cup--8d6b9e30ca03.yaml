@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:632d5ccc889229e45b241a44f86e8f86a28e65bf93a56ce3b884c7e89d251ebf
-  cache_key: sha256:ce48bd15c48d699457980bea0b2e6cbfb8c52e745cbfb2bed993c43e2735f28c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3f12233e32fa260f8be1ed3ff77056ab3ab12e0acb324b5b05bb84cdb7d0e119
+  cache_key: sha256:402170d5e4ed1c0d8ebe0c0518ee250abaeb52e64bcbef649702e6ba341ab9c1
   tokens:
     contract: 0
     skill: 0

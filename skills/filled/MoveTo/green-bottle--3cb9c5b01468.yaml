@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d57ad3b94f9eb1556485dbe0500663e85b75d3d6da82d4cf0a6547b20caee20b
-  cache_key: sha256:d1c244cb607db848a52e8d234bece52b82a9e1116b77416c391277d4a2c598fb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2726a544395f9b24e87fd8053479cb0ece5434e2b011c8ee850ddbf866b4268a
+  cache_key: sha256:283b5ba7c5c2927613ccca5b56623cf08f203322db8e8d740072e3ddfa45c61a
   tokens:
     contract: 0
     skill: 0

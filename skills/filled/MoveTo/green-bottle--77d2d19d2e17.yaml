@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bb9bb471cb16424b5e776d8c61de7be22aa1f4bb2dbfad0b1b8edb5cb1edd0d9
-  cache_key: sha256:dea6ee348b2467c97f6678952df8ad69d732e464670cf80ca93f0b297756ee3d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4f676fec15a2d5b0f3cd67f9c6c5baf353627c5c5195712efdff1043918d2999
+  cache_key: sha256:a11fcd543b9606a7d077e2814d1d2248124cf6a3f9c9d09f288429f0ebfc1a19
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d12ba6935f5f92ef0fdf6a632a9df852b25b9c5f352e7456de4c41da62101b2c
-  cache_key: sha256:5e2a9e063c1839249a6c827fc89abbab7a2cadd1a06e339ccdd239b1b5c796f6
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:88c8a246be069e4bfb17ad43c91e2c22c3923fb6d381c9d32fa4586251cf0bdb
+  cache_key: sha256:0141249a6bd7b4691866b1a841c94700cc321b3cb687dd48eba76e60225ea8ee
   tokens:
     contract: 0
     skill: 0

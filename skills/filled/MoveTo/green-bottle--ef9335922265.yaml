@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:75298e7cd1c0da94b99f10f547afa6d68e408ca60191216e0a6991e25ef9d864
-  cache_key: sha256:2df9ab15c13519b41d9c92249b40ab2c1412b518172984882e87885013c423fa
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7502f3af750ee9086a1bf937f51d7c064421457e941de0ac905a3c0cd7bb03a9
+  cache_key: sha256:28d5979e18e2ad803fe85d1c30acf3031de14315dd9e32df3c54965c38735e44
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:52991673aa90317dbee85bbaf78350d666d4b3aa34fc8053004c1b334793b787
-  cache_key: sha256:d05432d97fbe531128f2032bc61da8b58f7568f75a0ea4e04ae3dadc3462ae3f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a0c4132e207ff71d9b9ad05d142d733e7e907f34314eb0679a5754275ce04e34
+  cache_key: sha256:ffbc868b1d690fda4e006aadd3192aa7caf45c86818fbc9bd7106b5d481611d5
   tokens:
     contract: 0
     skill: 0

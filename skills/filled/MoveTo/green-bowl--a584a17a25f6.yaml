@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6e175c3080fa9cd1a7823fe3038d12703dd4cfe8a55fc26f3292b92702ff493b
-  cache_key: sha256:171bd230c7f784be819566faadcb707fc0275d2e1bcd4b7a578bca23edc3a857
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:76f53da5d62bce0dd41a94c40defad023560ecdaef82e3a84b803eae41f1b936
+  cache_key: sha256:b2cb8eae5f4e4a6db11b34cf0f17139b0a4879f959f07bc96cb75674298ea433
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3060fa09f31487a0a4d9ec5f42204a11e62ab0f1961ab3ce50bef188e4383e2e
-  cache_key: sha256:0e0f860cedf25bda23d30b0ec0dd37601ad0be3e2e5bc4077c3446f6056d427d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8ef4902449a7457bd55f9796e6f50cf0a93212ebf04a5a0b4b350638f90aad2a
+  cache_key: sha256:0fae38a1940a440e3f35334e3a547c22c04eaa90a08b640530977685e6317518
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6021c2fad78194cef9d9bb155b1a526fb1ace6771438937cb8f7c448e67fcd5d
-  cache_key: sha256:6ff204995e3d9d963b714974837fe752ce735f24844f14aa61644a7f416e8a6e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:657693c4ce4ba374707df2b64d698826a54f8a2c62aa8fabca266bd68580c798
+  cache_key: sha256:f05e592e5d6c8892a03a924d7bec4289e2f80c7f4ed9af2ed151808e4ff4cfe5
   tokens:
     contract: 0
     skill: 0

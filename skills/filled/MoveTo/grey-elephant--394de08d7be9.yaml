@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1edc2b4311e7a53765106732077f8e8bdf41b6eb10082ad8d91bd29e2c528e9a
-  cache_key: sha256:de0de4c3787cd5231335cfd78222a5693ef817aa7a09dc9be96e9263d99bcaac
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1bbda1db657b0d415d2e2a211d82f0b77c62aeeb7c90bf18bf91b210f50ba5f4
+  cache_key: sha256:52ab6885f5ac1d97de9da6cf38411c8d4b2a822b8b05d86842a147510da08152
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:575305f263bedecc3736372994cdb9ef0278993ffb459a6569c918f0ed9de347
-  cache_key: sha256:b17bbcbc5b731c4aa08503a3cbf60bbec746b60b1158c315814d42aef0ac94a0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5df7d8238ddaec26ba1615f39e3f2341a377edd3d527fb805501a5d8cbd48592
+  cache_key: sha256:54e04aa4acef0d65c43e451205098260ed1bcef09000af459f3929946659789e
   tokens:
     contract: 0
     skill: 0

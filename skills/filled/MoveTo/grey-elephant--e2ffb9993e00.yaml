@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:acf9c67773cd26c8bfc410fbd11127188393922196ebc1c00fb29e72880bf70f
-  cache_key: sha256:f25ba4337cedf022aba922438401e9f816e6ce4ac7523e9ec5ae96c992a83073
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c9ba451eb1b79b49a4047035dee4b5505f6ea59724d49be5b57b2ae4c9f5c45e
+  cache_key: sha256:a9b7f5e1f3b7ea11cafee0a1366eded8b23d50dca25040903386c8e67409c2dc
   tokens:
     contract: 0
     skill: 0

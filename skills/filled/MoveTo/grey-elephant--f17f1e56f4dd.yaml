@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6e9328e9a139833e8b0ff9efd78a0326013df5dd5c5c432e20f1b96658cde886
-  cache_key: sha256:bc791c114f96bf6a6f12b79c71370b27f3603fb9001bae7b31e0ca8d43c89c6c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8b49dea5e555bd5f434f7eef293aa764e52da7901e8a2e9839479e0a6e353637
+  cache_key: sha256:26f0626844d9582b116f8a26ba845afd3fc8d888de51154aca33e371cad8620f
   tokens:
     contract: 0
     skill: 0

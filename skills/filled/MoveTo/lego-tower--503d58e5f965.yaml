@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:277cb17ce67379d2585dae5e9c383222a2c6b522dba4347e37e17fcef3f0f5bc
-  cache_key: sha256:4ba82aed65ba37a5afa61455a889c95c13eae16fc7707f7dd5f2fae0d5ac1837
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4334730efcc6a5ca7007c2fee9defa0e5852d90a8c86b8d5ed3da54c14d93b73
+  cache_key: sha256:71b40dbe3d5df00856846266e44d6af5dbe076a8a69a1b8721a72c3b7451a56b
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:535601a952ab742916904b68b11cbcc5b49a63a423e0ca60637e12fb3adb462d
-  cache_key: sha256:9819181793324119a31abc926954b661544458d4797165b38164ec7f59ea3a61
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:327e5d78cf8f0a6daaf2d910c150dc555a61567872aacda9a2d8cab391682289
+  cache_key: sha256:f5f82238c67309b3a5e0709ae89930182e63033763527757e697bec8549fe447
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81688d40cd227a9a6d76bed952ef260578803c39e52f8b1006b7cf39d635f3c5
-  cache_key: sha256:2affbe7e2d7655921eeb7f9d544fc8ed68d800edb0d1588902dfdbc306c83527
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b1dfde39ed6608fc1d7c1f5b3cbbac9db7d1650cb6ca665fbebe31bb630ed035
+  cache_key: sha256:4c3e9aa24d8be6138ad9412557ac880278c1c8a8c4bd7bdd9a7608f1ddfa40f1
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d50cad848a67b00b452071ace3e3ae356e5b4058065764b85bf8c0ef666ffc39
-  cache_key: sha256:1088ed00b4f29bf4adcf5cca0262147837febcaa69c539ed1021a9afe5052fc7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:35218c95cd6e16ab51402e2029600768f5aa1fd04a305f1f731e87d263b9d57c
+  cache_key: sha256:e89d64fcdb6011d27d168af480e35094d05d728935ebde79ca89871d65d6338a
   tokens:
     contract: 0
     skill: 0

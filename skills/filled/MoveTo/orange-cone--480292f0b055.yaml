@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6989c6b7762f175bfccdd35f29549cd9e8e6ab40d0c59f5e10c210cdfe61b5f0
-  cache_key: sha256:f19eee26beb00ec62343a3d92aaf0364e666c960c91b7a4ee8bcfd3750889c30
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:377b7d4fdac2b4809ffe1f99785485fb27f862a1e71e3832bd47774e6427594c
+  cache_key: sha256:6e7d073b7331071969eff9f93f0d870ac3d744edb1581500a56b3018af3890b4
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c77f6ae8a755efc9ef937c2d2dc0735b1f04a24555531ede3331aeb87097b0bc
-  cache_key: sha256:79fccccdae186a974db00cda49fd20b07a79190a4405469f11cfb4605b5a90bf
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:122dab7e1079202e5094ec85677a1097f4407d01b87d0706685927f48e912442
+  cache_key: sha256:a30d5f286f94323951d3012c6b7a4d4e474d587630e932ad2669e9f4310b0993
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3b6f00e295efe7abe23a1e9c8dae353fd9ae10029b96bdae71a41a171dba391a
-  cache_key: sha256:458dccbf579154f37abaa1174083e592c9873f1d58ec229b8929246fba352887
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4240ab6afd9de22a8e9fefb672b5c158715e5d0d9cbece13269b46df97c9fef4
+  cache_key: sha256:a46d3ad7883cae07948bb90691ae7d6ecdb6663835ccd403c2adeb4b8392d8fb
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:323ab21cc8bd04c88fde193ed01b93b797a200e4cea2acaec38153243eae4cf0
-  cache_key: sha256:c4805bce1e02ec6a44ff9b44a264fadcaf16dcea6d39a8e2f9a73a8e6bc4dba9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:178b55647d64f8fb643a10f9f126a6229461050f8995516762ec595fc47f3d77
+  cache_key: sha256:8ca3a1e23cb9034a1036f1f098a95781db8ec6bd54685523bf9cd1eb6f2cc42a
   tokens:
     contract: 0
     skill: 0

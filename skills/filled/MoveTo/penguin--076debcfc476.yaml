@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f0ed737b9bf77264d50080d2171d41001b23d3c9fae4a79d446ae4b62cdf6c86
-  cache_key: sha256:0b9983479822333844b5377f80106f5cff9b7a96ab18ee1e53125d6fe0f1b473
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8a7689f7ce21a04b3f14d9cf940020dacb81f9a330c284668a870ea9331ea944
+  cache_key: sha256:5637247956c32f6d0926ee0af4232bd77584efa1f88419d569bb204a809017b6
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f8c28587824603289c6d24058bcd61869cee23f5bfeec70fd77038b83e479841
-  cache_key: sha256:91e712cc7cb0c389c8c7f5ca5aeeb1d4837f2c2e68e3785b7824ff5ae030494f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5765a2c5fc6ecd72b8bb4b9b036344f16ff49fe1b86d0d1744333812d97bab0f
+  cache_key: sha256:f3e064e58b6046af04769b718b4f053886755d7516d8104ec0c6b18465c9ba3e
   tokens:
     contract: 0
     skill: 0

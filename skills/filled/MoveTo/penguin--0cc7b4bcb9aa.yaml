@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:319abe88708fc23f21d53bb8a01c00990632efe0a6b95fbc3a3b55a2f01134c1
-  cache_key: sha256:1fa54f4375b2f03a23df95bcb25c98767cdd8231f77c9019b7c99d75a83752dc
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a6da38590241b4ef9872c07f1a3389ad754ebab0418fae21b17bab96d26d7410
+  cache_key: sha256:6fa22ce7fb869ef174d95f9e7e405958426c4fb850768e272f3f708ad6e8ba31
   tokens:
     contract: 0
     skill: 0

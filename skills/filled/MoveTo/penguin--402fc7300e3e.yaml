@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2392a1dacfce5783dfecb271318ca3f2dc364efe0a15098748e2194b81137ded
-  cache_key: sha256:5d9ca3e27f5c2a56cb16822d1077de33d3dfa5d4a7d2e146364cd2871be6aec9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:08b719dd7a33c0676d8e080ae306302a7fdfa8d78ed781679142159e24beb054
+  cache_key: sha256:de51f94055bb24f8c85bbdc703f1aeea30db4a7a0a9f16b3034ef2259e9ce301
   tokens:
     contract: 0
     skill: 0

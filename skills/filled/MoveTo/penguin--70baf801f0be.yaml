@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1ce02ccfce4792db343a2f78e7788bb4a7319cef791bbeb9e64b8d5d1d621b52
-  cache_key: sha256:5d1236415056c03feafccf6e45ce0bbc956f45c5fb62e4519322db04213ce709
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ef3f03537d6cc1134ca1bcea37f6d51e4515630e4383dbd0ec454494c516adf8
+  cache_key: sha256:bab55b1c32714552a670d94d568d42ef6e8d4c66a73239d321aabe7b478fc58b
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4d2ce4fd8d08422a5f63d8fb049607766c5ce07f4fd442f6bb81a5efcd987dc8
-  cache_key: sha256:c7cbebad7da2527477a88da4bbfbf58c708fb59018ef2c1f970bb4b71c0bbcab
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3f4503e937d399236837dafc10967fbe85c33864d32b16e2ec6fc1eba4913d09
+  cache_key: sha256:02e10650baaba8cdd9b42c7c68ca8b37694f5012c51cd4aabefac07dd6473262
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2f0d06ca8f9b72098ca78c6155bdd65e3c1a046740c37e72c94590674767dad1
-  cache_key: sha256:175ccb4a1e4f98215f45ec0bbdc803995cc98295c24ee59b197fcc4c0bb76b72
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c461dbc7eb80390bfe0855742345fdf139cd46c8fd10fb0deac1e3b60a5536c6
+  cache_key: sha256:80fd714f3a6a7d27a86790213a78215d1b073d37da77bb5591da2cb815c6fe12
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a5b38b98eca133bc1d9aa3b21843dd84fd456a8f52dc313111326af1b4dd4075
-  cache_key: sha256:0b43d9145ddbbccdac51bfa67a87a3021d41e36c2cdd34457db0f77fb9153830
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:eb088ad4f52852cf2078ecc70b765fe184ef87936bb0497253e7a43cb34bd2ad
+  cache_key: sha256:e1569712147e5d87f1e6debae6cec4353dd4ad0da97957d40afebe2f626d5b04
   tokens:
     contract: 0
     skill: 0

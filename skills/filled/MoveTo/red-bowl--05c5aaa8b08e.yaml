@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:236a223639b5a6fd908497aad96748c0dffa7f35c6135ca30ac32cc63a27dad8
-  cache_key: sha256:e24d9b3bae18cd5f0216f882c89730645f7e60468679f747481e70bf52cb4bca
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:99bc55d5b950fa12b5daf6dd8e63dfbff22b8cc6f1d74b1181c8f4273f036b9b
+  cache_key: sha256:376cd33c0b1648c9a31f8c9f97b365ec16e08ee07413c1eaf50938c2f72392f6
   tokens:
     contract: 0
     skill: 0

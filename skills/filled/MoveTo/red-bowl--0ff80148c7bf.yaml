@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:63b2a6e592d5a4d90416b3c3732651302d8459e6400e5b2e0e4c6a5fccc3df36
-  cache_key: sha256:ff2e5d42562180abe0a9dd29f7ecc2bf195921ad1467127d13e5805f1ca4687c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a73eb850258510a943d4346051f94c85bcc9f28e90e85a8d4228f121e9e42293
+  cache_key: sha256:c3589f8f7f009171fc35719cb0c38bff13437f4cabf47eb977e1514e937afcb2
   tokens:
     contract: 0
     skill: 0

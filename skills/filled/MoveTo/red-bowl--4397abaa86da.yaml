@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e7dcdc809975257941d07ae9a802f28f66d25b7349f605555da214f8fe83f0db
-  cache_key: sha256:276fa970924c1384dbc60c39f09a8bc165b4117fa20a2f795636dbc7734fd111
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e2e897dc829830f0b38ee03244d93f52d75434421968f7c608b44bd44d7d0dec
+  cache_key: sha256:66306828c2c82b3a34376bac34e7a3217f9cbc68cdec37fc7da8a66426090009
   tokens:
     contract: 0
     skill: 0

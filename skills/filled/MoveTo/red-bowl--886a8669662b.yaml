@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:de033821ca1177a79c8dab76882610e532a5266fb82d1dde038fb2b6d50c3401
-  cache_key: sha256:ec2d97659f35124c9ae788f2cbe2a163f3b287216c189176194c39665539ccc9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5b6ddae4a497fab15c636a3a8a1e64d2ebaa010db2fbf45761669700697fce2c
+  cache_key: sha256:fcda1d7c44e31f49a3050ace8b2a360e2af18cc0bd8d9497555879aa0b9997cb
   tokens:
     contract: 0
     skill: 0

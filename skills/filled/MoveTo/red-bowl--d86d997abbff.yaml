@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1a2b9749cd40a2c7876862d645478f04c5c8019c5e85f4e3e5c2ec8fd3c655c8
-  cache_key: sha256:d3e93f5a605a27ba1f7a5a49cd2bfe93ddecdce79d47c2a5c7f965166e97e41d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:334fa02218c28158afd955fe004c9ca7fe97d66de1c4d971788e999f88437dc1
+  cache_key: sha256:110c7241afb2c3f14d575510d2974aa9cc6befce693113cb3705280d0b0884a4
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:575710a8e93ea5f86329775e40f6d34e8eeccf06e6abd7bf6084520cfdc02698
-  cache_key: sha256:c04eeb88833eaafb93808f0fff546b37aa4cafe5287605c8ee5d8b7fd0a75d5a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e626ee75e5ed816d2e89a16cb89fab80e4c3d4154c9142bf71a821ff5e7671b4
+  cache_key: sha256:5c9ee13d062a990b21ad57f30b0e5b785e119da1fe4960641a0c6c4ba74d4315
   tokens:
     contract: 0
     skill: 0

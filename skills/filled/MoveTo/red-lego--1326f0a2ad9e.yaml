@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:605d25965ae25a56cc7e24a61ea84083069d77818ee6b09da7570bf756dd25ed
-  cache_key: sha256:baec3614b0e4273b04b33f0bb9058b96c15a05f37e3f4fd73de8138f950e13d5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f6cca69bfc628883ac11fa4a39a0a5482abeef9235627825a3814697439b5233
+  cache_key: sha256:cfd2eec5e425bdb5a9f7c579fc0453dac3b490610c8c6192c36c110e0cc2c37f
   tokens:
     contract: 0
     skill: 0

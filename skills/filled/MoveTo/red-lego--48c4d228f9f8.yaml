@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:16fc44f9dc6349681101ce2ced28ee7c99433569df31a59caff593729c735d75
-  cache_key: sha256:8f6a808a8517177dbe8c25c50c07f912d1f55c203f9f54fcd0448ceb69757a35
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5db80812477995f00f4c403f82c14cde185075f593e9f0613c4a19b33ae6b27d
+  cache_key: sha256:a8cb5e6ec569a5085b2c22c6a71b0f395be9dc07e0005fd0b36d4df5c5caccc9
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c57d0d9c4405da5e0f21bbeb52ee1e084c2312b930a3225db182b039b5df044e
-  cache_key: sha256:3d25a9249911ffce4f5917b47c4d9bac589cef6690a65b9c8727f8ff23b3b412
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a94a53911584a4511d4117d58e9bc478ed97d02670dedb1a254aba282be6011a
+  cache_key: sha256:64b48d00795b3387757e87f3897767414aebb2317b1baca275ecd0d040071c3e
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81b769c4a0dbcbdee25cbd9d9f16d03bee1f0e92bc68f3d1d2d4c95b8d6d72d6
-  cache_key: sha256:0ca851e39e65157d336346405d10e68649a1ebf48e72c86996e7e2c245843fe2
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7851e21240ab71468e3d70b3366ea3eb2faffcc0036b32c46f7d1558a61ad59f
+  cache_key: sha256:1f3a3ee556769b64f5d7b4e24999d15ce7be07af02f542e53dc6e4b7ccbbbea6
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3401814f66deacb4a09dd3984906de44388b455b0277ac60bb9afb3effadab45
-  cache_key: sha256:ba1b57efbefe042804284b7a0b98f635d37f5b3333c7c7d67da4335d7587007b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:dc11d79f81143021be552bf233c47bc92df3d942555bcfdff00905a152349234
+  cache_key: sha256:7fc7e6d2bd60891533560dd579c9c594e0cdc762febfb47b8b4b9d1cce38db8d
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4afd91edcc51000d0f180d4e569e0f76bbb7807feb3bdc1015050d2b7f5208c0
-  cache_key: sha256:2413ee2d250b2ffd365f17e6e99b3e73400b55ff50d21fb40e5e445e3f5eabfa
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:fea3b9bc28339e701f03a72c58d0ea412997d63317e77ee287c781eddfc3e4be
+  cache_key: sha256:1ead22bff41e0413d19583875ad6ac18f55669830908e8802f068ea908de08d0
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b1c14e1f2ace7702ac62076c43021e4ae07f9e8a1f5fc80d7c65207d8d7dfd39
-  cache_key: sha256:345b34dbbf4f4937d898c72387cd81a794f9c9da1c5c6df5cff7c8fbd7766f57
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:54b23f17858fa29e6e5ca7529e952b7b124d1cbe63659cdd95f67ac1f7170f5b
+  cache_key: sha256:ebf240151243bf4be5cd624447de037f3081865fa81b4661f97ab185074b224f
   tokens:
     contract: 0
     skill: 0

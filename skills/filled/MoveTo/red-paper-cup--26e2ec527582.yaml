@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d3e58cf3c6a79598d9961cb1450b1262d25aa260136467d465a5636534b55a60
-  cache_key: sha256:49ef3ed434e617967cdd86f79737c646570475b25bdb4d0941f4b9b4a332d0d9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ab9c1893da5a2c4a9f42d346c8f64a7c19d38883c6c5e44e09f22267e9ddc298
+  cache_key: sha256:30e1ad5ba4402b63666fa5655f897b10ab3c0b7d1bfd3b00b0ade3538d551422
   tokens:
     contract: 0
     skill: 0

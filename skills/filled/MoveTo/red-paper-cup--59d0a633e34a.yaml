@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1c1c41061b37a1ca0be852b206a20f78b3b80d1864198d07966291fd4fd415fc
-  cache_key: sha256:55e31b418065310216449d5c391397c9a7f93a61c788cd2f5706bdbf98231c9a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:029432bd7c65584934fb1300faf7f8a9306e4f463035fe06d0e5ae2a272fd25f
+  cache_key: sha256:fe51803a50a10558cbf90635fd8c74b7c09cffb64cbbf1d6c9e618206d226214
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:21161378894dae08d80cb01f81783721a2614d7bbf61b9af0a502208dc06f4e2
-  cache_key: sha256:81b061669fb4988c3a5e2127da60771104c695910ccb59a573a6beb12c96d6a4
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:904aa001f779bc36467722ba4c109df087cc963d2ec45821d075d7b4fc5cfbb9
+  cache_key: sha256:5a69f3034a5c71dca5d8a93a4c6e4a25c3e33e7a1e32ca3d5d14b20b0093b072
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:acc41d1443daf5f5a0ecf799edc690c0809c2787d5cd8ac65b8bc2a32fc1618f
-  cache_key: sha256:3a1a9f0bb81fdc1801352c89743074dee1542721593eca0a8bafa3a1395b3671
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9dd300cb4a16cfca2b44431de25eae059a6e19eec8644475e9d727133d3b5071
+  cache_key: sha256:311184b3eeb4d27fe0de9adc41c614306b93c5d0603dbadd1e5686fd7b9e8d4d
   tokens:
     contract: 0
     skill: 0

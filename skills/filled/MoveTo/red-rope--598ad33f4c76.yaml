@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e6a20f1fbc3b062f63d2517c7a7bd6440e8508932850f81dde44841d0e4f8b98
-  cache_key: sha256:10673a13ef4198894214311323be84f4663a80c02e35b1a33b9fca683e420188
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:fe0cbdd27ef9ee0b02d9228cc588350e98b4cf43b0c337d0f7d86211cc555551
+  cache_key: sha256:37ecdad7d89b498938bcbb8dc122e1da0bd3029361a9914f67302f58bc0c0cad
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:b400001ebbcec73cdae1bbef27d3248a7c14e6387a3a68631f16968dd5ecfa0e
-  cache_key: sha256:b64587ade1e4a1d1c154c9e54f889ce35ca46e085809e43247d3c434a6348099
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:08a689c32f3c060cc82b56caff69b7bd8fa5620cc89da332d0baead2607af3e7
+  cache_key: sha256:754b7a85fff6a03ee988fb9a200c60c24faa8ff2d8503e97eb0dc2dd3ea99100
   tokens:
     contract: 0
     skill: 0

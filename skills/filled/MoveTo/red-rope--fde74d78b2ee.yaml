@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f453d2b2163c5450c81a02ccf7921c4e9b8c201af1fec9162f25b41c8ce0160e
-  cache_key: sha256:04467af1b76c0a9c95eaf8acf94f4262dc30b145dbc6921b7364f9c9e358598d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d73bfdd025c8b03fa7d247a41c116dc5000beeb9484dc4b7972c8f28e41f4054
+  cache_key: sha256:624c8d8dbcf3c9c35706cab81445ccc94adf71f9cbefd70da97fdb4cb84a780f
   tokens:
     contract: 0
     skill: 0

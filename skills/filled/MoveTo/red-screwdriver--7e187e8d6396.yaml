@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5d28695a75b44110546c181b9e66da89b01b9875b70b521687d9965a943e506f
-  cache_key: sha256:320c12dc9661830bccdd363f4d65c63f12f6a175fdd2178d70bb0752d5d4a3f6
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0fd44bf7edf58c94eabbe66c34f3b8975e1bc6f5a4f1ee75d1ba98688d8e200e
+  cache_key: sha256:ee568cac0aaea3e1fbed3dfcc7ad5c7bdc4cae735aa3fd842a41ac204791e287
   tokens:
     contract: 0
     skill: 0

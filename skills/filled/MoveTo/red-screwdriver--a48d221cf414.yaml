@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1e6f0871b6da9bb03be14ff8fd75bffb9e633895fa8b624c0ab18d286006443f
-  cache_key: sha256:958130341300e3d3182b8cebc2e1b8298508b1e123972db5782629c36a5bd487
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3583ea7f01ea91a47e9bb5d0d0b97a662558a85c3e419e97f5d8f240487cdf84
+  cache_key: sha256:1652109942bdda6c736635e4440179136a398c4badc315ca88689f6e714a860f
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5a97da17d3712e9d6bd1677633b83bf85721551c6e1ba9a1162f9ad4c61ef5d8
-  cache_key: sha256:05ff8b1eb77ce23d0bc34237669e6650c66dd30ca2f87a03779ba6460b0a2bc3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:09bcc59f4e25bfce2c41cff0b384fb6a303b23a004b8554bc1d0e9fc759fcc9c
+  cache_key: sha256:2e0d10f553515af53674642a352d5eb59d83377d212e7171be3dee034509a57d
   tokens:
     contract: 0
     skill: 0

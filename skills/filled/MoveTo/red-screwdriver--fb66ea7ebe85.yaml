@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bac1a2439f34e4f0632207437fbe86e95f083c7ef20a024e7aaf63321d6e4cd5
-  cache_key: sha256:92cb98780d73581f6cb443d0d86e77bf7fb0a386906d116741a543c61885ba81
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e234a81e90cab45ef8905f73c33c05e4d8e32fa1aa65991034d1837ae18d858c
+  cache_key: sha256:1155a4a55aba53c1c2ec8e2d49fc23b7852015842b27ecb7c3ef75716b6ebdd5
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e762e6560149daee66cb348409d86caacc1180858ebd36a1f6e06223ce868f24
-  cache_key: sha256:0a7fdf0106eb9f19b9808f4c66945b361737b539d1ac4ae10294755f777ef81d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1b80d3dc7d7803e133473ac79127e03fad3289f14e7c366da3ae58f613407ee9
+  cache_key: sha256:0e72e53679262d6d97796fcf772590645a5dfcd2d9c2ead3fbd7ba2ff44ea955
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:721b138733dfa040bbdbec8bdd7c762b2981f26c99bbcb81638d50398ab2fdd2
-  cache_key: sha256:b451d50a0d4662b01859e03973a22451495c43a0f069b1f0c9743b3b2312e11f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:56d0196ff07a7aeec808db531aee91999532dbb4d1f3ce702a7b26469997d6a7
+  cache_key: sha256:d12cbaef6ce8ac726b99d7a5a40ac41c7c782c1cc6cd3a5691490c3c89f5329a
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:eee0fcae623612aa60cbe31071de83e2b9db8c5514d90e9f931379ce4592f730
-  cache_key: sha256:c800c9098ce68f8b4ba8a6143cd6ce0d3428413650408c88acad8cb4e6d52315
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:96094456102f675770d54b68749a8e500e1856e680e6b91e62cf36f9d97b6f02
+  cache_key: sha256:1ebad57679aab4b8634a8f4d017a1c3c435917a1d4c3da4fb1c9e2dd4af0ce2c
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6546a7c031d8dc0bb6ae6bc49cb26d50835a02af93260733bb57a45e692a3e93
-  cache_key: sha256:33a5812ecdcad0ba5c78ca36ce69d22d864626504c1d79fee502eaabefb0a400
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b734bd6b4db580f2e772cba1df6d07089805c814504471df9080cd7589276cb5
+  cache_key: sha256:fcf7c38a0bbbc1389a779460e959c6179621708bb3953a43584ce84f4eba16ca
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a6ae8a602a69559d44919936714a45ab6f8de37be2593f7e45087e19a0c53490
-  cache_key: sha256:d16ca2bc89534a21511957b5e9f8f0bfce0c90f6e9b30911d160a445536dbc96
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8a5d4314cee3a14c568792165136026e12d221d7a22de557c47cbdc5403bd108
+  cache_key: sha256:57cb317610aa6533c99a754818c4d39ddc14c3f288f7c1f1b98ae89cbbd9ac61
   tokens:
     contract: 0
     skill: 0

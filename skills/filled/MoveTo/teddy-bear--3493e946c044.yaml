@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:fc7e0dda3482ca84826e81e7ed48a2be5dc4b938942fff27a1e8f04902c8fc48
-  cache_key: sha256:92fe66629d1dee9d2e9c75efd76b174538f51d0d96f9c95a759e3ff935d800c5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e3731c5e093bbaf2546225a275832ce08282f49f0c99a1cf0d497d9b5a7e12c7
+  cache_key: sha256:a8321d4489e4088bc6534b0098fc771b99bb3d5d1e877d67f872fa639c0d362a
   tokens:
     contract: 0
     skill: 0

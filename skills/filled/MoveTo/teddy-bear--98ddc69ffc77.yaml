@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5d50d09e86eb17d5fa4d979bc95500a190fe6f454f192b13d54664d84a354b15
-  cache_key: sha256:bc99c74c918ae38c5f94838424aec7cf1c5179b3d916d99376e9df90abcc5bfa
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2d6098f02e13e9f4b0229f3c24f19de7f9b1f261d346a2f667921928832866b2
+  cache_key: sha256:0e1e3fcf803c950dbd24e644d8e5f9ccaca81d3f9d2b5508305509001d0f8a6b
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:daa1510c3387bdabbc799174b947e5292ee03c24fde265db3fe07e0905ce779b
-  cache_key: sha256:1f45467acc19c1d853e31de4568f0b594fb953d4891752e9731e7e67ea01b328
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2eee2666493a499d73438abc4f2f2864e213f35ed9414f809f3455abe35e842f
+  cache_key: sha256:f83260ef77f9f99e22214ce323ba42365f086c595f33d715f048181672d8fc47
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:341c1896b0ef70a21f799f310bbadaeb8097f0db5f53a162921f10f4cfe364de
-  cache_key: sha256:95c49c4851121bdd0d1e706a1ce7bf387e801e98e06045392a233e672c15afa4
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f6e5a88ef5182500b905cb1ea595c9658b31a5791590cf0b3a9e3cab5145eec6
+  cache_key: sha256:5863d469d699243a54265cbf3e0ac5bfcc2c08b00130b961abcf6323ca87f2f2
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5f163e72c6981c7427369af225e268986afaa49a5faefa0cda32a29cb3bae6da
-  cache_key: sha256:160eede1d086a8c02576c75d8ef97c1c9b6e0612a1bf74e6f6889979b528a444
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b020eeb488ac544fa5561937b668a1b2c94c00ac8be3f8c0ef876ba93c9d3851
+  cache_key: sha256:eb21783d89389b5e0a09934278fd618d2e803721b7e7f84e908d1faa86d75cd8
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bf16fc68e33d0503f07fb97e5df63d96c0beebf597dd3255705a1015420a7111
-  cache_key: sha256:3c03981f873a35474058f957a3a116678656505a9526abc0e23135856c5816d8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f19e3776fc3011eb31dd2e26c270ead882a5e12159c9461f757193cf1a76a8ac
+  cache_key: sha256:91504b2f754ee244467fd4b9110db2bbf2fb4dd7a3a40d8f5532b8aa21aa99cb
   tokens:
     contract: 0
     skill: 0

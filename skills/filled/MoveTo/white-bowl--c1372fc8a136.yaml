@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:97c742573be792d9d3b3f4ea51e326634340c07863e57f926e1d1cde7ed9a087
-  cache_key: sha256:12121212233e469a1ed56d5fec64138d84eacd535071f0a33b72b9c25ad3e4b0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e2a98ff4d11f5f32a6e60830fd773d5660059abda3af8536de9bec2eee1a1b81
+  cache_key: sha256:521f6323a4b0723dbbc6dda65a0d03f5a3858c2f69b1036a750b5672481c396e
   tokens:
     contract: 0
     skill: 0

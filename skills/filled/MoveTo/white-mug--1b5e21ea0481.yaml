@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:42fbc74512d954dd8bf51be90f5bdeb8ba6da9ebd51a47af85a31a6525da5cf3
-  cache_key: sha256:4fc4e0cf56d813a895aa12e5f0cab6b20f226ab83504e0c0379d3a2749bff4ea
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a668c396d737f24d1677c177d00ee302ac45d59d1c53ef06ad90a6e50a9b5905
+  cache_key: sha256:319de1b39038f16de4fa2667a38bba86fd9f5f74f8090484e853399dcdc6cb33
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6c7c786a33613ecb1bcca9bbb3be0b474454d2e042c44fbd184e85f71a9bb4d7
-  cache_key: sha256:9fd4740679b75485d67426c94ad200564f1349b6ff83e573cfe14192e8e418b8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:16fff84c27e555300c062ffa436bf68ca5e951d6264201de5ce2786b90d2527b
+  cache_key: sha256:94d64edd5fce48f6881c0d116182c6ba6c72f532b1df81937fee6d9c92c99986
   tokens:
     contract: 0
     skill: 0

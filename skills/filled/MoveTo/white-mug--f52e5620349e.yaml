@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:214168b724ead8ff8e40e19dfa03b48396ca85fe042e04f89d097d55550beaac
-  cache_key: sha256:83423a5ef271935412b694b58728f284232b4616bd0bc16911aea6d8cde21a32
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:dfcc6f53121c43245f89b9f027cd32616c3f3a66e984fd7e7e62ed0cff7a4240
+  cache_key: sha256:32a1139617cb408eecb350d989039085d94898c5745a8b03a449a068458be96a
   tokens:
     contract: 0
     skill: 0

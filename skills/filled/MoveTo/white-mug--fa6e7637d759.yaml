@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:10f525f38c0cc87d1d3c187cde2ea2b8ac132064d67051f4e7774ee61abdb536
-  cache_key: sha256:988a667cbfc5fb30858eb0b03113f8f468b25a182dbed2f508ac082347f1e4a8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b54b294632e23371ec12b9e50ef385da684db0cc51f4698b9a18f5b5558343bf
+  cache_key: sha256:57b270ecb759b187b8360ea4dd295b837b085a6d2ba1e473b0519fe3dee72601
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:744362c4b87d9b01a36be93d13f64b2207fc1d2043a76b683fae11437b1c712b
-  cache_key: sha256:54a13e881c741514f0896d929daf0754fc101dc1b643a1b40c4797849d341396
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8bb4ff4dc7a059d2c116feacdf9ff04cb141ee9a10762eb5011ee24daf36020b
+  cache_key: sha256:4c323a3268a9c2e6be7048c11038c6eb6a7de10acf6154c8c6631175c5e5e71f
   tokens:
     contract: 0
     skill: 0

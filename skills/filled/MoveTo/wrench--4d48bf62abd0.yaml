@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:05154f339db930cef7ae3b2d6be35f2c9edecda7b4602480d546e53745960a61
-  cache_key: sha256:0ef335fd1328f8f88a4d054352165822362b0b7d813d9896d532c419193317aa
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8f1b233f7ff60072c940d69849eb14a37c71460dd889da4d11c8e5b7b9dfe042
+  cache_key: sha256:5e8ce3c3637ec3b2a7f9f26c4a9369d167f61ecdd006c00def1734b038ed18ff
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2114e9ba556615f9c0057ce2c3a7b5c113360d1a7deffd8b0f864ea995e7baf2
-  cache_key: sha256:c0d9ac76e5914c6c092cf2e88773557a732137ad56af737a16c9816db3af2127
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2ee1d09a12a29a0768bc7b35db3a8de58a9239f233614b815eacc65d0720b0a0
+  cache_key: sha256:4c5eafae19cb5bb9e9f8be071e73d2fc64f0bc0202e5f1ec4bc985f98ce3088d
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:eece80366a3f7685875d2c55a8a573e435e6f916182f6578ff21ee1b89179f17
-  cache_key: sha256:44c1f7021272e207bb73ea673997c2dfefa7a737d5fc9cdd2a658af3f1fcd945
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:eb2ecad2130c03008f6cb73e8080c71c0aea226c7f8575b616c384c8cf190cf0
+  cache_key: sha256:579b3ce92b4ff5302538d991b4823e4268492b997a1b66b49520f3f3838675e2
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4fe0cdc5b583b1e92b1fe6173efbb5a1e6fedc4905b80560b3482027e71cc8d8
-  cache_key: sha256:675d4ff939d8308b515469b75b22decbd7b031304b634feaa4bff8dba3fba3fd
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0104d7ca10aee1829e339401f736c7da98c3ba57a4670451435ea8815ac95058
+  cache_key: sha256:8d8ee2ee951ca160b271c7674fe6517aabc10897b59d036796a7f57c7132bff2
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:df9fa12409a99f5c2eee2ad4ad3444342d68cd4853f63a1fec1d753d896ca7df
-  cache_key: sha256:53b94ca971650565133962bdb7d62fac80fd6ee25cbf505732db4afab9f60743
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d406feaf19d88834e196199782af676c442e332bef2f57d3d7ea5d0b388b1114
+  cache_key: sha256:ba2c7b5561e739d4c7ac649ae281b59d420863e010bcab671a54c04f984d3ef5
   tokens:
     contract: 0
     skill: 0

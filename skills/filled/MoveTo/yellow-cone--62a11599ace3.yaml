@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:92996a064cac2b0048a6b9310c01275853ef499f48e2c8c6eb0c7f5f817e3392
-  cache_key: sha256:4525f9df634e4e3303de5644ad9086ba6639fee18b24296d6e38d4e92c22be48
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:22bf70b0694281905eeb45d143f5bbe2bda02093891cc801b6fb19704d08903a
+  cache_key: sha256:b63de2a7e5816ac3946f9c84192b14c499425d53f10f6debdd0b3093ddf8cd10
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:14564c13ed9c923632c3d9afc18dc32c6b9dfcde6a88c219067931ea2f9bd531
-  cache_key: sha256:0556a02b1514a6463c2f36d2158f3dd1ead1ab457ec99fcccdcfad504dc70791
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4651420c578bdbf03a8054b3153ff8941e8fbbea700fc097203e48636e70f249
+  cache_key: sha256:793c8ec9f82bd5037733b453ffecf3cb1119ae794e25832a91e0ca638dca0b70
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:216c4a02c6b9cb8715b2d4ff750479ec08f2762166de85d04a746f09d40481c0
-  cache_key: sha256:f71e4a055fd89ace874ce3098193e571968972ea3010bcf32d51fa226c517957
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d96fd0f881fa38b6dfcb7e1f020bc9eb7309edd88109e33f6377575e998e9602
+  cache_key: sha256:724e044d55897e6c13332ebf63a6742536ebe62e2e872b963bec48d808287463
   tokens:
     contract: 0
     skill: 0

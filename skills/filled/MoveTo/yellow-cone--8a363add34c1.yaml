@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4fe0cdc5b583b1e92b1fe6173efbb5a1e6fedc4905b80560b3482027e71cc8d8
-  cache_key: sha256:1089a832d6aa104037aef7418628cadc1af020deb6da8434098b741b61ac45ba
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0104d7ca10aee1829e339401f736c7da98c3ba57a4670451435ea8815ac95058
+  cache_key: sha256:e09f9d5e9f33fcce40d4f979c5d017fcce76b27ed2152c3c6a566fbcb5ea0049
   tokens:
     contract: 0
     skill: 0

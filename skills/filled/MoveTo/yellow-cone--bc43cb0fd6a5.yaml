@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:2c5f737ed8994c5579f874c04eb6f355fb565eff01e618b3750959426767abd1
-  cache_key: sha256:7aa13f872cb83a781e2e7729ed6761676ffefbcc2b68bf027be1f6ab0a585fae
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ebeafcf90b0211c3eafa76a35cf304883252392efee8f6917db19a0f53849dc4
+  cache_key: sha256:315aaf19cc8ce3a3dd4d41cc3c4b29f95f6cfaf2c756e7f76ed153cd862f5fc1
   tokens:
     contract: 0
     skill: 0

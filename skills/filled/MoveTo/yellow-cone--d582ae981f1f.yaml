@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c1d56c933e5c1940ae6ea6418f9da625bb45703862c12429f8ce343ad3ccef1c
-  cache_key: sha256:5c39c25e20ed78da880ad2621161879b663dbef0ac0824a403cd21b76e7f9ce7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:db39aa484b93abdb85a67c4e3811e2ac0dc5dad61d793e73dcd51e137ff2cc15
+  cache_key: sha256:34dfb83f651e07de1a8d2d9204fa15aa0f4e005d9671db3ac9ad187783738151
   tokens:
     contract: 0
     skill: 0

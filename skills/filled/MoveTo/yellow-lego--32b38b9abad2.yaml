@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1c34250029f48893ee72cc1875a104016df8a643eb6b393bab085df793ce9822
-  cache_key: sha256:416ed576e924ef63f8ef0842c56f6b5eedb363b47b06164d81c2dcb6827e5dcd
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2d0e00e53204a740456cf7afed51187aad1a4d31487c1290b3b3dbeebb9d352e
+  cache_key: sha256:b5a5a4c47aa0dafefbb1507cda736bccd8cea2fde8b12b23166fe0eb9c9f5bd7
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8ef984191339d4d3d5547bad7281bbe4c423d9974810e4214bdee6520205c8ec
-  cache_key: sha256:a7b51275a74f5ac6bfc1033d93a2b8662c2d9e0c520df14f8bcb8f08d55d815c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7bbfde1bb20ae9834e74c03cfedd2bb728f9188d9af1a0d21b6083f42f253dd0
+  cache_key: sha256:c538b1155778d0605710cd98b9521476505f43edf79ddbf38ad96154d0bb065d
   tokens:
     contract: 0
     skill: 0

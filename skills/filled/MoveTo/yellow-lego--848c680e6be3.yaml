@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8f673d1ca4b4a517d206e2d67e8298bcd0cf39b5104772b9df6b320949c49ab5
-  cache_key: sha256:f5ca0bf94161a58b73bbd96a2e699760ea9d25627b6c15ab971dc832eb630756
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9cc0033a0841d4b7aaf3f5bbb3e381630e81b9cccddaff6e89b67cbf69b7d9ca
+  cache_key: sha256:fc1aef67a89fd3f1d82736f7c15c6afff078765cf966a914faa84de701b4f650
   tokens:
     contract: 0
     skill: 0

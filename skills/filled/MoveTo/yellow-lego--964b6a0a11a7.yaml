@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9572854a68ca908f602bd8cc0e0975fdcd5e735a3e13860dd3de633b1138b317
-  cache_key: sha256:d0f801df104822f9ba4728baf82843ce6ba275c6cfa8b2e13a41357373cb8429
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ceddfb25dd57ebec93af5047ba318f1d8cc365724adc2956048c12723be44fe3
+  cache_key: sha256:d4a6276d3c9074f06f76fc9426c7aee5bc6855a75991097c8ac3cbce4b88aacd
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:30ca68dd28d606fc78f7203c85fe31524bbdb6589cd67299f9a4124becd0718e
-  cache_key: sha256:336e2b70f2ddc408b2c8bdc00886835e3041cea972c8fefe4396c2682bab1d62
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4710339f46a93d77114bc5ed2d6ec67ffbb88e133f30cf29b76511c3182e6d14
+  cache_key: sha256:4c39d683ce7c7697e3a854243a229bcbaa32d10b389e6972a0c520115e548d86
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d65ec442f556168731a6dc3bf3ce615064486cba26b464f617174db08c87fdca
-  cache_key: sha256:6f37c76c2d7b06bdb508e694b31fae110d69cd329101097d7e440b0d804dd675
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b8e19ec168a16c190a541a6b41f6f830d9feb5e76d23834cd0d734dce8556128
+  cache_key: sha256:e6e8a1d07682eecd32a7f3feb68fd06748707e02fae1e7f15397b903149ac9dc
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:45941b004c7dbef00bcaf7f185b821496131216f5c64946c97ac8b73524e156f
-  cache_key: sha256:e7d68257a00845eeaacc0c6caf626c3ca7974e779e4085fa8cf399ebc580428b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7046c1c303bbcd4c03e1505ddd8e8e826d5396790c9591c71508cb08711c1c6a
+  cache_key: sha256:4368f43d2369d800d3af8d1451ef203b0cf1d68ccb7606a6dab7a6f324d86195
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4cae54243645d52076e4f36081a4889320241db20ddf00dd7d8f746c86a96610
-  cache_key: sha256:348936700157c2e54138568484664de47f0dfb1db84c6553208ae21cbbd9f803
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1113d4f9d6f379d9fd63f41973224e72446e4db69153ff9c0e44a919b4a47371
+  cache_key: sha256:58e9c5a8bd91042a04e70048140561771a7a55f7ba1c3f557c7a44951b2cb5ad
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8b6543002d24cbaa193e9f8c5830b2f3fcb5dd2b8b011fd6ced178ed007822fd
-  cache_key: sha256:654f84f5fbb94b212ac374b21a0fdeb4c24c9b00b2f582df0de5a407274991de
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:bdad7f29dbf8d175a0d5549fba211375661b7930b3d57307793c80aa7e3f3a0f
+  cache_key: sha256:f481e7811004232b16d1c804571f82ee2678b92753df1701c965ed0e2835d3ea
   tokens:
     contract: 0
     skill: 0

@@ -31,12 +31,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bf56f52f256187595b1f9cb71c921566fa44e0836cadb10924d9592d77cee3c3
-  cache_key: sha256:4746fed8b97c178a79b110759cd0952c14a9330642dfffa5f53ac72e65fb2b85
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:342bfda496e8c12f7d234e98eb661a3ad4c4dd171f33791a91083cc6058bde7e
+  cache_key: sha256:fe0f3af19e954ca297048e0751e5486edc17f308782ac3a13ce84e9cbaf453c8
   tokens:
     contract: 0
     skill: 0

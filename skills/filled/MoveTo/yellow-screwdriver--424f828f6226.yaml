@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:eb32af9b5b535dd94b635483e2774b0d5ab821a2db8d78e5ddf3d92e02db55bd
-  cache_key: sha256:b62bb9cab6be9a01e1a62a43e0024653c9af1f75996e68e79c9cbd6b69d151c9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ac3f837287431c2d6ce9ab9ce7a93783cd3490ffb509a2aa617f33882bbae610
+  cache_key: sha256:f79fc70c153e8a35d27af071f51370bb42cf3ed3ccc8b067a91195f16c24b40b
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f7212ce9fdb771dfa0689e7a56df86c9d6fd107656a38adf87b2927ddc18b8bc
-  cache_key: sha256:1c98f429eb0cba6b34d83f4ad14b9846f22394e00b68ee3db6c86087a00fadd6
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4f49db070a79768db88570d8c2153b45927cc7db45f499765f6b4069250f83ba
+  cache_key: sha256:582f0a8f86909e40e410fdc0fb7050e90fa11a3b8d757b7622fb2ccce96ed8a9
   tokens:
     contract: 0
     skill: 0

@@ -33,12 +33,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8a3100da669f792f9a3d42e6d279fef43cdff81589888d7f2e1c006d07353b78
-  cache_key: sha256:a8480b927a3c20e0039bf8804b1f5d05fd4e0114674abaf3856b3f083a46f2bb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e94c1af1a4f8d9e1248765844d0b327c003d0e45c9fc59773c6c56a3725c6962
+  cache_key: sha256:5b5136122c167d4d13a77ceb1b0f5af8e5c77b9b710ae74c163c66d806a14943
   tokens:
     contract: 0
     skill: 0

@@ -32,12 +32,18 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      fold_over:
+        offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8d317182a7b1b1b20f1ffbdef5e4aa2084a5914f7ece4de90586355b9625a702
-  cache_key: sha256:d52e121b68b4e02681225a746d209c80c3da9956b9a888b6f64625a1c0f1d4d3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1b2e186fb00baf87d2072946f571d8b0b336248942dabe50771ab1666c0559ac
+  cache_key: sha256:15878671d1ca37a8aed985f9d37707c201e89883a6648d6a4c9fc5cce8c8abda
   tokens:
     contract: 0
     skill: 0

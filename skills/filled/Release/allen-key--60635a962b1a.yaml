@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c444435debbeb90db626f2130df9dea643ba2fab7d61bb3b535ceea7ebcfcff5
-  cache_key: sha256:cbcb39a0b9f328ffeb4d2e516b4c8841391ca8767feac69bdb7ac3d629892af9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f545f4bd4e18d7b326f09ad09811005ab7edcf2b1a536b9b505bc49bdc4e8440
+  cache_key: sha256:40ef2fa56405aa98016487e31af7dab3b9194e83ff375760e6168d5ac84c5e09
   tokens:
     contract: 0
     skill: 0

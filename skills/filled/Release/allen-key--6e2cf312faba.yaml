@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6b6f19d585cb0977c80faf093380de22f2de6416c1ac10685a7a4ac20fefaf64
-  cache_key: sha256:88a0da5cd8d91bf9c6d7b0e92d874dab86ca58b4a09834990ece8cc914c77e25
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c71ca98a310ceb5e0239b81ebd914ba56033aac821f6781ad442b9d416bffc9a
+  cache_key: sha256:15a2e107a76085840ea31beee0705d6fdb3a9ff991a717fa64aed9ba94be54c4
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f456d8770290a9ae4b8068d724e6c4b243ab4219f3ba991644adbec1b7b5d19b
-  cache_key: sha256:4792610235ffd0c7080db7257b93ec4ce97ef1e4f564a8b7748674dcf4e7a8cd
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d12e23443f543193c2e403bb0e582dfc31f86891e925830b69c23970ec1a91c0
+  cache_key: sha256:b3371c941d07f6a720e0bc9c64dc2e1e920315e00de1390af49203959dff86e6
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:765bda0b22fc428a59a8e6a7ceefa1673794b0443e1132644985f2c0301751d6
-  cache_key: sha256:f440590ab7a5303af280ec27b3e9c786daf276062d6b06bb5663e281410aace0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4f49abca7169289f7d05bf869742f21a2004732fa3b2002f8db843a2da49eab0
+  cache_key: sha256:de7b9d970eafb3e473bf0a5a78fe25f1c08cac8346f7f2acd0c861b3f9869e12
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:27a43376a96b154c41ff86ab8d9005bff33d59d6a9e8240c1c1027c86444060b
-  cache_key: sha256:a188b6f26ea00fdcc4e75ab7d851a82ba0a93d04d0a0b0d2780bd66db9de834c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:e65f85759abeb82c3b0dd8500a20db74c7c591957afa2c3d976ee0b4f680e2e8
+  cache_key: sha256:3cc2588a22a4c02febae28aa659db665001e96fef06d1e0a1777c0ff50b2c9a5
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:923d3833883a2d0c9de2b897d4bb2f81db4cc080678a334b9063bae7f181058f
-  cache_key: sha256:c64c459e756c0c4321da6bbf4555a42f59fb75273c1204adbcc465d2ee3ad732
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ddcb916c7008a344d0082b43fd36ccea13851842f065c17d21af92d9d07f0dd2
+  cache_key: sha256:299c733e3981ef0a1e4812f8a621a4f1fad117cc9b6cb414b1335ecafb02ce23
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:0405be5eea8a9e5060ca97aeaa9ab89dd8985175e4eb583ab1310d0a58321e78
-  cache_key: sha256:7e5a734bcf85ef259a66c4c427b65025cb1382c5afbf0a698b78a0383bb44c4d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:198763719231b110c1a7118aa4fb4827a9ed2796b5eb0a80f5342305658386e1
+  cache_key: sha256:e77f7492c4b6e8a2067461a0c92bfcf9233758e276100bbe17a6c778f2a29637
   tokens:
     contract: 0
     skill: 0

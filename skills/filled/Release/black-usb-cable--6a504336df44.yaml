@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bf622e8f63ce494d9bf877b82823a8e14bbee0bbf944b41fe3f86b82b4ad85b4
-  cache_key: sha256:74bc4994b5afd3d992b5ab66f65d7e585d4c6ce7603b53dabca4b06ba544637c
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2b2c3aaf9ec2a5d0d1f5502dec7dbbf0a4915d4209f356b12ddb090b734a2af3
+  cache_key: sha256:cb7ead71f3d0835c791f7e5ef95de67798beb88fb5a4001cc0f2bf152a0506b1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:29bd58b6aa4192817776cb07327f303edf3571b38858179981ad1f57a551855a
-  cache_key: sha256:7a8bfb01d580e637aa6da1dcd4e992c3c557c6e4c725f6de34c1f3ee6caca017
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:12746c4167ac4846c26ea4dca17849f4f87983fa582a9b5edd5a6da7d0e29ee5
+  cache_key: sha256:d6881c3758b95584fc5bc18534c241fda30f9d6dc496dca1e417e8b8be961525
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:78faa34fe442792630b8b6a1a4346237685809ebd40c765eeadcd22b29e0ae82
-  cache_key: sha256:4deda727e57c086033ee67e4a1f6092e252eb84d237af82a6f0ea59c2b22752d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9e0ab2ab4cb79290a509f7424383f2565fd6bfc030e914b397b3392fcadc7b97
+  cache_key: sha256:0cc9a601a6f69cb10a7672bbd5f8b582fe34310786c2328a78f2d4a19cf591e5
   tokens:
     contract: 0
     skill: 0

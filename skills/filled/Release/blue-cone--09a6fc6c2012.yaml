@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4020d56c04555dd1c0b55e21f68ccb40f713f424f4bd69329d802e2becce5fe6
-  cache_key: sha256:933d998ee4522ff82a5dfa116903d89d69f055dac8955c897e43173b2962908a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ce366b7baff6e6b30d88dc57eedc49d17888af4b58cee5d25dc40430c5ccaa46
+  cache_key: sha256:a61269fb7a8f87cdad0fa3b29bf78cabc3fea4ebc2d9a5a08ab898f7a80d719c
   tokens:
     contract: 0
     skill: 0

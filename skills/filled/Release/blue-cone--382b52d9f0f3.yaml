@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:183a57667909f5e16ef6971e264888482febe8337c91418cdddad385d41dd349
-  cache_key: sha256:0e6ee94ee979845761adb282005f709ac5cc7294c21a5327e48b440452446e65
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5246efc13bee46ddf6c16c3526f788aad6561f20ea70eafc9cd85a43e35c18d0
+  cache_key: sha256:bcb5f8dc426f596acd23ec52d50caaa5163b4be06bc6193eade35e64c1a3add1
   tokens:
     contract: 0
     skill: 0

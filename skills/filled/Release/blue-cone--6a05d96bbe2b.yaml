@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:10bd13a570e7a54f5c4cdd4e3a34f703617f5249ef41c56277e200c4186e7415
-  cache_key: sha256:02ceb9e612f5602412cbdea67268649d46b13df4fe637a5260934fef1f8b9b48
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ca58c790600c0f20eada6c2cfe8cfa8ece568709645954e195bc0bdd7821b1c1
+  cache_key: sha256:b274d172096ba6366bb2c98f3a4c3065ee44d049db75e69010dfb559d233ebdd
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ac8ed230b8e871186460fcfa7cec9d2386924b6ea3c34e51e25ffbabc5b16fe1
-  cache_key: sha256:03f56cdc66df7e0287829025a10bb80ed1f0f0c4e3d190d569c251d2d40ef4fb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3aacd462b9df630858b669bcfd8e57816ae088b73ff8cb05244d979131e20102
+  cache_key: sha256:6f73bb7ffeb20a5c854a4384c3bf28ba3ac1354cea522b628dec306e44ede005
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:81541544354018e39fec3b0da1224ece6cf3fc3f5a748b72481cfa53d3a9b34c
-  cache_key: sha256:298d54cf75073a068011850d402ebf8293af54019c529f08c2bc60247e289b30
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:272be2f4d4f5850a014db1824c3c970e0bb7ac7fdc87556272e154973fb12e5d
+  cache_key: sha256:59d0a45227157347a0628cec36dbaade106bc4678046b87d532da18321bb5a11
   tokens:
     contract: 0
     skill: 0

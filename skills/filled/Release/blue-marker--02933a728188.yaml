@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4202a7d9e497c5e939e38eda357f4598ec3b5eba0178853130c0ac37d9361e9b
-  cache_key: sha256:2477f446578c723d46adb13a97f55b1c206d2c182a67676c8edab5832c612eb7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f5f3f94075372dcabbc5719e2603aabcb3e75917f620ca2db4d5f59e72ea1395
+  cache_key: sha256:c3cd9767290257917740cb885f1920bc31e5b2d086d15885ad5df503d420102c
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a31e867ad281eae94ef174d96cd0ab8893321625c1ca6e84210e2018477ceaa3
-  cache_key: sha256:6df74161f7ec9ac1521005cc95f8d0a24837d4c40f3dafedf434c541521ac096
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:14b7bb1d03a84d5d39de77165416acbb852760bf12a6d486524faea674ad3743
+  cache_key: sha256:a9cd4c5e61dc98c3778c67dc924040a7ccc2c51e8aa2eb1a8bd88fde2e1aa0c9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3eef1a75e8599b51b0034d7adf88f644827fb3e38f9045b82f10ae683b59790b
-  cache_key: sha256:cca74be023b342f530e552b077ad6c1bfc53fb5729943be108d703485736f8b7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c254f10d91a049dff6827f18f7e2781932e0a215b550d72422f98e4f0390f8eb
+  cache_key: sha256:c50bc8a26b2890fcf05ddade96d36dd0423737b44d5514a1050a26b5d310c4f1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:9f3e67237228fa20c4e138eb27a64872ea8d937e297439a90239f8a217548670
-  cache_key: sha256:72b03529acec83b11c0abf8e35fb8fb8a1b10c2faa69346de5092095c6e3e684
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2550653871071e39818b4abde3ad25868a21e9188d14eeb67e9101bb3f4718b4
+  cache_key: sha256:09f6644846ea6db93e5c740dc5edadf4ce2287e392a828d11ece23a1e87f689a
   tokens:
     contract: 0
     skill: 0

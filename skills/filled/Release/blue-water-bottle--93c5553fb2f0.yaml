@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6c07bdb34d2904ac85f408e1e7021c14a4cc3c85c3a554e306f51a271a984484
-  cache_key: sha256:4825ea7214984f5f26229bbf3b0443c1d104761e643e9eafaae04c911d437fa7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:65652acf80f2a9a232349f97a84754e33eb88c6dbb566c4af077326dbb0d6e0e
+  cache_key: sha256:b848609e39689e12871913fe099e262a35fc5612c4c6910f50a84aa092019fb3
   tokens:
     contract: 0
     skill: 0

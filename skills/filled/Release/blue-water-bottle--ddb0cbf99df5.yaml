@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d5b48314c696c18ce70720e0adc9e78faaaf31edadc8245c90272bea549e196a
-  cache_key: sha256:196fa516b0bf930f4c588c49be4d62543e92a0da830ede27b77546841aa2f795
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:93e89b22cc464fd26925d06a625800336571009d974185632a6cbf754fa6eaac
+  cache_key: sha256:aaac45394e412b9a81cc988d4b2015321859184cc857436a39a085d3826830ad
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f4dd74b8e4632b0e2878751bab8ed184419032583bbdef68d865ebf92c579b6f
-  cache_key: sha256:c57027d1c9f6e92d5f5a62f6c8595d637f3b62f342c57b286f6390e2562415f8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c66f65b74ed74cde86c056eca380573992628229cdbc6868d82758a33016135b
+  cache_key: sha256:5fc1cb11f4a823c90007b87c71595a37cdac1acbdbb614302928355af7dca248
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c7953e1e5c6bb812a9150c861240236fce38b2159c279912dc67f37bb9c518c0
-  cache_key: sha256:c5a571217a3a9d4bb17ce3eff84d1270f5133c2927610cc671792413850af84a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ea74435a5a5b2c772572aba0c84df8ce5dc001c2ae9f9ec50df79e5a060c63df
+  cache_key: sha256:e3d7d71c4858ceedb88b5852c6257a3c6b76cc55d62b41ff7e59d599386a49fc
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:37fbac93a80cb49260f2903fc710e2e324862950ede3975e6a30b95b00388a14
-  cache_key: sha256:3c46fc8475c03ac286ff727e05c8aac50352680b3577ab77d5b305667046491a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:566d9f62c39e26abad588cf42e71a01a181fd2b1123045e8422998cd1c3c5f0a
+  cache_key: sha256:55742c5692362f48a28f92b3bb09b4793c2ed2af699524f0d28b7766d910381d
   tokens:
     contract: 0
     skill: 0

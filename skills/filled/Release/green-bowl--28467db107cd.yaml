@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7744d68a8045622101b3586b9e0fc9efb1daf28fa30c01c32a2b4f6560bac9f8
-  cache_key: sha256:1d83f489f8b1c38076ef09b78e8d144cbb22ac84c480aa5f8eb2637fd41bcf6a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:0dc1ccb4c1196703cd7a58655f16d2957022a3101d66e45115c54e70b9f9fe87
+  cache_key: sha256:d63b3a7d5743923a3e5a749c50e338b4f0460d68eb287b66a59fb0315810bdec
   tokens:
     contract: 0
     skill: 0

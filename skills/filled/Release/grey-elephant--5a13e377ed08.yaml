@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:07fda6a2300283283f82679ad6c523388167cd6ecb9ab3a1fb69c9eb4854b35b
-  cache_key: sha256:5aa26c577f919b20d5131df9bab1aa68bf8a7b923f4e01f548c9bf8af70e8516
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:5a290f918dbfff6b0344344aae81c3a59119f0d837e1ad3e122c28fca0b75b06
+  cache_key: sha256:3adbe6b9bce886affe395928909b807c1967634919bb8468bb6c3f505c20b20c
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:58aaa22c5ae3e023a3bc906e3e70c68b479e6f25b9d07631e3e05c322b6e2d2d
-  cache_key: sha256:37a6e3a3c14a2a7c0cfbada6795ced06973cd3de4d84eb77f1ca92017e6338cb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f0225edc8d259a190958506e603ee44eb8872c5f1a584f5e3955c329405e7f51
+  cache_key: sha256:f6893791cdf5dd6bacd4eb9bbd91f2a4a9b987fb1c8cc3561a97983e32043548
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5dd596cb7e75fcba725a18eadccf1d14925a3869e0ee5e072e9d79778c2cbcc2
-  cache_key: sha256:da6a9a37a03657c4dea87d6279949abdd5d2b2e4d698c32c5305489f49ddca71
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:dff6173f60cff534f200d7412ccf74abf29e0e0af8d627853ec86a97fbcf8830
+  cache_key: sha256:9f60dcfd4d8e91346f86713a4167cddecf9ad2bc48149eed4d843de8e6a5a470
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e551c2469010c9aebe418d4d6234bdae9745fa84c507c48f32623ad612d2a96a
-  cache_key: sha256:6c0169e78232761f73988d25cc7f80a1f621e884b891c4fabbe446604e856130
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:dcd486f04cbf83526f6bbbb3dc971cfd1e790337c68bce1542c6745a5deb4054
+  cache_key: sha256:3039995bcd67022896db7660979671f78c9ef8e11fd0a0b4a9971841cf35df1b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:c1beaa5e29d20e449c103a1175297b8663bbf4cf50ca6d4b9c717c7832812888
-  cache_key: sha256:f78c450e9828727037bf58ab8326bf4f5078a51c60bdfce6cb037a75917c962f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f41c6c1ce4f3a1d66fc0987e175cbc99af222b685718a788b742bcdadb1a64b5
+  cache_key: sha256:31ef3d38afe6382c44a3d09780c26aa5f2d50934088d21a26f5615a302ceb5a8
   tokens:
     contract: 0
     skill: 0

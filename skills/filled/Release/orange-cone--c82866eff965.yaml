@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:cb1d3b1f619da2d78a1b66924449a65d280df0476f03cfb5a5915bd64dc36c06
-  cache_key: sha256:87824fe4c230b40184f0a441a516a8f0cfa08b7b0b2fe8acce85ca4e5ae956c4
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:2ecdf8fd6f9d3b91143e5b9caf703bb2e011564301a2a5ade61dc2149af3cbb5
+  cache_key: sha256:44b6cb1783e5fc45f5ac34eedbb2bee6d18d13a989444ddbc637d8343f6959d8
   tokens:
     contract: 0
     skill: 0

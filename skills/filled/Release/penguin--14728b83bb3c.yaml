@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1ce29bc7ca8e5dab744bb96e1790b64cd01d4ac032f8e422a82394112ae3f67d
-  cache_key: sha256:38ffe49cd76596707ae9d26b1c578d87318b514c4b9764bc511488dfc36ab3c3
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:d18694410a6e851da9481f704882e1fb9899cb4c343eccf74244353bdcb5afb6
+  cache_key: sha256:92e487cc2ec2811fae731431d9d9a82f6a25c6d30bbec9d4cd49e5bd380c1202
   tokens:
     contract: 0
     skill: 0

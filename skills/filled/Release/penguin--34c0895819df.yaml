@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:ae878227c105a3297a2cc25a0ee7f5c80de7d158258f2f14d2c9e44bd87cc04f
-  cache_key: sha256:22defee4986bd1a1c4f2cfcdf1a2ae61f77f1bfefc2492a71ca9aac3f3b7cd0e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:bea032ed086ce12f4d2cc14cefbf681370db96e3aa8c5fa8f4cb0369ca06cbee
+  cache_key: sha256:d9cb6632c334c283eb701d33265f116567c287a01235b7b27f3a43211dd529c2
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8d899c8ae6b870e45a8e54ac9848d0296dff8d07bf17d126d23cb5cccd3d8ae3
-  cache_key: sha256:e922f3066725231c565936eeef7577aff31770a0a57cead2c9b872c14ed9d557
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:85c5d74343a30110bb90a0a5b40b9c4eb2ec45b4db94f48aace07b105cbb11f8
+  cache_key: sha256:d59a8637d0ca30b07bbd0b2b558d7d9b4043a7b81babf3cf45de0c4001951850
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1476473d0ad213c47ccf3a21556e626068232be1714f2e7322906fd7d662bbcf
-  cache_key: sha256:f7dff351a951bf600bb962fa726ab337967a48ee00a4de426319899e7b923f21
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a18f052305e370d215a2cb80dce5f390b19aaa19e88dcd6b6cd5f5ec521654bb
+  cache_key: sha256:90159732a97debb26c9373d941a18db14e653a929724654fc795c50ff0abd4c1
   tokens:
     contract: 0
     skill: 0

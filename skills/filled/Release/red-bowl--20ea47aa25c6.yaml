@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:85a876235b3c71ae60c52b42d8827fc03fb85e0d7a8b9da4f3440c133caa0a35
-  cache_key: sha256:d840ac31c7bd047fc6394c3a29a80307ce493d59a44fe8ae9febc1740b19b499
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:fe17866d381ede719c956e6bd14cded886315688651fbef417cb0211cc727227
+  cache_key: sha256:fa5beb2c076ca7d4936d35a7984ddc5c6c9b90ebd3b8b3ff5dd44fb09a1db199
   tokens:
     contract: 0
     skill: 0

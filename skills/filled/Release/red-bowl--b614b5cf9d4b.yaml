@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:399a90aeabaf37114cbc60d7ae45a8b9daeeebbccebe36ed60b457f572089f1e
-  cache_key: sha256:3c637a87ec161948f7bef9910e2e4e5fdd4cd4dcf63b8c9fcb9231be10c74277
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:181f26e897a3ef011e6b110b16b4933ec08518062b4b1e462665392cf401be21
+  cache_key: sha256:4fe2866d9718747ec1da110637650fb9ef4adb65df6f3e80b207d2e239d913bf
   tokens:
     contract: 0
     skill: 0

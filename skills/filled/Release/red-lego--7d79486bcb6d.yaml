@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:e585f276df05ec1cb8458ce0af71b8c7088cddfa5888d9dcbcb9d2f4d53a9d59
-  cache_key: sha256:15ab44b7769012b13927857ace235d9850f6d4fc62cc53f2403988dff07eb35e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1d858a7d1b15aa5198495f5568c08c327e27a8591c664739f341924595df9254
+  cache_key: sha256:5f35ace0dbb4d87ba63623ea56a4587bb92c3444d67868bbf0d47523113ae973
   tokens:
     contract: 0
     skill: 0

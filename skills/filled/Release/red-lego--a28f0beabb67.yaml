@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:34a840f123089dcb1ad73ffb57f7109523762e02755c2a274537ac36b6df1f3c
-  cache_key: sha256:feb1f04bebd573709b0935692603197ba1315c07b2421c68d4cbc59eb72dd6d4
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:622e2b5d35398aeaa2b8e178537ebf193b18bb46ff91deffdd4730da19ea2107
+  cache_key: sha256:19baacc60dcb40c31815b2e3b45958b15b62a6bd48bebe0d66ea8b2aa348d19f
   tokens:
     contract: 0
     skill: 0

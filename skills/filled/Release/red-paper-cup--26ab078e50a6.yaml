@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8a3e2e004de18b6269842fbfabe8f4c5f6e8aa81110735e9972dff9e2310b288
-  cache_key: sha256:ca04e538a29f2decefbf55683a69414cefcea920e2c8e263dc8bed8464245c9f
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:51c69d364a42203b1b08876a93bfc995cd29821557825165a2ae66e32383d039
+  cache_key: sha256:bd3504b65b69c0845e96a7e3415d350831ed7beed0640c412e7be66cf9cb7ee7
   tokens:
     contract: 0
     skill: 0

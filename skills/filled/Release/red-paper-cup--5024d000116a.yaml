@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6c62005f1450618fed0d4af0b78b2b776af88a961b5230925dfb35f7cfa3524d
-  cache_key: sha256:2d652a18a2b6cb8d1ab404cb00c3d7dd2c02b031acbeac61335776477be8b8b1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:4ff1fb27509c01d65b48d94eb25d8cc04706cae8c5969f19558765e9410ffc96
+  cache_key: sha256:164441b9b97c66bb3c55a180bba03fd94ead23037ac3b3ed160c297ccc94b6b3
   tokens:
     contract: 0
     skill: 0

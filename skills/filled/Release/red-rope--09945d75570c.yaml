@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8fcfb6b637bda28736b0ba6ed6753ec45c8f6d0d5d3cdd157ff85ab5018a43cb
-  cache_key: sha256:96543420fa6dcfb0e107a77b6939aba8e1247f15924cfaab01fecd5ae6ac499b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6e8d1a5e084966796132b5c85605f9d0fb64149ed93248c51f374199d90fbbdd
+  cache_key: sha256:260efcfeaf5ee5e0f7ec3acb9691299ba80a2be9bbda721d7ee89ac5a2ec4c5f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:65f420d897cc08a744502e02c28352b87af474091696377d76e09580959a2358
-  cache_key: sha256:904191c9a284a340f8aa3bf48b1edb4ae9b5fe05f7decd25fefffbf75c802295
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:68f1a668f30593b5f33e00a043b69aab9fa75cfa39c397377addadaf51126290
+  cache_key: sha256:da1817b17b3939a197da757dbd070aa1b4829e5e0fad8907db77e9b366ded3f5
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:868909106a4afb350a0da8de9561e106c4d70960aae27af362df0a4ee6f6530f
-  cache_key: sha256:d659cdb6435655c9b6607a2b7c79bc3c52fe3ae884b5f14a67780ea73dfe35ee
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:6e68ce7ba8724a37024df0ea1f71c6f901e67adafb52080c67316ec6c032dfdf
+  cache_key: sha256:472357ed916633fc2ecb66889b9f9df77fb146d5adfe5ecddbf73a19fa0f2849
   tokens:
     contract: 0
     skill: 0

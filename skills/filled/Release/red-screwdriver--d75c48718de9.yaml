@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:93c9292c38152ded31ca4bbdd177c140fbdd5d566ad0e371da2c14cb3c58a12b
-  cache_key: sha256:f0945be4b1de2558a1fd65c537a414c015be6e393418cc8d9454df9809f0ab54
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:b11cc7264b5559d965b650a00d44eb22e18c0f3196f1ad414ecd709952028436
+  cache_key: sha256:d7ab09a9ba477a6949c986d39bc7938235de11a437976f24dfcb26232398f4e4
   tokens:
     contract: 0
     skill: 0

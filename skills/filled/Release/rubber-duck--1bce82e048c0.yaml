@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:290f482ce9db36c27b2e9de5fd613b6cc4489860213f51ab70f6b4dddfe56cbf
-  cache_key: sha256:1ba2d956dc5eed4d99293ff6014c1aaa8d40fafba4eb6c90fca61cfda7307dd2
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9301f738d64b3062e4a70476efe93ed4a679cb23a9205d7e94321c4b4a6ea137
+  cache_key: sha256:9de01c9c02cec4bc511071f943f96fd5f67a42fcf458478e2bd4671af1a39e5d
   tokens:
     contract: 0
     skill: 0

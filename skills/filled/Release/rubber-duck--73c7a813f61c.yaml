@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:bff9edc1fd06940267b74a1c4e01f0fbd8fbc61b51cfeb0ef80ef75d6802d7d5
-  cache_key: sha256:03b1dccdddf4c838312af0f2b8ba815b8ee82470c02fbed4d4aa2bd5a88383f1
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c36f3329408cf8ff0ef5c669198ccd11c0d81e844144c3abebc7bc62dcac53f7
+  cache_key: sha256:ec1d58cceaf69bf8c74b24e4746c28458607940c3d94045e7c3c201d35f93698
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4b168c0e047a3e73d4efd4c4bc6a537c8a76edd200ebdd63a2f73163e8ec837c
-  cache_key: sha256:27c3d0c0a403aa33069062027d899dc0451fd35b77cfda035d15f51ef351ee78
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:8de8d915f9047aabb75c420f8a63e206d1bdd9c5a86241490934f160df1c3bf4
+  cache_key: sha256:00fdd686e040ed46a600e605b2a2bc62c20be13b05d1fadc0a55477527bfcb76
   tokens:
     contract: 0
     skill: 0

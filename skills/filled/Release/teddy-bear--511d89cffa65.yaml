@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:365c63748cf521337c3f187799e8c5430ecfd50f120e4acb15999bc2e69b6ec4
-  cache_key: sha256:4c23829ffd169012d061bd991592b349f0fd587b1f0660969c64c34663b77543
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a80b161a481a007a67d37edc3da1e967cc4ceec1015acc9e4a3854bf9d4c27db
+  cache_key: sha256:bf0ebeb7cb304ac6c6253b3666965952887c25be4ee3dcb037abbe7210733783
   tokens:
     contract: 0
     skill: 0

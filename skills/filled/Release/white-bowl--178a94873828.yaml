@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:1834f2dd057306d8ff73542228fd9fac477b61ab68a87811745e14670c4b8408
-  cache_key: sha256:4927a360ddb357c13d5225c02bdd1cbcba5947f05d7e85d611b41b1ef58150ee
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9fc4cb5c6e6667704fc2f656aa9714a43bca7f6ac82fedd7e097b4256a04e2eb
+  cache_key: sha256:b48492865e1463eea45052acdfb466ee83dc944b927785e35c80318480bc38b4
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:dfeb5d3d0d4a343dc4ecbf0fedfe62390c3c6f43af4c5a204f3479db59fa2f5e
-  cache_key: sha256:774ddf488a4c918db9ac64722e586dc1838af1da37059c5cb1038feaef54addb
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:86887066e0d3f6ffc132a7e6b0304626ccc1cc5dfa49a9edc2b2c8a75ec9bb3d
+  cache_key: sha256:ad86e358ecfd7f6d6c9dca032bba50b44e1537e91add9181cb8d168b39937fba
   tokens:
     contract: 0
     skill: 0

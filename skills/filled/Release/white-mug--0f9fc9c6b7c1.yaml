@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4474cfe4b1e5fc07be1253fdb0a7c290b3fbbdb7a9bda67a68078c9765d14fd6
-  cache_key: sha256:173132809065de8ec391f15167c35b4047e0089c3b6d34db96d5127324c666be
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:14f160f30b70d042959abb64ae0cfc02f5f50b7d60e7c67f8e556bc47df47fa4
+  cache_key: sha256:b88c2e52edce33a10dd04e7c17c26491f864fe410be9d8e65ba38c86384d4e9f
   tokens:
     contract: 0
     skill: 0

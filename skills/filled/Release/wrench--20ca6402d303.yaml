@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4bb835b2f23df9245a7cd618c7ba6236a3bed8b0e53e0c9aa45043fc653133d4
-  cache_key: sha256:5930dbb1630e127afdcc1bc2cb848af62433e3a2d0a859375920e0bab1a48fc6
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:3ebb2ac143f096c0575edc676a0da018fc1ccf8e1806b371a0cc94d0f6910c10
+  cache_key: sha256:bf45ab5d1aa095530b2611209828dd72ea4fd3268d90521e32ca575b51448374
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8c93f85a55af55a65bf83654fbb0ff87561a5ed0cc2c1073c865880fb33773fc
-  cache_key: sha256:b8226afc9ed10a05a8d8814e9286a192580cab16e0653f38889b80e386313c0a
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:fbd494381e536c6c80fd43b63e912694af82df5a8f08c159b93c03b9f1385e05
+  cache_key: sha256:fa60355b97f3b044780b712f11078d78b5f47fed756cb006e929597a53499905
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a74eec3536efb7dac57919d7d966af8d427e74ac846b17fb6a1d2c6d706418b2
-  cache_key: sha256:0df01bc8e3bc671281e3494c95ca45444725954d90679f241cfd64a8e10600a9
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7bd73d4e26e945ea4a6ee06eb4a84b24074bc2feeea1082db2ad248017071399
+  cache_key: sha256:b0ec7f45573aa4e423dfc6b638322bcbdaaafc687521a9c81112118e87193766
   tokens:
     contract: 0
     skill: 0

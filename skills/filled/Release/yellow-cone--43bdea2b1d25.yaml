@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6e818ba9a633354ca161f5a8d9e1c6899f15d512999a3053774791029926331c
-  cache_key: sha256:3e0f448d9ffa0ca8dfe8d4e5564976b9fc2dfbe1e53df69211ed043a5db50903
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:12d568d0698cfba4d0d5929ce60da668ecb163643e7daf94f532c4747f189dd0
+  cache_key: sha256:634d92a1b09f425a71f7932ce8ef711013a90c45df04cf50d535611bc9faf613
   tokens:
     contract: 0
     skill: 0

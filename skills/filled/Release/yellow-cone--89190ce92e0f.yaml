@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:6e818ba9a633354ca161f5a8d9e1c6899f15d512999a3053774791029926331c
-  cache_key: sha256:f4cc1a4c070f56debced825e8e04adbeb18d558cb6b9ab9174bed2f78602ac42
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:12d568d0698cfba4d0d5929ce60da668ecb163643e7daf94f532c4747f189dd0
+  cache_key: sha256:db729469a6cde325e5f78cefe853831c1565ad31e704a8eb4e979e74a3a522f4
   tokens:
     contract: 0
     skill: 0

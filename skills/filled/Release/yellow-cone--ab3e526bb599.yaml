@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:4ec1dc273be03a77b2ae526cbb6cc1e45f4c0254db5147fde879113e1a29d79f
-  cache_key: sha256:39d25881c4f04d5c16111761223b2f027774cf02686e187ed632df32f830999d
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:7daf8a9d75f4434d894f9ea56b049037b087d36476ac40a0ba14f235673187ea
+  cache_key: sha256:2be4f0d1527fc7ff88ef4769c76c842ebf7adb38b35b9aad56b9aa16c54b6388
   tokens:
     contract: 0
     skill: 0

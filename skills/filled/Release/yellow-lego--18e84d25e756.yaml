@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:403eb18b8c440aef0d9319f50c3d607b5916125d8c2edebf56719d2e6bc48749
-  cache_key: sha256:46ea9b9c14e6934ddcded9cccc90da250cd1b9202aa3ba526027c998307ccda8
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f088a6f8e4066a1ee26bc85476a491af1212c6fefc87f7829d1f2193dec2699f
+  cache_key: sha256:567b4c261935e56032d32fbc0ea0d13aebd09f38de8e862f5b990e1636debf92
   tokens:
     contract: 0
     skill: 0

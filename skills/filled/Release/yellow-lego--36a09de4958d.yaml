@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:7799389e72cce3ca43994fcbe97ee233d7b2e70da5cb000e0a62ad0b5de311f7
-  cache_key: sha256:e7046d911d6a0023c61446ca636f43190072c53c6a176d2dc17252451bdc361b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1fde874696134fe211abcbde6846c209b9a3c52dd19bd1518760fb994a0f6014
+  cache_key: sha256:5ce3b391a456d819ca86ca153f33b21d23b031fd7ba1e65d9ad77a8b8f20c621
   tokens:
     contract: 0
     skill: 0

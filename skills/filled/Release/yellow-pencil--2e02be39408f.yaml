@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f4b0c467b76f677639e3a2ba6361967a8ebba7dd10f4132aa65b5171fc928ee7
-  cache_key: sha256:b88830477329aa50568407ac6d1de655436fb5b7ec62f187bbbbae8b6df49329
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9c83e2782332c4fe05ac355e152358d74f1ab3557ebc387d67f0609e2add1071
+  cache_key: sha256:5138dbfce1e76d2843be1fa72eaa18cf4691e77e9fd63c107ebf33f0d674a3ae
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:eab70a000001992228a33a7751570839c49549886cc212b5452c7ad397ff41a3
-  cache_key: sha256:c69984ec06952de05e174e0d009a3b88000ed687211e5099b7bf84acba189fc5
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:f997cbf35f5c23e20a488f1865d8e82e10786396d7de7c9ebf7d14746ef2e918
+  cache_key: sha256:068d0e0aae78c4d9ac813fe92c88c5eb1351fa8ff9c2becac40a4695be25dd2f
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:eba94164a40e8fcb2c302315539e4d0e841c1a10897f545097276d587477cdf7
-  cache_key: sha256:d3edd01ef090d50ad0a12de3d4f97917fdb7abb796f0d84fcf9f88f084247934
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ce67679539c701ba0c4d6a9ebb6f2d41f89e973a2cbb49bf2f0f912381707284
+  cache_key: sha256:6d8f7fd37a922010124b1562e9e8390a13bf5db2af49dd3018cb05248c0c1241
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a6d64a15f2eaafe6cd1fdc1462703731af41cf49c205db5951e1b3f0806b543a
-  cache_key: sha256:ed37dba802c0df63481c6c21d3cf68e8fe488125796514f34abd49c7cfa447f0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:ebeac3072e99f139850cce61dbf852405fe65ab8c71b08c1406c77ec63a533e5
+  cache_key: sha256:9f73e3c8df34be1f54f51da0c04fa7847bf30b06017190b51526a5eb7e0a4c87
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:326410495e807ee92454b5d0e5c17a6eca72e5efd2d8416dd2d2a4e8b362468c
-  cache_key: sha256:8bfc93a71488cce248225c137f7f14853e86a7221903a7e717e319546c05c739
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:1840d18e3e4a9be4d5fb7a357fc9ae7bc41b82187089615e88bed6182fffad25
+  cache_key: sha256:f7df1b235d1b8e794cb69831f125f23a5b97d93ac64b574154a3cf050888dcdb
   tokens:
     contract: 0
     skill: 0

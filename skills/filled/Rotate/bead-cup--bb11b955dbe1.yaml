@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8da1eb9433098ad26e869966cfb5bd8ecef61b412492d5b39bc3e7687936763f
-  cache_key: sha256:ec98e1aafe07cbc28cfed6ffcaf2d9374c4fca091568bb59e231a3ed66e2f56e
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:960317813848311fe073ce3056c4d9128fddb066b5510113f09a0be9bb476488
+  cache_key: sha256:0e83452e1c50c5f48b5c52a0f1ae7fd533011ec668bc163371525e8df4e25232
   tokens:
     contract: 0
     skill: 0

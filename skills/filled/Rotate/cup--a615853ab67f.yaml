@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:3415367c057c842502168eb80f022cd3be2c756b8b7bd5e6d351e3334f5fd207
-  cache_key: sha256:4923f58f714a95a9276ecb218749cee10bda379c6bee41baada579a417958cc0
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:deeda9010acd68b80c2dae4dead2c1a58dd3902601f3cbef363f32049d92366f
+  cache_key: sha256:dfab56ab4fccb31d1142370a2dd6c7fbb7fe9a99a396c0085ecb4e84c23e46de
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:d36598628b3b06a66188cbdfe5c0b5e1c629375ac80a77761976f7135f127eec
-  cache_key: sha256:6e5398bd316d41e6962551602fe7325472ba9e80b8b5bb092a248327fc947177
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:df6eb138ff66a1ea62c8b73001f2385e1da8e836d956191e9ccd5f7bd0c30e99
+  cache_key: sha256:69d8483da470e5d130de5b82e4d5c101901b482133a49fe6a44ffb1a1aac510f
   tokens:
     contract: 0
     skill: 0

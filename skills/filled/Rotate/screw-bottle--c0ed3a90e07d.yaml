@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:5fec95be5a5f22851e7bc1dcc93ee3f9bb0bccbd30c30fdca2daea8b917d646f
-  cache_key: sha256:b68df76961b27a14fedbb3b2c7d2cbc8016f91249d9ed4035fce2acc591bd6c4
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:9b8ebcf7cc1e6db2110689d37aed09497587946749b00a6258f314d556b5a8d3
+  cache_key: sha256:6891ff09d39214d176aa50ef08ebe2836bfec3dacbfb5845f6b751fd694d3fea
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:8edf16809a3795ae7a07014fd8643d0f585d19feb332116dd9e9737647eadd65
-  cache_key: sha256:a2efff85a11c914e79cd4d8c21b38d7e7c79e26e00d9c678cda5c56e73246606
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:45f89e1623d311c29d9eacbcd7c5ad28a15616b492dbe18b02c616d23a859141
+  cache_key: sha256:54e218efc03aef3f17cc27fc6c056c3c30e60208d934a75754a348ea9f94ed78
   tokens:
     contract: 0
     skill: 0

@@ -4,24 +4,24 @@ metadata:
   skill: Press
   object: towel
   target: null
-  mode: null
+  mode: pin
   kappa: null
   context:
     meta: Fold
     index: 0
     downstream:
     - Grasp(held)
-    - MoveTo(held, above held)
+    - MoveTo(held, fold held)
     hints:
     - edge
     - to the center
-  ablation: a2
+  ablation: none
 spec:
   contract:
     keypoints:
       press_point:
         role: target
-        description: the centre of the towel, on the half that stays
+        description: the centre of the towel, on the half that stays flat
     normal:
       constraint: upright
       tolerance_deg: 15.0
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:924f24e2d0f9d081aace61ce4575bb95ed21451cee93765193d2822f5d00165a
-  cache_key: sha256:6c897be978d5e9df8f16cdc08aa8981c4507f7f394d7ffb7dfea16b2adb97528
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a4c2fe280726a891db9209b08886405e4e5e4921999bce7bbd5ecdb2ab212f2e
+  cache_key: sha256:ab4304b5fbe92a2b5066bede76f29dfa669e2c0eb338d4f7e87d1bce1795e72b
   tokens:
     contract: 0
     skill: 0
@@ -53,5 +53,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''towel'': family cloth (name)'
+  - 'rule press-to-pin: A fold follows: pressing the half that stays keeps the cloth from sliding while its edge is lifted over it.'
   - size large; contract normal upright
   warnings: []

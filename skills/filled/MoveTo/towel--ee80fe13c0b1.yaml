@@ -4,7 +4,7 @@ metadata:
   skill: MoveTo
   object: towel
   target: towel
-  mode: above
+  mode: fold
   kappa: null
   context:
     meta: Fold
@@ -13,7 +13,7 @@ metadata:
     hints:
     - edge
     - to the center
-  ablation: none
+  ablation: a2
 spec:
   contract:
     keypoints:
@@ -33,12 +33,18 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: medium
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:f86ceb271fead402bcb5b1793ffc539cf2d889cb7c8cbdc1e3555da22f7927fa
-  cache_key: sha256:ee137769170b91a4dce5861d14fbf9980e77461e41ca0da81542a90465a4a66b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:a38dd856f3f5886023b829194a2d079dabb95f64ae8e71cace50f957d057dee0
+  cache_key: sha256:26deb53e487624b0a9c958119c541c2a7e8040ddddcf0d47231224cd29fc6183
   tokens:
     contract: 0
     skill: 0

@@ -4,18 +4,18 @@ metadata:
   skill: Press
   object: towel
   target: null
-  mode: null
+  mode: pin
   kappa: null
   context:
     meta: Fold
     index: 0
     downstream:
     - Grasp(held)
-    - MoveTo(held, above held)
+    - MoveTo(held, fold held)
     hints:
     - edge
     - to the center
-  ablation: none
+  ablation: a2
 spec:
   contract:
     keypoints:
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:dcdb85dbec26b6096a193112362c3b556917df47e1d9ba5acf2c405d2ffe3fe5
-  cache_key: sha256:50513513b2f0df6a4914569737d39b8e5e6b9c63cb3dfc1ff2e2501bfdcbdd0b
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:61d8085dd091337bea11c2805e3d44180a6e70aa82633fc822b4762b970e19ef
+  cache_key: sha256:48cf00c9e870314fb736424995786abae52066fb8b96d041444112648edd07e0
   tokens:
     contract: 0
     skill: 0

@@ -4,7 +4,7 @@ metadata:
   skill: Press
   object: push button
   target: null
-  mode: null
+  mode: tap
   kappa: null
   context:
     meta: null
@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:aa0cce7fd1a15189f435933edd3b044e20e53f2b5ac1d3471634ffb161d9cedc
-  cache_key: sha256:4cb336be4cf22c5a763585d2f1cfe9b7ca662f6d3c4d912eb373cb3be3072896
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:77febbe8bafd3c2b7576a391122037962eb753ad35d64a024cb47854f551d38c
+  cache_key: sha256:443c2ec08db73c5cab599ca36237179a2d7b522b532bf4b06fa5a4b762bca8e6
   tokens:
     contract: 0
     skill: 0

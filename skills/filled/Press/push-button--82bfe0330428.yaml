@@ -4,7 +4,7 @@ metadata:
   skill: Press
   object: push button
   target: null
-  mode: null
+  mode: tap
   kappa: null
   context:
     meta: null
@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:22bc987760a39edcaa4a2c610950e48d6d1f99cab43c871d0c3195854d999f0f
-  cache_key: sha256:b5affaaf713616a2c7ea2919657d46f41b07834657ccddf9d2566a9c4c5a85e7
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:c5d38227bcb41f4a731120a589b39c7dabe3a2cb0fbeeba2b28734879a344dcf
+  cache_key: sha256:cf5cb272c2902e02e5e725a42cd2c76210cc8f20b1ec77c2b8bfceea06a7ea70
   tokens:
     contract: 0
     skill: 0

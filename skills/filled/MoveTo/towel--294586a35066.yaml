@@ -4,7 +4,7 @@ metadata:
   skill: MoveTo
   object: towel
   target: towel
-  mode: above
+  mode: fold
   kappa: null
   context:
     meta: Fold
@@ -13,7 +13,7 @@ metadata:
     hints:
     - edge
     - to the center
-  ablation: a2
+  ablation: none
 spec:
   contract:
     keypoints:
@@ -33,12 +33,18 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      fold_over:
+        offset: far
+        tolerance: loose
+      fold_down:
+        offset: medium
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:8c22f704e4e808cb5518d18abcb9fa1de9217ada3c253503804c92419632c74b
-  prompt_hash: sha256:a955181155bdffd0b46a3a71ad2ec3f8547294b909eed20d8ffe0599b227cd59
-  cache_key: sha256:66e09992a98becb043e5a0c1a0b0ee3182d2a90250a7c97d5835637dc1128832
+  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
+  prompt_hash: sha256:cd62858bf5a51d9b2cff2327727426ee9dc48261944cf274fd13c633f233ce16
+  cache_key: sha256:9a7d3697be56778081be41372879ab7681c4bcf64d8ec827baea680b49e64934
   tokens:
     contract: 0
     skill: 0
