@@ -134,7 +134,7 @@ class ScaleRef:
 class StageDef:
     """One motion stage of an atomic skill's template.
 
-    `offset_class` is None when the stage moves by no offset (`offset: none`). `touches`
+    `offset_class` is None when the stage moves by no offset (no `offset:` field). `touches`
     is what the arm is in contact with from this stage on (a role, `nothing`), None when
     the stage does not change it; with `gripper` it is the stage's effect on the state.
     """
@@ -190,6 +190,35 @@ class ContractDef:
 
 
 @dataclass(frozen=True)
+class NeedDef:
+    """What atomic skill `skill` (in `mode`; None: any) needs of the grasp that establishes
+    contact with its `role`'s object before it in a rule, and `why`: the grasp's contract
+    `normal` (None: no need) and keypoint descriptions, `part` the default part name for
+    `{part_name}`. Descriptions may use {object}, {target}, {part} and {part_name}."""
+
+    skill: str
+    name: str
+    mode: str | None
+    role: str
+    why: str
+    normal: str | None = None
+    keypoints: tuple[tuple[str, str], ...] = ()
+    part: str | None = None
+    pos: SourcePos = field(default=NOWHERE, compare=False, repr=False)
+
+    def source(self) -> str:
+        """`Rotate.side_grasp (rotate.skill:13)`: where it is declared (the file's name
+        only, so that artifacts say the same on every machine)."""
+        return f"{self.skill}.{self.name} ({self.pos.path.rsplit('/', 1)[-1]}:{self.pos.line})"
+
+    def as_dict(self) -> dict[str, object]:
+        """As plain data (fill requests hash it; prompts show it)."""
+        return {"skill": self.skill, "name": self.name, "mode": self.mode, "role": self.role,
+                "why": self.why, "normal": self.normal, "keypoints": dict(self.keypoints),
+                "part": self.part}
+
+
+@dataclass(frozen=True)
 class AtomicSkillDef:
     """An atomic skill: its schema (stages, conditions) and its contract schema."""
 
@@ -203,6 +232,7 @@ class AtomicSkillDef:
     post: tuple[ConditionDef, ...]
     stages: tuple[StageDef, ...]
     contract: ContractDef
+    needs: tuple[NeedDef, ...] = ()
 
     def stages_for(self, mode: str | None) -> tuple[StageDef, ...]:
         """The stages that run in `mode` (stages without `when` run in every mode)."""
@@ -305,6 +335,26 @@ class SkillLibrary:
         if name not in self.atomic:
             raise UnknownSkill(name, sorted(self.atomic))
         return self.atomic[name]
+
+    def needs_before(self, meta: str, index: int) -> tuple[NeedDef, ...]:
+        """What the later steps of rule `meta` declare they need of its step `index`, when
+        that step establishes contact (a grasp): the needs of each later step on the same
+        object, in its mode, up to the step that lets the object go; in step order."""
+        steps = self.meta[meta].atomic
+        skill = self.atomic[steps[index].skill]
+        if skill.contact != "establish" or not skill.roles:
+            return ()
+        taken = dict(steps[index].bindings).get(skill.roles[0].name)
+        found: list[NeedDef] = []
+        for later in steps[index + 1 :]:
+            callee = self.atomic[later.skill]
+            bindings = dict(later.bindings)
+            found.extend(n for n in callee.needs
+                         if n.mode in (None, later.mode) and bindings.get(n.role) == taken)
+            if callee.contact == "terminate" and callee.roles and \
+                    bindings.get(callee.roles[0].name) == taken:
+                break
+        return tuple(found)
 
     def expand(self, name: str) -> tuple[CallDef, ...]:
         """The atomic calls a skill runs, in the skill's own role names.

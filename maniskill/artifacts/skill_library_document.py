@@ -96,6 +96,9 @@ def atomic_skill_data(skill: AtomicSkillDef) -> dict[str, Any]:
         "stages": [_stage(s) for s in skill.stages],
         "contract": _contract(skill.contract),
         "slots": list(skill.slots()),
+        "needs": [
+            {k: v for k, v in n.as_dict().items() if k != "skill"} for n in skill.needs
+        ],
     }
 
 

@@ -136,6 +136,11 @@ def _skills_data(paths: list[Path] | None) -> dict[str, Any]:
                 "verbs": list(s.verbs),
                 "keypoints": [k.label for k in s.contract.keypoints],
                 "slots": list(s.slots()),
+                "needs": [
+                    {"name": n.name, "mode": n.mode, "on": n.role, "why": n.why,
+                     "normal": n.normal, "keypoints": dict(n.keypoints)}
+                    for n in s.needs
+                ],
             }
             for s in library.atomic.values()
         ],
@@ -177,6 +182,12 @@ def skills_command(
             f"  {head}  {s['contact']:<11} {s['arms']:<6}  {len(s['stages'])} stages, "
             f"{len(s['slots'])} slots{modes}  verbs: {', '.join(s['verbs']) or '-'}"
         )
+        for n in s["needs"]:
+            when = f" when {n['mode']}" if n["mode"] else ""
+            asks = [f"normal {n['normal']}"] if n["normal"] else []
+            asks += list(n["keypoints"])
+            typer.echo(f"      needs {n['name']}{when} of the grasp of {n['on']}: "
+                       f"{', '.join(asks)}")
     typer.echo("Meta skills")
     for m in data["meta"]:
         typer.echo(f"  {m['name']}({', '.join(m['roles'])}) = {' -> '.join(m['rule'])}")

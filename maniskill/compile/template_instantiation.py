@@ -5,8 +5,8 @@ Each stage's primitive is implemented once here and driven only by the DSL
 offset and tolerance classes): nothing branches on a skill's name. Offsets and
 tolerances are sampled from their class ranges with the run's seed.
 
-Direction `approach` is the tool's approach axis (its x) at the skill's most
-recent anchor, or at the current pose when the skill has none (Release).
+Symbols mean what `maniskill/dsl/primitive_catalog.py` declares (`approach`: the tool's
+approach axis at the skill's most recent anchor, or at the current pose without one).
 """
 
 from dataclasses import dataclass

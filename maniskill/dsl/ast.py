@@ -184,7 +184,8 @@ class PrimitiveCall:
 
 @dataclass(frozen=True)
 class OffsetNone:
-    """`offset: none`: the stage moves by no offset distance."""
+    """`offset: none`: parsed so that the checker can say to leave the field out (the one
+    way to write a stage that moves by no offset), and `msf fmt` drops it."""
 
     pos: SourcePos = _pos()
 
@@ -236,8 +237,32 @@ class SkillField:
 
 
 @dataclass(frozen=True)
+class NeedItem:
+    """One line of a need: `normal: horizontal`, `keypoint grasp_left: "..."`, `part: "edge"`."""
+
+    key: str
+    name: Ident | None
+    value: Ident | str
+    pos: SourcePos = _pos()
+
+
+@dataclass(frozen=True)
+class Need:
+    """`need NAME [when MODE] on ROLE "why" { items }`: what the skill needs of the grasp
+    that establishes contact with ROLE's object before it in a rule."""
+
+    name: Ident
+    mode: Ident | None
+    role: Ident
+    why: str
+    items: tuple[NeedItem, ...]
+    pos: SourcePos = _pos()
+    end_pos: SourcePos = _pos()
+
+
+@dataclass(frozen=True)
 class AtomicSkill:
-    """`atomic skill Name(roles) { fields stages }`."""
+    """`atomic skill Name(roles) { fields needs-and-stages }`."""
 
     name: Ident
     roles: tuple[Role, ...]
@@ -245,6 +270,7 @@ class AtomicSkill:
     stages: tuple[Stage, ...]
     pos: SourcePos = _pos()
     end_pos: SourcePos = _pos()
+    needs: tuple[Need, ...] = ()
 
     def get(self, key: str) -> SkillField | None:
         """The first header field named `key`, or None."""

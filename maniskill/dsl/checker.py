@@ -18,6 +18,7 @@ from maniskill.dsl import ast
 from maniskill.dsl import vocabulary as vocab
 from maniskill.dsl.decomposition_check import check_decomposition
 from maniskill.dsl.diagnostics import Diagnostic, DslDiagnostics
+from maniskill.dsl.needs_check import check_needs
 from maniskill.dsl.primitive_catalog import (
     PRIMITIVES,
     QUANTITY_BOUNDS,
@@ -36,6 +37,7 @@ from maniskill.library import (
     ContractDef,
     KeypointDef,
     MetaSkillDef,
+    NeedDef,
     NormalDef,
     OffsetClass,
     Predicate,
@@ -276,8 +278,9 @@ class _Checker:
                 stages.append(checked)
         if contact is None or arms is None or contract is None:
             return None
+        needs = self._needs(skill, role_names, modes)
         checked_skill = AtomicSkillDef(
-            name, roles, contact, arms, modes, verbs, pre, post, tuple(stages), contract
+            name, roles, contact, arms, modes, verbs, pre, post, tuple(stages), contract, needs
         )
         known = self.checked_predicates
         if len(stages) == len(skill.stages) and all(
@@ -290,6 +293,61 @@ class _Checker:
             ):
                 self.error(pos, message)
         return checked_skill
+
+    def _needs(self, skill: ast.AtomicSkill, roles: tuple[str, ...], modes: tuple[str, ...]
+               ) -> tuple[NeedDef, ...]:
+        out: list[NeedDef] = []
+        seen: dict[str, ast.Need] = {}
+        for need in skill.needs:
+            label = f"need {need.name.name!r} of {skill.name.name!r}"
+            if need.name.name in seen:
+                self.error(need.name.pos, f"duplicate {label} (first at "
+                           f"{_where(seen[need.name.name].pos)})")
+                continue
+            seen[need.name.name] = need
+            ok = True
+            if need.mode is not None and need.mode.name not in modes:
+                self.error(need.mode.pos, unknown_name("mode", need.mode.name, modes,
+                                                       f"of {skill.name.name!r}"))
+                ok = False
+            if need.role.name not in roles:
+                self.error(need.role.pos, f"{label} is on {need.role.name!r}, which is not a "
+                           f"role of {skill.name.name!r} ({', '.join(roles) or 'none'})")
+                ok = False
+            normal: str | None = None
+            part: str | None = None
+            keypoints: dict[str, str] = {}
+            for item in need.items:
+                if item.key == "normal":
+                    assert isinstance(item.value, ast.Ident)
+                    if normal is not None:
+                        self.error(item.pos, f"{label} has two normals")
+                        ok = False
+                    elif item.value.name not in vocab.NORMAL_NAMES:
+                        self.error(item.value.pos, unknown_name("normal", item.value.name,
+                                                                vocab.NORMAL_NAMES))
+                        ok = False
+                    normal = item.value.name
+                elif item.key == "part":
+                    assert isinstance(item.value, str)
+                    part = item.value
+                else:
+                    assert item.name is not None and isinstance(item.value, str)
+                    if item.name.name in keypoints:
+                        self.error(item.name.pos, f"{label} describes keypoint "
+                                   f"{item.name.name!r} twice")
+                        ok = False
+                    keypoints[item.name.name] = item.value
+            if not need.items:
+                self.error(need.name.pos, f"{label} asks for nothing; give a normal or a "
+                           "keypoint")
+                ok = False
+            if ok:
+                out.append(NeedDef(skill.name.name, need.name.name,
+                                   need.mode.name if need.mode else None, need.role.name,
+                                   need.why, normal, tuple(keypoints.items()), part,
+                                   pos=need.pos))
+        return tuple(out)
 
     def _choice(self, f: ast.SkillField | None, choices: tuple[str, ...], what: str) -> str | None:
         if f is None:
@@ -585,6 +643,11 @@ class _Checker:
     ) -> tuple[bool, str | Blank | None, ScaleRef | None]:
         """(ok, the class or BLANK or None for no offset, the scale reference)."""
         use = PRIMITIVES[primitive].offset if primitive else None
+        if f is not None and isinstance(f.value, ast.OffsetNone):
+            # One way to say it: no offset is no field (`msf fmt` drops `offset: none`).
+            self.error(f.pos, "'offset: none' says what leaving the field out says; leave "
+                       "it out (msf fmt does)")
+            return False, None, None
         value = f.value if f is not None else ast.OffsetNone()
         if isinstance(value, ast.OffsetNone):
             if use is OffsetUse.REQUIRED:
@@ -600,7 +663,7 @@ class _Checker:
         if use is OffsetUse.NONE:
             self.error(
                 value.pos,
-                f"primitive {primitive!r} moves by no offset; write 'offset: none' or leave it out",
+                f"primitive {primitive!r} moves by no offset; leave the offset field out",
             )
             ok = False
         cls: str | Blank
@@ -1018,8 +1081,10 @@ class _Checker:
             for name in sorted(bodies):
                 if name in on_cycle:
                     continue
-                for pos, message in check_decomposition(
-                    name, arms[name], self.positioned(name, bodies, atomic), atomic, predicates
+                steps = self.positioned(name, bodies, atomic)
+                for pos, message in (
+                    *check_decomposition(name, arms[name], steps, atomic, predicates),
+                    *check_needs(name, [c for c, _ in steps], atomic),
                 ):
                     self.error(pos, message)
         if self.diagnostics:

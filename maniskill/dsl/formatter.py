@@ -79,14 +79,24 @@ def _stage_field(f: ast.StageField) -> str:
     if isinstance(value, ast.PrimitiveCall):
         args = ", ".join(f"{a.name.name}: {_arg_value(a.value)}" for a in value.args)
         return f"primitive: {value.name.name}({args})"
-    if isinstance(value, ast.OffsetNone):
-        return "offset: none"
     if isinstance(value, ast.ScaledOffset):
         cls = "?" if isinstance(value.offset_class, ast.Hole) else value.offset_class.name
         return f"offset: {cls} of {value.role.name}.{value.dimension.name}"
     if isinstance(value, ast.Hole):
         return f"{f.key}: ?"
+    assert isinstance(value, ast.Ident), value  # `offset: none` is never written
     return f"{f.key}: {value.name}"
+
+
+def _need_item(item: ast.NeedItem) -> str:
+    if item.key == "normal":
+        assert isinstance(item.value, ast.Ident)
+        return f"normal: {item.value.name}"
+    assert isinstance(item.value, str)
+    if item.key == "part":
+        return f"part: {quote(item.value)}"
+    assert item.name is not None
+    return f"keypoint {item.name.name}: {quote(item.value)}"
 
 
 def _call(c: ast.Call) -> str:
@@ -201,12 +211,27 @@ def format_file(source: ast.SourceFile) -> str:
                 )
                 for f in decl.fields:
                     w.line(_skill_field(f), 1, f.pos.line, f.pos.end_line)
-                for stage in decl.stages:
-                    when = f" when {stage.mode.name}" if stage.mode else ""
-                    w.line(f"stage {stage.name.name}{when} {{", 1, stage.pos.line, spaced=True)
-                    for sf in stage.fields:
+                members: list[ast.Stage | ast.Need] = sorted(
+                    [*decl.stages, *decl.needs], key=lambda m: (m.pos.line, m.pos.col)
+                )
+                for member in members:
+                    when = f" when {member.mode.name}" if member.mode else ""
+                    if isinstance(member, ast.Need):
+                        w.line(f"need {member.name.name}{when} on {member.role.name} "
+                               f"{quote(member.why)} {{", 1, member.pos.line, spaced=True)
+                        for asked in member.items:
+                            w.line(_need_item(asked), 2, asked.pos.line, asked.pos.end_line)
+                        w.close(1, member.end_pos.line)
+                        continue
+                    w.line(f"stage {member.name.name}{when} {{", 1, member.pos.line, spaced=True)
+                    for sf in member.fields:
+                        if isinstance(sf.value, ast.OffsetNone):
+                            # The same as no offset field, the canonical form; a comment
+                            # on its line moves to the next one.
+                            w.last_line = sf.pos.end_line
+                            continue
                         w.line(_stage_field(sf), 2, sf.pos.line, sf.pos.end_line)
-                    w.close(1, stage.end_pos.line)
+                    w.close(1, member.end_pos.line)
                 w.close(0, decl.end_pos.line)
             case ast.MetaSkill():
                 body = " -> ".join(_call(c) for c in decl.body)

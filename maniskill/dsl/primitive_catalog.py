@@ -45,7 +45,12 @@ SYMBOLS: dict[ParamKind, tuple[SymbolForm, ...]] = {
         SymbolForm("target_top", needs_target=True, meaning="the top of the target object"),
     ),
     ParamKind.DIRECTION: (
-        SymbolForm("approach", meaning="the tool's approach direction at the skill's anchor"),
+        SymbolForm(
+            "approach",
+            meaning="the tool's approach axis (its x) at the skill's most recent anchor (the "
+            "pose of its last approach_along or move_to_anchor), or at the current pose when "
+            "it has none (Release)",
+        ),
         SymbolForm("world_up", meaning="+z of base_link"),
         SymbolForm("world_down", meaning="-z of base_link"),
         SymbolForm("toward_target", needs_target=True, meaning="horizontally toward the target"),

@@ -87,6 +87,7 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
         name, roles, *rest = children
         fields = tuple(c for c in rest if isinstance(c, ast.SkillField))
         stages = tuple(c for c in rest if isinstance(c, ast.Stage))
+        needs = tuple(c for c in rest if isinstance(c, ast.Need))
         return ast.AtomicSkill(
             self._ident(name),
             roles or (),
@@ -94,7 +95,24 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
             stages,
             pos=self._span(meta),
             end_pos=self._end(meta),
+            needs=needs,
         )
+
+    def need(self, meta: Meta, children: list[Any]) -> ast.Need:
+        name, mode, role, why, *items = children
+        return ast.Need(self._ident(name), mode, self._ident(role), unquote(str(why)),
+                        tuple(items), pos=self._span(meta), end_pos=self._end(meta))
+
+    def need_normal(self, meta: Meta, children: list[Token]) -> ast.NeedItem:
+        return ast.NeedItem("normal", None, self._ident(children[0]), pos=self._span(meta))
+
+    def need_keypoint(self, meta: Meta, children: list[Token]) -> ast.NeedItem:
+        label, text = children
+        return ast.NeedItem("keypoint", self._ident(label), unquote(str(text)),
+                            pos=self._span(meta))
+
+    def need_part(self, meta: Meta, children: list[Token]) -> ast.NeedItem:
+        return ast.NeedItem("part", None, unquote(str(children[0])), pos=self._span(meta))
 
     def roles(self, meta: Meta, children: list[ast.Role]) -> tuple[ast.Role, ...]:
         return tuple(children)

@@ -52,6 +52,13 @@ def _request_facts(request: FillRequest) -> dict[str, Any]:
         "meta_skill": request.meta,
         "index_in_meta_skill": request.index,
         "steps_after_this_one": list(request.downstream),
+        # What those steps declare they need of this one (the skills' `need` declarations).
+        "needs_of_later_steps": [
+            f"{n.source()}: {n.why} Asks for: "
+            + "; ".join([*([f"normal {n.normal}"] if n.normal else []),
+                         *(f"{label}: {text}" for label, text in n.keypoints)])
+            for n in request.needs
+        ],
         "hints": list(request.hints),
     }
 

@@ -13,6 +13,7 @@ from typing import Any
 from maniskill.artifacts.ablations import ABLATIONS
 from maniskill.artifacts.hashing import content_hash
 from maniskill.exceptions import FillError
+from maniskill.library import NeedDef
 
 #: The values kappa's size and rigidity may take (its shape is free text).
 SIZES = ("small", "medium", "large")
@@ -66,6 +67,9 @@ class FillRequest:
     hints: tuple[str, ...] = ()
     kappa: Kappa | None = None
     ablation: str = "none"
+    # What the later steps of the meta skill declare they need of this one (joint
+    # generation); it follows from the meta context, so it does not name the file.
+    needs: tuple[NeedDef, ...] = ()
 
     def __post_init__(self) -> None:
         if self.ablation not in ABLATIONS:
@@ -76,7 +80,7 @@ class FillRequest:
     def seen_by_agents(self) -> "FillRequest":
         """The request as agents see it: a2 drops the meta-skill context."""
         if self.ablation == "a2":
-            return replace(self, meta=None, index=None, downstream=())
+            return replace(self, meta=None, index=None, downstream=(), needs=())
         return self
 
     def identity(self) -> dict[str, Any]:

@@ -19,7 +19,7 @@ from maniskill.artifacts.skill_library_document import API_VERSION, schema_hash
 from maniskill.exceptions import ArtifactError, FillError
 from maniskill.fill.agent import Agent
 from maniskill.fill.fill_request import FillRequest
-from maniskill.library import SkillLibrary
+from maniskill.library import NeedDef, SkillLibrary
 
 #: Where filled artifacts are kept in a project (committed, reviewed in git).
 DEFAULT_ROOT = Path("skills/filled")
@@ -181,6 +181,7 @@ def request_for_step(
         FillError: `meta` is unknown or has no such step.
     """
     downstream: tuple[str, ...] = ()
+    needs: tuple[NeedDef, ...] = ()
     if meta is not None:
         definition = library.meta.get(meta)
         if definition is None:
@@ -198,6 +199,7 @@ def request_for_step(
             raise FillError(f"step {index} of {meta} is {steps[index].skill}, not {skill}")
         mode = mode or steps[index].mode
         downstream = tuple(str(s) for s in steps[index + 1 :])
+        needs = library.needs_before(meta, index)
     elif mode is None and skill in library.atomic and library.atomic[skill].modes:
         mode = library.atomic[skill].modes[0]
     return FillRequest(
@@ -211,4 +213,5 @@ def request_for_step(
         hints=hints,
         kappa=kappa,
         ablation=ablation,
+        needs=needs,
     )

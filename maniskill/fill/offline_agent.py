@@ -2,8 +2,10 @@
 
 It plays both of the paper's agents. The contract agent describes each blank
 keypoint from the object's family (or the part the call names) and picks the
-normal class, unless a context rule says what later steps of the meta skill
-need. The skill agent picks each blank stage's offset and tolerance class from
+normal class, unless the later steps of the meta skill declare what they need of
+this one (the skills' `need` declarations: joint generation; the request carries
+them, and ablation a2 drops them) or a rule for the step's own skill and mode
+applies. The skill agent picks each blank stage's offset and tolerance class from
 the stage's primitive and place, the object's size and the filled contract.
 See `maniskill/fill/knowledge/` for every rule it follows.
 """
@@ -18,7 +20,7 @@ from maniskill.dsl.primitive_catalog import PRIMITIVES, QUANTITY_BOUNDS
 from maniskill.fill.agent import AgentAnswer
 from maniskill.fill.fill_request import FillRequest
 from maniskill.fill.offline_knowledge import Knowledge, ObjectFacts, load_knowledge
-from maniskill.library import AtomicSkillDef, Blank, SkillLibrary, StageDef
+from maniskill.library import AtomicSkillDef, Blank, NeedDef, SkillLibrary, StageDef
 
 
 @dataclass
@@ -39,6 +41,7 @@ class OfflineAgent:
                 "request": {
                     **request.identity(),
                     "downstream": list(request.downstream),
+                    "needs": [n.as_dict() for n in request.needs],
                     "kappa": request.kappa.as_dict() if request.kappa else None,
                 },
             }
@@ -53,7 +56,16 @@ class OfflineAgent:
         target = self.knowledge.object_facts(request.target, None) if request.target else None
         rule = self.knowledge.matching_rule(skill.name, request)
         parts = self.knowledge.part_hints(request.hints)
-        defaults = rule.defaults if rule else {}
+        defaults = dict(rule.defaults) if rule else {}
+        # What later steps need of this one; a later step's need overrides an earlier's.
+        needed: dict[str, tuple[str, NeedDef]] = {}
+        for need in request.needs:
+            for label, text in need.keypoints:
+                needed[label] = (text, need)
+            if need.normal is not None:
+                needed["normal"] = (need.normal, need)
+            if need.part is not None:
+                defaults["part_name"] = need.part
         words = {
             "object": request.object,
             "target": request.target or "target",
@@ -63,6 +75,9 @@ class OfflineAgent:
         notes = [f"object {request.object!r}: family {facts.family.name} ({facts.source})"]
         if rule is not None:
             notes.append(f"rule {rule.id}: {rule.why}")
+        for need in dict.fromkeys(n for _, n in needed.values()):
+            fields = [k for k, (_, n) in needed.items() if n is need]
+            notes.append(f"need {need.source()} decided {', '.join(fields)}: {need.why}")
         # The request's object fills the skill's first role (held, or target for Press).
         acts_on = skill.roles[0].name if skill.roles else "held"
         keypoints: dict[str, Any] = {}
@@ -77,7 +92,8 @@ class OfflineAgent:
                     else (target.family if target else self.knowledge.default)
                 )
                 template = (
-                    (rule.contract.get(kp.label) if rule else None)
+                    (needed[kp.label][0] if kp.label in needed and on_object else None)
+                    or (rule.contract.get(kp.label) if rule else None)
                     or (
                         self.knowledge.part_grasp.get(kp.label)
                         if parts and on_object
@@ -90,7 +106,10 @@ class OfflineAgent:
             keypoints[kp.label] = {"role": kp.role, "description": description}
         normal = skill.contract.normal
         if isinstance(normal.constraint, Blank):
-            constraint = (rule.contract.get("normal") if rule else None) or next(
+            constraint = (
+                (needed["normal"][0] if "normal" in needed else None)
+                or (rule.contract.get("normal") if rule else None)
+            ) or next(
                 (
                     facts.family.normals[self.knowledge.normal_of_keypoint[k.label]]
                     for k in skill.contract.keypoints

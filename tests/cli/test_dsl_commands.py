@@ -55,7 +55,7 @@ def test_compile_error_prints_positions_and_carets_and_writes_nothing(project: P
     assert result.exit_code == 1
     assert result.stdout == ""
     assert result.stderr == (
-        "skills/grasp.skill:33:16: error: unknown tolerance class 'precis' (did you mean "
+        "skills/grasp.skill:32:16: error: unknown tolerance class 'precis' (did you mean "
         "'precise'?); known: loose, moderate, precise\n"
         "        tolerance: precis\n"
         "                   ^\n"

@@ -187,8 +187,7 @@ def test_offset_must_match_the_primitive(write_library: LibraryWriter, tmp_path:
     assert errors(write_library, tmp_path, skill) == [
         "lib.skill:12:9: primitive 'approach_along' moves by the stage's offset; give "
         "'offset: <class> of <role>.<dimension>'",
-        "lib.skill:19:13: primitive 'hold' moves by no offset; write 'offset: none' or "
-        "leave it out",
+        "lib.skill:19:13: primitive 'hold' moves by no offset; leave the offset field out",
         "lib.skill:19:23: unknown dimension 'girth' (did you mean 'width'?); known: height, "
         "length, width, depth, diameter",
     ]

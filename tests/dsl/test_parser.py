@@ -242,7 +242,7 @@ def test_unterminated_string() -> None:
 def test_deep_nesting_is_a_syntax_error_not_a_crash() -> None:
     errors = syntax_errors("atomic skill A() {" + "{" * 5000 + "}" * 5000 + "}\n")
     assert errors == [
-        "1:19: unexpected '{'; expected one of 'arms', 'contact', 'modes', 'post', "
+        "1:19: unexpected '{'; expected one of 'arms', 'contact', 'modes', 'need', 'post', "
         "'pre', 'stage', 'verbs', '}'"
     ]
     nested_calls = "meta skill A(held) = " + "B(" * 3000 + ")" * 3000 + "\n"

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0c405c69085d773e5579392bb48ca5e7465f84f0806fc8b8226401b039e13ca8
-  cache_key: sha256:4be11161b1e59c519a44e123fc46469e5828c62f310979ff5cd1a95c0d016f57
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d216312116016a58b7eaed8d46c820f6064a06437eb166bd1a6e2712a33c242e
+  cache_key: sha256:c6886c7ae2944cc22efbfa22fca5e781dab0e80656473bd66724d67ab15c5735
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ca80bade35bed4c3ea45cd478e652662cbff3ca48ad4f10a667d3f804d8e696c
-  cache_key: sha256:9f9c6088a4d7d91e5b893b2ef93ce15e7222341a1939f6d68d94dabf46e5a262
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9f7a9b6b12b714a67fcaf7acbf12145b9eee64056e2b3edf618986d6e04bd11b
+  cache_key: sha256:cff66ccba65ea243ffef1ecf130676a35d3cd0b8639053e86c6aabf7ef78f509
   tokens:
     contract: 0
     skill: 0

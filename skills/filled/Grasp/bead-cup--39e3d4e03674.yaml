@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7708841d4dbb59d287f946dcf3d31e4b8a3b30ddd588f70de14b15b16d5c150c
-  cache_key: sha256:3601f30f0882542765021ecf3fe4f8bc855be309b5eefc7fd323da5a6a28d4e6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b65eeb173923181d682fa4719eb1fccbdaf58532d70d240e28db45a93e2e84ce
+  cache_key: sha256:332823f793e772381ab4b2982f07021f95933291a9b479c0473e67e3e07e0cf0
   tokens:
     contract: 0
     skill: 0

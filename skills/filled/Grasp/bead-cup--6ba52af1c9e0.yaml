@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:edf4a06bd1b9910ffe1722fdd1f7091d4867a94261c9fff348425be0ce0fdd21
-  cache_key: sha256:a5859fdca3fb61556afaa91d6ad0553574ef223d279e18a9a3ed5b73a95fb75a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dab13507a2cc42e95d95e70f51da92dd1524b1828a1fa2a07dd55b6dcfcde5a6
+  cache_key: sha256:285233ef106043648e8ec269cb89be59c137b83e9dc40c49ed3728790c5dd4b5
   tokens:
     contract: 0
     skill: 0
@@ -56,6 +56,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''bead cup'': family cup (name)'
-  - 'rule grasp-for-tilt: Rotate tilts the object next: a top-down rim grasp would put the gripper in the way of the tilt and collide, so grasp the body from the side.'
+  - 'need Rotate.side_grasp (rotate.skill:15) decided grasp_left, grasp_right, normal: Rotate tilts the object next: a top-down rim grasp would put the gripper in the way of the tilt and collide, so grasp the body from the side.'
   - size medium; contract normal horizontal
   warnings: []

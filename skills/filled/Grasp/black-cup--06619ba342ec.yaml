@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0a299de0cb6aaefd27f67196ab29fe3859f24c4a777fa1e8451b8272995b5627
-  cache_key: sha256:afc55da059e03d19d46a95d30560dc53bf0610c9ac3d254d61f4de4769499ae4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ed25560d3ec36f09b1f73447178c5095a162f6e3496587a8bb8ea50f5e912d7f
+  cache_key: sha256:c5f065c16b9773e8bb6423e1e3dbd45a945e7d5bf10ecf352f5617c8663cc5a5
   tokens:
     contract: 0
     skill: 0

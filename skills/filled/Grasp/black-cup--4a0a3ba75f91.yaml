@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ffa6eff3cc2fc72520c445f58bb35967a66e7c98bace5c5a8a2dc991dabde4d2
-  cache_key: sha256:73c4f9d8bb3df90bb054f6345e620007dc940d2a205ed9ae17355c7282810a51
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0dc705f73827d8b6a413db7f80cbadb21be15c56f9f52857a7fb72a115c37c90
+  cache_key: sha256:0745261fb2c195d93f25a0a7bf91db363bea1b9a4c4ff07aff668bcf6893836f
   tokens:
     contract: 0
     skill: 0

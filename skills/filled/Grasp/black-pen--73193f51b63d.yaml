@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:74e9e05fc36ed620bb77b62d76192e9736f9631cffb655c7b6d53a0296a9ab62
-  cache_key: sha256:68ef139a6fbc3890d038ab7a2fb6e195fbd6133d3dbc28e50f272d3c60e114af
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:865969b667c3e721df9b8c5dbd89f79b415426d3637ceb2c4b4a1798dc57c543
+  cache_key: sha256:53ab6a3ff23182b8ca2a395ab941ba1f79847bc6ef0a3c363bb02b5b8e0121bb
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0900fd1f27af695aa81d44f21e105a57fddf23bff749f4383139b2ffd8838d07
-  cache_key: sha256:0e79d0ca6bc129c328bab3d53e62403edc617e51b57132fd826d5611a08611cb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1e4ec181dfdefca8a425e823b92c4c13474bf5e3536d79a3c7873f656f8d6993
+  cache_key: sha256:34f0c896484cf97f30ab05cc6ff83282096d40c08c9e2e5b411adfb31256c439
   tokens:
     contract: 0
     skill: 0

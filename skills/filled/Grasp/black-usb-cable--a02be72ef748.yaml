@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:75e135f6073e28636b4ac7be5aae649253536f358c648a141f3aa29a53c79520
-  cache_key: sha256:e7bbdf04e74d999f1080c9955bc20668446daaf7ee3b54830643f3afbcd3edd1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:94a732fc0b8fb9313344262b1a0ee470dc29f350073c37ce385cd30f0cefb3c5
+  cache_key: sha256:066b09f384a74eb9eb274a5398f9bcf9e22a663b79ce3e4ddcdad6c87872868e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:28cf2fb8f56e1d6ce6f2f20ccadea080d864e3da62a6cf1f77bbc04a9d74e85a
-  cache_key: sha256:33f339f11d55a08e6598d942757a8bdbca7ae28faf63f929c7869ed63558ea09
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:346d692ce9dd802b16a5640a68651387b76eed8ed3d3c2611069f3fd109ee606
+  cache_key: sha256:d57e1f556b133cbd7975cb422c99322388a1913bab41ca30a148b4b678d751c5
   tokens:
     contract: 0
     skill: 0

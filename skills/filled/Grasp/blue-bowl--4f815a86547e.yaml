@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3e02ab5e2be6fc0f82fe4ac5b554527f026337525ff34d8941d2d3185f24498c
-  cache_key: sha256:dcd61eb5952ceb77202f262b1e07074b56ba28f803f953fe6d101107dbcfc5a5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:15db76d68c8c7083e129740eec50af80fd4769fe6d17043d713475178c882466
+  cache_key: sha256:7a2721f25449046882db91396ec51abcd35a36f978ffae66346a91c1e98189eb
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5b2ed42ed2c249880cd85e427ce865c965ab0ad86334844be8e00bc577897557
-  cache_key: sha256:d18265c61012eb3a6ed24b51c15e39c8b6807e1a78d30a074838c9ccd4be2af6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:cec05c1195106d5fa9b98e0e6faf43d3621f9085d1eb9e900fe749b065864f63
+  cache_key: sha256:2b7b8b9e4623bd2fb870d5fa439a1127fc5135611bb65c2e97b354d327823cc1
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:88b030b9d41cd75c730d06edfc20188d67f855a77a3331cefd78833211469d30
-  cache_key: sha256:acccded054d62a20bce46aafbfe0404ce70dac54966cd45c11aa43ba2d6f0adc
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7c0ff0e5a77568ba0b9ccce254b13c76d4786e6a670181144978b2e4a72ca72b
+  cache_key: sha256:02623bf0888e5e2098c85b2ca3886738ac5c8de9e1f5b2a75f3b3ef6cf6c236b
   tokens:
     contract: 0
     skill: 0

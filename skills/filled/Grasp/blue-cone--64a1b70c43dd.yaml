@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d27885be8ef526f618f178c48c5fdcd8ae740c8ddc88cb3f47742b6b11822973
-  cache_key: sha256:1dcba9b49ceff18ca6a01c93ccc9d40098f0b4cdd0e4f4a12a90f2b9f043117b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:11995b8b60c059b854e04d568092363c4d4df1aa661082f0624ab95082086f5a
+  cache_key: sha256:d91e6a898695e49dd0c0ce75b4488ed4754d4775b8e41b4de1a9549c5a9d37fd
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:88e5f769ef0c13bf0502cc21777e18e429ea6cf6a859861c5565e862c2fa6b75
-  cache_key: sha256:5276698ed2165cde4319cd666b84421e17f24154a4adc893636ec98517208db1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6973beb864ee486eb048c27926d6870a00c6d10734ca498f9a3d84c2d335fc35
+  cache_key: sha256:ddb7ee89b60fb68121b4b64ce7aa139912d888df0332cea7bb79d656d85dbea5
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:88b030b9d41cd75c730d06edfc20188d67f855a77a3331cefd78833211469d30
-  cache_key: sha256:c76356f3f03a7ceecbd32a4ad4345340f600f0f73578dc28be83eee7e60d42f7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7c0ff0e5a77568ba0b9ccce254b13c76d4786e6a670181144978b2e4a72ca72b
+  cache_key: sha256:62244b18262f6f8fa662c51d9cf3b75d2500eab3a64dc117768b75fa22d0ede0
   tokens:
     contract: 0
     skill: 0

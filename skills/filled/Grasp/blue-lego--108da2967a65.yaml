@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5937094b2370e8acf912e1844f9a095a671934c5d7a3a09ba46f1b0856c6e3e8
-  cache_key: sha256:8ddd8ba70178d705b4dd3419c50d231ecf6028ca96025f92a86e5665f687670c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1dc62646e4fd08358ba0635b0f5a7f91d00800a5a64bb9054bcd760367f3c3df
+  cache_key: sha256:dba2e32fb21ff3edd7dbd7c69bba8cbb8ce3fb56be4b9fe593680449c302eb18
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:bd4229e7c210f332668c3442196f3dd0aa88ba54391522898c73e2e218752bff
-  cache_key: sha256:b9f5f4966d37c9614294cfd83c361dae2a6b550352bc985e7fd002899a607fba
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:74f0927f05dabda127fee9a8da96a316fac134ae32b4935d198029a573eb3c8b
+  cache_key: sha256:29ae30860e3f3ab5c42c7fbf7003ea9bbfd5349ae343ff30010c007fa85bab71
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7f0a9d93897328d8f48001eec2cb3ddf72e7e5211dbccec7452dc547039d5320
-  cache_key: sha256:04d1cb4f79ab32114423d067afe243ada5990196c43b964fe5283814efda7f89
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:91d2961dc842420115611c8208e1538f5e25a4c8df4a4f439788a0da4159fd05
+  cache_key: sha256:ae29ade0dd15e038214378a21e024d1c285d6296e1bba273054db96b1fcdea9d
   tokens:
     contract: 0
     skill: 0

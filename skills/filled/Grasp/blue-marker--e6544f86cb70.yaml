@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ae6d81002b579d7fb6cddf1031b820d119e860175fa8a7704b02176e4b5569db
-  cache_key: sha256:71f244d1716ff0e33e2866333e7032801cc37ebe0519a70efb88ba3969893fd9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8b95227b17ed4d01409e18656a6f2ce0c480f284f1831a2f7bca40bcdbaecfd2
+  cache_key: sha256:e364eb0441581b29f47f48d5fb19595c5e27c1f85eee4f68e0b5444a9f859e54
   tokens:
     contract: 0
     skill: 0

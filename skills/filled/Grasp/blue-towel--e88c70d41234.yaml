@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7d73cfed5a2028289b94682f1f1c0be95db8987baab7fa7600102772350043f3
-  cache_key: sha256:57c4fac91bccf24bdd265b311685ef570f9615b52145517da2d0d098e19a6e8c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a442bda1eb1eb5b11819c1a572837f0f8f200e5b0bcd993d939f4568524f77c8
+  cache_key: sha256:7356f2d76775791633c8c1bfd130a028ecf37c27e9405df465fa3655e33efb00
   tokens:
     contract: 0
     skill: 0

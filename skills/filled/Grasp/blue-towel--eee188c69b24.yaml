@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c02853934afbcb3b29496b4ff6b4a272f7dc78577035bc34eb4bb18920d4a301
-  cache_key: sha256:d2a33dd3e546ca84fd171887d0c2c958cf85092793bbc42aeece89bb4940171d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:16c5fadb915595eeab04343e6b5e6b03745a923cd3d2cf46ecba0ee205c840be
+  cache_key: sha256:bd0887b9b79f46af7d2c76d6917acf7c38e54b5117e5021755e87eb90fc8c7b4
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2051b86093749c3541f63ca3e6c4dd6a37533690f77db64470838e4f249ec49f
-  cache_key: sha256:94607baa9a5d2ebd23b59a3d3a0570d15669c3bee7b045816ddaff2c283c4312
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:2375ce0a3db0e7b0f8dc7bc6050869b27c28fb385502fa1ef3859b62e947bf5a
+  cache_key: sha256:21d8fef4702fed1482ca255cce1f817a2f04c203f0efc84914e9fbf96fdcfd85
   tokens:
     contract: 0
     skill: 0

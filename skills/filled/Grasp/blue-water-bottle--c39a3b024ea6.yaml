@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:cf407b77560c39652b861049988fc21c3035345d4550b68525ed56b46cf1f1df
-  cache_key: sha256:76a95e31311740e192179df057a0416f881865ef88c01e277ecf80d8b6cd724d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4e3892482c07f32489451a89aede9945b1ac2d1ecfc28a9dea19d6399b335388
+  cache_key: sha256:7650b5c43705e8acbaa41bf8737370417ebccbadfe6f1806290db89e554b42a9
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:296974eb848a92227e123c3f00c0d034f26fd0b2b4e528017133a16ecb9e4a55
-  cache_key: sha256:d6319684a1e3583e7f946c77c27d88a4fe1bd8dbb93a95e4e92f6a27b2b5c346
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ebfffb44a7f1295c7da9f5eaf24889302f5c6b8c03eda5b208b39c1f63bfdad3
+  cache_key: sha256:a2e5074c68cd373e70c58731d2e9f2e631e9a402ec6af5514eea06b750760940
   tokens:
     contract: 0
     skill: 0
@@ -56,6 +56,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''cup'': family cup (name)'
-  - 'rule grasp-for-tilt: Rotate tilts the object next: a top-down rim grasp would put the gripper in the way of the tilt and collide, so grasp the body from the side.'
+  - 'need Rotate.side_grasp (rotate.skill:15) decided grasp_left, grasp_right, normal: Rotate tilts the object next: a top-down rim grasp would put the gripper in the way of the tilt and collide, so grasp the body from the side.'
   - size medium; contract normal horizontal
   warnings: []

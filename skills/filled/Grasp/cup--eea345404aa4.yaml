@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d935a704876802122993545cc224da79652e2bbdb96987e0c2d270112c3b45fe
-  cache_key: sha256:1b8b57182859a80b015ed8c78fe43580fd499d22ae8b98e52ed96631576e3cb5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b50b0cda1e78a3051ad662f0ef5cc107401b6e8c1d5e653320d463c1183efae4
+  cache_key: sha256:2395d8f4db0fe2c8be7f79af28b0c262eed190bb20672280e956f3260553ee0d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:522e1f992a591e3bad35075c951789282da620a3de9518fa429575980ff3f07c
-  cache_key: sha256:8d731ef0d6b6b79f444808f3ed7757ce65a818edbc148245fb820db9128416a4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fdb26f49e587fbbf314d36b4db1671ca6f5cc1d958c53ec82bc7013acb3165d4
+  cache_key: sha256:304186b2293f51bc9dd60b49acd510585b3b802e54164e3ce7239ef724ca469e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b7876fb4475d365e53e0554034ca75960f9c25ac5a4ee903f98142e859135068
-  cache_key: sha256:4b3ec29e672b81d04e5d782d4a00d228356e0edb088d35e6297f8b13f750157e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fcd0a98f728a22ea7ee2a2c27a2e36e1bb585789e878315e9dc986c2ff263e29
+  cache_key: sha256:4b6c0394153421d0f2b01b628c9e66fe081b548b349040bf69892b3bd0bc33c8
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3177cd0d653d8a8db08dec83981104dc16317e85ab22d201af7ae858e78e604f
-  cache_key: sha256:b949998bb3eb3775068b798a47c51a658c80f53930a5979623cdc5bfd67be998
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:2c4f47fb2a5be07c6781de8632c102d8e0015bdb38cfbba24f0da3f650087e0a
+  cache_key: sha256:02f3b0eea7d629fda28df2a90d4fd631bbb632fde863c51fcb00982d13a47737
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3d2739142049a928f0a35f07724c9fba067b401845541d4c02a7b429f06fec04
-  cache_key: sha256:33ac2f40027272ae5db12e9dd522edee66ea5279693efbcea508a2e7a4b4edb1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:aa244b45c8ec25c28165dbf68e96e7bf57bd1f5dc27d00200e9529ead3bbf415
+  cache_key: sha256:635634b3d9a806f7cf17ca1e5d5d68bfd51d4b55791471e50c6128823ac3e786
   tokens:
     contract: 0
     skill: 0

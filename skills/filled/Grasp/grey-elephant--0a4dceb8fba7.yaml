@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:627f1436037fe50b7415c4956eac3c4c830e7838baf7b7161a85c519ff778100
-  cache_key: sha256:0daa2f7955d5d6e8568dd016bc1d28f5d2cb0faf036512f92deef98a208c085b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7242123e220c88301160d02c76803db557e809080b7cd720a3c278971705b92c
+  cache_key: sha256:3297d5207a28062dd2f8edc25536add54b5f3dda445dc3136a3bcacf709ed266
   tokens:
     contract: 0
     skill: 0

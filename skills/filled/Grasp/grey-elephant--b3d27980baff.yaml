@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0f81cec5a35b34451b14c0070ffe37c37e6a24b6b4c48f4de46010ab10ca9a9f
-  cache_key: sha256:e907dafe5c33448ad7a9ef8fd1a56c1fe981f9feca0ec796036fee7824bf1577
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7901a8ec58d91639093674389ec0e68cb03d50f423a34ffa7ab97497567a85e3
+  cache_key: sha256:732a27e3a57480d1d55ffb2ccb013a5da8af8736a03e57e92d8e2a04cfa6981b
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:05aecf2399a6b6931fe6edf6239b086e037d03f0fdee85e228f403c0499a19af
-  cache_key: sha256:7cf64837f4dcfdbba0a41206270a253aef827a5271c747f5923286cef88cb1cf
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d0088db0e019b414d75e884c0dd7412b6a7ae697729097ce90b78b41544fc52f
+  cache_key: sha256:01242b4d2ddfc96ece704ec026fafd0f0e85f785066d60665058cdac55d344de
   tokens:
     contract: 0
     skill: 0

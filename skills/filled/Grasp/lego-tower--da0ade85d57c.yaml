@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6ca59ae702c2ac8f4820d0d2850b0f122a9ae0b072aaf88a1514eabd7fc58456
-  cache_key: sha256:3ea7fbd5014731a783e4b5d3f3b7778825e0f4ddbea1eca4fcb5c0d0afde5ec2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:33c1d0ba98539dabcb59d0a0f07e7150be1fb5114d2cf6e55eb849c1df135ea1
+  cache_key: sha256:43cbc476f4a417b7bb9c4383aba07b2ac47b613aa8780780952c05e8adce445d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:bb9fff351a2b2a028846a89ecb11ebe66a71adb65f237a4a501a957ac72aceb2
-  cache_key: sha256:aaeed621ededd90dd3f8104f3f71538d96f3cadf93660f2e71c71bbac104ccfc
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:132200668bf880e11d7d52767c60b5f9279665cdebdf679fc025f981973b2007
+  cache_key: sha256:41aab3ec91ce5de8e55372a57aec16961e8f94ec073d32158d8f42c6c6364ab2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c6622daab5ce1d205bce2c3b0a6ac7118adeb91d3cc64e369c0fc67be17ad6c4
-  cache_key: sha256:90ed37d323abaf3cde50ce674dcd279aadfb5b60074db93ea5e6964bf74c04c1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:08fb80bf0cadff033ac3a53ff6c5f5865b1bb92b4ea82114b45786a1cbb066fd
+  cache_key: sha256:ea3890affa3674be95c4fe44b04c15ce900f8156adc08d956016878fcbbedbf3
   tokens:
     contract: 0
     skill: 0

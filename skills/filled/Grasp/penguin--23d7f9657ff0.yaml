@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f374980147f43b78905c89cb19a9194cede7d9faee746d16331b0e840d46dc69
-  cache_key: sha256:22782484533b54eed4e3dbd3bb26b415241a8da1c88ac3dd72699d5a573ccaee
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:64bf53d58704fbc7b4c1bbd5285b0324baf5fc17746ac9204f5a93f197f14d09
+  cache_key: sha256:a8d801d3139ed66efc72bf5d3787422d77e39c9fe9cd39a8176f6330e1c6fbea
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7d0e126009dd1afba9855032454e20444eb4129cf3971695ed329aaf6c3da230
-  cache_key: sha256:53d6451f30cce26b5b55a6337710d49d2461d3ec925736872432457a871b79ed
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1eeaa64406513082ddc2472feb512b225e6e0203f53853752c70a3151e6515a4
+  cache_key: sha256:a1a81917c47eda670f0adfa28a5616e93cc644ff8892365370d43f04fa508a71
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:340ba7ad9e51e2e411b74c7d70e1bd500dd37bfa2006d1651526d439d1ac5ee0
-  cache_key: sha256:b029352bf8bcf979f5e6635e6481f4fa1123fa279a579d94c5a2f90998989a49
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1fc326389d78f5067e1527e0dd1196bd42bd0e73fcf00832363c95b18b48598d
+  cache_key: sha256:566e90321fb7e2352cbbf67ca1e36cc67611a180d8abecc37a9cdeba8359d6d7
   tokens:
     contract: 0
     skill: 0

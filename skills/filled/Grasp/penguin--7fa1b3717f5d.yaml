@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b6660f371ff577eca4e27c06b273c664d41b1582022ad3df4078afa364a628ff
-  cache_key: sha256:e1c981887fbdeb12a89d8d481a84a84739c851e8efed8f8376115e4fcea32f52
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:55ea82601a0b06df032dba7edf9701ae92a0e404b2700fdc064600fe6d1e59e2
+  cache_key: sha256:416e5ff26a7bb343db856b0b41249165be045084a0acd7b68a20048c0a9d01a0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:801adb61920fab8d4276a640f68dee095b8e543c87c7bbd5c3e5266216152eb9
-  cache_key: sha256:300b4d3b04ea2d441ed571bfa2edbd6609f3a292a6f910f57bd832883ed0aeb5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fe04a44c7d9c6f76e69e2bd4548b769e6dfe3c5a955011b09e1d897ed4a9abdf
+  cache_key: sha256:b7410a5daa10e7fb3b8ac600def687b759ad5888d1ea372edcb98662be02b268
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4bcd672f32a2a4727ffcd7329f892b2a16e80b2856c985fa0fd3291a96e7b615
-  cache_key: sha256:3006283d18f91cd0708390692147f2cb8cfe786398d18e912e541a8663cb3c63
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:bf44a4e54eab90409ceee4e7945a426693c67fdb894b1389fee79998f8669f8a
+  cache_key: sha256:739dce8694719c3fe764b175e0c2902750a839766c64f4d0ed5f4c8fc9331325
   tokens:
     contract: 0
     skill: 0

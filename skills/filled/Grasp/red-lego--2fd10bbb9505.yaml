@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:07f95a7ea9d30f1eef40b7bc51655fdf4f02624d7e637524443bc18ba728f027
-  cache_key: sha256:e93b6890eb6b573d7ac4c5200ca051c6343612acbdba2be7ad8ee051c122f24b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9b529a9efbaabae9b33cc53c37c792614e646e55fe7020dda4c7a8b4103d8942
+  cache_key: sha256:f55c61938a91d106fd298602f2dcc83765c5ab3402ca4e5a46c7a20406403ebb
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2c4d6e78d874a7e9c8f831aaac52116708513dd1953183bf15b2f0f3337f060f
-  cache_key: sha256:834550f50ddec5ed07c97115629f432268f46d927083dc126798024a6b1a0264
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8599390f7d23df97d4c61a6baf03f5bb23cb0e9c5aa5dbc4f02e31f60de58c80
+  cache_key: sha256:23261537c28154a69d0d46ee05f16529b929f213ee199dd3b8c7d09a1ef1c2ae
   tokens:
     contract: 0
     skill: 0

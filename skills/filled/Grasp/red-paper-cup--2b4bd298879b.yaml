@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a2a36f70c8c4af7759aa39a75a1b662109ac94e566e7395505741f4ec5060271
-  cache_key: sha256:66ae8e633e72d39af18d92412ea19184574262961316530a8f44dade6283f6e2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:072852948daf014077803839de184dff732384a30738a5901fd58da758a1f35c
+  cache_key: sha256:2e21bb32b05841ff04bb7731ca6e2727c639fe866755be080b7f6314cdb6eb46
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e884370d5d61fa01b93c8e411f697ef86818171d7cb99b9e082e3f517d95c27c
-  cache_key: sha256:f226fac68747e18565536f5fe2edfd5217887c20b16cdc9be55b43bc4e7bc3a0
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c7205e317ee4afc8a7c54b9baf5034d1a5e8d5c5ec1db70297f2d2642b6e18a5
+  cache_key: sha256:19ec61ae1db8b7f8e211496472e2d26ecdb45a6bd7ccaabeb531eeebd8995632
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6e7c97c1dd6ea46c6b7f1fd37677ae39d74498b71d4ac7a286c631f5933cc4d3
-  cache_key: sha256:434ba192021191949f26a074223682a07e9d90b1d8a9e362bfb88b43bac3b70f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:799265a380a48a8cb4b55e32db33a09e967baa19a297e9c9402176a1d3194e36
+  cache_key: sha256:c36206a0d584df4366cf8759b392e509eb5894960518adbb9a8b89cf8c7a2cc7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2ddab9d3eebd1b9d66992729438147ce904dff8357698ab87b139307e976ced0
-  cache_key: sha256:c053faeaf7d629f014d039290c82d9672ed022b684d5776c6e16a5a40b0d6c4d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:04540d9a401aeed9e03eda334ee6f1e09c66616aa36e4a282d635523b89bce00
+  cache_key: sha256:31d3e8be4cb41d7b5892ab6d21970af4835435198362f2babb1f2808d37105ce
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:31fcd9db5d3384bed8a0b4c44ba8521c46d8cf6ed066bbcb99724330d9f9cdec
-  cache_key: sha256:5e1bb2f75c9b7656de16b1581a6903c28874a3bb6b6809c2a0159ac8883e89e9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4febd5e10e448c20fc91fa2615c2e4eaee24f05d68428ee47560d7914a0fc884
+  cache_key: sha256:6af3af4d5a68a9af484d52dd248a5456bd68efac75a6cd360fbc73d0a62cc133
   tokens:
     contract: 0
     skill: 0

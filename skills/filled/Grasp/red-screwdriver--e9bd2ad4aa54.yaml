@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:df65796cf7dabe110a4a044387212de2758209e7067673ed4608ed09c846f6c1
-  cache_key: sha256:2b8cef6025dfb77bb57bb9a475f62bf87de6b3a30cd27aa47e4050750bd14328
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7e8442475f01ea3f38cb95b00c80e61e2d785a58b339fb7e7fbbfed5bdf107e7
+  cache_key: sha256:4929627e50abf3cf2cfe17086e0e55a9919df24b1935f7a498351935c48281d1
   tokens:
     contract: 0
     skill: 0

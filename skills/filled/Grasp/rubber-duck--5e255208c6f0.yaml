@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:63e0467dd1cb0de414cc98372e4723397b5865a8330ed3a4c32b0a6b37e6a368
-  cache_key: sha256:b71840aaa6e3054c7af17dfdb9b3a8a3a8b691923a4fb38cb72cee623e817b98
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c64ff61d1a0f423f36571041152738f9fbf5fb1ba69ac561d3eef84bff9c705f
+  cache_key: sha256:abb92e265f96520af30b6d168d9206813be303179eb9262f28b0632377f396a9
   tokens:
     contract: 0
     skill: 0

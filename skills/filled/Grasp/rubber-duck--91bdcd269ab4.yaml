@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c455841db62e44ba849683999d983e06d2b0e573545164344065d17018ee9f11
-  cache_key: sha256:2e2f03c49cc60a9e7b93a1bd3f60e2177c4adec7220d9ab24709ecdc3962e515
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:517fa2d691166c8910f5d3ec272dab1786916d8cef57498b0cf7a3d91c0b24d6
+  cache_key: sha256:247ca2352e9c24ba36398284eb810417759fb8950552f7fcae2b08e675d20896
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4ef50f87f6d172bc0688124f32d338c93b93c257fffd83116fbb4a6bde3f7d5a
-  cache_key: sha256:9ad34d71c2013c47eb84cea89ea3582d3617debdf6b2414716159bfd9cdb3efa
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0b18837d7f038a962e0ba928eee9c7865b9bd643b1922e2d04f9557a037b6a17
+  cache_key: sha256:a58fb87169b8a5c8217019aa5178e6d6b057a237e5b6caee40f289e7d019fadb
   tokens:
     contract: 0
     skill: 0
@@ -56,6 +56,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''screw bottle'': family bottle (name)'
-  - 'rule grasp-for-turn: Rotate turns the wrist next: only a top-down grasp of the part to turn lets the wrist turn about the part''s own axis without moving the arm.'
+  - 'need Rotate.axial_grasp (rotate.skill:41) decided grasp_left, grasp_right, normal: Rotate turns the wrist next: only a top-down grasp of the part to turn lets the wrist turn about the part''s own axis without moving the arm.'
   - size medium; contract normal upright
   warnings: []

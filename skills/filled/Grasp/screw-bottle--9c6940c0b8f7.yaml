@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9ac64f08b57887b8b549f206cc6c9ba3a31fdbce5fc49c9ca8ade40f61ca0323
-  cache_key: sha256:ac29c9ff2376135d3fcbb40605bea73c32ea58ee473494119c3e65e752b49f2f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dfabf37f45b63a4c581d20a86f2e302e840995cd27e7af50f3893e1187007084
+  cache_key: sha256:92494c3c2f131d2a4b56ed477f477d4f0cea1c359b35918f2a254017732189be
   tokens:
     contract: 0
     skill: 0

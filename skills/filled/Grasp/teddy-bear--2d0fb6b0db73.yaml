@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9da33c1278f00e86d4342c637699201d262ffc3f7b9879045259e325fde2700c
-  cache_key: sha256:b552a9d60c58e4d63444ddf0a039379ff1d863d218df00fca372aed784e70eaa
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:48da884d2568bb005db432474e0a7500fa482322a47851871c65485fc4404596
+  cache_key: sha256:b58dab1f8981d0f116439b3479bcd053c9e97069f97f7221e6a190e133711967
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:43d6ce8ac5d74bb22d52d5d053c4a12f625a9ee4481bc42265b6d6da01dd4b8b
-  cache_key: sha256:0cb32c5002a0f03892d5182191faee633076b855d529d09603d3d34d384278d8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6c284f750c2ca2bcbb497147a56661d8caef47805d433e83731e25782e92a618
+  cache_key: sha256:26c8fc1aa006cea447729da274b596c48641ed3189b34fbc50653e084acd3e3c
   tokens:
     contract: 0
     skill: 0

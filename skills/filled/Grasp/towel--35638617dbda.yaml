@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:39dd854df11b5fc9cbc41ac3e56d4c3497318685728c825ba5c9071ff765c614
-  cache_key: sha256:9228bf55d6991c0e868a6e21c0ae48264d0fdf22acf6d6b8d50f14b0fe78f9b7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9aa4467ff4c8d108b9b414f758ca081bbc9ccfb0711c0e4f74c8c5a52f5846b6
+  cache_key: sha256:e2801a98509e965432a8d29b88c64bc4e5b7a8a61f2dfa2bfbe30d99f951aa8c
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3d007ff09f618db04dc013ef026141ae7bb84bc368254519e6fbb009e6290e85
-  cache_key: sha256:d8376f9332c8d2c9d16995d200d07f9b5eeb6cb155cdbe2762abd97a4a222156
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6fa976611d2c9e0b181ac21e5acc5255284909ae3aaee1c52f7b8593fdcfddd8
+  cache_key: sha256:63ff8efc39f6b34bc2a2889c70c86783c5d66d143f2f0ee1dedd393802ed2c04
   tokens:
     contract: 0
     skill: 0
@@ -57,6 +57,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''towel'': family cloth (name)'
-  - 'rule grasp-to-fold: MoveTo carries the grasped part over the object itself: the grasp must pinch the edge to be folded, not lift the whole object.'
+  - 'need MoveTo.edge_pinch (moveto.skill:39) decided grasp_left, grasp_right, normal: MoveTo carries the grasped part over the object itself: the grasp must pinch the edge to be folded, not lift the whole object.'
   - size large; contract normal upright
   warnings: []

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0c76509e07601d1b972d3009e95b2490cb5cb6645802cab9b806acdac95e2ba9
-  cache_key: sha256:27d33219e94ad768b33af646ef04ece83f59c30f63d4dabfc7c235fdacf0a57f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:eeac9d7e57112ea1ad8dd82a05f7a8bf192cf1bacfdf25c59e50953f08decf00
+  cache_key: sha256:d6be9b05d9fc0b51828d0f9985c62cc370b1fa743a704a4d6d464d075e1539b1
   tokens:
     contract: 0
     skill: 0

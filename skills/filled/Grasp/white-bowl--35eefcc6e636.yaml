@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:65c961dcea242e4d9e87218652f60e8213b4cafc58d43f2b72d1a5cdd0e079cd
-  cache_key: sha256:2882440071367e22a8d349f7e94893abdb290e6f517d7974add174865dd4bf20
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6ee7af80fe99ac8f129a440e6f490c41edfd7f3551c74bf6d29ea9ca02460bce
+  cache_key: sha256:9648c205a205118e5ec98b9900fe3288dbb15c9512c2c294096a16f07fe50c12
   tokens:
     contract: 0
     skill: 0

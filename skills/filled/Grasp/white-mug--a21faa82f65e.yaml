@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:90fc552f92c7484aa5df9807f4a4238ae8085481eeea2821db84d964d83ca3c0
-  cache_key: sha256:30298af0049b473859b28525c306bf9b1b20b3d1912028abdf27f0dfc0934853
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:17456156cc24e385278af21146ea1a9bda6c94839ddb5cf4613bbb02bbf9d2a0
+  cache_key: sha256:954de038d19cf8cde6b2f3dd67b969e35b421fd3dcb77782ca8ce1fb57fec55c
   tokens:
     contract: 0
     skill: 0

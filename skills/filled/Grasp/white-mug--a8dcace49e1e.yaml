@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5d4100684e5afefe699602e0fad8635f5d2c44a9dc6e2c3cb16ac8fdfb24dbdb
-  cache_key: sha256:a733bae25f6b47527e51ee21ae4aaacda9f7d59aed021e5de48ae675d31dc330
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:686129af762976784f31669956a42aaf06fcc051b5e4f0f226df8a4b6c2067bc
+  cache_key: sha256:dad3c77f301dd3500600fdc72ead1decc71def03e148d2d2e17d81ebbc5653ee
   tokens:
     contract: 0
     skill: 0

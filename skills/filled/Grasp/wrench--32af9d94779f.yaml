@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d97f4564f8d524889941dc1faf4e22e7742cb2788727f29112d20a828e44c207
-  cache_key: sha256:a8c0d13a7d1ccf3a58adb09eeedc5ddd22b88ce87aeffbc50d8c6ee40325d5e7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1419114e2c281678641f032b19a48267ce9f8bd928559d6f8209620beb6046b6
+  cache_key: sha256:a4cf54d95906b4bbf8cb8da596a6203bbd3e8b8b3fafa3339f3014ab1a2dd7f0
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:21008848683ada62b37ab20871fe33b856d016cdf536d3af512c60a809982852
-  cache_key: sha256:b047ac63bb61a18faf09c33172a664b8d7a15d11fe168b72b3f115f2be1f6d85
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:19437a4d78e620ed2f8b0004f2351d3f48c25622b0073822bfb3a4b631e3bbd7
+  cache_key: sha256:9598e140133b3af419239d59de7f82fde4bf3d8bade8ee1bbf9bbaf88197f721
   tokens:
     contract: 0
     skill: 0

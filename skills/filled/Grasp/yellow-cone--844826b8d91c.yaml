@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ccb69626dd169fb435853e9f7aa9eecdb825095e7a6e59c2442fed75a8fe5639
-  cache_key: sha256:8ae9e392e3cd506ca697ec3512e4973e3da87090c4d702ca89fd2f1da362be38
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:eec1a3e1c3b08edf37e0892f6ad55f78d0dfb5ebf05840ee7df8de0bae05a94e
+  cache_key: sha256:5ca6f8fa29a4745030d2abb04473885c89e181552d0a9c7ad778a733fc32c94d
   tokens:
     contract: 0
     skill: 0

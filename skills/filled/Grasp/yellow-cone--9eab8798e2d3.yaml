@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e52b73694687a2757eec0bee7cb9ef3a9c8724d1336bd433b45d62e66fd3311b
-  cache_key: sha256:b4a537a504d1298b42ce364f8aacd5a8e5a756095f035b8bdfabfae674e00bc7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ba10175e41cbb26b711b0519bf78e30a9314c1a947e4d8640f9d08629835d6ae
+  cache_key: sha256:99c7ec6f4f9a0487719dc281525ff3b996fb7c04cbfebee712863ad88f9b5fc0
   tokens:
     contract: 0
     skill: 0

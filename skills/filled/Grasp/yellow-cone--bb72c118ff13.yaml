@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ccb69626dd169fb435853e9f7aa9eecdb825095e7a6e59c2442fed75a8fe5639
-  cache_key: sha256:a085f48848faf59ac6d3c7986da61bfce32b43783748d1267b566c8a94985b3c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:eec1a3e1c3b08edf37e0892f6ad55f78d0dfb5ebf05840ee7df8de0bae05a94e
+  cache_key: sha256:58e883ae493e7ba6d728763f7e6386c013c121834736e2500c83060ed83d01ab
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:82b4624ba8f9d7ad226f0d750d5ec305ed39fddb27dc1730e9c574ff0149ec96
-  cache_key: sha256:f0c88c04d10599f2fa59362a87c20baec8dda29200eebf616a907ac0f01cebcb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b781fc0b8262e17b04d9e091c616ecef78892b9af3f3b13a4a3ccc1a82cbf14e
+  cache_key: sha256:f8594c4c8e4e062a7430940afdf7be0078b3172ac3bc58ff3fe3f97b329e0372
   tokens:
     contract: 0
     skill: 0

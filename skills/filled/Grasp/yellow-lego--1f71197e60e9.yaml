@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b1751e80a582fb30678edd72e7d88ee298308a93ddc37f602cf56afa91c87fd0
-  cache_key: sha256:7545e31b71122a498b9791db5c69b1602398f04ce36bebca5807cf7a9b5b7a4e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ae960170bed6b8fdfe7f75a378bfce3b378b40fd59afe8e252145c4ce9eacd9c
+  cache_key: sha256:3937955efe46d3fb7b020e03eff4c44e3e9d47d0908ee3cb29461ee47d207588
   tokens:
     contract: 0
     skill: 0

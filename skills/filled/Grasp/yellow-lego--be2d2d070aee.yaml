@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8c241724ffa6d288ab3311929dc88ea033f1cf78e9cca6597e12f19fde4e8c7c
-  cache_key: sha256:b6f19ea41089e29fab3b84223842216ab3f672f89362ad699590d68fe8ced3df
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:53752acb6cb9c823e02287d1781c9e9e853b9f565dcb71515f3ca6fba7c244f0
+  cache_key: sha256:c6a7cc81e85178d3a25250f5f6377ad3c87abf89b9d486a4cd2ad2500d1bb1f0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ae19d531be219cebb5033c59f3c8207daf52fc31bdc6d02f199249aeee3b07f0
-  cache_key: sha256:04ebccc87176e6fc596d14af82007dd388ea193937757ad9fab117b66a8a5056
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a7641e6f8b8ef2b2a914c08670ffc003d13a10544cc808b0c62933ff7c7d6719
+  cache_key: sha256:6be045a385528444526f0ff6d93c5680932ac827c49e89eff9fa56e246abb7c2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1160a092b3884f13e73fa90a2855d3a9aa1b91d10e6f397b7069d3562f337fe3
-  cache_key: sha256:516d491d9cd77fb03db7ca546504e2a658f58a7b161f3eec90030a33c43ff310
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:313158b79ae5109081b9e6a052e8e83045ad796371e21a696cf2c5ca26d90b71
+  cache_key: sha256:85a8a688feb0cb6c2c685ce752ec51109bb979bbe1d55b82c0c7726a3b1bb0a5
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2f3fce5811b6ec8323be33e9968d9a44167d5c34cc329f907f08be98ce963c36
-  cache_key: sha256:eed255a7b46f428d857b4090c1976c6fb5da94e24c323287c69ecb942595e591
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:cba2a78fc1f898e05a659971a46363a55adb9a965aa24b39a3b4352d2caf698b
+  cache_key: sha256:c3a81fcc06f3d54bab70dc5493b9a5b6575c08ebfaab0c0827dfcc602b9ca5cc
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e65cb586e7f574d1b85f29ba9985b4a2c043d6655f7c6c0d92bbeffa7f7bbde2
-  cache_key: sha256:9d0a1a431f5be7a4354f22e4989e93412fa179ef51f2db9a09d30e87e1f8b6d7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:347410b8c3fa25e3fc7af8b6ebe0e1be579a5552b7d75bf7b7be0495d97b77bb
+  cache_key: sha256:18f856793534f617f721660a124efe94ea6c1d83551aa63c0a6fbc6b7ac963d7
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7cce659566bb258db521b3eddc56e0e2959d4b869589edd9c76a7084d5016bc5
-  cache_key: sha256:5aa21f7bd7314eb99dcd99f3d0cac5438791713e802bd055097de3c37c47f7cb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c6b4c4732e287409f5648c748114bf4b6ea86b370989e4a90a1dd9ec1673e5af
+  cache_key: sha256:aaf443e40bcf168db3d77a1f4d996db50e5532e24c0573b8e6439418327f3adc
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6fc849649b03515729a5a5db2fd94f3648b04fa57ff6819db6bc9e957ac424d7
-  cache_key: sha256:d2f2d2893db56b70638fb7959f7e01dda74573f4b8be29989317d1da75718ef8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:70dff9ade0d74ba3878cc4d2fbe91e547476c581b43acb56293fb3f66cf0f75d
+  cache_key: sha256:0fde1122f8ce2b2c8a17666ca0a1e184acd2345d6fc2710d0c06d3335d4967d5
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:cb1b896473e711f18f14f48d185d913948145bff18f90949fd85088e85f4b147
-  cache_key: sha256:e16f02f4b69e4fb57c34bb48dbd793169c3ffa4a5c6e0d523d5c0f3b25720247
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5b3de034694205430c83e13288332da0dbb17beaca0e69f9ea652cc8636af76b
+  cache_key: sha256:e80876c9b1852d3a3f2560e99bebac3fdbf158936bd6378ed3a1fbb67e3c242c
   tokens:
     contract: 0
     skill: 0

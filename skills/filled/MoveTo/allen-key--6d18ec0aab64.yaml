@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:74309cbbddc20c82c32b1829dde5dab3a7b6f4e1ecc9221f6608235e8b3e4c4e
-  cache_key: sha256:c8d7f24395f54cd62b34c905f958c601cbe74bdba4e795b84cf292c16a56523d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8a44772ca607826d3697097a2e73bed4033cc6e55dc7e7bdeed1ba284c88ed17
+  cache_key: sha256:c7041c23e94bbfeba0a1bf2a5bad8cf38be75f1a6b5b7b06d846b540d48758e4
   tokens:
     contract: 0
     skill: 0

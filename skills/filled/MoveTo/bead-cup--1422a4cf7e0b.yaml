@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b09c92cdee974219e57ed526464d25c7b46242aba76f0ee93021c970f212954c
-  cache_key: sha256:357fc367782636eed602890c05c1ac96203a28dfaf7e2709071e6b724a22b1ff
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:67dec0947036b72fbbd2b6f2eec444d0e2f9606764796e59c0455177f71fd383
+  cache_key: sha256:216b9ee3d619c6784988a7d52e8eeff929d5c5f4cec56b38712141bc5559ac05
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b929ad49b8d91568c16466bb23baf85a380ee724bf2c9f9e490fc531d3e08d68
-  cache_key: sha256:11d72e7c5a518b72b258b1f2715d1e7f2e456f00af87605ecead1585c4769a11
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e21bbcb90591774e89f9dc3e741172fcd1fa2d7f3031f81b77aed4f646218da1
+  cache_key: sha256:c239bd0b64a4225d9c23c957461b98c9c26071eab928e537cb8cf71017a9ec25
   tokens:
     contract: 0
     skill: 0

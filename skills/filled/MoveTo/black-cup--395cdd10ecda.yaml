@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:94c27f2b8d3b386a8f14c3bfa159e4714005c568ea8cc7cb0399f3d1e6c0f004
-  cache_key: sha256:adde15034c99cb93f722851ef916955d70cd1e7d08f2e43e763b6c915ec3219f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dbbcb2c2144630e76230bb678c1841ef539a7bef3ef351e09836376efe29b15e
+  cache_key: sha256:c36e98619781e39fc9328ac05108aeb910b9fb7771200be8981cf0d066f38666
   tokens:
     contract: 0
     skill: 0

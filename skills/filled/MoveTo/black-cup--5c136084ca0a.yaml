@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0aa72a5e1f0f37c270d2dd5108a29474656c69df2650acc4e8d5782f4c31b3f1
-  cache_key: sha256:a166931f060f2e587633432cf113130995a78ed3924e0695f11b416fcfd582f9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0ac8af2487ce76db6a901e1a971d0c707bba2d46c709b021899e8b756353d820
+  cache_key: sha256:11545efe8cf0f43f794ba0b3147a6393540489194aa40bb1f6194e482c6f1b8b
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0e11b26c5ae2693cfca832ffb2175161b7a98b0d706e40f68c6bb0f52a590e37
-  cache_key: sha256:807610d782611461130255551086331599a5e398012f71625e932647f9af9d56
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:509d945b2ee5859d8e5dbb094ee4c23185c5a2418c11f41809c43bf6e08bc866
+  cache_key: sha256:b9f743a25a969e14424961ea542de913bd6198cafcca7fc74d5bd6a6a32e7d88
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f7d785abb3fb932c08f9686b2a1772fd6340a9021e1306450f8fe0244b501e86
-  cache_key: sha256:7f7835c1a2a3c9718e4fa330e9fc52536684ded5376f1ea840b2e5fe04383989
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b05f04717289219505a4b3ea025107ef970cb28b129f482f684d507cb2c15125
+  cache_key: sha256:449db5572de2048ae5ca3add4aa06d510e6963f52edbf77093bfee3402fffb3e
   tokens:
     contract: 0
     skill: 0

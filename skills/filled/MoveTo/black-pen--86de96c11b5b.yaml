@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f3bc67acc3af08ae0196230ae642f371ac642ca616c390726771352e79a842bb
-  cache_key: sha256:d6c203bcf5c68a83331836fce2dd42ba08993772361f1ca6c1b115ccc03a28e7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c62d180b02db3f3a0552c0f182a16e832337c6337060d38fed06199117ba7c47
+  cache_key: sha256:830bca02ad63e5e1e741048814b9d80ea5f5402531a5832cfdc66aa1607eceed
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4caef33931bbc7b13d4b9b2750dc3b5bf823264b89583a75011610694b78b456
-  cache_key: sha256:b41f244b64460f7b3466493c9ed48c2774a020253154f08a22b22d4bfe85ad6e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f34742e78b0dd82984cebf721a082d6f565dd720a83d9edab9b744ed292bbbcd
+  cache_key: sha256:32a5c219a1bb9a5ded1e23eca2c065628837958d46bfef6fb2be8f11f7a75193
   tokens:
     contract: 0
     skill: 0

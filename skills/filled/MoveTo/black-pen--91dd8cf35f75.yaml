@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:afb07f2a2542faaf67c6ed5debf7f2cfbae9f7a47678dc95c8ef91e6296496ae
-  cache_key: sha256:cb1335fadd45f7321ce0462a3d1f6f7105dccfba664d3bbbd60256c3daa113b3
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:79a78266e2455646294d719a056d6b5ce90468c4daada22f6e7484fe4d77ea92
+  cache_key: sha256:76c5345a217d47e3ad0388bacd7ac9a69924a7656b8198b8056a0e504a30dcdf
   tokens:
     contract: 0
     skill: 0

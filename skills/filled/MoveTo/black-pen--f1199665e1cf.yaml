@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ddd755c1db64c6eee806af51865b0917d3b9291e2384a6c2c44e3bdb652ed55b
-  cache_key: sha256:88d85ec28b72efecb254e774586814a55f3b48b02824fae9b82387b84b429eaa
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:72e547e7fbcedd820ede67c7f0b3d3e03f2ba19854e92a8c3e29c37280e223a2
+  cache_key: sha256:ef7ead064873dda8eeda688dadb6df85a403a83ea7c22d16a27710f283d5173a
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5b77d46e8f6fe9f07a80d01a51461a1d59f579efac064bb1b91cc28b415eed2d
-  cache_key: sha256:f177683c17a44f6a61bcd9f11406e3a6606d0ea5bffc05f8a15fb81b7b0dddb0
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1e0b59404d6525b7a0e9014fa05fbdabdffc9e3852ef585d7ac1dfabe1ac16ff
+  cache_key: sha256:f74f20c4bfefa86f93d1064c7222dbf0e16c782801e6ad540f19401e403c66bf
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:453f0137a1ebd6b6aecbe7af90c24197911fbcf850260d136bfe1f311d096516
-  cache_key: sha256:b50f75e16709ff4f511af0e7a74d8078382a2dbf9e15a399b4ae90d7585067bb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8b862c04fbdd5a39177f2c879933c1f3312ddd2ba2ba7b2264544b7b20819eec
+  cache_key: sha256:876792aad20fa0e53172cc2b1c3c258c3ab51e6d9b66d4e7f355b59455be46f8
   tokens:
     contract: 0
     skill: 0

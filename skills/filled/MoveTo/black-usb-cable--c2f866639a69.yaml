@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0017f2ecc2122f24d424ee810066c091f9bfa758172191fef07263e0d727def8
-  cache_key: sha256:2bd722b3c8f99b302942bf4b8f21527c99d4d6ae74e87b97a2261288e3d3932e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:816010f839dee1e2da8b6563f6fa774f43d1997b85fc8708bd6ac8d38cbf5596
+  cache_key: sha256:48dfb32b550271fd05ad62f514dd4f5a7f8d0f8128fd7335e31bd973a1da9bc1
   tokens:
     contract: 0
     skill: 0

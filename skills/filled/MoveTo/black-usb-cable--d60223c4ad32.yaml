@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8610a05c4cdbd65c73c58bff3c1494f21c54195bf3adf2b1114b6c4501339f0e
-  cache_key: sha256:b908eae4b0cfaeae4aa8cb232d570ff909d8f0f89e46188fa0b095b6217a20f6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9af1b3a3724ae787d24d64752994f3544528b53c59e465b3a04c0ceee438c9b0
+  cache_key: sha256:f04799e196e6f48e2e5bc270df4dea64860188f6dd978a9ac1518ebc9484dad0
   tokens:
     contract: 0
     skill: 0

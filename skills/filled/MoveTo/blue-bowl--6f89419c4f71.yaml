@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ac05f397a5ccc71cf768e649e5ff262b5dd271bc3ee49a0ca302a0d879d2b319
-  cache_key: sha256:d9f928a8f8c175eb9b8d3a97f94d524063755021d5c07144e8f82cbc81ab18a8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1265d6678af08ab75084fb79e156a1099bf176122255aee7b2b3ca9afb8d206e
+  cache_key: sha256:9644ca9df8cf68c020254bf844ae0cc48bcfeb20e5eb70c3c6de5de02e90323a
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:65d2999d860bab5de32b43bcba919ca04343c526647bbb10ef10c95afec4189c
-  cache_key: sha256:7e36151e499c4213262cbe6d7d529a99cff77c539b26bcf955661ee7392f1b4b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:72a41c959af9e4a5be4155a8a8531f51f8e8425d9e42e16e4c766f1123f137f0
+  cache_key: sha256:aea2f7a113690afb2aa4f0865ecbfa8e47dbd89c68b0f953479037630fc8adeb
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:03132f1b52b0292736641852e67707a93787710a03ed8f1328f32d14398b00bc
-  cache_key: sha256:f8c7db0653aba651097c1f815a38526fb6f1eab4d933541ae72985bcb1785d27
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8722763d50ee42bff4ee05bd3548c5fbc5e1a6508ebaec39f3b8d9435ee6be1d
+  cache_key: sha256:599dd5e25170f6539c91b3abbbf166ecf1ef64fd57edc66f3b611f6129ce86f7
   tokens:
     contract: 0
     skill: 0

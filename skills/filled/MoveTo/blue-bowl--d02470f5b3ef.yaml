@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ca7e1bf4f3ced050798b931a3b3e17c29045e758e60c55878a708f4c4f96103c
-  cache_key: sha256:7e3b687038495054d00ae7bbdc076b9f28ffeb89b2fbe062ee8a7d5518e2179e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:de562897f9745395289777d1696f65e5f8969a834c82b5f64b3b6245457cbf6a
+  cache_key: sha256:88c9012b2157efa24a74027ffdf4637b7fc9ff9a9c768afef95e16da9eb236e5
   tokens:
     contract: 0
     skill: 0

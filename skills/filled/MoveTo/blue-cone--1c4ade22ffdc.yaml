@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ffb837b19dbac5d03ec4a1a2aff1365781bfda85f784f123ddb810a24aa41a52
-  cache_key: sha256:8ed3fefdf34686f5f892d892661d3ae9616f3e8e0d2cdf8865e3b4f6c4163d7a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7f743ecade6dff0dda0f789fed61c17427eb5359a4a490506da26e734c1cfde5
+  cache_key: sha256:0c473582b74297849816dbbf7c1bd52249000239d540347cfb72234e1ec87095
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:74632282fe9a600ad5ee22460694fcd81adf237bdfb9e31ea941ade83558f5fd
-  cache_key: sha256:e2555f8188bfc06e6024dd9ff2cc2edf3068f33c4a2d922a85986ccdd657aa83
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b4299bd22b1be71db7a4f136f2a3e8cffd809d7621b3a8c3d9b8b8966c18dca8
+  cache_key: sha256:5711848879cc05f9b907549b1f30e491b4e6492c504ae44e21729a4a3277ddfc
   tokens:
     contract: 0
     skill: 0

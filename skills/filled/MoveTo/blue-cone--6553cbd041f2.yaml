@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f7b28c12e17636fec5a426bf8a098b95ff16356491c5da8942838c9f76e9e238
-  cache_key: sha256:00934d262d03e1e504367a6e345896e18e1846f8a22005bb05f0631218529c17
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fab517fc3b69d73f376e29ba6fcb30d8c721e5db40269cfb378021a17d90b179
+  cache_key: sha256:04829ea6a685f5de1decf3c9616f6330f171b3eb697f1ccd25a68efc5ec0819f
   tokens:
     contract: 0
     skill: 0

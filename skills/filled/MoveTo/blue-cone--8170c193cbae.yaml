@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6ce400dbdb1a3ed960e9339fa3c8c0aad03dec9f1f4f35a9720d91f06b963d13
-  cache_key: sha256:e0bc762a5ee5b06c54836d665e1ae467ade465a8ece427bddbb20c35d1ceae44
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fa93da07e14c1c58ce98228b5ca52a7194537c162f61a4ec03780e077643fa3c
+  cache_key: sha256:a9fc4e8ceb0f77f047a4a9b09dc43f465f688ca511c68b1dd671d49ff07b073b
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8f114a84a85a6191fbc20b1ac15d4b18941a0182c30ce8e4075f79f762cab4eb
-  cache_key: sha256:5752fbef7474cc9c3a7ba66cebd4d8fe35e5145ee76587222c7401ebbe14b96c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:81cf1d24d617971d0c95641b88ca5f9f975d0b1e9d1b4b423429d7f2d2bb968d
+  cache_key: sha256:599bf881768ae92018816ab24b4b3536d95524beb9fd88d6307aea051710799e
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ffb837b19dbac5d03ec4a1a2aff1365781bfda85f784f123ddb810a24aa41a52
-  cache_key: sha256:e73e8e43420d1056239f9993c13ef7eade2bd0d27ed92e5972a1a3d20a0aa02f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7f743ecade6dff0dda0f789fed61c17427eb5359a4a490506da26e734c1cfde5
+  cache_key: sha256:dbb554150ab13b6aec6aa68e4b6e6f5997099dca50b44e0aad15cec52f636951
   tokens:
     contract: 0
     skill: 0

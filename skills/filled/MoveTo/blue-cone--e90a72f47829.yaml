@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2bc0fc59a0af45a02a98a965689036b52f7342457c1d85a765a22f3625d55db3
-  cache_key: sha256:71e2a9d443369ed864e53872caf9d5ee28ca3ffcaf163c5166b121f786631a51
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1a38c9358ac721fe664967d7dc92fef53d9b3302836d1da0431eee8504a6e61c
+  cache_key: sha256:c4c2f781d696943ac10adbd4250f2eb4a0666105a86cb3ca082ad667d9a60490
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7609d80b40b6e84fbc12e487c3abeeaba745a5aa30b5fd5a8f2a67fa6a4e0b55
-  cache_key: sha256:993aa44c9082ef1ea82e21adda4d7748ddd9705c12d5ae913e675b940607e669
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dffc8fc84ae3930f6d8d3bf98d44731aaba5faf8529471e1d6a90dc38f55071d
+  cache_key: sha256:b4708fc65e11bf1a9bb9a8f6e8e8363c34d6c61f092e8c751bbddbcc979fcf17
   tokens:
     contract: 0
     skill: 0

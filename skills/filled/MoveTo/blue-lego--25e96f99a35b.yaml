@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7715d74bda5a753d38aefa3b2dc16edc14d4a2f7ee77af3881f09cdbc0c8f149
-  cache_key: sha256:cc5302a876d542e8c242f41021f9f8bc465975fad70d748e3646712f8fae540e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:322632a1c569f0a2be44e30708e33b26a80ad7372827ae87f1425411b87cd2d0
+  cache_key: sha256:c2532e7d99650db5c82ee89a4c14e135eb9cf5a66b278192d3df743cf52443e0
   tokens:
     contract: 0
     skill: 0

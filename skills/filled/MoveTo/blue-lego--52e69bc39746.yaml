@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9986cadb153464435ee8dfcaec117745f94427aaed0b8957fac41bd1d694d179
-  cache_key: sha256:2fb87bc0373bcba6e1f5f84dd19ac5d410de1ea63001d897b4f92eebcc0beade
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:de2b52c7b90c747269c8ca0834dbfe6b083e3c6d708af5faa5af289c334f69ac
+  cache_key: sha256:a62872a6440acf96c44c33f32c4aba93f65bb772d3406dc3378a83eaa4ceeb3b
   tokens:
     contract: 0
     skill: 0

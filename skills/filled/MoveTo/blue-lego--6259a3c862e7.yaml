@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:fc68f9afa0cded39485c9d027639d045a9e92d3c4a7a85198c7787b14c71f7a9
-  cache_key: sha256:0adee709bf967c6c8ba4eafc1b9fda9af8a55e5f0ba95c0b6282976e32095561
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fe13e615ac9d1fb6140ba469a5cd4b814783171339fb3cc3ec358197e196ae10
+  cache_key: sha256:bc9616acda92acc09d9bb8ea03e252e0cdff84cae3519c9b8f3999f4b7e43488
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:009f0605e2db0a24909eea174a5440a67fa563168892e1fdb7e6026a808430df
-  cache_key: sha256:1ec3b319061c579aa372aad15fdb57c03be02e49bf45306496aa8d699c225c8d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:04b4fc47b3217b69d2f9d0fe9243bd363fbf8886d6df014398140eadfca39cdf
+  cache_key: sha256:7aba2173601b9172db4e46de056e0465b498a2742a0b56b88214070bc55bed1c
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c2c304e6151b86a47c655c5b91e9225c994ff584e6406fb970333c428c4d694c
-  cache_key: sha256:7fc2e2b23df37420135d8787e307c297d1e144f03a1d4a322bda398738ec04db
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4ff181dc26fdb4609994d607dc6539ee0e10f3b1d34b0b1e24e41460e805e2ed
+  cache_key: sha256:42dc5e25b248c2b062ef783614dc215a310bbbb5f3bb1058da33ad57be861ca6
   tokens:
     contract: 0
     skill: 0

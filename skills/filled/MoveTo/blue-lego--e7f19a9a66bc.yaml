@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:561ad84e14d3bef08b4c3955a9e144d3fff29a934406aea93147cdf8eb6ecea6
-  cache_key: sha256:9b79ea3566a372cc096886360bdef998cfb7a8ebb304870774b6c91cd9c440b9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f3de92adecd40ace066dfc7e983106b78dbb65b0cc294615924fd5cff729efc2
+  cache_key: sha256:0e9d6ba8bbdbb36342dcaa31d0041341703ddc268dfc78012e11a4a41aace157
   tokens:
     contract: 0
     skill: 0

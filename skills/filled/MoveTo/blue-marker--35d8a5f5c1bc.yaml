@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4f593a5051f1ece7b1dacf0411ba961ac65e07be62092537271d59c5f7852e4d
-  cache_key: sha256:68d53ce5bf0e82d0e7448dc786c96f21707d5a3171c93b52bc62a50d95ed8ad1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b0610ef2920210e4503a47a5b83ced36ba6252d1e77af3c0bb9e8b1277b1d235
+  cache_key: sha256:3277607822dc58cf0422a12290bfd261ff1d5302c7bbed7912f7f490d4306e05
   tokens:
     contract: 0
     skill: 0

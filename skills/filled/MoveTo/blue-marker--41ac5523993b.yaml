@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:11e388ffafd288106bf34cd8d2762b7e4c4a3f40f57d8cab58f3e511a7f75a60
-  cache_key: sha256:1b2ee8b557eb8233eb97487a840c787734274882766be723ca9d6879abef5c85
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:223793e6eeb769cb5cf69c3faee34f04e200bced950da6b3f93a1a591a81a774
+  cache_key: sha256:2c81dcf537bdfdb0b31e3c3f3cf70a419fccffd8a73a48be7c5b08b77c15ed9a
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6dc4c5929d3f5910073d066fd252f34d258423c27364355fe5f06550bb32be29
-  cache_key: sha256:3a73ab790b78a4ea587d200a582a5049aced594652de1dc8e30f060a06d7c36e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b227a3c907c17600a7bdf7fb33e9db1afc390d1cb5e38fad117316989eed7434
+  cache_key: sha256:56204c0c6819411bb935135ea79d8e89034ba80208c5c29071cde9a3f116375b
   tokens:
     contract: 0
     skill: 0

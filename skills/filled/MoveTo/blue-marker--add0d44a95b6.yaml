@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:91a80cfc383073c7ef3bd7a1372920c501d43296cc342358a298a0002c84d078
-  cache_key: sha256:fbd90781b6985879921d61fe25c6546596f9c1dc996a45bf3452e039f95ac49f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f8c3f4e882e03e07626e51ca66cbe534c3f5aeeefc4fa7bcf043a4ec19b6316c
+  cache_key: sha256:c9bb1f692d3e1b4a29b176d55a735e11ce6f163b78d1d095b5f1cae296017de6
   tokens:
     contract: 0
     skill: 0

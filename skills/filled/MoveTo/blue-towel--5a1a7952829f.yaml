@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c7a1ab9ea08e26b56669afe8565c11cee3a3c50d81c34fb206cfa6b43977d89e
-  cache_key: sha256:9b6796ddc1096dd51d31cdaa5a75b2f9472a0ab0d3a2fd1061e2a004b0730f76
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d57563fbbd1bb0cbadb6f6b30fb0ac56c83a5672a70b70743fe105edde76e0da
+  cache_key: sha256:a53c26ef3deb5e7aee89192b16fb119fe59e3c8cdeb4150e3b9644df0c46e0ba
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ca749f0733de9017c8284adaf3392f884e6d42b9991427d7032fc360cef86f15
-  cache_key: sha256:5980f66fef75de2c76f29ada36923a3e0c9f8fe138fba706bccd2e3b46ad872d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f9118d9cc7600426914a548b09ea4a8027f1a2501ed9edb38ad477c97c98fecd
+  cache_key: sha256:d86f5e196505ef3f60f695d533d6a31ef484625721e1ed9fcbebb00a3fb39683
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a4b1d678d9b96128276d688153cfc4d5aa774e76f4a0f661a6bc60c26a8617eb
-  cache_key: sha256:d10728a09b2191f3221eff616539894c2a45be4878a1de1b82b9f929f4dc08cd
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:be07279c1fdcb01b9a0de39e504a8ad29715b0c4d64720e6cdf6172b9022768a
+  cache_key: sha256:1ab8583a8f69ef31d613b1c3d33345ce3ad9ee1b07eaa9d0a1107bec4374c757
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:26d902ce55e9e887c053a0d9c91b3f767b3410c724050b6fb39b034bb337a64d
-  cache_key: sha256:6d531f393350f26d8872246a417f19c962fcabf70e6f16714e6620c8cfbe44a5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7520799480d3f2aad286431920a61429302b34993e7fbc51b0b223af08777313
+  cache_key: sha256:ffd3e321cfc7c34c8a6a014148769d443652525e71ff5cdc4c9985159b394097
   tokens:
     contract: 0
     skill: 0

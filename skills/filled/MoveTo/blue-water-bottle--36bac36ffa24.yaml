@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:02f01608dafaf53d0e1ae254a3edeafd3080a40d7fc8c5a68e47cef7c86bcd25
-  cache_key: sha256:437946674b3da06ceadc523972bfe4daa265e1d66d92769c54d93a31cdfea307
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8d49d7bf34387fc517c9235818e326df949ae709a44bec1033b1b5a919f862de
+  cache_key: sha256:e5b8af7a1022ea0c7f4c2cb1af39e86934f89e72596a5b31233d6e03f621e49c
   tokens:
     contract: 0
     skill: 0

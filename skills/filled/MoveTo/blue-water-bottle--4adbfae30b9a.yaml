@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f75131774bc2f4520198e02f85c143c8d08a25494be1a1580af1c850d6b6a021
-  cache_key: sha256:9b20f02fc569ac382f241f3b6c82b99f5b7d537d769249da4b1f0215f16c28c1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a78671d3c83e2581f79d71152a68f5856de0902bc08c1df0982abb668f9a1613
+  cache_key: sha256:c076c6659855ed777a3066c8956146237c6218c3afec6e93d2351cd98e3230dd
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:361d6a9c0dabaefc65bc9de9f0c682433d73005d296e062ccec554a1b3f641cb
-  cache_key: sha256:e03bff9e83a087f64f3ca008798e426162fe7866b309d6343513464f57fba588
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:3cd141cd378b2145c2cb0ba8dcf5cae1cab537d0fda0d8e898d7a9bfb8cc6204
+  cache_key: sha256:a5c8e1239e08e10117396fc6aa9694fd2919b91ce71ed5494b051bc7a2ccd680
   tokens:
     contract: 0
     skill: 0

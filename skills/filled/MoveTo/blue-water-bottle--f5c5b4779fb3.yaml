@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c16726e9ba294daf33f68343e3b276a32327f6d5f036b57f86d1c200381e4973
-  cache_key: sha256:45ce2f823836624a30be6cdbb6de4ec03503e81d02ab9fff56bb85930c319709
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:adea6fb1728e7b70bde0a6cf7f8801a81c1a3937a8aa522b2d18d4b5c8dfa34f
+  cache_key: sha256:19ece1f155f2eac0e3ed99e7d40d446c56424e3aa2fafdde38164b908171b0e6
   tokens:
     contract: 0
     skill: 0

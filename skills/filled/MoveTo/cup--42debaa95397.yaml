@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2967086b222fc1c5b5aad200fb3be069332a1da231078b6201a5b868c5ada0c2
-  cache_key: sha256:80819a3b4352f5422559b56df8b022febf97055c9c733c9afa20ff8bc9e17b32
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dfe6e46d4ece646e56f93f5a657e2ce58d1a8ad7a323b62efdcdb8b02c702235
+  cache_key: sha256:12e2c1b3e758646a9b669b6d4733984e2b11f6a64cdab856125cb7546556eced
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3f12233e32fa260f8be1ed3ff77056ab3ab12e0acb324b5b05bb84cdb7d0e119
-  cache_key: sha256:402170d5e4ed1c0d8ebe0c0518ee250abaeb52e64bcbef649702e6ba341ab9c1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:82e46f36d8dc97baf75abfbec38c9f7a75845d3f8c90e0b610d4bc90e60ecbd6
+  cache_key: sha256:b477489f04f8dbdf42c351846517770bde19b82e2c94425b51687dbe17ca392b
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2726a544395f9b24e87fd8053479cb0ece5434e2b011c8ee850ddbf866b4268a
-  cache_key: sha256:283b5ba7c5c2927613ccca5b56623cf08f203322db8e8d740072e3ddfa45c61a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:16304dedfc4e2897daf590d91628ca7435118e70bebf278f44eaf80393f5c4b7
+  cache_key: sha256:f4796e15e3e9ae740bda2199c685c688440f89ca51ed56e26bc4f63275531938
   tokens:
     contract: 0
     skill: 0

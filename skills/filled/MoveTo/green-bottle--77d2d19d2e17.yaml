@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4f676fec15a2d5b0f3cd67f9c6c5baf353627c5c5195712efdff1043918d2999
-  cache_key: sha256:a11fcd543b9606a7d077e2814d1d2248124cf6a3f9c9d09f288429f0ebfc1a19
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7e105a93687f5e9cc300bcbdd6c1919e2d76d9979e2ae2744ce4db61a7f35f46
+  cache_key: sha256:9c589b6aeec13646b807003894a472ef2a58d979c3c6bc91520cff22a02bf41c
   tokens:
     contract: 0
     skill: 0

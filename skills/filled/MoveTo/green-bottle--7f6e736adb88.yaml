@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:88c8a246be069e4bfb17ad43c91e2c22c3923fb6d381c9d32fa4586251cf0bdb
-  cache_key: sha256:0141249a6bd7b4691866b1a841c94700cc321b3cb687dd48eba76e60225ea8ee
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:563ff67f66043f9d256b2bff69dd9e3374c5adeb189c686513ebc743eff73e82
+  cache_key: sha256:94c2f34ce1d7d34292ce4fce2fe3e4f5e591d404a09c1095dc5e282e1b20f482
   tokens:
     contract: 0
     skill: 0

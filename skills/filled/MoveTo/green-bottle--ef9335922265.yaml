@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7502f3af750ee9086a1bf937f51d7c064421457e941de0ac905a3c0cd7bb03a9
-  cache_key: sha256:28d5979e18e2ad803fe85d1c30acf3031de14315dd9e32df3c54965c38735e44
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:86e61c84fff9ded45fe6fc7f21c90cc0a7819e7f2e693d6144a79a203b4451d3
+  cache_key: sha256:4e8c78e3d03b845d017822d7681d46cbb14e00ad593c1fe5dead8d75bca97283
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a0c4132e207ff71d9b9ad05d142d733e7e907f34314eb0679a5754275ce04e34
-  cache_key: sha256:ffbc868b1d690fda4e006aadd3192aa7caf45c86818fbc9bd7106b5d481611d5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b3fc311f3e01202e5564abaa1f8e0d1c61f7b2b24be12fa946117ceb2a808b2d
+  cache_key: sha256:6d86eb43ac2141095b2d059373ad4fa0391b9dfac08c07233b718168828a3533
   tokens:
     contract: 0
     skill: 0

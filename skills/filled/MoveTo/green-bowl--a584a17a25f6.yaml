@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:76f53da5d62bce0dd41a94c40defad023560ecdaef82e3a84b803eae41f1b936
-  cache_key: sha256:b2cb8eae5f4e4a6db11b34cf0f17139b0a4879f959f07bc96cb75674298ea433
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8a643e6f5e54883d553d6e8753a9ff3068f944d4d16b597a150710e6e0e7e182
+  cache_key: sha256:f3821d5eb929f963d3ccfe6bf9d4b7dcd84e404cc1de2c1cab26df6a77423562
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8ef4902449a7457bd55f9796e6f50cf0a93212ebf04a5a0b4b350638f90aad2a
-  cache_key: sha256:0fae38a1940a440e3f35334e3a547c22c04eaa90a08b640530977685e6317518
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ec53de07ce8adf1d773f6a3f81b6f89984aa414d9482f208286fd1af436f71db
+  cache_key: sha256:9bcc7f626c3df7af09678afed0c743b3f3f14ee12e05f99e1adff8f088920f99
   tokens:
     contract: 0
     skill: 0

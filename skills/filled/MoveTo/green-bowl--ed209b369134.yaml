@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:657693c4ce4ba374707df2b64d698826a54f8a2c62aa8fabca266bd68580c798
-  cache_key: sha256:f05e592e5d6c8892a03a924d7bec4289e2f80c7f4ed9af2ed151808e4ff4cfe5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:06588ab1b411f2fa5c76c28b603b43e27d3e940e5e4435743bc4cb8590597bc5
+  cache_key: sha256:d3b6b89b7d4cae5cc888b08f2c696cf3f48f3fdbb2220e8f5477635fcb85e50d
   tokens:
     contract: 0
     skill: 0

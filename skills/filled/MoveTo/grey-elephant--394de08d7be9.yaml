@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1bbda1db657b0d415d2e2a211d82f0b77c62aeeb7c90bf18bf91b210f50ba5f4
-  cache_key: sha256:52ab6885f5ac1d97de9da6cf38411c8d4b2a822b8b05d86842a147510da08152
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fddb2e745f20608ffe400fd36abcf4dabd5b9a85a99f89d1e365750faa4bd332
+  cache_key: sha256:54ce30f47dcef3ea5fb4f1969021c4a8cebc36c4752cb09727a3267e141ac322
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5df7d8238ddaec26ba1615f39e3f2341a377edd3d527fb805501a5d8cbd48592
-  cache_key: sha256:54e04aa4acef0d65c43e451205098260ed1bcef09000af459f3929946659789e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:791e7b7d481085be37a8bffa1d20b0563454ad24d0713694c1c401b13b0aff40
+  cache_key: sha256:8179d723c031e6abd22e25d442e9a4e8311609db4f10ad7d7e709917d5e56774
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c9ba451eb1b79b49a4047035dee4b5505f6ea59724d49be5b57b2ae4c9f5c45e
-  cache_key: sha256:a9b7f5e1f3b7ea11cafee0a1366eded8b23d50dca25040903386c8e67409c2dc
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:239bb8988031e88a3ee86aefb07ad751b07f0660ec52f48f4c76d075ab434493
+  cache_key: sha256:b30e9d6a5da5523221d9d80a25231d8cc4f68549adcef91f1012cdb7f2b2fa86
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8b49dea5e555bd5f434f7eef293aa764e52da7901e8a2e9839479e0a6e353637
-  cache_key: sha256:26f0626844d9582b116f8a26ba845afd3fc8d888de51154aca33e371cad8620f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:016a3a7ca84297a279a6a5dd6d9630c24a7e851643b14e5a8b96f980e83767e2
+  cache_key: sha256:67acea01fa77d5f8c37a45d15fc7531a90949a3bb3949e9b38c2f3afaacdb10a
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4334730efcc6a5ca7007c2fee9defa0e5852d90a8c86b8d5ed3da54c14d93b73
-  cache_key: sha256:71b40dbe3d5df00856846266e44d6af5dbe076a8a69a1b8721a72c3b7451a56b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:2cfd7a51e7a3045519934a83d2c7cb4b2afb1b73e7f9329501f3dfc99eccf0a0
+  cache_key: sha256:03df11c1d4c2bc1c6111a3cba6373190a0d5f404bc5bbc0ef2eddc66b89a493d
   tokens:
     contract: 0
     skill: 0

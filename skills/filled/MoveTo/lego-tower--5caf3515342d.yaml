@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:327e5d78cf8f0a6daaf2d910c150dc555a61567872aacda9a2d8cab391682289
-  cache_key: sha256:f5f82238c67309b3a5e0709ae89930182e63033763527757e697bec8549fe447
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f878f4ae08321fcfbb9f7c10c7c613dde62fa25c359e59a582baf77c3884f1c9
+  cache_key: sha256:7945b75597af5eb7f00fa65f7ae049202f9794f26b53caea906b412b141209b2
   tokens:
     contract: 0
     skill: 0

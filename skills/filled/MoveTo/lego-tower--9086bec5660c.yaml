@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b1dfde39ed6608fc1d7c1f5b3cbbac9db7d1650cb6ca665fbebe31bb630ed035
-  cache_key: sha256:4c3e9aa24d8be6138ad9412557ac880278c1c8a8c4bd7bdd9a7608f1ddfa40f1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5355b6636b4236f80b5be73bef0218f67cfa496d7f91d091b4062930a2c731bc
+  cache_key: sha256:41d057c08e233cc0a35254e1c84fb0d491c9e54668882963c756ac3c2f3a94c3
   tokens:
     contract: 0
     skill: 0

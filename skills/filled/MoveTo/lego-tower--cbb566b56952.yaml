@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:35218c95cd6e16ab51402e2029600768f5aa1fd04a305f1f731e87d263b9d57c
-  cache_key: sha256:e89d64fcdb6011d27d168af480e35094d05d728935ebde79ca89871d65d6338a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e7fd9d6611b58b8f15a00a792eb01348a9dd368e36e43ceac5961bcee1bcdbb8
+  cache_key: sha256:c709a2b64e24c16b3ddc8b5bc7bb96e75e961b5ab150b5323df25b6a1de38a64
   tokens:
     contract: 0
     skill: 0

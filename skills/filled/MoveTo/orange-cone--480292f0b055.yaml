@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:377b7d4fdac2b4809ffe1f99785485fb27f862a1e71e3832bd47774e6427594c
-  cache_key: sha256:6e7d073b7331071969eff9f93f0d870ac3d744edb1581500a56b3018af3890b4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b3fd42770ee9d875b2a7ce8439639b7ed952f9f789b5acc4473c3969510cd461
+  cache_key: sha256:eb7fffd3b75e0b87a4933f4df9896567e0aa1fa7252d77c6b1f3a3a5733e298c
   tokens:
     contract: 0
     skill: 0

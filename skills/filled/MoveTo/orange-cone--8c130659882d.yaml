@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:122dab7e1079202e5094ec85677a1097f4407d01b87d0706685927f48e912442
-  cache_key: sha256:a30d5f286f94323951d3012c6b7a4d4e474d587630e932ad2669e9f4310b0993
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4b33a55261d80871735404ebb443c7634a7b43dfdfa00c4cd1bec6f14d7bf878
+  cache_key: sha256:c1624951d61e25ea9a3ce3c97d859434225f9f9cca90005268ea536cb43f8ee0
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4240ab6afd9de22a8e9fefb672b5c158715e5d0d9cbece13269b46df97c9fef4
-  cache_key: sha256:a46d3ad7883cae07948bb90691ae7d6ecdb6663835ccd403c2adeb4b8392d8fb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ebee4dc75a58666a715ee074fe21c13ee827196146e8678cfe87ece9e58eaf0f
+  cache_key: sha256:5323bacdda9b542f1263cb49edc2933cdb73906b8566963a3e6460970f4b9799
   tokens:
     contract: 0
     skill: 0

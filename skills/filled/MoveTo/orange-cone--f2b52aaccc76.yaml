@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:178b55647d64f8fb643a10f9f126a6229461050f8995516762ec595fc47f3d77
-  cache_key: sha256:8ca3a1e23cb9034a1036f1f098a95781db8ec6bd54685523bf9cd1eb6f2cc42a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:843c2f72a18d2ec3f7266ba5a7040260a3aa935cc5c18e22232167a672e54ee6
+  cache_key: sha256:b01e1d4171a26144a77438de821b373ab0cfe42b025298fc6477bb1774568fbf
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8a7689f7ce21a04b3f14d9cf940020dacb81f9a330c284668a870ea9331ea944
-  cache_key: sha256:5637247956c32f6d0926ee0af4232bd77584efa1f88419d569bb204a809017b6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1acccbbae46f0e23f43afbd7b33259e26eb8205e9fa8ae0f63581cf5f90501e6
+  cache_key: sha256:d011775d4083ac121c555440030027ebdeffeea60d9c8cb7ac955199fa37c10f
   tokens:
     contract: 0
     skill: 0

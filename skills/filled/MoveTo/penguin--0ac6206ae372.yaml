@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5765a2c5fc6ecd72b8bb4b9b036344f16ff49fe1b86d0d1744333812d97bab0f
-  cache_key: sha256:f3e064e58b6046af04769b718b4f053886755d7516d8104ec0c6b18465c9ba3e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:2ba4ef7a7a29c6fd436cae53e20baa26b4a128c5b6bbb10ad42ba80b667eef52
+  cache_key: sha256:24148626f95e9a087a010337dd256e4e3a282a5a554f0dc8e2e9f702a4da387d
   tokens:
     contract: 0
     skill: 0

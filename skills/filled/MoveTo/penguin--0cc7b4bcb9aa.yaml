@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a6da38590241b4ef9872c07f1a3389ad754ebab0418fae21b17bab96d26d7410
-  cache_key: sha256:6fa22ce7fb869ef174d95f9e7e405958426c4fb850768e272f3f708ad6e8ba31
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:088f3e78438c8d101d72b9769cc60f47b59a0c87d8bade34e977da099dd9c370
+  cache_key: sha256:51578740c28fb1305a2578285d6faf1a1a634b7ee6c337300579bae0b96cdfec
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:08b719dd7a33c0676d8e080ae306302a7fdfa8d78ed781679142159e24beb054
-  cache_key: sha256:de51f94055bb24f8c85bbdc703f1aeea30db4a7a0a9f16b3034ef2259e9ce301
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a0b72454ba17d93a45916caff43440b48098065c3e4082b1f72251898326de8a
+  cache_key: sha256:fbda2330efb6c436a9b4a92b203d7e34956cb399549b2c68619307039d994b4b
   tokens:
     contract: 0
     skill: 0

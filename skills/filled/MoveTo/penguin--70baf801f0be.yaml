@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ef3f03537d6cc1134ca1bcea37f6d51e4515630e4383dbd0ec454494c516adf8
-  cache_key: sha256:bab55b1c32714552a670d94d568d42ef6e8d4c66a73239d321aabe7b478fc58b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:521150313bdf30c38da42d3677dcbc73d3bf8d5af00332fb878d90dfc8d7d8d3
+  cache_key: sha256:9e31db6469ca839e800a249acec902c6c5e4e3ca1525f31513526daa449d31ee
   tokens:
     contract: 0
     skill: 0

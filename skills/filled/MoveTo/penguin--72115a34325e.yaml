@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3f4503e937d399236837dafc10967fbe85c33864d32b16e2ec6fc1eba4913d09
-  cache_key: sha256:02e10650baaba8cdd9b42c7c68ca8b37694f5012c51cd4aabefac07dd6473262
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b0eabc97f587975d928da4d27d1fa9c189509f348dee5182455ac6cf52fe18ca
+  cache_key: sha256:9277f2fac9e5ea61d0e634b95cb94228403af3255ab32b9a81ed0f1b302c1e00
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c461dbc7eb80390bfe0855742345fdf139cd46c8fd10fb0deac1e3b60a5536c6
-  cache_key: sha256:80fd714f3a6a7d27a86790213a78215d1b073d37da77bb5591da2cb815c6fe12
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f34e351ad33233f282c61331560e9d0d6f3e85c40cc35007fd00b21da07006bf
+  cache_key: sha256:f43b065de5f151efe6c9857e56eab571b4621204b9db2e33b67b83652abffa0b
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:eb088ad4f52852cf2078ecc70b765fe184ef87936bb0497253e7a43cb34bd2ad
-  cache_key: sha256:e1569712147e5d87f1e6debae6cec4353dd4ad0da97957d40afebe2f626d5b04
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b8d274d20b2179934d042c45976680c1e5958ab5e93075e779f2f5e37bcf8981
+  cache_key: sha256:06c51dd218f26d16b6e8d74cba785a8b01a09b6eb6a1982810ae2e6d5c6c2b40
   tokens:
     contract: 0
     skill: 0

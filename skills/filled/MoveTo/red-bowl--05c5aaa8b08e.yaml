@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:99bc55d5b950fa12b5daf6dd8e63dfbff22b8cc6f1d74b1181c8f4273f036b9b
-  cache_key: sha256:376cd33c0b1648c9a31f8c9f97b365ec16e08ee07413c1eaf50938c2f72392f6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:61c7c21a4095516e0351a052d6bc7d1cb4d1098027ee31e0fc5a8c0acdcde8ed
+  cache_key: sha256:da26093f14a8ccb999bf6ba7eab60f435459355ba805f7c724206296cf970c6e
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a73eb850258510a943d4346051f94c85bcc9f28e90e85a8d4228f121e9e42293
-  cache_key: sha256:c3589f8f7f009171fc35719cb0c38bff13437f4cabf47eb977e1514e937afcb2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:bc335e772525042238a006242807c8a864fe6904ba7cd6640681de414bc824f7
+  cache_key: sha256:9501d4f39452e08169fe8bed5d6859fbe79c4dfeca8a13400230eb4cc01768e6
   tokens:
     contract: 0
     skill: 0

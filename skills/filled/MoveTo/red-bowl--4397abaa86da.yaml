@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e2e897dc829830f0b38ee03244d93f52d75434421968f7c608b44bd44d7d0dec
-  cache_key: sha256:66306828c2c82b3a34376bac34e7a3217f9cbc68cdec37fc7da8a66426090009
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dfaf038745255262a9ae7133e837e67ce3cbbfbeb3a551ec6b398e3e2a873a82
+  cache_key: sha256:667a00ef4996aed3205dd57705e4ecb3934a8cf118fb3d74dc7b33a681a176dc
   tokens:
     contract: 0
     skill: 0

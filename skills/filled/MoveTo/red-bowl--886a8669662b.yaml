@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5b6ddae4a497fab15c636a3a8a1e64d2ebaa010db2fbf45761669700697fce2c
-  cache_key: sha256:fcda1d7c44e31f49a3050ace8b2a360e2af18cc0bd8d9497555879aa0b9997cb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:16872ac9c40dcd881305468ee02d1072b71368ebc7f2e423d7c2b635d5ee8e1b
+  cache_key: sha256:914e990ee846112cf029d540c93ab9a6a9cc266cc7822942ea3a56156239ee4d
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:334fa02218c28158afd955fe004c9ca7fe97d66de1c4d971788e999f88437dc1
-  cache_key: sha256:110c7241afb2c3f14d575510d2974aa9cc6befce693113cb3705280d0b0884a4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d8ab1375e3c074dd5056aa6dbee19ce9a6218f63a9c39404e373cacca31d8132
+  cache_key: sha256:644370b6e8de13f45ea92967f4c1eccfc4ffb95bdf68a4dd1ef85833434c9004
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e626ee75e5ed816d2e89a16cb89fab80e4c3d4154c9142bf71a821ff5e7671b4
-  cache_key: sha256:5c9ee13d062a990b21ad57f30b0e5b785e119da1fe4960641a0c6c4ba74d4315
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:807066018aeb4d887edb7072ade6d0713e71f0582f960fe839ad785ef87c5e41
+  cache_key: sha256:a8e2773c3c900cb4c13272ca6371b8671de26a89d3ed56271bbf0e73e383cae2
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f6cca69bfc628883ac11fa4a39a0a5482abeef9235627825a3814697439b5233
-  cache_key: sha256:cfd2eec5e425bdb5a9f7c579fc0453dac3b490610c8c6192c36c110e0cc2c37f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:401cea52de50219b47d1ca86617795809a32922451a2ba91d073c640e82aba4a
+  cache_key: sha256:1cd71311ce9b56666b017c0bd07c46d2a2151f11593c6dadeca37ea37235f3c9
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5db80812477995f00f4c403f82c14cde185075f593e9f0613c4a19b33ae6b27d
-  cache_key: sha256:a8cb5e6ec569a5085b2c22c6a71b0f395be9dc07e0005fd0b36d4df5c5caccc9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:76b899d9b1ee84dabda71c1c08866e753ab55f437ab36aff2d8c4476392ba185
+  cache_key: sha256:393f8647db396596b29ab302d716bebbc4b5c9122bbf46b04da4d797b3e38aa4
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a94a53911584a4511d4117d58e9bc478ed97d02670dedb1a254aba282be6011a
-  cache_key: sha256:64b48d00795b3387757e87f3897767414aebb2317b1baca275ecd0d040071c3e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b879df2115780766edcf87c8183ba55dadda66e5028ba05179062fb16ff650fc
+  cache_key: sha256:1eb1a9dc3088297233addcbd42e92bb028a76f8e332b04226672ef0af0739e72
   tokens:
     contract: 0
     skill: 0

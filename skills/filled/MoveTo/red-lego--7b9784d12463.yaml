@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7851e21240ab71468e3d70b3366ea3eb2faffcc0036b32c46f7d1558a61ad59f
-  cache_key: sha256:1f3a3ee556769b64f5d7b4e24999d15ce7be07af02f542e53dc6e4b7ccbbbea6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4062818276be4fd4dc9226e12341aacff8fea8f62a7dc012259f3a58413b1fbf
+  cache_key: sha256:19a970047ed7e56896c49c319d99624fcfa0f881f1df3ec6345b18005c4fcc43
   tokens:
     contract: 0
     skill: 0

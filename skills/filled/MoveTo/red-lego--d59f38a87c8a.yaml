@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:dc11d79f81143021be552bf233c47bc92df3d942555bcfdff00905a152349234
-  cache_key: sha256:7fc7e6d2bd60891533560dd579c9c594e0cdc762febfb47b8b4b9d1cce38db8d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f4b42f09bf0b6c014a71ef84ee7df75180ffd6fd043a85f2e56f423041a942bf
+  cache_key: sha256:168e4fbe24772c9fea37310aaaf202f3d7061eee0ed99801035cb46d689c4081
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:fea3b9bc28339e701f03a72c58d0ea412997d63317e77ee287c781eddfc3e4be
-  cache_key: sha256:1ead22bff41e0413d19583875ad6ac18f55669830908e8802f068ea908de08d0
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ad65e87d9dd05df2aaa05a0fafe686b1bb8e6af4f2732f0742c3556e2834ebbd
+  cache_key: sha256:7c2341f5c8e40fc4a90b1cb6b2c6aa55059ac6060fa4c42ec2d85b408a855623
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:54b23f17858fa29e6e5ca7529e952b7b124d1cbe63659cdd95f67ac1f7170f5b
-  cache_key: sha256:ebf240151243bf4be5cd624447de037f3081865fa81b4661f97ab185074b224f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:2d6999676b9114e7001c7ad628abc2b6db6aa76ea0012da09b71f255451df76e
+  cache_key: sha256:5149bd53711ea1e56cb1f3207b5b377781d0085981dd3680ac72feea0206410c
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ab9c1893da5a2c4a9f42d346c8f64a7c19d38883c6c5e44e09f22267e9ddc298
-  cache_key: sha256:30e1ad5ba4402b63666fa5655f897b10ab3c0b7d1bfd3b00b0ade3538d551422
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8df28bab32ae76789402e2de70dd40e938eeb4751cab6b5bccdf8b40568a43be
+  cache_key: sha256:f34f6e303a3d792867024925520170984e0752086e44d78c2df748d16ae79ded
   tokens:
     contract: 0
     skill: 0

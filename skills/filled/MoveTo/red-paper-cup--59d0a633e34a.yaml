@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:029432bd7c65584934fb1300faf7f8a9306e4f463035fe06d0e5ae2a272fd25f
-  cache_key: sha256:fe51803a50a10558cbf90635fd8c74b7c09cffb64cbbf1d6c9e618206d226214
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:25ba16073e60766dd0c18d4831afc5fef40b0541e19e9ebbeb68fb7c14b20089
+  cache_key: sha256:5c1ae42e805de9d6656fcade6615f6663345c1b6a00f2ee7ad3b1938e5b54516
   tokens:
     contract: 0
     skill: 0

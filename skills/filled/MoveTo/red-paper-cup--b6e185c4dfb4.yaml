@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:904aa001f779bc36467722ba4c109df087cc963d2ec45821d075d7b4fc5cfbb9
-  cache_key: sha256:5a69f3034a5c71dca5d8a93a4c6e4a25c3e33e7a1e32ca3d5d14b20b0093b072
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d363345d20d59f7d7a9fb0fff81bc56aa6ae02d5da7fba40a29ddd7900a37ed4
+  cache_key: sha256:e7d91381f4665559a8d3ee806d68bdb69d6a77cd4dff7d39629ec536f93f131d
   tokens:
     contract: 0
     skill: 0

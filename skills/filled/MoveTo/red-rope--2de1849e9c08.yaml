@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9dd300cb4a16cfca2b44431de25eae059a6e19eec8644475e9d727133d3b5071
-  cache_key: sha256:311184b3eeb4d27fe0de9adc41c614306b93c5d0603dbadd1e5686fd7b9e8d4d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:219483043c91e9b7cd22d244d8028e91ee18d71f721a85cafc495b5ad41682c8
+  cache_key: sha256:a7b55bfe0d2fee3d5a912a0dfbb4daf1f15c2767e7083b84c047e1559aa1c8ec
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:fe0cbdd27ef9ee0b02d9228cc588350e98b4cf43b0c337d0f7d86211cc555551
-  cache_key: sha256:37ecdad7d89b498938bcbb8dc122e1da0bd3029361a9914f67302f58bc0c0cad
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:03f7610046b6bf1d6d452307452147f04d5d6d5ed3f48717bae02248c25c0624
+  cache_key: sha256:d8956f13b200f4628a94e789736e9c22cb4f4815d9751ff6779a0cca78c8dbce
   tokens:
     contract: 0
     skill: 0

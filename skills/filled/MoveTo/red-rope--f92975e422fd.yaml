@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:08a689c32f3c060cc82b56caff69b7bd8fa5620cc89da332d0baead2607af3e7
-  cache_key: sha256:754b7a85fff6a03ee988fb9a200c60c24faa8ff2d8503e97eb0dc2dd3ea99100
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b98a63ad2ba3a33b4adaefe5afdf65b18b096abb2f9f14892d2cf4faf5458437
+  cache_key: sha256:2c4e6e87e79d709466fd6569bc6c12620420b231d05e077821274c9cf35f7c2c
   tokens:
     contract: 0
     skill: 0

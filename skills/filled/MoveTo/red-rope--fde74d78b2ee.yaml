@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d73bfdd025c8b03fa7d247a41c116dc5000beeb9484dc4b7972c8f28e41f4054
-  cache_key: sha256:624c8d8dbcf3c9c35706cab81445ccc94adf71f9cbefd70da97fdb4cb84a780f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:174f465be5c9dc1cb0dc2baf6ecb9634c58271eda9048c10bed529b9331f1c03
+  cache_key: sha256:a68dd1e375c93c75d6fa8e3473ea038a0db17a103c329bb79528705fde538c53
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0fd44bf7edf58c94eabbe66c34f3b8975e1bc6f5a4f1ee75d1ba98688d8e200e
-  cache_key: sha256:ee568cac0aaea3e1fbed3dfcc7ad5c7bdc4cae735aa3fd842a41ac204791e287
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:54223de84762f0f3d8deea1917651875aa4da3b0f05e5e81efc735539afcd316
+  cache_key: sha256:0fcb18db0ef84d1ad75d6f3d78609021d95410a3f895b9f24fc2614d1e439a47
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3583ea7f01ea91a47e9bb5d0d0b97a662558a85c3e419e97f5d8f240487cdf84
-  cache_key: sha256:1652109942bdda6c736635e4440179136a398c4badc315ca88689f6e714a860f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:82a15e673c31d6a9c5cc11059251b1ea3c2b4b0697e3e5e1ea41529743060e5e
+  cache_key: sha256:04733562e6ac7c9f352ce2e074e3820d52c42fa400bcea8111c84d27a9634b5f
   tokens:
     contract: 0
     skill: 0

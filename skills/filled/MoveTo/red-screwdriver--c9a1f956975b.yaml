@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:09bcc59f4e25bfce2c41cff0b384fb6a303b23a004b8554bc1d0e9fc759fcc9c
-  cache_key: sha256:2e0d10f553515af53674642a352d5eb59d83377d212e7171be3dee034509a57d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0a6905fd2bfaa122118132f12fb50ecb65aae0ddffbe699a6133ff752d2040b8
+  cache_key: sha256:6361b126bd931e20ab87d5e6602985c3feda79b470cf99576e8da92c0283c252
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e234a81e90cab45ef8905f73c33c05e4d8e32fa1aa65991034d1837ae18d858c
-  cache_key: sha256:1155a4a55aba53c1c2ec8e2d49fc23b7852015842b27ecb7c3ef75716b6ebdd5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a6101923581121279b2efde8669e75c064db0983629d8decf4ea1a6ed4a0fe7b
+  cache_key: sha256:68e8dcbab0265e9f87860c8b975b886fecca99f0b451568825ecb704d731881a
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1b80d3dc7d7803e133473ac79127e03fad3289f14e7c366da3ae58f613407ee9
-  cache_key: sha256:0e72e53679262d6d97796fcf772590645a5dfcd2d9c2ead3fbd7ba2ff44ea955
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d73ef77297dc3a29a537b790a807b5995e339b27b0221238f34c0e2ced63b93a
+  cache_key: sha256:5504b3f9edbcab04dcb12279c1b0e0725fcf965f910bc44e8f0dcd728f09b316
   tokens:
     contract: 0
     skill: 0

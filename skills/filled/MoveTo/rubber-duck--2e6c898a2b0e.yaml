@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:56d0196ff07a7aeec808db531aee91999532dbb4d1f3ce702a7b26469997d6a7
-  cache_key: sha256:d12cbaef6ce8ac726b99d7a5a40ac41c7c782c1cc6cd3a5691490c3c89f5329a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:83bde075cb15e55d0d68675dc3bf96f75e0810a4cb30bbf85b9c3b6da7dc6798
+  cache_key: sha256:df503d0077438ce997392ba05a24f454ecabdf293fb4bdfef38a6cf54a883e56
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:96094456102f675770d54b68749a8e500e1856e680e6b91e62cf36f9d97b6f02
-  cache_key: sha256:1ebad57679aab4b8634a8f4d017a1c3c435917a1d4c3da4fb1c9e2dd4af0ce2c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:882c90075d5345d9844ff1d65cbe6384247bce14b77811d758e9acaf8cec7d0b
+  cache_key: sha256:8f6977999853b1653882e217bd81f7b05a4ea272bbcb997b6ea5689c6cabdb02
   tokens:
     contract: 0
     skill: 0

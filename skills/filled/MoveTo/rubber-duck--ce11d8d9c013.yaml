@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b734bd6b4db580f2e772cba1df6d07089805c814504471df9080cd7589276cb5
-  cache_key: sha256:fcf7c38a0bbbc1389a779460e959c6179621708bb3953a43584ce84f4eba16ca
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b92a6387a9d1d00d05784a429b941ed9d1cc23b926098dd92539f0f1dab8d97e
+  cache_key: sha256:709cfbcb891ba90b197b6a18e0e9be433328a34806899f93e243e4a68de145cf
   tokens:
     contract: 0
     skill: 0

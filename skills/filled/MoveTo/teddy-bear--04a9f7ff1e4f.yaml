@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8a5d4314cee3a14c568792165136026e12d221d7a22de557c47cbdc5403bd108
-  cache_key: sha256:57cb317610aa6533c99a754818c4d39ddc14c3f288f7c1f1b98ae89cbbd9ac61
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1b93f7216f8d6d66c269eaea65a8852ab49ae71a119ae382a667edd4ac8d9bea
+  cache_key: sha256:ddb41b3a95705e9c185013a0ad08bcd7f87bdade3e2d66524eae1c1346817887
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e3731c5e093bbaf2546225a275832ce08282f49f0c99a1cf0d497d9b5a7e12c7
-  cache_key: sha256:a8321d4489e4088bc6534b0098fc771b99bb3d5d1e877d67f872fa639c0d362a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:23b60a44c43515db993413dadb7b254133487bbeab60f92df159fc928e82ec80
+  cache_key: sha256:cd60ce3a5e985ec97c59ecec9a66f372ee44038c9b0cb4cf5441a16d80a7727c
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2d6098f02e13e9f4b0229f3c24f19de7f9b1f261d346a2f667921928832866b2
-  cache_key: sha256:0e1e3fcf803c950dbd24e644d8e5f9ccaca81d3f9d2b5508305509001d0f8a6b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b0f2aaea48247120e88bf373b320ae5b8b019fddb62ea787ef99af66bb60dc92
+  cache_key: sha256:a0020bb92d14cf0ed9c6c2acabd91c7a918dd43f800877a98ca0b481af1a4d1c
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2eee2666493a499d73438abc4f2f2864e213f35ed9414f809f3455abe35e842f
-  cache_key: sha256:f83260ef77f9f99e22214ce323ba42365f086c595f33d715f048181672d8fc47
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:cd9876cf5dd27366f7e9d06a258fa5cb73faaea7a3f497a7b55fbecbf57fc2be
+  cache_key: sha256:e4ddb2d833b556331870842e6428da6976e0993e3cf8fcb0f39491270df5a007
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:cd62858bf5a51d9b2cff2327727426ee9dc48261944cf274fd13c633f233ce16
-  cache_key: sha256:9a7d3697be56778081be41372879ab7681c4bcf64d8ec827baea680b49e64934
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e5562525aa6aba7091ee0d162dae240e743ff3102c78812e1bb19e52938d29d7
+  cache_key: sha256:9251f006c2c8202a723362eb8b8fb9ef423a09ff69067b5ac4cb5a1d880db123
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a38dd856f3f5886023b829194a2d079dabb95f64ae8e71cace50f957d057dee0
-  cache_key: sha256:26deb53e487624b0a9c958119c541c2a7e8040ddddcf0d47231224cd29fc6183
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b0d18a3c3f486bca34b7ed047981ced11fb6ddd76eb68a5b02e4eb4a22e53685
+  cache_key: sha256:ad7c49b8746de2c62e4f5b2622ac1696f6bcf47d1672eef2d0dd6983760fad25
   tokens:
     contract: 0
     skill: 0

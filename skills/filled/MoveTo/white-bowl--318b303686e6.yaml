@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f6e5a88ef5182500b905cb1ea595c9658b31a5791590cf0b3a9e3cab5145eec6
-  cache_key: sha256:5863d469d699243a54265cbf3e0ac5bfcc2c08b00130b961abcf6323ca87f2f2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:127765fc2efb942abdceedd6ea1a360ff75d15869dccc42ed4128d7aeb5e4d52
+  cache_key: sha256:7eb88c1de9d42724ff6ba2cf2c7ed43326b69b3aeb8615359a1562ede5365e04
   tokens:
     contract: 0
     skill: 0

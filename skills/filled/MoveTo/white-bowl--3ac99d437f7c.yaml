@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b020eeb488ac544fa5561937b668a1b2c94c00ac8be3f8c0ef876ba93c9d3851
-  cache_key: sha256:eb21783d89389b5e0a09934278fd618d2e803721b7e7f84e908d1faa86d75cd8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:debc54c5a63114b059a482d39b5118cf244b387d4633b9977947be9eabd49149
+  cache_key: sha256:6c912240478be64de690ca8fa58d535768a8b62703c44c36f0cc834789849cfa
   tokens:
     contract: 0
     skill: 0

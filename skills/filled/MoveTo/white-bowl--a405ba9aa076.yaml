@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f19e3776fc3011eb31dd2e26c270ead882a5e12159c9461f757193cf1a76a8ac
-  cache_key: sha256:91504b2f754ee244467fd4b9110db2bbf2fb4dd7a3a40d8f5532b8aa21aa99cb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e39a1e0f304e02ac977771f30ff2dc67a4ec0736493074a223c74410af6ec246
+  cache_key: sha256:c59744f0114a456e402ed124ce502f84d028ac06327690e08942ec576c145c9f
   tokens:
     contract: 0
     skill: 0

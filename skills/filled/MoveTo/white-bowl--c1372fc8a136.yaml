@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e2a98ff4d11f5f32a6e60830fd773d5660059abda3af8536de9bec2eee1a1b81
-  cache_key: sha256:521f6323a4b0723dbbc6dda65a0d03f5a3858c2f69b1036a750b5672481c396e
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4b63181de6bf76e19bed9ff6057343f00c1b43b7b89d671044b9fc5ced369dc7
+  cache_key: sha256:6edc1a0198369707acb6a60618a88d3fb56935f1099c3f93e02ac8ddbd89e527
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a668c396d737f24d1677c177d00ee302ac45d59d1c53ef06ad90a6e50a9b5905
-  cache_key: sha256:319de1b39038f16de4fa2667a38bba86fd9f5f74f8090484e853399dcdc6cb33
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1d872f1f6d745a16d61122be75664230002704b5526791cb0f7a6996ade77103
+  cache_key: sha256:485c7cfdccf229ea7f90fe515c5f3b69e2543745c124dcc83ea874037c4ef002
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:16fff84c27e555300c062ffa436bf68ca5e951d6264201de5ce2786b90d2527b
-  cache_key: sha256:94d64edd5fce48f6881c0d116182c6ba6c72f532b1df81937fee6d9c92c99986
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:8a571ef8b1c1061641b0b296e49de1ad3791ec04e0bd1e167eeac8ea28185551
+  cache_key: sha256:827db0bcca4b8f3bdd8cbca8bcf3ea134422db37c728f491c410cc125f22c081
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:dfcc6f53121c43245f89b9f027cd32616c3f3a66e984fd7e7e62ed0cff7a4240
-  cache_key: sha256:32a1139617cb408eecb350d989039085d94898c5745a8b03a449a068458be96a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:badc2549fc4e885625266978ae9bc0f610c4e1e471dcf20b2318b8d80808ff41
+  cache_key: sha256:2e3d3fc5cbb84cf0ce99d73a37f900d195ea47d591795030ad3300d2e6e61c44
   tokens:
     contract: 0
     skill: 0

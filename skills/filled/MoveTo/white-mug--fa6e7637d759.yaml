@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b54b294632e23371ec12b9e50ef385da684db0cc51f4698b9a18f5b5558343bf
-  cache_key: sha256:57b270ecb759b187b8360ea4dd295b837b085a6d2ba1e473b0519fe3dee72601
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:29c21a7e2cba90534d3225471a7cf7df318e75ed0f8b98f2bc69c7e3cf7e7d23
+  cache_key: sha256:a03068d289b7e51b9c35720f7550cefe04655594aa33f1e9c34cc0c6657c1794
   tokens:
     contract: 0
     skill: 0

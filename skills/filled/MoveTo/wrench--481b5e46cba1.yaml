@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8bb4ff4dc7a059d2c116feacdf9ff04cb141ee9a10762eb5011ee24daf36020b
-  cache_key: sha256:4c323a3268a9c2e6be7048c11038c6eb6a7de10acf6154c8c6631175c5e5e71f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:75fe4d429a688077d35aec6dc5a18accca68b78fefe4742d4ef439706cfff4e2
+  cache_key: sha256:1f2b017257164e0d833545968792528fac55adc880a5f017d08a7a53abf35d24
   tokens:
     contract: 0
     skill: 0

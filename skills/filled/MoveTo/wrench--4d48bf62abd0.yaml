@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8f1b233f7ff60072c940d69849eb14a37c71460dd889da4d11c8e5b7b9dfe042
-  cache_key: sha256:5e8ce3c3637ec3b2a7f9f26c4a9369d167f61ecdd006c00def1734b038ed18ff
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:60f090eb30ae93ed4b53ba4c6904e0e240ac38bb76d2dda3baf9cbaa84eb04a1
+  cache_key: sha256:0e70c2619af6ac1321eb0ff06ae86b0ac55f919930c47e9703f8955228e83475
   tokens:
     contract: 0
     skill: 0

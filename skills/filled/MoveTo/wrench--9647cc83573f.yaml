@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2ee1d09a12a29a0768bc7b35db3a8de58a9239f233614b815eacc65d0720b0a0
-  cache_key: sha256:4c5eafae19cb5bb9e9f8be071e73d2fc64f0bc0202e5f1ec4bc985f98ce3088d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:403750df90073720db83a357a10bcbbcfc05ee48e0f697cf8bc0efcf00ce1b7f
+  cache_key: sha256:53da09236fad23b694024ccd6c181b0318a921d7a8b6acb714e13897f2a9ad5d
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:eb2ecad2130c03008f6cb73e8080c71c0aea226c7f8575b616c384c8cf190cf0
-  cache_key: sha256:579b3ce92b4ff5302538d991b4823e4268492b997a1b66b49520f3f3838675e2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d454ff0feabb79554ebd4789df435c54d42492afe481b3d0d41e5926544953c4
+  cache_key: sha256:e8a69761556d1f3c468d047a78b96f8558d7fce520aeecd4794d036d145994b6
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0104d7ca10aee1829e339401f736c7da98c3ba57a4670451435ea8815ac95058
-  cache_key: sha256:8d8ee2ee951ca160b271c7674fe6517aabc10897b59d036796a7f57c7132bff2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dfbbeeea2dad3aab3b0ad9868d81b4414d56e2b924f38daee6170d7299499308
+  cache_key: sha256:ad0c287b3ab569bd7f3bae3ee49aea8e4bd577c7a1051be3ee4b022c828c5eb6
   tokens:
     contract: 0
     skill: 0

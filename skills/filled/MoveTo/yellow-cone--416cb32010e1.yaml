@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d406feaf19d88834e196199782af676c442e332bef2f57d3d7ea5d0b388b1114
-  cache_key: sha256:ba2c7b5561e739d4c7ac649ae281b59d420863e010bcab671a54c04f984d3ef5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5ab29cf4ff699379b30c0cfc8366e0873214631dc7156c730f13be442aa4ca3d
+  cache_key: sha256:4111742badcba4a9ecb71d19b76371363c9b4a8423dca0b9712fdfa20837a63f
   tokens:
     contract: 0
     skill: 0

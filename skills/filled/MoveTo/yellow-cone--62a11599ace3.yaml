@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:22bf70b0694281905eeb45d143f5bbe2bda02093891cc801b6fb19704d08903a
-  cache_key: sha256:b63de2a7e5816ac3946f9c84192b14c499425d53f10f6debdd0b3093ddf8cd10
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a273be99b05441cfa9b7f5698c2225bd2a22785dbaac156aadb1d26cc1e18226
+  cache_key: sha256:8235a6bd869d6fa10e44d4492029bed0de3ff3d35a19c63d7ca1c075c3594c02
   tokens:
     contract: 0
     skill: 0

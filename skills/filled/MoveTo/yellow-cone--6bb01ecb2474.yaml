@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4651420c578bdbf03a8054b3153ff8941e8fbbea700fc097203e48636e70f249
-  cache_key: sha256:793c8ec9f82bd5037733b453ffecf3cb1119ae794e25832a91e0ca638dca0b70
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a9453f3bbbe3449f2a4ac34cb58276bd21c971c705b54fe821c1ad32c80c24ca
+  cache_key: sha256:c88ac589964787ece5d04ac82a0f605666153b505eecfd494b2096e5961ce143
   tokens:
     contract: 0
     skill: 0

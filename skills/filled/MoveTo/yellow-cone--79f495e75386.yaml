@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d96fd0f881fa38b6dfcb7e1f020bc9eb7309edd88109e33f6377575e998e9602
-  cache_key: sha256:724e044d55897e6c13332ebf63a6742536ebe62e2e872b963bec48d808287463
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:963ca0b4791eee87e36529cbb24d3bf69fed8bc54ee17fe26bcb92fcc024702b
+  cache_key: sha256:b02917917e4951e8ff5e640238be980eb1034b6c0b0ca77f1410f09ac292fc39
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0104d7ca10aee1829e339401f736c7da98c3ba57a4670451435ea8815ac95058
-  cache_key: sha256:e09f9d5e9f33fcce40d4f979c5d017fcce76b27ed2152c3c6a566fbcb5ea0049
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:dfbbeeea2dad3aab3b0ad9868d81b4414d56e2b924f38daee6170d7299499308
+  cache_key: sha256:be8f209eb158a4db94baf4dd9298eb08bf2cfe8176739b0ce37911b7ecc0f303
   tokens:
     contract: 0
     skill: 0

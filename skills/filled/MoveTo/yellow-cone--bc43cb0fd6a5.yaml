@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ebeafcf90b0211c3eafa76a35cf304883252392efee8f6917db19a0f53849dc4
-  cache_key: sha256:315aaf19cc8ce3a3dd4d41cc3c4b29f95f6cfaf2c756e7f76ed153cd862f5fc1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ea6f4b194d2c397d8e6420c6deb93903c0849d04ca7dd49868476a2d0d785b44
+  cache_key: sha256:ada1df5b1668c35397a89e69c9bcc202f131a21ab13d8153d93ce6de2d9b0f6e
   tokens:
     contract: 0
     skill: 0

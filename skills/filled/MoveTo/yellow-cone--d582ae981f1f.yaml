@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:db39aa484b93abdb85a67c4e3811e2ac0dc5dad61d793e73dcd51e137ff2cc15
-  cache_key: sha256:34dfb83f651e07de1a8d2d9204fa15aa0f4e005d9671db3ac9ad187783738151
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:db1ec1654e00584daf6b9e1a0c78fa6683a96d22d4c8fe269d4d1a1230a09060
+  cache_key: sha256:36d29db8b5e4fc502e2c1ad78bb606d06825a105a98efcedb44167e9bb94c6b7
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2d0e00e53204a740456cf7afed51187aad1a4d31487c1290b3b3dbeebb9d352e
-  cache_key: sha256:b5a5a4c47aa0dafefbb1507cda736bccd8cea2fde8b12b23166fe0eb9c9f5bd7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9091604dde68373e5d3efbbb872a5ec821cb85bc1ea23193f008c948922d6580
+  cache_key: sha256:422cad7e41ebebb734cc1f325087843fd5bf1cf1b2078fdd928aec75da59bccc
   tokens:
     contract: 0
     skill: 0

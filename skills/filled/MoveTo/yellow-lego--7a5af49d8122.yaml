@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7bbfde1bb20ae9834e74c03cfedd2bb728f9188d9af1a0d21b6083f42f253dd0
-  cache_key: sha256:c538b1155778d0605710cd98b9521476505f43edf79ddbf38ad96154d0bb065d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1ab3bf724326ba0903fb00a1435cb9a1901e26f5385327e8bef8df9fc056b87a
+  cache_key: sha256:1ea69bd9737d32c0d119fe93cf13499ed3fe5c828177313b98ec5a3d1b509991
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9cc0033a0841d4b7aaf3f5bbb3e381630e81b9cccddaff6e89b67cbf69b7d9ca
-  cache_key: sha256:fc1aef67a89fd3f1d82736f7c15c6afff078765cf966a914faa84de701b4f650
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:385b37941b0492a99dd9037385e5e69b62149c6ccc0dd67208278f42ed76687d
+  cache_key: sha256:1f105fe148ab31b10ff0d902b703bbc00eb9793d5f853ec3fb21d494e14695dc
   tokens:
     contract: 0
     skill: 0

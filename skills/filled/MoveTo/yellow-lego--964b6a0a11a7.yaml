@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ceddfb25dd57ebec93af5047ba318f1d8cc365724adc2956048c12723be44fe3
-  cache_key: sha256:d4a6276d3c9074f06f76fc9426c7aee5bc6855a75991097c8ac3cbce4b88aacd
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fc3dfbd977cc628202af29e39eb741d72158e2f326a01bb92bcd166446e2e7dc
+  cache_key: sha256:af6a060e62a83c3f5d15aeac5b4bd3530b517b4f526908bc91bebc33bcaf742d
   tokens:
     contract: 0
     skill: 0

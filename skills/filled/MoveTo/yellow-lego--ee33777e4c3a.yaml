@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4710339f46a93d77114bc5ed2d6ec67ffbb88e133f30cf29b76511c3182e6d14
-  cache_key: sha256:4c39d683ce7c7697e3a854243a229bcbaa32d10b389e6972a0c520115e548d86
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:efd2dedfb272c79be9e4e40ac8ec7e500d21f7d9926a69ef667d67bd3ded3eb8
+  cache_key: sha256:564ef204df0057f705b49f1604381791585be285aed6637665b3fd873e5584c7
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b8e19ec168a16c190a541a6b41f6f830d9feb5e76d23834cd0d734dce8556128
-  cache_key: sha256:e6e8a1d07682eecd32a7f3feb68fd06748707e02fae1e7f15397b903149ac9dc
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0d2f3ef290ac02b0cfb33472f42c22b6c4dccb27ee0bc598ecd08e1f0b0dc898
+  cache_key: sha256:b304d80f0fddbc5d5703e3e9fd2eb032d5bf1b7e3da3ae813532b11949c1af4f
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7046c1c303bbcd4c03e1505ddd8e8e826d5396790c9591c71508cb08711c1c6a
-  cache_key: sha256:4368f43d2369d800d3af8d1451ef203b0cf1d68ccb7606a6dab7a6f324d86195
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f0e4bb20295bc564adb56b805048da290bb4e4179ff9688db1458c28999cc8dd
+  cache_key: sha256:2e1c5e1b092eae320e3344fc499d10cc1d217c5baa3ed01009279f03ce090006
   tokens:
     contract: 0
     skill: 0

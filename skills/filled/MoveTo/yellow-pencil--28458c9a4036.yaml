@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1113d4f9d6f379d9fd63f41973224e72446e4db69153ff9c0e44a919b4a47371
-  cache_key: sha256:58e9c5a8bd91042a04e70048140561771a7a55f7ba1c3f557c7a44951b2cb5ad
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:98bdc47330ac4d4fa54d3a1800097fa832d230d509b81d13d638df0e5191b7a2
+  cache_key: sha256:57ed03f3c265e13051f0c7a7aaa16c55b9df50ca0e7dc373613ccdae88c7d239
   tokens:
     contract: 0
     skill: 0

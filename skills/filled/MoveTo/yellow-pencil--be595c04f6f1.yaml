@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:bdad7f29dbf8d175a0d5549fba211375661b7930b3d57307793c80aa7e3f3a0f
-  cache_key: sha256:f481e7811004232b16d1c804571f82ee2678b92753df1701c965ed0e2835d3ea
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:435200d67e6f8ae94f9479e4ebe0704ee0a735d1062358f9f70b87dde8f85bf3
+  cache_key: sha256:4cb1696111cdc0e46252e8fbb735bb2c3511e6a83cecc524f676fe3d54ec2567
   tokens:
     contract: 0
     skill: 0

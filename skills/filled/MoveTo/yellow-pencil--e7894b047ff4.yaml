@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:342bfda496e8c12f7d234e98eb661a3ad4c4dd171f33791a91083cc6058bde7e
-  cache_key: sha256:fe0f3af19e954ca297048e0751e5486edc17f308782ac3a13ce84e9cbaf453c8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e31629f014af67de284581491f5125c4ed0443a54929ee39dee966586024dbc0
+  cache_key: sha256:d03de4ff2b267f4793a5d8f5a21a8b7888d98a9cdc5cea1e932e42e986ff2f18
   tokens:
     contract: 0
     skill: 0

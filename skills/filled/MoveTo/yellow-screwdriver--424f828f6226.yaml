@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ac3f837287431c2d6ce9ab9ce7a93783cd3490ffb509a2aa617f33882bbae610
-  cache_key: sha256:f79fc70c153e8a35d27af071f51370bb42cf3ed3ccc8b067a91195f16c24b40b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f8acdaf5dac4b78888c0e81552da9aad3262e5adbc0f90e8f686c2f3916fb892
+  cache_key: sha256:d85f8010c01cf0d10cd174514e2952f68a4c0d3c4d6730a45b848d0c8fcf6ff3
   tokens:
     contract: 0
     skill: 0

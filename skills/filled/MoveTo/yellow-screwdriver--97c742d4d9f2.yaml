@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4f49db070a79768db88570d8c2153b45927cc7db45f499765f6b4069250f83ba
-  cache_key: sha256:582f0a8f86909e40e410fdc0fb7050e90fa11a3b8d757b7622fb2ccce96ed8a9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7bd2679664cf156470c75d5efbc284b44461c286795f1e5a6fbbab215f864410
+  cache_key: sha256:531c7dc1d48318fda9fd99425a08a1a0a01f9249e8172d6603f6ca0d83940bd6
   tokens:
     contract: 0
     skill: 0

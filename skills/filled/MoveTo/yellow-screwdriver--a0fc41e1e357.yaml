@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e94c1af1a4f8d9e1248765844d0b327c003d0e45c9fc59773c6c56a3725c6962
-  cache_key: sha256:5b5136122c167d4d13a77ceb1b0f5af8e5c77b9b710ae74c163c66d806a14943
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f8e89c98ae29b3034dad1af7595f1a3d78411b05e656ba6e5319dde71d9700e8
+  cache_key: sha256:0d5468a72a280b8a7cc6b2fd41fe70e0c6692d4e278123e719e293d815b790d3
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1b2e186fb00baf87d2072946f571d8b0b336248942dabe50771ab1666c0559ac
-  cache_key: sha256:15878671d1ca37a8aed985f9d37707c201e89883a6648d6a4c9fc5cce8c8abda
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7dfbd53a1159514201dc72ef1ea5394af259a7b29811e6fa5547e893238f8c2f
+  cache_key: sha256:1a4964f3ff899991786dfdfab6098cb4322fcb711c2d536686dce612f5346c06
   tokens:
     contract: 0
     skill: 0

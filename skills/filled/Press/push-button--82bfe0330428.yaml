@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c5d38227bcb41f4a731120a589b39c7dabe3a2cb0fbeeba2b28734879a344dcf
-  cache_key: sha256:cf5cb272c2902e02e5e725a42cd2c76210cc8f20b1ec77c2b8bfceea06a7ea70
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5d5dd2fc0fefd53eabee11083045a835dcf41dae697ecfd7aad4bbf34b07889a
+  cache_key: sha256:9099476cd16565d42a135dcf2f9c16537f990e470a12842bc3f12c3f7b518ba4
   tokens:
     contract: 0
     skill: 0

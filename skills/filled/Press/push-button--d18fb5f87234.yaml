@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:77febbe8bafd3c2b7576a391122037962eb753ad35d64a024cb47854f551d38c
-  cache_key: sha256:443c2ec08db73c5cab599ca36237179a2d7b522b532bf4b06fa5a4b762bca8e6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6f0ebfc65cda74e9f07b574bb8c25e41c85aabeb14d370851c45c44ec54f55f3
+  cache_key: sha256:2a41b2ac7635dc32736fcccb307a8566d80fd919c241c225538c5bf0773d2aa3
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a4c2fe280726a891db9209b08886405e4e5e4921999bce7bbd5ecdb2ab212f2e
-  cache_key: sha256:ab4304b5fbe92a2b5066bede76f29dfa669e2c0eb338d4f7e87d1bce1795e72b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:1702f03a39fdd2be9df753d230bbc46b86ab2dd544db92c617109c92fba26bfd
+  cache_key: sha256:642599db404538ae6c4740f1da5d57112517bfc99347597a3bbfde11a62d9958
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:61d8085dd091337bea11c2805e3d44180a6e70aa82633fc822b4762b970e19ef
-  cache_key: sha256:48cf00c9e870314fb736424995786abae52066fb8b96d041444112648edd07e0
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5d000f47544a0cca6171defee2f238d4e17d0250ac5054e04bf361a0508f339a
+  cache_key: sha256:583c2d27b83bc4cea3c0ef739132b0cfff29f99f561041b3c97cd3be3906745f
   tokens:
     contract: 0
     skill: 0

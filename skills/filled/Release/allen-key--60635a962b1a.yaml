@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f545f4bd4e18d7b326f09ad09811005ab7edcf2b1a536b9b505bc49bdc4e8440
-  cache_key: sha256:40ef2fa56405aa98016487e31af7dab3b9194e83ff375760e6168d5ac84c5e09
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:21b671cb3bb258a2095e6535e0a0e699d47dbdccf4caef182b9534e9ab5fea70
+  cache_key: sha256:0c739dafb6f162a3b02d2d6843aceea00df43b60371d0a51817f47d3a71dd358
   tokens:
     contract: 0
     skill: 0

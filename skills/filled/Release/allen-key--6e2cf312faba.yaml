@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c71ca98a310ceb5e0239b81ebd914ba56033aac821f6781ad442b9d416bffc9a
-  cache_key: sha256:15a2e107a76085840ea31beee0705d6fdb3a9ff991a717fa64aed9ba94be54c4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c7f79f8cc158569a44d2350b146d581189fb0cac0c7fb5c6d448833a86cdf099
+  cache_key: sha256:4c860d8baa3a83d9a78f1730e7df6f2db177780a114debdab955daf1bed627a0
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d12e23443f543193c2e403bb0e582dfc31f86891e925830b69c23970ec1a91c0
-  cache_key: sha256:b3371c941d07f6a720e0bc9c64dc2e1e920315e00de1390af49203959dff86e6
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ac7b948b9efa841fe7f52d5aa4ec339781850f36b61955ec8f47e68d472a4634
+  cache_key: sha256:e20ad0fefc7e173ae727dc124758a76ec568db0c7f3980118d38b5b392830943
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4f49abca7169289f7d05bf869742f21a2004732fa3b2002f8db843a2da49eab0
-  cache_key: sha256:de7b9d970eafb3e473bf0a5a78fe25f1c08cac8346f7f2acd0c861b3f9869e12
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:84b2179140ac8c5997a033f16665d40b49b6af8b1ac52d53214dd9b6ba62fdef
+  cache_key: sha256:7db6463e16202417bbe16b230d5dd6247977032dc65accbe8a30e4a1b2c194b9
   tokens:
     contract: 0
     skill: 0

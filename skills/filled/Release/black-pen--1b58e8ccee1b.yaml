@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:e65f85759abeb82c3b0dd8500a20db74c7c591957afa2c3d976ee0b4f680e2e8
-  cache_key: sha256:3cc2588a22a4c02febae28aa659db665001e96fef06d1e0a1777c0ff50b2c9a5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ac73628dceeb5c15f091dc8ed46af781fc16017627ec1894c1b9fbfe28998545
+  cache_key: sha256:8817578891df856d179db1256ebbac528eab2c9bf8c0e970aa0986cd7cbd9f47
   tokens:
     contract: 0
     skill: 0

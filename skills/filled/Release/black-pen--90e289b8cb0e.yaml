@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ddcb916c7008a344d0082b43fd36ccea13851842f065c17d21af92d9d07f0dd2
-  cache_key: sha256:299c733e3981ef0a1e4812f8a621a4f1fad117cc9b6cb414b1335ecafb02ce23
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d70ab973e98a612520bd69464b50d41f16329e8ece5f2c023a9c6a8126676368
+  cache_key: sha256:01cf621dab1e30c68d2adcf9750d11147f1d104af9006aa1b9d905e7a1f900c8
   tokens:
     contract: 0
     skill: 0

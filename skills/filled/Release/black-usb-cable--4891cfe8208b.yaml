@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:198763719231b110c1a7118aa4fb4827a9ed2796b5eb0a80f5342305658386e1
-  cache_key: sha256:e77f7492c4b6e8a2067461a0c92bfcf9233758e276100bbe17a6c778f2a29637
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:88c3b43a6a71a89dc3f2d6828ab737bd7eb95ab10f899b9aa330114d40ccb9dc
+  cache_key: sha256:71179d9c81e4ba667a63b0a80e5ba82b80e4f9843967aabe8066a312c9d1c1e8
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2b2c3aaf9ec2a5d0d1f5502dec7dbbf0a4915d4209f356b12ddb090b734a2af3
-  cache_key: sha256:cb7ead71f3d0835c791f7e5ef95de67798beb88fb5a4001cc0f2bf152a0506b1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f51c4af61dbe6dd29042764f0f260c06dd5ba0686061e99ca995d0ccd69c65f2
+  cache_key: sha256:590f229c08443de25b2827bde3f10368ebb256418341a5ce4d875fe71411e7e5
   tokens:
     contract: 0
     skill: 0

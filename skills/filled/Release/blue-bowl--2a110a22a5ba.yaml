@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:12746c4167ac4846c26ea4dca17849f4f87983fa582a9b5edd5a6da7d0e29ee5
-  cache_key: sha256:d6881c3758b95584fc5bc18534c241fda30f9d6dc496dca1e417e8b8be961525
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:94aaf016eb8036af791ea0c7240d3af1019990fcc79764c3e5938396fcd33dd6
+  cache_key: sha256:13883a3614a5f97daa30d040f8c5b752a6e2e5ca4d243467610e26ee163d59e9
   tokens:
     contract: 0
     skill: 0

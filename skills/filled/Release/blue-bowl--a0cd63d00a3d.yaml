@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9e0ab2ab4cb79290a509f7424383f2565fd6bfc030e914b397b3392fcadc7b97
-  cache_key: sha256:0cc9a601a6f69cb10a7672bbd5f8b582fe34310786c2328a78f2d4a19cf591e5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5aeda7bd31a1227daba4ba50ea8c5ad2a1896ae78d08c52acca9413e769eda35
+  cache_key: sha256:d9f816305cee59558afcaed1e4e7d353832c5e7d2cabc1f7f78ebe40be635ea6
   tokens:
     contract: 0
     skill: 0

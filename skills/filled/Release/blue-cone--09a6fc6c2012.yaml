@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ce366b7baff6e6b30d88dc57eedc49d17888af4b58cee5d25dc40430c5ccaa46
-  cache_key: sha256:a61269fb7a8f87cdad0fa3b29bf78cabc3fea4ebc2d9a5a08ab898f7a80d719c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:43165f16ec2d00481897dd901a28d15bb95d9bb884e2e25700ba51da507b3f37
+  cache_key: sha256:20c5704fef30a43872f6345d339f7a30bf39a9dff501555306438dc3b788791d
   tokens:
     contract: 0
     skill: 0

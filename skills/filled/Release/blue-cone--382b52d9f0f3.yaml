@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5246efc13bee46ddf6c16c3526f788aad6561f20ea70eafc9cd85a43e35c18d0
-  cache_key: sha256:bcb5f8dc426f596acd23ec52d50caaa5163b4be06bc6193eade35e64c1a3add1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e113e785509c440252ea9ee6abb0b2cf516381e30b8f06e8848537777148fb12
+  cache_key: sha256:b8357a1530b975f71e7f1b13671e06de871cc559d9d41a314afd59069a01d004
   tokens:
     contract: 0
     skill: 0

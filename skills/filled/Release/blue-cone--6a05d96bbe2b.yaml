@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ca58c790600c0f20eada6c2cfe8cfa8ece568709645954e195bc0bdd7821b1c1
-  cache_key: sha256:b274d172096ba6366bb2c98f3a4c3065ee44d049db75e69010dfb559d233ebdd
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c004958ae71a1626a8c5582347863a1052da6473cb57d627ecc8cafa20810918
+  cache_key: sha256:b932ed4b03d993be3d6113181b7a9e4fb7bdf3fdb1d2ea2c7a6837803d45543c
   tokens:
     contract: 0
     skill: 0

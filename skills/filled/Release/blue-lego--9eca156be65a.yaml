@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3aacd462b9df630858b669bcfd8e57816ae088b73ff8cb05244d979131e20102
-  cache_key: sha256:6f73bb7ffeb20a5c854a4384c3bf28ba3ac1354cea522b628dec306e44ede005
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:82bb673257278e1dd094a3ad932ef19c5b926f38e4f50b578bc7310047b4e143
+  cache_key: sha256:e6f6baf13280377ef139b49d285af7d590fccf85eba23292542b3af32f36684f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:272be2f4d4f5850a014db1824c3c970e0bb7ac7fdc87556272e154973fb12e5d
-  cache_key: sha256:59d0a45227157347a0628cec36dbaade106bc4678046b87d532da18321bb5a11
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6a0f661d99cddfaa8fd9fd427fe8d3e47acf027759a058e79c1ab5490c1e00df
+  cache_key: sha256:bc3e5c8bf6e8c3d8f7c54613ac6a1c943bd840eee208350d0b85bb4520c56d09
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:14b7bb1d03a84d5d39de77165416acbb852760bf12a6d486524faea674ad3743
-  cache_key: sha256:a9cd4c5e61dc98c3778c67dc924040a7ccc2c51e8aa2eb1a8bd88fde2e1aa0c9
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:12740c3399618296f2d753a8910957bbec68a36b36cb61012acfe01d1362f5bf
+  cache_key: sha256:87d7c9be581d7d3487096a87fb170b253eb6911fbcd8cf15ea61836c91d67f7f
   tokens:
     contract: 0
     skill: 0

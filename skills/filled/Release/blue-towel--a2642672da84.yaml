@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c254f10d91a049dff6827f18f7e2781932e0a215b550d72422f98e4f0390f8eb
-  cache_key: sha256:c50bc8a26b2890fcf05ddade96d36dd0423737b44d5514a1050a26b5d310c4f1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7facf50584bbcec3018943f989c925d3ae69e59eee88f8460d9039e03cbb84bc
+  cache_key: sha256:79eed89611c1a1055e8d5cabd27e1ddd7dddbb22777b513cc0146ed8defa484a
   tokens:
     contract: 0
     skill: 0

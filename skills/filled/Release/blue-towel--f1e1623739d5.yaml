@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2550653871071e39818b4abde3ad25868a21e9188d14eeb67e9101bb3f4718b4
-  cache_key: sha256:09f6644846ea6db93e5c740dc5edadf4ce2287e392a828d11ece23a1e87f689a
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d7ed45e72aed4019173fa09e9611e9b51de475826a53e51d7f480909f253975a
+  cache_key: sha256:34e580cf9d37e5d33594264d0f71f8f0120a55585b33390e08cb2ea6b5fc2c92
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:65652acf80f2a9a232349f97a84754e33eb88c6dbb566c4af077326dbb0d6e0e
-  cache_key: sha256:b848609e39689e12871913fe099e262a35fc5612c4c6910f50a84aa092019fb3
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:3fed55fa672593e3f6d05ed404c048b86f5c78773cdfce81bef88b0bdbd35b5d
+  cache_key: sha256:725dfbbbe45c06b42f3cb4af787da470f31b4158f1f77ee3662c1092bdd9bf63
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:93e89b22cc464fd26925d06a625800336571009d974185632a6cbf754fa6eaac
-  cache_key: sha256:aaac45394e412b9a81cc988d4b2015321859184cc857436a39a085d3826830ad
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:596fe4354ead3bad1fd70b0a2079b87fec27c4844ecbb3c3efca69d9c95e340c
+  cache_key: sha256:87d6faa93ec7d32807c8dea7cef20004d785c53b8b07587452fdc31974b53240
   tokens:
     contract: 0
     skill: 0

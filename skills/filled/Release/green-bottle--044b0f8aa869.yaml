@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c66f65b74ed74cde86c056eca380573992628229cdbc6868d82758a33016135b
-  cache_key: sha256:5fc1cb11f4a823c90007b87c71595a37cdac1acbdbb614302928355af7dca248
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:51a25a8639b397e0ae8c4f42e4dd02ee31a9a93aa715c35a6f382295f07ea696
+  cache_key: sha256:4860d586f2fac877378d47a0f6537465fa188d31b9a4c95d8558b34e07771eef
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ea74435a5a5b2c772572aba0c84df8ce5dc001c2ae9f9ec50df79e5a060c63df
-  cache_key: sha256:e3d7d71c4858ceedb88b5852c6257a3c6b76cc55d62b41ff7e59d599386a49fc
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:089abec38ca580f7dbc5b2fc9555f8afe30c8129d4d75c234907e5f99e210ae7
+  cache_key: sha256:8770d4724ceeca9fca121f4e394a321809d092d54a0b5f99b4255a122f3606bd
   tokens:
     contract: 0
     skill: 0

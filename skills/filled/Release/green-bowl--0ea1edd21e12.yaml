@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:566d9f62c39e26abad588cf42e71a01a181fd2b1123045e8422998cd1c3c5f0a
-  cache_key: sha256:55742c5692362f48a28f92b3bb09b4793c2ed2af699524f0d28b7766d910381d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5238e1323ab35eee694e87feccdc93a45bc91343a875804dc6f573d5162c63e5
+  cache_key: sha256:787d0721b384d8db1cbd855af3e5bef13e8228a6e83dceb0eeb0836361d58210
   tokens:
     contract: 0
     skill: 0

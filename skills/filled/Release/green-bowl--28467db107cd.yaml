@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:0dc1ccb4c1196703cd7a58655f16d2957022a3101d66e45115c54e70b9f9fe87
-  cache_key: sha256:d63b3a7d5743923a3e5a749c50e338b4f0460d68eb287b66a59fb0315810bdec
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c82b91706fe1459fd4f8f4a0d7d6825329d176134507434a00a9e383ee5ccfc5
+  cache_key: sha256:ac7a27c9f9c94a041cc7ced5a2d4c4dc1c1fd94ec6e21575daaa3948adf0d73f
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:5a290f918dbfff6b0344344aae81c3a59119f0d837e1ad3e122c28fca0b75b06
-  cache_key: sha256:3adbe6b9bce886affe395928909b807c1967634919bb8468bb6c3f505c20b20c
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:56fc17c7218adba516d0b9c4487661dec2f52d285a3ebd0db040fe7a99ed4c88
+  cache_key: sha256:226c83c32fc3ceb5bfdf377bc98a2832715b604e8a7a9142c903681e424f9adf
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f0225edc8d259a190958506e603ee44eb8872c5f1a584f5e3955c329405e7f51
-  cache_key: sha256:f6893791cdf5dd6bacd4eb9bbd91f2a4a9b987fb1c8cc3561a97983e32043548
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:ace11d2be016e5872084de3219ce59caf42c3823e61ffedfaa73aa17e9d5a50f
+  cache_key: sha256:f3fdf128b4c75acb3683de3efa05492bac2f2f20ed9afb24af3f200c915c4298
   tokens:
     contract: 0
     skill: 0

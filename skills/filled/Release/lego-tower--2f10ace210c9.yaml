@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:dff6173f60cff534f200d7412ccf74abf29e0e0af8d627853ec86a97fbcf8830
-  cache_key: sha256:9f60dcfd4d8e91346f86713a4167cddecf9ad2bc48149eed4d843de8e6a5a470
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:6bffe0dd4ed65f4c0ec3208c3f636acc3c9306cabf1039f09478fcebf7717f86
+  cache_key: sha256:dca40f8899215320cd5ee1ab7dbe73251d5940f037f6a9816aa36197e9f7be7f
   tokens:
     contract: 0
     skill: 0

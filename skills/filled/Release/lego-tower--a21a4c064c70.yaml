@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:dcd486f04cbf83526f6bbbb3dc971cfd1e790337c68bce1542c6745a5deb4054
-  cache_key: sha256:3039995bcd67022896db7660979671f78c9ef8e11fd0a0b4a9971841cf35df1b
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9a0fbaa4391b9a71d309a84c028167e451bf9f4838d819978ab6d5b800310fb8
+  cache_key: sha256:3b86f401055d716c8bb47e8d46627a01a101e942e955cd8d98971e63a200899e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f41c6c1ce4f3a1d66fc0987e175cbc99af222b685718a788b742bcdadb1a64b5
-  cache_key: sha256:31ef3d38afe6382c44a3d09780c26aa5f2d50934088d21a26f5615a302ceb5a8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:484d3b20759e5f72558f8b9c9e465c3e30cbf3ed37c5e5addeb26d9af80383f7
+  cache_key: sha256:3b1e566793233b5d85951cce290e51793ae861872c90584892a85eec234643ac
   tokens:
     contract: 0
     skill: 0

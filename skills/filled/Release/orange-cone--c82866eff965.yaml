@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:2ecdf8fd6f9d3b91143e5b9caf703bb2e011564301a2a5ade61dc2149af3cbb5
-  cache_key: sha256:44b6cb1783e5fc45f5ac34eedbb2bee6d18d13a989444ddbc637d8343f6959d8
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0619978f7c3464fc39f00b38f3a36531f6eae514e957123fd4452f7840f09ba7
+  cache_key: sha256:9fbdd5e6a8cb363c8824c2ab63e44d73f7e1d4da9eb7ffad45f3f937a79568f6
   tokens:
     contract: 0
     skill: 0

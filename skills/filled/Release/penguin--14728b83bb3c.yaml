@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:d18694410a6e851da9481f704882e1fb9899cb4c343eccf74244353bdcb5afb6
-  cache_key: sha256:92e487cc2ec2811fae731431d9d9a82f6a25c6d30bbec9d4cd49e5bd380c1202
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:a5bf2d392b34d6172fe6571ce5409a6fde5b3feadf0b70a7e022fe4601eb40cf
+  cache_key: sha256:a45dd3857178d9bffc92fce1de25045f49d8bcc8d1fcb2ce281ca91edf67df41
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:bea032ed086ce12f4d2cc14cefbf681370db96e3aa8c5fa8f4cb0369ca06cbee
-  cache_key: sha256:d9cb6632c334c283eb701d33265f116567c287a01235b7b27f3a43211dd529c2
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:293d813dd4d71ac2ebe0827540f6eb1aea480d75bc39392c6072bc876ea1495b
+  cache_key: sha256:a8df482680a69b59b789c12ee8ff98020d386921980777df6dba3fe24d96ec9e
   tokens:
     contract: 0
     skill: 0

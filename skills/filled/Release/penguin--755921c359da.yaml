@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:85c5d74343a30110bb90a0a5b40b9c4eb2ec45b4db94f48aace07b105cbb11f8
-  cache_key: sha256:d59a8637d0ca30b07bbd0b2b558d7d9b4043a7b81babf3cf45de0c4001951850
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:994e1047c9cb85b60dc38121b1cf69589d2374fcc072b18aec7bdbb8e12ac47e
+  cache_key: sha256:f08d1c3a751e6399621217ba86f49f2475801043fbcaee1e572577dae12d2406
   tokens:
     contract: 0
     skill: 0

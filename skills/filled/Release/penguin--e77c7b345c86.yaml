@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a18f052305e370d215a2cb80dce5f390b19aaa19e88dcd6b6cd5f5ec521654bb
-  cache_key: sha256:90159732a97debb26c9373d941a18db14e653a929724654fc795c50ff0abd4c1
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e44a1d63e083033e63e98c14cc76daaca1a0572487078adbb031b48efccf223e
+  cache_key: sha256:07c7b66db4c65aca8b3a87835a76f47ddafddc057ee165bd6908f590e5f5cb99
   tokens:
     contract: 0
     skill: 0

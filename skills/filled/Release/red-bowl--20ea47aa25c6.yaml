@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:fe17866d381ede719c956e6bd14cded886315688651fbef417cb0211cc727227
-  cache_key: sha256:fa5beb2c076ca7d4936d35a7984ddc5c6c9b90ebd3b8b3ff5dd44fb09a1db199
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:13e26b7134b1bb81aa5ace23a9348e7b4ca025e86810b57bf7ad39e1b5c44ccc
+  cache_key: sha256:91f252734d2b14890a64fd372d77eee2651aeaa35990802f4f213a9b8ca524fc
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:181f26e897a3ef011e6b110b16b4933ec08518062b4b1e462665392cf401be21
-  cache_key: sha256:4fe2866d9718747ec1da110637650fb9ef4adb65df6f3e80b207d2e239d913bf
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:f2af6776e0d04d386a1be88e31576339caec414edb70f2e77deee4c2305e1991
+  cache_key: sha256:1eafd05a32d97c50b58df3a21170791c6d07bb97a25f27d875dbe18539b2723e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1d858a7d1b15aa5198495f5568c08c327e27a8591c664739f341924595df9254
-  cache_key: sha256:5f35ace0dbb4d87ba63623ea56a4587bb92c3444d67868bbf0d47523113ae973
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:61ff3e1b62aeaa0c8ff0840e6d21be8ebb6e720e5671f5ce8bc9f4e94a9f2fb9
+  cache_key: sha256:29693b92b483303c04a1633251d38f0ba355a5a866effe3801ecbc9240879ff7
   tokens:
     contract: 0
     skill: 0

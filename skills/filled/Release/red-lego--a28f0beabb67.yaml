@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:622e2b5d35398aeaa2b8e178537ebf193b18bb46ff91deffdd4730da19ea2107
-  cache_key: sha256:19baacc60dcb40c31815b2e3b45958b15b62a6bd48bebe0d66ea8b2aa348d19f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0a99d0cfe5442504891dc9c8f1724e9da25ad85a1f911b8a029a82a2173b5ffc
+  cache_key: sha256:2539b29871725bbaafc539db1c7a7c39e72df8f404d7911d9d7bcdcd36c277c9
   tokens:
     contract: 0
     skill: 0

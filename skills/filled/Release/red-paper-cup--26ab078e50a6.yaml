@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:51c69d364a42203b1b08876a93bfc995cd29821557825165a2ae66e32383d039
-  cache_key: sha256:bd3504b65b69c0845e96a7e3415d350831ed7beed0640c412e7be66cf9cb7ee7
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:91c72c64304835b88dbc9b8f6df3e6dcd2040d2da2b862e0b8e631cef399e7db
+  cache_key: sha256:969749e38fcfb25853d7020870e1d2ebc4cbab8d6938f64e2a42807949578ea1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:4ff1fb27509c01d65b48d94eb25d8cc04706cae8c5969f19558765e9410ffc96
-  cache_key: sha256:164441b9b97c66bb3c55a180bba03fd94ead23037ac3b3ed160c297ccc94b6b3
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:c1cbf176a00941ce21a5674135baad8eeaf1d0d4af12e334ffd1ad7fe48cfbe7
+  cache_key: sha256:e11396d7a49d5e274d4b71bcf7e82f6fef9d32898943d36c241ba61610f603fd
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6e8d1a5e084966796132b5c85605f9d0fb64149ed93248c51f374199d90fbbdd
-  cache_key: sha256:260efcfeaf5ee5e0f7ec3acb9691299ba80a2be9bbda721d7ee89ac5a2ec4c5f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:b001f2a92413e8fa3aec0ee2fbe7b81b4380928751208abe8629f975ba8b2244
+  cache_key: sha256:7232ab0b09cefb88ee435a74a12239b3b10860ccab30ea41a5fc032384ef1026
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:68f1a668f30593b5f33e00a043b69aab9fa75cfa39c397377addadaf51126290
-  cache_key: sha256:da1817b17b3939a197da757dbd070aa1b4829e5e0fad8907db77e9b366ded3f5
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5a651005f4f8b65c7ba799419d7452dfeaa0733ce9988598542ae8af13f90df1
+  cache_key: sha256:608c128e36c54102636021ba3550a5d08e89b80a3bd931a4de251fcca7cbfd0c
   tokens:
     contract: 0
     skill: 0

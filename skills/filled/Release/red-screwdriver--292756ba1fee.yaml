@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:6e68ce7ba8724a37024df0ea1f71c6f901e67adafb52080c67316ec6c032dfdf
-  cache_key: sha256:472357ed916633fc2ecb66889b9f9df77fb146d5adfe5ecddbf73a19fa0f2849
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:18789ba8e63e11f7a5ecec5284e69de92d9712cb14c9a74d8f5eb6b588851407
+  cache_key: sha256:15cfd468dbcb1ae51e2260fb477d51370b2f2a2e2b57461ea5e36185b6ef14fd
   tokens:
     contract: 0
     skill: 0

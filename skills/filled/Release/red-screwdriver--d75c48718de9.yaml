@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:b11cc7264b5559d965b650a00d44eb22e18c0f3196f1ad414ecd709952028436
-  cache_key: sha256:d7ab09a9ba477a6949c986d39bc7938235de11a437976f24dfcb26232398f4e4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e2fea5f512c4964529602230837c3ab2f314610a28f95f93c539a43e913baffe
+  cache_key: sha256:c42d6e8ec578a75ee910bf13e44b3dbc39b50c7c7aacfabf256d3b9c059b3a3e
   tokens:
     contract: 0
     skill: 0

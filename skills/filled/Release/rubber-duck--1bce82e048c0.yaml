@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9301f738d64b3062e4a70476efe93ed4a679cb23a9205d7e94321c4b4a6ea137
-  cache_key: sha256:9de01c9c02cec4bc511071f943f96fd5f67a42fcf458478e2bd4671af1a39e5d
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:2cfeaaa9cae3f6fae1ce3a8012f3bb2f2cdf7b47e5da3388d47889afb81d5032
+  cache_key: sha256:6846117c8063e470254a6410869fc8d19a68c3b73e76346c400cd54ba99399fc
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:c36f3329408cf8ff0ef5c669198ccd11c0d81e844144c3abebc7bc62dcac53f7
-  cache_key: sha256:ec1d58cceaf69bf8c74b24e4746c28458607940c3d94045e7c3c201d35f93698
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4fcad57ae584d31043a96566acf7c42e219ebcf55e24b22ead4a5c70ced4a0ce
+  cache_key: sha256:d72a3f0e062f17b6d3f43e2fc8ad0ae494286b84caa4d2f61d991509b4d935af
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:8de8d915f9047aabb75c420f8a63e206d1bdd9c5a86241490934f160df1c3bf4
-  cache_key: sha256:00fdd686e040ed46a600e605b2a2bc62c20be13b05d1fadc0a55477527bfcb76
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4ea69a59ce5eddfa44c03fcbf8c38ff7b67d0e073f54724af4617ff75087d5c6
+  cache_key: sha256:64c86b32b46fd90187bf630eca3cd0e116f4614b8ad10e5e9faa544903e97b3e
   tokens:
     contract: 0
     skill: 0

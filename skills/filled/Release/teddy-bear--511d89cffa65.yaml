@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:a80b161a481a007a67d37edc3da1e967cc4ceec1015acc9e4a3854bf9d4c27db
-  cache_key: sha256:bf0ebeb7cb304ac6c6253b3666965952887c25be4ee3dcb037abbe7210733783
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5afe8db54fe8ab59f2b0492593452e4d95b54b19ff2977368d8a7482ece22520
+  cache_key: sha256:9ac263f72c40882a027949d9c7ca46d14828d42d16b580e21c810e6e0e4a1f35
   tokens:
     contract: 0
     skill: 0

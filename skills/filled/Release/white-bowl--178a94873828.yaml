@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9fc4cb5c6e6667704fc2f656aa9714a43bca7f6ac82fedd7e097b4256a04e2eb
-  cache_key: sha256:b48492865e1463eea45052acdfb466ee83dc944b927785e35c80318480bc38b4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:25b6333f013b1f83edaa2e0170e7c95f3df80a1bccde5ff1776f25bb50b4ce60
+  cache_key: sha256:4f9f24b12ec071361436120a83fffa741c329e73e3ed6755b12c3ea2b0b4d70b
   tokens:
     contract: 0
     skill: 0

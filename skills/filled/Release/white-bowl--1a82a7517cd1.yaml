@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:86887066e0d3f6ffc132a7e6b0304626ccc1cc5dfa49a9edc2b2c8a75ec9bb3d
-  cache_key: sha256:ad86e358ecfd7f6d6c9dca032bba50b44e1537e91add9181cb8d168b39937fba
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:e366f0133196caf20d74497313d869b78b360a8073c3a98ca86f17ab6e48a29b
+  cache_key: sha256:46bc05303ea0682378ab55f3c06b6354917a59af0285eb14d1f6609eeccc42bc
   tokens:
     contract: 0
     skill: 0

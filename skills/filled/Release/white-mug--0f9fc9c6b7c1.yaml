@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:14f160f30b70d042959abb64ae0cfc02f5f50b7d60e7c67f8e556bc47df47fa4
-  cache_key: sha256:b88c2e52edce33a10dd04e7c17c26491f864fe410be9d8e65ba38c86384d4e9f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:d488da16afb70513cd9521b309ca4eca9ce3ce7bf35c39bc787c014dc0ad622b
+  cache_key: sha256:e0bfb9b67bff0baff81f4392cc544c5b5db5ebe28cf3553b4f878bf5db4fbe89
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f96d9193ee84542997e5e1a9d2afb0a6523874a7d3648fb984dc53a88dc5402e
-  cache_key: sha256:3798f4d938457849f89a09859b726616cb3db28053c6296c3d7b4c7e4c4b2200
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:67727947148601376a4536e31f734eb726e25277b080efce484e7641a16db9ad
+  cache_key: sha256:480badf6ef42679e91d689604a3e50714885dff1ba740da8950542c1d38a13bb
   tokens:
     contract: 0
     skill: 0

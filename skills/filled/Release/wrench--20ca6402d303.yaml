@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:3ebb2ac143f096c0575edc676a0da018fc1ccf8e1806b371a0cc94d0f6910c10
-  cache_key: sha256:bf45ab5d1aa095530b2611209828dd72ea4fd3268d90521e32ca575b51448374
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:694a2970b02652591819ce612188e461df7196c3aa1c5600a818615e1e1af59c
+  cache_key: sha256:ca63e9364d9489fffee468f6fdb94205bd4d7b215ece80070530503d4778c809
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:fbd494381e536c6c80fd43b63e912694af82df5a8f08c159b93c03b9f1385e05
-  cache_key: sha256:fa60355b97f3b044780b712f11078d78b5f47fed756cb006e929597a53499905
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:5e61c63feb90663ce6e59ad85ec4ca886913ac2a2c308cf7ed9cc87473474f31
+  cache_key: sha256:469af2f918a9de960c84907ce3167df9bf7f5082e3263519adab78580ad7e2a1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7bd73d4e26e945ea4a6ee06eb4a84b24074bc2feeea1082db2ad248017071399
-  cache_key: sha256:b0ec7f45573aa4e423dfc6b638322bcbdaaafc687521a9c81112118e87193766
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9406718d1d8e2edd0ebc8f9c624dac154f9bcc70fe54fa073d8263695aaa3440
+  cache_key: sha256:c8f14949eabe189cf3bbe5239d5b2d0286fed7b87e7d14b699b002f7d140fa2b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:12d568d0698cfba4d0d5929ce60da668ecb163643e7daf94f532c4747f189dd0
-  cache_key: sha256:634d92a1b09f425a71f7932ce8ef711013a90c45df04cf50d535611bc9faf613
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7082b1d37330b18c5a7b0160001fd67a2c3c8759c2314cd6e2e366037c0e3bc2
+  cache_key: sha256:0be12d5216bd30935a06d5391c57230fba74b546499e9945a19288832bc9bfb2
   tokens:
     contract: 0
     skill: 0

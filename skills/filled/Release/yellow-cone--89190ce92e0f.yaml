@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:12d568d0698cfba4d0d5929ce60da668ecb163643e7daf94f532c4747f189dd0
-  cache_key: sha256:db729469a6cde325e5f78cefe853831c1565ad31e704a8eb4e979e74a3a522f4
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:7082b1d37330b18c5a7b0160001fd67a2c3c8759c2314cd6e2e366037c0e3bc2
+  cache_key: sha256:f1e40e31fa9882c155a264243ad31dea9f075007950e33473a0e839d80d5226e
   tokens:
     contract: 0
     skill: 0

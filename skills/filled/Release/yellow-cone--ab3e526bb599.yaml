@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:7daf8a9d75f4434d894f9ea56b049037b087d36476ac40a0ba14f235673187ea
-  cache_key: sha256:2be4f0d1527fc7ff88ef4769c76c842ebf7adb38b35b9aad56b9aa16c54b6388
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:fce68e013aff957105436f4cccef2f5f675d190c9316ac5afb548e568c4b54b3
+  cache_key: sha256:2aa7d28e212f0966a28dfaa9e086cfdb251f1291539569af6d20da29a3c8b33d
   tokens:
     contract: 0
     skill: 0

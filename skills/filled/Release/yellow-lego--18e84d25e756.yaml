@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f088a6f8e4066a1ee26bc85476a491af1212c6fefc87f7829d1f2193dec2699f
-  cache_key: sha256:567b4c261935e56032d32fbc0ea0d13aebd09f38de8e862f5b990e1636debf92
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:9b2442a7c4d7909a6da032a1b99758a137235efdf4a68243e2914e8a68d8219e
+  cache_key: sha256:bfb945867c3d624ca13eee355cd05285f9e4ab101aee1439f3375da181d9a97b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1fde874696134fe211abcbde6846c209b9a3c52dd19bd1518760fb994a0f6014
-  cache_key: sha256:5ce3b391a456d819ca86ca153f33b21d23b031fd7ba1e65d9ad77a8b8f20c621
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:25e714b0b9994fd64341080a172b674629125455bb049489f12991c8dbdd2092
+  cache_key: sha256:36d73b1ae0b6e717957643a6d93210e21df1d8ec8f6f61ed35b5a4cd00953690
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9c83e2782332c4fe05ac355e152358d74f1ab3557ebc387d67f0609e2add1071
-  cache_key: sha256:5138dbfce1e76d2843be1fa72eaa18cf4691e77e9fd63c107ebf33f0d674a3ae
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:3178c87311ee2f739d817318e5aef699fdb2caa6471dce83212b15a2fed58825
+  cache_key: sha256:8bc643ecec033668fafb2bea29f46952d6a503de70b8dd903933d9e506a9ab13
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:f997cbf35f5c23e20a488f1865d8e82e10786396d7de7c9ebf7d14746ef2e918
-  cache_key: sha256:068d0e0aae78c4d9ac813fe92c88c5eb1351fa8ff9c2becac40a4695be25dd2f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:caf205394e4fdf16f53e501111a0d5cb646aef65df2c868ef39dd8ec12682426
+  cache_key: sha256:cf0b2a50938288b10335654c76078b8a90fc484ecc8713f92baa755182db0d90
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ce67679539c701ba0c4d6a9ebb6f2d41f89e973a2cbb49bf2f0f912381707284
-  cache_key: sha256:6d8f7fd37a922010124b1562e9e8390a13bf5db2af49dd3018cb05248c0c1241
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:35f4b92c579580a29fa213877418ebbf669ef426e503078a7f7b6a3704658ec9
+  cache_key: sha256:8d87e052d2f5f88764bb20ec3f48a9d8699bfd4d0f157cb4b7b22b86bdc16402
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:ebeac3072e99f139850cce61dbf852405fe65ab8c71b08c1406c77ec63a533e5
-  cache_key: sha256:9f73e3c8df34be1f54f51da0c04fa7847bf30b06017190b51526a5eb7e0a4c87
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:91af0673036f9e2153bbacd50b8f68aa4f35eabdeb186408b9b42998f128434f
+  cache_key: sha256:e5e8491dee0df9cd96a15c1ed455d852578449216f4cdded7c920075a891744e
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:1840d18e3e4a9be4d5fb7a357fc9ae7bc41b82187089615e88bed6182fffad25
-  cache_key: sha256:f7df1b235d1b8e794cb69831f125f23a5b97d93ac64b574154a3cf050888dcdb
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:0fc3d88d12483795005b75ade3cab95d47e86be5d873f4b3d2578734e12cc3bc
+  cache_key: sha256:c5106fb0b49dd7f685e3819270453899f825902140b570af22f576ac4d0d1193
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:960317813848311fe073ce3056c4d9128fddb066b5510113f09a0be9bb476488
-  cache_key: sha256:0e83452e1c50c5f48b5c52a0f1ae7fd533011ec668bc163371525e8df4e25232
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:21da0ae582e33018fbb7f9abc9343ee0458c2d8b8c36732a8deac43dcf74b8c4
+  cache_key: sha256:e80c6409030ffd1d99991b21e4b2447164915080f86e5a6cdb59cf689155d25f
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:deeda9010acd68b80c2dae4dead2c1a58dd3902601f3cbef363f32049d92366f
-  cache_key: sha256:dfab56ab4fccb31d1142370a2dd6c7fbb7fe9a99a396c0085ecb4e84c23e46de
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:00445527bef0671435f67cf0c2f2c95e346859186bd61ee340f146bc1be63bc1
+  cache_key: sha256:cb6c52cc9fe21f03b688f8b91bbb164de838782adfee667db2b9e9a83bc1e4e5
   tokens:
     contract: 0
     skill: 0

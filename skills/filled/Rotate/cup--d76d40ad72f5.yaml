@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:df6eb138ff66a1ea62c8b73001f2385e1da8e836d956191e9ccd5f7bd0c30e99
-  cache_key: sha256:69d8483da470e5d130de5b82e4d5c101901b482133a49fe6a44ffb1a1aac510f
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:103a3b82a5c7b44acf5877db29e05caffafdd25ff4e41507fb30f949787d6841
+  cache_key: sha256:60f4b43eeaa6118ddf63f0c4acf3cd34e46f581e83358cadef1065c65dad11bc
   tokens:
     contract: 0
     skill: 0

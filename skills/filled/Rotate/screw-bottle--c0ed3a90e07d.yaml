@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:9b8ebcf7cc1e6db2110689d37aed09497587946749b00a6258f314d556b5a8d3
-  cache_key: sha256:6891ff09d39214d176aa50ef08ebe2836bfec3dacbfb5845f6b751fd694d3fea
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:017c7ff95410f66e3d144261ec850df54ed0844292dc53b7e0ad9aed4b0ca355
+  cache_key: sha256:51e7dac52dcca0719c5cf94af3424b879ab64ab0e0037ac3790d29eb315cf7b6
   tokens:
     contract: 0
     skill: 0

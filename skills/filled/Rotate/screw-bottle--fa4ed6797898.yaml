@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:d73e78e5f41e1fd71e19e0728b64b9c658040ea983ca7172738f80ded853bf46
-  prompt_hash: sha256:45f89e1623d311c29d9eacbcd7c5ad28a15616b492dbe18b02c616d23a859141
-  cache_key: sha256:54e218efc03aef3f17cc27fc6c056c3c30e60208d934a75754a348ea9f94ed78
+  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  prompt_hash: sha256:4daeee14dbcf34cd5b515965d3cc0c5894376d97b67657ae6e38e77452fce38c
+  cache_key: sha256:5e9dedf30779707b6445d3d628c2bb31b02464d8a45b9a7f2f67a2bb51e248a8
   tokens:
     contract: 0
     skill: 0
