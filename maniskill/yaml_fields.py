@@ -13,8 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar, Self
 
-import yaml
-
+from maniskill.artifacts.yaml_io import read_yaml
 from maniskill.exceptions import FileFieldError
 
 
@@ -50,21 +49,13 @@ class YamlField:
 
     @classmethod
     def load(cls, path: Path) -> Self:
-        """Reads and parses `path`; the root must be a mapping.
+        """Reads and parses `path` (see `read_yaml`); the root must be a mapping.
 
         Raises:
-            the error type: the file is missing, not YAML, or its root is not a mapping.
+            the error type: the file is missing, too large, binary, not UTF-8, not YAML,
+                has a key twice in a mapping, or its root is not a mapping.
         """
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as error:
-            raise cls.error_type(path, "", f"cannot read: {error.strerror}") from None
-        try:
-            value = yaml.safe_load(text)
-        except yaml.YAMLError as error:
-            mark = getattr(error, "problem_mark", None)
-            where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-            raise cls.error_type(path, "", f"not valid YAML{where}") from None
+        value = read_yaml(path, lambda file, problem: cls.error_type(file, "", problem))
         node = cls(path, "", value)
         node.mapping()
         return node

@@ -3,11 +3,17 @@
 `spec.contract.normal.constraint: upright → horizontal` reads better in a
 review than a textual diff of YAML; lists are compared by index, mappings by
 key, in the order of the first document (fields only in the second follow).
+Only two documents of one kind are compared: a FilledSkill is not diffed against a
+SkillLibrary, and an empty file is no document at all.
 """
 
 from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
+
+from maniskill.artifacts.yaml_io import ArtifactFileError, read_yaml
+from maniskill.exceptions import ArtifactError
 
 
 @dataclass(frozen=True)
@@ -67,3 +73,50 @@ def _walk(before: Any, after: Any, prefix: str) -> Iterator[FieldChange]:
 def diff_documents(before: Any, after: Any) -> list[FieldChange]:
     """Every leaf that differs between two parsed artifacts."""
     return list(_walk(before, after, ""))
+
+
+class KindMismatch(ArtifactError):
+    """Two artifacts of different kinds (`kinds`: each file's `kind`, None if it has none)."""
+
+    def __init__(self, paths: tuple[Path, Path], kinds: tuple[str | None, str | None]) -> None:
+        self.paths = paths
+        self.kinds = kinds
+        shown = [
+            f"{p} ({f'kind {k}' if k else 'no kind'})" for p, k in zip(paths, kinds, strict=True)
+        ]
+        super().__init__(
+            f"cannot compare {shown[0]} with {shown[1]}: a diff needs two artifacts of one kind"
+        )
+
+
+def read_document(path: Path) -> dict[str, Any]:
+    """One file to diff: a YAML mapping (see `read_yaml`).
+
+    Raises:
+        ArtifactFileError: unreadable or not YAML, empty, or its root is not a mapping.
+    """
+    document = read_yaml(path)
+    if document is None or document == {}:
+        raise ArtifactFileError(path, "empty file; an artifact has apiVersion, kind and a body")
+    if not isinstance(document, dict):
+        raise ArtifactFileError(path, "not an artifact: its top level is not a mapping")
+    return document
+
+
+def diff_files(before: Path, after: Path) -> list[FieldChange]:
+    """Every leaf that differs between the artifacts in two files (see `diff_documents`).
+
+    Raises:
+        ArtifactFileError: a file is unreadable, not YAML, empty or not a mapping.
+        KindMismatch: the two are of different kinds.
+    """
+    first, second = read_document(before), read_document(after)
+    kinds = (_kind(first), _kind(second))
+    if kinds[0] != kinds[1]:
+        raise KindMismatch((before, after), kinds)
+    return diff_documents(first, second)
+
+
+def _kind(document: dict[str, Any]) -> str | None:
+    kind = document.get("kind")
+    return None if kind is None else str(kind)

@@ -20,19 +20,25 @@ def write_atomic_bytes(path: Path, data: bytes) -> None:
     """Writes `data` to `path` so that readers see the old or the new file, never a part.
 
     Raises:
-        OSError: the folder cannot be created or written.
+        OSError: the folder cannot be created or written; it names `path` (or the folder
+            that could not be made), never the temporary file beside it.
     """
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    tmp: str | None = None
     try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
             handle.flush()
             os.fsync(handle.fileno())
         os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+    except BaseException as error:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        if isinstance(error, OSError) and error.errno is not None:
+            # The same error (by errno, so of the same subclass), of the file asked for.
+            raise OSError(error.errno, error.strerror, str(path)) from None
         raise
 
 

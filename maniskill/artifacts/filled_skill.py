@@ -11,10 +11,9 @@ from pathlib import Path
 from typing import Any
 
 import jsonschema
-import yaml
 
 from maniskill.artifacts.atomic_write import write_atomic
-from maniskill.artifacts.yaml_io import dump_yaml, load_yaml
+from maniskill.artifacts.yaml_io import dump_yaml, read_yaml
 from maniskill.exceptions import ArtifactError
 
 
@@ -62,16 +61,10 @@ def load_filled(path: Path, schema: dict[str, Any]) -> dict[str, Any]:
     """Reads and validates one FilledSkill.
 
     Raises:
-        ArtifactError: missing, unreadable, not YAML, or invalid (with JSON paths).
+        ArtifactError: missing, unreadable, not YAML (see `read_yaml`), or invalid (with
+            JSON paths).
     """
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise ArtifactError(f"{path}: cannot read: {error.strerror or error}") from None
-    try:
-        document = load_yaml(text)
-    except yaml.YAMLError as error:
-        raise ArtifactError(f"{path}: not YAML: {error}") from None
+    document = read_yaml(path)
     validate_filled(document, schema, path)
     assert isinstance(document, dict)
     return document

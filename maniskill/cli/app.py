@@ -5,9 +5,11 @@ Command modules import their heavy dependencies inside the command, so that
 """
 
 import os
+from typing import Annotated
 
 import typer
 
+from maniskill import __version__
 from maniskill.cli import (
     bench_commands,
     dsl_commands,
@@ -16,6 +18,7 @@ from maniskill.cli import (
     run_commands,
     trajectory_commands,
 )
+from maniskill.cli.reporting import MsfGroup
 from maniskill.cli.scene_commands import scene_app
 
 app = typer.Typer(
@@ -25,7 +28,26 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
     rich_markup_mode=None,
+    cls=MsfGroup,
 )
+
+
+def _print_version(asked: bool) -> None:
+    if asked:
+        typer.echo(f"msf {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_print_version, is_eager=True, help="Print msf's version."
+        ),
+    ] = False,
+) -> None:
+    """The options of `msf` itself (before a command)."""
 
 app.command("compile")(dsl_commands.compile_command)
 app.command("check")(dsl_commands.check_command)

@@ -6,11 +6,13 @@ from typing import Annotated
 
 import typer
 
-from maniskill.cli.reporting import reported_errors
+from maniskill.cli.options import seed_option
+from maniskill.cli.reporting import MsfGroup, reported_errors
 
 bench_app = typer.Typer(
     help="Benchmarks with the figures quoted in docs/ (run them on your machine).",
     no_args_is_help=True,
+    cls=MsfGroup,
 )
 
 
@@ -18,7 +20,9 @@ bench_app = typer.Typer(
 def bench_dsl(
     paths: Annotated[
         list[Path] | None,
-        typer.Argument(help="Sources to compile (default: as `msf compile`).", show_default=False),
+        typer.Argument(
+            help="Sources to compile (default: as `msf compile`).", show_default=False, exists=True
+        ),
     ] = None,
     runs: Annotated[int, typer.Option("--runs", min=1, max=1000, help="Fresh processes.")] = 20,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
@@ -27,12 +31,11 @@ def bench_dsl(
     import subprocess
 
     from maniskill.bench.dsl_bench import run_dsl_bench
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import library_sources, load_skill_library
 
-    sources = list(paths) if paths else default_sources()
+    sources = library_sources(paths)
     with reported_errors():
-        load_library(sources)  # bad sources: a clear error here, not a failed subprocess
+        load_skill_library(sources)  # bad sources: a clear error here, not a failed subprocess
     try:
         if as_json:
             result = run_dsl_bench(sources, runs)
@@ -71,7 +74,7 @@ def bench_sim(
     scale: Annotated[
         float, typer.Option("--scale", min=0.05, max=1.0, help="Image size factor.")
     ] = 1.0,
-    seed: Annotated[int, typer.Option("--seed", help="The layouts' random seed.")] = 0,
+    seed: Annotated[int, seed_option("The layouts' random seed.")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
     """Simulated seconds per wall second with the control loop running (rigid scene: target
@@ -111,18 +114,17 @@ def bench_compile(
     trials: Annotated[
         int, typer.Option("--trials", min=1, max=500, help="Random layouts per task.")
     ] = 20,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the layouts.")] = 0,
+    seed: Annotated[int, seed_option("Seed of the layouts.")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
     """Grounded step to validated trajectory: p50/p99 per atomic skill (targets 30 ms /
     150 ms), the paper's Task C (target 1.5 s), and TOPPRA against constant velocity."""
     from maniskill.bench.compile_bench import run_compile_bench
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import load_skill_library
     from maniskill.robot.robot_model import load_robot_model
 
     with reported_errors():
-        library = load_library(default_sources()).library
+        library = load_skill_library(None).library
         model = load_robot_model()
     if as_json:
         result = run_compile_bench(library, model, trials, seed)
@@ -137,13 +139,13 @@ def bench_compile(
             if s.p50_ms is not None
             else "no step compiled"
         )
-        failed = f"  {s.failed} failed, e.g. {s.first_failure[:160]}" if s.first_failure else ""
+        failed = f"  {s.failed} failed, e.g. {s.first_failure}" if s.first_failure else ""
         typer.echo(f"  {s.skill:<8} {s.compiled:>4} steps  {times}{failed}")
     for name, target in result.targets.items():
         verdict = "met" if target["met"] else "MISSED"
         typer.echo(f"  {name}: {target['measured']} (target {target['target']}): {verdict}")
     if result.task_c_failure:
-        typer.echo(f"  Task C failed: {result.task_c_failure[:200]}")
+        typer.echo(f"  Task C failed: {result.task_c_failure}")
     parts = ", ".join(f"{k} {v:.1f} ms" for k, v in result.breakdown_ms.items())
     typer.echo(f"  where the time goes (per step): {parts}")
     ratio = result.constant_velocity_duration_s / max(result.toppra_duration_s, 1e-9)

@@ -15,14 +15,9 @@ PathsArg = Annotated[
         help="Skill (.skill) and contract (.contract) files or folders. "
         "Default: skills/ and contracts/ here, else the library shipped with msf.",
         show_default=False,
+        exists=True,
     ),
 ]
-
-
-def _sources(paths: list[Path] | None) -> list[Path]:
-    from maniskill.dsl.library_compiler import default_sources
-
-    return list(paths) if paths else default_sources()
 
 
 def compile_command(
@@ -35,31 +30,36 @@ def compile_command(
 
     Writes OUT/skill_library.yaml (kind SkillLibrary, with the schema hash) and
     OUT/schemas/SkillLibrary.schema.json and OUT/schemas/FilledSkill.schema.json.
-    On any error nothing is written and the exit code is 1.
+    On any error, sources that define no skill included, nothing is written and the
+    exit code is 1.
     """
-    from maniskill.dsl.library_compiler import compile_library
+    from maniskill.artifacts.atomic_write import write_files_atomic
+    from maniskill.artifacts.skill_library_document import schema_hash
+    from maniskill.cli.library_sources import load_skill_library
+    from maniskill.dsl.library_compiler import build_outputs
 
     with reported_errors():
-        result = compile_library(_sources(paths), out)
-    library = result.library
+        library = load_skill_library(paths).library
+        files = write_files_atomic(out, build_outputs(library))
     typer.echo(
         f"compiled {len(library.atomic)} atomic and {len(library.meta)} meta skills "
-        f"from {len(library.sources)} files ({result.schema_hash[:19]}…)"
+        f"from {len(library.sources)} files ({schema_hash(library)[:19]}…)"
     )
-    for path in result.files:
+    for path in files:
         typer.echo(f"  wrote {path}")
 
 
 def check_command(paths: PathsArg = None) -> None:
     """Check sources and print every diagnostic; write nothing.
 
-    Exit code 0 when the library is valid, 1 otherwise.
+    Exit code 0 when the library is valid, 1 otherwise (sources that define no skill
+    included).
     """
     from maniskill.artifacts.skill_library_document import schema_hash
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import load_skill_library
 
     with reported_errors():
-        loaded = load_library(_sources(paths))
+        loaded = load_skill_library(paths)
     library = loaded.library
     typer.echo(
         f"ok: {len(library.atomic)} atomic skills, {len(library.meta)} meta skills, "
@@ -80,11 +80,12 @@ def fmt_command(
     Only files that parse are formatted; on a syntax error nothing is written.
     """
     from maniskill.artifacts.atomic_write import write_atomic
+    from maniskill.cli.library_sources import library_sources
     from maniskill.dsl.formatter import format_file
     from maniskill.dsl.loader import parse_paths
 
     with reported_errors():
-        files, lines = parse_paths(_sources(paths))
+        files, lines = parse_paths(library_sources(paths))
         changed: list[tuple[str, str, str]] = []
         for file in files:
             before = "\n".join(lines[file.path])
@@ -120,9 +121,9 @@ def fmt_command(
 
 def _skills_data(paths: list[Path] | None) -> dict[str, Any]:
     from maniskill.artifacts.skill_library_document import schema_hash
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import load_skill_library
 
-    library = load_library(_sources(paths)).library
+    library = load_skill_library(paths).library
     return {
         "schema_hash": schema_hash(library),
         "atomic": [

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from maniskill.cli.options import LibraryOption
 from maniskill.cli.reporting import reported_errors
 
 if TYPE_CHECKING:
@@ -80,10 +81,15 @@ def fill_command(
         typer.Option("--ablation", help="a2: fill without the meta-skill context."),
     ] = FillAblation.none,
     out: Annotated[Path, typer.Option("--out", help="Artifact root.")] = Path("skills/filled"),
-    library: Annotated[
-        list[Path] | None,
-        typer.Option("--library", help="Skill and contract sources (default: as msf compile)."),
-    ] = None,
+    refill: Annotated[
+        bool,
+        typer.Option(
+            "--refill",
+            help="Fill again and overwrite the artifact on disk, even one that fails "
+            "validation (without it, such a file is refused).",
+        ),
+    ] = False,
+    library: LibraryOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
     """Fill one skill-object pair into a versioned FilledSkill artifact.
@@ -91,15 +97,15 @@ def fill_command(
     The contract agent fills the contract's blanks, then the skill agent the
     template's; the result is validated and written to
     OUT/SKILL/OBJECT--DIGEST.yaml. Filling again with the same inputs is a cache
-    hit: no agent call, the file unchanged.
+    hit: no agent call, the file unchanged. A file there that fails validation is
+    refused (exit code 1) unless --refill is given.
     """
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import load_skill_library
     from maniskill.fill.fill_request import Kappa
     from maniskill.fill.filler import fill, request_for_step
 
     with reported_errors():
-        skills = load_library(list(library) if library else default_sources()).library
+        skills = load_skill_library(library).library
         request = request_for_step(
             skills,
             skill,
@@ -112,7 +118,7 @@ def fill_command(
             kappa=Kappa.parse(kappa) if kappa else None,
             ablation=ablation.value,
         )
-        result = fill(request, skills, make_agent(agent.value, model), out)
+        result = fill(request, skills, make_agent(agent.value, model), out, refill)
     if as_json:
         typer.echo(json.dumps(result.as_dict(), indent=2))
         return
@@ -123,28 +129,23 @@ def fill_command(
 def diff_command(
     before: Annotated[Path, typer.Argument(metavar="A.yaml", help="The first artifact.")],
     after: Annotated[Path, typer.Argument(metavar="B.yaml", help="The second artifact.")],
+    exit_code: Annotated[
+        bool,
+        typer.Option("--exit-code", help="Exit 1 when the files differ, 0 when not (as git)."),
+    ] = False,
 ) -> None:
-    """Show what differs between two artifacts, field path by field path.
+    """Show what differs between two artifacts of one kind, field path by field path.
 
-    For example `spec.contract.normal.constraint: upright → horizontal`.
+    For example `spec.contract.normal.constraint: upright → horizontal`. Empty files and
+    two artifacts of different kinds are refused (exit code 1).
     """
-    import yaml
+    from maniskill.artifacts.artifact_diff import diff_files
 
-    from maniskill.artifacts.artifact_diff import diff_documents
-    from maniskill.artifacts.yaml_io import load_yaml
-    from maniskill.exceptions import ArtifactError
-
-    documents = []
     with reported_errors():
-        for path in (before, after):
-            try:
-                documents.append(load_yaml(path.read_text(encoding="utf-8")))
-            except OSError as error:
-                raise ArtifactError(f"{path}: cannot read: {error.strerror or error}") from None
-            except yaml.YAMLError as error:
-                raise ArtifactError(f"{path}: not YAML: {error}") from None
-    changes = diff_documents(*documents)
+        changes = diff_files(before, after)
     if not changes:
         typer.echo("no differences")
     for change in changes:
         typer.echo(str(change))
+    if exit_code and changes:
+        raise typer.Exit(1)

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from maniskill.cli.options import LibraryOption
 from maniskill.cli.reporting import reported_errors
 
 if TYPE_CHECKING:
@@ -29,10 +30,7 @@ def plan_command(
         ),
     ],
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
-    library: Annotated[
-        list[Path] | None,
-        typer.Option("--library", help="Skill and contract sources (default: as msf compile)."),
-    ] = None,
+    library: LibraryOption = None,
     fill_steps: Annotated[
         bool,
         typer.Option(
@@ -53,12 +51,11 @@ def plan_command(
     full stops and "and" before a verb. Exit code 1 names the span that could
     not be planned, with its column.
     """
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import load_skill_library
     from maniskill.plan.planner import plan_instruction
 
     with reported_errors():
-        skills = load_library(list(library) if library else default_sources()).library
+        skills = load_skill_library(library).library
         program = plan_instruction(instruction, skills)
         filled = _fill(program, skills, agent, ablation, out) if fill_steps else []
     if as_json:

@@ -1,11 +1,43 @@
-"""How the CLI reports errors: the one place a `ManiskillError` becomes an exit code."""
+"""How the CLI reports errors: the one place a `ManiskillError` becomes an exit code.
+
+Exit codes: 1 bad input (a `ManiskillError` of input, an OSError, and typer's own usage
+errors: an unknown option, a missing argument, a value out of range), 2 the robot task
+failed.
+"""
 
 from collections.abc import Iterator
 from contextlib import contextmanager
+from typing import Any
 
 import typer
+from typer._click.exceptions import UsageError  # click, as typer vendors it (typer >= 0.26)
+from typer.core import TyperGroup
 
 from maniskill.exceptions import ManiskillError
+
+
+@contextmanager
+def _usage_exit_code() -> Iterator[None]:
+    try:
+        yield
+    except UsageError as error:
+        error.exit_code = 1
+        raise
+
+
+class MsfGroup(TyperGroup):
+    """typer's command group, but a usage error exits with 1 (bad input), not click's 2:
+    2 is the code of a failed robot task. Every `typer.Typer` of msf is made with it."""
+
+    def make_context(
+        self, info_name: str | None, args: list[str], parent: Any = None, **extra: Any
+    ) -> Any:
+        with _usage_exit_code():
+            return super().make_context(info_name, args, parent, **extra)
+
+    def invoke(self, ctx: Any) -> Any:
+        with _usage_exit_code():
+            return super().invoke(ctx)
 
 
 def render_error(error: ManiskillError) -> str:

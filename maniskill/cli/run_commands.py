@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from maniskill.cli.fill_commands import AgentChoice, FillAblation, make_agent
+from maniskill.cli.options import check_output_file, seed_option
 from maniskill.cli.reporting import reported_errors
 
 if TYPE_CHECKING:
@@ -25,13 +26,6 @@ class BackendChoice(StrEnum):
     """The backends `msf run` offers."""
 
     mujoco = "mujoco"
-
-
-def _writable(path: Path | None, option: str) -> None:
-    """Refuses, before anything runs, an output whose folder does not exist."""
-    if path is not None and not path.parent.is_dir():
-        typer.echo(f"error: {option} {path}: folder '{path.parent}' does not exist", err=True)
-        raise typer.Exit(1)
 
 
 class _LiveRows:
@@ -104,8 +98,8 @@ def run_command(
                                                "and place it into the black cup\".")],
     scene: Annotated[str, typer.Option("--scene", help="A shipped scene (msf scene list) or "
                                        "a scene file.")] = "tabletop",
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the layout and the "
-                                      "compiler's sampled offsets (0 or more).")] = 0,
+    seed: Annotated[int, seed_option("Seed of the layout and the compiler's sampled "
+                                     "offsets.")] = 0,
     grounder: Annotated[GrounderChoice, typer.Option(
         "--grounder", help="oracle: exact clouds of the simulated objects.")] =
         GrounderChoice.oracle,
@@ -136,11 +130,8 @@ def run_command(
     Exit code 0 when the task succeeded, 2 when it failed (the step and stage are shown),
     1 for bad input (an unknown scene or object, an instruction the planner refuses).
     """
-    if seed < 0:
-        typer.echo(f"error: --seed {seed}: a seed is 0 or more", err=True)
-        raise typer.Exit(1)
-    _writable(record, "--record")
-    _writable(trace, "--trace")
+    check_output_file(record, "--record")
+    check_output_file(trace, "--trace")
     if viewer:
         from maniskill.backends.mujoco.live_viewer import display_error
 
@@ -149,8 +140,7 @@ def run_command(
             typer.echo(f"error: {reason}", err=True)
             raise typer.Exit(1)
     from maniskill.artifacts.atomic_write import write_atomic
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
+    from maniskill.cli.library_sources import load_skill_library
     from maniskill.execute.run_session import RunRequest, run_instruction
     from maniskill.robot.robot_model import load_robot_model
 
@@ -158,7 +148,7 @@ def run_command(
                          ablation.value, record, artifacts, viewer)
     rows = _LiveRows(enabled=not as_json)
     with reported_errors():
-        library = load_library(default_sources()).library
+        library = load_skill_library(None).library
         if rows.live is not None:
             rows.live.start()
         try:

@@ -7,10 +7,13 @@ from typing import Annotated, Any
 
 import typer
 
-from maniskill.cli.reporting import reported_errors
+from maniskill.cli.options import check_output_file, seed_option
+from maniskill.cli.reporting import MsfGroup, reported_errors
 
 scene_app = typer.Typer(
-    help="The MuJoCo tabletop scenes: list them, or render one.", no_args_is_help=True
+    help="The MuJoCo tabletop scenes: list them, or render one.",
+    no_args_is_help=True,
+    cls=MsfGroup,
 )
 
 
@@ -18,39 +21,41 @@ scene_app = typer.Typer(
 def list_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
-    """The scenes of examples/scenes/ with their objects (id, library object, group)."""
+    """The scenes of examples/scenes/ with their objects: id, library object, group, and
+    whether it stands at a fixed place."""
     from maniskill.sim.objects.object_library import load_object_library
     from maniskill.sim.scene_spec import find_scene, load_scene_spec, scene_names
 
     with reported_errors():
         library = load_object_library()
         specs = [load_scene_spec(find_scene(name), library) for name in scene_names()]
-    if as_json:
-        document = {
-            "scenes": [
+    scenes: list[dict[str, Any]] = [
+        {
+            "name": spec.name,
+            "description": spec.description,
+            "tasks": list(spec.tasks),
+            "objects": [
                 {
-                    "name": spec.name,
-                    "description": spec.description,
-                    "tasks": list(spec.tasks),
-                    "objects": [
-                        {
-                            "id": p.id,
-                            "object": p.object,
-                            "group": library.get(p.object).group,
-                            "fixed": p.position is not None,
-                        }
-                        for p in spec.objects
-                    ],
-                    "success": [_success_data(t) for t in spec.success],
+                    "id": p.id,
+                    "object": p.object,
+                    "group": library.get(p.object).group,
+                    "fixed": p.position is not None,
                 }
-                for spec in specs
-            ]
+                for p in spec.objects
+            ],
+            "success": [_success_data(t) for t in spec.success],
         }
-        typer.echo(json.dumps(document, indent=2))
+        for spec in specs
+    ]
+    if as_json:
+        typer.echo(json.dumps({"scenes": scenes}, indent=2))
         return
-    for spec in specs:
-        typer.echo(f"{spec.name}: {spec.description}")
-        typer.echo(f"  objects: {', '.join(spec.ids)}")
+    for scene in scenes:
+        typer.echo(f"{scene['name']}: {scene['description']}")
+        width = max((len(o["id"]) for o in scene["objects"]), default=0)
+        for o in scene["objects"]:
+            fixed = ", fixed" if o["fixed"] else ""
+            typer.echo(f"  {o['id']:<{width}}  object {o['object']}, group {o['group']}{fixed}")
 
 
 def _success_data(entry: Any) -> dict[str, Any]:
@@ -69,8 +74,9 @@ def show_command(
     name: Annotated[
         str, typer.Argument(help="A scene name (see `msf scene list`) or a scene YAML file.")
     ],
-    out: Annotated[Path, typer.Option("--out", help="The PNG file to write.")],
-    seed: Annotated[int, typer.Option("--seed", help="The layout's random seed.")] = 0,
+    out: Annotated[Path, typer.Option("--out", help="The PNG file to write (its folder must "
+                                      "exist).")],
+    seed: Annotated[int, seed_option("The layout's random seed.")] = 0,
     width: Annotated[
         int, typer.Option("--width", min=16, max=1280, help="Image width [px].")
     ] = 640,
@@ -98,6 +104,7 @@ def show_command(
     from maniskill.sim.scene_render import VIEWS, render_overview
     from maniskill.sim.scene_spec import find_scene, load_scene_spec
 
+    check_output_file(out, "--out", ".png")
     with reported_errors():
         if view not in VIEWS:
             raise UnknownObjectError(view, VIEWS, kind="view")

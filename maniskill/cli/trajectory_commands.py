@@ -6,6 +6,7 @@ from typing import Annotated
 
 import typer
 
+from maniskill.cli.options import LibraryOption, seed_option
 from maniskill.cli.reporting import reported_errors
 
 
@@ -15,9 +16,7 @@ def trajectory_command(
         typer.Argument(metavar="GROUNDED.yaml", help="A grounded program (kind GroundedProgram)."),
     ],
     out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("build/trajectories"),
-    seed: Annotated[
-        int, typer.Option("--seed", help="Seed of the sampled offsets and tolerances.")
-    ] = 0,
+    seed: Annotated[int, seed_option("Seed of the sampled offsets and tolerances.")] = 0,
     speed_scale: Annotated[
         float,
         typer.Option(
@@ -27,10 +26,7 @@ def trajectory_command(
             help="Scales robot.yaml's operating velocity and acceleration.",
         ),
     ] = 1.0,
-    library: Annotated[
-        list[Path] | None,
-        typer.Option("--library", help="Skill and contract sources (default: as msf compile)."),
-    ] = None,
+    library: LibraryOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
     """Compile a grounded program into validated, timed joint trajectories.
@@ -40,18 +36,17 @@ def trajectory_command(
     OUT/step-NN-SKILL.yaml (summary) and .npz (samples). Exit code 1 for a bad file,
     2 when a step cannot be done (the step and the reason are printed).
     """
+    from maniskill.cli.library_sources import load_skill_library
     from maniskill.compile.grounded_program_io import load_grounded_program
     from maniskill.compile.program_compiler import ProgramCompiler
     from maniskill.compile.timing import TimingOptions
     from maniskill.compile.trajectory_compiler import CompileOptions
     from maniskill.compile.trajectory_io import write_trajectory
     from maniskill.compile.world_state import WorldState
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
     from maniskill.robot.robot_model import load_robot_model
 
     with reported_errors():
-        skills = load_library(list(library) if library else default_sources()).library
+        skills = load_skill_library(library).library
         steps, holding, _ = load_grounded_program(grounded, skills)
         options = CompileOptions(timing=TimingOptions(speed_scale=speed_scale))
         compiler = ProgramCompiler(skills, load_robot_model(), options, seed=seed)

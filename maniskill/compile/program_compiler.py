@@ -67,6 +67,10 @@ Vector = NDArray[np.float64]
 PARK_SKILL = "Park"  # the skill name a parking move's plan and path carry
 LIMIT_BAND = 0.3  # [rad]
 
+#: The failures of the task itself (exit code 2): what a step's arm choice may pass over.
+#: Any other `CompileError` (a template or grounding that cannot be used) is bad input.
+TASK_FAILURES = (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk)
+
 
 class _Costlier(Exception):
     """A candidate arm's run stopped early: its cost so far already exceeds the best."""
@@ -246,7 +250,9 @@ class ProgramCompiler:
         """The candidate arm that reaches every step of `run` at the lowest cost.
 
         Raises:
-            CompileError: no candidate reaches them all (each arm's reason is given).
+            StepFailed: no candidate reaches them all (each arm's reason is given).
+            CompileError: a step's template or grounding cannot be used (bad input, as
+                raised: not a reason to try another arm).
         """
         costs: dict[str, float | None] = {}
         reasons: dict[str, list[_Try]] = {}
@@ -305,7 +311,7 @@ class ProgramCompiler:
                         ]
                         worlds.clear()
                         break
-                    except CompileError as error:
+                    except TASK_FAILURES as error:
                         where = f"step {step.index} ({step.skill}): "
                         if park:
                             where = f"with the {other} arm parked, {where}"
@@ -493,7 +499,7 @@ class ProgramCompiler:
                 result = compile_path(
                     self.model, path, state.q, self.options, {step.skill: step.artifact_hash}
                 )
-            except (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk) as error:
+            except TASK_FAILURES as error:
                 raise StepFailed(step.index, step.skill, str(error)) from error
             compiled.append(
                 CompiledStep(grounded, arm, plan, result, time.perf_counter() - started)

@@ -16,12 +16,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from maniskill.artifacts.atomic_write import write_atomic, write_atomic_bytes
-from maniskill.artifacts.yaml_io import dump_yaml, load_yaml
+from maniskill.artifacts.yaml_io import ArtifactFileError, dump_yaml, read_yaml
 from maniskill.compile.trajectory import GripperEvent, JointLimitsUsed, Trajectory
-from maniskill.exceptions import ArtifactError
 
 API_VERSION = "maniskill/v1"
 KIND = "Trajectory"
@@ -29,13 +27,8 @@ ARRAYS = ("times", "positions", "velocities", "accelerations")
 _ZIP_TIME = (1980, 1, 1, 0, 0, 0)
 
 
-class TrajectoryFileError(ArtifactError):
+class TrajectoryFileError(ArtifactFileError):
     """A trajectory artifact that cannot be read: the file and the problem."""
-
-    def __init__(self, path: Path, problem: str) -> None:
-        self.path = path
-        self.problem = problem
-        super().__init__(f"{path}: {problem}")
 
 
 @dataclass(frozen=True)
@@ -119,10 +112,7 @@ def read_trajectory(path: Path) -> Trajectory:
         TrajectoryFileError: a file is missing or malformed, the kind or apiVersion is not
             this one's, or the NPZ's digest differs from the summary's.
     """
-    try:
-        document = load_yaml(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise TrajectoryFileError(path, f"cannot be read: {error}") from None
+    document = read_yaml(path, TrajectoryFileError)
     if (
         not isinstance(document, dict)
         or document.get("kind") != KIND

@@ -6,8 +6,7 @@ Read from `examples/instructions/paper_suites.yaml` (the paper's three suites).
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
+from maniskill.artifacts.yaml_io import read_yaml
 from maniskill.exceptions import SuiteError
 from maniskill.resources import data_dir
 
@@ -31,13 +30,11 @@ def load_suite_tasks(path: Path | None = None) -> tuple[SuiteTask, ...]:
     """Every task of every suite in `path` (default: the paper's), in file order.
 
     Raises:
-        SuiteError: unreadable, not YAML, a missing field, or a task named twice.
+        SuiteError: unreadable or not YAML (see `read_yaml`), a missing field, or a task
+            named twice.
     """
     path = path or paper_suites_file()
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise SuiteError(f"{path}: cannot read the suites: {error}") from None
+    raw = read_yaml(path, lambda file, problem: SuiteError(f"{file}: {problem}"))
     if not isinstance(raw, dict) or not isinstance(raw.get("suites"), dict):
         raise SuiteError(f"{path}: expected a mapping 'suites: {{name: [tasks]}}'")
     tasks: list[SuiteTask] = []

@@ -6,6 +6,11 @@ downstream calls, hints), the ablation, the agent and its model. A file whose
 key matches is a hit: no agent is called and no tokens are spent. Otherwise
 the contract agent and then the skill agent run, each answer is validated
 against its part of the schema, and the artifact is written atomically.
+
+A file in the way that fails validation (a hand edit, a library that changed)
+is committed work: it is refused, never silently overwritten, unless a refill
+is asked for (`refill=True`, `msf fill --refill`), which fills again whatever
+is on disk.
 """
 
 from dataclasses import dataclass
@@ -37,6 +42,18 @@ class FillResult:
     def as_dict(self) -> dict[str, Any]:
         """`{"path", "cache", "tokens"}` as `msf fill --json` prints it."""
         return {"path": str(self.path), "cache": self.cache, "tokens": self.tokens}
+
+
+class ArtifactInTheWay(ArtifactError):
+    """An artifact on disk that fails validation where a fill would write (`cause` says
+    which file and field); it is left as it is."""
+
+    def __init__(self, path: Path, cause: ArtifactError) -> None:
+        self.path = path
+        self.cause = cause
+        super().__init__(
+            f"{cause}\n{path} was not overwritten: fix it, or fill it again with msf fill --refill"
+        )
 
 
 @dataclass(frozen=True)
@@ -79,13 +96,15 @@ def fill(
     library: SkillLibrary,
     agent: Agent,
     root: Path = DEFAULT_ROOT,
+    refill: bool = False,
 ) -> FillResult:
-    """Fills `request` with `agent`, or reuses the artifact already on disk.
+    """Fills `request` with `agent`, or reuses the artifact already on disk (`refill`: fill
+    again and overwrite it, valid or not).
 
     Raises:
         UnknownSkill: the skill is not an atomic skill of the library.
         FillError: a bad request, or an agent answer that does not fit the schema.
-        ArtifactError: an existing file that cannot be read.
+        ArtifactInTheWay: without `refill`, the file on disk is unreadable or invalid.
     """
     _check_request(request, library)
     facts = _facts(library)
@@ -102,12 +121,12 @@ def fill(
             "model": agent.model,
         }
     )
-    if path.exists():
+    if path.exists() and not refill:
         try:
             existing = load_filled(path, facts.schema)
-        except ArtifactError:
-            existing = None  # an invalid or stale file is filled again
-        if existing is not None and existing["provenance"].get("cache_key") == key:
+        except ArtifactError as error:
+            raise ArtifactInTheWay(path, error) from None
+        if existing["provenance"].get("cache_key") == key:
             return FillResult(path, "hit", {"contract": 0, "skill": 0}, existing)
     contract = agent.fill_contract(skill, seen)
     errors = schema_errors(contract.data, _part(facts.schema, f"{skill.name}.contract"))

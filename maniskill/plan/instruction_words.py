@@ -3,8 +3,7 @@
 from dataclasses import dataclass
 from functools import cache
 
-import yaml
-
+from maniskill.artifacts.yaml_io import read_yaml
 from maniskill.resources import data_dir
 
 
@@ -32,9 +31,10 @@ def load_instruction_words() -> InstructionWords:
     """The shipped word lists.
 
     Raises:
+        ArtifactFileError: the file cannot be read (see `read_yaml`; a broken installation).
         KeyError: the file lacks a list (a broken installation).
     """
-    raw = yaml.safe_load((data_dir("grammar") / "instruction_words.yaml").read_text())
+    raw = read_yaml(data_dir("grammar") / "instruction_words.yaml")
     return InstructionWords(
         determiners=frozenset(raw["determiners"]),
         pronouns=frozenset(raw["pronouns"]),

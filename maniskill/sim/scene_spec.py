@@ -127,13 +127,14 @@ def scene_names(directory: Path | None = None) -> tuple[str, ...]:
 
 
 def find_scene(name: str, directory: Path | None = None) -> Path:
-    """The file of scene `name`, or `name` itself when it is a path to a YAML file.
+    """The file of scene `name`, or `name` itself when it names a YAML file (whether it
+    exists is for its reader to say: "file does not exist", not "unknown scene").
 
     Raises:
-        UnknownSceneError: neither (the known scenes listed).
+        UnknownSceneError: a name with no file in the scene folder (the known ones listed).
     """
     as_path = Path(name)
-    if as_path.suffix in (".yaml", ".yml") and as_path.is_file():
+    if as_path.suffix in (".yaml", ".yml"):
         return as_path
     folder = scene_dir() if directory is None else directory
     path = folder / f"{name}.yaml"

@@ -33,3 +33,13 @@ def test_a_failed_write_keeps_the_old_file_and_leaves_no_temporary(
         write_atomic(target, "new\n")
     assert target.read_text() == "old\n"
     assert [p.name for p in tmp_path.iterdir()] == ["file.yaml"]
+
+
+def test_an_error_names_the_target_not_the_temporary(tmp_path: Path) -> None:
+    target = tmp_path / "file.yaml"
+    target.mkdir()  # a folder where the file should go
+    with pytest.raises(IsADirectoryError) as caught:
+        write_atomic(target, "new\n")
+    assert caught.value.filename == str(target)
+    assert str(caught.value) == f"[Errno 21] Is a directory: '{target}'"
+    assert [p.name for p in tmp_path.iterdir()] == ["file.yaml"]

@@ -99,13 +99,17 @@ def test_binary_and_non_utf8_files_are_refused(project: Path, content: bytes, me
 
 
 def test_missing_path_and_wrong_suffix(project: Path) -> None:
+    # A missing path is said plainly (a usage error, exit 1), not as `nowhere:1:1: error:`.
+    result = runner.invoke(app, ["check", "nowhere"])
+    assert result.exit_code == 1
+    assert result.stderr.endswith("Error: Invalid value for 'paths': path 'nowhere' does not "
+                                  "exist.\n")
     (project / "notes.txt").write_text("hello")
-    result = runner.invoke(app, ["check", "nowhere", "notes.txt"])
+    result = runner.invoke(app, ["check", "notes.txt"])
     assert result.exit_code == 1
     assert result.stderr == (
         "notes.txt:1:1: error: not a DSL source: expected a .skill or .contract file\n"
-        "nowhere:1:1: error: no such file or folder\n"
-        "2 errors\n"
+        "1 error\n"
     )
 
 
@@ -284,7 +288,7 @@ def test_fill_then_diff_joint_and_independent_generation(project: Path) -> None:
             ["fill", "Grasp", "cup", "--kappa", "colour=red"],
             "error: bad kappa part 'colour=red': write key=value with keys rigidity, size, shape\n",
         ),
-        (["diff", "a.yaml", "b.yaml"], "error: a.yaml: cannot read: No such file or directory\n"),
+        (["diff", "a.yaml", "b.yaml"], "error: a.yaml: file does not exist\n"),
     ],
 )
 def test_fill_and_diff_errors(project: Path, args: list[str], message: str) -> None:

@@ -98,5 +98,6 @@ def test_other_documents_are_refused(tmp_path: Path) -> None:
     with pytest.raises(TrajectoryFileError) as caught:
         read_trajectory(path)
     assert str(caught.value) == f"{path}: not a maniskill/v1 Trajectory document"
-    with pytest.raises(TrajectoryFileError, match="cannot be read"):
+    with pytest.raises(TrajectoryFileError) as caught:
         read_trajectory(tmp_path / "missing.yaml")
+    assert str(caught.value) == f"{tmp_path / 'missing.yaml'}: file does not exist"

@@ -183,7 +183,8 @@ def test_a_trajectory_the_validator_refuses_fails_at_validate(library: SkillLibr
     (["pick the green dragon"], "error: no object 'green dragon' in scene 'tabletop'; its "
      "objects: black_cup, blue_bowl, brown_box, penguin, red_lego, yellow_pencil"),
     ([DEFAULT, "--scene", "moon"], "error: unknown scene 'moon'"),
-    ([DEFAULT, "--seed", "-1"], "error: --seed -1: a seed is 0 or more"),
+    ([DEFAULT, "--seed", "-1"],
+     "Error: Invalid value for '--seed': Input should be greater than or equal to 0"),
 ])
 def test_bad_input_is_exit_1_with_a_clear_message(args: list[str], message: str) -> None:
     result = runner.invoke(app, ["run", *args])

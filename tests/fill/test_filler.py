@@ -13,7 +13,7 @@ from maniskill.dsl.loader import load_library
 from maniskill.exceptions import FillError
 from maniskill.fill.agent import AgentAnswer
 from maniskill.fill.fill_request import FillRequest
-from maniskill.fill.filler import fill, request_for_step
+from maniskill.fill.filler import ArtifactInTheWay, fill, request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import AtomicSkillDef, SkillLibrary
 from maniskill.resources import data_dir
@@ -146,11 +146,43 @@ def test_a_hand_edited_bad_artifact_is_rejected_on_load(
         "spec.template.stages.grasp.tolerance: 'precise' was expected",
     ]
     assert str(caught.value).startswith(f"{result.path}: not a valid FilledSkill:\n")
-    # An invalid file in the way is filled again, not trusted.
-    assert (
-        fill(request_for_step(library, "Grasp", "cup"), library, OfflineAgent(), tmp_path).cache
-        == "miss"
+    # An invalid file in the way is committed work: refused, named with its fields, and left.
+    edited = result.path.read_text()
+    with pytest.raises(ArtifactInTheWay) as refused:
+        fill(request_for_step(library, "Grasp", "cup"), library, OfflineAgent(), tmp_path)
+    assert str(refused.value) == (
+        f"{result.path}: not a valid FilledSkill:\n"
+        "  provenance: 'prompt_hash' is a required property\n"
+        "  spec.template.stages.grasp.tolerance: 'precise' was expected\n"
+        f"{result.path} was not overwritten: fix it, or fill it again with msf fill --refill"
     )
+    assert result.path.read_text() == edited
+    # Asked for, a refill overwrites it.
+    again = fill(request_for_step(library, "Grasp", "cup"), library, OfflineAgent(), tmp_path,
+                 refill=True)
+    assert (again.cache, again.path.read_text()) == ("miss", result.path.read_text())
+    load_filled(again.path, filled_skill_schema(library))
+
+
+def test_a_file_that_is_not_yaml_is_refused_too(library: SkillLibrary, tmp_path: Path) -> None:
+    result = fill(request_for_step(library, "Grasp", "cup"), library, OfflineAgent(), tmp_path)
+    result.path.write_bytes(b"apiVersion: \xff\n")
+    with pytest.raises(ArtifactInTheWay) as refused:
+        fill(request_for_step(library, "Grasp", "cup"), library, OfflineAgent(), tmp_path)
+    assert str(refused.value) == (
+        f"{result.path}: invalid UTF-8 byte 0xff at line 1, column 13; YAML files must be "
+        f"UTF-8\n{result.path} was not overwritten: fix it, or fill it again with msf fill "
+        "--refill"
+    )
+
+
+def test_refill_fills_again_even_a_valid_artifact(library: SkillLibrary, tmp_path: Path) -> None:
+    request = request_for_step(library, "Grasp", "cup")
+    first = fill(request, library, OfflineAgent(), tmp_path)
+    agent = CountingAgent()
+    again = fill(request, library, agent, tmp_path, refill=True)
+    assert (again.cache, agent.calls) == ("miss", 2)
+    assert again.path.read_text() == first.path.read_text()
 
 
 @pytest.mark.parametrize(

@@ -155,7 +155,7 @@ def test_missing_facts_file(robot_copy: Path) -> None:
     with pytest.raises(RobotFileError) as error:
         load_robot_spec(robot_copy)
     assert error.value.path == robot_copy / "facts.yaml"
-    assert error.value.problem.startswith("cannot read")
+    assert error.value.problem == "file does not exist"
 
 
 def test_bad_fact_names_its_field(robot_copy: Path) -> None:
@@ -173,3 +173,17 @@ def test_frame_names_must_be_new(robot_copy: Path) -> None:
         load_robot_spec(robot_copy)
     assert error.value.field == "grippers.right.tcp.name"
     assert error.value.problem == "'left_tcp' is already a link, joint or frame name"
+
+
+def test_a_key_twice_is_refused(robot_copy: Path) -> None:
+    path = robot_copy / "robot.yaml"
+    path.write_text(path.read_text() + "groups: {}\n")
+    lines = path.read_text().count("\n")
+    first = path.read_text().splitlines().index("groups:") + 1
+    with pytest.raises(RobotFileError) as error:
+        load_robot_spec(robot_copy)
+    assert (error.value.path, error.value.field) == (path, "")
+    assert error.value.problem == (
+        f"not valid YAML at line {lines}, column 1: key 'groups' appears twice in a mapping "
+        f"(first at line {first})"
+    )
