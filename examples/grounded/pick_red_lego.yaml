@@ -11,14 +11,14 @@ steps:
   keypoints:
   - label: grasp_left
     position:
-    - 0.441877
-    - 0.218276
+    - 0.441922
+    - 0.218175
     - 0.785
     normal: null
   - label: grasp_right
     position:
-    - 0.458123
-    - 0.181724
+    - 0.458078
+    - 0.181825
     - 0.785
     normal: null
   held:
@@ -2378,7 +2378,7 @@ steps:
   - label: target_point
     position:
     - 0.4
-    - 0.0
+    - -0.0
     - 0.83
     normal:
     - 0.0

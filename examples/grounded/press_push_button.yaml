@@ -6,8 +6,8 @@ holding: {}
 steps:
 - index: 0
   skill: Press
-  mode: null
-  artifact: ../../skills/filled/Press/push-button--535616cc1f4e.yaml
+  mode: tap
+  artifact: ../../skills/filled/Press/push-button--d18fb5f87234.yaml
   keypoints:
   - label: press_point
     position:

@@ -33,19 +33,17 @@ def compile_command(
     On any error, sources that define no skill included, nothing is written and the
     exit code is 1.
     """
-    from maniskill.artifacts.atomic_write import write_files_atomic
-    from maniskill.artifacts.skill_library_document import schema_hash
-    from maniskill.cli.library_sources import load_skill_library
-    from maniskill.dsl.library_compiler import build_outputs
+    from maniskill.cli.library_sources import library_sources
+    from maniskill.dsl.library_compiler import compile_library
 
     with reported_errors():
-        library = load_skill_library(paths).library
-        files = write_files_atomic(out, build_outputs(library))
+        result = compile_library(library_sources(paths), out)
+    library = result.library
     typer.echo(
         f"compiled {len(library.atomic)} atomic and {len(library.meta)} meta skills "
-        f"from {len(library.sources)} files ({schema_hash(library)[:19]}…)"
+        f"from {len(library.sources)} files ({result.schema_hash[:19]}…)"
     )
-    for path in files:
+    for path in result.files:
         typer.echo(f"  wrote {path}")
 
 

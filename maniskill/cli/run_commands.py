@@ -118,6 +118,9 @@ def run_command(
                                                 "MP4.")] = None,
     viewer: Annotated[bool, typer.Option("--viewer", help="Watch the run in MuJoCo's viewer, "
                                          "at real time (needs a display).")] = False,
+    refill: Annotated[bool, typer.Option("--refill", help="Fill every step again, "
+                                         "overwriting cached artifacts (an invalid cached "
+                                         "file is refused without it).")] = False,
     trace: Annotated[Path | None, typer.Option("--trace", help="Write the run's trace (JSON) "
                                                "here.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the trace as one JSON "
@@ -145,7 +148,7 @@ def run_command(
     from maniskill.robot.robot_model import load_robot_model
 
     request = RunRequest(instruction, scene, seed, grounder.value, backend.value, agent.value,
-                         ablation.value, record, artifacts, viewer)
+                         ablation.value, record, artifacts, viewer, refill)
     rows = _LiveRows(enabled=not as_json)
     with reported_errors():
         library = load_skill_library(None).library

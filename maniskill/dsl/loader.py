@@ -12,8 +12,23 @@ from maniskill.dsl import ast
 from maniskill.dsl.checker import check_sources
 from maniskill.dsl.diagnostics import Diagnostic, DslDiagnostics
 from maniskill.dsl.parser import parse_text
-from maniskill.dsl.source_reader import discover_sources, read_source
+from maniskill.dsl.source_reader import SOURCE_SUFFIXES, discover_sources, read_source
+from maniskill.exceptions import DslError
 from maniskill.library import SkillLibrary
+
+
+class EmptyLibraryError(DslError):
+    """Sources that define no skill at all: `paths`, the files and folders they came from;
+    `bare`, those of them that are folders holding no source file."""
+
+    def __init__(self, paths: list[Path], bare: list[Path]) -> None:
+        self.paths = tuple(paths)
+        self.bare = tuple(bare)
+        suffixes = " or ".join(SOURCE_SUFFIXES)
+        shown = [f"{p} (no {suffixes} file)" if p in bare else str(p) for p in paths]
+        super().__init__(
+            f"no skill defined in {', '.join(shown)}; a library needs at least one skill"
+        )
 
 
 @dataclass(frozen=True)
@@ -54,7 +69,11 @@ def load_library(paths: list[Path]) -> LoadedLibrary:
 
     Raises:
         DslDiagnostics: every input, syntax or semantic problem found.
+        EmptyLibraryError: the sources define no atomic and no meta skill.
     """
     files, lines = parse_paths(paths)
     library = check_sources(files, lines)
+    if not library.atomic and not library.meta:
+        bare = [p for p in paths if p.is_dir() and not discover_sources([p])]
+        raise EmptyLibraryError(paths, bare)
     return LoadedLibrary(library, files)

@@ -38,7 +38,8 @@ SETTLE = 0.5
 class RunRequest:
     """What `msf run` was asked: the instruction, scene (name or file), layout seed,
     grounder, backend, agent (and its name), ablation, where to record a video, where the
-    filled artifacts are cached, and whether to show MuJoCo's viewer."""
+    filled artifacts are cached, whether to show MuJoCo's viewer, and whether to fill every
+    step again."""
 
     instruction: str
     scene: str = "tabletop"
@@ -50,6 +51,7 @@ class RunRequest:
     record: Path | None = None
     artifacts: Path = DEFAULT_ROOT
     viewer: bool = False
+    refill: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -126,7 +128,8 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
     if sensing is not None:
         grounder = sensing(grounder)
     run_options = RunOptions(seed=request.seed, ablation=request.ablation,
-                             artifacts=request.artifacts, compile=options or CompileOptions())
+                             artifacts=request.artifacts, compile=options or CompileOptions(),
+                             refill=request.refill)
     runtime = Runtime(library, model, backend, grounder, agent, spec, objects, run_options,
                       on_stage)
     if on_stage is not None:

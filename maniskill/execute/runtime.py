@@ -17,11 +17,10 @@ import numpy as np
 
 from maniskill.backends.backend import Backend, ExecutionFailed, StepExecution
 from maniskill.compile.contact_run import contact_run
-from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler
+from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler, StepFailed
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import UnsafeTrajectory
 from maniskill.dsl.symbolic_state import ArmFacts, apply_skill
-from maniskill.exceptions import CompileError
 from maniskill.execute.execution_state import ExecutionState
 from maniskill.execute.object_names import SceneObjects
 from maniskill.execute.predicates import (
@@ -55,12 +54,14 @@ StageListener = Callable[[int, str, Stage], None]
 @dataclass(frozen=True)
 class RunOptions:
     """The seed of the compiler's sampled offsets, the ablation the agents fill under,
-    where artifacts are cached, and the compiler's options."""
+    where artifacts are cached, the compiler's options, and whether to fill every step
+    again (`refill`: overwrite what is cached, even an invalid file)."""
 
     seed: int = 0
     ablation: str = "none"
     artifacts: Path = DEFAULT_ROOT
     compile: CompileOptions = field(default_factory=CompileOptions)
+    refill: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,7 +121,7 @@ class Runtime:
     def fill(self, program: Program) -> list[FillResult]:
         """Every step's artifact (cached). Raises: FillError."""
         return fill_program(program, self.library, self.agent, self.options.artifacts,
-                            self.options.ablation)
+                            self.options.ablation, refill=self.options.refill)
 
     def measured(self, state: ExecutionState) -> ExecutionState:
         """Φ with the joints, openings and efforts the backend measures now."""
@@ -186,10 +187,14 @@ class Runtime:
         try:
             compiled = self.compiler.compile([g.step for g in groundings],
                                              state.world(self.model))
-        except CompileError as error:
+        except StepFailed as error:
+            # The task failed (no arm reaches it, a check refused it): exit 2, said once.
             cause = error.__cause__
             stage = Stage.VALIDATE if isinstance(cause, UnsafeTrajectory) else Stage.COMPILE
-            raise RunFailure(index, skill, stage, str(error)) from error
+            evidence = error.cause if error.step == index else str(error)  # a later step's
+            raise RunFailure(index, skill, stage, evidence) from error
+        # Any other CompileError is bad input (a template the compiler cannot read): it
+        # keeps its own exit code 1.
         ahead: list[CompiledStep] = []
         for step in compiled.steps:
             ahead.append(step)

@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from maniskill.artifacts.hashing import content_hash
+from maniskill.artifacts.yaml_io import load_yaml
 from maniskill.exceptions import FillError
 from maniskill.fill.fill_request import FillRequest, Kappa
 
@@ -145,12 +146,16 @@ def load_knowledge(folder: Path = KNOWLEDGE_DIR) -> Knowledge:
         FillError: a file is missing or lacks a field (named in the message).
     """
     texts: dict[str, str] = {}
-    try:
-        for name in ("shape_families.yaml", "context_rules.yaml", "class_choice.yaml"):
+    parsed: dict[str, Any] = {}
+    for name in ("shape_families.yaml", "context_rules.yaml", "class_choice.yaml"):
+        try:
             texts[name] = (folder / name).read_text(encoding="utf-8")
-        shapes = yaml.safe_load(texts["shape_families.yaml"])
-        rules = yaml.safe_load(texts["context_rules.yaml"])
-        classes = yaml.safe_load(texts["class_choice.yaml"])
+            parsed[name] = load_yaml(texts[name])  # strict: a key twice is refused
+        except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
+            raise FillError(f"offline agent knowledge {folder / name} is broken: "
+                            f"{error}") from None
+    shapes, rules, classes = (parsed[n] for n in texts)
+    try:
         families = tuple(_family(n, f) for n, f in shapes["families"].items())
         return Knowledge(
             families=families,
@@ -175,5 +180,5 @@ def load_knowledge(folder: Path = KNOWLEDGE_DIR) -> Knowledge:
             classes=classes,
             digest=content_hash(texts),
         )
-    except (OSError, KeyError, TypeError, yaml.YAMLError) as error:
+    except (KeyError, TypeError) as error:
         raise FillError(f"offline agent knowledge in {folder} is broken: {error!r}") from None

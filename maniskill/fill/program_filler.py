@@ -25,8 +25,10 @@ def fill_program(
     root: Path = DEFAULT_ROOT,
     ablation: str = "none",
     progress: Callable[[int, AtomicStep, FillResult], None] | None = None,
+    refill: bool = False,
 ) -> list[FillResult]:
-    """One FilledSkill per atomic step, in order (cache hits reuse files).
+    """One FilledSkill per atomic step, in order (cache hits reuse files; `refill`: fill
+    every step again, overwriting what is on disk).
 
     Raises:
         FillError: a step could not be filled (the message names it).
@@ -45,7 +47,7 @@ def fill_program(
             hints=step.hints,
             ablation=ablation,
         )
-        result = fill(request, library, agent, root)
+        result = fill(request, library, agent, root, refill)
         results.append(result)
         if progress is not None:
             progress(number, step, result)

@@ -3,6 +3,7 @@ positions (the tabletop's task objects and tests/execute/scenes/), judged by the
 
 import json
 import os
+import shutil
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -95,7 +96,7 @@ def test_a_step_no_arm_can_compile_fails_at_compile(tmp_path: Path) -> None:
                        "--scene", str(SCENES / "run_toy_cone.yaml"))
     assert code == 2
     assert trace["failure"]["stage"] == "compile" and trace["failure"]["step"] == 0
-    assert "no free arm can do it on blue_cone" in trace["failure"]["evidence"]
+    assert trace["failure"]["evidence"].startswith("no free arm can do it on blue_cone")
 
 
 class _FaultySensor:
@@ -198,3 +199,22 @@ def test_a_trace_in_a_missing_folder_is_refused_before_running(tmp_path: Path) -
     assert result.exit_code == 1
     assert f"error: --trace {trace}: folder '{trace.parent}' does not exist" in result.output
     assert not trace.parent.exists()
+
+
+def test_an_invalid_cached_artifact_is_refused_unless_refilled(artifacts: Path,
+                                                               tmp_path: Path) -> None:
+    cache = tmp_path / "filled"
+    shutil.copytree(artifacts, cache)
+    # The lego's Grasp for the default task, hand-edited into something the schema refuses.
+    grasp = next(p for p in (cache / "Grasp").glob("red-lego--*.yaml")
+                 if "meta: Pick" in p.read_text() and "ablation: none" in p.read_text())
+    grasp.write_text(grasp.read_text().replace("tolerance: precise", "tolerance: exact"))
+    edited = grasp.read_text()
+    refused = runner.invoke(app, ["run", DEFAULT, "--artifacts", str(cache)])
+    assert refused.exit_code == 1
+    assert f"{grasp} was not overwritten: fix it, or fill it again with msf fill --refill" \
+        in refused.output
+    assert grasp.read_text() == edited
+    refilled = runner.invoke(app, ["run", DEFAULT, "--artifacts", str(cache), "--refill"])
+    assert refilled.exit_code == 0, refilled.output
+    assert "tolerance: exact" not in grasp.read_text()

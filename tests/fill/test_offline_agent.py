@@ -1,5 +1,6 @@
 """The offline agent: knowledge from data files, joint vs independent generation."""
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -9,7 +10,7 @@ from maniskill.exceptions import FillError
 from maniskill.fill.fill_request import FillRequest, Kappa
 from maniskill.fill.filler import request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
-from maniskill.fill.offline_knowledge import load_knowledge
+from maniskill.fill.offline_knowledge import KNOWLEDGE_DIR, load_knowledge
 from maniskill.library import SkillLibrary
 from maniskill.resources import data_dir
 
@@ -183,4 +184,22 @@ def test_broken_knowledge_is_a_clear_error(tmp_path: Path) -> None:
     (tmp_path / "shape_families.yaml").write_text("families: {}\n")
     with pytest.raises(FillError) as caught:
         load_knowledge(tmp_path)
+    assert str(caught.value).startswith(
+        f"offline agent knowledge {tmp_path}/context_rules.yaml is broken: [Errno 2]")
+    for name in ("context_rules.yaml", "class_choice.yaml"):
+        (tmp_path / name).write_text("rules: []\n")
+    with pytest.raises(FillError) as caught:
+        load_knowledge(tmp_path)  # shape_families.yaml lacks its fields
     assert str(caught.value).startswith(f"offline agent knowledge in {tmp_path} is broken:")
+
+
+def test_a_key_twice_in_knowledge_is_refused(tmp_path: Path) -> None:
+    for name in ("shape_families.yaml", "context_rules.yaml", "class_choice.yaml"):
+        shutil.copy(KNOWLEDGE_DIR / name, tmp_path / name)
+    choice = tmp_path / "class_choice.yaml"
+    choice.write_text(choice.read_text() + "tolerance_without_offset: loose\n")
+    with pytest.raises(FillError) as caught:
+        load_knowledge(tmp_path)
+    assert str(caught.value).startswith(
+        f"offline agent knowledge {choice} is broken: key 'tolerance_without_offset' appears "
+        "twice in a mapping (first at line ")
