@@ -57,6 +57,7 @@ from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOpt
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.compile.world_state import HeldObject, WorldState
+from maniskill.dsl.symbolic_state import ArmFacts, apply_skill
 from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
 from maniskill.robot.facts import ARM_SIDES
@@ -230,7 +231,20 @@ class ProgramCompiler:
             after = after.after_release(name, tool)
         elif step.target is not None and name is not None and name in state.held:
             after = after.over_target(name)
-        return after
+        return self._pins(step, arm, after)
+
+    def _pins(self, step: GroundedStep, arm: str, world: WorldState) -> WorldState:
+        """`world` with `arm` pinning what its stages leave it touching without holding it
+        (a Press that pins): busy from then on, standing where it is."""
+        skill = self.library.atomic_skill(step.skill)
+        objects = {role: g.name for role, g in (("held", step.held), ("target", step.target))
+                   if g is not None}
+        facts, _ = apply_skill(ArmFacts(holds="", touches="", closed=False), skill, step.mode,
+                               objects)
+        pinning = {k: v for k, v in world.pinning.items() if k != arm}
+        if facts.touches and not facts.holds:
+            pinning[arm] = facts.touches
+        return replace(world, pinning=pinning)
 
     def _cost(self, paths: list[JointPath]) -> float:
         lower, upper = self.model.lower, self.model.upper

@@ -247,3 +247,23 @@ def test_later_steps_see_the_scene_as_the_program_left_it(
     carried = next(o for o in seen[6].obstacles if o.name == "cup")
     assert carried.points[:, 2].min() > cup.points[:, 2].min() + 0.03
     assert [s.arm for s in program.steps if not s.parking][4:] == ["right", "right", "left"]
+
+
+def test_an_arm_that_pins_is_busy_for_the_steps_after_it(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    pad = cylinder("pad", 0.42, 0.12, 0.05, 0.08)
+    lego = cylinder("lego", 0.42, 0.02, 0.02, 0.04)
+    centre = GroundedKeypoint("press_point", [*pad.centroid[:2], pad.top], [0.0, 0.0, 1.0])
+
+    def press(mode: str) -> GroundedStep:
+        request = request_for_step(library, "Press", "pad", mode=mode)
+        return grounded(library, request, [centre], None, pad, index=0)
+
+    pinned = ProgramCompiler(library, model).compile([press("pin"), grasp_step(library, lego, 1)])
+    tapped = ProgramCompiler(library, model).compile([press("tap"), grasp_step(library, lego, 1)])
+    # Pinning, the pressing arm stays on the pad: the lego goes to the other arm.
+    assert pinned.steps[0].arm != pinned.steps[-1].arm
+    assert [e.action for e in pinned.steps[0].compiled.trajectory.gripper_events] == ["close"]
+    # Tapping, it backs off and is free again (the lego is nearest it).
+    assert tapped.steps[0].arm == tapped.steps[-1].arm
