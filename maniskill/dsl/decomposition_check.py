@@ -12,11 +12,10 @@ for the rule before it begins.
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 
+from maniskill.dsl.diagnostic_sink import Problem
 from maniskill.dsl.source_pos import SourcePos
 from maniskill.dsl.symbolic_state import ArmFacts, Event, apply_skill, truth
 from maniskill.library import AtomicSkillDef, CallDef, ConditionDef, Predicate
-
-Problem = tuple[SourcePos, str]
 
 #: The arms of a rule, by how many it may use, as messages name them.
 RULE_ARMS = {"single": ("its",), "dual": ("the first", "the second")}

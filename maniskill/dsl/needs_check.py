@@ -8,10 +8,8 @@ need's normal must fall on a normal the grasp's contract leaves open (`?`).
 
 from collections.abc import Mapping, Sequence
 
-from maniskill.dsl.source_pos import SourcePos
+from maniskill.dsl.diagnostic_sink import Problem
 from maniskill.library import AtomicSkillDef, Blank, CallDef
-
-Problem = tuple[SourcePos, str]
 
 
 def check_needs(rule: str, steps: Sequence[CallDef], atomic: Mapping[str, AtomicSkillDef]

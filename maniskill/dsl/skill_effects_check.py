@@ -10,11 +10,10 @@ each post-condition whose meaning is symbolic.
 
 from collections.abc import Mapping
 
+from maniskill.dsl.diagnostic_sink import Problem
 from maniskill.dsl.source_pos import SourcePos
 from maniskill.dsl.symbolic_state import ArmFacts, apply_skill, truth
 from maniskill.library import AtomicSkillDef, Predicate
-
-Problem = tuple[SourcePos, str]
 
 _MEANS = {
     "establish": "its stages end holding one of its roles",
