@@ -266,14 +266,14 @@ class CallDef:
     mode: str | None = None
 
     def __str__(self) -> str:
-        """In rule syntax: `MoveTo(held, above target)`, `MoveTo(held, lift)`."""
+        """In rule syntax: `MoveTo(held, @above target)`, `MoveTo(held, @lift)`."""
         args = [caller for _, caller in self.bindings]
         if self.mode is not None:
-            # A mode with a role (`above target`) when the target follows another role.
+            # A mode with a role (`@above target`) when the target follows another role.
             if dict(self.bindings).get("target") is not None and len(args) > 1:
-                args[-1] = f"{self.mode} {args[-1]}"
+                args[-1] = f"@{self.mode} {args[-1]}"
             else:
-                args.append(self.mode)
+                args.append(f"@{self.mode}")
         return f"{self.skill}({', '.join(args)})"
 
 

@@ -282,11 +282,14 @@ class AtomicSkill:
 
 @dataclass(frozen=True)
 class CallArg:
-    """An argument in a rule: a role (`held`), a mode (`lift`) or both (`above target`)."""
+    """An argument in a rule: a role (`held`), a mode (`@lift`) or both (`@above target`);
+    `marked`: the first word carries the mode's `@` (syntax, not meaning: a mode written
+    without it is reported, and `msf fmt` adds it, so it takes no part in equality)."""
 
     first: Ident
     second: Ident | None
     pos: SourcePos = _pos()
+    marked: bool = field(default=False, compare=False)
 
 
 @dataclass(frozen=True)
@@ -309,6 +312,9 @@ class MetaSkill:
     pos: SourcePos = _pos()
     verbs_pos: SourcePos = _pos()
     arms: Ident | None = None
+    # Every field as written, repeats included (the checker reports a repeat; `verbs` and
+    # `arms` above are the first of each).
+    fields: tuple[SkillField, ...] = ()
 
 
 # ---- contracts ---------------------------------------------------------------------

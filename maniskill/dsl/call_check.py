@@ -58,18 +58,24 @@ def read_call_arguments(call: ast.Call, modes: tuple[str, ...],
                         caller_roles: Mapping[str, RoleDef], caller: str,
                         sink: DiagnosticSink) -> CallArguments:
     """Reads each argument of `call` as a role of the caller, a mode of the callee (one of
-    `modes`) or both (`mode role`), reporting those that are neither.
+    `modes`, written `@mode`) or both (`@mode role`), reporting those that are neither.
 
-    One word is a role when it names a role of the caller or any role of
-    `vocabulary.ROLES`, else a mode.
+    The syntax says which is which: a mode carries its `@`. A mode written without it (the
+    older syntax) is reported, with the fix `msf fmt` makes.
     """
     role_args: list[ast.Ident] = []
     mode: str | None = None
     ok = True
     for arg in call.args:
         role_word: ast.Ident | None
-        if arg.second is not None:
+        if arg.marked:
             mode_word, role_word = arg.first, arg.second
+        elif arg.second is not None or (arg.first.name not in caller_roles
+                                        and arg.first.name in modes):
+            sink.error(arg.first.pos, f"mode {arg.first.name!r} of {call.skill.name!r} is "
+                       f"written '@{arg.first.name}' (msf fmt adds the '@')")
+            ok = False
+            continue
         elif arg.first.name in caller_roles or arg.first.name in vocab.ROLES:
             mode_word, role_word = None, arg.first
         else:

@@ -10,6 +10,7 @@ Formatting is idempotent, and `parse(format(x)) == parse(x)`.
 from dataclasses import dataclass, field
 
 from maniskill.dsl import ast
+from maniskill.dsl import vocabulary as vocab
 
 INDENT = "  "
 
@@ -99,9 +100,15 @@ def _need_item(item: ast.NeedItem) -> str:
     return f"keypoint {item.name.name}: {quote(item.value)}"
 
 
+def _call_arg(a: ast.CallArg) -> str:
+    # A mode carries its `@`; one written without it (the older syntax) gets it here: a
+    # first word that is not a role, or one followed by a role, is a mode.
+    mode = a.marked or a.second is not None or a.first.name not in vocab.ROLES
+    return ("@" if mode else "") + a.first.name + (f" {a.second.name}" if a.second else "")
+
+
 def _call(c: ast.Call) -> str:
-    args = ", ".join(a.first.name + (f" {a.second.name}" if a.second else "") for a in c.args)
-    return f"{c.skill.name}({args})"
+    return f"{c.skill.name}({', '.join(_call_arg(a) for a in c.args)})"
 
 
 def _normal(n: ast.NormalConstraint) -> str:
@@ -236,19 +243,12 @@ def format_file(source: ast.SourceFile) -> str:
             case ast.MetaSkill():
                 body = " -> ".join(_call(c) for c in decl.body)
                 header = f"meta skill {decl.name.name}({_roles(decl.roles)}) = {body}"
-                fields: list[tuple[int, str]] = []
-                if decl.verbs:
-                    verbs = ", ".join(quote(v) for v in decl.verbs)
-                    fields.append((decl.verbs_pos.line, f"verbs: {verbs}"))
-                if decl.arms is not None:
-                    fields.append((decl.arms.pos.line, f"arms: {decl.arms.name}"))
+                fields = [(f.pos.line, f.pos.end_line, _skill_field(f)) for f in decl.fields]
                 if fields:
-                    fields.sort()
                     header_end = max(start, fields[0][0] - 1)
                     w.line(header, 0, start, header_end, spaced=True)
-                    for index, (line, text) in enumerate(fields):
-                        last = end if index == len(fields) - 1 else line
-                        w.line(text, 1, line, last)
+                    for index, (line, last, text) in enumerate(fields):
+                        w.line(text, 1, line, end if index == len(fields) - 1 else last)
                 else:
                     w.line(header, 0, start, end, spaced=True)
             case ast.Contract():

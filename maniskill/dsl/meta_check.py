@@ -11,6 +11,7 @@ from maniskill.dsl import vocabulary as vocab
 from maniskill.dsl.call_check import check_call
 from maniskill.dsl.declaration_index import DeclarationIndex
 from maniskill.dsl.diagnostic_sink import DiagnosticSink
+from maniskill.dsl.field_check import index_fields
 from maniskill.dsl.name_lookup import look_up
 from maniskill.dsl.role_check import check_roles
 from maniskill.dsl.rule_expansion import RuleBodies
@@ -60,6 +61,8 @@ class MetaSkillChecker:
                 calls.append(checked)
         if not ok:
             return None
+        index_fields(meta.fields, (), f"meta skill {meta.name.name!r}", "", meta.pos,
+                     self.sink)
         verbs = read_verbs(ast.SkillField("verbs", meta.verbs, pos=meta.verbs_pos), self.sink)
         return CheckedRule(roles, tuple(calls), verbs)
 

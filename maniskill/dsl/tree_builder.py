@@ -226,6 +226,7 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
             pos=self._span(meta),
             verbs_pos=verbs_pos,
             arms=arms,
+            fields=tuple(fields),
         )
 
     def call(self, meta: Meta, children: list[Any]) -> ast.Call:
@@ -236,11 +237,12 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
         return tuple(children)
 
     def call_arg(self, meta: Meta, children: list[Any]) -> ast.CallArg:
-        first, second = children
+        mark, first, second = children
         return ast.CallArg(
             self._ident(first),
             self._ident(second) if second is not None else None,
             pos=self._span(meta),
+            marked=mark is not None,
         )
 
     # -- contracts -----------------------------------------------------------------------

@@ -120,7 +120,7 @@ def _follows(pattern: str, downstream: tuple[str, ...]) -> bool:
             return True
         if ":" in pattern:
             name, mode = pattern.split(":", 1)
-            args = call[len(skill) + 1 : -1].replace(",", " ").split()
+            args = call[len(skill) + 1 : -1].replace(",", " ").replace("@", " ").split()
             if name == skill and mode in args:
                 return True
     return False

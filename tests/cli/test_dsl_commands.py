@@ -48,7 +48,7 @@ def test_compile_to_another_folder(project: Path) -> None:
 
 def test_compile_error_prints_positions_and_carets_and_writes_nothing(project: Path) -> None:
     meta = project / "skills/meta.skill"
-    meta.write_text(meta.read_text().replace("Grasp(held) -> MoveTo(held, lift)", "Grap(held)"))
+    meta.write_text(meta.read_text().replace("Grasp(held) -> MoveTo(held, @lift)", "Grap(held)"))
     grasp = project / "skills/grasp.skill"
     grasp.write_text(grasp.read_text().replace("tolerance: precise", "tolerance: precis"))
     result = runner.invoke(app, ["compile"])
@@ -59,7 +59,7 @@ def test_compile_error_prints_positions_and_carets_and_writes_nothing(project: P
         "'precise'?); known: loose, moderate, precise\n"
         "        tolerance: precis\n"
         "                   ^\n"
-        "skills/meta.skill:7:25: error: unknown skill 'Grap' (did you mean 'Grasp'?); known: "
+        "skills/meta.skill:8:25: error: unknown skill 'Grap' (did you mean 'Grasp'?); known: "
         "Fold, Grasp, MoveTo, Pick, Place, Pour, Press, Release, Rotate, Stack, Unscrew\n"
         "    meta skill Pick(held) = Grap(held)\n"
         "                            ^\n"
@@ -162,11 +162,11 @@ def test_skills_text_and_json(project: Path) -> None:
     text = runner.invoke(app, ["skills"])
     assert text.exit_code == 0
     assert (
-        "  Pour(held, target) = Grasp(held) -> MoveTo(held, above target) -> Rotate(held, "
-        "tilt target)\n" in text.stdout
+        "  Pour(held, target) = Grasp(held) -> MoveTo(held, @above target) -> Rotate(held, "
+        "@tilt target)\n" in text.stdout
     )
     assert (
-        "      expands to: Grasp(held) -> MoveTo(held, lift) -> MoveTo(held, above target) "
+        "      expands to: Grasp(held) -> MoveTo(held, @lift) -> MoveTo(held, @above target) "
         "-> Release(held)\n" in text.stdout
     )
     data = json.loads(runner.invoke(app, ["skills", "--json"]).stdout)
@@ -175,8 +175,8 @@ def test_skills_text_and_json(project: Path) -> None:
     assert pick == {
         "name": "Pick",
         "roles": ["held"],
-        "rule": ["Grasp(held)", "MoveTo(held, lift)"],
-        "atomic": ["Grasp(held)", "MoveTo(held, lift)"],
+        "rule": ["Grasp(held)", "MoveTo(held, @lift)"],
+        "atomic": ["Grasp(held)", "MoveTo(held, @lift)"],
         "verbs": ["pick", "pick up", "grab", "take", "lift"],
         "arms": "single",
     }

@@ -4,6 +4,9 @@ from pathlib import Path
 
 import pytest
 
+from maniskill.dsl.formatter import format_file
+from maniskill.dsl.parser import parse_text
+from maniskill.dsl.source_reader import SourceText
 from maniskill.library import BLANK, CallDef, NormalDef, QuantityArg, ScaleRef, SymbolArg
 from tests.dsl.conftest import LibraryWriter
 from tests.dsl.library_texts import GRAB, GRAB_CONTRACT, PRELUDE, diagnostics_of, load
@@ -233,7 +236,8 @@ def test_call_arity_roles_and_modes(write_library: LibraryWriter, tmp_path: Path
         + "meta skill B(held) = Grab(target)\n"
         + "meta skill C(held, target?) = Grab(target)\n"
         + "meta skill D(held) = Grab(held, lift)\n"
-        + "meta skill E(held) = Grab(held, above held)\n"
+        + "meta skill E(held) = Grab(held, @above held)\n"
+        + "meta skill F(held) = Grab(held, up held)\n"
     )
     assert errors(write_library, tmp_path, text) == [
         "lib.skill:19:22: 'Grab' takes 1 role argument (held), got 0",
@@ -242,7 +246,8 @@ def test_call_arity_roles_and_modes(write_library: LibraryWriter, tmp_path: Path
         "'Grab'",
         "lib.skill:22:33: 'lift' is neither a role of 'D' (held) nor a mode of 'Grab' (none)",
         "lib.skill:23:22: 'Grab' takes 1 role argument (held), got 2",
-        "lib.skill:23:33: unknown mode 'above' of 'Grab'; known: none declared",
+        "lib.skill:23:34: unknown mode 'above' of 'Grab'; known: none declared",
+        "lib.skill:24:33: mode 'up' of 'Grab' is written '@up' (msf fmt adds the '@')",
     ]
 
 
@@ -385,8 +390,8 @@ def test_meta_rules_expand_through_other_meta_skills(write_library: LibraryWrite
         + GRAB.replace("Grab(held)", "Grab(held, target?)").replace(
             "  verbs:", "  modes: up | over\n  verbs:"
         ).replace("  pre: free\n", "")
-        + "meta skill Take(held) = Grab(held) -> Grab(held, up)\n"
-        + "meta skill Move(held, target) = Take(held) -> Grab(held, over target)\n"
+        + "meta skill Take(held) = Grab(held) -> Grab(held, @up)\n"
+        + "meta skill Move(held, target) = Take(held) -> Grab(held, @over target)\n"
     )
     library = load(write_library(lib_skill=text, lib_contract=GRAB_CONTRACT))
     assert library.meta["Move"].atomic == (
@@ -395,9 +400,9 @@ def test_meta_rules_expand_through_other_meta_skills(write_library: LibraryWrite
         CallDef("Grab", (("held", "held"), ("target", "target")), "over"),
     )
     assert [str(c) for c in library.meta["Move"].atomic] == [
-        "Grab(held, up)",
-        "Grab(held, up)",
-        "Grab(held, over target)",
+        "Grab(held, @up)",
+        "Grab(held, @up)",
+        "Grab(held, @over target)",
     ]
 
 
@@ -430,7 +435,7 @@ def test_remaining_duplicates_and_kind_mismatches(
         + "atomic skill Lower(held) {\n  contact: none\n  arms: single\n"
         + "  stage down {\n    primitive: press_along(direction: world_down, depth: deep)\n"
         + "    tolerance: precise\n  }\n}\n"
-        + "meta skill Twice(held) = Grab(held, lift lift)\n"
+        + "meta skill Twice(held) = Grab(held, @lift lift)\n"
     )
     contract = (
         GRAB_CONTRACT.replace("  normal: ? tolerance 20 deg\n", "  normal: none\n  normal: none\n")
@@ -450,6 +455,18 @@ def test_remaining_duplicates_and_kind_mismatches(
         "lib.skill:14:66: parameter 'direction' given twice",
         "lib.skill:20:14: atomic skill 'Empty' has no stages",
         "lib.skill:28:58: parameter 'depth' takes a length in m (e.g. 0.05 m) or ?",
-        "lib.skill:32:37: unknown mode 'lift' of 'Grab'; known: none declared",
-        "lib.skill:32:42: 'lift' is not a role of 'Twice'; its roles: held",
+        "lib.skill:32:38: unknown mode 'lift' of 'Grab'; known: none declared",
+        "lib.skill:32:43: 'lift' is not a role of 'Twice'; its roles: held",
     ]
+
+
+def test_a_repeated_field_of_a_rule_is_reported_and_kept_by_the_formatter(
+    write_library: LibraryWriter, tmp_path: Path
+) -> None:
+    rule = 'meta skill Take(held) = Grab(held)\n  verbs: "take"\n  verbs: "seize"\n'
+    assert errors(write_library, tmp_path, PRELUDE + GRAB + rule) == [
+        f"lib.skill:21:3: duplicate field 'verbs' in meta skill 'Take' (first at "
+        f"{tmp_path}/lib.skill:20:3)",
+    ]
+    parsed = parse_text(SourceText("t.skill", rule))
+    assert format_file(parsed) == rule

@@ -31,18 +31,18 @@ def _with(root: Path, name: str, text: str, old: str | None = None, new: str = "
     return [root / "skills", root / "contracts"]
 
 
-FOLD = "meta skill Fold(held) = Press(held, pin) -> Grasp(held) -> MoveTo(held, fold held)"
+FOLD = "meta skill Fold(held) = Press(held, @pin) -> Grasp(held) -> MoveTo(held, @fold held)"
 
 
 def test_folding_with_a_press_that_backs_off_reports_the_chain(shipped: Path) -> None:
     paths = _with(shipped, "meta.skill", "", FOLD + '\n  verbs: "fold"\n  arms: dual\n',
-                  "meta skill Fold(held) = Press(held) -> Grasp(held) -> MoveTo(held, fold held)"
+                  "meta skill Fold(held) = Press(held) -> Grasp(held) -> MoveTo(held, @fold held)"
                   '\n  verbs: "fold"\n')
     assert diagnostics_of(paths, shipped) == [
-        "skills/meta.skill:25:55: in Fold: step 3 MoveTo(held, fold held) needs pinned(held) "
-        "(pins(object)), which the steps before it leave false: step 1 Press(held, tap) "
-        "closed on nothing at stage 'pre_press' (its arm); step 1 Press(held, tap) touched "
-        "held at stage 'press' (its arm); step 1 Press(held, tap) stopped touching held at "
+        "skills/meta.skill:26:55: in Fold: step 3 MoveTo(held, @fold held) needs pinned(held) "
+        "(pins(object)), which the steps before it leave false: step 1 Press(held, @tap) "
+        "closed on nothing at stage 'pre_press' (its arm); step 1 Press(held, @tap) touched "
+        "held at stage 'press' (its arm); step 1 Press(held, @tap) stopped touching held at "
         "stage 'release_press' (its arm); step 2 Grasp(held) touched held at stage 'grasp' "
         "(its arm); step 2 Grasp(held) closed on held at stage 'grasp' (its arm)",
     ]
@@ -52,22 +52,22 @@ def test_a_pin_in_a_rule_of_one_arm_is_not_a_pin_of_another_arm(shipped: Path) -
     paths = _with(shipped, "meta.skill", "", '  verbs: "fold"\n  arms: dual\n',
                   '  verbs: "fold"\n')
     assert diagnostics_of(paths, shipped) == [
-        "skills/meta.skill:25:60: in Fold: step 3 MoveTo(held, fold held) needs pinned(held) "
-        "(pins(object)), which the steps before it leave false: step 1 Press(held, pin) closed "
-        "on nothing at stage 'pre_press' (its arm); step 1 Press(held, pin) touched held at "
+        "skills/meta.skill:26:61: in Fold: step 3 MoveTo(held, @fold held) needs pinned(held) "
+        "(pins(object)), which the steps before it leave false: step 1 Press(held, @pin) closed "
+        "on nothing at stage 'pre_press' (its arm); step 1 Press(held, @pin) touched held at "
         "stage 'press' (its arm); step 2 Grasp(held) touched held at stage 'grasp' (its arm); "
         "step 2 Grasp(held) closed on held at stage 'grasp' (its arm)",
     ]
 
 
 def test_two_arms_that_are_both_busy_leave_no_arm_for_the_next_call(shipped: Path) -> None:
-    rule = ("meta skill Juggle(held, target) = Press(held, pin) -> Grasp(target) -> "
+    rule = ("meta skill Juggle(held, target) = Press(held, @pin) -> Grasp(target) -> "
             "Grasp(held)\n  arms: dual\n")
     found = diagnostics_of(_with(shipped, "extra.skill", rule), shipped)
     assert found == [
-        "skills/extra.skill:1:72: in Juggle: step 3 Grasp(held) has no free arm: the "
-        "first arm touches held; the second arm holds target; step 1 Press(held, pin) closed "
-        "on nothing at stage 'pre_press' (the first arm); step 1 Press(held, pin) touched held "
+        "skills/extra.skill:1:73: in Juggle: step 3 Grasp(held) has no free arm: the "
+        "first arm touches held; the second arm holds target; step 1 Press(held, @pin) closed "
+        "on nothing at stage 'pre_press' (the first arm); step 1 Press(held, @pin) touched held "
         "at stage 'press' (the first arm); step 2 Grasp(target) touched target at stage "
         "'grasp' (the second arm); step 2 Grasp(target) closed on target at stage 'grasp' "
         "(the second arm)",
@@ -78,7 +78,7 @@ def test_the_shipped_fold_pins_with_one_arm_and_folds_with_the_other(shipped: Pa
     fold = load([shipped / "skills", shipped / "contracts"]).meta["Fold"]
     assert fold.arms == "dual"
     assert [str(c) for c in fold.atomic] == [
-        "Press(held, pin)", "Grasp(held)", "MoveTo(held, fold held)"]
+        "Press(held, @pin)", "Grasp(held)", "MoveTo(held, @fold held)"]
 
 
 @pytest.mark.parametrize(("rule", "message"), [
@@ -99,7 +99,7 @@ def test_a_step_the_steps_before_it_leave_impossible(shipped: Path, rule: str,
 
 @pytest.mark.parametrize("rule", [
     # What no earlier step touched is what the rule needs from its caller.
-    "meta skill Carry(held, target) = MoveTo(held, above target) -> Release(held)\n",
+    "meta skill Carry(held, target) = MoveTo(held, @above target) -> Release(held)\n",
     # Two arms: the second grasps while the first holds.
     "meta skill Both(held, target) = Grasp(held) -> Grasp(target)\n  arms: dual\n",
 ])

@@ -58,7 +58,7 @@ atomic skill X(held, target?) {  # why
   # before close
 }
 
-meta skill P(held) = X(held) -> X(held, lift)
+meta skill P(held) = X(held) -> X(held, @lift)
   verbs: "p"
 
 # mid comment

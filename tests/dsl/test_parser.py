@@ -111,8 +111,8 @@ def test_atomic_skill_with_every_field_and_stage_form() -> None:
 
 def test_meta_skill_rule_with_modes_and_verbs() -> None:
     (meta,) = parse(
-        "meta skill Pour(held, target) = Grasp(held) -> MoveTo(held, above target) "
-        '-> Rotate(held, tilt)\n  verbs: "pour", "empty"\n'
+        "meta skill Pour(held, target) = Grasp(held) -> MoveTo(held, @above target) "
+        '-> Rotate(held, @tilt)\n  verbs: "pour", "empty"\n'
     ).declarations
     assert meta == ast.MetaSkill(
         I("Pour"),
@@ -121,11 +121,13 @@ def test_meta_skill_rule_with_modes_and_verbs() -> None:
             ast.Call(I("Grasp"), (ast.CallArg(I("held"), None),)),
             ast.Call(
                 I("MoveTo"),
-                (ast.CallArg(I("held"), None), ast.CallArg(I("above"), I("target"))),
+                (ast.CallArg(I("held"), None), ast.CallArg(I("above"), I("target"), marked=True)),
             ),
-            ast.Call(I("Rotate"), (ast.CallArg(I("held"), None), ast.CallArg(I("tilt"), None))),
+            ast.Call(I("Rotate"), (ast.CallArg(I("held"), None),
+                                   ast.CallArg(I("tilt"), None, marked=True))),
         ),
         ("pour", "empty"),
+        fields=(ast.SkillField("verbs", ("pour", "empty")),),
     )
 
 
@@ -208,8 +210,8 @@ def test_syntax_error_message_and_position() -> None:
 
 
 def test_unexpected_character() -> None:
-    assert syntax_errors('predicate free() "x" = sensed\npredicate @\n') == [
-        "2:11: unexpected character '@'; expected a name"
+    assert syntax_errors('predicate free() "x" = sensed\npredicate $\n') == [
+        "2:11: unexpected character '$'; expected a name"
     ]
 
 

@@ -34,13 +34,14 @@ def test_meta_skill_decompositions(library: SkillLibrary) -> None:
 
 
 def test_rules_pick_the_mode_of_each_step(library: SkillLibrary) -> None:
-    assert [str(c) for c in library.meta["Pick"].atomic] == ["Grasp(held)", "MoveTo(held, lift)"]
+    assert [str(c) for c in library.meta["Pick"].atomic] == ["Grasp(held)", "MoveTo(held, @lift)"]
     assert [str(c) for c in library.meta["Pour"].atomic] == [
         "Grasp(held)",
-        "MoveTo(held, above target)",
-        "Rotate(held, tilt target)",
+        "MoveTo(held, @above target)",
+        "Rotate(held, @tilt target)",
     ]
-    assert [str(c) for c in library.meta["Unscrew"].atomic] == ["Grasp(held)", "Rotate(held, turn)"]
+    assert [str(c) for c in library.meta["Unscrew"].atomic] == [
+        "Grasp(held)", "Rotate(held, @turn)"]
 
 
 def test_grasp_stages_in_the_papers_order(library: SkillLibrary) -> None:
@@ -89,7 +90,7 @@ def test_verbs_map_to_one_skill_each(library: SkillLibrary) -> None:
 
 
 def test_expand_of_an_atomic_skill_and_an_unknown_name(library: SkillLibrary) -> None:
-    assert [str(c) for c in library.expand("MoveTo")] == ["MoveTo(held, lift target)"]
+    assert [str(c) for c in library.expand("MoveTo")] == ["MoveTo(held, @lift target)"]
     with pytest.raises(UnknownSkill) as caught:
         library.expand("Pik")
     assert str(caught.value) == (

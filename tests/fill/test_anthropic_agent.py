@@ -145,8 +145,8 @@ def test_fills_through_two_forced_tool_calls(library: SkillLibrary, tmp_path: Pa
     assert "temperature" not in first
     prompt = json.loads(first["messages"][0]["content"])
     assert prompt["request"]["steps_after_this_one"] == [
-        "MoveTo(held, above target)",
-        "Rotate(held, tilt target)",
+        "MoveTo(held, @above target)",
+        "Rotate(held, @tilt target)",
     ]
     (need,) = prompt["request"]["needs_of_later_steps"]
     assert need.startswith("Rotate.side_grasp (rotate.skill:15): Rotate tilts the object next")

@@ -67,7 +67,7 @@ def test_fill_writes_a_valid_artifact_at_a_stable_path(
     assert document["metadata"]["context"] == {
         "meta": "Pour",
         "index": 0,
-        "downstream": ["MoveTo(held, above target)", "Rotate(held, tilt target)"],
+        "downstream": ["MoveTo(held, @above target)", "Rotate(held, @tilt target)"],
         "hints": [],
     }
     assert document["provenance"]["kappa_source"] == "name"

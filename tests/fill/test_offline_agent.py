@@ -74,7 +74,7 @@ def test_a2_hides_only_the_meta_skill_context() -> None:
         "cup",
         meta="Pour",
         index=0,
-        downstream=("MoveTo(held, above target)",),
+        downstream=("MoveTo(held, @above target)",),
         hints=("handle",),
         ablation="a2",
     )

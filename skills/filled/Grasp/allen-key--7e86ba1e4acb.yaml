@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d216312116016a58b7eaed8d46c820f6064a06437eb166bd1a6e2712a33c242e
-  cache_key: sha256:c6886c7ae2944cc22efbfa22fca5e781dab0e80656473bd66724d67ab15c5735
+  cache_key: sha256:0cc269500c7e00c7c4ee9a706f907a9076d81c9fcab57868f82cf08970aa570c
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:9f7a9b6b12b714a67fcaf7acbf12145b9eee64056e2b3edf618986d6e04bd11b
-  cache_key: sha256:cff66ccba65ea243ffef1ecf130676a35d3cd0b8639053e86c6aabf7ef78f509
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:4506c00c2d51d8346fde44a97cc9d695ab1167cdb1d57346821d04073e0467f7
+  cache_key: sha256:73cf0db5c3aeb642fc70211a844c887401050b28688355249f29a0b4d4b8da75
   tokens:
     contract: 0
     skill: 0

@@ -10,8 +10,8 @@ metadata:
     meta: Pour
     index: 0
     downstream:
-    - MoveTo(held, above target)
-    - Rotate(held, tilt target)
+    - MoveTo(held, @above target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: a2
 spec:
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b65eeb173923181d682fa4719eb1fccbdaf58532d70d240e28db45a93e2e84ce
-  cache_key: sha256:332823f793e772381ab4b2982f07021f95933291a9b479c0473e67e3e07e0cf0
+  cache_key: sha256:4979d541bfaedde662664b1633b6ca059b1ad597a4dca5e90124095c7e6a3b27
   tokens:
     contract: 0
     skill: 0

@@ -10,8 +10,8 @@ metadata:
     meta: Pour
     index: 0
     downstream:
-    - MoveTo(held, above target)
-    - Rotate(held, tilt target)
+    - MoveTo(held, @above target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: none
 spec:
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:dab13507a2cc42e95d95e70f51da92dd1524b1828a1fa2a07dd55b6dcfcde5a6
-  cache_key: sha256:285233ef106043648e8ec269cb89be59c137b83e9dc40c49ed3728790c5dd4b5
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:34bc5c8780ff001fb5b1e3c08c31ac0530d77646f469e78360e88486e3f0541f
+  cache_key: sha256:602da0f35538ca2d5c17b2d991f48138a57d1bd14a6a04f7ef504c80ad3afbec
   tokens:
     contract: 0
     skill: 0

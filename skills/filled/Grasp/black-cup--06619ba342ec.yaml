@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ed25560d3ec36f09b1f73447178c5095a162f6e3496587a8bb8ea50f5e912d7f
-  cache_key: sha256:c5f065c16b9773e8bb6423e1e3dbd45a945e7d5bf10ecf352f5617c8663cc5a5
+  cache_key: sha256:1b68d68b131a459c905bf6b6f9525ef4bf87b5125f361104cfda8d96bfbf189b
   tokens:
     contract: 0
     skill: 0

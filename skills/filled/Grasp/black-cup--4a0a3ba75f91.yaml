@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:0dc705f73827d8b6a413db7f80cbadb21be15c56f9f52857a7fb72a115c37c90
-  cache_key: sha256:0745261fb2c195d93f25a0a7bf91db363bea1b9a4c4ff07aff668bcf6893836f
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:3e62686059142ac692059675ebfe8ef5e0dde97bcdbd3776dc3630e506e00a59
+  cache_key: sha256:db024d8d929dcd8d8ded61de68f4ba24d3aebd1d607451f5cabde3dd03e5e5d9
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:865969b667c3e721df9b8c5dbd89f79b415426d3637ceb2c4b4a1798dc57c543
-  cache_key: sha256:53ab6a3ff23182b8ca2a395ab941ba1f79847bc6ef0a3c363bb02b5b8e0121bb
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:346a63bab83c857ab6078ff845597ca29a8e1111123dba1ff35aac6dd677bc7f
+  cache_key: sha256:42888a27bc4c3f3fc9b1de4b6ab1143daebb7fcfdddd8e4f83d0e13ab44f8ba7
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1e4ec181dfdefca8a425e823b92c4c13474bf5e3536d79a3c7873f656f8d6993
-  cache_key: sha256:34f0c896484cf97f30ab05cc6ff83282096d40c08c9e2e5b411adfb31256c439
+  cache_key: sha256:499d7e7bcfcae7392f9d9fd45a773eb8e40648d008f7370553b0ab2001c1fdf6
   tokens:
     contract: 0
     skill: 0

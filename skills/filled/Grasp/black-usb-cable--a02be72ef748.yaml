@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:94a732fc0b8fb9313344262b1a0ee470dc29f350073c37ce385cd30f0cefb3c5
-  cache_key: sha256:066b09f384a74eb9eb274a5398f9bcf9e22a663b79ce3e4ddcdad6c87872868e
+  cache_key: sha256:08eeebeb41c0b8f573623713be8855b13b5ce3798587d8906a15bf03f9d60471
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:346d692ce9dd802b16a5640a68651387b76eed8ed3d3c2611069f3fd109ee606
-  cache_key: sha256:d57e1f556b133cbd7975cb422c99322388a1913bab41ca30a148b4b678d751c5
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:40a1a7ade7fa4ba016bcf5582e014b720b14cc95d5acbb3ab4c693f7bd7bdeb8
+  cache_key: sha256:7c981bcd1be58bb641ac0232e1c405c0cd5d5e930c9ec983165dfea6f54c64d0
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:15db76d68c8c7083e129740eec50af80fd4769fe6d17043d713475178c882466
-  cache_key: sha256:7a2721f25449046882db91396ec51abcd35a36f978ffae66346a91c1e98189eb
+  cache_key: sha256:2210af74cfb0e7095ccb4a2ffe083ed8bd80bc60bbece3c6efb3bfcd9cc30b6c
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:cec05c1195106d5fa9b98e0e6faf43d3621f9085d1eb9e900fe749b065864f63
-  cache_key: sha256:2b7b8b9e4623bd2fb870d5fa439a1127fc5135611bb65c2e97b354d327823cc1
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:9e57a43aa6d02ba06524c76103a9ad622d9413bc18fd105822f6d33eb0fa8189
+  cache_key: sha256:99b57fca45b00362d26567a1362e2d9bf9dca9138a6e91551a1aaed4791da526
   tokens:
     contract: 0
     skill: 0

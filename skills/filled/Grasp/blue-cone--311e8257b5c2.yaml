@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7c0ff0e5a77568ba0b9ccce254b13c76d4786e6a670181144978b2e4a72ca72b
-  cache_key: sha256:02623bf0888e5e2098c85b2ca3886738ac5c8de9e1f5b2a75f3b3ef6cf6c236b
+  cache_key: sha256:793b3888148b6e2c77cf10b6d52fdade7f72a54654a3b31898ac465eb60fc128
   tokens:
     contract: 0
     skill: 0

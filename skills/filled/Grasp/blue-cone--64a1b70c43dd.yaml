@@ -10,8 +10,8 @@ metadata:
     meta: Stack
     index: 0
     downstream:
-    - MoveTo(held, lift)
-    - MoveTo(held, above target)
+    - MoveTo(held, @lift)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: none
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:11995b8b60c059b854e04d568092363c4d4df1aa661082f0624ab95082086f5a
-  cache_key: sha256:d91e6a898695e49dd0c0ce75b4488ed4754d4775b8e41b4de1a9549c5a9d37fd
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:a50dcca3c417942ce1117d7f01ae19d37b276528aa3a14e67288853b2dfeba9e
+  cache_key: sha256:2038823aaf07f8e24b74767b8d5fd010dd1fc4ce6f4c6c121a114c398f4a4b43
   tokens:
     contract: 0
     skill: 0

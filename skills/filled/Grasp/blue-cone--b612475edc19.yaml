@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:6973beb864ee486eb048c27926d6870a00c6d10734ca498f9a3d84c2d335fc35
-  cache_key: sha256:ddb7ee89b60fb68121b4b64ce7aa139912d888df0332cea7bb79d656d85dbea5
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:7be0ae15175d4d0caab6e2238278a0189277be0e85ab2b0b13e45bd3e1544c69
+  cache_key: sha256:3ee6d081961956a7409788f017a3e705f5deb5574389f6ef4ab8ebe49e52ae12
   tokens:
     contract: 0
     skill: 0

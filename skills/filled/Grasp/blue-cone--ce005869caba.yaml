@@ -10,8 +10,8 @@ metadata:
     meta: Stack
     index: 0
     downstream:
-    - MoveTo(held, lift)
-    - MoveTo(held, above target)
+    - MoveTo(held, @lift)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: a2
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7c0ff0e5a77568ba0b9ccce254b13c76d4786e6a670181144978b2e4a72ca72b
-  cache_key: sha256:62244b18262f6f8fa662c51d9cf3b75d2500eab3a64dc117768b75fa22d0ede0
+  cache_key: sha256:83eac54565a580f0be186c169a077aca0de58c9c4f91a27dec0756d5d129a2d6
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:1dc62646e4fd08358ba0635b0f5a7f91d00800a5a64bb9054bcd760367f3c3df
-  cache_key: sha256:dba2e32fb21ff3edd7dbd7c69bba8cbb8ce3fb56be4b9fe593680449c302eb18
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:7da1940dd845b73bf4addf6b8fa2c8d93ead50a5760bfe201fe8cdcb176dc772
+  cache_key: sha256:4f1fb17b2bcae23466fa6e5053901c97f8c19113ae1ba1659fc92fe4231ccb94
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:74f0927f05dabda127fee9a8da96a316fac134ae32b4935d198029a573eb3c8b
-  cache_key: sha256:29ae30860e3f3ab5c42c7fbf7003ea9bbfd5349ae343ff30010c007fa85bab71
+  cache_key: sha256:37d254b31760dcd675661a5fe9b9ba2874290bd319bcdd7b9a867821559e0bb1
   tokens:
     contract: 0
     skill: 0

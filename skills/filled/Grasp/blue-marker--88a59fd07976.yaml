@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:91d2961dc842420115611c8208e1538f5e25a4c8df4a4f439788a0da4159fd05
-  cache_key: sha256:ae29ade0dd15e038214378a21e024d1c285d6296e1bba273054db96b1fcdea9d
+  cache_key: sha256:d22477d4268fbb2c3b7761b1398981ce30d9bdb50add037efc7bff952c388aee
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:8b95227b17ed4d01409e18656a6f2ce0c480f284f1831a2f7bca40bcdbaecfd2
-  cache_key: sha256:e364eb0441581b29f47f48d5fb19595c5e27c1f85eee4f68e0b5444a9f859e54
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:817eb72081b78950345308d9313289f195aec66e81e6b3dd53a84bfc54af0ee5
+  cache_key: sha256:266ede9cab4e49cd2a975731531473d0b2221ff3ad024c86109f83c208b1de38
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a442bda1eb1eb5b11819c1a572837f0f8f200e5b0bcd993d939f4568524f77c8
-  cache_key: sha256:7356f2d76775791633c8c1bfd130a028ecf37c27e9405df465fa3655e33efb00
+  cache_key: sha256:cd829cec6c5ca3064c1b0f994aed60ea1b12ab06f229007312e3dff20ca499bf
   tokens:
     contract: 0
     skill: 0

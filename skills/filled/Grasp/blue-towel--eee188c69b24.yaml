@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:16c5fadb915595eeab04343e6b5e6b03745a923cd3d2cf46ecba0ee205c840be
-  cache_key: sha256:bd0887b9b79f46af7d2c76d6917acf7c38e54b5117e5021755e87eb90fc8c7b4
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:b12bc7939494bad1b4781233952ebcdcb1090a53b94e21eaf270df687724fb17
+  cache_key: sha256:0597dbaf1cd77718968eefd6609c84e0fbb68bf6bc38428963fd4944a998e02a
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:2375ce0a3db0e7b0f8dc7bc6050869b27c28fb385502fa1ef3859b62e947bf5a
-  cache_key: sha256:21d8fef4702fed1482ca255cce1f817a2f04c203f0efc84914e9fbf96fdcfd85
+  cache_key: sha256:89616b3e41c436c62436a5c70e5960fdc9ca6fbb592f7717efa0c6e952c9ff82
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:4e3892482c07f32489451a89aede9945b1ac2d1ecfc28a9dea19d6399b335388
-  cache_key: sha256:7650b5c43705e8acbaa41bf8737370417ebccbadfe6f1806290db89e554b42a9
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:160b2b2f1ac352388bf1fc2c9c7de3ba91001ca03cc602b063f7dff32ae808dc
+  cache_key: sha256:15c5e23b7197e46382f65db804feb61bc99a7a97e346348393f932f6c5ea794d
   tokens:
     contract: 0
     skill: 0

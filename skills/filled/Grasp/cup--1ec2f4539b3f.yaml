@@ -10,8 +10,8 @@ metadata:
     meta: Pour
     index: 0
     downstream:
-    - MoveTo(held, above target)
-    - Rotate(held, tilt target)
+    - MoveTo(held, @above target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: none
 spec:
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:ebfffb44a7f1295c7da9f5eaf24889302f5c6b8c03eda5b208b39c1f63bfdad3
-  cache_key: sha256:a2e5074c68cd373e70c58731d2e9f2e631e9a402ec6af5514eea06b750760940
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:635f9795313bc9463378ac2a732dc6b5e641182c8e298f3c44aa24e9627a49f6
+  cache_key: sha256:a8a591f7c738edf4918ac6e44d296bdbab3966ad2f77f178dbb4488965d9984f
   tokens:
     contract: 0
     skill: 0

@@ -10,8 +10,8 @@ metadata:
     meta: Pour
     index: 0
     downstream:
-    - MoveTo(held, above target)
-    - Rotate(held, tilt target)
+    - MoveTo(held, @above target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: a2
 spec:
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b50b0cda1e78a3051ad662f0ef5cc107401b6e8c1d5e653320d463c1183efae4
-  cache_key: sha256:2395d8f4db0fe2c8be7f79af28b0c262eed190bb20672280e956f3260553ee0d
+  cache_key: sha256:19f07e94589c1fa7848cc9c697d0be90c6eb5a3dec4a8f68dac28d989544a6e4
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:fdb26f49e587fbbf314d36b4db1671ca6f5cc1d958c53ec82bc7013acb3165d4
-  cache_key: sha256:304186b2293f51bc9dd60b49acd510585b3b802e54164e3ce7239ef724ca469e
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:f75b4f7f20061ad00c1d0103cb91713fe0b5f11428294f553d210953eaa7bdbb
+  cache_key: sha256:a16575a2f414d7184c413164b17fe673848e0d6e945036153df91849edf6366c
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:fcd0a98f728a22ea7ee2a2c27a2e36e1bb585789e878315e9dc986c2ff263e29
-  cache_key: sha256:4b6c0394153421d0f2b01b628c9e66fe081b548b349040bf69892b3bd0bc33c8
+  cache_key: sha256:b5a290d443ef6273ced81531ab245ea4db8b2010717832cf303cd47c96f550bd
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:2c4f47fb2a5be07c6781de8632c102d8e0015bdb38cfbba24f0da3f650087e0a
-  cache_key: sha256:02f3b0eea7d629fda28df2a90d4fd631bbb632fde863c51fcb00982d13a47737
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:66c852b05a828ed96ae6cfa23db2f45c3749dcc4c22cc73932a80b211df44913
+  cache_key: sha256:695674875cb0409f44f929b2fd22c14f27e820513edca587bc15a1cc6f5d5f3c
   tokens:
     contract: 0
     skill: 0

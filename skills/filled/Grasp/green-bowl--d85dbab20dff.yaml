@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:aa244b45c8ec25c28165dbf68e96e7bf57bd1f5dc27d00200e9529ead3bbf415
-  cache_key: sha256:635634b3d9a806f7cf17ca1e5d5d68bfd51d4b55791471e50c6128823ac3e786
+  cache_key: sha256:b88a5f4ba3eac431b7128c0c2309ef1779cc2bebb95287e0f5bfede83162bf83
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7242123e220c88301160d02c76803db557e809080b7cd720a3c278971705b92c
-  cache_key: sha256:3297d5207a28062dd2f8edc25536add54b5f3dda445dc3136a3bcacf709ed266
+  cache_key: sha256:ba866a1f38ecaa8c22a1919289f120ceeccdf1dc3f0759373a2aba11889966db
   tokens:
     contract: 0
     skill: 0

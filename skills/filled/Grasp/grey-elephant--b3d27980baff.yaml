@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:7901a8ec58d91639093674389ec0e68cb03d50f423a34ffa7ab97497567a85e3
-  cache_key: sha256:732a27e3a57480d1d55ffb2ccb013a5da8af8736a03e57e92d8e2a04cfa6981b
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:121a1cf5e9133b24d31ae1b3dcc3db4cdb5da88eab690f328b6f5d54e38d110e
+  cache_key: sha256:6795b83139da3cf3e95b3593b2d05ec7d040d4c880bb0ddd877e13ea51fc42ce
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - yellow part
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:d0088db0e019b414d75e884c0dd7412b6a7ae697729097ce90b78b41544fc52f
-  cache_key: sha256:01242b4d2ddfc96ece704ec026fafd0f0e85f785066d60665058cdac55d344de
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:68d718cc7fb9cbbeee21e03e201a3f5a51115d22991e8d839eb7c07715dccb7f
+  cache_key: sha256:53de9344e0c1f8f263a87e85ab84da663a3826219fd060295b192496680ff37f
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - yellow part
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:33c1d0ba98539dabcb59d0a0f07e7150be1fb5114d2cf6e55eb849c1df135ea1
-  cache_key: sha256:43cbc476f4a417b7bb9c4383aba07b2ac47b613aa8780780952c05e8adce445d
+  cache_key: sha256:49bf203229d14a2c36ccf33478d8a5df64a8bc43dfc3187a015a54744eeb89ee
   tokens:
     contract: 0
     skill: 0

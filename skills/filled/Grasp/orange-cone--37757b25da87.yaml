@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:132200668bf880e11d7d52767c60b5f9279665cdebdf679fc025f981973b2007
-  cache_key: sha256:41aab3ec91ce5de8e55372a57aec16961e8f94ec073d32158d8f42c6c6364ab2
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:96dba8d7aee859cc64ea3219d711883fb5915e5347e75a84cd5a53ffac03ca2e
+  cache_key: sha256:86cf32ddf01002836a0bcb8846933c5729d28de97df26627c24eff4e7c013750
   tokens:
     contract: 0
     skill: 0

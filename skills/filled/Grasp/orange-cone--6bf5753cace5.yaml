@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:08fb80bf0cadff033ac3a53ff6c5f5865b1bb92b4ea82114b45786a1cbb066fd
-  cache_key: sha256:ea3890affa3674be95c4fe44b04c15ce900f8156adc08d956016878fcbbedbf3
+  cache_key: sha256:1fdd20563dbe04fa40efc11bcc42271b5bc86a4f02b905badd928d4aa41b9048
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:64bf53d58704fbc7b4c1bbd5285b0324baf5fc17746ac9204f5a93f197f14d09
-  cache_key: sha256:a8d801d3139ed66efc72bf5d3787422d77e39c9fe9cd39a8176f6330e1c6fbea
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:9659033b1bd309710c74e4911569a55781322d48a13009eb93f07b00784cf6ad
+  cache_key: sha256:60b62c5bdb2fc41a9b189ce23b0f04aec2e2bc8d1bc21beb27f6f5ca09b671fd
   tokens:
     contract: 0
     skill: 0

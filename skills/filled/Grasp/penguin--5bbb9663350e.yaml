@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1eeaa64406513082ddc2472feb512b225e6e0203f53853752c70a3151e6515a4
-  cache_key: sha256:a1a81917c47eda670f0adfa28a5616e93cc644ff8892365370d43f04fa508a71
+  cache_key: sha256:5b667ed255d2f457446814ae30bfdaa97a76edb50d0ef4c972cd623740f422ea
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1fc326389d78f5067e1527e0dd1196bd42bd0e73fcf00832363c95b18b48598d
-  cache_key: sha256:566e90321fb7e2352cbbf67ca1e36cc67611a180d8abecc37a9cdeba8359d6d7
+  cache_key: sha256:1dec09701b99e15677921d178317b48961e37817bc8f4556dcabf33193c91263
   tokens:
     contract: 0
     skill: 0

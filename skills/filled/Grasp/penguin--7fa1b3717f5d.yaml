@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:55ea82601a0b06df032dba7edf9701ae92a0e404b2700fdc064600fe6d1e59e2
-  cache_key: sha256:416e5ff26a7bb343db856b0b41249165be045084a0acd7b68a20048c0a9d01a0
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:f0a8f924082f4baa402e8546521c2c96b9d9be361141e3bba618087e1581e84f
+  cache_key: sha256:cc20874f57efe1581d4aeba56e4e71dfe3c12db78a5c0d31121e9bab635ca014
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:fe04a44c7d9c6f76e69e2bd4548b769e6dfe3c5a955011b09e1d897ed4a9abdf
-  cache_key: sha256:b7410a5daa10e7fb3b8ac600def687b759ad5888d1ea372edcb98662be02b268
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:b33eaacfd7be8a6d1c39ecfa0e319bd255ef914446154eea57d568be454bcf53
+  cache_key: sha256:c9351e33e2b4b6da666620f04f614bc49a049e85c0e81a46dbac60e2ca3fd703
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:bf44a4e54eab90409ceee4e7945a426693c67fdb894b1389fee79998f8669f8a
-  cache_key: sha256:739dce8694719c3fe764b175e0c2902750a839766c64f4d0ed5f4c8fc9331325
+  cache_key: sha256:4b45d28ddd8fa7cd888d455339c19fdf041c5262490aeb0c6a0a723c7250789d
   tokens:
     contract: 0
     skill: 0

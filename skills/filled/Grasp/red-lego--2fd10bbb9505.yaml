@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:9b529a9efbaabae9b33cc53c37c792614e646e55fe7020dda4c7a8b4103d8942
-  cache_key: sha256:f55c61938a91d106fd298602f2dcc83765c5ab3402ca4e5a46c7a20406403ebb
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:b0ac7659d8a1d661c4de8272c7611f32153630d62e1ba8880192720e954e1272
+  cache_key: sha256:5b5412ae029a08c985b69f56c595d290afbe7f1f234bcd278b3880c08cdcec56
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8599390f7d23df97d4c61a6baf03f5bb23cb0e9c5aa5dbc4f02e31f60de58c80
-  cache_key: sha256:23261537c28154a69d0d46ee05f16529b929f213ee199dd3b8c7d09a1ef1c2ae
+  cache_key: sha256:0f57a8b60e7b29bd4a5bdef8b239d379f9c93254a325e4bbc5faf579b333984c
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:072852948daf014077803839de184dff732384a30738a5901fd58da758a1f35c
-  cache_key: sha256:2e21bb32b05841ff04bb7731ca6e2727c639fe866755be080b7f6314cdb6eb46
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:68e8976c97f8bbda29099fcc01066f5210a9dc8a6a4bfe64086e02da5618411d
+  cache_key: sha256:843028625e1691be460146a95b9ee7a27b509cb7659562b3c097592f882b9aee
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c7205e317ee4afc8a7c54b9baf5034d1a5e8d5c5ec1db70297f2d2642b6e18a5
-  cache_key: sha256:19ec61ae1db8b7f8e211496472e2d26ecdb45a6bd7ccaabeb531eeebd8995632
+  cache_key: sha256:2430acb4696138042fab8b88efbdd0e01facc4f034e3b23ba3cb14a2927e0de0
   tokens:
     contract: 0
     skill: 0

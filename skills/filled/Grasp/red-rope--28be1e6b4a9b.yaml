@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:799265a380a48a8cb4b55e32db33a09e967baa19a297e9c9402176a1d3194e36
-  cache_key: sha256:c36206a0d584df4366cf8759b392e509eb5894960518adbb9a8b89cf8c7a2cc7
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:8a47689c93de6f8d897de925e798bc0ee50c15b1f630df667068d6c4e2c850a4
+  cache_key: sha256:4770c79a08b3625f2b8a126100d3e70788a02db5cc99bf3f23b0600e36abebea
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:04540d9a401aeed9e03eda334ee6f1e09c66616aa36e4a282d635523b89bce00
-  cache_key: sha256:31d3e8be4cb41d7b5892ab6d21970af4835435198362f2babb1f2808d37105ce
+  cache_key: sha256:942c9454c18c5d2c6d948ac1f3fea052dc4556f4a5c6059828df64db74cde779
   tokens:
     contract: 0
     skill: 0

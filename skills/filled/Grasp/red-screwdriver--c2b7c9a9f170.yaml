@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4febd5e10e448c20fc91fa2615c2e4eaee24f05d68428ee47560d7914a0fc884
-  cache_key: sha256:6af3af4d5a68a9af484d52dd248a5456bd68efac75a6cd360fbc73d0a62cc133
+  cache_key: sha256:6ca87f12517ff3955340c4097ff7e6efba11e12c88ef4d078a326e2158b4cf39
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:7e8442475f01ea3f38cb95b00c80e61e2d785a58b339fb7e7fbbfed5bdf107e7
-  cache_key: sha256:4929627e50abf3cf2cfe17086e0e55a9919df24b1935f7a498351935c48281d1
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:2905c7e198ac1b5ea4a8952d86cabc4799ee783a559924a9bebc493d8ee2c89b
+  cache_key: sha256:8abaf2415dc5b267b306694c0bbe8349af48084cc60793727098efdd31b0e2c4
   tokens:
     contract: 0
     skill: 0

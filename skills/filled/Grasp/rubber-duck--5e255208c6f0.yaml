@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c64ff61d1a0f423f36571041152738f9fbf5fb1ba69ac561d3eef84bff9c705f
-  cache_key: sha256:abb92e265f96520af30b6d168d9206813be303179eb9262f28b0632377f396a9
+  cache_key: sha256:d2317e58ae2aa14cd379a2d73fdf7ec791e9ca59e5776f365cdd13da19c70da4
   tokens:
     contract: 0
     skill: 0

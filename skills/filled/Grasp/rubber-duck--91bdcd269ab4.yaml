@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:517fa2d691166c8910f5d3ec272dab1786916d8cef57498b0cf7a3d91c0b24d6
-  cache_key: sha256:247ca2352e9c24ba36398284eb810417759fb8950552f7fcae2b08e675d20896
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:27daf5ae620d632007ecc81364e83fda3df6fb0eb2f2e140ddf3272b243596d2
+  cache_key: sha256:1eb60de21953997cea8b5003f94ad554a52084ebd253179d9954d84bc1a81c8d
   tokens:
     contract: 0
     skill: 0

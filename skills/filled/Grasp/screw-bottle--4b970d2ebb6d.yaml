@@ -10,7 +10,7 @@ metadata:
     meta: Unscrew
     index: 0
     downstream:
-    - Rotate(held, turn)
+    - Rotate(held, @turn)
     hints:
     - cap
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:0b18837d7f038a962e0ba928eee9c7865b9bd643b1922e2d04f9557a037b6a17
-  cache_key: sha256:a58fb87169b8a5c8217019aa5178e6d6b057a237e5b6caee40f289e7d019fadb
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:e5179b3e07003d5bfc8134d0d6a0448c1d7426ad67bdc48a6d88eebfe4dc3df5
+  cache_key: sha256:6fe8a15945ee258eea26bf4e5fa5846bffd9d7fb73c1b9445118bbed0aeaa6b5
   tokens:
     contract: 0
     skill: 0

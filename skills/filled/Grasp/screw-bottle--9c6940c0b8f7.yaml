@@ -10,7 +10,7 @@ metadata:
     meta: Unscrew
     index: 0
     downstream:
-    - Rotate(held, turn)
+    - Rotate(held, @turn)
     hints:
     - cap
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dfabf37f45b63a4c581d20a86f2e302e840995cd27e7af50f3893e1187007084
-  cache_key: sha256:92494c3c2f131d2a4b56ed477f477d4f0cea1c359b35918f2a254017732189be
+  cache_key: sha256:3f625b125291a748da0c174dfaee1bab883dc9d3008dcfe897a2b04ab1d78d84
   tokens:
     contract: 0
     skill: 0

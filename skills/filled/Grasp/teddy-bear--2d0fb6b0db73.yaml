@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:48da884d2568bb005db432474e0a7500fa482322a47851871c65485fc4404596
-  cache_key: sha256:b58dab1f8981d0f116439b3479bcd053c9e97069f97f7221e6a190e133711967
+  cache_key: sha256:642c59d8f048810043470e461a4845eb6f7b8804e2c54105c098f173b5bc05ec
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - head
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:6c284f750c2ca2bcbb497147a56661d8caef47805d433e83731e25782e92a618
-  cache_key: sha256:26c8fc1aa006cea447729da274b596c48641ed3189b34fbc50653e084acd3e3c
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:9412d24e975b464d16d30d6b135ed1d340aa809d6c98f91080ddec9ba089ea4f
+  cache_key: sha256:5ec143284bbfe0f79d95e6c399db49f4d72f9b1c24f5d68b5e1af0e8789ab837
   tokens:
     contract: 0
     skill: 0

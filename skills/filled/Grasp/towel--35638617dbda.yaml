@@ -10,7 +10,7 @@ metadata:
     meta: Fold
     index: 1
     downstream:
-    - MoveTo(held, fold held)
+    - MoveTo(held, @fold held)
     hints:
     - edge
     - to the center
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:9aa4467ff4c8d108b9b414f758ca081bbc9ccfb0711c0e4f74c8c5a52f5846b6
-  cache_key: sha256:e2801a98509e965432a8d29b88c64bc4e5b7a8a61f2dfa2bfbe30d99f951aa8c
+  cache_key: sha256:37738253e40be88c4391d67d65ae400f9de8d5c7b158f881e5ea0880d14c957b
   tokens:
     contract: 0
     skill: 0

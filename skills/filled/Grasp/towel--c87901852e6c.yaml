@@ -10,7 +10,7 @@ metadata:
     meta: Fold
     index: 1
     downstream:
-    - MoveTo(held, fold held)
+    - MoveTo(held, @fold held)
     hints:
     - edge
     - to the center
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:6fa976611d2c9e0b181ac21e5acc5255284909ae3aaee1c52f7b8593fdcfddd8
-  cache_key: sha256:63ff8efc39f6b34bc2a2889c70c86783c5d66d143f2f0ee1dedd393802ed2c04
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:545046df5da900d12f9e3dedc4f4fb74b97f186329fc0d7aa11075b89043ead5
+  cache_key: sha256:2e4b2a6bf2e288242e3369302bbb437670221496280d89ac1e9270bb398d397f
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:eeac9d7e57112ea1ad8dd82a05f7a8bf192cf1bacfdf25c59e50953f08decf00
-  cache_key: sha256:d6be9b05d9fc0b51828d0f9985c62cc370b1fa743a704a4d6d464d075e1539b1
+  cache_key: sha256:4f857c21de5b8cafd0a319293c5bb84d47e2268169d3588246598441005c5a37
   tokens:
     contract: 0
     skill: 0

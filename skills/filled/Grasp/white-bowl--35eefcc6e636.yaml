@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:6ee7af80fe99ac8f129a440e6f490c41edfd7f3551c74bf6d29ea9ca02460bce
-  cache_key: sha256:9648c205a205118e5ec98b9900fe3288dbb15c9512c2c294096a16f07fe50c12
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:984bac287c2b0d4d3d37b4318eaedd7b271c42c46ad6261c492df1066e97507b
+  cache_key: sha256:88d4a61d3c9162c9dcfb0279385f7ed48102cf07070e008bbd63a136e8800f96
   tokens:
     contract: 0
     skill: 0

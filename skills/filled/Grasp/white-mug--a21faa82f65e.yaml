@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:17456156cc24e385278af21146ea1a9bda6c94839ddb5cf4613bbb02bbf9d2a0
-  cache_key: sha256:954de038d19cf8cde6b2f3dd67b969e35b421fd3dcb77782ca8ce1fb57fec55c
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:9cad432cdf7345ae55673a545cabea26a34f5566287a42cced45c46430b81a99
+  cache_key: sha256:3f18491cb9336e83418e85dcb9a330b1267407e17ab39fe33759dac066a562d2
   tokens:
     contract: 0
     skill: 0

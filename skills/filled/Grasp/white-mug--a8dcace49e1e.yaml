@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:686129af762976784f31669956a42aaf06fcc051b5e4f0f226df8a4b6c2067bc
-  cache_key: sha256:dad3c77f301dd3500600fdc72ead1decc71def03e148d2d2e17d81ebbc5653ee
+  cache_key: sha256:9d881d2b28cf3a185b651ac0a1c1323b27e336f4a70a202cefa11538c67df9d9
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:1419114e2c281678641f032b19a48267ce9f8bd928559d6f8209620beb6046b6
-  cache_key: sha256:a4cf54d95906b4bbf8cb8da596a6203bbd3e8b8b3fafa3339f3014ab1a2dd7f0
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:cb11bd8553ee7546bfa7dccb1dd6384f87b9e0138d313bed316f265ee0330a68
+  cache_key: sha256:2bce58c510e2764941cf26436530887fcd10b111ec2c33a3a821b168ac8993cc
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:19437a4d78e620ed2f8b0004f2351d3f48c25622b0073822bfb3a4b631e3bbd7
-  cache_key: sha256:9598e140133b3af419239d59de7f82fde4bf3d8bade8ee1bbf9bbaf88197f721
+  cache_key: sha256:a9ad5e3ab036e813b63e20ebc56e3cc48a80d3a451a2625c23a4bad2e0ea719e
   tokens:
     contract: 0
     skill: 0

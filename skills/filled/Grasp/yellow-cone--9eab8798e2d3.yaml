@@ -10,8 +10,8 @@ metadata:
     meta: Stack
     index: 0
     downstream:
-    - MoveTo(held, lift)
-    - MoveTo(held, above target)
+    - MoveTo(held, @lift)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: none
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:ba10175e41cbb26b711b0519bf78e30a9314c1a947e4d8640f9d08629835d6ae
-  cache_key: sha256:99c7ec6f4f9a0487719dc281525ff3b996fb7c04cbfebee712863ad88f9b5fc0
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:e5fecd0e617a497f80ccff523b3eae1c61fd5be647aa1ae912fb9aecceb58d9f
+  cache_key: sha256:5fd9f0b33e5877b7c65b63193a11407ad828902374934b5f9c961ccb4dd460ee
   tokens:
     contract: 0
     skill: 0

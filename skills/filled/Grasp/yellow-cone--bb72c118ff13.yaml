@@ -10,8 +10,8 @@ metadata:
     meta: Stack
     index: 0
     downstream:
-    - MoveTo(held, lift)
-    - MoveTo(held, above target)
+    - MoveTo(held, @lift)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: a2
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:eec1a3e1c3b08edf37e0892f6ad55f78d0dfb5ebf05840ee7df8de0bae05a94e
-  cache_key: sha256:58e883ae493e7ba6d728763f7e6386c013c121834736e2500c83060ed83d01ab
+  cache_key: sha256:5f79ddfc4bf7538df66e81763e13c136ef4b29f995b9a85e5738596e890ba90f
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:b781fc0b8262e17b04d9e091c616ecef78892b9af3f3b13a4a3ccc1a82cbf14e
-  cache_key: sha256:f8594c4c8e4e062a7430940afdf7be0078b3172ac3bc58ff3fe3f97b329e0372
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:0d9e812ae5f8d49813e2bd33f74cb86ec8c0fe365582f825fae857ffeb08f854
+  cache_key: sha256:8e87e83e8fa8bc9d81f22b2676c12720be9cd990e3e34371df1061501bbc07f6
   tokens:
     contract: 0
     skill: 0

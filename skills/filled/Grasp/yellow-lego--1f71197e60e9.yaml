@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:ae960170bed6b8fdfe7f75a378bfce3b378b40fd59afe8e252145c4ce9eacd9c
-  cache_key: sha256:3937955efe46d3fb7b020e03eff4c44e3e9d47d0908ee3cb29461ee47d207588
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:1164c280fb8fa7f75e76181f8afb8b95a32561d22e2f00568e699b27b46ddaf0
+  cache_key: sha256:012d21246df8588db8e778e6442dec3167259fe87595fc827640744bc8b0cb0b
   tokens:
     contract: 0
     skill: 0

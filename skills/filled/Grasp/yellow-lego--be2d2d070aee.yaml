@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:53752acb6cb9c823e02287d1781c9e9e853b9f565dcb71515f3ca6fba7c244f0
-  cache_key: sha256:c6a7cc81e85178d3a25250f5f6377ad3c87abf89b9d486a4cd2ad2500d1bb1f0
+  cache_key: sha256:5b8436a8e487e2887713558d69d4b2ae7f1b6769fa9a5f2764e6b6718be774e0
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: none
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:a7641e6f8b8ef2b2a914c08670ffc003d13a10544cc808b0c62933ff7c7d6719
-  cache_key: sha256:6be045a385528444526f0ff6d93c5680932ac827c49e89eff9fa56e246abb7c2
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:55570d711932bb0a186e3925292a78f14b60bb90df7ccba2aa6f399c3bffa182
+  cache_key: sha256:e091457c70a95dd85a6da05333e1d0f15a96f5fb48309af78478bb9347b2c80f
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints: []
   ablation: a2
 spec:
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:313158b79ae5109081b9e6a052e8e83045ad796371e21a696cf2c5ca26d90b71
-  cache_key: sha256:85a8a688feb0cb6c2c685ce752ec51109bb979bbe1d55b82c0c7726a3b1bb0a5
+  cache_key: sha256:a442f136301418d519a4b476f7afa7f899b8799dc4d1a1c99cc6014918bf801b
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: none
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:cba2a78fc1f898e05a659971a46363a55adb9a965aa24b39a3b4352d2caf698b
-  cache_key: sha256:c3a81fcc06f3d54bab70dc5493b9a5b6575c08ebfaab0c0827dfcc602b9ca5cc
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:1825d80197505c06eabec9e090f02c99de3462663e8b8c57383858fa4ff174f2
+  cache_key: sha256:0e4891c3bc1154079083e6ecec9edc07c880b96c32b50ea2762f5b742e50d830
   tokens:
     contract: 0
     skill: 0

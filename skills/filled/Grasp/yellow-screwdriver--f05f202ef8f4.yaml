@@ -10,7 +10,7 @@ metadata:
     meta: Pick
     index: 0
     downstream:
-    - MoveTo(held, lift)
+    - MoveTo(held, @lift)
     hints:
     - handle
   ablation: a2
@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:347410b8c3fa25e3fc7af8b6ebe0e1be579a5552b7d75bf7b7be0495d97b77bb
-  cache_key: sha256:18f856793534f617f721660a124efe94ea6c1d83551aa63c0a6fbc6b7ac963d7
+  cache_key: sha256:45e54a1639cf54a24baf7934adabdf6167f516ae1f6c924740bf5c3897209294
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c6b4c4732e287409f5648c748114bf4b6ea86b370989e4a90a1dd9ec1673e5af
-  cache_key: sha256:aaf443e40bcf168db3d77a1f4d996db50e5532e24c0573b8e6439418327f3adc
+  cache_key: sha256:ebe19db327f79b71cb7345065514848d9011ffdf35997f4f8ccea57c1a720a7e
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:70dff9ade0d74ba3878cc4d2fbe91e547476c581b43acb56293fb3f66cf0f75d
-  cache_key: sha256:0fde1122f8ce2b2c8a17666ca0a1e184acd2345d6fc2710d0c06d3335d4967d5
+  cache_key: sha256:f06257351793e12a63f9f3f5f024f95640e503d7e71c2ff49051a81adeefe69f
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5b3de034694205430c83e13288332da0dbb17beaca0e69f9ea652cc8636af76b
-  cache_key: sha256:e80876c9b1852d3a3f2560e99bebac3fdbf158936bd6378ed3a1fbb67e3c242c
+  cache_key: sha256:bda07067bf60627af8df79a8ab1d01e497814b7c82e96f0daf45ad134b7582eb
   tokens:
     contract: 0
     skill: 0

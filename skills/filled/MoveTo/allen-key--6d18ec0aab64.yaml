@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8a44772ca607826d3697097a2e73bed4033cc6e55dc7e7bdeed1ba284c88ed17
-  cache_key: sha256:c7041c23e94bbfeba0a1bf2a5bad8cf38be75f1a6b5b7b06d846b540d48758e4
+  cache_key: sha256:4791e276acfbbc9a91cb7104313f11d2cfe044f7ce9271cc5acbfdd3f7043b01
   tokens:
     contract: 0
     skill: 0

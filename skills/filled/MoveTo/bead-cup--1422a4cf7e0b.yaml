@@ -10,7 +10,7 @@ metadata:
     meta: Pour
     index: 1
     downstream:
-    - Rotate(held, tilt target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: none
 spec:
@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:67dec0947036b72fbbd2b6f2eec444d0e2f9606764796e59c0455177f71fd383
-  cache_key: sha256:216b9ee3d619c6784988a7d52e8eeff929d5c5f4cec56b38712141bc5559ac05
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:7a59ce4fc1dd7204031dfa580584ff292a1c931a8a97b6ac2dc15a8590587e57
+  cache_key: sha256:4da3c0b93348638ae2eebf6a55c482ce5dd4611b7776bdf44cf90d91bd5f93e7
   tokens:
     contract: 0
     skill: 0

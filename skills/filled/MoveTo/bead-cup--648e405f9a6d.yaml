@@ -10,7 +10,7 @@ metadata:
     meta: Pour
     index: 1
     downstream:
-    - Rotate(held, tilt target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: a2
 spec:
@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e21bbcb90591774e89f9dc3e741172fcd1fa2d7f3031f81b77aed4f646218da1
-  cache_key: sha256:c239bd0b64a4225d9c23c957461b98c9c26071eab928e537cb8cf71017a9ec25
+  cache_key: sha256:b7f83e32e7a8626e70063111020b19c25974bb25f34c520461e93117fa3736ff
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dbbcb2c2144630e76230bb678c1841ef539a7bef3ef351e09836376efe29b15e
-  cache_key: sha256:c36e98619781e39fc9328ac05108aeb910b9fb7771200be8981cf0d066f38666
+  cache_key: sha256:3d31d27c6751e8cefa44531941672a8572dad8261dfbe947d71e678abdef2ee8
   tokens:
     contract: 0
     skill: 0

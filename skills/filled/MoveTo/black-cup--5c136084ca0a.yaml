@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:0ac8af2487ce76db6a901e1a971d0c707bba2d46c709b021899e8b756353d820
-  cache_key: sha256:11545efe8cf0f43f794ba0b3147a6393540489194aa40bb1f6194e482c6f1b8b
+  cache_key: sha256:40fd83c6cf017f2221a384eb61a29ea665e0d6e9e8b8e2eae82bd6ffd1ab82af
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:509d945b2ee5859d8e5dbb094ee4c23185c5a2418c11f41809c43bf6e08bc866
-  cache_key: sha256:b9f743a25a969e14424961ea542de913bd6198cafcca7fc74d5bd6a6a32e7d88
+  cache_key: sha256:67a60d5fbfca4fb083ca3c00436094a2ccd48e9a74f3d4c6471ec1f6af0a2a8d
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b05f04717289219505a4b3ea025107ef970cb28b129f482f684d507cb2c15125
-  cache_key: sha256:449db5572de2048ae5ca3add4aa06d510e6963f52edbf77093bfee3402fffb3e
+  cache_key: sha256:bdda3b3c1702a1fe509a22599cc8e257c5aa400a6e811a17dc26f32fd46ac081
   tokens:
     contract: 0
     skill: 0

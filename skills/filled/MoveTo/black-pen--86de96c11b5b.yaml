@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c62d180b02db3f3a0552c0f182a16e832337c6337060d38fed06199117ba7c47
-  cache_key: sha256:830bca02ad63e5e1e741048814b9d80ea5f5402531a5832cfdc66aa1607eceed
+  cache_key: sha256:d5b700551354ff50221f85df98ec76d8dd870b1bc54cdee4e0062f72adc1bee9
   tokens:
     contract: 0
     skill: 0

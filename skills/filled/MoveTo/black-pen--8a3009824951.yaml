@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f34742e78b0dd82984cebf721a082d6f565dd720a83d9edab9b744ed292bbbcd
-  cache_key: sha256:32a5c219a1bb9a5ded1e23eca2c065628837958d46bfef6fb2be8f11f7a75193
+  cache_key: sha256:4af302db7c8c9a50c2ad4f52a1a0f0d6beec0a5b86db6dbb97c0c5f105daf8b6
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:79a78266e2455646294d719a056d6b5ce90468c4daada22f6e7484fe4d77ea92
-  cache_key: sha256:76c5345a217d47e3ad0388bacd7ac9a69924a7656b8198b8056a0e504a30dcdf
+  cache_key: sha256:b13e12ec2ec76fc5901ec3e0a711f2d8857b9eec9e5c83e0c18058c4251305cd
   tokens:
     contract: 0
     skill: 0

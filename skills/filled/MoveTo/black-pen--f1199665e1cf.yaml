@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:72e547e7fbcedd820ede67c7f0b3d3e03f2ba19854e92a8c3e29c37280e223a2
-  cache_key: sha256:ef7ead064873dda8eeda688dadb6df85a403a83ea7c22d16a27710f283d5173a
+  cache_key: sha256:fffd0348916a5299e2a8a697a38979e9d23d4082366ca6d52a3c20db107fddbc
   tokens:
     contract: 0
     skill: 0

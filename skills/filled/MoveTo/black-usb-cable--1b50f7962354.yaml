@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1e0b59404d6525b7a0e9014fa05fbdabdffc9e3852ef585d7ac1dfabe1ac16ff
-  cache_key: sha256:f74f20c4bfefa86f93d1064c7222dbf0e16c782801e6ad540f19401e403c66bf
+  cache_key: sha256:7e0237a2cc6213ac4600703f23d22a698ff7d85869bd6599d11e7ddb789fd1ee
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8b862c04fbdd5a39177f2c879933c1f3312ddd2ba2ba7b2264544b7b20819eec
-  cache_key: sha256:876792aad20fa0e53172cc2b1c3c258c3ab51e6d9b66d4e7f355b59455be46f8
+  cache_key: sha256:3cabfeecbbbd2cc53db116eebc843c85997f7ce120f3c7bd5ad29e656fd7b5c8
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:816010f839dee1e2da8b6563f6fa774f43d1997b85fc8708bd6ac8d38cbf5596
-  cache_key: sha256:48dfb32b550271fd05ad62f514dd4f5a7f8d0f8128fd7335e31bd973a1da9bc1
+  cache_key: sha256:988c9c42c175b6bfe761cfbbe0af2e60e7c1e279e05ad5ed177b7589ee947827
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:9af1b3a3724ae787d24d64752994f3544528b53c59e465b3a04c0ceee438c9b0
-  cache_key: sha256:f04799e196e6f48e2e5bc270df4dea64860188f6dd978a9ac1518ebc9484dad0
+  cache_key: sha256:f850b311c05c0269364914266eb860d54c35aef8a67311e3ecfaac9a0c9400ac
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1265d6678af08ab75084fb79e156a1099bf176122255aee7b2b3ca9afb8d206e
-  cache_key: sha256:9644ca9df8cf68c020254bf844ae0cc48bcfeb20e5eb70c3c6de5de02e90323a
+  cache_key: sha256:188b77a2b3e6fbaf24b2d575a30133e18ca2d7d97a324488011e10a675200593
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:72a41c959af9e4a5be4155a8a8531f51f8e8425d9e42e16e4c766f1123f137f0
-  cache_key: sha256:aea2f7a113690afb2aa4f0865ecbfa8e47dbd89c68b0f953479037630fc8adeb
+  cache_key: sha256:f4fd6e927748680bf4f430675c0c24344a732afdd7b08857cb2988f3cfa256de
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8722763d50ee42bff4ee05bd3548c5fbc5e1a6508ebaec39f3b8d9435ee6be1d
-  cache_key: sha256:599dd5e25170f6539c91b3abbbf166ecf1ef64fd57edc66f3b611f6129ce86f7
+  cache_key: sha256:6404b450bf993bea05e24ff7b7ee026bfe10c264b38c947fb7e661bee49d8c2e
   tokens:
     contract: 0
     skill: 0

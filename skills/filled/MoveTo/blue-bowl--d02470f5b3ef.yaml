@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:de562897f9745395289777d1696f65e5f8969a834c82b5f64b3b6245457cbf6a
-  cache_key: sha256:88c9012b2157efa24a74027ffdf4637b7fc9ff9a9c768afef95e16da9eb236e5
+  cache_key: sha256:5cba0f30a8c0e946d701a325158ad8521c68f636ff4343b152a91a35b385f4d4
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Stack
     index: 1
     downstream:
-    - MoveTo(held, above target)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: a2
@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7f743ecade6dff0dda0f789fed61c17427eb5359a4a490506da26e734c1cfde5
-  cache_key: sha256:0c473582b74297849816dbbf7c1bd52249000239d540347cfb72234e1ec87095
+  cache_key: sha256:b5614de2033769df1f0f3de23d2aabe9bf3781f7e6fecd413325cbf5ad1fc76d
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b4299bd22b1be71db7a4f136f2a3e8cffd809d7621b3a8c3d9b8b8966c18dca8
-  cache_key: sha256:5711848879cc05f9b907549b1f30e491b4e6492c504ae44e21729a4a3277ddfc
+  cache_key: sha256:06e03c894770c012fe9bd61a719925eefe353da08f34fd3bdf799e8316465291
   tokens:
     contract: 0
     skill: 0

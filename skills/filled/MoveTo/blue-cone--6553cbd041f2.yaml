@@ -10,7 +10,7 @@ metadata:
     meta: Stack
     index: 1
     downstream:
-    - MoveTo(held, above target)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: none
@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:fab517fc3b69d73f376e29ba6fcb30d8c721e5db40269cfb378021a17d90b179
-  cache_key: sha256:04829ea6a685f5de1decf3c9616f6330f171b3eb697f1ccd25a68efc5ec0819f
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:1d01452db3041516dd7f4c7dfc40b05be8b311e79df8eb6dfc7f1b0c5054885b
+  cache_key: sha256:993b9ace092fede68f777b01270fbb163369d0aa9ca4600dcd2f2e6aa0b54596
   tokens:
     contract: 0
     skill: 0

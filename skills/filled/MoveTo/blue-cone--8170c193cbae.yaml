@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:fa93da07e14c1c58ce98228b5ca52a7194537c162f61a4ec03780e077643fa3c
-  cache_key: sha256:a9fc4e8ceb0f77f047a4a9b09dc43f465f688ca511c68b1dd671d49ff07b073b
+  cache_key: sha256:d641f9ccdb9cc2b1446bd404fc564c0a7bc86613d95d57babd39f30a891ab1b7
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:81cf1d24d617971d0c95641b88ca5f9f975d0b1e9d1b4b423429d7f2d2bb968d
-  cache_key: sha256:599bf881768ae92018816ab24b4b3536d95524beb9fd88d6307aea051710799e
+  cache_key: sha256:c25c4de9dfa7cca8fab5d49bd1a97f8ab874d9f39599369aeb89ab1fdd727357
   tokens:
     contract: 0
     skill: 0

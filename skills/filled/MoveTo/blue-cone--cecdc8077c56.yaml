@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7f743ecade6dff0dda0f789fed61c17427eb5359a4a490506da26e734c1cfde5
-  cache_key: sha256:dbb554150ab13b6aec6aa68e4b6e6f5997099dca50b44e0aad15cec52f636951
+  cache_key: sha256:b9a903c87fadc4494f7cbff72643b89aa87416b982ab55ae19f341324648b421
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1a38c9358ac721fe664967d7dc92fef53d9b3302836d1da0431eee8504a6e61c
-  cache_key: sha256:c4c2f781d696943ac10adbd4250f2eb4a0666105a86cb3ca082ad667d9a60490
+  cache_key: sha256:2f528bd9b74e460aea39b6732b9342a6debfe8319b98a0b9c3b97c54841938fc
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dffc8fc84ae3930f6d8d3bf98d44731aaba5faf8529471e1d6a90dc38f55071d
-  cache_key: sha256:b4708fc65e11bf1a9bb9a8f6e8e8363c34d6c61f092e8c751bbddbcc979fcf17
+  cache_key: sha256:bffc6690382ac94b6911257d4a14b0fb4b8bcd131cd371c6702e607662436a78
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:322632a1c569f0a2be44e30708e33b26a80ad7372827ae87f1425411b87cd2d0
-  cache_key: sha256:c2532e7d99650db5c82ee89a4c14e135eb9cf5a66b278192d3df743cf52443e0
+  cache_key: sha256:7a6a6f7483324665550d256bd5320cfef3ee1a484f24dc03af726cbcc04d6881
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:de2b52c7b90c747269c8ca0834dbfe6b083e3c6d708af5faa5af289c334f69ac
-  cache_key: sha256:a62872a6440acf96c44c33f32c4aba93f65bb772d3406dc3378a83eaa4ceeb3b
+  cache_key: sha256:0d2d28349f9d7c2ec2f3949708d04ea4ee90c84b8e2cda3a05151e23745ff4ba
   tokens:
     contract: 0
     skill: 0

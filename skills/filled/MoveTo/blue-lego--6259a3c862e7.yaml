@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:fe13e615ac9d1fb6140ba469a5cd4b814783171339fb3cc3ec358197e196ae10
-  cache_key: sha256:bc9616acda92acc09d9bb8ea03e252e0cdff84cae3519c9b8f3999f4b7e43488
+  cache_key: sha256:3724bdebba13b1a185e8491b43a748722c0b8b42acdb1711c1c1c586ca33c12f
   tokens:
     contract: 0
     skill: 0

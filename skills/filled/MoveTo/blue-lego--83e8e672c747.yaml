@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:04b4fc47b3217b69d2f9d0fe9243bd363fbf8886d6df014398140eadfca39cdf
-  cache_key: sha256:7aba2173601b9172db4e46de056e0465b498a2742a0b56b88214070bc55bed1c
+  cache_key: sha256:ea9d3df549d772b7bbbc25103b803a0b61d9225b0f555e8bb634af8c68c2db83
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4ff181dc26fdb4609994d607dc6539ee0e10f3b1d34b0b1e24e41460e805e2ed
-  cache_key: sha256:42dc5e25b248c2b062ef783614dc215a310bbbb5f3bb1058da33ad57be861ca6
+  cache_key: sha256:768881819516f619f1532e3c294b5206c0c3e6cfbf653ae785063187181ad5b8
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f3de92adecd40ace066dfc7e983106b78dbb65b0cc294615924fd5cff729efc2
-  cache_key: sha256:0e9d6ba8bbdbb36342dcaa31d0041341703ddc268dfc78012e11a4a41aace157
+  cache_key: sha256:10782546737eb3da3b45fa86352555b0016ad2272859fc2b037363d53e64e0a3
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b0610ef2920210e4503a47a5b83ced36ba6252d1e77af3c0bb9e8b1277b1d235
-  cache_key: sha256:3277607822dc58cf0422a12290bfd261ff1d5302c7bbed7912f7f490d4306e05
+  cache_key: sha256:9b9e194565252a352ae7fb906182843f080ef140a983f7bdfb8bf136c56c3c5c
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:223793e6eeb769cb5cf69c3faee34f04e200bced950da6b3f93a1a591a81a774
-  cache_key: sha256:2c81dcf537bdfdb0b31e3c3f3cf70a419fccffd8a73a48be7c5b08b77c15ed9a
+  cache_key: sha256:1d2cea162e52cb3d9d12ee5fd971d456bde81fb85094943e050b6624e7ead876
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b227a3c907c17600a7bdf7fb33e9db1afc390d1cb5e38fad117316989eed7434
-  cache_key: sha256:56204c0c6819411bb935135ea79d8e89034ba80208c5c29071cde9a3f116375b
+  cache_key: sha256:c8cd627985b4f3042ab29ee1377dc43b38855b951fefa9de9c23059f049f9bb3
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f8c3f4e882e03e07626e51ca66cbe534c3f5aeeefc4fa7bcf043a4ec19b6316c
-  cache_key: sha256:c9bb1f692d3e1b4a29b176d55a735e11ce6f163b78d1d095b5f1cae296017de6
+  cache_key: sha256:602d394374175fee6018aabb3ed35a7b56e01c81478875c5c64679c4803194a1
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d57563fbbd1bb0cbadb6f6b30fb0ac56c83a5672a70b70743fe105edde76e0da
-  cache_key: sha256:a53c26ef3deb5e7aee89192b16fb119fe59e3c8cdeb4150e3b9644df0c46e0ba
+  cache_key: sha256:101b219a2457ad93e9856e68ed302ab22d444cba9d53ebd4e5708438343c08c5
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f9118d9cc7600426914a548b09ea4a8027f1a2501ed9edb38ad477c97c98fecd
-  cache_key: sha256:d86f5e196505ef3f60f695d533d6a31ef484625721e1ed9fcbebb00a3fb39683
+  cache_key: sha256:f352ef54a3cae6b3619971c12c7e4f2420dc49363ef033ecc6e0ec6a8b8ff73e
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:be07279c1fdcb01b9a0de39e504a8ad29715b0c4d64720e6cdf6172b9022768a
-  cache_key: sha256:1ab8583a8f69ef31d613b1c3d33345ce3ad9ee1b07eaa9d0a1107bec4374c757
+  cache_key: sha256:6ca23566600515718ce768bbc4e5a9fd01ae97e6d14787b0e81feffe7a9bda66
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7520799480d3f2aad286431920a61429302b34993e7fbc51b0b223af08777313
-  cache_key: sha256:ffd3e321cfc7c34c8a6a014148769d443652525e71ff5cdc4c9985159b394097
+  cache_key: sha256:3c14875908184a5945fa159362c6c9e9cd969bc2a7c6c28d4bddfc68b9a24615
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8d49d7bf34387fc517c9235818e326df949ae709a44bec1033b1b5a919f862de
-  cache_key: sha256:e5b8af7a1022ea0c7f4c2cb1af39e86934f89e72596a5b31233d6e03f621e49c
+  cache_key: sha256:0a6f7edb6339000cd076c354c5b9dc8fb9809f9071d12a38a60afa1d6b96434f
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a78671d3c83e2581f79d71152a68f5856de0902bc08c1df0982abb668f9a1613
-  cache_key: sha256:c076c6659855ed777a3066c8956146237c6218c3afec6e93d2351cd98e3230dd
+  cache_key: sha256:0b10c3c413058a043d19845e999ebf128d87de954324ffde76515a8521ac7701
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:3cd141cd378b2145c2cb0ba8dcf5cae1cab537d0fda0d8e898d7a9bfb8cc6204
-  cache_key: sha256:a5c8e1239e08e10117396fc6aa9694fd2919b91ce71ed5494b051bc7a2ccd680
+  cache_key: sha256:1304ddc544ae8dddb7e2deef1d7121d4361ee5a76c29db1b1c7993ec23729aa0
   tokens:
     contract: 0
     skill: 0

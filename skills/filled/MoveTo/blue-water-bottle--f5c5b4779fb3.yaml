@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:adea6fb1728e7b70bde0a6cf7f8801a81c1a3937a8aa522b2d18d4b5c8dfa34f
-  cache_key: sha256:19ece1f155f2eac0e3ed99e7d40d446c56424e3aa2fafdde38164b908171b0e6
+  cache_key: sha256:74ac6460269f9f7f0aad39adbfd9466d6e4024d416a5a8267748ca0adc113cd9
   tokens:
     contract: 0
     skill: 0

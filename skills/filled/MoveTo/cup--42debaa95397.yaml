@@ -10,7 +10,7 @@ metadata:
     meta: Pour
     index: 1
     downstream:
-    - Rotate(held, tilt target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: a2
 spec:
@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dfe6e46d4ece646e56f93f5a657e2ce58d1a8ad7a323b62efdcdb8b02c702235
-  cache_key: sha256:12e2c1b3e758646a9b669b6d4733984e2b11f6a64cdab856125cb7546556eced
+  cache_key: sha256:c51e5e4dcd461520aa5642924dc5a6a808279e99eb742e1aa0f42fe8806f243d
   tokens:
     contract: 0
     skill: 0

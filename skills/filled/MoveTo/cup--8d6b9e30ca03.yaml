@@ -10,7 +10,7 @@ metadata:
     meta: Pour
     index: 1
     downstream:
-    - Rotate(held, tilt target)
+    - Rotate(held, @tilt target)
     hints: []
   ablation: none
 spec:
@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:82e46f36d8dc97baf75abfbec38c9f7a75845d3f8c90e0b610d4bc90e60ecbd6
-  cache_key: sha256:b477489f04f8dbdf42c351846517770bde19b82e2c94425b51687dbe17ca392b
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:acb62709cc1af9cba3cfec4f3721e390d12f00965f8eacaacfbbca16a206b726
+  cache_key: sha256:e38a18f9f991dbc24f0bf0389e6209b25c48844a42ecdf7d7c41326fa085f560
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:16304dedfc4e2897daf590d91628ca7435118e70bebf278f44eaf80393f5c4b7
-  cache_key: sha256:f4796e15e3e9ae740bda2199c685c688440f89ca51ed56e26bc4f63275531938
+  cache_key: sha256:bb205d1eacd74f05ca5c26a88206e5a6fec83b555bb67d7c50a6cc7d8ad4ba5c
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7e105a93687f5e9cc300bcbdd6c1919e2d76d9979e2ae2744ce4db61a7f35f46
-  cache_key: sha256:9c589b6aeec13646b807003894a472ef2a58d979c3c6bc91520cff22a02bf41c
+  cache_key: sha256:6aafa7ac8daa9827f7ae5b59842fa8774a5fd47fd757723c5ade6b8e1b1840c3
   tokens:
     contract: 0
     skill: 0

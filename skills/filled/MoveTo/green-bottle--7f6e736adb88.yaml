@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:563ff67f66043f9d256b2bff69dd9e3374c5adeb189c686513ebc743eff73e82
-  cache_key: sha256:94c2f34ce1d7d34292ce4fce2fe3e4f5e591d404a09c1095dc5e282e1b20f482
+  cache_key: sha256:f81ea84c1fb9307ce7f69eb94ec346c4a7cf9c6bf328a47c49e598a6435e46dd
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:86e61c84fff9ded45fe6fc7f21c90cc0a7819e7f2e693d6144a79a203b4451d3
-  cache_key: sha256:4e8c78e3d03b845d017822d7681d46cbb14e00ad593c1fe5dead8d75bca97283
+  cache_key: sha256:1ba9a10fb80ce0241ec7ed8837e03aabfa12165df3fe7a351df052c0e5a854ad
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b3fc311f3e01202e5564abaa1f8e0d1c61f7b2b24be12fa946117ceb2a808b2d
-  cache_key: sha256:6d86eb43ac2141095b2d059373ad4fa0391b9dfac08c07233b718168828a3533
+  cache_key: sha256:4a0b438709f7cbbd23d3bced48ea7978fda71baeb0ee48a95ea1ebc9b9937402
   tokens:
     contract: 0
     skill: 0

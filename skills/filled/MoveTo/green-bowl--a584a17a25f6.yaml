@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8a643e6f5e54883d553d6e8753a9ff3068f944d4d16b597a150710e6e0e7e182
-  cache_key: sha256:f3821d5eb929f963d3ccfe6bf9d4b7dcd84e404cc1de2c1cab26df6a77423562
+  cache_key: sha256:cc5c6ea9191ebf9f4f9f721c4a39f10c795ffed9fda5d6f05531772653919ce0
   tokens:
     contract: 0
     skill: 0

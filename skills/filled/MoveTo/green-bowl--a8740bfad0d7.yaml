@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ec53de07ce8adf1d773f6a3f81b6f89984aa414d9482f208286fd1af436f71db
-  cache_key: sha256:9bcc7f626c3df7af09678afed0c743b3f3f14ee12e05f99e1adff8f088920f99
+  cache_key: sha256:a4e9c0edc5134fc6dd0b04869dd8c0855774c77970904a02b6d12a3fd5d1e346
   tokens:
     contract: 0
     skill: 0

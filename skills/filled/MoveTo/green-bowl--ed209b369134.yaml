@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:06588ab1b411f2fa5c76c28b603b43e27d3e940e5e4435743bc4cb8590597bc5
-  cache_key: sha256:d3b6b89b7d4cae5cc888b08f2c696cf3f48f3fdbb2220e8f5477635fcb85e50d
+  cache_key: sha256:c76327fda7ceb6fea518728b18c28cdc37790a13708c6271b9b0930a7cf70868
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:fddb2e745f20608ffe400fd36abcf4dabd5b9a85a99f89d1e365750faa4bd332
-  cache_key: sha256:54ce30f47dcef3ea5fb4f1969021c4a8cebc36c4752cb09727a3267e141ac322
+  cache_key: sha256:c05dfb7fe831d2672cd8b15974289cfa2459da47857552471abe9d1daaa85f7a
   tokens:
     contract: 0
     skill: 0

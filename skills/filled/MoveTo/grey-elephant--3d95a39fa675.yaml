@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:791e7b7d481085be37a8bffa1d20b0563454ad24d0713694c1c401b13b0aff40
-  cache_key: sha256:8179d723c031e6abd22e25d442e9a4e8311609db4f10ad7d7e709917d5e56774
+  cache_key: sha256:09d66bd4298a00b94722f313eabc1e3557cd86067c252d1e53e158da49d9a06e
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:239bb8988031e88a3ee86aefb07ad751b07f0660ec52f48f4c76d075ab434493
-  cache_key: sha256:b30e9d6a5da5523221d9d80a25231d8cc4f68549adcef91f1012cdb7f2b2fa86
+  cache_key: sha256:c50cf2b6ced2c56762d9750b3166ffc996b9d4a8bbf24a6db0c642422bb2bfa5
   tokens:
     contract: 0
     skill: 0

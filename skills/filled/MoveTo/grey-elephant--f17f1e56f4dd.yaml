@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:016a3a7ca84297a279a6a5dd6d9630c24a7e851643b14e5a8b96f980e83767e2
-  cache_key: sha256:67acea01fa77d5f8c37a45d15fc7531a90949a3bb3949e9b38c2f3afaacdb10a
+  cache_key: sha256:3f6d6919fc84359025856d1985c864128fc09229f408da56280b63f4b70bd5f6
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:2cfd7a51e7a3045519934a83d2c7cb4b2afb1b73e7f9329501f3dfc99eccf0a0
-  cache_key: sha256:03df11c1d4c2bc1c6111a3cba6373190a0d5f404bc5bbc0ef2eddc66b89a493d
+  cache_key: sha256:dab0d8ffba99052dc38e193065adac9acd1b6d4c21754b1f72a4d40fcce5b108
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f878f4ae08321fcfbb9f7c10c7c613dde62fa25c359e59a582baf77c3884f1c9
-  cache_key: sha256:7945b75597af5eb7f00fa65f7ae049202f9794f26b53caea906b412b141209b2
+  cache_key: sha256:60977ef47563e61eb0d671ce6521e2c90ff28293f440c4640b50ec10c198afd9
   tokens:
     contract: 0
     skill: 0

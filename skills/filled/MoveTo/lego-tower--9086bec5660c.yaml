@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5355b6636b4236f80b5be73bef0218f67cfa496d7f91d091b4062930a2c731bc
-  cache_key: sha256:41d057c08e233cc0a35254e1c84fb0d491c9e54668882963c756ac3c2f3a94c3
+  cache_key: sha256:f6537767f794996c1180173ac62c631354e9b59a8fdc6506262d3969968caf6d
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e7fd9d6611b58b8f15a00a792eb01348a9dd368e36e43ceac5961bcee1bcdbb8
-  cache_key: sha256:c709a2b64e24c16b3ddc8b5bc7bb96e75e961b5ab150b5323df25b6a1de38a64
+  cache_key: sha256:89b8479aca3ae570873080a8a81d1700b3d284e1b352ad5c85b0504952b87d79
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b3fd42770ee9d875b2a7ce8439639b7ed952f9f789b5acc4473c3969510cd461
-  cache_key: sha256:eb7fffd3b75e0b87a4933f4df9896567e0aa1fa7252d77c6b1f3a3a5733e298c
+  cache_key: sha256:9a17527083545d8dccef0efd60c4ebfc513a313a70b566e460885566dff0ade5
   tokens:
     contract: 0
     skill: 0

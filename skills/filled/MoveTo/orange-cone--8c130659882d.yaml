@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4b33a55261d80871735404ebb443c7634a7b43dfdfa00c4cd1bec6f14d7bf878
-  cache_key: sha256:c1624951d61e25ea9a3ce3c97d859434225f9f9cca90005268ea536cb43f8ee0
+  cache_key: sha256:2bc8d9011572a9da9df2c13295a821aa926c432456bb5d3dcb259fe90e42cb3e
   tokens:
     contract: 0
     skill: 0

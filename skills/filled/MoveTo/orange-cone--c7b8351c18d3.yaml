@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ebee4dc75a58666a715ee074fe21c13ee827196146e8678cfe87ece9e58eaf0f
-  cache_key: sha256:5323bacdda9b542f1263cb49edc2933cdb73906b8566963a3e6460970f4b9799
+  cache_key: sha256:fa33ce4c1e8660469484ac2756cc122671fb88414192a1ada098159178f2454f
   tokens:
     contract: 0
     skill: 0

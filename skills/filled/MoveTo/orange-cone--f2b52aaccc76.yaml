@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:843c2f72a18d2ec3f7266ba5a7040260a3aa935cc5c18e22232167a672e54ee6
-  cache_key: sha256:b01e1d4171a26144a77438de821b373ab0cfe42b025298fc6477bb1774568fbf
+  cache_key: sha256:5aaad9587c2e2e76bf22aeee782433c24f72d4e1546d8c0e5df90d47ab83a2bd
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1acccbbae46f0e23f43afbd7b33259e26eb8205e9fa8ae0f63581cf5f90501e6
-  cache_key: sha256:d011775d4083ac121c555440030027ebdeffeea60d9c8cb7ac955199fa37c10f
+  cache_key: sha256:73699ddf8f52ffa8523ed90cdc6adbcd162cc326816439ab0f083b9531302155
   tokens:
     contract: 0
     skill: 0

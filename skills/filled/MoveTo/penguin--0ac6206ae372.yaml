@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:2ba4ef7a7a29c6fd436cae53e20baa26b4a128c5b6bbb10ad42ba80b667eef52
-  cache_key: sha256:24148626f95e9a087a010337dd256e4e3a282a5a554f0dc8e2e9f702a4da387d
+  cache_key: sha256:2f13731d073346d5abf7282fdbfc025d435152e774a677778d8fa0c8bb9b3ca5
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:088f3e78438c8d101d72b9769cc60f47b59a0c87d8bade34e977da099dd9c370
-  cache_key: sha256:51578740c28fb1305a2578285d6faf1a1a634b7ee6c337300579bae0b96cdfec
+  cache_key: sha256:a4ac2fd26b894116f4e664a907c54d0fd2c0ddb2e68a2e75e2ea7bec9831dfc2
   tokens:
     contract: 0
     skill: 0

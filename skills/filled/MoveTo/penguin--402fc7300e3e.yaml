@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a0b72454ba17d93a45916caff43440b48098065c3e4082b1f72251898326de8a
-  cache_key: sha256:fbda2330efb6c436a9b4a92b203d7e34956cb399549b2c68619307039d994b4b
+  cache_key: sha256:4becb4fc0a5fc3b2a1ce59c1ac7794eec5b09cb2e0deef1749a18321737df543
   tokens:
     contract: 0
     skill: 0

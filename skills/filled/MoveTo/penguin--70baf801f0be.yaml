@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:521150313bdf30c38da42d3677dcbc73d3bf8d5af00332fb878d90dfc8d7d8d3
-  cache_key: sha256:9e31db6469ca839e800a249acec902c6c5e4e3ca1525f31513526daa449d31ee
+  cache_key: sha256:58a6642020a26fd69b4846d606976451d6dc1adb5acda1451261908256069d28
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b0eabc97f587975d928da4d27d1fa9c189509f348dee5182455ac6cf52fe18ca
-  cache_key: sha256:9277f2fac9e5ea61d0e634b95cb94228403af3255ab32b9a81ed0f1b302c1e00
+  cache_key: sha256:d2f64003dfa832103832666295dfa1244fad76c0f4273aecd343b1f407a7b230
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f34e351ad33233f282c61331560e9d0d6f3e85c40cc35007fd00b21da07006bf
-  cache_key: sha256:f43b065de5f151efe6c9857e56eab571b4621204b9db2e33b67b83652abffa0b
+  cache_key: sha256:89d7af290b7acdbf3edb2a2f3fabca782e6119bd7cb982ec0e4c131e2856ea29
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b8d274d20b2179934d042c45976680c1e5958ab5e93075e779f2f5e37bcf8981
-  cache_key: sha256:06c51dd218f26d16b6e8d74cba785a8b01a09b6eb6a1982810ae2e6d5c6c2b40
+  cache_key: sha256:0040d033ee73dbb0a6ba3b53a8713b75760d645219792590bc189c17846d41ef
   tokens:
     contract: 0
     skill: 0

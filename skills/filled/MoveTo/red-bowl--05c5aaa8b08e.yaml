@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:61c7c21a4095516e0351a052d6bc7d1cb4d1098027ee31e0fc5a8c0acdcde8ed
-  cache_key: sha256:da26093f14a8ccb999bf6ba7eab60f435459355ba805f7c724206296cf970c6e
+  cache_key: sha256:149fb83059732df9d11eb9376865f9d1da271d28e7d880dec2875ac6476929be
   tokens:
     contract: 0
     skill: 0

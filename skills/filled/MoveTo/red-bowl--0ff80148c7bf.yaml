@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:bc335e772525042238a006242807c8a864fe6904ba7cd6640681de414bc824f7
-  cache_key: sha256:9501d4f39452e08169fe8bed5d6859fbe79c4dfeca8a13400230eb4cc01768e6
+  cache_key: sha256:b6316391c23f13b41d875f94af39c21b944b68767e73ccbd7111fcfc23db7350
   tokens:
     contract: 0
     skill: 0

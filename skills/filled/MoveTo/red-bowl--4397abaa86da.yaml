@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dfaf038745255262a9ae7133e837e67ce3cbbfbeb3a551ec6b398e3e2a873a82
-  cache_key: sha256:667a00ef4996aed3205dd57705e4ecb3934a8cf118fb3d74dc7b33a681a176dc
+  cache_key: sha256:4e1ccd38ce1ec147aee7cec860735254fcf8714fdeccd983bec8569bac929a9a
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:16872ac9c40dcd881305468ee02d1072b71368ebc7f2e423d7c2b635d5ee8e1b
-  cache_key: sha256:914e990ee846112cf029d540c93ab9a6a9cc266cc7822942ea3a56156239ee4d
+  cache_key: sha256:be386d5373d7543cff6303edc44d3b3f70c8915cbf94d52a2ca109ef3c8e79ee
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d8ab1375e3c074dd5056aa6dbee19ce9a6218f63a9c39404e373cacca31d8132
-  cache_key: sha256:644370b6e8de13f45ea92967f4c1eccfc4ffb95bdf68a4dd1ef85833434c9004
+  cache_key: sha256:c408a8ae92967ecd890b8079b23dc142b3f8173dcecdc8fb73bbb415f377ce16
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:807066018aeb4d887edb7072ade6d0713e71f0582f960fe839ad785ef87c5e41
-  cache_key: sha256:a8e2773c3c900cb4c13272ca6371b8671de26a89d3ed56271bbf0e73e383cae2
+  cache_key: sha256:50e798846517fa4c7608e8adca91e08304b2ff07874cf347636b58804881ab45
   tokens:
     contract: 0
     skill: 0

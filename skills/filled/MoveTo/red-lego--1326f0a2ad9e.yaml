@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:401cea52de50219b47d1ca86617795809a32922451a2ba91d073c640e82aba4a
-  cache_key: sha256:1cd71311ce9b56666b017c0bd07c46d2a2151f11593c6dadeca37ea37235f3c9
+  cache_key: sha256:63c79435fd084d5e074bcaadabaeba4d313ec40e0b99a2af30166ea1688c1330
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:76b899d9b1ee84dabda71c1c08866e753ab55f437ab36aff2d8c4476392ba185
-  cache_key: sha256:393f8647db396596b29ab302d716bebbc4b5c9122bbf46b04da4d797b3e38aa4
+  cache_key: sha256:3b6ddf367e143b6c0153bc040c9538a9ab3a452574c503c2a00e559e91fe890c
   tokens:
     contract: 0
     skill: 0

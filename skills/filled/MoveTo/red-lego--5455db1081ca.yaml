@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b879df2115780766edcf87c8183ba55dadda66e5028ba05179062fb16ff650fc
-  cache_key: sha256:1eb1a9dc3088297233addcbd42e92bb028a76f8e332b04226672ef0af0739e72
+  cache_key: sha256:ca827de3e3d5b39c3e75ef00adba68dcea9e5c1fb7101e0366e57e04a43202fc
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4062818276be4fd4dc9226e12341aacff8fea8f62a7dc012259f3a58413b1fbf
-  cache_key: sha256:19a970047ed7e56896c49c319d99624fcfa0f881f1df3ec6345b18005c4fcc43
+  cache_key: sha256:45a10f543555507b6bcd0d003e4c213c4500603de5acf1349bbb4f11046a7e36
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f4b42f09bf0b6c014a71ef84ee7df75180ffd6fd043a85f2e56f423041a942bf
-  cache_key: sha256:168e4fbe24772c9fea37310aaaf202f3d7061eee0ed99801035cb46d689c4081
+  cache_key: sha256:8757f1c893b661b1f929a26257c65d750f77109d4e69389b060f1845bd43cdd4
   tokens:
     contract: 0
     skill: 0

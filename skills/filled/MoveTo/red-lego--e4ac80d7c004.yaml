@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ad65e87d9dd05df2aaa05a0fafe686b1bb8e6af4f2732f0742c3556e2834ebbd
-  cache_key: sha256:7c2341f5c8e40fc4a90b1cb6b2c6aa55059ac6060fa4c42ec2d85b408a855623
+  cache_key: sha256:ae6924168bf2b8c6dc7dcaaffb7f11e55412dd5b8a21e875e8daf9e205fc6c3e
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:2d6999676b9114e7001c7ad628abc2b6db6aa76ea0012da09b71f255451df76e
-  cache_key: sha256:5149bd53711ea1e56cb1f3207b5b377781d0085981dd3680ac72feea0206410c
+  cache_key: sha256:f4f39639241deacda54a7b7f734a5e54bd56179b6a28a7142e13fa323152ae82
   tokens:
     contract: 0
     skill: 0

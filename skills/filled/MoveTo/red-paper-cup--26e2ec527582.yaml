@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8df28bab32ae76789402e2de70dd40e938eeb4751cab6b5bccdf8b40568a43be
-  cache_key: sha256:f34f6e303a3d792867024925520170984e0752086e44d78c2df748d16ae79ded
+  cache_key: sha256:54c8d0c4f8e024aeead77e8c952f7d5fd043b1bebeb4197224d1562d293723a0
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:25ba16073e60766dd0c18d4831afc5fef40b0541e19e9ebbeb68fb7c14b20089
-  cache_key: sha256:5c1ae42e805de9d6656fcade6615f6663345c1b6a00f2ee7ad3b1938e5b54516
+  cache_key: sha256:4d14678447cae1f09d48261e5760f28d1a2a4296968e4ce850bdc27e93cf8ad5
   tokens:
     contract: 0
     skill: 0

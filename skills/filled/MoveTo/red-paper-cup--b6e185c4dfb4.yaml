@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d363345d20d59f7d7a9fb0fff81bc56aa6ae02d5da7fba40a29ddd7900a37ed4
-  cache_key: sha256:e7d91381f4665559a8d3ee806d68bdb69d6a77cd4dff7d39629ec536f93f131d
+  cache_key: sha256:9048df51482f847a7f32297bc28bdc296bbe4fb37d4c0fa9f9cd4f0e04243ee9
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:219483043c91e9b7cd22d244d8028e91ee18d71f721a85cafc495b5ad41682c8
-  cache_key: sha256:a7b55bfe0d2fee3d5a912a0dfbb4daf1f15c2767e7083b84c047e1559aa1c8ec
+  cache_key: sha256:fd29e55431a9e3fbb1c1bd239ec4ac9cff39e2af08146caa7374ebae9b3091bb
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:03f7610046b6bf1d6d452307452147f04d5d6d5ed3f48717bae02248c25c0624
-  cache_key: sha256:d8956f13b200f4628a94e789736e9c22cb4f4815d9751ff6779a0cca78c8dbce
+  cache_key: sha256:7e6a5277b4807ed5a845f79ddaf3cf94a1714aff668bea0fc6fb907518f0f9c1
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b98a63ad2ba3a33b4adaefe5afdf65b18b096abb2f9f14892d2cf4faf5458437
-  cache_key: sha256:2c4e6e87e79d709466fd6569bc6c12620420b231d05e077821274c9cf35f7c2c
+  cache_key: sha256:427e197e4ba4652575a970037e81b4984fc8b647ba9a3ab3e69c02fbf7911d10
   tokens:
     contract: 0
     skill: 0

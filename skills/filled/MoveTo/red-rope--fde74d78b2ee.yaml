@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:174f465be5c9dc1cb0dc2baf6ecb9634c58271eda9048c10bed529b9331f1c03
-  cache_key: sha256:a68dd1e375c93c75d6fa8e3473ea038a0db17a103c329bb79528705fde538c53
+  cache_key: sha256:de6c8b95932ccc6fed55df2f4bb6ac5ee0a4d6a978b260e14a91e1abb78ade19
   tokens:
     contract: 0
     skill: 0

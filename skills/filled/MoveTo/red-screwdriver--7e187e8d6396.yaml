@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:54223de84762f0f3d8deea1917651875aa4da3b0f05e5e81efc735539afcd316
-  cache_key: sha256:0fcb18db0ef84d1ad75d6f3d78609021d95410a3f895b9f24fc2614d1e439a47
+  cache_key: sha256:ada91293c8f3c16057b2911efe769b737dd52af03c623bc2446f55dea16fcfd0
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:82a15e673c31d6a9c5cc11059251b1ea3c2b4b0697e3e5e1ea41529743060e5e
-  cache_key: sha256:04733562e6ac7c9f352ce2e074e3820d52c42fa400bcea8111c84d27a9634b5f
+  cache_key: sha256:5c09e64e182a9b69997d927fa5d63f229d592bf92a4426491f01e358ef0908b3
   tokens:
     contract: 0
     skill: 0

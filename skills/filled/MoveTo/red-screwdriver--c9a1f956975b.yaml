@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:0a6905fd2bfaa122118132f12fb50ecb65aae0ddffbe699a6133ff752d2040b8
-  cache_key: sha256:6361b126bd931e20ab87d5e6602985c3feda79b470cf99576e8da92c0283c252
+  cache_key: sha256:c1178d55eca05c54c492492466b8cd8aaec4e51a075f351f8f4754a8cad8f371
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a6101923581121279b2efde8669e75c064db0983629d8decf4ea1a6ed4a0fe7b
-  cache_key: sha256:68e8dcbab0265e9f87860c8b975b886fecca99f0b451568825ecb704d731881a
+  cache_key: sha256:96faf4770c76de197f2f25f91a38a56477662715fcfb30ecaaa9686fcabe7d35
   tokens:
     contract: 0
     skill: 0

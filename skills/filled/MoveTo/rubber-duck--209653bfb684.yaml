@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d73ef77297dc3a29a537b790a807b5995e339b27b0221238f34c0e2ced63b93a
-  cache_key: sha256:5504b3f9edbcab04dcb12279c1b0e0725fcf965f910bc44e8f0dcd728f09b316
+  cache_key: sha256:a7923eb126baacfa773706f208fc76e01726935326c1bce17e0c1bc8ba2c7fcb
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:83bde075cb15e55d0d68675dc3bf96f75e0810a4cb30bbf85b9c3b6da7dc6798
-  cache_key: sha256:df503d0077438ce997392ba05a24f454ecabdf293fb4bdfef38a6cf54a883e56
+  cache_key: sha256:450dda2aed7056ffb844805095f55a6493bf01f04a2487665583fce06f3f5aa7
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:882c90075d5345d9844ff1d65cbe6384247bce14b77811d758e9acaf8cec7d0b
-  cache_key: sha256:8f6977999853b1653882e217bd81f7b05a4ea272bbcb997b6ea5689c6cabdb02
+  cache_key: sha256:5c920eec10564d271125d8f1d112adcf83812e661e1cb0f4b2e09532d0df2866
   tokens:
     contract: 0
     skill: 0

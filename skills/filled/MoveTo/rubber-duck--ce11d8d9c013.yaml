@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b92a6387a9d1d00d05784a429b941ed9d1cc23b926098dd92539f0f1dab8d97e
-  cache_key: sha256:709cfbcb891ba90b197b6a18e0e9be433328a34806899f93e243e4a68de145cf
+  cache_key: sha256:b78f4fa9df8a48e88d8d3568ec265e40c7ec63ad3f753eaa4f6253cc4e2fada0
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1b93f7216f8d6d66c269eaea65a8852ab49ae71a119ae382a667edd4ac8d9bea
-  cache_key: sha256:ddb41b3a95705e9c185013a0ad08bcd7f87bdade3e2d66524eae1c1346817887
+  cache_key: sha256:531257ffbbf5d5961961807fce2f116b9a3ae83f11c713b6383c685ce984572f
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:23b60a44c43515db993413dadb7b254133487bbeab60f92df159fc928e82ec80
-  cache_key: sha256:cd60ce3a5e985ec97c59ecec9a66f372ee44038c9b0cb4cf5441a16d80a7727c
+  cache_key: sha256:b2d4ca3b6332c46c6e6eb236942fc094f18d85ce16ea83dee2d0c10ce61822bd
   tokens:
     contract: 0
     skill: 0

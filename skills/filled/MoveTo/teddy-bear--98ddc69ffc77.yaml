@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b0f2aaea48247120e88bf373b320ae5b8b019fddb62ea787ef99af66bb60dc92
-  cache_key: sha256:a0020bb92d14cf0ed9c6c2acabd91c7a918dd43f800877a98ca0b481af1a4d1c
+  cache_key: sha256:3b1d73074cb745ccd8dc7d1492b68e00f56f4309154c9183bdece3d9d79471a5
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:cd9876cf5dd27366f7e9d06a258fa5cb73faaea7a3f497a7b55fbecbf57fc2be
-  cache_key: sha256:e4ddb2d833b556331870842e6428da6976e0993e3cf8fcb0f39491270df5a007
+  cache_key: sha256:e3906235e2a19f2960a80bff43344fdbc6a78c3e1057aeab9002decf3ae2606e
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e5562525aa6aba7091ee0d162dae240e743ff3102c78812e1bb19e52938d29d7
-  cache_key: sha256:9251f006c2c8202a723362eb8b8fb9ef423a09ff69067b5ac4cb5a1d880db123
+  cache_key: sha256:c3c8955cb21fe12caa74ceff5ecf390c99385c5eed73454667feb97c88aa783d
   tokens:
     contract: 0
     skill: 0

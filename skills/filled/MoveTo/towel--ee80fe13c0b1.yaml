@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b0d18a3c3f486bca34b7ed047981ced11fb6ddd76eb68a5b02e4eb4a22e53685
-  cache_key: sha256:ad7c49b8746de2c62e4f5b2622ac1696f6bcf47d1672eef2d0dd6983760fad25
+  cache_key: sha256:f35d9363583a8aadd8a66f547d5413b3bca9a44d817a4eca0a57b2e8ccdabe20
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:127765fc2efb942abdceedd6ea1a360ff75d15869dccc42ed4128d7aeb5e4d52
-  cache_key: sha256:7eb88c1de9d42724ff6ba2cf2c7ed43326b69b3aeb8615359a1562ede5365e04
+  cache_key: sha256:45959dd536ca046d3107f22cd32dcb65781a14c7ccc6941a6557179f220d7bd1
   tokens:
     contract: 0
     skill: 0

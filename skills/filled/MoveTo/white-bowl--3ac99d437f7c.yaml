@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:debc54c5a63114b059a482d39b5118cf244b387d4633b9977947be9eabd49149
-  cache_key: sha256:6c912240478be64de690ca8fa58d535768a8b62703c44c36f0cc834789849cfa
+  cache_key: sha256:ccb9aa571eeeca37e18e7f5e4ab610165aaa66476bb15eed23e51ebe03b778e5
   tokens:
     contract: 0
     skill: 0

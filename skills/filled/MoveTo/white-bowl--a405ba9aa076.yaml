@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e39a1e0f304e02ac977771f30ff2dc67a4ec0736493074a223c74410af6ec246
-  cache_key: sha256:c59744f0114a456e402ed124ce502f84d028ac06327690e08942ec576c145c9f
+  cache_key: sha256:e768bdfdf787b72b7632987984cc467b4c503b477ae2e56df3ee3370d3becf9e
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4b63181de6bf76e19bed9ff6057343f00c1b43b7b89d671044b9fc5ced369dc7
-  cache_key: sha256:6edc1a0198369707acb6a60618a88d3fb56935f1099c3f93e02ac8ddbd89e527
+  cache_key: sha256:3ee8aee3def8828e545e256a5c7a1a187d56a397ced694a86fbc37fe72060228
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1d872f1f6d745a16d61122be75664230002704b5526791cb0f7a6996ade77103
-  cache_key: sha256:485c7cfdccf229ea7f90fe515c5f3b69e2543745c124dcc83ea874037c4ef002
+  cache_key: sha256:9d2f29e9ff1681a1673587cc1b5a05bdb6e9f97a2a7884cbe5716f3216865578
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:8a571ef8b1c1061641b0b296e49de1ad3791ec04e0bd1e167eeac8ea28185551
-  cache_key: sha256:827db0bcca4b8f3bdd8cbca8bcf3ea134422db37c728f491c410cc125f22c081
+  cache_key: sha256:667d9bedaca4767a50dff75381bbc84d80c883c70857379dbdd234346046dccc
   tokens:
     contract: 0
     skill: 0

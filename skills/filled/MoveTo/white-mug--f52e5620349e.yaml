@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:badc2549fc4e885625266978ae9bc0f610c4e1e471dcf20b2318b8d80808ff41
-  cache_key: sha256:2e3d3fc5cbb84cf0ce99d73a37f900d195ea47d591795030ad3300d2e6e61c44
+  cache_key: sha256:c88bf6c8b4e8f6cada0026d99a4ac5aecbcc4e49ef07e59e98d006127fa23cf4
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:29c21a7e2cba90534d3225471a7cf7df318e75ed0f8b98f2bc69c7e3cf7e7d23
-  cache_key: sha256:a03068d289b7e51b9c35720f7550cefe04655594aa33f1e9c34cc0c6657c1794
+  cache_key: sha256:4017c02203e87aefd819e9d74a7e55b544b42d3aeabdfc71c20f7ab971e42dc6
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:75fe4d429a688077d35aec6dc5a18accca68b78fefe4742d4ef439706cfff4e2
-  cache_key: sha256:1f2b017257164e0d833545968792528fac55adc880a5f017d08a7a53abf35d24
+  cache_key: sha256:91cee81187203675e996eef43fe8916745c6f45528d8b537f615fa7d3b83dc9e
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:60f090eb30ae93ed4b53ba4c6904e0e240ac38bb76d2dda3baf9cbaa84eb04a1
-  cache_key: sha256:0e70c2619af6ac1321eb0ff06ae86b0ac55f919930c47e9703f8955228e83475
+  cache_key: sha256:d193b373fbfa7940ef939c019d230b1a50b25cf52361ab7982aa7284fb75a27b
   tokens:
     contract: 0
     skill: 0

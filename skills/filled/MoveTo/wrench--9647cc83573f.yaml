@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:403750df90073720db83a357a10bcbbcfc05ee48e0f697cf8bc0efcf00ce1b7f
-  cache_key: sha256:53da09236fad23b694024ccd6c181b0318a921d7a8b6acb714e13897f2a9ad5d
+  cache_key: sha256:a2d0b8eb522a9d9f7d1d29827d62e9e40565a33b16089cf89ce2ce3f0f93e3ce
   tokens:
     contract: 0
     skill: 0

@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d454ff0feabb79554ebd4789df435c54d42492afe481b3d0d41e5926544953c4
-  cache_key: sha256:e8a69761556d1f3c468d047a78b96f8558d7fce520aeecd4794d036d145994b6
+  cache_key: sha256:1fb00b90240a8d6a8925a40fe7fe1a77ac42754eecb307c4dd1fa3a22b5a3b50
   tokens:
     contract: 0
     skill: 0

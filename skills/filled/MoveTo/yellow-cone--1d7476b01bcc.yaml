@@ -10,7 +10,7 @@ metadata:
     meta: Stack
     index: 1
     downstream:
-    - MoveTo(held, above target)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: a2
@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dfbbeeea2dad3aab3b0ad9868d81b4414d56e2b924f38daee6170d7299499308
-  cache_key: sha256:ad0c287b3ab569bd7f3bae3ee49aea8e4bd577c7a1051be3ee4b022c828c5eb6
+  cache_key: sha256:65f88c3117ea9416928190e9f5baf1fd14c9ee31e63038a1db4ea64c0d32be01
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Stack
     index: 1
     downstream:
-    - MoveTo(held, above target)
+    - MoveTo(held, @above target)
     - Release(held)
     hints: []
   ablation: none
@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:5ab29cf4ff699379b30c0cfc8366e0873214631dc7156c730f13be442aa4ca3d
-  cache_key: sha256:4111742badcba4a9ecb71d19b76371363c9b4a8423dca0b9712fdfa20837a63f
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:eb161b6711593615facdb79bf2dc4e4ecf0a2d5e6b3104a78c35c7a36265d10e
+  cache_key: sha256:9f2fd064f3c5c5f37fb06f07c1d699db103fdd6ee598474abf5fc8276a1a1e00
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a273be99b05441cfa9b7f5698c2225bd2a22785dbaac156aadb1d26cc1e18226
-  cache_key: sha256:8235a6bd869d6fa10e44d4492029bed0de3ff3d35a19c63d7ca1c075c3594c02
+  cache_key: sha256:2d21d92a213f62217fff98fed3b3618d14379ab31fdc3bf568f2a3e4390c9f1b
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a9453f3bbbe3449f2a4ac34cb58276bd21c971c705b54fe821c1ad32c80c24ca
-  cache_key: sha256:c88ac589964787ece5d04ac82a0f605666153b505eecfd494b2096e5961ce143
+  cache_key: sha256:d2451fc0b354f4b2bb6408876b7be094afdc5cf4da258c194dfc59a8e5480e9f
   tokens:
     contract: 0
     skill: 0

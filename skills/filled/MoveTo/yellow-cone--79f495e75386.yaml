@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:963ca0b4791eee87e36529cbb24d3bf69fed8bc54ee17fe26bcb92fcc024702b
-  cache_key: sha256:b02917917e4951e8ff5e640238be980eb1034b6c0b0ca77f1410f09ac292fc39
+  cache_key: sha256:9657ca011f192dff885393965177108e9f57a6574bc392021d8d054ac7b42fd7
   tokens:
     contract: 0
     skill: 0

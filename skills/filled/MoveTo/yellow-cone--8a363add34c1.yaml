@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:dfbbeeea2dad3aab3b0ad9868d81b4414d56e2b924f38daee6170d7299499308
-  cache_key: sha256:be8f209eb158a4db94baf4dd9298eb08bf2cfe8176739b0ce37911b7ecc0f303
+  cache_key: sha256:ffc9ec0c18232aca338c8b9f850945848e3e38626420a7484b7cc3d0f58cce6f
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ea6f4b194d2c397d8e6420c6deb93903c0849d04ca7dd49868476a2d0d785b44
-  cache_key: sha256:ada1df5b1668c35397a89e69c9bcc202f131a21ab13d8153d93ce6de2d9b0f6e
+  cache_key: sha256:f96b7ad221ddcac16d127115330d951c100e4da7903c4402c04719403adf22c9
   tokens:
     contract: 0
     skill: 0

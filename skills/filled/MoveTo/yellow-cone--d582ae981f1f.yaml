@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:db1ec1654e00584daf6b9e1a0c78fa6683a96d22d4c8fe269d4d1a1230a09060
-  cache_key: sha256:36d29db8b5e4fc502e2c1ad78bb606d06825a105a98efcedb44167e9bb94c6b7
+  cache_key: sha256:639c772970a3fada1723cb1ea8b4a8f3b501cd1e5b82b86c8acaef536a18b1b3
   tokens:
     contract: 0
     skill: 0

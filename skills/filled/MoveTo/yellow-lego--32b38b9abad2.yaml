@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:9091604dde68373e5d3efbbb872a5ec821cb85bc1ea23193f008c948922d6580
-  cache_key: sha256:422cad7e41ebebb734cc1f325087843fd5bf1cf1b2078fdd928aec75da59bccc
+  cache_key: sha256:b94325c07ff529957f21777a223cb99ed18125af85683c285de22827f9d8e30d
   tokens:
     contract: 0
     skill: 0

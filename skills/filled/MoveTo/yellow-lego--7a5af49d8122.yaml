@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:1ab3bf724326ba0903fb00a1435cb9a1901e26f5385327e8bef8df9fc056b87a
-  cache_key: sha256:1ea69bd9737d32c0d119fe93cf13499ed3fe5c828177313b98ec5a3d1b509991
+  cache_key: sha256:01de1aad9d369aaff45d8b1fbc5fc8938ce8b0a99012fe5dcab2ecd5437d96bc
   tokens:
     contract: 0
     skill: 0

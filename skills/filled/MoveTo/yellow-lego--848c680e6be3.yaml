@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:385b37941b0492a99dd9037385e5e69b62149c6ccc0dd67208278f42ed76687d
-  cache_key: sha256:1f105fe148ab31b10ff0d902b703bbc00eb9793d5f853ec3fb21d494e14695dc
+  cache_key: sha256:bb9cc930762dc7e96f09008879bb0e9ccce45bfc48d10367d8cf5a873873816e
   tokens:
     contract: 0
     skill: 0

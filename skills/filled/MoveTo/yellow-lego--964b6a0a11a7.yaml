@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:fc3dfbd977cc628202af29e39eb741d72158e2f326a01bb92bcd166446e2e7dc
-  cache_key: sha256:af6a060e62a83c3f5d15aeac5b4bd3530b517b4f526908bc91bebc33bcaf742d
+  cache_key: sha256:3adbd0985c3caca5d7d45117cb2902291d8486233f80e03a2b1c1588885ca68c
   tokens:
     contract: 0
     skill: 0

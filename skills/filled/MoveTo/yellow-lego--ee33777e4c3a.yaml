@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:efd2dedfb272c79be9e4e40ac8ec7e500d21f7d9926a69ef667d67bd3ded3eb8
-  cache_key: sha256:564ef204df0057f705b49f1604381791585be285aed6637665b3fd873e5584c7
+  cache_key: sha256:cef74ddb4d21de4b2122b53b57f99daf1670b3dbd1304b5b05500575c2363953
   tokens:
     contract: 0
     skill: 0

@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:0d2f3ef290ac02b0cfb33472f42c22b6c4dccb27ee0bc598ecd08e1f0b0dc898
-  cache_key: sha256:b304d80f0fddbc5d5703e3e9fd2eb032d5bf1b7e3da3ae813532b11949c1af4f
+  cache_key: sha256:82e37c6f07d091ee46fdd0e91e7563ebfca393393d9777bf3a36fa45bc398197
   tokens:
     contract: 0
     skill: 0

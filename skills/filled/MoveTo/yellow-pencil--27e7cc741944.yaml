@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f0e4bb20295bc564adb56b805048da290bb4e4179ff9688db1458c28999cc8dd
-  cache_key: sha256:2e1c5e1b092eae320e3344fc499d10cc1d217c5baa3ed01009279f03ce090006
+  cache_key: sha256:f24eb8d2d497dd47df5bab31d244a67d9e39d56601f4927ab5235efac07c3c21
   tokens:
     contract: 0
     skill: 0

@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:98bdc47330ac4d4fa54d3a1800097fa832d230d509b81d13d638df0e5191b7a2
-  cache_key: sha256:57ed03f3c265e13051f0c7a7aaa16c55b9df50ca0e7dc373613ccdae88c7d239
+  cache_key: sha256:3ab966f5d152af0ca67a8906e61ac3def7703f44b06b107d00197d65f6b9845d
   tokens:
     contract: 0
     skill: 0

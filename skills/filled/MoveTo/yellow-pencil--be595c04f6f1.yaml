@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:435200d67e6f8ae94f9479e4ebe0704ee0a735d1062358f9f70b87dde8f85bf3
-  cache_key: sha256:4cb1696111cdc0e46252e8fbb735bb2c3511e6a83cecc524f676fe3d54ec2567
+  cache_key: sha256:8751ffb2dd30522c18e590b590a23a883a94d44df5a0419598d6894a997ebeb1
   tokens:
     contract: 0
     skill: 0

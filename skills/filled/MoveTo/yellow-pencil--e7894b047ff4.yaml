@@ -40,9 +40,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e31629f014af67de284581491f5125c4ed0443a54929ee39dee966586024dbc0
-  cache_key: sha256:d03de4ff2b267f4793a5d8f5a21a8b7888d98a9cdc5cea1e932e42e986ff2f18
+  cache_key: sha256:ab89c13c7623df6a0c75a69e69347a579ee992726275b420e70c251be46e7ae5
   tokens:
     contract: 0
     skill: 0

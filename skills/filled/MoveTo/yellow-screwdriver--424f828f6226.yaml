@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f8acdaf5dac4b78888c0e81552da9aad3262e5adbc0f90e8f686c2f3916fb892
-  cache_key: sha256:d85f8010c01cf0d10cd174514e2952f68a4c0d3c4d6730a45b848d0c8fcf6ff3
+  cache_key: sha256:fb08c102df10e60f7ed8d6f4799c15a9f7f8ebcfc00eab685ae3856c8314fcd2
   tokens:
     contract: 0
     skill: 0

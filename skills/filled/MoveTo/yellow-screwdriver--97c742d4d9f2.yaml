@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7bd2679664cf156470c75d5efbc284b44461c286795f1e5a6fbbab215f864410
-  cache_key: sha256:531c7dc1d48318fda9fd99425a08a1a0a01f9249e8172d6603f6ca0d83940bd6
+  cache_key: sha256:dfb5c5545da160ef1398b9c243e29ce39d5fe15650f70eae5155a8bc808b9a58
   tokens:
     contract: 0
     skill: 0

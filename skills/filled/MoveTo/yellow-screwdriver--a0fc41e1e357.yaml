@@ -42,9 +42,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f8e89c98ae29b3034dad1af7595f1a3d78411b05e656ba6e5319dde71d9700e8
-  cache_key: sha256:0d5468a72a280b8a7cc6b2fd41fe70e0c6692d4e278123e719e293d815b790d3
+  cache_key: sha256:7cccf83100d4e57f7fa5af1af2c0bbcc6141a6d86ea3711641b45b942b2163c6
   tokens:
     contract: 0
     skill: 0

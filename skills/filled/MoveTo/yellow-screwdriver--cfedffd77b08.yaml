@@ -41,9 +41,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7dfbd53a1159514201dc72ef1ea5394af259a7b29811e6fa5547e893238f8c2f
-  cache_key: sha256:1a4964f3ff899991786dfdfab6098cb4322fcb711c2d536686dce612f5346c06
+  cache_key: sha256:cdd61e3c04adacac2935dda8e63647290e160dd850192c30d54315a020f97182
   tokens:
     contract: 0
     skill: 0

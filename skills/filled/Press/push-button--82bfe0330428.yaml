@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5d5dd2fc0fefd53eabee11083045a835dcf41dae697ecfd7aad4bbf34b07889a
-  cache_key: sha256:9099476cd16565d42a135dcf2f9c16537f990e470a12842bc3f12c3f7b518ba4
+  cache_key: sha256:55b7b0ac7fee289045a8d2ebcac7082aad4debf30d37308475dde9915aa13c33
   tokens:
     contract: 0
     skill: 0

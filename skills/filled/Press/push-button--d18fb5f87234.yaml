@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:6f0ebfc65cda74e9f07b574bb8c25e41c85aabeb14d370851c45c44ec54f55f3
-  cache_key: sha256:2a41b2ac7635dc32736fcccb307a8566d80fd919c241c225538c5bf0773d2aa3
+  cache_key: sha256:3895da79dca364a7db89cd8d7b6c278c059c6a0f63887afaec07d15178987b64
   tokens:
     contract: 0
     skill: 0

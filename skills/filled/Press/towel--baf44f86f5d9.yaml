@@ -11,7 +11,7 @@ metadata:
     index: 0
     downstream:
     - Grasp(held)
-    - MoveTo(held, fold held)
+    - MoveTo(held, @fold held)
     hints:
     - edge
     - to the center
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
-  prompt_hash: sha256:1702f03a39fdd2be9df753d230bbc46b86ab2dd544db92c617109c92fba26bfd
-  cache_key: sha256:642599db404538ae6c4740f1da5d57112517bfc99347597a3bbfde11a62d9958
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
+  prompt_hash: sha256:28faf0a6cdc33139eec2210faf47f1b5de43ebbcbb795b1922ab9bab298841a0
+  cache_key: sha256:2a02287f9a2bdba9c7afd6ce0876121c4881b50e03597faf3d6caf655b697bfb
   tokens:
     contract: 0
     skill: 0

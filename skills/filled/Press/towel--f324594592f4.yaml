@@ -11,7 +11,7 @@ metadata:
     index: 0
     downstream:
     - Grasp(held)
-    - MoveTo(held, fold held)
+    - MoveTo(held, @fold held)
     hints:
     - edge
     - to the center
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5d000f47544a0cca6171defee2f238d4e17d0250ac5054e04bf361a0508f339a
-  cache_key: sha256:583c2d27b83bc4cea3c0ef739132b0cfff29f99f561041b3c97cd3be3906745f
+  cache_key: sha256:07f61422c25d108dd2363947cbc1587ed56ba6ed6213a9b40456acc1ee8d314e
   tokens:
     contract: 0
     skill: 0

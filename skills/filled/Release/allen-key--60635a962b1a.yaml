@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:21b671cb3bb258a2095e6535e0a0e699d47dbdccf4caef182b9534e9ab5fea70
-  cache_key: sha256:0c739dafb6f162a3b02d2d6843aceea00df43b60371d0a51817f47d3a71dd358
+  cache_key: sha256:d8c1d1445ae73daef9e4ad768d01a2b8089a0849637cd262768f03d8945c5b44
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c7f79f8cc158569a44d2350b146d581189fb0cac0c7fb5c6d448833a86cdf099
-  cache_key: sha256:4c860d8baa3a83d9a78f1730e7df6f2db177780a114debdab955daf1bed627a0
+  cache_key: sha256:e5618fec10dbfea9705d862a4e50577a0206c1aaf5c57a763a9246d0f5b08d4d
   tokens:
     contract: 0
     skill: 0

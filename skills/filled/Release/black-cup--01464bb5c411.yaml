@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ac7b948b9efa841fe7f52d5aa4ec339781850f36b61955ec8f47e68d472a4634
-  cache_key: sha256:e20ad0fefc7e173ae727dc124758a76ec568db0c7f3980118d38b5b392830943
+  cache_key: sha256:5506987c9f802dd68060967b8526a2ee7543c9cf7259c3c0f492911a78e7ec8d
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:84b2179140ac8c5997a033f16665d40b49b6af8b1ac52d53214dd9b6ba62fdef
-  cache_key: sha256:7db6463e16202417bbe16b230d5dd6247977032dc65accbe8a30e4a1b2c194b9
+  cache_key: sha256:972f8fcf84c4b2741a5652b434136fb0651753c99668d0c9d1c9f7f32f6af834
   tokens:
     contract: 0
     skill: 0

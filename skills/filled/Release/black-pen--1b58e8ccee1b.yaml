@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ac73628dceeb5c15f091dc8ed46af781fc16017627ec1894c1b9fbfe28998545
-  cache_key: sha256:8817578891df856d179db1256ebbac528eab2c9bf8c0e970aa0986cd7cbd9f47
+  cache_key: sha256:92911600223aac59c0041379a6a761a01a3ceb0c42d0090ade438e52ec19eab7
   tokens:
     contract: 0
     skill: 0

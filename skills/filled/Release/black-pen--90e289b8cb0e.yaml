@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d70ab973e98a612520bd69464b50d41f16329e8ece5f2c023a9c6a8126676368
-  cache_key: sha256:01cf621dab1e30c68d2adcf9750d11147f1d104af9006aa1b9d905e7a1f900c8
+  cache_key: sha256:2c9f0b101df0c8d73dc7e35bd9a62aa3849c3c37367e1cdc1ae345dd94fabe86
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:88c3b43a6a71a89dc3f2d6828ab737bd7eb95ab10f899b9aa330114d40ccb9dc
-  cache_key: sha256:71179d9c81e4ba667a63b0a80e5ba82b80e4f9843967aabe8066a312c9d1c1e8
+  cache_key: sha256:2d7aa63f36c422399ca3d3b5a2e42a4510c74f6279621699d891653b25a2e3b4
   tokens:
     contract: 0
     skill: 0

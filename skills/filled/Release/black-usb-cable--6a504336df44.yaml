@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f51c4af61dbe6dd29042764f0f260c06dd5ba0686061e99ca995d0ccd69c65f2
-  cache_key: sha256:590f229c08443de25b2827bde3f10368ebb256418341a5ce4d875fe71411e7e5
+  cache_key: sha256:067ce85f428df8cfe439600bd2528d817cbeeb9d6e3f048639d1be52745c5c22
   tokens:
     contract: 0
     skill: 0

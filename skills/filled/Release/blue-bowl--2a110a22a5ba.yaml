@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:94aaf016eb8036af791ea0c7240d3af1019990fcc79764c3e5938396fcd33dd6
-  cache_key: sha256:13883a3614a5f97daa30d040f8c5b752a6e2e5ca4d243467610e26ee163d59e9
+  cache_key: sha256:942e0213cb44a4804a591fc36d78c67aa0a16a091817836bf647d8d2c3f58f91
   tokens:
     contract: 0
     skill: 0

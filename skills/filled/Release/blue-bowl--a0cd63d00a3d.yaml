@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5aeda7bd31a1227daba4ba50ea8c5ad2a1896ae78d08c52acca9413e769eda35
-  cache_key: sha256:d9f816305cee59558afcaed1e4e7d353832c5e7d2cabc1f7f78ebe40be635ea6
+  cache_key: sha256:680b8a5f3c2d55768441d57537908350acbcadef027300eeb0aff4e7cfa499b6
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:43165f16ec2d00481897dd901a28d15bb95d9bb884e2e25700ba51da507b3f37
-  cache_key: sha256:20c5704fef30a43872f6345d339f7a30bf39a9dff501555306438dc3b788791d
+  cache_key: sha256:bb8d1583a7d37df1171c6d9da8a8000a9940e9397db8888cabf055e42fdee3e1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e113e785509c440252ea9ee6abb0b2cf516381e30b8f06e8848537777148fb12
-  cache_key: sha256:b8357a1530b975f71e7f1b13671e06de871cc559d9d41a314afd59069a01d004
+  cache_key: sha256:10e58b536a278ffdfc5482e339347bc7b1bb910ab38c6d85c576366bf6d31561
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e113e785509c440252ea9ee6abb0b2cf516381e30b8f06e8848537777148fb12
-  cache_key: sha256:d08256205e81566491d4e4f0e146e61ddddfb3256162656fe32d1de9941e4276
+  cache_key: sha256:66261fb17a752bbe9676d3d5e9d0dbe952f30f7310926d3d94db2e61c9fd96e8
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c004958ae71a1626a8c5582347863a1052da6473cb57d627ecc8cafa20810918
-  cache_key: sha256:b932ed4b03d993be3d6113181b7a9e4fb7bdf3fdb1d2ea2c7a6837803d45543c
+  cache_key: sha256:d5a32c2a1873182c2cfcf9bebfdf9dec24272b3a9c75559a866716ae51974576
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:82bb673257278e1dd094a3ad932ef19c5b926f38e4f50b578bc7310047b4e143
-  cache_key: sha256:e6f6baf13280377ef139b49d285af7d590fccf85eba23292542b3af32f36684f
+  cache_key: sha256:e8e8b7eb338840a0ae062aceebf71ed234b47e1af63a258df559b636fc35c0d1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:6a0f661d99cddfaa8fd9fd427fe8d3e47acf027759a058e79c1ab5490c1e00df
-  cache_key: sha256:bc3e5c8bf6e8c3d8f7c54613ac6a1c943bd840eee208350d0b85bb4520c56d09
+  cache_key: sha256:2489a49101ebb890523e822ccb57f587d4f7d77f763f6e1bb05b43895d5b3a7c
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:2154b99204d2c5174e5750654417b746cf5d3851d312cfe047be0486a9379240
-  cache_key: sha256:36828ae6701445409fdf2c7bca0e1a330194a743bda9925c91f4096031519068
+  cache_key: sha256:8ed29bcceebb14984846afc7f75645e2daf7eb361a269358ea98a1d336d9a522
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:12740c3399618296f2d753a8910957bbec68a36b36cb61012acfe01d1362f5bf
-  cache_key: sha256:87d7c9be581d7d3487096a87fb170b253eb6911fbcd8cf15ea61836c91d67f7f
+  cache_key: sha256:31197a17cea02f0338aca4546b761b479182845db920dd75884625c5cf80026d
   tokens:
     contract: 0
     skill: 0

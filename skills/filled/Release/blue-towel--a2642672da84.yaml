@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7facf50584bbcec3018943f989c925d3ae69e59eee88f8460d9039e03cbb84bc
-  cache_key: sha256:79eed89611c1a1055e8d5cabd27e1ddd7dddbb22777b513cc0146ed8defa484a
+  cache_key: sha256:8e121daa163c7b403f34bd667fe4d89da4955be87e9a12e91c33fa7f377f3744
   tokens:
     contract: 0
     skill: 0

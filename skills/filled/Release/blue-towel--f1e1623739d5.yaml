@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d7ed45e72aed4019173fa09e9611e9b51de475826a53e51d7f480909f253975a
-  cache_key: sha256:34e580cf9d37e5d33594264d0f71f8f0120a55585b33390e08cb2ea6b5fc2c92
+  cache_key: sha256:0fe3366c26a0903140377822df29e1e04e2555eff0cc9a9775aec15cb1891351
   tokens:
     contract: 0
     skill: 0

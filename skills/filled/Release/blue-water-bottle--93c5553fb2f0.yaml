@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:3fed55fa672593e3f6d05ed404c048b86f5c78773cdfce81bef88b0bdbd35b5d
-  cache_key: sha256:725dfbbbe45c06b42f3cb4af787da470f31b4158f1f77ee3662c1092bdd9bf63
+  cache_key: sha256:3a1d2cba5e03ffc4964d9b7ea7f2ac27f22e0c3f105a8f30611e23fb758e47e8
   tokens:
     contract: 0
     skill: 0

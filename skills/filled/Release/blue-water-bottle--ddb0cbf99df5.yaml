@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:596fe4354ead3bad1fd70b0a2079b87fec27c4844ecbb3c3efca69d9c95e340c
-  cache_key: sha256:87d6faa93ec7d32807c8dea7cef20004d785c53b8b07587452fdc31974b53240
+  cache_key: sha256:eccfa24ad85790e4bb6b8ac9e50f945669d4ece5878da1f9c6325dcb36b17f1f
   tokens:
     contract: 0
     skill: 0

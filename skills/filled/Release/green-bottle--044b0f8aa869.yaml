@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:51a25a8639b397e0ae8c4f42e4dd02ee31a9a93aa715c35a6f382295f07ea696
-  cache_key: sha256:4860d586f2fac877378d47a0f6537465fa188d31b9a4c95d8558b34e07771eef
+  cache_key: sha256:34aa1710bb7af87741827b9b8929e03c67dc1ec5e3ea061baede059799a9702b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:089abec38ca580f7dbc5b2fc9555f8afe30c8129d4d75c234907e5f99e210ae7
-  cache_key: sha256:8770d4724ceeca9fca121f4e394a321809d092d54a0b5f99b4255a122f3606bd
+  cache_key: sha256:df618affc00f70c34064806993a33ef37ba6b105904ab644832066801dcb02da
   tokens:
     contract: 0
     skill: 0

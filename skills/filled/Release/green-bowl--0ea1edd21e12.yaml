@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5238e1323ab35eee694e87feccdc93a45bc91343a875804dc6f573d5162c63e5
-  cache_key: sha256:787d0721b384d8db1cbd855af3e5bef13e8228a6e83dceb0eeb0836361d58210
+  cache_key: sha256:8fd4ab213ad609112f15356b20985d5aee05b16ef53d8add97c4237b7eb65ad3
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c82b91706fe1459fd4f8f4a0d7d6825329d176134507434a00a9e383ee5ccfc5
-  cache_key: sha256:ac7a27c9f9c94a041cc7ced5a2d4c4dc1c1fd94ec6e21575daaa3948adf0d73f
+  cache_key: sha256:7292d260e7511cb816942d562e20503fc739430f1ae5be2535a0a69205990e92
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:56fc17c7218adba516d0b9c4487661dec2f52d285a3ebd0db040fe7a99ed4c88
-  cache_key: sha256:226c83c32fc3ceb5bfdf377bc98a2832715b604e8a7a9142c903681e424f9adf
+  cache_key: sha256:51fad14d2d13b3a8b5eb700cbe7495aacb9f7c34bc2573db14979227d7569f3d
   tokens:
     contract: 0
     skill: 0

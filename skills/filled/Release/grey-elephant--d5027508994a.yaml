@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:ace11d2be016e5872084de3219ce59caf42c3823e61ffedfaa73aa17e9d5a50f
-  cache_key: sha256:f3fdf128b4c75acb3683de3efa05492bac2f2f20ed9afb24af3f200c915c4298
+  cache_key: sha256:b1f57846797813e937f2888c35dc70759f6677b96f4c12545192156815992a22
   tokens:
     contract: 0
     skill: 0

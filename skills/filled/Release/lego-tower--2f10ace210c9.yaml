@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:6bffe0dd4ed65f4c0ec3208c3f636acc3c9306cabf1039f09478fcebf7717f86
-  cache_key: sha256:dca40f8899215320cd5ee1ab7dbe73251d5940f037f6a9816aa36197e9f7be7f
+  cache_key: sha256:2bd6786db93059619a4812d4f146737a96dacd317829012a5758a32e74b4f502
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:9a0fbaa4391b9a71d309a84c028167e451bf9f4838d819978ab6d5b800310fb8
-  cache_key: sha256:3b86f401055d716c8bb47e8d46627a01a101e942e955cd8d98971e63a200899e
+  cache_key: sha256:57a5fc0419833b478694fb8b29e8dd72ebec64b65a5be9e7fba355534a09ca27
   tokens:
     contract: 0
     skill: 0

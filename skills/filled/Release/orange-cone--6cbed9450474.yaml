@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:484d3b20759e5f72558f8b9c9e465c3e30cbf3ed37c5e5addeb26d9af80383f7
-  cache_key: sha256:3b1e566793233b5d85951cce290e51793ae861872c90584892a85eec234643ac
+  cache_key: sha256:5c4bb9b2344ee36be7ab5684ed628126de0a578984d200e96da0211dfcbfbc50
   tokens:
     contract: 0
     skill: 0

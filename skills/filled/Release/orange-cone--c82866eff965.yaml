@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:0619978f7c3464fc39f00b38f3a36531f6eae514e957123fd4452f7840f09ba7
-  cache_key: sha256:9fbdd5e6a8cb363c8824c2ab63e44d73f7e1d4da9eb7ffad45f3f937a79568f6
+  cache_key: sha256:a7ca27c439867e1ded1411e02086ed5bcc97fb7d41d582c721501ce6d130c609
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:a5bf2d392b34d6172fe6571ce5409a6fde5b3feadf0b70a7e022fe4601eb40cf
-  cache_key: sha256:a45dd3857178d9bffc92fce1de25045f49d8bcc8d1fcb2ce281ca91edf67df41
+  cache_key: sha256:db778f3e5c78ee536dd36b495056566d52a7b9b268b0acedb33fca6d6a0b7a15
   tokens:
     contract: 0
     skill: 0

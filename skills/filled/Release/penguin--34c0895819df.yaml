@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:293d813dd4d71ac2ebe0827540f6eb1aea480d75bc39392c6072bc876ea1495b
-  cache_key: sha256:a8df482680a69b59b789c12ee8ff98020d386921980777df6dba3fe24d96ec9e
+  cache_key: sha256:6b97c77cb5cb38068dde35a21e70218bffa7b18c75054f6ab2dd2ea4267bc810
   tokens:
     contract: 0
     skill: 0

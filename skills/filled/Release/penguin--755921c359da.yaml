@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:994e1047c9cb85b60dc38121b1cf69589d2374fcc072b18aec7bdbb8e12ac47e
-  cache_key: sha256:f08d1c3a751e6399621217ba86f49f2475801043fbcaee1e572577dae12d2406
+  cache_key: sha256:bb19d4881df792312acc9f515373b5b1fb40d6cd864ad66e0a37030a4016babb
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e44a1d63e083033e63e98c14cc76daaca1a0572487078adbb031b48efccf223e
-  cache_key: sha256:07c7b66db4c65aca8b3a87835a76f47ddafddc057ee165bd6908f590e5f5cb99
+  cache_key: sha256:c096b2155783a290023af4d1c3ff62f1834c1e6e3577d56baef3bb403610b2c9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:13e26b7134b1bb81aa5ace23a9348e7b4ca025e86810b57bf7ad39e1b5c44ccc
-  cache_key: sha256:91f252734d2b14890a64fd372d77eee2651aeaa35990802f4f213a9b8ca524fc
+  cache_key: sha256:51212293b39271af3f93dbccc109de64dce76ec5662c22c0fdd4867c51c8cc63
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:f2af6776e0d04d386a1be88e31576339caec414edb70f2e77deee4c2305e1991
-  cache_key: sha256:1eafd05a32d97c50b58df3a21170791c6d07bb97a25f27d875dbe18539b2723e
+  cache_key: sha256:b976e4730dd84d7b124919709594fa6773007dbf5337b20b55379dc2be3d0048
   tokens:
     contract: 0
     skill: 0

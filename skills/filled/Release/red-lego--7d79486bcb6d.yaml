@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:61ff3e1b62aeaa0c8ff0840e6d21be8ebb6e720e5671f5ce8bc9f4e94a9f2fb9
-  cache_key: sha256:29693b92b483303c04a1633251d38f0ba355a5a866effe3801ecbc9240879ff7
+  cache_key: sha256:71f78cb79239f5bc895efbf4227f3b10a5a629f3e7e596bc6155de066680a556
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:0a99d0cfe5442504891dc9c8f1724e9da25ad85a1f911b8a029a82a2173b5ffc
-  cache_key: sha256:2539b29871725bbaafc539db1c7a7c39e72df8f404d7911d9d7bcdcd36c277c9
+  cache_key: sha256:f1cb0fa56a44c96602af4e0b7debe1c7f4a660dd65f262dc68a321884b85a689
   tokens:
     contract: 0
     skill: 0

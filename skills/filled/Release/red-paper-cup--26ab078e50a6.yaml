@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:91c72c64304835b88dbc9b8f6df3e6dcd2040d2da2b862e0b8e631cef399e7db
-  cache_key: sha256:969749e38fcfb25853d7020870e1d2ebc4cbab8d6938f64e2a42807949578ea1
+  cache_key: sha256:a3c638a834b7b9dffb9f68f0c0021f9cb61e368ce5d8a3d94f6489f7170b2add
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:c1cbf176a00941ce21a5674135baad8eeaf1d0d4af12e334ffd1ad7fe48cfbe7
-  cache_key: sha256:e11396d7a49d5e274d4b71bcf7e82f6fef9d32898943d36c241ba61610f603fd
+  cache_key: sha256:99f3278c0356e183c1b54772e0c75ff28ee4dceeec8dc7abc92b8964853b7911
   tokens:
     contract: 0
     skill: 0

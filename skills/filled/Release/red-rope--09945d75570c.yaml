@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:b001f2a92413e8fa3aec0ee2fbe7b81b4380928751208abe8629f975ba8b2244
-  cache_key: sha256:7232ab0b09cefb88ee435a74a12239b3b10860ccab30ea41a5fc032384ef1026
+  cache_key: sha256:fb92e0d0412e2b94e772ed43a1701be8732c10e2487572a5e882dbf265fae3c4
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5a651005f4f8b65c7ba799419d7452dfeaa0733ce9988598542ae8af13f90df1
-  cache_key: sha256:608c128e36c54102636021ba3550a5d08e89b80a3bd931a4de251fcca7cbfd0c
+  cache_key: sha256:a6c36c1b8fe043410e44a1d603050e0a521c09d8819d4abb95fab93bcda3de5e
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:18789ba8e63e11f7a5ecec5284e69de92d9712cb14c9a74d8f5eb6b588851407
-  cache_key: sha256:15cfd468dbcb1ae51e2260fb477d51370b2f2a2e2b57461ea5e36185b6ef14fd
+  cache_key: sha256:fa4afca70393dbb2ac5105e9a19db0f6220fd91950e41c311737a290c85047c4
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e2fea5f512c4964529602230837c3ab2f314610a28f95f93c539a43e913baffe
-  cache_key: sha256:c42d6e8ec578a75ee910bf13e44b3dbc39b50c7c7aacfabf256d3b9c059b3a3e
+  cache_key: sha256:7a6a4e86f96f0d649f45844dd2cab4e44309e5198daa674b2249ed2fae83cd2d
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:2cfeaaa9cae3f6fae1ce3a8012f3bb2f2cdf7b47e5da3388d47889afb81d5032
-  cache_key: sha256:6846117c8063e470254a6410869fc8d19a68c3b73e76346c400cd54ba99399fc
+  cache_key: sha256:e68b960eda3855f0292a43dcb7a6364dd28f72aeb53359838bafe49a81c5605b
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4fcad57ae584d31043a96566acf7c42e219ebcf55e24b22ead4a5c70ced4a0ce
-  cache_key: sha256:d72a3f0e062f17b6d3f43e2fc8ad0ae494286b84caa4d2f61d991509b4d935af
+  cache_key: sha256:1efb050dc5b900c199c83d4ae56d26a0330991c6ef9458c98be348eb5afb5eea
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4ea69a59ce5eddfa44c03fcbf8c38ff7b67d0e073f54724af4617ff75087d5c6
-  cache_key: sha256:64c86b32b46fd90187bf630eca3cd0e116f4614b8ad10e5e9faa544903e97b3e
+  cache_key: sha256:7b2c87e4044200366646cf406668682216366ab1345cb8300c0af7533fbd4b14
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5afe8db54fe8ab59f2b0492593452e4d95b54b19ff2977368d8a7482ece22520
-  cache_key: sha256:9ac263f72c40882a027949d9c7ca46d14828d42d16b580e21c810e6e0e4a1f35
+  cache_key: sha256:2cd5bd8328f730520dd0df558e5f8083d3798cd0e480fa58f2cbd957e12bfbc1
   tokens:
     contract: 0
     skill: 0

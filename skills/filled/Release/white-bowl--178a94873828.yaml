@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:25b6333f013b1f83edaa2e0170e7c95f3df80a1bccde5ff1776f25bb50b4ce60
-  cache_key: sha256:4f9f24b12ec071361436120a83fffa741c329e73e3ed6755b12c3ea2b0b4d70b
+  cache_key: sha256:fd775eccfde156ab32d320eeee7785ad2dba76e39f2d57f9c0eab8660fdef0c4
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:e366f0133196caf20d74497313d869b78b360a8073c3a98ca86f17ab6e48a29b
-  cache_key: sha256:46bc05303ea0682378ab55f3c06b6354917a59af0285eb14d1f6609eeccc42bc
+  cache_key: sha256:07c97ca2f63b5d57f234832accdbe1df4e8b8a2f4e41c82d3da82be1514372f6
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:d488da16afb70513cd9521b309ca4eca9ce3ce7bf35c39bc787c014dc0ad622b
-  cache_key: sha256:e0bfb9b67bff0baff81f4392cc544c5b5db5ebe28cf3553b4f878bf5db4fbe89
+  cache_key: sha256:11975021aea6dce28c857242bc2d2ea709469c1cbbb243a7ae0fa1e7ba99f5c0
   tokens:
     contract: 0
     skill: 0

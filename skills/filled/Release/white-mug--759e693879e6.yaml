@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:67727947148601376a4536e31f734eb726e25277b080efce484e7641a16db9ad
-  cache_key: sha256:480badf6ef42679e91d689604a3e50714885dff1ba740da8950542c1d38a13bb
+  cache_key: sha256:ff3769e822c76857a05bbc0e881ff9d004147374d7d733f4da58bee914dbbeaf
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:694a2970b02652591819ce612188e461df7196c3aa1c5600a818615e1e1af59c
-  cache_key: sha256:ca63e9364d9489fffee468f6fdb94205bd4d7b215ece80070530503d4778c809
+  cache_key: sha256:1888b2b236349d744ef0c1a9bb175c369c7fc4a24fa648300d69a597c3a09bf6
   tokens:
     contract: 0
     skill: 0

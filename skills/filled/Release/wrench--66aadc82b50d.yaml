@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:5e61c63feb90663ce6e59ad85ec4ca886913ac2a2c308cf7ed9cc87473474f31
-  cache_key: sha256:469af2f918a9de960c84907ce3167df9bf7f5082e3263519adab78580ad7e2a1
+  cache_key: sha256:3a3b9602219a5bee17a70c875217cb31f8be16b4574196c047cff6efd525eff9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:9406718d1d8e2edd0ebc8f9c624dac154f9bcc70fe54fa073d8263695aaa3440
-  cache_key: sha256:c8f14949eabe189cf3bbe5239d5b2d0286fed7b87e7d14b699b002f7d140fa2b
+  cache_key: sha256:2a6c5ba58d3fa8779c0c2d3e0598a97e63b7a8853167ed71f43b2c3eaeadfe36
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7082b1d37330b18c5a7b0160001fd67a2c3c8759c2314cd6e2e366037c0e3bc2
-  cache_key: sha256:0be12d5216bd30935a06d5391c57230fba74b546499e9945a19288832bc9bfb2
+  cache_key: sha256:2e9ba297cf6f6d6b5fad37c33d5a6b271a42246bd09ada5d57e8ff92f3917cc4
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:7082b1d37330b18c5a7b0160001fd67a2c3c8759c2314cd6e2e366037c0e3bc2
-  cache_key: sha256:f1e40e31fa9882c155a264243ad31dea9f075007950e33473a0e839d80d5226e
+  cache_key: sha256:0f890c331938d8eee9d2f6f00896382a61d2115f492f5995269daf0bbb537d3c
   tokens:
     contract: 0
     skill: 0

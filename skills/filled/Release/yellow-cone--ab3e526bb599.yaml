@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:fce68e013aff957105436f4cccef2f5f675d190c9316ac5afb548e568c4b54b3
-  cache_key: sha256:2aa7d28e212f0966a28dfaa9e086cfdb251f1291539569af6d20da29a3c8b33d
+  cache_key: sha256:31f5934307489b659b5ffe8d2ab19f075ba020c04b44528a17c6bdcbd2f87e4b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:9b2442a7c4d7909a6da032a1b99758a137235efdf4a68243e2914e8a68d8219e
-  cache_key: sha256:bfb945867c3d624ca13eee355cd05285f9e4ab101aee1439f3375da181d9a97b
+  cache_key: sha256:b646bdc8af6157cfe09012fd5ed670013857832432801001055761d0c1a429b6
   tokens:
     contract: 0
     skill: 0

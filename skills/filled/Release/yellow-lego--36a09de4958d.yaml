@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:25e714b0b9994fd64341080a172b674629125455bb049489f12991c8dbdd2092
-  cache_key: sha256:36d73b1ae0b6e717957643a6d93210e21df1d8ec8f6f61ed35b5a4cd00953690
+  cache_key: sha256:2c5cecb7b7469b2f11e03b3fd24e9cc0a2a97e5dea9710466984dfe84a435e14
   tokens:
     contract: 0
     skill: 0

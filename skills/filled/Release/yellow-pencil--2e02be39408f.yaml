@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:3178c87311ee2f739d817318e5aef699fdb2caa6471dce83212b15a2fed58825
-  cache_key: sha256:8bc643ecec033668fafb2bea29f46952d6a503de70b8dd903933d9e506a9ab13
+  cache_key: sha256:e794e598a16f697fe12d23cf004ac15e86076ed809ff63cc4fb4963e9e8ab9fc
   tokens:
     contract: 0
     skill: 0

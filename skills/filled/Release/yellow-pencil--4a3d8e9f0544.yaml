@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:caf205394e4fdf16f53e501111a0d5cb646aef65df2c868ef39dd8ec12682426
-  cache_key: sha256:cf0b2a50938288b10335654c76078b8a90fc484ecc8713f92baa755182db0d90
+  cache_key: sha256:5f70fd4047ba32c1783de655f6fe557dfb488d2463a113edb983f73883803372
   tokens:
     contract: 0
     skill: 0

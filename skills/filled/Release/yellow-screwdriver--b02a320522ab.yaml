@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:35f4b92c579580a29fa213877418ebbf669ef426e503078a7f7b6a3704658ec9
-  cache_key: sha256:8d87e052d2f5f88764bb20ec3f48a9d8699bfd4d0f157cb4b7b22b86bdc16402
+  cache_key: sha256:b97d679205a32e02495ceb910c5cbab03dad49fa87f2a4f80560b495ac829006
   tokens:
     contract: 0
     skill: 0

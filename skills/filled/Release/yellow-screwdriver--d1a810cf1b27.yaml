@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:91af0673036f9e2153bbacd50b8f68aa4f35eabdeb186408b9b42998f128434f
-  cache_key: sha256:e5e8491dee0df9cd96a15c1ed455d852578449216f4cdded7c920075a891744e
+  cache_key: sha256:f356b07e2a612d500dd164b213c2f98814ba21cf8b22251cd4b347f1f1fe1463
   tokens:
     contract: 0
     skill: 0

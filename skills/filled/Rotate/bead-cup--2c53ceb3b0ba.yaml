@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:0fc3d88d12483795005b75ade3cab95d47e86be5d873f4b3d2578734e12cc3bc
-  cache_key: sha256:c5106fb0b49dd7f685e3819270453899f825902140b570af22f576ac4d0d1193
+  cache_key: sha256:6d93638a4b7530d3090b31fdf2a9b594add5956202a3e3c30f268f2b39fc0727
   tokens:
     contract: 0
     skill: 0

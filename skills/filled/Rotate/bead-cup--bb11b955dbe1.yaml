@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:21da0ae582e33018fbb7f9abc9343ee0458c2d8b8c36732a8deac43dcf74b8c4
-  cache_key: sha256:e80c6409030ffd1d99991b21e4b2447164915080f86e5a6cdb59cf689155d25f
+  cache_key: sha256:d09a5c4b0778a1ee3962c958649245849b593ef517af5dddb24d5a02ee17106e
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:00445527bef0671435f67cf0c2f2c95e346859186bd61ee340f146bc1be63bc1
-  cache_key: sha256:cb6c52cc9fe21f03b688f8b91bbb164de838782adfee667db2b9e9a83bc1e4e5
+  cache_key: sha256:2757a135f42d0d30a1d30c90fe5c23a90c7529aab95cb97b70f88dce97bb8130
   tokens:
     contract: 0
     skill: 0

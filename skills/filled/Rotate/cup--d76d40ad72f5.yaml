@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:103a3b82a5c7b44acf5877db29e05caffafdd25ff4e41507fb30f949787d6841
-  cache_key: sha256:60f4b43eeaa6118ddf63f0c4acf3cd34e46f581e83358cadef1065c65dad11bc
+  cache_key: sha256:65b9f1875ae91f4e523006a861a1d2c39f4ca2496f533ef64c1848ef5627d4e4
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:017c7ff95410f66e3d144261ec850df54ed0844292dc53b7e0ad9aed4b0ca355
-  cache_key: sha256:51e7dac52dcca0719c5cf94af3424b879ab64ab0e0037ac3790d29eb315cf7b6
+  cache_key: sha256:9d5188a6bb575d98d23dc8e36235dc80cff5a1f8c066032af0c7e5a9bf671008
   tokens:
     contract: 0
     skill: 0

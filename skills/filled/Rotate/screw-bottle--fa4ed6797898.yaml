@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:75169071897fe9d1c4f1dd469d8aaad17decf1006ee3dfc45f3531c7ea431770
+  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
   prompt_hash: sha256:4daeee14dbcf34cd5b515965d3cc0c5894376d97b67657ae6e38e77452fce38c
-  cache_key: sha256:5e9dedf30779707b6445d3d628c2bb31b02464d8a45b9a7f2f67a2bb51e248a8
+  cache_key: sha256:aafc6d3fd0e1c70037c54e91651590167185d77e26abc02e49ef0a9eb0180600
   tokens:
     contract: 0
     skill: 0
