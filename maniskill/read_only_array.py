@@ -1,6 +1,8 @@
-"""Read-only numpy copies: what frozen records store, so that no caller can change them
-in place through an array they were given or handed back."""
+"""Read-only copies of arrays and mappings: what frozen records store, so that no caller
+can change them in place through a value they were given or handed back."""
 
+from collections.abc import Mapping
+from types import MappingProxyType
 from typing import Any, TypeVar, overload
 
 import numpy as np
@@ -37,3 +39,12 @@ def read_only_array(values: object, shape: tuple[int, ...] | None = None, *,
         array = array.reshape(shape)
     array.setflags(write=False)
     return array
+
+
+Key = TypeVar("Key")
+Value = TypeVar("Value")
+
+
+def read_only_mapping(values: Mapping[Key, Value]) -> Mapping[Key, Value]:
+    """A copy of `values` that cannot be written to."""
+    return MappingProxyType(dict(values))

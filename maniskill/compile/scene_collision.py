@@ -174,7 +174,7 @@ def _held_at_start(step: GroundedStep, plan_arm: str, actions: list[str]) -> boo
     return "close" not in actions
 
 
-class _Checker:
+class _PathCheck:
     """One path's check: the two scene geometries (held object free or carried) and the
     per-sample classification of contacts."""
 
@@ -341,13 +341,13 @@ def _start(
     plan: CartesianPlan | None,
     opts: SceneCheckOptions,
     intended: IntendedContacts | None,
-) -> tuple["_Checker", Vector]:
+) -> tuple["_PathCheck", Vector]:
     """The checker of `path` and the configuration it starts in (the held object taken if
     the step starts with it in hand)."""
     actions = [s.end.action for s in path.segments if s.end is not None]
     if plan is not None:
         actions = [w.gripper for w in plan.waypoints]
-    checker = _Checker(model, path, step, opts, intended or IntendedContacts(), actions)
+    checker = _PathCheck(model, path, step, opts, intended or IntendedContacts(), actions)
     q = model.configuration(path.start).copy()
     if _held_at_start(step, path.arm, actions):
         checker.carry(q)
@@ -359,7 +359,7 @@ def _arrive(
     q: Vector,
     path: JointPath,
     step: GroundedStep,
-    checker: "_Checker",
+    checker: "_PathCheck",
     end: SegmentEnd | None,
 ) -> None:
     """What a segment's end does: the fingers move, the held object is taken or let go."""
@@ -383,7 +383,7 @@ def _move_fingers(
         q[model.index(joint)] = value
 
 
-def _report(checker: _Checker, samples: int, collision: SceneCollision | None) -> SceneReport:
+def _report(checker: _PathCheck, samples: int, collision: SceneCollision | None) -> SceneReport:
     allowed = tuple(sorted(checker.allowed.values(), key=lambda a: (a.sample, a.link)))
     return SceneReport(samples, allowed, checker.obstacles, collision)
 

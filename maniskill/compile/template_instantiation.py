@@ -78,7 +78,10 @@ def _check(step: GroundedStep) -> None:
 
 
 @dataclass
-class _State:
+class _Cursor:
+    """Where instantiating a template has got to: the tool's pose after the last stage and
+    what later stages read of the ones before (the anchor, the grasp opening, ...)."""
+
     pose: Pose
     held_below: float = 0.0  # how far the held object reaches below the tool [m]
     anchor: Pose | None = None
@@ -136,7 +139,7 @@ class TemplateInstantiator:
         _check(step)
         skill = self.library.atomic_skill(step.skill)
         spec = step.artifact["spec"]
-        state = _State(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin)
+        state = _Cursor(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin)
         if step.held is not None:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
@@ -177,7 +180,7 @@ class TemplateInstantiator:
         return keypoint
 
     def _anchor(
-        self, step: GroundedStep, value: SymbolArg, spec: dict[str, Any], state: _State
+        self, step: GroundedStep, value: SymbolArg, spec: dict[str, Any], state: _Cursor
     ) -> Pose:
         if value.name == "current":
             return state.pose
@@ -226,7 +229,7 @@ class TemplateInstantiator:
             raise CompileError(f"step {step.index} ({step.skill}) has no {role} object")
         return geometry
 
-    def _direction(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
+    def _direction(self, step: GroundedStep, value: SymbolArg, state: _Cursor) -> Vector:
         if value.name == "world_up":
             return np.array([0.0, 0.0, 1.0])
         if value.name == "world_down":
@@ -240,7 +243,7 @@ class TemplateInstantiator:
         return np.asarray(frame.rotation[:, 0], dtype=float)
 
     def _axis(
-        self, step: GroundedStep, value: SymbolArg, state: _State, pivot: Vector | None = None
+        self, step: GroundedStep, value: SymbolArg, state: _Cursor, pivot: Vector | None = None
     ) -> Vector:
         if value.name == "tool_approach":
             return np.asarray(state.pose.rotation[:, 0], dtype=float)
@@ -266,7 +269,7 @@ class TemplateInstantiator:
         return np.asarray(normal, dtype=float)
 
     def _tilt_over_target(
-        self, step: GroundedStep, state: _State, held: Vector, pivot: Vector | None
+        self, step: GroundedStep, state: _Cursor, held: Vector, pivot: Vector | None
     ) -> Vector:
         """The tilt axis once the held object is over the target, where any direction pours
         into it: a turn of the wrist, about the level axis nearest the tool's approach,
@@ -295,7 +298,7 @@ class TemplateInstantiator:
             )
         return np.cross(up, lip / float(np.linalg.norm(lip)))
 
-    def _pivot(self, step: GroundedStep, value: SymbolArg, state: _State) -> Vector:
+    def _pivot(self, step: GroundedStep, value: SymbolArg, state: _Cursor) -> Vector:
         if value.name == "tool_center":
             return np.asarray(state.pose.position, dtype=float)
         return np.asarray(self._keypoint(step, value.keypoints[0]).position, dtype=float)
@@ -307,7 +310,7 @@ class TemplateInstantiator:
         stage: StageDef,
         filled: dict[str, Any],
         spec: dict[str, Any],
-        state: _State,
+        state: _Cursor,
         rng: np.random.Generator,
     ) -> list[Waypoint]:
         offset = self._offset(step, stage, filled, rng)

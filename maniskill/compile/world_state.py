@@ -9,13 +9,12 @@ arm that fails leaves nothing behind.
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from types import MappingProxyType
 
 import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.read_only_array import read_only_array
+from maniskill.read_only_array import read_only_array, read_only_mapping
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
@@ -64,9 +63,8 @@ class WorldState:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only_array(self.q))
-        object.__setattr__(self, "held", MappingProxyType(dict(self.held)))
-        object.__setattr__(self, "placed", MappingProxyType(dict(self.placed)))
-        object.__setattr__(self, "pinning", MappingProxyType(dict(self.pinning)))
+        for name in ("held", "placed", "pinning"):
+            object.__setattr__(self, name, read_only_mapping(getattr(self, name)))
 
     @classmethod
     def at_start(

@@ -10,14 +10,13 @@ grounded; it looks ahead by making new states from that copy.
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from types import MappingProxyType
 
 import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import ObjectGeometry
 from maniskill.compile.world_state import HeldObject, WorldState
-from maniskill.read_only_array import read_only_array
+from maniskill.read_only_array import read_only_array, read_only_mapping
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 
@@ -38,10 +37,6 @@ class ArmState:
     touches: str | None = None
 
 
-def _frozen_map(values: Mapping[str, object]) -> Mapping[str, object]:
-    return MappingProxyType(dict(values))
-
-
 @dataclass(frozen=True, eq=False)
 class ExecutionState:
     """Φ (see the module docstring). `q` is the measured configuration [rad or m] in the
@@ -58,7 +53,7 @@ class ExecutionState:
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only_array(self.q))
         for name in ("arms", "objects", "grounded_at", "released", "run_arm"):
-            object.__setattr__(self, name, _frozen_map(getattr(self, name)))
+            object.__setattr__(self, name, read_only_mapping(getattr(self, name)))
 
     @classmethod
     def initial(cls, q: Vector, openings: Mapping[str, float]) -> "ExecutionState":
