@@ -19,6 +19,8 @@ own side), the move there added to its cost. If it wins, the other arm moves
 there first, in a straight joint-space line, as a step of its own
 (`CompiledStep.parking`). An idle arm left over the place where it let go, or
 at home, is in the way of an arm that reaches across the body for a side grasp.
+An arm that pins something (a Press in mode pin) is busy and never parked: it
+stands where it is, an obstacle that does not move, until its rule ends.
 
 The compiler keeps no world of its own: it compiles from a `WorldState`, the
 runtime's read-only copy of the execution state Φ (the measured joints, what
@@ -278,7 +280,8 @@ class ProgramCompiler:
             # The other arm stays where it is unless it is in the way; then it parks, if it
             # is not parked already.
             worlds = [(False, state)]
-            may_park = not np.allclose(parked.q, state.q)
+            # An arm that pins something stands where it is: it is never parked.
+            may_park = not np.allclose(parked.q, state.q) and other not in state.pinning
             blocked = False
             # Plans made with the other arm where it was, by (twin, place in the run): the
             # parked world reuses those still clear with the other arm out of the way.
