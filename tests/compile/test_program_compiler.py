@@ -252,8 +252,8 @@ def test_later_steps_see_the_scene_as_the_program_left_it(
 def test_an_arm_that_pins_is_busy_for_the_steps_after_it(
     library: SkillLibrary, model: RobotModel
 ) -> None:
-    pad = cylinder("pad", 0.42, 0.12, 0.05, 0.08)
-    lego = cylinder("lego", 0.42, 0.02, 0.02, 0.04)
+    pad = cylinder("pad", 0.42, 0.15, 0.05, 0.08)
+    lego = cylinder("lego", 0.42, 0.0, 0.02, 0.04)
     centre = GroundedKeypoint("press_point", [*pad.centroid[:2], pad.top], [0.0, 0.0, 1.0])
 
     def press(mode: str) -> GroundedStep:
@@ -262,8 +262,9 @@ def test_an_arm_that_pins_is_busy_for_the_steps_after_it(
 
     pinned = ProgramCompiler(library, model).compile([press("pin"), grasp_step(library, lego, 1)])
     tapped = ProgramCompiler(library, model).compile([press("tap"), grasp_step(library, lego, 1)])
-    # Pinning, the pressing arm stays on the pad: the lego goes to the other arm.
+    # Pinning, the pressing arm stays on the pad (never parked): the lego goes to the other.
     assert pinned.steps[0].arm != pinned.steps[-1].arm
+    assert not any(step.parking for step in pinned.steps)
     assert [e.action for e in pinned.steps[0].compiled.trajectory.gripper_events] == ["close"]
     # Tapping, it backs off and is free again (the lego is nearest it).
     assert tapped.steps[0].arm == tapped.steps[-1].arm
