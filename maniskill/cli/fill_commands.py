@@ -124,6 +124,10 @@ def fill_command(
         return
     tokens = result.tokens["contract"] + result.tokens["skill"]
     typer.echo(f"{result.path} (cache {result.cache}, {tokens} tokens)")
+    if result.document["provenance"].get("kappa_source") == "default":
+        typer.echo(f"warning: nothing tells what {obj!r} is (no object-family word in its "
+                   "name, no --kappa): it was described as a generic object; give --kappa "
+                   "shape=...,size=... to say", err=True)
 
 
 def diff_command(

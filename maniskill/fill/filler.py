@@ -24,7 +24,7 @@ from maniskill.artifacts.skill_library_document import API_VERSION, schema_hash
 from maniskill.exceptions import ArtifactError, FillError
 from maniskill.fill.agent import Agent
 from maniskill.fill.fill_request import FillRequest
-from maniskill.library import NeedDef, SkillLibrary
+from maniskill.library import NeedDef, SkillLibrary, unknown_name
 
 #: Where filled artifacts are kept in a project (committed, reviewed in git).
 DEFAULT_ROOT = Path("skills/filled")
@@ -67,6 +67,12 @@ def _facts(library: SkillLibrary) -> _LibraryFacts:
 
 
 def _check_request(request: FillRequest, library: SkillLibrary) -> None:
+    if request.skill in library.meta:
+        raise FillError(
+            f"{request.skill!r} is a meta skill; a fill is of one atomic skill "
+            f"({', '.join(sorted(library.atomic))}), in a meta skill's context with --in; "
+            f"msf plan \"INSTRUCTION\" --fill fills every step of an instruction"
+        )
     skill = library.atomic_skill(request.skill)
     if request.mode is not None and request.mode not in skill.modes:
         known = ", ".join(skill.modes) or "none"
@@ -74,9 +80,7 @@ def _check_request(request: FillRequest, library: SkillLibrary) -> None:
     if request.meta is not None:
         meta = library.meta.get(request.meta)
         if meta is None:
-            raise FillError(
-                f"unknown meta skill {request.meta!r}; known: {', '.join(library.meta)}"
-            )
+            raise FillError(unknown_name("meta skill", request.meta, list(library.meta)))
         steps = [c.skill for c in meta.atomic]
         if request.index is None or not 0 <= request.index < len(steps):
             raise FillError(f"{request.meta} has steps 0..{len(steps) - 1}; got {request.index}")
@@ -204,7 +208,7 @@ def request_for_step(
     if meta is not None:
         definition = library.meta.get(meta)
         if definition is None:
-            raise FillError(f"unknown meta skill {meta!r}; known: {', '.join(library.meta)}")
+            raise FillError(unknown_name("meta skill", meta, list(library.meta)))
         steps = definition.atomic
         if index is None:
             index = next((i for i, s in enumerate(steps) if s.skill == skill), None)

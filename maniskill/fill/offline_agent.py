@@ -102,7 +102,10 @@ class OfflineAgent:
                     or family.descriptions.get(kp.label)
                     or self.knowledge.generic_keypoint
                 )
-                description = template.format(label=kp.label.replace("_", " "), **words)
+                # A point on the target is described by the target's own name.
+                said = words if on_object or request.target is None else {
+                    **words, "object": request.target, "part": request.target}
+                description = template.format(label=kp.label.replace("_", " "), **said)
             keypoints[kp.label] = {"role": kp.role, "description": description}
         normal = skill.contract.normal
         if isinstance(normal.constraint, Blank):

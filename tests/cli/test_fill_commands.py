@@ -1,4 +1,6 @@
-"""`msf diff` (one kind, no empty files, --exit-code) and `msf fill --refill`."""
+"""`msf diff` (one kind, no empty files, --exit-code) and `msf fill` (--refill, meta skills
+and misspelt ones said, objects nothing describes warned of, target points named by the
+target)."""
 
 from pathlib import Path
 
@@ -79,3 +81,38 @@ def test_fill_refuses_to_overwrite_an_invalid_artifact_unless_refill(
     assert refilled.exit_code == 0, refilled.output
     assert refilled.stdout == f"{path} (cache miss, 0 tokens)\n"
     assert "sloppy" not in path.read_text()
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["fill", "Pick", "lego"],
+     "error: 'Pick' is a meta skill; a fill is of one atomic skill (Grasp, MoveTo, Press, "
+     "Release, Rotate), in a meta skill's context with --in; msf plan \"INSTRUCTION\" --fill "
+     "fills every step of an instruction\n"),
+    (["fill", "Grasp", "lego", "--in", "Pur"],
+     "error: unknown meta skill 'Pur' (did you mean 'Pour'?); known: Fold, Pick, Place, Pour, "
+     "Stack, Unscrew\n"),
+])
+def test_fill_says_what_a_meta_skill_is_and_what_was_meant(files: Path, args: list[str],
+                                                           message: str) -> None:
+    result = runner.invoke(app, [*args, "--out", "filled"])
+    assert (result.exit_code, result.stderr) == (1, message)
+
+
+def test_fill_warns_of_an_object_nothing_describes(files: Path) -> None:
+    unknown = runner.invoke(app, ["fill", "Grasp", "flying saucer", "--out", "filled"])
+    assert unknown.exit_code == 0
+    assert unknown.stderr == (
+        "warning: nothing tells what 'flying saucer' is (no object-family word in its name, no "
+        "--kappa): it was described as a generic object; give --kappa shape=...,size=... to "
+        "say\n")
+    known = runner.invoke(app, ["fill", "Grasp", "red cup", "--out", "filled"])
+    assert (known.exit_code, known.stderr) == (0, "")
+
+
+def test_a_target_point_is_described_by_the_target(files: Path) -> None:
+    result = runner.invoke(app, ["fill", "MoveTo", "red lego", "--target", "black cup",
+                                 "--in", "Place", "--out", "filled"])
+    assert result.exit_code == 0, result.output
+    artifact = yaml.safe_load(Path(result.stdout.split(" (cache")[0]).read_text())
+    point = artifact["spec"]["contract"]["keypoints"]["target_point"]["description"]
+    assert point == "the centre of the black cup's opening"

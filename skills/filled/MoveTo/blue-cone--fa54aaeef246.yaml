@@ -18,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the tip of the blue cone
+        description: the tip of the orange cone
     normal:
       constraint: none
   template:

@@ -18,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre of the blue lego's opening
+        description: the centre of the cup's opening
     normal:
       constraint: none
   template:

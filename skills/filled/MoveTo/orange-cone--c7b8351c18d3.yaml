@@ -18,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre of the orange cone's opening
+        description: the centre of the brown box's opening
     normal:
       constraint: none
   template:

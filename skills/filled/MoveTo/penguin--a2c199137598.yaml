@@ -19,7 +19,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre of the penguin's opening
+        description: the centre of the brown box's opening
     normal:
       constraint: none
   template:

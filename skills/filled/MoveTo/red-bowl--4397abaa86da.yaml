@@ -18,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre of the red bowl's opening
+        description: the centre of the box's opening
     normal:
       constraint: none
   template:

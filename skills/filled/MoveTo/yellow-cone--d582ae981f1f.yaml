@@ -18,7 +18,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the tip of the yellow cone
+        description: the tip of the blue cone
     normal:
       constraint: none
   template:
