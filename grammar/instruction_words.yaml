@@ -5,6 +5,8 @@ pronouns: [it, them]
 possessive_pronouns: [its, their]
 # Words that end a clause, besides punctuation (, . ;) and "and" before a verb.
 clause_separators: ["then", "after that", "and then", "next", "finally"]
+# Words dropped where a clause starts ("first pick the pen, then ...").
+clause_openers: ["first", "firstly", "first of all", "to begin", "to start"]
 # Prepositions that introduce where the held object goes.
 destination_prepositions: ["on top of", "into", "inside", "onto", "in", "on", "to", "over", "above"]
 # Destinations that are places on the object itself, not other objects: they

@@ -122,6 +122,12 @@ class InstructionLexer:
                 emit("SEP", " ".join(separator), column, len(" ".join(separator)))
                 clause_start, i = True, i + len(separator)
                 continue
+            opener = self._match(raw, i, self.words.clause_openers) if clause_start else None
+            if opener:  # "first, pick ...": it says nothing the order does not
+                i += len(opener)
+                while i < len(raw) and raw[i] == ("punct", ",", raw[i][2]):
+                    i += 1
+                continue
             verb = self._match(raw, i, self.verb_phrases) if clause_start else None
             if verb:
                 phrase = " ".join(verb)
@@ -134,6 +140,10 @@ class InstructionLexer:
             if clause_start:
                 raise UnknownVerb(instruction, column, text, sorted(self.verbs))
             if text == "and":
+                rest = [r for r in raw[i + 1 :] if r[0] != "punct"]
+                if not rest:
+                    raise UnparsableSpan(instruction, column, text,
+                                         "a trailing 'and' joins nothing; say what follows it")
                 if self._starts_clause(raw, i + 1):
                     emit("SEP", text, column, 3)
                     clause_start = True

@@ -15,6 +15,7 @@ class InstructionWords:
     pronouns: frozenset[str]
     possessive_pronouns: frozenset[str]
     clause_separators: tuple[tuple[str, ...], ...]
+    clause_openers: tuple[tuple[str, ...], ...]
     destination_prepositions: tuple[tuple[str, ...], ...]
     locations: frozenset[str]
     fillers: frozenset[str]
@@ -40,6 +41,7 @@ def load_instruction_words() -> InstructionWords:
         pronouns=frozenset(raw["pronouns"]),
         possessive_pronouns=frozenset(raw["possessive_pronouns"]),
         clause_separators=_phrases(raw["clause_separators"]),
+        clause_openers=_phrases(raw["clause_openers"]),
         destination_prepositions=_phrases(raw["destination_prepositions"]),
         locations=frozenset(raw["locations"]),
         fillers=frozenset(raw["fillers"]),

@@ -198,6 +198,16 @@ CASES: list[tuple[str, list[str]]] = [
         "move the cup onto the box",
         ["MoveTo(cup -> box)"],
     ),
+    # discourse words that open a clause
+    (
+        "first pick up the red lego, then place it into the black cup",
+        ["Pick(red lego)", "Place(red lego -> black cup)"],
+    ),
+    (
+        "First, grab the pen, then put it in the box, finally press the button",
+        ["Pick(pen)", "Place(pen -> box)", "Press(-> button)"],
+    ),
+    ("Grab the pen. Put it in the box.", ["Pick(pen)", "Place(pen -> box)"]),
 ]
 
 
@@ -370,6 +380,10 @@ def test_json_form(planner: Planner) -> None:
             28,
             "a clause has one destination; this is a second",
         ),
+        ("pick up the red lego and", UnparsableSpan, 22,
+         "a trailing 'and' joins nothing; say what follows it"),
+        ("pick up the red lego and.", UnparsableSpan, 22,
+         "a trailing 'and' joins nothing; say what follows it"),
         (
             "pick the cup and the plate, then pour it into the box",
             MissingArgument,
