@@ -17,3 +17,6 @@ fillers: [please, carefully, gently, now, up, again]
 # A skill without a target role that is given a destination ("pick X into Y")
 # continues with the skill that declares this verb, called with (held, target).
 destination_verb: place
+# A call that needs its object held, of an object no arm holds ("put the pen in the
+# box" with the pen on the table), is preceded by the skill of this verb on it.
+take_verb: pick

@@ -20,6 +20,7 @@ class InstructionWords:
     locations: frozenset[str]
     fillers: frozenset[str]
     destination_verb: str
+    take_verb: str
 
 
 def _phrases(values: list[str]) -> tuple[tuple[str, ...], ...]:
@@ -46,4 +47,5 @@ def load_instruction_words() -> InstructionWords:
         locations=frozenset(raw["locations"]),
         fillers=frozenset(raw["fillers"]),
         destination_verb=raw["destination_verb"],
+        take_verb=raw["take_verb"],
     )

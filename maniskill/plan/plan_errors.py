@@ -42,3 +42,13 @@ class UnparsableSpan(InstructionError):
 
 class MissingArgument(InstructionError):
     """A call without an object or a destination its skill needs."""
+
+
+class ImpossiblePlan(PlanError):
+    """A plan no robot could run: a step whose pre-condition the steps before it leave
+    false (as the library's symbolic meanings say), or with no free arm."""
+
+    def __init__(self, instruction: str, reason: str) -> None:
+        self.instruction = instruction
+        self.reason = reason
+        super().__init__(f"the plan of {instruction!r} is refused: {reason}")

@@ -17,6 +17,7 @@ from lark.lexer import Lexer
 from maniskill.library import RoleDef, SkillLibrary
 from maniskill.plan.instruction_lexer import InstructionLexer
 from maniskill.plan.instruction_words import InstructionWords, load_instruction_words
+from maniskill.plan.plan_check import check_plan
 from maniskill.plan.plan_errors import MissingArgument, UnparsableSpan
 from maniskill.plan.program import AtomicStep, Program, SkillCall
 from maniskill.resources import data_dir
@@ -140,6 +141,7 @@ class Planner:
             UnknownVerb: a clause starts with no skill's verb (lists the known ones).
             UnparsableSpan: words the grammar does not accept, with their column.
             MissingArgument: a call without the object or destination its skill needs.
+            ImpossiblePlan: a step the steps before it leave impossible (see `check_plan`).
         """
         text = " ".join(instruction.split())
         if not text:
@@ -152,7 +154,12 @@ class Planner:
         except UnexpectedInput as error:
             raise UnparsableSpan(text, len(text) + 1, "", str(error)) from None
         calls = self._calls(text, [c for c in tree.children if isinstance(c, Tree)])
-        return Program(text, tuple(calls), tuple(self._expand(calls)))
+        checked = check_plan(text, calls, self.library, self._expand, self._take_skill())
+        return Program(text, checked.calls, checked.atomic, checked.states)
+
+    def _take_skill(self) -> str | None:
+        """The skill that takes an object first (instruction_words.yaml's `take_verb`)."""
+        return self.verbs.get(self.words.take_verb)
 
     def _unexpected(self, text: str, error: UnexpectedToken) -> UnparsableSpan:
         expected = sorted({_DESCRIPTIONS.get(e, e) for e in error.expected})
@@ -259,8 +266,8 @@ class Planner:
             return last[0]
         return None
 
-    def _expand(self, calls: list[SkillCall]) -> Iterator[AtomicStep]:
-        for number, call in enumerate(calls):
+    def _expand(self, calls: list[SkillCall], first: int = 0) -> Iterator[AtomicStep]:
+        for number, call in enumerate(calls, start=first):
             values = {"held": call.held, "target": call.target}
             meta = self.library.meta.get(call.skill)
             steps = self.library.expand(call.skill)

@@ -1,5 +1,6 @@
 """The planner's output: the calls of an instruction and their atomic steps."""
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -65,10 +66,13 @@ class Program:
     instruction: str
     calls: tuple[SkillCall, ...]
     atomic: tuple[AtomicStep, ...]
+    # The state each atomic step leaves, symbolically: arm → what it holds and touches.
+    states: tuple[Mapping[str, Mapping[str, str | None]], ...] = ()
 
     def as_dict(self) -> dict[str, Any]:
-        """`{"calls": [...], "atomic": [...]}` as `msf plan --json` prints it."""
-        return {
-            "calls": [c.as_dict() for c in self.calls],
-            "atomic": [a.as_dict() for a in self.atomic],
-        }
+        """`{"calls": [...], "atomic": [...]}` as `msf plan --json` prints it, each atomic
+        step with the state it leaves."""
+        atomic = [a.as_dict() for a in self.atomic]
+        for step, state in zip(atomic, self.states, strict=False):
+            step["state_after"] = {arm: dict(facts) for arm, facts in state.items()}
+        return {"calls": [c.as_dict() for c in self.calls], "atomic": atomic}

@@ -22,6 +22,8 @@ from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
 from maniskill.perception.grounder import Grounder, Grounding, GroundingRequest
 from maniskill.perception.observation import Observation
+from maniskill.plan.plan_check import CheckedPlan
+from maniskill.plan.program import SkillCall
 from maniskill.robot.robot_model import RobotModel
 
 SCENES = Path(__file__).parent / "scenes"
@@ -81,7 +83,15 @@ def test_a_pick_and_place_from_another_group_the_bottle_into_the_box(tmp_path: P
     assert all(s["execution"]["tracking_error_rad"] < 0.05 for s in trace["steps"])
 
 
-def test_a_false_precondition_stops_before_anything_moves(tmp_path: Path) -> None:
+def test_a_false_precondition_stops_before_anything_moves(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    # The planner would take the lego first; with its check bypassed, the runtime's own
+    # pre-condition check (from sensors and Φ) is what stops the plan.
+    def unchecked(text: str, calls: list[SkillCall], library: SkillLibrary, expand: Any,
+                  take: str | None) -> CheckedPlan:
+        return CheckedPlan(tuple(calls), tuple(expand(calls, 0)), ())
+
+    monkeypatch.setattr("maniskill.plan.planner.check_plan", unchecked)
     code, trace = _run(tmp_path, "put the red lego into the brown box",
                        "--scene", str(SCENES / "run_toy_cone.yaml"))
     assert code == 2

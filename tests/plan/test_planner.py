@@ -5,6 +5,7 @@ import pytest
 from maniskill.dsl.loader import load_library
 from maniskill.library import SkillLibrary
 from maniskill.plan.plan_errors import (
+    ImpossiblePlan,
     InstructionError,
     MissingArgument,
     UnknownVerb,
@@ -139,9 +140,9 @@ CASES: list[tuple[str, list[str]]] = [
         "carefully pick the glass and gently place it on the coaster",
         ["Pick(glass)", "Place(glass -> coaster)"],
     ),
-    ("put the cup into the box", ["Place(cup -> box)"]),
+    ("put the cup into the box", ["Pick(cup)", "Place(cup -> box)"]),  # taken first
     ("grasp the handle", ["Grasp(handle)"]),
-    ("release the cup", ["Release(cup)"]),
+    ("pick the cup and release it", ["Pick(cup)", "Release(cup)"]),
     # pour
     ("pour the cup into the box", ["Pour(cup -> box)"]),
     ("pour the black cup into the brown box", ["Pour(black cup -> brown box)"]),
@@ -196,7 +197,7 @@ CASES: list[tuple[str, list[str]]] = [
     ),
     (
         "move the cup onto the box",
-        ["MoveTo(cup -> box)"],
+        ["Pick(cup)", "MoveTo(cup -> box)"],
     ),
     # discourse words that open a clause
     (
@@ -313,6 +314,8 @@ def test_json_form(planner: Planner) -> None:
                 "index": 0,
                 "mode": "tap",
                 "downstream": [],
+                "state_after": {"first": {"holds": None, "touches": None},
+                                "second": {"holds": None, "touches": None}},
             }
         ],
     }
@@ -405,3 +408,24 @@ def test_error_renders_the_instruction_with_a_caret(planner: Planner) -> None:
         planner.plan("pick the cup, then grap it")
     rendered = caught.value.render().splitlines()
     assert rendered[1:] == ["    pick the cup, then grap it", "                       ^^^^"]
+
+
+def test_plans_are_checked_against_what_the_robot_holds(planner: Planner) -> None:
+    # Stack begins with a Grasp: the cone the Pick holds is kept, not grasped again.
+    stack = planner.plan("grab the blue cone and stack it onto the green cone")
+    assert [a.skill for a in stack.atomic] == ["Grasp", "MoveTo", "MoveTo", "MoveTo", "Release"]
+    assert stack.as_dict()["atomic"][1]["state_after"]["first"] == {
+        "holds": "blue cone", "touches": "blue cone"}
+    # Pour needs a side grasp its Pick did not make: let go, grasp again.
+    pour = planner.plan("pick up the red lego, then pour it into the cup")
+    assert [(a.skill, a.meta) for a in pour.atomic] == [
+        ("Grasp", "Pick"), ("MoveTo", "Pick"), ("Release", None), ("Grasp", "Pour"),
+        ("MoveTo", "Pour"), ("Rotate", "Pour")]
+
+
+def test_a_plan_no_robot_could_run_is_refused(planner: Planner) -> None:
+    with pytest.raises(ImpossiblePlan) as caught:
+        planner.plan("release the cup")
+    assert caught.value.reason == (
+        "step 0 (Release of cup) cannot run: holding(cup) is false (holds(object)): the first "
+        "arm holds nothing; the second arm holds nothing")

@@ -19,5 +19,6 @@ def test_transcript_is_what_msf_plan_prints(command: str, expected: str) -> None
     assert result.stdout + result.stderr == expected
 
 
-def test_doc_has_both_transcripts() -> None:
-    assert len(TRANSCRIPTS) == 2
+def test_doc_has_its_four_transcripts() -> None:
+    # Two of reading instructions, two of plans checked against what the robot holds.
+    assert len(TRANSCRIPTS) == 4
