@@ -1,6 +1,7 @@
 """`msf plan`: an instruction as skill calls and atomic steps."""
 
 import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -44,6 +45,9 @@ def plan_command(
     out: Annotated[Path, typer.Option("--out", help="With --fill: artifact root.")] = Path(
         "skills/filled"
     ),
+    scene: Annotated[str | None, typer.Option(
+        "--scene", help="A scene (msf scene list, or a file) whose objects say what "
+        "'both cones' or 'all the legos' are.")] = None,
 ) -> None:
     """Plan an instruction: its skill-object calls and their atomic steps.
 
@@ -56,7 +60,8 @@ def plan_command(
 
     with reported_errors():
         skills = load_skill_library(library).library
-        program = plan_instruction(instruction, skills)
+        program = plan_instruction(instruction, skills,
+                                   _scene_names(scene) if scene is not None else None)
         filled = _fill(program, skills, agent, ablation, out) if fill_steps else []
     if as_json:
         data = program.as_dict()
@@ -102,3 +107,14 @@ def _fill(
             ablation,
             progress=lambda *_: bar.update(1),
         )
+
+
+def _scene_names(scene: str) -> "Callable[[str], list[str]]":
+    """What a scene's objects answer to a name (its ids that the name fits)."""
+    from maniskill.execute.object_names import SceneObjects
+    from maniskill.sim.objects.object_library import load_object_library
+    from maniskill.sim.scene_spec import find_scene, load_scene_spec
+
+    objects = load_object_library()
+    spec = load_scene_spec(find_scene(scene), objects)
+    return SceneObjects(spec.name, {p.id: objects.get(p.object) for p in spec.objects}).matching

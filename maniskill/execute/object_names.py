@@ -60,6 +60,13 @@ class SceneObjects:
                  *_words(spec.description)}
         return {_singular(w) for w in words}
 
+    def matching(self, name: str) -> list[str]:
+        """Every scene id `name` fits ("cones": each cone), sorted; the planner's answer to
+        "both cones" and "all the legos"."""
+        words = [w for w in _words(name) if w not in _FILLER]
+        wanted = {_singular(w) for w in words}
+        return sorted(i for i in self.objects if words and wanted <= self._vocabulary(i))
+
     def resolve(self, name: str) -> str:
         """The scene id `name` stands for.
 

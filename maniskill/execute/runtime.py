@@ -113,7 +113,7 @@ class Runtime:
             PlanError: the planner refuses it.
             ObjectNameError: it names an object the scene lacks or cannot tell apart.
         """
-        program = self.planner.plan(instruction)
+        program = self.planner.plan(instruction, self.objects.matching)
         names = resolve_calls(program.calls, self.objects)
         judge = judge_for(program, names, self.scene, self.objects, self.planner.plan)
         return program, names, judge

@@ -157,7 +157,9 @@ class InstructionLexer:
                 emit("PREP", phrase, column, len(phrase))
                 i += len(preposition)
                 continue
-            if text in self.words.determiners:
+            if text in self.words.quantifiers:
+                emit("QUANT", text, column, len(text))
+            elif text in self.words.determiners:
                 emit("DET", text, column, len(text))
             elif text in self.words.pronouns:
                 emit("PRONOUN", text, column, len(text))

@@ -1,5 +1,6 @@
 """The closed word lists of instructions (grammar/instruction_words.yaml)."""
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
 
@@ -21,6 +22,7 @@ class InstructionWords:
     fillers: frozenset[str]
     destination_verb: str
     take_verb: str
+    quantifiers: Mapping[str, int | None]
 
 
 def _phrases(values: list[str]) -> tuple[tuple[str, ...], ...]:
@@ -48,4 +50,5 @@ def load_instruction_words() -> InstructionWords:
         fillers=frozenset(raw["fillers"]),
         destination_verb=raw["destination_verb"],
         take_verb=raw["take_verb"],
+        quantifiers=dict(raw["quantifiers"]),
     )

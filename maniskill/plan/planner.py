@@ -5,7 +5,7 @@ its noun phrases name objects, and clause order is call order. Meta skills
 expand into atomic steps through the library's decomposition rules.
 """
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
@@ -22,11 +22,15 @@ from maniskill.plan.plan_errors import MissingArgument, UnparsableSpan
 from maniskill.plan.program import AtomicStep, Program, SkillCall
 from maniskill.resources import data_dir
 
+#: The names of a scene's objects that a (plural or singular) name fits, in order.
+SceneNames = Callable[[str], list[str]]
+
 _DESCRIPTIONS = {
     "VERB": "a verb",
     "SEP": "the end of the clause",
     "AND": "'and'",
     "DET": "'the'",
+    "QUANT": "'both' or 'all'",
     "POSS": "'s",
     "OF": "'of'",
     "PRONOUN": "'it'",
@@ -58,6 +62,7 @@ def _parser() -> Lark:
 class _Object:
     name: str
     hints: tuple[str, ...] = ()
+    quantifier: Token | None = None  # "both", "all": the name stands for several objects
 
 
 @dataclass
@@ -81,9 +86,10 @@ def _object(tree: Tree[Token]) -> _Object:
         assert isinstance(part, Tree) and isinstance(inner, Tree)
         base = _object(inner)
         return _Object(base.name, (_words(part), *base.hints))
-    _, noun, _, part = tree.children
+    quantifier, _, noun, _, part = tree.children
     assert isinstance(noun, Tree)
-    return _Object(_words(noun), (_words(part),) if isinstance(part, Tree) else ())
+    return _Object(_words(noun), (_words(part),) if isinstance(part, Tree) else (),
+                   quantifier if isinstance(quantifier, Token) else None)
 
 
 def _clause(text: str, tree: Tree[Token]) -> _Clause:
@@ -134,8 +140,9 @@ class Planner:
             return self.library.meta[skill].roles
         return self.library.atomic[skill].roles
 
-    def plan(self, instruction: str) -> Program:
-        """The calls and atomic steps of `instruction`.
+    def plan(self, instruction: str, scene: SceneNames | None = None) -> Program:
+        """The calls and atomic steps of `instruction`; `scene` (the names of a scene's
+        objects that a name fits) says which objects "both cones" or "all the legos" are.
 
         Raises:
             UnknownVerb: a clause starts with no skill's verb (lists the known ones).
@@ -153,7 +160,7 @@ class Planner:
             raise self._unexpected(text, error) from None
         except UnexpectedInput as error:
             raise UnparsableSpan(text, len(text) + 1, "", str(error)) from None
-        calls = self._calls(text, [c for c in tree.children if isinstance(c, Tree)])
+        calls = self._calls(text, [c for c in tree.children if isinstance(c, Tree)], scene)
         checked = check_plan(text, calls, self.library, self._expand, self._take_skill())
         return Program(text, checked.calls, checked.atomic, checked.states)
 
@@ -178,11 +185,34 @@ class Planner:
             f"cannot parse {str(token)!r} here; expected {' or '.join(expected)}",
         )
 
-    def _calls(self, text: str, clauses: list[Tree[Token]]) -> list[SkillCall]:
+    def _several(self, text: str, obj: _Object, scene: SceneNames | None) -> list[_Object]:
+        """`obj` as the scene's objects it stands for ("both cones": the two cones)."""
+        quantifier = obj.quantifier
+        if quantifier is None:
+            return [obj]
+        said = f"{quantifier} {obj.name}"
+        if scene is None:
+            raise MissingArgument(text, quantifier.column or 1, str(quantifier),
+                                  f"{said!r} names several objects, and which they are "
+                                  "depends on the scene: give one (--scene)")
+        names = scene(obj.name)
+        wanted = self.words.quantifiers[str(quantifier)]
+        if not names or (wanted is not None and len(names) != wanted):
+            count = f"{wanted} objects" if wanted is not None else "objects"
+            raise MissingArgument(text, quantifier.column or 1, str(quantifier),
+                                  f"{said!r} needs {count} that fit '{obj.name}'; the scene "
+                                  f"has {len(names)}{': ' if names else ''}{', '.join(names)}")
+        return [_Object(n, obj.hints) for n in names]
+
+    def _calls(self, text: str, clauses: list[Tree[Token]],
+               scene: SceneNames | None = None) -> list[SkillCall]:
         calls: list[SkillCall] = []
         last: list[_Object] = []
         for tree in clauses:
             clause = _clause(text, tree)
+            if clause.objects is not None:
+                clause.objects = [o for obj in clause.objects
+                                  for o in self._several(text, obj, scene)]
             verb = str(clause.verb)
             skill = self.verbs[verb]
             roles = self._roles(skill)
@@ -287,6 +317,7 @@ class Planner:
                 )
 
 
-def plan_instruction(instruction: str, library: SkillLibrary) -> Program:
+def plan_instruction(instruction: str, library: SkillLibrary,
+                     scene: SceneNames | None = None) -> Program:
     """Plans one instruction against `library` (see `Planner.plan`)."""
-    return Planner(library).plan(instruction)
+    return Planner(library).plan(instruction, scene)

@@ -1,5 +1,7 @@
 """The planner: instructions to calls, in clause order, and their atomic expansion."""
 
+from typing import Any
+
 import pytest
 
 from maniskill.dsl.loader import load_library
@@ -354,7 +356,7 @@ def test_json_form(planner: Planner) -> None:
             "pick the lego into",
             UnparsableSpan,
             19,
-            "the instruction ends early; expected 'it' or 'the' or an object",
+            "the instruction ends early; expected 'both' or 'all' or 'it' or 'the' or an object",
         ),
         ("pick the, lego", UnparsableSpan, 9, "cannot parse ',' here; expected an object"),
         ("pick the lego @ box", UnparsableSpan, 15, "unexpected character '@'"),
@@ -429,3 +431,34 @@ def test_a_plan_no_robot_could_run_is_refused(planner: Planner) -> None:
     assert caught.value.reason == (
         "step 0 (Release of cup) cannot run: holding(cup) is false (holds(object)): the first "
         "arm holds nothing; the second arm holds nothing")
+
+
+def _cones(name: str) -> list[str]:
+    """A scene with two cones and a box, answering what a name fits."""
+    scene = {"blue_cone": {"blue", "cone"}, "orange_cone": {"orange", "cone"},
+             "brown_box": {"brown", "box"}}
+    words = {w[:-2] if w.endswith("xes") else w.rstrip("s") for w in name.split()}
+    return sorted(i for i, vocabulary in scene.items() if words <= vocabulary)
+
+
+def test_both_and_all_stand_for_the_scene_objects_a_name_fits(planner: Planner) -> None:
+    both = planner.plan("put both cones into the box", _cones)
+    assert [spelled(c) for c in both.calls] == [
+        "Pick(blue_cone)", "Place(blue_cone -> box)", "Pick(orange_cone)",
+        "Place(orange_cone -> box)"]
+    every = planner.plan("pick every cone", _cones)
+    assert [spelled(c) for c in every.calls] == ["Pick(blue_cone)", "Pick(orange_cone)"]
+
+
+@pytest.mark.parametrize(("instruction", "scene", "message"), [
+    ("pick both cones", None, "'both cones' names several objects, and which they are "
+     "depends on the scene: give one (--scene)"),
+    ("pick both boxes", _cones, "'both boxes' needs 2 objects that fit 'boxes'; the scene has "
+     "1: brown_box"),
+    ("pick all the bowls", _cones, "'all bowls' needs objects that fit 'bowls'; the scene has 0"),
+])
+def test_several_objects_the_scene_cannot_say_are_refused(
+        planner: Planner, instruction: str, scene: Any, message: str) -> None:
+    with pytest.raises(MissingArgument) as caught:
+        planner.plan(instruction, scene)
+    assert caught.value.reason == message
