@@ -83,7 +83,7 @@ class _PlanRun:
         """Checks `step` against the state and applies it (raises ImpossiblePlan)."""
         skill = self.library.atomic_skill(step.skill)
         objects = {k: v for k, v in (("held", step.held), ("target", step.target)) if v}
-        own = step.held or step.target
+        own = step.held  # what the step acts on in a gripper (a Press acts on its target)
         holder = self.holder(own)
         if skill.contact == "establish" and holder is not None:
             assert own is not None
