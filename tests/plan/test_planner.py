@@ -4,7 +4,6 @@ from typing import Any
 
 import pytest
 
-from maniskill.dsl.loader import load_library
 from maniskill.library import SkillLibrary
 from maniskill.plan.plan_errors import (
     ImpossiblePlan,
@@ -15,22 +14,11 @@ from maniskill.plan.plan_errors import (
 )
 from maniskill.plan.planner import Planner
 from maniskill.plan.program import Program, SkillCall
-from maniskill.resources import data_dir
 
 TASK_C = (
     "Pick yellow lego and blue lego into cup, pick red lego into red bowl, pour cup into the box, "
     "pick red bowl and place into box"
 )
-
-
-@pytest.fixture(scope="module")
-def library() -> SkillLibrary:
-    return load_library([data_dir("skills"), data_dir("contracts")]).library
-
-
-@pytest.fixture(scope="module")
-def planner(library: SkillLibrary) -> Planner:
-    return Planner(library)
 
 
 def spelled(call: SkillCall) -> str:
