@@ -1,5 +1,6 @@
 """Small library sources for DSL tests, and helpers to load them."""
 
+import shutil
 from pathlib import Path
 
 import pytest
@@ -7,6 +8,7 @@ import pytest
 from maniskill.dsl.diagnostics import DslDiagnostics
 from maniskill.dsl.loader import load_library
 from maniskill.library import SkillLibrary
+from maniskill.resources import data_dir
 
 #: Class tables and predicates every small test library starts from (lines 1-5).
 PRELUDE = """\
@@ -41,6 +43,14 @@ contract Grab {
   normal: ? tolerance 20 deg
 }
 """
+
+
+def copy_shipped_sources(root: Path) -> Path:
+    """A copy of the shipped skills/ and contracts/ (no filled artifacts) under `root`."""
+    for folder in ("skills", "contracts"):
+        shutil.copytree(data_dir(folder), root / folder,
+                        ignore=shutil.ignore_patterns("filled"))
+    return root
 
 
 def load(paths: list[Path]) -> SkillLibrary:

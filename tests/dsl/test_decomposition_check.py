@@ -2,22 +2,17 @@
 step whose pre-condition the steps before it leave false is reported at its call, with the
 chain that made it so; stages that contradict their skill's contact mode are reported."""
 
-import shutil
 from pathlib import Path
 
 import pytest
 
-from maniskill.resources import data_dir
-from tests.dsl.library_texts import diagnostics_of, load
+from tests.dsl.library_texts import copy_shipped_sources, diagnostics_of, load
 
 
 @pytest.fixture
 def shipped(tmp_path: Path) -> Path:
     """A copy of the shipped skills and contracts, to change."""
-    for folder in ("skills", "contracts"):
-        shutil.copytree(data_dir(folder), tmp_path / folder,
-                        ignore=shutil.ignore_patterns("filled"))
-    return tmp_path
+    return copy_shipped_sources(tmp_path)
 
 
 def _with(root: Path, name: str, text: str, old: str | None = None, new: str = "") -> list[Path]:

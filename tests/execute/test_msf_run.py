@@ -4,6 +4,7 @@ positions (the tabletop's task objects and tests/execute/scenes/), judged by the
 import json
 import os
 import shutil
+from abc import ABC, abstractmethod
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -109,7 +110,7 @@ def test_a_step_no_arm_can_compile_fails_at_compile(tmp_path: Path) -> None:
     assert trace["failure"]["evidence"].startswith("no free arm can do it on blue_cone")
 
 
-class _FaultySensor:
+class _FaultySensor(ABC):
     """The oracle with a fault in what it reports of every Grasp (`fault`)."""
 
     name = "oracle"
@@ -125,8 +126,9 @@ class _FaultySensor:
             return grounding
         return replace(grounding, step=self.fault(step))
 
+    @abstractmethod
     def fault(self, step: GroundedStep) -> GroundedStep:
-        raise NotImplementedError
+        """`step` as the faulty sensor reports it."""
 
 
 class _GroundedTooHigh(_FaultySensor):

@@ -1,7 +1,6 @@
 """Joint generation from what the skills declare: a step gets what the later steps of its
 meta skill `need` of it, the provenance names the declaration, and a2 gets none of it."""
 
-import shutil
 from pathlib import Path
 
 import pytest
@@ -11,7 +10,7 @@ from maniskill.fill.filler import fill, request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
 from maniskill.resources import data_dir
-from tests.dsl.library_texts import diagnostics_of
+from tests.dsl.library_texts import copy_shipped_sources, diagnostics_of
 
 #: A new atomic skill with a declared need, and a rule that uses it; no other file changes.
 SHAKE = '''\
@@ -40,10 +39,7 @@ SHAKE_CONTRACT = "contract Shake {\n  normal: none\n}\n"
 
 @pytest.fixture
 def sources(tmp_path: Path) -> Path:
-    for folder in ("skills", "contracts"):
-        shutil.copytree(data_dir(folder), tmp_path / folder,
-                        ignore=shutil.ignore_patterns("filled"))
-    return tmp_path
+    return copy_shipped_sources(tmp_path)
 
 
 def _library(root: Path, skill: str = SHAKE) -> SkillLibrary:
