@@ -355,6 +355,11 @@ class TemplateInstantiator:
             above = np.array([anchor.position[0], anchor.position[1], height])
             poses = [Pose("tcp", "base_link", above, state.pose.rotation)]
             motion = "linear" if state.last_primitive == "move_above_target" else "free"
+        elif primitive == "lower_to_table":
+            # Straight down from where it is: after a straight lift, back where it was taken.
+            height = step.table_height + state.held_below + offset
+            lowered = np.array([*state.pose.position[:2], height])
+            poses = [Pose("tcp", "base_link", lowered, state.pose.rotation)]
         elif primitive == "rotate_about":
             pivot = self._pivot(step, args["pivot"], state)
             axis = self._axis(step, args["axis"], state, pivot)

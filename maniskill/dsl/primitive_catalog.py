@@ -135,6 +135,13 @@ PRIMITIVES: dict[str, Primitive] = {
             "carry the held object above the anchor, its lowest point the offset above it",
         ),
         Primitive(
+            "lower_to_table",
+            (),
+            OffsetUse.REQUIRED,
+            "lower the held object straight down until its lowest point is the offset above "
+            "the table",
+        ),
+        Primitive(
             "rotate_about",
             (("axis", ParamKind.AXIS), ("angle", ParamKind.ANGLE), ("pivot", ParamKind.PIVOT)),
             OffsetUse.NONE,

@@ -133,7 +133,7 @@ def test_unknown_primitive(write_library: LibraryWriter, tmp_path: Path) -> None
     skill = PRELUDE + GRAB.replace("approach_along(", "aproach_along(")
     assert errors(write_library, tmp_path, skill) == [
         "lib.skill:13:16: unknown stage primitive 'aproach_along' (did you mean "
-        "'approach_along'?); known: approach_along, hold, lift, move_above_target, "
+        "'approach_along'?); known: approach_along, hold, lift, lower_to_table, move_above_target, "
         "move_to_anchor, press_along, retract, rotate_about"
     ]
 
