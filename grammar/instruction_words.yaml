@@ -20,6 +20,9 @@ destination_verb: place
 # A call that needs its object held, of an object no arm holds ("put the pen in the
 # box" with the pen on the table), is preceded by the skill of this verb on it.
 take_verb: pick
+# A held object grasped again in another way (the grasp it holds does not meet
+# what the later steps need) is first set down by the skill of this verb.
+put_down_verb: put down
 # Words that make a name stand for several objects ("both cones", "all the legos",
 # "every bowl"): the scene says which; the number is how many there must be (null: any).
 quantifiers: {both: 2, all: null, every: null, each: null}

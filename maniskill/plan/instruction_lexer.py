@@ -1,8 +1,9 @@
 """Splits an instruction into the classified tokens grammar/instruction.lark expects.
 
 Verbs come from the skill library and are recognised only where a clause
-starts; "and" becomes a clause separator only where a verb follows it, and
-otherwise joins objects. Columns are 1-based character positions.
+starts; a verb's particle may close its clause ("put it down" is "put down");
+"and" becomes a clause separator only where a verb follows it, and otherwise
+joins objects. Columns are 1-based character positions.
 """
 
 import re
@@ -77,6 +78,28 @@ class InstructionLexer:
             or self._match(raw, i, self.words.clause_separators)
         )
 
+    def _clause_end(self, raw: list[tuple[str, str, int]], i: int) -> int:
+        """The index where the clause that goes on at `i` ends (punctuation, a clause
+        separator, "and" before a verb, or the end)."""
+        while i < len(raw):
+            kind, text = raw[i][:2]
+            if kind == "punct" or self._match(raw, i, self.words.clause_separators):
+                return i
+            if text == "and" and self._starts_clause(raw, i + 1):
+                return i
+            i += 1
+        return i
+
+    def _separated(self, raw: list[tuple[str, str, int]], verb: tuple[str, ...],
+                   after: int) -> tuple[tuple[str, ...], int] | None:
+        """A longer verb whose last word closes the clause after `verb` ("put it down"):
+        the phrase and the index of that word, or None."""
+        last = self._clause_end(raw, after) - 1
+        if last <= after or raw[last][0] != "word":
+            return None
+        longer = (*verb, raw[last][1])
+        return (longer, last) if longer in self.verb_phrases else None
+
     def tokens(self, instruction: str) -> list[Token]:
         """The classified tokens of `instruction`.
 
@@ -87,6 +110,7 @@ class InstructionLexer:
         raw = _raw_tokens(instruction)
         out: list[Token] = []
         clause_start = True
+        particles: set[int] = set()  # words that closed a verb's clause ("down")
         i = 0
 
         def emit(kind: str, value: str, column: int, width: int) -> None:
@@ -104,6 +128,9 @@ class InstructionLexer:
 
         while i < len(raw):
             kind, text, column = raw[i]
+            if i in particles:
+                i += 1
+                continue
             if kind == "punct":
                 if text == "," and not self._starts_clause(raw, i + 1):
                     # "the pen, the marker and the brush": a comma in a list of objects.
@@ -130,6 +157,12 @@ class InstructionLexer:
                 continue
             verb = self._match(raw, i, self.verb_phrases) if clause_start else None
             if verb:
+                separated = self._separated(raw, verb, i + len(verb))
+                if separated is not None:
+                    particles.add(separated[1])
+                    emit("VERB", " ".join(separated[0]), column, len(" ".join(verb)))
+                    clause_start, i = False, i + len(verb)
+                    continue
                 phrase = " ".join(verb)
                 emit("VERB", phrase, column, len(phrase))
                 clause_start, i = False, i + len(verb)

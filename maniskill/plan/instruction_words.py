@@ -22,6 +22,7 @@ class InstructionWords:
     fillers: frozenset[str]
     destination_verb: str
     take_verb: str
+    put_down_verb: str
     quantifiers: Mapping[str, int | None]
 
 
@@ -50,5 +51,6 @@ def load_instruction_words() -> InstructionWords:
         fillers=frozenset(raw["fillers"]),
         destination_verb=raw["destination_verb"],
         take_verb=raw["take_verb"],
+        put_down_verb=raw["put_down_verb"],
         quantifiers=dict(raw["quantifiers"]),
     )

@@ -9,8 +9,9 @@ robot with both arms empty and every object on the table:
   ("put X into Y" with X on the table: the phrasing implies taking it first), gets a Pick
   of it inserted before its call; "release X" of an X no arm holds is refused.
 - A grasp of an object an arm already holds is kept out when that grasp was made for at
-  least what the later steps declare they need of this one; otherwise the object is let
-  go of where it is and grasped again.
+  least what the later steps declare they need of this one; otherwise a call of the
+  put-down skill (the library's `PutDown`: set it back down where it was taken, let go)
+  is inserted before its call, and the object is grasped again.
 - Any other step whose symbolic pre-condition is false, or that finds no free arm,
   refuses the plan with the step, the predicate and why.
 
@@ -69,6 +70,14 @@ class _PlanRun:
                 return True
         return False
 
+    def must_set_down(self, step: AtomicStep) -> bool:
+        """Whether `step` grasps an object an arm holds, by a grasp the one it holds does
+        not meet (what the later steps need of it)."""
+        skill = self.library.atomic_skill(step.skill)
+        if skill.contact != "establish" or step.held is None or self.holder(step.held) is None:
+            return False
+        return not self._needs(step) <= self.grasped_for.get(step.held, frozenset())
+
     def _needs(self, step: AtomicStep) -> frozenset[NeedDef]:
         if step.meta is None:
             return frozenset()
@@ -85,16 +94,16 @@ class _PlanRun:
         objects = {k: v for k, v in (("held", step.held), ("target", step.target)) if v}
         own = step.held  # what the step acts on in a gripper (a Press acts on its target)
         holder = self.holder(own)
-        if skill.contact == "establish" and holder is not None:
-            assert own is not None
-            if self._needs(step) <= self.grasped_for.get(own, frozenset()):
-                return  # already held as the later steps need it: the grasp is kept out
-            # Held, but not as the later steps need: let go where it is (no motion puts it
-            # back down yet: from a Pick's lift it drops a few centimetres), grasp again.
-            self.run(AtomicStep("Release", own, None, (), step.call, None, 0, None, ()))
-            holder = None
-        acting = holder or next((a for a, f in self.arms.items() if not f.busy), None)
         number = len(self.atomic)
+        if skill.contact == "establish" and holder is not None:
+            if not self.must_set_down(step):
+                return  # already held as the later steps need it: the grasp is kept out
+            # check_plan sets it down before a call that grasps it so; here the call
+            # grasped it itself, or the library has no put-down skill.
+            raise self._refuse(number, step, f"the {holder} arm already holds {own}, by a "
+                                             "grasp that does not meet what the later steps "
+                                             "need, and nothing sets it down first")
+        acting = holder or next((a for a, f in self.arms.items() if not f.busy), None)
         if acting is None:
             busy = "; ".join(f"the {a} arm {'holds' if f.holds else 'touches'} "
                              f"{f.holds or f.touches}" for a, f in self.arms.items())
@@ -116,9 +125,10 @@ class _PlanRun:
 
 
 def check_plan(instruction: str, calls: list[SkillCall], library: SkillLibrary,
-               expand: Expand, take: str | None) -> CheckedPlan:
+               expand: Expand, take: str | None, put_down: str | None) -> CheckedPlan:
     """`calls` expanded by `expand(calls, first call number)` and checked (see the module
-    docstring); `take` is the skill that takes an object first (None: none is inserted).
+    docstring); `take` is the skill that takes an object first, `put_down` the one that
+    sets a held object down before it is grasped again (None: none is inserted).
 
     Raises:
         ImpossiblePlan: a step no state the plan reaches allows (the step, the predicate,
@@ -136,6 +146,11 @@ def check_plan(instruction: str, calls: list[SkillCall], library: SkillLibrary,
                 and take is not None and call.skill != take):
             # "put X into Y" with X on the table: take it first.
             pending[:0] = [SkillCall(take, first.held, None, call.hints), call]
+            continue
+        regrasp = next((s for s in steps if plan.must_set_down(s)), None)
+        if regrasp is not None and put_down is not None:
+            # Held by a grasp the call's steps cannot use: set it down, grasp it again.
+            pending[:0] = [SkillCall(put_down, regrasp.held, None, ()), call]
             continue
         kept.append(call)
         for step in steps:

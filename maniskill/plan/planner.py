@@ -161,12 +161,15 @@ class Planner:
         except UnexpectedInput as error:
             raise UnparsableSpan(text, len(text) + 1, "", str(error)) from None
         calls = self._calls(text, [c for c in tree.children if isinstance(c, Tree)], scene)
-        checked = check_plan(text, calls, self.library, self._expand, self._take_skill())
+        checked = check_plan(text, calls, self.library, self._expand,
+                             self._verb_skill(self.words.take_verb),
+                             self._verb_skill(self.words.put_down_verb))
         return Program(text, checked.calls, checked.atomic, checked.states)
 
-    def _take_skill(self) -> str | None:
-        """The skill that takes an object first (instruction_words.yaml's `take_verb`)."""
-        return self.verbs.get(self.words.take_verb)
+    def _verb_skill(self, verb: str) -> str | None:
+        """The skill that declares `verb` (instruction_words.yaml's `take_verb`,
+        `put_down_verb`), None where the library has none."""
+        return self.verbs.get(verb)
 
     def _unexpected(self, text: str, error: UnexpectedToken) -> UnparsableSpan:
         expected = sorted({_DESCRIPTIONS.get(e, e) for e in error.expected})

@@ -26,7 +26,7 @@ def test_compile_writes_the_library_and_schemas(project: Path) -> None:
     result = runner.invoke(app, ["compile"])
     assert result.exit_code == 0, result.output
     lines = result.stdout.splitlines()
-    assert lines[0].startswith("compiled 5 atomic and 6 meta skills from 13 files (sha256:")
+    assert lines[0].startswith("compiled 5 atomic and 7 meta skills from 13 files (sha256:")
     assert lines[1:] == [
         "  wrote build/skill_library.yaml",
         "  wrote build/schemas/SkillLibrary.schema.json",
@@ -60,7 +60,7 @@ def test_compile_error_prints_positions_and_carets_and_writes_nothing(project: P
         "        tolerance: precis\n"
         "                   ^\n"
         "skills/meta.skill:8:25: error: unknown skill 'Grap' (did you mean 'Grasp'?); known: "
-        "Fold, Grasp, MoveTo, Pick, Place, Pour, Press, Release, Rotate, Stack, Unscrew\n"
+        "Fold, Grasp, MoveTo, Pick, Place, Pour, Press, PutDown, Release, Rotate, Stack, Unscrew\n"
         "    meta skill Pick(held) = Grap(held)\n"
         "                            ^\n"
         "2 errors\n"
@@ -117,7 +117,7 @@ def test_check_reports_and_writes_nothing(project: Path) -> None:
     result = runner.invoke(app, ["check"])
     assert result.exit_code == 0
     assert result.stdout.startswith(
-        "ok: 5 atomic skills, 6 meta skills, 9 predicates in 13 files (sha256:"
+        "ok: 5 atomic skills, 7 meta skills, 9 predicates in 13 files (sha256:"
     )
     assert not (project / "build").exists()
 

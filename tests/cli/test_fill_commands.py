@@ -90,7 +90,7 @@ def test_fill_refuses_to_overwrite_an_invalid_artifact_unless_refill(
      "fills every step of an instruction\n"),
     (["fill", "Grasp", "lego", "--in", "Pur"],
      "error: unknown meta skill 'Pur' (did you mean 'Pour'?); known: Fold, Pick, Place, Pour, "
-     "Stack, Unscrew\n"),
+     "PutDown, Stack, Unscrew\n"),
 ])
 def test_fill_says_what_a_meta_skill_is_and_what_was_meant(files: Path, args: list[str],
                                                            message: str) -> None:

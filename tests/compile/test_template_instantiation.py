@@ -128,6 +128,26 @@ def test_place_carries_the_object_over_the_target_and_lets_go(
     assert withdrawn.pose.position[2] > over.position[2]  # back out along the approach: up
 
 
+def test_put_down_lowers_the_held_object_straight_down_to_just_over_the_table(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    lego = cylinder("red lego", 0.45, 0.10, 0.02, 0.04, table=0.80)  # lifted 5 cm
+    holding = Pose("tcp", "base_link", [0.45, 0.10, 0.83], DOWN)
+    down = request_for_step(library, "MoveTo", "red lego", meta="PutDown")
+    step = grounded(library, down, [], lego)
+    plan = instantiator.instantiate(step, "left", holding, np.random.default_rng(1))
+    assert down.mode == "down"
+    assert [(w.stage, w.motion) for w in plan.waypoints] == [("set_down", "linear")]
+    lowered = plan.waypoints[0].pose
+    np.testing.assert_allclose(lowered.position[:2], [0.45, 0.10])  # where it was lifted
+    np.testing.assert_allclose(lowered.rotation, DOWN)
+    # The lego reaches 3 cm below the tool: its lowest point the close offset over the table.
+    filled = step.artifact["spec"]["template"]["stages"]["set_down"]
+    span = offset_range(library.offset_classes[filled["offset"]], 0.04, "held.height")
+    clearance = lowered.position[2] - 0.03 - step.table_height
+    assert filled["offset"] == "close" and span.low_m <= clearance <= span.high_m
+
+
 def test_pouring_tilt_is_an_arc_about_the_lip(
     library: SkillLibrary, instantiator: TemplateInstantiator
 ) -> None:

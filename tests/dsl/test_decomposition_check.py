@@ -143,7 +143,7 @@ def test_a_condition_of_an_unknown_mode_and_a_touch_of_an_unknown_role(shipped: 
     paths = _with(shipped, "press.skill", "", "    touches: target\n", "    touches: cloth\n")
     assert diagnostics_of(paths, shipped) == [
         "skills/moveto.skill:11:41: unknown mode 'folded' of 'MoveTo' (did you mean 'fold'?); "
-        "known: lift, above, fold",
+        "known: lift, above, fold, down",
         "skills/press.skill:26:14: stage 'press' of 'Press' touches 'cloth', which is not a "
         "role of 'Press' (target) nor 'nothing'",
     ]

@@ -28,6 +28,7 @@ def test_meta_skill_decompositions(library: SkillLibrary) -> None:
         "Pick": ["Grasp", "MoveTo"],
         "Place": ["MoveTo", "Release"],
         "Pour": ["Grasp", "MoveTo", "Rotate"],
+        "PutDown": ["MoveTo", "Release"],
         "Stack": ["Grasp", "MoveTo", "MoveTo", "Release"],
         "Unscrew": ["Grasp", "Rotate"],
     }
@@ -95,5 +96,5 @@ def test_expand_of_an_atomic_skill_and_an_unknown_name(library: SkillLibrary) ->
         library.expand("Pik")
     assert str(caught.value) == (
         "unknown skill 'Pik' (did you mean 'Pick'?); known: Grasp, MoveTo, Press, Release, "
-        "Rotate, Fold, Pick, Place, Pour, Stack, Unscrew"
+        "Rotate, Fold, Pick, Place, Pour, PutDown, Stack, Unscrew"
     )

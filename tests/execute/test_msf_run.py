@@ -84,12 +84,29 @@ def test_a_pick_and_place_from_another_group_the_bottle_into_the_box(tmp_path: P
     assert all(s["execution"]["tracking_error_rad"] < 0.05 for s in trace["steps"])
 
 
+def test_put_down_sets_the_object_back_where_it_was_taken_and_it_is_grasped_again(
+        tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "pick up the red lego, put it down, then place it into "
+                                 "the black cup")
+    assert code == 0 and trace["world"]["passed"]
+    assert [(s["skill"], s["meta"]) for s in trace["steps"]] == [
+        ("Grasp", "Pick"), ("MoveTo", "Pick"), ("MoveTo", "PutDown"), ("Release", "PutDown"),
+        ("Grasp", "Pick"), ("MoveTo", "Pick"), ("MoveTo", "Place"), ("Release", "Place")]
+    # Where the oracle finds the lego when it is taken, and again after it was set down.
+    taken, again = (np.array(trace["steps"][i]["grounding"]["held"]["centroid_m"])
+                    for i in (0, 4))
+    assert float(np.linalg.norm(again - taken)) < 0.003
+    # Let go of just above the table: its lowest point within the close class (<= 1.2 cm).
+    let_go = np.array(trace["steps"][3]["grounding"]["held"]["centroid_m"])
+    assert 0.0 < let_go[2] - taken[2] < 0.012
+
+
 def test_a_false_precondition_stops_before_anything_moves(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     # The planner would take the lego first; with its check bypassed, the runtime's own
     # pre-condition check (from sensors and Φ) is what stops the plan.
     def unchecked(text: str, calls: list[SkillCall], library: SkillLibrary, expand: Any,
-                  take: str | None) -> CheckedPlan:
+                  take: str | None, put_down: str | None) -> CheckedPlan:
         return CheckedPlan(tuple(calls), tuple(expand(calls, 0)), ())
 
     monkeypatch.setattr("maniskill.plan.planner.check_plan", unchecked)

@@ -191,7 +191,7 @@ def test_refill_fills_again_even_a_valid_artifact(library: SkillLibrary, tmp_pat
         (
             {"skill": "Grasp", "obj": "cup", "meta": "Pik"},
             "unknown meta skill 'Pik' (did you mean 'Pick'?); known: Fold, Pick, Place, Pour, "
-            "Stack, Unscrew",
+            "PutDown, Stack, Unscrew",
         ),
         (
             {"skill": "Release", "obj": "cup", "meta": "Pick"},

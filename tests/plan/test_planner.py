@@ -111,8 +111,14 @@ CASES: list[tuple[str, list[str]]] = [
         ["Pick(red lego)", "Pick(blue lego)", "Place(red lego -> box)", "Place(blue lego -> box)"],
     ),
     ("grab the mug. put it in the sink", ["Pick(mug)", "Place(mug -> sink)"]),
-    ("pick the cup, then pour it into the bowl", ["Pick(cup)", "Pour(cup -> bowl)"]),
+    ("pick the cup, then pour it into the bowl",
+     ["Pick(cup)", "PutDown(cup)", "Pour(cup -> bowl)"]),
     ("pick the sponge and drop it into the bucket", ["Pick(sponge)", "Place(sponge -> bucket)"]),
+    # a verb's particle closing its clause: "put it down" is "put down"
+    ("pick the cup, then put it down", ["Pick(cup)", "PutDown(cup)"]),
+    ("grab the mug and set the mug down", ["Pick(mug)", "PutDown(mug)"]),
+    ("pick the lego, put it down, then place it into the cup",
+     ["Pick(lego)", "PutDown(lego)", "Pick(lego)", "Place(lego -> cup)"]),
     (
         "pick the cube, then place it into the box, then pick the ball and place it into it",
         ["Pick(cube)", "Place(cube -> box)", "Pick(ball)", "Place(ball -> ball)"],
@@ -168,7 +174,7 @@ CASES: list[tuple[str, list[str]]] = [
     ),
     (
         "grab the mug by its handle and pour it into the sink",
-        ["Pick(mug) [handle]", "Pour(mug -> sink)"],
+        ["Pick(mug) [handle]", "PutDown(mug)", "Pour(mug -> sink)"],
     ),
     # clause separators
     ("pick the cup; place it in the box", ["Pick(cup)", "Place(cup -> box)"]),
@@ -320,8 +326,8 @@ def test_json_form(planner: Planner) -> None:
             1,
             "unknown verb 'grap' (did you mean 'grasp'?); known "
             "verbs: carry, drop, empty, fold, grab, grasp, let go of, lift, move, pick, pick up, "
-            "place, pour, press, push, put, release, rotate, set, stack, take, tilt, turn, "
-            "twist off, unscrew",
+            "place, pour, press, push, put, put down, release, rotate, set, set down, stack, take, "
+            "tilt, turn, twist off, unscrew",
         ),
         (
             "pick the cup, then frobnicate it",
@@ -329,8 +335,8 @@ def test_json_form(planner: Planner) -> None:
             20,
             "unknown verb 'frobnicate' "
             "(did you mean 'rotate'?); known verbs: carry, drop, empty, fold, grab, grasp, let go "
-            "of, lift, move, pick, pick up, place, pour, press, push, put, release, rotate, set, "
-            "stack, take, tilt, turn, twist off, unscrew",
+            "of, lift, move, pick, pick up, place, pour, press, push, put, put down, release, "
+            "rotate, set, set down, stack, take, tilt, turn, twist off, unscrew",
         ),
         (
             "the cup",
@@ -338,7 +344,7 @@ def test_json_form(planner: Planner) -> None:
             1,
             "unknown verb 'the'; known verbs: carry, drop, empty, fold, "
             "grab, grasp, let go of, lift, move, pick, pick up, place, pour, press, push, put, "
-            "release, rotate, set, stack, take, tilt, turn, twist off, unscrew",
+            "put down, release, rotate, set, set down, stack, take, tilt, turn, twist off, unscrew",
         ),
         (
             "pick the lego into",
@@ -406,11 +412,20 @@ def test_plans_are_checked_against_what_the_robot_holds(planner: Planner) -> Non
     assert [a.skill for a in stack.atomic] == ["Grasp", "MoveTo", "MoveTo", "MoveTo", "Release"]
     assert stack.as_dict()["atomic"][1]["state_after"]["first"] == {
         "holds": "blue cone", "touches": "blue cone"}
-    # Pour needs a side grasp its Pick did not make: let go, grasp again.
+    # Pour needs a side grasp its Pick did not make: set it down where it was taken
+    # (MoveTo @down, Release), grasp again.
     pour = planner.plan("pick up the red lego, then pour it into the cup")
-    assert [(a.skill, a.meta) for a in pour.atomic] == [
-        ("Grasp", "Pick"), ("MoveTo", "Pick"), ("Release", None), ("Grasp", "Pour"),
-        ("MoveTo", "Pour"), ("Rotate", "Pour")]
+    assert [(a.skill, a.mode, a.meta) for a in pour.atomic] == [
+        ("Grasp", None, "Pick"), ("MoveTo", "lift", "Pick"), ("MoveTo", "down", "PutDown"),
+        ("Release", None, "PutDown"), ("Grasp", None, "Pour"), ("MoveTo", "above", "Pour"),
+        ("Rotate", "tilt", "Pour")]
+    assert [spelled(c) for c in pour.calls] == ["Pick(red lego)", "PutDown(red lego)",
+                                                "Pour(red lego -> cup)"]
+    assert pour.as_dict()["atomic"][3]["state_after"]["first"] == {
+        "holds": None, "touches": None}
+    # Fold grasps an edge: the towel its Pick lifted is set down before the pin.
+    fold = planner.plan("lift the towel and fold it")
+    assert [spelled(c) for c in fold.calls] == ["Pick(towel)", "PutDown(towel)", "Fold(towel)"]
 
 
 def test_a_plan_no_robot_could_run_is_refused(planner: Planner) -> None:

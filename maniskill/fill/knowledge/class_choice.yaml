@@ -7,6 +7,7 @@ offsets:
   approach_along: {first: far, last: close, only: medium}
   move_above_target: {first: far, last: close, only: medium}
   lift: {only: medium}
+  lower_to_table: {only: close}
   retract: {only: medium}
 # The object's size shifts classes: small objects need less room, large more.
 size_shift:

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d216312116016a58b7eaed8d46c820f6064a06437eb166bd1a6e2712a33c242e
-  cache_key: sha256:0cc269500c7e00c7c4ee9a706f907a9076d81c9fcab57868f82cf08970aa570c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c29e80babb7c8ec3037bcdbe615076720174a18955043ffee559c267dd1733b2
+  cache_key: sha256:8e356352eaeb64df73c7a70c96c6f1d100dd3ffce2f0c0997a73d16f1ac47f9a
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4506c00c2d51d8346fde44a97cc9d695ab1167cdb1d57346821d04073e0467f7
-  cache_key: sha256:73cf0db5c3aeb642fc70211a844c887401050b28688355249f29a0b4d4b8da75
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7fefc962c388a3709b887b01bd4d3220cee583854cefa8e91cc6c4870756db77
+  cache_key: sha256:626b7101a52bc3729055e0a3ccef3f5f7c05c02cef58d3d7dce34bf951334f77
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b65eeb173923181d682fa4719eb1fccbdaf58532d70d240e28db45a93e2e84ce
-  cache_key: sha256:4979d541bfaedde662664b1633b6ca059b1ad597a4dca5e90124095c7e6a3b27
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:89572d834dddbcfc6ab44df3f9fc8bc56ab00b9fbe7fba5c8cd8bd7fbb89f7a0
+  cache_key: sha256:8bb7e345530a38447ec195642e6160a24ec881fa95a68606b04db3cb0e81ecdc
   tokens:
     contract: 0
     skill: 0

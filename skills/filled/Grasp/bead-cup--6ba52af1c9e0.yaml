@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:34bc5c8780ff001fb5b1e3c08c31ac0530d77646f469e78360e88486e3f0541f
-  cache_key: sha256:602da0f35538ca2d5c17b2d991f48138a57d1bd14a6a04f7ef504c80ad3afbec
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f91a4432f8de56e7333a22b44d2ae2673466b262ca667d4e80ebd5d02589a34e
+  cache_key: sha256:153344a498736dccd399722170fa3f1daf96c2fad4d3b30d2bdd2e5c66b67ece
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ed25560d3ec36f09b1f73447178c5095a162f6e3496587a8bb8ea50f5e912d7f
-  cache_key: sha256:1b68d68b131a459c905bf6b6f9525ef4bf87b5125f361104cfda8d96bfbf189b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:16102a30aaf5ac2bea9334d197b006d48c3c84a745531226e2dbb70dd6516080
+  cache_key: sha256:5cb0cadf5743b7c158670b38d78f402c1ee7236db40f6a0f12dac9d8637e3050
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:3e62686059142ac692059675ebfe8ef5e0dde97bcdbd3776dc3630e506e00a59
-  cache_key: sha256:db024d8d929dcd8d8ded61de68f4ba24d3aebd1d607451f5cabde3dd03e5e5d9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2e7ace36ce2ee42372ec656748e943b8b27a72661f38930dad60940079a50323
+  cache_key: sha256:70410cefbf4bfeb8fb186c4190a92ee89f2dcd8ccb4eed77f8c09f60e5885562
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:346a63bab83c857ab6078ff845597ca29a8e1111123dba1ff35aac6dd677bc7f
-  cache_key: sha256:42888a27bc4c3f3fc9b1de4b6ab1143daebb7fcfdddd8e4f83d0e13ab44f8ba7
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:290783d5a1df8628646c5168ba5eba190cef866ccba32ad607f09aea3cdc40a4
+  cache_key: sha256:7f735169350baeca3ea4e25110f300f7137214ac6ca99d06d74ca89de93b9304
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1e4ec181dfdefca8a425e823b92c4c13474bf5e3536d79a3c7873f656f8d6993
-  cache_key: sha256:499d7e7bcfcae7392f9d9fd45a773eb8e40648d008f7370553b0ab2001c1fdf6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3f7818b9698e31238c3d3d7c2658cb809555e6b786787cedfb40b016e26b9176
+  cache_key: sha256:55b7163d4a39e2b2c5bb1f7c5958b71614dbc88b36e424a8e2f2261c7eb22600
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:94a732fc0b8fb9313344262b1a0ee470dc29f350073c37ce385cd30f0cefb3c5
-  cache_key: sha256:08eeebeb41c0b8f573623713be8855b13b5ce3798587d8906a15bf03f9d60471
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:68f7e59ca7beb2561c53db5797bd2b6993baed622ab1e770a7655d4e9fc78265
+  cache_key: sha256:c5f10762120bb92dd797b1f539093d91596db6d1527690680fe529146fceea11
   tokens:
     contract: 0
     skill: 0

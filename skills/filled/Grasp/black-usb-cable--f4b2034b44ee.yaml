@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:40a1a7ade7fa4ba016bcf5582e014b720b14cc95d5acbb3ab4c693f7bd7bdeb8
-  cache_key: sha256:7c981bcd1be58bb641ac0232e1c405c0cd5d5e930c9ec983165dfea6f54c64d0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ff9de0215ed2fcdec430a1dfd03df8d405b5ab62535060a5c7f24a9fa149f9dc
+  cache_key: sha256:295ccd5aa94415e41cedffc7f6895ba83e5ce54f480092c9616426c8e5376649
   tokens:
     contract: 0
     skill: 0

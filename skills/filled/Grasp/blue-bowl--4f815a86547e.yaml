@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:15db76d68c8c7083e129740eec50af80fd4769fe6d17043d713475178c882466
-  cache_key: sha256:2210af74cfb0e7095ccb4a2ffe083ed8bd80bc60bbece3c6efb3bfcd9cc30b6c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ce918405079d785c7d288878d5ac267ab3537e4f679c9b2f1165b1384305df03
+  cache_key: sha256:4886f185d33bd70cab9a30ee0f52013ba6468c8c891da6d38e99e697630aa352
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9e57a43aa6d02ba06524c76103a9ad622d9413bc18fd105822f6d33eb0fa8189
-  cache_key: sha256:99b57fca45b00362d26567a1362e2d9bf9dca9138a6e91551a1aaed4791da526
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:60c5943737d3878c54c00283f7ce55a63ebd5a829d89a22ad0131bf9f759467c
+  cache_key: sha256:f3c2190f16276ded1a51082a65a42d0b891184f51fdcf485d0f840be11e0fac4
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7c0ff0e5a77568ba0b9ccce254b13c76d4786e6a670181144978b2e4a72ca72b
-  cache_key: sha256:793b3888148b6e2c77cf10b6d52fdade7f72a54654a3b31898ac465eb60fc128
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:16f39dfb3a26f4bd519cbdcb4090cfd910f0505267aa794d35988ca4c14afe5c
+  cache_key: sha256:ca244b28e8d6402b735ea01877f36cc6f5e994073fdf8cf881df93162176c4eb
   tokens:
     contract: 0
     skill: 0

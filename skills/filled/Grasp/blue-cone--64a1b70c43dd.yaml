@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a50dcca3c417942ce1117d7f01ae19d37b276528aa3a14e67288853b2dfeba9e
-  cache_key: sha256:2038823aaf07f8e24b74767b8d5fd010dd1fc4ce6f4c6c121a114c398f4a4b43
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:42f1c7a7af89c0dcff025f6ca4c8f6302b6345aa2e588f78d8a98c4ce7ff9d26
+  cache_key: sha256:f459d268d2e2653ba1896a0bc789ca7878359ef6176fab119bf4060eb3cf271e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7be0ae15175d4d0caab6e2238278a0189277be0e85ab2b0b13e45bd3e1544c69
-  cache_key: sha256:3ee6d081961956a7409788f017a3e705f5deb5574389f6ef4ab8ebe49e52ae12
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ca88b3b8ebb5804b9ad471f14e75a36051ad4c77017683cc539d116b521760ce
+  cache_key: sha256:232ef569df1bb6f6a4e75d535ec01440639617bbbd6a4e20127bce9f9e773f67
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7c0ff0e5a77568ba0b9ccce254b13c76d4786e6a670181144978b2e4a72ca72b
-  cache_key: sha256:83eac54565a580f0be186c169a077aca0de58c9c4f91a27dec0756d5d129a2d6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:16f39dfb3a26f4bd519cbdcb4090cfd910f0505267aa794d35988ca4c14afe5c
+  cache_key: sha256:7e1526d67eca44abeb1d233eb0b9a545532ecce301f7302967c755bad20a8c5c
   tokens:
     contract: 0
     skill: 0

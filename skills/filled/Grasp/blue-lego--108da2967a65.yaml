@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7da1940dd845b73bf4addf6b8fa2c8d93ead50a5760bfe201fe8cdcb176dc772
-  cache_key: sha256:4f1fb17b2bcae23466fa6e5053901c97f8c19113ae1ba1659fc92fe4231ccb94
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f24667a0a7bdcb0677c91036298d25e062b835e01f67f24e3981159383086a49
+  cache_key: sha256:1fd57896f3a148a3b6fdb684b50785b7e13e67565fa65cd48391e62d6ca19a90
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:74f0927f05dabda127fee9a8da96a316fac134ae32b4935d198029a573eb3c8b
-  cache_key: sha256:37d254b31760dcd675661a5fe9b9ba2874290bd319bcdd7b9a867821559e0bb1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:96aa7cdbc67b0e13262701b56eb88691ced76acdf3b4c018925dc82e540e3efe
+  cache_key: sha256:bbac53af3720d5c432d2243f04bb0466466cd9e519ff57b8acafde1fe9bdc257
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:91d2961dc842420115611c8208e1538f5e25a4c8df4a4f439788a0da4159fd05
-  cache_key: sha256:d22477d4268fbb2c3b7761b1398981ce30d9bdb50add037efc7bff952c388aee
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7a05150aaa1fdf65f113bb07732d2ce3e1424958f917046e72c62e3bc0730418
+  cache_key: sha256:9cb4f977be8bd21cff5dabce76ededba4292579f3fb6160cc10ac7d044120c06
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:817eb72081b78950345308d9313289f195aec66e81e6b3dd53a84bfc54af0ee5
-  cache_key: sha256:266ede9cab4e49cd2a975731531473d0b2221ff3ad024c86109f83c208b1de38
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d650e52d474b0e01f62203f16d58611e0cdc4d5fb76865fae7fa4c3dfbd1144d
+  cache_key: sha256:c5cd9df470ac5a4c347bb9effbd97e6b3f728782bae2508fe0e9c8573a1b5e02
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a442bda1eb1eb5b11819c1a572837f0f8f200e5b0bcd993d939f4568524f77c8
-  cache_key: sha256:cd829cec6c5ca3064c1b0f994aed60ea1b12ab06f229007312e3dff20ca499bf
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d7eaf0b84b588e31219d675a0121b23ddf36d082ef5413443e43ffd1929c0d73
+  cache_key: sha256:30361a430dd2f52925910d2116c2f543f05e7585ca4777b8e557b572c211bff4
   tokens:
     contract: 0
     skill: 0

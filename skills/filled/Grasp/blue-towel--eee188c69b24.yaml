@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b12bc7939494bad1b4781233952ebcdcb1090a53b94e21eaf270df687724fb17
-  cache_key: sha256:0597dbaf1cd77718968eefd6609c84e0fbb68bf6bc38428963fd4944a998e02a
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:53bc32ec83784ae5589824955667ce8cc600fc87ab47d5d21a8513c795dff6f7
+  cache_key: sha256:b47cc57d1ea5d11049cbaba85fb47e49110d8b13b5427d24034149ffdc56a90d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2375ce0a3db0e7b0f8dc7bc6050869b27c28fb385502fa1ef3859b62e947bf5a
-  cache_key: sha256:89616b3e41c436c62436a5c70e5960fdc9ca6fbb592f7717efa0c6e952c9ff82
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:52bc14b0fa999675e55ea8f050cfbef8a9e4a88d7dc7c3a08ef880ccc928a041
+  cache_key: sha256:684efc27558a231a8981e198b495debcd1206e7db1e1c91f146452e0d4f4d46d
   tokens:
     contract: 0
     skill: 0

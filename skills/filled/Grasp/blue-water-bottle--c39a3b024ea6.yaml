@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:160b2b2f1ac352388bf1fc2c9c7de3ba91001ca03cc602b063f7dff32ae808dc
-  cache_key: sha256:15c5e23b7197e46382f65db804feb61bc99a7a97e346348393f932f6c5ea794d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0121835b2a209db11ea6e5fd27909893f6e9d94e4b1f970068a54867a75d6b48
+  cache_key: sha256:c67bc43ac16566d8f29679064d2f50f918183b78a6ecbb8c3847543f7aa6c812
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:635f9795313bc9463378ac2a732dc6b5e641182c8e298f3c44aa24e9627a49f6
-  cache_key: sha256:a8a591f7c738edf4918ac6e44d296bdbab3966ad2f77f178dbb4488965d9984f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a60702e47276c9126df33031f651afdfed4a52a4caa3b7ee43c45093838de34b
+  cache_key: sha256:64eaee0a3c9eca64f5f74d51ff96f4ebc242e63688dbb284a2e7dbd1619d4fb9
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b50b0cda1e78a3051ad662f0ef5cc107401b6e8c1d5e653320d463c1183efae4
-  cache_key: sha256:19f07e94589c1fa7848cc9c697d0be90c6eb5a3dec4a8f68dac28d989544a6e4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:89bbc1495c79a0128da4f2ecc62e599e76eb0ede374ef829ce59e13e27347295
+  cache_key: sha256:ceccdd93fa66120753036864c2d95ee1026f426769b830853038266adb017fb3
   tokens:
     contract: 0
     skill: 0

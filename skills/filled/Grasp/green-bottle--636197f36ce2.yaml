@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f75b4f7f20061ad00c1d0103cb91713fe0b5f11428294f553d210953eaa7bdbb
-  cache_key: sha256:a16575a2f414d7184c413164b17fe673848e0d6e945036153df91849edf6366c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7e75bb2253b187d9d6c890a444560f5ac1ab79110f5b3268606ec53bdb69e4dc
+  cache_key: sha256:9230538b2c1a3b71b9c2d2a2b87e9c39ea39e7b942fce33dff698c972ec324d8
   tokens:
     contract: 0
     skill: 0

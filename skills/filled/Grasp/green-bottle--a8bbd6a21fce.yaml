@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:fcd0a98f728a22ea7ee2a2c27a2e36e1bb585789e878315e9dc986c2ff263e29
-  cache_key: sha256:b5a290d443ef6273ced81531ab245ea4db8b2010717832cf303cd47c96f550bd
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:aa9c6b141d0f579df6e7ce8d6c55cf0334d008e12f69ee5bd4dbbc3eb0fd1bc3
+  cache_key: sha256:1cfdc5ae90349c776b184a0b25cac73711cea9c073b91d76783bc86dcc4f1c58
   tokens:
     contract: 0
     skill: 0

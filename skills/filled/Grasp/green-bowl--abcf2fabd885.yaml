@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:66c852b05a828ed96ae6cfa23db2f45c3749dcc4c22cc73932a80b211df44913
-  cache_key: sha256:695674875cb0409f44f929b2fd22c14f27e820513edca587bc15a1cc6f5d5f3c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:fa6167ee6b5375bd04b4885ae92204f3555fb8f762a3bb33352c590f642d060b
+  cache_key: sha256:5c57f78670fbf021e31ee02b226bc1c709cc841f7962396f0a5045b35077530d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:aa244b45c8ec25c28165dbf68e96e7bf57bd1f5dc27d00200e9529ead3bbf415
-  cache_key: sha256:b88a5f4ba3eac431b7128c0c2309ef1779cc2bebb95287e0f5bfede83162bf83
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0635b3ba142c00e80b17a38da9953c34fc041eb4bffe1451c44c894ba57ae486
+  cache_key: sha256:d0ad6ce2d05c0a723c1033f956be466b0ca4e085e46f3607026812c002b457ce
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7242123e220c88301160d02c76803db557e809080b7cd720a3c278971705b92c
-  cache_key: sha256:ba866a1f38ecaa8c22a1919289f120ceeccdf1dc3f0759373a2aba11889966db
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:25ae2e1a729c392a79a697571b204e7ac35ef338a6a15f8146c4baf4634f8f68
+  cache_key: sha256:90e6cc410e587ec3bd05d6d1a810ac8e90e8ea60f964b47924d1f474bd77e088
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:121a1cf5e9133b24d31ae1b3dcc3db4cdb5da88eab690f328b6f5d54e38d110e
-  cache_key: sha256:6795b83139da3cf3e95b3593b2d05ec7d040d4c880bb0ddd877e13ea51fc42ce
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:75145670faf3080b9ee6c57b7d6eba757f416c8e3e7f8a9ab6ba6bfa5bc0e87e
+  cache_key: sha256:a8d45c91995f6b0f661243cbfb09ab82e9f4286e684852324725daa78743b23f
   tokens:
     contract: 0
     skill: 0

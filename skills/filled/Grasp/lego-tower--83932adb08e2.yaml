@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:68d718cc7fb9cbbeee21e03e201a3f5a51115d22991e8d839eb7c07715dccb7f
-  cache_key: sha256:53de9344e0c1f8f263a87e85ab84da663a3826219fd060295b192496680ff37f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:11a3d90b71fa3422dc3c3374ef0d9f38353881b6594e73fafc0267953c2698dc
+  cache_key: sha256:a41ed440309917c3f76737ab59a9f51306c6cf953e6c6a44e3dbcb58b782b102
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:33c1d0ba98539dabcb59d0a0f07e7150be1fb5114d2cf6e55eb849c1df135ea1
-  cache_key: sha256:49bf203229d14a2c36ccf33478d8a5df64a8bc43dfc3187a015a54744eeb89ee
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:29927d4e3634f2e8a2b2959581fc0ac8e3e051d9059db8e590b67dbb94aea532
+  cache_key: sha256:04c8e30abfc7aa2fb6b83369ba2974f9c80d37cdaf2914a6dcdea2a2c088224a
   tokens:
     contract: 0
     skill: 0

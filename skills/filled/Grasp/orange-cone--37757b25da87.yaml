@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:96dba8d7aee859cc64ea3219d711883fb5915e5347e75a84cd5a53ffac03ca2e
-  cache_key: sha256:86cf32ddf01002836a0bcb8846933c5729d28de97df26627c24eff4e7c013750
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a769bb797c6033629536b0f325b34e1d7c28bf85fa8171d8748b9449b1caba39
+  cache_key: sha256:cf3a8dd4fdea084a5955a0b60c710154d7f4a0fa3083fe98c7588106e0dbcaf9
   tokens:
     contract: 0
     skill: 0

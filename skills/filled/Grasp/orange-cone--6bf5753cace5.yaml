@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:08fb80bf0cadff033ac3a53ff6c5f5865b1bb92b4ea82114b45786a1cbb066fd
-  cache_key: sha256:1fdd20563dbe04fa40efc11bcc42271b5bc86a4f02b905badd928d4aa41b9048
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a7b7dd721ef6ef8a6cb9c726101ae8c898f20d2f5e2ba10fe8e5d0a922117137
+  cache_key: sha256:6bfcb333e6aec42258ad33615ef9e97cefc854e65ab36951d4a7aa7c07ab361e
   tokens:
     contract: 0
     skill: 0

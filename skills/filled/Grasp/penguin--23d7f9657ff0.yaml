@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9659033b1bd309710c74e4911569a55781322d48a13009eb93f07b00784cf6ad
-  cache_key: sha256:60b62c5bdb2fc41a9b189ce23b0f04aec2e2bc8d1bc21beb27f6f5ca09b671fd
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:719d7d91b2a5a8a8e9b07e262848c2651db411e880cc2af0b762f8d6404fc582
+  cache_key: sha256:30789ef82e9d5bac311481f5bd8e08b2ab050767cb2d2126fac7f5d218a68770
   tokens:
     contract: 0
     skill: 0

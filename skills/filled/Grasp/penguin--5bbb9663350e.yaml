@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1eeaa64406513082ddc2472feb512b225e6e0203f53853752c70a3151e6515a4
-  cache_key: sha256:5b667ed255d2f457446814ae30bfdaa97a76edb50d0ef4c972cd623740f422ea
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:26100b9e86657d69ef7e5f53436984e236b764df59b8dbde5a8ad10b672f7706
+  cache_key: sha256:2c7e9c4b9926d1e879025537bdbb68854feff74dd30b44576a2cc17168546d5b
   tokens:
     contract: 0
     skill: 0

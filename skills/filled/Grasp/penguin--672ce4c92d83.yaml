@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1fc326389d78f5067e1527e0dd1196bd42bd0e73fcf00832363c95b18b48598d
-  cache_key: sha256:1dec09701b99e15677921d178317b48961e37817bc8f4556dcabf33193c91263
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5fd81442fda3be0c26ebdc687b917dc4643f4ef31b8b9eea89ccf37cd9d4a90d
+  cache_key: sha256:f2b0f84ac8b490e7eb1107195c2b05376bc6bd17fac28b07e84c12de6e25f827
   tokens:
     contract: 0
     skill: 0

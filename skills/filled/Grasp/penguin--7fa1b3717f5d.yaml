@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f0a8f924082f4baa402e8546521c2c96b9d9be361141e3bba618087e1581e84f
-  cache_key: sha256:cc20874f57efe1581d4aeba56e4e71dfe3c12db78a5c0d31121e9bab635ca014
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b597c0c3885b7ba4607a5f98307a20641821eedf25c2e45e19f30fcfd7305c43
+  cache_key: sha256:9127f070c9861e4703ac38cf31df9337d0ceb379e97f1f046711cfc2d54beeb3
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b33eaacfd7be8a6d1c39ecfa0e319bd255ef914446154eea57d568be454bcf53
-  cache_key: sha256:c9351e33e2b4b6da666620f04f614bc49a049e85c0e81a46dbac60e2ca3fd703
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e42bf132d745ce2589075517f6d2fa780c66f5528a1009e469a7651af7a5fc78
+  cache_key: sha256:4f38f624ced65bf29acb1f49da23f657d71f93b6f06d85fa71fe1492c4fefe68
   tokens:
     contract: 0
     skill: 0

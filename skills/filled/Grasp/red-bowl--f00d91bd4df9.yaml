@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:bf44a4e54eab90409ceee4e7945a426693c67fdb894b1389fee79998f8669f8a
-  cache_key: sha256:4b45d28ddd8fa7cd888d455339c19fdf041c5262490aeb0c6a0a723c7250789d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:cfe51566f137873a8384bb1fe2a825233bdc07f32b1bde1372cde36650abe68a
+  cache_key: sha256:d576448280eda6886729cec50a06aa7d371e56a4ed9b049f04ee1e9002832db5
   tokens:
     contract: 0
     skill: 0

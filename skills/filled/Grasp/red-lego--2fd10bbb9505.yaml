@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b0ac7659d8a1d661c4de8272c7611f32153630d62e1ba8880192720e954e1272
-  cache_key: sha256:5b5412ae029a08c985b69f56c595d290afbe7f1f234bcd278b3880c08cdcec56
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:4fc01657d3757f7f835e1981d9f8aa2300bde5778e0c1d131e9e935f42c6c192
+  cache_key: sha256:206726ec3b03c045cd8291420e5a574b5f18b6f230e486472e0a2aa1ebf0a641
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8599390f7d23df97d4c61a6baf03f5bb23cb0e9c5aa5dbc4f02e31f60de58c80
-  cache_key: sha256:0f57a8b60e7b29bd4a5bdef8b239d379f9c93254a325e4bbc5faf579b333984c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:91b192abf2e1e92d082c12495626b502cfb8d64bfa6272f67fc9e1a5ae5b7757
+  cache_key: sha256:06ffe6d1775c6c5f5c65316c97cb319dddf5d35774d2b57e33c4b0917d74133a
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:68e8976c97f8bbda29099fcc01066f5210a9dc8a6a4bfe64086e02da5618411d
-  cache_key: sha256:843028625e1691be460146a95b9ee7a27b509cb7659562b3c097592f882b9aee
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:38a139e363382fd370996ac0919d40e11f2aac27b94e02dd5bba39fbe3a93ae4
+  cache_key: sha256:cd7f3b378c67b0c2a7ab55d512375d952881c52017918769f096dc3d89ebfbed
   tokens:
     contract: 0
     skill: 0

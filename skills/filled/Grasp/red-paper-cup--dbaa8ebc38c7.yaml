@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c7205e317ee4afc8a7c54b9baf5034d1a5e8d5c5ec1db70297f2d2642b6e18a5
-  cache_key: sha256:2430acb4696138042fab8b88efbdd0e01facc4f034e3b23ba3cb14a2927e0de0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a905e8ec8ffdf46e790d1d5b8ab97f787baa71c2eeb4859a44201ffd606aa3a0
+  cache_key: sha256:c448fb5c172ac71c3d64dc0f0613b9105faba307547081f971da33f29b76a4be
   tokens:
     contract: 0
     skill: 0

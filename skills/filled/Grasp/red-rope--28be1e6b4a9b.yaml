@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8a47689c93de6f8d897de925e798bc0ee50c15b1f630df667068d6c4e2c850a4
-  cache_key: sha256:4770c79a08b3625f2b8a126100d3e70788a02db5cc99bf3f23b0600e36abebea
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:01563890fffdd415c156d9a56a9debb60911af699353663a1ac2116acf6ca454
+  cache_key: sha256:7b4b2e6e9f532b75d84205dcf104c872847daf7b5817129ad0a08ed5da5c88c1
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:04540d9a401aeed9e03eda334ee6f1e09c66616aa36e4a282d635523b89bce00
-  cache_key: sha256:942c9454c18c5d2c6d948ac1f3fea052dc4556f4a5c6059828df64db74cde779
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a151367ad0a1c41d03a1b3e66938001d1c547d2e2162b7f14e2e3d55f4cb1e0f
+  cache_key: sha256:5e8aeb15e260c38270b152c33e7cc81f2f3f52baa2bfdafb1d609dbb3c9d40d8
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4febd5e10e448c20fc91fa2615c2e4eaee24f05d68428ee47560d7914a0fc884
-  cache_key: sha256:6ca87f12517ff3955340c4097ff7e6efba11e12c88ef4d078a326e2158b4cf39
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e86934adebd5f4982d248e8f259d772b45c77e747ace413ca0ed691fefe2a42e
+  cache_key: sha256:55f7efd081fdb0223c5cf9ca91b15156978b077a9e07c81e9b4b5cbbae16f9f9
   tokens:
     contract: 0
     skill: 0

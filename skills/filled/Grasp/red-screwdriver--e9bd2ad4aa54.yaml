@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2905c7e198ac1b5ea4a8952d86cabc4799ee783a559924a9bebc493d8ee2c89b
-  cache_key: sha256:8abaf2415dc5b267b306694c0bbe8349af48084cc60793727098efdd31b0e2c4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7280871c3f1d49e3cbcc73805d64b6a035ba02b620e43d7cabbcbab1f80099d8
+  cache_key: sha256:b387e651b8d1aab3fbf3c6ea8357a0376174d5a671698ef4a08785bacbc371c5
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c64ff61d1a0f423f36571041152738f9fbf5fb1ba69ac561d3eef84bff9c705f
-  cache_key: sha256:d2317e58ae2aa14cd379a2d73fdf7ec791e9ca59e5776f365cdd13da19c70da4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:824d63a868f30cc6ceeba1fd6337b40366ccc378b153b1ff52b9400404031dff
+  cache_key: sha256:5a6731f738a1fe22c1aa7585dbe47fe5564d0fef24fc67454baf5ee00845b04b
   tokens:
     contract: 0
     skill: 0

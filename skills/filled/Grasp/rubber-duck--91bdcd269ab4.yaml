@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:27daf5ae620d632007ecc81364e83fda3df6fb0eb2f2e140ddf3272b243596d2
-  cache_key: sha256:1eb60de21953997cea8b5003f94ad554a52084ebd253179d9954d84bc1a81c8d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:be84857dc3b211dd1e9331e50dc033505335a21eb55985166c41ce6e5ab32b7b
+  cache_key: sha256:41819e547dc085de3358c746f8c3514f79164c12c078abb7b21e0c3a57fb21f9
   tokens:
     contract: 0
     skill: 0

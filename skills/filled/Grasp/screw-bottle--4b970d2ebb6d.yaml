@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e5179b3e07003d5bfc8134d0d6a0448c1d7426ad67bdc48a6d88eebfe4dc3df5
-  cache_key: sha256:6fe8a15945ee258eea26bf4e5fa5846bffd9d7fb73c1b9445118bbed0aeaa6b5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9466a23a98286e809f7388ccfafded82069effb73b3e3907e4f7115b2d866921
+  cache_key: sha256:99f6787ce7b5dd774e1bb01db119d4128378c5ae55397de309ca97351dd75172
   tokens:
     contract: 0
     skill: 0

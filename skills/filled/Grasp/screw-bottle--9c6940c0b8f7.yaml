@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dfabf37f45b63a4c581d20a86f2e302e840995cd27e7af50f3893e1187007084
-  cache_key: sha256:3f625b125291a748da0c174dfaee1bab883dc9d3008dcfe897a2b04ab1d78d84
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:449f341fd8f0132bfddf1f8942ef6a514bcf31beccbebdef816489ff45193a17
+  cache_key: sha256:a814396dea35a78e3b0697e5f967bfabad606dc5dbf8939265922c4e68e2f122
   tokens:
     contract: 0
     skill: 0

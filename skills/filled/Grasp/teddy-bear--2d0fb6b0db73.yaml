@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:48da884d2568bb005db432474e0a7500fa482322a47851871c65485fc4404596
-  cache_key: sha256:642c59d8f048810043470e461a4845eb6f7b8804e2c54105c098f173b5bc05ec
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3222896fa771f8e6e0e44dda9327a58b4942b46b31b1511bdb3a490be25dada1
+  cache_key: sha256:1dc45c4513ffa35a6c2a2cb447a2d99401a33d8dd5c28f45b9c0c484191da183
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9412d24e975b464d16d30d6b135ed1d340aa809d6c98f91080ddec9ba089ea4f
-  cache_key: sha256:5ec143284bbfe0f79d95e6c399db49f4d72f9b1c24f5d68b5e1af0e8789ab837
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f71c339f358fe8cff2e6def9104cc0a7ce9d651c03d140d4f348963d4ff5940a
+  cache_key: sha256:6503943fa965fa6e050d4dc6f656b5eeb460015652261636332d45195632f480
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9aa4467ff4c8d108b9b414f758ca081bbc9ccfb0711c0e4f74c8c5a52f5846b6
-  cache_key: sha256:37738253e40be88c4391d67d65ae400f9de8d5c7b158f881e5ea0880d14c957b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:56269ca15adafd83bf816df77c8a6cc0d55f64219b4ac90103e77a492ede1a6a
+  cache_key: sha256:9940c88e664e3e66082232cbd483c1521da2b0f1f1f74e6f4fc761c7c9b755cb
   tokens:
     contract: 0
     skill: 0

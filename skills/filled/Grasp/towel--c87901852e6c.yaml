@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:545046df5da900d12f9e3dedc4f4fb74b97f186329fc0d7aa11075b89043ead5
-  cache_key: sha256:2e4b2a6bf2e288242e3369302bbb437670221496280d89ac1e9270bb398d397f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:95a6463493b6b676aa53e55ffcf440467a6c4ef05948d2fe6b70dfa9970511ad
+  cache_key: sha256:0573368cdb5578fcf54f8e491c35592d5316eaf4d72ec9d863065a4baa62bf80
   tokens:
     contract: 0
     skill: 0
@@ -57,6 +57,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''towel'': family cloth (name)'
-  - 'need MoveTo.edge_pinch (moveto.skill:39) decided grasp_left, grasp_right, normal: MoveTo carries the grasped part over the object itself: the grasp must pinch the edge to be folded, not lift the whole object.'
+  - 'need MoveTo.edge_pinch (moveto.skill:49) decided grasp_left, grasp_right, normal: MoveTo carries the grasped part over the object itself: the grasp must pinch the edge to be folded, not lift the whole object.'
   - size large; contract normal upright
   warnings: []

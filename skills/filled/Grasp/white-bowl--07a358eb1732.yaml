@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:eeac9d7e57112ea1ad8dd82a05f7a8bf192cf1bacfdf25c59e50953f08decf00
-  cache_key: sha256:4f857c21de5b8cafd0a319293c5bb84d47e2268169d3588246598441005c5a37
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:453deb7836c636771947012e5d9804393063754c6818b13c2217b5f9990e854a
+  cache_key: sha256:9deadef69025e61d8f6169732197b3118e0a3e5d21c252653db4469627c03f4e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:984bac287c2b0d4d3d37b4318eaedd7b271c42c46ad6261c492df1066e97507b
-  cache_key: sha256:88d4a61d3c9162c9dcfb0279385f7ed48102cf07070e008bbd63a136e8800f96
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7eb8e70a09b8b5063e6d8236f3bf81cf6397c5a7649080b20678f7509f7f2707
+  cache_key: sha256:7a4a0dcd69e5533b3157c3439b92c985f00d975f5a3eab0a0c27ecf8ab4da5c3
   tokens:
     contract: 0
     skill: 0

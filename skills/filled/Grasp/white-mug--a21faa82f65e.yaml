@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9cad432cdf7345ae55673a545cabea26a34f5566287a42cced45c46430b81a99
-  cache_key: sha256:3f18491cb9336e83418e85dcb9a330b1267407e17ab39fe33759dac066a562d2
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1a20acc02f98d33dd556cba642aa778bccb39c89d66735880eab5d87fa3ee3bf
+  cache_key: sha256:6d297251d1d6873cfd08052b3a336fbfb0c9897397e325fade15146a15ce8dd5
   tokens:
     contract: 0
     skill: 0

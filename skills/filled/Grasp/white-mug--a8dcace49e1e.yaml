@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:686129af762976784f31669956a42aaf06fcc051b5e4f0f226df8a4b6c2067bc
-  cache_key: sha256:9d881d2b28cf3a185b651ac0a1c1323b27e336f4a70a202cefa11538c67df9d9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:244e9243dc5dd215a2d63273420341e5dd50b39c6bf383336796b08ae9f4e27a
+  cache_key: sha256:8994c1298ac6454a08780a39e60e8e7d7090d4d4a5c9e2011422fc245d75e2c0
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:cb11bd8553ee7546bfa7dccb1dd6384f87b9e0138d313bed316f265ee0330a68
-  cache_key: sha256:2bce58c510e2764941cf26436530887fcd10b111ec2c33a3a821b168ac8993cc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:aa1596f33f6877927c8aa640c3274eee119089df3970a1e80ee44f60dcb55100
+  cache_key: sha256:9ee440a265b9883c40ed215fca7e6dafadc89b629ec97337093a82cd8eb03624
   tokens:
     contract: 0
     skill: 0

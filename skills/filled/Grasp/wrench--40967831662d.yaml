@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:19437a4d78e620ed2f8b0004f2351d3f48c25622b0073822bfb3a4b631e3bbd7
-  cache_key: sha256:a9ad5e3ab036e813b63e20ebc56e3cc48a80d3a451a2625c23a4bad2e0ea719e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:27d50b4737911c49393600ad1c52792f1a0cde0c969959b3d03c6e77966d670a
+  cache_key: sha256:7dc1ecf7249b133586768760e632e475be1e986255e93c623cdbcdd487caa564
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:eec1a3e1c3b08edf37e0892f6ad55f78d0dfb5ebf05840ee7df8de0bae05a94e
-  cache_key: sha256:631c8a98372adf0131c5c0856da475eae92d512a4878194d0694a1778ea28683
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:433c2e6f4e2b3ffde5b4fbc74cacf30b278bb57942f0206943b1cc3636346d8a
+  cache_key: sha256:fc2f6cb5a418885a6fe0b0867455281924744f51cbb7b07b9751246d981bf4ff
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e5fecd0e617a497f80ccff523b3eae1c61fd5be647aa1ae912fb9aecceb58d9f
-  cache_key: sha256:5fd9f0b33e5877b7c65b63193a11407ad828902374934b5f9c961ccb4dd460ee
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:30486675f4eebcd522e36ca7b616fe951229460437df1d9b80e1aa383da6af59
+  cache_key: sha256:c1a99020939e75d45bcea1b7e97d3746d37840dd684463108799de688f5bf98a
   tokens:
     contract: 0
     skill: 0

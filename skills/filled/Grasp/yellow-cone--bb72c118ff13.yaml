@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:eec1a3e1c3b08edf37e0892f6ad55f78d0dfb5ebf05840ee7df8de0bae05a94e
-  cache_key: sha256:5f79ddfc4bf7538df66e81763e13c136ef4b29f995b9a85e5738596e890ba90f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:433c2e6f4e2b3ffde5b4fbc74cacf30b278bb57942f0206943b1cc3636346d8a
+  cache_key: sha256:ca8731fb2d0cb6ebe4526e6f58a3f22de4541d2615e81edc562c483eee211115
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0d9e812ae5f8d49813e2bd33f74cb86ec8c0fe365582f825fae857ffeb08f854
-  cache_key: sha256:8e87e83e8fa8bc9d81f22b2676c12720be9cd990e3e34371df1061501bbc07f6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2a4bac96c1927691e50323117a3860a6826f34dc270fbdeb73be355bf50a5593
+  cache_key: sha256:642992014a2286e3ef60f2c1dc256166ca047ad86176485ba0861b694f52341c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1164c280fb8fa7f75e76181f8afb8b95a32561d22e2f00568e699b27b46ddaf0
-  cache_key: sha256:012d21246df8588db8e778e6442dec3167259fe87595fc827640744bc8b0cb0b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:efdce257401c57c8c71816f47b2cf2cbc727e824c0551879ec65b33ae7bff73c
+  cache_key: sha256:52267c716b64599d5aacbf076a0925a27fc6c25503c0ae311f4e356ec6669eb2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:53752acb6cb9c823e02287d1781c9e9e853b9f565dcb71515f3ca6fba7c244f0
-  cache_key: sha256:5b8436a8e487e2887713558d69d4b2ae7f1b6769fa9a5f2764e6b6718be774e0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5525f70660c92d15f3717709e4685898c21c1b90bbd88863a3351bbccc65a92d
+  cache_key: sha256:a41dd6e4eb8087e81b16a7bbf21d86fd582fe44850fc864e14b5207c491a5cc7
   tokens:
     contract: 0
     skill: 0

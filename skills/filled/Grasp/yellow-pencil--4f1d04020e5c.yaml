@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:55570d711932bb0a186e3925292a78f14b60bb90df7ccba2aa6f399c3bffa182
-  cache_key: sha256:e091457c70a95dd85a6da05333e1d0f15a96f5fb48309af78478bb9347b2c80f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ff31ce2e576f2682030a787e8c4695cc0c006ade0ad76f298fb9956395d8b7bb
+  cache_key: sha256:820b1e724b46c6a8456bc45be1ec139936baa4aa4cf0bd71171955513126202b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:313158b79ae5109081b9e6a052e8e83045ad796371e21a696cf2c5ca26d90b71
-  cache_key: sha256:a442f136301418d519a4b476f7afa7f899b8799dc4d1a1c99cc6014918bf801b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:29da869b74f5aeb4eefc1ca08dc5e13248271c27074f2bf13f100d2e4bf53bfe
+  cache_key: sha256:1f8a83f274d2f15b368ed48a37b32130dc5f4055f49d5064d760d0f3d8780101
   tokens:
     contract: 0
     skill: 0

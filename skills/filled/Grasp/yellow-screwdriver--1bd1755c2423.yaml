@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1825d80197505c06eabec9e090f02c99de3462663e8b8c57383858fa4ff174f2
-  cache_key: sha256:0e4891c3bc1154079083e6ecec9edc07c880b96c32b50ea2762f5b742e50d830
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1188263713b5c1b03f349d077c8e6ff0c0fbfd1be028d58ed7ed40901800677c
+  cache_key: sha256:f7c8bb522bed661395258347838068acf00f67aae2ccd08c4f73007c777827be
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:347410b8c3fa25e3fc7af8b6ebe0e1be579a5552b7d75bf7b7be0495d97b77bb
-  cache_key: sha256:45e54a1639cf54a24baf7934adabdf6167f516ae1f6c924740bf5c3897209294
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:24e0b49bd70dc6cc97434337f731ed95c35148a5b312956cb86e655ce8401dae
+  cache_key: sha256:1fa7c1c9623d25be8130c1482830e5918e5bd922953abe4397e7007170709c6e
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c6b4c4732e287409f5648c748114bf4b6ea86b370989e4a90a1dd9ec1673e5af
-  cache_key: sha256:ebe19db327f79b71cb7345065514848d9011ffdf35997f4f8ccea57c1a720a7e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:141274a7476a8a8c7594929870f2d27279c7be2742fb01d47daa34675c36e22a
+  cache_key: sha256:e66707f7c1d705f36a1883a93757060a29e9d5996d88308605bd8a185bccd3cb
   tokens:
     contract: 0
     skill: 0

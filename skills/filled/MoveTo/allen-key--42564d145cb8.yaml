@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:70dff9ade0d74ba3878cc4d2fbe91e547476c581b43acb56293fb3f66cf0f75d
-  cache_key: sha256:f06257351793e12a63f9f3f5f024f95640e503d7e71c2ff49051a81adeefe69f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8473c8e4656f9b729c75e57d91fdf787a6636c3273d276deeac364fb4c9e9b15
+  cache_key: sha256:5ca66cd98021c84dc3947a6e5ae97782ff2d04c2f17826895fc0aaba730dc4e0
   tokens:
     contract: 0
     skill: 0

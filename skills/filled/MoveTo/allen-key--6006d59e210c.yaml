@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5b3de034694205430c83e13288332da0dbb17beaca0e69f9ea652cc8636af76b
-  cache_key: sha256:bda07067bf60627af8df79a8ab1d01e497814b7c82e96f0daf45ad134b7582eb
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:fd229be8a2591a9b54161baa2046540e68e0f00f55da6f8c427a522e63d8f230
+  cache_key: sha256:f2328b9b8ec161972c907b7e556d2aa29be9342c24b63be710de7df5801ee078
   tokens:
     contract: 0
     skill: 0

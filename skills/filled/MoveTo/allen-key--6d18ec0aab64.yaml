@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8a44772ca607826d3697097a2e73bed4033cc6e55dc7e7bdeed1ba284c88ed17
-  cache_key: sha256:4791e276acfbbc9a91cb7104313f11d2cfe044f7ce9271cc5acbfdd3f7043b01
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e29c14419f738cda10174c10d45cbad7fe2e9b5802091fb62143f8a42ea63459
+  cache_key: sha256:8420e60c618cd502589ff07735235b0c0e8034ce793e684e5234ccb73212d501
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7a59ce4fc1dd7204031dfa580584ff292a1c931a8a97b6ac2dc15a8590587e57
-  cache_key: sha256:4da3c0b93348638ae2eebf6a55c482ce5dd4611b7776bdf44cf90d91bd5f93e7
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b5376e46379ec038bbbcd8922473716c37b89963c8ba87be062ba822fb7e74ac
+  cache_key: sha256:ad2caa958fbc449d9c99c242b2f5ea9b8f2007810ae740c88e9174c9250a10f1
   tokens:
     contract: 0
     skill: 0

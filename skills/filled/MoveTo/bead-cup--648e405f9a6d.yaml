@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e21bbcb90591774e89f9dc3e741172fcd1fa2d7f3031f81b77aed4f646218da1
-  cache_key: sha256:b7f83e32e7a8626e70063111020b19c25974bb25f34c520461e93117fa3736ff
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d52d8e792b9125e62ce298c113ad150cdc6b1a43349a9e9c735e7959ceb4fcf8
+  cache_key: sha256:6772e27785b316b885179e4e488777f96950b52bffadcc02190c741b2757d1e1
   tokens:
     contract: 0
     skill: 0

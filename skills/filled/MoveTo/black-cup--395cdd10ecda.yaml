@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dbbcb2c2144630e76230bb678c1841ef539a7bef3ef351e09836376efe29b15e
-  cache_key: sha256:3d31d27c6751e8cefa44531941672a8572dad8261dfbe947d71e678abdef2ee8
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0c9a99654820535cd485f63b8563c7875a3189c96c5917e1d3a541c4983eba51
+  cache_key: sha256:2622c63606ddda10a66a368af61cf3410c3f03d0e8b6ba65e9a076fe2e7598f8
   tokens:
     contract: 0
     skill: 0

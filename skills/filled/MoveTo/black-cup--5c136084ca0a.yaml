@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0ac8af2487ce76db6a901e1a971d0c707bba2d46c709b021899e8b756353d820
-  cache_key: sha256:40fd83c6cf017f2221a384eb61a29ea665e0d6e9e8b8e2eae82bd6ffd1ab82af
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:055d498b6931a21a5032dd87e867934f5aa30afb4228662f4d17eba2a70cea04
+  cache_key: sha256:960f3c4aab574d802fc623b79bb66c72b07d88fbde58a2705d582b74979e0623
   tokens:
     contract: 0
     skill: 0

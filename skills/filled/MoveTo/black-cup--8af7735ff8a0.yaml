@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:509d945b2ee5859d8e5dbb094ee4c23185c5a2418c11f41809c43bf6e08bc866
-  cache_key: sha256:67a60d5fbfca4fb083ca3c00436094a2ccd48e9a74f3d4c6471ec1f6af0a2a8d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:14c3edf4bf56fc793da547e62af6970c3c6bf2dbbeba54980b67428c409586ff
+  cache_key: sha256:eb62e01c48ad4dc54bbf574317f2ebd1869ac3ec5a1270ce578b65d14e71818f
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b05f04717289219505a4b3ea025107ef970cb28b129f482f684d507cb2c15125
-  cache_key: sha256:bdda3b3c1702a1fe509a22599cc8e257c5aa400a6e811a17dc26f32fd46ac081
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9456b507edb2e366bcd7e97f30ca8c260ed0c80d5359835ba536441952f07502
+  cache_key: sha256:5f8b7fb0013cbcef02cc81b6047e0814bf995708ad4370a858171cef640af3ec
   tokens:
     contract: 0
     skill: 0

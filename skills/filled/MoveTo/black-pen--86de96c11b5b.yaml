@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c62d180b02db3f3a0552c0f182a16e832337c6337060d38fed06199117ba7c47
-  cache_key: sha256:d5b700551354ff50221f85df98ec76d8dd870b1bc54cdee4e0062f72adc1bee9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d10d2d0278d7bb4e257e3547be25f1dad25584c8be6c33399e5ae04c2719a8e2
+  cache_key: sha256:812f991ede347c89cee0d83eeb0fbad8a87bcd18f2e09648d9b8317a051d1b00
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f34742e78b0dd82984cebf721a082d6f565dd720a83d9edab9b744ed292bbbcd
-  cache_key: sha256:4af302db7c8c9a50c2ad4f52a1a0f0d6beec0a5b86db6dbb97c0c5f105daf8b6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bd0545f701d8823331e739642ab3197de44cf7d0a1d107fb5b5bee3f021f06ee
+  cache_key: sha256:91c1366bd6d109f60661e5384f18588a805b67af15b6c27e0475e57d94378329
   tokens:
     contract: 0
     skill: 0

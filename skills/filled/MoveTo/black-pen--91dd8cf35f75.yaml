@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:79a78266e2455646294d719a056d6b5ce90468c4daada22f6e7484fe4d77ea92
-  cache_key: sha256:b13e12ec2ec76fc5901ec3e0a711f2d8857b9eec9e5c83e0c18058c4251305cd
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:54dc196722c5f63ba24a85f4459eb8c71bd6bf367fa8e2a94d98060d6fb3f128
+  cache_key: sha256:b9508808f67396dc79697e78f2531039c89d8cd6aaf2b2ac0215485b17a8a953
   tokens:
     contract: 0
     skill: 0

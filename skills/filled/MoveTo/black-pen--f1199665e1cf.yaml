@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:72e547e7fbcedd820ede67c7f0b3d3e03f2ba19854e92a8c3e29c37280e223a2
-  cache_key: sha256:fffd0348916a5299e2a8a697a38979e9d23d4082366ca6d52a3c20db107fddbc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9685b579fca15584246b5f3e0a9263e30e30a39260f3bf3126de8cd50a1ce861
+  cache_key: sha256:ee4b1cdd01bf04f12207ef52bf89ceeb321e275ce8963c7ac90c23ef8d1cbdc9
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1e0b59404d6525b7a0e9014fa05fbdabdffc9e3852ef585d7ac1dfabe1ac16ff
-  cache_key: sha256:7e0237a2cc6213ac4600703f23d22a698ff7d85869bd6599d11e7ddb789fd1ee
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:6d6f281cdc0e16295d9913e5b964ab1d5ea5c6ffb3277a04514ecf0165fe55ca
+  cache_key: sha256:64d1c3b2a45d064ef82ed6aa4aa83e116067776b1c587a48c7399d47de382e9c
   tokens:
     contract: 0
     skill: 0

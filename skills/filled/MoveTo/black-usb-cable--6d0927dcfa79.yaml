@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8b862c04fbdd5a39177f2c879933c1f3312ddd2ba2ba7b2264544b7b20819eec
-  cache_key: sha256:3cabfeecbbbd2cc53db116eebc843c85997f7ce120f3c7bd5ad29e656fd7b5c8
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:71ee08e337b96361000d5024743cc38a739b05cc1e3f616f9887bad59a660043
+  cache_key: sha256:4fb9b1bbeeb76edaed392ca40ab0413dc876ed744e9b624899b7092103577f19
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:816010f839dee1e2da8b6563f6fa774f43d1997b85fc8708bd6ac8d38cbf5596
-  cache_key: sha256:988c9c42c175b6bfe761cfbbe0af2e60e7c1e279e05ad5ed177b7589ee947827
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7748be0af7892271a6842e2fbea557d8ec346cbc6b4ddbfee2f80ce66cac8709
+  cache_key: sha256:e897e72d8780c9c538bc761562bbbdb27fc18f4df046a7fedf34e64e2b7ecee5
   tokens:
     contract: 0
     skill: 0

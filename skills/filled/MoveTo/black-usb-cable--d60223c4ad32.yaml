@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9af1b3a3724ae787d24d64752994f3544528b53c59e465b3a04c0ceee438c9b0
-  cache_key: sha256:f850b311c05c0269364914266eb860d54c35aef8a67311e3ecfaac9a0c9400ac
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e98c5b217a405a4520bbece174a68a0535524f5d663d520b55a09f87a49b6c65
+  cache_key: sha256:bdcb599d5ed36087aac42a04baf0e78352c47da9ae164999a2183fee20ef6e78
   tokens:
     contract: 0
     skill: 0

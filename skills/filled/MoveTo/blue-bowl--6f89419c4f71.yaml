@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1265d6678af08ab75084fb79e156a1099bf176122255aee7b2b3ca9afb8d206e
-  cache_key: sha256:188b77a2b3e6fbaf24b2d575a30133e18ca2d7d97a324488011e10a675200593
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e74e9bc6f2d13d2d3170bbcaa5ff46e2e4988b4f2876583dff19c16ec47c83ed
+  cache_key: sha256:a3dd823d1f2476932ab17e0cd746ad9711a8989464fc2962f4a23e3571491b61
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:72a41c959af9e4a5be4155a8a8531f51f8e8425d9e42e16e4c766f1123f137f0
-  cache_key: sha256:f4fd6e927748680bf4f430675c0c24344a732afdd7b08857cb2988f3cfa256de
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:25e2d7007e0157573c375508c736a897336a696c35a4959b9c000e0a5e849dbc
+  cache_key: sha256:065f9dc7a98cf8f068d17007757d5e5a4cf33bde7c27daf4b6fd4d04aa28bd6f
   tokens:
     contract: 0
     skill: 0

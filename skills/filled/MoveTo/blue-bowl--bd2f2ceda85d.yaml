@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8722763d50ee42bff4ee05bd3548c5fbc5e1a6508ebaec39f3b8d9435ee6be1d
-  cache_key: sha256:6404b450bf993bea05e24ff7b7ee026bfe10c264b38c947fb7e661bee49d8c2e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d2a9d03d9ebed0dd7d05862e05d0fd11a47704703f4b70b58149a8ec0575de1e
+  cache_key: sha256:29bc5308201bd9977064cdbd225f174a9e0ecf89b77aa90d3a3194d7c3c1c689
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:de562897f9745395289777d1696f65e5f8969a834c82b5f64b3b6245457cbf6a
-  cache_key: sha256:5cba0f30a8c0e946d701a325158ad8521c68f636ff4343b152a91a35b385f4d4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:be63433b13caaeeecbeecbfc34a5e4989bdd8b38d0c1ccea1ef988273c6554d7
+  cache_key: sha256:bbe3c3baf7aafd169cb13482bde25144d7eca0ae5c65709aeb91b0cb69b90e6e
   tokens:
     contract: 0
     skill: 0

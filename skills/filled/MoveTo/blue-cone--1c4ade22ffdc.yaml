@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7f743ecade6dff0dda0f789fed61c17427eb5359a4a490506da26e734c1cfde5
-  cache_key: sha256:b5614de2033769df1f0f3de23d2aabe9bf3781f7e6fecd413325cbf5ad1fc76d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:80ea3cb545cac3fc81f4ac62c5af358e3d1a1a7c44fe5845e12346700a3c2c55
+  cache_key: sha256:4f39656d9c47989038b0107fa36aeed49a3d2f3d440061e6eda043867a5dc7dc
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b4299bd22b1be71db7a4f136f2a3e8cffd809d7621b3a8c3d9b8b8966c18dca8
-  cache_key: sha256:06e03c894770c012fe9bd61a719925eefe353da08f34fd3bdf799e8316465291
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:107babd2d370661bc0389bf835415685f156a50558f4b92b60e3c1ea21d2d3ec
+  cache_key: sha256:bab0a9abd7dad185123a1ac077f3e238e4fcbe4affe801992d6c2769f89fcfb9
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1d01452db3041516dd7f4c7dfc40b05be8b311e79df8eb6dfc7f1b0c5054885b
-  cache_key: sha256:993b9ace092fede68f777b01270fbb163369d0aa9ca4600dcd2f2e6aa0b54596
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:25c41cbbc69cd42c2c8cea2e8990ace61eaf285bdb5decab332be52073414a4f
+  cache_key: sha256:09f0e7a5c9d1381d33a5d6c81bc87623218bd4e0f849cf79559644b8d75b0a3c
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:fa93da07e14c1c58ce98228b5ca52a7194537c162f61a4ec03780e077643fa3c
-  cache_key: sha256:d641f9ccdb9cc2b1446bd404fc564c0a7bc86613d95d57babd39f30a891ab1b7
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:059eedf78366eb025d89528fb9bcd014026cccd2d202fd6570c620181d066b2a
+  cache_key: sha256:147e8f9490256cd5c54c474f26e3a3eea7d078ebfdc7e3a20d5d8cae66120248
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:81cf1d24d617971d0c95641b88ca5f9f975d0b1e9d1b4b423429d7f2d2bb968d
-  cache_key: sha256:c25c4de9dfa7cca8fab5d49bd1a97f8ab874d9f39599369aeb89ab1fdd727357
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:4e6a77bc194ffbe34767816d1c32182ec73e76c4565a21ed3f52d887908a65cf
+  cache_key: sha256:923d4efbcc64010f068e021e3f375c8fc9cc5516cbf1d097e53af515395c7775
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7f743ecade6dff0dda0f789fed61c17427eb5359a4a490506da26e734c1cfde5
-  cache_key: sha256:b9a903c87fadc4494f7cbff72643b89aa87416b982ab55ae19f341324648b421
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:80ea3cb545cac3fc81f4ac62c5af358e3d1a1a7c44fe5845e12346700a3c2c55
+  cache_key: sha256:f80851fcafdd285e3d969c33883f440e216825551d1523feb2caa6d0827883ad
   tokens:
     contract: 0
     skill: 0

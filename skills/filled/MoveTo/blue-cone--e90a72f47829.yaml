@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1a38c9358ac721fe664967d7dc92fef53d9b3302836d1da0431eee8504a6e61c
-  cache_key: sha256:2f528bd9b74e460aea39b6732b9342a6debfe8319b98a0b9c3b97c54841938fc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f0b215e8a4f75700d92326b892513dc142ede05fe314dc44611e2bf6878c2c46
+  cache_key: sha256:1db04093532fbcb7ef8118f50502d247c6a0b403786758f9cb0ecf82a3d63cc0
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dffc8fc84ae3930f6d8d3bf98d44731aaba5faf8529471e1d6a90dc38f55071d
-  cache_key: sha256:bffc6690382ac94b6911257d4a14b0fb4b8bcd131cd371c6702e607662436a78
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1fa15ebafedd1b763fccad9dd721998fd9e678486a2c5f59ffcd98a27fd5a039
+  cache_key: sha256:e6fafdba20b49552be358828ca2c7f2ec1d8316d24ef4ac0fd5070b4764bd6c7
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:322632a1c569f0a2be44e30708e33b26a80ad7372827ae87f1425411b87cd2d0
-  cache_key: sha256:7a6a6f7483324665550d256bd5320cfef3ee1a484f24dc03af726cbcc04d6881
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:12a80f0fa19ea0bd3614b10ee34d7598069f5f04e219adda79e8e2bdbe0b977c
+  cache_key: sha256:00164872ac1a4ef55f762a006cbffb97ce7437cf1f8ffd2244ec00c9075d2fb0
   tokens:
     contract: 0
     skill: 0

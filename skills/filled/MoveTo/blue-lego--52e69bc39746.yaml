@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:de2b52c7b90c747269c8ca0834dbfe6b083e3c6d708af5faa5af289c334f69ac
-  cache_key: sha256:0d2d28349f9d7c2ec2f3949708d04ea4ee90c84b8e2cda3a05151e23745ff4ba
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b96c6c70450137780519e510566e6d1f34389990bd46a91a79ce4ec68010eea2
+  cache_key: sha256:b3285592ad7316c4243ee2af71c540e4c993585e3ba1b1b37cec43911083cf1d
   tokens:
     contract: 0
     skill: 0

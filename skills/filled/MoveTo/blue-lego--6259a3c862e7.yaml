@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:fe13e615ac9d1fb6140ba469a5cd4b814783171339fb3cc3ec358197e196ae10
-  cache_key: sha256:3724bdebba13b1a185e8491b43a748722c0b8b42acdb1711c1c1c586ca33c12f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:465f6848d021274727ba74d9f839baf6f42b015f0758aca90ddd484d58e5370d
+  cache_key: sha256:b307fe78e7b99dda4814869d86e62fb58b9a52de09b15ff7c00d1fd6b5d94aff
   tokens:
     contract: 0
     skill: 0

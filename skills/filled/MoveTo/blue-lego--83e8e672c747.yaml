@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:04b4fc47b3217b69d2f9d0fe9243bd363fbf8886d6df014398140eadfca39cdf
-  cache_key: sha256:ea9d3df549d772b7bbbc25103b803a0b61d9225b0f555e8bb634af8c68c2db83
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:68b5e2ed7fe29718ab596ce8642607ef257ce2f8f89e9f35a2d2c495e3dd7363
+  cache_key: sha256:a66360c117e6ad97f70d6824b76066e64468175c8e67ab710663b45a86af7866
   tokens:
     contract: 0
     skill: 0

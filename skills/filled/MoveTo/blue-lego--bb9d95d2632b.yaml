@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4ff181dc26fdb4609994d607dc6539ee0e10f3b1d34b0b1e24e41460e805e2ed
-  cache_key: sha256:768881819516f619f1532e3c294b5206c0c3e6cfbf653ae785063187181ad5b8
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bec26097b43555173d8dbd45531e13a5dd1fc04e006182c00a8ef2285004f34d
+  cache_key: sha256:d0c0b4c669d62773741bb737c6e4d7966408ab92662099630b80c45b5795ea58
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f3de92adecd40ace066dfc7e983106b78dbb65b0cc294615924fd5cff729efc2
-  cache_key: sha256:10782546737eb3da3b45fa86352555b0016ad2272859fc2b037363d53e64e0a3
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:28b8da46144e7713b0731551f377f99fac18066941457f8f54ca7f908c92bec5
+  cache_key: sha256:f3f81cdf81674cfeac74761c330099c36aadc97fe2d77c4a819ec6d611864d6e
   tokens:
     contract: 0
     skill: 0

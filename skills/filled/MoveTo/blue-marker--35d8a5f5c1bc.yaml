@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b0610ef2920210e4503a47a5b83ced36ba6252d1e77af3c0bb9e8b1277b1d235
-  cache_key: sha256:9b9e194565252a352ae7fb906182843f080ef140a983f7bdfb8bf136c56c3c5c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:cb5bc8a83237e7a7b6c817d5e6a83f17a51cdad9cb2aacc16c81e9e4c278a18a
+  cache_key: sha256:4b42dcc774e8a6f8a1206f5e8eda33e1f0bf17ac159aae1c41e4a1df08b0e53a
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:223793e6eeb769cb5cf69c3faee34f04e200bced950da6b3f93a1a591a81a774
-  cache_key: sha256:1d2cea162e52cb3d9d12ee5fd971d456bde81fb85094943e050b6624e7ead876
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8dd3a21439ae8dc5f48e25729f7497e0e557e24f3ac47b38eb9bc6cd7872e47d
+  cache_key: sha256:226e7d6483bcc4078c85d98a8b02112b3bf7d843b5916334ba6f5efe53534e2b
   tokens:
     contract: 0
     skill: 0

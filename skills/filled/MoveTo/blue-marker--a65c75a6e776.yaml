@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b227a3c907c17600a7bdf7fb33e9db1afc390d1cb5e38fad117316989eed7434
-  cache_key: sha256:c8cd627985b4f3042ab29ee1377dc43b38855b951fefa9de9c23059f049f9bb3
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d524c8b2db68b95cc404bb10adeb62ab3e5c0612ff8bd087b01ee4eb50c0461f
+  cache_key: sha256:35c6ec430bafce0f322f5350584120a55835380c875615a02bcce53a0f9ca0a6
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f8c3f4e882e03e07626e51ca66cbe534c3f5aeeefc4fa7bcf043a4ec19b6316c
-  cache_key: sha256:602d394374175fee6018aabb3ed35a7b56e01c81478875c5c64679c4803194a1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:257c3e885cda6dba872b9e22205862c647567dd05c0e2cfa3c405adf66e589ca
+  cache_key: sha256:e3893163582dd7c33f7b9ddf6c962362d5e2d1410dab19d279a15b252861e9ae
   tokens:
     contract: 0
     skill: 0

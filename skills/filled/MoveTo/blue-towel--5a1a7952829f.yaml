@@ -32,6 +32,9 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      set_down:
+        offset: medium
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d57563fbbd1bb0cbadb6f6b30fb0ac56c83a5672a70b70743fe105edde76e0da
-  cache_key: sha256:101b219a2457ad93e9856e68ed302ab22d444cba9d53ebd4e5708438343c08c5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e45a1fb70ac4356f31316dd732591b2cbe251f02b2d964dd71c2d90f03700b1b
+  cache_key: sha256:4f67270a2fee7ba7364b0bb37805ba793e12ab127f3c47b1f3156ae8074a46af
   tokens:
     contract: 0
     skill: 0

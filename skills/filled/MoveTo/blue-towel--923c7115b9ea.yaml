@@ -31,6 +31,9 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      set_down:
+        offset: medium
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f9118d9cc7600426914a548b09ea4a8027f1a2501ed9edb38ad477c97c98fecd
-  cache_key: sha256:f352ef54a3cae6b3619971c12c7e4f2420dc49363ef033ecc6e0ec6a8b8ff73e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0525e14e8fe117e00349f46f000897d140cb03b154e9b11748cad28d7c18fce5
+  cache_key: sha256:b7133971b545777470501227d46489270425faacca0ee5f5d1652fab36447b46
   tokens:
     contract: 0
     skill: 0

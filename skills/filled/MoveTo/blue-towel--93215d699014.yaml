@@ -31,6 +31,9 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      set_down:
+        offset: medium
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:be07279c1fdcb01b9a0de39e504a8ad29715b0c4d64720e6cdf6172b9022768a
-  cache_key: sha256:6ca23566600515718ce768bbc4e5a9fd01ae97e6d14787b0e81feffe7a9bda66
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:53576a6db52395712af5de97eadd514ed0bbb26dae33a19a753b96e93a17cfeb
+  cache_key: sha256:49a3bdb1ee23365189d12e172911c08d425212b27e306c64c9cd479b547ca974
   tokens:
     contract: 0
     skill: 0

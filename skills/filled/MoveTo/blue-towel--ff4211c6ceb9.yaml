@@ -32,6 +32,9 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      set_down:
+        offset: medium
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7520799480d3f2aad286431920a61429302b34993e7fbc51b0b223af08777313
-  cache_key: sha256:3c14875908184a5945fa159362c6c9e9cd969bc2a7c6c28d4bddfc68b9a24615
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a70633e85e097eac43e8f987f1c807675ddea519c90d625e2e385b0a8bd36b71
+  cache_key: sha256:4a5abd2f82637e8795ea0f1f4344142b9a2f6076703e110112c75c8e6bd1d74c
   tokens:
     contract: 0
     skill: 0

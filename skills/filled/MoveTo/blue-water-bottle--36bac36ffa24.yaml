@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8d49d7bf34387fc517c9235818e326df949ae709a44bec1033b1b5a919f862de
-  cache_key: sha256:0a6f7edb6339000cd076c354c5b9dc8fb9809f9071d12a38a60afa1d6b96434f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:75a027ea26ca40b17a81e731bdbc888b70d34be270b82a4197f54fc359088400
+  cache_key: sha256:4f01356f1a208d67bc1b1148533e798240209b26d55784fd218a365c7a4a010a
   tokens:
     contract: 0
     skill: 0

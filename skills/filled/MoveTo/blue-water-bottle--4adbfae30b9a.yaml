@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a78671d3c83e2581f79d71152a68f5856de0902bc08c1df0982abb668f9a1613
-  cache_key: sha256:0b10c3c413058a043d19845e999ebf128d87de954324ffde76515a8521ac7701
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ffdc49019e7415d045ee45becc6a86d6feb94d87e37ea7dbd0d8aaaad5a42c59
+  cache_key: sha256:9e6cc69c845c9e1117a7728614cac5560df39f8f44c94d482f7b0e6196c85f72
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:3cd141cd378b2145c2cb0ba8dcf5cae1cab537d0fda0d8e898d7a9bfb8cc6204
-  cache_key: sha256:1304ddc544ae8dddb7e2deef1d7121d4361ee5a76c29db1b1c7993ec23729aa0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:03d16489aa7d3d84b11e6226a11a49c5953f27ceeb4c01e7f86bcc198131af42
+  cache_key: sha256:67e59a55dbc6a561967a2f0382dc23ceab6a3fc080f039a6f48b346b4437edf3
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:adea6fb1728e7b70bde0a6cf7f8801a81c1a3937a8aa522b2d18d4b5c8dfa34f
-  cache_key: sha256:74ac6460269f9f7f0aad39adbfd9466d6e4024d416a5a8267748ca0adc113cd9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:82d31b679469be0a9a740e6877a6da325a620088f89e037b8f5c4a76a768e77f
+  cache_key: sha256:b5ff1e7cc8e12cd3574f09328074d2131d2f8faf4ac2f93507cbb75bf04e10a1
   tokens:
     contract: 0
     skill: 0

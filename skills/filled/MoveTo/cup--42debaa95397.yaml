@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dfe6e46d4ece646e56f93f5a657e2ce58d1a8ad7a323b62efdcdb8b02c702235
-  cache_key: sha256:c51e5e4dcd461520aa5642924dc5a6a808279e99eb742e1aa0f42fe8806f243d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a694d3730e0b9467dc1446e646cefa890f096856e67607ee1426850c032e467d
+  cache_key: sha256:d1b9c64b7da96d23a452f70a640872f040f96e8288a7319777cbde05bf585d53
   tokens:
     contract: 0
     skill: 0

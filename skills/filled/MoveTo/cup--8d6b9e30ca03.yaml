@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:acb62709cc1af9cba3cfec4f3721e390d12f00965f8eacaacfbbca16a206b726
-  cache_key: sha256:e38a18f9f991dbc24f0bf0389e6209b25c48844a42ecdf7d7c41326fa085f560
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:baaff89fbe8093d739d5c5140223223e6bc58ca3ab69372c0d713f2d903afccd
+  cache_key: sha256:614f52403b907451d512de6c9b592decd842891a7cda1e78c252f4a7d2c5581e
   tokens:
     contract: 0
     skill: 0

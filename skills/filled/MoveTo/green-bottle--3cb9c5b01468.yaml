@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:16304dedfc4e2897daf590d91628ca7435118e70bebf278f44eaf80393f5c4b7
-  cache_key: sha256:bb205d1eacd74f05ca5c26a88206e5a6fec83b555bb67d7c50a6cc7d8ad4ba5c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:169c14577ca5533902c92f55bca0201e0370a64e1d3a75965499ad886289b038
+  cache_key: sha256:d8123ed90797daac483e16f0c4674d331ea9659acca90b5a4ab5c6c55e45c341
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7e105a93687f5e9cc300bcbdd6c1919e2d76d9979e2ae2744ce4db61a7f35f46
-  cache_key: sha256:6aafa7ac8daa9827f7ae5b59842fa8774a5fd47fd757723c5ade6b8e1b1840c3
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3c45c0b9881ee0077b23d86ae53783a29f4b3b3be3abdb8de8d1fcc61a6622c3
+  cache_key: sha256:41ee5486f47d324c777677dc8e0f7c0f856950e8f9a767e2b35940b31f22e908
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:563ff67f66043f9d256b2bff69dd9e3374c5adeb189c686513ebc743eff73e82
-  cache_key: sha256:f81ea84c1fb9307ce7f69eb94ec346c4a7cf9c6bf328a47c49e598a6435e46dd
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8fdfaa50b6efff282a3a9116c56ace6dac1d49891a20d903b8c0320b6c432a82
+  cache_key: sha256:27d337f466442a4a816a48a696fb717e0a4aa5f63bd1f4dd1e02cf716dda657d
   tokens:
     contract: 0
     skill: 0

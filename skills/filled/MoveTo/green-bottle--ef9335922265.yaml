@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:86e61c84fff9ded45fe6fc7f21c90cc0a7819e7f2e693d6144a79a203b4451d3
-  cache_key: sha256:1ba9a10fb80ce0241ec7ed8837e03aabfa12165df3fe7a351df052c0e5a854ad
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3f07656ff4536b3aa1ac4d1fe2e88976f0ae163dd614e3af4ed743a5a5fbf0f0
+  cache_key: sha256:52854c2c4947b72d6f62052d9a8c1b0634cc7ee15d094b1ac3acd2825f182695
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b3fc311f3e01202e5564abaa1f8e0d1c61f7b2b24be12fa946117ceb2a808b2d
-  cache_key: sha256:4a0b438709f7cbbd23d3bced48ea7978fda71baeb0ee48a95ea1ebc9b9937402
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:88dfaf3c78d2f6cbd0d5103c618a16051592d12d0de9b9bb3118805086c9c500
+  cache_key: sha256:752e865586e432fcce13f3ac6b2642e60f4da5b3250ff83f01e33ff8333eefc1
   tokens:
     contract: 0
     skill: 0

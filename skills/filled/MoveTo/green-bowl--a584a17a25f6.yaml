@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8a643e6f5e54883d553d6e8753a9ff3068f944d4d16b597a150710e6e0e7e182
-  cache_key: sha256:cc5c6ea9191ebf9f4f9f721c4a39f10c795ffed9fda5d6f05531772653919ce0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0e50efeedef1c46e6d3fde117748fc0379be4a8c945e9bd73bf00b6a62ff7cfc
+  cache_key: sha256:ec6bbe27fc3c5db4c46c9b6563812f1632c4afc81289a3b94e0eb4e741a7f1bb
   tokens:
     contract: 0
     skill: 0

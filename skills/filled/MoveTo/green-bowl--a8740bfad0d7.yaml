@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ec53de07ce8adf1d773f6a3f81b6f89984aa414d9482f208286fd1af436f71db
-  cache_key: sha256:a4e9c0edc5134fc6dd0b04869dd8c0855774c77970904a02b6d12a3fd5d1e346
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:fa1647df3b7139c0611e5199ae7db1e700f9eba012c158332b6a3ac4ebc76686
+  cache_key: sha256:5ba8f62dc7b30a57bd6c352ace07b4ab708156e42f290f861f5509a9d761cd58
   tokens:
     contract: 0
     skill: 0

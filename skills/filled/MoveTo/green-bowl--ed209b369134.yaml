@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:06588ab1b411f2fa5c76c28b603b43e27d3e940e5e4435743bc4cb8590597bc5
-  cache_key: sha256:c76327fda7ceb6fea518728b18c28cdc37790a13708c6271b9b0930a7cf70868
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bb098869051032c7b1af2b815bc25f647860e6025114fa8c9302de1237fda43d
+  cache_key: sha256:74caeb1c161f45a41683eb44d535574847b16b7605cfa926eb634366fc647778
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:fddb2e745f20608ffe400fd36abcf4dabd5b9a85a99f89d1e365750faa4bd332
-  cache_key: sha256:c05dfb7fe831d2672cd8b15974289cfa2459da47857552471abe9d1daaa85f7a
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5a2a6d494be9514470e57962de8f3836c3ff1a297857964bd6dac7007beb4f7b
+  cache_key: sha256:0b98b092197d8e6d254591a532320f5438ccd13f961b1b587a249a62beff88ce
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:791e7b7d481085be37a8bffa1d20b0563454ad24d0713694c1c401b13b0aff40
-  cache_key: sha256:09d66bd4298a00b94722f313eabc1e3557cd86067c252d1e53e158da49d9a06e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:efbe6ae7ae4f7911dec2317987e1325f20c7a6ae499afaac3a025d2990e7b92d
+  cache_key: sha256:639bd8155f63389e1ca49fa05e1cdba11b573c3ae7bdc1927ed7bf316559e0a9
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:239bb8988031e88a3ee86aefb07ad751b07f0660ec52f48f4c76d075ab434493
-  cache_key: sha256:c50cf2b6ced2c56762d9750b3166ffc996b9d4a8bbf24a6db0c642422bb2bfa5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8c93717f1d79b245ef1afb606aa0932d640e9770478aa62a5405e08141bcee86
+  cache_key: sha256:ad1a4b1bfb971d64c0fccd2c427e5ccc52cf254bef618a94c13b4f5224c3893a
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:016a3a7ca84297a279a6a5dd6d9630c24a7e851643b14e5a8b96f980e83767e2
-  cache_key: sha256:3f6d6919fc84359025856d1985c864128fc09229f408da56280b63f4b70bd5f6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8beb4a3074eca4c58f532d59c2f16a606ac55bb57b0aa4d3c94bb7c93706aa8e
+  cache_key: sha256:4a040ba9ee808a0f308b2e389466ca80cd94d742581ffcc104f0cf7547ab4a89
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2cfd7a51e7a3045519934a83d2c7cb4b2afb1b73e7f9329501f3dfc99eccf0a0
-  cache_key: sha256:dab0d8ffba99052dc38e193065adac9acd1b6d4c21754b1f72a4d40fcce5b108
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bf505a01e1ebe1c4aff3a2320f72fbc432fca7b8934d344fdc67e1f75beb2504
+  cache_key: sha256:10d06cfb21d283fec3c7e2d3136facbd4eb923d27ef7a279921adbb642b85268
   tokens:
     contract: 0
     skill: 0

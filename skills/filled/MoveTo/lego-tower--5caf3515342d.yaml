@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f878f4ae08321fcfbb9f7c10c7c613dde62fa25c359e59a582baf77c3884f1c9
-  cache_key: sha256:60977ef47563e61eb0d671ce6521e2c90ff28293f440c4640b50ec10c198afd9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b15532a732fb6b0d908f407bc4fe5b98587a7a7eb2519642b32ae1474d21edbd
+  cache_key: sha256:fc35fb069255d5c04648b3ad4d73b8e5949d7ad19cdf62861612785980ce643b
   tokens:
     contract: 0
     skill: 0

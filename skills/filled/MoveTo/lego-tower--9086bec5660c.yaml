@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5355b6636b4236f80b5be73bef0218f67cfa496d7f91d091b4062930a2c731bc
-  cache_key: sha256:f6537767f794996c1180173ac62c631354e9b59a8fdc6506262d3969968caf6d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:073d63bf19d92a2e7f8d83081867a7bc01dd8f70528d607a7443b0c6b75461bc
+  cache_key: sha256:d32de25c2d3bd58907805585a120436d0441dfdfd18601fa22bc4c711d4febaa
   tokens:
     contract: 0
     skill: 0

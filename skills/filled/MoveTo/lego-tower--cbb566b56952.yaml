@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e7fd9d6611b58b8f15a00a792eb01348a9dd368e36e43ceac5961bcee1bcdbb8
-  cache_key: sha256:89b8479aca3ae570873080a8a81d1700b3d284e1b352ad5c85b0504952b87d79
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1c61219506a5b38af7b3d7c3544de4b3147f24d1fd50b9acee8a7ee10ebe9f66
+  cache_key: sha256:8bdf157fdc3d45e83f89d9978f178aa2b3c98020da6f30db4efd48056c5508cf
   tokens:
     contract: 0
     skill: 0

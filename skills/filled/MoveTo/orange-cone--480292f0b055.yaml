@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b3fd42770ee9d875b2a7ce8439639b7ed952f9f789b5acc4473c3969510cd461
-  cache_key: sha256:9a17527083545d8dccef0efd60c4ebfc513a313a70b566e460885566dff0ade5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:85e35dfd3156289739adb8dcdee7bfd406d891af3b5c271fc35bd4c69e802a39
+  cache_key: sha256:c29c1151ab3c4219c9870eb6d16e1e53d8c69327b8d826ac227de27feed9996c
   tokens:
     contract: 0
     skill: 0

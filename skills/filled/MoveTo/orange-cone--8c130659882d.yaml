@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4b33a55261d80871735404ebb443c7634a7b43dfdfa00c4cd1bec6f14d7bf878
-  cache_key: sha256:2bc8d9011572a9da9df2c13295a821aa926c432456bb5d3dcb259fe90e42cb3e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:47419d83641666f128d43c3cf98f82fa5944afb6c16c89acdbac1d56c17e0c02
+  cache_key: sha256:725f34aeee882c6f705529b77c92b8f7fbd8864d74c2b99b4318fb18fb616270
   tokens:
     contract: 0
     skill: 0

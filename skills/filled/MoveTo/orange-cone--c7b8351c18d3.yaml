@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ebee4dc75a58666a715ee074fe21c13ee827196146e8678cfe87ece9e58eaf0f
-  cache_key: sha256:fa33ce4c1e8660469484ac2756cc122671fb88414192a1ada098159178f2454f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8141e64c879503db999e11d58ce11f6de9374ade43c229ca94bc70f45360cb8d
+  cache_key: sha256:90148e5250ab8215140118a4551ed930ea70b2f4fdb14f6381acd1b1cb4c924e
   tokens:
     contract: 0
     skill: 0

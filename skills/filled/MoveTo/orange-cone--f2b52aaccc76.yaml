@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:843c2f72a18d2ec3f7266ba5a7040260a3aa935cc5c18e22232167a672e54ee6
-  cache_key: sha256:5aaad9587c2e2e76bf22aeee782433c24f72d4e1546d8c0e5df90d47ab83a2bd
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:394904f772c1db92198cfe34401103903eab094cda7d8c45104442dda9db8c44
+  cache_key: sha256:2c256bdccc0d91d70f654575521365e185e1cc08ae96a41e9e7f43dbb6c8cd58
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1acccbbae46f0e23f43afbd7b33259e26eb8205e9fa8ae0f63581cf5f90501e6
-  cache_key: sha256:73699ddf8f52ffa8523ed90cdc6adbcd162cc326816439ab0f083b9531302155
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9c7933d00052c79f298c171792fac3104926bdc0e5b0a17716f835360973ab2b
+  cache_key: sha256:d16c5ea19d4ae104ea92deaf3aa8ecd17e4295af98cd719e4592acef28db88fa
   tokens:
     contract: 0
     skill: 0

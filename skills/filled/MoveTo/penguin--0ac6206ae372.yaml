@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2ba4ef7a7a29c6fd436cae53e20baa26b4a128c5b6bbb10ad42ba80b667eef52
-  cache_key: sha256:2f13731d073346d5abf7282fdbfc025d435152e774a677778d8fa0c8bb9b3ca5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1a9bd54942761403cffa59c6b2aaa3791d50a51a862e506e16fdded8a878d46b
+  cache_key: sha256:ee5f8b8e0df47cdcbeb78591d5121ba9c0b60f1dbf24efc67965ea54466ebe2d
   tokens:
     contract: 0
     skill: 0

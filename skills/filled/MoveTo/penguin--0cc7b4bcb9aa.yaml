@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:088f3e78438c8d101d72b9769cc60f47b59a0c87d8bade34e977da099dd9c370
-  cache_key: sha256:a4ac2fd26b894116f4e664a907c54d0fd2c0ddb2e68a2e75e2ea7bec9831dfc2
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:4c66403d46fc3d902c68924a3998b6f28dd3f7e376a4379c691759e8acc96722
+  cache_key: sha256:0905d13023461ec25e8f228d0d5b2e4de89fda6bdb5ca823852900dbcf5d5bdf
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a0b72454ba17d93a45916caff43440b48098065c3e4082b1f72251898326de8a
-  cache_key: sha256:4becb4fc0a5fc3b2a1ce59c1ac7794eec5b09cb2e0deef1749a18321737df543
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8a099d58469dd1367f23b250eafe471621165c0b0cb4cd4e1581408a7666f06f
+  cache_key: sha256:8110cb98a1e1080ba2f219e896688d6645f147b23a13f691cefd89db7f0fe73c
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:521150313bdf30c38da42d3677dcbc73d3bf8d5af00332fb878d90dfc8d7d8d3
-  cache_key: sha256:58a6642020a26fd69b4846d606976451d6dc1adb5acda1451261908256069d28
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1956dab9d01e08d469abb16963f2ab48d6210beb1ca3e5780e33617c21131795
+  cache_key: sha256:1654abe7f0f023f4ee10e5d176eaedecbc10ff61236afaa3ef1be4bc05a80007
   tokens:
     contract: 0
     skill: 0

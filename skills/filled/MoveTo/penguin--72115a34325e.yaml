@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b0eabc97f587975d928da4d27d1fa9c189509f348dee5182455ac6cf52fe18ca
-  cache_key: sha256:d2f64003dfa832103832666295dfa1244fad76c0f4273aecd343b1f407a7b230
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:04311afa9552c7704e7d1a52cdbff04323631b73da711ae98750031549ea5b6b
+  cache_key: sha256:727c399fb6d6b05c6340a552161352b35ad47f3accb8b7a39c0823410d37f150
   tokens:
     contract: 0
     skill: 0

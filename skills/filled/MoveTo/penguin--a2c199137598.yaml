@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f34e351ad33233f282c61331560e9d0d6f3e85c40cc35007fd00b21da07006bf
-  cache_key: sha256:89d7af290b7acdbf3edb2a2f3fabca782e6119bd7cb982ec0e4c131e2856ea29
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2e2b5d60f760b5740bb39f32ac05bea0afc3e6c5ffeab7cbd0162c433d3a8d50
+  cache_key: sha256:beffe6485224883cd88c97fbab6881dcefc08b6565f50328582400b787a03d24
   tokens:
     contract: 0
     skill: 0

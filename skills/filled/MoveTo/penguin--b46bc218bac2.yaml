@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b8d274d20b2179934d042c45976680c1e5958ab5e93075e779f2f5e37bcf8981
-  cache_key: sha256:0040d033ee73dbb0a6ba3b53a8713b75760d645219792590bc189c17846d41ef
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:45de4dc9c3e1d645772e2aadb3dab893833b304121a5ac1b93d761133deedca3
+  cache_key: sha256:8aa237d846bbfc40644641e276da770182e7df026850c16632053f90a8921c16
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:61c7c21a4095516e0351a052d6bc7d1cb4d1098027ee31e0fc5a8c0acdcde8ed
-  cache_key: sha256:149fb83059732df9d11eb9376865f9d1da271d28e7d880dec2875ac6476929be
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ac4e6d41c262e3843261999037727bce89eba9af4ef7f6f65e8c556b7a0791af
+  cache_key: sha256:c45c9b3765fcad6f747cfef69068fbcda039668b4788ddddc27b16b4d3e89dc7
   tokens:
     contract: 0
     skill: 0

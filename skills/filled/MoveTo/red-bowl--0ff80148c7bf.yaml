@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:bc335e772525042238a006242807c8a864fe6904ba7cd6640681de414bc824f7
-  cache_key: sha256:b6316391c23f13b41d875f94af39c21b944b68767e73ccbd7111fcfc23db7350
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8c0e183b191972832a028f02f8c007bb6f7a6e0fc5fac52c2afcb334463d6510
+  cache_key: sha256:3b2b6ca4cce58937e73d0fbf92b98145ee1384e4c5e0d548b01ffeab81e2d81d
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dfaf038745255262a9ae7133e837e67ce3cbbfbeb3a551ec6b398e3e2a873a82
-  cache_key: sha256:4e1ccd38ce1ec147aee7cec860735254fcf8714fdeccd983bec8569bac929a9a
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:22b6850259bd1552a0034e62432ef0e623b34cc33abc5cbf1bb68cd8395df993
+  cache_key: sha256:79a3458dd7caae7098dc27ab40004815d68026bab670de56333d68d28451088e
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:16872ac9c40dcd881305468ee02d1072b71368ebc7f2e423d7c2b635d5ee8e1b
-  cache_key: sha256:be386d5373d7543cff6303edc44d3b3f70c8915cbf94d52a2ca109ef3c8e79ee
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:766088506b5fa10886eb185d3fc0d2465f413239d5bfa1f56ffabb3eeb4a2d81
+  cache_key: sha256:a50b9708575120a7fc0b80feca15fe2a07258d611bc49602bddbe1eb0b8d8c67
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d8ab1375e3c074dd5056aa6dbee19ce9a6218f63a9c39404e373cacca31d8132
-  cache_key: sha256:c408a8ae92967ecd890b8079b23dc142b3f8173dcecdc8fb73bbb415f377ce16
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:63b066b1c796fe6f558a62d373a80324c305eec09087dfc42e0e1292364c9e8f
+  cache_key: sha256:c14eb2509d1e5da47e048dc17f3c5b5ddf70fcfe4a378865a18b6b7b5aaf04b0
   tokens:
     contract: 0
     skill: 0

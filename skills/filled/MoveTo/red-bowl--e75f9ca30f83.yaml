@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:807066018aeb4d887edb7072ade6d0713e71f0582f960fe839ad785ef87c5e41
-  cache_key: sha256:50e798846517fa4c7608e8adca91e08304b2ff07874cf347636b58804881ab45
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:41ce542551a5bc97ecf6405b0e07b832d12dab072042b9a5b00cca6d68ae4702
+  cache_key: sha256:d6715e981d19c597cc211e22c8518d7b8f10bb1ce6be5a0cb107a91d7491654d
   tokens:
     contract: 0
     skill: 0

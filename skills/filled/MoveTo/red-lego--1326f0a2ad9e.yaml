@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:401cea52de50219b47d1ca86617795809a32922451a2ba91d073c640e82aba4a
-  cache_key: sha256:63c79435fd084d5e074bcaadabaeba4d313ec40e0b99a2af30166ea1688c1330
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1c58b055830a87d721e521197e69bfc653e3fc09ddbd442fea0af31711e9b26b
+  cache_key: sha256:454c906fb38c7dee85e30dc70cb867d7986810db5e9f1bb654886a0b9e6bad5f
   tokens:
     contract: 0
     skill: 0

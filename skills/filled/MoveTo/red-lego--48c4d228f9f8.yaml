@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:76b899d9b1ee84dabda71c1c08866e753ab55f437ab36aff2d8c4476392ba185
-  cache_key: sha256:3b6ddf367e143b6c0153bc040c9538a9ab3a452574c503c2a00e559e91fe890c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f2bc566f2da3ea3abb252a9258b54bbd0d2fd6f3152ccd8d3ef173978d9a7dd6
+  cache_key: sha256:727a6d5566c438b7fe82d0705e9cb9569fc267c223f23e6c363a1d0f94429a2a
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b879df2115780766edcf87c8183ba55dadda66e5028ba05179062fb16ff650fc
-  cache_key: sha256:ca827de3e3d5b39c3e75ef00adba68dcea9e5c1fb7101e0366e57e04a43202fc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bc409f0fa78bd0b3c89e07e7f59886a11c956cc8658cd0727c8943dbcb2021a4
+  cache_key: sha256:e284ba73240ae1e497abdc5640e140e3d05d40a183e6afef1fe9c61c1ca6d8e9
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4062818276be4fd4dc9226e12341aacff8fea8f62a7dc012259f3a58413b1fbf
-  cache_key: sha256:45a10f543555507b6bcd0d003e4c213c4500603de5acf1349bbb4f11046a7e36
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d0e77cac8cfb1a61f1580e15c3ef0ce19589c7dde3bfe952bef7dfe16c88ee7c
+  cache_key: sha256:88ad3795d84d90c6768b4f69fdf37f6a24bf08e509758f72abee86431eabfa03
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f4b42f09bf0b6c014a71ef84ee7df75180ffd6fd043a85f2e56f423041a942bf
-  cache_key: sha256:8757f1c893b661b1f929a26257c65d750f77109d4e69389b060f1845bd43cdd4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:91c1a96a72fb659e5856dc6abf9bba648ce2126fd2affa4f20d8378586d2e1c5
+  cache_key: sha256:0d2021c55faa6125e10477ada4020be5a76cf9721552b8acb35609c2bfd8082a
   tokens:
     contract: 0
     skill: 0

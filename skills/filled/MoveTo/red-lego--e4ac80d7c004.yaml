@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ad65e87d9dd05df2aaa05a0fafe686b1bb8e6af4f2732f0742c3556e2834ebbd
-  cache_key: sha256:ae6924168bf2b8c6dc7dcaaffb7f11e55412dd5b8a21e875e8daf9e205fc6c3e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c38af1d047cde056a6f02d4aab7224cc9207b4805061f2d94c0b399c816fb2b9
+  cache_key: sha256:8cdaa42a5820a8a0d9d9db5c28db330a7c5c575d3b6ee5cbefe3c0365b774eff
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2d6999676b9114e7001c7ad628abc2b6db6aa76ea0012da09b71f255451df76e
-  cache_key: sha256:f4f39639241deacda54a7b7f734a5e54bd56179b6a28a7142e13fa323152ae82
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e12a4e1c692718aa863c4a63cf8ac40bcc32acaa0f906b49ffcb0f9b2ccc8cfc
+  cache_key: sha256:1cde404e722d76ccb79bd764dd9872a74d96bf88baeb37b174faca7134643a10
   tokens:
     contract: 0
     skill: 0

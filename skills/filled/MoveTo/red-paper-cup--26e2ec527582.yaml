@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8df28bab32ae76789402e2de70dd40e938eeb4751cab6b5bccdf8b40568a43be
-  cache_key: sha256:54c8d0c4f8e024aeead77e8c952f7d5fd043b1bebeb4197224d1562d293723a0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:13197660a59a9a5d41d71d425929e9c6f31cf59e3056491a188c9d8c5afd1113
+  cache_key: sha256:80347fdf1d2f47267863654ef1359213c833fd925ce86192ce91bcb728f11e45
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:25ba16073e60766dd0c18d4831afc5fef40b0541e19e9ebbeb68fb7c14b20089
-  cache_key: sha256:4d14678447cae1f09d48261e5760f28d1a2a4296968e4ce850bdc27e93cf8ad5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bc36c69b04d4f3bd0eafe032cbf4c0c7c042e55a04e6aa7ceb59bc6fda016b3d
+  cache_key: sha256:ca0732ac0f2a2be1f58ff523d4432e104662eab8549755655194a0acbcadc69f
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d363345d20d59f7d7a9fb0fff81bc56aa6ae02d5da7fba40a29ddd7900a37ed4
-  cache_key: sha256:9048df51482f847a7f32297bc28bdc296bbe4fb37d4c0fa9f9cd4f0e04243ee9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8cf8ae6f3d3c76efefb959e10aa0e2fd9bac54552d7a640413d85418e4b563e8
+  cache_key: sha256:92c27af77249ecbb7fe39ec98463ceae9016aded896304a84e15af085f364d93
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:219483043c91e9b7cd22d244d8028e91ee18d71f721a85cafc495b5ad41682c8
-  cache_key: sha256:fd29e55431a9e3fbb1c1bd239ec4ac9cff39e2af08146caa7374ebae9b3091bb
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5ce0a2701a51bffb8031cc9f746e4c276cb3d844358a7122777d6e3f72cce872
+  cache_key: sha256:b51d2db2e0fa3c9eed20b1cbd85e5365a28436fc9380b2382411540c802f6f08
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:03f7610046b6bf1d6d452307452147f04d5d6d5ed3f48717bae02248c25c0624
-  cache_key: sha256:7e6a5277b4807ed5a845f79ddaf3cf94a1714aff668bea0fc6fb907518f0f9c1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f4a0f6d33b6c35903b22fd6ba6512926d45a6d8574bc62a52cb581a58bbf504a
+  cache_key: sha256:7ff6be7ee288f322cff8d4a0661542d87cad76c3adf2ecedf76e2c51d7e6a49b
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b98a63ad2ba3a33b4adaefe5afdf65b18b096abb2f9f14892d2cf4faf5458437
-  cache_key: sha256:427e197e4ba4652575a970037e81b4984fc8b647ba9a3ab3e69c02fbf7911d10
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:312565d4778c19e7d0ccbe3fc51d356cc195e26729959cc4e7a59b2e5d399a67
+  cache_key: sha256:da5ab31aa75d220e7a3e214cf8360fa8e62183593bad5400c718c374000f690f
   tokens:
     contract: 0
     skill: 0

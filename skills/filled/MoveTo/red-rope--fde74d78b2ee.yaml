@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:174f465be5c9dc1cb0dc2baf6ecb9634c58271eda9048c10bed529b9331f1c03
-  cache_key: sha256:de6c8b95932ccc6fed55df2f4bb6ac5ee0a4d6a978b260e14a91e1abb78ade19
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:24a64dc59e9331515dafcaeb49819be42d1224daae2128dd0981a9cbc18ee7fa
+  cache_key: sha256:179138ab6b443d7384147675b27e3c6fd42ece51ee51fd1e8f178caf385fa9a7
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:54223de84762f0f3d8deea1917651875aa4da3b0f05e5e81efc735539afcd316
-  cache_key: sha256:ada91293c8f3c16057b2911efe769b737dd52af03c623bc2446f55dea16fcfd0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f1c5417016708d0b283ceec21e2e9762d668deb6a52566802808bf42daaa4b99
+  cache_key: sha256:3eeed94234f803db1a05d6c20cfc621d61dc2f8ae67b0dadf4bc9e6f68ea8b45
   tokens:
     contract: 0
     skill: 0

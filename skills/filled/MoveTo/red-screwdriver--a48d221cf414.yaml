@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:82a15e673c31d6a9c5cc11059251b1ea3c2b4b0697e3e5e1ea41529743060e5e
-  cache_key: sha256:5c09e64e182a9b69997d927fa5d63f229d592bf92a4426491f01e358ef0908b3
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:44b8ce1238f6851373efad9044600f44e3c7dc57604bd4782322fed852e77b17
+  cache_key: sha256:b0ee4ede2dc29f76ca313f3e36f574a202e83367b5491255780fc380efc3eab6
   tokens:
     contract: 0
     skill: 0

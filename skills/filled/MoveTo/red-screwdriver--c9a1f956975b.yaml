@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0a6905fd2bfaa122118132f12fb50ecb65aae0ddffbe699a6133ff752d2040b8
-  cache_key: sha256:c1178d55eca05c54c492492466b8cd8aaec4e51a075f351f8f4754a8cad8f371
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:07ca2869fc5271a53d993dde5df440ab4bab2800084fd2319ee70ffe728978b8
+  cache_key: sha256:311b625f0e9dcf1ae6a935c276c35b8fa84b7e542a8e6f06ac994cc6842030e4
   tokens:
     contract: 0
     skill: 0

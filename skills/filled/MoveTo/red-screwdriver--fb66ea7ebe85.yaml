@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a6101923581121279b2efde8669e75c064db0983629d8decf4ea1a6ed4a0fe7b
-  cache_key: sha256:96faf4770c76de197f2f25f91a38a56477662715fcfb30ecaaa9686fcabe7d35
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d4e9ef1a25f0314f755eeb33af898bb91e2ffd942c28f01e2a98590915eca6bd
+  cache_key: sha256:6329d1ed2fe92b221f5a3cebfdee11e9414bb4c6f5f5cf5d65989cd24fc20044
   tokens:
     contract: 0
     skill: 0

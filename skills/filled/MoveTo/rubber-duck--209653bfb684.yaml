@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d73ef77297dc3a29a537b790a807b5995e339b27b0221238f34c0e2ced63b93a
-  cache_key: sha256:a7923eb126baacfa773706f208fc76e01726935326c1bce17e0c1bc8ba2c7fcb
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a701fc552f17113207557eead1805c5215017098f57c6a62f49933b7cd9b6744
+  cache_key: sha256:8a8712c5fb1ddd770f8e916fb44114c2113dc88c6b048168f80bfd0d02e7aa9e
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:83bde075cb15e55d0d68675dc3bf96f75e0810a4cb30bbf85b9c3b6da7dc6798
-  cache_key: sha256:450dda2aed7056ffb844805095f55a6493bf01f04a2487665583fce06f3f5aa7
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c6777ac85d50bbf97c7f176de038c79c594bb22fa1b68f4e841a0346800ec88c
+  cache_key: sha256:ea082f2a7b4c316a9350a5813cc2ce3e82e5d80a4e1b8b4c2826324dfe682ffe
   tokens:
     contract: 0
     skill: 0

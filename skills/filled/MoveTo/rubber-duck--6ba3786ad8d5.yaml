@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:882c90075d5345d9844ff1d65cbe6384247bce14b77811d758e9acaf8cec7d0b
-  cache_key: sha256:5c920eec10564d271125d8f1d112adcf83812e661e1cb0f4b2e09532d0df2866
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:45351e22d2dca3d8d3d31d2fe8add487a238018e0c0be148525548c7590aac3c
+  cache_key: sha256:955aed3be0c482aabd9a4487ad5f4599b319bceb92ae7838da8484baeeedcbc8
   tokens:
     contract: 0
     skill: 0

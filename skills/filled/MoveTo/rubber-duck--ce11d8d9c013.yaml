@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b92a6387a9d1d00d05784a429b941ed9d1cc23b926098dd92539f0f1dab8d97e
-  cache_key: sha256:b78f4fa9df8a48e88d8d3568ec265e40c7ec63ad3f753eaa4f6253cc4e2fada0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c62870f7d8f394e33c1e5fa1c91fef884a34622594a6d42f24fe3f407d98817b
+  cache_key: sha256:aea3c3858b03a982d8d29fd4e314a17d434422295a89cbae83d8de19b2140117
   tokens:
     contract: 0
     skill: 0

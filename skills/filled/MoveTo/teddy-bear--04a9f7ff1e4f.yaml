@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1b93f7216f8d6d66c269eaea65a8852ab49ae71a119ae382a667edd4ac8d9bea
-  cache_key: sha256:531257ffbbf5d5961961807fce2f116b9a3ae83f11c713b6383c685ce984572f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5b2a857f146525be16f34f585cd72b3063a5de62827dc125638e85b22ec5abc7
+  cache_key: sha256:1ef92de034851d406d6db24a3fe70390c32a9c2d202df0938a568b6712e4e2ef
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:23b60a44c43515db993413dadb7b254133487bbeab60f92df159fc928e82ec80
-  cache_key: sha256:b2d4ca3b6332c46c6e6eb236942fc094f18d85ce16ea83dee2d0c10ce61822bd
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9c055c115fff1fc046a81e401246fca8b141dd8733c1468571ba202916cdec30
+  cache_key: sha256:f70cf00ba158705387591a8fb2902b0af6f752ce8607352a11df9b19f45119db
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b0f2aaea48247120e88bf373b320ae5b8b019fddb62ea787ef99af66bb60dc92
-  cache_key: sha256:3b1d73074cb745ccd8dc7d1492b68e00f56f4309154c9183bdece3d9d79471a5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:19dd37e67ee5a41e8fe42a042aaf705508ab7f0a1c8e66d12f13b7fd2e149ebc
+  cache_key: sha256:f683c45bd6733c40c3b5212760dc651968e7e0c38b6debf4f38275553bc4d9ac
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:cd9876cf5dd27366f7e9d06a258fa5cb73faaea7a3f497a7b55fbecbf57fc2be
-  cache_key: sha256:e3906235e2a19f2960a80bff43344fdbc6a78c3e1057aeab9002decf3ae2606e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:89687934f7b59283e31cd493c9c0f12508cc8d5972b5698b61ba9f96b2411f22
+  cache_key: sha256:978bab12ba6b388a4971db9b480fa3bb5c2b9d1396670ca922bad0cde9108ceb
   tokens:
     contract: 0
     skill: 0

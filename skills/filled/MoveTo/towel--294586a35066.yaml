@@ -33,6 +33,9 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      set_down:
+        offset: medium
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e5562525aa6aba7091ee0d162dae240e743ff3102c78812e1bb19e52938d29d7
-  cache_key: sha256:c3c8955cb21fe12caa74ceff5ecf390c99385c5eed73454667feb97c88aa783d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e40f440503cdde0f7efa84ca3bb5e69d6ab76fac298dda16c2b54c1d250f94fd
+  cache_key: sha256:d5ef2e6275eb2ec304352e12eab8e22741934ff8040664afac3518b1d9fb5538
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: medium
         tolerance: moderate
+      set_down:
+        offset: medium
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b0d18a3c3f486bca34b7ed047981ced11fb6ddd76eb68a5b02e4eb4a22e53685
-  cache_key: sha256:f35d9363583a8aadd8a66f547d5413b3bca9a44d817a4eca0a57b2e8ccdabe20
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:17ef2b24e83ebeafda8faa06305bbef5960e61322d1f0b91f9838b9dd1985d26
+  cache_key: sha256:3a247674ee24042f3ea880445b9ee2acc9ae1c9d4ce97d9952887a238d5744a2
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:127765fc2efb942abdceedd6ea1a360ff75d15869dccc42ed4128d7aeb5e4d52
-  cache_key: sha256:45959dd536ca046d3107f22cd32dcb65781a14c7ccc6941a6557179f220d7bd1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9e63034d09406d70c4f7c4b8c4791b2d075d0d66027c654b036cc43c1d6003cd
+  cache_key: sha256:d0b0db79220ddf77c3f529f99451da324b140acdc5c29f030361a386233f6cba
   tokens:
     contract: 0
     skill: 0

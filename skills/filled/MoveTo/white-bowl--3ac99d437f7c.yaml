@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:debc54c5a63114b059a482d39b5118cf244b387d4633b9977947be9eabd49149
-  cache_key: sha256:ccb9aa571eeeca37e18e7f5e4ab610165aaa66476bb15eed23e51ebe03b778e5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:abb0f27bf951b82360ba1419494fbb13bbbeb2022d1cae9b0938dd90337cd27d
+  cache_key: sha256:57697809bc75179fd7dcd3172f624b691e1e4a7be98f40c7b801ab1f9def53b7
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e39a1e0f304e02ac977771f30ff2dc67a4ec0736493074a223c74410af6ec246
-  cache_key: sha256:e768bdfdf787b72b7632987984cc467b4c503b477ae2e56df3ee3370d3becf9e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c7048a3227c05f3cc1107ec2ec017060e0435d6690d49fb2dadcad7c10d7c398
+  cache_key: sha256:e0c0ef89e0337df746d478d8a2a579c8fadc9cd73a663780226a8681af1a3162
   tokens:
     contract: 0
     skill: 0

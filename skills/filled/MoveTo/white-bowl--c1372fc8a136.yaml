@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4b63181de6bf76e19bed9ff6057343f00c1b43b7b89d671044b9fc5ced369dc7
-  cache_key: sha256:3ee8aee3def8828e545e256a5c7a1a187d56a397ced694a86fbc37fe72060228
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c14e51612e4e108f4928c6568696869406f502680b57df8b8414a71cf7bd6a22
+  cache_key: sha256:4bdd113c9a208f59cf862df5b44ce6fd550c91f6b2ef791fdba3bb26a72d7d04
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1d872f1f6d745a16d61122be75664230002704b5526791cb0f7a6996ade77103
-  cache_key: sha256:9d2f29e9ff1681a1673587cc1b5a05bdb6e9f97a2a7884cbe5716f3216865578
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:fa08efdd9054b82b89ed6f4790b12dd37b57f786cad44b5690e94b70e384f196
+  cache_key: sha256:3d76e5d3c64c33fef69a6490fdc5cf9d38d3f3b767169d7171678efb0bc5300f
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:8a571ef8b1c1061641b0b296e49de1ad3791ec04e0bd1e167eeac8ea28185551
-  cache_key: sha256:667d9bedaca4767a50dff75381bbc84d80c883c70857379dbdd234346046dccc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:af7cf1d361c3fdf782431d194ad4d6015582d512efb3a27a0076b4901254046a
+  cache_key: sha256:43dc736fc74c7b6cbff30b2bd1ba04f7f3b2f635dc275358b15b525400206aee
   tokens:
     contract: 0
     skill: 0

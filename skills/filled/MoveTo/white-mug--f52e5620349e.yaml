@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:badc2549fc4e885625266978ae9bc0f610c4e1e471dcf20b2318b8d80808ff41
-  cache_key: sha256:c88bf6c8b4e8f6cada0026d99a4ac5aecbcc4e49ef07e59e98d006127fa23cf4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:773154eaccfe54e0e4c2a390610ea3760c24ee5cfadf1a3c65f9ec04392d4906
+  cache_key: sha256:7e074129ae5759d05d0ae8fbf8ad8e5a8d7c117d022551a0f8ad5f64aea18c1f
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:29c21a7e2cba90534d3225471a7cf7df318e75ed0f8b98f2bc69c7e3cf7e7d23
-  cache_key: sha256:4017c02203e87aefd819e9d74a7e55b544b42d3aeabdfc71c20f7ab971e42dc6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:29c8a4c1c474036535343bdba795768102f7908f9823705da7f22347dd26d4a9
+  cache_key: sha256:65e6cf5b49b0c846a1e0d8ecf8571a2bbc1d7a5c0eab9dc92db13946b9094351
   tokens:
     contract: 0
     skill: 0

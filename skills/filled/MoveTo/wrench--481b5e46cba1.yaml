@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:75fe4d429a688077d35aec6dc5a18accca68b78fefe4742d4ef439706cfff4e2
-  cache_key: sha256:91cee81187203675e996eef43fe8916745c6f45528d8b537f615fa7d3b83dc9e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8a7c0bca62aa2bf225b2d65fdb84c19b4c37716fc4f070d78dda7610ffedee55
+  cache_key: sha256:bb43d2dedd8d5dcb13ab9fad613a7228cb19e667980dbbfac1bd9f38bf511c43
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:60f090eb30ae93ed4b53ba4c6904e0e240ac38bb76d2dda3baf9cbaa84eb04a1
-  cache_key: sha256:d193b373fbfa7940ef939c019d230b1a50b25cf52361ab7982aa7284fb75a27b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:25a33cdd6576d493c4475ba056ed2587b1b637fe91ba6ca4ac44e87d0e071ded
+  cache_key: sha256:dc294dba7cff17725226a7acadd5fc8cfa8c03b45af5d28d58d1e4e8db5860bb
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:403750df90073720db83a357a10bcbbcfc05ee48e0f697cf8bc0efcf00ce1b7f
-  cache_key: sha256:a2d0b8eb522a9d9f7d1d29827d62e9e40565a33b16089cf89ce2ce3f0f93e3ce
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:784bb55142968568fce25df94d7042e4d0c95769d43b66bd2df2b1fc0b2cf93f
+  cache_key: sha256:d831432fae53e1ad510e30e93fa3c77cda4b854b6596e24644cc67f001e53cf0
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d454ff0feabb79554ebd4789df435c54d42492afe481b3d0d41e5926544953c4
-  cache_key: sha256:1fb00b90240a8d6a8925a40fe7fe1a77ac42754eecb307c4dd1fa3a22b5a3b50
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2106ce29b43720baffe46ce15f1a3d8986fe41f280534710c6d1604b697fb04a
+  cache_key: sha256:8b0c7d6724a044ff7b189a85b41db0d3779ed18c5f5c7b0379ea44d7c99ffe38
   tokens:
     contract: 0
     skill: 0

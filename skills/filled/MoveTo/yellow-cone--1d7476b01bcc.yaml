@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dfbbeeea2dad3aab3b0ad9868d81b4414d56e2b924f38daee6170d7299499308
-  cache_key: sha256:65f88c3117ea9416928190e9f5baf1fd14c9ee31e63038a1db4ea64c0d32be01
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:07c5c4f824b13ebcc7adae990ca56a4c424e5e5ea2619c62ddae39eedc549a50
+  cache_key: sha256:aa3e5a9fc7820538e0b8e48e9d2cdf832211b7714482b3605ec4a48c5acef814
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:eb161b6711593615facdb79bf2dc4e4ecf0a2d5e6b3104a78c35c7a36265d10e
-  cache_key: sha256:9f2fd064f3c5c5f37fb06f07c1d699db103fdd6ee598474abf5fc8276a1a1e00
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:4b8ed8f9fccdb63d471e37248319c7039809d0e43f75e96149354ebc9facfcc8
+  cache_key: sha256:1e0450e833e960afc713880966a43b81a46f691977a8a4f1ebe3b3a5f93fda94
   tokens:
     contract: 0
     skill: 0

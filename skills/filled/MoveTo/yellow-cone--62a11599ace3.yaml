@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a273be99b05441cfa9b7f5698c2225bd2a22785dbaac156aadb1d26cc1e18226
-  cache_key: sha256:2d21d92a213f62217fff98fed3b3618d14379ab31fdc3bf568f2a3e4390c9f1b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7e285bb6fc23f8e93a85fed227494e7a3fecd19a97f4c9b76f4343a1760f4e83
+  cache_key: sha256:b40d5ac398c20195c83a6bb3892bfe13cb5accac60ea96c86dcd59fe3da6f870
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a9453f3bbbe3449f2a4ac34cb58276bd21c971c705b54fe821c1ad32c80c24ca
-  cache_key: sha256:d2451fc0b354f4b2bb6408876b7be094afdc5cf4da258c194dfc59a8e5480e9f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:30b536d482e43c2ec63a5881fa29ff6ec85913402c76276bc16cee7cd15c7c2d
+  cache_key: sha256:85454676b4b368461c9672a88ab28e5e0616fe6d19556f4088c0ad631427fd4c
   tokens:
     contract: 0
     skill: 0

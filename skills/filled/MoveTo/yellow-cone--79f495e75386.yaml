@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:963ca0b4791eee87e36529cbb24d3bf69fed8bc54ee17fe26bcb92fcc024702b
-  cache_key: sha256:9657ca011f192dff885393965177108e9f57a6574bc392021d8d054ac7b42fd7
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2d41b0062f08f0820a12b8db0986e7c167c28318821a879a9f62e3f3c8ce5674
+  cache_key: sha256:28fc8eebd23fc721fcd69d2a77a74914144ea624553a38177e337bec3f1d6f4b
   tokens:
     contract: 0
     skill: 0

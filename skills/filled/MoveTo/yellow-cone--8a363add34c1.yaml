@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:dfbbeeea2dad3aab3b0ad9868d81b4414d56e2b924f38daee6170d7299499308
-  cache_key: sha256:ffc9ec0c18232aca338c8b9f850945848e3e38626420a7484b7cc3d0f58cce6f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:07c5c4f824b13ebcc7adae990ca56a4c424e5e5ea2619c62ddae39eedc549a50
+  cache_key: sha256:8d63682d07577360a12980399c4d559974138e86e88a3bdf54532ab25632e7da
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ea6f4b194d2c397d8e6420c6deb93903c0849d04ca7dd49868476a2d0d785b44
-  cache_key: sha256:f96b7ad221ddcac16d127115330d951c100e4da7903c4402c04719403adf22c9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:56904136ce52c7f4baff88f7cb92d7a80449ec89ab695cadb75356b4666d71bd
+  cache_key: sha256:82adc3b5fb038776f879248ece5d9b62ad280e3057419105ad27164cd6286358
   tokens:
     contract: 0
     skill: 0

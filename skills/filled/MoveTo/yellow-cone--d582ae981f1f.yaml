@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: far
         tolerance: loose
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:db1ec1654e00584daf6b9e1a0c78fa6683a96d22d4c8fe269d4d1a1230a09060
-  cache_key: sha256:639c772970a3fada1723cb1ea8b4a8f3b501cd1e5b82b86c8acaef536a18b1b3
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:aba48232f2c9ad63accce1153bdbb68189b53d2776ffa7b9d1dd0fae2cb1cd16
+  cache_key: sha256:013d4636a9373bc60c225535ee3bff2de0d1194fdd6173a997a634d37488518f
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9091604dde68373e5d3efbbb872a5ec821cb85bc1ea23193f008c948922d6580
-  cache_key: sha256:b94325c07ff529957f21777a223cb99ed18125af85683c285de22827f9d8e30d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5c0db0d3ed5243561bda8b61d6edad9ac6a8f62002f49a9cb34cb92b0738d99e
+  cache_key: sha256:22d05d5498f47bd085011be84910710364eefbec6b3877c2e68445d0734e88a7
   tokens:
     contract: 0
     skill: 0

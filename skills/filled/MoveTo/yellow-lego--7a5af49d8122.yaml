@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:1ab3bf724326ba0903fb00a1435cb9a1901e26f5385327e8bef8df9fc056b87a
-  cache_key: sha256:01de1aad9d369aaff45d8b1fbc5fc8938ce8b0a99012fe5dcab2ecd5437d96bc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:bdbccf2ef6f3fdc097d3973ca897a034df2782c9f8b5254c1b3dd9eedcf92e6e
+  cache_key: sha256:1696b7c13d4715ca5b896dea4dfcb8b47837be2a436294b1e86e235df081f9f9
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:385b37941b0492a99dd9037385e5e69b62149c6ccc0dd67208278f42ed76687d
-  cache_key: sha256:bb9cc930762dc7e96f09008879bb0e9ccce45bfc48d10367d8cf5a873873816e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a71a43664c366b54d254f51e0184960669dd54ef120572e7ae6adece34e8f0b4
+  cache_key: sha256:1ed45b6a90fbd3412e195864f3eb5e60efdab01f2515985c0f26fcb096e6c9dd
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:fc3dfbd977cc628202af29e39eb741d72158e2f326a01bb92bcd166446e2e7dc
-  cache_key: sha256:3adbd0985c3caca5d7d45117cb2902291d8486233f80e03a2b1c1588885ca68c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c97fb1d920fee10a2b72feb7c517e0e23bbf52bf4c1922dfaf0ec1b257a4a346
+  cache_key: sha256:52bce3d6df9eafec8f2e70d6a48895eda6d042b767cbc005f490ed1c90a5b026
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:efd2dedfb272c79be9e4e40ac8ec7e500d21f7d9926a69ef667d67bd3ded3eb8
-  cache_key: sha256:cef74ddb4d21de4b2122b53b57f99daf1670b3dbd1304b5b05500575c2363953
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:71e36ab9d5cc6289dd82abdfa5f64a02cb8ebbfea193d89703adaa04ac4ea13c
+  cache_key: sha256:bb1cad85a5647cd9ac0d031e2d917227efdd4ad9c92bb5dabed00b9f65a9248b
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0d2f3ef290ac02b0cfb33472f42c22b6c4dccb27ee0bc598ecd08e1f0b0dc898
-  cache_key: sha256:82e37c6f07d091ee46fdd0e91e7563ebfca393393d9777bf3a36fa45bc398197
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3773ffb381d5da0e523b7f9f3f9687fb50784be223bea6af42754635ea7316f9
+  cache_key: sha256:a98b49ac7f6a2afdd55faeffc197fde7a9062cce6460e7a7809fda6d1a9ee24e
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f0e4bb20295bc564adb56b805048da290bb4e4179ff9688db1458c28999cc8dd
-  cache_key: sha256:f24eb8d2d497dd47df5bab31d244a67d9e39d56601f4927ab5235efac07c3c21
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9cd0bc506224ae535e561e0061fb947694a0fdcdc5b09dacfda8b6768aa905a7
+  cache_key: sha256:b8ac609227ccc0d7fa9a102e70f57cf0dc824f128e38ebb7a0371bcc0f36bb1b
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:98bdc47330ac4d4fa54d3a1800097fa832d230d509b81d13d638df0e5191b7a2
-  cache_key: sha256:3ab966f5d152af0ca67a8906e61ac3def7703f44b06b107d00197d65f6b9845d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:56568ac488724bb1a10d06a73b23c19beb76f3df22f830636d532caffbdca1d8
+  cache_key: sha256:64d490548a2784bd747766f1998ded3fc7c450438bbfd96881418f436e7de24e
   tokens:
     contract: 0
     skill: 0

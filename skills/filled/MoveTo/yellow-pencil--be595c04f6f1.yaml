@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:435200d67e6f8ae94f9479e4ebe0704ee0a735d1062358f9f70b87dde8f85bf3
-  cache_key: sha256:8751ffb2dd30522c18e590b590a23a883a94d44df5a0419598d6894a997ebeb1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9f22006258efde15f3694905e3f5c3109d3f73725f9e177598e8db1e4032eb48
+  cache_key: sha256:633045a766676c5596fc8831749fb4381410ac090988289de76e76fe0d517a0a
   tokens:
     contract: 0
     skill: 0

@@ -31,6 +31,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -40,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e31629f014af67de284581491f5125c4ed0443a54929ee39dee966586024dbc0
-  cache_key: sha256:ab89c13c7623df6a0c75a69e69347a579ee992726275b420e70c251be46e7ae5
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f3c4fefefcd7efa66ccebbba3b9fce4e2bbf52ed44cda03f543d4d0ecd8224df
+  cache_key: sha256:a1b415b828fb458154c0e218df3db03bad27669ce19c461533823c47d0d8a8da
   tokens:
     contract: 0
     skill: 0

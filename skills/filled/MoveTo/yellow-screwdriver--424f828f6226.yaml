@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f8acdaf5dac4b78888c0e81552da9aad3262e5adbc0f90e8f686c2f3916fb892
-  cache_key: sha256:fb08c102df10e60f7ed8d6f4799c15a9f7f8ebcfc00eab685ae3856c8314fcd2
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d0c7afdd7a129af53afcb62412d5c70e93f2ec692483565a7184f712f9cede92
+  cache_key: sha256:9cfd7a38a77dd4bb68328d83c9c79b2e58f63fda84efd73a51fba6d5930b25f4
   tokens:
     contract: 0
     skill: 0

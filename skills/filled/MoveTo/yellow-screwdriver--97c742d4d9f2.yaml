@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7bd2679664cf156470c75d5efbc284b44461c286795f1e5a6fbbab215f864410
-  cache_key: sha256:dfb5c5545da160ef1398b9c243e29ce39d5fe15650f70eae5155a8bc808b9a58
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:6107e8ff6292fad5e91f24a5c8375ce133a6e7f4c0003ad5ac1d94f8213a2c6e
+  cache_key: sha256:26c1daa9d45d51dfde54038d02f6098492384203d4f15940d4acf16a31aa0196
   tokens:
     contract: 0
     skill: 0

@@ -33,6 +33,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -42,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f8e89c98ae29b3034dad1af7595f1a3d78411b05e656ba6e5319dde71d9700e8
-  cache_key: sha256:7cccf83100d4e57f7fa5af1af2c0bbcc6141a6d86ea3711641b45b942b2163c6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:798dcd529af7b53bf4c2738507e14617164375bc473d3d76f8c4cfeb4a99a0ab
+  cache_key: sha256:c7d3a884828f9bb72f6f5e0e93bc2977ea9cdcbec083996d507e8c6b540a43f0
   tokens:
     contract: 0
     skill: 0

@@ -32,6 +32,9 @@ spec:
       settle:
         offset: close
         tolerance: moderate
+      set_down:
+        offset: close
+        tolerance: moderate
       fold_over:
         offset: medium
         tolerance: moderate
@@ -41,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7dfbd53a1159514201dc72ef1ea5394af259a7b29811e6fa5547e893238f8c2f
-  cache_key: sha256:cdd61e3c04adacac2935dda8e63647290e160dd850192c30d54315a020f97182
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c9879801d3727baf9a657306c21d73c829505722865e45af5838774af1e1d79b
+  cache_key: sha256:8d4cc08049363804a3665bfa2a83957791580c9a99f2c2ddea903a397cd7a023
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5d5dd2fc0fefd53eabee11083045a835dcf41dae697ecfd7aad4bbf34b07889a
-  cache_key: sha256:55b7b0ac7fee289045a8d2ebcac7082aad4debf30d37308475dde9915aa13c33
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ce1b8d8448f0c6639b6a3fb35b952d30eddd4689db0481b873421c78490abadd
+  cache_key: sha256:2628ad26d6b3decc695b482b1b71592faf44bcd10066a4f73ec75d948d3a650e
   tokens:
     contract: 0
     skill: 0

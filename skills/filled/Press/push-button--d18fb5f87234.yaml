@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:6f0ebfc65cda74e9f07b574bb8c25e41c85aabeb14d370851c45c44ec54f55f3
-  cache_key: sha256:3895da79dca364a7db89cd8d7b6c278c059c6a0f63887afaec07d15178987b64
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f42ffe2e77c9a910cc92a40e71f32957287bbbaf39cbfb6fa67ee2285c4059d0
+  cache_key: sha256:6680acfe37a304f5013d4aee2600f2e76b43a7a148c90bf21d7c6f8e349865fc
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:28faf0a6cdc33139eec2210faf47f1b5de43ebbcbb795b1922ab9bab298841a0
-  cache_key: sha256:2a02287f9a2bdba9c7afd6ce0876121c4881b50e03597faf3d6caf655b697bfb
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3ae32e31a8efee3eb984a502762656d650915ed7d090217e560c6e09261a76c5
+  cache_key: sha256:94ab32121ff0fa9ee89de1c6d95adc0a3b71e7c16726690644f7678d55eb1e5b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5d000f47544a0cca6171defee2f238d4e17d0250ac5054e04bf361a0508f339a
-  cache_key: sha256:07f61422c25d108dd2363947cbc1587ed56ba6ed6213a9b40456acc1ee8d314e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e77a7297862b04a8080beec936b6ea900c078bbadcf0ca222d8413279476162b
+  cache_key: sha256:3bceb945edca435c3b7832201f4984f10ad685e362d7219bd0ae1b85fac058d8
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:21b671cb3bb258a2095e6535e0a0e699d47dbdccf4caef182b9534e9ab5fea70
-  cache_key: sha256:d8c1d1445ae73daef9e4ad768d01a2b8089a0849637cd262768f03d8945c5b44
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7fe73753350bddcdb1b988613f42ac0069b68009cea3d8b4af9a8f46aaf217b0
+  cache_key: sha256:f323e47731eb8a44e99344cba2dbabb0517b2af6193342f3e89c111f5df3e21d
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c7f79f8cc158569a44d2350b146d581189fb0cac0c7fb5c6d448833a86cdf099
-  cache_key: sha256:e5618fec10dbfea9705d862a4e50577a0206c1aaf5c57a763a9246d0f5b08d4d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:dc86549cc76629c16de50d8b49b04bef1f1067e03ec7346759322f88f6fceb75
+  cache_key: sha256:a7cfa3da366c89394a662958e1c63ee721ac857f47cd7bfbe1706bb844c2213c
   tokens:
     contract: 0
     skill: 0

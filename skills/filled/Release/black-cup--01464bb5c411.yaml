@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ac7b948b9efa841fe7f52d5aa4ec339781850f36b61955ec8f47e68d472a4634
-  cache_key: sha256:5506987c9f802dd68060967b8526a2ee7543c9cf7259c3c0f492911a78e7ec8d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e3625ac50de9ccefeee54a0e2fb078f9894e71ddae7630778c7209ba4dbcdf6e
+  cache_key: sha256:7ce7780f112851ad319fa5db1b2dfda70ce4f98f9dc6240f1be9f054f2c4992d
   tokens:
     contract: 0
     skill: 0

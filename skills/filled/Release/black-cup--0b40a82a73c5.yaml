@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:84b2179140ac8c5997a033f16665d40b49b6af8b1ac52d53214dd9b6ba62fdef
-  cache_key: sha256:972f8fcf84c4b2741a5652b434136fb0651753c99668d0c9d1c9f7f32f6af834
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2e6e4d062031d5f5a8bd506bb5acbfefa304ecf882f6e08ebfcf569099c62a20
+  cache_key: sha256:803a2761d758e448d01bd0c46f15f0153fe44f641d1c94f6b5e1c235aac1e8ae
   tokens:
     contract: 0
     skill: 0

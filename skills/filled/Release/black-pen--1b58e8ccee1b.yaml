@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ac73628dceeb5c15f091dc8ed46af781fc16017627ec1894c1b9fbfe28998545
-  cache_key: sha256:92911600223aac59c0041379a6a761a01a3ceb0c42d0090ade438e52ec19eab7
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0b2c91131f87d32d326efbd4240d17c8c958c79ec0724e5600152daa4fe7fc32
+  cache_key: sha256:085360992261d1210c481bd0433c616f1e59b612554d08814c26b64d72205742
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d70ab973e98a612520bd69464b50d41f16329e8ece5f2c023a9c6a8126676368
-  cache_key: sha256:2c9f0b101df0c8d73dc7e35bd9a62aa3849c3c37367e1cdc1ae345dd94fabe86
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b2d671c6d7b9df85f60d7a10476c4a9400008c5b021564f0ef0b4f800447e75f
+  cache_key: sha256:8c65b315e5cf4672dfeee148fbdffe96e83f0ccf7ab8aa59ec4aefc50a473f3a
   tokens:
     contract: 0
     skill: 0

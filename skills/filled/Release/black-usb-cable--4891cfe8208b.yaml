@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:88c3b43a6a71a89dc3f2d6828ab737bd7eb95ab10f899b9aa330114d40ccb9dc
-  cache_key: sha256:2d7aa63f36c422399ca3d3b5a2e42a4510c74f6279621699d891653b25a2e3b4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b322d6d53682445842ad6723513443f88ce162e0d1d74161ba69f2fc172e3dec
+  cache_key: sha256:bfb40edf1927d5e936775077bc4cb5a764df0efb210d57830b25569900fb322e
   tokens:
     contract: 0
     skill: 0

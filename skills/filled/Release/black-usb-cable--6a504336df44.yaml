@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f51c4af61dbe6dd29042764f0f260c06dd5ba0686061e99ca995d0ccd69c65f2
-  cache_key: sha256:067ce85f428df8cfe439600bd2528d817cbeeb9d6e3f048639d1be52745c5c22
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:334881235647075dbeeca4935f637a3320236975d0d669d6b827029c1611d49d
+  cache_key: sha256:17f6561151c9f5aa14f618e45d4006b997fa9f0a63be364f9d840e8ee5060781
   tokens:
     contract: 0
     skill: 0

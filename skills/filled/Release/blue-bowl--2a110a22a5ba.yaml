@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:94aaf016eb8036af791ea0c7240d3af1019990fcc79764c3e5938396fcd33dd6
-  cache_key: sha256:942e0213cb44a4804a591fc36d78c67aa0a16a091817836bf647d8d2c3f58f91
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:519876d8c8180f9a71e7b6f13f3ae307031eee740c3d651bfb8c46f01c91f79a
+  cache_key: sha256:e0bb6b32c1f34a7b2565c5ed6291390d8e0cc372177f209df64073588ac1f75a
   tokens:
     contract: 0
     skill: 0

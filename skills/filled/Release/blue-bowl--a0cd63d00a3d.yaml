@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5aeda7bd31a1227daba4ba50ea8c5ad2a1896ae78d08c52acca9413e769eda35
-  cache_key: sha256:680b8a5f3c2d55768441d57537908350acbcadef027300eeb0aff4e7cfa499b6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9c80117f81daff4f589f1f7440ca7bcd7a7ae862657bf19df5f17bf76222e6eb
+  cache_key: sha256:41d7e63c2331af1144b43ec0e8aa863effad9b5ae22639eacadc69e6b2b97514
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:43165f16ec2d00481897dd901a28d15bb95d9bb884e2e25700ba51da507b3f37
-  cache_key: sha256:bb8d1583a7d37df1171c6d9da8a8000a9940e9397db8888cabf055e42fdee3e1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0c1b0b09f2f582e4399b1b207df76b61bbd2cd7ccb83f481480e2e6e8a94833b
+  cache_key: sha256:2cf878f138d96d7e7af79317c81bcadc32fb961ba7b249c36fa160c2d930497b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e113e785509c440252ea9ee6abb0b2cf516381e30b8f06e8848537777148fb12
-  cache_key: sha256:10e58b536a278ffdfc5482e339347bc7b1bb910ab38c6d85c576366bf6d31561
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3c480b269f27b6a7897b23294868718585a53edd31d5ec6bc5c7465992838bec
+  cache_key: sha256:c4e01589747f472adcb76edce4b67e74ee2dd4be84f7a89bfc495223a7deca11
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e113e785509c440252ea9ee6abb0b2cf516381e30b8f06e8848537777148fb12
-  cache_key: sha256:66261fb17a752bbe9676d3d5e9d0dbe952f30f7310926d3d94db2e61c9fd96e8
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3c480b269f27b6a7897b23294868718585a53edd31d5ec6bc5c7465992838bec
+  cache_key: sha256:59151cef089281072270c59006bebbf9cda38cad1a97a7c8121a42ca31be2b7c
   tokens:
     contract: 0
     skill: 0

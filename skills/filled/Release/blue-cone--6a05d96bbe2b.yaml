@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c004958ae71a1626a8c5582347863a1052da6473cb57d627ecc8cafa20810918
-  cache_key: sha256:d5a32c2a1873182c2cfcf9bebfdf9dec24272b3a9c75559a866716ae51974576
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a8aa5c1c661ae7cf428b2263c593eacb3ad09f3605e7c242e375ea56aac7587e
+  cache_key: sha256:10792dc773c30f15326ca46f591c51e0373564971e8d85d57613bc8078886422
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:82bb673257278e1dd094a3ad932ef19c5b926f38e4f50b578bc7310047b4e143
-  cache_key: sha256:e8e8b7eb338840a0ae062aceebf71ed234b47e1af63a258df559b636fc35c0d1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:528549fc645ad1ecf5f85c126d6943f1668690aa1c0d12a62bc30a7896aaae0a
+  cache_key: sha256:1926b681e509eb35025d8c33d2ff71a95f58dfac4bb11f661c6741e56eab3f36
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:6a0f661d99cddfaa8fd9fd427fe8d3e47acf027759a058e79c1ab5490c1e00df
-  cache_key: sha256:2489a49101ebb890523e822ccb57f587d4f7d77f763f6e1bb05b43895d5b3a7c
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2a5e4273a0a029e36fe0952ddb2d2a2ff1133eaac2b2c4976345826e264accf3
+  cache_key: sha256:fd97d6324f15a90091285ffa4f2e4f92ec577dea59602a50ba41355f1eb7be73
   tokens:
     contract: 0
     skill: 0

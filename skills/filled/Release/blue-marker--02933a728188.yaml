@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2154b99204d2c5174e5750654417b746cf5d3851d312cfe047be0486a9379240
-  cache_key: sha256:8ed29bcceebb14984846afc7f75645e2daf7eb361a269358ea98a1d336d9a522
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:79e03efa6e15c6c207517adb067f1923d42b481868d912a5a4aa09b981bbd526
+  cache_key: sha256:366eac6cc1a9d32517cab12f61ffa807d2177de8e2d89e70fa68ed12fd499fb4
   tokens:
     contract: 0
     skill: 0

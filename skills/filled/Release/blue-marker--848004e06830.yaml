@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:12740c3399618296f2d753a8910957bbec68a36b36cb61012acfe01d1362f5bf
-  cache_key: sha256:31197a17cea02f0338aca4546b761b479182845db920dd75884625c5cf80026d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:6702f09952dcd6ba7c7bd41a3a79c1df52035253732ccace39be11bdb6cef213
+  cache_key: sha256:d29290bfc2569fc5e37b86f5850b2319bb319550cb1f99a7a200a0beac38b674
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7facf50584bbcec3018943f989c925d3ae69e59eee88f8460d9039e03cbb84bc
-  cache_key: sha256:8e121daa163c7b403f34bd667fe4d89da4955be87e9a12e91c33fa7f377f3744
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:84148ebe2010b46ca591637adf68e445dbe5ad5f1da12b9161ca37e0bf58d570
+  cache_key: sha256:5c9a922db5048f55fdd10fb30c6777ca8b10591ace6e3eaf0f2c0c03354bf819
   tokens:
     contract: 0
     skill: 0

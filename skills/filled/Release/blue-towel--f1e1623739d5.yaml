@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d7ed45e72aed4019173fa09e9611e9b51de475826a53e51d7f480909f253975a
-  cache_key: sha256:0fe3366c26a0903140377822df29e1e04e2555eff0cc9a9775aec15cb1891351
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:04453f6ca974746cbc19454d691214829807ae0e1e58e2e09bdb5bde6950c510
+  cache_key: sha256:3c33d989e2980b2f5fabe8564a751972ee6ba3b51f30a8678ef28117c10c6d72
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:3fed55fa672593e3f6d05ed404c048b86f5c78773cdfce81bef88b0bdbd35b5d
-  cache_key: sha256:3a1d2cba5e03ffc4964d9b7ea7f2ac27f22e0c3f105a8f30611e23fb758e47e8
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f12696d23535974a8fd611e7e0fbc45fb5f7fc7a9bec8256221e2c34a99d3a86
+  cache_key: sha256:a7654354f6cf9e73eca50f99678393158a5b20e698130de139222c1f579557e8
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:596fe4354ead3bad1fd70b0a2079b87fec27c4844ecbb3c3efca69d9c95e340c
-  cache_key: sha256:eccfa24ad85790e4bb6b8ac9e50f945669d4ece5878da1f9c6325dcb36b17f1f
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8cf4e89d68d9a57c8e974b519499b396cff27b73a6d8c10241f53fc421afaff0
+  cache_key: sha256:9e852101234bd604a9c90ffc3dd671bb42f8d21d9abbd9a829acc0b881da630d
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:51a25a8639b397e0ae8c4f42e4dd02ee31a9a93aa715c35a6f382295f07ea696
-  cache_key: sha256:34aa1710bb7af87741827b9b8929e03c67dc1ec5e3ea061baede059799a9702b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:813af4f16a249ebf7b4bf36a4e17817f0ffd8fe26e308765cedb0f1983ff52e3
+  cache_key: sha256:3626aaa3c4c78f56ebeb4845b5413c3dc2366dc388abeee212db52616e3edc87
   tokens:
     contract: 0
     skill: 0

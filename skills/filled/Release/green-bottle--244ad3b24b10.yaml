@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:089abec38ca580f7dbc5b2fc9555f8afe30c8129d4d75c234907e5f99e210ae7
-  cache_key: sha256:df618affc00f70c34064806993a33ef37ba6b105904ab644832066801dcb02da
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:df4c80591a6e8d59b9ca270e44be02f2d2e98064dac9d6042fbb2b8f867225d8
+  cache_key: sha256:9fc6128e17aa07f14c00df45ac62a405d72d1c0c8f812a4d1be3750253fe95b3
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5238e1323ab35eee694e87feccdc93a45bc91343a875804dc6f573d5162c63e5
-  cache_key: sha256:8fd4ab213ad609112f15356b20985d5aee05b16ef53d8add97c4237b7eb65ad3
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b089ed8c0e9f900581d3dd39d168224fd26fcb07f2768206d671aa03bb25eb83
+  cache_key: sha256:805e35e6c0b8cfaccbc4e8d7b6b53e613d77bbee72371fea7d3f7a6c4a859d34
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c82b91706fe1459fd4f8f4a0d7d6825329d176134507434a00a9e383ee5ccfc5
-  cache_key: sha256:7292d260e7511cb816942d562e20503fc739430f1ae5be2535a0a69205990e92
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:aa282389fe1b6e84aedc705614f14871c8ab07ec4ddbcabafd4e1989c652ca0e
+  cache_key: sha256:aa0fc2a119e44266efcb187503db9d99d0df20e57c51a04ccb650ffa62bcd5ff
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:56fc17c7218adba516d0b9c4487661dec2f52d285a3ebd0db040fe7a99ed4c88
-  cache_key: sha256:51fad14d2d13b3a8b5eb700cbe7495aacb9f7c34bc2573db14979227d7569f3d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:4f2fdd8540719bdcc4172697a48830dabb2b38fd48d813c6f2273f497543ecd0
+  cache_key: sha256:c289469438a12c69484c2879c65e5091e714bf74764a2995a760f7ebbf1a8512
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:ace11d2be016e5872084de3219ce59caf42c3823e61ffedfaa73aa17e9d5a50f
-  cache_key: sha256:b1f57846797813e937f2888c35dc70759f6677b96f4c12545192156815992a22
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:64c3c4b48e5413a3d171e3268f68e237c714b829094882a68e1e9a6db320f175
+  cache_key: sha256:094e5fcd0062fd51c443c650b68146a0789ab62a501b6ac94efd8825e5997452
   tokens:
     contract: 0
     skill: 0

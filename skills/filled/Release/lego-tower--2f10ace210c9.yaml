@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:6bffe0dd4ed65f4c0ec3208c3f636acc3c9306cabf1039f09478fcebf7717f86
-  cache_key: sha256:2bd6786db93059619a4812d4f146737a96dacd317829012a5758a32e74b4f502
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3d88d4bcc8e5612367de731b899d63f76d80a39f6f18ca7789c59ff39f8d985b
+  cache_key: sha256:dfa51a588ac4482b6b56b95d259c11e95e1f23a058ec9ffce5e671070b9382d5
   tokens:
     contract: 0
     skill: 0

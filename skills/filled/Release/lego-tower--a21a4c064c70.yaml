@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9a0fbaa4391b9a71d309a84c028167e451bf9f4838d819978ab6d5b800310fb8
-  cache_key: sha256:57a5fc0419833b478694fb8b29e8dd72ebec64b65a5be9e7fba355534a09ca27
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f08d46f990a794f7a36c146d3e74a718092273f2c3e57d78b9f9249fd6fe82f5
+  cache_key: sha256:729cc3cde8521106ac7becb9b8681521e865eb71c5e96b2122d26195dd887f64
   tokens:
     contract: 0
     skill: 0

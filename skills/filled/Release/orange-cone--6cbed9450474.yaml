@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:484d3b20759e5f72558f8b9c9e465c3e30cbf3ed37c5e5addeb26d9af80383f7
-  cache_key: sha256:5c4bb9b2344ee36be7ab5684ed628126de0a578984d200e96da0211dfcbfbc50
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0e60efd7fecb8845adacb0a453d7bccd4fe00a55a3c584b30232dbaa92e41a1e
+  cache_key: sha256:3fc907b0106f6c9278cefbc4ecbf9bcd3d9b499e3d86a6bb5cf8f7163eb836dd
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0619978f7c3464fc39f00b38f3a36531f6eae514e957123fd4452f7840f09ba7
-  cache_key: sha256:a7ca27c439867e1ded1411e02086ed5bcc97fb7d41d582c721501ce6d130c609
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:6e0094990c648081db4b1877253a2cff0c494b1946501a89a22607f32bbad755
+  cache_key: sha256:97e4fcf7ac655f5bc138cf58fd5c8d31e560e6af731738af25642815074eda1d
   tokens:
     contract: 0
     skill: 0

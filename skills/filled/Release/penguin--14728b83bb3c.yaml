@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:a5bf2d392b34d6172fe6571ce5409a6fde5b3feadf0b70a7e022fe4601eb40cf
-  cache_key: sha256:db778f3e5c78ee536dd36b495056566d52a7b9b268b0acedb33fca6d6a0b7a15
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:f31ad7ab080da659f28176ea46cd535c31a048c4d6d010f4c2056a570e43a5b3
+  cache_key: sha256:6ddba75031036a074dd213315614019ba6c5d498aeb6f5e2ac68aba48d175fc0
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:293d813dd4d71ac2ebe0827540f6eb1aea480d75bc39392c6072bc876ea1495b
-  cache_key: sha256:6b97c77cb5cb38068dde35a21e70218bffa7b18c75054f6ab2dd2ea4267bc810
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:7ab7c490560a9dfda9966df823d104eaa9acf4b1e5e85ab34c9a3bea2a384b86
+  cache_key: sha256:ad205049d1729b818ab2c3208df4bb0235892cd4b46a94e0ad7448ed166c5928
   tokens:
     contract: 0
     skill: 0

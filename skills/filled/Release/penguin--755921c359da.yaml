@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:994e1047c9cb85b60dc38121b1cf69589d2374fcc072b18aec7bdbb8e12ac47e
-  cache_key: sha256:bb19d4881df792312acc9f515373b5b1fb40d6cd864ad66e0a37030a4016babb
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:679caf3fe3a22c94b8dc56b6132c23098f37d1b934f1d40fa7f8c7cc215ddd0d
+  cache_key: sha256:8c5ecdb7d7be221403329d5988a41c353d262763abfcb5cdffee9eec53170812
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e44a1d63e083033e63e98c14cc76daaca1a0572487078adbb031b48efccf223e
-  cache_key: sha256:c096b2155783a290023af4d1c3ff62f1834c1e6e3577d56baef3bb403610b2c9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:dc20296e43a8bbfda0ea5892b470759fb01ce7c60c1a22a87af81e590540afe1
+  cache_key: sha256:5973049d31b93852c7208d587665a9b86815aec9b3465eef83c735da4ef0f37b
   tokens:
     contract: 0
     skill: 0

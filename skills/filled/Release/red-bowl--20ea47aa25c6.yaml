@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:13e26b7134b1bb81aa5ace23a9348e7b4ca025e86810b57bf7ad39e1b5c44ccc
-  cache_key: sha256:51212293b39271af3f93dbccc109de64dce76ec5662c22c0fdd4867c51c8cc63
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5ecb1a9f48e3143987a8e9dbbc9e33e77575050d044ed99285c375b06ec0c778
+  cache_key: sha256:7768155c2ad96ac044e9541a4f9c19127015385996237527142f8fe686c0e97b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:f2af6776e0d04d386a1be88e31576339caec414edb70f2e77deee4c2305e1991
-  cache_key: sha256:b976e4730dd84d7b124919709594fa6773007dbf5337b20b55379dc2be3d0048
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:def006b361e622b21ee7cbbfa70c1ff5f16e467ce40f86bac5a6ad6ae64731b8
+  cache_key: sha256:8b9b88c1d1e28c658a131896bb96513cc3c15657e340a682a07d5bda03c1b02d
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:61ff3e1b62aeaa0c8ff0840e6d21be8ebb6e720e5671f5ce8bc9f4e94a9f2fb9
-  cache_key: sha256:71f78cb79239f5bc895efbf4227f3b10a5a629f3e7e596bc6155de066680a556
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3b914a7f98d99cb601c752addf361431ba8a85579d11135c10bd6d8c86d6d8d5
+  cache_key: sha256:2e778d97a92444e7360adbaea8b2f5cd8863ea35aa7b2049bf1b4c424b158357
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0a99d0cfe5442504891dc9c8f1724e9da25ad85a1f911b8a029a82a2173b5ffc
-  cache_key: sha256:f1cb0fa56a44c96602af4e0b7debe1c7f4a660dd65f262dc68a321884b85a689
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:c226c6dccadccd22ef4e54ed91a25f80dcd118357648bb9e53ddf0d26d3c549c
+  cache_key: sha256:7db4b48334886dd118b40e1a31511162f593deca56b5e9fffbbfdda5871f1624
   tokens:
     contract: 0
     skill: 0

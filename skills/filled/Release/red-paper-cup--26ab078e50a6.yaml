@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:91c72c64304835b88dbc9b8f6df3e6dcd2040d2da2b862e0b8e631cef399e7db
-  cache_key: sha256:a3c638a834b7b9dffb9f68f0c0021f9cb61e368ce5d8a3d94f6489f7170b2add
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:03e8c3fce08470758e9dbafd6124644ed2ca639253a7438bfa1a2abcee633bdf
+  cache_key: sha256:4d8c08feae462a4b9841fa33664d876b63f8e87b269eee975cb8d964ce72e4e2
   tokens:
     contract: 0
     skill: 0

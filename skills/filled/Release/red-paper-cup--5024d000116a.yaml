@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:c1cbf176a00941ce21a5674135baad8eeaf1d0d4af12e334ffd1ad7fe48cfbe7
-  cache_key: sha256:99f3278c0356e183c1b54772e0c75ff28ee4dceeec8dc7abc92b8964853b7911
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:63da38a419fe96c8c397686121add5ff518714dc6012e7c08e70e1cb228a8ea6
+  cache_key: sha256:93c45b48cb64b406740c1631cc681c03fcc0e38717bffe8117fb80feb0624823
   tokens:
     contract: 0
     skill: 0

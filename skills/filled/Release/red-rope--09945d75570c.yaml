@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:b001f2a92413e8fa3aec0ee2fbe7b81b4380928751208abe8629f975ba8b2244
-  cache_key: sha256:fb92e0d0412e2b94e772ed43a1701be8732c10e2487572a5e882dbf265fae3c4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5701ff0fbea54b840eadba6a9c28cc696957144a478f0cb67e626b92ed413ac4
+  cache_key: sha256:68365a8df2424c166f77ec0260f8ec0ab0e3eefad6bed8698a2b3f6949eeb794
   tokens:
     contract: 0
     skill: 0

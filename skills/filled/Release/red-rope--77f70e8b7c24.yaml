@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5a651005f4f8b65c7ba799419d7452dfeaa0733ce9988598542ae8af13f90df1
-  cache_key: sha256:a6c36c1b8fe043410e44a1d603050e0a521c09d8819d4abb95fab93bcda3de5e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0ef3fc181683de20931c31218e61a10af4cb27886292cd47f186355071523934
+  cache_key: sha256:1f8082d61fbfb3d3092d1303fdf0d2c782021b82aab0eb29056f836216b0d842
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:18789ba8e63e11f7a5ecec5284e69de92d9712cb14c9a74d8f5eb6b588851407
-  cache_key: sha256:fa4afca70393dbb2ac5105e9a19db0f6220fd91950e41c311737a290c85047c4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:1ea5b2afce7be5e4d8477b331fae7d6a3d10587164dbf64b6f6184656b856b58
+  cache_key: sha256:6ac52c95364d40926c49d77280d5a31a21d235e443b028673366cdca9a0eb356
   tokens:
     contract: 0
     skill: 0

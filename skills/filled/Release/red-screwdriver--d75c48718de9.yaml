@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e2fea5f512c4964529602230837c3ab2f314610a28f95f93c539a43e913baffe
-  cache_key: sha256:7a6a4e86f96f0d649f45844dd2cab4e44309e5198daa674b2249ed2fae83cd2d
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:4cff3ce46f658ac7a59fecc16159dc29d896ed7f21bd9495d4784154e147bd94
+  cache_key: sha256:12ddd2f832ca800b11b204aea93a13a2902cab0adcc3c2c3fdfdafe7f3920336
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:2cfeaaa9cae3f6fae1ce3a8012f3bb2f2cdf7b47e5da3388d47889afb81d5032
-  cache_key: sha256:e68b960eda3855f0292a43dcb7a6364dd28f72aeb53359838bafe49a81c5605b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5466ebb710376fc0c7f61b129b554636530b5818d96afb01170ccc8fa6d3873f
+  cache_key: sha256:86cc90d5107e202a66d4b9083d87363762d581237587f445801588c414fef734
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4fcad57ae584d31043a96566acf7c42e219ebcf55e24b22ead4a5c70ced4a0ce
-  cache_key: sha256:1efb050dc5b900c199c83d4ae56d26a0330991c6ef9458c98be348eb5afb5eea
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:98d3f5a0e213b3f2c2660403b06dfad58454f3227d38b0046300ab71e893f39a
+  cache_key: sha256:0f659dc1fb328a34371b7ae44e25c772bb28c2ee11bdc98ad3da35dd466c4f10
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4ea69a59ce5eddfa44c03fcbf8c38ff7b67d0e073f54724af4617ff75087d5c6
-  cache_key: sha256:7b2c87e4044200366646cf406668682216366ab1345cb8300c0af7533fbd4b14
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:91bea1c3594923976ff5560a14447d47a64e494103634b45f6855279b1a90bfe
+  cache_key: sha256:79e0edb51b31184fe1d2d7d93869c5f6ae7e61acc9fc147cd302e059d304f97b
   tokens:
     contract: 0
     skill: 0

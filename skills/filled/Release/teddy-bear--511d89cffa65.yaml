@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5afe8db54fe8ab59f2b0492593452e4d95b54b19ff2977368d8a7482ece22520
-  cache_key: sha256:2cd5bd8328f730520dd0df558e5f8083d3798cd0e480fa58f2cbd957e12bfbc1
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:188c0f5464fc91712879e899c7d8e0255a96776b3f2fa7281f01a622c8b23b57
+  cache_key: sha256:4be91b4f281cbec608767947ca4637d242a6f4d506b0e4548f0a17d143f97a9d
   tokens:
     contract: 0
     skill: 0

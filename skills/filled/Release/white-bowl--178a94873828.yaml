@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:25b6333f013b1f83edaa2e0170e7c95f3df80a1bccde5ff1776f25bb50b4ce60
-  cache_key: sha256:fd775eccfde156ab32d320eeee7785ad2dba76e39f2d57f9c0eab8660fdef0c4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:ccf24358d8dd39f62a071a2dffcfa4de0684cf83bcd709eaa85c826277f6be8b
+  cache_key: sha256:7ae735dbc4e7d04c93a4356c68de5e180195a0a29ec3688e528def4f8825078e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:e366f0133196caf20d74497313d869b78b360a8073c3a98ca86f17ab6e48a29b
-  cache_key: sha256:07c97ca2f63b5d57f234832accdbe1df4e8b8a2f4e41c82d3da82be1514372f6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:dad6231f18929ebece85dcecfc98dbe9ac1c6bc873fa885b3210eba511a9a84f
+  cache_key: sha256:5054f17e090d74aa46df3cd5fa4ddf6b0971f1e73895af92cbd86f6ebc0f19de
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:d488da16afb70513cd9521b309ca4eca9ce3ce7bf35c39bc787c014dc0ad622b
-  cache_key: sha256:11975021aea6dce28c857242bc2d2ea709469c1cbbb243a7ae0fa1e7ba99f5c0
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:2dcdc384d07eb08f80132ee64f4939f72f8460a78024211299c6e84166730f46
+  cache_key: sha256:6b5d6fc11662cc20f29178fecfe16792a46313a20c5c9db328ce6c856e189a80
   tokens:
     contract: 0
     skill: 0

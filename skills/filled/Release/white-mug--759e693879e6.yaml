@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:67727947148601376a4536e31f734eb726e25277b080efce484e7641a16db9ad
-  cache_key: sha256:ff3769e822c76857a05bbc0e881ff9d004147374d7d733f4da58bee914dbbeaf
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:34d646e2f5169146078c557edd9e666da1908cbc7fed4b2e30767c1484620314
+  cache_key: sha256:3cf6819ca3c5907fd2d58cf89903601f47035c9fe87d06cf3d255ee1996f1659
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:694a2970b02652591819ce612188e461df7196c3aa1c5600a818615e1e1af59c
-  cache_key: sha256:1888b2b236349d744ef0c1a9bb175c369c7fc4a24fa648300d69a597c3a09bf6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:293ea43f95081f531aded3550f705ce51d26d34a3800dba32efb108c7479545a
+  cache_key: sha256:5a1df85ed2989c0d2bd168f7be850392344d1baeeb24cf3c294b2413e3036fec
   tokens:
     contract: 0
     skill: 0

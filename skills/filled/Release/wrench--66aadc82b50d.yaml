@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:5e61c63feb90663ce6e59ad85ec4ca886913ac2a2c308cf7ed9cc87473474f31
-  cache_key: sha256:3a3b9602219a5bee17a70c875217cb31f8be16b4574196c047cff6efd525eff9
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:e28023939c403d5cf3dff4114bc9f34450fa235b52f2512b0b13e0d372d1ae87
+  cache_key: sha256:44d5ff3a4c133a467ad31f6623eaec22290e5e6c05071fecd8698a78e99620c0
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9406718d1d8e2edd0ebc8f9c624dac154f9bcc70fe54fa073d8263695aaa3440
-  cache_key: sha256:2a6c5ba58d3fa8779c0c2d3e0598a97e63b7a8853167ed71f43b2c3eaeadfe36
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:3e65e8f92f305aafcc49faf6a04b441bd4998cc4e2a82aa6a87b03383c79055e
+  cache_key: sha256:122f7311efb410a926bb91049e10853027745737fb3e50e1687f5c676fce26eb
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:7082b1d37330b18c5a7b0160001fd67a2c3c8759c2314cd6e2e366037c0e3bc2
-  cache_key: sha256:2e9ba297cf6f6d6b5fad37c33d5a6b271a42246bd09ada5d57e8ff92f3917cc4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:38fc54a4e4188781a5ba463bcb89c5f97e593be1a27d8fb8eea5100d19b2ced7
+  cache_key: sha256:57f22d9d9440133db52dcf060f87949572da1b9d2b2de63acca202fb81a6ae7e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:fce68e013aff957105436f4cccef2f5f675d190c9316ac5afb548e568c4b54b3
-  cache_key: sha256:31f5934307489b659b5ffe8d2ab19f075ba020c04b44528a17c6bdcbd2f87e4b
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:48f606e20cf10bf0fd8940423b906a2d3a884161add9d29051b6119093139600
+  cache_key: sha256:6229e5876b79e1e7cdec15bbbfd63f1ef1fb549255097f13f3cba1eb5dbb74b7
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:9b2442a7c4d7909a6da032a1b99758a137235efdf4a68243e2914e8a68d8219e
-  cache_key: sha256:b646bdc8af6157cfe09012fd5ed670013857832432801001055761d0c1a429b6
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:45c930c7f81705b01757824b57a5e9cd077bc7a95ca923318d9e9e6f5bad990a
+  cache_key: sha256:0d0765ec3ee74eec2e9bd6d34483627d88eb764df6cb29db18fbfc940dda044f
   tokens:
     contract: 0
     skill: 0

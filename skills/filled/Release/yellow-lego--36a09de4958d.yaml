@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:25e714b0b9994fd64341080a172b674629125455bb049489f12991c8dbdd2092
-  cache_key: sha256:2c5cecb7b7469b2f11e03b3fd24e9cc0a2a97e5dea9710466984dfe84a435e14
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:98e741cea3dcc9161f15185072e6c7b8a909c0f0e576b8bf043d2be4f3abd6f5
+  cache_key: sha256:0c14dd74c6b3daebc3a17ca5bcf3dd5dc256e6f27d96bb644b85c1fe880289f1
   tokens:
     contract: 0
     skill: 0

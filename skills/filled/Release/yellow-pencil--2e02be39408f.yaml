@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:3178c87311ee2f739d817318e5aef699fdb2caa6471dce83212b15a2fed58825
-  cache_key: sha256:e794e598a16f697fe12d23cf004ac15e86076ed809ff63cc4fb4963e9e8ab9fc
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:5a4e36a43e0b681fcfcf2dbe1638760a8963b3b99eb686d34333f7ba0a2595ed
+  cache_key: sha256:bc3107fe76baaa022367a087af0e917199cdf7850d1066033019a24e26eb2a42
   tokens:
     contract: 0
     skill: 0

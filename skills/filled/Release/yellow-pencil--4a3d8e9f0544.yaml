@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:caf205394e4fdf16f53e501111a0d5cb646aef65df2c868ef39dd8ec12682426
-  cache_key: sha256:5f70fd4047ba32c1783de655f6fe557dfb488d2463a113edb983f73883803372
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:a03ce1b5ca1b8f29d7b07811a0c55ff719edc9bdddb763a6f756762cf03db978
+  cache_key: sha256:2a73d12d99a64d270807f66a96e3ecbb871f3485bf69cd2fddfe5e642e86a506
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:35f4b92c579580a29fa213877418ebbf669ef426e503078a7f7b6a3704658ec9
-  cache_key: sha256:b97d679205a32e02495ceb910c5cbab03dad49fa87f2a4f80560b495ac829006
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b19d77e23d088286a3e8435f2514c26dd942af1875b1a94e3ae67cf8a92cd61d
+  cache_key: sha256:11e99ffcecded7f83dc8a90690319ec85b83cc329714dda9421d947744cbb0fd
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:91af0673036f9e2153bbacd50b8f68aa4f35eabdeb186408b9b42998f128434f
-  cache_key: sha256:f356b07e2a612d500dd164b213c2f98814ba21cf8b22251cd4b347f1f1fe1463
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0da3db2e5f0c9cd96f0137746446df55971eac2ed20be2d99ff2190d513edd3e
+  cache_key: sha256:4112a2aab9a8ddd1cca177c8f1bf8286d7c7ddea896d81a84fe934ebcd57d5da
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:0fc3d88d12483795005b75ade3cab95d47e86be5d873f4b3d2578734e12cc3bc
-  cache_key: sha256:6d93638a4b7530d3090b31fdf2a9b594add5956202a3e3c30f268f2b39fc0727
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:b599eab56dedab879c3c11ebe0967fc78d281862e3d3b7bd2ec462468b9f29fb
+  cache_key: sha256:ba76204b02a3d1a1f89b38c62f390c685605b407e0f1b0f8aedeea31404795a7
   tokens:
     contract: 0
     skill: 0

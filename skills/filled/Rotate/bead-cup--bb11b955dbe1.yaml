@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:21da0ae582e33018fbb7f9abc9343ee0458c2d8b8c36732a8deac43dcf74b8c4
-  cache_key: sha256:d09a5c4b0778a1ee3962c958649245849b593ef517af5dddb24d5a02ee17106e
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:0257865a711abb26158c110a1a619703f1a2ee41612445b51c072dd6513e2d7d
+  cache_key: sha256:39a1ce90a44f7c0fbe413039761a7ceb887e7ea18ad0ccf16f21551a86ce3cbe
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:00445527bef0671435f67cf0c2f2c95e346859186bd61ee340f146bc1be63bc1
-  cache_key: sha256:2757a135f42d0d30a1d30c90fe5c23a90c7529aab95cb97b70f88dce97bb8130
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:8486f0f43e1a8f73b6e04bf37bde2b437a795f78575269a6f84773e40d6f6fdc
+  cache_key: sha256:b5188a0c3a7c311bceb0b847fa4e880775e9de5d1e876c5332112b71d66c49b7
   tokens:
     contract: 0
     skill: 0

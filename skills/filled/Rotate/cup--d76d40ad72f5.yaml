@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:103a3b82a5c7b44acf5877db29e05caffafdd25ff4e41507fb30f949787d6841
-  cache_key: sha256:65b9f1875ae91f4e523006a861a1d2c39f4ca2496f533ef64c1848ef5627d4e4
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:9312dac078186688f7c6826af9869b444d057b4f4fba22b43f93bb6e1d50761b
+  cache_key: sha256:7e547de4ccc01745c8393151ff7c815ac24e9ad990a35329bdda4dcce3ce00e2
   tokens:
     contract: 0
     skill: 0

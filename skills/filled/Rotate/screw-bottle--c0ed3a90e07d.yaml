@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:017c7ff95410f66e3d144261ec850df54ed0844292dc53b7e0ad9aed4b0ca355
-  cache_key: sha256:9d5188a6bb575d98d23dc8e36235dc80cff5a1f8c066032af0c7e5a9bf671008
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:d16e67d1bcfa31eaad02fdf2ae08f7da3d4aeec9cdd86bc8611b1b5c980db82e
+  cache_key: sha256:e561725c846a105631b86b4ae0ee00b636e921fe74d9aec480d5f5208a57590c
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7a97d6de7f201a3b7cd83fce8c8ab30132dcb046ed82ff7cd60ffd67053a5c26
-  prompt_hash: sha256:4daeee14dbcf34cd5b515965d3cc0c5894376d97b67657ae6e38e77452fce38c
-  cache_key: sha256:aafc6d3fd0e1c70037c54e91651590167185d77e26abc02e49ef0a9eb0180600
+  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
+  prompt_hash: sha256:32eb137087da0b2f55bf04516461e500003ea931916acbb679e6282b911716e1
+  cache_key: sha256:e0fc0f75c1f0256dbbd6f2c5f6a8c8d1718296d663b82612db9e8bfc25e45b07
   tokens:
     contract: 0
     skill: 0
