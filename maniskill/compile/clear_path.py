@@ -127,7 +127,7 @@ def reroute(
         lower,
         upper,
         valid,
-        FreeMotionOptions(max_seconds=opts.reroute_seconds, seed=step.index + 1),
+        FreeMotionOptions(max_checks=opts.reroute_checks, seed=step.index + 1),
     )
     if vertices is None:
         return None

@@ -9,7 +9,8 @@ configuration). The path found is shortcut (OMPL's path simplification) and come
 its vertices, first and last the given configurations; the caller densifies it.
 
 Deterministic: OMPL's random generator is seeded before every query, and the planner stops
-after `max_seconds` (wall time) or on its first solution.
+on its first solution or after `max_checks` state checks, a count (wall time is only a hang
+guard), so that the same query gives the same answer on any machine and under any load.
 """
 
 from collections.abc import Callable
@@ -28,10 +29,13 @@ ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
 @dataclass(frozen=True)
 class FreeMotionOptions:
-    """The planner's settings: its time budget [s], the RNG seed, and how finely a motion
-    between two states is checked, as a fraction of the joint space's extent."""
+    """The planner's settings: its budget of state checks (it stops on that count, never on
+    wall time, so a query gives the same answer on any machine and under any load), a
+    wall-clock hang guard [s], the RNG seed, and how finely a motion between two states is
+    checked, as a fraction of the joint space's extent."""
 
-    max_seconds: float = 0.5
+    max_checks: int = 4000
+    hang_guard_s: float = 60.0
     seed: int = 1  # OMPL refuses 0
     check_resolution: float = 0.005
 
@@ -46,7 +50,7 @@ def connect(
 ) -> list[Vector] | None:
     """The vertices of a collision-free joint path from `start` to `goal` (both included)
     inside [`lower`, `upper`] [rad], every configuration on it accepted by `valid`; None
-    when none is found within the time budget (or an end itself is invalid)."""
+    when none is found within the budget of checks (or an end itself is invalid)."""
     opts = options or FreeMotionOptions()
     start, goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
     if not (valid(start) and valid(goal)):
@@ -60,7 +64,11 @@ def connect(
     space.setBounds(bounds)
     information = ob.SpaceInformation(space)
 
+    checks = 0
+
     def checker(state: object) -> bool:
+        nonlocal checks
+        checks += 1
         values = np.array([state[j] for j in range(dimension)])  # type: ignore[index]
         return bool(valid(values))
 
@@ -79,7 +87,9 @@ def connect(
     ou.RNG.setSeed(opts.seed)
     ou.setLogLevel(ou.LogLevel.LOG_WARN)
     try:
-        solved = setup.solve(opts.max_seconds)
+        budget = ob.PlannerTerminationCondition(lambda: checks >= opts.max_checks)
+        guard = ob.timedPlannerTerminationCondition(opts.hang_guard_s)
+        solved = setup.solve(ob.plannerOrTerminationCondition(budget, guard))
         if not solved or not setup.haveExactSolutionPath():
             return None
         setup.simplifySolution()
@@ -91,6 +101,6 @@ def connect(
     finally:
         # Drop OMPL's objects (and the callback's closure) before the interpreter exits;
         # nanobind reports leaks otherwise.
-        del setup, information, space, bounds, first, last
+        del setup, information, space, bounds, first, last, budget, guard
     vertices[0], vertices[-1] = start.copy(), goal.copy()
     return vertices

@@ -69,7 +69,7 @@ class SceneCheckOptions:
     spacing (`max_tool_step` [m], `max_joint_step` [rad]), the `clearance` [m] above the
     obstacles of an inserted waypoint, at most `max_replans` clearance insertions, and at
     most `reroutes` free moves planned around obstacles (`clear_path`), each within
-    `reroute_seconds` [s]."""
+    `reroute_checks` state checks (a count, not a time: the same answer on any machine)."""
 
     margin: float = 0.005
     inflation: float = 0.005
@@ -81,7 +81,7 @@ class SceneCheckOptions:
     clearance: float = 0.05
     max_replans: int = 2
     reroutes: int = 2
-    reroute_seconds: float = 0.5
+    reroute_checks: int = 4000
 
 
 @dataclass(frozen=True)

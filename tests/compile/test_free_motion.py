@@ -39,5 +39,22 @@ def test_the_same_query_gives_the_same_path() -> None:
 
 def test_no_path_when_an_end_is_invalid_or_the_way_is_shut() -> None:
     assert connect(START, np.zeros(6), LOWER, UPPER, outside_the_wall) is None
-    shut = FreeMotionOptions(max_seconds=0.05)
+    shut = FreeMotionOptions(max_checks=300)
     assert connect(START, GOAL, LOWER, UPPER, lambda q: abs(q[0]) >= 0.5, shut) is None
+
+
+def test_a_search_stops_on_its_count_of_checks_not_on_the_clock() -> None:
+    def counted() -> int:
+        calls = 0
+
+        def wall(q: np.ndarray) -> bool:
+            nonlocal calls
+            calls += 1
+            return abs(q[0]) >= 0.5
+
+        assert connect(START, GOAL, LOWER, UPPER, wall, FreeMotionOptions(max_checks=300)) is None
+        return calls
+
+    first, again = counted(), counted()
+    # The two end checks, then the budget (a motion's last check may finish past it).
+    assert first == again and 300 <= first <= 300 + 2 + 200
