@@ -6,6 +6,10 @@ from pathlib import Path
 
 import pytest
 
+from maniskill.dsl.library_compiler import default_sources
+from maniskill.dsl.loader import load_library
+from maniskill.library import SkillLibrary
+
 # MuJoCo offscreen rendering needs a GL backend; EGL works with Mesa on CPU-only machines.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -17,3 +21,9 @@ def artifacts(tmp_path_factory: pytest.TempPathFactory) -> Path:
     copy = tmp_path_factory.mktemp("artifacts") / "filled"
     shutil.copytree(root, copy)
     return copy
+
+
+@pytest.fixture(scope="session")
+def library() -> SkillLibrary:
+    """The shipped skill library (skills/ and contracts/)."""
+    return load_library(default_sources()).library

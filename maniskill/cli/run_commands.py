@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from maniskill.cli.fill_commands import AgentChoice, FillAblation, make_agent
+from maniskill.cli.fill_commands import AgentChoice, make_agent
 from maniskill.cli.options import check_output_file, seed_option
 from maniskill.cli.reporting import reported_errors
 
@@ -93,6 +93,14 @@ def _summary(report: "RunReport") -> str:
     return "\n".join(lines)
 
 
+class RunAblation(StrEnum):
+    """The paper's ablations as a run takes them."""
+
+    none = "none"
+    a1 = "a1"
+    a2 = "a2"
+
+
 def run_command(
     instruction: Annotated[str, typer.Argument(help="What to do, e.g. \"pick the red lego "
                                                "and place it into the black cup\".")],
@@ -108,9 +116,9 @@ def run_command(
     agent: Annotated[AgentChoice, typer.Option(
         "--agent", help="Who fills: the offline agent, or Claude (needs ANTHROPIC_API_KEY).")] =
         AgentChoice.offline,
-    ablation: Annotated[FillAblation, typer.Option(
-        "--ablation", help="a2: fill each step without its meta-skill context.")] =
-        FillAblation.none,
+    ablation: Annotated[RunAblation, typer.Option(
+        "--ablation", help="a1: the grounder is not shown the contract (keypoint labels "
+        "only); a2: fill each step without its meta-skill context.")] = RunAblation.none,
     artifacts: Annotated[Path, typer.Option("--artifacts", help="Where filled artifacts are "
                                             "cached (read, and written on a miss).")] =
         Path("skills/filled"),

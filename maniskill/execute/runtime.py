@@ -53,8 +53,9 @@ StageListener = Callable[[int, str, Stage], None]
 
 @dataclass(frozen=True)
 class RunOptions:
-    """The seed of the compiler's sampled offsets, the ablation the agents fill under,
-    where artifacts are cached, the compiler's options, and whether to fill every step
+    """The seed of the compiler's sampled offsets, the ablation (`a2`: the agents fill
+    without the meta-skill context; `a1`: the grounder is not shown the contract), where
+    artifacts are cached, the compiler's options, and whether to fill every step
     again (`refill`: overwrite what is cached, even an invalid file)."""
 
     seed: int = 0
@@ -120,8 +121,10 @@ class Runtime:
 
     def fill(self, program: Program) -> list[FillResult]:
         """Every step's artifact (cached). Raises: FillError."""
+        # A1 changes only what the grounder is shown: it runs the method's artifacts.
+        ablation = "none" if self.options.ablation == "a1" else self.options.ablation
         return fill_program(program, self.library, self.agent, self.options.artifacts,
-                            self.options.ablation, refill=self.options.refill)
+                            ablation, refill=self.options.refill)
 
     def measured(self, state: ExecutionState) -> ExecutionState:
         """Φ with the joints, openings and efforts the backend measures now."""
@@ -153,7 +156,8 @@ class Runtime:
         target = names.get(atomic.target) if atomic.target else None
         if atomic.held is None:  # Press(target) acts on its target, filled as its object
             held, target = None, target
-        return GroundingRequest(index, atomic, fills[index].document, held, target)
+        return GroundingRequest(index, atomic, fills[index].document, held, target,
+                                withhold_contract=self.options.ablation == "a1")
 
     def _contact_run(self, program: Program, index: int) -> range:
         """Step `index`'s run of contact (`contact_run`: up to the step ending contact)."""

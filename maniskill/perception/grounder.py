@@ -43,13 +43,26 @@ class GroundingFailed(ManiskillError):
 @dataclass(frozen=True)
 class GroundingRequest:
     """One atomic step to ground: its place `index` in the program, the planner's step,
-    its FilledSkill `artifact` and the scene ids its roles resolved to."""
+    its FilledSkill `artifact` and the scene ids its roles resolved to; `withhold_contract`
+    is ablation A1 (no contract: see `contract_shown`)."""
 
     index: int
     atomic: AtomicStep
     artifact: Mapping[str, Any]
     held: str | None
     target: str | None
+    withhold_contract: bool = False
+
+    def contract_shown(self) -> dict[str, Any]:
+        """The contract the grounder may read. Under A1 the descriptions and the normal
+        constraint are withheld: it gets the keypoint labels (with the role whose object
+        each lies on) and so their number, nothing else."""
+        contract = dict(self.artifact["spec"]["contract"])
+        if not self.withhold_contract:
+            return contract
+        return {"keypoints": {label: {"role": entry["role"]}
+                              for label, entry in contract["keypoints"].items()},
+                "normal": {"constraint": "none"}}
 
 
 @dataclass(frozen=True)

@@ -59,8 +59,7 @@ class OracleGrounder:
                                       f"fewer than {MIN_POINTS} points of it are seen")
         held = geometry.get(request.held) if request.held else None
         target = geometry.get(request.target) if request.target else None
-        contract = request.artifact["spec"]["contract"]
-        keypoints = keypoints_for(contract, held, target)
+        keypoints = keypoints_for(request.contract_shown(), held, target)
         step = GroundedStep(
             index=request.index,
             skill=request.atomic.skill,

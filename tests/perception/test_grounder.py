@@ -1,0 +1,62 @@
+"""What a grounder is shown of the contract: all of it, or under ablation A1 the keypoint
+labels (with their roles) and so their number, nothing else; the oracle grounder places the
+green bottle's side grasp from the contract, and without it a grasp from above."""
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from maniskill.fill.filler import fill, request_for_step
+from maniskill.fill.offline_agent import OfflineAgent
+from maniskill.library import SkillLibrary
+from maniskill.perception.grounder import GroundingRequest
+from maniskill.perception.oracle_grounder import OracleGrounder
+from maniskill.plan.program import AtomicStep
+from maniskill.sim.objects.object_library import load_object_library
+from maniskill.sim.scene_builder import build_scene
+from maniskill.sim.scene_spec import load_scene_spec
+
+SCENE = Path(__file__).parents[1] / "execute" / "scenes" / "run_bottle_box.yaml"
+STEP = AtomicStep("Grasp", "green bottle", None, (), 0, "Pick", 0, None, ("MoveTo",))
+
+
+@pytest.fixture(scope="module")
+def artifact(library: SkillLibrary, artifacts: Path) -> dict[str, Any]:
+    request = request_for_step(library, "Grasp", "green bottle", meta="Pick", index=0)
+    document = fill(request, library, OfflineAgent(), artifacts).document
+    assert document["spec"]["contract"]["normal"]["constraint"] == "horizontal"
+    return document
+
+
+def _request(artifact: dict[str, Any], withhold: bool) -> GroundingRequest:
+    return GroundingRequest(0, STEP, artifact, "green_bottle", None, withhold_contract=withhold)
+
+
+def test_a1_shows_only_the_labels_and_their_roles(artifact: dict[str, Any]) -> None:
+    assert _request(artifact, False).contract_shown() == artifact["spec"]["contract"]
+    assert _request(artifact, True).contract_shown() == {
+        "keypoints": {"grasp_left": {"role": "held"}, "grasp_right": {"role": "held"}},
+        "normal": {"constraint": "none"}}
+
+
+def test_the_oracle_places_a_side_grasp_from_the_contract_and_without_it_one_from_above(
+        artifact: dict[str, Any]) -> None:
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(SCENE, objects), 0, objects)
+    grounder = OracleGrounder(scene, 0.75)
+    side = grounder.ground(_request(artifact, False), None, object()).step
+    above = grounder.ground(_request(artifact, True), None, object()).step
+    bottle = side.held
+    assert bottle is not None
+    for keypoint in ("grasp_left", "grasp_right"):
+        normal = side.keypoint(keypoint).normal
+        assert normal is not None and abs(float(normal[2])) < 1e-9  # level: a side grasp
+        # Mid-height from the contract; near the top without it.
+        assert side.keypoint(keypoint).position[2] == pytest.approx(
+            bottle.points[:, 2].min() + bottle.dimensions["height"] / 2)
+        assert above.keypoint(keypoint).position[2] == pytest.approx(bottle.top - 0.005)
+        assert above.keypoint(keypoint).normal is None
+    assert not np.allclose(side.keypoint("grasp_left").position,
+                           above.keypoint("grasp_left").position)
