@@ -1,0 +1,81 @@
+"""`run_eval` on real trials (MuJoCo physics, the oracle grounder): results committed as
+trials end, the same whatever the number of workers, a run stopped after k trials and run
+again gives the same database as one never stopped, and a folder made by something else
+is refused."""
+
+from dataclasses import asdict, replace
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from maniskill.eval.eval_run import EvalRequest, EvalStopped, run_eval
+from maniskill.eval.results_db import ResultsDatabase, ResultsFolderError
+from maniskill.eval.trial_result import MACHINE_FIELDS
+
+
+def _content(folder: Path) -> list[dict[str, Any]]:
+    database = ResultsDatabase.open(folder)
+    try:
+        rows = [asdict(r) for r in database.results()]
+    finally:
+        database.close()
+    return [{k: v for k, v in row.items() if k not in MACHINE_FIELDS} for row in rows]
+
+
+@pytest.fixture(scope="module")
+def request_(tmp_path_factory: pytest.TempPathFactory, artifacts: Path) -> EvalRequest:
+    # Seed 1 gives the black cup a layout it is carried into the box in, so that the
+    # comparison covers a run through every stage as well as failures.
+    return EvalRequest(out=tmp_path_factory.mktemp("eval") / "whole",
+                       suites=("instance_transfer", "functional"), methods=("full", "a2"),
+                       trials=1, first_seed=1, workers=1, artifacts=artifacts)
+
+
+@pytest.fixture(scope="module")
+def whole(request_: EvalRequest) -> list[dict[str, Any]]:
+    results = run_eval(request_)
+    assert len(results) == (8 + 4) * 2
+    return _content(request_.out)
+
+
+def test_every_trial_is_stored_once_with_its_seed_and_stage(whole: list[dict[str, Any]]) -> None:
+    assert len(whole) == 24 and all(r["seed"] == 1 for r in whole)
+    cup = [r for r in whole if r["unit"] == "bottle_cup"]
+    assert [(r["method"], r["task"], r["succeeded"], r["stage"]) for r in cup] == [
+        ("a2", "black_cup", True, "done"), ("full", "black_cup", True, "done")]
+    assert cup[0]["steps_completed"] == 4 and cup[0]["calls_total"] == 2
+    assert all(r["stage"] != "done" for r in whole if r["suite"] == "functional")
+
+
+def test_stopped_after_k_trials_then_rerun_gives_the_same_database_with_two_workers(
+        request_: EvalRequest, whole: list[dict[str, Any]], tmp_path: Path) -> None:
+    stopped = replace(request_, out=tmp_path / "resumed", workers=2)
+    with pytest.raises(EvalStopped):
+        run_eval(stopped, stop_after=5)
+    assert len(_content(stopped.out)) == 5  # committed before the stop, nothing more
+    seen: list[tuple[int, int]] = []
+    run_eval(stopped, lambda state, result: seen.append((state.skipped, state.finished)))
+    assert seen[0] == (5, 5) and seen[-1] == (5, 24)  # the five were skipped, not rerun
+    assert _content(stopped.out) == whole
+
+
+def test_a_folder_made_by_something_else_is_refused_and_left_as_it_was(
+        request_: EvalRequest, whole: list[dict[str, Any]]) -> None:
+    other_seed = replace(request_, first_seed=2)
+    with pytest.raises(ResultsFolderError) as caught:
+        run_eval(other_seed)
+    assert str(caught.value) == (
+        f"{request_.out / 'results.sqlite'}: made by something else, refusing to mix "
+        "results (first_seed: '1' here, '2' now); use another --out")
+    assert _content(request_.out) == whole
+
+
+def test_a_folder_of_other_files_is_not_a_results_folder(
+        request_: EvalRequest, tmp_path: Path) -> None:
+    (tmp_path / "notes.txt").write_text("mine\n")
+    with pytest.raises(ResultsFolderError) as caught:
+        run_eval(replace(request_, out=tmp_path))
+    assert str(caught.value) == (f"{tmp_path}: not a results folder (it holds other files "
+                                 "and no results.sqlite); choose an empty or new folder")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
