@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything msf needs on a fresh Debian 12 machine with Python 3.11:
 # the system libraries (MuJoCo's offscreen GL, open3d's libusb, OpenMP, Xvfb for
-# the viewer's test) and a virtual environment in .venv with the package and its
-# test tools.
+# the viewer's test) and a virtual environment in .venv with the package, its
+# test tools and ray.
 # Safe to run again: it skips what is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,5 +32,6 @@ if [ ! -x .venv/bin/python ]; then
         "$python" -m venv .venv
     fi
 fi
-.venv/bin/python -m pip install -q -e ".[dev]"
+# The ray extra: msf eval --ray, whose test runs a local Ray cluster.
+.venv/bin/python -m pip install -q -e ".[dev]" -e ".[ray]"
 echo "install.sh: ready (.venv/bin/msf)" >&2
