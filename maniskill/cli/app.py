@@ -18,6 +18,7 @@ from maniskill.cli import (
     run_commands,
     trajectory_commands,
 )
+from maniskill.cli.eval_commands import eval_app
 from maniskill.cli.reporting import MsfGroup
 from maniskill.cli.scene_commands import scene_app
 
@@ -60,6 +61,7 @@ app.command("trajectory")(trajectory_commands.trajectory_command)
 app.command("run")(run_commands.run_command)
 app.add_typer(scene_app, name="scene")
 app.add_typer(bench_commands.bench_app, name="bench")
+app.add_typer(eval_app, name="eval")
 
 
 def headless_rendering() -> None:
