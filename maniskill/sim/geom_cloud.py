@@ -20,10 +20,13 @@ SPACING = 0.004
 _GEOM = mujoco.mjtGeom
 
 
-def _grid(low: Vector, high: Vector, spacing: float) -> tuple[Vector, Vector]:
-    """A regular grid over the rectangle [low, high] (2 values each): its u and v columns."""
-    u = np.linspace(low[0], high[0], max(2, int(np.ceil((high[0] - low[0]) / spacing)) + 1))
-    v = np.linspace(low[1], high[1], max(2, int(np.ceil((high[1] - low[1]) / spacing)) + 1))
+def _grid(low: Vector, high: Vector, spacing: float | tuple[float, float]
+          ) -> tuple[Vector, Vector]:
+    """A regular grid over the rectangle [low, high] (2 values each), `spacing` apart (one
+    value, or one per axis): its u and v columns."""
+    du, dv = (spacing, spacing) if isinstance(spacing, float) else spacing
+    u = np.linspace(low[0], high[0], max(2, int(np.ceil((high[0] - low[0]) / du)) + 1))
+    v = np.linspace(low[1], high[1], max(2, int(np.ceil((high[1] - low[1]) / dv)) + 1))
     uu, vv = np.meshgrid(u, v)
     return uu.ravel(), vv.ravel()
 
@@ -45,7 +48,9 @@ def _box(size: Vector, spacing: float) -> tuple[Vector, Vector]:
 
 def _tube(radius: float, half: float, spacing: float) -> tuple[Vector, Vector]:
     """The side of a z-aligned cylinder of `radius` from -half to +half."""
-    angle, z = _grid(np.array([0.0, -half]), np.array([2 * np.pi, half]), spacing / radius)
+    # The angle steps by an arc of `spacing`, the height by `spacing` itself.
+    angle, z = _grid(np.array([0.0, -half]), np.array([2 * np.pi, half]),
+                     (spacing / radius, spacing))
     ring = np.column_stack([np.cos(angle), np.sin(angle), np.zeros_like(angle)])
     points = ring * radius
     points[:, 2] = z
@@ -121,4 +126,24 @@ def sample_cloud(scene: BuiltScene, instance: SceneInstance,
         return _cloth_cloud(scene, instance)
     parts = [_geom_cloud(scene, g, spacing) for g in geoms]
     return ColouredCloud(instance.id, np.vstack([p for p, _, _ in parts]),
+                         np.vstack([n for _, n, _ in parts]), np.vstack([c for _, _, c in parts]))
+
+
+def part_cloud(scene: BuiltScene, instance: SceneInstance, part: str,
+               spacing: float = SPACING) -> ColouredCloud:
+    """The exact cloud of one named part of `instance` (its geoms named `{id}/{part}` or
+    `{id}/{part}/{k}`): the truth a benchmark or a test checks the resolver against. The
+    resolver itself never sees part names.
+
+    Raises:
+        KeyError: the object has no such part.
+    """
+    model = scene.model
+    prefix = f"{instance.id}/{part}"
+    geoms = [g for g in range(model.ngeom)
+             if model.geom(g).name == prefix or model.geom(g).name.startswith(prefix + "/")]
+    if not geoms:
+        raise KeyError(f"'{instance.id}' has no part '{part}'")
+    parts = [_geom_cloud(scene, g, spacing) for g in geoms]
+    return ColouredCloud(f"{instance.id}/{part}", np.vstack([p for p, _, _ in parts]),
                          np.vstack([n for _, n, _ in parts]), np.vstack([c for _, _, c in parts]))
