@@ -150,7 +150,7 @@ def parse_description(label: str, description: str, names: Sequence[str] = (),
             elif kind == "part":
                 parts.append(name)
             else:
-                reference_kind = name
+                reference_kind = reference_kind or name  # the first says how
             terms.append(" ".join(phrase))
             i += len(phrase)
             continue

@@ -1,0 +1,298 @@
+"""Contract keypoints resolved on an object's coloured cloud: each description read as a
+query (`keypoint_description`), its part found from geometry and colour (`object_parts`),
+its relations applied to the part's points, and a grasp pair checked against the opening.
+
+A query is answered in order: the part chain narrows the cloud (a region such as the head
+or the handle, then a surface such as its side or top), heights filter it, relations keep
+the slab of points nearest their extreme (nearest the robot, farthest to the left, ...),
+and a reference places the point across from, under, or beside an earlier keypoint. The
+point is a real cloud point, with its normal, except for a centre or an opening, whose
+centre lies on no surface. Every step is recorded as evidence; a part the object lacks is
+dropped with a warning (a fallback, counted), never silently.
+"""
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.compile.grounded_step import GroundedKeypoint
+from maniskill.perception.coloured_cloud import ColouredCloud
+from maniskill.perception.keypoint_description import (
+    KeypointQuery,
+    load_keypoint_words,
+    parse_description,
+)
+from maniskill.perception.object_parts import PARTS, colour_mask, heights, principal_axis
+
+Vector = NDArray[np.float64]
+
+#: Parts that are regions of the object (applied first), then surfaces within them.
+REGIONS = ("head", "handle", "cap", "neck", "body")
+#: Points within this distance [m] of a relation's extreme form its slab.
+SLAB_M = 0.005
+#: A height filter keeps points within this fraction of the object's height (at least 3 mm).
+HEIGHT_BAND = 0.06
+#: A grasp may span at most the gripper's opening less this margin [m] (two sides of the
+#: grounding error plus tracking).
+OPENING_MARGIN_M = 0.010
+
+
+class KeypointUnresolved(Exception):
+    """A keypoint no point of the cloud answers (`label`, `why`); the grounder turns it into
+    GroundingFailed with the step."""
+
+    def __init__(self, label: str, why: str) -> None:
+        self.label, self.why = label, why
+        super().__init__(f"keypoint {label}: {why}")
+
+
+@dataclass(frozen=True)
+class KeypointEvidence:
+    """How a keypoint was found: the description's terms used, what narrowed the points
+    (step, points left), and warnings (a part dropped: a fallback)."""
+
+    label: str
+    terms: tuple[str, ...]
+    steps: tuple[tuple[str, int], ...]
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def fell_back(self) -> bool:
+        """Some part of the description could not be found and was dropped."""
+        return bool(self.warnings)
+
+
+@dataclass
+class _Points:
+    """The indices still in play and how they got there."""
+
+    cloud: ColouredCloud
+    index: NDArray[np.int64]
+    steps: list[tuple[str, int]] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    def keep(self, why: str, mask: NDArray[np.bool_], optional: bool = False) -> None:
+        kept = self.index[mask]
+        if len(kept) == 0:
+            if optional:
+                self.warnings.append(f"{why}: no point of it; dropped")
+                return
+            raise ValueError(why)
+        self.index = kept
+        self.steps.append((why, len(kept)))
+
+    @property
+    def points(self) -> Vector:
+        return np.asarray(self.cloud.points[self.index])
+
+    @property
+    def normals(self) -> Vector:
+        return np.asarray(self.cloud.normals[self.index])
+
+    def sub(self) -> ColouredCloud:
+        return ColouredCloud(self.cloud.name, self.points, self.normals,
+                             self.cloud.colours[self.index])
+
+
+@dataclass(frozen=True)
+class ResolvedKeypoint:
+    """A keypoint with its evidence."""
+
+    keypoint: GroundedKeypoint
+    evidence: KeypointEvidence
+
+
+def _slab(score: Vector, lowest: bool) -> NDArray[np.bool_]:
+    extreme = score.min() if lowest else score.max()
+    return np.asarray(np.abs(score - extreme) <= SLAB_M)
+
+
+def _axis_centre(cloud: ColouredCloud) -> Vector:
+    return np.asarray(np.median(cloud.points[:, :2], axis=0))
+
+
+class KeypointResolver:
+    """Resolves one step's contract keypoints (see the module docstring)."""
+
+    def __init__(self, max_opening_m: float = 0.1) -> None:
+        self.max_opening_m = max_opening_m
+        self.palette = dict(load_keypoint_words().colours)
+
+    def resolve(self, keypoints: Mapping[str, Mapping[str, str]],
+                clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
+                target: str | None = None) -> list[ResolvedKeypoint]:
+        """Every keypoint of `keypoints` (label → {role, description}) on the cloud of its
+        role (`clouds` by role); `names[role]` are the names to take out of descriptions.
+
+        Raises:
+            KeypointUnresolved: a keypoint no point answers, or a grasp wider than the
+                opening allows.
+        """
+        labels = list(keypoints)
+        done: dict[str, GroundedKeypoint] = {}
+        out: list[ResolvedKeypoint] = []
+        for label, entry in keypoints.items():
+            role = entry["role"]
+            if role not in clouds:
+                continue  # the role has no object in this step (a lift's target point)
+            query = parse_description(label, entry.get("description", ""), names.get(role, ()),
+                                      target, labels)
+            others = {r: c for r, c in clouds.items() if r != role}
+            resolved = self._one(query, clouds[role], others, done)
+            done[label] = resolved.keypoint
+            out.append(resolved)
+        self._check_opening(done)
+        return out
+
+    def _check_opening(self, done: Mapping[str, GroundedKeypoint]) -> None:
+        left, right = done.get("grasp_left"), done.get("grasp_right")
+        if left is None or right is None:
+            return
+        span = float(np.linalg.norm(left.position - right.position))
+        limit = self.max_opening_m - OPENING_MARGIN_M
+        if span > limit:
+            raise KeypointUnresolved("grasp_right", f"the grasp spans {1000 * span:.1f} mm, "
+                                     f"more than the opening {1000 * self.max_opening_m:.0f} mm "
+                                     f"less {1000 * OPENING_MARGIN_M:.0f} mm")
+
+    def _one(self, query: KeypointQuery, cloud: ColouredCloud,
+             others: Mapping[str, ColouredCloud],
+             done: Mapping[str, GroundedKeypoint]) -> ResolvedKeypoint:
+        if len(cloud) == 0:
+            raise KeypointUnresolved(query.label, f"the cloud of '{cloud.name}' is empty")
+        state = _Points(cloud, np.arange(len(cloud)))
+        warnings: list[str] = []
+        if query.unknown:
+            warnings.append(f"words not understood: {', '.join(query.unknown)}")
+        try:
+            self._narrow(query, state)
+            self._relate(query, state, others, done)
+        except ValueError as error:
+            raise KeypointUnresolved(query.label, f"no point of '{cloud.name}' is {error}") \
+                from None
+        position, normal = self._point(query, state)
+        evidence = KeypointEvidence(query.label, query.terms, tuple(state.steps),
+                                    tuple(warnings + state.warnings))
+        return ResolvedKeypoint(GroundedKeypoint(query.label, position, normal), evidence)
+
+    def _narrow(self, query: KeypointQuery, state: _Points) -> None:
+        """The colour, the regions, then the surfaces of the part chain."""
+        if query.colour is not None:
+            state.keep(f"{query.colour}", colour_mask(state.sub(), query.colour, self.palette),
+                       optional=True)
+        ordered = sorted(query.parts, key=lambda p: (p not in REGIONS, query.parts.index(p)))
+        surfaces = [p for p in ordered if p not in REGIONS and p not in ("side", "centre")]
+        for part in ordered:
+            if part == "side" and surfaces:
+                continue  # "the rim on the side nearest the robot": a side of it, not a face
+            if part in ("centre", "opening", "body"):
+                if part == "opening":
+                    state.keep("the rim", PARTS["rim"](state.sub()), optional=True)
+                continue
+            state.keep(f"the {part}", PARTS[part](state.sub()), optional=True)
+
+    def _relate(self, query: KeypointQuery, state: _Points, others: Mapping[str, ColouredCloud],
+                done: Mapping[str, GroundedKeypoint]) -> None:
+        relations = query.relations
+        whole = state.cloud
+        h = heights(whole)[state.index]
+        height = whole.points[:, 2].max() - whole.points[:, 2].min()
+        band = max(HEIGHT_BAND * height, 0.003)
+        wanted = query.height if query.height is not None else (
+            0.5 if "mid_height" in relations else None)
+        if wanted is not None:
+            state.keep(f"at {wanted:.2f} of its height", np.abs(h - wanted * height) <= band)
+        if "below_rim" in relations:
+            state.keep("below the rim", heights(whole)[state.index] < 0.85 * height,
+                       optional=True)
+        if "middle_of_length" in relations:
+            axis = principal_axis(whole.points)
+            along = (state.points - whole.points.mean(axis=0)) @ axis
+            length = float(np.ptp(whole.points @ axis))
+            state.keep("at the middle of its length", np.abs(along) <= 0.1 * length)
+        # Across the part, not the whole object: a head may sit off its body's axis.
+        centre = _axis_centre(state.sub())
+        if relations & {"inside", "outside"}:
+            radial = state.points[:, :2] - centre
+            facing = np.einsum("ij,ij->i", state.normals[:, :2], radial)
+            inside = "inside" in relations
+            state.keep("the inner face" if inside else "the outer face",
+                       facing < 0 if inside else facing > 0)
+        reference = None if query.reference is None else done.get(query.reference[1])
+        if reference is not None and query.reference is not None:
+            self._refer(query.reference[0], reference, state, centre,
+                        same_height="same_height" in relations)
+            return
+        for name, said, lowest in (("nearest_robot", "nearest the robot", True),
+                                   ("farthest_robot", "farthest from the robot", False),
+                                   ("left", "farthest to the left", False),
+                                   ("right", "farthest to the right", True)):
+            if name in relations:
+                # The robot stands at base_link's origin; its left is +y.
+                score = (state.points[:, 1] if name in ("left", "right")
+                         else np.linalg.norm(state.points[:, :2], axis=1))
+                state.keep(said, _slab(score, lowest))
+        if "nearest_target" in relations and "target" in others:
+            toward = _axis_centre(others["target"])
+            state.keep("nearest the target", _slab(
+                np.linalg.norm(state.points[:, :2] - toward, axis=1), True))
+        if relations & {"widest", "narrowest"}:
+            z = state.points[:, 2]
+            slices = np.round((z - z.min()) / 0.005).astype(int)
+            widths = {s: float(np.ptp(state.points[slices == s, :2] @ principal_axis(
+                state.points)[:2])) for s in set(slices.tolist())}
+            pick = (max if "widest" in relations else min)(widths, key=lambda s: widths[s])
+            state.keep("where it is widest" if "widest" in relations else
+                       "where it is narrowest", slices == pick)
+
+    def _refer(self, kind: str, reference: GroundedKeypoint, state: _Points, centre: Vector,
+               same_height: bool) -> None:
+        points = state.points
+        if same_height or kind == "opposite":
+            near = np.abs(points[:, 2] - reference.position[2]) <= 0.004
+            if same_height and near.any():
+                state.keep("at the same height", near)
+                points = state.points
+        if kind in ("under", "same_section"):
+            offset = np.linalg.norm(points[:, :2] - reference.position[:2], axis=1)
+            state.keep("under it" if kind == "under" else "on the same section",
+                       _slab(offset, True))
+            return
+        # Opposite: the antipodal point. Along the reference's inward normal, among points
+        # whose normal faces the other way (a beak or a wrench's head beside the line
+        # does not count); without a normal, across the part's centre line.
+        direction = centre - reference.position[:2]
+        normal = reference.normal
+        if normal is not None and float(np.linalg.norm(normal[:2])) > 0.3:
+            direction = -np.asarray(normal[:2])
+            facing = state.normals @ np.asarray(normal)
+            if (facing < -0.5).any():
+                state.keep("facing the other way", facing < -0.5)
+        if float(np.linalg.norm(direction)) < 1e-6:
+            direction = -reference.position[:2]
+        direction = direction / float(np.linalg.norm(direction))
+        relative = state.points[:, :2] - reference.position[:2]
+        along = relative @ direction
+        lateral = np.abs(relative @ np.array([-direction[1], direction[0]]))
+        ahead = along > 0.0
+        if not ahead.any():
+            raise ValueError("across from the reference")
+        state.keep("across from the reference", ahead & (lateral <= lateral[ahead].min() + 0.003))
+        beyond = (state.points[:, :2] - reference.position[:2]) @ direction
+        state.keep("the farthest across", _slab(beyond, False))
+
+    def _point(self, query: KeypointQuery, state: _Points) -> tuple[Vector, Vector | None]:
+        points, normals = state.points, state.normals
+        if "centre" in query.parts or "opening" in query.parts:
+            mean = points.mean(axis=0)
+            if "opening" in query.parts:
+                mean[2] = points[:, 2].max()
+            return mean, np.array([0.0, 0.0, 1.0])
+        mean = points.mean(axis=0)
+        nearest = int(np.argmin(np.linalg.norm(points - mean, axis=1)))
+        normal = normals[nearest]
+        length = float(np.linalg.norm(normal))
+        return points[nearest].copy(), (normal / length if length > 0.5 else None)
+
