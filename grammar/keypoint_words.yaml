@@ -38,7 +38,7 @@ relations:
   narrowest: [narrowest, where it is narrowest]
   inside: [inner face, inside, inner]
   outside: [outer face, outside, outer]
-  across_long_axis: [across its long axis, across the long axis]
+  across_long_axis: [across its long axis, across the long axis, long side faces, long side face, long sides]
   same_height: [at the same height]
   below_rim: [below the rim]
   stays_flat: [on the half that stays flat]
@@ -74,3 +74,13 @@ colours:
 fillers: [a, an, the, point, of, "on", at, its, it, is, where, one, to, from, in, and, by,
           same, that, this, seen, robot, part, face, section, pinching, fold, cloth, line,
           way, other, target]
+# A keypoint whose description is missing (ablation A1 withholds it) or says
+# nothing the resolver understands gets its label's default, with a warning
+# in the trace (a fallback, counted by the benchmark).
+defaults:
+  grasp_left: the point of the top farthest to the left
+  grasp_right: the point of the top opposite grasp_left
+  target_point: the centre of the top
+  press_point: the centre of the top
+  pivot: the point of the rim nearest the target
+  generic: the centre of the top

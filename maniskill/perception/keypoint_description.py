@@ -31,6 +31,11 @@ class KeypointWords:
     references: Mapping[str, tuple[tuple[str, ...], ...]]
     colours: Mapping[str, tuple[float, float, float]]
     fillers: frozenset[str]
+    defaults: Mapping[str, str]
+
+    def default(self, label: str) -> str:
+        """The description a keypoint `label` falls back to."""
+        return self.defaults.get(label, self.defaults["generic"])
 
 
 def _phrases(values: Sequence[str]) -> tuple[tuple[str, ...], ...]:
@@ -50,6 +55,7 @@ def load_keypoint_words() -> KeypointWords:
         references={k: _phrases(v) for k, v in raw["references"].items()},
         colours={k: (float(v[0]), float(v[1]), float(v[2])) for k, v in raw["colours"].items()},
         fillers=frozenset(raw["fillers"]),
+        defaults={str(k): str(v) for k, v in raw["defaults"].items()},
     )
 
 
@@ -77,11 +83,15 @@ class KeypointQuery:
     unknown: tuple[str, ...]
 
     @property
+    def says_something(self) -> bool:
+        """It names a part, a relation, a height, a reference or a colour."""
+        return bool(self.parts or self.relations or self.height is not None
+                    or self.reference or self.colour)
+
+    @property
     def understood(self) -> bool:
-        """Every word was understood and the description says something: a part, a
-        relation, a height, a reference or a colour."""
-        says = self.parts or self.relations or self.height is not None or self.reference
-        return not self.unknown and bool(says or self.colour)
+        """Every word was understood and the description says something."""
+        return not self.unknown and self.says_something
 
 
 def _match(words: list[str], i: int, phrases: Sequence[tuple[str, ...]]) -> tuple[str, ...] | None:

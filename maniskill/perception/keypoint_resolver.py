@@ -34,6 +34,10 @@ REGIONS = ("head", "handle", "cap", "neck", "body")
 SLAB_M = 0.005
 #: A height filter keeps points within this fraction of the object's height (at least 3 mm).
 HEIGHT_BAND = 0.06
+#: Two grasp contacts closer than this [m] are one point: no pinch.
+MIN_SPAN_M = 0.002
+#: A pinch's second contact (under the first, or across a wall) lies within this of it [m].
+PINCH_REACH_M = 0.02
 #: A grasp may span at most the gripper's opening less this margin [m] (two sides of the
 #: grounding error plus tracking).
 OPENING_MARGIN_M = 0.010
@@ -118,7 +122,8 @@ class KeypointResolver:
 
     def __init__(self, max_opening_m: float = 0.1) -> None:
         self.max_opening_m = max_opening_m
-        self.palette = dict(load_keypoint_words().colours)
+        self.words = load_keypoint_words()
+        self.palette = dict(self.words.colours)
 
     def resolve(self, keypoints: Mapping[str, Mapping[str, str]],
                 clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
@@ -139,8 +144,15 @@ class KeypointResolver:
                 continue  # the role has no object in this step (a lift's target point)
             query = parse_description(label, entry.get("description", ""), names.get(role, ()),
                                       target, labels)
+            fallback = None
+            if not query.says_something:
+                # Nothing said (A1 withholds descriptions) or nothing understood: the label's
+                # default, said in the evidence.
+                fallback = (f"description {'not understood' if query.description else 'withheld'}"
+                            f": the default for {label}")
+                query = parse_description(label, self.words.default(label), (), target, labels)
             others = {r: c for r, c in clouds.items() if r != role}
-            resolved = self._one(query, clouds[role], others, done)
+            resolved = self._one(query, clouds[role], others, done, fallback)
             done[label] = resolved.keypoint
             out.append(resolved)
         self._check_opening(done)
@@ -151,6 +163,9 @@ class KeypointResolver:
         if left is None or right is None:
             return
         span = float(np.linalg.norm(left.position - right.position))
+        if span < MIN_SPAN_M:
+            raise KeypointUnresolved("grasp_right", f"it lies {1000 * span:.1f} mm from "
+                                     "grasp_left: there is nothing between them to grasp")
         limit = self.max_opening_m - OPENING_MARGIN_M
         if span > limit:
             raise KeypointUnresolved("grasp_right", f"the grasp spans {1000 * span:.1f} mm, "
@@ -158,12 +173,12 @@ class KeypointResolver:
                                      f"less {1000 * OPENING_MARGIN_M:.0f} mm")
 
     def _one(self, query: KeypointQuery, cloud: ColouredCloud,
-             others: Mapping[str, ColouredCloud],
-             done: Mapping[str, GroundedKeypoint]) -> ResolvedKeypoint:
+             others: Mapping[str, ColouredCloud], done: Mapping[str, GroundedKeypoint],
+             fallback: str | None = None) -> ResolvedKeypoint:
         if len(cloud) == 0:
             raise KeypointUnresolved(query.label, f"the cloud of '{cloud.name}' is empty")
         state = _Points(cloud, np.arange(len(cloud)))
-        warnings: list[str] = []
+        warnings: list[str] = [] if fallback is None else [fallback]
         if query.unknown:
             warnings.append(f"words not understood: {', '.join(query.unknown)}")
         try:
@@ -220,6 +235,8 @@ class KeypointResolver:
             inside = "inside" in relations
             state.keep("the inner face" if inside else "the outer face",
                        facing < 0 if inside else facing > 0)
+        if "across_long_axis" in relations:
+            self._long_side(state, first=query.reference is None)
         reference = None if query.reference is None else done.get(query.reference[1])
         if reference is not None and query.reference is not None:
             self._refer(query.reference[0], reference, state, centre,
@@ -247,6 +264,25 @@ class KeypointResolver:
             state.keep("where it is widest" if "widest" in relations else
                        "where it is narrowest", slices == pick)
 
+    def _long_side(self, state: _Points, first: bool) -> None:
+        """A grasp across the long axis: the faces along the length (normals along the
+        footprint's short axis); the first contact takes the one on the robot's left, or,
+        where the object points to the left, the one facing the robot."""
+        axis = principal_axis(state.cloud.points)  # the whole object's length
+        short = np.array([-axis[1], axis[0], 0.0])
+        along_short = state.normals @ short
+        state.keep("along its length", np.abs(along_short) > 0.7)
+        if not first:
+            return
+        sign = 1.0 if short[1] >= 0 else -1.0
+        if abs(short[1]) < 0.3:  # the long axis runs left to right: the face toward the robot
+            toward = -np.mean(state.points[:, :2], axis=0)
+            sign = 1.0 if float(np.dot(short[:2], toward)) >= 0 else -1.0
+        state.keep("the long side on the left" if abs(short[1]) >= 0.3 else
+                   "the long side facing the robot", sign * (state.normals @ short) > 0.7)
+        # The face itself, not a stud's or a rib's side set back from it.
+        state.keep("its outermost face", _slab(sign * (state.points @ short), False))
+
     def _refer(self, kind: str, reference: GroundedKeypoint, state: _Points, centre: Vector,
                same_height: bool) -> None:
         points = state.points
@@ -256,9 +292,19 @@ class KeypointResolver:
                 state.keep("at the same height", near)
                 points = state.points
         if kind in ("under", "same_section"):
-            offset = np.linalg.norm(points[:, :2] - reference.position[:2], axis=1)
+            # Under it: the nearest point below in plan; on the same section (a wall's
+            # other face): the nearest point in space, across the wall's thickness.
+            offset = np.linalg.norm((points - reference.position)[:, :2 if kind == "under"
+                                                                   else 3], axis=1)
+            below = points[:, 2] < reference.position[2] - MIN_SPAN_M
+            # Within a pinch's reach of it: under it in plan, or across a wall.
+            others = (offset <= PINCH_REACH_M) & (below if kind == "under"
+                                                   else offset > MIN_SPAN_M)
+            if not others.any():
+                raise ValueError(f"{'under' if kind == 'under' else 'beside'} the reference "
+                                 "but the reference itself (one layer)")
             state.keep("under it" if kind == "under" else "on the same section",
-                       _slab(offset, True))
+                       others & _slab(np.where(others, offset, np.inf), True))
             return
         # Opposite: the antipodal point. Along the reference's inward normal, among points
         # whose normal faces the other way (a beak or a wrench's head beside the line
@@ -285,11 +331,15 @@ class KeypointResolver:
 
     def _point(self, query: KeypointQuery, state: _Points) -> tuple[Vector, Vector | None]:
         points, normals = state.points, state.normals
-        if "centre" in query.parts or "opening" in query.parts:
+        if "opening" in query.parts:
             mean = points.mean(axis=0)
-            if "opening" in query.parts:
-                mean[2] = points[:, 2].max()
-            return mean, np.array([0.0, 0.0, 1.0])
+            mean[2] = points[:, 2].max()
+            return mean, np.array([0.0, 0.0, 1.0])  # an opening faces up, on no surface
+        if "centre" in query.parts:
+            # A face's centre, with the face's mean normal (a side face's, a top's).
+            mean, facing = points.mean(axis=0), normals.mean(axis=0)
+            length = float(np.linalg.norm(facing))
+            return mean, (facing / length if length > 0.5 else np.array([0.0, 0.0, 1.0]))
         mean = points.mean(axis=0)
         nearest = int(np.argmin(np.linalg.norm(points - mean, axis=1)))
         normal = normals[nearest]

@@ -81,6 +81,7 @@ def test_a_bowl_is_pinched_across_its_wall_not_spanned(
     assert np.linalg.norm(inner.position - outer.position) < 0.02  # the wall, not 18 cm
     assert inner.normal is not None and outer.normal is not None
     assert float(np.dot(inner.normal[:2], outer.normal[:2])) < 0.0  # opposite faces
+    assert abs(float(inner.position[2] - outer.position[2])) < 0.005  # across, not down it
     assert [s[0] for s in resolved[0].evidence.steps] == [
         "the rim", "the inner face", "nearest the robot"]
 
@@ -96,6 +97,28 @@ def test_a_side_grasp_at_a_third_of_the_bottle_and_its_opposite_point(
     assert far[2] == pytest.approx(near[2], abs=0.004)
     assert np.linalg.norm(far[:2]) > np.linalg.norm(near[:2])  # across, away from the robot
     assert np.linalg.norm(far - near) == pytest.approx(0.05, abs=0.004)  # its diameter
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_a_brick_is_grasped_across_its_narrow_width_however_it_lies(
+        library: SkillLibrary, artifacts: Path, seed: int) -> None:
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(find_scene("pick_place_lego"), objects), seed, objects)
+    resolved = _resolve(scene, "red_lego", _contract(library, artifacts, "red lego", ()))
+    left, right = (r.keypoint for r in resolved)
+    assert np.linalg.norm(left.position - right.position) == pytest.approx(0.0316, abs=0.003)
+    assert left.normal is not None and float(np.dot(left.normal, right.normal)) < -0.9
+
+
+def test_a_pinch_under_a_cloth_of_one_layer_is_refused(
+        library: SkillLibrary, artifacts: Path) -> None:
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel"), objects), 0,
+                        objects)
+    with pytest.raises(KeypointUnresolved) as caught:
+        _resolve(scene, "blue_towel", _contract(library, artifacts, "blue towel", ()))
+    assert str(caught.value) == ("keypoint grasp_right: no point of 'blue_towel' is under the "
+                                 "reference but the reference itself (one layer)")
 
 
 def test_a_grasp_wider_than_the_opening_is_refused_with_the_width(
