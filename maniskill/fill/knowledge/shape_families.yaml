@@ -100,8 +100,9 @@ families:
     rigidity: rigid
     normals: {grasp: upright, press: upright}
     keypoints:
-      grasp_left: "the centre of the {object}'s left side face, seen from the robot"
-      grasp_right: "the centre of the {object}'s right side face, opposite grasp_left"
+      # Across the narrow width: the closing fits the opening whichever way it lies.
+      grasp_left: "the centre of one of the {object}'s long side faces, across its long axis"
+      grasp_right: "the centre of the opposite long side face, opposite grasp_left"
       target_point: "the centre of the {object}'s top face"
       pivot: "the centre of the {object}'s top face"
       press_point: "the centre of the {object}'s top face"

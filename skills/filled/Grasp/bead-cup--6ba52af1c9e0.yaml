@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f91a4432f8de56e7333a22b44d2ae2673466b262ca667d4e80ebd5d02589a34e
+  prompt_hash: sha256:c9ed3546abdf6147963644a1218032d7838e707cbaff680938fbc98c57e37046
   cache_key: sha256:153344a498736dccd399722170fa3f1daf96c2fad4d3b30d2bdd2e5c66b67ece
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:16102a30aaf5ac2bea9334d197b006d48c3c84a745531226e2dbb70dd6516080
+  prompt_hash: sha256:b27ef7828854979af8ae2f0923e765091b274304616e6652aca55efefcd70de1
   cache_key: sha256:5cb0cadf5743b7c158670b38d78f402c1ee7236db40f6a0f12dac9d8637e3050
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ff9de0215ed2fcdec430a1dfd03df8d405b5ab62535060a5c7f24a9fa149f9dc
+  prompt_hash: sha256:c10925c05e5b9b95246ad99ee77a3145819d334e42fbf7189f1ced2f093bb72d
   cache_key: sha256:295ccd5aa94415e41cedffc7f6895ba83e5ce54f480092c9616426c8e5376649
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ce918405079d785c7d288878d5ac267ab3537e4f679c9b2f1165b1384305df03
+  prompt_hash: sha256:2b8a45a23998608a39b0253e1bbdd271e00df1d2881145b2a62d534997983724
   cache_key: sha256:4886f185d33bd70cab9a30ee0f52013ba6468c8c891da6d38e99e697630aa352
   tokens:
     contract: 0

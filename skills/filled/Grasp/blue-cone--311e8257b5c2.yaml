@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:16f39dfb3a26f4bd519cbdcb4090cfd910f0505267aa794d35988ca4c14afe5c
+  prompt_hash: sha256:5e4ecd74d39a777d7e8d66d48b811dd7f9ef20d0a4ce2510027588d389f81968
   cache_key: sha256:ca244b28e8d6402b735ea01877f36cc6f5e994073fdf8cf881df93162176c4eb
   tokens:
     contract: 0

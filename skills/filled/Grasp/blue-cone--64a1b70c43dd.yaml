@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:42f1c7a7af89c0dcff025f6ca4c8f6302b6345aa2e588f78d8a98c4ce7ff9d26
+  prompt_hash: sha256:66becbfae7a1ecb1048ae0c6b4fbf152fc6c112b0d477290c9b804ce1aad923c
   cache_key: sha256:f459d268d2e2653ba1896a0bc789ca7878359ef6176fab119bf4060eb3cf271e
   tokens:
     contract: 0

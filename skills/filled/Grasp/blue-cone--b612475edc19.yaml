@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ca88b3b8ebb5804b9ad471f14e75a36051ad4c77017683cc539d116b521760ce
+  prompt_hash: sha256:999e814124cbc76e82a83c2d1ac2deca3b443fa60aa1934770047cd88cfd55e5
   cache_key: sha256:232ef569df1bb6f6a4e75d535ec01440639617bbbd6a4e20127bce9f9e773f67
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:16f39dfb3a26f4bd519cbdcb4090cfd910f0505267aa794d35988ca4c14afe5c
+  prompt_hash: sha256:5e4ecd74d39a777d7e8d66d48b811dd7f9ef20d0a4ce2510027588d389f81968
   cache_key: sha256:7e1526d67eca44abeb1d233eb0b9a545532ecce301f7302967c755bad20a8c5c
   tokens:
     contract: 0

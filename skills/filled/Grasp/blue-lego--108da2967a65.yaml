@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the blue lego's left side face, seen from the robot
+        description: the centre of one of the blue lego's long side faces, across its long axis
       grasp_right:
         role: held
-        description: the centre of the blue lego's right side face, opposite grasp_left
+        description: the centre of the opposite long side face, opposite grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f24667a0a7bdcb0677c91036298d25e062b835e01f67f24e3981159383086a49
+  prompt_hash: sha256:f4512ae1269574eb06d8f7252d7c2ed3db24278c15312983c12ada2145cecc16
   cache_key: sha256:1fd57896f3a148a3b6fdb684b50785b7e13e67565fa65cd48391e62d6ca19a90
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the blue lego's left side face, seen from the robot
+        description: the centre of one of the blue lego's long side faces, across its long axis
       grasp_right:
         role: held
-        description: the centre of the blue lego's right side face, opposite grasp_left
+        description: the centre of the opposite long side face, opposite grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:96aa7cdbc67b0e13262701b56eb88691ced76acdf3b4c018925dc82e540e3efe
+  prompt_hash: sha256:660923f9feed24763a700473264d3dee2d1e0be5f9a948798951a604f4b32665
   cache_key: sha256:bbac53af3720d5c432d2243f04bb0466466cd9e519ff57b8acafde1fe9bdc257
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7a05150aaa1fdf65f113bb07732d2ce3e1424958f917046e72c62e3bc0730418
+  prompt_hash: sha256:95b10228931dcfb4297304b9fb3d16b61a2dea9a54f983ff8f521395da58dcb7
   cache_key: sha256:9cb4f977be8bd21cff5dabce76ededba4292579f3fb6160cc10ac7d044120c06
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:52bc14b0fa999675e55ea8f050cfbef8a9e4a88d7dc7c3a08ef880ccc928a041
+  prompt_hash: sha256:fa39117c341115800bf1cf5f46a61212b89ce1e0427ccef81569d16581860ea4
   cache_key: sha256:684efc27558a231a8981e198b495debcd1206e7db1e1c91f146452e0d4f4d46d
   tokens:
     contract: 0

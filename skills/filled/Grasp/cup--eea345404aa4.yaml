@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:89bbc1495c79a0128da4f2ecc62e599e76eb0ede374ef829ce59e13e27347295
+  prompt_hash: sha256:2c0ead29f869687ff62f6616b0ac5c47f1b6e8018ff2c54ae1caa6e70232fc53
   cache_key: sha256:ceccdd93fa66120753036864c2d95ee1026f426769b830853038266adb017fb3
   tokens:
     contract: 0

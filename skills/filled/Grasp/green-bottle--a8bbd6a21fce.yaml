@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aa9c6b141d0f579df6e7ce8d6c55cf0334d008e12f69ee5bd4dbbc3eb0fd1bc3
+  prompt_hash: sha256:afff4c42d1e0c127c3b013a21d57744c86511096ef6ade0bf376336d4661a83d
   cache_key: sha256:1cfdc5ae90349c776b184a0b25cac73711cea9c073b91d76783bc86dcc4f1c58
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fa6167ee6b5375bd04b4885ae92204f3555fb8f762a3bb33352c590f642d060b
+  prompt_hash: sha256:7d2453cee1b3a409a52231904697d720e48e890cc8dd646778e746893067619e
   cache_key: sha256:5c57f78670fbf021e31ee02b226bc1c709cc841f7962396f0a5045b35077530d
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:29927d4e3634f2e8a2b2959581fc0ac8e3e051d9059db8e590b67dbb94aea532
+  prompt_hash: sha256:0ba77fcd255a6465bee48aa892f751c8b40b7c7342113f124c3abe6ab2a8be63
   cache_key: sha256:04c8e30abfc7aa2fb6b83369ba2974f9c80d37cdaf2914a6dcdea2a2c088224a
   tokens:
     contract: 0

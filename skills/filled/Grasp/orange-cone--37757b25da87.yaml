@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a769bb797c6033629536b0f325b34e1d7c28bf85fa8171d8748b9449b1caba39
+  prompt_hash: sha256:e489ca77605dab99f1428b112a25a2d686ee187e84627f6279a8f73603e62bb7
   cache_key: sha256:cf3a8dd4fdea084a5955a0b60c710154d7f4a0fa3083fe98c7588106e0dbcaf9
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a7b7dd721ef6ef8a6cb9c726101ae8c898f20d2f5e2ba10fe8e5d0a922117137
+  prompt_hash: sha256:79536341d9e12abb64c5070d2993246500859bbd3c09537d91e8e5c398fcccd9
   cache_key: sha256:6bfcb333e6aec42258ad33615ef9e97cefc854e65ab36951d4a7aa7c07ab361e
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:719d7d91b2a5a8a8e9b07e262848c2651db411e880cc2af0b762f8d6404fc582
+  prompt_hash: sha256:9d9f810da8e1b9471034cb9d9594e842b753a9780ed8e8a8f1f2e149094addab
   cache_key: sha256:30789ef82e9d5bac311481f5bd8e08b2ab050767cb2d2126fac7f5d218a68770
   tokens:
     contract: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the red lego's left side face, seen from the robot
+        description: the centre of one of the red lego's long side faces, across its long axis
       grasp_right:
         role: held
-        description: the centre of the red lego's right side face, opposite grasp_left
+        description: the centre of the opposite long side face, opposite grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4fc01657d3757f7f835e1981d9f8aa2300bde5778e0c1d131e9e935f42c6c192
+  prompt_hash: sha256:d182c38d289173ef9386f84b1069796fa07bdeb809ec77aa02ec28a013ae5368
   cache_key: sha256:206726ec3b03c045cd8291420e5a574b5f18b6f230e486472e0a2aa1ebf0a641
   tokens:
     contract: 0

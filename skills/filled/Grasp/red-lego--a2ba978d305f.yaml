@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the red lego's left side face, seen from the robot
+        description: the centre of one of the red lego's long side faces, across its long axis
       grasp_right:
         role: held
-        description: the centre of the red lego's right side face, opposite grasp_left
+        description: the centre of the opposite long side face, opposite grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:91b192abf2e1e92d082c12495626b502cfb8d64bfa6272f67fc9e1a5ae5b7757
+  prompt_hash: sha256:7138ac9e6e4296119902078eb0490d2f87753a289fd85d2380b079bec4ea3d00
   cache_key: sha256:06ffe6d1775c6c5f5c65316c97cb319dddf5d35774d2b57e33c4b0917d74133a
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7280871c3f1d49e3cbcc73805d64b6a035ba02b620e43d7cabbcbab1f80099d8
+  prompt_hash: sha256:529b5b5e8104238d3a5f81fb19fe3327c093d83cb01f706191cf6cfa97c6033b
   cache_key: sha256:b387e651b8d1aab3fbf3c6ea8357a0376174d5a671698ef4a08785bacbc371c5
   tokens:
     contract: 0

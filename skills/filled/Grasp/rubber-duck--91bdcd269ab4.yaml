@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:be84857dc3b211dd1e9331e50dc033505335a21eb55985166c41ce6e5ab32b7b
+  prompt_hash: sha256:4fc28c03c8d140f99b9ea13ba5f5b9627355c43934980fa79aafd8d348f1349d
   cache_key: sha256:41819e547dc085de3358c746f8c3514f79164c12c078abb7b21e0c3a57fb21f9
   tokens:
     contract: 0

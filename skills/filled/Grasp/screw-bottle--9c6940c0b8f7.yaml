@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:449f341fd8f0132bfddf1f8942ef6a514bcf31beccbebdef816489ff45193a17
+  prompt_hash: sha256:d60588d47c120b8daaaa8ab952b97df2ca8c427d904b3a8f19b682997ca804fe
   cache_key: sha256:a814396dea35a78e3b0697e5f967bfabad606dc5dbf8939265922c4e68e2f122
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:95a6463493b6b676aa53e55ffcf440467a6c4ef05948d2fe6b70dfa9970511ad
+  prompt_hash: sha256:11a413e81a266042ff5e4dc36e5222af6ff0711844262d2f5ec6fa006098d36e
   cache_key: sha256:0573368cdb5578fcf54f8e491c35592d5316eaf4d72ec9d863065a4baa62bf80
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1a20acc02f98d33dd556cba642aa778bccb39c89d66735880eab5d87fa3ee3bf
+  prompt_hash: sha256:d916a0b4020a736deac41a16c2cff7c73ec5083127d34ccaeac07c53f0bd8351
   cache_key: sha256:6d297251d1d6873cfd08052b3a336fbfb0c9897397e325fade15146a15ce8dd5
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aa1596f33f6877927c8aa640c3274eee119089df3970a1e80ee44f60dcb55100
+  prompt_hash: sha256:433f27f80bc974cc6a58a430f02bd816a549973e02fe91f9a60cbfdd4118e29f
   cache_key: sha256:9ee440a265b9883c40ed215fca7e6dafadc89b629ec97337093a82cd8eb03624
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:433c2e6f4e2b3ffde5b4fbc74cacf30b278bb57942f0206943b1cc3636346d8a
+  prompt_hash: sha256:44682933fafe026bddef7e5a3978a77cbde5cc098b787cae4562804d866cb313
   cache_key: sha256:fc2f6cb5a418885a6fe0b0867455281924744f51cbb7b07b9751246d981bf4ff
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:30486675f4eebcd522e36ca7b616fe951229460437df1d9b80e1aa383da6af59
+  prompt_hash: sha256:4eaa176dbc7cedcc99ac9554cf474faa6670cc3fb676f4a127e89c1cb10ebe51
   cache_key: sha256:c1a99020939e75d45bcea1b7e97d3746d37840dd684463108799de688f5bf98a
   tokens:
     contract: 0

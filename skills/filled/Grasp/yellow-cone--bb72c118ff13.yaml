@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:433c2e6f4e2b3ffde5b4fbc74cacf30b278bb57942f0206943b1cc3636346d8a
+  prompt_hash: sha256:44682933fafe026bddef7e5a3978a77cbde5cc098b787cae4562804d866cb313
   cache_key: sha256:ca8731fb2d0cb6ebe4526e6f58a3f22de4541d2615e81edc562c483eee211115
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2a4bac96c1927691e50323117a3860a6826f34dc270fbdeb73be355bf50a5593
+  prompt_hash: sha256:e43f1e9879e5fd6b2acf20a7b3bcc6e7ccad340fb586e5b9fc6271db99ede19a
   cache_key: sha256:642992014a2286e3ef60f2c1dc256166ca047ad86176485ba0861b694f52341c
   tokens:
     contract: 0

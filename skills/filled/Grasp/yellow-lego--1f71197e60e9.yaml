@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the yellow lego's left side face, seen from the robot
+        description: the centre of one of the yellow lego's long side faces, across its long axis
       grasp_right:
         role: held
-        description: the centre of the yellow lego's right side face, opposite grasp_left
+        description: the centre of the opposite long side face, opposite grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:efdce257401c57c8c71816f47b2cf2cbc727e824c0551879ec65b33ae7bff73c
+  prompt_hash: sha256:a36a946884976f7b3272e568fdf6f5ca1bc110105d7d32372f9a5474cadd5c99
   cache_key: sha256:52267c716b64599d5aacbf076a0925a27fc6c25503c0ae311f4e356ec6669eb2
   tokens:
     contract: 0

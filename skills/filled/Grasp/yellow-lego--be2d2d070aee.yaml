@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the centre of the yellow lego's left side face, seen from the robot
+        description: the centre of one of the yellow lego's long side faces, across its long axis
       grasp_right:
         role: held
-        description: the centre of the yellow lego's right side face, opposite grasp_left
+        description: the centre of the opposite long side face, opposite grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5525f70660c92d15f3717709e4685898c21c1b90bbd88863a3351bbccc65a92d
+  prompt_hash: sha256:df2264907cc882e9a3bf5cd490399774ec04ff53ee31fc9cd5ce984d4d1a0a49
   cache_key: sha256:a41dd6e4eb8087e81b16a7bbf21d86fd582fe44850fc864e14b5207c491a5cc7
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ff31ce2e576f2682030a787e8c4695cc0c006ade0ad76f298fb9956395d8b7bb
+  prompt_hash: sha256:4cfd74a864b779cf6e3d5b9ddc5c0967a7e6856c428e9aa7fb900bce2cf2a469
   cache_key: sha256:820b1e724b46c6a8456bc45be1ec139936baa4aa4cf0bd71171955513126202b
   tokens:
     contract: 0

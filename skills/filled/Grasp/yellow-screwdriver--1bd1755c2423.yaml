@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1188263713b5c1b03f349d077c8e6ff0c0fbfd1be028d58ed7ed40901800677c
+  prompt_hash: sha256:c3ba67aff37224a2977bdc916d2fbf134c3890f12239b9a4e3878acd19bb626e
   cache_key: sha256:f7c8bb522bed661395258347838068acf00f67aae2ccd08c4f73007c777827be
   tokens:
     contract: 0

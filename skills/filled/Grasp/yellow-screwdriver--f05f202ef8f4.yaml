@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:24e0b49bd70dc6cc97434337f731ed95c35148a5b312956cb86e655ce8401dae
+  prompt_hash: sha256:8ab6c03a306eec79db5341c9fcd4e4355ef32997e709aa6372aafeb517689629
   cache_key: sha256:1fa7c1c9623d25be8130c1482830e5918e5bd922953abe4397e7007170709c6e
   tokens:
     contract: 0

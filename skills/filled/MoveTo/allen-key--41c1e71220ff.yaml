@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:141274a7476a8a8c7594929870f2d27279c7be2742fb01d47daa34675c36e22a
+  prompt_hash: sha256:0b57c75a80422ae52d9d70364498b8f5879712c8b24090dba876a16e154146b8
   cache_key: sha256:e66707f7c1d705f36a1883a93757060a29e9d5996d88308605bd8a185bccd3cb
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:055d498b6931a21a5032dd87e867934f5aa30afb4228662f4d17eba2a70cea04
+  prompt_hash: sha256:b53fb0e2b41ec41db442123490ab12ffe5cc4d5b2ed5202afd75614127b775bf
   cache_key: sha256:960f3c4aab574d802fc623b79bb66c72b07d88fbde58a2705d582b74979e0623
   tokens:
     contract: 0

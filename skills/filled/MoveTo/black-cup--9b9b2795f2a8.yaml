@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9456b507edb2e366bcd7e97f30ca8c260ed0c80d5359835ba536441952f07502
+  prompt_hash: sha256:a31326a58e30d3fdb47ab65ce046951ed14f480593ad964306b0631b1772a195
   cache_key: sha256:5f8b7fb0013cbcef02cc81b6047e0814bf995708ad4370a858171cef640af3ec
   tokens:
     contract: 0

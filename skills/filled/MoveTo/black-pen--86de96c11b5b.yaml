@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d10d2d0278d7bb4e257e3547be25f1dad25584c8be6c33399e5ae04c2719a8e2
+  prompt_hash: sha256:1d28f5b8cdd06148cda3827d258448a7e1d220cce6325aad18b106b277f8e820
   cache_key: sha256:812f991ede347c89cee0d83eeb0fbad8a87bcd18f2e09648d9b8317a051d1b00
   tokens:
     contract: 0

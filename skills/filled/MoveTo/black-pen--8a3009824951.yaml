@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bd0545f701d8823331e739642ab3197de44cf7d0a1d107fb5b5bee3f021f06ee
+  prompt_hash: sha256:2c85f3bbcd752acf8c2e5a47c751b81d34f3c6e62840d6840db2c4e013ef72c3
   cache_key: sha256:91c1366bd6d109f60661e5384f18588a805b67af15b6c27e0475e57d94378329
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9685b579fca15584246b5f3e0a9263e30e30a39260f3bf3126de8cd50a1ce861
+  prompt_hash: sha256:b6c6d7003ea9b1fec5e3f792a900a3b36afd000223cbc5a96062f9fec519d0ae
   cache_key: sha256:ee4b1cdd01bf04f12207ef52bf89ceeb321e275ce8963c7ac90c23ef8d1cbdc9
   tokens:
     contract: 0

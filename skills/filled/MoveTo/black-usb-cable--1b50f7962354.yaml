@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6d6f281cdc0e16295d9913e5b964ab1d5ea5c6ffb3277a04514ecf0165fe55ca
+  prompt_hash: sha256:36fa46874ee28bf7a5d852b0562c4722d5931849dfa22c156deeb6987533cdb1
   cache_key: sha256:64d1c3b2a45d064ef82ed6aa4aa83e116067776b1c587a48c7399d47de382e9c
   tokens:
     contract: 0

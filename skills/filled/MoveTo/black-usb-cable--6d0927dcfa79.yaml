@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:71ee08e337b96361000d5024743cc38a739b05cc1e3f616f9887bad59a660043
+  prompt_hash: sha256:e138dde18a3348e7bba4c6edf7a9a2798b9046562e0eaf0ad9e0990f44132bc3
   cache_key: sha256:4fb9b1bbeeb76edaed392ca40ab0413dc876ed744e9b624899b7092103577f19
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:25e2d7007e0157573c375508c736a897336a696c35a4959b9c000e0a5e849dbc
+  prompt_hash: sha256:c8cf37fb15a909df8aca85f358c5175543814ec429f6f114c53ff16ebacf2179
   cache_key: sha256:065f9dc7a98cf8f068d17007757d5e5a4cf33bde7c27daf4b6fd4d04aa28bd6f
   tokens:
     contract: 0

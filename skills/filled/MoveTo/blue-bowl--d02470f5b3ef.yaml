@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:be63433b13caaeeecbeecbfc34a5e4989bdd8b38d0c1ccea1ef988273c6554d7
+  prompt_hash: sha256:e052cfb68c0a861150a4ed86a37380b9b03c3a900b2a999a0f0772c28681c2fa
   cache_key: sha256:bbe3c3baf7aafd169cb13482bde25144d7eca0ae5c65709aeb91b0cb69b90e6e
   tokens:
     contract: 0

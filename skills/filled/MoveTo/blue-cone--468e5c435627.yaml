@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:107babd2d370661bc0389bf835415685f156a50558f4b92b60e3c1ea21d2d3ec
+  prompt_hash: sha256:3fdae6138031e8b93801c93b800fd5991457f42405c3f609c084063822bf8ca4
   cache_key: sha256:bab0a9abd7dad185123a1ac077f3e238e4fcbe4affe801992d6c2769f89fcfb9
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:059eedf78366eb025d89528fb9bcd014026cccd2d202fd6570c620181d066b2a
+  prompt_hash: sha256:275a0b9f7069989d73477c69a6d24dce4ac8e1f62b70106a7cde9d9e7269369e
   cache_key: sha256:147e8f9490256cd5c54c474f26e3a3eea7d078ebfdc7e3a20d5d8cae66120248
   tokens:
     contract: 0

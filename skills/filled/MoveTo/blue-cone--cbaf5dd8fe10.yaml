@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4e6a77bc194ffbe34767816d1c32182ec73e76c4565a21ed3f52d887908a65cf
+  prompt_hash: sha256:066ce39a11ebc307316794b7760c815b606d6c04ebc0464d3bb90dc7363c1442
   cache_key: sha256:923d4efbcc64010f068e021e3f375c8fc9cc5516cbf1d097e53af515395c7775
   tokens:
     contract: 0

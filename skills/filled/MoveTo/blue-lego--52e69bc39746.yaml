@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b96c6c70450137780519e510566e6d1f34389990bd46a91a79ce4ec68010eea2
+  prompt_hash: sha256:4bebb8bee77962f750ad8b7fefc2809a8e5f864c0e80c523f74549ad9530e14b
   cache_key: sha256:b3285592ad7316c4243ee2af71c540e4c993585e3ba1b1b37cec43911083cf1d
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:28b8da46144e7713b0731551f377f99fac18066941457f8f54ca7f908c92bec5
+  prompt_hash: sha256:57d5b54287c056210634f064b00964bc4dadb80c1b9ae80c0d0ea2cc155bf388
   cache_key: sha256:f3f81cdf81674cfeac74761c330099c36aadc97fe2d77c4a819ec6d611864d6e
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d524c8b2db68b95cc404bb10adeb62ab3e5c0612ff8bd087b01ee4eb50c0461f
+  prompt_hash: sha256:f5ad5a3270ffa43cdd9cb6f8ef35e62590aa445c81f485f2b11da4aa4227f64f
   cache_key: sha256:35c6ec430bafce0f322f5350584120a55835380c875615a02bcce53a0f9ca0a6
   tokens:
     contract: 0

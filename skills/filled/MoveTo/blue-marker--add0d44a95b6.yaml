@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:257c3e885cda6dba872b9e22205862c647567dd05c0e2cfa3c405adf66e589ca
+  prompt_hash: sha256:09366e3e9fad58895c6440ca6e1c3fc59ab5129371781364a82766c0e2f40ece
   cache_key: sha256:e3893163582dd7c33f7b9ddf6c962362d5e2d1410dab19d279a15b252861e9ae
   tokens:
     contract: 0

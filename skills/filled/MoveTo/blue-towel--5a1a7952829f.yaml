@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e45a1fb70ac4356f31316dd732591b2cbe251f02b2d964dd71c2d90f03700b1b
+  prompt_hash: sha256:8467053528a9398a882e0a387a0c4d6c12e2df0c04bc99cea79b0a4e4f25ce34
   cache_key: sha256:4f67270a2fee7ba7364b0bb37805ba793e12ab127f3c47b1f3156ae8074a46af
   tokens:
     contract: 0

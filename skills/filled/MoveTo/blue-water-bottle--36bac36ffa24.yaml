@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:75a027ea26ca40b17a81e731bdbc888b70d34be270b82a4197f54fc359088400
+  prompt_hash: sha256:2ecbfcb7f4198c622d90d2d1cdc730463b340e0d4ef435a2561370a425caeb17
   cache_key: sha256:4f01356f1a208d67bc1b1148533e798240209b26d55784fd218a365c7a4a010a
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ffdc49019e7415d045ee45becc6a86d6feb94d87e37ea7dbd0d8aaaad5a42c59
+  prompt_hash: sha256:778a5bed24a3beba0a1e91e2bb20de364d654430102c6390068c2e69ffc15ce6
   cache_key: sha256:9e6cc69c845c9e1117a7728614cac5560df39f8f44c94d482f7b0e6196c85f72
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:03d16489aa7d3d84b11e6226a11a49c5953f27ceeb4c01e7f86bcc198131af42
+  prompt_hash: sha256:5377f0e2717b141edcbac56bba526dfdac251b43eef82202cab171a0f85e5e0e
   cache_key: sha256:67e59a55dbc6a561967a2f0382dc23ceab6a3fc080f039a6f48b346b4437edf3
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a694d3730e0b9467dc1446e646cefa890f096856e67607ee1426850c032e467d
+  prompt_hash: sha256:a8548a16658ce6bbb34550f98059a7874599231222e92a40d636c3d206fd7d35
   cache_key: sha256:d1b9c64b7da96d23a452f70a640872f040f96e8288a7319777cbde05bf585d53
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8fdfaa50b6efff282a3a9116c56ace6dac1d49891a20d903b8c0320b6c432a82
+  prompt_hash: sha256:397f731bd982628fc30046aa62ec3624c4b07b0465461bc5101e4906788ccc04
   cache_key: sha256:27d337f466442a4a816a48a696fb717e0a4aa5f63bd1f4dd1e02cf716dda657d
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0e50efeedef1c46e6d3fde117748fc0379be4a8c945e9bd73bf00b6a62ff7cfc
+  prompt_hash: sha256:42ecbd989dfca2814065d6ccf1e128e3692ba354cc0a9f9d16a54c594e027032
   cache_key: sha256:ec6bbe27fc3c5db4c46c9b6563812f1632c4afc81289a3b94e0eb4e741a7f1bb
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5a2a6d494be9514470e57962de8f3836c3ff1a297857964bd6dac7007beb4f7b
+  prompt_hash: sha256:99be3b7a01dea2d256374904ea7ad3390b65013a5fbeb3578cda6231f00ae591
   cache_key: sha256:0b98b092197d8e6d254591a532320f5438ccd13f961b1b587a249a62beff88ce
   tokens:
     contract: 0

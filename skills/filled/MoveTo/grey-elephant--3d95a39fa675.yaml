@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:efbe6ae7ae4f7911dec2317987e1325f20c7a6ae499afaac3a025d2990e7b92d
+  prompt_hash: sha256:06d564b2eb17b692311909c10762ce56e5621895a4acd8b9cd8184c484bf7b52
   cache_key: sha256:639bd8155f63389e1ca49fa05e1cdba11b573c3ae7bdc1927ed7bf316559e0a9
   tokens:
     contract: 0

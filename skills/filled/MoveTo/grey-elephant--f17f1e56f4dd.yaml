@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8beb4a3074eca4c58f532d59c2f16a606ac55bb57b0aa4d3c94bb7c93706aa8e
+  prompt_hash: sha256:0543b47210b088500714b89ddfc0eb2234196fbf75e740f047b05728161816ff
   cache_key: sha256:4a040ba9ee808a0f308b2e389466ca80cd94d742581ffcc104f0cf7547ab4a89
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bf505a01e1ebe1c4aff3a2320f72fbc432fca7b8934d344fdc67e1f75beb2504
+  prompt_hash: sha256:c4b16649a8f915e6beed833785910c60683b804fc9a5f925af2239a224b3c465
   cache_key: sha256:10d06cfb21d283fec3c7e2d3136facbd4eb923d27ef7a279921adbb642b85268
   tokens:
     contract: 0

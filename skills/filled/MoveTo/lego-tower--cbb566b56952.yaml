@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1c61219506a5b38af7b3d7c3544de4b3147f24d1fd50b9acee8a7ee10ebe9f66
+  prompt_hash: sha256:8df85eac6dccfafd54cce34c76fcd86da4312ffbd8b286456b053e8f064543a3
   cache_key: sha256:8bdf157fdc3d45e83f89d9978f178aa2b3c98020da6f30db4efd48056c5508cf
   tokens:
     contract: 0

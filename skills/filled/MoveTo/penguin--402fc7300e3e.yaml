@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8a099d58469dd1367f23b250eafe471621165c0b0cb4cd4e1581408a7666f06f
+  prompt_hash: sha256:b0c29921ce72e3efff10a7213246220b290b6e3e66634ffb3c78e8747b1c2b34
   cache_key: sha256:8110cb98a1e1080ba2f219e896688d6645f147b23a13f691cefd89db7f0fe73c
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1956dab9d01e08d469abb16963f2ab48d6210beb1ca3e5780e33617c21131795
+  prompt_hash: sha256:8c7542b9cde2d9727f580b3a4d64e782063220fe2fa08a4b765999a225026420
   cache_key: sha256:1654abe7f0f023f4ee10e5d176eaedecbc10ff61236afaa3ef1be4bc05a80007
   tokens:
     contract: 0

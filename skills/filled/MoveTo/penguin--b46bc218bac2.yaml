@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:45de4dc9c3e1d645772e2aadb3dab893833b304121a5ac1b93d761133deedca3
+  prompt_hash: sha256:20c638e6b88783ec50a6793ce0b308cd299097ce27a8b0c922cfe6afac29bf6c
   cache_key: sha256:8aa237d846bbfc40644641e276da770182e7df026850c16632053f90a8921c16
   tokens:
     contract: 0

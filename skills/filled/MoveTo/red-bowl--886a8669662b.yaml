@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:766088506b5fa10886eb185d3fc0d2465f413239d5bfa1f56ffabb3eeb4a2d81
+  prompt_hash: sha256:e2d79ddba03afedfc7f9f6c6afe7d0b1a78d08c333a68b89145dc13d85b7ad27
   cache_key: sha256:a50b9708575120a7fc0b80feca15fe2a07258d611bc49602bddbe1eb0b8d8c67
   tokens:
     contract: 0

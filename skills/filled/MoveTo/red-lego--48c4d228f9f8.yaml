@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f2bc566f2da3ea3abb252a9258b54bbd0d2fd6f3152ccd8d3ef173978d9a7dd6
+  prompt_hash: sha256:b5515a0acf403efbf403a5d93b750a5feb721528d216794ecb6a0ac80c7cd5b9
   cache_key: sha256:727a6d5566c438b7fe82d0705e9cb9569fc267c223f23e6c363a1d0f94429a2a
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:91c1a96a72fb659e5856dc6abf9bba648ce2126fd2affa4f20d8378586d2e1c5
+  prompt_hash: sha256:1be8a00a3e4135aaf227f61cd49467ec5e3e06dcb84cc5a3b15240d67cebe4f8
   cache_key: sha256:0d2021c55faa6125e10477ada4020be5a76cf9721552b8acb35609c2bfd8082a
   tokens:
     contract: 0

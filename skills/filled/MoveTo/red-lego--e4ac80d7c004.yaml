@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c38af1d047cde056a6f02d4aab7224cc9207b4805061f2d94c0b399c816fb2b9
+  prompt_hash: sha256:ecfb72f13c85935cb9eabc165c934856ed8366ac7102e098b70069b3bce5429d
   cache_key: sha256:8cdaa42a5820a8a0d9d9db5c28db330a7c5c575d3b6ee5cbefe3c0365b774eff
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:13197660a59a9a5d41d71d425929e9c6f31cf59e3056491a188c9d8c5afd1113
+  prompt_hash: sha256:ab16fc7401c7ac0b5eacfdd6ee041e1bc1747e6bdd666e20ac2f2acd9d2a7fdf
   cache_key: sha256:80347fdf1d2f47267863654ef1359213c833fd925ce86192ce91bcb728f11e45
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bc36c69b04d4f3bd0eafe032cbf4c0c7c042e55a04e6aa7ceb59bc6fda016b3d
+  prompt_hash: sha256:0beda7a72789216b5c1814a21218cc3d5cc09d97c9adb0b1b82493adc9d1e206
   cache_key: sha256:ca0732ac0f2a2be1f58ff523d4432e104662eab8549755655194a0acbcadc69f
   tokens:
     contract: 0

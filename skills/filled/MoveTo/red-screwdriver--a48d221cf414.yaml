@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:44b8ce1238f6851373efad9044600f44e3c7dc57604bd4782322fed852e77b17
+  prompt_hash: sha256:056440009cbe2a288f503377b703c0e43754fd5653dfdb865cd1e4eb1bf08d53
   cache_key: sha256:b0ee4ede2dc29f76ca313f3e36f574a202e83367b5491255780fc380efc3eab6
   tokens:
     contract: 0

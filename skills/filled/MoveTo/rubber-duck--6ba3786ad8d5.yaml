@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:45351e22d2dca3d8d3d31d2fe8add487a238018e0c0be148525548c7590aac3c
+  prompt_hash: sha256:c6f5c886b3fd9e474a251cd5294c83a4845fe6507e15899b698d1f509f8ca029
   cache_key: sha256:955aed3be0c482aabd9a4487ad5f4599b319bceb92ae7838da8484baeeedcbc8
   tokens:
     contract: 0

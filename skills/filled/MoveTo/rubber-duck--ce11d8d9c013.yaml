@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c62870f7d8f394e33c1e5fa1c91fef884a34622594a6d42f24fe3f407d98817b
+  prompt_hash: sha256:b18b8f3521f9d552649a5a1dff564e138ed5ed1bf7e89d07e88dca9ebb547236
   cache_key: sha256:aea3c3858b03a982d8d29fd4e314a17d434422295a89cbae83d8de19b2140117
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5b2a857f146525be16f34f585cd72b3063a5de62827dc125638e85b22ec5abc7
+  prompt_hash: sha256:8b0990b1c124bfcce4708d43394a5131ae1df19ec55ac912ca94e6c3f47e8820
   cache_key: sha256:1ef92de034851d406d6db24a3fe70390c32a9c2d202df0938a568b6712e4e2ef
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9c055c115fff1fc046a81e401246fca8b141dd8733c1468571ba202916cdec30
+  prompt_hash: sha256:bd53ce376464f0af58770fd424b983774d29b23f384fd4c9ce160b9c117fd6f2
   cache_key: sha256:f70cf00ba158705387591a8fb2902b0af6f752ce8607352a11df9b19f45119db
   tokens:
     contract: 0

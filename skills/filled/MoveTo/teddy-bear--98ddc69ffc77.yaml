@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:19dd37e67ee5a41e8fe42a042aaf705508ab7f0a1c8e66d12f13b7fd2e149ebc
+  prompt_hash: sha256:ea64312ce4cb99b5fe9ded681f4fb5f8159df1ab7a7ab42539bb0a079b52f675
   cache_key: sha256:f683c45bd6733c40c3b5212760dc651968e7e0c38b6debf4f38275553bc4d9ac
   tokens:
     contract: 0

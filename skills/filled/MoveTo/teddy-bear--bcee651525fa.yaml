@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:89687934f7b59283e31cd493c9c0f12508cc8d5972b5698b61ba9f96b2411f22
+  prompt_hash: sha256:749fa66ad18e6a886dd45d8d8cce657329df0694610c313978d03bc3cbf19660
   cache_key: sha256:978bab12ba6b388a4971db9b480fa3bb5c2b9d1396670ca922bad0cde9108ceb
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e40f440503cdde0f7efa84ca3bb5e69d6ab76fac298dda16c2b54c1d250f94fd
+  prompt_hash: sha256:f250573225cf47817d49920fb4b5f626127cf0f6f2a0f4defda70ba0729ebae5
   cache_key: sha256:d5ef2e6275eb2ec304352e12eab8e22741934ff8040664afac3518b1d9fb5538
   tokens:
     contract: 0

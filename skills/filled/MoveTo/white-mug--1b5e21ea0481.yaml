@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fa08efdd9054b82b89ed6f4790b12dd37b57f786cad44b5690e94b70e384f196
+  prompt_hash: sha256:853069404e129e4c968481c3100cd4ae75bcbedecbcc50b4e75c9db27ba2211f
   cache_key: sha256:3d76e5d3c64c33fef69a6490fdc5cf9d38d3f3b767169d7171678efb0bc5300f
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:af7cf1d361c3fdf782431d194ad4d6015582d512efb3a27a0076b4901254046a
+  prompt_hash: sha256:81aa4d94bf311a63d04efdd8424d0a53b2eddcecc295d402a674bdb83b7a5192
   cache_key: sha256:43dc736fc74c7b6cbff30b2bd1ba04f7f3b2f635dc275358b15b525400206aee
   tokens:
     contract: 0

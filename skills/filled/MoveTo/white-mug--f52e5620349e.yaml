@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:773154eaccfe54e0e4c2a390610ea3760c24ee5cfadf1a3c65f9ec04392d4906
+  prompt_hash: sha256:ff739ee0624cc9d96ae364891a2829c00f03d5b59579beabed38e1836fe60808
   cache_key: sha256:7e074129ae5759d05d0ae8fbf8ad8e5a8d7c117d022551a0f8ad5f64aea18c1f
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:29c8a4c1c474036535343bdba795768102f7908f9823705da7f22347dd26d4a9
+  prompt_hash: sha256:f18f3a7f1bdef9d5758520657c1378f8574ca66501ee0b00b00bf2d99193b466
   cache_key: sha256:65e6cf5b49b0c846a1e0d8ecf8571a2bbc1d7a5c0eab9dc92db13946b9094351
   tokens:
     contract: 0

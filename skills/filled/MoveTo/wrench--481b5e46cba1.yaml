@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8a7c0bca62aa2bf225b2d65fdb84c19b4c37716fc4f070d78dda7610ffedee55
+  prompt_hash: sha256:33bfb889b4fcfb579bef74e063f8d7b459d77db8e09da4cab75f67e6b44a5a50
   cache_key: sha256:bb43d2dedd8d5dcb13ab9fad613a7228cb19e667980dbbfac1bd9f38bf511c43
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:25a33cdd6576d493c4475ba056ed2587b1b637fe91ba6ca4ac44e87d0e071ded
+  prompt_hash: sha256:277d1a4e3be56c19db9d2a4938616701b20a5ab9a2f419b148cfce996a403c39
   cache_key: sha256:dc294dba7cff17725226a7acadd5fc8cfa8c03b45af5d28d58d1e4e8db5860bb
   tokens:
     contract: 0

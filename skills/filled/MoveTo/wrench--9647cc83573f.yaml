@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:784bb55142968568fce25df94d7042e4d0c95769d43b66bd2df2b1fc0b2cf93f
+  prompt_hash: sha256:bd85a1a8ce92cee4dd1ec3a5260a21436b0ecde8284fd61e32577dd56ef8904a
   cache_key: sha256:d831432fae53e1ad510e30e93fa3c77cda4b854b6596e24644cc67f001e53cf0
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7e285bb6fc23f8e93a85fed227494e7a3fecd19a97f4c9b76f4343a1760f4e83
+  prompt_hash: sha256:c4d435f779f130acaea311a75ab6edebaf88f3194603f5b8628196cebd2e0876
   cache_key: sha256:b40d5ac398c20195c83a6bb3892bfe13cb5accac60ea96c86dcd59fe3da6f870
   tokens:
     contract: 0

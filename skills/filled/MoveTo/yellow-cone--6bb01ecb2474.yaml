@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:30b536d482e43c2ec63a5881fa29ff6ec85913402c76276bc16cee7cd15c7c2d
+  prompt_hash: sha256:74fde81633923d1cfc4b4a95334276ddf24193a1dfd8ed549a90f321dab332b2
   cache_key: sha256:85454676b4b368461c9672a88ab28e5e0616fe6d19556f4088c0ad631427fd4c
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:56904136ce52c7f4baff88f7cb92d7a80449ec89ab695cadb75356b4666d71bd
+  prompt_hash: sha256:49ecd243686d16e8f8f706e9b5607f2dfb9088d526a761da639908c5f3b02a8b
   cache_key: sha256:82adc3b5fb038776f879248ece5d9b62ad280e3057419105ad27164cd6286358
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aba48232f2c9ad63accce1153bdbb68189b53d2776ffa7b9d1dd0fae2cb1cd16
+  prompt_hash: sha256:4aaab4408881a4c0c5e4c280ac2817c11c3c077e57aa8774fe064af064f0a702
   cache_key: sha256:013d4636a9373bc60c225535ee3bff2de0d1194fdd6173a997a634d37488518f
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bdbccf2ef6f3fdc097d3973ca897a034df2782c9f8b5254c1b3dd9eedcf92e6e
+  prompt_hash: sha256:66176a37626ea7ac91253825a64a2ab032408935239bd9e948bcfe50fe121253
   cache_key: sha256:1696b7c13d4715ca5b896dea4dfcb8b47837be2a436294b1e86e235df081f9f9
   tokens:
     contract: 0

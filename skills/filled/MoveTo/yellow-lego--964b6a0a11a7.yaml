@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c97fb1d920fee10a2b72feb7c517e0e23bbf52bf4c1922dfaf0ec1b257a4a346
+  prompt_hash: sha256:80b6e2b7252a90f4af6a83e9c0302345df445df0eac8581244c4f9d52b1979dc
   cache_key: sha256:52bce3d6df9eafec8f2e70d6a48895eda6d042b767cbc005f490ed1c90a5b026
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:71e36ab9d5cc6289dd82abdfa5f64a02cb8ebbfea193d89703adaa04ac4ea13c
+  prompt_hash: sha256:e1c934e851664f3694a016837b959dfbbf9c360d551e614d3bcae502bd9aded6
   cache_key: sha256:bb1cad85a5647cd9ac0d031e2d917227efdd4ad9c92bb5dabed00b9f65a9248b
   tokens:
     contract: 0

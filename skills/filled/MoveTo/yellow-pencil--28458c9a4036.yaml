@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:56568ac488724bb1a10d06a73b23c19beb76f3df22f830636d532caffbdca1d8
+  prompt_hash: sha256:433aad1a4d43d8dd386f4f527690399338590d2afd0ea5b4434000a4360b4762
   cache_key: sha256:64d490548a2784bd747766f1998ded3fc7c450438bbfd96881418f436e7de24e
   tokens:
     contract: 0

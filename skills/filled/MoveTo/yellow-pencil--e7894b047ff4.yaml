@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f3c4fefefcd7efa66ccebbba3b9fce4e2bbf52ed44cda03f543d4d0ecd8224df
+  prompt_hash: sha256:b7368b01171e80d0cec78604e1d15f4a680270c4e2ed98456e1d63af6414c8ce
   cache_key: sha256:a1b415b828fb458154c0e218df3db03bad27669ce19c461533823c47d0d8a8da
   tokens:
     contract: 0

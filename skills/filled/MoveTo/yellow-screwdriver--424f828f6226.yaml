@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d0c7afdd7a129af53afcb62412d5c70e93f2ec692483565a7184f712f9cede92
+  prompt_hash: sha256:ff1010c7b9c2eb2c7a196cf38935b588aa3328252a59126f193501c6418e709e
   cache_key: sha256:9cfd7a38a77dd4bb68328d83c9c79b2e58f63fda84efd73a51fba6d5930b25f4
   tokens:
     contract: 0

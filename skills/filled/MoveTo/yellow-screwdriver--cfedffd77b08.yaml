@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c9879801d3727baf9a657306c21d73c829505722865e45af5838774af1e1d79b
+  prompt_hash: sha256:3e03c38758ab7e97ff70a1dea57c192ed31676de12209fb375a0210d1e6a100e
   cache_key: sha256:8d4cc08049363804a3665bfa2a83957791580c9a99f2c2ddea903a397cd7a023
   tokens:
     contract: 0

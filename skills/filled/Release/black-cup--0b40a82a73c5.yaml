@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2e6e4d062031d5f5a8bd506bb5acbfefa304ecf882f6e08ebfcf569099c62a20
+  prompt_hash: sha256:abb49500c9dc66554cdec6b82edd86a009f071c6581c8063404d8148f9f6ca57
   cache_key: sha256:803a2761d758e448d01bd0c46f15f0153fe44f641d1c94f6b5e1c235aac1e8ae
   tokens:
     contract: 0

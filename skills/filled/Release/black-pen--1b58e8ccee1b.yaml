@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0b2c91131f87d32d326efbd4240d17c8c958c79ec0724e5600152daa4fe7fc32
+  prompt_hash: sha256:ffa68db67ac57bd4b0e99824c4d68631121b6cfaf3082e7732e6a8e0f9a2090f
   cache_key: sha256:085360992261d1210c481bd0433c616f1e59b612554d08814c26b64d72205742
   tokens:
     contract: 0

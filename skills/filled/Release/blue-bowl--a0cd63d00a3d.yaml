@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9c80117f81daff4f589f1f7440ca7bcd7a7ae862657bf19df5f17bf76222e6eb
+  prompt_hash: sha256:95de10764b4ce978cccfc7207febae4caee000d78498a702fed6614dc2b2aefa
   cache_key: sha256:41d7e63c2331af1144b43ec0e8aa863effad9b5ae22639eacadc69e6b2b97514
   tokens:
     contract: 0

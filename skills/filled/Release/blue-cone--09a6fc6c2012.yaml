@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0c1b0b09f2f582e4399b1b207df76b61bbd2cd7ccb83f481480e2e6e8a94833b
+  prompt_hash: sha256:f954b19c94abcebda4dbc489d029e50fa452ff43480bf767b11b1dd215483e3f
   cache_key: sha256:2cf878f138d96d7e7af79317c81bcadc32fb961ba7b249c36fa160c2d930497b
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2a5e4273a0a029e36fe0952ddb2d2a2ff1133eaac2b2c4976345826e264accf3
+  prompt_hash: sha256:36b5da332762d2a46c33691c915f3ed37a75b73819369a16c9efed3a74931ef1
   cache_key: sha256:fd97d6324f15a90091285ffa4f2e4f92ec577dea59602a50ba41355f1eb7be73
   tokens:
     contract: 0

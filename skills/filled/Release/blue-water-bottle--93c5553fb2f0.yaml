@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f12696d23535974a8fd611e7e0fbc45fb5f7fc7a9bec8256221e2c34a99d3a86
+  prompt_hash: sha256:4bdd9cd8b1f7de819931b85a6182842e37d5e430923e934260725fd8a0eea5e1
   cache_key: sha256:a7654354f6cf9e73eca50f99678393158a5b20e698130de139222c1f579557e8
   tokens:
     contract: 0

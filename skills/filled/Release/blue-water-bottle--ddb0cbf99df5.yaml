@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8cf4e89d68d9a57c8e974b519499b396cff27b73a6d8c10241f53fc421afaff0
+  prompt_hash: sha256:7f952e5a3cf94279ff00138e9e91b180b6f83f8bd93f692000a5dc8bb475eff7
   cache_key: sha256:9e852101234bd604a9c90ffc3dd671bb42f8d21d9abbd9a829acc0b881da630d
   tokens:
     contract: 0

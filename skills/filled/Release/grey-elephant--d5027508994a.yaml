@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:64c3c4b48e5413a3d171e3268f68e237c714b829094882a68e1e9a6db320f175
+  prompt_hash: sha256:5aae6d8ac9185f538fc67861e0627940097bf882eed77335c82dcfd6bb07351c
   cache_key: sha256:094e5fcd0062fd51c443c650b68146a0789ab62a501b6ac94efd8825e5997452
   tokens:
     contract: 0

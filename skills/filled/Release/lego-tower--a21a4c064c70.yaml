@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f08d46f990a794f7a36c146d3e74a718092273f2c3e57d78b9f9249fd6fe82f5
+  prompt_hash: sha256:39726a832f6ad491503d84004e55b52340b537299c9b9bad8f495fd0cc655455
   cache_key: sha256:729cc3cde8521106ac7becb9b8681521e865eb71c5e96b2122d26195dd887f64
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6e0094990c648081db4b1877253a2cff0c494b1946501a89a22607f32bbad755
+  prompt_hash: sha256:c671184e960968e0f41777411219746d0d34096b48e19e4e42e2512b9970e006
   cache_key: sha256:97e4fcf7ac655f5bc138cf58fd5c8d31e560e6af731738af25642815074eda1d
   tokens:
     contract: 0

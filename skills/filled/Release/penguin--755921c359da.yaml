@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:679caf3fe3a22c94b8dc56b6132c23098f37d1b934f1d40fa7f8c7cc215ddd0d
+  prompt_hash: sha256:68024ea3bf177232109ebb43c4754f91f227f8d5c521049070e139e88a655573
   cache_key: sha256:8c5ecdb7d7be221403329d5988a41c353d262763abfcb5cdffee9eec53170812
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5ecb1a9f48e3143987a8e9dbbc9e33e77575050d044ed99285c375b06ec0c778
+  prompt_hash: sha256:61c94de0d3d7960335756f7f285ba76136fa8e947f640d4686c161d77b215d71
   cache_key: sha256:7768155c2ad96ac044e9541a4f9c19127015385996237527142f8fe686c0e97b
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0ef3fc181683de20931c31218e61a10af4cb27886292cd47f186355071523934
+  prompt_hash: sha256:9a78c55da9cfe6d053a76693e183d2e921b881c8df63eb0d02030734dd45e268
   cache_key: sha256:1f8082d61fbfb3d3092d1303fdf0d2c782021b82aab0eb29056f836216b0d842
   tokens:
     contract: 0

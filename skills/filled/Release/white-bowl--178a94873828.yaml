@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ccf24358d8dd39f62a071a2dffcfa4de0684cf83bcd709eaa85c826277f6be8b
+  prompt_hash: sha256:1c995a5fcd5eb34e78e95b01fccbb1a9f8dccdf1d005c9775753a0a98df8a3d2
   cache_key: sha256:7ae735dbc4e7d04c93a4356c68de5e180195a0a29ec3688e528def4f8825078e
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:dad6231f18929ebece85dcecfc98dbe9ac1c6bc873fa885b3210eba511a9a84f
+  prompt_hash: sha256:49bbbca83d6e46afdc36676501ac11d52bee5bb7f65e330b6189f31968a656e1
   cache_key: sha256:5054f17e090d74aa46df3cd5fa4ddf6b0971f1e73895af92cbd86f6ebc0f19de
   tokens:
     contract: 0

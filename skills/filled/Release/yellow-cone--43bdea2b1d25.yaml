@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:38fc54a4e4188781a5ba463bcb89c5f97e593be1a27d8fb8eea5100d19b2ced7
+  prompt_hash: sha256:bc7e690d2428569a787e7c0cc29e84322b8ee1703425f91535cf4f9d1a734d5f
   cache_key: sha256:57f22d9d9440133db52dcf060f87949572da1b9d2b2de63acca202fb81a6ae7e
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5a4e36a43e0b681fcfcf2dbe1638760a8963b3b99eb686d34333f7ba0a2595ed
+  prompt_hash: sha256:bcf7431b2e19a6bb5a1aed14820812ec67eb132e2b8e9863a51788269145e160
   cache_key: sha256:bc3107fe76baaa022367a087af0e917199cdf7850d1066033019a24e26eb2a42
   tokens:
     contract: 0

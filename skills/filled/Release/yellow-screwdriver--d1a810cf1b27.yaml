@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0da3db2e5f0c9cd96f0137746446df55971eac2ed20be2d99ff2190d513edd3e
+  prompt_hash: sha256:f424d3ee4984b243108b5dafbeac258cb53a9644d2af448aac77cae173e8b753
   cache_key: sha256:4112a2aab9a8ddd1cca177c8f1bf8286d7c7ddea896d81a84fe934ebcd57d5da
   tokens:
     contract: 0

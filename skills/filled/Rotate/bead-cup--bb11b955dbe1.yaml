@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0257865a711abb26158c110a1a619703f1a2ee41612445b51c072dd6513e2d7d
+  prompt_hash: sha256:75d2bd4b488eca4a11445639f977471669025abde274069a82f3769ad971eb30
   cache_key: sha256:39a1ce90a44f7c0fbe413039761a7ceb887e7ea18ad0ccf16f21551a86ce3cbe
   tokens:
     contract: 0

@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:32eb137087da0b2f55bf04516461e500003ea931916acbb679e6282b911716e1
+  prompt_hash: sha256:ef56849e8fdaac292404d2476e7391b561fe52f01238c77823ec866b4d318718
   cache_key: sha256:e0fc0f75c1f0256dbbd6f2c5f6a8c8d1718296d663b82612db9e8bfc25e45b07
   tokens:
     contract: 0
