@@ -20,20 +20,12 @@ MACHINE_FIELDS = ("wall_s",)
 
 
 @dataclass(frozen=True)
-class TrialResult:
-    """One finished trial (see the module docstring); `step_calls[i]` is the call atomic
-    step i belongs to, so that calls completed can be read from steps completed."""
+class TrialResult(Trial):
+    """One finished trial: the trial (its fields first, so that a row reads as the trial
+    and its outcome), then its outcome (see the module docstring); `step_calls[i]` is the
+    call atomic step i belongs to, so that calls completed can be read from steps
+    completed."""
 
-    suite: str
-    unit: str
-    index: int
-    method: str
-    grounder: str
-    noise: str
-    seed: int
-    task: str
-    scene: str
-    instruction: str
     succeeded: bool
     believed: bool
     stage: str
@@ -52,11 +44,6 @@ class TrialResult:
         if self.stage not in TRIAL_STAGES:
             raise ValueError(f"unknown trial stage {self.stage!r}; one of "
                              f"{', '.join(TRIAL_STAGES)}")
-
-    @property
-    def key(self) -> tuple[str, str, int, str, str, str]:
-        """What identifies it in a results database (the trial's key)."""
-        return (self.suite, self.unit, self.index, self.method, self.grounder, self.noise)
 
     @property
     def calls_completed(self) -> int:
@@ -96,10 +83,8 @@ class TrialResult:
 
 
 def _identity(trial: Trial) -> dict[str, Any]:
-    return {"suite": trial.suite, "unit": trial.unit, "index": trial.index,
-            "method": trial.method, "grounder": trial.grounder, "noise": trial.noise,
-            "seed": trial.seed, "task": trial.task, "scene": trial.scene,
-            "instruction": trial.instruction}
+    """The trial's own fields (a TrialResult given as a trial keeps only these)."""
+    return {f.name: getattr(trial, f.name) for f in fields(Trial)}
 
 
 def result_of_run(trial: Trial, report: Any) -> TrialResult:
