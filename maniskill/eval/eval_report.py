@@ -97,7 +97,9 @@ class SuiteTable:
 @dataclass(frozen=True)
 class FailureCounts:
     """Where one method's failed trials of one suite stopped: `stages` has every one of
-    `FAILURE_STAGES`; `believed_but_failed` the run believed done and the world says no."""
+    `FAILURE_STAGES`; `believed_but_failed` the run believed done and the world says no;
+    `failed_but_done` (counted among the successes, not here) the run stopped at a stage
+    while the world says the task was done."""
 
     suite: str
     method: str
@@ -105,6 +107,7 @@ class FailureCounts:
     failed: int
     stages: Mapping[str, int]
     believed_but_failed: int
+    failed_but_done: int
 
 
 @dataclass(frozen=True)
@@ -260,7 +263,8 @@ def _failures(suite: str, method: str, results: Sequence[TrialResult]) -> Failur
     stages = Counter(r.stage for r in failed)
     return FailureCounts(suite, method, len(results), len(failed),
                          {s: stages[s] for s in FAILURE_STAGES},
-                         sum(r.believed_but_failed for r in failed))
+                         sum(r.believed_but_failed for r in failed),
+                         sum(r.succeeded and not r.believed for r in results))
 
 
 def _cost(method: str, results: Sequence[TrialResult]) -> MethodCost:
@@ -355,13 +359,16 @@ def _suite_lines(table: SuiteTable, report: EvalReport) -> list[str]:
 
 def _failure_lines(report: EvalReport) -> list[str]:
     header = ["suite", "method", "trials", "failed", *FAILURE_STAGES,
-              "believed done, world says no"]
+              "believed done, world says no", "run failed, world says done"]
     rows = [[f.suite, f.method, str(f.trials), str(f.failed),
-             *(str(f.stages[s]) for s in FAILURE_STAGES), str(f.believed_but_failed)]
+             *(str(f.stages[s]) for s in FAILURE_STAGES), str(f.believed_but_failed),
+             str(f.failed_but_done)]
             for f in report.failures]
     return ["## Failure attribution: where each failed trial stopped", "",
             "A failed trial the run believed done stopped at no stage: it is counted under "
-            "\"believed done, world says no\".", "", *_table(header, rows), ""]
+            "\"believed done, world says no\". A trial the world judges done counts as a "
+            "success even where the run stopped at a stage of its own; the last column "
+            "counts those (not among the failed).", "", *_table(header, rows), ""]
 
 
 def _cost_lines(report: EvalReport) -> list[str]:
@@ -462,7 +469,8 @@ def render_csv(report: EvalReport) -> str:
                 row("average", table.suite, "", method, source, "std_rate", s.std, s.units)
     for f in report.failures:
         for measure, count in (("failed", f.failed), *f.stages.items(),
-                               ("believed_but_failed", f.believed_but_failed)):
+                               ("believed_but_failed", f.believed_but_failed),
+                               ("failed_but_done", f.failed_but_done)):
             row("failure", f.suite, "", f.method, "ours", measure, count, f.trials)
     for c in report.costs:
         for measure, value in (("tokens", c.tokens), ("wall_s", c.wall_s),
@@ -536,7 +544,8 @@ def report_json(report: EvalReport) -> dict[str, Any]:
         "methods": list(methods), "suites": suites,
         "failures": [{"suite": f.suite, "method": f.method, "trials": f.trials,
                       "failed": f.failed, "stages": dict(f.stages),
-                      "believed_but_failed": f.believed_but_failed} for f in report.failures],
+                      "believed_but_failed": f.believed_but_failed,
+                      "failed_but_done": f.failed_but_done} for f in report.failures],
         "costs": [{"method": c.method, "trials": c.trials, "tokens": c.tokens,
                    "wall_s": c.wall_s, "simulated_s": c.simulated_s,
                    "trials_per_minute": c.trials_per_minute} for c in report.costs],

@@ -201,21 +201,22 @@ def test_failure_attribution_by_stage_and_believed_but_failed(paper: PaperResult
         result("pen", 1, succeeded=False, stage="done"),  # believed done, the world says no
         result("pen", 2, succeeded=False, stage="execute"),
         result("pour", 0, "a2", succeeded=False, stage="crash"),
+        result("press", 0, "a2", stage="post"),  # the run stopped, the world says done
     ]
     report = build_report(results, paper)
     zero = dict.fromkeys(FAILURE_STAGES, 0)
     assert report.failures == (
         FailureCounts("instance_transfer", "full", 6, 5,
-                      {**zero, "execute": 2, "ground": 1, "timeout": 1}, 1),
-        FailureCounts("functional", "a2", 1, 1, {**zero, "crash": 1}, 0),
+                      {**zero, "execute": 2, "ground": 1, "timeout": 1}, 1, 0),
+        FailureCounts("functional", "a2", 2, 1, {**zero, "crash": 1}, 0, 1),
     )
     lines = render_markdown(report).splitlines()
     assert ("| suite | method | trials | failed | plan | fill | ground | pre | compile | "
-            "validate | execute | post | timeout | crash | believed done, world says no |"
-            ) in lines
-    assert "| instance_transfer | full | 6 | 5 | 0 | 0 | 1 | 0 | 0 | 0 | 2 | 0 | 1 | 0 | 1 |" \
-        in lines
-    assert "| functional | a2 | 1 | 1 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 0 |" in lines
+            "validate | execute | post | timeout | crash | believed done, world says no | "
+            "run failed, world says done |") in lines
+    assert ("| instance_transfer | full | 6 | 5 | 0 | 0 | 1 | 0 | 0 | 0 | 2 | 0 | 1 | 0 | 1 "
+            "| 0 |") in lines
+    assert "| functional | a2 | 2 | 1 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 1 | 0 | 1 |" in lines
 
 
 def test_costs_tokens_and_trials_per_minute(paper: PaperResults) -> None:
