@@ -80,6 +80,33 @@ def request_provenance(request: EvalRequest) -> dict[str, str]:
                       schema_hash(library), request.first_seed)
 
 
+def fill_planned(trials: Sequence[Trial], artifacts: Path) -> int:
+    """Fills (offline agent, cached) every step of every distinct instruction and method of
+    `trials` into `artifacts` before anything is hashed, so that the trials only read it
+    and the results folder's provenance stays the same when the command is run again.
+    Returns the artifacts filled now (0: all were there). An instruction the planner
+    refuses is left to its trials (which stop at plan)."""
+    from maniskill.dsl.library_compiler import default_sources
+    from maniskill.dsl.loader import load_library
+    from maniskill.exceptions import PlanError
+    from maniskill.fill.offline_agent import OfflineAgent
+    from maniskill.fill.program_filler import fill_program
+    from maniskill.plan.planner import Planner
+
+    library = load_library(default_sources()).library
+    planner, agent = Planner(library), OfflineAgent()
+    filled = 0
+    for instruction, method in dict.fromkeys((t.instruction, t.method) for t in trials):
+        try:
+            program = planner.plan(instruction)
+        except PlanError:
+            continue
+        ablation = "a2" if method == "a2" else "none"  # a1 runs the method's artifacts
+        filled += sum(r.cache == "miss" for r in fill_program(program, library, agent,
+                                                              artifacts, ablation))
+    return filled
+
+
 def run_eval(request: EvalRequest, on_progress: ProgressSink | None = None,
              stop_after: int | None = None, factory: RunnerFactory | None = None
              ) -> list[TrialResult]:
@@ -97,6 +124,7 @@ def run_eval(request: EvalRequest, on_progress: ProgressSink | None = None,
         from maniskill.eval.ray_pool import probe_cluster
 
         probe_cluster(request.ray)  # an unreachable cluster: refused before the folder is made
+    fill_planned(trials, request.artifacts)
     database = ResultsDatabase.open(request.out, request_provenance(request))
     try:
         done = database.done()

@@ -79,3 +79,21 @@ def test_a_folder_of_other_files_is_not_a_results_folder(
     assert str(caught.value) == (f"{tmp_path}: not a results folder (it holds other files "
                                  "and no results.sqlite); choose an empty or new folder")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]
+
+
+def test_artifacts_missing_are_filled_first_so_that_a_rerun_is_not_refused(
+        artifacts: Path, tmp_path: Path) -> None:
+    import shutil
+
+    mine = tmp_path / "filled"
+    shutil.copytree(artifacts, mine)
+    removed = sorted((mine / "Press").glob("push-button--*.yaml"))
+    for path in removed:
+        path.unlink()
+    request = EvalRequest(out=tmp_path / "out", suites=("functional",), methods=("full",),
+                          trials=1, workers=1, artifacts=mine)
+    first = run_eval(request)
+    assert sorted((mine / "Press").glob("push-button--*.yaml")) != []
+    seen: list[int] = []
+    again = run_eval(request, lambda state, result: seen.append(state.skipped))
+    assert seen == [4] and again == first  # all four skipped, nothing refused or rerun
