@@ -123,9 +123,6 @@ def eval_run_command(
     """
     from maniskill.eval.eval_run import EvalRequest, run_eval, summary
 
-    if trials is not None and trials < 1:
-        typer.echo(f"error: --trials must be at least 1, not {trials}", err=True)
-        raise typer.Exit(1)
     request = EvalRequest(out=out, suites=tuple(suites) if suites else EvalRequest.suites,
                           methods=_list(method), grounder=grounder, noise=noise,
                           trials=trials, first_seed=first_seed, workers=workers, ray=ray,

@@ -18,6 +18,7 @@ from maniskill.eval.trial_result import TrialResult
 from maniskill.eval.trial_runner import RunnerSetup
 from maniskill.eval.worker_pool import RunnerFactory, WorkerPool
 from maniskill.exceptions import ManiskillError
+from maniskill.library import SkillLibrary
 
 #: A trial past this much wall time is recorded as `timeout` (a hang guard only) [s].
 TRIAL_TIMEOUT_S = 600.0
@@ -69,31 +70,33 @@ def planned_trials(request: EvalRequest) -> tuple[Trial, ...]:
                        request.first_seed)
 
 
-def request_provenance(request: EvalRequest) -> dict[str, str]:
-    """What the results folder must have been made by (see `provenance`)."""
-    from maniskill.artifacts.skill_library_document import schema_hash
+def shipped_library() -> SkillLibrary:
+    """The skill library every trial runs (the shipped sources)."""
     from maniskill.dsl.library_compiler import default_sources
     from maniskill.dsl.loader import load_library
 
-    library = load_library(default_sources()).library
+    return load_library(default_sources()).library
+
+
+def request_provenance(request: EvalRequest, library: SkillLibrary) -> dict[str, str]:
+    """What the results folder must have been made by (see `provenance`)."""
+    from maniskill.artifacts.skill_library_document import schema_hash
+
     return provenance(request.artifacts, request.suites_file or paper_suites_file(),
                       schema_hash(library), request.first_seed)
 
 
-def fill_planned(trials: Sequence[Trial], artifacts: Path) -> int:
+def fill_planned(trials: Sequence[Trial], artifacts: Path, library: SkillLibrary) -> int:
     """Fills (offline agent, cached) every step of every distinct instruction and method of
     `trials` into `artifacts` before anything is hashed, so that the trials only read it
     and the results folder's provenance stays the same when the command is run again.
     Returns the artifacts filled now (0: all were there). An instruction the planner
     refuses is left to its trials (which stop at plan)."""
-    from maniskill.dsl.library_compiler import default_sources
-    from maniskill.dsl.loader import load_library
     from maniskill.exceptions import PlanError
     from maniskill.fill.offline_agent import OfflineAgent
     from maniskill.fill.program_filler import fill_program
     from maniskill.plan.planner import Planner
 
-    library = load_library(default_sources()).library
     planner, agent = Planner(library), OfflineAgent()
     filled = 0
     for instruction, method in dict.fromkeys((t.instruction, t.method) for t in trials):
@@ -124,8 +127,9 @@ def run_eval(request: EvalRequest, on_progress: ProgressSink | None = None,
         from maniskill.eval.ray_pool import probe_cluster
 
         probe_cluster(request.ray)  # an unreachable cluster: refused before the folder is made
-    fill_planned(trials, request.artifacts)
-    database = ResultsDatabase.open(request.out, request_provenance(request))
+    library = shipped_library()
+    fill_planned(trials, request.artifacts, library)
+    database = ResultsDatabase.open(request.out, request_provenance(request, library))
     try:
         done = database.done()
         todo = [t for t in trials if t.key not in done]

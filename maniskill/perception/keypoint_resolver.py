@@ -256,10 +256,10 @@ class KeypointResolver:
             state.keep("nearest the target", _slab(
                 np.linalg.norm(state.points[:, :2] - toward, axis=1), True))
         if relations & {"widest", "narrowest"}:
-            z = state.points[:, 2]
+            z, axis = state.points[:, 2], principal_axis(state.points)[:2]
             slices = np.round((z - z.min()) / 0.005).astype(int)
-            widths = {s: float(np.ptp(state.points[slices == s, :2] @ principal_axis(
-                state.points)[:2])) for s in set(slices.tolist())}
+            widths = {s: float(np.ptp(state.points[slices == s, :2] @ axis))
+                      for s in set(slices.tolist())}
             pick = (max if "widest" in relations else min)(widths, key=lambda s: widths[s])
             state.keep("where it is widest" if "widest" in relations else
                        "where it is narrowest", slices == pick)
@@ -285,12 +285,11 @@ class KeypointResolver:
 
     def _refer(self, kind: str, reference: GroundedKeypoint, state: _Points, centre: Vector,
                same_height: bool) -> None:
-        points = state.points
-        if same_height or kind == "opposite":
-            near = np.abs(points[:, 2] - reference.position[2]) <= 0.004
-            if same_height and near.any():
+        if same_height:
+            near = np.abs(state.points[:, 2] - reference.position[2]) <= 0.004
+            if near.any():
                 state.keep("at the same height", near)
-                points = state.points
+        points = state.points
         if kind in ("under", "same_section"):
             # Under it: the nearest point below in plan; on the same section (a wall's
             # other face): the nearest point in space, across the wall's thickness.
