@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.contact_run import contact_run
+from maniskill.compile.finger_clearance import FingerClearance, PadsOffObject
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import (
     JointPath,
@@ -72,7 +73,7 @@ LIMIT_BAND = 0.3  # [rad]
 
 #: The failures of the task itself (exit code 2): what a step's arm choice may pass over.
 #: Any other `CompileError` (a template or grounding that cannot be used) is bad input.
-TASK_FAILURES = (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk)
+TASK_FAILURES = (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk, PadsOffObject)
 
 
 class _Costlier(Exception):
@@ -176,7 +177,8 @@ class ProgramCompiler:
                        for arm in ARM_SIDES}
         # The wrist camera's side of the tool (the same for both arms: identical chains).
         camera = hand_points(model, ARM_SIDES[0])[HAND_LINKS.index(CAMERA_LINK)]
-        self.instantiator = TemplateInstantiator(library, max_opening_m, camera)
+        fingers = FingerClearance(model.spec.geometry.finger_pad)
+        self.instantiator = TemplateInstantiator(library, max_opening_m, camera, fingers)
 
     def _contact(self, step: GroundedStep) -> str:
         return self.library.atomic_skill(step.skill).contact

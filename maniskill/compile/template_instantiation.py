@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
+from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grasp_pose import grasp_pose
 from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
@@ -109,11 +110,14 @@ class TemplateInstantiator:
         library: SkillLibrary,
         max_opening_m: float = 0.1,
         camera_side: Vector | None = None,
+        fingers: FingerClearance | None = None,
     ) -> None:
         """`camera_side` is the direction, in the tool frame, in which the wrist camera
-        sticks out (None: no camera to keep clear)."""
+        sticks out (None: no camera to keep clear); `fingers` keeps grasps' pads clear of
+        the table (None: grasps stay on their contacts' midpoint)."""
         self.library = library
         self.max_opening_m = max_opening_m
+        self.fingers = fingers
         self.camera_side = None if camera_side is None else np.asarray(camera_side, dtype=float)
 
     def instantiate(
@@ -200,7 +204,13 @@ class TemplateInstantiator:
             )
             if state.grasp_flip is None:
                 state.grasp_flip = self._preferred_twin(grasp.poses, state.pose)
-            return grasp.poses[state.grasp_flip]
+            pose = grasp.poses[state.grasp_flip]
+            if self.fingers is None:
+                return pose
+            held = self._geometry(step, "held").points[:, 2]
+            return self.fingers.raised(pose, state.grasp_opening, step.table_height,
+                                       (float(held.min()), float(held.max())),
+                                       step.index, step.skill)
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])
             inward = -keypoint.normal if keypoint.normal is not None else np.array([0, 0, -1.0])

@@ -1,0 +1,51 @@
+"""A grasp's pads kept clear of the table: raised straight up until their lowest corner is
+the clearance above it, and refused where the raised pads would hold too little."""
+
+import numpy as np
+import pytest
+
+from maniskill.compile.finger_clearance import FingerClearance, PadsOffObject
+from maniskill.robot.geometry_spec import FingerPadSpec
+from maniskill.robot.pose import Pose
+
+#: The R1-Lite's pads (robots/r1lite/robot.yaml): 40 mm long, 20 mm high, 8 mm thick.
+PAD = FingerPadSpec(start=0.01, end=0.05, thickness=0.008, height=0.02, friction=1.2)
+TABLE = 0.75
+#: A top-down tool: x (the approach) down, y (closing) along the world's y.
+DOWN = np.column_stack([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
+#: A side tool: x along the world's x, level; z up.
+LEVEL = np.eye(3)
+
+
+def _pose(z: float, rotation: np.ndarray) -> Pose:
+    return Pose("tcp", "base_link", np.array([0.4, 0.0, z]), rotation)
+
+
+def test_a_top_down_grasp_low_on_a_brick_is_raised_until_the_fingertips_clear_the_table() -> None:
+    fingers = FingerClearance(PAD)
+    # Contacts 15 mm up a 33 mm brick: the fingertips (20 mm past the tool) 5 mm into it.
+    raised = fingers.raised(_pose(TABLE + 0.015, DOWN), 0.05, TABLE, (TABLE, TABLE + 0.033),
+                            0, "Grasp")
+    assert raised.position[2] == pytest.approx(TABLE + 0.020 + 0.006)
+    assert np.allclose(raised.rotation, DOWN) and np.allclose(raised.position[:2], [0.4, 0.0])
+
+
+def test_a_grasp_already_clear_is_left_where_it_is() -> None:
+    pose = _pose(TABLE + 0.05, DOWN)
+    assert FingerClearance(PAD).raised(pose, 0.05, TABLE, (TABLE, TABLE + 0.1), 0,
+                                       "Grasp") is pose
+
+
+def test_a_side_grasp_is_raised_by_the_pads_half_height() -> None:
+    raised = FingerClearance(PAD).raised(_pose(TABLE + 0.01, LEVEL), 0.05, TABLE,
+                                         (TABLE, TABLE + 0.1), 0, "Grasp")
+    assert raised.position[2] == pytest.approx(TABLE + 0.010 + 0.006)
+
+
+def test_a_pen_too_low_for_the_pads_is_refused_with_what_they_would_cover() -> None:
+    with pytest.raises(PadsOffObject) as caught:
+        FingerClearance(PAD).raised(_pose(TABLE + 0.006, DOWN), 0.03, TABLE,
+                                    (TABLE, TABLE + 0.012), 3, "Grasp")
+    assert str(caught.value) == (
+        "step 3 (Grasp): with the fingers 6 mm clear of the table the pads cover 6.0 mm of "
+        "the object's 12.0 mm height (need 10 mm)")
