@@ -124,7 +124,8 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
     objects = SceneObjects(spec.name, {p.id: objects_library.get(p.object)
                                        for p in spec.objects})
     backend = MujocoBackend(scene, model)
-    grounder: Grounder = OracleGrounder(scene, model.spec.workspace.table_height)
+    grounder: Grounder = OracleGrounder(scene, model.spec.workspace.table_height,
+                                        model.spec.gripper("left").max_opening)
     if sensing is not None:
         grounder = sensing(grounder)
     run_options = RunOptions(seed=request.seed, ablation=request.ablation,

@@ -22,12 +22,6 @@ if TYPE_CHECKING:
 #: The grounders `msf run --grounder` offers.
 GROUNDERS = ("oracle",)
 
-#: What the trace says of keypoints placed without the contract's descriptions.
-STAND_IN_PLACEMENT = (
-    "keypoints placed by label name and normal class (synthetic_grounding.keypoints_for); "
-    "the contract's descriptions are not read until the keypoint resolver lands"
-)
-
 
 class GroundingFailed(ManiskillError):
     """A step whose objects or keypoints cannot be grounded. Exit code 2: the input was

@@ -54,7 +54,10 @@ def test_the_readme_pick_and_place_succeeds_judged_by_its_task(tmp_path: Path) -
     assert all(v["value"] for s in trace["steps"] for v in s["pre"] + s["post"])
     grasp = trace["steps"][0]
     assert grasp["grounding"]["grounder"] == "oracle"
-    assert "keypoint resolver" in grasp["grounding"]["notes"][0]
+    # The contract's "across its long axis" answered on the brick's cloud, step by step.
+    assert grasp["grounding"]["notes"][0] == (
+        "grasp_left: along its length (348) -> the long side on the left (174) -> "
+        "its outermost face (138)")
     assert grasp["trajectory"]["gripper_events"][-1]["action"] == "close"
     assert grasp["execution"]["tracking_error_rad"] < 0.05
     assert grasp["state"]["arms"][grasp["trajectory"]["arm"]]["holds"] == "red_lego"
@@ -149,11 +152,11 @@ class _FaultySensor(ABC):
 
 
 class _GroundedTooHigh(_FaultySensor):
-    """It sees the object 4 cm above where it is."""
+    """It sees the object 6 cm above where it is: the pads pass over its top."""
 
     def fault(self, step: GroundedStep) -> GroundedStep:
         assert step.held is not None
-        up = np.array([0.0, 0.0, 0.04])
+        up = np.array([0.0, 0.0, 0.06])
         keypoints = tuple(GroundedKeypoint(k.label, k.position + up, k.normal)
                           for k in step.keypoints)
         held = ObjectGeometry(step.held.name, step.held.points + up, step.held.dimensions)
@@ -188,7 +191,7 @@ def test_fingers_that_stall_wide_of_the_contact_width_abort_the_step(
     failure = _run_with(_SeenNarrower, library, robot_model)
     assert (failure.step, failure.stage) == (0, Stage.EXECUTE)
     assert "fingers stalled at" in failure.evidence
-    assert "wider than the contact width 13.6 mm" in failure.evidence
+    assert "wider than the contact width 12.6 mm" in failure.evidence
 
 
 def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
@@ -196,7 +199,7 @@ def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
     failure = _run_with(_GroundedTooHigh, library, robot_model)
     assert (failure.step, failure.stage) == (0, Stage.EXECUTE)
     assert "fingers closed to" in failure.evidence
-    assert "nothing between them (contact width 31.6 mm)" in failure.evidence
+    assert "nothing between them (contact width 30.6 mm)" in failure.evidence
 
 
 def test_a_trajectory_the_validator_refuses_fails_at_validate(library: SkillLibrary,

@@ -1,6 +1,6 @@
 """What a grounder is shown of the contract: all of it, or under ablation A1 the keypoint
 labels (with their roles) and so their number, nothing else; the oracle grounder places the
-green bottle's side grasp from the contract, and without it a grasp from above."""
+green bottle's side grasp from the contract, and without it the labels' defaults (the top)."""
 
 from pathlib import Path
 from typing import Any
@@ -41,22 +41,26 @@ def test_a1_shows_only_the_labels_and_their_roles(artifact: dict[str, Any]) -> N
         "normal": {"constraint": "none"}}
 
 
-def test_the_oracle_places_a_side_grasp_from_the_contract_and_without_it_one_from_above(
+def test_the_oracle_places_a_side_grasp_from_the_contract_and_without_it_one_on_the_top(
         artifact: dict[str, Any]) -> None:
     objects = load_object_library()
     scene = build_scene(load_scene_spec(SCENE, objects), 0, objects)
     grounder = OracleGrounder(scene, 0.75)
-    side = grounder.ground(_request(artifact, False), None, object()).step
-    above = grounder.ground(_request(artifact, True), None, object()).step
-    bottle = side.held
+    side = grounder.ground(_request(artifact, False), None, object())
+    above = grounder.ground(_request(artifact, True), None, object())
+    bottle = side.step.held
     assert bottle is not None
+    third = float(bottle.points[:, 2].min()) + bottle.dimensions["height"] / 3
     for keypoint in ("grasp_left", "grasp_right"):
-        normal = side.keypoint(keypoint).normal
+        normal = side.step.keypoint(keypoint).normal
         assert normal is not None and abs(float(normal[2])) < 1e-9  # level: a side grasp
-        # Mid-height from the contract; near the top without it.
-        assert side.keypoint(keypoint).position[2] == pytest.approx(
-            bottle.points[:, 2].min() + bottle.dimensions["height"] / 2)
-        assert above.keypoint(keypoint).position[2] == pytest.approx(bottle.top - 0.005)
-        assert above.keypoint(keypoint).normal is None
-    assert not np.allclose(side.keypoint("grasp_left").position,
-                           above.keypoint("grasp_left").position)
+        # "at a third of its height", within the resolver's 6 % band.
+        assert abs(side.step.keypoint(keypoint).position[2] - third) <= 0.06 * 0.108
+        # Without the contract, the label's default: the top, facing up.
+        assert np.allclose(above.step.keypoint(keypoint).normal, [0.0, 0.0, 1.0])
+    # "nearest the robot", then across the bottle from it.
+    assert side.notes == (
+        "grasp_left: at 0.33 of its height (123) -> nearest the robot (24)",
+        "grasp_right: at the same height (41) -> facing the other way (14) -> "
+        "across from the reference (1) -> the farthest across (1)")
+    assert all("warning: description withheld" in note for note in above.notes)
