@@ -153,3 +153,57 @@ def bench_compile(
         f"  trajectory time: TOPPRA {result.toppra_duration_s:.1f} s, constant velocity "
         f"{result.constant_velocity_duration_s:.1f} s ({ratio:.2f}x longer)"
     )
+
+
+@bench_app.command("ground")
+def bench_ground(
+    seeds: Annotated[
+        int, typer.Option("--seeds", min=1, max=50, help="Layouts per scene (seeds 0..N-1).")
+    ] = 3,
+    only: Annotated[
+        list[str] | None,
+        typer.Option("--object", help="Only the artifacts acting on this library object "
+                     "(repeatable; default: all)."),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
+) -> None:
+    """The keypoint resolver on the oracle's clouds of every shipped artifact's suite scenes,
+    against reference keypoints from the object library's part geometry: error (target p50
+    <= 3 mm), normals (p50 <= 10 deg), fallbacks, refusals, time per step (p95 <= 20 ms)."""
+    from maniskill.bench.ground_bench import run_ground_bench
+    from maniskill.cli.library_sources import load_skill_library
+
+    with reported_errors():
+        library = load_skill_library(None).library
+
+    def report(layout: str) -> None:
+        if not as_json:
+            typer.echo(f"  {layout} …", err=True)
+
+    with reported_errors():
+        result = run_ground_bench(library, seeds, tuple(only) if only else None, report)
+    if as_json:
+        typer.echo(json.dumps(result.as_dict(), indent=2))
+        return
+    typer.echo(f"{result.artifacts} artifacts on {result.pairs} (artifact, layout) pairs, "
+               f"{seeds} seed(s): {result.resolved} resolved, {result.refused} refused, "
+               f"{result.with_fallback} with a fallback")
+    for why, count in result.refusals.items():
+        typer.echo(f"  refused {count}x: {why}")
+    typer.echo(f"  {result.compared} keypoints against their reference, {result.missed} "
+               f"missed (refused); fallback rate {result.fallback_rate}")
+    error, normal, step = result.error_mm, result.normal_deg, result.time_ms
+    typer.echo(f"  error p50 {error['p50']} mm  p95 {error['p95']} mm  max {error['max']} mm")
+    for label, row in result.per_label.items():
+        typer.echo(f"    {label:<13} {row['compared']:>4}  p50 {row['p50']} mm  "
+                   f"p95 {row['p95']} mm  max {row['max']} mm")
+    typer.echo(f"  normal p50 {normal['p50']} deg  p95 {normal['p95']} deg; "
+               f"within 10 deg: {result.normals_within_10deg}")
+    typer.echo(f"  time per step p50 {step['p50']} ms  p95 {step['p95']} ms")
+    for why, count in result.undefined.items():
+        typer.echo(f"  no reference {count}x: {why}")
+    for name, why in result.not_covered.items():
+        typer.echo(f"  not covered: {name} ({why})")
+    for name, target in result.targets.items():
+        verdict = "met" if target["met"] else "MISSED"
+        typer.echo(f"  {name}: {target['measured']} (target {target['target']}): {verdict}")
