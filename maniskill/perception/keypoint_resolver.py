@@ -9,6 +9,13 @@ and a reference places the point across from, under, or beside an earlier keypoi
 point is a real cloud point, with its normal, except for a centre or an opening, whose
 centre lies on no surface. Every step is recorded as evidence; a part the object lacks is
 dropped with a warning (a fallback, counted), never silently.
+
+The candidates left are ranked (nearest their mean first; a centre before the face's points
+nearest it) and the first whose normal passes the step's normal constraint is taken
+(`normal_constraint.py` says which vector is checked against what, per label); if none
+passes the keypoint is unresolved, with the best angle seen. A cloud without normals (all
+zero: a camera cloud built without them) gets estimated ones (`normal_estimation.py`)
+where the resolver is asked to.
 """
 
 from collections.abc import Mapping, Sequence
@@ -24,7 +31,15 @@ from maniskill.perception.keypoint_description import (
     load_keypoint_words,
     parse_description,
 )
-from maniskill.perception.object_parts import PARTS, colour_mask, heights, principal_axis
+from maniskill.perception.normal_constraint import CLOSING, NO_CONSTRAINT, NormalConstraint
+from maniskill.perception.object_parts import (
+    PARTS,
+    colour_mask,
+    footprint_extents,
+    heights,
+    is_elongated,
+    principal_axis,
+)
 
 Vector = NDArray[np.float64]
 
@@ -34,6 +49,13 @@ REGIONS = ("head", "handle", "cap", "neck", "body")
 SLAB_M = 0.005
 #: A height filter keeps points within this fraction of the object's height (at least 3 mm).
 HEIGHT_BAND = 0.06
+#: A part whose footprint is at least this fraction as wide as long is round.
+ROUND = 0.85
+#: Points within this [m] of the row nearest a wanted height are on that row.
+ROW_M = 0.002
+#: "The left side": the points whose normal faces left within this much (cosine) of the
+#: one facing it most.
+FACING_BAND = 0.1
 #: Two grasp contacts closer than this [m] are one point: no pinch.
 MIN_SPAN_M = 0.002
 #: A pinch's second contact (under the first, or across a wall) lies within this of it [m].
@@ -55,12 +77,16 @@ class KeypointUnresolved(Exception):
 @dataclass(frozen=True)
 class KeypointEvidence:
     """How a keypoint was found: the description's terms used, what narrowed the points
-    (step, points left), and warnings (a part dropped: a fallback)."""
+    (step, points left), warnings (a part dropped: a fallback), the chosen point's normal
+    angle [deg] under the step's normal constraint (None: not checked) and how many
+    better-ranked candidates were `rejected` because their normal failed it."""
 
     label: str
     terms: tuple[str, ...]
     steps: tuple[tuple[str, int], ...]
     warnings: tuple[str, ...] = ()
+    normal_angle_deg: float | None = None
+    rejected: int = 0
 
     @property
     def fell_back(self) -> bool:
@@ -118,23 +144,34 @@ def _axis_centre(cloud: ColouredCloud) -> Vector:
 
 
 class KeypointResolver:
-    """Resolves one step's contract keypoints (see the module docstring)."""
+    """Resolves one step's contract keypoints (see the module docstring). With
+    `estimate_normals`, a cloud whose normals are all zero gets estimated ones first."""
 
-    def __init__(self, max_opening_m: float = 0.1) -> None:
+    def __init__(self, max_opening_m: float = 0.1, estimate_normals: bool = False) -> None:
         self.max_opening_m = max_opening_m
+        self.estimate_normals = estimate_normals
         self.words = load_keypoint_words()
         self.palette = dict(self.words.colours)
 
     def resolve(self, keypoints: Mapping[str, Mapping[str, str]],
                 clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
-                target: str | None = None) -> list[ResolvedKeypoint]:
+                target: str | None = None, normal_constraint: NormalConstraint | None = None
+                ) -> list[ResolvedKeypoint]:
         """Every keypoint of `keypoints` (label → {role, description}) on the cloud of its
-        role (`clouds` by role); `names[role]` are the names to take out of descriptions.
+        role (`clouds` by role); `names[role]` are the names to take out of descriptions;
+        each point's normal must pass `normal_constraint` (the contract's,
+        `NormalConstraint.from_contract`; None: unchecked) where it applies to the label.
 
         Raises:
-            KeypointUnresolved: a keypoint no point answers, or a grasp wider than the
-                opening allows.
+            KeypointUnresolved: a keypoint no point answers, none whose normal passes the
+                constraint, or a grasp wider than the opening allows.
         """
+        constraint = NO_CONSTRAINT if normal_constraint is None else normal_constraint
+        if self.estimate_normals:
+            # open3d only where it is used: it takes most of a second to import.
+            from maniskill.perception import normal_estimation
+
+            clouds = {role: normal_estimation.with_normals(c) for role, c in clouds.items()}
         labels = list(keypoints)
         done: dict[str, GroundedKeypoint] = {}
         out: list[ResolvedKeypoint] = []
@@ -152,7 +189,7 @@ class KeypointResolver:
                             f": the default for {label}")
                 query = parse_description(label, self.words.default(label), (), target, labels)
             others = {r: c for r, c in clouds.items() if r != role}
-            resolved = self._one(query, clouds[role], others, done, fallback)
+            resolved = self._one(query, clouds[role], others, done, constraint, fallback)
             done[label] = resolved.keypoint
             out.append(resolved)
         self._check_opening(done)
@@ -174,6 +211,7 @@ class KeypointResolver:
 
     def _one(self, query: KeypointQuery, cloud: ColouredCloud,
              others: Mapping[str, ColouredCloud], done: Mapping[str, GroundedKeypoint],
+             constraint: NormalConstraint = NO_CONSTRAINT,
              fallback: str | None = None) -> ResolvedKeypoint:
         if len(cloud) == 0:
             raise KeypointUnresolved(query.label, f"the cloud of '{cloud.name}' is empty")
@@ -187,10 +225,19 @@ class KeypointResolver:
         except ValueError as error:
             raise KeypointUnresolved(query.label, f"no point of '{cloud.name}' is {error}") \
                 from None
-        position, normal = self._point(query, state)
+        positions, normals = self._candidates(query, state)
+        vectors, left = normals, done.get("grasp_left")
+        if query.label == CLOSING:  # a grasp: its closing line, unchecked without a left
+            lines = positions - (positions[0] if left is None else left.position)
+            vectors = lines / np.maximum(np.linalg.norm(lines, axis=1), 1e-9)[:, None]
+            constraint = NO_CONSTRAINT if left is None else constraint
+        chosen, angle = _choose(query.label, vectors, constraint)
+        length = float(np.linalg.norm(normals[chosen]))
+        normal = normals[chosen] / length if length > 0.5 else None
         evidence = KeypointEvidence(query.label, query.terms, tuple(state.steps),
-                                    tuple(warnings + state.warnings))
-        return ResolvedKeypoint(GroundedKeypoint(query.label, position, normal), evidence)
+                                    tuple(warnings + state.warnings), angle, chosen)
+        return ResolvedKeypoint(GroundedKeypoint(query.label, positions[chosen].copy(), normal),
+                                evidence)
 
     def _narrow(self, query: KeypointQuery, state: _Points) -> None:
         """The colour, the regions, then the surfaces of the part chain."""
@@ -246,11 +293,25 @@ class KeypointResolver:
                                    ("farthest_robot", "farthest from the robot", False),
                                    ("left", "farthest to the left", False),
                                    ("right", "farthest to the right", True)):
+            if name in relations and name in ("left", "right") and "side" in query.parts:
+                self._side_facing(state, 1.0 if name == "left" else -1.0)
+                continue
             if name in relations:
                 # The robot stands at base_link's origin; its left is +y.
                 score = (state.points[:, 1] if name in ("left", "right")
                          else np.linalg.norm(state.points[:, :2], axis=1))
                 state.keep(said, _slab(score, lowest))
+                # The extreme of a wall is its outer face: the slab holds both of a thin
+                # wall's faces, and the inner one would pinch the wall, not the object (nor
+                # would the end face of a segment of a polygonal wall, facing sideways).
+                outward = (np.array([0.0, 1.0 if name == "left" else -1.0, 0.0])
+                           if name in ("left", "right") else
+                           np.array([*(state.points[:, :2].mean(axis=0)
+                                       * (-1.0 if lowest else 1.0)), 0.0]))
+                length = max(float(np.linalg.norm(outward)), 1e-9)
+                facing = state.normals @ (outward / length) > 0.5
+                if facing.any() and not facing.all():  # a preference: a top has no such face
+                    state.keep("on its outer face", facing)
         if "nearest_target" in relations and "target" in others:
             toward = _axis_centre(others["target"])
             state.keep("nearest the target", _slab(
@@ -263,6 +324,23 @@ class KeypointResolver:
             pick = (max if "widest" in relations else min)(widths, key=lambda s: widths[s])
             state.keep("where it is widest" if "widest" in relations else
                        "where it is narrowest", slices == pick)
+        if wanted is not None:
+            # The band let a relation run to its edge (on a sloping wall, the nearest point
+            # of the band is its bottom): back to the row nearest the height asked for.
+            off = np.abs(heights(whole)[state.index] - wanted * height)
+            state.keep("nearest that height", off <= off.min() + ROW_M)
+
+    def _side_facing(self, state: _Points, sign: float) -> None:
+        """"The left side of the handle": the face that looks most that way, not the points
+        farthest that way (on a yawed handle, its end). On an elongated part, its side is a
+        long face: never an end, even where the part points left."""
+        part = state.sub()
+        if is_elongated(part):
+            axis = principal_axis(part.points)
+            state.keep("along its length", np.abs(state.normals @ axis) < 0.5, optional=True)
+        facing = sign * state.normals[:, 1]
+        state.keep("the side facing left" if sign > 0 else "the side facing right",
+                   facing >= facing.max() - FACING_BAND)
 
     def _long_side(self, state: _Points, first: bool) -> None:
         """A grasp across the long axis: the faces along the length (normals along the
@@ -307,12 +385,28 @@ class KeypointResolver:
             return
         # Opposite: the antipodal point. Along the reference's inward normal, among points
         # whose normal faces the other way (a beak or a wrench's head beside the line
-        # does not count); without a normal, across the part's centre line.
+        # does not count); without a normal, or on a round part, across its centre line (a
+        # cone's or a cup's wall is a polygon whose faces' normals miss the axis).
+        length, width = footprint_extents(state.points)
+        round_part = width >= ROUND * length
+        if round_part:
+            # The axis at the reference's height: a snout or a handle lower down does not
+            # pull it aside.
+            level = np.abs(state.points[:, 2] - reference.position[2]) <= PINCH_REACH_M / 4
+            if int(level.sum()) >= 3:
+                centre = np.asarray(np.median(state.points[level, :2], axis=0))
         direction = centre - reference.position[:2]
         normal = reference.normal
         if normal is not None and float(np.linalg.norm(normal[:2])) > 0.3:
-            direction = -np.asarray(normal[:2])
-            facing = state.normals @ np.asarray(normal)
+            if not round_part:
+                direction = -np.asarray(normal[:2])
+            # In plan: high on a sphere the point level with the reference faces up as much
+            # as back, and is still the one across from it.
+            level = state.normals[:, :2]
+            sideways = np.linalg.norm(level, axis=1)
+            inward = np.asarray(normal[:2]) / float(np.linalg.norm(normal[:2]))
+            facing = np.where(sideways > 0.3, (level @ inward) / np.maximum(sideways, 1e-9),
+                              1.0)
             if (facing < -0.5).any():
                 state.keep("facing the other way", facing < -0.5)
         if float(np.linalg.norm(direction)) < 1e-6:
@@ -320,7 +414,10 @@ class KeypointResolver:
         direction = direction / float(np.linalg.norm(direction))
         relative = state.points[:, :2] - reference.position[:2]
         along = relative @ direction
-        lateral = np.abs(relative @ np.array([-direction[1], direction[0]]))
+        # Off the level line through the reference: sideways, and in height (a pair at two
+        # heights would tilt the closing axis).
+        lateral = np.hypot(relative @ np.array([-direction[1], direction[0]]),
+                           state.points[:, 2] - reference.position[2])
         ahead = along > 0.0
         if not ahead.any():
             raise ValueError("across from the reference")
@@ -328,20 +425,39 @@ class KeypointResolver:
         beyond = (state.points[:, :2] - reference.position[:2]) @ direction
         state.keep("the farthest across", _slab(beyond, False))
 
-    def _point(self, query: KeypointQuery, state: _Points) -> tuple[Vector, Vector | None]:
+    def _candidates(self, query: KeypointQuery, state: _Points) -> tuple[Vector, Vector]:
+        """The points the keypoint may be and their normals (a zero row: none), best first:
+        the cloud points nearest their mean; a face's centre (with its mean normal) before
+        them; an opening's centre alone (it faces up, on no surface)."""
         points, normals = state.points, state.normals
-        if "opening" in query.parts:
-            mean = points.mean(axis=0)
-            mean[2] = points[:, 2].max()
-            return mean, np.array([0.0, 0.0, 1.0])  # an opening faces up, on no surface
-        if "centre" in query.parts:
-            # A face's centre, with the face's mean normal (a side face's, a top's).
-            mean, facing = points.mean(axis=0), normals.mean(axis=0)
-            length = float(np.linalg.norm(facing))
-            return mean, (facing / length if length > 0.5 else np.array([0.0, 0.0, 1.0]))
         mean = points.mean(axis=0)
-        nearest = int(np.argmin(np.linalg.norm(points - mean, axis=1)))
-        normal = normals[nearest]
-        length = float(np.linalg.norm(normal))
-        return points[nearest].copy(), (normal / length if length > 0.5 else None)
+        if "opening" in query.parts:
+            mean[2] = points[:, 2].max()
+            return mean[None, :], np.array([[0.0, 0.0, 1.0]])
+        order = np.argsort(np.linalg.norm(points - mean, axis=1), kind="stable")
+        if "centre" not in query.parts:
+            return points[order], normals[order]
+        # A face's centre, with the face's mean normal (a side face's, a top's).
+        facing = normals.mean(axis=0)
+        length = float(np.linalg.norm(facing))
+        facing = facing / length if length > 0.5 else np.array([0.0, 0.0, 1.0])
+        return np.vstack([mean, points[order]]), np.vstack([facing, normals[order]])
 
+
+def _choose(label: str, normals: Vector, constraint: NormalConstraint
+            ) -> tuple[int, float | None]:
+    """The first candidate whose vector (its normal; a closing line) passes `constraint`
+    and its angle [deg] (None: the constraint does not apply to `label`, the first one).
+
+    Raises:
+        KeypointUnresolved: no candidate's vector passes, with the best angle seen.
+    """
+    if not constraint.applies_to(label):
+        return 0, None
+    angles, excess = constraint.measure(label, normals)
+    passing = np.flatnonzero(excess <= 0.0)
+    if len(passing):
+        return int(passing[0]), float(angles[passing[0]])
+    seen = "none has one" if np.isnan(excess).all() else \
+        f"best {angles[int(np.nanargmin(excess))]:.1f}°"
+    raise KeypointUnresolved(label, f"no candidate's {constraint.describe(label)} ({seen})")

@@ -82,10 +82,12 @@ def _rim(cloud: ColouredCloud) -> Mask:
 
 
 def _head(cloud: ColouredCloud) -> Mask:
-    """What sits on top: the points within HEAD_REACH of the object's height from its
-    highest point, in its upper half (a toy's head, even one set forward of its body)."""
+    """What sits on top: the points within HEAD_REACH of the object's height from the
+    middle of its top (the points within a tenth of its height of the highest: between a
+    teddy bear's two ears, not on one of them), in its upper half (a toy's head, even one
+    set forward of its body)."""
     h = heights(cloud)
-    top = cloud.points[int(np.argmax(h))]
+    top = cloud.points[h >= 0.9 * h.max()].mean(axis=0)
     near = np.linalg.norm(cloud.points - top, axis=1) <= HEAD_REACH * h.max()
     return np.asarray(near & (h >= 0.5 * h.max()))
 

@@ -15,6 +15,7 @@ from maniskill.perception.keypoint_resolver import (
     KeypointResolver,
     KeypointUnresolved,
 )
+from maniskill.perception.normal_constraint import NormalConstraint
 from maniskill.perception.object_dimensions import object_dimensions
 from maniskill.perception.observation import Observation
 from maniskill.sim.geom_cloud import sample_cloud
@@ -82,7 +83,7 @@ class OracleGrounder:
                 contract["keypoints"],
                 {role: clouds[i] for role, i in roles.items() if i is not None},
                 {role: [name] for role, name in said.items() if name},
-                said["target"])
+                said["target"], NormalConstraint.from_contract(contract))
         except KeypointUnresolved as error:
             raise GroundingFailed(request.index, f"keypoint {error.label}", error.why) from None
         keypoints = [r.keypoint for r in resolved]

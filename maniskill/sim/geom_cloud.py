@@ -17,6 +17,8 @@ Vector = NDArray[np.float64]
 
 #: The spacing [m] of the sampled points on every surface.
 SPACING = 0.004
+#: A point this far [m] inside another geom of the same object is buried: no camera sees it.
+BURIED_M = 0.0005
 _GEOM = mujoco.mjtGeom
 
 
@@ -98,6 +100,25 @@ def _local_surface(kind: int, size: Vector, spacing: float) -> tuple[Vector, Vec
     return np.zeros((0, 3)), np.zeros((0, 3))  # planes, meshes: no object is made of them
 
 
+def _inside(kind: int, size: Vector, local: Vector) -> NDArray[np.bool_]:
+    """Which of the points (in a primitive's own frame) lie more than BURIED_M inside it."""
+    e = BURIED_M
+    radial = np.linalg.norm(local[:, :2], axis=1)
+    if kind == int(_GEOM.mjGEOM_BOX):
+        return np.asarray(np.all(np.abs(local) < size[:3] - e, axis=1))
+    if kind == int(_GEOM.mjGEOM_CYLINDER):
+        return np.asarray((radial < size[0] - e) & (np.abs(local[:, 2]) < size[1] - e))
+    if kind == int(_GEOM.mjGEOM_SPHERE):
+        return np.asarray(np.linalg.norm(local, axis=1) < size[0] - e)
+    if kind == int(_GEOM.mjGEOM_ELLIPSOID):
+        return np.asarray(np.linalg.norm(local / (size[:3] - e), axis=1) < 1.0)
+    if kind == int(_GEOM.mjGEOM_CAPSULE):
+        along = np.clip(local[:, 2], -size[1], size[1])
+        offset = local - np.column_stack([np.zeros((len(local), 2)), along])
+        return np.asarray(np.linalg.norm(offset, axis=1) < size[0] - e)
+    return np.zeros(len(local), dtype=bool)
+
+
 def _geom_cloud(scene: BuiltScene, geom: int, spacing: float) -> tuple[Vector, Vector, Vector]:
     model, data = scene.model, scene.data
     local, normals = _local_surface(int(model.geom_type[geom]), model.geom_size[geom], spacing)
@@ -119,14 +140,23 @@ def _cloth_cloud(scene: BuiltScene, instance: SceneInstance) -> ColouredCloud:
 def sample_cloud(scene: BuiltScene, instance: SceneInstance,
                  spacing: float = SPACING) -> ColouredCloud:
     """The exact coloured cloud of `instance` now: every geom of its bodies sampled every
-    `spacing` [m] (a cloth: its vertices), in base_link (the world frame)."""
+    `spacing` [m], less what lies inside another of them (a cloth: its vertices), in
+    base_link (the world frame)."""
     bodies = {scene.model.body(name).id for name in instance.bodies}
     geoms = [g for g in range(scene.model.ngeom) if int(scene.model.geom_bodyid[g]) in bodies]
     if not geoms and instance.bodies:
         return _cloth_cloud(scene, instance)
     parts = [_geom_cloud(scene, g, spacing) for g in geoms]
-    return ColouredCloud(instance.id, np.vstack([p for p, _, _ in parts]),
-                         np.vstack([n for _, n, _ in parts]), np.vstack([c for _, _, c in parts]))
+    points, normals, colours = (np.vstack([p[k] for p in parts]) for k in range(3))
+    owner = np.concatenate([np.full(len(p[0]), g) for g, p in zip(geoms, parts, strict=True)])
+    # Where geoms overlap (a cable's capsules at their joints, ears set into a head), the
+    # surface of one inside the other is no surface at all: drop it.
+    seen = np.ones(len(points), dtype=bool)
+    model, data = scene.model, scene.data
+    for g in geoms:
+        local = (points - data.geom_xpos[g]) @ data.geom_xmat[g].reshape(3, 3)
+        seen &= ~(_inside(int(model.geom_type[g]), model.geom_size[g], local) & (owner != g))
+    return ColouredCloud(instance.id, points[seen], normals[seen], colours[seen])
 
 
 def part_cloud(scene: BuiltScene, instance: SceneInstance, part: str,

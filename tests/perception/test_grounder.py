@@ -60,7 +60,8 @@ def test_the_oracle_places_a_side_grasp_from_the_contract_and_without_it_one_on_
         assert np.allclose(above.step.keypoint(keypoint).normal, [0.0, 0.0, 1.0])
     # "nearest the robot", then across the bottle from it.
     assert side.notes == (
-        "grasp_left: at 0.33 of its height (123) -> nearest the robot (24)",
+        "grasp_left: at 0.33 of its height (123) -> nearest the robot (24) -> "
+        "nearest that height (8)",
         "grasp_right: at the same height (41) -> facing the other way (14) -> "
-        "across from the reference (1) -> the farthest across (1)")
+        "across from the reference (2) -> the farthest across (2)")
     assert all("warning: description withheld" in note for note in above.notes)

@@ -18,6 +18,7 @@ from maniskill.perception.keypoint_resolver import (
     KeypointUnresolved,
     ResolvedKeypoint,
 )
+from maniskill.perception.normal_constraint import NormalConstraint
 from maniskill.sim.geom_cloud import part_cloud, sample_cloud
 from maniskill.sim.objects.object_library import load_object_library
 from maniskill.sim.scene_builder import BuiltScene, build_scene
@@ -148,3 +149,151 @@ def test_words_it_does_not_know_are_a_warning_and_an_empty_cloud_an_error(
     with pytest.raises(KeypointUnresolved) as caught:
         KeypointResolver().resolve(odd, {"held": empty}, {"held": ["red lego"]})
     assert str(caught.value) == "keypoint press_point: the cloud of 'red_lego' is empty"
+
+
+def _plate(normals: np.ndarray, layers: int = 1) -> ColouredCloud:
+    """A 4 x 4 cm plate of points 5 mm apart at z = 0.8 (`layers` of it, 1 cm apart,
+    lower ones below), with `normals` per point of one layer (the others face up)."""
+    u, v = np.meshgrid(np.linspace(0.3, 0.34, 9), np.linspace(-0.02, 0.02, 9))
+    top = np.column_stack([u.ravel(), v.ravel(), np.full(u.size, 0.8)])
+    points = np.vstack([top - [0.0, 0.0, 0.01 * k] for k in range(layers)])
+    up = np.tile([0.0, 0.0, 1.0], (len(top) * (layers - 1), 1))
+    return ColouredCloud("plate", points, np.vstack([normals, up]), np.ones_like(points))
+
+
+def _tilted(degrees: float) -> np.ndarray:
+    return np.array([np.sin(np.radians(degrees)), 0.0, np.cos(np.radians(degrees))])
+
+
+PRESS = {"press_point": {"role": "target", "description": "the top of the plate"}}
+UPRIGHT_15 = NormalConstraint("upright", 15.0)
+
+
+def test_a_press_point_whose_nearest_candidate_fails_the_constraint_is_replaced() -> None:
+    normals = np.tile([0.0, 0.0, 1.0], (81, 1))
+    normals[40] = _tilted(30.0)  # the point nearest the plate's mean
+    cloud = _plate(normals)
+    names = {"target": ["plate"]}
+    (unchecked,) = KeypointResolver().resolve(PRESS, {"target": cloud}, names)
+    assert np.allclose(unchecked.keypoint.position, cloud.points[40])  # as before
+    assert (unchecked.evidence.normal_angle_deg, unchecked.evidence.rejected) == (None, 0)
+    (checked,) = KeypointResolver().resolve(PRESS, {"target": cloud}, names,
+                                            normal_constraint=UPRIGHT_15)
+    position = checked.keypoint.position
+    assert np.linalg.norm(position - cloud.points[40]) == pytest.approx(0.005)  # the next
+    assert checked.keypoint.normal is not None and checked.keypoint.normal[2] == 1.0
+    assert (checked.evidence.normal_angle_deg, checked.evidence.rejected) == (0.0, 1)
+
+
+def test_no_candidate_passing_names_the_keypoint_the_constraint_and_the_best_angle() -> None:
+    tilts = np.linspace(31.2, 40.0, 81)[::-1]  # the best, 31.2°, last and farthest
+    cloud = _plate(np.array([_tilted(t) for t in tilts]))
+    with pytest.raises(KeypointUnresolved) as caught:
+        KeypointResolver().resolve(PRESS, {"target": cloud}, {"target": ["plate"]},
+                                   normal_constraint=UPRIGHT_15)
+    assert str(caught.value) == ("keypoint press_point: no candidate's normal is within 15° "
+                                 "of upright (best 31.2°)")
+    bare = ColouredCloud("plate", cloud.points, np.zeros((81, 3)), cloud.colours)
+    with pytest.raises(KeypointUnresolved) as caught:
+        KeypointResolver().resolve(PRESS, {"target": bare}, {"target": ["plate"]},
+                                   normal_constraint=UPRIGHT_15)
+    assert str(caught.value) == ("keypoint press_point: no candidate's normal is within 15° "
+                                 "of upright (none has one)")
+    (estimated,) = KeypointResolver(estimate_normals=True).resolve(
+        PRESS, {"target": bare}, {"target": ["plate"]}, normal_constraint=UPRIGHT_15)
+    assert estimated.keypoint.normal is not None
+    assert estimated.keypoint.normal == pytest.approx([0.0, 0.0, 1.0], abs=1e-9)
+
+
+def test_a_top_down_pinch_whose_closing_line_is_vertical_is_refused() -> None:
+    pinch = {"grasp_left": {"role": "held", "description": "the top of the plate"},
+             "grasp_right": {"role": "held", "description": "the point of the plate under "
+                             "grasp_left"}}
+    cloud = _plate(np.tile([0.0, 0.0, 1.0], (81, 1)), layers=2)
+    _, right = KeypointResolver().resolve(pinch, {"held": cloud}, {"held": ["plate"]})
+    assert right.keypoint.position[2] == pytest.approx(0.79)  # under it, unchecked
+    with pytest.raises(KeypointUnresolved) as caught:
+        KeypointResolver().resolve(pinch, {"held": cloud}, {"held": ["plate"]},
+                                   normal_constraint=NormalConstraint("upright", 20.0))
+    assert str(caught.value) == (
+        "keypoint grasp_right: no candidate's closing line from grasp_left is within 20° of "
+        "level, as an upright grasp's must be (best 90.0°)")
+
+
+def test_the_unscrew_pivot_on_estimated_normals_is_the_caps_axis() -> None:
+    """The turning axis is the pivot's normal: estimated from the bare cloud, it points up."""
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(find_scene("functional_unscrew"), objects), 0, objects)
+    exact = sample_cloud(scene, scene.instance("screw_bottle"))
+    bare = ColouredCloud(exact.name, exact.points, np.zeros_like(exact.points), exact.colours)
+    turn = {"pivot": {"role": "held", "description": "the centre of the screw bottle's cap's "
+                      "top"}}
+    (pivot,) = KeypointResolver(estimate_normals=True).resolve(
+        turn, {"held": bare}, {"held": ["screw bottle"]},
+        normal_constraint=NormalConstraint("upright", 20.0))
+    assert pivot.keypoint.normal is not None
+    assert float(pivot.keypoint.normal[2]) >= np.cos(np.radians(2.0))
+    assert pivot.evidence.normal_angle_deg is not None
+    assert pivot.evidence.normal_angle_deg <= 2.0 and pivot.evidence.rejected == 0
+
+
+def _pair(scene: BuiltScene, obj: str, left: str, right: str) -> list[ResolvedKeypoint]:
+    keypoints = {"grasp_left": {"role": "held", "description": left},
+                 "grasp_right": {"role": "held", "description": right}}
+    cloud = sample_cloud(scene, scene.instance(obj))
+    return KeypointResolver().resolve(keypoints, {"held": cloud}, {"held": [obj]})
+
+
+def test_an_antipodal_point_is_at_the_reference_height(scenes: dict[str, BuiltScene]) -> None:
+    left, right = _pair(scenes["pick_place_lego"], "red_lego",
+                        "a point on one of the long side faces, across its long axis",
+                        "the centre of the opposite long side face, opposite grasp_left")
+    # The brick's studs make the faces' middles differ; the pair stays level.
+    assert right.keypoint.position[2] == pytest.approx(left.keypoint.position[2], abs=0.002)
+
+
+def test_the_rim_farthest_to_the_left_is_on_the_outer_face() -> None:
+    objects = load_object_library()
+    # The leftmost 5 mm slab of a 2 mm wall holds the inner face's points too.
+    scene = build_scene(load_scene_spec(find_scene("pick_place_bottle_cup"), objects), 7,
+                        objects)
+    left, right = _pair(scene, "red_paper_cup", "the point of the rim farthest to the left",
+                        "the point of the rim opposite grasp_left")
+    assert left.keypoint.normal is not None and left.keypoint.normal[1] > 0.9  # faces left
+    span = float(np.linalg.norm(left.keypoint.position - right.keypoint.position))
+    assert 0.068 <= span <= 0.072  # across the 7 cm cup, not its 2 mm wall
+    (slab, in_slab), (outer, on_outer) = left.evidence.steps[1:3]
+    assert (slab, outer) == ("farthest to the left", "on its outer face")
+    assert on_outer < in_slab  # the inner face's points dropped
+
+
+def test_the_left_side_of_a_handle_is_its_long_face_at_its_middle(
+        scenes: dict[str, BuiltScene]) -> None:
+    scene = scenes["pick_place_tool"]
+    left, right = _pair(scene, "red_screwdriver", "a point on the left side of the handle",
+                        "the point on the right side of the handle, opposite grasp_left")
+    handle = part_cloud(scene, scene.instance("red_screwdriver"), "handle")
+    middle = handle.points.mean(axis=0)
+    for r in (left, right):
+        assert _distance(r.keypoint.position, handle) <= 0.002
+        # Within a few mm of the handle's middle along its length, not at an end.
+        along = float(np.linalg.norm((r.keypoint.position - middle)[:2]))
+        assert along <= 0.016, r.evidence
+    span = float(np.linalg.norm(left.keypoint.position - right.keypoint.position))
+    assert span == pytest.approx(0.026, abs=0.002)  # across the 26 mm handle
+
+
+def test_opposite_on_a_round_wall_is_across_its_axis() -> None:
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(find_scene("pick_place_cone"), objects), 0, objects)
+    left, right = _pair(scene, "blue_cone", "the point of the wall nearest the robot, "
+                        "a third of the way down from its tip",
+                        "the point of the wall farthest from the robot, opposite grasp_left, "
+                        "at the same height")
+    cloud = sample_cloud(scene, scene.instance("blue_cone"))
+    axis = np.median(cloud.points[:, :2], axis=0)
+    # The line between the contacts passes within 3 mm of the cone's axis.
+    a, b = left.keypoint.position[:2], right.keypoint.position[:2]
+    line = (b - a) / np.linalg.norm(b - a)
+    offset = (axis - a) - float((axis - a) @ line) * line
+    assert float(np.linalg.norm(offset)) <= 0.003

@@ -1,5 +1,6 @@
 """The oracle's exact clouds: on the surfaces of an object's geoms, with outward normals."""
 
+import mujoco  # type: ignore[import-not-found, import-untyped, unused-ignore]
 import numpy as np
 
 from maniskill.sim.geom_cloud import sample_cloud
@@ -21,3 +22,21 @@ def test_the_lego_cloud_lies_on_its_box_and_faces_out() -> None:
     assert np.allclose(cloud.colours[0], scene.model.geom_rgba[
         scene.model.geom(scene.instance("red_lego").geoms[0]).id][:3])
     assert cloud.points[:, 2].min() > 0.74  # on the table, not under it
+
+
+def test_no_point_of_a_cloud_lies_inside_another_of_its_geoms() -> None:
+    # The rope's capsules overlap at every joint; their buried ends are no surface.
+    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel")), 0)
+    rope = scene.instance("red_rope")
+    cloud = sample_cloud(scene, rope)
+    model, data = scene.model, scene.data
+    bodies = {model.body(name).id for name in rope.bodies}
+    capsules = [g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in bodies
+                and int(model.geom_type[g]) == int(mujoco.mjtGeom.mjGEOM_CAPSULE)]
+    assert len(capsules) >= 12 and len(cloud) > 500
+    for g in capsules:
+        radius, half = model.geom_size[g][:2]
+        local = (cloud.points - data.geom_xpos[g]) @ data.geom_xmat[g].reshape(3, 3)
+        axis = np.column_stack([np.zeros((len(local), 2)), np.clip(local[:, 2], -half, half)])
+        depth = radius - np.linalg.norm(local - axis, axis=1)
+        assert float(depth.max()) <= 0.0005 + 1e-9
