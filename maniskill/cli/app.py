@@ -14,6 +14,7 @@ from maniskill.cli import (
     bench_commands,
     dsl_commands,
     fill_commands,
+    ground_commands,
     plan_commands,
     run_commands,
     trajectory_commands,
@@ -59,6 +60,7 @@ app.command("fill")(fill_commands.fill_command)
 app.command("diff")(fill_commands.diff_command)
 app.command("trajectory")(trajectory_commands.trajectory_command)
 app.command("run")(run_commands.run_command)
+app.command("ground")(ground_commands.ground_command)
 app.add_typer(scene_app, name="scene")
 app.add_typer(bench_commands.bench_app, name="bench")
 app.add_typer(eval_app, name="eval")

@@ -149,8 +149,10 @@ class Runtime:
                 return RunOutcome(program, names, judge, tuple(traces), failure, state)
         return RunOutcome(program, names, judge, tuple(traces), None, state)
 
-    def _request(self, program: Program, index: int, names: dict[str, str],
-                 fills: list[FillResult]) -> GroundingRequest:
+    def request(self, program: Program, index: int, names: dict[str, str],
+                fills: list[FillResult]) -> GroundingRequest:
+        """What the grounder is asked for step `index`: its artifact, its roles' scene ids
+        (`names`: object name → id) and the ablation."""
         atomic = program.atomic[index]
         held = names.get(atomic.held) if atomic.held else None
         target = names.get(atomic.target) if atomic.target else None
@@ -180,7 +182,7 @@ class Runtime:
                 fills: list[FillResult], state: ExecutionState) -> list[Grounding]:
         observation = self.backend.observe()
         try:
-            return [self.grounder.ground(self._request(program, j, names, fills), observation,
+            return [self.grounder.ground(self.request(program, j, names, fills), observation,
                                          state) for j in run]
         except GroundingFailed as error:
             step = program.atomic[error.step]
@@ -210,7 +212,7 @@ class Runtime:
               fills: list[FillResult], state: ExecutionState, trace: StepTrace) -> ExecutionState:
         atomic = program.atomic[index]
         skill = self.library.atomic_skill(atomic.skill)
-        request = self._request(program, index, names, fills)
+        request = self.request(program, index, names, fills)
 
         self.on_stage(index, atomic.skill, Stage.GROUND)
         with trace.timed(Stage.GROUND):
