@@ -11,7 +11,7 @@ objects:
   - object: black_pen
   - object: green_bowl
   - object: allen_key
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - task: pick the red lego, the black cup, the penguin, the black pen, the green bowl and the allen key into the brown box
   predicate: sequence

@@ -10,7 +10,7 @@ objects:
   - object: red_lego
   - object: black_cup
   - object: red_bowl
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - task: Pick yellow lego and blue lego into cup, pick red lego into red bowl, pour cup into the box, pick red bowl and place into box
   predicate: sequence

@@ -14,7 +14,7 @@ objects:
   - object: red_paper_cup
   - object: blue_water_bottle
   - object: green_bottle
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the black cup into the brown box, predicate: in_target, object: black_cup, target: brown_box}
 - {task: pick the white mug by its handle into the brown box, predicate: in_target, object: white_mug, target: brown_box}

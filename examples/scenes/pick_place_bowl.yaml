@@ -12,7 +12,7 @@ objects:
   - object: white_bowl
   - object: green_bowl
   - object: blue_bowl
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the red bowl into the brown box, predicate: in_target, object: red_bowl, target: brown_box}
 - {task: pick the white bowl into the brown box, predicate: in_target, object: white_bowl, target: brown_box}

@@ -10,7 +10,7 @@ objects:
   - object: black_usb_cable
   - object: red_rope
   - object: blue_towel
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the black usb cable into the brown box, predicate: in_target, object: black_usb_cable, target: brown_box}
 - {task: pick the red rope into the brown box, predicate: in_target, object: red_rope, target: brown_box}

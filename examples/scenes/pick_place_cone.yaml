@@ -10,7 +10,7 @@ objects:
   - object: orange_cone
   - object: blue_cone
   - object: yellow_cone
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the orange cone into the brown box, predicate: in_target, object: orange_cone, target: brown_box}
 - {task: pick the blue cone into the brown box, predicate: in_target, object: blue_cone, target: brown_box}

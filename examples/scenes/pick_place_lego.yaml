@@ -12,7 +12,7 @@ objects:
   - object: yellow_lego
   - object: blue_lego
   - object: lego_tower
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the red lego into the brown box, predicate: in_target, object: red_lego, target: brown_box}
 - {task: pick the yellow lego into the brown box, predicate: in_target, object: yellow_lego, target: brown_box}

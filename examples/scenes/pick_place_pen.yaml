@@ -10,7 +10,7 @@ objects:
   - object: black_pen
   - object: blue_marker
   - object: yellow_pencil
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the black pen into the brown box, predicate: in_target, object: black_pen, target: brown_box}
 - {task: pick the blue marker into the brown box, predicate: in_target, object: blue_marker, target: brown_box}

@@ -12,7 +12,7 @@ objects:
   - object: red_screwdriver
   - object: yellow_screwdriver
   - object: wrench
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the allen key into the brown box, predicate: in_target, object: allen_key, target: brown_box}
 - {task: pick the red screwdriver by the handle into the brown box, predicate: in_target, object: red_screwdriver, target: brown_box}

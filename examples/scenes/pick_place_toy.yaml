@@ -12,7 +12,7 @@ objects:
   - object: rubber_duck
   - object: teddy_bear
   - object: grey_elephant
-  - object: brown_box
+  - {object: large_brown_box, id: brown_box}
 success:
 - {task: pick the penguin by its head into the brown box, predicate: in_target, object: penguin, target: brown_box}
 - {task: pick the rubber duck by its head into the brown box, predicate: in_target, object: rubber_duck, target: brown_box}

@@ -46,10 +46,10 @@ def test_a_good_file_builds(tmp_path: Path) -> None:
      "field 'objects[0].object': unknown object 'red_leggo'; known: allen_key, bead_cup, "
      "black_cup, black_pen, black_usb_cable, blue_bowl, blue_cone, blue_lego, blue_marker, "
      "blue_towel, blue_water_bottle, brown_box, fold_towel, green_bottle, green_bowl, "
-     "grey_elephant, lego_tower, orange_cone, penguin, push_button, red_bowl, red_lego, "
-     "red_paper_cup, red_rope, red_screwdriver, rubber_duck, screw_bottle, teddy_bear, "
-     "white_bowl, white_mug, wrench, yellow_cone, yellow_lego, yellow_pencil, "
-     "yellow_screwdriver"),
+     "grey_elephant, large_brown_box, lego_tower, orange_cone, penguin, push_button, "
+     "red_bowl, red_lego, red_paper_cup, red_rope, red_screwdriver, rubber_duck, "
+     "screw_bottle, teddy_bear, white_bowl, white_mug, wrench, yellow_cone, yellow_lego, "
+     "yellow_pencil, yellow_screwdriver"),
     ("description: a test scene\n", "",
      "field 'description': missing (present here: apiVersion, kind, objects)"),
     ("  - object: black_cup\n", "  - id: cup\n",
