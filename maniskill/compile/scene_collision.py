@@ -5,9 +5,11 @@ through an obstacle.
 Obstacles are axis-aligned boxes in base_link: one per object of the step (its points' box,
 grown by `inflation`), the table a slab whose top is the step's `table_height`. The moving
 arm's links (`{arm}_*`: arm links, gripper, fingers, wrist camera) are checked, and the
-held object as a box fixed in the tool frame while the gripper has it. Samples lie at most
-`max_tool_step` [m] of tool travel and `max_joint_step` [rad] of joint travel apart along
-each straight joint-space piece of the path.
+held object as a box fixed in the tool frame while the gripper has it. The path is checked
+as executed: along the curve the timing moves each segment along (the spline through its
+waypoints, `executed_path.executed_samples`), not the straight pieces between them, at
+samples at most `max_tool_step` [m] of tool travel and `max_joint_step` [rad] of joint
+travel apart.
 
 Intended contacts are allowed and named in the report:
 
@@ -38,6 +40,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.collision_risk import CollisionRisk
+from maniskill.compile.executed_path import executed_samples
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath, SegmentEnd
 from maniskill.compile.timing import time_joint_path
@@ -108,7 +111,8 @@ class AllowedContact:
 @dataclass(frozen=True)
 class SceneCollision:
     """The first real collision along a path: link, obstacle, sample, stage, distance [m],
-    and the index of the plan waypoint being moved to (None: not known)."""
+    the index of the plan waypoint being moved to (None: not known), the arm's joints there
+    and the path segment (None: not known)."""
 
     link: str
     obstacle: str
@@ -117,6 +121,7 @@ class SceneCollision:
     distance: float
     waypoint: int | None
     configuration: Vector | None = None  # the arm's joints there [rad]
+    segment: int | None = None  # the index of the path segment it lies on
 
 
 @dataclass(frozen=True)
@@ -300,36 +305,32 @@ def find_scene_collision(
         return _report(
             checker, sample + 1, SceneCollision(*hit[:2], 0, "start", hit[2], None, first)
         )
-    for segment in path.segments:
-        points, tools = segment.waypoints, segment.tool_positions
-        for k in range(1, len(points)):
-            travel = float(np.linalg.norm(tools[k] - tools[k - 1]))
-            turn = float(np.max(np.abs(points[k] - points[k - 1])))
-            count = max(
-                1, int(np.ceil(max(travel / opts.max_tool_step, turn / opts.max_joint_step)))
-            )
+    for number, segment in enumerate(path.segments):
+        samples, toward = executed_samples(segment, opts.max_tool_step, opts.max_joint_step)
+        for arm, k in zip(samples, toward, strict=True):
+            sample += 1
+            q[indices] = arm
             stage = segment.stages[k]
-            for j in range(1, count + 1):
-                sample += 1
-                q[indices] = points[k - 1] + (points[k] - points[k - 1]) * (j / count)
-                if stage in skip:
-                    continue
-                hit = checker.check(q, sample, stage)
-                if hit is None and stage in free:
-                    touching = model.self_collisions(q, path.arm)
-                    if touching:
-                        hit = (*touching[0], 0.0)
-                if hit is not None:
-                    found = SceneCollision(
-                        hit[0],
-                        hit[1],
-                        sample,
-                        stage,
-                        hit[2],
-                        waypoint_of.get(stage),
-                        q[indices].copy(),
-                    )
-                    return _report(checker, sample + 1, found)
+            if stage in skip:
+                continue
+            hit = checker.check(q, sample, stage)
+            if hit is None and stage in free:
+                touching = model.self_collisions(q, path.arm)
+                if touching:
+                    hit = (*touching[0], 0.0)
+            if hit is not None:
+                found = SceneCollision(
+                    hit[0],
+                    hit[1],
+                    sample,
+                    stage,
+                    hit[2],
+                    waypoint_of.get(stage),
+                    q[indices].copy(),
+                    number,
+                )
+                return _report(checker, sample + 1, found)
+        q[indices] = segment.waypoints[-1]
         _arrive(model, q, path, step, checker, segment.end)
     return _report(checker, sample + 1, None)
 
@@ -434,10 +435,10 @@ def risk_of(
     replans; given the model and the path, its time is worked out when asked for."""
     when = None
     if model is not None and path is not None and found.configuration is not None:
-        configuration = found.configuration
+        configuration, segment = found.configuration, found.segment
 
         def when() -> float | None:
-            return time_of(model, path, configuration)
+            return time_of(model, path, configuration, segment)
 
     return CollisionRisk(
         step.index,
@@ -452,15 +453,23 @@ def risk_of(
     )
 
 
-def time_of(model: RobotModel, path: JointPath, configuration: Vector) -> float | None:
+def time_of(
+    model: RobotModel, path: JointPath, configuration: Vector, segment: int | None = None
+) -> float | None:
     """When the timed trajectory of `path` (default timing) comes nearest to the arm joints
-    `configuration` [s]; None if the path cannot be timed."""
+    `configuration` [s], within segment `segment` if given (a path that comes back the way it
+    went meets the same joints twice); None if the path cannot be timed."""
+    through = path if segment is None else replace(path, segments=path.segments[: segment + 1])
     try:
-        trajectory = time_joint_path(model, path)
+        trajectory = time_joint_path(model, through)
+        first = 0
+        if segment:
+            before = replace(path, segments=path.segments[:segment])
+            first = time_joint_path(model, before).sample_count - 1
     except TimingFailed:
         return None
-    gaps = np.max(np.abs(trajectory.positions - configuration), axis=1)
-    return float(trajectory.times[int(np.argmin(gaps))])
+    gaps = np.max(np.abs(trajectory.positions[first:] - configuration), axis=1)
+    return float(trajectory.times[first + int(np.argmin(gaps))])
 
 
 def with_clearance(

@@ -14,6 +14,9 @@ uniformly (which lowers velocities and accelerations). After each segment that e
 gripper event or a dwell the arm holds still for the dwell, and the gripper event is at
 the segment's arrival time.
 
+`timing_curve` is the spline of a segment on its own, the curve every timed sample of the
+segment lies on whatever the speed (what the scene check walks: `executed_path`).
+
 `constant_velocity_timing` times the same path at one constant path speed, the fastest
 that respects the same limits everywhere on it (ramps ignored): the reference that shows
 what time-optimal timing buys.
@@ -104,20 +107,59 @@ def joint_limits(
     return velocity, acceleration
 
 
-def _distinct(waypoints: Vector) -> Vector:
-    keep = [0]
+def _runs(waypoints: Vector) -> tuple[list[int], NDArray[np.intp]]:
+    """The waypoints the timing keeps (the first of each run of repeats within 1e-9 rad,
+    the last waypoint for the last run) and, for every waypoint, the index of its run."""
+    if len(waypoints) < 2 or np.all(np.max(np.abs(np.diff(waypoints, axis=0)), axis=1) > 1e-9):
+        return list(range(len(waypoints))), np.arange(len(waypoints), dtype=np.intp)
+    keep, run = [0], [0]
     for k in range(1, len(waypoints)):
         if np.max(np.abs(waypoints[k] - waypoints[keep[-1]])) > 1e-9:
             keep.append(k)
+        run.append(len(keep) - 1)
     if keep[-1] != len(waypoints) - 1 and len(keep) > 1:
         keep[-1] = len(waypoints) - 1
-    return np.asarray(waypoints[keep], dtype=float)
+    return keep, np.array(run, dtype=np.intp)
+
+
+def _distinct(waypoints: Vector) -> Vector:
+    return np.asarray(waypoints[_runs(waypoints)[0]], dtype=float)
 
 
 def _spline(waypoints: Vector) -> tuple[Any, Vector]:
     distances = np.linalg.norm(np.diff(waypoints, axis=0), axis=1)
     ss = np.concatenate([[0.0], np.cumsum(distances)])
     return toppra.SplineInterpolator(ss, waypoints, bc_type="clamped"), ss
+
+
+@dataclass(frozen=True, eq=False)
+class TimingCurve:
+    """The curve in joint space that the timing moves one segment along, whatever the
+    speed: the clamped cubic spline through its distinct joint waypoints, its path
+    parameter the cumulative joint distance [rad]. `knots` (K,) is the path parameter at
+    each of the segment's K waypoints (a repeated waypoint shares its run's); every timed
+    sample of the segment is the curve at some parameter in [0, knots[-1]]."""
+
+    knots: Vector
+    rest: Vector  # the first waypoint [rad] (J,): the whole curve when it does not move
+    spline: Any = None  # None: the segment does not move
+
+    def at(self, s: Vector) -> Vector:
+        """The joint positions [rad] (n x J) at path parameters `s` [rad] (n,)."""
+        s = np.asarray(s, dtype=float)
+        if self.spline is None:
+            return np.repeat(self.rest[None, :], len(s), axis=0)
+        return np.asarray(self.spline(s), dtype=float).reshape(len(s), -1)
+
+
+def timing_curve(waypoints: Vector) -> TimingCurve:
+    """The curve `time_segment` moves a segment through `waypoints` (K x J) [rad] along."""
+    points = np.asarray(waypoints, dtype=float)
+    keep, run = _runs(points)
+    if len(keep) < 2:
+        return TimingCurve(np.zeros(len(points)), points[0].copy())
+    spline, ss = _spline(points[keep])
+    return TimingCurve(np.asarray(ss[run], dtype=float), points[0].copy(), spline)
 
 
 class _ConstantAccelerationProfile:
