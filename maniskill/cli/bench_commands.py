@@ -111,48 +111,35 @@ def bench_sim(
 
 @bench_app.command("compile")
 def bench_compile(
-    trials: Annotated[
-        int, typer.Option("--trials", min=1, max=500, help="Random layouts per task.")
-    ] = 20,
-    seed: Annotated[int, seed_option("Seed of the layouts.")] = 0,
+    seeds: Annotated[
+        int, typer.Option("--seeds", min=1, max=50, help="Layouts per scene (seeds 0..N-1).")
+    ] = 5,
+    suites: Annotated[
+        list[str] | None,
+        typer.Option("--suite", help="Only this suite's tasks (repeatable; default: all)."),
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON document.")] = False,
 ) -> None:
-    """Grounded step to validated trajectory: p50/p99 per atomic skill (targets 30 ms /
-    150 ms), the paper's Task C (target 1.5 s), and TOPPRA against constant velocity."""
-    from maniskill.bench.compile_bench import run_compile_bench
+    """The suites' tasks on seeded layouts of their scenes, grounded by the oracle on the
+    initial world and compiled open-loop from home: the share that compiles, p50/p99 per
+    atomic skill with a failed step as a miss (targets 30 ms / 150 ms), Task C (1.5 s)."""
+    from maniskill.bench.compile_bench import run_compile_bench, summary_lines
     from maniskill.cli.library_sources import load_skill_library
     from maniskill.robot.robot_model import load_robot_model
+
+    def report(layout: str) -> None:
+        if not as_json:
+            typer.echo(f"  {layout} …", err=True)
 
     with reported_errors():
         library = load_skill_library(None).library
         model = load_robot_model()
+        result = run_compile_bench(library, model, seeds, suites, progress=report)
     if as_json:
-        result = run_compile_bench(library, model, trials, seed)
         typer.echo(json.dumps(result.as_dict(), indent=2))
         return
-    with typer.progressbar(length=trials, label="compiling", file=None) as bar:
-        result = run_compile_bench(library, model, trials, seed, progress=lambda _: bar.update(1))
-    typer.echo(f"{trials} random layouts of 4 tasks (pick into a box, pour, unscrew, press)")
-    for s in result.skills:
-        times = (
-            f"p50 {s.p50_ms:.1f} ms  p99 {s.p99_ms:.1f} ms"
-            if s.p50_ms is not None
-            else "no step compiled"
-        )
-        failed = f"  {s.failed} failed, e.g. {s.first_failure}" if s.first_failure else ""
-        typer.echo(f"  {s.skill:<8} {s.compiled:>4} steps  {times}{failed}")
-    for name, target in result.targets.items():
-        verdict = "met" if target["met"] else "MISSED"
-        typer.echo(f"  {name}: {target['measured']} (target {target['target']}): {verdict}")
-    if result.task_c_failure:
-        typer.echo(f"  Task C failed: {result.task_c_failure}")
-    parts = ", ".join(f"{k} {v:.1f} ms" for k, v in result.breakdown_ms.items())
-    typer.echo(f"  where the time goes (per step): {parts}")
-    ratio = result.constant_velocity_duration_s / max(result.toppra_duration_s, 1e-9)
-    typer.echo(
-        f"  trajectory time: TOPPRA {result.toppra_duration_s:.1f} s, constant velocity "
-        f"{result.constant_velocity_duration_s:.1f} s ({ratio:.2f}x longer)"
-    )
+    for line in summary_lines(result):
+        typer.echo(line)
 
 
 @bench_app.command("ground")

@@ -1,9 +1,10 @@
-"""Synthetic grounding: cylinders on a table for benchmarks and examples, and the stand-in
-keypoint placement (by label name and normal class) that the oracle grounder also uses
-until the keypoint resolver reads the contracts.
+"""Synthetic grounding: cylinders on a table, and keypoints placed on them by label name and
+normal class, for the example grounded programs (`scripts/make_grounded_examples.py`) and the
+compiler's tests. No grounder uses it: grounders answer the contracts with the keypoint
+resolver.
 
 The cylinders are not perception (which reads only images): they are known because they
-were made. They serve `msf bench compile` and the example grounded programs.
+were made.
 """
 
 from dataclasses import dataclass
@@ -86,8 +87,8 @@ def _half_extent(body: ObjectGeometry, direction: Vector) -> float:
 def keypoints_for(
     contract: dict[str, Any], held: ObjectGeometry | None, target: ObjectGeometry | None
 ) -> list[GroundedKeypoint]:
-    """The keypoints of a filled contract placed by label name and normal class alone (the
-    stand-in until the keypoint resolver reads the contract's descriptions): grasp pairs
+    """The keypoints of a filled contract placed by label name and normal class alone, on
+    cylinders whose descriptions nobody needs to read: grasp pairs
     across the object (level at mid-height for a horizontal normal, else near the top),
     a pivot on the held object's rim toward the target, every other label on the top's
     centre of its role's object."""

@@ -10,13 +10,15 @@ from functools import cache
 import pytest
 
 from maniskill.bench import compile_trial
-from maniskill.bench.compile_bench import (
+from maniskill.bench.compile_bench import percentile, run_compile_bench, select_tasks
+from maniskill.bench.compile_trial import (
+    MISSED,
+    TaskTrial,
+    TrialSetup,
     failure_causes,
-    percentile,
-    run_compile_bench,
-    select_tasks,
+    normalised,
+    run_trial,
 )
-from maniskill.bench.compile_trial import MISSED, TaskTrial, TrialSetup, normalised, run_trial
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.program_compiler import CompiledProgram, ProgramCompiler, StepFailed
 from maniskill.compile.world_state import WorldState
