@@ -7,7 +7,8 @@ or the handle, then a surface such as its side or top), heights filter it, relat
 the slab of points nearest their extreme (nearest the robot, farthest to the left, ...),
 and a reference places the point across from, under, or beside an earlier keypoint. The
 point is a real cloud point, with its normal, except for a centre or an opening, whose
-centre lies on no surface. Every step is recorded as evidence; a part the object lacks is
+centre lies on no surface. Every step is recorded as evidence. A colour or a region the
+object lacks ("the handle" of a bowl) leaves the keypoint unresolved; a surface not found is
 dropped with a warning (a fallback, counted), never silently.
 
 The candidates left are ranked (nearest their mean first; a centre before the face's points
@@ -215,6 +216,11 @@ class KeypointResolver:
              fallback: str | None = None) -> ResolvedKeypoint:
         if len(cloud) == 0:
             raise KeypointUnresolved(query.label, f"the cloud of '{cloud.name}' is empty")
+        broken = int((~np.isfinite(cloud.points).all(axis=1)).sum())
+        if broken:
+            # A sensor's bad pixels: never a silent wrong point.
+            raise KeypointUnresolved(query.label, f"{broken} of the {len(cloud)} points of "
+                                     f"'{cloud.name}' are NaN or infinite")
         state = _Points(cloud, np.arange(len(cloud)))
         warnings: list[str] = [] if fallback is None else [fallback]
         if query.unknown:
@@ -240,10 +246,11 @@ class KeypointResolver:
                                 evidence)
 
     def _narrow(self, query: KeypointQuery, state: _Points) -> None:
-        """The colour, the regions, then the surfaces of the part chain."""
+        """The colour, the regions, then the surfaces of the part chain. A colour or a region
+        the object lacks ("the handle" of a bowl) leaves the keypoint unresolved; a surface
+        not found is dropped with a warning (a fallback)."""
         if query.colour is not None:
-            state.keep(f"{query.colour}", colour_mask(state.sub(), query.colour, self.palette),
-                       optional=True)
+            state.keep(f"{query.colour}", colour_mask(state.sub(), query.colour, self.palette))
         ordered = sorted(query.parts, key=lambda p: (p not in REGIONS, query.parts.index(p)))
         surfaces = [p for p in ordered if p not in REGIONS and p not in ("side", "centre")]
         for part in ordered:
@@ -253,7 +260,7 @@ class KeypointResolver:
                 if part == "opening":
                     state.keep("the rim", PARTS["rim"](state.sub()), optional=True)
                 continue
-            state.keep(f"the {part}", PARTS[part](state.sub()), optional=True)
+            state.keep(f"the {part}", PARTS[part](state.sub()), optional=part not in REGIONS)
 
     def _relate(self, query: KeypointQuery, state: _Points, others: Mapping[str, ColouredCloud],
                 done: Mapping[str, GroundedKeypoint]) -> None:

@@ -149,6 +149,13 @@ def test_words_it_does_not_know_are_a_warning_and_an_empty_cloud_an_error(
     with pytest.raises(KeypointUnresolved) as caught:
         KeypointResolver().resolve(odd, {"held": empty}, {"held": ["red lego"]})
     assert str(caught.value) == "keypoint press_point: the cloud of 'red_lego' is empty"
+    points = np.array([[0.4, 0.0, 0.76], [np.nan, 0.0, 0.76], [0.41, 0.0, 0.76]])
+    broken = ColouredCloud("red_lego", points, np.tile([0.0, 0.0, 1.0], (3, 1)),
+                           np.zeros((3, 3)))
+    with pytest.raises(KeypointUnresolved) as caught:
+        KeypointResolver().resolve(odd, {"held": broken}, {"held": ["red lego"]})
+    assert str(caught.value) == (
+        "keypoint press_point: 1 of the 3 points of 'red_lego' are NaN or infinite")
 
 
 def _plate(normals: np.ndarray, layers: int = 1) -> ColouredCloud:
@@ -297,3 +304,15 @@ def test_opposite_on_a_round_wall_is_across_its_axis() -> None:
     line = (b - a) / np.linalg.norm(b - a)
     offset = (axis - a) - float((axis - a) @ line) * line
     assert float(np.linalg.norm(offset)) <= 0.003
+
+
+def test_a_part_the_object_lacks_leaves_the_keypoint_unresolved(
+        scenes: dict[str, BuiltScene]) -> None:
+    with pytest.raises(KeypointUnresolved) as caught:
+        _pair(scenes["pick_place_bowl"], "red_bowl", "a point on the left side of the handle",
+              "the point opposite grasp_left")
+    assert str(caught.value) == "keypoint grasp_left: no point of 'red_bowl' is the handle"
+    with pytest.raises(KeypointUnresolved) as caught:
+        _pair(scenes["pick_place_bowl"], "red_bowl", "a point on the yellow part",
+              "the point opposite grasp_left")
+    assert str(caught.value) == "keypoint grasp_left: no point of 'red_bowl' is yellow"
