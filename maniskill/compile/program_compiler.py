@@ -22,6 +22,12 @@ at home, is in the way of an arm that reaches across the body for a side grasp.
 An arm that pins something (a Press in mode pin) is busy and never parked: it
 stands where it is, an obstacle that does not move, until its rule ends.
 
+The torso holds one posture through a program (`torso_posture.py`): compiling from a world
+whose posture is not chosen yet, the compiler chooses it from all the steps it is given and
+moves the torso there first, in a straight joint-space line with both arms still, as a step
+of its own (`CompiledStep.torso`); the runtime chooses it itself, from the whole program,
+before the first step, and hands the compiler worlds that hold it.
+
 The compiler keeps no world of its own: it compiles from a `WorldState`, the
 runtime's read-only copy of the execution state Φ (the measured joints, what
 each arm holds), and looks ahead by making new states from it, so that later
@@ -56,6 +62,7 @@ from maniskill.compile.scene_collision import (
     intended_contacts,
 )
 from maniskill.compile.template_instantiation import TemplateInstantiator
+from maniskill.compile.torso_posture import PostureChoice, TorsoPostureChooser
 from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOptions, compile_path
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
@@ -69,6 +76,7 @@ from maniskill.robot.robot_model import RobotModel
 Vector = NDArray[np.float64]
 
 PARK_SKILL = "Park"  # the skill name a parking move's plan and path carry
+TORSO_SKILL = "Torso"  # the skill name a torso move's plan and path carry
 LIMIT_BAND = 0.3  # [rad]
 
 #: The failures of the task itself (exit code 2): what a step's arm choice may pass over.
@@ -127,14 +135,18 @@ class CompiledStep:
     compiled: CompiledTrajectory
     seconds: float = 0.0  # wall time to compile it, arm choice included [s]
     parking: bool = False  # the other arm's move to park before `step`, not the step itself
+    torso: bool = False  # the torso's move to the program's posture (`parking` too), both arms
+    # still (`arm` is the arm whose tool the backend records)
 
 
 @dataclass(frozen=True, eq=False)
 class CompiledProgram:
-    """Every step's trajectory, in order, and the configuration the program ends in."""
+    """Every step's trajectory, in order, the configuration the program ends in, and the
+    torso posture chosen for it (None: the world's was held)."""
 
     steps: tuple[CompiledStep, ...]
     final: Vector
+    posture: PostureChoice | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,6 +178,7 @@ class ProgramCompiler:
         seed: int = 0,
         max_opening_m: float = 0.1,
         scene_options: SceneCheckOptions | None = None,
+        choose_torso: bool = True,
     ) -> None:
         self.library = library
         self.model = model
@@ -179,6 +192,10 @@ class ProgramCompiler:
         camera = hand_points(model, ARM_SIDES[0])[HAND_LINKS.index(CAMERA_LINK)]
         fingers = FingerClearance(model.spec.geometry.finger_pad)
         self.instantiator = TemplateInstantiator(library, max_opening_m, camera, fingers)
+        # Whether a world without a chosen torso posture gets one (False: the torso is held
+        # where the world has it).
+        self.choose_torso = choose_torso
+        self.postures = TorsoPostureChooser(library, model, self.instantiator, seed)
 
     def _contact(self, step: GroundedStep) -> str:
         return self.library.atomic_skill(step.skill).contact
@@ -475,6 +492,50 @@ class ProgramCompiler:
             raise StepFailed(step.index, step.skill, f"parking the {arm} arm: {error}") from error
         return CompiledStep(step, arm, plan, result, time.perf_counter() - started, parking=True)
 
+    def torso_move(
+        self, step: GroundedStep, state: WorldState, posture: str
+    ) -> CompiledStep | None:
+        """The torso's move from `state` to robot.yaml's `posture` before `step`, both arms
+        still (None: it is there already): a straight joint-space line, timed and validated
+        (both tools in the workspace, no self-collision) and checked against the scene for
+        both hands.
+
+        Raises:
+            StepFailed: the move fails a check (with `step`'s index).
+        """
+        started = time.perf_counter()
+        indices = list(self.model.group_indices("torso"))
+        here = state.q[indices]
+        there = np.asarray(self.model.spec.torso_postures[posture], dtype=float)
+        if float(np.max(np.abs(there - here))) < 1e-6:
+            return None
+        joints = self.model.group("torso")
+        points = np.vstack([here, joint_line(here, there, self.options.path.max_joint_step)])
+        arm = ARM_SIDES[0]
+        tools = tool_positions(self.model, state.q, joints, points, arm)
+        segment = JointSegment(points, ("torso",) * len(points), tools, None)
+        path = JointPath(step.index, TORSO_SKILL, arm, joints, state.q, (segment,))
+        end = self.model.tcp_pose(state.with_posture(self.model, posture).q, arm)
+        plan = CartesianPlan(
+            step.index, TORSO_SKILL, arm, (Waypoint("torso", end, 1e-3, 0.1, "free"),)
+        )
+        where = f"moving the torso to {posture}"
+        # Nothing is held yet: the step's objects are obstacles like the others.
+        scene = replace(step, held=None, target=None, obstacles=tuple(
+            g for g in (step.held, step.target, *step.obstacles) if g is not None))
+        for side in ARM_SIDES:
+            hit = find_scene_collision(self.model, replace(path, arm=side), scene, None,
+                                       self.scene_options).collision
+            if hit is not None:
+                raise StepFailed(step.index, step.skill, f"{where}: {hit.link} comes "
+                                 f"{hit.distance * 1e3:.1f} mm from {hit.obstacle}")
+        try:
+            result = compile_path(self.model, path, state.q, self.options)
+        except (TimingFailed, UnsafeTrajectory) as error:
+            raise StepFailed(step.index, step.skill, f"{where}: {error}") from error
+        seconds = time.perf_counter() - started
+        return CompiledStep(step, arm, plan, result, seconds, parking=True, torso=True)
+
     def compile(
         self, steps: Sequence[GroundedStep], world: WorldState | None = None
     ) -> CompiledProgram:
@@ -488,6 +549,13 @@ class ProgramCompiler:
         """
         state = world or WorldState.at_start(self.model)
         compiled: list[CompiledStep] = []
+        posture = None
+        if state.posture is None and self.choose_torso and steps:
+            posture = self.postures.choose(steps, state)
+            move = self.torso_move(steps[0], state, posture.posture)
+            if move is not None:
+                compiled.append(move)
+            state = state.with_posture(self.model, posture.posture)
         assigned: dict[int, str] = {}
         prepared: dict[int, tuple[CartesianPlan, JointPath]] = {}
         for i, step in enumerate(steps):
@@ -524,4 +592,4 @@ class ProgramCompiler:
                 CompiledStep(grounded, arm, plan, result, time.perf_counter() - started)
             )
             state = self._advance(grounded, arm, plan, result.path, state)
-        return CompiledProgram(tuple(compiled), state.q.copy())
+        return CompiledProgram(tuple(compiled), state.q.copy(), posture)

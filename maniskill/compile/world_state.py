@@ -53,13 +53,15 @@ class WorldState:
     """The configuration `q` [rad or m, the model's joint order], the objects `held`
     (name → holding), the objects let go of (`placed`: name → their rigid motion since
     grounding, None when let go in or on a target: part of it from then on, no obstacle of
-    their own) and the arms `pinning` an object they do not hold (arm → object: busy, and
-    standing still where they are)."""
+    their own), the arms `pinning` an object they do not hold (arm → object: busy, and
+    standing still where they are) and the torso `posture` the program holds (robot.yaml's
+    `torso_postures`; None: not chosen yet, the compiler chooses it before the first step)."""
 
     q: Vector
     held: Mapping[str, HeldObject] = field(default_factory=dict)
     placed: Mapping[str, Pose | None] = field(default_factory=dict)
     pinning: Mapping[str, str] = field(default_factory=dict)
+    posture: str | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only_array(self.q))
@@ -101,6 +103,17 @@ class WorldState:
     def with_q(self, q: Vector) -> "WorldState":
         """The same world at configuration `q` (what the arms hold moves along)."""
         return replace(self, q=q)
+
+    def with_posture(self, model: RobotModel, posture: str) -> "WorldState":
+        """The world with the torso at robot.yaml's posture `posture`, held from now on (the
+        arms' joints as they are; what they hold moves along).
+
+        Raises:
+            KeyError: no such posture.
+        """
+        q = self.q.copy()
+        q[list(model.group_indices("torso"))] = model.spec.torso_postures[posture]
+        return replace(self, q=q, posture=posture)
 
     def parked(self, model: RobotModel, arm: str) -> "WorldState":
         """The world with `arm` at its park configuration."""

@@ -41,7 +41,8 @@ class ArmState:
 class ExecutionState:
     """Φ (see the module docstring). `q` is the measured configuration [rad or m] in the
     robot model's joint order; `run_arm` maps a step index to the arm chosen for its run
-    of contact (it stays once chosen)."""
+    of contact (it stays once chosen); `posture` the torso posture the runtime holds
+    (robot.yaml's `torso_postures`; None: not chosen yet)."""
 
     q: Vector
     arms: Mapping[str, ArmState]
@@ -49,6 +50,7 @@ class ExecutionState:
     grounded_at: Mapping[str, Vector] = field(default_factory=dict)  # q when last grounded
     released: Mapping[str, Vector] = field(default_factory=dict)
     run_arm: Mapping[int, str] = field(default_factory=dict)
+    posture: str | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "q", read_only_array(self.q))
@@ -105,13 +107,18 @@ class ExecutionState:
         arms[arm] = replace(arms[arm], touches=ident)
         return replace(self, arms=arms)
 
+    def with_posture(self, posture: str) -> "ExecutionState":
+        """The state with the torso held at `posture` from now on."""
+        return replace(self, posture=posture)
+
     def with_run_arm(self, steps: range, arm: str) -> "ExecutionState":
         """The state with `arm` chosen for every step index in `steps`."""
         return replace(self, run_arm={**self.run_arm, **{i: arm for i in steps}})
 
     def world(self, model: RobotModel) -> WorldState:
-        """The compiler's read-only copy: the measured joints and each held object with
-        its last grounded geometry, carried by the tool from where it was then."""
+        """The compiler's read-only copy: the measured joints, each held object with its
+        last grounded geometry, carried by the tool from where it was then, and the torso
+        posture held."""
         held = {}
         for arm, ident in ((a, s.holds) for a, s in self.arms.items() if s.holds):
             geometry = self.objects.get(ident)
@@ -123,11 +130,12 @@ class ExecutionState:
             held[ident] = HeldObject(arm, model.tcp_pose(self.grounded_at[ident], arm), geometry)
         pinning = {a: s.touches for a, s in self.arms.items()
                    if s.touches is not None and s.holds is None}
-        return WorldState(self.q, held, pinning=pinning)
+        return WorldState(self.q, held, pinning=pinning, posture=self.posture)
 
     def as_dict(self) -> dict[str, object]:
         """The state as plain data for the trace (geometry as dimensions only)."""
         return {
+            "posture": self.posture,
             "arms": {a: {"holds": s.holds, "touches": s.touches,
                          "contact_width_m": s.contact_width,
                          "opening_m": round(s.opening, 5), "effort_n": round(s.effort, 3)}

@@ -91,7 +91,7 @@ class RunReport:
             "agent": request.agent_name, "ablation": request.ablation,
             "calls": [c.as_dict() for c in outcome.program.calls],
             "objects": outcome.names, "judge": outcome.judge.as_dict(),
-            "steps": [s.as_dict() for s in outcome.steps],
+            "torso": outcome.torso, "steps": [s.as_dict() for s in outcome.steps],
             "failure": None if outcome.failure is None else outcome.failure.as_dict(),
             "believed_success": self.believed, "world": world, "succeeded": self.succeeded,
             "believed_but_failed": self.believed and not self.succeeded,

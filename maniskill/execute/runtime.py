@@ -2,6 +2,12 @@
 observation → check its pre-conditions → compile → validate → execute → check its
 post-conditions → update Φ.
 
+Before the first step the torso takes the program's posture and holds it
+(`maniskill/compile/torso_posture.py`): every step is grounded from the first observation,
+the posture in which the arms reach the most of them is chosen, and the torso moves there
+as a compiled, timed, validated torso-only trajectory, both arms still (`RunOutcome.torso`
+records the posture and why). Re-choosing it between calls is not done yet.
+
 Look-ahead stays: at each step the rest of its contact run (Grasp … Release) is grounded
 from the same observation and compiled from the measured configuration and Φ, so the arm
 is chosen for the whole run; only the step itself (after any parking move of the other
@@ -68,7 +74,7 @@ class RunOptions:
 @dataclass(frozen=True, eq=False)
 class RunOutcome:
     """What a run did: its program, the judge, every step's trace, the failure (None: every
-    step's conditions held) and the final Φ."""
+    step's conditions held), the final Φ and the torso posture (None: not reached)."""
 
     program: Program
     names: dict[str, str]
@@ -76,6 +82,7 @@ class RunOutcome:
     steps: tuple[StepTrace, ...]
     failure: RunFailure | None
     state: ExecutionState
+    torso: dict[str, object] | None = None
 
 
 def _contact_width(grounding: Grounding) -> float | None:
@@ -139,6 +146,11 @@ class Runtime:
         state = ExecutionState.initial(backend.joint_positions(), backend.gripper_openings())
         state = self.measured(state)
         traces: list[StepTrace] = []
+        torso: dict[str, object] | None = None
+        try:
+            state, torso = self._hold_torso(program, names, fills, state)
+        except RunFailure as failure:
+            return RunOutcome(program, names, judge, (), failure, state, torso)
         for index, atomic in enumerate(program.atomic):
             trace = StepTrace.start(index, atomic, fills[index])
             traces.append(trace)
@@ -146,8 +158,47 @@ class Runtime:
                 state = self._step(program, index, names, fills, state, trace)
             except RunFailure as failure:
                 trace.failure = failure.as_dict()
-                return RunOutcome(program, names, judge, tuple(traces), failure, state)
-        return RunOutcome(program, names, judge, tuple(traces), None, state)
+                return RunOutcome(program, names, judge, tuple(traces), failure, state, torso)
+        return RunOutcome(program, names, judge, tuple(traces), None, state, torso)
+
+    def _hold_torso(self, program: Program, names: dict[str, str], fills: list[FillResult],
+                    state: ExecutionState) -> tuple[ExecutionState, dict[str, object]]:
+        """Φ with the torso at the program's posture (moved there, both arms still), and the
+        trace's record of it. Steps the first observation cannot ground are left out of the
+        choice (the step loop reports them when it gets there).
+
+        Raises:
+            RunFailure: the move fails a check (stage compile or validate) or is blocked
+                (stage execute), named as step 0.
+        """
+        observation = self.backend.observe()
+        steps = []
+        for index in range(len(program.atomic)):
+            try:
+                steps.append(self.grounder.ground(self.request(program, index, names, fills),
+                                                  observation, state).step)
+            except GroundingFailed:
+                continue
+        world = state.world(self.model)
+        choice = self.compiler.postures.choose(steps, world)
+        record: dict[str, object] = {**choice.as_dict(), "grounded_steps": len(steps),
+                                     "moved": False, "duration_s": 0.0}
+        skill = program.atomic[0].skill if program.atomic else ""
+        if steps:
+            try:
+                move = self.compiler.torso_move(steps[0], world, choice.posture)
+            except StepFailed as error:
+                stage = (Stage.VALIDATE if isinstance(error.__cause__, UnsafeTrajectory)
+                         else Stage.COMPILE)
+                raise RunFailure(0, skill, stage, error.cause) from error
+            if move is not None:
+                try:
+                    done = self.backend.execute(move, None)
+                except ExecutionFailed as error:
+                    raise RunFailure(0, skill, Stage.EXECUTE,
+                                     f"moving the torso to {choice.posture}: {error}") from error
+                record.update(moved=True, duration_s=round(done.duration, 4))
+        return self.measured(state).with_posture(choice.posture), record
 
     def request(self, program: Program, index: int, names: dict[str, str],
                 fills: list[FillResult]) -> GroundingRequest:

@@ -55,6 +55,9 @@ class RobotSpec:
     groups: dict[str, tuple[str, ...]]
     home: dict[str, float]
     park: dict[str, float]  # arm joint -> where an idle arm waits [rad] (robot.yaml `park`)
+    #: name -> torso joint values [rad] in the torso group's order (robot.yaml
+    #: `torso_postures`; home's torso alone when robot.yaml has none), home's first.
+    torso_postures: dict[str, tuple[float, ...]]
     workspace: Workspace
     grippers: dict[str, GripperSpec]
     operating_limits: OperatingLimits
@@ -168,6 +171,26 @@ def _park(root: YamlNode, facts: RobotFacts, groups: dict[str, tuple[str, ...]]
                 f"{value:g} is outside the joint's limits [{joint.lower:g}, {joint.upper:g}]")
         park[name] = value
     return park
+
+
+def _torso_postures(root: YamlNode, facts: RobotFacts, groups: dict[str, tuple[str, ...]],
+                    home: dict[str, float]) -> dict[str, tuple[float, ...]]:
+    torso = groups.get("torso", ())
+    postures: dict[str, tuple[float, ...]] = {"home": tuple(home[j] for j in torso)}
+    if not root.has("torso_postures"):
+        return postures
+    limits = {joint.name: joint for joint in facts.moving_joints}
+    for name, node in root["torso_postures"].items():
+        values = node.vector(len(torso))
+        for joint, value in zip(torso, values, strict=True):
+            low, high = limits[joint].lower, limits[joint].upper
+            if not low <= value <= high:
+                raise node.fail(f"{joint} = {value:g} is outside the joint's limits "
+                                f"[{low:g}, {high:g}]")
+        if name == "home" and values != postures["home"]:
+            raise node.fail(f"home must be home's torso {list(postures['home'])}")
+        postures[name] = values
+    return postures
 
 
 def _grippers(root: YamlNode, facts: RobotFacts,
@@ -390,6 +413,7 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
     cameras = _cameras(root, facts)
     _check_frame_names(root, facts, grippers, cameras)
     workspace = root["workspace"]
+    home = _home(root, facts)
     return RobotSpec(
         path=folder / ROBOT_FILE,
         robot=facts.robot,
@@ -397,8 +421,9 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
         urdf_path=folder / root["urdf"].text(),
         mjcf_path=folder / root["mjcf"].text(),
         groups=groups,
-        home=_home(root, facts),
+        home=home,
         park=_park(root, facts, groups),
+        torso_postures=_torso_postures(root, facts, groups, home),
         workspace=Workspace(workspace["table_height"].positive(),
                             workspace["above_table"].positive(),
                             workspace["in_front"].positive(),

@@ -84,6 +84,24 @@ park:
   right_arm_joint5: -0.703
   right_arm_joint6: 0.968
 
+# Torso postures [rad] the compiler may choose for a program (maniskill/compile/torso_posture.py;
+# docs/robot.md, "Torso postures"). On the real R1-Lite the torso's joint-target topic is off
+# by default and the vendor moves it by task-space velocity commands; teams running it keep
+# it still while the arms work. So the torso takes one of these before a program's first step
+# and holds it: the one in which the arms reach the most of the program's grasps, places and
+# presses, then the cheapest. No single posture serves both top-down and side grasps near the
+# table: `home` (chest leaned 0.8 rad forward) reaches the most top-down grasps on the table,
+# `upright` (knee lowered, chest upright: the posture a public R1-Lite tabletop simulation
+# uses) brings level grasps in front of the chest within reach and loses the far top-down ones;
+# `lean_2` and `lean_1` lie on the straight line between them, a third and two thirds of the
+# way from `home` to `upright` (rounded to 0.01 rad). With the arms' joints at home each is
+# free of self-collision (tests/robot/test_robot_spec.py). The first is the default posture.
+torso_postures:
+  home: [-0.400, 0.400, -0.800]
+  lean_2: [-0.520, 0.790, -0.270]
+  lean_1: [-0.650, 1.180, 0.270]
+  upright: [-0.770, 1.570, 0.800]
+
 # Parallel-jaw grippers. The finger pads' inner faces touch when both finger joints are 0, so
 #   opening [m] = finger_joint1 − finger_joint2,  finger_joint1 = +opening/2, finger_joint2 = −opening/2,
 #   stroke [0..100, 100 = open] = 100 · opening / max opening   (the robot's gripper command).

@@ -29,11 +29,12 @@ def test_json_counts_one_suite_on_one_seed() -> None:
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert (data["seeds"], data["suites"]) == (1, ["functional"])
+    # Unscrew compiles at seed 0 once the torso takes the posture chosen for it.
     assert [(r["name"], r["tried"], r["compiled"]) for r in data["per_task"]] == [
-        ("functional/unscrew", 1, 0), ("functional/pour", 1, 0), ("functional/press", 1, 1),
+        ("functional/unscrew", 1, 1), ("functional/pour", 1, 0), ("functional/press", 1, 1),
         ("functional/fold", 1, 0)]
-    assert data["total"] == {"name": "all", "tried": 4, "compiled": 1, "rate": 0.25}
-    assert sum(data["failures"].values()) == 3
+    assert data["total"] == {"name": "all", "tried": 4, "compiled": 2, "rate": 0.5}
+    assert sum(data["failures"].values()) == 2
     assert data["task_c"] is None
     assert data["targets"]["task_c_s"] == {"target": 1.5, "measured": None, "met": None}
     assert data["targets"]["p50_ms"]["target"] == 30.0
@@ -47,8 +48,8 @@ def test_progress_goes_to_stderr() -> None:
         "  functional_press seed 0 (3/4) …", "  functional_fold seed 0 (4/4) …"]
     lines = result.stdout.splitlines()
     assert lines[:2] == [
-        "4 tasks (functional; 1 seeded layout(s) each): 1 compiled whole (25.0 %)",
-        "  functional: 1/4 (25.0 %): unscrew 0/1, pour 0/1, press 1/1, fold 0/1"]
+        "4 tasks (functional; 1 seeded layout(s) each): 2 compiled whole (50.0 %)",
+        "  functional: 2/4 (50.0 %): unscrew 1/1, pour 0/1, press 1/1, fold 0/1"]
 
 
 def test_text_shows_misses_verdicts_and_whole_reasons(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -1,0 +1,50 @@
+"""`msf run` moves the torso to the program's posture once, before step 0, in MuJoCo."""
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import pytest
+from typer.testing import CliRunner
+
+from maniskill.cli.app import app
+
+runner = CliRunner()
+
+
+@pytest.fixture(autouse=True)
+def _cached_in(artifacts: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("MSF_TEST_ARTIFACTS", str(artifacts))
+
+
+def _run(tmp_path: Path, *args: str) -> tuple[int, dict[str, Any]]:
+    trace = tmp_path / "trace.json"
+    cache = ["--artifacts", os.environ["MSF_TEST_ARTIFACTS"]]
+    result = runner.invoke(app, ["run", *args, *cache, "--trace", str(trace)])
+    assert trace.is_file(), result.output
+    return result.exit_code, json.loads(trace.read_text())
+
+
+def test_the_torso_moves_to_the_posture_that_reaches_the_bowl_before_step_0(
+    tmp_path: Path,
+) -> None:
+    # Layout seed 1 of the bowl scene puts the blue bowl where no arm reaches it from home.
+    code, trace = _run(tmp_path, "pick the blue bowl into the brown box",
+                       "--scene", "pick_place_bowl", "--seed", "1")
+    torso = trace["torso"]
+    assert torso["posture"] == "lean_1" and torso["moved"]
+    assert torso["torso_rad"] == [-0.65, 1.18, 0.27]
+    assert 2.0 < torso["duration_s"] < 4.0  # the waist turns 1.07 rad at 0.5 rad/s
+    assert {s["posture"]: s["reached"] for s in torso["scores"]}["home"] == 0
+    assert torso["why"].startswith("lean_1 reaches 4 of 4 steps")
+    assert code == 0 and trace["succeeded"]
+    for step in trace["steps"]:
+        assert step["state"]["posture"] == "lean_1"  # held through the program
+
+
+def test_a_program_home_serves_keeps_the_torso_still(tmp_path: Path) -> None:
+    code, trace = _run(tmp_path, "pick the red lego and place it into the black cup")
+    assert code == 0
+    assert trace["torso"]["posture"] == "home" and not trace["torso"]["moved"]
+    assert trace["torso"]["duration_s"] == 0.0
