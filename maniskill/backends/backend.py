@@ -23,6 +23,9 @@ Vector = NDArray[np.float64]
 BACKENDS = ("mujoco",)
 #: An arm joint this far [rad] behind its setpoint is blocked.
 TRACKING_TOLERANCE = 0.08
+#: Fingers pressing on the table harder than this [N] stop the arm: a fingertip grasp of a
+#: flat object may touch the table, not push into it (the pads close with 20 N).
+TABLE_FORCE_LIMIT = 15.0
 #: Fingers that stop more than this [m] wider than the contact width are blocked; below
 #: `SHUT` [m] they closed on nothing.
 STALL_TOLERANCE = 0.012
@@ -43,7 +46,8 @@ class ExecutionFailed(ManiskillError):
 class StepExecution:
     """What one step measured: its simulated `duration` [s] and wall time [s], the largest
     arm tracking error [rad], the final gripper openings [m] and finger efforts [N] per arm,
-    and the acting arm's tool positions (N x 3) [m], one per control period."""
+    the acting arm's tool positions (N x 3) [m], one per control period, and the largest
+    force [N] its fingers pressed on the table with."""
 
     duration: float
     wall: float
@@ -51,6 +55,7 @@ class StepExecution:
     openings: Mapping[str, float]
     efforts: Mapping[str, float]
     tool_path: Vector = field(repr=False)
+    table_force: float = 0.0
 
     def as_dict(self) -> dict[str, object]:
         """For the trace."""
@@ -60,6 +65,7 @@ class StepExecution:
             "tracking_error_rad": round(self.tracking_error, 5),
             "openings_m": {a: round(v, 5) for a, v in self.openings.items()},
             "efforts_n": {a: round(v, 3) for a, v in self.efforts.items()},
+            "table_force_n": round(self.table_force, 3),
         }
 
 

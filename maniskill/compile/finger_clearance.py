@@ -5,8 +5,16 @@ than the fingers are long, that puts the fingertips into the table: the pads rea
 `end - middle` (20 mm on the R1-Lite) past the tool point along the approach. The grasp is
 then raised, straight up, until the lowest corner of either pad is `clearance` above the
 table, as long as the pads still cover `grip` of the object's height (a face is gripped
-along its height, not at one point); past that, no grasp of this object from this direction
-holds it, and the compiler says so with the heights.
+along its height, not at one point).
+
+An object too low for that (a pen lying down, a wrench, a cable) is grasped with the
+fingertips: the pads' lowest corner `touch` above the table, within the scene check's
+margin of it, where they still cover `flat_grip` of the object and reach below its contacts
+(a lying cylinder is held below its equator). The grasp says so (`touches_table`): the scene
+check allows the fingers that near the table from the stage that reaches the grasp on, and
+the backend stops the arm if they press on it harder than its force limit. Past that, no
+grasp of this object from this direction holds it, and the compiler says so with the
+heights.
 """
 
 from dataclasses import dataclass
@@ -26,19 +34,37 @@ Vector = NDArray[np.float64]
 FINGERTIP_CLEARANCE_M = 0.006
 #: The raised pads still cover at least this much of the object's height [m].
 PAD_GRIP_M = 0.010
+#: A fingertip grasp puts the pads' lowest corner this far above the table [m]: within the
+#: 5 mm margin, short of touching it (a precise stage misses by 2-5 mm; the backend's force
+#: limit stops what presses on).
+TOUCH_M = 0.002
+#: ... and covers at least this much of the object's height [m], its lowest corner at least
+#: this far below the contacts' height [m].
+FLAT_GRIP_M = 0.004
+BELOW_CONTACT_M = 0.001
 
 
 class PadsOffObject(CompileError):
-    """A grasp whose pads, kept clear of the table, cover too little of the object: a
-    failure of the task (exit code 2), not of its input."""
+    """A grasp whose pads, even with the fingertips just over the table, hold too little of
+    the object: a failure of the task (exit code 2), not of its input."""
 
     def __init__(self, step: int, skill: str, covered_m: float, height_m: float,
-                 clearance_m: float, grip_m: float) -> None:
+                 touch_m: float, grip_m: float) -> None:
         self.step, self.skill, self.covered_m = step, skill, covered_m
         super().__init__(
-            f"step {step} ({skill}): with the fingers {1000 * clearance_m:.0f} mm clear of the "
+            f"step {step} ({skill}): with the fingertips {1000 * touch_m:.0f} mm over the "
             f"table the pads cover {1000 * max(covered_m, 0.0):.1f} mm of the object's "
-            f"{1000 * height_m:.1f} mm height (need {1000 * grip_m:.0f} mm)")
+            f"{1000 * height_m:.1f} mm height up from below its contacts (need "
+            f"{1000 * grip_m:.0f} mm)")
+
+
+@dataclass(frozen=True, eq=False)
+class GraspHeight:
+    """Where a grasp's tool goes, and whether its fingers come within the scene check's
+    margin of the table there (a fingertip grasp of a flat object)."""
+
+    pose: Pose
+    touches_table: bool = False
 
 
 @dataclass(frozen=True)
@@ -48,6 +74,8 @@ class FingerClearance:
     pad: FingerPadSpec
     clearance_m: float = FINGERTIP_CLEARANCE_M
     grip_m: float = PAD_GRIP_M
+    touch_m: float = TOUCH_M
+    flat_grip_m: float = FLAT_GRIP_M
 
     def pad_corners(self, opening_m: float) -> Vector:
         """The 16 corners of both pads in the tool frame [m] at `opening_m` (8 x 2 x 3)."""
@@ -62,21 +90,34 @@ class FingerClearance:
         return np.array(corners)
 
     def raised(self, pose: Pose, opening_m: float, table_height: float,
-               object_heights: tuple[float, float], step: int, skill: str) -> Pose:
-        """`pose` raised straight up until the pads are `clearance_m` above the table; the
-        grasped object spans `object_heights` (lowest, highest z) [m].
+               object_heights: tuple[float, float], step: int, skill: str) -> GraspHeight:
+        """`pose` raised straight up until the pads are `clearance_m` above the table, or,
+        for an object too low for that, to a fingertip grasp `touch_m` above it (see the
+        module docstring); the grasped object spans `object_heights` (lowest, highest z) [m].
 
         Raises:
-            PadsOffObject: raised that far, the pads cover less than `grip_m` of the object.
+            PadsOffObject: not even a fingertip grasp covers `flat_grip_m` of the object
+                below its contacts.
         """
         corners = pose.position + self.pad_corners(opening_m) @ pose.rotation.T
-        lowest = float(corners[:, 2].min())
+        lowest, highest = float(corners[:, 2].min()), float(corners[:, 2].max())
         lift = table_height + self.clearance_m - lowest
         if lift <= 0.0:
-            return pose
+            return GraspHeight(pose)
         low, high = object_heights
-        covered = min(high, float(corners[:, 2].max()) + lift) - max(low, lowest + lift)
-        if covered < self.grip_m:
-            raise PadsOffObject(step, skill, covered, high - low, self.clearance_m, self.grip_m)
-        return Pose(pose.frame, pose.reference, pose.position + np.array([0.0, 0.0, lift]),
-                    pose.rotation)
+        if min(high, highest + lift) - max(low, lowest + lift) >= self.grip_m:
+            return GraspHeight(_lifted(pose, lift))
+        lift = table_height + self.touch_m - lowest
+        covered = min(high, highest + lift) - max(low, lowest + lift)
+        # The pads reach below the contacts: a cylinder lying down is held at its equator
+        # and under, not squeezed from above it.
+        reaches = lowest + lift <= float(pose.position[2]) - BELOW_CONTACT_M
+        if covered < self.flat_grip_m or not reaches:
+            raise PadsOffObject(step, skill, covered if reaches else 0.0, high - low,
+                                self.touch_m, self.flat_grip_m)
+        return GraspHeight(_lifted(pose, lift), touches_table=True)
+
+
+def _lifted(pose: Pose, lift: float) -> Pose:
+    return Pose(pose.frame, pose.reference, pose.position + np.array([0.0, 0.0, lift]),
+                pose.rotation)

@@ -54,7 +54,8 @@ from maniskill.robot.scene_geometry import CarriedBox, ObstacleBox, SceneGeometr
 Vector = NDArray[np.float64]
 
 TABLE = "table"
-GRIPPER_LINKS = ("gripper_link", "gripper_finger_link1", "gripper_finger_link2")
+FINGER_LINKS = ("gripper_finger_link1", "gripper_finger_link2")
+GRIPPER_LINKS = ("gripper_link", *FINGER_LINKS)
 #: The arm link the gripper is mounted on.
 WRIST_LINK = "arm_link6"
 #: The links of the hand whose reach below the tool-centre point the clearance height adds
@@ -89,17 +90,19 @@ class SceneCheckOptions:
 
 @dataclass(frozen=True)
 class IntendedContacts:
-    """The stages in which the held object may touch the target (`place_stages`) and the
-    gripper may touch the target (`press_stages`)."""
+    """The stages in which the held object may touch the target (`place_stages`), the
+    gripper may touch the target (`press_stages`), and the fingers may come within the
+    margin of the table without touching it (`touch_stages`: a fingertip grasp)."""
 
     place_stages: frozenset[str] = frozenset()
     press_stages: frozenset[str] = frozenset()
+    touch_stages: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
 class AllowedContact:
     """An intended contact found along the path: who touched what, why it is allowed
-    (`grasp`, `place`, `press`, `resting`), at which sample first and how close [m]."""
+    (`grasp`, `place`, `press`, `resting`, `touch`), at which sample first and how close [m]."""
 
     link: str
     obstacle: str
@@ -200,6 +203,7 @@ class _PathCheck:
         other = next(side for side in model.spec.grippers if side != path.arm)
         self.others = tuple(n for n in model.spec.facts.links if n.startswith(f"{other}_"))
         self.gripper = {f"{path.arm}_{name}" for name in GRIPPER_LINKS}
+        self.fingers = {f"{path.arm}_{name}" for name in FINGER_LINKS}
         self.wrist = f"{path.arm}_{WRIST_LINK}"
         self.obstacles = scene_obstacles(step, options)
         self.grasping = step.held is not None and ("close" in actions or "open" in actions)
@@ -249,7 +253,12 @@ class _PathCheck:
         for contact in self.model.scene_contacts(q, scene, self.opts.margin):
             link, obstacle = contact.link, contact.obstacle
             reason = None
-            if carried and link == held:
+            if link in self.fingers and obstacle == TABLE and stage in self.intended.touch_stages:
+                # A fingertip grasp: within the margin is intended, into the table is not
+                # (the backend's force limit is for what the arm does past its plan).
+                if contact.distance >= 0.0:
+                    reason = "touch"
+            elif carried and link == held:
                 touching.add(obstacle)
                 if obstacle in self.resting:
                     reason = "resting"
@@ -348,7 +357,10 @@ def _start(
     actions = [s.end.action for s in path.segments if s.end is not None]
     if plan is not None:
         actions = [w.gripper for w in plan.waypoints]
-    checker = _PathCheck(model, path, step, opts, intended or IntendedContacts(), actions)
+    intended = intended or IntendedContacts()
+    if plan is not None and plan.touch_stages:
+        intended = replace(intended, touch_stages=intended.touch_stages | plan.touch_stages)
+    checker = _PathCheck(model, path, step, opts, intended, actions)
     q = model.configuration(path.start).copy()
     if _held_at_start(step, path.arm, actions):
         checker.carry(q)

@@ -9,7 +9,7 @@ Symbols mean what `maniskill/dsl/primitive_catalog.py` declares (`approach`: the
 approach axis at the skill's most recent anchor, or at the current pose without one).
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -90,6 +90,8 @@ class _Cursor:
     grasp_opening: float | None = None
     grasp_flip: int | None = None
     approach_origin: Vector | None = None  # where level approaches come from [m]
+    touches_table: bool = False  # the grasp is a fingertip grasp of a flat object
+    touch_stages: set[str] = field(default_factory=set)
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -152,7 +154,8 @@ class TemplateInstantiator:
         for stage in skill.stages_for(step.mode):
             filled = spec["template"]["stages"][stage.name]
             waypoints.extend(self._stage(step, stage, filled, spec, state, rng))
-        return CartesianPlan(step.index, step.skill, arm, tuple(waypoints), state.grasp_flip)
+        return CartesianPlan(step.index, step.skill, arm, tuple(waypoints), state.grasp_flip,
+                             frozenset(state.touch_stages))
 
     # ---- the pieces every primitive uses ---------------------------------------------
     def _offset(
@@ -208,9 +211,11 @@ class TemplateInstantiator:
             if self.fingers is None:
                 return pose
             held = self._geometry(step, "held").points[:, 2]
-            return self.fingers.raised(pose, state.grasp_opening, step.table_height,
-                                       (float(held.min()), float(held.max())),
-                                       step.index, step.skill)
+            height = self.fingers.raised(pose, state.grasp_opening, step.table_height,
+                                         (float(held.min()), float(held.max())),
+                                         step.index, step.skill)
+            state.touches_table = height.touches_table
+            return height.pose
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])
             inward = -keypoint.normal if keypoint.normal is not None else np.array([0, 0, -1.0])
@@ -383,6 +388,13 @@ class TemplateInstantiator:
         else:
             assert primitive == "hold", primitive
             poses = [state.pose]
+        # A fingertip grasp: from the stage that reaches it to the first that lifts away, the
+        # fingers are that near the table (the stand-offs before are above it by their
+        # offsets, and after the lift they are clear).
+        if state.touches_table and (state.touch_stages or primitive == "move_to_anchor"):
+            state.touch_stages.add(stage.name)
+            if primitive == "lift":
+                state.touches_table = False
         opening: float | None = None
         if stage.gripper == "open":
             opening = state.grasp_opening or self.max_opening_m

@@ -33,3 +33,6 @@ class CartesianPlan:
     arm: str  # "left" or "right"
     waypoints: tuple[Waypoint, ...]
     grasp_flip: int | None = None  # which of a grasp's two twins it takes (None: no grasp)
+    #: The stages in which the fingers may come within the margin of the table (a
+    #: fingertip grasp of a flat object, `finger_clearance.py`).
+    touch_stages: frozenset[str] = frozenset()

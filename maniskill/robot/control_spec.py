@@ -35,6 +35,14 @@ class FingerDrive:
     gains: JointGains
     force: float
 
+    @property
+    def squeeze_m(self) -> float:
+        """How far past closed [m] a closing finger is aimed: far enough that its servo
+        pushes with the full force however thin the object it stops on, as a
+        current-limited gripper squeezes (at the force over kp the servo saturates; 1 mm
+        more)."""
+        return self.force / self.gains.kp + 0.001
+
 
 @dataclass(frozen=True)
 class ControlSpec:

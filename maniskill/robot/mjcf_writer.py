@@ -6,7 +6,10 @@ name as in the URDF; each camera is a `<camera>` named as in robot.yaml, oriente
 `flip_optical_mujoco` (MuJoCo cameras look along -z). Robot geoms have contype 2 and
 conaffinity 1: they touch the world's ordinary geoms (contype 1) but not each other,
 self-collision being checked kinematically from robot.yaml's pairs. Finger pads use
-condim 4 (torsional friction) with elliptic cones and impratio 10 (set in `<option>`).
+condim 4 (torsional friction) with elliptic cones and impratio 10 (set in `<option>`), and
+a contact time constant of their own (priority over the object's): MuJoCo's contact
+stiffness scales with the mass it acts on, so at 10 ms the 20 N squeeze went 5.8 mm into a
+7 g pencil and through it.
 Sites are in group 4, which MuJoCo does not draw by default (camera images show no
 markers).
 
@@ -16,10 +19,12 @@ Control (robot.yaml `control`): every arm and torso joint has a `<position>` act
 (`gravcomp="1"` on every body with mass, routed through the actuators by
 `actuatorgravcomp`), is clamped to the joint's `actuatorfrcrange`, the facts' effort. Each
 finger has one `<position>` actuator `<finger>_pos` (kp, kv) whose force is capped at the
-drive's force; an equality keeps each gripper's fingers symmetric (finger 2 = -finger 1, the
-gripper's mechanism). Joints carry robot.yaml's armature and damping. The physics timestep
-is robot.yaml's. The keyframe "home" holds robot.yaml's home configuration (qpos in tree
-order, the order of the joints in the file) with the actuators' setpoints at it.
+drive's force, its setpoint range reaching the drive's squeeze past closed (a close aims
+there, so a thin object is squeezed with the full force too); an equality keeps each
+gripper's fingers symmetric (finger 2 = -finger 1, the gripper's mechanism). Joints carry
+robot.yaml's armature and damping. The physics timestep is robot.yaml's. The keyframe
+"home" holds robot.yaml's home configuration (qpos in tree order, the order of the joints
+in the file) with the actuators' setpoints at it.
 """
 
 from xml.sax.saxutils import quoteattr
@@ -34,6 +39,10 @@ from maniskill.robot.rotations import matrix_to_quaternion, rpy_to_matrix
 from maniskill.robot.urdf_writer import number, numbers
 
 _JOINT_TYPES = {"revolute": "hinge", "prismatic": "slide"}
+
+#: The pads' contact time constant [s]: twice the 2 ms physics step, the stiffest MuJoCo
+#: keeps stable.
+PAD_TIMECONST = 0.004
 
 
 def _quat(rotation: np.typing.NDArray[np.float64]) -> str:
@@ -106,6 +115,14 @@ def _actuators(description: RobotDescription, indent: str) -> tuple[list[str], l
             home += [description.home[name], 0.0]
         else:
             force = number(control.fingers.force)
+            # Past closed (the end of the joint's range nearest 0) by the squeeze.
+            squeeze = control.fingers.squeeze_m
+            lower, upper = joint.lower, joint.upper
+            if abs(lower) <= abs(upper):
+                lower -= squeeze
+            else:
+                upper += squeeze
+            span = f'ctrlrange="{number(lower)} {number(upper)}"'
             lines.append(f'{indent}<position name={quoteattr(name + "_pos")} joint='
                          f'{quoteattr(name)} kp="{number(gains.kp)}" kv="{number(gains.kv)}"'
                          f' {span} forcerange="-{force} {force}"/>')
@@ -154,8 +171,8 @@ def write_mjcf(description: RobotDescription, header: str) -> str:
         "  <default>",
         '    <geom contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>',
         "    <default class=\"pad\">",
-        f'      <geom condim="4" friction="{friction} 0.01 0.0001" solref="0.01 1"'
-        ' solimp="0.95 0.99 0.001"/>',
+        f'      <geom condim="4" friction="{friction} 0.01 0.0001" priority="1"'
+        f' solref="{number(PAD_TIMECONST)} 1" solimp="0.95 0.99 0.001"/>',
         "    </default>",
         "  </default>",
         "  <worldbody>",

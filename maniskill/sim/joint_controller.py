@@ -97,8 +97,13 @@ class JointController:
         """
         gripper = self.spec.gripper(side)
         clamped = gripper.clamp_opening(opening)
-        for finger, position in zip(gripper.fingers, gripper.finger_positions(clamped),
-                                    strict=True):
+        first, second = gripper.finger_positions(clamped)
+        if clamped <= gripper.opening_range[0]:
+            # A close aims past closed: the servo then pushes with its full force however
+            # thin the object (a pencil stopped the fingers 2 mm short, at 5 N of 20).
+            squeeze = self.spec.control.fingers.squeeze_m
+            first, second = first - squeeze, second + squeeze
+        for finger, position in zip(gripper.fingers, (first, second), strict=True):
             self.robot.data.ctrl[self._fingers[finger]] = position
         return clamped
 

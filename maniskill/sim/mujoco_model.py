@@ -5,7 +5,7 @@ same names as `RobotModel.frame_pose`; `camera_pose` reports a MuJoCo camera as 
 optical frame (z forward, x right, y down) through `flip_optical_mujoco`.
 """
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 import mujoco  # type: ignore[import-not-found, import-untyped, unused-ignore]
@@ -126,6 +126,26 @@ class MujocoRobot:
     def forward(self) -> None:
         """Recomputes positions of bodies, sites and cameras from `data.qpos`."""
         mujoco.mj_fwdPosition(self.model, self.data)
+
+    def contact_force(self, bodies: Iterable[str], others: Iterable[str]) -> float:
+        """The summed normal force [N] of the contacts now between a geom of `bodies` and
+        one of `others` (body names)."""
+        first = [self._bodies[name] for name in bodies]
+        second = [self._bodies[name] for name in others]
+        count = int(self.data.ncon)
+        if count == 0:
+            return 0.0
+        # Every period of the control loop asks: pick the pairs without a Python loop.
+        a = self.model.geom_bodyid[self.data.contact.geom1[:count]]
+        b = self.model.geom_bodyid[self.data.contact.geom2[:count]]
+        pairs = ((np.isin(a, first) & np.isin(b, second))
+                 | (np.isin(a, second) & np.isin(b, first)))
+        force = np.zeros(6)
+        total = 0.0
+        for k in np.flatnonzero(pairs):
+            mujoco.mj_contactForce(self.model, self.data, int(k), force)
+            total += abs(float(force[0]))  # the contact frame's x is its normal
+        return total
 
     def _world_pose(self, name: str) -> Pose:
         if name == WORLD:

@@ -33,6 +33,8 @@ from maniskill.sim.scene_spec import SceneSpec
 #: table start on it).
 DROP = 0.002
 _TABLE_THICKNESS = 0.03
+#: The table's body in every scene.
+TABLE_BODY = "table"
 _LEG = 0.025
 TABLE_RGBA = (0.72, 0.58, 0.42, 1.0)
 
@@ -92,7 +94,7 @@ class BuiltScene:
 
 
 def _table(world: ET.Element, table: TableSpec) -> None:
-    body = ET.SubElement(world, "body", name="table")
+    body = ET.SubElement(world, "body", name=TABLE_BODY)
     cx, hx = (table.near + table.far) / 2, (table.far - table.near) / 2
     top_z = table.height - _TABLE_THICKNESS / 2
     common: dict[str, str] = {"contype": "1", "conaffinity": "1", "condim": "3",

@@ -6,7 +6,7 @@
   <default>
     <geom contype="2" conaffinity="1" condim="3" friction="0.8 0.005 0.0001"/>
     <default class="pad">
-      <geom condim="4" friction="1.2 0.01 0.0001" solref="0.01 1" solimp="0.95 0.99 0.001"/>
+      <geom condim="4" friction="1.2 0.01 0.0001" priority="1" solref="0.004 1" solimp="0.95 0.99 0.001"/>
     </default>
   </default>
   <worldbody>
@@ -170,8 +170,8 @@
     <velocity name="left_arm_joint5_vel" joint="left_arm_joint5" kv="3" ctrlrange="-32.9867 32.9867"/>
     <position name="left_arm_joint6_pos" joint="left_arm_joint6" kp="30" ctrlrange="-2.8623467075 2.8623467075"/>
     <velocity name="left_arm_joint6_vel" joint="left_arm_joint6" kv="2.5" ctrlrange="-32.9867 32.9867"/>
-    <position name="left_gripper_finger_joint1_pos" joint="left_gripper_finger_joint1" kp="3000" kv="20" ctrlrange="0 0.05" forcerange="-20 20"/>
-    <position name="left_gripper_finger_joint2_pos" joint="left_gripper_finger_joint2" kp="3000" kv="20" ctrlrange="-0.05 0" forcerange="-20 20"/>
+    <position name="left_gripper_finger_joint1_pos" joint="left_gripper_finger_joint1" kp="3000" kv="20" ctrlrange="-0.007666666667 0.05" forcerange="-20 20"/>
+    <position name="left_gripper_finger_joint2_pos" joint="left_gripper_finger_joint2" kp="3000" kv="20" ctrlrange="-0.05 0.007666666667" forcerange="-20 20"/>
     <position name="right_arm_joint1_pos" joint="right_arm_joint1" kp="200" ctrlrange="-2.8623467075 2.8623467075"/>
     <velocity name="right_arm_joint1_vel" joint="right_arm_joint1" kv="15" ctrlrange="-10.472 10.472"/>
     <position name="right_arm_joint2_pos" joint="right_arm_joint2" kp="350" ctrlrange="0.0174532925 3.1241467075"/>
@@ -184,8 +184,8 @@
     <velocity name="right_arm_joint5_vel" joint="right_arm_joint5" kv="3" ctrlrange="-32.9867 32.9867"/>
     <position name="right_arm_joint6_pos" joint="right_arm_joint6" kp="30" ctrlrange="-2.8623467075 2.8623467075"/>
     <velocity name="right_arm_joint6_vel" joint="right_arm_joint6" kv="2.5" ctrlrange="-32.9867 32.9867"/>
-    <position name="right_gripper_finger_joint1_pos" joint="right_gripper_finger_joint1" kp="3000" kv="20" ctrlrange="0 0.05" forcerange="-20 20"/>
-    <position name="right_gripper_finger_joint2_pos" joint="right_gripper_finger_joint2" kp="3000" kv="20" ctrlrange="-0.05 0" forcerange="-20 20"/>
+    <position name="right_gripper_finger_joint1_pos" joint="right_gripper_finger_joint1" kp="3000" kv="20" ctrlrange="-0.007666666667 0.05" forcerange="-20 20"/>
+    <position name="right_gripper_finger_joint2_pos" joint="right_gripper_finger_joint2" kp="3000" kv="20" ctrlrange="-0.05 0.007666666667" forcerange="-20 20"/>
   </actuator>
   <equality>
     <joint name="left_gripper_coupling" joint1="left_gripper_finger_joint1" joint2="left_gripper_finger_joint2" polycoef="0 -1 0 0 0"/>

@@ -1,5 +1,6 @@
 """A grasp's pads kept clear of the table: raised straight up until their lowest corner is
-the clearance above it, and refused where the raised pads would hold too little."""
+the clearance above it; an object too low for that grasped with the fingertips just over
+the table (said, for the scene check); refused where not even that holds it."""
 
 import numpy as np
 import pytest
@@ -24,28 +25,39 @@ def _pose(z: float, rotation: np.ndarray) -> Pose:
 def test_a_top_down_grasp_low_on_a_brick_is_raised_until_the_fingertips_clear_the_table() -> None:
     fingers = FingerClearance(PAD)
     # Contacts 15 mm up a 33 mm brick: the fingertips (20 mm past the tool) 5 mm into it.
-    raised = fingers.raised(_pose(TABLE + 0.015, DOWN), 0.05, TABLE, (TABLE, TABLE + 0.033),
+    height = fingers.raised(_pose(TABLE + 0.015, DOWN), 0.05, TABLE, (TABLE, TABLE + 0.033),
                             0, "Grasp")
+    raised = height.pose
+    assert not height.touches_table
     assert raised.position[2] == pytest.approx(TABLE + 0.020 + 0.006)
     assert np.allclose(raised.rotation, DOWN) and np.allclose(raised.position[:2], [0.4, 0.0])
 
 
 def test_a_grasp_already_clear_is_left_where_it_is() -> None:
     pose = _pose(TABLE + 0.05, DOWN)
-    assert FingerClearance(PAD).raised(pose, 0.05, TABLE, (TABLE, TABLE + 0.1), 0,
-                                       "Grasp") is pose
+    height = FingerClearance(PAD).raised(pose, 0.05, TABLE, (TABLE, TABLE + 0.1), 0, "Grasp")
+    assert height.pose is pose and not height.touches_table
 
 
 def test_a_side_grasp_is_raised_by_the_pads_half_height() -> None:
     raised = FingerClearance(PAD).raised(_pose(TABLE + 0.01, LEVEL), 0.05, TABLE,
-                                         (TABLE, TABLE + 0.1), 0, "Grasp")
+                                         (TABLE, TABLE + 0.1), 0, "Grasp").pose
     assert raised.position[2] == pytest.approx(TABLE + 0.010 + 0.006)
 
 
-def test_a_pen_too_low_for_the_pads_is_refused_with_what_they_would_cover() -> None:
+def test_a_pen_too_low_for_the_pads_is_grasped_with_the_fingertips_over_the_table() -> None:
+    # A 12 mm pen held at its equator: with the fingers 6 mm clear the pads would cover
+    # only 6 mm of it; the fingertips go to 2 mm over the table instead.
+    height = FingerClearance(PAD).raised(_pose(TABLE + 0.006, DOWN), 0.03, TABLE,
+                                         (TABLE, TABLE + 0.012), 3, "Grasp")
+    assert height.touches_table
+    assert height.pose.position[2] == pytest.approx(TABLE + 0.002 + 0.020)
+
+
+def test_a_sheet_too_thin_for_the_fingertips_is_refused_with_what_they_would_cover() -> None:
     with pytest.raises(PadsOffObject) as caught:
-        FingerClearance(PAD).raised(_pose(TABLE + 0.006, DOWN), 0.03, TABLE,
-                                    (TABLE, TABLE + 0.012), 3, "Grasp")
+        FingerClearance(PAD).raised(_pose(TABLE + 0.0015, DOWN), 0.03, TABLE,
+                                    (TABLE, TABLE + 0.003), 3, "Grasp")
     assert str(caught.value) == (
-        "step 3 (Grasp): with the fingers 6 mm clear of the table the pads cover 6.0 mm of "
-        "the object's 12.0 mm height (need 10 mm)")
+        "step 3 (Grasp): with the fingertips 2 mm over the table the pads cover 0.0 mm of "
+        "the object's 3.0 mm height up from below its contacts (need 4 mm)")

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from maniskill.compile.collision_risk import CollisionRisk
+from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
 from maniskill.compile.scene_collision import (
@@ -275,3 +276,34 @@ def test_what_one_arm_carries_may_not_touch_the_other_arm(model: RobotModel) -> 
         "right_gripper_finger_link1",
     )
     assert find_scene_collision(model, path, bare_step(())).collision is None
+
+
+def test_a_fingertip_grasp_may_come_near_the_table_only_in_the_stages_it_names(
+    model: RobotModel, library: SkillLibrary
+) -> None:
+    # A pen 12 mm high lying across x, its contacts on its sides at its equator.
+    xs, ys, zs = np.meshgrid(np.linspace(0.38, 0.52, 15), [0.194, 0.206], [0.75, 0.762])
+    pen = ObjectGeometry("black pen", np.stack([xs, ys, zs], axis=-1).reshape(-1, 3),
+                         {"height": 0.012, "length": 0.14, "width": 0.012, "depth": 0.14,
+                          "diameter": 0.14})
+    sides = [GroundedKeypoint("grasp_left", [0.45, 0.206, 0.756]),
+             GroundedKeypoint("grasp_right", [0.45, 0.194, 0.756])]
+    request = request_for_step(library, "Grasp", "black pen", meta="Pick")
+    step = grounded(library, request, sides, pen)
+    fingers = FingerClearance(model.spec.geometry.finger_pad)
+    plan = TemplateInstantiator(library, fingers=fingers).instantiate(
+        step, "left", model.tcp_pose(model.home, "left"), np.random.default_rng(0)
+    )
+    assert plan.touch_stages == frozenset({"grasp", "post_grasp"})
+    path = plan_joint_path(model, plan, model.home)
+    report = check_scene_collisions(
+        model, path, step, plan, intended=intended_contacts(library, step)
+    )
+    touch = [a for a in report.allowed if a.reason == "touch"]
+    assert touch and {a.obstacle for a in touch} == {"table"}
+    assert all(0.0 <= a.distance < 0.005 for a in touch)
+    # The same plan without the fingertip grasp's stages: the fingers collide with the table.
+    with pytest.raises(CollisionRisk) as caught:
+        check_scene_collisions(model, path, step, replace(plan, touch_stages=frozenset()),
+                               intended=intended_contacts(library, step))
+    assert caught.value.obstacle == "table"

@@ -87,6 +87,23 @@ def test_a_pick_and_place_from_another_group_the_bottle_into_the_box(tmp_path: P
     assert all(s["execution"]["tracking_error_rad"] < 0.05 for s in trace["steps"])
 
 
+def test_a_pencil_is_grasped_with_the_fingertips_without_pressing_into_the_table(
+        tmp_path: Path) -> None:
+    # A 9 mm pencil lying in the pen group's scene: too low for the pads with the fingers
+    # kept 6 mm over the table, so a fingertip grasp, 2 mm over it.
+    code, trace = _run(tmp_path, "pick the yellow pencil into the brown box",
+                       "--scene", "pick_place_pen", "--seed", "11")
+    assert code == 0 and trace["world"]["passed"]
+    grasp = trace["steps"][0]
+    arm = grasp["trajectory"]["arm"]
+    execution = grasp["execution"]
+    # Squeezed with the gripper's full 20 N however thin, 1 mm or less into each side.
+    assert execution["efforts_n"][arm] == pytest.approx(20.0, abs=0.5)
+    assert 0.007 <= execution["openings_m"][arm] <= 0.0095
+    # Within the scene check's margin of the table, never pushing on it.
+    assert execution["table_force_n"] < 1.0
+
+
 def test_put_down_sets_the_object_back_where_it_was_taken_and_it_is_grasped_again(
         tmp_path: Path) -> None:
     code, trace = _run(tmp_path, "pick up the red lego, put it down, then place it into "

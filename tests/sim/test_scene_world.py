@@ -4,9 +4,11 @@ import struct
 import zlib
 
 import numpy as np
+import pytest
 
+from maniskill.sim.mujoco_model import MujocoRobot
 from maniskill.sim.png_image import png_bytes
-from maniskill.sim.scene_builder import build_scene
+from maniskill.sim.scene_builder import TABLE_BODY, build_scene
 from maniskill.sim.scene_render import render_overview
 from maniskill.sim.scene_spec import find_scene, load_scene_spec
 from tests.sim.scene_helpers import body_speeds
@@ -50,3 +52,13 @@ def test_png_encoding_round_trips() -> None:
     length = struct.unpack(">I", data[33:37])[0]
     rows = np.frombuffer(zlib.decompress(data[41:41 + length]), np.uint8).reshape(4, 16)
     assert np.array_equal(rows[:, 1:].reshape(4, 5, 3), rgb)
+
+
+def test_an_object_at_rest_presses_on_the_table_with_its_weight() -> None:
+    scene = build_scene(load_scene_spec(find_scene("tabletop")), seed=1)
+    scene.settle(1.0)
+    robot = MujocoRobot(scene.model, scene.data)
+    lego = scene.model.body("red_lego")
+    weight = float(scene.model.body_subtreemass[lego.id]) * 9.81
+    assert robot.contact_force(("red_lego",), (TABLE_BODY,)) == pytest.approx(weight, rel=0.05)
+    assert robot.contact_force(("red_lego",), ("black_cup",)) == 0.0

@@ -11,19 +11,21 @@ import numpy as np
 from maniskill.backends.backend import (
     SHUT,
     STALL_TOLERANCE,
+    TABLE_FORCE_LIMIT,
     TRACKING_TOLERANCE,
     ExecutionFailed,
     StepExecution,
     Vector,
 )
 from maniskill.compile.program_compiler import CompiledStep
+from maniskill.compile.scene_collision import FINGER_LINKS
 from maniskill.perception.observation import Observation
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 from maniskill.sim.control_loop import ControlLoop
 from maniskill.sim.joint_controller import JointController
 from maniskill.sim.mujoco_model import MujocoRobot
-from maniskill.sim.scene_builder import BuiltScene
+from maniskill.sim.scene_builder import TABLE_BODY, BuiltScene
 
 #: Settling after each step's last sample [s], and how long after a close the fingers are
 #: checked [s] (they close at 0.25 m/s; the compiler dwells at least 0.2 s).
@@ -48,6 +50,8 @@ class MujocoBackend:
         self.observers: list[Observer] = []
         self._start = self.loop.time
         self._tcp = {arm: model.spec.gripper(arm).tcp.name for arm in ARM_SIDES}
+        self._fingers = {arm: tuple(f"{arm}_{link}" for link in FINGER_LINKS)
+                         for arm in ARM_SIDES}
 
     @property
     def time(self) -> float:
@@ -94,15 +98,16 @@ class MujocoBackend:
         return None
 
     def execute(self, step: CompiledStep, contact_width: float | None) -> StepExecution:
-        """Raises: ExecutionFailed: tracking error over TRACKING_TOLERANCE, or fingers that
-        close on nothing or stall wide of the contact width."""
+        """Raises: ExecutionFailed: tracking error over TRACKING_TOLERANCE, fingers pressing
+        on the table harder than TABLE_FORCE_LIMIT, or fingers that close on nothing or
+        stall wide of the contact width."""
         started = time.perf_counter()
         trajectory = step.compiled.trajectory
         joints = trajectory.to_joint_trajectory()
         events = sorted(trajectory.gripper_events, key=lambda e: e.time)
         checks: list[float] = []
         tool: list[Vector] = []
-        worst = 0.0
+        worst = pressed = 0.0
         index = step.step.index
         self.loop.follow(joints)
         begun = self.loop.time
@@ -123,6 +128,12 @@ class MujocoBackend:
                 self._stop()
                 raise ExecutionFailed(index, f"the {step.arm} arm is blocked: tracking error "
                                       f"{error:.3f} rad (tolerance {TRACKING_TOLERANCE} rad)", now)
+            pressing = self.robot.contact_force(self._fingers[step.arm], (TABLE_BODY,))
+            pressed = max(pressed, pressing)
+            if pressing > TABLE_FORCE_LIMIT:
+                self._stop()
+                raise ExecutionFailed(index, f"the {step.arm} fingers press on the table with "
+                                      f"{pressing:.1f} N (limit {TABLE_FORCE_LIMIT:.0f} N)", now)
             if checks and now >= checks[0]:
                 checks.pop(0)
                 stalled = self._fingers_stalled(step.arm, contact_width)
@@ -130,7 +141,8 @@ class MujocoBackend:
                     self._stop()
                     raise ExecutionFailed(index, stalled, now)
         return StepExecution(self.loop.time - begun, time.perf_counter() - started, worst,
-                             self.gripper_openings(), self.finger_efforts(), np.array(tool))
+                             self.gripper_openings(), self.finger_efforts(), np.array(tool),
+                             pressed)
 
     def _stop(self) -> None:
         """Stops following: every joint holds where it is."""
