@@ -11,12 +11,14 @@ import pytest
 from maniskill.fill.filler import fill, request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
+from maniskill.perception.free_floor import MARGIN_M, container_floor, footprint_of
 from maniskill.perception.grounder import GroundingRequest
 from maniskill.perception.oracle_grounder import OracleGrounder
 from maniskill.plan.program import AtomicStep
 from maniskill.sim.objects.object_library import load_object_library
 from maniskill.sim.scene_builder import build_scene
-from maniskill.sim.scene_spec import load_scene_spec
+from maniskill.sim.scene_spec import find_scene, load_scene_spec
+from tests.sim.goal_helpers import pack, place_in
 
 SCENE = Path(__file__).parents[1] / "execute" / "scenes" / "run_bottle_box.yaml"
 STEP = AtomicStep("Grasp", "green bottle", None, (), 0, "Pick", 0, None, ("MoveTo",))
@@ -65,3 +67,47 @@ def test_the_oracle_places_a_side_grasp_from_the_contract_and_without_it_one_on_
         "grasp_right: at the same height (41) -> facing the other way (14) -> "
         "across from the reference (2) -> the farthest across (2)")
     assert all("warning: description withheld" in note for note in above.notes)
+
+
+PLACE = AtomicStep("MoveTo", "black pen", "brown box", (), 3, "Place", 0, "above", ("Release",))
+
+
+def test_the_pen_goes_on_the_free_floor_of_a_box_three_objects_already_lie_in(
+        library: SkillLibrary, artifacts: Path) -> None:
+    """Long-horizon six objects, the lego, the cup and the penguin set in the box by hand and
+    settled: the pen's target point lies over the box's free floor, its footprint clear of
+    them, not on the box's centre."""
+    request = request_for_step(library, "MoveTo", "black pen", target="brown box",
+                               meta="Place", index=0, mode="above")
+    document = fill(request, library, OfflineAgent(), artifacts).document
+    assert document["spec"]["contract"]["keypoints"]["target_point"]["description"] == \
+        "the centre of the brown box's opening"
+    scene = build_scene(load_scene_spec(find_scene("long_horizon_six_objects")), seed=0)
+    scene.settle(0.3)
+    inside = ("red_lego", "black_cup", "penguin")
+    for slot in pack(scene, inside, "brown_box"):
+        place_in(scene, slot, "brown_box")
+    scene.settle(1.0)
+    grounder = OracleGrounder(scene, 0.75)
+    grounding = grounder.ground(GroundingRequest(3, PLACE, document, "black_pen", "brown_box"),
+                                None, object())
+    point = grounding.step.keypoint("target_point")
+    assert point is not None and point.normal is not None
+    assert np.allclose(point.normal, [0.0, 0.0, 1.0])
+    clouds = grounder.clouds()
+    floor = container_floor(clouds["brown_box"])
+    assert floor is not None
+    # Over the hollow, at the opening's height.
+    assert bool(floor.over(np.array([[*point.position[:2], floor.rim_z]]))[0])
+    assert point.position[2] == pytest.approx(floor.rim_z)
+    # The pen's footprint there keeps the margin from every object in the box.
+    pen = footprint_of("black_pen", clouds["black_pen"].points)
+    for ident in inside:
+        offsets = clouds[ident].points[:, :2] - point.position[:2]
+        assert float(pen.distance(offsets).min()) >= MARGIN_M - floor.cell, ident
+    # Not the centre of the box's opening, where the resolver alone puts it.
+    assert float(np.linalg.norm(point.position[:2] - floor.centre)) > 0.03
+    note = grounding.notes[-1]
+    assert note.startswith("target_point: free floor: 3 objects already in 'brown_box' "
+                           "(black_cup, penguin, red_lego); spot (")
+    assert note.endswith(" mm clearance")
