@@ -111,3 +111,29 @@ def test_the_pen_goes_on_the_free_floor_of_a_box_three_objects_already_lie_in(
     assert note.startswith("target_point: free floor: 3 objects already in 'brown_box' "
                            "(black_cup, penguin, red_lego); spot (")
     assert note.endswith(" mm clearance")
+
+
+def test_a_brick_with_no_free_floor_left_in_the_cup_goes_onto_the_one_there(
+        library: SkillLibrary, artifacts: Path) -> None:
+    """Task C's cup: the yellow brick set in it by hand; the blue one has no spot of its own on
+    the 8 cm floor, so it is let go over the cup's centre, onto the yellow one, and said."""
+    request = request_for_step(library, "MoveTo", "blue lego", target="black cup",
+                               meta="Place", index=0, mode="above")
+    document = fill(request, library, OfflineAgent(), artifacts).document
+    scene = build_scene(load_scene_spec(find_scene("long_horizon_task_c")), seed=0)
+    scene.settle(0.3)
+    for slot in pack(scene, ("yellow_lego",), "black_cup"):
+        place_in(scene, slot, "black_cup")
+    scene.settle(1.0)
+    place = AtomicStep("MoveTo", "blue lego", "black cup", (), 1, "Place", 0, "above",
+                       ("Release",))
+    grounder = OracleGrounder(scene, 0.75)
+    grounding = grounder.ground(GroundingRequest(3, place, document, "blue_lego", "black_cup"),
+                                None, object())
+    note = grounding.notes[-1]
+    assert note.startswith("target_point: warning: no free floor left in 'black_cup' for the ")
+    assert note.endswith("; let go over the opening's centre, onto what is there")
+    floor = container_floor(grounder.clouds()["black_cup"])
+    point = grounding.step.keypoint("target_point")
+    assert floor is not None and point is not None
+    assert float(np.linalg.norm(point.position[:2] - floor.centre)) < 0.005
