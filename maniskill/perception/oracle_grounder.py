@@ -146,12 +146,12 @@ class OracleGrounder:
         """The target point moved over the free floor of a container target, at the same
         height (the opening's), facing up; unchanged where the target has no hollow.
 
-        Where what is already there leaves no spot that fits, the point stays over the
-        opening's centre and the held object goes onto what is there (two bricks in a cup
-        too narrow for both side by side), said as a warning.
+        Where no spot fits, the point stays over the opening's centre, said as a warning:
+        the held object goes onto what is there (two bricks in a cup too narrow for both
+        side by side) or bends in (a rope longer than the box).
 
-        Raises: GroundingFailed: not even the empty floor fits the held object
-            (`NoFreeFloor`: wider than the container)."""
+        Raises: GroundingFailed: the held object is wider across its narrow side than the
+            container's floor is across its narrowest: it cannot go in at all."""
         assert request.held is not None and request.target is not None
         floor = container_floor(clouds[request.target])
         index = next((k for k, p in enumerate(keypoints) if p.label == "target_point"), None)
@@ -164,13 +164,17 @@ class OracleGrounder:
         try:
             spot = choose_spot(floor, held, others)
         except NoFreeFloor as full:
-            try:
-                choose_spot(floor, held, {})
-            except NoFreeFloor as error:
-                raise GroundingFailed(request.index, "keypoint target_point",
-                                      error.why) from None
+            # Too narrow even across its floor: it cannot go in at all. Anything else goes
+            # in over the centre: onto what is there, or a rope longer than the box, bending.
+            narrowest = float(np.ptp(floor.cells, axis=0).min()) + floor.cell
+            if held.width > narrowest:
+                raise GroundingFailed(
+                    request.index, "keypoint target_point",
+                    f"'{request.held}' is {1000 * held.width:.0f} mm across its narrow side, "
+                    f"wider than the {1000 * narrowest:.0f} mm of '{request.target}''s floor"
+                ) from None
             return keypoints, (*notes, f"target_point: warning: {full.why}; let go over the "
-                               "opening's centre, onto what is there")
+                               "opening's centre")
         position = np.array([*spot.tool, float(keypoints[index].position[2])])
         keypoints = list(keypoints)
         keypoints[index] = GroundedKeypoint("target_point", position, np.array([0.0, 0.0, 1.0]))

@@ -11,13 +11,15 @@ import pytest
 from maniskill.fill.filler import fill, request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
+from maniskill.perception.coloured_cloud import ColouredCloud
 from maniskill.perception.free_floor import MARGIN_M, container_floor, footprint_of
-from maniskill.perception.grounder import GroundingRequest
+from maniskill.perception.grounder import GroundingFailed, GroundingRequest
 from maniskill.perception.oracle_grounder import OracleGrounder
 from maniskill.plan.program import AtomicStep
 from maniskill.sim.objects.object_library import load_object_library
 from maniskill.sim.scene_builder import build_scene
 from maniskill.sim.scene_spec import find_scene, load_scene_spec
+from tests.perception.test_free_floor import _box, _cloud, _grid
 from tests.sim.goal_helpers import pack, place_in
 
 SCENE = Path(__file__).parents[1] / "execute" / "scenes" / "run_bottle_box.yaml"
@@ -132,8 +134,37 @@ def test_a_brick_with_no_free_floor_left_in_the_cup_goes_onto_the_one_there(
                                 None, object())
     note = grounding.notes[-1]
     assert note.startswith("target_point: warning: no free floor left in 'black_cup' for the ")
-    assert note.endswith("; let go over the opening's centre, onto what is there")
+    assert note.endswith("; let go over the opening's centre")
     floor = container_floor(grounder.clouds()["black_cup"])
     point = grounding.step.keypoint("target_point")
     assert floor is not None and point is not None
     assert float(np.linalg.norm(point.position[:2] - floor.centre)) < 0.005
+
+
+class _SeenGrounder(OracleGrounder):
+    """The oracle's logic on clouds a test gives it."""
+
+    def __init__(self, seen: dict[str, ColouredCloud]) -> None:
+        super().__init__(None, 0.0)  # type: ignore[arg-type]  # no scene: `clouds` is given
+        self.seen = seen
+
+    def clouds(self) -> dict[str, ColouredCloud]:
+        return self.seen
+
+
+def test_an_object_wider_than_the_box_across_is_refused_with_both_widths(
+        library: SkillLibrary, artifacts: Path) -> None:
+    request = request_for_step(library, "MoveTo", "blue lego", target="brown box",
+                               meta="Place", index=0, mode="above")
+    document = fill(request, library, OfflineAgent(), artifacts).document
+    # A 24 x 20 cm open box and, held over it, a 30 x 26 cm plank.
+    plank = _grid(0.35, 0.65, -0.13, 0.13, 0.15)
+    seen = {"brown_box": _box(), "blue_lego": _cloud("blue_lego", plank)}
+    place = AtomicStep("MoveTo", "blue lego", "brown box", (), 1, "Place", 0, "above",
+                       ("Release",))
+    with pytest.raises(GroundingFailed) as caught:
+        _SeenGrounder(seen).ground(GroundingRequest(1, place, document, "blue_lego",
+                                                    "brown_box"), None, object())
+    assert str(caught.value) == (
+        "step 1: cannot ground keypoint target_point: 'blue_lego' is 260 mm across its "
+        "narrow side, wider than the 185 mm of 'brown_box''s floor")
