@@ -52,7 +52,7 @@ class PadsOffObject(CompileError):
                  touch_m: float, grip_m: float) -> None:
         self.step, self.skill, self.covered_m = step, skill, covered_m
         super().__init__(
-            f"step {step} ({skill}): with the fingertips {1000 * touch_m:.0f} mm over the "
+            f"with the fingertips {1000 * touch_m:.0f} mm over the "
             f"table the pads cover {1000 * max(covered_m, 0.0):.1f} mm of the object's "
             f"{1000 * height_m:.1f} mm height up from below its contacts (need "
             f"{1000 * grip_m:.0f} mm)")

@@ -52,6 +52,8 @@ SLAB_M = 0.005
 HEIGHT_BAND = 0.06
 #: A part whose footprint is at least this fraction as wide as long is round.
 ROUND = 0.85
+#: "One side": the points whose normal is within this (of its z, a sine) of the most level.
+LEVEL_BAND = 0.15
 #: Points within this [m] of the row nearest a wanted height are on that row.
 ROW_M = 0.002
 #: "The left side": the points whose normal faces left within this much (cosine) of the
@@ -336,6 +338,12 @@ class KeypointResolver:
             # of the band is its bottom): back to the row nearest the height asked for.
             off = np.abs(heights(whole)[state.index] - wanted * height)
             state.keep("nearest that height", off <= off.min() + ROW_M)
+        elif "side" in query.parts and not any(p not in (*REGIONS, "side", "centre")
+                                               for p in query.parts):
+            # "A point on one side": where the side is upright (a lying rope's or pen's
+            # equator), not where it curves under toward the table or over toward the top.
+            level = np.abs(state.normals[:, 2])
+            state.keep("where its side is upright", level <= level.min() + LEVEL_BAND)
 
     def _side_facing(self, state: _Points, sign: float) -> None:
         """"The left side of the handle": the face that looks most that way, not the points

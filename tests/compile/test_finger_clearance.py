@@ -59,5 +59,5 @@ def test_a_sheet_too_thin_for_the_fingertips_is_refused_with_what_they_would_cov
         FingerClearance(PAD).raised(_pose(TABLE + 0.0015, DOWN), 0.03, TABLE,
                                     (TABLE, TABLE + 0.003), 3, "Grasp")
     assert str(caught.value) == (
-        "step 3 (Grasp): with the fingertips 2 mm over the table the pads cover 0.0 mm of "
+        "with the fingertips 2 mm over the table the pads cover 0.0 mm of "
         "the object's 3.0 mm height up from below its contacts (need 4 mm)")
