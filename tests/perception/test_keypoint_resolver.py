@@ -316,3 +316,18 @@ def test_a_part_the_object_lacks_leaves_the_keypoint_unresolved(
         _pair(scenes["pick_place_bowl"], "red_bowl", "a point on the yellow part",
               "the point opposite grasp_left")
     assert str(caught.value) == "keypoint grasp_left: no point of 'red_bowl' is yellow"
+
+
+def test_one_side_of_a_lying_rope_is_at_its_equator() -> None:
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel"), objects), 1,
+                        objects)
+    scene.settle(0.5)
+    left, right = _pair(scene, "red_rope",
+                        "a point on one side of the red rope at the middle of its length",
+                        "the point on the other side of the red rope, opposite grasp_left")
+    cloud = sample_cloud(scene, scene.instance("red_rope"))
+    equator = (cloud.points[:, 2].min() + cloud.points[:, 2].max()) / 2
+    for r in (left, right):
+        assert r.keypoint.normal is not None and abs(float(r.keypoint.normal[2])) < 0.35
+        assert abs(float(r.keypoint.position[2]) - equator) <= 0.002
