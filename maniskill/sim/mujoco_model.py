@@ -10,6 +10,7 @@ from pathlib import Path
 
 import mujoco  # type: ignore[import-not-found, import-untyped, unused-ignore]
 import numpy as np
+from numpy.typing import NDArray
 
 from maniskill.robot.camera_convention import flip_optical_mujoco
 from maniskill.robot.errors import RobotFileError, UnknownFrameError, UnknownJointError
@@ -31,6 +32,8 @@ class MujocoRobot:
         self._bodies = {model.body(i).name: i for i in range(model.nbody)}
         self._sites = {model.site(i).name: i for i in range(model.nsite)}
         self._cameras = {model.camera(i).name: i for i in range(model.ncam)}
+        self._geom_masks: dict[tuple[tuple[str, ...], tuple[str, ...]],
+                               tuple[NDArray[np.bool_], NDArray[np.bool_]]] = {}
 
     @classmethod
     def from_file(cls, path: Path) -> "MujocoRobot":
@@ -130,16 +133,20 @@ class MujocoRobot:
     def contact_force(self, bodies: Iterable[str], others: Iterable[str]) -> float:
         """The summed normal force [N] of the contacts now between a geom of `bodies` and
         one of `others` (body names)."""
-        first = [self._bodies[name] for name in bodies]
-        second = [self._bodies[name] for name in others]
         count = int(self.data.ncon)
         if count == 0:
             return 0.0
-        # Every period of the control loop asks: pick the pairs without a Python loop.
-        a = self.model.geom_bodyid[self.data.contact.geom1[:count]]
-        b = self.model.geom_bodyid[self.data.contact.geom2[:count]]
-        pairs = ((np.isin(a, first) & np.isin(b, second))
-                 | (np.isin(a, second) & np.isin(b, first)))
+        # Every period of the control loop asks: per geom, whether it belongs to either set
+        # (looked up once per pair of sets), then the contacts' pairs without a Python loop.
+        key = (tuple(bodies), tuple(others))
+        if key not in self._geom_masks:
+            first, second = (
+                np.isin(self.model.geom_bodyid, [self._bodies[name] for name in names])
+                for names in key)
+            self._geom_masks[key] = (first, second)
+        first, second = self._geom_masks[key]
+        g1, g2 = self.data.contact.geom1[:count], self.data.contact.geom2[:count]
+        pairs = (first[g1] & second[g2]) | (second[g1] & first[g2])
         force = np.zeros(6)
         total = 0.0
         for k in np.flatnonzero(pairs):
