@@ -1,7 +1,6 @@
 """`msf run` end to end: MuJoCo physics, the oracle grounder, scene files with fixed object
 positions (the tabletop's task objects and tests/execute/scenes/), judged by the world."""
 
-import json
 import os
 import shutil
 from abc import ABC, abstractmethod
@@ -26,23 +25,11 @@ from maniskill.perception.observation import Observation
 from maniskill.plan.plan_check import CheckedPlan
 from maniskill.plan.program import SkillCall
 from maniskill.robot.robot_model import RobotModel
+from tests.execute.cli_runs import traced_run as _run
 
 SCENES = Path(__file__).parent / "scenes"
 DEFAULT = "pick the red lego and place it into the black cup"
 runner = CliRunner()
-
-
-@pytest.fixture(autouse=True)
-def _cached_in(artifacts: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("MSF_TEST_ARTIFACTS", str(artifacts))
-
-
-def _run(tmp_path: Path, *args: str) -> tuple[int, dict[str, Any]]:
-    trace = tmp_path / "trace.json"
-    cache = ["--artifacts", os.environ["MSF_TEST_ARTIFACTS"]]
-    result = runner.invoke(app, ["run", *args, *cache, "--trace", str(trace)])
-    assert trace.is_file(), result.output
-    return result.exit_code, json.loads(trace.read_text())
 
 
 def test_the_readme_pick_and_place_succeeds_judged_by_its_task(tmp_path: Path) -> None:

@@ -1,29 +1,8 @@
 """`msf run` moves the torso to the program's posture once, before step 0, in MuJoCo."""
 
-import json
-import os
 from pathlib import Path
-from typing import Any
 
-import pytest
-from typer.testing import CliRunner
-
-from maniskill.cli.app import app
-
-runner = CliRunner()
-
-
-@pytest.fixture(autouse=True)
-def _cached_in(artifacts: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setenv("MSF_TEST_ARTIFACTS", str(artifacts))
-
-
-def _run(tmp_path: Path, *args: str) -> tuple[int, dict[str, Any]]:
-    trace = tmp_path / "trace.json"
-    cache = ["--artifacts", os.environ["MSF_TEST_ARTIFACTS"]]
-    result = runner.invoke(app, ["run", *args, *cache, "--trace", str(trace)])
-    assert trace.is_file(), result.output
-    return result.exit_code, json.loads(trace.read_text())
+from tests.execute.cli_runs import traced_run as _run
 
 
 def test_the_torso_moves_to_the_posture_that_reaches_the_bowl_before_step_0(
