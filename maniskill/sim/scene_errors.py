@@ -55,3 +55,7 @@ class SceneRenderError(SceneError):
         self.reason = reason
         super().__init__(f"cannot render offscreen: {reason} (set MUJOCO_GL=egl or osmesa; "
                          f"see docs/scenes.md)")
+
+
+class ReachMapError(SceneError):
+    """The robot's reach map is missing, malformed or measured for other robot files."""
