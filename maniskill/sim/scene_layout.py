@@ -1,12 +1,26 @@
 """Seeded layouts: each scene object's (x, y, yaw) on the table, free of overlaps.
 
 Fixed positions from the scene file are checked (on the table, inside the reachable band,
-reached by an arm according to the FK reach map, not overlapping each other); the others
-are drawn from `numpy.random.default_rng(seed)` inside the band, with a random yaw, until
-their footprints (bounding rectangles plus a margin) overlap nothing placed before.
+reached top-down by an arm in some torso posture according to the robot's reach map, not
+overlapping each other); the others are drawn from `numpy.random.default_rng(seed)` inside
+the band, with a random yaw, until a draw keeps every rule:
+
+- its footprint (bounding rectangle) is on the table;
+- it is reached: top-down by some arm in some posture (the reach map, any tool yaw) and,
+  by the same arm and posture, at carry height over it (where a grasp lifts to); an object
+  the scene's success predicates only carry things to, at carry height;
+- every (object, target) pair of the success predicates (an object that must end in, or
+  on, a target) can be done by one arm in one posture: the object reached top-down and
+  the target at carry height, by the same arm and posture. The map is the robot's, so
+  the rule is the same for every method and never asks where the compiler succeeds;
+- its footprint keeps a gap to every other: `MARGIN`, and around either object's middle,
+  where a gripper closing across its narrow side would reach past it, the hand's half
+  width less that half side, so the hand (robot.yaml's gripper box, 14 cm across) fits in
+  between (`hand_room`).
 """
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,11 +30,12 @@ from maniskill.sim.objects.object_spec import ObjectSpec
 from maniskill.sim.reach_map import ReachMap, default_reach_map
 from maniskill.sim.scene_errors import LayoutError, SceneFileError
 from maniskill.sim.scene_spec import ObjectPlacement, SceneSpec
+from maniskill.sim.success.task_success import TaskSuccess
 
 #: Footprints keep this gap [m] between each other at start.
 MARGIN = 0.01
 _TRIES = 300
-_RESTARTS = 30
+_RESTARTS = 80
 
 
 @dataclass(frozen=True)
@@ -37,10 +52,10 @@ class TableSpec:
 @dataclass(frozen=True)
 class PlacementBand:
     """Where object centres may be placed [m] (base_link): the table band both arms' reach
-    covers from home (docs/robot.md), further cut by the FK reach map."""
+    covers from home (docs/robot.md), further cut by the reach map."""
 
-    x: tuple[float, float] = (0.30, 0.55)
-    y: tuple[float, float] = (-0.40, 0.40)
+    x: tuple[float, float] = (0.24, 0.62)
+    y: tuple[float, float] = (-0.50, 0.50)
 
     def contains(self, x: float, y: float) -> bool:
         """Whether (x, y) [m] lies in the band."""
@@ -87,11 +102,13 @@ class Layout:
 
 
 def footprint_corners(spec: ObjectSpec, x: float, y: float, yaw: float,
-                      margin: float = MARGIN / 2) -> np.ndarray:
-    """The 4 corners (4 x 2) [m] of the object's footprint, grown by `margin`, at a pose."""
+                      margin: float | tuple[float, float] = MARGIN / 2) -> np.ndarray:
+    """The 4 corners (4 x 2) [m] of the object's footprint, grown by `margin` (or by
+    (along its x, along its y) in its own frame), at a pose."""
+    mx, my = (margin, margin) if isinstance(margin, float | int) else margin
     x0, x1, y0, y1 = spec.footprint
-    local = np.array([[x0 - margin, y0 - margin], [x1 + margin, y0 - margin],
-                      [x1 + margin, y1 + margin], [x0 - margin, y1 + margin]])
+    local = np.array([[x0 - mx, y0 - my], [x1 + mx, y0 - my],
+                      [x1 + mx, y1 + my], [x0 - mx, y1 + my]])
     c, s = math.cos(yaw), math.sin(yaw)
     corners: np.ndarray = local @ np.array([[c, s], [-s, c]]) + [x, y]
     return corners
@@ -128,13 +145,99 @@ def _check_fixed(spec: SceneSpec, placement: ObjectPlacement, obj: ObjectSpec,
                              f"positions lie in {band.describe()}")
     if not reach.reaches(x, y):
         raise SceneFileError(spec.path, field, f"{where} is not a reachable placement: no arm "
-                             f"reaches it pointing down (FK reach map); valid positions lie "
-                             f"in {band.describe()}")
+                             f"reaches it pointing down in any torso posture (the robot's "
+                             f"reach map); valid positions lie in {band.describe()}")
     corners = footprint_corners(obj, x, y, placement.yaw or 0.0, margin=0.0)
     if not _on_table(corners, table):
         raise SceneFileError(spec.path, field, f"'{placement.id}' at {where} hangs over the "
                              f"table's edge (x {table.near:.2f}..{table.far:.2f} m, y within "
                              f"±{table.half_width:.2f} m)")
+
+
+def carried_pairs(success: Sequence[TaskSuccess]) -> frozenset[tuple[str, str]]:
+    """The (object, target) pairs of the success predicates: an object that must end in or
+    on a target (the steps of a sequence looked into)."""
+    pairs: set[tuple[str, str]] = set()
+
+    def walk(predicate: object) -> None:
+        for step in getattr(predicate, "steps", ()):
+            walk(step)
+        thing, target = getattr(predicate, "object", None), getattr(predicate, "target", None)
+        if isinstance(thing, str) and isinstance(target, str):
+            pairs.add((thing, target))
+
+    for entry in success:
+        walk(entry.predicate)
+    return frozenset(pairs)
+
+
+def hand_room(obj: ObjectSpec, x: float, y: float, yaw: float,
+              hand_width: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two rectangles (corners, 4 x 2 each) [m] no other footprint may overlap: the
+    footprint grown by `MARGIN`, and where a hand `hand_width` across closes over its
+    narrow side at its middle (a grasp's usual place), a window half the hand's width long
+    reaching as far past the footprint as the hand does."""
+    x0, x1, y0, y1 = obj.footprint
+    plain = footprint_corners(obj, x, y, yaw, margin=MARGIN)
+    narrow_x = x1 - x0 <= y1 - y0
+    narrow, long = (x1 - x0, y1 - y0) if narrow_x else (y1 - y0, x1 - x0)
+    across = max(MARGIN, (hand_width - narrow) / 2)
+    along = (min(long, hand_width / 2) - long) / 2  # a negative growth: the middle only
+    window = footprint_corners(obj, x, y, yaw,
+                               margin=(across, along) if narrow_x else (along, across))
+    return plain, window
+
+
+@dataclass(frozen=True, eq=False)
+class _Placed:
+    """An object laid out: its pose, its footprint's corners and the (posture, arm) pairs
+    that grasp it top-down and that carry a held object over it."""
+
+    pose: ObjectPose
+    corners: np.ndarray
+    room: tuple[np.ndarray, np.ndarray]
+    grasped: frozenset[tuple[str, str]]
+    carried: frozenset[tuple[str, str]]
+
+
+@dataclass(frozen=True)
+class _Rules:
+    """What a draw must keep (see the module docstring)."""
+
+    objects: dict[str, ObjectSpec]
+    pairs: frozenset[tuple[str, str]]
+    reach: ReachMap
+    band: PlacementBand
+    table: TableSpec
+
+    def place(self, placement: ObjectPlacement, x: float, y: float, yaw: float,
+              placed: list[_Placed], fixed: bool = False) -> _Placed | None:
+        """`placement` at (x, y, yaw) as laid out, or None where a rule is broken."""
+        obj = self.objects[placement.id]
+        corners = footprint_corners(obj, x, y, yaw, margin=0.0)
+        if not _on_table(corners, self.table):
+            return None
+        carried = self.reach.carried_to(x, y)
+        # Taken top-down, then lifted straight up to carry height.
+        grasped = self.reach.grasped_from(x, y) & carried
+        only_target = (any(t == placement.id for _, t in self.pairs)
+                       and not any(o == placement.id for o, _ in self.pairs))
+        if not (carried if only_target else grasped):
+            return None
+        room = hand_room(obj, x, y, yaw, self.reach.hand_width)
+        for other in placed:
+            one_way = (other.pose.id, placement.id) in self.pairs and not (
+                other.grasped & carried)
+            other_way = (placement.id, other.pose.id) in self.pairs and not (
+                grasped & other.carried)
+            if one_way or other_way:
+                return None
+            # Each keeps its own gap: this one's hand from the other, and the other's from it.
+            if any(rectangles_overlap(r, other.corners) for r in room) or any(
+                    rectangles_overlap(corners, r) for r in other.room):
+                return None
+        pose = ObjectPose(placement.id, placement.object, x, y, yaw, fixed)
+        return _Placed(pose, corners, room, grasped, carried)
 
 
 def lay_out(spec: SceneSpec, seed: int, library: ObjectLibrary | None = None,
@@ -150,8 +253,9 @@ def lay_out(spec: SceneSpec, seed: int, library: ObjectLibrary | None = None,
     library = load_object_library() if library is None else library
     reach = default_reach_map() if reach is None else reach
     objects = {p.id: library.get(p.object) for p in spec.objects}
+    rules = _Rules(objects, carried_pairs(spec.success), reach, band, table)
     rng = np.random.default_rng(seed)
-    fixed: list[tuple[ObjectPose, np.ndarray]] = []
+    fixed: list[_Placed] = []
     for placement in spec.objects:
         if placement.position is None:
             continue
@@ -161,22 +265,28 @@ def lay_out(spec: SceneSpec, seed: int, library: ObjectLibrary | None = None,
                                                                                 math.pi))
         x, y = placement.position
         corners = footprint_corners(obj, x, y, yaw)
-        for other, other_corners in fixed:
-            if rectangles_overlap(corners, other_corners):
+        for other in fixed:
+            if rectangles_overlap(corners, footprint_corners(
+                    objects[other.pose.id], other.pose.x, other.pose.y, other.pose.yaw)):
                 raise SceneFileError(spec.path, f"{placement.field}.position",
                                      f"'{placement.id}' at ({x:.3f}, {y:.3f}) m overlaps "
-                                     f"'{other.id}' at ({other.x:.3f}, {other.y:.3f}) m; move "
-                                     f"one (footprints need a {MARGIN * 100:.0f} cm gap)")
-        fixed.append((ObjectPose(placement.id, placement.object, x, y, yaw, True), corners))
+                                     f"'{other.pose.id}' at ({other.pose.x:.3f}, "
+                                     f"{other.pose.y:.3f}) m; move one (footprints need a "
+                                     f"{MARGIN * 100:.0f} cm gap)")
+        pose = ObjectPose(placement.id, placement.object, x, y, yaw, True)
+        fixed.append(_Placed(pose, footprint_corners(obj, x, y, yaw, margin=0.0),
+                             hand_room(obj, x, y, yaw, reach.hand_width),
+                             reach.grasped_from(x, y) & reach.carried_to(x, y),
+                             reach.carried_to(x, y)))
     free = [p for p in spec.objects if p.position is None]
     # Largest footprints first: they are the hardest to fit.
     free.sort(key=lambda p: -_area(objects[p.id]))
     stuck = ""
     for _ in range(_RESTARTS):
         placed = list(fixed)
-        failed = _place_free(free, objects, placed, rng, band, reach, table)
+        failed = _place_free(free, rules, placed, rng)
         if failed is None:
-            poses = {pose.id: pose for pose, _ in placed}
+            poses = {p.pose.id: p.pose for p in placed}
             return Layout(spec.name, seed, tuple(poses[p.id] for p in spec.objects), table)
         stuck = failed
     raise LayoutError(spec.name, seed, _TRIES * _RESTARTS, stuck)
@@ -187,25 +297,19 @@ def _area(obj: ObjectSpec) -> float:
     return (x1 - x0) * (y1 - y0)
 
 
-def _place_free(free: list[ObjectPlacement], objects: dict[str, ObjectSpec],
-                placed: list[tuple[ObjectPose, np.ndarray]], rng: np.random.Generator,
-                band: PlacementBand, reach: ReachMap, table: TableSpec) -> str | None:
+def _place_free(free: list[ObjectPlacement], rules: _Rules, placed: list[_Placed],
+                rng: np.random.Generator) -> str | None:
     """Places `free` into `placed`; returns the id that found no place, or None."""
     for placement in free:
-        obj = objects[placement.id]
         for _ in range(_TRIES):
-            x = float(rng.uniform(*band.x))
-            y = float(rng.uniform(*band.y))
+            x = float(rng.uniform(*rules.band.x))
+            y = float(rng.uniform(*rules.band.y))
             yaw = (placement.yaw if placement.yaw is not None
                    else float(rng.uniform(-math.pi, math.pi)))
-            corners = footprint_corners(obj, x, y, yaw)
-            if not reach.reaches(x, y) or not _on_table(corners, table):
-                continue
-            if any(rectangles_overlap(corners, other) for _, other in placed):
-                continue
-            placed.append((ObjectPose(placement.id, placement.object, x, y, yaw, False),
-                           corners))
-            break
+            done = rules.place(placement, x, y, yaw, placed)
+            if done is not None:
+                placed.append(done)
+                break
         else:
             return placement.id
     return None
