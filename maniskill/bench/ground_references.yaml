@@ -52,11 +52,11 @@ references:
   # Openings of containers (a place target).
   - {objects: [black_cup, red_bowl, brown_box, large_brown_box], labels: [target_point], says: opening,
      rule: opening, parts: [wall]}
-  # Cones: the shell a third of the way down from the tip; the tip (a stack's target).
+  # Cones: the shell a quarter of the way down from the tip; the tip (a stack's target).
   - {objects: [orange_cone, blue_cone, yellow_cone], labels: [grasp_left], rule: around,
-     parts: [body, tip], from_top: 0.3333, toward: robot, face: outer}
+     parts: [body, tip], from_top: 0.25, toward: robot, face: outer}
   - {objects: [orange_cone, blue_cone, yellow_cone], labels: [grasp_right], rule: around,
-     parts: [body, tip], from_top: 0.3333, toward: away, face: outer}
+     parts: [body, tip], from_top: 0.25, toward: away, face: outer}
   - {objects: [orange_cone, blue_cone, yellow_cone], labels: [target_point], says: tip,
      rule: opening, parts: [tip]}
   # Pens and the Allen key: across the shaft (the pen's body, the key's long arm) at the

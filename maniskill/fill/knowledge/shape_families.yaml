@@ -82,13 +82,16 @@ families:
       pivot: "the middle of the {object}'s shaft"
       press_point: "the middle of the {object}'s top surface"
   cone:
+    # Taken from above, near the tip, where it is narrow: the robot's arms reach a level
+    # tool near the table only across the body (docs/robot.md), and the palm stays clear
+    # of the tip.
     keywords: [cone]
     shapes: [cone, conical]
     size: medium
     rigidity: rigid
-    normals: {grasp: horizontal, press: upright}
+    normals: {grasp: upright, press: upright}
     keypoints:
-      grasp_left: "the point of the {object}'s wall nearest the robot, a third of the way down from its tip"
+      grasp_left: "the point of the {object}'s wall nearest the robot, a quarter of the way down from its tip"
       grasp_right: "the point of the wall farthest from the robot, opposite grasp_left, at the same height"
       target_point: "the tip of the {object}"
       pivot: "the tip of the {object}"

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2e89380198a58743578e93f869950f18bb1ceaf29073d5502e85d51fa200afc6
+  prompt_hash: sha256:bada6c4912136c41e072f4f48ecdf1dff66eb7135f07b0e0829a6da2c17ba7b6
   cache_key: sha256:8e356352eaeb64df73c7a70c96c6f1d100dd3ffce2f0c0997a73d16f1ac47f9a
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2f9e9a7607802156511c39e73d0a09370bd0375019528cf6b3cf7ed6fff098a6
+  prompt_hash: sha256:b5892e679e9a17a11695cd515607c1961c6659903644f1772f79017783ad3251
   cache_key: sha256:626b7101a52bc3729055e0a3ccef3f5f7c05c02cef58d3d7dce34bf951334f77
   tokens:
     contract: 0

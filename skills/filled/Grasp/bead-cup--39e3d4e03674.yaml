@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:586d816faeeac2841a02e4f3078032726ab6423aae69b09dfb589c51eb7018bf
+  prompt_hash: sha256:e78e77d7b54adc285944adb385366aec57f24dda7b0855bf90108ed0e3a7f186
   cache_key: sha256:8bb7e345530a38447ec195642e6160a24ec881fa95a68606b04db3cb0e81ecdc
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c9ed3546abdf6147963644a1218032d7838e707cbaff680938fbc98c57e37046
+  prompt_hash: sha256:a1352a422f2625038790ad67ecbdabd4812b4518efed07786c1f298f6887b39e
   cache_key: sha256:153344a498736dccd399722170fa3f1daf96c2fad4d3b30d2bdd2e5c66b67ece
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b27ef7828854979af8ae2f0923e765091b274304616e6652aca55efefcd70de1
+  prompt_hash: sha256:c914ccc90157b0fc74a61689774a877fa7961051670abf2e6108f2e499712964
   cache_key: sha256:5cb0cadf5743b7c158670b38d78f402c1ee7236db40f6a0f12dac9d8637e3050
   tokens:
     contract: 0

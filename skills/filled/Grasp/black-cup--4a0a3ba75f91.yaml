@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:84425a54b535ccebcd5a6b3b0433f44a3fc5637d4c3cde927655aa7460907edf
+  prompt_hash: sha256:e08260f839d153f0127529711c5e2e1ee97627d554ca9a24557ec859f840bff9
   cache_key: sha256:70410cefbf4bfeb8fb186c4190a92ee89f2dcd8ccb4eed77f8c09f60e5885562
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1a2d98d50f68fcddf20e2fa135d75f430ad5c49b676725056e01c599d56408fa
+  prompt_hash: sha256:ac14bde91034d96222c6cb5d504dfb82ebf0cc85004fd90f737386cc31caba93
   cache_key: sha256:7f735169350baeca3ea4e25110f300f7137214ac6ca99d06d74ca89de93b9304
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:da49407bc7a00c47af30273ec1ec88757531e41c08f6502003decb2c346cc03d
+  prompt_hash: sha256:589d4eaa7154ceac93dec1c2dde9bbe3422b89cd210e4feedd371e3eeb4cf788
   cache_key: sha256:55b7163d4a39e2b2c5bb1f7c5958b71614dbc88b36e424a8e2f2261c7eb22600
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:92a1fe5b81da59634b012cef19945cc283405a48a5a1b9b7a2907fa5af0b6516
+  prompt_hash: sha256:3283a5245f58154bbc75b788a4bb0e99738b00f968758fa5ce9c0f30701c488c
   cache_key: sha256:c5f10762120bb92dd797b1f539093d91596db6d1527690680fe529146fceea11
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c10925c05e5b9b95246ad99ee77a3145819d334e42fbf7189f1ced2f093bb72d
+  prompt_hash: sha256:339df1f99805b8c8fb616d2bc8d38ccba4f59ad8d30d3759874addba6eebcb52
   cache_key: sha256:295ccd5aa94415e41cedffc7f6895ba83e5ce54f480092c9616426c8e5376649
   tokens:
     contract: 0

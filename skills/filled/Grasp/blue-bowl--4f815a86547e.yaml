@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2b8a45a23998608a39b0253e1bbdd271e00df1d2881145b2a62d534997983724
+  prompt_hash: sha256:6ddfd60c569f3357889787d31eeb0c02c3aa056813fe58c029d8a328b47a37ac
   cache_key: sha256:4886f185d33bd70cab9a30ee0f52013ba6468c8c891da6d38e99e697630aa352
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:337f838efbdc0107112f391b9f1149742234330a53b9ef9c4d834b286975ca69
+  prompt_hash: sha256:4c0e4e542f2d65c4c50abcd155cc908402e032bc8b59d62d7ea41cbf0784757a
   cache_key: sha256:f3c2190f16276ded1a51082a65a42d0b891184f51fdcf485d0f840be11e0fac4
   tokens:
     contract: 0

@@ -18,18 +18,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a quarter of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5e4ecd74d39a777d7e8d66d48b811dd7f9ef20d0a4ce2510027588d389f81968
+  prompt_hash: sha256:b18ba717f1b6d0684147b66a85567ae25b9479709bbc632d92506f746aaf7e48
   cache_key: sha256:ca244b28e8d6402b735ea01877f36cc6f5e994073fdf8cf881df93162176c4eb
   tokens:
     contract: 0
@@ -55,5 +55,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''blue cone'': family cone (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

@@ -20,18 +20,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a quarter of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:66becbfae7a1ecb1048ae0c6b4fbf152fc6c112b0d477290c9b804ce1aad923c
+  prompt_hash: sha256:050b6c0ace05b10f276a7fa6e813daffb77255f91b6bb5ae3d6fa50eb27c6dc7
   cache_key: sha256:f459d268d2e2653ba1896a0bc789ca7878359ef6176fab119bf4060eb3cf271e
   tokens:
     contract: 0
@@ -57,5 +57,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''blue cone'': family cone (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

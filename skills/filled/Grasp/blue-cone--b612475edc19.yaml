@@ -18,18 +18,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a quarter of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:999e814124cbc76e82a83c2d1ac2deca3b443fa60aa1934770047cd88cfd55e5
+  prompt_hash: sha256:fbbaafa9a1812ba15b6987b7167dfac0278f3e6774dc9dbb5715fbb41a645cd6
   cache_key: sha256:232ef569df1bb6f6a4e75d535ec01440639617bbbd6a4e20127bce9f9e773f67
   tokens:
     contract: 0
@@ -55,5 +55,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''blue cone'': family cone (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

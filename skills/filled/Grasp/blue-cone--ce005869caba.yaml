@@ -20,18 +20,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the blue cone's wall nearest the robot, a third of the way down from its tip
+        description: the point of the blue cone's wall nearest the robot, a quarter of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5e4ecd74d39a777d7e8d66d48b811dd7f9ef20d0a4ce2510027588d389f81968
+  prompt_hash: sha256:b18ba717f1b6d0684147b66a85567ae25b9479709bbc632d92506f746aaf7e48
   cache_key: sha256:7e1526d67eca44abeb1d233eb0b9a545532ecce301f7302967c755bad20a8c5c
   tokens:
     contract: 0
@@ -57,5 +57,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''blue cone'': family cone (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

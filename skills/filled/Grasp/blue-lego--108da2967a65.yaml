@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f4512ae1269574eb06d8f7252d7c2ed3db24278c15312983c12ada2145cecc16
+  prompt_hash: sha256:8ea00f69ed404526a4e2aefaf8215af4603f558c9e842c903072fdcd1cdd4772
   cache_key: sha256:1fd57896f3a148a3b6fdb684b50785b7e13e67565fa65cd48391e62d6ca19a90
   tokens:
     contract: 0

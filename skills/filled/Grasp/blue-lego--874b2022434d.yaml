@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:660923f9feed24763a700473264d3dee2d1e0be5f9a948798951a604f4b32665
+  prompt_hash: sha256:73d8fca88043c7c9e365711ec5e5ec31696d8082ac570d2f9989b40ba60530e3
   cache_key: sha256:bbac53af3720d5c432d2243f04bb0466466cd9e519ff57b8acafde1fe9bdc257
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:95b10228931dcfb4297304b9fb3d16b61a2dea9a54f983ff8f521395da58dcb7
+  prompt_hash: sha256:7b59f59b739d8f25e19406a3fff2ab827eadf16e6a1afe8c84c0c5a80e3bd4ed
   cache_key: sha256:9cb4f977be8bd21cff5dabce76ededba4292579f3fb6160cc10ac7d044120c06
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6259d03c576f4a84f8645b46f4d49c8f38cb92ac1b58e336058f689a93d96b04
+  prompt_hash: sha256:5d6905ec595a24f96af1efef968b0aecdbfef080dc79c6c2025c96080226ad6f
   cache_key: sha256:c5cd9df470ac5a4c347bb9effbd97e6b3f728782bae2508fe0e9c8573a1b5e02
   tokens:
     contract: 0

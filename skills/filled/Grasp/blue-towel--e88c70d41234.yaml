@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:94ceb46b20e77fed4860bdb413769a14eb085246fa9d69cd766bfe1eb7e6d748
+  prompt_hash: sha256:553869f408e157a0345ad225d0808fef5f5de15d807c5433e570535a3e11bc9c
   cache_key: sha256:30361a430dd2f52925910d2116c2f543f05e7585ca4777b8e557b572c211bff4
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4d69c59dabb05e5475de03af9b94803153e9e356b91b9e45175c780056a9f676
+  prompt_hash: sha256:8cdf3fc9f482373febfaa22282609d50da8216ec0e9cfa3cee388258687239d4
   cache_key: sha256:b47cc57d1ea5d11049cbaba85fb47e49110d8b13b5427d24034149ffdc56a90d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fa39117c341115800bf1cf5f46a61212b89ce1e0427ccef81569d16581860ea4
+  prompt_hash: sha256:b2ee612e88db8abca0a45f2ca5744579c957ce0f7b0de33974a45ffc2fed2cb0
   cache_key: sha256:684efc27558a231a8981e198b495debcd1206e7db1e1c91f146452e0d4f4d46d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a4f515a1ce7e21e5c5eb967f8b525d6a106843ccbfd2ee29fdb66995d63c915b
+  prompt_hash: sha256:40e74a191d65bb2db22104553ab9aed261793134b8e0b844aa0f9ad8b0166613
   cache_key: sha256:c67bc43ac16566d8f29679064d2f50f918183b78a6ecbb8c3847543f7aa6c812
   tokens:
     contract: 0

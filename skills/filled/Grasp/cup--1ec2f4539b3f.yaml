@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:919fdc77eff7a9b392caea3c09147ece220b6347b35e479b5cc57d4103d3803f
+  prompt_hash: sha256:e8751449957e0ad910801cbad8c0265170336d4043c2a0de19f85f8705f0a000
   cache_key: sha256:64eaee0a3c9eca64f5f74d51ff96f4ebc242e63688dbb284a2e7dbd1619d4fb9
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2c0ead29f869687ff62f6616b0ac5c47f1b6e8018ff2c54ae1caa6e70232fc53
+  prompt_hash: sha256:d2de353c43e0fc139e3561a6681f47a119f14c7206ebb56991cf70f82fb665c3
   cache_key: sha256:ceccdd93fa66120753036864c2d95ee1026f426769b830853038266adb017fb3
   tokens:
     contract: 0

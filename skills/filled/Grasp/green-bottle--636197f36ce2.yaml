@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3f165dca4b5e429efe05a412219951a96d3fe875bc9fc6b4dba110554e3a903b
+  prompt_hash: sha256:dcee818b18268c1cac9f5bd047490290381f0c3340891c6a21842cd5baf2b586
   cache_key: sha256:9230538b2c1a3b71b9c2d2a2b87e9c39ea39e7b942fce33dff698c972ec324d8
   tokens:
     contract: 0

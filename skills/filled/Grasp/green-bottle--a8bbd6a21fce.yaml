@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:afff4c42d1e0c127c3b013a21d57744c86511096ef6ade0bf376336d4661a83d
+  prompt_hash: sha256:7d286533f4bb062e0258bf98a6c081b4ce456b39691d9b1818fec74259d51b37
   cache_key: sha256:1cfdc5ae90349c776b184a0b25cac73711cea9c073b91d76783bc86dcc4f1c58
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7d2453cee1b3a409a52231904697d720e48e890cc8dd646778e746893067619e
+  prompt_hash: sha256:5b83a237abb1fbe46ab5d2aa546f04f3d1b63379300a61c34df833ae069aa632
   cache_key: sha256:5c57f78670fbf021e31ee02b226bc1c709cc841f7962396f0a5045b35077530d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:59bd1a11acbcb569b87ee00e8bd03c10358035d8db729b409043ef19c3f81427
+  prompt_hash: sha256:c761aa8e0ca67bdfbd008a8f5e1b06a0e21f93ddb3aaf3aede1288915b6c95ee
   cache_key: sha256:d0ad6ce2d05c0a723c1033f956be466b0ca4e085e46f3607026812c002b457ce
   tokens:
     contract: 0

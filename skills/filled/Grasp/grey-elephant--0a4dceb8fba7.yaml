@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ea624810309fb8b0073dab4bffd1435f3b2c18a86333d3f2d3c630f73e2daf0a
+  prompt_hash: sha256:21d8876c9d3375b2f2b0de8e88d36ab75d061cab26b6b2b2de2e3a9af021819b
   cache_key: sha256:90e6cc410e587ec3bd05d6d1a810ac8e90e8ea60f964b47924d1f474bd77e088
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bbda026dfa034334d44230983384fd5e48218de0f080df7aaace3e6551f4f6ec
+  prompt_hash: sha256:1859399de1a78baf3ad71b2c4d9a6da76bf705863449620cfd94f783a532ff05
   cache_key: sha256:a8d45c91995f6b0f661243cbfb09ab82e9f4286e684852324725daa78743b23f
   tokens:
     contract: 0

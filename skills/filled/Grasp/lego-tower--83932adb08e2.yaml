@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:adaded477e2e2d36b28a0cd52b119ccbae0084baf982d8247ec0eaa23e27a4dc
+  prompt_hash: sha256:faa943a601cea2c18ebc79d87ad90df3a824a09298ef364331cd304bafa0549f
   cache_key: sha256:a41ed440309917c3f76737ab59a9f51306c6cf953e6c6a44e3dbcb58b782b102
   tokens:
     contract: 0

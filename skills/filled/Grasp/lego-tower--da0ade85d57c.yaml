@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0ba77fcd255a6465bee48aa892f751c8b40b7c7342113f124c3abe6ab2a8be63
+  prompt_hash: sha256:1f7de3c4d22f0e4d47bc7675dbc5a1e0a5b215ea76d7f593c0356813e1982b5e
   cache_key: sha256:04c8e30abfc7aa2fb6b83369ba2974f9c80d37cdaf2914a6dcdea2a2c088224a
   tokens:
     contract: 0

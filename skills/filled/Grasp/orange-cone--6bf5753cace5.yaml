@@ -18,18 +18,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the orange cone's wall nearest the robot, a third of the way down from its tip
+        description: the point of the orange cone's wall nearest the robot, a quarter of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:79536341d9e12abb64c5070d2993246500859bbd3c09537d91e8e5c398fcccd9
+  prompt_hash: sha256:db2363fc7d97b0591a6e3db00a8d77d913eb6dc31656527d0eeb8c95e200cec8
   cache_key: sha256:6bfcb333e6aec42258ad33615ef9e97cefc854e65ab36951d4a7aa7c07ab361e
   tokens:
     contract: 0
@@ -55,5 +55,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''orange cone'': family cone (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9d9f810da8e1b9471034cb9d9594e842b753a9780ed8e8a8f1f2e149094addab
+  prompt_hash: sha256:60416fce6d3f2569ee8382b7797491bb73e062703ffc40a3262edd0ebbffbb2d
   cache_key: sha256:30789ef82e9d5bac311481f5bd8e08b2ab050767cb2d2126fac7f5d218a68770
   tokens:
     contract: 0

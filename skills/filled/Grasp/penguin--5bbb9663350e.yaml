@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1cbe86ce9a1ccc7b5ec67a8cb5e0fdf0fcb226f55e0cfd56ed69c0b1b3a7b378
+  prompt_hash: sha256:a5416d5b75d0c087b0d2e0b89f4407908d185fc89baadfd5d13ae51e143197bf
   cache_key: sha256:2c7e9c4b9926d1e879025537bdbb68854feff74dd30b44576a2cc17168546d5b
   tokens:
     contract: 0

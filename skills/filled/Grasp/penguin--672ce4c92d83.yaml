@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:78bcc8cdbb25a1ae015636c42fc257ef7712789add4237fd0797eaf5333aecc1
+  prompt_hash: sha256:2c4363b19e29858e488f7073d04d3ffa564f0fa602d4ca1ee4dc0e2396be3095
   cache_key: sha256:f2b0f84ac8b490e7eb1107195c2b05376bc6bd17fac28b07e84c12de6e25f827
   tokens:
     contract: 0

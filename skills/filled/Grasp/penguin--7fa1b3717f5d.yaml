@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9402c844f535716c2bcee88f160c6c19099ef102131c4c0a0c6e89312317686d
+  prompt_hash: sha256:ff8973e71aa8bf31b189dce109df99f0623520b01b6250873d1fa59a3cc4ec34
   cache_key: sha256:9127f070c9861e4703ac38cf31df9337d0ceb379e97f1f046711cfc2d54beeb3
   tokens:
     contract: 0

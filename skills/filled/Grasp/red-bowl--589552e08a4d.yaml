@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:20cfd57f74c699e9b4ae77d2f211a84cc550fef9ad637367643f1c870b59ec06
+  prompt_hash: sha256:603ced233dc2df654c7ca12dd67a02d045df23baa5a0032ac03517ef9910fb67
   cache_key: sha256:4f38f624ced65bf29acb1f49da23f657d71f93b6f06d85fa71fe1492c4fefe68
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:64e44d09bbeaac20d2e49564bbf304e2c268f4b1801d5455a98e00730cc50704
+  prompt_hash: sha256:e184539fc86a0a08c44a3980589b73e371ba540092f3b2f571429e906dd187a4
   cache_key: sha256:d576448280eda6886729cec50a06aa7d371e56a4ed9b049f04ee1e9002832db5
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d182c38d289173ef9386f84b1069796fa07bdeb809ec77aa02ec28a013ae5368
+  prompt_hash: sha256:c145d4b72a4b770702c74f33e04cc930a5b450773e5e8db919ce66388ddac2f6
   cache_key: sha256:206726ec3b03c045cd8291420e5a574b5f18b6f230e486472e0a2aa1ebf0a641
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7138ac9e6e4296119902078eb0490d2f87753a289fd85d2380b079bec4ea3d00
+  prompt_hash: sha256:40c745e33f24140c3ad388ee685bd0b754c22de0b714325771688d89c74f6b09
   cache_key: sha256:06ffe6d1775c6c5f5c65316c97cb319dddf5d35774d2b57e33c4b0917d74133a
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bc9db5f7c02de1947ec6d7cd18447dfc0402d0c3a3e0a658a7da900dcdb1c9a7
+  prompt_hash: sha256:bd1eb404963e56d3da618550325eb5398cd33882677b13acf813858d707aebf0
   cache_key: sha256:cd7f3b378c67b0c2a7ab55d512375d952881c52017918769f096dc3d89ebfbed
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a0a309724c82fecb4ea2d8838d3d97c14c4dc1a2ea0aee3dc8283677b8f4cc4e
+  prompt_hash: sha256:29279e04ae008b110ee67607cdcf98819630eae4b9242d048df6588987eaf3b9
   cache_key: sha256:c448fb5c172ac71c3d64dc0f0613b9105faba307547081f971da33f29b76a4be
   tokens:
     contract: 0

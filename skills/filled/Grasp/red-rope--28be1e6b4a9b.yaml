@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:30e2dfb36bd4edf1096755d0f8c7dc4bf9e636740da7503811f55f7d1f1eb8a8
+  prompt_hash: sha256:035bbc4cf40b52c1fc2d6b9ed89be80cbbe22539f6a35af979f0f3a208caecdd
   cache_key: sha256:7b4b2e6e9f532b75d84205dcf104c872847daf7b5817129ad0a08ed5da5c88c1
   tokens:
     contract: 0

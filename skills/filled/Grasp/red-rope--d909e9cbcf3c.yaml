@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bdde929cd2e22b6e22f32ba76c20ce2c46bff7feb7ae0f7b7e65278c0358520c
+  prompt_hash: sha256:bd727f3ed0987db00387fe70d4f7ae3001e01516a0e5c48ff948aae6839bddd4
   cache_key: sha256:5e8aeb15e260c38270b152c33e7cc81f2f3f52baa2bfdafb1d609dbb3c9d40d8
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d2e2ec91ad6fde405eacc84b96ba99e28e078638a4cf61c988c7e69814c4c4b4
+  prompt_hash: sha256:f2e6152a61a580f56d62bb8e63c16312ebefb25f4e739e1b63ee331873b9f76e
   cache_key: sha256:55f7efd081fdb0223c5cf9ca91b15156978b077a9e07c81e9b4b5cbbae16f9f9
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:529b5b5e8104238d3a5f81fb19fe3327c093d83cb01f706191cf6cfa97c6033b
+  prompt_hash: sha256:204e2abefb81ffddd0a59dfb1b9b5361439566291a34b16d64517bb1a8d56a2f
   cache_key: sha256:b387e651b8d1aab3fbf3c6ea8357a0376174d5a671698ef4a08785bacbc371c5
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:68da5b489807c1d29dac98d79eddda057be44eafa63dda2d59405bbda13f0434
+  prompt_hash: sha256:de292c26e1542cefdb1724e33e913e6d014da6a5f9d608339d54800e3cd46ab8
   cache_key: sha256:5a6731f738a1fe22c1aa7585dbe47fe5564d0fef24fc67454baf5ee00845b04b
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4fc28c03c8d140f99b9ea13ba5f5b9627355c43934980fa79aafd8d348f1349d
+  prompt_hash: sha256:aa1aa57fc6ea9a7f5d3838eeb6df45bf09a8a2692bf8c6acb4996723dc7480e7
   cache_key: sha256:41819e547dc085de3358c746f8c3514f79164c12c078abb7b21e0c3a57fb21f9
   tokens:
     contract: 0

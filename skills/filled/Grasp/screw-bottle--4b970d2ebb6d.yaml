@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ef24592cac318519c881d466de1fe2703c96f08c015e97f9ed870e563bbb75e2
+  prompt_hash: sha256:63df571e803932ff477ff8363c2d21319ffd89fa11df13cb617c7539ac1f6ffa
   cache_key: sha256:99f6787ce7b5dd774e1bb01db119d4128378c5ae55397de309ca97351dd75172
   tokens:
     contract: 0

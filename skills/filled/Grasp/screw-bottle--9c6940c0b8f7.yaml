@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d60588d47c120b8daaaa8ab952b97df2ca8c427d904b3a8f19b682997ca804fe
+  prompt_hash: sha256:3c16551fd75e635d4c3a16ca22dad12347df68993f140f70c7dc216408bfb099
   cache_key: sha256:a814396dea35a78e3b0697e5f967bfabad606dc5dbf8939265922c4e68e2f122
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f0d670157d2be4128a241e8df0e5be44e15c89ea66395eca73c5f35720d236eb
+  prompt_hash: sha256:ddb942da687ae52a0794b2affb9ab5b1c5d25883de48db8e6d95bdc59efdb87d
   cache_key: sha256:1dc45c4513ffa35a6c2a2cb447a2d99401a33d8dd5c28f45b9c0c484191da183
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c3a8679d6de683577f5668c4b90d8536df61dad811c4fb99131a0b653f0ce7f1
+  prompt_hash: sha256:c443f675a5453e2840835b57c7be8ff9f1673c21bea755df22a9d7c99708cbcf
   cache_key: sha256:6503943fa965fa6e050d4dc6f656b5eeb460015652261636332d45195632f480
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6beafa802ef7721b0081682d989832c97088ae32e8ca9c8d7b66ce8c7174b09a
+  prompt_hash: sha256:56ecd32f79f108235aa125512c183dc6f81d3196e919cefeece21ab9c059c038
   cache_key: sha256:9940c88e664e3e66082232cbd483c1521da2b0f1f1f74e6f4fc761c7c9b755cb
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:11a413e81a266042ff5e4dc36e5222af6ff0711844262d2f5ec6fa006098d36e
+  prompt_hash: sha256:85eddac535aa7adc8f7fae43b8bb96032141f3de3fed5806158ddada6fa09ec7
   cache_key: sha256:0573368cdb5578fcf54f8e491c35592d5316eaf4d72ec9d863065a4baa62bf80
   tokens:
     contract: 0

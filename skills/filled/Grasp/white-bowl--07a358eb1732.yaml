@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d4a864e1afcc0f5802d3f8a19f20a1e9d910b8f48b2f308470a5f24e9564f460
+  prompt_hash: sha256:04d0239ebde1cfddd1792ac30fe1a09951145c4fb2519b19a43416744ecbc98c
   cache_key: sha256:9deadef69025e61d8f6169732197b3118e0a3e5d21c252653db4469627c03f4e
   tokens:
     contract: 0

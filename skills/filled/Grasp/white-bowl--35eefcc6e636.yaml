@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a572dad48c1341c8b471e635ff9e092337803731a11fc5f64efc1371c5efa51c
+  prompt_hash: sha256:fefcbfba94be4d973f66a522f8e76626d98d87e534e2931a6eb256abe7841c54
   cache_key: sha256:7a4a0dcd69e5533b3157c3439b92c985f00d975f5a3eab0a0c27ecf8ab4da5c3
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d916a0b4020a736deac41a16c2cff7c73ec5083127d34ccaeac07c53f0bd8351
+  prompt_hash: sha256:7c5899e45c16a24ecbd774a54c5321ca7d87822ac23565068334f2d908f0e8e4
   cache_key: sha256:6d297251d1d6873cfd08052b3a336fbfb0c9897397e325fade15146a15ce8dd5
   tokens:
     contract: 0

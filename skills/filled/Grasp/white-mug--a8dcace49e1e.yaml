@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:939656ebf7fe79db430d3e3ca1dd1b3eece71f146583c2569f168e4aa22a8a1d
+  prompt_hash: sha256:5dcd886a2d5da21f05cb8073a1f20af2f017f5347afe5f3a8c10f7cad6d7b6a9
   cache_key: sha256:8994c1298ac6454a08780a39e60e8e7d7090d4d4a5c9e2011422fc245d75e2c0
   tokens:
     contract: 0

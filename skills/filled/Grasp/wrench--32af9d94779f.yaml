@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:433f27f80bc974cc6a58a430f02bd816a549973e02fe91f9a60cbfdd4118e29f
+  prompt_hash: sha256:a5a6ffd8c08da83314ffba2a0dbc1f7230637d5c50029be2bb189dab3cdbdd03
   cache_key: sha256:9ee440a265b9883c40ed215fca7e6dafadc89b629ec97337093a82cd8eb03624
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1a5528774b68b777caa12774a85a91c21de25d4f85d509ca9b6e5479193bbdaf
+  prompt_hash: sha256:9c86e317cb8e7c920f8e0a39dcee4d702a40bba74f9c89b0e162a52da06e637f
   cache_key: sha256:7dc1ecf7249b133586768760e632e475be1e986255e93c623cdbcdd487caa564
   tokens:
     contract: 0

@@ -20,18 +20,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the yellow cone's wall nearest the robot, a third of the way down from its tip
+        description: the point of the yellow cone's wall nearest the robot, a quarter of the way down from its tip
       grasp_right:
         role: held
         description: the point of the wall farthest from the robot, opposite grasp_left, at the same height
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:44682933fafe026bddef7e5a3978a77cbde5cc098b787cae4562804d866cb313
+  prompt_hash: sha256:fb41df9f4fd79ca5d4fb2cf024ba68f25a5c8f479a1594e1f2dc5d1a01674506
   cache_key: sha256:ca8731fb2d0cb6ebe4526e6f58a3f22de4541d2615e81edc562c483eee211115
   tokens:
     contract: 0
@@ -57,5 +57,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''yellow cone'': family cone (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

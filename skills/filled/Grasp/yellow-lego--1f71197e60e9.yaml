@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a36a946884976f7b3272e568fdf6f5ca1bc110105d7d32372f9a5474cadd5c99
+  prompt_hash: sha256:f022e1d32e0f23d502826778f527a13e608933c1060ef2aa820b5eeb9ea3bfad
   cache_key: sha256:52267c716b64599d5aacbf076a0925a27fc6c25503c0ae311f4e356ec6669eb2
   tokens:
     contract: 0

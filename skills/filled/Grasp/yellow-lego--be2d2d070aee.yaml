@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:df2264907cc882e9a3bf5cd490399774ec04ff53ee31fc9cd5ce984d4d1a0a49
+  prompt_hash: sha256:b398064b9b1e84a9d094b8dd317d52a5a8fa0a42254ff4e0fb07300de2f9b327
   cache_key: sha256:a41dd6e4eb8087e81b16a7bbf21d86fd582fe44850fc864e14b5207c491a5cc7
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4cfd74a864b779cf6e3d5b9ddc5c0967a7e6856c428e9aa7fb900bce2cf2a469
+  prompt_hash: sha256:d729db1128671b6c5764187bb73f55d7efc723479c9573fc7c07d343bca9d70b
   cache_key: sha256:820b1e724b46c6a8456bc45be1ec139936baa4aa4cf0bd71171955513126202b
   tokens:
     contract: 0

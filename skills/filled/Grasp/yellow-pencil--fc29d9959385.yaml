@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:215ab640d6db2d9f7f0cf7556932ab584ae1f9427f16c1a677bd8fce74256121
+  prompt_hash: sha256:b6b794513168c683812fe76bdeda225a7e36c6dad22ef32eeb142960c6e4fe27
   cache_key: sha256:1f8a83f274d2f15b368ed48a37b32130dc5f4055f49d5064d760d0f3d8780101
   tokens:
     contract: 0

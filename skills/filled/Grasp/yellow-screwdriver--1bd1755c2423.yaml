@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c3ba67aff37224a2977bdc916d2fbf134c3890f12239b9a4e3878acd19bb626e
+  prompt_hash: sha256:95063a9312598e711427e54d57785877e1f811dda1a18963f1bd265b4f616d3d
   cache_key: sha256:f7c8bb522bed661395258347838068acf00f67aae2ccd08c4f73007c777827be
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8ab6c03a306eec79db5341c9fcd4e4355ef32997e709aa6372aafeb517689629
+  prompt_hash: sha256:d825c1a880d10d82f1dbaee4afcc3ce4aa25f7298fe374e25e7f935cede0b4c6
   cache_key: sha256:1fa7c1c9623d25be8130c1482830e5918e5bd922953abe4397e7007170709c6e
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0b57c75a80422ae52d9d70364498b8f5879712c8b24090dba876a16e154146b8
+  prompt_hash: sha256:317be0ace689ed17c497f2ad63f64b10b5dc7c7c31dda473a3ee71514086a82c
   cache_key: sha256:e66707f7c1d705f36a1883a93757060a29e9d5996d88308605bd8a185bccd3cb
   tokens:
     contract: 0

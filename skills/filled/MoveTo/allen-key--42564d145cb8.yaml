@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:87720ccd426fdb18d7c468bc6ebfb64a6324d6af2824898ff39b9cd5cd429cdc
+  prompt_hash: sha256:de0735c064322eda571328194e2a54f2b034631ed4d0cc67e96df1041c946198
   cache_key: sha256:5ca66cd98021c84dc3947a6e5ae97782ff2d04c2f17826895fc0aaba730dc4e0
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fb4a0278484078307c3b7070d90fab0a499262fa5dc0ccc3bdc131b4367cdf37
+  prompt_hash: sha256:383ef183b3eccef24c359dd02f1968b6190a956e677f7eadab541434b0619721
   cache_key: sha256:f2328b9b8ec161972c907b7e556d2aa29be9342c24b63be710de7df5801ee078
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:190a3504af9ad0e281bfaf719af12fac25b236dfbfe968d27f1f1af942305e56
+  prompt_hash: sha256:2093deb06ab9467169f2bd8ed42d6ac2fcaf1f493c1ce0fa3ffdb48c936bc408
   cache_key: sha256:8420e60c618cd502589ff07735235b0c0e8034ce793e684e5234ccb73212d501
   tokens:
     contract: 0

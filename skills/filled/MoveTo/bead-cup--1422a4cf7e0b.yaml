@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2c9ef1ac67368c67661a78c254409cbad42d7e719f402754ff4f7610c3060270
+  prompt_hash: sha256:a632a408e319bcea2966d9aa79f21173f6d35b74b4f34c627c12b0eddf46d60a
   cache_key: sha256:ad2caa958fbc449d9c99c242b2f5ea9b8f2007810ae740c88e9174c9250a10f1
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6943ede4b50b7f30ca1d1e5730ecdbca558f022a7566bf764ca4b4c65396d2d8
+  prompt_hash: sha256:808c927459fa526c6b4a8ddc9280eb5a8f7608cabe463ff9d04e8fc03a2ae088
   cache_key: sha256:6772e27785b316b885179e4e488777f96950b52bffadcc02190c741b2757d1e1
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:780d3d721307b0481b6967f98de1cfaf417d92accdb86236b85bced9d5bd5feb
+  prompt_hash: sha256:4563e88fe6d2ef8bff6452b6cb469dbfddef6e163f3d9cb8734aaa24a9dc6d64
   cache_key: sha256:2622c63606ddda10a66a368af61cf3410c3f03d0e8b6ba65e9a076fe2e7598f8
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b53fb0e2b41ec41db442123490ab12ffe5cc4d5b2ed5202afd75614127b775bf
+  prompt_hash: sha256:753e48645dce0fab005c0e8edf987f1eca6551181dd3dc3b4d59d21513a5dbaa
   cache_key: sha256:960f3c4aab574d802fc623b79bb66c72b07d88fbde58a2705d582b74979e0623
   tokens:
     contract: 0

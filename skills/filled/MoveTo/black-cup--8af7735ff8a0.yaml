@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:61dafd01b63eecda2213ccd9f559d9145285c0d29ceed673fc10e341818fa118
+  prompt_hash: sha256:24315a0758c56d54a4b2adc3388cd786ea91ee4a79836821f720bade5a4609ca
   cache_key: sha256:eb62e01c48ad4dc54bbf574317f2ebd1869ac3ec5a1270ce578b65d14e71818f
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a31326a58e30d3fdb47ab65ce046951ed14f480593ad964306b0631b1772a195
+  prompt_hash: sha256:42e6c3d4215318e9da9ec23b9b55044cda87849e493e485b558cd549e907d9a3
   cache_key: sha256:5f8b7fb0013cbcef02cc81b6047e0814bf995708ad4370a858171cef640af3ec
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1d28f5b8cdd06148cda3827d258448a7e1d220cce6325aad18b106b277f8e820
+  prompt_hash: sha256:e82620270b62bc5eeebb8389d436da29e4c9ca790c570e3a89f47f7ed7777f08
   cache_key: sha256:812f991ede347c89cee0d83eeb0fbad8a87bcd18f2e09648d9b8317a051d1b00
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2c85f3bbcd752acf8c2e5a47c751b81d34f3c6e62840d6840db2c4e013ef72c3
+  prompt_hash: sha256:9d39a8c9b112ba672858686c6fd27fb342628ae5d5931d6c617f85a5d7bc6bd6
   cache_key: sha256:91c1366bd6d109f60661e5384f18588a805b67af15b6c27e0475e57d94378329
   tokens:
     contract: 0

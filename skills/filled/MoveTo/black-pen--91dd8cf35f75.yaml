@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d60fdfe454bc00c5570951303f180815a5620c7ce600a06a3d41e3bdf1d78630
+  prompt_hash: sha256:c5aeaacf681c65df34ce3b3efbcc110d64a52098fee28c28f2dc38112200b637
   cache_key: sha256:b9508808f67396dc79697e78f2531039c89d8cd6aaf2b2ac0215485b17a8a953
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b6c6d7003ea9b1fec5e3f792a900a3b36afd000223cbc5a96062f9fec519d0ae
+  prompt_hash: sha256:51765e5b290d3a223f45b89c908fb70921c9ba8d5ae6b9f28b9046350dcfdc71
   cache_key: sha256:ee4b1cdd01bf04f12207ef52bf89ceeb321e275ce8963c7ac90c23ef8d1cbdc9
   tokens:
     contract: 0

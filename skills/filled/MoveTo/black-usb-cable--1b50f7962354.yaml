@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:36fa46874ee28bf7a5d852b0562c4722d5931849dfa22c156deeb6987533cdb1
+  prompt_hash: sha256:463bd736fef96e591d50263f6ecfcaa79b9f529d85d87eef5f804a94f0350907
   cache_key: sha256:64d1c3b2a45d064ef82ed6aa4aa83e116067776b1c587a48c7399d47de382e9c
   tokens:
     contract: 0

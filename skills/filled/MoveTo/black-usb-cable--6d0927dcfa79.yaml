@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e138dde18a3348e7bba4c6edf7a9a2798b9046562e0eaf0ad9e0990f44132bc3
+  prompt_hash: sha256:4baa0d5f9832fcfd2f60ea3d44db005769b912018241895e2a033b80ea38b135
   cache_key: sha256:4fb9b1bbeeb76edaed392ca40ab0413dc876ed744e9b624899b7092103577f19
   tokens:
     contract: 0

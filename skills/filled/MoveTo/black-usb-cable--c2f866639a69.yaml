@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:87fa3c090d99420a517b2bdbf939cf99b8d4c16e74c703db32fcb4f2a319268e
+  prompt_hash: sha256:dd90994237ab41fae7232c3ffc043cc163de0693f86ccd7b21158443ffb9e631
   cache_key: sha256:e897e72d8780c9c538bc761562bbbdb27fc18f4df046a7fedf34e64e2b7ecee5
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d6a130d42295d1dabfe16e3ca3db535f27bc794f438eafb211800670bd9b9a53
+  prompt_hash: sha256:efe303785ec0e06c58c2e535310afddf7ed55aa0e43130b719158eb9db8367ec
   cache_key: sha256:bdcb599d5ed36087aac42a04baf0e78352c47da9ae164999a2183fee20ef6e78
   tokens:
     contract: 0

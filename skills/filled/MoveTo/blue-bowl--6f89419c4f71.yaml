@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:cbfeb1e7730453f492a96aea6ecf031b7b8105130ef30dfbf120bce4f5e75162
+  prompt_hash: sha256:6669b6e5263ab4456758220299214088ebb7839fb7308f3f3d9f3f18376e042f
   cache_key: sha256:a3dd823d1f2476932ab17e0cd746ad9711a8989464fc2962f4a23e3571491b61
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c8cf37fb15a909df8aca85f358c5175543814ec429f6f114c53ff16ebacf2179
+  prompt_hash: sha256:f7e8e6deb7b8198a959de9cfecd8ae0b8dc7ae4c4d146cacec064024f3ee833e
   cache_key: sha256:065f9dc7a98cf8f068d17007757d5e5a4cf33bde7c27daf4b6fd4d04aa28bd6f
   tokens:
     contract: 0

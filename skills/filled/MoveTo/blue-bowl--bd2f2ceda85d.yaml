@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f69834992443cf68f430f522bbd6fbb9c203093dae42820448866a3ce8012bbe
+  prompt_hash: sha256:8a0cd435c233d344db5079b068de597c062a25a802883fb74c3358fae973b34b
   cache_key: sha256:29bc5308201bd9977064cdbd225f174a9e0ecf89b77aa90d3a3194d7c3c1c689
   tokens:
     contract: 0

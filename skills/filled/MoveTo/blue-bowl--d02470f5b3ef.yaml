@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e052cfb68c0a861150a4ed86a37380b9b03c3a900b2a999a0f0772c28681c2fa
+  prompt_hash: sha256:a84a8c90272f30adb2be2cb3933bd65b07435a6a9d6f5aaaaf37e8860d665413
   cache_key: sha256:bbe3c3baf7aafd169cb13482bde25144d7eca0ae5c65709aeb91b0cb69b90e6e
   tokens:
     contract: 0

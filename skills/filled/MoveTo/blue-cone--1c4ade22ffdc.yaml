@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aaf9b1205475b339c59964b2d1f703bec0a599535e5b9fcb01967f2c2f6d1688
+  prompt_hash: sha256:1b5f77dad64a8d73b2cf650eeea3b26aadef69f0f3742ff4c8a7dc6e3c289819
   cache_key: sha256:4f39656d9c47989038b0107fa36aeed49a3d2f3d440061e6eda043867a5dc7dc
   tokens:
     contract: 0

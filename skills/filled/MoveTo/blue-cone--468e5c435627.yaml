@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3fdae6138031e8b93801c93b800fd5991457f42405c3f609c084063822bf8ca4
+  prompt_hash: sha256:ed2aa62e63f8833f7d8d55969020d290be142c96adda0e5877ecb9587ab9909f
   cache_key: sha256:bab0a9abd7dad185123a1ac077f3e238e4fcbe4affe801992d6c2769f89fcfb9
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b3f92a10dd54d6016529bccb346721b05379806261c83e4ecaf0150d2b47bc12
+  prompt_hash: sha256:d06300954146ff611a88ba100edd2ff27059c480741e6daeaa958e67fa1eed41
   cache_key: sha256:09f0e7a5c9d1381d33a5d6c81bc87623218bd4e0f849cf79559644b8d75b0a3c
   tokens:
     contract: 0

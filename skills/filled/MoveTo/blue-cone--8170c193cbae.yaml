@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:275a0b9f7069989d73477c69a6d24dce4ac8e1f62b70106a7cde9d9e7269369e
+  prompt_hash: sha256:5c0eb793d49bca6f15398d121dc5b0f4fe7eb5a171fe04ea0beb57a62acb07ef
   cache_key: sha256:147e8f9490256cd5c54c474f26e3a3eea7d078ebfdc7e3a20d5d8cae66120248
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:066ce39a11ebc307316794b7760c815b606d6c04ebc0464d3bb90dc7363c1442
+  prompt_hash: sha256:f9488d837d54268b8587cd438c66d63fa7d4bb76ebf3b7ba07750462e16ec8da
   cache_key: sha256:923d4efbcc64010f068e021e3f375c8fc9cc5516cbf1d097e53af515395c7775
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c3ede7c9fbc25d11e12fa94d968f7389229e21c694293eb52aef6ba61642c1dc
+  prompt_hash: sha256:07172df48699311c74d743f39824bc0e58bb7e6b328849b33275bded3668b6e9
   cache_key: sha256:1db04093532fbcb7ef8118f50502d247c6a0b403786758f9cb0ecf82a3d63cc0
   tokens:
     contract: 0

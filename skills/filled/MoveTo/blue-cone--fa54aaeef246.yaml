@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:473cc8ae8aa0adba20048284f3d192101051ee7cf7690bacc7ad43345558c680
+  prompt_hash: sha256:bb9f4c597d41abcab2a521b5294d52c55784295f50576b0346b5d12c84f4810f
   cache_key: sha256:e6fafdba20b49552be358828ca2c7f2ec1d8316d24ef4ac0fd5070b4764bd6c7
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:94b0a660aec95fbff8ee3264edc24c30e8bb5d0bb6a6894074446bff32b7123c
+  prompt_hash: sha256:1f32430efd9c4be90dfec7e591aa5bc579c12a8fd28692b9a66d2465b01ffb39
   cache_key: sha256:00164872ac1a4ef55f762a006cbffb97ce7437cf1f8ffd2244ec00c9075d2fb0
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4bebb8bee77962f750ad8b7fefc2809a8e5f864c0e80c523f74549ad9530e14b
+  prompt_hash: sha256:73bab81d55c5738f87b48e1c05877e48d0c7fa521b9a28e92036bbb913becb57
   cache_key: sha256:b3285592ad7316c4243ee2af71c540e4c993585e3ba1b1b37cec43911083cf1d
   tokens:
     contract: 0

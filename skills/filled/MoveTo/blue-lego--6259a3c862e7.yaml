@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1e4525797ef3acc80fdbfadec2e08ec026ecb7d9d31cd67110877b4acda61c61
+  prompt_hash: sha256:c18c4e5f10048e9332516cadef278a5423bfc556f8df9de222613e0f9442ba6d
   cache_key: sha256:b307fe78e7b99dda4814869d86e62fb58b9a52de09b15ff7c00d1fd6b5d94aff
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d7252fcf562816416ef06f31c59b51f5b218866e0ddc74a6aa3a6550938216da
+  prompt_hash: sha256:dfa7ed706151e9001520f9f1d95bfd096c32cd4ce427be68e90aac84564fc834
   cache_key: sha256:a66360c117e6ad97f70d6824b76066e64468175c8e67ab710663b45a86af7866
   tokens:
     contract: 0

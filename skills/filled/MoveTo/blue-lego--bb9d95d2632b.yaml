@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d2eb60e9d78d79bd31e2d40724085cb5e8e890f23729704cb9651e5111bb59c0
+  prompt_hash: sha256:33e7b96aae3e9ff14b8f5de15fa5da350114ba517146ee7fb8c522a2590b9f68
   cache_key: sha256:d0c0b4c669d62773741bb737c6e4d7966408ab92662099630b80c45b5795ea58
   tokens:
     contract: 0

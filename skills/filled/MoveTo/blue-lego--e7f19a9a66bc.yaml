@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:57d5b54287c056210634f064b00964bc4dadb80c1b9ae80c0d0ea2cc155bf388
+  prompt_hash: sha256:ea11c8d97884bac91266158cbec954a0f33022aca328cb1ce8b854246bb61c04
   cache_key: sha256:f3f81cdf81674cfeac74761c330099c36aadc97fe2d77c4a819ec6d611864d6e
   tokens:
     contract: 0

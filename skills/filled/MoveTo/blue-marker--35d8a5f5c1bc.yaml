@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:603d90c411a5500b1d682455cf5fb99bb1e3b6de63b7b69462d9c86692c2463e
+  prompt_hash: sha256:5ffc9b1a71d98b2ae413f54a992abacedadf721d75a1b3a863d3d995ef1f9be7
   cache_key: sha256:4b42dcc774e8a6f8a1206f5e8eda33e1f0bf17ac159aae1c41e4a1df08b0e53a
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2bef5b310c1283b251c3513f8e7fcef34bdca855f4c7254f8a53645e9d641100
+  prompt_hash: sha256:924e1922f82d5c60c01dc8049d61c0d6be0038a0ae01ec180ae9eb7019df0665
   cache_key: sha256:226e7d6483bcc4078c85d98a8b02112b3bf7d843b5916334ba6f5efe53534e2b
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f5ad5a3270ffa43cdd9cb6f8ef35e62590aa445c81f485f2b11da4aa4227f64f
+  prompt_hash: sha256:3dcb6f61f3dceb24d9e74a7f02603bee076d36bbcc5b9da48d4640b2a880e18c
   cache_key: sha256:35c6ec430bafce0f322f5350584120a55835380c875615a02bcce53a0f9ca0a6
   tokens:
     contract: 0

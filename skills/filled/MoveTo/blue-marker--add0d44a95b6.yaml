@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:09366e3e9fad58895c6440ca6e1c3fc59ab5129371781364a82766c0e2f40ece
+  prompt_hash: sha256:8d97e5b979542a2452a5d18e8797c8c8a507cb2bfc1a02b9c5c54b06638834ef
   cache_key: sha256:e3893163582dd7c33f7b9ddf6c962362d5e2d1410dab19d279a15b252861e9ae
   tokens:
     contract: 0

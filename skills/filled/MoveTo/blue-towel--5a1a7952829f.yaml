@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8467053528a9398a882e0a387a0c4d6c12e2df0c04bc99cea79b0a4e4f25ce34
+  prompt_hash: sha256:654d354921d1c59750b18ff5cb670163ac0f4cab3a05a90bfba07e2c2412e472
   cache_key: sha256:4f67270a2fee7ba7364b0bb37805ba793e12ab127f3c47b1f3156ae8074a46af
   tokens:
     contract: 0

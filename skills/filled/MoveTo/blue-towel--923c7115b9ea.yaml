@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:250cf7704bd894826987848a324f05a789221edf80ccb4739a7a7ccb6be73270
+  prompt_hash: sha256:5a916548157fc604f09bc85e19a9b58030e32c10875f76a275fda4dd9e6c0ad0
   cache_key: sha256:b7133971b545777470501227d46489270425faacca0ee5f5d1652fab36447b46
   tokens:
     contract: 0

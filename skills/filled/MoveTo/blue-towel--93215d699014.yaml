@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:30472530309a6dc2c36393c249f848f79e655015c3aaabd2d48cc975ed09fe2e
+  prompt_hash: sha256:92911a06994a02e197b8f1c293780d60b1fa3ce8ecdfc0a9988a1534a0fa4c06
   cache_key: sha256:49a3bdb1ee23365189d12e172911c08d425212b27e306c64c9cd479b547ca974
   tokens:
     contract: 0

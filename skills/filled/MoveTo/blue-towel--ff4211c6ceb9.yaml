@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c2d29bfc24bc183fe0ed9475b0dc0fad7134bcb710ceea230bccc3d54220f0fc
+  prompt_hash: sha256:edf3c1b38d6d8a6f44039164bb2ffa42b6638b0d96919ef06be99e9060fff1bd
   cache_key: sha256:4a5abd2f82637e8795ea0f1f4344142b9a2f6076703e110112c75c8e6bd1d74c
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2ecbfcb7f4198c622d90d2d1cdc730463b340e0d4ef435a2561370a425caeb17
+  prompt_hash: sha256:bb0da64907cae48356baed9eae6bf3947b2e8076131b83823da933e9dbe1c584
   cache_key: sha256:4f01356f1a208d67bc1b1148533e798240209b26d55784fd218a365c7a4a010a
   tokens:
     contract: 0

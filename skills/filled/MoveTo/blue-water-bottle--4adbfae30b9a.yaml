@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:778a5bed24a3beba0a1e91e2bb20de364d654430102c6390068c2e69ffc15ce6
+  prompt_hash: sha256:5bb1d3c427d3861e21befc32380fc7f62d1a4bffb9d75e8886a87f1ed6fc1081
   cache_key: sha256:9e6cc69c845c9e1117a7728614cac5560df39f8f44c94d482f7b0e6196c85f72
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5377f0e2717b141edcbac56bba526dfdac251b43eef82202cab171a0f85e5e0e
+  prompt_hash: sha256:1aad616e76b6e7da63e8b63e83bb3dfe0b036da239cbf5fa52b8d57a56e7fb82
   cache_key: sha256:67e59a55dbc6a561967a2f0382dc23ceab6a3fc080f039a6f48b346b4437edf3
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7a5fb7f883db7a5552ce19e2c576db42f04703a975b4a0978796b3f0c75dbe15
+  prompt_hash: sha256:29cbbad62ba14e5183a7e7981be324295aa703826fa75d5ad9c058931641f333
   cache_key: sha256:b5ff1e7cc8e12cd3574f09328074d2131d2f8faf4ac2f93507cbb75bf04e10a1
   tokens:
     contract: 0

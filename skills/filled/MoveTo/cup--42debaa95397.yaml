@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a8548a16658ce6bbb34550f98059a7874599231222e92a40d636c3d206fd7d35
+  prompt_hash: sha256:1f1cec690393f741da6767b1b2dc6cb0cd681be2e0c4228981abe8c61fd28fac
   cache_key: sha256:d1b9c64b7da96d23a452f70a640872f040f96e8288a7319777cbde05bf585d53
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5af335fb126445c83edd8f70183a7c873fd3746bdaf3572ed7b5d35a4c02c923
+  prompt_hash: sha256:f625fa98c55e44828ab84e10eacd190a7dadd392e3481ee382d652535fdb411e
   cache_key: sha256:614f52403b907451d512de6c9b592decd842891a7cda1e78c252f4a7d2c5581e
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4923a10cd6d9ddf356e877a47a1934c0142f5fed6a7b5fc6f2e46acca22c2132
+  prompt_hash: sha256:c19beec48c59b78b1f7580ce8e21e40e8e8569abeb4a685ec255d745f14208ef
   cache_key: sha256:d8123ed90797daac483e16f0c4674d331ea9659acca90b5a4ab5c6c55e45c341
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:976d48a28261beaea36cfeccf6bbcd3e784533da6f2b6bc81c8a4c36dbeaf07a
+  prompt_hash: sha256:38ac462a1f0eaacfb850b2f90daace468ee6eec7d7433fcc701d3dae44cae806
   cache_key: sha256:41ee5486f47d324c777677dc8e0f7c0f856950e8f9a767e2b35940b31f22e908
   tokens:
     contract: 0

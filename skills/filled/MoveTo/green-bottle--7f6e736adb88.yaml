@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:397f731bd982628fc30046aa62ec3624c4b07b0465461bc5101e4906788ccc04
+  prompt_hash: sha256:aa9d439b0d6215a31a2f2f0211f621efcfd7a42c85ac87000c86eee36a9254d5
   cache_key: sha256:27d337f466442a4a816a48a696fb717e0a4aa5f63bd1f4dd1e02cf716dda657d
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:825e8bd40f6e94c5fdd4c95bb2fc1df8a8fc6810d3d09ed3f6f222c04e54b95d
+  prompt_hash: sha256:c26b7f9c270fdc56141013d634078c4a2e6dbbfb96e68e615fe8cc77fee00b96
   cache_key: sha256:52854c2c4947b72d6f62052d9a8c1b0634cc7ee15d094b1ac3acd2825f182695
   tokens:
     contract: 0

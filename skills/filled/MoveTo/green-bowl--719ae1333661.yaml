@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c0d32207b82e53e4b48518528da8db59639c8e518df3e8b5b4d728bf9007a4e1
+  prompt_hash: sha256:e6aa42d7e3c31081280f59cff53f18532a9223cd07b89e132729ec260823922e
   cache_key: sha256:752e865586e432fcce13f3ac6b2642e60f4da5b3250ff83f01e33ff8333eefc1
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:42ecbd989dfca2814065d6ccf1e128e3692ba354cc0a9f9d16a54c594e027032
+  prompt_hash: sha256:2da9c61646ba78ad90f9048ac304bb236889f85f3ff56ddc61c210a07b5d3f4c
   cache_key: sha256:ec6bbe27fc3c5db4c46c9b6563812f1632c4afc81289a3b94e0eb4e741a7f1bb
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7382138eeafee3be15de2f1f9414633c3003dc2f5f8cfca4ccd2067bea3d16a4
+  prompt_hash: sha256:a9a91da78349c37885177bfedd736f4f5fc949110b38e2e73c87f0e0874643dd
   cache_key: sha256:5ba8f62dc7b30a57bd6c352ace07b4ab708156e42f290f861f5509a9d761cd58
   tokens:
     contract: 0

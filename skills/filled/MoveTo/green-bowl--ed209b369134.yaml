@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b4f63a03021551469ff1d08a57e99fa88d0f4e54d076f596ec369e9daa07c756
+  prompt_hash: sha256:b3ba924570d571a71b0bc55e4090defe6dedcc313d1ecbda03f44cdd7097316b
   cache_key: sha256:74caeb1c161f45a41683eb44d535574847b16b7605cfa926eb634366fc647778
   tokens:
     contract: 0

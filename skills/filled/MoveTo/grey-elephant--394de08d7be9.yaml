@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:99be3b7a01dea2d256374904ea7ad3390b65013a5fbeb3578cda6231f00ae591
+  prompt_hash: sha256:c6087c1959e94fb1e786a7f375961d1f2384ce2121c5eda1d76de23df6718ea2
   cache_key: sha256:0b98b092197d8e6d254591a532320f5438ccd13f961b1b587a249a62beff88ce
   tokens:
     contract: 0

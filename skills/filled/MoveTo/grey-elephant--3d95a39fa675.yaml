@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:06d564b2eb17b692311909c10762ce56e5621895a4acd8b9cd8184c484bf7b52
+  prompt_hash: sha256:fa1e5a75efad6a7ed23d4ad58db98767e9fa5a8fc0865bf8a1107249051ef6de
   cache_key: sha256:639bd8155f63389e1ca49fa05e1cdba11b573c3ae7bdc1927ed7bf316559e0a9
   tokens:
     contract: 0

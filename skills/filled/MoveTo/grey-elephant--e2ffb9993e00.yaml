@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:10b2a7f39af703caeb9d31214eb0ddd2462e5f3a4eb014e44dd1d12fd5fc486f
+  prompt_hash: sha256:38c482765d03e18fda222e2e127c76dcfdf180b08a60ea4180ce00353650e0f3
   cache_key: sha256:ad1a4b1bfb971d64c0fccd2c427e5ccc52cf254bef618a94c13b4f5224c3893a
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0543b47210b088500714b89ddfc0eb2234196fbf75e740f047b05728161816ff
+  prompt_hash: sha256:61313d64c4379ca6aeeb312a5df8059deaaf78a9bdbfe2691c2046d540d1a7d5
   cache_key: sha256:4a040ba9ee808a0f308b2e389466ca80cd94d742581ffcc104f0cf7547ab4a89
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c4b16649a8f915e6beed833785910c60683b804fc9a5f925af2239a224b3c465
+  prompt_hash: sha256:d5dd1c5bc4ae5419dfa847c09668c8ea553dc232022741c2410f9375ba08f938
   cache_key: sha256:10d06cfb21d283fec3c7e2d3136facbd4eb923d27ef7a279921adbb642b85268
   tokens:
     contract: 0

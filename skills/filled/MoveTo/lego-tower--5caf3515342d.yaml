@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3ac79586601720a12d689a3290b2b237b53d2ca7758c769c5470394f53c15dd5
+  prompt_hash: sha256:56cbd608e1238197ce2d88bd494f4c27e2b2ecb8f018053ca7c9f47d6a22f32a
   cache_key: sha256:fc35fb069255d5c04648b3ad4d73b8e5949d7ad19cdf62861612785980ce643b
   tokens:
     contract: 0

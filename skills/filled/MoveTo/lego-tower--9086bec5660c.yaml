@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8120697734f9ea596c808e776bcd722c1d6afa09bb9647ae871910d28807c9e2
+  prompt_hash: sha256:9fe2033a0109dcc1b120b3ef319a05758084bd202a4861ef25c27f50f228bd7a
   cache_key: sha256:d32de25c2d3bd58907805585a120436d0441dfdfd18601fa22bc4c711d4febaa
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8df85eac6dccfafd54cce34c76fcd86da4312ffbd8b286456b053e8f064543a3
+  prompt_hash: sha256:421f27ba1acb2a6882f03326d9375bf0cb315ea41d66f9e2a74df482b1cfb7c7
   cache_key: sha256:8bdf157fdc3d45e83f89d9978f178aa2b3c98020da6f30db4efd48056c5508cf
   tokens:
     contract: 0

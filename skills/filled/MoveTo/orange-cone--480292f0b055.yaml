@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4d1cab657604b22579cf5a8da023d36982743c7ec3fd05ecdd30651373733035
+  prompt_hash: sha256:e11c7fb33ec3e11dbf8c138dcfe19d35b23dc557568ea65b5c6d66fdbed7b16b
   cache_key: sha256:c29c1151ab3c4219c9870eb6d16e1e53d8c69327b8d826ac227de27feed9996c
   tokens:
     contract: 0

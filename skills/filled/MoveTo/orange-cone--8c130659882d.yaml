@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e7bc5fca18def1a94d153e0958a902f98295adac5132d3c029be3c38d867df88
+  prompt_hash: sha256:98247e867c61d9a432e29a125b599d4354a24f38eceefa022fd4c2d713bdca15
   cache_key: sha256:725f34aeee882c6f705529b77c92b8f7fbd8864d74c2b99b4318fb18fb616270
   tokens:
     contract: 0

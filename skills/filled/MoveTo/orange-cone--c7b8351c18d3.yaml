@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:55ab38d485a7703ce19455571b2dc86809d22be6b6f493e378b8f757e55a1529
+  prompt_hash: sha256:00e9da40290dbefa4c4a738ddcd2d3b1751d43359b4adeb54a65effa2516fb0c
   cache_key: sha256:90148e5250ab8215140118a4551ed930ea70b2f4fdb14f6381acd1b1cb4c924e
   tokens:
     contract: 0

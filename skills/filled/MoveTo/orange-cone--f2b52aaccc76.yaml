@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:caee6bbd91f9263c0df023bea81c8eeb817f0d042cab96f277334e219ca4db80
+  prompt_hash: sha256:8de4797883bf8de92f8077b84c50a12c1d9b4fb09234f23d4a927d7ab90a22ad
   cache_key: sha256:2c256bdccc0d91d70f654575521365e185e1cc08ae96a41e9e7f43dbb6c8cd58
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:cd2b22995fb735f976a0e384a88299f6b599a64f57c611098d9e194b085af6eb
+  prompt_hash: sha256:9f44b6ddd7036eadbc80250bb8220ec687e49b1a3ca781011b6b0e251ec0789f
   cache_key: sha256:d16c5ea19d4ae104ea92deaf3aa8ecd17e4295af98cd719e4592acef28db88fa
   tokens:
     contract: 0

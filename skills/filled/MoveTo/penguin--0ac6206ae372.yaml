@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5d46e1ab41e4f91153b48923ee6b632220d6ec4ce8cc25cfdd9eb5678fb130e2
+  prompt_hash: sha256:29ab8132a0e95158e9ff84eddbfc0fce20f5f269fa39ab25f0e1feab24d8e1ee
   cache_key: sha256:ee5f8b8e0df47cdcbeb78591d5121ba9c0b60f1dbf24efc67965ea54466ebe2d
   tokens:
     contract: 0

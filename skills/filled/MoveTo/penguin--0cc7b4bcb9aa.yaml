@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ccda679471c03b6b8798723e85d7ad3f31309fc677f4582d9cbea83d13eb6f87
+  prompt_hash: sha256:4eb074411fd8d2782c66c88f30a573dbbe3d25caa584f4688b7c72f10fcc2d28
   cache_key: sha256:0905d13023461ec25e8f228d0d5b2e4de89fda6bdb5ca823852900dbcf5d5bdf
   tokens:
     contract: 0

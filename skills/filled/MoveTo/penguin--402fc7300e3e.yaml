@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b0c29921ce72e3efff10a7213246220b290b6e3e66634ffb3c78e8747b1c2b34
+  prompt_hash: sha256:4100d86f7a35eb3da75c7e1b5c1da55ed2ddfc0320f2905c6b81e8f1338b1507
   cache_key: sha256:8110cb98a1e1080ba2f219e896688d6645f147b23a13f691cefd89db7f0fe73c
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8c7542b9cde2d9727f580b3a4d64e782063220fe2fa08a4b765999a225026420
+  prompt_hash: sha256:00020191b41ea2cf54225f3150ab73df3ab5b3e49cb45c8ecffdb2ab7d97cff4
   cache_key: sha256:1654abe7f0f023f4ee10e5d176eaedecbc10ff61236afaa3ef1be4bc05a80007
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:84613e52617ef89501f3b1fba167140625f1647105fe9294d128146296989d3e
+  prompt_hash: sha256:47ca43040ffe10824e3b7aec3ef8473bc23c6ee2f3a2db1df5e4ddedc7498d20
   cache_key: sha256:727c399fb6d6b05c6340a552161352b35ad47f3accb8b7a39c0823410d37f150
   tokens:
     contract: 0

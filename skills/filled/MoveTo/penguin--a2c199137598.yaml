@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f49d20446ee86b02357e4a56f2e2589bf2912ed50a0a28d59915c5205e94be78
+  prompt_hash: sha256:2ead344cbaec8100ac00cf22db66856568d43d2bbc900b996362dcff0a7239fd
   cache_key: sha256:beffe6485224883cd88c97fbab6881dcefc08b6565f50328582400b787a03d24
   tokens:
     contract: 0

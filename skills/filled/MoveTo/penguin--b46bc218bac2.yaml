@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:20c638e6b88783ec50a6793ce0b308cd299097ce27a8b0c922cfe6afac29bf6c
+  prompt_hash: sha256:0faea376e8793c1d5c20f5cb1d34b4b694292f0ac437ab313f7ffdddbaa2074d
   cache_key: sha256:8aa237d846bbfc40644641e276da770182e7df026850c16632053f90a8921c16
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6460bdb3022fcf9cac6e70553bb2c07441a7327fa7ad28a3e4afbdb324e4972d
+  prompt_hash: sha256:813cfd1ee30286f2c0e117c2bf89464a6b0d06e97351ab9c757875d0e0e9f1dd
   cache_key: sha256:c45c9b3765fcad6f747cfef69068fbcda039668b4788ddddc27b16b4d3e89dc7
   tokens:
     contract: 0

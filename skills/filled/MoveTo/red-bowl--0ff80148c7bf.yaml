@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b07a0d7a4ef36f0ba5888eb870b4e6af3a7e183cce99f5b83f8c05478d9b965a
+  prompt_hash: sha256:3a78364ceff8882730ce513f1bbf011c4afc6f0b18c290f2834569c52967752c
   cache_key: sha256:3b2b6ca4cce58937e73d0fbf92b98145ee1384e4c5e0d548b01ffeab81e2d81d
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:328f10556363f3f3273322d956c329e55c54e01771d104caedf1b46baa037f71
+  prompt_hash: sha256:504b94703a3df49cf04bcf36aff11c27150f74679a3bdeedea9615763bb6fbb5
   cache_key: sha256:79a3458dd7caae7098dc27ab40004815d68026bab670de56333d68d28451088e
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e2d79ddba03afedfc7f9f6c6afe7d0b1a78d08c333a68b89145dc13d85b7ad27
+  prompt_hash: sha256:48b206c07633f916580f55d88e1cf679f2fdbf2c53c49efd75f01b2b22bb1283
   cache_key: sha256:a50b9708575120a7fc0b80feca15fe2a07258d611bc49602bddbe1eb0b8d8c67
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ade494f8797e224c99e93f87929209cad21dca7b5a29810bc9f5cb87a79cc650
+  prompt_hash: sha256:3aef4df9f2893ae6e8e73ebfdd8c21b389e1fdb0a2d8d7a555d24c1237ea7333
   cache_key: sha256:c14eb2509d1e5da47e048dc17f3c5b5ddf70fcfe4a378865a18b6b7b5aaf04b0
   tokens:
     contract: 0

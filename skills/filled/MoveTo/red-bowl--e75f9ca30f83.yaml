@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:83599fc3dab83998a149204337631794d462a294b7d5fdc363230914681e23ae
+  prompt_hash: sha256:0c0efac3cb64c898d28d6f117f33dbdee01b285613b12595ee283f94b83e7acd
   cache_key: sha256:d6715e981d19c597cc211e22c8518d7b8f10bb1ce6be5a0cb107a91d7491654d
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d742ea0804de792a0a7e37aa2fcb9e8e193d39ee727f9100a4ce10a24e23a3d1
+  prompt_hash: sha256:f40b320ca87a2a82e3b86c81cfdb94bce344c669969ab3170850f29cc1836dd6
   cache_key: sha256:454c906fb38c7dee85e30dc70cb867d7986810db5e9f1bb654886a0b9e6bad5f
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b5515a0acf403efbf403a5d93b750a5feb721528d216794ecb6a0ac80c7cd5b9
+  prompt_hash: sha256:79a49e6f939dd0c4117c9904a0f8f37b59ed4d1aa8720e8a57a6a05316ea21af
   cache_key: sha256:727a6d5566c438b7fe82d0705e9cb9569fc267c223f23e6c363a1d0f94429a2a
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:99cf322bcc0927d433812d9c5b1537a52c86013a9c533fca7c44bd69d133be33
+  prompt_hash: sha256:3121401c444ebf55c9cbf2ad08ac82c2b5e05ace1ebdee247622ac504aad6b92
   cache_key: sha256:e284ba73240ae1e497abdc5640e140e3d05d40a183e6afef1fe9c61c1ca6d8e9
   tokens:
     contract: 0

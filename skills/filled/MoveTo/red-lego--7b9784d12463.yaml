@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:37e7f5b9e84ce261950c149d56593a3ed0e974ebe5a714513a47735dd513489e
+  prompt_hash: sha256:9ac5f4242e481f329351f6f056a23416592165e550b8eef60bd270926a96761d
   cache_key: sha256:88ad3795d84d90c6768b4f69fdf37f6a24bf08e509758f72abee86431eabfa03
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1be8a00a3e4135aaf227f61cd49467ec5e3e06dcb84cc5a3b15240d67cebe4f8
+  prompt_hash: sha256:2c0e5c6ee30d8bfb0045c539063a7483bc2ab87c8d26a1ed50e1b5a67ba29a39
   cache_key: sha256:0d2021c55faa6125e10477ada4020be5a76cf9721552b8acb35609c2bfd8082a
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ecfb72f13c85935cb9eabc165c934856ed8366ac7102e098b70069b3bce5429d
+  prompt_hash: sha256:f31645e584e3be4d5189b4439c10d6ac264dee196917b1410a8e455695b7373c
   cache_key: sha256:8cdaa42a5820a8a0d9d9db5c28db330a7c5c575d3b6ee5cbefe3c0365b774eff
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9d7c7dd35771136001b43526cee8191c923f3922d2cdce294cd18d96baed5baa
+  prompt_hash: sha256:efaa7913b190b8409ac954e544005365ed3bbd5d184c715d9201fdca9bf1b401
   cache_key: sha256:1cde404e722d76ccb79bd764dd9872a74d96bf88baeb37b174faca7134643a10
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ab16fc7401c7ac0b5eacfdd6ee041e1bc1747e6bdd666e20ac2f2acd9d2a7fdf
+  prompt_hash: sha256:6d2878d3ad457ca5da5eceae1c84eb2a63c85b9166dbae78b3fc168060e27b8b
   cache_key: sha256:80347fdf1d2f47267863654ef1359213c833fd925ce86192ce91bcb728f11e45
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0beda7a72789216b5c1814a21218cc3d5cc09d97c9adb0b1b82493adc9d1e206
+  prompt_hash: sha256:6c8b7d1c7cc01455582b00e1dd94ec1ae98de16ea97f3e9effde7d72404702ef
   cache_key: sha256:ca0732ac0f2a2be1f58ff523d4432e104662eab8549755655194a0acbcadc69f
   tokens:
     contract: 0

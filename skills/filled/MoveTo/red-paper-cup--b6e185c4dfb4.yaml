@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aba7840548e1e7fee78a20eebcbbb3b5c98f5ccbcc5394ba281c7bd6de122a09
+  prompt_hash: sha256:83bd8bd48a992bf4ef89fabf17afc1c1d453fb786ed0095c2e13c5e78ca32d4a
   cache_key: sha256:92c27af77249ecbb7fe39ec98463ceae9016aded896304a84e15af085f364d93
   tokens:
     contract: 0

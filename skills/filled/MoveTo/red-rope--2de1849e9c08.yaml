@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:75fe9f4dcb4c5ebfa173a860c7cf97bbea8bba473d2a509bdff62ee73646b2e9
+  prompt_hash: sha256:ef5f85334682cae9421103c90ec4d3f050c3ec106783355d799a34dd31fa7265
   cache_key: sha256:b51d2db2e0fa3c9eed20b1cbd85e5365a28436fc9380b2382411540c802f6f08
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1e35776c29f83a977a7343e7bf366e1ae33b75d997fa61c9f65b2cbfc0d4e995
+  prompt_hash: sha256:73bf68fbf46fc2cdb54c8ba98c53ea7e17ad766be9bd1a002fe6a82026cada4f
   cache_key: sha256:7ff6be7ee288f322cff8d4a0661542d87cad76c3adf2ecedf76e2c51d7e6a49b
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9cf288cdb2704f3b10024cbc509472a87b9e09df18403c1f9a7ee155a8c3a4ce
+  prompt_hash: sha256:bc0f25eccb50ef014c3b350e58c8288e602700bb0f769731c51d6db4f05c76ee
   cache_key: sha256:da5ab31aa75d220e7a3e214cf8360fa8e62183593bad5400c718c374000f690f
   tokens:
     contract: 0

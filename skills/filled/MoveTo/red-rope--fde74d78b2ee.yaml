@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c5494b4f2c40dfb18726a55763210f0125e727d54e0abac795eadb1b79655e13
+  prompt_hash: sha256:09540ca794fd3fe1f0a743089740870e0ea4e4261b05f75e332e1d37cf190c09
   cache_key: sha256:179138ab6b443d7384147675b27e3c6fd42ece51ee51fd1e8f178caf385fa9a7
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6db6aae96abdc44a2f039fb238199a8beb49dc70b57b0194e8994ff7d0a46f39
+  prompt_hash: sha256:7c6e521ed668ddf6b84711a962211979a9ef6411ed0d9013e0b7cfc5dd467b38
   cache_key: sha256:3eeed94234f803db1a05d6c20cfc621d61dc2f8ae67b0dadf4bc9e6f68ea8b45
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:056440009cbe2a288f503377b703c0e43754fd5653dfdb865cd1e4eb1bf08d53
+  prompt_hash: sha256:ea060ce2134b9cfe17226d854a05f613e02c62659309c5b240164e98b5904cca
   cache_key: sha256:b0ee4ede2dc29f76ca313f3e36f574a202e83367b5491255780fc380efc3eab6
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b401843bc8bdc7bfe9fcbc828b8632029935d23404000dc5a353a152488ea441
+  prompt_hash: sha256:be7c5f089962e88a4fa026bfe8bb6c376e02f8d1ce6c08156fd32b4e7015172c
   cache_key: sha256:311b625f0e9dcf1ae6a935c276c35b8fa84b7e542a8e6f06ac994cc6842030e4
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c4d16bd1d5ecd6c34c3b93ef460e294900f2f3da33fccee734df56e98b97e609
+  prompt_hash: sha256:9b0902c7308fb11a19e85ab3325fda0c466c28aa797e7d5a98a24a0e92eb5900
   cache_key: sha256:6329d1ed2fe92b221f5a3cebfdee11e9414bb4c6f5f5cf5d65989cd24fc20044
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:dfecf042357a8c0d19f300ae46d66111b10ab8680209c72ed0d403c12683a80e
+  prompt_hash: sha256:bf16d3e280e64977f34b1fc0929ce81ecc5966e548f63c25dd9f954261bdd3e2
   cache_key: sha256:8a8712c5fb1ddd770f8e916fb44114c2113dc88c6b048168f80bfd0d02e7aa9e
   tokens:
     contract: 0

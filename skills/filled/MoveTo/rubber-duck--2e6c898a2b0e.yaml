@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d19abb71e7e789926166f6f6c27b2f1fed18a9f598a9b356051451af14cfd128
+  prompt_hash: sha256:ced225866f03d50023e6092e78cded72e0926c04a4b94b6cced9f12f405aa988
   cache_key: sha256:ea082f2a7b4c316a9350a5813cc2ce3e82e5d80a4e1b8b4c2826324dfe682ffe
   tokens:
     contract: 0

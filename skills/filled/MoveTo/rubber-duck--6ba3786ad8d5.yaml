@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c6f5c886b3fd9e474a251cd5294c83a4845fe6507e15899b698d1f509f8ca029
+  prompt_hash: sha256:44e81d253cfc0b949426dc04eca6ea7b88535beab9111afa4da6397699035bb5
   cache_key: sha256:955aed3be0c482aabd9a4487ad5f4599b319bceb92ae7838da8484baeeedcbc8
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b18b8f3521f9d552649a5a1dff564e138ed5ed1bf7e89d07e88dca9ebb547236
+  prompt_hash: sha256:bc74a0d6e2e35d7f45f98e7cad8cc6503ef896100a3dd5e3303dea200f3b28af
   cache_key: sha256:aea3c3858b03a982d8d29fd4e314a17d434422295a89cbae83d8de19b2140117
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8b0990b1c124bfcce4708d43394a5131ae1df19ec55ac912ca94e6c3f47e8820
+  prompt_hash: sha256:a5895a07f7095e62dd5421cfe5b648b9ea7af481ad3e801a829be84f0f392e31
   cache_key: sha256:1ef92de034851d406d6db24a3fe70390c32a9c2d202df0938a568b6712e4e2ef
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bd53ce376464f0af58770fd424b983774d29b23f384fd4c9ce160b9c117fd6f2
+  prompt_hash: sha256:f4fc09367f59da077297748f75e98076e252007436ffa0235175f5126ff163d3
   cache_key: sha256:f70cf00ba158705387591a8fb2902b0af6f752ce8607352a11df9b19f45119db
   tokens:
     contract: 0

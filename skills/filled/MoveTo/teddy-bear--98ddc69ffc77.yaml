@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ea64312ce4cb99b5fe9ded681f4fb5f8159df1ab7a7ab42539bb0a079b52f675
+  prompt_hash: sha256:02595cabc7f2e53d2193cc5a699b6c514361bbaf27af8ebc645ba57937e369b3
   cache_key: sha256:f683c45bd6733c40c3b5212760dc651968e7e0c38b6debf4f38275553bc4d9ac
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:749fa66ad18e6a886dd45d8d8cce657329df0694610c313978d03bc3cbf19660
+  prompt_hash: sha256:9b1a132d392a8f3c109144a617a479d1a7a546ef7354220219e0368f85ddbe2a
   cache_key: sha256:978bab12ba6b388a4971db9b480fa3bb5c2b9d1396670ca922bad0cde9108ceb
   tokens:
     contract: 0

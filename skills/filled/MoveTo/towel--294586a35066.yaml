@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f250573225cf47817d49920fb4b5f626127cf0f6f2a0f4defda70ba0729ebae5
+  prompt_hash: sha256:81e4218a8de8fd4b869151019343c622eccfcbff4b7de4968d5ca1dfcff265b8
   cache_key: sha256:d5ef2e6275eb2ec304352e12eab8e22741934ff8040664afac3518b1d9fb5538
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e7f3aba6db733173aa99dc824680df780541f8ffa49f1ae97cd1cd838e465a82
+  prompt_hash: sha256:9db15c9b4cad5a2fea14bff04d2f6a67da167e3555fe267ed60763d19a70f914
   cache_key: sha256:3a247674ee24042f3ea880445b9ee2acc9ae1c9d4ce97d9952887a238d5744a2
   tokens:
     contract: 0

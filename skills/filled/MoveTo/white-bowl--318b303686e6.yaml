@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:197fe23a560cb40ec43c3e8e6d93cdf7b52a5256b7f211af36e05935b86d783e
+  prompt_hash: sha256:2889fea966786e27b66d1ddf0264232eee5aef30dc4b264bf47718422c6f283e
   cache_key: sha256:d0b0db79220ddf77c3f529f99451da324b140acdc5c29f030361a386233f6cba
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2f2712663b985500078da06b4875713fc0e167784d72167b55204e26d63bbba9
+  prompt_hash: sha256:5b1f4f72e0ec1f468807f4dad3279411ad5bb2e6104c4ab5655351e16d1eb052
   cache_key: sha256:57697809bc75179fd7dcd3172f624b691e1e4a7be98f40c7b801ab1f9def53b7
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f0b607422ba732ff1ee70562f4f184e69d02fb52d75fb86e527706f6303ad87d
+  prompt_hash: sha256:0ee8d6dfcc6668ed8b18054f1ba183bc49de7741e87a661daa5e3424c94fe9f3
   cache_key: sha256:e0c0ef89e0337df746d478d8a2a579c8fadc9cd73a663780226a8681af1a3162
   tokens:
     contract: 0

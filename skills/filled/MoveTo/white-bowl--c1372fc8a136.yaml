@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5fea571ec6ad6a2714f5b7bd49789d2e6e8923f4eb053dc5114a9cd51ff94794
+  prompt_hash: sha256:aedcbaef503239d50e52a1cd53c97649e27b497d3b8164965af12806a57df26f
   cache_key: sha256:4bdd113c9a208f59cf862df5b44ce6fd550c91f6b2ef791fdba3bb26a72d7d04
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:853069404e129e4c968481c3100cd4ae75bcbedecbcc50b4e75c9db27ba2211f
+  prompt_hash: sha256:754794e575802cd9bc6f4db8e7a7e7e2a500f0c273f1b2b5622e3f8af23d8d13
   cache_key: sha256:3d76e5d3c64c33fef69a6490fdc5cf9d38d3f3b767169d7171678efb0bc5300f
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:81aa4d94bf311a63d04efdd8424d0a53b2eddcecc295d402a674bdb83b7a5192
+  prompt_hash: sha256:7c54d81974fb81d9f0fa79b3e648862c11dede67f2a5b43843fc2692016fea06
   cache_key: sha256:43dc736fc74c7b6cbff30b2bd1ba04f7f3b2f635dc275358b15b525400206aee
   tokens:
     contract: 0

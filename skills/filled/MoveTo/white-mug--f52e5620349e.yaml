@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ff739ee0624cc9d96ae364891a2829c00f03d5b59579beabed38e1836fe60808
+  prompt_hash: sha256:a83c6e909f7e402197ba169818ebdba89b760ce527e63438fdeaafcb4c483c09
   cache_key: sha256:7e074129ae5759d05d0ae8fbf8ad8e5a8d7c117d022551a0f8ad5f64aea18c1f
   tokens:
     contract: 0

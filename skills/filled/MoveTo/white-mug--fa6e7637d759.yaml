@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f18f3a7f1bdef9d5758520657c1378f8574ca66501ee0b00b00bf2d99193b466
+  prompt_hash: sha256:1bc50fa8b75418d5bba0b382f752691f17071f5b3abf2500b9ebd6ea61d66861
   cache_key: sha256:65e6cf5b49b0c846a1e0d8ecf8571a2bbc1d7a5c0eab9dc92db13946b9094351
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:33bfb889b4fcfb579bef74e063f8d7b459d77db8e09da4cab75f67e6b44a5a50
+  prompt_hash: sha256:f3f921098397236e925852d4643e2ef77493ddb9f441d264cb07845130b6a229
   cache_key: sha256:bb43d2dedd8d5dcb13ab9fad613a7228cb19e667980dbbfac1bd9f38bf511c43
   tokens:
     contract: 0

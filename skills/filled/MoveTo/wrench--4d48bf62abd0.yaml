@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:277d1a4e3be56c19db9d2a4938616701b20a5ab9a2f419b148cfce996a403c39
+  prompt_hash: sha256:3840a87ab3ca93aeabe96bc1fea54555918f4bbb86573e9c2c60dde9871717a0
   cache_key: sha256:dc294dba7cff17725226a7acadd5fc8cfa8c03b45af5d28d58d1e4e8db5860bb
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bd85a1a8ce92cee4dd1ec3a5260a21436b0ecde8284fd61e32577dd56ef8904a
+  prompt_hash: sha256:d88bfef958997ed5ca3bd61cd8c61ac16bf2cb847f00619ce362ea1d2a1f594e
   cache_key: sha256:d831432fae53e1ad510e30e93fa3c77cda4b854b6596e24644cc67f001e53cf0
   tokens:
     contract: 0

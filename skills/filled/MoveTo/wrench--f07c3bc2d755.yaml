@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:20494cf7e6854501a234086f0da0b15c601717a770258025316facabbed58a65
+  prompt_hash: sha256:4e0843141f63aa57b66744ac0af6db5e79b1e5856fe44f52626b9cc2bf586635
   cache_key: sha256:8b0c7d6724a044ff7b189a85b41db0d3779ed18c5f5c7b0379ea44d7c99ffe38
   tokens:
     contract: 0

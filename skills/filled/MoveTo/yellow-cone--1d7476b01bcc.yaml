@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f7902bf55135a7750814cb4e9beeed8f3dc28b58ee141efbe32fad6ad8816fb8
+  prompt_hash: sha256:6fd32565e12640ce442d909f7d4097fc125b5e4d2e73cf29fa3acde8897bcd12
   cache_key: sha256:aa3e5a9fc7820538e0b8e48e9d2cdf832211b7714482b3605ec4a48c5acef814
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d1ee16c09dec59d312871ee2c0b0aec5e16ff54d817e37c09556b0be9e74c653
+  prompt_hash: sha256:e13468c7775737974456ad3c593ea4f6e766714bf588a1250feadca9cd46ddbb
   cache_key: sha256:1e0450e833e960afc713880966a43b81a46f691977a8a4f1ebe3b3a5f93fda94
   tokens:
     contract: 0

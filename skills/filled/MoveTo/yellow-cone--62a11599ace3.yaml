@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c4d435f779f130acaea311a75ab6edebaf88f3194603f5b8628196cebd2e0876
+  prompt_hash: sha256:245311495c3788a834a1fae248601b970eeaaa30242170c3310a93b3ce6c76c6
   cache_key: sha256:b40d5ac398c20195c83a6bb3892bfe13cb5accac60ea96c86dcd59fe3da6f870
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:74fde81633923d1cfc4b4a95334276ddf24193a1dfd8ed549a90f321dab332b2
+  prompt_hash: sha256:88e429c8491aa22c8b8d2daa0583c2f3c1469ee1c1036390534cf6bbc5ae7d9a
   cache_key: sha256:85454676b4b368461c9672a88ab28e5e0616fe6d19556f4088c0ad631427fd4c
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:19a3d383be3d0594563ef22834ea7066f19e9a2a8bdbffa9a1792b665ca31a74
+  prompt_hash: sha256:f0381ecb555a3328bbe55e958b6c67eeb02da1ec179c1b10ef495651ee7c613f
   cache_key: sha256:28fc8eebd23fc721fcd69d2a77a74914144ea624553a38177e337bec3f1d6f4b
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:49ecd243686d16e8f8f706e9b5607f2dfb9088d526a761da639908c5f3b02a8b
+  prompt_hash: sha256:bb7e2c48a8a732e28e7622ae50642ae02b3d0c09ac393b366cfa4392ec9cf0ac
   cache_key: sha256:82adc3b5fb038776f879248ece5d9b62ad280e3057419105ad27164cd6286358
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4aaab4408881a4c0c5e4c280ac2817c11c3c077e57aa8774fe064af064f0a702
+  prompt_hash: sha256:077edfa70898444e4406c420172e63f8c3ac15e01027ca897b6c6b5d22f01e6e
   cache_key: sha256:013d4636a9373bc60c225535ee3bff2de0d1194fdd6173a997a634d37488518f
   tokens:
     contract: 0

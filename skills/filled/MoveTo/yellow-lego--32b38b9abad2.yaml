@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:128b88385c11cb2f795a044c13b2b4fbf87226ad2436a45a926cfdd3ab178e9a
+  prompt_hash: sha256:e3139677ad1da598294a74f6d8cf3db5098106a04316e992fe8eb272fa17fbb3
   cache_key: sha256:22d05d5498f47bd085011be84910710364eefbec6b3877c2e68445d0734e88a7
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:66176a37626ea7ac91253825a64a2ab032408935239bd9e948bcfe50fe121253
+  prompt_hash: sha256:1fc650c6c4fab0043451202fdee2a2f80140cde3da853090092fd07c5c3896ab
   cache_key: sha256:1696b7c13d4715ca5b896dea4dfcb8b47837be2a436294b1e86e235df081f9f9
   tokens:
     contract: 0

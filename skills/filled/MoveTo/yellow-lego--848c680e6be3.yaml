@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4c13dd325b54ef15dd0e23a415160d0a477afacd13576533c0508f3d82b4b496
+  prompt_hash: sha256:54c655f4f0958d91e571709f875f1755fb0228bfc285955776ac128404770cb1
   cache_key: sha256:1ed45b6a90fbd3412e195864f3eb5e60efdab01f2515985c0f26fcb096e6c9dd
   tokens:
     contract: 0

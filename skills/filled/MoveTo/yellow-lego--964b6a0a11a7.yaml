@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:80b6e2b7252a90f4af6a83e9c0302345df445df0eac8581244c4f9d52b1979dc
+  prompt_hash: sha256:266e536646c2e363fe63d5ad0fc1dfd98240727b56dcfe02b294740cfbb3957a
   cache_key: sha256:52bce3d6df9eafec8f2e70d6a48895eda6d042b767cbc005f490ed1c90a5b026
   tokens:
     contract: 0

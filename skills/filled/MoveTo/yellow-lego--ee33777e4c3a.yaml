@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e1c934e851664f3694a016837b959dfbbf9c360d551e614d3bcae502bd9aded6
+  prompt_hash: sha256:6d5268a65ac53735a3b822a43baa9d3daa8a27c818d714b5d421abcb7ac0d9ce
   cache_key: sha256:bb1cad85a5647cd9ac0d031e2d917227efdd4ad9c92bb5dabed00b9f65a9248b
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f9784a38cea43b22ced59ee550223226d48a3c2cd739ce1be9a1d18d9249eb6c
+  prompt_hash: sha256:c295046785f6bb3cab5085cfa74fbb182d96f085d0d9ba5f4d513a6a58fdc3f3
   cache_key: sha256:a98b49ac7f6a2afdd55faeffc197fde7a9062cce6460e7a7809fda6d1a9ee24e
   tokens:
     contract: 0

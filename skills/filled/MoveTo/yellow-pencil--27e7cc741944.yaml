@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7edab3180ac68cf09fd20024d4ef6a1c58de21d8fe52c4542f5524151d747421
+  prompt_hash: sha256:0f106840ab622f339187a084ac4f38810e8a8efe202359510514a4699890ed1a
   cache_key: sha256:b8ac609227ccc0d7fa9a102e70f57cf0dc824f128e38ebb7a0371bcc0f36bb1b
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:433aad1a4d43d8dd386f4f527690399338590d2afd0ea5b4434000a4360b4762
+  prompt_hash: sha256:b31481b3d38e485c3fa9343b316915902b97f49819e1cf4c48a864d6aa3a06de
   cache_key: sha256:64d490548a2784bd747766f1998ded3fc7c450438bbfd96881418f436e7de24e
   tokens:
     contract: 0

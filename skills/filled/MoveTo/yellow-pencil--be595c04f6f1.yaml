@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d87382c9d0b20279f16fa25b5b9ca184d486b6d1939e0acf5b2b53fc1c81fa0f
+  prompt_hash: sha256:d810f2aa2d4e5a85621bfcab541ae3622531eb0f7ae60915b178d2cc7d502e10
   cache_key: sha256:633045a766676c5596fc8831749fb4381410ac090988289de76e76fe0d517a0a
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b7368b01171e80d0cec78604e1d15f4a680270c4e2ed98456e1d63af6414c8ce
+  prompt_hash: sha256:8e831ca1f3e0d336d407bad5e9f15da3e1cb65c239d5ed92e6fab47d19f0b450
   cache_key: sha256:a1b415b828fb458154c0e218df3db03bad27669ce19c461533823c47d0d8a8da
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ff1010c7b9c2eb2c7a196cf38935b588aa3328252a59126f193501c6418e709e
+  prompt_hash: sha256:2b42a9ca7ace0be9095c58ab60e81c7e3ee5762f722a769d87093ac25b6ef50d
   cache_key: sha256:9cfd7a38a77dd4bb68328d83c9c79b2e58f63fda84efd73a51fba6d5930b25f4
   tokens:
     contract: 0

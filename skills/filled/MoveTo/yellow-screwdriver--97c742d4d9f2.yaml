@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6a6386f7d8df1c793732f3a93409f81587c4a5ac541f46a00ab57f500315aefb
+  prompt_hash: sha256:cbfdb64d2d9c7d0d96e66585a4213dc1be1ad372fbe68601ab31868e0e0a8b9a
   cache_key: sha256:26c1daa9d45d51dfde54038d02f6098492384203d4f15940d4acf16a31aa0196
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c9d6e9bd72406ba57448a6d8650fd5381bcd8f26162801e7c17c79f226dfa4b1
+  prompt_hash: sha256:32b51b0b6e35fb67bd4ecdcc27c1dfab7d5952f954c44386ae3ee59e6918686f
   cache_key: sha256:c7d3a884828f9bb72f6f5e0e93bc2977ea9cdcbec083996d507e8c6b540a43f0
   tokens:
     contract: 0

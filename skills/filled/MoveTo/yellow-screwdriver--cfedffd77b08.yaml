@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3e03c38758ab7e97ff70a1dea57c192ed31676de12209fb375a0210d1e6a100e
+  prompt_hash: sha256:8d0606848ab29262df60605f97dc19c04c9a3fd0514d3a432519c07e7ba931e1
   cache_key: sha256:8d4cc08049363804a3665bfa2a83957791580c9a99f2c2ddea903a397cd7a023
   tokens:
     contract: 0

@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6a6f37f56bc48a24b01948c98aea4948d3a9235a6a0f1409fba91fc1dff1f2a3
+  prompt_hash: sha256:eb2222ed83579086f2dfa282ec3ee9a4ae05140700ac6c92d65801957a841a73
   cache_key: sha256:2628ad26d6b3decc695b482b1b71592faf44bcd10066a4f73ec75d948d3a650e
   tokens:
     contract: 0

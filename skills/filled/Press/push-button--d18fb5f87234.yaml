@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e7b46e0fd7bcc6a133540305af67193dd32b667b9873c96a763bf74d068ea83d
+  prompt_hash: sha256:8117eea777f7de6f92f9f49bd9c6db60bc041d64d27a30ed29c2dfc76ddaba10
   cache_key: sha256:6680acfe37a304f5013d4aee2600f2e76b43a7a148c90bf21d7c6f8e349865fc
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:32261bbfec3498db107fff382615a6648fa928cb6a0e2efc967a5a1fbc384f6d
+  prompt_hash: sha256:9880cbc12bbaa0a4a22f7bc13fd643bd6fb513f0f8ca91405631b46fe16b697b
   cache_key: sha256:94ab32121ff0fa9ee89de1c6d95adc0a3b71e7c16726690644f7678d55eb1e5b
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9659e2e1f1302d6d769991152afff54335624e962372f6d096c373950741a6cd
+  prompt_hash: sha256:b5cfbfebd4e89cc66ba254a3036129559ee42ffcaabf296e2ba6760f66b833b0
   cache_key: sha256:3bceb945edca435c3b7832201f4984f10ad685e362d7219bd0ae1b85fac058d8
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2fdb36bcac6ac98667af3fbde9c9224687f371655b5c2cb228cdf576e3e39835
+  prompt_hash: sha256:4cfc161a00781da6fe92214c44e8a5bace0facc0b2f3792822f0171a4e14c64a
   cache_key: sha256:f323e47731eb8a44e99344cba2dbabb0517b2af6193342f3e89c111f5df3e21d
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b9852e42cd43624c20eb552a98799e92a27a5df4b86ffe032613e2de4594ea37
+  prompt_hash: sha256:a8e0a7167e8911b9419029d9669137283e9b5959fc955c52e5697865202d0bac
   cache_key: sha256:a7cfa3da366c89394a662958e1c63ee721ac857f47cd7bfbe1706bb844c2213c
   tokens:
     contract: 0

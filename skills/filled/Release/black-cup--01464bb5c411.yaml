@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d322975bb4985099c3b3cf0869063855de921437fe0299558fdf253e50972820
+  prompt_hash: sha256:2bfa49dd20e7ae47cdc7a839d0ee883682a5fc68d6668e583b8a56589d361045
   cache_key: sha256:7ce7780f112851ad319fa5db1b2dfda70ce4f98f9dc6240f1be9f054f2c4992d
   tokens:
     contract: 0

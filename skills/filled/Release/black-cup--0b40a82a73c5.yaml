@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:abb49500c9dc66554cdec6b82edd86a009f071c6581c8063404d8148f9f6ca57
+  prompt_hash: sha256:1608e20b83394ceb2657f995a1b664dadc3286a0d418e52c8fda177f24ee62f1
   cache_key: sha256:803a2761d758e448d01bd0c46f15f0153fe44f641d1c94f6b5e1c235aac1e8ae
   tokens:
     contract: 0

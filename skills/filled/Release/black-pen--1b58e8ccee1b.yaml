@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ffa68db67ac57bd4b0e99824c4d68631121b6cfaf3082e7732e6a8e0f9a2090f
+  prompt_hash: sha256:98e89de515962b6a7548484d1b2cd705b21ea58ac282d75a75aff28e88b49e00
   cache_key: sha256:085360992261d1210c481bd0433c616f1e59b612554d08814c26b64d72205742
   tokens:
     contract: 0

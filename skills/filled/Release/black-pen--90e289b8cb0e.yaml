@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aa1f404c277a2cf5de61562b25aa34b990cc4d7187de3f1fff4890b2f68560e4
+  prompt_hash: sha256:b2389e9e55a615a81510d345857278ff90317fbd24efe2253fbb31a7e1e7dd65
   cache_key: sha256:8c65b315e5cf4672dfeee148fbdffe96e83f0ccf7ab8aa59ec4aefc50a473f3a
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:72b9c628492666e1c53cf82739f95b96373117ce93ac55ce06b5f4c4036c2762
+  prompt_hash: sha256:a2a3dbfac06fd8f0ff2e6505cd93bab6434787c853be7e80e83d6799d96da0cf
   cache_key: sha256:bfb40edf1927d5e936775077bc4cb5a764df0efb210d57830b25569900fb322e
   tokens:
     contract: 0

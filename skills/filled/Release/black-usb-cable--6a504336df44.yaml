@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0642fcc0ea457a01cec75ed02f4acaf2b5254bc52fa5922b55ba1b72f5c87a2a
+  prompt_hash: sha256:9980342061e3c8024205fc30e6a828e0b0fa3f765d353bd9dd03e9811407f4c4
   cache_key: sha256:17f6561151c9f5aa14f618e45d4006b997fa9f0a63be364f9d840e8ee5060781
   tokens:
     contract: 0

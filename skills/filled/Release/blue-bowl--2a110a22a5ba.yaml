@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:71bbe2fec8e2724ea1d50420de8a0790f5d64bcfe14f9215dfa7c1500aaa5010
+  prompt_hash: sha256:6089bd435ba6189661631a677a2c9fa34adeef83f663f259930e9f65db8f7194
   cache_key: sha256:e0bb6b32c1f34a7b2565c5ed6291390d8e0cc372177f209df64073588ac1f75a
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:95de10764b4ce978cccfc7207febae4caee000d78498a702fed6614dc2b2aefa
+  prompt_hash: sha256:2544f8e3f5c9406d26f2a28eff7b7dcd6762370276a8b63c58e5d707a8adedad
   cache_key: sha256:41d7e63c2331af1144b43ec0e8aa863effad9b5ae22639eacadc69e6b2b97514
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f954b19c94abcebda4dbc489d029e50fa452ff43480bf767b11b1dd215483e3f
+  prompt_hash: sha256:b6eca0221bbf803721543f9ccd49affcbf8d49b7f3dff8ac3bc5abbdab667952
   cache_key: sha256:2cf878f138d96d7e7af79317c81bcadc32fb961ba7b249c36fa160c2d930497b
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:283f53b2198048cc20e168bb07694c733ee47f4d952603fbfadbf2a3984b5566
+  prompt_hash: sha256:91aab92889d59709ba04e9bfd99343c59f869c5e668d1369c2d30ed04730caa6
   cache_key: sha256:c4e01589747f472adcb76edce4b67e74ee2dd4be84f7a89bfc495223a7deca11
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:283f53b2198048cc20e168bb07694c733ee47f4d952603fbfadbf2a3984b5566
+  prompt_hash: sha256:91aab92889d59709ba04e9bfd99343c59f869c5e668d1369c2d30ed04730caa6
   cache_key: sha256:59151cef089281072270c59006bebbf9cda38cad1a97a7c8121a42ca31be2b7c
   tokens:
     contract: 0

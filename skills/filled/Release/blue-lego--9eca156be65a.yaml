@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:474a4efaa53dcecef471bbee8b46652a9156472ca26fc595ddc0f3b71194de52
+  prompt_hash: sha256:ad5ba3206309da4d88ad0588fd178d949fefa47b536f44eadcfd340b81629df5
   cache_key: sha256:1926b681e509eb35025d8c33d2ff71a95f58dfac4bb11f661c6741e56eab3f36
   tokens:
     contract: 0

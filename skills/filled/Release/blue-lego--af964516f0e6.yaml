@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:36b5da332762d2a46c33691c915f3ed37a75b73819369a16c9efed3a74931ef1
+  prompt_hash: sha256:10378df5dd22eb14b49df575b18caa782c3b031002e43c9a04f2d45dbdb505aa
   cache_key: sha256:fd97d6324f15a90091285ffa4f2e4f92ec577dea59602a50ba41355f1eb7be73
   tokens:
     contract: 0

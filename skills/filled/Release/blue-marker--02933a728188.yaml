@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3ac1ce51b44082f48bb4e9fe294dd595716d761ea3e655b2664b0a9850062832
+  prompt_hash: sha256:d2475fbd9043294e19d1057e6ff7b2da69b90a90578b92a1ba7bf85a7f70a774
   cache_key: sha256:366eac6cc1a9d32517cab12f61ffa807d2177de8e2d89e70fa68ed12fd499fb4
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2da617967c315f21499509b9f35bdef21d998b93547746e5a3cf4316055f95bb
+  prompt_hash: sha256:7d498e2017203df060ca4f20e040ef4d71531e4ca177bd4225ae49b83509ecfd
   cache_key: sha256:d29290bfc2569fc5e37b86f5850b2319bb319550cb1f99a7a200a0beac38b674
   tokens:
     contract: 0

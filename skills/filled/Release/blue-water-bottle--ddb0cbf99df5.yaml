@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7f952e5a3cf94279ff00138e9e91b180b6f83f8bd93f692000a5dc8bb475eff7
+  prompt_hash: sha256:1e5069b6b3e0a0c69689355fed5d6221464d65c73cf19eb9f8eccbbeb10c3122
   cache_key: sha256:9e852101234bd604a9c90ffc3dd671bb42f8d21d9abbd9a829acc0b881da630d
   tokens:
     contract: 0

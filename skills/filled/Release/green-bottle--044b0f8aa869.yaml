@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a824af7af4a8c4148fbe37ddfcf748ee8d0a49b93b2861dd09c2ed9e90c6405d
+  prompt_hash: sha256:6e0848b67963bf5763578110104418e1e6bfd5fa55283ceb634233e75ed77144
   cache_key: sha256:3626aaa3c4c78f56ebeb4845b5413c3dc2366dc388abeee212db52616e3edc87
   tokens:
     contract: 0

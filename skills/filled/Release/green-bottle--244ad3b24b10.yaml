@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8f160297d80b75bddff7cad015727f54105c8848e4b043993acda860f5b66b5d
+  prompt_hash: sha256:78cabd8bdec435dca5a3ac250a8276894dba2b0bbc69c44c524e48a1b8550d36
   cache_key: sha256:9fc6128e17aa07f14c00df45ac62a405d72d1c0c8f812a4d1be3750253fe95b3
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e0a46f20e341d1b312ca59a29e96917328e03483b42bca6102083e482c114e79
+  prompt_hash: sha256:a6853b2eca2223c787d38dd1479cbfb6d4c4a3c7eb9d78f27cf0f02c6f9bba56
   cache_key: sha256:805e35e6c0b8cfaccbc4e8d7b6b53e613d77bbee72371fea7d3f7a6c4a859d34
   tokens:
     contract: 0

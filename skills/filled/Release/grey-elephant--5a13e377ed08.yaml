@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3a4f083652f25e3d64dfb7f00f00cef3b96fcb02b03935f5a293d4a1a0770b82
+  prompt_hash: sha256:19a85654775b3e416671673cd0ce1b68ec0bb456846ba559ec17564bd0b92c73
   cache_key: sha256:c289469438a12c69484c2879c65e5091e714bf74764a2995a760f7ebbf1a8512
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:743ba184240adaedabf1462e50dbf16cbe9ccb3eedbe52daefbddafe3c7728f6
+  prompt_hash: sha256:3b5f6aeed21e82972ccd3cc7f142e9f7d8656ef15fdee454003e31606d80dcae
   cache_key: sha256:dfa51a588ac4482b6b56b95d259c11e95e1f23a058ec9ffce5e671070b9382d5
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:39726a832f6ad491503d84004e55b52340b537299c9b9bad8f495fd0cc655455
+  prompt_hash: sha256:b5861318b23b3c1e67199312e0ee2010385208596b9980f5db8f8322d4766a65
   cache_key: sha256:729cc3cde8521106ac7becb9b8681521e865eb71c5e96b2122d26195dd887f64
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e246e0d7596222e8c658e2891bc009218fad7e88f3bf79ee31e28e6e2dfa3fc4
+  prompt_hash: sha256:f5b7ce08730b66da8e3495a1a3b742bc34003831cf8a227ddce5d4919cd8789b
   cache_key: sha256:6ddba75031036a074dd213315614019ba6c5d498aeb6f5e2ac68aba48d175fc0
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:68024ea3bf177232109ebb43c4754f91f227f8d5c521049070e139e88a655573
+  prompt_hash: sha256:fd7839a36d666b92e2f2d37be8fe970bf2a8bee1710a3d745d3d21f7bbf7153b
   cache_key: sha256:8c5ecdb7d7be221403329d5988a41c353d262763abfcb5cdffee9eec53170812
   tokens:
     contract: 0

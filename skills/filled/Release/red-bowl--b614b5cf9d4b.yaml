@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f5c5f49ef1dec0d4385af6386cebf6a50b8cfb64052f67658dc64b5c92fb6971
+  prompt_hash: sha256:3dbebfb40918bb423658887f2baa8fe2707e341a899c4ed234c5095672f398dd
   cache_key: sha256:8b9b88c1d1e28c658a131896bb96513cc3c15657e340a682a07d5bda03c1b02d
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0dfd3c5a99deae061771b8ee2d87999f41ce22c369e93d2f9d54af44154bdd3d
+  prompt_hash: sha256:05760842911d8bf2e859a816dd9c3c4c763a92cf8aadeb1296e3112ff67bc924
   cache_key: sha256:4d8c08feae462a4b9841fa33664d876b63f8e87b269eee975cb8d964ce72e4e2
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ab98f25e2bedc81f35d7e78192e18a06bc6068084e7b2596c76f5fd5fd4a0fcd
+  prompt_hash: sha256:188cd62bf9e18cbd840c5f7397170472f7a6f4d64e496e0f74e65fcef783fa0b
   cache_key: sha256:93c45b48cb64b406740c1631cc681c03fcc0e38717bffe8117fb80feb0624823
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ddbf19c377567bfcef9cc1886623083a94ff3732f894b36c18d6b5c7e424969d
+  prompt_hash: sha256:1d44c0b47947b68039866f639e482bd4fec01f18217c14a38ec5f0558dcc3cea
   cache_key: sha256:6ac52c95364d40926c49d77280d5a31a21d235e443b028673366cdca9a0eb356
   tokens:
     contract: 0

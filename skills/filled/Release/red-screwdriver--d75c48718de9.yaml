@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9b3a3735fe4b065db27c8ae404f783970c0d2ea1e473e28dc84332af6f7d82cc
+  prompt_hash: sha256:5ec2d51668be860dde64cd8ea03135bdef26d85cfaa47a8214cd7567eef45c14
   cache_key: sha256:12ddd2f832ca800b11b204aea93a13a2902cab0adcc3c2c3fdfdafe7f3920336
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:593ea89e3693c3e3ffd547d4ac1c13368df3aa36c0062e4d91110f9fb9e08393
+  prompt_hash: sha256:3a11ddc12371371e644c4a30206ef1f986b3078d2780b176ce2a9d120a5643bb
   cache_key: sha256:86cc90d5107e202a66d4b9083d87363762d581237587f445801588c414fef734
   tokens:
     contract: 0

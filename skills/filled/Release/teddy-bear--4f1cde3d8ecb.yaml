@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:754adabf3f67ccad8d40501ac96f6c459c50257f39d974772e6405908f1e3cb6
+  prompt_hash: sha256:074a5d1e7af0fbe750eb4cb630fd5e1309c87b07826e8a3d7a6730c48fea8b83
   cache_key: sha256:79e0edb51b31184fe1d2d7d93869c5f6ae7e61acc9fc147cd302e059d304f97b
   tokens:
     contract: 0

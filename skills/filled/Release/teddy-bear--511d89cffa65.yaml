@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:dd94805d560a0286b58b2dd83247b1c6d58e6a36c7756884aa9c69d05d3b9e8e
+  prompt_hash: sha256:e0032ce5e86d7aa6363b31f2d2a0a434ab1b915d60373044d74d459e0569339d
   cache_key: sha256:4be91b4f281cbec608767947ca4637d242a6f4d506b0e4548f0a17d143f97a9d
   tokens:
     contract: 0

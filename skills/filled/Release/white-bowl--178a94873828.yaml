@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1c995a5fcd5eb34e78e95b01fccbb1a9f8dccdf1d005c9775753a0a98df8a3d2
+  prompt_hash: sha256:8fb86ec81dc77916e7d0df5b07665751efb83b2b117442368edca9038bdaba8b
   cache_key: sha256:7ae735dbc4e7d04c93a4356c68de5e180195a0a29ec3688e528def4f8825078e
   tokens:
     contract: 0

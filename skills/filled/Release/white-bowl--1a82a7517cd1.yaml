@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:49bbbca83d6e46afdc36676501ac11d52bee5bb7f65e330b6189f31968a656e1
+  prompt_hash: sha256:7f195e1ed2ce2f13fc1ede6615c792321fe24a8e9ddbd33eb2d6c1a2ee342584
   cache_key: sha256:5054f17e090d74aa46df3cd5fa4ddf6b0971f1e73895af92cbd86f6ebc0f19de
   tokens:
     contract: 0

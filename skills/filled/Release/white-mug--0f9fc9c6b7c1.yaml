@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2bf2dba53707abf72fada9bb360aaa04e259a973b791087d28db423e15df06e7
+  prompt_hash: sha256:d3e7c5919db33b23715007fcba5908ad70a4c001dc92ad1d159569d3b8ec9c15
   cache_key: sha256:6b5d6fc11662cc20f29178fecfe16792a46313a20c5c9db328ce6c856e189a80
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7c03f08da84aff7fc938095464648acec07489e677fad5424eb41b170aad59c8
+  prompt_hash: sha256:e3752d36b789d557516700029cee38f380ad3d891fcb9274cfcf75ba806474b7
   cache_key: sha256:3cf6819ca3c5907fd2d58cf89903601f47035c9fe87d06cf3d255ee1996f1659
   tokens:
     contract: 0

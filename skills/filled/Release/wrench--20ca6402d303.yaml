@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:84c9c3c111387520363e60265c74af7241de2f42e980f9d5944d72fe8f2219d5
+  prompt_hash: sha256:e1c76448f58e56cb78198fa9b9a7661745ecf7a011f24779ad8a43b44a17286a
   cache_key: sha256:5a1df85ed2989c0d2bd168f7be850392344d1baeeb24cf3c294b2413e3036fec
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a6e350bd41d34b8ab570216c9bbdf2a9a6ceea1a83d27bff5761da6c9f1bc247
+  prompt_hash: sha256:9f2a13b41d896c5b664bd8ea04f6f0e72328f165d317b997c1e1c3d974215a51
   cache_key: sha256:44d5ff3a4c133a467ad31f6623eaec22290e5e6c05071fecd8698a78e99620c0
   tokens:
     contract: 0

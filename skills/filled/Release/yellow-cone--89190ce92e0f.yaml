@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bc7e690d2428569a787e7c0cc29e84322b8ee1703425f91535cf4f9d1a734d5f
+  prompt_hash: sha256:febca9a584e05c856363e1f9a4ff599abe9f9809a7357774e11e3bcb78c61039
   cache_key: sha256:df1a68772677d269e90b15f0f85cf583d3a1b005289b555944afde0b9604e5cf
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:14164d409386e2f22f5b88298cf980fc21f47be5428d03f5b984540ee5d54ac2
+  prompt_hash: sha256:2497d9966f54b18b6cc246fdb4fbf424ce2ad5eb2669dd0b6db0cdcb66bc68e5
   cache_key: sha256:0d0765ec3ee74eec2e9bd6d34483627d88eb764df6cb29db18fbfc940dda044f
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:50efa4af5d707659d9cc48d002c4c005158f9bb63c202968ab537d551b31b05c
+  prompt_hash: sha256:908305e998bf6952161437058e3794e673a5c77838451b8034ed2633f90e92f2
   cache_key: sha256:0c14dd74c6b3daebc3a17ca5bcf3dd5dc256e6f27d96bb644b85c1fe880289f1
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c3092a739abb171f60bda15674ba8c9f51cebc2d8cce648f78a97724220c2bf9
+  prompt_hash: sha256:93ca44332b4b8e44d1d72b4a3f80ca3efb9b827c71f668a43ee28d264ba65526
   cache_key: sha256:11e99ffcecded7f83dc8a90690319ec85b83cc329714dda9421d947744cbb0fd
   tokens:
     contract: 0

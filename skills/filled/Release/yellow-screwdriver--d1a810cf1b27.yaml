@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f424d3ee4984b243108b5dafbeac258cb53a9644d2af448aac77cae173e8b753
+  prompt_hash: sha256:5b2130afd733e51cc6e1166ef846afd7b967bdc136a1125f12ffe4157db70595
   cache_key: sha256:4112a2aab9a8ddd1cca177c8f1bf8286d7c7ddea896d81a84fe934ebcd57d5da
   tokens:
     contract: 0

@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e37e40c59d40e015f8c2f79c7f8390c08718d402e149c14115551daa79b0c4b6
+  prompt_hash: sha256:618efc4642ee8e4008ec5df4f32b9e8361e168de750aea9cca772a9570ac068a
   cache_key: sha256:ba76204b02a3d1a1f89b38c62f390c685605b407e0f1b0f8aedeea31404795a7
   tokens:
     contract: 0

@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:75d2bd4b488eca4a11445639f977471669025abde274069a82f3769ad971eb30
+  prompt_hash: sha256:4ea04726f4c7ce465ce1c42cbd80990889f1de4a2a607d477dbd5f74a0c96b90
   cache_key: sha256:39a1ce90a44f7c0fbe413039761a7ceb887e7ea18ad0ccf16f21551a86ce3cbe
   tokens:
     contract: 0

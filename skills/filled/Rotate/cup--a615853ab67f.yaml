@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:59d575bccc6fbc75a7ace70f639948c4b21fdf4d4651e59331ea80e5df20d062
+  prompt_hash: sha256:a5b2d2ab136be1b8b0513120138810aa96906e9b3e9eddde61b187042000bbb8
   cache_key: sha256:b5188a0c3a7c311bceb0b847fa4e880775e9de5d1e876c5332112b71d66c49b7
   tokens:
     contract: 0

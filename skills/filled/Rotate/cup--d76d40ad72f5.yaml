@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:cb5e7259e0e34d5ee80534e44efae0870d09ad57aff1e804c4abec656ca3b21d
+  prompt_hash: sha256:6f809c64227239a15e71998236ac1351ab803bdd2f62ae8fbf970379bfbe9059
   cache_key: sha256:7e547de4ccc01745c8393151ff7c815ac24e9ad990a35329bdda4dcce3ce00e2
   tokens:
     contract: 0

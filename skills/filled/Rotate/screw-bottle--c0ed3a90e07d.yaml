@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7fc97ce515ffa4c7f558d20f97c432f65731b3841dd209194305ea92634ee636
+  prompt_hash: sha256:b4bfb11802d134955803372108dd485c4af8e351b9fc9800c0e3ee1243b0659c
   cache_key: sha256:e561725c846a105631b86b4ae0ee00b636e921fe74d9aec480d5f5208a57590c
   tokens:
     contract: 0

@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ef56849e8fdaac292404d2476e7391b561fe52f01238c77823ec866b4d318718
+  prompt_hash: sha256:85d72133372787f2cfdf50d32c97461020526cf9c2ba824f57bb1e2d5c85108e
   cache_key: sha256:e0fc0f75c1f0256dbbd6f2c5f6a8c8d1718296d663b82612db9e8bfc25e45b07
   tokens:
     contract: 0
