@@ -95,7 +95,7 @@ def test_an_unknown_suite_or_task_lists_the_known_ones() -> None:
 
 
 def test_a_task_that_cannot_be_grounded_misses_its_first_step(library: SkillLibrary) -> None:
-    trial = _trial(library, "pour", 0)  # the bead cup is wider than the hand opens
+    trial = _trial(library, "pour", 1)  # on this layout the bead cup is wider than the hand opens
     assert not trial.compiled
     assert trial.times == (("Grasp", MISSED),)
     assert trial.not_reached == ("MoveTo", "Rotate")
@@ -107,7 +107,7 @@ def test_a_task_that_cannot_be_grounded_misses_its_first_step(library: SkillLibr
 
 def test_the_steps_before_a_failed_run_are_timed_and_the_rest_not_reached(
         library: SkillLibrary) -> None:
-    trial = _trial(library, "task_c", 1)  # the first lego goes in; the second is out of reach
+    trial = _trial(library, "task_c", 6)  # the first lego goes in; the second fails
     assert (trial.atomic_steps, trial.failed_step, trial.compiled) == (19, 4, False)
     assert [s for s, _ in trial.times] == ["Grasp", "MoveTo", "MoveTo", "Release", "Grasp"]
     assert [math.isinf(t) for _, t in trial.times] == [False] * 4 + [True]
@@ -151,9 +151,12 @@ def test_the_bench_counts_tasks_steps_and_targets(library: SkillLibrary) -> None
     # One of two steps missed: p50 is the Press, p99 the miss.
     assert isinstance(result.p50_ms, float) and result.p99_ms == "missed"
     assert list(result.failures.values()) == [1]
+    # On layout 0 the bead cup grounds (its rim is under 90 mm across there) and no arm
+    # reaches it: each arm's last try is one cause.
     assert next(iter(result.failures)).startswith(
-        "step N: cannot ground keypoint grasp_right: the grasp spans N mm")
-    assert result.causes == {"cannot ground keypoint grasp_right": 1}
+        "step N (Grasp) failed: no free arm can do it on bead_cup and the steps that keep "
+        "that object; left: ")
+    assert result.causes == {"collision risk": 1, "IK failed (not_converged)": 1}
     assert result.task_c is None
     assert result.targets["p99_ms"] == {"target": 150.0, "measured": "missed", "met": False}
     assert result.targets["task_c_s"] == {"target": 1.5, "measured": None, "met": None}

@@ -25,12 +25,12 @@ def _content(folder: Path) -> list[dict[str, Any]]:
 
 @pytest.fixture(scope="module")
 def request_(tmp_path_factory: pytest.TempPathFactory, artifacts: Path) -> EvalRequest:
-    # Seed 42 gives the red lego (the lego group's first instance) a layout it is carried
+    # Seed 4 gives the red lego (the lego group's first instance) a layout it is carried
     # into the box in, so that the comparison covers a run through every stage as well as
-    # failures (found by `msf eval instance_transfer --first-seed 34 --trials 34`).
+    # failures (found in a whole `msf eval` run: lego trial 4, full and a2).
     return EvalRequest(out=tmp_path_factory.mktemp("eval") / "whole",
                        suites=("instance_transfer", "functional"), methods=("full", "a2"),
-                       trials=1, first_seed=42, workers=1, artifacts=artifacts)
+                       trials=1, first_seed=4, workers=1, artifacts=artifacts)
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +41,7 @@ def whole(request_: EvalRequest) -> list[dict[str, Any]]:
 
 
 def test_every_trial_is_stored_once_with_its_seed_and_stage(whole: list[dict[str, Any]]) -> None:
-    assert len(whole) == 24 and all(r["seed"] == 42 for r in whole)
+    assert len(whole) == 24 and all(r["seed"] == 4 for r in whole)
     lego = [r for r in whole if r["unit"] == "lego"]
     assert [(r["method"], r["task"], r["succeeded"], r["stage"]) for r in lego] == [
         ("a2", "red_lego", True, "done"), ("full", "red_lego", True, "done")]
@@ -63,12 +63,12 @@ def test_stopped_after_k_trials_then_rerun_gives_the_same_database_with_two_work
 
 def test_a_folder_made_by_something_else_is_refused_and_left_as_it_was(
         request_: EvalRequest, whole: list[dict[str, Any]]) -> None:
-    other_seed = replace(request_, first_seed=43)
+    other_seed = replace(request_, first_seed=5)
     with pytest.raises(ResultsFolderError) as caught:
         run_eval(other_seed)
     assert str(caught.value) == (
         f"{request_.out / 'results.sqlite'}: made by something else, refusing to mix "
-        "results (first_seed: '42' here, '43' now); use another --out")
+        "results (first_seed: '4' here, '5' now); use another --out")
     assert _content(request_.out) == whole
 
 
