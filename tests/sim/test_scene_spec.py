@@ -71,7 +71,7 @@ def test_bad_scene_files(tmp_path: Path, old: str, new: str, message: str) -> No
 @pytest.mark.parametrize(("old", "new", "message"), [
     ("[0.45, -0.15]", "[0.80, 0.0]",
      "field 'objects[1].position': (0.800, 0.000) m is not a reachable placement: valid "
-     "positions lie in x 0.30..0.55 m, y -0.40..0.40 m in base_link"),
+     "positions lie in x 0.24..0.62 m, y -0.50..0.50 m in base_link"),
     ("[0.45, -0.15]", "[0.42, 0.12]",
      "field 'objects[1].position': 'black_cup' at (0.420, 0.120) m overlaps 'red_lego' at "
      "(0.400, 0.100) m; move one (footprints need a 1 cm gap)"),
