@@ -5,23 +5,11 @@ A rerun into a database made by anything else is refused, not mixed (`ResultsDat
 Files are hashed by content, so that the same checkout anywhere gives the same values.
 """
 
-import hashlib
 import subprocess
-from collections.abc import Iterable
 from pathlib import Path
 
+from maniskill.artifacts.hashing import files_hash
 from maniskill.resources import data_dir
-
-
-def files_hash(paths: Iterable[Path]) -> str:
-    """`sha256:<hex>` over the files under `paths` (relative names and bytes, sorted)."""
-    digest = hashlib.sha256()
-    for root in paths:
-        files = sorted(p for p in ([root] if root.is_file() else root.rglob("*")) if p.is_file())
-        for path in files:
-            name = path.name if root.is_file() else path.relative_to(root).as_posix()
-            digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
-    return "sha256:" + digest.hexdigest()
 
 
 def code_commit() -> str:

@@ -25,7 +25,7 @@ from typing import Literal
 import numpy as np
 import yaml
 
-from maniskill.eval.provenance import files_hash
+from maniskill.artifacts.hashing import files_hash
 from maniskill.robot.robot_spec import default_robot_dir
 from maniskill.sim.scene_errors import ReachMapError
 
@@ -116,10 +116,7 @@ class ReachMap:
     def reached(self, posture: str, arm: str, kind: ReachKind, x: float, y: float) -> bool:
         """Whether `arm`, the torso at `posture`, reaches (x, y) [m] with the `kind` tool
         at every surveyed yaw (side: at all), on all nodes around the point."""
-        grid = self.counts[(posture, arm, kind)]
-        nodes = self.grid.around(x, y)
-        need = self.full(kind)
-        return bool(nodes) and all(int(grid[i, j]) >= need for i, j in nodes)
+        return (posture, arm) in self.reached_from(kind, x, y)
 
     @functools.cached_property
     def _node_reach(self) -> dict[str, list[list[frozenset[tuple[str, str]]]]]:
@@ -150,10 +147,6 @@ class ReachMap:
     def reaches(self, x: float, y: float) -> bool:
         """Whether some arm in some posture reaches (x, y) [m] top-down."""
         return bool(self.grasped_from(x, y))
-
-    def sides_reaching(self, x: float, y: float, posture: str = "home") -> tuple[str, ...]:
-        """The arms that reach (x, y) [m] top-down with the torso at `posture`."""
-        return tuple(a for a in self.arms if self.reached(posture, a, "top_down", x, y))
 
     def check_robot(self, robot_dir: Path | None = None) -> None:
         """Raises ReachMapError when the robot files have changed since the survey."""

@@ -19,6 +19,7 @@ the band, with a random yaw, until a draw keeps every rule:
   between (`hand_room`).
 """
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -210,6 +211,11 @@ class _Rules:
     band: PlacementBand
     table: TableSpec
 
+    @functools.cached_property
+    def targets_only(self) -> frozenset[str]:
+        """The objects things are carried to and that are never carried themselves."""
+        return frozenset(t for _, t in self.pairs) - {o for o, _ in self.pairs}
+
     def place(self, placement: ObjectPlacement, x: float, y: float, yaw: float,
               placed: list[_Placed], fixed: bool = False) -> _Placed | None:
         """`placement` at (x, y, yaw) as laid out, or None where a rule is broken."""
@@ -220,9 +226,7 @@ class _Rules:
         carried = self.reach.carried_to(x, y)
         # Taken top-down, then lifted straight up to carry height.
         grasped = self.reach.grasped_from(x, y) & carried
-        only_target = (any(t == placement.id for _, t in self.pairs)
-                       and not any(o == placement.id for o, _ in self.pairs))
-        if not (carried if only_target else grasped):
+        if not (carried if placement.id in self.targets_only else grasped):
             return None
         room = hand_room(obj, x, y, yaw, self.reach.hand_width)
         for other in placed:
