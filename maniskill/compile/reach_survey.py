@@ -14,6 +14,7 @@ import argparse
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from typing import NoReturn
 
 import numpy as np
 from numpy.typing import NDArray
@@ -140,9 +141,18 @@ def survey(workers: int = 2) -> ReachMap:
                     round(2 * hand.half[1], 6))
 
 
+class _Parser(argparse.ArgumentParser):
+    """Bad arguments exit 1, as all of the project's bad input does (argparse's is 2)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.print_usage(sys.stderr)
+        self.exit(1, f"{self.prog}: error: {message}\n")
+
+
 def main(argv: list[str] | None = None) -> int:
     """The command line (see the module docstring)."""
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = _Parser(prog="python -m maniskill.compile.reach_survey",
+                     description=__doc__.split("\n\n")[0])
     parser.add_argument("--check", action="store_true",
                         help="exit 1 when the shipped map is stale; solve nothing")
     args = parser.parse_args(argv)

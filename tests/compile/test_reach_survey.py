@@ -1,6 +1,7 @@
 """The reach survey: the shipped map is what the compiler's IK finds today."""
 
 import numpy as np
+import pytest
 
 from maniskill.compile.ik import ArmIK, IKOptions
 from maniskill.compile.reach_survey import (
@@ -32,5 +33,14 @@ def test_a_sample_of_nodes_solves_as_the_shipped_map_says() -> None:
     assert checked == 24
 
 
-def test_check_passes_on_the_shipped_files(capsys: object) -> None:
+def test_check_passes_on_the_shipped_files(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["--check"]) == 0
+    assert capsys.readouterr().out == "reach map up to date\n"
+
+
+def test_an_unknown_option_is_bad_input(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as stopped:
+        main(["--bogus"])
+    assert stopped.value.code == 1
+    assert capsys.readouterr().err.endswith(
+        "python -m maniskill.compile.reach_survey: error: unrecognized arguments: --bogus\n")
