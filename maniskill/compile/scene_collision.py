@@ -2,8 +2,9 @@
 against the table and the other objects, with clearance waypoints where a free move sweeps
 through an obstacle.
 
-Obstacles are axis-aligned boxes in base_link: one per object of the step (its points' box,
-grown by `inflation`), the table a slab whose top is the step's `table_height`. The moving
+Obstacles are upright boxes in base_link: one per object of the step (its points' box,
+turned about z to their footprint's minimum-area rectangle and grown by `inflation`), the
+table a slab whose top is the step's `table_height`. The moving
 arm's links (`{arm}_*`: arm links, gripper, fingers, wrist camera) are checked, and the
 held object as a box fixed in the tool frame while the gripper has it. The path is checked
 as executed: along the curve the timing moves each segment along (the spline through its
@@ -170,7 +171,7 @@ def scene_obstacles(
     objects = [*step.obstacles]
     if step.target is not None and (step.held is None or step.target.name != step.held.name):
         objects.append(step.target)
-    boxes = [ObstacleBox.around(o.name, o.points, opts.inflation) for o in objects]
+    boxes = [ObstacleBox.upright_around(o.name, o.points, opts.inflation) for o in objects]
     return (table, *boxes)
 
 
@@ -217,7 +218,8 @@ class _PathCheck:
             boxes = list(self.obstacles)
             if self.step.held is not None:
                 held = self.step.held
-                boxes.append(ObstacleBox.around(held.name, held.points, self.opts.inflation))
+                boxes.append(
+                    ObstacleBox.upright_around(held.name, held.points, self.opts.inflation))
             self._free = self.model.scene_geometry(self.links, boxes)
         return self._free
 

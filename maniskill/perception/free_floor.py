@@ -45,8 +45,8 @@ from numpy.typing import NDArray
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from maniskill.geometry.footprint_rectangle import footprint
 from maniskill.perception.coloured_cloud import ColouredCloud
-from maniskill.perception.object_dimensions import footprint
 
 Vector = NDArray[np.float64]
 
@@ -73,8 +73,6 @@ WALL_MARGIN_M = 0.002
 HAND_REACH_M = 0.070
 #: An object with at least this many points over the hollow, below the rim, is already there.
 INSIDE_POINTS = 10
-#: A footprint at least this fraction as wide as long is a disc.
-ROUND = 0.85
 #: Spots whose clearances agree to this [m] are equally good.
 TIE_M = 0.001
 #: Obstacle points are merged to one per plan cell this big [m] before measuring.
@@ -188,12 +186,8 @@ def footprint_of(name: str, points: Vector, grip: Vector | None = None) -> Footp
     """The footprint of the object whose cloud is `points` (N x 3) [m] as it is now, the tool
     `grip` (x, y) [m] from its centre (None: at it)."""
     rectangle = footprint(points)
-    short = np.array(rectangle.short_axis)
-    axis = np.array([short[1], -short[0]])
-    xy = points[:, :2]
-    along, across = xy @ axis, xy @ short
-    centre = axis * (along.min() + along.max()) / 2 + short * (across.min() + across.max()) / 2
-    round_ = rectangle.width >= ROUND * rectangle.length
+    axis, centre = np.array(rectangle.long_axis), np.array(rectangle.centre)
+    round_ = rectangle.round
     return Footprint(name, centre, axis, rectangle.length, rectangle.width, round_,
                      np.zeros(2) if grip is None else np.asarray(grip, dtype=float)[:2])
 

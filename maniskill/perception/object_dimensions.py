@@ -9,53 +9,12 @@ every grounder reports and every offset class is a fraction of).
   through their centroid.
 """
 
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial import ConvexHull, QhullError
+
+from maniskill.geometry.footprint_rectangle import footprint
 
 Vector = NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class Footprint:
-    """The minimum-area rectangle around the points in the xy-plane: its side lengths [m]
-    (`length` ≥ `width`) and the unit xy-direction of its short side (`short_axis`)."""
-
-    length: float
-    width: float
-    short_axis: tuple[float, float]
-
-
-def footprint(points: Vector) -> Footprint:
-    """The minimum-area xy rectangle around `points` (N x 3, N ≥ 1) [m].
-
-    Rotating calipers over the convex hull: the best rectangle has a side on a hull edge.
-    """
-    xy = np.asarray(points, dtype=float)[:, :2]
-    try:
-        hull = xy[ConvexHull(xy).vertices]
-    except (QhullError, ValueError):  # collinear or too few points: the extreme pair
-        hull = xy
-    best: tuple[float, float, float, Vector] | None = None
-    for start, end in zip(hull, np.roll(hull, -1, axis=0), strict=True):
-        edge = end - start
-        norm = float(np.linalg.norm(edge))
-        if norm < 1e-12:
-            continue
-        along = edge / norm
-        normal = np.array([-along[1], along[0]])
-        a, b = hull @ along, hull @ normal
-        extent_a, extent_b = float(np.ptp(a)), float(np.ptp(b))
-        area = extent_a * extent_b
-        if best is None or area < best[0]:
-            short = normal if extent_a >= extent_b else along
-            best = (area, max(extent_a, extent_b), min(extent_a, extent_b), short)
-    if best is None:  # every point in one place
-        return Footprint(0.0, 0.0, (0.0, 1.0))
-    _, length, width, short = best
-    return Footprint(length, width, (float(short[0]), float(short[1])))
 
 
 def object_dimensions(points: Vector) -> dict[str, float]:

@@ -18,8 +18,8 @@ from maniskill.artifacts.hashing import content_hash
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.fill.agent import Agent
 from maniskill.fill.program_filler import fill_program
+from maniskill.geometry.footprint_rectangle import footprint
 from maniskill.library import SkillLibrary
-from maniskill.perception.object_dimensions import footprint
 from maniskill.plan.program import Program
 
 Vector = NDArray[np.float64]

@@ -352,7 +352,8 @@ class RobotModel:
         first_obstacle = len(owners)
         for obstacle in boxes:
             geometry.addGeometryObject(pinocchio.GeometryObject(
-                obstacle.name, 0, 0, pinocchio.SE3(np.eye(3), np.array(obstacle.centre)),
+                obstacle.name, 0, 0,
+                pinocchio.SE3(np.array(obstacle.rotation), np.array(obstacle.centre)),
                 coal.Box(*(2.0 * obstacle.half_extents))))
         first_bystander = first_obstacle + len(boxes)
         bystander_links = []

@@ -1,10 +1,12 @@
 """The scene as the robot model checks it: obstacle boxes, boxes carried by a robot frame,
 and contacts (the robot side of `compile/scene_collision.py`).
 
-Obstacles are axis-aligned boxes in base_link (an object's points, inflated a little, or
-the table below its top). A carried box (a held object) is fixed in a robot frame, such as a
-tool-centre point, and moves with it. `RobotModel.scene_geometry` turns them, with the robot
-links to check, into a `SceneGeometry` (coal shapes and collision pairs, built once);
+Obstacles are boxes in base_link standing upright (an object's points, inflated a little,
+turned about z to the minimum-area rectangle of its footprint; or the table below its top):
+a box standing at 45° is checked as itself, not as the larger square around it. A carried
+box (a held object) is fixed in a robot frame, such as a tool-centre point, and moves with
+it. `RobotModel.scene_geometry` turns them, with the robot links to check, into a
+`SceneGeometry` (coal shapes and collision pairs, built once);
 `RobotModel.scene_contacts(q, scene, margin)` then lists every link (or carried box) closer
 than the margin to an obstacle at `q`, with the distance.
 """
@@ -16,6 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.geometry.footprint_rectangle import footprint
 from maniskill.read_only_array import read_only_array
 from maniskill.robot.errors import ConfigurationError
 
@@ -24,7 +27,8 @@ Vector = NDArray[np.float64]
 
 @dataclass(frozen=True, eq=False)
 class ObstacleBox:
-    """An axis-aligned box in base_link: `centre` [m] and `half_extents` [m], all > 0.
+    """A box in base_link: `centre` [m], `half_extents` [m] (all > 0) along the axes of
+    `rotation` (the columns; identity: axis-aligned).
 
     Raises:
         ConfigurationError: a value that is not finite or a half extent that is not positive.
@@ -33,10 +37,12 @@ class ObstacleBox:
     name: str
     centre: Vector
     half_extents: Vector
+    rotation: Vector = field(default_factory=lambda: np.eye(3))
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "centre", read_only_array(self.centre, (3,)))
         object.__setattr__(self, "half_extents", read_only_array(self.half_extents, (3,)))
+        object.__setattr__(self, "rotation", read_only_array(self.rotation, (3, 3)))
         if not (np.all(np.isfinite(self.centre)) and np.all(np.isfinite(self.half_extents))
                 and np.all(self.half_extents > 0.0)):
             raise ConfigurationError(
@@ -60,6 +66,32 @@ class ObstacleBox:
             raise ConfigurationError(f"obstacle {name!r}: no finite points", ())
         low, high = array.min(axis=0) - inflation, array.max(axis=0) + inflation
         return cls(name, (low + high) / 2.0, np.maximum((high - low) / 2.0, 1e-4))
+
+    @classmethod
+    def upright_around(cls, name: str, points: Vector, inflation: float = 0.005
+                       ) -> "ObstacleBox":
+        """The upright box of `points` (N x 3) [m]: its footprint's minimum-area rectangle
+        over their height, grown by `inflation` [m] on every side; a round footprint's box
+        is axis-aligned (its rectangle may turn any way).
+
+        Raises:
+            ConfigurationError: no points, or points that are not finite.
+        """
+        array = np.asarray(points, dtype=float).reshape(-1, 3)
+        if len(array) == 0 or not np.all(np.isfinite(array)):
+            raise ConfigurationError(f"obstacle {name!r}: no finite points", ())
+        rectangle = footprint(array)
+        if rectangle.round:  # a disc's rectangle may turn any way: keep the axes
+            return cls.around(name, array, inflation)
+        along, across = np.array(rectangle.long_axis), np.array(rectangle.short_axis)
+        rotation = np.array([[along[0], across[0], 0.0], [along[1], across[1], 0.0],
+                             [0.0, 0.0, 1.0]])
+        if np.linalg.det(rotation) < 0.0:  # a right-handed frame: flip the short axis
+            rotation[:, 1] *= -1.0
+        low, high = float(array[:, 2].min()), float(array[:, 2].max())
+        centre = np.array([*rectangle.centre, (low + high) / 2.0])
+        half = np.array([rectangle.length, rectangle.width, high - low]) / 2.0 + inflation
+        return cls(name, centre, np.maximum(half, 1e-4), rotation)
 
 
 @dataclass(frozen=True, eq=False)

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from maniskill.perception.object_dimensions import footprint, object_dimensions
+from maniskill.geometry.footprint_rectangle import footprint
+from maniskill.perception.object_dimensions import object_dimensions
 
 
 def test_a_turned_box_measures_its_sides() -> None:
