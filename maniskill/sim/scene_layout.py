@@ -15,8 +15,8 @@ the band, with a random yaw, until a draw keeps every rule:
   the rule is the same for every method and never asks where the compiler succeeds;
 - its footprint keeps a gap to every other: `MARGIN`, and around either object's middle,
   where a gripper closing across its narrow side would reach past it, the hand's half
-  width less that half side, so the hand (robot.yaml's gripper box, 14 cm across) fits in
-  between (`hand_room`).
+  width less that half side and the scene check's clearance (`HAND_CLEARANCE`), so the
+  hand (robot.yaml's gripper box, 14 cm across) fits in between (`hand_room`).
 """
 
 import functools
@@ -35,8 +35,12 @@ from maniskill.sim.success.task_success import TaskSuccess
 
 #: Footprints keep this gap [m] between each other at start.
 MARGIN = 0.01
+#: What the hand keeps from its neighbours [m] beyond its own width: the scene check's 5 mm
+#: margin and the 5 mm its obstacle boxes are grown by (`compile/scene_collision.py`), so a
+#: hand that fits here is not refused by the check (tests/compile/test_scene_collision.py).
+HAND_CLEARANCE = 0.010
 _TRIES = 300
-_RESTARTS = 80
+_RESTARTS = 200
 
 
 @dataclass(frozen=True)
@@ -177,12 +181,12 @@ def hand_room(obj: ObjectSpec, x: float, y: float, yaw: float,
     """The two rectangles (corners, 4 x 2 each) [m] no other footprint may overlap: the
     footprint grown by `MARGIN`, and where a hand `hand_width` across closes over its
     narrow side at its middle (a grasp's usual place), a window half the hand's width long
-    reaching as far past the footprint as the hand does."""
+    reaching as far past the footprint as the hand does, and `HAND_CLEARANCE` more."""
     x0, x1, y0, y1 = obj.footprint
     plain = footprint_corners(obj, x, y, yaw, margin=MARGIN)
     narrow_x = x1 - x0 <= y1 - y0
     narrow, long = (x1 - x0, y1 - y0) if narrow_x else (y1 - y0, x1 - x0)
-    across = max(MARGIN, (hand_width - narrow) / 2)
+    across = max(MARGIN, (hand_width - narrow) / 2 + HAND_CLEARANCE)
     along = (min(long, hand_width / 2) - long) / 2  # a negative growth: the middle only
     window = footprint_corners(obj, x, y, yaw,
                                margin=(across, along) if narrow_x else (along, across))

@@ -27,6 +27,7 @@ from maniskill.library import SkillLibrary
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 from maniskill.robot.scene_geometry import ObstacleBox
+from maniskill.sim.scene_layout import HAND_CLEARANCE
 from tests.compile.grounding_helpers import cylinder, grounded
 
 
@@ -112,7 +113,8 @@ def test_margins_are_respected(model: RobotModel) -> None:
     # The compile-level margin: a block 2 cm under the gripper is fine at 1 cm, not at 3 cm.
     top = slab.top + distance - 0.02
     x, y = float(tcp[0]), float(tcp[1])
-    corners = np.array([[x - 0.1, y - 0.1, top - 0.02], [x + 0.1, y + 0.1, top]])
+    corners = np.array([[x + dx, y + dy, z] for dx in (-0.1, 0.1) for dy in (-0.1, 0.1)
+                        for z in (top - 0.02, top)])
     block = ObjectGeometry("block", corners, {"height": 0.02})
     step = bare_step((block,))
     plan = CartesianPlan(0, "MoveTo", "left", (waypoint(model, "up", [*tcp[:2], 0.905], "linear"),))
@@ -307,3 +309,29 @@ def test_a_fingertip_grasp_may_come_near_the_table_only_in_the_stages_it_names(
         check_scene_collisions(model, path, step, replace(plan, touch_stages=frozenset()),
                                intended=intended_contacts(library, step))
     assert caught.value.obstacle == "table"
+
+
+def test_a_turned_object_is_checked_as_its_own_box_not_the_square_around_it(
+        model: RobotModel) -> None:
+    tcp = model.tcp_pose(model.home, "left").position
+    # A 30 x 4 cm bar at 45°, its middle 12 cm beside the tool: the tool stands inside the
+    # 24 cm square around the bar, 10 cm from the bar itself.
+    turn = np.array([np.cos(np.pi / 4), np.sin(np.pi / 4)])
+    side = np.array([-turn[1], turn[0]])
+    middle = tcp[:2] + 0.12 * side
+    points = np.array([[*(middle + a * turn + b * side), z] for a in (-0.15, 0.15)
+                       for b in (-0.02, 0.02) for z in (tcp[2] - 0.02, tcp[2] + 0.02)])
+    bar = ObjectGeometry("bar", points, {"height": 0.04})
+    (_, box) = scene_obstacles(bare_step((bar,)), SceneCheckOptions(inflation=0.005))
+    assert box.half_extents == pytest.approx([0.155, 0.025, 0.025])
+    assert box.centre == pytest.approx([*middle, tcp[2]])
+    assert abs(float(box.rotation[:2, 0] @ turn)) == pytest.approx(1.0)
+    links = [n for n in model.spec.facts.links if n.startswith("left_")]
+    assert model.scene_contacts(model.home, model.scene_geometry(links, [box]), 0.01) == ()
+    square = ObstacleBox.around("bar", points, 0.005)
+    assert model.scene_contacts(model.home, model.scene_geometry(links, [square]), 0.01)
+
+
+def test_the_layouts_hand_room_keeps_the_checks_clearance() -> None:
+    options = SceneCheckOptions()
+    assert pytest.approx(options.margin + options.inflation) == HAND_CLEARANCE

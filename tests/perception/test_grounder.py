@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
 from maniskill.fill.filler import fill, request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
@@ -20,7 +21,7 @@ from maniskill.sim.objects.object_library import load_object_library
 from maniskill.sim.scene_builder import build_scene
 from maniskill.sim.scene_spec import find_scene, load_scene_spec
 from tests.perception.test_free_floor import _box, _cloud, _grid
-from tests.sim.goal_helpers import pack, place_in
+from tests.sim.goal_helpers import DROP, long_side_slot, pack, place_at, place_in
 
 SCENE = Path(__file__).parents[1] / "execute" / "scenes" / "run_bottle_box.yaml"
 STEP = AtomicStep("Grasp", "green bottle", None, (), 0, "Pick", 0, None, ("MoveTo",))
@@ -77,8 +78,10 @@ PLACE = AtomicStep("MoveTo", "black pen", "brown box", (), 3, "Place", 0, "above
 def test_the_pen_goes_on_the_free_floor_of_a_box_three_objects_already_lie_in(
         library: SkillLibrary, artifacts: Path) -> None:
     """Long-horizon six objects, the lego, the cup and the penguin set in the box by hand and
-    settled: the pen's target point lies over the box's free floor, its footprint clear of
-    them, not on the box's centre."""
+    settled, the pen turned on the table to lie along the box's long side (the free floor
+    keeps the held object's turn; a pen lying across the box may find no spot): the pen's
+    target point lies over the box's free floor, its footprint clear of them, not on the
+    box's centre."""
     request = request_for_step(library, "MoveTo", "black pen", target="brown box",
                                meta="Place", index=0, mode="above")
     document = fill(request, library, OfflineAgent(), artifacts).document
@@ -89,6 +92,11 @@ def test_the_pen_goes_on_the_free_floor_of_a_box_three_objects_already_lie_in(
     inside = ("red_lego", "black_cup", "penguin")
     for slot in pack(scene, inside, "brown_box"):
         place_in(scene, slot, "brown_box")
+    pen_at = scene.data.xpos[scene.model.body("black_pen").id].copy()
+    box_turn = scene.data.xmat[scene.model.body("brown_box").id].reshape(3, 3)
+    place_at(scene, "black_pen", np.array([*pen_at[:2], 0.75 + DROP]),
+             box_turn @ Rotation.from_euler("z", long_side_slot(scene, "black_pen",
+                                                                "brown_box").yaw).as_matrix())
     scene.settle(1.0)
     grounder = OracleGrounder(scene, 0.75)
     grounding = grounder.ground(GroundingRequest(3, PLACE, document, "black_pen", "brown_box"),

@@ -8,6 +8,7 @@ from maniskill.sim.objects.object_library import load_object_library
 from maniskill.sim.reach_map import default_reach_map
 from maniskill.sim.scene_builder import build_scene
 from maniskill.sim.scene_layout import (
+    HAND_CLEARANCE,
     MARGIN,
     PlacementBand,
     carried_pairs,
@@ -72,8 +73,9 @@ def test_the_hand_needs_room_across_a_thin_objects_middle_only() -> None:
     plain, window = hand_room(pen, 0.0, 0.0, 0.0, 0.14)
     size = np.ptp(window, axis=0)
     long, narrow = max(x1 - x0, y1 - y0), min(x1 - x0, y1 - y0)
-    # Across: the hand's 14 cm; along: half of it, at the middle.
-    assert sorted(size) == pytest.approx(sorted([0.14, 0.07]))
+    # Across: the hand's 14 cm and the check's clearance each side; along: half of it, at
+    # the middle.
+    assert sorted(size) == pytest.approx(sorted([0.14 + 2 * HAND_CLEARANCE, 0.07]))
     assert long > 0.07 and narrow < 0.011
     assert sorted(np.ptp(plain, axis=0)) == pytest.approx(sorted([long + 2 * MARGIN,
                                                                   narrow + 2 * MARGIN]))
