@@ -40,6 +40,7 @@ from maniskill.compile.contact_run import contact_run
 from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath, JointSegment, joint_line, tool_positions
+from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.scene_collision import (
     CAMERA_LINK,
     HAND_LINKS,
@@ -122,7 +123,8 @@ class ProgramCompiler:
         # The wrist camera's side of the tool (the same for both arms: identical chains).
         camera = hand_points(model, ARM_SIDES[0])[HAND_LINKS.index(CAMERA_LINK)]
         fingers = FingerClearance(model.spec.geometry.finger_pad)
-        self.instantiator = TemplateInstantiator(library, max_opening_m, camera, fingers)
+        palm = PalmClearance.of(model, ARM_SIDES[0], self.scene_options)
+        self.instantiator = TemplateInstantiator(library, max_opening_m, camera, fingers, palm)
         # Whether a world without a chosen torso posture gets one (False: the torso is held
         # where the world has it).
         self.choose_torso = choose_torso

@@ -19,6 +19,7 @@ from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.finger_clearance import PadsOffObject
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath, plan_joint_path
+from maniskill.compile.palm_clearance import PalmOnObject
 from maniskill.compile.scene_collision import (
     SceneCheckOptions,
     find_scene_collision,
@@ -39,7 +40,8 @@ LIMIT_BAND = 0.3  # [rad]
 
 #: The failures of the task itself (exit code 2): what a step's arm choice may pass over.
 #: Any other `CompileError` (a template or grounding that cannot be used) is bad input.
-TASK_FAILURES = (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk, PadsOffObject)
+TASK_FAILURES = (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk, PadsOffObject,
+                 PalmOnObject)
 
 #: A step's Cartesian plan and the joint path that follows it.
 PlannedStep = tuple[CartesianPlan, JointPath]

@@ -20,6 +20,7 @@ from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grasp_pose import grasp_pose
 from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
+from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.exceptions import CompileError
 from maniskill.library import QuantityArg, SkillLibrary, StageDef, SymbolArg
@@ -113,13 +114,16 @@ class TemplateInstantiator:
         max_opening_m: float = 0.1,
         camera_side: Vector | None = None,
         fingers: FingerClearance | None = None,
+        palm: PalmClearance | None = None,
     ) -> None:
         """`camera_side` is the direction, in the tool frame, in which the wrist camera
         sticks out (None: no camera to keep clear); `fingers` keeps grasps' pads clear of
-        the table (None: grasps stay on their contacts' midpoint)."""
+        the table and `palm` the palm clear of the grasped object (None: grasps stay on
+        their contacts' midpoint)."""
         self.library = library
         self.max_opening_m = max_opening_m
         self.fingers = fingers
+        self.palm = palm
         self.camera_side = None if camera_side is None else np.asarray(camera_side, dtype=float)
 
     def instantiate(
@@ -210,12 +214,15 @@ class TemplateInstantiator:
             pose = grasp.poses[state.grasp_flip]
             if self.fingers is None:
                 return pose
-            held = self._geometry(step, "held").points[:, 2]
+            held = self._geometry(step, "held").points
             height = self.fingers.raised(pose, state.grasp_opening, step.table_height,
-                                         (float(held.min()), float(held.max())),
+                                         (float(held[:, 2].min()), float(held[:, 2].max())),
                                          step.index, step.skill)
             state.touches_table = height.touches_table
-            return height.pose
+            if self.palm is None:
+                return height.pose
+            return self.palm.backed_off(height.pose, held, state.grasp_opening, step.index,
+                                        step.skill)
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])
             inward = -keypoint.normal if keypoint.normal is not None else np.array([0, 0, -1.0])
