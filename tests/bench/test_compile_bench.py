@@ -107,7 +107,7 @@ def test_a_task_that_cannot_be_grounded_misses_its_first_step(library: SkillLibr
 
 def test_the_steps_before_a_failed_run_are_timed_and_the_rest_not_reached(
         library: SkillLibrary) -> None:
-    trial = _trial(library, "task_c", 6)  # the first lego goes in; the second fails
+    trial = _trial(library, "task_c", 4)  # the first lego goes in; the second fails
     assert (trial.atomic_steps, trial.failed_step, trial.compiled) == (19, 4, False)
     assert [s for s, _ in trial.times] == ["Grasp", "MoveTo", "MoveTo", "Release", "Grasp"]
     assert [math.isinf(t) for _, t in trial.times] == [False] * 4 + [True]

@@ -112,13 +112,14 @@ def test_segmentation_names_the_objects(tabletop: BuiltScene, observation: Obser
 
 
 def test_segmentation_of_a_cloth_is_its_instance(robot_model: RobotModel) -> None:
-    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel")), seed=0)
+    # The fold scene's towel lies flat in front of the robot, fixed, in the head's view.
+    scene = build_scene(load_scene_spec(find_scene("functional_fold")), seed=0)
     with CameraRig(scene, robot_model, cameras=["head_left"], scale=0.5) as rig:
         observation = rig.capture()
-    towel = observation.mask("head_left", "blue_towel")
+    towel = observation.mask("head_left", "fold_towel")
     assert towel.sum() > 5000
     colours = observation.view("head_left").rgb[towel].astype(float)
-    assert np.median(colours[:, 2] - colours[:, 0]) > 40  # blue
+    assert np.median(colours[:, 0] - colours[:, 2]) > 40  # orange
 
 
 def _with_marker(scene: BuiltScene) -> BuiltScene:
