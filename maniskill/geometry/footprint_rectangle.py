@@ -17,6 +17,8 @@ Vector = NDArray[np.float64]
 #: A footprint at least this fraction as wide as long is round (a disc or a square): its
 #: rectangle's turn says nothing about the object.
 ROUND = 0.85
+#: A round footprint whose hull fills less than this of its rectangle is a disc.
+DISC_FILL = 0.9
 
 
 @dataclass(frozen=True)
@@ -29,6 +31,14 @@ class Footprint:
     width: float
     short_axis: tuple[float, float]
     centre: tuple[float, float] = (0.0, 0.0)
+    fill: float = 1.0  # the points' convex hull's area over the rectangle's
+
+    @property
+    def disc(self) -> bool:
+        """Whether it is a disc: round, and its hull fills no more of the rectangle than a
+        polygon round a circle does (π/4 of it; a square box fills all of it). A disc's
+        rectangle may turn any way."""
+        return self.round and self.fill < DISC_FILL
 
     @property
     def round(self) -> bool:
@@ -45,9 +55,10 @@ def footprint(points: Vector) -> Footprint:
     """The minimum-area xy rectangle around `points` (N x 3 or N x 2, N ≥ 1) [m]."""
     xy = np.asarray(points, dtype=float)[:, :2]
     try:
-        hull = xy[ConvexHull(xy).vertices]
+        convex = ConvexHull(xy)
+        hull, hull_area = xy[convex.vertices], float(convex.volume)  # a 2-D hull's volume
     except (QhullError, ValueError):  # collinear or too few points: the extreme pair
-        hull = xy
+        hull, hull_area = xy, 0.0
     best: tuple[float, Vector, Vector] | None = None
     for start, end in zip(hull, np.roll(hull, -1, axis=0), strict=True):
         edge = end - start
@@ -62,9 +73,10 @@ def footprint(points: Vector) -> Footprint:
     if best is None:  # every point in one place
         centre = xy.mean(axis=0) if len(xy) else np.zeros(2)
         return Footprint(0.0, 0.0, (0.0, 1.0), (float(centre[0]), float(centre[1])))
-    _, along, normal = best
+    area, along, normal = best
     a, b = hull @ along, hull @ normal
     short = normal if np.ptp(a) >= np.ptp(b) else along
     centre = along * (a.min() + a.max()) / 2.0 + normal * (b.min() + b.max()) / 2.0
     return Footprint(float(max(np.ptp(a), np.ptp(b))), float(min(np.ptp(a), np.ptp(b))),
-                     (float(short[0]), float(short[1])), (float(centre[0]), float(centre[1])))
+                     (float(short[0]), float(short[1])), (float(centre[0]), float(centre[1])),
+                     hull_area / area if area > 0.0 else 1.0)

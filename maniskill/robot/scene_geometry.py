@@ -71,8 +71,8 @@ class ObstacleBox:
     def upright_around(cls, name: str, points: Vector, inflation: float = 0.005
                        ) -> "ObstacleBox":
         """The upright box of `points` (N x 3) [m]: its footprint's minimum-area rectangle
-        over their height, grown by `inflation` [m] on every side; a round footprint's box
-        is axis-aligned (its rectangle may turn any way).
+        over their height, grown by `inflation` [m] on every side; a disc's box is
+        axis-aligned (its rectangle may turn any way; a square box's may not).
 
         Raises:
             ConfigurationError: no points, or points that are not finite.
@@ -81,7 +81,7 @@ class ObstacleBox:
         if len(array) == 0 or not np.all(np.isfinite(array)):
             raise ConfigurationError(f"obstacle {name!r}: no finite points", ())
         rectangle = footprint(array)
-        if rectangle.round:  # a disc's rectangle may turn any way: keep the axes
+        if rectangle.disc:  # a disc's rectangle may turn any way: keep the axes
             return cls.around(name, array, inflation)
         along, across = np.array(rectangle.long_axis), np.array(rectangle.short_axis)
         rotation = np.array([[along[0], across[0], 0.0], [along[1], across[1], 0.0],

@@ -32,3 +32,15 @@ def test_points_in_one_place_have_no_extent() -> None:
     rectangle = footprint(np.array([[0.3, -0.1, 0.76]] * 3))
     assert (rectangle.length, rectangle.width) == (0.0, 0.0)
     assert rectangle.centre == pytest.approx((0.3, -0.1))
+
+
+def test_a_near_square_box_is_round_but_not_a_disc_and_a_disc_is_both() -> None:
+    oblong = footprint(_turned_box(30.0, (0.4, 0.0)))  # 18 x 14 cm
+    box = footprint(np.array([[x, y, 0.8] for x in np.linspace(-0.12, 0.12, 13)
+                              for y in np.linspace(-0.14, 0.14, 15)]))
+    assert box.round and not box.disc and box.fill == pytest.approx(1.0)
+    angles = np.linspace(0.0, 2 * np.pi, 72, endpoint=False)
+    disc = footprint(np.column_stack([0.06 * np.cos(angles), 0.06 * np.sin(angles),
+                                      np.zeros(72)]))
+    assert disc.round and disc.disc and disc.fill == pytest.approx(np.pi / 4, abs=0.02)
+    assert not oblong.round and not oblong.disc
