@@ -29,6 +29,14 @@ Vector = NDArray[np.float64]
 _DOWN = np.array([0.0, 0.0, -1.0])
 
 
+class NoApproach(CompileError):
+    """No approach of the contract's normal class is perpendicular to the contacts' line
+    (a side grasp whose contacts lie on the line from the shoulder): the grounded contacts
+    cannot be grasped that way, a failure of the task (exit code 2), not bad input."""
+
+    exit_code = 2
+
+
 @dataclass(frozen=True, eq=False)
 class GraspPose:
     """The two tool poses of one grasp (flips of each other) and the contacts' distance [m]."""
@@ -56,7 +64,7 @@ def approach_direction(
     approaches point from `origin` [m] (default: base_link's origin) toward `centre`.
 
     Raises:
-        CompileError: no approach of that class is perpendicular to the closing axis
+        NoApproach: no approach of that class is perpendicular to the closing axis
             (e.g. a top-down grasp whose contacts lie one above the other).
     """
     start = np.zeros(3) if origin is None else np.asarray(origin, dtype=float)
@@ -76,7 +84,7 @@ def approach_direction(
     approach = wanted - float(np.dot(wanted, closing)) * closing
     norm = float(np.linalg.norm(approach))
     if norm < 0.2:
-        raise CompileError(
+        raise NoApproach(
             f"a {constraint} approach is not perpendicular to the contacts' line "
             f"(only {norm:.2f} of it is left after removing the closing axis)"
         )

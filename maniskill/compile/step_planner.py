@@ -17,6 +17,7 @@ import numpy as np
 from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.finger_clearance import PadsOffObject
+from maniskill.compile.grasp_pose import NoApproach
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath, plan_joint_path
 from maniskill.compile.palm_clearance import PalmOnObject
@@ -41,7 +42,7 @@ LIMIT_BAND = 0.3  # [rad]
 #: The failures of the task itself (exit code 2): what a step's arm choice may pass over.
 #: Any other `CompileError` (a template or grounding that cannot be used) is bad input.
 TASK_FAILURES = (IKFailed, TimingFailed, UnsafeTrajectory, CollisionRisk, PadsOffObject,
-                 PalmOnObject)
+                 PalmOnObject, NoApproach)
 
 #: A step's Cartesian plan and the joint path that follows it.
 PlannedStep = tuple[CartesianPlan, JointPath]
