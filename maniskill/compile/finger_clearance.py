@@ -89,6 +89,18 @@ class FingerClearance:
                    for z in (-pad.height / 2.0, pad.height / 2.0)]
         return np.array(corners)
 
+    def grip_width(self, pose: Pose, opening_m: float, points: Vector) -> float | None:
+        """The span [m] along the closing axis (the tool's y) of the object's `points`
+        (N x 3) that lie between the pads of a grasp at `pose` opened `opening_m`: where the
+        pads stop when they close (None: no point lies between them)."""
+        pad = self.pad
+        local = (np.asarray(points, dtype=float) - pose.position) @ pose.rotation
+        between = local[(local[:, 0] >= pad.start - pad.middle)
+                        & (local[:, 0] <= pad.end - pad.middle)
+                        & (np.abs(local[:, 1]) <= opening_m / 2.0)
+                        & (np.abs(local[:, 2]) <= pad.height / 2.0)]
+        return float(np.ptp(between[:, 1])) if len(between) else None
+
     def raised(self, pose: Pose, opening_m: float, table_height: float,
                object_heights: tuple[float, float], step: int, skill: str) -> GraspHeight:
         """`pose` raised straight up until the pads are `clearance_m` above the table, or,

@@ -93,6 +93,7 @@ class _Cursor:
     approach_origin: Vector | None = None  # where level approaches come from [m]
     touches_table: bool = False  # the grasp is a fingertip grasp of a flat object
     touch_stages: set[str] = field(default_factory=set)
+    grip_width: float | None = None  # where the pads stop on the held object [m]
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -159,7 +160,7 @@ class TemplateInstantiator:
             filled = spec["template"]["stages"][stage.name]
             waypoints.extend(self._stage(step, stage, filled, spec, state, rng))
         return CartesianPlan(step.index, step.skill, arm, tuple(waypoints), state.grasp_flip,
-                             frozenset(state.touch_stages))
+                             frozenset(state.touch_stages), state.grip_width)
 
     # ---- the pieces every primitive uses ---------------------------------------------
     def _offset(
@@ -219,10 +220,12 @@ class TemplateInstantiator:
                                          (float(held[:, 2].min()), float(held[:, 2].max())),
                                          step.index, step.skill)
             state.touches_table = height.touches_table
-            if self.palm is None:
-                return height.pose
-            return self.palm.backed_off(height.pose, held, state.grasp_opening, step.index,
-                                        step.skill)
+            final = height.pose
+            if self.palm is not None:
+                final = self.palm.backed_off(final, held, state.grasp_opening, step.index,
+                                             step.skill)
+            state.grip_width = self.fingers.grip_width(final, state.grasp_opening, held)
+            return final
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])
             inward = -keypoint.normal if keypoint.normal is not None else np.array([0, 0, -1.0])

@@ -36,3 +36,7 @@ class CartesianPlan:
     #: The stages in which the fingers may come within the margin of the table (a
     #: fingertip grasp of a flat object, `finger_clearance.py`).
     touch_stages: frozenset[str] = frozenset()
+    #: Where the pads will stop on the held object [m]: its span along the closing axis
+    #: between them at the grasp (a sloped wall is wider there than at its contacts; None:
+    #: no grasp, or nothing between the pads).
+    grip_width_m: float | None = None

@@ -294,7 +294,10 @@ class Runtime:
         trace.trajectory = trajectory_summary(ahead)
 
         self.on_stage(index, atomic.skill, Stage.EXECUTE)
-        width = _contact_width(grounding)
+        # Where the pads stop: on the object between them as the compiler placed them (a
+        # sloped wall is wider there than at its contacts), else the contacts' distance.
+        width = own.plan.grip_width_m
+        width = _contact_width(grounding) if width is None else width
         executions: list[StepExecution] = []
         with trace.timed(Stage.EXECUTE):
             for step in ahead:

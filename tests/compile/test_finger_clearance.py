@@ -61,3 +61,19 @@ def test_a_sheet_too_thin_for_the_fingertips_is_refused_with_what_they_would_cov
     assert str(caught.value) == (
         "with the fingertips 2 mm over the table the pads cover 0.0 mm of "
         "the object's 3.0 mm height up from below its contacts (need 4 mm)")
+
+
+def test_the_pads_stop_on_a_sloped_wall_where_it_lies_between_them_not_at_its_contacts() -> None:
+    # A 5 mm wall leaning 33° out, its rim 32 mm over the table, pinched top-down across it.
+    lean = np.tan(np.radians(33.0))
+    wall = np.array([[0.4, y + (z - TABLE) * lean, z]
+                     for z in np.linspace(TABLE, TABLE + 0.032, 33)
+                     for y in np.linspace(0.0, 0.005, 6)])
+    rim = TABLE + 0.032
+    # The tool 26 mm over the table: the pads reach 20 mm down, to 6 mm over it, so the
+    # wall's 26 mm from there to the rim lies between them, leaning 17 mm across.
+    middle = (0.038 * lean + 0.005) / 2
+    pose = Pose("tcp", "base_link", np.array([0.4, middle, rim - 0.006]), DOWN)
+    width = FingerClearance(PAD).grip_width(pose, 0.025, wall)
+    assert width == pytest.approx(0.005 + 0.026 * lean, abs=0.001)
+    assert FingerClearance(PAD).grip_width(_pose(TABLE + 0.2, DOWN), 0.025, wall) is None

@@ -168,18 +168,23 @@ class _GroundedTooHigh(_FaultySensor):
 
 
 class _SeenNarrower(_FaultySensor):
-    """It sees the two grasp contacts 18 mm closer together than they are (their midpoint
-    where it is)."""
+    """It sees the object 18 mm narrower across the grasp than it is: the two contacts that
+    much closer together and its cloud squeezed to match (their midpoint where it is)."""
 
     def fault(self, step: GroundedStep) -> GroundedStep:
         left, right = step.keypoint("grasp_left"), step.keypoint("grasp_right")
-        assert left is not None and right is not None
-        inward = (right.position - left.position) / np.linalg.norm(right.position - left.position)
+        assert left is not None and right is not None and step.held is not None
+        span = float(np.linalg.norm(right.position - left.position))
+        inward = (right.position - left.position) / span
         moved = {"grasp_left": left.position + 0.009 * inward,
                  "grasp_right": right.position - 0.009 * inward}
         keypoints = tuple(GroundedKeypoint(k.label, moved.get(k.label, k.position), k.normal)
                           for k in step.keypoints)
-        return replace(step, keypoints=keypoints)
+        middle = (left.position + right.position) / 2
+        across = (step.held.points - middle) @ inward
+        squeezed = step.held.points - np.outer(across * 0.018 / span, inward)
+        held = ObjectGeometry(step.held.name, squeezed, step.held.dimensions)
+        return replace(step, keypoints=keypoints, held=held)
 
 
 def _run_with(sensor: type[_FaultySensor], library: SkillLibrary,
@@ -195,7 +200,7 @@ def test_fingers_that_stall_wide_of_the_contact_width_abort_the_step(
     failure = _run_with(_SeenNarrower, library, robot_model)
     assert (failure.step, failure.stage) == (0, Stage.EXECUTE)
     assert "fingers stalled at" in failure.evidence
-    assert "wider than the contact width 12.6 mm" in failure.evidence
+    assert "wider than the contact width 13.0 mm" in failure.evidence
 
 
 def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
@@ -203,7 +208,7 @@ def test_fingers_that_close_on_nothing_abort_the_step(library: SkillLibrary,
     failure = _run_with(_GroundedTooHigh, library, robot_model)
     assert (failure.step, failure.stage) == (0, Stage.EXECUTE)
     assert "fingers closed to" in failure.evidence
-    assert "nothing between them (contact width 30.6 mm)" in failure.evidence
+    assert "nothing between them (contact width 31.7 mm)" in failure.evidence
 
 
 def test_a_trajectory_the_validator_refuses_fails_at_validate(library: SkillLibrary,
