@@ -195,8 +195,43 @@ class KeypointResolver:
             resolved = self._one(query, clouds[role], others, done, constraint, fallback)
             done[label] = resolved.keypoint
             out.append(resolved)
+        pinch = self._wall_pinch(keypoints, clouds, names, target, labels, done, constraint)
+        if pinch is not None:
+            done[CLOSING] = pinch.keypoint
+            out = [pinch if r.keypoint.label == CLOSING else r for r in out]
         self._check_opening(done)
         return out
+
+    def _wall_pinch(self, keypoints: Mapping[str, Mapping[str, str]],
+                    clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
+                    target: str | None, labels: Sequence[str],
+                    done: Mapping[str, GroundedKeypoint], constraint: NormalConstraint,
+                    ) -> ResolvedKeypoint | None:
+        """A grasp across a container too wide for the opening (a 92 mm cup, a 90 mm hand
+        span) taken by its wall instead: grasp_right on the other face of the rim section
+        grasp_left lies on, said as a warning (None: the grasp fits, or there is no wall to
+        pinch there and the width stands)."""
+        left, right = done.get("grasp_left"), done.get(CLOSING)
+        if left is None or right is None or left.normal is None:
+            return None
+        span = float(np.linalg.norm(left.position - right.position))
+        limit = self.max_opening_m - OPENING_MARGIN_M
+        role = keypoints[CLOSING]["role"]
+        if span <= limit or role not in clouds:
+            return None
+        cloud = clouds[role]
+        outward = float(left.normal[:2] @ (left.position[:2] - _axis_centre(cloud))) > 0.0
+        face = "inner" if outward else "outer"
+        description = f"the point of the same rim section on the {face} face, opposite grasp_left"
+        query = parse_description(CLOSING, description, names.get(role, ()), target, labels)
+        others = {r: c for r, c in clouds.items() if r != role}
+        why = (f"the grasp across spans {1000 * span:.1f} mm, more than the opening "
+               f"{1000 * self.max_opening_m:.0f} mm less {1000 * OPENING_MARGIN_M:.0f} mm: "
+               f"its wall pinched at grasp_left instead ({description})")
+        try:
+            return self._one(query, cloud, others, done, constraint, why)
+        except KeypointUnresolved:
+            return None
 
     def _check_opening(self, done: Mapping[str, GroundedKeypoint]) -> None:
         left, right = done.get("grasp_left"), done.get("grasp_right")

@@ -95,14 +95,14 @@ def test_an_unknown_suite_or_task_lists_the_known_ones() -> None:
 
 
 def test_a_task_that_cannot_be_grounded_misses_its_first_step(library: SkillLibrary) -> None:
-    trial = _trial(library, "pour", 1)  # on this layout the bead cup is wider than the hand opens
+    trial = _trial(library, "blue_towel", 2)  # a pinch under one layer of cloth finds none
     assert not trial.compiled
     assert trial.times == (("Grasp", MISSED),)
-    assert trial.not_reached == ("MoveTo", "Rotate")
+    assert trial.not_reached == ("MoveTo", "MoveTo", "Release")
     assert trial.failed_step == 0 and trial.steps == () and trial.seconds == 0.0
-    assert trial.failure is not None
-    assert trial.failure.startswith("step 0: cannot ground keypoint grasp_right: the grasp "
-                                    "spans ")
+    assert trial.failure == ("step 0: cannot ground keypoint grasp_right: no point of "
+                             "'blue_towel' is under the reference but the reference itself "
+                             "(one layer)")
 
 
 def test_the_steps_before_a_failed_run_are_timed_and_the_rest_not_reached(

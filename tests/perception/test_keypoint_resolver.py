@@ -122,18 +122,47 @@ def test_a_pinch_under_a_cloth_of_one_layer_is_refused(
                                  "reference but the reference itself (one layer)")
 
 
-def test_a_grasp_wider_than_the_opening_is_refused_with_the_width(
+ACROSS = {"grasp_left": {"role": "held", "description": "the point of the {o}'s rim farthest "
+                         "to the left, seen from the robot"},
+          "grasp_right": {"role": "held", "description": "the point of the {o}'s rim opposite "
+                          "grasp_left"}}
+
+
+def _across(name: str) -> dict[str, dict[str, str]]:
+    return {k: {**v, "description": v["description"].replace("{o}", name)}
+            for k, v in ACROSS.items()}
+
+
+def test_a_container_too_wide_for_the_opening_is_pinched_by_its_wall_and_said(
         scenes: dict[str, BuiltScene]) -> None:
     scene = scenes["pick_place_bowl"]
     cloud = sample_cloud(scene, scene.instance("white_bowl"))
-    across = {"grasp_left": {"role": "held", "description": "the point of the white bowl's "
-                             "rim farthest to the left, seen from the robot"},
-              "grasp_right": {"role": "held", "description": "the point of the white bowl's "
-                              "rim opposite grasp_left"}}
+    left, right = KeypointResolver().resolve(_across("white bowl"), {"held": cloud},
+                                             {"held": ["white bowl"]})
+    assert np.linalg.norm(left.keypoint.position - right.keypoint.position) < 0.02
+    assert left.keypoint.normal is not None and right.keypoint.normal is not None
+    assert float(np.dot(left.keypoint.normal[:2], right.keypoint.normal[:2])) < 0.0
+    (warning,) = right.evidence.warnings
+    assert warning.startswith("the grasp across spans 1")
+    assert warning.endswith(" mm, more than the opening 100 mm less 10 mm: its wall pinched at "
+                            "grasp_left instead (the point of the same rim section on the "
+                            "inner face, opposite grasp_left)")
+
+
+def test_a_solid_too_wide_for_the_opening_is_refused_with_the_width() -> None:
+    # A solid puck 12 cm across: a rim, but no inner face to pinch it by.
+    angles = np.linspace(0.0, 2 * np.pi, 90, endpoint=False)
+    ring = np.column_stack([np.cos(angles), np.sin(angles), np.zeros(90)])
+    side = np.vstack([[0.4, 0.0, z] + 0.06 * ring for z in np.linspace(0.75, 0.78, 7)])
+    top = np.array([[0.4 + r * c, r * s, 0.78] for r in np.linspace(0.0, 0.058, 12)
+                    for c, s in zip(np.cos(angles), np.sin(angles), strict=True)])
+    normals = np.vstack([np.tile(ring, (7, 1)), np.tile([0.0, 0.0, 1.0], (len(top), 1))])
+    points = np.vstack([side, top])
+    cloud = ColouredCloud("puck", points, normals, np.full_like(points, 0.5))
     with pytest.raises(KeypointUnresolved) as caught:
-        KeypointResolver().resolve(across, {"held": cloud}, {"held": ["white bowl"]})
+        KeypointResolver().resolve(_across("puck"), {"held": cloud}, {"held": ["puck"]})
     assert caught.value.label == "grasp_right"
-    assert caught.value.why.startswith("the grasp spans 1")
+    assert caught.value.why.startswith("the grasp spans 12")
     assert caught.value.why.endswith(" mm, more than the opening 100 mm less 10 mm")
 
 
