@@ -28,6 +28,11 @@ from maniskill.robot.pose import Pose
 
 Vector = NDArray[np.float64]
 
+#: The fingers pass over a target this much [m] beyond the scene check's clearance: a
+#: placed pen's release found its fingers 1.2 mm lower than planned (the arm settling, the
+#: finger links' shapes past the pads).
+FINGER_OVER_M = 0.003
+
 #: Extra opening [m] beyond the contacts' distance, so the fingers pass the object.
 GRASP_OPENING_MARGIN_M = 0.02
 #: How long the arm stays still at a gripper event [s].
@@ -86,6 +91,7 @@ class _Cursor:
 
     pose: Pose
     held_below: float = 0.0  # how far the held object reaches below the tool [m]
+    fingers_below: float = 0.0  # how far the closed fingers reach below the tool [m]
     anchor: Pose | None = None
     last_primitive: str | None = None
     grasp_opening: float | None = None
@@ -155,6 +161,9 @@ class TemplateInstantiator:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
             state.held_below = max(0.0, float(current_tcp.position[2]) - lowest)
+            if self.fingers is not None:
+                corners = self.fingers.pad_corners(0.0) @ current_tcp.rotation.T
+                state.fingers_below = max(0.0, -float(corners[:, 2].min()))
         waypoints: list[Waypoint] = []
         for stage in skill.stages_for(step.mode):
             filled = spec["template"]["stages"][stage.name]
@@ -377,6 +386,10 @@ class TemplateInstantiator:
             anchor = self._anchor(step, args["anchor"], spec, state)
             target = self._geometry(step, "target")
             height = max(float(anchor.position[2]), target.top) + state.held_below + offset
+            # The fingers stay the scene check's clearance over the target's top too: they
+            # reach nearly as low as what they hold (a pen held by the fingertips).
+            keep = 0.0 if self.palm is None else self.palm.keep_m
+            height = max(height, target.top + state.fingers_below + keep + FINGER_OVER_M)
             above = np.array([anchor.position[0], anchor.position[1], height])
             poses = [Pose("tcp", "base_link", above, state.pose.rotation)]
             motion = "linear" if state.last_primitive == "move_above_target" else "free"

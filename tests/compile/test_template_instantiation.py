@@ -4,9 +4,12 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
 from maniskill.compile.offsets import offset_range
+from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.template_instantiation import (
+    FINGER_OVER_M,
     GRIPPER_DWELL_S,
     GroundingInvalid,
     TemplateInstantiator,
@@ -14,6 +17,7 @@ from maniskill.compile.template_instantiation import (
 from maniskill.exceptions import CompileError
 from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
+from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose
 from tests.compile.grounding_helpers import cylinder, grounded, side_contacts
 
@@ -126,6 +130,28 @@ def test_place_carries_the_object_over_the_target_and_lets_go(
     assert (opened.gripper, opened.gripper_opening_m) == ("open", 0.1)
     np.testing.assert_allclose(opened.pose.position, over.position)
     assert withdrawn.pose.position[2] > over.position[2]  # back out along the approach: up
+
+
+def test_fingers_holding_a_flat_object_pass_over_the_target_with_the_checks_clearance(
+    library: SkillLibrary,
+) -> None:
+    fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
+    palm = PalmClearance(fingers.pad, 0.0369, keep_m=0.010)
+    instantiator = TemplateInstantiator(library, fingers=fingers, palm=palm)
+    box = cylinder("brown box", 0.40, -0.20, 0.08, 0.10)  # top at 0.85
+    # A 9 mm pen held by the fingertips, lifted: it reaches 22 mm below the tool, the
+    # closed fingers 20 mm.
+    pen = cylinder("black pen", 0.45, 0.10, 0.0045, 0.009, table=0.808)
+    holding = Pose("tcp", "base_link", [0.45, 0.10, 0.830], DOWN)
+    move = request_for_step(library, "MoveTo", "black pen", meta="Place", target="brown box")
+    kp = GroundedKeypoint("target_point", [0.40, -0.20, 0.85])
+    plan = instantiator.instantiate(
+        grounded(library, move, [kp], pen, box), "left", holding, np.random.default_rng(1)
+    )
+    settle = plan.waypoints[-1].pose.position
+    # The pen's own rule (its lowest point the offset over the top) leaves the fingertips
+    # 2 mm higher than the pen, within the check's margin; they go the clearance higher.
+    assert settle[2] - 0.020 == pytest.approx(0.85 + 0.010 + FINGER_OVER_M)
 
 
 def test_put_down_lowers_the_held_object_straight_down_to_just_over_the_table(
