@@ -351,10 +351,11 @@ class RobotModel:
             owners.append(box.name)
         first_obstacle = len(owners)
         for obstacle in boxes:
+            shape = (coal.Box(*(2.0 * obstacle.half_extents)) if obstacle.radius is None
+                     else coal.Cylinder(obstacle.radius, 2.0 * float(obstacle.half_extents[2])))
             geometry.addGeometryObject(pinocchio.GeometryObject(
                 obstacle.name, 0, 0,
-                pinocchio.SE3(np.array(obstacle.rotation), np.array(obstacle.centre)),
-                coal.Box(*(2.0 * obstacle.half_extents))))
+                pinocchio.SE3(np.array(obstacle.rotation), np.array(obstacle.centre)), shape))
         first_bystander = first_obstacle + len(boxes)
         bystander_links = []
         for shape in self._geometry.geometryObjects:

@@ -28,7 +28,9 @@ Vector = NDArray[np.float64]
 @dataclass(frozen=True, eq=False)
 class ObstacleBox:
     """A box in base_link: `centre` [m], `half_extents` [m] (all > 0) along the axes of
-    `rotation` (the columns; identity: axis-aligned).
+    `rotation` (the columns; identity: axis-aligned); with a `radius` [m], the upright
+    cylinder of that radius inside it (a disc's footprint: the box's corners stand 41 % of
+    the radius beyond it).
 
     Raises:
         ConfigurationError: a value that is not finite or a half extent that is not positive.
@@ -38,6 +40,7 @@ class ObstacleBox:
     centre: Vector
     half_extents: Vector
     rotation: Vector = field(default_factory=lambda: np.eye(3))
+    radius: float | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "centre", read_only_array(self.centre, (3,)))
@@ -71,8 +74,8 @@ class ObstacleBox:
     def upright_around(cls, name: str, points: Vector, inflation: float = 0.005
                        ) -> "ObstacleBox":
         """The upright box of `points` (N x 3) [m]: its footprint's minimum-area rectangle
-        over their height, grown by `inflation` [m] on every side; a disc's box is
-        axis-aligned (its rectangle may turn any way; a square box's may not).
+        over their height, grown by `inflation` [m] on every side; for a disc's footprint
+        the upright cylinder around them, so grown (its rectangle may turn any way).
 
         Raises:
             ConfigurationError: no points, or points that are not finite.
@@ -81,14 +84,17 @@ class ObstacleBox:
         if len(array) == 0 or not np.all(np.isfinite(array)):
             raise ConfigurationError(f"obstacle {name!r}: no finite points", ())
         rectangle = footprint(array)
-        if rectangle.disc:  # a disc's rectangle may turn any way: keep the axes
-            return cls.around(name, array, inflation)
+        low, high = float(array[:, 2].min()), float(array[:, 2].max())
+        if rectangle.disc:  # an upright cylinder: a disc's rectangle may turn any way
+            centre = np.array([*rectangle.centre, (low + high) / 2.0])
+            radius = float(np.linalg.norm(array[:, :2] - centre[:2], axis=1).max()) + inflation
+            half = np.array([radius, radius, (high - low) / 2.0 + inflation])
+            return cls(name, centre, np.maximum(half, 1e-4), np.eye(3), max(radius, 1e-4))
         along, across = np.array(rectangle.long_axis), np.array(rectangle.short_axis)
         rotation = np.array([[along[0], across[0], 0.0], [along[1], across[1], 0.0],
                              [0.0, 0.0, 1.0]])
         if np.linalg.det(rotation) < 0.0:  # a right-handed frame: flip the short axis
             rotation[:, 1] *= -1.0
-        low, high = float(array[:, 2].min()), float(array[:, 2].max())
         centre = np.array([*rectangle.centre, (low + high) / 2.0])
         half = np.array([rectangle.length, rectangle.width, high - low]) / 2.0 + inflation
         return cls(name, centre, np.maximum(half, 1e-4), rotation)
@@ -104,6 +110,7 @@ class CarriedBox:
     centre: Vector
     half_extents: Vector
     rotation: Vector = field(default_factory=lambda: np.eye(3))
+    radius: float | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "centre", read_only_array(self.centre, (3,)))

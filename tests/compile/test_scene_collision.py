@@ -26,7 +26,7 @@ from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
-from maniskill.robot.scene_geometry import ObstacleBox
+from maniskill.robot.scene_geometry import CarriedBox, ObstacleBox
 from maniskill.sim.scene_layout import HAND_CLEARANCE
 from tests.compile.grounding_helpers import cylinder, grounded
 
@@ -335,3 +335,29 @@ def test_a_turned_object_is_checked_as_its_own_box_not_the_square_around_it(
 def test_the_layouts_hand_room_keeps_the_checks_clearance() -> None:
     options = SceneCheckOptions()
     assert pytest.approx(options.margin + options.inflation) == HAND_CLEARANCE
+
+
+def test_a_round_object_is_checked_as_its_upright_cylinder_not_its_square(
+        model: RobotModel) -> None:
+    tcp = model.tcp_pose(model.home, "left").position
+    # A 12 cm disc beside the tool point, 15 mm short of it diagonally, where its square's
+    # corner (0.41 of the radius past the disc) reaches past the tool point.
+    radius = 0.06
+    centre = tcp[:2] - (radius + 0.015) * np.array([1.0, 1.0]) / np.sqrt(2.0)
+    angles = np.linspace(0.0, 2 * np.pi, 72, endpoint=False)
+    points = np.array([[*(centre + r * np.array([np.cos(a), np.sin(a)])), z]
+                       for r in (radius / 2, radius) for a in angles
+                       for z in (tcp[2] - 0.01, tcp[2] + 0.01)])
+    disc = ObjectGeometry("disc", points, {"height": 0.02})
+    (_, cylinder_box) = scene_obstacles(bare_step((disc,)), SceneCheckOptions(inflation=0.0))
+    assert cylinder_box.radius == pytest.approx(radius)
+    assert cylinder_box.half_extents == pytest.approx([radius, radius, 0.01])
+    # The tool point as a 2 mm cube carried by the tool, against each shape.
+    probe = CarriedBox("probe", "left_tcp", np.zeros(3), np.full(3, 0.001))
+    square = ObstacleBox.around("disc", points, 0.0)
+    (to_cylinder,) = model.scene_contacts(
+        model.home, model.scene_geometry([], [cylinder_box], [probe]), 0.1)
+    (to_square,) = model.scene_contacts(model.home, model.scene_geometry([], [square], [probe]),
+                                        0.1)
+    assert to_cylinder.distance == pytest.approx(0.015 - 0.001, abs=5e-4)
+    assert to_square.distance < 0.0
