@@ -138,7 +138,7 @@ def survey(workers: int = 2) -> ReachMap:
             counts[(job.posture, job.arm, kind)] = found[kind]
     hand = model.spec.geometry.boxes[f"{ARM_SIDES[0]}_gripper_link"][0]
     return ReachMap(SURVEY_GRID, SURVEY_SETTINGS, counts, robot_files_hash(),
-                    round(2 * hand.half[1], 6))
+                    round(2 * hand.half[1], 6), round(2 * hand.half[2], 6))
 
 
 class _Parser(argparse.ArgumentParser):

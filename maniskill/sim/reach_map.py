@@ -91,13 +91,15 @@ class ReachMap:
     """The measured reach (see the module docstring): `counts[(posture, arm, kind)]` is an
     `nx` x `ny` array of reached tool yaws (top_down, carry) or 0/1 (side); `robot_hash`
     the robot files' hash it was measured from; `hand_width` [m] the gripper's width
-    across its closing axis (robot.yaml's gripper box)."""
+    across its closing axis and `hand_thickness` [m] across the other (robot.yaml's gripper
+    box)."""
 
     grid: ReachGrid
     settings: ReachSurveySettings
     counts: dict[tuple[str, str, str], np.ndarray]
     robot_hash: str
     hand_width: float
+    hand_thickness: float
 
     @property
     def postures(self) -> tuple[str, ...]:
@@ -166,6 +168,7 @@ class ReachMap:
         data = {
             "robot_files": self.robot_hash,
             "hand_width_m": self.hand_width,
+            "hand_thickness_m": self.hand_thickness,
             "grid": {"x0_m": self.grid.x0, "y0_m": self.grid.y0, "cell_m": self.grid.cell,
                      "nx": self.grid.nx, "ny": self.grid.ny},
             "survey": {"grasp_height_m": s.grasp_height, "carry_height_m": s.carry_height,
@@ -213,7 +216,7 @@ def parse_reach_map(text: str, where: str) -> ReachMap:
                                          f"not {grid.nx} x {grid.ny}")
                     counts[(str(posture), str(arm), kind)] = array
         return ReachMap(grid, settings, counts, str(data["robot_files"]),
-                        float(data["hand_width_m"]))
+                        float(data["hand_width_m"]), float(data["hand_thickness_m"]))
     except (KeyError, TypeError, ValueError, yaml.YAMLError) as error:
         raise ReachMapError(f"{where}: not a reach map: {error}") from None
 

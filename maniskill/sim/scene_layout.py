@@ -15,8 +15,9 @@ the band, with a random yaw, until a draw keeps every rule:
   the rule is the same for every method and never asks where the compiler succeeds;
 - its footprint keeps a gap to every other: `MARGIN`, and around either object's middle,
   where a gripper closing across its narrow side would reach past it, the hand's half
-  width less that half side and the scene check's clearance (`HAND_CLEARANCE`), so the
-  hand (robot.yaml's gripper box, 14 cm across) fits in between (`hand_room`).
+  width less that half side and the scene check's clearance (`HAND_CLEARANCE`), over at
+  least the hand's thickness and that clearance along it, so the hand (robot.yaml's gripper
+  box, 14 cm across, 4.4 cm thick) fits in between (`hand_room`).
 """
 
 import functools
@@ -26,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from maniskill.geometry.footprint_rectangle import ROUND
 from maniskill.sim.objects.object_library import ObjectLibrary, load_object_library
 from maniskill.sim.objects.object_spec import ObjectSpec
 from maniskill.sim.reach_map import ReachMap, default_reach_map
@@ -176,21 +178,30 @@ def carried_pairs(success: Sequence[TaskSuccess]) -> frozenset[tuple[str, str]]:
     return frozenset(pairs)
 
 
-def hand_room(obj: ObjectSpec, x: float, y: float, yaw: float,
-              hand_width: float) -> tuple[np.ndarray, np.ndarray]:
-    """The two rectangles (corners, 4 x 2 each) [m] no other footprint may overlap: the
+def hand_room(obj: ObjectSpec, x: float, y: float, yaw: float, hand_width: float,
+              hand_thickness: float) -> tuple[np.ndarray, ...]:
+    """The rectangles (corners, 4 x 2 each) [m] no other footprint may overlap: the
     footprint grown by `MARGIN`, and where a hand `hand_width` across closes over its
-    narrow side at its middle (a grasp's usual place), a window half the hand's width long
-    reaching as far past the footprint as the hand does, and `HAND_CLEARANCE` more."""
+    narrow side at its middle (a grasp's usual place), a window reaching as far past the
+    footprint as the hand does and `HAND_CLEARANCE` more; along the footprint, half the
+    hand's width of its middle, and never less than the hand's `hand_thickness` and the
+    clearance each side (a brick shorter than the hand is thick). A footprint about as wide
+    as long (a square brick, a disc) may be closed across either side: a window for each."""
     x0, x1, y0, y1 = obj.footprint
     plain = footprint_corners(obj, x, y, yaw, margin=MARGIN)
-    narrow_x = x1 - x0 <= y1 - y0
-    narrow, long = (x1 - x0, y1 - y0) if narrow_x else (y1 - y0, x1 - x0)
-    across = max(MARGIN, (hand_width - narrow) / 2 + HAND_CLEARANCE)
-    along = (min(long, hand_width / 2) - long) / 2  # a negative growth: the middle only
-    window = footprint_corners(obj, x, y, yaw,
-                               margin=(across, along) if narrow_x else (along, across))
-    return plain, window
+    sides = (x1 - x0, y1 - y0)
+    narrow_x = sides[0] <= sides[1]
+    either = min(sides) >= ROUND * max(sides)
+    windows = []
+    for across_x in ((True, False) if either else (narrow_x,)):
+        narrow, long = sides if across_x else sides[::-1]
+        across = max(MARGIN, (hand_width - narrow) / 2 + HAND_CLEARANCE)
+        # Negative on a long object: the middle only.
+        length = max(min(long, hand_width / 2), hand_thickness + 2 * HAND_CLEARANCE)
+        along = (length - long) / 2
+        windows.append(footprint_corners(obj, x, y, yaw,
+                                         margin=(across, along) if across_x else (along, across)))
+    return (plain, *windows)
 
 
 @dataclass(frozen=True, eq=False)
@@ -200,7 +211,7 @@ class _Placed:
 
     pose: ObjectPose
     corners: np.ndarray
-    room: tuple[np.ndarray, np.ndarray]
+    room: tuple[np.ndarray, ...]
     grasped: frozenset[tuple[str, str]]
     carried: frozenset[tuple[str, str]]
 
@@ -232,7 +243,7 @@ class _Rules:
         grasped = self.reach.grasped_from(x, y) & carried
         if not (carried if placement.id in self.targets_only else grasped):
             return None
-        room = hand_room(obj, x, y, yaw, self.reach.hand_width)
+        room = hand_room(obj, x, y, yaw, self.reach.hand_width, self.reach.hand_thickness)
         for other in placed:
             one_way = (other.pose.id, placement.id) in self.pairs and not (
                 other.grasped & carried)
@@ -283,7 +294,8 @@ def lay_out(spec: SceneSpec, seed: int, library: ObjectLibrary | None = None,
                                      f"{MARGIN * 100:.0f} cm gap)")
         pose = ObjectPose(placement.id, placement.object, x, y, yaw, True)
         fixed.append(_Placed(pose, footprint_corners(obj, x, y, yaw, margin=0.0),
-                             hand_room(obj, x, y, yaw, reach.hand_width),
+                             hand_room(obj, x, y, yaw, reach.hand_width,
+                                       reach.hand_thickness),
                              reach.grasped_from(x, y) & reach.carried_to(x, y),
                              reach.carried_to(x, y)))
     free = [p for p in spec.objects if p.position is None]

@@ -3,6 +3,7 @@
 # surveyed tool yaws reach the node (side: 1 reached, 0 not).
 robot_files: sha256:5f55cd1ad6a0572ed071d3692f72e76c8c3e64b8efdf7fe950b8382f3a9d7738
 hand_width_m: 0.14
+hand_thickness_m: 0.044
 grid:
   x0_m: 0.22
   y0_m: -0.5

@@ -47,13 +47,14 @@ def test_layouts_keep_every_rule_over_many_seeds(name: str) -> None:
         for i, a in enumerate(layout.poses):
             spec_a = library.get(a.object)
             plain_a = footprint_corners(spec_a, a.x, a.y, a.yaw, margin=0.0)
-            room_a = hand_room(spec_a, a.x, a.y, a.yaw, reach.hand_width)
+            room_a = hand_room(spec_a, a.x, a.y, a.yaw, reach.hand_width, reach.hand_thickness)
             for b in layout.poses[:i]:
                 if a.fixed and b.fixed:
                     continue
                 spec_b = library.get(b.object)
                 plain_b = footprint_corners(spec_b, b.x, b.y, b.yaw, margin=0.0)
-                room_b = hand_room(spec_b, b.x, b.y, b.yaw, reach.hand_width)
+                room_b = hand_room(spec_b, b.x, b.y, b.yaw, reach.hand_width,
+                                   reach.hand_thickness)
                 for room in room_a:
                     assert not rectangles_overlap(room, plain_b), (seed, a.id, b.id)
                 for room in room_b:
@@ -70,7 +71,7 @@ def test_the_pairs_come_from_the_success_predicates_sequences_included() -> None
 def test_the_hand_needs_room_across_a_thin_objects_middle_only() -> None:
     pen = load_object_library().get("yellow_pencil")
     x0, x1, y0, y1 = pen.footprint
-    plain, window = hand_room(pen, 0.0, 0.0, 0.0, 0.14)
+    plain, window = hand_room(pen, 0.0, 0.0, 0.0, 0.14, 0.044)
     size = np.ptp(window, axis=0)
     long, narrow = max(x1 - x0, y1 - y0), min(x1 - x0, y1 - y0)
     # Across: the hand's 14 cm and the check's clearance each side; along: half of it, at
@@ -79,9 +80,23 @@ def test_the_hand_needs_room_across_a_thin_objects_middle_only() -> None:
     assert long > 0.07 and narrow < 0.011
     assert sorted(np.ptp(plain, axis=0)) == pytest.approx(sorted([long + 2 * MARGIN,
                                                                   narrow + 2 * MARGIN]))
-    box = load_object_library().get("large_brown_box")
-    plain, window = hand_room(box, 0.0, 0.0, 0.0, 0.14)
-    assert sorted(np.ptp(window, axis=0)) == pytest.approx([0.07, 0.24 + 2 * MARGIN])
+    box = load_object_library().get("brown_box")  # 18 x 14 cm
+    x0, x1, y0, y1 = box.footprint
+    plain, window = hand_room(box, 0.0, 0.0, 0.0, 0.14, 0.044)
+    wide = min(x1 - x0, y1 - y0)  # wider than the hand: the plain margin across
+    assert sorted(np.ptp(window, axis=0)) == pytest.approx(sorted([0.07, wide + 2 * MARGIN]))
+
+
+def test_a_brick_shorter_than_the_hand_is_thick_keeps_the_hands_thickness_along_it() -> None:
+    brick = load_object_library().get("yellow_lego")  # a 2x2 Duplo brick, 32 mm square
+    x0, x1, y0, y1 = brick.footprint
+    _, *windows = hand_room(brick, 0.0, 0.0, 0.0, 0.14, 0.044)
+    side = x1 - x0
+    assert side == pytest.approx(y1 - y0) and side < 0.044
+    # Square: closed across either side, a window for each (a cross).
+    assert [np.ptp(w, axis=0) for w in windows] == [
+        pytest.approx([0.14 + 2 * HAND_CLEARANCE, 0.044 + 2 * HAND_CLEARANCE]),
+        pytest.approx([0.044 + 2 * HAND_CLEARANCE, 0.14 + 2 * HAND_CLEARANCE])]
 
 
 @pytest.mark.parametrize("name", scene_names())
