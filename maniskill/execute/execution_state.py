@@ -27,11 +27,13 @@ Vector = NDArray[np.float64]
 class ArmState:
     """One arm: the object it `holds` (scene id, None: nothing), the object it `touches`
     (held or pressed, by the stages' declared effects; None: nothing), the `contact_width`
-    [m] its grasp was grounded at, the measured gripper `opening` [m] and finger `effort`
-    [N] (the mean magnitude of the two fingers' forces)."""
+    [m] its grasp was grounded at, the `grip_width` [m] where the compiler expected the pads
+    to stop (the held cloud's span between them; None: not known), the measured gripper
+    `opening` [m] and finger `effort` [N] (the mean magnitude of the two fingers' forces)."""
 
     holds: str | None = None
     contact_width: float | None = None
+    grip_width: float | None = None
     opening: float = 0.0
     effort: float = 0.0
     touches: str | None = None
@@ -84,10 +86,13 @@ class ExecutionState:
         return replace(self, objects={**self.objects, **geometry},
                        grounded_at={**self.grounded_at, **seen})
 
-    def with_grasp(self, arm: str, ident: str, contact_width: float) -> "ExecutionState":
-        """The state after `arm` closed on `ident`, grounded `contact_width` [m] across."""
+    def with_grasp(self, arm: str, ident: str, contact_width: float,
+                   grip_width: float | None = None) -> "ExecutionState":
+        """The state after `arm` closed on `ident`, grounded `contact_width` [m] across, the
+        pads expected to stop at `grip_width` [m]."""
         arms = dict(self.arms)
-        arms[arm] = replace(arms[arm], holds=ident, touches=ident, contact_width=contact_width)
+        arms[arm] = replace(arms[arm], holds=ident, touches=ident, contact_width=contact_width,
+                            grip_width=grip_width)
         released = {k: v for k, v in self.released.items() if k != ident}
         return replace(self, arms=arms, released=released)
 
@@ -95,7 +100,8 @@ class ExecutionState:
         """The state after `arm` opened, its tool at `tool_position` [m]."""
         arms = dict(self.arms)
         ident = arms[arm].holds
-        arms[arm] = replace(arms[arm], holds=None, touches=None, contact_width=None)
+        arms[arm] = replace(arms[arm], holds=None, touches=None, contact_width=None,
+                            grip_width=None)
         released = dict(self.released)
         if ident is not None:
             released[ident] = np.array(tool_position, dtype=float)
@@ -137,7 +143,7 @@ class ExecutionState:
         return {
             "posture": self.posture,
             "arms": {a: {"holds": s.holds, "touches": s.touches,
-                         "contact_width_m": s.contact_width,
+                         "contact_width_m": s.contact_width, "grip_width_m": s.grip_width,
                          "opening_m": round(s.opening, 5), "effort_n": round(s.effort, 3)}
                      for a, s in self.arms.items()},
             "released": {k: [round(float(v), 4) for v in p] for k, p in self.released.items()},

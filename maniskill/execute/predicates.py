@@ -141,18 +141,24 @@ def reachable(ctx: PredicateContext, ident: str) -> Verdict:
 
 def holding(ctx: PredicateContext, ident: str) -> Verdict:
     """The arm Φ names has its fingers stopped at an opening consistent with the grasp's
-    contact width, squeezing."""
+    contact width, or with the grip width the compiler expected (within the tolerance of
+    the range between them), squeezing."""
     arm = ctx.state.holder(ident)
     if arm is None:
         return False, f"no arm holds '{ident}'"
     state = ctx.state.arms[arm]
     width = state.contact_width if state.contact_width is not None else 0.0
+    # Anywhere from the contacts' distance to where the compiler expected the pads to stop.
+    grip = state.grip_width if state.grip_width is not None else width
+    low, high = min(width, grip), max(width, grip)
     needed = EFFORT_FRACTION * ctx.finger_force
-    said = (f"the {arm} fingers at {state.opening * 1000:.1f} mm (contact width "
-            f"{width * 1000:.1f} mm), effort {state.effort:.1f} N")
+    widths = (f"contact width {width * 1000:.1f} mm" if abs(grip - width) < 5e-4 else
+              f"contact width {width * 1000:.1f} mm, grip width {grip * 1000:.1f} mm")
+    said = (f"the {arm} fingers at {state.opening * 1000:.1f} mm ({widths}), effort "
+            f"{state.effort:.1f} N")
     if state.opening < SHUT:
         return False, said + ": closed on nothing"
-    if abs(state.opening - width) > WIDTH_TOLERANCE:
+    if not low - WIDTH_TOLERANCE <= state.opening <= high + WIDTH_TOLERANCE:
         return False, said + f": more than {WIDTH_TOLERANCE * 1000:.0f} mm from the width"
     if state.effort < needed:
         return False, said + f": under {needed:.1f} N"

@@ -294,10 +294,11 @@ class Runtime:
         trace.trajectory = trajectory_summary(ahead)
 
         self.on_stage(index, atomic.skill, Stage.EXECUTE)
-        # Where the pads stop: on the object between them as the compiler placed them (a
-        # sloped wall is wider there than at its contacts), else the contacts' distance.
-        width = own.plan.grip_width_m
-        width = _contact_width(grounding) if width is None else width
+        # The fingers may stop as wide as the object lies between the pads as the compiler
+        # placed them (a sloped wall is wider there than at its contacts).
+        contact, grip = _contact_width(grounding), own.plan.grip_width_m
+        widths = [w for w in (contact, grip) if w is not None]
+        width = max(widths) if widths else None
         executions: list[StepExecution] = []
         with trace.timed(Stage.EXECUTE):
             for step in ahead:
@@ -308,7 +309,7 @@ class Runtime:
                     raise RunFailure(index, atomic.skill, Stage.EXECUTE, str(error)) from error
         trace.execution = executions[-1].as_dict()
         trace.execution["parking_s"] = round(sum(e.duration for e in executions[:-1]), 4)
-        state = self._update(state, own, request, width)
+        state = self._update(state, own, request, contact, grip)
 
         self.on_stage(index, atomic.skill, Stage.POST)
         with trace.timed(Stage.POST):
@@ -327,13 +328,14 @@ class Runtime:
         return state
 
     def _update(self, state: ExecutionState, step: CompiledStep, request: GroundingRequest,
-                width: float | None) -> ExecutionState:
+                contact: float | None, grip: float | None) -> ExecutionState:
         """Φ after `step` ran: what its gripper events did, what its stages declare it
         touches from then on (a Press that pins stays in contact), then what is measured."""
         before = state.arms[step.arm]
         for event in step.compiled.trajectory.gripper_events:
             if event.action == "close" and request.held is not None:
-                state = state.with_grasp(event.arm, request.held, width or 0.0)
+                state = state.with_grasp(event.arm, request.held,
+                                         contact if contact is not None else grip or 0.0, grip)
             elif event.action == "open" and state.arms[event.arm].holds is not None:
                 tool = self.model.tcp_pose(self.backend.joint_positions(), event.arm)
                 state = state.with_release(event.arm, tool.position)

@@ -57,6 +57,27 @@ def test_holding_reads_the_fingers_against_the_contact_width(robot_model: RobotM
     assert released.value and released.condition == "not holding(red_lego)"
 
 
+def test_holding_accepts_fingers_anywhere_from_the_contacts_to_the_grip_width(
+        robot_model: RobotModel, library: SkillLibrary) -> None:
+    # A toy whose cloud spans 56 mm between the pads, grounded 45 mm across its contacts:
+    # the fingers may stop at either, or between, within the tolerance.
+    holding = library.predicates["holding"]
+    start = ExecutionState.initial(robot_model.configuration(), {"left": 0.08, "right": 0.08})
+    held = start.with_grasp("left", "rubber_duck", 0.045, grip_width=0.056)
+    condition = ConditionDef("holding", ("held",))
+
+    def at(opening: float) -> tuple[bool, str]:
+        state = held.with_measured(held.q, {"left": opening, "right": 0.08},
+                                   {"left": 20.0, "right": 0.0})
+        value = evaluate(condition, holding, {"held": "rubber_duck"},
+                         _context(robot_model, state))
+        return value.value, value.evidence
+
+    assert at(0.039)[0] and at(0.050)[0] and at(0.060)[0]
+    assert at(0.030) == (False, "the left fingers at 30.0 mm (contact width 45.0 mm, grip "
+                                "width 56.0 mm), effort 20.0 N: more than 12 mm from the width")
+
+
 def test_reachable_and_lifted_read_the_last_grounding(robot_model: RobotModel,
                                                       library: SkillLibrary) -> None:
     predicates = library.predicates
