@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import GroundedKeypoint
+from maniskill.geometry.footprint_rectangle import ROUND
 from maniskill.perception.coloured_cloud import ColouredCloud
 from maniskill.perception.keypoint_description import (
     KeypointQuery,
@@ -50,8 +51,6 @@ REGIONS = ("head", "handle", "cap", "neck", "body")
 SLAB_M = 0.005
 #: A height filter keeps points within this fraction of the object's height (at least 3 mm).
 HEIGHT_BAND = 0.06
-#: A part whose footprint is at least this fraction as wide as long is round.
-ROUND = 0.85
 #: "One side": the points whose normal is within this (of its z, a sine) of the most level.
 LEVEL_BAND = 0.15
 #: Points within this [m] of the row nearest a wanted height are on that row.
