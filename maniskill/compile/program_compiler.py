@@ -161,24 +161,34 @@ class ProgramCompiler:
             StepFailed: the return fails a safety check (with `step`'s index).
         """
         started = time.perf_counter()
-        indices = list(self.model.group_indices(f"{arm}_arm"))
-        here, park = state.q[indices], self.model.park_position(arm)
-        if float(np.max(np.abs(park - here))) < 1e-6:
+        move = self._straight_move(step, state, f"{arm}_arm", self.model.park_position(arm),
+                                   arm, PARK_SKILL, "park", state.parked(self.model, arm))
+        if move is None:
             return None
-        joints = self.model.group(f"{arm}_arm")
-        points = np.vstack([here, joint_line(here, park, self.options.path.max_joint_step)])
-        tools = tool_positions(self.model, state.q, joints, points, arm)
-        segment = JointSegment(points, ("park",) * len(points), tools, None)
-        path = JointPath(step.index, PARK_SKILL, arm, joints, state.q, (segment,))
-        parked_tool = self.model.tcp_pose(state.parked(self.model, arm).q, arm)
-        plan = CartesianPlan(
-            step.index, PARK_SKILL, arm, (Waypoint("park", parked_tool, 1e-3, 0.1, "free"),)
-        )
+        path, plan = move
         try:
             result = compile_path(self.model, path, state.q, self.options)
         except (TimingFailed, UnsafeTrajectory) as error:
             raise StepFailed(step.index, step.skill, f"parking the {arm} arm: {error}") from error
         return CompiledStep(step, arm, plan, result, time.perf_counter() - started, parking=True)
+
+    def _straight_move(self, step: GroundedStep, state: WorldState, group: str, there: Vector,
+                       arm: str, skill: str, stage: str, after: WorldState
+                       ) -> tuple[JointPath, CartesianPlan] | None:
+        """The straight joint-space line of joint `group` from `state` to `there` [rad] as a
+        path of one segment (its tool positions `arm`'s) and the one-waypoint plan of where
+        `arm`'s tool ends, in the world `after` it (None: the joints are there already)."""
+        here = state.q[list(self.model.group_indices(group))]
+        if float(np.max(np.abs(there - here))) < 1e-6:
+            return None
+        joints = self.model.group(group)
+        points = np.vstack([here, joint_line(here, there, self.options.path.max_joint_step)])
+        tools = tool_positions(self.model, state.q, joints, points, arm)
+        segment = JointSegment(points, (stage,) * len(points), tools, None)
+        path = JointPath(step.index, skill, arm, joints, state.q, (segment,))
+        end = self.model.tcp_pose(after.q, arm)
+        plan = CartesianPlan(step.index, skill, arm, (Waypoint(stage, end, 1e-3, 0.1, "free"),))
+        return path, plan
 
     def torso_move(
         self, step: GroundedStep, state: WorldState, posture: str
@@ -192,21 +202,13 @@ class ProgramCompiler:
             StepFailed: the move fails a check (with `step`'s index).
         """
         started = time.perf_counter()
-        indices = list(self.model.group_indices("torso"))
-        here = state.q[indices]
-        there = np.asarray(self.model.spec.torso_postures[posture], dtype=float)
-        if float(np.max(np.abs(there - here))) < 1e-6:
-            return None
-        joints = self.model.group("torso")
-        points = np.vstack([here, joint_line(here, there, self.options.path.max_joint_step)])
         arm = ARM_SIDES[0]
-        tools = tool_positions(self.model, state.q, joints, points, arm)
-        segment = JointSegment(points, ("torso",) * len(points), tools, None)
-        path = JointPath(step.index, TORSO_SKILL, arm, joints, state.q, (segment,))
-        end = self.model.tcp_pose(state.with_posture(self.model, posture).q, arm)
-        plan = CartesianPlan(
-            step.index, TORSO_SKILL, arm, (Waypoint("torso", end, 1e-3, 0.1, "free"),)
-        )
+        there = np.asarray(self.model.spec.torso_postures[posture], dtype=float)
+        move = self._straight_move(step, state, "torso", there, arm, TORSO_SKILL, "torso",
+                                   state.with_posture(self.model, posture))
+        if move is None:
+            return None
+        path, plan = move
         where = f"moving the torso to {posture}"
         # Nothing is held yet: the step's objects are obstacles like the others.
         scene = replace(step, held=None, target=None, obstacles=tuple(
