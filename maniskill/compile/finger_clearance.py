@@ -94,11 +94,9 @@ class FingerClearance:
         (N x 3) that lie between the pads of a grasp at `pose` opened `opening_m`: where the
         pads stop when they close (None: no point lies between them)."""
         pad = self.pad
-        local = (np.asarray(points, dtype=float) - pose.position) @ pose.rotation
-        between = local[(local[:, 0] >= pad.start - pad.middle)
-                        & (local[:, 0] <= pad.end - pad.middle)
-                        & (np.abs(local[:, 1]) <= opening_m / 2.0)
-                        & (np.abs(local[:, 2]) <= pad.height / 2.0)]
+        band = between_pads(pad, pose, opening_m, points)
+        between = band[(band[:, 0] >= pad.start - pad.middle)
+                       & (band[:, 0] <= pad.end - pad.middle)]
         return float(np.ptp(between[:, 1])) if len(between) else None
 
     def raised(self, pose: Pose, opening_m: float, table_height: float,
@@ -128,6 +126,15 @@ class FingerClearance:
             raise PadsOffObject(step, skill, covered if reaches else 0.0, high - low,
                                 self.touch_m, self.flat_grip_m)
         return GraspHeight(_lifted(pose, lift), touches_table=True)
+
+
+def between_pads(pad: FingerPadSpec, pose: Pose, opening_m: float, points: Vector) -> Vector:
+    """`points` (N x 3) [m] in the tool frame of a grasp at `pose` opened `opening_m`, those
+    between the pads across the closing axis and within their height of it (M x 3), at any
+    depth along the approach (the tool's x)."""
+    local = (np.asarray(points, dtype=float) - pose.position) @ pose.rotation
+    inside = (np.abs(local[:, 1]) <= opening_m / 2.0) & (np.abs(local[:, 2]) <= pad.height / 2.0)
+    return np.asarray(local[inside])
 
 
 def _lifted(pose: Pose, lift: float) -> Pose:

@@ -19,7 +19,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from maniskill.compile.scene_collision import FINGER_LINKS, HAND_LINKS, SceneCheckOptions
+from maniskill.compile.finger_clearance import between_pads
+from maniskill.compile.grounded_step import ObjectGeometry
+from maniskill.compile.scene_collision import (
+    FINGER_LINKS,
+    HAND_LINKS,
+    SceneCheckOptions,
+    object_box,
+)
 from maniskill.exceptions import CompileError
 from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose
@@ -78,17 +85,17 @@ class PalmClearance:
         return cls(model.spec.geometry.finger_pad, palm_distance(model, arm),
                    options.margin + options.inflation)
 
-    def backed_off(self, pose: Pose, held_points: Vector, opening_m: float, step: int,
+    def backed_off(self, pose: Pose, held: ObjectGeometry, opening_m: float, step: int,
                    skill: str) -> Pose:
-        """`pose` moved back along its approach (its x axis) until the box of `held_points`
-        (N x 3) [m] keeps `keep_m` from the palm (see the module docstring); the fingers
+        """`pose` moved back along its approach (its x axis) until the box of the `held`
+        object's points keeps `keep_m` from the palm (see the module docstring); the fingers
         open `opening_m` [m].
 
         Raises:
             PalmOnObject: backed off that far, the pads overlap less than `grip_m` of it.
         """
         approach = pose.rotation[:, 0]
-        box = ObstacleBox.upright_around("held", held_points, 0.0)
+        box = object_box(held, 0.0)
         signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
         corners = box.centre + (signs * box.half_extents) @ box.rotation.T
         reach = float(np.max((pose.position - corners) @ approach))  # toward the palm
@@ -96,9 +103,7 @@ class PalmClearance:
         if back <= 0.0:
             return pose
         moved = Pose(pose.frame, pose.reference, pose.position - back * approach, pose.rotation)
-        local = (held_points - moved.position) @ moved.rotation  # in the tool frame
-        between = local[(np.abs(local[:, 1]) <= opening_m / 2.0)
-                        & (np.abs(local[:, 2]) <= self.pad.height / 2.0)]
+        between = between_pads(self.pad, moved, opening_m, held.points)
         covered = 0.0
         if len(between):
             pads = (self.pad.start - self.pad.middle, self.pad.end - self.pad.middle)

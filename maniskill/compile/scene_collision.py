@@ -3,9 +3,9 @@ against the table and the other objects, with clearance waypoints where a free m
 through an obstacle.
 
 Obstacles are upright boxes in base_link: one per object of the step (its points' box,
-turned about z to their footprint's minimum-area rectangle and grown by `inflation`), the
-table a slab whose top is the step's `table_height`. The moving
-arm's links (`{arm}_*`: arm links, gripper, fingers, wrist camera) are checked, and the
+turned about z to their footprint's minimum-area rectangle, a disc's the upright cylinder
+around it, grown by `inflation`), the table a slab whose top is the step's `table_height`.
+The moving arm's links (`{arm}_*`: arm links, gripper, fingers, wrist camera) are checked, and the
 held object as a box fixed in the tool frame while the gripper has it. The path is checked
 as executed: along the curve the timing moves each segment along (the spline through its
 waypoints, `executed_path.executed_samples`), not the straight pieces between them, at
@@ -34,6 +34,7 @@ to its opening when the step holds nothing (Press) and otherwise leaves them whe
 (they stop on the object, which they may touch).
 """
 
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -42,7 +43,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.executed_path import executed_samples
-from maniskill.compile.grounded_step import GroundedStep
+from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, SegmentEnd
 from maniskill.compile.timing import time_joint_path
 from maniskill.compile.trajectory_errors import TimingFailed
@@ -171,8 +172,24 @@ def scene_obstacles(
     objects = [*step.obstacles]
     if step.target is not None and (step.held is None or step.target.name != step.held.name):
         objects.append(step.target)
-    boxes = [ObstacleBox.upright_around(o.name, o.points, opts.inflation) for o in objects]
+    boxes = [object_box(o, opts.inflation) for o in objects]
     return (table, *boxes)
+
+
+#: The boxes already fitted to each grounded object, by inflation: a footprint's hull costs
+#: about 2 ms on a 3000-point cloud and every arm, twin and replan checks the same objects.
+_BOXES: "weakref.WeakKeyDictionary[ObjectGeometry, dict[float, ObstacleBox]]" = (
+    weakref.WeakKeyDictionary())
+
+
+def object_box(geometry: ObjectGeometry, inflation: float) -> ObstacleBox:
+    """The upright box (a disc's cylinder) of a grounded object's points, grown by
+    `inflation` [m] (`ObstacleBox.upright_around`), fitted once per object."""
+    fitted = _BOXES.setdefault(geometry, {})
+    if inflation not in fitted:
+        fitted[inflation] = ObstacleBox.upright_around(geometry.name, geometry.points,
+                                                       inflation)
+    return fitted[inflation]
 
 
 def _held_at_start(step: GroundedStep, plan_arm: str, actions: list[str]) -> bool:
@@ -218,8 +235,7 @@ class _PathCheck:
             boxes = list(self.obstacles)
             if self.step.held is not None:
                 held = self.step.held
-                boxes.append(
-                    ObstacleBox.upright_around(held.name, held.points, self.opts.inflation))
+                boxes.append(object_box(held, self.opts.inflation))
             self._free = self.model.scene_geometry(self.links, boxes)
         return self._free
 

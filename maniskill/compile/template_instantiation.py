@@ -224,16 +224,16 @@ class TemplateInstantiator:
             pose = grasp.poses[state.grasp_flip]
             if self.fingers is None:
                 return pose
-            held = self._geometry(step, "held").points
+            held = self._geometry(step, "held")
+            heights = (float(held.points[:, 2].min()), float(held.points[:, 2].max()))
             height = self.fingers.raised(pose, state.grasp_opening, step.table_height,
-                                         (float(held[:, 2].min()), float(held[:, 2].max())),
-                                         step.index, step.skill)
+                                         heights, step.index, step.skill)
             state.touches_table = height.touches_table
             final = height.pose
             if self.palm is not None:
                 final = self.palm.backed_off(final, held, state.grasp_opening, step.index,
                                              step.skill)
-            state.grip_width = self.fingers.grip_width(final, state.grasp_opening, held)
+            state.grip_width = self.fingers.grip_width(final, state.grasp_opening, held.points)
             return final
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])

@@ -2,8 +2,9 @@
 and contacts (the robot side of `compile/scene_collision.py`).
 
 Obstacles are boxes in base_link standing upright (an object's points, inflated a little,
-turned about z to the minimum-area rectangle of its footprint; or the table below its top):
-a box standing at 45° is checked as itself, not as the larger square around it. A carried
+turned about z to the minimum-area rectangle of its footprint, or a disc's upright cylinder;
+or the table below its top): a box standing at 45° is checked as itself, not as the larger
+square around it. A carried
 box (a held object) is fixed in a robot frame, such as a tool-centre point, and moves with
 it. `RobotModel.scene_geometry` turns them, with the robot links to check, into a
 `SceneGeometry` (coal shapes and collision pairs, built once);

@@ -16,6 +16,7 @@ from maniskill.compile.scene_collision import (
     check_scene_collisions,
     find_scene_collision,
     intended_contacts,
+    object_box,
     scene_obstacles,
     with_clearance,
 )
@@ -361,3 +362,12 @@ def test_a_round_object_is_checked_as_its_upright_cylinder_not_its_square(
                                         0.1)
     assert to_cylinder.distance == pytest.approx(0.015 - 0.001, abs=5e-4)
     assert to_square.distance < 0.0
+
+
+def test_each_grounded_object_is_fitted_once_per_inflation() -> None:
+    post_geometry = post()
+    first = object_box(post_geometry, 0.005)
+    assert object_box(post_geometry, 0.005) is first
+    grown = object_box(post_geometry, 0.010)
+    assert grown is not first
+    assert grown.half_extents == pytest.approx(first.half_extents + 0.005)
