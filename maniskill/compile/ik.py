@@ -3,11 +3,15 @@ frame Jacobian (through `RobotModel`), over the arm's 6 joints with everything e
 other arm, fingers) held where the seed configuration has it.
 
 A solve aims at the target's centre and accepts a configuration within the waypoint's
-position and orientation tolerance. Joints stay inside the operating position limits (the
-hard limits less robot.yaml's `operating_limits.position_margin`). The first start is the
-seed configuration (the previous waypoint's solution, for continuity); when it fails, up to
-`restarts` random starts inside the limits follow, drawn from a generator seeded with
-`seed`. A solution must be free of self-collision (`RobotModel.self_collisions`).
+position and orientation tolerance. A waypoint may leave the tool's turn about the vertical
+(base_link z) free within a yaw tolerance: the target's rotation is turned about z, within
+that band, to the one nearest the tool's, and while the turn is inside the band the solve
+drops the Jacobian's z-rotation row (the arm may use that freedom to reach). Joints stay
+inside the operating position limits (the hard limits less robot.yaml's
+`operating_limits.position_margin`). The first start is the seed configuration (the previous
+waypoint's solution, for continuity); when it fails, up to `restarts` random starts inside
+the limits follow, drawn from a generator seeded with `seed`. A solution must be free of
+self-collision (`RobotModel.self_collisions`).
 """
 
 from dataclasses import dataclass
@@ -98,12 +102,15 @@ class ArmIK:
         *,
         restarts: int | None = None,
         refine: bool = True,
+        yaw_tolerance: float = 0.0,
     ) -> IKSolution:
         """A configuration whose tool-centre point is within `position_tolerance` [m] and
         `orientation_tolerance` [rad] of `target` (a pose in base_link), starting from the
         full configuration `seed_q` and then from up to `restarts` (default: the options')
         random starts. With `refine` the solve goes on, once within tolerance, down to
         the options' convergence residuals; without, it stops there (points along a line).
+        `yaw_tolerance` [rad] frees the turn about base_link z within that band (see the
+        module docstring); the orientation residual is measured from the turned target.
 
         Raises:
             IKFailed: no start converged within tolerance to a collision-free configuration;
@@ -123,7 +130,7 @@ class ArmIK:
             else:
                 q0[self.indices] = rng.uniform(self.lower, self.upper)
             q, iterations, error = self._descend(
-                target, q0, position_tolerance, orientation_tolerance, refine
+                target, q0, position_tolerance, orientation_tolerance, refine, yaw_tolerance
             )
             residual = (float(np.linalg.norm(error[:3])), float(np.linalg.norm(error[3:])))
             within = residual[0] <= position_tolerance and residual[1] <= orientation_tolerance
@@ -155,6 +162,7 @@ class ArmIK:
         position_tolerance: float,
         orientation_tolerance: float,
         refine: bool = True,
+        yaw_tolerance: float = 0.0,
     ) -> tuple[Vector, int, Vector]:
         options = self.options
         damping2 = options.damping**2
@@ -166,7 +174,10 @@ class ArmIK:
         history: list[float] = []
         while True:
             pose, jacobian = self.model.frame_pose_and_jacobian(q, self.frame)
-            error = pose_error(pose, target)
+            goal, yaw_free = target, False
+            if yaw_tolerance > 0.0:
+                goal, yaw_free = yawed_toward(target, pose, yaw_tolerance)
+            error = pose_error(pose, goal)
             if (
                 np.linalg.norm(error[:3]) <= stop_position
                 and np.linalg.norm(error[3:]) <= stop_orientation
@@ -182,12 +193,28 @@ class ArmIK:
                 break
             iterations += 1
             arm = jacobian[:, self.indices]
-            step = arm.T @ np.linalg.solve(arm @ arm.T + damping2 * np.eye(6), error)
+            task = error
+            if yaw_free:  # the turn about z is inside its band: not a task row
+                arm, task = arm[:5], error[:5]
+            step = arm.T @ np.linalg.solve(arm @ arm.T + damping2 * np.eye(len(task)), task)
             largest = float(np.max(np.abs(step)))
             if largest > options.max_step:
                 step *= options.max_step / largest
             q[self.indices] = np.clip(q[self.indices] + step, self.lower, self.upper)
         return q, iterations, error
+
+
+def yawed_toward(target: Pose, current: Pose, tolerance: float) -> tuple[Pose, bool]:
+    """`target` turned about base_link z by the angle, within ±`tolerance` [rad], that
+    brings its rotation nearest `current`'s (the largest trace of R_z(ψ) R_target R_currentᵀ),
+    and whether that angle is inside the band (not clipped)."""
+    m = target.rotation @ current.rotation.T
+    best = float(np.arctan2(m[0, 1] - m[1, 0], m[0, 0] + m[1, 1]))
+    angle = float(np.clip(best, -tolerance, tolerance))
+    c, s = np.cos(angle), np.sin(angle)
+    turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    turned = Pose(target.frame, target.reference, target.position, turn @ target.rotation)
+    return turned, abs(best) < tolerance
 
 
 def _better(a: tuple[float, float], b: tuple[float, float]) -> bool:

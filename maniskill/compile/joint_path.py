@@ -128,12 +128,14 @@ def plan_joint_path(
             waypoint.position_tolerance_m,
             float(np.radians(waypoint.orientation_tolerance_deg)),
         )
+        yaw = float(np.radians(waypoint.yaw_tolerance_deg))
         if waypoint.motion == "linear":
             current = model.frame_pose(q, frame)
             line = _line(current, waypoint.pose, opts)[1:]
             for number, pose in enumerate(line, start=1):
                 # Points along the line stop at the tolerance; the waypoint itself is refined.
-                solution = solver.solve(pose, *tolerance, q, restarts=0, refine=number == len(line))
+                solution = solver.solve(pose, *tolerance, q, restarts=0,
+                                        refine=number == len(line), yaw_tolerance=yaw)
                 jump = float(np.max(np.abs(solution.q[solver.indices] - q[solver.indices])))
                 if jump > opts.max_joint_jump:
                     raise IKFailed(
@@ -148,7 +150,7 @@ def plan_joint_path(
                 stages.append(waypoint.stage)
                 tools.append(model.frame_pose(q, frame).position.copy())
         else:
-            solution = solver.solve(waypoint.pose, *tolerance, q)
+            solution = solver.solve(waypoint.pose, *tolerance, q, yaw_tolerance=yaw)
             for point in joint_line(
                 q[solver.indices], solution.q[solver.indices], opts.max_joint_step
             ):

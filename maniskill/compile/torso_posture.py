@@ -225,7 +225,8 @@ class TorsoPostureChooser:
             try:
                 solution = ik.solve(waypoint.pose, waypoint.position_tolerance_m,
                                     np.radians(waypoint.orientation_tolerance_deg), q,
-                                    restarts=None if number == 0 else 1, refine=False)
+                                    restarts=None if number == 0 else 1, refine=False,
+                                    yaw_tolerance=np.radians(waypoint.yaw_tolerance_deg))
             except IKFailed:
                 return None
             travel += self._seconds(q, solution.q)

@@ -22,6 +22,9 @@ class Waypoint:
     gripper: str = "keep"  # "open", "close" or "keep", on arrival
     gripper_opening_m: float | None = None  # the opening to command with open/close
     dwell_s: float = 0.0  # stay still this long on arrival
+    #: How far [deg] the tool may turn about the vertical from `pose` (0: not at all); a
+    #: carry's turn about the vertical matters to nothing it is judged by (`ik.py`).
+    yaw_tolerance_deg: float = 0.0
 
 
 @dataclass(frozen=True, eq=False)

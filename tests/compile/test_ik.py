@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from maniskill.compile.ik import ArmIK, IKOptions
+from maniskill.compile.ik import ArmIK, IKOptions, yawed_toward
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
@@ -120,3 +120,38 @@ def test_restarts_are_deterministic_under_a_seed(robot_model: RobotModel) -> Non
 def test_unknown_arm_is_refused(robot_model: RobotModel) -> None:
     with pytest.raises(ValueError, match="unknown arm 'middle'; known: left, right"):
         ArmIK(robot_model, "middle")
+
+
+def _turned(pose: Pose, angle_deg: float) -> Pose:
+    c, s = np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))
+    turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return Pose(pose.frame, pose.reference, pose.position, turn @ pose.rotation)
+
+
+def test_a_yaw_band_turns_the_target_to_the_nearest_about_the_vertical() -> None:
+    tool = Pose("tcp", "base_link", [0.4, 0.1, 0.9],
+                np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]))
+    target = _turned(tool, 20.0)
+    inside, free = yawed_toward(target, tool, np.radians(30.0))
+    assert free and inside.distance_to(tool)[1] == pytest.approx(0.0, abs=1e-9)
+    clipped, free = yawed_toward(target, tool, np.radians(15.0))
+    assert not free and clipped.distance_to(tool)[1] == pytest.approx(np.radians(5.0))
+    np.testing.assert_array_equal(clipped.position, target.position)
+
+
+def test_a_target_out_of_reach_as_turned_is_reached_within_its_yaw_band(
+        robot_model: RobotModel) -> None:
+    # A reachable tool pose, asked for turned 40 deg about the vertical with 2 deg of
+    # orientation tolerance: the band lets the arm keep a turn it reaches.
+    solver = ArmIK(robot_model, "left", IKOptions(restarts=0))
+    reached = _random_targets(robot_model, "left", 1, seed=3)[0]
+    target = _turned(reached, 40.0)
+    solution = solver.solve(target, 0.003, np.radians(2.0), robot_model.home,
+                            yaw_tolerance=np.radians(45.0))
+    pose = robot_model.tcp_pose(solution.q, "left")
+    assert pose.distance_to(target)[0] <= 0.003
+    # Within the band of the target's turn, and each tool axis tilts as the target's does
+    # (a turn about the vertical leaves the axes' heights, the rotation's last row).
+    assert pose.distance_to(target)[1] <= np.radians(45.0 + 2.0)
+    assert pose.distance_to(target)[1] > np.radians(10.0)  # it did turn
+    np.testing.assert_allclose(pose.rotation[2], target.rotation[2], atol=np.radians(2.0))
