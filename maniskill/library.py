@@ -149,6 +149,8 @@ class StageDef:
     gripper: str
     pos: SourcePos = field(default=NOWHERE, compare=False, repr=False)
     touches: str | None = None
+    #: The point of the hand the stage's poses place (`vocabulary.CONTACT_POINTS`).
+    point: str = "tool_center"
 
     def arg(self, name: str) -> PrimitiveArgValue | None:
         """The value of primitive parameter `name`, or None."""

@@ -27,8 +27,11 @@ def main() -> None:
             Path(root),
         )
         example = result.path.read_text(encoding="utf-8")
+        name = result.path.name
     text = DOC.read_text(encoding="utf-8")
     text = re.sub(r"```yaml\n.*?```", lambda _: f"```yaml\n{example}```", text, count=1, flags=re.S)
+    # The file name the fill printed (its cache key's hash) beside the example.
+    text = re.sub(r"black-cup--[0-9a-f]+\.yaml \(cache miss", f"{name} (cache miss", text)
     DOC.write_text(text, encoding="utf-8")
     print(f"updated {DOC}")
 

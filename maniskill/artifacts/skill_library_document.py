@@ -55,6 +55,7 @@ def _stage(stage: StageDef) -> dict[str, Any]:
         "tolerance": _slot(stage.tolerance),
         "gripper": stage.gripper,
         "touches": stage.touches,
+        "point": stage.point,
     }
 
 

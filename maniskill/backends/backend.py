@@ -46,7 +46,7 @@ class ExecutionFailed(ManiskillError):
 class StepExecution:
     """What one step measured: its simulated `duration` [s] and wall time [s], the largest
     arm tracking error [rad], the final gripper openings [m] and finger efforts [N] per arm,
-    the acting arm's tool positions (N x 3) [m], one per control period, and the largest
+    the acting arm's fingertip positions (N x 3) [m], one per control period, and the largest
     force [N] its fingers pressed on the table with."""
 
     duration: float
@@ -54,7 +54,7 @@ class StepExecution:
     tracking_error: float
     openings: Mapping[str, float]
     efforts: Mapping[str, float]
-    tool_path: Vector = field(repr=False)
+    fingertip_path: Vector = field(repr=False)
     table_force: float = 0.0
 
     def as_dict(self) -> dict[str, object]:

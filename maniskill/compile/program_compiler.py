@@ -102,6 +102,15 @@ class CompiledProgram:
     posture: PostureChoice | None = None
 
 
+def contact_points(model: RobotModel) -> dict[str, Vector]:
+    """Where each point a stage may place lies in the tool frame [m] (the same for both
+    arms: identical chains): the tool centre, and robot.yaml's fingertips frame."""
+    gripper = model.spec.gripper(ARM_SIDES[0])
+    tcp, tips = (model.frame_pose(model.home, f.name) for f in gripper.contact_frames)
+    return {"tool_center": np.zeros(3),
+            "fingertips": tcp.rotation.T @ (tips.position - tcp.position)}
+
+
 class ProgramCompiler:
     """Compiles grounded programs for one library and robot model."""
 
@@ -124,7 +133,8 @@ class ProgramCompiler:
         camera = hand_points(model, ARM_SIDES[0])[HAND_LINKS.index(CAMERA_LINK)]
         fingers = FingerClearance(model.spec.geometry.finger_pad)
         palm = PalmClearance.of(model, ARM_SIDES[0], self.scene_options)
-        self.instantiator = TemplateInstantiator(library, max_opening_m, camera, fingers, palm)
+        self.instantiator = TemplateInstantiator(library, max_opening_m, camera, fingers, palm,
+                                                 contact_points(model))
         # Whether a world without a chosen torso posture gets one (False: the torso is held
         # where the world has it).
         self.choose_torso = choose_torso

@@ -104,6 +104,22 @@ class StepPlanner:
         tcp = self.model.tcp_pose(state.q, arm)
         shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
         plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder)
+        try:
+            return self._cleared(step, plan, state)
+        except IKFailed as first:
+            # Out of reach with the sampled stand-offs, lifts and carries: the same classes'
+            # least offsets keep the arm nearer and lower (a tall object's far stand-off);
+            # where that fails too, the evidence is the sampled plan's.
+            least = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip,
+                                                  shoulder, least_offsets=True)
+            try:
+                return self._cleared(step, least, state)
+            except IKFailed:
+                raise first from None
+
+    def _cleared(self, step: GroundedStep, plan: CartesianPlan, state: WorldState
+                 ) -> PlannedStep:
+        """The joint path of `plan` from `state`, made clear of the scene."""
         path = plan_joint_path(self.model, plan, state.q, self.options.path)
         # Clear of the table and the other objects: clearance waypoints where a free move
         # sweeps through something, else CollisionRisk (so arm choice skips that arm).

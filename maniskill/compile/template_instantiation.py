@@ -9,7 +9,8 @@ Symbols mean what `maniskill/dsl/primitive_catalog.py` declares (`approach`: the
 approach axis at the skill's most recent anchor, or at the current pose without one).
 """
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -43,6 +44,15 @@ ROTATION_STEP_DEG = 15.0
 OVER_TARGET_M = 0.02
 #: A tool approach with at least this much of it level can tilt by turning the wrist [1].
 LEVEL_APPROACH = 0.5
+#: How far [deg] a stage that only carries (lifts it, brings it over a target) may turn the
+#: tool about the vertical: the held object's turn about the vertical matters to nothing the
+#: carry is judged by, and the arm reaches higher with it. Bounded, so that a long object
+#: stays near the line its place chose. Setting an object down on the table is not a carry:
+#: it ends 1 cm over the table, at the scene check's clearance, where the solve's own slack
+#: within the tolerance already decides (a lego set down turned came 5.0 mm from the table).
+CARRY_YAW_DEG = 30.0
+#: The primitives that only carry.
+CARRY_PRIMITIVES = ("lift", "move_above_target")
 #: Grounded points farther than this from base_link are not on the table [m].
 MAX_REACH_M = 2.0
 
@@ -100,6 +110,8 @@ class _Cursor:
     touches_table: bool = False  # the grasp is a fingertip grasp of a flat object
     touch_stages: set[str] = field(default_factory=set)
     grip_width: float | None = None  # where the pads stop on the held object [m]
+    least_offsets: bool = False  # offsets at their class's low end, not sampled
+    point: Vector = field(default_factory=lambda: np.zeros(3))  # the stage's, in the tool
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -122,12 +134,17 @@ class TemplateInstantiator:
         camera_side: Vector | None = None,
         fingers: FingerClearance | None = None,
         palm: PalmClearance | None = None,
+        contact_points: Mapping[str, Vector] | None = None,
     ) -> None:
         """`camera_side` is the direction, in the tool frame, in which the wrist camera
         sticks out (None: no camera to keep clear); `fingers` keeps grasps' pads clear of
         the table and `palm` the palm clear of the grasped object (None: grasps stay on
-        their contacts' midpoint)."""
+        their contacts' midpoint); `contact_points` says where each point a stage may place
+        lies in the tool frame [m] (default: the tool centre only)."""
         self.library = library
+        self.contact_points = {"tool_center": np.zeros(3)}
+        self.contact_points.update({k: np.asarray(v, dtype=float)
+                                    for k, v in (contact_points or {}).items()})
         self.max_opening_m = max_opening_m
         self.fingers = fingers
         self.palm = palm
@@ -141,12 +158,16 @@ class TemplateInstantiator:
         rng: np.random.Generator,
         grasp_flip: int | None = None,
         approach_origin: Vector | None = None,
+        least_offsets: bool = False,
     ) -> CartesianPlan:
         """The waypoints of `step` for `arm`, starting from the tool pose `current_tcp`.
 
         `grasp_flip` picks one of a grasp's two 180-degree twins (0 or 1); None takes the
         one that turns the wrist least from where it is. `approach_origin` is the arm's
         shoulder [m], where side grasps are approached from (default: base_link's origin).
+        `least_offsets` takes every offset at the low end of its class's range instead of
+        sampling it: the same classes, nearer and lower, what a plan tries when the sampled
+        stand-offs, lifts and carries are out of reach; the tolerances are sampled as before.
 
         Raises:
             GroundingInvalid: NaN or out-of-frame points, a normal of bad length.
@@ -156,7 +177,8 @@ class TemplateInstantiator:
         _check(step)
         skill = self.library.atomic_skill(step.skill)
         spec = step.artifact["spec"]
-        state = _Cursor(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin)
+        state = _Cursor(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin,
+                        least_offsets=least_offsets)
         if step.held is not None:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
@@ -173,7 +195,8 @@ class TemplateInstantiator:
 
     # ---- the pieces every primitive uses ---------------------------------------------
     def _offset(
-        self, step: GroundedStep, stage: StageDef, filled: dict[str, Any], rng: np.random.Generator
+        self, step: GroundedStep, stage: StageDef, filled: dict[str, Any],
+        rng: np.random.Generator, state: "_Cursor",
     ) -> float:
         cls = filled["offset"]
         if cls is None or stage.scale is None:
@@ -188,7 +211,18 @@ class TemplateInstantiator:
         span = offset_range(
             self.library.offset_classes[cls], scale, f"{stage.scale} of {geometry.name}"
         )
-        return sample_offset(span, rng)
+        sampled = sample_offset(span, rng)  # drawn either way: the tolerances stay the same
+        return span.low_m if state.least_offsets else sampled
+
+    def _contact_point(self, step: GroundedStep, stage: StageDef) -> Vector:
+        """Where the point `stage` places lies in the tool frame [m]."""
+        point = self.contact_points.get(stage.point)
+        if point is None:
+            raise CompileError(
+                f"step {step.index} ({step.skill}): stage {stage.name} places the "
+                f"{stage.point}, which this robot does not name; it names "
+                f"{', '.join(self.contact_points)}")
+        return point
 
     def _keypoint(self, step: GroundedStep, label: str) -> Any:
         keypoint = step.keypoint(label)
@@ -334,7 +368,7 @@ class TemplateInstantiator:
 
     def _pivot(self, step: GroundedStep, value: SymbolArg, state: _Cursor) -> Vector:
         if value.name == "tool_center":
-            return np.asarray(state.pose.position, dtype=float)
+            return np.asarray(_moved(state.pose, -state.point).position, dtype=float)
         return np.asarray(self._keypoint(step, value.keypoints[0]).position, dtype=float)
 
     # ---- one stage ------------------------------------------------------------------
@@ -347,7 +381,7 @@ class TemplateInstantiator:
         state: _Cursor,
         rng: np.random.Generator,
     ) -> list[Waypoint]:
-        offset = self._offset(step, stage, filled, rng)
+        offset = self._offset(step, stage, filled, rng, state)
         position_tol, orientation_tol = sample_tolerance(
             self.library.tolerance_classes[filled["tolerance"]], rng
         )
@@ -359,6 +393,10 @@ class TemplateInstantiator:
                 else SymbolArg(*_parse_symbol(str(value)))
             )
         first = state.last_primitive is None
+        # A stage that places another point of the hand than the tool centre works in that
+        # point's frame: the cursor moves there now, the poses go back to the tool centre.
+        point = state.point = self._contact_point(step, stage)
+        state.pose = _moved(state.pose, point)
         poses: list[Pose]
         motion = "linear"
         primitive = stage.primitive
@@ -411,6 +449,7 @@ class TemplateInstantiator:
         else:
             assert primitive == "hold", primitive
             poses = [state.pose]
+        poses = [_moved(p, -point) for p in poses]
         # A fingertip grasp: from the stage that reaches it to the first that lifts away, the
         # fingers are that near the table (the stand-offs before are above it by their
         # offsets, and after the lift they are clear).
@@ -438,9 +477,19 @@ class TemplateInstantiator:
                 dwell_s=GRIPPER_DWELL_S if stage.gripper != "keep" else 0.0,
             )
         )
+        if primitive in CARRY_PRIMITIVES:
+            waypoints = [replace(w, yaw_tolerance_deg=CARRY_YAW_DEG) for w in waypoints]
         state.pose = poses[-1]
         state.last_primitive = primitive
         return waypoints
+
+
+def _moved(pose: Pose, offset: Vector) -> Pose:
+    """The pose of the point `offset` [m] (in `pose`'s own axes) from `pose`."""
+    if not offset.any():
+        return pose
+    return Pose(pose.frame, pose.reference, pose.position + pose.rotation @ offset,
+                pose.rotation)
 
 
 def _parse_symbol(text: str) -> tuple[str, tuple[str, ...]]:

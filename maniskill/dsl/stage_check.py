@@ -4,7 +4,7 @@ what the stage touches.
 A stage's mode is one of its skill's; its offset is what its primitive moves by (`class
 of role.dimension`, or no field when it moves by none), its class one of the offset
 table's; its tolerance class one of the tolerance table's (or `?`); it touches one of the
-skill's roles or `nothing`.
+skill's roles or `nothing`; the point it places is one of the hand's contact points.
 """
 
 from dataclasses import dataclass
@@ -62,12 +62,13 @@ class StageChecker:
         tolerance = self._tolerance(fields.get("tolerance"))
         gripper_ok, gripper = self._gripper(fields.get("gripper"))
         touches_ok, touches = self._touches(fields.get("touches"), scope, label)
-        ok = ok and gripper_ok and touches_ok
+        point_ok, point = self._point(fields.get("point"))
+        ok = ok and gripper_ok and touches_ok and point_ok
         if not ok or primitive_name is None or tolerance is None:
             return None
         return StageDef(stage.name.name, stage.mode.name if stage.mode else None,
                         primitive_name, args, offset_class, scale, tolerance, gripper,
-                        pos=stage.pos, touches=touches)
+                        pos=stage.pos, touches=touches, point=point)
 
     def _mode(self, stage: ast.Stage, scope: SkillScope) -> bool:
         if stage.mode is not None and stage.mode.name not in scope.modes:
@@ -139,6 +140,18 @@ class StageChecker:
         if value.name not in vocab.GRIPPER_ACTIONS:
             self.sink.error(value.pos, unknown_name("gripper action", value.name,
                                                     vocab.GRIPPER_ACTIONS))
+            return False, value.name
+        return True, value.name
+
+    def _point(self, f: ast.StageField | None) -> tuple[bool, str]:
+        """(no problem, the point of the hand the stage places; the tool centre when none
+        is given)."""
+        if f is None:
+            return True, vocab.CONTACT_POINTS[0]
+        value = f.value
+        assert isinstance(value, ast.Ident)
+        if value.name not in vocab.CONTACT_POINTS:
+            self.sink.error(value.pos, unknown_name("point", value.name, vocab.CONTACT_POINTS))
             return False, value.name
         return True, value.name
 

@@ -202,6 +202,9 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
     def touches_field(self, meta: Meta, children: list[Token]) -> ast.StageField:
         return ast.StageField("touches", self._ident(children[0]), pos=self._span(meta))
 
+    def point_field(self, meta: Meta, children: list[Token]) -> ast.StageField:
+        return ast.StageField("point", self._ident(children[0]), pos=self._span(meta))
+
     # -- meta skills -------------------------------------------------------------------
     def meta_skill(self, meta: Meta, children: list[Any]) -> ast.MetaSkill:
         name, roles, *rest = children

@@ -23,6 +23,10 @@ NOTHING = "nothing"
 #: Gripper actions, performed when a stage's motion ends.
 GRIPPER_ACTIONS = ("open", "close", "keep")
 
+#: The points of the hand a stage may place, the default first: the pads' centre (the
+#: tool-centre point) or the pads' far ends (robot.yaml's `fingertips` frame).
+CONTACT_POINTS = ("tool_center", "fingertips")
+
 #: Object dimensions a stage's offset may be scaled by (see docs/dsl.md).
 DIMENSIONS = ("height", "length", "width", "depth", "diameter")
 
@@ -41,5 +45,5 @@ SKILL_FIELDS = ("contact", "arms", "modes", "verbs", "pre", "post")
 REQUIRED_SKILL_FIELDS = ("contact", "arms")
 
 #: The fields of a stage, and which of them must be given.
-STAGE_FIELDS = ("primitive", "offset", "tolerance", "gripper", "touches")
+STAGE_FIELDS = ("primitive", "offset", "tolerance", "gripper", "touches", "point")
 REQUIRED_STAGE_FIELDS = ("primitive", "tolerance")

@@ -38,7 +38,7 @@ EFFORT_FRACTION = 0.5
 CLEARANCE = 0.01
 #: rotated: the wrist within this [rad] of the turn the step planned.
 TURN_TOLERANCE = 0.1
-#: pressed: the tool went at least this far [m] past the grounded surface.
+#: pressed: the fingertips went at least this far [m] past the grounded surface.
 PRESS_DEPTH = 0.001
 #: reachable: how close [m] an arm's tool must come to the object's top centre.
 REACH_TOLERANCE = 0.02
@@ -52,7 +52,7 @@ _DOWNWARD = np.column_stack([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]
 class PredicateContext:
     """What a predicate may read: Φ, the acting `arm` (None before one is chosen), the
     robot model, the fingers' force cap [N], the table's height [m], and, after a step ran,
-    the joints it planned to end at and the tool positions measured while it ran (N x 3)."""
+    the joints it planned to end at and the fingertip positions measured while it ran (N x 3)."""
 
     state: ExecutionState
     arm: str | None
@@ -60,7 +60,7 @@ class PredicateContext:
     finger_force: float
     table_height: float
     planned_end: Vector | None = None
-    tool_path: Vector | None = field(default=None, repr=False)
+    fingertip_path: Vector | None = field(default=None, repr=False)
 
 
 @dataclass(frozen=True)
@@ -209,12 +209,13 @@ def rotated(ctx: PredicateContext, ident: str) -> Verdict:
 
 
 def pressed(ctx: PredicateContext, ident: str) -> Verdict:
-    """The tool went in past the grounded surface (the object's top) while the step ran."""
+    """The fingertips went in past the grounded surface (the object's top) while the step
+    ran."""
     geometry = ctx.state.objects.get(ident)
-    if geometry is None or ctx.tool_path is None or not len(ctx.tool_path):
+    if geometry is None or ctx.fingertip_path is None or not len(ctx.fingertip_path):
         return False, "no press was measured"
-    depth = geometry.top - float(np.min(ctx.tool_path[:, 2]))
-    return depth >= PRESS_DEPTH, f"the tool went {depth * 1000:.1f} mm below its top"
+    depth = geometry.top - float(np.min(ctx.fingertip_path[:, 2]))
+    return depth >= PRESS_DEPTH, f"the fingertips went {depth * 1000:.1f} mm below its top"
 
 
 #: The symbolic meanings, by the word the DSL writes after `=`.

@@ -317,7 +317,7 @@ class Runtime:
             planned[[self.model.index(j) for j in own.compiled.path.joint_names]] = \
                 own.compiled.path.end
             ctx = PredicateContext(state, own.arm, self.model, self.finger_force,
-                                   self.table_height, planned, executions[-1].tool_path)
+                                   self.table_height, planned, executions[-1].fingertip_path)
             post = self._conditions(skill.post, request, ctx)
         trace.post = [v.as_dict() for v in post]
         trace.state = state.as_dict()

@@ -261,7 +261,7 @@ def describe(spec: RobotSpec) -> RobotDescription:
     Raises:
         RobotFileError: a link with a mass has no shape.
     """
-    frames = (*spec.tcp_frames, *(camera.optical for camera in spec.cameras))
+    frames = (*spec.contact_frames, *(camera.optical for camera in spec.cameras))
     cameras = tuple(Camera(c.name, c.optical, c.fovy_deg) for c in spec.cameras)
     widest = (max(c.width for c in spec.cameras), max(c.height for c in spec.cameras))
     return RobotDescription(

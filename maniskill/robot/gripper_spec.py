@@ -12,7 +12,9 @@ from maniskill.robot.frame_offset import FrameOffset
 
 @dataclass(frozen=True)
 class GripperSpec:
-    """One gripper: `side`, its joint `group`, `link`, finger joints, `tcp` frame and ranges.
+    """One gripper: `side`, its joint `group`, `link`, finger joints, its contact frames
+(`tcp`: the pads' centres; `fingertips`: the pads' far ends, on the approach axis) and
+ranges.
 
     `opening_range` [m] and `stroke_range` (robot command units) are the (closed, open)
     ends of the linear map between the two.
@@ -25,6 +27,12 @@ class GripperSpec:
     tcp: FrameOffset
     opening_range: tuple[float, float]
     stroke_range: tuple[float, float]
+    fingertips: FrameOffset
+
+    @property
+    def contact_frames(self) -> tuple[FrameOffset, FrameOffset]:
+        """The frames a stage may place (`tcp`, then `fingertips`)."""
+        return self.tcp, self.fingertips
 
     @property
     def max_opening(self) -> float:

@@ -416,7 +416,7 @@ def _check_against_spec(spec: RobotSpec, joint_names: tuple[str, ...],
                         frames: set[str], urdf: Path) -> None:
     expected = tuple(joint.name for joint in spec.facts.moving_joints)
     wanted = {*spec.facts.links, *(frame.name for frame in
-                                   (*spec.tcp_frames, *(c.optical for c in spec.cameras)))}
+                                   (*spec.contact_frames, *(c.optical for c in spec.cameras)))}
     if set(joint_names) != set(expected) or not wanted <= frames:
         missing = sorted((set(expected) - set(joint_names)) | (wanted - frames))
         raise RobotFileError(urdf, "", "does not match facts.yaml and robot.yaml (missing: "
@@ -470,7 +470,7 @@ def load_robot_model(robot_dir: Path | None = None) -> RobotModel:
         joint = spec.facts.joint(name)
         hard[name] = HardLimits(joint.lower, joint.upper, joint.velocity, joint.effort)
     geometry, pair_links = _collision_geometry(spec, model, urdf)
-    order = [*spec.facts.links, *(f.name for f in spec.tcp_frames),
+    order = [*spec.facts.links, *(f.name for f in spec.contact_frames),
              *(c.optical_frame for c in spec.cameras)]
     return RobotModel(
         spec=spec,

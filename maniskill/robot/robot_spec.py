@@ -76,6 +76,11 @@ class RobotSpec:
         """The grippers' tool-centre point frames, left first."""
         return tuple(gripper.tcp for gripper in self.grippers.values())
 
+    @property
+    def contact_frames(self) -> tuple[FrameOffset, ...]:
+        """Every gripper's contact frames (tool-centre point, fingertips), left first."""
+        return tuple(f for gripper in self.grippers.values() for f in gripper.contact_frames)
+
     def group(self, name: str) -> tuple[str, ...]:
         """The joints of group `name`, in command order.
 
@@ -221,7 +226,8 @@ def _grippers(root: YamlNode, facts: RobotFacts,
                 f"[{second.lower:g}, {second.upper:g}] give openings 0 .. "
                 f"{first.upper - second.lower:g} m, not {o0:g} .. {o1:g}")
         grippers[side] = GripperSpec(side, group, link, (first.name, second.name),
-                                     _offset(child["tcp"], link), (o0, o1), (s0, s1))
+                                     _offset(child["tcp"], link), (o0, o1), (s0, s1),
+                                     _offset(child["fingertips"], link))
     return grippers
 
 
@@ -376,13 +382,32 @@ def _control(root: YamlNode, facts: RobotFacts,
 def _check_frame_names(root: YamlNode, facts: RobotFacts, grippers: dict[str, GripperSpec],
                        cameras: tuple[CameraSpec, ...]) -> None:
     taken = set(facts.links) | {joint.name for joint in facts.joints}
-    named = [(f"grippers.{side}.tcp.name", g.tcp) for side, g in grippers.items()]
+    named = [(f"grippers.{side}.{kind}.name", frame) for side, g in grippers.items()
+             for kind, frame in zip(("tcp", "fingertips"), g.contact_frames, strict=True)]
     named += [(f"cameras[{i}].optical.name", c.optical) for i, c in enumerate(cameras)]
     for field, frame in named:
         if frame.name in taken:
             raise RobotFileError(root.path, field,
                                  f"'{frame.name}' is already a link, joint or frame name")
         taken.add(frame.name)
+
+
+def _check_fingertips(root: YamlNode, grippers: dict[str, GripperSpec],
+                      pad: FingerPadSpec) -> None:
+    """The fingertips frame sits where the pads end: the tool-centre point (the pads'
+    middle) moved on along the approach axis by the pad's half length, same rotation."""
+    for side, gripper in grippers.items():
+        tcp, tips = gripper.tcp, gripper.fingertips
+        want = (tcp.xyz[0] + pad.end - pad.middle, tcp.xyz[1], tcp.xyz[2])
+        off = any(abs(a - b) > 1e-6 for a, b in zip(tips.xyz, want, strict=True))
+        if off or tips.rpy != tcp.rpy:
+            node = root["grippers"][side]["fingertips"]
+            raise node.fail(
+                f"the fingertips must lie where the pads end: xyz "
+                f"[{want[0]:g}, {want[1]:g}, {want[2]:g}] and the tcp's rpy "
+                f"[{', '.join(f'{v:g}' for v in tcp.rpy)}] (geometry.finger_pad: start "
+                f"{pad.start:g}, end {pad.end:g}), not xyz "
+                f"[{', '.join(f'{v:g}' for v in tips.xyz)}]")
 
 
 def _tcp_box(workspace: YamlNode
@@ -412,6 +437,8 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
     grippers = _grippers(root, facts, groups)
     cameras = _cameras(root, facts)
     _check_frame_names(root, facts, grippers, cameras)
+    geometry = _geometry(root, facts)
+    _check_fingertips(root, grippers, geometry.finger_pad)
     workspace = root["workspace"]
     home = _home(root, facts)
     return RobotSpec(
@@ -433,6 +460,6 @@ def load_robot_spec(robot_dir: Path | None = None) -> RobotSpec:
         operating_limits=_operating_limits(root, facts, groups),
         collision_pairs=_collision_pairs(root, facts),
         cameras=cameras,
-        geometry=_geometry(root, facts),
+        geometry=geometry,
         control=_control(root, facts, grippers),
     )

@@ -931,11 +931,23 @@
     <parent link="left_gripper_link"/>
     <child link="left_tcp"/>
   </joint>
+  <link name="left_fingertips"/>
+  <joint name="left_fingertips_joint" type="fixed">
+    <origin xyz="0.08689 0 0" rpy="0 0 0"/>
+    <parent link="left_gripper_link"/>
+    <child link="left_fingertips"/>
+  </joint>
   <link name="right_tcp"/>
   <joint name="right_tcp_joint" type="fixed">
     <origin xyz="0.06689 0 0" rpy="0 0 0"/>
     <parent link="right_gripper_link"/>
     <child link="right_tcp"/>
+  </joint>
+  <link name="right_fingertips"/>
+  <joint name="right_fingertips_joint" type="fixed">
+    <origin xyz="0.08689 0 0" rpy="0 0 0"/>
+    <parent link="right_gripper_link"/>
+    <child link="right_fingertips"/>
   </joint>
   <link name="camera_head_left_optical_frame"/>
   <joint name="camera_head_left_optical_frame_joint" type="fixed">

@@ -70,6 +70,7 @@
                             <inertial pos="-0.005 0 0" mass="0.604" fullinertia="0.001083978667 0.000344078667 0.001233166667 0 0 0"/>
                             <geom name="left_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
                             <site name="left_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
+                            <site name="left_fingertips" pos="0.08689 0 0" size="0.005" group="4"/>
                             <body name="left_gripper_finger_link1" pos="0.03689 0.013453 0.00012059" gravcomp="1">
                               <joint name="left_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.1" damping="80"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>
@@ -123,6 +124,7 @@
                             <inertial pos="-0.005 0 0" mass="0.604" fullinertia="0.001083978667 0.000344078667 0.001233166667 0 0 0"/>
                             <geom name="right_gripper_link_box1" type="box" pos="-0.005 0 0" size="0.035 0.07 0.022" rgba="0.18 0.18 0.2 1"/>
                             <site name="right_tcp" pos="0.06689 0 0" size="0.005" group="4"/>
+                            <site name="right_fingertips" pos="0.08689 0 0" size="0.005" group="4"/>
                             <body name="right_gripper_finger_link1" pos="0.03689 0.013453 0.00012059" gravcomp="1">
                               <joint name="right_gripper_finger_joint1" type="slide" axis="0 1 0" range="0 0.05" actuatorfrcrange="-100 100" actuatorgravcomp="true" armature="0.1" damping="80"/>
                               <inertial pos="0.03 -0.009453 -0.00012059" mass="0.0202" fullinertia="7.81067e-07 3.366667e-06 2.801067e-06 0 0 0"/>

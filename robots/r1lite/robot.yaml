@@ -106,16 +106,20 @@ torso_postures:
 #   opening [m] = finger_joint1 − finger_joint2,  finger_joint1 = +opening/2, finger_joint2 = −opening/2,
 #   stroke [0..100, 100 = open] = 100 · opening / max opening   (the robot's gripper command).
 # The tool-centre point (tcp) is midway between the two pads' centres, as an offset from the
-# gripper link (same axes: x the approach direction, y from finger 2 towards finger 1).
+# gripper link (same axes: x the approach direction, y from finger 2 towards finger 1). The
+# fingertips frame is where the pads end, on the same axis: the tcp moved on by half a pad
+# (geometry.finger_pad), 20 mm. A stage places one of the two (`point:` in the skill DSL).
 grippers:
   left:
     group: left_gripper
     link: left_gripper_link
     tcp: {name: left_tcp, xyz: [0.06689, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+    fingertips: {name: left_fingertips, xyz: [0.08689, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
   right:
     group: right_gripper
     link: right_gripper_link
     tcp: {name: right_tcp, xyz: [0.06689, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
+    fingertips: {name: right_fingertips, xyz: [0.08689, 0.0, 0.0], rpy: [0.0, 0.0, 0.0]}
 gripper_mapping:
   opening: [0.0, 0.10]   # [m], closed .. fully open (finger joints 0 .. ±0.05 m)
   stroke: [0.0, 100.0]   # robot command at those openings

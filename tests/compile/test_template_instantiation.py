@@ -9,6 +9,7 @@ from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
 from maniskill.compile.offsets import offset_range
 from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.template_instantiation import (
+    CARRY_YAW_DEG,
     FINGER_OVER_M,
     GRIPPER_DWELL_S,
     GroundingInvalid,
@@ -195,19 +196,75 @@ def test_pouring_tilt_is_an_arc_about_the_lip(
     np.testing.assert_allclose(plan.waypoints[-1].pose.position, held_at.position, atol=1e-9)
 
 
-def test_press_goes_past_the_surface_by_the_depth(
-    library: SkillLibrary, instantiator: TemplateInstantiator
+#: The R1-Lite's fingertips frame in the tool frame: 20 mm on along the approach.
+FINGERTIPS = {"fingertips": np.array([0.02, 0.0, 0.0])}
+
+
+def test_press_puts_the_fingertips_past_the_surface_by_the_depth(
+    library: SkillLibrary
 ) -> None:
+    # press.skill's pre_press and press place the fingertips, so the tool centre stays
+    # 20 mm behind them: above the button as they close, and above its top as they press.
+    instantiator = TemplateInstantiator(library, contact_points=FINGERTIPS)
     button = cylinder("push button", 0.45, 0.0, 0.02, 0.03)
     request = request_for_step(library, "Press", "push button")
     top = GroundedKeypoint("press_point", [0.45, 0.0, 0.78], [0.0, 0.0, 1.0])
     step = grounded(library, request, [top], None, button)
     plan = instantiator.instantiate(step, "right", START, np.random.default_rng(0))
     pre, press, back = plan.waypoints
-    assert pre.gripper == "close" and pre.pose.position[2] > 0.78
+    offset = offset_range(library.offset_classes["close"], 0.03, "target.height")
+    assert pre.gripper == "close"
+    assert 0.78 + 0.02 + offset.low_m <= pre.pose.position[2] <= 0.78 + 0.02 + offset.high_m
     depth = step.artifact["spec"]["template"]["stages"]["press"]["params"]["depth"]["value"]
-    np.testing.assert_allclose(press.pose.position, [0.45, 0.0, 0.78 - depth], atol=1e-9)
+    np.testing.assert_allclose(press.pose.position, [0.45, 0.0, 0.78 - depth + 0.02],
+                               atol=1e-9)
     assert back.pose.position[2] > press.pose.position[2]
+
+
+def test_a_stage_placing_a_point_the_robot_does_not_name_is_refused(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    request = request_for_step(library, "Press", "push button")
+    top = GroundedKeypoint("press_point", [0.45, 0.0, 0.78], [0.0, 0.0, 1.0])
+    step = grounded(library, request, [top], None, cylinder("push button", 0.45, 0, 0.02, 0.03))
+    with pytest.raises(CompileError) as caught:
+        instantiator.instantiate(step, "right", START, np.random.default_rng(0))
+    assert str(caught.value) == ("step 0 (Press): stage pre_press places the fingertips, "
+                                 "which this robot does not name; it names tool_center")
+
+
+def test_carries_may_turn_about_the_vertical_and_contact_stages_may_not(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, side_contacts(cup(), 0.045), cup())
+    plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0))
+    # Only the lift after the grasp carries; the stand-offs, the grasp and the retract
+    # along the approach keep the tool's turn.
+    assert {w.stage: w.yaw_tolerance_deg for w in plan.waypoints} == {
+        "pre_grasp2": 0.0, "pre_grasp1": 0.0, "grasp": 0.0, "post_grasp": CARRY_YAW_DEG,
+        "retract": 0.0}
+
+
+def test_least_offsets_take_each_class_at_its_low_end(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, side_contacts(cup(), 0.045), cup())
+    sampled, least = (
+        instantiator.instantiate(step, "left", START, np.random.default_rng(3),
+                                 least_offsets=least)
+        for least in (False, True))
+    stages = step.artifact["spec"]["template"]["stages"]
+    far = offset_range(library.offset_classes[stages["pre_grasp2"]["offset"]], 0.09,
+                       "held.height")
+    grasp = least.waypoints[2].pose.position
+    stand_off = float(np.linalg.norm(least.waypoints[0].pose.position - grasp))
+    assert stand_off == pytest.approx(far.low_m)
+    assert float(np.linalg.norm(sampled.waypoints[0].pose.position - grasp)) > far.low_m
+    # The tolerances are the sampled plan's.
+    assert [w.position_tolerance_m for w in least.waypoints] == \
+        [w.position_tolerance_m for w in sampled.waypoints]
 
 
 @pytest.mark.parametrize(

@@ -199,12 +199,13 @@ def test_offset_must_match_the_primitive(write_library: LibraryWriter, tmp_path:
 def test_field_values_from_closed_lists(write_library: LibraryWriter, tmp_path: Path) -> None:
     skill = PRELUDE + GRAB.replace("contact: establish", "contact: grab").replace(
         "arms: single", "arms: both"
-    ).replace("gripper: close", "gripper: shut")
+    ).replace("gripper: close", "gripper: shut\n    point: thumb")
     assert errors(write_library, tmp_path, skill) == [
         "lib.skill:7:12: unknown contact mode 'grab'; known: none, establish, maintain, "
         "terminate, interaction",
         "lib.skill:8:9: unknown arms value 'both'; known: single, dual",
         "lib.skill:16:14: unknown gripper action 'shut'; known: open, close, keep",
+        "lib.skill:17:12: unknown point 'thumb'; known: tool_center, fingertips",
     ]
 
 

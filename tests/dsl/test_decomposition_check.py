@@ -144,6 +144,6 @@ def test_a_condition_of_an_unknown_mode_and_a_touch_of_an_unknown_role(shipped: 
     assert diagnostics_of(paths, shipped) == [
         "skills/moveto.skill:11:41: unknown mode 'folded' of 'MoveTo' (did you mean 'fold'?); "
         "known: lift, above, fold, down",
-        "skills/press.skill:26:14: stage 'press' of 'Press' touches 'cloth', which is not a "
+        "skills/press.skill:28:14: stage 'press' of 'Press' touches 'cloth', which is not a "
         "role of 'Press' (target) nor 'nothing'",
     ]

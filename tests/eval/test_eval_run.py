@@ -46,7 +46,11 @@ def test_every_trial_is_stored_once_with_its_seed_and_stage(whole: list[dict[str
     assert [(r["method"], r["task"], r["succeeded"], r["stage"]) for r in lego] == [
         ("a2", "red_lego", True, "done"), ("full", "red_lego", True, "done")]
     assert lego[0]["steps_completed"] == 4 and lego[0]["calls_total"] == 2
-    assert all(r["stage"] != "done" for r in whole if r["suite"] == "functional")
+    functional = [r for r in whole if r["suite"] == "functional"]
+    # The press (its closed fingertips on the cap) succeeds; what fails says where.
+    assert {(r["unit"], r["method"]) for r in functional if r["succeeded"]} >= {
+        ("press", "full"), ("press", "a2")}
+    assert all(r["stage"] != "done" for r in functional if not r["succeeded"])
 
 
 def test_stopped_after_k_trials_then_rerun_gives_the_same_database_with_two_workers(

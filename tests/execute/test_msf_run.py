@@ -91,6 +91,24 @@ def test_a_pencil_is_grasped_with_the_fingertips_without_pressing_into_the_table
     assert execution["table_force_n"] < 1.0
 
 
+def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingertips(
+        tmp_path: Path) -> None:
+    # The functional suite's button: a 36 mm cap 6 mm above its housing, pressed from 3 mm.
+    # The fingertips (not the tool centre, 20 mm behind them) stand off over the cap, close
+    # in free air and go 5 mm past its top.
+    code, trace = _run(tmp_path, "press the push button", "--scene", "functional_press")
+    assert code == 0 and trace["world"]["passed"]
+    assert trace["judge"]["predicate"] == "button_pressed"
+    press = trace["steps"][0]
+    assert press["trajectory"]["gripper_events"] == [
+        {"time_s": press["trajectory"]["gripper_events"][0]["time_s"], "arm":
+         press["trajectory"]["arm"], "action": "close", "opening_m": 0.0}]
+    (post,) = press["post"]
+    assert post["value"] and post["evidence"].startswith("the fingertips went ")
+    went = float(post["evidence"].split()[3])
+    assert 3.0 < went < 6.0  # past the pressed depth, short of the 6 mm stop
+
+
 def test_put_down_sets_the_object_back_where_it_was_taken_and_it_is_grasped_again(
         tmp_path: Path) -> None:
     code, trace = _run(tmp_path, "pick up the red lego, put it down, then place it into "

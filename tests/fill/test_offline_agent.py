@@ -177,7 +177,7 @@ def test_blank_press_depth_is_chosen_by_size(library: SkillLibrary, agent: Offli
     press = library.atomic["Press"]
     contract = {"keypoints": {}, "normal": {"constraint": "upright", "tolerance_deg": 15.0}}
     filled = agent.fill_skill(press, contract, FillRequest("Press", "button"), library).data
-    assert filled["stages"]["press"]["params"] == {"depth": {"value": 0.004, "unit": "m"}}
+    assert filled["stages"]["press"]["params"] == {"depth": {"value": 0.005, "unit": "m"}}
 
 
 def test_broken_knowledge_is_a_clear_error(tmp_path: Path) -> None:

@@ -30,10 +30,12 @@ def test_frames_cover_links_tcps_and_cameras(robot_model: RobotModel) -> None:
     assert {
         "left_tcp",
         "right_tcp",
+        "left_fingertips",
+        "right_fingertips",
         "camera_head_left_optical_frame",
         "left_D405_optical_frame",
     } <= frames
-    assert len(frames) == len(robot_model.spec.facts.links) + 2 + 4
+    assert len(frames) == len(robot_model.spec.facts.links) + 4 + 4
 
 
 def test_hard_limits_come_from_the_urdf_and_the_facts(robot_model: RobotModel) -> None:
@@ -116,6 +118,17 @@ def test_tcp_is_between_the_fingertips(robot_model: RobotModel) -> None:
         pad = robot_model.spec.geometry.finger_pad
         approach = tcp.rotation[:, 0]
         np.testing.assert_allclose(tcp.position, middle + pad.middle * approach, atol=1e-6)
+
+
+def test_the_fingertips_frame_is_where_the_pads_end(robot_model: RobotModel) -> None:
+    pad = robot_model.spec.geometry.finger_pad
+    for side in ("left", "right"):
+        tcp = robot_model.tcp_pose(None, side)
+        tips = robot_model.frame_pose(None, f"{side}_fingertips")
+        np.testing.assert_allclose(tips.position,
+                                   tcp.position + (pad.end - pad.middle) * tcp.rotation[:, 0],
+                                   atol=1e-9)
+        np.testing.assert_allclose(tips.rotation, tcp.rotation, atol=1e-12)
 
 
 def test_camera_pose_is_the_optical_frame(robot_model: RobotModel) -> None:

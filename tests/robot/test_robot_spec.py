@@ -175,6 +175,18 @@ def test_frame_names_must_be_new(robot_copy: Path) -> None:
     assert error.value.problem == "'left_tcp' is already a link, joint or frame name"
 
 
+def test_fingertips_off_the_pads_end_are_refused_with_where_they_belong(
+        robot_copy: Path) -> None:
+    _edit(robot_copy / "robot.yaml", "{name: left_fingertips, xyz: [0.08689,",
+          "{name: left_fingertips, xyz: [0.09,")
+    with pytest.raises(RobotFileError) as error:
+        load_robot_spec(robot_copy)
+    assert error.value.field == "grippers.left.fingertips"
+    assert error.value.problem == (
+        "the fingertips must lie where the pads end: xyz [0.08689, 0, 0] and the tcp's rpy "
+        "[0, 0, 0] (geometry.finger_pad: start 0.01, end 0.05), not xyz [0.09, 0, 0]")
+
+
 def test_a_key_twice_is_refused(robot_copy: Path) -> None:
     path = robot_copy / "robot.yaml"
     path.write_text(path.read_text() + "groups: {}\n")

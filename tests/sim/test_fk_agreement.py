@@ -17,7 +17,7 @@ def _random_configurations(model: RobotModel, count: int, seed: int) -> np.ndarr
 def test_every_frame_agrees_at_100_random_configurations(
         robot_model: RobotModel, mujoco_robot: MujocoRobot) -> None:
     links = robot_model.spec.facts.links
-    sites = [f.name for f in robot_model.spec.tcp_frames] + [
+    sites = [f.name for f in robot_model.spec.contact_frames] + [
         c.optical_frame for c in robot_model.spec.cameras]
     assert set(mujoco_robot.body_names) == set(links)
     assert set(mujoco_robot.site_names) == set(sites)

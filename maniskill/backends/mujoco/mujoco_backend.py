@@ -49,7 +49,7 @@ class MujocoBackend:
         self.loop = ControlLoop(self.controller)
         self.observers: list[Observer] = []
         self._start = self.loop.time
-        self._tcp = {arm: model.spec.gripper(arm).tcp.name for arm in ARM_SIDES}
+        self._tips = {arm: model.spec.gripper(arm).fingertips.name for arm in ARM_SIDES}
         self._fingers = {arm: tuple(f"{arm}_{link}" for link in FINGER_LINKS)
                          for arm in ARM_SIDES}
 
@@ -87,11 +87,13 @@ class MujocoBackend:
             self._period()
 
     def _fingers_stalled(self, arm: str, width: float | None) -> str | None:
+        if width is None:
+            return None
         opening = self.controller.gripper_opening(arm)
         if opening < SHUT:
             return (f"the {arm} fingers closed to {opening * 1000:.1f} mm: nothing between "
-                    f"them (contact width {0.0 if width is None else width * 1000:.1f} mm)")
-        if width is not None and opening - width > STALL_TOLERANCE:
+                    f"them (contact width {width * 1000:.1f} mm)")
+        if opening - width > STALL_TOLERANCE:
             return (f"the {arm} fingers stalled at {opening * 1000:.1f} mm, "
                     f"{(opening - width) * 1000:.1f} mm wider than the contact width "
                     f"{width * 1000:.1f} mm")
@@ -99,8 +101,9 @@ class MujocoBackend:
 
     def execute(self, step: CompiledStep, contact_width: float | None) -> StepExecution:
         """Raises: ExecutionFailed: tracking error over TRACKING_TOLERANCE, fingers pressing
-        on the table harder than TABLE_FORCE_LIMIT, or fingers that close on nothing or
-        stall wide of the contact width."""
+        on the table harder than TABLE_FORCE_LIMIT, or, in a grasp (`contact_width` given),
+        fingers that close on nothing or stall wide of the contact width. Fingers closed
+        with no contact width (a press's closed fingertips) close on nothing on purpose."""
         started = time.perf_counter()
         trajectory = step.compiled.trajectory
         joints = trajectory.to_joint_trajectory()
@@ -123,7 +126,7 @@ class MujocoBackend:
             now = self.loop.time - begun
             error = max(abs(self.controller.tracking_error()[j]) for j in trajectory.joint_names)
             worst = max(worst, error)
-            tool.append(self.robot.frame_pose(self._tcp[step.arm]).position.copy())
+            tool.append(self.robot.frame_pose(self._tips[step.arm]).position.copy())
             if error > TRACKING_TOLERANCE:
                 self._stop()
                 raise ExecutionFailed(index, f"the {step.arm} arm is blocked: tracking error "

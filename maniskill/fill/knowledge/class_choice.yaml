@@ -23,7 +23,10 @@ tolerance_by_offset: {far: loose, medium: moderate, close: moderate}
 tolerance_without_offset: moderate
 # Blank primitive parameters, by kind and object size.
 params:
-  length: {small: 0.004, medium: 0.008, large: 0.012}   # press depth [m]
+  # Press depth [m] past the surface, measured at the fingertips. A small button yields
+  # from about 3 mm and stops at about 6 mm: 5 mm is the middle of that band (pressed 4 mm
+  # in, the fingertips went 3.9 mm below the cap's top and the cap just 3.0 mm in MuJoCo).
+  length: {small: 0.005, medium: 0.008, large: 0.012}
   angle: {small: 90, medium: 110, large: 120}           # [deg]
   # Symbolic parameters an expert left open take these.
   anchor: current

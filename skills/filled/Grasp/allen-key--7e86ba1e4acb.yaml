@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bada6c4912136c41e072f4f48ecdf1dff66eb7135f07b0e0829a6da2c17ba7b6
-  cache_key: sha256:8e356352eaeb64df73c7a70c96c6f1d100dd3ffce2f0c0997a73d16f1ac47f9a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5f85763bb76b8aaf68dfc6324e09d1ff6cd96df6c825540e444c54575286d5e1
+  cache_key: sha256:d3d2326d87faf5576417ebe496752e7a9aeeaf31296f82d3344ed9360ec06253
   tokens:
     contract: 0
     skill: 0

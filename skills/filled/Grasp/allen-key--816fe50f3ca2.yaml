@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b5892e679e9a17a11695cd515607c1961c6659903644f1772f79017783ad3251
-  cache_key: sha256:626b7101a52bc3729055e0a3ccef3f5f7c05c02cef58d3d7dce34bf951334f77
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5c63bc2d0121a097aaed6a21ff36ad01a7e7ab4bdeaf0e2255f4def29bf90d8d
+  cache_key: sha256:c1a2017d0c13b9b523d0128411083deb0511cd9b957b9a7662e49767b7c11c48
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e78e77d7b54adc285944adb385366aec57f24dda7b0855bf90108ed0e3a7f186
-  cache_key: sha256:8bb7e345530a38447ec195642e6160a24ec881fa95a68606b04db3cb0e81ecdc
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2231f8623138d0ebcbe53fde4eb472dd5e92ba1c00566ef34e6301f0d37e54fc
+  cache_key: sha256:6274e277216f73268302c003e6908aecea45981cb82962bc6a5cbef796614d64
   tokens:
     contract: 0
     skill: 0

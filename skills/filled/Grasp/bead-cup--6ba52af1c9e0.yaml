@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a1352a422f2625038790ad67ecbdabd4812b4518efed07786c1f298f6887b39e
-  cache_key: sha256:153344a498736dccd399722170fa3f1daf96c2fad4d3b30d2bdd2e5c66b67ece
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:239bd40fcfabf25ef8891c30b2d4257046b5dda09f8cef42fd8e81eca728e933
+  cache_key: sha256:97a17a7e5753d2ec3498ba517092ca49da9a932688c8ff7438e890f7802ddce7
   tokens:
     contract: 0
     skill: 0

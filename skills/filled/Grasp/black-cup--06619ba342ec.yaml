@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c914ccc90157b0fc74a61689774a877fa7961051670abf2e6108f2e499712964
-  cache_key: sha256:5cb0cadf5743b7c158670b38d78f402c1ee7236db40f6a0f12dac9d8637e3050
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:350b4f3ef53c2654200b3029f17144fcb24d8c2493b8baf6f91df21f1c45e4ea
+  cache_key: sha256:14803febb2926caac3127a1a5b3cf55576b328aa7fe4ee4ded3736b12c47e8fc
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e08260f839d153f0127529711c5e2e1ee97627d554ca9a24557ec859f840bff9
-  cache_key: sha256:70410cefbf4bfeb8fb186c4190a92ee89f2dcd8ccb4eed77f8c09f60e5885562
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c6a434718853f0fc30132bde631fd94ab95c4f7486a492fc7c908aa2194936b6
+  cache_key: sha256:d811725b2d03b56857adb353f2ce895e18597bdbe13b0407fe0da40c3d8542e9
   tokens:
     contract: 0
     skill: 0

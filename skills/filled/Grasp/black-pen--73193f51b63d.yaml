@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ac14bde91034d96222c6cb5d504dfb82ebf0cc85004fd90f737386cc31caba93
-  cache_key: sha256:7f735169350baeca3ea4e25110f300f7137214ac6ca99d06d74ca89de93b9304
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ac17d39785ddaf5f5799d893285515795fed1b2bfb8501564ac185cbd866f678
+  cache_key: sha256:13160d6d077361670dc1488e542f5f9d079c51e03f403879437b86d9dbc495ab
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:589d4eaa7154ceac93dec1c2dde9bbe3422b89cd210e4feedd371e3eeb4cf788
-  cache_key: sha256:55b7163d4a39e2b2c5bb1f7c5958b71614dbc88b36e424a8e2f2261c7eb22600
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:85714bb9303e34ffad936a891fdcc5874e54cb9ffff169b80e664404fc8047a5
+  cache_key: sha256:3c997dd97425180c09b9cca06e53fea3cf8346fa991ec18caac7ccef305802cd
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3283a5245f58154bbc75b788a4bb0e99738b00f968758fa5ce9c0f30701c488c
-  cache_key: sha256:c5f10762120bb92dd797b1f539093d91596db6d1527690680fe529146fceea11
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:98c4c5b4d9c089dd6c1f029ab8876fff2361bb45f2578bd2434c01a2ceb9c5ae
+  cache_key: sha256:5c8c9b4acc1fe5f5b95ffb1297d8f4d7fbd7dcbebc6400f21a8edb4c6514640f
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:339df1f99805b8c8fb616d2bc8d38ccba4f59ad8d30d3759874addba6eebcb52
-  cache_key: sha256:295ccd5aa94415e41cedffc7f6895ba83e5ce54f480092c9616426c8e5376649
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:747bb388edcebc61a689ade141908247e39ac1df6f6f9f58e1373e364074c818
+  cache_key: sha256:45f97972c4ec37c5fbcf031077f4b2248aca2967773c41ccbf7ba3711908ddd7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6ddfd60c569f3357889787d31eeb0c02c3aa056813fe58c029d8a328b47a37ac
-  cache_key: sha256:4886f185d33bd70cab9a30ee0f52013ba6468c8c891da6d38e99e697630aa352
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:31b21126c71903358e4e5e5db46c47ff97936e1155e1b5626bf908328954450a
+  cache_key: sha256:b4c98db45671fd0716c2ec2541ccfb43a794eb8e43b3f644ab20a9173576a1cf
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4c0e4e542f2d65c4c50abcd155cc908402e032bc8b59d62d7ea41cbf0784757a
-  cache_key: sha256:f3c2190f16276ded1a51082a65a42d0b891184f51fdcf485d0f840be11e0fac4
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c2f702d44868db2dea555118d2f9562abb47588e03b49408d5bc44819f1d5303
+  cache_key: sha256:d148e4296aaa53aa2cad5832c1508d32f92302abdc8fed91efbd8dab83f26fea
   tokens:
     contract: 0
     skill: 0

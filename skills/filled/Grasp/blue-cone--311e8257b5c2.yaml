@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b18ba717f1b6d0684147b66a85567ae25b9479709bbc632d92506f746aaf7e48
-  cache_key: sha256:ca244b28e8d6402b735ea01877f36cc6f5e994073fdf8cf881df93162176c4eb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c34486074bf2bd54e0765588d0966c5802b2edf0b1e4eb7b8e95f010d6bb860b
+  cache_key: sha256:87c9663d789d1c791b417969b2049c5671121d6b46c4df2a5036f954f3960259
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:050b6c0ace05b10f276a7fa6e813daffb77255f91b6bb5ae3d6fa50eb27c6dc7
-  cache_key: sha256:f459d268d2e2653ba1896a0bc789ca7878359ef6176fab119bf4060eb3cf271e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2a2f57899e0083efe6218a4d617e07c170dfe445fe287e7ec4f43065c65b5709
+  cache_key: sha256:af4a983a7d757d1a2942834a6138d97663e6f84223d95808bc3211734503f21d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fbbaafa9a1812ba15b6987b7167dfac0278f3e6774dc9dbb5715fbb41a645cd6
-  cache_key: sha256:232ef569df1bb6f6a4e75d535ec01440639617bbbd6a4e20127bce9f9e773f67
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:921337ef2dda4e916ba668850fa36a1423cc18fb4333f5ee3636d475c5364a83
+  cache_key: sha256:7a1a5d4dc37074abcd22a605412e96bd80e641165383c4ca0e823a333cad695c
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b18ba717f1b6d0684147b66a85567ae25b9479709bbc632d92506f746aaf7e48
-  cache_key: sha256:7e1526d67eca44abeb1d233eb0b9a545532ecce301f7302967c755bad20a8c5c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c34486074bf2bd54e0765588d0966c5802b2edf0b1e4eb7b8e95f010d6bb860b
+  cache_key: sha256:5e6f79405bc27778c8abc5d2d7aed3b5df96a705862ce5b3de6d76706655a2e8
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8ea00f69ed404526a4e2aefaf8215af4603f558c9e842c903072fdcd1cdd4772
-  cache_key: sha256:1fd57896f3a148a3b6fdb684b50785b7e13e67565fa65cd48391e62d6ca19a90
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2ef07c4acb40732bb8cfe207c1e8445b5098a5430f60df22be75d194c2ed298c
+  cache_key: sha256:d55ed370e98038fd9a96346cd3d2a6d7704536cc437645cd483ab0c7ecc04607
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:73d8fca88043c7c9e365711ec5e5ec31696d8082ac570d2f9989b40ba60530e3
-  cache_key: sha256:bbac53af3720d5c432d2243f04bb0466466cd9e519ff57b8acafde1fe9bdc257
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1b2e16d5227c544b28540ba27d42a9bd8ee4a5653731ab6dde7d06decc0677ac
+  cache_key: sha256:929a9b0469594fbef6225fcd7b264257700a6b18e2f42d395872795c4e334824
   tokens:
     contract: 0
     skill: 0

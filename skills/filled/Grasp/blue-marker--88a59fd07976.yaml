@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7b59f59b739d8f25e19406a3fff2ab827eadf16e6a1afe8c84c0c5a80e3bd4ed
-  cache_key: sha256:9cb4f977be8bd21cff5dabce76ededba4292579f3fb6160cc10ac7d044120c06
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1c5d6ad086d36a0cf8363f0d5b1bb63ad466fc842ff1aa466c156e7234a5c050
+  cache_key: sha256:0daae5c22d7c29b7587e391b6fe866ac583a2e9135a4091f56b2517aff97cc3b
   tokens:
     contract: 0
     skill: 0

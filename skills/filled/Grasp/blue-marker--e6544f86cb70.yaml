@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5d6905ec595a24f96af1efef968b0aecdbfef080dc79c6c2025c96080226ad6f
-  cache_key: sha256:c5cd9df470ac5a4c347bb9effbd97e6b3f728782bae2508fe0e9c8573a1b5e02
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:82ae86b368b7d8cd65f0655921dacc6539df61a84edb934c1587184068d0b411
+  cache_key: sha256:c678cf79d56767301f1749331582b34fd069c52248fe9578d30c8c8bf92bc3cb
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:553869f408e157a0345ad225d0808fef5f5de15d807c5433e570535a3e11bc9c
-  cache_key: sha256:30361a430dd2f52925910d2116c2f543f05e7585ca4777b8e557b572c211bff4
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3f80937b00b66d00fb47acc9b6512587993e42233f29d683950ebdccd924884a
+  cache_key: sha256:a3b693ccb62b4d99dde9c12f1e55bd684f98c8a74ab9a2ef6a243697b741e3af
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8cdf3fc9f482373febfaa22282609d50da8216ec0e9cfa3cee388258687239d4
-  cache_key: sha256:b47cc57d1ea5d11049cbaba85fb47e49110d8b13b5427d24034149ffdc56a90d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6a214ed8428de57b7c6345022fd37f32c643a202c57e7b0da93614b25405a5bd
+  cache_key: sha256:1b5dfe808069642939d926cd1dcb13efa0dd7951f39fc350d93c599f32bbe0d4
   tokens:
     contract: 0
     skill: 0

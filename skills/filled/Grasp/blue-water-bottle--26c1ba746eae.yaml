@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b2ee612e88db8abca0a45f2ca5744579c957ce0f7b0de33974a45ffc2fed2cb0
-  cache_key: sha256:684efc27558a231a8981e198b495debcd1206e7db1e1c91f146452e0d4f4d46d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1748dad081e135a59abf6a52e5afd8422d532248ab6c5bdcccab25fc656eb56f
+  cache_key: sha256:3505dd57b33e9f2321a57477c535771069b58315472b1e1ad00b497bcc151d8c
   tokens:
     contract: 0
     skill: 0

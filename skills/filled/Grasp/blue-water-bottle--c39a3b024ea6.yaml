@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:40e74a191d65bb2db22104553ab9aed261793134b8e0b844aa0f9ad8b0166613
-  cache_key: sha256:c67bc43ac16566d8f29679064d2f50f918183b78a6ecbb8c3847543f7aa6c812
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d488935fe1bb881638da66c3d6fc2dc02b3f2a952cdba426d16988b4ef92843c
+  cache_key: sha256:7e397a265acbf3ad6b8f44d57ce362662a6801314ddb07e0a8e794aea12823a4
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e8751449957e0ad910801cbad8c0265170336d4043c2a0de19f85f8705f0a000
-  cache_key: sha256:64eaee0a3c9eca64f5f74d51ff96f4ebc242e63688dbb284a2e7dbd1619d4fb9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:e52b45363479731d6ef78e822df987e14dfd35550e9f2d4202e1e99ea53ae06e
+  cache_key: sha256:b4d70c2e205b151f88e8cfb6852bab6aa55262390dc121bd5441f0b010a0515f
   tokens:
     contract: 0
     skill: 0

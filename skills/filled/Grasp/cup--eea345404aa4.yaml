@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d2de353c43e0fc139e3561a6681f47a119f14c7206ebb56991cf70f82fb665c3
-  cache_key: sha256:ceccdd93fa66120753036864c2d95ee1026f426769b830853038266adb017fb3
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:73b5c365a78838b85ba5949c0c2f8113bdce0f90be85620f20980e43871c87e9
+  cache_key: sha256:3826256aabb2a055f770819be078919a7b64a9eef25090d37b5278ca3a4cafce
   tokens:
     contract: 0
     skill: 0

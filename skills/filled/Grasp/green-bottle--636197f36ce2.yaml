@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:dcee818b18268c1cac9f5bd047490290381f0c3340891c6a21842cd5baf2b586
-  cache_key: sha256:9230538b2c1a3b71b9c2d2a2b87e9c39ea39e7b942fce33dff698c972ec324d8
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d3d5dc23ad9e5736d6326193648666c2a12b9b2b22e4299c2c431b7cca3ddf1c
+  cache_key: sha256:273f8caf74401191cff7d621ee6bf33d4d9ab4af30a00947ac1807d3b154ebf8
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7d286533f4bb062e0258bf98a6c081b4ce456b39691d9b1818fec74259d51b37
-  cache_key: sha256:1cfdc5ae90349c776b184a0b25cac73711cea9c073b91d76783bc86dcc4f1c58
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b22a29db4023689f3af5f6e4a24a874b2b7cb7f58a2e88b8ebf71b8ec6612210
+  cache_key: sha256:6fbd6af7f92c8dcfc4cf3a0964993190429d8bf5800656a92578ac4152f3c96a
   tokens:
     contract: 0
     skill: 0

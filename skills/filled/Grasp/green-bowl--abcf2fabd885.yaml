@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5b83a237abb1fbe46ab5d2aa546f04f3d1b63379300a61c34df833ae069aa632
-  cache_key: sha256:5c57f78670fbf021e31ee02b226bc1c709cc841f7962396f0a5045b35077530d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:29d6b7595feb6d2a26835f992442d9f2b56ceea5428e7356fd1bd7a71ffbce46
+  cache_key: sha256:b191afd24f77d579ace31284b552f2ea9d4985640b4fb99f85f1249d53882170
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c761aa8e0ca67bdfbd008a8f5e1b06a0e21f93ddb3aaf3aede1288915b6c95ee
-  cache_key: sha256:d0ad6ce2d05c0a723c1033f956be466b0ca4e085e46f3607026812c002b457ce
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5fff6d42ac4df85bf38443afe01b9e313b6bcb1e7523c3a6e6c339492915767c
+  cache_key: sha256:bfdffea961e9d3cfbe6aa61b15c19340857788f7155a1978b37c10dd7ca20792
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:21d8876c9d3375b2f2b0de8e88d36ab75d061cab26b6b2b2de2e3a9af021819b
-  cache_key: sha256:90e6cc410e587ec3bd05d6d1a810ac8e90e8ea60f964b47924d1f474bd77e088
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3544cade33a0293ac563430dd51b621df09a6852346c3f9544571cf774508147
+  cache_key: sha256:5a714a05219a3ff2f7c88285a53738f0eb4e08b7ad6397ca24944c8bc40e861b
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1859399de1a78baf3ad71b2c4d9a6da76bf705863449620cfd94f783a532ff05
-  cache_key: sha256:a8d45c91995f6b0f661243cbfb09ab82e9f4286e684852324725daa78743b23f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:abe132bfea355769e3e21aca558412d35eb923e42d4a4bea52169cee3ece8667
+  cache_key: sha256:c334e1ef8980ad2ef8c6541eeb9d5bd1ba8e619982503b27e3fdc58db6bdbf53
   tokens:
     contract: 0
     skill: 0

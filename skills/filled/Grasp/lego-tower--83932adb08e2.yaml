@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:faa943a601cea2c18ebc79d87ad90df3a824a09298ef364331cd304bafa0549f
-  cache_key: sha256:a41ed440309917c3f76737ab59a9f51306c6cf953e6c6a44e3dbcb58b782b102
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:040051bc930e38cb8e0847e4c7be78f73477c03e1cda7e96c31fe040174b7c36
+  cache_key: sha256:7df5183c1a37ba0993b1afb279fa4033978c17842eb72a21f0eda9a0f591c54f
   tokens:
     contract: 0
     skill: 0

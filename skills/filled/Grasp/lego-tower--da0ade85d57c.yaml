@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1f7de3c4d22f0e4d47bc7675dbc5a1e0a5b215ea76d7f593c0356813e1982b5e
-  cache_key: sha256:04c8e30abfc7aa2fb6b83369ba2974f9c80d37cdaf2914a6dcdea2a2c088224a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f060ffc71c96769a39f935147c3efd503bf4f984a3f46ea925353ff6e2ed24a4
+  cache_key: sha256:7784e2931e1917b1dc5b4fa1ea856918ac0eb09ef847355023392fd2768e6e90
   tokens:
     contract: 0
     skill: 0

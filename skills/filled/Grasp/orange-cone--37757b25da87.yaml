@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:19c2fcc690f6d1860321c95e281299aecbadacb2d489b3dcddf029e615615d8a
-  cache_key: sha256:cf3a8dd4fdea084a5955a0b60c710154d7f4a0fa3083fe98c7588106e0dbcaf9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:04a064faa9bcdf945b9f85a1d56a82e0bf8584142481ac87e52f049c89b4f5d1
+  cache_key: sha256:105877f03afe4907b3f245feee747280ceace7f344217e880d98d10f2728997d
   tokens:
     contract: 0
     skill: 0

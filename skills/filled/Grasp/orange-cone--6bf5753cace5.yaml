@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:db2363fc7d97b0591a6e3db00a8d77d913eb6dc31656527d0eeb8c95e200cec8
-  cache_key: sha256:6bfcb333e6aec42258ad33615ef9e97cefc854e65ab36951d4a7aa7c07ab361e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:bcfd4fe74500096b6999d476fff2be0ce065e88b2abb85e298d80cbaea1e8b5b
+  cache_key: sha256:4ca515f624e6f66444dcfa8b7d565644cbc8dd25f24d21697c54bfef6247c53c
   tokens:
     contract: 0
     skill: 0

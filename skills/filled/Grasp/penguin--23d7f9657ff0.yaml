@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:60416fce6d3f2569ee8382b7797491bb73e062703ffc40a3262edd0ebbffbb2d
-  cache_key: sha256:30789ef82e9d5bac311481f5bd8e08b2ab050767cb2d2126fac7f5d218a68770
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b40bc5a8a167632b96aa3acd4754b97e9a32e68d6eab12f7cf86fd0f1bdda3d5
+  cache_key: sha256:bb33ef6abdb2c63f332ceef9cde47b434ad016cf55adf42b287d3c075ad9c239
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a5416d5b75d0c087b0d2e0b89f4407908d185fc89baadfd5d13ae51e143197bf
-  cache_key: sha256:2c7e9c4b9926d1e879025537bdbb68854feff74dd30b44576a2cc17168546d5b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ec359f748ed8451b5f2ecd11fc58d382f163b6500e0877ffd8d532a06473473b
+  cache_key: sha256:6e713ad5a7e696be4f1f663144a2397ad533d0d9b004f7c35e591c435660bf95
   tokens:
     contract: 0
     skill: 0

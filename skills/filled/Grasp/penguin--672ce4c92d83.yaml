@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2c4363b19e29858e488f7073d04d3ffa564f0fa602d4ca1ee4dc0e2396be3095
-  cache_key: sha256:f2b0f84ac8b490e7eb1107195c2b05376bc6bd17fac28b07e84c12de6e25f827
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0553f7b650fd4c738bddd45346380c82d4394eed9a421fe9bf94f20cd0beb10f
+  cache_key: sha256:589355d01145dbded1490fa11d660e65073189f734132dcb1d3d437896543454
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ff8973e71aa8bf31b189dce109df99f0623520b01b6250873d1fa59a3cc4ec34
-  cache_key: sha256:9127f070c9861e4703ac38cf31df9337d0ceb379e97f1f046711cfc2d54beeb3
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:886a2a742238c088c8dcfdab5372b98b74546966146447b83f7d94c59c9d159b
+  cache_key: sha256:147f88cd29513433ab6bb735252ef2589bfd0f0bb7d5e9626f18b38cc99b0600
   tokens:
     contract: 0
     skill: 0

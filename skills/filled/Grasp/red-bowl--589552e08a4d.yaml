@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:603ced233dc2df654c7ca12dd67a02d045df23baa5a0032ac03517ef9910fb67
-  cache_key: sha256:4f38f624ced65bf29acb1f49da23f657d71f93b6f06d85fa71fe1492c4fefe68
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cea62db870a0c366d642f0574879d33db5f0f83116a22604a80e7ddef7eda756
+  cache_key: sha256:61af09a1d989cf47026ba433f9e8f8cd3c86e1b0f8aec417d7373a8e6d4b5625
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e184539fc86a0a08c44a3980589b73e371ba540092f3b2f571429e906dd187a4
-  cache_key: sha256:d576448280eda6886729cec50a06aa7d371e56a4ed9b049f04ee1e9002832db5
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:9bd711483e934661e93d94c4a10a7ffda5de35cec3bb5567bf3fe0a17606a746
+  cache_key: sha256:e1acac7c7b82370a0a5a17760db3636246fb05042027b03a26b31a26a5ff8acb
   tokens:
     contract: 0
     skill: 0

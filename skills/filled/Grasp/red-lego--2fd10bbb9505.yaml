@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c145d4b72a4b770702c74f33e04cc930a5b450773e5e8db919ce66388ddac2f6
-  cache_key: sha256:206726ec3b03c045cd8291420e5a574b5f18b6f230e486472e0a2aa1ebf0a641
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5c63a2b54de6bca3add1931145d951e24cb4de79e2d0a88dfab58bc27f9ee714
+  cache_key: sha256:cb4711efb34a767427c1502527897370979b9ce0be3f7c55fb2ef553138fa451
   tokens:
     contract: 0
     skill: 0

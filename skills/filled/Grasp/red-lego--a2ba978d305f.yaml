@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:40c745e33f24140c3ad388ee685bd0b754c22de0b714325771688d89c74f6b09
-  cache_key: sha256:06ffe6d1775c6c5f5c65316c97cb319dddf5d35774d2b57e33c4b0917d74133a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b34ad93d1976d8a43c7774b6489e9fafa986b66be767f241ff8730e7db2b4d3e
+  cache_key: sha256:23948b3334d2b1ceb86bc6522bcf326601bbdf8746a6304411013ffb5c0b3342
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bd1eb404963e56d3da618550325eb5398cd33882677b13acf813858d707aebf0
-  cache_key: sha256:cd7f3b378c67b0c2a7ab55d512375d952881c52017918769f096dc3d89ebfbed
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:564dd06a4db9f80a2c05bb9e9405d8b2820b901d2370a6c80b7c5660c996f641
+  cache_key: sha256:e7386d8cd7e2bac91639d5e6720c29c227e6f19a461233adf71fa81bc2cab0b8
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:29279e04ae008b110ee67607cdcf98819630eae4b9242d048df6588987eaf3b9
-  cache_key: sha256:c448fb5c172ac71c3d64dc0f0613b9105faba307547081f971da33f29b76a4be
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2ced61b788adb3b8435580c25d9f6f2facc0f610f87fac462edce0fe9dc19d43
+  cache_key: sha256:ca92795881a0e434621c13035dc8aa3760464422c22056580eff9fc7a19a304e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:035bbc4cf40b52c1fc2d6b9ed89be80cbbe22539f6a35af979f0f3a208caecdd
-  cache_key: sha256:7b4b2e6e9f532b75d84205dcf104c872847daf7b5817129ad0a08ed5da5c88c1
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a4552e1409e0a4f2652d5873308fca88cdc2995d9e9759289a1968306de01667
+  cache_key: sha256:0c81fc85dac24cfe2b1579fd6819511f7680044b7c79a7e411b2627df7269ef6
   tokens:
     contract: 0
     skill: 0

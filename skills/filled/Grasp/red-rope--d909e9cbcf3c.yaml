@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bd727f3ed0987db00387fe70d4f7ae3001e01516a0e5c48ff948aae6839bddd4
-  cache_key: sha256:5e8aeb15e260c38270b152c33e7cc81f2f3f52baa2bfdafb1d609dbb3c9d40d8
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7a8eef9ebef4b07bbf540eaf259a2e410350ae3ed71d06a8ca105d98deb732a9
+  cache_key: sha256:adae5b28b12fa48bcaeea629d2993eec352e61289384be5d29f51fa2e93ae6fc
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f2e6152a61a580f56d62bb8e63c16312ebefb25f4e739e1b63ee331873b9f76e
-  cache_key: sha256:55f7efd081fdb0223c5cf9ca91b15156978b077a9e07c81e9b4b5cbbae16f9f9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2d4e3a298c88bc1006c0e4383e3840a31db6b3e0acff90623e991d7e96da2109
+  cache_key: sha256:e4ad1d34b8f9540a27b101fae643266751f58d844b154f524016089e14493416
   tokens:
     contract: 0
     skill: 0

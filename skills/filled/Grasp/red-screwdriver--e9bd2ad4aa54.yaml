@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:204e2abefb81ffddd0a59dfb1b9b5361439566291a34b16d64517bb1a8d56a2f
-  cache_key: sha256:b387e651b8d1aab3fbf3c6ea8357a0376174d5a671698ef4a08785bacbc371c5
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b165ce19a2c4b74d7985847cfc2bb6f2b8ff8f466795323e0b8597ab1e23dccd
+  cache_key: sha256:cb0f8d0569ef312866da72365ff99d80d31365bd2b294eeb0c09cc38f181fe7b
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:de292c26e1542cefdb1724e33e913e6d014da6a5f9d608339d54800e3cd46ab8
-  cache_key: sha256:5a6731f738a1fe22c1aa7585dbe47fe5564d0fef24fc67454baf5ee00845b04b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:28e32d5a526d78ccae024982685df7e1bc3fb98fc3d6a6bb63fe001645d11d61
+  cache_key: sha256:c77237c4bdaa759d5a3ada995845445e5b67d9f5cbeef7f274526e84d75321ae
   tokens:
     contract: 0
     skill: 0

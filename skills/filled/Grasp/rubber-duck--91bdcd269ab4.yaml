@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aa1aa57fc6ea9a7f5d3838eeb6df45bf09a8a2692bf8c6acb4996723dc7480e7
-  cache_key: sha256:41819e547dc085de3358c746f8c3514f79164c12c078abb7b21e0c3a57fb21f9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b91aabdb186fa55a641c7ff507da1f7dc0d281ff573a4b4b47b7d091e8f0e242
+  cache_key: sha256:86feb947e265c997efe6bef8d3a2278db0f700107e1ef45acbe31772f4b6d4b6
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:63df571e803932ff477ff8363c2d21319ffd89fa11df13cb617c7539ac1f6ffa
-  cache_key: sha256:99f6787ce7b5dd774e1bb01db119d4128378c5ae55397de309ca97351dd75172
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cfd504134655e20df1fd6fa16f13a6eb1d9847a69a069980021b003fbd294d36
+  cache_key: sha256:8709925d43037d44e25bc52fe911e00bc7873df1fc15e83ded4e1d61b7acc0ff
   tokens:
     contract: 0
     skill: 0

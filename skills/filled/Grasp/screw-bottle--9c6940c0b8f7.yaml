@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3c16551fd75e635d4c3a16ca22dad12347df68993f140f70c7dc216408bfb099
-  cache_key: sha256:a814396dea35a78e3b0697e5f967bfabad606dc5dbf8939265922c4e68e2f122
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c014b81e8067844709d40386e59344f7287ca5cbcda4f33b9500cb0ba0b034b4
+  cache_key: sha256:c33054031062d7bf9b59a49c63b8b91ef25536539a0ff9d45b660ab5d6a5af18
   tokens:
     contract: 0
     skill: 0

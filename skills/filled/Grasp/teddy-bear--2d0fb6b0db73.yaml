@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ddb942da687ae52a0794b2affb9ab5b1c5d25883de48db8e6d95bdc59efdb87d
-  cache_key: sha256:1dc45c4513ffa35a6c2a2cb447a2d99401a33d8dd5c28f45b9c0c484191da183
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7320fc31d63d3679e9c3ba944625bba8fdf4ea4511627e9ee76b16b9bc1d7d1c
+  cache_key: sha256:c21845b1134b9c13c42f54153b5cf341d8c1cd408372c144d16fab8fa6353142
   tokens:
     contract: 0
     skill: 0

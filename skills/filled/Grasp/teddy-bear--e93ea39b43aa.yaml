@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c443f675a5453e2840835b57c7be8ff9f1673c21bea755df22a9d7c99708cbcf
-  cache_key: sha256:6503943fa965fa6e050d4dc6f656b5eeb460015652261636332d45195632f480
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b1c0eab462e75f541953e2b6a2e6c2ff7f3e3005016f884a5cf6f8dfe1a1afca
+  cache_key: sha256:71b643a5b9c4f64d3beb2496a8745d8827e05142e413ec5c47c9c4484fb27c95
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:56ecd32f79f108235aa125512c183dc6f81d3196e919cefeece21ab9c059c038
-  cache_key: sha256:9940c88e664e3e66082232cbd483c1521da2b0f1f1f74e6f4fc761c7c9b755cb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6e5bfd3140f9b60082d93970065b0bfeb9f727d0168eca830425da3d9e45e635
+  cache_key: sha256:071bd5d25c170e6fbc119f605a8f7b7f5a4df9abbf342fff3e043658638890a7
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:85eddac535aa7adc8f7fae43b8bb96032141f3de3fed5806158ddada6fa09ec7
-  cache_key: sha256:0573368cdb5578fcf54f8e491c35592d5316eaf4d72ec9d863065a4baa62bf80
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:46402d54cc97e70c257385bfe5ccac067c19d6ff7764eb0fb8bc898d4bb596b1
+  cache_key: sha256:ebf2647589932a8f8e65d716f896a961e57af3b423020b483d0834e4f08c9e93
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:04d0239ebde1cfddd1792ac30fe1a09951145c4fb2519b19a43416744ecbc98c
-  cache_key: sha256:9deadef69025e61d8f6169732197b3118e0a3e5d21c252653db4469627c03f4e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:8e78a3d9b7f0962e329656a8abd460ecea0c03f310a8bc93c315a10d021d695b
+  cache_key: sha256:97d8544f7aeafeae1a64a3e0e177a2a6736a0265639eb73dcb64371ae1d18c32
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fefcbfba94be4d973f66a522f8e76626d98d87e534e2931a6eb256abe7841c54
-  cache_key: sha256:7a4a0dcd69e5533b3157c3439b92c985f00d975f5a3eab0a0c27ecf8ab4da5c3
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:8a7f8ddbe5a647eddc5a446192ed1f2c01033cb850dcd15b9a1081de1d3f14a3
+  cache_key: sha256:b3cc8942bf1e72bcd5df4d55fa9a0dd8a1c28d297037bce6a9f06f2f2f4b616b
   tokens:
     contract: 0
     skill: 0

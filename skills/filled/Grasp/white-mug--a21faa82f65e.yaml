@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7c5899e45c16a24ecbd774a54c5321ca7d87822ac23565068334f2d908f0e8e4
-  cache_key: sha256:6d297251d1d6873cfd08052b3a336fbfb0c9897397e325fade15146a15ce8dd5
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:751938a7a3a1edf1e0107c3048182be16d1b2f294486846a7ef4977d3c782891
+  cache_key: sha256:7d5328b2907cfb241bb79441e9b071db67048310fd065d9b03356d37a3934a2f
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5dcd886a2d5da21f05cb8073a1f20af2f017f5347afe5f3a8c10f7cad6d7b6a9
-  cache_key: sha256:8994c1298ac6454a08780a39e60e8e7d7090d4d4a5c9e2011422fc245d75e2c0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:fbc03fecabea56558ad8cd1d94baa94bc3836deddabe31d006a456ea3369d236
+  cache_key: sha256:785ca58638bb5f883d32ecd49ce183243de8abcea7aeca087589e9951fd94f33
   tokens:
     contract: 0
     skill: 0

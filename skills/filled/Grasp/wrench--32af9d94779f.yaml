@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a5a6ffd8c08da83314ffba2a0dbc1f7230637d5c50029be2bb189dab3cdbdd03
-  cache_key: sha256:9ee440a265b9883c40ed215fca7e6dafadc89b629ec97337093a82cd8eb03624
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c986655eaec726883c7f714807d8546f0996dc8ef0e2988859336f5f7f052d5d
+  cache_key: sha256:6be0f7f496bcc340bd62072f1a34283f0418ec2884b04e5c5b6fa9e9d87e6d7f
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9c86e317cb8e7c920f8e0a39dcee4d702a40bba74f9c89b0e162a52da06e637f
-  cache_key: sha256:7dc1ecf7249b133586768760e632e475be1e986255e93c623cdbcdd487caa564
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f2c32324fb257d5caa891107079bb13c298df7bfb245c79907a4e4ec39e1d988
+  cache_key: sha256:96d26fa6cfbe5c9643764ecfc65d6e91080e531ec66bcc71e343596af45df1fc
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fb41df9f4fd79ca5d4fb2cf024ba68f25a5c8f479a1594e1f2dc5d1a01674506
-  cache_key: sha256:fc2f6cb5a418885a6fe0b0867455281924744f51cbb7b07b9751246d981bf4ff
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5e1b61facf68f39ffec847cd3bf01f4d4377c185446e6640ca15517c05cf1fa9
+  cache_key: sha256:49e99ff151927fdeb7d31c69056186a69d6eadecf3893fa2cca4c024733c0f71
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ed42dde23d7c37e6c90f9b5ce95db98a8db6a18e6f157538b5128c834a1f916b
-  cache_key: sha256:c1a99020939e75d45bcea1b7e97d3746d37840dd684463108799de688f5bf98a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:fb485c768739f11d935991969fdcd35ff4b9d594bcba4f706b1f8dc7aaca1da8
+  cache_key: sha256:3836f0ffe04fb059bf72de73a3d5144cc3d965ab8ec750c553dfad96b1b9e072
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fb41df9f4fd79ca5d4fb2cf024ba68f25a5c8f479a1594e1f2dc5d1a01674506
-  cache_key: sha256:ca8731fb2d0cb6ebe4526e6f58a3f22de4541d2615e81edc562c483eee211115
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5e1b61facf68f39ffec847cd3bf01f4d4377c185446e6640ca15517c05cf1fa9
+  cache_key: sha256:3a02e8388ac3328f6fd80470c963f6a6e0dc6cc754f3a5ad7d26f9f102c0b19c
   tokens:
     contract: 0
     skill: 0

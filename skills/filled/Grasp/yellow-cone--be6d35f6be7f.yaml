@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:396a5f95c14995808cd9772f748421927d222595a2f171396453117bea308201
-  cache_key: sha256:642992014a2286e3ef60f2c1dc256166ca047ad86176485ba0861b694f52341c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6eefa7ecc9b82fefc63ad8bbb360e422c1fdd55c961c59b23dd2f459eb0f3723
+  cache_key: sha256:5cf07932ed3832a4f0770a84ef07eacd5f4cd039fb31526021a74936f3d336f1
   tokens:
     contract: 0
     skill: 0

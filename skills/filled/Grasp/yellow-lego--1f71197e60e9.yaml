@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f022e1d32e0f23d502826778f527a13e608933c1060ef2aa820b5eeb9ea3bfad
-  cache_key: sha256:52267c716b64599d5aacbf076a0925a27fc6c25503c0ae311f4e356ec6669eb2
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f5fae2f64f763deb0f989e59907a7712ab2c43ad5fa1a35e815b5a513ed0bf58
+  cache_key: sha256:4dc2b23400f278ef45e3796767b9bca19d703258e98ac8e87686a4a56cc17333
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b398064b9b1e84a9d094b8dd317d52a5a8fa0a42254ff4e0fb07300de2f9b327
-  cache_key: sha256:a41dd6e4eb8087e81b16a7bbf21d86fd582fe44850fc864e14b5207c491a5cc7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3ce7563ee46f151612297ecee7c2edda49b0264d80f1ac4965625143005d7ac5
+  cache_key: sha256:48e641e7fa38c1947ff193dbb26363812d0c0526f54fe7039328c1e0b666070c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d729db1128671b6c5764187bb73f55d7efc723479c9573fc7c07d343bca9d70b
-  cache_key: sha256:820b1e724b46c6a8456bc45be1ec139936baa4aa4cf0bd71171955513126202b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6ccd4be47477f516864f90b4fe230fa8ccdbef3f8dc238d0211fe2e610cfb119
+  cache_key: sha256:f11cefc24f1e388dd4e70ebab568d4b8721fa9d8a0192dfb4b3c05603ff14711
   tokens:
     contract: 0
     skill: 0

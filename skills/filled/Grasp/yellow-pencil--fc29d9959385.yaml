@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b6b794513168c683812fe76bdeda225a7e36c6dad22ef32eeb142960c6e4fe27
-  cache_key: sha256:1f8a83f274d2f15b368ed48a37b32130dc5f4055f49d5064d760d0f3d8780101
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:bdf7ac769aeb8951b4928d956faaaf457bfe2dc7c74ede711df62b317b225eb4
+  cache_key: sha256:5daaef2df070d1960a3ef1b870f8a4485b00e5ec2a443466bd76bd74b14bea14
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:95063a9312598e711427e54d57785877e1f811dda1a18963f1bd265b4f616d3d
-  cache_key: sha256:f7c8bb522bed661395258347838068acf00f67aae2ccd08c4f73007c777827be
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:04787e5bbc79f1c1e8fe4356896121b0db95fc58e514f2bfa60f1c258b4adc9a
+  cache_key: sha256:b2c8c91f2168be283258fb17d3d1c5d33a61f15cae7dfc623eff28277338e343
   tokens:
     contract: 0
     skill: 0

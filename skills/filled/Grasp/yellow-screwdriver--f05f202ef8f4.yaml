@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d825c1a880d10d82f1dbaee4afcc3ce4aa25f7298fe374e25e7f935cede0b4c6
-  cache_key: sha256:1fa7c1c9623d25be8130c1482830e5918e5bd922953abe4397e7007170709c6e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7790bd433c4d42fbbfe2945f3df89f9c6e1414d83c59209844acb624161f6fa9
+  cache_key: sha256:6e25643277eac45edeeb9d190dfe1958df53eca6de5533eddf29033af869c19a
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:317be0ace689ed17c497f2ad63f64b10b5dc7c7c31dda473a3ee71514086a82c
-  cache_key: sha256:e66707f7c1d705f36a1883a93757060a29e9d5996d88308605bd8a185bccd3cb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:dd456d4ce979b2b48b7c1802063524a47066cdb4ed2b43debd6bd9ef5a18b46a
+  cache_key: sha256:0715566aab7872305c08a548936f139d1d117ca244b1e46ca1be95bebee55c4d
   tokens:
     contract: 0
     skill: 0

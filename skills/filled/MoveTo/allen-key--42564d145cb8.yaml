@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:de0735c064322eda571328194e2a54f2b034631ed4d0cc67e96df1041c946198
-  cache_key: sha256:5ca66cd98021c84dc3947a6e5ae97782ff2d04c2f17826895fc0aaba730dc4e0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c1240136f015a233eb7e8743a97932b31c42bdec8e86d2c5c63765a60f421164
+  cache_key: sha256:707fcae6f402f24ad6a5275e2b72f234fc4bf2581821803668d2d53f27f2e3a1
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:383ef183b3eccef24c359dd02f1968b6190a956e677f7eadab541434b0619721
-  cache_key: sha256:f2328b9b8ec161972c907b7e556d2aa29be9342c24b63be710de7df5801ee078
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:104807250172a1ccf8eadee5850833f69af2d10b7ba21ea75c38ab0d31319a65
+  cache_key: sha256:38b530ec04ec2f57b0726d3f4eb867ba029352442c9b1e7ff485d1734ddce6b3
   tokens:
     contract: 0
     skill: 0

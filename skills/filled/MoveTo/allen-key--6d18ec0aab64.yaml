@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2093deb06ab9467169f2bd8ed42d6ac2fcaf1f493c1ce0fa3ffdb48c936bc408
-  cache_key: sha256:8420e60c618cd502589ff07735235b0c0e8034ce793e684e5234ccb73212d501
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d43151a688111ed6c6de9690730125698c6336a56c2cd1e4e3f29d1a2ac7ec42
+  cache_key: sha256:6ec826f789ecad160aa416cf9273ee8d75d810359054a4f380c0a98178d6f08e
   tokens:
     contract: 0
     skill: 0

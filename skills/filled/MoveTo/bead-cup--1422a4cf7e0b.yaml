@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a632a408e319bcea2966d9aa79f21173f6d35b74b4f34c627c12b0eddf46d60a
-  cache_key: sha256:ad2caa958fbc449d9c99c242b2f5ea9b8f2007810ae740c88e9174c9250a10f1
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cca56803709856f59e3a35e663b69772eee68aa83678108e917b1cc28bbd6858
+  cache_key: sha256:d231a8292fc848c73222d0f6efd50d22cd4a8b388ba5cbeefc965aeea43131ce
   tokens:
     contract: 0
     skill: 0

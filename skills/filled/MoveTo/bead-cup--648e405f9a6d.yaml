@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:808c927459fa526c6b4a8ddc9280eb5a8f7608cabe463ff9d04e8fc03a2ae088
-  cache_key: sha256:6772e27785b316b885179e4e488777f96950b52bffadcc02190c741b2757d1e1
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:342eb8710fc17bd94765b2a6850da68c298d447bf2940f2e95a7661c3d7c9533
+  cache_key: sha256:3261a8ecd895bd6e4d1059d86acd726d2d21b02f09c48c283259ca8cf021509d
   tokens:
     contract: 0
     skill: 0

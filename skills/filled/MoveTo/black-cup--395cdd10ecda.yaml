@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4563e88fe6d2ef8bff6452b6cb469dbfddef6e163f3d9cb8734aaa24a9dc6d64
-  cache_key: sha256:2622c63606ddda10a66a368af61cf3410c3f03d0e8b6ba65e9a076fe2e7598f8
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d8c01e1afab49bd86dedfabd703ad57ea2a92050476309c2e6d2e83e9f0699cb
+  cache_key: sha256:6ddd73bca5e8fa408249d96ef7b0c4030112044507aba185991dbc3564fc4206
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:753e48645dce0fab005c0e8edf987f1eca6551181dd3dc3b4d59d21513a5dbaa
-  cache_key: sha256:960f3c4aab574d802fc623b79bb66c72b07d88fbde58a2705d582b74979e0623
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:93f9296f4f43cefa0310523b5bc633df1c7c4e46936ee2295f5052b7e86cce3b
+  cache_key: sha256:67d5b5eed6019b09cf6fd905e4bcafcebc63e1ea1ce7e72679ac8f877f707ce8
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:24315a0758c56d54a4b2adc3388cd786ea91ee4a79836821f720bade5a4609ca
-  cache_key: sha256:eb62e01c48ad4dc54bbf574317f2ebd1869ac3ec5a1270ce578b65d14e71818f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a194b8222f7feda324b85f107a8b6e3f0dacaee4c3f6721ebbc20c7045434c26
+  cache_key: sha256:3c35eacd899681a7924e6a7b5ec34e373707870d55b02dfad9b4f02f9f3d1ff7
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:42e6c3d4215318e9da9ec23b9b55044cda87849e493e485b558cd549e907d9a3
-  cache_key: sha256:5f8b7fb0013cbcef02cc81b6047e0814bf995708ad4370a858171cef640af3ec
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2762c6253e01ac74a2022322c04cb9de8d424c948ab2972999ced11dd35a2c78
+  cache_key: sha256:b4012810968d7b80a32a5a174d35d4f0260384275f46115d23f2f9c01386d9de
   tokens:
     contract: 0
     skill: 0

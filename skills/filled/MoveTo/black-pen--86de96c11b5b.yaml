@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e82620270b62bc5eeebb8389d436da29e4c9ca790c570e3a89f47f7ed7777f08
-  cache_key: sha256:812f991ede347c89cee0d83eeb0fbad8a87bcd18f2e09648d9b8317a051d1b00
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:abb49d249f48d56c82b75f6f7563e2cebecfd8c1bdb7effc10aac6dcc9e1762a
+  cache_key: sha256:2def86fad9e25f84e90e9b272b799e1a848dd8a2f22eabaa138568e204a8998f
   tokens:
     contract: 0
     skill: 0

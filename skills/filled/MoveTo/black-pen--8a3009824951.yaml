@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9d39a8c9b112ba672858686c6fd27fb342628ae5d5931d6c617f85a5d7bc6bd6
-  cache_key: sha256:91c1366bd6d109f60661e5384f18588a805b67af15b6c27e0475e57d94378329
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:449a19ca1dba981feb2e750b83c849365b0097a12215ee3d07003a45b19d79eb
+  cache_key: sha256:417e0e5986aa4f9e6578cc7ce17a562f730698f578236f44341e02f9df913aec
   tokens:
     contract: 0
     skill: 0

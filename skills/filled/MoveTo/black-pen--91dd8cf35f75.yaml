@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c5aeaacf681c65df34ce3b3efbcc110d64a52098fee28c28f2dc38112200b637
-  cache_key: sha256:b9508808f67396dc79697e78f2531039c89d8cd6aaf2b2ac0215485b17a8a953
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:9e0ffb7fb5c6e811613090eaab26fbcd2422756864e343119c3aba9cbea79ec4
+  cache_key: sha256:e24be3aaca558c7926b120821bf7fedc41561e166b266ca07eade384942a97da
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:51765e5b290d3a223f45b89c908fb70921c9ba8d5ae6b9f28b9046350dcfdc71
-  cache_key: sha256:ee4b1cdd01bf04f12207ef52bf89ceeb321e275ce8963c7ac90c23ef8d1cbdc9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cce0c8584cd9121c50f3e787189e2f999cb70723dd892b0cab2bbc8bda8c030c
+  cache_key: sha256:956163846c931d610e9a2b8233b112dbff06a26a017fe1274f84f050d0195392
   tokens:
     contract: 0
     skill: 0

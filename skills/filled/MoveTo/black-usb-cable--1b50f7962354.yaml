@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:463bd736fef96e591d50263f6ecfcaa79b9f529d85d87eef5f804a94f0350907
-  cache_key: sha256:64d1c3b2a45d064ef82ed6aa4aa83e116067776b1c587a48c7399d47de382e9c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a790d052b91d049a11867526e77aa4783ccef0e7a9be7e75bc3da36f05bb3be0
+  cache_key: sha256:af56ab19e7fbe0b807993775ec172a40e1358c13271ecc99bd4adeacfd403163
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4baa0d5f9832fcfd2f60ea3d44db005769b912018241895e2a033b80ea38b135
-  cache_key: sha256:4fb9b1bbeeb76edaed392ca40ab0413dc876ed744e9b624899b7092103577f19
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5a7363de89df846b52a74e7520cae0bec21257570b62c6ca330a502d4d6b422a
+  cache_key: sha256:969afcb93dbad22e5a2724c329e671853b640e251c8241c9e43ba4f601b6afb8
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:dd90994237ab41fae7232c3ffc043cc163de0693f86ccd7b21158443ffb9e631
-  cache_key: sha256:e897e72d8780c9c538bc761562bbbdb27fc18f4df046a7fedf34e64e2b7ecee5
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:81e0cf14cfb51cb334933517563f545bf26d7e119d2904cb639af44e48619f6c
+  cache_key: sha256:82c400c1cf8d74fb7c058b1128eb1911ba7e0de2209de51391fd7f00efe4b556
   tokens:
     contract: 0
     skill: 0

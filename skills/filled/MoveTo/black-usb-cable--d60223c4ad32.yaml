@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:efe303785ec0e06c58c2e535310afddf7ed55aa0e43130b719158eb9db8367ec
-  cache_key: sha256:bdcb599d5ed36087aac42a04baf0e78352c47da9ae164999a2183fee20ef6e78
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b2c62e482bcba96caeadf56d73cff0d99b812858ed91e6185c9893931dfb0cee
+  cache_key: sha256:715d304d8fffcf305d6d4caa630a8ee2cee9015cbb36b21197e607940d9d7199
   tokens:
     contract: 0
     skill: 0

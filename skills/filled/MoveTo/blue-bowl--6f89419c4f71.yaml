@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6669b6e5263ab4456758220299214088ebb7839fb7308f3f3d9f3f18376e042f
-  cache_key: sha256:a3dd823d1f2476932ab17e0cd746ad9711a8989464fc2962f4a23e3571491b61
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:26928560313b712da23335de511c8523519f4c2e3b0ccfdd0959d8071e1d4974
+  cache_key: sha256:2a8b5db0e6ef4e9c7ce3a56367efdecd9500fbe24b5f14c9e8eff60809ac5714
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f7e8e6deb7b8198a959de9cfecd8ae0b8dc7ae4c4d146cacec064024f3ee833e
-  cache_key: sha256:065f9dc7a98cf8f068d17007757d5e5a4cf33bde7c27daf4b6fd4d04aa28bd6f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:89bff10aa74a13b2d114f6e6e12848e33eaf28eb83740e019505d2111c9b237e
+  cache_key: sha256:4fbb865d4446717987f19abbcbba726383092534fea24c71c9a0313c91e4d125
   tokens:
     contract: 0
     skill: 0

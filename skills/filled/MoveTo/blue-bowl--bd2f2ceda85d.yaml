@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8a0cd435c233d344db5079b068de597c062a25a802883fb74c3358fae973b34b
-  cache_key: sha256:29bc5308201bd9977064cdbd225f174a9e0ecf89b77aa90d3a3194d7c3c1c689
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:113d2e86c2b8e19f35523c5a29b4c920c54ee6f3979b2f87ecc63d9a77004b86
+  cache_key: sha256:817dad6cac52cee343afc8b478ce1548f8ed14e8d7766bcfbbe97a0425ccd7ca
   tokens:
     contract: 0
     skill: 0

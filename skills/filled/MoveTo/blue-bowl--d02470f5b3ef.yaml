@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a84a8c90272f30adb2be2cb3933bd65b07435a6a9d6f5aaaaf37e8860d665413
-  cache_key: sha256:bbe3c3baf7aafd169cb13482bde25144d7eca0ae5c65709aeb91b0cb69b90e6e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:18bca29e2b3028ddd6f03949e006804fecea2ef091eeed747b74b93577f2fca7
+  cache_key: sha256:db2d8a7bb1191db72ba9cb6d0233ad087305cdb4193659ea15b7b5edfde8a05d
   tokens:
     contract: 0
     skill: 0

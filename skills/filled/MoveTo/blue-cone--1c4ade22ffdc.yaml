@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1b5f77dad64a8d73b2cf650eeea3b26aadef69f0f3742ff4c8a7dc6e3c289819
-  cache_key: sha256:4f39656d9c47989038b0107fa36aeed49a3d2f3d440061e6eda043867a5dc7dc
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6ca710bc239257481ed215a295789cfa06bc2cd44bd985c179ac47c45536f611
+  cache_key: sha256:76961307d95969b70c6cbe4f64537a8699df0fb657656ee7a892fc0967985474
   tokens:
     contract: 0
     skill: 0

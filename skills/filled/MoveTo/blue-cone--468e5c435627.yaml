@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ed2aa62e63f8833f7d8d55969020d290be142c96adda0e5877ecb9587ab9909f
-  cache_key: sha256:bab0a9abd7dad185123a1ac077f3e238e4fcbe4affe801992d6c2769f89fcfb9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:72a848d034df4c75e5b9347f9d4f9fde5529d50446e1f85916797f4b732f822e
+  cache_key: sha256:e3da5d7325109f1c4c4405698d13ce19e3afeb5ff97d7f3d7acfe547fac5e3f1
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d06300954146ff611a88ba100edd2ff27059c480741e6daeaa958e67fa1eed41
-  cache_key: sha256:09f0e7a5c9d1381d33a5d6c81bc87623218bd4e0f849cf79559644b8d75b0a3c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:fb7619ef7e23f8dfe0bf78c6b61bea2fe0cf7bd73b92548d582089c4bb5d651f
+  cache_key: sha256:7140134909db50f7a23a4d5602758cba6f4cde6555fa4c0f85cf326fc43c55fd
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5c0eb793d49bca6f15398d121dc5b0f4fe7eb5a171fe04ea0beb57a62acb07ef
-  cache_key: sha256:147e8f9490256cd5c54c474f26e3a3eea7d078ebfdc7e3a20d5d8cae66120248
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f84add424f87cc2fbdf5cb8cce566f336b953ee25b1a7b83a9b90b2935de8624
+  cache_key: sha256:9990ccf2779b0ade8b3707e620c9db54a267c42770de624f6597721f9eee58c1
   tokens:
     contract: 0
     skill: 0

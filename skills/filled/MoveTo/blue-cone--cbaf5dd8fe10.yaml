@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f9488d837d54268b8587cd438c66d63fa7d4bb76ebf3b7ba07750462e16ec8da
-  cache_key: sha256:923d4efbcc64010f068e021e3f375c8fc9cc5516cbf1d097e53af515395c7775
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2058f7f6336a98e9cc701dc6773c7f08691190f0f8f10118bfa2d49ee539acd6
+  cache_key: sha256:e488b63487e01311d25608324cf94e98d68ed6e20d39f3429be346784744df5c
   tokens:
     contract: 0
     skill: 0

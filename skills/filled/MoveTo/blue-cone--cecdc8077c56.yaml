@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1b5f77dad64a8d73b2cf650eeea3b26aadef69f0f3742ff4c8a7dc6e3c289819
-  cache_key: sha256:f80851fcafdd285e3d969c33883f440e216825551d1523feb2caa6d0827883ad
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6ca710bc239257481ed215a295789cfa06bc2cd44bd985c179ac47c45536f611
+  cache_key: sha256:93f121fda1948711bf850ca65bd40a1ffcbdeefc4bd7f273153e9c1a3b1d9ff1
   tokens:
     contract: 0
     skill: 0

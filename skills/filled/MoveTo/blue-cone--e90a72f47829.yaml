@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:07172df48699311c74d743f39824bc0e58bb7e6b328849b33275bded3668b6e9
-  cache_key: sha256:1db04093532fbcb7ef8118f50502d247c6a0b403786758f9cb0ecf82a3d63cc0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2411de8bf4f71fd98eb8e7d1faa1c7100d06cb2d482ac4d036ab5a5ed6db8fc2
+  cache_key: sha256:f49884257ab98f8851c50f1a9b516f58541fe639bbd7e811a60b16ade5641617
   tokens:
     contract: 0
     skill: 0

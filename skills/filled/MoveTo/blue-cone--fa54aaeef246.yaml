@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bb9f4c597d41abcab2a521b5294d52c55784295f50576b0346b5d12c84f4810f
-  cache_key: sha256:e6fafdba20b49552be358828ca2c7f2ec1d8316d24ef4ac0fd5070b4764bd6c7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:dec3e52297287ba02a76851f1be51e0f545a9daa018f675ab54b5f804c723a93
+  cache_key: sha256:d58762457398d1ab059fcf6fee8810c234d45bdcc8e8cd09d1d2a39fb71a8870
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1f32430efd9c4be90dfec7e591aa5bc579c12a8fd28692b9a66d2465b01ffb39
-  cache_key: sha256:00164872ac1a4ef55f762a006cbffb97ce7437cf1f8ffd2244ec00c9075d2fb0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1940d741ab1066dd5afb6b2c01a2d203c02a71efc172ea4a0d363f62e7422c0e
+  cache_key: sha256:e3717b10a47c842cdcf668037828e7fd822e77572fda74acf143aabee8f178db
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:73bab81d55c5738f87b48e1c05877e48d0c7fa521b9a28e92036bbb913becb57
-  cache_key: sha256:b3285592ad7316c4243ee2af71c540e4c993585e3ba1b1b37cec43911083cf1d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:603154abc9bcd0960f345e4d25107830d929d44d52ed8f4e5b975515943b0947
+  cache_key: sha256:220dd89b232c511655561f9b8685a1608fb299258afdcaefb9207c422c54dca7
   tokens:
     contract: 0
     skill: 0

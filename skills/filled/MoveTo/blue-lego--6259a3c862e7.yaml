@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c18c4e5f10048e9332516cadef278a5423bfc556f8df9de222613e0f9442ba6d
-  cache_key: sha256:b307fe78e7b99dda4814869d86e62fb58b9a52de09b15ff7c00d1fd6b5d94aff
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:01267713720e25bf9f07f5ece194b83d7b8cb7beaa1c3d7bc629af4416999700
+  cache_key: sha256:c6962bbe0f8aeb7e56b58b075c25ace4bbf0fac42c593f35e74bb9cefc603682
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:dfa7ed706151e9001520f9f1d95bfd096c32cd4ce427be68e90aac84564fc834
-  cache_key: sha256:a66360c117e6ad97f70d6824b76066e64468175c8e67ab710663b45a86af7866
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:123cf487b16f3daa5aa71063654a9c8ba2592ad3a68ffe5cc5bb3a0b67f2a5d5
+  cache_key: sha256:219c00d1ccca4f86f177f3fca4d16c881e5fa9aa9f30ae0c5bd8672bcbbd37b4
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:33e7b96aae3e9ff14b8f5de15fa5da350114ba517146ee7fb8c522a2590b9f68
-  cache_key: sha256:d0c0b4c669d62773741bb737c6e4d7966408ab92662099630b80c45b5795ea58
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:db58075dbd5876d5aee2d7e50d731df13d4be635f758b19877c5f4adf1a6cf65
+  cache_key: sha256:ed73c905263cc19448d59b384db2a203378b7d8c765da1ff98bc7bbc7fe49509
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ea11c8d97884bac91266158cbec954a0f33022aca328cb1ce8b854246bb61c04
-  cache_key: sha256:f3f81cdf81674cfeac74761c330099c36aadc97fe2d77c4a819ec6d611864d6e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:69c72082bf83a2338d7bb4a2ccaccacd76c34d88061b82b0ded854e2cccf5d68
+  cache_key: sha256:976d8b1e84d6821dd2bc9603b735b8e4701bec8f3dd370f711343f865dff6bdd
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5ffc9b1a71d98b2ae413f54a992abacedadf721d75a1b3a863d3d995ef1f9be7
-  cache_key: sha256:4b42dcc774e8a6f8a1206f5e8eda33e1f0bf17ac159aae1c41e4a1df08b0e53a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:98a72f305cc3a3560aa38870dff0a6133f5727e4a061205a2f3f6bb3c71a0090
+  cache_key: sha256:f1496a7b884b9a7d8827449de1e4832fc810dc2420102d567976021c47ccd09b
   tokens:
     contract: 0
     skill: 0

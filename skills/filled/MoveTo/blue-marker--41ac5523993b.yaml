@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:924e1922f82d5c60c01dc8049d61c0d6be0038a0ae01ec180ae9eb7019df0665
-  cache_key: sha256:226e7d6483bcc4078c85d98a8b02112b3bf7d843b5916334ba6f5efe53534e2b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3871df69e7997144db7a6e013e0e4b07e5cac629281163c92178d35576c4fc0e
+  cache_key: sha256:64e222fc91e04545ad8dd96a780d1d855e81d08dfa9aae60f62e08c51d6d90a9
   tokens:
     contract: 0
     skill: 0

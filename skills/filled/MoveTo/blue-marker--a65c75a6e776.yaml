@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3dcb6f61f3dceb24d9e74a7f02603bee076d36bbcc5b9da48d4640b2a880e18c
-  cache_key: sha256:35c6ec430bafce0f322f5350584120a55835380c875615a02bcce53a0f9ca0a6
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c6d1c681255c2888f0096ded6d335806e0e8435d380d4df3396978b9db854c65
+  cache_key: sha256:0d996205a17f8ae08339668078b7fafb7b35b3f86c016d0fed588e2ea00cfab3
   tokens:
     contract: 0
     skill: 0

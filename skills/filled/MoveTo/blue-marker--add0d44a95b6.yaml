@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8d97e5b979542a2452a5d18e8797c8c8a507cb2bfc1a02b9c5c54b06638834ef
-  cache_key: sha256:e3893163582dd7c33f7b9ddf6c962362d5e2d1410dab19d279a15b252861e9ae
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0735f52e3579503dcfb9e40f2c2f926c68fa97115e28439943b22053d6f3c6b2
+  cache_key: sha256:aa4adf0dcd8c67365dd8c984c3d63422e5ab4c443b2f966478da8a787528e00f
   tokens:
     contract: 0
     skill: 0

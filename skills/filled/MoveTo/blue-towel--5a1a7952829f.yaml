@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:654d354921d1c59750b18ff5cb670163ac0f4cab3a05a90bfba07e2c2412e472
-  cache_key: sha256:4f67270a2fee7ba7364b0bb37805ba793e12ab127f3c47b1f3156ae8074a46af
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:07396885d568be2f09bd5bcf6e2037fa109c6047e83e39eece9e9eeb4ccda2cf
+  cache_key: sha256:f98aad7b36cf01ebff8f431a85ebc899d466aa57d2dd54b6766b3d6db4338e98
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5a916548157fc604f09bc85e19a9b58030e32c10875f76a275fda4dd9e6c0ad0
-  cache_key: sha256:b7133971b545777470501227d46489270425faacca0ee5f5d1652fab36447b46
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2619923c2251dd0e492aa7e19a0dc6d868f62354822e401fbe466fe8730f2061
+  cache_key: sha256:6f2dc92cb62d45c8f1ef3f25ba33fcbb0fac70798d8ba43a8b2bc8785195042f
   tokens:
     contract: 0
     skill: 0

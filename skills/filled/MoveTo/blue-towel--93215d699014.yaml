@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:92911a06994a02e197b8f1c293780d60b1fa3ce8ecdfc0a9988a1534a0fa4c06
-  cache_key: sha256:49a3bdb1ee23365189d12e172911c08d425212b27e306c64c9cd479b547ca974
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:834fc033d4ff812744a6d064e06a1dddbf21e915e2a71098e43a1822bc33d0dc
+  cache_key: sha256:fbb12ad547bd6c4d9f2b1500eede30196abde0e2a3263f43b604336f0b273d5f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:edf3c1b38d6d8a6f44039164bb2ffa42b6638b0d96919ef06be99e9060fff1bd
-  cache_key: sha256:4a5abd2f82637e8795ea0f1f4344142b9a2f6076703e110112c75c8e6bd1d74c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d15be659d120885996da2c1ea1bfbe04ee983d2f6a110a9e81e320899c0dd950
+  cache_key: sha256:30fcf18af51264cfe47a5f5b81195c65e933a319b56506637b387eb614a89b56
   tokens:
     contract: 0
     skill: 0

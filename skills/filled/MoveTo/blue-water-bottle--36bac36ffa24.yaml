@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bb0da64907cae48356baed9eae6bf3947b2e8076131b83823da933e9dbe1c584
-  cache_key: sha256:4f01356f1a208d67bc1b1148533e798240209b26d55784fd218a365c7a4a010a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:17745aa46349bdba6ab78a2c5dcf5e4e7924039c1b5a4a34160ceab5f528109d
+  cache_key: sha256:a3b85da9a03c638e9df0b2aed61ab627aaedcc251f97c9ad86b97000049a976d
   tokens:
     contract: 0
     skill: 0

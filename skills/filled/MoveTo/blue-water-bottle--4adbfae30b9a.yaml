@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5bb1d3c427d3861e21befc32380fc7f62d1a4bffb9d75e8886a87f1ed6fc1081
-  cache_key: sha256:9e6cc69c845c9e1117a7728614cac5560df39f8f44c94d482f7b0e6196c85f72
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3e1b2ac7461a24ad79d9144cf5e4826b5a0ea69aefecfb2f9fc4dc9bb4369d8e
+  cache_key: sha256:7086cec573dd9c59ebd5137838014e7e7da29d0890e469fd6bb1269290b8a81a
   tokens:
     contract: 0
     skill: 0

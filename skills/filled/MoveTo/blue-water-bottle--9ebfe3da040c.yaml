@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1aad616e76b6e7da63e8b63e83bb3dfe0b036da239cbf5fa52b8d57a56e7fb82
-  cache_key: sha256:67e59a55dbc6a561967a2f0382dc23ceab6a3fc080f039a6f48b346b4437edf3
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5da8dfe7505087c0bb5cb362caed948acf9c04f5f3140fb7812e2c5392fe62d2
+  cache_key: sha256:3eeacdb56ecd708d020f4cc3ac715383fffeb87e60f7575f0a2739f491ed583e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:29cbbad62ba14e5183a7e7981be324295aa703826fa75d5ad9c058931641f333
-  cache_key: sha256:b5ff1e7cc8e12cd3574f09328074d2131d2f8faf4ac2f93507cbb75bf04e10a1
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a399825e6811d7b8fdfb41f6672b7830c632861b83e1f5158e12f6cf803a1254
+  cache_key: sha256:b8fe6b9bfc7ae666e358c6ad2e9922ba25243bbc97ab3fc59e5cf4db9ed818c0
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1f1cec690393f741da6767b1b2dc6cb0cd681be2e0c4228981abe8c61fd28fac
-  cache_key: sha256:d1b9c64b7da96d23a452f70a640872f040f96e8288a7319777cbde05bf585d53
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:19d7fd99484cc1162eb8eb6088a65fc6e4f7abfadf398f54a0690c9ad5bb3b15
+  cache_key: sha256:e8b1ad08c39050553c9981286976af2de9d17b9daa44fc353ba2030214200975
   tokens:
     contract: 0
     skill: 0

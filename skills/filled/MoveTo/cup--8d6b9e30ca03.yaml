@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f625fa98c55e44828ab84e10eacd190a7dadd392e3481ee382d652535fdb411e
-  cache_key: sha256:614f52403b907451d512de6c9b592decd842891a7cda1e78c252f4a7d2c5581e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:32b5aabcd88734a40cb2e6a898bee972d0e2a786c263fe501955503dbf27eebb
+  cache_key: sha256:208bf1dc0de674dd8b58ffe0853d3fd0b6355d4b04998047220e0ca209a8235a
   tokens:
     contract: 0
     skill: 0

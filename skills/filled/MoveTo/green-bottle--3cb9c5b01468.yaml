@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c19beec48c59b78b1f7580ce8e21e40e8e8569abeb4a685ec255d745f14208ef
-  cache_key: sha256:d8123ed90797daac483e16f0c4674d331ea9659acca90b5a4ab5c6c55e45c341
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:bd3cbe72770cdd610b8223f036780320bccd3503991fd2b6758fcfaeb5d7739d
+  cache_key: sha256:97c79cdf649aa8ea9921ceeeb2b0d24ac9a3f126d8e7bc15980bacc87c22333a
   tokens:
     contract: 0
     skill: 0

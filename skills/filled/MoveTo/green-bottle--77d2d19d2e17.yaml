@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:38ac462a1f0eaacfb850b2f90daace468ee6eec7d7433fcc701d3dae44cae806
-  cache_key: sha256:41ee5486f47d324c777677dc8e0f7c0f856950e8f9a767e2b35940b31f22e908
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:01099918bc9382f20dcccb11ce701f6c1a571e4271f2d12f0499822ba3862987
+  cache_key: sha256:a777e7613a3f172efa651ad8c50745ee0f6377269271730082b6977b3800f269
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aa9d439b0d6215a31a2f2f0211f621efcfd7a42c85ac87000c86eee36a9254d5
-  cache_key: sha256:27d337f466442a4a816a48a696fb717e0a4aa5f63bd1f4dd1e02cf716dda657d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0729df80fa0c7e4551987e0f3f3c69284995d746d0cbd0a9e14e01bcbcbe1153
+  cache_key: sha256:d65ca3af0e26dec16320750f51c4324ab2e7a4e259209a6112dff7af49e3460a
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c26b7f9c270fdc56141013d634078c4a2e6dbbfb96e68e615fe8cc77fee00b96
-  cache_key: sha256:52854c2c4947b72d6f62052d9a8c1b0634cc7ee15d094b1ac3acd2825f182695
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a8fed39702f85db6d81c2ffe3d0e64cdc8a21bbfc6411e855fd61ea155273a70
+  cache_key: sha256:d132ce0eda276449d991b313d7e6d1cb96014faf3b4e1d1192dee0ed02cc72db
   tokens:
     contract: 0
     skill: 0

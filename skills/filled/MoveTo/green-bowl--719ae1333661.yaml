@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e6aa42d7e3c31081280f59cff53f18532a9223cd07b89e132729ec260823922e
-  cache_key: sha256:752e865586e432fcce13f3ac6b2642e60f4da5b3250ff83f01e33ff8333eefc1
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:93a9235255b51c72635757704ef14590f92b41dff1e85d3ebc4fdb8b0d33294c
+  cache_key: sha256:2827afdbfc8e7069991a932aed4b63ccc5aba7b4c4b3d75659486c11c282c2c1
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2da9c61646ba78ad90f9048ac304bb236889f85f3ff56ddc61c210a07b5d3f4c
-  cache_key: sha256:ec6bbe27fc3c5db4c46c9b6563812f1632c4afc81289a3b94e0eb4e741a7f1bb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:bb75c78ad677391ac6a75ecf3c387f6cbb23acbe59c7c93b59b70079fedaf9f9
+  cache_key: sha256:4951746e142c322495270e3cc957c34094e920e76432ea4ab2a54eda841f99c3
   tokens:
     contract: 0
     skill: 0

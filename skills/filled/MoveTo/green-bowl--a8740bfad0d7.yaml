@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a9a91da78349c37885177bfedd736f4f5fc949110b38e2e73c87f0e0874643dd
-  cache_key: sha256:5ba8f62dc7b30a57bd6c352ace07b4ab708156e42f290f861f5509a9d761cd58
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7fff39119b856de2b54af3badf99323fb281dc5db9b052b16aea77680a10bf65
+  cache_key: sha256:4bb53819f10543840383cf7cdcdcd1c291309d1abeb9d9940c39d46d57493f63
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b3ba924570d571a71b0bc55e4090defe6dedcc313d1ecbda03f44cdd7097316b
-  cache_key: sha256:74caeb1c161f45a41683eb44d535574847b16b7605cfa926eb634366fc647778
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6e5537803eb1feacd962aac0687bde167264fa296b425ab58ccf0f3c1b25934c
+  cache_key: sha256:2e3a543b6eff32b2f2fb99b6957513997d72a41d54545e52ad112b8990e3445e
   tokens:
     contract: 0
     skill: 0

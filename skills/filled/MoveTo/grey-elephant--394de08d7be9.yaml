@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c6087c1959e94fb1e786a7f375961d1f2384ce2121c5eda1d76de23df6718ea2
-  cache_key: sha256:0b98b092197d8e6d254591a532320f5438ccd13f961b1b587a249a62beff88ce
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0c4b989a73529f0d12faaa46c70bf47b41c275c7cf5e7e1d18f340f9c087d754
+  cache_key: sha256:a4d1a2c9a3a82118ae5c045daa74ece743327b42eadada0665878dc546caa52b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fa1e5a75efad6a7ed23d4ad58db98767e9fa5a8fc0865bf8a1107249051ef6de
-  cache_key: sha256:639bd8155f63389e1ca49fa05e1cdba11b573c3ae7bdc1927ed7bf316559e0a9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b16e149f5ea7afdd720622f2f893dd70227229528f532776d78e81f7c335eab2
+  cache_key: sha256:c9cf8c8bdfefda9f42b056a192e43930df21a0c3034707ae9cc21e93120eaa56
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:38c482765d03e18fda222e2e127c76dcfdf180b08a60ea4180ce00353650e0f3
-  cache_key: sha256:ad1a4b1bfb971d64c0fccd2c427e5ccc52cf254bef618a94c13b4f5224c3893a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7071f5640e7f3922a0b459041532338743ac31904fc2281aec5e04e1756e414c
+  cache_key: sha256:54342dfc30598d9dd29023ab83f3cd24e5e87ec169a9c4ea5bb0114115c777e4
   tokens:
     contract: 0
     skill: 0

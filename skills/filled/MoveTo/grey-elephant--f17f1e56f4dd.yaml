@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:61313d64c4379ca6aeeb312a5df8059deaaf78a9bdbfe2691c2046d540d1a7d5
-  cache_key: sha256:4a040ba9ee808a0f308b2e389466ca80cd94d742581ffcc104f0cf7547ab4a89
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:34290445d218f64e6f860f35333311295ea2a8e3f8d0a5c5c40dfb087e36be98
+  cache_key: sha256:1bfe7754ca3d898a6f525708152326e240714561a384eb96c47fc3a81e8b1cbc
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d5dd1c5bc4ae5419dfa847c09668c8ea553dc232022741c2410f9375ba08f938
-  cache_key: sha256:10d06cfb21d283fec3c7e2d3136facbd4eb923d27ef7a279921adbb642b85268
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f2f2607dcdb1c2952c055cc10e05f6f3a63bd733976f8673d8236315e7a19d20
+  cache_key: sha256:548aa0bbb7e2798d55ec60ffe4014a51a0c9d1bff9ceb72b64ea0dc554f73735
   tokens:
     contract: 0
     skill: 0

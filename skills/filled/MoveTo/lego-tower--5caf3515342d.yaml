@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:56cbd608e1238197ce2d88bd494f4c27e2b2ecb8f018053ca7c9f47d6a22f32a
-  cache_key: sha256:fc35fb069255d5c04648b3ad4d73b8e5949d7ad19cdf62861612785980ce643b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ced7d95bb12091ca9f767963295fc391c3e14e340443678939b134260a67809d
+  cache_key: sha256:e8d99c8054d6d8359d69b4db3979d6e76d3fe8958662702693e0ba2895ca1319
   tokens:
     contract: 0
     skill: 0

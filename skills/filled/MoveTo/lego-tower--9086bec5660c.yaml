@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9fe2033a0109dcc1b120b3ef319a05758084bd202a4861ef25c27f50f228bd7a
-  cache_key: sha256:d32de25c2d3bd58907805585a120436d0441dfdfd18601fa22bc4c711d4febaa
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f5cc392e1a14cba6b543c6864a11e993b49e86837b686c7b3fadb4fac02504e0
+  cache_key: sha256:97b9f4b6213585052b86c0c2d6e90b33824b260ea4222b23770eeb1379a28fb1
   tokens:
     contract: 0
     skill: 0

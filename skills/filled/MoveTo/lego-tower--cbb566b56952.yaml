@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:421f27ba1acb2a6882f03326d9375bf0cb315ea41d66f9e2a74df482b1cfb7c7
-  cache_key: sha256:8bdf157fdc3d45e83f89d9978f178aa2b3c98020da6f30db4efd48056c5508cf
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:816ee2e1c9fd7f3c19ba25e71262e6a4146abc4f908364badb2b3e968b59d841
+  cache_key: sha256:4730e7f1169b4383761b0dd97b2d34bf4c2ea570321be509d43e4df0128ab87b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e11c7fb33ec3e11dbf8c138dcfe19d35b23dc557568ea65b5c6d66fdbed7b16b
-  cache_key: sha256:c29c1151ab3c4219c9870eb6d16e1e53d8c69327b8d826ac227de27feed9996c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cf582a94512e8fd9440abbfbb8e1264519f5cb84fd95a5af8c4201f738e9d971
+  cache_key: sha256:1b75a475c73bbe738c132bf7b8d5740957026ad11a69ee0168d8aaeb6320686d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:98247e867c61d9a432e29a125b599d4354a24f38eceefa022fd4c2d713bdca15
-  cache_key: sha256:725f34aeee882c6f705529b77c92b8f7fbd8864d74c2b99b4318fb18fb616270
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:161aa2e3439e857812138bc02744f8c7c44f36724d0a3f05803fea722bec65ae
+  cache_key: sha256:e91d14f183ca0cf3e5c99b82a40b34525c01a5a2b35780800b7677e7ca9bafae
   tokens:
     contract: 0
     skill: 0

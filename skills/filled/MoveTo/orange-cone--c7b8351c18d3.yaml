@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:00e9da40290dbefa4c4a738ddcd2d3b1751d43359b4adeb54a65effa2516fb0c
-  cache_key: sha256:90148e5250ab8215140118a4551ed930ea70b2f4fdb14f6381acd1b1cb4c924e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:4f03019e863c41503437846bba1c93665fa49e71d17a06cf29e5947fc3666059
+  cache_key: sha256:8059489766aece264e46bea0f344d8686853f8770f8e3a30c5d414ccc298f6a4
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8de4797883bf8de92f8077b84c50a12c1d9b4fb09234f23d4a927d7ab90a22ad
-  cache_key: sha256:2c256bdccc0d91d70f654575521365e185e1cc08ae96a41e9e7f43dbb6c8cd58
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3a1620542a7ba91e2d176890ab5859532321bd6fdd2a8aeaab71f862dc8b3cd8
+  cache_key: sha256:8dfec15862a8c8605f79e0bd6436ca9261d257dcadc20113a2a534f1b4919996
   tokens:
     contract: 0
     skill: 0

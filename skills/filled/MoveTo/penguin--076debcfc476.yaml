@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9f44b6ddd7036eadbc80250bb8220ec687e49b1a3ca781011b6b0e251ec0789f
-  cache_key: sha256:d16c5ea19d4ae104ea92deaf3aa8ecd17e4295af98cd719e4592acef28db88fa
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:25c85776c632e8ec767f177965bf92309b89be6d491f6a6186b9d32ab960f37a
+  cache_key: sha256:a2108b3831fda3cb0f152eab67ba18959f5ab7bbbe8b439bd32f8407ac7d3f71
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:29ab8132a0e95158e9ff84eddbfc0fce20f5f269fa39ab25f0e1feab24d8e1ee
-  cache_key: sha256:ee5f8b8e0df47cdcbeb78591d5121ba9c0b60f1dbf24efc67965ea54466ebe2d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d4b6bd7762aff9c37e50c127af9893295e51f036c446524e1fe44b049d716244
+  cache_key: sha256:2f8bfdb0b8daf93d5764702d6ed7180479c1433623eddd31fad0453122b37be7
   tokens:
     contract: 0
     skill: 0

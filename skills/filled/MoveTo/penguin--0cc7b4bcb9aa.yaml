@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4eb074411fd8d2782c66c88f30a573dbbe3d25caa584f4688b7c72f10fcc2d28
-  cache_key: sha256:0905d13023461ec25e8f228d0d5b2e4de89fda6bdb5ca823852900dbcf5d5bdf
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7dbba2c1e3495ca1e8edce713da51548c6d73ec00e7bfd7272b64a1e20fd0484
+  cache_key: sha256:f50e913c191a09fa59c505edab137f7100b51c4e8a1b3df61b88ff29883d5f80
   tokens:
     contract: 0
     skill: 0

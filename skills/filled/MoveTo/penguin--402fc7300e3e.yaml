@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4100d86f7a35eb3da75c7e1b5c1da55ed2ddfc0320f2905c6b81e8f1338b1507
-  cache_key: sha256:8110cb98a1e1080ba2f219e896688d6645f147b23a13f691cefd89db7f0fe73c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1f1d1643114882e2c8e39540b94522fc0509f16a1775dbfa73feb3c006c11f4e
+  cache_key: sha256:78b8c9f0cb462b79d19e026d2548183010a3136277f4567bdf1a2a53649478c4
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:00020191b41ea2cf54225f3150ab73df3ab5b3e49cb45c8ecffdb2ab7d97cff4
-  cache_key: sha256:1654abe7f0f023f4ee10e5d176eaedecbc10ff61236afaa3ef1be4bc05a80007
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:27a49c523509d34e70c957b9e046b02eaab8c61f40137d0a4f003ef6524ee547
+  cache_key: sha256:12fefe2c0d634afbabdd4544025c051922b3d2077b2dbc9d362dd49571ffce3b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:47ca43040ffe10824e3b7aec3ef8473bc23c6ee2f3a2db1df5e4ddedc7498d20
-  cache_key: sha256:727c399fb6d6b05c6340a552161352b35ad47f3accb8b7a39c0823410d37f150
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:28d34799bd45c50f5a84213ca2a6849245e42c6d3262db86fadd2c438d7e19e5
+  cache_key: sha256:50ad83701ee30f4d8c22ab18fe4022fa5bcc930773a784023c1979c3b63a8608
   tokens:
     contract: 0
     skill: 0

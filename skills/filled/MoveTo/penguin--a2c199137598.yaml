@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2ead344cbaec8100ac00cf22db66856568d43d2bbc900b996362dcff0a7239fd
-  cache_key: sha256:beffe6485224883cd88c97fbab6881dcefc08b6565f50328582400b787a03d24
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ac43d5312c2467a37dd4c2dd0948300ade411ed8e630e0696d2d11ccc3186f7b
+  cache_key: sha256:4ef7f2bc0545b8bf1287b911bc38ed1b5b9fdf47b07973ec472d9d59db17b79c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0faea376e8793c1d5c20f5cb1d34b4b694292f0ac437ab313f7ffdddbaa2074d
-  cache_key: sha256:8aa237d846bbfc40644641e276da770182e7df026850c16632053f90a8921c16
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:be6efb99d9a283ff22200dc7ebe8aab36f98d9bfe5291bd0e250d3defcc5be2d
+  cache_key: sha256:55a8ee440264f8d94d6383848087b83c0db9e10d96a0c25cc36240ab57cd1d1a
   tokens:
     contract: 0
     skill: 0

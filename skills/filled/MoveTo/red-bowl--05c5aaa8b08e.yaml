@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:813cfd1ee30286f2c0e117c2bf89464a6b0d06e97351ab9c757875d0e0e9f1dd
-  cache_key: sha256:c45c9b3765fcad6f747cfef69068fbcda039668b4788ddddc27b16b4d3e89dc7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0adace77798dc1326ecd0adfb58b6b797dde4a06c49f5ab85d2e380f74d56d09
+  cache_key: sha256:a6efde53bb8ecd901d105dd001653e0ca5ed36af615f62666c88b5b0854ddc29
   tokens:
     contract: 0
     skill: 0

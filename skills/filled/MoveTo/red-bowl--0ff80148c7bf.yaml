@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3a78364ceff8882730ce513f1bbf011c4afc6f0b18c290f2834569c52967752c
-  cache_key: sha256:3b2b6ca4cce58937e73d0fbf92b98145ee1384e4c5e0d548b01ffeab81e2d81d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:08406f8da2b32c87c7db4aa43ab33cc3251d11b517b57338623e15a448bce8a6
+  cache_key: sha256:c06f55e8e1092e16347827bbb8c118b11f7fe7ac4ee737e1c25fcf0459592784
   tokens:
     contract: 0
     skill: 0

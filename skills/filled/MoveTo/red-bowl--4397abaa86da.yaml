@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:504b94703a3df49cf04bcf36aff11c27150f74679a3bdeedea9615763bb6fbb5
-  cache_key: sha256:79a3458dd7caae7098dc27ab40004815d68026bab670de56333d68d28451088e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ddcf02b156ae360283ce109c63924027956bffb8af19d757723bc0e897094c61
+  cache_key: sha256:41dff1fc38b39ab1cdd897e777ee6437f7ad2e802f17ef5b2406e03558bcc62a
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:48b206c07633f916580f55d88e1cf679f2fdbf2c53c49efd75f01b2b22bb1283
-  cache_key: sha256:a50b9708575120a7fc0b80feca15fe2a07258d611bc49602bddbe1eb0b8d8c67
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:94de848ebf63e877fad2689f55f2694d69fea0242ca75028743e02bac45f773f
+  cache_key: sha256:d4a30783ee8ff819b12af62e3f2926544ca424c2624b7a7fa375796156e93f73
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3aef4df9f2893ae6e8e73ebfdd8c21b389e1fdb0a2d8d7a555d24c1237ea7333
-  cache_key: sha256:c14eb2509d1e5da47e048dc17f3c5b5ddf70fcfe4a378865a18b6b7b5aaf04b0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:9eabd23fe1910a1bfa0b75f8f9fb0f14c1a16d3c1d726f2c51c08187cd41fa4b
+  cache_key: sha256:91f764ff2d77dbdbb9cb20cc6466c8aea837b1ba91994b9e7ee90ee1e8c83a73
   tokens:
     contract: 0
     skill: 0

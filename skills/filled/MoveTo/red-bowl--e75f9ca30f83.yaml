@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0c0efac3cb64c898d28d6f117f33dbdee01b285613b12595ee283f94b83e7acd
-  cache_key: sha256:d6715e981d19c597cc211e22c8518d7b8f10bb1ce6be5a0cb107a91d7491654d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:57ec73c29bfd13caa627e1f3b77bc834154c67e59e0d70e33ea38ed2222a7e46
+  cache_key: sha256:984d30b327c8ce438b0a9993b8c06d0d5b6bc20604b6f869719ea8349ddf2a1e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f40b320ca87a2a82e3b86c81cfdb94bce344c669969ab3170850f29cc1836dd6
-  cache_key: sha256:454c906fb38c7dee85e30dc70cb867d7986810db5e9f1bb654886a0b9e6bad5f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:daf2dae7e9c8dd97a02d062e20f69702be3748b8a613967f6623ef3ff4776b92
+  cache_key: sha256:bd1318f2acb1c37cdfee371fde67576eba4153b9dc515186d285f72ecab92d9f
   tokens:
     contract: 0
     skill: 0

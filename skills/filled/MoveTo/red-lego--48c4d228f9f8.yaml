@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:79a49e6f939dd0c4117c9904a0f8f37b59ed4d1aa8720e8a57a6a05316ea21af
-  cache_key: sha256:727a6d5566c438b7fe82d0705e9cb9569fc267c223f23e6c363a1d0f94429a2a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b706b29b529b6d104846410fb337f5788004c7b819a68aa357c48996ba8e30a5
+  cache_key: sha256:b16baf7afa878fe8a3d1e4a97b9b27c98c9b5e1677733bd90a0c4422aff84ce6
   tokens:
     contract: 0
     skill: 0

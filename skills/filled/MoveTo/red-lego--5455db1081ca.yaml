@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3121401c444ebf55c9cbf2ad08ac82c2b5e05ace1ebdee247622ac504aad6b92
-  cache_key: sha256:e284ba73240ae1e497abdc5640e140e3d05d40a183e6afef1fe9c61c1ca6d8e9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ff569c2b394f925d9db0a2b30108bbbe3535475a2612bafec93adebd0dbb7cb7
+  cache_key: sha256:65d70e9002bca72903541aba78d8e75b902e40c4567a2ed73ff121b370aa2bad
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9ac5f4242e481f329351f6f056a23416592165e550b8eef60bd270926a96761d
-  cache_key: sha256:88ad3795d84d90c6768b4f69fdf37f6a24bf08e509758f72abee86431eabfa03
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:40a43cd8e1e59ce06793e05c0a760390b4a2cffe68caf40775536a116cb61bf9
+  cache_key: sha256:89424e1440d0c693717cf5cd99d422c7f2892b7f860fd071ed2097c2853083a5
   tokens:
     contract: 0
     skill: 0

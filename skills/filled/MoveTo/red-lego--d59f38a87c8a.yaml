@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2c0e5c6ee30d8bfb0045c539063a7483bc2ab87c8d26a1ed50e1b5a67ba29a39
-  cache_key: sha256:0d2021c55faa6125e10477ada4020be5a76cf9721552b8acb35609c2bfd8082a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2cedd8d1976141aca6419da7a97a03bbdba7ccfa31a9d8b3acf019bd296d07e9
+  cache_key: sha256:a1ad799ad040c50e1ea8bcbed167e08fedcd4e496b8857fe5079186b4954db2d
   tokens:
     contract: 0
     skill: 0

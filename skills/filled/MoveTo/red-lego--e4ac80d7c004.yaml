@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f31645e584e3be4d5189b4439c10d6ac264dee196917b1410a8e455695b7373c
-  cache_key: sha256:8cdaa42a5820a8a0d9d9db5c28db330a7c5c575d3b6ee5cbefe3c0365b774eff
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0b2eb6e1df26a3d490c058ba4dc50360e6dad2216442352e5121fd14443b3b77
+  cache_key: sha256:ff57657f6219dd74c4b289eae1e5b78615837f56b0735c784382cc7dc454a435
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:efaa7913b190b8409ac954e544005365ed3bbd5d184c715d9201fdca9bf1b401
-  cache_key: sha256:1cde404e722d76ccb79bd764dd9872a74d96bf88baeb37b174faca7134643a10
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:39f15014ad016301c6c216b7ae9d705d774bce99895c0bcbcf2058588fb22111
+  cache_key: sha256:6c1b264125dd5092e8c3fc82afa65b064fde266ee322f42bf14f65105537df46
   tokens:
     contract: 0
     skill: 0

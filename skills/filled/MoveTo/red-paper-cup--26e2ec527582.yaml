@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6d2878d3ad457ca5da5eceae1c84eb2a63c85b9166dbae78b3fc168060e27b8b
-  cache_key: sha256:80347fdf1d2f47267863654ef1359213c833fd925ce86192ce91bcb728f11e45
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cd6da258a49571a3ba2cab0630d1aba7f4807091dc5f95f05795f87a0e1bf146
+  cache_key: sha256:5b49639323607632d9f27bef0258aebdfc0c8fb4fd4132d5212fd3ba61022d74
   tokens:
     contract: 0
     skill: 0

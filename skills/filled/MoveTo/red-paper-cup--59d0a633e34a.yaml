@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6c8b7d1c7cc01455582b00e1dd94ec1ae98de16ea97f3e9effde7d72404702ef
-  cache_key: sha256:ca0732ac0f2a2be1f58ff523d4432e104662eab8549755655194a0acbcadc69f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a26ae50d825900840b343c11ed0a55e441cdf2afc974ca072d60adf3488a148a
+  cache_key: sha256:07fb97629e77514938c8a0043363a226e290c6de6abbbf88de164551810daf14
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:83bd8bd48a992bf4ef89fabf17afc1c1d453fb786ed0095c2e13c5e78ca32d4a
-  cache_key: sha256:92c27af77249ecbb7fe39ec98463ceae9016aded896304a84e15af085f364d93
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d5c8fe21992652b494919b4571fe8637071eaf5e8236fc65eff8eab11865057c
+  cache_key: sha256:98a97fdbc4d5aa47835d4bf30b68d66ce7cff37fc288ddef6117d7e3ca0c1b8c
   tokens:
     contract: 0
     skill: 0

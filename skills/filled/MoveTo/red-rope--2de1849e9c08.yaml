@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ef5f85334682cae9421103c90ec4d3f050c3ec106783355d799a34dd31fa7265
-  cache_key: sha256:b51d2db2e0fa3c9eed20b1cbd85e5365a28436fc9380b2382411540c802f6f08
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c0db922247983f8736f042549312f6e88b71cc2941386a387098a8db13d57fc9
+  cache_key: sha256:1eba230e47be108f8ac21b608172c7c506b6f3b35896649ccc43ffeee0854cf6
   tokens:
     contract: 0
     skill: 0

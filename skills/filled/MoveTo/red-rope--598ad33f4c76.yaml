@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:73bf68fbf46fc2cdb54c8ba98c53ea7e17ad766be9bd1a002fe6a82026cada4f
-  cache_key: sha256:7ff6be7ee288f322cff8d4a0661542d87cad76c3adf2ecedf76e2c51d7e6a49b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3023a7920da45001097a844ead575a947c6a3677bd8bb3537045643a8f75620b
+  cache_key: sha256:a770431a85ef12806f42bed7d7e350358f659a50ccd7d924fe2aba923e06af7d
   tokens:
     contract: 0
     skill: 0

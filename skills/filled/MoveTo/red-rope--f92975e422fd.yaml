@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bc0f25eccb50ef014c3b350e58c8288e602700bb0f769731c51d6db4f05c76ee
-  cache_key: sha256:da5ab31aa75d220e7a3e214cf8360fa8e62183593bad5400c718c374000f690f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0d8757f65782fc7066891d1c0d3734214a6b6fc3652bedd1c310d8ee54a9d9d1
+  cache_key: sha256:12c0fa279785187ecb751c72c11f7be824163b9106d70c5a8f7b690d7b6c9f3b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:09540ca794fd3fe1f0a743089740870e0ea4e4261b05f75e332e1d37cf190c09
-  cache_key: sha256:179138ab6b443d7384147675b27e3c6fd42ece51ee51fd1e8f178caf385fa9a7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:056482b027111257bb2e6a200cc9c6860db9785bd07a4683a46f8f0850db8e6e
+  cache_key: sha256:33d18d6d8cfe4bf5d66d29379644a76ef1be0ed7183ec4966ed226a974f656d6
   tokens:
     contract: 0
     skill: 0

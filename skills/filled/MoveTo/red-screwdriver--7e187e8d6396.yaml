@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7c6e521ed668ddf6b84711a962211979a9ef6411ed0d9013e0b7cfc5dd467b38
-  cache_key: sha256:3eeed94234f803db1a05d6c20cfc621d61dc2f8ae67b0dadf4bc9e6f68ea8b45
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:143f10f9c9ed10c52885f02c8df9b48a7e3f30b219cbbbfe9281fee71c7bb87e
+  cache_key: sha256:e42121c3724d1f145a1dbbc817c0688181c50d7bb3165ca623bce5544616c2e0
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ea060ce2134b9cfe17226d854a05f613e02c62659309c5b240164e98b5904cca
-  cache_key: sha256:b0ee4ede2dc29f76ca313f3e36f574a202e83367b5491255780fc380efc3eab6
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3efad8a36d1a1e46632e5ae78b52b88544816f0b917d48a80bdd7eeb37ca5307
+  cache_key: sha256:27265677bfc4d7d87099d67ec43896618c681775c20c916f16b8308277947325
   tokens:
     contract: 0
     skill: 0

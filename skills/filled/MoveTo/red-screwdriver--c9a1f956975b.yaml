@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:be7c5f089962e88a4fa026bfe8bb6c376e02f8d1ce6c08156fd32b4e7015172c
-  cache_key: sha256:311b625f0e9dcf1ae6a935c276c35b8fa84b7e542a8e6f06ac994cc6842030e4
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f1dc13eea8d5c0f6ffcefc6e4aeee1b5fdd04b43c6fd584467775ea55792c687
+  cache_key: sha256:fcd6f120d3e34fe2eea9056b6837d7c392abb7d608250b2d264acc7c7614a587
   tokens:
     contract: 0
     skill: 0

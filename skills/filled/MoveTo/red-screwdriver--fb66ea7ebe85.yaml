@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9b0902c7308fb11a19e85ab3325fda0c466c28aa797e7d5a98a24a0e92eb5900
-  cache_key: sha256:6329d1ed2fe92b221f5a3cebfdee11e9414bb4c6f5f5cf5d65989cd24fc20044
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2b163dcf05b1a5b45909e57e627b2b7e13d9d7c1c3f00fbb49f0b6faac2ab4fc
+  cache_key: sha256:03d9575dc123378464235e515e46ff07f04dd112411cbcdc01c96b494041c89a
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bf16d3e280e64977f34b1fc0929ce81ecc5966e548f63c25dd9f954261bdd3e2
-  cache_key: sha256:8a8712c5fb1ddd770f8e916fb44114c2113dc88c6b048168f80bfd0d02e7aa9e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:37a0d964d99147f0a705e5d35c75bd75275c4a847c33156c5a166bdb47623b65
+  cache_key: sha256:b1029f0133a0171a177d0d39791dfe9e835fd452f0098d6720fa108777406135
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ced225866f03d50023e6092e78cded72e0926c04a4b94b6cced9f12f405aa988
-  cache_key: sha256:ea082f2a7b4c316a9350a5813cc2ce3e82e5d80a4e1b8b4c2826324dfe682ffe
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c1cfee778203a941e68535c11e83b2c08caf3169cbb7df7cb6ed82e5443d95e7
+  cache_key: sha256:9a6bfd214025cacdce476bbf474539671698eeac64ebc76a2afe5c094a38984d
   tokens:
     contract: 0
     skill: 0

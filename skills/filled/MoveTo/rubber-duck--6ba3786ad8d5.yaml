@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:44e81d253cfc0b949426dc04eca6ea7b88535beab9111afa4da6397699035bb5
-  cache_key: sha256:955aed3be0c482aabd9a4487ad5f4599b319bceb92ae7838da8484baeeedcbc8
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:8b6ac93e20751e155e83f635921ce55e7d873cf1fb88c80c017d6ddfdbec8bc6
+  cache_key: sha256:09a1f4da87d0c68cbabdc9abf7e8f784598faa334741f5306cc8616a0c3d3d66
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bc74a0d6e2e35d7f45f98e7cad8cc6503ef896100a3dd5e3303dea200f3b28af
-  cache_key: sha256:aea3c3858b03a982d8d29fd4e314a17d434422295a89cbae83d8de19b2140117
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:aa94b8c2e5ce67e2ee1f325bdb995e2c401fcac1f266c6dbcb0414346913daa9
+  cache_key: sha256:b0b20cfb8b2903d7fe9f692ab57467dfa30df12a726e5206babd1fdfc1174756
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a5895a07f7095e62dd5421cfe5b648b9ea7af481ad3e801a829be84f0f392e31
-  cache_key: sha256:1ef92de034851d406d6db24a3fe70390c32a9c2d202df0938a568b6712e4e2ef
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:8147ef48cf1ff07df668364d6e1c0b2e5d14d84f4d1bfaccb4b3ff1c2dd84429
+  cache_key: sha256:af57174a9e281ec58f8457cc1557b5f26d2756fc4cf41bc20ac54bc8b68f46aa
   tokens:
     contract: 0
     skill: 0

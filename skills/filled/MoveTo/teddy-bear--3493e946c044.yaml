@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f4fc09367f59da077297748f75e98076e252007436ffa0235175f5126ff163d3
-  cache_key: sha256:f70cf00ba158705387591a8fb2902b0af6f752ce8607352a11df9b19f45119db
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1fee244f11319b65e69f6aa6caf18d83f86d4dca07e9ae049df4d69dfa6b0f1a
+  cache_key: sha256:6aa212aad4402ede2d0c8d460fe9e6a45ed3e6746843715eca930b4b54e933b0
   tokens:
     contract: 0
     skill: 0

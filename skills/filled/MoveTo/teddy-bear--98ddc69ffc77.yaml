@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:02595cabc7f2e53d2193cc5a699b6c514361bbaf27af8ebc645ba57937e369b3
-  cache_key: sha256:f683c45bd6733c40c3b5212760dc651968e7e0c38b6debf4f38275553bc4d9ac
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:789777a62abedb1a6c9769f8fd0af843c647452429a675345db5a5c5614a50c3
+  cache_key: sha256:23f8af3a7dfcd16607ba3962f008c1ccb530a44c60d2b197f091e54f55a77cc4
   tokens:
     contract: 0
     skill: 0

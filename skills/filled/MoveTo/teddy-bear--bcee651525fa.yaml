@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9b1a132d392a8f3c109144a617a479d1a7a546ef7354220219e0368f85ddbe2a
-  cache_key: sha256:978bab12ba6b388a4971db9b480fa3bb5c2b9d1396670ca922bad0cde9108ceb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:48e04ee3b8caa8668f838d60d1026de4f5d96dae0705c835f628f34414008eb5
+  cache_key: sha256:4c4eef862a5b88d49a8444f1d414bf056d040fc20179505c5b5cd9476a5be791
   tokens:
     contract: 0
     skill: 0

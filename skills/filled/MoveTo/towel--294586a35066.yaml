@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:81e4218a8de8fd4b869151019343c622eccfcbff4b7de4968d5ca1dfcff265b8
-  cache_key: sha256:d5ef2e6275eb2ec304352e12eab8e22741934ff8040664afac3518b1d9fb5538
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3bf3acf246ba2b0c28ab69d797382cc6892730de9dcaf97a98337967bf78f7cd
+  cache_key: sha256:ca90886ba38a6b2d81039b1aef2f116d009cc25401619c9817efcb035bd1454d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9db15c9b4cad5a2fea14bff04d2f6a67da167e3555fe267ed60763d19a70f914
-  cache_key: sha256:3a247674ee24042f3ea880445b9ee2acc9ae1c9d4ce97d9952887a238d5744a2
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a12a10299c78fdd6d0241b118ac7dda8306184d3d17b65cefaf0129f3a6cbd1c
+  cache_key: sha256:2c5d3b5670b74b559d6049a79e8fe6750d5c25c02255e7b7d1254499d8df3791
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2889fea966786e27b66d1ddf0264232eee5aef30dc4b264bf47718422c6f283e
-  cache_key: sha256:d0b0db79220ddf77c3f529f99451da324b140acdc5c29f030361a386233f6cba
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ee91041d25e7c601c6f36050a2e4e3ddd3174e901443c4a8d1dba40bdec4e190
+  cache_key: sha256:5f647ede339f7f82d207e9fdc911960d8cb5634588673895aec56d588d981cdb
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5b1f4f72e0ec1f468807f4dad3279411ad5bb2e6104c4ab5655351e16d1eb052
-  cache_key: sha256:57697809bc75179fd7dcd3172f624b691e1e4a7be98f40c7b801ab1f9def53b7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f012b918cf09c2d83cdc87ef9f57d16f736c77e0eca86f588672ac913458d02e
+  cache_key: sha256:80cac70f2f694785bc5fff8e58c874f13da57027a2d4d59484384f1b82077ddc
   tokens:
     contract: 0
     skill: 0

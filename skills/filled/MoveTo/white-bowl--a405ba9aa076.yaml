@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0ee8d6dfcc6668ed8b18054f1ba183bc49de7741e87a661daa5e3424c94fe9f3
-  cache_key: sha256:e0c0ef89e0337df746d478d8a2a579c8fadc9cd73a663780226a8681af1a3162
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2636f7bce7d44ce91d27391b11799da9ed93d17d9dcc98dc2c65021c3f6dea27
+  cache_key: sha256:836a29ecdd2ec5e24466d11434fa6c5c2f3a2c7e4bf35f0edea92f6552f75bfb
   tokens:
     contract: 0
     skill: 0

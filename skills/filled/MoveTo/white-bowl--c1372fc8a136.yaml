@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aedcbaef503239d50e52a1cd53c97649e27b497d3b8164965af12806a57df26f
-  cache_key: sha256:4bdd113c9a208f59cf862df5b44ce6fd550c91f6b2ef791fdba3bb26a72d7d04
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:df1de7bd76a1c962b92c2262b6307075ccf1ecc5e112e211f745a5afaba3b16c
+  cache_key: sha256:3a82f2572fff1a0f7742edd51cfd5f85275673e475c66bd20245ba71346103f4
   tokens:
     contract: 0
     skill: 0

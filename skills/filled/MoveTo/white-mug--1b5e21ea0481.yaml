@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:754794e575802cd9bc6f4db8e7a7e7e2a500f0c273f1b2b5622e3f8af23d8d13
-  cache_key: sha256:3d76e5d3c64c33fef69a6490fdc5cf9d38d3f3b767169d7171678efb0bc5300f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:86edba25943ce70619c454825b80a9ecbcac55607b02aa513e03d6dba0548ac2
+  cache_key: sha256:c223cfc76098fc803a2c280a83b18014787d2d8f846bd2138081da534e9aa7ce
   tokens:
     contract: 0
     skill: 0

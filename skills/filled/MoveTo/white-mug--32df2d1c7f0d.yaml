@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7c54d81974fb81d9f0fa79b3e648862c11dede67f2a5b43843fc2692016fea06
-  cache_key: sha256:43dc736fc74c7b6cbff30b2bd1ba04f7f3b2f635dc275358b15b525400206aee
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f3135c711fc7848387ea93e3d96d761dcb3b99bc5d82842a38d7baa5df152bfe
+  cache_key: sha256:be189b90b6c8dcd57c16af09457b2c64ccbf0f2a05feaea4d06705091f0d29fb
   tokens:
     contract: 0
     skill: 0

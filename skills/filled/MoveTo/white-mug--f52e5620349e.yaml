@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a83c6e909f7e402197ba169818ebdba89b760ce527e63438fdeaafcb4c483c09
-  cache_key: sha256:7e074129ae5759d05d0ae8fbf8ad8e5a8d7c117d022551a0f8ad5f64aea18c1f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:eae3cfaf4cd24d61d97c970791971f42111276170fd6b17601152ce625ac738f
+  cache_key: sha256:e3d61c82bdb3cf35f5b2733f31ad88820c4fb6ff474d6d8090f76e41899b9c42
   tokens:
     contract: 0
     skill: 0

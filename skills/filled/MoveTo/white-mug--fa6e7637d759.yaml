@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1bc50fa8b75418d5bba0b382f752691f17071f5b3abf2500b9ebd6ea61d66861
-  cache_key: sha256:65e6cf5b49b0c846a1e0d8ecf8571a2bbc1d7a5c0eab9dc92db13946b9094351
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:41e6741f608fdf20ceefec7f61f3f059bece2f65a75a19247fe1e3b9301ea277
+  cache_key: sha256:85446dc67cc2ffe9fb61b46b97d6dbf71540de5efccae05a20d12d312928764c
   tokens:
     contract: 0
     skill: 0

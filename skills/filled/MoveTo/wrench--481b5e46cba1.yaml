@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f3f921098397236e925852d4643e2ef77493ddb9f441d264cb07845130b6a229
-  cache_key: sha256:bb43d2dedd8d5dcb13ab9fad613a7228cb19e667980dbbfac1bd9f38bf511c43
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a5be2f4c14027e82c0eead11ccf4000c0c615d40ea5182028c4189cada28570a
+  cache_key: sha256:d20aa2d3ddf8682f14b7bff2474bf86f8b529d35fe70b5ac62c13860c5232a3b
   tokens:
     contract: 0
     skill: 0

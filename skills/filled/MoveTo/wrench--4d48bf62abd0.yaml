@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3840a87ab3ca93aeabe96bc1fea54555918f4bbb86573e9c2c60dde9871717a0
-  cache_key: sha256:dc294dba7cff17725226a7acadd5fc8cfa8c03b45af5d28d58d1e4e8db5860bb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:61c729ebb528b76dd91bc620caa5df0eaf6e5d17179395de259773a2ad4bfc18
+  cache_key: sha256:ec479544da08e7062585815066363c8e1368e5dfa572319fde7f9452284f032c
   tokens:
     contract: 0
     skill: 0

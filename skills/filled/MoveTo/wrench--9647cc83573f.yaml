@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d88bfef958997ed5ca3bd61cd8c61ac16bf2cb847f00619ce362ea1d2a1f594e
-  cache_key: sha256:d831432fae53e1ad510e30e93fa3c77cda4b854b6596e24644cc67f001e53cf0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:082ddcb219761f234b1fb485bdfee120d3513f8e915ca4f1f05b44f96db9a02e
+  cache_key: sha256:d812b51a548ae7a2d85d1c9e795ad5c0608c25196ed3a38920496bd7cc52c616
   tokens:
     contract: 0
     skill: 0

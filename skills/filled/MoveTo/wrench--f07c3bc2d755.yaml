@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4e0843141f63aa57b66744ac0af6db5e79b1e5856fe44f52626b9cc2bf586635
-  cache_key: sha256:8b0c7d6724a044ff7b189a85b41db0d3779ed18c5f5c7b0379ea44d7c99ffe38
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:e29e11b7ef4abe3e7da312d7abf3e64843c31ef381aa27ac7a20551becc45810
+  cache_key: sha256:35ab7c624584da445aa0ec0603f06054031ae3d00683aa6f339f470b857a55c2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6fd32565e12640ce442d909f7d4097fc125b5e4d2e73cf29fa3acde8897bcd12
-  cache_key: sha256:aa3e5a9fc7820538e0b8e48e9d2cdf832211b7714482b3605ec4a48c5acef814
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:677ab193fe51297e648045831c07a39619bd7e5b46ae90b7f0ff3b380f1d5615
+  cache_key: sha256:8a6500fece7b4a63b004df14b117b775c7db15d012a17faf60a61d5cdd411bed
   tokens:
     contract: 0
     skill: 0

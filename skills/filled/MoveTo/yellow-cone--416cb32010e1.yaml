@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e13468c7775737974456ad3c593ea4f6e766714bf588a1250feadca9cd46ddbb
-  cache_key: sha256:1e0450e833e960afc713880966a43b81a46f691977a8a4f1ebe3b3a5f93fda94
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:427feb48a8deb61bcd5e4a80bf38e00db7f941a4291676688db8716937017d50
+  cache_key: sha256:0f7cfe06fc04e0d2cd1a877d022e954c9d6eb7f2c906579f5301fa8a0834e34d
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:245311495c3788a834a1fae248601b970eeaaa30242170c3310a93b3ce6c76c6
-  cache_key: sha256:b40d5ac398c20195c83a6bb3892bfe13cb5accac60ea96c86dcd59fe3da6f870
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:52a80ca5f9b6d0f13154f5a635f57967e26cb4ff680707f8b6bc9640305c1beb
+  cache_key: sha256:db81a3abd576113d341f5980da1ba7b86ea44b2dee8e0ce14dd689b5a3eb2dae
   tokens:
     contract: 0
     skill: 0

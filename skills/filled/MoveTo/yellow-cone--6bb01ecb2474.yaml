@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:88e429c8491aa22c8b8d2daa0583c2f3c1469ee1c1036390534cf6bbc5ae7d9a
-  cache_key: sha256:85454676b4b368461c9672a88ab28e5e0616fe6d19556f4088c0ad631427fd4c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b0860558e302832eb935dfae2e4091444c4786684c6ee75a14f2a48e608f12fa
+  cache_key: sha256:6828172da1cd88a3098358cf77a2a55dc58eacfb6129500f3737efc5f575290b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f0381ecb555a3328bbe55e958b6c67eeb02da1ec179c1b10ef495651ee7c613f
-  cache_key: sha256:28fc8eebd23fc721fcd69d2a77a74914144ea624553a38177e337bec3f1d6f4b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0758ae0aec78b8ec510321decd5fc007f657abc31e35a6ab77066dbe25f45cf9
+  cache_key: sha256:a47bf830eca8e02c68a073bc583960d45eb9365daa0d0acd4e9b106eda82bdd0
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6fd32565e12640ce442d909f7d4097fc125b5e4d2e73cf29fa3acde8897bcd12
-  cache_key: sha256:8d63682d07577360a12980399c4d559974138e86e88a3bdf54532ab25632e7da
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:677ab193fe51297e648045831c07a39619bd7e5b46ae90b7f0ff3b380f1d5615
+  cache_key: sha256:e367f2fe244360c76b24a999a296c83af90db9b2aa1076a0dd969a1f69cbec76
   tokens:
     contract: 0
     skill: 0

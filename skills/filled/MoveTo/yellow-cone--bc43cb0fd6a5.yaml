@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bb7e2c48a8a732e28e7622ae50642ae02b3d0c09ac393b366cfa4392ec9cf0ac
-  cache_key: sha256:82adc3b5fb038776f879248ece5d9b62ad280e3057419105ad27164cd6286358
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:196f641edc3e42112310f1e78f3e19721608ad501965af72d57179d588c9ca82
+  cache_key: sha256:12383a9b4b4d168bdfd620ffb7dae69f611622012c0eb403ed79a3a4c3bac601
   tokens:
     contract: 0
     skill: 0

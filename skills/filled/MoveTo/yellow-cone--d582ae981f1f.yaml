@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:077edfa70898444e4406c420172e63f8c3ac15e01027ca897b6c6b5d22f01e6e
-  cache_key: sha256:013d4636a9373bc60c225535ee3bff2de0d1194fdd6173a997a634d37488518f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6f3ecf969d0d853d0e1aaf0e9d11f7df3e8a2ae34b626f719356cc67828704cb
+  cache_key: sha256:04a81559a5f61bf0c400add2927f33ae73d00b55e343976ae749c941c9700fc5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e3139677ad1da598294a74f6d8cf3db5098106a04316e992fe8eb272fa17fbb3
-  cache_key: sha256:22d05d5498f47bd085011be84910710364eefbec6b3877c2e68445d0734e88a7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1e5405f8fe2bd62b786a5c9506dc6bf0d86bfe575764bb4021a601a8713a9acd
+  cache_key: sha256:373b3b163cb4291bae939cbde146166c7b7a55b51409a9fe98a33a58d28c220f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1fc650c6c4fab0043451202fdee2a2f80140cde3da853090092fd07c5c3896ab
-  cache_key: sha256:1696b7c13d4715ca5b896dea4dfcb8b47837be2a436294b1e86e235df081f9f9
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1ec681d683a25a7d0549b727aa84f0be6e1e72f5221f8fbd486d3e267e1a5807
+  cache_key: sha256:989a2c67acb1378f02075893ba5fedf42050a12e0dded4be2f226b3d809e9047
   tokens:
     contract: 0
     skill: 0

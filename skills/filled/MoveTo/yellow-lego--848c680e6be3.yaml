@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:54c655f4f0958d91e571709f875f1755fb0228bfc285955776ac128404770cb1
-  cache_key: sha256:1ed45b6a90fbd3412e195864f3eb5e60efdab01f2515985c0f26fcb096e6c9dd
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d2cf6acb6de547f060ec9ac37ef871a7685ca3067b2f580d873c0c1b16bf9861
+  cache_key: sha256:6ab2921d37006743e72eef73cb353d485d187c5728352d9f8733f983dfefcaa6
   tokens:
     contract: 0
     skill: 0

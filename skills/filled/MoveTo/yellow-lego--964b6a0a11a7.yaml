@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:266e536646c2e363fe63d5ad0fc1dfd98240727b56dcfe02b294740cfbb3957a
-  cache_key: sha256:52bce3d6df9eafec8f2e70d6a48895eda6d042b767cbc005f490ed1c90a5b026
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c07a4aa9a6c3749741860e1d6556c85d3c00c4b49f3ef3c70c50e80afc245975
+  cache_key: sha256:d14bff6785af96c4c7c86dc907292984b4fbfa22c2fc6382c007d4e8a0301876
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6d5268a65ac53735a3b822a43baa9d3daa8a27c818d714b5d421abcb7ac0d9ce
-  cache_key: sha256:bb1cad85a5647cd9ac0d031e2d917227efdd4ad9c92bb5dabed00b9f65a9248b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:e85572d6ddf7dfa256d6073f9d78c6b2c2d134641a5d2bc89e7135219f2f93da
+  cache_key: sha256:45fc78717fcd3b6ab3edc7a862f7581a58dd86a7141ae784a88a3465cfe3af90
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c295046785f6bb3cab5085cfa74fbb182d96f085d0d9ba5f4d513a6a58fdc3f3
-  cache_key: sha256:a98b49ac7f6a2afdd55faeffc197fde7a9062cce6460e7a7809fda6d1a9ee24e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:98a1a12c26d7aa81aa9760fcfdf4262f3f711d6d15fb5103891cbd1efe746265
+  cache_key: sha256:dc13c910ad7866e30becdeea8647f1a97781c61ad81dafa6f98b0904b297c8ed
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:0f106840ab622f339187a084ac4f38810e8a8efe202359510514a4699890ed1a
-  cache_key: sha256:b8ac609227ccc0d7fa9a102e70f57cf0dc824f128e38ebb7a0371bcc0f36bb1b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1078ca95b249add96f84b25c66110b690a8af46ca7b9c8a0ccf3654216871cdc
+  cache_key: sha256:78c80ee9a04743e090f8cee98f20e61697919324b162f4d8bb3d86e09cd088aa
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b31481b3d38e485c3fa9343b316915902b97f49819e1cf4c48a864d6aa3a06de
-  cache_key: sha256:64d490548a2784bd747766f1998ded3fc7c450438bbfd96881418f436e7de24e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ea9c0a7625e59430fbe2bc6d23ab4f460ea110139f877a1e0a0f72056b81a555
+  cache_key: sha256:29992f97bbf57be63b5c45d597726312edced588afc07407b93fa57a65d78db9
   tokens:
     contract: 0
     skill: 0

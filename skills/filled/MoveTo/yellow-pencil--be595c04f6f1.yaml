@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d810f2aa2d4e5a85621bfcab541ae3622531eb0f7ae60915b178d2cc7d502e10
-  cache_key: sha256:633045a766676c5596fc8831749fb4381410ac090988289de76e76fe0d517a0a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:9c6b3b9573c377f3cf5ce637660f8cd7c7679509dac8a06c66179c622dc3c5b0
+  cache_key: sha256:4fcc06f0d58bb1a58e90067b90358de1454e6da653f16136d986e35b995ca522
   tokens:
     contract: 0
     skill: 0

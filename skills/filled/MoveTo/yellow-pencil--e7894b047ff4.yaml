@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8e831ca1f3e0d336d407bad5e9f15da3e1cb65c239d5ed92e6fab47d19f0b450
-  cache_key: sha256:a1b415b828fb458154c0e218df3db03bad27669ce19c461533823c47d0d8a8da
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7d5b176d1fbb828c9fb4cbdd2174f4024ca237f9a97f5b5e40c31206e70b33a4
+  cache_key: sha256:76ddc7f0ebbe5c35ea65f86c5e1ce842c8169028b6202a47e86817cef26d808e
   tokens:
     contract: 0
     skill: 0

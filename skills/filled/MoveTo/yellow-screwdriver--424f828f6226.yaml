@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2b42a9ca7ace0be9095c58ab60e81c7e3ee5762f722a769d87093ac25b6ef50d
-  cache_key: sha256:9cfd7a38a77dd4bb68328d83c9c79b2e58f63fda84efd73a51fba6d5930b25f4
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:518180521687b8ceccc6747abe844b3859fda5c921ac3b0c87bceaeddd71d060
+  cache_key: sha256:9fcd196ca7210422d8ab68ab83269439944d5d99ae8d9a7a491320e8a8c3e10a
   tokens:
     contract: 0
     skill: 0

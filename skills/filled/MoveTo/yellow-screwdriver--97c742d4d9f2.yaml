@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:cbfdb64d2d9c7d0d96e66585a4213dc1be1ad372fbe68601ab31868e0e0a8b9a
-  cache_key: sha256:26c1daa9d45d51dfde54038d02f6098492384203d4f15940d4acf16a31aa0196
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:fd449f5401ed8db64524f6c5b97ba99b94f44a31ba6b33dcded4b9803983f9a0
+  cache_key: sha256:5e6cdd439b733dfdb89c7612bb1b268afe2dfc0d5f423a9684f19080b34e8d94
   tokens:
     contract: 0
     skill: 0

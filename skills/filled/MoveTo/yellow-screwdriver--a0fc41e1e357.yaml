@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:32b51b0b6e35fb67bd4ecdcc27c1dfab7d5952f954c44386ae3ee59e6918686f
-  cache_key: sha256:c7d3a884828f9bb72f6f5e0e93bc2977ea9cdcbec083996d507e8c6b540a43f0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3957079a72efbb5d8bd441d71f77a67cb86177d35784e095df6a199bf225b28c
+  cache_key: sha256:981f2a5b0b82753af35062b808d469db1f4c73b6f6139802838f3f77fbf88295
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8d0606848ab29262df60605f97dc19c04c9a3fd0514d3a432519c07e7ba931e1
-  cache_key: sha256:8d4cc08049363804a3665bfa2a83957791580c9a99f2c2ddea903a397cd7a023
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:36ca10b9f792d784328df0d3ede72590385b6364538c4f4f49ac62f84f9e81cf
+  cache_key: sha256:a1ea4d96e936ec8dc7e11955c939e909d3b195e73e6e4bb41e3372bc5408da49
   tokens:
     contract: 0
     skill: 0

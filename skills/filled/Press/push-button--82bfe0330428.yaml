@@ -31,7 +31,7 @@ spec:
         tolerance: precise
         params:
           depth:
-            value: 0.004
+            value: 0.005
             unit: m
       release_press:
         offset: close
@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:eb2222ed83579086f2dfa282ec3ee9a4ae05140700ac6c92d65801957a841a73
-  cache_key: sha256:2628ad26d6b3decc695b482b1b71592faf44bcd10066a4f73ec75d948d3a650e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:34667bc5e6252a9c74eb3eec92d1965d96e2121750b8059cdba65a4a1ea1f809
+  cache_key: sha256:efbf1e61f2dcad8a0a709362df6461e560fd6b98176177d83fc91cefe1eef8e2
   tokens:
     contract: 0
     skill: 0

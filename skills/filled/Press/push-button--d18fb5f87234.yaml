@@ -31,7 +31,7 @@ spec:
         tolerance: precise
         params:
           depth:
-            value: 0.004
+            value: 0.005
             unit: m
       release_press:
         offset: close
@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8117eea777f7de6f92f9f49bd9c6db60bc041d64d27a30ed29c2dfc76ddaba10
-  cache_key: sha256:6680acfe37a304f5013d4aee2600f2e76b43a7a148c90bf21d7c6f8e349865fc
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:9a3ccb4340906015aa34c19c96566afacb96e565a10bfbc5b51775c850164f35
+  cache_key: sha256:13bb28897ac01e7ef975c3d79ca14a8dc4257b9dfb23f12251a6b40b72a7da05
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9880cbc12bbaa0a4a22f7bc13fd643bd6fb513f0f8ca91405631b46fe16b697b
-  cache_key: sha256:94ab32121ff0fa9ee89de1c6d95adc0a3b71e7c16726690644f7678d55eb1e5b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:bfa76d94310e98a37f7f03cb815065852e0fc5d34c9acdb50b4a9cd9860434a4
+  cache_key: sha256:6ef44ea7a75850136966aba7aab39bf989a1da4ca74647a3ff3508238f649333
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b5cfbfebd4e89cc66ba254a3036129559ee42ffcaabf296e2ba6760f66b833b0
-  cache_key: sha256:3bceb945edca435c3b7832201f4984f10ad685e362d7219bd0ae1b85fac058d8
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5f90dac3df60709700d9a409a09325b1b23a88160feaa73e7b2c58f7dece27fb
+  cache_key: sha256:4340d48fe181e1d574ace8f6a497d9d57fc31bbf6feb4313764d1c87018dbe19
   tokens:
     contract: 0
     skill: 0

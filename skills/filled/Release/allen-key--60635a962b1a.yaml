@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4cfc161a00781da6fe92214c44e8a5bace0facc0b2f3792822f0171a4e14c64a
-  cache_key: sha256:f323e47731eb8a44e99344cba2dbabb0517b2af6193342f3e89c111f5df3e21d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5048ad23a4b6ea81db3656580dde429de37de891f53100b244c39bfbf6ebb1fe
+  cache_key: sha256:2740b7da7eafb0d7d731bfa6c43777e68488d9c23a1f762907847a576b8f61b6
   tokens:
     contract: 0
     skill: 0

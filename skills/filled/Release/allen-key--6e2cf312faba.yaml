@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a8e0a7167e8911b9419029d9669137283e9b5959fc955c52e5697865202d0bac
-  cache_key: sha256:a7cfa3da366c89394a662958e1c63ee721ac857f47cd7bfbe1706bb844c2213c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cd9f9568ad6a7949a3c3e547defab62eec61045bc31d0b04c12cabc75a7bfa3a
+  cache_key: sha256:2987596c73d2faa5256adc088eb0e7d85fa72c16bf72fb3d7c1df84c02ddd095
   tokens:
     contract: 0
     skill: 0

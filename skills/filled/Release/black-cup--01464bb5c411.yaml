@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2bfa49dd20e7ae47cdc7a839d0ee883682a5fc68d6668e583b8a56589d361045
-  cache_key: sha256:7ce7780f112851ad319fa5db1b2dfda70ce4f98f9dc6240f1be9f054f2c4992d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:85bf1ed459263716477781a3795d36bff8d7094342a0e47d62e2cd55616ce3e5
+  cache_key: sha256:8c50749c62d8e8f2ae07d2e22c0321beb7f6e73ee9fc96b6b30b4d3ff683e988
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1608e20b83394ceb2657f995a1b664dadc3286a0d418e52c8fda177f24ee62f1
-  cache_key: sha256:803a2761d758e448d01bd0c46f15f0153fe44f641d1c94f6b5e1c235aac1e8ae
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:61f49c2bdefc2720fbe8a2c4d5e2d79a1f80433da11fdd3b577572d84860059c
+  cache_key: sha256:c7b659069891f1764d3a868485fa3b59c67a4de8964f7a0735904cd605602101
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:98e89de515962b6a7548484d1b2cd705b21ea58ac282d75a75aff28e88b49e00
-  cache_key: sha256:085360992261d1210c481bd0433c616f1e59b612554d08814c26b64d72205742
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f2953c62c21a07506e60a962a26e2b69a33b730afa37181e964fa10aca033930
+  cache_key: sha256:135faca500c1b26f3a401983183f595da92a1b722652895cdafa2fd3592afcec
   tokens:
     contract: 0
     skill: 0

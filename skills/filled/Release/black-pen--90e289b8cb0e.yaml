@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b2389e9e55a615a81510d345857278ff90317fbd24efe2253fbb31a7e1e7dd65
-  cache_key: sha256:8c65b315e5cf4672dfeee148fbdffe96e83f0ccf7ab8aa59ec4aefc50a473f3a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0ee42ea1a8983e8f1fec80ba0b8bf6e84a6d70d9ca7fbc9b4351b66acddaa40b
+  cache_key: sha256:0d478ef52a160eb28ee1a19555c435bd20bb31f6f2c1da5e2943564d950c8a5b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a2a3dbfac06fd8f0ff2e6505cd93bab6434787c853be7e80e83d6799d96da0cf
-  cache_key: sha256:bfb40edf1927d5e936775077bc4cb5a764df0efb210d57830b25569900fb322e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c4226619f6c48e977c3dcb81e561cc76bfee07689e1a7cd620c8711b56620965
+  cache_key: sha256:a46002b33cbc7e33f53d6797a600620a5d4b26d37a5bbdd1e6679c417c691b78
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9980342061e3c8024205fc30e6a828e0b0fa3f765d353bd9dd03e9811407f4c4
-  cache_key: sha256:17f6561151c9f5aa14f618e45d4006b997fa9f0a63be364f9d840e8ee5060781
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:110e0f89ffe99373a6f61aba0149a0f88a856405f4bca998cbae5ebb7887e34c
+  cache_key: sha256:cfcddca0d032fd35810a8c8a6c7ce5660d58b5e82ed7ae09a0d37d8c9c8422e9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6089bd435ba6189661631a677a2c9fa34adeef83f663f259930e9f65db8f7194
-  cache_key: sha256:e0bb6b32c1f34a7b2565c5ed6291390d8e0cc372177f209df64073588ac1f75a
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f4bb845f6c82c5168d5a09948f74c00278e44beaa75e632261b27e13f8ec90eb
+  cache_key: sha256:9d349b48b2a2787c47dab5595001e8827bb22477e78c0950e9183a4c2d3f28f0
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2544f8e3f5c9406d26f2a28eff7b7dcd6762370276a8b63c58e5d707a8adedad
-  cache_key: sha256:41d7e63c2331af1144b43ec0e8aa863effad9b5ae22639eacadc69e6b2b97514
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:18d02bb595529cb4a3983513c1104ee7d78cef2258e80844c8d166534c00c04e
+  cache_key: sha256:62f4a17a5dba55f4b5c3708e646d291ede3c8ff196017a144c6b49421b417ed1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b6eca0221bbf803721543f9ccd49affcbf8d49b7f3dff8ac3bc5abbdab667952
-  cache_key: sha256:2cf878f138d96d7e7af79317c81bcadc32fb961ba7b249c36fa160c2d930497b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0bb4829ab8d607a379dbcf6b64b98fd19c3d8ebad6b0d1c8fe8db2dc4923c2be
+  cache_key: sha256:2a8358b2578925c50b983a8502d28cdbd7fccdd26b9a47ebedc9f9a9b4fa8587
   tokens:
     contract: 0
     skill: 0

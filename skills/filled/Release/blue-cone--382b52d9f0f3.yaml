@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:91aab92889d59709ba04e9bfd99343c59f869c5e668d1369c2d30ed04730caa6
-  cache_key: sha256:c4e01589747f472adcb76edce4b67e74ee2dd4be84f7a89bfc495223a7deca11
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:e05fab6a722684fa0ea019ffe4f954f21c09b640ac20691cc7ed0b4acf69b15d
+  cache_key: sha256:679a9284cbfb6e2908b73e877cd411351d9ab1271f72acbee1b89aa41d39dc5d
   tokens:
     contract: 0
     skill: 0

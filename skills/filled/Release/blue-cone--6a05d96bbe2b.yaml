@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:903e5816cb1b0e711bdb90388f642c98ddd2fbf6aa38b192f6869018dc73e62b
-  cache_key: sha256:10792dc773c30f15326ca46f591c51e0373564971e8d85d57613bc8078886422
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:627f15caec79f09dd52d441bef05800cfd175bba46af99b5b3263b78b2b51a79
+  cache_key: sha256:2c8eaf5b555a76f3c6805f83fc066cdedc150c85f60ccdfa01779f590a6b39f3
   tokens:
     contract: 0
     skill: 0

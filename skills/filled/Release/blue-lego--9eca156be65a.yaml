@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:ad5ba3206309da4d88ad0588fd178d949fefa47b536f44eadcfd340b81629df5
-  cache_key: sha256:1926b681e509eb35025d8c33d2ff71a95f58dfac4bb11f661c6741e56eab3f36
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:981da05ce23f3dd5fc268665375da0c1abd9ede11bb48a8cf6a7aad48455ffc8
+  cache_key: sha256:b515eab28de1e65ecb8bbfa3f17262d8d8807479bab7720671b39a0806a07317
   tokens:
     contract: 0
     skill: 0

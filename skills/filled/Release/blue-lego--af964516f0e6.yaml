@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:10378df5dd22eb14b49df575b18caa782c3b031002e43c9a04f2d45dbdb505aa
-  cache_key: sha256:fd97d6324f15a90091285ffa4f2e4f92ec577dea59602a50ba41355f1eb7be73
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:4cba0247ac9a20a79045fe6d244c9c89162acbbaf6cd7942cc5432b4a32babb2
+  cache_key: sha256:fbb78250a26d213a8c749d529f252430439b9a5265ec8e93dd71fa6f0805b02f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d2475fbd9043294e19d1057e6ff7b2da69b90a90578b92a1ba7bf85a7f70a774
-  cache_key: sha256:366eac6cc1a9d32517cab12f61ffa807d2177de8e2d89e70fa68ed12fd499fb4
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:a2e7776de44d219d109914f093f97db7d7b1cdae908a7e5b1379810237129a99
+  cache_key: sha256:cb5488391e8d870fdda657eab961ceb721d0f8fd2f0ead51f0203f840534cfeb
   tokens:
     contract: 0
     skill: 0

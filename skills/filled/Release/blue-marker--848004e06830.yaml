@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7d498e2017203df060ca4f20e040ef4d71531e4ca177bd4225ae49b83509ecfd
-  cache_key: sha256:d29290bfc2569fc5e37b86f5850b2319bb319550cb1f99a7a200a0beac38b674
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3704d993b6dd24711e9389f9f6ad1c96787c309bc30befbc4fe68b1cb9b0d388
+  cache_key: sha256:e81453608c9629fb9f922a7fe7669d27d6f9f4909fd44b5df3ff76caad19c250
   tokens:
     contract: 0
     skill: 0

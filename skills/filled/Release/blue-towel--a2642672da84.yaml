@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a814031c507263c500094ca9ffae1adefffc42ef9d42bf3fc3386218f743764b
-  cache_key: sha256:5c9a922db5048f55fdd10fb30c6777ca8b10591ace6e3eaf0f2c0c03354bf819
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:00b404f79eef7a6abfcf44241c0080b39283d4768f6246b2cd37a71c8f7842f0
+  cache_key: sha256:23d626dd6a73be5a312581054bfc675006c572228ab20a4021da65df95dbadb4
   tokens:
     contract: 0
     skill: 0

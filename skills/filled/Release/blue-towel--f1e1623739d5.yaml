@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:211df2ed8e41bfa7610fc72cd55bede4acf7ae224e0113488d48ea3f10185068
-  cache_key: sha256:3c33d989e2980b2f5fabe8564a751972ee6ba3b51f30a8678ef28117c10c6d72
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d5fadc0cf9a563c7c37c338ace5d8b22da4440210578e8b997854c5ab2678e00
+  cache_key: sha256:a152fac7f8a925ef4c454f4adb5c009647a602fe7c2d70243844d9f811d8619f
   tokens:
     contract: 0
     skill: 0

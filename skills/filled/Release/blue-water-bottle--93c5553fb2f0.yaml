@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d68ff20d084c9cb9e42f34a3c50bb3d59e530fff970172f77ff71bc998d0c175
-  cache_key: sha256:a7654354f6cf9e73eca50f99678393158a5b20e698130de139222c1f579557e8
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:374fceac19d7b85f0d1d9fc137144e2334e71aa5adb41c157f61555cad6aacd5
+  cache_key: sha256:2ed7a4f417c6acb2c39bc2e07e6159609e2203b0f930d93069614cb7ccd3717b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1e5069b6b3e0a0c69689355fed5d6221464d65c73cf19eb9f8eccbbeb10c3122
-  cache_key: sha256:9e852101234bd604a9c90ffc3dd671bb42f8d21d9abbd9a829acc0b881da630d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:16207c1a5e5a191ebc803dd98551ca2eb724383a13472b2c0336e1b2166f6f58
+  cache_key: sha256:ce4c68b046e0c50355b5be14cfbc4fc27c66c8ebfb9740197115799d22b21bfe
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6e0848b67963bf5763578110104418e1e6bfd5fa55283ceb634233e75ed77144
-  cache_key: sha256:3626aaa3c4c78f56ebeb4845b5413c3dc2366dc388abeee212db52616e3edc87
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:fa24c9795bc960c60cbde856fb00d4b1a9b7a54020c1c8cefea3cca59ef3648d
+  cache_key: sha256:33675a068330c2582eb74922e7ca9f56f17f7f086efb0caaf70c24053c29842d
   tokens:
     contract: 0
     skill: 0

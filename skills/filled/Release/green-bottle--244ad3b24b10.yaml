@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:78cabd8bdec435dca5a3ac250a8276894dba2b0bbc69c44c524e48a1b8550d36
-  cache_key: sha256:9fc6128e17aa07f14c00df45ac62a405d72d1c0c8f812a4d1be3750253fe95b3
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:dd63b4e1f17f57ca88ae1a521ba1071294bb38074be377689b9b7d9c71ea6b90
+  cache_key: sha256:472de66e68e592db7a3b55aa32af5fb1841ec8b344cae4e686fed6d5abe71a18
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a6853b2eca2223c787d38dd1479cbfb6d4c4a3c7eb9d78f27cf0f02c6f9bba56
-  cache_key: sha256:805e35e6c0b8cfaccbc4e8d7b6b53e613d77bbee72371fea7d3f7a6c4a859d34
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:8436e72f0561351fe4b4904bc7711c5fa6cbcc6819ca699f4c05839cd6fb900b
+  cache_key: sha256:07eefd5ad7383dc467343abb900c3b49719e646beda20d2957f4025dcd88a294
   tokens:
     contract: 0
     skill: 0

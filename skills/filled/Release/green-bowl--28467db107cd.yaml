@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:255c24760e6ca560cf2a88d80a31e1dafe3f1c0e012459a491854344add1db4d
-  cache_key: sha256:aa0fc2a119e44266efcb187503db9d99d0df20e57c51a04ccb650ffa62bcd5ff
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2482a60012f7199b2da1441670874c109cc8f857921db243255cbdd45dee4dfc
+  cache_key: sha256:e44e79884e944452b195224bad1927dbab07e84c062516c14a77ba24be77284b
   tokens:
     contract: 0
     skill: 0

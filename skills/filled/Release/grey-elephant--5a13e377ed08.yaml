@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:19a85654775b3e416671673cd0ce1b68ec0bb456846ba559ec17564bd0b92c73
-  cache_key: sha256:c289469438a12c69484c2879c65e5091e714bf74764a2995a760f7ebbf1a8512
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:080c788c4bd9a6ecbc500374d451f015d63ec2efe3978c18d8940357bb1ee12c
+  cache_key: sha256:4004309bacaa247773635f64d382842e1fe72bffde032d281b1a5910d8400377
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bc29417d2a82f0729ebbdc97f51d85acc2034a543f3af8b95f6ee0a8404d457e
-  cache_key: sha256:094e5fcd0062fd51c443c650b68146a0789ab62a501b6ac94efd8825e5997452
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5d5a5d7004a8648b20fd628ea670f21621bce596cd42a4d9d590fe7c87292f6f
+  cache_key: sha256:3eef9ac169343e18e9959498886e1020bc0028984ab5d361377fc0698390db55
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3b5f6aeed21e82972ccd3cc7f142e9f7d8656ef15fdee454003e31606d80dcae
-  cache_key: sha256:dfa51a588ac4482b6b56b95d259c11e95e1f23a058ec9ffce5e671070b9382d5
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:64e9724f15809a07c6f88cd47673ba28ee1e1a03ef142dd16c61fa5aa0fde9e1
+  cache_key: sha256:fe802f1f5968edb5ef2f86f2454fc9fffaba72f228f61a3ffb7d13c8a7cbf26d
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b5861318b23b3c1e67199312e0ee2010385208596b9980f5db8f8322d4766a65
-  cache_key: sha256:729cc3cde8521106ac7becb9b8681521e865eb71c5e96b2122d26195dd887f64
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:633044fadff6fead30b66e1f69126c0c5d415b2f7f000a6c52f7ed28618b8a87
+  cache_key: sha256:1d195de11fbac0ebc44398e4d430923e9cbad89d7c9cd3638c1fd7e72a240706
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:38ed6eaf5b5782c2ddb9089c9ccdedbafe15a1550f85321374e65884b20122e4
-  cache_key: sha256:3fc907b0106f6c9278cefbc4ecbf9bcd3d9b499e3d86a6bb5cf8f7163eb836dd
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:cd4f6fe66bf44cf5f52cc9b82f73fa58ccd7d2456ebb9ac197771117343244fd
+  cache_key: sha256:b3da4856428e9791a9dc6c4ae0c44014446021066ab57a6d829c5b56dd6dfa1a
   tokens:
     contract: 0
     skill: 0

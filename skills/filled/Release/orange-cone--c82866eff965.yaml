@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:aa2ad2578f4b44671e918faa1df42c4f8e5c730b941f2acc4bf579835cc1d00d
-  cache_key: sha256:97e4fcf7ac655f5bc138cf58fd5c8d31e560e6af731738af25642815074eda1d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7c56b9d49fe8bcddccec4cfb777ba19caa0d935779289ba65f7caf308f19bc45
+  cache_key: sha256:89364a579ee1daf6bbf07ca1e3ceff5d5c645e00509531b9e1899ea65ea750e7
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:f5b7ce08730b66da8e3495a1a3b742bc34003831cf8a227ddce5d4919cd8789b
-  cache_key: sha256:6ddba75031036a074dd213315614019ba6c5d498aeb6f5e2ac68aba48d175fc0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2a36a28f979a97aaae2860974059434be19ef8374cf56419e84d8809381ef778
+  cache_key: sha256:ba6ee1a213f42307aa0f2c8f3616109d9f8687db347ba7e1f1db3c3bd64fbdb0
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e1c32cb1c9e0b994c91fa5535700d13e4a310ac3425dff585f8889a3dcf082ee
-  cache_key: sha256:ad205049d1729b818ab2c3208df4bb0235892cd4b46a94e0ad7448ed166c5928
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:06a265451cbb12b47bb0016d5b65e5c22ba26442348a1ad5078b313eba1ffb9b
+  cache_key: sha256:bf3487750345fcd5f84c135c609aee016ad613c0b4e9ae7c6ee3b295405a6c94
   tokens:
     contract: 0
     skill: 0

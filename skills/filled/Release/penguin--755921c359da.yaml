@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:fd7839a36d666b92e2f2d37be8fe970bf2a8bee1710a3d745d3d21f7bbf7153b
-  cache_key: sha256:8c5ecdb7d7be221403329d5988a41c353d262763abfcb5cdffee9eec53170812
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:e50b210a2dbdabd40a3b9055d0ad8b3ed907b224440ed22d4c9815308a205376
+  cache_key: sha256:b95ce65965857d3ea3256db45cc055b112168ca5ab84792ed450fd6006630996
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:84eab1502b62538c3761f2a98b39f81ba84005b1dbd0c03c8e61a3fe31617872
-  cache_key: sha256:5973049d31b93852c7208d587665a9b86815aec9b3465eef83c735da4ef0f37b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3c3edab2eb19ff43199b3886d2f7d0afe7322977dc2ddaa6621bf8c67b621e80
+  cache_key: sha256:2350fe8f5bf1af075dbd3b331db4c783e783db7d4245f3865c4a1375925c5c7a
   tokens:
     contract: 0
     skill: 0

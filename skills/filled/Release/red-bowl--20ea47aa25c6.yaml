@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:732b9c82edcd12b27eb634d14c75362225e141a269b32b039ed0fa6a5b87b0f4
-  cache_key: sha256:7768155c2ad96ac044e9541a4f9c19127015385996237527142f8fe686c0e97b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:5ded6a64eb83347a9af146a40e7a15199cec6e9364724256f5f5f6a896077d29
+  cache_key: sha256:c490d1fad05fe7ecc3771683eb4b47d100e331f708cae6563cfac90873fb5715
   tokens:
     contract: 0
     skill: 0

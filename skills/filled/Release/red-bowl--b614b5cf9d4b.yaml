@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3dbebfb40918bb423658887f2baa8fe2707e341a899c4ed234c5095672f398dd
-  cache_key: sha256:8b9b88c1d1e28c658a131896bb96513cc3c15657e340a682a07d5bda03c1b02d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:c53edf4488531f50b4b57cfae0c568df6c2e0b05401b06947d12abd17b4ca313
+  cache_key: sha256:f39a72f168573f01c8ca4cf945c334046bac190683e2829b1811b37d63d64ffa
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:bd779b995e40abd72ae0fa68627a7a3620f8e9fa0baa0aa545a080f36354b57c
-  cache_key: sha256:2e778d97a92444e7360adbaea8b2f5cd8863ea35aa7b2049bf1b4c424b158357
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:177b50e7f0b43017e668e8f0af895d28c0ffae646995836ffc79f3cd7097aeb0
+  cache_key: sha256:a4f5513f937e69a23ecd28cc918356d463cf45e74128fdf8a06cc96655e9a0ba
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:626d1d159a419a164ad91cbf3a4edc5d5362a515bae61dd5edfc0a92b95edd31
-  cache_key: sha256:7db4b48334886dd118b40e1a31511162f593deca56b5e9fffbbfdda5871f1624
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7a8d208fe16cdde4848c7ac3bc8c9a9efae98c2e550e3ecb8ec00586053ef283
+  cache_key: sha256:0970b02d1dd8f3412857a9e0d76031a9c7be5b4ed1cfb2982a2332ff40fb9175
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:05760842911d8bf2e859a816dd9c3c4c763a92cf8aadeb1296e3112ff67bc924
-  cache_key: sha256:4d8c08feae462a4b9841fa33664d876b63f8e87b269eee975cb8d964ce72e4e2
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:7a2dee2b99f48f1b662721b99d52f65247b31c163d7f8e12c6806b1bb1c661a0
+  cache_key: sha256:5f683267401f34c0b9c89c60b2c91f29c1bf898ada2f7822beec48644b05e1b8
   tokens:
     contract: 0
     skill: 0

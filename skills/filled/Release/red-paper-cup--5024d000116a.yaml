@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:188cd62bf9e18cbd840c5f7397170472f7a6f4d64e496e0f74e65fcef783fa0b
-  cache_key: sha256:93c45b48cb64b406740c1631cc681c03fcc0e38717bffe8117fb80feb0624823
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:642dbea4459c0c191c80253645a10950c8b3f4b6de2114d82150ad0ff0987c70
+  cache_key: sha256:93b862a8f30d3f8a7f2992db27676bca118b68f6061c87662d4f0f8750a8069c
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:07f8fdca2f400cac774061f83e7a9e3f84179c5c205e82069bffc792d8ccee6d
-  cache_key: sha256:68365a8df2424c166f77ec0260f8ec0ab0e3eefad6bed8698a2b3f6949eeb794
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ea346fec7ee901fe75127a8b7fe39454365dd0632e3ffc0d4174220ee78b5f86
+  cache_key: sha256:cd5f34e11218d9a805b376791bad3aeee8af2660f5865870e3d892d354168d2a
   tokens:
     contract: 0
     skill: 0

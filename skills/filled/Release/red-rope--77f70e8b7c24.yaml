@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:c93ce8e0c327197392e2b908b5f8a0f8b66c554a10776c9a23a8e2ae324907d6
-  cache_key: sha256:1f8082d61fbfb3d3092d1303fdf0d2c782021b82aab0eb29056f836216b0d842
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:572b51f28abe1af965f8625c14d0f1c7879bcd377e5669ed8a69d3e7289ce821
+  cache_key: sha256:fbe58974160dab008d9291fc1b6e99d0e2f7abffff4d7782498a90a6f972ca6b
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:1d44c0b47947b68039866f639e482bd4fec01f18217c14a38ec5f0558dcc3cea
-  cache_key: sha256:6ac52c95364d40926c49d77280d5a31a21d235e443b028673366cdca9a0eb356
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ff1f427687de94407ca2d876136be30a64939107f4a4609c3236e7e71d535375
+  cache_key: sha256:81dfec24423cb9c3bcf2827ac9674f6c4bcf78e35b91fed7bae34d415c32bab5
   tokens:
     contract: 0
     skill: 0

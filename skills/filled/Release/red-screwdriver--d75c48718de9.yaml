@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5ec2d51668be860dde64cd8ea03135bdef26d85cfaa47a8214cd7567eef45c14
-  cache_key: sha256:12ddd2f832ca800b11b204aea93a13a2902cab0adcc3c2c3fdfdafe7f3920336
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:43597e6dc373af01eea33722218bc7c24d89b3e41a8d02fa410b6c0340685dfa
+  cache_key: sha256:aa096cdf3ce46fa19bc6af0945e39da5e4982e46a0622b487458c2d147a2bb2e
   tokens:
     contract: 0
     skill: 0

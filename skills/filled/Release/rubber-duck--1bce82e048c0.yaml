@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3a11ddc12371371e644c4a30206ef1f986b3078d2780b176ce2a9d120a5643bb
-  cache_key: sha256:86cc90d5107e202a66d4b9083d87363762d581237587f445801588c414fef734
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0c44cabec683af31f597e2707d1c3d23cd022a6ad9fb626121f46a0323206ee6
+  cache_key: sha256:2f4387cd859aa325b7e640bddbc118384cca058f42a740565b9c66923874a3bc
   tokens:
     contract: 0
     skill: 0

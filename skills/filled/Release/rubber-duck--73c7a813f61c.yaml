@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9b3c95abfb8372fd4b094b0a8b7406b93608101e3989bb1bdaf3be83f6220ee5
-  cache_key: sha256:0f659dc1fb328a34371b7ae44e25c772bb28c2ee11bdc98ad3da35dd466c4f10
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2d3c4056d49ba67f40894a2e73d712939e92a7e4c44c0b3be9f38c418d739b18
+  cache_key: sha256:4df152b0102c41c8497b1d61d124dbfab1fc0dadf37f680da359b5bb312c9e3d
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:074a5d1e7af0fbe750eb4cb630fd5e1309c87b07826e8a3d7a6730c48fea8b83
-  cache_key: sha256:79e0edb51b31184fe1d2d7d93869c5f6ae7e61acc9fc147cd302e059d304f97b
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f3e9dbe0199d56bb225861a34dbf7250418cf5c88d252c28940d30b7e8989436
+  cache_key: sha256:19a8c1f6b35f0949d279526d0224ad505d5c956a59612c504b6f818e74c436c3
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e0032ce5e86d7aa6363b31f2d2a0a434ab1b915d60373044d74d459e0569339d
-  cache_key: sha256:4be91b4f281cbec608767947ca4637d242a6f4d506b0e4548f0a17d143f97a9d
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:9823be409344dc7a530dcc23b37b8cde1ce8cffbc2c62eeffb81195d10c3bb20
+  cache_key: sha256:9a745e9bf6e1190ab9299c4ce89a0d287eabc251bfd0f90b051ea6c4b1fa6289
   tokens:
     contract: 0
     skill: 0

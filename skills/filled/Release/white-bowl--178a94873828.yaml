@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:8fb86ec81dc77916e7d0df5b07665751efb83b2b117442368edca9038bdaba8b
-  cache_key: sha256:7ae735dbc4e7d04c93a4356c68de5e180195a0a29ec3688e528def4f8825078e
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:0895e618d4828683478ce13ff47b788f090006a3baa30f3d389fa64bf0eb167e
+  cache_key: sha256:60a36adf375db7c1c0ac378eaf99fa3e288e97e8b6ab201d3fe7645fa0107ca3
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:7f195e1ed2ce2f13fc1ede6615c792321fe24a8e9ddbd33eb2d6c1a2ee342584
-  cache_key: sha256:5054f17e090d74aa46df3cd5fa4ddf6b0971f1e73895af92cbd86f6ebc0f19de
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:d53de0db8c1f47271d389ae1b6a0f0320293448c6c1c16677a378ab59a042e9c
+  cache_key: sha256:b24b6d31cca79cbd210ee15840e63772ad8cc6060852d1dc241367a8657c33c4
   tokens:
     contract: 0
     skill: 0

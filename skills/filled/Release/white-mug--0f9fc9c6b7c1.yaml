@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:d3e7c5919db33b23715007fcba5908ad70a4c001dc92ad1d159569d3b8ec9c15
-  cache_key: sha256:6b5d6fc11662cc20f29178fecfe16792a46313a20c5c9db328ce6c856e189a80
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:86e271f4ed17e1b6dc2c7895eec0a24afe58163aee023addbbf767b4dd54bd47
+  cache_key: sha256:5a952850f54d093c426675f52edcc0e9dfbc87135f0434243ce44a7ef844ed61
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e3752d36b789d557516700029cee38f380ad3d891fcb9274cfcf75ba806474b7
-  cache_key: sha256:3cf6819ca3c5907fd2d58cf89903601f47035c9fe87d06cf3d255ee1996f1659
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:617d06f9865623d73dbd3bd62b83580feeb411c0b67617a404106a26711bb70e
+  cache_key: sha256:b679fba724b9d7b7b7aa09f2a8790b9df486139956dd37f5dcff8768c4cad677
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:e1c76448f58e56cb78198fa9b9a7661745ecf7a011f24779ad8a43b44a17286a
-  cache_key: sha256:5a1df85ed2989c0d2bd168f7be850392344d1baeeb24cf3c294b2413e3036fec
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:eb6a906c820a752734de2e38b929324be570ea491c5b322a8f9feab3689ba544
+  cache_key: sha256:667bb0f6cd2dbfbeef1c60be6da84ecad730bc8a1a9e75e36af3fe0ab9735aaf
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:9f2a13b41d896c5b664bd8ea04f6f0e72328f165d317b997c1e1c3d974215a51
-  cache_key: sha256:44d5ff3a4c133a467ad31f6623eaec22290e5e6c05071fecd8698a78e99620c0
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:239926e66f494304ed23e0d1117d9a1781a2a9988670836a770231266417ea75
+  cache_key: sha256:5d3075dc9aa31e57145033e59b865ca63540627c53f700eda07407f0965dd63c
   tokens:
     contract: 0
     skill: 0

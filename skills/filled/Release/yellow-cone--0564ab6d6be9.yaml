@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:cc1714f324c68d9b7e5cb6bddfb27599645ecd5c4380d0cc2d50607649b0c84b
-  cache_key: sha256:122f7311efb410a926bb91049e10853027745737fb3e50e1687f5c676fce26eb
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:8f2dbf0e42cd5a5d7bb36cfedc75e9235ec6bf4a1fd371352916598cbc47ad87
+  cache_key: sha256:bec25610229717318de26e97280d351a55edaaef3f2bf86a752b2bc92e58e6e2
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:febca9a584e05c856363e1f9a4ff599abe9f9809a7357774e11e3bcb78c61039
-  cache_key: sha256:df1a68772677d269e90b15f0f85cf583d3a1b005289b555944afde0b9604e5cf
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:f7d3ca5f1dfd06864357b2e631e8aa6bb083ad52d7d8ed77d8490d4e732f48b1
+  cache_key: sha256:ef57c4c88563ac5eb375ee32dbc20b78bac589ee73cb767d852f9605a5f36bf2
   tokens:
     contract: 0
     skill: 0

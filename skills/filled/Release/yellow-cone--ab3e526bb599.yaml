@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:3ca035a79b45d00b115ffb20c6933572dc6d4e6b4620f800e66e745c8b575b40
-  cache_key: sha256:6229e5876b79e1e7cdec15bbbfd63f1ef1fb549255097f13f3cba1eb5dbb74b7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3dd4c2f20a0a3787077359a277fc0ce96142ffcd73c7e50c423aa7db5b2c42b9
+  cache_key: sha256:f13cf85327210f0eb890c532a9c2512c5ebb39326cd24f3e8eac4c3c576585b8
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:2497d9966f54b18b6cc246fdb4fbf424ce2ad5eb2669dd0b6db0cdcb66bc68e5
-  cache_key: sha256:0d0765ec3ee74eec2e9bd6d34483627d88eb764df6cb29db18fbfc940dda044f
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:6ceaf733a5767759dbea562294d2ab26e5f2555d01dd13cdef1c4ff8f34adecb
+  cache_key: sha256:2d1ac2bea33b4a2fcb25aa43299a543adb7c3a7d5ce0929c2bd0df4c1faa3290
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:908305e998bf6952161437058e3794e673a5c77838451b8034ed2633f90e92f2
-  cache_key: sha256:0c14dd74c6b3daebc3a17ca5bcf3dd5dc256e6f27d96bb644b85c1fe880289f1
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:ad6c82fd1633d5aca0afaf05df68caef84625f1caf97af3a29a4a9d91fa12512
+  cache_key: sha256:e770a5cf62a702f42c65b116795cdfe5ed6aaa0e598585513a8b2d2e5d2346db
   tokens:
     contract: 0
     skill: 0

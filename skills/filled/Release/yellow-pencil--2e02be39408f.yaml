@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4c98830a8abb1c95c7516da9b29df22d3827e258c3ae796ed3cd87e5610448b6
-  cache_key: sha256:bc3107fe76baaa022367a087af0e917199cdf7850d1066033019a24e26eb2a42
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:b8765cb691bc3fcfc20a2d4b80e5197e9f6f3546b06bb8f76bff08341cf627a7
+  cache_key: sha256:b327d66ddad984c09cd333238a20722fbe860e4c73f8af09c443da36dce61469
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:40f82b487cbe0dd6e41437260bb6f31dd0022ec0ab1a2f7854d1bb5e3eef5f77
-  cache_key: sha256:2a73d12d99a64d270807f66a96e3ecbb871f3485bf69cd2fddfe5e642e86a506
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:bd5af172b0ef2f79c93b6b0520963d5e20a6a5f352a4d6f2f80cb83f34f7720f
+  cache_key: sha256:76ac308e34117cc5e1ec5c89338781f477010a8907aff9eb9aae0208af358616
   tokens:
     contract: 0
     skill: 0

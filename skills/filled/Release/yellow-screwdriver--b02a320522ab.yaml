@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:93ca44332b4b8e44d1d72b4a3f80ca3efb9b827c71f668a43ee28d264ba65526
-  cache_key: sha256:11e99ffcecded7f83dc8a90690319ec85b83cc329714dda9421d947744cbb0fd
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:1afa8317bec6b142d702cd2fb9cf71aa1d0db123a32815fd671a1ef2504de041
+  cache_key: sha256:75edb94aa28b18108446ba07a18be38097dffe354f808cb093dd63e5f2d74b8a
   tokens:
     contract: 0
     skill: 0

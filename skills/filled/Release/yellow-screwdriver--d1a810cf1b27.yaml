@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:5b2130afd733e51cc6e1166ef846afd7b967bdc136a1125f12ffe4157db70595
-  cache_key: sha256:4112a2aab9a8ddd1cca177c8f1bf8286d7c7ddea896d81a84fe934ebcd57d5da
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:98ecfb71bf8671ac54ba4e9794bf2a6b045a00b7315de775d16a229564f6361a
+  cache_key: sha256:20da4d2be7dbe85eed7157f37ad2706b5ba9490b2b4e597a0d2f7486b87da465
   tokens:
     contract: 0
     skill: 0

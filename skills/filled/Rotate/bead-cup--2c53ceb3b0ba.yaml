@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:618efc4642ee8e4008ec5df4f32b9e8361e168de750aea9cca772a9570ac068a
-  cache_key: sha256:ba76204b02a3d1a1f89b38c62f390c685605b407e0f1b0f8aedeea31404795a7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:e92728b67d60a1716548b8e8d56830442e39d956bfe5cbc4d0955a204c4e835c
+  cache_key: sha256:f26dd9b8a5f712bae3bcd595b2119c6a92df27c9126a26fab858f68c557c4ad1
   tokens:
     contract: 0
     skill: 0

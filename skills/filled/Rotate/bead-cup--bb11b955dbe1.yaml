@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:4ea04726f4c7ce465ce1c42cbd80990889f1de4a2a607d477dbd5f74a0c96b90
-  cache_key: sha256:39a1ce90a44f7c0fbe413039761a7ceb887e7ea18ad0ccf16f21551a86ce3cbe
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3dd85b9af1f5b60ffc3d446c006b38ca69ec7f4be8a7948a97c560eaec44f4c9
+  cache_key: sha256:7b0e9fccb88ef6b957945b5325dacdc268f2187ebf3c0a2ea374d878b964a248
   tokens:
     contract: 0
     skill: 0

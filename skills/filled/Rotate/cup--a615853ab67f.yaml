@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:a5b2d2ab136be1b8b0513120138810aa96906e9b3e9eddde61b187042000bbb8
-  cache_key: sha256:b5188a0c3a7c311bceb0b847fa4e880775e9de5d1e876c5332112b71d66c49b7
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:97ed18aa3facd1f9fae2d01c95e1d361cb6f47dfaf1d94fc604712e2d5e0ba70
+  cache_key: sha256:a444a870fd496d8a66b92e3df390a2482f9dab4aecd3d957345981948a240fe6
   tokens:
     contract: 0
     skill: 0

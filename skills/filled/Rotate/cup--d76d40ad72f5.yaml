@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:6f809c64227239a15e71998236ac1351ab803bdd2f62ae8fbf970379bfbe9059
-  cache_key: sha256:7e547de4ccc01745c8393151ff7c815ac24e9ad990a35329bdda4dcce3ce00e2
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:3494e834589e2f2827c2df9a65358c1b0bb60acc95d4855cbeed21872201301a
+  cache_key: sha256:961c9f84a92538b1b2d8de545dab44d5a9e2fe3af1e0eee8a97ae43368ac5f8d
   tokens:
     contract: 0
     skill: 0

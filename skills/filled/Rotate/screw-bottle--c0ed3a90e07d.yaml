@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:b4bfb11802d134955803372108dd485c4af8e351b9fc9800c0e3ee1243b0659c
-  cache_key: sha256:e561725c846a105631b86b4ae0ee00b636e921fe74d9aec480d5f5208a57590c
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:aabac1e0cab479e678066aae4fb46f423306e9aab552648ca361265e065e2ba9
+  cache_key: sha256:e9d5082a6ae0b0575c288215bdaf2c90300b3965f92936d35244b1eed42e601f
   tokens:
     contract: 0
     skill: 0

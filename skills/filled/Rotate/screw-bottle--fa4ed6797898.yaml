@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:7e9cf43be68ed9d4fdae299758add6eed8a3748bb34dd793f057a89d339b6bf5
-  prompt_hash: sha256:85d72133372787f2cfdf50d32c97461020526cf9c2ba824f57bb1e2d5c85108e
-  cache_key: sha256:e0fc0f75c1f0256dbbd6f2c5f6a8c8d1718296d663b82612db9e8bfc25e45b07
+  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  prompt_hash: sha256:2942967161e014d651a4dabf1813548deee1d75293bcbcf9f7eaefbf62b2fe12
+  cache_key: sha256:273391653179640c5b2d5277860c8abf064df30f746d38ed64849dc4acc55501
   tokens:
     contract: 0
     skill: 0
