@@ -6,8 +6,8 @@ holding: {}
 steps:
 - index: 0
   skill: Grasp
-  mode: null
-  artifact: ../../skills/filled/Grasp/red-lego--2fd10bbb9505.yaml
+  mode: lift
+  artifact: ../../skills/filled/Grasp/red-lego--4f1ab33f1eb8.yaml
   keypoints:
   - label: grasp_left
     position:

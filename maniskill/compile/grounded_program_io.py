@@ -8,8 +8,8 @@ holding: {}                        # object -> arm, for objects in a gripper at 
 steps:
   - index: 0
     skill: Grasp
-    mode: null
-    artifact: ../../skills/filled/Grasp/red-lego--1f71197e60e9.yaml   # relative to this file
+    mode: lift
+    artifact: ../../skills/filled/Grasp/red-lego--4f1ab33f1eb8.yaml   # relative to this file
     keypoints:
       - {label: grasp_left, position: [x, y, z], normal: [nx, ny, nz]}   # metres, base_link
     held: {name: red lego, dimensions: {height: 0.04, ...}, points: [[x, y, z], ...]}

@@ -105,7 +105,7 @@ def _pair(scene: str, artifact: str, held: str) -> tuple[_Pair, dict[str, object
 
 
 def test_a_displaced_keypoint_gives_its_displacement_as_the_error() -> None:
-    pair, references = _pair("pick_place_lego", "red-lego--2fd10bbb9505.yaml", "red lego")
+    pair, references = _pair("pick_place_lego", "red-lego--4f1ab33f1eb8.yaml", "red lego")
     left, right = (references[k][0] for k in ("grasp_left", "grasp_right"))  # type: ignore[index]
     # The red lego's long side faces: either may be grasp_left, so swapped sides count as
     # the better order, and 3 mm along z is a 3 mm error.
@@ -119,7 +119,7 @@ def test_a_displaced_keypoint_gives_its_displacement_as_the_error() -> None:
 
 
 def test_sides_named_by_the_description_are_never_swapped() -> None:
-    pair, references = _pair("pick_place_tool", "red-screwdriver--c2b7c9a9f170.yaml",
+    pair, references = _pair("pick_place_tool", "red-screwdriver--e3bd20379782.yaml",
                              "red screwdriver")
     left, right = (references[k][0] for k in ("grasp_left", "grasp_right"))  # type: ignore[index]
     cases = _compare(pair, [_resolved("grasp_left", right.position, right.normal),

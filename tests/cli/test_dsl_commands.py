@@ -55,7 +55,7 @@ def test_compile_error_prints_positions_and_carets_and_writes_nothing(project: P
     assert result.exit_code == 1
     assert result.stdout == ""
     assert result.stderr == (
-        "skills/grasp.skill:32:16: error: unknown tolerance class 'precis' (did you mean "
+        "skills/grasp.skill:37:16: error: unknown tolerance class 'precis' (did you mean "
         "'precise'?); known: loose, moderate, precise\n"
         "        tolerance: precis\n"
         "                   ^\n"
@@ -162,12 +162,12 @@ def test_skills_text_and_json(project: Path) -> None:
     text = runner.invoke(app, ["skills"])
     assert text.exit_code == 0
     assert (
-        "  Pour(held, target) = Grasp(held) -> MoveTo(held, @above target) -> Rotate(held, "
-        "@tilt target)\n" in text.stdout
+        "  Pour(held, target) = Grasp(held, @lift) -> MoveTo(held, @above target) -> "
+        "Rotate(held, @tilt target)\n" in text.stdout
     )
     assert (
-        "      expands to: Grasp(held) -> MoveTo(held, @lift) -> MoveTo(held, @above target) "
-        "-> Release(held)\n" in text.stdout
+        "      expands to: Grasp(held, @lift) -> MoveTo(held, @lift) -> MoveTo(held, @above "
+        "target) -> Release(held)\n" in text.stdout
     )
     data = json.loads(runner.invoke(app, ["skills", "--json"]).stdout)
     assert [s["name"] for s in data["atomic"]] == ["Grasp", "MoveTo", "Press", "Release", "Rotate"]
@@ -175,8 +175,8 @@ def test_skills_text_and_json(project: Path) -> None:
     assert pick == {
         "name": "Pick",
         "roles": ["held"],
-        "rule": ["Grasp(held)", "MoveTo(held, @lift)"],
-        "atomic": ["Grasp(held)", "MoveTo(held, @lift)"],
+        "rule": ["Grasp(held, @lift)", "MoveTo(held, @lift)"],
+        "atomic": ["Grasp(held, @lift)", "MoveTo(held, @lift)"],
         "verbs": ["pick", "pick up", "grab", "take", "lift"],
         "arms": "single",
     }

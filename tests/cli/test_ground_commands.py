@@ -45,7 +45,7 @@ def test_every_step_is_printed_with_its_keypoints(grounded: tuple[Any, Path, Pat
     assert result.exit_code == 0, result.output
     lines = result.output.splitlines()
     steps = [line for line in lines if line.startswith("step ")]
-    assert steps == ["step 0 Grasp: held red_lego; grounder oracle",
+    assert steps == ["step 0 Grasp (lift): held red_lego; grounder oracle",
                      "step 1 MoveTo (lift): held red_lego; grounder oracle",
                      "step 2 MoveTo (above): held red_lego, target black_cup; grounder oracle",
                      "step 3 Release: held red_lego; grounder oracle"]

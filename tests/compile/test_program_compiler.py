@@ -170,7 +170,8 @@ def test_unscrew_takes_the_grasp_twin_that_leaves_room_for_the_turn(
         program, library, {"screw bottle": bottle}, OfflineAgent(), Path(tempfile.mkdtemp())
     )
     compiled = ProgramCompiler(library, model).compile(steps)
-    assert [(s.step.skill, s.arm) for s in compiled.steps] == [
+    # (The torso's move to the program's posture, if any, comes first.)
+    assert [(s.step.skill, s.arm) for s in compiled.steps if not s.parking] == [
         ("Grasp", "left"),
         ("Rotate", "left"),
     ]

@@ -34,12 +34,12 @@ def test_folding_with_a_press_that_backs_off_reports_the_chain(shipped: Path) ->
                   "meta skill Fold(held) = Press(held) -> Grasp(held) -> MoveTo(held, @fold held)"
                   '\n  verbs: "fold"\n')
     assert diagnostics_of(paths, shipped) == [
-        "skills/meta.skill:26:55: in Fold: step 3 MoveTo(held, @fold held) needs pinned(held) "
+        "skills/meta.skill:27:55: in Fold: step 3 MoveTo(held, @fold held) needs pinned(held) "
         "(pins(object)), which the steps before it leave false: step 1 Press(held, @tap) "
         "closed on nothing at stage 'pre_press' (its arm); step 1 Press(held, @tap) touched "
         "held at stage 'press' (its arm); step 1 Press(held, @tap) stopped touching held at "
-        "stage 'release_press' (its arm); step 2 Grasp(held) touched held at stage 'grasp' "
-        "(its arm); step 2 Grasp(held) closed on held at stage 'grasp' (its arm)",
+        "stage 'release_press' (its arm); step 2 Grasp(held, @lift) touched held at stage "
+        "'grasp' (its arm); step 2 Grasp(held, @lift) closed on held at stage 'grasp' (its arm)",
     ]
 
 
@@ -47,11 +47,11 @@ def test_a_pin_in_a_rule_of_one_arm_is_not_a_pin_of_another_arm(shipped: Path) -
     paths = _with(shipped, "meta.skill", "", '  verbs: "fold"\n  arms: dual\n',
                   '  verbs: "fold"\n')
     assert diagnostics_of(paths, shipped) == [
-        "skills/meta.skill:26:61: in Fold: step 3 MoveTo(held, @fold held) needs pinned(held) "
+        "skills/meta.skill:27:61: in Fold: step 3 MoveTo(held, @fold held) needs pinned(held) "
         "(pins(object)), which the steps before it leave false: step 1 Press(held, @pin) closed "
         "on nothing at stage 'pre_press' (its arm); step 1 Press(held, @pin) touched held at "
-        "stage 'press' (its arm); step 2 Grasp(held) touched held at stage 'grasp' (its arm); "
-        "step 2 Grasp(held) closed on held at stage 'grasp' (its arm)",
+        "stage 'press' (its arm); step 2 Grasp(held, @lift) touched held at stage 'grasp' (its "
+        "arm); step 2 Grasp(held, @lift) closed on held at stage 'grasp' (its arm)",
     ]
 
 
@@ -60,12 +60,12 @@ def test_two_arms_that_are_both_busy_leave_no_arm_for_the_next_call(shipped: Pat
             "Grasp(held)\n  arms: dual\n")
     found = diagnostics_of(_with(shipped, "extra.skill", rule), shipped)
     assert found == [
-        "skills/extra.skill:1:73: in Juggle: step 3 Grasp(held) has no free arm: the "
+        "skills/extra.skill:1:73: in Juggle: step 3 Grasp(held, @lift) has no free arm: the "
         "first arm touches held; the second arm holds target; step 1 Press(held, @pin) closed "
         "on nothing at stage 'pre_press' (the first arm); step 1 Press(held, @pin) touched held "
-        "at stage 'press' (the first arm); step 2 Grasp(target) touched target at stage "
-        "'grasp' (the second arm); step 2 Grasp(target) closed on target at stage 'grasp' "
-        "(the second arm)",
+        "at stage 'press' (the first arm); step 2 Grasp(target, @lift) touched target at stage "
+        "'grasp' (the second arm); step 2 Grasp(target, @lift) closed on target at stage "
+        "'grasp' (the second arm)",
     ]
 
 
@@ -73,15 +73,15 @@ def test_the_shipped_fold_pins_with_one_arm_and_folds_with_the_other(shipped: Pa
     fold = load([shipped / "skills", shipped / "contracts"]).meta["Fold"]
     assert fold.arms == "dual"
     assert [str(c) for c in fold.atomic] == [
-        "Press(held, @pin)", "Grasp(held)", "MoveTo(held, @fold held)"]
+        "Press(held, @pin)", "Grasp(held, @lift)", "MoveTo(held, @fold held)"]
 
 
 @pytest.mark.parametrize(("rule", "message"), [
     ("meta skill Regrab(held, target) = Grasp(held) -> Grasp(target)\n",
-     "skills/extra.skill:1:50: in Regrab: step 2 Grasp(target) needs gripper_free() "
-     "(holds(nothing)), which the steps before it leave false: step 1 Grasp(held) touched "
-     "held at stage 'grasp' (its arm); step 1 Grasp(held) closed on held at stage 'grasp' "
-     "(its arm)"),
+     "skills/extra.skill:1:50: in Regrab: step 2 Grasp(target, @lift) needs gripper_free() "
+     "(holds(nothing)), which the steps before it leave false: step 1 Grasp(held, @lift) "
+     "touched held at stage 'grasp' (its arm); step 1 Grasp(held, @lift) closed on held at "
+     "stage 'grasp' (its arm)"),
     ("meta skill Drop(held) = Release(held) -> Release(held)\n",
      "skills/extra.skill:1:42: in Drop: step 2 Release(held) needs holding(held) "
      "(holds(object)), which the steps before it leave false: step 1 Release(held) let go "
@@ -107,9 +107,12 @@ def test_stages_that_contradict_the_contact_mode_are_reported(shipped: Path) -> 
     paths = _with(shipped, "grasp.skill", "", "    touches: held\n    gripper: close\n",
                   "    gripper: close\n")
     assert diagnostics_of(paths, shipped) == [
-        "skills/grasp.skill:5:3: contact mode 'establish' of 'Grasp' means its stages end "
-        "holding one of its roles, but its stages do otherwise: closed on nothing at stage "
-        "'grasp'",
+        "skills/grasp.skill:9:3: contact mode 'establish' of 'Grasp' means its stages end "
+        "holding one of its roles, but in mode 'lift' its stages do otherwise: closed on "
+        "nothing at stage 'grasp'",
+        "skills/grasp.skill:9:3: contact mode 'establish' of 'Grasp' means its stages end "
+        "holding one of its roles, but in mode 'stay' its stages do otherwise: closed on "
+        "nothing at stage 'grasp'",
     ]
 
 

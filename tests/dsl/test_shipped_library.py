@@ -35,14 +35,15 @@ def test_meta_skill_decompositions(library: SkillLibrary) -> None:
 
 
 def test_rules_pick_the_mode_of_each_step(library: SkillLibrary) -> None:
-    assert [str(c) for c in library.meta["Pick"].atomic] == ["Grasp(held)", "MoveTo(held, @lift)"]
+    assert [str(c) for c in library.meta["Pick"].atomic] == [
+        "Grasp(held, @lift)", "MoveTo(held, @lift)"]
     assert [str(c) for c in library.meta["Pour"].atomic] == [
-        "Grasp(held)",
+        "Grasp(held, @lift)",
         "MoveTo(held, @above target)",
         "Rotate(held, @tilt target)",
     ]
     assert [str(c) for c in library.meta["Unscrew"].atomic] == [
-        "Grasp(held)", "Rotate(held, @turn)"]
+        "Grasp(held, @stay)", "Rotate(held, @turn)"]
 
 
 def test_grasp_stages_in_the_papers_order(library: SkillLibrary) -> None:

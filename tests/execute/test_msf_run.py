@@ -109,6 +109,21 @@ def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingert
     assert 3.0 < went < 6.0  # past the pressed depth, short of the 6 mm stop
 
 
+def test_a_cap_is_grasped_where_it_is_and_unscrewed_a_quarter_turn(tmp_path: Path) -> None:
+    # The screw bottle's cap cannot be lifted off: Unscrew grasps it in Grasp's `stay`
+    # mode (no lift, no retract) and turns the wrist about the cap's axis.
+    code, trace = _run(tmp_path, "unscrew the cap of the screw bottle", "--scene",
+                       "functional_unscrew")
+    assert code == 0 and trace["world"]["passed"]
+    assert trace["judge"]["predicate"] == "cap_turned"
+    grasp, turn = trace["steps"]
+    assert grasp["trajectory"]["stages"] == ["pre_grasp2", "pre_grasp1", "grasp"]
+    assert all(v["value"] for v in grasp["post"] + turn["post"])
+    assert set(turn["trajectory"]["stages"]) == {"turn"}
+    turned = float(trace["world"]["detail"].rsplit("turned ", 1)[1].split(" deg")[0])
+    assert turned >= 90.0
+
+
 def test_put_down_sets_the_object_back_where_it_was_taken_and_it_is_grasped_again(
         tmp_path: Path) -> None:
     code, trace = _run(tmp_path, "pick up the red lego, put it down, then place it into "

@@ -86,6 +86,6 @@ def test_a_need_the_grasp_before_it_cannot_meet_is_reported(sources: Path) -> No
     (sources / "contracts" / "shake.contract").write_text(SHAKE_CONTRACT)
     assert diagnostics_of(paths, sources) == [
         "skills/shake.skill:7:3: need 'firm_grip' of 'Shake' (before it in ShakeUp: "
-        "Grasp(held)) describes keypoint 'grasp_top', which Grasp's contract lacks on held; "
+        "Grasp(held, @lift)) describes keypoint 'grasp_top', which Grasp's contract lacks on held; "
         "its keypoints: grasp_left, grasp_right",
     ]

@@ -228,7 +228,7 @@ def test_task_c_expands_to_nineteen_atomic_steps(planner: Planner, library: Skil
     assert steps == 11
     pour = [s for s in program.atomic if s.call == 6]
     assert [(s.skill, s.mode, s.index, s.downstream) for s in pour] == [
-        ("Grasp", None, 0, ("MoveTo", "Rotate")),
+        ("Grasp", "lift", 0, ("MoveTo", "Rotate")),
         ("MoveTo", "above", 1, ("Rotate",)),
         ("Rotate", "tilt", 2, ()),
     ]
@@ -247,7 +247,7 @@ def test_atomic_steps_know_their_call_and_hints(planner: Planner) -> None:
             "call": 0,
             "meta": "Pick",
             "index": 0,
-            "mode": None,
+            "mode": "lift",
             "downstream": ["MoveTo"],
         },
         {
@@ -416,8 +416,8 @@ def test_plans_are_checked_against_what_the_robot_holds(planner: Planner) -> Non
     # (MoveTo @down, Release), grasp again.
     pour = planner.plan("pick up the red lego, then pour it into the cup")
     assert [(a.skill, a.mode, a.meta) for a in pour.atomic] == [
-        ("Grasp", None, "Pick"), ("MoveTo", "lift", "Pick"), ("MoveTo", "down", "PutDown"),
-        ("Release", None, "PutDown"), ("Grasp", None, "Pour"), ("MoveTo", "above", "Pour"),
+        ("Grasp", "lift", "Pick"), ("MoveTo", "lift", "Pick"), ("MoveTo", "down", "PutDown"),
+        ("Release", None, "PutDown"), ("Grasp", "lift", "Pour"), ("MoveTo", "above", "Pour"),
         ("Rotate", "tilt", "Pour")]
     assert [spelled(c) for c in pour.calls] == ["Pick(red lego)", "PutDown(red lego)",
                                                 "Pour(red lego -> cup)"]

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:dd456d4ce979b2b48b7c1802063524a47066cdb4ed2b43debd6bd9ef5a18b46a
-  cache_key: sha256:0715566aab7872305c08a548936f139d1d117ca244b1e46ca1be95bebee55c4d
+  cache_key: sha256:3dbbd70ab9111aaaef0bc03ed18797e29205ab526fdff9de5e3c106a1f2bc2a7
   tokens:
     contract: 0
     skill: 0

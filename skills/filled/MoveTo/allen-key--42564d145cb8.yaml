@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c1240136f015a233eb7e8743a97932b31c42bdec8e86d2c5c63765a60f421164
-  cache_key: sha256:707fcae6f402f24ad6a5275e2b72f234fc4bf2581821803668d2d53f27f2e3a1
+  cache_key: sha256:b848eb98324f5e73cfca42f284eba96fbbacba442500ff1ed4160ec4ed0a7af4
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:104807250172a1ccf8eadee5850833f69af2d10b7ba21ea75c38ab0d31319a65
-  cache_key: sha256:38b530ec04ec2f57b0726d3f4eb867ba029352442c9b1e7ff485d1734ddce6b3
+  cache_key: sha256:fb819693c4680b12551b42222bf6e0753e1f611aab78440be16fc214c07fb4ca
   tokens:
     contract: 0
     skill: 0

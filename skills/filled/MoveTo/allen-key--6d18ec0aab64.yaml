@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d43151a688111ed6c6de9690730125698c6336a56c2cd1e4e3f29d1a2ac7ec42
-  cache_key: sha256:6ec826f789ecad160aa416cf9273ee8d75d810359054a4f380c0a98178d6f08e
+  cache_key: sha256:a1d5449bb5f04c79e24bcfb0d5d57a9f50f0082194d8b267bca984ff62940147
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:cca56803709856f59e3a35e663b69772eee68aa83678108e917b1cc28bbd6858
-  cache_key: sha256:d231a8292fc848c73222d0f6efd50d22cd4a8b388ba5cbeefc965aeea43131ce
+  cache_key: sha256:efec966389b9649c8aa2a522638a21a558758fe00573cf9f8a7f88f952e06128
   tokens:
     contract: 0
     skill: 0

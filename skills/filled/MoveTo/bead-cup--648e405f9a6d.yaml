@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:342eb8710fc17bd94765b2a6850da68c298d447bf2940f2e95a7661c3d7c9533
-  cache_key: sha256:3261a8ecd895bd6e4d1059d86acd726d2d21b02f09c48c283259ca8cf021509d
+  cache_key: sha256:3b666a09a31d6a4164ce47f34cdbd2509ba50b314c2907fdbcc3055555111e91
   tokens:
     contract: 0
     skill: 0

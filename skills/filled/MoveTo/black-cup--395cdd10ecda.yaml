@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d8c01e1afab49bd86dedfabd703ad57ea2a92050476309c2e6d2e83e9f0699cb
-  cache_key: sha256:6ddd73bca5e8fa408249d96ef7b0c4030112044507aba185991dbc3564fc4206
+  cache_key: sha256:7b06a095c6a99f03a4d220265453d169a461f824aeacc23d07c6f62456ebd81f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:93f9296f4f43cefa0310523b5bc633df1c7c4e46936ee2295f5052b7e86cce3b
-  cache_key: sha256:67d5b5eed6019b09cf6fd905e4bcafcebc63e1ea1ce7e72679ac8f877f707ce8
+  cache_key: sha256:123c72f83e1adfad1e41a3080f48d894a1bdfb2cca76403682728968a78c1247
   tokens:
     contract: 0
     skill: 0

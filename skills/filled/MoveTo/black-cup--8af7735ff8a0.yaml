@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a194b8222f7feda324b85f107a8b6e3f0dacaee4c3f6721ebbc20c7045434c26
-  cache_key: sha256:3c35eacd899681a7924e6a7b5ec34e373707870d55b02dfad9b4f02f9f3d1ff7
+  cache_key: sha256:05428ff0cbf1c6a831706d665abb767932ac573e0b50ed01323b9db81de274c0
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2762c6253e01ac74a2022322c04cb9de8d424c948ab2972999ced11dd35a2c78
-  cache_key: sha256:b4012810968d7b80a32a5a174d35d4f0260384275f46115d23f2f9c01386d9de
+  cache_key: sha256:32e0434357147567b52f3ebef3d813c66af2907957738c1cffa75e1205ae8a62
   tokens:
     contract: 0
     skill: 0

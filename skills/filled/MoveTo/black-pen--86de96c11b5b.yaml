@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:abb49d249f48d56c82b75f6f7563e2cebecfd8c1bdb7effc10aac6dcc9e1762a
-  cache_key: sha256:2def86fad9e25f84e90e9b272b799e1a848dd8a2f22eabaa138568e204a8998f
+  cache_key: sha256:eb69f3accc0f6b0e2cb6367539bdae5c8d20227752583c08bc90cd716b0ecd9c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:449a19ca1dba981feb2e750b83c849365b0097a12215ee3d07003a45b19d79eb
-  cache_key: sha256:417e0e5986aa4f9e6578cc7ce17a562f730698f578236f44341e02f9df913aec
+  cache_key: sha256:47e0ee3e57b5ad241a4b0fa862070cb49d128395dcdaba02757beadd8aaf341a
   tokens:
     contract: 0
     skill: 0

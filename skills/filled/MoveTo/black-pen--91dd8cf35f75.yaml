@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:9e0ffb7fb5c6e811613090eaab26fbcd2422756864e343119c3aba9cbea79ec4
-  cache_key: sha256:e24be3aaca558c7926b120821bf7fedc41561e166b266ca07eade384942a97da
+  cache_key: sha256:901ce4a74e2db5a36238e8c270dec69806a554f7379d2b8f03e18c15e47bfe08
   tokens:
     contract: 0
     skill: 0

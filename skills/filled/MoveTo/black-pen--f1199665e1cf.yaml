@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:cce0c8584cd9121c50f3e787189e2f999cb70723dd892b0cab2bbc8bda8c030c
-  cache_key: sha256:956163846c931d610e9a2b8233b112dbff06a26a017fe1274f84f050d0195392
+  cache_key: sha256:dbb50b4e7d564be7b1a153e1c364c9863108c1dc2cae17b883e66dcdc5c567b4
   tokens:
     contract: 0
     skill: 0

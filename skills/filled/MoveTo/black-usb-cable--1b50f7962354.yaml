@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a790d052b91d049a11867526e77aa4783ccef0e7a9be7e75bc3da36f05bb3be0
-  cache_key: sha256:af56ab19e7fbe0b807993775ec172a40e1358c13271ecc99bd4adeacfd403163
+  cache_key: sha256:cee6f34d73b01233d55d06157c9ca477dbfc547a6aa779987990438c030d2b70
   tokens:
     contract: 0
     skill: 0

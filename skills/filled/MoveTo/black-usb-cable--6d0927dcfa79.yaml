@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:5a7363de89df846b52a74e7520cae0bec21257570b62c6ca330a502d4d6b422a
-  cache_key: sha256:969afcb93dbad22e5a2724c329e671853b640e251c8241c9e43ba4f601b6afb8
+  cache_key: sha256:c6161f427f9956ad242123b08f52c68a741771d76f6a64e0f3f98a3cd89318fe
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:81e0cf14cfb51cb334933517563f545bf26d7e119d2904cb639af44e48619f6c
-  cache_key: sha256:82c400c1cf8d74fb7c058b1128eb1911ba7e0de2209de51391fd7f00efe4b556
+  cache_key: sha256:8b72908499a534e8a9e430fa28a98d396d9947d61af53e9b49718ffb671f020e
   tokens:
     contract: 0
     skill: 0

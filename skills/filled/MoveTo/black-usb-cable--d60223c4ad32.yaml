@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:b2c62e482bcba96caeadf56d73cff0d99b812858ed91e6185c9893931dfb0cee
-  cache_key: sha256:715d304d8fffcf305d6d4caa630a8ee2cee9015cbb36b21197e607940d9d7199
+  cache_key: sha256:c900df30edb9147772be6efbe3395f7ffa843973ee21bd39b5fa45dc0cd74f10
   tokens:
     contract: 0
     skill: 0

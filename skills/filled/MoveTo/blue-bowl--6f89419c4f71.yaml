@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:26928560313b712da23335de511c8523519f4c2e3b0ccfdd0959d8071e1d4974
-  cache_key: sha256:2a8b5db0e6ef4e9c7ce3a56367efdecd9500fbe24b5f14c9e8eff60809ac5714
+  cache_key: sha256:7671ce32fed1660a1aa04f40bd772a46263faf4ab0c2fa5bd1da9e891113da1e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:89bff10aa74a13b2d114f6e6e12848e33eaf28eb83740e019505d2111c9b237e
-  cache_key: sha256:4fbb865d4446717987f19abbcbba726383092534fea24c71c9a0313c91e4d125
+  cache_key: sha256:54f3ab80125c6ece5331dd47c079cea55a8cb26dc147095a0612655d15cd6215
   tokens:
     contract: 0
     skill: 0

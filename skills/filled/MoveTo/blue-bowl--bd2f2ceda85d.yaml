@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:113d2e86c2b8e19f35523c5a29b4c920c54ee6f3979b2f87ecc63d9a77004b86
-  cache_key: sha256:817dad6cac52cee343afc8b478ce1548f8ed14e8d7766bcfbbe97a0425ccd7ca
+  cache_key: sha256:22675adad621cdc9e96848d31a7891e03e70e831bcb452c331963b916025b35c
   tokens:
     contract: 0
     skill: 0

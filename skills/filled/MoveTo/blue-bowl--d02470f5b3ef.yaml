@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:18bca29e2b3028ddd6f03949e006804fecea2ef091eeed747b74b93577f2fca7
-  cache_key: sha256:db2d8a7bb1191db72ba9cb6d0233ad087305cdb4193659ea15b7b5edfde8a05d
+  cache_key: sha256:94dd8ec59f81970f09df67811782b4edf814ec03e4d7014efb9875ba391a6920
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:6ca710bc239257481ed215a295789cfa06bc2cd44bd985c179ac47c45536f611
-  cache_key: sha256:76961307d95969b70c6cbe4f64537a8699df0fb657656ee7a892fc0967985474
+  cache_key: sha256:bc5c7e44b23f01d72685f78a4acb8a770450cc1f61ce0b6b749daab17498ad2e
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:72a848d034df4c75e5b9347f9d4f9fde5529d50446e1f85916797f4b732f822e
-  cache_key: sha256:e3da5d7325109f1c4c4405698d13ce19e3afeb5ff97d7f3d7acfe547fac5e3f1
+  cache_key: sha256:c9309a22978076d962dc16000955bf70cf6aa984cba9dd23adc8d116915ff4cf
   tokens:
     contract: 0
     skill: 0

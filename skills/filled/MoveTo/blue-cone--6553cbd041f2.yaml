@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:fb7619ef7e23f8dfe0bf78c6b61bea2fe0cf7bd73b92548d582089c4bb5d651f
-  cache_key: sha256:7140134909db50f7a23a4d5602758cba6f4cde6555fa4c0f85cf326fc43c55fd
+  cache_key: sha256:c1b8a69d9b24ff58f63866c23cbfc182268901e2605c97709dd723163b110eca
   tokens:
     contract: 0
     skill: 0

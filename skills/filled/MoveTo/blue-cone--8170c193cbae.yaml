@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f84add424f87cc2fbdf5cb8cce566f336b953ee25b1a7b83a9b90b2935de8624
-  cache_key: sha256:9990ccf2779b0ade8b3707e620c9db54a267c42770de624f6597721f9eee58c1
+  cache_key: sha256:f0fa5cfd22e69721681fae79cdd76910ddd90b976c44b47d8b4c8da9e6f12be5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2058f7f6336a98e9cc701dc6773c7f08691190f0f8f10118bfa2d49ee539acd6
-  cache_key: sha256:e488b63487e01311d25608324cf94e98d68ed6e20d39f3429be346784744df5c
+  cache_key: sha256:33d69519ebe9ce26a8a767c9920b0d0b5b45590db3e0c477abc56019e3993a3b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:6ca710bc239257481ed215a295789cfa06bc2cd44bd985c179ac47c45536f611
-  cache_key: sha256:93f121fda1948711bf850ca65bd40a1ffcbdeefc4bd7f273153e9c1a3b1d9ff1
+  cache_key: sha256:c88f8a6d044973627b78bea8e3b45d58df64558f09fb9fa1160bfb81163dbb96
   tokens:
     contract: 0
     skill: 0

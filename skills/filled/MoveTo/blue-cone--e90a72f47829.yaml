@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2411de8bf4f71fd98eb8e7d1faa1c7100d06cb2d482ac4d036ab5a5ed6db8fc2
-  cache_key: sha256:f49884257ab98f8851c50f1a9b516f58541fe639bbd7e811a60b16ade5641617
+  cache_key: sha256:132743c98f28cd194c6c657f3518e57edd4b31fdd6ff29b0f71252432077af09
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:dec3e52297287ba02a76851f1be51e0f545a9daa018f675ab54b5f804c723a93
-  cache_key: sha256:d58762457398d1ab059fcf6fee8810c234d45bdcc8e8cd09d1d2a39fb71a8870
+  cache_key: sha256:354cafb2a6818aeb7b36d7ddeb95cf7e1f34a9c564677e0854f62add040dd169
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1940d741ab1066dd5afb6b2c01a2d203c02a71efc172ea4a0d363f62e7422c0e
-  cache_key: sha256:e3717b10a47c842cdcf668037828e7fd822e77572fda74acf143aabee8f178db
+  cache_key: sha256:e7df95fac597c38893b0977d25e1de49c8f4d30a16065aa269d7e7e50498ae2c
   tokens:
     contract: 0
     skill: 0

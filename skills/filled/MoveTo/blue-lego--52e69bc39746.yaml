@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:603154abc9bcd0960f345e4d25107830d929d44d52ed8f4e5b975515943b0947
-  cache_key: sha256:220dd89b232c511655561f9b8685a1608fb299258afdcaefb9207c422c54dca7
+  cache_key: sha256:459b957b318638af4c54614a16acc87658e0c195216e5c3910d1a4ceb6a27700
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:01267713720e25bf9f07f5ece194b83d7b8cb7beaa1c3d7bc629af4416999700
-  cache_key: sha256:c6962bbe0f8aeb7e56b58b075c25ace4bbf0fac42c593f35e74bb9cefc603682
+  cache_key: sha256:cf3c050410186e46162e14594aad13cd8219c1ed6ad469dcb197e9f444725a21
   tokens:
     contract: 0
     skill: 0

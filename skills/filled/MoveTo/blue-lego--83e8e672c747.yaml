@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:123cf487b16f3daa5aa71063654a9c8ba2592ad3a68ffe5cc5bb3a0b67f2a5d5
-  cache_key: sha256:219c00d1ccca4f86f177f3fca4d16c881e5fa9aa9f30ae0c5bd8672bcbbd37b4
+  cache_key: sha256:6d70f41a044282e0049c1cb87dd15967d85d5a2c56cb27ae103df2be6d11b0b5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:db58075dbd5876d5aee2d7e50d731df13d4be635f758b19877c5f4adf1a6cf65
-  cache_key: sha256:ed73c905263cc19448d59b384db2a203378b7d8c765da1ff98bc7bbc7fe49509
+  cache_key: sha256:3d5fb8ea5e3127a2a3ee74c3852471c36c13663a6a3334e4e7e0b597be861f3f
   tokens:
     contract: 0
     skill: 0

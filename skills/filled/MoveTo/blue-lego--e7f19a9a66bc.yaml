@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:69c72082bf83a2338d7bb4a2ccaccacd76c34d88061b82b0ded854e2cccf5d68
-  cache_key: sha256:976d8b1e84d6821dd2bc9603b735b8e4701bec8f3dd370f711343f865dff6bdd
+  cache_key: sha256:ddc19c8256ab96ce269d6f9593dec1075abf1da636578da7e989af1073635fbf
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:98a72f305cc3a3560aa38870dff0a6133f5727e4a061205a2f3f6bb3c71a0090
-  cache_key: sha256:f1496a7b884b9a7d8827449de1e4832fc810dc2420102d567976021c47ccd09b
+  cache_key: sha256:313a53183f507dab961c0c49826949baef2aa10807c944009aae83dbc44fa33b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3871df69e7997144db7a6e013e0e4b07e5cac629281163c92178d35576c4fc0e
-  cache_key: sha256:64e222fc91e04545ad8dd96a780d1d855e81d08dfa9aae60f62e08c51d6d90a9
+  cache_key: sha256:b90594e06725b43cb7a1f1c985d075f47b0c55ace063fce937bcd86693b180cf
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c6d1c681255c2888f0096ded6d335806e0e8435d380d4df3396978b9db854c65
-  cache_key: sha256:0d996205a17f8ae08339668078b7fafb7b35b3f86c016d0fed588e2ea00cfab3
+  cache_key: sha256:f2fc05835d6857bfd92a6974f2599f695b39a84c2073c83abd9c9ae0b96c2513
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0735f52e3579503dcfb9e40f2c2f926c68fa97115e28439943b22053d6f3c6b2
-  cache_key: sha256:aa4adf0dcd8c67365dd8c984c3d63422e5ab4c443b2f966478da8a787528e00f
+  cache_key: sha256:188da97708c2bb215bdb374aa72104f7161e1eeadccd4c1ab937e6dcbb7bf545
   tokens:
     contract: 0
     skill: 0

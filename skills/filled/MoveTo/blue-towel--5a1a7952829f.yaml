@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:07396885d568be2f09bd5bcf6e2037fa109c6047e83e39eece9e9eeb4ccda2cf
-  cache_key: sha256:f98aad7b36cf01ebff8f431a85ebc899d466aa57d2dd54b6766b3d6db4338e98
+  cache_key: sha256:c022e175d3a67dc4cf21bfd2e148aab4ca25d1397e13412df02e2ee2849d3abd
   tokens:
     contract: 0
     skill: 0

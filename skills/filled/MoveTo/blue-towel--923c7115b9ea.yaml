@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2619923c2251dd0e492aa7e19a0dc6d868f62354822e401fbe466fe8730f2061
-  cache_key: sha256:6f2dc92cb62d45c8f1ef3f25ba33fcbb0fac70798d8ba43a8b2bc8785195042f
+  cache_key: sha256:ba4b6094949663fdad3c5667cf5108da6104bbdf7c8ddfe6f03877c354d8e845
   tokens:
     contract: 0
     skill: 0

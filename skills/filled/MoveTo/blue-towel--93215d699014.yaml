@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:834fc033d4ff812744a6d064e06a1dddbf21e915e2a71098e43a1822bc33d0dc
-  cache_key: sha256:fbb12ad547bd6c4d9f2b1500eede30196abde0e2a3263f43b604336f0b273d5f
+  cache_key: sha256:c3d0786a123511ea1274c570aebf3d06014daa6f2571b3b4c12d56b19a107b6f
   tokens:
     contract: 0
     skill: 0

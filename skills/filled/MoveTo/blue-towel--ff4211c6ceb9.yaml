@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d15be659d120885996da2c1ea1bfbe04ee983d2f6a110a9e81e320899c0dd950
-  cache_key: sha256:30fcf18af51264cfe47a5f5b81195c65e933a319b56506637b387eb614a89b56
+  cache_key: sha256:567197a92a7cc7a03a1d6cca48ba4984d6f052b0ccec990f6fa87e3587dae55e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:17745aa46349bdba6ab78a2c5dcf5e4e7924039c1b5a4a34160ceab5f528109d
-  cache_key: sha256:a3b85da9a03c638e9df0b2aed61ab627aaedcc251f97c9ad86b97000049a976d
+  cache_key: sha256:cc59b0708eaa8bd74ed645f98bd7a6ec6a4b2aa6c6fbfd66ce7d78d17b16b9e3
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3e1b2ac7461a24ad79d9144cf5e4826b5a0ea69aefecfb2f9fc4dc9bb4369d8e
-  cache_key: sha256:7086cec573dd9c59ebd5137838014e7e7da29d0890e469fd6bb1269290b8a81a
+  cache_key: sha256:cf4901a5048ba5539f3179406913109615b84cbe843103b96fc2531fcde61163
   tokens:
     contract: 0
     skill: 0

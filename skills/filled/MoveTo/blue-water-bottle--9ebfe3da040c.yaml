@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:5da8dfe7505087c0bb5cb362caed948acf9c04f5f3140fb7812e2c5392fe62d2
-  cache_key: sha256:3eeacdb56ecd708d020f4cc3ac715383fffeb87e60f7575f0a2739f491ed583e
+  cache_key: sha256:f53b9565b463ae9b1581655f88adea90e59bc1fc058346cd994d8d3e65c52692
   tokens:
     contract: 0
     skill: 0

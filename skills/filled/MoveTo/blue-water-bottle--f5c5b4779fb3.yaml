@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a399825e6811d7b8fdfb41f6672b7830c632861b83e1f5158e12f6cf803a1254
-  cache_key: sha256:b8fe6b9bfc7ae666e358c6ad2e9922ba25243bbc97ab3fc59e5cf4db9ed818c0
+  cache_key: sha256:85fbaf3431e0eac988e97762e3e7c22ca75fc6a1a6071a8c6745341360b7b93c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:19d7fd99484cc1162eb8eb6088a65fc6e4f7abfadf398f54a0690c9ad5bb3b15
-  cache_key: sha256:e8b1ad08c39050553c9981286976af2de9d17b9daa44fc353ba2030214200975
+  cache_key: sha256:597c87649cadec5f7d2ad28679a633f6cc69c5adc617ed06439701aaabb2f2b6
   tokens:
     contract: 0
     skill: 0

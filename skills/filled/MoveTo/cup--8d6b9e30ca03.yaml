@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:32b5aabcd88734a40cb2e6a898bee972d0e2a786c263fe501955503dbf27eebb
-  cache_key: sha256:208bf1dc0de674dd8b58ffe0853d3fd0b6355d4b04998047220e0ca209a8235a
+  cache_key: sha256:2895792e2e36c9011140e5d2fb21f0fc7f778c1aeb762b575de33e29a756bcde
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:bd3cbe72770cdd610b8223f036780320bccd3503991fd2b6758fcfaeb5d7739d
-  cache_key: sha256:97c79cdf649aa8ea9921ceeeb2b0d24ac9a3f126d8e7bc15980bacc87c22333a
+  cache_key: sha256:7823133b95f00d9ba9ba21647096cc009e0bf60c3e5ba79eca2d221b94ba267f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:01099918bc9382f20dcccb11ce701f6c1a571e4271f2d12f0499822ba3862987
-  cache_key: sha256:a777e7613a3f172efa651ad8c50745ee0f6377269271730082b6977b3800f269
+  cache_key: sha256:9c38feda8cfe1b1db6d5d5936468279eee0eb02626086af18edf8f36c1446780
   tokens:
     contract: 0
     skill: 0

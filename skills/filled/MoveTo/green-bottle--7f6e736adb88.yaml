@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0729df80fa0c7e4551987e0f3f3c69284995d746d0cbd0a9e14e01bcbcbe1153
-  cache_key: sha256:d65ca3af0e26dec16320750f51c4324ab2e7a4e259209a6112dff7af49e3460a
+  cache_key: sha256:396c149d36cde6be2427d7b12fb2bf08c190f366be67fdc50613d49e602d1afe
   tokens:
     contract: 0
     skill: 0

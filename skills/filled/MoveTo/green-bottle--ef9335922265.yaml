@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a8fed39702f85db6d81c2ffe3d0e64cdc8a21bbfc6411e855fd61ea155273a70
-  cache_key: sha256:d132ce0eda276449d991b313d7e6d1cb96014faf3b4e1d1192dee0ed02cc72db
+  cache_key: sha256:75f41113bc7d1fe5b500471e1f0a87b6d8dfa7847cbb58366b37206673959eab
   tokens:
     contract: 0
     skill: 0

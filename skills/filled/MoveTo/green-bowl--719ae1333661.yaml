@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:93a9235255b51c72635757704ef14590f92b41dff1e85d3ebc4fdb8b0d33294c
-  cache_key: sha256:2827afdbfc8e7069991a932aed4b63ccc5aba7b4c4b3d75659486c11c282c2c1
+  cache_key: sha256:5bb6f65d17cb8a29f2c2ede6545e5bf8460316685c6bb77f526c937f86c590b0
   tokens:
     contract: 0
     skill: 0

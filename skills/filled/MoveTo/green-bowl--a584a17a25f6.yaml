@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:bb75c78ad677391ac6a75ecf3c387f6cbb23acbe59c7c93b59b70079fedaf9f9
-  cache_key: sha256:4951746e142c322495270e3cc957c34094e920e76432ea4ab2a54eda841f99c3
+  cache_key: sha256:2ad6e35bf3d9fbc313225f4e2fb7f3133befe0b387a15e48d1bf79b89602abcd
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7fff39119b856de2b54af3badf99323fb281dc5db9b052b16aea77680a10bf65
-  cache_key: sha256:4bb53819f10543840383cf7cdcdcd1c291309d1abeb9d9940c39d46d57493f63
+  cache_key: sha256:1198cd315357ebbd3dd53bde5d926af9ae79fdcfc563f04f7d6bb62e7279a769
   tokens:
     contract: 0
     skill: 0

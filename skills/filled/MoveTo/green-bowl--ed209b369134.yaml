@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:6e5537803eb1feacd962aac0687bde167264fa296b425ab58ccf0f3c1b25934c
-  cache_key: sha256:2e3a543b6eff32b2f2fb99b6957513997d72a41d54545e52ad112b8990e3445e
+  cache_key: sha256:05668a58faaedd7aa04331372a34809fca76da7c952a6284f61242c5323afefe
   tokens:
     contract: 0
     skill: 0

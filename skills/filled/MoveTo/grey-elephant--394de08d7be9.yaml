@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0c4b989a73529f0d12faaa46c70bf47b41c275c7cf5e7e1d18f340f9c087d754
-  cache_key: sha256:a4d1a2c9a3a82118ae5c045daa74ece743327b42eadada0665878dc546caa52b
+  cache_key: sha256:2a8aae7876a31b126bbcbb624bf57a3b8335409512736290ed7d312cd2bf4fa1
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:b16e149f5ea7afdd720622f2f893dd70227229528f532776d78e81f7c335eab2
-  cache_key: sha256:c9cf8c8bdfefda9f42b056a192e43930df21a0c3034707ae9cc21e93120eaa56
+  cache_key: sha256:ef1d80aefc58ab44ff90660a78dde4b965017fe3a9960e898ad63f617a05ee9b
   tokens:
     contract: 0
     skill: 0

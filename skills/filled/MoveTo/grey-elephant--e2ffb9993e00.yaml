@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7071f5640e7f3922a0b459041532338743ac31904fc2281aec5e04e1756e414c
-  cache_key: sha256:54342dfc30598d9dd29023ab83f3cd24e5e87ec169a9c4ea5bb0114115c777e4
+  cache_key: sha256:026f5536b45b91543fe3affe89d477b18d8d17a774f2985265995a91d59d5359
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:34290445d218f64e6f860f35333311295ea2a8e3f8d0a5c5c40dfb087e36be98
-  cache_key: sha256:1bfe7754ca3d898a6f525708152326e240714561a384eb96c47fc3a81e8b1cbc
+  cache_key: sha256:b44eb5e7caa66ec0729277f2922d380d929221481cda4597e4a6586793dbabfe
   tokens:
     contract: 0
     skill: 0

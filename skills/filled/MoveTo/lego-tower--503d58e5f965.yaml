@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f2f2607dcdb1c2952c055cc10e05f6f3a63bd733976f8673d8236315e7a19d20
-  cache_key: sha256:548aa0bbb7e2798d55ec60ffe4014a51a0c9d1bff9ceb72b64ea0dc554f73735
+  cache_key: sha256:e66f18a1423909f63e1195b1d5b4894c5ea9c14339d902ad6efafd956a3e3c07
   tokens:
     contract: 0
     skill: 0

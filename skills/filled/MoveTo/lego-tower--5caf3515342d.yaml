@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ced7d95bb12091ca9f767963295fc391c3e14e340443678939b134260a67809d
-  cache_key: sha256:e8d99c8054d6d8359d69b4db3979d6e76d3fe8958662702693e0ba2895ca1319
+  cache_key: sha256:ff43baa98a202197dfbcbc4b5d5b38c4cc2e73db289c7da544a0ccfc777febe1
   tokens:
     contract: 0
     skill: 0

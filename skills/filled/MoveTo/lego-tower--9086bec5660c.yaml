@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f5cc392e1a14cba6b543c6864a11e993b49e86837b686c7b3fadb4fac02504e0
-  cache_key: sha256:97b9f4b6213585052b86c0c2d6e90b33824b260ea4222b23770eeb1379a28fb1
+  cache_key: sha256:53e9d9dad2f9aef56ace0bf37400a1b6784970ade5e768a53b2f4ec582300bc0
   tokens:
     contract: 0
     skill: 0

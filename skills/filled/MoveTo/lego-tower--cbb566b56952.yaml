@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:816ee2e1c9fd7f3c19ba25e71262e6a4146abc4f908364badb2b3e968b59d841
-  cache_key: sha256:4730e7f1169b4383761b0dd97b2d34bf4c2ea570321be509d43e4df0128ab87b
+  cache_key: sha256:4e1e5e8f3011f068012a19663a99b63ee22034a33841b74da3e2f324da2d022b
   tokens:
     contract: 0
     skill: 0

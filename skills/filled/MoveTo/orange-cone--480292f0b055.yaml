@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:cf582a94512e8fd9440abbfbb8e1264519f5cb84fd95a5af8c4201f738e9d971
-  cache_key: sha256:1b75a475c73bbe738c132bf7b8d5740957026ad11a69ee0168d8aaeb6320686d
+  cache_key: sha256:4f4fd73c9ce981d44a4270c54904968160fa744a775b741d353be7f8c149fec6
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:161aa2e3439e857812138bc02744f8c7c44f36724d0a3f05803fea722bec65ae
-  cache_key: sha256:e91d14f183ca0cf3e5c99b82a40b34525c01a5a2b35780800b7677e7ca9bafae
+  cache_key: sha256:6c96620fcbbeb6ab0aee8cf69c7f843af2da2754a3d45a791741774bd3f39c14
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:4f03019e863c41503437846bba1c93665fa49e71d17a06cf29e5947fc3666059
-  cache_key: sha256:8059489766aece264e46bea0f344d8686853f8770f8e3a30c5d414ccc298f6a4
+  cache_key: sha256:4c2412b21479793f21d0d9911dc0dec4fc271e8c68f4e6f6e94d2f0fda4c2dea
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3a1620542a7ba91e2d176890ab5859532321bd6fdd2a8aeaab71f862dc8b3cd8
-  cache_key: sha256:8dfec15862a8c8605f79e0bd6436ca9261d257dcadc20113a2a534f1b4919996
+  cache_key: sha256:d5e0b820ac341f5470cdcdbc6a4e8453494942894e365d1adf743a72a76984b8
   tokens:
     contract: 0
     skill: 0

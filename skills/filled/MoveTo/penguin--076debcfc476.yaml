@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:25c85776c632e8ec767f177965bf92309b89be6d491f6a6186b9d32ab960f37a
-  cache_key: sha256:a2108b3831fda3cb0f152eab67ba18959f5ab7bbbe8b439bd32f8407ac7d3f71
+  cache_key: sha256:0c5c3eaeb5d5ff5883362ae6c1f5deb5c9b519c2a87742eb3a71c4876c09ad6d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d4b6bd7762aff9c37e50c127af9893295e51f036c446524e1fe44b049d716244
-  cache_key: sha256:2f8bfdb0b8daf93d5764702d6ed7180479c1433623eddd31fad0453122b37be7
+  cache_key: sha256:3cbc4b93463c5e9f84ef9fac14fdc9f909b73a854f2e59b3b422bbe895816776
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7dbba2c1e3495ca1e8edce713da51548c6d73ec00e7bfd7272b64a1e20fd0484
-  cache_key: sha256:f50e913c191a09fa59c505edab137f7100b51c4e8a1b3df61b88ff29883d5f80
+  cache_key: sha256:556197d8ade52c74ad985578a64f600c861fa40cef7d0276d052fbac4e526040
   tokens:
     contract: 0
     skill: 0

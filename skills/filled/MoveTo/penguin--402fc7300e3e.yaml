@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1f1d1643114882e2c8e39540b94522fc0509f16a1775dbfa73feb3c006c11f4e
-  cache_key: sha256:78b8c9f0cb462b79d19e026d2548183010a3136277f4567bdf1a2a53649478c4
+  cache_key: sha256:4ac88b03d23a581e0d1ec96805ded3459347dec3884ef517d5ee86e6e00751c3
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:27a49c523509d34e70c957b9e046b02eaab8c61f40137d0a4f003ef6524ee547
-  cache_key: sha256:12fefe2c0d634afbabdd4544025c051922b3d2077b2dbc9d362dd49571ffce3b
+  cache_key: sha256:edadaab94e8d34795d59ebb1a8e9a854b27238abb2cd00573153fc8f4e95321e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:28d34799bd45c50f5a84213ca2a6849245e42c6d3262db86fadd2c438d7e19e5
-  cache_key: sha256:50ad83701ee30f4d8c22ab18fe4022fa5bcc930773a784023c1979c3b63a8608
+  cache_key: sha256:9107f40fd9487893647933acc4d32eec02085ef978e852bc3e14e66837745090
   tokens:
     contract: 0
     skill: 0

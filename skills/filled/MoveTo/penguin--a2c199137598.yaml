@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ac43d5312c2467a37dd4c2dd0948300ade411ed8e630e0696d2d11ccc3186f7b
-  cache_key: sha256:4ef7f2bc0545b8bf1287b911bc38ed1b5b9fdf47b07973ec472d9d59db17b79c
+  cache_key: sha256:141af14cab10bfb733859f49d82c410eadd56aeecf3ae5974431c40ad9d1bd5f
   tokens:
     contract: 0
     skill: 0

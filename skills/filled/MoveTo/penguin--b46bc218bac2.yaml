@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:be6efb99d9a283ff22200dc7ebe8aab36f98d9bfe5291bd0e250d3defcc5be2d
-  cache_key: sha256:55a8ee440264f8d94d6383848087b83c0db9e10d96a0c25cc36240ab57cd1d1a
+  cache_key: sha256:c32f7322aa5edcb3d832bdaa3a4e1e13ae0665a5ee643c9a4ece582ae5907616
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0adace77798dc1326ecd0adfb58b6b797dde4a06c49f5ab85d2e380f74d56d09
-  cache_key: sha256:a6efde53bb8ecd901d105dd001653e0ca5ed36af615f62666c88b5b0854ddc29
+  cache_key: sha256:664adcdbd37c6046c59df3d7dbae0620378b39c0b933bd72c6fccc2edcc9f85b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:08406f8da2b32c87c7db4aa43ab33cc3251d11b517b57338623e15a448bce8a6
-  cache_key: sha256:c06f55e8e1092e16347827bbb8c118b11f7fe7ac4ee737e1c25fcf0459592784
+  cache_key: sha256:69d52c243f4baa510e41ceaff403a6995d3c9c4eb156edb2157d86413286824c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ddcf02b156ae360283ce109c63924027956bffb8af19d757723bc0e897094c61
-  cache_key: sha256:41dff1fc38b39ab1cdd897e777ee6437f7ad2e802f17ef5b2406e03558bcc62a
+  cache_key: sha256:cf96d596c77c68659c2c2cd7ad6b3fef9ec9c7bc891ea2e1e056c934945eac56
   tokens:
     contract: 0
     skill: 0

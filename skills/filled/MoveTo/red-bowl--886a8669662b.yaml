@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:94de848ebf63e877fad2689f55f2694d69fea0242ca75028743e02bac45f773f
-  cache_key: sha256:d4a30783ee8ff819b12af62e3f2926544ca424c2624b7a7fa375796156e93f73
+  cache_key: sha256:30730e8e8b12731c4f73d511e733881d832ba6b19281b47fa05d2d352439991b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:9eabd23fe1910a1bfa0b75f8f9fb0f14c1a16d3c1d726f2c51c08187cd41fa4b
-  cache_key: sha256:91f764ff2d77dbdbb9cb20cc6466c8aea837b1ba91994b9e7ee90ee1e8c83a73
+  cache_key: sha256:94ab41a3186609d29d7580ca2077d78f7dbb5ad853b980c2aae17f731166eeae
   tokens:
     contract: 0
     skill: 0

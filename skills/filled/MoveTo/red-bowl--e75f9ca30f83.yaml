@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:57ec73c29bfd13caa627e1f3b77bc834154c67e59e0d70e33ea38ed2222a7e46
-  cache_key: sha256:984d30b327c8ce438b0a9993b8c06d0d5b6bc20604b6f869719ea8349ddf2a1e
+  cache_key: sha256:07d229c8b9c91de1c9d7e35c2141d1498aaba4ce58b1993d7b4708a722a3d99c
   tokens:
     contract: 0
     skill: 0

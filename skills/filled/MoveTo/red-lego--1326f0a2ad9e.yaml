@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:daf2dae7e9c8dd97a02d062e20f69702be3748b8a613967f6623ef3ff4776b92
-  cache_key: sha256:bd1318f2acb1c37cdfee371fde67576eba4153b9dc515186d285f72ecab92d9f
+  cache_key: sha256:55e0d2e9b1bd2cac9980ae3e26c123c8aed34c8b98d4f6d68e0110a4f7d4192b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:b706b29b529b6d104846410fb337f5788004c7b819a68aa357c48996ba8e30a5
-  cache_key: sha256:b16baf7afa878fe8a3d1e4a97b9b27c98c9b5e1677733bd90a0c4422aff84ce6
+  cache_key: sha256:b6215cdb4a7948ff71f37bb2704f0a524b4b3ad4c2c837a24c10ed8d23bb9ebf
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ff569c2b394f925d9db0a2b30108bbbe3535475a2612bafec93adebd0dbb7cb7
-  cache_key: sha256:65d70e9002bca72903541aba78d8e75b902e40c4567a2ed73ff121b370aa2bad
+  cache_key: sha256:ac8ce3ef48678b0e9eff76457f8e8a5452bcfe888dbc259f8acd2af5246ccc03
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:40a43cd8e1e59ce06793e05c0a760390b4a2cffe68caf40775536a116cb61bf9
-  cache_key: sha256:89424e1440d0c693717cf5cd99d422c7f2892b7f860fd071ed2097c2853083a5
+  cache_key: sha256:549c620a34cacffe2be017e2e65aba96361110b94ee33ac740fded2c5b8d0417
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2cedd8d1976141aca6419da7a97a03bbdba7ccfa31a9d8b3acf019bd296d07e9
-  cache_key: sha256:a1ad799ad040c50e1ea8bcbed167e08fedcd4e496b8857fe5079186b4954db2d
+  cache_key: sha256:40be0079cf3412ead0cbef5f007f9e7eb726d101440c71bd28e6937fd2932461
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0b2eb6e1df26a3d490c058ba4dc50360e6dad2216442352e5121fd14443b3b77
-  cache_key: sha256:ff57657f6219dd74c4b289eae1e5b78615837f56b0735c784382cc7dc454a435
+  cache_key: sha256:56e7c11856b6063b40d22dbaac5b9208685dd623ef032a64424fb2b27d42e957
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:39f15014ad016301c6c216b7ae9d705d774bce99895c0bcbcf2058588fb22111
-  cache_key: sha256:6c1b264125dd5092e8c3fc82afa65b064fde266ee322f42bf14f65105537df46
+  cache_key: sha256:edb2922d7270844972cef51fc34104f9647285eb72de463beeca163a1dcf7355
   tokens:
     contract: 0
     skill: 0

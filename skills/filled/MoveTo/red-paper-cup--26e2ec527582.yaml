@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:cd6da258a49571a3ba2cab0630d1aba7f4807091dc5f95f05795f87a0e1bf146
-  cache_key: sha256:5b49639323607632d9f27bef0258aebdfc0c8fb4fd4132d5212fd3ba61022d74
+  cache_key: sha256:dae67e7f6e2c9a9a32647c997d0c6c2bd666a1f19a2ee6cffb81a5f487f5cc7d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a26ae50d825900840b343c11ed0a55e441cdf2afc974ca072d60adf3488a148a
-  cache_key: sha256:07fb97629e77514938c8a0043363a226e290c6de6abbbf88de164551810daf14
+  cache_key: sha256:703b5322fe3284a026565a58dd9c3ffd73fc2a11ab93ac56a28187853a207827
   tokens:
     contract: 0
     skill: 0

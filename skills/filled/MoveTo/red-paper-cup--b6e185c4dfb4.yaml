@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d5c8fe21992652b494919b4571fe8637071eaf5e8236fc65eff8eab11865057c
-  cache_key: sha256:98a97fdbc4d5aa47835d4bf30b68d66ce7cff37fc288ddef6117d7e3ca0c1b8c
+  cache_key: sha256:96ae810c5f2baf073c61e0b651f5a8a7436267b35b3cac4e89f179ee86563669
   tokens:
     contract: 0
     skill: 0

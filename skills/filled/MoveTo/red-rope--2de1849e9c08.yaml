@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c0db922247983f8736f042549312f6e88b71cc2941386a387098a8db13d57fc9
-  cache_key: sha256:1eba230e47be108f8ac21b608172c7c506b6f3b35896649ccc43ffeee0854cf6
+  cache_key: sha256:e5145d7705e6d6525189674ec55e1fa47021fd48c27d2441d57b9eeca98ce025
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3023a7920da45001097a844ead575a947c6a3677bd8bb3537045643a8f75620b
-  cache_key: sha256:a770431a85ef12806f42bed7d7e350358f659a50ccd7d924fe2aba923e06af7d
+  cache_key: sha256:d2124315f6242653a449427060b8309d146d89eb2afe1ddcc9fa9ba5487d4474
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0d8757f65782fc7066891d1c0d3734214a6b6fc3652bedd1c310d8ee54a9d9d1
-  cache_key: sha256:12c0fa279785187ecb751c72c11f7be824163b9106d70c5a8f7b690d7b6c9f3b
+  cache_key: sha256:d27d4122dcf9880e21f15e8adfd13fbb7ed0e174f6d9cabe27d29543bbe0dc5b
   tokens:
     contract: 0
     skill: 0

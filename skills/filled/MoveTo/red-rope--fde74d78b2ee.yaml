@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:056482b027111257bb2e6a200cc9c6860db9785bd07a4683a46f8f0850db8e6e
-  cache_key: sha256:33d18d6d8cfe4bf5d66d29379644a76ef1be0ed7183ec4966ed226a974f656d6
+  cache_key: sha256:ab4a913c5b94ce97978c51ac56a259a5291065b54ff874b1ba961a6c6fd397a2
   tokens:
     contract: 0
     skill: 0

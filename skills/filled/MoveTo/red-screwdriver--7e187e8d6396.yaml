@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:143f10f9c9ed10c52885f02c8df9b48a7e3f30b219cbbbfe9281fee71c7bb87e
-  cache_key: sha256:e42121c3724d1f145a1dbbc817c0688181c50d7bb3165ca623bce5544616c2e0
+  cache_key: sha256:f5ca074044618c2c1b5ea6a2234197dca236363d0d2e7bba286dcdc31483f878
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3efad8a36d1a1e46632e5ae78b52b88544816f0b917d48a80bdd7eeb37ca5307
-  cache_key: sha256:27265677bfc4d7d87099d67ec43896618c681775c20c916f16b8308277947325
+  cache_key: sha256:9d1db14cf14309180092271b532432705df5a848aa740cb9ae07c0d98fed0caf
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f1dc13eea8d5c0f6ffcefc6e4aeee1b5fdd04b43c6fd584467775ea55792c687
-  cache_key: sha256:fcd6f120d3e34fe2eea9056b6837d7c392abb7d608250b2d264acc7c7614a587
+  cache_key: sha256:71c63f29c0e13be0f3bbbc5a0a058cec099c789a6c85b0c823bb3cd0e3c8c0b7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2b163dcf05b1a5b45909e57e627b2b7e13d9d7c1c3f00fbb49f0b6faac2ab4fc
-  cache_key: sha256:03d9575dc123378464235e515e46ff07f04dd112411cbcdc01c96b494041c89a
+  cache_key: sha256:aa10ef163d281db3ae00dc56917cbfd61345e53a184f4194ab9859924be8c91a
   tokens:
     contract: 0
     skill: 0

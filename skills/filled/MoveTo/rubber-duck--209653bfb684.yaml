@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:37a0d964d99147f0a705e5d35c75bd75275c4a847c33156c5a166bdb47623b65
-  cache_key: sha256:b1029f0133a0171a177d0d39791dfe9e835fd452f0098d6720fa108777406135
+  cache_key: sha256:76441a96017fdd3b170e6f4dd7b1866174614c47236ade5a3dc04bd9dc2eee69
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c1cfee778203a941e68535c11e83b2c08caf3169cbb7df7cb6ed82e5443d95e7
-  cache_key: sha256:9a6bfd214025cacdce476bbf474539671698eeac64ebc76a2afe5c094a38984d
+  cache_key: sha256:27550c15402d16ee3751558d02e2db24863304fda51860c0e4df7c95059990a7
   tokens:
     contract: 0
     skill: 0

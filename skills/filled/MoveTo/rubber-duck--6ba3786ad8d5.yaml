@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:8b6ac93e20751e155e83f635921ce55e7d873cf1fb88c80c017d6ddfdbec8bc6
-  cache_key: sha256:09a1f4da87d0c68cbabdc9abf7e8f784598faa334741f5306cc8616a0c3d3d66
+  cache_key: sha256:c59939e4d77a2ecf4a407ad8283e57123e2cdbfadb5dcab08ea2298f72688ef9
   tokens:
     contract: 0
     skill: 0

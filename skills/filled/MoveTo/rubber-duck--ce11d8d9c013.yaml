@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:aa94b8c2e5ce67e2ee1f325bdb995e2c401fcac1f266c6dbcb0414346913daa9
-  cache_key: sha256:b0b20cfb8b2903d7fe9f692ab57467dfa30df12a726e5206babd1fdfc1174756
+  cache_key: sha256:1bb8576d348172d0742e728bc0bed8055ecc49a2962c606e2a266ce40b8a1529
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:8147ef48cf1ff07df668364d6e1c0b2e5d14d84f4d1bfaccb4b3ff1c2dd84429
-  cache_key: sha256:af57174a9e281ec58f8457cc1557b5f26d2756fc4cf41bc20ac54bc8b68f46aa
+  cache_key: sha256:e07605c13365519223b3d4dce648a5ab889109e2819af4ef3509cc3cb3e42b0d
   tokens:
     contract: 0
     skill: 0

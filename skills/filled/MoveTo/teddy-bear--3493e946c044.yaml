@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1fee244f11319b65e69f6aa6caf18d83f86d4dca07e9ae049df4d69dfa6b0f1a
-  cache_key: sha256:6aa212aad4402ede2d0c8d460fe9e6a45ed3e6746843715eca930b4b54e933b0
+  cache_key: sha256:ecfab03eb82bd22e86bab0adcdb8ecc2c891be69b757f6dfe57b78ad3142db9f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:789777a62abedb1a6c9769f8fd0af843c647452429a675345db5a5c5614a50c3
-  cache_key: sha256:23f8af3a7dfcd16607ba3962f008c1ccb530a44c60d2b197f091e54f55a77cc4
+  cache_key: sha256:a707ce7ab00ca7d12ef2cc932925461e0abf9d4764d7de2c21767d7dfb0725ec
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:48e04ee3b8caa8668f838d60d1026de4f5d96dae0705c835f628f34414008eb5
-  cache_key: sha256:4c4eef862a5b88d49a8444f1d414bf056d040fc20179505c5b5cd9476a5be791
+  cache_key: sha256:1313c46b41348175b78d0826fbabb8de14642bcb485139246bb8e79486b04ab3
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3bf3acf246ba2b0c28ab69d797382cc6892730de9dcaf97a98337967bf78f7cd
-  cache_key: sha256:ca90886ba38a6b2d81039b1aef2f116d009cc25401619c9817efcb035bd1454d
+  cache_key: sha256:53bc6a8c24596b7baf6e7ca15feffc23b6929b8a4cccbea17b3a149a8bd06abd
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a12a10299c78fdd6d0241b118ac7dda8306184d3d17b65cefaf0129f3a6cbd1c
-  cache_key: sha256:2c5d3b5670b74b559d6049a79e8fe6750d5c25c02255e7b7d1254499d8df3791
+  cache_key: sha256:df542afcad38a33edec9e13103bbcabbed98693c0cf95d3c9c27cca0ca49f7e1
   tokens:
     contract: 0
     skill: 0

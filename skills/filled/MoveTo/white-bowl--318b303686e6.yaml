@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ee91041d25e7c601c6f36050a2e4e3ddd3174e901443c4a8d1dba40bdec4e190
-  cache_key: sha256:5f647ede339f7f82d207e9fdc911960d8cb5634588673895aec56d588d981cdb
+  cache_key: sha256:954f207c49668cf3573ce14fb278874e944a5121490f5de7e4f30c166a1af67d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f012b918cf09c2d83cdc87ef9f57d16f736c77e0eca86f588672ac913458d02e
-  cache_key: sha256:80cac70f2f694785bc5fff8e58c874f13da57027a2d4d59484384f1b82077ddc
+  cache_key: sha256:7484c061e3b71696107d19cc3a1dc04c1d661f878de84aedf93b4c1c7f80a3ab
   tokens:
     contract: 0
     skill: 0

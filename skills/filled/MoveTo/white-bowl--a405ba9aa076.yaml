@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2636f7bce7d44ce91d27391b11799da9ed93d17d9dcc98dc2c65021c3f6dea27
-  cache_key: sha256:836a29ecdd2ec5e24466d11434fa6c5c2f3a2c7e4bf35f0edea92f6552f75bfb
+  cache_key: sha256:5bee64948bb13935202731f0c439605e16ac9644b88c9577fc7900dd83415e91
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:df1de7bd76a1c962b92c2262b6307075ccf1ecc5e112e211f745a5afaba3b16c
-  cache_key: sha256:3a82f2572fff1a0f7742edd51cfd5f85275673e475c66bd20245ba71346103f4
+  cache_key: sha256:6bb5eaeb5ef4b4892c361a1e299f0f161a6c2ef7bee4faed131429ce3d07c5d0
   tokens:
     contract: 0
     skill: 0

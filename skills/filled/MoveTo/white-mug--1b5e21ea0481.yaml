@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:86edba25943ce70619c454825b80a9ecbcac55607b02aa513e03d6dba0548ac2
-  cache_key: sha256:c223cfc76098fc803a2c280a83b18014787d2d8f846bd2138081da534e9aa7ce
+  cache_key: sha256:7df81a7f915def326a00db27976291f5f4c19ffee57167fbacabd48d34a55ab0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f3135c711fc7848387ea93e3d96d761dcb3b99bc5d82842a38d7baa5df152bfe
-  cache_key: sha256:be189b90b6c8dcd57c16af09457b2c64ccbf0f2a05feaea4d06705091f0d29fb
+  cache_key: sha256:0ea75c562e461109a87d348b1d8cb545c56b95dc9b94a7eec2573b4467867be3
   tokens:
     contract: 0
     skill: 0

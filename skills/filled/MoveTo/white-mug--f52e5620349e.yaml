@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:eae3cfaf4cd24d61d97c970791971f42111276170fd6b17601152ce625ac738f
-  cache_key: sha256:e3d61c82bdb3cf35f5b2733f31ad88820c4fb6ff474d6d8090f76e41899b9c42
+  cache_key: sha256:1dcb3ceb74e3f8d1e5c02f7b22c26cf475e30ac55b78047e66fc3a7d1e67e695
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:41e6741f608fdf20ceefec7f61f3f059bece2f65a75a19247fe1e3b9301ea277
-  cache_key: sha256:85446dc67cc2ffe9fb61b46b97d6dbf71540de5efccae05a20d12d312928764c
+  cache_key: sha256:770f755f1d54d56daf42eeb97a03466c2a9e97e9ba2b23c60e4f7cd5722b0d65
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a5be2f4c14027e82c0eead11ccf4000c0c615d40ea5182028c4189cada28570a
-  cache_key: sha256:d20aa2d3ddf8682f14b7bff2474bf86f8b529d35fe70b5ac62c13860c5232a3b
+  cache_key: sha256:67cfbf776e430713dc56b99502ab87c00b72b1dab910e344fca2c9a811e15242
   tokens:
     contract: 0
     skill: 0

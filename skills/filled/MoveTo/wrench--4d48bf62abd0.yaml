@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:61c729ebb528b76dd91bc620caa5df0eaf6e5d17179395de259773a2ad4bfc18
-  cache_key: sha256:ec479544da08e7062585815066363c8e1368e5dfa572319fde7f9452284f032c
+  cache_key: sha256:7f752b534c5ab10332967b819fb18b49a7c19cc2c26f994d6a4e6cfeb73a218f
   tokens:
     contract: 0
     skill: 0

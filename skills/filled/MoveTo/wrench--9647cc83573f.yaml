@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:082ddcb219761f234b1fb485bdfee120d3513f8e915ca4f1f05b44f96db9a02e
-  cache_key: sha256:d812b51a548ae7a2d85d1c9e795ad5c0608c25196ed3a38920496bd7cc52c616
+  cache_key: sha256:091ceda36cda68a13420b88a01b31de9c8a306582e145d2c3d003108a9f91b5a
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:e29e11b7ef4abe3e7da312d7abf3e64843c31ef381aa27ac7a20551becc45810
-  cache_key: sha256:35ab7c624584da445aa0ec0603f06054031ae3d00683aa6f339f470b857a55c2
+  cache_key: sha256:ef19cf01c20277809933de2f72062d05d999c3766325a3e5cd7df436e18a24e7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:677ab193fe51297e648045831c07a39619bd7e5b46ae90b7f0ff3b380f1d5615
-  cache_key: sha256:8a6500fece7b4a63b004df14b117b775c7db15d012a17faf60a61d5cdd411bed
+  cache_key: sha256:c3a628a1b84b6588f69748a322d7f7c0ce33f353a3bc55d1636371461e13ef47
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:427feb48a8deb61bcd5e4a80bf38e00db7f941a4291676688db8716937017d50
-  cache_key: sha256:0f7cfe06fc04e0d2cd1a877d022e954c9d6eb7f2c906579f5301fa8a0834e34d
+  cache_key: sha256:2c452fc7e878624a6da4ac509e1644daa15c4ac81eb735b59a6d3f681108bc38
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:52a80ca5f9b6d0f13154f5a635f57967e26cb4ff680707f8b6bc9640305c1beb
-  cache_key: sha256:db81a3abd576113d341f5980da1ba7b86ea44b2dee8e0ce14dd689b5a3eb2dae
+  cache_key: sha256:15893f4909d04cdd225a3773e69a9248059b57ee995ed5793da2830de7348247
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:b0860558e302832eb935dfae2e4091444c4786684c6ee75a14f2a48e608f12fa
-  cache_key: sha256:6828172da1cd88a3098358cf77a2a55dc58eacfb6129500f3737efc5f575290b
+  cache_key: sha256:7abb8d1d3d899c9e3c3018f4d591677d7c92fb742a0f0a3ab0b451ab11e3f021
   tokens:
     contract: 0
     skill: 0

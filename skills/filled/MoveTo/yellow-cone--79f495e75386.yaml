@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0758ae0aec78b8ec510321decd5fc007f657abc31e35a6ab77066dbe25f45cf9
-  cache_key: sha256:a47bf830eca8e02c68a073bc583960d45eb9365daa0d0acd4e9b106eda82bdd0
+  cache_key: sha256:c1e4102f641f6c84b729c07f524b5a423ff312a9c9ed39c3275b267a0e6240da
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:677ab193fe51297e648045831c07a39619bd7e5b46ae90b7f0ff3b380f1d5615
-  cache_key: sha256:e367f2fe244360c76b24a999a296c83af90db9b2aa1076a0dd969a1f69cbec76
+  cache_key: sha256:aeb2b973c93cd4372ca626f29293b6baa83d9761f87fc4fa6914ff5742be1e39
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:196f641edc3e42112310f1e78f3e19721608ad501965af72d57179d588c9ca82
-  cache_key: sha256:12383a9b4b4d168bdfd620ffb7dae69f611622012c0eb403ed79a3a4c3bac601
+  cache_key: sha256:b0ddc8b08a04cd0d891ef610cb8c3bfcdacff95e7133bce3fb4f5efcfb238f4d
   tokens:
     contract: 0
     skill: 0

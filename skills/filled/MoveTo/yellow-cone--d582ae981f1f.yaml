@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:6f3ecf969d0d853d0e1aaf0e9d11f7df3e8a2ae34b626f719356cc67828704cb
-  cache_key: sha256:04a81559a5f61bf0c400add2927f33ae73d00b55e343976ae749c941c9700fc5
+  cache_key: sha256:570447bf6344ef3877d1329c5f381fa61733dc873456a5a0af8eb950a5da583f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1e5405f8fe2bd62b786a5c9506dc6bf0d86bfe575764bb4021a601a8713a9acd
-  cache_key: sha256:373b3b163cb4291bae939cbde146166c7b7a55b51409a9fe98a33a58d28c220f
+  cache_key: sha256:855888cf0a065e660308566dae679be45f2af2b777d3d500b3ccd8ab9c882bfb
   tokens:
     contract: 0
     skill: 0

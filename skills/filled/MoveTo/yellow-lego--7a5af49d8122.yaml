@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1ec681d683a25a7d0549b727aa84f0be6e1e72f5221f8fbd486d3e267e1a5807
-  cache_key: sha256:989a2c67acb1378f02075893ba5fedf42050a12e0dded4be2f226b3d809e9047
+  cache_key: sha256:b021732699d02323ab16a631a3e4c646a06203a1fb939a853713e73b0dc67bb6
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d2cf6acb6de547f060ec9ac37ef871a7685ca3067b2f580d873c0c1b16bf9861
-  cache_key: sha256:6ab2921d37006743e72eef73cb353d485d187c5728352d9f8733f983dfefcaa6
+  cache_key: sha256:861e3e44abe8bb330012fb36b1e92791914f98243f07f166d9b9b74e6ad42db6
   tokens:
     contract: 0
     skill: 0

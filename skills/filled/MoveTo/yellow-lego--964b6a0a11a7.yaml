@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c07a4aa9a6c3749741860e1d6556c85d3c00c4b49f3ef3c70c50e80afc245975
-  cache_key: sha256:d14bff6785af96c4c7c86dc907292984b4fbfa22c2fc6382c007d4e8a0301876
+  cache_key: sha256:e066a677f1393308ddbe60fb491a2f4223b91a01ab2ad15eb303e7c0a68966f7
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:e85572d6ddf7dfa256d6073f9d78c6b2c2d134641a5d2bc89e7135219f2f93da
-  cache_key: sha256:45fc78717fcd3b6ab3edc7a862f7581a58dd86a7141ae784a88a3465cfe3af90
+  cache_key: sha256:d4bc81959c559915c672cc55cf25e06c8cdc626966511e4e620df3584db9c27b
   tokens:
     contract: 0
     skill: 0

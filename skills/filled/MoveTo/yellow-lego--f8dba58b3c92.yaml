@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:98a1a12c26d7aa81aa9760fcfdf4262f3f711d6d15fb5103891cbd1efe746265
-  cache_key: sha256:dc13c910ad7866e30becdeea8647f1a97781c61ad81dafa6f98b0904b297c8ed
+  cache_key: sha256:3a9f3768776c39ee2b90f9a86ef7cb77b1b017c5f0a6ff54ed0e43775e652447
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1078ca95b249add96f84b25c66110b690a8af46ca7b9c8a0ccf3654216871cdc
-  cache_key: sha256:78c80ee9a04743e090f8cee98f20e61697919324b162f4d8bb3d86e09cd088aa
+  cache_key: sha256:12bd6bd0e3032055e17ca99e2356c06c3d374b4091e46c347bda607c4cc19ce2
   tokens:
     contract: 0
     skill: 0

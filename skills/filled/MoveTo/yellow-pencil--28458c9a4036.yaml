@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ea9c0a7625e59430fbe2bc6d23ab4f460ea110139f877a1e0a0f72056b81a555
-  cache_key: sha256:29992f97bbf57be63b5c45d597726312edced588afc07407b93fa57a65d78db9
+  cache_key: sha256:4bb9b482ce9958f592c0d6f0f94abdd993c59834e0f69b9ce03a70ee93104486
   tokens:
     contract: 0
     skill: 0

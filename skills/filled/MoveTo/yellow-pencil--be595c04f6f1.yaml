@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:9c6b3b9573c377f3cf5ce637660f8cd7c7679509dac8a06c66179c622dc3c5b0
-  cache_key: sha256:4fcc06f0d58bb1a58e90067b90358de1454e6da653f16136d986e35b995ca522
+  cache_key: sha256:4fb3b358629ee782aab5371fe067c3dc5ac900ef01e0ace77c61f3d2d404d9a7
   tokens:
     contract: 0
     skill: 0

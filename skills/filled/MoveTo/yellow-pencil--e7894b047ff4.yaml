@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7d5b176d1fbb828c9fb4cbdd2174f4024ca237f9a97f5b5e40c31206e70b33a4
-  cache_key: sha256:76ddc7f0ebbe5c35ea65f86c5e1ce842c8169028b6202a47e86817cef26d808e
+  cache_key: sha256:2183e4efaa75a7e80f1a5e447a401132b724041ba211e109eaf75b345857a298
   tokens:
     contract: 0
     skill: 0

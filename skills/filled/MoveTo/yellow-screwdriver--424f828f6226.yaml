@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:518180521687b8ceccc6747abe844b3859fda5c921ac3b0c87bceaeddd71d060
-  cache_key: sha256:9fcd196ca7210422d8ab68ab83269439944d5d99ae8d9a7a491320e8a8c3e10a
+  cache_key: sha256:9e6b33ddc4fe8697d43673a9f54dbaab5ef2c4cf4fee0d9ecf48795b40989d3b
   tokens:
     contract: 0
     skill: 0

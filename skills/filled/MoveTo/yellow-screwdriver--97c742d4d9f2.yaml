@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:fd449f5401ed8db64524f6c5b97ba99b94f44a31ba6b33dcded4b9803983f9a0
-  cache_key: sha256:5e6cdd439b733dfdb89c7612bb1b268afe2dfc0d5f423a9684f19080b34e8d94
+  cache_key: sha256:c2fd26a418e8810f605a56b6319c9935ee3e1f4f5ed2bd83829d986ca05e48e2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3957079a72efbb5d8bd441d71f77a67cb86177d35784e095df6a199bf225b28c
-  cache_key: sha256:981f2a5b0b82753af35062b808d469db1f4c73b6f6139802838f3f77fbf88295
+  cache_key: sha256:30533ec7c28dee740f0e04cd47765f73a8ecfa4bb7a8332c5950c7ae8c23120e
   tokens:
     contract: 0
     skill: 0

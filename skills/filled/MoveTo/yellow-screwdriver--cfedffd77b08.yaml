@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:36ca10b9f792d784328df0d3ede72590385b6364538c4f4f49ac62f84f9e81cf
-  cache_key: sha256:a1ea4d96e936ec8dc7e11955c939e909d3b195e73e6e4bb41e3372bc5408da49
+  cache_key: sha256:144c9e3ee05acefedcc720491859a7a954c488fbd180e2c026902842ac990650
   tokens:
     contract: 0
     skill: 0

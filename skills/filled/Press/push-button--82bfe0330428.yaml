@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:34667bc5e6252a9c74eb3eec92d1965d96e2121750b8059cdba65a4a1ea1f809
-  cache_key: sha256:efbf1e61f2dcad8a0a709362df6461e560fd6b98176177d83fc91cefe1eef8e2
+  cache_key: sha256:fc5af3325612b34e998d76463f947c6fa4b75ca7d2700c3cefb4d36c2555722e
   tokens:
     contract: 0
     skill: 0

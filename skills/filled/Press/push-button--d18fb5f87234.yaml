@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:9a3ccb4340906015aa34c19c96566afacb96e565a10bfbc5b51775c850164f35
-  cache_key: sha256:13bb28897ac01e7ef975c3d79ca14a8dc4257b9dfb23f12251a6b40b72a7da05
+  cache_key: sha256:74780de18fb230f7627dbd4db7369863d58f9b039753bcd6a3493ae43e024753
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Fold
     index: 0
     downstream:
-    - Grasp(held)
+    - Grasp(held, @lift)
     - MoveTo(held, @fold held)
     hints:
     - edge
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
-  prompt_hash: sha256:bfa76d94310e98a37f7f03cb815065852e0fc5d34c9acdb50b4a9cd9860434a4
-  cache_key: sha256:6ef44ea7a75850136966aba7aab39bf989a1da4ca74647a3ff3508238f649333
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
+  prompt_hash: sha256:02e4489f72e569ad25bda314e403e574363acfde4cde5e02d3d2a68b642f9765
+  cache_key: sha256:a58a41e9178e24977ed8a7dcaa64c3fe5e76091c699cec70bc8a0124ea4a3918
   tokens:
     contract: 0
     skill: 0

@@ -10,7 +10,7 @@ metadata:
     meta: Fold
     index: 0
     downstream:
-    - Grasp(held)
+    - Grasp(held, @lift)
     - MoveTo(held, @fold held)
     hints:
     - edge
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:5f90dac3df60709700d9a409a09325b1b23a88160feaa73e7b2c58f7dece27fb
-  cache_key: sha256:4340d48fe181e1d574ace8f6a497d9d57fc31bbf6feb4313764d1c87018dbe19
+  cache_key: sha256:ef87527b0a38f9d79386ed2aa59a709f64049a5798aefe0a1aefdc6635c8a4dc
   tokens:
     contract: 0
     skill: 0

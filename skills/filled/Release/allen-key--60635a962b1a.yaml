@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:5048ad23a4b6ea81db3656580dde429de37de891f53100b244c39bfbf6ebb1fe
-  cache_key: sha256:2740b7da7eafb0d7d731bfa6c43777e68488d9c23a1f762907847a576b8f61b6
+  cache_key: sha256:88cf9242e39718c4bf8c8537b9cedab90f3e733866a6b2f008c6546f59b103c7
   tokens:
     contract: 0
     skill: 0

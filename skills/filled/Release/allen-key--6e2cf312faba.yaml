@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:cd9f9568ad6a7949a3c3e547defab62eec61045bc31d0b04c12cabc75a7bfa3a
-  cache_key: sha256:2987596c73d2faa5256adc088eb0e7d85fa72c16bf72fb3d7c1df84c02ddd095
+  cache_key: sha256:92508fb871b4379fab334a3f50bcd7899e52a3a135d430e8000daca383a59bc6
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:85bf1ed459263716477781a3795d36bff8d7094342a0e47d62e2cd55616ce3e5
-  cache_key: sha256:8c50749c62d8e8f2ae07d2e22c0321beb7f6e73ee9fc96b6b30b4d3ff683e988
+  cache_key: sha256:001a1a0139fe35f56c5e512bdb181cb2af414fcf5a37b0666d59d7887a426f87
   tokens:
     contract: 0
     skill: 0

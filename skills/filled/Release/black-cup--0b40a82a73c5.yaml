@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:61f49c2bdefc2720fbe8a2c4d5e2d79a1f80433da11fdd3b577572d84860059c
-  cache_key: sha256:c7b659069891f1764d3a868485fa3b59c67a4de8964f7a0735904cd605602101
+  cache_key: sha256:1a0d59ad5935e30288bf6d65ce55cb60c4b4b3beb419826fb6f1f5477754d0e5
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f2953c62c21a07506e60a962a26e2b69a33b730afa37181e964fa10aca033930
-  cache_key: sha256:135faca500c1b26f3a401983183f595da92a1b722652895cdafa2fd3592afcec
+  cache_key: sha256:f3f310094d35b30ec71b4411b279f5d12572ce31f505a5de1519005bb6bddba1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0ee42ea1a8983e8f1fec80ba0b8bf6e84a6d70d9ca7fbc9b4351b66acddaa40b
-  cache_key: sha256:0d478ef52a160eb28ee1a19555c435bd20bb31f6f2c1da5e2943564d950c8a5b
+  cache_key: sha256:6524909498c8f1a2c13cbccae5beb4d7cd03e208d463b7a2a1bb6ea72af1fe9c
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c4226619f6c48e977c3dcb81e561cc76bfee07689e1a7cd620c8711b56620965
-  cache_key: sha256:a46002b33cbc7e33f53d6797a600620a5d4b26d37a5bbdd1e6679c417c691b78
+  cache_key: sha256:397271fee8f13a75e23f41b06fd16111fddc8eff476a4d0e79e630ddf4cd9bf0
   tokens:
     contract: 0
     skill: 0

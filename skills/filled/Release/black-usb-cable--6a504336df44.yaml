@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:110e0f89ffe99373a6f61aba0149a0f88a856405f4bca998cbae5ebb7887e34c
-  cache_key: sha256:cfcddca0d032fd35810a8c8a6c7ce5660d58b5e82ed7ae09a0d37d8c9c8422e9
+  cache_key: sha256:7a0d474d4d38bee40a22298fe0190a660b4d4efc393e5e615889827e1aeca63f
   tokens:
     contract: 0
     skill: 0

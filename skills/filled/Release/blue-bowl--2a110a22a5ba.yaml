@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f4bb845f6c82c5168d5a09948f74c00278e44beaa75e632261b27e13f8ec90eb
-  cache_key: sha256:9d349b48b2a2787c47dab5595001e8827bb22477e78c0950e9183a4c2d3f28f0
+  cache_key: sha256:14152145352df98a5cc3544a1cff12262a3e913662f43b0758af54cde9bf5461
   tokens:
     contract: 0
     skill: 0

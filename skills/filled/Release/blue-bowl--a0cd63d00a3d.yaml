@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:18d02bb595529cb4a3983513c1104ee7d78cef2258e80844c8d166534c00c04e
-  cache_key: sha256:62f4a17a5dba55f4b5c3708e646d291ede3c8ff196017a144c6b49421b417ed1
+  cache_key: sha256:89e8153a78d001977afb408436d0dc4bb0155552b85ad63ac5d193b67e404f5d
   tokens:
     contract: 0
     skill: 0

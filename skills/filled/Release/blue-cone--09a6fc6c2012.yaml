@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0bb4829ab8d607a379dbcf6b64b98fd19c3d8ebad6b0d1c8fe8db2dc4923c2be
-  cache_key: sha256:2a8358b2578925c50b983a8502d28cdbd7fccdd26b9a47ebedc9f9a9b4fa8587
+  cache_key: sha256:e663e1b9b7be0a09f93adbcf54bf3e565aad88ad7eac3169f7e8300bdaf9a9d7
   tokens:
     contract: 0
     skill: 0

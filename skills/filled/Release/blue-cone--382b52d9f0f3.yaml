@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:e05fab6a722684fa0ea019ffe4f954f21c09b640ac20691cc7ed0b4acf69b15d
-  cache_key: sha256:679a9284cbfb6e2908b73e877cd411351d9ab1271f72acbee1b89aa41d39dc5d
+  cache_key: sha256:b8b2665ea33f439a7223bf65b466eb78176181c840c28b7eddd6454fadbbd938
   tokens:
     contract: 0
     skill: 0

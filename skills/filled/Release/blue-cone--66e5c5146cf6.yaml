@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:e05fab6a722684fa0ea019ffe4f954f21c09b640ac20691cc7ed0b4acf69b15d
-  cache_key: sha256:3a2a62e9e89afc930049e16c4674a9fbdc1d5015d62677076925402b2e5e1c14
+  cache_key: sha256:3c8df8babc8b1b7f6bec161524eef199640b1a58c48f3e8dc717940feddc7a4f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:627f15caec79f09dd52d441bef05800cfd175bba46af99b5b3263b78b2b51a79
-  cache_key: sha256:2c8eaf5b555a76f3c6805f83fc066cdedc150c85f60ccdfa01779f590a6b39f3
+  cache_key: sha256:02203e61b7a75098f1b36c0582df58f3ed41b062b2c09ec9d2f7e18a6e3d992d
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:981da05ce23f3dd5fc268665375da0c1abd9ede11bb48a8cf6a7aad48455ffc8
-  cache_key: sha256:b515eab28de1e65ecb8bbfa3f17262d8d8807479bab7720671b39a0806a07317
+  cache_key: sha256:a07d8db093c45e95d91ab49757564a8f535d3141c7d791e45fbe121ae1d08747
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:4cba0247ac9a20a79045fe6d244c9c89162acbbaf6cd7942cc5432b4a32babb2
-  cache_key: sha256:fbb78250a26d213a8c749d529f252430439b9a5265ec8e93dd71fa6f0805b02f
+  cache_key: sha256:3bcfd709b629d665a197a66bd444d69f4176c5f18c555b630fbc6a6ce61c250b
   tokens:
     contract: 0
     skill: 0

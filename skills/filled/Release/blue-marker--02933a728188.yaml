@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:a2e7776de44d219d109914f093f97db7d7b1cdae908a7e5b1379810237129a99
-  cache_key: sha256:cb5488391e8d870fdda657eab961ceb721d0f8fd2f0ead51f0203f840534cfeb
+  cache_key: sha256:0945963e25284c5ff81142e03e2471b7a38660de3ea30ca934ed55f7ea1a2ff9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3704d993b6dd24711e9389f9f6ad1c96787c309bc30befbc4fe68b1cb9b0d388
-  cache_key: sha256:e81453608c9629fb9f922a7fe7669d27d6f9f4909fd44b5df3ff76caad19c250
+  cache_key: sha256:aff16ed20e78bd5f3b6814e702d49dec96e67e6728b6d059635866c12a61656e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:00b404f79eef7a6abfcf44241c0080b39283d4768f6246b2cd37a71c8f7842f0
-  cache_key: sha256:23d626dd6a73be5a312581054bfc675006c572228ab20a4021da65df95dbadb4
+  cache_key: sha256:dd8646301e0bd56636b9a35182293b3ea35214df679319feb9d61152b0e7c921
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d5fadc0cf9a563c7c37c338ace5d8b22da4440210578e8b997854c5ab2678e00
-  cache_key: sha256:a152fac7f8a925ef4c454f4adb5c009647a602fe7c2d70243844d9f811d8619f
+  cache_key: sha256:c0c6f715871f05671d73d0d49e23ccfa7f4301a433502bfb8a95fabb7778f273
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:374fceac19d7b85f0d1d9fc137144e2334e71aa5adb41c157f61555cad6aacd5
-  cache_key: sha256:2ed7a4f417c6acb2c39bc2e07e6159609e2203b0f930d93069614cb7ccd3717b
+  cache_key: sha256:f9be89e3082251b8628032ebde48fadd79a1bbfcd682ac2e05d56776b8620dea
   tokens:
     contract: 0
     skill: 0

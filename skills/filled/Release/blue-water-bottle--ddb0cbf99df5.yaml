@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:16207c1a5e5a191ebc803dd98551ca2eb724383a13472b2c0336e1b2166f6f58
-  cache_key: sha256:ce4c68b046e0c50355b5be14cfbc4fc27c66c8ebfb9740197115799d22b21bfe
+  cache_key: sha256:0a44895f3fafac5f4e4ab1101cd56e81b77ef098ebc638430db0e86444c324f1
   tokens:
     contract: 0
     skill: 0

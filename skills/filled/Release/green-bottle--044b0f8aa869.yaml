@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:fa24c9795bc960c60cbde856fb00d4b1a9b7a54020c1c8cefea3cca59ef3648d
-  cache_key: sha256:33675a068330c2582eb74922e7ca9f56f17f7f086efb0caaf70c24053c29842d
+  cache_key: sha256:c420ae7b698febc775af509f7614f57a4e037a7ee7215e2a4c4a65a08c969b13
   tokens:
     contract: 0
     skill: 0

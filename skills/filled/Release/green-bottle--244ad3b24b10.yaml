@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:dd63b4e1f17f57ca88ae1a521ba1071294bb38074be377689b9b7d9c71ea6b90
-  cache_key: sha256:472de66e68e592db7a3b55aa32af5fb1841ec8b344cae4e686fed6d5abe71a18
+  cache_key: sha256:3ea104c861f51d5bbfc6117cc554a3f5f2ea6b3581fb400dacebf4c588fc5931
   tokens:
     contract: 0
     skill: 0

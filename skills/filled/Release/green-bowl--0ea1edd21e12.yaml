@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:8436e72f0561351fe4b4904bc7711c5fa6cbcc6819ca699f4c05839cd6fb900b
-  cache_key: sha256:07eefd5ad7383dc467343abb900c3b49719e646beda20d2957f4025dcd88a294
+  cache_key: sha256:4086234a563789af40d052d06a3c15abf3c8c3795ff508b3aa8b522e7d340407
   tokens:
     contract: 0
     skill: 0

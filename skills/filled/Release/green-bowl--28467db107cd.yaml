@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2482a60012f7199b2da1441670874c109cc8f857921db243255cbdd45dee4dfc
-  cache_key: sha256:e44e79884e944452b195224bad1927dbab07e84c062516c14a77ba24be77284b
+  cache_key: sha256:88622fd4b7d5c9edfddc1e3dea98d55fd339aa36a039f8fb8e2c74b7acd862cd
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:080c788c4bd9a6ecbc500374d451f015d63ec2efe3978c18d8940357bb1ee12c
-  cache_key: sha256:4004309bacaa247773635f64d382842e1fe72bffde032d281b1a5910d8400377
+  cache_key: sha256:c99eadd408e9d374991c797759d5852928c9079a3d978f388902c46b9b98a7fc
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:5d5a5d7004a8648b20fd628ea670f21621bce596cd42a4d9d590fe7c87292f6f
-  cache_key: sha256:3eef9ac169343e18e9959498886e1020bc0028984ab5d361377fc0698390db55
+  cache_key: sha256:f70e1a60346ae6dd1e63e1ce9560513a7b2f6b2f5cba0696fdb56999bab0651f
   tokens:
     contract: 0
     skill: 0

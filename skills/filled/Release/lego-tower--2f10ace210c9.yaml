@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:64e9724f15809a07c6f88cd47673ba28ee1e1a03ef142dd16c61fa5aa0fde9e1
-  cache_key: sha256:fe802f1f5968edb5ef2f86f2454fc9fffaba72f228f61a3ffb7d13c8a7cbf26d
+  cache_key: sha256:b6f47dfa98ef504584bae40e3bc6ad23205342af8de8613461513d06eef72100
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:633044fadff6fead30b66e1f69126c0c5d415b2f7f000a6c52f7ed28618b8a87
-  cache_key: sha256:1d195de11fbac0ebc44398e4d430923e9cbad89d7c9cd3638c1fd7e72a240706
+  cache_key: sha256:d3c338e4eabb47b2f20d57b24a32710db33a32e3537a410209bf39b476bbcc98
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:cd4f6fe66bf44cf5f52cc9b82f73fa58ccd7d2456ebb9ac197771117343244fd
-  cache_key: sha256:b3da4856428e9791a9dc6c4ae0c44014446021066ab57a6d829c5b56dd6dfa1a
+  cache_key: sha256:a84c71495ead41b59578bed04c321d544d5ee89e61a32fd0e3a85e372802e5aa
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7c56b9d49fe8bcddccec4cfb777ba19caa0d935779289ba65f7caf308f19bc45
-  cache_key: sha256:89364a579ee1daf6bbf07ca1e3ceff5d5c645e00509531b9e1899ea65ea750e7
+  cache_key: sha256:35310b0afd06e1a1d7eda0c745ff5ff2bd3a8436ac0ec65ed8acc132cc63d569
   tokens:
     contract: 0
     skill: 0

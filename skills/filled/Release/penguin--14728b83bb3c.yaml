@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2a36a28f979a97aaae2860974059434be19ef8374cf56419e84d8809381ef778
-  cache_key: sha256:ba6ee1a213f42307aa0f2c8f3616109d9f8687db347ba7e1f1db3c3bd64fbdb0
+  cache_key: sha256:7daa3a7d5a8d155cd914390b731fa5614f2f66cd605e28aea48a8f0097b3e386
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:06a265451cbb12b47bb0016d5b65e5c22ba26442348a1ad5078b313eba1ffb9b
-  cache_key: sha256:bf3487750345fcd5f84c135c609aee016ad613c0b4e9ae7c6ee3b295405a6c94
+  cache_key: sha256:24b0e474406497c74073b1b74e9a73a42b38bdbf42e8687dcfc64ca663d85907
   tokens:
     contract: 0
     skill: 0

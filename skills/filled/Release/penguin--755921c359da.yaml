@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:e50b210a2dbdabd40a3b9055d0ad8b3ed907b224440ed22d4c9815308a205376
-  cache_key: sha256:b95ce65965857d3ea3256db45cc055b112168ca5ab84792ed450fd6006630996
+  cache_key: sha256:cdb69f6adf7d5d38413c23abfe0d080af060f224c49b90c3d7f307c33148b937
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3c3edab2eb19ff43199b3886d2f7d0afe7322977dc2ddaa6621bf8c67b621e80
-  cache_key: sha256:2350fe8f5bf1af075dbd3b331db4c783e783db7d4245f3865c4a1375925c5c7a
+  cache_key: sha256:10fb41bc546dbb96ce2d30a41c9cf5e65beb52aa3c824cc0ac53beb3b04e6df5
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:5ded6a64eb83347a9af146a40e7a15199cec6e9364724256f5f5f6a896077d29
-  cache_key: sha256:c490d1fad05fe7ecc3771683eb4b47d100e331f708cae6563cfac90873fb5715
+  cache_key: sha256:9ecc4034846ba01222cb5da98db82fca3f2c88ef9987f264deac08b2622b3b09
   tokens:
     contract: 0
     skill: 0

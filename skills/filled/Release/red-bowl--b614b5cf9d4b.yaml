@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:c53edf4488531f50b4b57cfae0c568df6c2e0b05401b06947d12abd17b4ca313
-  cache_key: sha256:f39a72f168573f01c8ca4cf945c334046bac190683e2829b1811b37d63d64ffa
+  cache_key: sha256:d1314a3f17fbe0a125236612f2a1023ff0a95d64ea37faf7423756acb7bca389
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:177b50e7f0b43017e668e8f0af895d28c0ffae646995836ffc79f3cd7097aeb0
-  cache_key: sha256:a4f5513f937e69a23ecd28cc918356d463cf45e74128fdf8a06cc96655e9a0ba
+  cache_key: sha256:a0ae2491dee05f856861d59bb524100549c4ffad8788097d5289a251d816519a
   tokens:
     contract: 0
     skill: 0

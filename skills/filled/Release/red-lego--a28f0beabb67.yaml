@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7a8d208fe16cdde4848c7ac3bc8c9a9efae98c2e550e3ecb8ec00586053ef283
-  cache_key: sha256:0970b02d1dd8f3412857a9e0d76031a9c7be5b4ed1cfb2982a2332ff40fb9175
+  cache_key: sha256:4657361713569713fe98c74434e4b5d9c3507fed52f7a38b6a21ad954e6dbf3a
   tokens:
     contract: 0
     skill: 0

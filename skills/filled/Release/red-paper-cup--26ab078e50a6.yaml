@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:7a2dee2b99f48f1b662721b99d52f65247b31c163d7f8e12c6806b1bb1c661a0
-  cache_key: sha256:5f683267401f34c0b9c89c60b2c91f29c1bf898ada2f7822beec48644b05e1b8
+  cache_key: sha256:e33c49be1e675eeb70dedd18cd672404661dea2eed80031252df7e04ef58de79
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:642dbea4459c0c191c80253645a10950c8b3f4b6de2114d82150ad0ff0987c70
-  cache_key: sha256:93b862a8f30d3f8a7f2992db27676bca118b68f6061c87662d4f0f8750a8069c
+  cache_key: sha256:e787fd28d554804d5a946ef5061bcfa9e53ca1235f30bb431a3ddffcb5883d46
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ea346fec7ee901fe75127a8b7fe39454365dd0632e3ffc0d4174220ee78b5f86
-  cache_key: sha256:cd5f34e11218d9a805b376791bad3aeee8af2660f5865870e3d892d354168d2a
+  cache_key: sha256:f167c4fb18411d10d6b88ab2e1421c5a5f1c4ca57692ae5e06d6a2808e715980
   tokens:
     contract: 0
     skill: 0

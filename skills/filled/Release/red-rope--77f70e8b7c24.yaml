@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:572b51f28abe1af965f8625c14d0f1c7879bcd377e5669ed8a69d3e7289ce821
-  cache_key: sha256:fbe58974160dab008d9291fc1b6e99d0e2f7abffff4d7782498a90a6f972ca6b
+  cache_key: sha256:94a6ea50c84b49ca3f2e05dad4f58a1043d7ed349eb8ea534a7bc8b31409f745
   tokens:
     contract: 0
     skill: 0

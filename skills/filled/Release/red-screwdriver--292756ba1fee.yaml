@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ff1f427687de94407ca2d876136be30a64939107f4a4609c3236e7e71d535375
-  cache_key: sha256:81dfec24423cb9c3bcf2827ac9674f6c4bcf78e35b91fed7bae34d415c32bab5
+  cache_key: sha256:abb64f14ae1c7899e6c6d6c2b81626b0a4fc166e755590d2f08aad3ac1e3aaee
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:43597e6dc373af01eea33722218bc7c24d89b3e41a8d02fa410b6c0340685dfa
-  cache_key: sha256:aa096cdf3ce46fa19bc6af0945e39da5e4982e46a0622b487458c2d147a2bb2e
+  cache_key: sha256:d3ea7c04a7a6790551352a2d469687957f51d9c555678df17777f3364580ca1e
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0c44cabec683af31f597e2707d1c3d23cd022a6ad9fb626121f46a0323206ee6
-  cache_key: sha256:2f4387cd859aa325b7e640bddbc118384cca058f42a740565b9c66923874a3bc
+  cache_key: sha256:a22d38655f7d8c21a12766ea25fc0797fe6d6c5200d88c1b3f1e6e32170257c6
   tokens:
     contract: 0
     skill: 0

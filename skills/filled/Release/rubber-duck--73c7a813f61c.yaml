@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2d3c4056d49ba67f40894a2e73d712939e92a7e4c44c0b3be9f38c418d739b18
-  cache_key: sha256:4df152b0102c41c8497b1d61d124dbfab1fc0dadf37f680da359b5bb312c9e3d
+  cache_key: sha256:011a2a539a6df517d0925f3f3568c9b2e69b30063b1cf55a686883e7a90abf1c
   tokens:
     contract: 0
     skill: 0

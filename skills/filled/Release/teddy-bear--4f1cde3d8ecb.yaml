@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f3e9dbe0199d56bb225861a34dbf7250418cf5c88d252c28940d30b7e8989436
-  cache_key: sha256:19a8c1f6b35f0949d279526d0224ad505d5c956a59612c504b6f818e74c436c3
+  cache_key: sha256:d273cf54d51b2226667e5735d8b534852930bf366b8b7c58e2ec41bb47b528f0
   tokens:
     contract: 0
     skill: 0

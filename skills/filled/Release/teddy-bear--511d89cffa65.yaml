@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:9823be409344dc7a530dcc23b37b8cde1ce8cffbc2c62eeffb81195d10c3bb20
-  cache_key: sha256:9a745e9bf6e1190ab9299c4ce89a0d287eabc251bfd0f90b051ea6c4b1fa6289
+  cache_key: sha256:d587a27ebac3136db4fe59e80e7177e9ee5a577c6f69109dca6714ab5d7e5d1c
   tokens:
     contract: 0
     skill: 0

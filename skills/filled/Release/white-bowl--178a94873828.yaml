@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:0895e618d4828683478ce13ff47b788f090006a3baa30f3d389fa64bf0eb167e
-  cache_key: sha256:60a36adf375db7c1c0ac378eaf99fa3e288e97e8b6ab201d3fe7645fa0107ca3
+  cache_key: sha256:5c148aad3ae965fde68bb65dc8ceb84c909451e614be3792b9fcdd77d35a2322
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:d53de0db8c1f47271d389ae1b6a0f0320293448c6c1c16677a378ab59a042e9c
-  cache_key: sha256:b24b6d31cca79cbd210ee15840e63772ad8cc6060852d1dc241367a8657c33c4
+  cache_key: sha256:6fed12ee235d317646d6ae007a5fd60ce63a5e7ccb845a79aa2674833fa95be1
   tokens:
     contract: 0
     skill: 0

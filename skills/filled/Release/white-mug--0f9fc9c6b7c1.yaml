@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:86e271f4ed17e1b6dc2c7895eec0a24afe58163aee023addbbf767b4dd54bd47
-  cache_key: sha256:5a952850f54d093c426675f52edcc0e9dfbc87135f0434243ce44a7ef844ed61
+  cache_key: sha256:51b0a8b64d2e149c860ad39514c3cdb8ef19e6d052c95bbb315eb0bec56da597
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:617d06f9865623d73dbd3bd62b83580feeb411c0b67617a404106a26711bb70e
-  cache_key: sha256:b679fba724b9d7b7b7aa09f2a8790b9df486139956dd37f5dcff8768c4cad677
+  cache_key: sha256:ffb7719c506e500f79afb5a60da46ca6edd7d461212324b419ee1249904fcd20
   tokens:
     contract: 0
     skill: 0

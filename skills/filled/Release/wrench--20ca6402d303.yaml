@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:eb6a906c820a752734de2e38b929324be570ea491c5b322a8f9feab3689ba544
-  cache_key: sha256:667bb0f6cd2dbfbeef1c60be6da84ecad730bc8a1a9e75e36af3fe0ab9735aaf
+  cache_key: sha256:bc607b70cb18c52e13225789dd31588a6d52e273a94d9a288827f985df8ddd2b
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:239926e66f494304ed23e0d1117d9a1781a2a9988670836a770231266417ea75
-  cache_key: sha256:5d3075dc9aa31e57145033e59b865ca63540627c53f700eda07407f0965dd63c
+  cache_key: sha256:bb00a71671b0d16c622cf4f80a3f7de06ea3ffc6ad8001fd2bdaef852399e7f9
   tokens:
     contract: 0
     skill: 0

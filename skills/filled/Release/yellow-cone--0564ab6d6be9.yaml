@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:8f2dbf0e42cd5a5d7bb36cfedc75e9235ec6bf4a1fd371352916598cbc47ad87
-  cache_key: sha256:bec25610229717318de26e97280d351a55edaaef3f2bf86a752b2bc92e58e6e2
+  cache_key: sha256:aff1d41947c4f406716c45c5d29d51b9e497d010d935e44740f9fb8c0eb8580a
   tokens:
     contract: 0
     skill: 0

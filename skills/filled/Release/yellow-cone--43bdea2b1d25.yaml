@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f7d3ca5f1dfd06864357b2e631e8aa6bb083ad52d7d8ed77d8490d4e732f48b1
-  cache_key: sha256:117f493ff33ba0718c43387b623fe8d08cd72c948d4aa187d980f8d6a3fee4cf
+  cache_key: sha256:57febfc5913fc220efe00bfaade50659f25a60b247ba01fe20ffc5230b23ed0d
   tokens:
     contract: 0
     skill: 0

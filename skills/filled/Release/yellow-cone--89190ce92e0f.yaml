@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:f7d3ca5f1dfd06864357b2e631e8aa6bb083ad52d7d8ed77d8490d4e732f48b1
-  cache_key: sha256:ef57c4c88563ac5eb375ee32dbc20b78bac589ee73cb767d852f9605a5f36bf2
+  cache_key: sha256:419a0e55f0d98e985aabd957b482d744461b235627f7fbe58967d95157a84ea9
   tokens:
     contract: 0
     skill: 0

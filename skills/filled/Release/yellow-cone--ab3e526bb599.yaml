@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3dd4c2f20a0a3787077359a277fc0ce96142ffcd73c7e50c423aa7db5b2c42b9
-  cache_key: sha256:f13cf85327210f0eb890c532a9c2512c5ebb39326cd24f3e8eac4c3c576585b8
+  cache_key: sha256:6854f94efe1b14e3199958f69cbf88a227b6b5514f6c6271c16c12dbe121d4d1
   tokens:
     contract: 0
     skill: 0

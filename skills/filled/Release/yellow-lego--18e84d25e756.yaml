@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:6ceaf733a5767759dbea562294d2ab26e5f2555d01dd13cdef1c4ff8f34adecb
-  cache_key: sha256:2d1ac2bea33b4a2fcb25aa43299a543adb7c3a7d5ce0929c2bd0df4c1faa3290
+  cache_key: sha256:d0625ec384bb872404083bde54769d893c7a44ee871cfa4a4be93fcb1a867cee
   tokens:
     contract: 0
     skill: 0

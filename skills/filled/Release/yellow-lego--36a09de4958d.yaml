@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:ad6c82fd1633d5aca0afaf05df68caef84625f1caf97af3a29a4a9d91fa12512
-  cache_key: sha256:e770a5cf62a702f42c65b116795cdfe5ed6aaa0e598585513a8b2d2e5d2346db
+  cache_key: sha256:1b178dce8d15f47a1d75d8abca6d0017c48db8d62b783c309b5b8f98f96b4de6
   tokens:
     contract: 0
     skill: 0

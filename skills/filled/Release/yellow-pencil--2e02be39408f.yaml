@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:b8765cb691bc3fcfc20a2d4b80e5197e9f6f3546b06bb8f76bff08341cf627a7
-  cache_key: sha256:b327d66ddad984c09cd333238a20722fbe860e4c73f8af09c443da36dce61469
+  cache_key: sha256:7a2f531ea0ba289678b41dbdb7008379342725f4ed78f59fba02c62d252d56f2
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:bd5af172b0ef2f79c93b6b0520963d5e20a6a5f352a4d6f2f80cb83f34f7720f
-  cache_key: sha256:76ac308e34117cc5e1ec5c89338781f477010a8907aff9eb9aae0208af358616
+  cache_key: sha256:280d0f56a1c07ac42f56f4ba2fdc950634b30a2e5c9aadad62c26bc6a69f8aff
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:1afa8317bec6b142d702cd2fb9cf71aa1d0db123a32815fd671a1ef2504de041
-  cache_key: sha256:75edb94aa28b18108446ba07a18be38097dffe354f808cb093dd63e5f2d74b8a
+  cache_key: sha256:fbe94b5703a1941d72da1ad0a0b629b5eb2791b40bdffdcf45e4198225895fa2
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:98ecfb71bf8671ac54ba4e9794bf2a6b045a00b7315de775d16a229564f6361a
-  cache_key: sha256:20da4d2be7dbe85eed7157f37ad2706b5ba9490b2b4e597a0d2f7486b87da465
+  cache_key: sha256:0a089cd7eb7426349a978c6475beeedca8660abf6c67fb0b6886ffa950c927ba
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:e92728b67d60a1716548b8e8d56830442e39d956bfe5cbc4d0955a204c4e835c
-  cache_key: sha256:f26dd9b8a5f712bae3bcd595b2119c6a92df27c9126a26fab858f68c557c4ad1
+  cache_key: sha256:7cc686badb5f927e5a6088ef24d8f030078627a89352d8873e7f5bda8eff8f07
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3dd85b9af1f5b60ffc3d446c006b38ca69ec7f4be8a7948a97c560eaec44f4c9
-  cache_key: sha256:7b0e9fccb88ef6b957945b5325dacdc268f2187ebf3c0a2ea374d878b964a248
+  cache_key: sha256:132bb305d36e24a004388bd56199a0fa1c25c3950a252276a25e0843dc161f9e
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:97ed18aa3facd1f9fae2d01c95e1d361cb6f47dfaf1d94fc604712e2d5e0ba70
-  cache_key: sha256:a444a870fd496d8a66b92e3df390a2482f9dab4aecd3d957345981948a240fe6
+  cache_key: sha256:69595af4a5635f4acd8175e16df186e63086a5e8a283732af1d3a7bb8719e029
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:3494e834589e2f2827c2df9a65358c1b0bb60acc95d4855cbeed21872201301a
-  cache_key: sha256:961c9f84a92538b1b2d8de545dab44d5a9e2fe3af1e0eee8a97ae43368ac5f8d
+  cache_key: sha256:2d42e0de4486c7c8cdee8b3edaded945c1dc15cbbe459353af2398adfc725ba6
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:aabac1e0cab479e678066aae4fb46f423306e9aab552648ca361265e065e2ba9
-  cache_key: sha256:e9d5082a6ae0b0575c288215bdaf2c90300b3965f92936d35244b1eed42e601f
+  cache_key: sha256:d9e9d0a697597f7f2cf05317034a0d94f03406e7591ca95c6209cc37b1cd73f3
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:62ed46a722f51386eb7ef4ccb70a8934e0d3a37718ccb5d539e63e3b71c1c448
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
   prompt_hash: sha256:2942967161e014d651a4dabf1813548deee1d75293bcbcf9f7eaefbf62b2fe12
-  cache_key: sha256:273391653179640c5b2d5277860c8abf064df30f746d38ed64849dc4acc55501
+  cache_key: sha256:15957c90fcdff63c8e8e69ad51c967513a922420326305a75651e7a18d6e2de1
   tokens:
     contract: 0
     skill: 0

@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: black pen
+  target: null
+  mode: lift
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, @lift)
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: a point on one side of the black pen's shaft at its middle, across its long axis
+      grasp_right:
+        role: held
+        description: the point on the other side of the shaft, opposite grasp_left
+    normal:
+      constraint: upright
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: medium
+        tolerance: moderate
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: close
+        tolerance: moderate
+      retract:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
+  prompt_hash: sha256:f7205dfc6544f480634674dec49eee2956a7b7100a5d5004cf4cebfa546f5d2a
+  cache_key: sha256:5b1b47e82bea5454d0690a0eee5da2dd343f960dcf75c56ea7e765d55dfaf6ab
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''black pen'': family elongated (name)'
+  - size small; contract normal upright
+  warnings: []

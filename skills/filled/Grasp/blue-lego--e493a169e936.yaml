@@ -1,0 +1,59 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: blue lego
+  target: null
+  mode: lift
+  kappa: null
+  context:
+    meta: Pick
+    index: 0
+    downstream:
+    - MoveTo(held, @lift)
+    hints: []
+  ablation: a2
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: the centre of one of the blue lego's long side faces, across its long axis
+      grasp_right:
+        role: held
+        description: the centre of the opposite long side face, opposite grasp_left
+    normal:
+      constraint: upright
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: medium
+        tolerance: moderate
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: close
+        tolerance: moderate
+      retract:
+        offset: close
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
+  prompt_hash: sha256:5cf4d22eb865caf789dbf5c14ebbfa2fe22a795a86274175e6ef32ca25f37177
+  cache_key: sha256:b30766bbe47626f9a600cee00239cf6da750825edce95af35ddf2e6c3001f44c
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''blue lego'': family block (name)'
+  - size small; contract normal upright
+  warnings: []

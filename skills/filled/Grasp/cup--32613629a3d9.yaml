@@ -1,0 +1,61 @@
+apiVersion: maniskill/v1
+kind: FilledSkill
+metadata:
+  skill: Grasp
+  object: cup
+  target: null
+  mode: lift
+  kappa: null
+  context:
+    meta: Pour
+    index: 0
+    downstream:
+    - MoveTo(held, @above target)
+    - Rotate(held, @tilt target)
+    hints: []
+  ablation: none
+spec:
+  contract:
+    keypoints:
+      grasp_left:
+        role: held
+        description: the point of the cup's body wall nearest the robot, at mid-height, below the rim
+      grasp_right:
+        role: held
+        description: the point of the cup's body wall farthest from the robot, opposite grasp_left, at the same height
+    normal:
+      constraint: horizontal
+      tolerance_deg: 20.0
+  template:
+    stages:
+      pre_grasp2:
+        offset: medium
+        tolerance: moderate
+      pre_grasp1:
+        offset: close
+        tolerance: moderate
+      grasp:
+        offset: null
+        tolerance: precise
+      post_grasp:
+        offset: medium
+        tolerance: moderate
+      retract:
+        offset: medium
+        tolerance: moderate
+provenance:
+  agent: offline
+  model: null
+  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
+  prompt_hash: sha256:bd0f79ef0065b355f156601019e2cff21338cc0c712323db5934fd3d9bf5b064
+  cache_key: sha256:f331a4c5a3b22f200abd77f2f5d5a334c6eac36d51524678bf7e3a64061a240a
+  tokens:
+    contract: 0
+    skill: 0
+  seed: null
+  kappa_source: name
+  notes:
+  - 'object ''cup'': family cup (name)'
+  - 'need Rotate.side_grasp (rotate.skill:15) decided grasp_left, grasp_right, normal: Rotate tilts the object next: a top-down rim grasp would put the gripper in the way of the tilt and collide, so grasp the body from the side.'
+  - size medium; contract normal horizontal
+  warnings: []
