@@ -28,7 +28,8 @@ def test_readme_has_exactly_two_commands_for_a_fresh_machine() -> None:
         'bash scripts/install.sh && .venv/bin/msf run "pick the red lego and place it into the '
         'black cup"'
     ]
-    assert marked_block("test") == ["bash scripts/install.sh && .venv/bin/python -m pytest -q"]
+    assert marked_block("test") == [
+        "bash scripts/install.sh && .venv/bin/python -m pytest -q -n auto --dist loadfile"]
     assert README.count("```bash") == 2
 
 
