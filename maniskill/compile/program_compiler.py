@@ -55,6 +55,7 @@ from maniskill.compile.trajectory_compiler import CompiledTrajectory, CompileOpt
 from maniskill.compile.trajectory_errors import TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.compile.world_state import WorldState
+from maniskill.dsl.vocabulary import CONTACT_POINTS
 from maniskill.library import SkillLibrary
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
@@ -106,9 +107,10 @@ def contact_points(model: RobotModel) -> dict[str, Vector]:
     """Where each point a stage may place lies in the tool frame [m] (the same for both
     arms: identical chains): the tool centre, and robot.yaml's fingertips frame."""
     gripper = model.spec.gripper(ARM_SIDES[0])
-    tcp, tips = (model.frame_pose(model.home, f.name) for f in gripper.contact_frames)
-    return {"tool_center": np.zeros(3),
-            "fingertips": tcp.rotation.T @ (tips.position - tcp.position)}
+    tcp, *others = (model.frame_pose(model.home, f.name) for f in gripper.contact_frames)
+    # The DSL's point names, in the order robot.yaml's contact frames come (tcp first).
+    return {name: tcp.rotation.T @ (pose.position - tcp.position)
+            for name, pose in zip(CONTACT_POINTS, (tcp, *others), strict=True)}
 
 
 class ProgramCompiler:

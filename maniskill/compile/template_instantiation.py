@@ -23,6 +23,7 @@ from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
 from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
+from maniskill.dsl.vocabulary import CONTACT_POINTS
 from maniskill.exceptions import CompileError
 from maniskill.library import QuantityArg, SkillLibrary, StageDef, SymbolArg
 from maniskill.robot.pose import Pose
@@ -142,7 +143,7 @@ class TemplateInstantiator:
         their contacts' midpoint); `contact_points` says where each point a stage may place
         lies in the tool frame [m] (default: the tool centre only)."""
         self.library = library
-        self.contact_points = {"tool_center": np.zeros(3)}
+        self.contact_points = {CONTACT_POINTS[0]: np.zeros(3)}
         self.contact_points.update({k: np.asarray(v, dtype=float)
                                     for k, v in (contact_points or {}).items()})
         self.max_opening_m = max_opening_m

@@ -109,7 +109,7 @@ class MujocoBackend:
         joints = trajectory.to_joint_trajectory()
         events = sorted(trajectory.gripper_events, key=lambda e: e.time)
         checks: list[float] = []
-        tool: list[Vector] = []
+        tips: list[Vector] = []
         worst = pressed = 0.0
         index = step.step.index
         self.loop.follow(joints)
@@ -126,7 +126,7 @@ class MujocoBackend:
             now = self.loop.time - begun
             error = max(abs(self.controller.tracking_error()[j]) for j in trajectory.joint_names)
             worst = max(worst, error)
-            tool.append(self.robot.frame_pose(self._tips[step.arm]).position.copy())
+            tips.append(self.robot.frame_pose(self._tips[step.arm]).position.copy())
             if error > TRACKING_TOLERANCE:
                 self._stop()
                 raise ExecutionFailed(index, f"the {step.arm} arm is blocked: tracking error "
@@ -144,7 +144,7 @@ class MujocoBackend:
                     self._stop()
                     raise ExecutionFailed(index, stalled, now)
         return StepExecution(self.loop.time - begun, time.perf_counter() - started, worst,
-                             self.gripper_openings(), self.finger_efforts(), np.array(tool),
+                             self.gripper_openings(), self.finger_efforts(), np.array(tips),
                              pressed)
 
     def _stop(self) -> None:
