@@ -17,6 +17,7 @@ A point between grid nodes is reached only when all four nodes around it are
 """
 
 import functools
+import math
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,7 +65,7 @@ class ReachGrid:
         fi, fj = (x - self.x0) / self.cell, (y - self.y0) / self.cell
         if not (-1e-9 <= fi <= self.nx - 1 + 1e-9 and -1e-9 <= fj <= self.ny - 1 + 1e-9):
             return ()
-        lo_i, lo_j = int(np.floor(fi + 1e-9)), int(np.floor(fj + 1e-9))
+        lo_i, lo_j = math.floor(fi + 1e-9), math.floor(fj + 1e-9)
         hi_i = lo_i if abs(fi - lo_i) < 1e-9 else lo_i + 1
         hi_j = lo_j if abs(fj - lo_j) < 1e-9 else lo_j + 1
         return tuple({(a, b) for a in (lo_i, min(hi_i, self.nx - 1))

@@ -114,31 +114,35 @@ def footprint_corners(spec: ObjectSpec, x: float, y: float, yaw: float,
     (along its x, along its y) in its own frame), at a pose."""
     mx, my = (margin, margin) if isinstance(margin, float | int) else margin
     x0, x1, y0, y1 = spec.footprint
-    local = np.array([[x0 - mx, y0 - my], [x1 + mx, y0 - my],
-                      [x1 + mx, y1 + my], [x0 - mx, y1 + my]])
     c, s = math.cos(yaw), math.sin(yaw)
-    corners: np.ndarray = local @ np.array([[c, s], [-s, c]]) + [x, y]
-    return corners
+    # Plain floats: a layout makes tens of thousands of these, and numpy's per-call cost
+    # is most of the time on 4 x 2 arrays.
+    return np.array([(lx * c - ly * s + x, lx * s + ly * c + y)
+                     for lx, ly in ((x0 - mx, y0 - my), (x1 + mx, y0 - my),
+                                    (x1 + mx, y1 + my), (x0 - mx, y1 + my))])
 
 
 def rectangles_overlap(a: np.ndarray, b: np.ndarray) -> bool:
     """Whether two convex quadrilaterals (4 x 2 corners) overlap (separating axes)."""
-    low_a, high_a, low_b, high_b = a.min(axis=0), a.max(axis=0), b.min(axis=0), b.max(axis=0)
-    if np.any(high_a <= low_b) or np.any(high_b <= low_a):
-        return False
-    for shape in (a, b):
+    pa, pb = a.tolist(), b.tolist()  # plain floats, as in footprint_corners
+    for k in (0, 1):
+        ka, kb = [p[k] for p in pa], [p[k] for p in pb]
+        if max(ka) <= min(kb) or max(kb) <= min(ka):
+            return False
+    for shape in (pa, pb):
         for i in range(4):
-            edge = shape[(i + 1) % 4] - shape[i]
-            axis = np.array([-edge[1], edge[0]])
-            pa, pb = a @ axis, b @ axis
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
+            (ex0, ey0), (ex1, ey1) = shape[i], shape[(i + 1) % 4]
+            ax, ay = ey0 - ey1, ex1 - ex0  # the edge's normal
+            proj_a = [px * ax + py * ay for px, py in pa]
+            proj_b = [px * ax + py * ay for px, py in pb]
+            if max(proj_a) <= min(proj_b) or max(proj_b) <= min(proj_a):
                 return False
     return True
 
 
 def _on_table(corners: np.ndarray, table: TableSpec) -> bool:
-    return bool(np.all(corners[:, 0] >= table.near) and np.all(corners[:, 0] <= table.far)
-                and np.all(np.abs(corners[:, 1]) <= table.half_width))
+    return all(table.near <= px <= table.far and abs(py) <= table.half_width
+               for px, py in corners.tolist())
 
 
 def _check_fixed(spec: SceneSpec, placement: ObjectPlacement, obj: ObjectSpec,
