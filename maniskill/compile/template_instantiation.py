@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
-from maniskill.compile.finger_clearance import FingerClearance
+from maniskill.compile.finger_clearance import FINGERTIP_CLEARANCE_M, FingerClearance
 from maniskill.compile.grasp_pose import grasp_pose
 from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
@@ -52,6 +52,11 @@ LEVEL_APPROACH = 0.5
 #: it ends 1 cm over the table, at the scene check's clearance, where the solve's own slack
 #: within the tolerance already decides (a lego set down turned came 5.0 mm from the table).
 CARRY_YAW_DEG = 30.0
+#: A press stops its point this far [m] over the table: a thin object (a cloth, its top
+#: 3 mm up) is pressed onto the table through it. Measured on the towel: the fingertips 2.0
+#: mm into the cloth, 6.0 N on the table (the backend's limit is 15 N); stopped 2 mm over
+#: the table they went 0.9 mm in, under the 1 mm that `pressed` asks.
+PRESS_FLOOR_M = 0.0
 #: The primitives that only carry.
 CARRY_PRIMITIVES = ("lift", "move_above_target")
 #: Grounded points farther than this from base_link are not on the table [m].
@@ -372,6 +377,24 @@ class TemplateInstantiator:
             return np.asarray(_moved(state.pose, -state.point).position, dtype=float)
         return np.asarray(self._keypoint(step, value.keypoints[0]).position, dtype=float)
 
+    def _press_depth(self, step: GroundedStep, stage: StageDef, base: Vector,
+                     direction: Vector, depth: float, state: _Cursor) -> float:
+        """The press's depth [m] along `direction` from `base`, shortened where it would take
+        the pressing point below `PRESS_FLOOR_M` over the table. A press that ends within
+        the scene check's clearance of the table (a thin object: a cloth pressed onto the
+        table through it) is a touch stage, as a fingertip grasp is: the scene check lets
+        the fingers that near the table, and the backend's force limit stops what presses
+        on."""
+        if direction[2] >= 0.0:
+            return depth
+        end = float(base[2] + depth * direction[2]) - step.table_height
+        if end >= FINGERTIP_CLEARANCE_M:
+            return depth
+        state.touch_stages.add(stage.name)
+        if end >= PRESS_FLOOR_M:
+            return depth
+        return max(0.0, float((PRESS_FLOOR_M + step.table_height - base[2]) / direction[2]))
+
     # ---- one stage ------------------------------------------------------------------
     def _stage(
         self,
@@ -445,7 +468,8 @@ class TemplateInstantiator:
         elif primitive == "press_along":
             direction = self._direction(step, args["direction"], state)
             base = state.anchor.position if state.anchor is not None else state.pose.position
-            depth = float(args["depth"].value)
+            depth = self._press_depth(step, stage, base, direction, float(args["depth"].value),
+                                      state)
             poses = [Pose("tcp", "base_link", base + depth * direction, state.pose.rotation)]
         else:
             assert primitive == "hold", primitive

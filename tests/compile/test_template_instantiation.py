@@ -12,6 +12,7 @@ from maniskill.compile.template_instantiation import (
     CARRY_YAW_DEG,
     FINGER_OVER_M,
     GRIPPER_DWELL_S,
+    PRESS_FLOOR_M,
     GroundingInvalid,
     TemplateInstantiator,
 )
@@ -219,6 +220,35 @@ def test_press_puts_the_fingertips_past_the_surface_by_the_depth(
     np.testing.assert_allclose(press.pose.position, [0.45, 0.0, 0.78 - depth + 0.02],
                                atol=1e-9)
     assert back.pose.position[2] > press.pose.position[2]
+
+
+def test_a_press_on_a_cloth_stops_the_fingertips_on_the_table_in_a_touch_stage(
+    library: SkillLibrary
+) -> None:
+    # The towel's top is 3 mm over the table: a large object's 12 mm press would put the
+    # fingertips 9 mm into the table. They stop on it, and the press may come that near.
+    instantiator = TemplateInstantiator(library, contact_points=FINGERTIPS)
+    towel = cylinder("towel", 0.42, 0.0, 0.1, 0.003)
+    request = request_for_step(library, "Press", "towel", meta="Fold", mode="pin")
+    top = GroundedKeypoint("press_point", [0.42, 0.0, 0.753], [0.0, 0.0, 1.0])
+    step = grounded(library, request, [top], None, towel)
+    plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0))
+    assert [w.stage for w in plan.waypoints] == ["pre_press", "press"]
+    depth = step.artifact["spec"]["template"]["stages"]["press"]["params"]["depth"]["value"]
+    assert depth == pytest.approx(0.012)
+    np.testing.assert_allclose(plan.waypoints[-1].pose.position,
+                               [0.42, 0.0, 0.75 + PRESS_FLOOR_M + 0.02], atol=1e-9)
+    assert plan.touch_stages == frozenset({"press"})
+
+
+def test_a_press_well_above_the_table_is_not_a_touch_stage(library: SkillLibrary) -> None:
+    instantiator = TemplateInstantiator(library, contact_points=FINGERTIPS)
+    button = cylinder("push button", 0.45, 0.0, 0.02, 0.03)
+    request = request_for_step(library, "Press", "push button")
+    top = GroundedKeypoint("press_point", [0.45, 0.0, 0.78], [0.0, 0.0, 1.0])
+    plan = instantiator.instantiate(grounded(library, request, [top], None, button), "right",
+                                    START, np.random.default_rng(0))
+    assert plan.touch_stages == frozenset()
 
 
 def test_a_stage_placing_a_point_the_robot_does_not_name_is_refused(

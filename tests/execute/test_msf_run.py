@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from maniskill.backends.backend import TABLE_FORCE_LIMIT
 from maniskill.cli.app import app
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.safety import SafetyOptions
@@ -107,6 +108,22 @@ def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingert
     assert post["value"] and post["evidence"].startswith("the fingertips went ")
     went = float(post["evidence"].split()[3])
     assert 3.0 < went < 6.0  # past the pressed depth, short of the 6 mm stop
+
+
+def test_the_fold_pins_the_towel_onto_the_table_under_the_force_limit(tmp_path: Path) -> None:
+    # Fold's first step is a Press that stays (`pin`). The towel's top is 3 mm over the
+    # table: the closed fingertips stop on the table through the cloth, in a touch stage.
+    _, trace = _run(tmp_path, "fold the towel's edge to the center", "--scene",
+                    "functional_fold")
+    pin = trace["steps"][0]
+    assert (pin["skill"], pin["meta"]) == ("Press", "Fold")
+    assert pin["trajectory"]["stages"] == ["pre_press", "press"]  # no release: it stays
+    (post,) = pin["post"]
+    assert post["value"], post["evidence"]
+    went = float(post["evidence"].split()[3])
+    assert 1.0 <= went < 3.0  # into the cloth, not through it
+    assert 0.0 < pin["execution"]["table_force_n"] < TABLE_FORCE_LIMIT
+    assert trace["failure"] is None or trace["failure"]["step"] > 0
 
 
 def test_a_cap_is_grasped_where_it_is_and_unscrewed_a_quarter_turn(tmp_path: Path) -> None:
