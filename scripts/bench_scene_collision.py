@@ -13,7 +13,8 @@ from pathlib import Path
 
 from maniskill.compile.grounded_program_io import load_grounded_program
 from maniskill.compile.program_compiler import ProgramCompiler
-from maniskill.compile.scene_collision import find_scene_collision, intended_contacts
+from maniskill.compile.scene_check_records import intended_contacts
+from maniskill.compile.scene_collision import find_scene_collision
 from maniskill.compile.world_state import WorldState
 from maniskill.dsl.library_compiler import default_sources
 from maniskill.dsl.loader import load_library

@@ -18,19 +18,18 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import NDArray
 
+from maniskill.compile.clearance_waypoints import with_clearance
 from maniskill.compile.free_motion import FreeMotionOptions, connect
 from maniskill.compile.grounded_step import GroundedStep
+from maniskill.compile.hand_links import hand_points
 from maniskill.compile.joint_path import JointPath, JointSegment, joint_line, tool_positions
-from maniskill.compile.scene_collision import (
+from maniskill.compile.scene_check_records import (
     IntendedContacts,
     SceneCheckOptions,
     SceneCollision,
-    configuration_check,
-    find_scene_collision,
-    hand_points,
-    risk_of,
-    with_clearance,
 )
+from maniskill.compile.scene_collision import configuration_check, find_scene_collision
+from maniskill.compile.scene_collision_risk import risk_of
 from maniskill.compile.trajectory_errors import IKFailed
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.robot.robot_model import RobotModel

@@ -2,7 +2,7 @@
 import).
 
 A free move normally goes in a straight joint-space line (`joint_path`). Where that line
-sweeps through the scene and a clearance waypoint does not help (`scene_collision`), the
+sweeps through the scene and a clearance waypoint does not help (`clearance_waypoints`), the
 move is planned instead between the same two configurations, under the operating joint
 limits, with a validity check the caller gives (scene and self-collision at one
 configuration). The path found is shortcut (OMPL's path simplification) and comes back as

@@ -21,12 +21,9 @@ from numpy.typing import NDArray
 
 from maniskill.compile.finger_clearance import between_pads
 from maniskill.compile.grounded_step import ObjectGeometry
-from maniskill.compile.scene_collision import (
-    FINGER_LINKS,
-    HAND_LINKS,
-    SceneCheckOptions,
-    object_box,
-)
+from maniskill.compile.hand_links import FINGER_LINKS, HAND_LINKS
+from maniskill.compile.scene_check_records import SceneCheckOptions
+from maniskill.compile.scene_obstacles import object_box
 from maniskill.exceptions import CompileError
 from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose

@@ -39,15 +39,11 @@ from maniskill.compile.arm_policy import ArmChoice, ArmPolicy
 from maniskill.compile.contact_run import contact_run
 from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grounded_step import GroundedStep
+from maniskill.compile.hand_links import CAMERA_LINK, HAND_LINKS, hand_points
 from maniskill.compile.joint_path import JointPath, JointSegment, joint_line, tool_positions
 from maniskill.compile.palm_clearance import PalmClearance
-from maniskill.compile.scene_collision import (
-    CAMERA_LINK,
-    HAND_LINKS,
-    SceneCheckOptions,
-    find_scene_collision,
-    hand_points,
-)
+from maniskill.compile.scene_check_records import SceneCheckOptions
+from maniskill.compile.scene_collision import find_scene_collision
 from maniskill.compile.step_planner import LIMIT_BAND, TASK_FAILURES, StepFailed, StepPlanner
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.torso_posture import PostureChoice, TorsoPostureChooser

@@ -1,10 +1,6 @@
 """Collision with the scene: the arm, its gripper and the held object along a joint path,
-against the table and the other objects, with clearance waypoints where a free move sweeps
-through an obstacle.
+against the table and the other objects (`scene_obstacles`).
 
-Obstacles are upright boxes in base_link: one per object of the step (its points' box,
-turned about z to their footprint's minimum-area rectangle, a disc's the upright cylinder
-around it, grown by `inflation`), the table a slab whose top is the step's `table_height`.
 The moving arm's links (`{arm}_*`: arm links, gripper, fingers, wrist camera) are checked, and the
 held object as a box fixed in the tool frame while the gripper has it. The path is checked
 as executed: along the curve the timing moves each segment along (the spline through its
@@ -12,18 +8,8 @@ waypoints, `executed_path.executed_samples`), not the straight pieces between th
 samples at most `max_tool_step` [m] of tool travel and `max_joint_step` [rad] of joint
 travel apart.
 
-Intended contacts are allowed and named in the report:
-
-- `grasp`: the gripper and fingers with the step's held object, in a plan that opens or
-  closes the gripper, while the object stands free (before the close, after an open);
-- `place`: the held object with its target from the place stages on (`IntendedContacts`;
-  from the DSL: the last `move_above_target` stage and after);
-- `press`: the gripper and fingers with the target in the press stages (every stage of a
-  skill that has a `press_along` stage);
-- `resting`: what the held object touches when the gripper takes it (or when the step
-  starts with it in hand), until the two have separated by the margin.
-
-The table is allowed to touch nothing.
+Intended contacts are allowed and named in the report (`scene_check_records`); clearance
+waypoints where a free move sweeps through an obstacle are `clearance_waypoints`.
 
 Free moves (straight joint-space lines between IK solutions) are also checked against the
 robot itself at every sample (`RobotModel.self_collisions`: the other arm, the torso): such
@@ -34,170 +20,31 @@ to its opening when the step holds nothing (Press) and otherwise leaves them whe
 (they stop on the object, which they may touch).
 """
 
-import weakref
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 from numpy.typing import NDArray
 
-from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.executed_path import executed_samples
-from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
+from maniskill.compile.grounded_step import GroundedStep
+from maniskill.compile.hand_links import FINGER_LINKS, GRIPPER_LINKS, WRIST_LINK
 from maniskill.compile.joint_path import JointPath, SegmentEnd
-from maniskill.compile.timing import time_joint_path
-from maniskill.compile.trajectory_errors import TimingFailed
-from maniskill.compile.waypoint import CartesianPlan, Waypoint
-from maniskill.library import SkillLibrary
-from maniskill.robot.pose import Pose
+from maniskill.compile.scene_check_records import (
+    AllowedContact,
+    IntendedContacts,
+    SceneCheckOptions,
+    SceneCollision,
+    SceneReport,
+    held_at_start,
+)
+from maniskill.compile.scene_collision_risk import risk_of
+from maniskill.compile.scene_obstacles import TABLE, object_box, scene_obstacles
+from maniskill.compile.waypoint import CartesianPlan
 from maniskill.robot.robot_model import RobotModel
-from maniskill.robot.scene_geometry import CarriedBox, ObstacleBox, SceneGeometry
+from maniskill.robot.scene_geometry import CarriedBox, SceneGeometry
 
 Vector = NDArray[np.float64]
-
-TABLE = "table"
-FINGER_LINKS = ("gripper_finger_link1", "gripper_finger_link2")
-GRIPPER_LINKS = ("gripper_link", *FINGER_LINKS)
-#: The arm link the gripper is mounted on.
-WRIST_LINK = "arm_link6"
-#: The links of the hand whose reach below the tool-centre point the clearance height adds
-#: (the wrist camera sticks out 7.5 cm along the tool's z: below it when the tool is level).
-CAMERA_LINK = "D405_link"
-HAND_LINKS = (*GRIPPER_LINKS, CAMERA_LINK)
-#: How far a hand link's shapes reach around its frame's origin [m] (a bound, not a fit).
-HAND_LINK_RADIUS = 0.03
-
-
-@dataclass(frozen=True)
-class SceneCheckOptions:
-    """The safety `margin` [m], the objects' box `inflation` [m], the table slab's
-    `table_thickness` [m] and its x range and y half width [m] in base_link, the sample
-    spacing (`max_tool_step` [m], `max_joint_step` [rad]), the `clearance` [m] above the
-    obstacles of an inserted waypoint, at most `max_replans` clearance insertions, and at
-    most `reroutes` free moves planned around obstacles (`clear_path`), each within
-    `reroute_checks` state checks (a count, not a time: the same answer on any machine)."""
-
-    margin: float = 0.005
-    inflation: float = 0.005
-    table_thickness: float = 0.05
-    table_x: tuple[float, float] = (0.20, 0.85)
-    table_half_width: float = 0.60
-    max_tool_step: float = 0.01
-    max_joint_step: float = 0.05
-    clearance: float = 0.05
-    max_replans: int = 2
-    reroutes: int = 2
-    reroute_checks: int = 4000
-
-
-@dataclass(frozen=True)
-class IntendedContacts:
-    """The stages in which the held object may touch the target (`place_stages`), the
-    gripper may touch the target (`press_stages`), and the fingers may come within the
-    margin of the table without touching it (`touch_stages`: a fingertip grasp)."""
-
-    place_stages: frozenset[str] = frozenset()
-    press_stages: frozenset[str] = frozenset()
-    touch_stages: frozenset[str] = frozenset()
-
-
-@dataclass(frozen=True)
-class AllowedContact:
-    """An intended contact found along the path: who touched what, why it is allowed
-    (`grasp`, `place`, `press`, `resting`, `touch`), at which sample first and how close [m]."""
-
-    link: str
-    obstacle: str
-    reason: str
-    sample: int
-    distance: float
-
-
-@dataclass(frozen=True)
-class SceneCollision:
-    """The first real collision along a path: link, obstacle, sample, stage, distance [m],
-    the index of the plan waypoint being moved to (None: not known), the arm's joints there
-    and the path segment (None: not known)."""
-
-    link: str
-    obstacle: str
-    sample: int
-    stage: str
-    distance: float
-    waypoint: int | None
-    configuration: Vector | None = None  # the arm's joints there [rad]
-    segment: int | None = None  # the index of the path segment it lies on
-
-
-@dataclass(frozen=True)
-class SceneReport:
-    """What the check did: the samples checked, the intended contacts met, the obstacles
-    (boxes, table included) and the first real collision (None: the path is clear)."""
-
-    samples: int
-    allowed: tuple[AllowedContact, ...]
-    obstacles: tuple[ObstacleBox, ...]
-    collision: SceneCollision | None
-
-
-def intended_contacts(library: SkillLibrary, step: GroundedStep) -> IntendedContacts:
-    """The intended-contact stages of `step`'s skill, from its DSL primitives: place from the
-    last `move_above_target` stage on, press in every stage of a skill with a `press_along`
-    stage (its approach stops close above the target).
-
-    Raises:
-        UnknownSkill: the library has no such atomic skill.
-    """
-    stages = library.atomic_skill(step.skill).stages_for(step.mode)
-    names = [s.name for s in stages]
-    above = [i for i, s in enumerate(stages) if s.primitive == "move_above_target"]
-    place = frozenset(names[above[-1] :]) if above else frozenset()
-    pressing = any(s.primitive == "press_along" for s in stages)
-    press = set(names) if pressing else set()
-    return IntendedContacts(place, frozenset(press))
-
-
-def scene_obstacles(
-    step: GroundedStep, options: SceneCheckOptions | None = None
-) -> tuple[ObstacleBox, ...]:
-    """The table slab and one box per object of `step` other than its held object (the
-    obstacles, then the target), in base_link."""
-    opts = options or SceneCheckOptions()
-    low, high = opts.table_x
-    table = ObstacleBox(
-        TABLE,
-        np.array([(low + high) / 2.0, 0.0, step.table_height - opts.table_thickness / 2.0]),
-        np.array([(high - low) / 2.0, opts.table_half_width, opts.table_thickness / 2.0]),
-    )
-    objects = [*step.obstacles]
-    if step.target is not None and (step.held is None or step.target.name != step.held.name):
-        objects.append(step.target)
-    boxes = [object_box(o, opts.inflation) for o in objects]
-    return (table, *boxes)
-
-
-#: The boxes already fitted to each grounded object, by inflation: a footprint's hull costs
-#: about 2 ms on a 3000-point cloud and every arm, twin and replan checks the same objects.
-_BOXES: "weakref.WeakKeyDictionary[ObjectGeometry, dict[float, ObstacleBox]]" = (
-    weakref.WeakKeyDictionary())
-
-
-def object_box(geometry: ObjectGeometry, inflation: float) -> ObstacleBox:
-    """The upright box (a disc's cylinder) of a grounded object's points, grown by
-    `inflation` [m] (`ObstacleBox.upright_around`), fitted once per object."""
-    fitted = _BOXES.setdefault(geometry, {})
-    if inflation not in fitted:
-        fitted[inflation] = ObstacleBox.upright_around(geometry.name, geometry.points,
-                                                       inflation)
-    return fitted[inflation]
-
-
-def _held_at_start(step: GroundedStep, plan_arm: str, actions: list[str]) -> bool:
-    if step.held is None:
-        return False
-    if any(h.arm == plan_arm and h.object == step.held.name for h in step.holding):
-        return True
-    return "close" not in actions
 
 
 class _PathCheck:
@@ -380,7 +227,7 @@ def _start(
         intended = replace(intended, touch_stages=intended.touch_stages | plan.touch_stages)
     checker = _PathCheck(model, path, step, opts, intended, actions)
     q = model.configuration(path.start).copy()
-    if _held_at_start(step, path.arm, actions):
+    if held_at_start(step, path.arm, actions):
         checker.carry(q)
     return checker, q
 
@@ -451,157 +298,6 @@ def check_scene_collisions(
     if report.collision is not None:
         raise risk_of(step, report.collision, opts, 0, model, path)
     return report
-
-
-def risk_of(
-    step: GroundedStep,
-    found: SceneCollision,
-    opts: SceneCheckOptions,
-    replans: int,
-    model: RobotModel | None = None,
-    path: JointPath | None = None,
-) -> CollisionRisk:
-    """The `CollisionRisk` of a collision found in `step` on `path`, after `replans`
-    replans; given the model and the path, its time is worked out when asked for."""
-    when = None
-    if model is not None and path is not None and found.configuration is not None:
-        configuration, segment = found.configuration, found.segment
-
-        def when() -> float | None:
-            return time_of(model, path, configuration, segment)
-
-    return CollisionRisk(
-        step.index,
-        found.link,
-        found.obstacle,
-        found.sample,
-        found.stage,
-        found.distance,
-        opts.margin,
-        replans,
-        when,
-    )
-
-
-def time_of(
-    model: RobotModel, path: JointPath, configuration: Vector, segment: int | None = None
-) -> float | None:
-    """When the timed trajectory of `path` (default timing) comes nearest to the arm joints
-    `configuration` [s], within segment `segment` if given (a path that comes back the way it
-    went meets the same joints twice); None if the path cannot be timed."""
-    through = path if segment is None else replace(path, segments=path.segments[: segment + 1])
-    try:
-        trajectory = time_joint_path(model, through)
-        first = 0
-        if segment:
-            before = replace(path, segments=path.segments[:segment])
-            first = time_joint_path(model, before).sample_count - 1
-    except TimingFailed:
-        return None
-    gaps = np.max(np.abs(trajectory.positions[first:] - configuration), axis=1)
-    return float(trajectory.times[first + int(np.argmin(gaps))])
-
-
-def with_clearance(
-    plan: CartesianPlan,
-    step: GroundedStep,
-    waypoint: int,
-    start_tool: Pose,
-    options: SceneCheckOptions | None = None,
-    hand_points: Vector | None = None,
-) -> CartesianPlan:
-    """`plan` with clearance waypoints before its free waypoint `waypoint`: a straight lift
-    from the previous pose (`start_tool`, the tool-centre pose where the plan starts, for the
-    first) to the obstacles' top plus the clearance plus how far the held object, or the
-    hand (`hand_points`, its links' origins in the tool frame [m], see `hand_points`),
-    hangs below the tool, a free move over the goal at that height, and a straight
-    descent to the goal.
-
-    Raises:
-        ValueError: `waypoint` is not the index of a free waypoint of `plan`.
-    """
-    opts = options or SceneCheckOptions()
-    if not (0 <= waypoint < len(plan.waypoints)) or plan.waypoints[waypoint].motion != "free":
-        raise ValueError(f"waypoint {waypoint} of step {plan.step} is not a free waypoint")
-    goal = plan.waypoints[waypoint]
-    before = plan.waypoints[waypoint - 1].pose if waypoint > 0 else start_tool
-    tops = [box.top for box in scene_obstacles(step, opts) if box.name != TABLE]
-    hand = 0.0
-    if hand_points is not None and len(hand_points):
-        hand = max(
-            float(np.max(-(np.asarray(hand_points) @ rotation.T)[:, 2])) + HAND_LINK_RADIUS
-            for rotation in (before.rotation, goal.pose.rotation)
-        )
-    height = (
-        max([step.table_height, *tops])
-        + opts.clearance
-        + max(_hang(plan, step, waypoint, start_tool), hand, 0.0)
-    )
-    inserted: list[Waypoint] = []
-    if before.position[2] < height:
-        lifted = Pose(
-            before.frame,
-            before.reference,
-            np.array([before.position[0], before.position[1], height]),
-            before.rotation,
-        )
-        inserted.append(
-            replace(
-                goal,
-                stage=f"{goal.stage}_clearance_lift",
-                pose=lifted,
-                motion="linear",
-                gripper="keep",
-                gripper_opening_m=None,
-                dwell_s=0.0,
-            )
-        )
-    over = Pose(
-        goal.pose.frame,
-        goal.pose.reference,
-        np.array([*goal.pose.position[:2], max(height, goal.pose.position[2])]),
-        goal.pose.rotation,
-    )
-    inserted.append(
-        replace(
-            goal,
-            stage=f"{goal.stage}_clearance_over",
-            pose=over,
-            motion="free",
-            gripper="keep",
-            gripper_opening_m=None,
-            dwell_s=0.0,
-        )
-    )
-    descent = replace(goal, motion="linear")
-    waypoints = (*plan.waypoints[:waypoint], *inserted, descent, *plan.waypoints[waypoint + 1 :])
-    return replace(plan, waypoints=waypoints)
-
-
-def _hang(plan: CartesianPlan, step: GroundedStep, waypoint: int, start_tool: Pose) -> float:
-    """How far [m] the held object reaches below the tool-centre point on the way to
-    `waypoint` (0 when the gripper does not have it then)."""
-    if step.held is None:
-        return 0.0
-    earlier = [w for w in plan.waypoints[:waypoint] if w.gripper != "keep"]
-    actions = [w.gripper for w in plan.waypoints]
-    if earlier and earlier[-1].gripper == "close":
-        reference = earlier[-1].pose
-    elif not earlier and _held_at_start(step, plan.arm, actions):
-        reference = start_tool
-    else:
-        return 0.0
-    return max(0.0, float(reference.position[2] - step.held.points[:, 2].min()))
-
-
-def hand_points(model: RobotModel, arm: str) -> Vector:
-    """The origins of the hand's links (`HAND_LINKS`) in the arm's tool frame [m] (K x 3)."""
-    q = model.configuration()
-    tool = model.tcp_pose(q, arm).inverse()
-    return np.array(
-        [tool.apply(model.frame_pose(q, f"{arm}_{link}").position) for link in HAND_LINKS]
-    )
-
 
 def configuration_check(
     model: RobotModel,

@@ -21,11 +21,8 @@ from maniskill.compile.grasp_pose import NoApproach
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath, plan_joint_path
 from maniskill.compile.palm_clearance import PalmOnObject
-from maniskill.compile.scene_collision import (
-    SceneCheckOptions,
-    find_scene_collision,
-    intended_contacts,
-)
+from maniskill.compile.scene_check_records import SceneCheckOptions, intended_contacts
+from maniskill.compile.scene_collision import find_scene_collision
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory

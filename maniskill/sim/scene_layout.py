@@ -38,7 +38,7 @@ from maniskill.sim.success.task_success import TaskSuccess
 #: Footprints keep this gap [m] between each other at start.
 MARGIN = 0.01
 #: What the hand keeps from its neighbours [m] beyond its own width: the scene check's 5 mm
-#: margin and the 5 mm its obstacle boxes are grown by (`compile/scene_collision.py`), so a
+#: margin and the 5 mm its obstacle boxes are grown by (`compile/scene_check_records.py`), so a
 #: hand that fits here is not refused by the check (tests/compile/test_scene_collision.py).
 HAND_CLEARANCE = 0.010
 _TRIES = 300

@@ -7,11 +7,8 @@ import pytest
 from maniskill.compile.clear_path import ensure_clear, reroute
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.joint_path import JointPath, plan_joint_path
-from maniskill.compile.scene_collision import (
-    SceneCheckOptions,
-    check_scene_collisions,
-    find_scene_collision,
-)
+from maniskill.compile.scene_check_records import SceneCheckOptions
+from maniskill.compile.scene_collision import check_scene_collisions, find_scene_collision
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder

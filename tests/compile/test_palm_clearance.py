@@ -7,7 +7,7 @@ import pytest
 
 from maniskill.compile.grounded_step import ObjectGeometry
 from maniskill.compile.palm_clearance import PalmClearance, PalmOnObject, palm_distance
-from maniskill.compile.scene_collision import SceneCheckOptions
+from maniskill.compile.scene_check_records import SceneCheckOptions
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder

@@ -6,20 +6,18 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from maniskill.compile.clearance_waypoints import with_clearance
 from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.joint_path import JointPath, JointSegment, plan_joint_path
-from maniskill.compile.scene_collision import (
+from maniskill.compile.scene_check_records import (
     IntendedContacts,
     SceneCheckOptions,
-    check_scene_collisions,
-    find_scene_collision,
     intended_contacts,
-    object_box,
-    scene_obstacles,
-    with_clearance,
 )
+from maniskill.compile.scene_collision import check_scene_collisions, find_scene_collision
+from maniskill.compile.scene_obstacles import object_box, scene_obstacles
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.timing import time_joint_path
 from maniskill.compile.waypoint import CartesianPlan, Waypoint

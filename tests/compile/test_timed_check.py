@@ -22,13 +22,9 @@ from maniskill.compile.joint_path import (
     tool_positions,
 )
 from maniskill.compile.program_compiler import ProgramCompiler
-from maniskill.compile.scene_collision import (
-    SceneCheckOptions,
-    check_scene_collisions,
-    find_scene_collision,
-    intended_contacts,
-    risk_of,
-)
+from maniskill.compile.scene_check_records import SceneCheckOptions, intended_contacts
+from maniskill.compile.scene_collision import check_scene_collisions, find_scene_collision
+from maniskill.compile.scene_collision_risk import risk_of
 from maniskill.compile.timing import time_joint_path, timing_curve
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.compile.world_state import WorldState

@@ -17,8 +17,8 @@ from maniskill.backends.backend import (
     StepExecution,
     Vector,
 )
+from maniskill.compile.hand_links import FINGER_LINKS
 from maniskill.compile.program_compiler import CompiledStep
-from maniskill.compile.scene_collision import FINGER_LINKS
 from maniskill.perception.observation import Observation
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
