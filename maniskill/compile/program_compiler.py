@@ -234,6 +234,25 @@ class ProgramCompiler:
         seconds = time.perf_counter() - started
         return CompiledStep(step, arm, plan, result, seconds, parking=True, torso=True)
 
+    def parked_torso_move(
+        self, step: GroundedStep, state: WorldState, posture: str
+    ) -> list[CompiledStep]:
+        """Both arms to their park configurations, then the torso to `posture` (see
+        `torso_move`): for a torso that cannot move with the arms where they are (a hand
+        just over the box it let go into).
+
+        Raises:
+            StepFailed: a move fails a check (with `step`'s index).
+        """
+        moves: list[CompiledStep] = []
+        for arm in ARM_SIDES:
+            parking = self._park(step, arm, state)
+            if parking is not None:
+                moves.append(parking)
+                state = state.parked(self.model, arm)
+        torso = self.torso_move(step, state, posture)
+        return moves if torso is None else [*moves, torso]
+
     def compile(
         self, steps: Sequence[GroundedStep], world: WorldState | None = None
     ) -> CompiledProgram:

@@ -1,4 +1,4 @@
-"""The torso posture a program is compiled and run in: chosen once, from its grounded steps.
+"""The torso posture a program is compiled and run in: chosen from its grounded steps.
 
 On the real R1-Lite the torso's joint-target topic is off by default, its vendor moves the
 torso through task-space velocity commands, and teams running it keep it still while the
@@ -8,8 +8,8 @@ most of the program's steps (their grasp contacts, place points, press points), 
 cheapest (the joint travel of the torso's move there and of the arms over the steps reached,
 each joint's travel over its operating speed: seconds at full speed, so the slow torso weighs
 three times an arm joint), then the first in robot.yaml's order. Deterministic: every IK
-start is seeded. Re-choosing between calls (both arms still, a held object carried along) is
-not done yet: the runtime chooses once.
+start is seeded. The runtime chooses again between calls, both hands free, where the next
+contact run needs it (`maniskill/execute/runtime.py`); not while an object is held.
 
 A step is reached in a posture when one arm's IK (`maniskill/compile/ik.py`) reaches every
 waypoint of the step's Cartesian plan, instantiated there by the compiler's own instantiator

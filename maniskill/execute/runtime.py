@@ -2,11 +2,9 @@
 observation → check its pre-conditions → compile → validate → execute → check its
 post-conditions → update Φ.
 
-Before the first step the torso takes the program's posture and holds it
-(`maniskill/compile/torso_posture.py`): every step is grounded from the first observation,
-the posture in which the arms reach the most of them is chosen, and the torso moves there
-as a compiled, timed, validated torso-only trajectory, both arms still (`RunOutcome.torso`
-records the posture and why). Re-choosing it between calls is not done yet.
+Before the first step the torso takes the program's posture and holds it, and between calls
+it is chosen again where the next contact run needs it (`torso_keeper.py`; `RunOutcome.torso`
+records the posture, why, and every choice made again).
 
 Look-ahead stays: at each step the rest of its contact run (Grasp … Release) is grounded
 from the same observation and compiled from the measured configuration and Φ, so the arm
@@ -23,6 +21,7 @@ import numpy as np
 
 from maniskill.backends.backend import Backend, ExecutionFailed, StepExecution
 from maniskill.compile.contact_run import contact_run
+from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler, StepFailed
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import UnsafeTrajectory
@@ -38,6 +37,7 @@ from maniskill.execute.predicates import (
 from maniskill.execute.run_failure import RunFailure, Stage
 from maniskill.execute.run_judge import TaskJudge, judge_for, resolve_calls
 from maniskill.execute.step_trace import StepTrace, grounding_summary, trajectory_summary
+from maniskill.execute.torso_keeper import TorsoKeeper
 from maniskill.fill.agent import Agent
 from maniskill.fill.filler import DEFAULT_ROOT, FillResult
 from maniskill.fill.program_filler import fill_program
@@ -146,59 +146,41 @@ class Runtime:
         state = ExecutionState.initial(backend.joint_positions(), backend.gripper_openings())
         state = self.measured(state)
         traces: list[StepTrace] = []
-        torso: dict[str, object] | None = None
+        torso = TorsoKeeper(self.compiler, backend, self.model, self.measured)
         try:
-            state, torso = self._hold_torso(program, names, fills, state)
+            skill = program.atomic[0].skill if program.atomic else ""
+            state = torso.hold(self._grounded_from(program, 0, names, fills, state), state,
+                               skill)
         except RunFailure as failure:
-            return RunOutcome(program, names, judge, (), failure, state, torso)
+            return RunOutcome(program, names, judge, (), failure, state, torso.record)
         for index, atomic in enumerate(program.atomic):
+            if index > 0 and len(state.free_arms()) == len(state.arms):
+                state = torso.rechoose(self._grounded_from(program, index, names, fills, state),
+                                       self._contact_run(program, index), state, index,
+                                       atomic.skill)
             trace = StepTrace.start(index, atomic, fills[index])
             traces.append(trace)
             try:
                 state = self._step(program, index, names, fills, state, trace)
             except RunFailure as failure:
                 trace.failure = failure.as_dict()
-                return RunOutcome(program, names, judge, tuple(traces), failure, state, torso)
-        return RunOutcome(program, names, judge, tuple(traces), None, state, torso)
+                return RunOutcome(program, names, judge, tuple(traces), failure, state,
+                                  torso.record)
+        return RunOutcome(program, names, judge, tuple(traces), None, state, torso.record)
 
-    def _hold_torso(self, program: Program, names: dict[str, str], fills: list[FillResult],
-                    state: ExecutionState) -> tuple[ExecutionState, dict[str, object]]:
-        """Φ with the torso at the program's posture (moved there, both arms still), and the
-        trace's record of it. Steps the first observation cannot ground are left out of the
-        choice (the step loop reports them when it gets there).
-
-        Raises:
-            RunFailure: the move fails a check (stage compile or validate) or is blocked
-                (stage execute), named as step 0.
-        """
+    def _grounded_from(self, program: Program, start: int, names: dict[str, str],
+                       fills: list[FillResult], state: ExecutionState) -> list[GroundedStep]:
+        """The steps from `start` on that one observation grounds (the others are reported
+        by the step loop when it gets there)."""
         observation = self.backend.observe()
         steps = []
-        for index in range(len(program.atomic)):
+        for index in range(start, len(program.atomic)):
             try:
                 steps.append(self.grounder.ground(self.request(program, index, names, fills),
                                                   observation, state).step)
             except GroundingFailed:
                 continue
-        world = state.world(self.model)
-        choice = self.compiler.postures.choose(steps, world)
-        record: dict[str, object] = {**choice.as_dict(), "grounded_steps": len(steps),
-                                     "moved": False, "duration_s": 0.0}
-        skill = program.atomic[0].skill if program.atomic else ""
-        if steps:
-            try:
-                move = self.compiler.torso_move(steps[0], world, choice.posture)
-            except StepFailed as error:
-                stage = (Stage.VALIDATE if isinstance(error.__cause__, UnsafeTrajectory)
-                         else Stage.COMPILE)
-                raise RunFailure(0, skill, stage, error.cause) from error
-            if move is not None:
-                try:
-                    done = self.backend.execute(move, None)
-                except ExecutionFailed as error:
-                    raise RunFailure(0, skill, Stage.EXECUTE,
-                                     f"moving the torso to {choice.posture}: {error}") from error
-                record.update(moved=True, duration_s=round(done.duration, 4))
-        return self.measured(state).with_posture(choice.posture), record
+        return steps
 
     def request(self, program: Program, index: int, names: dict[str, str],
                 fills: list[FillResult]) -> GroundingRequest:

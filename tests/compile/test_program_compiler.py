@@ -8,6 +8,7 @@ import pytest
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
+from maniskill.compile.world_state import WorldState
 from maniskill.fill.filler import request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
@@ -269,3 +270,27 @@ def test_an_arm_that_pins_is_busy_for_the_steps_after_it(
     assert [e.action for e in pinned.steps[0].compiled.trajectory.gripper_events] == ["close"]
     # Tapping, it backs off and is free again (the lego is nearest it).
     assert tapped.steps[0].arm == tapped.steps[-1].arm
+
+
+def test_a_parked_torso_move_parks_each_arm_away_from_park_then_moves_the_torso(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    compiler = ProgramCompiler(library, model)
+    lego = cylinder("red lego", 0.40, 0.10, 0.016, 0.02)
+    step = grasp_step(library, lego, 0)
+    start = WorldState.at_start(model).with_posture(model, "home")
+    q = start.q.copy()
+    left = list(model.group_indices("left_arm"))
+    q[left] = model.park_position("left") + 0.2  # the left hand away from park
+    state = start.with_q(q)
+    moves = compiler.parked_torso_move(step, state, "lean_1")
+    # Home is not the park configuration: both arms park, then the torso moves.
+    assert [(m.arm, m.parking, m.torso) for m in moves] == [
+        ("left", True, False), ("right", True, False), ("left", True, True)]
+    assert compiler.parked_torso_move(step, state.parked(model, "left").parked(
+        model, "right"), "lean_1")[0].torso  # nothing to park: the torso move alone
+    end = moves[-1].compiled.trajectory.positions[-1]
+    torso = list(model.group_indices("torso"))
+    names = moves[-1].compiled.trajectory.joint_names
+    assert names == tuple(model.joint_names[i] for i in torso)
+    np.testing.assert_allclose(end, model.spec.torso_postures["lean_1"], atol=1e-6)
