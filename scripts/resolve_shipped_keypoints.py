@@ -16,7 +16,8 @@ from pathlib import Path
 from maniskill.artifacts.yaml_io import read_yaml
 from maniskill.eval.suite_tasks import load_suite_tasks
 from maniskill.perception.coloured_cloud import ColouredCloud
-from maniskill.perception.keypoint_resolver import KeypointResolver, KeypointUnresolved
+from maniskill.perception.keypoint_records import KeypointUnresolved
+from maniskill.perception.keypoint_resolver import KeypointResolver
 from maniskill.perception.normal_constraint import NormalConstraint
 from maniskill.sim.geom_cloud import sample_cloud
 from maniskill.sim.objects.object_library import load_object_library

@@ -37,11 +37,8 @@ from maniskill.fill.filler import request_for_step
 from maniskill.fill.program_filler import step_request_args
 from maniskill.library import SkillLibrary
 from maniskill.perception.coloured_cloud import ColouredCloud
-from maniskill.perception.keypoint_resolver import (
-    KeypointResolver,
-    KeypointUnresolved,
-    ResolvedKeypoint,
-)
+from maniskill.perception.keypoint_records import KeypointUnresolved, ResolvedKeypoint
+from maniskill.perception.keypoint_resolver import KeypointResolver
 from maniskill.perception.normal_constraint import NormalConstraint
 from maniskill.plan.planner import Planner
 from maniskill.plan.program import AtomicStep

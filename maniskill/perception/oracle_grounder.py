@@ -27,12 +27,12 @@ from maniskill.perception.free_floor import (
 )
 from maniskill.perception.grounder import Grounding, GroundingFailed, GroundingRequest
 from maniskill.perception.keypoint_description import parse_description
-from maniskill.perception.keypoint_resolver import (
+from maniskill.perception.keypoint_records import (
     KeypointEvidence,
-    KeypointResolver,
     KeypointUnresolved,
     ResolvedKeypoint,
 )
+from maniskill.perception.keypoint_resolver import KeypointResolver
 from maniskill.perception.normal_constraint import NormalConstraint
 from maniskill.perception.object_dimensions import object_dimensions
 from maniskill.perception.observation import Observation

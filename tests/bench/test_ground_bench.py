@@ -18,7 +18,7 @@ from maniskill.bench.ground_reference import (
 )
 from maniskill.cli.library_sources import load_skill_library
 from maniskill.compile.grounded_step import GroundedKeypoint
-from maniskill.perception.keypoint_resolver import KeypointEvidence, ResolvedKeypoint
+from maniskill.perception.keypoint_records import KeypointEvidence, ResolvedKeypoint
 from maniskill.plan.program import AtomicStep
 from maniskill.resources import data_dir
 from maniskill.sim.objects.object_library import ObjectLibrary, load_object_library

@@ -13,11 +13,8 @@ from maniskill.fill.filler import fill, request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
 from maniskill.perception.coloured_cloud import ColouredCloud
-from maniskill.perception.keypoint_resolver import (
-    KeypointResolver,
-    KeypointUnresolved,
-    ResolvedKeypoint,
-)
+from maniskill.perception.keypoint_records import KeypointUnresolved, ResolvedKeypoint
+from maniskill.perception.keypoint_resolver import KeypointResolver
 from maniskill.perception.normal_constraint import NormalConstraint
 from maniskill.sim.geom_cloud import part_cloud, sample_cloud
 from maniskill.sim.objects.object_library import load_object_library

@@ -1,0 +1,84 @@
+"""A keypoint placed by an earlier one: under it (the nearest point below in plan), on its
+section (across a wall's thickness), or opposite it (the antipodal point: along its inward
+normal, or across the centre line of a round part, on the level line through it).
+"""
+
+import numpy as np
+from numpy.typing import NDArray
+
+from maniskill.compile.grounded_step import GroundedKeypoint
+from maniskill.geometry.footprint_rectangle import ROUND
+from maniskill.perception.narrowed_points import NarrowedPoints, slab
+from maniskill.perception.object_parts import footprint_extents
+
+Vector = NDArray[np.float64]
+
+#: Two grasp contacts closer than this [m] are one point: no pinch.
+MIN_SPAN_M = 0.002
+#: A pinch's second contact (under the first, or across a wall) lies within this of it [m].
+PINCH_REACH_M = 0.02
+
+
+def refer(kind: str, reference: GroundedKeypoint, state: NarrowedPoints, centre: Vector,
+          same_height: bool) -> None:
+    if same_height:
+        near = np.abs(state.points[:, 2] - reference.position[2]) <= 0.004
+        if near.any():
+            state.keep("at the same height", near)
+    points = state.points
+    if kind in ("under", "same_section"):
+        # Under it: the nearest point below in plan; on the same section (a wall's
+        # other face): the nearest point in space, across the wall's thickness.
+        offset = np.linalg.norm((points - reference.position)[:, :2 if kind == "under"
+                                                               else 3], axis=1)
+        below = points[:, 2] < reference.position[2] - MIN_SPAN_M
+        # Within a pinch's reach of it: under it in plan, or across a wall.
+        others = (offset <= PINCH_REACH_M) & (below if kind == "under"
+                                               else offset > MIN_SPAN_M)
+        if not others.any():
+            raise ValueError(f"{'under' if kind == 'under' else 'beside'} the reference "
+                             "but the reference itself (one layer)")
+        state.keep("under it" if kind == "under" else "on the same section",
+                   others & slab(np.where(others, offset, np.inf), True))
+        return
+    # Opposite: the antipodal point. Along the reference's inward normal, among points
+    # whose normal faces the other way (a beak or a wrench's head beside the line
+    # does not count); without a normal, or on a round part, across its centre line (a
+    # cone's or a cup's wall is a polygon whose faces' normals miss the axis).
+    length, width = footprint_extents(state.points)
+    round_part = width >= ROUND * length
+    if round_part:
+        # The axis at the reference's height: a snout or a handle lower down does not
+        # pull it aside.
+        level = np.abs(state.points[:, 2] - reference.position[2]) <= PINCH_REACH_M / 4
+        if int(level.sum()) >= 3:
+            centre = np.asarray(np.median(state.points[level, :2], axis=0))
+    direction = centre - reference.position[:2]
+    normal = reference.normal
+    if normal is not None and float(np.linalg.norm(normal[:2])) > 0.3:
+        if not round_part:
+            direction = -np.asarray(normal[:2])
+        # In plan: high on a sphere the point level with the reference faces up as much
+        # as back, and is still the one across from it.
+        level = state.normals[:, :2]
+        sideways = np.linalg.norm(level, axis=1)
+        inward = np.asarray(normal[:2]) / float(np.linalg.norm(normal[:2]))
+        facing = np.where(sideways > 0.3, (level @ inward) / np.maximum(sideways, 1e-9),
+                          1.0)
+        if (facing < -0.5).any():
+            state.keep("facing the other way", facing < -0.5)
+    if float(np.linalg.norm(direction)) < 1e-6:
+        direction = -reference.position[:2]
+    direction = direction / float(np.linalg.norm(direction))
+    relative = state.points[:, :2] - reference.position[:2]
+    along = relative @ direction
+    # Off the level line through the reference: sideways, and in height (a pair at two
+    # heights would tilt the closing axis).
+    lateral = np.hypot(relative @ np.array([-direction[1], direction[0]]),
+                       state.points[:, 2] - reference.position[2])
+    ahead = along > 0.0
+    if not ahead.any():
+        raise ValueError("across from the reference")
+    state.keep("across from the reference", ahead & (lateral <= lateral[ahead].min() + 0.003))
+    beyond = (state.points[:, :2] - reference.position[:2]) @ direction
+    state.keep("the farthest across", slab(beyond, False))
