@@ -8,8 +8,8 @@ most of the program's steps (their grasp contacts, place points, press points), 
 cheapest (the joint travel of the torso's move there and of the arms over the steps reached,
 each joint's travel over its operating speed: seconds at full speed, so the slow torso weighs
 three times an arm joint), then the first in robot.yaml's order. Deterministic: every IK
-start is seeded. The runtime chooses again between calls, both hands free, where the next
-contact run needs it (`maniskill/execute/runtime.py`); not while an object is held.
+start is seeded. Where a contact run then fails to compile in the chosen posture, both hands
+free, the runtime tries the others in this ranking (`maniskill/execute/torso_keeper.py`).
 
 A step is reached in a posture when one arm's IK (`maniskill/compile/ik.py`) reaches every
 waypoint of the step's Cartesian plan, instantiated there by the compiler's own instantiator

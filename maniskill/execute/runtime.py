@@ -2,9 +2,10 @@
 observation → check its pre-conditions → compile → validate → execute → check its
 post-conditions → update Φ.
 
-Before the first step the torso takes the program's posture and holds it, and between calls
-it is chosen again where the next contact run needs it (`torso_keeper.py`; `RunOutcome.torso`
-records the posture, why, and every choice made again).
+Before the first step the torso takes the program's posture and holds it; where a contact
+run fails to compile there with both hands free (before step 0, or between calls), it moves
+to the first other posture in which the run compiles (`torso_keeper.py`; `RunOutcome.torso`
+records the posture, why, and every move after it).
 
 Look-ahead stays: at each step the rest of its contact run (Grasp … Release) is grounded
 from the same observation and compiled from the measured configuration and Φ, so the arm
@@ -154,19 +155,42 @@ class Runtime:
         except RunFailure as failure:
             return RunOutcome(program, names, judge, (), failure, state, torso.record)
         for index, atomic in enumerate(program.atomic):
-            if index > 0 and len(state.free_arms()) == len(state.arms):
-                state = torso.rechoose(self._grounded_from(program, index, names, fills, state),
-                                       self._contact_run(program, index), state, index,
-                                       atomic.skill)
             trace = StepTrace.start(index, atomic, fills[index])
             traces.append(trace)
+            free = len(state.free_arms()) == len(state.arms)
             try:
                 state = self._step(program, index, names, fills, state, trace)
             except RunFailure as failure:
-                trace.failure = failure.as_dict()
-                return RunOutcome(program, names, judge, tuple(traces), failure, state,
-                                  torso.record)
+                moved = None
+                if free and failure.step == index and failure.stage == Stage.COMPILE:
+                    moved = self._other_posture(program, index, names, fills, state, torso,
+                                                failure)
+                if moved is None:
+                    trace.failure = failure.as_dict()
+                    return RunOutcome(program, names, judge, tuple(traces), failure, state,
+                                      torso.record)
+                state, trace = moved, StepTrace.start(index, atomic, fills[index])
+                traces[-1] = trace
+                try:
+                    state = self._step(program, index, names, fills, state, trace)
+                except RunFailure as failure:
+                    trace.failure = failure.as_dict()
+                    return RunOutcome(program, names, judge, tuple(traces), failure, state,
+                                      torso.record)
         return RunOutcome(program, names, judge, tuple(traces), None, state, torso.record)
+
+    def _other_posture(self, program: Program, index: int, names: dict[str, str],
+                       fills: list[FillResult], state: ExecutionState, torso: TorsoKeeper,
+                       failure: RunFailure) -> ExecutionState | None:
+        """Φ with the torso where step `index`'s contact run compiles, after it failed to
+        compile in the posture held (`TorsoKeeper.rescue`); None where none serves."""
+        steps = self._grounded_from(program, index, names, fills, state)
+        run = self._contact_run(program, index)
+        ahead = [s for s in steps if s.index in run]
+        if len(ahead) != len(run):
+            return None
+        return torso.rescue(ahead, steps, state, index, program.atomic[index].skill,
+                            failure.evidence)
 
     def _grounded_from(self, program: Program, start: int, names: dict[str, str],
                        fills: list[FillResult], state: ExecutionState) -> list[GroundedStep]:

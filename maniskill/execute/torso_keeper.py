@@ -1,24 +1,30 @@
-"""The torso during a run: its posture chosen before step 0 and held, chosen again between
-calls where the next contact run needs it, each move executed with both arms still.
+"""The torso during a run: its posture chosen before step 0 and held, moved to another
+between calls only where a contact run needs it, each move executed with both arms still.
 
 Before the first step the posture in which the arms reach the most of the program's
 grounded steps is chosen (`maniskill/compile/torso_posture.py`) and the torso moves there as
-a compiled, timed, validated torso-only trajectory. Between calls, both hands free (nothing
-held or pinned), the steps left are chosen for again: the torso moves only where the
-posture it holds misses a step of the next contact run and another reaches more of the
-steps left, both arms parked first (a hand that has just let go over the box would be
-dragged into it). A move there that fails a check leaves the torso where it is. The run
-trace's `torso` records every choice.
+a compiled, timed, validated torso-only trajectory. The chooser's reach check is IK at the
+waypoints only, so a contact run may still fail to compile in that posture. When it does,
+with both hands free (nothing held or pinned: before step 0, or between calls), the other
+postures are tried, in the chooser's order for the steps left. Each gets its own move there
+(both arms parked first after step 0, since a hand that has just let go over the box would
+be dragged into it), and the run is compiled from where that move leaves the arms. The
+torso moves to the first posture in which the run compiles. The run trace's `torso` records
+the choice and every move after it (`rechosen`: before which step, from, to, why, the
+postures tried).
 """
 
 from collections.abc import Callable, Sequence
 
 from maniskill.backends.backend import Backend, ExecutionFailed
 from maniskill.compile.grounded_step import GroundedStep
-from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
+from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler, StepFailed
 from maniskill.compile.trajectory_errors import UnsafeTrajectory
+from maniskill.compile.world_state import WorldState
+from maniskill.exceptions import CompileError
 from maniskill.execute.execution_state import ExecutionState
 from maniskill.execute.run_failure import RunFailure, Stage
+from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 
 #: Φ with what the backend measures now.
@@ -52,34 +58,93 @@ class TorsoKeeper:
                 self.record.update(moved=True, duration_s=round(duration, 4))
         return self.measure(state).with_posture(choice.posture)
 
-    def rechoose(self, steps: Sequence[GroundedStep], run: range, state: ExecutionState,
-                 index: int, skill: str) -> ExecutionState:
-        """Φ after choosing again before step `index` (its `skill`), both hands free, for the
-        `steps` left (grounded now), of which `run` is the next contact run."""
+    def rescue(self, run: Sequence[GroundedStep], steps_left: Sequence[GroundedStep],
+               state: ExecutionState, index: int, skill: str, failure: str
+               ) -> ExecutionState | None:
+        """Φ with the torso moved to another posture in which the contact run `run` (from
+        step `index`, its `skill`; grounded now, both hands free) compiles, after it failed
+        to compile in the posture held (`failure`); None where no posture serves.
+
+        The other postures are tried in the order the chooser ranks them for `steps_left`,
+        each with its own move there (both arms parked first where the hands are in the way)
+        and the run compiled from where that move leaves the arms."""
         world = state.world(self.model)
-        choice = self.compiler.postures.choose(steps, world)
-        scores = {s.posture: s for s in choice.scores}
-        held, best = scores.get(state.posture or ""), scores[choice.posture]
-        if not steps or held is None or best.reached <= held.reached:
-            return state
-        ahead = [s for s in steps if s.index in run]
-        if self.compiler.postures.score(held.posture, ahead, world).reached == len(ahead):
-            return state
-        entry: dict[str, object] = {"before_step": index, "from": state.posture,
-                                    "to": choice.posture, "why": choice.why}
-        try:
-            duration = self._move(steps[0], state, choice.posture, index, skill)
-        except RunFailure as failure:
-            entry.update(moved=False, kept=failure.evidence)
-            moved = state
-        else:
-            entry.update(moved=True, duration_s=round(duration or 0.0, 4))
-            moved = self.measure(state).with_posture(choice.posture)
+        choice = self.compiler.postures.choose(steps_left, world)
+        ranked = sorted((s for s in choice.scores if s.posture != state.posture),
+                        key=lambda s: (-s.reached, s.cost))
+        tried: list[str] = []
+        for score in ranked:
+            try:
+                moves, after = self._plan(run[0], world, score.posture, index)
+                self.compiler.compile(list(run), after)
+            except (RunFailure, CompileError) as error:
+                tried.append(f"{score.posture}: {getattr(error, 'evidence', error)}")
+                continue
+            entry: dict[str, object] = {
+                "before_step": index, "from": state.posture, "to": score.posture,
+                "why": f"step {index} ({skill}) does not compile in {state.posture}: "
+                       f"{failure}", "tried": tried}
+            try:
+                duration = self._execute(moves, score.posture, index, skill)
+            except RunFailure as blocked:
+                entry.update(moved=False, kept=blocked.evidence)
+                self._note(entry)
+                return None
+            entry.update(moved=True, duration_s=round(duration, 4))
+            self._note(entry)
+            return self.measure(state).with_posture(score.posture)
+        self._note({"before_step": index, "from": state.posture, "to": None,
+                    "why": f"step {index} ({skill}) does not compile in {state.posture}, nor "
+                           "in any other posture", "tried": tried, "moved": False})
+        return None
+
+    def _note(self, entry: dict[str, object]) -> None:
         if self.record is not None:
             rechosen = self.record.setdefault("rechosen", [])
             assert isinstance(rechosen, list)
             rechosen.append(entry)
-        return moved
+
+    def _plan(self, step: GroundedStep, world: WorldState, posture: str, index: int
+              ) -> tuple[list[CompiledStep], WorldState]:
+        """The compiled moves to `posture` before `step` (both arms still; after step 0,
+        both arms parked first where the hands are in the way) and the world after them.
+
+        Raises:
+            RunFailure: no move passes its checks (stage compile or validate).
+        """
+        try:
+            try:
+                move = self.compiler.torso_move(step, world, posture)
+                return ([] if move is None else [move]), world.with_posture(self.model, posture)
+            except StepFailed:
+                if index == 0:
+                    raise
+                # Between calls the hands may be just over where they let go: parked first.
+                moves = self.compiler.parked_torso_move(step, world, posture)
+                parked = world
+                for arm in ARM_SIDES:
+                    parked = parked.parked(self.model, arm)
+                return moves, parked.with_posture(self.model, posture)
+        except StepFailed as error:
+            stage = (Stage.VALIDATE if isinstance(error.__cause__, UnsafeTrajectory)
+                     else Stage.COMPILE)
+            raise RunFailure(index, step.skill, stage, error.cause) from error
+
+    def _execute(self, moves: Sequence[CompiledStep], posture: str, index: int, skill: str
+                 ) -> float:
+        """Executes `moves`; their duration [s].
+
+        Raises:
+            RunFailure: a move is blocked (stage execute).
+        """
+        duration = 0.0
+        for move in moves:
+            try:
+                duration += float(self.backend.execute(move, None).duration)
+            except ExecutionFailed as error:
+                raise RunFailure(index, skill, Stage.EXECUTE,
+                                 f"moving the torso to {posture}: {error}") from error
+        return duration
 
     def _move(self, step: GroundedStep, state: ExecutionState, posture: str, index: int,
               skill: str) -> float | None:
@@ -90,27 +155,5 @@ class TorsoKeeper:
             RunFailure: the move fails a check (stage compile or validate) or is blocked
                 (stage execute), named as step `index`.
         """
-        world = state.world(self.model)
-        try:
-            try:
-                move = self.compiler.torso_move(step, world, posture)
-                moves = [] if move is None else [move]
-            except StepFailed:
-                if index == 0:
-                    raise
-                # Between calls the hands may be just over where they let go: parked first.
-                moves = self.compiler.parked_torso_move(step, world, posture)
-        except StepFailed as error:
-            stage = (Stage.VALIDATE if isinstance(error.__cause__, UnsafeTrajectory)
-                     else Stage.COMPILE)
-            raise RunFailure(index, skill, stage, error.cause) from error
-        if not moves:
-            return None
-        duration = 0.0
-        for move in moves:
-            try:
-                duration += float(self.backend.execute(move, None).duration)
-            except ExecutionFailed as error:
-                raise RunFailure(index, skill, Stage.EXECUTE,
-                                 f"moving the torso to {posture}: {error}") from error
-        return duration
+        moves, _ = self._plan(step, state.world(self.model), posture, index)
+        return self._execute(moves, posture, index, skill) if moves else None

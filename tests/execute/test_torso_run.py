@@ -1,5 +1,5 @@
-"""`msf run` moves the torso to the program's posture before step 0, and again between calls
-where the next one needs it, in MuJoCo."""
+"""`msf run` moves the torso to the program's posture before step 0, and to another where a
+contact run does not compile in it, in MuJoCo."""
 
 from pathlib import Path
 
@@ -30,19 +30,39 @@ def test_a_program_home_serves_keeps_the_torso_still(tmp_path: Path) -> None:
     assert trace["torso"]["duration_s"] == 0.0
 
 
-def test_between_calls_the_torso_moves_where_the_next_call_needs_it(tmp_path: Path) -> None:
-    # Six objects, layout seed 0: lean_1 serves the lego's pick and place, not the black
-    # cup's (steps 4-7); lean_2 reaches more of what is left. With both hands free after
-    # the lego's release, both arms are parked and the torso moves, before step 4.
-    _, trace = _run(tmp_path, "pick the red lego, the black cup, the penguin, the black "
-                    "pen, the green bowl and the allen key into the brown box", "--scene",
-                    "long_horizon_six_objects", "--seed", "0")
+def test_an_object_out_of_the_chosen_postures_reach_is_picked_with_the_torso_moved(
+        tmp_path: Path) -> None:
+    # Tool scene, layout seed 1: every posture reaches the screwdriver's four waypoint sets,
+    # home cheapest; but in home the carry to the box does not compile. Both hands free
+    # before step 0, the next posture in the chooser's order where the pick and place
+    # compiles is taken, and the torso moves there first.
+    code, trace = _run(tmp_path, "pick the red screwdriver by the handle into the brown box",
+                       "--scene", "pick_place_tool", "--seed", "1")
     torso = trace["torso"]
-    assert torso["posture"] == "lean_1"
+    assert torso["posture"] == "home" and not torso["moved"]
     (again,) = torso["rechosen"]
     assert (again["before_step"], again["from"], again["to"], again["moved"]) == (
-        4, "lean_1", "lean_2", True)
-    assert again["why"].startswith("lean_2 reaches 14 of 20 steps")
-    assert 3.0 < again["duration_s"] < 6.0
-    assert [s["state"]["posture"] for s in trace["steps"][:4]] == ["lean_1"] * 4
-    assert trace["failure"] is None or trace["failure"]["step"] >= 4  # not the move
+        0, "home", "lean_2", True)
+    assert again["why"].startswith("step 0 (Grasp) does not compile in home: no free arm ")
+    assert again["tried"] == []  # lean_2, the first tried, compiles
+    assert 1.0 < again["duration_s"] < 3.0
+    assert [s["state"]["posture"] for s in trace["steps"]] == ["lean_2"] * 4
+    assert code == 0 and trace["succeeded"]
+
+
+def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
+        tmp_path: Path) -> None:
+    # Stack cones, layout seed 7: the blue cone's carry is out of reach in every posture.
+    code, trace = _run(tmp_path, "stack the blue cone on the orange cone, then stack the "
+                       "yellow cone on the blue cone", "--scene", "long_horizon_stack_cones",
+                       "--seed", "7")
+    assert code == 2 and trace["failure"]["step"] == 0
+    assert trace["failure"]["stage"] == "compile"
+    (again,) = trace["torso"]["rechosen"]
+    assert (again["before_step"], again["to"], again["moved"]) == (0, None, False)
+    assert again["why"] == (f"step 0 (Grasp) does not compile in {again['from']}, nor in any "
+                            "other posture")
+    tried = [t.split(":")[0] for t in again["tried"]]
+    assert sorted([again["from"], *tried]) == ["home", "lean_1", "lean_2", "upright"]
+    assert all(": step 0 (Grasp) failed: no free arm can do it on blue_cone" in t
+               for t in again["tried"])
