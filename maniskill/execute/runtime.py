@@ -155,28 +155,23 @@ class Runtime:
         except RunFailure as failure:
             return RunOutcome(program, names, judge, (), failure, state, torso.record)
         for index, atomic in enumerate(program.atomic):
-            trace = StepTrace.start(index, atomic, fills[index])
-            traces.append(trace)
             free = len(state.free_arms()) == len(state.arms)
-            try:
-                state = self._step(program, index, names, fills, state, trace)
-            except RunFailure as failure:
-                moved = None
-                if free and failure.step == index and failure.stage == Stage.COMPILE:
-                    moved = self._other_posture(program, index, names, fills, state, torso,
-                                                failure)
-                if moved is None:
-                    trace.failure = failure.as_dict()
-                    return RunOutcome(program, names, judge, tuple(traces), failure, state,
-                                      torso.record)
-                state, trace = moved, StepTrace.start(index, atomic, fills[index])
-                traces[-1] = trace
+            traces.append(StepTrace.start(index, atomic, fills[index]))
+            while True:  # once, or again after the torso moved (a fresh trace)
                 try:
-                    state = self._step(program, index, names, fills, state, trace)
+                    state = self._step(program, index, names, fills, state, traces[-1])
+                    break
                 except RunFailure as failure:
-                    trace.failure = failure.as_dict()
-                    return RunOutcome(program, names, judge, tuple(traces), failure, state,
-                                      torso.record)
+                    moved = None
+                    if free and failure.step == index and failure.stage == Stage.COMPILE:
+                        free = False  # the torso moves at most once per step
+                        moved = self._other_posture(program, index, names, fills, state,
+                                                    torso, failure)
+                    if moved is None:
+                        traces[-1].failure = failure.as_dict()
+                        return RunOutcome(program, names, judge, tuple(traces), failure,
+                                          state, torso.record)
+                    state, traces[-1] = moved, StepTrace.start(index, atomic, fills[index])
         return RunOutcome(program, names, judge, tuple(traces), None, state, torso.record)
 
     def _other_posture(self, program: Program, index: int, names: dict[str, str],
