@@ -17,14 +17,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial.transform import Rotation, Slerp
 
 from maniskill.compile.ik import ArmIK, IKOptions
-from maniskill.compile.trajectory_errors import IKFailed, IKStatus, JointPathError
+from maniskill.compile.tool_line import follow_line, tool_line, traced_back, waypoint_tolerance
+from maniskill.compile.trajectory_errors import IKFailed, JointPathError
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.read_only_array import read_only_array
 from maniskill.robot.facts import ARM_SIDES
-from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 
 Vector = NDArray[np.float64]
@@ -117,48 +116,17 @@ def plan_joint_path(
     _check_plan(model, plan)
     solver = ArmIK(model, plan.arm, opts.ik)
     first = model.configuration(start)
-    q = first.copy()
+    samples = _waypoint_samples(model, solver, plan.waypoints, first, opts)
     frame = solver.frame
-    points: list[Vector] = [q[solver.indices].copy()]
+    points: list[Vector] = [first[solver.indices].copy()]
     stages: list[str] = ["start"]
-    tools: list[Vector] = [model.frame_pose(q, frame).position.copy()]
+    tools: list[Vector] = [model.frame_pose(first, frame).position.copy()]
     segments: list[JointSegment] = []
-    for waypoint in plan.waypoints:
-        tolerance = (
-            waypoint.position_tolerance_m,
-            float(np.radians(waypoint.orientation_tolerance_deg)),
-        )
-        yaw = float(np.radians(waypoint.yaw_tolerance_deg))
-        if waypoint.motion == "linear":
-            current = model.frame_pose(q, frame)
-            line = _line(current, waypoint.pose, opts)[1:]
-            for number, pose in enumerate(line, start=1):
-                # Points along the line stop at the tolerance; the waypoint itself is refined.
-                solution = solver.solve(pose, *tolerance, q, restarts=0,
-                                        refine=number == len(line), yaw_tolerance=yaw)
-                jump = float(np.max(np.abs(solution.q[solver.indices] - q[solver.indices])))
-                if jump > opts.max_joint_jump:
-                    raise IKFailed(
-                        pose,
-                        (solution.position_error, solution.orientation_error),
-                        opts.ik.seed,
-                        status=IKStatus.DISCONTINUOUS,
-                        arm=plan.arm,
-                    )
-                q = solution.q.copy()
-                points.append(q[solver.indices].copy())
-                stages.append(waypoint.stage)
-                tools.append(model.frame_pose(q, frame).position.copy())
-        else:
-            solution = solver.solve(waypoint.pose, *tolerance, q, yaw_tolerance=yaw)
-            for point in joint_line(
-                q[solver.indices], solution.q[solver.indices], opts.max_joint_step
-            ):
-                q = q.copy()
-                q[solver.indices] = point
-                points.append(point)
-                stages.append(waypoint.stage)
-                tools.append(model.frame_pose(q, frame).position.copy())
+    for waypoint, configurations in zip(plan.waypoints, samples, strict=True):
+        for q in configurations:
+            points.append(q[solver.indices].copy())
+            stages.append(waypoint.stage)
+            tools.append(model.frame_pose(q, frame).position.copy())
         end = _segment_end(waypoint, opts)
         if end is not None:
             segments.append(JointSegment(np.array(points), tuple(stages), np.array(tools), end))
@@ -168,6 +136,74 @@ def plan_joint_path(
     return JointPath(
         plan.step, plan.skill, plan.arm, solver.joint_names, start=first, segments=tuple(segments)
     )
+
+
+def _waypoint_samples(
+    model: RobotModel,
+    solver: ArmIK,
+    waypoints: tuple[Waypoint, ...],
+    q: Vector,
+    opts: JointPathOptions,
+) -> list[list[Vector]]:
+    """Per waypoint, the full configurations the arm passes on its way there from the one
+    before (the start `q` for the first). A free waypoint followed by linear ones whose
+    lines cannot be followed from the branch the free move chose is entered in another
+    branch where `traced_back` finds one from which they can."""
+    samples: list[list[Vector]] = []
+    index = 0
+    while index < len(waypoints):
+        waypoint = waypoints[index]
+        if waypoint.motion == "linear":
+            samples.append(_linear_samples(model, solver, waypoint, q, opts))
+            q = samples[-1][-1]
+            index += 1
+            continue
+        after = index + 1
+        while after < len(waypoints) and waypoints[after].motion == "linear":
+            after += 1
+        chain = waypoints[index + 1:after]
+        solution = solver.solve(waypoint.pose, *waypoint_tolerance(waypoint), q,
+                                yaw_tolerance=float(np.radians(waypoint.yaw_tolerance_deg)))
+        group: list[list[Vector]] = []
+        try:
+            entered = solution.q
+            for linear in chain:
+                group.append(_linear_samples(model, solver, linear, entered, opts))
+                entered = group[-1][-1]
+        except IKFailed as failure:
+            other = traced_back(solver, waypoint, chain, q, opts.max_joint_jump,
+                                opts.max_cartesian_step, opts.max_rotation_step)
+            if other is None:
+                raise failure from None
+            solution_q, group = other[0], other[1]
+        else:
+            solution_q = solution.q
+        samples.append(_free_samples(q, solution_q, solver, opts))
+        samples.extend(group)
+        q = samples[-1][-1]
+        index = after
+    return samples
+
+
+def _linear_samples(
+    model: RobotModel, solver: ArmIK, waypoint: Waypoint, q: Vector, opts: JointPathOptions
+) -> list[Vector]:
+    """The configurations along the straight tool line from where `q` has the tool to
+    `waypoint`, every `max_cartesian_step` (points along the line stop at the tolerance;
+    the waypoint itself is refined)."""
+    current = model.frame_pose(q, solver.frame)
+    line = tool_line(current, waypoint.pose, opts.max_cartesian_step, opts.max_rotation_step)
+    return follow_line(solver, line[1:], waypoint, q, opts.max_joint_jump)
+
+
+def _free_samples(q: Vector, goal: Vector, solver: ArmIK, opts: JointPathOptions) -> list[Vector]:
+    """The configurations of the straight joint line from `q` to `goal`, `q` left out."""
+    configurations = []
+    for point in joint_line(q[solver.indices], goal[solver.indices], opts.max_joint_step):
+        configuration = q.copy()
+        configuration[solver.indices] = point
+        configurations.append(configuration)
+    return configurations
 
 
 def joint_line(start: Vector, end: Vector, max_step: float) -> Vector:
@@ -235,26 +271,6 @@ def _check_plan(model: RobotModel, plan: CartesianPlan) -> None:
             raise JointPathError(
                 plan.step, f"{where}: gripper {waypoint.gripper} without an opening"
             )
-
-
-def _line(start: Pose, goal: Pose, opts: JointPathOptions) -> list[Pose]:
-    """Poses from `start` to `goal` (both included): position linear, rotation slerp."""
-    distance, angle = start.distance_to(goal)
-    count = max(
-        1, int(np.ceil(max(distance / opts.max_cartesian_step, angle / opts.max_rotation_step)))
-    )
-    fractions = np.linspace(0.0, 1.0, count + 1)
-    slerp = Slerp([0.0, 1.0], Rotation.from_matrix(np.stack([start.rotation, goal.rotation])))
-    rotations = slerp(fractions).as_matrix()
-    return [
-        Pose(
-            goal.frame,
-            goal.reference,
-            start.position + f * (goal.position - start.position),
-            rotations[k],
-        )
-        for k, f in enumerate(fractions)
-    ]
 
 
 def _segment_end(waypoint: Waypoint, opts: JointPathOptions) -> SegmentEnd | None:
