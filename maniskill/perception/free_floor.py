@@ -32,8 +32,11 @@ taken off).
 Of the spots that fit (the hollow's cell centres), the tight ones (within two cells of the
 margin: against a wall or an object) are kept, so that objects pack from the walls in; of
 those the one that leaves the widest free disc on the floor for what comes next, ties (to
-the millimetre) broken by the nearest to the robot (base_link's origin), then by x and y:
-deterministic. None fitting is `NoFreeFloor`, naming the container, the footprint, the
+`ROOM_TIE_M`, two raster cells) broken by the nearest to the robot (base_link's origin, to the
+millimetre), then by x and y: deterministic. Room left that differs by less than two cells
+is noise of the raster and of the footprint, which turns a little between the look before
+the grasp and the one after; the distance from the robot is not: the far corner of a box
+can be out of an arm's reach where the near one is not. None fitting is `NoFreeFloor`, naming the container, the footprint, the
 measured value against its limit, the free area and what is already there.
 """
 
@@ -73,8 +76,10 @@ WALL_MARGIN_M = 0.002
 HAND_REACH_M = 0.070
 #: An object with at least this many points over the hollow, below the rim, is already there.
 INSIDE_POINTS = 10
-#: Spots whose clearances agree to this [m] are equally good.
+#: Spots whose distances from the robot agree to this [m] are equally near.
 TIE_M = 0.001
+#: Spots whose room left agrees to this [m] (two raster cells) leave equal room.
+ROOM_TIE_M = 2 * CELL_M
 #: Obstacle points are merged to one per plan cell this big [m] before measuring.
 MERGE_M = 0.002
 
@@ -250,7 +255,7 @@ def choose_spot(floor: ContainerFloor, held: Footprint, others: Mapping[str, Vec
     left = grid.room_left(held, floor.cells[candidates])
     order = np.lexsort((floor.cells[candidates, 1], floor.cells[candidates, 0],
                         np.floor(np.linalg.norm(tools[candidates], axis=1) / TIE_M),
-                        -np.floor(left / TIE_M)))
+                        -np.floor(left / ROOM_TIE_M)))
     k = int(candidates[order[0]])
     centre, tool = floor.cells[k], tools[k]
     return FreeSpot((float(centre[0]), float(centre[1])), (float(tool[0]), float(tool[1])),
