@@ -36,8 +36,9 @@ those the one that leaves the widest free disc on the floor for what comes next,
 millimetre), then by x and y: deterministic. Room left that differs by less than two cells
 is noise of the raster and of the footprint, which turns a little between the look before
 the grasp and the one after; the distance from the robot is not: the far corner of a box
-can be out of an arm's reach where the near one is not. None fitting is `NoFreeFloor`, naming the container, the footprint, the
-measured value against its limit, the free area and what is already there.
+can be out of an arm's reach where the near one is not. None fitting is `NoFreeFloor`,
+naming the container, the footprint, the measured value against its limit, the free area
+and what is already there.
 """
 
 from collections.abc import Mapping
