@@ -24,6 +24,7 @@ import numpy as np
 
 from maniskill.compile.grounded_step import GroundedKeypoint
 from maniskill.perception.coloured_cloud import ColouredCloud
+from maniskill.perception.finger_room import finger_room
 from maniskill.perception.keypoint_candidates import choose_candidate, ranked_candidates
 from maniskill.perception.keypoint_description import (
     KeypointQuery,
@@ -41,6 +42,8 @@ from maniskill.perception.narrowed_points import REGIONS, NarrowedPoints
 from maniskill.perception.normal_constraint import CLOSING, NO_CONSTRAINT, NormalConstraint
 from maniskill.perception.object_parts import PARTS, colour_mask
 
+#: The keypoints a finger goes to.
+GRASP_LABELS = ("grasp_left", CLOSING)
 #: A grasp may span at most the gripper's opening less this margin [m] (two sides of the
 #: grounding error plus tracking).
 OPENING_MARGIN_M = 0.010
@@ -164,6 +167,14 @@ class KeypointResolver:
             warnings.append(f"words not understood: {', '.join(query.unknown)}")
         try:
             self._narrow(query, state)
+            if (query.label in GRASP_LABELS and constraint.constraint == "upright"
+                    and (query.reference is None or query.reference[0] != "under")):
+                # A top-down grasp: only where a finger coming down beside the contact
+                # meets nothing of the object (not under a handle's bar). A pinch's lower
+                # contact lies under the upper on purpose.
+                state.keep("with room for a finger from above",
+                           finger_room(cloud.points, state.points, state.normals),
+                           optional=True)
             relate(query, state, others, done)
         except ValueError as error:
             raise KeypointUnresolved(query.label, f"no point of '{cloud.name}' is {error}") \

@@ -44,8 +44,8 @@ def test_the_readme_pick_and_place_succeeds_judged_by_its_task(tmp_path: Path) -
     assert grasp["grounding"]["grounder"] == "oracle"
     # The contract's "across its long axis" answered on the brick's cloud, step by step.
     assert grasp["grounding"]["notes"][0] == (
-        "grasp_left: along its length (348) -> the long side on the left (174) -> "
-        "its outermost face (138)")
+        "grasp_left: with room for a finger from above (502) -> along its length (324) -> "
+        "the long side on the left (162) -> its outermost face (138)")
     assert grasp["trajectory"]["gripper_events"][-1]["action"] == "close"
     assert grasp["execution"]["tracking_error_rad"] < 0.05
     assert grasp["state"]["arms"][grasp["trajectory"]["arm"]]["holds"] == "red_lego"

@@ -9,18 +9,20 @@ from tests.execute.cli_runs import traced_run as _run
 def test_the_torso_moves_to_the_posture_that_reaches_the_bowl_before_step_0(
     tmp_path: Path,
 ) -> None:
-    # Layout seed 1 of the bowl scene puts the blue bowl where no arm reaches it from home.
+    # Layout seed 8 of the bowl scene puts the blue bowl where no arm reaches it from home,
+    # nor from either lean: only the lowered, upright torso does.
     code, trace = _run(tmp_path, "pick the blue bowl into the brown box",
-                       "--scene", "pick_place_bowl", "--seed", "1")
+                       "--scene", "pick_place_bowl", "--seed", "8")
     torso = trace["torso"]
-    assert torso["posture"] == "lean_1" and torso["moved"]
-    assert torso["torso_rad"] == [-0.65, 1.18, 0.27]
-    assert 2.0 < torso["duration_s"] < 4.0  # the waist turns 1.07 rad at 0.5 rad/s
-    assert {s["posture"]: s["reached"] for s in torso["scores"]}["home"] == 0
-    assert torso["why"].startswith("lean_1 reaches 4 of 4 steps")
+    assert torso["posture"] == "upright" and torso["moved"]
+    assert torso["torso_rad"] == [-0.77, 1.57, 0.8]
+    assert 3.2 < torso["duration_s"] < 4.5  # torso_joint3 turns 1.6 rad at 0.5 rad/s
+    assert {s["posture"]: s["reached"] for s in torso["scores"]} == {
+        "upright": 4, "home": 0, "lean_2": 0, "lean_1": 0}
+    assert torso["why"].startswith("upright reaches 4 of 4 steps")
     assert code == 0 and trace["succeeded"]
     for step in trace["steps"]:
-        assert step["state"]["posture"] == "lean_1"  # held through the program
+        assert step["state"]["posture"] == "upright"  # held through the program
 
 
 def test_a_program_home_serves_keeps_the_torso_still(tmp_path: Path) -> None:

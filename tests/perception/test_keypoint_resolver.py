@@ -357,3 +357,31 @@ def test_one_side_of_a_lying_rope_is_at_its_equator() -> None:
     for r in (left, right):
         assert r.keypoint.normal is not None and abs(float(r.keypoint.normal[2])) < 0.35
         assert abs(float(r.keypoint.position[2]) - equator) <= 0.002
+
+
+def test_a_top_down_pinch_of_a_mug_handle_closes_across_its_flat_sides() -> None:
+    # Layout seed 1 of the bottle-and-cup scene turns the mug's handle 30° off the robot's
+    # right. The face of the outer bar looking most to the left is the one toward the mug,
+    # under the handle's top bar: a finger there landed on the bar and the jaws closed on
+    # nothing. With room for a finger from above, the pinch takes the handle's flat sides.
+    objects = load_object_library()
+    scene = build_scene(load_scene_spec(find_scene("pick_place_bottle_cup"), objects), 1,
+                        objects)
+    keypoints = {"grasp_left": {"role": "held", "description": "a point on the left side of "
+                                "the white mug's handle, seen from the robot"},
+                 "grasp_right": {"role": "held", "description": "the point on the right side "
+                                 "of the white mug's handle, opposite grasp_left"}}
+    cloud = sample_cloud(scene, scene.instance("white_mug"))
+    left, right = KeypointResolver().resolve(keypoints, {"held": cloud},
+                                             {"held": ["white mug"]},
+                                             normal_constraint=NormalConstraint("upright", 20.0))
+    assert left.evidence.steps[2] == ("with room for a finger from above", 216)
+    handle = part_cloud(scene, scene.instance("white_mug"), "handle").points.mean(axis=0)
+    radial = (handle - cloud.points.mean(axis=0))[:2]
+    radial /= np.linalg.norm(radial)
+    assert left.keypoint.normal is not None and right.keypoint.normal is not None
+    # Both normals across the radial plane of the handle, facing away from each other.
+    assert abs(float(left.keypoint.normal[:2] @ radial)) < 0.05
+    assert float(left.keypoint.normal @ right.keypoint.normal) == pytest.approx(-1.0, abs=0.01)
+    assert float(np.linalg.norm(left.keypoint.position - right.keypoint.position)) == \
+        pytest.approx(0.0127, abs=0.001)

@@ -1,0 +1,65 @@
+"""Whether a finger coming down from above can reach a contact: the column where the finger
+would stand, just outside the surface along the contact's normal, holds none of the object
+above the contact.
+
+A top-down grasp puts a finger beside each contact, its pad against the surface. Where
+something of the object overhangs that spot, the finger lands on it instead: the inner face
+of a mug handle's outer bar lies under the handle's top bar (seen: the finger stopped on the
+bar, 24 mm above the contacts, and the jaws closed on nothing); so does the underside of a
+flared bowl's wall. The finger's centre stands `FINGER_OUT_M` out from the contact (half
+the pad's 8 mm thickness and 2 mm of play); any point of the object within
+`FINGER_RADIUS_M` of that column in plan and more than `ABOVE_M` above the contact blocks it.
+
+Room is a face's, not a point's: the top row of the handle bar's inner face has nothing
+above it, but the finger would slide down into the loop from there. A contact has room
+where it and most of the points of its face around it (within `FACE_M`, their normals
+within `FACE_COS` of its own) do.
+"""
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.spatial import cKDTree
+
+Vector = NDArray[np.float64]
+Mask = NDArray[np.bool_]
+
+#: The finger's centre stands this far out from the contact along its normal [m].
+FINGER_OUT_M = 0.008
+#: An object point this near the finger's column in plan [m] blocks it ...
+FINGER_RADIUS_M = 0.003
+#: ... when it lies this much above the contact [m] (not the contact's own row).
+ABOVE_M = 0.002
+#: A contact's face: the points within this [m] of it whose normals are within this
+#: (cosine) of its own; at least `FACE_SHARE` of them must have room.
+FACE_M = 0.015
+FACE_COS = 0.9
+FACE_SHARE = 0.5
+
+
+def finger_room(object_points: Vector, points: Vector, normals: Vector) -> Mask:
+    """Per contact (`points`, N x 3, with `normals`), whether a finger coming straight
+    down beside it meets none of `object_points` (M x 3) [m] above it."""
+    contacts = np.asarray(points, dtype=float)
+    if len(contacts) == 0:
+        return np.zeros(0, dtype=bool)
+    outward = np.asarray(normals, dtype=float)[:, :2]
+    length = np.linalg.norm(outward, axis=1)
+    # A point that faces straight up (a top, a rim) has no side to step out from.
+    step = np.where(length[:, None] > 1e-6, outward / np.maximum(length, 1e-9)[:, None], 0.0)
+    columns = contacts[:, :2] + FINGER_OUT_M * step
+    cloud = np.asarray(object_points, dtype=float)
+    tree = cKDTree(cloud[:, :2])
+    near = tree.query_ball_point(columns, FINGER_RADIUS_M)
+    room = np.ones(len(contacts), dtype=bool)
+    for k, found in enumerate(near):
+        if found:
+            room[k] = not bool((cloud[found, 2] > contacts[k, 2] + ABOVE_M).any())
+    faces = cKDTree(contacts).query_ball_point(contacts, FACE_M)
+    unit = np.asarray(normals, dtype=float)
+    kept = room.copy()
+    for k, around in enumerate(faces):
+        if not room[k]:
+            continue
+        same = [j for j in around if float(unit[j] @ unit[k]) >= FACE_COS]
+        kept[k] = float(np.mean(room[same])) >= FACE_SHARE
+    return kept
