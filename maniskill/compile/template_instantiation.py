@@ -359,7 +359,7 @@ class TemplateInstantiator:
         lip[2] = 0.0
         approach = np.array([*state.pose.rotation[:2, 0], 0.0])
         if float(np.linalg.norm(approach)) > LEVEL_APPROACH:
-            axis = approach / float(np.linalg.norm(approach))
+            axis: Vector = approach / float(np.linalg.norm(approach))
             tips = np.cross(axis, up)  # where a positive angle tips the top
             side = float(np.dot(tips, lip))
             if side < 0.0 or (abs(side) < 1e-9 and float(np.dot(tips, held)) < 0.0):
