@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
+from maniskill.compile.ik import ArmIK
 from maniskill.compile.joint_path import JointPath, plan_joint_path
-from maniskill.compile.trajectory_errors import IKFailed, JointPathError
+from maniskill.compile.tool_line import follow_line, tool_line
+from maniskill.compile.trajectory_errors import IKFailed, IKStatus, JointPathError
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.robot.robot_model import RobotModel
 from tests.compile.trajectory_fixtures import offset_pose, pick_place_plan, robot
@@ -116,3 +118,29 @@ def test_an_unreachable_linear_stage_raises_ik_failed(robot_model: RobotModel) -
     with pytest.raises(IKFailed) as caught:
         plan_joint_path(robot_model, plan, robot_model.home)
     assert caught.value.arm == "left" and caught.value.attempts == 1
+
+
+def test_a_line_the_free_moves_branch_cannot_follow_is_traced_back_from_its_end(
+    robot_model: RobotModel,
+) -> None:
+    # Followed forward from where the free move's IK puts the arm, the 11 cm line jumps a
+    # joint by more than 0.25 rad; solved at its far end and followed back, it does not.
+    entry = Waypoint("entry", offset_pose(robot_model, "left", 0.06, 0.11, -0.10), 0.005, 5.0,
+                     "free")
+    goal = Waypoint("push", offset_pose(robot_model, "left", 0.17, 0.11, -0.07), 0.005, 5.0,
+                    "linear")
+    solver = ArmIK(robot_model, "left")
+    entered = solver.solve(entry.pose, 0.005, np.radians(5.0), robot_model.home)
+    line = tool_line(robot_model.frame_pose(entered.q, solver.frame), goal.pose, 0.01, 0.05)
+    with pytest.raises(IKFailed) as caught:
+        follow_line(solver, line[1:], goal, entered.q, 0.25)
+    assert caught.value.status is IKStatus.DISCONTINUOUS
+    path = plan_joint_path(robot_model, CartesianPlan(1, "Push", "left", (entry, goal)),
+                           robot_model.home)
+    (segment,) = path.segments
+    pushed = [k for k, stage in enumerate(segment.stages) if stage == "push"]
+    assert len(pushed) >= 11  # every centimetre of the line
+    steps = np.abs(np.diff(segment.waypoints[[pushed[0] - 1, *pushed]], axis=0))
+    assert steps.max() <= 0.25
+    tools = segment.tool_positions[pushed]
+    assert np.linalg.norm(tools[-1] - goal.pose.position) <= 0.001
