@@ -6,9 +6,11 @@ A top-down grasp puts a finger beside each contact, its pad against the surface.
 something of the object overhangs that spot, the finger lands on it instead: the inner face
 of a mug handle's outer bar lies under the handle's top bar (seen: the finger stopped on the
 bar, 24 mm above the contacts, and the jaws closed on nothing); so does the underside of a
-flared bowl's wall. The finger's centre stands `FINGER_OUT_M` out from the contact (half
-the pad's 8 mm thickness and 2 mm of play); any point of the object within
-`FINGER_RADIUS_M` of that column in plan and more than `ABOVE_M` above the contact blocks it.
+strongly flared wall. The finger's centre stands `FINGER_OUT_M` out from the contact (half
+the pad's 8 mm thickness and 4 mm of play: at 6 mm, 4 mm round, the column caught the
+flared wall's own upper rows a few millimetres out, and the blue bowl's rim pinch of layout
+seed 1 found no level closing line); any point of the object within `FINGER_RADIUS_M` of
+that column in plan and more than `ABOVE_M` above the contact blocks it.
 
 Room is a face's, not a point's: the top row of the handle bar's inner face has nothing
 above it, but the finger would slide down into the loop from there. A contact has room
