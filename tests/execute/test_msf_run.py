@@ -92,6 +92,28 @@ def test_a_pencil_is_grasped_with_the_fingertips_without_pressing_into_the_table
     assert execution["table_force_n"] < 1.0
 
 
+def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) -> None:
+    # Layout seed 3 of the bowl group: the 12 cm blue bowl, wider than the 100 mm opening
+    # less its 10 mm margin, is taken by its rim's wall (4 mm), not across the bowl.
+    code, trace = _run(tmp_path, "pick the blue bowl into the brown box",
+                       "--scene", "pick_place_bowl", "--seed", "3")
+    assert code == 0 and trace["world"]["passed"]
+    grasp = trace["steps"][0]
+    grounding = grasp["grounding"]
+    assert grounding["held"]["dimensions_m"]["diameter"] > 0.09
+    assert grounding["notes"] == [
+        "grasp_left: the rim (896) -> with room for a finger from above (832) -> the inner "
+        "face (256) -> nearest the robot (28)",
+        "grasp_right: with room for a finger from above (3169) -> the outer face (1107) -> "
+        "on the same section (23)"]
+    left, right = (np.array(k["position_m"]) for k in grounding["keypoints"])
+    assert float(np.linalg.norm(left - right)) < 0.006  # across the wall
+    arm = grasp["trajectory"]["arm"]
+    # Closed on the wall with the full 20 N: the pads stop a few millimetres apart.
+    assert grasp["execution"]["efforts_n"][arm] == pytest.approx(20.0, abs=0.5)
+    assert 0.003 <= grasp["execution"]["openings_m"][arm] <= 0.008
+
+
 def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingertips(
         tmp_path: Path) -> None:
     # The functional suite's button: a 36 mm cap 6 mm above its housing, pressed from 3 mm.
