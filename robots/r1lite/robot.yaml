@@ -94,13 +94,19 @@ park:
 # `upright` (knee lowered, chest upright: the posture a public R1-Lite tabletop simulation
 # uses) brings level grasps in front of the chest within reach and loses the far top-down ones;
 # `lean_2` and `lean_1` lie on the straight line between them, a third and two thirds of the
-# way from `home` to `upright` (rounded to 0.01 rad). With the arms' joints at home each is
-# free of self-collision (tests/robot/test_robot_spec.py). The first is the default posture.
+# way from `home` to `upright` (rounded to 0.01 rad). `tall` straightens knee and hip and
+# leans the chest half as far as `home`: the shoulders stand 7 cm higher (1.03 m), for places
+# high over the table (a cone stacked on a cone, a bowl carried over the box). Measured with
+# the project's IK, top-down tools over x 0.30..0.70, |y| <= 0.35 m at z 1.05: tall reaches
+# 55 of 99, lean_2 39, home 14, upright 0; at z 0.80: tall 68, home 71. With the arms' joints
+# at home each is free of self-collision (tests/robot/test_robot_spec.py). The first is the
+# default posture.
 torso_postures:
   home: [-0.400, 0.400, -0.800]
   lean_2: [-0.520, 0.790, -0.270]
   lean_1: [-0.650, 1.180, 0.270]
   upright: [-0.770, 1.570, 0.800]
+  tall: [-0.200, 0.200, -0.400]
 
 # Parallel-jaw grippers. The finger pads' inner faces touch when both finger joints are 0, so
 #   opening [m] = finger_joint1 − finger_joint2,  finger_joint1 = +opening/2, finger_joint2 = −opening/2,

@@ -30,7 +30,7 @@ def test_a_sample_of_nodes_solves_as_the_shipped_map_says() -> None:
                 assert found == reach.counts[(posture, arm, kind)][i, j], (posture, arm, kind,
                                                                            i, j)
                 checked += 1
-    assert checked == 24
+    assert checked == 30  # 5 postures, 2 arms, 3 kinds
 
 
 def test_check_passes_on_the_shipped_files(capsys: pytest.CaptureFixture[str]) -> None:

@@ -35,7 +35,7 @@ def _chooser(library: SkillLibrary, model: RobotModel) -> TorsoPostureChooser:
 
 def test_the_robot_offers_home_first_and_the_lowered_upright_posture(model: RobotModel) -> None:
     postures = model.spec.torso_postures
-    assert list(postures) == ["home", "lean_2", "lean_1", "upright"]
+    assert list(postures) == ["home", "lean_2", "lean_1", "upright", "tall"]
     assert postures["home"] == tuple(model.home[list(model.group_indices("torso"))])
     assert postures["upright"] == (-0.77, 1.57, 0.80)
     torso = list(model.group_indices("torso"))
@@ -56,9 +56,9 @@ def test_a_side_grasp_only_the_lowered_torso_reaches_chooses_it(
     choice = _chooser(library, model).choose([near_side_grasp(library)], WorldState.at_start(model))
     assert choice.posture == "upright"
     assert {s.posture: s.reached for s in choice.scores} == {
-        "home": 0, "lean_2": 0, "lean_1": 0, "upright": 1}
+        "home": 0, "lean_2": 0, "lean_1": 0, "upright": 1, "tall": 0}
     assert choice.why.startswith("upright reaches 1 of 1 steps at cost ")
-    assert choice.why.endswith("s (others: home 0, lean_2 0, lean_1 0)")
+    assert choice.why.endswith("s (others: home 0, lean_2 0, lean_1 0, tall 0)")
 
 
 def test_a_far_top_down_grasp_only_home_reaches_keeps_home(
@@ -71,10 +71,11 @@ def test_a_far_top_down_grasp_only_home_reaches_keeps_home(
     assert choice.posture == "home"
     assert [(s.posture, s.reached) for s in choice.scores] == [("home", 1), ("upright", 0)]
     assert choice.scores[1].missed == ("step 0 (Grasp)",)
-    # With every posture: lean_2 reaches it too, and home, already there, is cheaper.
+    # With every posture: lean_2 reaches it too, and home, already there, is cheaper; the
+    # tall torso does not reach that far down.
     every = compiler.postures.choose([far_top_grasp(library)], WorldState.at_start(model))
     assert every.posture == "home"
-    assert [s.reached for s in every.scores] == [1, 1, 0, 0]
+    assert [s.reached for s in every.scores] == [1, 1, 0, 0, 0]
 
 
 def test_the_choice_counts_every_step_and_is_deterministic(

@@ -93,10 +93,10 @@ def test_a_pencil_is_grasped_with_the_fingertips_without_pressing_into_the_table
 
 
 def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) -> None:
-    # Layout seed 3 of the bowl group: the 12 cm blue bowl, wider than the 100 mm opening
+    # Layout seed 15 of the bowl group: the 12 cm blue bowl, wider than the 100 mm opening
     # less its 10 mm margin, is taken by its rim's wall (4 mm), not across the bowl.
     code, trace = _run(tmp_path, "pick the blue bowl into the brown box",
-                       "--scene", "pick_place_bowl", "--seed", "3")
+                       "--scene", "pick_place_bowl", "--seed", "15")
     assert code == 0 and trace["world"]["passed"]
     grasp = trace["steps"][0]
     grounding = grasp["grounding"]
@@ -104,8 +104,8 @@ def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) ->
     assert grounding["notes"] == [
         "grasp_left: the rim (896) -> with room for a finger from above (832) -> the inner "
         "face (256) -> nearest the robot (28)",
-        "grasp_right: with room for a finger from above (3169) -> the outer face (1107) -> "
-        "on the same section (23)"]
+        "grasp_right: with room for a finger from above (3166) -> the outer face (1101) -> "
+        "on the same section (20)"]
     left, right = (np.array(k["position_m"]) for k in grounding["keypoints"])
     assert float(np.linalg.norm(left - right)) < 0.006  # across the wall
     arm = grasp["trajectory"]["arm"]

@@ -9,16 +9,16 @@ from tests.execute.cli_runs import traced_run as _run
 def test_the_torso_moves_to_the_posture_that_reaches_the_bowl_before_step_0(
     tmp_path: Path,
 ) -> None:
-    # Layout seed 8 of the bowl scene puts the blue bowl where no arm reaches it from home,
-    # nor from either lean: only the lowered, upright torso does.
+    # Layout seed 7 of the bowl scene puts the blue bowl where no arm reaches it from home,
+    # nor from either lean or the tall torso: only the lowered, upright torso does.
     code, trace = _run(tmp_path, "pick the blue bowl into the brown box",
-                       "--scene", "pick_place_bowl", "--seed", "8")
+                       "--scene", "pick_place_bowl", "--seed", "7")
     torso = trace["torso"]
     assert torso["posture"] == "upright" and torso["moved"]
     assert torso["torso_rad"] == [-0.77, 1.57, 0.8]
     assert 3.2 < torso["duration_s"] < 4.5  # torso_joint3 turns 1.6 rad at 0.5 rad/s
     assert {s["posture"]: s["reached"] for s in torso["scores"]} == {
-        "upright": 4, "home": 0, "lean_2": 0, "lean_1": 0}
+        "upright": 4, "home": 0, "lean_2": 0, "lean_1": 0, "tall": 0}
     assert torso["why"].startswith("upright reaches 4 of 4 steps")
     assert code == 0 and trace["succeeded"]
     for step in trace["steps"]:
@@ -44,20 +44,20 @@ def test_an_object_out_of_the_chosen_postures_reach_is_picked_with_the_torso_mov
     assert torso["posture"] == "home" and not torso["moved"]
     (again,) = torso["rechosen"]
     assert (again["before_step"], again["from"], again["to"], again["moved"]) == (
-        0, "home", "lean_2", True)
+        0, "home", "tall", True)
     assert again["why"].startswith("step 0 (Grasp) does not compile in home: no free arm ")
-    assert again["tried"] == []  # lean_2, the first tried, compiles
-    assert 1.0 < again["duration_s"] < 3.0
-    assert [s["state"]["posture"] for s in trace["steps"]] == ["lean_2"] * 4
+    assert again["tried"] == []  # tall, the first tried, compiles
+    assert 0.5 < again["duration_s"] < 3.0
+    assert [s["state"]["posture"] for s in trace["steps"]] == ["tall"] * 4
     assert code == 0 and trace["succeeded"]
 
 
 def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
         tmp_path: Path) -> None:
-    # Stack cones, layout seed 7: the blue cone's carry is out of reach in every posture.
-    code, trace = _run(tmp_path, "stack the blue cone on the orange cone, then stack the "
-                       "yellow cone on the blue cone", "--scene", "long_horizon_stack_cones",
-                       "--seed", "7")
+    # Bowl scene, layout seed 11: the blue bowl's pick and place compiles in no posture
+    # (the lowered, upright torso chosen reaches its waypoints, not its joint paths).
+    code, trace = _run(tmp_path, "pick the blue bowl into the brown box", "--scene",
+                       "pick_place_bowl", "--seed", "11")
     assert code == 2 and trace["failure"]["step"] == 0
     assert trace["failure"]["stage"] == "compile"
     (again,) = trace["torso"]["rechosen"]
@@ -65,6 +65,6 @@ def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
     assert again["why"] == (f"step 0 (Grasp) does not compile in {again['from']}, nor in any "
                             "other posture")
     tried = [t.split(":")[0] for t in again["tried"]]
-    assert sorted([again["from"], *tried]) == ["home", "lean_1", "lean_2", "upright"]
-    assert all(": step 0 (Grasp) failed: no free arm can do it on blue_cone" in t
+    assert sorted([again["from"], *tried]) == ["home", "lean_1", "lean_2", "tall", "upright"]
+    assert all(": step 0 (Grasp) failed: no free arm can do it on blue_bowl" in t
                for t in again["tried"])

@@ -19,7 +19,7 @@ from maniskill.sim.scene_errors import ReachMapError
 def test_the_shipped_map_is_measured_for_the_shipped_robot_files() -> None:
     reach = default_reach_map()
     reach.check_robot()
-    assert reach.postures == ("home", "lean_2", "lean_1", "upright")
+    assert reach.postures == ("home", "lean_2", "lean_1", "upright", "tall")
     assert reach.arms == ("left", "right")
     assert reach.hand_width == pytest.approx(0.14)
 
