@@ -360,10 +360,11 @@ def test_one_side_of_a_lying_rope_is_at_its_equator() -> None:
 
 
 def test_a_top_down_pinch_of_a_mug_handle_closes_across_its_flat_sides() -> None:
-    # Layout seed 1 of the bottle-and-cup scene turns the mug's handle 30° off the robot's
-    # right. The face of the outer bar looking most to the left is the one toward the mug,
-    # under the handle's top bar: a finger there landed on the bar and the jaws closed on
-    # nothing. With room for a finger from above, the pinch takes the handle's flat sides.
+    # Layout seed 1 of the bottle-and-cup scene turns the mug's handle off the robot's right.
+    # The face of the outer bar looking most to the left was the one toward the mug, under
+    # the handle's top bar: a finger there landed on the bar and the jaws closed on nothing
+    # (seen at 6431e60's layouts). With room for a finger from above, the pinch takes the
+    # handle's flat sides.
     objects = load_object_library()
     scene = build_scene(load_scene_spec(find_scene("pick_place_bottle_cup"), objects), 1,
                         objects)
@@ -375,7 +376,7 @@ def test_a_top_down_pinch_of_a_mug_handle_closes_across_its_flat_sides() -> None
     left, right = KeypointResolver().resolve(keypoints, {"held": cloud},
                                              {"held": ["white mug"]},
                                              normal_constraint=NormalConstraint("upright", 20.0))
-    assert left.evidence.steps[2] == ("with room for a finger from above", 216)
+    assert left.evidence.steps[2] == ("with room for a finger from above", 222)
     handle = part_cloud(scene, scene.instance("white_mug"), "handle").points.mean(axis=0)
     radial = (handle - cloud.points.mean(axis=0))[:2]
     radial /= np.linalg.norm(radial)
