@@ -8,9 +8,11 @@ the previous solution, without restarts, and refused if a joint jumps more than
 `max_joint_jump` [rad] between neighbours (a branch change would leave the line). A `free`
 waypoint is solved once (restarts allowed) and the joints move there along a straight line
 in joint space, densified to at most `max_joint_step` [rad] per joint so that the timing
-spline stays close to it. A waypoint whose gripper action is `open` or `close`, or that asks
-for a dwell, ends the segment: the arm comes to rest there, and the next segment starts
-from rest at the same configuration.
+spline stays close to it. Where the linear waypoints after a free one cannot be followed
+from the branch its solution is in, the free waypoint is entered in another, found by
+tracing the lines back from their far end (`tool_line.traced_back`). A waypoint whose
+gripper action is `open` or `close`, or that asks for a dwell, ends the segment: the arm
+comes to rest there, and the next segment starts from rest at the same configuration.
 """
 
 from dataclasses import dataclass, field
