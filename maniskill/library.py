@@ -195,8 +195,9 @@ class ContractDef:
 class NeedDef:
     """What atomic skill `skill` (in `mode`; None: any) needs of the grasp that establishes
     contact with its `role`'s object before it in a rule, and `why`: the grasp's contract
-    `normal` (None: no need) and keypoint descriptions, `part` the default part name for
-    `{part_name}`. Descriptions may use {object}, {target}, {part} and {part_name}."""
+    `normal` (None: no need; "range" with `range_deg` from `reference`, as a contract's)
+    and keypoint descriptions, `part` the default part name for `{part_name}`. Descriptions
+    may use {object}, {target}, {part} and {part_name}."""
 
     skill: str
     name: str
@@ -207,17 +208,31 @@ class NeedDef:
     keypoints: tuple[tuple[str, str], ...] = ()
     part: str | None = None
     pos: SourcePos = field(default=NOWHERE, compare=False, repr=False)
+    range_deg: tuple[float, float] | None = None
+    reference: str | None = None
 
     def source(self) -> str:
         """`Rotate.side_grasp (rotate.skill:13)`: where it is declared (the file's name
         only, so that artifacts say the same on every machine)."""
         return f"{self.skill}.{self.name} ({self.pos.path.rsplit('/', 1)[-1]}:{self.pos.line})"
 
+    def normal_said(self) -> str | None:
+        """The normal asked for as the DSL writes it: `horizontal`, `25 .. 35 deg from
+        world_z` (None: none asked for)."""
+        if self.range_deg is not None:
+            low, high = self.range_deg
+            return f"{low:g} .. {high:g} deg from {self.reference}"
+        return self.normal
+
     def as_dict(self) -> dict[str, object]:
         """As plain data (fill requests hash it; prompts show it)."""
-        return {"skill": self.skill, "name": self.name, "mode": self.mode, "role": self.role,
-                "why": self.why, "normal": self.normal, "keypoints": dict(self.keypoints),
-                "part": self.part}
+        data: dict[str, object] = {
+            "skill": self.skill, "name": self.name, "mode": self.mode, "role": self.role,
+            "why": self.why, "normal": self.normal, "keypoints": dict(self.keypoints),
+            "part": self.part}
+        if self.range_deg is not None:
+            data.update(range_deg=list(self.range_deg), reference=self.reference)
+        return data
 
 
 @dataclass(frozen=True)

@@ -238,11 +238,12 @@ class SkillField:
 
 @dataclass(frozen=True)
 class NeedItem:
-    """One line of a need: `normal: horizontal`, `keypoint grasp_left: "..."`, `part: "edge"`."""
+    """One line of a need: `normal: horizontal` (or `normal: 25 .. 35 deg from world_z`),
+    `keypoint grasp_left: "..."`, `part: "edge"`."""
 
     key: str
     name: Ident | None
-    value: Ident | str
+    value: "Ident | str | RangeNormal"
     pos: SourcePos = _pos()
 
 

@@ -96,7 +96,7 @@ def _normal(n: ast.NormalConstraint, sink: DiagnosticSink) -> NormalDef | None:
                 [*vocab.NORMAL_NAMES, "<a> .. <b> deg from <reference>", "?"]))
             return None
         return NormalDef(spec.name.name, tolerance)
-    return _range_normal(spec, tolerance, sink)
+    return range_normal(spec, tolerance, sink)
 
 
 def _tolerance(n: ast.NormalConstraint, sink: DiagnosticSink) -> tuple[bool, float | None]:
@@ -113,7 +113,7 @@ def _tolerance(n: ast.NormalConstraint, sink: DiagnosticSink) -> tuple[bool, flo
     return True, tolerance
 
 
-def _range_normal(spec: ast.RangeNormal, tolerance: float, sink: DiagnosticSink
+def range_normal(spec: ast.RangeNormal, tolerance: float, sink: DiagnosticSink
                   ) -> NormalDef | None:
     """`a .. b deg from REFERENCE`."""
     if not check_angle(spec.angles, "a normal's range", sink):

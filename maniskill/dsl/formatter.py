@@ -91,6 +91,8 @@ def _stage_field(f: ast.StageField) -> str:
 
 def _need_item(item: ast.NeedItem) -> str:
     if item.key == "normal":
+        if isinstance(item.value, ast.RangeNormal):
+            return f"normal: {_range(item.value.angles)} from {item.value.reference.name}"
         assert isinstance(item.value, ast.Ident)
         return f"normal: {item.value.name}"
     assert isinstance(item.value, str)

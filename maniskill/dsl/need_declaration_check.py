@@ -2,17 +2,18 @@
 them against the grasps before the skill in every rule).
 
 A need is named once in its skill, is of one of the skill's modes (or of all), is on one
-of its roles, and asks for something: at most one normal, from `vocabulary.NORMAL_NAMES`,
-and keypoints each described once.
+of its roles, and asks for something: at most one normal, from `vocabulary.NORMAL_NAMES`
+or an angle range from a reference (as a contract's), and keypoints each described once.
 """
 
 from dataclasses import dataclass
 
 from maniskill.dsl import ast
 from maniskill.dsl import vocabulary as vocab
+from maniskill.dsl.contract_check import range_normal
 from maniskill.dsl.diagnostic_sink import DiagnosticSink
 from maniskill.dsl.skill_scope import SkillScope
-from maniskill.library import NeedDef, unknown_name
+from maniskill.library import NeedDef, NormalDef, unknown_name
 
 
 @dataclass(frozen=True)
@@ -23,6 +24,8 @@ class _NeedItems:
     normal: str | None
     part: str | None
     keypoints: tuple[tuple[str, str], ...]
+    range_deg: tuple[float, float] | None = None
+    reference: str | None = None
 
 
 def check_need_declarations(needs: tuple[ast.Need, ...], scope: SkillScope,
@@ -62,25 +65,31 @@ def _need(need: ast.Need, scope: SkillScope, label: str, sink: DiagnosticSink
         return None
     return NeedDef(scope.skill, need.name.name, need.mode.name if need.mode else None,
                    need.role.name, need.why, items.normal, items.keypoints, items.part,
-                   pos=need.pos)
+                   pos=need.pos, range_deg=items.range_deg, reference=items.reference)
 
 
 def _items(need: ast.Need, label: str, sink: DiagnosticSink) -> _NeedItems:
     ok = True
     normal: str | None = None
+    ranged: NormalDef | None = None
     part: str | None = None
     keypoints: dict[str, str] = {}
     for item in need.items:
         if item.key == "normal":
-            assert isinstance(item.value, ast.Ident)
             if normal is not None:
                 sink.error(item.pos, f"{label} has two normals")
                 ok = False
-            elif item.value.name not in vocab.NORMAL_NAMES:
-                sink.error(item.value.pos, unknown_name("normal", item.value.name,
-                                                        vocab.NORMAL_NAMES))
+            elif isinstance(item.value, ast.RangeNormal):
+                # The grasp's contract gives the tolerance; the range is checked as its own.
+                ranged = range_normal(item.value, 0.0, sink)
+                ok = ok and ranged is not None
+            elif isinstance(item.value, ast.Ident) and item.value.name not in vocab.NORMAL_NAMES:
+                sink.error(item.value.pos, unknown_name(
+                    "normal", item.value.name,
+                    [*vocab.NORMAL_NAMES, "<a> .. <b> deg from <reference>"]))
                 ok = False
-            normal = item.value.name
+            normal = "range" if isinstance(item.value, ast.RangeNormal) else (
+                item.value.name if isinstance(item.value, ast.Ident) else None)
         elif item.key == "part":
             assert isinstance(item.value, str)
             part = item.value
@@ -91,4 +100,5 @@ def _items(need: ast.Need, label: str, sink: DiagnosticSink) -> _NeedItems:
                            "twice")
                 ok = False
             keypoints[item.name.name] = item.value
-    return _NeedItems(ok, normal, part, tuple(keypoints.items()))
+    return _NeedItems(ok, normal, part, tuple(keypoints.items()),
+                      ranged.range_deg if ranged else None, ranged.reference if ranged else None)

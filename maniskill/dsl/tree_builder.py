@@ -103,8 +103,11 @@ class TreeBuilder(Transformer[Token, list[ast.Declaration]]):
         return ast.Need(self._ident(name), mode, self._ident(role), unquote(str(why)),
                         tuple(items), pos=self._span(meta), end_pos=self._end(meta))
 
-    def need_normal(self, meta: Meta, children: list[Token]) -> ast.NeedItem:
-        return ast.NeedItem("normal", None, self._ident(children[0]), pos=self._span(meta))
+    def need_normal(self, meta: Meta, children: list[Any]) -> ast.NeedItem:
+        value = children[0]
+        named = isinstance(value, Token)
+        return ast.NeedItem("normal", None, self._ident(value) if named else value,
+                            pos=self._span(meta))
 
     def need_keypoint(self, meta: Meta, children: list[Token]) -> ast.NeedItem:
         label, text = children

@@ -55,7 +55,7 @@ def _request_facts(request: FillRequest) -> dict[str, Any]:
         # What those steps declare they need of this one (the skills' `need` declarations).
         "needs_of_later_steps": [
             f"{n.source()}: {n.why} Asks for: "
-            + "; ".join([*([f"normal {n.normal}"] if n.normal else []),
+            + "; ".join([*([f"normal {n.normal_said()}"] if n.normal else []),
                          *(f"{label}: {text}" for label, text in n.keypoints)])
             for n in request.needs
         ],

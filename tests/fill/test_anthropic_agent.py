@@ -149,11 +149,11 @@ def test_fills_through_two_forced_tool_calls(library: SkillLibrary, tmp_path: Pa
         "Rotate(held, @tilt target)",
     ]
     (need,) = prompt["request"]["needs_of_later_steps"]
-    assert need.startswith("Rotate.side_grasp (rotate.skill:15): Rotate tilts the object next")
-    assert need.endswith("Asks for: normal horizontal; grasp_left: the point of the {object}'s "
-                         "body wall nearest the robot, at mid-height, below the rim; "
-                         "grasp_right: the point of the {object}'s body wall farthest from the "
-                         "robot, opposite grasp_left, at the same height")
+    assert need.startswith("Rotate.lip_pinch (rotate.skill:19): Rotate tilts the object next")
+    assert need.endswith("Asks for: normal 25 .. 35 deg from world_z; grasp_left: the point "
+                         "of the {object}'s rim farthest from the robot, on its outer face; "
+                         "grasp_right: the point of the same rim section on the inner face, "
+                         "opposite grasp_left")
     assert second["tool_choice"] == {"type": "tool", "name": "submit_template"}
     assert json.loads(second["messages"][0]["content"])["filled_contract"] == contract
     assert any(API_KEY in value for value in api.headers[0].values())

@@ -69,7 +69,7 @@ def test_a_new_skill_with_a_declared_need_gets_joint_generation(sources: Path,
 
 def test_joint_and_independent_generation_differ_for_pour_and_unscrew(tmp_path: Path) -> None:
     library = load_library([data_dir("skills"), data_dir("contracts")]).library
-    for meta, obj, need in (("Pour", "black cup", "Rotate.side_grasp"),
+    for meta, obj, need in (("Pour", "black cup", "Rotate.lip_pinch"),
                             ("Unscrew", "screw bottle", "Rotate.axial_grasp")):
         joint, independent = (
             fill(request_for_step(library, "Grasp", obj, meta=meta, ablation=ablation),
@@ -89,3 +89,32 @@ def test_a_need_the_grasp_before_it_cannot_meet_is_reported(sources: Path) -> No
         "Grasp(held, @lift)) describes keypoint 'grasp_top', which Grasp's contract lacks on held; "
         "its keypoints: grasp_left, grasp_right",
     ]
+
+
+def test_a_need_may_ask_for_an_angle_range_and_the_grasp_is_filled_with_it(
+        sources: Path, tmp_path: Path) -> None:
+    library = _library(sources, SHAKE.replace("normal: horizontal",
+                                              "normal: 25 .. 35 deg from world_z"))
+    need = library.atomic_skill("Shake").needs[0]
+    assert (need.normal, need.range_deg, need.reference) == ("range", (25.0, 35.0), "world_z")
+    assert need.as_dict()["range_deg"] == [25.0, 35.0]
+    joint = fill(request_for_step(library, "Grasp", "bottle", meta="ShakeUp"), library,
+                 OfflineAgent(), tmp_path / "out").document
+    assert joint["spec"]["contract"]["normal"] == {
+        "constraint": "range", "tolerance_deg": 20.0, "range_deg": [25.0, 35.0],
+        "reference": "world_z"}
+
+
+def test_a_need_with_a_bad_range_or_reference_is_reported(sources: Path) -> None:
+    paths = [sources / "skills", sources / "contracts"]
+    for normal, message in (
+            ("normal: 35 .. 25 deg from world_z",
+             "skills/shake.skill:8:13: a normal's range must satisfy 0 <= low <= high <= 180 "
+             "deg; got 35 .. 25"),
+            ("normal: 25 .. 35 deg from world_up",
+             "skills/shake.skill:8:31: unknown normal reference 'world_up' (did you mean "
+             "'world_z'?); known: world_z, world_xy")):
+        (sources / "skills" / "shake.skill").write_text(SHAKE.replace("normal: horizontal",
+                                                                      normal))
+        (sources / "contracts" / "shake.contract").write_text(SHAKE_CONTRACT)
+        assert diagnostics_of(paths, sources) == [message]
