@@ -31,6 +31,21 @@ def refer(kind: str, reference: GroundedKeypoint, state: NarrowedPoints, centre:
         # other face): the nearest point in space, across the wall's thickness.
         offset = np.linalg.norm((points - reference.position)[:, :2 if kind == "under"
                                                                else 3], axis=1)
+        normal = reference.normal
+        if kind == "same_section" and normal is not None:
+            # Straight across the wall: the nearest to the line through the reference
+            # along its normal. The nearest point in space may lie a sample's spacing
+            # aside, and across a 4 mm wall that turns the closing axis by 45 degrees.
+            relative = points - reference.position
+            unit = np.asarray(normal, dtype=float) / float(np.linalg.norm(normal))
+            lateral = np.linalg.norm(relative - np.outer(relative @ unit, unit), axis=1)
+            across = np.linalg.norm(relative, axis=1)
+            others = (across <= PINCH_REACH_M) & (across > MIN_SPAN_M)
+            if not others.any():
+                raise ValueError("beside the reference but the reference itself (one layer)")
+            state.keep("on the same section", others & slab(np.where(others, lateral,
+                                                                      np.inf), True))
+            return
         below = points[:, 2] < reference.position[2] - MIN_SPAN_M
         # Within a pinch's reach of it: under it in plan, or across a wall.
         others = (offset <= PINCH_REACH_M) & (below if kind == "under"

@@ -26,7 +26,7 @@ from maniskill.sim.scene_spec import find_scene, load_scene_spec
 def scenes() -> dict[str, BuiltScene]:
     objects = load_object_library()
     names = ("pick_place_lego", "pick_place_toy", "pick_place_tool", "pick_place_bottle_cup",
-             "pick_place_bowl")
+             "pick_place_bowl", "functional_pour")
     return {n: build_scene(load_scene_spec(find_scene(n), objects), 0, objects) for n in names}
 
 
@@ -386,3 +386,17 @@ def test_a_top_down_pinch_of_a_mug_handle_closes_across_its_flat_sides() -> None
     assert float(left.keypoint.normal @ right.keypoint.normal) == pytest.approx(-1.0, abs=0.01)
     assert float(np.linalg.norm(left.keypoint.position - right.keypoint.position)) == \
         pytest.approx(0.0127, abs=0.001)
+
+
+def test_a_rim_pinch_closes_straight_across_the_wall(
+        scenes: dict[str, BuiltScene], library: SkillLibrary, artifacts: Path) -> None:
+    # The pour's grasp: the cup's far rim and the inner face opposite it. The inner point
+    # nearest in space may lie a sample aside; across the 4 mm wall that would turn the
+    # closing axis by tens of degrees, and the pads would meet the wall edge-on.
+    request = request_for_step(library, "Grasp", "bead cup", meta="Pour")
+    contract = fill(request, library, OfflineAgent(), artifacts).document["spec"]["contract"]
+    outer, inner = (r.keypoint for r in _resolve(scenes["functional_pour"], "bead_cup", contract))
+    assert outer.normal is not None
+    closing = (inner.position - outer.position) / np.linalg.norm(inner.position - outer.position)
+    assert float(np.degrees(np.arccos(-closing @ outer.normal))) < 10.0
+    assert 0.002 < float(np.linalg.norm(inner.position - outer.position)) < 0.006
