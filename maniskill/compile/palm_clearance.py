@@ -4,10 +4,14 @@ The pads reach 20 mm past the tool point along the approach, the palm stops `pal
 of it (37 mm on the R1-Lite: the gripper link's face; the wrist link is a little further).
 A grasp whose contacts lie deeper in the object than that (a mug taken by its handle, whose
 body reaches up beside it; a bottle taken from the side at its axis) would put the palm or
-the wrist into the object. The scene check refuses that (the palm may not come within its
-margin of an object, and obstacle boxes are grown), so the grasp is backed off straight
-along the approach, away from the object, until the object's box (its footprint's rectangle
-over its height) stops `keep_m` short of the palm: the scene check's margin and inflation.
+the wrist into the object. The scene check, which leaves the grasped object out, would not
+see it, so the grasp is backed off straight along the approach, away from the object, until
+every point of the object keeps `keep_m` (the scene check's margin and inflation) from the
+hand's shapes other than the fingers: the gripper link's box and the wrist camera's
+housing, as the model has them, fixed in the tool frame. Measured on the points and on the
+hand's own shapes, not on the object's box against the palm's plane: a rim pinch leaning
+toward the lip it pours over holds its palm over the cup's open top, clear of the rim, where
+the plane would meet the cup's box (docs/compiler.md, "Pouring: what the wrist reaches").
 The pads still hold the object as long as they overlap `grip_m` of it along the approach,
 between them (the object's points within the pads' height of the closing line and inside
 the opening); past that, the grasp cannot be made from this direction and the compiler says
@@ -23,7 +27,6 @@ from maniskill.compile.finger_clearance import between_pads
 from maniskill.compile.grounded_step import ObjectGeometry
 from maniskill.compile.hand_links import FINGER_LINKS, HAND_LINKS
 from maniskill.compile.scene_check_records import SceneCheckOptions
-from maniskill.compile.scene_obstacles import object_box
 from maniskill.exceptions import CompileError
 from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose
@@ -35,6 +38,9 @@ Vector = NDArray[np.float64]
 #: The backed-off pads still overlap at least this much [m] of the object between them,
 #: along the approach (the finger clearance's grip).
 PALM_GRIP_M = 0.010
+#: The back-off stops within this of the clearance [m], after at most so many steps.
+_BACK_OFF_SLACK_M = 1e-5
+_BACK_OFF_STEPS = 40
 
 
 class PalmOnObject(CompileError):
@@ -50,28 +56,13 @@ class PalmOnObject(CompileError):
             f"{1000 * max(covered_m, 0.0):.1f} mm of it (need {1000 * grip_m:.0f} mm)")
 
 
-def palm_distance(model: RobotModel, arm: str) -> float:
-    """How far back from the tool point, along the approach, the hand's nearest shape other
-    than the fingers is [m]: measured on the model's collision shapes, the tool pointing
-    down over a slab well below it."""
-    q = model.home
-    tool = model.tcp_pose(q, arm)
-    depth = 0.3  # the slab's top under the tool point [m]
-    approach = tool.rotation[:, 0]
-    slab = ObstacleBox("slab", tool.position + (depth + 0.05) * approach,
-                       np.array([0.05, 0.5, 0.5]), tool.rotation)
-    links = [f"{arm}_{name}" for name in HAND_LINKS if name not in FINGER_LINKS]
-    found = model.scene_contacts(q, model.scene_geometry(links, [slab]), 1.0)
-    return min(contact.distance for contact in found) - depth
-
-
 @dataclass(frozen=True)
 class PalmClearance:
-    """The palm's distance behind the tool point [m], what it keeps from the grasped
-    object's box [m] and the pads it holds with."""
+    """The hand's shapes other than the fingers (boxes in the tool frame), what they keep
+    from the grasped object's points [m] and the pads it holds with."""
 
     pad: FingerPadSpec
-    palm_m: float
+    hand: tuple[ObstacleBox, ...]
     keep_m: float
     grip_m: float = PALM_GRIP_M
 
@@ -79,27 +70,46 @@ class PalmClearance:
     def of(cls, model: RobotModel, arm: str, options: SceneCheckOptions) -> "PalmClearance":
         """The clearance of `model`'s hand for `arm`, keeping the scene check's margin and
         inflation."""
-        return cls(model.spec.geometry.finger_pad, palm_distance(model, arm),
-                   options.margin + options.inflation)
+        q = model.home
+        tool = model.tcp_pose(q, arm).inverse()
+        links = [f"{arm}_{name}" for name in HAND_LINKS if name not in FINGER_LINKS]
+        hand = tuple(ObstacleBox(box.name, tool.apply(box.centre), box.half_extents,
+                                 tool.rotation @ box.rotation)
+                     for box in model.link_boxes(q, links))
+        return cls(model.spec.geometry.finger_pad, hand, options.margin + options.inflation)
+
+    def distance(self, pose: Pose, points: Vector) -> float:
+        """How near [m] the hand at tool pose `pose` comes to `points` (N x 3, base_link);
+        0 where one lies inside a shape."""
+        local = (np.asarray(points, dtype=float) - pose.position) @ pose.rotation
+        nearest = np.inf
+        for box in self.hand:
+            inside = np.abs((local - box.centre) @ box.rotation) - box.half_extents
+            gaps = np.linalg.norm(np.maximum(inside, 0.0), axis=1)
+            nearest = min(nearest, float(gaps.min()))
+        return nearest
 
     def backed_off(self, pose: Pose, held: ObjectGeometry, opening_m: float, step: int,
                    skill: str) -> Pose:
-        """`pose` moved back along its approach (its x axis) until the box of the `held`
-        object's points keeps `keep_m` from the palm (see the module docstring); the fingers
-        open `opening_m` [m].
+        """`pose` moved back along its approach (its x axis) until the `held` object's
+        points keep `keep_m` from the hand (see the module docstring); the fingers open
+        `opening_m` [m].
 
         Raises:
             PalmOnObject: backed off that far, the pads overlap less than `grip_m` of it.
         """
         approach = pose.rotation[:, 0]
-        box = object_box(held, 0.0)
-        signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
-        corners = box.centre + (signs * box.half_extents) @ box.rotation.T
-        reach = float(np.max((pose.position - corners) @ approach))  # toward the palm
-        back = reach + self.keep_m - self.palm_m
+        back = 0.0
+        # Backing off by d moves the hand at most d from any point: step by the shortfall.
+        for _ in range(_BACK_OFF_STEPS):
+            moved = Pose(pose.frame, pose.reference, pose.position - back * approach,
+                         pose.rotation)
+            short = self.keep_m - self.distance(moved, held.points)
+            if short <= _BACK_OFF_SLACK_M:
+                break
+            back += short
         if back <= 0.0:
             return pose
-        moved = Pose(pose.frame, pose.reference, pose.position - back * approach, pose.rotation)
         between = between_pads(self.pad, moved, opening_m, held.points)
         covered = 0.0
         if len(between):

@@ -92,9 +92,7 @@ class _PathCheck:
         if held is None:
             return
         tool = self.model.frame_pose(q, self.tcp)
-        box = CarriedBox.around(
-            held.name, self.tcp, tool.inverse().apply(held.points), self.opts.inflation
-        )
+        box = CarriedBox.upright_in(held.name, self.tcp, tool, held.points, self.opts.inflation)
         # What this arm carries may not touch the other arm either (the robot's own pairs
         # cover the arms, not the held object).
         self._carried = self.model.scene_geometry(self.links, self.obstacles, (box,), self.others)

@@ -318,6 +318,30 @@ class RobotModel:
             self._arm_data[arm] = data
         return self._arm_data[arm]
 
+    def link_boxes(self, q: Configuration, links: Iterable[str]) -> tuple[ObstacleBox, ...]:
+        """The box collision shapes of `links` at `q`, in base_link (their other shapes
+        left out).
+
+        Raises:
+            UnknownFrameError: a link the model does not have.
+            ConfigurationError, UnknownJointError: as `configuration`.
+        """
+        names = tuple(links)
+        for name in names:
+            if name not in self._frame_ids:
+                raise UnknownFrameError(name, self.frame_names)
+        pinocchio.forwardKinematics(self._pin_model, self._pin_data, self._read(q))
+        boxes = []
+        for shape in self._geometry.geometryObjects:
+            link = str(self._pin_model.frames[shape.parentFrame].name)
+            if link not in names or not isinstance(shape.geometry, coal.Box):
+                continue
+            placed = self._pin_data.oMi[shape.parentJoint] * shape.placement
+            boxes.append(ObstacleBox(str(shape.name), np.array(placed.translation),
+                                     np.array(shape.geometry.halfSide),
+                                     np.array(placed.rotation)))
+        return tuple(boxes)
+
     def scene_geometry(self, links: Iterable[str], obstacles: Iterable[ObstacleBox],
                        carried: Iterable[CarriedBox] = (), bystanders: Iterable[str] = ()
                        ) -> SceneGeometry:

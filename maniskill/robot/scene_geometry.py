@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 from maniskill.geometry.footprint_rectangle import footprint
 from maniskill.read_only_array import read_only_array
 from maniskill.robot.errors import ConfigurationError
+from maniskill.robot.pose import Pose
 
 Vector = NDArray[np.float64]
 
@@ -128,6 +129,22 @@ class CarriedBox:
         """
         box = ObstacleBox.around(name, points_in_frame, inflation)
         return cls(name, frame, box.centre, box.half_extents)
+
+    @classmethod
+    def upright_in(cls, name: str, frame: str, frame_pose: Pose, points: Vector,
+                   inflation: float = 0.005) -> "CarriedBox":
+        """The upright box of `points` (N x 3, base_link) as they rest
+        (`ObstacleBox.upright_around`), fixed in `frame`, which is at `frame_pose` now: the
+        box turns with the object, whatever way the frame holds it (a cup pinched by a
+        tilted hand keeps its own box, not the larger one along the hand's axes).
+
+        Raises:
+            ConfigurationError: no points, or points that are not finite.
+        """
+        box = ObstacleBox.upright_around(name, points, inflation)
+        into = frame_pose.inverse()
+        return cls(name, frame, into.apply(box.centre), box.half_extents,
+                   into.rotation @ box.rotation)
 
 
 @dataclass(frozen=True, eq=False)

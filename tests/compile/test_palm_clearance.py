@@ -1,17 +1,17 @@
-"""A grasp backed off along its approach until the palm keeps clear of the grasped object:
-measured on the real R1-Lite hand, kept as the scene check's margin and inflation, refused
-where the pads would no longer hold the object."""
+"""A grasp backed off along its approach until the hand keeps clear of the grasped object's
+points: measured on the real R1-Lite hand's shapes, kept as the scene check's margin and
+inflation, refused where the pads would no longer hold the object."""
 
 import numpy as np
 import pytest
 
 from maniskill.compile.grounded_step import ObjectGeometry
-from maniskill.compile.palm_clearance import PalmClearance, PalmOnObject, palm_distance
+from maniskill.compile.palm_clearance import PalmClearance, PalmOnObject
 from maniskill.compile.scene_check_records import SceneCheckOptions
 from maniskill.robot.pose import Pose
-from maniskill.robot.robot_model import RobotModel
+from maniskill.robot.robot_model import RobotModel, load_robot_model
 from tests.compile.grounding_helpers import cylinder
-from tests.compile.test_finger_clearance import DOWN, LEVEL, PAD, TABLE
+from tests.compile.test_finger_clearance import DOWN, LEVEL, TABLE
 
 #: The R1-Lite's palm: the gripper box's face, 37 mm short of the tool point
 #: (robot.yaml: tcp at 66.89 mm along the gripper link, its box to 30 mm).
@@ -19,15 +19,19 @@ PALM = 0.06689 - 0.030
 
 
 def _clearance() -> PalmClearance:
-    return PalmClearance(PAD, PALM, keep_m=0.010)
+    return PalmClearance.of(load_robot_model(), "left", SceneCheckOptions())
 
 
-def test_the_palm_is_measured_on_the_hands_own_shapes(model: RobotModel) -> None:
-    assert palm_distance(model, "left") == pytest.approx(PALM, abs=1e-6)
-    assert palm_distance(model, "right") == pytest.approx(PALM, abs=1e-6)
+def test_the_hand_is_the_gripper_box_and_the_wrist_camera_in_the_tool_frame(
+        model: RobotModel) -> None:
     options = SceneCheckOptions()
-    assert PalmClearance.of(model, "left", options).keep_m == pytest.approx(
-        options.margin + options.inflation)
+    for arm in ("left", "right"):
+        hand = PalmClearance.of(model, arm, options)
+        assert [box.name for box in hand.hand] == [f"{arm}_gripper_link_0", f"{arm}_D405_link_0"]
+        palm = hand.hand[0]
+        # Its face nearest the fingers, 37 mm short of the tool point along the approach.
+        assert float(palm.centre[0] + palm.half_extents[0]) == pytest.approx(-PALM, abs=1e-6)
+        assert hand.keep_m == pytest.approx(options.margin + options.inflation)
 
 
 def test_a_top_down_grasp_deep_in_a_tall_object_is_raised_until_the_palm_clears_it() -> None:
@@ -69,3 +73,19 @@ def test_a_grasp_that_would_leave_the_pads_off_the_object_is_refused() -> None:
         "the palm comes within the scene margin of the grasped object unless the grasp backs "
         "off 70.6 mm along its approach; there the pads overlap 0.0 mm of it (need 10 mm)")
     assert caught.value.step == 3
+
+
+def test_a_rim_pinch_leaning_toward_its_lip_keeps_its_palm_over_the_open_cup() -> None:
+    # The pour's cup: a wall 45 mm round and 85 mm tall, open at the top. Pinched at its far
+    # rim 4 mm down, the approach leaning 30 degrees along the wall: the palm's lowest edge
+    # is 21 mm over the tool point, 17 mm over the rim. The palm's plane would cut the
+    # cup's box there; the hand's own box keeps 10 mm from every point.
+    cup = cylinder("cup", 0.4, 0.0, 0.045, 0.085)
+    lean = np.radians(30.0)
+    approach = np.array([0.0, np.sin(lean), -np.cos(lean)])
+    closing = np.array([1.0, 0.0, 0.0])
+    rotation = np.column_stack([approach, closing, np.cross(approach, closing)])
+    pose = Pose("tcp", "base_link", np.array([0.443, 0.0, TABLE + 0.081]), rotation)
+    hand = _clearance()
+    assert hand.backed_off(pose, cup, 0.025, 0, "Grasp") is pose
+    assert hand.distance(pose, cup.points) == pytest.approx(0.017, abs=5e-4)

@@ -195,3 +195,16 @@ def test_self_collisions_of_one_moving_arm_are_the_pairs_with_its_links(
         assert robot_model.self_collisions(q, arm) == mine
     with pytest.raises(ValueError, match="unknown arm 'middle'; known: left, right"):
         robot_model.self_collisions(q, "middle")
+
+
+def test_a_links_boxes_are_where_its_frame_has_them(robot_model: RobotModel) -> None:
+    q = robot_model.home
+    (palm,) = [b for b in robot_model.link_boxes(q, ["left_gripper_link"])]
+    # robot.yaml's gripper box: centre 5 mm behind the gripper link, half (35, 70, 22) mm.
+    link = robot_model.frame_pose(q, "left_gripper_link")
+    np.testing.assert_allclose(palm.centre, link.apply(np.array([-0.005, 0.0, 0.0])), atol=1e-9)
+    np.testing.assert_allclose(palm.half_extents, [0.035, 0.07, 0.022], atol=1e-9)
+    np.testing.assert_allclose(palm.rotation, link.rotation, atol=1e-9)
+    assert robot_model.link_boxes(q, ["left_arm_link3"]) == ()  # a capsule: no box
+    with pytest.raises(UnknownFrameError):
+        robot_model.link_boxes(q, ["left_palm"])
