@@ -216,6 +216,31 @@ class ArmPolicy:
                 flips = self.planner.twins_after(error, run, arm, world, candidate.flip, pending)
         return outcomes
 
+    def _entered_for(self, run: list[GroundedStep], number: int, arm: str,
+                     planned: list[PlannedStep], before: list[WorldState], flip: int | None
+                     ) -> tuple[PlannedStep, WorldState, PlannedStep] | None:
+        """Step `number` of `run` planned after the step before is planned again, its last
+        free move entered in a branch from which this step's first lines can be followed
+        (`plan_joint_path`'s lookahead): the step before, the world after it and this step;
+        None where there is no step before, no line to look ahead to, or that fails too.
+        A pour's tilt, for one, can run into a wrist limit from the branch the carry over
+        the target happened to choose."""
+        if number == 0 or len(planned) < number:
+            return None
+        previous, start = run[number - 1], before[number - 1]
+        plan, path = planned[number - 1]
+        lines = self.planner.leading_lines(run[number], arm,
+                                           self.planner.advance(previous, arm, plan, path, start))
+        if not lines:
+            return None
+        try:
+            again = self.planner.plan(previous, arm, start, flip if number == 1 else None,
+                                      lookahead=lines)
+            after = self.planner.advance(previous, arm, again[0], again[1], start)
+            return again, after, self.planner.plan(run[number], arm, after, None)
+        except TASK_FAILURES:
+            return None
+
     def outcome(
         self,
         candidate: Candidate,
@@ -230,6 +255,7 @@ class ArmPolicy:
         arm, flip = candidate.arm, candidate.flip
         trial = world
         planned: list[PlannedStep] = []
+        before: list[WorldState] = []  # the world each planned step started from
         twin: int | None = None
         cost = extra
         for number, step in enumerate(run):
@@ -238,9 +264,16 @@ class ArmPolicy:
                 if candidate.other_parked:
                     done = self.planner.reusable(made.get((flip, number)), step, arm, trial)
                 if done is None:
-                    done = self.planner.plan(step, arm, trial, flip if number == 0 else None)
+                    try:
+                        done = self.planner.plan(step, arm, trial, flip if number == 0 else None)
+                    except IKFailed as failure:
+                        entered = self._entered_for(run, number, arm, planned, before, flip)
+                        if entered is None:
+                            raise failure from None
+                        planned[-1], trial, done = entered
                 plan, path = done
                 planned.append(done)
+                before.append(trial)
                 if number == 0 and flip is None and plan.grasp_flip is not None:
                     twin = 1 - plan.grasp_flip  # the twin, should this fail
                 trial = self.planner.advance(step, arm, plan, path, trial)

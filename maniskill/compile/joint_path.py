@@ -105,9 +105,13 @@ class JointPath:
 
 
 def plan_joint_path(
-    model: RobotModel, plan: CartesianPlan, start: Vector, options: JointPathOptions | None = None
+    model: RobotModel, plan: CartesianPlan, start: Vector, options: JointPathOptions | None = None,
+    lookahead: tuple[Waypoint, ...] = (),
 ) -> JointPath:
     """The joint path of `plan` for its arm, starting at the full configuration `start`.
+    `lookahead`: linear waypoints the next step will follow from where this plan ends; the
+    plan's last free waypoint is entered in a branch from which they can be followed too
+    (their configurations are not part of the path).
 
     Raises:
         JointPathError: the plan has no waypoints, an unknown arm, motion or gripper action,
@@ -118,7 +122,7 @@ def plan_joint_path(
     _check_plan(model, plan)
     solver = ArmIK(model, plan.arm, opts.ik)
     first = model.configuration(start)
-    samples = _waypoint_samples(model, solver, plan.waypoints, first, opts)
+    samples = _waypoint_samples(model, solver, plan.waypoints, first, opts, lookahead)
     frame = solver.frame
     points: list[Vector] = [first[solver.indices].copy()]
     stages: list[str] = ["start"]
@@ -146,11 +150,13 @@ def _waypoint_samples(
     waypoints: tuple[Waypoint, ...],
     q: Vector,
     opts: JointPathOptions,
+    lookahead: tuple[Waypoint, ...] = (),
 ) -> list[list[Vector]]:
     """Per waypoint, the full configurations the arm passes on its way there from the one
     before (the start `q` for the first). A free waypoint followed by linear ones whose
     lines cannot be followed from the branch the free move chose is entered in another
-    branch where `traced_back` finds one from which they can."""
+    branch where `traced_back` finds one from which they can; the last free waypoint's
+    lines go on into `lookahead`."""
     samples: list[list[Vector]] = []
     index = 0
     while index < len(waypoints):
@@ -163,7 +169,8 @@ def _waypoint_samples(
         after = index + 1
         while after < len(waypoints) and waypoints[after].motion == "linear":
             after += 1
-        chain = waypoints[index + 1:after]
+        own = waypoints[index + 1:after]
+        chain = (*own, *lookahead) if after == len(waypoints) else own
         solution = solver.solve(waypoint.pose, *waypoint_tolerance(waypoint), q,
                                 yaw_tolerance=float(np.radians(waypoint.yaw_tolerance_deg)))
         group: list[list[Vector]] = []
@@ -181,7 +188,7 @@ def _waypoint_samples(
         else:
             solution_q = solution.q
         samples.append(_free_samples(q, solution_q, solver, opts))
-        samples.extend(group)
+        samples.extend(group[:len(own)])
         q = samples[-1][-1]
         index = after
     return samples

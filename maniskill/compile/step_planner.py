@@ -26,7 +26,7 @@ from maniskill.compile.scene_collision import find_scene_collision
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
-from maniskill.compile.waypoint import CartesianPlan
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.compile.world_state import HeldObject, WorldState
 from maniskill.dsl.symbolic_state import ArmFacts, apply_skill
 from maniskill.exceptions import CompileError
@@ -89,10 +89,12 @@ class StepPlanner:
         return np.random.default_rng([self.seed, step.index])
 
     def plan(
-        self, step: GroundedStep, arm: str, state: WorldState, flip: int | None = None
+        self, step: GroundedStep, arm: str, state: WorldState, flip: int | None = None,
+        lookahead: tuple[Waypoint, ...] = (),
     ) -> PlannedStep:
         """`step` planned for `arm` from `state`, with grasp twin `flip` (None: the least
-        wrist turn).
+        wrist turn); `lookahead`: the next step's leading lines, which the arm must be able
+        to follow from where this step leaves it (`plan_joint_path`).
 
         Raises:
             CompileError: one of `TASK_FAILURES` (the arm cannot do it), or bad input.
@@ -102,7 +104,7 @@ class StepPlanner:
         shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
         plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder)
         try:
-            return self._cleared(step, plan, state)
+            return self._cleared(step, plan, state, lookahead)
         except IKFailed as first:
             # Out of reach with the sampled stand-offs, lifts and carries: the same classes'
             # least offsets keep the arm nearer and lower (a tall object's far stand-off);
@@ -110,14 +112,30 @@ class StepPlanner:
             least = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip,
                                                   shoulder, least_offsets=True)
             try:
-                return self._cleared(step, least, state)
+                return self._cleared(step, least, state, lookahead)
             except IKFailed:
                 raise first from None
 
-    def _cleared(self, step: GroundedStep, plan: CartesianPlan, state: WorldState
-                 ) -> PlannedStep:
+    def leading_lines(self, step: GroundedStep, arm: str, state: WorldState
+                      ) -> tuple[Waypoint, ...]:
+        """The straight tool lines of `step`'s first stage when planned for `arm` from
+        `state` (none where that stage starts with a free move): what the branch the step
+        is entered in must allow; the stages after follow on from there."""
+        step = state.applied_to(self.model, step)
+        tcp = self.model.tcp_pose(state.q, arm)
+        shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
+        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder)
+        lines: list[Waypoint] = []
+        for waypoint in plan.waypoints:
+            if waypoint.motion != "linear" or waypoint.stage != plan.waypoints[0].stage:
+                break
+            lines.append(waypoint)
+        return tuple(lines)
+
+    def _cleared(self, step: GroundedStep, plan: CartesianPlan, state: WorldState,
+                 lookahead: tuple[Waypoint, ...] = ()) -> PlannedStep:
         """The joint path of `plan` from `state`, made clear of the scene."""
-        path = plan_joint_path(self.model, plan, state.q, self.options.path)
+        path = plan_joint_path(self.model, plan, state.q, self.options.path, lookahead)
         # Clear of the table and the other objects: clearance waypoints where a free move
         # sweeps through something, else CollisionRisk (so arm choice skips that arm).
         q = state.q
@@ -126,7 +144,7 @@ class StepPlanner:
             plan,
             path,
             step,
-            lambda p: plan_joint_path(self.model, p, q, self.options.path),
+            lambda p: plan_joint_path(self.model, p, q, self.options.path, lookahead),
             self.scene_options,
             intended_contacts(self.library, step),
         )

@@ -39,12 +39,22 @@ FINGER_OVER_M = 0.003
 GRASP_OPENING_MARGIN_M = 0.02
 #: How long the arm stays still at a gripper event [s].
 GRIPPER_DWELL_S = 0.4
+#: How long a `hold` stage stays still [s]: what runs out of a tipped cup has the time.
+HOLD_DWELL_S = 1.0
 #: A rotation is followed through waypoints at most this far apart [deg].
 ROTATION_STEP_DEG = 15.0
-#: A held object whose centre is this close to the target's (horizontally) is over it [m].
+#: A held object whose centre is this close to the target's (horizontally), or this far
+#: inside the target's outline (a box's), is over it [m].
 OVER_TARGET_M = 0.02
-#: A tool approach with at least this much of it level can tilt by turning the wrist [1].
+#: A tool approach with less than this much of it vertical is level: it tilts by turning
+#: the wrist about it [1] (60 degrees or more from vertical).
 LEVEL_APPROACH = 0.5
+#: A tool approach with at least this much of it level, and not level, leans (10 degrees or
+#: more from vertical) where its closing axis is level: it tilts about its closing axis,
+#: toward the lean [1].
+LEANING_APPROACH = 0.17
+#: A closing axis with less than this much of it vertical is level [1] (within 6 degrees).
+LEVEL_CLOSING = 0.1
 #: How far [deg] a stage that only carries (lifts it, brings it over a target) may turn the
 #: tool about the vertical: the held object's turn about the vertical matters to nothing the
 #: carry is judged by, and the arm reaches higher with it. Bounded, so that a long object
@@ -118,6 +128,7 @@ class _Cursor:
     grip_width: float | None = None  # where the pads stop on the held object [m]
     least_offsets: bool = False  # offsets at their class's low end, not sampled
     point: Vector = field(default_factory=lambda: np.zeros(3))  # the stage's, in the tool
+    tilt: tuple[Vector, Vector] | None = None  # the over-target tilt's axis and pivot
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -316,6 +327,20 @@ class TemplateInstantiator:
         frame = state.anchor or state.pose
         return np.asarray(frame.rotation[:, 0], dtype=float)
 
+    def _tilt(
+        self, step: GroundedStep, value: SymbolArg, state: _Cursor, pivot: Vector
+    ) -> tuple[Vector, Vector]:
+        """A rotation's axis and the pivot it turns about: the one given, except where a
+        tilt over the target turns about another (`_tilt_over_target`); the step's later
+        rotations over the target (the untilt) turn about the same line."""
+        if value.name == "across_target" and step.held is not None and self._over_target(step):
+            # A later rotation of the step (untilting) turns back about the same line.
+            if state.tilt is None:
+                axis, lip = self._tilt_over_target(step, state, step.held.centroid, pivot)
+                state.tilt = (axis, pivot if lip is None else lip)
+            return state.tilt
+        return self._axis(step, value, state, pivot), pivot
+
     def _axis(
         self, step: GroundedStep, value: SymbolArg, state: _Cursor, pivot: Vector | None = None
     ) -> Vector:
@@ -329,10 +354,10 @@ class TemplateInstantiator:
             held = step.held.centroid if step.held is not None else state.pose.position
             toward = self._geometry(step, "target").centroid - held
             toward[2] = 0.0
-            if float(np.linalg.norm(toward)) >= OVER_TARGET_M:
+            if step.held is None or not self._over_target(step):
                 # A positive angle about cross(z, toward) tips the top toward the target.
                 return np.cross([0.0, 0.0, 1.0], toward / float(np.linalg.norm(toward)))
-            return self._tilt_over_target(step, state, held, pivot)
+            return self._tilt_over_target(step, state, held, pivot)[0]
         assert value.name == "surface_normal", value
         normal = self._keypoint(step, value.keypoints[0]).normal
         if normal is None:
@@ -342,14 +367,48 @@ class TemplateInstantiator:
             )
         return np.asarray(normal, dtype=float)
 
+    def _carried(self, state: _Cursor) -> Vector:
+        """The tool's rotation for carrying what it holds over a target: as it is, or, for
+        a leaning grasp whose lean points toward the robot's middle, turned half a turn
+        about the vertical. A leaning grasp tilts toward its lean over the target
+        (`_tilt_over_target`), and the R1-Lite's wrist tips a held object only outward, to
+        the arm's own side (docs/compiler.md, "Pouring: what the wrist reaches")."""
+        rotation = np.asarray(state.pose.rotation, dtype=float)
+        if not _leaning(rotation) or state.approach_origin is None:
+            return rotation
+        if float(rotation[1, 0]) * float(state.approach_origin[1]) >= 0.0:
+            return rotation
+        turned: Vector = np.diag([-1.0, -1.0, 1.0]) @ rotation
+        return turned
+
+    def _over_target(self, step: GroundedStep) -> bool:
+        """Whether the held object's centre is over the target: within `OVER_TARGET_M` of
+        the target's centre, or that far inside its outline (the box of its points)."""
+        assert step.held is not None
+        target = self._geometry(step, "target")
+        centre = step.held.centroid[:2]
+        if float(np.linalg.norm(target.centroid[:2] - centre)) < OVER_TARGET_M:
+            return True
+        low = target.points[:, :2].min(axis=0) + OVER_TARGET_M
+        high = target.points[:, :2].max(axis=0) - OVER_TARGET_M
+        return bool(np.all(centre > low) and np.all(centre < high))
+
     def _tilt_over_target(
         self, step: GroundedStep, state: _Cursor, held: Vector, pivot: Vector | None
-    ) -> Vector:
+    ) -> tuple[Vector, Vector | None]:
         """The tilt axis once the held object is over the target, where any direction pours
-        into it: a turn of the wrist, about the level axis nearest the tool's approach,
-        signed to tip the top toward the pivot's side (away from the robot if the pivot is
-        on the axis); about the level axis across the line to the pivot when the approach
-        is vertical (a top-down grasp).
+        into it, and the pivot to turn about (None: the one given):
+
+        - a level approach (a side grasp): a turn of the wrist, about the level axis nearest
+          the tool's approach, signed to tip the top toward the pivot's side (away from the
+          robot if the pivot is on the axis);
+        - a leaning approach (a rim pinch leaning toward its lip): about the level line
+          along the closing axis through the held object's lip on the lean's side, the
+          wrist's pitch that keeps the pinch, signed to tip the top toward the lean. Turning
+          about the lip, no point of the object sinks below where it started, so the body
+          never swings down into the target;
+        - a vertical approach (a top-down grasp): about the level axis across the line to
+          the pivot.
 
         Raises:
             CompileError: the approach is vertical and the pivot is over the centre.
@@ -357,20 +416,35 @@ class TemplateInstantiator:
         up = np.array([0.0, 0.0, 1.0])
         lip = np.zeros(3) if pivot is None else pivot - held
         lip[2] = 0.0
-        approach = np.array([*state.pose.rotation[:2, 0], 0.0])
-        if float(np.linalg.norm(approach)) > LEVEL_APPROACH:
-            axis: Vector = approach / float(np.linalg.norm(approach))
+        approach = np.asarray(state.pose.rotation[:, 0], dtype=float)
+        level_part = np.array([*approach[:2], 0.0])
+        if abs(float(approach[2])) < LEVEL_APPROACH:
+            axis: Vector = level_part / float(np.linalg.norm(level_part))
             tips = np.cross(axis, up)  # where a positive angle tips the top
             side = float(np.dot(tips, lip))
             if side < 0.0 or (abs(side) < 1e-9 and float(np.dot(tips, held)) < 0.0):
                 axis = -axis
-            return axis
+            return axis, None
+        if _leaning(np.asarray(state.pose.rotation, dtype=float)):
+            lean = level_part / float(np.linalg.norm(level_part))
+            closing = np.array([*state.pose.rotation[:2, 1], 0.0])
+            axis = closing / float(np.linalg.norm(closing))
+            if float(np.dot(np.cross(axis, up), lean)) < 0.0:
+                axis = -axis
+            return axis, np.asarray(state.pose.position, dtype=float)
         if float(np.linalg.norm(lip)) < 1e-6:
             raise CompileError(
                 f"step {step.index} ({step.skill}): no direction to tilt toward: the held "
                 "object is over the target and its pivot over its centre"
             )
-        return np.cross(up, lip / float(np.linalg.norm(lip)))
+        return np.cross(up, lip / float(np.linalg.norm(lip))), None
+
+    def _lip(self, step: GroundedStep, direction: Vector) -> Vector:
+        """The held object's lip toward the level `direction`: the point of its top as far
+        along `direction` from its centre as its points reach."""
+        held = self._geometry(step, "held")
+        reach = float(np.max((held.points[:, :2] - held.centroid[:2]) @ direction[:2]))
+        return np.array([*(held.centroid[:2] + reach * direction[:2]), held.top])
 
     def _pivot(self, step: GroundedStep, value: SymbolArg, state: _Cursor) -> Vector:
         if value.name == "tool_center":
@@ -452,9 +526,11 @@ class TemplateInstantiator:
             # reach nearly as low as what they hold (a pen held by the fingertips).
             keep = 0.0 if self.palm is None else self.palm.keep_m
             height = max(height, target.top + state.fingers_below + keep + FINGER_OVER_M)
+            linear = state.last_primitive == "move_above_target"
+            rotation = state.pose.rotation if linear else self._carried(state)
             above = np.array([anchor.position[0], anchor.position[1], height])
-            poses = [Pose("tcp", "base_link", above, state.pose.rotation)]
-            motion = "linear" if state.last_primitive == "move_above_target" else "free"
+            poses = [Pose("tcp", "base_link", above, rotation)]
+            motion = "linear" if linear else "free"
         elif primitive == "lower_to_table":
             # Straight down from where it is: after a straight lift, back where it was taken.
             height = step.table_height + state.held_below + offset
@@ -462,7 +538,7 @@ class TemplateInstantiator:
             poses = [Pose("tcp", "base_link", lowered, state.pose.rotation)]
         elif primitive == "rotate_about":
             pivot = self._pivot(step, args["pivot"], state)
-            axis = self._axis(step, args["axis"], state, pivot)
+            axis, pivot = self._tilt(step, args["axis"], state, pivot)
             angle = float(args["angle"].value)
             poses = _arc(state.pose, axis, pivot, angle)
         elif primitive == "press_along":
@@ -499,7 +575,8 @@ class TemplateInstantiator:
                 motion,
                 gripper=stage.gripper,
                 gripper_opening_m=opening,
-                dwell_s=GRIPPER_DWELL_S if stage.gripper != "keep" else 0.0,
+                dwell_s=(GRIPPER_DWELL_S if stage.gripper != "keep"
+                         else HOLD_DWELL_S if primitive == "hold" else 0.0),
             )
         )
         if primitive in CARRY_PRIMITIVES:
@@ -507,6 +584,16 @@ class TemplateInstantiator:
         state.pose = poses[-1]
         state.last_primitive = primitive
         return waypoints
+
+
+def _leaning(rotation: Vector) -> bool:
+    """Whether a tool rotation leans (a rim pinch leaning toward its lip): its approach
+    `LEANING_APPROACH` or more off vertical and not level, its closing axis level. A pinch
+    across a sloping wall (a bowl's) tilts its closing axis instead, and is not one."""
+    approach, closing = rotation[:, 0], rotation[:, 1]
+    return bool(abs(float(approach[2])) >= LEVEL_APPROACH
+                and float(np.linalg.norm(approach[:2])) >= LEANING_APPROACH
+                and abs(float(closing[2])) < LEVEL_CLOSING)
 
 
 def _moved(pose: Pose, offset: Vector) -> Pose:

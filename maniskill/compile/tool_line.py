@@ -60,17 +60,30 @@ def follow_line(
     max_joint_jump: float,
 ) -> list[Vector]:
     """The full configurations reaching `poses` in turn from `q` (not included), each
-    solved from the one before within `waypoint`'s tolerances; the last is refined.
+    solved from the one before within `waypoint`'s tolerances; the last is refined. A line
+    followed only within the tolerances can lag behind it (a solution already within the
+    band does not move) and catch up in one step that looks like a jump: where one does,
+    the line is followed again with every pose refined.
 
     Raises:
         IKFailed: a pose cannot be reached from the one before, or only by a jump.
     """
+    try:
+        return _follow(solver, poses, waypoint, q, max_joint_jump, refine_all=False)
+    except IKFailed as error:
+        if error.status is not IKStatus.DISCONTINUOUS:
+            raise
+    return _follow(solver, poses, waypoint, q, max_joint_jump, refine_all=True)
+
+
+def _follow(solver: ArmIK, poses: Sequence[Pose], waypoint: Waypoint, q: Vector,
+            max_joint_jump: float, refine_all: bool) -> list[Vector]:
     tolerance = waypoint_tolerance(waypoint)
     yaw = float(np.radians(waypoint.yaw_tolerance_deg))
     solutions: list[Vector] = []
     for number, pose in enumerate(poses, start=1):
         solution = solver.solve(pose, *tolerance, q, restarts=0,
-                                refine=number == len(poses), yaw_tolerance=yaw)
+                                refine=refine_all or number == len(poses), yaw_tolerance=yaw)
         jump = float(np.max(np.abs(solution.q[solver.indices] - q[solver.indices])))
         if jump > max_joint_jump:
             raise IKFailed(

@@ -61,6 +61,9 @@ class ScriptedPlanner(StepPlanner):
     def advance(self, step, arm, plan, path, state):  # type: ignore[no-untyped-def]
         return state
 
+    def leading_lines(self, step, arm, state):  # type: ignore[no-untyped-def]
+        return ()  # no step here starts with lines to look ahead to
+
     def cost(self, paths):  # type: ignore[no-untyped-def]
         return float(sum(p.cost for p in paths))
 
@@ -240,3 +243,36 @@ def test_on_the_real_planner_the_nearest_arm_goes_first_and_a_costlier_one_is_pr
     assert stopped.status is OutcomeStatus.PRUNED and stopped.cost == first
     assert stopped.failure is not None
     assert stopped.failure.why == f"costs at least {first:.2f} after step 0, more than 0.50"
+
+
+class _LookingAhead(ScriptedPlanner):
+    """Step 1 cannot be followed from where step 0 leaves the arm unless step 0 was planned
+    looking ahead to step 1's first lines."""
+
+    def __init__(self, model: RobotModel) -> None:
+        super().__init__(model, {})
+        self.entered = False
+        self.lookaheads: list[tuple[int, tuple[str, ...]]] = []
+
+    def plan(self, step, arm, state, flip=None, lookahead=()):  # type: ignore[no-untyped-def]
+        self.lookaheads.append((step.index, tuple(lookahead)))
+        if step.index == 0 and lookahead:
+            self.entered = True
+        if step.index == 1 and not self.entered:
+            raise _unreachable(self.model)
+        return super().plan(step, arm, state, flip)
+
+    def leading_lines(self, step, arm, state):  # type: ignore[no-untyped-def]
+        return ("tilt",) if step.index == 1 else ()
+
+
+def test_a_step_that_fails_from_where_the_step_before_left_the_arm_is_entered_for(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    planner = _LookingAhead(model)
+    outcomes = ArmPolicy(planner).arm_outcomes(_run(library, 2), WorldState.at_start(model),
+                                               "left", None)
+    assert [o.status for o in outcomes] == [OutcomeStatus.PLANNED]
+    # Step 1 failed, step 0 was planned again looking ahead to step 1's lines, and step 1
+    # then planned from there.
+    assert planner.lookaheads == [(0, ()), (1, ()), (0, ("tilt",)), (1, ())]

@@ -123,11 +123,12 @@ def test_an_unreachable_linear_stage_raises_ik_failed(robot_model: RobotModel) -
 def test_a_line_the_free_moves_branch_cannot_follow_is_traced_back_from_its_end(
     robot_model: RobotModel,
 ) -> None:
-    # Followed forward from where the free move's IK puts the arm, the 11 cm line jumps a
-    # joint by more than 0.25 rad; solved at its far end and followed back, it does not.
-    entry = Waypoint("entry", offset_pose(robot_model, "left", 0.06, 0.11, -0.10), 0.005, 5.0,
+    # Followed forward from where the free move's IK puts the arm, the 20 cm line jumps a
+    # joint by more than 0.25 rad, even with every pose refined; solved at its far end and
+    # followed back, it does not.
+    entry = Waypoint("entry", offset_pose(robot_model, "left", 0.0, 0.17, -0.13), 0.005, 5.0,
                      "free")
-    goal = Waypoint("push", offset_pose(robot_model, "left", 0.17, 0.11, -0.07), 0.005, 5.0,
+    goal = Waypoint("push", offset_pose(robot_model, "left", 0.18, 0.08, -0.12), 0.005, 5.0,
                     "linear")
     solver = ArmIK(robot_model, "left")
     entered = solver.solve(entry.pose, 0.005, np.radians(5.0), robot_model.home)
@@ -139,8 +140,8 @@ def test_a_line_the_free_moves_branch_cannot_follow_is_traced_back_from_its_end(
                            robot_model.home)
     (segment,) = path.segments
     pushed = [k for k, stage in enumerate(segment.stages) if stage == "push"]
-    assert len(pushed) >= 11  # every centimetre of the line
+    assert len(pushed) >= 20  # every centimetre of the line
     steps = np.abs(np.diff(segment.waypoints[[pushed[0] - 1, *pushed]], axis=0))
     assert steps.max() <= 0.25
     tools = segment.tool_positions[pushed]
-    assert np.linalg.norm(tools[-1] - goal.pose.position) <= 0.001
+    assert np.linalg.norm(tools[-1] - goal.pose.position) <= goal.position_tolerance_m

@@ -194,11 +194,11 @@ def test_the_other_arm_parks_when_it_is_in_the_way(
     library: SkillLibrary, model: RobotModel
 ) -> None:
     lego = cylinder("lego", 0.45, 0.08, 0.02, 0.04)
-    cup = cylinder("cup", 0.40, 0.02, 0.035, 0.09)
+    cup = cylinder("green bottle", 0.40, 0.02, 0.035, 0.09)  # taken from the side
     steps = [
         grasp_step(library, lego, 0),
         lift_step(library, lego, 1),
-        grasp_step(library, cup, 2, near_far_contacts(cup), meta="Pour"),
+        grasp_step(library, cup, 2, near_far_contacts(cup), meta="Pick"),
     ]
     program = ProgramCompiler(library, model).compile(steps)
     # The left arm lifts the lego over the cup; the right arm, reaching across the body for

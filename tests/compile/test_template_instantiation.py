@@ -8,6 +8,7 @@ from maniskill.compile.finger_clearance import FingerClearance
 from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
 from maniskill.compile.offsets import offset_range
 from maniskill.compile.palm_clearance import PalmClearance
+from maniskill.compile.scene_check_records import SceneCheckOptions
 from maniskill.compile.template_instantiation import (
     CARRY_YAW_DEG,
     FINGER_OVER_M,
@@ -21,6 +22,7 @@ from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
 from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose
+from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder, grounded, side_contacts
 
 DOWN = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # tool x pointing down
@@ -36,8 +38,10 @@ def cup() -> ObjectGeometry:
     return cylinder("black cup", 0.45, 0.15, 0.045, 0.09)
 
 
-def test_side_grasp_inside_pour(library: SkillLibrary, instantiator: TemplateInstantiator) -> None:
-    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+def test_side_grasp_of_a_bottle(library: SkillLibrary, instantiator: TemplateInstantiator
+                               ) -> None:
+    # The offline agent takes bottles from the side (horizontal normals).
+    request = request_for_step(library, "Grasp", "green bottle", meta="Pick")
     step = grounded(library, request, side_contacts(cup(), 0.045), cup())
     plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0))
     assert [w.stage for w in plan.waypoints] == [
@@ -135,10 +139,10 @@ def test_place_carries_the_object_over_the_target_and_lets_go(
 
 
 def test_fingers_holding_a_flat_object_pass_over_the_target_with_the_checks_clearance(
-    library: SkillLibrary,
+    library: SkillLibrary, model: RobotModel,
 ) -> None:
     fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
-    palm = PalmClearance(fingers.pad, 0.0369, keep_m=0.010)
+    palm = PalmClearance.of(model, "left", SceneCheckOptions())
     instantiator = TemplateInstantiator(library, fingers=fingers, palm=palm)
     box = cylinder("brown box", 0.40, -0.20, 0.08, 0.10)  # top at 0.85
     # A 9 mm pen held by the fingertips, lifted: it reaches 22 mm below the tool, the
@@ -381,8 +385,8 @@ def test_side_grasp_comes_in_from_the_arms_shoulder(
     shoulder_y: float,
     approach_y: float,
 ) -> None:
-    middle = cylinder("black cup", 0.45, 0.0, 0.045, 0.09)
-    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    middle = cylinder("green bottle", 0.45, 0.0, 0.045, 0.09)
+    request = request_for_step(library, "Grasp", "green bottle", meta="Pick")
     step = grounded(library, request, near_far_contacts(middle, 0.045), middle)
     shoulder = np.array([0.11, shoulder_y, 1.0])
     plan = instantiator.instantiate(step, arm, START, np.random.default_rng(0), None, shoulder)
@@ -448,3 +452,80 @@ def test_a_side_held_object_over_the_target_tilts_by_turning_the_wrist(
     expected = Rotation.from_rotvec([0.0, np.radians(110.0), 0.0]).as_matrix() @ level
     np.testing.assert_allclose(tilted.rotation, expected, atol=1e-9)
     np.testing.assert_allclose(tilted.rotation[:, 0], [0.0, 1.0, 0.0], atol=1e-9)
+
+
+def _leaning(lean_y: float) -> np.ndarray:
+    """A rim pinch's tool: closing along x, the approach 30 degrees from straight down,
+    leaning toward `lean_y` (+1 or -1) in y."""
+    lean = np.radians(30.0)
+    approach = np.array([0.0, lean_y * np.sin(lean), -np.cos(lean)])
+    closing = np.array([1.0, 0.0, 0.0])
+    return np.column_stack([approach, closing, np.cross(approach, closing)])
+
+
+def test_a_leaning_hold_over_the_target_tips_about_its_closing_axis_toward_the_lean(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    box = cylinder("box", 0.45, -0.22, 0.09, 0.07)
+    # Pinched at its near rim over the box: the cup's centre 4 cm from the box's, inside it.
+    over = cylinder("cup", 0.49, -0.22, 0.045, 0.085, table=0.88)
+    held_at = Pose("tcp", "base_link", [0.447, -0.22, 0.961], _leaning(-1.0))
+    request = request_for_step(library, "Rotate", "cup", meta="Pour", target="box")
+    lip = GroundedKeypoint("pivot", [0.49, -0.265, 0.965])
+    plan = instantiator.instantiate(
+        grounded(library, request, [lip], over, box), "right", held_at, np.random.default_rng(0)
+    )
+    stages = [w.stage for w in plan.waypoints]
+    assert stages == ["tilt"] * 8 + ["pour_hold"] + ["untilt"] * 8
+    tilted = plan.waypoints[7].pose
+    # About +x through the tool centre: the wrist's pitch that keeps the pinch, the top
+    # tipping toward -y, where the approach leaned.
+    expected = Rotation.from_rotvec([np.radians(110.0), 0.0, 0.0]).as_matrix() @ held_at.rotation
+    np.testing.assert_allclose(tilted.rotation, expected, atol=1e-9)
+    np.testing.assert_allclose(tilted.position, held_at.position, atol=1e-9)
+    # The untilt turns back about the same line, to where the tilt began.
+    back = plan.waypoints[-1].pose
+    np.testing.assert_allclose(back.rotation, held_at.rotation, atol=1e-9)
+    np.testing.assert_allclose(back.position, held_at.position, atol=1e-9)
+
+
+def test_a_carry_over_the_target_turns_an_inward_lean_outward(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    box = cylinder("box", 0.45, -0.22, 0.09, 0.07)
+    # The right arm pinched the cup's far rim leaning toward +y, the robot's middle.
+    cup_on_table = cylinder("cup", 0.30, -0.05, 0.045, 0.085, table=0.80)
+    holding = Pose("tcp", "base_link", [0.343, -0.05, 0.881], _leaning(1.0))
+    request = request_for_step(library, "MoveTo", "cup", meta="Pour", target="box")
+    anchor = GroundedKeypoint("target_point", [0.45, -0.22, 0.82])
+    shoulder = np.array([0.11, -0.335, 1.0])
+    plan = instantiator.instantiate(
+        grounded(library, request, [anchor], cup_on_table, box), "right", holding,
+        np.random.default_rng(0), None, shoulder)
+    transit = next(w for w in plan.waypoints if w.stage == "transit").pose
+    # Half a turn about the vertical: the lean now points to -y, the arm's own side.
+    np.testing.assert_allclose(transit.rotation, np.diag([-1.0, -1.0, 1.0]) @ holding.rotation,
+                               atol=1e-9)
+    assert float(transit.rotation[1, 0]) < 0.0
+    np.testing.assert_allclose(transit.position[:2], [0.45, -0.22], atol=1e-9)
+
+
+def test_a_carry_keeps_a_pinch_across_a_sloping_wall_as_it_is(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    # A bowl's rim pinched across its 31-degree wall: the closing axis tilts with the wall
+    # and the approach, square to it, 31 degrees off vertical. Not a lean toward a lip.
+    box = cylinder("box", 0.45, -0.22, 0.09, 0.07)
+    bowl = cylinder("bowl", 0.30, -0.05, 0.06, 0.05, table=0.80)
+    wall = np.radians(31.0)
+    closing = np.array([0.0, np.cos(wall), np.sin(wall)])
+    approach = np.array([0.0, np.sin(wall), -np.cos(wall)])
+    holding = Pose("tcp", "base_link", [0.30, 0.005, 0.86],
+                   np.column_stack([approach, closing, np.cross(approach, closing)]))
+    request = request_for_step(library, "MoveTo", "bowl", meta="Place", target="box")
+    anchor = GroundedKeypoint("target_point", [0.45, -0.22, 0.82])
+    plan = instantiator.instantiate(
+        grounded(library, request, [anchor], bowl, box), "right", holding,
+        np.random.default_rng(0), None, np.array([0.11, -0.335, 1.0]))
+    transit = next(w for w in plan.waypoints if w.stage == "transit").pose
+    np.testing.assert_allclose(transit.rotation, holding.rotation, atol=1e-9)
