@@ -33,6 +33,13 @@ def joint_name(ident: str, spec: ObjectSpec) -> str:
     raise ValueError(f"'{spec.name}' has no moving part")
 
 
+#: The beads' contact: a time constant of two physics steps (MuJoCo's stiffest stable), not
+#: the default 20 ms. At the default a bead poured from 15 cm (1.7 m/s, 3.4 mm a step) sank
+#: through the box's 5 mm floor and came out under it, lifting the box (the pour scene,
+#: seed 0: 5 of 10 beads under the floor).
+BEAD_SOLREF = "0.004 1"
+
+
 def bead_body(ident: str, k: int) -> str:
     """The body name of bead `k` of bead cup `ident`."""
     return f"{ident}/bead{k}"
@@ -99,6 +106,6 @@ def bead_elements(spec: ObjectSpec, ident: str, position: tuple[float, float, fl
         ET.SubElement(body, "geom", name=bead_geom(ident, k), type="sphere",
                       size=f"{beads.radius:.6g}", rgba=fmt(beads.rgba), contype="1",
                       conaffinity="1", condim="4",
-                      friction=fmt((spec.friction, 0.005, 0.0001)))
+                      friction=fmt((spec.friction, 0.005, 0.0001)), solref=BEAD_SOLREF)
         elements.append(body)
     return elements
