@@ -19,7 +19,7 @@ from maniskill.artifacts.skill_library_document import normal_data
 from maniskill.dsl.primitive_catalog import PRIMITIVES, QUANTITY_BOUNDS
 from maniskill.fill.agent import AgentAnswer
 from maniskill.fill.fill_request import FillRequest
-from maniskill.fill.offline_knowledge import Knowledge, ObjectFacts, load_knowledge
+from maniskill.fill.offline_knowledge import Knowledge, ObjectFacts, follows, load_knowledge
 from maniskill.library import AtomicSkillDef, Blank, NeedDef, SkillLibrary, StageDef
 
 
@@ -123,6 +123,10 @@ class OfflineAgent:
             filled_normal: dict[str, Any] = {"constraint": constraint}
             if constraint != "none":
                 filled_normal["tolerance_deg"] = normal.tolerance_deg
+            asked = needed["normal"][1] if "normal" in needed else None
+            if constraint == "range" and asked is not None and asked.range_deg is not None:
+                filled_normal["range_deg"] = list(asked.range_deg)
+                filled_normal["reference"] = asked.reference
         else:
             filled_normal = normal_data(normal)
         return AgentAnswer(
@@ -158,7 +162,7 @@ class OfflineAgent:
                 if seen[key] == groups[key]
                 else "first"
             )
-            offset = self._offset(stage, place, size, normal, choice)
+            offset = self._offset(stage, place, size, normal, choice, request.downstream)
             tolerance: str
             if isinstance(stage.tolerance, Blank):
                 tolerance = (
@@ -178,7 +182,8 @@ class OfflineAgent:
 
     @staticmethod
     def _offset(
-        stage: StageDef, place: str, size: str, normal: str, choice: dict[str, Any]
+        stage: StageDef, place: str, size: str, normal: str, choice: dict[str, Any],
+        downstream: tuple[str, ...] = (),
     ) -> str | None:
         if stage.offset_class is None:
             return None
@@ -192,6 +197,9 @@ class OfflineAgent:
             .get(stage.primitive, {})
             .get(offset, offset)
         )
+        for pattern, shift in choice.get("downstream_shift", {}).items():
+            if follows(pattern, downstream):
+                offset = str(shift.get(stage.primitive, {}).get(offset, offset))
         return str(choice.get("size_shift", {}).get(size, {}).get(offset, offset))
 
     @staticmethod

@@ -107,12 +107,12 @@ class Knowledge:
                 continue
             if rule.target_is_held and request.target != request.object:
                 continue
-            if all(_follows(pattern, request.downstream) for pattern in rule.downstream):
+            if all(follows(pattern, request.downstream) for pattern in rule.downstream):
                 return rule
         return None
 
 
-def _follows(pattern: str, downstream: tuple[str, ...]) -> bool:
+def follows(pattern: str, downstream: tuple[str, ...]) -> bool:
     """Whether a call matching `pattern` ("Skill", "Skill:mode", or a spelled call) follows."""
     for call in downstream:
         skill = call.split("(", 1)[0]

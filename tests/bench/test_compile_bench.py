@@ -139,25 +139,23 @@ def test_a_failure_inside_a_run_misses_the_run_up_to_it(
 
 
 def test_the_bench_counts_tasks_steps_and_targets(library: SkillLibrary) -> None:
-    result = run_compile_bench(library, _model(), 1, ["functional"], ["press", "pour"])
+    result = run_compile_bench(library, _model(), 1, ["functional"], ["press", "fold"])
     assert result.suites == ["functional"]
     assert [(r.name, r.tried, r.compiled) for r in result.per_task] == [
-        ("functional/pour", 1, 0), ("functional/press", 1, 1)]
+        ("functional/press", 1, 1), ("functional/fold", 1, 0)]
     assert (result.total.tried, result.total.compiled, result.total.rate) == (2, 1, 0.5)
     rows = {s.skill: (s.attempted, s.compiled, s.missed, s.not_reached) for s in result.skills}
-    assert rows == {"Grasp": (1, 0, 1, 0), "MoveTo": (0, 0, 0, 1), "Press": (1, 1, 0, 0),
-                    "Rotate": (0, 0, 0, 1)}
+    # The fold's pin is a Press too: it fails, and its Grasp and MoveTo are never reached.
+    assert rows == {"Grasp": (0, 0, 0, 1), "MoveTo": (0, 0, 0, 1), "Press": (2, 1, 1, 0)}
     press = next(s for s in result.skills if s.skill == "Press")
-    assert isinstance(press.p50_ms, float) and press.p50_ms == press.p99_ms
+    assert isinstance(press.p50_ms, float) and press.p99_ms == "missed"
     # One of two steps missed: p50 is the Press, p99 the miss.
     assert isinstance(result.p50_ms, float) and result.p99_ms == "missed"
-    assert list(result.failures.values()) == [1]
-    # On layout 0 the bead cup grounds (its rim is under 90 mm across there) and no arm
-    # reaches it: each arm's last try is one cause.
-    assert next(iter(result.failures)).startswith(
-        "step N (Grasp) failed: no free arm can do it on bead_cup and the steps that keep "
-        "that object; left: ")
-    assert result.causes == {"collision risk": 1, "IK failed (not_converged)": 1}
+    # On layout 0 the fold's grounded towel is one layer of the table's height, its own 0 m:
+    # the pin's offsets, scaled by it, cannot be taken. One failure, one cause.
+    reason = "scale reference target.height of fold_towel is N m; it must be a positive length"
+    assert result.failures == {reason: 1}
+    assert result.causes == {reason: 1}
     assert result.task_c is None
     assert result.targets["p99_ms"] == {"target": 150.0, "measured": "missed", "met": False}
     assert result.targets["task_c_s"] == {"target": 1.5, "measured": None, "met": None}

@@ -271,7 +271,8 @@ def test_fill_then_diff_joint_and_independent_generation(project: Path) -> None:
     assert diff.exit_code == 0
     lines = diff.stdout.splitlines()
     assert lines[0] == "metadata.ablation: a2 → none"
-    assert "spec.contract.normal.constraint: upright → horizontal" in lines
+    assert "spec.contract.normal.constraint: upright → range" in lines
+    assert "+ spec.contract.normal.range_deg: [25.0, 35.0]" in lines
     same = runner.invoke(app, ["diff", joint_path, joint_path])
     assert same.stdout == "no differences\n"
 

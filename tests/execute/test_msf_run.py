@@ -105,13 +105,31 @@ def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) ->
         "grasp_left: the rim (896) -> with room for a finger from above (832) -> the inner "
         "face (256) -> nearest the robot (28)",
         "grasp_right: with room for a finger from above (3166) -> the outer face (1101) -> "
-        "on the same section (20)"]
+        "on the same section (7)"]
     left, right = (np.array(k["position_m"]) for k in grounding["keypoints"])
     assert float(np.linalg.norm(left - right)) < 0.006  # across the wall
     arm = grasp["trajectory"]["arm"]
     # Closed on the wall with the full 20 N: the pads stop a few millimetres apart.
     assert grasp["execution"]["efforts_n"][arm] == pytest.approx(20.0, abs=0.5)
     assert 0.003 <= grasp["execution"]["openings_m"][arm] <= 0.008
+
+
+def test_a_pour_pinches_the_cups_rim_leaning_and_leaves_its_beads_in_the_box(
+        tmp_path: Path) -> None:
+    # Layout seed 0 of the pour: the 90 mm cup's far rim pinched top-down with the approach
+    # leaning 30 degrees, carried over the box turned half a turn (the lean now to the
+    # right arm's side), tipped 110 degrees about the pinch's closing axis and held there.
+    code, trace = _run(tmp_path, "pour the bead cup into the brown box",
+                       "--scene", "functional_pour", "--seed", "0")
+    assert code == 0 and trace["world"]["passed"]
+    assert trace["world"]["detail"].startswith("beads_in_target passed: ")
+    beads = int(trace["world"]["detail"].split("; ")[1].split()[0])
+    assert beads >= 8
+    assert [s["skill"] for s in trace["steps"]] == ["Grasp", "MoveTo", "Rotate"]
+    assert {s["trajectory"]["arm"] for s in trace["steps"]} == {"right"}
+    grasp = trace["steps"][0]["grounding"]
+    left, right = (np.array(k["position_m"]) for k in grasp["keypoints"])
+    assert float(np.linalg.norm(left - right)) < 0.006  # across the rim's wall
 
 
 def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingertips(

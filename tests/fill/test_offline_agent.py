@@ -29,7 +29,7 @@ def contract_for(library: SkillLibrary, agent: OfflineAgent, request: FillReques
     return agent.fill_contract(library.atomic[request.skill], request.seen_by_agents()).data
 
 
-def test_grasp_inside_pour_is_a_side_grasp_on_the_body(
+def test_grasp_inside_pour_pinches_the_rim_leaning_toward_the_lip(
     library: SkillLibrary, agent: OfflineAgent
 ) -> None:
     joint = contract_for(
@@ -38,14 +38,34 @@ def test_grasp_inside_pour_is_a_side_grasp_on_the_body(
     alone = contract_for(
         library, agent, request_for_step(library, "Grasp", "black cup", meta="Pour", ablation="a2")
     )
-    assert joint["normal"] == {"constraint": "horizontal", "tolerance_deg": 20.0}
+    assert joint["normal"] == {"constraint": "range", "tolerance_deg": 20.0,
+                               "range_deg": [25.0, 35.0], "reference": "world_z"}
     assert joint["keypoints"]["grasp_left"]["description"] == (
-        "the point of the black cup's body wall nearest the robot, at mid-height, below the rim"
+        "the point of the black cup's rim farthest from the robot, on its outer face"
+    )
+    assert joint["keypoints"]["grasp_right"]["description"] == (
+        "the point of the same rim section on the inner face, opposite grasp_left"
     )
     assert alone["normal"] == {"constraint": "upright", "tolerance_deg": 20.0}
     assert alone["keypoints"]["grasp_left"]["description"] == (
         "the point of the black cup's rim farthest to the left, seen from the robot"
     )
+
+
+def test_a_carry_that_a_tilt_follows_settles_higher_over_the_target(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    move = library.atomic["MoveTo"]
+    contract = {"keypoints": {}, "normal": {"constraint": "none"}}
+
+    def settle(meta: str) -> str:
+        request = request_for_step(library, "MoveTo", "black cup", meta=meta, target="brown box")
+        stages = agent.fill_skill(move, contract, request.seen_by_agents(), library).data[
+            "stages"]
+        return str(stages["settle"]["offset"])
+
+    # The cup tipped about its rim's diameter dips below where it was held: room for it.
+    assert (settle("Pour"), settle("Place")) == ("medium", "close")
 
 
 def test_grasp_inside_unscrew_is_top_down_on_the_cap(

@@ -25,7 +25,7 @@ def test_task_c_fills_nineteen_steps_with_their_context(tmp_path: Path) -> None:
     assert len({r.path for r in results}) == 19
     pour_grasp = results[12].document
     assert (pour_grasp["metadata"]["skill"], pour_grasp["metadata"]["object"]) == ("Grasp", "cup")
-    assert pour_grasp["spec"]["contract"]["normal"]["constraint"] == "horizontal"
+    assert pour_grasp["spec"]["contract"]["normal"]["constraint"] == "range"
     rotate = results[14].document["metadata"]
     assert (rotate["skill"], rotate["mode"], rotate["target"]) == ("Rotate", "tilt", "box")
     again = fill_program(program, library, OfflineAgent(), tmp_path)

@@ -32,7 +32,7 @@ def test_every_shipped_artifact_is_valid() -> None:
     assert ablations == {"none", "a2"}
 
 
-def test_the_pour_in_task_c_is_grasped_from_the_side_only_with_context() -> None:
+def test_the_pour_in_task_c_leans_its_rim_pinch_only_with_context() -> None:
     schema = filled_skill_schema(load_library([data_dir("skills"), data_dir("contracts")]).library)
     grasps = [load_filled(p, schema) for p in sorted((FILLED / "Grasp").glob("cup--*.yaml"))]
     in_pour = {
@@ -40,4 +40,4 @@ def test_the_pour_in_task_c_is_grasped_from_the_side_only_with_context() -> None
         for d in grasps
         if d["metadata"]["context"]["meta"] == "Pour"
     }
-    assert in_pour == {"none": "horizontal", "a2": "upright"}
+    assert in_pour == {"none": "range", "a2": "upright"}

@@ -17,6 +17,11 @@ size_shift:
 # the object, where a long stand-off would sweep through its neighbours.
 contract_shift:
   horizontal: {approach_along: {far: medium}}
+# Seeing what follows: an object tipped over its target next swings below where it is
+# held as it turns (a cup turned about its rim's diameter dips 11 mm), so its carry
+# settles higher over the target. Keys are calls as the context rules spell them.
+downstream_shift:
+  "Rotate:tilt": {move_above_target: {close: medium}}
 # Tolerance follows how far from contact the stage ends.
 tolerance_by_offset: {far: loose, medium: moderate, close: moderate}
 # Stages with no offset (rotations, holds) that were left open.

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cb8fa323e5699aa344deb241c858301d947aa707353c336d8db3fe300716aea4
-  cache_key: sha256:dc21cf0415f16a76d74787ec44ed0a3e5f5fbb6af083733f65c44bc7c65fc0c3
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7ee3b4262e6ed10cfbf4873e5e0d8ea4d6120a3c7f2ca512d8d588d5460623d5
+  cache_key: sha256:860d4455e515b530986fdccb20edf9f43ce0ce2fc9c610e131f1108bac91c25e
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:08ef7f4843cb6df402d20743946fcb27d6319124b8124070f7ab3e323dc6005a
-  cache_key: sha256:bc2c3874d82ec3ab35bfbb65c75e8fd995b802e2ac053d2b54c9c062e387aa75
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5bf4cb6f7d89135c9cacc8cada52c1655d344930ab0b66285c612c178c2948e0
+  cache_key: sha256:1cb396c2c1990120cfa95e6d5662372262f63ef93ae57ffa316a4d9aa7a58bb0
   tokens:
     contract: 0
     skill: 0

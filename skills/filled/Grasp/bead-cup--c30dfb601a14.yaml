@@ -19,18 +19,22 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the bead cup's body wall nearest the robot, at mid-height, below the rim
+        description: the point of the bead cup's rim farthest from the robot, on its outer face
       grasp_right:
         role: held
-        description: the point of the bead cup's body wall farthest from the robot, opposite grasp_left, at the same height
+        description: the point of the same rim section on the inner face, opposite grasp_left
     normal:
-      constraint: horizontal
+      constraint: range
       tolerance_deg: 20.0
+      range_deg:
+      - 25.0
+      - 35.0
+      reference: world_z
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -46,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cb0bd1b9d470bc0051b2652580e198b09dc7e8036ed514f5f52f77e49e95bcc5
-  cache_key: sha256:c91ffbe802626cb397fa0fa42dcaccca306e4b67053c28caf058352ad00eefa4
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:18a99a93d72d963decb2f0058372e20bfbbedcdfb6ec5fc5481d5647f37cf85e
+  cache_key: sha256:345924e29e048de0ed66f9fc66f7beeb4dd8dc8f6b5b0767c0c8f84449c046b3
   tokens:
     contract: 0
     skill: 0
@@ -56,6 +60,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''bead cup'': family cup (name)'
-  - 'need Rotate.side_grasp (rotate.skill:15) decided grasp_left, grasp_right, normal: Rotate tilts the object next: a top-down rim grasp would put the gripper in the way of the tilt and collide, so grasp the body from the side.'
-  - size medium; contract normal horizontal
+  - 'need Rotate.lip_pinch (rotate.skill:19) decided grasp_left, grasp_right, normal: Rotate tilts the object next: only a pinch of its rim leaning toward the lip lets the wrist tip it far enough to pour; a top-down rim grasp stops short, and a grasp across a wide body does not fit the opening.'
+  - size medium; contract normal range
   warnings: []

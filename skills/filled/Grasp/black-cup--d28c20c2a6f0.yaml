@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:098823b780eed3dae0a35ef4a3ad92189109defc2847d6c460d088627dd09933
-  cache_key: sha256:b7599328626f08db0fc79dd255cb189030691e43cfca78f61c97de0353bb8b95
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:502e4849cf27c06a5d5280c3ae13b276cbd88e6b42be631b41ade59de08555fc
+  cache_key: sha256:7b40410d671b7b9bf4deb19861b22d7af41d137b43f3750ae7632a68a680c305
   tokens:
     contract: 0
     skill: 0

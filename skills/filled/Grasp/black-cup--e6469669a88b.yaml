@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e365cd7c1584076a1c8c0ee34eba1551e3d0fcea64496d515cf4c57e540ba608
-  cache_key: sha256:fbe7b39f12ce1e34b959998bee132f3e4e3897de967c95994fbf3211854fe3bb
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:f7b847296a21d86fa877848d8a51c75babec5c02cdad0c3b4ac293c221e41510
+  cache_key: sha256:f78718823296e5a83b48e5732d3bf960797c3155877b482c7474037ef5e8cdb1
   tokens:
     contract: 0
     skill: 0

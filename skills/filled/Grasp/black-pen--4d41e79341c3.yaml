@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f7205dfc6544f480634674dec49eee2956a7b7100a5d5004cf4cebfa546f5d2a
-  cache_key: sha256:5b1b47e82bea5454d0690a0eee5da2dd343f960dcf75c56ea7e765d55dfaf6ab
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ac080eae8b995220809d2653ac571062b228c2a3db364f6951476810e5f3111a
+  cache_key: sha256:49a1a3cad3b2179a9401f15594d9b9858f48e816c63237c5524059c0dbae5370
   tokens:
     contract: 0
     skill: 0

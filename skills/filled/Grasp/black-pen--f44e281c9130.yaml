@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b71f69e06c9cac671d278b99f7e6d46965cc8121f46735a8da38dcf926f017cd
-  cache_key: sha256:9ee7fcee5540df28cb31df5333b4acf973e2994fd62dc06119510725df821df0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:df213f8dbefd62c06e5eaeef440a30775f3eaf85ed21921771d0a6be80544835
+  cache_key: sha256:44fe0965b6bfbe90cc3a32009612e2e88462316ef8ebe766be92856dd03e1057
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7a21ec17cd49b423b3ef97782afa94629080e5567c2b9ff82db183b95eb9a842
-  cache_key: sha256:c3f8355d204e7b267baa101714c12b9eafb1fca685e33f37da7ba92086a50da7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9f1d49484f981f3e07be0b9178ad1e990cf3ac58edacc1ba8decb3cf8e99ba60
+  cache_key: sha256:93c31f4b3e17c63db80fa191d0c515ef482f1ac2403700b4081f8890e4f12148
   tokens:
     contract: 0
     skill: 0

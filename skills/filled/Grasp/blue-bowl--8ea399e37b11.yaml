@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9a6cd48c09195d8c959a80ac6199bbb26f25d48c21f5b94bd5c0770e7fb52d9a
-  cache_key: sha256:77d185b7cc8f2ba9a7c67dfd486750b0207adb2609a0b014d1303f3debd215ad
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:935babeaa143a24f3ff04bdc611d70f26db94dbd93c69bbcb06750d1d9d0777a
+  cache_key: sha256:2945a282081c718f4cb212f6221d77cb85b943eaf50b63d6fefc05a576ad17ee
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2b965e44d4200c70450f502273cceca0d0aeaafe32fc5bbe8400e4af7bf8bcd2
-  cache_key: sha256:a742fc9a7436c92dd40ff650f6fc1b070487aed55f61a5e00c92f4b6610dbedc
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:cba98a8e8faa9355532f2935eb9f1ff1e0eb2ae73525368cce889c7efed456b9
+  cache_key: sha256:605d69eb6c32decf885e34b7dd5729668c5f5dac4e574f9d21825938a462bdf6
   tokens:
     contract: 0
     skill: 0

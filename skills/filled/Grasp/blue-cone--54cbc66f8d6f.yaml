@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2b965e44d4200c70450f502273cceca0d0aeaafe32fc5bbe8400e4af7bf8bcd2
-  cache_key: sha256:e40247fad3033a08827b298a59bdca7e3c6fb08d1be4d19193968cad524425a2
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:cba98a8e8faa9355532f2935eb9f1ff1e0eb2ae73525368cce889c7efed456b9
+  cache_key: sha256:4f1f6955e53b870c4c839e44e9756d1f1a24c09f45a74265f69f4875ac0d5aea
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1f7d62165120b5c68408fe6c9d1151e64908c8d306b710263ba42704e7cafcbf
-  cache_key: sha256:f51be3288ef84f4ad0dacdd6aa18718e3266babcfbec08601c6951b1b53e2c39
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2903a1bfa932400177198388314395e914efe4bcfdbfb47945e45d5fb0788153
+  cache_key: sha256:6d6ead39eb04fdc7b946cf4cd5e86e4fb81bd2e708100760c45b8da1120fa7df
   tokens:
     contract: 0
     skill: 0

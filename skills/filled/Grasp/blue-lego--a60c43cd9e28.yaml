@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c728fa67dd6c716ff1056d866016972c0369e42a5b2faae74fececd7dea4751f
-  cache_key: sha256:04cbab200a0da756f6a97b47ab13bf7a276b7dac4273b6e578375191e12e26ac
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:708decce1504f3ff5465a364a0402c0fd4c4379231230c51d8f87544f3eca980
+  cache_key: sha256:7a4bce30bc33527a0d98bd9629481628966fa93a31242e19e92d23948aa2202c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5cf4d22eb865caf789dbf5c14ebbfa2fe22a795a86274175e6ef32ca25f37177
-  cache_key: sha256:b30766bbe47626f9a600cee00239cf6da750825edce95af35ddf2e6c3001f44c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d7230c3c241a69e9e1ce4cbd73e67597c06588c36a8d322ae2b73c417281cea2
+  cache_key: sha256:8c55b1f8a59753b53078a7947af70097f40d9d790ef9a829fe392f3dbcf82b5f
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:25ba95e93d642e14c8c44fe94c95779d70cbaa951591b8ac457df0bde5be9a10
-  cache_key: sha256:379dc1071cda4e9c856a4ea7645b63dbc79673c5f9fd7e7323bc4a78853ed8e4
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:15c6e9950ef20d056030bad64c56c7336138f8e1b9e0b6331dd7a28c44cd2018
+  cache_key: sha256:f5bfc9d777248717aa9c302c542b891761b960c5b3f17cbb1ef9d9f1006d10cc
   tokens:
     contract: 0
     skill: 0

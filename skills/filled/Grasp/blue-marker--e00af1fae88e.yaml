@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3ea15f458b6d97f1fd769c84c0cd31f73053f930412389f3d89e6c11b2437632
-  cache_key: sha256:11799ef5f729b7bc0cd07bac9355cf15badf637b1d98d63d28e21afaf0a9c14b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d6121910b32a58c6a42d1d57e5dd80c191cf372803e8506e52847348e3ffb2e4
+  cache_key: sha256:2ed0d4dff90a71a968606a4682df4ba41e746a64823392993e920cdcdf4bbeaa
   tokens:
     contract: 0
     skill: 0

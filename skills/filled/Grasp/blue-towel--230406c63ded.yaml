@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2a591df21140459de4c0c6af65116ad233da16ae632fa30ee8bebc82c968ae3a
-  cache_key: sha256:50719ab9e22de876c261678cbb4efc8605fb2209d67bcd846c06536aea6a54cc
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:91b5a272fc7e5f00ab6f4d09227c45bf93e56c4ccba0198ef373ccb64b2ad0e9
+  cache_key: sha256:d91f0ccf70a280cd7b74225276deb75e9c751846c9e11d49fb2a1338dfbfa714
   tokens:
     contract: 0
     skill: 0

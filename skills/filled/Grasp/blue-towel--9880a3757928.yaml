@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3c5c5f5decb057b0b6eb56fc528a1cf6c08b4333c1147209a6941d570cc9e739
-  cache_key: sha256:55ec681538066b3da948dd8d774cdda9dd431d1cfe108386ac4592d48e1649e8
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a98188c92d7483270a4cbcaf28a7933828f0b22619c766dab3ce78a1447b54bc
+  cache_key: sha256:1b306fc310940cb6bd81c6880c7a2f03da322078323ec9eae5cb67bf9d983705
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:6343f8a95cd84a5f10bafb00a79ccb252ed686d27bb667d0f509edf14f7f97ef
-  cache_key: sha256:a0ecc5a5cc37dc6cb83ca07ab4c50505782f9e55907241091d326b3feae90e1c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:3503ecf00fa03055f9e81a5475f67175d9cfae894d79770b14ee415cb2834a8b
+  cache_key: sha256:cc3c350fb994117565d6c732434eecbb17f32f30465eb0b5491d4e438edc1e85
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b7313a5f598331e27fc25d652a2fe89e9b3cc6b071d80b893bbdb0df3491be16
-  cache_key: sha256:388959c6f6037aeb2958f6742c33dc09460293b9f4be9a0f1aeb675479bec83e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:160aa460a02ae62bed3a246fde63024b56f83c0fecff2ea1e0e6dab4c220ebaa
+  cache_key: sha256:0b20d22c6379ac27624f07b1184df6341b10a5729ac1c9d361731b2fe6ed3479
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f533df95f99c9de55a285230b1766e2a20ea964278a5ffb35aac2fe312b71960
-  cache_key: sha256:ed6af6300d2c36b134aade06a916b3e53d64bc8cdc4ea363ac9acad32acc2a4a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:60d1fbe5170f5eff1ccf61c4dc7aa3eeb1f52291c8c08ef49a36d072e7f9c35f
+  cache_key: sha256:e906aae5f3d9480de69f9e5c0af31ffe8eeca2b70739b8ee3e6c8518462125b5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8151cf222cbc82cc58b3731d43e1dea34b65c08ed3a8203c0e1a31a272ba0f91
-  cache_key: sha256:0aaafaae72daa8f07125ffc954d3543db1a821a836ea63f3725818090d959475
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0178beac9a47329e9203d0e05f2b59df655e041229fa8867a58d41a44ae0a7d7
+  cache_key: sha256:68d60ebd73cb2bd6094ee6d6228fdb1f44b1bdb2b7a201c596410c9d5b01973d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e12de912ce5cf966a46055c7bfa5af98beea0f3dad0ef0e9f3e3f74b9d6b0e9a
-  cache_key: sha256:5e11307cc7c1b40514b8d686d0d1455c8ce24264a719b427878b74e40d5e628d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:998c3731cdaf5d6adec4d71677ac267b0c4d070943149ab5e73972248a866da8
+  cache_key: sha256:3215e052eeec43b5bcc0ea6bc7281e4f42e7fda5a4b7ca73aa89f67245f265a6
   tokens:
     contract: 0
     skill: 0

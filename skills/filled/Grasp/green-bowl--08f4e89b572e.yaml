@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:080bf7339ee370d524624fc2539eb2398572fcd9b913d78606e5f4b9d3860553
-  cache_key: sha256:b29e4e9ddbd9be96df5178e2d1e6d780806f6a52bf81c03da0a382a327423923
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1c9b04fa192c452fb1e3a362a8bb564747d7d3d58565cb85bcc39dcc185bf43e
+  cache_key: sha256:a517a40164a5fe23fef31891e58f3d20c0cae520207deedaaad448e5a19f0a1b
   tokens:
     contract: 0
     skill: 0

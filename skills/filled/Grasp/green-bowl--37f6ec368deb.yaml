@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d817e8571b315863e854de35bd8dc62304ee9f9eca23b4c7ebd6582edbedbbc8
-  cache_key: sha256:768e715bd1286f62cb8f8ac23686e183b682abda5020d24a37114af7e2a132cd
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5b9e090daeaacde6bbfe500257c235917ff5cdd3b79e1960d30a76f60d62bf09
+  cache_key: sha256:30d7952cbc4a38d3bacbcfa81dd6487dc54260254b16e9cf4a2a286bfeb7a62d
   tokens:
     contract: 0
     skill: 0

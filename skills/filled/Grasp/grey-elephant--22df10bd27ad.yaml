@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5acecd3dab97a4a3f2fbba32fd4f84e253b8f43d90f3b307333517ca3c1645cf
-  cache_key: sha256:d9c4083d92eff3fd16e87ca02f097fb3159e32b1cb23cb6f21666c3d36eb48fa
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b368cd737f707e1932244bfef5c0845a93199a7d8e88cefec55d1972a136515b
+  cache_key: sha256:b41832c06be8997217eeb811a6584ab3e978cfd2f6f872c2e60c2f54e6de9514
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:41b15c0397dff8bd0c2b0d11821bb050ee0f0a17e193ddb6487574dd1da2a112
-  cache_key: sha256:98974656adf82f78d5228dc0b21dbe26907e571ff4abee28bb97b41917ea6446
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:382423e4020942523f3355d7d2aa058d674fea7a1c8383ba4ca52e7a11ce720b
+  cache_key: sha256:54b3cb472932a0452ee8d762eda4dfc061c18e38cfdab565194eeaa90d9c280b
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:25e368fb5a38d3aba57698135e868f6d0b7c83c28f96f762f9ed655b0a5cc747
-  cache_key: sha256:5b13cc439f2c3cac0d81aa3345db20f87928dda580370ea903ad9cdd3522921c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8150cfacc930f2f5a8544186c76f58ff644e5091c5dcf9d411cab038a590eb1e
+  cache_key: sha256:06f8532191526aeccab465e3420d4b5e91f504421d7656e5267cf9fac5c4ef93
   tokens:
     contract: 0
     skill: 0

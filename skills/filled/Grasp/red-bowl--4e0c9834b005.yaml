@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b278bfe1bed1673718d6da8406a7ac8bd181bc58cf21dd6e9f57b37c63006586
-  cache_key: sha256:8e667a7345d5f6167fc6bf0337b7f04a4ac9bf1b1cff94e917be9b16b240576c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b1a45b1f89489a0a930bc334c81a2a5b67cffd489fb96917cb78d9f970d1c960
+  cache_key: sha256:c0e42fe6685ea8be3d90d4d0de665f384a20948967e5fca1d552407a50d3b6bc
   tokens:
     contract: 0
     skill: 0

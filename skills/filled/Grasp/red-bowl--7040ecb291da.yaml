@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cac7f793a90948cc5e52b010d4a2544762d0829e2efb7528fdfc7523cc6405e7
-  cache_key: sha256:42bfef53b90d761c682e0056d67d37ddaa1bfecd7d6a9fe9d468a6ff58cdecca
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1ef720436a29e19f905c5b34002da3208bc089e0e26782f4165141a1c9b63cd3
+  cache_key: sha256:e03857826d4d992c53767d9b50dc4a2e4617c97626aec868659e117f535ee949
   tokens:
     contract: 0
     skill: 0

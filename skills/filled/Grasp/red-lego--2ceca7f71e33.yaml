@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8577cb150bd05e141d61e858ead8405c182e8e34c87856f34bafdd983349a610
-  cache_key: sha256:e9c362ce9af23c83d3e0c67741878f957cbd5d07e8933305a47a0aa08d1da30f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b950c7ba61a4ea5754a65c1e4ad57a9c61c7ad647c4b5170b42fe13cc34ff34c
+  cache_key: sha256:8756dee0fc7f8dd936886c1c3dc3006435e84294e93545f88371e7fe13464524
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c917486ab27a1e22e425ab55f15361dbab01031b404291a5009be49d8b6bc382
-  cache_key: sha256:ee6edaf858abd6f9cb618f917d10f95608f1c4ea08e9f5494e010d383793b5d7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a4b1e3f420a7846cf7cca8616b1fa11a02dfe7646162ae9d611184756ca610f9
+  cache_key: sha256:b14d02f9cf46d0cc896c1605da9745c0d99a9304d855edd2189b0d8eb7a16516
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5f63e4c37ea8423bd56ea27f84d5eb98be6af61b3b2c61328e821bcbac884175
-  cache_key: sha256:02c6a83fa5ec3afceaee81c03a7f01e2f0c4538810e232d07a678977b24c1e03
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:eba57c4c869ed2ba639deb3af234d3401fb029728921d3f159b472137a161411
+  cache_key: sha256:b1826e6c6dc80454a1f247651ce0175038caf73484ce9c943eb51cad82bf4df0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8a92d0b328d1b408117568a1195ea7cc0663895b904d4048942084eca7d99a25
-  cache_key: sha256:2cf95a931186f6f9d860702346524a7fa22984027a2de8fb2afff0033c64c021
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:744d05fee964fe69b49bc6fe806b2523951ec5b36b54ed67874eac1b3d72aafb
+  cache_key: sha256:dcd5ad2870a5a33cabfd1671db4c3dda5789bf5eaea929adf91d6fb6659bd820
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7b62ca852c5b00f9587388b6bcb3d99ea436017030e236caa8b535efd569d536
-  cache_key: sha256:8b702f6c3e62075dadbecaa3689c49284f9fbbcf18f81aca467dbc7f99be2a0d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:50fa3c3fd045075c633554a6148c496dccfb19f8c9ffde62a657982e430afff7
+  cache_key: sha256:45cac86f01068732cdb426c86a3485ba1ff554ee87a576566ad4dad1425feb1b
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1802bd8b1c41d174a4585f689f4e5804cb318f9a0fdd67b6add903e9d98d9945
-  cache_key: sha256:ee9693f94682f49fd344046ac208f249923b334629161da3205f729321b838be
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d0341c3a33e2644de3a2d5bd1f7f3d5ace16d7c27eb8a530b105c57d13c86f0d
+  cache_key: sha256:2883b4637c858d570c4b6406c40dce83a28aeab68d921eae6f37b89e8f0316ee
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:73475d736600fb0607fe6e0df4d46acacc04558404857978d55a8ce9dd64a6cb
-  cache_key: sha256:7cfb810b473520fee8beca61202b4a4ef795f113e97414d02e892be74a193b89
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:fc4e6643d04e186c7791688604dd3bc3a5649a1d6db86384ef4e09be03d0d2de
+  cache_key: sha256:fbd3c28e991b4107ea3c2c1c550bb0fa3b2c6fedd4c65695c2838b915baf219e
   tokens:
     contract: 0
     skill: 0
@@ -56,6 +56,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''screw bottle'': family bottle (name)'
-  - 'need Rotate.axial_grasp (rotate.skill:41) decided grasp_left, grasp_right, normal: Rotate turns the wrist next: only a top-down grasp of the part to turn lets the wrist turn about the part''s own axis without moving the arm.'
+  - 'need Rotate.axial_grasp (rotate.skill:45) decided grasp_left, grasp_right, normal: Rotate turns the wrist next: only a top-down grasp of the part to turn lets the wrist turn about the part''s own axis without moving the arm.'
   - size medium; contract normal upright
   warnings: []

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c4bfdf0a261aa7b947eeb0f6a6475d22fb40ab2c9ef84af77a0d841d54f17a44
-  cache_key: sha256:368d4d4adf8a5e19522f570ef0e9ff313ce98755c70049370ca3d64f68597c48
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1bd39684dce398d666fcacf79a38e8954d9d281a61075d566009901e53042f24
+  cache_key: sha256:7a77f996d67526bd9222f5b732563627d6b9a80293dbca03638cbc9db3c07a65
   tokens:
     contract: 0
     skill: 0

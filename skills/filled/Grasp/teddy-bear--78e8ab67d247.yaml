@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8296153b341dff821037bb31da4069f561ec9cdddb5e924887702e882ca13fc2
-  cache_key: sha256:8c759a208a4e752c7f48291bb94f87510207eacb9feeac9c88b3192454220b42
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e7ac65d5de42cc24d25878eb9256eeffe2a0e99a60c246313b2e8a6546debff1
+  cache_key: sha256:9e5aedc8f75fdd931bd172bb6e56ffa6a69f90dc1c9562f93633fefd9fab21b6
   tokens:
     contract: 0
     skill: 0

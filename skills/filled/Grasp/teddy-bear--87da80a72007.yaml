@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:249ba58893ab260f174533e5cb884310715d547e3d41620b3b0322b25719e142
-  cache_key: sha256:8acf498a1ed986c895686f9801389fed13df2f2af930f72b1cc65e9b58406c19
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:df08eaeca1b49d6e85963827a339951af4002c1668b9ec02686de7918a55391b
+  cache_key: sha256:baeebf0fc94ce3686a2e88c63e42c08a0cca752af3ffbbb65bdb390c6cc5302e
   tokens:
     contract: 0
     skill: 0

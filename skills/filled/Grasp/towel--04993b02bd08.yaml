@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cc19de5fbd3c774aee0d5e92e7f5d3d38484e00fc4b45fa3942f3c0b0b23012f
-  cache_key: sha256:411ac8f32abd5222335ff0b2d393e7201aed67a17ab88ced3fd6abe945187458
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:779df9ee9d13f21fcfdece3125a39ffcbc38a61e658c866c7596814d5673506c
+  cache_key: sha256:7e2c26a2575b6cb16c77f5cd8f288dc783a4b714e9be4e6474111eb563884ba4
   tokens:
     contract: 0
     skill: 0

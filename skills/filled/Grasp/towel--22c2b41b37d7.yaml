@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b953dbf872c0200cb2291846e47cbc0e22a5d25ac3371b60c0ad9b5187fb211b
-  cache_key: sha256:d1445f3d845536b55d0ad58f046153ae337c854d572791e8cf2486b3f91fc9e9
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b4cd6ac196d58fbf2adfd548887a6371cecab1a0fba1b16ac0a66d78c59a00bc
+  cache_key: sha256:0b5a8f9b5001d403944c967fb5f9ab47c85f6379117ab662344db5b9eef5d0a6
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9b2d2b735fdb72be3efc02fa387e99d45eec930ed032c350ee2dca10f866b958
-  cache_key: sha256:58189f3f1ba92598e27a8e92c4bc51a09bb8ad3e0bf0a476f6290a6b8099ebba
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2ebfead4b35a4f7aaccf80086322e0328d40037f8d67438ddd180eda1993ac0b
+  cache_key: sha256:06425f7812b4cfeb0f29b1a69f640c00fd303658c0a8c14467a215d2164c7acf
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5646061c45bab05f95efd550e3429fec457c903f87e3d16431962a02778e3300
-  cache_key: sha256:789e4c18741072003b3582f53b30f7a2edf96e97af00ccb650e57b96fdf6efbd
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8f707f5dbb18b9818bb919f933d8fa16a682b92cb9fd3789f31016064bda202b
+  cache_key: sha256:c293891c8fd71ee5d3d9b9e9b1f3ae24b4426b4e13f63a71d97a3b3b6f676230
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:29ad6b70683351ce0ac021ffb95c998f9fa6de32f8fa4118f74184d107575541
-  cache_key: sha256:434be8545b22818523dcec5023c4e0396bde48213265a08ddcdd4fa6af7a1e9d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ddafdd95346bde143b10aa948828b8f9b4518f4a55e64d10dc610a8824e0fa72
+  cache_key: sha256:98ad226a116843b977156dd810a037ac76063afcfc5b2b3ed59ae158ead9db14
   tokens:
     contract: 0
     skill: 0

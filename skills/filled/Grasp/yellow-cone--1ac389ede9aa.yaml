@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:550ec6237941f5d04e0d1c01c7301869dfe7d0babc52d9d91f893dd09c50b45c
-  cache_key: sha256:a76207394ca0f20042e8ea930f38159ab1b1c9bc464eee703116cdfdbff5b606
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9bb0823c9b27b2949ba95b1b7dcd07dbbc18f6f2d834b0abc80d9d595493b02b
+  cache_key: sha256:bcf5459a9e9891a1169641e7a61695058a50746ee6ad30e3831065a43e198847
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:69d0c07f4957ab505c49c5afcf7af8c22baafdd2d68640bed4918316709b7e8e
-  cache_key: sha256:00db77a7a4debe7ed8f506e4672b3614f0d922d52afa37bc428fb8b631c14f5d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d2035f7ebe7c2998f0dbe9f07b55d19f367de2f90639655715cb39002057e8ad
+  cache_key: sha256:dcdc177b1f69fc2e622d7d44e679461139d3d85240d88e88185df01c11c4a755
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2f1b5691d09b821f75db2f8ca7b0db6ccc4b698d29964d9b456864370754620e
-  cache_key: sha256:66bbfb44159efc293b6213321d4f36bf6ce7e804600eb2c88361a1a5ecd8a55f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8bca9bac8cdac1298ac9bd365f1ac1689c24763e34415d9588fd11b05dc007eb
+  cache_key: sha256:ec95a29ac0f4bd10f8f99112d84883198e3cb2b1ffb9d2e1e72b6fb1eff501cc
   tokens:
     contract: 0
     skill: 0

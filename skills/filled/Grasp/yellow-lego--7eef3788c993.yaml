@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1bf1c3e948f4c9c21ddb242d0c87a646d3150e85ebe1cb4f879db3b09a15986f
-  cache_key: sha256:6f1842d01ef49e9dd479b4e64b71f9e740f66ab23d34ff9cd8d927253a4f772d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a44d57bbccba68fcc58d659ef9acbe8895fd4e1d7954498245aeceb2945a84eb
+  cache_key: sha256:71312183fad9e8dcc059f10b2869375f1d24d2cb24c8d6b3a51eae7b3bbe4350
   tokens:
     contract: 0
     skill: 0

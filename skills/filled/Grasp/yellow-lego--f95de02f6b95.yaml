@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3de5eadfffe4e262185608c70654944e87c7bcb505d1122d9f0cbe100e382ce7
-  cache_key: sha256:e451ab03818a25f370a3b1a5278d840cbcb2fe6a02b7720f7c177a5dbc38bc90
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ed064a8ea653c188a4434ca095e47b5a0fd878b0dac4182ea6a8d7c9d8712b55
+  cache_key: sha256:2e846e556cf3eb36632d49fa8071e8934c402d3e24e71bdd0424f55bb6b4cca7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:53e2b18c2dba777ea142b6441368a2e569f298e16843b67c1824df3fe67a3bb0
-  cache_key: sha256:2ae29cfd81b0b6c812607ef5c18abcecf2dfd037c445fa929033e9770471ff7d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:70606eb3f17a6e93dd9467451a5f74527e9f8bcc7d71d1ebe0df1b975a22d3b6
+  cache_key: sha256:ac81258130000c359a55f6fdbac51a4ee30a1b7a1aeb3c28afb7a0e4468a475e
   tokens:
     contract: 0
     skill: 0

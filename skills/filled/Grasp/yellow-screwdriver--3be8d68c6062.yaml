@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cbcaa1a5b4a2fab367fdb62d024760d2b08adb8baa5b9c5f716ba309acdd154d
-  cache_key: sha256:9a1633e030c5d633af3bfec8b321535a65d18fe1909b0efcff6fa25cdac2e3df
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:6f254d3e391aa4198b2a51659113896846ab17320ed7a3906ad20755768ee4ce
+  cache_key: sha256:a6da9cf8a1af3618e3a7e403235e51fdfa5ebd49039c7377da7c47cef0e4ccb6
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:dfe304eb76ec6926b02b26a182f71d723f792a46577bde0bbec7c6c96050a9e5
-  cache_key: sha256:2ed7f9d732d8861b0d6d3fe8ee747cf390779eab9979600970cb406d890b94cf
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:36e71d22b212a2e737d7c7f146230031fec535847de4ea4bb3c98d2d6cbeedda
+  cache_key: sha256:fe93c218502758f970317b1f8443e388ed930ad3b154ef9194a27b585e5959ed
   tokens:
     contract: 0
     skill: 0

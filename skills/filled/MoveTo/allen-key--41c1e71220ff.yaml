@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:dd456d4ce979b2b48b7c1802063524a47066cdb4ed2b43debd6bd9ef5a18b46a
-  cache_key: sha256:3dbbd70ab9111aaaef0bc03ed18797e29205ab526fdff9de5e3c106a1f2bc2a7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e2b8f2d5eccb6f0b08e923098db6c69f1bb95f5cad4ed2570b496ad1d0a6c96e
+  cache_key: sha256:0ec8bdd5b8dd403d8952919746064d3b7a0f1573aa40909c8ef8d438037e9b1b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c1240136f015a233eb7e8743a97932b31c42bdec8e86d2c5c63765a60f421164
-  cache_key: sha256:b848eb98324f5e73cfca42f284eba96fbbacba442500ff1ed4160ec4ed0a7af4
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:4af26d29533bf4dc474d37e0f11ad7a6348d884e0c590377d514cd23f6811a90
+  cache_key: sha256:41311cf2e819933363c2dd625a125775af1a02ddcfca6a3db2ac8559dd1000a5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:104807250172a1ccf8eadee5850833f69af2d10b7ba21ea75c38ab0d31319a65
-  cache_key: sha256:fb819693c4680b12551b42222bf6e0753e1f611aab78440be16fc214c07fb4ca
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:f844bf8ff7b01515e175201e183eee44f3c86344cc062f58c23f62b052d2e247
+  cache_key: sha256:f0e849285ce726bdc71baf72ebab6573ce1dfe1e39257266a046873e2a1476de
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d43151a688111ed6c6de9690730125698c6336a56c2cd1e4e3f29d1a2ac7ec42
-  cache_key: sha256:a1d5449bb5f04c79e24bcfb0d5d57a9f50f0082194d8b267bca984ff62940147
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7d83a8f47cb503fbd50a705f0ea1e8475849df75dac06a41236718e48dda80bb
+  cache_key: sha256:e77ae0232ce0e56f038d574082c435a4bc545cbf1a32c5e45de856a8802c02d9
   tokens:
     contract: 0
     skill: 0

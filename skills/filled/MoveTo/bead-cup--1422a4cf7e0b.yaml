@@ -30,7 +30,7 @@ spec:
         offset: far
         tolerance: loose
       settle:
-        offset: close
+        offset: medium
         tolerance: moderate
       set_down:
         offset: close
@@ -39,14 +39,14 @@ spec:
         offset: far
         tolerance: loose
       fold_down:
-        offset: close
+        offset: medium
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cca56803709856f59e3a35e663b69772eee68aa83678108e917b1cc28bbd6858
-  cache_key: sha256:efec966389b9649c8aa2a522638a21a558758fe00573cf9f8a7f88f952e06128
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:dc37d5b342b2dad3ce354f92feaa5fdd7d11b8bc78daefdafad14067ec4cafe2
+  cache_key: sha256:3ed3c109a7b0acbe0cb397f375460927d7043b51ad787b9b1bdebcd420bd2c20
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:342eb8710fc17bd94765b2a6850da68c298d447bf2940f2e95a7661c3d7c9533
-  cache_key: sha256:3b666a09a31d6a4164ce47f34cdbd2509ba50b314c2907fdbcc3055555111e91
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1b9e0f13a60bc6ac0d6427ae937a2b77cfe2e4d68b585150a61c8fa1b29379b0
+  cache_key: sha256:b3584dd1187207f7cd0586c64b76c74f00e84d5f85c5c95d8975eddb6bc742d9
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d8c01e1afab49bd86dedfabd703ad57ea2a92050476309c2e6d2e83e9f0699cb
-  cache_key: sha256:7b06a095c6a99f03a4d220265453d169a461f824aeacc23d07c6f62456ebd81f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d66a6a39ff6c8877b58c05fcfde9d8e0cae1f5dfb4b652114c4c55c1f70f25b0
+  cache_key: sha256:4b38f72aebc1e173a50be1deec75e92cc5f54ce805603a295ae4bee3dde360d7
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:93f9296f4f43cefa0310523b5bc633df1c7c4e46936ee2295f5052b7e86cce3b
-  cache_key: sha256:123c72f83e1adfad1e41a3080f48d894a1bdfb2cca76403682728968a78c1247
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e614aec48203ab0965f4f968a3a6daddfcb8f125dc31f69cb1dd8a7d2e8a14bd
+  cache_key: sha256:72249d40c9fbd5896e1cf80220da3d1c6b0e190900c8673e2cd20691094fb70f
   tokens:
     contract: 0
     skill: 0

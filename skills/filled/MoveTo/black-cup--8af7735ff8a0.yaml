@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:a194b8222f7feda324b85f107a8b6e3f0dacaee4c3f6721ebbc20c7045434c26
-  cache_key: sha256:05428ff0cbf1c6a831706d665abb767932ac573e0b50ed01323b9db81de274c0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:fb12d7f8a9c17d6a0b87a30e64d972993dda681d8c244edad63b6eb9f1aa6e23
+  cache_key: sha256:679f6b989b297a1288b3b9112fd40aa18004097af9ff2debffcf79c45ce8787f
   tokens:
     contract: 0
     skill: 0

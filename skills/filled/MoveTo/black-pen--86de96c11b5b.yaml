@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:abb49d249f48d56c82b75f6f7563e2cebecfd8c1bdb7effc10aac6dcc9e1762a
-  cache_key: sha256:eb69f3accc0f6b0e2cb6367539bdae5c8d20227752583c08bc90cd716b0ecd9c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c6483c05fb9e0627a77a556c0c2823272a86e5399ae12e4c7287924c6a4af0bd
+  cache_key: sha256:dbdcfdaf6ab4c121c2861b063532d5c032b50fea71f906e378a6f7cf339aa4b7
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:449a19ca1dba981feb2e750b83c849365b0097a12215ee3d07003a45b19d79eb
-  cache_key: sha256:47e0ee3e57b5ad241a4b0fa862070cb49d128395dcdaba02757beadd8aaf341a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d3c4116fc0d2908d52d458bc464e7852366e4fad0786b4e7ad7ca3e8d80e4324
+  cache_key: sha256:f7fcddd67556fa3daa1dd18970a5c3fb99029ccc8fb9d363744366db322266df
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9e0ffb7fb5c6e811613090eaab26fbcd2422756864e343119c3aba9cbea79ec4
-  cache_key: sha256:901ce4a74e2db5a36238e8c270dec69806a554f7379d2b8f03e18c15e47bfe08
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9ef4e9b59cdecf5793160425e6f34641e3e957f646973ee3afa090b4b4572dd3
+  cache_key: sha256:fbf65e2559b51c6cbde8be5dfd169556ec2e1faf8f7ab0449eb73736bd78b4ca
   tokens:
     contract: 0
     skill: 0

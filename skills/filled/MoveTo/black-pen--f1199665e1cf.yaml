@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cce0c8584cd9121c50f3e787189e2f999cb70723dd892b0cab2bbc8bda8c030c
-  cache_key: sha256:dbb50b4e7d564be7b1a153e1c364c9863108c1dc2cae17b883e66dcdc5c567b4
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:05548f7918571d478a733635c602fb3fb90f59ad4483178817de86267ebcac8c
+  cache_key: sha256:e9a353ae7bca6d44128f2743f43c11734e665bc78c1445d10172b0739494b31b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:a790d052b91d049a11867526e77aa4783ccef0e7a9be7e75bc3da36f05bb3be0
-  cache_key: sha256:cee6f34d73b01233d55d06157c9ca477dbfc547a6aa779987990438c030d2b70
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:07a7ede635a60572ca49c1ec710fa241e347eca9acefee337a12bd7237ee5f0f
+  cache_key: sha256:f2182e5957ac0253d77621fb95a032e997a896c69ab3b4221f1b09e6bee3732c
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b2c62e482bcba96caeadf56d73cff0d99b812858ed91e6185c9893931dfb0cee
-  cache_key: sha256:c900df30edb9147772be6efbe3395f7ffa843973ee21bd39b5fa45dc0cd74f10
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7869372bfc46e120c05a72b470ee4e44f8f7d5553872e5877010ea77a9f944a9
+  cache_key: sha256:e28a32de430ca6ab58f15293876f294a314ac24f3529f85a824a824cd0189c47
   tokens:
     contract: 0
     skill: 0

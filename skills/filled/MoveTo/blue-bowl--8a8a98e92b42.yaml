@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:89bff10aa74a13b2d114f6e6e12848e33eaf28eb83740e019505d2111c9b237e
-  cache_key: sha256:54f3ab80125c6ece5331dd47c079cea55a8cb26dc147095a0612655d15cd6215
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5c5841d7dac9e4885a2890c234b3155e2e8b54ee7e5134ab25e5cbea4ca35874
+  cache_key: sha256:18783d72595cd996ebda7d0a1a16dbf6d3629f9e72ccc26e3cf7f5489631d871
   tokens:
     contract: 0
     skill: 0

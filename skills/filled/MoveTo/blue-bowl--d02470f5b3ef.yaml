@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:18bca29e2b3028ddd6f03949e006804fecea2ef091eeed747b74b93577f2fca7
-  cache_key: sha256:94dd8ec59f81970f09df67811782b4edf814ec03e4d7014efb9875ba391a6920
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9cfad279dbae620b5508b6ebd58cbbc5dcc1e1209b804dbfdfd9ee708a112581
+  cache_key: sha256:b37c27f686e7e49480992299d8e2448a9ac79bd7efb03d584fe66a793e6796b5
   tokens:
     contract: 0
     skill: 0

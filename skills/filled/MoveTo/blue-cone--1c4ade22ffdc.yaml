@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:6ca710bc239257481ed215a295789cfa06bc2cd44bd985c179ac47c45536f611
-  cache_key: sha256:bc5c7e44b23f01d72685f78a4acb8a770450cc1f61ce0b6b749daab17498ad2e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e30c62494378c7745c6491bf24e97acaa56672dadba650dcd277d1aac81b5c6e
+  cache_key: sha256:e1e3e9ced0861e2d152df43387543a5067679498552c26b463bf4596c6f20c7d
   tokens:
     contract: 0
     skill: 0

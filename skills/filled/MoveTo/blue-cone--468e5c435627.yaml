@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:72a848d034df4c75e5b9347f9d4f9fde5529d50446e1f85916797f4b732f822e
-  cache_key: sha256:c9309a22978076d962dc16000955bf70cf6aa984cba9dd23adc8d116915ff4cf
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:249cb582bff890ba51b8273e9dfc72273c17c310b3ea847af9cc69ee1a832e5a
+  cache_key: sha256:bc853123eb441773f9c171891a9dbc01f51ad8d5abef6a1c1297a4d011b4e640
   tokens:
     contract: 0
     skill: 0

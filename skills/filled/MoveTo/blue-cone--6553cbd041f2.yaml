@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:fb7619ef7e23f8dfe0bf78c6b61bea2fe0cf7bd73b92548d582089c4bb5d651f
-  cache_key: sha256:c1b8a69d9b24ff58f63866c23cbfc182268901e2605c97709dd723163b110eca
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:26da098f2d0607bc1ce0843b7bde6e16c81e9db64d79c71783f654bbac8c5a83
+  cache_key: sha256:e7d538f317e0a9c35dbbc37a4f3db6ab4656f8f7ad81b8a027327189171991bd
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f84add424f87cc2fbdf5cb8cce566f336b953ee25b1a7b83a9b90b2935de8624
-  cache_key: sha256:f0fa5cfd22e69721681fae79cdd76910ddd90b976c44b47d8b4c8da9e6f12be5
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b1d384457ca8aa7a92688c67c1bc57739dcaa0852811542f5eb135890d01c587
+  cache_key: sha256:e71d8c09b812bb1da2aedefc672738a001dee824d46da0847b3bd1e2e336cc90
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2058f7f6336a98e9cc701dc6773c7f08691190f0f8f10118bfa2d49ee539acd6
-  cache_key: sha256:33d69519ebe9ce26a8a767c9920b0d0b5b45590db3e0c477abc56019e3993a3b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:98795048cdadacaec287062c23a7476f44451344f948080e9cee5737ffb196e2
+  cache_key: sha256:c8e9b3c6496a4ffb6edb42116fcac900ea0ae53c5c54310881c67120ba847443
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:6ca710bc239257481ed215a295789cfa06bc2cd44bd985c179ac47c45536f611
-  cache_key: sha256:c88f8a6d044973627b78bea8e3b45d58df64558f09fb9fa1160bfb81163dbb96
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e30c62494378c7745c6491bf24e97acaa56672dadba650dcd277d1aac81b5c6e
+  cache_key: sha256:951029bd61a488c6ba0172c220d6d4050654439b8070312abb6eef74a2b9e52f
   tokens:
     contract: 0
     skill: 0

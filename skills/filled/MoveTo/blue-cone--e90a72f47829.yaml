@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2411de8bf4f71fd98eb8e7d1faa1c7100d06cb2d482ac4d036ab5a5ed6db8fc2
-  cache_key: sha256:132743c98f28cd194c6c657f3518e57edd4b31fdd6ff29b0f71252432077af09
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:313bc91a12d5a8112c9fb45f41e1c0c1fa503d8ec0cba59178bcaacfc2e8710b
+  cache_key: sha256:7461296c0e3c36eab29635d25d046dcf9ee421d603fff673b41209ca1d388e85
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:dec3e52297287ba02a76851f1be51e0f545a9daa018f675ab54b5f804c723a93
-  cache_key: sha256:354cafb2a6818aeb7b36d7ddeb95cf7e1f34a9c564677e0854f62add040dd169
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8c69510eb929922739365552da9595c752679a47dc0732554675c764ec29d1c6
+  cache_key: sha256:ddb0dfaa6940bc9a171e0b050d5a754f7c19d873191c0607feaa42bfc05db34d
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1940d741ab1066dd5afb6b2c01a2d203c02a71efc172ea4a0d363f62e7422c0e
-  cache_key: sha256:e7df95fac597c38893b0977d25e1de49c8f4d30a16065aa269d7e7e50498ae2c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:11616aa8917bc4ac98282641af732aa1234056d41c6c1bb20923613eeb87ef4e
+  cache_key: sha256:7a205e6f3bf043720cdb55be9046ca729cdba4f77b5bd5824957b9243ede9018
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:01267713720e25bf9f07f5ece194b83d7b8cb7beaa1c3d7bc629af4416999700
-  cache_key: sha256:cf3c050410186e46162e14594aad13cd8219c1ed6ad469dcb197e9f444725a21
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:91588d1de9c7230641c34e30aba8419e1f95ed0be01f1f02e736096b11d18bf8
+  cache_key: sha256:3dd42f016b532bef9649b47fa4c419dc7301e27d8d202fb9ab1a007d947a2c73
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:123cf487b16f3daa5aa71063654a9c8ba2592ad3a68ffe5cc5bb3a0b67f2a5d5
-  cache_key: sha256:6d70f41a044282e0049c1cb87dd15967d85d5a2c56cb27ae103df2be6d11b0b5
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:3ffd9c42196abf62a9175d90381cea1caa111398e81874f3b6a55c0269120981
+  cache_key: sha256:4d4c2cbbac7e38edcfd230f99fa9c3f02216560fe5010bd645e0abf9523ac008
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:db58075dbd5876d5aee2d7e50d731df13d4be635f758b19877c5f4adf1a6cf65
-  cache_key: sha256:3d5fb8ea5e3127a2a3ee74c3852471c36c13663a6a3334e4e7e0b597be861f3f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:189b2719affd036f615cd7afb5c53614e878021604713dfeccb37f6ea2a5d9f6
+  cache_key: sha256:b7c114affbf6c936d4e9776600c7bed4e421344900d264185b2149bbd09c8e63
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:69c72082bf83a2338d7bb4a2ccaccacd76c34d88061b82b0ded854e2cccf5d68
-  cache_key: sha256:ddc19c8256ab96ce269d6f9593dec1075abf1da636578da7e989af1073635fbf
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:345d7787a1752bbd4cfd02c2dcf5c328b50261198409bb51202ee6864c9c9c53
+  cache_key: sha256:37d1ed4f8acbbd02d939c20944a4cdb70a463f538c174dccefe09f0e1886776c
   tokens:
     contract: 0
     skill: 0

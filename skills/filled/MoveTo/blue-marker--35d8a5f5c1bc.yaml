@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:98a72f305cc3a3560aa38870dff0a6133f5727e4a061205a2f3f6bb3c71a0090
-  cache_key: sha256:313a53183f507dab961c0c49826949baef2aa10807c944009aae83dbc44fa33b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:59901a24c48656b59acdd21c98cc2d0044d03c030dae04e2a367259284e17fb2
+  cache_key: sha256:96d5aa7e35a0fced54ac13f6c604faac637513b066c6f1821a40b1e7b986cf26
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3871df69e7997144db7a6e013e0e4b07e5cac629281163c92178d35576c4fc0e
-  cache_key: sha256:b90594e06725b43cb7a1f1c985d075f47b0c55ace063fce937bcd86693b180cf
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1017bef733debf63fe3404690bc49dafa3c4875b200766d4ff7c5006a7dc4288
+  cache_key: sha256:7a936507126dfc1df1c26dabfde5a6695c9f0785c01a22da23b357ef971dff50
   tokens:
     contract: 0
     skill: 0

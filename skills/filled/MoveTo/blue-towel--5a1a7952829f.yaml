@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:07396885d568be2f09bd5bcf6e2037fa109c6047e83e39eece9e9eeb4ccda2cf
-  cache_key: sha256:c022e175d3a67dc4cf21bfd2e148aab4ca25d1397e13412df02e2ee2849d3abd
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:871c19746eeeb3f7e212bec3284f17a15cac29c2c15151c5a7b85dc10d6d1b29
+  cache_key: sha256:ceed591df7951f60f588a6fbb08e76a162d7d05a1707850457d72ad9f1e68d89
   tokens:
     contract: 0
     skill: 0

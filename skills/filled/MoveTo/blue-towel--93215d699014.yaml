@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:834fc033d4ff812744a6d064e06a1dddbf21e915e2a71098e43a1822bc33d0dc
-  cache_key: sha256:c3d0786a123511ea1274c570aebf3d06014daa6f2571b3b4c12d56b19a107b6f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c32287928d16c93709e939956ee01e2e900623f68bb753ecc3a7166cf5fcdb82
+  cache_key: sha256:657d63e78615e350aafd54ef928083338c3acef600a85f3b92cb241842b9ba86
   tokens:
     contract: 0
     skill: 0

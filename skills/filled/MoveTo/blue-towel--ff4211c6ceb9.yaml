@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d15be659d120885996da2c1ea1bfbe04ee983d2f6a110a9e81e320899c0dd950
-  cache_key: sha256:567197a92a7cc7a03a1d6cca48ba4984d6f052b0ccec990f6fa87e3587dae55e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d75a2ac4df7b30b0cc5991f4ea925b9efbc48ff40b8c3c611039fd7d7e12d163
+  cache_key: sha256:dc0ed4d5fdbce655d656eea32e882a13feff72f3da7f20f15e4219c7224228b6
   tokens:
     contract: 0
     skill: 0

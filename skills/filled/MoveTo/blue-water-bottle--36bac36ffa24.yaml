@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:17745aa46349bdba6ab78a2c5dcf5e4e7924039c1b5a4a34160ceab5f528109d
-  cache_key: sha256:cc59b0708eaa8bd74ed645f98bd7a6ec6a4b2aa6c6fbfd66ce7d78d17b16b9e3
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8a1c21ddc154f9a074597c318ac7efba3968e7d53cdd0c1289560c4df6f2962f
+  cache_key: sha256:07803efcb6c7844da158b5aefaf50262e137761f2630756ae44bcd99fabf6103
   tokens:
     contract: 0
     skill: 0

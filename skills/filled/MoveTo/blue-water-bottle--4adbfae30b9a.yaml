@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3e1b2ac7461a24ad79d9144cf5e4826b5a0ea69aefecfb2f9fc4dc9bb4369d8e
-  cache_key: sha256:cf4901a5048ba5539f3179406913109615b84cbe843103b96fc2531fcde61163
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7a5d3d10230f2c91bb3338ca44d9759445431859854d75b173b235ffbff20f67
+  cache_key: sha256:d053cbd0e4e40efeebe2ce33501262c4d8f666ff1ebe86de9e533db14c1eaffd
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5da8dfe7505087c0bb5cb362caed948acf9c04f5f3140fb7812e2c5392fe62d2
-  cache_key: sha256:f53b9565b463ae9b1581655f88adea90e59bc1fc058346cd994d8d3e65c52692
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2e34e21019710be235723b32caa4ffcb06b97d33706ecd200fcc3b81bf8e30a6
+  cache_key: sha256:be417dd2c61bc48f5ccbed14b4e63755a670242e0a21f9ca1425466c08699aff
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:19d7fd99484cc1162eb8eb6088a65fc6e4f7abfadf398f54a0690c9ad5bb3b15
-  cache_key: sha256:597c87649cadec5f7d2ad28679a633f6cc69c5adc617ed06439701aaabb2f2b6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:fce0ab33bb7149e491452237e6b3efa256e66265de4af91e3785d77b99583e60
+  cache_key: sha256:7e18fa7857f2c3232ca4d3c159bededa242eca1acab226d83550bc9c6bcf4629
   tokens:
     contract: 0
     skill: 0

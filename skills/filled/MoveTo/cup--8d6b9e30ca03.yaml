@@ -30,7 +30,7 @@ spec:
         offset: far
         tolerance: loose
       settle:
-        offset: close
+        offset: medium
         tolerance: moderate
       set_down:
         offset: close
@@ -39,14 +39,14 @@ spec:
         offset: far
         tolerance: loose
       fold_down:
-        offset: close
+        offset: medium
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:32b5aabcd88734a40cb2e6a898bee972d0e2a786c263fe501955503dbf27eebb
-  cache_key: sha256:2895792e2e36c9011140e5d2fb21f0fc7f778c1aeb762b575de33e29a756bcde
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7aedbfa2f07214a1413b5e098727aa55fa425a9e7dcbf8e2d412927ab1233d4e
+  cache_key: sha256:ac4e11f94be1bc07d241add508fdc008f5287e8b193a110fa66b765e74d5cbef
   tokens:
     contract: 0
     skill: 0

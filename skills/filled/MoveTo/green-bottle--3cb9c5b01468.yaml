@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:bd3cbe72770cdd610b8223f036780320bccd3503991fd2b6758fcfaeb5d7739d
-  cache_key: sha256:7823133b95f00d9ba9ba21647096cc009e0bf60c3e5ba79eca2d221b94ba267f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8ba9b2061d8deaa14332570c0f607e30aa58d9a0fc82775188b52e33320588a5
+  cache_key: sha256:cf2c98f4bc1b366f6199bdfc041e4da1bbf65a6fed50b89d3c9a6b2d8bce450c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:01099918bc9382f20dcccb11ce701f6c1a571e4271f2d12f0499822ba3862987
-  cache_key: sha256:9c38feda8cfe1b1db6d5d5936468279eee0eb02626086af18edf8f36c1446780
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2564cdb0d3697bcaf6ef65486e85da984405293f84bf4d16337b1b434da045f8
+  cache_key: sha256:fc809bac6dd6909d20dc182847a0b9f6caab535ee49e194c47faa404a738b180
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0729df80fa0c7e4551987e0f3f3c69284995d746d0cbd0a9e14e01bcbcbe1153
-  cache_key: sha256:396c149d36cde6be2427d7b12fb2bf08c190f366be67fdc50613d49e602d1afe
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:11365d8e8b4b4ddee9aef7e0ac577c26be4825b878b81de932334da38114ca41
+  cache_key: sha256:70af4269c90e67429c773968eeef7c0574f6d6a9ee5a82478aeeba09b3f5fc31
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:a8fed39702f85db6d81c2ffe3d0e64cdc8a21bbfc6411e855fd61ea155273a70
-  cache_key: sha256:75f41113bc7d1fe5b500471e1f0a87b6d8dfa7847cbb58366b37206673959eab
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e69c8a2634a426b324cf1da0ebc8ecc99c43264bdcfc787fc861b172f50a4bfa
+  cache_key: sha256:71a2b4099df1dc85c2941f30f6f6cd2e91b8268c27b620abe67b7a8917032ae3
   tokens:
     contract: 0
     skill: 0

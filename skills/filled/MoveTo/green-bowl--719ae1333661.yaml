@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:93a9235255b51c72635757704ef14590f92b41dff1e85d3ebc4fdb8b0d33294c
-  cache_key: sha256:5bb6f65d17cb8a29f2c2ede6545e5bf8460316685c6bb77f526c937f86c590b0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:dd721cf33510aeaab725937bc6eb1c665980f81bfcccc859589b98412f5e5a94
+  cache_key: sha256:bcf3e7845e783c1993318c34e7abf59f386cdad99197e72079d31b22d0f831d3
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:bb75c78ad677391ac6a75ecf3c387f6cbb23acbe59c7c93b59b70079fedaf9f9
-  cache_key: sha256:2ad6e35bf3d9fbc313225f4e2fb7f3133befe0b387a15e48d1bf79b89602abcd
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:562a5c0a40a496954adadc2a637ceefbcd326f55ad255f5ff375d37737ba880a
+  cache_key: sha256:b6e01d9c38452e29e19eac2f9ffd305c69f1095a452056028b8ad622ad484eb3
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7fff39119b856de2b54af3badf99323fb281dc5db9b052b16aea77680a10bf65
-  cache_key: sha256:1198cd315357ebbd3dd53bde5d926af9ae79fdcfc563f04f7d6bb62e7279a769
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a96414063dd559582ea4833f836d1e657451f42c198d64397f945139e754e654
+  cache_key: sha256:c2562c2e42d0d1894dde25a0818b18f6cdc26d4e2cfd7b5ad00e1a45b9622d65
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:6e5537803eb1feacd962aac0687bde167264fa296b425ab58ccf0f3c1b25934c
-  cache_key: sha256:05668a58faaedd7aa04331372a34809fca76da7c952a6284f61242c5323afefe
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:4bd2f033b6e402834a5f6a62437a08432aa40b2532d45c02dd77f04ac4abc4c9
+  cache_key: sha256:e5f7d0aad158562c7ee56621c53f3626cd8a0b90f13bc16e952cacb8a127e19c
   tokens:
     contract: 0
     skill: 0

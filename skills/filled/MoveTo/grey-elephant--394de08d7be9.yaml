@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0c4b989a73529f0d12faaa46c70bf47b41c275c7cf5e7e1d18f340f9c087d754
-  cache_key: sha256:2a8aae7876a31b126bbcbb624bf57a3b8335409512736290ed7d312cd2bf4fa1
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e71aca63dc11336f6bfc84c8c2af1738fef14a63cd5433dc0ff7a89846ec7802
+  cache_key: sha256:da0f11712dfed1993f153d41ba311a1bab72abd01f622b4bcf14c56045dbce14
   tokens:
     contract: 0
     skill: 0

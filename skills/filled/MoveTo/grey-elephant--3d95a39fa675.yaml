@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b16e149f5ea7afdd720622f2f893dd70227229528f532776d78e81f7c335eab2
-  cache_key: sha256:ef1d80aefc58ab44ff90660a78dde4b965017fe3a9960e898ad63f617a05ee9b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5e325f147f71a7a95ec711370768854badd7b6e5beda70976cb52bf7ca35eda7
+  cache_key: sha256:0d4169076409f0425c04dab7fc5cb7e05e425cec36dd2213a5bf9bf12d008d70
   tokens:
     contract: 0
     skill: 0

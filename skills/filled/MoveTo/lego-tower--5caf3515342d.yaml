@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ced7d95bb12091ca9f767963295fc391c3e14e340443678939b134260a67809d
-  cache_key: sha256:ff43baa98a202197dfbcbc4b5d5b38c4cc2e73db289c7da544a0ccfc777febe1
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b66f1a84b7f114092be0bbcfe5f0365ec33073d3c6c242671e153fad25594dc3
+  cache_key: sha256:e8c693c8a8a391914e090ce2af9ce45fb9b7dc1494a375d52fac42424d2813ef
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f5cc392e1a14cba6b543c6864a11e993b49e86837b686c7b3fadb4fac02504e0
-  cache_key: sha256:53e9d9dad2f9aef56ace0bf37400a1b6784970ade5e768a53b2f4ec582300bc0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:f9c111da857bc8775a7450e872fde16dedc66235dc42071db7ae0240453598c7
+  cache_key: sha256:ee1be07bbc3fcfc61f4aebca04d8c52618cf82cf1c1f60bc6a8c79a800a65423
   tokens:
     contract: 0
     skill: 0

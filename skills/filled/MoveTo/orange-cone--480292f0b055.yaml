@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cf582a94512e8fd9440abbfbb8e1264519f5cb84fd95a5af8c4201f738e9d971
-  cache_key: sha256:4f4fd73c9ce981d44a4270c54904968160fa744a775b741d353be7f8c149fec6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:29250554f2ad6d432692aadfdfa44e38e2b392220fcebf44c412ddbf78b65dce
+  cache_key: sha256:8bb895bb52dcb7c4a721e9c93f364ecb12d3457b4adc687e8f965bf5120012fe
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:161aa2e3439e857812138bc02744f8c7c44f36724d0a3f05803fea722bec65ae
-  cache_key: sha256:6c96620fcbbeb6ab0aee8cf69c7f843af2da2754a3d45a791741774bd3f39c14
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:6741a463f16ec9478f624ad52ebe80ce1d058f2fa82d61d0170d32dd9c032e67
+  cache_key: sha256:434c36e1c932beb7a260812efb2f813660e4dbfd6aa45c805a8914bf6494eb84
   tokens:
     contract: 0
     skill: 0

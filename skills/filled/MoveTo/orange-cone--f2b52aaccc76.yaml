@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3a1620542a7ba91e2d176890ab5859532321bd6fdd2a8aeaab71f862dc8b3cd8
-  cache_key: sha256:d5e0b820ac341f5470cdcdbc6a4e8453494942894e365d1adf743a72a76984b8
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e4a794ef3efeeb6a7696bace1662725ff6f3bfaa3054de9b7ae8b75e919bbccc
+  cache_key: sha256:5bdc7c495a5e396aad49fe7d684b5c377d48571205cf5255d95da0f9b7823794
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:25c85776c632e8ec767f177965bf92309b89be6d491f6a6186b9d32ab960f37a
-  cache_key: sha256:0c5c3eaeb5d5ff5883362ae6c1f5deb5c9b519c2a87742eb3a71c4876c09ad6d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:4241cc6f4a3e3248780af9cb83bee31b84618353a9308cbcdea4e9d4f3a703df
+  cache_key: sha256:e63e648fa51a9a0215d2100442cf44ed17574521ffb4b1e605924657bba3f3f1
   tokens:
     contract: 0
     skill: 0

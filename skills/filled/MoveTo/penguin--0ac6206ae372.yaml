@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d4b6bd7762aff9c37e50c127af9893295e51f036c446524e1fe44b049d716244
-  cache_key: sha256:3cbc4b93463c5e9f84ef9fac14fdc9f909b73a854f2e59b3b422bbe895816776
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a2928ab1174ac2527f42b596b6a35ba28f41fe7c4f77aef035b895e18b0e5c13
+  cache_key: sha256:f336b383fb63f197a7ea31db37307c202a55faf22391bf8e4082c04fc0e77f74
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1f1d1643114882e2c8e39540b94522fc0509f16a1775dbfa73feb3c006c11f4e
-  cache_key: sha256:4ac88b03d23a581e0d1ec96805ded3459347dec3884ef517d5ee86e6e00751c3
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:eae89151975abfcf3ff98800c1942fb7cae3ade9efe56174baf154a4f9c2ee6e
+  cache_key: sha256:b0a9a8e4d315c9f2ba60a819a81b76ee64d7acf84bbac14aa3cc5a6775fcd29e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:28d34799bd45c50f5a84213ca2a6849245e42c6d3262db86fadd2c438d7e19e5
-  cache_key: sha256:9107f40fd9487893647933acc4d32eec02085ef978e852bc3e14e66837745090
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:97a86134031ae4aac02161fa1f9f7b202cbefce333ef5cff7b1c8238b843fb48
+  cache_key: sha256:6a96acbfa7fb32fcd2f114ba283f2fc34a4f00dbb188180a19c5c3bb143c2746
   tokens:
     contract: 0
     skill: 0

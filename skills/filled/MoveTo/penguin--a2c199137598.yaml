@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ac43d5312c2467a37dd4c2dd0948300ade411ed8e630e0696d2d11ccc3186f7b
-  cache_key: sha256:141af14cab10bfb733859f49d82c410eadd56aeecf3ae5974431c40ad9d1bd5f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:742770c9708140aff01ffc38ae89f83a256cd30ac44b0e6f750621311019931a
+  cache_key: sha256:122ba05c2800fb1953541ca7d125372c9e8abe8bffda63764ec11720168a9f21
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:be6efb99d9a283ff22200dc7ebe8aab36f98d9bfe5291bd0e250d3defcc5be2d
-  cache_key: sha256:c32f7322aa5edcb3d832bdaa3a4e1e13ae0665a5ee643c9a4ece582ae5907616
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:cc9ea52f65776a5c3371e3a803a555a4a8c0d97026f3546fdb7510651786613c
+  cache_key: sha256:a220fd706be2af390472e2fa318d16efdb3b6af230a770c26e0e01d7962ae74c
   tokens:
     contract: 0
     skill: 0

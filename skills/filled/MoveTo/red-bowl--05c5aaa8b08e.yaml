@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0adace77798dc1326ecd0adfb58b6b797dde4a06c49f5ab85d2e380f74d56d09
-  cache_key: sha256:664adcdbd37c6046c59df3d7dbae0620378b39c0b933bd72c6fccc2edcc9f85b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:df4ba2cc3b0fa790fa122f8fb53c59cbb89a997d5c2eb5d7361bb24128db1de8
+  cache_key: sha256:28b3d01ecb0c23abebc3627a787c7134f414c3afeb9ffd52805a8fa97fdeed6f
   tokens:
     contract: 0
     skill: 0

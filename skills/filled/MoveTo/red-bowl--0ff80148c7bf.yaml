@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:08406f8da2b32c87c7db4aa43ab33cc3251d11b517b57338623e15a448bce8a6
-  cache_key: sha256:69d52c243f4baa510e41ceaff403a6995d3c9c4eb156edb2157d86413286824c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:629bedf443c2f6f3d989799d503a94fa9b9c5bb93ce626139ed97be78c5f3d9e
+  cache_key: sha256:62a5edbdf7f3f0d15b1fa9a9e645a787ff145ee4a312b779eac5750a0a055041
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ddcf02b156ae360283ce109c63924027956bffb8af19d757723bc0e897094c61
-  cache_key: sha256:cf96d596c77c68659c2c2cd7ad6b3fef9ec9c7bc891ea2e1e056c934945eac56
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:72f517068e7f5f12aa234ad6e911fbcaf45952e29a502ccd4e44bf5c5ffbd488
+  cache_key: sha256:19554074ab938df56ad84ee11758cfc69ee8c8be806aa5ba347dc03e53bbf40e
   tokens:
     contract: 0
     skill: 0

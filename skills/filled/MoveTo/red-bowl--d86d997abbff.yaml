@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9eabd23fe1910a1bfa0b75f8f9fb0f14c1a16d3c1d726f2c51c08187cd41fa4b
-  cache_key: sha256:94ab41a3186609d29d7580ca2077d78f7dbb5ad853b980c2aae17f731166eeae
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b64298998d235927d6306f71742534b50f593aadc879be2ef9b81f5bd58c44f9
+  cache_key: sha256:d7777fb674ce8df26b9647a8ec3703596c715886f1f8a78cb626f4f0fcf36ebb
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:57ec73c29bfd13caa627e1f3b77bc834154c67e59e0d70e33ea38ed2222a7e46
-  cache_key: sha256:07d229c8b9c91de1c9d7e35c2141d1498aaba4ce58b1993d7b4708a722a3d99c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ed94361839e3da30fa4c0265cab96e888bee47caa8232bc3f0a7cea7b78efe9e
+  cache_key: sha256:835cc076cfa6d709707a46160ecf6f75808af9f667c6df74df985d1b27206783
   tokens:
     contract: 0
     skill: 0

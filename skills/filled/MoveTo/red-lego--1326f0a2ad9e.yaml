@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:daf2dae7e9c8dd97a02d062e20f69702be3748b8a613967f6623ef3ff4776b92
-  cache_key: sha256:55e0d2e9b1bd2cac9980ae3e26c123c8aed34c8b98d4f6d68e0110a4f7d4192b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:4ec451e5762d289f52479e7f7e0be5b68fec167ef025465020ffcae5510d8b31
+  cache_key: sha256:c870ae861465fa8b5cb7d3c73025db57f77fb1529a850a39a3bda336ad0abb99
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b706b29b529b6d104846410fb337f5788004c7b819a68aa357c48996ba8e30a5
-  cache_key: sha256:b6215cdb4a7948ff71f37bb2704f0a524b4b3ad4c2c837a24c10ed8d23bb9ebf
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b3247291e6ca5b58b1cc4e9dd4274197af34abfc6b51c65fb50f5494d8617f31
+  cache_key: sha256:ed24618adfb72a61eb1793599aad351800d71c1ad8bfcbcbb91f40735ae21f2c
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ff569c2b394f925d9db0a2b30108bbbe3535475a2612bafec93adebd0dbb7cb7
-  cache_key: sha256:ac8ce3ef48678b0e9eff76457f8e8a5452bcfe888dbc259f8acd2af5246ccc03
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5992360b71d9295e646d47ee7453a5028001cf4dad910106abde87d6d519b567
+  cache_key: sha256:aa8c788b92439b1752b499a81c315e845790e2ca7914ab053a49c942515d6dd3
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:40a43cd8e1e59ce06793e05c0a760390b4a2cffe68caf40775536a116cb61bf9
-  cache_key: sha256:549c620a34cacffe2be017e2e65aba96361110b94ee33ac740fded2c5b8d0417
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:38759a45a172e1fe23d9cc82bc14abed9a029782441232ce773a66abaaee009b
+  cache_key: sha256:f93a0ca8effa2dec624ef04b66fe1a7df15e04e7405f263f36401dbf972d60e2
   tokens:
     contract: 0
     skill: 0

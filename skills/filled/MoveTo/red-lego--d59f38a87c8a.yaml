@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2cedd8d1976141aca6419da7a97a03bbdba7ccfa31a9d8b3acf019bd296d07e9
-  cache_key: sha256:40be0079cf3412ead0cbef5f007f9e7eb726d101440c71bd28e6937fd2932461
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c3aa67c443f93fa482ce9a0960f3e03ccb50d6b0d349f88e779a912b7ea7ed50
+  cache_key: sha256:1140cc700cbea84147014f89929e1f659857ee77a42c6203dcbb253f19bb80cd
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0b2eb6e1df26a3d490c058ba4dc50360e6dad2216442352e5121fd14443b3b77
-  cache_key: sha256:56e7c11856b6063b40d22dbaac5b9208685dd623ef032a64424fb2b27d42e957
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:35f021cffaeddc4b4b105e7de5e10bfbe5aede92dd40c41d0e7985c50f038663
+  cache_key: sha256:db4ba9eda73373e1445e2723311e8d317f9bce7817c39b8f4dc691b387807b7c
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cd6da258a49571a3ba2cab0630d1aba7f4807091dc5f95f05795f87a0e1bf146
-  cache_key: sha256:dae67e7f6e2c9a9a32647c997d0c6c2bd666a1f19a2ee6cffb81a5f487f5cc7d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:21da51d094cd98e42a3079d2deaaf0f6abf4a41f027b75fa622b1727cf3d9296
+  cache_key: sha256:97a932b5e99a99e14862a858074d7aa28bf2db15c07701b5242dcfa667fe3235
   tokens:
     contract: 0
     skill: 0

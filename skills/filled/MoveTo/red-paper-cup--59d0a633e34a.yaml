@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:a26ae50d825900840b343c11ed0a55e441cdf2afc974ca072d60adf3488a148a
-  cache_key: sha256:703b5322fe3284a026565a58dd9c3ffd73fc2a11ab93ac56a28187853a207827
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ed0e55e53040eb2aa3527efc38ecc8d44ae01acb72ce2445eb51caee31bc32d0
+  cache_key: sha256:734995e9c27d6120599fbecc6ec0f5745f0b8193989ab855ac3c50bfdbdfaaf2
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d5c8fe21992652b494919b4571fe8637071eaf5e8236fc65eff8eab11865057c
-  cache_key: sha256:96ae810c5f2baf073c61e0b651f5a8a7436267b35b3cac4e89f179ee86563669
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:fd86fdde49fd38f62023eb6f2e74bc5be330c15e45b60b60cc45fca8191cbbf2
+  cache_key: sha256:a25520801fb9040d0e8e69b2739a5c20848f63930c196ea4423405d05bd21d11
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0d8757f65782fc7066891d1c0d3734214a6b6fc3652bedd1c310d8ee54a9d9d1
-  cache_key: sha256:d27d4122dcf9880e21f15e8adfd13fbb7ed0e174f6d9cabe27d29543bbe0dc5b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:63e6791a9d4b1acffdcbfd2a42f553b10e19a705f6934e37fea04bcb212338aa
+  cache_key: sha256:45f2045421a2d0acb6709bd796f71310303cf5824dca6d0057fa1e0566b3969b
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:056482b027111257bb2e6a200cc9c6860db9785bd07a4683a46f8f0850db8e6e
-  cache_key: sha256:ab4a913c5b94ce97978c51ac56a259a5291065b54ff874b1ba961a6c6fd397a2
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:86c22978f23f0c9183912b01fe6e11d5bc66dfab35f5126bd9b7ae70ea5cd73c
+  cache_key: sha256:351f95db4461adfd3cdb67b569a99f168b2b5a8e9c2a2d2356f5a56444adbd1b
   tokens:
     contract: 0
     skill: 0

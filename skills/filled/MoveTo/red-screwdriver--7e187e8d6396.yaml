@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:143f10f9c9ed10c52885f02c8df9b48a7e3f30b219cbbbfe9281fee71c7bb87e
-  cache_key: sha256:f5ca074044618c2c1b5ea6a2234197dca236363d0d2e7bba286dcdc31483f878
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:284122a610d4987be037514ed0f69a726ea6170b29a21d47ea734b8eaf06a4fe
+  cache_key: sha256:79ecfdf69430a4fdf5f1410b6f3b7408278f0216df300eda08c22330227b1476
   tokens:
     contract: 0
     skill: 0

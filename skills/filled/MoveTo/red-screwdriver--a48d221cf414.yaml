@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3efad8a36d1a1e46632e5ae78b52b88544816f0b917d48a80bdd7eeb37ca5307
-  cache_key: sha256:9d1db14cf14309180092271b532432705df5a848aa740cb9ae07c0d98fed0caf
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0234a96b29983be4eb701053c955d23d8c6153971fef8fc5f294f7e012085a4a
+  cache_key: sha256:013727ee552541065c76d7a4105aef2927b5cbd7b885cfaaf8bb1d221ef0aed0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f1dc13eea8d5c0f6ffcefc6e4aeee1b5fdd04b43c6fd584467775ea55792c687
-  cache_key: sha256:71c63f29c0e13be0f3bbbc5a0a058cec099c789a6c85b0c823bb3cd0e3c8c0b7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1170d54583344fc6fef6d536893daeffc5927e141e7ce6537069c01602ad17a9
+  cache_key: sha256:6accc4a44582614e8f97c705707ba4a5e493755968b79474178343225e692a43
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2b163dcf05b1a5b45909e57e627b2b7e13d9d7c1c3f00fbb49f0b6faac2ab4fc
-  cache_key: sha256:aa10ef163d281db3ae00dc56917cbfd61345e53a184f4194ab9859924be8c91a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:90404d034fe9bc1750caafc0773939721c007f84afea1c8018ee1b5db6ad84aa
+  cache_key: sha256:829a09572923546949ac3d35a1ad56e692fdaf4ebc49431086f834b22d3426e6
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:37a0d964d99147f0a705e5d35c75bd75275c4a847c33156c5a166bdb47623b65
-  cache_key: sha256:76441a96017fdd3b170e6f4dd7b1866174614c47236ade5a3dc04bd9dc2eee69
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7111089ae3b4898f7140d94a387ef61e5be468f8208bb1fc9d74d70dc4d52e25
+  cache_key: sha256:95f17339e110d96edabfd153b06dd218bb2846ec05fa491a4a7b7b82b53a62e0
   tokens:
     contract: 0
     skill: 0

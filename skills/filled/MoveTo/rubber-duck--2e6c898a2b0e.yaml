@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c1cfee778203a941e68535c11e83b2c08caf3169cbb7df7cb6ed82e5443d95e7
-  cache_key: sha256:27550c15402d16ee3751558d02e2db24863304fda51860c0e4df7c95059990a7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:eddd4a065d29141eda3dd29a0ac704b594213297ddedcbc3b8b4ca805c484489
+  cache_key: sha256:9e8405c9d56cd287d0f1cedca95c5c3ba0d066496554c14aff7d6176049d81a8
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8b6ac93e20751e155e83f635921ce55e7d873cf1fb88c80c017d6ddfdbec8bc6
-  cache_key: sha256:c59939e4d77a2ecf4a407ad8283e57123e2cdbfadb5dcab08ea2298f72688ef9
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:4eb6b5cda49e57bf07a862716989442d4d228505aa208ef11497b155bcae17d5
+  cache_key: sha256:e65a5536e828d5c1ab979b32e7d1450db7369ea0e936a027885278e65f967e87
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:aa94b8c2e5ce67e2ee1f325bdb995e2c401fcac1f266c6dbcb0414346913daa9
-  cache_key: sha256:1bb8576d348172d0742e728bc0bed8055ecc49a2962c606e2a266ce40b8a1529
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:362f0be68f12093cbbc945bf4455bd2a03b6f8143fa83b9a6df99f2742461600
+  cache_key: sha256:a7394246c7163dd9d3bdced37689369bf99bb6257c2e53bc3d14066efbb8ec01
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8147ef48cf1ff07df668364d6e1c0b2e5d14d84f4d1bfaccb4b3ff1c2dd84429
-  cache_key: sha256:e07605c13365519223b3d4dce648a5ab889109e2819af4ef3509cc3cb3e42b0d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b7755a2e746e8d7a3420cd0f552f03d29d036a2fdddbeebec52288a50e26c102
+  cache_key: sha256:826632e2f7b0474ceca24555bf0fed078ff1c22b8782d0bed9aab6458c8ff15e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1fee244f11319b65e69f6aa6caf18d83f86d4dca07e9ae049df4d69dfa6b0f1a
-  cache_key: sha256:ecfab03eb82bd22e86bab0adcdb8ecc2c891be69b757f6dfe57b78ad3142db9f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c0830bee16c9baece4f7043f25b0e7012b07780a757a6e5be97a2005af1e4f69
+  cache_key: sha256:8d3b5ddd09c0d7dc9e19b5ccabe585f30e5c73d660964900c971e1170110224c
   tokens:
     contract: 0
     skill: 0

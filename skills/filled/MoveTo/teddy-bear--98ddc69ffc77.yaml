@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:789777a62abedb1a6c9769f8fd0af843c647452429a675345db5a5c5614a50c3
-  cache_key: sha256:a707ce7ab00ca7d12ef2cc932925461e0abf9d4764d7de2c21767d7dfb0725ec
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e625beb7121e1c0439e16c2dadf72c3f7e4bc9aabef7b2449ad6c729ccd31b2a
+  cache_key: sha256:f4801302c25f15e4533d3d5a7d13a951c641ffacf7a9aafe1adc540a7b0b5aae
   tokens:
     contract: 0
     skill: 0

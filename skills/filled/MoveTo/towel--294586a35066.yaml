@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3bf3acf246ba2b0c28ab69d797382cc6892730de9dcaf97a98337967bf78f7cd
-  cache_key: sha256:53bc6a8c24596b7baf6e7ca15feffc23b6929b8a4cccbea17b3a149a8bd06abd
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:21d7793f6481d8373e2277bbe43dd607a84fcb929374e43d42a122298a703fe4
+  cache_key: sha256:13ed7e937e0f1a9f014f8e066eddeeb7fd48e3c390a6cae4b367094772aa3228
   tokens:
     contract: 0
     skill: 0

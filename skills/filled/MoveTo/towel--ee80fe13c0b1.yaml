@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:a12a10299c78fdd6d0241b118ac7dda8306184d3d17b65cefaf0129f3a6cbd1c
-  cache_key: sha256:df542afcad38a33edec9e13103bbcabbed98693c0cf95d3c9c27cca0ca49f7e1
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:983509a930085e013332119e2ca8a83fc2eb87928b6dde39c28168dca5913065
+  cache_key: sha256:46193a1a300857c6e555a7e311710be908a007d7afb6d35405fabe11ee9a829e
   tokens:
     contract: 0
     skill: 0

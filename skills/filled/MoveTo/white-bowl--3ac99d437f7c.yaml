@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f012b918cf09c2d83cdc87ef9f57d16f736c77e0eca86f588672ac913458d02e
-  cache_key: sha256:7484c061e3b71696107d19cc3a1dc04c1d661f878de84aedf93b4c1c7f80a3ab
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:70cf4cba594699bb99a9057ed8667ee5735b9005f69de04f9342622c296ab1f6
+  cache_key: sha256:52b0e55c13b5ba3c6a5da02cd75bfa538d1719c5f0154431c6490cc3c1b5b325
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2636f7bce7d44ce91d27391b11799da9ed93d17d9dcc98dc2c65021c3f6dea27
-  cache_key: sha256:5bee64948bb13935202731f0c439605e16ac9644b88c9577fc7900dd83415e91
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:32f4b1538b83dbcf769fb86c3b00eea18e8cc2c67ac8fdffad0b4879823bc712
+  cache_key: sha256:fdef40be7efa7859c9662dd6afc72526d2254685fb27e01facb2c17fee473ec2
   tokens:
     contract: 0
     skill: 0

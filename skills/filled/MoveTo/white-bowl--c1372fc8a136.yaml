@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:df1de7bd76a1c962b92c2262b6307075ccf1ecc5e112e211f745a5afaba3b16c
-  cache_key: sha256:6bb5eaeb5ef4b4892c361a1e299f0f161a6c2ef7bee4faed131429ce3d07c5d0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0a8a440768ca6ac8f0bf55b05284ff586c6bf578dd41a9fdc8e3cd1721b33a86
+  cache_key: sha256:7eb1753856b61dcc9336e566ae9471a56aa3a9b5204f2c434a0aeeaeeaf6902f
   tokens:
     contract: 0
     skill: 0

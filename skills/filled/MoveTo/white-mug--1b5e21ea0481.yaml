@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:86edba25943ce70619c454825b80a9ecbcac55607b02aa513e03d6dba0548ac2
-  cache_key: sha256:7df81a7f915def326a00db27976291f5f4c19ffee57167fbacabd48d34a55ab0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:baeecbcd2b31f1fd70af4b1519a9eb60e25544fab245f1c2f708cd28b5615a84
+  cache_key: sha256:4cf6d76d8afeb6f3e7bcba877f810cf58efa995df6966cff8eb55818de666039
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f3135c711fc7848387ea93e3d96d761dcb3b99bc5d82842a38d7baa5df152bfe
-  cache_key: sha256:0ea75c562e461109a87d348b1d8cb545c56b95dc9b94a7eec2573b4467867be3
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0d763f8a05981b7fafb5fca992bfd3225e7d4a50f2280f3d96f4dfb080a7cf49
+  cache_key: sha256:ce3e28c45938042c6b079198c1d7c8428c1c7c77405f2e2771e5061a030a52a0
   tokens:
     contract: 0
     skill: 0

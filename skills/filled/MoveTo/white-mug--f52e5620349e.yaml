@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:eae3cfaf4cd24d61d97c970791971f42111276170fd6b17601152ce625ac738f
-  cache_key: sha256:1dcb3ceb74e3f8d1e5c02f7b22c26cf475e30ac55b78047e66fc3a7d1e67e695
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2e9572335758f34309042c0c7c62aea3e6fef2ae70b78daa08c59cdf68efea6a
+  cache_key: sha256:65ad4403498edbc2737138b9246a61974b627212bad2d41d4a28b226a56c04d3
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:41e6741f608fdf20ceefec7f61f3f059bece2f65a75a19247fe1e3b9301ea277
-  cache_key: sha256:770f755f1d54d56daf42eeb97a03466c2a9e97e9ba2b23c60e4f7cd5722b0d65
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:3829c992dec98c68bb0f0eaa4acd8561a6279465ad4cbebb71ea7d3005097418
+  cache_key: sha256:be8a1c5458d879e14fb82c675d3620d8f43f66156116a947d07ba6f7656ee678
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:a5be2f4c14027e82c0eead11ccf4000c0c615d40ea5182028c4189cada28570a
-  cache_key: sha256:67cfbf776e430713dc56b99502ab87c00b72b1dab910e344fca2c9a811e15242
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:6f5376ef0a903fc09965caa0840f9ddeb290704f2c234e7854f7809f9a8ca771
+  cache_key: sha256:641bdb9e480d7f6021728924be7f0ec6e5ddad35ae3de0d9510fa61132f1cc92
   tokens:
     contract: 0
     skill: 0

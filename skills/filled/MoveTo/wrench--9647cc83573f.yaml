@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:082ddcb219761f234b1fb485bdfee120d3513f8e915ca4f1f05b44f96db9a02e
-  cache_key: sha256:091ceda36cda68a13420b88a01b31de9c8a306582e145d2c3d003108a9f91b5a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:97774176b4b20fd2f923fc0ed937b267f1d2a125cf1b9cca1eec0811584f6604
+  cache_key: sha256:c1caa6d6f68ff5e71e25a6acaef731771561e60ceba2723bf0aba0b7c6273cee
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e29e11b7ef4abe3e7da312d7abf3e64843c31ef381aa27ac7a20551becc45810
-  cache_key: sha256:ef19cf01c20277809933de2f72062d05d999c3766325a3e5cd7df436e18a24e7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:39ab37ae1931b2963f102a1775e2b740c9d682a819f29b9a8dac509b4d5aa3d3
+  cache_key: sha256:272a811ea39f336fedbc2073c917a01e26df6ef469154e71a02898dc05742d30
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:677ab193fe51297e648045831c07a39619bd7e5b46ae90b7f0ff3b380f1d5615
-  cache_key: sha256:c3a628a1b84b6588f69748a322d7f7c0ce33f353a3bc55d1636371461e13ef47
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:14fd97904427bb8ffe11dad5002255b177e4d69712d0827b5a14ad758a98b267
+  cache_key: sha256:edbf02ec10dbd0ed244ef2a689ec131aaa12d0615e352fcc0509971eca535dbe
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:427feb48a8deb61bcd5e4a80bf38e00db7f941a4291676688db8716937017d50
-  cache_key: sha256:2c452fc7e878624a6da4ac509e1644daa15c4ac81eb735b59a6d3f681108bc38
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:f150768b5853479dc34c02c38a6ebb508081d004d02bcaedec799babf831e8e9
+  cache_key: sha256:d85eec99d3e1ec215b82e39d19f8d33ca6232b0901184472a8d01d3364a8ba15
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:52a80ca5f9b6d0f13154f5a635f57967e26cb4ff680707f8b6bc9640305c1beb
-  cache_key: sha256:15893f4909d04cdd225a3773e69a9248059b57ee995ed5793da2830de7348247
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e64994dfd4cb4034ae8364bef0a3e86915d170edbd524562cda39b32278b5033
+  cache_key: sha256:ec72a54eb09067c7aaa8d3d3eb7d040a0978f02b569bda086cb73ccba33172f9
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b0860558e302832eb935dfae2e4091444c4786684c6ee75a14f2a48e608f12fa
-  cache_key: sha256:7abb8d1d3d899c9e3c3018f4d591677d7c92fb742a0f0a3ab0b451ab11e3f021
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:efae489809291d03e915e11766f8f1219e92f00c20afb1d0b79c1ef8458fe57f
+  cache_key: sha256:576e0c186a2470a1f37148e52a947c0b05c5828a1ce584fe78b64c0de52aa31f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0758ae0aec78b8ec510321decd5fc007f657abc31e35a6ab77066dbe25f45cf9
-  cache_key: sha256:c1e4102f641f6c84b729c07f524b5a423ff312a9c9ed39c3275b267a0e6240da
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:133ff020932d2063d19b0177b15e63cc060f1ef0c36abc6e699000f79b2f827c
+  cache_key: sha256:e440febfc3a6c70d3b379f79d3928d9e85497a17a340a82f63367b7ca0913d5b
   tokens:
     contract: 0
     skill: 0

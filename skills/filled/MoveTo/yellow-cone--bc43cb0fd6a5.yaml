@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:196f641edc3e42112310f1e78f3e19721608ad501965af72d57179d588c9ca82
-  cache_key: sha256:b0ddc8b08a04cd0d891ef610cb8c3bfcdacff95e7133bce3fb4f5efcfb238f4d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:54f88326114c6ed973d0c59f5e06d1dd7fde077cc251900e670ac143cd2a3c84
+  cache_key: sha256:16203905b4e18aa680eb3dcdb14157b36f18306632a0d125414eda7bf1af3f81
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:6f3ecf969d0d853d0e1aaf0e9d11f7df3e8a2ae34b626f719356cc67828704cb
-  cache_key: sha256:570447bf6344ef3877d1329c5f381fa61733dc873456a5a0af8eb950a5da583f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:3c43855520b3bbb0f4bf086dee4b9a019420234a33392910a65b89f3eee5666b
+  cache_key: sha256:12b7d3fbf83b4b93f2d00f24f4058bca7ea4f909144a6f94e7df80475c97fc21
   tokens:
     contract: 0
     skill: 0

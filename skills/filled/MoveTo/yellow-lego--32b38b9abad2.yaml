@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1e5405f8fe2bd62b786a5c9506dc6bf0d86bfe575764bb4021a601a8713a9acd
-  cache_key: sha256:855888cf0a065e660308566dae679be45f2af2b777d3d500b3ccd8ab9c882bfb
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:098f1ab49316d1451c10296256e9c40e52df9eacb43164df019ed1434423b067
+  cache_key: sha256:ca707bc3ee29f418229c13eb5e7808b809a786823140b788567bc0b84c6bc7fc
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d2cf6acb6de547f060ec9ac37ef871a7685ca3067b2f580d873c0c1b16bf9861
-  cache_key: sha256:861e3e44abe8bb330012fb36b1e92791914f98243f07f166d9b9b74e6ad42db6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:af8ad8d799259a6a14893fee49c8d9a5d29946317d59208ea7b4b0f8b14dae5c
+  cache_key: sha256:614bc1ea39d0d15f32b04d7c015e0f566b96967c3da860f41b97ac996d116e69
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e85572d6ddf7dfa256d6073f9d78c6b2c2d134641a5d2bc89e7135219f2f93da
-  cache_key: sha256:d4bc81959c559915c672cc55cf25e06c8cdc626966511e4e620df3584db9c27b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:714a9598edab7569cb80a05f044ec6d4c83e2260cc169775427860e406d0ae94
+  cache_key: sha256:1456f8d8b6b7c50f62a1f556dc8ba03120523e3b06ed8c1cc0587fb6eb28b0b7
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:98a1a12c26d7aa81aa9760fcfdf4262f3f711d6d15fb5103891cbd1efe746265
-  cache_key: sha256:3a9f3768776c39ee2b90f9a86ef7cb77b1b017c5f0a6ff54ed0e43775e652447
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:199104d53892499754d5bbe4f439b1c02247d2e289faf056d28c66665f410622
+  cache_key: sha256:4ba31b011fce2cbaeeda401c9ac281ec312554d25609d83c4046ade68185caca
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1078ca95b249add96f84b25c66110b690a8af46ca7b9c8a0ccf3654216871cdc
-  cache_key: sha256:12bd6bd0e3032055e17ca99e2356c06c3d374b4091e46c347bda607c4cc19ce2
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c766a5b9d225d451621ad9b1b81d0cec8abb4121283cc7fb9b06613813ea5df7
+  cache_key: sha256:f6eb8d6112ffc69a69ec165289536b3346a5bc55bdb9cf6d435b2d122907fcd1
   tokens:
     contract: 0
     skill: 0

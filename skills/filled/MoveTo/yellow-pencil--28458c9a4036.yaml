@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ea9c0a7625e59430fbe2bc6d23ab4f460ea110139f877a1e0a0f72056b81a555
-  cache_key: sha256:4bb9b482ce9958f592c0d6f0f94abdd993c59834e0f69b9ce03a70ee93104486
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b413f447b864cd523ebe5009550c48aceaccf70bdf4b1d3ff8446c33c6bd28c8
+  cache_key: sha256:248ce1c36578c1163eede28ff39ac53db2681dbdb917281060407438a1059dd7
   tokens:
     contract: 0
     skill: 0

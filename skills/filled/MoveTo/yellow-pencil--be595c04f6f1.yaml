@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9c6b3b9573c377f3cf5ce637660f8cd7c7679509dac8a06c66179c622dc3c5b0
-  cache_key: sha256:4fb3b358629ee782aab5371fe067c3dc5ac900ef01e0ace77c61f3d2d404d9a7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:bfcf715cd220039ad506b061782b8b694842bed5af6d390840ad9baa87cd7d07
+  cache_key: sha256:83d21050e8b0c25310f2e74495f5f85a7d9edf3429677e03029d6ab1ecafbea7
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7d5b176d1fbb828c9fb4cbdd2174f4024ca237f9a97f5b5e40c31206e70b33a4
-  cache_key: sha256:2183e4efaa75a7e80f1a5e447a401132b724041ba211e109eaf75b345857a298
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d7c8cee8976e6111a4e55b0e6bf0398bc3b3b641141d697585d6fe0e7b2e12dc
+  cache_key: sha256:413e4fe3abd3cf6a1f4b9dcd2d61e1a203199625737ad048ddcfd0a8912450d7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:518180521687b8ceccc6747abe844b3859fda5c921ac3b0c87bceaeddd71d060
-  cache_key: sha256:9e6b33ddc4fe8697d43673a9f54dbaab5ef2c4cf4fee0d9ecf48795b40989d3b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b88bb7a8b96a289639f73fe4abf6daee406446798a6da84f9db3525d1ee2bb93
+  cache_key: sha256:2a50ef4eb2ca1f1065472604e4b099dd4478bb16ca4a369ea7cb3f01734f5666
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:fd449f5401ed8db64524f6c5b97ba99b94f44a31ba6b33dcded4b9803983f9a0
-  cache_key: sha256:c2fd26a418e8810f605a56b6319c9935ee3e1f4f5ed2bd83829d986ca05e48e2
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1b6e083a86fc894bc804827d84c3f3f0786cf13649d267d8334a23e73938f056
+  cache_key: sha256:c517edf1ae84acf98773e954b18ab0434f947ede618cb6e073c5efea7ae3525d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3957079a72efbb5d8bd441d71f77a67cb86177d35784e095df6a199bf225b28c
-  cache_key: sha256:30533ec7c28dee740f0e04cd47765f73a8ecfa4bb7a8332c5950c7ae8c23120e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:3e493dd7eaccbb38b5aa9a165b7c0cf221b4548c350b19e6943505719be98334
+  cache_key: sha256:f10c5fcd5c139cea1e2e5e0cb580aed7475f592ccb0700093f1c1e8316a6ba90
   tokens:
     contract: 0
     skill: 0

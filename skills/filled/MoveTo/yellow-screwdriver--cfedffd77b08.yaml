@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:36ca10b9f792d784328df0d3ede72590385b6364538c4f4f49ac62f84f9e81cf
-  cache_key: sha256:144c9e3ee05acefedcc720491859a7a954c488fbd180e2c026902842ac990650
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5657ca5f0c1f34b247def95cd0652e601613ec119100ea612cc1808b931c7a6b
+  cache_key: sha256:a23acd6c71cb3c64864cbd316eb369a9c42d141a729c1310840aa13eb4b0f81c
   tokens:
     contract: 0
     skill: 0

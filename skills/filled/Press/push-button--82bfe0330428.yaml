@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:34667bc5e6252a9c74eb3eec92d1965d96e2121750b8059cdba65a4a1ea1f809
-  cache_key: sha256:fc5af3325612b34e998d76463f947c6fa4b75ca7d2700c3cefb4d36c2555722e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:1cc51dd363670a5ac8b2b77338e785df849efe2692d0f8a91d2c7bba0f1ae124
+  cache_key: sha256:136cfab145cc6e769e49437aaec695c836a24c07941d6c9c4722904bb92bd71b
   tokens:
     contract: 0
     skill: 0

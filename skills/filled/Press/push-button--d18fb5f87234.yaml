@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9a3ccb4340906015aa34c19c96566afacb96e565a10bfbc5b51775c850164f35
-  cache_key: sha256:74780de18fb230f7627dbd4db7369863d58f9b039753bcd6a3493ae43e024753
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5d82e84ec51fedc9bfede17be3984b925fb84f3f9933ea4c85c513778a9ef3bd
+  cache_key: sha256:f4b223c75a21def9dff53d70699f018d6a7b800287d19584b58d24c4f89f6620
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:02e4489f72e569ad25bda314e403e574363acfde4cde5e02d3d2a68b642f9765
-  cache_key: sha256:a58a41e9178e24977ed8a7dcaa64c3fe5e76091c699cec70bc8a0124ea4a3918
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:14be0e8c6d8edd8a96eb799e9257da9fc553b8a9e73810454efc924136f4c702
+  cache_key: sha256:13e74f0ba11992135f50ae10540ad2132df8d3433128b638e6526df29ceebd91
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5f90dac3df60709700d9a409a09325b1b23a88160feaa73e7b2c58f7dece27fb
-  cache_key: sha256:ef87527b0a38f9d79386ed2aa59a709f64049a5798aefe0a1aefdc6635c8a4dc
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:d50c8d29e94286faa0b17cb6cd479a98e2a33b884b51b1b1489750c17d12bca8
+  cache_key: sha256:03f7d14dbc42ccca682c2970af0b7839f788ac1cea1f3c6e5f8a35e3e6f4e4d8
   tokens:
     contract: 0
     skill: 0

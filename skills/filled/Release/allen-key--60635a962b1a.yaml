@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5048ad23a4b6ea81db3656580dde429de37de891f53100b244c39bfbf6ebb1fe
-  cache_key: sha256:88cf9242e39718c4bf8c8537b9cedab90f3e733866a6b2f008c6546f59b103c7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:3e61dba21bd0edc71867b628b02bed04dd64a861fa3ea23992b0cf9ba417fee1
+  cache_key: sha256:0c4b73268bc6653971ad2be69e75258b73f22d6b0562b9720f9e6c192b4469ba
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cd9f9568ad6a7949a3c3e547defab62eec61045bc31d0b04c12cabc75a7bfa3a
-  cache_key: sha256:92508fb871b4379fab334a3f50bcd7899e52a3a135d430e8000daca383a59bc6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:227b9ee9ca0cb1f23ee868ea1cb0e4ddb7274df9205bbfbef6280b64a1b9fae1
+  cache_key: sha256:4970b82751ed3ffa0353b0cb1379db549a661adcf81c97f2742fc0c30969291a
   tokens:
     contract: 0
     skill: 0

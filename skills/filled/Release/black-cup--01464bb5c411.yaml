@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:85bf1ed459263716477781a3795d36bff8d7094342a0e47d62e2cd55616ce3e5
-  cache_key: sha256:001a1a0139fe35f56c5e512bdb181cb2af414fcf5a37b0666d59d7887a426f87
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2de847a343c9251a230c35dd08cd2085f7388cbd0a3774e2f58d4274508ecb8e
+  cache_key: sha256:d76fc62cf2d88f4223d6f4fb97925cbe27bb61db2fcb6d86e1d239bd9dbb2a7e
   tokens:
     contract: 0
     skill: 0

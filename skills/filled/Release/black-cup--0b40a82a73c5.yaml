@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:61f49c2bdefc2720fbe8a2c4d5e2d79a1f80433da11fdd3b577572d84860059c
-  cache_key: sha256:1a0d59ad5935e30288bf6d65ce55cb60c4b4b3beb419826fb6f1f5477754d0e5
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5796fb6120aeb40e87a9620c70c612182162b81d67775ded2467fa135ce03ae2
+  cache_key: sha256:5c6fd21471b23e21041f70082683081be4c77f3a674ab971b7eae66dd7ca9cdd
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0ee42ea1a8983e8f1fec80ba0b8bf6e84a6d70d9ca7fbc9b4351b66acddaa40b
-  cache_key: sha256:6524909498c8f1a2c13cbccae5beb4d7cd03e208d463b7a2a1bb6ea72af1fe9c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b7ac162ffa86d5e24cf0b0cf96d18f42eea49ef8694b18892d520061128fb91f
+  cache_key: sha256:7c7253631e68e586cdcae87f53071e195240ec688030f29cbf4dbf4c20dbe088
   tokens:
     contract: 0
     skill: 0

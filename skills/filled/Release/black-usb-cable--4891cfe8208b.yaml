@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c4226619f6c48e977c3dcb81e561cc76bfee07689e1a7cd620c8711b56620965
-  cache_key: sha256:397271fee8f13a75e23f41b06fd16111fddc8eff476a4d0e79e630ddf4cd9bf0
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a2a697076fa67302e29f0c2bdb66336171374f6138e515f4fb34498a82ffe3e2
+  cache_key: sha256:4f3c45098fdace6f8400379d1dc5d52cab800647965b994c6e2b7de334d309fc
   tokens:
     contract: 0
     skill: 0

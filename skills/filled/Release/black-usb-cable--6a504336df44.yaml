@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:110e0f89ffe99373a6f61aba0149a0f88a856405f4bca998cbae5ebb7887e34c
-  cache_key: sha256:7a0d474d4d38bee40a22298fe0190a660b4d4efc393e5e615889827e1aeca63f
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:326dfdad4248a2ff1f186670f524b9f7d2c6d12a36432dfe4438eb12873ed452
+  cache_key: sha256:93aa6c0ed5fd4424872ba21d74f461904006ece697223ad891493926a1f91d18
   tokens:
     contract: 0
     skill: 0

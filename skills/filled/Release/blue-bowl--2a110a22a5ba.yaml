@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f4bb845f6c82c5168d5a09948f74c00278e44beaa75e632261b27e13f8ec90eb
-  cache_key: sha256:14152145352df98a5cc3544a1cff12262a3e913662f43b0758af54cde9bf5461
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:2d3af68b235d2aa96f7fc72c849c2bbf2379286a1485d92abde7bf713fd6720e
+  cache_key: sha256:adc883874d7ffaf4c838c03990f4c32ada5ed62cca9f1644a891f6c05616c18b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:18d02bb595529cb4a3983513c1104ee7d78cef2258e80844c8d166534c00c04e
-  cache_key: sha256:89e8153a78d001977afb408436d0dc4bb0155552b85ad63ac5d193b67e404f5d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0b091bc66aaaa88ab57e6f5824c6dbe6e9976fa4ce4c6ccc3e7a7856ea8534b0
+  cache_key: sha256:0e1d3a97b79174a858c58041dc3782b62fd4f1d44a4002489aa66bb3d598b3e1
   tokens:
     contract: 0
     skill: 0

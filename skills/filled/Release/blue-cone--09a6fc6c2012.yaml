@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0bb4829ab8d607a379dbcf6b64b98fd19c3d8ebad6b0d1c8fe8db2dc4923c2be
-  cache_key: sha256:e663e1b9b7be0a09f93adbcf54bf3e565aad88ad7eac3169f7e8300bdaf9a9d7
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:cc22632972c188c7f5fdc6f722f5ae79e7417791a3f4e2c699de2a01e8fa6a85
+  cache_key: sha256:115523d7a9bae4f8325bb71aeb0efeb482ab4563e61603a7ff9da1214abba10f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e05fab6a722684fa0ea019ffe4f954f21c09b640ac20691cc7ed0b4acf69b15d
-  cache_key: sha256:b8b2665ea33f439a7223bf65b466eb78176181c840c28b7eddd6454fadbbd938
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a34ae9017894bea9900740265cdd66cc8880adebcc59fbfab2543e5d5d08a3ad
+  cache_key: sha256:17bc4911728b1fe517c51790c7e1a4a215458f5d0b232426a0faaa6b47c29c3d
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:981da05ce23f3dd5fc268665375da0c1abd9ede11bb48a8cf6a7aad48455ffc8
-  cache_key: sha256:a07d8db093c45e95d91ab49757564a8f535d3141c7d791e45fbe121ae1d08747
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5092fbd8c227c1c0af20a0786b9b2ad565eb80f1574388743eb0d5481a1d690e
+  cache_key: sha256:de5905e3e4fe46297646a4177c5315dfbbd15ad974129c0e4d61b31643dd1530
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:4cba0247ac9a20a79045fe6d244c9c89162acbbaf6cd7942cc5432b4a32babb2
-  cache_key: sha256:3bcfd709b629d665a197a66bd444d69f4176c5f18c555b630fbc6a6ce61c250b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c0ec209df6f7642e5764ee603ce1bc44c8065f6adaef2645923a8452b251c47e
+  cache_key: sha256:403f4fda8ee8cac332df595a697858841c834e503fb41f8ca67430b2d613e13f
   tokens:
     contract: 0
     skill: 0

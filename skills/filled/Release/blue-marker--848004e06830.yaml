@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3704d993b6dd24711e9389f9f6ad1c96787c309bc30befbc4fe68b1cb9b0d388
-  cache_key: sha256:aff16ed20e78bd5f3b6814e702d49dec96e67e6728b6d059635866c12a61656e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ef63c081f0be339c9d83d371cd45958254a70da42d2e2f1bbcb867be848667dc
+  cache_key: sha256:fcbe83f920827f6ca4d20fff7b95e8e66315cd45e9818d5945c0a973d56fd6a1
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:374fceac19d7b85f0d1d9fc137144e2334e71aa5adb41c157f61555cad6aacd5
-  cache_key: sha256:f9be89e3082251b8628032ebde48fadd79a1bbfcd682ac2e05d56776b8620dea
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:bd6a1953d182d52f6c445140e4161c90fd20a6fc64db9f9a32980806a46910c0
+  cache_key: sha256:53b6f14481b3306a45520068ad2b4ab958923767e7e6fdb4722beec25cd7f372
   tokens:
     contract: 0
     skill: 0

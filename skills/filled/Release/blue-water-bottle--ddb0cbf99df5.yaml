@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:16207c1a5e5a191ebc803dd98551ca2eb724383a13472b2c0336e1b2166f6f58
-  cache_key: sha256:0a44895f3fafac5f4e4ab1101cd56e81b77ef098ebc638430db0e86444c324f1
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:6dc1dc55cd49b116b7f7ad3ace2cf332edf5fbeb3b240ac71975d1ab336f423f
+  cache_key: sha256:562b962941b4f893fe8efef3f3bb184a22a399d3364d55be3f23c3c43035cec9
   tokens:
     contract: 0
     skill: 0

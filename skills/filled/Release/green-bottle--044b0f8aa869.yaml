@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:fa24c9795bc960c60cbde856fb00d4b1a9b7a54020c1c8cefea3cca59ef3648d
-  cache_key: sha256:c420ae7b698febc775af509f7614f57a4e037a7ee7215e2a4c4a65a08c969b13
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:130d5c2c6c8fc6c2f962cf5fc00304178b9283cfe975cb895e3cca81001f847c
+  cache_key: sha256:0b8008f704ded8c7785fc4a849c47f3d021fa605c980b689e2ae9b23c0aa5310
   tokens:
     contract: 0
     skill: 0

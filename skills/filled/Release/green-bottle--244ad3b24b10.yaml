@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:dd63b4e1f17f57ca88ae1a521ba1071294bb38074be377689b9b7d9c71ea6b90
-  cache_key: sha256:3ea104c861f51d5bbfc6117cc554a3f5f2ea6b3581fb400dacebf4c588fc5931
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a0aa15209e1f25905b77d7282eecb828b13fd1a61924651e2d762366d56678d0
+  cache_key: sha256:de27bea7e4a6018023d044958998f55397411ff6aa9b2718355f221f0faf0c04
   tokens:
     contract: 0
     skill: 0

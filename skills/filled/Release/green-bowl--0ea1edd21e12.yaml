@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8436e72f0561351fe4b4904bc7711c5fa6cbcc6819ca699f4c05839cd6fb900b
-  cache_key: sha256:4086234a563789af40d052d06a3c15abf3c8c3795ff508b3aa8b522e7d340407
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ab3741716cc96c3db6244bf0a17cc356159d2f0035e3cb29a4323e7ed7fe40cd
+  cache_key: sha256:f0b58efe3a33886a59fdedddc22fa855ca478c92c431fdf5893afc9f821baf24
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2482a60012f7199b2da1441670874c109cc8f857921db243255cbdd45dee4dfc
-  cache_key: sha256:88622fd4b7d5c9edfddc1e3dea98d55fd339aa36a039f8fb8e2c74b7acd862cd
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:01b593ea61648d6a40a4111f63902a5d333263c359898e683b3839beda2b2a1f
+  cache_key: sha256:40377ac18ff6502d8a4cd44fe9c0c9e421d886d53db236d57acff58aed7db6a8
   tokens:
     contract: 0
     skill: 0

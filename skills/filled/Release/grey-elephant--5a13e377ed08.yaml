@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:080c788c4bd9a6ecbc500374d451f015d63ec2efe3978c18d8940357bb1ee12c
-  cache_key: sha256:c99eadd408e9d374991c797759d5852928c9079a3d978f388902c46b9b98a7fc
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b087737b59b9db0369edf8b65adbbc0a74324f71c3707c353e51012ec6665940
+  cache_key: sha256:c7a1ee81283d18ade88d00e0bbbc676ab2f015529a4a7ab1c4276cd451d657fb
   tokens:
     contract: 0
     skill: 0

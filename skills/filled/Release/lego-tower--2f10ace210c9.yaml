@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:64e9724f15809a07c6f88cd47673ba28ee1e1a03ef142dd16c61fa5aa0fde9e1
-  cache_key: sha256:b6f47dfa98ef504584bae40e3bc6ad23205342af8de8613461513d06eef72100
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:be6aa9d55b054e504e3b6e0b213a253f264c644c7cc49ea742017ca439812400
+  cache_key: sha256:ca816d1f9e2a3aaa829adf2049c397d5f08e856f10060a7e11cc1a6c35bbd1f9
   tokens:
     contract: 0
     skill: 0

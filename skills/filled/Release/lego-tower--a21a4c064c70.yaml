@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:633044fadff6fead30b66e1f69126c0c5d415b2f7f000a6c52f7ed28618b8a87
-  cache_key: sha256:d3c338e4eabb47b2f20d57b24a32710db33a32e3537a410209bf39b476bbcc98
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:28ee00a244b9491aa66a514de79081ca1e9acd4cf045a3a8e61710575d9df809
+  cache_key: sha256:2edad4cf821672722279caf25bc63f80edda0c45cff5c702b718e5c686290453
   tokens:
     contract: 0
     skill: 0

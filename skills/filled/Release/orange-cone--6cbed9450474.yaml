@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:cd4f6fe66bf44cf5f52cc9b82f73fa58ccd7d2456ebb9ac197771117343244fd
-  cache_key: sha256:a84c71495ead41b59578bed04c321d544d5ee89e61a32fd0e3a85e372802e5aa
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:27da2a7df8580d648fc12c97b855500a282bf2ea0a712624f0d79ecd21589c53
+  cache_key: sha256:1a7eea7903fc8f2b1e26b9d71fd3a5c6f6a86bfb9eb227de65a14de2748209bb
   tokens:
     contract: 0
     skill: 0

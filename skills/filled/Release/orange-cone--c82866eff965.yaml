@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7c56b9d49fe8bcddccec4cfb777ba19caa0d935779289ba65f7caf308f19bc45
-  cache_key: sha256:35310b0afd06e1a1d7eda0c745ff5ff2bd3a8436ac0ec65ed8acc132cc63d569
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9d3e34e5b6564402b07dc65e145e74089b527655c31d7e593f7cea416487c206
+  cache_key: sha256:7dab468d822c4807cd802dcd9f3733b067f7982ae868c320e8964f1144fd047f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2a36a28f979a97aaae2860974059434be19ef8374cf56419e84d8809381ef778
-  cache_key: sha256:7daa3a7d5a8d155cd914390b731fa5614f2f66cd605e28aea48a8f0097b3e386
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0a89d38bb5adf462d0bfdc930662e8afbc629ecf75c5e4e07f2ccb99831f2926
+  cache_key: sha256:76a0ee4756bc4146b1963104a051067b97a89d6fb1e29b98cca42d39cb46168c
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:06a265451cbb12b47bb0016d5b65e5c22ba26442348a1ad5078b313eba1ffb9b
-  cache_key: sha256:24b0e474406497c74073b1b74e9a73a42b38bdbf42e8687dcfc64ca663d85907
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:69ba755433d30906204f43f5df9592b34df4dec60bca97b94e497319ffaf1baa
+  cache_key: sha256:fce116391f3631cf3e0ce2c8dc7cc36e4269e5a0eedf432f5ddd553d65885d1b
   tokens:
     contract: 0
     skill: 0

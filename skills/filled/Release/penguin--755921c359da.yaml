@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e50b210a2dbdabd40a3b9055d0ad8b3ed907b224440ed22d4c9815308a205376
-  cache_key: sha256:cdb69f6adf7d5d38413c23abfe0d080af060f224c49b90c3d7f307c33148b937
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:8c5b2113221f3689eac8f5cc6044eb50a1d0c95e95788829b6c21df07ced8b3d
+  cache_key: sha256:cebaec85b438ed1ee39316259769a0a7736a828a16296b5dffd5171d1fc78314
   tokens:
     contract: 0
     skill: 0

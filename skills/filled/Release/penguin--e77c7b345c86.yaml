@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3c3edab2eb19ff43199b3886d2f7d0afe7322977dc2ddaa6621bf8c67b621e80
-  cache_key: sha256:10fb41bc546dbb96ce2d30a41c9cf5e65beb52aa3c824cc0ac53beb3b04e6df5
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:02fdc95058081f58b8a0f4af5203b1f0099c77d8f071e76e8456dbc57a29d6c6
+  cache_key: sha256:8001008edcd40f5b980a3cc2ef2c5c6615c5370bd518e35fcba60cad9d6725ab
   tokens:
     contract: 0
     skill: 0

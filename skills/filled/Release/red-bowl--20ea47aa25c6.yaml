@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:5ded6a64eb83347a9af146a40e7a15199cec6e9364724256f5f5f6a896077d29
-  cache_key: sha256:9ecc4034846ba01222cb5da98db82fca3f2c88ef9987f264deac08b2622b3b09
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:80a6ea9cf7611eab8541d0795bec0808d68918b141bb28ade847708376478aff
+  cache_key: sha256:6e1846f53fdb66a4f8024cd2c4214bdccff4dd0e65197ccf2669e086311f00f6
   tokens:
     contract: 0
     skill: 0

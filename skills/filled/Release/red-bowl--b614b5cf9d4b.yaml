@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:c53edf4488531f50b4b57cfae0c568df6c2e0b05401b06947d12abd17b4ca313
-  cache_key: sha256:d1314a3f17fbe0a125236612f2a1023ff0a95d64ea37faf7423756acb7bca389
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:65f4a5c59458fb028648fa419bf8a9d9beb75fd177d4060ae9f59334cd596973
+  cache_key: sha256:6c84dfbd003d687331967a29a67302ab05724927da7b3da3de6404d0687c5414
   tokens:
     contract: 0
     skill: 0

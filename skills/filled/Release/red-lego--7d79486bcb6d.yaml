@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:177b50e7f0b43017e668e8f0af895d28c0ffae646995836ffc79f3cd7097aeb0
-  cache_key: sha256:a0ae2491dee05f856861d59bb524100549c4ffad8788097d5289a251d816519a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7169ef3c67a206fe39c9860720a38a9bdffdf449f1e7e80fca3e41641c6b9e5b
+  cache_key: sha256:20db19708939222cee7679455d2afec7c1ab3af8fe35f748ffe987a80fe6b611
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7a8d208fe16cdde4848c7ac3bc8c9a9efae98c2e550e3ecb8ec00586053ef283
-  cache_key: sha256:4657361713569713fe98c74434e4b5d9c3507fed52f7a38b6a21ad954e6dbf3a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5425f25dc1265f3a2bc977ceef02e43a6cba2af2cb039af3366209ed0ecd0e68
+  cache_key: sha256:f1b90715816f212f0b7f41e6844fce7dfa4d805eb2706e1cd1d3ec0ea517eb25
   tokens:
     contract: 0
     skill: 0

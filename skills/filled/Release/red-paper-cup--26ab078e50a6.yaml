@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:7a2dee2b99f48f1b662721b99d52f65247b31c163d7f8e12c6806b1bb1c661a0
-  cache_key: sha256:e33c49be1e675eeb70dedd18cd672404661dea2eed80031252df7e04ef58de79
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:093bb603015e850b3ec454b597fcf5a25ce9a64c1259bd023d920bd250182446
+  cache_key: sha256:7bfb719f48a1ea374fe62068cfe26aeb05d606e8e36ef4a6802a7d30827a3e8f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:642dbea4459c0c191c80253645a10950c8b3f4b6de2114d82150ad0ff0987c70
-  cache_key: sha256:e787fd28d554804d5a946ef5061bcfa9e53ca1235f30bb431a3ddffcb5883d46
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c2296e3a8d5200cb85ca9fcd690a17ed79e2f8d7cf198e9ed7f3356c2c19d47c
+  cache_key: sha256:42ab546fd04857fef134676a3af9c1982940ab82d8027ee1b1c60ec5271e2d79
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ea346fec7ee901fe75127a8b7fe39454365dd0632e3ffc0d4174220ee78b5f86
-  cache_key: sha256:f167c4fb18411d10d6b88ab2e1421c5a5f1c4ca57692ae5e06d6a2808e715980
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:e147b1b48596e4ea786ae75d0ca1b267c634e390f7f197b563215075d1603fd1
+  cache_key: sha256:d1ed5adccecea24e979463ea9401e2e34208a40df6f2a8003cf56d98d8997311
   tokens:
     contract: 0
     skill: 0

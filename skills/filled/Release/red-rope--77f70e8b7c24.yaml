@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:572b51f28abe1af965f8625c14d0f1c7879bcd377e5669ed8a69d3e7289ce821
-  cache_key: sha256:94a6ea50c84b49ca3f2e05dad4f58a1043d7ed349eb8ea534a7bc8b31409f745
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:91d3d80c11d9479af8407f3efe13db9ad50857154970062cc77cd3842484c1b3
+  cache_key: sha256:1e25337ccb1aadc86dd7030974b00a3ce07f4f4e484c783385d4e492ebb93e6d
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ff1f427687de94407ca2d876136be30a64939107f4a4609c3236e7e71d535375
-  cache_key: sha256:abb64f14ae1c7899e6c6d6c2b81626b0a4fc166e755590d2f08aad3ac1e3aaee
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:956af9a5906b460e567e6445c1748141bfc04e1fa283857fd398f34ebf7a22df
+  cache_key: sha256:5e391efabade51af2d2fd0ccadd749b5f31772b45b38a8364a47a6a3f975eb39
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0c44cabec683af31f597e2707d1c3d23cd022a6ad9fb626121f46a0323206ee6
-  cache_key: sha256:a22d38655f7d8c21a12766ea25fc0797fe6d6c5200d88c1b3f1e6e32170257c6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5f5509879dbfc6972005ca1a7d75bf98fa043f03cfa6d3511d9feab66dce5b4e
+  cache_key: sha256:b7a98be70365d4d925f575fb27de5522e0bf835a76cada5812d6b91dc4a1810c
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2d3c4056d49ba67f40894a2e73d712939e92a7e4c44c0b3be9f38c418d739b18
-  cache_key: sha256:011a2a539a6df517d0925f3f3568c9b2e69b30063b1cf55a686883e7a90abf1c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:0572091c78047919d37f140bac314032e1b4f1e556adfafddfe9bea9d1007cc5
+  cache_key: sha256:79f46c947b2c19e16d65d7c73bd20960cfbb60b79c5aa42109b429dd960b1219
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:9823be409344dc7a530dcc23b37b8cde1ce8cffbc2c62eeffb81195d10c3bb20
-  cache_key: sha256:d587a27ebac3136db4fe59e80e7177e9ee5a577c6f69109dca6714ab5d7e5d1c
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5aaedbd517a18b059b44b91bd28bd5c2f61955cf4645545db0cca3155c7bd748
+  cache_key: sha256:62b7e334b24dcc252f5df673d6c90e3163585de97b74799845dd1ee34c50e450
   tokens:
     contract: 0
     skill: 0

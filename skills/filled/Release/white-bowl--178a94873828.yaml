@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:0895e618d4828683478ce13ff47b788f090006a3baa30f3d389fa64bf0eb167e
-  cache_key: sha256:5c148aad3ae965fde68bb65dc8ceb84c909451e614be3792b9fcdd77d35a2322
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ef9c400cab504858f0e59c22f948014c9c5d554c98d8f8cd633e5b1f57f570b3
+  cache_key: sha256:1089d0e7e86e0139a8a59bf489f5c3f766f9d50d972f519bd9ed03656b4d07ca
   tokens:
     contract: 0
     skill: 0

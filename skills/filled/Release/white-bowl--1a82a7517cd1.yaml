@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:d53de0db8c1f47271d389ae1b6a0f0320293448c6c1c16677a378ab59a042e9c
-  cache_key: sha256:6fed12ee235d317646d6ae007a5fd60ce63a5e7ccb845a79aa2674833fa95be1
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:f5cf80169b891c7c9b590fab1e7b2228dda27a4202a276896337381c94e6518e
+  cache_key: sha256:0f1ece0bbca32f9b6e7e75533e8112351967d13e51bcf4f39b5ffa2885c95dd9
   tokens:
     contract: 0
     skill: 0

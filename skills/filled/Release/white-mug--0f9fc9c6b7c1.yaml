@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:86e271f4ed17e1b6dc2c7895eec0a24afe58163aee023addbbf767b4dd54bd47
-  cache_key: sha256:51b0a8b64d2e149c860ad39514c3cdb8ef19e6d052c95bbb315eb0bec56da597
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:067c8eca163df314a70b8370e4f9f9f5fa54a3253866826941ce91c7f51e7bdd
+  cache_key: sha256:3afd13027a820c97e79c1095ae758d7e6f63b8ddcd266a8051a2dc6dde97f0fc
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:617d06f9865623d73dbd3bd62b83580feeb411c0b67617a404106a26711bb70e
-  cache_key: sha256:ffb7719c506e500f79afb5a60da46ca6edd7d461212324b419ee1249904fcd20
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a6f4aced5f4dc4e89ea969ca932cb4d32785e6c9677080e571ca261e6cdfa6cc
+  cache_key: sha256:9ac5231f3224f9c318e9a936e0c13d362b48a7f57bc2257f0e2b55dbbee4d8bb
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:eb6a906c820a752734de2e38b929324be570ea491c5b322a8f9feab3689ba544
-  cache_key: sha256:bc607b70cb18c52e13225789dd31588a6d52e273a94d9a288827f985df8ddd2b
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:6a12b642f9ec0001c9f63e0eafad047879d248dac6302628b36eb38bd23d3b2c
+  cache_key: sha256:01eb4e29896ff28b853c1bdd9eaf276f7b6bef11188f2e064fce0a94d088d531
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:239926e66f494304ed23e0d1117d9a1781a2a9988670836a770231266417ea75
-  cache_key: sha256:bb00a71671b0d16c622cf4f80a3f7de06ea3ffc6ad8001fd2bdaef852399e7f9
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:08031bdbe7ada45af23664d9991e6397b43e7bd2f710ebccc698ffefb60ee7e4
+  cache_key: sha256:761025268fb8aa31cb2121efc998ea85f91b8bb05e4442814dd79b437ca27af5
   tokens:
     contract: 0
     skill: 0

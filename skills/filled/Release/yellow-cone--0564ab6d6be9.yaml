@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:8f2dbf0e42cd5a5d7bb36cfedc75e9235ec6bf4a1fd371352916598cbc47ad87
-  cache_key: sha256:aff1d41947c4f406716c45c5d29d51b9e497d010d935e44740f9fb8c0eb8580a
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:6a93cd8c0a069a3af094f4a94e9f02e66100b669cd60863a8f246c21acb90080
+  cache_key: sha256:2a735f52dd5db8343632cc1fcfb1d8d3d3ade66e46c398296c6da20d3d19f7af
   tokens:
     contract: 0
     skill: 0

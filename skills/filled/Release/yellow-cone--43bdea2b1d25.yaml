@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:f7d3ca5f1dfd06864357b2e631e8aa6bb083ad52d7d8ed77d8490d4e732f48b1
-  cache_key: sha256:57febfc5913fc220efe00bfaade50659f25a60b247ba01fe20ffc5230b23ed0d
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:dec1f4c296ce44f5fcac223446611a3ee74d591a9fab1d983e8ef01d012e34c0
+  cache_key: sha256:ef376a0c9b97d112dcc8a48c79827c3e21a77d74c2e5ae46e40233f8522bca09
   tokens:
     contract: 0
     skill: 0

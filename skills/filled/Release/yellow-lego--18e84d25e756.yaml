@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:6ceaf733a5767759dbea562294d2ab26e5f2555d01dd13cdef1c4ff8f34adecb
-  cache_key: sha256:d0625ec384bb872404083bde54769d893c7a44ee871cfa4a4be93fcb1a867cee
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:b3c662f1954c9dc44c62942ecb027eb1744c7f001f09ba55d2e7498ce5438e60
+  cache_key: sha256:b6522af00e6332ea1eef582892d3315fc51ca311ddb516dfd8f8627c1a1686ef
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:ad6c82fd1633d5aca0afaf05df68caef84625f1caf97af3a29a4a9d91fa12512
-  cache_key: sha256:1b178dce8d15f47a1d75d8abca6d0017c48db8d62b783c309b5b8f98f96b4de6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:74aae0233efcdf6a0945b3ff8c66e1acbaeae51bee4ce9077161fdf983766378
+  cache_key: sha256:e12d43c42c52b46948677b9ecd34df47c9813914e557ae672d7e4d02087931c8
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:b8765cb691bc3fcfc20a2d4b80e5197e9f6f3546b06bb8f76bff08341cf627a7
-  cache_key: sha256:7a2f531ea0ba289678b41dbdb7008379342725f4ed78f59fba02c62d252d56f2
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:5aa8a2a0a5a84e7f7c24c737f4dfab824c88ff723a7f975edc83aefb9b6e5499
+  cache_key: sha256:4b47ac83003d05c4cfdd049426de157b32a6efc8d0ce3bc6c19a19b0d9211d70
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:bd5af172b0ef2f79c93b6b0520963d5e20a6a5f352a4d6f2f80cb83f34f7720f
-  cache_key: sha256:280d0f56a1c07ac42f56f4ba2fdc950634b30a2e5c9aadad62c26bc6a69f8aff
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9ced1cb99e66e60e30e0b010e3163b61aa3a3bbac0f293ba60b5bff8d296a827
+  cache_key: sha256:92cae0fde09154edaeb98a3b3808f7690455bf60bb509cb0df247557ed538072
   tokens:
     contract: 0
     skill: 0

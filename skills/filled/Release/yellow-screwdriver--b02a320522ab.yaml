@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:1afa8317bec6b142d702cd2fb9cf71aa1d0db123a32815fd671a1ef2504de041
-  cache_key: sha256:fbe94b5703a1941d72da1ad0a0b629b5eb2791b40bdffdcf45e4198225895fa2
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:71bc99a5b1fe069562e9293bf76419e232e74b4643d73b9606e645ea14de6fb0
+  cache_key: sha256:41b6007e198ff3651fd81a39afeb25020bc413201098e230685961fffeb13284
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:98ecfb71bf8671ac54ba4e9794bf2a6b045a00b7315de775d16a229564f6361a
-  cache_key: sha256:0a089cd7eb7426349a978c6475beeedca8660abf6c67fb0b6886ffa950c927ba
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:c42dc1dc03f7c43dc0743e13950894d76267d432babe5adbe7cd71f456a8d16c
+  cache_key: sha256:3f37a53291d3d66e05f69fabdaaff2e92e1cac3b1602e2aa2dc6418da8156b26
   tokens:
     contract: 0
     skill: 0

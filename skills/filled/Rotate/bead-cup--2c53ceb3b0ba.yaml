@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:e92728b67d60a1716548b8e8d56830442e39d956bfe5cbc4d0955a204c4e835c
-  cache_key: sha256:7cc686badb5f927e5a6088ef24d8f030078627a89352d8873e7f5bda8eff8f07
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:ceff12098cb0dc63b81d7091a9f3c67b70c28a961f9b52834a9d8dbc1ce38721
+  cache_key: sha256:42aa8edcdff680fda5569a8e304b7366a5a45ad68d06b4a126ac7714ba495a1b
   tokens:
     contract: 0
     skill: 0

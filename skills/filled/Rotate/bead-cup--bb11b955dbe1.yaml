@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3dd85b9af1f5b60ffc3d446c006b38ca69ec7f4be8a7948a97c560eaec44f4c9
-  cache_key: sha256:132bb305d36e24a004388bd56199a0fa1c25c3950a252276a25e0843dc161f9e
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:7a31337fb9b44a4eae87b2327a7f57bcb1c04b955476c8b576c46e2cdb32f38b
+  cache_key: sha256:c438c9980af665e7930bed4baa18dc690577eb100e018d613f0881f6e1772f79
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:97ed18aa3facd1f9fae2d01c95e1d361cb6f47dfaf1d94fc604712e2d5e0ba70
-  cache_key: sha256:69595af4a5635f4acd8175e16df186e63086a5e8a283732af1d3a7bb8719e029
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:bcc404163bc7e461643d54770bb0964265139ef4e803740765dc885648d42598
+  cache_key: sha256:f316ee5389443afe56d41b0ead2f65bb7b781f75b040fa225f8e6dabc1749133
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:3494e834589e2f2827c2df9a65358c1b0bb60acc95d4855cbeed21872201301a
-  cache_key: sha256:2d42e0de4486c7c8cdee8b3edaded945c1dc15cbbe459353af2398adfc725ba6
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:9559a607a7ffe253de67856708e377ca323ef3a0474b418b0a0e03dd618ad5bf
+  cache_key: sha256:7b9872920548597c89b845b1da998acbaedcd1d71b1744fe2cad4f4802d1a193
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:aabac1e0cab479e678066aae4fb46f423306e9aab552648ca361265e065e2ba9
-  cache_key: sha256:d9e9d0a697597f7f2cf05317034a0d94f03406e7591ca95c6209cc37b1cd73f3
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:765ae089ba4d77f0e6e47a19bb5006e71865e5eca6ad827b74e6c4997ea075cf
+  cache_key: sha256:0a38345c6787a5b7fb487fd7a5fec7afb3cce880a3f1e8d4109fce1888e2dab0
   tokens:
     contract: 0
     skill: 0

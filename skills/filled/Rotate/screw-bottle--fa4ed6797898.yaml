@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:72e4716ab6a5bce6c79c8c897f356925fed993304144872081d52452486724e0
-  prompt_hash: sha256:2942967161e014d651a4dabf1813548deee1d75293bcbcf9f7eaefbf62b2fe12
-  cache_key: sha256:15957c90fcdff63c8e8e69ad51c967513a922420326305a75651e7a18d6e2de1
+  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
+  prompt_hash: sha256:a0703f10925253fc92e2875a2351d647a4b7d28676692c9020c503c84fabc7f0
+  cache_key: sha256:e489b5cdcd1f2dcfa074ba6a6fb94d065a407fc8764d3aef0080ed3abcb16274
   tokens:
     contract: 0
     skill: 0
