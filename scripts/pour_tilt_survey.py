@@ -24,7 +24,9 @@ configuration reached here still has to pass the compiler's scene check.
 
 import argparse
 import itertools
+import sys
 from dataclasses import dataclass
+from typing import NoReturn
 
 import numpy as np
 from numpy.typing import NDArray
@@ -137,8 +139,16 @@ def tilt_ranges(model: RobotModel, iks: dict[str, ArmIK], box: Vector, radius: f
                   f"  {best[3]}")
 
 
+class _Parser(argparse.ArgumentParser):
+    """Bad arguments exit 1, as all of the project's bad input does (argparse's is 2)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.print_usage(sys.stderr)
+        self.exit(1, f"{self.prog}: error: {message}\n")
+
+
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = _Parser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--lean", type=float, default=30.0, help="the grasp's lean [deg]")
     parser.add_argument("--tilt", type=float, default=110.0, help="the pour's tilt [deg]")
     args = parser.parse_args()

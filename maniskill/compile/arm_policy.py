@@ -217,20 +217,19 @@ class ArmPolicy:
         return outcomes
 
     def _entered_for(self, run: list[GroundedStep], number: int, arm: str,
-                     planned: list[PlannedStep], before: list[WorldState], flip: int | None
+                     before: list[WorldState], now: WorldState, flip: int | None
                      ) -> tuple[PlannedStep, WorldState, PlannedStep] | None:
         """Step `number` of `run` planned after the step before is planned again, its last
         free move entered in a branch from which this step's first lines can be followed
         (`plan_joint_path`'s lookahead): the step before, the world after it and this step;
         None where there is no step before, no line to look ahead to, or that fails too.
+        `before`: the world each step so far started from; `now`: the world after them.
         A pour's tilt, for one, can run into a wrist limit from the branch the carry over
         the target happened to choose."""
-        if number == 0 or len(planned) < number:
+        if number == 0:
             return None
         previous, start = run[number - 1], before[number - 1]
-        plan, path = planned[number - 1]
-        lines = self.planner.leading_lines(run[number], arm,
-                                           self.planner.advance(previous, arm, plan, path, start))
+        lines = self.planner.leading_lines(run[number], arm, now)
         if not lines:
             return None
         try:
@@ -267,7 +266,7 @@ class ArmPolicy:
                     try:
                         done = self.planner.plan(step, arm, trial, flip if number == 0 else None)
                     except IKFailed as failure:
-                        entered = self._entered_for(run, number, arm, planned, before, flip)
+                        entered = self._entered_for(run, number, arm, before, trial, flip)
                         if entered is None:
                             raise failure from None
                         planned[-1], trial, done = entered

@@ -1,7 +1,7 @@
 """A grasp backed off along its approach until the palm keeps clear of the grasped object.
 
-The pads reach 20 mm past the tool point along the approach, the palm stops `palm_m` short
-of it (37 mm on the R1-Lite: the gripper link's face; the wrist link is a little further).
+The pads reach 20 mm past the tool point along the approach, the palm stops short of it
+(37 mm on the R1-Lite: the gripper link's face; the wrist camera sits further back).
 A grasp whose contacts lie deeper in the object than that (a mug taken by its handle, whose
 body reaches up beside it; a bottle taken from the side at its axis) would put the palm or
 the wrist into the object. The scene check, which leaves the grasped object out, would not

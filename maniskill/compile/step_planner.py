@@ -99,20 +99,16 @@ class StepPlanner:
         Raises:
             CompileError: one of `TASK_FAILURES` (the arm cannot do it), or bad input.
         """
-        step = state.applied_to(self.model, step)
-        tcp = self.model.tcp_pose(state.q, arm)
-        shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
-        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder)
+        seen, plan = self._instantiated(step, arm, state, flip)
         try:
-            return self._cleared(step, plan, state, lookahead)
+            return self._cleared(seen, plan, state, lookahead)
         except IKFailed as first:
             # Out of reach with the sampled stand-offs, lifts and carries: the same classes'
             # least offsets keep the arm nearer and lower (a tall object's far stand-off);
             # where that fails too, the evidence is the sampled plan's.
-            least = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip,
-                                                  shoulder, least_offsets=True)
+            _, least = self._instantiated(step, arm, state, flip, least_offsets=True)
             try:
-                return self._cleared(step, least, state, lookahead)
+                return self._cleared(seen, least, state, lookahead)
             except IKFailed:
                 raise first from None
 
@@ -121,16 +117,24 @@ class StepPlanner:
         """The straight tool lines of `step`'s first stage when planned for `arm` from
         `state` (none where that stage starts with a free move): what the branch the step
         is entered in must allow; the stages after follow on from there."""
-        step = state.applied_to(self.model, step)
-        tcp = self.model.tcp_pose(state.q, arm)
-        shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
-        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder)
+        _, plan = self._instantiated(step, arm, state, None)
         lines: list[Waypoint] = []
         for waypoint in plan.waypoints:
             if waypoint.motion != "linear" or waypoint.stage != plan.waypoints[0].stage:
                 break
             lines.append(waypoint)
         return tuple(lines)
+
+    def _instantiated(self, step: GroundedStep, arm: str, state: WorldState, flip: int | None,
+                      least_offsets: bool = False) -> tuple[GroundedStep, CartesianPlan]:
+        """`step` as `state` has left the scene, and its Cartesian plan for `arm` from where
+        `state` has the tool."""
+        step = state.applied_to(self.model, step)
+        tcp = self.model.tcp_pose(state.q, arm)
+        shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
+        plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder,
+                                             least_offsets=least_offsets)
+        return step, plan
 
     def _cleared(self, step: GroundedStep, plan: CartesianPlan, state: WorldState,
                  lookahead: tuple[Waypoint, ...] = ()) -> PlannedStep:

@@ -351,13 +351,12 @@ class TemplateInstantiator:
         if value.name == "world_z":
             return np.array([0.0, 0.0, 1.0])
         if value.name == "across_target":
+            # Not over the target (`_tilt` handles that): a positive angle about
+            # cross(z, toward) tips the top toward the target.
             held = step.held.centroid if step.held is not None else state.pose.position
             toward = self._geometry(step, "target").centroid - held
             toward[2] = 0.0
-            if step.held is None or not self._over_target(step):
-                # A positive angle about cross(z, toward) tips the top toward the target.
-                return np.cross([0.0, 0.0, 1.0], toward / float(np.linalg.norm(toward)))
-            return self._tilt_over_target(step, state, held, pivot)[0]
+            return np.cross([0.0, 0.0, 1.0], toward / float(np.linalg.norm(toward)))
         assert value.name == "surface_normal", value
         normal = self._keypoint(step, value.keypoints[0]).normal
         if normal is None:
@@ -402,11 +401,10 @@ class TemplateInstantiator:
         - a level approach (a side grasp): a turn of the wrist, about the level axis nearest
           the tool's approach, signed to tip the top toward the pivot's side (away from the
           robot if the pivot is on the axis);
-        - a leaning approach (a rim pinch leaning toward its lip): about the level line
-          along the closing axis through the held object's lip on the lean's side, the
-          wrist's pitch that keeps the pinch, signed to tip the top toward the lean. Turning
-          about the lip, no point of the object sinks below where it started, so the body
-          never swings down into the target;
+        - a leaning approach (a rim pinch leaning toward its lip): about the closing axis
+          through the tool centre, the wrist's pitch that keeps the pinch, signed to tip the
+          top toward the lean (turning about the lip instead lifts the tool 45 mm, out of
+          reach; the body's dip below the pinch is what the settle's room is for);
         - a vertical approach (a top-down grasp): about the level axis across the line to
           the pivot.
 
@@ -438,13 +436,6 @@ class TemplateInstantiator:
                 "object is over the target and its pivot over its centre"
             )
         return np.cross(up, lip / float(np.linalg.norm(lip))), None
-
-    def _lip(self, step: GroundedStep, direction: Vector) -> Vector:
-        """The held object's lip toward the level `direction`: the point of its top as far
-        along `direction` from its centre as its points reach."""
-        held = self._geometry(step, "held")
-        reach = float(np.max((held.points[:, :2] - held.centroid[:2]) @ direction[:2]))
-        return np.array([*(held.centroid[:2] + reach * direction[:2]), held.top])
 
     def _pivot(self, step: GroundedStep, value: SymbolArg, state: _Cursor) -> Vector:
         if value.name == "tool_center":
