@@ -17,7 +17,12 @@ from maniskill.perception.coloured_cloud import ColouredCloud
 from maniskill.perception.keypoint_description import KeypointQuery
 from maniskill.perception.keypoint_reference import refer
 from maniskill.perception.narrowed_points import REGIONS, NarrowedPoints, slab
-from maniskill.perception.object_parts import heights, is_elongated, principal_axis
+from maniskill.perception.object_parts import (
+    heights,
+    is_elongated,
+    outline_sides,
+    principal_axis,
+)
 
 Vector = NDArray[np.float64]
 
@@ -77,6 +82,9 @@ def relate(query: KeypointQuery, state: NarrowedPoints, others: Mapping[str, Col
         if name in relations and name in ("left", "right") and "side" in query.parts:
             side_facing(state, 1.0 if name == "left" else -1.0)
             continue
+        if (name in relations and name.endswith("robot") and "edge" in query.parts
+                and outline_side(state, lowest)):
+            continue
         if name in relations:
             # The robot stands at base_link's origin; its left is +y.
             score = (state.points[:, 1] if name in ("left", "right")
@@ -116,6 +124,22 @@ def relate(query: KeypointQuery, state: NarrowedPoints, others: Mapping[str, Col
         # equator), not where it curves under toward the table or over toward the top.
         level = np.abs(state.normals[:, 2])
         state.keep("where its side is upright", level <= level.min() + LEVEL_BAND)
+
+
+def outline_side(state: NarrowedPoints, nearest: bool) -> bool:
+    """"The edge nearest the robot": the whole side of the outline nearest (or farthest
+    from) the robot, by its points' mean distance, not the one point nearest it (on a
+    towel lying at a slant, its corner). False where the outline has no sides (a round
+    part): the extreme point is then taken as for any part."""
+    kept = [side[state.index] for side in outline_sides(state.cloud)]
+    kept = [side for side in kept if side.any()]
+    if not kept:
+        return False
+    distance = [float(np.linalg.norm(state.points[side, :2], axis=1).mean()) for side in kept]
+    pick = int(np.argmin(distance) if nearest else np.argmax(distance))
+    state.keep("the side nearest the robot" if nearest else "the side farthest from the robot",
+               kept[pick])
+    return True
 
 
 def side_facing(state: NarrowedPoints, sign: float) -> None:

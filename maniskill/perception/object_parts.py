@@ -7,9 +7,11 @@ point; "lateral" points have normals within 60 degrees of horizontal.
 """
 
 from collections.abc import Callable
+from itertools import pairwise
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.spatial import ConvexHull, QhullError
 
 from maniskill.perception.coloured_cloud import ColouredCloud
 
@@ -25,6 +27,11 @@ TOP_BAND, BOTTOM_BAND, HEAD_REACH, CAP_BAND = 0.12, 0.15, 0.35, 0.2
 HANDLE_MIN_M, HANDLE_BIN_M, HANDLE_EVEN = 0.010, 0.01, 0.3
 #: How far [m] a rim reaches down from the top, at least.
 RIM_DEPTH_M = 0.006
+#: An edge is the points within this [m] of the footprint's outline, along sides of it at
+#: least this long [m] (shorter ones cut a rounded corner).
+EDGE_BAND_M, SIDE_MIN_M = 0.015, 0.03
+#: Hull edges turning less than this [deg] from the one before are one side.
+SIDE_TURN_DEG = 20.0
 #: A part colour matches points within this RGB distance of it (and nearer it than any
 #: other colour of the vocabulary).
 COLOUR_TOLERANCE = 0.35
@@ -141,15 +148,46 @@ def _tip(cloud: ColouredCloud) -> Mask:
     return np.asarray(h >= h.max() - max(0.05 * h.max(), 0.003))
 
 
-def _edge(cloud: ColouredCloud) -> Mask:
-    """The outline of the object in plan: points within 1.5 cm of its footprint's border
-    (a towel's edges, a box's rim seen from above)."""
+def outline_sides(cloud: ColouredCloud) -> list[Mask]:
+    """The sides of the object's outline in plan: the edges of its footprint's convex hull,
+    those that turn less than `SIDE_TURN_DEG` from the one before merged into one side (a
+    settled cloth's border is not quite straight), each at least `SIDE_MIN_M` long, as the
+    points within `EDGE_BAND_M` of it (a towel's four edges, whatever way it lies; a
+    square's principal axis is any direction)."""
     xy = cloud.points[:, :2]
-    axis = principal_axis(cloud.points)[:2]
-    across = np.array([-axis[1], axis[0]])
-    u, v = xy @ axis, xy @ across
-    near = np.minimum.reduce([u - u.min(), u.max() - u, v - v.min(), v.max() - v])
-    return np.asarray(near <= 0.015)
+    try:
+        hull = ConvexHull(xy)
+    except QhullError:  # all in a line, or fewer than three points
+        return []
+    corners = xy[hull.vertices]  # counter-clockwise
+    heading = np.arctan2(*(np.roll(corners, -1, axis=0) - corners).T[::-1])
+    turn = np.degrees(np.abs((heading - np.roll(heading, 1) + np.pi) % (2 * np.pi) - np.pi))
+    starts = np.flatnonzero(turn >= SIDE_TURN_DEG)
+    if len(starts) == 0:
+        return []
+    sides = []
+    for k, start in enumerate(starts):
+        end = starts[(k + 1) % len(starts)]
+        count = (end - start) % len(corners) or len(corners)
+        chain = corners[(start + np.arange(count + 1)) % len(corners)]
+        if float(np.linalg.norm(chain[-1] - chain[0])) < SIDE_MIN_M:
+            continue
+        near = np.zeros(len(xy), dtype=bool)
+        for a, b in pairwise(chain):
+            length = max(float(np.linalg.norm(b - a)), 1e-9)
+            t = np.clip((xy - a) @ (b - a) / length ** 2, 0.0, 1.0)
+            near |= np.linalg.norm(xy - (a + t[:, None] * (b - a)), axis=1) <= EDGE_BAND_M
+        sides.append(near)
+    return sides
+
+
+def _edge(cloud: ColouredCloud) -> Mask:
+    """The outline of the object in plan: points within `EDGE_BAND_M` of its footprint's
+    border (a towel's edges, a box's rim seen from above)."""
+    sides = outline_sides(cloud)
+    if not sides:
+        return np.ones(len(cloud), dtype=bool)
+    return np.asarray(np.logical_or.reduce(sides))
 
 
 def _corner(cloud: ColouredCloud) -> Mask:

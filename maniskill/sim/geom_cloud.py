@@ -128,12 +128,18 @@ def _geom_cloud(scene: BuiltScene, geom: int, spacing: float) -> tuple[Vector, V
 
 
 def _cloth_cloud(scene: BuiltScene, instance: SceneInstance) -> ColouredCloud:
+    """A cloth's two faces: each vertex's sphere top and bottom (the sheet is `radius` thick
+    on either side of its vertices), facing up and down as a cloth lying on the table does.
+    The vertices alone would make a sheet of no height that a grasp's pads cannot cover."""
     model = scene.model
     flex = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, instance.id)
     start, count = model.flex_vertadr[flex], model.flex_vertnum[flex]
-    points = scene.data.flexvert_xpos[start:start + count].copy()
-    normals = np.tile([0.0, 0.0, 1.0], (count, 1))  # a cloth lying on the table faces up
-    colours = np.tile(model.flex_rgba[flex][:3], (count, 1))
+    vertices = scene.data.flexvert_xpos[start:start + count]
+    up = np.array([0.0, 0.0, float(model.flex_radius[flex])])
+    points = np.vstack([vertices + up, vertices - up])
+    normals = np.vstack([np.tile([0.0, 0.0, 1.0], (count, 1)),
+                         np.tile([0.0, 0.0, -1.0], (count, 1))])
+    colours = np.tile(model.flex_rgba[flex][:3], (2 * count, 1))
     return ColouredCloud(instance.id, points, normals, colours)
 
 

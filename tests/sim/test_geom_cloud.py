@@ -40,3 +40,18 @@ def test_no_point_of_a_cloud_lies_inside_another_of_its_geoms() -> None:
         axis = np.column_stack([np.zeros((len(local), 2)), np.clip(local[:, 2], -half, half)])
         depth = radius - np.linalg.norm(local - axis, axis=1)
         assert float(depth.max()) <= 0.0005 + 1e-9
+
+
+def test_a_cloth_cloud_is_its_two_faces_a_sheet_thickness_apart() -> None:
+    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel")), 0)
+    cloud = sample_cloud(scene, scene.instance("blue_towel"))
+    model = scene.model
+    flex = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, "blue_towel")
+    radius, count = float(model.flex_radius[flex]), int(model.flex_vertnum[flex])
+    top, bottom = cloud.points[:count], cloud.points[count:]
+    assert len(cloud) == 2 * count == 98  # the 7 x 7 grid, twice
+    assert np.allclose(top - bottom, [0.0, 0.0, 2 * radius])
+    assert np.allclose(cloud.normals[:count], [0.0, 0.0, 1.0])
+    assert np.allclose(cloud.normals[count:], [0.0, 0.0, -1.0])
+    # Laid out flat over the table, not into it (it settles the last 2 mm when run).
+    assert np.ptp(bottom[:, 2]) < 1e-6 and 0.75 <= float(bottom[0, 2]) <= 0.7525
