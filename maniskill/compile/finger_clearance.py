@@ -10,7 +10,10 @@ along its height, not at one point).
 An object too low for that (a pen lying down, a wrench, a cable) is grasped with the
 fingertips: the pads' lowest corner `touch` above the table, within the scene check's
 margin of it, where they still cover `flat_grip` of the object and reach below its contacts
-(a lying cylinder is held below its equator). The grasp says so (`touches_table`): the scene
+(a lying cylinder is held below its equator). A sheet pinched along its surface (both
+contacts on a cloth's top, the pads closing across it) is held by the fold the pads gather,
+which rises between them: the pads need only reach below its top, and they stop on two
+layers of it (`gathered_width`). The grasp says so (`touches_table`): the scene
 check allows the fingers that near the table from the stage that reaches the grasp on, and
 the backend stops the arm if they press on it harder than its force limit. Past that, no
 grasp of this object from this direction holds it, and the compiler says so with the
@@ -100,10 +103,12 @@ class FingerClearance:
         return float(np.ptp(between[:, 1])) if len(between) else None
 
     def raised(self, pose: Pose, opening_m: float, table_height: float,
-               object_heights: tuple[float, float], step: int, skill: str) -> GraspHeight:
+               object_heights: tuple[float, float], step: int, skill: str,
+               gathers: bool = False) -> GraspHeight:
         """`pose` raised straight up until the pads are `clearance_m` above the table, or,
         for an object too low for that, to a fingertip grasp `touch_m` above it (see the
-        module docstring); the grasped object spans `object_heights` (lowest, highest z) [m].
+        module docstring); the grasped object spans `object_heights` (lowest, highest z) [m];
+        `gathers`: a sheet pinched along its surface, held by the fold the pads gather.
 
         Raises:
             PadsOffObject: not even a fingertip grasp covers `flat_grip_m` of the object
@@ -122,10 +127,25 @@ class FingerClearance:
         # The pads reach below the contacts: a cylinder lying down is held at its equator
         # and under, not squeezed from above it.
         reaches = lowest + lift <= float(pose.position[2]) - BELOW_CONTACT_M
-        if covered < self.flat_grip_m or not reaches:
+        if (covered < self.flat_grip_m and not gathers) or not reaches:
             raise PadsOffObject(step, skill, covered if reaches else 0.0, high - low,
                                 self.touch_m, self.flat_grip_m)
         return GraspHeight(_lifted(pose, lift), touches_table=True)
+
+
+def gathered_width(object_heights: tuple[float, float]) -> float:
+    """Where the pads stop on a sheet they pinch along its surface [m]: on the fold they
+    gather, two layers of its thickness (`object_heights`: its lowest and highest z [m])."""
+    low, high = object_heights
+    return 2.0 * (high - low)
+
+
+def pinches_along_surface(pose: Pose, normals: tuple[Vector | None, Vector | None]) -> bool:
+    """Both contacts' normals lie across the closing axis (the tool's y) of a grasp at
+    `pose`: the pads close along the surface, not onto two of its faces (a cloth lying flat,
+    pinched on its top)."""
+    closing = pose.rotation[:, 1]
+    return all(n is not None and abs(float(np.dot(n, closing))) < 0.5 for n in normals)
 
 
 def between_pads(pad: FingerPadSpec, pose: Pose, opening_m: float, points: Vector) -> Vector:

@@ -17,7 +17,12 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
-from maniskill.compile.finger_clearance import FINGERTIP_CLEARANCE_M, FingerClearance
+from maniskill.compile.finger_clearance import (
+    FINGERTIP_CLEARANCE_M,
+    FingerClearance,
+    gathered_width,
+    pinches_along_surface,
+)
 from maniskill.compile.grasp_pose import grasp_pose
 from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
@@ -63,8 +68,9 @@ LEVEL_CLOSING = 0.1
 #: within the tolerance already decides (a lego set down turned came 5.0 mm from the table).
 CARRY_YAW_DEG = 30.0
 #: A press stops its point this far [m] over the table: a thin object (a cloth, its top
-#: 3 mm up) is pressed onto the table through it. Measured on the towel: the fingertips 2.0
-#: mm into the cloth, 6.0 N on the table (the backend's limit is 15 N); stopped 2 mm over
+#: 6 mm up) is pressed onto the table through it. Measured on the towel: the fingertips 5.0
+#: mm into the cloth, 6.0 N on the table (the backend's limit is 15 N); with its top taken
+#: 3 mm up they went 2.0 mm in, and stopped 2 mm over
 #: the table they went 0.9 mm in, under the 1 mm that `pressed` asks.
 PRESS_FLOOR_M = 0.0
 #: The primitives that only carry.
@@ -257,7 +263,8 @@ class TemplateInstantiator:
         if value.name == "current":
             return state.pose
         if value.name == "grasp_frame":
-            left, right = (self._keypoint(step, k).position for k in value.keypoints)
+            contacts = [self._keypoint(step, k) for k in value.keypoints]
+            left, right = (c.position for c in contacts)
             normal = spec["contract"]["normal"]
             grasp = grasp_pose(
                 left,
@@ -277,14 +284,16 @@ class TemplateInstantiator:
                 return pose
             held = self._geometry(step, "held")
             heights = (float(held.points[:, 2].min()), float(held.points[:, 2].max()))
+            gathers = pinches_along_surface(pose, (contacts[0].normal, contacts[1].normal))
             height = self.fingers.raised(pose, state.grasp_opening, step.table_height,
-                                         heights, step.index, step.skill)
+                                         heights, step.index, step.skill, gathers)
             state.touches_table = height.touches_table
             final = height.pose
             if self.palm is not None:
                 final = self.palm.backed_off(final, held, state.grasp_opening, step.index,
                                              step.skill)
-            state.grip_width = self.fingers.grip_width(final, state.grasp_opening, held.points)
+            state.grip_width = (gathered_width(heights) if gathers else
+                                self.fingers.grip_width(final, state.grasp_opening, held.points))
             return final
         if value.name == "keypoint":
             keypoint = self._keypoint(step, value.keypoints[0])

@@ -5,7 +5,12 @@ the table (said, for the scene check); refused where not even that holds it."""
 import numpy as np
 import pytest
 
-from maniskill.compile.finger_clearance import FingerClearance, PadsOffObject
+from maniskill.compile.finger_clearance import (
+    FingerClearance,
+    PadsOffObject,
+    gathered_width,
+    pinches_along_surface,
+)
 from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose
 
@@ -61,6 +66,27 @@ def test_a_sheet_too_thin_for_the_fingertips_is_refused_with_what_they_would_cov
     assert str(caught.value) == (
         "with the fingertips 2 mm over the table the pads cover 0.0 mm of "
         "the object's 3.0 mm height up from below its contacts (need 4 mm)")
+
+
+def test_a_cloth_pinched_on_its_top_is_held_by_the_fold_its_pads_gather() -> None:
+    # A 6 mm towel sunk 0.1 mm into the table: the fingertips 2 mm over it cover 3.9 mm of
+    # its height, short of the 4 mm a rigid flat object needs; gathered, it is held.
+    towel = (TABLE - 0.0001, TABLE + 0.0059)
+    pose = _pose(TABLE + 0.0059, DOWN)
+    with pytest.raises(PadsOffObject):
+        FingerClearance(PAD).raised(pose, 0.08, TABLE, towel, 0, "Grasp")
+    height = FingerClearance(PAD).raised(pose, 0.08, TABLE, towel, 0, "Grasp", gathers=True)
+    assert height.touches_table
+    assert height.pose.position[2] == pytest.approx(TABLE + 0.002 + 0.020)
+    assert gathered_width(towel) == pytest.approx(0.012)  # two layers of it
+
+
+def test_a_pinch_along_a_surface_has_both_normals_across_the_closing_axis() -> None:
+    up, sideways = np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0])
+    pose = _pose(TABLE, DOWN)  # closing along the world's y
+    assert pinches_along_surface(pose, (up, up))
+    assert not pinches_along_surface(pose, (sideways, -sideways))  # two faces: a grasp
+    assert not pinches_along_surface(pose, (up, None))  # a normal unknown: not said
 
 
 def test_the_pads_stop_on_a_sloped_wall_where_it_lies_between_them_not_at_its_contacts() -> None:

@@ -108,14 +108,38 @@ def test_a_brick_is_grasped_across_its_narrow_width_however_it_lies(
     assert left.normal is not None and float(np.dot(left.normal, right.normal)) < -0.9
 
 
-def test_a_pinch_under_a_cloth_of_one_layer_is_refused(
-        library: SkillLibrary, artifacts: Path) -> None:
+@pytest.mark.parametrize("seed", [0, 2])
+def test_a_towel_is_pinched_on_its_top_from_the_middle_of_its_side_nearest_the_robot(
+        library: SkillLibrary, artifacts: Path, seed: int) -> None:
     objects = load_object_library()
-    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel"), objects), 0,
+    scene = build_scene(load_scene_spec(find_scene("pick_place_cable_towel"), objects), seed,
                         objects)
+    left, right = _resolve(scene, "blue_towel", _contract(library, artifacts, "blue towel", ()))
+    cloud = sample_cloud(scene, scene.instance("blue_towel"))
+    top = float(cloud.points[:, 2].max())
+    for contact in (left.keypoint, right.keypoint):
+        assert contact.position[2] == pytest.approx(top, abs=0.001)
+        assert contact.normal is not None and contact.normal[2] == 1.0
+    # The middle of the side nearest the robot (7 vertices of the 7 x 7 grid), not its corner.
+    assert ("the side nearest the robot", 7) in left.evidence.steps
+    side = cloud.points[cloud.points[:, 2] > top - 0.001]
+    reach = np.linalg.norm(side[:, :2], axis=1)
+    assert reach.min() < np.linalg.norm(left.keypoint.position[:2]) < reach.min() + 0.06
+    # At least two finger-widths farther out: the next vertex of the 35 mm grid that far
+    # (a diagonal step, or two straight ones), well inside the 90 mm the hand may span.
+    span = right.keypoint.position - left.keypoint.position
+    assert 0.04 <= float(np.linalg.norm(span)) <= 0.071
+    assert float(span[:2] @ left.keypoint.position[:2]) > 0.0
+
+
+def test_a_pinch_under_a_sheet_of_one_layer_is_refused() -> None:
+    cloud = _plate(np.tile([0.0, 0.0, 1.0], (81, 1)))
+    pinch = {"grasp_left": {"role": "held", "description": "the point of the top nearest the "
+                            "robot"},
+             "grasp_right": {"role": "held", "description": "the point under grasp_left"}}
     with pytest.raises(KeypointUnresolved) as caught:
-        _resolve(scene, "blue_towel", _contract(library, artifacts, "blue towel", ()))
-    assert str(caught.value) == ("keypoint grasp_right: no point of 'blue_towel' is under the "
+        KeypointResolver().resolve(pinch, {"held": cloud}, {"held": ["plate"]})
+    assert str(caught.value) == ("keypoint grasp_right: no point of 'plate' is under the "
                                  "reference but the reference itself (one layer)")
 
 
