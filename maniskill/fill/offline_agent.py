@@ -145,7 +145,8 @@ class OfflineAgent:
     ) -> AgentAnswer:
         """Offset and tolerance classes (and blank parameters) for `skill`'s stages."""
         choice = self.knowledge.classes
-        size = self._facts(request).size
+        facts = self._facts(request)
+        size, rigidity = facts.size, facts.rigidity
         normal = str(contract.get("normal", {}).get("constraint", "none"))
         groups = Counter((s.primitive, s.mode) for s in skill.stages)
         seen: Counter[tuple[str, str | None]] = Counter()
@@ -162,7 +163,8 @@ class OfflineAgent:
                 if seen[key] == groups[key]
                 else "first"
             )
-            offset = self._offset(stage, place, size, normal, choice, request.downstream)
+            offset = self._offset(stage, place, size, normal, choice, request.downstream,
+                                  rigidity)
             tolerance: str
             if isinstance(stage.tolerance, Blank):
                 tolerance = (
@@ -183,7 +185,7 @@ class OfflineAgent:
     @staticmethod
     def _offset(
         stage: StageDef, place: str, size: str, normal: str, choice: dict[str, Any],
-        downstream: tuple[str, ...] = (),
+        downstream: tuple[str, ...] = (), rigidity: str = "rigid",
     ) -> str | None:
         if stage.offset_class is None:
             return None
@@ -200,7 +202,9 @@ class OfflineAgent:
         for pattern, shift in choice.get("downstream_shift", {}).items():
             if follows(pattern, downstream):
                 offset = str(shift.get(stage.primitive, {}).get(offset, offset))
-        return str(choice.get("size_shift", {}).get(size, {}).get(offset, offset))
+        offset = str(choice.get("size_shift", {}).get(size, {}).get(offset, offset))
+        return str(choice.get("rigidity_shift", {}).get(rigidity, {})
+                   .get(stage.primitive, {}).get(offset, offset))
 
     @staticmethod
     def _params(stage: StageDef, size: str, choice: dict[str, Any]) -> dict[str, Any]:

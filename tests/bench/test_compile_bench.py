@@ -26,6 +26,7 @@ from maniskill.exceptions import SuiteError
 from maniskill.execute.object_names import SceneObjects
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
+from maniskill.perception import keypoint_reference
 from maniskill.perception.oracle_grounder import OracleGrounder
 from maniskill.plan.planner import Planner
 from maniskill.robot.robot_model import RobotModel, load_robot_model
@@ -94,15 +95,18 @@ def test_an_unknown_suite_or_task_lists_the_known_ones() -> None:
         ["six_objects", "stack_cones", "task_c"]
 
 
-def test_a_task_that_cannot_be_grounded_misses_its_first_step(library: SkillLibrary) -> None:
-    trial = _trial(library, "blue_towel", 2)  # a pinch under one layer of cloth finds none
+def test_a_task_that_cannot_be_grounded_misses_its_first_step(
+        library: SkillLibrary, monkeypatch: pytest.MonkeyPatch) -> None:
+    # A pinch of the towel asked to gather more cloth than the towel has: no point is that
+    # far out, so its first step cannot be grounded.
+    monkeypatch.setattr(keypoint_reference, "GATHER_M", 1.0)
+    trial = _trial(library, "blue_towel", 2)
     assert not trial.compiled
     assert trial.times == (("Grasp", MISSED),)
     assert trial.not_reached == ("MoveTo", "MoveTo", "Release")
     assert trial.failed_step == 0 and trial.steps == () and trial.seconds == 0.0
     assert trial.failure == ("step 0: cannot ground keypoint grasp_right: no point of "
-                             "'blue_towel' is under the reference but the reference itself "
-                             "(one layer)")
+                             "'blue_towel' is at least 1000 mm farther from the robot")
 
 
 def test_the_steps_before_a_failed_run_are_timed_and_the_rest_not_reached(
@@ -145,17 +149,20 @@ def test_the_bench_counts_tasks_steps_and_targets(library: SkillLibrary) -> None
         ("functional/press", 1, 1), ("functional/fold", 1, 0)]
     assert (result.total.tried, result.total.compiled, result.total.rate) == (2, 1, 0.5)
     rows = {s.skill: (s.attempted, s.compiled, s.missed, s.not_reached) for s in result.skills}
-    # The fold's pin is a Press too: it fails, and its Grasp and MoveTo are never reached.
-    assert rows == {"Grasp": (0, 0, 0, 1), "MoveTo": (0, 0, 0, 1), "Press": (2, 1, 1, 0)}
+    # The fold's pin is a Press too, and compiles: the towel's two faces give it its height.
+    # Its edge pinch then fails (the right hand meets the left arm pinning the cloth), and
+    # the MoveTo after it is never reached.
+    assert rows == {"Grasp": (1, 0, 1, 0), "MoveTo": (0, 0, 0, 1), "Press": (2, 2, 0, 0)}
     press = next(s for s in result.skills if s.skill == "Press")
-    assert isinstance(press.p50_ms, float) and press.p99_ms == "missed"
-    # One of two steps missed: p50 is the Press, p99 the miss.
+    assert isinstance(press.p50_ms, float) and isinstance(press.p99_ms, float)
+    # One of three steps missed: p50 is a Press, p99 the miss.
     assert isinstance(result.p50_ms, float) and result.p99_ms == "missed"
-    # On layout 0 the fold's grounded towel is one layer of the table's height, its own 0 m:
-    # the pin's offsets, scaled by it, cannot be taken. One failure, one cause.
-    reason = "scale reference target.height of fold_towel is N m; it must be a positive length"
+    (reason,) = result.failures
+    assert reason.startswith("step N (Grasp) failed: no free arm can do it on fold_towel and "
+                             "the steps that keep that object; right: step N (Grasp): IK "
+                             "failed (self_collision) for the right arm at tcp")
     assert result.failures == {reason: 1}
-    assert result.causes == {reason: 1}
+    assert result.causes == {"IK failed (self_collision)": 1}
     assert result.task_c is None
     assert result.targets["p99_ms"] == {"target": 150.0, "measured": "missed", "met": False}
     assert result.targets["task_c_s"] == {"target": 1.5, "measured": None, "met": None}

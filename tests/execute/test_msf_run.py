@@ -114,6 +114,24 @@ def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) ->
     assert 0.003 <= grasp["execution"]["openings_m"][arm] <= 0.008
 
 
+def test_a_towel_lying_flat_is_pinched_on_its_top_and_dropped_into_the_box(
+        tmp_path: Path) -> None:
+    # Instance-transfer layout seed 11: the towel has no second layer to reach under. Its
+    # top is pinched from the middle of the side nearest the robot and two finger-widths
+    # farther out; the pads close with the fingertips over the table and gather a fold.
+    code, trace = _run(tmp_path, "pick the blue towel into the brown box",
+                       "--scene", "pick_place_cable_towel", "--seed", "11")
+    assert code == 0 and trace["world"]["passed"]
+    assert trace["world"]["detail"].startswith("in_target passed: ")
+    grasp = trace["steps"][0]
+    left, right = (np.array(k["position_m"]) for k in grasp["grounding"]["keypoints"])
+    assert left[2] == pytest.approx(right[2], abs=0.001)  # both on the top face
+    assert 0.04 <= float(np.linalg.norm(right - left)) <= 0.071
+    arm = grasp["trajectory"]["arm"]
+    # Stopped on the fold, not shut: the cloth lies between the pads.
+    assert 0.0 < grasp["execution"]["openings_m"][arm] < 0.02
+
+
 def test_a_pour_pinches_the_cups_rim_leaning_and_leaves_its_beads_in_the_box(
         tmp_path: Path) -> None:
     # Layout seed 0 of the pour: the 90 mm cup's far rim pinched top-down with the approach
@@ -151,8 +169,9 @@ def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingert
 
 
 def test_the_fold_pins_the_towel_onto_the_table_under_the_force_limit(tmp_path: Path) -> None:
-    # Fold's first step is a Press that stays (`pin`). The towel's top is 3 mm over the
-    # table: the closed fingertips stop on the table through the cloth, in a touch stage.
+    # Fold's first step is a Press that stays (`pin`). The towel's top is 6 mm over the
+    # table (its vertices' spheres, 3 mm each way): the closed fingertips stop on the table
+    # through the cloth, in a touch stage.
     _, trace = _run(tmp_path, "fold the towel's edge to the center", "--scene",
                     "functional_fold")
     pin = trace["steps"][0]
@@ -161,7 +180,7 @@ def test_the_fold_pins_the_towel_onto_the_table_under_the_force_limit(tmp_path: 
     (post,) = pin["post"]
     assert post["value"], post["evidence"]
     went = float(post["evidence"].split()[3])
-    assert 1.0 <= went < 3.0  # into the cloth, not through it
+    assert 1.0 <= went < 6.0  # into the cloth, not through it
     assert 0.0 < pin["execution"]["table_force_n"] < TABLE_FORCE_LIMIT
     assert trace["failure"] is None or trace["failure"]["step"] > 0
 

@@ -68,6 +68,29 @@ def test_a_carry_that_a_tilt_follows_settles_higher_over_the_target(
     assert (settle("Pour"), settle("Place")) == ("medium", "close")
 
 
+def test_what_hangs_from_the_hand_is_lifted_and_left_a_little(
+    library: SkillLibrary, agent: OfflineAgent
+) -> None:
+    contract = {"keypoints": {}, "normal": {"constraint": "none"}}
+
+    def offsets(skill: str, obj: str, kappa: Kappa | None = None) -> dict[str, str | None]:
+        stages = agent.fill_skill(library.atomic[skill], contract, FillRequest(skill, obj,
+                                  kappa=kappa), library).data["stages"]
+        return {name: stage["offset"] for name, stage in stages.items()}
+
+    # A towel (large, deformable) hangs its own size below the pinch: its lift and the
+    # hand's retreats stay close, where a large rigid object's go far.
+    assert offsets("MoveTo", "towel")["lift_clear"] == "close"
+    assert offsets("MoveTo", "box")["lift_clear"] == "far"
+    assert offsets("Release", "towel")["withdraw"] == "close"
+    assert offsets("Release", "box")["withdraw"] == "far"
+    towel = offsets("Grasp", "towel")
+    assert (towel["post_grasp"], towel["retract"], towel["pre_grasp2"]) == ("close", "close",
+                                                                           "far")
+    rigid = offsets("Grasp", "towel", Kappa(rigidity="rigid"))
+    assert (rigid["post_grasp"], rigid["retract"]) == ("far", "far")
+
+
 def test_grasp_inside_unscrew_is_top_down_on_the_cap(
     library: SkillLibrary, agent: OfflineAgent
 ) -> None:
@@ -133,8 +156,11 @@ def test_fold_pins_the_cloth_and_grasps_its_edge(
     assert press["keypoints"]["press_point"]["description"] == (
         "the centre of the towel, on the half that stays flat"
     )
+    assert grasp["keypoints"]["grasp_left"]["description"] == (
+        "a point on the top face of the towel at its edge nearest the robot"
+    )
     assert grasp["keypoints"]["grasp_right"]["description"] == (
-        "the point under grasp_left, pinching the edge from below"
+        "the point of the top face two finger-widths farther from the robot than grasp_left"
     )
     assert moveto["keypoints"]["target_point"]["description"] == (
         "the centre line of the towel, where its edge folds to"

@@ -22,6 +22,12 @@ contract_shift:
 # settles higher over the target. Keys are calls as the context rules spell them.
 downstream_shift:
   "Rotate:tilt": {move_above_target: {close: medium}}
+# A deformable object hangs from where it is held: its height once held is how far it
+# hangs (a towel pinched at its edge, 21 cm), and a lift or a retreat scaled by that would
+# take the hand far out of reach. The hand need only clear what it holds, a little.
+# Applied after the size shift.
+rigidity_shift:
+  deformable: {lift: {far: close, medium: close}, retract: {far: close, medium: close}}
 # Tolerance follows how far from contact the stage ends.
 tolerance_by_offset: {far: loose, medium: moderate, close: moderate}
 # Stages with no offset (rotations, holds) that were left open.

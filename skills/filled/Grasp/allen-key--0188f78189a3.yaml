@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:349fda161013375147cd2ae9ddae41a9cad37a19d216a4c0a4716837d8575b4e
-  cache_key: sha256:b9676da0bd675f5f0105a99c6949e29c69320d56389a8549b246ea9b5228ad4d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3b7499bf6412eb385be41b4a5ed0f194297cb26c658f3c64a558e188d51fddf2
+  cache_key: sha256:46b519f3071b9ff18ae971a68c35f46aa1d23ff54b2e5f9b2e0c486aa76a7001
   tokens:
     contract: 0
     skill: 0

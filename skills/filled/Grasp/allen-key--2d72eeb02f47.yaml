@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7ee3b4262e6ed10cfbf4873e5e0d8ea4d6120a3c7f2ca512d8d588d5460623d5
-  cache_key: sha256:860d4455e515b530986fdccb20edf9f43ce0ce2fc9c610e131f1108bac91c25e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:54a62ac4094cb33830238aeb27c61cedc3fb177d6833a3cdde756a8479f799b8
+  cache_key: sha256:0ef64b3c656d68cb783e5272070d9c3888316e50f2568ac7e91c660c1b94635a
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5bf4cb6f7d89135c9cacc8cada52c1655d344930ab0b66285c612c178c2948e0
-  cache_key: sha256:1cb396c2c1990120cfa95e6d5662372262f63ef93ae57ffa316a4d9aa7a58bb0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:231d74caa46f514e5f5b5a3199526cf1d9df5ac7933aaa786211905759fce0ed
+  cache_key: sha256:95b0b13e64e26271a12c613df1525b9ce11eb1c37800365aa4bdeabe07d64bd7
   tokens:
     contract: 0
     skill: 0

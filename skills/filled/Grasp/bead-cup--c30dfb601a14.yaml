@@ -50,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:18a99a93d72d963decb2f0058372e20bfbbedcdfb6ec5fc5481d5647f37cf85e
-  cache_key: sha256:345924e29e048de0ed66f9fc66f7beeb4dd8dc8f6b5b0767c0c8f84449c046b3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:09176c4d471055475335f51b7316c01995db4b22306c32c313e53edf6de92659
+  cache_key: sha256:64da180570b7b7663750666484eb80ef095ede99743fa856d174d4b4acd77185
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:502e4849cf27c06a5d5280c3ae13b276cbd88e6b42be631b41ade59de08555fc
-  cache_key: sha256:7b40410d671b7b9bf4deb19861b22d7af41d137b43f3750ae7632a68a680c305
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ce4fdc35c6de6b835de0755977eebd709561723ee6cdcd9d254a16c48ce7a1fe
+  cache_key: sha256:0abde684724d2a885862200733b2a4c4c4889871b7932f46c5d7f7ae8ba4106c
   tokens:
     contract: 0
     skill: 0

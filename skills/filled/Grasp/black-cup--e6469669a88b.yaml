@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:f7b847296a21d86fa877848d8a51c75babec5c02cdad0c3b4ac293c221e41510
-  cache_key: sha256:f78718823296e5a83b48e5732d3bf960797c3155877b482c7474037ef5e8cdb1
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:99029f57d0bfc7c9fdce03aeb906db509ad8e99c1798b0fdbd0c569a6deb36af
+  cache_key: sha256:f4b70bdb9f0161ba3c02d5a4dae731d7d92c2212b0e47b9fd2f8e47c88fd31e7
   tokens:
     contract: 0
     skill: 0

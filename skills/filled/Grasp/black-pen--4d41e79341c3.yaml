@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ac080eae8b995220809d2653ac571062b228c2a3db364f6951476810e5f3111a
-  cache_key: sha256:49a1a3cad3b2179a9401f15594d9b9858f48e816c63237c5524059c0dbae5370
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:6f5c40edcfdda9c3435c9708b353d132253f4c5fa2a0b298ccc7214c2d6808d1
+  cache_key: sha256:3a52ac6110cc509b1154aba48e9fc91cb90b7891b4a9d524c9bc5fa0fe45095f
   tokens:
     contract: 0
     skill: 0

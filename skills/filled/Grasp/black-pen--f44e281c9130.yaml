@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:df213f8dbefd62c06e5eaeef440a30775f3eaf85ed21921771d0a6be80544835
-  cache_key: sha256:44fe0965b6bfbe90cc3a32009612e2e88462316ef8ebe766be92856dd03e1057
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c60e557c7737a1f8a2a6c8a9f35cb0be7024576ee88a214a8c37bed3cba02eda
+  cache_key: sha256:e79204eccc673f96abc449d7f6c8bb0de35bcc8cdea41c8e3bf1ee8218df976b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:375418d05080f7d3d41893b509fa3d011d98764a59336ebb7b10bbfd3988b12d
-  cache_key: sha256:e862019944065c414385b0eaa996ce32a2a78142b0279fb8b77d8e34f676ee74
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:cf4a1dc3419bdb4e24b49dbe10d0f7638086b2f16498d7ffcb7068fe5525e53a
+  cache_key: sha256:57ba89e5a47becd97aedd2cf30be7e0a543e5f0d0cd6befa4fb0faab7e5affbb
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:902cc8d1fd8974f1ea201fc4d2280258e5aab44533cc1fb53d1bf41360f62526
-  cache_key: sha256:fdf2c77ff07127da9a1ca94a57b40a03462949f4444f9ca6080535e1842ee170
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2f200fd696d065d4ec3708ef1abe84f6f786ddafc28f86a4e2b42b4cd3644305
+  cache_key: sha256:b3fc0ad3de27744de6f39c453147b6776cfe2a54426d8b67350f95f4e6a0b191
   tokens:
     contract: 0
     skill: 0

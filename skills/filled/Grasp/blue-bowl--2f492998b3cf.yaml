@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9f1d49484f981f3e07be0b9178ad1e990cf3ac58edacc1ba8decb3cf8e99ba60
-  cache_key: sha256:93c31f4b3e17c63db80fa191d0c515ef482f1ac2403700b4081f8890e4f12148
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d16669194b337408e0f3f88549fa8380f63b0ff67d8da588969387286be04a12
+  cache_key: sha256:ad947254b9204b086ea72966b26d134c93db0f1dbafb1eb9662061eb74ebec59
   tokens:
     contract: 0
     skill: 0

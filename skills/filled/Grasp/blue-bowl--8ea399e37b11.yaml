@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:935babeaa143a24f3ff04bdc611d70f26db94dbd93c69bbcb06750d1d9d0777a
-  cache_key: sha256:2945a282081c718f4cb212f6221d77cb85b943eaf50b63d6fefc05a576ad17ee
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:47cb28992c398f5d0b530838a88361ece8905bbe8eade92ff2c468fb8c1215ec
+  cache_key: sha256:de8f029da55677094b8c5d0f9f4c53905137ec0f58745f54e29d6ec4ec9cfc3b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:cba98a8e8faa9355532f2935eb9f1ff1e0eb2ae73525368cce889c7efed456b9
-  cache_key: sha256:605d69eb6c32decf885e34b7dd5729668c5f5dac4e574f9d21825938a462bdf6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e84052f8d6f3d2f7dd65a20de2cc71ac60f8eac65ebbb7880eaf2ec833f20528
+  cache_key: sha256:e4b491dd20b5cd3ab987e28f44a134766e72931a56759265331276f16a800a8a
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:cba98a8e8faa9355532f2935eb9f1ff1e0eb2ae73525368cce889c7efed456b9
-  cache_key: sha256:4f1f6955e53b870c4c839e44e9756d1f1a24c09f45a74265f69f4875ac0d5aea
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e84052f8d6f3d2f7dd65a20de2cc71ac60f8eac65ebbb7880eaf2ec833f20528
+  cache_key: sha256:4e7e5d9609bada861357f43283f686d661859cabeaf1b8be7997c41b1c7ad793
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2903a1bfa932400177198388314395e914efe4bcfdbfb47945e45d5fb0788153
-  cache_key: sha256:6d6ead39eb04fdc7b946cf4cd5e86e4fb81bd2e708100760c45b8da1120fa7df
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f54260af4ade9991c058c63611934c8b58f4ace0e3098597cd544ce948e01b69
+  cache_key: sha256:ba3c3e4d66c72632f29a80caa7cc18d0d7084ce74d6bc740f402a1b750673a70
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:29c787c048229a5e2ad1132bdd280791d545d8e35d4fd2bfdd55f8b6426f380d
-  cache_key: sha256:9702e97d67acab05fb9d4944abc3de5a36e1742375908c484e3c7816f11a2a04
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:fc11141b0bbcfe9f54ebf89c019327880a1dcbf69c68bffe6b4d656e92001d78
+  cache_key: sha256:4aacbd2331e9e3f5d9ebf834e07175a72f27f31f7806b14021731a9db0326954
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:708decce1504f3ff5465a364a0402c0fd4c4379231230c51d8f87544f3eca980
-  cache_key: sha256:7a4bce30bc33527a0d98bd9629481628966fa93a31242e19e92d23948aa2202c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:935afa8eb723641da413b2d2876087dff9d0d7987dce71025c4e93a7346b4726
+  cache_key: sha256:38ea0d4f9d46579b0374bbabf54c8171f197cd0ff9eefcac54878f8690767a98
   tokens:
     contract: 0
     skill: 0

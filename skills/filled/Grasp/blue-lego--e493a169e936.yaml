@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d7230c3c241a69e9e1ce4cbd73e67597c06588c36a8d322ae2b73c417281cea2
-  cache_key: sha256:8c55b1f8a59753b53078a7947af70097f40d9d790ef9a829fe392f3dbcf82b5f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b8c4d629f78720a702947e7a57ed19cf1968f2fc7ff9a79935d6d69117ceb7c5
+  cache_key: sha256:7ca5c4085c44d2d100e2cb8282b1f92aa3e1747845b6f8cd5b03385f5c19ce57
   tokens:
     contract: 0
     skill: 0

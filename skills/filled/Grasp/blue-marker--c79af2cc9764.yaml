@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:15c6e9950ef20d056030bad64c56c7336138f8e1b9e0b6331dd7a28c44cd2018
-  cache_key: sha256:f5bfc9d777248717aa9c302c542b891761b960c5b3f17cbb1ef9d9f1006d10cc
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f0c7d6f905ae76d7cf0a74e03f966cd044906decc13c8e9b714dde9cccb7d655
+  cache_key: sha256:ccd6dbd79084c76fa5724acbf90a2845541616079c4f1de332d4e0fcd957a5d5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d6121910b32a58c6a42d1d57e5dd80c191cf372803e8506e52847348e3ffb2e4
-  cache_key: sha256:2ed0d4dff90a71a968606a4682df4ba41e746a64823392993e920cdcdf4bbeaa
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0ae855bf5d807a39844aeb5fe876d905f23a60f86b9b1e8dcbea87b0bccd1097
+  cache_key: sha256:31e62342dcca21b7a5b68b41a05a17914ca3d380790b818a66a5383415461415
   tokens:
     contract: 0
     skill: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the top face of the blue towel one finger-width in from its edge nearest the robot
+        description: a point on the top face of the blue towel at its edge nearest the robot
       grasp_right:
         role: held
-        description: the point under grasp_left on the same fold of cloth, at the edge
+        description: the point of the top face two finger-widths farther from the robot than grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -37,17 +37,17 @@ spec:
         offset: null
         tolerance: precise
       post_grasp:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       retract:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:91b5a272fc7e5f00ab6f4d09227c45bf93e56c4ccba0198ef373ccb64b2ad0e9
-  cache_key: sha256:d91f0ccf70a280cd7b74225276deb75e9c751846c9e11d49fb2a1338dfbfa714
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f688595725ae3a2e49488ca6c685e0bdb3caa9c7571298179aae9f7fde1155b8
+  cache_key: sha256:ff003cfdb078f937560b259d1fff384d3d160cc58437e02b49f92162b7fe6751
   tokens:
     contract: 0
     skill: 0

@@ -18,10 +18,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the top face of the blue towel one finger-width in from its edge nearest the robot
+        description: a point on the top face of the blue towel at its edge nearest the robot
       grasp_right:
         role: held
-        description: the point under grasp_left on the same fold of cloth, at the edge
+        description: the point of the top face two finger-widths farther from the robot than grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -37,17 +37,17 @@ spec:
         offset: null
         tolerance: precise
       post_grasp:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       retract:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a98188c92d7483270a4cbcaf28a7933828f0b22619c766dab3ce78a1447b54bc
-  cache_key: sha256:1b306fc310940cb6bd81c6880c7a2f03da322078323ec9eae5cb67bf9d983705
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8e61373b680f10508e7c678929a6233f317e4d79329f54bc34b2a77d2fbcca35
+  cache_key: sha256:c3799399ca116662382e8cff91499abd281fbdd7bcb75e3a551bc185fcee0429
   tokens:
     contract: 0
     skill: 0

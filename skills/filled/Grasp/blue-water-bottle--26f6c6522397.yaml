@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3503ecf00fa03055f9e81a5475f67175d9cfae894d79770b14ee415cb2834a8b
-  cache_key: sha256:cc3c350fb994117565d6c732434eecbb17f32f30465eb0b5491d4e438edc1e85
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ad9ed7972045b70ca4f7c7c9545df0bfb7ce953b92a10bed2248aee71e7b9e3b
+  cache_key: sha256:dcf65a6f2967341e7610752101e55cdde546425ad2f5b8231f57fc3a91ee6a4d
   tokens:
     contract: 0
     skill: 0

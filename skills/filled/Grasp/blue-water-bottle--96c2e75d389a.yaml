@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:160aa460a02ae62bed3a246fde63024b56f83c0fecff2ea1e0e6dab4c220ebaa
-  cache_key: sha256:0b20d22c6379ac27624f07b1184df6341b10a5729ac1c9d361731b2fe6ed3479
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:1cd9352206f493ac0366b4cf5870b7b9867cc2dc80d88234b8d9422d178b881b
+  cache_key: sha256:0c3bf23c04ac264cc02bea7c4b7349d4018d564b66c5b2714b44e965542385b8
   tokens:
     contract: 0
     skill: 0

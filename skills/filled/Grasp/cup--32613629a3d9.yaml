@@ -50,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:90870fc8248c71e1a7bc2c8db193712082624491d25e5fe44fca414dc52605f0
-  cache_key: sha256:a8b63b60fd31961629c26b365a0d0494ced3b392bce54b60cea96bfd3a3cfb2f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e8abfc4c82d1c8a4ea326e3ea714ed88df0e66401944fffe70d716e617a55299
+  cache_key: sha256:d47b626c5dccc19a8ee118889ca16ae3b83e5f02a597d694ead6266cff327bfe
   tokens:
     contract: 0
     skill: 0

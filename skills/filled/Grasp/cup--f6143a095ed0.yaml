@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:60d1fbe5170f5eff1ccf61c4dc7aa3eeb1f52291c8c08ef49a36d072e7f9c35f
-  cache_key: sha256:e906aae5f3d9480de69f9e5c0af31ffe8eeca2b70739b8ee3e6c8518462125b5
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:86f1db93b2121616814a466f62d78c06a87308172442928093a9b1c042dcd2fa
+  cache_key: sha256:ec007c8640e4284ca3914a54e35bb43625face16ba282af0c005f6278a2db1b3
   tokens:
     contract: 0
     skill: 0

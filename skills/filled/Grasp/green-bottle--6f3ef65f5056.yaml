@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0178beac9a47329e9203d0e05f2b59df655e041229fa8867a58d41a44ae0a7d7
-  cache_key: sha256:68d60ebd73cb2bd6094ee6d6228fdb1f44b1bdb2b7a201c596410c9d5b01973d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b0042fbbbe6e405ea1a303e6ffc3cda61f8e2c58beade5d2fa0f31a932f20733
+  cache_key: sha256:ec6e6210aec97a38acd5f09799aa8eb22b94dd0ab13cb726c5b58ee8312ade60
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:998c3731cdaf5d6adec4d71677ac267b0c4d070943149ab5e73972248a866da8
-  cache_key: sha256:3215e052eeec43b5bcc0ea6bc7281e4f42e7fda5a4b7ca73aa89f67245f265a6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:376dfabaee568bfb2442fe9eeb02002187174e52c7b1c6c44f7a8632336730c3
+  cache_key: sha256:3cb7a2132d35608b9afbe70f5de0da02680a94286c6756b3ffaaa093f016d2a7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1c9b04fa192c452fb1e3a362a8bb564747d7d3d58565cb85bcc39dcc185bf43e
-  cache_key: sha256:a517a40164a5fe23fef31891e58f3d20c0cae520207deedaaad448e5a19f0a1b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:857a493b9d7b760f73afc5ce0545ef26e2fc4652ee953f241529a26c3fcbf767
+  cache_key: sha256:45dcf85bb9870eb69242ca736677c86586ffaeab146e2ebafc467827c29ccd24
   tokens:
     contract: 0
     skill: 0

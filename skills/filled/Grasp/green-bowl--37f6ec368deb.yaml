@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5b9e090daeaacde6bbfe500257c235917ff5cdd3b79e1960d30a76f60d62bf09
-  cache_key: sha256:30d7952cbc4a38d3bacbcfa81dd6487dc54260254b16e9cf4a2a286bfeb7a62d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8a3b003c71d779638ba168f3a39ee87df4e125c358062752f6b935e570126d23
+  cache_key: sha256:d6f6dc419d224c1f4b9e3f1e858ac0dc1944c156883ba6a6934b7cf74a15738f
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b368cd737f707e1932244bfef5c0845a93199a7d8e88cefec55d1972a136515b
-  cache_key: sha256:b41832c06be8997217eeb811a6584ab3e978cfd2f6f872c2e60c2f54e6de9514
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:7219466c9efc99f7b9a829ce7e3997876dbfd101c7baa4f3dc0d204751345efc
+  cache_key: sha256:c85293cedec791d251a17aa38d3898d59f2049cc29e40e85eb1b4f49c90f853a
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:19589b98be0d8ea6c763dd00b9accfe62da3fc40503f23564e9d795bd61a6d8a
-  cache_key: sha256:702902013b338e435ddd1506f5850adbf7ede6d498112aa294182bee246a5167
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:db8413f4ba2636ec1efedf545abb1563d842771204dd8452243935d39ac7f194
+  cache_key: sha256:a367bb8bf703da7b82d4bf8d632d65d7ec7808f56fd218d2b2eb75a3788e55e1
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7c660c640f88219521d72d841473c0de6581716140f42764c8d47f96bc1c63e7
-  cache_key: sha256:3a8d7305f126bf6f031dc7a021468815704c05ef9ec1bc57a2eeaa8258c6d832
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:709f91a5e64fcfbb96f8e2d9002cddc9a304bf5820c49082e2f9a71492a477ab
+  cache_key: sha256:f9b7777952d1d3abf55b8ae84b158ce71ef7a36f3e21904be0c1624671d64b52
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a2921637670d04711a065117a3e6385322401ce286c79a4dd05b343ed3b2aeea
-  cache_key: sha256:043d4b927846e4636fdefc5c353b901eea2edec9847a1a0ef39ad65437f6bdaf
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:491ef0ddb261f5d1bd8c1a0bff8148981269e3dd28910c46e165d775728742cb
+  cache_key: sha256:19f9426d39e1d02a0ae9d96d4e2b8f1e2c74c9832ffda9e83d4a06b7d5814994
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:382423e4020942523f3355d7d2aa058d674fea7a1c8383ba4ca52e7a11ce720b
-  cache_key: sha256:54b3cb472932a0452ee8d762eda4dfc061c18e38cfdab565194eeaa90d9c280b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8e97419e78ab0a5b6bca2b9ad4232c4099b1ed9109830b302bcfa934d70b59a3
+  cache_key: sha256:483324b9b8fc5346049ae693986022af944c4da9798b1331fb0a625b911f062f
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e56e5144a8ff940e1222f988272420964d53c967b9db08e69313471fa62c2145
-  cache_key: sha256:c7f3e0b523090fd80652ef137fe46f1447022a21b905b7b28eb0e618d11ab6f7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:bd28bc2cb79b57b099416ba13e2556b74dc97fb41a5d32f6fef86533a9092f39
+  cache_key: sha256:1a966e09ea4efbfb3b081e58fc36204f0cb1dd5a5d13f98778feacdc7d2797f9
   tokens:
     contract: 0
     skill: 0

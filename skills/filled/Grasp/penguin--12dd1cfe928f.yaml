@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8150cfacc930f2f5a8544186c76f58ff644e5091c5dcf9d411cab038a590eb1e
-  cache_key: sha256:06f8532191526aeccab465e3420d4b5e91f504421d7656e5267cf9fac5c4ef93
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f5e9dd0cdc23f587b42fe6974625af43e48d9d35b36922bc39d89366218d6e2f
+  cache_key: sha256:ef325285c876763fa659c5b13bfe295c3b56463039088a0f9cf16cabc4cb4cc4
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b492ffd4b286207550041aa91837c9ed2b1fad9190b29919ea786b69dbca085d
-  cache_key: sha256:ab99da6cee163d19849d61448e08d06cde96490c0bd69809f41a254a39c314c0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8e6022a421614252ac534ed2257ea55dab6ff7d001fb31372056a4ed70b72910
+  cache_key: sha256:de94bbac20b353219f2b001e9ebfecc3b2e9c6ba793c695ab85b3d4219a927b1
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0a3231ae9584a8783fc9e752bbe2b175d5c2e1705aaceee808bb1524a7f91d5b
-  cache_key: sha256:5d738c8e64c56f2e2c7fa91bd35396c05ffcf038304f3950f4ac3455657ecc10
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4b512c29a08bf678156920a00d9c179fd848c99b40b317684e66a6d1e04458f6
+  cache_key: sha256:d251b6c32566192680159a64b7eb2605a5e6440553ffed36717ee252b1be30c8
   tokens:
     contract: 0
     skill: 0

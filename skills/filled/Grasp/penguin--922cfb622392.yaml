@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:73721a33377bf98e936c17570617180505ed036fb358f1d455781c9f2df111f9
-  cache_key: sha256:2068963217db6630822ad6b3fcacf0d73c4fe03aad86d117d9a08f3652ea24d8
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:188de26cf6896cd103fcda1d1b8241491f311536bde2a64790b66d4a6935b577
+  cache_key: sha256:b5372236d96f498719e33f5835e6b18a5e39bf34ea30ea370ad9bef9b318d259
   tokens:
     contract: 0
     skill: 0

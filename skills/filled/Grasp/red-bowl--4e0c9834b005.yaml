@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b1a45b1f89489a0a930bc334c81a2a5b67cffd489fb96917cb78d9f970d1c960
-  cache_key: sha256:c0e42fe6685ea8be3d90d4d0de665f384a20948967e5fca1d552407a50d3b6bc
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:913462d1627074cee92399b951889fe734bd79e8bd717881a21029863d52b79e
+  cache_key: sha256:617f23e6cee7bf505e95d3902d582479b4b279be66528c8a72490137a1681be9
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1ef720436a29e19f905c5b34002da3208bc089e0e26782f4165141a1c9b63cd3
-  cache_key: sha256:e03857826d4d992c53767d9b50dc4a2e4617c97626aec868659e117f535ee949
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d73b83ccb39532309aef297c06246df7fec04b6a0725684a0ed61daeb3e2e281
+  cache_key: sha256:6f6a0edf3b439040baf364396ba01dd3840df3701793eea1d8449bb0c6a5ab88
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b950c7ba61a4ea5754a65c1e4ad57a9c61c7ad647c4b5170b42fe13cc34ff34c
-  cache_key: sha256:8756dee0fc7f8dd936886c1c3dc3006435e84294e93545f88371e7fe13464524
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:409ce2a90f7008651ae8ba0f63e990471de9d482a048ccb541c5c4a7e9506f97
+  cache_key: sha256:567614007ae004e6c66f5c26e61cd9a9e07e5518014ca0e64fa4c331db8bbd8c
   tokens:
     contract: 0
     skill: 0

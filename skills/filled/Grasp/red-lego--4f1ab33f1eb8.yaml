@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a4b1e3f420a7846cf7cca8616b1fa11a02dfe7646162ae9d611184756ca610f9
-  cache_key: sha256:b14d02f9cf46d0cc896c1605da9745c0d99a9304d855edd2189b0d8eb7a16516
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f744cd29d0843f130178617b914653bb6f99ceea6a672b733076cf830a3fa7c6
+  cache_key: sha256:b5015ee1d9221eaf3b2011cec39bbdb679a1e5f45b9d2d7ed197faf7671b2489
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:eba57c4c869ed2ba639deb3af234d3401fb029728921d3f159b472137a161411
-  cache_key: sha256:b1826e6c6dc80454a1f247651ce0175038caf73484ce9c943eb51cad82bf4df0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4f608f9926ec25a889b98b2f25c7b7d0fd4b8548f09527046855e18a1c8e9bf4
+  cache_key: sha256:9698deabdaac7421273456b44e96a5889d367d9680ba34243333bc785003a822
   tokens:
     contract: 0
     skill: 0

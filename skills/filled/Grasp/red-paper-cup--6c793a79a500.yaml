@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:744d05fee964fe69b49bc6fe806b2523951ec5b36b54ed67874eac1b3d72aafb
-  cache_key: sha256:dcd5ad2870a5a33cabfd1671db4c3dda5789bf5eaea929adf91d6fb6659bd820
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:95eb4511ba066bcebd2fed13270fe76d192b15f34ac640345aa3a5aad0ddc07d
+  cache_key: sha256:5ad360fcbd1d7b9b6fb2bd0f860c057789cf292278754254edc7af961f9bca3f
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d7efc66191817b44309a472873ae92df94f66452f2659a9067226a7e89ab6332
-  cache_key: sha256:9d68de24473166f176e8bc9a243e96c07437699c432d7f6d67df63d56fb776cc
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8ff492245f017856d35c3cff30e3cd4de7a6f02fa1b42fa400ed866a82caf787
+  cache_key: sha256:447f6627785a5eb1383b28fa7c9b216216ada4e1dad8c60f67d8786d63350a08
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7e4d5bca5a2fe6a67385bea075205d12e59471766ea93d99d0eb81afccd51aae
-  cache_key: sha256:4d9356201d1187cdf7e665dd51ec58ad94825fd17034f22f10a3213752a9d007
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:389ec0a4e12859fbe596a023fc09bc8ea0e195c10f3a474fa26babf8c4e5c25d
+  cache_key: sha256:2f4f696b0a285171e93223bb47b4c4cde2f4936a166970fca95982d233b3a8e7
   tokens:
     contract: 0
     skill: 0

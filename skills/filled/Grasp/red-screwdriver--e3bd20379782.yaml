@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ea39f961230e03ec0c7da8027f41638a82aab135c349c8349ea72c9c269e1762
-  cache_key: sha256:9203f45648ef18a153a0bed7c46ac3e753e291374edb43100d7664ca421441e3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a463dfa1a5da4bb58246471254e94bed738e55fa1c75977a8d1ad62f60141b14
+  cache_key: sha256:1b1db50f4494bee4ad0c4fda4297e624320cc7eee4d56967a2e6e63efdd6e4a6
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:50fa3c3fd045075c633554a6148c496dccfb19f8c9ffde62a657982e430afff7
-  cache_key: sha256:45cac86f01068732cdb426c86a3485ba1ff554ee87a576566ad4dad1425feb1b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2818baeb5586b462de450b6080f872e667320f34884a1b5573a4e9f6714c22cb
+  cache_key: sha256:04ffa083e76662b3139187dcbe8dda2b580f1b6ed1e5fe1d4443f84a7f5c2a62
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d0341c3a33e2644de3a2d5bd1f7f3d5ace16d7c27eb8a530b105c57d13c86f0d
-  cache_key: sha256:2883b4637c858d570c4b6406c40dce83a28aeab68d921eae6f37b89e8f0316ee
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2ea3f0a126f88421cbc5bdd1fd6763c826de1cb917292e80ad9e7348ff8f5945
+  cache_key: sha256:c45451efc0f523c1b60027ba5d043b6b2743e3abaf1e18cc3269253ba0ab2ae7
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:fc4e6643d04e186c7791688604dd3bc3a5649a1d6db86384ef4e09be03d0d2de
-  cache_key: sha256:fbd3c28e991b4107ea3c2c1c550bb0fa3b2c6fedd4c65695c2838b915baf219e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:64d6bf9c764016c9ec0e5ae3d225d7c94029031bea8a668fc24b4a69f6b81126
+  cache_key: sha256:c86023eb3d80208e26b8eb8eaac1e7f019eb59f105108e2c862093c726a9a6b0
   tokens:
     contract: 0
     skill: 0

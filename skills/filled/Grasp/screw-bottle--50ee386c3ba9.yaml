@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1bd39684dce398d666fcacf79a38e8954d9d281a61075d566009901e53042f24
-  cache_key: sha256:7a77f996d67526bd9222f5b732563627d6b9a80293dbca03638cbc9db3c07a65
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:dadf791a294e48f5afecc78b9f3ece6029878bde447565f513c7f19b9a4b68b7
+  cache_key: sha256:2d6bd9627030bd6a664f50ac06279b406a5f9a607033765bbeb671bf8b1c49d4
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e7ac65d5de42cc24d25878eb9256eeffe2a0e99a60c246313b2e8a6546debff1
-  cache_key: sha256:9e5aedc8f75fdd931bd172bb6e56ffa6a69f90dc1c9562f93633fefd9fab21b6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a3a7377d33a1859856dfaf58a3ab65cfe52f2e4c657eac7a42efe9647c389f96
+  cache_key: sha256:950b1f4779e46d5cb1e24abb2ed6eb57cfec7ce9fc56c24e985b4fdaddce4183
   tokens:
     contract: 0
     skill: 0

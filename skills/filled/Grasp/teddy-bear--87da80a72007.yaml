@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:df08eaeca1b49d6e85963827a339951af4002c1668b9ec02686de7918a55391b
-  cache_key: sha256:baeebf0fc94ce3686a2e88c63e42c08a0cca752af3ffbbb65bdb390c6cc5302e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ad1a07132f4f215cd4194623bd0e627263c0884fea1343c46d631b5407b31872
+  cache_key: sha256:105c1e751c2cb65f1881d494b81c389118bdbc237c57ec0b43cf9edc19e3740c
   tokens:
     contract: 0
     skill: 0

@@ -39,17 +39,17 @@ spec:
         offset: null
         tolerance: precise
       post_grasp:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       retract:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:779df9ee9d13f21fcfdece3125a39ffcbc38a61e658c866c7596814d5673506c
-  cache_key: sha256:7e2c26a2575b6cb16c77f5cd8f288dc783a4b714e9be4e6474111eb563884ba4
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:11d0b00dda922b387f264a8990d4f7406149d7f01f9eccf7d41f999930aa37cb
+  cache_key: sha256:8882160c833907d9df6a7f3e72b3cc3bde4a9de655128a4ebd5580e8a2f6c46f
   tokens:
     contract: 0
     skill: 0

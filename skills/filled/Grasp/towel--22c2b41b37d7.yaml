@@ -20,10 +20,10 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the top face of the towel one finger-width in from its edge nearest the robot
+        description: a point on the top face of the towel at its edge nearest the robot
       grasp_right:
         role: held
-        description: the point under grasp_left, pinching the edge from below
+        description: the point of the top face two finger-widths farther from the robot than grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -39,17 +39,17 @@ spec:
         offset: null
         tolerance: precise
       post_grasp:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       retract:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b4cd6ac196d58fbf2adfd548887a6371cecab1a0fba1b16ac0a66d78c59a00bc
-  cache_key: sha256:0b5a8f9b5001d403944c967fb5f9ab47c85f6379117ab662344db5b9eef5d0a6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:bb35e7923df8bb6262f66cce58672025f7db18d1b79d243c71197860978028e7
+  cache_key: sha256:984cc3e322dbef6941d730551fc1d5f2d4038f6d208d847b8e03f9f180bc0d59
   tokens:
     contract: 0
     skill: 0

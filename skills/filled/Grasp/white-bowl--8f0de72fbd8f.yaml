@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d021377f48a02d3438aadfd08279ae3c477288ad3b9c3796c55cf6aefaed94a9
-  cache_key: sha256:16a5f5a81b92c473e0ac25788f9f9673c7b4d04df48c17edf51835a74228ae76
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3424b4e6921369573a90d5e0bd7ca051afd3ae8c9a99f969528639de5fe357d9
+  cache_key: sha256:f1eff8ded95e0ec37c111e2e0662ef4676e63271a9d7d00538a9cc3b9cfc1982
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:179430355cbb0f2409906585068b328b39c67cd6f36fc5cd9a2830a089c15476
-  cache_key: sha256:efe26acc3eb0d2de86b924d1e129a69a2ab7894ab2671e834be02f868cd883b4
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d2af44fb02d9c3b30e63b4e7d1e8984d5be90894d2fa33e72e79a35c6540283d
+  cache_key: sha256:cf4cdd517c7c73fe87c68c1249abd51e85c06b4ed4a64ceaeb5c326da837fcd2
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2ebfead4b35a4f7aaccf80086322e0328d40037f8d67438ddd180eda1993ac0b
-  cache_key: sha256:06425f7812b4cfeb0f29b1a69f640c00fd303658c0a8c14467a215d2164c7acf
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4e7fbd18de237ce2d1ff172b90006738d47db77776de1b45d8749aac6e935823
+  cache_key: sha256:3a69db9a58d6414ad92b83084de307e16a40d484148eee60e368d9fd873a0169
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8f707f5dbb18b9818bb919f933d8fa16a682b92cb9fd3789f31016064bda202b
-  cache_key: sha256:c293891c8fd71ee5d3d9b9e9b1f3ae24b4426b4e13f63a71d97a3b3b6f676230
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:baef58c7e91648ead16a5c44b82339c7fc8ccf9dc79e521226df762ac94fe4b1
+  cache_key: sha256:940f7c0f40c74106af3787f26e431b9884327bbb3b3e7b9c13b9239ceb90f73d
   tokens:
     contract: 0
     skill: 0

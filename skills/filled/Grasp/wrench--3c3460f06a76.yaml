@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ddafdd95346bde143b10aa948828b8f9b4518f4a55e64d10dc610a8824e0fa72
-  cache_key: sha256:98ad226a116843b977156dd810a037ac76063afcfc5b2b3ed59ae158ead9db14
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:240f8de0f771656190db01bcd6dddc0afe1ed9595372ecc83a5f1887676c7d60
+  cache_key: sha256:b8121b2b92e5f6effe6c28e942d31b9d376d60891440ea910f4f34e07744c059
   tokens:
     contract: 0
     skill: 0

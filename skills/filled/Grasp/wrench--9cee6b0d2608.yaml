@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b35ecd2d55ba1c8b8234667e790895ddfe759eb724875d2c4a0280268e094e33
-  cache_key: sha256:c8a7f11885da01a4a288ddd95654a772d9251b92cc836731d8f265565f0188a1
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3a180981b191c6e2ac9a38bebe4bccef0b0db871cec84b409fce9bf84a13521a
+  cache_key: sha256:8c92d9b09ffedfe1d7b85a93ed08bd8282a8aeeca35ba0a8defb52b6cfd14b21
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d2035f7ebe7c2998f0dbe9f07b55d19f367de2f90639655715cb39002057e8ad
-  cache_key: sha256:dcdc177b1f69fc2e622d7d44e679461139d3d85240d88e88185df01c11c4a755
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:66aaeb80f3b52a89d1a9cd256b0005b8ef6aa30cb9d3c53543efb1f02bb27ace
+  cache_key: sha256:98a5920584b2c887f69c3bcc7884aa98acf2fd60b15fa81f116f7c52f23a5141
   tokens:
     contract: 0
     skill: 0

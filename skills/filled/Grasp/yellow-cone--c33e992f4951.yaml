@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9bb0823c9b27b2949ba95b1b7dcd07dbbc18f6f2d834b0abc80d9d595493b02b
-  cache_key: sha256:645ed479981eaa642ff1059de2175e1fe07ff8ff54159faf3eed91789e8ac334
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:187ef8bff1b1081cbf53cce582869cd922be559e7cd133d4440c1ae1522f28d5
+  cache_key: sha256:c8f031980b6bedbe9b2d65c1060146db99699ed76012176927e46880aabfafa0
   tokens:
     contract: 0
     skill: 0

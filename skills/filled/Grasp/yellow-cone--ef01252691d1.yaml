@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8bca9bac8cdac1298ac9bd365f1ac1689c24763e34415d9588fd11b05dc007eb
-  cache_key: sha256:ec95a29ac0f4bd10f8f99112d84883198e3cb2b1ffb9d2e1e72b6fb1eff501cc
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:fdf423d1de00664780b80a1c0969ebbb2ae671d21c18b2a0bbfa68a909a6b859
+  cache_key: sha256:5d7a791186744914b3a48b384d527825835e126dd3a0ee5ed25115530a3e1a8e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a44d57bbccba68fcc58d659ef9acbe8895fd4e1d7954498245aeceb2945a84eb
-  cache_key: sha256:71312183fad9e8dcc059f10b2869375f1d24d2cb24c8d6b3a51eae7b3bbe4350
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:119d3bd6c90cc78cd1e6bdec0d0d581222fb42b1429b470fca88462896c3cbc8
+  cache_key: sha256:2b63e8ecf8eb2cec1d5ad1a58aae3077d67c8d189220065ca5f662c92e6d8ec7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ed064a8ea653c188a4434ca095e47b5a0fd878b0dac4182ea6a8d7c9d8712b55
-  cache_key: sha256:2e846e556cf3eb36632d49fa8071e8934c402d3e24e71bdd0424f55bb6b4cca7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e9e0f19e1bf04c8c2c796c8546364bfcd011e4fa5cd3fe128c749729eaa027c0
+  cache_key: sha256:e4e61d6af680650fc6652fd8ccf89ca72661d13d48f7e7e4fbafe19e0c757ef9
   tokens:
     contract: 0
     skill: 0

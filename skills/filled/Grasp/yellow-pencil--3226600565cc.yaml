@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5551fcbaf80b6a2e868f03c4218eb83699f6d645f5e193d6ef2df4e0cc289dcc
-  cache_key: sha256:344d5a14f873950a4191719b2649b3403809c128a9305d10e728aad0fbbb3718
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5601714d19acb1e2bf805016d4039de338bf27ef3caae48f272da0d69b7ff53d
+  cache_key: sha256:1f66172ad27a1c9b54dfdcfbf1d13bfa803dbefa909d877e26f243d344b1246d
   tokens:
     contract: 0
     skill: 0

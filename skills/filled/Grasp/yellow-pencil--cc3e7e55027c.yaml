@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:70606eb3f17a6e93dd9467451a5f74527e9f8bcc7d71d1ebe0df1b975a22d3b6
-  cache_key: sha256:ac81258130000c359a55f6fdbac51a4ee30a1b7a1aeb3c28afb7a0e4468a475e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e072a59720130a8930204ef317feb207d4b4437c8f22475884b892cd5fa1c741
+  cache_key: sha256:3f6b1a2a8ab26c8f7c6c2c14ed52b3c2eb7f9ca0b5e30906055ab76657611bdb
   tokens:
     contract: 0
     skill: 0

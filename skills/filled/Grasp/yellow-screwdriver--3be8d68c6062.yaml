@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:6f254d3e391aa4198b2a51659113896846ab17320ed7a3906ad20755768ee4ce
-  cache_key: sha256:a6da9cf8a1af3618e3a7e403235e51fdfa5ebd49039c7377da7c47cef0e4ccb6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:530fe177ca6e2f1659691f9daefbe6ba796b227b22f612222101c80f7eac2bd3
+  cache_key: sha256:084da33a115d66dbeb65de214b940be179cb13a30d3ac08505576b92e4f8b0f9
   tokens:
     contract: 0
     skill: 0

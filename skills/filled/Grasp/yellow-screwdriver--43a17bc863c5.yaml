@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:36e71d22b212a2e737d7c7f146230031fec535847de4ea4bb3c98d2d6cbeedda
-  cache_key: sha256:fe93c218502758f970317b1f8443e388ed930ad3b154ef9194a27b585e5959ed
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e34ae12a0f4168eb700e12848318bf3010aca60ad33f4c954155cc3eeb9a467a
+  cache_key: sha256:7c817d31d83e085240949e767eeeb10c79cccdb6384a0b19fcc7ff57453d9e34
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e2b8f2d5eccb6f0b08e923098db6c69f1bb95f5cad4ed2570b496ad1d0a6c96e
-  cache_key: sha256:0ec8bdd5b8dd403d8952919746064d3b7a0f1573aa40909c8ef8d438037e9b1b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0b69e12081703518e22dc0324fde6f588d0e6fdf64142fefb1b8810110adb4e6
+  cache_key: sha256:2fb50fa1dfe490d1c668ae108430477907bc071be22002efda49fe0346f819e0
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:4af26d29533bf4dc474d37e0f11ad7a6348d884e0c590377d514cd23f6811a90
-  cache_key: sha256:41311cf2e819933363c2dd625a125775af1a02ddcfca6a3db2ac8559dd1000a5
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b0a23a12c04f3b7cb984dfc5167ca36faef6ea734d0a8d9cdbd3e3e517781a02
+  cache_key: sha256:2bb467088fd85770a870865728b1e53e034c0ac8eff3fc033cb1bc4cf2d05ebb
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:f844bf8ff7b01515e175201e183eee44f3c86344cc062f58c23f62b052d2e247
-  cache_key: sha256:f0e849285ce726bdc71baf72ebab6573ce1dfe1e39257266a046873e2a1476de
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:29d641771bac5000ca077435429f4dea397d5844ce2f080d68aa458c303edec9
+  cache_key: sha256:d978e540c8bd31a37eb05c95685c34da3839dea6ce080964b36ab38192e83516
   tokens:
     contract: 0
     skill: 0

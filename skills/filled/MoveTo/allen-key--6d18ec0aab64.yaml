@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7d83a8f47cb503fbd50a705f0ea1e8475849df75dac06a41236718e48dda80bb
-  cache_key: sha256:e77ae0232ce0e56f038d574082c435a4bc545cbf1a32c5e45de856a8802c02d9
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f09691acddb8f29359f54bdc7a0585be29895a016016dbef7f8045fda5ba0183
+  cache_key: sha256:ef57ca0b6436732ceafcdb68f6de5c39f6585c5c439dd2d754a44c20eaca8e04
   tokens:
     contract: 0
     skill: 0

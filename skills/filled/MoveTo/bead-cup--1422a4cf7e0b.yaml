@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:dc37d5b342b2dad3ce354f92feaa5fdd7d11b8bc78daefdafad14067ec4cafe2
-  cache_key: sha256:3ed3c109a7b0acbe0cb397f375460927d7043b51ad787b9b1bdebcd420bd2c20
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:bfa30f8761ca1422f5c0a7f913cc1369c8aea5fa538fa87a17d2b2bdb8d608bc
+  cache_key: sha256:fe24361b8c07c0a06d828c851e62d70ce7d203a8f45e0300d0ac30235ba4fae9
   tokens:
     contract: 0
     skill: 0

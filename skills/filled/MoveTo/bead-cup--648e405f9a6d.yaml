@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1b9e0f13a60bc6ac0d6427ae937a2b77cfe2e4d68b585150a61c8fa1b29379b0
-  cache_key: sha256:b3584dd1187207f7cd0586c64b76c74f00e84d5f85c5c95d8975eddb6bc742d9
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:16de1a4473b70dab6f80c79c2af3ee511c2d75789dc48cebcae35d45e8179067
+  cache_key: sha256:702281d4cae573aa3fb35ed3471194110f98c78595edd73d273a3e196b49f58a
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d66a6a39ff6c8877b58c05fcfde9d8e0cae1f5dfb4b652114c4c55c1f70f25b0
-  cache_key: sha256:4b38f72aebc1e173a50be1deec75e92cc5f54ce805603a295ae4bee3dde360d7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f3320d3b36be5ee3bb88563f1044be357f32c59868c4b3b385f30fd78cc4e0e4
+  cache_key: sha256:53f6a88569d22613b978dae1ce6ee466b95081672295af50021239c212eac397
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e614aec48203ab0965f4f968a3a6daddfcb8f125dc31f69cb1dd8a7d2e8a14bd
-  cache_key: sha256:72249d40c9fbd5896e1cf80220da3d1c6b0e190900c8673e2cd20691094fb70f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a0988c0443fe6a543c6ec374b581db896bc3a8434305182a0f01d4eb0a261239
+  cache_key: sha256:dff8e81f6d5418c499ae03c5d73167222285ca66053abeb02008ad461f83fe15
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:fb12d7f8a9c17d6a0b87a30e64d972993dda681d8c244edad63b6eb9f1aa6e23
-  cache_key: sha256:679f6b989b297a1288b3b9112fd40aa18004097af9ff2debffcf79c45ce8787f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2d44bb84051f72ee6da67b8baa775d035821dce5427a4bb3eb45b0fa68b9b22c
+  cache_key: sha256:2d7b0393ad58e94f6122c4b22292f8eb3ba4c3a1d4b72f02406114fbc4ce8b57
   tokens:
     contract: 0
     skill: 0

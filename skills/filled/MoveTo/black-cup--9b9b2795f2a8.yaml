@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:81b6d440b5592b7f0fd27afdefe20588015a73470f8d5051ba780e231f80a3eb
-  cache_key: sha256:8fed5a2feae3e067bfe29a906188bb189dc8251a8565f4ce74957f1b878b162e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:530319e36bce88d77d22594f8e8f5d8e20a0e2842479d774ce8985897a75f7f2
+  cache_key: sha256:59800db8b4a6401e40b21a48d2845941042f7fafa1c9639b1f92ea142d3758e0
   tokens:
     contract: 0
     skill: 0

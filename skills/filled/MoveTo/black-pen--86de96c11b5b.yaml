@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c6483c05fb9e0627a77a556c0c2823272a86e5399ae12e4c7287924c6a4af0bd
-  cache_key: sha256:dbdcfdaf6ab4c121c2861b063532d5c032b50fea71f906e378a6f7cf339aa4b7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:69e0d08639a07dc51607e9e9b16ce66e5868de30c15b2c4b8a61b0bcb04da6f0
+  cache_key: sha256:9cc0a84efe644bb53d33b80151435c651a06722fab389247b5e714837d114ccf
   tokens:
     contract: 0
     skill: 0

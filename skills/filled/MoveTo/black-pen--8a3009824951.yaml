@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d3c4116fc0d2908d52d458bc464e7852366e4fad0786b4e7ad7ca3e8d80e4324
-  cache_key: sha256:f7fcddd67556fa3daa1dd18970a5c3fb99029ccc8fb9d363744366db322266df
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9743ac60375dda6ddc28d1c85da26471fc14929107a7b90ef7122e178f086948
+  cache_key: sha256:deadae4e38556fbb1fdc45697c83cb4342d9fd0b36898765c4ff0f1eefa0659c
   tokens:
     contract: 0
     skill: 0

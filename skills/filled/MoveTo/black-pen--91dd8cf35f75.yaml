@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9ef4e9b59cdecf5793160425e6f34641e3e957f646973ee3afa090b4b4572dd3
-  cache_key: sha256:fbf65e2559b51c6cbde8be5dfd169556ec2e1faf8f7ab0449eb73736bd78b4ca
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:db1d6ee920fa968b8260777dc2ccce3086f956dc26a0766e0e1df4766e5d1373
+  cache_key: sha256:0de41bb10bef4abac90f415ce3e29aa384bb9c7a7ba05e5cc367d551756cb70a
   tokens:
     contract: 0
     skill: 0

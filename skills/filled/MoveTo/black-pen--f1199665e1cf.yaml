@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:05548f7918571d478a733635c602fb3fb90f59ad4483178817de86267ebcac8c
-  cache_key: sha256:e9a353ae7bca6d44128f2743f43c11734e665bc78c1445d10172b0739494b31b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:cf0d5076a2eed8ec2ae635b6cf5cdd91bce23a7e45ff40e73133da92248d9388
+  cache_key: sha256:2544aa1b6b0ef63147e800b3389618c3cddab3a212d6afd80b527dc9822a2028
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:07a7ede635a60572ca49c1ec710fa241e347eca9acefee337a12bd7237ee5f0f
-  cache_key: sha256:f2182e5957ac0253d77621fb95a032e997a896c69ab3b4221f1b09e6bee3732c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:fe9598a9869a9c741e2377f83b571b5b39b69db2ccd3107fab9e52e03bfece63
+  cache_key: sha256:5541e5508af22b25c4609e680f36475f69071c2d76ef99cc81552ab43f42000f
   tokens:
     contract: 0
     skill: 0

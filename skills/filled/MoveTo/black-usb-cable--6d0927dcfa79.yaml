@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3dcdc8f2d6c2ddaf70ccc474dd7e7a2b34664e962b9307768f93553167e6b7d6
-  cache_key: sha256:08fc5a7199cdc6ed243423b8ef762a1bd75828d35d4b039334d245e1099673ba
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:834125aad8cb8b524781cddf664eb40e7f2915a01ea71d58e95154e3d3fdaffe
+  cache_key: sha256:74fccd9e89b0fd07eb5c9af36ce1e2dcc85973dcdc78800d120339ddec512774
   tokens:
     contract: 0
     skill: 0

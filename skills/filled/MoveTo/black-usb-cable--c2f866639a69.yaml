@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:62867996cb4f218dd25d2e7a2494a29381847248b51312cace8a77d3ee95044a
-  cache_key: sha256:285911b68e38d6169b8f3a19238dc8d6e436f6bd45669bbbe940daf41ab1057b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:49111ead8a591a0fca3bf0a3b52fc2adcfae7feb55747db6844b8faae5f17721
+  cache_key: sha256:30f6657768253b088abb9f45d21cfba2db8a4bde1e4b080ce23f9618fb2eab9d
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7869372bfc46e120c05a72b470ee4e44f8f7d5553872e5877010ea77a9f944a9
-  cache_key: sha256:e28a32de430ca6ab58f15293876f294a314ac24f3529f85a824a824cd0189c47
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f41c3eecd59ebc87b8448e2df76849c0cb174ba8728f0d3661b7cbff0604f1cc
+  cache_key: sha256:36ea4b3e3293fa89ce9a37139daf4722a9c0f84ded847c616a056f4d2832e144
   tokens:
     contract: 0
     skill: 0

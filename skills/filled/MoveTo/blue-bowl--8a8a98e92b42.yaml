@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5c5841d7dac9e4885a2890c234b3155e2e8b54ee7e5134ab25e5cbea4ca35874
-  cache_key: sha256:18783d72595cd996ebda7d0a1a16dbf6d3629f9e72ccc26e3cf7f5489631d871
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c53d6ba81c269e4285626770e3c420ece32abc7ac2b356bf5a70ea0b671f32d5
+  cache_key: sha256:bd16b3f129e69a6baccb27cc40700225ca8aa0b540281c06db1f9f87008313eb
   tokens:
     contract: 0
     skill: 0

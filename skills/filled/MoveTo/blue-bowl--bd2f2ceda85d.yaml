@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7bb7a28d8f16f3a0ce780c437c0be510245d8104fa50f10937946d305ddf769e
-  cache_key: sha256:1efd38c7789619d1032bc15d975039fe5ebe71504fc297811f1c3ab4f0e34f93
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:71976f26840ec00578dcc9b216935246a48541a97a79f892bba002892b4a03c6
+  cache_key: sha256:546049f326aae3c6e390628d92309f75afaf7d9eeff63f440d5d8a4d044d21de
   tokens:
     contract: 0
     skill: 0

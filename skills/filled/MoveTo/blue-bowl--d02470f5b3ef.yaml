@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9cfad279dbae620b5508b6ebd58cbbc5dcc1e1209b804dbfdfd9ee708a112581
-  cache_key: sha256:b37c27f686e7e49480992299d8e2448a9ac79bd7efb03d584fe66a793e6796b5
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:60bc94313a712e161374e1438a371cac62c36a4c1e09c0f29ffd329395567dc6
+  cache_key: sha256:518693c97550b63d7d769ef377a9ba6ab718cf03d7ff4d903109d7aee52f90ae
   tokens:
     contract: 0
     skill: 0

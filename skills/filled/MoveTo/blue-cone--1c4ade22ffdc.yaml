@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e30c62494378c7745c6491bf24e97acaa56672dadba650dcd277d1aac81b5c6e
-  cache_key: sha256:e1e3e9ced0861e2d152df43387543a5067679498552c26b463bf4596c6f20c7d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:748de3d331d9e72db0b67562bcc81e7a2aedfa18c7b32613c08096eda289317f
+  cache_key: sha256:8201440960561224196d98d33d33b4dda7ec04e24504b9d34ba45b4ecfb8bea8
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:249cb582bff890ba51b8273e9dfc72273c17c310b3ea847af9cc69ee1a832e5a
-  cache_key: sha256:bc853123eb441773f9c171891a9dbc01f51ad8d5abef6a1c1297a4d011b4e640
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b94130de102b9c15c5da270ee79274153e4bec80de5c2cb672abef62f04b7cb5
+  cache_key: sha256:cd8ab003a0ff9b5c21fc2c3ddd37af0b178fcd1fde4425cf01cbcbeb79fd4cc7
   tokens:
     contract: 0
     skill: 0

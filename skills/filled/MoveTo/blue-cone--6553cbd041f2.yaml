@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:26da098f2d0607bc1ce0843b7bde6e16c81e9db64d79c71783f654bbac8c5a83
-  cache_key: sha256:e7d538f317e0a9c35dbbc37a4f3db6ab4656f8f7ad81b8a027327189171991bd
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d5c9c3922bdb1a6ef3ac487062e2686a628ca435fa3fdd7cfac5514b21788ab8
+  cache_key: sha256:d01952bd6d03d187a3677d0cd5979da471267e3b553612dfcef2c22a817ab24b
   tokens:
     contract: 0
     skill: 0

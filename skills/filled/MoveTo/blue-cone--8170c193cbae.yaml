@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b1d384457ca8aa7a92688c67c1bc57739dcaa0852811542f5eb135890d01c587
-  cache_key: sha256:e71d8c09b812bb1da2aedefc672738a001dee824d46da0847b3bd1e2e336cc90
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a0cc016a32f6c5a1c2be8ecb94c738ed30be1b6d0bdc78eaca670751fa1c0e57
+  cache_key: sha256:b40857f1f5e2312954d8d175feb7b98f2417b6ba3a5b2c5ce521fdbcb1a19521
   tokens:
     contract: 0
     skill: 0

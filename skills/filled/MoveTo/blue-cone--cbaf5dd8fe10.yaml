@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:98795048cdadacaec287062c23a7476f44451344f948080e9cee5737ffb196e2
-  cache_key: sha256:c8e9b3c6496a4ffb6edb42116fcac900ea0ae53c5c54310881c67120ba847443
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:1619d0c614a5f09e1dc24a3f6305eb05fb7a69a172eccee1ea79c3a0042a25a8
+  cache_key: sha256:e5aa66da55f5564dc7350f56e152464a9fb917a9de92a06b312c3d25265ce53a
   tokens:
     contract: 0
     skill: 0

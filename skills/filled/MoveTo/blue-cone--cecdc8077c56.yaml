@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e30c62494378c7745c6491bf24e97acaa56672dadba650dcd277d1aac81b5c6e
-  cache_key: sha256:951029bd61a488c6ba0172c220d6d4050654439b8070312abb6eef74a2b9e52f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:748de3d331d9e72db0b67562bcc81e7a2aedfa18c7b32613c08096eda289317f
+  cache_key: sha256:6d4f15eba40a777505647f6d2df0fb72a309cd9b7692fb4a5e7811b189be93d1
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:313bc91a12d5a8112c9fb45f41e1c0c1fa503d8ec0cba59178bcaacfc2e8710b
-  cache_key: sha256:7461296c0e3c36eab29635d25d046dcf9ee421d603fff673b41209ca1d388e85
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:70e079ad853525ab9ebd377f5f412ef1e037bea9a0aae61b4b0d6c82996d00d4
+  cache_key: sha256:5f07cc1572a6d760d1595b5c9a72df2708deafc7a34fa551f49bd17e961bd8df
   tokens:
     contract: 0
     skill: 0

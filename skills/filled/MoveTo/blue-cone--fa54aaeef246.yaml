@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8c69510eb929922739365552da9595c752679a47dc0732554675c764ec29d1c6
-  cache_key: sha256:ddb0dfaa6940bc9a171e0b050d5a754f7c19d873191c0607feaa42bfc05db34d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:93156d2be0eb379e0d4ec8510ef57480bce2ede147cf2a5f06825723a422c256
+  cache_key: sha256:773aad892a2e15a3bd83b34fbf996b75e19eb022b216c87363d95b1101867aa5
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:11616aa8917bc4ac98282641af732aa1234056d41c6c1bb20923613eeb87ef4e
-  cache_key: sha256:7a205e6f3bf043720cdb55be9046ca729cdba4f77b5bd5824957b9243ede9018
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:cd170d83edf86d4380065bf2d32190ad58f18e07c0f17e4a3e6c9f3fedf8dc31
+  cache_key: sha256:be9fbf9e488ce59beadc0e693d7aa09dcca3d9d5a9198f6308484351fe0791e5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:667893ca9d8d1bbbf664fa1c3f20f420cebe74fbd7b6f530c530954989e1e04d
-  cache_key: sha256:209537d0e65b559c5a783c6fc6eed62eac169a043b86109787652654a04ea65e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a7d8b533d1ab6012cd1a4241040d992ded6dfe890ff9361672214ec4fd28c014
+  cache_key: sha256:77e43b9a68caca9db85fdbca96a80a26a337318900603886af101670962d738e
   tokens:
     contract: 0
     skill: 0

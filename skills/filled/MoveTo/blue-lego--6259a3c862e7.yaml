@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:91588d1de9c7230641c34e30aba8419e1f95ed0be01f1f02e736096b11d18bf8
-  cache_key: sha256:3dd42f016b532bef9649b47fa4c419dc7301e27d8d202fb9ab1a007d947a2c73
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2e439dda6a9922df32604e943d3ba9ba7c7620f39722508f6aea1080891f16e6
+  cache_key: sha256:b760ed3f40bebe0baaf6d966ac1c6e303b35babefcb512b6c10d2c1ec90d6031
   tokens:
     contract: 0
     skill: 0

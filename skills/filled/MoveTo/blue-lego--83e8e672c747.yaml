@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3ffd9c42196abf62a9175d90381cea1caa111398e81874f3b6a55c0269120981
-  cache_key: sha256:4d4c2cbbac7e38edcfd230f99fa9c3f02216560fe5010bd645e0abf9523ac008
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:6693a8f4b0090a11940378682e1412db8ad0f6b1e23c71a32b861ac1ffc616ff
+  cache_key: sha256:81218db0bca1965cf5362482f26ac1b977fdc14fd83597439a15989780ad3265
   tokens:
     contract: 0
     skill: 0

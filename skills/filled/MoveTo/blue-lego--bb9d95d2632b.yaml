@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:189b2719affd036f615cd7afb5c53614e878021604713dfeccb37f6ea2a5d9f6
-  cache_key: sha256:b7c114affbf6c936d4e9776600c7bed4e421344900d264185b2149bbd09c8e63
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8866a331e822c7c37fec3c9dc1f296f8856aa82cce27ad77a80755a95dfc810a
+  cache_key: sha256:66f4c52c172eac022d08b5c46e670cddabea69a83ec8a392713d6deef9ac0fa5
   tokens:
     contract: 0
     skill: 0

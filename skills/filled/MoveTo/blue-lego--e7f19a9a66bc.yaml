@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:345d7787a1752bbd4cfd02c2dcf5c328b50261198409bb51202ee6864c9c9c53
-  cache_key: sha256:37d1ed4f8acbbd02d939c20944a4cdb70a463f538c174dccefe09f0e1886776c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4ab36034be465cb9c503b8e38c5da9ebc0237d4cf3a81712d1d4d39f60f43d84
+  cache_key: sha256:de3f7a02ed733969abdf9c3a34ce0bf24471b8a1cb01ecf7df4bd32d312553a0
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:59901a24c48656b59acdd21c98cc2d0044d03c030dae04e2a367259284e17fb2
-  cache_key: sha256:96d5aa7e35a0fced54ac13f6c604faac637513b066c6f1821a40b1e7b986cf26
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f7d1a92fc4bb0a55b05922826cf99195f93609d4737bf5ea2f1528d864a2e367
+  cache_key: sha256:8250434251fbd057608c7f37a5066d52fd40a1e7611c8ee1311a2f2ba7df48d1
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1017bef733debf63fe3404690bc49dafa3c4875b200766d4ff7c5006a7dc4288
-  cache_key: sha256:7a936507126dfc1df1c26dabfde5a6695c9f0785c01a22da23b357ef971dff50
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5bcfd17b45b69f4f410f9c1100b46da33716700dbe68b092bc873d925b7cb817
+  cache_key: sha256:bd13e7ca85a02f8bc24c1b8a14ad46953dcc96e5f2d969f468c4ba0d0e8bf43b
   tokens:
     contract: 0
     skill: 0

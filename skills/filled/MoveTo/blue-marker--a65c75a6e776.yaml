@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:21a6a02dacf234268fe0fdf6ad29aa838f815100d82b03a7d185fe89ff22a438
-  cache_key: sha256:48b4d10c679d8da37036ae1ac8b16c352e67222e64a6cf375a37c545fd0f9449
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:055396f210deac68b06f315cc1dab569bfc8afab68ee4ad5cea2f964f8896d08
+  cache_key: sha256:0ae7fb6c13d80c719bd02b78ff6e476c0253029c2ba811da340230fb7a39fa78
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:f13ea37b7bef4e020af2599b42741335f0be337824e7fb2a0cc045e787c3febb
-  cache_key: sha256:27d523641d896e04752324f776b72f8ea9765e8e8776e46e79317460556a73c2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:7b11aebdb4a980c5aa9a96e8ae04553b3f91ea9002d657ec452f7559e566dc7f
+  cache_key: sha256:f51325672d7fcb77c577164402ef9725518103e0731115e97faa674b8daa15b8
   tokens:
     contract: 0
     skill: 0

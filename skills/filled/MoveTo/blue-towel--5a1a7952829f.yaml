@@ -24,8 +24,8 @@ spec:
   template:
     stages:
       lift_clear:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       transit:
         offset: far
         tolerance: loose
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:871c19746eeeb3f7e212bec3284f17a15cac29c2c15151c5a7b85dc10d6d1b29
-  cache_key: sha256:ceed591df7951f60f588a6fbb08e76a162d7d05a1707850457d72ad9f1e68d89
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a15376b5be6d8b906c66f257663dcbecbd0a4a237d1452aab24551df05aff62d
+  cache_key: sha256:b82be4c5f31da73542d076d824104b688186d65f52415e68546fff658bd210a3
   tokens:
     contract: 0
     skill: 0

@@ -23,8 +23,8 @@ spec:
   template:
     stages:
       lift_clear:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       transit:
         offset: far
         tolerance: loose
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c64d32b5231b2a08a14a09588a44ddd755d254eb03f9d5674abedbb50801ffb7
-  cache_key: sha256:e4db02f5b38b4567ba4377574cf679472a157e5996404093c5049e3bad068831
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:497b07b2bbb2953bc2b39b0762afd92ddb7251414fe37c3fabf93ada8cf5a208
+  cache_key: sha256:d6907e91d324ec34cd4fdbe70bb67160497aeb28e32f68de9afa7bde7b450df1
   tokens:
     contract: 0
     skill: 0

@@ -23,8 +23,8 @@ spec:
   template:
     stages:
       lift_clear:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       transit:
         offset: far
         tolerance: loose
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c32287928d16c93709e939956ee01e2e900623f68bb753ecc3a7166cf5fcdb82
-  cache_key: sha256:657d63e78615e350aafd54ef928083338c3acef600a85f3b92cb241842b9ba86
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:238455fe29323179af31ed264736bc66f104d82d8310eac829daff89e8f8190a
+  cache_key: sha256:23039ba2a6449529d80abf5bcfe884ea5645e718cec4ad1cb6a07dd1142770ae
   tokens:
     contract: 0
     skill: 0

@@ -24,8 +24,8 @@ spec:
   template:
     stages:
       lift_clear:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       transit:
         offset: far
         tolerance: loose
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d75a2ac4df7b30b0cc5991f4ea925b9efbc48ff40b8c3c611039fd7d7e12d163
-  cache_key: sha256:dc0ed4d5fdbce655d656eea32e882a13feff72f3da7f20f15e4219c7224228b6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5dd47cfb26949ec0a8facc8bab9e3c0b543b79640a4e264e09645f227c914825
+  cache_key: sha256:aeeb62031d72e07f6d8e19c9e224a9b24d51da181b58b15fdeff3711234455af
   tokens:
     contract: 0
     skill: 0

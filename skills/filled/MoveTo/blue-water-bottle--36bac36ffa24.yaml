@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8a1c21ddc154f9a074597c318ac7efba3968e7d53cdd0c1289560c4df6f2962f
-  cache_key: sha256:07803efcb6c7844da158b5aefaf50262e137761f2630756ae44bcd99fabf6103
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3141be74c072d98c7317ddb4bc820dbcfa7e0f3f505a61b14f92f19485dd6d19
+  cache_key: sha256:3124c6b947f4436b5f3934abd1b496a99ecd3311e7b2c30751e0248fc40c5175
   tokens:
     contract: 0
     skill: 0

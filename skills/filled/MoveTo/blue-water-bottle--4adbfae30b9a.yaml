@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7a5d3d10230f2c91bb3338ca44d9759445431859854d75b173b235ffbff20f67
-  cache_key: sha256:d053cbd0e4e40efeebe2ce33501262c4d8f666ff1ebe86de9e533db14c1eaffd
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d54fa27e31e2fb239ff2aeb03bc6f101f1a7d1a5f4c66afeabb6a7817f6e3f16
+  cache_key: sha256:59ed2ca2ddd407c90baa119cb61519ef9d1f5b2ecc43870f23e7c5892828a60c
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2e34e21019710be235723b32caa4ffcb06b97d33706ecd200fcc3b81bf8e30a6
-  cache_key: sha256:be417dd2c61bc48f5ccbed14b4e63755a670242e0a21f9ca1425466c08699aff
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:39dac7122e640ac80ddecf34b136b2838015f59e287e86639ea3345e48a453c9
+  cache_key: sha256:f14f29c03e4be364f96c8b89ad9ca9d4d2509a3ec4dbf29606eb96eace3a5c54
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:50a3552a1111a29b206f2afa1f0ec7bd6a078883096e19c64b012c0981707118
-  cache_key: sha256:152ed5936724c3d17c788ee6005ec6d5bb81fca31cac381eae030b0e283f9aee
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:acdff154a3ff6b9c70f42f212abf04401573350f0775593e0985afc17465b5db
+  cache_key: sha256:8a364552460c4e2a7b6a439ef1958696a2ae1aef1aaae8bed6e36ef849c5d8d2
   tokens:
     contract: 0
     skill: 0

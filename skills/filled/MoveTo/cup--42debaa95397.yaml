@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:fce0ab33bb7149e491452237e6b3efa256e66265de4af91e3785d77b99583e60
-  cache_key: sha256:7e18fa7857f2c3232ca4d3c159bededa242eca1acab226d83550bc9c6bcf4629
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ac57da7b2c3c6fdbb1401bad4dfdb44dd524a1531e0acdee8dbcd6b357987be0
+  cache_key: sha256:5c8491586484e3f2fed19a0136bf9742336e6339e7f61ccf47e95c4c1fb75b80
   tokens:
     contract: 0
     skill: 0

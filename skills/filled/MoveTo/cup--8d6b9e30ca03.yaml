@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7aedbfa2f07214a1413b5e098727aa55fa425a9e7dcbf8e2d412927ab1233d4e
-  cache_key: sha256:ac4e11f94be1bc07d241add508fdc008f5287e8b193a110fa66b765e74d5cbef
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:30e408b3ed3d1047f64b9c81ecd33a5212ea5f860a71b1bd909cb62669445137
+  cache_key: sha256:386d762613fca4a83f73494a4c5b65ee6790eff358bc4f3071245e5173e4e782
   tokens:
     contract: 0
     skill: 0

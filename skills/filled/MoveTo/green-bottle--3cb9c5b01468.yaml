@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8ba9b2061d8deaa14332570c0f607e30aa58d9a0fc82775188b52e33320588a5
-  cache_key: sha256:cf2c98f4bc1b366f6199bdfc041e4da1bbf65a6fed50b89d3c9a6b2d8bce450c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:425fa950b702621caea3043895a9e478c29ef515c4e775e1572bc8b97c4249d4
+  cache_key: sha256:b85ddd45151d4304d1cf348c45a00870d8f795b574333e2102ff42fc122726fe
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2564cdb0d3697bcaf6ef65486e85da984405293f84bf4d16337b1b434da045f8
-  cache_key: sha256:fc809bac6dd6909d20dc182847a0b9f6caab535ee49e194c47faa404a738b180
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:cea565cb762727d35a7a06603cd04d1ceba240e1acb621f290cb1386873dcbd3
+  cache_key: sha256:6a94fbbe34e36cc1e24d86c061cb337c7cec0acf9bedd3f81f8c9cd2c43ad6f4
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:11365d8e8b4b4ddee9aef7e0ac577c26be4825b878b81de932334da38114ca41
-  cache_key: sha256:70af4269c90e67429c773968eeef7c0574f6d6a9ee5a82478aeeba09b3f5fc31
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0dec13c1853ed951586496970c9eee40f3b83b18c7c43b2ce61bb76bf6cafecd
+  cache_key: sha256:a5c94f73d569c13a0f447fb96f1325f7fe7b993e028e24810541d886b3dbf943
   tokens:
     contract: 0
     skill: 0

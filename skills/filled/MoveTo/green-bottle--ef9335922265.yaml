@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e69c8a2634a426b324cf1da0ebc8ecc99c43264bdcfc787fc861b172f50a4bfa
-  cache_key: sha256:71a2b4099df1dc85c2941f30f6f6cd2e91b8268c27b620abe67b7a8917032ae3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:51e4ae58af3a6e879f0b86e377e293ca27c5e44e5ca74f5a0cecb8e811d72408
+  cache_key: sha256:0b981142b65e456dbc245083666ba17ac6196e7b9fd9c1a2769f65296403ea05
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:dd721cf33510aeaab725937bc6eb1c665980f81bfcccc859589b98412f5e5a94
-  cache_key: sha256:bcf3e7845e783c1993318c34e7abf59f386cdad99197e72079d31b22d0f831d3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:39abd5bb32803635eb5e6859444dcbb3954b71f847c0aa51659beb51aaa2a00d
+  cache_key: sha256:4d804db2d49b61f5e6902a416064248a232a4fb6118c085cbdacc3743970c0e9
   tokens:
     contract: 0
     skill: 0

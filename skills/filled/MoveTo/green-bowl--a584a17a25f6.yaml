@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:562a5c0a40a496954adadc2a637ceefbcd326f55ad255f5ff375d37737ba880a
-  cache_key: sha256:b6e01d9c38452e29e19eac2f9ffd305c69f1095a452056028b8ad622ad484eb3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f008416815d8caa0bd9f1f648c27141b694d4bb911671487bf74e3d88503d3ec
+  cache_key: sha256:97cfd6a12412ab0101d3dae4538dbdc9f42e2613ef03f34e0755b12808e4c27f
   tokens:
     contract: 0
     skill: 0

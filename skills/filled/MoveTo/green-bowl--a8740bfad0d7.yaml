@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a96414063dd559582ea4833f836d1e657451f42c198d64397f945139e754e654
-  cache_key: sha256:c2562c2e42d0d1894dde25a0818b18f6cdc26d4e2cfd7b5ad00e1a45b9622d65
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a9bb2ce067439cb9873d5e958b30eb440ae395c4cf7155432dc81446969db0cd
+  cache_key: sha256:633c49a2aaa6ce1ac6a2038ddc64ae490e55013fefbc044873f5405cb08ec8c5
   tokens:
     contract: 0
     skill: 0

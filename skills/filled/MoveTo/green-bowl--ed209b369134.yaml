@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:4bd2f033b6e402834a5f6a62437a08432aa40b2532d45c02dd77f04ac4abc4c9
-  cache_key: sha256:e5f7d0aad158562c7ee56621c53f3626cd8a0b90f13bc16e952cacb8a127e19c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9bff8ebad61fe601df7e2ad43845e9077eeaf256ac397614b929a0e9aeef6401
+  cache_key: sha256:57bd0ea4c2452f120f85fd5d434f3bf84e3e3b7ceb05decefb39a6a3584d6cab
   tokens:
     contract: 0
     skill: 0

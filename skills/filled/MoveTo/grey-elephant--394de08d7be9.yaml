@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e71aca63dc11336f6bfc84c8c2af1738fef14a63cd5433dc0ff7a89846ec7802
-  cache_key: sha256:da0f11712dfed1993f153d41ba311a1bab72abd01f622b4bcf14c56045dbce14
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a5275a7cdc6be2aa31438c17c77f63ca150d29d688e35c701b53c8d8aeb8bc6d
+  cache_key: sha256:594c618a375eb2984e98ebfcc5de383cc27c96252a24c6df544de87d4838f534
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5e325f147f71a7a95ec711370768854badd7b6e5beda70976cb52bf7ca35eda7
-  cache_key: sha256:0d4169076409f0425c04dab7fc5cb7e05e425cec36dd2213a5bf9bf12d008d70
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ed19968a495510814f6c082399968b7bc533ed6e805364df813ea6716863d769
+  cache_key: sha256:49316ce6f2368adeea8e8a2dcc17f4f5be0eff8feb7a8e91ef35b257c28d5d40
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:89eb59c61ce24bd188d9125ce142bd94d5c34260c4e5349c32f81a9046311e49
-  cache_key: sha256:2452f6aee36541b691ed6b837f609ceb67f826c06352481906c70ad3fa25f49d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b7797dd42fb89a135fd356265b6f6fbde2280386f3dff816c91f138cb7ecf3dd
+  cache_key: sha256:c75143cc3b41ac0a5e5617c6778a56e2f67bb45fd6f56bb4653ce95b0ae566c9
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:798a70fdbb4cfded5bebf0f424d8949d34f898de4fdc2abe22a23797bf2d380f
-  cache_key: sha256:215289d326f60c88a425983701a5db351004163c025811c7df377429452ed23d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:14b6096185f74932d27608b7de398e0525a530bc49ac6555f3015a9e25cfdb3f
+  cache_key: sha256:b0ffd1146fbf1f9574cf3939b8fa3bb4c6537c757372ae9f7bdc8a60ea83fdd5
   tokens:
     contract: 0
     skill: 0

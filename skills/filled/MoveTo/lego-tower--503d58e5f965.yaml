@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:123694d69eed5b19c36ec00a00a29c2f3e161a90d0c004904945e69d31bab8d9
-  cache_key: sha256:3c4d2e8cbd27cb20e09f9583cce3f819cb19c40969db2c68f53f236414c28796
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:25966254a3f868866d3853e4f51fc1150249557cd7dbc89c12a8996186b36c06
+  cache_key: sha256:cf2e75b32a30141239466cb668ab79c2e176ff94beb5b278f0fbbbf704c9eb4f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b66f1a84b7f114092be0bbcfe5f0365ec33073d3c6c242671e153fad25594dc3
-  cache_key: sha256:e8c693c8a8a391914e090ce2af9ce45fb9b7dc1494a375d52fac42424d2813ef
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:773b6d71a92e5b6e59f9950ec5018bde13599d030087aab54802169f19b35fe6
+  cache_key: sha256:109ff6c9eb52048e7474823ec3cf9ed5cb7d889e3805d30b40bf33bce57cba4c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:f9c111da857bc8775a7450e872fde16dedc66235dc42071db7ae0240453598c7
-  cache_key: sha256:ee1be07bbc3fcfc61f4aebca04d8c52618cf82cf1c1f60bc6a8c79a800a65423
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:29b0f8dee56f36cdf59a9a34bb36461ff93815914592c53e00a81b2a1653e837
+  cache_key: sha256:4e2cd6e9109dba45f1edcd57b42bab4799c3bde36d6861a3bfbebede2f3a557b
   tokens:
     contract: 0
     skill: 0

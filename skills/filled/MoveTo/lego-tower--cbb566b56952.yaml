@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a444b78422fef4dafdbc030590e47078c29e93241d844a1613ca9e63d419434e
-  cache_key: sha256:731f00501d395f25d82c7f496911682b74c22920cebd6d4ebc9081dedde91f43
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2577f9e9b2c0d33f6a14c12a5ae6bd957e3440bbf93c2a731c4fcbc0fe78f4e6
+  cache_key: sha256:fd73f6d6b617603452f901094b83ad01ff1a327ac6b6be9210517f2003512ee3
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:29250554f2ad6d432692aadfdfa44e38e2b392220fcebf44c412ddbf78b65dce
-  cache_key: sha256:8bb895bb52dcb7c4a721e9c93f364ecb12d3457b4adc687e8f965bf5120012fe
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4a436f330b67ceb1ce1170cd35284b62d324a23d3a4aed780906133add816c6a
+  cache_key: sha256:bf4f4b3408263aeb2c48d060e722d177bf892e498a8ca22ceffa44faf00ab20d
   tokens:
     contract: 0
     skill: 0

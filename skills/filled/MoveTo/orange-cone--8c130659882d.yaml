@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:6741a463f16ec9478f624ad52ebe80ce1d058f2fa82d61d0170d32dd9c032e67
-  cache_key: sha256:434c36e1c932beb7a260812efb2f813660e4dbfd6aa45c805a8914bf6494eb84
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ad90dc69459a0be5b0e97101d90dc3b6f60de5d23ce1010adeead9cc25df9b8f
+  cache_key: sha256:23d877bc1319b9229ce85f9ddd6bbf4e56823c1efec77d9a4686170568495085
   tokens:
     contract: 0
     skill: 0

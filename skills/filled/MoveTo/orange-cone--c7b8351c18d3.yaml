@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e19b58b28d1ccd9521ec15fd9a77119137541fd35bc3d3594292eaf194e05132
-  cache_key: sha256:60a0df8e097d0fb1a46ebe18f9431473cd4e86ced828f64c3723e02bd954e101
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:1baa82ec631de70b3c78fe7fb8dbe7012feaf515e7688bb76becb9a60a8188c6
+  cache_key: sha256:59c18e83aefb493b96057c2a4ed58b7585663d5acd03f99050b218fd74b2e7a6
   tokens:
     contract: 0
     skill: 0

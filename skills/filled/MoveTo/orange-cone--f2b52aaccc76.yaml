@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e4a794ef3efeeb6a7696bace1662725ff6f3bfaa3054de9b7ae8b75e919bbccc
-  cache_key: sha256:5bdc7c495a5e396aad49fe7d684b5c377d48571205cf5255d95da0f9b7823794
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:773b0cb28409f4f3958a02c7b7dc8d07557dd8faa2937ebc000a7c637641d52c
+  cache_key: sha256:bcba00f5126938bc1aaabf51eb861cb804ec883c6bf8405a5bba4692f7050985
   tokens:
     contract: 0
     skill: 0

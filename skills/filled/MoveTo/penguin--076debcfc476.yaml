@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:4241cc6f4a3e3248780af9cb83bee31b84618353a9308cbcdea4e9d4f3a703df
-  cache_key: sha256:e63e648fa51a9a0215d2100442cf44ed17574521ffb4b1e605924657bba3f3f1
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:7679f20ffdfa015ea386157ebece1d0c8fe7215c64082d44f4d18479d2e92ef2
+  cache_key: sha256:c21d634b5bb191b955e93eba5fabba4124794c5b213eb7ee4581b7fd739b942e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a2928ab1174ac2527f42b596b6a35ba28f41fe7c4f77aef035b895e18b0e5c13
-  cache_key: sha256:f336b383fb63f197a7ea31db37307c202a55faf22391bf8e4082c04fc0e77f74
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:082f4eb31e2d59d614636de626a6be27a277eb51b9b80f37fceef8a65604ec26
+  cache_key: sha256:77eaf24178ab9d84a7bcb770db8fced458819379164f11d78d8a14c620ffe7eb
   tokens:
     contract: 0
     skill: 0

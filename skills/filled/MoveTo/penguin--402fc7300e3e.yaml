@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:eae89151975abfcf3ff98800c1942fb7cae3ade9efe56174baf154a4f9c2ee6e
-  cache_key: sha256:b0a9a8e4d315c9f2ba60a819a81b76ee64d7acf84bbac14aa3cc5a6775fcd29e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3cd15fb2b5db82c5b665956ae07ecd66a92f0952c9c1f25ae429165bd8bd59a2
+  cache_key: sha256:ae70594057a5e6eaaabc054b86921575376c37a835a42f7c433bb5c796003ade
   tokens:
     contract: 0
     skill: 0

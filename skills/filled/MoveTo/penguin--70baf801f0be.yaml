@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b1830b943dad739f276f2a281db201abd50088a3e4b6405935118df0cff94285
-  cache_key: sha256:015e769f4dbc6d4fc47d11131d30a2c5e45c1c47f360c42101842665a2d6a854
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d72dfb9910db85365bb0c6c7c62ea9ceb65ad73eccd8e50ae03f71ab97fdffa0
+  cache_key: sha256:10091ce1ad88b62d481a9e7dcd70ec33f7499f7ba59b0f7aa69bebee71ec20a4
   tokens:
     contract: 0
     skill: 0

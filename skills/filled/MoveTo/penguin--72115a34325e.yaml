@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:97a86134031ae4aac02161fa1f9f7b202cbefce333ef5cff7b1c8238b843fb48
-  cache_key: sha256:6a96acbfa7fb32fcd2f114ba283f2fc34a4f00dbb188180a19c5c3bb143c2746
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2cbd905d2d623a03b636e147d51181f251c1778e695c49cc6539283899ea0254
+  cache_key: sha256:6681ff8efc640c9c7703e7d877211e72eaea426abc0a33b9aa71200211f81270
   tokens:
     contract: 0
     skill: 0

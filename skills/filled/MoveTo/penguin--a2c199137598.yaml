@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:742770c9708140aff01ffc38ae89f83a256cd30ac44b0e6f750621311019931a
-  cache_key: sha256:122ba05c2800fb1953541ca7d125372c9e8abe8bffda63764ec11720168a9f21
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f737fe4141a1569ba393ce12c5c10fc42550e10ff0f768e20005fa3d56671bcd
+  cache_key: sha256:e906cf8d2f756a29f66c72eef3db142b6e7d3af2381ed01810353d9ea43c92c5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:cc9ea52f65776a5c3371e3a803a555a4a8c0d97026f3546fdb7510651786613c
-  cache_key: sha256:a220fd706be2af390472e2fa318d16efdb3b6af230a770c26e0e01d7962ae74c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:017e7885c5f87810085b209d5b03c565ad5a8d480cd3d5b8d33ffbed04460762
+  cache_key: sha256:52c5e12f1ae851619e10fc7cd85f4f060e62db01cb3cd5cc40816dbd8484e09c
   tokens:
     contract: 0
     skill: 0

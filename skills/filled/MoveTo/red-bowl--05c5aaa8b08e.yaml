@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:df4ba2cc3b0fa790fa122f8fb53c59cbb89a997d5c2eb5d7361bb24128db1de8
-  cache_key: sha256:28b3d01ecb0c23abebc3627a787c7134f414c3afeb9ffd52805a8fa97fdeed6f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f5312eee9f5bb1233d6047ad46868c25567e531ed8b856bcd0e2728cfd430cb8
+  cache_key: sha256:03be0aaafecb0188f66e75b4257c897004d4e7235bbcec434a4fa009f1136c73
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:629bedf443c2f6f3d989799d503a94fa9b9c5bb93ce626139ed97be78c5f3d9e
-  cache_key: sha256:62a5edbdf7f3f0d15b1fa9a9e645a787ff145ee4a312b779eac5750a0a055041
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:87901cad3eeb9c61e3ec336dae117e667a644baec1e4c29ee570765e5f2b03ce
+  cache_key: sha256:7e720f626171bf44e182e3f0a7e8a62dddd4f3996df6e4a07e95fc480d20daf9
   tokens:
     contract: 0
     skill: 0

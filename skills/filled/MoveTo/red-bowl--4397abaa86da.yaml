@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:72f517068e7f5f12aa234ad6e911fbcaf45952e29a502ccd4e44bf5c5ffbd488
-  cache_key: sha256:19554074ab938df56ad84ee11758cfc69ee8c8be806aa5ba347dc03e53bbf40e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:36a84b8ff1bd9cfe6ce06f59e3855d3e2bd5a4a1019e515d8ca4594b1c89c841
+  cache_key: sha256:57a188712cf8b6157b3de2da69cbc6e1cc1ced701a1f0c93cc077379f7fe3072
   tokens:
     contract: 0
     skill: 0

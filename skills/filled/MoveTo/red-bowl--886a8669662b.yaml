@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:901927a789c701d7027ef3d7a67313a30d104bd4a0af074cb4dd0955c70f14a2
-  cache_key: sha256:bcf1d18ee5800198bd62d4bd52d8dbab1d7400073d8043dd7464b8f99b7800bb
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:92e62068a40ccbba4b1a8d580304f6de43b2267d72544db5f4bfeb8a48921f44
+  cache_key: sha256:88118c3c84f16d2674d5dd6df4f4e45a1af14bc504cccb8eff08d5d55f1a108d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b64298998d235927d6306f71742534b50f593aadc879be2ef9b81f5bd58c44f9
-  cache_key: sha256:d7777fb674ce8df26b9647a8ec3703596c715886f1f8a78cb626f4f0fcf36ebb
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f5623e963aeda4bc2f7668adf3a1773751fb8682d90095fbe2956ca0054f7d91
+  cache_key: sha256:ff67c5f699a4a8ab61014f221822eea1682bd3c83255ac140663c4c0f1401d76
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ed94361839e3da30fa4c0265cab96e888bee47caa8232bc3f0a7cea7b78efe9e
-  cache_key: sha256:835cc076cfa6d709707a46160ecf6f75808af9f667c6df74df985d1b27206783
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b08b9f2aa41932707ec595655a92ee487804ddd9e4cc3dc804a7f9e8a0991b08
+  cache_key: sha256:a18b9cffc4daeecb18a640d6e1b528ec1a4cfdc43eebeaef20311ef59423612b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:4ec451e5762d289f52479e7f7e0be5b68fec167ef025465020ffcae5510d8b31
-  cache_key: sha256:c870ae861465fa8b5cb7d3c73025db57f77fb1529a850a39a3bda336ad0abb99
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3bbe133ff71cac22db40ffd39333654f1f611ea368b48615dc83a958ad59dcef
+  cache_key: sha256:8f0972d1643de31bd568658d76e0b3ead0585edd7943103577663be785c97ae2
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b3247291e6ca5b58b1cc4e9dd4274197af34abfc6b51c65fb50f5494d8617f31
-  cache_key: sha256:ed24618adfb72a61eb1793599aad351800d71c1ad8bfcbcbb91f40735ae21f2c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:351f6eaeff0700b73614143a3166549496ca1abea7382a0522409b56647ec7fc
+  cache_key: sha256:482d15c267c2838bb0bc649a07e4cc02a168eb0f2be28f078711d1759e929760
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5992360b71d9295e646d47ee7453a5028001cf4dad910106abde87d6d519b567
-  cache_key: sha256:aa8c788b92439b1752b499a81c315e845790e2ca7914ab053a49c942515d6dd3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8c9e8d6ad55b8e85f059cd75037e907a32e25ce4078d2252d5e54b96db80d486
+  cache_key: sha256:4218983bde7ee8ad650b839551578c4f9c86702fbcd5f6be9435d72efd5be160
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:38759a45a172e1fe23d9cc82bc14abed9a029782441232ce773a66abaaee009b
-  cache_key: sha256:f93a0ca8effa2dec624ef04b66fe1a7df15e04e7405f263f36401dbf972d60e2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:6a686b1e63751f1eb89a8c3b8dea798eab899d70c9b25d0da3eb0c7aea9afad0
+  cache_key: sha256:1952496b0bc5073b9d1a307b7dbb2bc90bada813b86d34055d1aaf680180259f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c3aa67c443f93fa482ce9a0960f3e03ccb50d6b0d349f88e779a912b7ea7ed50
-  cache_key: sha256:1140cc700cbea84147014f89929e1f659857ee77a42c6203dcbb253f19bb80cd
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3148398c9e9ebed1eab6383124f6226aeca75eb6bf969375dca78608ea1c7b4f
+  cache_key: sha256:b0101b35529b7c4bb4f7fe2dd81cf3ba76204d9c74e78867df36312b532c3d48
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:35f021cffaeddc4b4b105e7de5e10bfbe5aede92dd40c41d0e7985c50f038663
-  cache_key: sha256:db4ba9eda73373e1445e2723311e8d317f9bce7817c39b8f4dc691b387807b7c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3f85deaf0b549de2830b745de3f0d0ed133d783e3ff87fdf590c38f18414e6f3
+  cache_key: sha256:5a65767c498b093704674009216d599e439ab8e557abd15868ab9cc798167a93
   tokens:
     contract: 0
     skill: 0

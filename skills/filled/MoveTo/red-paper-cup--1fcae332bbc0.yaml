@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c90ec512613b8677b0de435c3137521baf9c2633fc10045191603d446e8d21b3
-  cache_key: sha256:615129902144d5270beae322bf637c5e03fd0ba93d7b963f95687deeaf732853
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f0d4e27a9a87154ee04bdf427f9f55783c0e0904d60654176c9cb753e69ef18b
+  cache_key: sha256:6ca69d77abeac7e8d0a107d8ddaa0a83784c8cb61d4fe9fb2e2dee61aa3e31d3
   tokens:
     contract: 0
     skill: 0

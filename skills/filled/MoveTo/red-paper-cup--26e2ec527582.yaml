@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:21da51d094cd98e42a3079d2deaaf0f6abf4a41f027b75fa622b1727cf3d9296
-  cache_key: sha256:97a932b5e99a99e14862a858074d7aa28bf2db15c07701b5242dcfa667fe3235
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4da88f04a6223a94dc9d16483a976cd8382aba8d768a1b54ac28b39c61760213
+  cache_key: sha256:58c5d506628a1b66fc8d50798e0e0ea78eccb3d3bf9986392ba5a847d5b5cbfa
   tokens:
     contract: 0
     skill: 0

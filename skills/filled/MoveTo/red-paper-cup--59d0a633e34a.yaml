@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ed0e55e53040eb2aa3527efc38ecc8d44ae01acb72ce2445eb51caee31bc32d0
-  cache_key: sha256:734995e9c27d6120599fbecc6ec0f5745f0b8193989ab855ac3c50bfdbdfaaf2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:96135598ca108372e45c02f92fcfd5434917bb843fdcd2d580e9176bf8f7492e
+  cache_key: sha256:2a54eef19d5921796920bba1d5f51043ccdad2426ddc85641063b7ebd72724bc
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:fd86fdde49fd38f62023eb6f2e74bc5be330c15e45b60b60cc45fca8191cbbf2
-  cache_key: sha256:a25520801fb9040d0e8e69b2739a5c20848f63930c196ea4423405d05bd21d11
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:fb8f261429315c28426c6afa0e81af9bd53866a6ea35bef9a566160a9cde0d63
+  cache_key: sha256:3121716c433642d2e8dbff9145d13c0983368353c5ba52e0f4764d9b485ef6fe
   tokens:
     contract: 0
     skill: 0

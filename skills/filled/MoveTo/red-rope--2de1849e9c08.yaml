@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3ba1c6ff924925f5caf744ee631091912db115dba5c27e3d620910a65713cc0d
-  cache_key: sha256:7ada2d84d2a9283e1cc76ce5b9dc24bf838055871879d4f552ac03383b1f803f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5964920a55df73dbb70cd11fc250dc5fb862df0fe55e266338e3bc9348b7c830
+  cache_key: sha256:523f7b06873ce766cc5ec79484c7d9cf8f3d51d3ff75c54b77f71c4ae18ffe5e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:11f0fc6104a54314a5834abf75e278dbbc59d1c604b66286f691d7f9e0c6dcfd
-  cache_key: sha256:b3628a405af28e80760afc98588df307ab09ad92865621f7886dd3cc2ba2d939
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:10b179eafa19843c0503fbcd8ecb026a976f257c811ed72a921b8a766ea59486
+  cache_key: sha256:6f72a8705885e2840de9711e0549ea72d34728d95f48a382f58e6d37fd07f926
   tokens:
     contract: 0
     skill: 0

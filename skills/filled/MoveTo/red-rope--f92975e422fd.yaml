@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:63e6791a9d4b1acffdcbfd2a42f553b10e19a705f6934e37fea04bcb212338aa
-  cache_key: sha256:45f2045421a2d0acb6709bd796f71310303cf5824dca6d0057fa1e0566b3969b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:59a6c47176fa3a7bd7b1cc174e386748b34167bae9735739b80839fdb9295da8
+  cache_key: sha256:e72c789d7e4d63d1abb75f33d1d1cf3d66868edc142a7ed632b81117e931f2d5
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:86c22978f23f0c9183912b01fe6e11d5bc66dfab35f5126bd9b7ae70ea5cd73c
-  cache_key: sha256:351f95db4461adfd3cdb67b569a99f168b2b5a8e9c2a2d2356f5a56444adbd1b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:cb4bce633ad7d263dc88fae802ea4eb917fd506f2c8588ac2f4d141bca493170
+  cache_key: sha256:1329eb483ea6853fab097be2f50c7d143a87c812aa9b512f6ae1ca973d96f067
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:284122a610d4987be037514ed0f69a726ea6170b29a21d47ea734b8eaf06a4fe
-  cache_key: sha256:79ecfdf69430a4fdf5f1410b6f3b7408278f0216df300eda08c22330227b1476
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9b7bf25873919c4da5f0bab26082b041927ed106618b980d30fa53afc6511f9b
+  cache_key: sha256:8e50b943c50401ae6cd3f870f189c38a826c4fa4ff3c218614c2ada866b4690c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0234a96b29983be4eb701053c955d23d8c6153971fef8fc5f294f7e012085a4a
-  cache_key: sha256:013727ee552541065c76d7a4105aef2927b5cbd7b885cfaaf8bb1d221ef0aed0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:56e58f08ddbc035c0ca97cba6518df266cd57453f3fb0089a1abd516c4b69955
+  cache_key: sha256:596aadceded2bf50c96e5c80d4799f1a5d4f30e8bf97d196ed7b1cf049842590
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:90404d034fe9bc1750caafc0773939721c007f84afea1c8018ee1b5db6ad84aa
-  cache_key: sha256:829a09572923546949ac3d35a1ad56e692fdaf4ebc49431086f834b22d3426e6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:09ed69dced34f34c1aa4170ad31576cff091b7bb0c0f76bef23d34d4384225c9
+  cache_key: sha256:ac3576afe8480cc1c576cd86419f2a3e3277b0798eccd09f99a16d942b97f1dc
   tokens:
     contract: 0
     skill: 0

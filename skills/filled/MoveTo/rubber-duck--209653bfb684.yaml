@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7111089ae3b4898f7140d94a387ef61e5be468f8208bb1fc9d74d70dc4d52e25
-  cache_key: sha256:95f17339e110d96edabfd153b06dd218bb2846ec05fa491a4a7b7b82b53a62e0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3e4abeb6c02ee4e731816cde3705e11d7fc91736984ab48e03a2ad03d63ff7e9
+  cache_key: sha256:e643449c907e8207162cf5bf33c3855797227b6694e80704f217df687f9e0072
   tokens:
     contract: 0
     skill: 0

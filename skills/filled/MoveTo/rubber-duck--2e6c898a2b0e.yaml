@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:eddd4a065d29141eda3dd29a0ac704b594213297ddedcbc3b8b4ca805c484489
-  cache_key: sha256:9e8405c9d56cd287d0f1cedca95c5c3ba0d066496554c14aff7d6176049d81a8
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:79a000417788ba1512106a5887e6344a53e58b9d13a42bb241e8d8e9915e793a
+  cache_key: sha256:e7c5f3df934c5e6bd71bb38604a9e9d8818d5c33e2eb523c8fddbd2a2515449e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:4eb6b5cda49e57bf07a862716989442d4d228505aa208ef11497b155bcae17d5
-  cache_key: sha256:e65a5536e828d5c1ab979b32e7d1450db7369ea0e936a027885278e65f967e87
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:175c3893c786c2d04d7dfe55dbe3af9096d6b027c6f9cb5b5ac4c5f95a8e903b
+  cache_key: sha256:94981ca1d14c74006198bbd8922ba61b0f8eb119b514b7a43297274211e48976
   tokens:
     contract: 0
     skill: 0

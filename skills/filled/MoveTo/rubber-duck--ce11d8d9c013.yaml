@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:362f0be68f12093cbbc945bf4455bd2a03b6f8143fa83b9a6df99f2742461600
-  cache_key: sha256:a7394246c7163dd9d3bdced37689369bf99bb6257c2e53bc3d14066efbb8ec01
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3ade0f82d0fc0cd51107db591b2471e8bb464b05047e8c50e732f74376ab2eee
+  cache_key: sha256:79832b1f6aaec0934fc37dbeda1a3bc06f7651d4100a83f060795a0f62c03ae2
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b7755a2e746e8d7a3420cd0f552f03d29d036a2fdddbeebec52288a50e26c102
-  cache_key: sha256:826632e2f7b0474ceca24555bf0fed078ff1c22b8782d0bed9aab6458c8ff15e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4729c2c4fede99fa05565bd49e3de1227bcde300b874a4398a2d32d5a0136cd1
+  cache_key: sha256:92206d7f54bdbc191606f237442d5b1fe134422f7a3104a30101a72b2659c632
   tokens:
     contract: 0
     skill: 0

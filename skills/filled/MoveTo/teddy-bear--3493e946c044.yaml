@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c0830bee16c9baece4f7043f25b0e7012b07780a757a6e5be97a2005af1e4f69
-  cache_key: sha256:8d3b5ddd09c0d7dc9e19b5ccabe585f30e5c73d660964900c971e1170110224c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a2996adb9877f541be0ca8f58610324a44037e67549eb39e8bc9b1ca728c120c
+  cache_key: sha256:a0143020ff83a4b1cfa6422d1dc9cc047f9d3138e9443da60671ad7c1f48f620
   tokens:
     contract: 0
     skill: 0

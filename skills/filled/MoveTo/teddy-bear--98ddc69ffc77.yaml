@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e625beb7121e1c0439e16c2dadf72c3f7e4bc9aabef7b2449ad6c729ccd31b2a
-  cache_key: sha256:f4801302c25f15e4533d3d5a7d13a951c641ffacf7a9aafe1adc540a7b0b5aae
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0f56d1a866df6a7fd6592bdcc1e4eb4a6ac7998ea8e88e8c2a9a9424cf26d2ea
+  cache_key: sha256:0cb8affd735132152a68c07b254c0d952b0bd8519874e8032d5b38ad82476d3e
   tokens:
     contract: 0
     skill: 0

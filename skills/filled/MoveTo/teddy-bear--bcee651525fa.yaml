@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ae82d0d10aad640a929c2be878d5d524d3bd8d98457a098f7e95ff723f40807c
-  cache_key: sha256:33b718f06bebd7823ac896d854e9a9d73583073c0302b20e873639d692133fd0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:af7631072af1e8b0d89d22b4f4daeb174a657731d854388995268ae4f1a90437
+  cache_key: sha256:d051914a39a538140862e48c2d96530187f6f741dafe5598a8695b9bcaac6c0f
   tokens:
     contract: 0
     skill: 0

@@ -25,8 +25,8 @@ spec:
   template:
     stages:
       lift_clear:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       transit:
         offset: far
         tolerance: loose
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:21d7793f6481d8373e2277bbe43dd607a84fcb929374e43d42a122298a703fe4
-  cache_key: sha256:13ed7e937e0f1a9f014f8e066eddeeb7fd48e3c390a6cae4b367094772aa3228
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:41ef233244db7d0efaf86b2203154c2d08bcd65e16bb8209fa9b25fcf57fbf5c
+  cache_key: sha256:8315afad924ce2e636a826756701591a88184e5d77edd7f11e85c7352f2eea6c
   tokens:
     contract: 0
     skill: 0

@@ -25,8 +25,8 @@ spec:
   template:
     stages:
       lift_clear:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
       transit:
         offset: far
         tolerance: loose
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:983509a930085e013332119e2ca8a83fc2eb87928b6dde39c28168dca5913065
-  cache_key: sha256:46193a1a300857c6e555a7e311710be908a007d7afb6d35405fabe11ee9a829e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ad15871ae2ce836941e6c9c8c69c188328e3ded1ab986cd499267f823923605a
+  cache_key: sha256:4ad19774b02c207cab024f07a05381d1e3b75d0e1f37902c8495737d81f400ac
   tokens:
     contract: 0
     skill: 0

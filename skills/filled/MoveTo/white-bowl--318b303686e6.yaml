@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:054a03cc90d23e4e69a856cf6ef6275ec11cb0f57d92503cca43174065095792
-  cache_key: sha256:47992ed9735a83878e18f5ad1b5d012a45edcd3e5f6729a6698a7afa15405989
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b6a7346c34dca615dd2ebe540f214bc0c133dccbd5d1c0ab3c012b100744e666
+  cache_key: sha256:9299283d8fc7b619e9671fb14b677f4c25aeff0e124b62fb52f8115ad0688763
   tokens:
     contract: 0
     skill: 0

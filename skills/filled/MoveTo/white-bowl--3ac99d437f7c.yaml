@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:70cf4cba594699bb99a9057ed8667ee5735b9005f69de04f9342622c296ab1f6
-  cache_key: sha256:52b0e55c13b5ba3c6a5da02cd75bfa538d1719c5f0154431c6490cc3c1b5b325
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:529ce61c3deaec8cebc738086f7c62d3e0d53ef41acf12c50dcd2f7def3f8ca1
+  cache_key: sha256:ef52acd8aa44951a15131844797b3689b8ec503cad5e61c886f5c62dc5f44532
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:32f4b1538b83dbcf769fb86c3b00eea18e8cc2c67ac8fdffad0b4879823bc712
-  cache_key: sha256:fdef40be7efa7859c9662dd6afc72526d2254685fb27e01facb2c17fee473ec2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2405239c75280bbdce517f37fc31c8122392e5ef872c10d074d316fa65da648c
+  cache_key: sha256:90d832643ab9eb0b380e30b43458a63c1010207a558706b60d5a61c8d637af0e
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0a8a440768ca6ac8f0bf55b05284ff586c6bf578dd41a9fdc8e3cd1721b33a86
-  cache_key: sha256:7eb1753856b61dcc9336e566ae9471a56aa3a9b5204f2c434a0aeeaeeaf6902f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:7a75b7af96334afff0e186bd971a5cdced3b9964adf06db370fa46bdaba76915
+  cache_key: sha256:0879870009e930309d6e2d9c33af5d961bc0a2df61e500ce1e8df0cea9ef7253
   tokens:
     contract: 0
     skill: 0

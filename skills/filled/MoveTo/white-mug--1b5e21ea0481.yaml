@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:baeecbcd2b31f1fd70af4b1519a9eb60e25544fab245f1c2f708cd28b5615a84
-  cache_key: sha256:4cf6d76d8afeb6f3e7bcba877f810cf58efa995df6966cff8eb55818de666039
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9662e1543c4c3b24c799d674b558bab41f1d1da34032ad63d8b1441d4dcb86f2
+  cache_key: sha256:9a92e7422941ecec0de547d8b6e0f4264a7866c6077c1af1f8fa8408bad3a733
   tokens:
     contract: 0
     skill: 0

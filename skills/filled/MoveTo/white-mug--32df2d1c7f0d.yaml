@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0d763f8a05981b7fafb5fca992bfd3225e7d4a50f2280f3d96f4dfb080a7cf49
-  cache_key: sha256:ce3e28c45938042c6b079198c1d7c8428c1c7c77405f2e2771e5061a030a52a0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:024040aa80503a754da9528590302fb13a98fac65a3790ca0ddf7784c1f9c563
+  cache_key: sha256:53825612d8e8299c82a710895cb5392cd2f558f6431b60311ca131c2ca7cb472
   tokens:
     contract: 0
     skill: 0

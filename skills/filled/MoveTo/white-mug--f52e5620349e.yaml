@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2e9572335758f34309042c0c7c62aea3e6fef2ae70b78daa08c59cdf68efea6a
-  cache_key: sha256:65ad4403498edbc2737138b9246a61974b627212bad2d41d4a28b226a56c04d3
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:647195d7ddce8185f0aa64096bb8a18e69a54fb2f79f60c985e77212fdbb918b
+  cache_key: sha256:af32796ca6683164139f7b573f82688545e40252c3d81c873a90c95948c33bcf
   tokens:
     contract: 0
     skill: 0

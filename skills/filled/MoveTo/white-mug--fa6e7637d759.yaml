@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3829c992dec98c68bb0f0eaa4acd8561a6279465ad4cbebb71ea7d3005097418
-  cache_key: sha256:be8a1c5458d879e14fb82c675d3620d8f43f66156116a947d07ba6f7656ee678
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9497bc830648b35d5b5439241fb1297aea287d58e4b2a1c5cde7b756f6965e11
+  cache_key: sha256:d0dfebc7b289ce901d87d9f5e86706283382af3c952c0946eac075051b46db81
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:6f5376ef0a903fc09965caa0840f9ddeb290704f2c234e7854f7809f9a8ca771
-  cache_key: sha256:641bdb9e480d7f6021728924be7f0ec6e5ddad35ae3de0d9510fa61132f1cc92
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5d4e42a5c3c02495a1665c277d5dbc8bb6748eb4bed3cd57f6f94f5b2a12dab5
+  cache_key: sha256:5c8de6bdec71b98abef928bf32043c963a5a18ad985569d5433fd35c66017ec7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:92c9a37af05448020734463615868c210368225b0ecf1e283ef49c0635809782
-  cache_key: sha256:9a8db45daf31820640eb8f40a898e0ca138d85067dc645c93954bd19ae0b01e2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:89ca16cde32ae4126e887c11bf2e9c7d895cc77f424a981d493eaf3063ab0914
+  cache_key: sha256:c7238611bc2358115ca8bfa77c9c702fb81f4f40ba1ba00a07a97f91de70a8b1
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:97774176b4b20fd2f923fc0ed937b267f1d2a125cf1b9cca1eec0811584f6604
-  cache_key: sha256:c1caa6d6f68ff5e71e25a6acaef731771561e60ceba2723bf0aba0b7c6273cee
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ae6acaa9af8df674b8b93232f04074e0cad57d34b402fc7ba3470e7c1ddbf3e6
+  cache_key: sha256:b0a20a1f9597a03fe5badfe337eab74467e8a67482034fa7106734a20dfc0a00
   tokens:
     contract: 0
     skill: 0

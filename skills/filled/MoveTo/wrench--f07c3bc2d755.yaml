@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:39ab37ae1931b2963f102a1775e2b740c9d682a819f29b9a8dac509b4d5aa3d3
-  cache_key: sha256:272a811ea39f336fedbc2073c917a01e26df6ef469154e71a02898dc05742d30
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:aa466f61e368d5f86a4f25b67a03570453470d1fccb53bb168f7da33824429e3
+  cache_key: sha256:a47ae9f25817ce66da64257e02702301d93b2f3bd24d9e1cdf12532551b84939
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:14fd97904427bb8ffe11dad5002255b177e4d69712d0827b5a14ad758a98b267
-  cache_key: sha256:edbf02ec10dbd0ed244ef2a689ec131aaa12d0615e352fcc0509971eca535dbe
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e60911d0f608df25b010ed97af89ed6c5143f4a514376d08befc5f6250d7ad67
+  cache_key: sha256:08c56e791e16c5a79aec876f0a4ec22eb6868eb837adec46cb3563ab9a696d23
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:f150768b5853479dc34c02c38a6ebb508081d004d02bcaedec799babf831e8e9
-  cache_key: sha256:d85eec99d3e1ec215b82e39d19f8d33ca6232b0901184472a8d01d3364a8ba15
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4981d99c3bec94f7e88cfcf1daee5c895a215d9c56c94da963e248f59f1bb009
+  cache_key: sha256:472add10d0301284c6e92f43abd269a975db8171eb54f52996a682362a275ad8
   tokens:
     contract: 0
     skill: 0

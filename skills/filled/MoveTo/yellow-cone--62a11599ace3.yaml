@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e64994dfd4cb4034ae8364bef0a3e86915d170edbd524562cda39b32278b5033
-  cache_key: sha256:ec72a54eb09067c7aaa8d3d3eb7d040a0978f02b569bda086cb73ccba33172f9
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:7a9e9a338e9d33960ba0ca604f13e3b8a1b66f481bff299ca03352add8b1854d
+  cache_key: sha256:ba53dce46d2f005ceaa61ef7e5ce9642910659c305e309c1dfa1c6e9fa94ff93
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:efae489809291d03e915e11766f8f1219e92f00c20afb1d0b79c1ef8458fe57f
-  cache_key: sha256:576e0c186a2470a1f37148e52a947c0b05c5828a1ce584fe78b64c0de52aa31f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:98897a2660809d1e43e4ebc459be1df5a363f24537333cf108886b4985c28236
+  cache_key: sha256:4b090f770e1855844b9f23b7901ad03b0ccb343d777fad95bef988d373d44f83
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:133ff020932d2063d19b0177b15e63cc060f1ef0c36abc6e699000f79b2f827c
-  cache_key: sha256:e440febfc3a6c70d3b379f79d3928d9e85497a17a340a82f63367b7ca0913d5b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c2520378030c7696b043640b4f83d56aa0bcbb46b6c27532a8963c1829800b9b
+  cache_key: sha256:8f08e34313d89866acc031c2d8eb749b4a72c562c2acc601569289c2410de67d
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:14fd97904427bb8ffe11dad5002255b177e4d69712d0827b5a14ad758a98b267
-  cache_key: sha256:e916a60d9c9737805292459f7d282a9726fbb98baf1b32c175b4330dc5215acf
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e60911d0f608df25b010ed97af89ed6c5143f4a514376d08befc5f6250d7ad67
+  cache_key: sha256:7b4b900d65b40cb44c9ff915806794200906fe9719ed2cf2535dc1dad2619a20
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:54f88326114c6ed973d0c59f5e06d1dd7fde077cc251900e670ac143cd2a3c84
-  cache_key: sha256:16203905b4e18aa680eb3dcdb14157b36f18306632a0d125414eda7bf1af3f81
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:568bbb76db232801abb6e07d07be1afb9be4d076324e72ad2e97ec5bf9de26da
+  cache_key: sha256:851b8c3b50850a87611becfb39e73e6a8e743d0303068c3f66185309bab8e58f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3c43855520b3bbb0f4bf086dee4b9a019420234a33392910a65b89f3eee5666b
-  cache_key: sha256:12b7d3fbf83b4b93f2d00f24f4058bca7ea4f909144a6f94e7df80475c97fc21
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3cfae829e3a01f75abe1a20a8c88b1c28046d1991990ad18078cef66e01b42f6
+  cache_key: sha256:3ec2d051022df2a0188c6f24ecfeeeb78e98060cc471fe26f5337e2c4924f917
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c2f38162efc2469dab836129623940506a8af25de2c1238f451fab44439dd5a5
-  cache_key: sha256:1ad03a2d62e1a48ef789980677b9acf8353e8cf30ed4fa32470e5238409c229f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:867b477fda908b5096903afffefdbc2f0ddd21a80e9c8b5686b9bd7776bc57b2
+  cache_key: sha256:ea967a199ad483a131c3bd3199b07cad15a2a6faa8f3457227e638040e087e2f
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:af8ad8d799259a6a14893fee49c8d9a5d29946317d59208ea7b4b0f8b14dae5c
-  cache_key: sha256:614bc1ea39d0d15f32b04d7c015e0f566b96967c3da860f41b97ac996d116e69
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3ce6473d96b2c1ab1883886308cb0d512c9bb6536b6327153df977f3ec81956f
+  cache_key: sha256:e718fa36030d8786360e7092dd46640b20fe1531db2df91290959f9083e841a3
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:714a9598edab7569cb80a05f044ec6d4c83e2260cc169775427860e406d0ae94
-  cache_key: sha256:1456f8d8b6b7c50f62a1f556dc8ba03120523e3b06ed8c1cc0587fb6eb28b0b7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f5815c075633baada67597d84e716fae2d8b805a3f9487544d5cb79403ee26da
+  cache_key: sha256:5af4d40522c0618c7e2f74bbc6a5d589a62e0ee1c3daa4833ecc6c8d6581845c
   tokens:
     contract: 0
     skill: 0

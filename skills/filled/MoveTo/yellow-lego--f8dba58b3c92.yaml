@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:199104d53892499754d5bbe4f439b1c02247d2e289faf056d28c66665f410622
-  cache_key: sha256:4ba31b011fce2cbaeeda401c9ac281ec312554d25609d83c4046ade68185caca
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b4511565df7b8608c1cda1cb52c053eac1806b099534c3a2a3d49666ab6c4ff7
+  cache_key: sha256:818dd745619fd765c78138413a60f7c25aa42c7127608052c1921c28c97d1e98
   tokens:
     contract: 0
     skill: 0

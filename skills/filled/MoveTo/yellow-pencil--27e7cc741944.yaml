@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c766a5b9d225d451621ad9b1b81d0cec8abb4121283cc7fb9b06613813ea5df7
-  cache_key: sha256:f6eb8d6112ffc69a69ec165289536b3346a5bc55bdb9cf6d435b2d122907fcd1
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:012c5bba80f8ebaefcc33d1c285af575942d8c197fd9df66425145234ee28ad4
+  cache_key: sha256:6d8f25f0fe705452b5b69872738402cdbeff354eef5dcd29424be3ac59129eb3
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b413f447b864cd523ebe5009550c48aceaccf70bdf4b1d3ff8446c33c6bd28c8
-  cache_key: sha256:248ce1c36578c1163eede28ff39ac53db2681dbdb917281060407438a1059dd7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d0525f2751cf98568c0e765fa831e31cef5bda445ae0172d5cf392691871a22b
+  cache_key: sha256:cf03d1320496c8a822e9cbe5cb2800e77524c3fcab070319c5143d25cb7ba158
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:bfcf715cd220039ad506b061782b8b694842bed5af6d390840ad9baa87cd7d07
-  cache_key: sha256:83d21050e8b0c25310f2e74495f5f85a7d9edf3429677e03029d6ab1ecafbea7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e26041e70c4f0d1b514448ac77c65d31578b37eba50f2af61ca444ace15fcd95
+  cache_key: sha256:2b2f0a1353881ecfea892fa93be3df73b66adade7eae1d611b35c396558ab77d
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d7c8cee8976e6111a4e55b0e6bf0398bc3b3b641141d697585d6fe0e7b2e12dc
-  cache_key: sha256:413e4fe3abd3cf6a1f4b9dcd2d61e1a203199625737ad048ddcfd0a8912450d7
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:1aff239e890fb25e22e0f81b7505f19f72510da7750d1a7fcf4b4fb1544da0ba
+  cache_key: sha256:e4c585845e926fc1cac3644c05e0a9c18c891a746e721e758bdba1e70054db3b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b88bb7a8b96a289639f73fe4abf6daee406446798a6da84f9db3525d1ee2bb93
-  cache_key: sha256:2a50ef4eb2ca1f1065472604e4b099dd4478bb16ca4a369ea7cb3f01734f5666
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:e2148a453edc2cc04a035c6c8a582347c2940f0f9378b39c04135ce5a677353c
+  cache_key: sha256:7cf171885ab8ecfc156e39ca88004ac4d7004e3c41506ebd63b7d72b03bdc81e
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1b6e083a86fc894bc804827d84c3f3f0786cf13649d267d8334a23e73938f056
-  cache_key: sha256:c517edf1ae84acf98773e954b18ab0434f947ede618cb6e073c5efea7ae3525d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3e176633641797e37ebd44da86e2b517030147a4376bb7efadff42d23ffa3457
+  cache_key: sha256:92f973e634910bf024814fdeec7c6345f3c2f616b6d2a3f7b46e6018742e6cdf
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3e493dd7eaccbb38b5aa9a165b7c0cf221b4548c350b19e6943505719be98334
-  cache_key: sha256:f10c5fcd5c139cea1e2e5e0cb580aed7475f592ccb0700093f1c1e8316a6ba90
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:25217fbbeb0cc136c7b276066a1e54beeace333a3aa7c7b6d67df8986eb8f4c0
+  cache_key: sha256:91019e3d2e24e7401dc8374f8e806e713fd444e59db0feb435c82fb72895c1fb
   tokens:
     contract: 0
     skill: 0

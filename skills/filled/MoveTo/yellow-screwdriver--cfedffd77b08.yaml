@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5657ca5f0c1f34b247def95cd0652e601613ec119100ea612cc1808b931c7a6b
-  cache_key: sha256:a23acd6c71cb3c64864cbd316eb369a9c42d141a729c1310840aa13eb4b0f81c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:dd5ac69190d9e0120c1801adaa19c29380987fb2430c0f8624ce0fc3373cc938
+  cache_key: sha256:80890a9d20935803a80cf14f3fce3a658d33550c340f88144c4930ab9a755d6d
   tokens:
     contract: 0
     skill: 0

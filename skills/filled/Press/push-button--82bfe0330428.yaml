@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:1cc51dd363670a5ac8b2b77338e785df849efe2692d0f8a91d2c7bba0f1ae124
-  cache_key: sha256:136cfab145cc6e769e49437aaec695c836a24c07941d6c9c4722904bb92bd71b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c514307ce05040b765f551759ca40e844e41211ae3125d5e26de0d1c7537b49a
+  cache_key: sha256:ae5698ecd818bd2af02a824dba0a4e980f6d39d5b37b94d5601a6b9702c9e06e
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5d82e84ec51fedc9bfede17be3984b925fb84f3f9933ea4c85c513778a9ef3bd
-  cache_key: sha256:f4b223c75a21def9dff53d70699f018d6a7b800287d19584b58d24c4f89f6620
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:595f5bcceaa891ae5150973bc3d93abaa3d559b6d415c26be0749f9b019fe58e
+  cache_key: sha256:8cc541d8c4fbfc656522a323fa7bba26b047f0fb6de3033e47db4ccd25b882dc
   tokens:
     contract: 0
     skill: 0

@@ -38,14 +38,14 @@ spec:
             value: 0.012
             unit: m
       release_press:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:14be0e8c6d8edd8a96eb799e9257da9fc553b8a9e73810454efc924136f4c702
-  cache_key: sha256:13e74f0ba11992135f50ae10540ad2132df8d3433128b638e6526df29ceebd91
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:efa82ffc711b67b612cbdbce81218d2328c05153f58830584ec81c6c3d45b279
+  cache_key: sha256:3fd9d2c9fd5ad5942a854a497a2b24987d09d176b992b5e26bcfee3aaa5dddf0
   tokens:
     contract: 0
     skill: 0

@@ -38,14 +38,14 @@ spec:
             value: 0.012
             unit: m
       release_press:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d50c8d29e94286faa0b17cb6cd479a98e2a33b884b51b1b1489750c17d12bca8
-  cache_key: sha256:03f7d14dbc42ccca682c2970af0b7839f788ac1cea1f3c6e5f8a35e3e6f4e4d8
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:459b01e015dbb494627cd5f1ba1a141c753622f66a0cc8cf6290f90912f57555
+  cache_key: sha256:d70ddf4b9c099e9d2fc8e96e5b1407e03cd4106e5b1e29d86ddf1e6b2b5def54
   tokens:
     contract: 0
     skill: 0

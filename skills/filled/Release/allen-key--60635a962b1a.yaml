@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:3e61dba21bd0edc71867b628b02bed04dd64a861fa3ea23992b0cf9ba417fee1
-  cache_key: sha256:0c4b73268bc6653971ad2be69e75258b73f22d6b0562b9720f9e6c192b4469ba
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d20b4f3a3da3e27c1f29b6abf3ba386658e73b93c013457d7b442ed0f04688a0
+  cache_key: sha256:a24d897d157fe076aa464cab21e9f92a873b1e65d1f9990387a440356870d86c
   tokens:
     contract: 0
     skill: 0

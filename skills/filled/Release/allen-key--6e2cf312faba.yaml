@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:227b9ee9ca0cb1f23ee868ea1cb0e4ddb7274df9205bbfbef6280b64a1b9fae1
-  cache_key: sha256:4970b82751ed3ffa0353b0cb1379db549a661adcf81c97f2742fc0c30969291a
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a2345ca95b349c80a09d26e6323892ebfb49f64cc8fcd09feff14eacd356a5b0
+  cache_key: sha256:cd505e7b20a4ad89115a2463431f1a0ff5a79925deaf3e3e6f9dd6f35910f668
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2de847a343c9251a230c35dd08cd2085f7388cbd0a3774e2f58d4274508ecb8e
-  cache_key: sha256:d76fc62cf2d88f4223d6f4fb97925cbe27bb61db2fcb6d86e1d239bd9dbb2a7e
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c8efec3eacd26e84aed05483ab7e1ca729d3ba36c4d8d2ddd8c327ae1f124975
+  cache_key: sha256:0355a9f8953e07bb2b479881c9c5cd302061ccc7e90d1f61a33d357729c581f0
   tokens:
     contract: 0
     skill: 0

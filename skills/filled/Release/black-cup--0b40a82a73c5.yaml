@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5796fb6120aeb40e87a9620c70c612182162b81d67775ded2467fa135ce03ae2
-  cache_key: sha256:5c6fd21471b23e21041f70082683081be4c77f3a674ab971b7eae66dd7ca9cdd
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:896972b4473b80181fa1e0de1883055209cc5d5fdc5e085caa8428351c19ea27
+  cache_key: sha256:1ee2c64a592d077956a52e764cd363d7b1fb5a161d25bc2c508eec8d2afb2793
   tokens:
     contract: 0
     skill: 0

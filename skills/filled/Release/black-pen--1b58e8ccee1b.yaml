@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:382caefa68a6ff4338349f3a11502493609d83259658262574e1bba898dd90aa
-  cache_key: sha256:3f9a8ca12a44d2295c53750037883fd0a0e2f99108cbed60ce34f154c9b348b2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c63b761214fe1d10a6e7ed577e20405b41b4706a61ee44f04963689ad38a1929
+  cache_key: sha256:2e3f1f003b7eb2f4f0db65dde5ae47765bb61259d9ee1e41f13482f2a739a97c
   tokens:
     contract: 0
     skill: 0

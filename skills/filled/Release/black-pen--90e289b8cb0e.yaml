@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b7ac162ffa86d5e24cf0b0cf96d18f42eea49ef8694b18892d520061128fb91f
-  cache_key: sha256:7c7253631e68e586cdcae87f53071e195240ec688030f29cbf4dbf4c20dbe088
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5fc8434869f1644ebcdd514a41e098842379de44fffbeed7549d7617fe8d8cfd
+  cache_key: sha256:72b894998eea0d622fea40ed218c2b07124d7a30f78b6b8fd84c1b87be2743b6
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a2a697076fa67302e29f0c2bdb66336171374f6138e515f4fb34498a82ffe3e2
-  cache_key: sha256:4f3c45098fdace6f8400379d1dc5d52cab800647965b994c6e2b7de334d309fc
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9f17aa34d99205fab042979d3636fc57a053dce1df31488db0ee6d8a0d9af859
+  cache_key: sha256:ab9d7c1e382c944f54f202addccc7c040b932c102520ddc4f48c8579ad020388
   tokens:
     contract: 0
     skill: 0

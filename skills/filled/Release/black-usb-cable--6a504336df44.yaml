@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:326dfdad4248a2ff1f186670f524b9f7d2c6d12a36432dfe4438eb12873ed452
-  cache_key: sha256:93aa6c0ed5fd4424872ba21d74f461904006ece697223ad891493926a1f91d18
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:68f196b1a97700d34d21ea69302c025654047f469746df774d2b5b4508b5b714
+  cache_key: sha256:5af16db5343df5bb377053eff09cdbc2a24624e668ce9ad674a1d9b14a80ec4b
   tokens:
     contract: 0
     skill: 0

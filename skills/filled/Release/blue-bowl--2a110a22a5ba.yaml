@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:2d3af68b235d2aa96f7fc72c849c2bbf2379286a1485d92abde7bf713fd6720e
-  cache_key: sha256:adc883874d7ffaf4c838c03990f4c32ada5ed62cca9f1644a891f6c05616c18b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:436fe1e0916e578f48925e3bb9d62dffa815ea16fbb7a042eb9546b41243693a
+  cache_key: sha256:a7cd1084f18508f949d085c3b78d381300d2da6f3b469c06018f520e44ff6ec5
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0b091bc66aaaa88ab57e6f5824c6dbe6e9976fa4ce4c6ccc3e7a7856ea8534b0
-  cache_key: sha256:0e1d3a97b79174a858c58041dc3782b62fd4f1d44a4002489aa66bb3d598b3e1
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9c60cf58a8e409c774a73e87e39e8fc582967a8df27f0d004d215382f1dce97a
+  cache_key: sha256:e3f3f0551f18793e5503e3ea21042f668b8d1b5618a4766a8e3ef0f96b6cef53
   tokens:
     contract: 0
     skill: 0

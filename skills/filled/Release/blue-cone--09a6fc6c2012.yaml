@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:cc22632972c188c7f5fdc6f722f5ae79e7417791a3f4e2c699de2a01e8fa6a85
-  cache_key: sha256:115523d7a9bae4f8325bb71aeb0efeb482ab4563e61603a7ff9da1214abba10f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:18eb2ed1950f3a99141bec9e7ca30976b685c6c12142020520353fbf7fa68018
+  cache_key: sha256:3893f17be531d0ee895f914379f6902fe49aecae6839f8692d2451157e17c03c
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a34ae9017894bea9900740265cdd66cc8880adebcc59fbfab2543e5d5d08a3ad
-  cache_key: sha256:17bc4911728b1fe517c51790c7e1a4a215458f5d0b232426a0faaa6b47c29c3d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:790cc58eec2e00a59ea9aad4453210234f5e0ad6f259d946612b5f4ec35f0bd0
+  cache_key: sha256:aacfd67a361ab67910bafe98fa7d87f4e109ed80643e2274be33ebe31bd8a652
   tokens:
     contract: 0
     skill: 0

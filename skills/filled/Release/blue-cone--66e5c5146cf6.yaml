@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a34ae9017894bea9900740265cdd66cc8880adebcc59fbfab2543e5d5d08a3ad
-  cache_key: sha256:19d6ece2ec7c216bd005b4c0ad8882b3785a7926875ffaffcb827a121fcb01d2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:790cc58eec2e00a59ea9aad4453210234f5e0ad6f259d946612b5f4ec35f0bd0
+  cache_key: sha256:07869dc61c0df9770ddb5659f7936a9161231b2199b291a3b9556f003ac5ab1b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a16710d7891d8c8a8fd1682b6753a15af0f718b8072efb8730a62f8c2ead2146
-  cache_key: sha256:5b659584b3346b28c818cf236d3dd87949abb45b3b98a27058d74005089a23c6
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:68e8b8cc74a0ecd625f95d31cdc1568f73844437aae027574cd2045572702db9
+  cache_key: sha256:467aa591a51bdd8f23a61ef5ab09cf2d7b982d25f13b548fa96bec0308a13afd
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5092fbd8c227c1c0af20a0786b9b2ad565eb80f1574388743eb0d5481a1d690e
-  cache_key: sha256:de5905e3e4fe46297646a4177c5315dfbbd15ad974129c0e4d61b31643dd1530
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:08df9ce5ea8b9dd644b073cf60860907923371996e9bc7c5fabc107827bdca51
+  cache_key: sha256:a9e11112cf836e22822aa39e33615085112cf581be3c9ebd62088c0b3cf96001
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c0ec209df6f7642e5764ee603ce1bc44c8065f6adaef2645923a8452b251c47e
-  cache_key: sha256:403f4fda8ee8cac332df595a697858841c834e503fb41f8ca67430b2d613e13f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:bc3697ff9ab707e2057052f8eaa0c4896509bb210ad0afc921f32fd14f2780a7
+  cache_key: sha256:a221bb0d343562d3a3b3840bfb05dedeca058dd47f4c326e8e64441cbd15dd3a
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:d85a7ea84c48d876d0cc5267edc62ab1cf347333fbc1ce9b7072e6e413c08f5a
-  cache_key: sha256:3173f42e2975e8fa0615ca987522bf4272391c04f31279314636eba44d2c2a71
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:f9bf356b9af6c0c4a877d2534c987dd638c08ce9fd102b0f52bd88dc8293ff64
+  cache_key: sha256:ade01341fc9ea902515567b7088e233454c39f97ff7fa3426209592366dd565e
   tokens:
     contract: 0
     skill: 0

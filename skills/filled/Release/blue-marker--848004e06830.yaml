@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ef63c081f0be339c9d83d371cd45958254a70da42d2e2f1bbcb867be848667dc
-  cache_key: sha256:fcbe83f920827f6ca4d20fff7b95e8e66315cd45e9818d5945c0a973d56fd6a1
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0eb5e44b6ee03f499e5e454094444f2783ae6028b9968fb1ae00b0582add4e73
+  cache_key: sha256:22a7bff495aef403391c08d2289bf660925bcb5b45807076f895af78644be5b2
   tokens:
     contract: 0
     skill: 0

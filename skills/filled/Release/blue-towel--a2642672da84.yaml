@@ -23,14 +23,14 @@ spec:
         offset: null
         tolerance: moderate
       withdraw:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e150d8fd49e01a3c11aed5fcf2056918b1ceea9ea6efc2e43a0b2d912035ee3c
-  cache_key: sha256:d87e6aa668757560a786a704b9dcf0c2a99548d414f668b8251dc764758309e2
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:eaa6aa594de8c794629bb2068fb7bfca340ebc392a5a0bacee30b9c3986a9b00
+  cache_key: sha256:0b8afe86eedc68eb11c16d2aa436d2c90d9aaf33951611686dbd62d0e6a7d202
   tokens:
     contract: 0
     skill: 0

@@ -23,14 +23,14 @@ spec:
         offset: null
         tolerance: moderate
       withdraw:
-        offset: far
-        tolerance: loose
+        offset: close
+        tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:178611fb1f975c6459feab76cbad20ca5cdf72e0812883d3e1f94e0cd696e2c5
-  cache_key: sha256:6929e17d918581f00bc5583b61c47947cae3289c09587bf7224687c47d844448
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:eb720bca8fd8fc04fe35d9afbebe5550fd903d8fe7e354b423be64954d230d40
+  cache_key: sha256:9b738fba0bfb31b3229a2334d542da86f0d40937cfa1de939da9c2c43b84c17e
   tokens:
     contract: 0
     skill: 0

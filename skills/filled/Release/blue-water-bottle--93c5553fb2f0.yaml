@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:bd6a1953d182d52f6c445140e4161c90fd20a6fc64db9f9a32980806a46910c0
-  cache_key: sha256:53b6f14481b3306a45520068ad2b4ab958923767e7e6fdb4722beec25cd7f372
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5dabea4226b1fdaab495969539d7fba8b6a58fff99b90f6679c94ad6106926b3
+  cache_key: sha256:ad94bdc0c452c0e0b552d412695e133877775a280520333d89e231619642def0
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:6dc1dc55cd49b116b7f7ad3ace2cf332edf5fbeb3b240ac71975d1ab336f423f
-  cache_key: sha256:562b962941b4f893fe8efef3f3bb184a22a399d3364d55be3f23c3c43035cec9
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:fc513816f3c9a343258eb76f33afad291f622d7bbba95f3f074bd00fb7fe3edf
+  cache_key: sha256:8ab6d094e6c3d16e6289f2187f26dde02f3d17a40f29c843c43c29ea59258d8e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:130d5c2c6c8fc6c2f962cf5fc00304178b9283cfe975cb895e3cca81001f847c
-  cache_key: sha256:0b8008f704ded8c7785fc4a849c47f3d021fa605c980b689e2ae9b23c0aa5310
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:81d32c7a2f15e2d3a011844fdc35832a6ca61308c5acd2e617add785460c9db9
+  cache_key: sha256:f2fa12b9fefcae7f59fc56d96fb4130001919efde64c2dce598d5ff24f7ded98
   tokens:
     contract: 0
     skill: 0

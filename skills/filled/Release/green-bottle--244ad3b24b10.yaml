@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a0aa15209e1f25905b77d7282eecb828b13fd1a61924651e2d762366d56678d0
-  cache_key: sha256:de27bea7e4a6018023d044958998f55397411ff6aa9b2718355f221f0faf0c04
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:da7703df74e5b9e92eb985bd160b56a39da9f1e8fd1b72caa4a96d13538d4274
+  cache_key: sha256:f0a2ca8c91dc934bf09cf5944a03fbbbe3a430ca22585756de920b0d7c3a547b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ab3741716cc96c3db6244bf0a17cc356159d2f0035e3cb29a4323e7ed7fe40cd
-  cache_key: sha256:f0b58efe3a33886a59fdedddc22fa855ca478c92c431fdf5893afc9f821baf24
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:997ff981b73abccd92b98940fe1c97e95929677269151fafca2c39b1e406a44a
+  cache_key: sha256:ad2349487461ebb1c6ddc76c1b33d90bb204711fe1f7804652dd117282fc6184
   tokens:
     contract: 0
     skill: 0

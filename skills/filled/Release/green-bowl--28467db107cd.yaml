@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:01b593ea61648d6a40a4111f63902a5d333263c359898e683b3839beda2b2a1f
-  cache_key: sha256:40377ac18ff6502d8a4cd44fe9c0c9e421d886d53db236d57acff58aed7db6a8
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:18b38ced5ee153a9e40409e59e7511e29eaf151ad2a41b80b198f6f464c6dd41
+  cache_key: sha256:d686e352f72187ea6c6ed961438cf867d491bac0850d30956b8a940cf4a528b5
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b087737b59b9db0369edf8b65adbbc0a74324f71c3707c353e51012ec6665940
-  cache_key: sha256:c7a1ee81283d18ade88d00e0bbbc676ab2f015529a4a7ab1c4276cd451d657fb
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0660598f3045fd36d1f91f73f7151cc055c2e164be3851fc86e7f782c723e73d
+  cache_key: sha256:b390ab1811682a1deece86de249780a3dfe1ab46bb62b1021655e90436a50fc9
   tokens:
     contract: 0
     skill: 0

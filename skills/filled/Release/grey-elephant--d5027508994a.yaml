@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:299b0269f818848dfc40c3816718e79f0110699d3e87de0804ecc59b4e749e3e
-  cache_key: sha256:043e7b43580d6226d437ff69f63d24001227d294d6cca6f5f34e73864f6d4a4a
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3552ec3eab809c8437049443d0ad973c19eca89f960fd9b93e6ede290107d6a0
+  cache_key: sha256:9a5b402d2bfbb0236a83f143fb69b8718f447d38b7d91417f8fd9cab93947aeb
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:be6aa9d55b054e504e3b6e0b213a253f264c644c7cc49ea742017ca439812400
-  cache_key: sha256:ca816d1f9e2a3aaa829adf2049c397d5f08e856f10060a7e11cc1a6c35bbd1f9
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b396b88f07940b60abbe06c0628d24190932ff527eaf4bedb02535bfd021efd9
+  cache_key: sha256:173e9721fc452b0e0bb56f1d41990ea7958150c2efc288259db7dee2b46a46a0
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:28ee00a244b9491aa66a514de79081ca1e9acd4cf045a3a8e61710575d9df809
-  cache_key: sha256:2edad4cf821672722279caf25bc63f80edda0c45cff5c702b718e5c686290453
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:eb26a4bcd80fede433c95cd308f51e0891c7b47322252e8913195831f7e1b0d5
+  cache_key: sha256:7f868de9400d04d0521689dfb2956a3c2c2cdf215bfa507ce58075bda51b521f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:27da2a7df8580d648fc12c97b855500a282bf2ea0a712624f0d79ecd21589c53
-  cache_key: sha256:1a7eea7903fc8f2b1e26b9d71fd3a5c6f6a86bfb9eb227de65a14de2748209bb
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:c240b4c9e196e16df5b7a974bdee6cad7ced2a9960ebb98311d9414fa7e79c3f
+  cache_key: sha256:acfd2f303a1de9fe46498018bd19a9e977488f63604357fafc9bf038349a672e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9d3e34e5b6564402b07dc65e145e74089b527655c31d7e593f7cea416487c206
-  cache_key: sha256:7dab468d822c4807cd802dcd9f3733b067f7982ae868c320e8964f1144fd047f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:930810ac9cd12ea5123f93524396fbd74db30d823400e266ba9ece4b638e8ec4
+  cache_key: sha256:d5d2e4aa58ffeeba870d6757833268c2f96655ae99a5475effcf624f6d600647
   tokens:
     contract: 0
     skill: 0

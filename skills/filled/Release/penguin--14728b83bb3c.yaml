@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0a89d38bb5adf462d0bfdc930662e8afbc629ecf75c5e4e07f2ccb99831f2926
-  cache_key: sha256:76a0ee4756bc4146b1963104a051067b97a89d6fb1e29b98cca42d39cb46168c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:cf64e027c39f4ff66b866b7fbe5f0afdeaddd62c2d7fb55b154ac469c29cf26a
+  cache_key: sha256:d8d476cc850d3ac2801bc6a6e417dee8fee55d0d857f5939dedc494e2bfc202e
   tokens:
     contract: 0
     skill: 0

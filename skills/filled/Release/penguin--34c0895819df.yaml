@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:69ba755433d30906204f43f5df9592b34df4dec60bca97b94e497319ffaf1baa
-  cache_key: sha256:fce116391f3631cf3e0ce2c8dc7cc36e4269e5a0eedf432f5ddd553d65885d1b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0373a7e651ed97d7e219fe5a4d6bc1fb22127432e979042e420a9ddc304c0ac4
+  cache_key: sha256:5ceb1387ed2b837dc638fcadd591213178a2894deac1fba89f57e71cefd220c6
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:8c5b2113221f3689eac8f5cc6044eb50a1d0c95e95788829b6c21df07ced8b3d
-  cache_key: sha256:cebaec85b438ed1ee39316259769a0a7736a828a16296b5dffd5171d1fc78314
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:16bcac6a3d622778fa633c0ee2bfd903fa602812d0dc2732cb0affe890bc2035
+  cache_key: sha256:ca682591baf024bc0a8cdcc34b47a431fb41b4e1f0016c5de0f3bab28ad05b34
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:02fdc95058081f58b8a0f4af5203b1f0099c77d8f071e76e8456dbc57a29d6c6
-  cache_key: sha256:8001008edcd40f5b980a3cc2ef2c5c6615c5370bd518e35fcba60cad9d6725ab
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:fbda46da39713e173ab5a23b48c194ba08455587ac822cae4562bda74eb3f69b
+  cache_key: sha256:231b0d10e210335ed8a0d176f15b19c5cf2cd7c38bce298b46a8fcd43cac8bcd
   tokens:
     contract: 0
     skill: 0

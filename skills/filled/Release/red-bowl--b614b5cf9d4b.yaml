@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:65f4a5c59458fb028648fa419bf8a9d9beb75fd177d4060ae9f59334cd596973
-  cache_key: sha256:6c84dfbd003d687331967a29a67302ab05724927da7b3da3de6404d0687c5414
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:7e887ae412eef1c213b3ffecb717b4f5f8a7f147f00e3391c82972787e0eaa5b
+  cache_key: sha256:e1c1776cc7c72ce1f4d77e527e877a6bfc38af15b7b7475622660f703ac76cab
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7169ef3c67a206fe39c9860720a38a9bdffdf449f1e7e80fca3e41641c6b9e5b
-  cache_key: sha256:20db19708939222cee7679455d2afec7c1ab3af8fe35f748ffe987a80fe6b611
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:b71384217bf5a4b9f8a8a46446739fe2d5bb0fc6800397331549afea44ed4036
+  cache_key: sha256:e33407dc6dc19f760bfa763a6060f25b2e253d4f2b6bad032d04174b4ffb44db
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5425f25dc1265f3a2bc977ceef02e43a6cba2af2cb039af3366209ed0ecd0e68
-  cache_key: sha256:f1b90715816f212f0b7f41e6844fce7dfa4d805eb2706e1cd1d3ec0ea517eb25
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:36bbe5d5be6ef3b2c877f3b61c43973925cf3dffe9b7fbb715294f93727a64c8
+  cache_key: sha256:c37221e1ec59dfc5997bf22a32d01edec3e27164ccdfa3a9f0b6b579de3d515e
   tokens:
     contract: 0
     skill: 0

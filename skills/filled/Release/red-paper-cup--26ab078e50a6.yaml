@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:093bb603015e850b3ec454b597fcf5a25ce9a64c1259bd023d920bd250182446
-  cache_key: sha256:7bfb719f48a1ea374fe62068cfe26aeb05d606e8e36ef4a6802a7d30827a3e8f
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:4caebb01f6ee9f1439fbefa9c36f9c23b8171c47d46aba94201211f84fe5f74a
+  cache_key: sha256:fe4689ac2acb610e94bd9de9dfc0c269e991799d5c77151930e29c40bfdae8d9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c2296e3a8d5200cb85ca9fcd690a17ed79e2f8d7cf198e9ed7f3356c2c19d47c
-  cache_key: sha256:42ab546fd04857fef134676a3af9c1982940ab82d8027ee1b1c60ec5271e2d79
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:96e448ef929aef999b287d1c71554465669c079264a212734a2967a1bc620030
+  cache_key: sha256:9f56117c0045ebe83898f4d9a0553ffb85bd1e92689c9854918ce821f10a58ca
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:e147b1b48596e4ea786ae75d0ca1b267c634e390f7f197b563215075d1603fd1
-  cache_key: sha256:d1ed5adccecea24e979463ea9401e2e34208a40df6f2a8003cf56d98d8997311
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d0e2bd09d985eebc93f5ef48e1c5f3c565fe4035f4e9099dcaaa0976cf9482a9
+  cache_key: sha256:d0d60cda1214f4fa2ed19f05060104de41af07ebf86fbbb28f16ec928dbb08be
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:91d3d80c11d9479af8407f3efe13db9ad50857154970062cc77cd3842484c1b3
-  cache_key: sha256:1e25337ccb1aadc86dd7030974b00a3ce07f4f4e484c783385d4e492ebb93e6d
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:37c5ae73ea22cfa9e853acd00b9f98abda86089163c02f717b6d127a41a497d3
+  cache_key: sha256:8ed364b87fa7c2ad0ca352ce0b8baa30c86f1c6ad8a7193b7cd8519d9491442b
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:956af9a5906b460e567e6445c1748141bfc04e1fa283857fd398f34ebf7a22df
-  cache_key: sha256:5e391efabade51af2d2fd0ccadd749b5f31772b45b38a8364a47a6a3f975eb39
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:493cdbd502e9c313617517d6b686b914284ebf48213fa586385e5691c118c87c
+  cache_key: sha256:747473af0a0603e16e55e7cdc52eb90c3fb6ba1876a2ade86dc60ec147e0426c
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:4f31fddc671f241a44ee4077e4f75ee9bdfde66f84830d52dc699ce9788564e9
-  cache_key: sha256:f148e1bf92671f636b788da84ddd9a7a86f663646a8390b4a0ee40720d1ccc97
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:9553c0d6b9fd96a376a361106302d999ee462db1df76f82cdbc7a6274f0bdb6d
+  cache_key: sha256:4fead16729114162bdac0a3557db6b939c7fa5185c67d83322e68f5dbca63d59
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5f5509879dbfc6972005ca1a7d75bf98fa043f03cfa6d3511d9feab66dce5b4e
-  cache_key: sha256:b7a98be70365d4d925f575fb27de5522e0bf835a76cada5812d6b91dc4a1810c
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ac2ba1998f02df6fe567ddb47a74998111a7c78b672297dbacaf3f1fec9dcc57
+  cache_key: sha256:82e17fcdb7e0437437fe82ebe8551e65d4dd51835f0ad93b833c0b0eb3c3f3d1
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:0572091c78047919d37f140bac314032e1b4f1e556adfafddfe9bea9d1007cc5
-  cache_key: sha256:79f46c947b2c19e16d65d7c73bd20960cfbb60b79c5aa42109b429dd960b1219
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:65a105d0d201da033d6a7a96043bab077827c051f6f40b238ebbb3e6f1c3a690
+  cache_key: sha256:1a357aa71b6cf006a7e82b200b1bcb6ed4c8a10641fead72953e3bc57bb57c21
   tokens:
     contract: 0
     skill: 0

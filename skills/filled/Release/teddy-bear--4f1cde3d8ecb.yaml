@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b6d060ecf633d1fff5b25156d7e43bc29107289c94ce90917bd09cb5ac9a0077
-  cache_key: sha256:6b8ab18491704378e63be353a2498c0449bc5a1c8268b4258cd70f45f8fc8c71
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a7c750841f02ed5410b164e74efdcf28597b6e69daec7d661f0f5d7467b1c7b9
+  cache_key: sha256:7aee30d90918a1dd785eb3c4e469c621b209b2006531ebe7d81275331bf35ddf
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5aaedbd517a18b059b44b91bd28bd5c2f61955cf4645545db0cca3155c7bd748
-  cache_key: sha256:62b7e334b24dcc252f5df673d6c90e3163585de97b74799845dd1ee34c50e450
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:a9bcb6b0cac6caabfb97788d4dcb9a2e6211d8fa1c3fae614c90c9470480f5bf
+  cache_key: sha256:5e4e51e0b7d76822af111dd8071f80684efeb2aa70e4cc671ab2c87a8b365c1b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ef9c400cab504858f0e59c22f948014c9c5d554c98d8f8cd633e5b1f57f570b3
-  cache_key: sha256:1089d0e7e86e0139a8a59bf489f5c3f766f9d50d972f519bd9ed03656b4d07ca
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:73863a8a0f4c64457be3b5e1cb223b8057a4c53b0cb31efd0b20c126147c0ce3
+  cache_key: sha256:31d1a442b03b0b8f7b5b2822403ba426e27b10b42e0e37088e32ce29a8ea1cfd
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:f5cf80169b891c7c9b590fab1e7b2228dda27a4202a276896337381c94e6518e
-  cache_key: sha256:0f1ece0bbca32f9b6e7e75533e8112351967d13e51bcf4f39b5ffa2885c95dd9
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:833c29b7a0eaa26c1de6ba7ef3f31bb01715726cccab6f0658b92b8a2e82f232
+  cache_key: sha256:72484218f11507cc8b54c11f2f6857cbb9effb94b065dd2221bcb847d6979e65
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:067c8eca163df314a70b8370e4f9f9f5fa54a3253866826941ce91c7f51e7bdd
-  cache_key: sha256:3afd13027a820c97e79c1095ae758d7e6f63b8ddcd266a8051a2dc6dde97f0fc
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:8c1ed0aa0e63b3e562d6fe1dd623a0744ce1b4be29c2c6c67d9eda43b5c7a27b
+  cache_key: sha256:42006f23ee82333c71115dd8db8860636c18a549a3bad9782b54e688274bb2bd
   tokens:
     contract: 0
     skill: 0

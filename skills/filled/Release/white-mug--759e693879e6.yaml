@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a6f4aced5f4dc4e89ea969ca932cb4d32785e6c9677080e571ca261e6cdfa6cc
-  cache_key: sha256:9ac5231f3224f9c318e9a936e0c13d362b48a7f57bc2257f0e2b55dbbee4d8bb
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ec0ffd0b9d66b0ebafb19796c5084e90a73958c937f1a94d74afe38bcdf01422
+  cache_key: sha256:8af20e23dc71fa4ac3586ec94936ae28d83962fd3fb592b0103621e37eadb176
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:6a12b642f9ec0001c9f63e0eafad047879d248dac6302628b36eb38bd23d3b2c
-  cache_key: sha256:01eb4e29896ff28b853c1bdd9eaf276f7b6bef11188f2e064fce0a94d088d531
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2055f20fe6d4b3437d055ad9d0067d8df6f60adb00e1a3275f4dc5ef4109953a
+  cache_key: sha256:1b1ac7daef5b458587be41870d57cdf39ce9c281b5534fc17d29fe1401f07232
   tokens:
     contract: 0
     skill: 0

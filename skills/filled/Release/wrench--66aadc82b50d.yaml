@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:08031bdbe7ada45af23664d9991e6397b43e7bd2f710ebccc698ffefb60ee7e4
-  cache_key: sha256:761025268fb8aa31cb2121efc998ea85f91b8bb05e4442814dd79b437ca27af5
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3e679780ce00e269cf494cae28ae2334ae0de17ee8a8744840989da7fe976fdc
+  cache_key: sha256:04e399bdd11b0771aab1aa052958b5adbbdf48c3d44d18459b3bc989cc1f8354
   tokens:
     contract: 0
     skill: 0

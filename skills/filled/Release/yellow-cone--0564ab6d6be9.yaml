@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:6a93cd8c0a069a3af094f4a94e9f02e66100b669cd60863a8f246c21acb90080
-  cache_key: sha256:2a735f52dd5db8343632cc1fcfb1d8d3d3ade66e46c398296c6da20d3d19f7af
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:044551f3ef9b97782dc15fc1fdc1c6343244611323750ec8405e49dea98cc515
+  cache_key: sha256:b4c0adda051d8c58bedb05a8e6ef4784eb6abe41aba806e055c88a28d9ca453b
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:dec1f4c296ce44f5fcac223446611a3ee74d591a9fab1d983e8ef01d012e34c0
-  cache_key: sha256:ef376a0c9b97d112dcc8a48c79827c3e21a77d74c2e5ae46e40233f8522bca09
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:23e5193ddedbb42d6bc03c196aa5cbbd39fc3a4f888767ee30b0d4900398bfb8
+  cache_key: sha256:607c65e9da30e4952d658980e5216ed27eb79e5ef03fbeb533eb23685e139b4f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:b3c662f1954c9dc44c62942ecb027eb1744c7f001f09ba55d2e7498ce5438e60
-  cache_key: sha256:b6522af00e6332ea1eef582892d3315fc51ca311ddb516dfd8f8627c1a1686ef
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:0a7908f5ee72e2edd10c61a9ce09517e57d210bdaaef1a62ad924a96a826c663
+  cache_key: sha256:cbdf80eac3bc1be2c7cf1e7dfcd192f53562821e072b4c2baa54c4d14b598b52
   tokens:
     contract: 0
     skill: 0

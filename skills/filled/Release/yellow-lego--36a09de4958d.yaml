@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:74aae0233efcdf6a0945b3ff8c66e1acbaeae51bee4ce9077161fdf983766378
-  cache_key: sha256:e12d43c42c52b46948677b9ecd34df47c9813914e557ae672d7e4d02087931c8
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2eaa18289ac07559512e75e2e4df5a2abccec6c9ad3c51aedbede115c2dd0dd8
+  cache_key: sha256:38dc9f9e2c9e58a1db405a77803c7284c2270d317c69615b9fb082148ea7f6ac
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:5aa8a2a0a5a84e7f7c24c737f4dfab824c88ff723a7f975edc83aefb9b6e5499
-  cache_key: sha256:4b47ac83003d05c4cfdd049426de157b32a6efc8d0ce3bc6c19a19b0d9211d70
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:3f87ba23965b18ae3d68de23b07a35cfae1e6ed98e62c0822e033861b47ed8f4
+  cache_key: sha256:07873f8a47175882dfa77f25dd0b9836bca1ba2230e533e6624410f3b192a5c8
   tokens:
     contract: 0
     skill: 0

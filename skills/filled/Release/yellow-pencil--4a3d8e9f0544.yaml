@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9ced1cb99e66e60e30e0b010e3163b61aa3a3bbac0f293ba60b5bff8d296a827
-  cache_key: sha256:92cae0fde09154edaeb98a3b3808f7690455bf60bb509cb0df247557ed538072
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d8657aca51ffd3382266ebfd5131e73dd6a68795ef218dbf024548f1fe574e29
+  cache_key: sha256:8da54d487739932faba3a19b1d1a32f9c18e4fce01a88a39898490cbe5318b17
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:71bc99a5b1fe069562e9293bf76419e232e74b4643d73b9606e645ea14de6fb0
-  cache_key: sha256:41b6007e198ff3651fd81a39afeb25020bc413201098e230685961fffeb13284
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:532ddafb7afc28c6d3ec311d3e3ce00501afaa665ff87fe0a093a9e319f8b72e
+  cache_key: sha256:8a7902919c1503ac2087e166a53654259b2a655e3cd90cfefa4087375a3ca662
   tokens:
     contract: 0
     skill: 0

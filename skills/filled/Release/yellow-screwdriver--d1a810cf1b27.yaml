@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:c42dc1dc03f7c43dc0743e13950894d76267d432babe5adbe7cd71f456a8d16c
-  cache_key: sha256:3f37a53291d3d66e05f69fabdaaff2e92e1cac3b1602e2aa2dc6418da8156b26
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:61c186f9f8863e4d8ba2ce2a5951768ca0c322d93dee84eab16248abf1e594bd
+  cache_key: sha256:73ee43bb58026f98ee38acf23515869bf0d0768c12da47b78ae66dd4752b1cd4
   tokens:
     contract: 0
     skill: 0

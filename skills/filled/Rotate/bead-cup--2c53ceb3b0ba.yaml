@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:ceff12098cb0dc63b81d7091a9f3c67b70c28a961f9b52834a9d8dbc1ce38721
-  cache_key: sha256:42aa8edcdff680fda5569a8e304b7366a5a45ad68d06b4a126ac7714ba495a1b
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:df8a600b319d8b465c16806b63fe7ac9220cb91c130c13bb7fd5933c40533e8c
+  cache_key: sha256:ebfcb673a5f721852f0a96f90ed5e7340eddfcb6617d38d49621d993c5246643
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:7a31337fb9b44a4eae87b2327a7f57bcb1c04b955476c8b576c46e2cdb32f38b
-  cache_key: sha256:c438c9980af665e7930bed4baa18dc690577eb100e018d613f0881f6e1772f79
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ec6c891d05ef27ad73e5904bb28908fd97e2e9980076d038f40b982cb388462c
+  cache_key: sha256:0ccb58b04ddd66e1e5bcaf4a442e8d1ad6522893f283b0d120e7fbadf9436b26
   tokens:
     contract: 0
     skill: 0

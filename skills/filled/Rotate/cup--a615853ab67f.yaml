@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:bcc404163bc7e461643d54770bb0964265139ef4e803740765dc885648d42598
-  cache_key: sha256:f316ee5389443afe56d41b0ead2f65bb7b781f75b040fa225f8e6dabc1749133
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:5b02b418246843fffd9e5618dbff2c65ee8bde3af0ad7c6e4d8735f6f0e2521d
+  cache_key: sha256:ec49eb232421cf156fac93654e89b8b6c310600d5213b252f33ba69e850d0613
   tokens:
     contract: 0
     skill: 0

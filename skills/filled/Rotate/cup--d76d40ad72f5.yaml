@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:9559a607a7ffe253de67856708e377ca323ef3a0474b418b0a0e03dd618ad5bf
-  cache_key: sha256:7b9872920548597c89b845b1da998acbaedcd1d71b1744fe2cad4f4802d1a193
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:d7c5e08bf4c8cd4544ab02d54f5f8c7f8e5e3627db4f89bb0028fa876ef0c7b6
+  cache_key: sha256:593983c8a6f90f1724eb1d31e069f663e72fb0cc4b85d28c449bed691ed2d7c9
   tokens:
     contract: 0
     skill: 0

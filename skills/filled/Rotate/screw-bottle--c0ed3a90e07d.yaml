@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:765ae089ba4d77f0e6e47a19bb5006e71865e5eca6ad827b74e6c4997ea075cf
-  cache_key: sha256:0a38345c6787a5b7fb487fd7a5fec7afb3cce880a3f1e8d4109fce1888e2dab0
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:2b92eb4dff49813fa18953a4f158cfac85ff7dc9cc6d5214fa33453d0d4b91d3
+  cache_key: sha256:79fdc2a54645f36fef37b828e1c0977ea6fe4469ed687b2216c2494681496b66
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:e538821a99c451522609227b85c9206ee31196d2587d6731054ed1bdccaa60a7
-  prompt_hash: sha256:a0703f10925253fc92e2875a2351d647a4b7d28676692c9020c503c84fabc7f0
-  cache_key: sha256:e489b5cdcd1f2dcfa074ba6a6fb94d065a407fc8764d3aef0080ed3abcb16274
+  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
+  prompt_hash: sha256:ee67f661b4837fe05b697178a713c20449e1ee2b897d3815b45e86465166ef68
+  cache_key: sha256:73389dc1cc7986f9ebcbd46ad63a7d78ae091f24de2e79b1a55d5433e12c8735
   tokens:
     contract: 0
     skill: 0
