@@ -52,13 +52,13 @@ fraction_from_bottom: [of its height, up its height, of the way up]
 fraction_from_top: [of the way down from its tip, of the way down from its top, of the way down]
 # "opposite grasp_left": the point across the object from another keypoint
 # (an antipodal grasp); "under grasp_left": below it (a pinch of a thin edge);
-# "two finger-widths farther from the robot than grasp_left": beyond it on the
-# same surface (a pinch of a cloth lying flat, which has no second layer to reach).
+# "two finger-widths farther in than grasp_left": beyond it toward the centre,
+# on the same surface (a pinch of a cloth lying flat, which has no second layer to reach).
 references:
   opposite: [opposite, on the other side of the, the other side of the, other side]
   under: [under, below, beneath]
   same_section: [the same rim section, the same fold of cloth]
-  farther: [two finger-widths farther from the robot than]
+  inward: [two finger-widths farther in than]
 # Colours of parts ("the yellow part"): matched against the points' RGB.
 colours:
   red: [0.8, 0.1, 0.1]

@@ -1,6 +1,6 @@
 """A keypoint placed by an earlier one: under it (the nearest point below in plan), on its
-section (across a wall's thickness), two finger-widths farther from the robot (on the same
-surface: a pinch of a cloth lying flat), or opposite it (the antipodal point:
+section (across a wall's thickness), two finger-widths farther in (toward the part's centre,
+on the same surface: a pinch of a cloth lying flat), or opposite it (the antipodal point:
 along its inward normal, or across the centre line of a round part, on the level line
 through it).
 """
@@ -19,9 +19,9 @@ Vector = NDArray[np.float64]
 MIN_SPAN_M = 0.002
 #: A pinch's second contact (under the first, or across a wall) lies within this of it [m].
 PINCH_REACH_M = 0.02
-#: "Two finger-widths farther from the robot": at least this far [m] beyond the reference,
-#: two pads' widths of cloth for the pads to gather between them (one pad's width, 20 mm,
-#: gathered too little on the towel: its pinch slipped as it was lifted).
+#: "Two finger-widths farther in": at least this far [m] beyond the reference toward the
+#: part's centre, two pads' widths of cloth for the pads to gather between them (one pad's
+#: width, 20 mm, gathered too little on the towel: its pinch slipped as it was lifted).
 GATHER_M = 0.04
 
 
@@ -32,8 +32,8 @@ def refer(kind: str, reference: GroundedKeypoint, state: NarrowedPoints, centre:
         if near.any():
             state.keep("at the same height", near)
     points = state.points
-    if kind == "farther":
-        _farther(reference, state)
+    if kind == "inward":
+        _inward(reference, state, centre)
         return
     if kind in ("under", "same_section"):
         # Under it: the nearest point below in plan; on the same section (a wall's
@@ -108,21 +108,23 @@ def refer(kind: str, reference: GroundedKeypoint, state: NarrowedPoints, centre:
     state.keep("the farthest across", slab(beyond, False))
 
 
-def _farther(reference: GroundedKeypoint, state: NarrowedPoints) -> None:
-    """The point two finger-widths farther from the robot than the reference: of the points
-    at least `GATHER_M` beyond it on the line from the robot (base_link's origin, in plan)
-    and within 45 degrees of that line, the nearest to the reference. A flat cloth has no
-    second layer to pinch; its top, pinched between two pads that close on the table,
-    bunches up between them."""
-    out = reference.position[:2]
-    length = float(np.linalg.norm(out))
-    if length < 1e-6:
-        raise ValueError("farther from the robot than the reference: it lies at the robot")
-    unit = out / length
+def _inward(reference: GroundedKeypoint, state: NarrowedPoints, centre: Vector) -> None:
+    """The point two finger-widths farther in than the reference: of the points at least
+    `GATHER_M` beyond it on the line from it to the part's centre (in plan) and within 45
+    degrees of that line, the nearest to the reference. From the middle of a side, that is
+    straight in across the side (a pinch along a cloth's diagonal gathered nothing). A flat
+    cloth has no second layer to pinch; its top, pinched between two pads that close on the
+    table, bunches up between them."""
+    toward = np.asarray(centre, dtype=float) - reference.position[:2]
+    length = float(np.linalg.norm(toward))
+    if length < GATHER_M:
+        raise ValueError(f"farther in than the reference: it lies {1000 * length:.0f} mm "
+                         "from the part's centre")
+    unit = toward / length
     relative = state.points[:, :2] - reference.position[:2]
     along = relative @ unit
     lateral = np.abs(relative @ np.array([-unit[1], unit[0]]))
-    state.keep(f"at least {1000 * GATHER_M:.0f} mm farther from the robot",
+    state.keep(f"at least {1000 * GATHER_M:.0f} mm farther in",
                (along >= GATHER_M) & (lateral <= along))
     distance = np.linalg.norm(state.points[:, :2] - reference.position[:2], axis=1)
-    state.keep("the nearest that far out", slab(distance, True))
+    state.keep("the nearest that far in", slab(distance, True))

@@ -97,8 +97,8 @@ def test_an_unknown_suite_or_task_lists_the_known_ones() -> None:
 
 def test_a_task_that_cannot_be_grounded_misses_its_first_step(
         library: SkillLibrary, monkeypatch: pytest.MonkeyPatch) -> None:
-    # A pinch of the towel asked to gather more cloth than the towel has: no point is that
-    # far out, so its first step cannot be grounded.
+    # A pinch of the towel asked to gather more cloth than half the towel: its edge lies
+    # nearer its centre than that, so its first step cannot be grounded.
     monkeypatch.setattr(keypoint_reference, "GATHER_M", 1.0)
     trial = _trial(library, "blue_towel", 2)
     assert not trial.compiled
@@ -106,7 +106,8 @@ def test_a_task_that_cannot_be_grounded_misses_its_first_step(
     assert trial.not_reached == ("MoveTo", "MoveTo", "Release")
     assert trial.failed_step == 0 and trial.steps == () and trial.seconds == 0.0
     assert trial.failure == ("step 0: cannot ground keypoint grasp_right: no point of "
-                             "'blue_towel' is at least 1000 mm farther from the robot")
+                             "'blue_towel' is farther in than the reference: it lies 105 mm "
+                             "from the part's centre")
 
 
 def test_the_steps_before_a_failed_run_are_timed_and_the_rest_not_reached(

@@ -160,7 +160,7 @@ def test_fold_pins_the_cloth_and_grasps_its_edge(
         "a point on the top face of the towel at its edge nearest the robot"
     )
     assert grasp["keypoints"]["grasp_right"]["description"] == (
-        "the point of the top face two finger-widths farther from the robot than grasp_left"
+        "the point of the top face two finger-widths farther in than grasp_left"
     )
     assert moveto["keypoints"]["target_point"]["description"] == (
         "the centre line of the towel, where its edge folds to"

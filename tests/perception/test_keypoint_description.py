@@ -31,8 +31,8 @@ def _query(description: str, label: str = "grasp_left", names: tuple[str, ...] =
      ("rim", "side"), {"inside", "nearest_robot"}, None, None),
     ("the point under grasp_left, pinching the edge from below", "grasp_right", ("edge",),
      set(), None, ("under", "grasp_left")),
-    ("the point of the top face two finger-widths farther from the robot than grasp_left",
-     "grasp_right", ("top",), set(), None, ("farther", "grasp_left")),
+    ("the point of the top face two finger-widths farther in than grasp_left",
+     "grasp_right", ("top",), set(), None, ("inward", "grasp_left")),
 ])
 def test_a_description_becomes_its_query(description: str, label: str, parts: tuple[str, ...],
                                          relations: set[str], height: float | None,

@@ -129,7 +129,7 @@ families:
     normals: {grasp: upright, press: upright}
     keypoints:
       grasp_left: "a point on the top face of the {object} at its edge nearest the robot"
-      grasp_right: "the point of the top face two finger-widths farther from the robot than grasp_left"
+      grasp_right: "the point of the top face two finger-widths farther in than grasp_left"
       target_point: "the centre line of the {object}"
       pivot: "the middle of the {object}'s edge nearest the robot"
       press_point: "the centre of the {object}, on the half that stays"

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3b7499bf6412eb385be41b4a5ed0f194297cb26c658f3c64a558e188d51fddf2
-  cache_key: sha256:46b519f3071b9ff18ae971a68c35f46aa1d23ff54b2e5f9b2e0c486aa76a7001
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f764a75a15e0128f9abb5c6c2d15279784826dc617960d7df0ceaf000d3b6ca1
+  cache_key: sha256:611bd0e7ac95d5f74c3456439d4b50d152ff967372d4160fee5d142c3b4c9652
   tokens:
     contract: 0
     skill: 0

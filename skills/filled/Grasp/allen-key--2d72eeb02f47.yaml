@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:54a62ac4094cb33830238aeb27c61cedc3fb177d6833a3cdde756a8479f799b8
-  cache_key: sha256:0ef64b3c656d68cb783e5272070d9c3888316e50f2568ac7e91c660c1b94635a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ea3f8ee641e650d9fa8c4a0e9d92bc6154b2545e18aae98b56e367e0c0260888
+  cache_key: sha256:7839c4ea49ad492cc5c196decf73bf653e19cdac970912805bc85fcc3d07b077
   tokens:
     contract: 0
     skill: 0

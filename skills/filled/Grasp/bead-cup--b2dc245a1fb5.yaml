@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:231d74caa46f514e5f5b5a3199526cf1d9df5ac7933aaa786211905759fce0ed
-  cache_key: sha256:95b0b13e64e26271a12c613df1525b9ce11eb1c37800365aa4bdeabe07d64bd7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5464a083216785e3d9924f6b14eb55cb77ac524796d80d9ea4655f44c9154039
+  cache_key: sha256:5fc7e049b93a8df0ba76d4badd23dfebe5a6bd23489b5f3bcd3250132a8221e1
   tokens:
     contract: 0
     skill: 0

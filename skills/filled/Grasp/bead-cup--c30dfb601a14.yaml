@@ -50,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:09176c4d471055475335f51b7316c01995db4b22306c32c313e53edf6de92659
-  cache_key: sha256:64da180570b7b7663750666484eb80ef095ede99743fa856d174d4b4acd77185
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4f82a3550d098f2ffe217d944d2c1dff00f594e54ccf2abfa52df9f34b2f5a37
+  cache_key: sha256:3f69ecebf603719da9b2baa036ab764c79e17998b119748434af7689e51901a2
   tokens:
     contract: 0
     skill: 0

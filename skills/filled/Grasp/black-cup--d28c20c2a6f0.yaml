@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ce4fdc35c6de6b835de0755977eebd709561723ee6cdcd9d254a16c48ce7a1fe
-  cache_key: sha256:0abde684724d2a885862200733b2a4c4c4889871b7932f46c5d7f7ae8ba4106c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:fad4b9035e00869588ed33bf7e640a4ba3434782119bfd0f914e93e797ca8a47
+  cache_key: sha256:e2d01c2fd28f7ae65ec8847d2320831811e16b55783c00264f4448b360658fe4
   tokens:
     contract: 0
     skill: 0

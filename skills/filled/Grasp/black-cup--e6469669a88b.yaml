@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:99029f57d0bfc7c9fdce03aeb906db509ad8e99c1798b0fdbd0c569a6deb36af
-  cache_key: sha256:f4b70bdb9f0161ba3c02d5a4dae731d7d92c2212b0e47b9fd2f8e47c88fd31e7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f9b46f1da0028b4e0fa3bf542d275a345482231efb3cd552da04e5d9c8155cc6
+  cache_key: sha256:130369421392a446bcf8511ad832c13d4531a9118f6db817967195562d2d5a59
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:6f5c40edcfdda9c3435c9708b353d132253f4c5fa2a0b298ccc7214c2d6808d1
-  cache_key: sha256:3a52ac6110cc509b1154aba48e9fc91cb90b7891b4a9d524c9bc5fa0fe45095f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d09ed7314d766df6ce3a847ae02201a255608ef392bbd8f229f2599d15b063cd
+  cache_key: sha256:313e4283ea9762da658185986fbcb28059bc99d1a5269eec463dc70e479460e3
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:c60e557c7737a1f8a2a6c8a9f35cb0be7024576ee88a214a8c37bed3cba02eda
-  cache_key: sha256:e79204eccc673f96abc449d7f6c8bb0de35bcc8cdea41c8e3bf1ee8218df976b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:cebecfa3a816a421307e0d5638acf481d0ecd5bedcf91562e9ba8e27ce76c092
+  cache_key: sha256:10d76658e72b6511110d56b387b5c2b7c152950b72d89c15b6c100ee103bd4e0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:cf4a1dc3419bdb4e24b49dbe10d0f7638086b2f16498d7ffcb7068fe5525e53a
-  cache_key: sha256:57ba89e5a47becd97aedd2cf30be7e0a543e5f0d0cd6befa4fb0faab7e5affbb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bc32f8105dddebfc45258cc51085f4677aa4d344f5792a60522312dc5f9884f7
+  cache_key: sha256:9c354ad1051e55d7d35bd6fe82bfd241f7d75e7229cb656e02ce6b7e23012e65
   tokens:
     contract: 0
     skill: 0

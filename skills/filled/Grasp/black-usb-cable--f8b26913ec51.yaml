@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2f200fd696d065d4ec3708ef1abe84f6f786ddafc28f86a4e2b42b4cd3644305
-  cache_key: sha256:b3fc0ad3de27744de6f39c453147b6776cfe2a54426d8b67350f95f4e6a0b191
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:87f8995fe2261cbd248f2ae7bc3a8dc289ae520913c4eed9a1358bbf0dcdf05a
+  cache_key: sha256:da172a68e57662c2fb1844730d48d1a358f09ec63ed29a7fae1ac913ee985280
   tokens:
     contract: 0
     skill: 0

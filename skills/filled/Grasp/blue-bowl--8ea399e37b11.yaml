@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:47cb28992c398f5d0b530838a88361ece8905bbe8eade92ff2c468fb8c1215ec
-  cache_key: sha256:de8f029da55677094b8c5d0f9f4c53905137ec0f58745f54e29d6ec4ec9cfc3b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b240a8bba3bcbe5401f6ca576050488a1f108c77fc3a58a527532e334eaa5534
+  cache_key: sha256:a9d6b2e76f13072db1f6cc971f6d4cd7b51c1baca9d0bccf88e16bb671e7619e
   tokens:
     contract: 0
     skill: 0

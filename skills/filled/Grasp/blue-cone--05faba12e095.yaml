@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e84052f8d6f3d2f7dd65a20de2cc71ac60f8eac65ebbb7880eaf2ec833f20528
-  cache_key: sha256:e4b491dd20b5cd3ab987e28f44a134766e72931a56759265331276f16a800a8a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d69bf8feb8e1b68883d17335ff0133dd580ac0c1ce8362da0f85418f03712e67
+  cache_key: sha256:baa715bf68854235e903b24cdee964ef745f86027556f225229e0d65cf97e929
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e84052f8d6f3d2f7dd65a20de2cc71ac60f8eac65ebbb7880eaf2ec833f20528
-  cache_key: sha256:4e7e5d9609bada861357f43283f686d661859cabeaf1b8be7997c41b1c7ad793
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d69bf8feb8e1b68883d17335ff0133dd580ac0c1ce8362da0f85418f03712e67
+  cache_key: sha256:ea55b7ed46228154b33be48e6cf03e283ace09c40ea581dd78b9f2594394aa99
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f54260af4ade9991c058c63611934c8b58f4ace0e3098597cd544ce948e01b69
-  cache_key: sha256:ba3c3e4d66c72632f29a80caa7cc18d0d7084ce74d6bc740f402a1b750673a70
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:eabef8257dc50b1d7314da3b96f2048c53b73327edff170af394d61fcdf95fd2
+  cache_key: sha256:bc66a0d073981cba2d2349e9e04da62bf23dfdedf29a2723adf77d45663e0162
   tokens:
     contract: 0
     skill: 0

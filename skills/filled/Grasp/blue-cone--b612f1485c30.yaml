@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:fc11141b0bbcfe9f54ebf89c019327880a1dcbf69c68bffe6b4d656e92001d78
-  cache_key: sha256:4aacbd2331e9e3f5d9ebf834e07175a72f27f31f7806b14021731a9db0326954
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ba5d7bbbaae5dd5582374536e72d0278602b450543ad3150e344c282971e53e2
+  cache_key: sha256:7c1066192573ea3c895e4f240222166dd3ff145e0b405470e04dfe22b4f23b69
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:935afa8eb723641da413b2d2876087dff9d0d7987dce71025c4e93a7346b4726
-  cache_key: sha256:38ea0d4f9d46579b0374bbabf54c8171f197cd0ff9eefcac54878f8690767a98
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8a18ba05fe187d9ccd6d5f597f757e3082fec85b15d83e184d95ff6106d489d6
+  cache_key: sha256:859e1b812ab0c2960d7dcb2938fc35148357e0b3a82c927f2a36707b4cf05934
   tokens:
     contract: 0
     skill: 0

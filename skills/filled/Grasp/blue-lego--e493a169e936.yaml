@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b8c4d629f78720a702947e7a57ed19cf1968f2fc7ff9a79935d6d69117ceb7c5
-  cache_key: sha256:7ca5c4085c44d2d100e2cb8282b1f92aa3e1747845b6f8cd5b03385f5c19ce57
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e7a6e9912af98d1e4bb49e20e6467b2b23a558e2ea57db8193aadf0577414b79
+  cache_key: sha256:d8d3110e388cef5976362b18dcb8452c73144650770044403edba6eed6d20bc1
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f0c7d6f905ae76d7cf0a74e03f966cd044906decc13c8e9b714dde9cccb7d655
-  cache_key: sha256:ccd6dbd79084c76fa5724acbf90a2845541616079c4f1de332d4e0fcd957a5d5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:fbfeec88f5138fa47f13cbf758dca47236af5fbfdff79ae56734d74f2e6eb240
+  cache_key: sha256:1968f55c9ede3fbd24b4b1baf20b3fab41419fbeba31be36b983569207581fc8
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0ae855bf5d807a39844aeb5fe876d905f23a60f86b9b1e8dcbea87b0bccd1097
-  cache_key: sha256:31e62342dcca21b7a5b68b41a05a17914ca3d380790b818a66a5383415461415
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bb97e9c9df3f8e4cbe91f76d378d6339b94de4a8a274b9fd886c59466c12a1c6
+  cache_key: sha256:fabc8c2c2822aa18bb1a77aa2aa26be5150e5552f8f67565e5f2259870694827
   tokens:
     contract: 0
     skill: 0

@@ -21,7 +21,7 @@ spec:
         description: a point on the top face of the blue towel at its edge nearest the robot
       grasp_right:
         role: held
-        description: the point of the top face two finger-widths farther from the robot than grasp_left
+        description: the point of the top face two finger-widths farther in than grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f688595725ae3a2e49488ca6c685e0bdb3caa9c7571298179aae9f7fde1155b8
-  cache_key: sha256:ff003cfdb078f937560b259d1fff384d3d160cc58437e02b49f92162b7fe6751
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:2a3e05f54d0206a737d4bb5d3f709cc0c2586153e5cee4da976920dbc8595986
+  cache_key: sha256:9bd2ce9cd53d1be82bbb8f65e370e2170dc74b516356e5f54cf8d88b051c91fa
   tokens:
     contract: 0
     skill: 0

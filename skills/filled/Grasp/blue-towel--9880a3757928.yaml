@@ -21,7 +21,7 @@ spec:
         description: a point on the top face of the blue towel at its edge nearest the robot
       grasp_right:
         role: held
-        description: the point of the top face two finger-widths farther from the robot than grasp_left
+        description: the point of the top face two finger-widths farther in than grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8e61373b680f10508e7c678929a6233f317e4d79329f54bc34b2a77d2fbcca35
-  cache_key: sha256:c3799399ca116662382e8cff91499abd281fbdd7bcb75e3a551bc185fcee0429
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:71ac0570074022cf2728f29bb03174f64664dfc6d1968b052fdad64d56b55ef9
+  cache_key: sha256:17471df4a083766fc4fa8e7a8019a740d8b18b32052ff90e98bbd7a6290de8e0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ad9ed7972045b70ca4f7c7c9545df0bfb7ce953b92a10bed2248aee71e7b9e3b
-  cache_key: sha256:dcf65a6f2967341e7610752101e55cdde546425ad2f5b8231f57fc3a91ee6a4d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:86cb17b4717d918c895423a8434c163abeed4b9c2c2e2a81f0a07dfcfaf71f79
+  cache_key: sha256:08cc50310af4882e70be1486d7f2f5d33cb3fc59cf4fab2e3b09ff89098a705b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:1cd9352206f493ac0366b4cf5870b7b9867cc2dc80d88234b8d9422d178b881b
-  cache_key: sha256:0c3bf23c04ac264cc02bea7c4b7349d4018d564b66c5b2714b44e965542385b8
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:34628c8e68079eb1fa83c2bc22ba4d64ecc67b6ca3af658338162f4663839023
+  cache_key: sha256:ce854b27f5f935b62c7e4c6f8603913608548bcccd23f0c97fb5b7316d9751bd
   tokens:
     contract: 0
     skill: 0

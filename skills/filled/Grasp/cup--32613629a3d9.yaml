@@ -50,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e8abfc4c82d1c8a4ea326e3ea714ed88df0e66401944fffe70d716e617a55299
-  cache_key: sha256:d47b626c5dccc19a8ee118889ca16ae3b83e5f02a597d694ead6266cff327bfe
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:25ef25108500cb26abdb69277abdce57054fe2c7b28791afcb7b856194cb5ff8
+  cache_key: sha256:0e73a0da1830ab38f055b6d996d902ee1e6ee02161ba008e588aaa4f56bf388d
   tokens:
     contract: 0
     skill: 0

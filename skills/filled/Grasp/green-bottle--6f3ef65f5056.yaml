@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b0042fbbbe6e405ea1a303e6ffc3cda61f8e2c58beade5d2fa0f31a932f20733
-  cache_key: sha256:ec6e6210aec97a38acd5f09799aa8eb22b94dd0ab13cb726c5b58ee8312ade60
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:abcd4d9e6bd61ba05bc9a82848f4dee365639f36cb0dd9ecc7e664c4e0cfa7a1
+  cache_key: sha256:c9a180066a9466d1bf29b9a59b42b07cc178291c5b8a3c965649d34cca9a470c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:376dfabaee568bfb2442fe9eeb02002187174e52c7b1c6c44f7a8632336730c3
-  cache_key: sha256:3cb7a2132d35608b9afbe70f5de0da02680a94286c6756b3ffaaa093f016d2a7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:cc02820e5e3cdf6bcad8620ae802d6c4284429a48eb5fce55b1add89c91a73ec
+  cache_key: sha256:12a6777ff1ba86a741b9d043ea14068acb3577631d1a390dd88d29f8d6f0f690
   tokens:
     contract: 0
     skill: 0

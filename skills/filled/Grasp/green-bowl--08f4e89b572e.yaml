@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:857a493b9d7b760f73afc5ce0545ef26e2fc4652ee953f241529a26c3fcbf767
-  cache_key: sha256:45dcf85bb9870eb69242ca736677c86586ffaeab146e2ebafc467827c29ccd24
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8974b329ac804bcc1753ec860add5b06bdb61e3ca91121e9c2e06bb6ca606f10
+  cache_key: sha256:95b869b45cf7c282fb7dd2e3f640f5f6c1dde03d3569230610db571d1626a6a5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8a3b003c71d779638ba168f3a39ee87df4e125c358062752f6b935e570126d23
-  cache_key: sha256:d6f6dc419d224c1f4b9e3f1e858ac0dc1944c156883ba6a6934b7cf74a15738f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:eb9e80fe2c4854eab3b42eca8f5d434741ef0ec98263c188b90c01d52c7b79c1
+  cache_key: sha256:dec2a7abcb35d98c51c76fbbf667b62777389f056eecaa40ed0c771d51b6138b
   tokens:
     contract: 0
     skill: 0

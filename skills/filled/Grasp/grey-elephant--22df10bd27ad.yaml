@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:7219466c9efc99f7b9a829ce7e3997876dbfd101c7baa4f3dc0d204751345efc
-  cache_key: sha256:c85293cedec791d251a17aa38d3898d59f2049cc29e40e85eb1b4f49c90f853a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4014390f3d4a20a6294b0debc912f263cf555edd13d47d61a530ea667825077f
+  cache_key: sha256:19d9122a81020a1b5bb48d2bf53bc70f858c6f5925127372f040158fb9cf70a1
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:db8413f4ba2636ec1efedf545abb1563d842771204dd8452243935d39ac7f194
-  cache_key: sha256:a367bb8bf703da7b82d4bf8d632d65d7ec7808f56fd218d2b2eb75a3788e55e1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5ff4b3207bdd2ddd7a835923bce95d73ff24663309e11ef92f9f58aeb2dc7a94
+  cache_key: sha256:82d36ce316b32c466cd3e4b506971ba2a2be3fb7e21b8957e82cad054e4e68b4
   tokens:
     contract: 0
     skill: 0

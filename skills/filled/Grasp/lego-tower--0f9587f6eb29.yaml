@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:709f91a5e64fcfbb96f8e2d9002cddc9a304bf5820c49082e2f9a71492a477ab
-  cache_key: sha256:f9b7777952d1d3abf55b8ae84b158ce71ef7a36f3e21904be0c1624671d64b52
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:900abd92e261415ae0190458c52ba5ec650c494ecec87686f4cfed5a99d8a69d
+  cache_key: sha256:a7fc83d06a7ca99376ef2eb3b75956f9d2375b142f3cffeaa67ab5284da8753b
   tokens:
     contract: 0
     skill: 0

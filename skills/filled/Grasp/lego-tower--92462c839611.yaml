@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:491ef0ddb261f5d1bd8c1a0bff8148981269e3dd28910c46e165d775728742cb
-  cache_key: sha256:19f9426d39e1d02a0ae9d96d4e2b8f1e2c74c9832ffda9e83d4a06b7d5814994
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:713771a1ba5d420c4d21d8113d88fe836744da0d43fdc038f5387402589328d7
+  cache_key: sha256:7d4cfc929d2e73bb744efe639fa0df213a1e3753475ce0af7b0f63eb4d603691
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8e97419e78ab0a5b6bca2b9ad4232c4099b1ed9109830b302bcfa934d70b59a3
-  cache_key: sha256:483324b9b8fc5346049ae693986022af944c4da9798b1331fb0a625b911f062f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:61171986b5f5038757a54f561a1f32f9917981887c476e947ea51ecedadc2972
+  cache_key: sha256:ad5242f2c17cb2e2f7dd13d053b475fcdb82f0a1196ac08f27f1435f459128f5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:bd28bc2cb79b57b099416ba13e2556b74dc97fb41a5d32f6fef86533a9092f39
-  cache_key: sha256:1a966e09ea4efbfb3b081e58fc36204f0cb1dd5a5d13f98778feacdc7d2797f9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8d052d1a34c3d877ca9bc0fac91fcd85a5600874b3910bb2c67e0ad92d3f8f18
+  cache_key: sha256:a5bbd5ced71e9c570acd66fe42e28b99267024258fa5a9fde87f575ade57a5a3
   tokens:
     contract: 0
     skill: 0

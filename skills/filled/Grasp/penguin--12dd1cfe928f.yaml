@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f5e9dd0cdc23f587b42fe6974625af43e48d9d35b36922bc39d89366218d6e2f
-  cache_key: sha256:ef325285c876763fa659c5b13bfe295c3b56463039088a0f9cf16cabc4cb4cc4
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a368dfed482083e068a90cf705ecc39b09d380daa07a22bcf6e3d5ad15eae874
+  cache_key: sha256:a73efb767217c91829d67c6762dded2bf4b97b3a2f6d5a881f5de216db9d15f4
   tokens:
     contract: 0
     skill: 0

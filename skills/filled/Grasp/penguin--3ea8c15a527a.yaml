@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8e6022a421614252ac534ed2257ea55dab6ff7d001fb31372056a4ed70b72910
-  cache_key: sha256:de94bbac20b353219f2b001e9ebfecc3b2e9c6ba793c695ab85b3d4219a927b1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e426838e8ed561239b904e799994fc77b49b57f2db2db564f762bfc590dafe8f
+  cache_key: sha256:2deca298eeda789494428efdcd4561f5332b89226a226f3d41a0c35bce4d8676
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:188de26cf6896cd103fcda1d1b8241491f311536bde2a64790b66d4a6935b577
-  cache_key: sha256:b5372236d96f498719e33f5835e6b18a5e39bf34ea30ea370ad9bef9b318d259
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:502effe23fa0d12fa57d3f6de9be271aefe10c132ccb8e13d25f15b86185c72f
+  cache_key: sha256:f38d4ab50e69b2b09e4fcf9ea65283eb62b424d780fa4577dab950a274c7b833
   tokens:
     contract: 0
     skill: 0

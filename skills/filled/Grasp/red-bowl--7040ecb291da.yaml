@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d73b83ccb39532309aef297c06246df7fec04b6a0725684a0ed61daeb3e2e281
-  cache_key: sha256:6f6a0edf3b439040baf364396ba01dd3840df3701793eea1d8449bb0c6a5ab88
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:77d40c97dfe8e3945f51752d385f35c7368284c12b015d17bb74fb74babf86fc
+  cache_key: sha256:8b73bf59ed1f7d9798df1e47e55001d18942fed16992b96514c72f90be85d470
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:409ce2a90f7008651ae8ba0f63e990471de9d482a048ccb541c5c4a7e9506f97
-  cache_key: sha256:567614007ae004e6c66f5c26e61cd9a9e07e5518014ca0e64fa4c331db8bbd8c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:1653433accafaa39bdf1fe6c502aed66681398a810663d106132c75fb8cda324
+  cache_key: sha256:eebd3c0809d1388903d13578621f1f2b2d46d6e332c84e17f9aedb162e56c615
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f744cd29d0843f130178617b914653bb6f99ceea6a672b733076cf830a3fa7c6
-  cache_key: sha256:b5015ee1d9221eaf3b2011cec39bbdb679a1e5f45b9d2d7ed197faf7671b2489
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:72c01e6ef89617529e211bffbf82a0c7fcd9e98ac4ec554110e94d4d0fac3d6e
+  cache_key: sha256:100df69efd654505659cb2f6f6953a57732525526a7fc7d8383cf97c65555287
   tokens:
     contract: 0
     skill: 0

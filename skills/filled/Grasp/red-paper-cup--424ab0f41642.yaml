@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4f608f9926ec25a889b98b2f25c7b7d0fd4b8548f09527046855e18a1c8e9bf4
-  cache_key: sha256:9698deabdaac7421273456b44e96a5889d367d9680ba34243333bc785003a822
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:634854ad66597394b36281ec20acd25f1a222916c359e3567d4482acbc16ffa0
+  cache_key: sha256:c66ee9f3dbee8987a2270ac554a1c9b4969b8a1a3ec302f68af332de50899c11
   tokens:
     contract: 0
     skill: 0

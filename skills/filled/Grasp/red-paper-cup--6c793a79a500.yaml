@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:95eb4511ba066bcebd2fed13270fe76d192b15f34ac640345aa3a5aad0ddc07d
-  cache_key: sha256:5ad360fcbd1d7b9b6fb2bd0f860c057789cf292278754254edc7af961f9bca3f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:85def7c01d9c8d1067da3a12e7f413d55c4e37550c2c2bcd40a734e09d76204b
+  cache_key: sha256:2ba503b006038869209eb48b1c33fb4d55d278f9acf207bdb3155f1d50be2717
   tokens:
     contract: 0
     skill: 0

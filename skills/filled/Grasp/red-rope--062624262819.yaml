@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8ff492245f017856d35c3cff30e3cd4de7a6f02fa1b42fa400ed866a82caf787
-  cache_key: sha256:447f6627785a5eb1383b28fa7c9b216216ada4e1dad8c60f67d8786d63350a08
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:0724bc5ce8f227458c714e0c6edae3f715b04c22dace9e0e251142291df5d3f8
+  cache_key: sha256:10be5f5e23595b9b536f596d5626aaef5afe447e694c0f26a9d30d9a60229fca
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3956f9ff66cf39e1fbb4a7f605dfaf33e1b2172dc67a9c16195f61650d403a9b
-  cache_key: sha256:d745c5f93eb110bdc62242a55127fa97d68c0c2b9d81a285f70e7f0b12d0f302
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ab48e42729f41e0b13bf9fbcfcecb17bfe1c2b194794a166e5d9013eddb301e0
+  cache_key: sha256:e707a540515134b64edbc7352c537bf590962b6ecdc409af8e771277b1d930e9
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:389ec0a4e12859fbe596a023fc09bc8ea0e195c10f3a474fa26babf8c4e5c25d
-  cache_key: sha256:2f4f696b0a285171e93223bb47b4c4cde2f4936a166970fca95982d233b3a8e7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:450a1b86cd6cfbdfb60c6cf35f1e4fa3b018353460fa6c471811a84188cd8b32
+  cache_key: sha256:a8c2cb3b3aecbfbce4a50b4781628788b9e80adbfaad86f2727bb2f092ba6077
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a463dfa1a5da4bb58246471254e94bed738e55fa1c75977a8d1ad62f60141b14
-  cache_key: sha256:1b1db50f4494bee4ad0c4fda4297e624320cc7eee4d56967a2e6e63efdd6e4a6
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e0215acc9c56a19da140eabbb3919186ad2ec84c4c0d8c143fec0a343fe6b09d
+  cache_key: sha256:2992f8baaf9c947aeb74e001dd87b1fdd064782a1c475b9e40eb7a5e0a53818e
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2818baeb5586b462de450b6080f872e667320f34884a1b5573a4e9f6714c22cb
-  cache_key: sha256:04ffa083e76662b3139187dcbe8dda2b580f1b6ed1e5fe1d4443f84a7f5c2a62
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:abb40d37cfe6ab28ac9aea2097f3c8b30cd4c63804a277e3ff70726fde435261
+  cache_key: sha256:05c812e5969de2d19d9a6f807c47b8755112b16b49009afe63949409717856bf
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2ea3f0a126f88421cbc5bdd1fd6763c826de1cb917292e80ad9e7348ff8f5945
-  cache_key: sha256:c45451efc0f523c1b60027ba5d043b6b2743e3abaf1e18cc3269253ba0ab2ae7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:76764defc5f7cca2acfc5b13fe94b7af7a00fa7653efc668cda4160694aca098
+  cache_key: sha256:3e33b2e41f4b3629ab5c3b98c831b108c091f58c0336aa06b0e08b9fffcc6255
   tokens:
     contract: 0
     skill: 0

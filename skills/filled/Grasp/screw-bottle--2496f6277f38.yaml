@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:64d6bf9c764016c9ec0e5ae3d225d7c94029031bea8a668fc24b4a69f6b81126
-  cache_key: sha256:c86023eb3d80208e26b8eb8eaac1e7f019eb59f105108e2c862093c726a9a6b0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:c46237003fe22e63ec0dea4cf4e71ece92aa09c81cdd97792b77345bdd7db072
+  cache_key: sha256:891d28014d02c795e74271323115b50e1ca4a24d8dbe58e67ac8e447171d9623
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:dadf791a294e48f5afecc78b9f3ece6029878bde447565f513c7f19b9a4b68b7
-  cache_key: sha256:2d6bd9627030bd6a664f50ac06279b406a5f9a607033765bbeb671bf8b1c49d4
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8cc7edf690cb0e2942331a18f7c67f21b95247b2c92269ce1dc787eb434eb880
+  cache_key: sha256:38ab66467d2a5a12beb4f5a963f0f70fca8969b8a8a6eae8139fb7d3f87d7d94
   tokens:
     contract: 0
     skill: 0

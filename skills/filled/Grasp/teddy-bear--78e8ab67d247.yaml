@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a3a7377d33a1859856dfaf58a3ab65cfe52f2e4c657eac7a42efe9647c389f96
-  cache_key: sha256:950b1f4779e46d5cb1e24abb2ed6eb57cfec7ce9fc56c24e985b4fdaddce4183
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b1448b6d9744534bad514e704b5e7b52d5c4b59665aa1e0158fb39131d3a23c0
+  cache_key: sha256:934f5604f890eb33980c2bd482be9cd13cc7e6d0089c4c676402dda76ad454b1
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ad1a07132f4f215cd4194623bd0e627263c0884fea1343c46d631b5407b31872
-  cache_key: sha256:105c1e751c2cb65f1881d494b81c389118bdbc237c57ec0b43cf9edc19e3740c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a641d2ecc709c74e6cf3ac30b29802572556ccca7b7b8282aac140f01db75b3f
+  cache_key: sha256:1c89c8e278cf96d0336536f7a46bc95516deee2722d0f0d1f57a8083af3f5895
   tokens:
     contract: 0
     skill: 0

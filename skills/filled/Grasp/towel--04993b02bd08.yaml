@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:11d0b00dda922b387f264a8990d4f7406149d7f01f9eccf7d41f999930aa37cb
-  cache_key: sha256:8882160c833907d9df6a7f3e72b3cc3bde4a9de655128a4ebd5580e8a2f6c46f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d9d33a5f4ca70b50c3d4695ad766751569ff2a279f7d45c796e65e2b7acda43f
+  cache_key: sha256:227c9f6f09a9d2e522efeac6f3edd6b5fe8a6ad67d125292c12a903f429bff79
   tokens:
     contract: 0
     skill: 0

@@ -23,7 +23,7 @@ spec:
         description: a point on the top face of the towel at its edge nearest the robot
       grasp_right:
         role: held
-        description: the point of the top face two finger-widths farther from the robot than grasp_left
+        description: the point of the top face two finger-widths farther in than grasp_left
     normal:
       constraint: upright
       tolerance_deg: 20.0
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:bb35e7923df8bb6262f66cce58672025f7db18d1b79d243c71197860978028e7
-  cache_key: sha256:984cc3e322dbef6941d730551fc1d5f2d4038f6d208d847b8e03f9f180bc0d59
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:405f292e5ce043c488f9ace3920571d836a5ff94d9466bb7ff8b9a18a15097a8
+  cache_key: sha256:1398955a834ff93da467a8a1f5b19c7e28d36cc095e900d0a78c7a598eb9af90
   tokens:
     contract: 0
     skill: 0

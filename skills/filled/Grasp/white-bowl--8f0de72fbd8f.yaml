@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3424b4e6921369573a90d5e0bd7ca051afd3ae8c9a99f969528639de5fe357d9
-  cache_key: sha256:f1eff8ded95e0ec37c111e2e0662ef4676e63271a9d7d00538a9cc3b9cfc1982
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b17f7089b9c395567ce4d093073e0917219e94ca858da846e973c9686c6043d0
+  cache_key: sha256:b8aaf253444e17a7c796f97c5d1fc85e4ef03c74a5133b4e8037086303d396c7
   tokens:
     contract: 0
     skill: 0

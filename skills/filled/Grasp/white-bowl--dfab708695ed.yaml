@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d2af44fb02d9c3b30e63b4e7d1e8984d5be90894d2fa33e72e79a35c6540283d
-  cache_key: sha256:cf4cdd517c7c73fe87c68c1249abd51e85c06b4ed4a64ceaeb5c326da837fcd2
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d2bb98a5f25cf08304ad2efacceec4cb3e95d3af19f62d0b5512b46d41996a63
+  cache_key: sha256:2dbfa120b124d9ab2c3f9ffdc238f23eb741495b64023a79ef89b1333946ca9a
   tokens:
     contract: 0
     skill: 0

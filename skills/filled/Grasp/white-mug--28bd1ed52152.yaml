@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4e7fbd18de237ce2d1ff172b90006738d47db77776de1b45d8749aac6e935823
-  cache_key: sha256:3a69db9a58d6414ad92b83084de307e16a40d484148eee60e368d9fd873a0169
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bcb96d15069d2cf811ae5f2fddc2b118d3e1901f82a25029a5f6515f2353f4d7
+  cache_key: sha256:c53a25edea85fb7f22afd8f4fe3009443279e49959605a89d6337ff22d951eef
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:baef58c7e91648ead16a5c44b82339c7fc8ccf9dc79e521226df762ac94fe4b1
-  cache_key: sha256:940f7c0f40c74106af3787f26e431b9884327bbb3b3e7b9c13b9239ceb90f73d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:2ae2d8e7ae6bfb517dbc6e33f669b5edf02e0023340464e790400d6df21d3dcd
+  cache_key: sha256:d6a34659c52454f382688ea24d3cb5fecdb101f311c9b923a9ddc5e0cf1f174d
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:240f8de0f771656190db01bcd6dddc0afe1ed9595372ecc83a5f1887676c7d60
-  cache_key: sha256:b8121b2b92e5f6effe6c28e942d31b9d376d60891440ea910f4f34e07744c059
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:39187e4a67e19a4c5754997d0a734165262bdab220e0930733ebbdf13915f705
+  cache_key: sha256:2b25ec2635c80e01b23e8ffb5b2e852807677326fdd7c3591c6dc0f0ce691553
   tokens:
     contract: 0
     skill: 0

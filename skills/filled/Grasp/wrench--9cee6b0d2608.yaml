@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3a180981b191c6e2ac9a38bebe4bccef0b0db871cec84b409fce9bf84a13521a
-  cache_key: sha256:8c92d9b09ffedfe1d7b85a93ed08bd8282a8aeeca35ba0a8defb52b6cfd14b21
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:eae3c33c6acaa88569bf54d74e39aadfb08e973765666eaf5088b64d8f2b72ca
+  cache_key: sha256:20d4c98c1da9e569f9fb7b10e6afcf827355c4ab738cfc4d4b710d04bc48ae48
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:187ef8bff1b1081cbf53cce582869cd922be559e7cd133d4440c1ae1522f28d5
-  cache_key: sha256:42818a6b6a5656a32f22be7d28b9386976b921a4f15583e32cf99ef3c322ed2f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:9cb73e50682bdb33f85e0c35718a494186d5da006e2244901f83067532bc230f
+  cache_key: sha256:756ad7e6a94b684828338237f5b8a5bc22a6290d9e14b85fa2424db871a5744b
   tokens:
     contract: 0
     skill: 0

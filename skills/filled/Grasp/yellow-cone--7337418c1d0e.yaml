@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:66aaeb80f3b52a89d1a9cd256b0005b8ef6aa30cb9d3c53543efb1f02bb27ace
-  cache_key: sha256:98a5920584b2c887f69c3bcc7884aa98acf2fd60b15fa81f116f7c52f23a5141
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f4722149e35f29707fdb6f0739b5f374db734b40bbc82b59b12aeb07d2792a74
+  cache_key: sha256:129cba4004ef13abb60d3c3fd35d3b717a1160b5efd73424029ca1002787d048
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:187ef8bff1b1081cbf53cce582869cd922be559e7cd133d4440c1ae1522f28d5
-  cache_key: sha256:c8f031980b6bedbe9b2d65c1060146db99699ed76012176927e46880aabfafa0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:9cb73e50682bdb33f85e0c35718a494186d5da006e2244901f83067532bc230f
+  cache_key: sha256:ba73a460132fa46fd833f0ff61a58013540347b4e2c2616a0ac3b16c04017dd5
   tokens:
     contract: 0
     skill: 0

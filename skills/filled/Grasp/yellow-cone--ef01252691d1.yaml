@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:fdf423d1de00664780b80a1c0969ebbb2ae671d21c18b2a0bbfa68a909a6b859
-  cache_key: sha256:5d7a791186744914b3a48b384d527825835e126dd3a0ee5ed25115530a3e1a8e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:90a2bbea49f1acf6b503082575f184b7a4404fb47c1b3ae453a27150af30d374
+  cache_key: sha256:1b7f6396d2859f1a705076c9028c92d8a1caff1b4c50a51e43767a24cb7a2d41
   tokens:
     contract: 0
     skill: 0

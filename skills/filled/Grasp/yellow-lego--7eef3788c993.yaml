@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:119d3bd6c90cc78cd1e6bdec0d0d581222fb42b1429b470fca88462896c3cbc8
-  cache_key: sha256:2b63e8ecf8eb2cec1d5ad1a58aae3077d67c8d189220065ca5f662c92e6d8ec7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4751188b2f8405c85790c201f26ea6e0947e36227eef0edf54de444761d5462e
+  cache_key: sha256:24a24c049500f244517209d4f918744506050bea89cd20b33d638b98363f5332
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e9e0f19e1bf04c8c2c796c8546364bfcd011e4fa5cd3fe128c749729eaa027c0
-  cache_key: sha256:e4e61d6af680650fc6652fd8ccf89ca72661d13d48f7e7e4fbafe19e0c757ef9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a5c2aa8286cb2ecd674b24e5db4356d73bcdcdf95bfb3aff27f6fcb1f6b6abef
+  cache_key: sha256:a48a5d71492928ff2f2782042852c1668c3406badf8a83acd7019c37972b63de
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5601714d19acb1e2bf805016d4039de338bf27ef3caae48f272da0d69b7ff53d
-  cache_key: sha256:1f66172ad27a1c9b54dfdcfbf1d13bfa803dbefa909d877e26f243d344b1246d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d57319013767e2ad42845d5ee5e9c7f2c1b1d44c367488772e869217b11e4002
+  cache_key: sha256:82cc3f7bb1c1f5a4a87a31c180e1fc4b3c13433089bc6d0eeecb99424637f6cd
   tokens:
     contract: 0
     skill: 0

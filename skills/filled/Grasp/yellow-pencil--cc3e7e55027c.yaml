@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e072a59720130a8930204ef317feb207d4b4437c8f22475884b892cd5fa1c741
-  cache_key: sha256:3f6b1a2a8ab26c8f7c6c2c14ed52b3c2eb7f9ca0b5e30906055ab76657611bdb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:759c8b87c9024a29ce7b5417ed1d161a695d843b269ff2bd7a6c0aa50a931c89
+  cache_key: sha256:e4e117369ec72813a73a2eca79f0dd312b732ec3fa24683da24b79cf462bc0a9
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:530fe177ca6e2f1659691f9daefbe6ba796b227b22f612222101c80f7eac2bd3
-  cache_key: sha256:084da33a115d66dbeb65de214b940be179cb13a30d3ac08505576b92e4f8b0f9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:581fef989c3b15660f43a7b91ac8a7b7675110aa91b0177682fbd2e3f8759039
+  cache_key: sha256:0c0388c7076d7ba12ecce0feddca8b8855ec5cfbb8b43527abd6a59f5de8c54c
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e34ae12a0f4168eb700e12848318bf3010aca60ad33f4c954155cc3eeb9a467a
-  cache_key: sha256:7c817d31d83e085240949e767eeeb10c79cccdb6384a0b19fcc7ff57453d9e34
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:aa070786c296ee130662776e7a2d94e69abbd2592394af425aa9cd98d3d8493c
+  cache_key: sha256:2e447cad8908c3821fb3eb15bf6a07f1d939e1bd07dca335091d2b66e6351a42
   tokens:
     contract: 0
     skill: 0

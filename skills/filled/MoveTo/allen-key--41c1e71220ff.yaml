@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0b69e12081703518e22dc0324fde6f588d0e6fdf64142fefb1b8810110adb4e6
-  cache_key: sha256:2fb50fa1dfe490d1c668ae108430477907bc071be22002efda49fe0346f819e0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b23e27fa3a455340f9d759111fc1795e28426a5ee2b2888382e119bfdc41728c
+  cache_key: sha256:10e6feeb9219460de9ce607766da2bb0a46dc2607a5dbc1903fc2e4d269cb5dd
   tokens:
     contract: 0
     skill: 0

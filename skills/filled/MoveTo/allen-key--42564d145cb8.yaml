@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b0a23a12c04f3b7cb984dfc5167ca36faef6ea734d0a8d9cdbd3e3e517781a02
-  cache_key: sha256:2bb467088fd85770a870865728b1e53e034c0ac8eff3fc033cb1bc4cf2d05ebb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:571b1aea31131ba95f05da984f27fe85cfe754b5f172708eb5922aa1f7a74922
+  cache_key: sha256:a42cd7097251ff5d185a97957224724f96c3512147a830d17da546dc0dada0f4
   tokens:
     contract: 0
     skill: 0

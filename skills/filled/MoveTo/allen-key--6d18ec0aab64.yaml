@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f09691acddb8f29359f54bdc7a0585be29895a016016dbef7f8045fda5ba0183
-  cache_key: sha256:ef57ca0b6436732ceafcdb68f6de5c39f6585c5c439dd2d754a44c20eaca8e04
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e366d686dbed8e731afea97b0bc0c1b6e3cac3631bcf8fef483ac2298dd664d7
+  cache_key: sha256:f8cde8d796addb0c7e5ae693cc866c1aacc8a06be5f7c7a79327f69084e9b9ef
   tokens:
     contract: 0
     skill: 0

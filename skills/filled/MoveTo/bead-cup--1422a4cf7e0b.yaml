@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:bfa30f8761ca1422f5c0a7f913cc1369c8aea5fa538fa87a17d2b2bdb8d608bc
-  cache_key: sha256:fe24361b8c07c0a06d828c851e62d70ce7d203a8f45e0300d0ac30235ba4fae9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:991d58639ccb652a6ccb758654ae8742bb073fe73c82f344791e6323a54a1315
+  cache_key: sha256:e5f69a58446b0c32f6b37e07edb5b43bb578cd612cd4f4a3156c5e62440dd5ca
   tokens:
     contract: 0
     skill: 0

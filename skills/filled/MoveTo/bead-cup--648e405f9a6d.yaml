@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:16de1a4473b70dab6f80c79c2af3ee511c2d75789dc48cebcae35d45e8179067
-  cache_key: sha256:702281d4cae573aa3fb35ed3471194110f98c78595edd73d273a3e196b49f58a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:61a48b04bccda18f323723275c958a0345bcf9e107ed6721e2956942b556f43b
+  cache_key: sha256:bab135c8e63a8bc86f4fdd39d886038715d89ebc9cc79a9a9e111dd9e1c9b870
   tokens:
     contract: 0
     skill: 0

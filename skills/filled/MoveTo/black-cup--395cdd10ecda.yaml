@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f3320d3b36be5ee3bb88563f1044be357f32c59868c4b3b385f30fd78cc4e0e4
-  cache_key: sha256:53f6a88569d22613b978dae1ce6ee466b95081672295af50021239c212eac397
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5abbf63be7419fec3fa09c153c0f4174826edddaa48bbe433509af99eb638ba6
+  cache_key: sha256:32e5c0d89c2bd375544909700b14465968ecdbf55eb2e51ae274f0b6d6874909
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a0988c0443fe6a543c6ec374b581db896bc3a8434305182a0f01d4eb0a261239
-  cache_key: sha256:dff8e81f6d5418c499ae03c5d73167222285ca66053abeb02008ad461f83fe15
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:1b20726fb0a4b039f6f6392022c5b26cce35bb85d53517aedb4ce7b1e8a7d9de
+  cache_key: sha256:c786d876448c374bfe8b7f940f71ae43d6378009178844327cdd31d505905895
   tokens:
     contract: 0
     skill: 0

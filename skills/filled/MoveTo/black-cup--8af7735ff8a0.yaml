@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2d44bb84051f72ee6da67b8baa775d035821dce5427a4bb3eb45b0fa68b9b22c
-  cache_key: sha256:2d7b0393ad58e94f6122c4b22292f8eb3ba4c3a1d4b72f02406114fbc4ce8b57
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:2f044cc754381253efabd3b65cfe6b83fc2e6d2b0166d9bd4c0cc28929023f27
+  cache_key: sha256:87b327ea6b2539cecdd08a40a1e63952264fa7eb06d3bc532c631ced00ac600a
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:69e0d08639a07dc51607e9e9b16ce66e5868de30c15b2c4b8a61b0bcb04da6f0
-  cache_key: sha256:9cc0a84efe644bb53d33b80151435c651a06722fab389247b5e714837d114ccf
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:77725c2b1a3b510c5cbe43532224ee3deb52c1171f421de0fb8300848e96ad59
+  cache_key: sha256:14a0123ab6e20bf4847a7e707968827c84014f4ee9afc9370bcfa3dac6fa0814
   tokens:
     contract: 0
     skill: 0

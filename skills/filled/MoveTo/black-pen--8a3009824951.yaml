@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9743ac60375dda6ddc28d1c85da26471fc14929107a7b90ef7122e178f086948
-  cache_key: sha256:deadae4e38556fbb1fdc45697c83cb4342d9fd0b36898765c4ff0f1eefa0659c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3bd7fd7282e069eb8478e273796843b4ded4bacc8c768b88fdf4d370bee7f1a7
+  cache_key: sha256:64482bba2817641e819299dd28c3227ed5e1d9f272eb1ba1dff0e9ab8738f2d4
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:db1d6ee920fa968b8260777dc2ccce3086f956dc26a0766e0e1df4766e5d1373
-  cache_key: sha256:0de41bb10bef4abac90f415ce3e29aa384bb9c7a7ba05e5cc367d551756cb70a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:72aa8390bc1faec2b1c573d21530f456a0bf0a5af33634af386a52d7f306909e
+  cache_key: sha256:2c32e1bc4d3dc710e404b3e3df94e781fdac8ce17b0e9423581009e4c0ab03c6
   tokens:
     contract: 0
     skill: 0

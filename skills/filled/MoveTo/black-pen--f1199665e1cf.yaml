@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:cf0d5076a2eed8ec2ae635b6cf5cdd91bce23a7e45ff40e73133da92248d9388
-  cache_key: sha256:2544aa1b6b0ef63147e800b3389618c3cddab3a212d6afd80b527dc9822a2028
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d39b407a47cbd7298f6a2fa2eb31df7ba72e7d8e4dc2da422283a4f988906595
+  cache_key: sha256:a52614e7fb1cdf8f0df3a8b0abc3dda3216bcd08f40c4b953a0063d527fe19b8
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:834125aad8cb8b524781cddf664eb40e7f2915a01ea71d58e95154e3d3fdaffe
-  cache_key: sha256:74fccd9e89b0fd07eb5c9af36ce1e2dcc85973dcdc78800d120339ddec512774
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d351dea665283d7061a2b3eb83247f453950b0a052d411a6022df06cb71edd0a
+  cache_key: sha256:45214a9dbd0bae719ea5e8f67f79fe3d406ed461bc2b35fd4a5401f43fdef6b5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:49111ead8a591a0fca3bf0a3b52fc2adcfae7feb55747db6844b8faae5f17721
-  cache_key: sha256:30f6657768253b088abb9f45d21cfba2db8a4bde1e4b080ce23f9618fb2eab9d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b5b661201dd5d984c50c650997bd2d311f3e2f468093a447e28bf187fb85a461
+  cache_key: sha256:a7bcdc5998f0d6bfa2bdadad0449423083ad8ba7652c21c66ea291b464f8283c
   tokens:
     contract: 0
     skill: 0

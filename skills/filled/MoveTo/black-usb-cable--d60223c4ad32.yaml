@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f41c3eecd59ebc87b8448e2df76849c0cb174ba8728f0d3661b7cbff0604f1cc
-  cache_key: sha256:36ea4b3e3293fa89ce9a37139daf4722a9c0f84ded847c616a056f4d2832e144
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5bf0fa974b48a8612d49542e165f8c6f5280287f5f6d1aa055f8c6972d185e92
+  cache_key: sha256:e39172de02cef4925010d93b7c18c5575d87fe938e5b830a8f0e27d82c6998af
   tokens:
     contract: 0
     skill: 0

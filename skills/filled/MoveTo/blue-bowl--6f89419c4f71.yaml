@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:47d4c242c185f9e39a40765a69846b11482d3e9e1c30507dc541d61190136c3d
-  cache_key: sha256:6072b96c48ba5a901a1a3301ffda7e306e8347e966d6f48bc5c9586a4d5387a3
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:58ba7ea38ba9ec9e3fdcf84ce352d4c09905086f6088a084c0cb43f1d7209966
+  cache_key: sha256:2a494a9fd8faf5d3ae183ae24617d50aa61aaaafbaaffa48a984144d93b3d78f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:c53d6ba81c269e4285626770e3c420ece32abc7ac2b356bf5a70ea0b671f32d5
-  cache_key: sha256:bd16b3f129e69a6baccb27cc40700225ca8aa0b540281c06db1f9f87008313eb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:062557b2eb9cc373fd5bde3b2d324c17619dadec136d2ef8e4125429f89c101f
+  cache_key: sha256:e54302c938b7aa0d6ef817e77c0870e8723180e36d91be2fb78e8b7d65aaa9cb
   tokens:
     contract: 0
     skill: 0

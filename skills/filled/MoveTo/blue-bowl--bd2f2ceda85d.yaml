@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:71976f26840ec00578dcc9b216935246a48541a97a79f892bba002892b4a03c6
-  cache_key: sha256:546049f326aae3c6e390628d92309f75afaf7d9eeff63f440d5d8a4d044d21de
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7a81fdde75fedc1a06f6fb2517d056f8f6a08490ea1acb838858fd9396ff1b54
+  cache_key: sha256:8747c56485ffd38aca0058a500440ebc3a7857c7efd47322368231a230fa5a8a
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:60bc94313a712e161374e1438a371cac62c36a4c1e09c0f29ffd329395567dc6
-  cache_key: sha256:518693c97550b63d7d769ef377a9ba6ab718cf03d7ff4d903109d7aee52f90ae
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:14cf119df0abaedeabc7a758f6096e09b5ea8177d009c8c520e452d8703a301b
+  cache_key: sha256:ee4ce83ed1ca05c06b7d858769420c84d62ac3a7473a943a119f0946b8aed004
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:748de3d331d9e72db0b67562bcc81e7a2aedfa18c7b32613c08096eda289317f
-  cache_key: sha256:8201440960561224196d98d33d33b4dda7ec04e24504b9d34ba45b4ecfb8bea8
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4a062b59d7dd330a129b31ff5b73edebf19a3ecc9590ccea54a8e5a89bb4ee87
+  cache_key: sha256:548e60c3585b60a0c0f741657ffb4962b794cb7e46d46e7688ffc79f330acc98
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b94130de102b9c15c5da270ee79274153e4bec80de5c2cb672abef62f04b7cb5
-  cache_key: sha256:cd8ab003a0ff9b5c21fc2c3ddd37af0b178fcd1fde4425cf01cbcbeb79fd4cc7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5e1eb34b8eebfd4e9d1a243eb57599c7329255185193778ce055e167ba117056
+  cache_key: sha256:9d89ea4eda49afaf1f63a73c25a7487fe3c6895fb54808674d709248cd9b333d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d5c9c3922bdb1a6ef3ac487062e2686a628ca435fa3fdd7cfac5514b21788ab8
-  cache_key: sha256:d01952bd6d03d187a3677d0cd5979da471267e3b553612dfcef2c22a817ab24b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b13405bce29364aff462694cdb6ce78bf3854b7f0c02f66aee76175e2a130a4b
+  cache_key: sha256:80e16f5c20a807deb85aebe3cf2f90c96629d6efadf539d1ff796241ccc018ca
   tokens:
     contract: 0
     skill: 0

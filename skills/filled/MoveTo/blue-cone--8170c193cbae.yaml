@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a0cc016a32f6c5a1c2be8ecb94c738ed30be1b6d0bdc78eaca670751fa1c0e57
-  cache_key: sha256:b40857f1f5e2312954d8d175feb7b98f2417b6ba3a5b2c5ce521fdbcb1a19521
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3b3372ad50c41ae96920407373f079a8b888aa3925d41ca058fa2438e2dc2d5a
+  cache_key: sha256:92806535a6d04996204e0118f9fd9661c81b8c07d699e10adc271ffb053c7323
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:1619d0c614a5f09e1dc24a3f6305eb05fb7a69a172eccee1ea79c3a0042a25a8
-  cache_key: sha256:e5aa66da55f5564dc7350f56e152464a9fb917a9de92a06b312c3d25265ce53a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:12b3195cb70c0d557819a03e9dc32bc526aaf18647be57ffae22682da2230cba
+  cache_key: sha256:a3abe5958ad84a3573dd5822bc999949fa695b404698954ef3fc8e864adcd163
   tokens:
     contract: 0
     skill: 0

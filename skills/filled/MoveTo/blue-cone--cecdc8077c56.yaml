@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:748de3d331d9e72db0b67562bcc81e7a2aedfa18c7b32613c08096eda289317f
-  cache_key: sha256:6d4f15eba40a777505647f6d2df0fb72a309cd9b7692fb4a5e7811b189be93d1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4a062b59d7dd330a129b31ff5b73edebf19a3ecc9590ccea54a8e5a89bb4ee87
+  cache_key: sha256:4e60e1e24a165c2fadf95b27c865db310fdc6cf1630c945f3d920051810a39c5
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:70e079ad853525ab9ebd377f5f412ef1e037bea9a0aae61b4b0d6c82996d00d4
-  cache_key: sha256:5f07cc1572a6d760d1595b5c9a72df2708deafc7a34fa551f49bd17e961bd8df
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:c45b77448f467c9c50d9f037a2a73a95b7f09371067d6191b6b1c1915cd42c29
+  cache_key: sha256:a08b06e9ef6e34c7291c8111c77054a7fbff62f0b257931b6a45b39796828489
   tokens:
     contract: 0
     skill: 0

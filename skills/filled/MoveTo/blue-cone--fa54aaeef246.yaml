@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:93156d2be0eb379e0d4ec8510ef57480bce2ede147cf2a5f06825723a422c256
-  cache_key: sha256:773aad892a2e15a3bd83b34fbf996b75e19eb022b216c87363d95b1101867aa5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:71444009be317172a60a432ffb0d5ba8dea1cbdd5eb8ee8e9154319029749e2f
+  cache_key: sha256:607375628e14adc354d77cd264d96ab935b3e741459b208845cd9210d67e8201
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:cd170d83edf86d4380065bf2d32190ad58f18e07c0f17e4a3e6c9f3fedf8dc31
-  cache_key: sha256:be9fbf9e488ce59beadc0e693d7aa09dcca3d9d5a9198f6308484351fe0791e5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:57274a23744b35120c7f3556f6db7a44036f905e0e9669893f23b0b23cf2dcfa
+  cache_key: sha256:50828e6d480c18be680732a3f9f58e9e9646f315fa2f89bd504759de9f2fd248
   tokens:
     contract: 0
     skill: 0

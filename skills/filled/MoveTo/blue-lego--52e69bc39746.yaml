@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a7d8b533d1ab6012cd1a4241040d992ded6dfe890ff9361672214ec4fd28c014
-  cache_key: sha256:77e43b9a68caca9db85fdbca96a80a26a337318900603886af101670962d738e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:1307235331a82f0ff88d11d016261bfdfc86235721b3faf41222019475d6186e
+  cache_key: sha256:c0200b7518c188919d1ecaca969bd0cbec5a5ef15b1c1ddda782d3fbc22068ff
   tokens:
     contract: 0
     skill: 0

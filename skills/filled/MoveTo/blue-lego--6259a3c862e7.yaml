@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2e439dda6a9922df32604e943d3ba9ba7c7620f39722508f6aea1080891f16e6
-  cache_key: sha256:b760ed3f40bebe0baaf6d966ac1c6e303b35babefcb512b6c10d2c1ec90d6031
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:86a16e220882ec4bd5c0c96dc9c9aea436ad27dce96a6839383b55e3abeeb92c
+  cache_key: sha256:ffc92bc3db4d0ae8017db58c97a402cf59f28b22456e81d36009f97cecc25c6d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:6693a8f4b0090a11940378682e1412db8ad0f6b1e23c71a32b861ac1ffc616ff
-  cache_key: sha256:81218db0bca1965cf5362482f26ac1b977fdc14fd83597439a15989780ad3265
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4ecd62846716215f2cd482a21dbad6b3115ab6490d97d48c86ce5665bb419cb2
+  cache_key: sha256:787a01474dd45e923d711c81b4ecaebcb5138d11cf63b46ed4c89a4311f1cf43
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8866a331e822c7c37fec3c9dc1f296f8856aa82cce27ad77a80755a95dfc810a
-  cache_key: sha256:66f4c52c172eac022d08b5c46e670cddabea69a83ec8a392713d6deef9ac0fa5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:089be5bbe491a46902cf35dcf5c4e146045ff28844b1d6b0b3b817ca9fb67c2d
+  cache_key: sha256:6b3f1af182a5756a0f68df661f411b64281dc48940b93ad545831efe0c13b20c
   tokens:
     contract: 0
     skill: 0

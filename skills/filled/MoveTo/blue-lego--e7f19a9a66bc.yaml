@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4ab36034be465cb9c503b8e38c5da9ebc0237d4cf3a81712d1d4d39f60f43d84
-  cache_key: sha256:de3f7a02ed733969abdf9c3a34ce0bf24471b8a1cb01ecf7df4bd32d312553a0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:480500e7aa08dabfc67161af94d0024742de9bebfb9b7a91706d6d37470540f3
+  cache_key: sha256:045b3b8047cbffdf545d42df3097848d09f09887da3b9fb3599454064420d1a8
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f7d1a92fc4bb0a55b05922826cf99195f93609d4737bf5ea2f1528d864a2e367
-  cache_key: sha256:8250434251fbd057608c7f37a5066d52fd40a1e7611c8ee1311a2f2ba7df48d1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d37e15e6a82996084ca106a80aa549cfc24e97319d0e9aeb351da21d30e8c75b
+  cache_key: sha256:1ad5fb063727af9de5e6eaf68a623d48639ee91c2a85e9418c40731ddce36923
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5bcfd17b45b69f4f410f9c1100b46da33716700dbe68b092bc873d925b7cb817
-  cache_key: sha256:bd13e7ca85a02f8bc24c1b8a14ad46953dcc96e5f2d969f468c4ba0d0e8bf43b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5d72a1fc7a214ab9b89a932fbc7a630fa2ddb6fbe78a97a455f45a41ac1bc32f
+  cache_key: sha256:db6fae0e60cbc4e43dfd5874757dc671c353a962a42a2472b76d0e4260bb9760
   tokens:
     contract: 0
     skill: 0

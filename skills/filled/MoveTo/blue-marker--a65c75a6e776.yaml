@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:055396f210deac68b06f315cc1dab569bfc8afab68ee4ad5cea2f964f8896d08
-  cache_key: sha256:0ae7fb6c13d80c719bd02b78ff6e476c0253029c2ba811da340230fb7a39fa78
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6e5785dbcbff7b9b5663a4f8b1ba2eb932e0f9969d39fbd620f8048a050071ba
+  cache_key: sha256:cfa543a73985a8cc55c46cea07274151d02a37cdb14f81684965204cd9ec5c79
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:7b11aebdb4a980c5aa9a96e8ae04553b3f91ea9002d657ec452f7559e566dc7f
-  cache_key: sha256:f51325672d7fcb77c577164402ef9725518103e0731115e97faa674b8daa15b8
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f32f66ae9a78b605a49f8ae52f0962ee5c8b260741369f87bb000ea4e356bea8
+  cache_key: sha256:cfbb3229a3b7ca1a32bcd6dac73ab2d53e72da0e141005f0813434e2d8dd27d0
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a15376b5be6d8b906c66f257663dcbecbd0a4a237d1452aab24551df05aff62d
-  cache_key: sha256:b82be4c5f31da73542d076d824104b688186d65f52415e68546fff658bd210a3
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:70064645025f02cfa774d6c5367f08fce0d211b335a5c99d7d5c795fca897892
+  cache_key: sha256:eb3b48e840a8f578a3f930cbe0155daa718140f525bae6c29d6b8bd322c90217
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:497b07b2bbb2953bc2b39b0762afd92ddb7251414fe37c3fabf93ada8cf5a208
-  cache_key: sha256:d6907e91d324ec34cd4fdbe70bb67160497aeb28e32f68de9afa7bde7b450df1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d2fb9f5da98dc2da2d1e892f000f42a2cb29b331dd5e6d41c5875ff861a6cf55
+  cache_key: sha256:4f942a0e36b4bfcbcd554007cbf7994990280fff825805c44d9af21e619f2527
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:238455fe29323179af31ed264736bc66f104d82d8310eac829daff89e8f8190a
-  cache_key: sha256:23039ba2a6449529d80abf5bcfe884ea5645e718cec4ad1cb6a07dd1142770ae
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bfac2f63534597271f7a6768a477735fa3390e52f0bda910e0b6e0189b7560d0
+  cache_key: sha256:68381b380e2246c7f50974956f633e9022d0cd08f5470f76c926f88c008cae46
   tokens:
     contract: 0
     skill: 0

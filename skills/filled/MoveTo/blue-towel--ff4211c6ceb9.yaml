@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5dd47cfb26949ec0a8facc8bab9e3c0b543b79640a4e264e09645f227c914825
-  cache_key: sha256:aeeb62031d72e07f6d8e19c9e224a9b24d51da181b58b15fdeff3711234455af
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6974ef7db0caaefcda304dfff0a5bfe8de79a8f9559aef93de7856a6688cb629
+  cache_key: sha256:84c155bf48fa64d9c30b0bbfe2adfecf9adb5b2f89b6bb6f7ac8d54ba8f73f81
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3141be74c072d98c7317ddb4bc820dbcfa7e0f3f505a61b14f92f19485dd6d19
-  cache_key: sha256:3124c6b947f4436b5f3934abd1b496a99ecd3311e7b2c30751e0248fc40c5175
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3e5a2890474ea1c0f7bd76d3579aba16187613937dab854dded7d425b07aed57
+  cache_key: sha256:b39f815f1a64b3af0d1e1e9202f612b4b2c2868a5fb7340c6b7443f263136843
   tokens:
     contract: 0
     skill: 0

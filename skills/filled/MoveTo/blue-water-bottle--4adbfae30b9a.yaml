@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d54fa27e31e2fb239ff2aeb03bc6f101f1a7d1a5f4c66afeabb6a7817f6e3f16
-  cache_key: sha256:59ed2ca2ddd407c90baa119cb61519ef9d1f5b2ecc43870f23e7c5892828a60c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:cb764492cb90456d2c4085c66d1cde6607f3bdbd60b863102fad716c31f65872
+  cache_key: sha256:e9403b155921b1795007cbc8385182eeabb9748b440e75d1912fcc77598ea698
   tokens:
     contract: 0
     skill: 0

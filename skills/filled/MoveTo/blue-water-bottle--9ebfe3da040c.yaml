@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:39dac7122e640ac80ddecf34b136b2838015f59e287e86639ea3345e48a453c9
-  cache_key: sha256:f14f29c03e4be364f96c8b89ad9ca9d4d2509a3ec4dbf29606eb96eace3a5c54
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:baf1a7a13b2e18b6461763e5eb5244098fb5243a1a9661b399f26a9f139d3017
+  cache_key: sha256:4c0735fee604078ade00663de711a8569239ef78b23d016348428f797db7470c
   tokens:
     contract: 0
     skill: 0

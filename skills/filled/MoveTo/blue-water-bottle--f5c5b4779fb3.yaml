@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:acdff154a3ff6b9c70f42f212abf04401573350f0775593e0985afc17465b5db
-  cache_key: sha256:8a364552460c4e2a7b6a439ef1958696a2ae1aef1aaae8bed6e36ef849c5d8d2
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:0a8507cae756971984b330df9a5308da39b4abc3015266fdb326110e663d0a5e
+  cache_key: sha256:2bbd3430262424b91477323f77dd47f888d7508a75009909e1bde9ad0c16b046
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ac57da7b2c3c6fdbb1401bad4dfdb44dd524a1531e0acdee8dbcd6b357987be0
-  cache_key: sha256:5c8491586484e3f2fed19a0136bf9742336e6339e7f61ccf47e95c4c1fb75b80
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7f8ba5038cc3a00ea694cff910e6212aaca9434e8980394e501f3bfa97d65c64
+  cache_key: sha256:4e0ede9d71069cbcde1b6e3f94b276e6efcfb2d8f4efe6d87d2cc0c6392c83e8
   tokens:
     contract: 0
     skill: 0

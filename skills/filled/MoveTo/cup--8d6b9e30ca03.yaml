@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:30e408b3ed3d1047f64b9c81ecd33a5212ea5f860a71b1bd909cb62669445137
-  cache_key: sha256:386d762613fca4a83f73494a4c5b65ee6790eff358bc4f3071245e5173e4e782
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:1b839959bc580b814ba37bba0fdb27058c86e06143fb1bc0bd2de62659b12ff6
+  cache_key: sha256:a8fa68b6b6a4b4d97fa08ad8f7969555e6f2d28e1711105a2800f725db09cea9
   tokens:
     contract: 0
     skill: 0

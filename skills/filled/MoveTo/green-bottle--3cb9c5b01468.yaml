@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:425fa950b702621caea3043895a9e478c29ef515c4e775e1572bc8b97c4249d4
-  cache_key: sha256:b85ddd45151d4304d1cf348c45a00870d8f795b574333e2102ff42fc122726fe
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:754c064b445d85f4d412b27e3a3b0a3508ab66e9687ef0e0281fe48816922916
+  cache_key: sha256:8cb011e2413a0f5bd3c5cfe9ea2211e7deb055660feeb2b105c390dee9da4738
   tokens:
     contract: 0
     skill: 0

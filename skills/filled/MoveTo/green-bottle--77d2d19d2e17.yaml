@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:cea565cb762727d35a7a06603cd04d1ceba240e1acb621f290cb1386873dcbd3
-  cache_key: sha256:6a94fbbe34e36cc1e24d86c061cb337c7cec0acf9bedd3f81f8c9cd2c43ad6f4
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a50abb7da4209b78b5bdb1df2d00e20f59b4f1eeb42ebc47b05e5711d4f59608
+  cache_key: sha256:9c500a7e4cf0dd5cd6dc0f7ee853ae75451eb2bc5cf309216e752d7335920206
   tokens:
     contract: 0
     skill: 0

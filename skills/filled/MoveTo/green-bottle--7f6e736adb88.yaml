@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0dec13c1853ed951586496970c9eee40f3b83b18c7c43b2ce61bb76bf6cafecd
-  cache_key: sha256:a5c94f73d569c13a0f447fb96f1325f7fe7b993e028e24810541d886b3dbf943
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f97b368e6bb2fc08663a4b2728ceed7a8791c0211529bb49000249897735c292
+  cache_key: sha256:a50c2adf65190f335a6770b6d9fdc4a5a7f666922a9988c9813287020c60e64c
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:51e4ae58af3a6e879f0b86e377e293ca27c5e44e5ca74f5a0cecb8e811d72408
-  cache_key: sha256:0b981142b65e456dbc245083666ba17ac6196e7b9fd9c1a2769f65296403ea05
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:341288c66d2da591e91e46f16e0fb3ef43093a847abeeb91d5273c135fec9a56
+  cache_key: sha256:cf0439fec78c6b6d564ad9c68b94bbe900f9a986d8e222598994b0561406652a
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:39abd5bb32803635eb5e6859444dcbb3954b71f847c0aa51659beb51aaa2a00d
-  cache_key: sha256:4d804db2d49b61f5e6902a416064248a232a4fb6118c085cbdacc3743970c0e9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:83d6d2b250ec4a8d58ba44a67bc2d5cb504718f1ecac84e2fa96da094c6b0e3b
+  cache_key: sha256:9b62febbd76ea9ff3782c2094a44ed7f5ed0f734291e2338b59650719e474a83
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f008416815d8caa0bd9f1f648c27141b694d4bb911671487bf74e3d88503d3ec
-  cache_key: sha256:97cfd6a12412ab0101d3dae4538dbdc9f42e2613ef03f34e0755b12808e4c27f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ac41ec6f4aee6ee23dd9a4c33f48e1d3f036fa28597c357fdc17ad41c9bd4fba
+  cache_key: sha256:034bb2e7e98b1561e436aad677d1a327d206589dd41be805a64aefdd4268de24
   tokens:
     contract: 0
     skill: 0

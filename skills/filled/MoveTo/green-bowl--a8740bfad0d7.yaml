@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a9bb2ce067439cb9873d5e958b30eb440ae395c4cf7155432dc81446969db0cd
-  cache_key: sha256:633c49a2aaa6ce1ac6a2038ddc64ae490e55013fefbc044873f5405cb08ec8c5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:9b40036ac9db590eb9ee732c9370314853baf88fb5b86ea8e59460cb28a5aebf
+  cache_key: sha256:a8881612926ca90c2fc0102ef9003e09cd688b111c97c6c2d9cfabe2b890b6a9
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9bff8ebad61fe601df7e2ad43845e9077eeaf256ac397614b929a0e9aeef6401
-  cache_key: sha256:57bd0ea4c2452f120f85fd5d434f3bf84e3e3b7ceb05decefb39a6a3584d6cab
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f4bcfe8cab619349039072c6e93f84ce0b551c6be782565e9c7dafafb7cd1675
+  cache_key: sha256:470c13cd17194ae8af34bfcf5fef7efb04662299ef16e64b6ab60382742dabda
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a5275a7cdc6be2aa31438c17c77f63ca150d29d688e35c701b53c8d8aeb8bc6d
-  cache_key: sha256:594c618a375eb2984e98ebfcc5de383cc27c96252a24c6df544de87d4838f534
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:283464903af15c0eab427ffad80d928d0398aef29f2d231d8aea78b21c81037e
+  cache_key: sha256:dc5e574ba1104f524782280163ea3cb4ec486192e56c4d3a78e7bf5bccf0dfa4
   tokens:
     contract: 0
     skill: 0

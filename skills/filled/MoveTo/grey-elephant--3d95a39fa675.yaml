@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ed19968a495510814f6c082399968b7bc533ed6e805364df813ea6716863d769
-  cache_key: sha256:49316ce6f2368adeea8e8a2dcc17f4f5be0eff8feb7a8e91ef35b257c28d5d40
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6f90a5ea42e829f1fca26901bf9e2d28193928ec5cc429d93acc20a924b3ea9d
+  cache_key: sha256:5febbb0b46fd599007a241aed81ea2a21b772f4158e84dbbc796c3bd6f8dda32
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b7797dd42fb89a135fd356265b6f6fbde2280386f3dff816c91f138cb7ecf3dd
-  cache_key: sha256:c75143cc3b41ac0a5e5617c6778a56e2f67bb45fd6f56bb4653ce95b0ae566c9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b3233b405917a226219ca1c990da6b6220d8d1269e3b5aca4815a9c13625aaf8
+  cache_key: sha256:a9f31aba41473bf2a829fdd852585f019acad13b2d82684a125b4692b71f0491
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:14b6096185f74932d27608b7de398e0525a530bc49ac6555f3015a9e25cfdb3f
-  cache_key: sha256:b0ffd1146fbf1f9574cf3939b8fa3bb4c6537c757372ae9f7bdc8a60ea83fdd5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7b71c8796a3846307f91a1f04b9d3aca05f6254779ada020ec6863f04183de14
+  cache_key: sha256:2007b66c8646a9bd27bfc08fbc55586ea7da43b9ba6f9216d9dfaf1196dd2eb7
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:25966254a3f868866d3853e4f51fc1150249557cd7dbc89c12a8996186b36c06
-  cache_key: sha256:cf2e75b32a30141239466cb668ab79c2e176ff94beb5b278f0fbbbf704c9eb4f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3f0b461bc05aac3fbdecfd3b8f6a524c54092ee06640847873d71e6c09bc2abc
+  cache_key: sha256:7485bb757efd4543fc7bed6e82c9a771cb65555541b7b8b5204e43345adf0d3f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:773b6d71a92e5b6e59f9950ec5018bde13599d030087aab54802169f19b35fe6
-  cache_key: sha256:109ff6c9eb52048e7474823ec3cf9ed5cb7d889e3805d30b40bf33bce57cba4c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ab6bfaaea8866ec91c902b60de43c2818dc5816525e69493057f77828f66e6f6
+  cache_key: sha256:011eed2a9ee37daa6c726e96a086c1cb59c59c12e21cfabb5af17736fed4a0cf
   tokens:
     contract: 0
     skill: 0

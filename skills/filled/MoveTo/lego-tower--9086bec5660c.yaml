@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:29b0f8dee56f36cdf59a9a34bb36461ff93815914592c53e00a81b2a1653e837
-  cache_key: sha256:4e2cd6e9109dba45f1edcd57b42bab4799c3bde36d6861a3bfbebede2f3a557b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:84d3e2caa71e02026c60c1c166b55da3cfa595a1369324699837c10b1a412e98
+  cache_key: sha256:798cf1b00d81f49d59bda691c1fc555400af1631c95d3230fabf2d5fc5bb8422
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2577f9e9b2c0d33f6a14c12a5ae6bd957e3440bbf93c2a731c4fcbc0fe78f4e6
-  cache_key: sha256:fd73f6d6b617603452f901094b83ad01ff1a327ac6b6be9210517f2003512ee3
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d8b755b40d710bc3a9a040f91b57848c9ebf4fc9cb4f9ab258108c2ea1caf3f9
+  cache_key: sha256:b5422479b5ea5bd77da4892ee21ed67226ce0090b85a009d85dc85463f01d5c1
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4a436f330b67ceb1ce1170cd35284b62d324a23d3a4aed780906133add816c6a
-  cache_key: sha256:bf4f4b3408263aeb2c48d060e722d177bf892e498a8ca22ceffa44faf00ab20d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:c2fc916f7dde1224836fee797d89fd99a8eb764dbab39657a363548bb60cc4f5
+  cache_key: sha256:22676fadd559e2887bfcc3702e46fab6cfbe9989013f601100d1b950aea41ced
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ad90dc69459a0be5b0e97101d90dc3b6f60de5d23ce1010adeead9cc25df9b8f
-  cache_key: sha256:23d877bc1319b9229ce85f9ddd6bbf4e56823c1efec77d9a4686170568495085
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4d6938578de01710993a4bf1123f92f97d56b837adcbad9f3f0ca59415500fce
+  cache_key: sha256:d020bc21532a2188e0cf16ab96e847211e4240b38a24cd0d564d1c69c8d2848c
   tokens:
     contract: 0
     skill: 0

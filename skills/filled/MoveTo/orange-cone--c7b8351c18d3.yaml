@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:1baa82ec631de70b3c78fe7fb8dbe7012feaf515e7688bb76becb9a60a8188c6
-  cache_key: sha256:59c18e83aefb493b96057c2a4ed58b7585663d5acd03f99050b218fd74b2e7a6
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:cfa79b086e579a2c2efcdabe7e5752f6b920c34c7a7b4a6e374b2deaf10c619f
+  cache_key: sha256:a2c8ea2b2eefb7c44f71c04c07390ab9d98df70c78366a14a3e521a98842ea07
   tokens:
     contract: 0
     skill: 0

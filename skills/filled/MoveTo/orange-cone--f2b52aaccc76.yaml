@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:773b0cb28409f4f3958a02c7b7dc8d07557dd8faa2937ebc000a7c637641d52c
-  cache_key: sha256:bcba00f5126938bc1aaabf51eb861cb804ec883c6bf8405a5bba4692f7050985
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ab4412921721248d3ced1410ccf49e1b94436bbee47d198c332342b093ba0e75
+  cache_key: sha256:9114f06a92e6cf19147dd6290968d239eb46fdf940970129163da9ea2c0af2ed
   tokens:
     contract: 0
     skill: 0

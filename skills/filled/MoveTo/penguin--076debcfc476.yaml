@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:7679f20ffdfa015ea386157ebece1d0c8fe7215c64082d44f4d18479d2e92ef2
-  cache_key: sha256:c21d634b5bb191b955e93eba5fabba4124794c5b213eb7ee4581b7fd739b942e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:47f44196cf645477a8822481a3677968aec83310dd587cab06841af904770be1
+  cache_key: sha256:8f4a013100bff4fe6d650f26304136b31f82ab13ba1ee57403d3accbfc8047df
   tokens:
     contract: 0
     skill: 0

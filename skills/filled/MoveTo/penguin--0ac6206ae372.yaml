@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:082f4eb31e2d59d614636de626a6be27a277eb51b9b80f37fceef8a65604ec26
-  cache_key: sha256:77eaf24178ab9d84a7bcb770db8fced458819379164f11d78d8a14c620ffe7eb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:0e95fadec55b19d0af9887d9a4310c264360a86aec61e7660cad241be15040be
+  cache_key: sha256:13157595efdb7a859a467b93ad4e63ee00822ab725371a36583ac2878d29d1ef
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0d8e2e948560ddabb52cd920a194329065b1722303a3669a37e08732e2048936
-  cache_key: sha256:a2192aea1dc594fb61607a8e1f0fb27af5bd1efff93682def7a5c53f25916ee5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f73b821ed55c0b9f7e88f8bbaa86753b65cedaf152b733a7c5c951ecd762d49b
+  cache_key: sha256:5244f88b130e6024dac235d1380fab563abdaf3eebb75e1d83de76c0a5bf7c31
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3cd15fb2b5db82c5b665956ae07ecd66a92f0952c9c1f25ae429165bd8bd59a2
-  cache_key: sha256:ae70594057a5e6eaaabc054b86921575376c37a835a42f7c433bb5c796003ade
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:fd1e588414ccb6947f2e694c6cc7f1823c584ada3f27af113af60fe30ac31bc1
+  cache_key: sha256:46ac33901a4cb9912930339ffba65c491a4e0921c84aa5f1dc86736b2f25a85b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d72dfb9910db85365bb0c6c7c62ea9ceb65ad73eccd8e50ae03f71ab97fdffa0
-  cache_key: sha256:10091ce1ad88b62d481a9e7dcd70ec33f7499f7ba59b0f7aa69bebee71ec20a4
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ae5d67740f664b2d7b5061974cb0abffd3963a6a71b40b0a9594ff7151385eed
+  cache_key: sha256:21b410a571503f175aa340319955471ce38a62ddcbc4075844e74699a4e9d93d
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2cbd905d2d623a03b636e147d51181f251c1778e695c49cc6539283899ea0254
-  cache_key: sha256:6681ff8efc640c9c7703e7d877211e72eaea426abc0a33b9aa71200211f81270
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e904e003bd1e17213af4ef892a4ff7b05de8900425bc047a2b0f5acff835207f
+  cache_key: sha256:92435d37b724a6ad4bf2ed0c95d9318dda689f75ee1b4ac6f27fe906f86db04c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f737fe4141a1569ba393ce12c5c10fc42550e10ff0f768e20005fa3d56671bcd
-  cache_key: sha256:e906cf8d2f756a29f66c72eef3db142b6e7d3af2381ed01810353d9ea43c92c5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b37481b044aab478a8df1b8de12d1a844aaf148ee73cab637e21cf45877a3c68
+  cache_key: sha256:ab06f90814643f68c0af14dee7d4ca805884109237421e5095e72ac8b2f3c15e
   tokens:
     contract: 0
     skill: 0

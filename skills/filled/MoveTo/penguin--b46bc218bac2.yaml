@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:017e7885c5f87810085b209d5b03c565ad5a8d480cd3d5b8d33ffbed04460762
-  cache_key: sha256:52c5e12f1ae851619e10fc7cd85f4f060e62db01cb3cd5cc40816dbd8484e09c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f24de7745ff1e55159617a7afddc7a70b958fe9611abd5041068193f3e618d32
+  cache_key: sha256:452b69c79a87f12d4b648ba335b1d3201655ddf185554956dc762171921a0ba9
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f5312eee9f5bb1233d6047ad46868c25567e531ed8b856bcd0e2728cfd430cb8
-  cache_key: sha256:03be0aaafecb0188f66e75b4257c897004d4e7235bbcec434a4fa009f1136c73
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a8ee03993d7a5c467412d8acfbd691f9d44482a2b71f05cacd5a833b8fe45fb0
+  cache_key: sha256:980c5cbc1fdde65762513577e721d65d0919e5463377849b24365d435ed86e94
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:87901cad3eeb9c61e3ec336dae117e667a644baec1e4c29ee570765e5f2b03ce
-  cache_key: sha256:7e720f626171bf44e182e3f0a7e8a62dddd4f3996df6e4a07e95fc480d20daf9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8d600f89cdc6205b9622a114a204fc69f884e75c20dff13ee98b4f00c46180e5
+  cache_key: sha256:6f7d9d3d023e4b0cdc0ee08edd47662aa3095f7a49ac2facd46986b8cd051084
   tokens:
     contract: 0
     skill: 0

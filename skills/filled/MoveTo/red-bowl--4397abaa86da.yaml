@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:36a84b8ff1bd9cfe6ce06f59e3855d3e2bd5a4a1019e515d8ca4594b1c89c841
-  cache_key: sha256:57a188712cf8b6157b3de2da69cbc6e1cc1ced701a1f0c93cc077379f7fe3072
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a28a00917dbd13d1e8ba9dd388d6bbb70ce9dd8b09d0051519c674ab7f8f1f45
+  cache_key: sha256:048089cd9a8f9ffd98570cb34869cc78fb902a0960d81f5035f0eb31e2da6edb
   tokens:
     contract: 0
     skill: 0

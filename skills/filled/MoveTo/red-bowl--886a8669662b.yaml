@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:92e62068a40ccbba4b1a8d580304f6de43b2267d72544db5f4bfeb8a48921f44
-  cache_key: sha256:88118c3c84f16d2674d5dd6df4f4e45a1af14bc504cccb8eff08d5d55f1a108d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4be999422c87daac62c5c3dc158689a734fc0e3f21c5c3ae6a8de4f894b7d49d
+  cache_key: sha256:62e4ec3365503dfcbfb31424a02b21de1a8105c3f3c24c494bafa1ae00928124
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b08b9f2aa41932707ec595655a92ee487804ddd9e4cc3dc804a7f9e8a0991b08
-  cache_key: sha256:a18b9cffc4daeecb18a640d6e1b528ec1a4cfdc43eebeaef20311ef59423612b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d5e31348f889ca522f8e63b0bb6095e48a67d607fd101b4ffea34b37affed6f8
+  cache_key: sha256:5d74f5e1a61bee1903824c3dda30464e1f796abc345877ff4358369b48652533
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3bbe133ff71cac22db40ffd39333654f1f611ea368b48615dc83a958ad59dcef
-  cache_key: sha256:8f0972d1643de31bd568658d76e0b3ead0585edd7943103577663be785c97ae2
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:00544d9781e65a0ef3e7da7b550c35b146238d4bee0a067de5b24b641670c6c8
+  cache_key: sha256:010b0d684dc8f08edeaa98dddfa095c26e046252dbbb9021d610fd0cdc805069
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:351f6eaeff0700b73614143a3166549496ca1abea7382a0522409b56647ec7fc
-  cache_key: sha256:482d15c267c2838bb0bc649a07e4cc02a168eb0f2be28f078711d1759e929760
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4117cc548b24eb1c2de086e83188b3ac387ddca8abba08495e59062606d824a1
+  cache_key: sha256:75c6ed74a957d6e65f1f7f8bc4fe7b60bf5c4f9568f93866179928a6db189714
   tokens:
     contract: 0
     skill: 0

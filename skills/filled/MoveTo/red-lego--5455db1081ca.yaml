@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8c9e8d6ad55b8e85f059cd75037e907a32e25ce4078d2252d5e54b96db80d486
-  cache_key: sha256:4218983bde7ee8ad650b839551578c4f9c86702fbcd5f6be9435d72efd5be160
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5b47e4ec326e8c1e22f23ef391e93e372fdd5a6205e24a1fa824dd2fa4f84c5c
+  cache_key: sha256:b52f8018144720d330eab15b5483113bd23e75c7c55a97205551303e7f8fa446
   tokens:
     contract: 0
     skill: 0

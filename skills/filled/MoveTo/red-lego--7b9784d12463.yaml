@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:6a686b1e63751f1eb89a8c3b8dea798eab899d70c9b25d0da3eb0c7aea9afad0
-  cache_key: sha256:1952496b0bc5073b9d1a307b7dbb2bc90bada813b86d34055d1aaf680180259f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:aac532f26db15e5b22563a7dabbbb7a9c3b2a885d7c5166114008a5826cff4e2
+  cache_key: sha256:d34a775bc3c21dea7d71bf98a6027aa371bb7683c236a5f2556d7c538096693b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3148398c9e9ebed1eab6383124f6226aeca75eb6bf969375dca78608ea1c7b4f
-  cache_key: sha256:b0101b35529b7c4bb4f7fe2dd81cf3ba76204d9c74e78867df36312b532c3d48
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b919bbbd13407a7c1e7efec8021eb2473adc96bf35cf89790fddb100ca82e3fb
+  cache_key: sha256:0c7399d4945654e9a8fb02c4bac564d57a34fe9c6ec15fb4d2866a487665f386
   tokens:
     contract: 0
     skill: 0

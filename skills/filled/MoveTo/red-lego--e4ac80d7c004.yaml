@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3f85deaf0b549de2830b745de3f0d0ed133d783e3ff87fdf590c38f18414e6f3
-  cache_key: sha256:5a65767c498b093704674009216d599e439ab8e557abd15868ab9cc798167a93
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d6d454acdd0d68bbf92c922228c5f9cfb989416611dddce131479a761f3a54ec
+  cache_key: sha256:95c1a3644639d5866789a36632a7e1e351162412ce0e2fee117a6b649b96eabb
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f0d4e27a9a87154ee04bdf427f9f55783c0e0904d60654176c9cb753e69ef18b
-  cache_key: sha256:6ca69d77abeac7e8d0a107d8ddaa0a83784c8cb61d4fe9fb2e2dee61aa3e31d3
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:54897d2de2c6802023a8efa527cdcf57601a986fad67b862a135b63dbf6e1fbd
+  cache_key: sha256:3cc74848cfc9048926a4ab8dc0e1cf5b5c6ea9ae26348a2436d621435da17088
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4da88f04a6223a94dc9d16483a976cd8382aba8d768a1b54ac28b39c61760213
-  cache_key: sha256:58c5d506628a1b66fc8d50798e0e0ea78eccb3d3bf9986392ba5a847d5b5cbfa
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e601d8c712385567e41544654537ef82bdc1ea054cb9382a943268826c5dc091
+  cache_key: sha256:ae70ed1ea8ac6e3502d46f91dcb56ee3920c81ae8477eda736ce049c1e9dc808
   tokens:
     contract: 0
     skill: 0

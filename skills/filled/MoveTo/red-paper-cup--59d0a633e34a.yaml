@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:96135598ca108372e45c02f92fcfd5434917bb843fdcd2d580e9176bf8f7492e
-  cache_key: sha256:2a54eef19d5921796920bba1d5f51043ccdad2426ddc85641063b7ebd72724bc
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ecb558704c05da464fa98bef819a7639d74f9eb1fbe858ff9c0574d16a36fe02
+  cache_key: sha256:b4c08cd73751fc2b8db8e428c445ca145c0544a46127109dcf989c1fb43afaf2
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:fb8f261429315c28426c6afa0e81af9bd53866a6ea35bef9a566160a9cde0d63
-  cache_key: sha256:3121716c433642d2e8dbff9145d13c0983368353c5ba52e0f4764d9b485ef6fe
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:77946ba5936bc24509664f90cb24bbfdec762b17bb7c3932bfb0e712b67e7ccd
+  cache_key: sha256:45dbd1c7822101895c871c40d4dc3079232fd75d2c4fe0da18b2f9b980f574cd
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5964920a55df73dbb70cd11fc250dc5fb862df0fe55e266338e3bc9348b7c830
-  cache_key: sha256:523f7b06873ce766cc5ec79484c7d9cf8f3d51d3ff75c54b77f71c4ae18ffe5e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a5c99b28b820c2a395bab6e7587f28d43ebb7bbf7603227c80f5da812ea739f4
+  cache_key: sha256:372ca7f69c9d7f5ff100dc6636d4372246fcfe8632b2aabe84065b593e3ce25b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:10b179eafa19843c0503fbcd8ecb026a976f257c811ed72a921b8a766ea59486
-  cache_key: sha256:6f72a8705885e2840de9711e0549ea72d34728d95f48a382f58e6d37fd07f926
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:95a35e4ef4679e392d358a710d192a2b15d807d754e0ed8b6dd378158aa5aee8
+  cache_key: sha256:c642fd1abe00a3316e64d5bde6bc93483f6ec13e9aa8b3d1b99cd4f5262633ea
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:59a6c47176fa3a7bd7b1cc174e386748b34167bae9735739b80839fdb9295da8
-  cache_key: sha256:e72c789d7e4d63d1abb75f33d1d1cf3d66868edc142a7ed632b81117e931f2d5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a0426f0d251033f6dc720c06876905166a3a283613aa22b2fa1e8e2eecf07d31
+  cache_key: sha256:2d41b6727038c6a2ae85dfe0a22c5740a4dc6b6cb1811d2106349daab4f11279
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:cb4bce633ad7d263dc88fae802ea4eb917fd506f2c8588ac2f4d141bca493170
-  cache_key: sha256:1329eb483ea6853fab097be2f50c7d143a87c812aa9b512f6ae1ca973d96f067
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:511141814e6e8f7813ca084e15663711fcfa2db0ab3740813b1fc534b4aa9c19
+  cache_key: sha256:5005f30c6a3674a1a5b0862562f9d5b6121c9ea1fabfdcb9fd708e3c2b955d47
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9b7bf25873919c4da5f0bab26082b041927ed106618b980d30fa53afc6511f9b
-  cache_key: sha256:8e50b943c50401ae6cd3f870f189c38a826c4fa4ff3c218614c2ada866b4690c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:159128df2c89010fc668d6d111c332bc8653ecc5eef6083118e34ff895c4c4f0
+  cache_key: sha256:92b44b11465ff22f674280cd66d828aa28d04959fba21665c26168df6bcc1eaa
   tokens:
     contract: 0
     skill: 0

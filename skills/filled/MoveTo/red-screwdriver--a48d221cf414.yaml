@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:56e58f08ddbc035c0ca97cba6518df266cd57453f3fb0089a1abd516c4b69955
-  cache_key: sha256:596aadceded2bf50c96e5c80d4799f1a5d4f30e8bf97d196ed7b1cf049842590
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:cb6fb5eb1e69e034305e9364f15eb314e7d3339151c96f8769554cc961da325e
+  cache_key: sha256:fa71e60b6c4bf10c3245a0a55fcef364e7779f1ad49f4e6b0db56ff684e75451
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b9960817a9854c77b74bdbdba332d3467ba783afb166bddf0f7d6d589f755511
-  cache_key: sha256:7542131afc0c9569155f884c78f667a8ade65f8e8aa7211f1c416180fb9c61c5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d0144fc2ccdd6ea12f75fdcae718b6c47941358a6d20add4e21607df251ccac4
+  cache_key: sha256:2744c50886a73241727218772a6e76210b760fc414a3ec4711c6add08b7a31ea
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:09ed69dced34f34c1aa4170ad31576cff091b7bb0c0f76bef23d34d4384225c9
-  cache_key: sha256:ac3576afe8480cc1c576cd86419f2a3e3277b0798eccd09f99a16d942b97f1dc
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:99ec759dcb1a30e0e6260931eaaf7c30d7ceeda650027c55a1d1da609438a936
+  cache_key: sha256:0f573eddf3484343bd7d089e899b4a3eeb523cc6c80211552011416210f5846a
   tokens:
     contract: 0
     skill: 0

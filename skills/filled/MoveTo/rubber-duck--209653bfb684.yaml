@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3e4abeb6c02ee4e731816cde3705e11d7fc91736984ab48e03a2ad03d63ff7e9
-  cache_key: sha256:e643449c907e8207162cf5bf33c3855797227b6694e80704f217df687f9e0072
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d316d30cb91bd01dd2f34c361d832e8a324106ffc9263c3742c8f9e87ebd585f
+  cache_key: sha256:3cc8629ec9d210317879a600c9fe701445b2ccf1ff56e688d20bb7e867996a12
   tokens:
     contract: 0
     skill: 0

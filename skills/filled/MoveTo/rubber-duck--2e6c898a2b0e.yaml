@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:79a000417788ba1512106a5887e6344a53e58b9d13a42bb241e8d8e9915e793a
-  cache_key: sha256:e7c5f3df934c5e6bd71bb38604a9e9d8818d5c33e2eb523c8fddbd2a2515449e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5c225d36fbf9132592ea330ca828ea75d5ed59827f02b5fce2cb826ed02d26b6
+  cache_key: sha256:6fe44d54867a1bf75b19913f76d783b54979ee571f1e708871406bd69e0efa83
   tokens:
     contract: 0
     skill: 0

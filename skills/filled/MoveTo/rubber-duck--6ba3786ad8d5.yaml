@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:175c3893c786c2d04d7dfe55dbe3af9096d6b027c6f9cb5b5ac4c5f95a8e903b
-  cache_key: sha256:94981ca1d14c74006198bbd8922ba61b0f8eb119b514b7a43297274211e48976
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6126d025eeec0aab085e51869f910509e620be06f9c2d5ed3f5ea0d3cdc432f8
+  cache_key: sha256:af40cc6d506c301ffd34b22bd8b68b28ab4db93a4809b0122a531a2b18f989c9
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3ade0f82d0fc0cd51107db591b2471e8bb464b05047e8c50e732f74376ab2eee
-  cache_key: sha256:79832b1f6aaec0934fc37dbeda1a3bc06f7651d4100a83f060795a0f62c03ae2
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f538db792009704ba6423e2a32663705c6ef90a10f43c61b7b736cf2bfe9c419
+  cache_key: sha256:7731504cd511bb2106a2ab1cadb68cacd084ae415c1ac72a9749898bbff2375b
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4729c2c4fede99fa05565bd49e3de1227bcde300b874a4398a2d32d5a0136cd1
-  cache_key: sha256:92206d7f54bdbc191606f237442d5b1fe134422f7a3104a30101a72b2659c632
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a4d92d71c4ff09eaed72ab8ad0da54b22e7dacdd62bd59ca56311d7f3cf24414
+  cache_key: sha256:fbf7f08c69ab2dbd5a0514db08e29694de5043820ef713bc9a7c85838ef883c3
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a2996adb9877f541be0ca8f58610324a44037e67549eb39e8bc9b1ca728c120c
-  cache_key: sha256:a0143020ff83a4b1cfa6422d1dc9cc047f9d3138e9443da60671ad7c1f48f620
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:02943d7afcb00be5e21f938fd582eab34aeaa5a4f0177f415f58ceba5f644c60
+  cache_key: sha256:e29dff8548fd3ec646b018560c3dc20c8b43bab2f5aaad44579cf3074cb98f80
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0f56d1a866df6a7fd6592bdcc1e4eb4a6ac7998ea8e88e8c2a9a9424cf26d2ea
-  cache_key: sha256:0cb8affd735132152a68c07b254c0d952b0bd8519874e8032d5b38ad82476d3e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6dabe917435f7f09bf7da7067692a0674cafcca3296ff16f091a97f12965cbdc
+  cache_key: sha256:58fa2fad51a4c6dd666ce3d86b06e1a71b3948ee5a8f9a756646747145a36929
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:af7631072af1e8b0d89d22b4f4daeb174a657731d854388995268ae4f1a90437
-  cache_key: sha256:d051914a39a538140862e48c2d96530187f6f741dafe5598a8695b9bcaac6c0f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b7d9f1acf0abf0580ae8a786c994005bb9277e544689e98fc3ed1501ea9a5a5e
+  cache_key: sha256:6b0ae84b6bec166e9bd9d0ae4a942c9d4fddf23f21df357cce30ac7ddeccac75
   tokens:
     contract: 0
     skill: 0

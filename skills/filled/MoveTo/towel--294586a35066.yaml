@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:41ef233244db7d0efaf86b2203154c2d08bcd65e16bb8209fa9b25fcf57fbf5c
-  cache_key: sha256:8315afad924ce2e636a826756701591a88184e5d77edd7f11e85c7352f2eea6c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:11348d828aaf0766d3c927f9222bbef1c6e9d1022ad3538a704b0d91d5b4084b
+  cache_key: sha256:1d986261116b4f0835f5403769e05c9ecd8c36b9683542d9c4ba9f399d6842e8
   tokens:
     contract: 0
     skill: 0

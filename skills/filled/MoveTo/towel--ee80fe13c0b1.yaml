@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ad15871ae2ce836941e6c9c8c69c188328e3ded1ab986cd499267f823923605a
-  cache_key: sha256:4ad19774b02c207cab024f07a05381d1e3b75d0e1f37902c8495737d81f400ac
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:639724661852ea17ee35c2a90aee1bdaffe954fa00007a8b2cfdbf3dc3cb569d
+  cache_key: sha256:d1e5a64af84318ace75a6674232216a9d06e97296e1e5d79e35a88184658e2c3
   tokens:
     contract: 0
     skill: 0

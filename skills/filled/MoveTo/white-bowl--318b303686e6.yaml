@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b6a7346c34dca615dd2ebe540f214bc0c133dccbd5d1c0ab3c012b100744e666
-  cache_key: sha256:9299283d8fc7b619e9671fb14b677f4c25aeff0e124b62fb52f8115ad0688763
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8e1b960f00a7d079faa4b7f607d69e9af824c26a0384818c4cbce4622b593ecb
+  cache_key: sha256:754c37ff7b1ea564c4b0ec9cca7bf4dca1675bef255b8d974878edb727179c14
   tokens:
     contract: 0
     skill: 0

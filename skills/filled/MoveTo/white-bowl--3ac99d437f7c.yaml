@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:529ce61c3deaec8cebc738086f7c62d3e0d53ef41acf12c50dcd2f7def3f8ca1
-  cache_key: sha256:ef52acd8aa44951a15131844797b3689b8ec503cad5e61c886f5c62dc5f44532
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:281609d7cc586cc08d3f4a73ebf1bcb16624d59b1725479665bf5077760ae313
+  cache_key: sha256:cd0998290ac87e44b255d4f2f67928ecbff8cb5dfccaf548846a5a6fd384bc59
   tokens:
     contract: 0
     skill: 0

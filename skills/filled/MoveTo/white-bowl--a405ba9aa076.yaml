@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2405239c75280bbdce517f37fc31c8122392e5ef872c10d074d316fa65da648c
-  cache_key: sha256:90d832643ab9eb0b380e30b43458a63c1010207a558706b60d5a61c8d637af0e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:19ca472507e593a0f7c66939f44a0d7b3313cefe8fd4f78e7d908f9ca9cf0a60
+  cache_key: sha256:9a5d2e219703f7cd22b4090bee6b0c187fc80549caca8ef5e261201e366b3d95
   tokens:
     contract: 0
     skill: 0

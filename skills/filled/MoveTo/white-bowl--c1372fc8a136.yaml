@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:7a75b7af96334afff0e186bd971a5cdced3b9964adf06db370fa46bdaba76915
-  cache_key: sha256:0879870009e930309d6e2d9c33af5d961bc0a2df61e500ce1e8df0cea9ef7253
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:13071f7bc56fafc2e2f8a1a6c87a0389626331ba5e1ef2eb8459a02a75379275
+  cache_key: sha256:cac750e4d69eca73493bcd73397efb51d3d9b23c4cd46f3ab1da614fbd2814e2
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9662e1543c4c3b24c799d674b558bab41f1d1da34032ad63d8b1441d4dcb86f2
-  cache_key: sha256:9a92e7422941ecec0de547d8b6e0f4264a7866c6077c1af1f8fa8408bad3a733
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ffaa514240256ff53de2ce5548b5d081a97217933bc90a82c1288583f675f551
+  cache_key: sha256:98b592860371386b3b87fb34ae038e1b54017281017793adfc9daa41ffaa2306
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:024040aa80503a754da9528590302fb13a98fac65a3790ca0ddf7784c1f9c563
-  cache_key: sha256:53825612d8e8299c82a710895cb5392cd2f558f6431b60311ca131c2ca7cb472
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:af8a1bcca8a93019d2f682c2878ca989ea3ea5d0a4a749b8e7f63a9f3a52b60f
+  cache_key: sha256:62a2075ce9fb0cde947a644d4b62d9f9d28c19a9ff54ed32144d688b29edba35
   tokens:
     contract: 0
     skill: 0

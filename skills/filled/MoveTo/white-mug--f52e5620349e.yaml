@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:647195d7ddce8185f0aa64096bb8a18e69a54fb2f79f60c985e77212fdbb918b
-  cache_key: sha256:af32796ca6683164139f7b573f82688545e40252c3d81c873a90c95948c33bcf
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:14853ac32ceddc15504047cab99523805c6a4ca1b39099d0a78f0d39039f86aa
+  cache_key: sha256:7c3c28f7034a7e09ce716567a9b6300b9ceec503f72a5719c9c12aa117b773b3
   tokens:
     contract: 0
     skill: 0

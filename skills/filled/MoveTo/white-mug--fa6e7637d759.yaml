@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9497bc830648b35d5b5439241fb1297aea287d58e4b2a1c5cde7b756f6965e11
-  cache_key: sha256:d0dfebc7b289ce901d87d9f5e86706283382af3c952c0946eac075051b46db81
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bf5c37fbd4c9e3ec87d950b4d3fb2c24b6333663dbf57f9ddae50224405cee41
+  cache_key: sha256:f939ef25dba2291b1c2fa97792a86d85697fc86f20c454a90cb627bc2ca91f17
   tokens:
     contract: 0
     skill: 0

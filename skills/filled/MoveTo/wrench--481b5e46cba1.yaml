@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5d4e42a5c3c02495a1665c277d5dbc8bb6748eb4bed3cd57f6f94f5b2a12dab5
-  cache_key: sha256:5c8de6bdec71b98abef928bf32043c963a5a18ad985569d5433fd35c66017ec7
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5f65877b36be1f275fba936b438614debd7e9871b365e453dfee29b14aa9dc80
+  cache_key: sha256:821dd35697a103876b3bbb42d9700dcb8491377663564405d47c41d3717fcc89
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:89ca16cde32ae4126e887c11bf2e9c7d895cc77f424a981d493eaf3063ab0914
-  cache_key: sha256:c7238611bc2358115ca8bfa77c9c702fb81f4f40ba1ba00a07a97f91de70a8b1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bc738f3b3d0fba21ab989997347978c45139a1890143dcf5921d592f27daa5a0
+  cache_key: sha256:a208989b73ea7e1875c39b1355409306a3d698e7166bdec39fce1d166176b112
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ae6acaa9af8df674b8b93232f04074e0cad57d34b402fc7ba3470e7c1ddbf3e6
-  cache_key: sha256:b0a20a1f9597a03fe5badfe337eab74467e8a67482034fa7106734a20dfc0a00
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:06aadbf381c71b387e7ff2530678e612b2e87e0c567583498d40d1640f905169
+  cache_key: sha256:9843562b888aa66d11f2d6548a0761b5a814c811a7dac4c665993f908fa7f22d
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:aa466f61e368d5f86a4f25b67a03570453470d1fccb53bb168f7da33824429e3
-  cache_key: sha256:a47ae9f25817ce66da64257e02702301d93b2f3bd24d9e1cdf12532551b84939
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:10df152d93c688aa41945fe15549dc5c24d87e211c7dd9293c042125b8b3b672
+  cache_key: sha256:818e36b57b0e445ebcec6809a3775aeabcc3bad4ada0b1400caae2345e2ea8cb
   tokens:
     contract: 0
     skill: 0

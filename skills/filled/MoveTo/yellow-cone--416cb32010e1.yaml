@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4981d99c3bec94f7e88cfcf1daee5c895a215d9c56c94da963e248f59f1bb009
-  cache_key: sha256:472add10d0301284c6e92f43abd269a975db8171eb54f52996a682362a275ad8
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:89da3d0d3ce2cfb55e826ee3754ef84760ae489311af09cfb56fe39d128d4117
+  cache_key: sha256:552a493b4bc5eaaf393a71a039c1199423b4f48e3b3bd6137da68a76e9368fac
   tokens:
     contract: 0
     skill: 0

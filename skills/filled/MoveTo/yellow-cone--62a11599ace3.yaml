@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:7a9e9a338e9d33960ba0ca604f13e3b8a1b66f481bff299ca03352add8b1854d
-  cache_key: sha256:ba53dce46d2f005ceaa61ef7e5ce9642910659c305e309c1dfa1c6e9fa94ff93
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:9d0413d14573e8f1616c111ace7f3efa8b5ec8fd9a29fc0b9c9d588fb7e00fe8
+  cache_key: sha256:fbd03bc4f6d6506eb841b0a8d28287d248c9ebd2cd309ab1960df8ae05665a71
   tokens:
     contract: 0
     skill: 0

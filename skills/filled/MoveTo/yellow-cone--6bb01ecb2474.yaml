@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:98897a2660809d1e43e4ebc459be1df5a363f24537333cf108886b4985c28236
-  cache_key: sha256:4b090f770e1855844b9f23b7901ad03b0ccb343d777fad95bef988d373d44f83
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:cda6373cc3a0ca2d851782fbf2c430ae7c9b48eebf2dbaac29adde4782004b05
+  cache_key: sha256:c4585418324042d56437e1b3c33d8f7cccbf05c625d2eab356bf5642de4e442c
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:c2520378030c7696b043640b4f83d56aa0bcbb46b6c27532a8963c1829800b9b
-  cache_key: sha256:8f08e34313d89866acc031c2d8eb749b4a72c562c2acc601569289c2410de67d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:fd54dea17676e19193d155770ff8eac7404d9f02466248fc6d731d24c6199e5c
+  cache_key: sha256:f9705edf7702355043ede430e17e482612a4dd1b39b9b55d9196f3d30ffbabc2
   tokens:
     contract: 0
     skill: 0

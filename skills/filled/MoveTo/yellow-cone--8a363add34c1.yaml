@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e60911d0f608df25b010ed97af89ed6c5143f4a514376d08befc5f6250d7ad67
-  cache_key: sha256:7b4b900d65b40cb44c9ff915806794200906fe9719ed2cf2535dc1dad2619a20
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:20dae85f1df38c6299524ba52f0ddb41bc2c41e8d06c8674b7c0a5e09d3759e6
+  cache_key: sha256:a95e41986121c8f02cb54a8f1379db51bad87bd361871b66af9710825e60876f
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:568bbb76db232801abb6e07d07be1afb9be4d076324e72ad2e97ec5bf9de26da
-  cache_key: sha256:851b8c3b50850a87611becfb39e73e6a8e743d0303068c3f66185309bab8e58f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e92188e767f3df0027e17798ce85633062c4614ae9e6daeae7c4f630b6350178
+  cache_key: sha256:9c0d08ff041e4cbf231b6e60d5299dc4e13000fa61bd1c764bf4e0e38213ee87
   tokens:
     contract: 0
     skill: 0

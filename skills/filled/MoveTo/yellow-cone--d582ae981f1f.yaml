@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3cfae829e3a01f75abe1a20a8c88b1c28046d1991990ad18078cef66e01b42f6
-  cache_key: sha256:3ec2d051022df2a0188c6f24ecfeeeb78e98060cc471fe26f5337e2c4924f917
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3ee4e5af6a5edbfdb33e532cd8932f4add2b7926e9b2b8994f0325077bf00be0
+  cache_key: sha256:c71fa8f8baa6a53f365e8043e7bf36c3a6d2e7a75c9a065f7e2bebf073af49e0
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:867b477fda908b5096903afffefdbc2f0ddd21a80e9c8b5686b9bd7776bc57b2
-  cache_key: sha256:ea967a199ad483a131c3bd3199b07cad15a2a6faa8f3457227e638040e087e2f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:002cfa6b4122b5fae2619ec7a0c1cc53a033e452693b6bf5e4f450d62a27e7d7
+  cache_key: sha256:2db4590d9dc83d1382c1521ae6dabc22986917b8dd423a19d42c655dbdfd6346
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3ce6473d96b2c1ab1883886308cb0d512c9bb6536b6327153df977f3ec81956f
-  cache_key: sha256:e718fa36030d8786360e7092dd46640b20fe1531db2df91290959f9083e841a3
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:ebdd729c39a8b6d0f39b5bc660ef7f963f3439e2326718231f11f63947dffbe4
+  cache_key: sha256:1f4f087a97b249c60db03cd6af8a7fd7fb05bc4912a4a77341d5eec729354322
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:1df524c8990abec27ce37512e84d91ac11130b969135fc3755635a02a5d6173c
-  cache_key: sha256:1596871dfd17888b6b399258fc37c99e5bb63fdcfdd5de435e9995559b53d0c2
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:931f4f7d3b9c71c8279b6e366b44cffb10533fcb538b7336b3cc3827e7fcd42e
+  cache_key: sha256:929bfbbd521367f57fe90ba90c3dbdfef50f521e84957c63e384728ad4d35251
   tokens:
     contract: 0
     skill: 0

@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f5815c075633baada67597d84e716fae2d8b805a3f9487544d5cb79403ee26da
-  cache_key: sha256:5af4d40522c0618c7e2f74bbc6a5d589a62e0ee1c3daa4833ecc6c8d6581845c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:403bf2ad216dfdefadfaaf2b092f5295beb90e52666b463278d860b0fcd70efc
+  cache_key: sha256:3623cececa44139e9426be0913fe5a5e92eff5d5e3e0f2780a0aca7dc050786d
   tokens:
     contract: 0
     skill: 0

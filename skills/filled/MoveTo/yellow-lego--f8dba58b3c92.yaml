@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b4511565df7b8608c1cda1cb52c053eac1806b099534c3a2a3d49666ab6c4ff7
-  cache_key: sha256:818dd745619fd765c78138413a60f7c25aa42c7127608052c1921c28c97d1e98
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7d35507b03744c42b72d05de64f3354ecd5ff34a8412fe5b7c8be6b4eeaf65ec
+  cache_key: sha256:d23a2104247d6b07dfcd0b0bcada7a6f260347f12775e733bebf0ad62a10a231
   tokens:
     contract: 0
     skill: 0

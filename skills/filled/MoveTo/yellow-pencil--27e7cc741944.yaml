@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:012c5bba80f8ebaefcc33d1c285af575942d8c197fd9df66425145234ee28ad4
-  cache_key: sha256:6d8f25f0fe705452b5b69872738402cdbeff354eef5dcd29424be3ac59129eb3
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6fde4e036bffb6c6cb122e8e47f4f844f353e63f0276e3a9963ddcde91e3e666
+  cache_key: sha256:570704bb0547c5ccc93b927064a9647723941ba42842107cd65e1441f7aece84
   tokens:
     contract: 0
     skill: 0

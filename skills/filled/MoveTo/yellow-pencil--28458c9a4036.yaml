@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d0525f2751cf98568c0e765fa831e31cef5bda445ae0172d5cf392691871a22b
-  cache_key: sha256:cf03d1320496c8a822e9cbe5cb2800e77524c3fcab070319c5143d25cb7ba158
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4883f4c8589bf8e83c4cf3889fcd68dd1a554ea053dbb257b3636a7ac075ec25
+  cache_key: sha256:ee490ba7d3c64fa2dde203048de8b57c41e582d9ac2d2cb52e3dab8b8d9e5257
   tokens:
     contract: 0
     skill: 0

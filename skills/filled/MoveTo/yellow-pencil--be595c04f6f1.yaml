@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e26041e70c4f0d1b514448ac77c65d31578b37eba50f2af61ca444ace15fcd95
-  cache_key: sha256:2b2f0a1353881ecfea892fa93be3df73b66adade7eae1d611b35c396558ab77d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:515891ed822152536d0e3c12e0d07a7f62a6e378ff1846103f53dd815256723c
+  cache_key: sha256:1f512e47a33a7a738599aada574242f2b0b69dafe81a9b07d765b7c58be06a5e
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:1aff239e890fb25e22e0f81b7505f19f72510da7750d1a7fcf4b4fb1544da0ba
-  cache_key: sha256:e4c585845e926fc1cac3644c05e0a9c18c891a746e721e758bdba1e70054db3b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:bf2acf7bad1e0f91b2031fc15dbcc2638c37c4c591f1ca0b17039c3bcf446cc2
+  cache_key: sha256:de08a222046e4d2a3c97ac6736e52798cba33c13421b4d544394cf78b112ba59
   tokens:
     contract: 0
     skill: 0

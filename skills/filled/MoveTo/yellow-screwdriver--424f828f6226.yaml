@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:e2148a453edc2cc04a035c6c8a582347c2940f0f9378b39c04135ce5a677353c
-  cache_key: sha256:7cf171885ab8ecfc156e39ca88004ac4d7004e3c41506ebd63b7d72b03bdc81e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b34d811a4b89253a24c7085a59c94061b08c9f15eaf9a2193a0cc0d8905e4e3b
+  cache_key: sha256:3c5ec65ad264dc42c4bbe7b1f160e7cf758b8c70f607bbbd42f5687847233782
   tokens:
     contract: 0
     skill: 0

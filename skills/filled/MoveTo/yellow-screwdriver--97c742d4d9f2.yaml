@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3e176633641797e37ebd44da86e2b517030147a4376bb7efadff42d23ffa3457
-  cache_key: sha256:92f973e634910bf024814fdeec7c6345f3c2f616b6d2a3f7b46e6018742e6cdf
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f973fd5ad761d1bd98adec2bf6fd56befd9d92032c4cac8ba3113dd8777fa9a8
+  cache_key: sha256:3e8c9d69677a5a6a9c97071e003ef9aab8d74230ee7ca28b6b2ecbd92023d93a
   tokens:
     contract: 0
     skill: 0

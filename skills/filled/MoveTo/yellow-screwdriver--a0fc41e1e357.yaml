@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:25217fbbeb0cc136c7b276066a1e54beeace333a3aa7c7b6d67df8986eb8f4c0
-  cache_key: sha256:91019e3d2e24e7401dc8374f8e806e713fd444e59db0feb435c82fb72895c1fb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f77932da916e512e3cf4d11e020cafe04503299d65e8a3da7c0ab557e3d09a7a
+  cache_key: sha256:93f3221b76fa159fe72ff77383eeef13f92a968290de46523deeab4c92dc9b35
   tokens:
     contract: 0
     skill: 0

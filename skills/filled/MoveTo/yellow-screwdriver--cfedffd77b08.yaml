@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:dd5ac69190d9e0120c1801adaa19c29380987fb2430c0f8624ce0fc3373cc938
-  cache_key: sha256:80890a9d20935803a80cf14f3fce3a658d33550c340f88144c4930ab9a755d6d
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:08d07ed642932a27e03c7e4e2455547b2f4630e148144e15e2c729eaaaf05ce0
+  cache_key: sha256:636a56f5e62dbbaee3a07b86f827f69f62fdead788cbadcaf0c6118422454558
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:c514307ce05040b765f551759ca40e844e41211ae3125d5e26de0d1c7537b49a
-  cache_key: sha256:ae5698ecd818bd2af02a824dba0a4e980f6d39d5b37b94d5601a6b9702c9e06e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:247b26f9e6e80d24b58e11b1b236c74ccd712a8d56d84d8fd4d9552af753f731
+  cache_key: sha256:6bb0be0062a671f0199c2c53e5e0f17e8b6218ffa9869e371e569072b03d65ec
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:595f5bcceaa891ae5150973bc3d93abaa3d559b6d415c26be0749f9b019fe58e
-  cache_key: sha256:8cc541d8c4fbfc656522a323fa7bba26b047f0fb6de3033e47db4ccd25b882dc
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8dcc8d47878b75f0ebc1b39a4e47952c1c5ddffd592a36255c7c36ff9f5e0d60
+  cache_key: sha256:f0e4248eea35ecbdd692fd18d4f81dbb01fa54f226c449b3e4dd667de3cf4e26
   tokens:
     contract: 0
     skill: 0

@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:efa82ffc711b67b612cbdbce81218d2328c05153f58830584ec81c6c3d45b279
-  cache_key: sha256:3fd9d2c9fd5ad5942a854a497a2b24987d09d176b992b5e26bcfee3aaa5dddf0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:672f162a3a98cc11301649e90ee3e08a5205a8b5f9d1c226a52fb3e9dfa7e37b
+  cache_key: sha256:f40fa0f656e28badea180125e07c3360f5818e79d0366dfd069110296c5e327a
   tokens:
     contract: 0
     skill: 0

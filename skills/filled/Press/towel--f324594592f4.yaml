@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:459b01e015dbb494627cd5f1ba1a141c753622f66a0cc8cf6290f90912f57555
-  cache_key: sha256:d70ddf4b9c099e9d2fc8e96e5b1407e03cd4106e5b1e29d86ddf1e6b2b5def54
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:2e832d8fb3f19c6ce6cf656ef81918e0958119424cc6978860a853ce8125b6dd
+  cache_key: sha256:3ea28761311efd34d725aa3af73ff55dba8c29c4274d12e06057fa88ab34cd75
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a2345ca95b349c80a09d26e6323892ebfb49f64cc8fcd09feff14eacd356a5b0
-  cache_key: sha256:cd505e7b20a4ad89115a2463431f1a0ff5a79925deaf3e3e6f9dd6f35910f668
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:52ecef0cee2bc18b448b6bef98b3981a8a95a8228c118cc84cb5bf493739f8c8
+  cache_key: sha256:145899c6ade309f791db7e68c1bd759a2cfd7f7f8bf4e41af613fe9d191a3070
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:c8efec3eacd26e84aed05483ab7e1ca729d3ba36c4d8d2ddd8c327ae1f124975
-  cache_key: sha256:0355a9f8953e07bb2b479881c9c5cd302061ccc7e90d1f61a33d357729c581f0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:522b9f75b867fcbebc4ea2e0a849aca584b65efc1b5a8a1aeb4a69dcc4e905f0
+  cache_key: sha256:c2cbcf917026ac4356babe20078d6face4bbe0ce25bb78a79c3bd62bd0ce9435
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:896972b4473b80181fa1e0de1883055209cc5d5fdc5e085caa8428351c19ea27
-  cache_key: sha256:1ee2c64a592d077956a52e764cd363d7b1fb5a161d25bc2c508eec8d2afb2793
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:67d000f484ed813b1a022f47a64430dccca4346e171a88cada9ccd2c11fcd875
+  cache_key: sha256:4d0ff7b5e0c780c19b3157ff4c5e0c6204063d048d04c1132b85bd1f3a1e34d9
   tokens:
     contract: 0
     skill: 0

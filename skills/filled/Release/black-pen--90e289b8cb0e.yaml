@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5fc8434869f1644ebcdd514a41e098842379de44fffbeed7549d7617fe8d8cfd
-  cache_key: sha256:72b894998eea0d622fea40ed218c2b07124d7a30f78b6b8fd84c1b87be2743b6
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:9b6ff2b59a0085bd76d216a1cc23b79564ae1fb7c662378a5c197356d087683c
+  cache_key: sha256:1f1990a08aa4b35ce618266d8a673b29922b3143445b110f5142dc3339ae7c27
   tokens:
     contract: 0
     skill: 0

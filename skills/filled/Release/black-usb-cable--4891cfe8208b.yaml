@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9f17aa34d99205fab042979d3636fc57a053dce1df31488db0ee6d8a0d9af859
-  cache_key: sha256:ab9d7c1e382c944f54f202addccc7c040b932c102520ddc4f48c8579ad020388
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:227f6fe7dff8339cee8822b3a26f1dc520c9889729a2779d69b0731b558cb9b7
+  cache_key: sha256:0d8c93b0c1ec514a6eead0f9a976fedadfdaa868ff24294f2ea7db15e4dcbb9f
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:68f196b1a97700d34d21ea69302c025654047f469746df774d2b5b4508b5b714
-  cache_key: sha256:5af16db5343df5bb377053eff09cdbc2a24624e668ce9ad674a1d9b14a80ec4b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:23580fe3bbb760e1562bdb9575f2c510e732a46b51abd3795a14b7f9f8845c6c
+  cache_key: sha256:bb688f8567d60ef1d75fee51ec5dc575124a75ced3ba93c8752681e4f438a697
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:436fe1e0916e578f48925e3bb9d62dffa815ea16fbb7a042eb9546b41243693a
-  cache_key: sha256:a7cd1084f18508f949d085c3b78d381300d2da6f3b469c06018f520e44ff6ec5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:eda9e0534306a1f60e7392296c392cf6e6b72a00c4dbe857d774662bb9f09549
+  cache_key: sha256:459085324a37b3dba4149d0b9109e5637f953a346a572bedaae1bf9d3aaccb1a
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9c60cf58a8e409c774a73e87e39e8fc582967a8df27f0d004d215382f1dce97a
-  cache_key: sha256:e3f3f0551f18793e5503e3ea21042f668b8d1b5618a4766a8e3ef0f96b6cef53
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:69abc01d11892eafe2784e14879e80daf6511b84b0897523a7cf6802f48277cd
+  cache_key: sha256:a8dee8f0d45c3de32eae65617aa35f2b81e88b3630ea60dd131700f436d569a5
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:790cc58eec2e00a59ea9aad4453210234f5e0ad6f259d946612b5f4ec35f0bd0
-  cache_key: sha256:aacfd67a361ab67910bafe98fa7d87f4e109ed80643e2274be33ebe31bd8a652
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f4615b156a3fbac571e2d246f848b6e24b50e6e436dc2da0efb438f09d86290f
+  cache_key: sha256:77180688afd9508f73baa6e09fc41e402fcf81767193474e34089e2181e0ad63
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:68e8b8cc74a0ecd625f95d31cdc1568f73844437aae027574cd2045572702db9
-  cache_key: sha256:467aa591a51bdd8f23a61ef5ab09cf2d7b982d25f13b548fa96bec0308a13afd
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f0e0966271404e304a19c11297467ccb1be229ca848c017734b4745e216362c6
+  cache_key: sha256:5aee1d22aad7d8be4cff69bcc5c90b456f0ff881f1976b1a232686dbb405279d
   tokens:
     contract: 0
     skill: 0

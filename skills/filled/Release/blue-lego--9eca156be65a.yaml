@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:08df9ce5ea8b9dd644b073cf60860907923371996e9bc7c5fabc107827bdca51
-  cache_key: sha256:a9e11112cf836e22822aa39e33615085112cf581be3c9ebd62088c0b3cf96001
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:1dc5645ed809ca20a0a8fab2f008deb9da6045cb2585a384f83f247a3af29f38
+  cache_key: sha256:dbb2cf86f423a1014ce416a0d071580a73c8decc3d98496ffd6ac05a034b311e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:bc3697ff9ab707e2057052f8eaa0c4896509bb210ad0afc921f32fd14f2780a7
-  cache_key: sha256:a221bb0d343562d3a3b3840bfb05dedeca058dd47f4c326e8e64441cbd15dd3a
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:48c89adffbded0c43b365ad681aaf4218c0862cb12db1071824024e2cabd1a89
+  cache_key: sha256:2f342f98f58e15c5b4201f4a4a56951739d62a657e3030bb35c96a2d218364b7
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:f9bf356b9af6c0c4a877d2534c987dd638c08ce9fd102b0f52bd88dc8293ff64
-  cache_key: sha256:ade01341fc9ea902515567b7088e233454c39f97ff7fa3426209592366dd565e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:44f4c391d49d844116a30f8399f40a778111dfa4853ab8b0ddc6a5490c185b4f
+  cache_key: sha256:c832b424e339a642646604cc0bdd01c8b9731ed0121d0b06c5bd36e188a2f229
   tokens:
     contract: 0
     skill: 0

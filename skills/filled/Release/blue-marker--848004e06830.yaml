@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0eb5e44b6ee03f499e5e454094444f2783ae6028b9968fb1ae00b0582add4e73
-  cache_key: sha256:22a7bff495aef403391c08d2289bf660925bcb5b45807076f895af78644be5b2
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:90ac1f2bcf1071949dbcae089a8fe9955b90432e2c0af47047d859b09e73b565
+  cache_key: sha256:164cfe60eb7f56db6a3796840bb457e491c2dfdc703b0888b85966b21bed78b9
   tokens:
     contract: 0
     skill: 0

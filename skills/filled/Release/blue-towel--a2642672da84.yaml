@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:eaa6aa594de8c794629bb2068fb7bfca340ebc392a5a0bacee30b9c3986a9b00
-  cache_key: sha256:0b8afe86eedc68eb11c16d2aa436d2c90d9aaf33951611686dbd62d0e6a7d202
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:09dda5819565d9a9de3c2a8022647e629f2ad1eac1b6377b94d8534b2ca1b761
+  cache_key: sha256:cbd2e620774e4732e1cf3632cbadd3d4964a55de5a68539507b9166313c1d347
   tokens:
     contract: 0
     skill: 0

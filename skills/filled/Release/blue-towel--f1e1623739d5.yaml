@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:eb720bca8fd8fc04fe35d9afbebe5550fd903d8fe7e354b423be64954d230d40
-  cache_key: sha256:9b738fba0bfb31b3229a2334d542da86f0d40937cfa1de939da9c2c43b84c17e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3700732ff820a67ff5791535ce0a8d4098f384c21ab5dbbffb504d39bd2886ad
+  cache_key: sha256:1d5c322723bb6fd4369c552081c43ea6087357c1839a0acc0728532699721c04
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5dabea4226b1fdaab495969539d7fba8b6a58fff99b90f6679c94ad6106926b3
-  cache_key: sha256:ad94bdc0c452c0e0b552d412695e133877775a280520333d89e231619642def0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:6f0d44bc014b107b3b0ca2218b79eb7c87c4fefbe5560692388e411df3ab0b12
+  cache_key: sha256:257afa3e5acd3da8f2e34fe547ac76bb8997b05b1c0860006d9330b0291be9d1
   tokens:
     contract: 0
     skill: 0

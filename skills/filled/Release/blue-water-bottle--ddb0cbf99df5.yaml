@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:fc513816f3c9a343258eb76f33afad291f622d7bbba95f3f074bd00fb7fe3edf
-  cache_key: sha256:8ab6d094e6c3d16e6289f2187f26dde02f3d17a40f29c843c43c29ea59258d8e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:188f8ab01d4aeeb76347e400cb28aeaef3553b9276b16f34b43b6bf18a49a814
+  cache_key: sha256:a60b04319a63a70e41ee139a3339c5114a270e2eda6bb40f3bf95d38a858d7cb
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:81d32c7a2f15e2d3a011844fdc35832a6ca61308c5acd2e617add785460c9db9
-  cache_key: sha256:f2fa12b9fefcae7f59fc56d96fb4130001919efde64c2dce598d5ff24f7ded98
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:da480fe55f5fa0e17c4b409d10273bd275fc11eba954fa35934dc7eba063957f
+  cache_key: sha256:a07d5cd36d9d4bdbcb566062791a3e3b4873abb0e73cbe48f474b2a5c18d1423
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:da7703df74e5b9e92eb985bd160b56a39da9f1e8fd1b72caa4a96d13538d4274
-  cache_key: sha256:f0a2ca8c91dc934bf09cf5944a03fbbbe3a430ca22585756de920b0d7c3a547b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e30d45da52b26d4dd849345d586846ac94cf67e01692c700906b73b5bc0f7f73
+  cache_key: sha256:eeda37ae4df33a5cbf4d4f8c31b0f5b53d26cc31677a233c3b8dcfa3769224a7
   tokens:
     contract: 0
     skill: 0

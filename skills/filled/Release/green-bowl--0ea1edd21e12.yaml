@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:997ff981b73abccd92b98940fe1c97e95929677269151fafca2c39b1e406a44a
-  cache_key: sha256:ad2349487461ebb1c6ddc76c1b33d90bb204711fe1f7804652dd117282fc6184
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:82595b9238fc506d17c8b7fcb25e9be1077fa2a6b77b610618a5e860cdeaef96
+  cache_key: sha256:8ed543ed1d394efeb0d3405c20c90768502232e214f575ffa06658e45c17d174
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:18b38ced5ee153a9e40409e59e7511e29eaf151ad2a41b80b198f6f464c6dd41
-  cache_key: sha256:d686e352f72187ea6c6ed961438cf867d491bac0850d30956b8a940cf4a528b5
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8b7917471f5212e1f1488702fd205b5434ec9ecc8d32e2d37054a1bd6b450250
+  cache_key: sha256:dfbf2f752be1ef49a122a3fff48f7fccb7630423e16e491a0028fc3806d5e343
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0660598f3045fd36d1f91f73f7151cc055c2e164be3851fc86e7f782c723e73d
-  cache_key: sha256:b390ab1811682a1deece86de249780a3dfe1ab46bb62b1021655e90436a50fc9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:65ed8671db4ad14c5539769317cd44af2d28fdddf9f79ffb90bf273b85081fe3
+  cache_key: sha256:5f92c30dd09c16f6081bf35372765f42667b6e81a3cdca253c1dc8bf8d931002
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3552ec3eab809c8437049443d0ad973c19eca89f960fd9b93e6ede290107d6a0
-  cache_key: sha256:9a5b402d2bfbb0236a83f143fb69b8718f447d38b7d91417f8fd9cab93947aeb
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d660aabf49a6b40292d8467eff89bb44ca7ad2f534fbabdad4858e1fabf576c2
+  cache_key: sha256:80b8d9e3c06270a2c2584f3c4a07f3cf0900d01c18f1389b6f0ac687e6a1a90f
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b396b88f07940b60abbe06c0628d24190932ff527eaf4bedb02535bfd021efd9
-  cache_key: sha256:173e9721fc452b0e0bb56f1d41990ea7958150c2efc288259db7dee2b46a46a0
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3547fd13d18b48f8c6fe538067ca2a337aeebdc4fdcd16f84503286b848c34ac
+  cache_key: sha256:f7d3fb27929656a3b350fd4059257972e6cbb4f883829f3b4d12367ec336c546
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:eb26a4bcd80fede433c95cd308f51e0891c7b47322252e8913195831f7e1b0d5
-  cache_key: sha256:7f868de9400d04d0521689dfb2956a3c2c2cdf215bfa507ce58075bda51b521f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8802b170a98004142efbdd0ba47db41e80bb24d6390a8884f18db00bc6770100
+  cache_key: sha256:26319ca12680a2bb0e22363ea8f584d6a78122085980f4a8a464aa5ec648bea9
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:c240b4c9e196e16df5b7a974bdee6cad7ced2a9960ebb98311d9414fa7e79c3f
-  cache_key: sha256:acfd2f303a1de9fe46498018bd19a9e977488f63604357fafc9bf038349a672e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:48b48a300177621cad07c98db6e82293a16fb700c6d9463747c175042b1cabe1
+  cache_key: sha256:7181c85087d03ad89c024664d6ddd5712e296d8145cdcb3455873b03bf982f3d
   tokens:
     contract: 0
     skill: 0

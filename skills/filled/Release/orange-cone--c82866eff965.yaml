@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:930810ac9cd12ea5123f93524396fbd74db30d823400e266ba9ece4b638e8ec4
-  cache_key: sha256:d5d2e4aa58ffeeba870d6757833268c2f96655ae99a5475effcf624f6d600647
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7e207bd5e1ff8a00990c7dddbde90647562d475a3151d034d36781e2228721f4
+  cache_key: sha256:0afa81eae1ab7a4cf52ec786eed8d61cdf1442958c2c44abfe611cdc0c2a6256
   tokens:
     contract: 0
     skill: 0

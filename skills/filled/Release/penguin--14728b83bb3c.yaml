@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:cf64e027c39f4ff66b866b7fbe5f0afdeaddd62c2d7fb55b154ac469c29cf26a
-  cache_key: sha256:d8d476cc850d3ac2801bc6a6e417dee8fee55d0d857f5939dedc494e2bfc202e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:efa1aa89d8b1c00ae55b2651d4570a8befa1fed3b653507828724c8d56f8399d
+  cache_key: sha256:f7f35e18d6b1f46f3c453b8d79ad3f2c703da0261ea64e7fd1178ca957b50cea
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0373a7e651ed97d7e219fe5a4d6bc1fb22127432e979042e420a9ddc304c0ac4
-  cache_key: sha256:5ceb1387ed2b837dc638fcadd591213178a2894deac1fba89f57e71cefd220c6
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:39a47d371472ae66d6c1dcd366debe733ce7ddaf3e2d40b57f1c805dd1dea360
+  cache_key: sha256:68fc09d7cc180cd1c308062ea10e0d80821ed518f93b0ff98c2127eadbaaa2f6
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:16bcac6a3d622778fa633c0ee2bfd903fa602812d0dc2732cb0affe890bc2035
-  cache_key: sha256:ca682591baf024bc0a8cdcc34b47a431fb41b4e1f0016c5de0f3bab28ad05b34
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b03b0d71ac54a14df8c7fb545e660d409e0a7787dc4d2badee773c14f2d323bb
+  cache_key: sha256:31b066c5bdb0cc7822fc01e1438d80d072d97f039d38f1804081cd38a8f91c71
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:fbda46da39713e173ab5a23b48c194ba08455587ac822cae4562bda74eb3f69b
-  cache_key: sha256:231b0d10e210335ed8a0d176f15b19c5cf2cd7c38bce298b46a8fcd43cac8bcd
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:98da5fbf4aa3adaf5b0f3e92e938e023e1f5ffc6b5c3a8c5bf8ff32b84a1c73e
+  cache_key: sha256:9f0ace31cb74c1fda2a39a20cca8203e918178a8c95cdd5b4b5c34f955f51422
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:7e887ae412eef1c213b3ffecb717b4f5f8a7f147f00e3391c82972787e0eaa5b
-  cache_key: sha256:e1c1776cc7c72ce1f4d77e527e877a6bfc38af15b7b7475622660f703ac76cab
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b44a4b07856d0bc2152fdf4cd08b95ad1ae91179cc958cc603a7dbeaa87345dc
+  cache_key: sha256:1cc18eb1a997247ce73284a5ac6377e9e47fa266203df11ca79e1ff3734e68e7
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:b71384217bf5a4b9f8a8a46446739fe2d5bb0fc6800397331549afea44ed4036
-  cache_key: sha256:e33407dc6dc19f760bfa763a6060f25b2e253d4f2b6bad032d04174b4ffb44db
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:5536d353119ed5b35cac47583558fe054c10008429ae4f035f4e6a3eb05b645e
+  cache_key: sha256:c8eca5674cfbdf61d3c689610be4d2d6d672a8b8be965f4ed072e0885a2bd1e8
   tokens:
     contract: 0
     skill: 0

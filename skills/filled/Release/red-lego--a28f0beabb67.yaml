@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:36bbe5d5be6ef3b2c877f3b61c43973925cf3dffe9b7fbb715294f93727a64c8
-  cache_key: sha256:c37221e1ec59dfc5997bf22a32d01edec3e27164ccdfa3a9f0b6b579de3d515e
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7237690c72cc608dad4f5e18021c7f44bfcff3f30916fe13bdbd9c1d19d6b2cd
+  cache_key: sha256:f06ab9473d7d0f3a34c20344626daabd3c6259bdbb5d693f9f739e5ccc6975e6
   tokens:
     contract: 0
     skill: 0

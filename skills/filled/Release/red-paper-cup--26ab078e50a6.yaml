@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:4caebb01f6ee9f1439fbefa9c36f9c23b8171c47d46aba94201211f84fe5f74a
-  cache_key: sha256:fe4689ac2acb610e94bd9de9dfc0c269e991799d5c77151930e29c40bfdae8d9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:989b1b74d5ec25eea35f1b5fdc256ba20752c181de3b91a1b48828060bf70709
+  cache_key: sha256:43480210b947fe07ff5f75a815b3038628f59a1161949fa5d5f1174bf96f3a32
   tokens:
     contract: 0
     skill: 0

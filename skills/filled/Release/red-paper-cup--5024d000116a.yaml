@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:96e448ef929aef999b287d1c71554465669c079264a212734a2967a1bc620030
-  cache_key: sha256:9f56117c0045ebe83898f4d9a0553ffb85bd1e92689c9854918ce821f10a58ca
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:18342584a5cf820f43c970c6150b7b50995d7e97143952f401f2dc5cba7a1db0
+  cache_key: sha256:f863e2221dec84af01ae5675dfacea5e0886f9ed8a8857035d788dca16aece12
   tokens:
     contract: 0
     skill: 0

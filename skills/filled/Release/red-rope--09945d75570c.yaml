@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d0e2bd09d985eebc93f5ef48e1c5f3c565fe4035f4e9099dcaaa0976cf9482a9
-  cache_key: sha256:d0d60cda1214f4fa2ed19f05060104de41af07ebf86fbbb28f16ec928dbb08be
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f31a47842f99e16ab7f11284950f7f8b7eab0a1e56a9c878767b0e67c479c812
+  cache_key: sha256:83b460a86316e8359174d3a69d93ee3fe3b18fb6797f2ecc6e18fbb86d53aecf
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:37c5ae73ea22cfa9e853acd00b9f98abda86089163c02f717b6d127a41a497d3
-  cache_key: sha256:8ed364b87fa7c2ad0ca352ce0b8baa30c86f1c6ad8a7193b7cd8519d9491442b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:65f4767ff5ae89749ad92ec3faeeeea85b6425dce63b9ec6dde28267617dd5ff
+  cache_key: sha256:4bc2ea3d9b8c6ecaf7abc07124e7f888e217de07f1da20d578efa16d4c0ec583
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:493cdbd502e9c313617517d6b686b914284ebf48213fa586385e5691c118c87c
-  cache_key: sha256:747473af0a0603e16e55e7cdc52eb90c3fb6ba1876a2ade86dc60ec147e0426c
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:303b5d8ecf9c9ee7988cb6fb9aef82f454c128deb5b8551bd99dd464820b14b8
+  cache_key: sha256:0d3e035d8ec6b5569752625cc1d68a495b349018d118140d89157ae28ee03673
   tokens:
     contract: 0
     skill: 0

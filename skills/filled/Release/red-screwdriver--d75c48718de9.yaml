@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:9553c0d6b9fd96a376a361106302d999ee462db1df76f82cdbc7a6274f0bdb6d
-  cache_key: sha256:4fead16729114162bdac0a3557db6b939c7fa5185c67d83322e68f5dbca63d59
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:7e0260afa08678fe0aa89af0d06ed092876378feffa016cbd9160e1f141f2eb1
+  cache_key: sha256:aa25f6d19d3e8d5f9b1ca27db856ff9cb168af364ce1b5f544aa4be4201fb105
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ac2ba1998f02df6fe567ddb47a74998111a7c78b672297dbacaf3f1fec9dcc57
-  cache_key: sha256:82e17fcdb7e0437437fe82ebe8551e65d4dd51835f0ad93b833c0b0eb3c3f3d1
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:a4c5c5e4ad7a60ab46e44bc4b7d64b8d62630c7271a69aad5a4c05065cc4fd63
+  cache_key: sha256:d17b273ff59947c947cdb2ae225b3c1ce3550ff37875b58393ff12a2d7c34e05
   tokens:
     contract: 0
     skill: 0

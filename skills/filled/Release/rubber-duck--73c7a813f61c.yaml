@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:65a105d0d201da033d6a7a96043bab077827c051f6f40b238ebbb3e6f1c3a690
-  cache_key: sha256:1a357aa71b6cf006a7e82b200b1bcb6ed4c8a10641fead72953e3bc57bb57c21
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:61a1abfc649e8d94431607ecf7699f5bd8c54b7a9e72c54583c549c158dfb710
+  cache_key: sha256:ee3d712e739847d412c9081f654913b0c55fba9c84cafe1873252af2301b266a
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a7c750841f02ed5410b164e74efdcf28597b6e69daec7d661f0f5d7467b1c7b9
-  cache_key: sha256:7aee30d90918a1dd785eb3c4e469c621b209b2006531ebe7d81275331bf35ddf
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:69b1d3e9b8b87754fa1e7eb8aa442b114b2952b230e47f888a98647386e045a5
+  cache_key: sha256:56f6c05540a730396abaed538ffcbd66c5bf7ed89d750b706824cc135b6baec5
   tokens:
     contract: 0
     skill: 0

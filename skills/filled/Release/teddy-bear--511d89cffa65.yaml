@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:a9bcb6b0cac6caabfb97788d4dcb9a2e6211d8fa1c3fae614c90c9470480f5bf
-  cache_key: sha256:5e4e51e0b7d76822af111dd8071f80684efeb2aa70e4cc671ab2c87a8b365c1b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:b7a872c5baff43df8f2fe68006bd3a975c166c1011aa395433521562ea080d19
+  cache_key: sha256:f28c95af75713edc36696925f4c1aebde85b4ca9f92c0b233c14a931124eeeab
   tokens:
     contract: 0
     skill: 0

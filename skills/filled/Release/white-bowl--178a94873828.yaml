@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:73863a8a0f4c64457be3b5e1cb223b8057a4c53b0cb31efd0b20c126147c0ce3
-  cache_key: sha256:31d1a442b03b0b8f7b5b2822403ba426e27b10b42e0e37088e32ce29a8ea1cfd
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:4f0ca0b9a00358618d51034a7a8c2378ef4645c9ada61e485cfb866719e9adb0
+  cache_key: sha256:72cf03ab8520e89e13539ac3bd09864b6e50d32c30c192615e1e4e98ed8c9dc6
   tokens:
     contract: 0
     skill: 0

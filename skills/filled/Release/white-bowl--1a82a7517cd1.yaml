@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:833c29b7a0eaa26c1de6ba7ef3f31bb01715726cccab6f0658b92b8a2e82f232
-  cache_key: sha256:72484218f11507cc8b54c11f2f6857cbb9effb94b065dd2221bcb847d6979e65
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:fa3ac28444160d2051e11d7cf8895c58e875b5763dbc1594bc42db177e27239d
+  cache_key: sha256:c578d111a6cc7743e6cebb14d29ab780693287458f8b0b359280ce2b1eb45fd9
   tokens:
     contract: 0
     skill: 0

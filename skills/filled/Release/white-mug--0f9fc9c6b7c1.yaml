@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:8c1ed0aa0e63b3e562d6fe1dd623a0744ce1b4be29c2c6c67d9eda43b5c7a27b
-  cache_key: sha256:42006f23ee82333c71115dd8db8860636c18a549a3bad9782b54e688274bb2bd
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:004687e337aef4495f8a5265df27fc2ccd9f8f2169b8055ff307a023ce107ad9
+  cache_key: sha256:85e3a20f1ca71c3788698007464b0b1e8e8ccc317de513540f8c3c735cb21054
   tokens:
     contract: 0
     skill: 0

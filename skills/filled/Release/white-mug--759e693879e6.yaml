@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ec0ffd0b9d66b0ebafb19796c5084e90a73958c937f1a94d74afe38bcdf01422
-  cache_key: sha256:8af20e23dc71fa4ac3586ec94936ae28d83962fd3fb592b0103621e37eadb176
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:27bff7c503818f10dad3d77148c452f3b2f7472b187bbf86c85614e2840b8156
+  cache_key: sha256:8feea42625048835b94f60d5b61f10e4b9c6ff1ac157ee045e9881f288b61a50
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2055f20fe6d4b3437d055ad9d0067d8df6f60adb00e1a3275f4dc5ef4109953a
-  cache_key: sha256:1b1ac7daef5b458587be41870d57cdf39ce9c281b5534fc17d29fe1401f07232
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3465de5293744150c7a8285f03d093ead48e81e7b979a01b0f79b28a74129ded
+  cache_key: sha256:220a0ae93c364411c4b588a27320953cab55631c47c19da8a8fef43769dd4de2
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3e679780ce00e269cf494cae28ae2334ae0de17ee8a8744840989da7fe976fdc
-  cache_key: sha256:04e399bdd11b0771aab1aa052958b5adbbdf48c3d44d18459b3bc989cc1f8354
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d551d58a5390eb245aba352171ac634c04ff867fdcff883021035536b13eaa05
+  cache_key: sha256:5f519ac8149dd4e3fae66d7645ee605ef9de6109459606e32674fbe3ec2e8d37
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:044551f3ef9b97782dc15fc1fdc1c6343244611323750ec8405e49dea98cc515
-  cache_key: sha256:b4c0adda051d8c58bedb05a8e6ef4784eb6abe41aba806e055c88a28d9ca453b
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:8446a6fd1245974fc5f2379366abd9549e8bbbc84de472b53f54c8a03252832e
+  cache_key: sha256:e9ae468c8864a646de978522dd102964dd676e6fa9f9dff80239252c54109502
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:23e5193ddedbb42d6bc03c196aa5cbbd39fc3a4f888767ee30b0d4900398bfb8
-  cache_key: sha256:607c65e9da30e4952d658980e5216ed27eb79e5ef03fbeb533eb23685e139b4f
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:9dcdc6a5fac629c6ff4372bbccadf049232289b9f140948dab67edbb4765687e
+  cache_key: sha256:8d4a2ca134a886832fe61df8622c2ea84703ac4118ef154e5240eb7dcf8150c3
   tokens:
     contract: 0
     skill: 0

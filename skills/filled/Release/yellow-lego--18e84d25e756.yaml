@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:0a7908f5ee72e2edd10c61a9ce09517e57d210bdaaef1a62ad924a96a826c663
-  cache_key: sha256:cbdf80eac3bc1be2c7cf1e7dfcd192f53562821e072b4c2baa54c4d14b598b52
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:06ed23d1fab63315b160d5ad23022af513f34c6c39b84f3fbd8b850df4723cd4
+  cache_key: sha256:269d39de69f2d2854cf2de886821946fd03f4292c25d1d0ef9d7f586693b3aca
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2eaa18289ac07559512e75e2e4df5a2abccec6c9ad3c51aedbede115c2dd0dd8
-  cache_key: sha256:38dc9f9e2c9e58a1db405a77803c7284c2270d317c69615b9fb082148ea7f6ac
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f11b920331ec9a8e9103d9c46a8100b70ff43730eacd9dce00fe8a86eb4a92ea
+  cache_key: sha256:015b7c89bc374b2e5a1536039439aa5fde686f0aa69c0dd77c9e9f241337c62c
   tokens:
     contract: 0
     skill: 0

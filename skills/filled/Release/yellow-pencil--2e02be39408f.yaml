@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:3f87ba23965b18ae3d68de23b07a35cfae1e6ed98e62c0822e033861b47ed8f4
-  cache_key: sha256:07873f8a47175882dfa77f25dd0b9836bca1ba2230e533e6624410f3b192a5c8
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:d5b3f7ead75107853d51010aa158dfc736d4d70c2419e4af2b83c40506fbfc20
+  cache_key: sha256:22738217c2ee236754c16c405460d67a44da8b3e2a09769b8c04996df891d8e2
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d8657aca51ffd3382266ebfd5131e73dd6a68795ef218dbf024548f1fe574e29
-  cache_key: sha256:8da54d487739932faba3a19b1d1a32f9c18e4fce01a88a39898490cbe5318b17
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:072a1b0a2df4832015b5d03d76168c7c3a8c9db7b0e06e2be14e9c77d6dcfe63
+  cache_key: sha256:5a228babe02c25ae1f1eab24cfd7b6b2d1bc92a43aa1369805260a848f0f3642
   tokens:
     contract: 0
     skill: 0

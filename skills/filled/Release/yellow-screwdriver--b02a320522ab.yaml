@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:532ddafb7afc28c6d3ec311d3e3ce00501afaa665ff87fe0a093a9e319f8b72e
-  cache_key: sha256:8a7902919c1503ac2087e166a53654259b2a655e3cd90cfefa4087375a3ca662
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:468600f4881e1a557a8de7eb8fe2428edb1788f92d7d1052ee71ac291ab79d0a
+  cache_key: sha256:59210a2f819fcc15d8692bd48306cb1b22d4315eb74196a556ee0528fd11b207
   tokens:
     contract: 0
     skill: 0

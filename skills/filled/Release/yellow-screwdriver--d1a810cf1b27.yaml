@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:61c186f9f8863e4d8ba2ce2a5951768ca0c322d93dee84eab16248abf1e594bd
-  cache_key: sha256:73ee43bb58026f98ee38acf23515869bf0d0768c12da47b78ae66dd4752b1cd4
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:05f10396499f07d2ff08f8a4be8d282496d66aa795bc7f49b3a642f8c60bfb5a
+  cache_key: sha256:de5b9d263132ee6ed41cd2de5a614c03731f7c95bf1a50b0aec2fbcf2d5813f4
   tokens:
     contract: 0
     skill: 0

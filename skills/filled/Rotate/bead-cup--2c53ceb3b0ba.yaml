@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:df8a600b319d8b465c16806b63fe7ac9220cb91c130c13bb7fd5933c40533e8c
-  cache_key: sha256:ebfcb673a5f721852f0a96f90ed5e7340eddfcb6617d38d49621d993c5246643
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:786f3d5aceee01d4e7c2b1d3c4f27a336e65f1a9267e85824ab8859c998e27ca
+  cache_key: sha256:a1aac0c14ad3c64855f901f1efc801e1f16be0b6981ead8597de87e36acdb7a3
   tokens:
     contract: 0
     skill: 0

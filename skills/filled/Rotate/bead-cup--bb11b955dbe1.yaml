@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ec6c891d05ef27ad73e5904bb28908fd97e2e9980076d038f40b982cb388462c
-  cache_key: sha256:0ccb58b04ddd66e1e5bcaf4a442e8d1ad6522893f283b0d120e7fbadf9436b26
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:190bfdf462c8b7398423ee4aeab29379791dac5f5212083757b56d3350784328
+  cache_key: sha256:d3699e5c6af947ac3d63fe7ec50a8d29ee49a5ae1a41f7e854cf9550c25ef59a
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:5b02b418246843fffd9e5618dbff2c65ee8bde3af0ad7c6e4d8735f6f0e2521d
-  cache_key: sha256:ec49eb232421cf156fac93654e89b8b6c310600d5213b252f33ba69e850d0613
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:430d78f94835575dce564dab0c80562bdb863ab4437f20f1c921d50e30beeb3d
+  cache_key: sha256:9670690b51af72a7d83a70b6c8b8893bc6039e1923427aa1a459aa2dbe758c99
   tokens:
     contract: 0
     skill: 0

@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:d7c5e08bf4c8cd4544ab02d54f5f8c7f8e5e3627db4f89bb0028fa876ef0c7b6
-  cache_key: sha256:593983c8a6f90f1724eb1d31e069f663e72fb0cc4b85d28c449bed691ed2d7c9
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:3487a594d7ca458dbfc61378a6f489c1ef7603d7c4acdcc3be8595e6cb5efe17
+  cache_key: sha256:1a5f9dadefcbbb0779746c56c31f5f14d6f09363a0d2c01eb965a549c3905c71
   tokens:
     contract: 0
     skill: 0

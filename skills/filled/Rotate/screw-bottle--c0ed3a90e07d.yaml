@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:2b92eb4dff49813fa18953a4f158cfac85ff7dc9cc6d5214fa33453d0d4b91d3
-  cache_key: sha256:79fdc2a54645f36fef37b828e1c0977ea6fe4469ed687b2216c2494681496b66
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:f2c8b41fb1f61214ff0f154a282bc7cc010884ca7b0eca59b73fbb4e1982dcbd
+  cache_key: sha256:6109fbff57b9a766b712a7bf7901dbc7b89a1ca6f0b49cbb7d843998580fa3c4
   tokens:
     contract: 0
     skill: 0

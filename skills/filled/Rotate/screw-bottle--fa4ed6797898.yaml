@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:f3218493d1300bb84e24f7318ec2b2ba16c88ed480f6c846aaea85ed3097402e
-  prompt_hash: sha256:ee67f661b4837fe05b697178a713c20449e1ee2b897d3815b45e86465166ef68
-  cache_key: sha256:73389dc1cc7986f9ebcbd46ad63a7d78ae091f24de2e79b1a55d5433e12c8735
+  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
+  prompt_hash: sha256:e266e6237f3d2de6e3c958f2fc183c27c32c43201fa41ff445cc11952e27b23c
+  cache_key: sha256:bce74dae8a5112171034054afe29456bc98a3efaabd39b4222cff427e6c8e285
   tokens:
     contract: 0
     skill: 0
