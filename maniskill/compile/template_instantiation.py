@@ -36,9 +36,10 @@ from maniskill.robot.pose import Pose
 Vector = NDArray[np.float64]
 
 #: The fingers pass over a target this much [m] beyond the scene check's clearance: a
-#: placed pen's release found its fingers 1.2 mm lower than planned (the arm settling, the
-#: finger links' shapes past the pads).
-FINGER_OVER_M = 0.003
+#: placed pen's release found its fingers 1.2 mm lower than planned, a rope's settle over
+#: the box 3.3 mm (the arm settling, the finger links' shapes past the pads; at 3 mm, five
+#: of six rope layouts failed there, the fingers 4.7-4.8 mm from the box's wall).
+FINGER_OVER_M = 0.006
 
 #: Extra opening [m] beyond the contacts' distance, so the fingers pass the object.
 GRASP_OPENING_MARGIN_M = 0.02
