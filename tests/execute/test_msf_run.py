@@ -92,6 +92,19 @@ def test_a_pencil_is_grasped_with_the_fingertips_without_pressing_into_the_table
     assert execution["table_force_n"] < 1.0
 
 
+def test_a_rope_is_let_go_over_the_box_with_the_fingers_clear_of_its_wall(
+        tmp_path: Path) -> None:
+    # Layout seed 1: the rope held at its middle by the fingertips hangs little below them;
+    # the settle over the box is set by the fingers, which pass 16 mm over its wall (at
+    # 13 mm the arm came 3.3 mm lower and the scene check refused the settle).
+    code, trace = _run(tmp_path, "pick the red rope into the brown box",
+                       "--scene", "pick_place_cable_towel", "--seed", "1")
+    assert code == 0 and trace["world"]["passed"]
+    assert [s["skill"] for s in trace["steps"]] == ["Grasp", "MoveTo", "MoveTo", "Release"]
+    grasp = trace["steps"][0]
+    assert grasp["execution"]["table_force_n"] < TABLE_FORCE_LIMIT
+
+
 def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) -> None:
     # Layout seed 15 of the bowl group: the 12 cm blue bowl, wider than the 100 mm opening
     # less its 10 mm margin, is taken by its rim's wall (4 mm), not across the bowl.
