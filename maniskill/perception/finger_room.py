@@ -50,18 +50,20 @@ def finger_room(object_points: Vector, points: Vector, normals: Vector) -> Mask:
     step = np.where(length[:, None] > 1e-6, outward / np.maximum(length, 1e-9)[:, None], 0.0)
     columns = contacts[:, :2] + FINGER_OUT_M * step
     cloud = np.asarray(object_points, dtype=float)
-    tree = cKDTree(cloud[:, :2])
-    near = tree.query_ball_point(columns, FINGER_RADIUS_M)
-    room = np.ones(len(contacts), dtype=bool)
-    for k, found in enumerate(near):
-        if found:
-            room[k] = not bool((cloud[found, 2] > contacts[k, 2] + ABOVE_M).any())
-    faces = cKDTree(contacts).query_ball_point(contacts, FACE_M)
+    near = cKDTree(columns).sparse_distance_matrix(cKDTree(cloud[:, :2]), FINGER_RADIUS_M,
+                                                   output_type="ndarray")
+    column, point = near["i"], near["j"]
+    above = cloud[point, 2] > contacts[column, 2] + ABOVE_M
+    room = np.bincount(column[above], minlength=len(contacts)) == 0
+    # Each contact's face: itself and the pairs within FACE_M whose normals agree, counted
+    # in both directions (a loop over thousands of contacts took seconds on a cone).
     unit = np.asarray(normals, dtype=float)
-    kept = room.copy()
-    for k, around in enumerate(faces):
-        if not room[k]:
-            continue
-        same = [j for j in around if float(unit[j] @ unit[k]) >= FACE_COS]
-        kept[k] = float(np.mean(room[same])) >= FACE_SHARE
-    return kept
+    pairs = cKDTree(contacts).query_pairs(FACE_M, output_type="ndarray")
+    first, second = pairs[:, 0], pairs[:, 1]
+    agree = np.einsum("ij,ij->i", unit[first], unit[second]) >= FACE_COS
+    first, second = first[agree], second[agree]
+    around = np.concatenate([first, second, np.arange(len(contacts))])
+    beside = np.concatenate([second, first, np.arange(len(contacts))])
+    total = np.bincount(around, minlength=len(contacts))
+    with_room = np.bincount(around, weights=room[beside].astype(float), minlength=len(contacts))
+    return np.asarray(room & (with_room / total >= FACE_SHARE))
