@@ -43,7 +43,6 @@ relations:
   below_rim: [below the rim]
   stays_flat: [on the half that stays flat]
   folds_to: [where its edge folds to]
-  in_from_edge: [one finger-width in from its edge, a finger-width in from its edge]
   seen_from_robot: [seen from the robot]
 # Height fractions: "at a third of its height" (from the bottom), "a third of
 # the way down from its tip" (from the top).
