@@ -74,10 +74,16 @@ def approach_direction(
     if constraint == "horizontal":
         wanted = horizontal
     elif constraint == "range" and range_deg is not None:
-        # The approach makes the middle of the range with world_z (or with the xy plane).
+        # The approach makes the middle of the range with world_z (or with the xy plane),
+        # leaning across the closing axis: a lean along it would be removed below, and
+        # the angle with it (a rim pinch leaning 30 deg came to 26).
         angle = np.radians(sum(range_deg) / 2.0)
         if reference == "world_xy":
             angle = np.pi / 2.0 - angle
+        across = horizontal - float(np.dot(horizontal, closing)) * closing
+        across[2] = 0.0
+        if float(np.linalg.norm(across)) > 0.2:
+            horizontal = across / float(np.linalg.norm(across))
         wanted = np.cos(angle) * _DOWN + np.sin(angle) * horizontal
     else:  # upright, none
         wanted = _DOWN

@@ -26,3 +26,17 @@ def test_side_contacts_on_the_line_from_the_shoulder_are_a_task_failure() -> Non
     assert str(caught.value) == ("a horizontal approach is not perpendicular to the contacts' "
                                  "line (only 0.12 of it is left after removing the closing "
                                  "axis)")
+
+
+def test_a_range_approach_leans_the_middle_of_the_range_across_the_closing_axis() -> None:
+    # A rim pinch closing along the line from the robot's middle, grasped by the right arm
+    # from a shoulder off that line: the lean is square to the closing axis, on the
+    # shoulder's side, and makes 30 deg with the vertical (the shoulder's line would
+    # have lost 4 deg of it when the closing axis was taken out).
+    outer, inner = np.array([0.345, -0.04, 0.88]), np.array([0.341, -0.04, 0.88])
+    grasp = grasp_pose(outer, inner, "range", (25.0, 35.0), "world_z",
+                       origin=np.array([0.11, -0.335, 1.0]))
+    approach = grasp.poses[0].rotation[:, 0]
+    assert float(np.dot(approach, grasp.poses[0].rotation[:, 1])) == pytest.approx(0.0)
+    assert float(np.degrees(np.arccos(-approach[2]))) == pytest.approx(30.0)
+    assert approach[:2] == pytest.approx([0.0, 0.5], abs=1e-9)
