@@ -369,9 +369,10 @@ class RobotModel:
             frame_id = self._frame_ids[box.frame]
             frame = self._pin_model.frames[frame_id]
             local = pinocchio.SE3(np.array(box.rotation), np.array(box.centre))
+            carried = (coal.Box(*(2.0 * box.half_extents)) if box.radius is None
+                       else coal.Cylinder(box.radius, 2.0 * float(box.half_extents[2])))
             geometry.addGeometryObject(pinocchio.GeometryObject(
-                box.name, frame.parentJoint, frame_id, frame.placement * local,
-                coal.Box(*(2.0 * box.half_extents))))
+                box.name, frame.parentJoint, frame_id, frame.placement * local, carried))
             owners.append(box.name)
         first_obstacle = len(owners)
         for obstacle in boxes:

@@ -105,7 +105,9 @@ class ObstacleBox:
 @dataclass(frozen=True, eq=False)
 class CarriedBox:
     """A box fixed in robot frame `frame` (e.g. `left_tcp`): its centre [m] and rotation in
-    that frame, and its half extents [m]."""
+    that frame, and its half extents [m]; with a `radius` [m], the cylinder of that radius
+    about the box's z inside it (a cup carried tilted: the box's corners reach 19 mm below
+    its wall where the cup is 9 cm across)."""
 
     name: str
     frame: str
@@ -144,7 +146,7 @@ class CarriedBox:
         box = ObstacleBox.upright_around(name, points, inflation)
         into = frame_pose.inverse()
         return cls(name, frame, into.apply(box.centre), box.half_extents,
-                   into.rotation @ box.rotation)
+                   into.rotation @ box.rotation, box.radius)
 
 
 @dataclass(frozen=True, eq=False)

@@ -369,3 +369,24 @@ def test_each_grounded_object_is_fitted_once_per_inflation() -> None:
     grown = object_box(post_geometry, 0.010)
     assert grown is not first
     assert grown.half_extents == pytest.approx(first.half_extents + 0.005)
+
+
+def test_a_round_object_carried_is_checked_as_its_cylinder_not_its_square(
+        model: RobotModel) -> None:
+    tool = model.tcp_pose(model.home, "left")
+    # A cup 9 cm across held with its centre 4.5 cm along the tool's y, and a 2 mm cube
+    # 10 mm off its wall diagonally, where the square's corner reaches past the cube.
+    centre = tool.apply(np.array([0.0, 0.045, 0.0]))
+    angles = np.linspace(0.0, 2 * np.pi, 72, endpoint=False)
+    points = np.array([[centre[0] + 0.045 * np.cos(a), centre[1] + 0.045 * np.sin(a), z]
+                       for a in angles for z in (centre[2] - 0.04, centre[2] + 0.04)])
+    cup = CarriedBox.upright_in("cup", "left_tcp", tool, points, 0.0)
+    assert cup.radius == pytest.approx(0.045, abs=1e-3)
+    corner = centre + (0.045 + 0.010) * np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
+    cube = ObstacleBox("cube", corner, np.full(3, 0.001))
+    (contact,) = model.scene_contacts(model.home, model.scene_geometry([], [cube], [cup]), 0.1)
+    assert contact.distance == pytest.approx(0.010 - 0.001, abs=1e-3)
+    square = CarriedBox(cup.name, cup.frame, cup.centre, cup.half_extents, cup.rotation)
+    (to_square,) = model.scene_contacts(model.home, model.scene_geometry([], [cube], [square]),
+                                        0.1)
+    assert to_square.distance < 0.0
