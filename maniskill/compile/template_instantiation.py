@@ -68,6 +68,12 @@ LEVEL_CLOSING = 0.1
 #: it ends 1 cm over the table, at the scene check's clearance, where the solve's own slack
 #: within the tolerance already decides (a lego set down turned came 5.0 mm from the table).
 CARRY_YAW_DEG = 30.0
+#: A leaning hold is carried over its target with its lean turned this far [deg] back
+#: toward the robot from straight to the arm's side. The wrist then tips a cup held 30 deg
+#: off vertical by 110 deg with at most 0.11 rad between its samples (0.22 straight to the
+#: side, past the 0.25 that reads as a branch change where the grasp leans 26 deg); the
+#: survey is in docs/compiler.md ("Pouring: what the wrist reaches").
+LEAN_BACK_DEG = 10.0
 #: A press stops its point this far [m] over the table: a thin object (a cloth, its top
 #: 6 mm up) is pressed onto the table through it. Measured on the towel: the fingertips 5.0
 #: mm into the cloth, 6.0 N on the table (the backend's limit is 15 N); with its top taken
@@ -136,6 +142,8 @@ class _Cursor:
     least_offsets: bool = False  # offsets at their class's low end, not sampled
     point: Vector = field(default_factory=lambda: np.zeros(3))  # the stage's, in the tool
     tilt: tuple[Vector, Vector] | None = None  # the over-target tilt's axis and pivot
+    start: Pose | None = None  # the tool's pose where the step starts
+    rise: float = 0.0  # how far the last rotation's end was raised over its arc [m]
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -202,7 +210,7 @@ class TemplateInstantiator:
         skill = self.library.atomic_skill(step.skill)
         spec = step.artifact["spec"]
         state = _Cursor(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin,
-                        least_offsets=least_offsets)
+                        least_offsets=least_offsets, start=current_tcp)
         if step.held is not None:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
@@ -378,16 +386,19 @@ class TemplateInstantiator:
 
     def _carried(self, state: _Cursor) -> Vector:
         """The tool's rotation for carrying what it holds over a target: as it is, or, for
-        a leaning grasp whose lean points toward the robot's middle, turned half a turn
-        about the vertical. A leaning grasp tilts toward its lean over the target
-        (`_tilt_over_target`), and the R1-Lite's wrist tips a held object only outward, to
-        the arm's own side (docs/compiler.md, "Pouring: what the wrist reaches")."""
+        a leaning grasp, turned about the vertical until its lean points straight to the
+        arm's own side. A leaning grasp tilts toward its lean over the target
+        (`_tilt_over_target`), and the R1-Lite's wrist tips a held object that far only
+        outward, to the arm's own side; 30 degrees of yaw either way from there cost the
+        tilt up to 20 of its 110 degrees (docs/compiler.md, "Pouring: what the wrist
+        reaches")."""
         rotation = np.asarray(state.pose.rotation, dtype=float)
         if not _leaning(rotation) or state.approach_origin is None:
             return rotation
-        if float(rotation[1, 0]) * float(state.approach_origin[1]) >= 0.0:
-            return rotation
-        turned: Vector = np.diag([-1.0, -1.0, 1.0]) @ rotation
+        lean = np.arctan2(float(rotation[1, 0]), float(rotation[0, 0]))
+        side = np.copysign(np.pi / 2.0 + np.radians(LEAN_BACK_DEG),
+                           float(state.approach_origin[1]))
+        turned: Vector = Rotation.from_euler("z", side - lean).as_matrix() @ rotation
         return turned
 
     def _over_target(self, step: GroundedStep) -> bool:
@@ -446,6 +457,24 @@ class TemplateInstantiator:
                 "object is over the target and its pivot over its centre"
             )
         return np.cross(up, lip / float(np.linalg.norm(lip))), None
+
+    def _over_dip(self, step: GroundedStep, state: _Cursor, poses: list[Pose]) -> list[Pose]:
+        """A rotation's poses raised where the held object would reach lower than where the
+        step found it: a cup turned about its rim swings its body below the rim (the pour's
+        came 4.8 mm from the box's wall, under the 5 mm margin), and the carry before chose
+        the height that clears the target."""
+        if step.held is None or state.start is None:
+            return poses
+        start = state.start
+        lowest = float(step.held.points[:, 2].min())
+        local = (step.held.points - start.position) @ start.rotation  # in the tool frame
+        raised = []
+        for pose in poses:
+            low = float((local @ pose.rotation.T)[:, 2].min()) + float(pose.position[2])
+            state.rise = max(0.0, lowest - low)
+            raised.append(Pose(pose.frame, pose.reference,
+                               pose.position + np.array([0.0, 0.0, state.rise]), pose.rotation))
+        return raised
 
     def _pivot(self, step: GroundedStep, value: SymbolArg, state: _Cursor) -> Vector:
         if value.name == "tool_center":
@@ -530,6 +559,12 @@ class TemplateInstantiator:
             linear = state.last_primitive == "move_above_target"
             rotation = state.pose.rotation if linear else self._carried(state)
             above = np.array([anchor.position[0], anchor.position[1], height])
+            if _leaning(rotation) and step.held is not None and state.start is not None:
+                # A rim pinch holds the object 4.5 cm aside (a cup): its centre, not the
+                # tool, goes over the anchor, or the cup's wall meets the box's when it tilts.
+                start = state.start
+                centre = rotation @ (start.rotation.T @ (step.held.centroid - start.position))
+                above[:2] -= centre[:2]
             poses = [Pose("tcp", "base_link", above, rotation)]
             motion = "linear" if linear else "free"
         elif primitive == "lower_to_table":
@@ -541,7 +576,12 @@ class TemplateInstantiator:
             pivot = self._pivot(step, args["pivot"], state)
             axis, pivot = self._tilt(step, args["axis"], state, pivot)
             angle = float(args["angle"].value)
-            poses = _arc(state.pose, axis, pivot, angle)
+            unraised = Pose(state.pose.frame, state.pose.reference,
+                            state.pose.position - np.array([0.0, 0.0, state.rise]),
+                            state.pose.rotation)
+            poses = _arc(unraised, axis, pivot, angle)
+            if args["axis"].name == "across_target":  # a tilt; a turn about the part's axis
+                poses = self._over_dip(step, state, poses)  # keeps its height
         elif primitive == "press_along":
             direction = self._direction(step, args["direction"], state)
             base = state.anchor.position if state.anchor is not None else state.pose.position
@@ -580,7 +620,9 @@ class TemplateInstantiator:
                          else HOLD_DWELL_S if primitive == "hold" else 0.0),
             )
         )
-        if primitive in CARRY_PRIMITIVES:
+        # Over the target, a leaning hold's yaw is what `_carried` chose for the tilt: kept.
+        kept = primitive == "move_above_target" and _leaning(np.asarray(poses[-1].rotation))
+        if primitive in CARRY_PRIMITIVES and not kept:
             waypoints = [replace(w, yaw_tolerance_deg=CARRY_YAW_DEG) for w in waypoints]
         state.pose = poses[-1]
         state.last_primitive = primitive

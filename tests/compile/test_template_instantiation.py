@@ -13,6 +13,7 @@ from maniskill.compile.template_instantiation import (
     CARRY_YAW_DEG,
     FINGER_OVER_M,
     GRIPPER_DWELL_S,
+    LEAN_BACK_DEG,
     PRESS_FLOOR_M,
     GroundingInvalid,
     TemplateInstantiator,
@@ -483,13 +484,24 @@ def test_a_leaning_hold_over_the_target_tips_about_its_closing_axis_toward_the_l
     expected = Rotation.from_rotvec([np.radians(110.0), 0.0, 0.0]).as_matrix() @ held_at.rotation
     np.testing.assert_allclose(tilted.rotation, expected, atol=1e-9)
     np.testing.assert_allclose(tilted.position, held_at.position, atol=1e-9)
+    # On the way, the tool rises where the cup's body would swing below where it started
+    # (its bottom's edge, 81 mm under the rim, turned 45 deg reaches 89 mm under it).
+    local = (over.points - held_at.position) @ held_at.rotation
+    start_low = float(over.points[:, 2].min())
+    rises, lows = [], []
+    for waypoint in plan.waypoints:
+        pose = waypoint.pose
+        lows.append(float((local @ pose.rotation.T)[:, 2].min()) + float(pose.position[2]))
+        rises.append(float(pose.position[2] - held_at.position[2]))
+    assert min(lows) == pytest.approx(start_low, abs=1e-9)
+    assert 0.005 < max(rises) < 0.012
     # The untilt turns back about the same line, to where the tilt began.
     back = plan.waypoints[-1].pose
     np.testing.assert_allclose(back.rotation, held_at.rotation, atol=1e-9)
     np.testing.assert_allclose(back.position, held_at.position, atol=1e-9)
 
 
-def test_a_carry_over_the_target_turns_an_inward_lean_outward(
+def test_a_carry_over_the_target_turns_a_lean_to_the_arms_side_and_brings_the_cup_over_it(
     library: SkillLibrary, instantiator: TemplateInstantiator
 ) -> None:
     box = cylinder("box", 0.45, -0.22, 0.09, 0.07)
@@ -502,12 +514,17 @@ def test_a_carry_over_the_target_turns_an_inward_lean_outward(
     plan = instantiator.instantiate(
         grounded(library, request, [anchor], cup_on_table, box), "right", holding,
         np.random.default_rng(0), None, shoulder)
-    transit = next(w for w in plan.waypoints if w.stage == "transit").pose
-    # Half a turn about the vertical: the lean now points to -y, the arm's own side.
-    np.testing.assert_allclose(transit.rotation, np.diag([-1.0, -1.0, 1.0]) @ holding.rotation,
-                               atol=1e-9)
-    assert float(transit.rotation[1, 0]) < 0.0
-    np.testing.assert_allclose(transit.position[:2], [0.45, -0.22], atol=1e-9)
+    transit = next(w for w in plan.waypoints if w.stage == "transit")
+    # Turned about the vertical until the lean points to -y, the arm's own side, and
+    # LEAN_BACK_DEG back toward the robot: from +90 deg to -100 deg.
+    turn = Rotation.from_euler("z", -100.0 - 90.0, degrees=True).as_matrix()
+    np.testing.assert_allclose(transit.pose.rotation, turn @ holding.rotation, atol=1e-9)
+    lean = np.degrees(np.arctan2(transit.pose.rotation[1, 0], transit.pose.rotation[0, 0]))
+    assert lean == pytest.approx(-90.0 - LEAN_BACK_DEG)
+    # The cup's centre, not the tool, over the anchor; and its yaw held there.
+    centre = transit.pose.position + turn @ (cup_on_table.centroid - holding.position)
+    np.testing.assert_allclose(centre[:2], [0.45, -0.22], atol=1e-9)
+    assert transit.yaw_tolerance_deg == 0.0
 
 
 def test_a_carry_keeps_a_pinch_across_a_sloping_wall_as_it_is(
