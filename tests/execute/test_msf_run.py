@@ -148,8 +148,9 @@ def test_a_towel_lying_flat_is_pinched_on_its_top_and_dropped_into_the_box(
 def test_a_pour_pinches_the_cups_rim_leaning_and_leaves_its_beads_in_the_box(
         tmp_path: Path) -> None:
     # Layout seed 0 of the pour: the 90 mm cup's far rim pinched top-down with the approach
-    # leaning 30 degrees, carried over the box turned half a turn (the lean now to the
-    # right arm's side), tipped 110 degrees about the pinch's closing axis and held there.
+    # leaning 30 degrees, carried with the cup's centre over the box and turned (the lean
+    # now to the right arm's side, 10 degrees back toward the robot), tipped 110 degrees
+    # about the pinch's closing axis, rising over the cup's dip, and held there.
     code, trace = _run(tmp_path, "pour the bead cup into the brown box",
                        "--scene", "functional_pour", "--seed", "0")
     assert code == 0 and trace["world"]["passed"]
