@@ -274,7 +274,7 @@ class ArmPolicy:
                 planned.append(done)
                 before.append(trial)
                 if number == 0 and flip is None and plan.grasp_flip is not None:
-                    twin = 1 - plan.grasp_flip  # the twin, should this fail
+                    twin = plan.grasp_flip ^ 1  # the twin, should this fail
                 trial = self.planner.advance(step, arm, plan, path, trial)
             except TASK_FAILURES as error:
                 return Outcome.failed(candidate, step, error, tuple(planned), twin)

@@ -59,9 +59,12 @@ def approach_direction(
     range_deg: tuple[float, float] | None,
     reference: str | None,
     origin: Vector | None = None,
+    lean_side: float = 1.0,
 ) -> Vector:
     """The approach direction, perpendicular to `closing`, for a normal class; level
-    approaches point from `origin` [m] (default: base_link's origin) toward `centre`.
+    approaches point from `origin` [m] (default: base_link's origin) toward `centre`; a
+    `range` approach leans across the closing axis toward the side `origin` sees the
+    object from, or, with `lean_side` -1, the other way.
 
     Raises:
         NoApproach: no approach of that class is perpendicular to the closing axis
@@ -76,14 +79,15 @@ def approach_direction(
     elif constraint == "range" and range_deg is not None:
         # The approach makes the middle of the range with world_z (or with the xy plane),
         # leaning across the closing axis: a lean along it would be removed below, and
-        # the angle with it (a rim pinch leaning 30 deg came to 26).
+        # the angle with it (a rim pinch leaning 30 deg came to 26; one whose closing axis
+        # points at the shoulder, to 4).
         angle = np.radians(sum(range_deg) / 2.0)
         if reference == "world_xy":
             angle = np.pi / 2.0 - angle
         across = horizontal - float(np.dot(horizontal, closing)) * closing
         across[2] = 0.0
-        if float(np.linalg.norm(across)) > 0.2:
-            horizontal = across / float(np.linalg.norm(across))
+        if float(np.linalg.norm(across)) > 1e-6:
+            horizontal = lean_side * across / float(np.linalg.norm(across))
         wanted = np.cos(angle) * _DOWN + np.sin(angle) * horizontal
     else:  # upright, none
         wanted = _DOWN
@@ -104,9 +108,11 @@ def grasp_pose(
     range_deg: tuple[float, float] | None = None,
     reference: str | None = None,
     origin: Vector | None = None,
+    lean_side: float = 1.0,
 ) -> GraspPose:
     """The tool poses grasping between contacts `left` and `right` [m], in base_link,
-    approached from `origin` (see `approach_direction`).
+    approached from `origin`, a range approach leaning to `lean_side` (see
+    `approach_direction`).
 
     Raises:
         CompileError: the contacts coincide, or no approach of the class fits.
@@ -114,7 +120,8 @@ def grasp_pose(
     left, right = np.asarray(left, dtype=float), np.asarray(right, dtype=float)
     closing = _unit(right - left, "the line between the two contacts")
     centre = (left + right) / 2.0
-    x = approach_direction(closing, centre, constraint, range_deg, reference, origin)
+    x = approach_direction(closing, centre, constraint, range_deg, reference, origin,
+                           lean_side)
     y = closing
     rotation = np.column_stack([x, y, np.cross(x, y)])
     flipped = np.column_stack([x, -y, np.cross(x, -y)])

@@ -23,7 +23,7 @@ from maniskill.compile.joint_path import JointPath, plan_joint_path
 from maniskill.compile.palm_clearance import PalmOnObject
 from maniskill.compile.scene_check_records import SceneCheckOptions, intended_contacts
 from maniskill.compile.scene_collision import find_scene_collision
-from maniskill.compile.template_instantiation import TemplateInstantiator
+from maniskill.compile.template_instantiation import OTHER_LEAN, TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
@@ -236,7 +236,19 @@ class StepPlanner:
         """The grasp twins still worth trying after a try with twin `flip` failed on
         `error` (`pending`: those already queued). A twin turns only the last joint half a
         turn: it cannot help when the links before that joint collide or the grasp is out
-        of reach; when the grasp itself failed before it chose a twin, the other one."""
+        of reach; when the grasp itself failed before it chose a twin, the other one. Once
+        a grasp that may lean either way has no twin left, its other lean's two
+        (`OTHER_LEAN`), which move the whole arm."""
+        twins = self._twins_after(error, run, arm, world, flip, pending)
+        if (not twins and (flip is None or flip < OTHER_LEAN)
+                and self.contact(run[0]) == "establish"
+                and self.instantiator.leans_both_ways(run[0])):
+            return [OTHER_LEAN, OTHER_LEAN + 1]
+        return twins
+
+    def _twins_after(self, error: CompileError, run: list[GroundedStep], arm: str,
+                     world: WorldState, flip: int | None, pending: list[int | None]
+                     ) -> list[int | None]:
         if isinstance(error, CollisionRisk) and error.link in self._upper[arm]:
             return []
         unreachable = isinstance(error, IKFailed) and error.status is IKStatus.NOT_CONVERGED
@@ -247,7 +259,7 @@ class StepPlanner:
             and not unreachable
         ):
             first_try = self._first_twin(run[0], arm, world)
-            return [0, 1] if first_try is None else [1 - first_try]
+            return [0, 1] if first_try is None else [first_try ^ 1]
         return pending
 
     def _first_twin(self, step: GroundedStep, arm: str, state: WorldState) -> int | None:

@@ -80,6 +80,11 @@ LEAN_BACK_DEG = 10.0
 #: 3 mm up they went 2.0 mm in, and stopped 2 mm over
 #: the table they went 0.9 mm in, under the 1 mm that `pressed` asks.
 PRESS_FLOOR_M = 0.0
+#: A grasp's flips 0 and 1 are its two twins; a grasp whose approach leans by a range
+#: (a rim pinch) also leans the other way across its closing axis, as flips 2 and 3. Which
+#: side reaches depends on where the object stands: a cup beside the right shoulder is
+#: reached leaning away from it, one in front of the robot leaning toward it.
+OTHER_LEAN = 2
 #: The primitives that only carry.
 CARRY_PRIMITIVES = ("lift", "move_above_target")
 #: Grounded points farther than this from base_link are not on the table [m].
@@ -225,6 +230,13 @@ class TemplateInstantiator:
         return CartesianPlan(step.index, step.skill, arm, tuple(waypoints), state.grasp_flip,
                              frozenset(state.touch_stages), state.grip_width)
 
+    @staticmethod
+    def leans_both_ways(step: GroundedStep) -> bool:
+        """Whether `step`'s grasp may lean either way (flips `OTHER_LEAN` and after): its
+        contract asks for an approach angle range."""
+        contract = step.artifact.get("spec", {}).get("contract") or {}
+        return bool((contract.get("normal") or {}).get("constraint") == "range")
+
     # ---- the pieces every primitive uses ---------------------------------------------
     def _offset(
         self, step: GroundedStep, stage: StageDef, filled: dict[str, Any],
@@ -275,6 +287,7 @@ class TemplateInstantiator:
             contacts = [self._keypoint(step, k) for k in value.keypoints]
             left, right = (c.position for c in contacts)
             normal = spec["contract"]["normal"]
+            other_lean = state.grasp_flip is not None and state.grasp_flip >= OTHER_LEAN
             grasp = grasp_pose(
                 left,
                 right,
@@ -282,13 +295,14 @@ class TemplateInstantiator:
                 normal.get("range_deg"),
                 normal.get("reference"),
                 state.approach_origin,
+                -1.0 if other_lean else 1.0,
             )
             state.grasp_opening = min(
                 grasp.contact_distance_m + GRASP_OPENING_MARGIN_M, self.max_opening_m
             )
             if state.grasp_flip is None:
                 state.grasp_flip = self._preferred_twin(grasp.poses, state.pose)
-            pose = grasp.poses[state.grasp_flip]
+            pose = grasp.poses[state.grasp_flip % 2]
             if self.fingers is None:
                 return pose
             held = self._geometry(step, "held")

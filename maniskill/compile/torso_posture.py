@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from maniskill.compile.contact_run import contact_run
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.ik import ArmIK, IKOptions
-from maniskill.compile.template_instantiation import TemplateInstantiator
+from maniskill.compile.template_instantiation import OTHER_LEAN, TemplateInstantiator
 from maniskill.compile.trajectory_errors import IKFailed
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.compile.world_state import HeldObject, WorldState
@@ -212,7 +212,10 @@ class TorsoPostureChooser:
                 q, moved = found
                 return self._advance(step, arm, plan, state.with_q(q)), moved
             if flip is None and plan.grasp_flip is not None:
-                flips.append(1 - plan.grasp_flip)
+                flips.append(plan.grasp_flip ^ 1)
+            if not flips and (flip is None or flip < OTHER_LEAN) and plan.grasp_flip is not None \
+                    and self.instantiator.leans_both_ways(step):
+                flips.extend([OTHER_LEAN, OTHER_LEAN + 1])
         return None
 
     def _waypoints(self, plan: CartesianPlan, arm: str, q: Vector, shoulder: Vector
