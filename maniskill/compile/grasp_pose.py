@@ -86,6 +86,8 @@ def approach_direction(
             angle = np.pi / 2.0 - angle
         across = horizontal - float(np.dot(horizontal, closing)) * closing
         across[2] = 0.0
+        if float(np.linalg.norm(across)) < 1e-6:  # the shoulder on the closing axis' line
+            across = np.cross([0.0, 0.0, 1.0], closing)
         if float(np.linalg.norm(across)) > 1e-6:
             horizontal = lean_side * across / float(np.linalg.norm(across))
         wanted = np.cos(angle) * _DOWN + np.sin(angle) * horizontal

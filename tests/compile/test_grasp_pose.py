@@ -40,3 +40,23 @@ def test_a_range_approach_leans_the_middle_of_the_range_across_the_closing_axis(
     assert float(np.dot(approach, grasp.poses[0].rotation[:, 1])) == pytest.approx(0.0)
     assert float(np.degrees(np.arccos(-approach[2]))) == pytest.approx(30.0)
     assert approach[:2] == pytest.approx([0.0, 0.5], abs=1e-9)
+
+
+def test_a_range_approach_leans_either_way_and_fully_where_it_closes_toward_the_shoulder(
+        ) -> None:
+    # The closing axis points straight at the shoulder: the lean is still 30 deg, square
+    # to it (it was 4 deg once the axis was taken out of the shoulder's line); the other
+    # lean is its mirror across the closing axis.
+    shoulder = np.array([0.10, -0.336, 1.0])
+    outer = np.array([0.377, -0.481, 0.831])
+    towards = (shoulder - outer)[:2] / np.linalg.norm((shoulder - outer)[:2])
+    inner = outer + np.array([*(0.003 * towards), 0.0])
+    one = grasp_pose(outer, inner, "range", (25.0, 35.0), "world_z", origin=shoulder)
+    other = grasp_pose(outer, inner, "range", (25.0, 35.0), "world_z", origin=shoulder,
+                       lean_side=-1.0)
+    for grasp in (one, other):
+        approach = grasp.poses[0].rotation[:, 0]
+        assert float(np.degrees(np.arccos(-approach[2]))) == pytest.approx(30.0)
+        assert float(np.dot(approach[:2], towards)) == pytest.approx(0.0, abs=1e-9)
+    lean, mirrored = one.poses[0].rotation[:2, 0], other.poses[0].rotation[:2, 0]
+    assert mirrored == pytest.approx(-lean)

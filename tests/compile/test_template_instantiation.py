@@ -546,3 +546,35 @@ def test_a_carry_keeps_a_pinch_across_a_sloping_wall_as_it_is(
         np.random.default_rng(0), None, np.array([0.11, -0.335, 1.0]))
     transit = next(w for w in plan.waypoints if w.stage == "transit").pose
     np.testing.assert_allclose(transit.rotation, holding.rotation, atol=1e-9)
+
+
+def test_a_rim_pinch_leans_the_other_way_as_flips_2_and_3(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    # The Pour's grasp pinches the cup's far rim, closing along x: flips 0 and 1 lean
+    # toward the side the shoulder sees it from, flips 2 and 3 the other way.
+    held = cup()
+    top = float(held.points[:, 2].max())
+    outer = GroundedKeypoint("grasp_left", [0.495, 0.15, top], [1.0, 0.0, 0.0])
+    inner = GroundedKeypoint("grasp_right", [0.491, 0.15, top], [-1.0, 0.0, 0.0])
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, [outer, inner], held)
+    assert TemplateInstantiator.leans_both_ways(step)
+    shoulder = np.array([0.11, 0.335, 1.0])
+    approaches, closings = [], []
+    for flip in range(4):
+        plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0), flip,
+                                        shoulder)
+        assert plan.grasp_flip == flip
+        grasp = next(w for w in plan.waypoints if w.stage == "grasp").pose.rotation
+        approaches.append(grasp[:, 0])
+        closings.append(grasp[:, 1])
+    assert approaches[0] == pytest.approx(approaches[1])
+    assert approaches[2] == pytest.approx(approaches[3])
+    assert approaches[0][1] == pytest.approx(-0.5)  # from y 0.335 toward the cup at 0.15
+    assert approaches[2] == pytest.approx(approaches[0] * np.array([1.0, -1.0, 1.0]))
+    assert closings[1] == pytest.approx(-closings[0]) and closings[3] == pytest.approx(
+        -closings[2])
+    side = request_for_step(library, "Grasp", "black cup", meta="Pick")
+    assert not TemplateInstantiator.leans_both_ways(
+        grounded(library, side, side_contacts(held, 0.045), held))
