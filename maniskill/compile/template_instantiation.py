@@ -85,6 +85,9 @@ PRESS_FLOOR_M = 0.0
 #: side reaches depends on where the object stands: a cup beside the right shoulder is
 #: reached leaning away from it, one in front of the robot leaning toward it.
 OTHER_LEAN = 2
+#: Contacts this close [m] on faces turned away from each other pinch a wall: the grasp
+#: closes along their normals, not their own line (`_across_wall`).
+THIN_WALL_M = 0.012
 #: The primitives that only carry.
 CARRY_PRIMITIVES = ("lift", "move_above_target")
 #: Grounded points farther than this from base_link are not on the table [m].
@@ -285,7 +288,7 @@ class TemplateInstantiator:
             return state.pose
         if value.name == "grasp_frame":
             contacts = [self._keypoint(step, k) for k in value.keypoints]
-            left, right = (c.position for c in contacts)
+            left, right = _across_wall(*contacts)
             normal = spec["contract"]["normal"]
             other_lean = state.grasp_flip is not None and state.grasp_flip >= OTHER_LEAN
             grasp = grasp_pose(
@@ -641,6 +644,24 @@ class TemplateInstantiator:
         state.pose = poses[-1]
         state.last_primitive = primitive
         return waypoints
+
+
+def _across_wall(left: Any, right: Any) -> tuple[Vector, Vector]:
+    """The two contacts a grasp closes between: as grounded, or, for a pinch of a thin wall
+    (contacts `THIN_WALL_M` or less apart on faces turned away from each other), the same
+    span about their midpoint along their normals. Across a 4 mm wall a millimetre aside
+    turns the contacts' own line 14 deg: a cup's pads then met its wall obliquely and
+    slid off it (the pour of seed 16 closed on nothing)."""
+    a, b = np.asarray(left.position, dtype=float), np.asarray(right.position, dtype=float)
+    span = float(np.linalg.norm(b - a))
+    if left.normal is None or right.normal is None or span > THIN_WALL_M or span < 1e-6:
+        return a, b
+    inward = np.asarray(right.normal, dtype=float) - np.asarray(left.normal, dtype=float)
+    if float(np.dot(left.normal, right.normal)) > -0.5 or float(np.dot(inward, b - a)) <= 0.0:
+        return a, b
+    closing = inward / float(np.linalg.norm(inward))
+    middle = (a + b) / 2.0
+    return middle - span / 2.0 * closing, middle + span / 2.0 * closing
 
 
 def _leaning(rotation: Vector) -> bool:

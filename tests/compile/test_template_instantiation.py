@@ -578,3 +578,21 @@ def test_a_rim_pinch_leans_the_other_way_as_flips_2_and_3(
     side = request_for_step(library, "Grasp", "black cup", meta="Pick")
     assert not TemplateInstantiator.leans_both_ways(
         grounded(library, side, side_contacts(held, 0.045), held))
+
+
+def test_a_thin_wall_is_pinched_along_its_normals_not_its_contacts_line(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    # The inner contact lies 1.5 mm aside across the 4 mm wall: its own line would turn the
+    # closing axis 21 deg off the wall's normal, along which the pads now close.
+    held = cup()
+    top = float(held.points[:, 2].max())
+    outer = GroundedKeypoint("grasp_left", [0.495, 0.15, top], [1.0, 0.0, 0.0])
+    inner = GroundedKeypoint("grasp_right", [0.491, 0.1515, top], [-1.0, 0.0, 0.0])
+    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
+    step = grounded(library, request, [outer, inner], held)
+    plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0), 0,
+                                    np.array([0.11, 0.335, 1.0]))
+    grasp = next(w for w in plan.waypoints if w.stage == "grasp").pose
+    assert abs(float(grasp.rotation[0, 1])) == pytest.approx(1.0)
+    np.testing.assert_allclose(grasp.position[:2], [0.493, 0.15075], atol=1e-9)
