@@ -647,14 +647,18 @@ class TemplateInstantiator:
 
 
 def _across_wall(left: Any, right: Any) -> tuple[Vector, Vector]:
-    """The two contacts a grasp closes between: as grounded, or, for a pinch of a thin wall
-    (contacts `THIN_WALL_M` or less apart on faces turned away from each other), the same
-    span about their midpoint along their normals. Across a 4 mm wall a millimetre aside
-    turns the contacts' own line 14 deg: a cup's pads then met its wall obliquely and
-    slid off it (the pour of seed 16 closed on nothing)."""
+    """The two contacts a grasp closes between: as grounded, or, for a pinch of a thin
+    upright wall (contacts `THIN_WALL_M` or less apart on faces turned away from each
+    other, their normals level), the same span about their midpoint along their normals.
+    Across a 4 mm wall a millimetre aside turns the contacts' own line 14 deg: a cup's pads
+    then met its wall obliquely and slid off it (the pour of seed 16 closed on nothing).
+    A sloping wall (a bowl's) keeps its contacts' line, which its grasps were made for:
+    along the normals, 5 of 8 bowls that were picked no longer were."""
     a, b = np.asarray(left.position, dtype=float), np.asarray(right.position, dtype=float)
     span = float(np.linalg.norm(b - a))
     if left.normal is None or right.normal is None or span > THIN_WALL_M or span < 1e-6:
+        return a, b
+    if max(abs(float(left.normal[2])), abs(float(right.normal[2]))) > LEVEL_CLOSING:
         return a, b
     inward = np.asarray(right.normal, dtype=float) - np.asarray(left.normal, dtype=float)
     if float(np.dot(left.normal, right.normal)) > -0.5 or float(np.dot(inward, b - a)) <= 0.0:
