@@ -29,15 +29,13 @@ def test_json_counts_one_suite_on_one_seed() -> None:
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert (data["seeds"], data["suites"]) == (1, ["functional"])
-    # Unscrew compiles at seed 0 once the torso takes the posture chosen for it. The pour
-    # does not, open-loop: grounded on the initial world, its carry and tilt reach in no
-    # posture, the tie goes to home, and home does not reach the rim pinch (closed-loop,
-    # `msf run` grounds the carry with the cup in hand and takes lean_1, where it pours).
+    # Unscrew compiles at seed 0 once the torso takes the posture chosen for it; so does
+    # the pour, its rim pinched leaning toward the lip.
     assert [(r["name"], r["tried"], r["compiled"]) for r in data["per_task"]] == [
-        ("functional/unscrew", 1, 1), ("functional/pour", 1, 0), ("functional/press", 1, 1),
+        ("functional/unscrew", 1, 1), ("functional/pour", 1, 1), ("functional/press", 1, 1),
         ("functional/fold", 1, 0)]
-    assert data["total"] == {"name": "all", "tried": 4, "compiled": 2, "rate": 0.5}
-    assert sum(data["failures"].values()) == 2
+    assert data["total"] == {"name": "all", "tried": 4, "compiled": 3, "rate": 0.75}
+    assert sum(data["failures"].values()) == 1
     assert data["task_c"] is None
     assert data["targets"]["task_c_s"] == {"target": 1.5, "measured": None, "met": None}
     assert data["targets"]["p50_ms"]["target"] == 30.0
@@ -51,8 +49,8 @@ def test_progress_goes_to_stderr() -> None:
         "  functional_press seed 0 (3/4) …", "  functional_fold seed 0 (4/4) …"]
     lines = result.stdout.splitlines()
     assert lines[:2] == [
-        "4 tasks (functional; 1 seeded layout(s) each): 2 compiled whole (50.0 %)",
-        "  functional: 2/4 (50.0 %): unscrew 1/1, pour 0/1, press 1/1, fold 0/1"]
+        "4 tasks (functional; 1 seeded layout(s) each): 3 compiled whole (75.0 %)",
+        "  functional: 3/4 (75.0 %): unscrew 1/1, pour 1/1, press 1/1, fold 0/1"]
 
 
 def test_text_shows_misses_verdicts_and_whole_reasons(monkeypatch: pytest.MonkeyPatch) -> None:
