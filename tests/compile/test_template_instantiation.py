@@ -5,7 +5,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from maniskill.compile.finger_clearance import FingerClearance
-from maniskill.compile.grounded_step import GroundedKeypoint, ObjectGeometry
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range
 from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.scene_check_records import SceneCheckOptions
@@ -548,17 +548,24 @@ def test_a_carry_keeps_a_pinch_across_a_sloping_wall_as_it_is(
     np.testing.assert_allclose(transit.rotation, holding.rotation, atol=1e-9)
 
 
-def test_a_rim_pinch_leans_the_other_way_as_flips_2_and_3(
-    library: SkillLibrary, instantiator: TemplateInstantiator
-) -> None:
-    # The Pour's grasp pinches the cup's far rim, closing along x: flips 0 and 1 lean
-    # toward the side the shoulder sees it from, flips 2 and 3 the other way.
+def _rim_pinch(library: SkillLibrary, inner_y: float = 0.15) -> GroundedStep:
+    """The Pour's grasp of `cup()` pinching its far rim's 4 mm wall, closing along x (the
+    inner contact at `inner_y`)."""
     held = cup()
     top = float(held.points[:, 2].max())
     outer = GroundedKeypoint("grasp_left", [0.495, 0.15, top], [1.0, 0.0, 0.0])
-    inner = GroundedKeypoint("grasp_right", [0.491, 0.15, top], [-1.0, 0.0, 0.0])
+    inner = GroundedKeypoint("grasp_right", [0.491, inner_y, top], [-1.0, 0.0, 0.0])
     request = request_for_step(library, "Grasp", "black cup", meta="Pour")
-    step = grounded(library, request, [outer, inner], held)
+    return grounded(library, request, [outer, inner], held)
+
+
+def test_a_rim_pinch_leans_the_other_way_as_flips_2_and_3(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    # Flips 0 and 1 lean toward the side the shoulder sees the cup from, flips 2 and 3 the
+    # other way.
+    step = _rim_pinch(library)
+    held = cup()
     assert TemplateInstantiator.leans_both_ways(step)
     shoulder = np.array([0.11, 0.335, 1.0])
     approaches, closings = [], []
@@ -585,12 +592,7 @@ def test_a_thin_wall_is_pinched_along_its_normals_not_its_contacts_line(
 ) -> None:
     # The inner contact lies 1.5 mm aside across the 4 mm wall: its own line would turn the
     # closing axis 21 deg off the wall's normal, along which the pads now close.
-    held = cup()
-    top = float(held.points[:, 2].max())
-    outer = GroundedKeypoint("grasp_left", [0.495, 0.15, top], [1.0, 0.0, 0.0])
-    inner = GroundedKeypoint("grasp_right", [0.491, 0.1515, top], [-1.0, 0.0, 0.0])
-    request = request_for_step(library, "Grasp", "black cup", meta="Pour")
-    step = grounded(library, request, [outer, inner], held)
+    step = _rim_pinch(library, inner_y=0.1515)
     plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0), 0,
                                     np.array([0.11, 0.335, 1.0]))
     grasp = next(w for w in plan.waypoints if w.stage == "grasp").pose
