@@ -24,7 +24,7 @@ from maniskill.compile.finger_clearance import (
     pinches_along_surface,
 )
 from maniskill.compile.grasp_pose import grasp_pose
-from maniskill.compile.grounded_step import GroundedStep, ObjectGeometry
+from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.offsets import offset_range, sample_offset, sample_tolerance
 from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
@@ -646,7 +646,7 @@ class TemplateInstantiator:
         return waypoints
 
 
-def _across_wall(left: Any, right: Any) -> tuple[Vector, Vector]:
+def _across_wall(left: GroundedKeypoint, right: GroundedKeypoint) -> tuple[Vector, Vector]:
     """The two contacts a grasp closes between: as grounded, or, for a pinch of a thin
     upright wall (contacts `THIN_WALL_M` or less apart on faces turned away from each
     other, their normals level), the same span about their midpoint along their normals.

@@ -213,9 +213,10 @@ class TorsoPostureChooser:
                 return self._advance(step, arm, plan, state.with_q(q)), moved
             if flip is None and plan.grasp_flip is not None:
                 flips.append(plan.grasp_flip ^ 1)
-            if not flips and (flip is None or flip < OTHER_LEAN) and plan.grasp_flip is not None \
+            first_lean = flip is None or flip < OTHER_LEAN
+            if not flips and first_lean and plan.grasp_flip is not None \
                     and self.instantiator.leans_both_ways(step):
-                flips.extend([OTHER_LEAN, OTHER_LEAN + 1])
+                flips.extend([OTHER_LEAN, OTHER_LEAN + 1])  # the rim pinch's other lean
         return None
 
     def _waypoints(self, plan: CartesianPlan, arm: str, q: Vector, shoulder: Vector
