@@ -89,7 +89,7 @@ def ground_command(
     from maniskill.robot.robot_model import load_robot_model
 
     request = GroundRequest(instruction, scene, seed, grounder.value, agent.value,
-                            ablation.value, artifacts, None if png is None else scale)
+                            ablation.value, artifacts, views=None if png is None else scale)
     with reported_errors():
         library = load_skill_library(None).library
         report = ground_instruction(request, library, load_robot_model(),

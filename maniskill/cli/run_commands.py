@@ -155,8 +155,9 @@ def run_command(
     from maniskill.execute.run_session import RunRequest, run_instruction
     from maniskill.robot.robot_model import load_robot_model
 
-    request = RunRequest(instruction, scene, seed, grounder.value, backend.value, agent.value,
-                         ablation.value, record, artifacts, viewer, refill)
+    request = RunRequest(instruction, scene, seed, grounder.value, agent.value, ablation.value,
+                         artifacts, backend=backend.value, record=record, viewer=viewer,
+                         refill=refill)
     rows = _LiveRows(enabled=not as_json)
     with reported_errors():
         library = load_skill_library(None).library

@@ -18,8 +18,8 @@ from maniskill.execute.execution_state import ExecutionState
 from maniskill.execute.object_names import SceneObjects
 from maniskill.execute.run_session import SETTLE
 from maniskill.execute.runtime import RunOptions, Runtime
+from maniskill.execute.task_request import TaskRequest
 from maniskill.fill.agent import Agent
-from maniskill.fill.filler import DEFAULT_ROOT
 from maniskill.library import SkillLibrary
 from maniskill.perception.coloured_cloud import ColouredCloud
 from maniskill.perception.grounder import Grounding
@@ -34,19 +34,10 @@ from maniskill.sim.scene_spec import find_scene, load_scene_spec
 
 
 @dataclass(frozen=True)
-class GroundRequest:
-    """What `msf ground` was asked: the instruction, scene (name or file), layout seed,
-    grounder, agent, ablation (`none`, or `a1`: the grounder is not shown the contract),
-    where filled artifacts are cached, and the scale (0 < scale <= 1) of the camera images
-    to render (None: render none)."""
+class GroundRequest(TaskRequest):
+    """What `msf ground` was asked: a `TaskRequest` (ablation `none` or `a1`) and the scale
+    (0 < scale <= 1) of the camera images to render (None: render none)."""
 
-    instruction: str
-    scene: str = "tabletop"
-    seed: int = 0
-    grounder: str = "oracle"
-    agent_name: str = "offline"
-    ablation: str = "none"
-    artifacts: Path = DEFAULT_ROOT
     views: float | None = 1.0
 
 

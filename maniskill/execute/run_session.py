@@ -18,8 +18,8 @@ from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.execute.object_names import SceneObjects
 from maniskill.execute.run_failure import RunFailure, Stage
 from maniskill.execute.runtime import RunOptions, RunOutcome, Runtime, StageListener
+from maniskill.execute.task_request import TaskRequest
 from maniskill.fill.agent import Agent
-from maniskill.fill.filler import DEFAULT_ROOT
 from maniskill.library import SkillLibrary
 from maniskill.perception.grounder import Grounder
 from maniskill.perception.oracle_grounder import OracleGrounder
@@ -35,21 +35,12 @@ SETTLE = 0.5
 
 
 @dataclass(frozen=True)
-class RunRequest:
-    """What `msf run` was asked: the instruction, scene (name or file), layout seed,
-    grounder, backend, agent (and its name), ablation, where to record a video, where the
-    filled artifacts are cached, whether to show MuJoCo's viewer, and whether to fill every
-    step again."""
+class RunRequest(TaskRequest):
+    """What `msf run` was asked: a `TaskRequest`, the backend, where to record a video,
+    whether to show MuJoCo's viewer, and whether to fill every step again."""
 
-    instruction: str
-    scene: str = "tabletop"
-    seed: int = 0
-    grounder: str = "oracle"
     backend: str = "mujoco"
-    agent_name: str = "offline"
-    ablation: str = "none"
     record: Path | None = None
-    artifacts: Path = DEFAULT_ROOT
     viewer: bool = False
     refill: bool = False
 
