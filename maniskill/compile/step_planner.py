@@ -23,7 +23,7 @@ from maniskill.compile.joint_path import JointPath, plan_joint_path
 from maniskill.compile.palm_clearance import PalmOnObject
 from maniskill.compile.scene_check_records import SceneCheckOptions, intended_contacts
 from maniskill.compile.scene_collision import find_scene_collision
-from maniskill.compile.template_instantiation import OTHER_LEAN, TemplateInstantiator
+from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_compiler import CompileOptions
 from maniskill.compile.trajectory_errors import IKFailed, IKStatus, TimingFailed, UnsafeTrajectory
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
@@ -240,10 +240,8 @@ class StepPlanner:
         a grasp that may lean either way has no twin left, its other lean's two
         (`OTHER_LEAN`), which move the whole arm."""
         twins = self._twins_after(error, run, arm, world, flip, pending)
-        if (not twins and (flip is None or flip < OTHER_LEAN)
-                and self.contact(run[0]) == "establish"
-                and self.instantiator.leans_both_ways(run[0])):
-            return [OTHER_LEAN, OTHER_LEAN + 1]
+        if not twins and self.contact(run[0]) == "establish":
+            return list(self.instantiator.other_lean(run[0], flip))
         return twins
 
     def _twins_after(self, error: CompileError, run: list[GroundedStep], arm: str,

@@ -240,6 +240,13 @@ class TemplateInstantiator:
         contract = step.artifact.get("spec", {}).get("contract") or {}
         return bool((contract.get("normal") or {}).get("constraint") == "range")
 
+    @classmethod
+    def other_lean(cls, step: GroundedStep, flip: int | None) -> list[int]:
+        """The flips still to try once every twin of `flip`'s lean failed: the other
+        lean's two where `step`'s grasp may lean either way and `flip` was of the first."""
+        first = flip is None or flip < OTHER_LEAN
+        return [OTHER_LEAN, OTHER_LEAN + 1] if first and cls.leans_both_ways(step) else []
+
     # ---- the pieces every primitive uses ---------------------------------------------
     def _offset(
         self, step: GroundedStep, stage: StageDef, filled: dict[str, Any],

@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from maniskill.compile.contact_run import contact_run
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.ik import ArmIK, IKOptions
-from maniskill.compile.template_instantiation import OTHER_LEAN, TemplateInstantiator
+from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.trajectory_errors import IKFailed
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.compile.world_state import HeldObject, WorldState
@@ -213,10 +213,8 @@ class TorsoPostureChooser:
                 return self._advance(step, arm, plan, state.with_q(q)), moved
             if flip is None and plan.grasp_flip is not None:
                 flips.append(plan.grasp_flip ^ 1)
-            first_lean = flip is None or flip < OTHER_LEAN
-            if not flips and first_lean and plan.grasp_flip is not None \
-                    and self.instantiator.leans_both_ways(step):
-                flips.extend([OTHER_LEAN, OTHER_LEAN + 1])  # the rim pinch's other lean
+            if not flips and plan.grasp_flip is not None:
+                flips.extend(self.instantiator.other_lean(step, flip))
         return None
 
     def _waypoints(self, plan: CartesianPlan, arm: str, q: Vector, shoulder: Vector
