@@ -71,8 +71,8 @@ CARRY_YAW_DEG = 30.0
 #: A leaning hold is carried over its target with its lean turned this far [deg] back
 #: toward the robot from straight to the arm's side. The wrist then tips a cup held 30 deg
 #: off vertical by 110 deg with at most 0.11 rad between its samples (0.22 straight to the
-#: side, past the 0.25 that reads as a branch change where the grasp leans 26 deg); the
-#: survey is in docs/compiler.md ("Pouring: what the wrist reaches").
+#: side, past the 0.25 that reads as a branch change where the grasp leans 26 deg):
+#: `scripts/pour_lean_survey.py`, docs/compiler.md ("Pouring: what the wrist reaches").
 LEAN_BACK_DEG = 10.0
 #: A press stops its point this far [m] over the table: a thin object (a cloth, its top
 #: 6 mm up) is pressed onto the table through it. Measured on the towel: the fingertips 5.0
