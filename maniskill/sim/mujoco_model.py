@@ -132,7 +132,7 @@ class MujocoRobot:
 
     def contact_force(self, bodies: Iterable[str], others: Iterable[str]) -> float:
         """The summed normal force [N] of the contacts now between a geom of `bodies` and
-        one of `others` (body names)."""
+        one of `others` (body names); a flex's contacts (a cloth's vertices) are no geom's."""
         count = int(self.data.ncon)
         if count == 0:
             return 0.0
@@ -146,7 +146,9 @@ class MujocoRobot:
             self._geom_masks[key] = (first, second)
         first, second = self._geom_masks[key]
         g1, g2 = self.data.contact.geom1[:count], self.data.contact.geom2[:count]
-        pairs = (first[g1] & second[g2]) | (second[g1] & first[g2])
+        # A flex's contacts (a cloth's) have no geom: -1, which would index the last geom's
+        # body (the table's) and count a finger on the cloth as a finger on the table.
+        pairs = ((first[g1] & second[g2]) | (second[g1] & first[g2])) & (g1 >= 0) & (g2 >= 0)
         force = np.zeros(6)
         total = 0.0
         for k in np.flatnonzero(pairs):

@@ -62,3 +62,15 @@ def test_an_object_at_rest_presses_on_the_table_with_its_weight() -> None:
     weight = float(scene.model.body_subtreemass[lego.id]) * 9.81
     assert robot.contact_force(("red_lego",), (TABLE_BODY,)) == pytest.approx(weight, rel=0.05)
     assert robot.contact_force(("red_lego",), ("black_cup",)) == 0.0
+
+
+def test_a_cloth_on_the_table_is_no_geom_of_the_table() -> None:
+    # A flex's contacts have no geom (-1): read as an index, that is the last geom, the
+    # table's, and a cloth under the fingers would count as the table under them.
+    scene = build_scene(load_scene_spec(find_scene("functional_fold")))
+    scene.settle(0.5)
+    robot = MujocoRobot(scene.model, scene.data)
+    flex = scene.data.contact.geom2[:scene.data.ncon] < 0
+    assert flex.sum() > 50  # the towel's vertices rest on the table
+    assert int(scene.model.geom_bodyid[-1]) == scene.model.body(TABLE_BODY).id
+    assert robot.contact_force((TABLE_BODY,), (TABLE_BODY,)) == 0.0
