@@ -13,7 +13,7 @@ margin of it, where they still cover `flat_grip` of the object and reach below i
 (a lying cylinder is held below its equator). A sheet pinched along its surface (both
 contacts on a cloth's top, the pads closing across it) is held by the fold the pads gather,
 which rises between them: the pads need only reach below its top, and they stop on two
-layers of it (`gathered_width`). The grasp says so (`touches_table`): the scene
+layers of it where they pinch (`gathered_width`). The grasp says so (`touches_table`): the scene
 check allows the fingers that near the table from the stage that reaches the grasp on, and
 the backend stops the arm if they press on it harder than its force limit. Past that, no
 grasp of this object from this direction holds it, and the compiler says so with the
@@ -133,11 +133,14 @@ class FingerClearance:
         return GraspHeight(_lifted(pose, lift), touches_table=True)
 
 
-def gathered_width(object_heights: tuple[float, float]) -> float:
+def gathered_width(points: Vector, centre: Vector, reach: float) -> float:
     """Where the pads stop on a sheet they pinch along its surface [m]: on the fold they
-    gather, two layers of its thickness (`object_heights`: its lowest and highest z [m])."""
-    low, high = object_heights
-    return 2.0 * (high - low)
+    gather, two layers of its thickness there: of the `points` (N x 3) [m] within `reach`
+    [m] of `centre` in plan (the pads' span about the tool point; all of them where none
+    is). Not the whole sheet's height: a cloth pinned down elsewhere bulges up there."""
+    near = np.linalg.norm(points[:, :2] - np.asarray(centre, dtype=float)[:2], axis=1) <= reach
+    local = points[near] if near.any() else points
+    return 2.0 * float(np.ptp(local[:, 2]))
 
 
 def pinches_along_surface(pose: Pose, normals: tuple[Vector | None, Vector | None]) -> bool:

@@ -78,7 +78,17 @@ def test_a_cloth_pinched_on_its_top_is_held_by_the_fold_its_pads_gather() -> Non
     height = FingerClearance(PAD).raised(pose, 0.08, TABLE, towel, 0, "Grasp", gathers=True)
     assert height.touches_table
     assert height.pose.position[2] == pytest.approx(TABLE + 0.002 + 0.020)
-    assert gathered_width(towel) == pytest.approx(0.012)  # two layers of it
+
+
+def test_a_gathered_cloth_is_two_layers_of_its_thickness_where_the_pads_pinch_it() -> None:
+    # A 6 mm towel whose far end bulges 9 mm up where another hand pins it: the pads
+    # 0.1 m away stop on two layers of the flat part, not of the bulge.
+    flat = [(x, 0.0, z) for x in (0.0, 0.01, 0.02) for z in (TABLE - 0.0001, TABLE + 0.0059)]
+    bulge = [(0.1, 0.0, TABLE + 0.015)]
+    points = np.array(flat + bulge)
+    assert gathered_width(points, np.array([0.01, 0.0, TABLE]), 0.03) == pytest.approx(0.012)
+    assert gathered_width(points, np.array([0.5, 0.0, TABLE]), 0.03) == pytest.approx(
+        2 * 0.0151)  # nothing within reach: the whole sheet
 
 
 def test_a_pinch_along_a_surface_has_both_normals_across_the_closing_axis() -> None:
