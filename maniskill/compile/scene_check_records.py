@@ -12,9 +12,14 @@ Intended contacts are allowed and named in the report:
 - `resting`: what the held object touches when the gripper takes it (or when the step
   starts with it in hand), until the two have separated by the margin.
 
+A held object that the other arm pins (`held_pinned`: a cloth held down while this arm folds
+its edge over it) is not carried as a box: only the pinched edge moves, a flap that bends
+over what it meets, so the hand alone is checked once it has taken it.
+
 The table is allowed to touch nothing.
 """
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,11 +58,13 @@ class SceneCheckOptions:
 class IntendedContacts:
     """The stages in which the held object may touch the target (`place_stages`), the
     gripper may touch the target (`press_stages`), and the fingers may come within the
-    margin of the table without touching it (`touch_stages`: a fingertip grasp)."""
+    margin of the table without touching it (`touch_stages`: a fingertip grasp); whether
+    the other arm pins the held object (`held_pinned`)."""
 
     place_stages: frozenset[str] = frozenset()
     press_stages: frozenset[str] = frozenset()
     touch_stages: frozenset[str] = frozenset()
+    held_pinned: bool = False
 
 
 @dataclass(frozen=True)
@@ -99,10 +106,12 @@ class SceneReport:
     collision: SceneCollision | None
 
 
-def intended_contacts(library: SkillLibrary, step: GroundedStep) -> IntendedContacts:
+def intended_contacts(library: SkillLibrary, step: GroundedStep,
+                      pinning: Mapping[str, str] | None = None) -> IntendedContacts:
     """The intended-contact stages of `step`'s skill, from its DSL primitives: place from the
     last `move_above_target` stage on, press in every stage of a skill with a `press_along`
-    stage (its approach stops close above the target).
+    stage (its approach stops close above the target); and whether an arm of `pinning`
+    (arm → object) pins the step's held object.
 
     Raises:
         UnknownSkill: the library has no such atomic skill.
@@ -113,7 +122,8 @@ def intended_contacts(library: SkillLibrary, step: GroundedStep) -> IntendedCont
     place = frozenset(names[above[-1] :]) if above else frozenset()
     pressing = any(s.primitive == "press_along" for s in stages)
     press = set(names) if pressing else set()
-    return IntendedContacts(place, frozenset(press))
+    pinned = step.held is not None and step.held.name in (pinning or {}).values()
+    return IntendedContacts(place, frozenset(press), held_pinned=pinned)
 
 
 def held_at_start(step: GroundedStep, plan_arm: str, actions: list[str]) -> bool:

@@ -91,6 +91,10 @@ class _PathCheck:
         held = self.step.held
         if held is None:
             return
+        if self.intended.held_pinned:
+            # Pinned by the other arm: only a bending flap moves (`scene_check_records`).
+            self._carried = self.model.scene_geometry(self.links, self.obstacles)
+            return
         tool = self.model.frame_pose(q, self.tcp)
         box = CarriedBox.upright_in(held.name, self.tcp, tool, held.points, self.opts.inflation)
         # What this arm carries may not touch the other arm either (the robot's own pairs

@@ -150,7 +150,7 @@ class StepPlanner:
             step,
             lambda p: plan_joint_path(self.model, p, q, self.options.path, lookahead),
             self.scene_options,
-            intended_contacts(self.library, step),
+            intended_contacts(self.library, step, state.pinning),
         )
 
     def advance(
@@ -219,8 +219,9 @@ class StepPlanner:
                 if self.model.self_collisions(q, arm):
                     return None
         now = state.applied_to(self.model, step)
+        intended = intended_contacts(self.library, now, state.pinning)
         found = find_scene_collision(
-            self.model, moved, now, plan, self.scene_options, intended_contacts(self.library, now)
+            self.model, moved, now, plan, self.scene_options, intended
         ).collision
         return None if found is not None else (plan, moved)
 

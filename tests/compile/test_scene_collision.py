@@ -279,6 +279,25 @@ def test_what_one_arm_carries_may_not_touch_the_other_arm(model: RobotModel) -> 
     assert find_scene_collision(model, path, bare_step(())).collision is None
 
 
+def test_what_the_other_arm_pins_is_not_carried_as_a_box(
+        model: RobotModel, library: SkillLibrary) -> None:
+    # The same swing holding the same points, now a cloth's edge that the right arm pins:
+    # only a flap moves, bending over what it meets, so the hand alone is checked.
+    path, _ = left_swing(model, -0.15, "carry")
+    tool = model.tcp_pose(path.start, "left").position
+    cloth = ObjectGeometry(
+        "towel",
+        np.array([tool + np.array([0.0, -k, -0.02]) for k in np.linspace(0.0, 0.16, 9)]),
+        {"height": 0.04, "length": 0.16, "width": 0.02, "depth": 0.02, "diameter": 0.02},
+    )
+    folding = GroundedStep(0, "MoveTo", "fold", {}, "sha256:" + "0" * 64, (), cloth, cloth)
+    intended = intended_contacts(library, folding, {"right": "towel"})
+    assert intended.held_pinned
+    assert not intended_contacts(library, folding, {"right": "rod"}).held_pinned
+    assert find_scene_collision(model, path, folding, intended=intended).collision is None
+    assert find_scene_collision(model, path, folding).collision is not None
+
+
 def test_a_fingertip_grasp_may_come_near_the_table_only_in_the_stages_it_names(
     model: RobotModel, library: SkillLibrary
 ) -> None:
