@@ -22,7 +22,8 @@ parts:
   tip: [tip, point end, apex]
   edge: [edge, border]
   corner: [corner]
-  centre: [centre, center, middle, centre line, center line, centre point]
+  centre: [centre, center, middle, centre point]
+  centre_line: [centre line, center line]
 # Relations: which of the part's points, as a ranking or a filter.
 relations:
   nearest_robot: [nearest the robot, closest to the robot, nearest to the robot, toward the robot, facing the robot]
@@ -41,8 +42,12 @@ relations:
   across_long_axis: [across its long axis, across the long axis, long side faces, long side face, long sides]
   same_height: [at the same height]
   below_rim: [below the rim]
-  stays_flat: [on the half that stays flat]
-  folds_to: [where its edge folds to]
+  # A half: the points on one side of a line through the object's middle, seen
+  # from the robot (the half of a towel pinned while its other edge is folded).
+  left_half: [left half, half on the left]
+  right_half: [right half, half on the right]
+  near_half: [half nearest the robot, near half]
+  far_half: [half farthest from the robot, far half]
   seen_from_robot: [seen from the robot]
 # Height fractions: "at a third of its height" (from the bottom), "a third of
 # the way down from its tip" (from the top).

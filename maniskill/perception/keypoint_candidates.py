@@ -15,18 +15,28 @@ from maniskill.perception.normal_constraint import NormalConstraint
 
 Vector = NDArray[np.float64]
 
+#: The parts whose point is a centre, not a point of the surface: the mean of the points
+#: (`centre`), or the middle of their outline in plan (`centre_line`).
+CENTRES = frozenset({"centre", "centre_line"})
+
 
 def ranked_candidates(query: KeypointQuery, state: NarrowedPoints) -> tuple[Vector, Vector]:
     """The points the keypoint may be and their normals (a zero row: none), best first:
     the cloud points nearest their mean; a face's centre (with its mean normal) before
-    them; an opening's centre alone (it faces up, on no surface)."""
+    them, or a centre line's (the middle of the outline in plan); an opening's centre
+    alone (it faces up, on no surface)."""
     points, normals = state.points, state.normals
     mean = points.mean(axis=0)
     if "opening" in query.parts:
         mean[2] = points[:, 2].max()
         return mean[None, :], np.array([[0.0, 0.0, 1.0]])
+    if "centre_line" in query.parts:
+        # Midway between its edges in plan, not the mean of its points: a cloth with a
+        # flap lifted piles its points up at the hand (the middle of the box around a
+        # symmetric outline is its centre, whichever way it lies).
+        mean[:2] = 0.5 * (points[:, :2].min(axis=0) + points[:, :2].max(axis=0))
     order = np.argsort(np.linalg.norm(points - mean, axis=1), kind="stable")
-    if "centre" not in query.parts:
+    if not CENTRES & set(query.parts):
         return points[order], normals[order]
     # A face's centre, with the face's mean normal (a side face's, a top's).
     facing = normals.mean(axis=0)

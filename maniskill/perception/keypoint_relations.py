@@ -37,6 +37,26 @@ ROW_M = 0.002
 FACING_BAND = 0.1
 
 
+#: The halves (relation, in words, whether it is the side of the lower score): left and
+#: right by y (the robot's left is +y), near and far by the distance from the robot.
+HALVES = (("left_half", "on its left half", False), ("right_half", "on its right half", True),
+          ("near_half", "on its half nearest the robot", True),
+          ("far_half", "on its half farthest from the robot", False))
+
+
+def _half(cloud: ColouredCloud, name: str, lower: bool) -> NDArray[np.bool_]:
+    """The points of `cloud` on one side of a line through its middle (its points' median
+    in plan): across y for left and right, across the distance from the robot for near and
+    far."""
+    xy = cloud.points[:, :2]
+    middle = axis_centre(cloud)
+    if name in ("left_half", "right_half"):
+        score, split = xy[:, 1], float(middle[1])
+    else:
+        score, split = np.linalg.norm(xy, axis=1), float(np.linalg.norm(middle))
+    return np.asarray(score <= split if lower else score >= split)
+
+
 def axis_centre(cloud: ColouredCloud) -> Vector:
     return np.asarray(np.median(cloud.points[:, :2], axis=0))
 
@@ -60,6 +80,9 @@ def relate(query: KeypointQuery, state: NarrowedPoints, others: Mapping[str, Col
         along = (state.points - whole.points.mean(axis=0)) @ axis
         length = float(np.ptp(whole.points @ axis))
         state.keep("at the middle of its length", np.abs(along) <= 0.1 * length)
+    for name, said, lower in HALVES:
+        if name in relations:
+            state.keep(said, _half(whole, name, lower)[state.index])
     # Across the part, not the whole object: a head may sit off its body's axis.
     centre = axis_centre(state.sub())
     if relations & {"inside", "outside"}:
@@ -118,7 +141,7 @@ def relate(query: KeypointQuery, state: NarrowedPoints, others: Mapping[str, Col
         # of the band is its bottom): back to the row nearest the height asked for.
         off = np.abs(heights(whole)[state.index] - wanted * height)
         state.keep("nearest that height", off <= off.min() + ROW_M)
-    elif "side" in query.parts and not any(p not in (*REGIONS, "side", "centre")
+    elif "side" in query.parts and not any(p not in (*REGIONS, "side", "centre", "centre_line")
                                            for p in query.parts):
         # "A point on one side": where the side is upright (a lying rope's or pen's
         # equator), not where it curves under toward the table or over toward the top.

@@ -25,7 +25,7 @@ import numpy as np
 from maniskill.compile.grounded_step import GroundedKeypoint
 from maniskill.perception.coloured_cloud import ColouredCloud
 from maniskill.perception.finger_room import finger_room
-from maniskill.perception.keypoint_candidates import choose_candidate, ranked_candidates
+from maniskill.perception.keypoint_candidates import CENTRES, choose_candidate, ranked_candidates
 from maniskill.perception.keypoint_description import (
     KeypointQuery,
     load_keypoint_words,
@@ -200,11 +200,11 @@ class KeypointResolver:
         if query.colour is not None:
             state.keep(f"{query.colour}", colour_mask(state.sub(), query.colour, self.palette))
         ordered = sorted(query.parts, key=lambda p: (p not in REGIONS, query.parts.index(p)))
-        surfaces = [p for p in ordered if p not in REGIONS and p not in ("side", "centre")]
+        surfaces = [p for p in ordered if p not in REGIONS and p not in ("side", *CENTRES)]
         for part in ordered:
             if part == "side" and surfaces:
                 continue  # "the rim on the side nearest the robot": a side of it, not a face
-            if part in ("centre", "opening", "body"):
+            if part in (*CENTRES, "opening", "body"):
                 if part == "opening":
                     state.keep("the rim", PARTS["rim"](state.sub()), optional=True)
                 continue

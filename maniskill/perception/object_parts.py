@@ -204,8 +204,8 @@ def _everything(cloud: ColouredCloud) -> Mask:
     return np.ones(len(cloud), dtype=bool)
 
 
-#: Each part's mask. `centre` and `opening` are whole-object regions: the resolver takes
-#: their centre point (an opening's centre lies on no surface).
+#: Each part's mask. `centre`, `centre_line` and `opening` are whole-object regions: the
+#: resolver takes their centre point (an opening's centre lies on no surface).
 PARTS: dict[str, Callable[[ColouredCloud], Mask]] = {
     "body": _everything,
     "side": _lateral,
@@ -223,6 +223,7 @@ PARTS: dict[str, Callable[[ColouredCloud], Mask]] = {
     "edge": _edge,
     "corner": _corner,
     "centre": _everything,
+    "centre_line": _everything,
 }
 
 
