@@ -74,12 +74,11 @@ CARRY_YAW_DEG = 30.0
 #: side, past the 0.25 that reads as a branch change where the grasp leans 26 deg):
 #: `scripts/pour_lean_survey.py`, docs/compiler.md ("Pouring: what the wrist reaches").
 LEAN_BACK_DEG = 10.0
-#: A press stops its point this far [m] over the table: a thin object (a cloth, its top
-#: 6 mm up) is pressed onto the table through it. Measured on the towel: the fingertips 5.0
-#: mm into the cloth, 6.0 N on the table (the backend's limit is 15 N); with its top taken
-#: 3 mm up they went 2.0 mm in, and stopped 2 mm over
-#: the table they went 0.9 mm in, under the 1 mm that `pressed` asks.
-PRESS_FLOOR_M = 0.0
+#: A press stops its point this far [m] over the table: a thin object (a cloth, 6 mm thick)
+#: is squeezed onto the table to half its thickness, not pushed through (the fingertips
+#: pushed a cloth's vertices into the table with 60-76 N where they stopped on it, and
+#: pressed the table itself where they reached past the cloth's edge); `pressed` asks 1 mm.
+PRESS_FLOOR_M = 0.003
 #: A grasp's flips 0 and 1 are its two twins; a grasp whose approach leans by a range
 #: (a rim pinch) also leans the other way across its closing axis, as flips 2 and 3. Which
 #: side reaches depends on where the object stands: a cup beside the right shoulder is
@@ -325,7 +324,8 @@ class TemplateInstantiator:
             if self.palm is not None:
                 final = self.palm.backed_off(final, held, state.grasp_opening, step.index,
                                              step.skill)
-            state.grip_width = (gathered_width(heights) if gathers else
+            state.grip_width = (gathered_width(held.points, final.position,
+                                               state.grasp_opening / 2.0) if gathers else
                                 self.fingers.grip_width(final, state.grasp_opening, held.points))
             return final
         if value.name == "keypoint":
@@ -575,11 +575,19 @@ class TemplateInstantiator:
         elif primitive == "move_above_target":
             anchor = self._anchor(step, args["anchor"], spec, state)
             target = self._geometry(step, "target")
-            height = max(float(anchor.position[2]), target.top) + state.held_below + offset
+            top = target.top
+            if _folds_itself(step):
+                # A fold: the target is the cloth in hand. Its top is the flap the hand has
+                # lifted and its hang is that flap, so neither says where the hand goes: the
+                # offset is over the anchor, on the cloth where the edge lands.
+                top = float(anchor.position[2])
+                height = top + offset
+            else:
+                height = max(float(anchor.position[2]), top) + state.held_below + offset
             # The fingers stay the scene check's clearance over the target's top too: they
             # reach nearly as low as what they hold (a pen held by the fingertips).
             keep = 0.0 if self.palm is None else self.palm.keep_m
-            height = max(height, target.top + state.fingers_below + keep + FINGER_OVER_M)
+            height = max(height, top + state.fingers_below + keep + FINGER_OVER_M)
             linear = state.last_primitive == "move_above_target"
             rotation = state.pose.rotation if linear else self._carried(state)
             above = np.array([anchor.position[0], anchor.position[1], height])
@@ -651,6 +659,12 @@ class TemplateInstantiator:
         state.pose = poses[-1]
         state.last_primitive = primitive
         return waypoints
+
+
+def _folds_itself(step: GroundedStep) -> bool:
+    """Whether the step carries part of what it holds over the same object (a fold)."""
+    return (step.held is not None and step.target is not None
+            and step.held.name == step.target.name)
 
 
 def _across_wall(left: GroundedKeypoint, right: GroundedKeypoint) -> tuple[Vector, Vector]:

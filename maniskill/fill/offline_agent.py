@@ -203,6 +203,8 @@ class OfflineAgent:
             if follows(pattern, downstream):
                 offset = str(shift.get(stage.primitive, {}).get(offset, offset))
         offset = str(choice.get("size_shift", {}).get(size, {}).get(offset, offset))
+        offset = str(choice.get("mode_shift", {}).get(stage.mode, {})
+                     .get(stage.primitive, {}).get(offset, offset))
         return str(choice.get("rigidity_shift", {}).get(rigidity, {})
                    .get(stage.primitive, {}).get(offset, offset))
 

@@ -30,12 +30,12 @@ def test_json_counts_one_suite_on_one_seed() -> None:
     data = json.loads(result.stdout)
     assert (data["seeds"], data["suites"]) == (1, ["functional"])
     # Unscrew compiles at seed 0 once the torso takes the posture chosen for it; so does
-    # the pour, its rim pinched leaning toward the lip.
+    # the pour, its rim pinched leaning toward the lip, and the fold, its arms side by side.
     assert [(r["name"], r["tried"], r["compiled"]) for r in data["per_task"]] == [
         ("functional/unscrew", 1, 1), ("functional/pour", 1, 1), ("functional/press", 1, 1),
-        ("functional/fold", 1, 0)]
-    assert data["total"] == {"name": "all", "tried": 4, "compiled": 3, "rate": 0.75}
-    assert sum(data["failures"].values()) == 1
+        ("functional/fold", 1, 1)]
+    assert data["total"] == {"name": "all", "tried": 4, "compiled": 4, "rate": 1.0}
+    assert sum(data["failures"].values()) == 0
     assert data["task_c"] is None
     assert data["targets"]["task_c_s"] == {"target": 1.5, "measured": None, "met": None}
     assert data["targets"]["p50_ms"]["target"] == 30.0
@@ -49,8 +49,8 @@ def test_progress_goes_to_stderr() -> None:
         "  functional_press seed 0 (3/4) …", "  functional_fold seed 0 (4/4) …"]
     lines = result.stdout.splitlines()
     assert lines[:2] == [
-        "4 tasks (functional; 1 seeded layout(s) each): 3 compiled whole (75.0 %)",
-        "  functional: 3/4 (75.0 %): unscrew 1/1, pour 1/1, press 1/1, fold 0/1"]
+        "4 tasks (functional; 1 seeded layout(s) each): 4 compiled whole (100.0 %)",
+        "  functional: 4/4 (100.0 %): unscrew 1/1, pour 1/1, press 1/1, fold 1/1"]
 
 
 def test_text_shows_misses_verdicts_and_whole_reasons(monkeypatch: pytest.MonkeyPatch) -> None:

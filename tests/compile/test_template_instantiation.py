@@ -227,11 +227,12 @@ def test_press_puts_the_fingertips_past_the_surface_by_the_depth(
     assert back.pose.position[2] > press.pose.position[2]
 
 
-def test_a_press_on_a_cloth_stops_the_fingertips_on_the_table_in_a_touch_stage(
+def test_a_press_on_a_cloth_squeezes_it_onto_the_table_in_a_touch_stage(
     library: SkillLibrary
 ) -> None:
     # The towel's top is 3 mm over the table: a large object's 12 mm press would put the
-    # fingertips 9 mm into the table. They stop on it, and the press may come that near.
+    # fingertips 9 mm into the table. They stop 3 mm over it, squeezing the 6 mm cloth to
+    # half its thickness, and the press may come that near.
     instantiator = TemplateInstantiator(library, contact_points=FINGERTIPS)
     towel = cylinder("towel", 0.42, 0.0, 0.1, 0.003)
     request = request_for_step(library, "Press", "towel", meta="Fold", mode="pin")
@@ -244,6 +245,32 @@ def test_a_press_on_a_cloth_stops_the_fingertips_on_the_table_in_a_touch_stage(
     np.testing.assert_allclose(plan.waypoints[-1].pose.position,
                                [0.42, 0.0, 0.75 + PRESS_FLOOR_M + 0.02], atol=1e-9)
     assert plan.touch_stages == frozenset({"press"})
+
+
+def test_a_fold_lays_the_edge_over_the_anchor_not_over_the_lifted_flap(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    # The towel as the fold sees it: flat on the table, its right flap lifted 7 cm into the
+    # hand at the tool. Held and target are the same cloth: its top and its hang are the
+    # flap, so the fold's heights are over the anchor on the cloth, by their offsets.
+    flat = [(x, y, 0.753) for x in np.linspace(0.32, 0.52, 5) for y in np.linspace(-0.05, 0.1, 5)]
+    flap = [(0.42, -0.08, z) for z in np.linspace(0.76, 0.83, 5)]
+    towel = ObjectGeometry("towel", np.array(flat + flap), {
+        "height": 0.077, "length": 0.2, "width": 0.2, "depth": 0.2, "diameter": 0.2})
+    request = request_for_step(library, "MoveTo", "towel", meta="Fold", target="towel")
+    centre = GroundedKeypoint("target_point", [0.42, 0.0, 0.755], [0.0, 0.0, 1.0])
+    step = grounded(library, request, [centre], towel, towel)
+    tool = Pose("tcp", "base_link", [0.42, -0.08, 0.85], DOWN)
+    plan = instantiator.instantiate(step, "right", tool, np.random.default_rng(0))
+    assert [w.stage for w in plan.waypoints] == ["fold_over", "fold_down"]
+    stages = step.artifact["spec"]["template"]["stages"]
+    assert (stages["fold_over"]["offset"], stages["fold_down"]["offset"]) == ("medium", "close")
+    over = offset_range(library.offset_classes["medium"], 0.2, "held.width")
+    fold_over, fold_down = (w.pose.position for w in plan.waypoints)
+    np.testing.assert_allclose(fold_over[:2], [0.42, 0.0], atol=1e-9)
+    assert 0.755 + over.low_m <= fold_over[2] <= 0.755 + over.high_m
+    down = offset_range(library.offset_classes["close"], 0.077, "held.height")
+    assert 0.755 + down.low_m <= fold_down[2] <= 0.755 + down.high_m
 
 
 def test_a_press_well_above_the_table_is_not_a_touch_stage(library: SkillLibrary) -> None:

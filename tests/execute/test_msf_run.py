@@ -182,21 +182,31 @@ def test_a_press_moves_the_button_past_its_pressed_depth_with_the_closed_fingert
     assert 3.0 < went < 6.0  # past the pressed depth, short of the 6 mm stop
 
 
-def test_the_fold_pins_the_towel_onto_the_table_under_the_force_limit(tmp_path: Path) -> None:
-    # Fold's first step is a Press that stays (`pin`). The towel's top is 6 mm over the
-    # table (its vertices' spheres, 3 mm each way): the closed fingertips stop on the table
-    # through the cloth, in a touch stage.
-    _, trace = _run(tmp_path, "fold the towel's edge to the center", "--scene",
-                    "functional_fold")
-    pin = trace["steps"][0]
-    assert (pin["skill"], pin["meta"]) == ("Press", "Fold")
+def test_a_fold_pins_the_left_half_and_lays_the_right_edge_on_the_centre_line(
+        tmp_path: Path) -> None:
+    # Fold = Press (pin) -> Grasp -> MoveTo (fold). The left arm pins the far edge of the
+    # towel's left half and stays (its fingertips squeeze the 6 mm cloth, 3 mm over the
+    # table); the right arm pinches the right edge on its top, carries it up and over, and
+    # lays it on the centre line while holding it, the arms side by side.
+    code, trace = _run(tmp_path, "fold the towel's edge to the center", "--scene",
+                       "functional_fold")
+    assert code == 0 and trace["world"]["passed"], trace["world"]
+    assert trace["world"]["detail"].startswith("edge_folded passed: ")
+    assert "the right edge of 'fold_towel'" in trace["world"]["detail"]
+    pin, grasp, fold = trace["steps"]
+    assert [(s["skill"], s["meta"]) for s in trace["steps"]] == [
+        ("Press", "Fold"), ("Grasp", "Fold"), ("MoveTo", "Fold")]
+    assert [s["trajectory"]["arm"] for s in trace["steps"]] == ["left", "right", "right"]
     assert pin["trajectory"]["stages"] == ["pre_press", "press"]  # no release: it stays
     (post,) = pin["post"]
-    assert post["value"], post["evidence"]
     went = float(post["evidence"].split()[3])
-    assert 1.0 <= went < 6.0  # into the cloth, not through it
-    assert 0.0 < pin["execution"]["table_force_n"] < TABLE_FORCE_LIMIT
-    assert trace["failure"] is None or trace["failure"]["step"] > 0
+    assert post["value"] and 1.0 <= went < 6.0  # into the cloth, not through it
+    assert pin["execution"]["table_force_n"] < TABLE_FORCE_LIMIT
+    edge = grasp["grounding"]["keypoints"][0]
+    assert edge["label"] == "grasp_left" and edge["position_m"][1] == pytest.approx(-0.108,
+                                                                                abs=0.004)
+    assert fold["trajectory"]["stages"] == ["fold_over", "fold_down"]
+    assert fold["state"]["arms"]["left"]["touches"] == "fold_towel"  # pinned to the end
 
 
 def test_a_cap_is_grasped_where_it_is_and_unscrewed_a_quarter_turn(tmp_path: Path) -> None:

@@ -89,6 +89,11 @@ def test_what_hangs_from_the_hand_is_lifted_and_left_a_little(
                                                                            "far")
     rigid = offsets("Grasp", "towel", Kappa(rigidity="rigid"))
     assert (rigid["post_grasp"], rigid["retract"]) == ("far", "far")
+    # A fold turns a flap over the cloth: up by about the flap, and down onto the cloth,
+    # where the same primitive carrying over a target goes far, then settles medium.
+    moveto = offsets("MoveTo", "towel")
+    assert (moveto["fold_over"], moveto["fold_down"]) == ("medium", "close")
+    assert (moveto["transit"], moveto["settle"]) == ("far", "medium")
 
 
 def test_grasp_inside_unscrew_is_top_down_on_the_cap(
@@ -154,16 +159,16 @@ def test_fold_pins_the_cloth_and_grasps_its_edge(
         library, agent, request_for_step(library, "MoveTo", "towel", meta="Fold", target="towel")
     )
     assert press["keypoints"]["press_point"]["description"] == (
-        "the centre of the towel, on the half that stays flat"
+        "the point of the towel's top farthest from the robot on its left half"
     )
     assert grasp["keypoints"]["grasp_left"]["description"] == (
-        "a point on the top face of the towel at its edge nearest the robot"
+        "a point on the top face of the towel at its edge farthest to the right"
     )
     assert grasp["keypoints"]["grasp_right"]["description"] == (
         "the point of the top face two finger-widths farther in than grasp_left"
     )
     assert moveto["keypoints"]["target_point"]["description"] == (
-        "the centre line of the towel, where its edge folds to"
+        "the centre line of the towel"
     )
 
 

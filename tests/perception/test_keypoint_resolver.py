@@ -132,6 +132,27 @@ def test_a_towel_is_pinched_on_its_top_from_the_middle_of_its_side_nearest_the_r
     assert float(span[:2] @ left.keypoint.position[:2]) > 0.0
 
 
+def test_a_fold_pins_the_far_edge_of_the_left_half_and_pinches_the_right_edge(
+        library: SkillLibrary, artifacts: Path) -> None:
+    # functional_fold: the 10 x 10 towel (24 mm spacing) at (0.42, 0), its edges 0.108 m
+    # from its centre: the arms work side by side, the pin clear of where the fold ends.
+    scene = build_scene(load_scene_spec(find_scene("functional_fold")), 0)
+    cloud = sample_cloud(scene, scene.instance("fold_towel"))
+    names = {"held": ["towel"], "target": ["towel"]}
+    contracts = {skill: fill(request_for_step(library, skill, "towel", meta="Fold"), library,
+                             OfflineAgent(), artifacts).document["spec"]["contract"]
+                 for skill in ("Press", "Grasp")}
+    (pin,) = KeypointResolver().resolve(contracts["Press"]["keypoints"], {"target": cloud},
+                                        names)
+    assert pin.evidence.steps[1:] == (("on its left half", 50), ("farthest from the robot", 2))
+    assert pin.keypoint.position[0] == pytest.approx(0.528, abs=0.004)  # the far edge
+    assert 0.0 < pin.keypoint.position[1] < 0.108  # on the left half
+    left, right = (r.keypoint for r in KeypointResolver().resolve(
+        contracts["Grasp"]["keypoints"], {"held": cloud}, names))
+    assert left.position[1] == pytest.approx(-0.108, abs=0.004)  # the right edge
+    assert 0.04 <= right.position[1] - left.position[1] <= 0.06  # two finger-widths in
+
+
 def test_a_pinch_under_a_sheet_of_one_layer_is_refused() -> None:
     cloud = _plate(np.tile([0.0, 0.0, 1.0], (81, 1)))
     pinch = {"grasp_left": {"role": "held", "description": "the point of the top nearest the "

@@ -22,6 +22,13 @@ contract_shift:
 # settles higher over the target. Keys are calls as the context rules spell them.
 downstream_shift:
   "Rotate:tilt": {move_above_target: {close: medium}}
+# A stage's own mode: a fold turns a flap of the cloth over the rest of it, so the hand
+# rises about the flap's length (a quarter of the cloth's width: its edge goes to the centre
+# line) and lays it down on the cloth; the sizes scaled by the whole cloth would lift it
+# 16-25 cm, out of reach, and leave the edge 3-5 cm over where it lands. Applied after
+# the size shift.
+mode_shift:
+  fold: {move_above_target: {far: medium, medium: close}}
 # A deformable object hangs from where it is held: its height once held is how far it
 # hangs (a towel pinched at its edge, 21 cm), and a lift or a retreat scaled by that would
 # take the hand far out of reach. The hand need only clear what it holds, a little.

@@ -13,10 +13,12 @@ rules:
     when: {skill: Press, mode: pin}
     contract:
       normal: upright
-      press_point: "the centre of the {object}, on the half that stays flat"
+      press_point: "the point of the {object}'s top farthest from the robot on its left half"
     why: >-
-      A fold follows: pressing the half that stays keeps the cloth from
-      sliding while its edge is lifted over it.
+      A fold follows: the other arm folds the right edge to the centre line
+      (skills/moveto.skill, edge_pinch), so the left half stays flat and
+      pressing it keeps the cloth from sliding; at its far edge the pinning
+      hand stands clear of the folding one, which ends over the centre line.
   - id: tilt-about-lip
     when: {skill: Rotate, mode: tilt}
     contract:
@@ -32,5 +34,5 @@ rules:
   - id: fold-to-centre
     when: {skill: MoveTo, mode: fold}
     contract:
-      target_point: "the centre line of the {object}, where its edge folds to"
+      target_point: "the centre line of the {object}"
     why: "Folding brings the edge over the middle of the object it belongs to."

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f764a75a15e0128f9abb5c6c2d15279784826dc617960d7df0ceaf000d3b6ca1
-  cache_key: sha256:611bd0e7ac95d5f74c3456439d4b50d152ff967372d4160fee5d142c3b4c9652
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2d32fc25fb5b8e1aaa85510c8b1e6b0e7a166357c2b94ce96a702335a2428d81
+  cache_key: sha256:450396959c22838138ca98fb44dea70821496ee467ae8ac793911de6c6cecc2e
   tokens:
     contract: 0
     skill: 0

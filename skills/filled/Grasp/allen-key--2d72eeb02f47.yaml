@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ea3f8ee641e650d9fa8c4a0e9d92bc6154b2545e18aae98b56e367e0c0260888
-  cache_key: sha256:7839c4ea49ad492cc5c196decf73bf653e19cdac970912805bc85fcc3d07b077
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:82773eac2e182de6e7c3e88918b0be610695c0f2fabee9f13a8a606bcc105714
+  cache_key: sha256:732c442f01329132336d5b4fd3c90059e7a4b2dd1ceb7f40ca9f759a96e8722b
   tokens:
     contract: 0
     skill: 0

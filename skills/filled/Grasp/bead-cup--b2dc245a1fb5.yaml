@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5464a083216785e3d9924f6b14eb55cb77ac524796d80d9ea4655f44c9154039
-  cache_key: sha256:5fc7e049b93a8df0ba76d4badd23dfebe5a6bd23489b5f3bcd3250132a8221e1
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d7e3982d05edd85eed3a2c7743784a26b99c48e98180f9e859fca55c82c22168
+  cache_key: sha256:36ca7f45ce25e8b1ae447833fe8d8b59ef7fc9a1a07dbbd7879caa0101c0ec6c
   tokens:
     contract: 0
     skill: 0

@@ -50,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4f82a3550d098f2ffe217d944d2c1dff00f594e54ccf2abfa52df9f34b2f5a37
-  cache_key: sha256:3f69ecebf603719da9b2baa036ab764c79e17998b119748434af7689e51901a2
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:93283f7502daa062dc330d8cb4b14a6c6534ad978cd7ed026fa60e3b136d6243
+  cache_key: sha256:1145ddbe5011b4298f4ccfad79d26e66cff08dd96d684afc88e8d3db7cc019f3
   tokens:
     contract: 0
     skill: 0

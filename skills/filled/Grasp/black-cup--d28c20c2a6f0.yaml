@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:fad4b9035e00869588ed33bf7e640a4ba3434782119bfd0f914e93e797ca8a47
-  cache_key: sha256:e2d01c2fd28f7ae65ec8847d2320831811e16b55783c00264f4448b360658fe4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:69da690c32fccbed2d6ac0210cc489bff4914fa2d6c73d6d9475b39627dce284
+  cache_key: sha256:3b2ddc58a4e72d6cbc7d836b5d76c86a12c55cf7b6e22f0e4f13864398415ed8
   tokens:
     contract: 0
     skill: 0

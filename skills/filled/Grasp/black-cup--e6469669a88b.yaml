@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f9b46f1da0028b4e0fa3bf542d275a345482231efb3cd552da04e5d9c8155cc6
-  cache_key: sha256:130369421392a446bcf8511ad832c13d4531a9118f6db817967195562d2d5a59
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:4805414a2896c77fabee70b8929cafbc1d921a3578747ebe3edb452c4e5de2a3
+  cache_key: sha256:3ee50994620b50afecbaf005039fd6a40d00891bf142bccb7dc1002fb62e9a8a
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d09ed7314d766df6ce3a847ae02201a255608ef392bbd8f229f2599d15b063cd
-  cache_key: sha256:313e4283ea9762da658185986fbcb28059bc99d1a5269eec463dc70e479460e3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5565487242c51fb0c2d0c6a2b62862e484c16da0284bd8d8144c6403a493db30
+  cache_key: sha256:c711cdc9178e13b726de67f03a71b22feb19c921d5950eb6c4d249264945faa1
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:cebecfa3a816a421307e0d5638acf481d0ecd5bedcf91562e9ba8e27ce76c092
-  cache_key: sha256:10d76658e72b6511110d56b387b5c2b7c152950b72d89c15b6c100ee103bd4e0
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:0895208758257c5d3cfd420f6a4eb68cef61c71d20f61fef35edc7bec7ea0a53
+  cache_key: sha256:f8a5d9d7fe48c103b09eb8eebcd427f7377531e9c5570f1d84345bf65d6274bb
   tokens:
     contract: 0
     skill: 0

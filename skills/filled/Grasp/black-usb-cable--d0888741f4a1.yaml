@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bc32f8105dddebfc45258cc51085f4677aa4d344f5792a60522312dc5f9884f7
-  cache_key: sha256:9c354ad1051e55d7d35bd6fe82bfd241f7d75e7229cb656e02ce6b7e23012e65
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:af0617db70d80de79e975791acbc44af51e47abe75969be930946bed50920b97
+  cache_key: sha256:8d18a3b96d6530c6a1870ce8b3361ec6315b9f31425bfdba54ce903140bcd229
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:87f8995fe2261cbd248f2ae7bc3a8dc289ae520913c4eed9a1358bbf0dcdf05a
-  cache_key: sha256:da172a68e57662c2fb1844730d48d1a358f09ec63ed29a7fae1ac913ee985280
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5c52d998fe7aff6ed3ad08e1930f81d5000cd8d32e7e2d406cad486631e39739
+  cache_key: sha256:c28b5db4834bfc7aedee2eaef696842b14db869ddd2b2303d759d88dd088f2dd
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:87d5d8017616f396999b412458568806150249202ac8e02c53eaee9eac5e7972
-  cache_key: sha256:0866baa416b6d6761b3afa418d637892989bc4e1346b5f56811e597e004d61be
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ca98582fde3fffa544d3a6f8f9ec43d277bc30d3de0bbfd5c503bc02998d02d4
+  cache_key: sha256:0b8075f9555f7103dc40dbd94a2e7d4f6c0dbe3f80c83d8581f473100cca406b
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b240a8bba3bcbe5401f6ca576050488a1f108c77fc3a58a527532e334eaa5534
-  cache_key: sha256:a9d6b2e76f13072db1f6cc971f6d4cd7b51c1baca9d0bccf88e16bb671e7619e
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2ab3be5c7f7c6a4b3a01f01ba90770f047df698eaa4aace89cbbe6e145a8f9ea
+  cache_key: sha256:2cf96b3922d929c443a38f94ae3ae7b2363f3bbe05f7632302c10040922cb45c
   tokens:
     contract: 0
     skill: 0

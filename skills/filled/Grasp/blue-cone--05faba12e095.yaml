@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d69bf8feb8e1b68883d17335ff0133dd580ac0c1ce8362da0f85418f03712e67
-  cache_key: sha256:baa715bf68854235e903b24cdee964ef745f86027556f225229e0d65cf97e929
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:631028cb18ba81da11b5d1ec976d1c610ae9251d8d71e70cc4f089fdbaa0dc90
+  cache_key: sha256:1dd01a67727a0187791881df628c6440a8d5f5c929cb16ea204c4e35c0fc2a34
   tokens:
     contract: 0
     skill: 0

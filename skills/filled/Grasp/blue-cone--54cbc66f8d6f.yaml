@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d69bf8feb8e1b68883d17335ff0133dd580ac0c1ce8362da0f85418f03712e67
-  cache_key: sha256:ea55b7ed46228154b33be48e6cf03e283ace09c40ea581dd78b9f2594394aa99
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:631028cb18ba81da11b5d1ec976d1c610ae9251d8d71e70cc4f089fdbaa0dc90
+  cache_key: sha256:3cddcd1e256bfdf4fe5304e0060c08e9ecf2ecc8d6624523cee0c41b28e54ba1
   tokens:
     contract: 0
     skill: 0

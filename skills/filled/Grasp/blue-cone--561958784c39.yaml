@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:eabef8257dc50b1d7314da3b96f2048c53b73327edff170af394d61fcdf95fd2
-  cache_key: sha256:bc66a0d073981cba2d2349e9e04da62bf23dfdedf29a2723adf77d45663e0162
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bfb5e55c09eca2f8d54026647424f68f4ce60fe4ae0aa235fe21e3c01285196e
+  cache_key: sha256:3a370250cc1427ba5fd19aad39e01feec3e00ccd0974c26d264aacd4a2506ae4
   tokens:
     contract: 0
     skill: 0

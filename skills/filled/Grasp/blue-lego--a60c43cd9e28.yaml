@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8a18ba05fe187d9ccd6d5f597f757e3082fec85b15d83e184d95ff6106d489d6
-  cache_key: sha256:859e1b812ab0c2960d7dcb2938fc35148357e0b3a82c927f2a36707b4cf05934
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c6e4e01bebac8b67003399335a4337fbcb1d0a0bc9ab06ebb6c54c393fab4387
+  cache_key: sha256:20aba12b7b2c61fa1d61ff9fb59869f33c68d9f876ad9f21cb345ca8e5b413a3
   tokens:
     contract: 0
     skill: 0

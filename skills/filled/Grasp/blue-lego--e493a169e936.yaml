@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e7a6e9912af98d1e4bb49e20e6467b2b23a558e2ea57db8193aadf0577414b79
-  cache_key: sha256:d8d3110e388cef5976362b18dcb8452c73144650770044403edba6eed6d20bc1
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7fa47a94178ca3d74a9b58c408ecf70a7aa39ba4be7121773efee95eaff0995b
+  cache_key: sha256:95375c92fc38254608be4a3bbaf72d0473a11d0e3d3151e07241a0951fe1bf89
   tokens:
     contract: 0
     skill: 0

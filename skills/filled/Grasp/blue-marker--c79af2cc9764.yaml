@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:fbfeec88f5138fa47f13cbf758dca47236af5fbfdff79ae56734d74f2e6eb240
-  cache_key: sha256:1968f55c9ede3fbd24b4b1baf20b3fab41419fbeba31be36b983569207581fc8
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:da6585c471924ec8604c5ef0455ad3697576a9ee42b869f58129eff6cfac8802
+  cache_key: sha256:24ce4ddae349cefe34607ea6e339963d7fb0fcea2ca6fdcbd42f21fe098e33c6
   tokens:
     contract: 0
     skill: 0

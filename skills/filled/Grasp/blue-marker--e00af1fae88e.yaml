@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bb97e9c9df3f8e4cbe91f76d378d6339b94de4a8a274b9fd886c59466c12a1c6
-  cache_key: sha256:fabc8c2c2822aa18bb1a77aa2aa26be5150e5552f8f67565e5f2259870694827
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:328be7ebf198e938dc82b749864475170cdad546e0870f1d04ad8df5682280b5
+  cache_key: sha256:24d597886aaeb95b1911073a829d4b28abf78d11422b8131bbe2c2cffc0692bb
   tokens:
     contract: 0
     skill: 0

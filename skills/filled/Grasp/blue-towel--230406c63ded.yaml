@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:2a3e05f54d0206a737d4bb5d3f709cc0c2586153e5cee4da976920dbc8595986
-  cache_key: sha256:9bd2ce9cd53d1be82bbb8f65e370e2170dc74b516356e5f54cf8d88b051c91fa
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:338e1e61274ccdb77f6ad1e397e23512610473f6dbe0d191ad09784f44c78432
+  cache_key: sha256:06d4f63ec2e85ad21ee2177aa3cb55f597114c15a5d69a377c1937f783c24898
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:71ac0570074022cf2728f29bb03174f64664dfc6d1968b052fdad64d56b55ef9
-  cache_key: sha256:17471df4a083766fc4fa8e7a8019a740d8b18b32052ff90e98bbd7a6290de8e0
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7781be0aff8469a72c8ed275dff164c659b0857a9cc6a34b7dc84e884d0a7d77
+  cache_key: sha256:f116e35b130e01a899e4039988a2c94ca6cd385588902eeeb81d74a3e1966e4e
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:86cb17b4717d918c895423a8434c163abeed4b9c2c2e2a81f0a07dfcfaf71f79
-  cache_key: sha256:08cc50310af4882e70be1486d7f2f5d33cb3fc59cf4fab2e3b09ff89098a705b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fc26657c67ecf50a53b17ec80fb79c335170f08d27a010bb883e6354061a8af5
+  cache_key: sha256:f606718d1c0e27415f964e4feece92e755ad544fa5ea058373b85a60b2bfba03
   tokens:
     contract: 0
     skill: 0

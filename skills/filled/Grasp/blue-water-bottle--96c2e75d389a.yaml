@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:34628c8e68079eb1fa83c2bc22ba4d64ecc67b6ca3af658338162f4663839023
-  cache_key: sha256:ce854b27f5f935b62c7e4c6f8603913608548bcccd23f0c97fb5b7316d9751bd
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:651f806203dd8f535534ef2f8aa8beba2fe0097c9b1143ed44d136e698a52676
+  cache_key: sha256:a50c278d67be265266f42c624d61c16c13de282e7e1706c88d6fd3aa79dbfc51
   tokens:
     contract: 0
     skill: 0

@@ -50,9 +50,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:25ef25108500cb26abdb69277abdce57054fe2c7b28791afcb7b856194cb5ff8
-  cache_key: sha256:0e73a0da1830ab38f055b6d996d902ee1e6ee02161ba008e588aaa4f56bf388d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:45cc947bba26204b93b744124b03ee3cb5d8483c7386b90ca3ae70d87fd9693b
+  cache_key: sha256:af2f081b327b807ae541f2a87361ef24b5ab89adb2e4250848a9bed12c07084e
   tokens:
     contract: 0
     skill: 0

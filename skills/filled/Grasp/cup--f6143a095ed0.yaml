@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e252ee7a2d85289e70e5c75f69b8f66fee18b95842aae3d26ce9f9f2c8986899
-  cache_key: sha256:7c2787635485059a5a120711678165bdea9aba2e398421c6b902f8e75c9b7063
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:700385cecdeadf38a8760f860a0edb3dce21ac3e6b60848a58a04a9b3ec039d7
+  cache_key: sha256:7d117d6969f0dbe3bedb8881c94a3899746d5f03f5502aa8a8e085eb780390cd
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:abcd4d9e6bd61ba05bc9a82848f4dee365639f36cb0dd9ecc7e664c4e0cfa7a1
-  cache_key: sha256:c9a180066a9466d1bf29b9a59b42b07cc178291c5b8a3c965649d34cca9a470c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3d6c7f019085cd68805fea427210773c162cb5c27f417f31a57dbae1914803a2
+  cache_key: sha256:52805ad03a97e95bbb1283af9b308d35161ccd74e83f3f9c2f18f412389608d2
   tokens:
     contract: 0
     skill: 0

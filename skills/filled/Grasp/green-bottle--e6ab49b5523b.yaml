@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:cc02820e5e3cdf6bcad8620ae802d6c4284429a48eb5fce55b1add89c91a73ec
-  cache_key: sha256:12a6777ff1ba86a741b9d043ea14068acb3577631d1a390dd88d29f8d6f0f690
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:40b81d95da2da51600ca0ab1cfb3297a818f91c36b236bf6e3df39271e4b7f09
+  cache_key: sha256:9a0731e4922701462e9c6e1749cdecef4d0dc27ae0f322e9025cfcb27f036f8f
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8974b329ac804bcc1753ec860add5b06bdb61e3ca91121e9c2e06bb6ca606f10
-  cache_key: sha256:95b869b45cf7c282fb7dd2e3f640f5f6c1dde03d3569230610db571d1626a6a5
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c91a6b34555f7b3903b392537be8915b9d2f251af977c08d57df2133e7007ab1
+  cache_key: sha256:610e71cdd65fc28ff2ea1bc6433af435e387127177cdde83ab333d45da380521
   tokens:
     contract: 0
     skill: 0

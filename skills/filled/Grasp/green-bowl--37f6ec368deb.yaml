@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:eb9e80fe2c4854eab3b42eca8f5d434741ef0ec98263c188b90c01d52c7b79c1
-  cache_key: sha256:dec2a7abcb35d98c51c76fbbf667b62777389f056eecaa40ed0c771d51b6138b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b6277a5f657a835961806758a46f1d65fc4cf9b7f3c913887af104eb9283146e
+  cache_key: sha256:6925afae15790405e26d20751e79d0a28b0fdc25d959dc1fb6730b7e95965c9e
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4014390f3d4a20a6294b0debc912f263cf555edd13d47d61a530ea667825077f
-  cache_key: sha256:19d9122a81020a1b5bb48d2bf53bc70f858c6f5925127372f040158fb9cf70a1
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a8f95bf95e3334f0c0efcad14658ca94d9089d1e73fcdea65b1c7c35c61e799a
+  cache_key: sha256:39d977efbd2257f6d6a4610f27f29bcec8e0fd4644ca47b86876e6cf2c0798c4
   tokens:
     contract: 0
     skill: 0

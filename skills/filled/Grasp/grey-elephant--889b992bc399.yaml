@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5ff4b3207bdd2ddd7a835923bce95d73ff24663309e11ef92f9f58aeb2dc7a94
-  cache_key: sha256:82d36ce316b32c466cd3e4b506971ba2a2be3fb7e21b8957e82cad054e4e68b4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d8c642164262004802c80089047f4e168b05e83a84ddd132da9cc4bd7580ae4e
+  cache_key: sha256:5cfe2ea12651b20f1d7629210e321558858017f23badeae3adde1fb56cd846dc
   tokens:
     contract: 0
     skill: 0

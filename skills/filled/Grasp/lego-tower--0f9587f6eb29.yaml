@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:900abd92e261415ae0190458c52ba5ec650c494ecec87686f4cfed5a99d8a69d
-  cache_key: sha256:a7fc83d06a7ca99376ef2eb3b75956f9d2375b142f3cffeaa67ab5284da8753b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bd6c9a5684c7801cf9e052858c350adb75ae8568bdb499f7e39f7a938116f958
+  cache_key: sha256:ce978320d114da240102ae36530762da142cb2dc20422059dc5b854e47d6f960
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:713771a1ba5d420c4d21d8113d88fe836744da0d43fdc038f5387402589328d7
-  cache_key: sha256:7d4cfc929d2e73bb744efe639fa0df213a1e3753475ce0af7b0f63eb4d603691
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:02a461dbc6a0682b6aeac73459c7c7d5aa855d9b04a8f1c945f330cc390bd3ec
+  cache_key: sha256:60ce34da18755243197dc3e81000d90d7f198669fe59c899261703fe0932c873
   tokens:
     contract: 0
     skill: 0

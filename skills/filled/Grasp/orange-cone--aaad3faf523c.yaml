@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:61171986b5f5038757a54f561a1f32f9917981887c476e947ea51ecedadc2972
-  cache_key: sha256:ad5242f2c17cb2e2f7dd13d053b475fcdb82f0a1196ac08f27f1435f459128f5
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:575e9f4096b9babfd7504c25630cd39cffd6dc790c2c079005fa0750d8e1d8ea
+  cache_key: sha256:857a3c46dc8e941e7ffa70af9077ea964349e383bb7c21a82881062e14e2fbca
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8d052d1a34c3d877ca9bc0fac91fcd85a5600874b3910bb2c67e0ad92d3f8f18
-  cache_key: sha256:a5bbd5ced71e9c570acd66fe42e28b99267024258fa5a9fde87f575ade57a5a3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6a917201597177ff7b39c41027c31e05bb4bb86471fbcf8abce8a15417c1beb2
+  cache_key: sha256:5a8047ff8ed7fefaa458b7d49bc29c90ac0417c1a0223212754d189100e216d0
   tokens:
     contract: 0
     skill: 0

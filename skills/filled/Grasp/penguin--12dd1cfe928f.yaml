@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a368dfed482083e068a90cf705ecc39b09d380daa07a22bcf6e3d5ad15eae874
-  cache_key: sha256:a73efb767217c91829d67c6762dded2bf4b97b3a2f6d5a881f5de216db9d15f4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8ef5ad9b0c5449d56569a9ba462b74920748aeb37555e4e2fa7c5fe00c32d65e
+  cache_key: sha256:f6ca81dddde64a279db460fa016ea624ab116bf4057887649b595a51be5a550c
   tokens:
     contract: 0
     skill: 0

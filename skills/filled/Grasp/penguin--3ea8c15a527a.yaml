@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e426838e8ed561239b904e799994fc77b49b57f2db2db564f762bfc590dafe8f
-  cache_key: sha256:2deca298eeda789494428efdcd4561f5332b89226a226f3d41a0c35bce4d8676
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c370a36944f803a943f7cced455cb608b728a01a84cd635374939223cd1445b4
+  cache_key: sha256:0279091b29a6bbb3ec145d49e3ca6c68da137e68abb76f4f14a18bbb5d0bae6a
   tokens:
     contract: 0
     skill: 0

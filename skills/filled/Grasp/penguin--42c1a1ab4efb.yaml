@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4db1a8f987500ef8492a409f1165762c80ac513fa451511eba569af5e2135abf
-  cache_key: sha256:a9d3075d748a97338af56a66788f5579aa8fbebf0863226c3065ee228d116104
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ea9d7d2182acea196c0befdb64d2264de961b5a1da976ec271742fc4bebd88a8
+  cache_key: sha256:d947598e7ca95cd685a14a74a8affedfda73eca3413ee7de803f5428570f95b5
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:502effe23fa0d12fa57d3f6de9be271aefe10c132ccb8e13d25f15b86185c72f
-  cache_key: sha256:f38d4ab50e69b2b09e4fcf9ea65283eb62b424d780fa4577dab950a274c7b833
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e0972143356dd38bd5a27c4431eb256b44a66d7a0646b816e4e1d9067db76cc1
+  cache_key: sha256:501ad2ab732fc63f13a32d5ccf746fd45871482a2425a454adb450ea4fd397f0
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f346b07fa0f4a5a1fda98a48780379589aad7c9d00f7718365ef74641e226cf7
-  cache_key: sha256:198c0da6b7268ad737b1eeb9f0ee0d1cb2617e584f88f3b5fe692327e48c73c4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6888d795c125b68adb1c55f3533efde1829c06805ecad2622190de368b569a36
+  cache_key: sha256:81c6052495223afc858d858cdca7a2eb3e0d0c90aa2767aec70b1205f31578ea
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:77d40c97dfe8e3945f51752d385f35c7368284c12b015d17bb74fb74babf86fc
-  cache_key: sha256:8b73bf59ed1f7d9798df1e47e55001d18942fed16992b96514c72f90be85d470
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e147f1fd070ae45a035ad84a44f5d47b70867cae58dfa37a261bf968e78a2546
+  cache_key: sha256:b12d684a98b97b6a4594e1b79546289cf08428ce1c60311e990921eaf4ce91b4
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:1653433accafaa39bdf1fe6c502aed66681398a810663d106132c75fb8cda324
-  cache_key: sha256:eebd3c0809d1388903d13578621f1f2b2d46d6e332c84e17f9aedb162e56c615
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1602bfee5c7898341e6efe30818547f71be2f87dd0fff701bf39648c007d43ce
+  cache_key: sha256:08a6c04b1bb28278cdc28c6fd82255b842f27795bb8bf4a10e1c1f486255abdd
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:72c01e6ef89617529e211bffbf82a0c7fcd9e98ac4ec554110e94d4d0fac3d6e
-  cache_key: sha256:100df69efd654505659cb2f6f6953a57732525526a7fc7d8383cf97c65555287
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:84b8817b124c3661091104c5064d1250b23d7ff96479d03c8853e391dd60fa0a
+  cache_key: sha256:9d9d2e5ea4cfcdb108dbcfab8e9b3bccc19e20c09bc593cd965453e5a692b42c
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:634854ad66597394b36281ec20acd25f1a222916c359e3567d4482acbc16ffa0
-  cache_key: sha256:c66ee9f3dbee8987a2270ac554a1c9b4969b8a1a3ec302f68af332de50899c11
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:661fbd0b44cd9a61b702450eff785877a3de8d8f64f8d53d6ebed9aaae0c13b9
+  cache_key: sha256:08ca8ccb015fc6fa3800cb6baad467b963b5f7cd9bd33936fe4d9b41a0fe6454
   tokens:
     contract: 0
     skill: 0

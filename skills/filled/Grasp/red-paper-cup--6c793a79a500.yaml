@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:85def7c01d9c8d1067da3a12e7f413d55c4e37550c2c2bcd40a734e09d76204b
-  cache_key: sha256:2ba503b006038869209eb48b1c33fb4d55d278f9acf207bdb3155f1d50be2717
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a72161ef2733b9b3931eb95e8804569f650ddf1d15b4e8de7c8e6c3b8018b14c
+  cache_key: sha256:19d35502f0bd8e00c369bcc7719384c5cacb5f08524f744b228816057cdedb46
   tokens:
     contract: 0
     skill: 0

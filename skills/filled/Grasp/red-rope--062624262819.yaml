@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:0724bc5ce8f227458c714e0c6edae3f715b04c22dace9e0e251142291df5d3f8
-  cache_key: sha256:10be5f5e23595b9b536f596d5626aaef5afe447e694c0f26a9d30d9a60229fca
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5f30782b7ab2b2134a77e2994c5acee36d5b1415f22edd0b8a634ac8efd0090e
+  cache_key: sha256:e6c5bb9ef99ac8016f7e9a27000ba283dfd08b72f95ccc4272d59d1b2914537d
   tokens:
     contract: 0
     skill: 0

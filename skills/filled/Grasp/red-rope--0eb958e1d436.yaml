@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ab48e42729f41e0b13bf9fbcfcecb17bfe1c2b194794a166e5d9013eddb301e0
-  cache_key: sha256:e707a540515134b64edbc7352c537bf590962b6ecdc409af8e771277b1d930e9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1fcf3e4724fee11278ddb7a89bef8ac4c1e1cc27fa0c28629417a674e8c98f19
+  cache_key: sha256:89fd0a620533906dc94d147e52116ceb32b16fda7bae075a361beb1a8966b60f
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:450a1b86cd6cfbdfb60c6cf35f1e4fa3b018353460fa6c471811a84188cd8b32
-  cache_key: sha256:a8c2cb3b3aecbfbce4a50b4781628788b9e80adbfaad86f2727bb2f092ba6077
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6981a115383fcb141dbdd6428ac263de2dd9fe787a8ad4957d2ecb1590f3ba70
+  cache_key: sha256:464bb31f4f2d5fe87989217a27cf9f118a51de7eba5b23e482d6b494676779cb
   tokens:
     contract: 0
     skill: 0

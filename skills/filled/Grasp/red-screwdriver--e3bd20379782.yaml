@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e0215acc9c56a19da140eabbb3919186ad2ec84c4c0d8c143fec0a343fe6b09d
-  cache_key: sha256:2992f8baaf9c947aeb74e001dd87b1fdd064782a1c475b9e40eb7a5e0a53818e
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a5ba7eeded30db61e05fbad209e99dc590493cb3cfd7f76f7da15fa57b917a43
+  cache_key: sha256:a0c188ebd16d57214d5b6d8ebe727f551ee7ccbeeb4f1334a67962999bc6fea9
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:abb40d37cfe6ab28ac9aea2097f3c8b30cd4c63804a277e3ff70726fde435261
-  cache_key: sha256:05c812e5969de2d19d9a6f807c47b8755112b16b49009afe63949409717856bf
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d928b15d5369e28a37b7ead98f820860e029f8df2e62b8c05f4a27786a7ef170
+  cache_key: sha256:7947dc21fe0e4c69bc956fb848b8c124354111dbc291aa1d3e417dd2f34da56e
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:76764defc5f7cca2acfc5b13fe94b7af7a00fa7653efc668cda4160694aca098
-  cache_key: sha256:3e33b2e41f4b3629ab5c3b98c831b108c091f58c0336aa06b0e08b9fffcc6255
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a8e1ef62e51ab495aa6327be75c66bd2ff502de854bc0bf5a77e8844ac560456
+  cache_key: sha256:7d0d8755eae751ca68c0d3420ec3a6b2f3e3c0a758ca26bb8239f7dc9b7b1cb6
   tokens:
     contract: 0
     skill: 0

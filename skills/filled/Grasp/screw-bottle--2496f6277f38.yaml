@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:c46237003fe22e63ec0dea4cf4e71ece92aa09c81cdd97792b77345bdd7db072
-  cache_key: sha256:891d28014d02c795e74271323115b50e1ca4a24d8dbe58e67ac8e447171d9623
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2c070f5350c2064162a5a17c410abaedbd9d1abf8bb4b938f570618368e28e44
+  cache_key: sha256:58c569c500d6eb471d3110e7d11f112c46ff4952a699e1043dab44c21f1c2176
   tokens:
     contract: 0
     skill: 0

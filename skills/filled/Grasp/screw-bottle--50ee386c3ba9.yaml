@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8cc7edf690cb0e2942331a18f7c67f21b95247b2c92269ce1dc787eb434eb880
-  cache_key: sha256:38ab66467d2a5a12beb4f5a963f0f70fca8969b8a8a6eae8139fb7d3f87d7d94
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:50f77a54adc5f6c6e97c5d73281509fd9de3f11cbf54598da89dfb620084b2b1
+  cache_key: sha256:24dd0000da6f3d2f5722283612a558af1f64e938b4759f4f7db6ae00564bc0ce
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b1448b6d9744534bad514e704b5e7b52d5c4b59665aa1e0158fb39131d3a23c0
-  cache_key: sha256:934f5604f890eb33980c2bd482be9cd13cc7e6d0089c4c676402dda76ad454b1
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d2841ea0ae299ec8bdf3ed7fc7e507f448f1f29c40aa181fd114677d0f241682
+  cache_key: sha256:65fbfff9f43485c925ef80d944bcaff9ffba0f80ff3edae124e7a153b2dfc943
   tokens:
     contract: 0
     skill: 0

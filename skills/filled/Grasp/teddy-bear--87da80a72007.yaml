@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a641d2ecc709c74e6cf3ac30b29802572556ccca7b7b8282aac140f01db75b3f
-  cache_key: sha256:1c89c8e278cf96d0336536f7a46bc95516deee2722d0f0d1f57a8083af3f5895
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fedc04801933eb5bb97b174f5c282b7032c5b3f713497497435cd9d706d6b32e
+  cache_key: sha256:a4b861d7d1b3de340ee83f5d1ab0fc50bbf82d50ea327bf6fb0e0250aa84b117
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d9d33a5f4ca70b50c3d4695ad766751569ff2a279f7d45c796e65e2b7acda43f
-  cache_key: sha256:227c9f6f09a9d2e522efeac6f3edd6b5fe8a6ad67d125292c12a903f429bff79
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3e47b09c0a6638e3152c5a063ac9202f1c164e50bf88117405fe85cc84e5970e
+  cache_key: sha256:8ebfef1dfa39d2cb767982326064e92d7c20dbf78e305a19689453b0c742a922
   tokens:
     contract: 0
     skill: 0

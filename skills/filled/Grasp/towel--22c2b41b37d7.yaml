@@ -20,7 +20,7 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: a point on the top face of the towel at its edge nearest the robot
+        description: a point on the top face of the towel at its edge farthest to the right
       grasp_right:
         role: held
         description: the point of the top face two finger-widths farther in than grasp_left
@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:405f292e5ce043c488f9ace3920571d836a5ff94d9466bb7ff8b9a18a15097a8
-  cache_key: sha256:1398955a834ff93da467a8a1f5b19c7e28d36cc095e900d0a78c7a598eb9af90
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:479961880144c9f8862df1898e6e685b40e954dc204db69eef36c17bcb81e83f
+  cache_key: sha256:dfe65c77b8aeedc7eec8d4daf0998e3b1f0eac988bfbad4dcbba2ba381d1dbd8
   tokens:
     contract: 0
     skill: 0
@@ -57,6 +57,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''towel'': family cloth (name)'
-  - 'need MoveTo.edge_pinch (moveto.skill:49) decided grasp_left, grasp_right, normal: MoveTo carries the grasped part over the object itself: the grasp must pinch the edge to be folded, not lift the whole object.'
+  - 'need MoveTo.edge_pinch (moveto.skill:51) decided grasp_left, grasp_right, normal: MoveTo carries the grasped part over the object itself: the grasp must pinch the edge to be folded, not lift the whole object.'
   - size large; contract normal upright
   warnings: []

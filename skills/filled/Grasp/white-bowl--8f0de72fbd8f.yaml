@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b17f7089b9c395567ce4d093073e0917219e94ca858da846e973c9686c6043d0
-  cache_key: sha256:b8aaf253444e17a7c796f97c5d1fc85e4ef03c74a5133b4e8037086303d396c7
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e865c8709dc749c02c3310c6b66649720d337740da030acf3c3fff7ac3d353c3
+  cache_key: sha256:2a6f1c0cab0e57e1d82628872fff6114cb57a6c8dd5f016ec1ef60ec8f9fa9f6
   tokens:
     contract: 0
     skill: 0

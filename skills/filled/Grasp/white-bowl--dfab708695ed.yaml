@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d2bb98a5f25cf08304ad2efacceec4cb3e95d3af19f62d0b5512b46d41996a63
-  cache_key: sha256:2dbfa120b124d9ab2c3f9ffdc238f23eb741495b64023a79ef89b1333946ca9a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6b10bca98e0bacbd2c15266b3f8b13f89db45299f426437379dbd95ec4eed2e4
+  cache_key: sha256:48a8baf2aa8b36fbfe1ca860d7a6c4cf621b27e02fba66b4fcc5c5ed29b84238
   tokens:
     contract: 0
     skill: 0

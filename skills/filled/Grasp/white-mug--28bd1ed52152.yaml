@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bcb96d15069d2cf811ae5f2fddc2b118d3e1901f82a25029a5f6515f2353f4d7
-  cache_key: sha256:c53a25edea85fb7f22afd8f4fe3009443279e49959605a89d6337ff22d951eef
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:307c4d6b212f470960720613e46f4a2e4e3d94f1f022f07e04a9b05323523a0f
+  cache_key: sha256:367e44a17ebd2d2eb4b957dfdf87e662403d0fe49502d176e5f016863f22e638
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:2ae2d8e7ae6bfb517dbc6e33f669b5edf02e0023340464e790400d6df21d3dcd
-  cache_key: sha256:d6a34659c52454f382688ea24d3cb5fecdb101f311c9b923a9ddc5e0cf1f174d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ed0fc411d29b31089ea5a6c5e8944f91b6bdee31389a4679a2876634f9f1ff16
+  cache_key: sha256:b278270238153bbc979d0c3ba939750f55e94b11813d4966d00ea049be5a47e3
   tokens:
     contract: 0
     skill: 0

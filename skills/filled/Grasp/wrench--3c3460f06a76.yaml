@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:39187e4a67e19a4c5754997d0a734165262bdab220e0930733ebbdf13915f705
-  cache_key: sha256:2b25ec2635c80e01b23e8ffb5b2e852807677326fdd7c3591c6dc0f0ce691553
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:69784bf8c7fadb927d1a6ecf2b1b22119e731e9c8f6142f30cb82a58d74f7343
+  cache_key: sha256:d07235d6f7efe00d9e7ffbc0dcecdd04e2d66c764076629781f190ed95b67282
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:eae3c33c6acaa88569bf54d74e39aadfb08e973765666eaf5088b64d8f2b72ca
-  cache_key: sha256:20d4c98c1da9e569f9fb7b10e6afcf827355c4ab738cfc4d4b710d04bc48ae48
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:57f6a961d351c77b57489cf32dd545e599cfe7758b232733e64c9383e9ec793b
+  cache_key: sha256:839c9057eb5bfcdc4953501bece670694314470de10d7852e4a7f74e6cf21ca1
   tokens:
     contract: 0
     skill: 0

@@ -47,9 +47,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f4722149e35f29707fdb6f0739b5f374db734b40bbc82b59b12aeb07d2792a74
-  cache_key: sha256:129cba4004ef13abb60d3c3fd35d3b717a1160b5efd73424029ca1002787d048
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c6a10fcb1f1fe02a819476056188c9b6dfab57c723d93cddc6910547cd0a4438
+  cache_key: sha256:b1948873b51d687edf5dd5f022b6ca2fdbf13c5aadae1ce3a1abb9035ec0fa76
   tokens:
     contract: 0
     skill: 0

@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:90a2bbea49f1acf6b503082575f184b7a4404fb47c1b3ae453a27150af30d374
-  cache_key: sha256:1b7f6396d2859f1a705076c9028c92d8a1caff1b4c50a51e43767a24cb7a2d41
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8f528ce6b72857e891266ff1349d2a6c1f8712173ccfc2a9c1f27ccfb003bf86
+  cache_key: sha256:2ec80d2eccb82a644d5a1a46d9c23f2e47c764a2540a0f83423b0098ad5ee886
   tokens:
     contract: 0
     skill: 0

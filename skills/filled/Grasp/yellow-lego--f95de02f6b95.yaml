@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a5c2aa8286cb2ecd674b24e5db4356d73bcdcdf95bfb3aff27f6fcb1f6b6abef
-  cache_key: sha256:a48a5d71492928ff2f2782042852c1668c3406badf8a83acd7019c37972b63de
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:568b308a00c75a8474653940c17cedd639b31eab2e1abdc6dee0b70cfb855e45
+  cache_key: sha256:421402c5e0afbf9f46edc31fe3e5ac7b9a9c85e8fc89be8efffc00a996c67122
   tokens:
     contract: 0
     skill: 0

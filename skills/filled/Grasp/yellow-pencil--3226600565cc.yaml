@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d57319013767e2ad42845d5ee5e9c7f2c1b1d44c367488772e869217b11e4002
-  cache_key: sha256:82cc3f7bb1c1f5a4a87a31c180e1fc4b3c13433089bc6d0eeecb99424637f6cd
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a0cc4188d4efe5a9d8c01f194e33c67464177d7409a7886a59f85a0a179c822c
+  cache_key: sha256:15e38dad8d1d34ba1456ca6d65b6b6295c3438d69c3b0569703ae33c35311dda
   tokens:
     contract: 0
     skill: 0

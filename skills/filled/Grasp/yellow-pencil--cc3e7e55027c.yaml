@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:759c8b87c9024a29ce7b5417ed1d161a695d843b269ff2bd7a6c0aa50a931c89
-  cache_key: sha256:e4e117369ec72813a73a2eca79f0dd312b732ec3fa24683da24b79cf462bc0a9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:90e913b1b9facac3cbdab90c5c54cac7b187b1dd0ab9fdfc434583c62f4e7844
+  cache_key: sha256:351c5335d9ab1f17bcc6c9fc9830485ff11a833d2b47d794497b568425049676
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:581fef989c3b15660f43a7b91ac8a7b7675110aa91b0177682fbd2e3f8759039
-  cache_key: sha256:0c0388c7076d7ba12ecce0feddca8b8855ec5cfbb8b43527abd6a59f5de8c54c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:67bd75bffa3f27aaf4ba6370b2b5ab8f86ef0fc45f6f449dc960d39b795e132c
+  cache_key: sha256:8df86dc2d95447233a163b3bb12d7c517b8aac304a4d4d54dc906e24bf7e53c5
   tokens:
     contract: 0
     skill: 0

@@ -46,9 +46,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:aa070786c296ee130662776e7a2d94e69abbd2592394af425aa9cd98d3d8493c
-  cache_key: sha256:2e447cad8908c3821fb3eb15bf6a07f1d939e1bd07dca335091d2b66e6351a42
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:58183b50010d7154567a3b172b9ccc003a5304ef889a8e4f00ff0da4b19663f0
+  cache_key: sha256:1953dcf6c39bcad69575aa03832c97bc969f0e6c389358c20bd82ff98b7124c1
   tokens:
     contract: 0
     skill: 0

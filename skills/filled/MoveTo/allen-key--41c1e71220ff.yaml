@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b23e27fa3a455340f9d759111fc1795e28426a5ee2b2888382e119bfdc41728c
-  cache_key: sha256:10e6feeb9219460de9ce607766da2bb0a46dc2607a5dbc1903fc2e4d269cb5dd
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:0a60141a37289f0c5c3d36be372598be83b1a198012d00357aaae8bb16a28678
+  cache_key: sha256:b4a8d2433fce7a8d7fef575283ea679e244523aa9333635055cc781b89ecd730
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:571b1aea31131ba95f05da984f27fe85cfe754b5f172708eb5922aa1f7a74922
-  cache_key: sha256:a42cd7097251ff5d185a97957224724f96c3512147a830d17da546dc0dada0f4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7d18cbac4adadb83f13fd295a55117d1f67687d55dc6111be663a2ffe66a013b
+  cache_key: sha256:2746a056bbf66f9e988d4131f750b70fbc492fb3db57e8fa0ef7a61155bdbe96
   tokens:
     contract: 0
     skill: 0

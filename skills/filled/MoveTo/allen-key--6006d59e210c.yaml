@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ba2eae355ba9a4615b59d63cac845949048fc43194cce593900690422a377d79
-  cache_key: sha256:a97df6f798a3944a550ca5ed3b610d84164172c398d15c84781445e7141d4351
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:438ac501119081c812181fe10658e6487fd3d208c09b0745f2396394695830a2
+  cache_key: sha256:7f2861ec079fa934b79f8018d08514d7a86f86bc3716484d177b21cd8ea21b17
   tokens:
     contract: 0
     skill: 0

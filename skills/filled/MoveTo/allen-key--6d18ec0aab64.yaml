@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e366d686dbed8e731afea97b0bc0c1b6e3cac3631bcf8fef483ac2298dd664d7
-  cache_key: sha256:f8cde8d796addb0c7e5ae693cc866c1aacc8a06be5f7c7a79327f69084e9b9ef
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:72359aaa6a181e14f37011fa99d0846db79bb5fd998c47a80db5f2497a26e1ba
+  cache_key: sha256:c5b7258725a1a317753d020f33b8a3ac9bd8b94f996366f1e6ecaad38b6379bc
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:991d58639ccb652a6ccb758654ae8742bb073fe73c82f344791e6323a54a1315
-  cache_key: sha256:e5f69a58446b0c32f6b37e07edb5b43bb578cd612cd4f4a3156c5e62440dd5ca
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d6e2bc615362960d3818d8aaa79fe0dc2e0931caecd569c1e02473880fea5888
+  cache_key: sha256:fabd18c142697ae45df401cb57399d2f3ebb5a13dc741038108d2f24c80609c8
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:61a48b04bccda18f323723275c958a0345bcf9e107ed6721e2956942b556f43b
-  cache_key: sha256:bab135c8e63a8bc86f4fdd39d886038715d89ebc9cc79a9a9e111dd9e1c9b870
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f096d1e8bc64c708f12bf3123e35dc5e38fd627026652a184a57d8c0ab5a4cee
+  cache_key: sha256:09e2d169e9691ae3664c37e1e7bcebb84b85dd6b6e23c5f1abf162daab5c6036
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5abbf63be7419fec3fa09c153c0f4174826edddaa48bbe433509af99eb638ba6
-  cache_key: sha256:32e5c0d89c2bd375544909700b14465968ecdbf55eb2e51ae274f0b6d6874909
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a77318d71ca7435e20b41afb9beee18a40e04739083418b7a96edfc6d4bcb7f4
+  cache_key: sha256:60fbc8ac22a33968daf19b9a996652185203552a9fa900efd7153f52d09464d9
   tokens:
     contract: 0
     skill: 0

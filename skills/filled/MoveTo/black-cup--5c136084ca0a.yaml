@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:1b20726fb0a4b039f6f6392022c5b26cce35bb85d53517aedb4ce7b1e8a7d9de
-  cache_key: sha256:c786d876448c374bfe8b7f940f71ae43d6378009178844327cdd31d505905895
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:791ddb668c498cd9861251e1ace98675e2623ccac902ab12a7a85e1e8629000f
+  cache_key: sha256:f8c9f2f846cb92cc6e035e8e4e0d3262ecda56b61579a81dbb3bb16f060cb206
   tokens:
     contract: 0
     skill: 0

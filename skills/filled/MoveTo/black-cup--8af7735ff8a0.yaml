@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:2f044cc754381253efabd3b65cfe6b83fc2e6d2b0166d9bd4c0cc28929023f27
-  cache_key: sha256:87b327ea6b2539cecdd08a40a1e63952264fa7eb06d3bc532c631ced00ac600a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:01bda721f37f8f72a51e0d25f4ecd5ca99cc5a58e31510268db363f784290f47
+  cache_key: sha256:1667112380f9ca77e12fb174b08e7c5834dd2cc930531cd5b722caf8d2c9db63
   tokens:
     contract: 0
     skill: 0

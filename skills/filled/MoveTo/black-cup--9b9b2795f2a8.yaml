@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:804bd155a6a791bf5538b6dd436df9b070f7c99995e085767847d871044b6ecc
-  cache_key: sha256:a131a89970856a2cae79bdc88bc58b8dbf54d84d7b412736739461b61aa7d085
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:55d78a53b2871909f05d565d34e704f33d4f19db49b7ff5ef50353564ed990ec
+  cache_key: sha256:c41af0e578cf236b65ecef861b64d9bfd8d150673080d35c2822b944c3af7b75
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:77725c2b1a3b510c5cbe43532224ee3deb52c1171f421de0fb8300848e96ad59
-  cache_key: sha256:14a0123ab6e20bf4847a7e707968827c84014f4ee9afc9370bcfa3dac6fa0814
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cf8a863f5f3742cdb26059cd03c236649ab93b53555c75fda66d7ae6dc470573
+  cache_key: sha256:ece088e4ff95f4ad4b9e2db2e8bbccb9c93ad59fe949671e6fddeaadcc3f7cd9
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3bd7fd7282e069eb8478e273796843b4ded4bacc8c768b88fdf4d370bee7f1a7
-  cache_key: sha256:64482bba2817641e819299dd28c3227ed5e1d9f272eb1ba1dff0e9ab8738f2d4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5629da452de410ee1dadb382712d493a6037a5b9969728f4d26eba0cdc02c1b1
+  cache_key: sha256:5140a3d16dee7ae7834fb0f30e1569c29eba9b763dc7b4071e352f8e30226f56
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:72aa8390bc1faec2b1c573d21530f456a0bf0a5af33634af386a52d7f306909e
-  cache_key: sha256:2c32e1bc4d3dc710e404b3e3df94e781fdac8ce17b0e9423581009e4c0ab03c6
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ebd6143048d6d4fb34f6a41116b70729e19e4501cf510536a3e43d591c511353
+  cache_key: sha256:11b7fdfb052eef220bdba56da9f77ba2e306af9e365ac69b768572f147ea1e1d
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d39b407a47cbd7298f6a2fa2eb31df7ba72e7d8e4dc2da422283a4f988906595
-  cache_key: sha256:a52614e7fb1cdf8f0df3a8b0abc3dda3216bcd08f40c4b953a0063d527fe19b8
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:67c461745fa101c396af4238be6e2a5f968e476920b4b1dfafad314c74a5d19e
+  cache_key: sha256:3dad0498e6e4bdeae0da547b29d447ed0fcb47c9c17cfd59c0f1376822bc9c25
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:65227d154c2071aad9d1afef6cb12fea69032801404580f78406622ee666a048
-  cache_key: sha256:63b31756a44648db27d45433b76e954d61477cf71433bf79a4ea750f4462f004
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b6b8d25888051aa6107a5c30f1c43def6bbc113686f8b3e48e9c283a8c76ac0e
+  cache_key: sha256:011d11b3f811a8dcf4cf45538fd58e6f77ebf89e1642364b25297392fe11cc40
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d351dea665283d7061a2b3eb83247f453950b0a052d411a6022df06cb71edd0a
-  cache_key: sha256:45214a9dbd0bae719ea5e8f67f79fe3d406ed461bc2b35fd4a5401f43fdef6b5
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7419ba0f3e5c290150780318d55c00bdd12e233226156fa1ce36a1e1722aacd6
+  cache_key: sha256:b28d351862762f8d20e3fceb49e81926144e02f32675f029a251a4c7748938ea
   tokens:
     contract: 0
     skill: 0

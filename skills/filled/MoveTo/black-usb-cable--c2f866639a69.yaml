@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b5b661201dd5d984c50c650997bd2d311f3e2f468093a447e28bf187fb85a461
-  cache_key: sha256:a7bcdc5998f0d6bfa2bdadad0449423083ad8ba7652c21c66ea291b464f8283c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fa45836423bc57a22cc347fcc71e643e4d1c6e8ddfec82f6a5a61a5d55667c6a
+  cache_key: sha256:0ac6d8e6e5154e8211ec4bc10a752c85b53deea9d21b8921dc0221602c86697d
   tokens:
     contract: 0
     skill: 0

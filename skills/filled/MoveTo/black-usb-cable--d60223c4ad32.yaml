@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5bf0fa974b48a8612d49542e165f8c6f5280287f5f6d1aa055f8c6972d185e92
-  cache_key: sha256:e39172de02cef4925010d93b7c18c5575d87fe938e5b830a8f0e27d82c6998af
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b0f62f2168fd1d6d4b0d5c751d2fedf3919be4de2ea8c8229d9a667d1c3e9a91
+  cache_key: sha256:f816d1d9dc655d92b40e3f7904e31e5034e02720312b42a347e6df2b0bafe3b8
   tokens:
     contract: 0
     skill: 0

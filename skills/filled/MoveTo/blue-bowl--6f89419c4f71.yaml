@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:58ba7ea38ba9ec9e3fdcf84ce352d4c09905086f6088a084c0cb43f1d7209966
-  cache_key: sha256:2a494a9fd8faf5d3ae183ae24617d50aa61aaaafbaaffa48a984144d93b3d78f
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:15d5c6f19dec7cf4dd8c058551b28762da555387e95a9cd84b85079a5c3aa41c
+  cache_key: sha256:d64a2d2424b25c891ddb58af3c18ccbf27f7d94b492cabdc20f01c444457efa8
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:062557b2eb9cc373fd5bde3b2d324c17619dadec136d2ef8e4125429f89c101f
-  cache_key: sha256:e54302c938b7aa0d6ef817e77c0870e8723180e36d91be2fb78e8b7d65aaa9cb
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:12d715ff00a8a1d8947d42e64d7224c32e885c61c5bb44cf9065e862fae25c00
+  cache_key: sha256:2ee06fbcfec35cfe74ba306ab821704b3c8ef54edb77f1f5a7d119b1bc0d479e
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7a81fdde75fedc1a06f6fb2517d056f8f6a08490ea1acb838858fd9396ff1b54
-  cache_key: sha256:8747c56485ffd38aca0058a500440ebc3a7857c7efd47322368231a230fa5a8a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:62c93abecece893f2a00fb14969b02d361523c17f1cec09ad2f540c9c81764a9
+  cache_key: sha256:bacfc1fd27030610aad28e29489f9695123be358d9e96d771e41ad316fdfdf2d
   tokens:
     contract: 0
     skill: 0

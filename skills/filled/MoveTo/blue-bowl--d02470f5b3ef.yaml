@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:14cf119df0abaedeabc7a758f6096e09b5ea8177d009c8c520e452d8703a301b
-  cache_key: sha256:ee4ce83ed1ca05c06b7d858769420c84d62ac3a7473a943a119f0946b8aed004
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:15ddcf96ac113ef17917c6aabcffd8c47d6cdbd5e3a0b17d020fe6d01b50b970
+  cache_key: sha256:a0d0aa17a7927ebbb85eb4bd857f5872f702ec8d1a23f452218b97f137d71f6c
   tokens:
     contract: 0
     skill: 0

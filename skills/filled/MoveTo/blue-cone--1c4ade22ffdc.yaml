@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4a062b59d7dd330a129b31ff5b73edebf19a3ecc9590ccea54a8e5a89bb4ee87
-  cache_key: sha256:548e60c3585b60a0c0f741657ffb4962b794cb7e46d46e7688ffc79f330acc98
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:92455a0ff2a5fdbb21f12aa0d194d4278c64c5df6a93dfdba507e7555b2b7531
+  cache_key: sha256:da45217197437df4ba30edf5e28ab58cdb49d9abad6c771b242471130865740c
   tokens:
     contract: 0
     skill: 0

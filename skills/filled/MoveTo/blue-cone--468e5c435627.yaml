@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5e1eb34b8eebfd4e9d1a243eb57599c7329255185193778ce055e167ba117056
-  cache_key: sha256:9d89ea4eda49afaf1f63a73c25a7487fe3c6895fb54808674d709248cd9b333d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7c6245e2dc731c5bd52bcd83c526fa715dc2df92deccdbb7f38038604a61839c
+  cache_key: sha256:908e4c5260f4f8d36eb6699fd0cf6731ef17f8f9f9bae9b92e130177d456dc0d
   tokens:
     contract: 0
     skill: 0

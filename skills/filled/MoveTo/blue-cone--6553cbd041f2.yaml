@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b13405bce29364aff462694cdb6ce78bf3854b7f0c02f66aee76175e2a130a4b
-  cache_key: sha256:80e16f5c20a807deb85aebe3cf2f90c96629d6efadf539d1ff796241ccc018ca
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a95a0a0d3e80dd5829e7c660aec3db1238ae158d82b7c9d1f19cc20d8482819e
+  cache_key: sha256:28d47c6bf00c113ffb4384bcadfa01b76a531a88caa7e3411565e3ee0a13ef03
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3b3372ad50c41ae96920407373f079a8b888aa3925d41ca058fa2438e2dc2d5a
-  cache_key: sha256:92806535a6d04996204e0118f9fd9661c81b8c07d699e10adc271ffb053c7323
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7cf355d870e8ebabaf0e378c8d1867868b6284cacaafd4f0d5a188df7192cb9e
+  cache_key: sha256:d791cbbe482dbf4bc5a890db5097aa996e2d548460c23b207cf2b59e3fbbb88c
   tokens:
     contract: 0
     skill: 0

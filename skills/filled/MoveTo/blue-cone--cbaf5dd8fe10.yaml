@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:12b3195cb70c0d557819a03e9dc32bc526aaf18647be57ffae22682da2230cba
-  cache_key: sha256:a3abe5958ad84a3573dd5822bc999949fa695b404698954ef3fc8e864adcd163
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7c0be935ec5a51fd02785a6327ce965bc533ed2a1e1474dc70035afa7cb46324
+  cache_key: sha256:5729dc10efc06d43d23bbdce408c7b087743d661bc7a7d231942155e9290a7fc
   tokens:
     contract: 0
     skill: 0

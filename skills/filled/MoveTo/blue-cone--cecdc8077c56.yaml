@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4a062b59d7dd330a129b31ff5b73edebf19a3ecc9590ccea54a8e5a89bb4ee87
-  cache_key: sha256:4e60e1e24a165c2fadf95b27c865db310fdc6cf1630c945f3d920051810a39c5
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:92455a0ff2a5fdbb21f12aa0d194d4278c64c5df6a93dfdba507e7555b2b7531
+  cache_key: sha256:cb6a54b8dfd3ec48fc749bd2ab442badad8b2bfff3c702900c586e4d8de787b4
   tokens:
     contract: 0
     skill: 0

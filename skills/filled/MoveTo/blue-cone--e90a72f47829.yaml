@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:c45b77448f467c9c50d9f037a2a73a95b7f09371067d6191b6b1c1915cd42c29
-  cache_key: sha256:a08b06e9ef6e34c7291c8111c77054a7fbff62f0b257931b6a45b39796828489
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d08c30a3287a66c14e06c9f50fb07a201a358b6601d81004653f92a3c782062c
+  cache_key: sha256:d5e331ecc9d76511a2a362fe328b158a45ade492950007bfb06a57e4340f6106
   tokens:
     contract: 0
     skill: 0

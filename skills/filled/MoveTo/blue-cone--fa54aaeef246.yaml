@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:71444009be317172a60a432ffb0d5ba8dea1cbdd5eb8ee8e9154319029749e2f
-  cache_key: sha256:607375628e14adc354d77cd264d96ab935b3e741459b208845cd9210d67e8201
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:580e0ac9c7577bb839b128c155a3d7affaa93e676c7daf9c94c3864a5fbcaaa3
+  cache_key: sha256:37b788a1dfdf7dfe7a1eb7dcfe5a1e3150cbbc91a99ddc2b0d347a3f156b73ec
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:57274a23744b35120c7f3556f6db7a44036f905e0e9669893f23b0b23cf2dcfa
-  cache_key: sha256:50828e6d480c18be680732a3f9f58e9e9646f315fa2f89bd504759de9f2fd248
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2d2b07c1220502b7ae844a5bc8ec67646a689c5cca669cb68b35ac0218f93d6f
+  cache_key: sha256:981bdcb84f8e7de9a659b62d19d6a771f26bae5d906b9b276123f7bc4cdccb03
   tokens:
     contract: 0
     skill: 0

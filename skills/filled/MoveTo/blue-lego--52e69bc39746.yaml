@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:1307235331a82f0ff88d11d016261bfdfc86235721b3faf41222019475d6186e
-  cache_key: sha256:c0200b7518c188919d1ecaca969bd0cbec5a5ef15b1c1ddda782d3fbc22068ff
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cbaf0e73232eabcb843fb1325e4fab5a22934beeba1a061b52021906cc6c8bf1
+  cache_key: sha256:b0866df4bcdeb1f5a52193d65f0c82e29e0eb467db248d8791b94ff1a587a4aa
   tokens:
     contract: 0
     skill: 0

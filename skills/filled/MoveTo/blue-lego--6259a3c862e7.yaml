@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:86a16e220882ec4bd5c0c96dc9c9aea436ad27dce96a6839383b55e3abeeb92c
-  cache_key: sha256:ffc92bc3db4d0ae8017db58c97a402cf59f28b22456e81d36009f97cecc25c6d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cc88c4d69aa53617f491630c85f003f81c733d4864035b469ce5ba90d6352fc3
+  cache_key: sha256:eff0c65bf29053bcd52e9c6a68e28526c89016d8926b75ea915a4a865d8d0c96
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4ecd62846716215f2cd482a21dbad6b3115ab6490d97d48c86ce5665bb419cb2
-  cache_key: sha256:787a01474dd45e923d711c81b4ecaebcb5138d11cf63b46ed4c89a4311f1cf43
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1850b9c364cd1bd668d704336973c6abe723628ee85eb1ea0426d28a07297301
+  cache_key: sha256:07f416f20b3e1c1563dfa74b98d7bcc836345baec473a74f46fb25df23989755
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:089be5bbe491a46902cf35dcf5c4e146045ff28844b1d6b0b3b817ca9fb67c2d
-  cache_key: sha256:6b3f1af182a5756a0f68df661f411b64281dc48940b93ad545831efe0c13b20c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bc9814ac8bb9d6846b20d5e3f059cf077d5b964ebd8ceef113aa487216cb9034
+  cache_key: sha256:c1733ad94e983e0aa33beaf438cc99506aae9c1dfb5fe05dfe43b4718f90b433
   tokens:
     contract: 0
     skill: 0

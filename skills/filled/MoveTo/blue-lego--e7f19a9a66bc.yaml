@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:480500e7aa08dabfc67161af94d0024742de9bebfb9b7a91706d6d37470540f3
-  cache_key: sha256:045b3b8047cbffdf545d42df3097848d09f09887da3b9fb3599454064420d1a8
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:65a3a0865993a2a49639bffe380757e95d668bed6ecd3b6315cb4f4d5b7ad164
+  cache_key: sha256:23d47f87ee993b29f85f8172f431c5cec726737a62819eeeedbebbb037a38b47
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d37e15e6a82996084ca106a80aa549cfc24e97319d0e9aeb351da21d30e8c75b
-  cache_key: sha256:1ad5fb063727af9de5e6eaf68a623d48639ee91c2a85e9418c40731ddce36923
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:0424d14b4c027210b6e430a0d5605879d5694f18c6cdd59075cba6171b8c3fb6
+  cache_key: sha256:69966c784d1772570bf6ff33d5b209a35308d18030f9a8f2fe812a171475a287
   tokens:
     contract: 0
     skill: 0

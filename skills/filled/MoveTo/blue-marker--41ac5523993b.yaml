@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5d72a1fc7a214ab9b89a932fbc7a630fa2ddb6fbe78a97a455f45a41ac1bc32f
-  cache_key: sha256:db6fae0e60cbc4e43dfd5874757dc671c353a962a42a2472b76d0e4260bb9760
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c4ca842addf949e612d9f84a6858c8958c650556893a47a8977a306ecadcd5aa
+  cache_key: sha256:0d3d8abe88754b5e3ebefb3f27232087f906a5130b8de9b40d2f6e3111ea55d7
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6e5785dbcbff7b9b5663a4f8b1ba2eb932e0f9969d39fbd620f8048a050071ba
-  cache_key: sha256:cfa543a73985a8cc55c46cea07274151d02a37cdb14f81684965204cd9ec5c79
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:42ea6b4cf74e853726679104e3b880176fb81709fe4ef420d536f72f642af189
+  cache_key: sha256:9f53edb57f5d4cdfc05b42ee029e6e6e1e37579ff60241066535a286082fc75b
   tokens:
     contract: 0
     skill: 0

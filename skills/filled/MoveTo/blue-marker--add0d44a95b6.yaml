@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f32f66ae9a78b605a49f8ae52f0962ee5c8b260741369f87bb000ea4e356bea8
-  cache_key: sha256:cfbb3229a3b7ca1a32bcd6dac73ab2d53e72da0e141005f0813434e2d8dd27d0
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d4ea9bd89812cdeafa182a3ecc84f9a7f1bf8a2d089c4015ffbff90e9ac93c29
+  cache_key: sha256:79188dfc4a0361dbe77559ed4efebd1a14189f0630e3aa25f81df54b85207157
   tokens:
     contract: 0
     skill: 0

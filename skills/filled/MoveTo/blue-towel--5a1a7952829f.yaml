@@ -36,17 +36,17 @@ spec:
         offset: medium
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:70064645025f02cfa774d6c5367f08fce0d211b335a5c99d7d5c795fca897892
-  cache_key: sha256:eb3b48e840a8f578a3f930cbe0155daa718140f525bae6c29d6b8bd322c90217
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7d09d107b153af5a773a3601321b7bdb252c45470e005226398fee55568af866
+  cache_key: sha256:5749fcea6643e811fc12dc1697372ddaeb39f3cb3e2fe43ba074a3631105c704
   tokens:
     contract: 0
     skill: 0

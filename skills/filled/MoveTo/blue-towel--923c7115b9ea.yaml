@@ -35,17 +35,17 @@ spec:
         offset: medium
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d2fb9f5da98dc2da2d1e892f000f42a2cb29b331dd5e6d41c5875ff861a6cf55
-  cache_key: sha256:4f942a0e36b4bfcbcd554007cbf7994990280fff825805c44d9af21e619f2527
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2169245b9e5a9aa3c6f3db3866131f8ef123cb2e7b3801a074f48ad21f8a281b
+  cache_key: sha256:a9c177a64e57871d4e1ffac85be1b74311d9b50a622134f8927f0cbfecebf60f
   tokens:
     contract: 0
     skill: 0

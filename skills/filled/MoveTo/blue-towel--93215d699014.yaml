@@ -35,17 +35,17 @@ spec:
         offset: medium
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bfac2f63534597271f7a6768a477735fa3390e52f0bda910e0b6e0189b7560d0
-  cache_key: sha256:68381b380e2246c7f50974956f633e9022d0cd08f5470f76c926f88c008cae46
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e77f68e9a1fa5cec1fb138cf926d029ebea012cd2997f4a8e684a34cf4272a57
+  cache_key: sha256:6f5ce4887876bf1aeec3ec643ae23340cd65492c5a2a2a9481c09cdf646673d5
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: medium
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6974ef7db0caaefcda304dfff0a5bfe8de79a8f9559aef93de7856a6688cb629
-  cache_key: sha256:84c155bf48fa64d9c30b0bbfe2adfecf9adb5b2f89b6bb6f7ac8d54ba8f73f81
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7932e7d320e9a049ea9c6e519ab4d6b46236c9ddc9a58b7ed13b37265efea217
+  cache_key: sha256:fa05568b07ae6367396c1c0555c74200c6d5e6e811bdb5bc0c1e87244e69c78f
   tokens:
     contract: 0
     skill: 0

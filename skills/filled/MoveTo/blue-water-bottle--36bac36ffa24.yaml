@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3e5a2890474ea1c0f7bd76d3579aba16187613937dab854dded7d425b07aed57
-  cache_key: sha256:b39f815f1a64b3af0d1e1e9202f612b4b2c2868a5fb7340c6b7443f263136843
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:af1d75d28a457933ae74a6d128fd73bf4ca2cd77beb502fb7ac683f5abf2e084
+  cache_key: sha256:fa96c429274c8e537183bd25291281d0fb54ede0ddc373ad1b23661e4d084a25
   tokens:
     contract: 0
     skill: 0

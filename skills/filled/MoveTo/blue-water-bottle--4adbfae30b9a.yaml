@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:cb764492cb90456d2c4085c66d1cde6607f3bdbd60b863102fad716c31f65872
-  cache_key: sha256:e9403b155921b1795007cbc8385182eeabb9748b440e75d1912fcc77598ea698
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:985c881be6a79c457ddea51bc528213103b119502eecb96d8be31d11f7aeda18
+  cache_key: sha256:749c0cda5beecb690ec8ab4350cd6dbf7456ffd8d753037f8dedea15ba890fb5
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:baf1a7a13b2e18b6461763e5eb5244098fb5243a1a9661b399f26a9f139d3017
-  cache_key: sha256:4c0735fee604078ade00663de711a8569239ef78b23d016348428f797db7470c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:31a1126a7f92f8b7a79408221d9c707433a46a4a9f537f9c62d55fded23e1bbf
+  cache_key: sha256:695bbdca1c86c7fb5399ef6408110e6d72fb32679b434e8a553eb9911e8cffeb
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:0a8507cae756971984b330df9a5308da39b4abc3015266fdb326110e663d0a5e
-  cache_key: sha256:2bbd3430262424b91477323f77dd47f888d7508a75009909e1bde9ad0c16b046
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:27e801f13175dae922adabf9d337e3b2739c6b90e78007c3d16ad4970a2d2c96
+  cache_key: sha256:403693d726fa2fd2f40b8dca2a7a488671065ddb61ed531ef32c222d42c7e0c7
   tokens:
     contract: 0
     skill: 0

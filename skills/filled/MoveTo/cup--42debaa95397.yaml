@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7f8ba5038cc3a00ea694cff910e6212aaca9434e8980394e501f3bfa97d65c64
-  cache_key: sha256:4e0ede9d71069cbcde1b6e3f94b276e6efcfb2d8f4efe6d87d2cc0c6392c83e8
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8914560b10e0c1a6e8dab94b080b0861bb782a2f3cf87803ac48f3685eac1fdb
+  cache_key: sha256:4cf326e3d27169e83e7f7ed13774dab61a58cc2adf5bbd4f5f912be919bcd740
   tokens:
     contract: 0
     skill: 0

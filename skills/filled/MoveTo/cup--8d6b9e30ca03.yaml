@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:1b839959bc580b814ba37bba0fdb27058c86e06143fb1bc0bd2de62659b12ff6
-  cache_key: sha256:a8fa68b6b6a4b4d97fa08ad8f7969555e6f2d28e1711105a2800f725db09cea9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f6a58a5e06f869dd05282762602a459af7a1868aa2a0ac18f567f1932d5f11f5
+  cache_key: sha256:30736a8836707a22645831186df19f110eeeb3477a9587bc7a2e78dbfbf349a6
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:754c064b445d85f4d412b27e3a3b0a3508ab66e9687ef0e0281fe48816922916
-  cache_key: sha256:8cb011e2413a0f5bd3c5cfe9ea2211e7deb055660feeb2b105c390dee9da4738
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:17be7bd0c5283c8a54b840f99e86aacdd4924765df7b8ca0e15c84cdb4c1bfaf
+  cache_key: sha256:60b4db7f14157e02ff9f50409836377bbbaf0a7efd0fd8012e52c21d3aadf6a2
   tokens:
     contract: 0
     skill: 0

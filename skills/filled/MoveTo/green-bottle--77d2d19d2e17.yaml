@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a50abb7da4209b78b5bdb1df2d00e20f59b4f1eeb42ebc47b05e5711d4f59608
-  cache_key: sha256:9c500a7e4cf0dd5cd6dc0f7ee853ae75451eb2bc5cf309216e752d7335920206
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:596051b82006b556a6b0025378c5b017dab28e9585918c85252d59173a3674a0
+  cache_key: sha256:36ca3d3516e61dca293d87ae952de1fdae882963c0148c3dc6327199fafa711c
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f97b368e6bb2fc08663a4b2728ceed7a8791c0211529bb49000249897735c292
-  cache_key: sha256:a50c2adf65190f335a6770b6d9fdc4a5a7f666922a9988c9813287020c60e64c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b3a6ced6635e5b562487e9f2b6f275cbdc2117b019f80fa6e6940745a10603c5
+  cache_key: sha256:f376b1234eb38bacd9cff602dbb92a5ed628d2eecc53f13efd628360b3b6e142
   tokens:
     contract: 0
     skill: 0

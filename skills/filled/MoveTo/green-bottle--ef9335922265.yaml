@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:341288c66d2da591e91e46f16e0fb3ef43093a847abeeb91d5273c135fec9a56
-  cache_key: sha256:cf0439fec78c6b6d564ad9c68b94bbe900f9a986d8e222598994b0561406652a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b1f4b1b5916b81d3e2e3992d3044208d333137b89e6a758bc8827df6a5d37461
+  cache_key: sha256:3d6391e5551e6e41f70395a1680d15da60115284d49f96af957248828ab33368
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:83d6d2b250ec4a8d58ba44a67bc2d5cb504718f1ecac84e2fa96da094c6b0e3b
-  cache_key: sha256:9b62febbd76ea9ff3782c2094a44ed7f5ed0f734291e2338b59650719e474a83
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6725dadfa74e8b9da416e0a198ec3f334295b70e5972dc2d996caf297be0726f
+  cache_key: sha256:3cbf209253730b007b5a7db27f385f0922aecf89aeb2c734ba2cb9581aaec483
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ac41ec6f4aee6ee23dd9a4c33f48e1d3f036fa28597c357fdc17ad41c9bd4fba
-  cache_key: sha256:034bb2e7e98b1561e436aad677d1a327d206589dd41be805a64aefdd4268de24
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:9d91f6ff2c77613f5b41de8756e9450526ac827148c03b7c2e44c41f21a97e4b
+  cache_key: sha256:977377f46c85c0aef09fb6dcb09601775dab8051ee20533287f259802e9b3f44
   tokens:
     contract: 0
     skill: 0

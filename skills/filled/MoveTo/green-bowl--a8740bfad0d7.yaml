@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:9b40036ac9db590eb9ee732c9370314853baf88fb5b86ea8e59460cb28a5aebf
-  cache_key: sha256:a8881612926ca90c2fc0102ef9003e09cd688b111c97c6c2d9cfabe2b890b6a9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3e949807b9a61b1098e58c7cf5338a60e902b86446c73d853885f77b49141430
+  cache_key: sha256:9df385929e36673f447cf63dc5ccb33c2990afe57945a7d44562f0131689e97b
   tokens:
     contract: 0
     skill: 0

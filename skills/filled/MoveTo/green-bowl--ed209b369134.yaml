@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f4bcfe8cab619349039072c6e93f84ce0b551c6be782565e9c7dafafb7cd1675
-  cache_key: sha256:470c13cd17194ae8af34bfcf5fef7efb04662299ef16e64b6ab60382742dabda
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:dbdad723bdbc2a6b0169011cba17c226d1d08e66e064f8c2808cb5938bc932ac
+  cache_key: sha256:d4a594c7ea89a276cb67e1b623e8dbec606691a1b6b3fdb70fa1ac61fd9fd135
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:283464903af15c0eab427ffad80d928d0398aef29f2d231d8aea78b21c81037e
-  cache_key: sha256:dc5e574ba1104f524782280163ea3cb4ec486192e56c4d3a78e7bf5bccf0dfa4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:9ea50ebe80cc83f0757ef067b68159dde0d5d5dd3511a8eca8476bae169fbb4b
+  cache_key: sha256:fd4f13e383a519b06b49f7d6cae155fa11bb40c19ef00cedfd7a15d4ae9eef24
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6f90a5ea42e829f1fca26901bf9e2d28193928ec5cc429d93acc20a924b3ea9d
-  cache_key: sha256:5febbb0b46fd599007a241aed81ea2a21b772f4158e84dbbc796c3bd6f8dda32
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b39db49bdf4fa970d2eb016af9cb250908812ee97afc84ee67544d3a6092663e
+  cache_key: sha256:74fc879eacd2da36ca51283446296f6a7e88e61c8ee5c1e5c5f079efa741c39c
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b3233b405917a226219ca1c990da6b6220d8d1269e3b5aca4815a9c13625aaf8
-  cache_key: sha256:a9f31aba41473bf2a829fdd852585f019acad13b2d82684a125b4692b71f0491
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2f73948409fd5c2d95b705acf73e3e934eac19db4becdc4143f1370c5af60903
+  cache_key: sha256:fa61f270f8b5c42bb8436cdf624cc17255f92d2107666d5b62cad3da0e12b146
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7b71c8796a3846307f91a1f04b9d3aca05f6254779ada020ec6863f04183de14
-  cache_key: sha256:2007b66c8646a9bd27bfc08fbc55586ea7da43b9ba6f9216d9dfaf1196dd2eb7
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cc78dc1c24cd0c47af41e6de39d5eb97775530c17cd979f407c0fe3d9b9b1e35
+  cache_key: sha256:f29588f8eaa8c3b41aa62505758083138b5a0c2fcae94a9e6187c5e10975d05c
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3f0b461bc05aac3fbdecfd3b8f6a524c54092ee06640847873d71e6c09bc2abc
-  cache_key: sha256:7485bb757efd4543fc7bed6e82c9a771cb65555541b7b8b5204e43345adf0d3f
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:aabb409d142e778a24d27b3b57a14b628bbc71c0bda7d978d0523c0cbe769cd3
+  cache_key: sha256:10461902292629fed25a49905b265d902f0d8065a8aedab24ffe18f84d7c2ac2
   tokens:
     contract: 0
     skill: 0

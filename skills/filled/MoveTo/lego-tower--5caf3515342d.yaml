@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ab6bfaaea8866ec91c902b60de43c2818dc5816525e69493057f77828f66e6f6
-  cache_key: sha256:011eed2a9ee37daa6c726e96a086c1cb59c59c12e21cfabb5af17736fed4a0cf
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1cae6eb1ad7a30759fa70bf11838cd823f4f462fb2a792c1d19987b478854fbe
+  cache_key: sha256:2ae7a2b1fd2a430c6605156060af640ae51198f3e399ea946c8dffadb6706ee0
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:84d3e2caa71e02026c60c1c166b55da3cfa595a1369324699837c10b1a412e98
-  cache_key: sha256:798cf1b00d81f49d59bda691c1fc555400af1631c95d3230fabf2d5fc5bb8422
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8fc48d4c8a2837166eb5c0bab4aeb86bd279c34bf58a2c9be0516115759ac035
+  cache_key: sha256:326104844517f88597ef447695c70dfbaca61cf95518eabb81da388d432d1a26
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d8b755b40d710bc3a9a040f91b57848c9ebf4fc9cb4f9ab258108c2ea1caf3f9
-  cache_key: sha256:b5422479b5ea5bd77da4892ee21ed67226ce0090b85a009d85dc85463f01d5c1
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f1f7f105cf93bac37001b4aa5017a8c2c5dcbb79cd59b5b2e1b3e15800dd8691
+  cache_key: sha256:be88eeec729bb66d21d858ff2295624f86e4b32617a86772fedcbe0d8ae9d151
   tokens:
     contract: 0
     skill: 0

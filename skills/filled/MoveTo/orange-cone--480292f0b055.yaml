@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:c2fc916f7dde1224836fee797d89fd99a8eb764dbab39657a363548bb60cc4f5
-  cache_key: sha256:22676fadd559e2887bfcc3702e46fab6cfbe9989013f601100d1b950aea41ced
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:653990e1bba1ff6a0df16d2c6bfac24ba4c54c27d007de83296d774c649a87d7
+  cache_key: sha256:5a4b69a5eb8ce09729cf24d4a20c4f8faa0ef245703fd12285a055e9bfbfed45
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4d6938578de01710993a4bf1123f92f97d56b837adcbad9f3f0ca59415500fce
-  cache_key: sha256:d020bc21532a2188e0cf16ab96e847211e4240b38a24cd0d564d1c69c8d2848c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7fdd3a98779a9feca9910bc212eece08da231de9fadc395b46418c6cd08e6a27
+  cache_key: sha256:b8b50392e4dc3d6d9a0c99032223b7fbac2d4419b172320049d849a724455480
   tokens:
     contract: 0
     skill: 0

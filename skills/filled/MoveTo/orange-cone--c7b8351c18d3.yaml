@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:cfa79b086e579a2c2efcdabe7e5752f6b920c34c7a7b4a6e374b2deaf10c619f
-  cache_key: sha256:a2c8ea2b2eefb7c44f71c04c07390ab9d98df70c78366a14a3e521a98842ea07
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fd4f9cefecfdb170440d5aaefd7c2d5fc4af395ab777c11a8701705c53b51634
+  cache_key: sha256:622ff49a3f36b337fad1ef98aa48116aed324984ac9e0573a1a54a4545552ffb
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ab4412921721248d3ced1410ccf49e1b94436bbee47d198c332342b093ba0e75
-  cache_key: sha256:9114f06a92e6cf19147dd6290968d239eb46fdf940970129163da9ea2c0af2ed
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:453cb5ea8058986794bb7674844d5c25a79e226b6265c0a7780f97c6780cd960
+  cache_key: sha256:7571a78966a7f3df7aa24a8167cfb585731f03c4f11b50d865ab94d91de433fc
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:47f44196cf645477a8822481a3677968aec83310dd587cab06841af904770be1
-  cache_key: sha256:8f4a013100bff4fe6d650f26304136b31f82ab13ba1ee57403d3accbfc8047df
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:70e2f36141126850d81afe04f5eb98e022f144847b7c717cbd7ebeafcd4141eb
+  cache_key: sha256:5a7edf712e8dc106d4c7487dc92114344793a922192874d1216091ca92c76aa7
   tokens:
     contract: 0
     skill: 0

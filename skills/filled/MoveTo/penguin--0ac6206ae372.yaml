@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:0e95fadec55b19d0af9887d9a4310c264360a86aec61e7660cad241be15040be
-  cache_key: sha256:13157595efdb7a859a467b93ad4e63ee00822ab725371a36583ac2878d29d1ef
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:54c3f0dcc21442e004d10cd4cb56df06029164c0d75f69df79c6fb164865d288
+  cache_key: sha256:bd26d09a720a2d4e79d4b685570b574541d7d353b715c3bb64fcd37c28686a41
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f73b821ed55c0b9f7e88f8bbaa86753b65cedaf152b733a7c5c951ecd762d49b
-  cache_key: sha256:5244f88b130e6024dac235d1380fab563abdaf3eebb75e1d83de76c0a5bf7c31
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2a9c9dac9057c4906f76d6a66634cea21e03222e328e8e7ee4aba512693f3acc
+  cache_key: sha256:a02fa2db876f2479e275da7693bea4e09bcf447943ba3f968e429afb0b477459
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:fd1e588414ccb6947f2e694c6cc7f1823c584ada3f27af113af60fe30ac31bc1
-  cache_key: sha256:46ac33901a4cb9912930339ffba65c491a4e0921c84aa5f1dc86736b2f25a85b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:38a1e0db61a9b9d7847310690408c18de847a7fa45f8136d6a7be827ac621d14
+  cache_key: sha256:51bcbbecb178ae09a6ae3d7b1b0c30cfb0bf8a0878ee56790863d173108b3edc
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ae5d67740f664b2d7b5061974cb0abffd3963a6a71b40b0a9594ff7151385eed
-  cache_key: sha256:21b410a571503f175aa340319955471ce38a62ddcbc4075844e74699a4e9d93d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3d43a8b867b8069c361d8ed1c25b0f4a5f2648cc0a6ef61cb74caa77735793f5
+  cache_key: sha256:ab7b0999ff75591639d2322c7be240b35089e922d0544d38d2f1ddb6fda3fcb7
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e904e003bd1e17213af4ef892a4ff7b05de8900425bc047a2b0f5acff835207f
-  cache_key: sha256:92435d37b724a6ad4bf2ed0c95d9318dda689f75ee1b4ac6f27fe906f86db04c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:17479790eaa65dd5d6ff22b5fca062843084a00c3d060bd2180099fd1db4a5bb
+  cache_key: sha256:2bec3f27dbe65044eb58e336eeebfda9ccd7b677acee7123ff6037e3e7d5d1ea
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b37481b044aab478a8df1b8de12d1a844aaf148ee73cab637e21cf45877a3c68
-  cache_key: sha256:ab06f90814643f68c0af14dee7d4ca805884109237421e5095e72ac8b2f3c15e
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:47295e5b6ae2d0a2ce0cca52a52d1365aa31f126209abefd78a28852ad85d40f
+  cache_key: sha256:c98a0ba71b8aeda9a6f6ce4920d0f7275355f2a93c8dd471c72a9314f5d6ed87
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f24de7745ff1e55159617a7afddc7a70b958fe9611abd5041068193f3e618d32
-  cache_key: sha256:452b69c79a87f12d4b648ba335b1d3201655ddf185554956dc762171921a0ba9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fae2232d3cae10d3902fd6d83eb861708f40afff7dc79de1f80c989ee5a5cca3
+  cache_key: sha256:d1252ca1985ce651ed3874ee124e5617456c17b14d998425ef0b7bc93cb76a1f
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a8ee03993d7a5c467412d8acfbd691f9d44482a2b71f05cacd5a833b8fe45fb0
-  cache_key: sha256:980c5cbc1fdde65762513577e721d65d0919e5463377849b24365d435ed86e94
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ea7f2914d1af9317d35d521a77f8f873a1953820f0ba23cd9c77c9770820e3e1
+  cache_key: sha256:a40e4c3acdae15d253a8d40e7e0aadbfee8e1484edc6e36fcfddad50128d2a85
   tokens:
     contract: 0
     skill: 0

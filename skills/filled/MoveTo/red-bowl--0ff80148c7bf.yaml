@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8d600f89cdc6205b9622a114a204fc69f884e75c20dff13ee98b4f00c46180e5
-  cache_key: sha256:6f7d9d3d023e4b0cdc0ee08edd47662aa3095f7a49ac2facd46986b8cd051084
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b85179780962ff236a48d8b3a5468b620a5346080930820a739cb19a7d405024
+  cache_key: sha256:fab708915bf1772d808cb1c9256de9b3c02da518673b092ff525a38dc358a55c
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a28a00917dbd13d1e8ba9dd388d6bbb70ce9dd8b09d0051519c674ab7f8f1f45
-  cache_key: sha256:048089cd9a8f9ffd98570cb34869cc78fb902a0960d81f5035f0eb31e2da6edb
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:aec8fa0b31bf7b6a5b19659f6d7caa115763d76f68388dba097b0bad0f622796
+  cache_key: sha256:9ff0c23ef72d7bc1e40e7b83072f64f4acae0bd808a7edb0e286f08eaacbe15a
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4be999422c87daac62c5c3dc158689a734fc0e3f21c5c3ae6a8de4f894b7d49d
-  cache_key: sha256:62e4ec3365503dfcbfb31424a02b21de1a8105c3f3c24c494bafa1ae00928124
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:456f81535d6e0a4fb83572dd34106ec5ae3d1100bf4ddb4935b24988d3275632
+  cache_key: sha256:5f4b7d231bb92a30df2f25299b1a39effd0a31e4a28a48659602c37d1fde013a
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:44a7bf38b0f1381f7d718a61995101a85693ff4b6ab7d9c363d56421661b1d85
-  cache_key: sha256:72176548e4e9a9186fd3276626c9d6dfdf988216c191d3697972b5a332943cd4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fe760a573f412ead424d078d522cb41bb7a41b4fc6c536eace558a491de446c8
+  cache_key: sha256:24c02a124b87b873b6461cf3d56ed18523fc50873963081f59460c6c3b85ad05
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d5e31348f889ca522f8e63b0bb6095e48a67d607fd101b4ffea34b37affed6f8
-  cache_key: sha256:5d74f5e1a61bee1903824c3dda30464e1f796abc345877ff4358369b48652533
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:813afbda41f0ea14ff48f2b287e403cd0aadb4888fd2076291aacfd8fe50b693
+  cache_key: sha256:710d0e5205eb0ee1fc929523d26b5cab78d46fb7ab075ca53fb4aa70d9c7f477
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:00544d9781e65a0ef3e7da7b550c35b146238d4bee0a067de5b24b641670c6c8
-  cache_key: sha256:010b0d684dc8f08edeaa98dddfa095c26e046252dbbb9021d610fd0cdc805069
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3e89211763ec916a7e095d799b696206bb5b10198a8672aeec735d419b11bc99
+  cache_key: sha256:4ee545f007cfa59cb09d27bdff4c047fed02666f41f26f775b1c451276a38aea
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4117cc548b24eb1c2de086e83188b3ac387ddca8abba08495e59062606d824a1
-  cache_key: sha256:75c6ed74a957d6e65f1f7f8bc4fe7b60bf5c4f9568f93866179928a6db189714
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bbd324d12619d5657204069e6f5d9e6669ee850146854ea6a70f21070309aa94
+  cache_key: sha256:a25d1dd9a7ebed0d9734fcea3c4956d13126bb694bc3ff6fa1061d2426465ed1
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5b47e4ec326e8c1e22f23ef391e93e372fdd5a6205e24a1fa824dd2fa4f84c5c
-  cache_key: sha256:b52f8018144720d330eab15b5483113bd23e75c7c55a97205551303e7f8fa446
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:473536475c898578f838d9e748bb5ed9eccdc01c4ed32eb2e1d159348a0119af
+  cache_key: sha256:817288bcf1d1e931db464a50138c03ceb1a8618151cd75cb23ecfcdf8308aa76
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:aac532f26db15e5b22563a7dabbbb7a9c3b2a885d7c5166114008a5826cff4e2
-  cache_key: sha256:d34a775bc3c21dea7d71bf98a6027aa371bb7683c236a5f2556d7c538096693b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5318ecd53b713d4928bd8981b13567773f5ae12f864d56b619964a3576cd7833
+  cache_key: sha256:0b84e5ba1d6269e14e069f1a3e0003966dbec646824ca0075906973af2dfb5ac
   tokens:
     contract: 0
     skill: 0

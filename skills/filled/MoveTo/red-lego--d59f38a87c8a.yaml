@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b919bbbd13407a7c1e7efec8021eb2473adc96bf35cf89790fddb100ca82e3fb
-  cache_key: sha256:0c7399d4945654e9a8fb02c4bac564d57a34fe9c6ec15fb4d2866a487665f386
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1a2ec6e23cf0087a90aaa305aaf364b58db8fb27291ffa21ed93a0b8ca542a71
+  cache_key: sha256:5cebfe11871c08b3978cce43c438975421f74e0fa98335fba4d1508f66f714ce
   tokens:
     contract: 0
     skill: 0

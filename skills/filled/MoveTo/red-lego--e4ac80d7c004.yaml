@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d6d454acdd0d68bbf92c922228c5f9cfb989416611dddce131479a761f3a54ec
-  cache_key: sha256:95c1a3644639d5866789a36632a7e1e351162412ce0e2fee117a6b649b96eabb
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f3eb85d180653ed435467232f6478cf736c126637526f69b561d046a10f69c9f
+  cache_key: sha256:97865cc9f0df6c8bb47d438234c1546e16e34baef7d10c84b47430d46c29dd11
   tokens:
     contract: 0
     skill: 0

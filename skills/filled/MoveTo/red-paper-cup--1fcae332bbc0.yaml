@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:54897d2de2c6802023a8efa527cdcf57601a986fad67b862a135b63dbf6e1fbd
-  cache_key: sha256:3cc74848cfc9048926a4ab8dc0e1cf5b5c6ea9ae26348a2436d621435da17088
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:0cc9f28efd978973db1bf88a3cb80662f31a1630ef0d043cd7c59cc68c97f962
+  cache_key: sha256:66ba910978f69fb89a1942541315e32596a170973a6ee9177ff6cf23dd1ad201
   tokens:
     contract: 0
     skill: 0

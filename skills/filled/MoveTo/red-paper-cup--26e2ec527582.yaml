@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e601d8c712385567e41544654537ef82bdc1ea054cb9382a943268826c5dc091
-  cache_key: sha256:ae70ed1ea8ac6e3502d46f91dcb56ee3920c81ae8477eda736ce049c1e9dc808
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7a290c317efa1680d8c0f6ff7a7e94e39ac105d22abf91faa3225197c1f7ffe6
+  cache_key: sha256:e8eab34a86d3a6670b4a763e390029d1a97a98014ae5190f17ce5a049db866ac
   tokens:
     contract: 0
     skill: 0

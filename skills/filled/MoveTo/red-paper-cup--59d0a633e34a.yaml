@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ecb558704c05da464fa98bef819a7639d74f9eb1fbe858ff9c0574d16a36fe02
-  cache_key: sha256:b4c08cd73751fc2b8db8e428c445ca145c0544a46127109dcf989c1fb43afaf2
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:467c44fcd80377a0fba7522ec14fd0f7161f29f6418937f4bfad582f2caaba4e
+  cache_key: sha256:17fe5cec273dff64e7971539af715f27a5b1408896f4808c62a752799400b75c
   tokens:
     contract: 0
     skill: 0

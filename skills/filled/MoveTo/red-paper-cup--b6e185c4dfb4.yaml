@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:77946ba5936bc24509664f90cb24bbfdec762b17bb7c3932bfb0e712b67e7ccd
-  cache_key: sha256:45dbd1c7822101895c871c40d4dc3079232fd75d2c4fe0da18b2f9b980f574cd
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b47471c645def2992a265d004cf245f6f1f5f2f643973123a30c9763f601e697
+  cache_key: sha256:ee3e51ff162af1fad5e20538f5ceee8f5f83ae355f65b512cfb737c2e710bbc3
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a5c99b28b820c2a395bab6e7587f28d43ebb7bbf7603227c80f5da812ea739f4
-  cache_key: sha256:372ca7f69c9d7f5ff100dc6636d4372246fcfe8632b2aabe84065b593e3ce25b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:84339c981e7d7450d75a632c6a3fb49d6ed8a9a8fb23ebf64084756789725533
+  cache_key: sha256:058ccc236097e587a5efcbc168f4dc1b3086c7460be0b07faddd0d494df1d8da
   tokens:
     contract: 0
     skill: 0

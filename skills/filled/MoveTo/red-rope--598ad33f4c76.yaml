@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:95a35e4ef4679e392d358a710d192a2b15d807d754e0ed8b6dd378158aa5aee8
-  cache_key: sha256:c642fd1abe00a3316e64d5bde6bc93483f6ec13e9aa8b3d1b99cd4f5262633ea
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2f42ba5d72324f47350713fe994860569df6f19de6ff382d2f847e55e8d9feeb
+  cache_key: sha256:2db003203e88106c5fb0134d8fd3165c73b3d31bdd943a4efecf46f499dfe31d
   tokens:
     contract: 0
     skill: 0

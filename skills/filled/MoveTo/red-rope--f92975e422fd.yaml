@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a0426f0d251033f6dc720c06876905166a3a283613aa22b2fa1e8e2eecf07d31
-  cache_key: sha256:2d41b6727038c6a2ae85dfe0a22c5740a4dc6b6cb1811d2106349daab4f11279
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3e931851e70e44ccbaa199707224054a6a30f386274a28dca6bce6bbad89be98
+  cache_key: sha256:d9cc63925b35dcf3dcbfcdf519ac5f760aacc76deb8c747929b0a06cc26b93f7
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:511141814e6e8f7813ca084e15663711fcfa2db0ab3740813b1fc534b4aa9c19
-  cache_key: sha256:5005f30c6a3674a1a5b0862562f9d5b6121c9ea1fabfdcb9fd708e3c2b955d47
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:31c14ca0c483c589a1d7bc604a7af601b17fda1611e8bcc1488c36a3f3ce2f77
+  cache_key: sha256:d3219eef6a5c96ff39939930b40ed103adb287c494cd9b779eb1881a9b8084b9
   tokens:
     contract: 0
     skill: 0

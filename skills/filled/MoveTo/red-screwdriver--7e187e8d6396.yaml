@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:159128df2c89010fc668d6d111c332bc8653ecc5eef6083118e34ff895c4c4f0
-  cache_key: sha256:92b44b11465ff22f674280cd66d828aa28d04959fba21665c26168df6bcc1eaa
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:52d3865dd7059848652a1eb37d4addb9a344608c950b9daeef7cb8051a63139e
+  cache_key: sha256:8f724f347b34e0c7a9715ceb625a4885a7bdfa0460d56d2b2eee6daa1d927ba4
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:cb6fb5eb1e69e034305e9364f15eb314e7d3339151c96f8769554cc961da325e
-  cache_key: sha256:fa71e60b6c4bf10c3245a0a55fcef364e7779f1ad49f4e6b0db56ff684e75451
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:725aaae3c95e1a9802ae54c6109b4ef0f82815896b747ca0710db24028aca213
+  cache_key: sha256:7a76dc044ca76a6f8d5031b9c31002cfb97ffe35c4f2c7de53916ae04aa3ca8e
   tokens:
     contract: 0
     skill: 0

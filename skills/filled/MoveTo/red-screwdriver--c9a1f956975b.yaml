@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d0144fc2ccdd6ea12f75fdcae718b6c47941358a6d20add4e21607df251ccac4
-  cache_key: sha256:2744c50886a73241727218772a6e76210b760fc414a3ec4711c6add08b7a31ea
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:97f97557b17357551397a00293d75ef72cd50ba5af33b1748328f15fc63ea643
+  cache_key: sha256:9e87c543029d1d68f996b286cb3f8e530f0b04437bae43371c9200a49bfff44a
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:99ec759dcb1a30e0e6260931eaaf7c30d7ceeda650027c55a1d1da609438a936
-  cache_key: sha256:0f573eddf3484343bd7d089e899b4a3eeb523cc6c80211552011416210f5846a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cef0d5d45e4e17b2474ea25600563229945d57c792f0a3d7ca1a105fb1197a7f
+  cache_key: sha256:8545d725f576d0b5d9e57ca82525db6da5fd2908c22dbf184ac4145a5082908d
   tokens:
     contract: 0
     skill: 0

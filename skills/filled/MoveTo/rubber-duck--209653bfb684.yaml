@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d316d30cb91bd01dd2f34c361d832e8a324106ffc9263c3742c8f9e87ebd585f
-  cache_key: sha256:3cc8629ec9d210317879a600c9fe701445b2ccf1ff56e688d20bb7e867996a12
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d9f12bc9967b7c5af0c805404cbb1dc9460701edc4ae6643fd6a67afa46bde08
+  cache_key: sha256:8d5a8718bf2897fc1aac9ee7b71236a26edd08c0a7f7b384c0d84bbba8a4f4d1
   tokens:
     contract: 0
     skill: 0

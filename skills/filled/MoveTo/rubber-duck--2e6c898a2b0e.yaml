@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5c225d36fbf9132592ea330ca828ea75d5ed59827f02b5fce2cb826ed02d26b6
-  cache_key: sha256:6fe44d54867a1bf75b19913f76d783b54979ee571f1e708871406bd69e0efa83
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a2c76cbd55b92714a29cc9650d0edd78c08fef1e535f2bdc9d03417717838a1d
+  cache_key: sha256:f43a8d0850fccd3daed0c052c8caf8ceb7c2d41244a93641b19bd3eccb2d27e9
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6126d025eeec0aab085e51869f910509e620be06f9c2d5ed3f5ea0d3cdc432f8
-  cache_key: sha256:af40cc6d506c301ffd34b22bd8b68b28ab4db93a4809b0122a531a2b18f989c9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:64719a0f600ab171c94f0125eaab5e031f3b58ef0489edf99d4901086b687e51
+  cache_key: sha256:bbfb24a171c3d8fbca3581cce586e8ac682546f7d6f5f0f496ef219d7c67b85b
   tokens:
     contract: 0
     skill: 0

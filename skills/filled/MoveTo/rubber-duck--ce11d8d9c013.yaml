@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f538db792009704ba6423e2a32663705c6ef90a10f43c61b7b736cf2bfe9c419
-  cache_key: sha256:7731504cd511bb2106a2ab1cadb68cacd084ae415c1ac72a9749898bbff2375b
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b1a01d109c3676e9716cbaa7b66d0d650e125226ff5ab4432371fcc1c8ff7f47
+  cache_key: sha256:ecb0853b45f7471d6fe7a389c94c45c44772628d565a2f4f6f37964c452e4c37
   tokens:
     contract: 0
     skill: 0

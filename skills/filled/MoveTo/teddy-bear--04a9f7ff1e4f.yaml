@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a4d92d71c4ff09eaed72ab8ad0da54b22e7dacdd62bd59ca56311d7f3cf24414
-  cache_key: sha256:fbf7f08c69ab2dbd5a0514db08e29694de5043820ef713bc9a7c85838ef883c3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b6ccd4e5222d04db01c663cc9388459017cb0a2cd322221810f499b4fa17b724
+  cache_key: sha256:520d54a593c23da5de047f869adf631068d637c2d2fee54019c943ce02ab412f
   tokens:
     contract: 0
     skill: 0

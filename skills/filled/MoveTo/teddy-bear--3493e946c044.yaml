@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:02943d7afcb00be5e21f938fd582eab34aeaa5a4f0177f415f58ceba5f644c60
-  cache_key: sha256:e29dff8548fd3ec646b018560c3dc20c8b43bab2f5aaad44579cf3074cb98f80
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d678a0c5b3d1073a8b496489992bc3c37adf0ba1bca5351f8dedcfba3f74aa7a
+  cache_key: sha256:89b4c7cbae206f9c2fca021133e4c4f713e4e4a3526fbccf7b6c3fce100958d6
   tokens:
     contract: 0
     skill: 0

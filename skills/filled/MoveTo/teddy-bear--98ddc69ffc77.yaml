@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6dabe917435f7f09bf7da7067692a0674cafcca3296ff16f091a97f12965cbdc
-  cache_key: sha256:58fa2fad51a4c6dd666ce3d86b06e1a71b3948ee5a8f9a756646747145a36929
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:196a78a0b140cb2d38854bf95779e92ff7e5d2eb8e9794c66bb757370020b346
+  cache_key: sha256:b6fb722a257a1ad65dd31aa04c602c4efdcaeffa5bb70cf864be32d91e6933eb
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b7d9f1acf0abf0580ae8a786c994005bb9277e544689e98fc3ed1501ea9a5a5e
-  cache_key: sha256:6b0ae84b6bec166e9bd9d0ae4a942c9d4fddf23f21df357cce30ac7ddeccac75
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8ca6eeff2215640fe27835ee9e8e8a4095088e18b32d78945b69cfa322ecceb8
+  cache_key: sha256:183b13ed458ab85f20a9ce588ac76a39928bf98f6f43bf851e5327101ff99d9f
   tokens:
     contract: 0
     skill: 0

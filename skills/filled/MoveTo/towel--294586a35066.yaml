@@ -19,7 +19,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre line of the towel, where its edge folds to
+        description: the centre line of the towel
     normal:
       constraint: none
   template:
@@ -37,17 +37,17 @@ spec:
         offset: medium
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:11348d828aaf0766d3c927f9222bbef1c6e9d1022ad3538a704b0d91d5b4084b
-  cache_key: sha256:1d986261116b4f0835f5403769e05c9ecd8c36b9683542d9c4ba9f399d6842e8
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:0736c90ae45ba4fe664081efdcd02e7818c0121e8a18f68a47f05d5d4f30ac39
+  cache_key: sha256:215298ce7df04bfc5ed417ea185612cc415c6e7b52f07600195e68901ab375be
   tokens:
     contract: 0
     skill: 0

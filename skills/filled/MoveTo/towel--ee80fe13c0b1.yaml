@@ -19,7 +19,7 @@ spec:
     keypoints:
       target_point:
         role: target
-        description: the centre line of the towel, where its edge folds to
+        description: the centre line of the towel
     normal:
       constraint: none
   template:
@@ -37,17 +37,17 @@ spec:
         offset: medium
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
-      fold_down:
         offset: medium
+        tolerance: moderate
+      fold_down:
+        offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:639724661852ea17ee35c2a90aee1bdaffe954fa00007a8b2cfdbf3dc3cb569d
-  cache_key: sha256:d1e5a64af84318ace75a6674232216a9d06e97296e1e5d79e35a88184658e2c3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:22ad389fac1caeb2e8b94b470232bb3878d935972f0ab3ee577b1fcbc8a292c6
+  cache_key: sha256:17a8bd32521a57ea0f520c5c3a6f020979bbee2486f20f26a44a3f1f8a653217
   tokens:
     contract: 0
     skill: 0

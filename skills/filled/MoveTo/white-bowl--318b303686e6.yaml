@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8e1b960f00a7d079faa4b7f607d69e9af824c26a0384818c4cbce4622b593ecb
-  cache_key: sha256:754c37ff7b1ea564c4b0ec9cca7bf4dca1675bef255b8d974878edb727179c14
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:4f71f1dd3a6d713e45e35c1f80b8421db4666472ed14a5b30eceb13d1f92741b
+  cache_key: sha256:6ee03e878420279ea26264e16620fca477421260f9816396f390364b3c2d824d
   tokens:
     contract: 0
     skill: 0

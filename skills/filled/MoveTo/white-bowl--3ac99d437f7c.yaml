@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:281609d7cc586cc08d3f4a73ebf1bcb16624d59b1725479665bf5077760ae313
-  cache_key: sha256:cd0998290ac87e44b255d4f2f67928ecbff8cb5dfccaf548846a5a6fd384bc59
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7d4bd4b62f7fc3507b283322dfaf54a2892b16ccc20b9db04ab712cf46047f51
+  cache_key: sha256:8d81bad57295c7a28f325012dcf88d24eca11f3db7a4e4d3843ed10397908b4a
   tokens:
     contract: 0
     skill: 0

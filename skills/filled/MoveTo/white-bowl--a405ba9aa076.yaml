@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:19ca472507e593a0f7c66939f44a0d7b3313cefe8fd4f78e7d908f9ca9cf0a60
-  cache_key: sha256:9a5d2e219703f7cd22b4090bee6b0c187fc80549caca8ef5e261201e366b3d95
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cbf77c06e033aea8298154114d50fe24027af6a3dea69321fa7490099d8cf997
+  cache_key: sha256:a446a791fb244b30fd37ed7203376ec0141f507779b020ea7f70e644de0072cc
   tokens:
     contract: 0
     skill: 0

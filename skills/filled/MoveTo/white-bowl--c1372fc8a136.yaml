@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:13071f7bc56fafc2e2f8a1a6c87a0389626331ba5e1ef2eb8459a02a75379275
-  cache_key: sha256:cac750e4d69eca73493bcd73397efb51d3d9b23c4cd46f3ab1da614fbd2814e2
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7612fe0f2473a9aa43517d1e1e29d54db86db9a58daff64d9088c245cecb928b
+  cache_key: sha256:fddc9016e4772c622a61ba634e9727c9f755e983c7dfcf2020e26ebd0b568049
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ffaa514240256ff53de2ce5548b5d081a97217933bc90a82c1288583f675f551
-  cache_key: sha256:98b592860371386b3b87fb34ae038e1b54017281017793adfc9daa41ffaa2306
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5ad7c71fbb87533d3b7652ed7edef170e934ff4f027ff48f5af440047fae20a5
+  cache_key: sha256:7130422a969f9c3cc7bf07e1e8f011b4f43086ca47909b538b668d9aca86fd91
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:af8a1bcca8a93019d2f682c2878ca989ea3ea5d0a4a749b8e7f63a9f3a52b60f
-  cache_key: sha256:62a2075ce9fb0cde947a644d4b62d9f9d28c19a9ff54ed32144d688b29edba35
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:aa0b0b3cdf1b4d993632f06ce4a16b425801fe07b319e572081ae912cfba2f74
+  cache_key: sha256:c3d7e4233c010c043fbaf663106c7b917c28908dab56145de34cdf840db2f5b3
   tokens:
     contract: 0
     skill: 0

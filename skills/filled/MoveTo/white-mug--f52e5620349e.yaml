@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:14853ac32ceddc15504047cab99523805c6a4ca1b39099d0a78f0d39039f86aa
-  cache_key: sha256:7c3c28f7034a7e09ce716567a9b6300b9ceec503f72a5719c9c12aa117b773b3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6f7b224c04e468fac09430a3850dc567509250cec30784d20084c170841bf2ad
+  cache_key: sha256:b98453f0e60c44f9f5c82a25bd4d74951720b78f613959f6ea33a08d38bd469b
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bf5c37fbd4c9e3ec87d950b4d3fb2c24b6333663dbf57f9ddae50224405cee41
-  cache_key: sha256:f939ef25dba2291b1c2fa97792a86d85697fc86f20c454a90cb627bc2ca91f17
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8126a080a6062595082496dd075106dd338ee3da729dceda1abf878c962f1006
+  cache_key: sha256:1c571752f0a17cfda088906593677f7927720b600b36587f07a6756e4f4f7de4
   tokens:
     contract: 0
     skill: 0

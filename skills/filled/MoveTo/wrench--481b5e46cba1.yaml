@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5f65877b36be1f275fba936b438614debd7e9871b365e453dfee29b14aa9dc80
-  cache_key: sha256:821dd35697a103876b3bbb42d9700dcb8491377663564405d47c41d3717fcc89
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8c5754d88a6893d8810cf13a652f2a6fd6c615badc1784809b4077032410067b
+  cache_key: sha256:6dac8335b0e097cdf03ea81a998d3292fd8228c4f2f223a94a919582776abac8
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bc738f3b3d0fba21ab989997347978c45139a1890143dcf5921d592f27daa5a0
-  cache_key: sha256:a208989b73ea7e1875c39b1355409306a3d698e7166bdec39fce1d166176b112
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d44afa39371674a0742c79db75a0d27564df57a4b7e1ea6572e95f22fd9b7e43
+  cache_key: sha256:51863744433f75dfe581232f9d6a4be114531ddbd795a3f06fdaf22d4a3ef2b6
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:06aadbf381c71b387e7ff2530678e612b2e87e0c567583498d40d1640f905169
-  cache_key: sha256:9843562b888aa66d11f2d6548a0761b5a814c811a7dac4c665993f908fa7f22d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:53633aa5c9b482b76ecd9ba11b9a400a3e5eae0c97a566439945d5d4a58f09a0
+  cache_key: sha256:6ae96b870cc4daa292f307286b8918c248272d3a9268a1b2f331530d45a41a30
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:10df152d93c688aa41945fe15549dc5c24d87e211c7dd9293c042125b8b3b672
-  cache_key: sha256:818e36b57b0e445ebcec6809a3775aeabcc3bad4ada0b1400caae2345e2ea8cb
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7bfad6252ab83583576e91decfc43d46d91fd46bd14e3903e3582c86062f4210
+  cache_key: sha256:9713771e2731e170133681f35289b2e1e359b94c97767d4dd565e1ea1feeae32
   tokens:
     contract: 0
     skill: 0

@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:20dae85f1df38c6299524ba52f0ddb41bc2c41e8d06c8674b7c0a5e09d3759e6
-  cache_key: sha256:cf823cfdeed18b6f774555455402d4755f388359952c50684b233f02455c1736
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:605e8e9384dd6ddbfac22d50ef8f9577dae1a23a1ed37c7760977161f2b078ea
+  cache_key: sha256:738c1cbe13e67a4ab723ea4ce4718bcb6af26149c966e03fa747ccae84053e47
   tokens:
     contract: 0
     skill: 0

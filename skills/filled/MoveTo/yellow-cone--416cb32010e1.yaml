@@ -37,17 +37,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:89da3d0d3ce2cfb55e826ee3754ef84760ae489311af09cfb56fe39d128d4117
-  cache_key: sha256:552a493b4bc5eaaf393a71a039c1199423b4f48e3b3bd6137da68a76e9368fac
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7cf9032e25011e9691ff5bae849421f0540164f53b8e9fc9aa6f3fd63b934b8b
+  cache_key: sha256:3580f2c8fc9ebadf24557946ffce6c044155a251d566e7839261d8b26f45a26c
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:9d0413d14573e8f1616c111ace7f3efa8b5ec8fd9a29fc0b9c9d588fb7e00fe8
-  cache_key: sha256:fbd03bc4f6d6506eb841b0a8d28287d248c9ebd2cd309ab1960df8ae05665a71
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bd1bb4fb0f7002a4943f6f7d299b57b0a9de94fe0448cb0634d3ba07df45b348
+  cache_key: sha256:ae5d179dfbb54000ebbf7abce434dab3dc1290ce756eb18d6284f6b3264e8f85
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:cda6373cc3a0ca2d851782fbf2c430ae7c9b48eebf2dbaac29adde4782004b05
-  cache_key: sha256:c4585418324042d56437e1b3c33d8f7cccbf05c625d2eab356bf5642de4e442c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8152cae99b0e05566b016964e97fe17fee652befd2731115dae8236b9f8a7eca
+  cache_key: sha256:b2b997c61d0e29816203c36cd81124e6b73cf5c8253fc8005c1ae7e7d3bae529
   tokens:
     contract: 0
     skill: 0

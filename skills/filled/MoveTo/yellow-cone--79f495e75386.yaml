@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:fd54dea17676e19193d155770ff8eac7404d9f02466248fc6d731d24c6199e5c
-  cache_key: sha256:f9705edf7702355043ede430e17e482612a4dd1b39b9b55d9196f3d30ffbabc2
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cc8f8fabb8bbbaeadcd302d5ff8c97e8b47834a1b21a98d72e526dacc24ca4d9
+  cache_key: sha256:0767668f3069a33a156e8134bc97c7cc624456d2ed04e75b20b3d0f68550c51c
   tokens:
     contract: 0
     skill: 0

@@ -35,17 +35,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:20dae85f1df38c6299524ba52f0ddb41bc2c41e8d06c8674b7c0a5e09d3759e6
-  cache_key: sha256:a95e41986121c8f02cb54a8f1379db51bad87bd361871b66af9710825e60876f
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:605e8e9384dd6ddbfac22d50ef8f9577dae1a23a1ed37c7760977161f2b078ea
+  cache_key: sha256:f2904f928ba586ffde131aac73169298cb04890e19b425c4f26ee49b628cfce6
   tokens:
     contract: 0
     skill: 0

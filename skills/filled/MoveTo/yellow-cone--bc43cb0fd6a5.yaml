@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e92188e767f3df0027e17798ce85633062c4614ae9e6daeae7c4f630b6350178
-  cache_key: sha256:9c0d08ff041e4cbf231b6e60d5299dc4e13000fa61bd1c764bf4e0e38213ee87
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:39615c318b8748af018673e2445b799a97c00778685ee93b295e2ded5ab9ac24
+  cache_key: sha256:ae56f08b7369188337f7b3cadc6450e123a9517319ccc214c8f4947d287532fd
   tokens:
     contract: 0
     skill: 0

@@ -36,17 +36,17 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: far
-        tolerance: loose
+        offset: medium
+        tolerance: moderate
       fold_down:
         offset: close
         tolerance: moderate
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3ee4e5af6a5edbfdb33e532cd8932f4add2b7926e9b2b8994f0325077bf00be0
-  cache_key: sha256:c71fa8f8baa6a53f365e8043e7bf36c3a6d2e7a75c9a065f7e2bebf073af49e0
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:576d2dc8624a9dc6f1946516c6ce3f1dbbc7e724f20a603cdc2f46aeb904be91
+  cache_key: sha256:c191964dcba54d60234ddccc7c0886b9bff5182cc7c68e09c11050397257fc72
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e19bb34c576303230867b8e79f172b2f3f7e72970489129f7fb83e3f70f696d6
-  cache_key: sha256:74dd7fde0c9090c05bd7efbe2c89da6de8f405703e135db82994e93c6d1540d3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:21072686ba03b79258bf0c6d5a29ba5de8182194502b3c8af6901568a049e3ba
+  cache_key: sha256:42c0f38be6af2d8b4b20ce718397fc6a6274264794150165774fe232a8ac3e9b
   tokens:
     contract: 0
     skill: 0

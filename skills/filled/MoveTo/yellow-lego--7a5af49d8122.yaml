@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:002cfa6b4122b5fae2619ec7a0c1cc53a033e452693b6bf5e4f450d62a27e7d7
-  cache_key: sha256:2db4590d9dc83d1382c1521ae6dabc22986917b8dd423a19d42c655dbdfd6346
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f59d5d4111aace5454d7bf35f6eec6f1feabba158d22ef09cf44a7711f30b11b
+  cache_key: sha256:21b1947b112bd19e837e619880cd943df2588e56d4f20bd2f76b676f36a3dd30
   tokens:
     contract: 0
     skill: 0

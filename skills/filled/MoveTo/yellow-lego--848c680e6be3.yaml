@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:ebdd729c39a8b6d0f39b5bc660ef7f963f3439e2326718231f11f63947dffbe4
-  cache_key: sha256:1f4f087a97b249c60db03cd6af8a7fd7fb05bc4912a4a77341d5eec729354322
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:089a00b110b856985f29cb2be198f864a3efd0fbff8c5eba8edd682f9d34e021
+  cache_key: sha256:3203c9c26553e3915b48326cd5570a8799136fe74d5b5a117b770c5eb40ff726
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:931f4f7d3b9c71c8279b6e366b44cffb10533fcb538b7336b3cc3827e7fcd42e
-  cache_key: sha256:929bfbbd521367f57fe90ba90c3dbdfef50f521e84957c63e384728ad4d35251
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:859a88f19d173797b0379e3ae1cf5e23f53b4299a97f5123266047e8c6ee9544
+  cache_key: sha256:9c2a41deeccbccb929ef6d7d52f2f80ae29e36145a80eb4369e292ea4ba6d603
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:403bf2ad216dfdefadfaaf2b092f5295beb90e52666b463278d860b0fcd70efc
-  cache_key: sha256:3623cececa44139e9426be0913fe5a5e92eff5d5e3e0f2780a0aca7dc050786d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:65e7698ed50e676cf136adc6c9d3ca1c1fcf26014f7609f0aa4a791af9a26552
+  cache_key: sha256:5b3b46fe37bd3486c9a37d3ce0e97fb4dbd978de9f8e25725c1f1422fc7d9d15
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7d35507b03744c42b72d05de64f3354ecd5ff34a8412fe5b7c8be6b4eeaf65ec
-  cache_key: sha256:d23a2104247d6b07dfcd0b0bcada7a6f260347f12775e733bebf0ad62a10a231
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:079716253938e756d88f7a5865065b7102f1841c1a170ed659091d149358500f
+  cache_key: sha256:841391bcf3b07d6e1b59e0f62af11d66ff4c54b22b588502fc81eddda5c84a07
   tokens:
     contract: 0
     skill: 0

@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6fde4e036bffb6c6cb122e8e47f4f844f353e63f0276e3a9963ddcde91e3e666
-  cache_key: sha256:570704bb0547c5ccc93b927064a9647723941ba42842107cd65e1441f7aece84
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a2038ff215792b668a8c9b1310f7d803e48bd1cfd43cdd2cdae53aeed083700b
+  cache_key: sha256:471a455370e6bab24ccf5dce59ae3f4dde02a8adfdcb47d639e4a5d6c677477e
   tokens:
     contract: 0
     skill: 0

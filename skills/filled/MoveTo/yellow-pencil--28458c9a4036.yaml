@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4883f4c8589bf8e83c4cf3889fcd68dd1a554ea053dbb257b3636a7ac075ec25
-  cache_key: sha256:ee490ba7d3c64fa2dde203048de8b57c41e582d9ac2d2cb52e3dab8b8d9e5257
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f307a550b89f17aa973bfc5eed220b62d3d899f5a07cc40db6b5f24cea639f9f
+  cache_key: sha256:478d4ef4649a62ab5252794fb14ff386edba3d6b61d432119ed0546c0e5d31b9
   tokens:
     contract: 0
     skill: 0

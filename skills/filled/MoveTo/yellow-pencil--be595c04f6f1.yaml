@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:515891ed822152536d0e3c12e0d07a7f62a6e378ff1846103f53dd815256723c
-  cache_key: sha256:1f512e47a33a7a738599aada574242f2b0b69dafe81a9b07d765b7c58be06a5e
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:48a72fa621133c5ed2b57b70b1839b80e0dc9b0ddadd542e86f98f0de3d678d6
+  cache_key: sha256:b2581762606f4e777c40a4cc4ba21fa61651c426de34395491fff8eba43bcda0
   tokens:
     contract: 0
     skill: 0

@@ -35,7 +35,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:bf2acf7bad1e0f91b2031fc15dbcc2638c37c4c591f1ca0b17039c3bcf446cc2
-  cache_key: sha256:de08a222046e4d2a3c97ac6736e52798cba33c13421b4d544394cf78b112ba59
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fa60bb934358b7fc8056350fcc7a6232ec83d3dc1ecdc122a0739510ef00b41f
+  cache_key: sha256:4358530814301bcf821fd3f7b0d6bfd544652c528c87317b9a9fecc30e145465
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b34d811a4b89253a24c7085a59c94061b08c9f15eaf9a2193a0cc0d8905e4e3b
-  cache_key: sha256:3c5ec65ad264dc42c4bbe7b1f160e7cf758b8c70f607bbbd42f5687847233782
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:59a0f3158a070841c4fed96686590898fbea537903094fa0c0ac6ce3e8dbebc7
+  cache_key: sha256:9b93e28dd385f34458fa83ec34db615dd20dbfe9b5dc31cd2434e438937ffeb0
   tokens:
     contract: 0
     skill: 0

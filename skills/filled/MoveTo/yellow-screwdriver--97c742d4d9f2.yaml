@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f973fd5ad761d1bd98adec2bf6fd56befd9d92032c4cac8ba3113dd8777fa9a8
-  cache_key: sha256:3e8c9d69677a5a6a9c97071e003ef9aab8d74230ee7ca28b6b2ecbd92023d93a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e8cd4125b254781746ccc2c13a8e0827fcbbb1c7cafac5ee9bb1db9d0d677403
+  cache_key: sha256:9e881be6200ad9480ce4f3f06caea84e5d5867e8ab08410f00ee8d09d350a43d
   tokens:
     contract: 0
     skill: 0

@@ -37,7 +37,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -45,9 +45,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f77932da916e512e3cf4d11e020cafe04503299d65e8a3da7c0ab557e3d09a7a
-  cache_key: sha256:93f3221b76fa159fe72ff77383eeef13f92a968290de46523deeab4c92dc9b35
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5d6a408d52a39a1eb34187b3439a29ea3b893c4de6295c326a4b26d4886878af
+  cache_key: sha256:2ba83095e1ef53781e5ddea6c5a2c344c27f1ffdebf2310eb7bb33b415e4d8df
   tokens:
     contract: 0
     skill: 0

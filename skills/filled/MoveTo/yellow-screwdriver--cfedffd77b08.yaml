@@ -36,7 +36,7 @@ spec:
         offset: close
         tolerance: moderate
       fold_over:
-        offset: medium
+        offset: close
         tolerance: moderate
       fold_down:
         offset: close
@@ -44,9 +44,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:08d07ed642932a27e03c7e4e2455547b2f4630e148144e15e2c729eaaaf05ce0
-  cache_key: sha256:636a56f5e62dbbaee3a07b86f827f69f62fdead788cbadcaf0c6118422454558
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7ea1fbf2e3f741a9782116107146e0c8dbb8d1503a7241e43f1c4811f623d8e6
+  cache_key: sha256:4afe75a2f5322a7a6d02d0499c804f6c7c8268013323501d6b87f52195677bad
   tokens:
     contract: 0
     skill: 0

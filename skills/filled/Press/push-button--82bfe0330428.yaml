@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:247b26f9e6e80d24b58e11b1b236c74ccd712a8d56d84d8fd4d9552af753f731
-  cache_key: sha256:6bb0be0062a671f0199c2c53e5e0f17e8b6218ffa9869e371e569072b03d65ec
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:df249940659a3d26268c3e4027f2a8f3eeedd5469a17f483a3d3cd1e646ec0ac
+  cache_key: sha256:866ea2a5f8d57830952a4c0a59d6a56367bc764ae65215e96cfb05c646b57d4f
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8dcc8d47878b75f0ebc1b39a4e47952c1c5ddffd592a36255c7c36ff9f5e0d60
-  cache_key: sha256:f0e4248eea35ecbdd692fd18d4f81dbb01fa54f226c449b3e4dd667de3cf4e26
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8af41e2bc0b847bbc52390e8f201efeb45df1bf5dada4789dd66cc30c9792ce1
+  cache_key: sha256:0912cc3b1042a0c7fa4c9f8cf18f62ca51e3bb28dee4df16828791422b2baf52
   tokens:
     contract: 0
     skill: 0

@@ -21,7 +21,7 @@ spec:
     keypoints:
       press_point:
         role: target
-        description: the centre of the towel, on the half that stays flat
+        description: the point of the towel's top farthest from the robot on its left half
     normal:
       constraint: upright
       tolerance_deg: 15.0
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:672f162a3a98cc11301649e90ee3e08a5205a8b5f9d1c226a52fb3e9dfa7e37b
-  cache_key: sha256:f40fa0f656e28badea180125e07c3360f5818e79d0366dfd069110296c5e327a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ce4f8284deed9c4081ef248639c867b95e37297a2837d217f549dc83c227bafc
+  cache_key: sha256:e5dc73ad92a02a2f1b29ccd5a1a2b6105ba72e300ac1f014911129c885230c56
   tokens:
     contract: 0
     skill: 0
@@ -53,6 +53,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''towel'': family cloth (name)'
-  - 'rule press-to-pin: A fold follows: pressing the half that stays keeps the cloth from sliding while its edge is lifted over it.'
+  - 'rule press-to-pin: A fold follows: the other arm folds the right edge to the centre line (skills/moveto.skill, edge_pinch), so the left half stays flat and pressing it keeps the cloth from sliding; at its far edge the pinning hand stands clear of the folding one, which ends over the centre line.'
   - size large; contract normal upright
   warnings: []

@@ -21,7 +21,7 @@ spec:
     keypoints:
       press_point:
         role: target
-        description: the centre of the towel, on the half that stays flat
+        description: the point of the towel's top farthest from the robot on its left half
     normal:
       constraint: upright
       tolerance_deg: 15.0
@@ -43,9 +43,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:2e832d8fb3f19c6ce6cf656ef81918e0958119424cc6978860a853ce8125b6dd
-  cache_key: sha256:3ea28761311efd34d725aa3af73ff55dba8c29c4274d12e06057fa88ab34cd75
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6f2fb005c87a26809b81f6cae7dc49fbf667dc3eaa2fdf95f9644dbebbc148f0
+  cache_key: sha256:d36a20561c381033d1a662d7ba6d6dc7e48f772c60299b367bc691b7e5ff5bc0
   tokens:
     contract: 0
     skill: 0
@@ -53,6 +53,6 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''towel'': family cloth (name)'
-  - 'rule press-to-pin: A fold follows: pressing the half that stays keeps the cloth from sliding while its edge is lifted over it.'
+  - 'rule press-to-pin: A fold follows: the other arm folds the right edge to the centre line (skills/moveto.skill, edge_pinch), so the left half stays flat and pressing it keeps the cloth from sliding; at its far edge the pinning hand stands clear of the folding one, which ends over the centre line.'
   - size large; contract normal upright
   warnings: []

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5042205d08b30997022b51812f7b48c1637b232679e5c6dbc4763afed92cc642
-  cache_key: sha256:096315bd7ce147368b743bb2d4965bdc336973fefe93b0701fee0f34028c3908
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:58c498b47d1bf1de4feceada6b9496a5e623ac95a36c4c563232049f6f585d57
+  cache_key: sha256:f38ac4345c622118ed52cd05fe84964a82b182faeb9013cb2bb03732daf95276
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:52ecef0cee2bc18b448b6bef98b3981a8a95a8228c118cc84cb5bf493739f8c8
-  cache_key: sha256:145899c6ade309f791db7e68c1bd759a2cfd7f7f8bf4e41af613fe9d191a3070
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:862ffcb8986d4b3fb859017012c5b17ed8387cb7aa0a627bd1129db231dc5f3a
+  cache_key: sha256:67e6a841b5ff25fad84d917977ed3346276a96642168af713118395c5253e255
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:522b9f75b867fcbebc4ea2e0a849aca584b65efc1b5a8a1aeb4a69dcc4e905f0
-  cache_key: sha256:c2cbcf917026ac4356babe20078d6face4bbe0ce25bb78a79c3bd62bd0ce9435
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bf3496fc668a8c34d670a1ffc899ec8070bb5fd73f7016ef68797465e76332f5
+  cache_key: sha256:ea5c34f27bbf49ac9cbaae264752ccde3ba0f2c7b2365070ea2d6071528b5ada
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:67d000f484ed813b1a022f47a64430dccca4346e171a88cada9ccd2c11fcd875
-  cache_key: sha256:4d0ff7b5e0c780c19b3157ff4c5e0c6204063d048d04c1132b85bd1f3a1e34d9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b421870fab083940dd432f4292427666a4c32ad2dbbb94f34e1bd0ad1224dd93
+  cache_key: sha256:314d02dca968684a72524e22138833a3be07db00bd305ea2f8d633a1dacc4853
   tokens:
     contract: 0
     skill: 0

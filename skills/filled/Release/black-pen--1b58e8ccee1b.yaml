@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:653b748a8a24265e4865fb529755d80692633781ee1e30a804dd4e7c1575e1b0
-  cache_key: sha256:7ac7c13d05e9aa8878c61c7f92684ae8eb965a3547015259c10b0399bd99c765
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e2c91ff6d91f03d5ceb0fa9fc42ba67022303bddfd01a2638cfde732c9adb093
+  cache_key: sha256:17036aa0b93254882ba27075f5ae33bebf47ed348414d9f9de59c563d4e75d02
   tokens:
     contract: 0
     skill: 0

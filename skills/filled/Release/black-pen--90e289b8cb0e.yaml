@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:9b6ff2b59a0085bd76d216a1cc23b79564ae1fb7c662378a5c197356d087683c
-  cache_key: sha256:1f1990a08aa4b35ce618266d8a673b29922b3143445b110f5142dc3339ae7c27
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6152fbb2612d7210893f47d7d0a8a6a7f081236937bc18bdaeaa6544b1b77263
+  cache_key: sha256:89ac719803d10afd3dffafb35042a7a045b5683448bffbca4a9d2b253976688f
   tokens:
     contract: 0
     skill: 0

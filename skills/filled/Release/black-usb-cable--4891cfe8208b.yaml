@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:227f6fe7dff8339cee8822b3a26f1dc520c9889729a2779d69b0731b558cb9b7
-  cache_key: sha256:0d8c93b0c1ec514a6eead0f9a976fedadfdaa868ff24294f2ea7db15e4dcbb9f
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:439508981f242615c2cb3dda63270ea4925af83b43f3059d055903c00e02847f
+  cache_key: sha256:0f6ea4113511b40301e1940e744098d9c77eef18db75bc01a43cc8f26c1515b5
   tokens:
     contract: 0
     skill: 0

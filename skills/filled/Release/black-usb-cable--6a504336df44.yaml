@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:23580fe3bbb760e1562bdb9575f2c510e732a46b51abd3795a14b7f9f8845c6c
-  cache_key: sha256:bb688f8567d60ef1d75fee51ec5dc575124a75ced3ba93c8752681e4f438a697
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:45a6f199403dfa491d56670aaf0e511c8eb5223d06e62908e9d9aa4e778e9c91
+  cache_key: sha256:b559c2633796c16a3e88728b5f646e62cda7b8375879e77c2b544d2cd86d8db6
   tokens:
     contract: 0
     skill: 0

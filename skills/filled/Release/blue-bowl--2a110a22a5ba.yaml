@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:eda9e0534306a1f60e7392296c392cf6e6b72a00c4dbe857d774662bb9f09549
-  cache_key: sha256:459085324a37b3dba4149d0b9109e5637f953a346a572bedaae1bf9d3aaccb1a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:dd0bb25c72d46b8b297e3f7452f88dcdf99b619dca8da1fccc7bdf45baf5533f
+  cache_key: sha256:c49fa4d9c9449eb747205e80c87589dd9ea2be1c6664ade50b686a6e23d135a9
   tokens:
     contract: 0
     skill: 0

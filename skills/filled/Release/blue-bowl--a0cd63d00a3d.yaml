@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:69abc01d11892eafe2784e14879e80daf6511b84b0897523a7cf6802f48277cd
-  cache_key: sha256:a8dee8f0d45c3de32eae65617aa35f2b81e88b3630ea60dd131700f436d569a5
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3e6343c993226e7d0acba75fe726423e7ce93a77840b034eb496bed43979602f
+  cache_key: sha256:7c895152b95c12344269b69c9fcbe3aaeadcd849a6449462b70963ac59951b53
   tokens:
     contract: 0
     skill: 0

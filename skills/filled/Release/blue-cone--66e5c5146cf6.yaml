@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f4615b156a3fbac571e2d246f848b6e24b50e6e436dc2da0efb438f09d86290f
-  cache_key: sha256:872a921732c1bdcc05c494c4eea226b36e2950887237a57743ff3429705c5987
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bca35cf9a21e5b094d0038aff8c12b90a9f013ef79d8989ed61a0d5960b3fc54
+  cache_key: sha256:c4098b10a068d61b114b9b13aa630b6b0c100be0091ea1f0052649f4f932def2
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f0e0966271404e304a19c11297467ccb1be229ca848c017734b4745e216362c6
-  cache_key: sha256:5aee1d22aad7d8be4cff69bcc5c90b456f0ff881f1976b1a232686dbb405279d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e1476aefd30cbf0c9304f8c0b1563be80c858731929fa4c2fb5c65f5fe78ad0f
+  cache_key: sha256:6bdfa67be97c7af7b4d5aa8614bf49525cefadbbff36a9af6a2789566d413322
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:1dc5645ed809ca20a0a8fab2f008deb9da6045cb2585a384f83f247a3af29f38
-  cache_key: sha256:dbb2cf86f423a1014ce416a0d071580a73c8decc3d98496ffd6ac05a034b311e
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:3206eea9fab06d4b69a52a9b2d765a02bdf5e29456182c7919d101bd3966fef8
+  cache_key: sha256:f516c451861b1423c75856cb8f5b5a410979641ad832bafdc4f3f085c0ea4f67
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:48c89adffbded0c43b365ad681aaf4218c0862cb12db1071824024e2cabd1a89
-  cache_key: sha256:2f342f98f58e15c5b4201f4a4a56951739d62a657e3030bb35c96a2d218364b7
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e2315a7b6b531e8162e490c316c8c96ab55888c0dc000b755c6b20af31a948e0
+  cache_key: sha256:17d26fe37370dad10a51d3c15f2e9e2c7bc65ac9f808af44eda60ee1c2e374ef
   tokens:
     contract: 0
     skill: 0

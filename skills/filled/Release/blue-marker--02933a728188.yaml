@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:44f4c391d49d844116a30f8399f40a778111dfa4853ab8b0ddc6a5490c185b4f
-  cache_key: sha256:c832b424e339a642646604cc0bdd01c8b9731ed0121d0b06c5bd36e188a2f229
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b7c1ec46720d7c5abf25b865baaba29bf78a2249bfa75c5b8fd0dcdbfbe4d1d4
+  cache_key: sha256:e374b6bd12dc594b50a97c69adab0c4c45cbf50dc518597c189469832edbf0e4
   tokens:
     contract: 0
     skill: 0

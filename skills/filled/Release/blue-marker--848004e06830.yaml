@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:90ac1f2bcf1071949dbcae089a8fe9955b90432e2c0af47047d859b09e73b565
-  cache_key: sha256:164cfe60eb7f56db6a3796840bb457e491c2dfdc703b0888b85966b21bed78b9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:44f4c3b6baf9ca5ebaa283746438632707e618dc686bd74b3dbf738c0099e0e4
+  cache_key: sha256:94d8a01588fe9defaa3216136aa5b1b448e610cd95af8e2a11554a0704ef4f2a
   tokens:
     contract: 0
     skill: 0

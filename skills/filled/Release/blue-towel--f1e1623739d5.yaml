@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3700732ff820a67ff5791535ce0a8d4098f384c21ab5dbbffb504d39bd2886ad
-  cache_key: sha256:1d5c322723bb6fd4369c552081c43ea6087357c1839a0acc0728532699721c04
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b75de597e4145884b38354edadae4da19b573a7519999e44e3491dcddd48a29e
+  cache_key: sha256:be3da776f2528a1f61470aaa67074295f1e2392cb1afa5bd6d00660aee1bf0fc
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6f0d44bc014b107b3b0ca2218b79eb7c87c4fefbe5560692388e411df3ab0b12
-  cache_key: sha256:257afa3e5acd3da8f2e34fe547ac76bb8997b05b1c0860006d9330b0291be9d1
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:30a977f3ae0cf9be97e0dcca5cc88d13c32592bd78b615608eb525271335a327
+  cache_key: sha256:4219d57bc7516b68e2e697295078c5fb0e324f58208d9e6d49c9fe5c10e85060
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:188f8ab01d4aeeb76347e400cb28aeaef3553b9276b16f34b43b6bf18a49a814
-  cache_key: sha256:a60b04319a63a70e41ee139a3339c5114a270e2eda6bb40f3bf95d38a858d7cb
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6917fb99d0c033104504e6ec1d1b8638c158dd4ec0bc61f2a54ac1f6126b2fe9
+  cache_key: sha256:cbf0c93748f1a7265c9b4d4ecbb60d1381259d3ad88f6c129e4b60ea87ddf3c8
   tokens:
     contract: 0
     skill: 0

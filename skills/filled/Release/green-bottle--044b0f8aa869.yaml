@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:da480fe55f5fa0e17c4b409d10273bd275fc11eba954fa35934dc7eba063957f
-  cache_key: sha256:a07d5cd36d9d4bdbcb566062791a3e3b4873abb0e73cbe48f474b2a5c18d1423
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:a61d4092267cd69fda87b1b112f708098bf3ac78506e71788d50aa1187a5d0bc
+  cache_key: sha256:f743ec0622ad24914126e0c3065f712c04f9e6181f0444fa8ae638027cc48c47
   tokens:
     contract: 0
     skill: 0

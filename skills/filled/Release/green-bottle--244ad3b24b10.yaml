@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e30d45da52b26d4dd849345d586846ac94cf67e01692c700906b73b5bc0f7f73
-  cache_key: sha256:eeda37ae4df33a5cbf4d4f8c31b0f5b53d26cc31677a233c3b8dcfa3769224a7
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:570ce8a6fd860d1efd04669d6c39a46dd50f726d5693612c5425670391129bd2
+  cache_key: sha256:a1ef4d863c7b358b602a69401d82a0dde94ba7d44f55489c8a762e47d9667b05
   tokens:
     contract: 0
     skill: 0

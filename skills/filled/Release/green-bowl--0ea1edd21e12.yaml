@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:82595b9238fc506d17c8b7fcb25e9be1077fa2a6b77b610618a5e860cdeaef96
-  cache_key: sha256:8ed543ed1d394efeb0d3405c20c90768502232e214f575ffa06658e45c17d174
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:793dbacb3699e7d884d71356859e8c346c794a36918f06ed21abaec55ae79a5e
+  cache_key: sha256:2054b09f6fef30dfb6e8106dbdfb4830f911d60ddd1cfef33ae3f30cf124d7f8
   tokens:
     contract: 0
     skill: 0

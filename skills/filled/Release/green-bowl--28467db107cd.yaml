@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8b7917471f5212e1f1488702fd205b5434ec9ecc8d32e2d37054a1bd6b450250
-  cache_key: sha256:dfbf2f752be1ef49a122a3fff48f7fccb7630423e16e491a0028fc3806d5e343
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1c243e91bb046ff013940ebb8798e83751a981f378374d5d0b5136d9b71d6137
+  cache_key: sha256:7eb3e6ec6b152090e9cd61cc277401de23b057b0d7136b87ab40b3d37f9884e9
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:65ed8671db4ad14c5539769317cd44af2d28fdddf9f79ffb90bf273b85081fe3
-  cache_key: sha256:5f92c30dd09c16f6081bf35372765f42667b6e81a3cdca253c1dc8bf8d931002
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:9eabacb779de74b9006bfd884501927aa1e4024b626c170a1cd94ad8274e59c8
+  cache_key: sha256:22977141dc82c089c9c3851ad3583debd084b61d679bb5fe3054e4e3bbcc033f
   tokens:
     contract: 0
     skill: 0

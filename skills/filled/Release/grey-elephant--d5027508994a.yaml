@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d660aabf49a6b40292d8467eff89bb44ca7ad2f534fbabdad4858e1fabf576c2
-  cache_key: sha256:80b8d9e3c06270a2c2584f3c4a07f3cf0900d01c18f1389b6f0ac687e6a1a90f
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b24011ae01337c1d03f48765f87958dc2240daad2258908a055dfa27cb1c82dc
+  cache_key: sha256:cb3d88d091806b11a937d04c5f0a165436a541fe6eaaf145ecc390ffcbec5eb8
   tokens:
     contract: 0
     skill: 0

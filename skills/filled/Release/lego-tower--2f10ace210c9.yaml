@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3547fd13d18b48f8c6fe538067ca2a337aeebdc4fdcd16f84503286b848c34ac
-  cache_key: sha256:f7d3fb27929656a3b350fd4059257972e6cbb4f883829f3b4d12367ec336c546
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ecb352969f71aa044b0b771fd0296cd5bec32db0109059af8447d8c33fb7aaef
+  cache_key: sha256:a6e962317529c75db0afa2be2c4f5e7db059039d58c3807a515ecbf4a582572e
   tokens:
     contract: 0
     skill: 0

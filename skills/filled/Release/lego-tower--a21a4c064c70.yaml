@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8802b170a98004142efbdd0ba47db41e80bb24d6390a8884f18db00bc6770100
-  cache_key: sha256:26319ca12680a2bb0e22363ea8f584d6a78122085980f4a8a464aa5ec648bea9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:0504bb886bc684b0f66337fe240b64fc666bf291c8e414446fa5e4c6b4b5a57c
+  cache_key: sha256:81c9413b71e1728d1b5848d57ff0602a57539dbcddb4bdc0eee7e416f1612d6a
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:48b48a300177621cad07c98db6e82293a16fb700c6d9463747c175042b1cabe1
-  cache_key: sha256:7181c85087d03ad89c024664d6ddd5712e296d8145cdcb3455873b03bf982f3d
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:6e2e5095bc7bbf512ca88bae63cbb99ef840528f0e379c226f7198f2bd01df11
+  cache_key: sha256:7308419917912d670b0ec51ab6ecf449ff8ff79b50f895f0a8d2033226b4a6e4
   tokens:
     contract: 0
     skill: 0

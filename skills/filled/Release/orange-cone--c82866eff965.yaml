@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7e207bd5e1ff8a00990c7dddbde90647562d475a3151d034d36781e2228721f4
-  cache_key: sha256:0afa81eae1ab7a4cf52ec786eed8d61cdf1442958c2c44abfe611cdc0c2a6256
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:251cc18dad8b49b8e6e77df0ac1b867be56185248fc3602e35889c82258a69b3
+  cache_key: sha256:76d65389fbe32c2d6da8298ebd508542e5f7eaf2d7159e06f392475e5d864227
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:efa1aa89d8b1c00ae55b2651d4570a8befa1fed3b653507828724c8d56f8399d
-  cache_key: sha256:f7f35e18d6b1f46f3c453b8d79ad3f2c703da0261ea64e7fd1178ca957b50cea
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:79f66bec15c041d61d29304fb8473708f380b8ca83ca81e0d1e695cc1828078a
+  cache_key: sha256:9f476fcf466000cd6b51c635ebe66fbd807453193eabd1f9777e3ea9246e2425
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:39a47d371472ae66d6c1dcd366debe733ce7ddaf3e2d40b57f1c805dd1dea360
-  cache_key: sha256:68fc09d7cc180cd1c308062ea10e0d80821ed518f93b0ff98c2127eadbaaa2f6
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2767431d510e0f28322ce9f6057ee0167908d06a23ce1ce7306c4cae867aab89
+  cache_key: sha256:cc76c9cbd06bd1478dc9f508d211b4d2b1f30ac505354dfe75197fd6d28b524e
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b03b0d71ac54a14df8c7fb545e660d409e0a7787dc4d2badee773c14f2d323bb
-  cache_key: sha256:31b066c5bdb0cc7822fc01e1438d80d072d97f039d38f1804081cd38a8f91c71
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:41ea1ab4dcecf3952d7c3a9544c92bce6b3d393d00b8f3864e3cb22f708d0a33
+  cache_key: sha256:d4f84e5960e5ff7b2e65d79bec6c42c235feba9f4c64ae213501e782f13c4fe7
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:98da5fbf4aa3adaf5b0f3e92e938e023e1f5ffc6b5c3a8c5bf8ff32b84a1c73e
-  cache_key: sha256:9f0ace31cb74c1fda2a39a20cca8203e918178a8c95cdd5b4b5c34f955f51422
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:02e96e68ba387f7af2b70ae3b420ac2125d50f65f972969b40b9c2ffb9f87e89
+  cache_key: sha256:4df16bd15da9aca5247478dad621bf2ad15faf7827ebeefad30bb48bd5f7388e
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:6a8030537d2a607b4ac18f18dd165bab55f08e3a0f105ba71371c75ff7180ad8
-  cache_key: sha256:8ed656a33d67f1c275f38b6b97a6663c88d2bd344c1c35ff431d4df3635581b9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:e511fb642478206ed0861f2ca37a5c05e289a3c56449e7724b1dc6ec744b50bd
+  cache_key: sha256:ccf921d9ff4f66767e417d3a952ca5a871c29c5b01e80634f715107d9a37673a
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b44a4b07856d0bc2152fdf4cd08b95ad1ae91179cc958cc603a7dbeaa87345dc
-  cache_key: sha256:1cc18eb1a997247ce73284a5ac6377e9e47fa266203df11ca79e1ff3734e68e7
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:2dffa0873f9e685bc614a0b3f7c7105abbebdc3f68d8c0e10990876dc19e0a7a
+  cache_key: sha256:65358c3c922f1ba5c607d2b26db30241e8f1eee4ea6d10ef9b4745d57e9d4d38
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:5536d353119ed5b35cac47583558fe054c10008429ae4f035f4e6a3eb05b645e
-  cache_key: sha256:c8eca5674cfbdf61d3c689610be4d2d6d672a8b8be965f4ed072e0885a2bd1e8
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f61676ce4157873c498fa2f9f4cc0c79e019bf323c289f484a1a68426f5d66e6
+  cache_key: sha256:b7daaf51d4d95a007cce3b5efbafd852c19e87bfa7252f947b08882cb4944483
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7237690c72cc608dad4f5e18021c7f44bfcff3f30916fe13bdbd9c1d19d6b2cd
-  cache_key: sha256:f06ab9473d7d0f3a34c20344626daabd3c6259bdbb5d693f9f739e5ccc6975e6
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:8bcfd5f4f1136e663d33ad36b8c3ade0c156c5b36ff243b85bf506e4b8428b19
+  cache_key: sha256:580890659ad5dda0ff1b585272d76d09b7a07b741ab30d19d2ee2f855f7856ee
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:989b1b74d5ec25eea35f1b5fdc256ba20752c181de3b91a1b48828060bf70709
-  cache_key: sha256:43480210b947fe07ff5f75a815b3038628f59a1161949fa5d5f1174bf96f3a32
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c9e613a7b5d19fcfa1818431e1bc64a72b8de3e21ea06f01d4e0d9ba30596571
+  cache_key: sha256:9f73ebbdbb506e92267993fc5e617230d1ff5c87d5d17a0d9c56741e7f15e790
   tokens:
     contract: 0
     skill: 0

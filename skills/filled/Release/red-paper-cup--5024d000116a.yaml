@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:18342584a5cf820f43c970c6150b7b50995d7e97143952f401f2dc5cba7a1db0
-  cache_key: sha256:f863e2221dec84af01ae5675dfacea5e0886f9ed8a8857035d788dca16aece12
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:d1a05e24530ff871ea60eca118b96a96bca7078deecc5ebc874b2e89aed16beb
+  cache_key: sha256:dc7cccb9af43a049b47d5bda00d10af9694c41d04e8f9e7f7a6ae16ce7c1c3e6
   tokens:
     contract: 0
     skill: 0

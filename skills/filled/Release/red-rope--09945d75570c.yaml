@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f31a47842f99e16ab7f11284950f7f8b7eab0a1e56a9c878767b0e67c479c812
-  cache_key: sha256:83b460a86316e8359174d3a69d93ee3fe3b18fb6797f2ecc6e18fbb86d53aecf
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f3a92b2187e2de244df718b77ae752a27a77c8b302eaee7b21ac85b3e15d030e
+  cache_key: sha256:c465146e486a7494f2cda7cbc9c0ddd54071531ad2ffbc814809fd552857cfa8
   tokens:
     contract: 0
     skill: 0

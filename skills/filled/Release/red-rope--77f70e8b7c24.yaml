@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:65f4767ff5ae89749ad92ec3faeeeea85b6425dce63b9ec6dde28267617dd5ff
-  cache_key: sha256:4bc2ea3d9b8c6ecaf7abc07124e7f888e217de07f1da20d578efa16d4c0ec583
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:4a5481693f5c2cb5151a3d1d54dd75724ac214fc7355ecae5ed039926e429d41
+  cache_key: sha256:a2ce74d7a173d5da152cc75157c2d938a23a300e7ebcd7dda31ee1e8962cc66c
   tokens:
     contract: 0
     skill: 0

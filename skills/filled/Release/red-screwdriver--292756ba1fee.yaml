@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:303b5d8ecf9c9ee7988cb6fb9aef82f454c128deb5b8551bd99dd464820b14b8
-  cache_key: sha256:0d3e035d8ec6b5569752625cc1d68a495b349018d118140d89157ae28ee03673
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:28dbca842621a34bd24d73b820c9fd9696d1580a1021b2571c9a34644f7c8e29
+  cache_key: sha256:f73a84dd590f67a07f67a6fa68e108870b1ce22390067b5da160da2eca2df664
   tokens:
     contract: 0
     skill: 0

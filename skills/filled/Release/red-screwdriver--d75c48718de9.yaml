@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:7e0260afa08678fe0aa89af0d06ed092876378feffa016cbd9160e1f141f2eb1
-  cache_key: sha256:aa25f6d19d3e8d5f9b1ca27db856ff9cb168af364ce1b5f544aa4be4201fb105
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7dd889a852fa2d75bb64cf72be0d927793e08dc8ef4c7a37dc475ecf68c6a7b7
+  cache_key: sha256:3836a317c5c8ffc8ec3f2a20850eea24b5f6ecad785867a88f979e390610084f
   tokens:
     contract: 0
     skill: 0

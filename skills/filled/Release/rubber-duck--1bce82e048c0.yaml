@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:a4c5c5e4ad7a60ab46e44bc4b7d64b8d62630c7271a69aad5a4c05065cc4fd63
-  cache_key: sha256:d17b273ff59947c947cdb2ae225b3c1ce3550ff37875b58393ff12a2d7c34e05
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7070808de1881d6d09958e278b300f2f8d85812295ccf97d9d1bba594596bbe1
+  cache_key: sha256:e79ff79d1175a68b991bbf470b3d1a312e392eb788669e5c6ae46cefa33ccca1
   tokens:
     contract: 0
     skill: 0

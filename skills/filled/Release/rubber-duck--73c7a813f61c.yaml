@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:61a1abfc649e8d94431607ecf7699f5bd8c54b7a9e72c54583c549c158dfb710
-  cache_key: sha256:ee3d712e739847d412c9081f654913b0c55fba9c84cafe1873252af2301b266a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:591ca7620a6641a656d41092f3b35261b81fee242a395adbfdea0a297c51f12c
+  cache_key: sha256:0af80cc4e6097b608fded577bf2b6e70b96eabaac0740a93e773355afc92b636
   tokens:
     contract: 0
     skill: 0

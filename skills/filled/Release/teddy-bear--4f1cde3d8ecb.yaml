@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:69b1d3e9b8b87754fa1e7eb8aa442b114b2952b230e47f888a98647386e045a5
-  cache_key: sha256:56f6c05540a730396abaed538ffcbd66c5bf7ed89d750b706824cc135b6baec5
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7f4a1149d51fc93d490fb246ec844c06f8b6b12127d130e13bbbb1923c3b23ae
+  cache_key: sha256:3f5b54cef2a1b1b1c0ba8357ebfcea67bde25b42aa64e80d07e6f77738489ff1
   tokens:
     contract: 0
     skill: 0

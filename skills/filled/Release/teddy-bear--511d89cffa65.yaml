@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:b7a872c5baff43df8f2fe68006bd3a975c166c1011aa395433521562ea080d19
-  cache_key: sha256:f28c95af75713edc36696925f4c1aebde85b4ca9f92c0b233c14a931124eeeab
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:41f95d1b5a88623551b55ba735497a5a9507a91a34c64eceaabf5805f25dc3fa
+  cache_key: sha256:44d99e8dfa4f1e1dca47c1170fb1a03a278340b71e194ea9be6c607f7e5e201b
   tokens:
     contract: 0
     skill: 0

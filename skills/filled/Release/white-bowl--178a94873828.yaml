@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:4f0ca0b9a00358618d51034a7a8c2378ef4645c9ada61e485cfb866719e9adb0
-  cache_key: sha256:72cf03ab8520e89e13539ac3bd09864b6e50d32c30c192615e1e4e98ed8c9dc6
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ef60c447dcb714bf728389de380f87c85b24720b2f2e8b84442fde1407c949ce
+  cache_key: sha256:55c64ec5db2dbe5596540721426a7cf18386d1278f246ae787baf22d1ab1d425
   tokens:
     contract: 0
     skill: 0

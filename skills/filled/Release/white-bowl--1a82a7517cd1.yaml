@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:fa3ac28444160d2051e11d7cf8895c58e875b5763dbc1594bc42db177e27239d
-  cache_key: sha256:c578d111a6cc7743e6cebb14d29ab780693287458f8b0b359280ce2b1eb45fd9
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:ee2a7cbbab45a7b234306b92e9ce6b1f76bc9dbe04b62496b67222c9b204efc2
+  cache_key: sha256:28da35e0007122a8c8f55eac6ccaaecee9effc3ce4c84dc75d48e2674a8dfa2f
   tokens:
     contract: 0
     skill: 0

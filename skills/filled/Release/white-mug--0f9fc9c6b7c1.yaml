@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:004687e337aef4495f8a5265df27fc2ccd9f8f2169b8055ff307a023ce107ad9
-  cache_key: sha256:85e3a20f1ca71c3788698007464b0b1e8e8ccc317de513540f8c3c735cb21054
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:7ed3a6e7ae285b41a7013a29b4ccc78c614efb6c6a7bf4e2ad8433c1d7e61b7a
+  cache_key: sha256:0575b0a41f9ed7144c0716be15593e0cdf3eac46cef0ac038b1e00e560482963
   tokens:
     contract: 0
     skill: 0

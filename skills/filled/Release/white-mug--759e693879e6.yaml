@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:27bff7c503818f10dad3d77148c452f3b2f7472b187bbf86c85614e2840b8156
-  cache_key: sha256:8feea42625048835b94f60d5b61f10e4b9c6ff1ac157ee045e9881f288b61a50
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:c7132f3e606bb015bc79d1abb5fb141aa17029cfe8e5517c622d067d1c371f8f
+  cache_key: sha256:f0d87a46dada8d243fbd492aafe5aad25619e4e5cefbbbe9b2d02f7eb8ab2724
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3465de5293744150c7a8285f03d093ead48e81e7b979a01b0f79b28a74129ded
-  cache_key: sha256:220a0ae93c364411c4b588a27320953cab55631c47c19da8a8fef43769dd4de2
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:b68cc2c9869439bd39c799d2f9c258db2460d2ac8a4e101768f3179e7f5ac255
+  cache_key: sha256:c190d75dc12ebdbb4f827f70af52a2670913a78d263f178f254e61dc4de31c59
   tokens:
     contract: 0
     skill: 0

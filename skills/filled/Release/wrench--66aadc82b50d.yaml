@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d551d58a5390eb245aba352171ac634c04ff867fdcff883021035536b13eaa05
-  cache_key: sha256:5f519ac8149dd4e3fae66d7645ee605ef9de6109459606e32674fbe3ec2e8d37
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:5bff3957d9089bee9b451fdb6e0dd701101ff5926295fef2c9d2394b3d2ae165
+  cache_key: sha256:239da69c8b319f0915a88847747a5fcf37993caebabbf0a2f9ca7991ea7227f2
   tokens:
     contract: 0
     skill: 0

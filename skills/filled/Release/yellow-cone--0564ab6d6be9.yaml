@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:8446a6fd1245974fc5f2379366abd9549e8bbbc84de472b53f54c8a03252832e
-  cache_key: sha256:e9ae468c8864a646de978522dd102964dd676e6fa9f9dff80239252c54109502
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:99feb6b89095b0c604d7603e391f0c576c16ace121cbbe1c1b8bc344ebc2cd0b
+  cache_key: sha256:07ff3e1aa2218436373616ab28076e35a90b3b662fa364b739cfadf1e23dfa2a
   tokens:
     contract: 0
     skill: 0

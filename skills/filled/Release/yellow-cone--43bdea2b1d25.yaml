@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:9dcdc6a5fac629c6ff4372bbccadf049232289b9f140948dab67edbb4765687e
-  cache_key: sha256:8d4a2ca134a886832fe61df8622c2ea84703ac4118ef154e5240eb7dcf8150c3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:02e216540f6f7003791d297a13914282e70de642fb24758bee0ebc0ae8c25300
+  cache_key: sha256:3fd00e918cf4579276da6e91742780bb08410a5131bf033c23cdb718d7e099c7
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:90334e0cfc0bfb57ddd014271c980f0265a6a4a6a76b41c42911cc765d336af4
-  cache_key: sha256:32bf453261d77a33070f951fbd9de837a004e8ab47c2b5ff75847636661c5301
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:f53859f70c8d218c56d8599dd8bbc553d8674e1a8f972eaebbf9b292e38b71bd
+  cache_key: sha256:842db2979b7913f4e89f2bd60853c24b032780aeb48d414f78fa2458448d62e6
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:06ed23d1fab63315b160d5ad23022af513f34c6c39b84f3fbd8b850df4723cd4
-  cache_key: sha256:269d39de69f2d2854cf2de886821946fd03f4292c25d1d0ef9d7f586693b3aca
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:fc4cee5a95003913ed3125251411823580820bc828e5f1b3dfb8454f58a01da2
+  cache_key: sha256:9d89bdcda5020d2b1506cc6575aa56dd96aefa01f75c030d92178a074c5ff990
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f11b920331ec9a8e9103d9c46a8100b70ff43730eacd9dce00fe8a86eb4a92ea
-  cache_key: sha256:015b7c89bc374b2e5a1536039439aa5fde686f0aa69c0dd77c9e9f241337c62c
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:9a5835c1917f1e088beef26122d7416df38064a7a28f12390c8fb3583f0103ba
+  cache_key: sha256:e1da8aaa9ee9995ed3200873f8a0e4ae26c59cdd637ed061ad84a9bf332f0ecb
   tokens:
     contract: 0
     skill: 0

@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:d5b3f7ead75107853d51010aa158dfc736d4d70c2419e4af2b83c40506fbfc20
-  cache_key: sha256:22738217c2ee236754c16c405460d67a44da8b3e2a09769b8c04996df891d8e2
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:adadb1f4bad536dfbdeed4877de4190f3d9668c2f589bc035d9bfb50e21badfe
+  cache_key: sha256:996e9888476fd12b9da26d4de85b9191f9345d29d0e2017b4d88db6774f978ea
   tokens:
     contract: 0
     skill: 0

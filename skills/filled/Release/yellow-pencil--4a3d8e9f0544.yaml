@@ -28,9 +28,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:072a1b0a2df4832015b5d03d76168c7c3a8c9db7b0e06e2be14e9c77d6dcfe63
-  cache_key: sha256:5a228babe02c25ae1f1eab24cfd7b6b2d1bc92a43aa1369805260a848f0f3642
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:09309f1c02915334bd2c87fec10f778230b025847ca6a19654ae6260344ffe7e
+  cache_key: sha256:bb83a2ff02068b18f08eea4bbbfc904f85aa698993190c5dfa1900fea9e42c14
   tokens:
     contract: 0
     skill: 0

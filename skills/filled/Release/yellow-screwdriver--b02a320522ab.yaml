@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:468600f4881e1a557a8de7eb8fe2428edb1788f92d7d1052ee71ac291ab79d0a
-  cache_key: sha256:59210a2f819fcc15d8692bd48306cb1b22d4315eb74196a556ee0528fd11b207
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:1583b451d3a286c299efa2cfdcd3a53f7474b62096f536becacbad540b043fd8
+  cache_key: sha256:11c4c5057aae263e0d7b3d51d9f0bab6bbaffd1cc5f4d294bd87eabf654f2e4d
   tokens:
     contract: 0
     skill: 0

@@ -29,9 +29,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:05f10396499f07d2ff08f8a4be8d282496d66aa795bc7f49b3a642f8c60bfb5a
-  cache_key: sha256:de5b9d263132ee6ed41cd2de5a614c03731f7c95bf1a50b0aec2fbcf2d5813f4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:666ca844aa0af9bd7ab8de8c86349bf0084a2308cf5c2eec81f46a0a7a831cc3
+  cache_key: sha256:7b0902936bac4e284725be60d8f192ce49a60f0471562e7a9bd03ed1d3fa46b1
   tokens:
     contract: 0
     skill: 0

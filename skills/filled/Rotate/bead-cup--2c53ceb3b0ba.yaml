@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:786f3d5aceee01d4e7c2b1d3c4f27a336e65f1a9267e85824ab8859c998e27ca
-  cache_key: sha256:a1aac0c14ad3c64855f901f1efc801e1f16be0b6981ead8597de87e36acdb7a3
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cea00dd3762f397cc047f43a05e711c4f9122c5f7f9421bb6a89be157d20f684
+  cache_key: sha256:2fd00644c9d2573bc3a7c37547af0bf96af3be4fb9fe641f88c1790dcfaa9255
   tokens:
     contract: 0
     skill: 0

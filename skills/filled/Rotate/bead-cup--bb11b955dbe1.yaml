@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:190bfdf462c8b7398423ee4aeab29379791dac5f5212083757b56d3350784328
-  cache_key: sha256:d3699e5c6af947ac3d63fe7ec50a8d29ee49a5ae1a41f7e854cf9550c25ef59a
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:cd345b657d684ff14a06477302ab8907c973c97eb44cba765b49f7b03e79c638
+  cache_key: sha256:2997536c06aaad7c4cd032e95cd311f4d550c38e9a0e0d97c52e9bfd4a3e64dd
   tokens:
     contract: 0
     skill: 0

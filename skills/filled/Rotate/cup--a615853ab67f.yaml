@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:430d78f94835575dce564dab0c80562bdb863ab4437f20f1c921d50e30beeb3d
-  cache_key: sha256:9670690b51af72a7d83a70b6c8b8893bc6039e1923427aa1a459aa2dbe758c99
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:bbadf984277b10a92ca511c4d59771a0abfce3014fdc0c083aff177f91405f8d
+  cache_key: sha256:366f462ed1a6d1ce54ca3ba394546ee141ba2d9a9fd4c89cf24eac90ff65f1e9
   tokens:
     contract: 0
     skill: 0

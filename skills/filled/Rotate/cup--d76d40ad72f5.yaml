@@ -37,9 +37,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:3487a594d7ca458dbfc61378a6f489c1ef7603d7c4acdcc3be8595e6cb5efe17
-  cache_key: sha256:1a5f9dadefcbbb0779746c56c31f5f14d6f09363a0d2c01eb965a549c3905c71
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:78478f362dc6f26f91374e39ff9a81bb2fa565b49dbf9d971a7555ffca2a2e5e
+  cache_key: sha256:0968e5b3f833508ff7d20b2c649eceaa133ba6d9b2a64bc00c8733c362b90728
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:f2c8b41fb1f61214ff0f154a282bc7cc010884ca7b0eca59b73fbb4e1982dcbd
-  cache_key: sha256:6109fbff57b9a766b712a7bf7901dbc7b89a1ca6f0b49cbb7d843998580fa3c4
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:67500ba503d0555aef30d93ba0ccf20ff417fa1c1fb9d7c128f21e9ea1864872
+  cache_key: sha256:0e4ebb8f03e4b5abdcf87cef34e2be21ecd9c7da2add63bb6fa8485431ef1277
   tokens:
     contract: 0
     skill: 0

@@ -39,9 +39,9 @@ spec:
 provenance:
   agent: offline
   model: null
-  schema_hash: sha256:45c5698c898f317f8adb4e2d8f70694510621b3631488ec5e018786f1497e0a3
-  prompt_hash: sha256:e266e6237f3d2de6e3c958f2fc183c27c32c43201fa41ff445cc11952e27b23c
-  cache_key: sha256:bce74dae8a5112171034054afe29456bc98a3efaabd39b4222cff427e6c8e285
+  schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
+  prompt_hash: sha256:13d23ef193c5f9a72761f914e5583b937e93e828b04c19f37e4037e78387a853
+  cache_key: sha256:c6ecabebe92012735f9988fd205dfe4e8525941b53703ec196dfdf57063971ef
   tokens:
     contract: 0
     skill: 0
