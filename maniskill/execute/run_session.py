@@ -48,13 +48,16 @@ class RunRequest(TaskRequest):
 @dataclass(frozen=True, eq=False)
 class RunReport:
     """A finished run: the outcome, the world's verdict (None: nothing judges it), the
-    simulated and wall seconds."""
+    simulated and wall seconds, and the predicate as the world ends (`final`; None: a
+    sequence, or nothing judges it). The verdict latches when the predicate first holds,
+    so the two can differ: beads still falling when 8 of 10 were in, one bounced out."""
 
     request: RunRequest
     outcome: RunOutcome
     world: SuccessResult | None
     simulated_s: float
     wall_s: float
+    final: SuccessResult | None = None
 
     @property
     def believed(self) -> bool:
@@ -75,7 +78,8 @@ class RunReport:
         """The trace: the request, the plan, every step, the verdicts."""
         request, outcome = self.request, self.outcome
         world = None if self.world is None else {
-            "passed": self.world.passed, "detail": str(self.world)}
+            "passed": self.world.passed, "detail": str(self.world),
+            "final": None if self.final is None else str(self.final)}
         return {
             "instruction": request.instruction, "scene": request.scene, "seed": request.seed,
             "grounder": request.grounder, "backend": request.backend,
@@ -156,7 +160,10 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
         if viewer is not None:
             viewer.close()
     world = None if progress is None else _verdict(progress, scene)
-    return RunReport(request, outcome, world, backend.time, time.perf_counter() - started)
+    final = (progress.steps[0].evaluate(scene)
+             if progress is not None and len(progress.steps) == 1 else None)
+    return RunReport(request, outcome, world, backend.time, time.perf_counter() - started,
+                     final)
 
 
 def _verdict(progress: SuccessProgress, scene: BuiltScene) -> SuccessResult:

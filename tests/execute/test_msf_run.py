@@ -27,6 +27,7 @@ from maniskill.plan.plan_check import CheckedPlan
 from maniskill.plan.program import SkillCall
 from maniskill.robot.robot_model import RobotModel
 from tests.execute.cli_runs import traced_run as _run
+from tests.execute.cli_runs import traced_run_with_output
 
 SCENES = Path(__file__).parent / "scenes"
 DEFAULT = "pick the red lego and place it into the black cup"
@@ -151,12 +152,18 @@ def test_a_pour_pinches_the_cups_rim_leaning_and_leaves_its_beads_in_the_box(
     # leaning 30 degrees, carried with the cup's centre over the box and turned (the lean
     # now to the right arm's side, 10 degrees back toward the robot), tipped 110 degrees
     # about the pinch's closing axis, rising over the cup's dip, and held there.
-    code, trace = _run(tmp_path, "pour the bead cup into the brown box",
-                       "--scene", "functional_pour", "--seed", "0")
+    code, trace, output = traced_run_with_output(
+        tmp_path, "pour the bead cup into the brown box", "--scene", "functional_pour",
+        "--seed", "0")
     assert code == 0 and trace["world"]["passed"]
     assert trace["world"]["detail"].startswith("beads_in_target passed: ")
     beads = int(trace["world"]["detail"].split("; ")[1].split()[0])
     assert beads >= 8
+    # The verdict latched at the first period with 8 in; the rest were still falling.
+    final = int(trace["world"]["final"].split("; ")[1].split()[0])
+    assert final >= beads and trace["world"]["final"].startswith("beads_in_target passed: ")
+    if final != beads:  # msf run says both
+        assert f"  at the end: {trace['world']['final']}" in output.splitlines()
     assert [s["skill"] for s in trace["steps"]] == ["Grasp", "MoveTo", "Rotate"]
     assert {s["trajectory"]["arm"] for s in trace["steps"]} == {"right"}
     grasp = trace["steps"][0]["grounding"]
@@ -193,6 +200,7 @@ def test_a_fold_pins_the_left_half_and_lays_the_right_edge_on_the_centre_line(
     assert code == 0 and trace["world"]["passed"], trace["world"]
     assert trace["world"]["detail"].startswith("edge_folded passed: ")
     assert "the right edge of 'fold_towel'" in trace["world"]["detail"]
+    assert trace["world"]["final"].startswith("edge_folded passed: ")  # and it stays folded
     pin, grasp, fold = trace["steps"]
     assert [(s["skill"], s["meta"]) for s in trace["steps"]] == [
         ("Press", "Fold"), ("Grasp", "Fold"), ("MoveTo", "Fold")]
