@@ -84,7 +84,7 @@ def _summary(report: "RunReport") -> str:
     if report.world is not None:
         lines.append(f"world ({data['judge']['source']}): {report.world}")
         if report.final is not None and str(report.final) != str(report.world):
-            lines.append(f"  at the end: {report.final}")
+            lines.append(f"  at the end (the verdict latched when it first held): {report.final}")
     else:
         lines.append("world: no success predicate for this task; judged by its post-conditions")
     if report.believed and not report.succeeded:

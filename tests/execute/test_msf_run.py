@@ -163,7 +163,8 @@ def test_a_pour_pinches_the_cups_rim_leaning_and_leaves_its_beads_in_the_box(
     final = int(trace["world"]["final"].split("; ")[1].split()[0])
     assert final >= beads and trace["world"]["final"].startswith("beads_in_target passed: ")
     if final != beads:  # msf run says both
-        assert f"  at the end: {trace['world']['final']}" in output.splitlines()
+        assert (f"  at the end (the verdict latched when it first held): "
+                f"{trace['world']['final']}") in output.splitlines()
     assert [s["skill"] for s in trace["steps"]] == ["Grasp", "MoveTo", "Rotate"]
     assert {s["trajectory"]["arm"] for s in trace["steps"]} == {"right"}
     grasp = trace["steps"][0]["grounding"]
