@@ -5,7 +5,8 @@ from typing import Any
 import numpy as np
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
-from maniskill.fill.fill_request import FillRequest
+from maniskill.fill.fill_request import FillRequest, Kappa
+from maniskill.fill.filler import request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
 
@@ -26,6 +27,13 @@ def cylinder(
         "diameter": 2 * radius,
     }
     return ObjectGeometry(name, points, dims)
+
+
+def side_grasp_request(library: SkillLibrary, name: str, meta: str = "Pick") -> FillRequest:
+    """A Grasp of `name` that the offline agent takes from the side (horizontal normals): a
+    medium box by its kappa, whose family grasps its side walls (shape_families.yaml)."""
+    return request_for_step(library, "Grasp", name, meta=meta,
+                            kappa=Kappa(rigidity="rigid", size="medium", shape="box"))
 
 
 def spec_for(library: SkillLibrary, request: FillRequest) -> dict[str, Any]:

@@ -15,7 +15,7 @@ from maniskill.library import SkillLibrary
 from maniskill.perception.synthetic_grounding import Cylinder, ground_program
 from maniskill.plan.planner import plan_instruction
 from maniskill.robot.robot_model import RobotModel
-from tests.compile.grounding_helpers import cylinder, grounded
+from tests.compile.grounding_helpers import cylinder, grounded, side_grasp_request
 
 
 def top_grasp(geometry: ObjectGeometry) -> list[GroundedKeypoint]:
@@ -194,12 +194,10 @@ def test_the_other_arm_parks_when_it_is_in_the_way(
     library: SkillLibrary, model: RobotModel
 ) -> None:
     lego = cylinder("lego", 0.45, 0.08, 0.02, 0.04)
-    cup = cylinder("green bottle", 0.40, 0.02, 0.035, 0.09)  # taken from the side
-    steps = [
-        grasp_step(library, lego, 0),
-        lift_step(library, lego, 1),
-        grasp_step(library, cup, 2, near_far_contacts(cup), meta="Pick"),
-    ]
+    cup = cylinder("juice carton", 0.40, 0.02, 0.035, 0.09)  # taken from the side
+    side = grounded(library, side_grasp_request(library, cup.name), near_far_contacts(cup), cup,
+                    index=2)
+    steps = [grasp_step(library, lego, 0), lift_step(library, lego, 1), side]
     program = ProgramCompiler(library, model).compile(steps)
     # The left arm lifts the lego over the cup; the right arm, reaching across the body for
     # the side grasp, would touch it there, so the left arm parks first, lego and all.

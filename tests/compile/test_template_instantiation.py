@@ -24,7 +24,12 @@ from maniskill.library import SkillLibrary
 from maniskill.robot.geometry_spec import FingerPadSpec
 from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
-from tests.compile.grounding_helpers import cylinder, grounded, side_contacts
+from tests.compile.grounding_helpers import (
+    cylinder,
+    grounded,
+    side_contacts,
+    side_grasp_request,
+)
 
 DOWN = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # tool x pointing down
 START = Pose("tcp", "base_link", [0.35, 0.2, 0.95], DOWN)
@@ -39,10 +44,10 @@ def cup() -> ObjectGeometry:
     return cylinder("black cup", 0.45, 0.15, 0.045, 0.09)
 
 
-def test_side_grasp_of_a_bottle(library: SkillLibrary, instantiator: TemplateInstantiator
+def test_side_grasp_of_a_carton(library: SkillLibrary, instantiator: TemplateInstantiator
                                ) -> None:
-    # The offline agent takes bottles from the side (horizontal normals).
-    request = request_for_step(library, "Grasp", "green bottle", meta="Pick")
+    # A carton the offline agent takes from the side (horizontal normals).
+    request = side_grasp_request(library, "juice carton")
     step = grounded(library, request, side_contacts(cup(), 0.045), cup())
     plan = instantiator.instantiate(step, "left", START, np.random.default_rng(0))
     assert [w.stage for w in plan.waypoints] == [
@@ -413,8 +418,8 @@ def test_side_grasp_comes_in_from_the_arms_shoulder(
     shoulder_y: float,
     approach_y: float,
 ) -> None:
-    middle = cylinder("green bottle", 0.45, 0.0, 0.045, 0.09)
-    request = request_for_step(library, "Grasp", "green bottle", meta="Pick")
+    middle = cylinder("juice carton", 0.45, 0.0, 0.045, 0.09)
+    request = side_grasp_request(library, "juice carton")
     step = grounded(library, request, near_far_contacts(middle, 0.045), middle)
     shoulder = np.array([0.11, shoulder_y, 1.0])
     plan = instantiator.instantiate(step, arm, START, np.random.default_rng(0), None, shoulder)

@@ -9,7 +9,7 @@ from maniskill.compile.world_state import WorldState
 from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
 from maniskill.robot.robot_model import RobotModel
-from tests.compile.grounding_helpers import cylinder, grounded, side_contacts
+from tests.compile.grounding_helpers import cylinder, grounded, side_contacts, side_grasp_request
 from tests.compile.test_program_compiler import top_grasp
 
 
@@ -22,10 +22,10 @@ def far_top_grasp(library: SkillLibrary, index: int = 0) -> GroundedStep:
 
 
 def near_side_grasp(library: SkillLibrary, index: int = 0) -> GroundedStep:
-    """A side grasp (level tool) of a can 0.5 m in front, 0.1 m to the right, near the
+    """A side grasp (level tool) of a carton 0.5 m in front, 0.1 m to the right, near the
     table: only the lowered, upright torso brings a level tool there."""
-    can = cylinder("can", 0.50, -0.10, 0.03, 0.10)
-    request = request_for_step(library, "Grasp", can.name, meta="Pick")
+    can = cylinder("juice carton", 0.50, -0.10, 0.03, 0.10)
+    request = side_grasp_request(library, can.name)
     return grounded(library, request, side_contacts(can, 0.05), can, index=index)
 
 

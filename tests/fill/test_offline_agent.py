@@ -110,10 +110,13 @@ def test_grasp_inside_unscrew_is_top_down_on_the_cap(
     assert joint["keypoints"]["grasp_right"]["description"] == (
         "the point on the right edge of the bottle's cap's top, opposite grasp_left"
     )
-    assert alone["normal"]["constraint"] == "horizontal"
+    # Alone, the bottle family's grasp: from above too, by the cap's sides, not at the edge
+    # of its top, where the turn that follows holds it.
+    assert alone["normal"]["constraint"] == "upright"
     assert alone["keypoints"]["grasp_left"]["description"] == (
         "a point on the left side of the bottle's cap, seen from the robot"
     )
+    assert alone["keypoints"] != joint["keypoints"]
 
 
 def test_a2_hides_only_the_meta_skill_context() -> None:

@@ -31,7 +31,7 @@ STEP = AtomicStep("Grasp", "green bottle", None, (), 0, "Pick", 0, None, ("MoveT
 def artifact(library: SkillLibrary, artifacts: Path) -> dict[str, Any]:
     request = request_for_step(library, "Grasp", "green bottle", meta="Pick", index=0)
     document = fill(request, library, OfflineAgent(), artifacts).document
-    assert document["spec"]["contract"]["normal"]["constraint"] == "horizontal"
+    assert document["spec"]["contract"]["normal"]["constraint"] == "upright"
     return document
 
 
@@ -46,29 +46,34 @@ def test_a1_shows_only_the_labels_and_their_roles(artifact: dict[str, Any]) -> N
         "normal": {"constraint": "none"}}
 
 
-def test_the_oracle_places_a_side_grasp_from_the_contract_and_without_it_one_on_the_top(
+def test_the_oracle_places_a_cap_grasp_from_the_contract_and_without_it_one_on_the_top(
         artifact: dict[str, Any]) -> None:
     objects = load_object_library()
     scene = build_scene(load_scene_spec(SCENE, objects), 0, objects)
     grounder = OracleGrounder(scene, 0.75)
-    side = grounder.ground(_request(artifact, False), None, object())
+    cap = grounder.ground(_request(artifact, False), None, object())
     above = grounder.ground(_request(artifact, True), None, object())
-    bottle = side.step.held
+    bottle = cap.step.held
     assert bottle is not None
-    third = float(bottle.points[:, 2].min()) + bottle.dimensions["height"] / 3
+    top = float(bottle.points[:, 2].max())
+    left, right = (cap.step.keypoint(k) for k in ("grasp_left", "grasp_right"))
+    for keypoint in (left, right):
+        assert keypoint.normal is not None and abs(float(keypoint.normal[2])) < 1e-9
+        # On the cap: its upper fifth (the 12 mm cap of the 108 mm bottle, the neck's top).
+        assert top - 0.2 * bottle.dimensions["height"] <= keypoint.position[2] <= top
+    # Across the cap, 25.3 mm (its radius 12.65 mm), left to right as the robot sees it.
+    assert float(np.linalg.norm(left.position - right.position)) == pytest.approx(0.0253,
+                                                                                  abs=0.001)
+    assert left.position[1] > right.position[1]
     for keypoint in ("grasp_left", "grasp_right"):
-        normal = side.step.keypoint(keypoint).normal
-        assert normal is not None and abs(float(normal[2])) < 1e-9  # level: a side grasp
-        # "at a third of its height", within the resolver's 6 % band.
-        assert abs(side.step.keypoint(keypoint).position[2] - third) <= 0.06 * 0.108
         # Without the contract, the label's default: the top, facing up.
         assert np.allclose(above.step.keypoint(keypoint).normal, [0.0, 0.0, 1.0])
-    # "nearest the robot", then across the bottle from it.
-    assert side.notes == (
-        "grasp_left: at 0.33 of its height (123) -> nearest the robot (24) -> "
-        "nearest that height (8)",
-        "grasp_right: at the same height (41) -> facing the other way (14) -> "
-        "across from the reference (2) -> the farthest across (2)")
+    assert cap.notes == (
+        "grasp_left: the cap (234) -> the side (141) -> with room for a finger from above "
+        "(141) -> the side facing left (18) -> where its side is upright (18)",
+        "grasp_right: the cap (234) -> the side (141) -> with room for a finger from above "
+        "(141) -> facing the other way (46) -> across from the reference (1) -> the farthest "
+        "across (1)")
     assert all("warning: description withheld" in note for note in above.notes)
 
 

@@ -84,17 +84,18 @@ def test_a_bowl_is_pinched_across_its_wall_not_spanned(
         "the rim", "the inner face", "nearest the robot"]
 
 
-def test_a_side_grasp_at_a_third_of_the_bottle_and_its_opposite_point(
+def test_a_bottle_is_pinched_across_its_cap_from_above(
         scenes: dict[str, BuiltScene], library: SkillLibrary, artifacts: Path) -> None:
+    # The green bottle: 108 mm tall, its cap 25.3 mm across on a 22 mm neck.
     scene = scenes["pick_place_bottle_cup"]
     resolved = _resolve(scene, "green_bottle", _contract(library, artifacts, "green bottle", ()))
-    near, far = (r.keypoint.position for r in resolved)
+    left, right = (r.keypoint.position for r in resolved)
     cloud = sample_cloud(scene, scene.instance("green_bottle"))
-    bottom, top = float(cloud.points[:, 2].min()), float(cloud.points[:, 2].max())
-    assert near[2] - bottom == pytest.approx((top - bottom) / 3, abs=0.007)
-    assert far[2] == pytest.approx(near[2], abs=0.004)
-    assert np.linalg.norm(far[:2]) > np.linalg.norm(near[:2])  # across, away from the robot
-    assert np.linalg.norm(far - near) == pytest.approx(0.05, abs=0.004)  # its diameter
+    cap = part_cloud(scene, scene.instance("green_bottle"), "cap")
+    assert _distance(left, cap) < 0.003 and _distance(right, cap) < 0.003  # a sample apart
+    assert right[2] == pytest.approx(left[2], abs=0.004)
+    assert float(np.linalg.norm(left - right)) == pytest.approx(0.0253, abs=0.002)
+    assert float(cloud.points[:, 2].max()) - left[2] < 0.012  # the cap, not the neck
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])

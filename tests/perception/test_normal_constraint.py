@@ -22,7 +22,9 @@ def _tilted(degrees: float, level: bool = False) -> np.ndarray:
 def test_every_shipped_contract_parses_and_a_press_is_upright_within_15() -> None:
     seen = {NormalConstraint.from_contract(read_yaml(path)["spec"]["contract"]).constraint
             for path in FILLED.rglob("*.yaml")}
-    assert seen == {"upright", "horizontal", "range", "none"}
+    # No shipped step grasps from the side since bottles are taken by the cap (horizontal
+    # is measured below, and the compiler's side grasps in tests/compile).
+    assert seen == {"upright", "range", "none"}
     press = read_yaml(next((FILLED / "Press").glob("push-button--*.yaml")))
     assert NormalConstraint.from_contract(press["spec"]["contract"]) == NormalConstraint(
         "upright", 15.0)

@@ -20,15 +20,18 @@ normal_of_keypoint: {grasp_left: grasp, grasp_right: grasp, press_point: press}
 generic_keypoint: "the {label} of the {object}, as the skill needs it"
 families:
   bottle:
-    # Tall and narrow-necked: taken from the side, around the body.
+    # Narrow-necked: taken from above by its cap. The R1-Lite reaches a level tool near
+    # the table only across the body (docs/robot.md): taken from the side at a third of
+    # its height, 1 of the suite's 6 bottles was picked (5 out of reach). Over the body,
+    # the palm's face, 37 mm behind the tool point, would meet the neck and the cap.
     keywords: [bottle, jar, can, vase, flask, thermos]
     shapes: [bottle, tall_cylinder]
     size: medium
     rigidity: rigid
-    normals: {grasp: horizontal, press: upright}
+    normals: {grasp: upright, press: upright}
     keypoints:
-      grasp_left: "the point of the {object}'s body nearest the robot, at a third of its height"
-      grasp_right: "the point of the {object}'s body farthest from the robot, opposite grasp_left, at the same height"
+      grasp_left: "a point on the left side of the {object}'s cap, seen from the robot"
+      grasp_right: "the point on the right side of the {object}'s cap, opposite grasp_left"
       target_point: "the centre of the {object}'s mouth"
       pivot: "the point of the {object}'s lip nearest the {target}"
       press_point: "the centre of the {object}'s top"

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2d32fc25fb5b8e1aaa85510c8b1e6b0e7a166357c2b94ce96a702335a2428d81
+  prompt_hash: sha256:075fe7f1816b73b3f935e37533b35c4eca876a80f48e124fb59129e82f495002
   cache_key: sha256:450396959c22838138ca98fb44dea70821496ee467ae8ac793911de6c6cecc2e
   tokens:
     contract: 0

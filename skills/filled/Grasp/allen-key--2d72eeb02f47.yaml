@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:82773eac2e182de6e7c3e88918b0be610695c0f2fabee9f13a8a606bcc105714
+  prompt_hash: sha256:a2479efbd907560cfd908ec781e6811822e2616af2fae3977a53b49eeece091a
   cache_key: sha256:732c442f01329132336d5b4fd3c90059e7a4b2dd1ceb7f40ca9f759a96e8722b
   tokens:
     contract: 0

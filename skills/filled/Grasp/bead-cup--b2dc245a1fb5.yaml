@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d7e3982d05edd85eed3a2c7743784a26b99c48e98180f9e859fca55c82c22168
+  prompt_hash: sha256:4b96668d8d1314688b38857078354c7a6f1aaf0c9440d0b2df6a62d171ed3d6d
   cache_key: sha256:36ca7f45ce25e8b1ae447833fe8d8b59ef7fc9a1a07dbbd7879caa0101c0ec6c
   tokens:
     contract: 0

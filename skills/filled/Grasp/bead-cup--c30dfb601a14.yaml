@@ -51,7 +51,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:93283f7502daa062dc330d8cb4b14a6c6534ad978cd7ed026fa60e3b136d6243
+  prompt_hash: sha256:edd49535f01485b3b0eb504bd18740ec2b71abf1a3029136ed69c3853eb4c212
   cache_key: sha256:1145ddbe5011b4298f4ccfad79d26e66cff08dd96d684afc88e8d3db7cc019f3
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:69da690c32fccbed2d6ac0210cc489bff4914fa2d6c73d6d9475b39627dce284
+  prompt_hash: sha256:ce88feb15cb6d59f4d7b3f34341e48519b5054e4d4573d91f47348099503f5ad
   cache_key: sha256:3b2ddc58a4e72d6cbc7d836b5d76c86a12c55cf7b6e22f0e4f13864398415ed8
   tokens:
     contract: 0

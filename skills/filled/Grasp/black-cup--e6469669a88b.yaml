@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:4805414a2896c77fabee70b8929cafbc1d921a3578747ebe3edb452c4e5de2a3
+  prompt_hash: sha256:c15bf67b88cc74da0117013a85eb097e38aac879243c2ef3e14dea4f939ecbb1
   cache_key: sha256:3ee50994620b50afecbaf005039fd6a40d00891bf142bccb7dc1002fb62e9a8a
   tokens:
     contract: 0

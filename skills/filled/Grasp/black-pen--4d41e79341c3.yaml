@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5565487242c51fb0c2d0c6a2b62862e484c16da0284bd8d8144c6403a493db30
+  prompt_hash: sha256:3e9e7b33c144f1bbc7f5762323044c3920faba3a2e5952e788c026f8ea93a8cb
   cache_key: sha256:c711cdc9178e13b726de67f03a71b22feb19c921d5950eb6c4d249264945faa1
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:0895208758257c5d3cfd420f6a4eb68cef61c71d20f61fef35edc7bec7ea0a53
+  prompt_hash: sha256:bea3037a944d4b87e3041436b3377717ff7eea5d0a14e5c73a0a4dc1baa5e5ab
   cache_key: sha256:f8a5d9d7fe48c103b09eb8eebcd427f7377531e9c5570f1d84345bf65d6274bb
   tokens:
     contract: 0

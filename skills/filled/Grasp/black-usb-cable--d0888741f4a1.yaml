@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:af0617db70d80de79e975791acbc44af51e47abe75969be930946bed50920b97
+  prompt_hash: sha256:60163d2d16e2c1da5c7dc3c7ba24b5a384b96695305447e92d7f494b35f6f982
   cache_key: sha256:8d18a3b96d6530c6a1870ce8b3361ec6315b9f31425bfdba54ce903140bcd229
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5c52d998fe7aff6ed3ad08e1930f81d5000cd8d32e7e2d406cad486631e39739
+  prompt_hash: sha256:d48994b4809ba3e08c76be5eb8b3b8bea3fd62270306ebf23587a2290aa7090e
   cache_key: sha256:c28b5db4834bfc7aedee2eaef696842b14db869ddd2b2303d759d88dd088f2dd
   tokens:
     contract: 0

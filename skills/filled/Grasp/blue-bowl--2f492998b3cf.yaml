@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:ca98582fde3fffa544d3a6f8f9ec43d277bc30d3de0bbfd5c503bc02998d02d4
+  prompt_hash: sha256:81b98d28271cfcbb06142c46ba0ad953670495d7fb39349f7b6017e3436e8858
   cache_key: sha256:0b8075f9555f7103dc40dbd94a2e7d4f6c0dbe3f80c83d8581f473100cca406b
   tokens:
     contract: 0

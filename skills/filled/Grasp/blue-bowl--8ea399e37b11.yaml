@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2ab3be5c7f7c6a4b3a01f01ba90770f047df698eaa4aace89cbbe6e145a8f9ea
+  prompt_hash: sha256:cafd238a1e29da4fb30cf36dc5f626f09ff374f1248380c98d3cb7d42f2b056e
   cache_key: sha256:2cf96b3922d929c443a38f94ae3ae7b2363f3bbe05f7632302c10040922cb45c
   tokens:
     contract: 0

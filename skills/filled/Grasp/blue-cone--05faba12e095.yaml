@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:631028cb18ba81da11b5d1ec976d1c610ae9251d8d71e70cc4f089fdbaa0dc90
+  prompt_hash: sha256:f0b39c133522a7214eaeb6d2ddb76fb5384f4cd8819973786d15bb9e79324218
   cache_key: sha256:1dd01a67727a0187791881df628c6440a8d5f5c929cb16ea204c4e35c0fc2a34
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:bfb5e55c09eca2f8d54026647424f68f4ce60fe4ae0aa235fe21e3c01285196e
+  prompt_hash: sha256:22fd5d639f9b0beb2f2a48ab3b531d082d09abe0b5e51d3d7d045d1f661bee5c
   cache_key: sha256:3a370250cc1427ba5fd19aad39e01feec3e00ccd0974c26d264aacd4a2506ae4
   tokens:
     contract: 0

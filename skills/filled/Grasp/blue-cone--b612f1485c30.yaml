@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:71257ec0fb23eb173feaa35b129710331385f3b1d66e6a805644d8e978e6c9ef
+  prompt_hash: sha256:0890604528935212bb72ad662397f7f9d201e961e39ccb0b4908578be325e72d
   cache_key: sha256:9a3ba7cb1045cad6657dc55f7b147ab921c9d53e31749dad32c5d6916b450233
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c6e4e01bebac8b67003399335a4337fbcb1d0a0bc9ab06ebb6c54c393fab4387
+  prompt_hash: sha256:36adb2f49fcda7396d226118092b8391caf6a3d13334d026e491b1c20487174d
   cache_key: sha256:20aba12b7b2c61fa1d61ff9fb59869f33c68d9f876ad9f21cb345ca8e5b413a3
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7fa47a94178ca3d74a9b58c408ecf70a7aa39ba4be7121773efee95eaff0995b
+  prompt_hash: sha256:735ca4076055e511a09ad27a32715a791a18de7dd837466ba2187df367900719
   cache_key: sha256:95375c92fc38254608be4a3bbaf72d0473a11d0e3d3151e07241a0951fe1bf89
   tokens:
     contract: 0

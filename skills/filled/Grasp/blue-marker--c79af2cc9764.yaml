@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:da6585c471924ec8604c5ef0455ad3697576a9ee42b869f58129eff6cfac8802
+  prompt_hash: sha256:3fbc2780e44c088b6dbc067160b0a6c6d0a0dda9805b8bf150fffd3c46cb4034
   cache_key: sha256:24ce4ddae349cefe34607ea6e339963d7fb0fcea2ca6fdcbd42f21fe098e33c6
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:328be7ebf198e938dc82b749864475170cdad546e0870f1d04ad8df5682280b5
+  prompt_hash: sha256:10b6c8db887d6887798e7a7c1188f30e1ce3094f7bd7556a910677c75e6e23a0
   cache_key: sha256:24d597886aaeb95b1911073a829d4b28abf78d11422b8131bbe2c2cffc0692bb
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:338e1e61274ccdb77f6ad1e397e23512610473f6dbe0d191ad09784f44c78432
+  prompt_hash: sha256:3b490163a8f4463ac81c07110475fa7271eee3b98ae7b713941b8c492090b3d1
   cache_key: sha256:06d4f63ec2e85ad21ee2177aa3cb55f597114c15a5d69a377c1937f783c24898
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7781be0aff8469a72c8ed275dff164c659b0857a9cc6a34b7dc84e884d0a7d77
+  prompt_hash: sha256:e0caec00ce0ec92b8eed6869d0e075dce003834aeebccc8b100232b23de03744
   cache_key: sha256:f116e35b130e01a899e4039988a2c94ca6cd385588902eeeb81d74a3e1966e4e
   tokens:
     contract: 0

@@ -18,18 +18,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the blue water bottle's body nearest the robot, at a third of its height
+        description: a point on the left side of the blue water bottle's cap, seen from the robot
       grasp_right:
         role: held
-        description: the point of the blue water bottle's body farthest from the robot, opposite grasp_left, at the same height
+        description: the point on the right side of the blue water bottle's cap, opposite grasp_left
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:651f806203dd8f535534ef2f8aa8beba2fe0097c9b1143ed44d136e698a52676
+  prompt_hash: sha256:2bb8c329ba7e9978626be23e9bac87edf1c1fa366be594a8a9dfbfa5d482d1c6
   cache_key: sha256:a50c278d67be265266f42c624d61c16c13de282e7e1706c88d6fd3aa79dbfc51
   tokens:
     contract: 0
@@ -55,5 +55,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''blue water bottle'': family bottle (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

@@ -51,7 +51,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:45cc947bba26204b93b744124b03ee3cb5d8483c7386b90ca3ae70d87fd9693b
+  prompt_hash: sha256:eeee101430507212f8b7b31a6f126a3713b1b31d66f1062923ed8952a6b96f70
   cache_key: sha256:af2f081b327b807ae541f2a87361ef24b5ab89adb2e4250848a9bed12c07084e
   tokens:
     contract: 0

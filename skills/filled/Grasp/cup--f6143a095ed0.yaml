@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:700385cecdeadf38a8760f860a0edb3dce21ac3e6b60848a58a04a9b3ec039d7
+  prompt_hash: sha256:76cbb4c67e78a0af1672f2309efd206757df399dd6cdc5ceb4142a7490df6a02
   cache_key: sha256:7d117d6969f0dbe3bedb8881c94a3899746d5f03f5502aa8a8e085eb780390cd
   tokens:
     contract: 0

@@ -18,18 +18,18 @@ spec:
     keypoints:
       grasp_left:
         role: held
-        description: the point of the green bottle's body nearest the robot, at a third of its height
+        description: a point on the left side of the green bottle's cap, seen from the robot
       grasp_right:
         role: held
-        description: the point of the green bottle's body farthest from the robot, opposite grasp_left, at the same height
+        description: the point on the right side of the green bottle's cap, opposite grasp_left
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:40b81d95da2da51600ca0ab1cfb3297a818f91c36b236bf6e3df39271e4b7f09
+  prompt_hash: sha256:3eaa754b7179a0f99cd1cc489a45397bd2d8a61117e370d745d962453c5557d1
   cache_key: sha256:9a0731e4922701462e9c6e1749cdecef4d0dc27ae0f322e9025cfcb27f036f8f
   tokens:
     contract: 0
@@ -55,5 +55,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''green bottle'': family bottle (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

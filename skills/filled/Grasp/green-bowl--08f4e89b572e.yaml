@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c91a6b34555f7b3903b392537be8915b9d2f251af977c08d57df2133e7007ab1
+  prompt_hash: sha256:4e375244335a3a1e5194b97af4a93cb65ef28e77b15daa94c03b57a7c85be929
   cache_key: sha256:610e71cdd65fc28ff2ea1bc6433af435e387127177cdde83ab333d45da380521
   tokens:
     contract: 0

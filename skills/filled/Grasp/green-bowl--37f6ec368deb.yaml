@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b6277a5f657a835961806758a46f1d65fc4cf9b7f3c913887af104eb9283146e
+  prompt_hash: sha256:af2ab17b3edc3eb782b7128e3891a89d814c1609ae0020d667567f2f0d334ae3
   cache_key: sha256:6925afae15790405e26d20751e79d0a28b0fdc25d959dc1fb6730b7e95965c9e
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a8f95bf95e3334f0c0efcad14658ca94d9089d1e73fcdea65b1c7c35c61e799a
+  prompt_hash: sha256:8273915fe2449d820bfc34cff5992182b802f5c9998d03709577f222c2bf6930
   cache_key: sha256:39d977efbd2257f6d6a4610f27f29bcec8e0fd4644ca47b86876e6cf2c0798c4
   tokens:
     contract: 0

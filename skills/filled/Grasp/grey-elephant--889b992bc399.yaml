@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d8c642164262004802c80089047f4e168b05e83a84ddd132da9cc4bd7580ae4e
+  prompt_hash: sha256:a99c17f648f4d78d8ed5150f732bb5ada1d52ef3cef7979c3949d943b96ebeab
   cache_key: sha256:5cfe2ea12651b20f1d7629210e321558858017f23badeae3adde1fb56cd846dc
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:bd6c9a5684c7801cf9e052858c350adb75ae8568bdb499f7e39f7a938116f958
+  prompt_hash: sha256:3a9cd762360c8b9fabfbcec21cdd6890f4da2cee0faba26344c32d5f0506befd
   cache_key: sha256:ce978320d114da240102ae36530762da142cb2dc20422059dc5b854e47d6f960
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:02a461dbc6a0682b6aeac73459c7c7d5aa855d9b04a8f1c945f330cc390bd3ec
+  prompt_hash: sha256:00d5315be9b7e05d9ae884f3cd6f4bf9f0c85fe93ec9ba3254860bb49c616c3b
   cache_key: sha256:60ce34da18755243197dc3e81000d90d7f198669fe59c899261703fe0932c873
   tokens:
     contract: 0

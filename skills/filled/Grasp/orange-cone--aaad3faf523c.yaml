@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:575e9f4096b9babfd7504c25630cd39cffd6dc790c2c079005fa0750d8e1d8ea
+  prompt_hash: sha256:130ece3f61be525f510d759bcf62724e2ff7f49fa9dacf9f9a0239a33a4f7f3e
   cache_key: sha256:857a3c46dc8e941e7ffa70af9077ea964349e383bb7c21a82881062e14e2fbca
   tokens:
     contract: 0

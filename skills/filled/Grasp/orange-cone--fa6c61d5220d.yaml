@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6a917201597177ff7b39c41027c31e05bb4bb86471fbcf8abce8a15417c1beb2
+  prompt_hash: sha256:08c1fc4a301b52532dea2e1f60c59b2a291a3ab57bc71800000325219119b7cb
   cache_key: sha256:5a8047ff8ed7fefaa458b7d49bc29c90ac0417c1a0223212754d189100e216d0
   tokens:
     contract: 0

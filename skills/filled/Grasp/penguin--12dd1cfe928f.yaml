@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8ef5ad9b0c5449d56569a9ba462b74920748aeb37555e4e2fa7c5fe00c32d65e
+  prompt_hash: sha256:3e01376c92992e16d0767b3093030cf809795ad68fe2646dc7a96ef02b9006a5
   cache_key: sha256:f6ca81dddde64a279db460fa016ea624ab116bf4057887649b595a51be5a550c
   tokens:
     contract: 0

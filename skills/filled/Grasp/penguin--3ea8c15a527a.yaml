@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c370a36944f803a943f7cced455cb608b728a01a84cd635374939223cd1445b4
+  prompt_hash: sha256:6af27a5e838d393046882b8ab2a0b65515b3d6e06aa3b53dbcb5fc38848f782f
   cache_key: sha256:0279091b29a6bbb3ec145d49e3ca6c68da137e68abb76f4f14a18bbb5d0bae6a
   tokens:
     contract: 0

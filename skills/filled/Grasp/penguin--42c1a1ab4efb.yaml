@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:ea9d7d2182acea196c0befdb64d2264de961b5a1da976ec271742fc4bebd88a8
+  prompt_hash: sha256:6306be40f548b829069b9444f514974aa43ed5190c9d2593f92b4de26a9fba72
   cache_key: sha256:d947598e7ca95cd685a14a74a8affedfda73eca3413ee7de803f5428570f95b5
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e0972143356dd38bd5a27c4431eb256b44a66d7a0646b816e4e1d9067db76cc1
+  prompt_hash: sha256:ac3462a326c9ccb087565b4ab59551fdb13bd11b7597f4b2e4898843226a3f37
   cache_key: sha256:501ad2ab732fc63f13a32d5ccf746fd45871482a2425a454adb450ea4fd397f0
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6888d795c125b68adb1c55f3533efde1829c06805ecad2622190de368b569a36
+  prompt_hash: sha256:739bf78ed8a2094afd2f5597833e63a6120ed425999deb5d07e3c7c95e66a87b
   cache_key: sha256:81c6052495223afc858d858cdca7a2eb3e0d0c90aa2767aec70b1205f31578ea
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e147f1fd070ae45a035ad84a44f5d47b70867cae58dfa37a261bf968e78a2546
+  prompt_hash: sha256:c33c6dc388dbae49863e184cdd76a1440f6caad4b01ea56365db4db4e5a09053
   cache_key: sha256:b12d684a98b97b6a4594e1b79546289cf08428ce1c60311e990921eaf4ce91b4
   tokens:
     contract: 0

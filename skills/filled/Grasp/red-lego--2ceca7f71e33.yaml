@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:1602bfee5c7898341e6efe30818547f71be2f87dd0fff701bf39648c007d43ce
+  prompt_hash: sha256:a6d95b40088b3be95ed8e4a33652019634c2282aed0a1bd029c880e9b603a8ae
   cache_key: sha256:08a6c04b1bb28278cdc28c6fd82255b842f27795bb8bf4a10e1c1f486255abdd
   tokens:
     contract: 0

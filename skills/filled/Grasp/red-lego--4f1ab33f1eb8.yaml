@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:84b8817b124c3661091104c5064d1250b23d7ff96479d03c8853e391dd60fa0a
+  prompt_hash: sha256:2423c4d5844f03b671a4dd7935ad55b8124e48a4518dd7a1f466cef232c6cc1d
   cache_key: sha256:9d9d2e5ea4cfcdb108dbcfab8e9b3bccc19e20c09bc593cd965453e5a692b42c
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:661fbd0b44cd9a61b702450eff785877a3de8d8f64f8d53d6ebed9aaae0c13b9
+  prompt_hash: sha256:a8cb5e8172720db7f6efad0f6ef0ea3e282b23f15bc37590d628de14e0e9bcb4
   cache_key: sha256:08ca8ccb015fc6fa3800cb6baad467b963b5f7cd9bd33936fe4d9b41a0fe6454
   tokens:
     contract: 0

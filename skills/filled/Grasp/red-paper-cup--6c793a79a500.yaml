@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a72161ef2733b9b3931eb95e8804569f650ddf1d15b4e8de7c8e6c3b8018b14c
+  prompt_hash: sha256:fb93f54d9c2161cc6ba7342cb5a37110748c681ea53eeb73dfef2faa0bd66405
   cache_key: sha256:19d35502f0bd8e00c369bcc7719384c5cacb5f08524f744b228816057cdedb46
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5f30782b7ab2b2134a77e2994c5acee36d5b1415f22edd0b8a634ac8efd0090e
+  prompt_hash: sha256:145f2a682c3f04a858e51078d5b8d0fc241dd26321796a444da0b1c983144733
   cache_key: sha256:e6c5bb9ef99ac8016f7e9a27000ba283dfd08b72f95ccc4272d59d1b2914537d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:1fcf3e4724fee11278ddb7a89bef8ac4c1e1cc27fa0c28629417a674e8c98f19
+  prompt_hash: sha256:a124e8b676210f89e682e9a92c8b0fdb5096841cc1ebf3c777a2d48e9d12375f
   cache_key: sha256:89fd0a620533906dc94d147e52116ceb32b16fda7bae075a361beb1a8966b60f
   tokens:
     contract: 0

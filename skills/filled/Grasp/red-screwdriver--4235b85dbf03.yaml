@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6981a115383fcb141dbdd6428ac263de2dd9fe787a8ad4957d2ecb1590f3ba70
+  prompt_hash: sha256:7e1c800d9ba2b0006a34ebcbcb11908b06bf4071d86c5fc4953cd62c04c97448
   cache_key: sha256:464bb31f4f2d5fe87989217a27cf9f118a51de7eba5b23e482d6b494676779cb
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a5ba7eeded30db61e05fbad209e99dc590493cb3cfd7f76f7da15fa57b917a43
+  prompt_hash: sha256:78691bf2d488921181be3a5134a1cd23fe5e5f4ac32b456550f82d90be2fd125
   cache_key: sha256:a0c188ebd16d57214d5b6d8ebe727f551ee7ccbeeb4f1334a67962999bc6fea9
   tokens:
     contract: 0

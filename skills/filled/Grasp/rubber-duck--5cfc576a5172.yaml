@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d928b15d5369e28a37b7ead98f820860e029f8df2e62b8c05f4a27786a7ef170
+  prompt_hash: sha256:f33e90401a2c53934f36ccd541a868b0aa0b13160473c4c3b6c2bfe409cb5b34
   cache_key: sha256:7947dc21fe0e4c69bc956fb848b8c124354111dbc291aa1d3e417dd2f34da56e
   tokens:
     contract: 0

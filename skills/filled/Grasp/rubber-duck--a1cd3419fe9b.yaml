@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a8e1ef62e51ab495aa6327be75c66bd2ff502de854bc0bf5a77e8844ac560456
+  prompt_hash: sha256:7caecd98595eb247f3f8bc6387f7184856675e75783219fa7fd01da28f402c63
   cache_key: sha256:7d0d8755eae751ca68c0d3420ec3a6b2f3e3c0a758ca26bb8239f7dc9b7b1cb6
   tokens:
     contract: 0

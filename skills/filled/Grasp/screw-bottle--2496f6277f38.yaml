@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2c070f5350c2064162a5a17c410abaedbd9d1abf8bb4b938f570618368e28e44
+  prompt_hash: sha256:b5707abe64c0bb554fd1721332b8b2fb84081480957a0df1c863f7bc29c6caa9
   cache_key: sha256:58c569c500d6eb471d3110e7d11f112c46ff4952a699e1043dab44c21f1c2176
   tokens:
     contract: 0

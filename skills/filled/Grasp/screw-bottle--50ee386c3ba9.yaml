@@ -24,13 +24,13 @@ spec:
         role: held
         description: the point on the right side of the screw bottle's cap, opposite grasp_left
     normal:
-      constraint: horizontal
+      constraint: upright
       tolerance_deg: 20.0
   template:
     stages:
       pre_grasp2:
-        offset: medium
-        tolerance: moderate
+        offset: far
+        tolerance: loose
       pre_grasp1:
         offset: close
         tolerance: moderate
@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:50f77a54adc5f6c6e97c5d73281509fd9de3f11cbf54598da89dfb620084b2b1
+  prompt_hash: sha256:92905c2be218d3e2d38901f2eb58aa049e7af85052e6c2673a6e50de56636ec1
   cache_key: sha256:24dd0000da6f3d2f5722283612a558af1f64e938b4759f4f7db6ae00564bc0ce
   tokens:
     contract: 0
@@ -56,5 +56,5 @@ provenance:
   kappa_source: name
   notes:
   - 'object ''screw bottle'': family bottle (name)'
-  - size medium; contract normal horizontal
+  - size medium; contract normal upright
   warnings: []

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d2841ea0ae299ec8bdf3ed7fc7e507f448f1f29c40aa181fd114677d0f241682
+  prompt_hash: sha256:f9035f053a50c4c42ee33e2ac620a98ce68448a4aa5363cfeb19679dca34f379
   cache_key: sha256:65fbfff9f43485c925ef80d944bcaff9ffba0f80ff3edae124e7a153b2dfc943
   tokens:
     contract: 0

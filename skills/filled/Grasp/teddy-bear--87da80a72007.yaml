@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fedc04801933eb5bb97b174f5c282b7032c5b3f713497497435cd9d706d6b32e
+  prompt_hash: sha256:e3f14430f9eeccff67bb6233f9ebdab741a9f708b6a487e211e5d59188cc8613
   cache_key: sha256:a4b861d7d1b3de340ee83f5d1ab0fc50bbf82d50ea327bf6fb0e0250aa84b117
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3e47b09c0a6638e3152c5a063ac9202f1c164e50bf88117405fe85cc84e5970e
+  prompt_hash: sha256:8b10889a52fd4f60d44a71b4b271a4bb7e528060927408d3e6e2b099e7d96233
   cache_key: sha256:8ebfef1dfa39d2cb767982326064e92d7c20dbf78e305a19689453b0c742a922
   tokens:
     contract: 0

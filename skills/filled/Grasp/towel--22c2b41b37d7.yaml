@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:479961880144c9f8862df1898e6e685b40e954dc204db69eef36c17bcb81e83f
+  prompt_hash: sha256:b079577214667c33c6e2aa60a692fdca70611fbe748d19d243836aa3c7c3b6b4
   cache_key: sha256:dfe65c77b8aeedc7eec8d4daf0998e3b1f0eac988bfbad4dcbba2ba381d1dbd8
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e865c8709dc749c02c3310c6b66649720d337740da030acf3c3fff7ac3d353c3
+  prompt_hash: sha256:d42b34e6d948245d4ea82f1fc3603fa29da7d22e742cc73e2403a66c2601cb7b
   cache_key: sha256:2a6f1c0cab0e57e1d82628872fff6114cb57a6c8dd5f016ec1ef60ec8f9fa9f6
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6b10bca98e0bacbd2c15266b3f8b13f89db45299f426437379dbd95ec4eed2e4
+  prompt_hash: sha256:3875daee3a65aefbf712c4fd5295a35ae7ab0025ce0530715c91be6db85d0d7b
   cache_key: sha256:48a8baf2aa8b36fbfe1ca860d7a6c4cf621b27e02fba66b4fcc5c5ed29b84238
   tokens:
     contract: 0

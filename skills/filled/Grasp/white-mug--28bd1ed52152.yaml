@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:307c4d6b212f470960720613e46f4a2e4e3d94f1f022f07e04a9b05323523a0f
+  prompt_hash: sha256:4e353346159ed3b9dfc7cc4af862e87d9944a6457231e957a3c1889df484e9b3
   cache_key: sha256:367e44a17ebd2d2eb4b957dfdf87e662403d0fe49502d176e5f016863f22e638
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:ed0fc411d29b31089ea5a6c5e8944f91b6bdee31389a4679a2876634f9f1ff16
+  prompt_hash: sha256:2cc16a1d225efc6d2398ea3ef524efd9cedababffe18fbe837d772a943320b83
   cache_key: sha256:b278270238153bbc979d0c3ba939750f55e94b11813d4966d00ea049be5a47e3
   tokens:
     contract: 0

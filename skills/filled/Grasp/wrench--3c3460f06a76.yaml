@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:69784bf8c7fadb927d1a6ecf2b1b22119e731e9c8f6142f30cb82a58d74f7343
+  prompt_hash: sha256:5c43dc4255e1425129b5c409f6f9e355c770ac5839458bf55501d95f07c4e556
   cache_key: sha256:d07235d6f7efe00d9e7ffbc0dcecdd04e2d66c764076629781f190ed95b67282
   tokens:
     contract: 0

@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:57f6a961d351c77b57489cf32dd545e599cfe7758b232733e64c9383e9ec793b
+  prompt_hash: sha256:de086a829b7030d3b4f3081380315df03b00e955523f1ff4120c65f6b38d076a
   cache_key: sha256:839c9057eb5bfcdc4953501bece670694314470de10d7852e4a7f74e6cf21ca1
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3a29e9f17fc6706a2495d30d04a54e66dc6822947b584695d8c45387fcd35385
+  prompt_hash: sha256:cf430f9d6ddb838c723b324b247eecf05c0d23b566e596c9efd03c8671236ab2
   cache_key: sha256:9cb3cbf6e71b57ec3e28807d2ebe4626d0874be528a44d80bc1350b576eea50d
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c6a10fcb1f1fe02a819476056188c9b6dfab57c723d93cddc6910547cd0a4438
+  prompt_hash: sha256:d26aba83aa6a4eb0b092318f18deb59cd7790976f0fb7c60fcbebb63ef54e964
   cache_key: sha256:b1948873b51d687edf5dd5f022b6ca2fdbf13c5aadae1ce3a1abb9035ec0fa76
   tokens:
     contract: 0

@@ -48,7 +48,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3a29e9f17fc6706a2495d30d04a54e66dc6822947b584695d8c45387fcd35385
+  prompt_hash: sha256:cf430f9d6ddb838c723b324b247eecf05c0d23b566e596c9efd03c8671236ab2
   cache_key: sha256:d6ad176341a1dde11a6844e97ad30b599a5329194db7e44ef5ab3a76e15c999a
   tokens:
     contract: 0

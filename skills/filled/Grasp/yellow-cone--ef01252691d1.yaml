@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8f528ce6b72857e891266ff1349d2a6c1f8712173ccfc2a9c1f27ccfb003bf86
+  prompt_hash: sha256:6f8646459d7c9aed21ec24c00169b0fba97853df16c0e8aa42359418b70ce3d9
   cache_key: sha256:2ec80d2eccb82a644d5a1a46d9c23f2e47c764a2540a0f83423b0098ad5ee886
   tokens:
     contract: 0

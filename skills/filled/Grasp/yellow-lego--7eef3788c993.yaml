@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:97868ff5c1464ac5a05166668e232270e3dc3d95a903fb1daa7da441a2e2718f
+  prompt_hash: sha256:6d315e71e04fd3526cce442f6f78a8075a25cfb3661ac7a41ba97e0c66958457
   cache_key: sha256:d06a379f47b9e6e34227db7b6846752bf6efbc887d0310b5119908dfbbc75538
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:568b308a00c75a8474653940c17cedd639b31eab2e1abdc6dee0b70cfb855e45
+  prompt_hash: sha256:30d72d73da94a2fb667fd2da64d2b5a019a68c04fc4c3d359a97c18884623d80
   cache_key: sha256:421402c5e0afbf9f46edc31fe3e5ac7b9a9c85e8fc89be8efffc00a996c67122
   tokens:
     contract: 0

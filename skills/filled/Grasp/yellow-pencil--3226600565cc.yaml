@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a0cc4188d4efe5a9d8c01f194e33c67464177d7409a7886a59f85a0a179c822c
+  prompt_hash: sha256:85ce309e890ebd70bff9a443274aee3217b87e689b87932c9238fefa014e4b97
   cache_key: sha256:15e38dad8d1d34ba1456ca6d65b6b6295c3438d69c3b0569703ae33c35311dda
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:90e913b1b9facac3cbdab90c5c54cac7b187b1dd0ab9fdfc434583c62f4e7844
+  prompt_hash: sha256:8bac488ab13c30d9ac59eb2aba0685e45e6a74c1cd4f347eeac1319aae3d18ed
   cache_key: sha256:351c5335d9ab1f17bcc6c9fc9830485ff11a833d2b47d794497b568425049676
   tokens:
     contract: 0

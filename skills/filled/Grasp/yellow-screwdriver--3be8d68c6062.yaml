@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:67bd75bffa3f27aaf4ba6370b2b5ab8f86ef0fc45f6f449dc960d39b795e132c
+  prompt_hash: sha256:b92c6d30153c75b5757751dc49a8ac9ad92c12a9da4b9db738935c0c38158359
   cache_key: sha256:8df86dc2d95447233a163b3bb12d7c517b8aac304a4d4d54dc906e24bf7e53c5
   tokens:
     contract: 0

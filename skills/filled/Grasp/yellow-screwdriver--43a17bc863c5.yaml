@@ -47,7 +47,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:58183b50010d7154567a3b172b9ccc003a5304ef889a8e4f00ff0da4b19663f0
+  prompt_hash: sha256:2cf84fc81a35dd5e5aa376388e6ef8ffc6947d4d0ef94d588af7fda97fc5d619
   cache_key: sha256:1953dcf6c39bcad69575aa03832c97bc969f0e6c389358c20bd82ff98b7124c1
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:0a60141a37289f0c5c3d36be372598be83b1a198012d00357aaae8bb16a28678
+  prompt_hash: sha256:65996065abdb0d20f544d2dabb76b97940b80ea9f3954e0cc6a06e40d717c5c8
   cache_key: sha256:b4a8d2433fce7a8d7fef575283ea679e244523aa9333635055cc781b89ecd730
   tokens:
     contract: 0

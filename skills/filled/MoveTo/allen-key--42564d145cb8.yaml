@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7d18cbac4adadb83f13fd295a55117d1f67687d55dc6111be663a2ffe66a013b
+  prompt_hash: sha256:e8ec7dad9508c60fb2c9d7238938cd87a56499dc5bbf5ee904b95ee3edd04f8a
   cache_key: sha256:2746a056bbf66f9e988d4131f750b70fbc492fb3db57e8fa0ef7a61155bdbe96
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:72359aaa6a181e14f37011fa99d0846db79bb5fd998c47a80db5f2497a26e1ba
+  prompt_hash: sha256:6a636b439211792a55a41868b9b6e6549548b8c430736047fc91539491381b8f
   cache_key: sha256:c5b7258725a1a317753d020f33b8a3ac9bd8b94f996366f1e6ecaad38b6379bc
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d6e2bc615362960d3818d8aaa79fe0dc2e0931caecd569c1e02473880fea5888
+  prompt_hash: sha256:f0267c64507a38247bdc20933aba5528a349b6951d90ec8c484522692f8b8c61
   cache_key: sha256:fabd18c142697ae45df401cb57399d2f3ebb5a13dc741038108d2f24c80609c8
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f096d1e8bc64c708f12bf3123e35dc5e38fd627026652a184a57d8c0ab5a4cee
+  prompt_hash: sha256:3cdeea5f2c1a431eda6b6d0a9ca112fc14026d7552e4ce1936de8ba1dd497590
   cache_key: sha256:09e2d169e9691ae3664c37e1e7bcebb84b85dd6b6e23c5f1abf162daab5c6036
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a77318d71ca7435e20b41afb9beee18a40e04739083418b7a96edfc6d4bcb7f4
+  prompt_hash: sha256:e98561b9b3e82af8412c8c7ae6525d6594cbb0f570aab11140d4ea1caf675b1b
   cache_key: sha256:60fbc8ac22a33968daf19b9a996652185203552a9fa900efd7153f52d09464d9
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:791ddb668c498cd9861251e1ace98675e2623ccac902ab12a7a85e1e8629000f
+  prompt_hash: sha256:4a372375e3b554dbba0442884e9c4d08cebfd34ebd50f3fdca773e1619cd5df9
   cache_key: sha256:f8c9f2f846cb92cc6e035e8e4e0d3262ecda56b61579a81dbb3bb16f060cb206
   tokens:
     contract: 0

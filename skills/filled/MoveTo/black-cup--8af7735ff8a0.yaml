@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:01bda721f37f8f72a51e0d25f4ecd5ca99cc5a58e31510268db363f784290f47
+  prompt_hash: sha256:88b1adfdc320ea5b057993b2948810c9bbfff0d70486406c0ae4a55b6d8a0274
   cache_key: sha256:1667112380f9ca77e12fb174b08e7c5834dd2cc930531cd5b722caf8d2c9db63
   tokens:
     contract: 0

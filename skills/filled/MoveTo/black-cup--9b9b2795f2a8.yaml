@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:55d78a53b2871909f05d565d34e704f33d4f19db49b7ff5ef50353564ed990ec
+  prompt_hash: sha256:54fe196fe49210bc056b15f6058e3beaf2941a9deee2d647cff93100bd41f8cb
   cache_key: sha256:c41af0e578cf236b65ecef861b64d9bfd8d150673080d35c2822b944c3af7b75
   tokens:
     contract: 0

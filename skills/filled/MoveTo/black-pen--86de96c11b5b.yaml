@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cf8a863f5f3742cdb26059cd03c236649ab93b53555c75fda66d7ae6dc470573
+  prompt_hash: sha256:34fe8c4f05c6131aa52911f44d0c07c4ec29ebb10a325dad8c0a88075eafcfa0
   cache_key: sha256:ece088e4ff95f4ad4b9e2db2e8bbccb9c93ad59fe949671e6fddeaadcc3f7cd9
   tokens:
     contract: 0

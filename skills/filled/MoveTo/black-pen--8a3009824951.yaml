@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5629da452de410ee1dadb382712d493a6037a5b9969728f4d26eba0cdc02c1b1
+  prompt_hash: sha256:d407ae9f7a95b567b847d1be09d47ace6f3ca11521ecf915e636420b0e92eba1
   cache_key: sha256:5140a3d16dee7ae7834fb0f30e1569c29eba9b763dc7b4071e352f8e30226f56
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:ebd6143048d6d4fb34f6a41116b70729e19e4501cf510536a3e43d591c511353
+  prompt_hash: sha256:03a8cd2abee6687a52626814c781c9d72215ea93a52956dccbb4328bff1bd868
   cache_key: sha256:11b7fdfb052eef220bdba56da9f77ba2e306af9e365ac69b768572f147ea1e1d
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:67c461745fa101c396af4238be6e2a5f968e476920b4b1dfafad314c74a5d19e
+  prompt_hash: sha256:dd2f4bb798e44540cad6ba0029bcbe54b9771432788ef89e0c01234fa83ea142
   cache_key: sha256:3dad0498e6e4bdeae0da547b29d447ed0fcb47c9c17cfd59c0f1376822bc9c25
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b6b8d25888051aa6107a5c30f1c43def6bbc113686f8b3e48e9c283a8c76ac0e
+  prompt_hash: sha256:28914369e7953cbddfee3e6cba8dc562d754e7de974b9792d57bd5f5afe9b697
   cache_key: sha256:011d11b3f811a8dcf4cf45538fd58e6f77ebf89e1642364b25297392fe11cc40
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7419ba0f3e5c290150780318d55c00bdd12e233226156fa1ce36a1e1722aacd6
+  prompt_hash: sha256:d1ce79d99ef4de9af0e300da7d20e737e28f898f667984a0d11bd3250c34229c
   cache_key: sha256:b28d351862762f8d20e3fceb49e81926144e02f32675f029a251a4c7748938ea
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fa45836423bc57a22cc347fcc71e643e4d1c6e8ddfec82f6a5a61a5d55667c6a
+  prompt_hash: sha256:68883966236a0c020d4ceec0fcf3f8759184846e59109c8199a6bd49902c1f64
   cache_key: sha256:0ac6d8e6e5154e8211ec4bc10a752c85b53deea9d21b8921dc0221602c86697d
   tokens:
     contract: 0

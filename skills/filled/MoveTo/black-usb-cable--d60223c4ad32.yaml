@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b0f62f2168fd1d6d4b0d5c751d2fedf3919be4de2ea8c8229d9a667d1c3e9a91
+  prompt_hash: sha256:e2c2bb3f979761c233ac96336f123f078fcc1c554471bd3faaa270390ee2a327
   cache_key: sha256:f816d1d9dc655d92b40e3f7904e31e5034e02720312b42a347e6df2b0bafe3b8
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:15d5c6f19dec7cf4dd8c058551b28762da555387e95a9cd84b85079a5c3aa41c
+  prompt_hash: sha256:926592e802e8ed8485e12558d3a57feb4bce038b107c004177544cb7c36b21cb
   cache_key: sha256:d64a2d2424b25c891ddb58af3c18ccbf27f7d94b492cabdc20f01c444457efa8
   tokens:
     contract: 0

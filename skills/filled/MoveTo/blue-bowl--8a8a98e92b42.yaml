@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:12d715ff00a8a1d8947d42e64d7224c32e885c61c5bb44cf9065e862fae25c00
+  prompt_hash: sha256:20a3358993538b0ce9ef1ef8aa7053fbb4545943b2bff35cd28eecdeb0399e44
   cache_key: sha256:2ee06fbcfec35cfe74ba306ab821704b3c8ef54edb77f1f5a7d119b1bc0d479e
   tokens:
     contract: 0

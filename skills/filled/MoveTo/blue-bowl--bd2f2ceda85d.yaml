@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:62c93abecece893f2a00fb14969b02d361523c17f1cec09ad2f540c9c81764a9
+  prompt_hash: sha256:876b8a843eee0ec19caed2e891b71c36ae3ab3ca526626d453e8a895e540b450
   cache_key: sha256:bacfc1fd27030610aad28e29489f9695123be358d9e96d771e41ad316fdfdf2d
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:15ddcf96ac113ef17917c6aabcffd8c47d6cdbd5e3a0b17d020fe6d01b50b970
+  prompt_hash: sha256:66648abbc07f89f49c114ae4d466ef34aeb144f2ee6a1c57ce97f1a79a5a6605
   cache_key: sha256:a0d0aa17a7927ebbb85eb4bd857f5872f702ec8d1a23f452218b97f137d71f6c
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:92455a0ff2a5fdbb21f12aa0d194d4278c64c5df6a93dfdba507e7555b2b7531
+  prompt_hash: sha256:b8be6db67fe8434d7629e0250b71763c12c13f1abedc976be2b855f914a8a49d
   cache_key: sha256:da45217197437df4ba30edf5e28ab58cdb49d9abad6c771b242471130865740c
   tokens:
     contract: 0

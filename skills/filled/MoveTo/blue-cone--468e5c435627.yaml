@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7c6245e2dc731c5bd52bcd83c526fa715dc2df92deccdbb7f38038604a61839c
+  prompt_hash: sha256:b889540e34ec64966a2c09c25b3c03c922c30a7d1479679c8e86859bfac41fb2
   cache_key: sha256:908e4c5260f4f8d36eb6699fd0cf6731ef17f8f9f9bae9b92e130177d456dc0d
   tokens:
     contract: 0

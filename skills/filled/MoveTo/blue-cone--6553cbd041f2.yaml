@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a95a0a0d3e80dd5829e7c660aec3db1238ae158d82b7c9d1f19cc20d8482819e
+  prompt_hash: sha256:205e6df9464d74498a4294d62f283299b6cb44fa943fbb8d04acc0f94dbe8e36
   cache_key: sha256:28d47c6bf00c113ffb4384bcadfa01b76a531a88caa7e3411565e3ee0a13ef03
   tokens:
     contract: 0

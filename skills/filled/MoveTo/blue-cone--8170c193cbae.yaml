@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7cf355d870e8ebabaf0e378c8d1867868b6284cacaafd4f0d5a188df7192cb9e
+  prompt_hash: sha256:42576b08bd26637e46d5bfab1bc7529ab91f2125fd38920c2e0610746b5c8224
   cache_key: sha256:d791cbbe482dbf4bc5a890db5097aa996e2d548460c23b207cf2b59e3fbbb88c
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7c0be935ec5a51fd02785a6327ce965bc533ed2a1e1474dc70035afa7cb46324
+  prompt_hash: sha256:072716f6b7ca61ef4b2b86bb40789119e434a8ff172aad20fbfbeac0589c96c5
   cache_key: sha256:5729dc10efc06d43d23bbdce408c7b087743d661bc7a7d231942155e9290a7fc
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:92455a0ff2a5fdbb21f12aa0d194d4278c64c5df6a93dfdba507e7555b2b7531
+  prompt_hash: sha256:b8be6db67fe8434d7629e0250b71763c12c13f1abedc976be2b855f914a8a49d
   cache_key: sha256:cb6a54b8dfd3ec48fc749bd2ab442badad8b2bfff3c702900c586e4d8de787b4
   tokens:
     contract: 0

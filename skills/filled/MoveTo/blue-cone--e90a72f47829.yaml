@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d08c30a3287a66c14e06c9f50fb07a201a358b6601d81004653f92a3c782062c
+  prompt_hash: sha256:a0e292efb3837a928f0fa6f53e16d79a4df3e36b815a859989ae079e069ca635
   cache_key: sha256:d5e331ecc9d76511a2a362fe328b158a45ade492950007bfb06a57e4340f6106
   tokens:
     contract: 0

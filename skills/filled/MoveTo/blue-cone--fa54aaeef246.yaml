@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:580e0ac9c7577bb839b128c155a3d7affaa93e676c7daf9c94c3864a5fbcaaa3
+  prompt_hash: sha256:5c40f2b7634c2e20e6a87e6cd56d9766dbdcfdf8b8eea9dff3a0d4173fe42c32
   cache_key: sha256:37b788a1dfdf7dfe7a1eb7dcfe5a1e3150cbbc91a99ddc2b0d347a3f156b73ec
   tokens:
     contract: 0

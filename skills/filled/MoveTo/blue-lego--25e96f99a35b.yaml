@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2d2b07c1220502b7ae844a5bc8ec67646a689c5cca669cb68b35ac0218f93d6f
+  prompt_hash: sha256:f3aedf2d09f2a2edfb5f2d5093d328b1a9bbd604bfc29acee90477a170547c32
   cache_key: sha256:981bdcb84f8e7de9a659b62d19d6a771f26bae5d906b9b276123f7bc4cdccb03
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cbaf0e73232eabcb843fb1325e4fab5a22934beeba1a061b52021906cc6c8bf1
+  prompt_hash: sha256:645ff21e01c12ba4aa1e2f92b007fb5105d9b24f5fd509e9234080b728dc0494
   cache_key: sha256:b0866df4bcdeb1f5a52193d65f0c82e29e0eb467db248d8791b94ff1a587a4aa
   tokens:
     contract: 0

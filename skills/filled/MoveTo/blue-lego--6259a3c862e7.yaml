@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cc88c4d69aa53617f491630c85f003f81c733d4864035b469ce5ba90d6352fc3
+  prompt_hash: sha256:d92ad61f1fb6fb50f23027b1a22054bc7b96c48c5383e973c571175ee5ae481e
   cache_key: sha256:eff0c65bf29053bcd52e9c6a68e28526c89016d8926b75ea915a4a865d8d0c96
   tokens:
     contract: 0

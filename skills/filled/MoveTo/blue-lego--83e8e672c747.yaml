@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:1850b9c364cd1bd668d704336973c6abe723628ee85eb1ea0426d28a07297301
+  prompt_hash: sha256:2442b54197d1e3432c8cd59820bccb280bc084b762e4d0a113d4b40cfdeb943c
   cache_key: sha256:07f416f20b3e1c1563dfa74b98d7bcc836345baec473a74f46fb25df23989755
   tokens:
     contract: 0

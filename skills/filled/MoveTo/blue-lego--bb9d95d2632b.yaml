@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:bc9814ac8bb9d6846b20d5e3f059cf077d5b964ebd8ceef113aa487216cb9034
+  prompt_hash: sha256:d0b2ff676fb958de6bdb89c8ebaff743b04f6edd006e7dcb11341eae841e4601
   cache_key: sha256:c1733ad94e983e0aa33beaf438cc99506aae9c1dfb5fe05dfe43b4718f90b433
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:65a3a0865993a2a49639bffe380757e95d668bed6ecd3b6315cb4f4d5b7ad164
+  prompt_hash: sha256:7765cd6252057802aab846b4dc5f1c9604c22ef79ced4c297bf264ce9db5ea1f
   cache_key: sha256:23d47f87ee993b29f85f8172f431c5cec726737a62819eeeedbebbb037a38b47
   tokens:
     contract: 0

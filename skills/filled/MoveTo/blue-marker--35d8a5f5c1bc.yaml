@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:0424d14b4c027210b6e430a0d5605879d5694f18c6cdd59075cba6171b8c3fb6
+  prompt_hash: sha256:1619db88a884b8deb27f9cbcaf33b6eb1f81741a284efe54e9b0d7da0c670bfd
   cache_key: sha256:69966c784d1772570bf6ff33d5b209a35308d18030f9a8f2fe812a171475a287
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c4ca842addf949e612d9f84a6858c8958c650556893a47a8977a306ecadcd5aa
+  prompt_hash: sha256:c934b97e0432a6330a0f14077e1d97862b67a6c0e63ee86e24c469d4d6415111
   cache_key: sha256:0d3d8abe88754b5e3ebefb3f27232087f906a5130b8de9b40d2f6e3111ea55d7
   tokens:
     contract: 0

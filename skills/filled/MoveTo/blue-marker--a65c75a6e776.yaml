@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:42ea6b4cf74e853726679104e3b880176fb81709fe4ef420d536f72f642af189
+  prompt_hash: sha256:281feb98276a5a4f9dcca639d9cdfd61ea4dcded06412532dda3f82cd3f890ca
   cache_key: sha256:9f53edb57f5d4cdfc05b42ee029e6e6e1e37579ff60241066535a286082fc75b
   tokens:
     contract: 0

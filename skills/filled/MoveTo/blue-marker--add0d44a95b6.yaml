@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d4ea9bd89812cdeafa182a3ecc84f9a7f1bf8a2d089c4015ffbff90e9ac93c29
+  prompt_hash: sha256:0f20e2a270c59ce8a97faf2da444c038ade276763971d66cab194835c2a1d154
   cache_key: sha256:79188dfc4a0361dbe77559ed4efebd1a14189f0630e3aa25f81df54b85207157
   tokens:
     contract: 0

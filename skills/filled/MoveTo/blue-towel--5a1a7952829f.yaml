@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7d09d107b153af5a773a3601321b7bdb252c45470e005226398fee55568af866
+  prompt_hash: sha256:a872be5cb856e567327d5700647287c86265b55a3b9aa0125116013899d2ae95
   cache_key: sha256:5749fcea6643e811fc12dc1697372ddaeb39f3cb3e2fe43ba074a3631105c704
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2169245b9e5a9aa3c6f3db3866131f8ef123cb2e7b3801a074f48ad21f8a281b
+  prompt_hash: sha256:91dc0f7dc866192f1ca32fc5d70428d8d6f731dec317cb922e0c42b233f7585b
   cache_key: sha256:a9c177a64e57871d4e1ffac85be1b74311d9b50a622134f8927f0cbfecebf60f
   tokens:
     contract: 0

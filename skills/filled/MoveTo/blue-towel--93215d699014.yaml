@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e77f68e9a1fa5cec1fb138cf926d029ebea012cd2997f4a8e684a34cf4272a57
+  prompt_hash: sha256:4340f88f08135fae165cd5faffe021eb5939ac39645b89dfdebb1955107c2363
   cache_key: sha256:6f5ce4887876bf1aeec3ec643ae23340cd65492c5a2a2a9481c09cdf646673d5
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7932e7d320e9a049ea9c6e519ab4d6b46236c9ddc9a58b7ed13b37265efea217
+  prompt_hash: sha256:c5d5ddf41c0f4718081629aafdd1e4fa8b3ded14b3b7f153e5c539251922c851
   cache_key: sha256:fa05568b07ae6367396c1c0555c74200c6d5e6e811bdb5bc0c1e87244e69c78f
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:af1d75d28a457933ae74a6d128fd73bf4ca2cd77beb502fb7ac683f5abf2e084
+  prompt_hash: sha256:d050152c16bb8349f013282064e4451528c10886a20daac8a3ef9172e31407c7
   cache_key: sha256:fa96c429274c8e537183bd25291281d0fb54ede0ddc373ad1b23661e4d084a25
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:985c881be6a79c457ddea51bc528213103b119502eecb96d8be31d11f7aeda18
+  prompt_hash: sha256:366093734bb9cff5af3664553ee0a136f79c2f443c372683b6503b3cf5d21b99
   cache_key: sha256:749c0cda5beecb690ec8ab4350cd6dbf7456ffd8d753037f8dedea15ba890fb5
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:31a1126a7f92f8b7a79408221d9c707433a46a4a9f537f9c62d55fded23e1bbf
+  prompt_hash: sha256:3e19bd3f175a3675b561ba530dc956f4023f3ca2c9c4e080ec710a76adbf82f9
   cache_key: sha256:695bbdca1c86c7fb5399ef6408110e6d72fb32679b434e8a553eb9911e8cffeb
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:27e801f13175dae922adabf9d337e3b2739c6b90e78007c3d16ad4970a2d2c96
+  prompt_hash: sha256:d9fb74d04c6067ad0957c0bdadc11deecb478d880bcc389afddb36cf3a9ae44a
   cache_key: sha256:403693d726fa2fd2f40b8dca2a7a488671065ddb61ed531ef32c222d42c7e0c7
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8914560b10e0c1a6e8dab94b080b0861bb782a2f3cf87803ac48f3685eac1fdb
+  prompt_hash: sha256:9ba12363820e3e97ca620e3488907b6cca7db241b5ec23e8f3aa54fe5a646953
   cache_key: sha256:4cf326e3d27169e83e7f7ed13774dab61a58cc2adf5bbd4f5f912be919bcd740
   tokens:
     contract: 0

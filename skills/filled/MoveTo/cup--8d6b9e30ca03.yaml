@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f6a58a5e06f869dd05282762602a459af7a1868aa2a0ac18f567f1932d5f11f5
+  prompt_hash: sha256:3cafa14a4caf85061afbc81182f3bb39572037b6f25580402a19d3caf3bc0e21
   cache_key: sha256:30736a8836707a22645831186df19f110eeeb3477a9587bc7a2e78dbfbf349a6
   tokens:
     contract: 0

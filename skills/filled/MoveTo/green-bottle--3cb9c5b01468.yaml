@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:17be7bd0c5283c8a54b840f99e86aacdd4924765df7b8ca0e15c84cdb4c1bfaf
+  prompt_hash: sha256:089110542a7052d544dac003df85835e74729ccaaf1d2f7b886dd1d892333d16
   cache_key: sha256:60b4db7f14157e02ff9f50409836377bbbaf0a7efd0fd8012e52c21d3aadf6a2
   tokens:
     contract: 0

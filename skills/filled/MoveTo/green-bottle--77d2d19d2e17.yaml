@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:596051b82006b556a6b0025378c5b017dab28e9585918c85252d59173a3674a0
+  prompt_hash: sha256:d9c7454a22e03f7123b71d13396f8c8d07b97de18f70cd7681aeab89f3746d19
   cache_key: sha256:36ca3d3516e61dca293d87ae952de1fdae882963c0148c3dc6327199fafa711c
   tokens:
     contract: 0

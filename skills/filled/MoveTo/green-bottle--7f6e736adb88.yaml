@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b3a6ced6635e5b562487e9f2b6f275cbdc2117b019f80fa6e6940745a10603c5
+  prompt_hash: sha256:c9f0b453afc34e260b947abda7faaefdab22ac047c0ca50231cf69b47029e40e
   cache_key: sha256:f376b1234eb38bacd9cff602dbb92a5ed628d2eecc53f13efd628360b3b6e142
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b1f4b1b5916b81d3e2e3992d3044208d333137b89e6a758bc8827df6a5d37461
+  prompt_hash: sha256:84f823b1c9e6ea5dfca9c1dc0467805473856354415335894acb4ffae9c17b14
   cache_key: sha256:3d6391e5551e6e41f70395a1680d15da60115284d49f96af957248828ab33368
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6725dadfa74e8b9da416e0a198ec3f334295b70e5972dc2d996caf297be0726f
+  prompt_hash: sha256:71014670f444c0cbe4f3abc3b1afc40f02391027981d8c5aa5b2dcd205ad6eb2
   cache_key: sha256:3cbf209253730b007b5a7db27f385f0922aecf89aeb2c734ba2cb9581aaec483
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:9d91f6ff2c77613f5b41de8756e9450526ac827148c03b7c2e44c41f21a97e4b
+  prompt_hash: sha256:c8fcb286eba398fe9c1522128ef8085425029091e5fcb4b47e958ef25e955d4f
   cache_key: sha256:977377f46c85c0aef09fb6dcb09601775dab8051ee20533287f259802e9b3f44
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3e949807b9a61b1098e58c7cf5338a60e902b86446c73d853885f77b49141430
+  prompt_hash: sha256:c0f1e4aa19c69ec8ad1735e231a6bee34d9d396b73d4bdafc481682b9ee1b520
   cache_key: sha256:9df385929e36673f447cf63dc5ccb33c2990afe57945a7d44562f0131689e97b
   tokens:
     contract: 0

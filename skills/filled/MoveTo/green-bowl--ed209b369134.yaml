@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:dbdad723bdbc2a6b0169011cba17c226d1d08e66e064f8c2808cb5938bc932ac
+  prompt_hash: sha256:2db31ff1d5d3ac42ed4450b4ff80da8361332c166c8947340aca322df5905e55
   cache_key: sha256:d4a594c7ea89a276cb67e1b623e8dbec606691a1b6b3fdb70fa1ac61fd9fd135
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:9ea50ebe80cc83f0757ef067b68159dde0d5d5dd3511a8eca8476bae169fbb4b
+  prompt_hash: sha256:ec542a67bbf58ab10c364125782357705c61b6689b194d2ecfa98c9a3a6ad093
   cache_key: sha256:fd4f13e383a519b06b49f7d6cae155fa11bb40c19ef00cedfd7a15d4ae9eef24
   tokens:
     contract: 0

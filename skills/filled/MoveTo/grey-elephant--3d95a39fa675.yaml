@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b39db49bdf4fa970d2eb016af9cb250908812ee97afc84ee67544d3a6092663e
+  prompt_hash: sha256:abcea3afe5ba1dcb6a76f15fda275665dcbda52494e26852b895f5df2c9b1cda
   cache_key: sha256:74fc879eacd2da36ca51283446296f6a7e88e61c8ee5c1e5c5f079efa741c39c
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2f73948409fd5c2d95b705acf73e3e934eac19db4becdc4143f1370c5af60903
+  prompt_hash: sha256:1c547e308a25fa50c56c986c4e2356dab0310a436ec707548a2503e56edac99b
   cache_key: sha256:fa61f270f8b5c42bb8436cdf624cc17255f92d2107666d5b62cad3da0e12b146
   tokens:
     contract: 0

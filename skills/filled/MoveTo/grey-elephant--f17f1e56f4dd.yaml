@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cc78dc1c24cd0c47af41e6de39d5eb97775530c17cd979f407c0fe3d9b9b1e35
+  prompt_hash: sha256:eac549b729f6c7d1333b3febeceb205bd61197f8273bc37a9035c8c5c664646b
   cache_key: sha256:f29588f8eaa8c3b41aa62505758083138b5a0c2fcae94a9e6187c5e10975d05c
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:aabb409d142e778a24d27b3b57a14b628bbc71c0bda7d978d0523c0cbe769cd3
+  prompt_hash: sha256:889e60192ad7d2df69e47559b5fd4de87b1a5749673f2d715f1f395da67df979
   cache_key: sha256:10461902292629fed25a49905b265d902f0d8065a8aedab24ffe18f84d7c2ac2
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:1cae6eb1ad7a30759fa70bf11838cd823f4f462fb2a792c1d19987b478854fbe
+  prompt_hash: sha256:ae4542132223cb66a2c116805607e1d17a77c306c314e5fb552a2d91bd5c8d09
   cache_key: sha256:2ae7a2b1fd2a430c6605156060af640ae51198f3e399ea946c8dffadb6706ee0
   tokens:
     contract: 0

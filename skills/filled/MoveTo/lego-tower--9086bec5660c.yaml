@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8fc48d4c8a2837166eb5c0bab4aeb86bd279c34bf58a2c9be0516115759ac035
+  prompt_hash: sha256:d35a8bfa1f5b7ace8788928c88910abbb43e958dddaa55f911c4686657b3b1d9
   cache_key: sha256:326104844517f88597ef447695c70dfbaca61cf95518eabb81da388d432d1a26
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f1f7f105cf93bac37001b4aa5017a8c2c5dcbb79cd59b5b2e1b3e15800dd8691
+  prompt_hash: sha256:30e367036df83f4cde51f40cccca851b8190e0bf85f6a90ec090aea6483ba599
   cache_key: sha256:be88eeec729bb66d21d858ff2295624f86e4b32617a86772fedcbe0d8ae9d151
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:653990e1bba1ff6a0df16d2c6bfac24ba4c54c27d007de83296d774c649a87d7
+  prompt_hash: sha256:0584ab1304565843822cc1cb7f2fdc09e4b28fb2ec105a0d87206a7f43e3d826
   cache_key: sha256:5a4b69a5eb8ce09729cf24d4a20c4f8faa0ef245703fd12285a055e9bfbfed45
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7fdd3a98779a9feca9910bc212eece08da231de9fadc395b46418c6cd08e6a27
+  prompt_hash: sha256:bc198debf5ebbecd030a17b8d041889346ab445793b397a0492c6cd68f6015cd
   cache_key: sha256:b8b50392e4dc3d6d9a0c99032223b7fbac2d4419b172320049d849a724455480
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fd4f9cefecfdb170440d5aaefd7c2d5fc4af395ab777c11a8701705c53b51634
+  prompt_hash: sha256:14667ac9354d4da9174c36ad35877803316d481836bae5ccd817ea7e30f63f8e
   cache_key: sha256:622ff49a3f36b337fad1ef98aa48116aed324984ac9e0573a1a54a4545552ffb
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:453cb5ea8058986794bb7674844d5c25a79e226b6265c0a7780f97c6780cd960
+  prompt_hash: sha256:dd7893198c85eceacff060e8033a9a239b663476f732f4f74e1c99784c82ce00
   cache_key: sha256:7571a78966a7f3df7aa24a8167cfb585731f03c4f11b50d865ab94d91de433fc
   tokens:
     contract: 0

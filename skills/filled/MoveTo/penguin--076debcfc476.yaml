@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:70e2f36141126850d81afe04f5eb98e022f144847b7c717cbd7ebeafcd4141eb
+  prompt_hash: sha256:9388993d58668676b98fef849e8e6d01a6c09b8402f95347893d9e53cbfde0d3
   cache_key: sha256:5a7edf712e8dc106d4c7487dc92114344793a922192874d1216091ca92c76aa7
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:54c3f0dcc21442e004d10cd4cb56df06029164c0d75f69df79c6fb164865d288
+  prompt_hash: sha256:54349f6b91f08f8534f0f287d42d2a9fe4ff64c042399b5d75da45fba3de4bde
   cache_key: sha256:bd26d09a720a2d4e79d4b685570b574541d7d353b715c3bb64fcd37c28686a41
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2a9c9dac9057c4906f76d6a66634cea21e03222e328e8e7ee4aba512693f3acc
+  prompt_hash: sha256:21193e952577805bdd2a9464b6fa89a5cc9f47eac57e5c2f2e5109e1ffa8ab8b
   cache_key: sha256:a02fa2db876f2479e275da7693bea4e09bcf447943ba3f968e429afb0b477459
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:38a1e0db61a9b9d7847310690408c18de847a7fa45f8136d6a7be827ac621d14
+  prompt_hash: sha256:9b105512d5bceb5d8c426439850d4ffe5c1cea806bc74753e7c362719245bdd4
   cache_key: sha256:51bcbbecb178ae09a6ae3d7b1b0c30cfb0bf8a0878ee56790863d173108b3edc
   tokens:
     contract: 0

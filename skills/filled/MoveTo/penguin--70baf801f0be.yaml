@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3d43a8b867b8069c361d8ed1c25b0f4a5f2648cc0a6ef61cb74caa77735793f5
+  prompt_hash: sha256:26785ca84bbd95566d852fc3aea569208d25bc1b00749ce8c901667d01b87720
   cache_key: sha256:ab7b0999ff75591639d2322c7be240b35089e922d0544d38d2f1ddb6fda3fcb7
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:17479790eaa65dd5d6ff22b5fca062843084a00c3d060bd2180099fd1db4a5bb
+  prompt_hash: sha256:68b8effd7f85a384305cf6dfc7896b033c20769aa82991d23b5bbdd4d3398f95
   cache_key: sha256:2bec3f27dbe65044eb58e336eeebfda9ccd7b677acee7123ff6037e3e7d5d1ea
   tokens:
     contract: 0

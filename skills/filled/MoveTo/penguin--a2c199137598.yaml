@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:47295e5b6ae2d0a2ce0cca52a52d1365aa31f126209abefd78a28852ad85d40f
+  prompt_hash: sha256:75458cc794093953d1bd1249bcf84db6df278651af550db442c3a8cf2f3f4999
   cache_key: sha256:c98a0ba71b8aeda9a6f6ce4920d0f7275355f2a93c8dd471c72a9314f5d6ed87
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fae2232d3cae10d3902fd6d83eb861708f40afff7dc79de1f80c989ee5a5cca3
+  prompt_hash: sha256:5984c007e3728eb069fa4dc907d9a954cbcba60532b472406d945b222705affb
   cache_key: sha256:d1252ca1985ce651ed3874ee124e5617456c17b14d998425ef0b7bc93cb76a1f
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:ea7f2914d1af9317d35d521a77f8f873a1953820f0ba23cd9c77c9770820e3e1
+  prompt_hash: sha256:7b2a92e7e33484c083182ea4dcf80ecf2d499c7cd85bc417f19aba4f65d2062a
   cache_key: sha256:a40e4c3acdae15d253a8d40e7e0aadbfee8e1484edc6e36fcfddad50128d2a85
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b85179780962ff236a48d8b3a5468b620a5346080930820a739cb19a7d405024
+  prompt_hash: sha256:ad6fd9eb08aae40d14cd97668a86bae11550a81786e387b5b11592731cf2d9be
   cache_key: sha256:fab708915bf1772d808cb1c9256de9b3c02da518673b092ff525a38dc358a55c
   tokens:
     contract: 0

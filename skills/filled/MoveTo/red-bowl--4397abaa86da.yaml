@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:aec8fa0b31bf7b6a5b19659f6d7caa115763d76f68388dba097b0bad0f622796
+  prompt_hash: sha256:ab4a1a5d2f1e7854c41b0be50d64d5c05dabaec673a7f8a06bd1c82d33e57352
   cache_key: sha256:9ff0c23ef72d7bc1e40e7b83072f64f4acae0bd808a7edb0e286f08eaacbe15a
   tokens:
     contract: 0

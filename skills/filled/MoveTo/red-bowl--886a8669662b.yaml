@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:456f81535d6e0a4fb83572dd34106ec5ae3d1100bf4ddb4935b24988d3275632
+  prompt_hash: sha256:d93b2384839abc7114183cdded22116115132bc68915d9def325fb822a4512e6
   cache_key: sha256:5f4b7d231bb92a30df2f25299b1a39effd0a31e4a28a48659602c37d1fde013a
   tokens:
     contract: 0

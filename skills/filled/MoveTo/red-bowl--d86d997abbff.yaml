@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fe760a573f412ead424d078d522cb41bb7a41b4fc6c536eace558a491de446c8
+  prompt_hash: sha256:d809d087bde9c375007de070f19a036c886af9f09a7307e8f5df62ab70f7a7b9
   cache_key: sha256:24c02a124b87b873b6461cf3d56ed18523fc50873963081f59460c6c3b85ad05
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:813afbda41f0ea14ff48f2b287e403cd0aadb4888fd2076291aacfd8fe50b693
+  prompt_hash: sha256:f6fcfd0d81eb3d9b558f37c8ec75415f03cfbfc6e59b429ba67e42b6d5a59aca
   cache_key: sha256:710d0e5205eb0ee1fc929523d26b5cab78d46fb7ab075ca53fb4aa70d9c7f477
   tokens:
     contract: 0

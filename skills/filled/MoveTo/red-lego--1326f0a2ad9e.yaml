@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3e89211763ec916a7e095d799b696206bb5b10198a8672aeec735d419b11bc99
+  prompt_hash: sha256:c955bfd6ca72fe5ddb1c0bc2bf481ec7c96056448a127d83d00ba9776ac5dcff
   cache_key: sha256:4ee545f007cfa59cb09d27bdff4c047fed02666f41f26f775b1c451276a38aea
   tokens:
     contract: 0

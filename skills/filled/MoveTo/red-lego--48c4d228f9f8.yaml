@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:bbd324d12619d5657204069e6f5d9e6669ee850146854ea6a70f21070309aa94
+  prompt_hash: sha256:bd819b974bc5a2c918f23b64a762a312492fab2d0e3f74a7fa089a9a87192778
   cache_key: sha256:a25d1dd9a7ebed0d9734fcea3c4956d13126bb694bc3ff6fa1061d2426465ed1
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:473536475c898578f838d9e748bb5ed9eccdc01c4ed32eb2e1d159348a0119af
+  prompt_hash: sha256:700248dda5c306291ba89eed62e50451c5deda97f109e40f03b710c5c5c1f74c
   cache_key: sha256:817288bcf1d1e931db464a50138c03ceb1a8618151cd75cb23ecfcdf8308aa76
   tokens:
     contract: 0

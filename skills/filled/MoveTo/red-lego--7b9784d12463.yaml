@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5318ecd53b713d4928bd8981b13567773f5ae12f864d56b619964a3576cd7833
+  prompt_hash: sha256:c03c85db4d94e90bfedc1674a75f2273054ccc37fb784bd30190318400812177
   cache_key: sha256:0b84e5ba1d6269e14e069f1a3e0003966dbec646824ca0075906973af2dfb5ac
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:1a2ec6e23cf0087a90aaa305aaf364b58db8fb27291ffa21ed93a0b8ca542a71
+  prompt_hash: sha256:516a46f3878782896e81cef682291576a4f90d8a38618a2710f60bd8c608697a
   cache_key: sha256:5cebfe11871c08b3978cce43c438975421f74e0fa98335fba4d1508f66f714ce
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f3eb85d180653ed435467232f6478cf736c126637526f69b561d046a10f69c9f
+  prompt_hash: sha256:08f01dfd6701be928956d205c70cd5d87196d025cccf5d3a5f4e3651f8c7818a
   cache_key: sha256:97865cc9f0df6c8bb47d438234c1546e16e34baef7d10c84b47430d46c29dd11
   tokens:
     contract: 0

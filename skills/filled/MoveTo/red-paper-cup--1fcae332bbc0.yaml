@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:0cc9f28efd978973db1bf88a3cb80662f31a1630ef0d043cd7c59cc68c97f962
+  prompt_hash: sha256:580a86427f9443faa79dad439fe87e59bd089713d7f735dce02f25d1da2a00c8
   cache_key: sha256:66ba910978f69fb89a1942541315e32596a170973a6ee9177ff6cf23dd1ad201
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7a290c317efa1680d8c0f6ff7a7e94e39ac105d22abf91faa3225197c1f7ffe6
+  prompt_hash: sha256:62a456ea1d6cd9bcaf285b2353251f0ded9b554b12df2edea1117b81895ea74b
   cache_key: sha256:e8eab34a86d3a6670b4a763e390029d1a97a98014ae5190f17ce5a049db866ac
   tokens:
     contract: 0

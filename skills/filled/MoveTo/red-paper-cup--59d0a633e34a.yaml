@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:467c44fcd80377a0fba7522ec14fd0f7161f29f6418937f4bfad582f2caaba4e
+  prompt_hash: sha256:b9723021ec94fd26cdf7b4db27b4dba442766387b0379ac3666e0c28288131ba
   cache_key: sha256:17fe5cec273dff64e7971539af715f27a5b1408896f4808c62a752799400b75c
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b47471c645def2992a265d004cf245f6f1f5f2f643973123a30c9763f601e697
+  prompt_hash: sha256:e4e721939dfb991401ecbe1a6b9845a39eac234c84a0dc1a5d317de41a994fca
   cache_key: sha256:ee3e51ff162af1fad5e20538f5ceee8f5f83ae355f65b512cfb737c2e710bbc3
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:84339c981e7d7450d75a632c6a3fb49d6ed8a9a8fb23ebf64084756789725533
+  prompt_hash: sha256:85c2d3a1cc0656e39922d78654112dd87b8a56296aa7830b65e9f4c4110eab34
   cache_key: sha256:058ccc236097e587a5efcbc168f4dc1b3086c7460be0b07faddd0d494df1d8da
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2f42ba5d72324f47350713fe994860569df6f19de6ff382d2f847e55e8d9feeb
+  prompt_hash: sha256:40cf3a1e5fffac617cf9fadae0020c7b45703bd7cba130c1459c770fb53f28f9
   cache_key: sha256:2db003203e88106c5fb0134d8fd3165c73b3d31bdd943a4efecf46f499dfe31d
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3e931851e70e44ccbaa199707224054a6a30f386274a28dca6bce6bbad89be98
+  prompt_hash: sha256:2a5252cdf2352e620d3a9544928eeb7a49d461da15073a70a035d57c0a6ab456
   cache_key: sha256:d9cc63925b35dcf3dcbfcdf519ac5f760aacc76deb8c747929b0a06cc26b93f7
   tokens:
     contract: 0

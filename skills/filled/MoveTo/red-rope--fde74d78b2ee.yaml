@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:31c14ca0c483c589a1d7bc604a7af601b17fda1611e8bcc1488c36a3f3ce2f77
+  prompt_hash: sha256:21d8df29e2958680370bc76ad20dc0a08452663b8aa5ceaf43bda4bbdfa36f5f
   cache_key: sha256:d3219eef6a5c96ff39939930b40ed103adb287c494cd9b779eb1881a9b8084b9
   tokens:
     contract: 0

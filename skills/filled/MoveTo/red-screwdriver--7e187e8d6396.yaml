@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:52d3865dd7059848652a1eb37d4addb9a344608c950b9daeef7cb8051a63139e
+  prompt_hash: sha256:abfaf18b34471a334ac347e9a2888a548678bf001067de0df205d43d3a174701
   cache_key: sha256:8f724f347b34e0c7a9715ceb625a4885a7bdfa0460d56d2b2eee6daa1d927ba4
   tokens:
     contract: 0

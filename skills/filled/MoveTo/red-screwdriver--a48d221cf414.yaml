@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:725aaae3c95e1a9802ae54c6109b4ef0f82815896b747ca0710db24028aca213
+  prompt_hash: sha256:24b4110d3361b1a7f3a2ee2bd328de1b0015e08ba5a45049c8129372614bf2ad
   cache_key: sha256:7a76dc044ca76a6f8d5031b9c31002cfb97ffe35c4f2c7de53916ae04aa3ca8e
   tokens:
     contract: 0

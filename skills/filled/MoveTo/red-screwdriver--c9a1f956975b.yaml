@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:97f97557b17357551397a00293d75ef72cd50ba5af33b1748328f15fc63ea643
+  prompt_hash: sha256:08cdc20d4a9f8b539f737583d50adb229475c94492bc6143bef208632ab3ac07
   cache_key: sha256:9e87c543029d1d68f996b286cb3f8e530f0b04437bae43371c9200a49bfff44a
   tokens:
     contract: 0

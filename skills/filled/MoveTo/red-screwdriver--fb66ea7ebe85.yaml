@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cef0d5d45e4e17b2474ea25600563229945d57c792f0a3d7ca1a105fb1197a7f
+  prompt_hash: sha256:eb24b8c6ad6663d653ce63ba2395f9b46ee721a7c8e3d6512d33514f5c5ef465
   cache_key: sha256:8545d725f576d0b5d9e57ca82525db6da5fd2908c22dbf184ac4145a5082908d
   tokens:
     contract: 0

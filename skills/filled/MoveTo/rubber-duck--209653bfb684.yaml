@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d9f12bc9967b7c5af0c805404cbb1dc9460701edc4ae6643fd6a67afa46bde08
+  prompt_hash: sha256:78f944339ceaeccf2d362dd9cce0237fb59e319cdb20593e0cffc8b9f9954fac
   cache_key: sha256:8d5a8718bf2897fc1aac9ee7b71236a26edd08c0a7f7b384c0d84bbba8a4f4d1
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a2c76cbd55b92714a29cc9650d0edd78c08fef1e535f2bdc9d03417717838a1d
+  prompt_hash: sha256:27c65736067338d5c5d4934fcf35df88aedc84be1a1114135d4dd96fb266d3e6
   cache_key: sha256:f43a8d0850fccd3daed0c052c8caf8ceb7c2d41244a93641b19bd3eccb2d27e9
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:64719a0f600ab171c94f0125eaab5e031f3b58ef0489edf99d4901086b687e51
+  prompt_hash: sha256:94cc49e36a16bdcb5f31a0be607d7ff186c624020edc4568b8c0b43b6097282b
   cache_key: sha256:bbfb24a171c3d8fbca3581cce586e8ac682546f7d6f5f0f496ef219d7c67b85b
   tokens:
     contract: 0

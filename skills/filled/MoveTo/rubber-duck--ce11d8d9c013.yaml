@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b1a01d109c3676e9716cbaa7b66d0d650e125226ff5ab4432371fcc1c8ff7f47
+  prompt_hash: sha256:463e8e1d32ce2f1f0b0dba46f24e5e9252a7e05640a8b10ecb5d647d0305192e
   cache_key: sha256:ecb0853b45f7471d6fe7a389c94c45c44772628d565a2f4f6f37964c452e4c37
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b6ccd4e5222d04db01c663cc9388459017cb0a2cd322221810f499b4fa17b724
+  prompt_hash: sha256:e3232f8240994fbe2f07fe9450d6427e159a19d3fe114c9dab578b4102dd2d42
   cache_key: sha256:520d54a593c23da5de047f869adf631068d637c2d2fee54019c943ce02ab412f
   tokens:
     contract: 0

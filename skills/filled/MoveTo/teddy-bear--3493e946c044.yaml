@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d678a0c5b3d1073a8b496489992bc3c37adf0ba1bca5351f8dedcfba3f74aa7a
+  prompt_hash: sha256:eab796a20ca968b2b58a929c0b06eb5a6f1290d81e1a6fa26139de6fb2867a1b
   cache_key: sha256:89b4c7cbae206f9c2fca021133e4c4f713e4e4a3526fbccf7b6c3fce100958d6
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:196a78a0b140cb2d38854bf95779e92ff7e5d2eb8e9794c66bb757370020b346
+  prompt_hash: sha256:8e9be097201adf3031f03ca889afd508ec38ab9538c89ef75ebd5809302d2e6e
   cache_key: sha256:b6fb722a257a1ad65dd31aa04c602c4efdcaeffa5bb70cf864be32d91e6933eb
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8ca6eeff2215640fe27835ee9e8e8a4095088e18b32d78945b69cfa322ecceb8
+  prompt_hash: sha256:e031a8abb8f7dde04b79409744d76d4ff48ee9a5ea4a08d60ef7522ff3fe086c
   cache_key: sha256:183b13ed458ab85f20a9ce588ac76a39928bf98f6f43bf851e5327101ff99d9f
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:0736c90ae45ba4fe664081efdcd02e7818c0121e8a18f68a47f05d5d4f30ac39
+  prompt_hash: sha256:963683f1951bc2b3ec0d8f2d86f3c89cfd2e23c3fd2bfca6e3460d5b54c1fe03
   cache_key: sha256:215298ce7df04bfc5ed417ea185612cc415c6e7b52f07600195e68901ab375be
   tokens:
     contract: 0

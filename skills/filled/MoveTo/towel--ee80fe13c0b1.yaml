@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:22ad389fac1caeb2e8b94b470232bb3878d935972f0ab3ee577b1fcbc8a292c6
+  prompt_hash: sha256:eb4deacd68818d6c0e28c7e608767824d33e9f60436ae58b8737702cc4354678
   cache_key: sha256:17a8bd32521a57ea0f520c5c3a6f020979bbee2486f20f26a44a3f1f8a653217
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:4f71f1dd3a6d713e45e35c1f80b8421db4666472ed14a5b30eceb13d1f92741b
+  prompt_hash: sha256:70e094af78d4e0130dcd762f969d0e2707a095d6a3e7f7df9981331e8d47cb0e
   cache_key: sha256:6ee03e878420279ea26264e16620fca477421260f9816396f390364b3c2d824d
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7d4bd4b62f7fc3507b283322dfaf54a2892b16ccc20b9db04ab712cf46047f51
+  prompt_hash: sha256:bcbd9baed8262e1b974202b1521820da90b30a7fa45b5c6efddb40c046dd44ea
   cache_key: sha256:8d81bad57295c7a28f325012dcf88d24eca11f3db7a4e4d3843ed10397908b4a
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cbf77c06e033aea8298154114d50fe24027af6a3dea69321fa7490099d8cf997
+  prompt_hash: sha256:e702e7e3b388315321d8ddcdb5678e01661872964a131fe15ab5acfbf71c6634
   cache_key: sha256:a446a791fb244b30fd37ed7203376ec0141f507779b020ea7f70e644de0072cc
   tokens:
     contract: 0

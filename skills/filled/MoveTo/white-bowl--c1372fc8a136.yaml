@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7612fe0f2473a9aa43517d1e1e29d54db86db9a58daff64d9088c245cecb928b
+  prompt_hash: sha256:05221db241534a937f2a41c94ca4bf6c05380a34b13fb1768533434274cbf357
   cache_key: sha256:fddc9016e4772c622a61ba634e9727c9f755e983c7dfcf2020e26ebd0b568049
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5ad7c71fbb87533d3b7652ed7edef170e934ff4f027ff48f5af440047fae20a5
+  prompt_hash: sha256:a8571e276229e516df8dfacc93e83615a6f84dc7209d12fc2a430987ab56038e
   cache_key: sha256:7130422a969f9c3cc7bf07e1e8f011b4f43086ca47909b538b668d9aca86fd91
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:aa0b0b3cdf1b4d993632f06ce4a16b425801fe07b319e572081ae912cfba2f74
+  prompt_hash: sha256:527bacff0f7f6057878fe7a85dad9a6bdea61d12f95084c1052828429dd26c00
   cache_key: sha256:c3d7e4233c010c043fbaf663106c7b917c28908dab56145de34cdf840db2f5b3
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6f7b224c04e468fac09430a3850dc567509250cec30784d20084c170841bf2ad
+  prompt_hash: sha256:3c8e07b1365e86b3ced6c8281d82caee417da5dcd28a5eaccdb854e71dbb5a31
   cache_key: sha256:b98453f0e60c44f9f5c82a25bd4d74951720b78f613959f6ea33a08d38bd469b
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8126a080a6062595082496dd075106dd338ee3da729dceda1abf878c962f1006
+  prompt_hash: sha256:62f8484f29867daf6679100a7daf4da5a91b7f492cd078cdf55a5b8315af544a
   cache_key: sha256:1c571752f0a17cfda088906593677f7927720b600b36587f07a6756e4f4f7de4
   tokens:
     contract: 0

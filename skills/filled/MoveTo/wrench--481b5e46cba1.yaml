@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8c5754d88a6893d8810cf13a652f2a6fd6c615badc1784809b4077032410067b
+  prompt_hash: sha256:fe7563da28a1a190bc33737d1389c50f0ede9bbcc4423c22558a5314e02a8a4b
   cache_key: sha256:6dac8335b0e097cdf03ea81a998d3292fd8228c4f2f223a94a919582776abac8
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:d44afa39371674a0742c79db75a0d27564df57a4b7e1ea6572e95f22fd9b7e43
+  prompt_hash: sha256:617faf6dcca8bc5cc850ca2d694ec79931542a94269f8f9ea65cd9ced49655d5
   cache_key: sha256:51863744433f75dfe581232f9d6a4be114531ddbd795a3f06fdaf22d4a3ef2b6
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:53633aa5c9b482b76ecd9ba11b9a400a3e5eae0c97a566439945d5d4a58f09a0
+  prompt_hash: sha256:8c2968ea8b6b067904e3560957a213ad00e802f15cad250156a6d20b512a7dc6
   cache_key: sha256:6ae96b870cc4daa292f307286b8918c248272d3a9268a1b2f331530d45a41a30
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7bfad6252ab83583576e91decfc43d46d91fd46bd14e3903e3582c86062f4210
+  prompt_hash: sha256:978cf1322db89c001b0c7f359dc0becb2a103b7bb5bf07c2618fa70f74b28ef6
   cache_key: sha256:9713771e2731e170133681f35289b2e1e359b94c97767d4dd565e1ea1feeae32
   tokens:
     contract: 0

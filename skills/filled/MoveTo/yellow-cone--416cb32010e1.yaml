@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7cf9032e25011e9691ff5bae849421f0540164f53b8e9fc9aa6f3fd63b934b8b
+  prompt_hash: sha256:c81d3a7075039e08dba3f10064181a34a29d62d67c47843857c54596f301e21a
   cache_key: sha256:3580f2c8fc9ebadf24557946ffce6c044155a251d566e7839261d8b26f45a26c
   tokens:
     contract: 0

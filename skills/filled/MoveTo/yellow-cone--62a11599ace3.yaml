@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:bd1bb4fb0f7002a4943f6f7d299b57b0a9de94fe0448cb0634d3ba07df45b348
+  prompt_hash: sha256:5f2e6857ef5aa84f943d8597196830080442fb3f1404c1e7dea96c5e2ff4a4ec
   cache_key: sha256:ae5d179dfbb54000ebbf7abce434dab3dc1290ce756eb18d6284f6b3264e8f85
   tokens:
     contract: 0

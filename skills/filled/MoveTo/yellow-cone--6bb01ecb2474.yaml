@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8152cae99b0e05566b016964e97fe17fee652befd2731115dae8236b9f8a7eca
+  prompt_hash: sha256:eb649c9f52098877f9056c49f032eaea2f184ecf1c0876ab2cc5529253dd23fc
   cache_key: sha256:b2b997c61d0e29816203c36cd81124e6b73cf5c8253fc8005c1ae7e7d3bae529
   tokens:
     contract: 0

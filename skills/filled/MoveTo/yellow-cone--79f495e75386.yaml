@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cc8f8fabb8bbbaeadcd302d5ff8c97e8b47834a1b21a98d72e526dacc24ca4d9
+  prompt_hash: sha256:9cad9a08b4d70bfa2f919782f459ca7428bc5a29b5c549ff833a5be2c2bf86ac
   cache_key: sha256:0767668f3069a33a156e8134bc97c7cc624456d2ed04e75b20b3d0f68550c51c
   tokens:
     contract: 0

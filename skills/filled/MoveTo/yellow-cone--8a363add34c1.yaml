@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:605e8e9384dd6ddbfac22d50ef8f9577dae1a23a1ed37c7760977161f2b078ea
+  prompt_hash: sha256:a2c5f2d6385eb67537ddd7c93fb9c3c139a0c22b4de50cccfc244815bfaabb2f
   cache_key: sha256:f2904f928ba586ffde131aac73169298cb04890e19b425c4f26ee49b628cfce6
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:39615c318b8748af018673e2445b799a97c00778685ee93b295e2ded5ab9ac24
+  prompt_hash: sha256:e0bc0613eb139ad02cd1bb321ffde6d5327802b42ef3ec76974b03904671c567
   cache_key: sha256:ae56f08b7369188337f7b3cadc6450e123a9517319ccc214c8f4947d287532fd
   tokens:
     contract: 0

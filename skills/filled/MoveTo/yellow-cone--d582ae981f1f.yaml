@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:576d2dc8624a9dc6f1946516c6ce3f1dbbc7e724f20a603cdc2f46aeb904be91
+  prompt_hash: sha256:95e56f6d13291faa3b4acc24c157cd194a065ea524f08aea15e517a96b278cd3
   cache_key: sha256:c191964dcba54d60234ddccc7c0886b9bff5182cc7c68e09c11050397257fc72
   tokens:
     contract: 0

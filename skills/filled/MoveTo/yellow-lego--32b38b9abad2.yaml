@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:21072686ba03b79258bf0c6d5a29ba5de8182194502b3c8af6901568a049e3ba
+  prompt_hash: sha256:dd632636a64ac4ead989814af0a2fb1162255736a831bc361dfd70b3077f6a1c
   cache_key: sha256:42c0f38be6af2d8b4b20ce718397fc6a6274264794150165774fe232a8ac3e9b
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f59d5d4111aace5454d7bf35f6eec6f1feabba158d22ef09cf44a7711f30b11b
+  prompt_hash: sha256:2f14f9ede733b6d214ac7e1f216c97cb46859c96457e28fcb438b8c9b3647eed
   cache_key: sha256:21b1947b112bd19e837e619880cd943df2588e56d4f20bd2f76b676f36a3dd30
   tokens:
     contract: 0

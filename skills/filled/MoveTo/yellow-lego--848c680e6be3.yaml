@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:089a00b110b856985f29cb2be198f864a3efd0fbff8c5eba8edd682f9d34e021
+  prompt_hash: sha256:74e9cb0724e247d972bb267837fa6ac3eacabc0c2c0133265f3406b38271c7ce
   cache_key: sha256:3203c9c26553e3915b48326cd5570a8799136fe74d5b5a117b770c5eb40ff726
   tokens:
     contract: 0

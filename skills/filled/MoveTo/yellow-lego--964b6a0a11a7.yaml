@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:859a88f19d173797b0379e3ae1cf5e23f53b4299a97f5123266047e8c6ee9544
+  prompt_hash: sha256:ffcd063cbf4e75100e77fe235ac691670cd77d02be5855c8764e94db3338e230
   cache_key: sha256:9c2a41deeccbccb929ef6d7d52f2f80ae29e36145a80eb4369e292ea4ba6d603
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:65e7698ed50e676cf136adc6c9d3ca1c1fcf26014f7609f0aa4a791af9a26552
+  prompt_hash: sha256:849a8a8f77f996b3a236192f0ad7a96f6eda2cdfacb424048a41a0177ff1755f
   cache_key: sha256:5b3b46fe37bd3486c9a37d3ce0e97fb4dbd978de9f8e25725c1f1422fc7d9d15
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:079716253938e756d88f7a5865065b7102f1841c1a170ed659091d149358500f
+  prompt_hash: sha256:e48918b281920f34faa949d348130ab0ba60b7d90cb959e6210f7cd5cffd8073
   cache_key: sha256:841391bcf3b07d6e1b59e0f62af11d66ff4c54b22b588502fc81eddda5c84a07
   tokens:
     contract: 0

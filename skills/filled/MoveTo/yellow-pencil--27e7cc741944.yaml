@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:a2038ff215792b668a8c9b1310f7d803e48bd1cfd43cdd2cdae53aeed083700b
+  prompt_hash: sha256:b43f0e75f73476b22fdc772e0458321017cc0b8a60bae068de11b63e90484a17
   cache_key: sha256:471a455370e6bab24ccf5dce59ae3f4dde02a8adfdcb47d639e4a5d6c677477e
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f307a550b89f17aa973bfc5eed220b62d3d899f5a07cc40db6b5f24cea639f9f
+  prompt_hash: sha256:93bb94e88e1b37144921a071cb30c22e5c7942fce2bd18738fe76fa159053fa1
   cache_key: sha256:478d4ef4649a62ab5252794fb14ff386edba3d6b61d432119ed0546c0e5d31b9
   tokens:
     contract: 0

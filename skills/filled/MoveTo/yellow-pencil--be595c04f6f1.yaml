@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:48a72fa621133c5ed2b57b70b1839b80e0dc9b0ddadd542e86f98f0de3d678d6
+  prompt_hash: sha256:e6cd9335d5dbbd2cac1ef740486ab736c2cbf33de38c62053f4997cd38b59c6e
   cache_key: sha256:b2581762606f4e777c40a4cc4ba21fa61651c426de34395491fff8eba43bcda0
   tokens:
     contract: 0

@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fa60bb934358b7fc8056350fcc7a6232ec83d3dc1ecdc122a0739510ef00b41f
+  prompt_hash: sha256:728ee1b1a23c24b324146c9b42063c0a788d40c774e9419b8475653fcb23f1ac
   cache_key: sha256:4358530814301bcf821fd3f7b0d6bfd544652c528c87317b9a9fecc30e145465
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:59a0f3158a070841c4fed96686590898fbea537903094fa0c0ac6ce3e8dbebc7
+  prompt_hash: sha256:bcd816bd3bba69c3c93872f1c62ae7db1422c33e21464ef585cf828f41517574
   cache_key: sha256:9b93e28dd385f34458fa83ec34db615dd20dbfe9b5dc31cd2434e438937ffeb0
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e8cd4125b254781746ccc2c13a8e0827fcbbb1c7cafac5ee9bb1db9d0d677403
+  prompt_hash: sha256:7f5a42d375e8233d6e9800ac6cb232f606400c896861c93f2f093d4aa908ea99
   cache_key: sha256:9e881be6200ad9480ce4f3f06caea84e5d5867e8ab08410f00ee8d09d350a43d
   tokens:
     contract: 0

@@ -46,7 +46,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:5d6a408d52a39a1eb34187b3439a29ea3b893c4de6295c326a4b26d4886878af
+  prompt_hash: sha256:e2f426ed19003b59f8e4b839bd54e0bf8f79d88ae799a0c68a123195bde6b300
   cache_key: sha256:2ba83095e1ef53781e5ddea6c5a2c344c27f1ffdebf2310eb7bb33b415e4d8df
   tokens:
     contract: 0

@@ -45,7 +45,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7ea1fbf2e3f741a9782116107146e0c8dbb8d1503a7241e43f1c4811f623d8e6
+  prompt_hash: sha256:fd51715a894b11bc2f4d3b8e4f1075c83fe181f50792a4c8ad5e1a7189dc0026
   cache_key: sha256:4afe75a2f5322a7a6d02d0499c804f6c7c8268013323501d6b87f52195677bad
   tokens:
     contract: 0

@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:df249940659a3d26268c3e4027f2a8f3eeedd5469a17f483a3d3cd1e646ec0ac
+  prompt_hash: sha256:0a45c41e6bf6091e04f54a75474486102f1dd7cffb1edd9148c581f4d8cabec5
   cache_key: sha256:866ea2a5f8d57830952a4c0a59d6a56367bc764ae65215e96cfb05c646b57d4f
   tokens:
     contract: 0

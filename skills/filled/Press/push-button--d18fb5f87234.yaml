@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8af41e2bc0b847bbc52390e8f201efeb45df1bf5dada4789dd66cc30c9792ce1
+  prompt_hash: sha256:f99dcddd411f1e2d4da1ae691983366451b3d063e7a960f469ab6a0a9b98fa20
   cache_key: sha256:0912cc3b1042a0c7fa4c9f8cf18f62ca51e3bb28dee4df16828791422b2baf52
   tokens:
     contract: 0

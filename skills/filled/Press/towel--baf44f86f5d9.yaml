@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:ce4f8284deed9c4081ef248639c867b95e37297a2837d217f549dc83c227bafc
+  prompt_hash: sha256:74d0fcc80a843da34f00254ba08bae151bfbe3bf46fc9c9fde250a41ba710885
   cache_key: sha256:e5dc73ad92a02a2f1b29ccd5a1a2b6105ba72e300ac1f014911129c885230c56
   tokens:
     contract: 0

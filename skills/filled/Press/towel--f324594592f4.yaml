@@ -44,7 +44,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6f2fb005c87a26809b81f6cae7dc49fbf667dc3eaa2fdf95f9644dbebbc148f0
+  prompt_hash: sha256:142833c7e509928350a2513a7c5536c74bcefab4bb5e9caf56c4076ea0fea69f
   cache_key: sha256:d36a20561c381033d1a662d7ba6d6dc7e48f772c60299b367bc691b7e5ff5bc0
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:862ffcb8986d4b3fb859017012c5b17ed8387cb7aa0a627bd1129db231dc5f3a
+  prompt_hash: sha256:ffbdcc62e2ac8f2270a6627be85983ccc61d1480a059b0950186b0b697fb8e4b
   cache_key: sha256:67e6a841b5ff25fad84d917977ed3346276a96642168af713118395c5253e255
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b421870fab083940dd432f4292427666a4c32ad2dbbb94f34e1bd0ad1224dd93
+  prompt_hash: sha256:b6b6e12253444d615a14c0086342fb1e14c8b56899be1348dc00e8e16cc451bf
   cache_key: sha256:314d02dca968684a72524e22138833a3be07db00bd305ea2f8d633a1dacc4853
   tokens:
     contract: 0

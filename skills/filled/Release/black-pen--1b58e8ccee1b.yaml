@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e2c91ff6d91f03d5ceb0fa9fc42ba67022303bddfd01a2638cfde732c9adb093
+  prompt_hash: sha256:397e319549ded783a08eefd797f667486f27f11532199a90f541af29d16890c3
   cache_key: sha256:17036aa0b93254882ba27075f5ae33bebf47ed348414d9f9de59c563d4e75d02
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6152fbb2612d7210893f47d7d0a8a6a7f081236937bc18bdaeaa6544b1b77263
+  prompt_hash: sha256:d82090147a169e82a34ba0806038829fcc5c1e26212a1edc0db5dc04f699e9c8
   cache_key: sha256:89ac719803d10afd3dffafb35042a7a045b5683448bffbca4a9d2b253976688f
   tokens:
     contract: 0

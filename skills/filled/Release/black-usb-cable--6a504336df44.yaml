@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:45a6f199403dfa491d56670aaf0e511c8eb5223d06e62908e9d9aa4e778e9c91
+  prompt_hash: sha256:11048aef6dcc50519da910cfd005393a75b66966c1e50decb8cf62145a444d81
   cache_key: sha256:b559c2633796c16a3e88728b5f646e62cda7b8375879e77c2b544d2cd86d8db6
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:3e6343c993226e7d0acba75fe726423e7ce93a77840b034eb496bed43979602f
+  prompt_hash: sha256:281f14d6e2a28212e965aa7cff84bcd4aece30a08bab5c755e8d9bac6290af38
   cache_key: sha256:7c895152b95c12344269b69c9fcbe3aaeadcd849a6449462b70963ac59951b53
   tokens:
     contract: 0

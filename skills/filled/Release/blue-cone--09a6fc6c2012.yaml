@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:986f997ab41c027a35a85119c01a4aa0f33f7dd65abe89b3067c224791e34bde
+  prompt_hash: sha256:d1f516c584a8b9aeec5b6a5001763fae52c012e3dc2a4082ad6ef19a83dcf89d
   cache_key: sha256:7b087c2b72d870458930b0a291814ab920ee4788ba91b971828593670b71c52f
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e2315a7b6b531e8162e490c316c8c96ab55888c0dc000b755c6b20af31a948e0
+  prompt_hash: sha256:8694dabd6ede3fbfab33082ad63f0f3d8d0207a0d0e6a88e25dbcdf679acbf08
   cache_key: sha256:17d26fe37370dad10a51d3c15f2e9e2c7bc65ac9f808af44eda60ee1c2e374ef
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b7c1ec46720d7c5abf25b865baaba29bf78a2249bfa75c5b8fd0dcdbfbe4d1d4
+  prompt_hash: sha256:ddfd7dc527ccc6fe118f86aec38fab58e4da59e490f7f617bf03f61382c65139
   cache_key: sha256:e374b6bd12dc594b50a97c69adab0c4c45cbf50dc518597c189469832edbf0e4
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:44f4c3b6baf9ca5ebaa283746438632707e618dc686bd74b3dbf738c0099e0e4
+  prompt_hash: sha256:aeb9014e3e0adf660b130b7ac2dc756528e4d77b3a7664e2d06acaf6d39e90d2
   cache_key: sha256:94d8a01588fe9defaa3216136aa5b1b448e610cd95af8e2a11554a0704ef4f2a
   tokens:
     contract: 0

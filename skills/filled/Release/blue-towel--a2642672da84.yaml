@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c0289ccf23997553034e5a3750963a7a1717b705ba39508f428855972bc9d25c
+  prompt_hash: sha256:8c4bf1ad58a32395987b99ee492fa1f01d1a61d40de78569a748e7f637d823c4
   cache_key: sha256:faf63f0bf730010361082583cb09d97174f0418cfc9bb055cf76c433f1fbf76a
   tokens:
     contract: 0

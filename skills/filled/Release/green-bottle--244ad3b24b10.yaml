@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:570ce8a6fd860d1efd04669d6c39a46dd50f726d5693612c5425670391129bd2
+  prompt_hash: sha256:bde5d15cc9b6cf5b67c539ae09f45967bea572d8325c1d5e9330be5c08c17ad0
   cache_key: sha256:a1ef4d863c7b358b602a69401d82a0dde94ba7d44f55489c8a762e47d9667b05
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:793dbacb3699e7d884d71356859e8c346c794a36918f06ed21abaec55ae79a5e
+  prompt_hash: sha256:8b7f7d19c31f4092d5add73f0e21e786265bd8e27104b3300667280f25234270
   cache_key: sha256:2054b09f6fef30dfb6e8106dbdfb4830f911d60ddd1cfef33ae3f30cf124d7f8
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:0504bb886bc684b0f66337fe240b64fc666bf291c8e414446fa5e4c6b4b5a57c
+  prompt_hash: sha256:9aea0e6c700a59d47a5e9dc5c367f62773b788f53d38f7fd5a65f8062ad3399c
   cache_key: sha256:81c9413b71e1728d1b5848d57ff0602a57539dbcddb4bdc0eee7e416f1612d6a
   tokens:
     contract: 0

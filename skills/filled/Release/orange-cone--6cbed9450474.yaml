@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:6e2e5095bc7bbf512ca88bae63cbb99ef840528f0e379c226f7198f2bd01df11
+  prompt_hash: sha256:a259bb3c67bd4b79caf9fcf26fbc00639af478e965667f60889c6254ed0b9e47
   cache_key: sha256:7308419917912d670b0ec51ab6ecf449ff8ff79b50f895f0a8d2033226b4a6e4
   tokens:
     contract: 0

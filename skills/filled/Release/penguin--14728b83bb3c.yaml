@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:79f66bec15c041d61d29304fb8473708f380b8ca83ca81e0d1e695cc1828078a
+  prompt_hash: sha256:424430d27f86f33ac876bf0bf1e870b082b6a1826d70ecccfc959f35e854643b
   cache_key: sha256:9f476fcf466000cd6b51c635ebe66fbd807453193eabd1f9777e3ea9246e2425
   tokens:
     contract: 0

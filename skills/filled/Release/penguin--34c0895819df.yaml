@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:2767431d510e0f28322ce9f6057ee0167908d06a23ce1ce7306c4cae867aab89
+  prompt_hash: sha256:aded32811191443bfea7de27787308b7efe16c5389670fef6f660e23be51a514
   cache_key: sha256:cc76c9cbd06bd1478dc9f508d211b4d2b1f30ac505354dfe75197fd6d28b524e
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:41ea1ab4dcecf3952d7c3a9544c92bce6b3d393d00b8f3864e3cb22f708d0a33
+  prompt_hash: sha256:57a23c86f1c78bd4929fa9a284cc92290e18cf4a3e3bc85ca29dd35644b8c320
   cache_key: sha256:d4f84e5960e5ff7b2e65d79bec6c42c235feba9f4c64ae213501e782f13c4fe7
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:02e96e68ba387f7af2b70ae3b420ac2125d50f65f972969b40b9c2ffb9f87e89
+  prompt_hash: sha256:7660e25f0bc90cf095c714ae382cb988646cbbe4ca88c698ba2600f78e904ff8
   cache_key: sha256:4df16bd15da9aca5247478dad621bf2ad15faf7827ebeefad30bb48bd5f7388e
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:e511fb642478206ed0861f2ca37a5c05e289a3c56449e7724b1dc6ec744b50bd
+  prompt_hash: sha256:72c2c6dc6236cc0412bbb65e3e2aebaa588776b3de51c190e3e598a7cc7f71b7
   cache_key: sha256:ccf921d9ff4f66767e417d3a952ca5a871c29c5b01e80634f715107d9a37673a
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f61676ce4157873c498fa2f9f4cc0c79e019bf323c289f484a1a68426f5d66e6
+  prompt_hash: sha256:c45a3382d41bf96e9a7777380f4d003833735e755a8de2d698f323e64630b79f
   cache_key: sha256:b7daaf51d4d95a007cce3b5efbafd852c19e87bfa7252f947b08882cb4944483
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:8bcfd5f4f1136e663d33ad36b8c3ade0c156c5b36ff243b85bf506e4b8428b19
+  prompt_hash: sha256:2d3e880acdb26425ca9fe194a462c15b8500bf9aab0d1d49f8908d4b054b8797
   cache_key: sha256:580890659ad5dda0ff1b585272d76d09b7a07b741ab30d19d2ee2f855f7856ee
   tokens:
     contract: 0

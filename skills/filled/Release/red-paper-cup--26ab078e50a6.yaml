@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c9e613a7b5d19fcfa1818431e1bc64a72b8de3e21ea06f01d4e0d9ba30596571
+  prompt_hash: sha256:a2072291c2c84bcf00bc18a0b5e5a3c1436aafc11ac01fc7c6d33aaa191c5e04
   cache_key: sha256:9f73ebbdbb506e92267993fc5e617230d1ff5c87d5d17a0d9c56741e7f15e790
   tokens:
     contract: 0

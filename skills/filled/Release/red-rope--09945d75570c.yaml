@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f3a92b2187e2de244df718b77ae752a27a77c8b302eaee7b21ac85b3e15d030e
+  prompt_hash: sha256:b68071f9be9984693840a664da727b993119dc85d8ff859ddadb4ebdab1e7c72
   cache_key: sha256:c465146e486a7494f2cda7cbc9c0ddd54071531ad2ffbc814809fd552857cfa8
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:4a5481693f5c2cb5151a3d1d54dd75724ac214fc7355ecae5ed039926e429d41
+  prompt_hash: sha256:377f8bee9076d9c20631dc314167cdfded7a4e459de5f3117feb923eb022c162
   cache_key: sha256:a2ce74d7a173d5da152cc75157c2d938a23a300e7ebcd7dda31ee1e8962cc66c
   tokens:
     contract: 0

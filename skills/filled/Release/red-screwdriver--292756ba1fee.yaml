@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:28dbca842621a34bd24d73b820c9fd9696d1580a1021b2571c9a34644f7c8e29
+  prompt_hash: sha256:4c1ed6f8897ecaf1650dfb01b434b43cb78cd4172274f72314731087244f17c9
   cache_key: sha256:f73a84dd590f67a07f67a6fa68e108870b1ce22390067b5da160da2eca2df664
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7dd889a852fa2d75bb64cf72be0d927793e08dc8ef4c7a37dc475ecf68c6a7b7
+  prompt_hash: sha256:9296e33ad952915ce99334672aeab2f5e639ee4613ab69d09bff6fe3308f3bf8
   cache_key: sha256:3836a317c5c8ffc8ec3f2a20850eea24b5f6ecad785867a88f979e390610084f
   tokens:
     contract: 0

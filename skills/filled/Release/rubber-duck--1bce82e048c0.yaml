@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7070808de1881d6d09958e278b300f2f8d85812295ccf97d9d1bba594596bbe1
+  prompt_hash: sha256:da06d721c1850a8711c7515f405d566919040432ec24667255d326015426256f
   cache_key: sha256:e79ff79d1175a68b991bbf470b3d1a312e392eb788669e5c6ae46cefa33ccca1
   tokens:
     contract: 0

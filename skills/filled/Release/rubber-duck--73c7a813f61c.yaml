@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:591ca7620a6641a656d41092f3b35261b81fee242a395adbfdea0a297c51f12c
+  prompt_hash: sha256:e94c9c0b853c4abeed371f33ab44a23361b7241d9543db2a0247478d7f9cd2e8
   cache_key: sha256:0af80cc4e6097b608fded577bf2b6e70b96eabaac0740a93e773355afc92b636
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7f4a1149d51fc93d490fb246ec844c06f8b6b12127d130e13bbbb1923c3b23ae
+  prompt_hash: sha256:2bc1733b0e26579e8dc456f83defb2dadc4e386cd21e0b8150aeb1e91f47d6e8
   cache_key: sha256:3f5b54cef2a1b1b1c0ba8357ebfcea67bde25b42aa64e80d07e6f77738489ff1
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:41f95d1b5a88623551b55ba735497a5a9507a91a34c64eceaabf5805f25dc3fa
+  prompt_hash: sha256:9775eb435346b176703a931da948dcff64650b822975744e94111a8a895b21b4
   cache_key: sha256:44d99e8dfa4f1e1dca47c1170fb1a03a278340b71e194ea9be6c607f7e5e201b
   tokens:
     contract: 0

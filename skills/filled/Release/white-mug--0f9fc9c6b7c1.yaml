@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:7ed3a6e7ae285b41a7013a29b4ccc78c614efb6c6a7bf4e2ad8433c1d7e61b7a
+  prompt_hash: sha256:3a8fb03e588e51b165312f0eabccb2755835d6b83c8a7746b3ce5cdcfdeff0aa
   cache_key: sha256:0575b0a41f9ed7144c0716be15593e0cdf3eac46cef0ac038b1e00e560482963
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:c7132f3e606bb015bc79d1abb5fb141aa17029cfe8e5517c622d067d1c371f8f
+  prompt_hash: sha256:8146646ade4648a4b923707cfe36cd5118dc8fe84908785d6834e51cba585722
   cache_key: sha256:f0d87a46dada8d243fbd492aafe5aad25619e4e5cefbbbe9b2d02f7eb8ab2724
   tokens:
     contract: 0

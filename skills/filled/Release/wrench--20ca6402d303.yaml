@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:b68cc2c9869439bd39c799d2f9c258db2460d2ac8a4e101768f3179e7f5ac255
+  prompt_hash: sha256:92740aab2353a952aca9cbe7f507e44ba50f7d07b6e36655caa90ea2bd0b176e
   cache_key: sha256:c190d75dc12ebdbb4f827f70af52a2670913a78d263f178f254e61dc4de31c59
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:02e216540f6f7003791d297a13914282e70de642fb24758bee0ebc0ae8c25300
+  prompt_hash: sha256:bc8b0882794100223303c5955e831aa90328441507beeb5e5036820fba8696d0
   cache_key: sha256:79bd3984191bcd0a01b20200a76eedc6668e65bdaaef120c568d61febb6bee58
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:f53859f70c8d218c56d8599dd8bbc553d8674e1a8f972eaebbf9b292e38b71bd
+  prompt_hash: sha256:4b4ce6f4bd7a8a52d0184ca152a0a943f05cc90472c301cd20635418f3f508e9
   cache_key: sha256:842db2979b7913f4e89f2bd60853c24b032780aeb48d414f78fa2458448d62e6
   tokens:
     contract: 0

@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:fc4cee5a95003913ed3125251411823580820bc828e5f1b3dfb8454f58a01da2
+  prompt_hash: sha256:4a042bd85de4407a8b6d5888e93d88d769c3b86f43a06bd4b875272887b6fe3f
   cache_key: sha256:9d89bdcda5020d2b1506cc6575aa56dd96aefa01f75c030d92178a074c5ff990
   tokens:
     contract: 0

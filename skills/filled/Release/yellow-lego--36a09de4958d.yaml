@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:9a5835c1917f1e088beef26122d7416df38064a7a28f12390c8fb3583f0103ba
+  prompt_hash: sha256:171197f3b852b63048c2ff9248e2386db8ac220842b9a261c19c6ea843647ee4
   cache_key: sha256:e1da8aaa9ee9995ed3200873f8a0e4ae26c59cdd637ed061ad84a9bf332f0ecb
   tokens:
     contract: 0

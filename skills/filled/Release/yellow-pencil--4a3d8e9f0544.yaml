@@ -29,7 +29,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:09309f1c02915334bd2c87fec10f778230b025847ca6a19654ae6260344ffe7e
+  prompt_hash: sha256:de877615780719f64cfdc7eb70e8030703dd7b95e54c17aaf9bd2593d6a4d3d4
   cache_key: sha256:bb83a2ff02068b18f08eea4bbbfc904f85aa698993190c5dfa1900fea9e42c14
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:1583b451d3a286c299efa2cfdcd3a53f7474b62096f536becacbad540b043fd8
+  prompt_hash: sha256:5e7b6bf6c9441bc3ae6d0471b45707ff8197bbeff629480c71df900e6d2f8d5e
   cache_key: sha256:11c4c5057aae263e0d7b3d51d9f0bab6bbaffd1cc5f4d294bd87eabf654f2e4d
   tokens:
     contract: 0

@@ -30,7 +30,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:666ca844aa0af9bd7ab8de8c86349bf0084a2308cf5c2eec81f46a0a7a831cc3
+  prompt_hash: sha256:86615eca8263d003df179f42531a92bae77c777830fb253e9db75252d6b6e10a
   cache_key: sha256:7b0902936bac4e284725be60d8f192ce49a60f0471562e7a9bd03ed1d3fa46b1
   tokens:
     contract: 0

@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cea00dd3762f397cc047f43a05e711c4f9122c5f7f9421bb6a89be157d20f684
+  prompt_hash: sha256:3cf72636dd74914162ef8c1b4650d31c757c6ee84b5d598d029413ec52a07daa
   cache_key: sha256:2fd00644c9d2573bc3a7c37547af0bf96af3be4fb9fe641f88c1790dcfaa9255
   tokens:
     contract: 0

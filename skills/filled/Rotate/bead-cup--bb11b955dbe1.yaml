@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:cd345b657d684ff14a06477302ab8907c973c97eb44cba765b49f7b03e79c638
+  prompt_hash: sha256:2fa998c77c3a52aaf8d11cdcfb457a85d4dda2ca2a47ae4abaaaaddb2110dac5
   cache_key: sha256:2997536c06aaad7c4cd032e95cd311f4d550c38e9a0e0d97c52e9bfd4a3e64dd
   tokens:
     contract: 0

@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:bbadf984277b10a92ca511c4d59771a0abfce3014fdc0c083aff177f91405f8d
+  prompt_hash: sha256:2c50c3bf211095feda608343223d4aab8a5a85a0f4a9213053118289d3be052d
   cache_key: sha256:366f462ed1a6d1ce54ca3ba394546ee141ba2d9a9fd4c89cf24eac90ff65f1e9
   tokens:
     contract: 0

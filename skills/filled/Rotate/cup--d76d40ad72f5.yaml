@@ -38,7 +38,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:78478f362dc6f26f91374e39ff9a81bb2fa565b49dbf9d971a7555ffca2a2e5e
+  prompt_hash: sha256:df7ff64366169baa84f3072d20aed7242b95fd54ad1c0900261a56e8eb4e94c2
   cache_key: sha256:0968e5b3f833508ff7d20b2c649eceaa133ba6d9b2a64bc00c8733c362b90728
   tokens:
     contract: 0

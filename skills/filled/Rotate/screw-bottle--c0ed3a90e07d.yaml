@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:67500ba503d0555aef30d93ba0ccf20ff417fa1c1fb9d7c128f21e9ea1864872
+  prompt_hash: sha256:0a7452efc519f4db73ce543f6a4e5946b1ed87aadba8121387cc5637bec97b0c
   cache_key: sha256:0e4ebb8f03e4b5abdcf87cef34e2be21ecd9c7da2add63bb6fa8485431ef1277
   tokens:
     contract: 0

@@ -40,7 +40,7 @@ provenance:
   agent: offline
   model: null
   schema_hash: sha256:c7a0433257dbef164cd05f1de72676cd2c2c046fce301b883a17910ad4822371
-  prompt_hash: sha256:13d23ef193c5f9a72761f914e5583b937e93e828b04c19f37e4037e78387a853
+  prompt_hash: sha256:05867bfd07df96664bbaf54b4d1215ed0d5774bcb61ca38e656163a019d124ea
   cache_key: sha256:c6ecabebe92012735f9988fd205dfe4e8525941b53703ec196dfdf57063971ef
   tokens:
     contract: 0
