@@ -144,26 +144,27 @@ def test_a_failure_inside_a_run_misses_the_run_up_to_it(
 
 
 def test_the_bench_counts_tasks_steps_and_targets(library: SkillLibrary) -> None:
-    result = run_compile_bench(library, _model(), 1, ["functional"], ["press", "fold"])
-    assert result.suites == ["functional"]
+    result = run_compile_bench(library, _model(), 1, ["instance_transfer"],
+                               ["red_lego", "red_bowl"])
+    assert result.suites == ["instance_transfer"]
     assert [(r.name, r.tried, r.compiled) for r in result.per_task] == [
-        ("functional/press", 1, 1), ("functional/fold", 1, 0)]
+        ("instance_transfer/red_bowl", 1, 0), ("instance_transfer/red_lego", 1, 1)]
     assert (result.total.tried, result.total.compiled, result.total.rate) == (2, 1, 0.5)
     rows = {s.skill: (s.attempted, s.compiled, s.missed, s.not_reached) for s in result.skills}
-    # The fold's pin is a Press too, and compiles: the towel's two faces give it its height.
-    # Its edge pinch then fails (the right hand meets the left arm pinning the cloth), and
-    # the MoveTo after it is never reached.
-    assert rows == {"Grasp": (1, 0, 1, 0), "MoveTo": (0, 0, 0, 1), "Press": (2, 2, 0, 0)}
-    press = next(s for s in result.skills if s.skill == "Press")
-    assert isinstance(press.p50_ms, float) and isinstance(press.p99_ms, float)
-    # One of three steps missed: p50 is a Press, p99 the miss.
+    # Layout seed 0: the lego's four steps compile; the bowl's wall pinch does not (the
+    # left arm's retract takes the bowl within the margin of the box, the right arm does
+    # not reach it), and its carry and release are never reached.
+    assert rows == {"Grasp": (2, 1, 1, 0), "MoveTo": (2, 2, 0, 2), "Release": (1, 1, 0, 1)}
+    grasp = next(s for s in result.skills if s.skill == "Grasp")
+    assert isinstance(grasp.p50_ms, float) and isinstance(grasp.p99_ms, str)
+    # One of five attempted steps missed: p50 is a compiled one, p99 the miss.
     assert isinstance(result.p50_ms, float) and result.p99_ms == "missed"
     (reason,) = result.failures
-    assert reason.startswith("step N (Grasp) failed: no free arm can do it on fold_towel and "
-                             "the steps that keep that object; right: step N (Grasp): IK "
-                             "failed (self_collision) for the right arm at tcp")
+    assert reason.startswith("step N (Grasp) failed: no free arm can do it on red_bowl and "
+                             "the steps that keep that object; left: step N (Grasp): "
+                             "collision risk in step N: red_bowl is N mm from brown_box")
     assert result.failures == {reason: 1}
-    assert result.causes == {"IK failed (self_collision)": 1}
+    assert result.causes == {"collision risk": 1, "IK failed (not_converged)": 1}
     assert result.task_c is None
     assert result.targets["p99_ms"] == {"target": 150.0, "measured": "missed", "met": False}
     assert result.targets["task_c_s"] == {"target": 1.5, "measured": None, "met": None}
