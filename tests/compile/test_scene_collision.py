@@ -260,16 +260,22 @@ def test_a_free_move_through_the_other_arm_is_a_collision(model: RobotModel) -> 
     assert find_scene_collision(model, home, bare_step(()), plan).collision is None
 
 
-def test_what_one_arm_carries_may_not_touch_the_other_arm(model: RobotModel) -> None:
-    # The left arm holds a 16 cm rod pointing toward the middle, where the right tool is,
-    # and turns 0.15 rad toward it: the rod meets the right fingers; the bare arm does not.
+def _swing_holding_a_rod(model: RobotModel, name: str) -> tuple[JointPath, ObjectGeometry]:
+    """The left arm's 0.15 rad swing toward the middle, holding 16 cm of points `name` that
+    point from its tool toward the right tool."""
     path, _ = left_swing(model, -0.15, "carry")
     tool = model.tcp_pose(path.start, "left").position
-    rod = ObjectGeometry(
-        "rod",
+    return path, ObjectGeometry(
+        name,
         np.array([tool + np.array([0.0, -k, -0.02]) for k in np.linspace(0.0, 0.16, 9)]),
         {"height": 0.04, "length": 0.16, "width": 0.02, "depth": 0.02, "diameter": 0.02},
     )
+
+
+def test_what_one_arm_carries_may_not_touch_the_other_arm(model: RobotModel) -> None:
+    # The left arm holds a 16 cm rod pointing toward the middle, where the right tool is,
+    # and turns 0.15 rad toward it: the rod meets the right fingers; the bare arm does not.
+    path, rod = _swing_holding_a_rod(model, "rod")
     carrying = GroundedStep(0, "MoveTo", None, {}, "sha256:" + "0" * 64, (), rod, None)
     found = find_scene_collision(model, path, carrying).collision
     assert found is not None and (found.link, found.obstacle) == (
@@ -283,13 +289,7 @@ def test_what_the_other_arm_pins_is_not_carried_as_a_box(
         model: RobotModel, library: SkillLibrary) -> None:
     # The same swing holding the same points, now a cloth's edge that the right arm pins:
     # only a flap moves, bending over what it meets, so the hand alone is checked.
-    path, _ = left_swing(model, -0.15, "carry")
-    tool = model.tcp_pose(path.start, "left").position
-    cloth = ObjectGeometry(
-        "towel",
-        np.array([tool + np.array([0.0, -k, -0.02]) for k in np.linspace(0.0, 0.16, 9)]),
-        {"height": 0.04, "length": 0.16, "width": 0.02, "depth": 0.02, "diameter": 0.02},
-    )
+    path, cloth = _swing_holding_a_rod(model, "towel")
     folding = GroundedStep(0, "MoveTo", "fold", {}, "sha256:" + "0" * 64, (), cloth, cloth)
     intended = intended_contacts(library, folding, {"right": "towel"})
     assert intended.held_pinned
