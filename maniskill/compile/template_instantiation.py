@@ -75,9 +75,9 @@ CARRY_YAW_DEG = 30.0
 #: `scripts/pour_lean_survey.py`, docs/compiler.md ("Pouring: what the wrist reaches").
 LEAN_BACK_DEG = 10.0
 #: A press stops its point this far [m] over the table: a thin object (a cloth, 6 mm thick)
-#: is squeezed onto the table to half its thickness, not pushed through (the fingertips
-#: pushed a cloth's vertices into the table with 60-76 N where they stopped on it, and
-#: pressed the table itself where they reached past the cloth's edge); `pressed` asks 1 mm.
+#: is squeezed onto the table to half its thickness, not pushed through (stopped on the
+#: table, the fingertips pressed a cloth's vertex with 61 N, and the table itself with 76 N
+#: where they reached past the cloth's edge); `pressed` asks 1 mm.
 PRESS_FLOOR_M = 0.003
 #: A grasp's flips 0 and 1 are its two twins; a grasp whose approach leans by a range
 #: (a rim pinch) also leans the other way across its closing axis, as flips 2 and 3. Which
