@@ -25,7 +25,7 @@ from maniskill.perception.grounder import Grounder
 from maniskill.perception.oracle_grounder import OracleGrounder
 from maniskill.robot.robot_model import RobotModel
 from maniskill.sim.objects.object_library import load_object_library
-from maniskill.sim.scene_builder import BuiltScene, build_scene
+from maniskill.sim.scene_builder import build_scene
 from maniskill.sim.scene_spec import find_scene, load_scene_spec
 from maniskill.sim.success.sequence_predicate import SuccessProgress
 from maniskill.sim.success.success_result import SuccessResult
@@ -159,16 +159,16 @@ def run_instruction(request: RunRequest, library: SkillLibrary, model: RobotMode
             recorder.close(keep=kept)
         if viewer is not None:
             viewer.close()
-    world = None if progress is None else _verdict(progress, scene)
     final = (progress.steps[0].evaluate(scene)
              if progress is not None and len(progress.steps) == 1 else None)
+    world = None if progress is None else _verdict(progress, final)
     return RunReport(request, outcome, world, backend.time, time.perf_counter() - started,
                      final)
 
 
-def _verdict(progress: SuccessProgress, scene: BuiltScene) -> SuccessResult:
-    """A one-step progress reports its own predicate's verdict (latched when it held, as it
-    is now when it never did); a sequence, how many of its steps were reached in order."""
-    if len(progress.steps) == 1:
-        return progress.results[0] if progress.results else progress.steps[0].evaluate(scene)
+def _verdict(progress: SuccessProgress, final: SuccessResult | None) -> SuccessResult:
+    """A one-step progress reports its own predicate's verdict (latched when it held, else
+    `final`, as it is now); a sequence, how many of its steps were reached in order."""
+    if final is not None:
+        return progress.results[0] if progress.results else final
     return progress.result()

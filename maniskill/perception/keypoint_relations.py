@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import GroundedKeypoint
 from maniskill.perception.coloured_cloud import ColouredCloud
+from maniskill.perception.keypoint_candidates import CENTRES
 from maniskill.perception.keypoint_description import KeypointQuery
 from maniskill.perception.keypoint_reference import refer
 from maniskill.perception.narrowed_points import REGIONS, NarrowedPoints, slab
@@ -141,7 +142,7 @@ def relate(query: KeypointQuery, state: NarrowedPoints, others: Mapping[str, Col
         # of the band is its bottom): back to the row nearest the height asked for.
         off = np.abs(heights(whole)[state.index] - wanted * height)
         state.keep("nearest that height", off <= off.min() + ROW_M)
-    elif "side" in query.parts and not any(p not in (*REGIONS, "side", "centre", "centre_line")
+    elif "side" in query.parts and not any(p not in (*REGIONS, "side", *CENTRES)
                                            for p in query.parts):
         # "A point on one side": where the side is upright (a lying rope's or pen's
         # equator), not where it curves under toward the table or over toward the top.
