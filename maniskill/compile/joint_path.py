@@ -1,7 +1,8 @@
 """Cartesian plan → joint path: the arm's joint waypoints, split into segments at gripper
 events (the path half of the toppra split; `timing` is the algorithm).
 
-A `linear` waypoint is reached along a straight tool line: the tool-centre point's position
+A `linear` waypoint is reached along a straight tool line (one with a `least_pose` may end
+anywhere past it, where the arm's reach ends): the tool-centre point's position
 is interpolated linearly and its rotation by slerp, at most `max_cartesian_step` [m] of tool
 travel (and `max_rotation_step` [rad] of tool rotation) apart, each pose solved by IK from
 the previous solution, without restarts, and refused if a joint jumps more than
@@ -202,7 +203,20 @@ def _linear_samples(
     the waypoint itself is refined)."""
     current = model.frame_pose(q, solver.frame)
     line = tool_line(current, waypoint.pose, opts.max_cartesian_step, opts.max_rotation_step)
-    return follow_line(solver, line[1:], waypoint, q, opts.max_joint_jump)
+    if waypoint.least_pose is None:
+        return follow_line(solver, line[1:], waypoint, q, opts.max_joint_jump)
+    # The line may end where the arm's reach does, once past its least pose.
+    least = float(np.linalg.norm(waypoint.least_pose.position - current.position))
+    travelled = [float(np.linalg.norm(p.position - current.position)) for p in line]
+    needed = [p for p, t in zip(line[1:], travelled[1:], strict=True) if t < least - 1e-9]
+    samples = follow_line(solver, [*needed, waypoint.least_pose], waypoint, q,
+                          opts.max_joint_jump)
+    for pose in (p for p, t in zip(line, travelled, strict=True) if t > least + 1e-9):
+        try:
+            samples += follow_line(solver, [pose], waypoint, samples[-1], opts.max_joint_jump)
+        except IKFailed:
+            break
+    return samples
 
 
 def _free_samples(q: Vector, goal: Vector, solver: ArmIK, opts: JointPathOptions) -> list[Vector]:

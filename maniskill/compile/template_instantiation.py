@@ -41,6 +41,10 @@ Vector = NDArray[np.float64]
 #: of six rope layouts failed there, the fingers 4.7-4.8 mm from the box's wall).
 FINGER_OVER_M = 0.006
 
+#: A withdraw that rises at least this much per metre (its direction's z) may stop where the
+#: fingers are clear of what they let go, if the arm's reach ends before its offset does.
+MIN_WITHDRAW_RISE = 0.5
+
 #: Extra opening [m] beyond the contacts' distance, so the fingers pass the object.
 GRASP_OPENING_MARGIN_M = 0.02
 #: How long the arm stays still at a gripper event [s].
@@ -151,6 +155,7 @@ class _Cursor:
     tilt: tuple[Vector, Vector] | None = None  # the over-target tilt's axis and pivot
     start: Pose | None = None  # the tool's pose where the step starts
     rise: float = 0.0  # how far the last rotation's end was raised over its arc [m]
+    released: bool = False  # the hand has let go of what it held (a Release's open)
 
 
 def _rotation_toward(current: Vector, x_axis: Vector) -> Vector:
@@ -266,6 +271,25 @@ class TemplateInstantiator:
         )
         sampled = sample_offset(span, rng)  # drawn either way: the tolerances stay the same
         return span.low_m if state.least_offsets else sampled
+
+    def _cleared_withdraw(self, step: GroundedStep, state: "_Cursor", away: Vector,
+                          offset: float, point: Vector) -> Pose | None:
+        """Where a withdraw from what the hand let go has the fingers off it: their lowest
+        corner `FINGER_OVER_M` over where the tool let go (the pads off the contacts), or
+        over the object's top where that is lower, straight along `away` (unit) from the
+        cursor (in the frame of the stage's `point`); None where that takes the whole
+        `offset`, or the withdraw does not rise (a side grasp's). What the fingers pass
+        after (a tapering cone narrows above its contacts) is the scene check's."""
+        rise = float(away[2])
+        if step.held is None or rise < MIN_WITHDRAW_RISE:
+            return None
+        tool = float(_moved(state.pose, -point).position[2])
+        off = min(tool, float(step.held.points[:, 2].max())) + FINGER_OVER_M
+        travel = max(0.0, (off - (tool - state.fingers_below)) / rise)
+        if travel >= offset:
+            return None
+        return Pose("tcp", "base_link", state.pose.position + travel * away,
+                    state.pose.rotation)
 
     def _contact_point(self, step: GroundedStep, stage: StageDef) -> Vector:
         """Where the point `stage` places lies in the tool frame [m]."""
@@ -550,6 +574,7 @@ class TemplateInstantiator:
         point = state.point = self._contact_point(step, stage)
         state.pose = _moved(state.pose, point)
         poses: list[Pose]
+        least: Pose | None = None
         motion = "linear"
         primitive = stage.primitive
         if primitive in ("approach_along", "move_to_anchor"):
@@ -572,6 +597,8 @@ class TemplateInstantiator:
                     state.pose.rotation,
                 )
             ]
+            if primitive == "retract" and state.released:
+                least = self._cleared_withdraw(step, state, -direction, offset, point)
         elif primitive == "move_above_target":
             anchor = self._anchor(step, args["anchor"], spec, state)
             target = self._geometry(step, "target")
@@ -624,6 +651,7 @@ class TemplateInstantiator:
             assert primitive == "hold", primitive
             poses = [state.pose]
         poses = [_moved(p, -point) for p in poses]
+        least = None if least is None else _moved(least, -point)
         # A fingertip grasp: from the stage that reaches it to the first that lifts away, the
         # fingers are that near the table (the stand-offs before are above it by their
         # offsets, and after the lift they are clear).
@@ -634,6 +662,9 @@ class TemplateInstantiator:
         opening: float | None = None
         if stage.gripper == "open":
             opening = state.grasp_opening or self.max_opening_m
+            # Letting go (a Release); a grasp opens before it closes.
+            state.released = (step.held is not None and
+                              self.library.atomic_skill(step.skill).contact == "terminate")
         elif stage.gripper == "close":
             opening = 0.0
         waypoints = [
@@ -650,6 +681,7 @@ class TemplateInstantiator:
                 gripper_opening_m=opening,
                 dwell_s=(GRIPPER_DWELL_S if stage.gripper != "keep"
                          else HOLD_DWELL_S if primitive == "hold" else 0.0),
+                least_pose=least,
             )
         )
         # Over the target, a leaning hold's yaw is what `_carried` chose for the tilt: kept.

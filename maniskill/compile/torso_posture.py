@@ -222,14 +222,22 @@ class TorsoPostureChooser:
         """The configuration at the plan's last waypoint (and the travel), or None."""
         ik, q, travel = self._ik[arm], np.array(q, dtype=float), 0.0
         for number, waypoint in enumerate(plan.waypoints):
-            if float(np.linalg.norm(waypoint.pose.position - shoulder)) > self.reach[arm]:
+            nearest = waypoint.least_pose or waypoint.pose
+            if float(np.linalg.norm(nearest.position - shoulder)) > self.reach[arm]:
                 return None
-            try:
-                solution = ik.solve(waypoint.pose, waypoint.position_tolerance_m,
-                                    np.radians(waypoint.orientation_tolerance_deg), q,
-                                    restarts=None if number == 0 else 1, refine=False,
-                                    yaw_tolerance=np.radians(waypoint.yaw_tolerance_deg))
-            except IKFailed:
+            solution = None
+            # A line that may end early is reached where it may end, at the latest.
+            for pose in (waypoint.pose, waypoint.least_pose):
+                if pose is None or solution is not None:
+                    continue
+                try:
+                    solution = ik.solve(pose, waypoint.position_tolerance_m,
+                                        np.radians(waypoint.orientation_tolerance_deg), q,
+                                        restarts=None if number == 0 else 1, refine=False,
+                                        yaw_tolerance=np.radians(waypoint.yaw_tolerance_deg))
+                except IKFailed:
+                    continue
+            if solution is None:
                 return None
             travel += self._seconds(q, solution.q)
             q = np.array(solution.q)

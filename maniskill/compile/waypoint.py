@@ -25,6 +25,10 @@ class Waypoint:
     #: How far [deg] the tool may turn about the vertical from `pose` (0: not at all); a
     #: carry's turn about the vertical matters to nothing it is judged by (`ik.py`).
     yaw_tolerance_deg: float = 0.0
+    #: Where a linear waypoint's line may end early: anywhere from here on to `pose`, where
+    #: the arm's reach ends (None: it goes all the way). A withdraw whose fingers have
+    #: cleared what they let go needs no more; the rest of its offset is room it may take.
+    least_pose: Pose | None = None
 
 
 @dataclass(frozen=True, eq=False)

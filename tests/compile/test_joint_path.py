@@ -1,5 +1,7 @@
 """Joint path: linear stages every 1 cm and straight, segments split at gripper events."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -118,6 +120,33 @@ def test_an_unreachable_linear_stage_raises_ik_failed(robot_model: RobotModel) -
     with pytest.raises(IKFailed) as caught:
         plan_joint_path(robot_model, plan, robot_model.home)
     assert caught.value.arm == "left" and caught.value.attempts == 1
+
+
+def test_a_line_with_a_least_pose_ends_where_the_arms_reach_does(robot_model: RobotModel
+                                                                ) -> None:
+    # Straight out 0.9 m: out of reach past some point; the least pose 3 cm out is not.
+    far = offset_pose(robot_model, "left", 0.9, 0.0, 0.0)
+    least = offset_pose(robot_model, "left", 0.03, 0.0, 0.0)
+    out = Waypoint("withdraw", far, 0.005, 5, "linear", least_pose=least)
+    path = plan_joint_path(robot_model, CartesianPlan(2, "Release", "left", (out,)),
+                           robot_model.home)
+    reached = path.segments[-1].tool_positions[-1]
+    start = robot_model.tcp_pose(robot_model.home, "left").position
+    travelled = float(reached[0] - start[0])
+    assert 0.03 <= travelled < 0.9
+    np.testing.assert_allclose(reached[1:], start[1:], atol=0.005)  # along the line
+    with pytest.raises(IKFailed):  # the same line without it fails, as before
+        plan_joint_path(robot_model, CartesianPlan(2, "Release", "left", (replace(
+            out, least_pose=None),)), robot_model.home)
+
+
+def test_a_least_pose_out_of_reach_fails_the_line(robot_model: RobotModel) -> None:
+    far = offset_pose(robot_model, "left", 0.9, 0.0, 0.0)
+    out = Waypoint("withdraw", far, 0.005, 5, "linear", least_pose=far)
+    with pytest.raises(IKFailed) as caught:
+        plan_joint_path(robot_model, CartesianPlan(2, "Release", "left", (out,)),
+                        robot_model.home)
+    assert caught.value.arm == "left"
 
 
 def test_a_line_the_free_moves_branch_cannot_follow_is_traced_back_from_its_end(

@@ -142,6 +142,27 @@ def test_place_carries_the_object_over_the_target_and_lets_go(
     assert (opened.gripper, opened.gripper_opening_m) == ("open", 0.1)
     np.testing.assert_allclose(opened.pose.position, over.position)
     assert withdrawn.pose.position[2] > over.position[2]  # back out along the approach: up
+    assert all(w.least_pose is None for w in plan.waypoints)  # only a withdraw ends early
+
+
+def test_a_withdraw_may_end_once_the_fingers_are_off_what_they_let_go(
+    library: SkillLibrary,
+) -> None:
+    fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
+    instantiator = TemplateInstantiator(library, fingers=fingers)
+    over = Pose("tcp", "base_link", [0.40, -0.20, 0.95], DOWN)
+    # A cup held over the box by its top, the tool 1 cm under its rim.
+    held = cylinder("black cup", 0.40, -0.20, 0.045, 0.09, table=0.87)
+    release = request_for_step(library, "Release", "black cup", meta="Place")
+    opened, withdrawn = instantiator.instantiate(
+        grounded(library, release, [], held), "left", over, np.random.default_rng(1)
+    ).waypoints
+    assert opened.least_pose is None and withdrawn.least_pose is not None
+    # The fingers' corners, 20 mm below the tool, FINGER_OVER_M over where it let go (lower
+    # than the cup's rim); the offset goes on beyond.
+    np.testing.assert_allclose(withdrawn.least_pose.position,
+                               [0.40, -0.20, 0.95 + 0.020 + FINGER_OVER_M], atol=1e-9)
+    assert withdrawn.pose.position[2] > withdrawn.least_pose.position[2]
 
 
 def test_fingers_holding_a_flat_object_pass_over_the_target_with_the_checks_clearance(
