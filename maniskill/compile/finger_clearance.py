@@ -18,8 +18,17 @@ check allows the fingers that near the table from the stage that reaches the gra
 the backend stops the arm if they press on it harder than its force limit. Past that, no
 grasp of this object from this direction holds it, and the compiler says so with the
 heights.
+
+What lies under the pads is cleared as the table is: a cup taken by its rim with bricks in
+it (Task C's pour, seed 3) put the inner pad's lower end 1.3 mm below the top of a brick
+leaning inside (3.0 mm from its box, margin 5 mm), and the scene check refused the grasp.
+The grasp is raised until the pads' lowest corner keeps the check's keep (its margin and
+its boxes' growth) and 6 mm over the highest point of any other object under their
+footprint (`contents_floor`), as long as the raised pads still cover `grip` of the
+object; past that only the table is cleared, and the scene check says what they meet.
 """
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,6 +54,10 @@ TOUCH_M = 0.002
 #: this far below the contacts' height [m].
 FLAT_GRIP_M = 0.004
 BELOW_CONTACT_M = 0.001
+#: The pads clear what lies under them (a cup's contents) by the scene check's keep and
+#: this much more [m]: a precise stage may stop up to 5 mm short of its pose (at 1 mm more,
+#: the pads came 2.4 mm from a brick in the cup, inside the 5 mm margin).
+CONTENTS_EXTRA_M = 0.006
 
 
 class PadsOffObject(CompileError):
@@ -102,13 +115,34 @@ class FingerClearance:
                        & (band[:, 0] <= pad.end - pad.middle)]
         return float(np.ptp(between[:, 1])) if len(between) else None
 
+    def contents_floor(self, pose: Pose, opening_m: float, others: Sequence[Vector],
+                       keep_m: float) -> float | None:
+        """The height [m] the pads' lowest corner must clear at `pose` for what lies under
+        them (what is in a cup the hand takes by its rim): the highest point of any of
+        `others` (point sets, N x 3) within `keep_m` of the pads' footprint in plan and
+        below their top, plus `keep_m` and `CONTENTS_EXTRA_M`; None where nothing lies there. A set
+        reaching above the pads' top is beside them, not under: raising would not clear it."""
+        corners = pose.position + self.pad_corners(opening_m) @ pose.rotation.T
+        low, high = corners[:, :2].min(axis=0) - keep_m, corners[:, :2].max(axis=0) + keep_m
+        top = float(corners[:, 2].max())
+        floor = None
+        for points in others:
+            inside = points[np.all((points[:, :2] >= low) & (points[:, :2] <= high), axis=1)]
+            if len(inside) and float(inside[:, 2].max()) < top:
+                height = float(inside[:, 2].max()) + keep_m + CONTENTS_EXTRA_M
+                floor = height if floor is None else max(floor, height)
+        return floor
+
     def raised(self, pose: Pose, opening_m: float, table_height: float,
                object_heights: tuple[float, float], step: int, skill: str,
-               gathers: bool = False) -> GraspHeight:
+               gathers: bool = False, contents: float | None = None) -> GraspHeight:
         """`pose` raised straight up until the pads are `clearance_m` above the table, or,
         for an object too low for that, to a fingertip grasp `touch_m` above it (see the
         module docstring); the grasped object spans `object_heights` (lowest, highest z) [m];
-        `gathers`: a sheet pinched along its surface, held by the fold the pads gather.
+        `gathers`: a sheet pinched along its surface, held by the fold the pads gather;
+        `contents`: the height the pads must also clear where the raised pads still hold
+        the object (`contents_floor`; where they would not, the table's raise alone, and
+        the scene check says what they meet).
 
         Raises:
             PadsOffObject: not even a fingertip grasp covers `flat_grip_m` of the object
@@ -116,10 +150,14 @@ class FingerClearance:
         """
         corners = pose.position + self.pad_corners(opening_m) @ pose.rotation.T
         lowest, highest = float(corners[:, 2].min()), float(corners[:, 2].max())
+        low, high = object_heights
+        if contents is not None and contents > table_height + self.clearance_m:
+            lift = contents - lowest
+            if lift > 0.0 and min(high, highest + lift) - max(low, lowest + lift) >= self.grip_m:
+                return GraspHeight(_lifted(pose, lift))
         lift = table_height + self.clearance_m - lowest
         if lift <= 0.0:
             return GraspHeight(pose)
-        low, high = object_heights
         if min(high, highest + lift) - max(low, lowest + lift) >= self.grip_m:
             return GraspHeight(_lifted(pose, lift))
         lift = table_height + self.touch_m - lowest

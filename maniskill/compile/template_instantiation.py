@@ -341,8 +341,11 @@ class TemplateInstantiator:
             held = self._geometry(step, "held")
             heights = (float(held.points[:, 2].min()), float(held.points[:, 2].max()))
             gathers = pinches_along_surface(pose, (contacts[0].normal, contacts[1].normal))
+            keep = 0.0 if self.palm is None else self.palm.keep_m
+            contents = self.fingers.contents_floor(
+                pose, state.grasp_opening, [o.points for o in step.obstacles], keep)
             height = self.fingers.raised(pose, state.grasp_opening, step.table_height,
-                                         heights, step.index, step.skill, gathers)
+                                         heights, step.index, step.skill, gathers, contents)
             state.touches_table = height.touches_table
             final = height.pose
             if self.palm is not None:

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from maniskill.compile.finger_clearance import (
+    CONTENTS_EXTRA_M,
     FingerClearance,
     PadsOffObject,
     gathered_width,
@@ -113,3 +114,42 @@ def test_the_pads_stop_on_a_sloped_wall_where_it_lies_between_them_not_at_its_co
     width = FingerClearance(PAD).grip_width(pose, 0.025, wall)
     assert width == pytest.approx(0.005 + 0.026 * lean, abs=0.001)
     assert FingerClearance(PAD).grip_width(_pose(TABLE + 0.2, DOWN), 0.025, wall) is None
+
+
+def _brick(x: float, y: float, top: float) -> np.ndarray:
+    """Points of a 3 cm brick whose top is at `top` [m], centred at (x, y)."""
+    grid = np.linspace(-0.015, 0.015, 7)
+    return np.array([[x + a, y + b, z] for a in grid for b in grid
+                     for z in (top - 0.03, top - 0.015, top)])
+
+
+def test_a_rim_pinch_over_a_brick_in_the_cup_is_raised_to_clear_it() -> None:
+    fingers = FingerClearance(PAD)
+    # A 9 cm cup's rim pinched 4 mm under its top (0.84): the pads reach down to 0.816; a
+    # brick inside, 2 cm from the contacts, stands to 0.810 (the keep reaches 0.820).
+    grasp = _pose(0.836, DOWN)
+    brick = _brick(0.4, 0.02, 0.810)
+    floor = fingers.contents_floor(grasp, 0.03, [brick], keep_m=0.010)
+    assert floor == pytest.approx(0.810 + 0.010 + CONTENTS_EXTRA_M)
+    height = fingers.raised(grasp, 0.03, TABLE, (TABLE, 0.84), 0, "Grasp", contents=floor)
+    assert height.pose.position[2] - 0.020 == pytest.approx(floor)  # the pads' lowest corner
+    assert not height.touches_table
+
+
+def test_what_lies_beside_the_pads_or_out_of_their_reach_is_not_under_them() -> None:
+    fingers = FingerClearance(PAD)
+    grasp = _pose(0.836, DOWN)
+    # Taller than the pads' top (a neighbour beside them), or 5 cm aside (past the keep).
+    tall, aside = _brick(0.4, 0.02, 0.90), _brick(0.4, 0.08, 0.817)
+    assert fingers.contents_floor(grasp, 0.03, [tall, aside], keep_m=0.010) is None
+
+
+def test_contents_the_raised_pads_could_not_clear_while_holding_leave_the_table_raise() -> None:
+    fingers = FingerClearance(PAD)
+    # A brick up to 2 mm under the rim: clearing it would leave the pads over the rim
+    # (their lowest corner at 0.854), so only the table is cleared (the scene check decides).
+    grasp = _pose(0.836, DOWN)
+    floor = fingers.contents_floor(grasp, 0.03, [_brick(0.4, 0.02, 0.838)], keep_m=0.010)
+    assert floor is not None
+    height = fingers.raised(grasp, 0.03, TABLE, (TABLE, 0.84), 0, "Grasp", contents=floor)
+    assert height.pose.position[2] == pytest.approx(0.836)
