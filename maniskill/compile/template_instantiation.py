@@ -291,6 +291,26 @@ class TemplateInstantiator:
         return Pose("tcp", "base_link", state.pose.position + travel * away,
                     state.pose.rotation)
 
+    def _top_under(self, step: GroundedStep, target: ObjectGeometry, anchor: Pose,
+                   state: "_Cursor") -> float:
+        """The top [m] a carry over `anchor` comes down onto: the target's, or higher, what
+        already stands there (a toy in the box that is taller than its walls): the highest
+        point of another object within reach of the anchor in plan, the reach being how far
+        the held object or the open fingers extend from the tool, and the palm's keep."""
+        keep = 0.0 if self.palm is None else self.palm.keep_m
+        pad = 0.0 if self.fingers is None else self.fingers.pad.thickness
+        spread = self.max_opening_m / 2.0 + pad
+        if step.held is not None and state.start is not None:
+            offsets = step.held.points[:, :2] - state.start.position[:2]
+            spread = max(spread, float(np.linalg.norm(offsets, axis=1).max()))
+        top = target.top
+        for other in step.obstacles:
+            near = np.linalg.norm(other.points[:, :2] - anchor.position[:2], axis=1)
+            under = other.points[near <= spread + keep]
+            if len(under):
+                top = max(top, float(under[:, 2].max()))
+        return top
+
     def _contact_point(self, step: GroundedStep, stage: StageDef) -> Vector:
         """Where the point `stage` places lies in the tool frame [m]."""
         point = self.contact_points.get(stage.point)
@@ -614,9 +634,16 @@ class TemplateInstantiator:
                 height = top + offset
             else:
                 height = max(float(anchor.position[2]), top) + state.held_below + offset
+            keep = 0.0 if self.palm is None else self.palm.keep_m
+            if not _folds_itself(step):
+                # What already stands there, taller than the target (a toy in the box):
+                # the held object passes over it by the scene check's clearance too.
+                standing = self._top_under(step, target, anchor, state)
+                if standing > top:
+                    top = standing
+                    height = max(height, top + state.held_below + keep + FINGER_OVER_M)
             # The fingers stay the scene check's clearance over the target's top too: they
             # reach nearly as low as what they hold (a pen held by the fingertips).
-            keep = 0.0 if self.palm is None else self.palm.keep_m
             height = max(height, top + state.fingers_below + keep + FINGER_OVER_M)
             linear = state.last_primitive == "move_above_target"
             rotation = state.pose.rotation if linear else self._carried(state)

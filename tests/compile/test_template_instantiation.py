@@ -1,5 +1,7 @@
 """Template instantiation: stages of the filled templates become Cartesian waypoints."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -185,6 +187,32 @@ def test_fingers_holding_a_flat_object_pass_over_the_target_with_the_checks_clea
     # The pen's own rule (its lowest point the offset over the top) leaves the fingertips
     # 2 mm higher than the pen, within the check's margin; they go the clearance higher.
     assert settle[2] - 0.020 == pytest.approx(0.85 + 0.010 + FINGER_OVER_M)
+
+
+def test_a_carry_passes_over_what_already_stands_in_the_box_by_the_checks_clearance(
+    library: SkillLibrary, model: RobotModel,
+) -> None:
+    fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
+    palm = PalmClearance.of(model, "left", SceneCheckOptions())
+    instantiator = TemplateInstantiator(library, fingers=fingers, palm=palm)
+    box = cylinder("brown box", 0.40, -0.20, 0.12, 0.07)  # top at 0.82
+    # An 11 cm toy in the box, 4 cm from the place point: 4 cm taller than the walls.
+    toy = cylinder("penguin", 0.40, -0.16, 0.03, 0.11)
+    far_toy = cylinder("penguin", 0.40, 0.30, 0.03, 0.11)  # elsewhere on the table
+    lego = cylinder("red lego", 0.45, 0.10, 0.02, 0.04, table=0.80)  # held, lifted
+    holding = Pose("tcp", "base_link", [0.45, 0.10, 0.83], DOWN)
+    move = request_for_step(library, "MoveTo", "red lego", meta="Place", target="brown box")
+    kp = GroundedKeypoint("target_point", [0.40, -0.20, 0.77])
+
+    def settle(obstacle: ObjectGeometry) -> float:
+        step = replace(grounded(library, move, [kp], lego, box), obstacles=(obstacle,))
+        plan = instantiator.instantiate(step, "left", holding, np.random.default_rng(1))
+        return float(plan.waypoints[-1].pose.position[2])
+
+    # The lego's lowest point (3 cm under the tool) over the toy's top (0.86) by the keep
+    # and FINGER_OVER_M at least; a toy out of reach of the place point changes nothing.
+    assert settle(toy) - 0.03 >= 0.86 + palm.keep_m + FINGER_OVER_M - 1e-9
+    assert settle(far_toy) - 0.03 < 0.86
 
 
 def test_put_down_lowers_the_held_object_straight_down_to_just_over_the_table(
