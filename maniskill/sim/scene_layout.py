@@ -10,7 +10,8 @@ the band, with a random yaw, until a draw keeps every rule:
   by the same arm and posture, at carry height over it (where a grasp lifts to); an object
   the scene's success predicates only carry things to, at carry height;
 - every (object, target) pair of the success predicates (an object that must end in, or
-  on, a target) can be done by one arm in one posture: the object reached top-down and
+  on, a target; and a container it must end in first, brought to the later target: a
+  pour) can be done by one arm in one posture: the object reached top-down and
   the target at carry height, by the same arm and posture. The map is the robot's, so
   the rule is the same for every method and never asks where the compiler succeeds;
 - its footprint keeps a gap to every other: `MARGIN`, and around either object's middle,
@@ -167,18 +168,25 @@ def _check_fixed(spec: SceneSpec, placement: ObjectPlacement, obj: ObjectSpec,
 
 def carried_pairs(success: Sequence[TaskSuccess]) -> frozenset[tuple[str, str]]:
     """The (object, target) pairs of the success predicates: an object that must end in or
-    on a target (the steps of a sequence looked into)."""
+    on a target (the steps of a sequence looked into). An object that must end in one
+    target and then, later in the sequence, in another is brought there in the first
+    (Task C's bricks go into the cup, then into the box: the cup is poured over the box),
+    so the first is carried to the second too."""
     pairs: set[tuple[str, str]] = set()
 
-    def walk(predicate: object) -> None:
+    def walk(predicate: object, ends: dict[str, str]) -> None:
         for step in getattr(predicate, "steps", ()):
-            walk(step)
+            walk(step, ends)
         thing, target = getattr(predicate, "object", None), getattr(predicate, "target", None)
         if isinstance(thing, str) and isinstance(target, str):
             pairs.add((thing, target))
+            before = ends.get(thing)
+            if before is not None and before != target:
+                pairs.add((before, target))
+            ends[thing] = target
 
     for entry in success:
-        walk(entry.predicate)
+        walk(entry.predicate, {})
     return frozenset(pairs)
 
 

@@ -42,6 +42,8 @@ def test_layouts_keep_every_rule_over_many_seeds(name: str) -> None:
                     seed, pose.id)
         for thing, target in pairs:
             o, t = poses[thing], poses[target]
+            if o.fixed and t.fixed:
+                continue  # the scene file's choice, each reached (tabletop's cup and box)
             lifted = reach.grasped_from(o.x, o.y) & reach.carried_to(o.x, o.y)
             assert lifted & reach.carried_to(t.x, t.y), (seed, thing)
         for i, a in enumerate(layout.poses):
@@ -63,9 +65,11 @@ def test_layouts_keep_every_rule_over_many_seeds(name: str) -> None:
 
 def test_the_pairs_come_from_the_success_predicates_sequences_included() -> None:
     spec = load_scene_spec(find_scene("long_horizon_task_c"))
+    # The bricks end in the cup, then in the box: the cup is poured over the box.
     assert carried_pairs(spec.success) == {
         ("yellow_lego", "black_cup"), ("blue_lego", "black_cup"), ("red_lego", "red_bowl"),
-        ("yellow_lego", "brown_box"), ("blue_lego", "brown_box"), ("red_bowl", "brown_box")}
+        ("yellow_lego", "brown_box"), ("blue_lego", "brown_box"), ("red_bowl", "brown_box"),
+        ("black_cup", "brown_box")}
 
 
 def test_the_hand_needs_room_across_a_thin_objects_middle_only() -> None:
