@@ -39,7 +39,7 @@ from maniskill.compile.scene_check_records import (
     held_at_start,
 )
 from maniskill.compile.scene_collision_risk import risk_of
-from maniskill.compile.scene_obstacles import TABLE, object_box, scene_obstacles
+from maniskill.compile.scene_obstacles import TABLE, contents_of, object_box, scene_obstacles
 from maniskill.compile.waypoint import CartesianPlan
 from maniskill.robot.robot_model import RobotModel
 from maniskill.robot.scene_geometry import CarriedBox, SceneGeometry
@@ -71,6 +71,9 @@ class _PathCheck:
         self.fingers = {f"{path.arm}_{name}" for name in FINGER_LINKS}
         self.wrist = f"{path.arm}_{WRIST_LINK}"
         self.obstacles = scene_obstacles(step, options)
+        # What stands in the held object moves with it once it is carried (a cup's bricks).
+        self.contents = (() if step.held is None else
+                         contents_of(step.held, tuple(step.obstacles)))
         self.grasping = step.held is not None and ("close" in actions or "open" in actions)
         self._free: SceneGeometry | None = None
         self._carried: SceneGeometry | None = None
@@ -96,10 +99,13 @@ class _PathCheck:
             self._carried = self.model.scene_geometry(self.links, self.obstacles)
             return
         tool = self.model.frame_pose(q, self.tcp)
-        box = CarriedBox.upright_in(held.name, self.tcp, tool, held.points, self.opts.inflation)
+        inside = {o.name for o in self.contents}
+        points = np.concatenate([held.points, *(o.points for o in self.contents)])
+        box = CarriedBox.upright_in(held.name, self.tcp, tool, points, self.opts.inflation)
+        obstacles = tuple(o for o in self.obstacles if o.name not in inside)
         # What this arm carries may not touch the other arm either (the robot's own pairs
         # cover the arms, not the held object).
-        self._carried = self.model.scene_geometry(self.links, self.obstacles, (box,), self.others)
+        self._carried = self.model.scene_geometry(self.links, obstacles, (box,), self.others)
         self.resting = {
             c.obstacle
             for c in self.model.scene_contacts(q, self._carried, self.opts.margin)

@@ -3,6 +3,7 @@
 Obstacles are upright boxes in base_link: one per object of the step (its points' box,
 turned about z to their footprint's minimum-area rectangle, a disc's the upright cylinder
 around it, grown by `inflation`), the table a slab whose top is the step's `table_height`.
+What stands in the held object (`contents_of`: the bricks in a cup) is carried with it.
 """
 
 import weakref
@@ -14,6 +15,11 @@ from maniskill.compile.scene_check_records import SceneCheckOptions
 from maniskill.robot.scene_geometry import ObstacleBox
 
 TABLE = "table"
+#: An object stands in another (a brick in a cup) when its centre lies within this share of
+#: the other's reach from its own centre in plan, and its lowest point at least
+#: `CONTENTS_FLOOR_M` [m] over the other's lowest (on its floor, not beside it on the table).
+CONTENTS_REACH = 0.9
+CONTENTS_FLOOR_M = 0.002
 
 
 def scene_obstacles(
@@ -49,3 +55,15 @@ def object_box(geometry: ObjectGeometry, inflation: float) -> ObstacleBox:
         fitted[inflation] = ObstacleBox.upright_around(geometry.name, geometry.points,
                                                        inflation)
     return fitted[inflation]
+
+
+def contents_of(holder: ObjectGeometry, others: tuple[ObjectGeometry, ...]
+                ) -> tuple[ObjectGeometry, ...]:
+    """Those of `others` that stand in `holder` (see `CONTENTS_REACH`): what moves with it
+    when it is carried (the bricks in the cup that is poured)."""
+    centre = holder.points[:, :2].mean(axis=0)
+    reach = float(np.linalg.norm(holder.points[:, :2] - centre, axis=1).max())
+    floor = float(holder.points[:, 2].min()) + CONTENTS_FLOOR_M
+    return tuple(o for o in others
+                 if float(np.linalg.norm(o.points[:, :2].mean(axis=0) - centre))
+                 <= CONTENTS_REACH * reach and float(o.points[:, 2].min()) >= floor)

@@ -17,7 +17,7 @@ from maniskill.compile.scene_check_records import (
     intended_contacts,
 )
 from maniskill.compile.scene_collision import check_scene_collisions, find_scene_collision
-from maniskill.compile.scene_obstacles import object_box, scene_obstacles
+from maniskill.compile.scene_obstacles import contents_of, object_box, scene_obstacles
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.timing import time_joint_path
 from maniskill.compile.waypoint import CartesianPlan, Waypoint
@@ -409,3 +409,24 @@ def test_a_round_object_carried_is_checked_as_its_cylinder_not_its_square(
     (to_square,) = model.scene_contacts(model.home, model.scene_geometry([], [cube], [square]),
                                         0.1)
     assert to_square.distance < 0.0
+
+
+def test_what_stands_in_the_carried_object_is_carried_with_it(model: RobotModel) -> None:
+    # The left arm's swing holding a cup, a brick standing in it up between the fingers:
+    # the brick moves with the cup, so neither the fingers nor the cup meet it.
+    path, _ = left_swing(model, -0.15, "carry")
+    tool = model.tcp_pose(path.start, "left").position
+    cup = cylinder("black cup", float(tool[0]), float(tool[1]), 0.045, 0.09,
+                   table=float(tool[2]) - 0.086)
+    brick = cylinder("blue lego", float(tool[0]), float(tool[1]), 0.012, 0.03,
+                     table=float(tool[2]) - 0.02)
+    beside = cylinder("red lego", float(tool[0]) + 0.2, float(tool[1]), 0.012, 0.03,
+                      table=float(tool[2]) - 0.06)
+    assert contents_of(cup, (brick, beside)) == (brick,)
+    carrying = GroundedStep(0, "MoveTo", None, {}, "sha256:" + "0" * 64, (), cup, None,
+                            obstacles=(brick,))
+    assert find_scene_collision(model, path, carrying).collision is None
+    # Not in the cup (standing on the table under the tool), it is an obstacle.
+    on_table = replace(carrying, held=replace(cup, points=cup.points + np.array([0.0, 0.3, 0.0])))
+    found = find_scene_collision(model, path, on_table).collision
+    assert found is not None and found.obstacle == "blue lego"
