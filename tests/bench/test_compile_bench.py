@@ -112,16 +112,17 @@ def test_a_task_that_cannot_be_grounded_misses_its_first_step(
 
 def test_the_steps_before_a_failed_run_are_timed_and_the_rest_not_reached(
         library: SkillLibrary) -> None:
-    # The torso moves first (timed as Park); the first two bricks go in, the third fails.
-    trial = _trial(library, "task_c", 4)
-    assert (trial.atomic_steps, trial.failed_step, trial.compiled) == (19, 8, False)
-    assert [s for s, _ in trial.times] == ["Park", *TASK_C[:9]]
-    assert [math.isinf(t) for _, t in trial.times] == [False] * 9 + [True]
-    assert [s.step.index for s in trial.steps] == [0, 0, 1, 2, 3, 4, 5, 6, 7]
-    assert trial.not_reached == tuple(TASK_C[9:])
+    # The torso moves first (timed as Park); the three bricks go in, the cup's grasp for the
+    # pour fails.
+    trial = _trial(library, "task_c", 0)
+    assert (trial.atomic_steps, trial.failed_step, trial.compiled) == (19, 12, False)
+    assert [s for s, _ in trial.times] == ["Park", *TASK_C[:13]]
+    assert [math.isinf(t) for _, t in trial.times] == [False] * 13 + [True]
+    assert [s.step.index for s in trial.steps] == [0, *range(12)]
+    assert trial.not_reached == tuple(TASK_C[13:])
     assert trial.failure is not None
-    assert trial.failure.startswith("step 8 (Grasp) failed: no free arm can do it on "
-                                    "red_lego and the steps that keep that object; ")
+    assert trial.failure.startswith("step 12 (Grasp) failed: no free arm can do it on "
+                                    "black_cup and the steps that keep that object; ")
 
 
 def test_a_failure_inside_a_run_misses_the_run_up_to_it(
