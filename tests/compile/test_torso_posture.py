@@ -1,13 +1,17 @@
 """Choosing the torso posture a program is compiled in, from its grounded keypoints."""
 
+from dataclasses import replace
+
 import numpy as np
 
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.program_compiler import TORSO_SKILL, ProgramCompiler
 from maniskill.compile.torso_posture import TorsoPostureChooser
+from maniskill.compile.waypoint import CartesianPlan, Waypoint
 from maniskill.compile.world_state import WorldState
 from maniskill.fill.filler import request_for_step
 from maniskill.library import SkillLibrary
+from maniskill.robot.pose import Pose
 from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import cylinder, grounded, side_contacts, side_grasp_request
 from tests.compile.test_program_compiler import top_grasp
@@ -119,3 +123,21 @@ def test_a_world_that_holds_a_posture_keeps_it(library: SkillLibrary, model: Rob
     program = ProgramCompiler(library, model).compile([step], world)
     assert program.posture is None
     assert [s.step.skill for s in program.steps] == ["Grasp"]
+
+
+def test_a_line_that_may_end_early_is_reached_where_it_may_end(
+        library: SkillLibrary, model: RobotModel) -> None:
+    # A withdraw 0.9 m out along the tool's x: out of reach; its least pose, 3 cm out, is not.
+    chooser = _chooser(library, model)
+    tcp = model.tcp_pose(model.home, "left")
+    far = Pose("tcp", "base_link", tcp.position + tcp.rotation[:, 0] * 0.9, tcp.rotation)
+    least = Pose("tcp", "base_link", tcp.position + tcp.rotation[:, 0] * 0.03, tcp.rotation)
+    withdraw = Waypoint("withdraw", far, 0.01, 5.0, "linear", least_pose=least)
+    shoulder = model.frame_pose(model.home, "left_arm_link1").position
+
+    def reached(waypoint: Waypoint) -> bool:
+        plan = CartesianPlan(0, "Release", "left", (waypoint,))
+        return chooser._waypoints(plan, "left", model.home, shoulder) is not None
+
+    assert reached(withdraw)
+    assert not reached(replace(withdraw, least_pose=None))
