@@ -167,12 +167,17 @@ def test_a_withdraw_may_end_once_the_fingers_are_off_what_they_let_go(
     assert withdrawn.pose.position[2] > withdrawn.least_pose.position[2]
 
 
+def _with_hand(library: SkillLibrary, model: RobotModel) -> TemplateInstantiator:
+    """An instantiator that knows the R1-Lite's pads and the left palm's keep."""
+    fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
+    return TemplateInstantiator(library, fingers=fingers,
+                                palm=PalmClearance.of(model, "left", SceneCheckOptions()))
+
+
 def test_fingers_holding_a_flat_object_pass_over_the_target_with_the_checks_clearance(
     library: SkillLibrary, model: RobotModel,
 ) -> None:
-    fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
-    palm = PalmClearance.of(model, "left", SceneCheckOptions())
-    instantiator = TemplateInstantiator(library, fingers=fingers, palm=palm)
+    instantiator = _with_hand(library, model)
     box = cylinder("brown box", 0.40, -0.20, 0.08, 0.10)  # top at 0.85
     # A 9 mm pen held by the fingertips, lifted: it reaches 22 mm below the tool, the
     # closed fingers 20 mm.
@@ -192,9 +197,7 @@ def test_fingers_holding_a_flat_object_pass_over_the_target_with_the_checks_clea
 def test_a_carry_passes_over_what_already_stands_in_the_box_by_the_checks_clearance(
     library: SkillLibrary, model: RobotModel,
 ) -> None:
-    fingers = FingerClearance(FingerPadSpec(0.01, 0.05, 0.008, 0.02, 1.2))
-    palm = PalmClearance.of(model, "left", SceneCheckOptions())
-    instantiator = TemplateInstantiator(library, fingers=fingers, palm=palm)
+    instantiator = _with_hand(library, model)
     box = cylinder("brown box", 0.40, -0.20, 0.12, 0.07)  # top at 0.82
     # An 11 cm toy in the box, 4 cm from the place point: 4 cm taller than the walls.
     toy = cylinder("penguin", 0.40, -0.16, 0.03, 0.11)
@@ -211,7 +214,8 @@ def test_a_carry_passes_over_what_already_stands_in_the_box_by_the_checks_cleara
 
     # The lego's lowest point (3 cm under the tool) over the toy's top (0.86) by the keep
     # and FINGER_OVER_M at least; a toy out of reach of the place point changes nothing.
-    assert settle(toy) - 0.03 >= 0.86 + palm.keep_m + FINGER_OVER_M - 1e-9
+    assert instantiator.palm is not None
+    assert settle(toy) - 0.03 >= 0.86 + instantiator.palm.keep_m + FINGER_OVER_M - 1e-9
     assert settle(far_toy) - 0.03 < 0.86
 
 
