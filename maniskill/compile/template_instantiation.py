@@ -41,6 +41,14 @@ Vector = NDArray[np.float64]
 #: of six rope layouts failed there, the fingers 4.7-4.8 mm from the box's wall).
 FINGER_OVER_M = 0.006
 
+#: A held object lies long under a grasp from above where its points within this radius
+#: [m] of the contacts' midpoint in plan (the pads are 20 mm wide) are this many times as
+#: spread along one axis as across it (a 7 mm cable: about 25; a 3 cm brick: about 1), from
+#: at least this many points (`_square_to_lying`).
+LYING_RADIUS_M = 0.015
+LYING_RATIO = 4.0
+LYING_MIN_POINTS = 10
+
 #: A withdraw that rises at least this much per metre (its direction's z) may stop where the
 #: fingers are clear of what they let go, if the arm's reach ends before its offset does.
 MIN_WITHDRAW_RISE = 0.5
@@ -340,6 +348,8 @@ class TemplateInstantiator:
             contacts = [self._keypoint(step, k) for k in value.keypoints]
             left, right = _across_wall(*contacts)
             normal = spec["contract"]["normal"]
+            if normal["constraint"] in ("upright", "none") and step.held is not None:
+                left, right = _square_to_lying(step.held.points, left, right)
             other_lean = state.grasp_flip is not None and state.grasp_flip >= OTHER_LEAN
             grasp = grasp_pose(
                 left,
@@ -749,6 +759,35 @@ def _across_wall(left: GroundedKeypoint, right: GroundedKeypoint) -> tuple[Vecto
     closing = inward / float(np.linalg.norm(inward))
     middle = (a + b) / 2.0
     return middle - span / 2.0 * closing, middle + span / 2.0 * closing
+
+
+def _square_to_lying(points: Vector, left: Vector, right: Vector) -> tuple[Vector, Vector]:
+    """The contacts of a grasp from above turned about their midpoint in plan until their
+    line is square to the held object's own axis there, where the object lies long under
+    the pads (its points within `LYING_RADIUS_M` of the midpoint in plan at least
+    `LYING_RATIO` times as spread along one axis as across it: a cable, a pen); else as
+    they are. The resolver's contacts come from the surface's normals, which on a thin
+    cylinder point a little along it: on the suite's USB cable the line between them was
+    16 deg off square, the cable under the 20 mm pads spanned 11.6 mm across them for its
+    7 mm, and the closing pads pushed it out (4 of 6 trials closed on nothing)."""
+    middle = (left + right) / 2.0
+    near = points[np.linalg.norm(points[:, :2] - middle[:2], axis=1) <= LYING_RADIUS_M, :2]
+    if len(near) < LYING_MIN_POINTS:
+        return left, right
+    spread = near - near.mean(axis=0)
+    values, vectors = np.linalg.eigh(spread.T @ spread / len(spread))
+    if values[1] < LYING_RATIO * max(float(values[0]), 1e-12):
+        return left, right
+    along = vectors[:, 1]
+    across = np.array([-along[1], along[0]])
+    line = right[:2] - left[:2]
+    if float(across @ line) < 0.0:
+        across = -across
+    half = float(np.linalg.norm(line)) / 2.0
+    turned_left, turned_right = left.copy(), right.copy()
+    turned_left[:2] = middle[:2] - half * across
+    turned_right[:2] = middle[:2] + half * across
+    return turned_left, turned_right
 
 
 def _leaning(rotation: Vector) -> bool:

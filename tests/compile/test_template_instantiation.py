@@ -105,6 +105,46 @@ def test_top_down_grasp_without_context(
     np.testing.assert_allclose(plan.waypoints[1].pose.position[:2], grasp.position[:2], atol=1e-9)
 
 
+def _lying_cable(direction_deg: float) -> ObjectGeometry:
+    """Points of a 7 mm cable 20 cm long lying on the table at (0.40, 0.20), along
+    `direction_deg` in plan."""
+    along = np.array([np.cos(np.radians(direction_deg)), np.sin(np.radians(direction_deg))])
+    side = np.array([-along[1], along[0]])
+    points = [[*(np.array([0.40, 0.20]) + t * along + 0.0035 * np.cos(a) * side),
+               0.7535 + 0.0035 * np.sin(a)]
+              for t in np.linspace(-0.10, 0.10, 81) for a in np.linspace(0, 2 * np.pi, 12)]
+    dims = {"height": 0.007, "length": 0.20, "width": 0.007, "depth": 0.007,
+            "diameter": 0.20}
+    return ObjectGeometry("black usb cable", np.array(points), dims)
+
+
+def test_a_grasp_from_above_closes_square_to_what_lies_long_under_it(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    # The contacts' line 16 deg off square to the cable (as the resolver gave it on the
+    # suite's cable): the grasp closes square to it, about the same midpoint.
+    cable = _lying_cable(30.0)
+    off = np.radians(30.0 + 90.0 + 16.0)
+    half = 0.0035 * np.array([np.cos(off), np.sin(off), 0.0])
+    middle = np.array([0.40, 0.20, 0.7535])
+    contacts = [GroundedKeypoint("grasp_left", middle - half),
+                GroundedKeypoint("grasp_right", middle + half)]
+    request = request_for_step(library, "Grasp", "black usb cable", meta="Pick")
+    plan = instantiator.instantiate(grounded(library, request, contacts, cable), "left", START,
+                                    np.random.default_rng(0))
+    grasp = plan.waypoints[2].pose
+    closing = grasp.rotation[:, 1]
+    along = np.array([np.cos(np.radians(30.0)), np.sin(np.radians(30.0)), 0.0])
+    assert abs(float(closing @ along)) < 1e-6
+    np.testing.assert_allclose(grasp.position[:2], middle[:2], atol=1e-9)
+    # A brick (as wide as long under the pads) keeps its contacts' line.
+    brick = cylinder("red lego", 0.40, 0.20, 0.016, 0.02)
+    plan = instantiator.instantiate(grounded(library, request, contacts, brick), "left", START,
+                                    np.random.default_rng(0))
+    kept = plan.waypoints[2].pose.rotation[:, 1]
+    assert abs(float(kept @ (half / np.linalg.norm(half)))) > 1.0 - 1e-9
+
+
 def test_the_same_seed_gives_the_same_waypoints(
     library: SkillLibrary, instantiator: TemplateInstantiator
 ) -> None:
