@@ -280,6 +280,12 @@ class TemplateInstantiator:
         sampled = sample_offset(span, rng)  # drawn either way: the tolerances stay the same
         return span.low_m if state.least_offsets else sampled
 
+    @property
+    def _keep_m(self) -> float:
+        """What the scene check keeps between the hand and the scene [m] (its margin and
+        its boxes' growth; 0 without a palm to measure it on)."""
+        return 0.0 if self.palm is None else self.palm.keep_m
+
     def _cleared_withdraw(self, step: GroundedStep, state: "_Cursor", away: Vector,
                           offset: float, point: Vector) -> Pose | None:
         """Where a withdraw from what the hand let go has the fingers off it: their lowest
@@ -305,7 +311,7 @@ class TemplateInstantiator:
         already stands there (a toy in the box that is taller than its walls): the highest
         point of another object within reach of the anchor in plan, the reach being how far
         the held object or the open fingers extend from the tool, and the palm's keep."""
-        keep = 0.0 if self.palm is None else self.palm.keep_m
+        keep = self._keep_m
         pad = 0.0 if self.fingers is None else self.fingers.pad.thickness
         spread = self.max_opening_m / 2.0 + pad
         if step.held is not None and state.start is not None:
@@ -371,9 +377,8 @@ class TemplateInstantiator:
             held = self._geometry(step, "held")
             heights = (float(held.points[:, 2].min()), float(held.points[:, 2].max()))
             gathers = pinches_along_surface(pose, (contacts[0].normal, contacts[1].normal))
-            keep = 0.0 if self.palm is None else self.palm.keep_m
             contents = self.fingers.contents_floor(
-                pose, state.grasp_opening, [o.points for o in step.obstacles], keep)
+                pose, state.grasp_opening, [o.points for o in step.obstacles], self._keep_m)
             height = self.fingers.raised(pose, state.grasp_opening, step.table_height,
                                          heights, step.index, step.skill, gathers, contents)
             state.touches_table = height.touches_table
@@ -644,7 +649,7 @@ class TemplateInstantiator:
                 height = top + offset
             else:
                 height = max(float(anchor.position[2]), top) + state.held_below + offset
-            keep = 0.0 if self.palm is None else self.palm.keep_m
+            keep = self._keep_m
             if not _folds_itself(step):
                 # What already stands there, taller than the target (a toy in the box):
                 # the held object passes over it by the scene check's clearance too.
