@@ -16,6 +16,14 @@ Room is a face's, not a point's: the top row of the handle bar's inner face has 
 above it, but the finger would slide down into the loop from there. A contact has room
 where it and most of the points of its face around it (within `FACE_M`, their normals
 within `FACE_COS` of its own) do.
+
+**Room among other objects** (`room_among`) is the same question asked of what stands
+around: the finger goes `FINGER_BELOW_M` below its contact (the pad's lower half), so no
+point of another object may lie within `FINGER_SPAN_M` of its column in plan (the pad's
+half-diagonal and the scene margin) above that. A rim pinch puts a finger on each face of
+the wall, so a rim's contact asks it of the column across the wall too: in Task C the
+cup's rim pinch farthest from the robot put its inner finger on the blue brick leaning
+inside (2 to 3 mm from it, the compile refused the grasp on both arms).
 """
 
 import numpy as np
@@ -36,6 +44,15 @@ ABOVE_M = 0.002
 FACE_M = 0.015
 FACE_COS = 0.9
 FACE_SHARE = 0.5
+#: A finger reaches this far below its contact: the lower half of the R1-Lite's 40 mm pad [m].
+FINGER_BELOW_M = 0.020
+#: Another object's point this near a finger's column in plan blocks it: the half-diagonal
+#: of the pad's 20 x 8 mm face and the scene check's 5 mm margin [m].
+FINGER_SPAN_M = 0.016
+#: The scene check's margin, kept below the finger too [m].
+CLEAR_BELOW_M = 0.005
+#: How far across a rim the other face's finger stands: a wall of up to 4 mm [m].
+ACROSS_WALL_M = 0.004
 
 
 def finger_room(object_points: Vector, points: Vector, normals: Vector) -> Mask:
@@ -67,3 +84,30 @@ def finger_room(object_points: Vector, points: Vector, normals: Vector) -> Mask:
     total = np.bincount(around, minlength=len(contacts))
     with_room = np.bincount(around, weights=room[beside].astype(float), minlength=len(contacts))
     return np.asarray(room & (with_room / total >= FACE_SHARE))
+
+
+def room_among(surroundings: Vector, points: Vector, normals: Vector,
+               across_wall: bool = False) -> Mask:
+    """Per contact (`points`, N x 3, with `normals`), whether a finger coming down beside
+    it stays clear of `surroundings` (M x 3: the points of every other object) [m]; with
+    `across_wall`, the finger on the wall's other face too (see the module docstring)."""
+    contacts = np.asarray(points, dtype=float)
+    others = np.asarray(surroundings, dtype=float).reshape(-1, 3)
+    if len(contacts) == 0 or len(others) == 0:
+        return np.ones(len(contacts), dtype=bool)
+    outward = np.asarray(normals, dtype=float)[:, :2]
+    length = np.linalg.norm(outward, axis=1)
+    step = np.where(length[:, None] > 1e-6, outward / np.maximum(length, 1e-9)[:, None], 0.0)
+    sides = [FINGER_OUT_M * step]
+    if across_wall:
+        sides.append(-(FINGER_OUT_M + ACROSS_WALL_M) * step)
+    floor = contacts[:, 2] - FINGER_BELOW_M - CLEAR_BELOW_M
+    tree = cKDTree(others[:, :2])
+    room = np.ones(len(contacts), dtype=bool)
+    for side in sides:
+        near = cKDTree(contacts[:, :2] + side).sparse_distance_matrix(
+            tree, FINGER_SPAN_M, output_type="ndarray")
+        column, point = near["i"], near["j"]
+        blocked = column[others[point, 2] > floor[column]]
+        room[blocked] = False
+    return room

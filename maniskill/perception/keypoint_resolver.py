@@ -21,10 +21,11 @@ cloud without normals (all zero: a camera cloud built without them) gets estimat
 from collections.abc import Mapping, Sequence
 
 import numpy as np
+from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import GroundedKeypoint
 from maniskill.perception.coloured_cloud import ColouredCloud
-from maniskill.perception.finger_room import finger_room
+from maniskill.perception.finger_room import finger_room, room_among
 from maniskill.perception.keypoint_candidates import CENTRES, choose_candidate, ranked_candidates
 from maniskill.perception.keypoint_description import (
     KeypointQuery,
@@ -41,6 +42,8 @@ from maniskill.perception.keypoint_relations import axis_centre, relate
 from maniskill.perception.narrowed_points import REGIONS, NarrowedPoints
 from maniskill.perception.normal_constraint import CLOSING, NO_CONSTRAINT, NormalConstraint
 from maniskill.perception.object_parts import PARTS, colour_mask
+
+Vector = NDArray[np.float64]
 
 #: The keypoints a finger goes to.
 GRASP_LABELS = ("grasp_left", CLOSING)
@@ -61,12 +64,14 @@ class KeypointResolver:
 
     def resolve(self, keypoints: Mapping[str, Mapping[str, str]],
                 clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
-                target: str | None = None, normal_constraint: NormalConstraint | None = None
-                ) -> list[ResolvedKeypoint]:
+                target: str | None = None, normal_constraint: NormalConstraint | None = None,
+                surroundings: Mapping[str, Vector] | None = None) -> list[ResolvedKeypoint]:
         """Every keypoint of `keypoints` (label → {role, description}) on the cloud of its
         role (`clouds` by role); `names[role]` are the names to take out of descriptions;
         each point's normal must pass `normal_constraint` (the contract's,
         `NormalConstraint.from_contract`; None: unchecked) where it applies to the label.
+        `surroundings` are the points of every object in view by name (N x 3) [m]: a grasp
+        from above keeps its fingers clear of those that are not its own object.
 
         Raises:
             KeypointUnresolved: a keypoint no point answers, none whose normal passes the
@@ -95,10 +100,13 @@ class KeypointResolver:
                             f": the default for {label}")
                 query = parse_description(label, self.words.default(label), (), target, labels)
             others = {r: c for r, c in clouds.items() if r != role}
-            resolved = self._one(query, clouds[role], others, done, constraint, fallback)
+            around = _around(surroundings, clouds[role].name)
+            resolved = self._one(query, clouds[role], others, done, constraint, fallback,
+                                 around)
             done[label] = resolved.keypoint
             out.append(resolved)
-        pinch = self._wall_pinch(keypoints, clouds, names, target, labels, done, constraint)
+        pinch = self._wall_pinch(keypoints, clouds, names, target, labels, done, constraint,
+                                 surroundings)
         if pinch is not None:
             done[CLOSING] = pinch.keypoint
             out = [pinch if r.keypoint.label == CLOSING else r for r in out]
@@ -109,6 +117,7 @@ class KeypointResolver:
                     clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
                     target: str | None, labels: Sequence[str],
                     done: Mapping[str, GroundedKeypoint], constraint: NormalConstraint,
+                    surroundings: Mapping[str, Vector] | None = None,
                     ) -> ResolvedKeypoint | None:
         """A grasp across a container too wide for the opening (a 92 mm cup, a 90 mm hand
         span) taken by its wall instead: grasp_right on the other face of the rim section
@@ -132,7 +141,8 @@ class KeypointResolver:
                f"{1000 * self.max_opening_m:.0f} mm less {1000 * OPENING_MARGIN_M:.0f} mm: "
                f"its wall pinched at grasp_left instead ({description})")
         try:
-            return self._one(query, cloud, others, done, constraint, why)
+            return self._one(query, cloud, others, done, constraint, why,
+                             _around(surroundings, cloud.name))
         except KeypointUnresolved:
             return None
 
@@ -153,7 +163,7 @@ class KeypointResolver:
     def _one(self, query: KeypointQuery, cloud: ColouredCloud,
              others: Mapping[str, ColouredCloud], done: Mapping[str, GroundedKeypoint],
              constraint: NormalConstraint = NO_CONSTRAINT,
-             fallback: str | None = None) -> ResolvedKeypoint:
+             fallback: str | None = None, around: Vector | None = None) -> ResolvedKeypoint:
         if len(cloud) == 0:
             raise KeypointUnresolved(query.label, f"the cloud of '{cloud.name}' is empty")
         broken = int((~np.isfinite(cloud.points).all(axis=1)).sum())
@@ -174,6 +184,14 @@ class KeypointResolver:
                 # contact lies under the upper on purpose.
                 state.keep("with room for a finger from above",
                            finger_room(cloud.points, state.points, state.normals),
+                           optional=True)
+            if (query.label in GRASP_LABELS and constraint.constraint != "horizontal"
+                    and around is not None and len(around)):
+                # Fingers from above stay clear of what stands around, on both faces of a
+                # pinched rim (a brick leaning inside the cup).
+                state.keep("clear of the objects around",
+                           room_among(around, state.points, state.normals,
+                                      across_wall="rim" in query.parts),
                            optional=True)
             relate(query, state, others, done)
         except ValueError as error:
@@ -209,3 +227,12 @@ class KeypointResolver:
                     state.keep("the rim", PARTS["rim"](state.sub()), optional=True)
                 continue
             state.keep(f"the {part}", PARTS[part](state.sub()), optional=part not in REGIONS)
+
+
+def _around(surroundings: Mapping[str, Vector] | None, own: str) -> Vector | None:
+    """The points of every object in `surroundings` but `own`, stacked (None: none given)."""
+    if surroundings is None:
+        return None
+    parts = [np.asarray(p, dtype=float).reshape(-1, 3) for n, p in surroundings.items()
+             if n != own]
+    return np.concatenate(parts) if parts else np.zeros((0, 3))

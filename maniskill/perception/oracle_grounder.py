@@ -106,7 +106,8 @@ class OracleGrounder:
                 contract["keypoints"],
                 {role: clouds[i] for role, i in roles.items() if i is not None},
                 {role: [name] for role, name in said.items() if name},
-                said["target"], NormalConstraint.from_contract(contract))
+                said["target"], NormalConstraint.from_contract(contract),
+                {i: c.points for i, c in clouds.items()})
         except KeypointUnresolved as error:
             raise GroundingFailed(request.index, f"keypoint {error.label}", error.why) from None
         self._remember_grip(request, resolved, clouds)

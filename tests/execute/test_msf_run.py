@@ -45,8 +45,9 @@ def test_the_readme_pick_and_place_succeeds_judged_by_its_task(tmp_path: Path) -
     assert grasp["grounding"]["grounder"] == "oracle"
     # The contract's "across its long axis" answered on the brick's cloud, step by step.
     assert grasp["grounding"]["notes"][0] == (
-        "grasp_left: with room for a finger from above (502) -> along its length (324) -> "
-        "the long side on the left (162) -> its outermost face (138)")
+        "grasp_left: with room for a finger from above (502) -> clear of the objects around "
+        "(502) -> along its length (324) -> the long side on the left (162) -> its outermost "
+        "face (138)")
     assert grasp["trajectory"]["gripper_events"][-1]["action"] == "close"
     assert grasp["execution"]["tracking_error_rad"] < 0.05
     assert grasp["state"]["arms"][grasp["trajectory"]["arm"]]["holds"] == "red_lego"
@@ -116,10 +117,10 @@ def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) ->
     grounding = grasp["grounding"]
     assert grounding["held"]["dimensions_m"]["diameter"] > 0.09
     assert grounding["notes"] == [
-        "grasp_left: the rim (896) -> with room for a finger from above (832) -> the inner "
-        "face (256) -> nearest the robot (28)",
-        "grasp_right: with room for a finger from above (3166) -> the outer face (1101) -> "
-        "on the same section (7)"]
+        "grasp_left: the rim (896) -> with room for a finger from above (832) -> clear of the "
+        "objects around (832) -> the inner face (256) -> nearest the robot (28)",
+        "grasp_right: with room for a finger from above (3166) -> clear of the objects around "
+        "(3166) -> the outer face (1101) -> on the same section (7)"]
     left, right = (np.array(k["position_m"]) for k in grounding["keypoints"])
     assert float(np.linalg.norm(left - right)) < 0.006  # across the wall
     arm = grasp["trajectory"]["arm"]

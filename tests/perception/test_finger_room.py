@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from maniskill.perception.finger_room import finger_room
+from maniskill.perception.finger_room import finger_room, room_among
 
 
 def _face(x: float, normal: tuple[float, float, float], z_top: float = 0.83
@@ -54,3 +54,29 @@ def test_a_top_and_a_free_side_have_room() -> None:
     normals = np.vstack([side_n, [[0.0, 0.0, 1.0]]])
     assert finger_room(points, points, normals).all()
     assert finger_room(points, points[:0], normals[:0]).shape == (0,)
+
+
+def _rim_contacts() -> tuple[np.ndarray, np.ndarray]:
+    """Two contacts on a cup's outer face at z 0.836 (normal +x): one at y 0, one at
+    y 0.06."""
+    points = np.array([[0.34, 0.0, 0.836], [0.34, 0.06, 0.836]])
+    return points, np.tile([1.0, 0.0, 0.0], (2, 1))
+
+
+def test_a_brick_inside_the_cup_blocks_the_inner_finger_of_a_rim_pinch_only() -> None:
+    # The brick's top (z 0.82) lies 16 mm under the contact, within the finger's 20 mm
+    # reach and 5 mm margin; it stands 8 mm inside the wall from the first contact.
+    points, normals = _rim_contacts()
+    brick = np.array([[0.332, 0.0, 0.82], [0.325, 0.004, 0.80]])
+    assert room_among(brick, points, normals, across_wall=True).tolist() == [False, True]
+    # Without the finger across the wall, the outer finger's column is clear of it.
+    assert room_among(brick, points, normals).tolist() == [True, True]
+
+
+def test_what_lies_below_the_fingers_reach_or_aside_leaves_room() -> None:
+    points, normals = _rim_contacts()
+    below = np.array([[0.332, 0.0, 0.810]])  # 26 mm under the contact
+    aside = np.array([[0.36, 0.03, 0.84]])  # 20 mm out and 30 mm along
+    assert room_among(np.vstack([below, aside]), points, normals, across_wall=True).all()
+    assert room_among(np.zeros((0, 3)), points, normals).all()
+    assert room_among(below, points[:0], normals[:0]).shape == (0,)

@@ -446,3 +446,30 @@ def test_a_rim_pinch_closes_straight_across_the_wall(
     closing = (inner.position - outer.position) / np.linalg.norm(inner.position - outer.position)
     assert float(np.degrees(np.arccos(-closing @ outer.normal))) < 10.0
     assert 0.002 < float(np.linalg.norm(inner.position - outer.position)) < 0.006
+
+
+def test_a_rim_pinch_moves_round_the_rim_away_from_a_brick_inside(
+        scenes: dict[str, BuiltScene], library: SkillLibrary, artifacts: Path) -> None:
+    # Task C's pour: the cup's rim farthest from the robot had a brick leaning against its
+    # inside, and the inner finger came down onto it. A 25 mm brick 10 mm under the rim,
+    # against the wall where the pinch went without it, sends the pinch round the rim.
+    request = request_for_step(library, "Grasp", "bead cup", meta="Pour")
+    contract = fill(request, library, OfflineAgent(), artifacts).document["spec"]["contract"]
+    cloud = sample_cloud(scenes["functional_pour"], scenes["functional_pour"].instance("bead_cup"))
+    names = {"held": ["bead cup"]}
+    alone = KeypointResolver().resolve(contract["keypoints"], {"held": cloud}, names)
+    outer = alone[0].keypoint
+    assert outer.normal is not None
+    inward = -np.array([*outer.normal[:2], 0.0]) / np.linalg.norm(outer.normal[:2])
+    centre = outer.position + 0.018 * inward - np.array([0.0, 0.0, 0.0225])
+    grid = np.stack(np.meshgrid(*[np.linspace(-0.0125, 0.0125, 6)] * 3), -1).reshape(-1, 3)
+    brick = centre + grid
+    around = {"bead_cup": cloud.points, "brick": brick}
+    moved = KeypointResolver().resolve(contract["keypoints"], {"held": cloud}, names,
+                                       surroundings=around)
+    left, right = (r.keypoint for r in moved)
+    assert float(np.linalg.norm(left.position - outer.position)) > 0.02
+    for contact in (left, right):
+        assert float(np.linalg.norm(brick[:, :2] - contact.position[:2], axis=1).min()) > 0.016
+    assert ("clear of the objects around" in [why for why, _ in moved[0].evidence.steps])
+    assert 0.002 < float(np.linalg.norm(right.position - left.position)) < 0.006
