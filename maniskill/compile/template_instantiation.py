@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from maniskill.compile.finger_clearance import (
@@ -99,6 +100,21 @@ OTHER_LEAN = 2
 #: Contacts this close [m] on faces turned away from each other pinch a wall: the grasp
 #: closes along their normals, not their own line (`_across_wall`).
 THIN_WALL_M = 0.012
+#: A settle keeps the held object over what lies within this [m] of its points in plan: a
+#: free-floor spot keeps the footprint 2 mm from the walls, the arm tracks to a millimetre
+#: or two, and the object sways in the hand.
+UNDER_M = 0.006
+#: A target is a container where its points within `HOLLOW_R_M` of the place point in plan
+#: reach this far below its top [m] (a hollow under it; a cone's tip has none).
+HOLLOW_M = 0.015
+HOLLOW_R_M = 0.010
+#: In a container, points up to this over the floor's lowest under the held object are its
+#: floor (the rest are walls) [m].
+FLOOR_STEP_M = 0.010
+#: Fingers settling down to a container's rim keep this more over it than a carry's [m]:
+#: at `FINGER_OVER_M` alone a bowl's settle brought a finger link 4.9 mm from the box's
+#: inflated box, at 3 mm more the withdraw after it 4.2 mm (bowl layouts 16 and 4).
+SETTLE_FINGER_EXTRA_M = 0.006
 #: The primitives that only carry.
 CARRY_PRIMITIVES = ("lift", "move_above_target")
 #: Grounded points farther than this from base_link are not on the table [m].
@@ -324,6 +340,42 @@ class TemplateInstantiator:
             if len(under):
                 top = max(top, float(under[:, 2].max()))
         return top
+
+    def _settle_height(self, step: GroundedStep, state: "_Cursor", anchor: Vector,
+                       over: Vector, rotation: Vector, offset: float) -> float:
+        """The lowest tool height [m] over `over` (x, y) at `rotation` of a settle into a
+        container: where the target's points under the `anchor` lie `HOLLOW_M` or more
+        below its top (a hollow; else inf). Each point of the held object clears what lies
+        under it in plan (within `UNDER_M`): the floor (up to `FLOOR_STEP_M` over the
+        floor's lowest point under the object) and an object already there by `offset`,
+        the walls by the scene check's keep, the table by `offset`. Above the rim, as
+        before, the held object only ever came down to the rim, and let go there it fell
+        the container's depth: a towel hanging 94 mm from its pinch, let go against the
+        box's wall 23 cm over the table, with a withdraw out of the arm's reach."""
+        target = step.target
+        if step.held is None or state.start is None or target is None:
+            return np.inf
+        plan = target.points[:, :2]
+        under_anchor = target.points[np.linalg.norm(plan - anchor[:2], axis=1) <= HOLLOW_R_M]
+        if not len(under_anchor) or float(under_anchor[:, 2].min()) > target.top - HOLLOW_M:
+            return np.inf
+        start = state.start
+        offsets = ((step.held.points - start.position) @ start.rotation) @ rotation.T
+        need = step.table_height - float(offsets[:, 2].min()) + offset
+        keep = self._keep_m
+        others = [o.points for o in step.obstacles if len(o.points)]
+        points = np.concatenate([target.points, *others])
+        clear = np.full(len(points), max(offset, keep))
+        near = cKDTree(offsets[:, :2] + over).sparse_distance_matrix(
+            cKDTree(points[:, :2]), UNDER_M, output_type="ndarray")
+        if not len(near):
+            return need
+        held, under = near["i"], near["j"]
+        mine = under < len(target.points)
+        floor = float(points[under[mine], 2].min()) if mine.any() else -np.inf
+        clear[: len(target.points)] = np.where(
+            target.points[:, 2] <= floor + FLOOR_STEP_M, offset, keep)
+        return max(need, float((points[under, 2] + clear[under] - offsets[held, 2]).max()))
 
     def _contact_point(self, step: GroundedStep, stage: StageDef) -> Vector:
         """Where the point `stage` places lies in the tool frame [m]."""
@@ -669,6 +721,14 @@ class TemplateInstantiator:
                 start = state.start
                 centre = rotation @ (start.rotation.T @ (step.held.centroid - start.position))
                 above[:2] -= centre[:2]
+            if linear and _lets_go_after(step):
+                # A settle before letting go: the held object down into the container, over
+                # its floor, the fingers still over its top (`_settle_height`).
+                lowest = self._settle_height(step, state, anchor.position, above[:2],
+                                             rotation, offset)
+                fingers = (top + state.fingers_below + keep + FINGER_OVER_M
+                           + SETTLE_FINGER_EXTRA_M)
+                above[2] = min(height, max(lowest, fingers))
             poses = [Pose("tcp", "base_link", above, rotation)]
             motion = "linear" if linear else "free"
         elif primitive == "lower_to_table":
@@ -742,6 +802,12 @@ def _folds_itself(step: GroundedStep) -> bool:
     """Whether the step carries part of what it holds over the same object (a fold)."""
     return (step.held is not None and step.target is not None
             and step.held.name == step.target.name)
+
+
+def _lets_go_after(step: GroundedStep) -> bool:
+    """Whether a Release follows `step` in its meta-skill (a Place's carry, not a Pour's)."""
+    context = step.artifact.get("metadata", {}).get("context") or {}
+    return any(str(d).startswith("Release") for d in context.get("downstream") or ())
 
 
 def _across_wall(left: GroundedKeypoint, right: GroundedKeypoint) -> tuple[Vector, Vector]:

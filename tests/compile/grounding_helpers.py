@@ -29,6 +29,21 @@ def cylinder(
     return ObjectGeometry(name, points, dims)
 
 
+def open_box(name: str, x: float, y: float, size: tuple[float, float], height: float,
+             table: float = 0.75) -> ObjectGeometry:
+    """Points 5 mm apart on an open box's floor and four walls (no thickness), standing
+    on the table centred at (x, y), `size` (x, y) across [m]."""
+    half_x, half_y = size[0] / 2.0, size[1] / 2.0
+    xs, ys = np.arange(-half_x, half_x + 1e-9, 0.005), np.arange(-half_y, half_y + 1e-9, 0.005)
+    zs = np.arange(0.0, height + 1e-9, 0.005)
+    floor = [(px, py, 0.0) for px in xs for py in ys]
+    walls = ([(px, py, pz) for px in xs for py in (-half_y, half_y) for pz in zs]
+             + [(px, py, pz) for px in (-half_x, half_x) for py in ys for pz in zs])
+    points = np.array(floor + walls) + np.array([x, y, table])
+    dims = {"height": height, "length": size[0], "width": size[1], "depth": size[1]}
+    return ObjectGeometry(name, points, dims)
+
+
 def side_grasp_request(library: SkillLibrary, name: str, meta: str = "Pick") -> FillRequest:
     """A Grasp of `name` that the offline agent takes from the side (horizontal normals): a
     medium box by its kappa, whose family grasps its side walls (shape_families.yaml)."""
@@ -59,7 +74,8 @@ def grounded(
         index=index,
         skill=request.skill,
         mode=request.mode,
-        artifact={"spec": spec_for(library, request)},
+        artifact={"metadata": {"context": {"downstream": list(request.downstream)}},
+                  "spec": spec_for(library, request)},
         artifact_hash="sha256:" + "0" * 64,
         keypoints=tuple(keypoints),
         held=held,

@@ -29,6 +29,7 @@ from maniskill.robot.robot_model import RobotModel
 from tests.compile.grounding_helpers import (
     cylinder,
     grounded,
+    open_box,
     side_contacts,
     side_grasp_request,
 )
@@ -723,3 +724,53 @@ def test_a_thin_wall_is_pinched_along_its_normals_not_its_contacts_line(
     grasp = next(w for w in plan.waypoints if w.stage == "grasp").pose
     assert abs(float(grasp.rotation[0, 1])) == pytest.approx(1.0)
     np.testing.assert_allclose(grasp.position[:2], [0.493, 0.15075], atol=1e-9)
+
+
+def _hanging_towel(x: float, y: float) -> ObjectGeometry:
+    """A towel pinched at its edge and hanging: a vertical sheet 60 mm wide from the tool
+    (at z 0.95) down 90 mm."""
+    across, down = np.meshgrid(np.linspace(-0.03, 0.03, 13), np.linspace(0.0, 0.09, 19))
+    points = np.column_stack([np.full(across.size, x), y + across.ravel(),
+                              0.95 - down.ravel()])
+    return ObjectGeometry("blue towel", points, {"height": 0.09, "length": 0.06,
+                                                 "width": 0.06, "depth": 0.002})
+
+
+def _settle_over(library: SkillLibrary, instantiator: TemplateInstantiator,
+                 target: ObjectGeometry, spot: tuple[float, float], meta: str = "Place"
+                 ) -> tuple[float, float, float]:
+    """The settle's tool height of a carry of the hanging towel over `spot` on `target`,
+    and the settle's offset range [m]."""
+    towel = _hanging_towel(0.45, 0.10)
+    holding = Pose("tcp", "base_link", [0.45, 0.10, 0.95], DOWN)
+    move = request_for_step(library, "MoveTo", "blue towel", meta=meta, target="brown box")
+    kp = GroundedKeypoint("target_point", [*spot, target.top])
+    step = grounded(library, move, [kp], towel, target)
+    plan = instantiator.instantiate(step, "left", holding, np.random.default_rng(1))
+    settle = step.artifact["spec"]["template"]["stages"]["settle"]["offset"]
+    offsets = offset_range(library.offset_classes[settle], 0.09, "held.height")
+    return float(plan.waypoints[-1].pose.position[2]), offsets.low_m, offsets.high_m
+
+
+def test_a_settle_before_letting_go_brings_the_held_object_down_into_the_container(
+    library: SkillLibrary, model: RobotModel,
+) -> None:
+    instantiator = _with_hand(library, model)
+    assert instantiator.palm is not None
+    keep = instantiator.palm.keep_m
+    box = open_box("brown box", 0.40, -0.20, (0.18, 0.14), 0.07)  # floor 0.75, rim 0.82
+    # Over the floor's middle: the towel's lowest edge (90 mm under the tool) the settle's
+    # offset over the floor, not over the rim; the fingers (20 mm) still over the rim.
+    middle, low, high = _settle_over(library, instantiator, box, (0.40, -0.20))
+    assert low - 1e-9 <= middle - 0.09 - 0.75 <= high + 1e-9
+    assert middle - 0.020 >= 0.82 + keep + FINGER_OVER_M
+    # Against a wall (the sheet's edge 2 mm in from it): the wall's top by the keep.
+    walled, _, _ = _settle_over(library, instantiator, box, (0.40, -0.20 - 0.07 + 0.032))
+    assert walled - 0.09 == pytest.approx(0.82 + keep)
+    # A solid target (no hollow under the spot) and a pour's carry keep the rim's rule:
+    # the lowest edge over the top by the offset.
+    solid = cylinder("brown box", 0.40, -0.20, 0.02, 0.07)
+    over_solid, low, high = _settle_over(library, instantiator, solid, (0.40, -0.20))
+    assert low - 1e-9 <= over_solid - 0.09 - 0.82 <= high + 1e-9
+    pour, low, _ = _settle_over(library, instantiator, box, (0.40, -0.20), meta="Pour")
+    assert pour - 0.09 >= 0.82 + low - 1e-9

@@ -73,8 +73,8 @@ def test_the_oracle_places_a_cap_grasp_from_the_contract_and_without_it_one_on_t
         "(141) -> clear of the objects around (141) -> the side facing left (18) -> where its "
         "side is upright (18)",
         "grasp_right: the cap (234) -> the side (141) -> with room for a finger from above "
-        "(141) -> clear of the objects around (141) -> facing the other way (46) -> across from the reference (1) -> the farthest "
-        "across (1)")
+        "(141) -> clear of the objects around (141) -> facing the other way (46) -> across "
+        "from the reference (1) -> the farthest across (1)")
     assert all("warning: description withheld" in note for note in above.notes)
 
 
