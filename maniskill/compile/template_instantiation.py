@@ -105,9 +105,12 @@ THIN_WALL_M = 0.012
 #: or two, and the object sways in the hand.
 UNDER_M = 0.006
 #: A target is a container where its points within `HOLLOW_R_M` of the place point in plan
-#: reach this far below its top [m] (a hollow under it; a cone's tip has none).
+#: all lie this far below its top [m] (a hollow under it; a cone's tip is its top).
 HOLLOW_M = 0.015
-HOLLOW_R_M = 0.010
+HOLLOW_R_M = 0.005
+#: An object already in the container this near the held object in plan [m] (the scene
+#: check's boxes grown by 5 mm each and its 5 mm margin, and some) is cleared by its top.
+BESIDE_M = 0.02
 #: In a container, points up to this over the floor's lowest under the held object are its
 #: floor (the rest are walls) [m].
 FLOOR_STEP_M = 0.010
@@ -344,38 +347,42 @@ class TemplateInstantiator:
     def _settle_height(self, step: GroundedStep, state: "_Cursor", anchor: Vector,
                        over: Vector, rotation: Vector, offset: float) -> float:
         """The lowest tool height [m] over `over` (x, y) at `rotation` of a settle into a
-        container: where the target's points under the `anchor` lie `HOLLOW_M` or more
-        below its top (a hollow; else inf). Each point of the held object clears what lies
-        under it in plan (within `UNDER_M`): the floor (up to `FLOOR_STEP_M` over the
-        floor's lowest point under the object) and an object already there by `offset`,
-        the walls by the scene check's keep, the table by `offset`. Above the rim, as
-        before, the held object only ever came down to the rim, and let go there it fell
-        the container's depth: a towel hanging 94 mm from its pinch, let go against the
-        box's wall 23 cm over the table, with a withdraw out of the arm's reach."""
+        container: where the target's points within `HOLLOW_R_M` of the `anchor` in plan
+        all lie `HOLLOW_M` or more below its top (a hollow; a cone's tip is its top: inf).
+        Each point of the held object clears what lies under it in plan (within `UNDER_M`)
+        of the target: its floor (up to `FLOOR_STEP_M` over the floor's lowest point under
+        the object) by `offset`, its walls by the scene check's keep; the held object's
+        lowest point clears the table by `offset`, and the top of any object already there
+        within `BESIDE_M` of it in plan by `offset` and the keep (the check meets their
+        boxes, not their points: a penguin let down beside a brick came 2.8 mm from it).
+        Above the rim, as before, the held object only ever came down to the rim, and let
+        go there it fell the container's depth: a towel hanging 94 mm from its pinch, let
+        go against the box's wall 23 cm over the table, had a withdraw out of reach."""
         target = step.target
         if step.held is None or state.start is None or target is None:
             return np.inf
-        plan = target.points[:, :2]
-        under_anchor = target.points[np.linalg.norm(plan - anchor[:2], axis=1) <= HOLLOW_R_M]
-        if not len(under_anchor) or float(under_anchor[:, 2].min()) > target.top - HOLLOW_M:
+        at_anchor = np.linalg.norm(target.points[:, :2] - anchor[:2], axis=1) <= HOLLOW_R_M
+        if not at_anchor.any() or float(target.points[at_anchor, 2].max()) > \
+                target.top - HOLLOW_M:
             return np.inf
         start = state.start
         offsets = ((step.held.points - start.position) @ start.rotation) @ rotation.T
-        need = step.table_height - float(offsets[:, 2].min()) + offset
+        plan = cKDTree(offsets[:, :2] + over)
+        below = -float(offsets[:, 2].min())
+        need = step.table_height + below + offset
         keep = self._keep_m
-        others = [o.points for o in step.obstacles if len(o.points)]
-        points = np.concatenate([target.points, *others])
-        clear = np.full(len(points), max(offset, keep))
-        near = cKDTree(offsets[:, :2] + over).sparse_distance_matrix(
-            cKDTree(points[:, :2]), UNDER_M, output_type="ndarray")
+        for other in step.obstacles:
+            if len(other.points) and plan.query(other.points[:, :2],
+                                                distance_upper_bound=BESIDE_M)[0].min() < BESIDE_M:
+                need = max(need, other.top + max(offset, keep) + below)
+        near = plan.sparse_distance_matrix(cKDTree(target.points[:, :2]), UNDER_M,
+                                           output_type="ndarray")
         if not len(near):
             return need
         held, under = near["i"], near["j"]
-        mine = under < len(target.points)
-        floor = float(points[under[mine], 2].min()) if mine.any() else -np.inf
-        clear[: len(target.points)] = np.where(
-            target.points[:, 2] <= floor + FLOOR_STEP_M, offset, keep)
-        return max(need, float((points[under, 2] + clear[under] - offsets[held, 2]).max()))
+        heights = target.points[under, 2]
+        clear = np.where(heights <= heights.min() + FLOOR_STEP_M, offset, keep)
+        return max(need, float((heights + clear - offsets[held, 2]).max()))
 
     def _contact_point(self, step: GroundedStep, stage: StageDef) -> Vector:
         """Where the point `stage` places lies in the tool frame [m]."""

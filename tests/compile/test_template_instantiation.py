@@ -726,13 +726,13 @@ def test_a_thin_wall_is_pinched_along_its_normals_not_its_contacts_line(
     np.testing.assert_allclose(grasp.position[:2], [0.493, 0.15075], atol=1e-9)
 
 
-def _hanging_towel(x: float, y: float) -> ObjectGeometry:
+def _hanging_towel(x: float, y: float, hang: float = 0.09) -> ObjectGeometry:
     """A towel pinched at its edge and hanging: a vertical sheet 60 mm wide from the tool
-    (at z 0.95) down 90 mm."""
-    across, down = np.meshgrid(np.linspace(-0.03, 0.03, 13), np.linspace(0.0, 0.09, 19))
+    (at z 0.95) down `hang` [m]."""
+    across, down = np.meshgrid(np.linspace(-0.03, 0.03, 13), np.linspace(0.0, hang, 19))
     points = np.column_stack([np.full(across.size, x), y + across.ravel(),
                               0.95 - down.ravel()])
-    return ObjectGeometry("blue towel", points, {"height": 0.09, "length": 0.06,
+    return ObjectGeometry("blue towel", points, {"height": hang, "length": 0.06,
                                                  "width": 0.06, "depth": 0.002})
 
 
@@ -774,3 +774,37 @@ def test_a_settle_before_letting_go_brings_the_held_object_down_into_the_contain
     assert low - 1e-9 <= over_solid - 0.09 - 0.82 <= high + 1e-9
     pour, low, _ = _settle_over(library, instantiator, box, (0.40, -0.20), meta="Pour")
     assert pour - 0.09 >= 0.82 + low - 1e-9
+
+
+def test_a_settle_onto_a_cones_tip_or_beside_a_brick_in_the_box_stays_over_their_tops(
+    library: SkillLibrary, model: RobotModel,
+) -> None:
+    instantiator = _with_hand(library, model)
+    assert instantiator.palm is not None
+    keep = instantiator.palm.keep_m
+    # A steep cone (10 cm tall, 4 cm base radius): within 10 mm of its tip the surface
+    # drops 25 mm, but its tip is its top; no hollow.
+    angles, rise = np.meshgrid(np.linspace(0.0, 2.0 * np.pi, 36), np.linspace(0.0, 1.0, 41))
+    radius = 0.04 * (1.0 - rise.ravel())
+    cone = ObjectGeometry("orange cone", np.column_stack([
+        0.40 + radius * np.cos(angles.ravel()), -0.20 + radius * np.sin(angles.ravel()),
+        0.75 + 0.10 * rise.ravel()]), {"height": 0.10, "diameter": 0.08})
+    onto_tip, low, high = _settle_over(library, instantiator, cone, (0.40, -0.20))
+    assert low - 1e-9 <= onto_tip - 0.09 - 0.85 <= high + 1e-9
+    # A 50 mm brick on the box's floor 5 mm beside where a towel hanging 12 cm comes down:
+    # its lowest edge clears the brick's top (0.80) by the offset and keep at least.
+    box = open_box("brown box", 0.40, -0.20, (0.18, 0.14), 0.07)
+    brick = cylinder("red lego", 0.40 + 0.005 + 0.015, -0.20, 0.015, 0.05)
+    towel = _hanging_towel(0.45, 0.10, hang=0.12)
+    holding = Pose("tcp", "base_link", [0.45, 0.10, 0.95], DOWN)
+    move = request_for_step(library, "MoveTo", "blue towel", meta="Place", target="brown box")
+    kp = GroundedKeypoint("target_point", [0.40, -0.20, 0.82])
+    alone = grounded(library, move, [kp], towel, box)
+
+    def settle(step: GroundedStep) -> float:
+        plan = instantiator.instantiate(step, "left", holding, np.random.default_rng(1),
+                                        least_offsets=True)
+        return float(plan.waypoints[-1].pose.position[2])
+
+    assert settle(alone) - 0.12 < 0.80  # the floor's offset alone would bring it lower
+    assert settle(replace(alone, obstacles=(brick,))) - 0.12 >= 0.80 + keep - 1e-9
