@@ -726,6 +726,14 @@ def test_a_thin_wall_is_pinched_along_its_normals_not_its_contacts_line(
     np.testing.assert_allclose(grasp.position[:2], [0.493, 0.15075], atol=1e-9)
 
 
+def _hand_and_keep(library: SkillLibrary, model: RobotModel
+                   ) -> tuple[TemplateInstantiator, float]:
+    """The R1-Lite's hand (`_with_hand`) and the scene check's keep it measures [m]."""
+    instantiator = _with_hand(library, model)
+    assert instantiator.palm is not None
+    return instantiator, instantiator.palm.keep_m
+
+
 def _hanging_towel(x: float, y: float, hang: float = 0.09) -> ObjectGeometry:
     """A towel pinched at its edge and hanging: a vertical sheet 60 mm wide from the tool
     (at z 0.95) down `hang` [m]."""
@@ -755,9 +763,7 @@ def _settle_over(library: SkillLibrary, instantiator: TemplateInstantiator,
 def test_a_settle_before_letting_go_brings_the_held_object_down_into_the_container(
     library: SkillLibrary, model: RobotModel,
 ) -> None:
-    instantiator = _with_hand(library, model)
-    assert instantiator.palm is not None
-    keep = instantiator.palm.keep_m
+    instantiator, keep = _hand_and_keep(library, model)
     box = open_box("brown box", 0.40, -0.20, (0.18, 0.14), 0.07)  # floor 0.75, rim 0.82
     # Over the floor's middle: the towel's lowest edge (90 mm under the tool) the settle's
     # offset over the floor, not over the rim; the fingers (20 mm) still over the rim.
@@ -779,9 +785,7 @@ def test_a_settle_before_letting_go_brings_the_held_object_down_into_the_contain
 def test_a_settle_onto_a_cones_tip_or_beside_a_brick_in_the_box_stays_over_their_tops(
     library: SkillLibrary, model: RobotModel,
 ) -> None:
-    instantiator = _with_hand(library, model)
-    assert instantiator.palm is not None
-    keep = instantiator.palm.keep_m
+    instantiator, keep = _hand_and_keep(library, model)
     # A steep cone (10 cm tall, 4 cm base radius): within 10 mm of its tip the surface
     # drops 25 mm, but its tip is its top; no hollow.
     angles, rise = np.meshgrid(np.linspace(0.0, 2.0 * np.pi, 36), np.linspace(0.0, 1.0, 41))
