@@ -101,9 +101,10 @@ OTHER_LEAN = 2
 #: closes along their normals, not their own line (`_across_wall`).
 THIN_WALL_M = 0.012
 #: A settle keeps the held object over what lies within this [m] of its points in plan: a
-#: free-floor spot keeps the footprint 2 mm from the walls, the arm tracks to a millimetre
-#: or two, and the object sways in the hand.
-UNDER_M = 0.006
+#: free-floor spot keeps the footprint 2 mm from the walls, and the object sways in the
+#: hand (at 6 mm a cup pinched by its rim swung into the box's wall on the way down and
+#: tipped the box 3 cm, six_objects layout 5).
+UNDER_M = 0.015
 #: A target is a container where its points within `HOLLOW_R_M` of the place point in plan
 #: all lie this far below its top [m] (a hollow under it; a cone's tip is its top).
 HOLLOW_M = 0.015

@@ -770,8 +770,9 @@ def test_a_settle_before_letting_go_brings_the_held_object_down_into_the_contain
     middle, low, high = _settle_over(library, instantiator, box, (0.40, -0.20))
     assert low - 1e-9 <= middle - 0.09 - 0.75 <= high + 1e-9
     assert middle - 0.020 >= 0.82 + keep + FINGER_OVER_M
-    # Against a wall (the sheet's edge 2 mm in from it): the wall's top by the keep.
-    walled, _, _ = _settle_over(library, instantiator, box, (0.40, -0.20 - 0.07 + 0.032))
+    # Near a wall (the sheet's edge 10 mm in from it, within the 15 mm a held object may
+    # sway): the wall's top by the keep.
+    walled, _, _ = _settle_over(library, instantiator, box, (0.40, -0.20 - 0.07 + 0.040))
     assert walled - 0.09 == pytest.approx(0.82 + keep)
     # A solid target (no hollow under the spot) and a pour's carry keep the rim's rule:
     # the lowest edge over the top by the offset.
