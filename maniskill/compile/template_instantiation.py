@@ -358,7 +358,7 @@ class TemplateInstantiator:
         boxes, not their points: a penguin let down beside a brick came 2.8 mm from it).
         Above the rim, as before, the held object only ever came down to the rim, and let
         go there it fell the container's depth: a towel hanging 94 mm from its pinch, let
-        go against the box's wall 23 cm over the table, had a withdraw out of reach."""
+        go with its lowest edge 14 cm over the table, had a withdraw out of reach."""
         target = step.target
         if step.held is None or state.start is None or target is None:
             return np.inf
