@@ -53,6 +53,8 @@ FINGER_SPAN_M = 0.016
 CLEAR_BELOW_M = 0.005
 #: How far across a rim the other face's finger stands: a wall of up to 4 mm [m].
 ACROSS_WALL_M = 0.004
+#: No point farther than this from a contact in plan can block its fingers [m].
+FINGER_REACH_M = FINGER_OUT_M + ACROSS_WALL_M + FINGER_SPAN_M
 
 
 def finger_room(object_points: Vector, points: Vector, normals: Vector) -> Mask:

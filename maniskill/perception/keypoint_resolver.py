@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 
 from maniskill.compile.grounded_step import GroundedKeypoint
 from maniskill.perception.coloured_cloud import ColouredCloud
-from maniskill.perception.finger_room import finger_room, room_among
+from maniskill.perception.finger_room import FINGER_REACH_M, finger_room, room_among
 from maniskill.perception.keypoint_candidates import CENTRES, choose_candidate, ranked_candidates
 from maniskill.perception.keypoint_description import (
     KeypointQuery,
@@ -84,6 +84,7 @@ class KeypointResolver:
 
             clouds = {role: normal_estimation.with_normals(c) for role, c in clouds.items()}
         labels = list(keypoints)
+        arounds = {role: _around(surroundings, cloud) for role, cloud in clouds.items()}
         done: dict[str, GroundedKeypoint] = {}
         out: list[ResolvedKeypoint] = []
         for label, entry in keypoints.items():
@@ -100,13 +101,12 @@ class KeypointResolver:
                             f": the default for {label}")
                 query = parse_description(label, self.words.default(label), (), target, labels)
             others = {r: c for r, c in clouds.items() if r != role}
-            around = _around(surroundings, clouds[role].name)
             resolved = self._one(query, clouds[role], others, done, constraint, fallback,
-                                 around)
+                                 arounds[role])
             done[label] = resolved.keypoint
             out.append(resolved)
         pinch = self._wall_pinch(keypoints, clouds, names, target, labels, done, constraint,
-                                 surroundings)
+                                 arounds)
         if pinch is not None:
             done[CLOSING] = pinch.keypoint
             out = [pinch if r.keypoint.label == CLOSING else r for r in out]
@@ -117,7 +117,7 @@ class KeypointResolver:
                     clouds: Mapping[str, ColouredCloud], names: Mapping[str, Sequence[str]],
                     target: str | None, labels: Sequence[str],
                     done: Mapping[str, GroundedKeypoint], constraint: NormalConstraint,
-                    surroundings: Mapping[str, Vector] | None = None,
+                    arounds: Mapping[str, Vector | None] | None = None,
                     ) -> ResolvedKeypoint | None:
         """A grasp across a container too wide for the opening (a 92 mm cup, a 90 mm hand
         span) taken by its wall instead: grasp_right on the other face of the rim section
@@ -142,7 +142,7 @@ class KeypointResolver:
                f"its wall pinched at grasp_left instead ({description})")
         try:
             return self._one(query, cloud, others, done, constraint, why,
-                             _around(surroundings, cloud.name))
+                             (arounds or {}).get(role))
         except KeypointUnresolved:
             return None
 
@@ -186,7 +186,7 @@ class KeypointResolver:
                            finger_room(cloud.points, state.points, state.normals),
                            optional=True)
             if (query.label in GRASP_LABELS and constraint.constraint != "horizontal"
-                    and around is not None and len(around)):
+                    and around is not None):
                 # Fingers from above stay clear of what stands around, on both faces of a
                 # pinched rim (a brick leaning inside the cup).
                 state.keep("clear of the objects around",
@@ -229,10 +229,20 @@ class KeypointResolver:
             state.keep(f"the {part}", PARTS[part](state.sub()), optional=part not in REGIONS)
 
 
-def _around(surroundings: Mapping[str, Vector] | None, own: str) -> Vector | None:
-    """The points of every object in `surroundings` but `own`, stacked (None: none given)."""
+def _around(surroundings: Mapping[str, Vector] | None, cloud: ColouredCloud
+            ) -> Vector | None:
+    """The points of every object in `surroundings` but `cloud`'s own that could block a
+    finger at one of its points (within `FINGER_REACH_M` of its box in plan), stacked (None:
+    none given)."""
     if surroundings is None:
         return None
-    parts = [np.asarray(p, dtype=float).reshape(-1, 3) for n, p in surroundings.items()
-             if n != own]
+    own = np.asarray(cloud.points, dtype=float)
+    low = own[:, :2].min(axis=0) - FINGER_REACH_M if len(own) else np.zeros(2)
+    high = own[:, :2].max(axis=0) + FINGER_REACH_M if len(own) else np.zeros(2)
+    parts = []
+    for name, points in surroundings.items():
+        if name == cloud.name:
+            continue
+        points = np.asarray(points, dtype=float).reshape(-1, 3)
+        parts.append(points[np.all((points[:, :2] >= low) & (points[:, :2] <= high), axis=1)])
     return np.concatenate(parts) if parts else np.zeros((0, 3))
