@@ -44,6 +44,7 @@ from maniskill.compile.joint_path import JointPath, JointSegment, joint_line, to
 from maniskill.compile.palm_clearance import PalmClearance
 from maniskill.compile.scene_check_records import SceneCheckOptions
 from maniskill.compile.scene_collision import find_scene_collision
+from maniskill.compile.scene_obstacles import contents_of
 from maniskill.compile.step_planner import LIMIT_BAND, TASK_FAILURES, StepFailed, StepPlanner
 from maniskill.compile.template_instantiation import TemplateInstantiator
 from maniskill.compile.torso_posture import PostureChoice, TorsoPostureChooser
@@ -204,7 +205,7 @@ class ProgramCompiler:
         """The torso's move from `state` to robot.yaml's `posture` before `step`, both arms
         still (None: it is there already): a straight joint-space line, timed and validated
         (both tools in the workspace, no self-collision) and checked against the scene for
-        both hands.
+        both hands, each with what it holds carried in its tool (`_torso_scenes`).
 
         Raises:
             StepFailed: the move fails a check (with `step`'s index).
@@ -218,10 +219,7 @@ class ProgramCompiler:
             return None
         path, plan = move
         where = f"moving the torso to {posture}"
-        # Nothing is held yet: the step's objects are obstacles like the others.
-        scene = replace(step, held=None, target=None, obstacles=tuple(
-            g for g in (step.held, step.target, *step.obstacles) if g is not None))
-        for side in ARM_SIDES:
+        for side, scene in self._torso_scenes(step, state).items():
             hit = find_scene_collision(self.model, replace(path, arm=side), scene, None,
                                        self.scene_options).collision
             if hit is not None:
@@ -234,18 +232,40 @@ class ProgramCompiler:
         seconds = time.perf_counter() - started
         return CompiledStep(step, arm, plan, result, seconds, parking=True, torso=True)
 
+    def _torso_scenes(self, step: GroundedStep, state: WorldState) -> dict[str, GroundedStep]:
+        """Per arm, the scene its links are checked against as the torso moves: `step`'s
+        objects where `state` has them, the one the arm holds (if any) carried in its tool.
+        Both arms and what they hold move with the torso, rigidly, so an object the other
+        arm holds (and what stands in it) keeps its distance: it is no obstacle."""
+        grounded = state.applied_to(self.model, step)
+        objects = [g for g in (grounded.held, grounded.target, *grounded.obstacles)
+                   if g is not None]
+        moving = {g.name for g in objects if g.name in state.held}
+        for holder in [g for g in objects if g.name in moving]:
+            moving |= {c.name for c in contents_of(holder, tuple(objects))}
+        scenes = {}
+        for side in ARM_SIDES:
+            carried = next((g for g in objects if state.arm_of(g.name) == side), None)
+            # A carried object's contents stay among the obstacles: the check moves them
+            # with it (`scene_collision`).
+            inside = set() if carried is None else {
+                c.name for c in contents_of(carried, tuple(objects))}
+            scenes[side] = replace(grounded, held=carried, target=None, obstacles=tuple(
+                g for g in objects if g.name not in moving or g.name in inside))
+        return scenes
+
     def parked_torso_move(
         self, step: GroundedStep, state: WorldState, posture: str
     ) -> list[CompiledStep]:
-        """Both arms to their park configurations, then the torso to `posture` (see
+        """The free arms to their park configurations, then the torso to `posture` (see
         `torso_move`): for a torso that cannot move with the arms where they are (a hand
-        just over the box it let go into).
+        just over the box it let go into). An arm that holds something stays as it is.
 
         Raises:
             StepFailed: a move fails a check (with `step`'s index).
         """
         moves: list[CompiledStep] = []
-        for arm in ARM_SIDES:
+        for arm in state.free_arms():
             parking = self._park(step, arm, state)
             if parking is not None:
                 moves.append(parking)

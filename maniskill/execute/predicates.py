@@ -44,6 +44,9 @@ PRESS_DEPTH = 0.001
 REACH_TOLERANCE = 0.02
 #: ... and how far [rad] its approach may tilt from straight down.
 REACH_TILT = 0.5
+#: Predicates whose truth depends on the torso posture held (what the arms reach from it):
+#: one false before a call may hold after the torso moves (`execute/torso_keeper.py`).
+POSTURE_BOUND = frozenset({"reachable"})
 #: A tool pointing down: its approach axis (x) along -z, closing (y) along +y.
 _DOWNWARD = np.column_stack([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])
 
@@ -65,11 +68,13 @@ class PredicateContext:
 
 @dataclass(frozen=True)
 class ConditionValue:
-    """A condition as written (`not holding(red_lego)`), its value and why."""
+    """A condition as written (`not holding(red_lego)`), its value and why;
+    `posture_bound`: another torso posture may change its value (`POSTURE_BOUND`)."""
 
     condition: str
     value: bool
     evidence: str
+    posture_bound: bool = False
 
     def as_dict(self) -> dict[str, object]:
         """For the trace."""
@@ -269,4 +274,5 @@ def evaluate(condition: ConditionDef, predicate: Predicate, roles: Mapping[str, 
     if condition.negated:
         value = not value
     text = f"{condition.predicate}({', '.join(objects)})"
-    return ConditionValue(f"not {text}" if condition.negated else text, value, evidence)
+    return ConditionValue(f"not {text}" if condition.negated else text, value, evidence,
+                          condition.predicate in POSTURE_BOUND)

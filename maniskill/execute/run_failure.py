@@ -21,15 +21,19 @@ class Stage(StrEnum):
 
 
 class RunFailure(ManiskillError):
-    """The task failed at `step` (its `skill`) in `stage`; `evidence` says why.
+    """The task failed at `step` (its `skill`) in `stage`; `evidence` says why;
+    `posture_bound`: only conditions that another torso posture may make true failed (a
+    pre-condition of reach).
 
     Exit code 2: the input was valid, the robot could not do it.
     """
 
     exit_code = 2
 
-    def __init__(self, step: int, skill: str, stage: Stage, evidence: str) -> None:
+    def __init__(self, step: int, skill: str, stage: Stage, evidence: str,
+                 posture_bound: bool = False) -> None:
         self.step, self.skill, self.stage, self.evidence = step, skill, stage, evidence
+        self.posture_bound = posture_bound
         super().__init__(f"step {step} ({skill}) failed at stage '{stage}': {evidence}")
 
     def as_dict(self) -> dict[str, object]:

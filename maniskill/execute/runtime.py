@@ -3,9 +3,10 @@ observation → check its pre-conditions → compile → validate → execute �
 post-conditions → update Φ.
 
 Before the first step the torso takes the program's posture and holds it; where a contact
-run fails to compile there with both hands free (before step 0, or between calls), it moves
-to the first other posture in which the run compiles (`torso_keeper.py`; `RunOutcome.torso`
-records the posture, why, and every move after it).
+run fails to compile there between calls (before a call's first step, or any step with both
+hands free) and no arm pins anything, it moves to the first other posture in which the run
+compiles, carrying what the hands hold (`torso_keeper.py`; `RunOutcome.torso` records the
+posture, why, and every move after it).
 
 Look-ahead stays: at each step the rest of its contact run (Grasp … Release) is grounded
 from the same observation and compiled from the measured configuration and Φ, so the arm
@@ -50,7 +51,7 @@ from maniskill.perception.grounder import (
     GroundingRequest,
 )
 from maniskill.plan.planner import Planner
-from maniskill.plan.program import Program
+from maniskill.plan.program import AtomicStep, Program
 from maniskill.robot.robot_model import RobotModel
 from maniskill.sim.scene_spec import SceneSpec
 
@@ -155,7 +156,7 @@ class Runtime:
         except RunFailure as failure:
             return RunOutcome(program, names, judge, (), failure, state, torso.record)
         for index, atomic in enumerate(program.atomic):
-            free = len(state.free_arms()) == len(state.arms)
+            free = self._torso_may_move(atomic, state)
             traces.append(StepTrace.start(index, atomic, fills[index]))
             while True:  # once, or again after the torso moved (a fresh trace)
                 try:
@@ -163,7 +164,10 @@ class Runtime:
                     break
                 except RunFailure as failure:
                     moved = None
-                    if free and failure.step == index and failure.stage == Stage.COMPILE:
+                    # A run that does not compile, or an object out of reach, in the
+                    # posture held: another may serve.
+                    if free and failure.step == index and (
+                            failure.stage == Stage.COMPILE or failure.posture_bound):
                         free = False  # the torso moves at most once per step
                         moved = self._other_posture(program, index, names, fills, state,
                                                     torso, failure)
@@ -174,18 +178,26 @@ class Runtime:
                     state, traces[-1] = moved, StepTrace.start(index, atomic, fills[index])
         return RunOutcome(program, names, judge, tuple(traces), None, state, torso.record)
 
+    def _torso_may_move(self, atomic: AtomicStep, state: ExecutionState) -> bool:
+        """Whether the torso may move before `atomic`: between calls (its call's first step,
+        or any step with both hands free) and with no arm pinning an object (a pin holds
+        only while the arm stands still)."""
+        if state.world(self.model).pinning:
+            return False
+        return atomic.index == 0 or len(state.free_arms()) == len(state.arms)
+
     def _other_posture(self, program: Program, index: int, names: dict[str, str],
                        fills: list[FillResult], state: ExecutionState, torso: TorsoKeeper,
                        failure: RunFailure) -> ExecutionState | None:
-        """Φ with the torso where step `index`'s contact run compiles, after it failed to
-        compile in the posture held (`TorsoKeeper.rescue`); None where none serves."""
+        """Φ with the torso where step `index`'s contact run compiles, after it failed in
+        the posture held (`failure`: to compile, or on reach; `TorsoKeeper.rescue`); None
+        where none serves."""
         steps = self._grounded_from(program, index, names, fills, state)
         run = self._contact_run(program, index)
         ahead = [s for s in steps if s.index in run]
         if len(ahead) != len(run):
             return None
-        return torso.rescue(ahead, steps, state, index, program.atomic[index].skill,
-                            failure.evidence)
+        return torso.rescue(ahead, steps, state, failure)
 
     def _grounded_from(self, program: Program, start: int, names: dict[str, str],
                        fills: list[FillResult], state: ExecutionState) -> list[GroundedStep]:
@@ -285,7 +297,8 @@ class Runtime:
         failed = [v for v in pre if not v.value]
         if failed:
             raise RunFailure(index, atomic.skill, Stage.PRE, "; ".join(
-                f"{v.condition} is false: {v.evidence}" for v in failed))
+                f"{v.condition} is false: {v.evidence}" for v in failed),
+                posture_bound=all(v.posture_bound for v in failed))
 
         self.on_stage(index, atomic.skill, Stage.COMPILE)
         with trace.timed(Stage.COMPILE):

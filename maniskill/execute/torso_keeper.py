@@ -4,14 +4,16 @@ between calls only where a contact run needs it, each move executed with both ar
 Before the first step the posture in which the arms reach the most of the program's
 grounded steps is chosen (`maniskill/compile/torso_posture.py`) and the torso moves there as
 a compiled, timed, validated torso-only trajectory. The chooser's reach check is IK at the
-waypoints only, so a contact run may still fail to compile in that posture. When it does,
-with both hands free (nothing held or pinned: before step 0, or between calls), the other
-postures are tried, in the chooser's order for the steps left. Each gets its own move there
-(both arms parked first after step 0, since a hand that has just let go over the box would
-be dragged into it), and the run is compiled from where that move leaves the arms. The
-torso moves to the first posture in which the run compiles. The run trace's `torso` records
-the choice and every move after it (`rechosen`: before which step, from, to, why, the
-postures tried).
+waypoints only, so a contact run may still fail to compile in that posture. When it does
+between calls (before step 0, before a call's first step, or between steps with both hands
+free) and no arm pins anything, the other postures are tried, in the chooser's order for the
+steps left. Each gets its own move there (the free arms parked first after step 0, since a
+hand that has just let go over the box would be dragged into it; an arm that holds
+something keeps it, carried along and checked against the scene with it), and the run is
+compiled from where that move leaves the arms. The torso moves to the first posture in
+which the run compiles; the step's pre-conditions (a held object still held) are checked
+again after it. The run trace's `torso` records the choice and every move after it
+(`rechosen`: before which step, from, to, why, the postures tried, what was held).
 """
 
 from collections.abc import Callable, Sequence
@@ -24,7 +26,6 @@ from maniskill.compile.world_state import WorldState
 from maniskill.exceptions import CompileError
 from maniskill.execute.execution_state import ExecutionState
 from maniskill.execute.run_failure import RunFailure, Stage
-from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
 
 #: Φ with what the backend measures now.
@@ -59,15 +60,19 @@ class TorsoKeeper:
         return self.measure(state).with_posture(choice.posture)
 
     def rescue(self, run: Sequence[GroundedStep], steps_left: Sequence[GroundedStep],
-               state: ExecutionState, index: int, skill: str, failure: str
-               ) -> ExecutionState | None:
+               state: ExecutionState, failure: RunFailure) -> ExecutionState | None:
         """Φ with the torso moved to another posture in which the contact run `run` (from
-        step `index`, its `skill`; grounded now, both hands free) compiles, after it failed
-        to compile in the posture held (`failure`); None where no posture serves.
+        the step of `failure`; grounded now, between calls, nothing pinned) compiles, after
+        it failed in the posture held (to compile, or on a pre-condition of reach); None
+        where no posture serves.
 
         The other postures are tried in the order the chooser ranks them for `steps_left`,
-        each with its own move there (both arms parked first where the hands are in the way)
-        and the run compiled from where that move leaves the arms."""
+        each with its own move there (the free arms parked first where the hands are in the
+        way; what an arm holds is carried) and the run compiled from where that move leaves
+        the arms."""
+        index, skill = failure.step, failure.skill
+        failed = ("does not compile in" if failure.stage == Stage.COMPILE
+                  else f"fails at stage '{failure.stage}' in")
         world = state.world(self.model)
         choice = self.compiler.postures.choose(steps_left, world)
         ranked = sorted((s for s in choice.scores if s.posture != state.posture),
@@ -82,8 +87,8 @@ class TorsoKeeper:
                 continue
             entry: dict[str, object] = {
                 "before_step": index, "from": state.posture, "to": score.posture,
-                "why": f"step {index} ({skill}) does not compile in {state.posture}: "
-                       f"{failure}", "tried": tried}
+                "why": f"step {index} ({skill}) {failed} {state.posture}: "
+                       f"{failure.evidence}", "tried": tried, "held": sorted(world.held)}
             try:
                 duration = self._execute(moves, score.posture, index, skill)
             except RunFailure as blocked:
@@ -94,8 +99,9 @@ class TorsoKeeper:
             self._note(entry)
             return self.measure(state).with_posture(score.posture)
         self._note({"before_step": index, "from": state.posture, "to": None,
-                    "why": f"step {index} ({skill}) does not compile in {state.posture}, nor "
-                           "in any other posture", "tried": tried, "moved": False})
+                    "why": f"step {index} ({skill}) {failed} {state.posture}, nor in any "
+                           "other posture", "tried": tried, "held": sorted(world.held),
+                    "moved": False})
         return None
 
     def _note(self, entry: dict[str, object]) -> None:
@@ -107,7 +113,7 @@ class TorsoKeeper:
     def _plan(self, step: GroundedStep, world: WorldState, posture: str, index: int
               ) -> tuple[list[CompiledStep], WorldState]:
         """The compiled moves to `posture` before `step` (both arms still; after step 0,
-        both arms parked first where the hands are in the way) and the world after them.
+        the free arms parked first where the hands are in the way) and the world after them.
 
         Raises:
             RunFailure: no move passes its checks (stage compile or validate).
@@ -119,10 +125,10 @@ class TorsoKeeper:
             except StepFailed:
                 if index == 0:
                     raise
-                # Between calls the hands may be just over where they let go: parked first.
+                # Between calls a hand may be just over where it let go: parked first.
                 moves = self.compiler.parked_torso_move(step, world, posture)
                 parked = world
-                for arm in ARM_SIDES:
+                for arm in world.free_arms():
                     parked = parked.parked(self.model, arm)
                 return moves, parked.with_posture(self.model, posture)
         except StepFailed as error:

@@ -8,7 +8,7 @@ import pytest
 
 from maniskill.compile.grounded_step import GroundedKeypoint, GroundedStep, ObjectGeometry
 from maniskill.compile.program_compiler import ProgramCompiler, StepFailed
-from maniskill.compile.world_state import WorldState
+from maniskill.compile.world_state import HeldObject, WorldState
 from maniskill.fill.filler import request_for_step
 from maniskill.fill.offline_agent import OfflineAgent
 from maniskill.library import SkillLibrary
@@ -292,3 +292,36 @@ def test_a_parked_torso_move_parks_each_arm_away_from_park_then_moves_the_torso(
     names = moves[-1].compiled.trajectory.joint_names
     assert names == tuple(model.joint_names[i] for i in torso)
     np.testing.assert_allclose(end, model.spec.torso_postures["lean_1"], atol=1e-6)
+
+
+def test_a_torso_move_carries_what_a_hand_holds_and_checks_it_against_the_scene(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    # A towel hangs 10 cm under the left tool; a post stands 3 cm in front of it. Leaning
+    # forward, the torso swings the tool 19 mm toward the post: held, the towel goes with it
+    # (into the post's margin); standing on the table, it is an obstacle and stays put.
+    compiler = ProgramCompiler(library, model)
+    start = WorldState.at_start(model).with_posture(model, "home")
+    tool = model.tcp_pose(start.q, "left")
+    x, y, z = tool.position
+    towel = cylinder("towel", x, y, 0.02, 0.12, table=z - 0.10)
+    post = cylinder("post", x + 0.07, y, 0.02, 0.12, table=0.76)
+    step = replace(lift_step(library, towel, 1), obstacles=(post,))
+    held = start.after_grasp("towel", HeldObject("left", tool, towel))
+    with pytest.raises(StepFailed) as failed:
+        compiler.torso_move(step, held, "lean_2")
+    assert failed.value.cause == "moving the torso to lean_2: towel comes 1.0 mm from post"
+    assert compiler.torso_move(step, start, "lean_2") is not None
+
+
+def test_a_parked_torso_move_leaves_an_arm_that_holds_something_where_it_is(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    compiler = ProgramCompiler(library, model)
+    start = WorldState.at_start(model).with_posture(model, "home")
+    tool = model.tcp_pose(start.q, "left")
+    lego = cylinder("red lego", *tool.position[:2], 0.016, 0.04, table=tool.position[2] - 0.03)
+    held = start.after_grasp("red lego", HeldObject("left", tool, lego))
+    moves = compiler.parked_torso_move(lift_step(library, lego, 1), held, "lean_1")
+    assert [(m.arm, m.parking, m.torso) for m in moves] == [
+        ("right", True, False), ("left", True, True)]

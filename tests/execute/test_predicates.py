@@ -85,11 +85,14 @@ def test_reachable_and_lifted_read_the_last_grounding(robot_model: RobotModel,
     state = ExecutionState.initial(robot_model.configuration(), {"left": 0.08, "right": 0.08})
     state = state.with_grounded({"lego": ObjectGeometry("lego", box, {})})
     ctx = _context(robot_model, state)
-    assert evaluate(ConditionDef("reachable", ("held",)), predicates["reachable"],
-                    {"held": "lego"}, ctx).value
+    reached = evaluate(ConditionDef("reachable", ("held",)), predicates["reachable"],
+                       {"held": "lego"}, ctx)
+    assert reached.value
+    # Reach depends on the torso posture held: the runtime may move it when it fails.
+    assert reached.posture_bound
     lifted = evaluate(ConditionDef("lifted", ("held",)), predicates["lifted"], {"held": "lego"},
                       ctx)
-    assert not lifted.value
+    assert not lifted.value and not lifted.posture_bound
     assert lifted.evidence == "its lowest point is 0.0 mm above the table"
 
 

@@ -68,3 +68,41 @@ def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
     assert sorted([again["from"], *tried]) == ["home", "lean_1", "lean_2", "tall", "upright"]
     assert all(": step 0 (Grasp) failed: no free arm can do it on blue_bowl" in t
                for t in again["tried"])
+
+
+def test_a_held_object_is_carried_along_when_the_torso_moves_between_calls(
+        tmp_path: Path) -> None:
+    # Bowl scene, layout seed 10: the green bowl's pick compiles in tall; between the Pick
+    # and the Place call, the bowl hanging from its rim pinch, the settle into the box is
+    # 15.7 mm out of the right arm's reach there. The torso moves to upright with the bowl
+    # in hand (checked against the scene with it), and the Place's first step finds it held.
+    code, trace = _run(tmp_path, "pick the green bowl into the brown box", "--scene",
+                       "pick_place_bowl", "--seed", "10")
+    torso = trace["torso"]
+    (again,) = torso["rechosen"]
+    assert (again["before_step"], again["from"], again["to"], again["moved"],
+            again["held"]) == (2, "tall", "upright", True, ["green_bowl"])
+    assert again["why"].startswith("step 2 (MoveTo) does not compile in tall: IK failed "
+                                   "(not_converged) for the right arm")
+    assert [s["state"]["posture"] for s in trace["steps"]] == [
+        "tall", "tall", "upright", "upright"]
+    assert trace["steps"][2]["pre"][0]["condition"] == "holding(green_bowl)"
+    assert trace["steps"][2]["pre"][0]["value"]
+    assert code == 0 and trace["succeeded"]
+
+
+def test_an_object_out_of_reach_in_the_posture_held_moves_the_torso_before_its_grasp(
+        tmp_path: Path) -> None:
+    # Cable and towel scene, layout seed 15: the posture chosen (home) does not reach the
+    # USB cable's top centre, a pre-condition of its grasp; another posture may (reach
+    # depends on the torso), so the torso moves to the first where the run compiles.
+    code, trace = _run(tmp_path, "pick the black usb cable into the brown box", "--scene",
+                       "pick_place_cable_towel", "--seed", "15")
+    (again,) = trace["torso"]["rechosen"]
+    assert (again["before_step"], again["from"], again["to"], again["moved"]) == (
+        0, "home", "tall", True)
+    assert again["why"] == (
+        "step 0 (Grasp) fails at stage 'pre' in home: reachable(black_usb_cable) is false: "
+        "no free arm (left, right) reaches its top centre [0.272, -0.295, 0.76] m within 20 mm")
+    assert trace["steps"][0]["pre"][-1]["value"]
+    assert code == 0 and trace["succeeded"]
