@@ -197,7 +197,11 @@ class Runtime:
         ahead = [s for s in steps if s.index in run]
         if len(ahead) != len(run):
             return None
-        return torso.rescue(ahead, steps, state, failure)
+        # Φ grounded as these steps are: a held object's geometry and the tool pose it was
+        # seen at go together (an older pair would move the fresh points a second time).
+        seen = {g.name: g for s in steps for g in (s.held, s.target, *s.obstacles)
+                if g is not None}
+        return torso.rescue(ahead, steps, state.with_grounded(seen), failure)
 
     def _grounded_from(self, program: Program, start: int, names: dict[str, str],
                        fills: list[FillResult], state: ExecutionState) -> list[GroundedStep]:

@@ -70,27 +70,6 @@ def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
                for t in again["tried"])
 
 
-def test_a_held_object_is_carried_along_when_the_torso_moves_between_calls(
-        tmp_path: Path) -> None:
-    # Bowl scene, layout seed 10: the green bowl's pick compiles in tall; between the Pick
-    # and the Place call, the bowl hanging from its rim pinch, the settle into the box is
-    # 15.7 mm out of the right arm's reach there. The torso moves to upright with the bowl
-    # in hand (checked against the scene with it), and the Place's first step finds it held.
-    code, trace = _run(tmp_path, "pick the green bowl into the brown box", "--scene",
-                       "pick_place_bowl", "--seed", "10")
-    torso = trace["torso"]
-    (again,) = torso["rechosen"]
-    assert (again["before_step"], again["from"], again["to"], again["moved"],
-            again["held"]) == (2, "tall", "upright", True, ["green_bowl"])
-    assert again["why"].startswith("step 2 (MoveTo) does not compile in tall: IK failed "
-                                   "(not_converged) for the right arm")
-    assert [s["state"]["posture"] for s in trace["steps"]] == [
-        "tall", "tall", "upright", "upright"]
-    assert trace["steps"][2]["pre"][0]["condition"] == "holding(green_bowl)"
-    assert trace["steps"][2]["pre"][0]["value"]
-    assert code == 0 and trace["succeeded"]
-
-
 def test_an_object_out_of_reach_in_the_posture_held_moves_the_torso_before_its_grasp(
         tmp_path: Path) -> None:
     # Cable and towel scene, layout seed 15: the posture chosen (home) does not reach the
@@ -105,4 +84,27 @@ def test_an_object_out_of_reach_in_the_posture_held_moves_the_torso_before_its_g
         "step 0 (Grasp) fails at stage 'pre' in home: reachable(black_usb_cable) is false: "
         "no free arm (left, right) reaches its top centre [0.272, -0.295, 0.76] m within 20 mm")
     assert trace["steps"][0]["pre"][-1]["value"]
+    assert code == 0 and trace["succeeded"]
+
+
+def test_a_held_object_is_carried_along_when_the_torso_moves_between_calls(
+        tmp_path: Path) -> None:
+    # Bottle and cup scene, layout seed 4: the green bottle's pick compiles in tall; between
+    # the Pick and the Place call, the bottle hanging from its cap, the settle into the box
+    # is 14.5 mm out of the right arm's reach there. The torso moves to lean_1 with the
+    # bottle in hand (checked against the scene with it), and the Place's first step finds
+    # it held. The steps tried in lean_1 see the bottle where it hangs now: taken as seen
+    # before the lift, its points would be moved up a second time (9.5 cm over the tool)
+    # and the release's withdraw would run into them.
+    code, trace = _run(tmp_path, "pick the green bottle into the brown box", "--scene",
+                       "pick_place_bottle_cup", "--seed", "4")
+    (again,) = trace["torso"]["rechosen"]
+    assert (again["before_step"], again["from"], again["to"], again["tried"],
+            again["held"]) == (2, "tall", "lean_1", [], ["green_bottle"])
+    assert again["why"].startswith("step 2 (MoveTo) does not compile in tall: IK failed "
+                                   "(not_converged) for the right arm")
+    assert [s["state"]["posture"] for s in trace["steps"]] == [
+        "tall", "tall", "lean_1", "lean_1"]
+    assert trace["steps"][2]["pre"][0]["condition"] == "holding(green_bottle)"
+    assert trace["steps"][2]["pre"][0]["value"]
     assert code == 0 and trace["succeeded"]
