@@ -13,6 +13,7 @@ far each joint has come into the last `LIMIT_BAND` rad before its limits, divide
 from dataclasses import replace
 
 import numpy as np
+from numpy.typing import NDArray
 
 from maniskill.compile.clear_path import ensure_clear
 from maniskill.compile.collision_risk import CollisionRisk
@@ -33,6 +34,8 @@ from maniskill.exceptions import CompileError
 from maniskill.library import SkillLibrary
 from maniskill.robot.facts import ARM_SIDES
 from maniskill.robot.robot_model import RobotModel
+
+Vector = NDArray[np.float64]
 
 LIMIT_BAND = 0.3  # [rad]
 
@@ -133,7 +136,8 @@ class StepPlanner:
         tcp = self.model.tcp_pose(state.q, arm)
         shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
         plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), flip, shoulder,
-                                             least_offsets=least_offsets)
+                                             least_offsets=least_offsets,
+                                             opening_m=state.opening(self.model, arm))
         return step, plan
 
     def _cleared(self, step: GroundedStep, plan: CartesianPlan, state: WorldState,
@@ -156,9 +160,11 @@ class StepPlanner:
     def advance(
         self, step: GroundedStep, arm: str, plan: CartesianPlan, path: JointPath, state: WorldState
     ) -> WorldState:
-        """The world after the step: the arm's joints at the path's end, and what it holds."""
+        """The world after the step: the arm's joints at the path's end, its fingers where
+        the step's gripper actions leave them (`_fingers_after`), and what it holds."""
         q = state.q.copy()
         q[[self.model.index(j) for j in path.joint_names]] = path.end
+        self._fingers_after(q, step, arm, plan)
         after = state.with_q(q)
         contact = self.contact(step)
         name = self.object_of(step)
@@ -173,6 +179,30 @@ class StepPlanner:
         elif step.target is not None and name is not None and name in state.held:
             after = after.over_target(name)
         return self._pins(step, arm, after)
+
+    def _fingers_after(self, q: Vector, step: GroundedStep, arm: str, plan: CartesianPlan
+                       ) -> None:
+        """Sets `arm`'s finger joints in `q` (in place) where the plan's last gripper action
+        leaves them: an open at its opening, a close on a held object where the pads stop on
+        it (the plan's grip width, else the contacts' span), a close on nothing at its
+        opening. The steps after are checked with the fingers so (an arm carrying a bowl by
+        its rim has them 5 mm apart, not open as before the grasp: tilted with the rim
+        pinch, the open fingers reached 13 mm lower)."""
+        actions = [w for w in plan.waypoints if w.gripper in ("open", "close")]
+        if not actions:
+            return
+        last = actions[-1]
+        opening = last.gripper_opening_m
+        if last.gripper == "close" and step.held is not None:
+            left, right = step.keypoint("grasp_left"), step.keypoint("grasp_right")
+            opening = plan.grip_width_m
+            if opening is None and left is not None and right is not None:
+                opening = float(np.linalg.norm(left.position - right.position))
+        if opening is None:
+            return
+        gripper = self.model.spec.gripper(arm)
+        for joint, value in zip(gripper.fingers, gripper.finger_positions(opening), strict=True):
+            q[self.model.index(joint)] = value
 
     def _pins(self, step: GroundedStep, arm: str, world: WorldState) -> WorldState:
         """`world` with `arm` pinning what its stages leave it touching without holding it
@@ -267,7 +297,8 @@ class StepPlanner:
             step = state.applied_to(self.model, step)
             tcp = self.model.tcp_pose(state.q, arm)
             shoulder = self.model.frame_pose(state.q, f"{arm}_arm_link1").position
-            plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder)
+            plan = self.instantiator.instantiate(step, arm, tcp, self._rng(step), None, shoulder,
+                                                 opening_m=state.opening(self.model, arm))
         except CompileError:
             return None
         return plan.grasp_flip

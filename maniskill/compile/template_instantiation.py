@@ -183,6 +183,7 @@ class _Cursor:
     tilt: tuple[Vector, Vector] | None = None  # the over-target tilt's axis and pivot
     start: Pose | None = None  # the tool's pose where the step starts
     rise: float = 0.0  # how far the last rotation's end was raised over its arc [m]
+    opening: float | None = None  # how far the fingers are open where the step starts [m]
     released: bool = False  # the hand has let go of what it held (a Release's open)
 
 
@@ -231,6 +232,7 @@ class TemplateInstantiator:
         grasp_flip: int | None = None,
         approach_origin: Vector | None = None,
         least_offsets: bool = False,
+        opening_m: float | None = None,
     ) -> CartesianPlan:
         """The waypoints of `step` for `arm`, starting from the tool pose `current_tcp`.
 
@@ -240,6 +242,9 @@ class TemplateInstantiator:
         `least_offsets` takes every offset at the low end of its class's range instead of
         sampling it: the same classes, nearer and lower, what a plan tries when the sampled
         stand-offs, lifts and carries are out of reach; the tolerances are sampled as before.
+        `opening_m` is how far the fingers are open where the step starts (closed on what
+        they hold): a Release opens `GRASP_OPENING_MARGIN_M` wider, as a grasp opens past
+        its contacts, not the whole stroke (None: the whole stroke).
 
         Raises:
             GroundingInvalid: NaN or out-of-frame points, a normal of bad length.
@@ -250,7 +255,7 @@ class TemplateInstantiator:
         skill = self.library.atomic_skill(step.skill)
         spec = step.artifact["spec"]
         state = _Cursor(current_tcp, grasp_flip=grasp_flip, approach_origin=approach_origin,
-                        least_offsets=least_offsets, start=current_tcp)
+                        least_offsets=least_offsets, start=current_tcp, opening=opening_m)
         if step.held is not None:
             # Measured once, at the start: the held object moves with the tool.
             lowest = float(step.held.points[:, 2].min())
@@ -774,10 +779,14 @@ class TemplateInstantiator:
                 state.touches_table = False
         opening: float | None = None
         if stage.gripper == "open":
-            opening = state.grasp_opening or self.max_opening_m
             # Letting go (a Release); a grasp opens before it closes.
             state.released = (step.held is not None and
                               self.library.atomic_skill(step.skill).contact == "terminate")
+            opening = state.grasp_opening or self.max_opening_m
+            if state.released and state.opening is not None:
+                # As wide as a grasp opens past its contacts: the whole stroke swung a
+                # tilted hand's outer finger into the wall of the box it let go in.
+                opening = min(state.opening + GRASP_OPENING_MARGIN_M, self.max_opening_m)
         elif stage.gripper == "close":
             opening = 0.0
         waypoints = [

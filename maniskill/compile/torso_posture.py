@@ -204,7 +204,8 @@ class TorsoPostureChooser:
             flip = flips.pop(0)
             rng = np.random.default_rng([self.seed, step.index])
             try:
-                plan = self.instantiator.instantiate(step, arm, tcp, rng, flip, shoulder)
+                plan = self.instantiator.instantiate(step, arm, tcp, rng, flip, shoulder,
+                                                     opening_m=state.opening(self.model, arm))
             except CompileError:
                 return None
             found = self._waypoints(plan, arm, state.q, shoulder)

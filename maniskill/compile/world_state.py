@@ -115,6 +115,12 @@ class WorldState:
         q[list(model.group_indices("torso"))] = model.spec.torso_postures[posture]
         return replace(self, q=q, posture=posture)
 
+    def opening(self, model: RobotModel, arm: str) -> float:
+        """How far `arm`'s fingers are open in `q` [m]."""
+        gripper = model.spec.gripper(arm)
+        first, second = (float(self.q[model.index(j)]) for j in gripper.fingers)
+        return gripper.opening(first, second)
+
     def parked(self, model: RobotModel, arm: str) -> "WorldState":
         """The world with `arm` at its park configuration."""
         q = self.q.copy()

@@ -325,3 +325,22 @@ def test_a_parked_torso_move_leaves_an_arm_that_holds_something_where_it_is(
     moves = compiler.parked_torso_move(lift_step(library, lego, 1), held, "lean_1")
     assert [(m.arm, m.parking, m.torso) for m in moves] == [
         ("right", True, False), ("left", True, True)]
+
+
+def test_later_steps_see_the_fingers_where_the_gripper_actions_left_them(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    # Closed on the 40 mm lego, the fingers stay 40 mm apart for the carry (they stop on
+    # it), not open as before the grasp; the release opens them 20 mm wider.
+    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
+    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
+    steps = pick_and_place(library, lego, bowl)
+    compiler = ProgramCompiler(library, model)
+    gripper = model.spec.gripper("left")
+
+    def opening(q: np.ndarray) -> float:
+        return gripper.opening(*(float(q[model.index(j)]) for j in gripper.fingers))
+
+    carried = compiler.compile(steps[:2])
+    assert opening(carried.final) == pytest.approx(0.04, abs=1e-3)
+    assert opening(compiler.compile(steps).final) == pytest.approx(0.06, abs=1e-3)

@@ -182,10 +182,29 @@ def test_place_carries_the_object_over_the_target_and_lets_go(
         grounded(library, release, [], lego), "left", over, np.random.default_rng(1)
     )
     opened, withdrawn = let_go.waypoints
-    assert (opened.gripper, opened.gripper_opening_m) == ("open", 0.1)
+    assert (opened.gripper, opened.gripper_opening_m) == ("open", 0.1)  # opening not known
     np.testing.assert_allclose(opened.pose.position, over.position)
     assert withdrawn.pose.position[2] > over.position[2]  # back out along the approach: up
     assert all(w.least_pose is None for w in plan.waypoints)  # only a withdraw ends early
+
+
+def test_a_release_opens_as_far_past_what_it_holds_as_a_grasp_opens_past_its_contacts(
+    library: SkillLibrary, instantiator: TemplateInstantiator
+) -> None:
+    lego = cylinder("red lego", 0.40, -0.20, 0.016, 0.03, table=0.86)
+    release = grounded(library, request_for_step(library, "Release", "red lego", meta="Place"),
+                       [], lego)
+    over = Pose("tcp", "base_link", [0.40, -0.20, 0.90], DOWN)
+
+    def opening(closed_on: float) -> float | None:
+        plan = instantiator.instantiate(release, "left", over, np.random.default_rng(1),
+                                        opening_m=closed_on)
+        return plan.waypoints[0].gripper_opening_m
+
+    # The fingers closed on the 32 mm brick open 20 mm wider, not the whole 100 mm stroke
+    # (a tilted hand's outer finger swung into the wall of the box it let go in).
+    assert opening(0.031) == pytest.approx(0.051)
+    assert opening(0.095) == pytest.approx(0.1)  # never past the stroke
 
 
 def test_a_withdraw_may_end_once_the_fingers_are_off_what_they_let_go(
@@ -813,3 +832,4 @@ def test_a_settle_onto_a_cones_tip_or_beside_a_brick_in_the_box_stays_over_their
 
     assert settle(alone) - 0.12 < 0.80  # the floor's offset alone would bring it lower
     assert settle(replace(alone, obstacles=(brick,))) - 0.12 >= 0.80 + keep - 1e-9
+
