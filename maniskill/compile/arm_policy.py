@@ -4,8 +4,9 @@ A candidate is an arm, whether the other arm parks first, and the grasp twin of 
 first step. Per arm (the one whose tool is nearest the object first), the policy tries the
 other arm where it is with the least-turn grasp, then the grasp's twin if that failed (a
 later wrist turn out of range, the wrist camera of a side grasp on the table), unless the
-twin cannot help (`StepPlanner.twins_after`). If a try failed on a self-collision with the
-other arm (free or holding), that arm is in the way: the candidates with it parked at
+twin cannot help (`StepPlanner.twins_after`). If a try failed on the other arm (free or
+holding): a self-collision with it, or the scene check finding the moving hand or what it
+carries at one of its links, that arm is in the way: the candidates with it parked at
 robot.yaml's `park` configuration come next, the move there added to their cost, reusing
 the plans still clear with it out of the way. An arm that pins something (a Press in mode
 pin) is busy and never parked. An arm's first candidate that plans every step ends its
@@ -20,6 +21,7 @@ from enum import Enum
 
 import numpy as np
 
+from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.joint_path import JointPath
 from maniskill.compile.step_planner import TASK_FAILURES, PlannedStep, StepFailed, StepPlanner
@@ -112,7 +114,11 @@ class Outcome:
         return cls(candidate, OutcomeStatus.PRUNED, cost, failure)
 
     def blocked_by(self, arm: str) -> bool:
-        """Whether it failed on a self-collision with a link of `arm` (that arm in the way)."""
+        """Whether it failed on a link of `arm` (that arm in the way): an IK self-collision,
+        or the scene check finding the moving arm, or what it carries, at one of its links."""
+        if isinstance(self.error, CollisionRisk):
+            return any(name.startswith(f"{arm}_")
+                       for name in (self.error.link, self.error.obstacle))
         return isinstance(self.error, IKFailed) and any(
             link.startswith(f"{arm}_") for pair in self.error.collisions for link in pair
         )

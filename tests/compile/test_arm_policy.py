@@ -133,6 +133,23 @@ def test_candidates_go_least_turn_then_twin_then_other_arm_parked(
     ]
 
 
+def test_what_the_hand_carries_meeting_the_other_arm_parks_that_arm(
+    library: SkillLibrary, model: RobotModel
+) -> None:
+    # The carton the left hand lifts comes within the margin of the right gripper (the
+    # right fingers closed on what they hold no longer meet the left arm first): the right
+    # arm is in the way, as if the arms had touched.
+    met = CollisionRisk(1, "juice carton", "right_gripper_link", 60, "post_grasp", -0.0002,
+                        0.005)
+    planner = ScriptedPlanner(model, {("left", False, None, 1): met})
+    outcomes = ArmPolicy(planner).arm_outcomes(_run(library, 2), WorldState.at_start(model),
+                                               "left", None)
+    assert outcomes[0].blocked_by("right") and not outcomes[0].blocked_by("left")
+    assert [o.candidate for o in outcomes] == [
+        Candidate("left", False, None), Candidate("left", True, None)]
+    assert outcomes[-1].status is OutcomeStatus.PLANNED
+
+
 def test_a_costlier_candidate_is_pruned_as_an_outcome_not_an_exception(
     library: SkillLibrary, model: RobotModel
 ) -> None:

@@ -54,10 +54,11 @@ def test_an_object_out_of_the_chosen_postures_reach_is_picked_with_the_torso_mov
 
 def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
         tmp_path: Path) -> None:
-    # Bowl scene, layout seed 11: the blue bowl's pick and place compiles in no posture
-    # (the lowered, upright torso chosen reaches its waypoints, not its joint paths).
-    code, trace = _run(tmp_path, "pick the blue bowl into the brown box", "--scene",
-                       "pick_place_bowl", "--seed", "11")
+    # Bowl scene, layout seed 5: the white bowl, 23 cm in front of the torso, is picked and
+    # placed in no posture (the lowered, upright torso chosen reaches its waypoints, not its
+    # joint paths: the right arm meets the torso, the left does not reach).
+    code, trace = _run(tmp_path, "pick the white bowl into the brown box", "--scene",
+                       "pick_place_bowl", "--seed", "5")
     assert code == 2 and trace["failure"]["step"] == 0
     assert trace["failure"]["stage"] == "compile"
     (again,) = trace["torso"]["rechosen"]
@@ -66,7 +67,7 @@ def test_where_no_posture_compiles_the_run_the_failure_names_each_one_tried(
                             "other posture")
     tried = [t.split(":")[0] for t in again["tried"]]
     assert sorted([again["from"], *tried]) == ["home", "lean_1", "lean_2", "tall", "upright"]
-    assert all(": step 0 (Grasp) failed: no free arm can do it on blue_bowl" in t
+    assert all(": step 0 (Grasp) failed: no free arm can do it on white_bowl" in t
                for t in again["tried"])
 
 
