@@ -330,6 +330,21 @@ class TemplateInstantiator:
         return Pose("tcp", "base_link", state.pose.position + travel * away,
                     state.pose.rotation)
 
+    def _lift_clear_of_table(self, step: GroundedStep, state: "_Cursor", direction: Vector,
+                             offset: float) -> float:
+        """A lift's offset [m], longer where the object held from the step's start would
+        end it less than the scene check's keep and `FINGER_OVER_M` over the table (a flat
+        rope lifted by its 12 mm height ended 10 mm over it, and the carry's first turn
+        took a corner of its 29 cm box into the margin). A grasp's own lift only breaks
+        contact: what it lifts is not held yet where the step starts."""
+        rise = float(direction[2])
+        if (step.held is None or rise < MIN_WITHDRAW_RISE
+                or self.library.atomic_skill(step.skill).contact == "establish"):
+            return offset
+        lowest = float(state.pose.position[2]) + rise * offset - state.held_below
+        need = step.table_height + self._keep_m + FINGER_OVER_M
+        return offset + max(0.0, need - lowest) / rise
+
     def _top_under(self, step: GroundedStep, target: ObjectGeometry, anchor: Pose,
                    state: "_Cursor") -> float:
         """The top [m] a carry over `anchor` comes down onto: the target's, or higher, what
@@ -692,6 +707,8 @@ class TemplateInstantiator:
         elif primitive in ("lift", "retract"):
             direction = self._direction(step, args["direction"], state)
             sign = 1.0 if primitive == "lift" else -1.0
+            if primitive == "lift":
+                offset = self._lift_clear_of_table(step, state, direction, offset)
             poses = [
                 Pose(
                     "tcp",

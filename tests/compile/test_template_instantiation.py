@@ -833,3 +833,27 @@ def test_a_settle_onto_a_cones_tip_or_beside_a_brick_in_the_box_stays_over_their
     assert settle(alone) - 0.12 < 0.80  # the floor's offset alone would bring it lower
     assert settle(replace(alone, obstacles=(brick,))) - 0.12 >= 0.80 + keep - 1e-9
 
+
+def test_a_carry_lifts_what_it_holds_clear_of_the_table_by_the_checks_keep(
+    library: SkillLibrary, model: RobotModel,
+) -> None:
+    # A flat rope 12 mm thick, held by its middle 1 mm over the table, its 29 cm lying
+    # level: the Pick's lift by its height would leave it inside the scene check's keep of
+    # the table, which the carry's first turn takes a corner of it into.
+    instantiator = _with_hand(library, model)
+    rope = cylinder("red rope", 0.45, -0.30, 0.145, 0.012, table=0.751)
+    tool = Pose("tcp", "base_link", [0.45, -0.30, 0.757], DOWN)
+    lift = request_for_step(library, "MoveTo", "red rope", meta="Pick")
+    plan = instantiator.instantiate(grounded(library, lift, [], rope), "left", tool,
+                                    np.random.default_rng(1))
+    (end,) = plan.waypoints
+    lowest = 0.751 + (end.pose.position[2] - tool.position[2])  # it rises with the tool
+    keep = PalmClearance.of(model, "left", SceneCheckOptions()).keep_m
+    assert lowest == pytest.approx(0.75 + keep + FINGER_OVER_M)
+    # A brick held 3 cm up is lifted by its own offset alone.
+    brick = cylinder("red lego", 0.45, -0.30, 0.016, 0.02, table=0.80)
+    up = instantiator.instantiate(
+        grounded(library, request_for_step(library, "MoveTo", "red lego", meta="Pick"), [],
+                 brick), "left", Pose("tcp", "base_link", [0.45, -0.30, 0.81], DOWN),
+        np.random.default_rng(1)).waypoints[0]
+    assert up.pose.position[2] - 0.81 < 0.03
