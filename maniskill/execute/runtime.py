@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from maniskill.backends.backend import Backend, ExecutionFailed, StepExecution
+from maniskill.compile.collision_risk import CollisionRisk
 from maniskill.compile.contact_run import contact_run
 from maniskill.compile.grounded_step import GroundedStep
 from maniskill.compile.program_compiler import CompiledStep, ProgramCompiler, StepFailed
@@ -85,6 +86,29 @@ class RunOutcome:
     failure: RunFailure | None
     state: ExecutionState
     torso: dict[str, object] | None = None
+
+
+def _compile_failure(index: int, skill: str, error: StepFailed) -> RunFailure:
+    """The task failed at step `index` (no arm reaches it, a check refused it): exit 2,
+    said once; a later step's failure is named as that step's."""
+    cause = error.__cause__
+    stage = Stage.VALIDATE if isinstance(cause, UnsafeTrajectory) else Stage.COMPILE
+    evidence = error.cause if error.step == index else str(error)
+    return RunFailure(index, skill, stage, evidence)
+
+
+def _stale_carry(error: StepFailed, steps: list[GroundedStep]) -> int | None:
+    """Where `steps` may be cut so that the first one still goes: the position of the later
+    step whose scene check found the object it carries (as grounded before the first step
+    moved it) too near the scene; None for any other failure, or one of the first step."""
+    cause = error.__cause__
+    if not isinstance(cause, CollisionRisk):
+        return None
+    upto = next((k for k, s in enumerate(steps) if s.index == error.step), None)
+    if upto is None or upto == 0:
+        return None
+    held = steps[upto].held
+    return upto if held is not None and cause.link == held.name else None
 
 
 def _contact_width(grounding: Grounding) -> float | None:
@@ -257,16 +281,25 @@ class Runtime:
             raise RunFailure(error.step, step.skill, Stage.GROUND, str(error)) from error
 
     def _compile(self, index: int, skill: str, groundings: list[Grounding],
-                 state: ExecutionState) -> list[CompiledStep]:
+                 state: ExecutionState, trace: StepTrace | None = None) -> list[CompiledStep]:
+        steps = [g.step for g in groundings]
+        world = state.world(self.model)
         try:
-            compiled = self.compiler.compile([g.step for g in groundings],
-                                             state.world(self.model))
+            compiled = self.compiler.compile(steps, world)
         except StepFailed as error:
-            # The task failed (no arm reaches it, a check refused it): exit 2, said once.
-            cause = error.__cause__
-            stage = Stage.VALIDATE if isinstance(cause, UnsafeTrajectory) else Stage.COMPILE
-            evidence = error.cause if error.step == index else str(error)  # a later step's
-            raise RunFailure(index, skill, stage, evidence) from error
+            upto = _stale_carry(error, steps)
+            if upto is None:
+                raise _compile_failure(index, skill, error) from error
+            # What the hand carries, seen before this step moves it, met the scene in a
+            # later step: its shape may not be the one it will have (a limp rope's ends
+            # hang back onto the table as it rises). That step is compiled again from the
+            # look after this one; this one goes if the steps before that one compile.
+            if trace is not None:
+                trace.deferred = {"step": error.step, "evidence": error.cause}
+            try:
+                compiled = self.compiler.compile(steps[:upto], world)
+            except StepFailed as again:
+                raise _compile_failure(index, skill, again) from again
         # Any other CompileError is bad input (a template the compiler cannot read): it
         # keeps its own exit code 1.
         ahead: list[CompiledStep] = []
@@ -306,7 +339,7 @@ class Runtime:
 
         self.on_stage(index, atomic.skill, Stage.COMPILE)
         with trace.timed(Stage.COMPILE):
-            ahead = self._compile(index, atomic.skill, groundings, state)
+            ahead = self._compile(index, atomic.skill, groundings, state, trace)
         own = ahead[-1]
         state = state.with_run_arm(run, own.arm)
         trace.trajectory = trajectory_summary(ahead)

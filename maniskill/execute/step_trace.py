@@ -81,6 +81,8 @@ class StepTrace:
     seconds: dict[str, float] = field(default_factory=dict)
     failure: dict[str, object] | None = None
     stage: str = "waiting"
+    #: A later step of the run whose check of the carried object waits for a fresh look.
+    deferred: dict[str, object] | None = None
 
     @classmethod
     def start(cls, index: int, atomic: AtomicStep, fill: FillResult) -> "StepTrace":
@@ -109,5 +111,5 @@ class StepTrace:
             "meta": self.meta, "artifact": self.artifact, "grounding": self.grounding,
             "pre": self.pre, "trajectory": self.trajectory, "execution": self.execution,
             "post": self.post, "state": self.state, "seconds": self.seconds,
-            "failure": self.failure,
+            "failure": self.failure, "deferred": self.deferred,
         }

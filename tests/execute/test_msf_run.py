@@ -107,6 +107,22 @@ def test_a_rope_is_let_go_over_the_box_with_the_fingers_clear_of_its_wall(
     assert grasp["execution"]["table_force_n"] < TABLE_FORCE_LIMIT
 
 
+def test_a_later_steps_check_of_a_limp_carried_rope_waits_for_the_look_after_the_lift(
+        tmp_path: Path) -> None:
+    # Layout seed 13: seen lying before the lift, the rope is carried as a rigid 29 x 21 cm
+    # box, and the carry's first turn takes a corner into the table's margin. Lifted, its
+    # ends hang back onto the table: the carry is compiled again from that look, and goes.
+    code, trace = _run(tmp_path, "pick the red rope into the brown box",
+                       "--scene", "pick_place_cable_towel", "--seed", "13")
+    lift = trace["steps"][1]
+    assert lift["deferred"]["step"] == 2
+    assert lift["deferred"]["evidence"].startswith(
+        "collision risk in step 2: red_rope is ")
+    assert "from table (margin 5.0 mm)" in lift["deferred"]["evidence"]
+    assert trace["steps"][2]["deferred"] is None and trace["steps"][2]["failure"] is None
+    assert code == 0 and trace["world"]["passed"]
+
+
 def test_a_bowl_wider_than_the_opening_is_pinched_by_its_wall(tmp_path: Path) -> None:
     # Layout seed 15 of the bowl group: the 12 cm blue bowl, wider than the 100 mm opening
     # less its 10 mm margin, is taken by its rim's wall (4 mm), not across the bowl.
