@@ -32,11 +32,14 @@ taken off).
 Of the spots that fit (the hollow's cell centres), the tight ones (within two cells of the
 margin: against a wall or an object) are kept, so that objects pack from the walls in; of
 those the one that leaves the widest free disc on the floor for what comes next, ties (to
-`ROOM_TIE_M`, two raster cells) broken by the nearest to the robot (base_link's origin, to the
-millimetre), then by x and y: deterministic. Room left that differs by less than two cells
-is noise of the raster and of the footprint, which turns a little between the look before
-the grasp and the one after; the distance from the robot is not: the far corner of a box
-can be out of an arm's reach where the near one is not. None fitting is `NoFreeFloor`,
+`ROOM_TIE_M`, two raster cells) broken by the nearest to where the tool holds the object
+now (to the millimetre), then by x and y: deterministic. Room left that differs by less than
+two cells is noise of the raster and of the footprint, which turns a little between the look
+before the grasp and the one after; the distance is not: the arm already reaches where it
+holds the object, and the carry there is the shortest. (Nearest the robot, base_link's
+origin, chose the near wall of a box close in front of the torso, where an arm cannot fold
+in to let go: the blue bowl's layout 11, 30 cm in front of the robot, and the elephant's
+layout 7, 27 cm.) None fitting is `NoFreeFloor`,
 naming the container, the footprint, the measured value against its limit, the free area
 and what is already there.
 """
@@ -77,7 +80,7 @@ WALL_MARGIN_M = 0.002
 HAND_REACH_M = 0.070
 #: An object with at least this many points over the hollow, below the rim, is already there.
 INSIDE_POINTS = 10
-#: Spots whose distances from the robot agree to this [m] are equally near.
+#: Spots whose distances from the tool agree to this [m] are equally near.
 TIE_M = 0.001
 #: Spots whose room left agrees to this [m] (two raster cells) leave equal room.
 ROOM_TIE_M = 2 * CELL_M
@@ -254,8 +257,11 @@ def choose_spot(floor: ContainerFloor, held: Footprint, others: Mapping[str, Vec
     tight = np.flatnonzero(fits & (clearance < MARGIN_M + 2 * floor.cell))
     candidates = tight if len(tight) else np.flatnonzero(fits)
     left = grid.room_left(held, floor.cells[candidates])
+    # Ties go to the spot nearest where the tool holds the object now: the arm reaches
+    # there already, and the carry is the shortest.
+    here = held.centre + held.grip
     order = np.lexsort((floor.cells[candidates, 1], floor.cells[candidates, 0],
-                        np.floor(np.linalg.norm(tools[candidates], axis=1) / TIE_M),
+                        np.floor(np.linalg.norm(tools[candidates] - here, axis=1) / TIE_M),
                         -np.floor(left / ROOM_TIE_M)))
     k = int(candidates[order[0]])
     centre, tool = floor.cells[k], tools[k]

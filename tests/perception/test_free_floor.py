@@ -119,3 +119,16 @@ def test_a_full_box_is_refused_with_the_footprint_and_the_free_area() -> None:
         "no free floor left in 'box' for the 60 mm across footprint of 'bowl': the footprint "
         "clears what is there by at best -32.5 mm, less than the 6 mm margin; 48 cm² of its "
         "floor free, brick already there")
+
+
+def test_of_equal_corners_the_one_nearest_where_the_tool_holds_the_object_is_taken() -> None:
+    # An empty box: its four corners leave the same room. A brick held beyond its far right
+    # corner goes into that corner; held near the robot on the left, into the near left one.
+    floor = container_floor(_box())
+    assert floor is not None
+    far_right = choose_spot(floor, footprint_of("brick", _block(0.75, -0.25, 0.04, 0.04,
+                                                                0.02)), {})
+    near_left = choose_spot(floor, footprint_of("brick", _block(0.25, 0.25, 0.04, 0.04,
+                                                                0.02)), {})
+    assert far_right.centre[0] > 0.55 and far_right.centre[1] < -0.05
+    assert near_left.centre[0] < 0.45 and near_left.centre[1] > 0.05
