@@ -294,6 +294,17 @@ def test_a_parked_torso_move_parks_each_arm_away_from_park_then_moves_the_torso(
     np.testing.assert_allclose(end, model.spec.torso_postures["lean_1"], atol=1e-6)
 
 
+def _left_hand_holding(model: RobotModel, name: str, radius: float, height: float,
+                       below: float) -> tuple[WorldState, WorldState, ObjectGeometry]:
+    """Home (torso held there), the same with the left hand holding an upright cylinder
+    reaching `below` [m] under its tool, and that cylinder."""
+    start = WorldState.at_start(model).with_posture(model, "home")
+    tool = model.tcp_pose(start.q, "left")
+    x, y, z = tool.position
+    thing = cylinder(name, x, y, radius, height, table=z - below)
+    return start, start.after_grasp(name, HeldObject("left", tool, thing)), thing
+
+
 def test_a_torso_move_carries_what_a_hand_holds_and_checks_it_against_the_scene(
     library: SkillLibrary, model: RobotModel
 ) -> None:
@@ -301,13 +312,10 @@ def test_a_torso_move_carries_what_a_hand_holds_and_checks_it_against_the_scene(
     # forward, the torso swings the tool 19 mm toward the post: held, the towel goes with it
     # (into the post's margin); standing on the table, it is an obstacle and stays put.
     compiler = ProgramCompiler(library, model)
-    start = WorldState.at_start(model).with_posture(model, "home")
-    tool = model.tcp_pose(start.q, "left")
-    x, y, z = tool.position
-    towel = cylinder("towel", x, y, 0.02, 0.12, table=z - 0.10)
-    post = cylinder("post", x + 0.07, y, 0.02, 0.12, table=0.76)
+    start, held, towel = _left_hand_holding(model, "towel", 0.02, 0.12, 0.10)
+    centre = towel.centroid
+    post = cylinder("post", centre[0] + 0.07, centre[1], 0.02, 0.12, table=0.76)
     step = replace(lift_step(library, towel, 1), obstacles=(post,))
-    held = start.after_grasp("towel", HeldObject("left", tool, towel))
     with pytest.raises(StepFailed) as failed:
         compiler.torso_move(step, held, "lean_2")
     assert failed.value.cause == "moving the torso to lean_2: towel comes 1.0 mm from post"
@@ -318,10 +326,7 @@ def test_a_parked_torso_move_leaves_an_arm_that_holds_something_where_it_is(
     library: SkillLibrary, model: RobotModel
 ) -> None:
     compiler = ProgramCompiler(library, model)
-    start = WorldState.at_start(model).with_posture(model, "home")
-    tool = model.tcp_pose(start.q, "left")
-    lego = cylinder("red lego", *tool.position[:2], 0.016, 0.04, table=tool.position[2] - 0.03)
-    held = start.after_grasp("red lego", HeldObject("left", tool, lego))
+    _, held, lego = _left_hand_holding(model, "red lego", 0.016, 0.04, 0.03)
     moves = compiler.parked_torso_move(lift_step(library, lego, 1), held, "lean_1")
     assert [(m.arm, m.parking, m.torso) for m in moves] == [
         ("right", True, False), ("left", True, True)]
