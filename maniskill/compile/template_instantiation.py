@@ -261,7 +261,10 @@ class TemplateInstantiator:
             lowest = float(step.held.points[:, 2].min())
             state.held_below = max(0.0, float(current_tcp.position[2]) - lowest)
             if self.fingers is not None:
-                corners = self.fingers.pad_corners(0.0) @ current_tcp.rotation.T
+                # The pads where the fingers stand (closed on what they hold): in a tilted
+                # hand an outer pad 10 mm out reaches lower than one at the middle.
+                opened = 0.0 if opening_m is None else opening_m
+                corners = self.fingers.pad_corners(opened) @ current_tcp.rotation.T
                 state.fingers_below = max(0.0, -float(corners[:, 2].min()))
         waypoints: list[Waypoint] = []
         for stage in skill.stages_for(step.mode):

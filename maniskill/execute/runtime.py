@@ -97,18 +97,22 @@ def _compile_failure(index: int, skill: str, error: StepFailed) -> RunFailure:
     return RunFailure(index, skill, stage, evidence)
 
 
-def _stale_carry(error: StepFailed, steps: list[GroundedStep]) -> int | None:
-    """Where `steps` may be cut so that the first one still goes: the position of the later
-    step whose scene check found the object it carries (as grounded before the first step
-    moved it) too near the scene; None for any other failure, or one of the first step."""
-    cause = error.__cause__
-    if not isinstance(cause, CollisionRisk):
-        return None
+def _deferrable(error: StepFailed, steps: list[GroundedStep], call_starts: frozenset[int],
+                may_move_torso: bool) -> tuple[int, str] | None:
+    """Where `steps` may be cut so that the first one still goes, and why: the position of
+    the later step that failed, where the next look may change that (its scene check found
+    the object it carries, as grounded before the first step moved it, too near the scene;
+    or it begins a call, where the torso may move to another posture first); None for a
+    failure of the first step, or of a later one that no look can change."""
     upto = next((k for k, s in enumerate(steps) if s.index == error.step), None)
     if upto is None or upto == 0:
         return None
-    held = steps[upto].held
-    return upto if held is not None and cause.link == held.name else None
+    cause, held = error.__cause__, steps[upto].held
+    if isinstance(cause, CollisionRisk) and held is not None and cause.link == held.name:
+        return upto, "the carried object as seen before this step"
+    if may_move_torso and error.step in call_starts and not isinstance(cause, UnsafeTrajectory):
+        return upto, "a call's first step, where the torso may move first"
+    return None
 
 
 def _contact_width(grounding: Grounding) -> float | None:
@@ -280,22 +284,30 @@ class Runtime:
             step = program.atomic[error.step]
             raise RunFailure(error.step, step.skill, Stage.GROUND, str(error)) from error
 
-    def _compile(self, index: int, skill: str, groundings: list[Grounding],
+    def _compile(self, program: Program, index: int, groundings: list[Grounding],
                  state: ExecutionState, trace: StepTrace | None = None) -> list[CompiledStep]:
+        skill = program.atomic[index].skill
         steps = [g.step for g in groundings]
         world = state.world(self.model)
         try:
             compiled = self.compiler.compile(steps, world)
         except StepFailed as error:
-            upto = _stale_carry(error, steps)
-            if upto is None:
+            starts = frozenset(k for k, a in enumerate(program.atomic) if a.index == 0)
+            # Where the torso may move before this step, the runtime tries that first, for
+            # the whole run (`_other_posture`): a later call's start is no reason to go on.
+            later_torso = not world.pinning and not self._torso_may_move(
+                program.atomic[index], state)
+            deferred = _deferrable(error, steps, starts, later_torso)
+            if deferred is None:
                 raise _compile_failure(index, skill, error) from error
-            # What the hand carries, seen before this step moves it, met the scene in a
-            # later step: its shape may not be the one it will have (a limp rope's ends
-            # hang back onto the table as it rises). That step is compiled again from the
-            # look after this one; this one goes if the steps before that one compile.
+            # A later step failed where the next look may change it: what the hand
+            # carries, seen before this step moves it, may not keep that shape (a limp
+            # rope's ends hang back onto the table as it rises); at a call's first step
+            # the torso may move first. That step is compiled again from the look after
+            # this one; this one goes if the steps before that one compile.
+            upto, why = deferred
             if trace is not None:
-                trace.deferred = {"step": error.step, "evidence": error.cause}
+                trace.deferred = {"step": error.step, "why": why, "evidence": error.cause}
             try:
                 compiled = self.compiler.compile(steps[:upto], world)
             except StepFailed as again:
@@ -339,7 +351,7 @@ class Runtime:
 
         self.on_stage(index, atomic.skill, Stage.COMPILE)
         with trace.timed(Stage.COMPILE):
-            ahead = self._compile(index, atomic.skill, groundings, state, trace)
+            ahead = self._compile(program, index, groundings, state, trace)
         own = ahead[-1]
         state = state.with_run_arm(run, own.arm)
         trace.trajectory = trajectory_summary(ahead)

@@ -116,6 +116,7 @@ def test_a_later_steps_check_of_a_limp_carried_rope_waits_for_the_look_after_the
                        "--scene", "pick_place_cable_towel", "--seed", "13")
     lift = trace["steps"][1]
     assert lift["deferred"]["step"] == 2
+    assert lift["deferred"]["why"] == "the carried object as seen before this step"
     assert lift["deferred"]["evidence"].startswith(
         "collision risk in step 2: red_rope is ")
     assert "from table (margin 5.0 mm)" in lift["deferred"]["evidence"]

@@ -109,3 +109,21 @@ def test_a_held_object_is_carried_along_when_the_torso_moves_between_calls(
     assert trace["steps"][2]["pre"][0]["condition"] == "holding(green_bottle)"
     assert trace["steps"][2]["pre"][0]["value"]
     assert code == 0 and trace["succeeded"]
+
+
+def test_a_place_that_needs_another_posture_is_not_refused_at_the_lift_before_it(
+        tmp_path: Path) -> None:
+    # Bowl scene, layout seed 8: after the red bowl's grasp (home), the lift's look-ahead
+    # finds the Place's transit over the box in front of the robot taking the left arm into
+    # the torso. The torso may not move during the Pick, but it may before the Place: the
+    # lift goes, and before the Place the torso moves to lean_1 with the bowl in hand.
+    code, trace = _run(tmp_path, "pick the red bowl into the brown box", "--scene",
+                       "pick_place_bowl", "--seed", "8")
+    lift = trace["steps"][1]
+    assert lift["deferred"]["step"] == 2
+    assert lift["deferred"]["why"] == "a call's first step, where the torso may move first"
+    assert lift["deferred"]["evidence"].startswith("IK failed (self_collision) for the left arm")
+    (again,) = trace["torso"]["rechosen"]
+    assert (again["before_step"], again["from"], again["to"], again["moved"],
+            again["held"]) == (2, "home", "lean_1", True, ["red_bowl"])
+    assert code == 0 and trace["succeeded"]
