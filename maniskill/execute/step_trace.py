@@ -81,7 +81,7 @@ class StepTrace:
     seconds: dict[str, float] = field(default_factory=dict)
     failure: dict[str, object] | None = None
     stage: str = "waiting"
-    #: A later step of the run whose check of the carried object waits for a fresh look.
+    #: A later step of the run that failed and waits for the look after this one (why).
     deferred: dict[str, object] | None = None
 
     @classmethod

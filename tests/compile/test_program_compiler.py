@@ -89,12 +89,20 @@ def pick_and_place(
     ]
 
 
+def lego_into_bowl(library: SkillLibrary) -> list[GroundedStep]:
+    """The 40 mm red lego picked and placed into the red bowl, 15 cm to its right."""
+    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
+    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
+    return pick_and_place(library, lego, bowl)
+
+
 def test_pick_and_place_runs_on_one_arm_and_carries_the_object(
     library: SkillLibrary, model: RobotModel
 ) -> None:
-    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
-    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
-    program = ProgramCompiler(library, model).compile(pick_and_place(library, lego, bowl))
+    steps = lego_into_bowl(library)
+    lego = steps[0].held
+    assert lego is not None
+    program = ProgramCompiler(library, model).compile(steps)
     assert [(s.step.skill, s.arm) for s in program.steps] == [
         ("Grasp", "left"),
         ("MoveTo", "left"),
@@ -144,9 +152,7 @@ def test_no_free_arm_is_a_clear_error(library: SkillLibrary, model: RobotModel) 
 def test_the_same_seed_compiles_the_same_trajectories(
     library: SkillLibrary, model: RobotModel
 ) -> None:
-    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
-    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
-    steps = pick_and_place(library, lego, bowl)
+    steps = lego_into_bowl(library)
     a = ProgramCompiler(library, model, seed=3).compile(steps)
     b = ProgramCompiler(library, model, seed=3).compile(steps)
     c = ProgramCompiler(library, model, seed=4).compile(steps)
@@ -337,14 +343,11 @@ def test_later_steps_see_the_fingers_where_the_gripper_actions_left_them(
 ) -> None:
     # Closed on the 40 mm lego, the fingers stay 40 mm apart for the carry (they stop on
     # it), not open as before the grasp; the release opens them 20 mm wider.
-    lego = cylinder("red lego", 0.42, 0.15, 0.02, 0.04)
-    bowl = cylinder("red bowl", 0.40, 0.0, 0.07, 0.06)
-    steps = pick_and_place(library, lego, bowl)
+    steps = lego_into_bowl(library)
     compiler = ProgramCompiler(library, model)
-    gripper = model.spec.gripper("left")
 
     def opening(q: np.ndarray) -> float:
-        return gripper.opening(*(float(q[model.index(j)]) for j in gripper.fingers))
+        return WorldState(q).opening(model, "left")
 
     carried = compiler.compile(steps[:2])
     assert opening(carried.final) == pytest.approx(0.04, abs=1e-3)
